@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.25)
+project(FieldLab VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Vector fields and ODE integrators for the classroom")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+option(FIELDLAB_BUILD_TESTS "Build the test suites" ON)
+option(FIELDLAB_BUILD_BENCH "Build the benchmark programs" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(muparser REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(app)
+
+if(FIELDLAB_BUILD_TESTS)
+  enable_testing()
+  find_package(Qt6 REQUIRED COMPONENTS Core Test)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,23 @@
+# fieldlab_core: the numerical library. C++20, Eigen and muparser; no Qt, no drawing.
+add_library(fieldlab_core
+  src/system.cpp
+  src/evaluator.cpp
+  src/tolerance.cpp
+  src/step_controller.cpp
+  src/explicit_rk.cpp
+  src/embedded_rk.cpp
+  src/step_doubling.cpp
+  src/newton.cpp
+  src/implicit_one_stage.cpp
+  src/radau5.cpp
+  src/methods.cpp
+  src/frame_sampler.cpp
+  src/integrator.cpp
+  src/presets.cpp
+  src/expression_system.cpp
+)
+add_library(fieldlab::core ALIAS fieldlab_core)
+target_include_directories(fieldlab_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(fieldlab_core PUBLIC Eigen3::Eigen PRIVATE muparser::muparser)
+set_target_properties(fieldlab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

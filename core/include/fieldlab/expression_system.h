@@ -1,0 +1,63 @@
+#pragma once
+// Fields typed by the user, evaluated by muparser (arithmetic only: no I/O, no callbacks).
+
+#include "fieldlab/system.h"
+
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace fieldlab {
+
+/// A refused expression: which component, where, and why.
+class ExpressionError : public std::runtime_error {
+public:
+    ExpressionError(int component, int position, const std::string &message);
+    int component() const { return m_component; } ///< 0-based index of the offending right-hand side (−1: the whole field)
+    int position() const { return m_position; }   ///< 0-based character position in it (−1: none)
+    const std::string &reason() const { return m_reason; }
+
+private:
+    int m_component, m_position;
+    std::string m_reason;
+};
+
+/// What a typed field is made of.
+struct ExpressionDef {
+    std::vector<std::string> variables{"x", "y"}; ///< state names, one per component
+    std::vector<std::string> rhs;                 ///< f components, one per variable
+    std::map<std::string, double> parameters;     ///< named constants
+    /// Optional closed form in t and the initial values named <variable>0 (x0, y0, …) and t0.
+    std::vector<std::string> exact;
+};
+
+/// Limits that keep a typed field harmless and fast.
+inline constexpr std::size_t kMaxExpressionLength = 4096;
+inline constexpr std::size_t kMaxExpressionComponents = 64;
+
+/// f(X, t) from expressions. Construction validates everything and throws ExpressionError.
+class ExpressionSystem final : public System {
+public:
+    explicit ExpressionSystem(const ExpressionDef &def);
+    ~ExpressionSystem() override;
+
+    int dimension() const override;
+    void evaluate(double t, const Vector &x, Vector &dxdt) const override;
+    bool hasExactSolution() const override;
+    void exactSolution(double t0, const Vector &x0, double t, Vector &out) const override;
+    std::vector<std::string> variableNames() const override;
+    std::unique_ptr<System> clone() const override;
+
+    const ExpressionDef &definition() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> m_impl;
+};
+
+/// Splits "RHS1, RHS2, ..." at the commas that are not inside parentheses.
+std::vector<std::string> splitComponents(const std::string &text);
+
+} // namespace fieldlab

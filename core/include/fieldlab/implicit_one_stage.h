@@ -1,0 +1,63 @@
+#pragma once
+// Implicit Euler, trapezoid and midpoint (METHODS.md §5), solved by Newton's method.
+
+#include "fieldlab/newton.h"
+#include "fieldlab/stepper.h"
+
+namespace fieldlab {
+
+/// A one-stage implicit method X1 = X0 + h[(1 − b) f(X0, t0) + b f(X0 + c(X1 − X0), t0 + c h)]:
+/// implicit Euler (b = 1, c = 1), trapezoid (b = ½, c = 1), midpoint (b = 1, c = ½).
+///
+/// Newton on G(X1) = 0 with iteration matrix I − h b c J, starting from X1 = X0 with J at
+/// (X0, t0 + c h). The Linearized mode stops after that first iteration, which is exactly the
+/// course's formulas: (I/h − J) ΔX = f(X0, t1), (2/h I − J) ΔX = f0 + f(X0, t1),
+/// (I/h − J/2) ΔX = f(X0, t0 + h/2). The Full mode iterates to convergence and keeps J (and its
+/// LU while h·b·c is unchanged) from step to step, refreshing it when convergence slows.
+class OneStageImplicit : public Stepper {
+public:
+    void reset(int n) override;
+    StepCode step(Evaluator &f, double t, const Vector &x, double h, Vector &x1, Vector *err) override;
+    void setNewton(const NewtonDef &def) { m_newton = def; }
+
+protected:
+    OneStageImplicit(double b, double c) : m_b(b), m_c(c) {}
+
+private:
+    enum class Attempt { Converged, Diverged, Singular, NonFinite };
+    Attempt iterate(Evaluator &f, double t, const Vector &x, double h, Vector &x1, bool freshJacobian);
+    bool refreshJacobian(Evaluator &f, double tStage, const Vector &at);
+
+    double m_b, m_c;
+    NewtonDef m_newton;
+    Matrix m_J;
+    bool m_haveJacobian = false;
+    bool m_jacobianStale = true;
+    IterationMatrix m_matrix;
+    Vector m_f0, m_stage, m_fStage, m_residual;
+};
+
+/// Backward Euler: X1 = X0 + h f(X1, t1). Order 1, L-stable; spirals inward on the rotation field.
+class ImplicitEuler final : public OneStageImplicit {
+public:
+    ImplicitEuler() : OneStageImplicit(1.0, 1.0) {}
+    const MethodInfo &info() const override;
+};
+
+/// Implicit trapezoid (Crank–Nicolson): X1 = X0 + h/2 (f0 + f(X1, t1)). Order 2, A-stable but not
+/// L-stable: on stiff decay it rings (R(∞) = −1).
+class ImplicitTrapezoid final : public OneStageImplicit {
+public:
+    ImplicitTrapezoid() : OneStageImplicit(0.5, 1.0) {}
+    const MethodInfo &info() const override;
+};
+
+/// Implicit midpoint: X1 = X0 + h f((X0 + X1)/2, t0 + h/2). Order 2, A-stable, symplectic: keeps
+/// the rotation radius.
+class ImplicitMidpoint final : public OneStageImplicit {
+public:
+    ImplicitMidpoint() : OneStageImplicit(1.0, 0.5) {}
+    const MethodInfo &info() const override;
+};
+
+} // namespace fieldlab

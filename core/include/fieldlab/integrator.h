@@ -1,0 +1,95 @@
+#pragma once
+// The integration loop: from t0 to t1 with a method, an output policy and bounds.
+
+#include "fieldlab/frame_sampler.h"
+#include "fieldlab/run_stats.h"
+#include "fieldlab/solver_def.h"
+#include "fieldlab/system.h"
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace fieldlab {
+
+/// How a run ended. Never a silent `ok`: every early stop has its own status.
+enum class RunStatus {
+    Ok,             ///< reached t1
+    NonFinite,      ///< the state or the error estimate became NaN or infinite
+    StepUnderflow,  ///< |h| pinned at hmin while the error exceeds the tolerance (or t + h == t)
+    MaxSteps,       ///< the step bound was reached before t1
+    NewtonFailure,  ///< the implicit equations did not converge
+    SingularMatrix, ///< the Newton iteration matrix is singular
+    Cancelled,      ///< stopped from outside (RunControl::cancel)
+    InvalidInput,   ///< the settings or the initial state were refused before the first step
+};
+
+const char *runStatusName(RunStatus status);
+
+/// What is kept of a run (the observer decides, METHODS.md §4).
+struct OutputDef {
+    enum class Kind { EveryStep, Frames };
+    Kind kind = Kind::EveryStep;
+    double frameInterval = 0.04;       ///< Δf of Frames, in units of t
+    FrameMode frameMode = FrameMode::Hermite;
+    bool recordSteps = false;          ///< also report each attempt to Observer::onStep
+};
+
+/// One step attempt, for step-size plots and step markers.
+struct StepRecord {
+    double t;       ///< start of the attempt
+    double h;       ///< signed size tried
+    bool accepted;
+    double errorNorm; ///< scaled error (0 for fixed-step methods)
+};
+
+/// Receives the samples of a run.
+class Observer {
+public:
+    virtual ~Observer() = default;
+    virtual void onSample(double t, const Vector &x) = 0;
+    virtual void onStep(const StepRecord &) {}
+};
+
+/// Samples stored flat: x of sample i is states[i·dimension … (i+1)·dimension).
+struct Trajectory final : Observer {
+    int dimension = 0;
+    std::vector<double> times;
+    std::vector<double> states;
+    std::vector<StepRecord> steps;
+
+    void onSample(double t, const Vector &x) override;
+    void onStep(const StepRecord &step) override { steps.push_back(step); }
+    std::size_t size() const { return times.size(); }
+    Vector state(std::size_t i) const;
+};
+
+/// Controls a run from another thread: cancellation and progress.
+struct RunControl {
+    std::atomic<bool> cancel{false};
+    /// Called from the integrating thread with the fraction of [t0, t1] done, at most every 1/64.
+    std::function<void(double fraction)> progress;
+};
+
+struct RunResult {
+    RunStatus status = RunStatus::Ok;
+    std::string message;  ///< in words: "diverged (non-finite) at t = 3.21"
+    double tEnd = 0;      ///< where the run stopped
+    RunStats stats;
+};
+
+/// The time span and the initial state of an initial value problem.
+struct InitialValueProblem {
+    double t0 = 0;
+    double t1 = 1;        ///< may be below t0: integrates backward
+    Vector x0;
+};
+
+/// Integrates system from ivp.t0 to ivp.t1 with the method def describes, giving the samples to
+/// observer. Never throws for bad settings: they end as InvalidInput with the message.
+RunResult integrate(const System &system, const SolverDef &def, const InitialValueProblem &ivp,
+                    const OutputDef &output, Observer &observer, RunControl *control = nullptr);
+
+} // namespace fieldlab

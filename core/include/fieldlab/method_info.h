@@ -1,0 +1,26 @@
+#pragma once
+// What a method is, as the CLI's `methods` table and the UI show it.
+
+#include <string>
+
+namespace fieldlab {
+
+/// Static facts about an integration method.
+struct MethodInfo {
+    std::string name;             ///< canonical name used everywhere: "rk4", "dopri5", …
+    std::string title;            ///< human name: "classical Runge–Kutta"
+    int order = 1;                ///< global order of accuracy
+    int errorOrder = 0;           ///< order of the embedded estimate (0: none)
+    int stages = 1;               ///< stages per step
+    int evalsPerStep = 1;         ///< f evaluations per accepted step (FSAL counted once)
+    bool implicit = false;
+    bool aStable = false;         ///< stable for every hλ with Re(hλ) ≤ 0
+    bool lStable = false;         ///< A-stable and R(∞) = 0: damps the stiffest modes
+    bool symplectic = false;      ///< preserves quadratic invariants (the rotation radius)
+    bool fsal = false;            ///< first stage of a step is the last of the previous one
+    bool denseOutput = false;     ///< has its own continuous extension between steps
+    bool adaptiveOnly = false;    ///< has no fixed-step mode (radau5)
+    double realStabilityLimit = 0;///< largest |hλ| on the negative real axis that is stable (explicit)
+};
+
+} // namespace fieldlab

@@ -1,0 +1,30 @@
+#pragma once
+// The method catalogue and the run-time factory.
+
+#include "fieldlab/solver_def.h"
+#include "fieldlab/stepper.h"
+
+#include <memory>
+#include <vector>
+
+namespace fieldlab {
+
+/// Every method FieldLab offers, in the order the UI lists them.
+const std::vector<MethodInfo> &methodCatalog();
+
+/// The catalogue entry of a method name, or nullptr.
+const MethodInfo *findMethod(const std::string &name);
+
+/// A fixed-step method of the given name, or nullptr (unknown, or radau5).
+std::unique_ptr<Stepper> makeStepper(const std::string &name, const NewtonDef &newton = {});
+
+/// A method built from a definition: exactly one of the two is set.
+struct MethodInstance {
+    std::unique_ptr<Stepper> fixed;
+    std::unique_ptr<AdaptiveStepper> adaptive;
+};
+
+/// Builds what def asks for; throws std::invalid_argument with the validation message.
+MethodInstance makeMethod(const SolverDef &def);
+
+} // namespace fieldlab

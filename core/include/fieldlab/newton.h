@@ -1,0 +1,46 @@
+#pragma once
+// Settings and the dense iteration matrix shared by the implicit methods (METHODS.md §5).
+
+#include "fieldlab/types.h"
+
+#include <Eigen/LU>
+
+#include <string_view>
+
+namespace fieldlab {
+
+/// How the implicit equations of a step are solved.
+enum class NewtonMode {
+    Full,       ///< Newton iterated to convergence, with Jacobian reuse (the general form)
+    Linearized, ///< a single Newton step from X0 with J(X0): the course's linearised formulas
+};
+
+const char *newtonModeName(NewtonMode mode);
+bool parseNewtonMode(std::string_view text, NewtonMode &mode);
+
+struct NewtonDef {
+    NewtonMode mode = NewtonMode::Full;
+    int maxIterations = 10;      ///< iterations per attempt before the step counts as failed
+    double tolerance = 1e-12;    ///< converged when max |δᵢ| / (1 + |Xᵢ|) ≤ tolerance
+    double maxContraction = 0.9; ///< a ratio ‖δₖ‖/‖δₖ₋₁‖ above this is divergence
+};
+
+/// The LU factorisation of M = I − γ J (γ = h·b·c), with a singularity check.
+class IterationMatrix {
+public:
+    /// Factors I − γJ. Returns false when M is singular to working precision (or not finite).
+    bool factor(const Matrix &J, double gamma);
+    /// x ← M⁻¹ x.
+    void solve(Vector &x) const { x = m_lu.solve(x); }
+    double gamma() const { return m_gamma; }
+    bool valid() const { return m_valid; }
+    void invalidate() { m_valid = false; }
+
+private:
+    Eigen::PartialPivLU<Matrix> m_lu;
+    Matrix m_m;
+    double m_gamma = 0;
+    bool m_valid = false;
+};
+
+} // namespace fieldlab

@@ -1,0 +1,72 @@
+#pragma once
+// Radau IIA of order 5 (3 stages, L-stable), after Hairer & Wanner's RADAU5: the stiff reference.
+
+#include "fieldlab/newton.h"
+#include "fieldlab/stepper.h"
+#include "fieldlab/tolerance.h"
+
+#include <Eigen/LU>
+
+#include <complex>
+
+namespace fieldlab {
+
+/// Settings of Radau5 beyond the tolerance; defaults are RADAU5's.
+struct Radau5Def {
+    int maxNewtonIterations = 7;  ///< NIT
+    double safety = 0.9;
+    double minQuotient = 0.125;   ///< h_new ≤ 8 h_old
+    double maxQuotient = 5.0;     ///< h_new ≥ h_old / 5
+    double jacobianReuse = 0.001; ///< keep J when the Newton contraction was below this (THET)
+    double hmin = 1e-12;
+    double hmax = 1e300;
+};
+
+/// Radau IIA order 5: the collocation equations solved by simplified Newton in the transformed
+/// variables (one real n×n and one complex n×n LU per factorisation), the embedded error
+/// estimate filtered by (I − hγ₀J)⁻¹, Gustafsson's predictive step control, and the collocation
+/// polynomial as dense output. A Newton failure is a rejection with h halved.
+class Radau5 final : public AdaptiveStepper {
+public:
+    Radau5(const Tolerance &tolerance, const Radau5Def &def = {});
+
+    const MethodInfo &info() const override;
+    void reset(int n) override;
+    TryResult tryStep(Evaluator &f, double t, const Vector &x, double h, Vector &x1) override;
+    bool hasDenseOutput() const override { return true; }
+    void denseOutput(double theta, Vector &out) const override;
+
+private:
+    bool factorize(double h);
+    double estimateError(Evaluator &f, double t, const Vector &x, double h);
+
+    Tolerance m_userTolerance;
+    double m_atol = 0, m_rtol = 0;  // RADAU5's internal tolerances derived from the user's
+    Radau5Def m_def;
+    int m_n = 0;
+
+    Matrix m_J;
+    Eigen::PartialPivLU<Matrix> m_e1;
+    Eigen::PartialPivLU<Eigen::MatrixXcd> m_e2;
+    Matrix m_e1Matrix;
+    Eigen::MatrixXcd m_e2Matrix;
+    bool m_haveJacobian = false, m_jacobianCurrent = false, m_factored = false;
+    double m_factoredH = 0;
+
+    Vector m_scale, m_f0, m_z1, m_z2, m_z3, m_w1, m_w2, m_w3, m_stage, m_k, m_errVec, m_tmp;
+    Eigen::VectorXcd m_complexRhs;
+    // Collocation polynomial of the last accepted step (continuous output), around its end point.
+    Vector m_cont0, m_cont1, m_cont2, m_cont3;
+    double m_lastH = 0, m_lastT = 0;
+    double m_f0T = 0;
+    bool m_haveF0 = false, m_haveCont = false;
+
+    double m_faccon = 1, m_theta = 1;
+    double m_hAccepted = 0, m_errAccepted = 0;
+    int m_acceptedCount = 0;
+    int m_singularCount = 0;
+    bool m_first = true, m_lastRejected = false;
+    Vector m_x0Copy;
+};
+
+} // namespace fieldlab

@@ -1,0 +1,19 @@
+#pragma once
+// What a run cost: the counts the course uses to compare methods (METHODS.md §2: "the cost is the
+// evaluations of f").
+
+#include <cstdint>
+
+namespace fieldlab {
+
+struct RunStats {
+    std::int64_t accepted = 0;          ///< accepted steps
+    std::int64_t rejected = 0;          ///< rejected step attempts (adaptive methods, Newton failures)
+    std::int64_t fEvals = 0;            ///< evaluations of f, including finite-difference Jacobians
+    std::int64_t jacobianEvals = 0;     ///< Jacobian evaluations (analytic or finite differences)
+    std::int64_t luDecompositions = 0;  ///< LU factorisations of Newton iteration matrices
+    std::int64_t newtonIterations = 0;  ///< Newton iterations, summed over all steps
+    double wallSeconds = 0.0;           ///< wall time of the whole run, s
+};
+
+} // namespace fieldlab

@@ -1,0 +1,69 @@
+#pragma once
+// One step of a method. The integration loop, the step-size control and the output policy live
+// elsewhere (integrator.h, step_controller.h, frame_sampler.h).
+
+#include "fieldlab/evaluator.h"
+#include "fieldlab/method_info.h"
+
+namespace fieldlab {
+
+/// How a single step ended.
+enum class StepCode {
+    Ok,             ///< x1 is written
+    NonFinite,      ///< a stage or the result is NaN or infinite
+    NewtonFailure,  ///< the implicit equations did not converge within the iteration cap
+    SingularMatrix, ///< the Newton iteration matrix is singular to working precision
+};
+
+/// A fixed-step method: advances (t, x) by h (negative h integrates backward).
+///
+/// A stepper owns scratch vectors and, for FSAL and implicit methods, caches tied to the last
+/// accepted step; the loop tells it which steps were kept with accept(), and reset() starts over
+/// (a new run, or a jump of the state such as a bounce).
+class Stepper {
+public:
+    virtual ~Stepper() = default;
+
+    virtual const MethodInfo &info() const = 0;
+
+    /// Prepares for a run of dimension n; forgets every cache.
+    virtual void reset(int n) = 0;
+
+    /// x1 = Φ_h(t, x). When err is given and the method has an embedded pair, err is set to the
+    /// local error estimate (x1 − x̂1); otherwise err is left untouched.
+    virtual StepCode step(Evaluator &f, double t, const Vector &x, double h, Vector &x1, Vector *err) = 0;
+
+    /// The last step() is kept and the next one starts from its end.
+    virtual void accept() {}
+
+    /// Whether denseOutput() interpolates the last accepted step with the method's own extension.
+    virtual bool hasDenseOutput() const { return false; }
+
+    /// X(t + θh) on the last accepted step, θ ∈ [0, 1]. Only when hasDenseOutput().
+    virtual void denseOutput(double theta, Vector &out) const;
+};
+
+/// Result of one attempt of an adaptive method.
+struct TryResult {
+    StepCode code = StepCode::Ok;
+    bool accepted = false;
+    double errorNorm = 0;  ///< scaled error: ≤ 1 means within tolerance; +∞ when not finite
+    double hNext = 0;      ///< step to try next (after acceptance: the next step; after rejection: the retry)
+};
+
+/// An adaptive method: tries a step, says accepted or rejected, proposes the next size.
+class AdaptiveStepper {
+public:
+    virtual ~AdaptiveStepper() = default;
+
+    virtual const MethodInfo &info() const = 0;
+    virtual void reset(int n) = 0;
+
+    /// Tries a step of size h from (t, x). On acceptance x1 holds the new state.
+    virtual TryResult tryStep(Evaluator &f, double t, const Vector &x, double h, Vector &x1) = 0;
+
+    virtual bool hasDenseOutput() const { return false; }
+    virtual void denseOutput(double theta, Vector &out) const;
+};
+
+} // namespace fieldlab

@@ -1,0 +1,47 @@
+#pragma once
+// The system dX/dt = f(X, t): the only thing a stepper knows about the problem.
+
+#include "fieldlab/types.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace fieldlab {
+
+/// A first-order system dX/dt = f(X, t) of fixed dimension n.
+///
+/// f must be a pure function of its arguments (METHODS.md §2, programming note): multi-stage
+/// methods evaluate it at states that are not the current one, in any order, so an implementation
+/// keeps no state between calls that changes its results. A System is immutable once built; to
+/// integrate on several threads, give each its own clone().
+class System {
+public:
+    virtual ~System() = default;
+
+    /// State dimension n (≥ 1).
+    virtual int dimension() const = 0;
+
+    /// dxdt = f(x, t). dxdt is already sized n.
+    virtual void evaluate(double t, const Vector &x, Vector &dxdt) const = 0;
+
+    /// Whether jacobian() is analytic; otherwise the Evaluator uses finite differences.
+    virtual bool hasJacobian() const { return false; }
+
+    /// J = ∂f/∂X at (x, t), n×n, already sized. Only called when hasJacobian() is true.
+    virtual void jacobian(double t, const Vector &x, Matrix &J) const;
+
+    /// Whether exactSolution() is available (closed form of the initial value problem).
+    virtual bool hasExactSolution() const { return false; }
+
+    /// X(t) for X(t0) = x0, written to out (sized n). Only called when hasExactSolution().
+    virtual void exactSolution(double t0, const Vector &x0, double t, Vector &out) const;
+
+    /// Names of the state components, e.g. {"x", "y"}; used for CSV headers and the UI.
+    virtual std::vector<std::string> variableNames() const;
+
+    /// An independent copy, safe to use on another thread.
+    virtual std::unique_ptr<System> clone() const = 0;
+};
+
+} // namespace fieldlab

@@ -1,0 +1,254 @@
+#include "fieldlab/expression_system.h"
+
+#include <muParser.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <set>
+
+namespace fieldlab {
+
+ExpressionError::ExpressionError(int component, int position, const std::string &message)
+    : std::runtime_error(position >= 0 ? message + " at " + std::to_string(position) : message),
+      m_component(component), m_position(position), m_reason(message)
+{
+}
+
+std::vector<std::string> splitComponents(const std::string &text)
+{
+    std::vector<std::string> parts;
+    std::string current;
+    int depth = 0;
+    for (char c : text) {
+        if (c == '(')
+            ++depth;
+        else if (c == ')')
+            depth = std::max(0, depth - 1);
+        if (c == ',' && depth == 0) {
+            parts.push_back(current);
+            current.clear();
+        } else {
+            current += c;
+        }
+    }
+    parts.push_back(current);
+    return parts;
+}
+
+namespace {
+
+bool isIdentifier(const std::string &name)
+{
+    if (name.empty() || name.size() > 64)
+        return false;
+    if (!(std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_'))
+        return false;
+    return std::all_of(name.begin(), name.end(),
+                       [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+}
+
+bool isBlank(const std::string &s)
+{
+    return std::all_of(s.begin(), s.end(), [](char c) { return std::isspace(static_cast<unsigned char>(c)); });
+}
+
+/// muparser's error, in the words a teacher reads.
+std::string explain(const mu::ParserError &e, const std::string &expression)
+{
+    const std::string token = e.GetToken();
+    switch (e.GetCode()) {
+    case mu::ecUNASSIGNABLE_TOKEN: {
+        const std::size_t after = std::size_t(std::max(0, e.GetPos())) + token.size();
+        std::size_t i = after;
+        while (i < expression.size() && std::isspace(static_cast<unsigned char>(expression[i])))
+            ++i;
+        if (i < expression.size() && expression[i] == '(')
+            return "unknown function '" + token + "'";
+        if (!token.empty() && isIdentifier(token))
+            return "unknown variable '" + token + "'";
+        return "unexpected character '" + token + "'";
+    }
+    case mu::ecUNEXPECTED_EOF: return "unexpected end of expression";
+    case mu::ecMISSING_PARENS: return "missing closing parenthesis";
+    case mu::ecUNEXPECTED_PARENS: return "unexpected parenthesis";
+    case mu::ecUNEXPECTED_OPERATOR: return "unexpected operator '" + token + "'";
+    case mu::ecUNEXPECTED_ARG_SEP: return "unexpected comma";
+    case mu::ecUNEXPECTED_VAL: return "unexpected number '" + token + "'";
+    case mu::ecUNEXPECTED_VAR: return "unexpected variable '" + token + "'";
+    case mu::ecUNEXPECTED_FUN: return "unexpected function '" + token + "'";
+    case mu::ecTOO_MANY_PARAMS: return "too many arguments for '" + token + "'";
+    case mu::ecTOO_FEW_PARAMS: return "too few arguments for '" + token + "'";
+    case mu::ecMISSING_ELSE_CLAUSE: return "'?' without its ':' part";
+    case mu::ecMISPLACED_COLON: return "misplaced ':'";
+    case mu::ecEXPRESSION_TOO_LONG: return "expression too long";
+    case mu::ecINVALID_CHARACTERS_FOUND: return "invalid (non-printable) characters";
+    default: break;
+    }
+    std::string message = e.GetMsg();
+    const std::size_t cut = message.find(" at position");
+    if (cut != std::string::npos)
+        message.resize(cut);
+    if (!message.empty())
+        message[0] = char(std::tolower(static_cast<unsigned char>(message[0])));
+    return message;
+}
+
+} // namespace
+
+struct ExpressionSystem::Impl {
+    ExpressionDef def;
+    int n = 0;
+    // Storage the parsers read through DefineVar; mutable because evaluation is logically const.
+    mutable std::vector<double> state;
+    mutable double time = 0;
+    mutable std::vector<double> initial;
+    mutable double initialTime = 0;
+    mu::Parser field;
+    mu::Parser exact;
+    bool hasExact = false;
+
+    void bindField(mu::Parser &p) const
+    {
+        for (int i = 0; i < n; ++i)
+            p.DefineVar(def.variables[std::size_t(i)], &state[std::size_t(i)]);
+        p.DefineVar("t", &time);
+        for (const auto &[name, value] : def.parameters)
+            p.DefineConst(name, value);
+    }
+
+    void bindExact(mu::Parser &p) const
+    {
+        p.DefineVar("t", &time);
+        p.DefineVar("t0", &initialTime);
+        for (int i = 0; i < n; ++i)
+            p.DefineVar(def.variables[std::size_t(i)] + "0", &initial[std::size_t(i)]);
+        for (const auto &[name, value] : def.parameters)
+            p.DefineConst(name, value);
+    }
+
+    /// Parses each component on its own so that an error names its component and position.
+    void checkComponents(const std::vector<std::string> &rhs, bool forExact) const
+    {
+        for (std::size_t i = 0; i < rhs.size(); ++i) {
+            const std::string &text = rhs[i];
+            const int component = int(i);
+            if (isBlank(text))
+                throw ExpressionError(component, -1, "is empty");
+            if (text.size() > kMaxExpressionLength)
+                throw ExpressionError(component, -1,
+                                      "is " + std::to_string(text.size()) + " characters long (at most " +
+                                          std::to_string(kMaxExpressionLength) + ")");
+            mu::Parser p;
+            forExact ? bindExact(p) : bindField(p);
+            try {
+                p.SetExpr(text);
+                p.Eval();
+            } catch (const mu::ParserError &e) {
+                throw ExpressionError(component, e.GetPos(), explain(e, text));
+            }
+            if (p.GetNumResults() != 1)
+                throw ExpressionError(component, -1, "has a comma at the top level: one value per component");
+        }
+    }
+
+    void build()
+    {
+        n = int(def.variables.size());
+        if (n == 0)
+            throw ExpressionError(-1, -1, "the field needs at least one variable");
+        if (std::size_t(n) > kMaxExpressionComponents)
+            throw ExpressionError(-1, -1, "too many variables: " + std::to_string(n) + " (at most " +
+                                              std::to_string(kMaxExpressionComponents) + ")");
+        std::set<std::string> names{"t"};
+        for (const std::string &v : def.variables) {
+            if (!isIdentifier(v))
+                throw ExpressionError(-1, -1, "variable name '" + v + "' is not a valid name");
+            if (!names.insert(v).second)
+                throw ExpressionError(-1, -1, "variable name '" + v + "' is used twice (or is 't')");
+        }
+        for (const auto &[name, value] : def.parameters) {
+            if (!isIdentifier(name))
+                throw ExpressionError(-1, -1, "parameter name '" + name + "' is not a valid name");
+            if (!names.insert(name).second)
+                throw ExpressionError(-1, -1, "parameter '" + name + "' has the name of a variable");
+            if (!std::isfinite(value))
+                throw ExpressionError(-1, -1, "parameter '" + name + "' must be a finite number");
+        }
+        if (def.rhs.size() != def.variables.size())
+            throw ExpressionError(-1, -1, "the field has " + std::to_string(def.rhs.size()) +
+                                              " components for " + std::to_string(n) + " variables");
+        state.assign(std::size_t(n), 0.0);
+        initial.assign(std::size_t(n), 0.0);
+        checkComponents(def.rhs, false);
+        std::string joined;
+        for (std::size_t i = 0; i < def.rhs.size(); ++i)
+            joined += (i ? "," : "") + def.rhs[i];
+        bindField(field);
+        field.SetExpr(joined);
+        field.Eval();
+
+        hasExact = !def.exact.empty();
+        if (hasExact) {
+            if (def.exact.size() != def.variables.size())
+                throw ExpressionError(-1, -1, "the exact solution has " + std::to_string(def.exact.size()) +
+                                                  " components for " + std::to_string(n) + " variables");
+            for (const std::string &v : def.variables)
+                if (names.count(v + "0") != 0 || v + "0" == "t0")
+                    throw ExpressionError(-1, -1, "initial value name '" + v + "0' clashes with another name");
+            try {
+                checkComponents(def.exact, true);
+            } catch (const ExpressionError &e) {
+                throw ExpressionError(e.component(), e.position(), "exact solution: " + e.reason());
+            }
+            std::string exactJoined;
+            for (std::size_t i = 0; i < def.exact.size(); ++i)
+                exactJoined += (i ? "," : "") + def.exact[i];
+            bindExact(exact);
+            exact.SetExpr(exactJoined);
+            exact.Eval();
+        }
+    }
+};
+
+ExpressionSystem::ExpressionSystem(const ExpressionDef &def) : m_impl(std::make_unique<Impl>())
+{
+    m_impl->def = def;
+    m_impl->build();
+}
+
+ExpressionSystem::~ExpressionSystem() = default;
+
+int ExpressionSystem::dimension() const { return m_impl->n; }
+
+void ExpressionSystem::evaluate(double t, const Vector &x, Vector &dxdt) const
+{
+    Impl &d = *m_impl;
+    std::copy(x.data(), x.data() + d.n, d.state.begin());
+    d.time = t;
+    int count = 0;
+    const double *values = d.field.Eval(count);
+    std::copy(values, values + d.n, dxdt.data());
+}
+
+bool ExpressionSystem::hasExactSolution() const { return m_impl->hasExact; }
+
+void ExpressionSystem::exactSolution(double t0, const Vector &x0, double t, Vector &out) const
+{
+    Impl &d = *m_impl;
+    std::copy(x0.data(), x0.data() + d.n, d.initial.begin());
+    d.initialTime = t0;
+    d.time = t;
+    int count = 0;
+    const double *values = d.exact.Eval(count);
+    out.resize(d.n);
+    std::copy(values, values + d.n, out.data());
+}
+
+std::vector<std::string> ExpressionSystem::variableNames() const { return m_impl->def.variables; }
+
+std::unique_ptr<System> ExpressionSystem::clone() const { return std::make_unique<ExpressionSystem>(m_impl->def); }
+
+const ExpressionDef &ExpressionSystem::definition() const { return m_impl->def; }
+
+} // namespace fieldlab

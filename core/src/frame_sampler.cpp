@@ -1,0 +1,97 @@
+#include "fieldlab/frame_sampler.h"
+
+#include <cmath>
+#include <limits>
+
+namespace fieldlab {
+
+const char *frameModeName(FrameMode mode)
+{
+    switch (mode) {
+    case FrameMode::Clamp: return "clamp";
+    case FrameMode::Linear: return "linear";
+    case FrameMode::Hermite: return "hermite";
+    }
+    return "hermite";
+}
+
+bool parseFrameMode(const std::string &text, FrameMode &mode)
+{
+    for (FrameMode m : {FrameMode::Clamp, FrameMode::Linear, FrameMode::Hermite})
+        if (text == frameModeName(m)) {
+            mode = m;
+            return true;
+        }
+    return false;
+}
+
+FrameSampler::FrameSampler(double t0, double t1, double interval, FrameMode mode, Emit emit)
+    : m_t0(t0), m_t1(t1), m_interval(std::abs(interval)), m_direction(t1 >= t0 ? 1.0 : -1.0),
+      m_mode(mode), m_emit(std::move(emit))
+{
+    const double span = std::abs(t1 - t0);
+    // Regular frames t0 + kΔ, k = 0 … K; then t1 itself when it is not one of them.
+    const auto regular = std::int64_t(std::floor(span / m_interval * (1 + 1e-12))) + 1;
+    const double last = t0 + m_direction * double(regular - 1) * m_interval;
+    m_count = regular + (std::abs(t1 - last) > 1e-9 * m_interval ? 1 : 0);
+}
+
+double FrameSampler::frameTime(std::int64_t k) const
+{
+    // The last frame is t1 exactly, whether it is a regular one or the extra one.
+    if (k >= m_count - 1)
+        return m_t1;
+    return m_t0 + m_direction * double(k) * m_interval;
+}
+
+void FrameSampler::start(const Vector &x0)
+{
+    m_next = 0;
+    m_emit(m_t0, x0);
+    m_next = 1;
+}
+
+double FrameSampler::nextFrame() const
+{
+    return finished() ? m_direction * std::numeric_limits<double>::infinity() : frameTime(m_next);
+}
+
+bool FrameSampler::finished() const { return m_next >= m_count; }
+
+void FrameSampler::onStep(const StepSpan &span)
+{
+    const double h = span.tB - span.tA;
+    const double slack = 1e-12 * std::abs(h);
+    bool haveDerivatives = false;
+    while (!finished()) {
+        const double tf = frameTime(m_next);
+        if (m_direction * (tf - span.tB) > slack)
+            return;
+        const double theta = h == 0 ? 1.0 : (tf - span.tA) / h;
+        if (std::abs(tf - span.tB) <= slack) {
+            m_emit(tf, span.xB);
+        } else if (m_mode == FrameMode::Hermite && span.dense) {
+            span.dense(theta, m_out);
+            m_emit(tf, m_out);
+        } else if (m_mode == FrameMode::Hermite && span.derivative) {
+            if (!haveDerivatives) {
+                m_fA.resize(span.xA.size());
+                m_fB.resize(span.xA.size());
+                span.derivative(span.tA, span.xA, m_fA);
+                span.derivative(span.tB, span.xB, m_fB);
+                haveDerivatives = true;
+            }
+            const double t2 = theta * theta, t3 = t2 * theta;
+            m_out = (2 * t3 - 3 * t2 + 1) * span.xA + ((t3 - 2 * t2 + theta) * h) * m_fA +
+                    (-2 * t3 + 3 * t2) * span.xB + ((t3 - t2) * h) * m_fB;
+            m_emit(tf, m_out);
+        } else {
+            // Linear (and Clamp on a step that was not clamped, e.g. a fixed step's overshoot).
+            m_out = span.xA + theta * (span.xB - span.xA);
+            m_emit(tf, m_out);
+        }
+        ++m_next;
+    }
+}
+
+} // namespace fieldlab

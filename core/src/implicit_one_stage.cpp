@@ -1,0 +1,150 @@
+#include "fieldlab/implicit_one_stage.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fieldlab {
+
+namespace {
+
+MethodInfo implicitInfo(const char *name, const char *title, int order, bool lStable, bool symplectic)
+{
+    MethodInfo info;
+    info.name = name;
+    info.title = title;
+    info.order = order;
+    info.stages = 1;
+    info.evalsPerStep = 2; // f0 and one Newton iteration at least
+    info.implicit = true;
+    info.aStable = true;
+    info.lStable = lStable;
+    info.symplectic = symplectic;
+    return info;
+}
+
+/// max |δᵢ| / (1 + |xᵢ|): the Newton increment relative to the state.
+double relativeSize(const Vector &delta, const Vector &x)
+{
+    return (delta.array().abs() / (1.0 + x.array().abs())).maxCoeff();
+}
+
+} // namespace
+
+const MethodInfo &ImplicitEuler::info() const
+{
+    static const MethodInfo info = implicitInfo("implicit-euler", "implicit (backward) Euler", 1, true, false);
+    return info;
+}
+
+const MethodInfo &ImplicitTrapezoid::info() const
+{
+    static const MethodInfo info = implicitInfo("implicit-trapezoid", "implicit trapezoid (Crank–Nicolson)", 2, false, false);
+    return info;
+}
+
+const MethodInfo &ImplicitMidpoint::info() const
+{
+    static const MethodInfo info = implicitInfo("implicit-midpoint", "implicit midpoint", 2, false, true);
+    return info;
+}
+
+void OneStageImplicit::reset(int n)
+{
+    m_J.resize(n, n);
+    m_f0.resize(n);
+    m_stage.resize(n);
+    m_fStage.resize(n);
+    m_residual.resize(n);
+    m_haveJacobian = false;
+    m_jacobianStale = true;
+    m_matrix.invalidate();
+}
+
+bool OneStageImplicit::refreshJacobian(Evaluator &f, double tStage, const Vector &at)
+{
+    f.jacobian(tStage, at, m_J);
+    m_haveJacobian = true;
+    m_jacobianStale = false;
+    m_matrix.invalidate();
+    return m_J.allFinite();
+}
+
+OneStageImplicit::Attempt OneStageImplicit::iterate(Evaluator &f, double t, const Vector &x, double h,
+                                                    Vector &x1, bool freshJacobian)
+{
+    const double tStage = t + m_c * h;
+    const double gamma = h * m_b * m_c;
+    if (freshJacobian && !refreshJacobian(f, tStage, x))
+        return Attempt::NonFinite;
+    if (!m_matrix.valid() || m_matrix.gamma() != gamma) {
+        ++f.stats().luDecompositions;
+        if (!m_matrix.factor(m_J, gamma))
+            return Attempt::Singular;
+    }
+
+    const bool linearized = m_newton.mode == NewtonMode::Linearized;
+    const int maxIterations = linearized ? 1 : std::max(1, m_newton.maxIterations);
+    const double explicitWeight = h * (1.0 - m_b);
+    x1 = x;
+    double previous = 0;
+    for (int k = 0; k < maxIterations; ++k) {
+        ++f.stats().newtonIterations;
+        // G(X1) = X1 − X0 − h(1 − b) f0 − h b f(X0 + c(X1 − X0), t0 + c h);  δ = −M⁻¹ G.
+        m_stage = x + m_c * (x1 - x);
+        f.f(tStage, m_stage, m_fStage);
+        m_residual = x - x1 + (h * m_b) * m_fStage;
+        if (explicitWeight != 0.0)
+            m_residual += explicitWeight * m_f0;
+        if (!m_residual.allFinite())
+            return Attempt::NonFinite;
+        m_matrix.solve(m_residual);
+        x1 += m_residual;
+        if (!x1.allFinite())
+            return Attempt::NonFinite;
+        if (linearized)
+            return Attempt::Converged;
+        const double size = relativeSize(m_residual, x1);
+        if (size <= m_newton.tolerance)
+            return Attempt::Converged;
+        if (k > 0) {
+            const double rate = size / previous;
+            // Stagnation at round-off is convergence; growth is divergence.
+            if (rate >= 1.0 && size < 1e3 * m_newton.tolerance)
+                return Attempt::Converged;
+            if (rate > m_newton.maxContraction)
+                return Attempt::Diverged;
+            if (rate > 0.5)
+                m_jacobianStale = true; // slow: refresh J at the next step
+        }
+        previous = size;
+    }
+    return Attempt::Diverged;
+}
+
+StepCode OneStageImplicit::step(Evaluator &f, double t, const Vector &x, double h, Vector &x1, Vector *)
+{
+    if (m_b != 1.0)
+        f.f(t, x, m_f0);
+    const bool linearized = m_newton.mode == NewtonMode::Linearized;
+    // The course's linearised formulas use J(X0) of this very step; full Newton may reuse it.
+    const bool fresh = linearized || !m_haveJacobian || m_jacobianStale;
+    Attempt attempt = iterate(f, t, x, h, x1, fresh);
+    if ((attempt == Attempt::Diverged || attempt == Attempt::Singular) && !fresh)
+        attempt = iterate(f, t, x, h, x1, true); // a stale J may be the cause: one more try
+    switch (attempt) {
+    case Attempt::Converged:
+        return StepCode::Ok;
+    case Attempt::Diverged:
+        m_jacobianStale = true;
+        return StepCode::NewtonFailure;
+    case Attempt::Singular:
+        m_jacobianStale = true;
+        return StepCode::SingularMatrix;
+    case Attempt::NonFinite:
+        m_jacobianStale = true;
+        return StepCode::NonFinite;
+    }
+    return StepCode::NonFinite;
+}
+
+} // namespace fieldlab

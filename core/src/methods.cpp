@@ -1,0 +1,146 @@
+#include "fieldlab/methods.h"
+#include "fieldlab/embedded_rk.h"
+#include "fieldlab/explicit_rk.h"
+#include "fieldlab/implicit_one_stage.h"
+#include "fieldlab/radau5.h"
+#include "fieldlab/step_doubling.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace fieldlab {
+
+SolverDef defaultSolverDef() { return SolverDef{}; }
+
+const std::vector<MethodInfo> &methodCatalog()
+{
+    static const std::vector<MethodInfo> catalog = [] {
+        std::vector<MethodInfo> list;
+        for (const char *name : {"euler", "midpoint", "trapezoid", "rk4", "bs23", "dopri5",
+                                 "implicit-euler", "implicit-trapezoid", "implicit-midpoint"})
+            list.push_back(makeStepper(name)->info());
+        list.push_back(Radau5(Tolerance{}).info());
+        return list;
+    }();
+    return catalog;
+}
+
+const MethodInfo *findMethod(const std::string &name)
+{
+    for (const MethodInfo &info : methodCatalog())
+        if (info.name == name)
+            return &info;
+    return nullptr;
+}
+
+std::unique_ptr<Stepper> makeStepper(const std::string &name, const NewtonDef &newton)
+{
+    if (name == "euler")
+        return std::make_unique<Euler>();
+    if (name == "midpoint")
+        return std::make_unique<Midpoint>();
+    if (name == "trapezoid")
+        return std::make_unique<Trapezoid>();
+    if (name == "rk4")
+        return std::make_unique<RungeKutta4>();
+    if (name == "bs23")
+        return std::make_unique<BogackiShampine32>();
+    if (name == "dopri5")
+        return std::make_unique<DormandPrince54>();
+    std::unique_ptr<OneStageImplicit> implicit;
+    if (name == "implicit-euler")
+        implicit = std::make_unique<ImplicitEuler>();
+    else if (name == "implicit-trapezoid")
+        implicit = std::make_unique<ImplicitTrapezoid>();
+    else if (name == "implicit-midpoint")
+        implicit = std::make_unique<ImplicitMidpoint>();
+    if (implicit)
+        implicit->setNewton(newton);
+    return implicit;
+}
+
+bool isAdaptive(const SolverDef &def)
+{
+    const MethodInfo *info = findMethod(def.method);
+    return def.adaptive || (info != nullptr && info->adaptiveOnly);
+}
+
+namespace {
+
+bool positive(double v) { return std::isfinite(v) && v > 0; }
+
+} // namespace
+
+std::optional<std::string> validateSolverDef(const SolverDef &def)
+{
+    if (findMethod(def.method) == nullptr)
+        return "method: unknown method '" + def.method + "' (see `fieldlab-cli methods`)";
+    const bool adaptive = isAdaptive(def);
+    if (!adaptive && !positive(def.h))
+        return std::string("h: must be a positive number");
+    if (adaptive && !(std::isfinite(def.h) && def.h >= 0))
+        return std::string("h: must be a positive number, or 0 for an automatic first step");
+    if (adaptive) {
+        const Tolerance &tol = def.tolerance;
+        if (tol.mode == ToleranceMode::Absolute && !positive(tol.tol))
+            return std::string("tol: must be a positive number");
+        if (tol.mode == ToleranceMode::Mixed) {
+            if (!(std::isfinite(tol.atol) && tol.atol >= 0))
+                return std::string("atol: must be a non-negative number");
+            if (!(std::isfinite(tol.rtol) && tol.rtol >= 0))
+                return std::string("rtol: must be a non-negative number");
+            if (tol.atol == 0 && tol.rtol == 0)
+                return std::string("atol, rtol: at least one must be positive");
+        }
+        if (!positive(def.hmin))
+            return std::string("hmin: must be a positive number");
+        if (!(def.hmax > 0) || std::isnan(def.hmax))
+            return std::string("hmax: must be a positive number");
+        if (def.hmin > def.hmax)
+            return std::string("hmin: must not exceed hmax");
+    }
+    if (def.maxSteps <= 0)
+        return std::string("max-steps: must be a positive whole number");
+    if (def.newton.maxIterations <= 0 || def.newton.maxIterations > 1000)
+        return std::string("newton iterations: must be between 1 and 1000");
+    if (!positive(def.newton.tolerance))
+        return std::string("newton tolerance: must be a positive number");
+    return std::nullopt;
+}
+
+MethodInstance makeMethod(const SolverDef &def)
+{
+    if (auto problem = validateSolverDef(def))
+        throw std::invalid_argument(*problem);
+    MethodInstance instance;
+    StepControllerDef controller = defaultStepControllerDef();
+    controller.hmin = def.hmin;
+    controller.hmax = def.hmax;
+    if (def.method == "radau5") {
+        Radau5Def radau;
+        radau.hmin = def.hmin;
+        radau.hmax = std::isfinite(def.hmax) ? def.hmax : 1e300;
+        instance.adaptive = std::make_unique<Radau5>(def.tolerance, radau);
+        return instance;
+    }
+    std::unique_ptr<Stepper> stepper = makeStepper(def.method, def.newton);
+    if (!def.adaptive) {
+        instance.fixed = std::move(stepper);
+        return instance;
+    }
+    if (stepper->info().errorOrder > 0) {
+        // Embedded pairs use Hairer's DOPRI5 controller: safety 0.9, change in [0.2, 10], PI β = 0.04.
+        controller.safety = 0.9;
+        controller.minFactor = 0.2;
+        controller.maxFactor = 10.0;
+        controller.beta = def.method == "dopri5" ? 0.04 : 0.0;
+        if (def.method == "bs23")
+            controller.maxFactor = 5.0;
+        instance.adaptive = std::make_unique<EmbeddedAdaptive>(std::move(stepper), def.tolerance, controller);
+    } else {
+        instance.adaptive = std::make_unique<StepDoubling>(std::move(stepper), def.tolerance, controller);
+    }
+    return instance;
+}
+
+} // namespace fieldlab

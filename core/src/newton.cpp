@@ -1,0 +1,49 @@
+#include "fieldlab/newton.h"
+
+#include <cmath>
+#include <limits>
+
+namespace fieldlab {
+
+const char *newtonModeName(NewtonMode mode)
+{
+    return mode == NewtonMode::Full ? "full" : "linearized";
+}
+
+bool parseNewtonMode(std::string_view text, NewtonMode &mode)
+{
+    if (text == "full") {
+        mode = NewtonMode::Full;
+        return true;
+    }
+    if (text == "linearized" || text == "linearised") {
+        mode = NewtonMode::Linearized;
+        return true;
+    }
+    return false;
+}
+
+bool IterationMatrix::factor(const Matrix &J, double gamma)
+{
+    const Eigen::Index n = J.rows();
+    m_m = -gamma * J;
+    m_m.diagonal().array() += 1.0;
+    m_gamma = gamma;
+    m_valid = false;
+    if (!m_m.allFinite())
+        return false;
+    m_lu.compute(m_m);
+    // PartialPivLU does not fail on a singular matrix: look at U's diagonal and the estimated
+    // reciprocal condition number instead.
+    const auto diag = m_lu.matrixLU().diagonal();
+    for (Eigen::Index i = 0; i < n; ++i)
+        if (diag[i] == 0.0 || !std::isfinite(diag[i]))
+            return false;
+    const double rcond = m_lu.rcond();
+    if (!(rcond > 16 * std::numeric_limits<double>::epsilon()))
+        return false;
+    m_valid = true;
+    return true;
+}
+
+} // namespace fieldlab

@@ -1,0 +1,371 @@
+#include "fieldlab/radau5.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace fieldlab {
+
+namespace {
+
+// Radau IIA (order 5) nodes and the constants of Hairer & Wanner's RADAU5.
+const double kSqrt6 = std::sqrt(6.0);
+const double c1 = (4.0 - kSqrt6) / 10.0, c2 = (4.0 + kSqrt6) / 10.0;
+const double c1m1 = c1 - 1.0, c2m1 = c2 - 1.0, c1mc2 = c1 - c2;
+const double dd1 = -(13.0 + 7.0 * kSqrt6) / 3.0, dd2 = (-13.0 + 7.0 * kSqrt6) / 3.0, dd3 = -1.0 / 3.0;
+// Eigenvalues of A⁻¹: γ (real) and α ± iβ; T brings A⁻¹ to block-diagonal form.
+const double kGamma = 30.0 / (6.0 + std::cbrt(81.0) - std::cbrt(9.0));
+const double kAlpha = [] {
+    const double a = (12.0 - std::cbrt(81.0) + std::cbrt(9.0)) / 60.0;
+    const double b = (std::cbrt(81.0) + std::cbrt(9.0)) * std::sqrt(3.0) / 60.0;
+    return a / (a * a + b * b);
+}();
+const double kBeta = [] {
+    const double a = (12.0 - std::cbrt(81.0) + std::cbrt(9.0)) / 60.0;
+    const double b = (std::cbrt(81.0) + std::cbrt(9.0)) * std::sqrt(3.0) / 60.0;
+    return b / (a * a + b * b);
+}();
+constexpr double t11 = 9.1232394870892942792e-02, t12 = -0.14125529502095420843,
+                 t13 = -3.0029194105147424492e-02;
+constexpr double t21 = 0.24171793270710701896, t22 = 0.20412935229379993199,
+                 t23 = 0.38294211275726193779;
+constexpr double t31 = 0.96604818261509293619;
+constexpr double ti11 = 4.3255798900631553510, ti12 = 0.33919925181580986954,
+                 ti13 = 0.54177053993587487119;
+constexpr double ti21 = -4.1787185915519047273, ti22 = -0.32768282076106238708,
+                 ti23 = 0.47662355450055045196;
+constexpr double ti31 = -0.50287263494578687595, ti32 = 2.5719269498556054292,
+                 ti33 = -0.59603920482822492497;
+
+constexpr double kRoundoff = std::numeric_limits<double>::epsilon();
+
+} // namespace
+
+Radau5::Radau5(const Tolerance &tolerance, const Radau5Def &def)
+    : m_userTolerance(tolerance), m_def(def)
+{
+    // RADAU5 works with rtol' = 0.1 rtol^{2/3} and atol' = rtol' · atol/rtol, so that the user's
+    // tolerance means about what it means for the explicit pairs.
+    if (tolerance.mode == ToleranceMode::Mixed && tolerance.rtol > 0) {
+        m_rtol = 0.1 * std::pow(tolerance.rtol, 2.0 / 3.0);
+        m_atol = m_rtol * (tolerance.atol / tolerance.rtol);
+    } else {
+        const double a = tolerance.mode == ToleranceMode::Mixed ? tolerance.atol : tolerance.tol;
+        m_rtol = 0;
+        m_atol = 0.1 * std::pow(a, 2.0 / 3.0);
+    }
+}
+
+const MethodInfo &Radau5::info() const
+{
+    static const MethodInfo info = [] {
+        MethodInfo i;
+        i.name = "radau5";
+        i.title = "Radau IIA order 5";
+        i.order = 5;
+        i.errorOrder = 3;
+        i.stages = 3;
+        i.evalsPerStep = 3; // per Newton iteration, plus one f at each new step
+        i.implicit = true;
+        i.aStable = true;
+        i.lStable = true;
+        i.denseOutput = true;
+        i.adaptiveOnly = true;
+        return i;
+    }();
+    return info;
+}
+
+void Radau5::reset(int n)
+{
+    m_n = n;
+    m_J.resize(n, n);
+    for (Vector *v : {&m_scale, &m_f0, &m_z1, &m_z2, &m_z3, &m_w1, &m_w2, &m_w3, &m_stage, &m_k,
+                      &m_errVec, &m_tmp, &m_cont0, &m_cont1, &m_cont2, &m_cont3, &m_x0Copy})
+        v->setZero(n);
+    m_complexRhs.resize(n);
+    m_haveJacobian = m_jacobianCurrent = m_factored = false;
+    m_haveF0 = m_haveCont = false;
+    m_faccon = 1;
+    m_theta = 1;
+    m_acceptedCount = 0;
+    m_first = true;
+    m_lastRejected = false;
+    m_singularCount = 0;
+}
+
+bool Radau5::factorize(double h)
+{
+    const double fac1 = kGamma / h;
+    const std::complex<double> shift(kAlpha / h, kBeta / h);
+    m_e1Matrix = -m_J;
+    m_e1Matrix.diagonal().array() += fac1;
+    m_e2Matrix = (-m_J).cast<std::complex<double>>();
+    m_e2Matrix.diagonal().array() += shift;
+    m_factored = false;
+    if (!m_e1Matrix.allFinite())
+        return false;
+    m_e1.compute(m_e1Matrix);
+    m_e2.compute(m_e2Matrix);
+    const auto d1 = m_e1.matrixLU().diagonal();
+    const auto d2 = m_e2.matrixLU().diagonal();
+    for (int i = 0; i < m_n; ++i)
+        if (d1[i] == 0.0 || d2[i] == 0.0 || !std::isfinite(d1[i]) || !std::isfinite(std::abs(d2[i])))
+            return false;
+    if (!(m_e1.rcond() > 16 * kRoundoff) || !(m_e2.rcond() > 16 * kRoundoff))
+        return false;
+    m_factored = true;
+    m_factoredH = h;
+    return true;
+}
+
+double Radau5::estimateError(Evaluator &f, double t, const Vector &x, double h)
+{
+    const double hee1 = dd1 / h, hee2 = dd2 / h, hee3 = dd3 / h;
+    m_tmp = hee1 * m_z1 + hee2 * m_z2 + hee3 * m_z3;  // Hairer's F2
+    m_errVec = m_e1.solve(m_f0 + m_tmp);
+    auto norm = [&] {
+        const double s = (m_errVec.array() / m_scale.array()).square().sum();
+        return std::max(std::sqrt(s / m_n), 1e-10);
+    };
+    double err = norm();
+    if (err >= 1.0 && (m_first || m_lastRejected)) {
+        // A second, better-filtered estimate where the first one is least reliable.
+        m_stage = x + m_errVec;
+        f.f(t, m_stage, m_k);
+        m_errVec = m_e1.solve(m_k + m_tmp);
+        err = norm();
+    }
+    return std::isfinite(err) ? err : std::numeric_limits<double>::infinity();
+}
+
+TryResult Radau5::tryStep(Evaluator &f, double t, const Vector &x, double h, Vector &x1)
+{
+    TryResult result;
+    RunStats &stats = f.stats();
+    const int nit = m_def.maxNewtonIterations;
+    const double inf = std::numeric_limits<double>::infinity();
+
+    auto reject = [&](double hNext) {
+        m_lastRejected = true;
+        result.accepted = false;
+        result.hNext = hNext;
+        // J stays if it was taken at this very point; only the factorisation changes with h.
+        if (!m_jacobianCurrent)
+            m_haveJacobian = false;
+        return result;
+    };
+
+    if (!m_haveF0 || m_f0T != t) {
+        f.f(t, x, m_f0);
+        m_haveF0 = true;
+        m_f0T = t;
+    }
+    if (!m_f0.allFinite()) {
+        result.code = StepCode::NonFinite;
+        return result;
+    }
+    if (m_rtol > 0)
+        m_scale = m_atol + m_rtol * x.array().abs();
+    else
+        m_scale.setConstant(m_atol / std::sqrt(double(m_n)));
+
+    if (!m_haveJacobian) {
+        f.jacobian(t, x, m_J, &m_f0);
+        m_haveJacobian = true;
+        m_jacobianCurrent = true;
+        m_factored = false;
+    }
+    if (!m_factored || m_factoredH != h) {
+        ++stats.luDecompositions;
+        if (!factorize(h)) {
+            // Singular: RADAU5 halves h, five times at most.
+            if (++m_singularCount >= 5) {
+                result.code = StepCode::SingularMatrix;
+                return result;
+            }
+            result.errorNorm = inf;
+            return reject(0.5 * h);
+        }
+    }
+    m_singularCount = 0;
+
+    // Starting values: the previous collocation polynomial extrapolated, or zero.
+    if (m_first || !m_haveCont) {
+        m_z1.setZero();
+        m_z2.setZero();
+        m_z3.setZero();
+        m_w1.setZero();
+        m_w2.setZero();
+        m_w3.setZero();
+    } else {
+        const double c3q = h / m_lastH;
+        const double c1q = c1 * c3q, c2q = c2 * c3q;
+        m_z1 = c1q * (m_cont1 + (c1q - c2m1) * (m_cont2 + (c1q - c1m1) * m_cont3));
+        m_z2 = c2q * (m_cont1 + (c2q - c2m1) * (m_cont2 + (c2q - c1m1) * m_cont3));
+        m_z3 = c3q * (m_cont1 + (c3q - c2m1) * (m_cont2 + (c3q - c1m1) * m_cont3));
+        m_w1 = ti11 * m_z1 + ti12 * m_z2 + ti13 * m_z3;
+        m_w2 = ti21 * m_z1 + ti22 * m_z2 + ti23 * m_z3;
+        m_w3 = ti31 * m_z1 + ti32 * m_z2 + ti33 * m_z3;
+    }
+
+    // Simplified Newton iteration on the transformed collocation equations.
+    const double tolst = m_rtol > 0 ? m_rtol : m_atol;
+    const double fnewt = std::max(10 * kRoundoff / tolst, std::min(0.03, std::sqrt(tolst)));
+    const double fac1 = kGamma / h, alphn = kAlpha / h, betan = kBeta / h;
+    m_faccon = std::pow(std::max(m_faccon, kRoundoff), 0.8);
+    m_theta = std::abs(m_def.jacobianReuse);
+    double dynold = 0, thqold = 0;
+    int newt = 0;
+    for (;;) {
+        if (newt >= nit) {
+            // Newton did not converge: an unexpected rejection, h halved.
+            if (std::abs(h) <= m_def.hmin) {
+                result.code = StepCode::NewtonFailure;
+                return result;
+            }
+            result.errorNorm = inf;
+            return reject(0.5 * h);
+        }
+        m_stage = x + m_z1;
+        f.f(t + c1 * h, m_stage, m_z1);
+        m_stage = x + m_z2;
+        f.f(t + c2 * h, m_stage, m_z2);
+        m_stage = x + m_z3;
+        f.f(t + h, m_stage, m_z3);
+        ++newt;
+        ++stats.newtonIterations;
+        if (!m_z1.allFinite() || !m_z2.allFinite() || !m_z3.allFinite()) {
+            if (std::abs(h) <= m_def.hmin) {
+                result.code = StepCode::NonFinite;
+                return result;
+            }
+            result.errorNorm = inf;
+            return reject(0.5 * h);
+        }
+        // Right-hand sides in the eigenbasis of A⁻¹, then one real and one complex solve.
+        m_k = m_z1;
+        m_stage = m_z2;
+        m_z1 = ti11 * m_k + ti12 * m_stage + ti13 * m_z3 - fac1 * m_w1;
+        m_tmp = ti21 * m_k + ti22 * m_stage + ti23 * m_z3;
+        m_z3 = ti31 * m_k + ti32 * m_stage + ti33 * m_z3;
+        m_z2 = m_tmp - alphn * m_w2 + betan * m_w3;
+        m_z3 = m_z3 - alphn * m_w3 - betan * m_w2;
+        m_z1 = m_e1.solve(m_z1);
+        for (int i = 0; i < m_n; ++i)
+            m_complexRhs[i] = {m_z2[i], m_z3[i]};
+        m_complexRhs = m_e2.solve(m_complexRhs);
+        m_z2 = m_complexRhs.real();
+        m_z3 = m_complexRhs.imag();
+
+        const double dyno = std::sqrt(((m_z1.array() / m_scale.array()).square().sum() +
+                                       (m_z2.array() / m_scale.array()).square().sum() +
+                                       (m_z3.array() / m_scale.array()).square().sum()) /
+                                      (3.0 * m_n));
+        if (!std::isfinite(dyno)) {
+            result.errorNorm = inf;
+            return reject(0.5 * h);
+        }
+        if (newt > 1 && newt < nit) {
+            const double thq = dyno / dynold;
+            m_theta = newt == 2 ? thq : std::sqrt(thq * thqold);
+            thqold = thq;
+            if (m_theta < 0.99) {
+                m_faccon = m_theta / (1.0 - m_theta);
+                const double dyth = m_faccon * dyno * std::pow(m_theta, nit - 1 - newt) / fnewt;
+                if (dyth >= 1.0) {
+                    // Converging, but too slowly to finish within nit: retry with a smaller h.
+                    const double qnewt = std::max(1e-4, std::min(20.0, dyth));
+                    const double hhfac = 0.8 * std::pow(qnewt, -1.0 / (4.0 + nit - 1 - newt));
+                    result.errorNorm = inf;
+                    if (std::abs(h) <= m_def.hmin) {
+                        result.code = StepCode::NewtonFailure;
+                        return result;
+                    }
+                    return reject(hhfac * h);
+                }
+            } else {
+                if (std::abs(h) <= m_def.hmin) {
+                    result.code = StepCode::NewtonFailure;
+                    return result;
+                }
+                result.errorNorm = inf;
+                return reject(0.5 * h);
+            }
+        }
+        dynold = std::max(dyno, kRoundoff);
+        m_w1 += m_z1;
+        m_w2 += m_z2;
+        m_w3 += m_z3;
+        m_z1 = t11 * m_w1 + t12 * m_w2 + t13 * m_w3;
+        m_z2 = t21 * m_w1 + t22 * m_w2 + t23 * m_w3;
+        m_z3 = t31 * m_w1 + m_w2;
+        if (m_faccon * dyno <= fnewt)
+            break;
+    }
+
+    const double err = estimateError(f, t, x, h);
+    result.errorNorm = err;
+    const double safe = m_def.safety;
+    const double fac = std::min(safe, safe * (1 + 2 * nit) / double(newt + 2 * nit));
+    double quot = std::max(m_def.minQuotient, std::min(m_def.maxQuotient, std::pow(err, 0.25) / fac));
+    double hNew = h / quot;
+
+    if (err < 1.0) {
+        m_first = false;
+        ++m_acceptedCount;
+        if (m_acceptedCount > 1) {
+            // Gustafsson's predictive controller.
+            double facgus = (m_hAccepted / h) * std::pow(err * err / m_errAccepted, 0.25) / safe;
+            facgus = std::max(m_def.minQuotient, std::min(m_def.maxQuotient, facgus));
+            quot = std::max(quot, facgus);
+            hNew = h / quot;
+        }
+        m_hAccepted = h;
+        m_errAccepted = std::max(1e-2, err);
+        x1 = x + m_z3;
+        if (!x1.allFinite()) {
+            result.code = StepCode::NonFinite;
+            return result;
+        }
+        // Collocation polynomial through the stages, kept for dense output and the next start.
+        m_cont0 = x1;
+        m_cont1 = (m_z2 - m_z3) / c2m1;
+        m_k = (m_z1 - m_z2) / c1mc2;
+        m_tmp = m_z1 / c1;
+        m_tmp = (m_k - m_tmp) / c2;
+        m_cont2 = (m_k - m_cont1) / c1m1;
+        m_cont3 = m_cont2 - m_tmp;
+        m_haveCont = true;
+        m_lastH = h;
+        m_lastT = t;
+        m_haveF0 = false;
+
+        double magnitude = std::min(std::abs(hNew), m_def.hmax);
+        if (m_lastRejected)
+            magnitude = std::min(magnitude, std::abs(h));
+        m_lastRejected = false;
+        hNew = h < 0 ? -magnitude : magnitude;
+        m_jacobianCurrent = false;
+        if (m_theta <= m_def.jacobianReuse) {
+            // J is still good; keep even the factorisation if h would change by less than 20 %.
+            const double qt = hNew / h;
+            if (qt >= 1.0 && qt <= 1.2)
+                hNew = h;
+        } else {
+            m_haveJacobian = false;
+        }
+        result.accepted = true;
+        result.hNext = hNew;
+        return result;
+    }
+    return reject(m_first ? 0.1 * h : hNew);
+}
+
+void Radau5::denseOutput(double theta, Vector &out) const
+{
+    const double s = theta - 1.0; // the polynomial is written about the end of the step
+    out = m_cont0 + s * (m_cont1 + (s - c2m1) * (m_cont2 + (s - c1m1) * m_cont3));
+}
+
+} // namespace fieldlab

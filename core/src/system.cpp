@@ -1,0 +1,39 @@
+#include "fieldlab/system.h"
+#include "fieldlab/stepper.h"
+
+#include <stdexcept>
+
+namespace fieldlab {
+
+void System::jacobian(double, const Vector &, Matrix &) const
+{
+    throw std::logic_error("System::jacobian called on a system without an analytic Jacobian");
+}
+
+void System::exactSolution(double, const Vector &, double, Vector &) const
+{
+    throw std::logic_error("System::exactSolution called on a system without an exact solution");
+}
+
+std::vector<std::string> System::variableNames() const
+{
+    const int n = dimension();
+    if (n == 2)
+        return {"x", "y"};
+    std::vector<std::string> names;
+    for (int i = 0; i < n; ++i)
+        names.push_back("x" + std::to_string(i + 1));
+    return names;
+}
+
+void Stepper::denseOutput(double, Vector &) const
+{
+    throw std::logic_error("Stepper::denseOutput called on a method without dense output");
+}
+
+void AdaptiveStepper::denseOutput(double, Vector &) const
+{
+    throw std::logic_error("AdaptiveStepper::denseOutput called on a method without dense output");
+}
+
+} // namespace fieldlab
