@@ -1,1 +1,12 @@
-# benchmark programs
+# Benchmark programs. They measure; they never assert a timing. Their ctest entries (label "bench")
+# only prove that they run.
+
+# fieldlab-bench-steppers: ns per step of every method of the catalogue, compiled vs typed fields,
+# raw stepper loop vs the full integrate() path. Goes to build/bin (CMAKE_RUNTIME_OUTPUT_DIRECTORY).
+add_executable(fieldlab-bench-steppers bench_steppers.cpp alloc_counter.cpp)
+target_link_libraries(fieldlab-bench-steppers PRIVATE fieldlab::core)
+target_compile_definitions(fieldlab-bench-steppers PRIVATE
+  FIELDLAB_BENCH_BUILD_TYPE="$<IF:$<BOOL:$<CONFIG>>,$<CONFIG>,unknown>")
+
+add_test(NAME bench_steppers_smoke COMMAND fieldlab-bench-steppers --quick)
+set_tests_properties(bench_steppers_smoke PROPERTIES LABELS bench TIMEOUT 120)
