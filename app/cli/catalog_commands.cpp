@@ -1,0 +1,129 @@
+#include "arguments.h"
+#include "commands.h"
+
+#include "fieldlab/methods.h"
+#include "fieldlab/presets.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <ostream>
+
+namespace fieldlab::cli {
+
+namespace {
+
+const std::vector<OptionSpec> kCatalogSpecs = {
+    {"format", "table|json", "output format (default table)"},
+    {"help", "", "this help"},
+};
+
+std::string stability(const MethodInfo &m)
+{
+    std::string s;
+    if (m.lStable)
+        s = "L-stable";
+    else if (m.aStable)
+        s = "A-stable";
+    if (m.symplectic)
+        s += s.empty() ? "symplectic" : ", symplectic";
+    if (!m.implicit) {
+        char buffer[64];
+        std::snprintf(buffer, sizeof buffer, "real axis hλ ≥ −%.4g", m.realStabilityLimit);
+        s = buffer;
+    }
+    return s;
+}
+
+std::string pad(std::string s, std::size_t width)
+{
+    // Pads by displayed characters: UTF-8 continuation bytes take no column.
+    std::size_t columns = 0;
+    for (unsigned char c : s)
+        if ((c & 0xC0) != 0x80)
+            ++columns;
+    if (columns < width)
+        s.append(width - columns, ' ');
+    return s;
+}
+
+} // namespace
+
+int runMethods(const std::vector<std::string> &argList, std::ostream &out, std::ostream &)
+{
+    const Arguments args("methods", kCatalogSpecs, argList);
+    if (args.has("help")) {
+        out << "usage: fieldlab-cli methods [--format table|json]\n\nLists every integration method.\n\n"
+            << optionsHelp(kCatalogSpecs);
+        return kExitOk;
+    }
+    const std::string format = args.value("format", "table");
+    if (format != "table" && format != "json")
+        throw UsageError("--format: expected 'table' or 'json', got '" + format + "'");
+    if (format == "json") {
+        nlohmann::json list = nlohmann::json::array();
+        for (const MethodInfo &m : methodCatalog())
+            list.push_back({{"name", m.name}, {"title", m.title}, {"order", m.order},
+                            {"error_order", m.errorOrder}, {"stages", m.stages},
+                            {"evals_per_step", m.evalsPerStep}, {"implicit", m.implicit},
+                            {"a_stable", m.aStable}, {"l_stable", m.lStable}, {"symplectic", m.symplectic},
+                            {"fsal", m.fsal}, {"dense_output", m.denseOutput},
+                            {"adaptive_only", m.adaptiveOnly},
+                            {"real_stability_limit", m.implicit ? nlohmann::json(nullptr) : nlohmann::json(m.realStabilityLimit)},
+                            {"stability", stability(m)}});
+        out << list.dump(2) << "\n";
+        return kExitOk;
+    }
+    out << pad("method", 20) << pad("order", 7) << pad("estimate", 10) << pad("stages", 8) << pad("f/step", 8)
+        << pad("kind", 10) << "stability\n";
+    for (const MethodInfo &m : methodCatalog()) {
+        out << pad(m.name, 20) << pad(std::to_string(m.order), 7)
+            << pad(m.errorOrder > 0 ? "order " + std::to_string(m.errorOrder) : "doubling", 10)
+            << pad(std::to_string(m.stages), 8)
+            << pad(std::to_string(m.evalsPerStep) + (m.implicit ? "/it" : "") + (m.fsal ? " fsal" : ""), 8)
+            << pad(m.implicit ? "implicit" : "explicit", 10) << stability(m) << "\n";
+    }
+    out << "\nAny method but radau5 runs at a fixed step; --adaptive adds step doubling (bs23, dopri5\n"
+           "and radau5 use their embedded estimate). Implicit methods take --newton full|linearized.\n";
+    return kExitOk;
+}
+
+int runPresets(const std::vector<std::string> &argList, std::ostream &out, std::ostream &)
+{
+    const Arguments args("presets", kCatalogSpecs, argList);
+    if (args.has("help")) {
+        out << "usage: fieldlab-cli presets [--format table|json]\n\nLists the compiled fields.\n\n"
+            << optionsHelp(kCatalogSpecs);
+        return kExitOk;
+    }
+    const std::string format = args.value("format", "table");
+    if (format != "table" && format != "json")
+        throw UsageError("--format: expected 'table' or 'json', got '" + format + "'");
+    if (format == "json") {
+        nlohmann::json list = nlohmann::json::array();
+        for (const PresetInfo &p : presetCatalog()) {
+            nlohmann::json params = nlohmann::json::array();
+            for (const ParameterInfo &q : p.parameters)
+                params.push_back({{"name", q.name}, {"value", q.value}, {"description", q.description}});
+            list.push_back({{"name", p.name}, {"description", p.description}, {"variables", p.variables},
+                            {"parameters", params}, {"x0", p.x0}, {"t1", p.t1}, {"exact", p.exact}});
+        }
+        out << list.dump(2) << "\n";
+        return kExitOk;
+    }
+    for (const PresetInfo &p : presetCatalog()) {
+        std::string vars, params;
+        for (const std::string &v : p.variables)
+            vars += (vars.empty() ? "" : ",") + v;
+        for (const ParameterInfo &q : p.parameters) {
+            char buffer[64];
+            std::snprintf(buffer, sizeof buffer, "%s=%g", q.name.c_str(), q.value);
+            params += (params.empty() ? "" : " ") + std::string(buffer);
+        }
+        out << pad(p.name, 18) << pad("(" + vars + ")", 16) << pad(params, 40) << (p.exact ? "exact  " : "       ")
+            << p.description << "\n";
+    }
+    return kExitOk;
+}
+
+} // namespace fieldlab::cli

@@ -1,0 +1,55 @@
+#include "arguments.h"
+#include "commands.h"
+
+#include <ostream>
+
+namespace fieldlab::cli {
+
+namespace {
+
+const char *kUsage =
+    "usage: fieldlab-cli COMMAND [OPTIONS]\n\n"
+    "FieldLab, headless: vector fields and ODE integrators.\n\n"
+    "commands:\n"
+    "  solve     integrate one initial value problem, print its samples (csv or json)\n"
+    "  methods   list the integration methods with their order and stability\n"
+    "  presets   list the compiled fields\n"
+    "  demo      the course's first lessons, as tables\n\n"
+    "'fieldlab-cli COMMAND --help' describes a command's options.\n";
+
+} // namespace
+
+int runCli(const std::vector<std::string> &argv, std::ostream &out, std::ostream &err)
+{
+    if (argv.size() < 2) {
+        err << kUsage;
+        return kExitUsage;
+    }
+    const std::string &command = argv[1];
+    const std::vector<std::string> rest(argv.begin() + 2, argv.end());
+    try {
+        if (command == "--help" || command == "-h" || command == "help") {
+            out << kUsage;
+            return kExitOk;
+        }
+        if (command == "solve")
+            return runSolve(rest, out, err);
+        if (command == "methods")
+            return runMethods(rest, out, err);
+        if (command == "presets")
+            return runPresets(rest, out, err);
+        if (command == "demo")
+            return runDemo(rest, out, err);
+        err << "fieldlab-cli: unknown command '" << command << "'\n\n" << kUsage;
+        return kExitUsage;
+    } catch (const UsageError &e) {
+        err << "fieldlab-cli " << command << ": " << e.what() << "\n";
+        return kExitUsage;
+    } catch (const std::exception &e) {
+        // Nothing should reach here; if it does, it is still an answer, not a crash.
+        err << "fieldlab-cli " << command << ": internal error: " << e.what() << "\n";
+        return 1;
+    }
+}
+
+} // namespace fieldlab::cli

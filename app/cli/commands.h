@@ -1,0 +1,23 @@
+#pragma once
+// The commands of fieldlab-cli. Each returns the process exit status: 0 ok, 2 bad input,
+// 3 a run that stopped early (the status says why).
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace fieldlab::cli {
+
+constexpr int kExitOk = 0;
+constexpr int kExitUsage = 2;
+constexpr int kExitStoppedEarly = 3;
+
+int runSolve(const std::vector<std::string> &args, std::ostream &out, std::ostream &err);
+int runMethods(const std::vector<std::string> &args, std::ostream &out, std::ostream &err);
+int runPresets(const std::vector<std::string> &args, std::ostream &out, std::ostream &err);
+int runDemo(const std::vector<std::string> &args, std::ostream &out, std::ostream &err);
+
+/// Dispatches argv[1] to its command; `--help`, unknown commands and usage errors are handled here.
+int runCli(const std::vector<std::string> &argv, std::ostream &out, std::ostream &err);
+
+} // namespace fieldlab::cli

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages FieldLab needs, when they are missing. Sourced by run.sh and test.sh.
+
+FIELDLAB_BUILD_PACKAGES=(
+  cmake ninja-build g++
+  libeigen3-dev libmuparser-dev nlohmann-json3-dev
+  qt6-base-dev qt6-svg-dev qt6-l10n-tools libqcustomplot-dev libgl-dev
+)
+
+fieldlab_missing_packages() {
+  local missing=() p
+  for p in "$@"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  echo "${missing[@]}"
+}
+
+# fieldlab_ensure_packages PKG...: apt-get installs what is missing (as root, or through sudo).
+fieldlab_ensure_packages() {
+  local missing
+  missing=$(fieldlab_missing_packages "$@")
+  [ -z "$missing" ] && return 0
+  echo "FieldLab: installing missing Debian packages: $missing"
+  local sudo=""
+  if [ "$(id -u)" -ne 0 ]; then
+    if command -v sudo >/dev/null 2>&1; then sudo="sudo"; else
+      echo "FieldLab: please install as root: apt-get install $missing" >&2
+      return 1
+    fi
+  fi
+  export DEBIAN_FRONTEND=noninteractive
+  $sudo apt-get update -qq
+  # shellcheck disable=SC2086
+  $sudo apt-get install -y --no-install-recommends $missing
+}
+
+# fieldlab_build [BUILD_DIR] [CMAKE ARGS...]: configures with Ninja and builds on every core.
+fieldlab_build() {
+  local dir=${1:-build}
+  shift || true
+  cmake -S . -B "$dir" -G Ninja "$@"
+  cmake --build "$dir" -j"$(nproc)"
+}

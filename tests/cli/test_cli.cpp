@@ -1,0 +1,230 @@
+// fieldlab-cli as a script sees it: exit statuses, messages that name the option, output shapes.
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTest>
+
+#include <cmath>
+
+namespace {
+
+struct Outcome {
+    int exitCode = -1;
+    QByteArray out, err;
+};
+
+Outcome runCli(const QStringList &args)
+{
+    QProcess process;
+    process.start(QStringLiteral(FIELDLAB_CLI_PATH), args);
+    Outcome o;
+    if (!process.waitForFinished(60000)) {
+        process.kill();
+        process.waitForFinished();
+        o.err = "timed out";
+        return o;
+    }
+    // A crash (signal) is never an acceptable answer to any input.
+    o.exitCode = process.exitStatus() == QProcess::NormalExit ? process.exitCode() : 128;
+    o.out = process.readAllStandardOutput();
+    o.err = process.readAllStandardError();
+    return o;
+}
+
+QStringList words(const char *text) { return QString::fromUtf8(text).split(QLatin1Char(' '), Qt::SkipEmptyParts); }
+
+} // namespace
+
+class TestCli : public QObject {
+    Q_OBJECT
+
+private slots:
+    void solveJsonHasTheContractShape()
+    {
+        const Outcome o = runCli(words("solve --preset rotation --x0 1,0 --t1 6.283185307179586 --method rk4 --h 0.01 "
+                                       "--format json"));
+        QCOMPARE(o.exitCode, 0);
+        const QJsonObject doc = QJsonDocument::fromJson(o.out).object();
+        for (const char *key : {"method", "status", "message", "t_end", "stats", "samples", "exact"})
+            QVERIFY2(doc.contains(QLatin1String(key)), key);
+        QCOMPARE(doc["method"].toString(), QStringLiteral("rk4"));
+        QCOMPARE(doc["status"].toString(), QStringLiteral("ok"));
+        const QJsonObject stats = doc["stats"].toObject();
+        for (const char *key : {"accepted", "rejected", "f_evals", "jacobian_evals", "lu_decompositions",
+                                "newton_iterations", "wall_seconds"})
+            QVERIFY2(stats.contains(QLatin1String(key)), key);
+        // 629 steps of RK4 (628 of 0.01, then the last 0.00318 to land on 2π): 4 evaluations each.
+        QCOMPARE(stats["accepted"].toInt(), 629);
+        QCOMPARE(stats["f_evals"].toInt(), 4 * 629);
+        const QJsonArray samples = doc["samples"].toArray();
+        QCOMPARE(samples.size(), 630);
+        const QJsonArray exact = doc["exact"].toArray();
+        QCOMPARE(exact.size(), samples.size());
+        const QJsonArray last = samples.last().toObject()["x"].toArray();
+        const QJsonArray lastExact = exact.last().toObject()["x"].toArray();
+        QCOMPARE(last.size(), 2);
+        // RK4 at h = 0.01 over one turn: error about 2π·h⁴/120 ≈ 5e-10.
+        QVERIFY(std::hypot(last[0].toDouble() - lastExact[0].toDouble(), last[1].toDouble() - lastExact[1].toDouble()) < 1e-8);
+        QCOMPARE(doc["t_end"].toDouble(), 6.283185307179586);
+    }
+
+    void solveCsvHasHeaderAndOneRowPerSample()
+    {
+        const Outcome o = runCli(words("solve --field -y,x --x0 1,0 --t1 1 --method euler --h 0.25"));
+        QCOMPARE(o.exitCode, 0);
+        const QList<QByteArray> lines = o.out.trimmed().split('\n');
+        QCOMPARE(lines.first(), QByteArray("t,x,y"));
+        QCOMPARE(lines.size(), 1 + 5); // t = 0, 0.25, 0.5, 0.75, 1
+        QCOMPARE(lines.last().split(',').first().toDouble(), 1.0);
+        // Euler on rotation multiplies the radius by √(1 + h²) every step.
+        const QList<QByteArray> end = lines.last().split(',');
+        QVERIFY(std::abs(std::hypot(end[1].toDouble(), end[2].toDouble()) - std::pow(1 + 0.0625, 2)) < 1e-12);
+    }
+
+    void framesLandOnTheFrameTimes()
+    {
+        const Outcome o = runCli(words("solve --preset harmonic --x0 1,0 --t1 1 --method dopri5 --frames 0.1 "
+                                       "--frame-mode hermite --format json"));
+        QCOMPARE(o.exitCode, 0);
+        const QJsonArray samples = QJsonDocument::fromJson(o.out).object()["samples"].toArray();
+        QCOMPARE(samples.size(), 11);
+        for (int i = 0; i < samples.size(); ++i)
+            QVERIFY(std::abs(samples[i].toObject()["t"].toDouble() - 0.1 * i) < 1e-12);
+    }
+
+    void earlyStopExitsThreeWithSamples_data()
+    {
+        QTest::addColumn<QString>("command");
+        QTest::addColumn<QString>("status");
+        QTest::newRow("euler diverges on stiff drift")
+            << "solve --preset stiff-drift --param k=1e6 --x0 0,1e-5 --t1 10 --method euler --h 0.1 --format json"
+            << "non-finite";
+        QTest::newRow("adaptive step collapses at a jump")
+            << "solve --field -sign(x) --x0 -1 --t1 2 --method dopri5 --tol 1e-9 --hmin 1e-6 --format json"
+            << "step-underflow";
+        QTest::newRow("step bound")
+            << "solve --preset rotation --x0 1,0 --t1 10 --method rk4 --h 0.001 --max-steps 50 --format json"
+            << "max-steps";
+    }
+
+    void earlyStopExitsThreeWithSamples()
+    {
+        QFETCH(QString, command);
+        QFETCH(QString, status);
+        const Outcome o = runCli(command.split(QLatin1Char(' ')));
+        QCOMPARE(o.exitCode, 3);
+        const QJsonObject doc = QJsonDocument::fromJson(o.out).object();
+        QCOMPARE(doc["status"].toString(), status);
+        QVERIFY(!doc["samples"].toArray().isEmpty());
+        QVERIFY2(o.err.contains(status.toUtf8()), o.err.constData());
+    }
+
+    void badInputExitsTwoAndNamesTheOption_data()
+    {
+        QTest::addColumn<QString>("command");
+        QTest::addColumn<QString>("message");
+        QTest::newRow("no command") << "" << "usage:";
+        QTest::newRow("unknown command") << "frobnicate" << "unknown command 'frobnicate'";
+        QTest::newRow("unknown option") << "solve --preset rotation --bogus 1" << "unknown option '--bogus'";
+        QTest::newRow("missing value") << "solve --preset rotation --x0" << "--x0: needs a value";
+        QTest::newRow("malformed number")
+            << "solve --preset rotation --x0 1,0 --t1 abc --method rk4 --h 0.1" << "--t1: 'abc' is not a number";
+        QTest::newRow("malformed list item")
+            << "solve --preset rotation --x0 1,zz --t1 1 --method rk4 --h 0.1" << "--x0: item 2, 'zz'";
+        QTest::newRow("wrong dimension")
+            << "solve --preset rotation --x0 1,0,0 --t1 1 --method rk4 --h 0.1" << "--x0: has 3 components";
+        QTest::newRow("unknown preset") << "solve --preset nope --x0 1 --t1 1 --method rk4 --h 0.1"
+                                        << "unknown preset 'nope'";
+        QTest::newRow("unknown parameter")
+            << "solve --preset decay --param q=1 --x0 1 --t1 1 --method rk4 --h 0.1" << "parameter 'q'";
+        QTest::newRow("unknown method")
+            << "solve --preset rotation --x0 1,0 --t1 1 --method rk5 --h 0.1" << "unknown method 'rk5'";
+        QTest::newRow("negative h") << "solve --preset rotation --x0 1,0 --t1 1 --method rk4 --h -1"
+                                    << "--h: must be a positive number";
+        QTest::newRow("fixed without h") << "solve --preset rotation --x0 1,0 --t1 1 --method rk4"
+                                         << "--h: needed for the fixed-step method";
+        QTest::newRow("zero tolerance")
+            << "solve --preset rotation --x0 1,0 --t1 1 --method dopri5 --tol 0" << "--tol: must be a positive";
+        QTest::newRow("hmin above hmax")
+            << "solve --preset rotation --x0 1,0 --t1 1 --method dopri5 --hmin 1 --hmax 0.1" << "--hmin";
+        QTest::newRow("t1 equals t0") << "solve --preset rotation --x0 1,0 --t1 0 --method rk4 --h 0.1"
+                                      << "--t1: must differ from t0";
+        QTest::newRow("bad expression")
+            << "solve --field -y,x+z --x0 1,0 --t1 1 --method rk4 --h 0.1"
+            << "component 2 'x+z': unknown variable 'z' at 2";
+        QTest::newRow("newton on explicit")
+            << "solve --preset rotation --x0 1,0 --t1 1 --method rk4 --h 0.1 --newton full" << "--newton";
+        QTest::newRow("bad newton mode")
+            << "solve --preset rotation --x0 1,0 --t1 1 --method implicit-euler --h 0.1 --newton half"
+            << "--newton: expected 'full' or 'linearized'";
+        QTest::newRow("bad format") << "methods --format xml" << "--format: expected 'table' or 'json'";
+        QTest::newRow("infinite number")
+            << "solve --preset rotation --x0 1,0 --t1 1e999 --method rk4 --h 0.1" << "--t1";
+        QTest::newRow("too many frames")
+            << "solve --preset rotation --x0 1,0 --t1 1e6 --method rk4 --h 0.1 --frames 1e-9" << "frames:";
+    }
+
+    void badInputExitsTwoAndNamesTheOption()
+    {
+        QFETCH(QString, command);
+        QFETCH(QString, message);
+        const Outcome o = runCli(command.split(QLatin1Char(' '), Qt::SkipEmptyParts));
+        QCOMPARE(o.exitCode, 2);
+        QVERIFY2(QString::fromUtf8(o.err).contains(message), o.err.constData());
+        QVERIFY(o.out.isEmpty());
+    }
+
+    void catalogsListEverything()
+    {
+        const Outcome methods = runCli({QStringLiteral("methods"), QStringLiteral("--format"), QStringLiteral("json")});
+        QCOMPARE(methods.exitCode, 0);
+        const QJsonArray list = QJsonDocument::fromJson(methods.out).array();
+        QStringList names;
+        for (const QJsonValue &m : list)
+            names << m.toObject()["name"].toString();
+        QCOMPARE(names, QStringList({"euler", "midpoint", "trapezoid", "rk4", "bs23", "dopri5", "implicit-euler",
+                                     "implicit-trapezoid", "implicit-midpoint", "radau5"}));
+        const QJsonObject radau = list.last().toObject();
+        QCOMPARE(radau["order"].toInt(), 5);
+        QVERIFY(radau["l_stable"].toBool());
+        QCOMPARE(list[0].toObject()["real_stability_limit"].toDouble(), 2.0);
+
+        const Outcome presets = runCli({QStringLiteral("presets"), QStringLiteral("--format"), QStringLiteral("json")});
+        QCOMPARE(presets.exitCode, 0);
+        QStringList presetNames;
+        for (const QJsonValue &p : QJsonDocument::fromJson(presets.out).array())
+            presetNames << p.toObject()["name"].toString();
+        for (const char *name : {"rotation", "decay", "stiff-drift", "harmonic", "damped-spring", "pendulum",
+                                 "van-der-pol", "vdpol-testset", "lotka-volterra", "fitzhugh-nagumo", "arenstorf",
+                                 "robertson", "brusselator", "saddle", "spiral-sink", "center"})
+            QVERIFY2(presetNames.contains(QLatin1String(name)), name);
+    }
+
+    void everyCommandHasHelp_data()
+    {
+        QTest::addColumn<QString>("command");
+        for (const char *c : {"solve", "methods", "presets", "demo"})
+            QTest::newRow(c) << QString::fromLatin1(c);
+    }
+
+    void everyCommandHasHelp()
+    {
+        QFETCH(QString, command);
+        const Outcome o = runCli({command, QStringLiteral("--help")});
+        QCOMPARE(o.exitCode, 0);
+        QVERIFY(o.out.contains("usage: fieldlab-cli " + command.toUtf8()));
+    }
+
+    void demoShowsTheCourseFacts()
+    {
+        const Outcome o = runCli({QStringLiteral("demo")});
+        QCOMPARE(o.exitCode, 0);
+        QVERIFY(o.out.contains("diverges (h > 2/k)"));
+        QVERIFY(o.out.contains("oscillates (1/k < h < 2/k)"));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCli)
+#include "test_cli.moc"
