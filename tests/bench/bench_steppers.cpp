@@ -174,7 +174,16 @@ struct RunCounts {
     std::int64_t accepted = 0;  ///< accepted steps ("steps" of the tables)
     std::int64_t attempts = 0;  ///< accepted + rejected
     std::int64_t fEvals = 0;
+    std::int64_t newtonIterations = 0, jacobianEvals = 0, luDecompositions = 0;
     double check = 0;           ///< sum of the final state's components
+
+    void take(const RunStats &stats)
+    {
+        fEvals = stats.fEvals;
+        newtonIterations = stats.newtonIterations;
+        jacobianEvals = stats.jacobianEvals;
+        luDecompositions = stats.luDecompositions;
+    }
 };
 
 /// (a) The stepper driven directly: the integration loop's step-size logic, nothing else.
@@ -244,7 +253,7 @@ public:
             t = tNew;
             m_x.swap(m_x1);
         }
-        counts.fEvals = stats.fEvals;
+        counts.take(stats);
         counts.check = m_x.sum();
         consume(counts.check);
         return counts;
@@ -294,7 +303,7 @@ public:
             counts.error = result.message;
         counts.accepted = result.stats.accepted;
         counts.attempts = result.stats.accepted + result.stats.rejected;
-        counts.fEvals = result.stats.fEvals;
+        counts.take(result.stats);
         counts.check = observer.last;
         consume(observer.last + double(observer.samples));
         return counts;
@@ -327,7 +336,7 @@ public:
         consume(acc);
         RunCounts counts;
         counts.accepted = counts.attempts = kEvaluations;
-        counts.fEvals = stats.fEvals;
+        counts.take(stats);
         counts.check = acc;
         return counts;
     }
@@ -346,11 +355,13 @@ struct Timing {
     double nsPerStep = 0;  ///< median over the repeats
     double nsMin = 0, nsMax = 0;
     std::int64_t stepsPerRun = 0, attemptsPerRun = 0, fEvalsPerRun = 0;
+    std::int64_t newtonPerRun = 0, jacobiansPerRun = 0, lusPerRun = 0;
     double allocsPerRun = 0;  ///< −1: not counted on this platform
     std::int64_t runsPerRepeat = 0;
     int repeats = 0;
     double check = 0;
 
+    double perStep(std::int64_t perRun) const { return stepsPerRun > 0 ? double(perRun) / double(stepsPerRun) : 0; }
     double fPerStep() const { return stepsPerRun > 0 ? double(fEvalsPerRun) / double(stepsPerRun) : 0; }
     double nsPerF() const { return fEvalsPerRun > 0 ? nsPerStep * double(stepsPerRun) / double(fEvalsPerRun) : 0; }
     double mstepsPerSecond() const { return nsPerStep > 0 ? 1e3 / nsPerStep : 0; }
@@ -377,6 +388,9 @@ Timing measure(Runner &runner, const Settings &settings)
     timing.stepsPerRun = first.accepted;
     timing.attemptsPerRun = first.attempts;
     timing.fEvalsPerRun = first.fEvals;
+    timing.newtonPerRun = first.newtonIterations;
+    timing.jacobiansPerRun = first.jacobianEvals;
+    timing.lusPerRun = first.luDecompositions;
     timing.check = first.check;
 
     // Allocations of one run once the runner's buffers exist (not timed).
@@ -505,11 +519,12 @@ void csvRow(const std::string &path, const std::string &method, const std::strin
     auto q = [](const std::string &s) { return "\"" + s + "\""; };
     std::cout << path << ',' << q(method) << ',' << q(field) << ',' << system << ',';
     if (!t.ok) {
-        std::cout << ",,,,,,,,,,,," << q("failed: " + t.error) << '\n';
+        std::cout << ",,,,,,,,,,,,,,," << q("failed: " + t.error) << '\n';
         return;
     }
-    std::printf("%.3f,%.3f,%.3f,%.4f,%.3f,%.4f,%lld,%lld,%.0f,%.5f,%lld,%d,ok\n", t.nsPerStep, t.nsMin, t.nsMax,
-                t.mstepsPerSecond(), t.nsPerF(), t.fPerStep(), (long long)t.stepsPerRun,
+    std::printf("%.3f,%.3f,%.3f,%.4f,%.3f,%.4f,%.4f,%.4f,%.4f,%lld,%lld,%.0f,%.5f,%lld,%d,ok\n", t.nsPerStep,
+                t.nsMin, t.nsMax, t.mstepsPerSecond(), t.nsPerF(), t.fPerStep(), t.perStep(t.newtonPerRun),
+                t.perStep(t.jacobiansPerRun), t.perStep(t.lusPerRun), (long long)t.stepsPerRun,
                 (long long)t.attemptsPerRun, t.allocsPerRun, t.allocsPerStep(), (long long)t.runsPerRepeat,
                 t.repeats);
     std::fflush(stdout);
@@ -633,7 +648,7 @@ int main(int argc, char **argv)
 
     if (settings.csv)
         std::cout << "path,method,field,system,ns_per_step,ns_per_step_min,ns_per_step_max,msteps_per_s,"
-                     "ns_per_f,f_per_step,steps_per_run,attempts_per_run,allocs_per_run,allocs_per_step,"
+                     "ns_per_f,f_per_step,newton_per_step,jacobians_per_step,lu_per_step,steps_per_run,attempts_per_run,allocs_per_run,allocs_per_step,"
                      "runs_per_repeat,repeats,status\n";
 
     // f alone, the floor under every step.
@@ -722,7 +737,12 @@ int main(int argc, char **argv)
         return failures > 0 ? 1 : 0;
 
     std::cout << "# fieldlab-bench-steppers\n\n";
-    std::cout << "- machine: " << cpuName() << "; build " << FIELDLAB_BENCH_BUILD_TYPE << ", GCC/Clang "
+    std::cout << "- machine: " << cpuName() << "; build " << FIELDLAB_BENCH_BUILD_TYPE << ", "
+#ifdef __clang__
+              << "clang "
+#else
+              << "g++ "
+#endif
               << __VERSION__ << "\n";
     std::cout << "- " << settings.repeats << " repeats of ≥ " << settings.minMs
               << " ms after a warm-up, median reported" << (settings.quick ? " (--quick: rough figures)" : "")
@@ -779,6 +799,36 @@ int main(int argc, char **argv)
                     "expression Msteps/s", "f evals/step", "compiled ns/f", "expression ns/f", "steps/run",
                     "allocs/step"},
                    rows, 2);
+    }
+
+    // Where the implicit methods' time goes.
+    {
+        std::cout << "## Newton work per accepted step (raw loop; compiled / expression where they differ)\n\n";
+        std::vector<std::vector<std::string>> rows;
+        auto pair = [](const std::string &a, const std::string &b) { return a == b ? a : a + " / " + b; };
+        for (const MethodCase &method : methods) {
+            const MethodInfo *info = findMethod(method.def.method);
+            if (info == nullptr || !info->implicit)
+                continue;
+            for (const FieldCase &field : fields) {
+                const Timing &c = results[{"raw", method.label, field.name, "compiled"}];
+                const Timing &e = results[{"raw", method.label, field.name, "expression"}];
+                if (!c.ok || !e.ok)
+                    continue;
+                auto per = [&](std::int64_t Timing::*member) {
+                    return pair(fmt("%.2f", c.perStep(c.*member)), fmt("%.2f", e.perStep(e.*member)));
+                };
+                rows.push_back({method.label, field.name, per(&Timing::newtonPerRun), per(&Timing::jacobiansPerRun),
+                                per(&Timing::lusPerRun), per(&Timing::fEvalsPerRun),
+                                pair(std::to_string(c.attemptsPerRun - c.stepsPerRun),
+                                     std::to_string(e.attemptsPerRun - e.stepsPerRun)),
+                                pair(fmtAllocs(c.allocsPerStep()), fmtAllocs(e.allocsPerStep()))});
+            }
+        }
+        if (!rows.empty())
+            printTable({"method", "field", "Newton it/step", "J/step", "LU/step", "f evals/step", "rejected/run",
+                        "allocs/step"},
+                       rows, 2);
     }
 
     std::cout << "Ratio = expression ns/step ÷ compiled ns/step. Where compiled and expression differ in f "
