@@ -15,9 +15,14 @@ add_library(fieldlab_core
   src/integrator.cpp
   src/presets.cpp
   src/expression_system.cpp
+  src/drawn_field.cpp
+  src/scene.cpp
+  src/scene_file.cpp
+  src/scene_solver.cpp
 )
 add_library(fieldlab::core ALIAS fieldlab_core)
 target_include_directories(fieldlab_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(fieldlab_core PUBLIC Eigen3::Eigen PRIVATE muparser::muparser)
+# nlohmann_json is header-only: it reads scene files and adds nothing to the link.
+target_link_libraries(fieldlab_core PUBLIC Eigen3::Eigen PRIVATE muparser::muparser nlohmann_json::nlohmann_json)
 set_target_properties(fieldlab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

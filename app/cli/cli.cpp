@@ -11,7 +11,8 @@ const char *kUsage =
     "usage: fieldlab-cli COMMAND [OPTIONS]\n\n"
     "FieldLab, headless: vector fields and ODE integrators.\n\n"
     "commands:\n"
-    "  solve     integrate one initial value problem, print its samples (csv or json)\n"
+    "  solve     integrate an initial value problem or a scene, print the samples (csv or json)\n"
+    "  check     validate a scene file\n"
     "  methods   list the integration methods with their order and stability\n"
     "  presets   list the compiled fields\n"
     "  demo      the course's first lessons, as tables\n\n"
@@ -34,6 +35,8 @@ int runCli(const std::vector<std::string> &argv, std::ostream &out, std::ostream
         }
         if (command == "solve")
             return runSolve(rest, out, err);
+        if (command == "check")
+            return runCheck(rest, out, err);
         if (command == "methods")
             return runMethods(rest, out, err);
         if (command == "presets")

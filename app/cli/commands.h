@@ -13,6 +13,7 @@ constexpr int kExitUsage = 2;
 constexpr int kExitStoppedEarly = 3;
 
 int runSolve(const std::vector<std::string> &args, std::ostream &out, std::ostream &err);
+int runCheck(const std::vector<std::string> &args, std::ostream &out, std::ostream &err);
 int runMethods(const std::vector<std::string> &args, std::ostream &out, std::ostream &err);
 int runPresets(const std::vector<std::string> &args, std::ostream &out, std::ostream &err);
 int runDemo(const std::vector<std::string> &args, std::ostream &out, std::ostream &err);

@@ -2,6 +2,8 @@
 #include "problem_options.h"
 
 #include "fieldlab/integrator.h"
+#include "fieldlab/scene_file.h"
+#include "fieldlab/scene_solver.h"
 
 #include <nlohmann/json.hpp>
 
@@ -14,7 +16,9 @@ namespace {
 
 std::vector<OptionSpec> solveSpecs()
 {
-    std::vector<OptionSpec> specs = problemOptionSpecs();
+    std::vector<OptionSpec> specs = {{"scene", "FILE", "solve a scene file: every integrator on every seed"}};
+    for (OptionSpec &s : problemOptionSpecs())
+        specs.push_back(std::move(s));
     for (OptionSpec &s : solverOptionSpecs())
         specs.push_back(std::move(s));
     specs.push_back({"frames", "DT", "output at regular frame times t0 + k·DT instead of every step"});
@@ -39,14 +43,144 @@ nlohmann::json vectorJson(const double *x, int n)
     return a;
 }
 
+nlohmann::json statsJson(const RunStats &stats)
+{
+    return {{"accepted", stats.accepted},
+            {"rejected", stats.rejected},
+            {"f_evals", stats.fEvals},
+            {"jacobian_evals", stats.jacobianEvals},
+            {"lu_decompositions", stats.luDecompositions},
+            {"newton_iterations", stats.newtonIterations},
+            {"wall_seconds", stats.wallSeconds}};
+}
+
+nlohmann::json samplesJson(const Trajectory &trajectory, int n)
+{
+    nlohmann::json samples = nlohmann::json::array();
+    for (std::size_t i = 0; i < trajectory.size(); ++i)
+        samples.push_back({{"t", trajectory.times[i]},
+                           {"x", vectorJson(trajectory.states.data() + i * std::size_t(n), n)}});
+    return samples;
+}
+
+void writeCsvRow(std::ostream &out, const std::string &prefix, const Trajectory &trajectory, std::size_t i, int n)
+{
+    out << prefix << formatNumber(trajectory.times[i]);
+    for (int j = 0; j < n; ++j)
+        out << "," << formatNumber(trajectory.states[i * std::size_t(n) + std::size_t(j)]);
+    out << "\n";
+}
+
+OutputDef parseOutput(const Arguments &args, double defaultFrames = 0)
+{
+    OutputDef output;
+    if (args.has("frame-mode") && !args.has("frames"))
+        throw UsageError("--frame-mode: only with --frames");
+    if (args.has("frames") || defaultFrames > 0) {
+        output.kind = OutputDef::Kind::Frames;
+        output.frameInterval = args.number("frames", defaultFrames);
+        if (!(output.frameInterval > 0))
+            throw UsageError("--frames: must be a positive number, got " + args.value("frames"));
+        if (args.has("frame-mode") && !parseFrameMode(args.value("frame-mode"), output.frameMode))
+            throw UsageError("--frame-mode: expected clamp, linear or hermite, got '" + args.value("frame-mode") + "'");
+    }
+    return output;
+}
+
+/// solve --scene FILE: every enabled integrator on every seed of the scene.
+int solveSceneFile(const Arguments &args, const std::string &format, std::ostream &out, std::ostream &err)
+{
+    for (const OptionSpec &spec : problemOptionSpecs())
+        if (args.has(spec.name))
+            throw UsageError("--" + spec.name + ": not with --scene (the scene sets the problem)");
+    for (const OptionSpec &spec : solverOptionSpecs())
+        if (args.has(spec.name))
+            throw UsageError("--" + spec.name + ": not with --scene (the scene sets its integrators)");
+    Scene scene;
+    try {
+        scene = loadSceneFile(args.value("scene"));
+    } catch (const SceneError &e) {
+        throw UsageError("--scene: " + std::string(e.what()));
+    }
+    const OutputDef output = parseOutput(args);
+    const std::vector<SceneRun> runs = solveScene(scene, output);
+    const auto system = buildSystem(scene.field);
+    const int n = system->dimension();
+    bool allOk = true;
+    for (const SceneRun &run : runs)
+        if (run.result.status != RunStatus::Ok) {
+            allOk = false;
+            err << "fieldlab-cli solve: integrator " << run.integrator << " ("
+                << scene.integrators[run.integrator].solver.method << "), seed " << run.seed << ": "
+                << runStatusName(run.result.status) << ": " << run.result.message << "\n";
+        }
+    if (format == "json") {
+        nlohmann::json doc;
+        doc["scene"] = scene.title;
+        doc["variables"] = system->variableNames();
+        nlohmann::json list = nlohmann::json::array();
+        for (const SceneRun &run : runs)
+            list.push_back({{"integrator", run.integrator},
+                            {"method", scene.integrators[run.integrator].solver.method},
+                            {"seed", run.seed},
+                            {"status", runStatusName(run.result.status)},
+                            {"expected", scene.integrators[run.integrator].expect},
+                            {"message", run.result.message},
+                            {"t_end", run.result.tEnd},
+                            {"stats", statsJson(run.result.stats)},
+                            {"samples", samplesJson(run.trajectory, n)}});
+        doc["runs"] = std::move(list);
+        out << doc.dump() << "\n";
+    } else {
+        out << "integrator,method,seed,t";
+        for (const std::string &name : system->variableNames())
+            out << "," << name;
+        out << "\n";
+        for (const SceneRun &run : runs) {
+            const std::string prefix = std::to_string(run.integrator) + "," +
+                                       scene.integrators[run.integrator].solver.method + "," +
+                                       std::to_string(run.seed) + ",";
+            for (std::size_t i = 0; i < run.trajectory.size(); ++i)
+                writeCsvRow(out, prefix, run.trajectory, i, n);
+        }
+    }
+    return allOk ? kExitOk : kExitStoppedEarly;
+}
+
 } // namespace
+
+int runCheck(const std::vector<std::string> &argList, std::ostream &out, std::ostream &err)
+{
+    const std::vector<OptionSpec> specs = {{"help", "", "this help"}};
+    const Arguments args("check", specs, argList);
+    if (args.has("help")) {
+        out << "usage: fieldlab-cli check FILE\n\nValidates a scene file: exit 0, or 2 with the message.\n";
+        return kExitOk;
+    }
+    if (args.positional().size() != 1)
+        throw UsageError("check: expected one scene file");
+    const std::string &file = args.positional().front();
+    try {
+        const Scene scene = loadSceneFile(file);
+        buildSystem(scene.field); // the field must build, too
+        out << file << ": ok: \"" << scene.title << "\", " << scene.seeds.size() << " seeds, "
+            << scene.integrators.size() << " integrators\n";
+        return kExitOk;
+    } catch (const SceneError &e) {
+        err << file << ": " << e.what() << "\n";
+    } catch (const std::exception &e) {
+        err << file << ": field: " << e.what() << "\n";
+    }
+    return kExitUsage;
+}
 
 int runSolve(const std::vector<std::string> &argList, std::ostream &out, std::ostream &err)
 {
     const std::vector<OptionSpec> specs = solveSpecs();
     const Arguments args("solve", specs, argList);
     if (args.has("help")) {
-        out << "usage: fieldlab-cli solve (--preset NAME | --field \"RHS1, RHS2, ...\" [--vars x,y]) "
+        out << "usage: fieldlab-cli solve --scene FILE [--frames DT] [--format csv|json]\n"
+               "       fieldlab-cli solve (--preset NAME | --field \"RHS1, RHS2, ...\" [--vars x,y]) "
                "[--param NAME=VALUE]...\n"
                "    --x0 \"V1,V2,...\" [--t0 T0] --t1 T1 --method NAME [--h H] [--tol TOL | --atol A --rtol R]\n"
                "    [--hmin H] [--hmax H] [--adaptive] [--newton full|linearized]\n"
@@ -61,20 +195,12 @@ int runSolve(const std::vector<std::string> &argList, std::ostream &out, std::os
     const std::string format = args.value("format", "csv");
     if (format != "csv" && format != "json")
         throw UsageError("--format: expected 'csv' or 'json', got '" + format + "'");
+    if (args.has("scene"))
+        return solveSceneFile(args, format, out, err);
 
     Problem problem = parseProblem(args);
     const SolverDef solver = parseSolver(args);
-    OutputDef output;
-    if (args.has("frame-mode") && !args.has("frames"))
-        throw UsageError("--frame-mode: only with --frames");
-    if (args.has("frames")) {
-        output.kind = OutputDef::Kind::Frames;
-        output.frameInterval = args.number("frames", 0);
-        if (!(output.frameInterval > 0))
-            throw UsageError("--frames: must be a positive number, got " + args.value("frames"));
-        if (args.has("frame-mode") && !parseFrameMode(args.value("frame-mode"), output.frameMode))
-            throw UsageError("--frame-mode: expected clamp, linear or hermite, got '" + args.value("frame-mode") + "'");
-    }
+    const OutputDef output = parseOutput(args);
 
     Trajectory trajectory;
     const RunResult result = integrate(*problem.system, solver, problem.ivp, output, trajectory);
@@ -94,18 +220,8 @@ int runSolve(const std::vector<std::string> &argList, std::ostream &out, std::os
         doc["status"] = runStatusName(result.status);
         doc["message"] = result.message;
         doc["t_end"] = result.tEnd;
-        doc["stats"] = {{"accepted", result.stats.accepted},
-                        {"rejected", result.stats.rejected},
-                        {"f_evals", result.stats.fEvals},
-                        {"jacobian_evals", result.stats.jacobianEvals},
-                        {"lu_decompositions", result.stats.luDecompositions},
-                        {"newton_iterations", result.stats.newtonIterations},
-                        {"wall_seconds", result.stats.wallSeconds}};
-        nlohmann::json samples = nlohmann::json::array();
-        for (std::size_t i = 0; i < trajectory.size(); ++i)
-            samples.push_back({{"t", trajectory.times[i]},
-                               {"x", vectorJson(trajectory.states.data() + i * std::size_t(n), n)}});
-        doc["samples"] = std::move(samples);
+        doc["stats"] = statsJson(result.stats);
+        doc["samples"] = samplesJson(trajectory, n);
         if (problem.system->hasExactSolution()) {
             nlohmann::json exact = nlohmann::json::array();
             Vector xe(n);
@@ -121,12 +237,8 @@ int runSolve(const std::vector<std::string> &argList, std::ostream &out, std::os
         for (const std::string &name : names)
             out << "," << name;
         out << "\n";
-        for (std::size_t i = 0; i < trajectory.size(); ++i) {
-            out << formatNumber(trajectory.times[i]);
-            for (int j = 0; j < n; ++j)
-                out << "," << formatNumber(trajectory.states[i * std::size_t(n) + std::size_t(j)]);
-            out << "\n";
-        }
+        for (std::size_t i = 0; i < trajectory.size(); ++i)
+            writeCsvRow(out, "", trajectory, i, n);
     }
     if (result.status != RunStatus::Ok) {
         err << "fieldlab-cli solve: " << solver.method << ": " << runStatusName(result.status) << ": "

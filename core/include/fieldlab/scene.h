@@ -1,0 +1,90 @@
+#pragma once
+// A scene: what a teacher opens in front of a class — a field, its seeds, the integrators to race,
+// the time span and what to show. Plain data; scene_file.h reads and writes it.
+
+#include "fieldlab/expression_system.h"
+#include "fieldlab/presets.h"
+#include "fieldlab/solver_def.h"
+
+#include <array>
+#include <memory>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace fieldlab {
+
+/// A compiled field by name: {"kind": "preset", "name": "van-der-pol", "parameters": {"mu": 1}}.
+struct PresetFieldDef {
+    std::string name = "rotation";
+    ParameterValues parameters; ///< only the ones that differ from the preset's defaults, or all
+};
+
+/// A field painted as strokes: each says "the flow goes this way here" (drawn_field.h).
+struct DrawnFieldDef {
+    using Point = std::array<double, 2>;
+    std::vector<std::vector<Point>> strokes;
+    double radius = 0.5; ///< influence radius of a stroke, world units
+    double speed = 1.0;  ///< magnitude of the field on a stroke, world units per unit time
+};
+
+/// One of the field kinds of a scene file.
+using FieldDef = std::variant<PresetFieldDef, ExpressionDef, DrawnFieldDef>;
+
+/// What part of the state space is drawn.
+struct ViewDef {
+    std::array<double, 2> x{-2.0, 2.0};
+    std::array<double, 2> y{-2.0, 2.0};
+    std::array<int, 2> axes{0, 1};     ///< state components drawn horizontally and vertically
+    std::array<bool, 2> logScale{false, false};
+};
+
+struct TimeDef {
+    double t0 = 0;
+    double t1 = 10;
+    double frame = 0.04; ///< animation frame interval Δf (25 frames per unit time)
+};
+
+/// One racing integrator: a method, its settings and its colour.
+struct IntegratorDef {
+    SolverDef solver;
+    std::string color = "#0072b2"; ///< "#rrggbb"
+    bool enabled = true;
+    /// How the lesson expects this integrator's runs to end: "ok", or the failure it demonstrates
+    /// ("non-finite" for Euler past 2/k). The tests hold every gallery scene to it.
+    std::string expect = "ok";
+};
+
+struct ShowDef {
+    bool arrows = true;
+    bool streamlines = false;
+    bool exact = true;  ///< the exact (or reference) solution, dashed
+    bool steps = false; ///< step markers: accepted dots, rejected crosses
+    bool error = false; ///< the error against the exact or reference solution
+};
+
+struct Scene {
+    std::string title = "Untitled";
+    std::string description;
+    FieldDef field = PresetFieldDef{};
+    ViewDef view;
+    std::vector<std::vector<double>> seeds; ///< initial states, each of the field's dimension
+    TimeDef time;
+    std::vector<IntegratorDef> integrators;
+    ShowDef show;
+};
+
+/// A new scene: the rotation field, one seed at (1, 0), Euler and RK4 at h = 0.1.
+Scene defaultScene();
+
+/// The dimension of the field's state (2 for drawn fields). Throws like buildSystem.
+int fieldDimension(const FieldDef &field);
+
+/// The system a field describes. Throws std::invalid_argument or ExpressionError when it cannot
+/// be built (unknown preset or parameter, bad expression).
+std::unique_ptr<System> buildSystem(const FieldDef &field);
+
+/// The Okabe–Ito colour-blind-safe palette, for integrators in order.
+const std::vector<std::string> &integratorPalette();
+
+} // namespace fieldlab

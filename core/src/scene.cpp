@@ -1,0 +1,65 @@
+#include "fieldlab/scene.h"
+#include "fieldlab/drawn_field.h"
+
+#include <stdexcept>
+
+namespace fieldlab {
+
+const std::vector<std::string> &integratorPalette()
+{
+    // Okabe & Ito (2008): distinguishable with every common colour-vision deficiency.
+    static const std::vector<std::string> palette = {"#d55e00", "#0072b2", "#009e73", "#cc79a7",
+                                                     "#e69f00", "#56b4e9", "#000000", "#f0e442"};
+    return palette;
+}
+
+Scene defaultScene()
+{
+    Scene scene;
+    scene.title = "Euler spirals out";
+    scene.description = "The rotation field's trajectories are circles. Euler's steps leave every circle "
+                        "outward, whatever h; RK4 stays on it.";
+    scene.field = PresetFieldDef{"rotation", {}};
+    scene.seeds = {{1.0, 0.0}};
+    scene.time = {0, 6.283185307179586, 0.04};
+    IntegratorDef euler;
+    euler.solver.method = "euler";
+    euler.solver.h = 0.1;
+    euler.color = integratorPalette()[0];
+    IntegratorDef rk4;
+    rk4.solver.method = "rk4";
+    rk4.solver.h = 0.1;
+    rk4.color = integratorPalette()[1];
+    scene.integrators = {euler, rk4};
+    return scene;
+}
+
+std::unique_ptr<System> buildSystem(const FieldDef &field)
+{
+    return std::visit(
+        [](const auto &def) -> std::unique_ptr<System> {
+            using T = std::decay_t<decltype(def)>;
+            if constexpr (std::is_same_v<T, PresetFieldDef>)
+                return makePreset(def.name, def.parameters);
+            else if constexpr (std::is_same_v<T, ExpressionDef>)
+                return std::make_unique<ExpressionSystem>(def);
+            else
+                return std::make_unique<DrawnField>(def);
+        },
+        field);
+}
+
+int fieldDimension(const FieldDef &field)
+{
+    if (const auto *preset = std::get_if<PresetFieldDef>(&field)) {
+        const PresetInfo *info = findPreset(preset->name);
+        if (info == nullptr)
+            throw std::invalid_argument("unknown preset '" + preset->name + "'");
+        return int(info->variables.size());
+    }
+    if (const auto *expression = std::get_if<ExpressionDef>(&field))
+        return int(expression->variables.size());
+    return 2;
+}
+
+} // namespace fieldlab
