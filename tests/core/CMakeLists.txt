@@ -1,1 +1,4 @@
+# Qt Test suites of the numerical core: one executable per idea, each asserting measured numbers
+# against the theory of METHODS.md. They are appless (the core has no Qt) and fast.
 
+fieldlab_add_qtest(test_orders SOURCES test_orders.cpp support.h)
