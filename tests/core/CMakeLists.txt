@@ -2,3 +2,4 @@
 # against the theory of METHODS.md. They are appless (the core has no Qt) and fast.
 
 fieldlab_add_qtest(test_orders SOURCES test_orders.cpp support.h)
+fieldlab_add_qtest(test_stability SOURCES test_stability.cpp support.h)
