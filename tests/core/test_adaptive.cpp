@@ -1,0 +1,227 @@
+// Step-size control (METHODS.md §3): the local error estimates have the order theory gives them,
+// the global error falls with the tolerance at the rate theory predicts, the controller never
+// evaluates f outside [t0, t1], and DOPRI5 on the Arenstorf orbit does what Hairer's code does.
+
+#include "support.h"
+
+#include "fieldlab/evaluator.h"
+
+#include <QDebug>
+#include <QTest>
+
+#include <algorithm>
+
+namespace fieldlab {
+
+using namespace fieldlab::test;
+
+namespace {
+
+/// A field that remembers where it was evaluated (f itself stays a pure function of (x, t)).
+class RecordingSystem final : public System {
+public:
+    explicit RecordingSystem(std::unique_ptr<System> inner) : m_inner(std::move(inner)) {}
+    int dimension() const override { return m_inner->dimension(); }
+    void evaluate(double t, const Vector &x, Vector &dxdt) const override
+    {
+        times.push_back(t);
+        m_inner->evaluate(t, x, dxdt);
+    }
+    bool hasJacobian() const override { return m_inner->hasJacobian(); }
+    void jacobian(double t, const Vector &x, Matrix &J) const override
+    {
+        times.push_back(t);
+        m_inner->jacobian(t, x, J);
+    }
+    std::unique_ptr<System> clone() const override { return std::make_unique<RecordingSystem>(m_inner->clone()); }
+
+    mutable std::vector<double> times;
+
+private:
+    std::unique_ptr<System> m_inner;
+};
+
+} // namespace
+
+class TestAdaptive : public QObject {
+    Q_OBJECT
+
+private slots:
+    void embeddedEstimateOrder_data()
+    {
+        QTest::addColumn<QString>("method");
+        QTest::addColumn<int>("estimateOrder"); // err = x1 − x̂1 = O(h^{q+1}), q the embedded order
+        QTest::addColumn<int>("order");         // true local error of x1 = O(h^{p+1})
+        QTest::addColumn<double>("h0");         // largest of five halvings, asymptotic range
+        QTest::newRow("bs23") << "bs23" << 2 << 3 << 0.2;
+        QTest::newRow("dopri5") << "dopri5" << 4 << 5 << 0.4;
+    }
+
+    void embeddedEstimateOrder()
+    {
+        // The pitfall of METHODS.md §9 (a flipped sign among DOPRI5's error coefficients): a wrong
+        // e_i breaks Σ e_i = 0 or the order conditions of the embedded solution, and the estimate
+        // drops to O(h) or O(h²). Measure it on single steps of a 2-D linear
+        // system: ‖err‖ must shrink like h^{q+1}, and dominate the true local error of x1, which
+        // shrinks like h^{p+1} (the estimate is conservative, as local extrapolation intends).
+        // (The damped spring, not a scalar field: at a single point of a scalar field the leading
+        // coefficient of the estimate can nearly vanish, which says nothing about the method.)
+        QFETCH(QString, method);
+        QFETCH(int, estimateOrder);
+        QFETCH(int, order);
+        QFETCH(double, h0);
+        const auto system = makePreset("damped-spring");
+        const Vector x0 = vec({1.0, 0.0});
+        const double t0 = 0.7;
+        std::vector<double> hs, estimates, trueErrors;
+        for (int k = 0; k < 5; ++k) {
+            const double h = h0 / double(1 << k);
+            RunStats stats;
+            Evaluator f(*system, stats);
+            auto stepper = makeStepper(method.toStdString());
+            stepper->reset(2);
+            Vector x1(2), err(2);
+            QVERIFY(stepper->step(f, t0, x0, h, x1, &err) == StepCode::Ok);
+            hs.push_back(h);
+            estimates.push_back(err.norm());
+            trueErrors.push_back((x1 - exact(*system, t0, x0, t0 + h)).norm());
+        }
+        const double estimateSlope = logLogSlope(hs, estimates);
+        const double trueSlope = logLogSlope(hs, trueErrors);
+        QVERIFY2(std::abs(estimateSlope - (estimateOrder + 1)) <= 0.2,
+                 msg(QStringLiteral("%1: ‖err‖ ∝ h^%2, expected h^%3; estimates %4")
+                         .arg(method).arg(estimateSlope, 0, 'f', 3).arg(estimateOrder + 1).arg(list(estimates))));
+        QVERIFY2(std::abs(trueSlope - (order + 1)) <= 0.3,
+                 msg(QStringLiteral("%1: local error ∝ h^%2, expected h^%3; errors %4")
+                         .arg(method).arg(trueSlope, 0, 'f', 3).arg(order + 1).arg(list(trueErrors))));
+        for (std::size_t i = 0; i < hs.size(); ++i)
+            QVERIFY2(estimates[i] > trueErrors[i],
+                     msg(QStringLiteral("%1, h = %2: estimate %3 below the true local error %4")
+                             .arg(method).arg(hs[i]).arg(estimates[i]).arg(trueErrors[i])));
+    }
+
+    void globalErrorFallsWithTolerance_data()
+    {
+        QTest::addColumn<QString>("method");
+        QTest::addColumn<double>("slope");   // d log(global error) / d log(tol), from theory
+        QTest::addColumn<double>("tightest");
+
+        // Error per step control with h ∝ tol^{1/(q+1)} (q + 1 the order of the estimate):
+        // - embedded pairs advance with the higher order p = q + 1 (local extrapolation): local
+        //   error ∝ h^{p+1} ∝ tol^{(p+1)/p}, N ∝ tol^{-1/p} steps → global ∝ tol¹;
+        // - step doubling estimates and keeps the two half steps of an order-p method:
+        //   local error ∝ h^{p+1} ∝ tol, N ∝ tol^{-1/(p+1)} → global ∝ tol^{p/(p+1)};
+        // - radau5 controls an O(h⁴) estimate against rtol' = 0.1·rtol^{2/3} and advances with
+        //   order 5: h ∝ rtol^{1/6}, local ∝ h⁶ ∝ rtol → global ∝ rtol^{5/6}.
+        QTest::newRow("dopri5") << "dopri5" << 1.0 << 1e-9;
+        QTest::newRow("bs23") << "bs23" << 1.0 << 1e-9;
+        QTest::newRow("rk4 (step doubling)") << "rk4" << 4.0 / 5.0 << 1e-9;
+        QTest::newRow("radau5") << "radau5" << 5.0 / 6.0 << 1e-9;
+        QTest::newRow("euler (step doubling)") << "euler" << 1.0 / 2.0 << 1e-6;
+        QTest::newRow("midpoint (step doubling)") << "midpoint" << 2.0 / 3.0 << 1e-9;
+        QTest::newRow("trapezoid (step doubling)") << "trapezoid" << 2.0 / 3.0 << 1e-9;
+        QTest::newRow("implicit-euler (step doubling)") << "implicit-euler" << 1.0 / 2.0 << 1e-6;
+        QTest::newRow("implicit-trapezoid (step doubling)") << "implicit-trapezoid" << 2.0 / 3.0 << 1e-9;
+        QTest::newRow("implicit-midpoint (step doubling)") << "implicit-midpoint" << 2.0 / 3.0 << 1e-9;
+    }
+
+    void globalErrorFallsWithTolerance()
+    {
+        // The damped spring over ten time units: smooth, well conditioned (errors are damped,
+        // not amplified), so the global error follows the local tolerance without distortion.
+        QFETCH(QString, method);
+        QFETCH(double, slope);
+        QFETCH(double, tightest);
+        const auto system = makePreset("damped-spring");
+        const Vector x0 = vec({1, 0});
+        const double t1 = 10;
+        const Vector reference = exact(*system, 0, x0, t1);
+        std::vector<double> tols, errors, steps;
+        for (double tol = 1e-3; tol >= tightest * 0.999; tol /= 10) {
+            Trajectory traj;
+            const RunResult result = run(*system, adaptiveDef(method, Tolerance::mixed(tol, tol)), 0, t1, x0, traj);
+            QVERIFY2(result.status == RunStatus::Ok, result.message.c_str());
+            tols.push_back(tol);
+            errors.push_back((lastState(traj) - reference).norm());
+            steps.push_back(double(result.stats.accepted));
+        }
+        for (std::size_t i = 1; i < errors.size(); ++i)
+            QVERIFY2(errors[i] < errors[i - 1],
+                     msg(QStringLiteral("%1: error %2 at tol %3 is not below %4 at tol %5")
+                             .arg(method).arg(errors[i]).arg(tols[i]).arg(errors[i - 1]).arg(tols[i - 1])));
+        const double measured = logLogSlope(tols, errors);
+        qInfo().noquote() << QStringLiteral("%1: error vs tol slope %2 (theory %3); errors %4; steps %5")
+                                 .arg(method, -20).arg(measured, 0, 'f', 3).arg(slope, 0, 'f', 3)
+                                 .arg(list(errors, 2)).arg(list(steps, 2));
+        // ±0.15: the safety factor and the integer number of steps bend the line a little.
+        QVERIFY2(std::abs(measured - slope) <= 0.15,
+                 msg(QStringLiteral("%1: global error ∝ tol^%2, theory tol^%3; errors %4 for tol %5")
+                         .arg(method).arg(measured, 0, 'f', 3).arg(slope, 0, 'f', 3).arg(list(errors)).arg(list(tols, 0))));
+    }
+
+    void neverEvaluatesOutsideTheSpan_data()
+    {
+        QTest::addColumn<QString>("method");
+        QTest::addColumn<double>("t1");
+        for (const char *method : adaptiveMethods())
+            for (double t1 : {0.3, -0.3})
+                QTest::newRow(qPrintable(QStringLiteral("%1 to %2").arg(method).arg(t1))) << QString::fromLatin1(method) << t1;
+    }
+
+    void neverEvaluatesOutsideTheSpan()
+    {
+        // SciPy #17341 (METHODS.md §9): a first step that ignores hmax or the span evaluates f
+        // beyond t1. Here the span is short and hmax shorter; the automatic first step, every
+        // stage, every finite-difference Jacobian must stay inside [t0, t1], and every attempted
+        // |h| within hmax.
+        QFETCH(QString, method);
+        QFETCH(double, t1);
+        RecordingSystem system(makePreset("van-der-pol"));
+        SolverDef def = adaptiveDef(method, Tolerance::mixed(1e-6, 1e-6));
+        def.hmax = 0.05;
+        Trajectory traj;
+        OutputDef output;
+        output.recordSteps = true;
+        const RunResult result = run(system, def, 0, t1, vec({2, 0}), traj, output);
+        QVERIFY2(result.status == RunStatus::Ok, result.message.c_str());
+        // The one slack allowed: a stage at t + (t1 − t) may round one ulp past t1.
+        const double slack = 4 * std::numeric_limits<double>::epsilon() * std::abs(t1);
+        const auto [lo, hi] = std::minmax_element(system.times.begin(), system.times.end());
+        QVERIFY2(*lo >= std::min(0.0, t1) - slack && *hi <= std::max(0.0, t1) + slack,
+                 msg(QStringLiteral("%1: f evaluated at t in [%2, %3], span [0, %4]")
+                         .arg(method).arg(*lo, 0, 'g', 17).arg(*hi, 0, 'g', 17).arg(t1)));
+        for (const StepRecord &s : traj.steps)
+            QVERIFY2(std::abs(s.h) <= def.hmax * (1 + 1e-12) && s.h * t1 > 0,
+                     msg(QStringLiteral("%1: attempted h = %2 at t = %3 (hmax %4)").arg(method).arg(s.h).arg(s.t).arg(def.hmax)));
+    }
+
+    void arenstorfOrbitCloses()
+    {
+        // Hairer's DOPRI5 at atol = rtol = 1e-7 closes the orbit with 1430 evaluations (217
+        // accepted, 21 rejected): the same method, controller (PI, β = 0.04) and norm must land
+        // close, and the orbit must close to well within what the tolerance allows after the
+        // error growth of the two close approaches to the Earth.
+        const auto system = makePreset("arenstorf");
+        const Vector x0 = presetX0("arenstorf");
+        const double period = 17.0652165601579625588917206249;
+        Trajectory traj;
+        const RunResult result = run(*system, adaptiveDef("dopri5", Tolerance::mixed(1e-7, 1e-7)), 0, period, x0, traj);
+        QVERIFY2(result.status == RunStatus::Ok, result.message.c_str());
+        const Vector end = lastState(traj);
+        const double positionError = (end.head(2) - x0.head(2)).norm();
+        const double velocityError = (end.tail(2) - x0.tail(2)).norm();
+        qInfo().noquote() << QStringLiteral("arenstorf dopri5 1e-7: accepted %1, rejected %2, f_evals %3; "
+                                            "position error %4, velocity error %5")
+                                 .arg(result.stats.accepted).arg(result.stats.rejected).arg(result.stats.fEvals)
+                                 .arg(positionError, 0, 'e', 3).arg(velocityError, 0, 'e', 3);
+        QVERIFY2(positionError <= 1e-4, msg(QStringLiteral("orbit does not close: |Δ(x, y)| = %1").arg(positionError)));
+        QVERIFY2(result.stats.fEvals <= 1500, msg(QStringLiteral("%1 f evaluations (Hairer: 1430)").arg(result.stats.fEvals)));
+        // FSAL: 6 new evaluations per attempt, plus the first k1 and the two of the initial step guess.
+        QCOMPARE(result.stats.fEvals, 6 * (result.stats.accepted + result.stats.rejected) + 1 + 2);
+    }
+};
+
+} // namespace fieldlab
+
+QTEST_APPLESS_MAIN(fieldlab::TestAdaptive)
+#include "test_adaptive.moc"
