@@ -4,3 +4,4 @@
 fieldlab_add_qtest(test_orders SOURCES test_orders.cpp support.h)
 fieldlab_add_qtest(test_stability SOURCES test_stability.cpp support.h)
 fieldlab_add_qtest(test_adaptive SOURCES test_adaptive.cpp support.h)
+fieldlab_add_qtest(test_stiff SOURCES test_stiff.cpp support.h)

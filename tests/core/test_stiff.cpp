@@ -1,0 +1,199 @@
+// Stiffness (METHODS.md §5): on the stiff drift (1, −ky) nothing happens in y, yet every explicit
+// method blows up at h ≫ 2/k while every implicit one stays bounded; adaptive explicit methods
+// survive only by crawling at their stability limit; Radau IIA reaches the published reference
+// values of the Hairer–Wanner test set within the tolerance asked for.
+
+#include "support.h"
+
+#include <QDebug>
+#include <QTest>
+
+#include <complex>
+
+namespace fieldlab {
+
+using namespace fieldlab::test;
+
+namespace {
+
+/// R(z) of each method on y' = λy, z = hλ (real here).
+double stability(const QString &method, double z)
+{
+    const double z2 = z * z, z3 = z2 * z, z4 = z3 * z, z5 = z4 * z, z6 = z5 * z;
+    if (method == QLatin1String("euler"))
+        return 1 + z;
+    if (method == QLatin1String("midpoint") || method == QLatin1String("trapezoid"))
+        return 1 + z + z2 / 2;
+    if (method == QLatin1String("bs23")) // three stages of order 3: the Taylor polynomial
+        return 1 + z + z2 / 2 + z3 / 6;
+    if (method == QLatin1String("rk4"))
+        return 1 + z + z2 / 2 + z3 / 6 + z4 / 24;
+    if (method == QLatin1String("dopri5")) // six stages of order 5: Taylor to z⁵ plus z⁶/600
+        return 1 + z + z2 / 2 + z3 / 6 + z4 / 24 + z5 / 120 + z6 / 600;
+    if (method == QLatin1String("implicit-euler"))
+        return 1 / (1 - z);
+    return (1 + z / 2) / (1 - z / 2); // implicit trapezoid and midpoint
+}
+
+} // namespace
+
+class TestStiff : public QObject {
+    Q_OBJECT
+
+private slots:
+    void stiffDrift_data()
+    {
+        QTest::addColumn<QString>("method");
+        QTest::addColumn<QString>("newton");
+        QTest::addColumn<bool>("explodes");
+        for (const char *m : {"euler", "midpoint", "trapezoid", "rk4", "bs23", "dopri5"})
+            QTest::newRow(m) << QString::fromLatin1(m) << "full" << true;
+        for (const char *m : {"implicit-euler", "implicit-trapezoid", "implicit-midpoint"})
+            for (const char *newton : {"full", "linearized"})
+                QTest::newRow(qPrintable(QStringLiteral("%1 %2").arg(m, newton))) << QString::fromLatin1(m)
+                                                                                   << QString::fromLatin1(newton) << false;
+    }
+
+    void stiffDrift()
+    {
+        // k = 1e6, h = 0.1: z = −1e5, fifty thousand times past Euler's limit. The x component
+        // (x' = 1) is integrated exactly by every consistent method; y is multiplied by R(z) at
+        // every step: |R| ≫ 1 for every explicit method (a polynomial), |R| < 1 for the A-stable
+        // implicit ones. Ten time units (100 steps) are more than enough to overflow a double
+        // from 1e-5 with |R| ≥ 1e5.
+        QFETCH(QString, method);
+        QFETCH(QString, newton);
+        QFETCH(bool, explodes);
+        const double k = 1e6, h = 0.1, t1 = 10;
+        const auto system = makePreset("stiff-drift", {{"k", k}});
+        Trajectory traj;
+        const RunResult result = run(*system, fixedDef(method, h, newtonMode(newton)), 0, t1, vec({0, 1e-5}), traj);
+        QVERIFY2(traj.size() >= 2, result.message.c_str());
+
+        // The first step's amplification of y is the stability function, to rounding.
+        const double R = stability(method, -h * k);
+        const double ratio = traj.states[3] / traj.states[1];
+        QVERIFY2(std::abs(ratio - R) <= 1e-12 * std::abs(R),
+                 msg(QStringLiteral("%1: y1/y0 = %2, R(-1e5) = %3").arg(method).arg(ratio, 0, 'g', 16).arg(R, 0, 'g', 16)));
+        for (std::size_t i = 0; i < traj.size(); ++i)
+            QVERIFY2(std::abs(traj.states[2 * i] - traj.times[i]) <= 1e-12 * (1 + traj.times[i]),
+                     msg(QStringLiteral("x(%1) = %2, exact %1").arg(traj.times[i]).arg(traj.states[2 * i], 0, 'g', 16)));
+
+        if (explodes) {
+            QVERIFY2(result.status == RunStatus::NonFinite,
+                     msg(QStringLiteral("%1 ended %2 (%3), expected non-finite").arg(method, runStatusName(result.status), result.message.c_str())));
+            QVERIFY2(result.tEnd < t1, msg(QStringLiteral("tEnd = %1").arg(result.tEnd)));
+            QVERIFY(QString::fromStdString(result.message).contains(QLatin1String("non-finite")));
+            // A genuine overflow, not a spurious stop: the last sample kept is astronomically large.
+            const double lastY = std::abs(lastState(traj)[1]);
+            QVERIFY2(lastY > 1e250 && std::isfinite(lastY), msg(QStringLiteral("last finite |y| = %1").arg(lastY)));
+        } else {
+            QVERIFY2(result.status == RunStatus::Ok, result.message.c_str());
+            QCOMPARE(result.stats.accepted, std::int64_t(100));
+            const Vector end = lastState(traj);
+            QVERIFY2(std::abs(end[1]) <= 1e-5, msg(QStringLiteral("|y(t1)| = %1 > |y0|").arg(end[1])));
+            QVERIFY2(std::abs(end[1] - 1e-5 * std::pow(R, 100)) <= 1e-12 * 1e-5,
+                     msg(QStringLiteral("y(t1) = %1, y0·R^100 = %2").arg(end[1]).arg(1e-5 * std::pow(R, 100))));
+        }
+    }
+
+    void adaptiveExplicitCrawls_data()
+    {
+        QTest::addColumn<QString>("method");
+        QTest::addColumn<double>("bound"); // largest stable h·k of one accepted step
+        // Embedded pairs advance with the stepper itself: h·k ≤ its real stability limit.
+        // Step doubling keeps two half steps: h/2 must be stable, so h·k ≤ 2× the limit.
+        QTest::newRow("dopri5") << "dopri5" << findMethod("dopri5")->realStabilityLimit;
+        QTest::newRow("bs23") << "bs23" << findMethod("bs23")->realStabilityLimit;
+        QTest::newRow("rk4 (step doubling)") << "rk4" << 2 * findMethod("rk4")->realStabilityLimit;
+        QTest::newRow("euler (step doubling)") << "euler" << 2 * findMethod("euler")->realStabilityLimit;
+        // Implicit methods are not limited at all: a bound of +∞, checked by the step count.
+        QTest::newRow("radau5") << "radau5" << qInf();
+        QTest::newRow("implicit-euler (step doubling)") << "implicit-euler" << qInf();
+    }
+
+    void adaptiveExplicitCrawls()
+    {
+        // "adaptive explicit methods survive but crawl" (METHODS.md §5): the error controller
+        // hovers at the stability boundary, so the mean step cannot exceed it (10 % slack for the
+        // first steps, which resolve the real transient at smaller h anyway).
+        QFETCH(QString, method);
+        QFETCH(double, bound);
+        const double k = 1e4, t1 = 1;
+        const auto system = makePreset("stiff-drift", {{"k", k}});
+        Trajectory traj;
+        const RunResult result = run(*system, adaptiveDef(method, Tolerance::mixed(1e-6, 1e-6)), 0, t1, vec({0, 1e-5}), traj);
+        QVERIFY2(result.status == RunStatus::Ok, result.message.c_str());
+        const double meanHk = t1 / double(result.stats.accepted) * k;
+        qInfo().noquote() << QStringLiteral("%1 on stiff drift k = 1e4: %2 accepted, %3 rejected, mean h·k = %4")
+                                 .arg(method, -16).arg(result.stats.accepted).arg(result.stats.rejected).arg(meanHk, 0, 'g', 4);
+        if (std::isfinite(bound))
+            QVERIFY2(meanHk <= 1.1 * bound, msg(QStringLiteral("%1: mean h·k = %2 beyond the stability bound %3")
+                                                    .arg(method).arg(meanHk).arg(bound)));
+        else
+            QVERIFY2(result.stats.accepted <= 50, msg(QStringLiteral("%1 took %2 steps: stiffness should not limit it")
+                                                          .arg(method).arg(result.stats.accepted)));
+        QVERIFY2(std::abs(lastState(traj)[1]) <= 1e-6, "y decays to within the tolerance");
+    }
+
+    void radau5References_data()
+    {
+        QTest::addColumn<QString>("preset");
+        QTest::addColumn<double>("t1");
+        QTest::addColumn<double>("rtol");
+        QTest::addColumn<double>("atol");
+        QTest::addColumn<QVector<double>>("reference");
+        const QVector<double> vdpol{1.706167732170483, -0.8928097010247975};
+        const QVector<double> rober{2.083340149701255e-8, 8.333360770334713e-14, 0.9999999791665050};
+        QTest::newRow("vdpol-testset 1e-6") << "vdpol-testset" << 2.0 << 1e-6 << 1e-6 << vdpol;
+        QTest::newRow("vdpol-testset 1e-8") << "vdpol-testset" << 2.0 << 1e-8 << 1e-8 << vdpol;
+        QTest::newRow("robertson 1e-6/1e-10") << "robertson" << 1e11 << 1e-6 << 1e-10 << rober;
+        // atol far below y1 ≈ 2e-8 makes the relative part govern y1 and y3: a sharper test.
+        QTest::newRow("robertson 1e-6/1e-14") << "robertson" << 1e11 << 1e-6 << 1e-14 << rober;
+    }
+
+    void radau5References()
+    {
+        // Within the requested tolerance, in the tolerance's own terms: the mixed tolerance allows
+        // component i an error of atol + rtol·|yᵢ| (the per-component scale of its norm), so we
+        // require |yᵢ − refᵢ| ≤ atol + rtol·|refᵢ| for every component. Where |yᵢ| ≫ atol/rtol
+        // this is a relative error ≤ rtol; where |yᵢ| ≪ atol/rtol (y2 of Robertson, 8e-14) it is
+        // an absolute error ≤ atol. The factor is 1, not a "small multiple": these are global
+        // errors and RADAU5's tolerance rescaling (rtol' = 0.1 rtol^{2/3}) is meant to deliver that.
+        QFETCH(QString, preset);
+        QFETCH(double, t1);
+        QFETCH(double, rtol);
+        QFETCH(double, atol);
+        QFETCH(QVector<double>, reference);
+        const auto system = makePreset(preset.toStdString());
+        Trajectory traj;
+        const RunResult result = run(*system, adaptiveDef("radau5", Tolerance::mixed(atol, rtol)), 0, t1, presetX0(preset.toStdString()), traj);
+        QVERIFY2(result.status == RunStatus::Ok, result.message.c_str());
+        const Vector end = lastState(traj);
+        QString table;
+        for (int i = 0; i < end.size(); ++i) {
+            const double allowed = atol + rtol * std::abs(reference[i]);
+            const double error = std::abs(end[i] - reference[i]);
+            table += QStringLiteral(" y%1 = %2 (ref %3, |error| %4 = %5 of the allowance)")
+                         .arg(i + 1).arg(end[i], 0, 'g', 16).arg(reference[i], 0, 'g', 16)
+                         .arg(error, 0, 'e', 2).arg(error / allowed, 0, 'f', 3);
+        }
+        qInfo().noquote() << QStringLiteral("radau5 %1 to t = %2, rtol %3, atol %4: %5 accepted, %6 rejected, %7 f, "
+                                            "%8 Jacobians, %9 LU;")
+                                 .arg(preset).arg(t1).arg(rtol).arg(atol).arg(result.stats.accepted).arg(result.stats.rejected)
+                                 .arg(result.stats.fEvals).arg(result.stats.jacobianEvals).arg(result.stats.luDecompositions)
+                          << table;
+        for (int i = 0; i < end.size(); ++i) {
+            const double allowed = atol + rtol * std::abs(reference[i]);
+            QVERIFY2(std::abs(end[i] - reference[i]) <= allowed,
+                     msg(QStringLiteral("y%1(%2) = %3, reference %4: error %5 > atol + rtol|ref| = %6")
+                             .arg(i + 1).arg(t1).arg(end[i], 0, 'g', 16).arg(reference[i], 0, 'g', 16)
+                             .arg(std::abs(end[i] - reference[i])).arg(allowed)));
+        }
+    }
+};
+
+} // namespace fieldlab
+
+QTEST_APPLESS_MAIN(fieldlab::TestStiff)
+#include "test_stiff.moc"
