@@ -362,6 +362,8 @@ struct Timing {
     double check = 0;
 
     double perStep(std::int64_t perRun) const { return stepsPerRun > 0 ? double(perRun) / double(stepsPerRun) : 0; }
+    /// The repeats spread by more than 15 % of the median: something else ran meanwhile.
+    bool noisy() const { return ok && nsPerStep > 0 && (nsMax - nsMin) > 0.15 * nsPerStep; }
     double fPerStep() const { return stepsPerRun > 0 ? double(fEvalsPerRun) / double(stepsPerRun) : 0; }
     double nsPerF() const { return fEvalsPerRun > 0 ? nsPerStep * double(stepsPerRun) / double(fEvalsPerRun) : 0; }
     double mstepsPerSecond() const { return nsPerStep > 0 ? 1e3 / nsPerStep : 0; }
@@ -784,7 +786,11 @@ int main(int argc, char **argv)
             for (const FieldCase &field : fields) {
                 const Timing &c = results[{paths[p], method.label, field.name, "compiled"}];
                 const Timing &e = results[{paths[p], method.label, field.name, "expression"}];
-                auto ns = [](const Timing &t) { return t.ok ? fmtNs(t.nsPerStep) : std::string("FAILED"); };
+                auto ns = [](const Timing &t) {
+                    if (!t.ok)
+                        return std::string("FAILED");
+                    return fmtNs(t.nsPerStep) + (t.noisy() ? " ~" : "");
+                };
                 auto rate = [](const Timing &t) { return t.ok ? fmtRate(t.mstepsPerSecond()) : std::string("-"); };
                 auto perF = [](const Timing &t) { return t.ok ? fmtNs(t.nsPerF()) : std::string("-"); };
                 auto pair = [](const std::string &a, const std::string &b) { return a == b ? a : a + " / " + b; };
@@ -803,7 +809,6 @@ int main(int argc, char **argv)
 
     // Where the implicit methods' time goes.
     {
-        std::cout << "## Newton work per accepted step (raw loop; compiled / expression where they differ)\n\n";
         std::vector<std::vector<std::string>> rows;
         auto pair = [](const std::string &a, const std::string &b) { return a == b ? a : a + " / " + b; };
         for (const MethodCase &method : methods) {
@@ -825,14 +830,17 @@ int main(int argc, char **argv)
                                 pair(fmtAllocs(c.allocsPerStep()), fmtAllocs(e.allocsPerStep()))});
             }
         }
-        if (!rows.empty())
+        if (!rows.empty()) {
+            std::cout << "## Newton work per accepted step (raw loop; compiled / expression where they differ)\n\n";
             printTable({"method", "field", "Newton it/step", "J/step", "LU/step", "f evals/step", "rejected/run",
                         "allocs/step"},
                        rows, 2);
+        }
     }
 
     std::cout << "Ratio = expression ns/step ÷ compiled ns/step. Where compiled and expression differ in f "
-                 "evals/step, steps/run or allocs/step, both are shown as compiled / expression.\n";
+                 "evals/step, steps/run or allocs/step, both are shown as compiled / expression. A ~ marks a median whose repeats spread by more "
+                 "than 15 % (the machine was busy meanwhile).\n";
     if (mismatches > 0)
         std::cout << "\n**" << mismatches << " self-check mismatch(es), see stderr.**\n";
     if (failures > 0)
