@@ -369,6 +369,11 @@ Json parseBounded(const std::string &text, const SceneLimits &limits)
         what = cut == std::string::npos ? "syntax error" : what.substr(cut);
         throw SceneError("", "not valid JSON, line " + std::to_string(line) + ", column " + std::to_string(column) +
                                  ": " + what);
+    } catch (const Json::exception &e) {
+        // Refused without a position: a number beyond the range of a double ("1e999").
+        std::string what = e.what();
+        const std::size_t cut = what.find("] ");
+        throw SceneError("", "not valid JSON: " + (cut == std::string::npos ? what : what.substr(cut + 2)));
     }
 }
 
