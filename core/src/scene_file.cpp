@@ -390,8 +390,8 @@ Scene parseScene(const std::string &text, const SceneLimits &limits)
         throw SceneError("fieldlab", "is missing: not a FieldLab scene (expected \"fieldlab\": 1)");
     if (!version->is_number_integer())
         throw SceneError("fieldlab", "must be the format version, a whole number");
-    if (version->get<long long>() != kSceneFormatVersion)
-        throw SceneError("fieldlab", "format version " + std::to_string(version->get<long long>()) +
+    if (*version != kSceneFormatVersion) // as written: 18446744073709551615 is not -1
+        throw SceneError("fieldlab", "format version " + version->dump() +
                                          " is not supported (this FieldLab reads version " +
                                          std::to_string(kSceneFormatVersion) + ")");
 
