@@ -345,8 +345,11 @@ Json parseBounded(const std::string &text, const SceneLimits &limits)
                                  std::to_string(limits.fileBytes) + ")");
     const auto depthLimit = int(limits.nesting);
     try {
-        return Json::parse(text, [depthLimit](int depth, Json::parse_event_t, Json &) {
-            if (depth > depthLimit)
+        return Json::parse(text, [depthLimit](int depth, Json::parse_event_t event, Json &) {
+            // An array or object that starts at depth d is level d + 1 (the document is level 1):
+            // checked when it opens, so that an empty one counts too.
+            const bool opens = event == Json::parse_event_t::array_start || event == Json::parse_event_t::object_start;
+            if (depth > depthLimit || (opens && depth >= depthLimit))
                 throw TooDeep{};
             return true;
         });
