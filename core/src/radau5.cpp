@@ -172,6 +172,12 @@ TryResult Radau5::tryStep(Evaluator &f, double t, const Vector &x, double h, Vec
 
     if (!m_haveJacobian) {
         f.jacobian(t, x, m_J, &m_f0);
+        if (!m_J.allFinite()) {
+            // J is taken at the step's start, whatever h: a smaller step cannot mend it. It is
+            // not a singular matrix either (factorize() would say so and halve h five times).
+            result.code = StepCode::NonFinite;
+            return result;
+        }
         m_haveJacobian = true;
         m_jacobianCurrent = true;
         m_factored = false;
