@@ -19,6 +19,8 @@ add_library(fieldlab_core
   src/scene.cpp
   src/scene_file.cpp
   src/scene_solver.cpp
+  src/particle_system.cpp
+  src/reduced_implicit.cpp
 )
 add_library(fieldlab::core ALIAS fieldlab_core)
 target_include_directories(fieldlab_core PUBLIC

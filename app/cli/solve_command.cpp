@@ -119,7 +119,10 @@ int solveSceneFile(const Arguments &args, const std::string &format, std::ostrea
         doc["scene"] = scene.title;
         doc["variables"] = system->variableNames();
         nlohmann::json list = nlohmann::json::array();
-        for (const SceneRun &run : runs)
+        for (const SceneRun &run : runs) {
+            nlohmann::json stats = statsJson(run.result.stats);
+            if (!run.effectEvaluations.empty())
+                stats["effects"] = run.effectEvaluations;
             list.push_back({{"integrator", run.integrator},
                             {"method", scene.integrators[run.integrator].solver.method},
                             {"seed", run.seed},
@@ -127,8 +130,9 @@ int solveSceneFile(const Arguments &args, const std::string &format, std::ostrea
                             {"expected", scene.integrators[run.integrator].expect},
                             {"message", run.result.message},
                             {"t_end", run.result.tEnd},
-                            {"stats", statsJson(run.result.stats)},
+                            {"stats", std::move(stats)},
                             {"samples", samplesJson(run.trajectory, n)}});
+        }
         doc["runs"] = std::move(list);
         out << doc.dump() << "\n";
     } else {

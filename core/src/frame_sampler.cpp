@@ -58,11 +58,37 @@ double FrameSampler::nextFrame() const
 
 bool FrameSampler::finished() const { return m_next >= m_count; }
 
+void StepInterpolant::smooth(double theta, Vector &out)
+{
+    const StepSpan &span = m_span;
+    if (span.dense) {
+        span.dense(theta, out);
+        return;
+    }
+    if (!span.derivative) {
+        linear(theta, out);
+        return;
+    }
+    if (!m_haveDerivatives) {
+        m_fA.resize(span.xA.size());
+        m_fB.resize(span.xA.size());
+        span.derivative(span.tA, span.xA, m_fA);
+        span.derivative(span.tB, span.xB, m_fB);
+        m_haveDerivatives = true;
+    }
+    const double h = span.tB - span.tA;
+    const double t2 = theta * theta, t3 = t2 * theta;
+    out = (2 * t3 - 3 * t2 + 1) * span.xA + ((t3 - 2 * t2 + theta) * h) * m_fA + (-2 * t3 + 3 * t2) * span.xB +
+          ((t3 - t2) * h) * m_fB;
+}
+
+void StepInterpolant::linear(double theta, Vector &out) const { out = m_span.xA + theta * (m_span.xB - m_span.xA); }
+
 void FrameSampler::onStep(const StepSpan &span)
 {
     const double h = span.tB - span.tA;
     const double slack = 1e-12 * std::abs(h);
-    bool haveDerivatives = false;
+    StepInterpolant interpolant(span);
     while (!finished()) {
         const double tf = frameTime(m_next);
         if (m_direction * (tf - span.tB) > slack)
@@ -70,24 +96,12 @@ void FrameSampler::onStep(const StepSpan &span)
         const double theta = h == 0 ? 1.0 : (tf - span.tA) / h;
         if (std::abs(tf - span.tB) <= slack) {
             m_emit(tf, span.xB);
-        } else if (m_mode == FrameMode::Hermite && span.dense) {
-            span.dense(theta, m_out);
-            m_emit(tf, m_out);
-        } else if (m_mode == FrameMode::Hermite && span.derivative) {
-            if (!haveDerivatives) {
-                m_fA.resize(span.xA.size());
-                m_fB.resize(span.xA.size());
-                span.derivative(span.tA, span.xA, m_fA);
-                span.derivative(span.tB, span.xB, m_fB);
-                haveDerivatives = true;
-            }
-            const double t2 = theta * theta, t3 = t2 * theta;
-            m_out = (2 * t3 - 3 * t2 + 1) * span.xA + ((t3 - 2 * t2 + theta) * h) * m_fA +
-                    (-2 * t3 + 3 * t2) * span.xB + ((t3 - t2) * h) * m_fB;
-            m_emit(tf, m_out);
         } else {
-            // Linear (and Clamp on a step that was not clamped, e.g. a fixed step's overshoot).
-            m_out = span.xA + theta * (span.xB - span.xA);
+            // Linear, and Clamp on a step that was not clamped (a fixed step's overshoot).
+            if (m_mode == FrameMode::Hermite)
+                interpolant.smooth(theta, m_out);
+            else
+                interpolant.linear(theta, m_out);
             m_emit(tf, m_out);
         }
         ++m_next;

@@ -152,7 +152,7 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
         return result;
     }
 
-    MethodInstance method = makeMethod(def);
+    MethodInstance method = makeMethod(def, &system);
     const int n = system.dimension();
     Evaluator f(system, result.stats);
     if (method.fixed)
@@ -190,6 +190,14 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
         h = direction * std::min({1e-6, hmax, span}); // RADAU5's default first step
     else
         h = direction * std::max(hmin, initialStep(f, def.tolerance, t0, x, direction, hmax, span, info.order));
+
+    // Events (bounces): g at the start of the current step, and a guard against Zeno sequences.
+    const int eventCount = system.eventCount();
+    Vector gStart(eventCount), gEnd(eventCount), xEvent(n);
+    if (eventCount > 0)
+        system.eventFunctions(t, x, gStart);
+    int eventsWithoutProgress = 0;
+    bool zeno = false;
 
     std::int64_t attempts = 0;
     double nextProgress = 1.0 / 64;
@@ -266,21 +274,77 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
         if (method.fixed && output.recordSteps)
             observer.onStep({t, hTry, true, errorNorm});
 
-        if (frames) {
-            StepSpan stepSpan{t, tNew, x, x1, {}, {}};
-            if (hasDense) {
-                if (method.fixed)
-                    stepSpan.dense = [&](double theta, Vector &out) { method.fixed->denseOutput(theta, out); };
-                else
-                    stepSpan.dense = [&](double theta, Vector &out) { method.adaptive->denseOutput(theta, out); };
-            }
-            stepSpan.derivative = [&f](double tt, const Vector &xx, Vector &d) { f.f(tt, xx, d); };
-            sampler->onStep(stepSpan);
-        } else {
-            observer.onSample(tNew, x1);
+        StepSpan stepSpan{t, tNew, x, x1, {}, {}};
+        if (hasDense) {
+            if (method.fixed)
+                stepSpan.dense = [&](double theta, Vector &out) { method.fixed->denseOutput(theta, out); };
+            else
+                stepSpan.dense = [&](double theta, Vector &out) { method.adaptive->denseOutput(theta, out); };
         }
-        t = tNew;
-        x.swap(x1);
+        stepSpan.derivative = [&f](double tt, const Vector &xx, Vector &d) { f.f(tt, xx, d); };
+
+        // An event inside the step cuts it at the crossing, applies the jump, and restarts there.
+        int event = -1;
+        double thetaEvent = 1;
+        if (eventCount > 0) {
+            system.eventFunctions(tNew, x1, gEnd);
+            StepInterpolant interpolant(stepSpan);
+            Vector g(eventCount);
+            for (int i = 0; i < eventCount; ++i) {
+                if (!(gStart[i] >= 0 && gEnd[i] < 0))
+                    continue;
+                // Bisection on the step's interpolant: 60 halvings reach the round-off of θ.
+                double lo = 0, hi = 1;
+                for (int k = 0; k < 60 && hi - lo > 1e-15; ++k) {
+                    const double mid = 0.5 * (lo + hi);
+                    interpolant.smooth(mid, xEvent);
+                    system.eventFunctions(t + mid * (tNew - t), xEvent, g);
+                    (g[i] >= 0 ? lo : hi) = mid;
+                }
+                if (hi < thetaEvent) {
+                    thetaEvent = hi;
+                    event = i;
+                }
+            }
+            if (event >= 0)
+                interpolant.smooth(thetaEvent, xEvent);
+        }
+
+        if (event >= 0) {
+            const double tEvent = thetaEvent >= 1 ? tNew : t + thetaEvent * (tNew - t);
+            const auto dense = stepSpan.dense;
+            StepSpan cut{t, tEvent, x, xEvent, {}, stepSpan.derivative};
+            if (dense)
+                cut.dense = [&dense, thetaEvent](double theta, Vector &out) { dense(theta * thetaEvent, out); };
+            if (frames)
+                sampler->onStep(cut);
+            system.applyEvent(event, tEvent, xEvent);
+            eventsWithoutProgress = std::abs(tEvent - t) <= 1e-12 * span ? eventsWithoutProgress + 1 : 0;
+            if (!frames)
+                observer.onSample(tEvent, xEvent);
+            t = tEvent;
+            x = xEvent;
+            // The state jumped: FSAL derivatives, Jacobians and extrapolations are no longer valid.
+            if (method.fixed)
+                method.fixed->reset(n);
+            else
+                method.adaptive->reset(n);
+            system.eventFunctions(t, x, gStart);
+            if (eventsWithoutProgress >= 3) {
+                zeno = true; // bounces accumulating at one instant (a ball coming to rest)
+                status = RunStatus::StepUnderflow;
+                break;
+            }
+        } else {
+            if (frames)
+                sampler->onStep(stepSpan);
+            else
+                observer.onSample(tNew, x1);
+            t = tNew;
+            x.swap(x1);
+            if (eventCount > 0)
+                gStart = gEnd;
+        }
 
         if (control != nullptr && control->progress) {
             const double done = std::abs(t - t0) / span;
@@ -293,7 +357,9 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
 
     result.status = status;
     result.tEnd = t;
-    result.message = describe(status, t, hTry, def, attempts);
+    result.message = zeno ? "bounces accumulate at t = " + format(t) +
+                                " (the body comes to rest: resting contact is beyond an impact model)"
+                          : describe(status, t, hTry, def, attempts);
     result.stats.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - clockStart).count();
     return result;
 }

@@ -3,6 +3,7 @@
 #include "fieldlab/explicit_rk.h"
 #include "fieldlab/implicit_one_stage.h"
 #include "fieldlab/radau5.h"
+#include "fieldlab/reduced_implicit.h"
 #include "fieldlab/step_doubling.h"
 
 #include <cmath>
@@ -108,7 +109,27 @@ std::optional<std::string> validateSolverDef(const SolverDef &def)
     return std::nullopt;
 }
 
-MethodInstance makeMethod(const SolverDef &def)
+namespace {
+
+/// The reduced second-order form of a one-stage implicit method, or nullptr when it does not apply.
+std::unique_ptr<Stepper> makeReduced(const SolverDef &def, const System *system)
+{
+    const auto *secondOrder = dynamic_cast<const SecondOrderSystem *>(system);
+    if (secondOrder == nullptr)
+        return nullptr;
+    const MethodInfo *info = findMethod(def.method);
+    if (def.method == "implicit-euler")
+        return std::make_unique<ReducedImplicit>(*secondOrder, *info, 1.0, 1.0, def.newton);
+    if (def.method == "implicit-trapezoid")
+        return std::make_unique<ReducedImplicit>(*secondOrder, *info, 0.5, 1.0, def.newton);
+    if (def.method == "implicit-midpoint")
+        return std::make_unique<ReducedImplicit>(*secondOrder, *info, 1.0, 0.5, def.newton);
+    return nullptr;
+}
+
+} // namespace
+
+MethodInstance makeMethod(const SolverDef &def, const System *system)
 {
     if (auto problem = validateSolverDef(def))
         throw std::invalid_argument(*problem);
@@ -123,7 +144,9 @@ MethodInstance makeMethod(const SolverDef &def)
         instance.adaptive = std::make_unique<Radau5>(def.tolerance, radau);
         return instance;
     }
-    std::unique_ptr<Stepper> stepper = makeStepper(def.method, def.newton);
+    std::unique_ptr<Stepper> stepper = makeReduced(def, system);
+    if (!stepper)
+        stepper = makeStepper(def.method, def.newton);
     if (!def.adaptive) {
         instance.fixed = std::move(stepper);
         return instance;

@@ -1,5 +1,6 @@
 #include "fieldlab/scene.h"
 #include "fieldlab/drawn_field.h"
+#include "fieldlab/particle_system.h"
 
 #include <stdexcept>
 
@@ -34,6 +35,16 @@ Scene defaultScene()
     return scene;
 }
 
+std::vector<std::vector<double>> initialStates(const Scene &scene)
+{
+    const auto *particles = std::get_if<ParticlesDef>(&scene.field);
+    if (particles == nullptr)
+        return scene.seeds;
+    const ParticleSystem system(*particles);
+    const Vector x0 = system.initialState();
+    return {std::vector<double>(x0.data(), x0.data() + x0.size())};
+}
+
 std::unique_ptr<System> buildSystem(const FieldDef &field)
 {
     return std::visit(
@@ -43,8 +54,10 @@ std::unique_ptr<System> buildSystem(const FieldDef &field)
                 return makePreset(def.name, def.parameters);
             else if constexpr (std::is_same_v<T, ExpressionDef>)
                 return std::make_unique<ExpressionSystem>(def);
-            else
+            else if constexpr (std::is_same_v<T, DrawnFieldDef>)
                 return std::make_unique<DrawnField>(def);
+            else
+                return std::make_unique<ParticleSystem>(def);
         },
         field);
 }
@@ -59,6 +72,8 @@ int fieldDimension(const FieldDef &field)
     }
     if (const auto *expression = std::get_if<ExpressionDef>(&field))
         return int(expression->variables.size());
+    if (const auto *particles = std::get_if<ParticlesDef>(&field))
+        return 4 * int(particles->particles.size());
     return 2;
 }
 

@@ -1,6 +1,7 @@
 #include "fieldlab/scene_file.h"
 #include "fieldlab/integrator.h"
 #include "fieldlab/methods.h"
+#include "fieldlab/particle_system.h"
 
 #include <nlohmann/json.hpp>
 
@@ -166,7 +167,9 @@ std::vector<std::string> strings(const Reader &r, const Json &v, const std::stri
     return out;
 }
 
-FieldDef readField(const Reader &r, const Json &v, const std::string &path)
+ParticlesDef readParticles(const Reader &r, const Json &v, const std::string &path);
+
+FieldDef readField(const Reader &r, const Json &v, const std::string &path, bool allowParticles = true)
 {
     r.requireObject(v, path);
     const std::string kind = r.string(r.require(v, "kind", path), join(path, "kind"), 32);
@@ -243,7 +246,130 @@ FieldDef readField(const Reader &r, const Json &v, const std::string &path)
             def.speed = r.number(*speed, join(path, "speed"));
         return def;
     }
-    throw SceneError(join(path, "kind"), "unknown field kind '" + kind + "' (preset, expression or drawn)");
+    if (kind == "particles") {
+        if (!allowParticles)
+            throw SceneError(join(path, "kind"), "a field force takes a plane field, not particles");
+        r.allowKeys(v, path, {"kind", "particles", "effects"});
+        return readParticles(r, v, path);
+    }
+    throw SceneError(join(path, "kind"), "unknown field kind '" + kind + "' (preset, expression, drawn or particles)");
+}
+
+std::array<double, 2> vector2(const Reader &r, const Json &v, const std::string &path)
+{
+    const std::vector<double> p = r.numbers(v, path, 2);
+    if (p.size() != 2)
+        throw SceneError(path, "must be a vector [x, y]");
+    return {p[0], p[1]};
+}
+
+EffectDef readEffect(const Reader &r, const Json &v, const std::string &path, int particleCount)
+{
+    r.requireObject(v, path);
+    const std::string type = r.string(r.require(v, "type", path), join(path, "type"), 32);
+    if (type == "gravity") {
+        r.allowKeys(v, path, {"type", "g"});
+        GravityDef g;
+        if (const Json *a = r.find(v, "g"))
+            g.g = vector2(r, *a, join(path, "g"));
+        return g;
+    }
+    if (type == "drag") {
+        r.allowKeys(v, path, {"type", "k"});
+        DragDef d;
+        if (const Json *k = r.find(v, "k")) {
+            d.k = r.number(*k, join(path, "k"));
+            if (d.k < 0)
+                throw SceneError(join(path, "k"), "must not be negative");
+        }
+        return d;
+    }
+    if (type == "spring") {
+        r.allowKeys(v, path, {"type", "a", "b", "k", "rest", "damping"});
+        SpringDef s;
+        auto particle = [&](const char *key) {
+            const double i = r.number(r.require(v, key, path), join(path, key));
+            if (i != std::floor(i) || i < 0 || i >= particleCount)
+                throw SceneError(join(path, key), "must be a particle index from 0 to " + std::to_string(particleCount - 1));
+            return int(i);
+        };
+        s.a = particle("a");
+        s.b = particle("b");
+        if (s.a == s.b)
+            throw SceneError(join(path, "b"), "a spring joins two different particles");
+        if (const Json *k = r.find(v, "k"))
+            s.k = r.positive(*k, join(path, "k"));
+        if (const Json *rest = r.find(v, "rest")) {
+            s.rest = r.number(*rest, join(path, "rest"));
+            if (s.rest < 0)
+                throw SceneError(join(path, "rest"), "must not be negative");
+        }
+        if (const Json *c = r.find(v, "damping")) {
+            s.damping = r.number(*c, join(path, "damping"));
+            if (s.damping < 0)
+                throw SceneError(join(path, "damping"), "must not be negative");
+        }
+        return s;
+    }
+    if (type == "field-force") {
+        r.allowKeys(v, path, {"type", "field", "scale"});
+        FieldForceDef f;
+        const FieldDef field = readField(r, r.require(v, "field", path), join(path, "field"), false);
+        std::visit(
+            [&f](const auto &def) {
+                if constexpr (!std::is_same_v<std::decay_t<decltype(def)>, ParticlesDef>)
+                    f.field = def;
+            },
+            field);
+        if (fieldDimension(field) != 2)
+            throw SceneError(join(path, "field"), "must be a 2-D field");
+        if (const Json *scale = r.find(v, "scale"))
+            f.scale = r.number(*scale, join(path, "scale"));
+        return f;
+    }
+    if (type == "ground") {
+        r.allowKeys(v, path, {"type", "y", "restitution"});
+        GroundDef g;
+        if (const Json *y = r.find(v, "y"))
+            g.y = r.number(*y, join(path, "y"));
+        if (const Json *e = r.find(v, "restitution")) {
+            g.restitution = r.number(*e, join(path, "restitution"));
+            if (g.restitution < 0 || g.restitution > 1)
+                throw SceneError(join(path, "restitution"), "must be between 0 and 1");
+        }
+        return g;
+    }
+    throw SceneError(join(path, "type"), "unknown effect '" + type + "' (gravity, drag, spring, field-force or ground)");
+}
+
+ParticlesDef readParticles(const Reader &r, const Json &v, const std::string &path)
+{
+    ParticlesDef def;
+    const std::string listPath = join(path, "particles");
+    const Json &list = r.array(r.require(v, "particles", path), listPath, r.limits().particles, "particles");
+    if (list.empty())
+        throw SceneError(listPath, "needs at least one particle");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+        const std::string pp = index(listPath, i);
+        r.requireObject(list[i], pp);
+        r.allowKeys(list[i], pp, {"x", "v", "mass", "fixed"});
+        ParticleDef p;
+        p.x = vector2(r, r.require(list[i], "x", pp), join(pp, "x"));
+        if (const Json *vel = r.find(list[i], "v"))
+            p.v = vector2(r, *vel, join(pp, "v"));
+        if (const Json *mass = r.find(list[i], "mass"))
+            p.mass = r.positive(*mass, join(pp, "mass"));
+        if (const Json *fixed = r.find(list[i], "fixed"))
+            p.fixed = r.boolean(*fixed, join(pp, "fixed"));
+        def.particles.push_back(p);
+    }
+    if (const Json *effects = r.find(v, "effects")) {
+        const std::string ep = join(path, "effects");
+        const Json &items = r.array(*effects, ep, r.limits().effects, "effects");
+        for (std::size_t i = 0; i < items.size(); ++i)
+            def.effects.push_back(readEffect(r, items[i], index(ep, i), int(def.particles.size())));
+    }
+    return def;
 }
 
 IntegratorDef readIntegrator(const Reader &r, const Json &v, const std::string &path)
@@ -442,7 +568,11 @@ Scene parseScene(const std::string &text, const SceneLimits &limits)
         }
     }
 
-    if (const Json *seeds = r.find(doc, "seeds")) {
+    const bool particleScene = std::holds_alternative<ParticlesDef>(scene.field);
+    if (const Json *seeds = r.find(doc, "seeds"); seeds != nullptr && particleScene) {
+        if (!seeds->is_array() || !seeds->empty())
+            throw SceneError("seeds", "a particle scene takes its initial state from its particles: leave seeds empty");
+    } else if (seeds != nullptr) {
         const Json &list = r.array(*seeds, "seeds", limits.seeds, "seeds");
         for (std::size_t i = 0; i < list.size(); ++i) {
             std::vector<double> seed = r.numbers(list[i], index("seeds", i), limits.dimension);
@@ -496,7 +626,7 @@ Scene parseScene(const std::string &text, const SceneLimits &limits)
 
 namespace {
 
-OJson fieldJson(const FieldDef &field)
+OJson planeFieldJson(const PlaneFieldDef &field)
 {
     return std::visit(
         [](const auto &def) -> OJson {
@@ -527,6 +657,55 @@ OJson fieldJson(const FieldDef &field)
                 j["speed"] = def.speed;
             }
             return j;
+        },
+        field);
+}
+
+OJson effectJson(const EffectDef &effect)
+{
+    OJson j = OJson::object();
+    j["type"] = effectTypeName(effect);
+    if (const auto *g = std::get_if<GravityDef>(&effect)) {
+        j["g"] = g->g;
+    } else if (const auto *d = std::get_if<DragDef>(&effect)) {
+        j["k"] = d->k;
+    } else if (const auto *s = std::get_if<SpringDef>(&effect)) {
+        j["a"] = s->a;
+        j["b"] = s->b;
+        j["k"] = s->k;
+        j["rest"] = s->rest;
+        j["damping"] = s->damping;
+    } else if (const auto *f = std::get_if<FieldForceDef>(&effect)) {
+        j["field"] = planeFieldJson(f->field);
+        j["scale"] = f->scale;
+    } else if (const auto *ground = std::get_if<GroundDef>(&effect)) {
+        j["y"] = ground->y;
+        j["restitution"] = ground->restitution;
+    }
+    return j;
+}
+
+OJson fieldJson(const FieldDef &field)
+{
+    if (const auto *particles = std::get_if<ParticlesDef>(&field)) {
+        OJson j = OJson::object();
+        j["kind"] = "particles";
+        OJson list = OJson::array();
+        for (const ParticleDef &p : particles->particles)
+            list.push_back(OJson{{"x", p.x}, {"v", p.v}, {"mass", p.mass}, {"fixed", p.fixed}});
+        j["particles"] = std::move(list);
+        OJson effects = OJson::array();
+        for (const EffectDef &e : particles->effects)
+            effects.push_back(effectJson(e));
+        j["effects"] = std::move(effects);
+        return j;
+    }
+    return std::visit(
+        [](const auto &def) -> OJson {
+            if constexpr (std::is_same_v<std::decay_t<decltype(def)>, ParticlesDef>)
+                return {};
+            else
+                return planeFieldJson(def);
         },
         field);
 }

@@ -1,23 +1,30 @@
 #include "fieldlab/scene_solver.h"
+#include "fieldlab/particle_system.h"
 
 namespace fieldlab {
 
 std::vector<SceneRun> solveScene(const Scene &scene, const OutputDef &output, RunControl *control)
 {
     const std::unique_ptr<System> system = buildSystem(scene.field);
+    const std::vector<std::vector<double>> starts = initialStates(scene);
     std::vector<SceneRun> runs;
     for (std::size_t i = 0; i < scene.integrators.size(); ++i) {
         const IntegratorDef &integrator = scene.integrators[i];
         if (!integrator.enabled)
             continue;
-        for (std::size_t j = 0; j < scene.seeds.size(); ++j) {
+        for (std::size_t j = 0; j < starts.size(); ++j) {
             SceneRun run;
             run.integrator = i;
             run.seed = j;
-            const std::vector<double> &seed = scene.seeds[j];
+            const std::vector<double> &seed = starts[j];
             InitialValueProblem ivp{scene.time.t0, scene.time.t1,
                                     Eigen::Map<const Vector>(seed.data(), Eigen::Index(seed.size()))};
+            const auto *particles = dynamic_cast<const ParticleSystem *>(system.get());
+            const auto before = particles ? particles->effectEvaluations() : std::map<std::string, std::int64_t>{};
             run.result = integrate(*system, integrator.solver, ivp, output, run.trajectory, control);
+            if (particles != nullptr)
+                for (const auto &[type, count] : particles->effectEvaluations())
+                    run.effectEvaluations[type] = count - before.at(type);
             runs.push_back(std::move(run));
         }
     }

@@ -15,6 +15,10 @@ void System::exactSolution(double, const Vector &, double, Vector &) const
     throw std::logic_error("System::exactSolution called on a system without an exact solution");
 }
 
+void System::eventFunctions(double, const Vector &, Vector &) const {}
+
+void System::applyEvent(int, double, Vector &) const {}
+
 std::vector<std::string> System::variableNames() const
 {
     const int n = dimension();

@@ -1,7 +1,7 @@
 #pragma once
 // A field painted by hand: strokes say "the flow goes this way here".
 
-#include "fieldlab/scene.h"
+#include "fieldlab/field_def.h"
 #include "fieldlab/system.h"
 
 #include <memory>

@@ -27,6 +27,22 @@ struct StepSpan {
     std::function<void(double t, const Vector &x, Vector &dxdt)> derivative;
 };
 
+/// Evaluates a step's interpolant: the method's dense output when it has one, otherwise the cubic
+/// Hermite through both ends and their derivatives (f evaluated once, on first use).
+class StepInterpolant {
+public:
+    explicit StepInterpolant(const StepSpan &span) : m_span(span) {}
+    /// Dense output, or cubic Hermite: order 3 between the ends whatever the method.
+    void smooth(double theta, Vector &out);
+    /// xA + θ (xB − xA).
+    void linear(double theta, Vector &out) const;
+
+private:
+    const StepSpan &m_span;
+    Vector m_fA, m_fB;
+    bool m_haveDerivatives = false;
+};
+
 /// Emits X at regular frame times from the steps of a run, in either direction.
 class FrameSampler {
 public:
@@ -52,7 +68,7 @@ private:
     FrameMode m_mode;
     Emit m_emit;
     std::int64_t m_next = 0, m_count = 0;
-    Vector m_out, m_fA, m_fB;
+    Vector m_out;
 };
 
 } // namespace fieldlab

@@ -3,6 +3,7 @@
 
 #include "fieldlab/solver_def.h"
 #include "fieldlab/stepper.h"
+#include "fieldlab/system.h"
 
 #include <memory>
 #include <vector>
@@ -24,7 +25,8 @@ struct MethodInstance {
     std::unique_ptr<AdaptiveStepper> adaptive;
 };
 
-/// Builds what def asks for; throws std::invalid_argument with the validation message.
-MethodInstance makeMethod(const SolverDef &def);
+/// Builds what def asks for; throws std::invalid_argument with the validation message. Given a
+/// SecondOrderSystem, the one-stage implicit methods take the reduced sparse form (METHODS.md §6).
+MethodInstance makeMethod(const SolverDef &def, const System *system = nullptr);
 
 } // namespace fieldlab

@@ -20,7 +20,7 @@ bool parseNewtonMode(std::string_view text, NewtonMode &mode);
 
 struct NewtonDef {
     NewtonMode mode = NewtonMode::Full;
-    int maxIterations = 10;      ///< iterations per attempt before the step counts as failed
+    int maxIterations = 20;      ///< iterations per attempt before the step counts as failed
     double tolerance = 1e-12;    ///< converged when max |δᵢ| / (1 + |Xᵢ|) ≤ tolerance
     double maxContraction = 0.9; ///< a ratio ‖δₖ‖/‖δₖ₋₁‖ above this is divergence
 };

@@ -2,8 +2,8 @@
 // A scene: what a teacher opens in front of a class — a field, its seeds, the integrators to race,
 // the time span and what to show. Plain data; scene_file.h reads and writes it.
 
-#include "fieldlab/expression_system.h"
-#include "fieldlab/presets.h"
+#include "fieldlab/field_def.h"
+#include "fieldlab/particles.h"
 #include "fieldlab/solver_def.h"
 
 #include <array>
@@ -14,22 +14,8 @@
 
 namespace fieldlab {
 
-/// A compiled field by name: {"kind": "preset", "name": "van-der-pol", "parameters": {"mu": 1}}.
-struct PresetFieldDef {
-    std::string name = "rotation";
-    ParameterValues parameters; ///< only the ones that differ from the preset's defaults, or all
-};
-
-/// A field painted as strokes: each says "the flow goes this way here" (drawn_field.h).
-struct DrawnFieldDef {
-    using Point = std::array<double, 2>;
-    std::vector<std::vector<Point>> strokes;
-    double radius = 0.5; ///< influence radius of a stroke, world units
-    double speed = 1.0;  ///< magnitude of the field on a stroke, world units per unit time
-};
-
 /// One of the field kinds of a scene file.
-using FieldDef = std::variant<PresetFieldDef, ExpressionDef, DrawnFieldDef>;
+using FieldDef = std::variant<PresetFieldDef, ExpressionDef, DrawnFieldDef, ParticlesDef>;
 
 /// What part of the state space is drawn.
 struct ViewDef {
@@ -77,12 +63,16 @@ struct Scene {
 /// A new scene: the rotation field, one seed at (1, 0), Euler and RK4 at h = 0.1.
 Scene defaultScene();
 
-/// The dimension of the field's state (2 for drawn fields). Throws like buildSystem.
+/// The dimension of the field's state (2 for drawn fields, 4N for N particles). Throws like buildSystem.
 int fieldDimension(const FieldDef &field);
 
 /// The system a field describes. Throws std::invalid_argument or ExpressionError when it cannot
 /// be built (unknown preset or parameter, bad expression).
 std::unique_ptr<System> buildSystem(const FieldDef &field);
+
+/// The initial states to integrate: the seeds, or for a particle scene the one state its
+/// particles give. Throws like buildSystem.
+std::vector<std::vector<double>> initialStates(const Scene &scene);
 
 /// The Okabe–Ito colour-blind-safe palette, for integrators in order.
 const std::vector<std::string> &integratorPalette();

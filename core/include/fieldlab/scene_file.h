@@ -31,6 +31,8 @@ struct SceneLimits {
     std::size_t strokePoints = 100000;     ///< points of all strokes together
     std::size_t textLength = 10000;        ///< title, description
     std::size_t dimension = 64;            ///< state components of a typed field
+    std::size_t particles = 20000;
+    std::size_t effects = 100000;          ///< springs included
 };
 
 constexpr int kSceneFormatVersion = 1;

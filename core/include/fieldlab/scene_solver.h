@@ -4,6 +4,9 @@
 #include "fieldlab/integrator.h"
 #include "fieldlab/scene.h"
 
+#include <cstdint>
+#include <map>
+#include <string>
 #include <vector>
 
 namespace fieldlab {
@@ -14,9 +17,13 @@ struct SceneRun {
     std::size_t seed = 0;       ///< index into Scene::seeds
     RunResult result;
     Trajectory trajectory;
+    /// Particle scenes: force evaluations per effect type during this run ("spring": 0 when the
+    /// scene has no spring: effects a scene does not name are never built).
+    std::map<std::string, std::int64_t> effectEvaluations;
 };
 
-/// Solves every enabled integrator on every seed over the scene's time span, integrator-major.
+/// Solves every enabled integrator on every initial state (initialStates) over the scene's time
+/// span, integrator-major.
 /// The field is built once and shared (runs are sequential). Throws like buildSystem.
 std::vector<SceneRun> solveScene(const Scene &scene, const OutputDef &output, RunControl *control = nullptr);
 

@@ -42,6 +42,16 @@ public:
 
     /// An independent copy, safe to use on another thread.
     virtual std::unique_ptr<System> clone() const = 0;
+
+    /// Number of event functions gᵢ(X, t): a crossing of gᵢ from positive to non-positive is a
+    /// jump of the state (a bounce), located and applied by the integration loop (METHODS.md §7).
+    virtual int eventCount() const { return 0; }
+
+    /// g = (g₁ … g_m) at (x, t); g is already sized eventCount().
+    virtual void eventFunctions(double t, const Vector &x, Vector &g) const;
+
+    /// Applies the jump of event i at the crossing (t, x), in place.
+    virtual void applyEvent(int i, double t, Vector &x) const;
 };
 
 } // namespace fieldlab

@@ -1,0 +1,77 @@
+#pragma once
+// The system of a particle scene: x'' = F(x, v, t)/m summed over the effects the scene lists.
+
+#include "fieldlab/particles.h"
+#include "fieldlab/second_order_system.h"
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace fieldlab {
+
+/// N particles in the plane: X = (x₁, y₁, …, x_N, y_N, vx₁, vy₁, …, vx_N, vy_N), n = 4N.
+///
+/// Only the effects named in the definition are built; each type keeps its own evaluation
+/// counters (forces and Jacobians), so that a run can prove which code it touched. Counters are
+/// per object: give each thread its own clone(). Ground effects are events: gᵢ = yᵢ − ground for
+/// every free particle, and the jump reflects the normal velocity times the restitution.
+class ParticleSystem final : public SecondOrderSystem {
+public:
+    explicit ParticleSystem(const ParticlesDef &def);
+    ParticleSystem(const ParticleSystem &other);
+    ~ParticleSystem() override;
+
+    int dimension() const override { return 4 * m_count; }
+    void evaluate(double t, const Vector &x, Vector &dxdt) const override;
+    bool hasJacobian() const override { return true; }
+    void jacobian(double t, const Vector &x, Matrix &J) const override;
+    std::vector<std::string> variableNames() const override;
+    std::unique_ptr<System> clone() const override { return std::make_unique<ParticleSystem>(*this); }
+
+    const Vector &masses() const override { return m_masses; }
+    bool isFixed(int coordinate) const override { return m_fixed[std::size_t(coordinate / 2)]; }
+    void forceJacobians(double t, const Vector &x, SparseMatrix &dFdx, SparseMatrix &dFdv) const override;
+    bool symmetricJacobians() const override { return m_fieldForces.empty(); }
+
+    int eventCount() const override;
+    void eventFunctions(double t, const Vector &x, Vector &g) const override;
+    void applyEvent(int i, double t, Vector &x) const override;
+
+    int particleCount() const { return m_count; }
+    /// The initial state the definition gives.
+    Vector initialState() const;
+
+    /// Force evaluations per effect type ("gravity", "spring", …): one per effect instance per f.
+    std::map<std::string, std::int64_t> effectEvaluations() const;
+    /// Jacobian evaluations per effect type.
+    std::map<std::string, std::int64_t> effectJacobianEvaluations() const;
+
+    /// Kinetic plus gravitational plus spring potential energy, J (for the stiff-chain lesson).
+    double energy(const Vector &x) const;
+
+private:
+    struct FieldForce;
+    enum Type { Gravity, Drag, Spring, FieldForceType, Ground, TypeCount };
+
+    void addForces(double t, const Vector &x, Eigen::Ref<Vector> force) const;
+
+    ParticlesDef m_def;
+    int m_count = 0;
+    Vector m_masses;          // per coordinate
+    std::vector<bool> m_fixed;// per particle
+    std::vector<int> m_free;  // free particles, for the ground events
+    std::vector<GravityDef> m_gravity;
+    std::vector<DragDef> m_drag;
+    std::vector<SpringDef> m_springs;
+    std::vector<std::unique_ptr<FieldForce>> m_fieldForces;
+    std::vector<GroundDef> m_grounds;
+    mutable std::array<std::int64_t, TypeCount> m_forceCounts{};
+    mutable std::array<std::int64_t, TypeCount> m_jacobianCounts{};
+    mutable Vector m_force;
+};
+
+} // namespace fieldlab

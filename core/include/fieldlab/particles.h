@@ -1,0 +1,62 @@
+#pragma once
+// Particle scenes: point masses in the plane and the effects (forces, contacts) that act on them.
+// Only the effects a scene lists are built and evaluated.
+
+#include "fieldlab/field_def.h"
+
+#include <array>
+#include <variant>
+#include <vector>
+
+namespace fieldlab {
+
+struct ParticleDef {
+    std::array<double, 2> x{0, 0}; ///< position, m
+    std::array<double, 2> v{0, 0}; ///< velocity, m/s
+    double mass = 1;               ///< kg, > 0
+    bool fixed = false;            ///< pinned: never moves, takes no force
+};
+
+/// F = m g on every free particle. Typical g = (0, −9.81) m/s².
+struct GravityDef {
+    std::array<double, 2> g{0, -9.81};
+};
+
+/// Viscous drag F = −k v, k in kg/s (typical 0.1).
+struct DragDef {
+    double k = 0.1;
+};
+
+/// Damped Hooke spring between particles a and b:
+/// F_a = −[k (|d| − rest) + damping (Δv · d̂)] d̂ with d = x_a − x_b; F_b = −F_a.
+struct SpringDef {
+    int a = 0, b = 1;
+    double k = 100;      ///< stiffness, N/m
+    double rest = 1;     ///< rest length, m
+    double damping = 0;  ///< along the spring, N·s/m
+};
+
+/// A 2-D vector field used as a force: F = scale · f(x, t).
+struct FieldForceDef {
+    PlaneFieldDef field;
+    double scale = 1;
+};
+
+/// A floor y = height: a particle crossing it downward bounces, its normal velocity reflected and
+/// scaled by restitution (0: stops, 1: elastic). The course's rigid impact (METHODS.md §7).
+struct GroundDef {
+    double y = 0;
+    double restitution = 0.9;
+};
+
+using EffectDef = std::variant<GravityDef, DragDef, SpringDef, FieldForceDef, GroundDef>;
+
+/// The type names of the effects, as in scene files: "gravity", "drag", "spring", "field-force", "ground".
+const char *effectTypeName(const EffectDef &effect);
+
+struct ParticlesDef {
+    std::vector<ParticleDef> particles;
+    std::vector<EffectDef> effects;
+};
+
+} // namespace fieldlab

@@ -1,0 +1,48 @@
+#pragma once
+// Implicit one-stage methods on x'' = a(x, v) in the reduced m×m form (METHODS.md §6).
+
+#include "fieldlab/newton.h"
+#include "fieldlab/second_order_system.h"
+#include "fieldlab/stepper.h"
+
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseLU>
+
+namespace fieldlab {
+
+/// The one-stage implicit method (b, c) of OneStageImplicit, with Δx eliminated:
+/// Δx = h v0 + γ Δv (γ = h b c), and Newton on
+/// R(Δv) = Δv − h(1 − b) a0 − h b a(x0 + cΔx, v0 + cΔv) = 0 with the sparse, mass-weighted matrix
+/// S = M − γ ∂F/∂v − γ² ∂F/∂x  (for implicit Euler: Baraff & Witkin's (I − h∂f/∂v − h²∂f/∂x)).
+/// Linearized mode is the course's single step S Δv = M h (a0 + h b c ∂a/∂x v0).
+/// S is symmetric for springs and drag (sparse LDLᵀ), otherwise sparse LU. Pinned coordinates
+/// get identity rows. Cost per step is linear in the number of particles and springs, up to the
+/// fill-in of the factorisation.
+class ReducedImplicit final : public Stepper {
+public:
+    /// info: the catalogue entry of the dense method it replaces (same name, order, stability).
+    ReducedImplicit(const SecondOrderSystem &system, const MethodInfo &info, double b, double c,
+                    const NewtonDef &newton);
+
+    const MethodInfo &info() const override { return m_info; }
+    void reset(int n) override;
+    StepCode step(Evaluator &f, double t, const Vector &x, double h, Vector &x1, Vector *err) override;
+
+private:
+    bool assemble(Evaluator &f, double t, const Vector &x, double gamma);
+    bool solve(Vector &rhs);
+    void stageState(const Vector &x, double h, const Vector &dv, Vector &stage) const;
+
+    const SecondOrderSystem &m_system;
+    MethodInfo m_info;
+    double m_b, m_c;
+    NewtonDef m_newton;
+    int m_m = 0;
+    SparseMatrix m_dFdx, m_dFdv, m_S;
+    Eigen::SimplicialLDLT<SparseMatrix> m_ldlt;
+    Eigen::SparseLU<SparseMatrix> m_lu;
+    bool m_useLu = false, m_patternAnalysed = false;
+    Vector m_f0, m_fStage, m_stage, m_dv, m_rhs, m_v0;
+};
+
+} // namespace fieldlab

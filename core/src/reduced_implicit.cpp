@@ -1,0 +1,153 @@
+#include "fieldlab/reduced_implicit.h"
+
+#include <cmath>
+
+namespace fieldlab {
+
+ReducedImplicit::ReducedImplicit(const SecondOrderSystem &system, const MethodInfo &info, double b, double c,
+                                 const NewtonDef &newton)
+    : m_system(system), m_info(info), m_b(b), m_c(c), m_newton(newton)
+{
+    m_info.title += " (reduced second-order form, sparse)";
+}
+
+void ReducedImplicit::reset(int n)
+{
+    m_m = n / 2;
+    for (Vector *v : {&m_f0, &m_fStage, &m_stage})
+        v->resize(n);
+    for (Vector *v : {&m_dv, &m_rhs, &m_v0})
+        v->resize(m_m);
+    m_patternAnalysed = false;
+}
+
+bool ReducedImplicit::assemble(Evaluator &f, double t, const Vector &x, double gamma)
+{
+    ++f.stats().jacobianEvals;
+    m_system.forceJacobians(t, x, m_dFdx, m_dFdv);
+    m_S = -gamma * m_dFdv - (gamma * gamma) * m_dFdx;
+    const Vector &mass = m_system.masses();
+    // Pinned coordinates: identity rows and columns (their Δv is zero).
+    for (int k = 0; k < m_S.outerSize(); ++k)
+        for (SparseMatrix::InnerIterator it(m_S, k); it; ++it)
+            if (m_system.isFixed(int(it.row())) || m_system.isFixed(int(it.col())))
+                it.valueRef() = 0;
+    SparseMatrix diagonal(m_m, m_m);
+    diagonal.reserve(Eigen::VectorXi::Constant(m_m, 1));
+    for (int i = 0; i < m_m; ++i)
+        diagonal.insert(i, i) = m_system.isFixed(i) ? 1.0 : mass[i];
+    m_S += diagonal;
+    m_S.makeCompressed();
+    ++f.stats().luDecompositions;
+    m_useLu = !m_system.symmetricJacobians();
+    if (!m_useLu) {
+        if (!m_patternAnalysed) {
+            m_ldlt.analyzePattern(m_S);
+            m_patternAnalysed = true;
+        }
+        m_ldlt.factorize(m_S);
+        if (m_ldlt.info() == Eigen::Success && (m_ldlt.vectorD().array().abs() > 0).all())
+            return true;
+        m_useLu = true; // indefinite beyond LDLᵀ's reach: fall back to LU
+    }
+    m_lu.compute(m_S);
+    return m_lu.info() == Eigen::Success;
+}
+
+bool ReducedImplicit::solve(Vector &rhs)
+{
+    rhs = m_useLu ? Vector(m_lu.solve(rhs)) : Vector(m_ldlt.solve(rhs));
+    return rhs.allFinite();
+}
+
+void ReducedImplicit::stageState(const Vector &x, double h, const Vector &dv, Vector &stage) const
+{
+    // Stage point X0 + c ΔX with Δx = h v0 + γ Δv, Δv = dv.
+    const double gamma = h * m_b * m_c;
+    stage.head(m_m) = x.head(m_m) + m_c * (h * x.tail(m_m) + gamma * dv);
+    stage.tail(m_m) = x.tail(m_m) + m_c * dv;
+}
+
+StepCode ReducedImplicit::step(Evaluator &f, double t, const Vector &x, double h, Vector &x1, Vector *)
+{
+    const double gamma = h * m_b * m_c;
+    const double tStage = t + m_c * h;
+    const Vector &mass = m_system.masses();
+    f.f(t, x, m_f0);
+    if (!m_f0.allFinite())
+        return StepCode::NonFinite;
+    if (!assemble(f, tStage, x, gamma))
+        return StepCode::SingularMatrix;
+
+    auto masked = [&](Vector &r) {
+        for (int i = 0; i < m_m; ++i)
+            r[i] = m_system.isFixed(i) ? 0.0 : r[i] * mass[i];
+    };
+
+    m_dv.setZero();
+    if (m_newton.mode == NewtonMode::Linearized) {
+        ++f.stats().newtonIterations;
+        // S Δv = M h (a0 + h b c ∂a/∂x v0) = h (M a0) + h γ ∂F/∂x v0.
+        m_rhs = h * m_f0.tail(m_m);
+        masked(m_rhs);
+        Vector coupling = (h * gamma) * (m_dFdx * x.tail(m_m));
+        for (int i = 0; i < m_m; ++i)
+            if (!m_system.isFixed(i))
+                m_rhs[i] += coupling[i];
+        if (!solve(m_rhs))
+            return StepCode::NonFinite;
+        m_dv = m_rhs;
+    } else {
+        double previous = 0;
+        bool converged = false, fresh = false;
+        for (int k = 0; k < m_newton.maxIterations; ++k) {
+            ++f.stats().newtonIterations;
+            stageState(x, h, m_dv, m_stage);
+            f.f(tStage, m_stage, m_fStage);
+            // −R = h(1 − b) a0 + h b a(stage) − Δv, weighted by M for the symmetric system.
+            m_rhs = (h * (1 - m_b)) * m_f0.tail(m_m) + (h * m_b) * m_fStage.tail(m_m) - m_dv;
+            if (!m_rhs.allFinite())
+                return StepCode::NonFinite;
+            masked(m_rhs);
+            if (!solve(m_rhs))
+                return StepCode::NonFinite;
+            m_dv += m_rhs;
+            const double size = (m_rhs.array().abs() / (1.0 + m_dv.array().abs() + x.tail(m_m).array().abs())).maxCoeff();
+            if (size <= m_newton.tolerance) {
+                converged = true;
+                break;
+            }
+            const double rate = k > 0 ? size / previous : 0.0;
+            if (k > 0 && rate >= 1.0 && size < 1e3 * m_newton.tolerance) {
+                converged = true; // stagnation at round-off
+                break;
+            }
+            // Diverging even with the Jacobian of the current iterate: give up.
+            if (k > 0 && rate > m_newton.maxContraction && fresh)
+                return StepCode::NewtonFailure;
+            fresh = false;
+            if (k > 0 && rate > 0.1) {
+                // Slow: the Jacobian of x0 is too far from the solution's (a stiff spring that
+                // turns). Re-linearise at the current stage point: full Newton.
+                stageState(x, h, m_dv, m_stage);
+                if (!assemble(f, tStage, m_stage, gamma))
+                    return StepCode::SingularMatrix;
+                fresh = true;
+            }
+            previous = size;
+        }
+        if (!converged)
+            return StepCode::NewtonFailure;
+    }
+    x1.resize(2 * m_m);
+    x1.head(m_m) = x.head(m_m) + h * x.tail(m_m) + gamma * m_dv;
+    x1.tail(m_m) = x.tail(m_m) + m_dv;
+    for (int i = 0; i < m_m; ++i)
+        if (m_system.isFixed(i)) {
+            x1[i] = x[i];
+            x1[m_m + i] = x[m_m + i];
+        }
+    return x1.allFinite() ? StepCode::Ok : StepCode::NonFinite;
+}
+
+} // namespace fieldlab
