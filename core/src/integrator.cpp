@@ -189,7 +189,11 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
     else if (info.implicit)
         h = direction * std::min({1e-6, hmax, span}); // RADAU5's default first step
     else
-        h = direction * std::max(hmin, initialStep(f, def.tolerance, t0, x, direction, hmax, span, info.order));
+        h = direction * initialStep(f, def.tolerance, t0, x, direction, hmax, span, info.order);
+    // hmin is the smallest |h| of an adaptive run, the first attempt included (asked for, or
+    // RADAU5's 1e-6); hmax (already cut to the span) wins over hmin when the span is shorter.
+    if (!method.fixed)
+        h = direction * std::min(std::max(std::abs(h), hmin), hmax);
 
     // Events (bounces): g at the start of the current step, and a guard against Zeno sequences.
     const int eventCount = system.eventCount();
