@@ -195,6 +195,38 @@ private slots:
                      msg(QStringLiteral("%1: attempted h = %2 at t = %3 (hmax %4)").arg(method).arg(s.h).arg(s.t).arg(def.hmax)));
     }
 
+    void respectsHmin_data()
+    {
+        QTest::addColumn<QString>("method");
+        QTest::addColumn<double>("h"); // the first step asked for; 0: automatic
+        for (const char *method : adaptiveMethods())
+            for (double h : {0.0, 1e-8})
+                QTest::newRow(qPrintable(QStringLiteral("%1 h=%2").arg(method).arg(h))) << QString::fromLatin1(method) << h;
+    }
+
+    void respectsHmin()
+    {
+        // hmin is "the smallest |h| of an adaptive run" (solver_def.h): no attempt may be shorter,
+        // the first one included — whether it is automatic (HINIT for explicit methods, RADAU5's
+        // 1e-6 for implicit ones) or asked for below hmin. Only the last step, shortened to land
+        // on t1, is exempt.
+        QFETCH(QString, method);
+        QFETCH(double, h);
+        const auto system = makePreset("van-der-pol");
+        SolverDef def = adaptiveDef(method, Tolerance::mixed(1e-6, 1e-6));
+        def.h = h;
+        def.hmin = 1e-4;
+        const double t1 = 1;
+        Trajectory traj;
+        OutputDef output;
+        output.recordSteps = true;
+        const RunResult result = run(*system, def, 0, t1, vec({2, 0}), traj, output);
+        QVERIFY2(result.status == RunStatus::Ok, result.message.c_str());
+        for (const StepRecord &s : traj.steps)
+            QVERIFY2(std::abs(s.h) >= def.hmin || s.t + s.h == t1,
+                     msg(QStringLiteral("%1: attempted h = %2 at t = %3, below hmin = %4").arg(method).arg(s.h).arg(s.t).arg(def.hmin)));
+    }
+
     void arenstorfOrbitCloses()
     {
         // Hairer's DOPRI5 at atol = rtol = 1e-7 closes the orbit with 1430 evaluations (217
