@@ -145,7 +145,10 @@ struct ExpressionSystem::Impl {
                 p.SetExpr(text);
                 p.Eval();
             } catch (const mu::ParserError &e) {
-                throw ExpressionError(component, e.GetPos(), explain(e, text));
+                // muparser parses the text with a space appended, so an error found at the end
+                // ("x +", "sin(x") reports size() + 1: past the user's text. Point at its end.
+                const int position = std::min(e.GetPos(), int(text.size()));
+                throw ExpressionError(component, position, explain(e, text));
             }
             if (p.GetNumResults() != 1)
                 throw ExpressionError(component, -1, "has a comma at the top level: one value per component");
