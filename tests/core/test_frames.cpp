@@ -1,0 +1,249 @@
+// Output at animation frames (METHODS.md §4): samples exactly at t0 + kΔ and at t1, in clamp,
+// linear and hermite modes, forward and backward; linear frames are the chord of their step;
+// the interpolants have the order theory gives them (the dense-output pitfall of §9); and a
+// backward run is the forward run of the time-reversed field.
+
+#include "support.h"
+
+#include <QTest>
+
+#include <set>
+
+namespace fieldlab {
+
+using namespace fieldlab::test;
+
+namespace {
+
+FrameMode frameMode(const QString &name)
+{
+    FrameMode mode = FrameMode::Hermite;
+    parseFrameMode(name.toStdString(), mode);
+    return mode;
+}
+
+SolverDef definition(const QString &method)
+{
+    // Fixed steps that are not commensurate with the frames (so frames fall inside steps), or
+    // adaptive runs with their own steps.
+    if (method == QLatin1String("dopri5") || method == QLatin1String("radau5") || method == QLatin1String("bs23"))
+        return adaptiveDef(method, Tolerance::mixed(1e-8, 1e-8));
+    if (method == QLatin1String("euler"))
+        return fixedDef(method, 0.3); // steps longer than frames: several frames per step
+    return fixedDef(method, 0.07);
+}
+
+OutputDef frames(double interval, FrameMode mode)
+{
+    OutputDef output;
+    output.kind = OutputDef::Kind::Frames;
+    output.frameInterval = interval;
+    output.frameMode = mode;
+    return output;
+}
+
+} // namespace
+
+class TestFrames : public QObject {
+    Q_OBJECT
+
+private slots:
+    void framesLandOnTheirTimes_data()
+    {
+        QTest::addColumn<QString>("method");
+        QTest::addColumn<QString>("mode");
+        QTest::addColumn<double>("t0");
+        QTest::addColumn<double>("t1");
+        for (const char *method : {"rk4", "euler", "implicit-midpoint", "dopri5", "bs23", "radau5"})
+            for (const char *mode : {"clamp", "linear", "hermite"})
+                for (const auto &[t0, t1] : {std::pair{0.3, 2.05}, std::pair{2.05, 0.3}})
+                    QTest::newRow(qPrintable(QStringLiteral("%1 %2 %3→%4").arg(method, mode).arg(t0).arg(t1)))
+                        << QString::fromLatin1(method) << QString::fromLatin1(mode) << t0 << t1;
+    }
+
+    void framesLandOnTheirTimes()
+    {
+        // Δ = 0.1 from t0 = 0.3 to 2.05: 18 regular frames t0 ± kΔ (k = 0…17), then t1 itself
+        // (2.05 is not t0 + kΔ). The times are computed as t0 + k·Δ, never accumulated, so
+        // they are exactly what a reader computes; the last one is exactly t1.
+        QFETCH(QString, method);
+        QFETCH(QString, mode);
+        QFETCH(double, t0);
+        QFETCH(double, t1);
+        const double interval = 0.1, direction = t1 > t0 ? 1.0 : -1.0;
+        const auto system = makePreset("harmonic");
+        const Vector x0 = vec({1.0, 0.0});
+        Trajectory traj;
+        OutputDef output = frames(interval, frameMode(mode));
+        output.recordSteps = true;
+        const RunResult result = run(*system, definition(method), t0, t1, x0, traj, output);
+        QVERIFY2(result.status == RunStatus::Ok, result.message.c_str());
+        QCOMPARE(int(traj.size()), 19);
+        for (int k = 0; k < 18; ++k)
+            QVERIFY2(traj.times[std::size_t(k)] == t0 + direction * double(k) * interval,
+                     msg(QStringLiteral("frame %1 at %2, expected %3").arg(k).arg(traj.times[std::size_t(k)], 0, 'g', 17)
+                             .arg(t0 + direction * double(k) * interval, 0, 'g', 17)));
+        QVERIFY2(traj.times.back() == t1, msg(QStringLiteral("last frame at %1").arg(traj.times.back(), 0, 'g', 17)));
+        QCOMPARE(traj.state(0), x0);
+
+        if (mode == QLatin1String("clamp")) {
+            // Clamp never steps past a frame: every frame is the end of an accepted step.
+            std::set<double> ends;
+            for (const StepRecord &s : traj.steps)
+                if (s.accepted)
+                    ends.insert(s.t + s.h);
+            for (std::size_t k = 1; k < traj.size(); ++k) {
+                const double tf = traj.times[k];
+                const auto near = ends.lower_bound(tf - 1e-12);
+                QVERIFY2(near != ends.end() && std::abs(*near - tf) <= 1e-12,
+                         msg(QStringLiteral("frame %1 is not a step end").arg(tf, 0, 'g', 17)));
+            }
+            for (const StepRecord &s : traj.steps) {
+                // No step starts before a frame and ends after it.
+                for (double tf : traj.times)
+                    QVERIFY2(!(direction * (tf - s.t) > 1e-12 && direction * (s.t + s.h - tf) > 1e-12),
+                             msg(QStringLiteral("step [%1, %2] jumps over frame %3").arg(s.t).arg(s.t + s.h).arg(tf)));
+            }
+        } else if (mode == QLatin1String("linear")) {
+            // Linear frames are the chord of their step: X(tA) + (tf − tA)/h (X(tB) − X(tA)),
+            // with the steps of an EveryStep run of the same settings (frames do not alter them).
+            Trajectory steps;
+            run(*system, definition(method), t0, t1, x0, steps);
+            std::size_t i = 0;
+            for (std::size_t k = 0; k < traj.size(); ++k) {
+                const double tf = traj.times[k];
+                while (i + 1 < steps.size() && direction * (steps.times[i + 1] - tf) < 0)
+                    ++i;
+                const std::size_t j = std::min(i + 1, steps.size() - 1);
+                const double tA = steps.times[i], tB = steps.times[j];
+                const double theta = tB == tA ? 0.0 : (tf - tA) / (tB - tA);
+                const Vector chord = steps.state(i) + theta * (steps.state(j) - steps.state(i));
+                QVERIFY2((traj.state(k) - chord).norm() <= 1e-14,
+                         msg(QStringLiteral("frame %1: off its chord by %2").arg(tf).arg((traj.state(k) - chord).norm())));
+            }
+        }
+        // Every mode stays close to the solution: within the method's own global error over
+        // the span plus, between step ends, the chord's h²/8·max|x''| (max|x''| = 1 on this
+        // oscillator), which also bounds any cubic interpolant worth the name.
+        double chord = 0;
+        if (mode != QLatin1String("clamp")) {
+            Trajectory steps;
+            run(*system, definition(method), t0, t1, x0, steps);
+            for (std::size_t i = 1; i < steps.size(); ++i)
+                chord = std::max(chord, std::pow(steps.times[i] - steps.times[i - 1], 2) / 8);
+        }
+        double global = 1e-6;                      // adaptive at tol 1e-8, RK4 at h = 0.07
+        if (method == QLatin1String("euler"))
+            global = 0.3;                          // ~ h·|t1 − t0|/2 at h = 0.3
+        else if (method == QLatin1String("implicit-midpoint"))
+            global = 1e-3;                         // phase error ~ |t1 − t0|·h²/12 at h = 0.07
+        for (std::size_t k = 0; k < traj.size(); ++k) {
+            const double error = (traj.state(k) - exact(*system, t0, x0, traj.times[k])).norm();
+            QVERIFY2(error <= global + chord, msg(QStringLiteral("frame at %1: error %2 > %3 + %4")
+                                                      .arg(traj.times[k]).arg(error).arg(global).arg(chord)));
+        }
+    }
+
+    void interpolantOrder_data()
+    {
+        QTest::addColumn<QString>("method");
+        QTest::addColumn<QString>("mode");
+        QTest::addColumn<double>("lowest");  // the slope must be at least this …
+        QTest::addColumn<double>("highest"); // … and at most this
+        // dopri5's own continuous extension: local error O(h⁵), global O(h⁵) at the steps, so
+        // frames converge like h⁴ or better. OrdinaryDiffEq #4139: with the FSAL derivative not
+        // filled, it silently drops to order 1; 3.8 is the floor.
+        QTest::newRow("dopri5 hermite (dense output)") << "dopri5" << "hermite" << 3.8 << 5.2;
+        // A chord between step ends: error h²/8·|x''|, whatever the method's order.
+        QTest::newRow("dopri5 linear") << "dopri5" << "linear" << 1.8 << 2.2;
+        QTest::newRow("rk4 linear") << "rk4" << "linear" << 1.8 << 2.2;
+        // No dense output: the cubic Hermite from f at both ends, local error O(h⁴); RK4's
+        // global error is O(h⁴) too.
+        QTest::newRow("rk4 hermite (cubic Hermite)") << "rk4" << "hermite" << 3.8 << 4.2;
+        // BS23's interpolant is the same cubic Hermite (FSAL derivatives): the method's global
+        // O(h³) dominates.
+        QTest::newRow("bs23 hermite (dense output)") << "bs23" << "hermite" << 2.8 << 3.2;
+        QTest::newRow("implicit-midpoint hermite") << "implicit-midpoint" << "hermite" << 1.8 << 2.2;
+    }
+
+    void interpolantOrder()
+    {
+        // Fixed steps h = 0.32 … 0.02 on the harmonic oscillator; frames every 0.01, so most
+        // frames fall strictly inside steps. The error is the largest over all frames.
+        QFETCH(QString, method);
+        QFETCH(QString, mode);
+        QFETCH(double, lowest);
+        QFETCH(double, highest);
+        const auto system = makePreset("harmonic");
+        const Vector x0 = vec({1.0, 0.0});
+        std::vector<double> hs, errors;
+        for (int k = 0; k < 5; ++k) {
+            const double h = 0.32 / double(1 << k);
+            Trajectory traj;
+            const RunResult result = run(*system, fixedDef(method, h), 0, 6.4, x0, traj, frames(0.01, frameMode(mode)));
+            QVERIFY2(result.status == RunStatus::Ok, result.message.c_str());
+            QCOMPARE(int(traj.size()), 641);
+            double worst = 0;
+            for (std::size_t i = 0; i < traj.size(); ++i)
+                worst = std::max(worst, (traj.state(i) - exact(*system, 0, x0, traj.times[i])).norm());
+            hs.push_back(h);
+            errors.push_back(worst);
+        }
+        const double slope = logLogSlope(hs, errors);
+        QVERIFY2(slope >= lowest && slope <= highest,
+                 msg(QStringLiteral("%1 %2 frames: error ∝ h^%3, expected within [%4, %5]; errors %6")
+                         .arg(method, mode).arg(slope, 0, 'f', 3).arg(lowest).arg(highest).arg(list(errors))));
+    }
+
+    void backwardIsForwardOfTheReversedField_data()
+    {
+        QTest::addColumn<QString>("method");
+        for (const char *m : {"rk4", "implicit-midpoint", "dopri5", "bs23", "radau5"})
+            QTest::newRow(m) << QString::fromLatin1(m);
+    }
+
+    void backwardIsForwardOfTheReversedField()
+    {
+        // Integrating f backward from t0 to t0 − T is integrating g(x, s) = −f(x, −s) forward
+        // from −t0: with negated h every product and sum is negated exactly, so the two runs must
+        // agree sample for sample (times negated). A nonlinear, non-autonomous f makes sure the
+        // stage times are mirrored too. Then integrating back forward returns to the seed.
+        QFETCH(QString, method);
+        ExpressionDef def;
+        def.variables = {"x"};
+        def.rhs = {"x*(1-x)*(1+cos(t))"};
+        const ExpressionSystem f(def);
+        def.rhs = {"-(x*(1-x)*(1+cos(-t)))"};
+        const ExpressionSystem g(def);
+        const Vector x0 = vec({0.6});
+        const SolverDef solver = definition(method);
+        Trajectory backward, mirrored;
+        const RunResult rb = run(f, solver, 1.0, -3.0, x0, backward);
+        const RunResult rm = run(g, solver, -1.0, 3.0, x0, mirrored);
+        QVERIFY2(rb.status == RunStatus::Ok, rb.message.c_str());
+        QVERIFY2(rm.status == RunStatus::Ok, rm.message.c_str());
+        QCOMPARE(backward.size(), mirrored.size());
+        QCOMPARE(rb.stats.fEvals, rm.stats.fEvals);
+        for (std::size_t i = 0; i < backward.size(); ++i) {
+            QVERIFY2(backward.times[i] == -mirrored.times[i],
+                     msg(QStringLiteral("sample %1: t = %2 vs %3").arg(i).arg(backward.times[i], 0, 'g', 17).arg(mirrored.times[i], 0, 'g', 17)));
+            QVERIFY2(std::abs(backward.states[i] - mirrored.states[i]) <= 1e-15,
+                     msg(QStringLiteral("sample %1: x = %2 vs %3").arg(i).arg(backward.states[i], 0, 'g', 17).arg(mirrored.states[i], 0, 'g', 17)));
+        }
+        QCOMPARE(rb.tEnd, -3.0);
+
+        // Back to the seed: the round trip costs two global errors, each well below 1e-6 here
+        // (RK4 at h = 0.07 over 4 units: ~1e-7; the adaptive runs at tol 1e-8).
+        Trajectory forward;
+        const RunResult rf = run(f, solver, -3.0, 1.0, lastState(backward), forward);
+        QVERIFY2(rf.status == RunStatus::Ok, rf.message.c_str());
+        const double roundTrip = std::abs(forward.states.back() - x0[0]);
+        const double allowed = method == QLatin1String("implicit-midpoint") ? 1e-3 : 2e-6; // order 2 at h = 0.07
+        QVERIFY2(roundTrip <= allowed, msg(QStringLiteral("%1: back at t0 with error %2").arg(method).arg(roundTrip)));
+    }
+};
+
+} // namespace fieldlab
+
+QTEST_APPLESS_MAIN(fieldlab::TestFrames)
+#include "test_frames.moc"
