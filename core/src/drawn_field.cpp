@@ -62,7 +62,13 @@ DrawnField::DrawnField(const DrawnFieldDef &def) : m_def(def)
         maxX += reach;
         maxY += reach;
         double spacing = r / 8;
-        spacing = std::max({spacing, (maxX - minX) / 511, (maxY - minY) / 511});
+        spacing = std::max({spacing, (maxX - minX) / 509, (maxY - minY) / 509});
+        // One more ring of nodes, beyond 3r of every stroke and so all zero: the field fades to 0
+        // continuously where the grid ends, instead of stepping down from speed·e⁻⁹ there.
+        minX -= spacing;
+        minY -= spacing;
+        maxX += spacing;
+        maxY += spacing;
         grid->x0 = minX;
         grid->y0 = minY;
         grid->spacing = spacing;
