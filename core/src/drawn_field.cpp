@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 namespace fieldlab {
@@ -48,6 +49,9 @@ DrawnField::DrawnField(const DrawnFieldDef &def) : m_def(def)
     const std::vector<Segment> segments = segmentsOf(def);
     const double r = def.radius > 0 && std::isfinite(def.radius) ? def.radius : 0.5;
     m_def.radius = r;
+    // (d/r)² and (3r)² must neither overflow nor vanish: beyond these a weight is 0/0 or ∞/∞.
+    if (!(r >= 1e-150 && r <= 1e150))
+        throw std::invalid_argument("drawn field: the radius is out of range (1e-150 to 1e150)");
     if (!segments.empty()) {
         double minX = segments[0].ax, maxX = minX, minY = segments[0].ay, maxY = minY;
         for (const Segment &s : segments) {
@@ -61,6 +65,8 @@ DrawnField::DrawnField(const DrawnFieldDef &def) : m_def(def)
         minY -= reach;
         maxX += reach;
         maxY += reach;
+        if (!std::isfinite(maxX - minX) || !std::isfinite(maxY - minY))
+            throw std::invalid_argument("drawn field: the strokes lie too far apart for a grid");
         double spacing = r / 8;
         spacing = std::max({spacing, (maxX - minX) / 509, (maxY - minY) / 509});
         // One more ring of nodes, beyond 3r of every stroke and so all zero: the field fades to 0
@@ -85,7 +91,7 @@ DrawnField::DrawnField(const DrawnFieldDef &def) : m_def(def)
             for (int j = j0; j <= j1; ++j)
                 for (int i = i0; i <= i1; ++i) {
                     const double d2 = distanceSquared(s, minX + i * spacing, minY + j * spacing);
-                    if (d2 > reach * reach)
+                    if (!(d2 <= reach * reach)) // NaN too
                         continue;
                     const double w = std::exp(-d2 / (r * r));
                     const std::size_t k = std::size_t(j) * std::size_t(grid->nx) + std::size_t(i);
@@ -111,7 +117,7 @@ void DrawnField::blend(double px, double py, double &fx, double &fy) const
     const double r = m_def.radius;
     for (const Segment &s : segmentsOf(m_def)) {
         const double d2 = distanceSquared(s, px, py);
-        if (d2 > 9 * r * r)
+        if (!(d2 <= 9 * r * r)) // NaN too (far from the strokes, px − ax overflows)
             continue;
         const double w = std::exp(-d2 / (r * r));
         W += w;
