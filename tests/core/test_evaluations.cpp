@@ -1,0 +1,239 @@
+// The cost of a run is its evaluations of f (METHODS.md §2): they are counted exactly — stages,
+// FSAL reuse, Newton iterations, finite-difference Jacobians — and the finite-difference Jacobian
+// of a typed field is the analytic one of the compiled preset to the accuracy theory predicts.
+
+#include "support.h"
+
+#include "fieldlab/evaluator.h"
+
+#include <QTest>
+
+#include <random>
+
+namespace fieldlab {
+
+using namespace fieldlab::test;
+
+namespace {
+
+std::unique_ptr<ExpressionSystem> typed(std::vector<std::string> variables, std::vector<std::string> rhs,
+                                        std::map<std::string, double> parameters = {})
+{
+    ExpressionDef def;
+    def.variables = std::move(variables);
+    def.rhs = std::move(rhs);
+    def.parameters = std::move(parameters);
+    return std::make_unique<ExpressionSystem>(def);
+}
+
+std::unique_ptr<ExpressionSystem> typedPreset(const QString &name)
+{
+    if (name == QLatin1String("van-der-pol"))
+        return typed({"x", "y"}, {"y", "mu*(1 - x^2)*y - x"}, {{"mu", 1.0}});
+    if (name == QLatin1String("robertson"))
+        return typed({"a", "b", "c"}, {"-0.04*a + 1e4*b*c", "0.04*a - 1e4*b*c - 3e7*b^2", "3e7*b^2"});
+    if (name == QLatin1String("arenstorf"))
+        return typed({"x", "y", "u", "v"},
+                     {"u", "v", "x + 2*v - (1-m)*(x+m)/((x+m)^2+y^2)^1.5 - m*(x-(1-m))/((x-(1-m))^2+y^2)^1.5",
+                      "y - 2*u - (1-m)*y/((x+m)^2+y^2)^1.5 - m*y/((x-(1-m))^2+y^2)^1.5"},
+                     {{"m", 0.012277471}});
+    if (name == QLatin1String("lotka-volterra"))
+        return typed({"x", "y"}, {"a*x - b*x*y", "d*x*y - g*y"}, {{"a", 2.0 / 3.0}, {"b", 4.0 / 3.0}, {"d", 1.0}, {"g", 1.0}});
+    return typed({"x", "y"}, {"-y", "x"}); // rotation
+}
+
+} // namespace
+
+class TestEvaluations : public QObject {
+    Q_OBJECT
+
+private slots:
+    void explicitCounts_data()
+    {
+        QTest::addColumn<QString>("method");
+        QTest::addColumn<int>("perStep");
+        QTest::addColumn<int>("once"); // FSAL: the first step's k1 is not shared with anything
+        QTest::addColumn<int>("steps");
+        struct Row {
+            const char *method;
+            int perStep, once;
+        };
+        for (const Row &r : {Row{"euler", 1, 0}, Row{"midpoint", 2, 0}, Row{"trapezoid", 2, 0}, Row{"rk4", 4, 0},
+                             Row{"bs23", 3, 1}, Row{"dopri5", 6, 1}})
+            for (int steps : {1, 7, 100, 1000})
+                QTest::newRow(qPrintable(QStringLiteral("%1 N=%2").arg(r.method).arg(steps))) << QString::fromLatin1(r.method)
+                                                                                              << r.perStep << r.once << steps;
+    }
+
+    void explicitCounts()
+    {
+        // RK4: exactly 4N; DOPRI5 fixed: 6N + 1 (FSAL: k7 of a step is k1 of the next); BS23:
+        // 3N + 1. Nothing else is evaluated in an EveryStep run.
+        QFETCH(QString, method);
+        QFETCH(int, perStep);
+        QFETCH(int, once);
+        QFETCH(int, steps);
+        const auto system = makePreset("rotation");
+        Trajectory traj;
+        const RunResult result = run(*system, fixedDef(method, 1.0 / steps), 0, 1, vec({1, 0}), traj);
+        QVERIFY2(result.status == RunStatus::Ok, result.message.c_str());
+        QCOMPARE(result.stats.accepted, std::int64_t(steps));
+        QCOMPARE(result.stats.rejected, std::int64_t(0));
+        QCOMPARE(result.stats.fEvals, std::int64_t(perStep) * steps + once);
+        QCOMPARE(result.stats.jacobianEvals, std::int64_t(0));
+        QCOMPARE(result.stats.luDecompositions, std::int64_t(0));
+        QCOMPARE(findMethod(method.toStdString())->evalsPerStep, perStep);
+    }
+
+    void implicitLinearizedCounts_data()
+    {
+        QTest::addColumn<QString>("method");
+        QTest::addColumn<bool>("analytic");
+        QTest::addColumn<int>("fPerStep"); // without the Jacobian's
+        for (bool analytic : {true, false}) {
+            const char *tag = analytic ? "analytic J" : "finite differences";
+            // Implicit Euler and midpoint: one evaluation at the Newton stage; the trapezoid
+            // rule adds f(X0, t0) for its explicit half.
+            QTest::newRow(qPrintable(QStringLiteral("implicit-euler, %1").arg(tag))) << "implicit-euler" << analytic << 1;
+            QTest::newRow(qPrintable(QStringLiteral("implicit-trapezoid, %1").arg(tag))) << "implicit-trapezoid" << analytic << 2;
+            QTest::newRow(qPrintable(QStringLiteral("implicit-midpoint, %1").arg(tag))) << "implicit-midpoint" << analytic << 1;
+        }
+    }
+
+    void implicitLinearizedCounts()
+    {
+        // The course's linearised step: a fresh J(X0) at every step, one LU, one Newton solve.
+        // A finite-difference J of an n-dimensional field costs n + 1 evaluations (f at X0 and at
+        // n perturbed states; the stage is not X0's f, so nothing can be shared).
+        QFETCH(QString, method);
+        QFETCH(bool, analytic);
+        QFETCH(int, fPerStep);
+        const int steps = 50, n = 2;
+        const std::unique_ptr<System> system = analytic ? makePreset("rotation") : std::unique_ptr<System>(typedPreset("rotation"));
+        QCOMPARE(system->hasJacobian(), analytic);
+        Trajectory traj;
+        const RunResult result = run(*system, fixedDef(method, 0.02, NewtonMode::Linearized), 0, 1, vec({1, 0}), traj);
+        QVERIFY2(result.status == RunStatus::Ok, result.message.c_str());
+        QCOMPARE(result.stats.accepted, std::int64_t(steps));
+        QCOMPARE(result.stats.jacobianEvals, std::int64_t(steps));
+        QCOMPARE(result.stats.luDecompositions, std::int64_t(steps));
+        QCOMPARE(result.stats.newtonIterations, std::int64_t(steps));
+        QCOMPARE(result.stats.fEvals, std::int64_t(steps) * (fPerStep + (analytic ? 0 : n + 1)));
+    }
+
+    void fullNewtonReusesTheJacobian()
+    {
+        // Full Newton keeps J and its LU while h·b·c is unchanged and convergence is fast. On a
+        // linear field the first iteration is exact and the second confirms it: 2 iterations and
+        // 2 evaluations a step, a single Jacobian and a single factorisation for the whole run.
+        // (h = 1/64 so that every t is exact and the last step is h itself: a last step cut to
+        // t1 − t by rounding changes h·b·c and, rightly, costs one more factorisation.)
+        const auto system = makePreset("rotation");
+        const int steps = 64;
+        Trajectory traj;
+        const RunResult result = run(*system, fixedDef("implicit-euler", 1.0 / 64, NewtonMode::Full), 0, 1, vec({1, 0}), traj);
+        QVERIFY2(result.status == RunStatus::Ok, result.message.c_str());
+        QCOMPARE(result.stats.accepted, std::int64_t(steps));
+        QCOMPARE(result.stats.jacobianEvals, std::int64_t(1));
+        QCOMPARE(result.stats.luDecompositions, std::int64_t(1));
+        QCOMPARE(result.stats.newtonIterations, std::int64_t(2 * steps));
+        QCOMPARE(result.stats.fEvals, std::int64_t(2 * steps));
+    }
+
+    void finiteDifferenceJacobian_data()
+    {
+        QTest::addColumn<QString>("preset");
+        for (const char *p : {"rotation", "van-der-pol", "lotka-volterra", "robertson", "arenstorf"})
+            QTest::newRow(p) << QString::fromLatin1(p);
+    }
+
+    void finiteDifferenceJacobian()
+    {
+        // Forward differences with δⱼ = √(ε·max(1e-5, |xⱼ|)) (Hairer & Wanner): truncation
+        // δ·|f''|/2 plus cancellation ε·|f|/δ, both ~√ε ≈ 1.5e-8 relative for O(1) data. Against
+        // the analytic Jacobian of the compiled preset the error must be below 1e-6 of ‖J‖ at
+        // random states (kept 0.3 away from Arenstorf's two singular points).
+        QFETCH(QString, preset);
+        const auto compiled = makePreset(preset.toStdString());
+        const auto typedField = typedPreset(preset);
+        QVERIFY(compiled->hasJacobian());
+        QVERIFY(!typedField->hasJacobian());
+        const int n = compiled->dimension();
+        std::mt19937 random(11);
+        std::uniform_real_distribution<double> uniform(-1.2, 1.2);
+        double worst = 0;
+        for (int trial = 0; trial < 40; ++trial) {
+            Vector x(n);
+            for (int i = 0; i < n; ++i)
+                x[i] = uniform(random);
+            if (preset == QLatin1String("arenstorf")) {
+                const double mu = 0.012277471;
+                if (std::hypot(x[0] + mu, x[1]) < 0.3 || std::hypot(x[0] - (1 - mu), x[1]) < 0.3)
+                    continue;
+            }
+            const double t = 0.25;
+            Matrix analytic(n, n), differences(n, n);
+            RunStats analyticStats, fdStats;
+            Evaluator exactJ(*compiled, analyticStats);
+            Evaluator fd(*typedField, fdStats);
+            exactJ.jacobian(t, x, analytic);
+            fd.jacobian(t, x, differences);
+            QCOMPARE(analyticStats.fEvals, std::int64_t(0));
+            QCOMPARE(fdStats.fEvals, std::int64_t(n + 1)); // f(x) and one per column
+            QCOMPARE(fdStats.jacobianEvals, std::int64_t(1));
+            // Given f(x), the base evaluation is saved: n.
+            Vector fx(n);
+            typedField->evaluate(t, x, fx);
+            RunStats savedStats;
+            Evaluator saved(*typedField, savedStats);
+            Matrix again(n, n);
+            saved.jacobian(t, x, again, &fx);
+            QCOMPARE(savedStats.fEvals, std::int64_t(n));
+            QCOMPARE(again, differences);
+
+            const double scale = analytic.cwiseAbs().maxCoeff();
+            const double error = (differences - analytic).cwiseAbs().maxCoeff() / scale;
+            worst = std::max(worst, error);
+            QVERIFY2(error <= 1e-6, msg(QStringLiteral("%1 at trial %2: finite-difference J off by %3 of ‖J‖")
+                                            .arg(preset).arg(trial).arg(error, 0, 'e', 2)));
+        }
+        qInfo().noquote() << QStringLiteral("%1: finite-difference Jacobian, worst relative error %2")
+                                 .arg(preset, -15).arg(worst, 0, 'e', 2);
+    }
+
+    void typedAndCompiledRunsAgree_data()
+    {
+        QTest::addColumn<QString>("method");
+        QTest::addColumn<QString>("newton");
+        QTest::newRow("implicit-euler full") << "implicit-euler" << "full";
+        QTest::newRow("implicit-trapezoid full") << "implicit-trapezoid" << "full";
+        QTest::newRow("implicit-midpoint linearized") << "implicit-midpoint" << "linearized";
+        QTest::newRow("radau5") << "radau5" << "full";
+    }
+
+    void typedAndCompiledRunsAgree()
+    {
+        // The finite-difference Jacobian only steers Newton: a full Newton solve converges to the
+        // same X1 (to its 1e-12 tolerance), and radau5's simplified Newton to within its own
+        // stopping test. The linearised step uses J itself, so there the difference is
+        // δJ·h·ΔX per step, ~1e-8·h² — far below the method's error. Van der Pol, μ = 1, t ∈ [0, 2].
+        QFETCH(QString, method);
+        QFETCH(QString, newton);
+        const auto compiled = makePreset("van-der-pol");
+        const auto typedField = typedPreset("van-der-pol");
+        const SolverDef def = method == QLatin1String("radau5") ? adaptiveDef(method, Tolerance::mixed(1e-8, 1e-8))
+                                                                : fixedDef(method, 0.01, newtonMode(newton));
+        Trajectory a, b;
+        const RunResult ra = run(*compiled, def, 0, 2, vec({2, 0}), a);
+        const RunResult rb = run(*typedField, def, 0, 2, vec({2, 0}), b);
+        QVERIFY2(ra.status == RunStatus::Ok && rb.status == RunStatus::Ok, rb.message.c_str());
+        const double difference = (lastState(a) - lastState(b)).norm();
+        QVERIFY2(difference <= 1e-8, msg(QStringLiteral("%1: typed and compiled runs differ by %2").arg(method).arg(difference)));
+        QVERIFY(rb.stats.fEvals > ra.stats.fEvals); // the differences are paid in f
+    }
+};
+
+} // namespace fieldlab
+
+QTEST_APPLESS_MAIN(fieldlab::TestEvaluations)
+#include "test_evaluations.moc"
