@@ -12,6 +12,7 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(cli)
+add_subdirectory(scene)
 add_subdirectory(particles)
 
 # The core never includes a Qt header (DEVELOPERS.md: "No Qt" in core/).

@@ -1,0 +1,6 @@
+# The scene layer: the file format, its errors and I/O, drawn fields, and the gallery of lessons.
+
+set(FIELDLAB_SCENES_DIR "${PROJECT_SOURCE_DIR}/resources/scenes")
+
+fieldlab_add_qtest(test_scene_roundtrip SOURCES test_scene_roundtrip.cpp scene_compare.h)
+target_compile_definitions(test_scene_roundtrip PRIVATE FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")

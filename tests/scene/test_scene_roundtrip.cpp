@@ -1,0 +1,249 @@
+// Round trip of scene files: load → serialize → parse → serialize gives the same text, the same
+// scene field by field (doubles bit for bit), and nothing the file said is lost on the way.
+
+#include "scene_compare.h"
+
+#include "fieldlab/scene_file.h"
+
+#include <QDir>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QRegularExpression>
+#include <QTest>
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+Q_DECLARE_METATYPE(fieldlab::Scene)
+
+namespace fieldlab {
+
+namespace {
+
+QString scenesDir() { return QStringLiteral(FIELDLAB_SCENES_DIR); }
+
+QStringList galleryFiles()
+{
+    return QDir(scenesDir()).entryList({QStringLiteral("*.json")}, QDir::Files, QDir::Name);
+}
+
+std::uint64_t bits(double d) { return std::bit_cast<std::uint64_t>(d); }
+
+/// Where `file` says something that `saved` does not say the same way ("" when file ⊆ saved).
+/// Numbers are compared as doubles, bit for bit; keys the file omits are the saver's to choose.
+QString lostIn(const QJsonValue &file, const QJsonValue &saved, const QString &path)
+{
+    if (file.isObject()) {
+        if (!saved.isObject())
+            return path + QStringLiteral(": an object became something else");
+        const QJsonObject f = file.toObject(), s = saved.toObject();
+        for (auto it = f.begin(); it != f.end(); ++it) {
+            const QString p = path.isEmpty() ? it.key() : path + QLatin1Char('.') + it.key();
+            if (!s.contains(it.key()))
+                return p + QStringLiteral(": dropped on saving");
+            const QString lost = lostIn(it.value(), s.value(it.key()), p);
+            if (!lost.isEmpty())
+                return lost;
+        }
+        return {};
+    }
+    if (file.isArray()) {
+        if (!saved.isArray() || saved.toArray().size() != file.toArray().size())
+            return path + QStringLiteral(": an array of %1 became %2").arg(file.toArray().size()).arg(
+                              QString::fromUtf8(QJsonDocument(QJsonArray{saved}).toJson(QJsonDocument::Compact)));
+        const QJsonArray f = file.toArray(), s = saved.toArray();
+        for (qsizetype i = 0; i < f.size(); ++i) {
+            const QString lost = lostIn(f[i], s[i], path + QStringLiteral("[%1]").arg(i));
+            if (!lost.isEmpty())
+                return lost;
+        }
+        return {};
+    }
+    if (file.isDouble()) {
+        if (!saved.isDouble() || bits(file.toDouble()) != bits(saved.toDouble()))
+            return path + QStringLiteral(": %1 became %2")
+                              .arg(file.toDouble(), 0, 'g', 17)
+                              .arg(saved.toDouble(), 0, 'g', 17);
+        return {};
+    }
+    if (file != saved)
+        return path + QStringLiteral(": changed on saving");
+    return {};
+}
+
+/// The top-level keys of pretty-printed JSON text, in the order they appear.
+QStringList topLevelKeys(const std::string &text)
+{
+    QStringList keys;
+    static const QRegularExpression key(QStringLiteral("^  \"([^\"]+)\":"), QRegularExpression::MultilineOption);
+    auto it = key.globalMatch(QString::fromStdString(text));
+    while (it.hasNext())
+        keys << it.next().captured(1);
+    return keys;
+}
+
+/// A scene that sets every field away from its default, with doubles that are hard to print.
+Scene everySettingScene()
+{
+    Scene s;
+    s.title = "Quotes \" backslash \\ newline\n tab\t unicode \xc2\xb5 \xe2\x80\x93 control \x01 end";
+    s.description = "Two sentences. And a second one!";
+    ExpressionDef e;
+    e.variables = {"u", "v"};
+    e.rhs = {"-w*v", "w*u + eps"};
+    e.parameters = {{"w", 1.0 / 3.0}, {"eps", 5e-324}};
+    e.exact = {"u0*cos(w*(t-t0)) - v0*sin(w*(t-t0))", "u0*sin(w*(t-t0)) + v0*cos(w*(t-t0))"};
+    s.field = e;
+    s.view.x = {-1e-300, 1e300};
+    s.view.y = {0.1, 0.30000000000000004};
+    s.view.axes = {1, 0};
+    s.view.logScale = {false, true};
+    s.seeds = {{-0.0, 5e-324}, {std::numeric_limits<double>::max(), -std::numeric_limits<double>::min()},
+               {0.1 + 0.2, 1.0 / 7.0}};
+    s.time = {1.0 / 3.0, -2.5, 1.0 / 1024.0};
+    IntegratorDef a;
+    a.solver.method = "radau5";
+    a.solver.adaptive = true;
+    a.solver.h = 0;
+    a.solver.tolerance.mode = ToleranceMode::Absolute;
+    a.solver.tolerance.tol = 1.2345678901234567e-9;
+    a.solver.tolerance.atol = 0;
+    a.solver.tolerance.rtol = 0;
+    a.solver.hmin = 1e-14;
+    a.solver.hmax = 0.125;
+    a.solver.newton.mode = NewtonMode::Linearized;
+    a.solver.maxSteps = 123456789;
+    a.color = "#ABCdef";
+    a.enabled = false;
+    a.expect = "newton-failure";
+    IntegratorDef b;
+    b.solver.method = "implicit-trapezoid";
+    b.solver.h = 0.1;
+    b.solver.adaptive = true;
+    b.solver.tolerance = Tolerance::mixed(0, 1e-3);
+    b.color = "#000000";
+    b.expect = "singular-matrix";
+    s.integrators = {a, b};
+    s.show = {false, true, false, true, true};
+    return s;
+}
+
+Scene drawnScene()
+{
+    Scene s = defaultScene();
+    DrawnFieldDef d;
+    d.strokes = {{{0.1, 0.2}, {1.0 / 3.0, -1e-17}, {2.5, 2.5}}, {{-4, -4}}, {}};
+    d.radius = 0.7071067811865476;
+    d.speed = -2.0;
+    s.field = d;
+    s.seeds = {{0.0, 0.0}};
+    return s;
+}
+
+} // namespace
+
+class TestSceneRoundTrip : public QObject {
+    Q_OBJECT
+
+private slots:
+    void galleryFileRoundTrips_data()
+    {
+        QTest::addColumn<QString>("file");
+        const QStringList files = galleryFiles();
+        QVERIFY2(!files.isEmpty(), qPrintable(QStringLiteral("no scenes in ") + scenesDir()));
+        for (const QString &f : files)
+            QTest::newRow(qPrintable(f)) << QDir(scenesDir()).filePath(f);
+    }
+
+    void galleryFileRoundTrips()
+    {
+        QFETCH(QString, file);
+        Scene first;
+        try {
+            first = loadSceneFile(file.toStdString());
+        } catch (const SceneError &e) {
+            QFAIL(qPrintable(QStringLiteral("cannot load: ") + QString::fromStdString(e.what())));
+        }
+        const std::string text1 = serializeScene(first);
+        const Scene second = parseScene(text1);
+        const std::string text2 = serializeScene(second);
+        QVERIFY2(text1 == text2, "serialize(parse(serialize(scene))) differs from serialize(scene)");
+        const std::string difference = test::sceneDifference(first, second);
+        QVERIFY2(difference.empty(), difference.c_str());
+
+        // Nothing the file says is lost or altered by loading and saving it.
+        QFile in(file);
+        QVERIFY(in.open(QIODevice::ReadOnly));
+        QJsonParseError error{};
+        const QJsonDocument original = QJsonDocument::fromJson(in.readAll(), &error);
+        QVERIFY2(error.error == QJsonParseError::NoError, qPrintable(error.errorString()));
+        const QJsonDocument saved = QJsonDocument::fromJson(QByteArray::fromStdString(text1), &error);
+        QVERIFY2(error.error == QJsonParseError::NoError, qPrintable(error.errorString()));
+        const QString lost = lostIn(original.object(), saved.object(), QString());
+        QVERIFY2(lost.isEmpty(), qPrintable(lost));
+
+        // Keys in the documented order.
+        const QStringList order{"fieldlab", "title", "description", "field", "view",
+                                "seeds",    "time",  "integrators", "show"};
+        QCOMPARE(topLevelKeys(text1), order);
+    }
+
+    void constructedSceneRoundTrips_data()
+    {
+        QTest::addColumn<Scene>("scene");
+        QTest::newRow("defaultScene") << defaultScene();
+        QTest::newRow("every setting, awkward doubles and text") << everySettingScene();
+        QTest::newRow("drawn field, degenerate strokes") << drawnScene();
+    }
+
+    void constructedSceneRoundTrips()
+    {
+        QFETCH(Scene, scene);
+        const std::string text1 = serializeScene(scene);
+        Scene parsed;
+        try {
+            parsed = parseScene(text1);
+        } catch (const SceneError &e) {
+            QFAIL(qPrintable(QStringLiteral("the serializer wrote what the parser refuses: ") +
+                             QString::fromStdString(e.what()) + QStringLiteral("\n") +
+                             QString::fromStdString(text1)));
+        }
+        const std::string difference = test::sceneDifference(scene, parsed);
+        QVERIFY2(difference.empty(), difference.c_str());
+        QVERIFY2(serializeScene(parsed) == text1, "the second serialization differs from the first");
+    }
+
+    void arenstorfDigitsSurvive()
+    {
+        const Scene loaded = loadSceneFile(QDir(scenesDir()).filePath(QStringLiteral("10-arenstorf.json")).toStdString());
+        const Scene again = parseScene(serializeScene(loaded));
+        // The literals of Hairer, Nørsett & Wanner, rounded to the nearest double by the compiler.
+        const double seed = -2.00158510637908252240537862224;
+        const double t1 = 17.0652165601579625588917206249;
+        for (const Scene *s : {&loaded, &again}) {
+            QVERIFY2(s->seeds.size() == 1 && s->seeds[0].size() == 4,
+                     qPrintable(QStringLiteral("seeds: %1").arg(s->seeds.size())));
+            QVERIFY2(bits(s->seeds[0][3]) == bits(seed),
+                     (test::exactText(s->seeds[0][3]) + " vs " + test::exactText(seed)).c_str());
+            QVERIFY2(bits(s->seeds[0][0]) == bits(0.994), test::exactText(s->seeds[0][0]).c_str());
+            QVERIFY2(bits(s->time.t1) == bits(t1), (test::exactText(s->time.t1) + " vs " + test::exactText(t1)).c_str());
+        }
+    }
+
+    void negativeZeroAndDenormalsSurvive()
+    {
+        const Scene s = parseScene(serializeScene(everySettingScene()));
+        QVERIFY2(std::signbit(s.seeds[0][0]) && s.seeds[0][0] == 0, test::exactText(s.seeds[0][0]).c_str());
+        QVERIFY2(bits(s.seeds[0][1]) == 1, test::exactText(s.seeds[0][1]).c_str());
+        QVERIFY2(s.seeds[1][0] == std::numeric_limits<double>::max(), test::exactText(s.seeds[1][0]).c_str());
+    }
+};
+
+} // namespace fieldlab
+
+QTEST_APPLESS_MAIN(fieldlab::TestSceneRoundTrip)
+#include "test_scene_roundtrip.moc"
