@@ -4,3 +4,6 @@ set(FIELDLAB_SCENES_DIR "${PROJECT_SOURCE_DIR}/resources/scenes")
 
 fieldlab_add_qtest(test_scene_roundtrip SOURCES test_scene_roundtrip.cpp scene_compare.h)
 target_compile_definitions(test_scene_roundtrip PRIVATE FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")
+
+fieldlab_add_qtest(test_scene_errors SOURCES test_scene_errors.cpp)
+target_compile_definitions(test_scene_errors PRIVATE FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")
