@@ -7,3 +7,5 @@ target_compile_definitions(test_scene_roundtrip PRIVATE FIELDLAB_SCENES_DIR="${F
 
 fieldlab_add_qtest(test_scene_errors SOURCES test_scene_errors.cpp)
 target_compile_definitions(test_scene_errors PRIVATE FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")
+
+fieldlab_add_qtest(test_scene_file_io SOURCES test_scene_file_io.cpp scene_compare.h)
