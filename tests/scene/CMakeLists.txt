@@ -9,3 +9,5 @@ fieldlab_add_qtest(test_scene_errors SOURCES test_scene_errors.cpp)
 target_compile_definitions(test_scene_errors PRIVATE FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")
 
 fieldlab_add_qtest(test_scene_file_io SOURCES test_scene_file_io.cpp scene_compare.h)
+
+fieldlab_add_qtest(test_drawn_field SOURCES test_drawn_field.cpp)
