@@ -11,3 +11,6 @@ target_compile_definitions(test_scene_errors PRIVATE FIELDLAB_SCENES_DIR="${FIEL
 fieldlab_add_qtest(test_scene_file_io SOURCES test_scene_file_io.cpp scene_compare.h)
 
 fieldlab_add_qtest(test_drawn_field SOURCES test_drawn_field.cpp)
+
+fieldlab_add_qtest(test_gallery SOURCES test_gallery.cpp)
+target_compile_definitions(test_gallery PRIVATE FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")

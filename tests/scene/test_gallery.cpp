@@ -1,0 +1,180 @@
+// The gallery of lessons (resources/scenes): every scene loads, builds, says what it teaches, and
+// when solved ends every run exactly as its integrator's "expect" says.
+
+#include "fieldlab/scene_file.h"
+#include "fieldlab/scene_solver.h"
+
+#include <QDir>
+#include <QElapsedTimer>
+#include <QRegularExpression>
+#include <QSet>
+#include <QTest>
+
+#include <algorithm>
+#include <cmath>
+
+namespace fieldlab {
+
+namespace {
+
+QString scenesDir() { return QStringLiteral(FIELDLAB_SCENES_DIR); }
+
+QStringList galleryFiles()
+{
+    return QDir(scenesDir()).entryList({QStringLiteral("*.json")}, QDir::Files, QDir::Name);
+}
+
+/// Sentences: runs of text ending in '.', '!' or '?' followed by a space or the end ("6.663" is
+/// not an end).
+int sentenceCount(const std::string &text)
+{
+    static const QRegularExpression end(QStringLiteral("[.!?](\\s|$)"));
+    return int(QString::fromStdString(text).count(end));
+}
+
+void addSceneRows()
+{
+    QTest::addColumn<QString>("file");
+    for (const QString &f : galleryFiles())
+        QTest::newRow(qPrintable(f)) << QDir(scenesDir()).filePath(f);
+}
+
+} // namespace
+
+class TestGallery : public QObject {
+    Q_OBJECT
+
+    double m_solveSeconds = 0;
+    int m_solved = 0;
+
+private slots:
+    void galleryHasItsLessons()
+    {
+        const QStringList files = galleryFiles();
+        QVERIFY2(files.size() >= 16, qPrintable(QStringLiteral("%1 scenes in %2").arg(files.size()).arg(scenesDir())));
+        QVERIFY2(files.first().startsWith(QStringLiteral("01-")), qPrintable(files.first()));
+        const Scene first = loadSceneFile(QDir(scenesDir()).filePath(files.first()).toStdString());
+        const auto *preset = std::get_if<PresetFieldDef>(&first.field);
+        QVERIFY2(preset != nullptr && preset->name == "rotation",
+                 qPrintable(files.first() + QStringLiteral(": not the rotation preset")));
+        bool euler = false;
+        for (const IntegratorDef &i : first.integrators)
+            euler |= i.solver.method == "euler";
+        QVERIFY2(euler, qPrintable(files.first() + QStringLiteral(": races no Euler integrator")));
+        QVERIFY2(QString::fromStdString(first.title).contains(QStringLiteral("Euler")), first.title.c_str());
+    }
+
+    void sceneIsComplete_data() { addSceneRows(); }
+
+    void sceneIsComplete()
+    {
+        QFETCH(QString, file);
+        Scene scene;
+        try {
+            scene = loadSceneFile(file.toStdString());
+        } catch (const SceneError &e) {
+            QFAIL(e.what());
+        }
+        std::unique_ptr<System> system;
+        try {
+            system = buildSystem(scene.field);
+        } catch (const std::exception &e) {
+            QFAIL(qPrintable(QStringLiteral("the field does not build: ") + e.what()));
+        }
+        QVERIFY2(!QString::fromStdString(scene.title).trimmed().isEmpty(), "no title");
+        QVERIFY2(scene.title != "Untitled", "the title is the default");
+        // The seeds, or for a particle scene the one state its particles give (what solveScene runs).
+        const std::vector<std::vector<double>> starts = initialStates(scene);
+        const bool particles = std::get_if<ParticlesDef>(&scene.field) != nullptr;
+        QVERIFY2(particles || !scene.seeds.empty(), "no seed");
+        QVERIFY2(!starts.empty(), "no initial state");
+        QVERIFY2(!scene.integrators.empty(), "no integrator");
+        for (std::size_t i = 0; i < starts.size(); ++i)
+            QVERIFY2(int(starts[i].size()) == system->dimension(),
+                     qPrintable(QStringLiteral("initial state %1 has %2 components, the field %3")
+                                    .arg(i).arg(starts[i].size()).arg(system->dimension())));
+        QSet<QString> colours;
+        for (std::size_t i = 0; i < scene.integrators.size(); ++i) {
+            const QString c = QString::fromStdString(scene.integrators[i].color).toLower();
+            QVERIFY2(!colours.contains(c), qPrintable(QStringLiteral("integrators[%1] repeats the colour %2").arg(i).arg(c)));
+            colours.insert(c);
+        }
+    }
+
+    void descriptionSaysWhatItTeaches_data() { addSceneRows(); }
+
+    /// At least two sentences: what is on screen, and what to look for.
+    void descriptionSaysWhatItTeaches()
+    {
+        QFETCH(QString, file);
+        const Scene scene = loadSceneFile(file.toStdString());
+        const int sentences = sentenceCount(scene.description);
+        QVERIFY2(sentences >= 2, qPrintable(QStringLiteral("%1 sentence(s): \"%2\"")
+                                                .arg(sentences).arg(QString::fromStdString(scene.description))));
+    }
+
+    void solvesAsTheLessonSays_data() { addSceneRows(); }
+
+    /// Every step kept: each run ends with exactly the status its integrator expects; each "ok"
+    /// run reaches t1 exactly with finite samples only.
+    void solvesAsTheLessonSays()
+    {
+        QFETCH(QString, file);
+        const Scene scene = loadSceneFile(file.toStdString());
+        OutputDef output;
+        output.kind = OutputDef::Kind::EveryStep;
+        QElapsedTimer timer;
+        timer.start();
+        const std::vector<SceneRun> runs = solveScene(scene, output);
+        const double seconds = timer.nsecsElapsed() * 1e-9;
+        m_solveSeconds += seconds;
+        ++m_solved;
+
+        std::size_t enabled = 0;
+        for (const IntegratorDef &i : scene.integrators)
+            enabled += i.enabled;
+        const std::vector<std::vector<double>> starts = initialStates(scene);
+        QCOMPARE(runs.size(), enabled * starts.size());
+        QString summary;
+        for (const SceneRun &run : runs) {
+            const IntegratorDef &def = scene.integrators[run.integrator];
+            const QString who = QStringLiteral("integrators[%1] (%2) on initial state %3")
+                                    .arg(run.integrator).arg(QString::fromStdString(def.solver.method)).arg(run.seed);
+            const std::string status = runStatusName(run.result.status);
+            summary += QStringLiteral(" %1:%2").arg(QString::fromStdString(def.solver.method), QString::fromStdString(status));
+            QVERIFY2(status == def.expect,
+                     qPrintable(QStringLiteral("%1 ended '%2' (%3), the lesson expects '%4'")
+                                    .arg(who, QString::fromStdString(status), QString::fromStdString(run.result.message),
+                                         QString::fromStdString(def.expect))));
+            if (def.expect != "ok")
+                continue;
+            const Trajectory &t = run.trajectory;
+            QVERIFY2(t.size() >= 2, qPrintable(who + QStringLiteral(": %1 samples").arg(t.size())));
+            QVERIFY2(t.times.front() == scene.time.t0, qPrintable(who + QStringLiteral(": starts at %1").arg(t.times.front())));
+            QVERIFY2(std::equal(starts[run.seed].begin(), starts[run.seed].end(), t.states.begin()),
+                     qPrintable(who + QStringLiteral(": the first sample is not the initial state")));
+            for (std::size_t k = 0; k < t.states.size(); ++k)
+                QVERIFY2(std::isfinite(t.states[k]),
+                         qPrintable(who + QStringLiteral(": sample %1 at t = %2 is %3")
+                                              .arg(k / std::size_t(t.dimension)).arg(t.times[k / std::size_t(t.dimension)])
+                                              .arg(t.states[k])));
+            for (double time : t.times)
+                QVERIFY2(std::isfinite(time), qPrintable(who + QStringLiteral(": a non-finite time")));
+            QVERIFY2(t.times.back() == scene.time.t1 && run.result.tEnd == scene.time.t1,
+                     qPrintable(who + QStringLiteral(": ends at t = %1 (tEnd %2), not t1 = %3")
+                                          .arg(t.times.back(), 0, 'g', 17).arg(run.result.tEnd, 0, 'g', 17)
+                                          .arg(scene.time.t1, 0, 'g', 17)));
+        }
+        qInfo("%.1f ms:%s", seconds * 1e3, qPrintable(summary));
+    }
+
+    void cleanupTestCase()
+    {
+        qInfo("solveScene on %d gallery scenes: %.2f s in all", m_solved, m_solveSeconds);
+    }
+};
+
+} // namespace fieldlab
+
+QTEST_APPLESS_MAIN(fieldlab::TestGallery)
+#include "test_gallery.moc"
