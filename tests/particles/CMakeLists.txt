@@ -5,3 +5,6 @@
 set(FIELDLAB_SCENES_DIR "${PROJECT_SOURCE_DIR}/resources/scenes")
 
 fieldlab_add_qtest(test_particle_projectile SOURCES test_particle_projectile.cpp particle_support.h)
+fieldlab_add_qtest(test_particle_springs SOURCES test_particle_springs.cpp particle_support.h)
+fieldlab_add_qtest(test_particle_stiff_chain SOURCES test_particle_stiff_chain.cpp particle_support.h)
+target_compile_definitions(test_particle_stiff_chain PRIVATE FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")
