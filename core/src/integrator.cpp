@@ -322,7 +322,12 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
                 cut.dense = [&dense, thetaEvent](double theta, Vector &out) { dense(theta * thetaEvent, out); };
             if (frames)
                 sampler->onStep(cut);
-            system.applyEvent(event, tEvent, xEvent);
+            // Every crossing up to tEvent jumps, not only the first found: of two balls landing
+            // together, the one left below the ground would never be seen to cross again.
+            system.eventFunctions(tEvent, xEvent, gEnd);
+            for (int i = 0; i < eventCount; ++i)
+                if (i == event || (gStart[i] >= 0 && gEnd[i] < 0))
+                    system.applyEvent(i, tEvent, xEvent);
             eventsWithoutProgress = std::abs(tEvent - t) <= 1e-12 * span ? eventsWithoutProgress + 1 : 0;
             if (!frames)
                 observer.onSample(tEvent, xEvent);
@@ -348,6 +353,7 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
             x.swap(x1);
             if (eventCount > 0)
                 gStart = gEnd;
+            eventsWithoutProgress = 0; // a whole step between two events is progress
         }
 
         if (control != nullptr && control->progress) {
