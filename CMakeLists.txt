@@ -23,11 +23,14 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(muparser REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Svg PrintSupport Concurrent)
+
 add_subdirectory(core)
+add_subdirectory(ui)
 add_subdirectory(app)
 
 if(FIELDLAB_BUILD_TESTS)
   enable_testing()
-  find_package(Qt6 REQUIRED COMPONENTS Core Test)
+  find_package(Qt6 REQUIRED COMPONENTS Test)
   add_subdirectory(tests)
 endif()

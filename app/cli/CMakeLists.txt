@@ -1,14 +1,15 @@
-# fieldlab-cli: the headless front end (solve, methods, presets, demo).
+# fieldlab-cli: the headless front end (solve, check, render, methods, presets, demo).
 add_library(fieldlab_cli_lib STATIC
   arguments.cpp
   problem_options.cpp
   solve_command.cpp
   catalog_commands.cpp
   demo_command.cpp
+  render_command.cpp
   cli.cpp
 )
 target_include_directories(fieldlab_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fieldlab_cli_lib PUBLIC fieldlab::core PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(fieldlab_cli_lib PUBLIC fieldlab::core fieldlab_render PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(fieldlab-cli main.cpp)
 target_link_libraries(fieldlab-cli PRIVATE fieldlab_cli_lib)

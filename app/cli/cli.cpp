@@ -15,6 +15,7 @@ const char *kUsage =
     "  check     validate a scene file\n"
     "  methods   list the integration methods with their order and stability\n"
     "  presets   list the compiled fields\n"
+    "  render    draw a scene to PNG, SVG or PDF, as the window shows it\n"
     "  demo      the course's first lessons, as tables\n\n"
     "'fieldlab-cli COMMAND --help' describes a command's options.\n";
 
@@ -41,6 +42,8 @@ int runCli(const std::vector<std::string> &argv, std::ostream &out, std::ostream
             return runMethods(rest, out, err);
         if (command == "presets")
             return runPresets(rest, out, err);
+        if (command == "render")
+            return runRender(rest, out, err);
         if (command == "demo")
             return runDemo(rest, out, err);
         err << "fieldlab-cli: unknown command '" << command << "'\n\n" << kUsage;

@@ -16,6 +16,7 @@ int runSolve(const std::vector<std::string> &args, std::ostream &out, std::ostre
 int runCheck(const std::vector<std::string> &args, std::ostream &out, std::ostream &err);
 int runMethods(const std::vector<std::string> &args, std::ostream &out, std::ostream &err);
 int runPresets(const std::vector<std::string> &args, std::ostream &out, std::ostream &err);
+int runRender(const std::vector<std::string> &args, std::ostream &out, std::ostream &err);
 int runDemo(const std::vector<std::string> &args, std::ostream &out, std::ostream &err);
 
 /// Dispatches argv[1] to its command; `--help`, unknown commands and usage errors are handled here.

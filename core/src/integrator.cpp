@@ -82,31 +82,32 @@ std::string describe(RunStatus status, double t, double h, const SolverDef &def,
     return {};
 }
 
-/// Hairer's starting step (HINIT): h ≈ (0.01 / ‖f'‖)^{1/(p+1)}, costs one extra evaluation.
+/// Hairer's starting step (HINIT of DOPRI5): h ≈ (0.01 / max(‖f'‖, ‖f‖))^{1/p}, with the
+/// weighted Euclidean norms of the code; costs two evaluations.
 double initialStep(Evaluator &f, const Tolerance &tol, double t0, const Vector &x0, double direction,
                    double hmax, double span, int order)
 {
     const int n = int(x0.size());
     Vector f0(n), f1(n), x1(n);
     f.f(t0, x0, f0);
-    auto norm = [&](const Vector &v) {
+    auto sumOfSquares = [&](const Vector &v) {
         double sum = 0;
         for (int i = 0; i < n; ++i) {
             const double r = v[i] * tol.weight(x0[i]);
             sum += r * r;
         }
-        return std::sqrt(sum / n);
+        return sum;
     };
-    const double dnf = norm(f0), dny = norm(x0);
-    double h = (dnf <= 1e-10 || dny <= 1e-10) ? 1e-6 : 0.01 * dny / dnf;
+    const double dnf = sumOfSquares(f0), dny = sumOfSquares(x0);
+    double h = (dnf <= 1e-10 || dny <= 1e-10) ? 1e-6 : std::sqrt(dny / dnf) * 0.01;
     h = std::min({h, hmax, span});
     if (!std::isfinite(h) || h <= 0)
         return std::min(1e-6, span);
     x1 = x0 + (direction * h) * f0;
     f.f(t0 + direction * h, x1, f1);
-    const double der2 = norm(f1 - f0) / h;
+    const double der2 = std::sqrt(sumOfSquares(f1 - f0)) / h;
     const double der12 = std::max(std::abs(der2), std::sqrt(dnf));
-    const double h1 = der12 <= 1e-15 ? std::max(1e-6, h * 1e-3) : std::pow(0.01 / der12, 1.0 / (order + 1));
+    const double h1 = der12 <= 1e-15 ? std::max(1e-6, h * 1e-3) : std::pow(0.01 / der12, 1.0 / order);
     h = std::min({100 * h, h1, hmax, span});
     return std::isfinite(h) && h > 0 ? h : std::min(1e-6, span);
 }
@@ -128,7 +129,7 @@ std::optional<std::string> validateRun(const System &system, const SolverDef &de
         return std::string("t1: must be a finite number");
     if (ivp.t1 == ivp.t0)
         return std::string("t1: must differ from t0");
-    if (output.kind == OutputDef::Kind::Frames) {
+    if (output.kind != OutputDef::Kind::EveryStep) {
         if (!(std::isfinite(output.frameInterval) && output.frameInterval > 0))
             return std::string("frames: the frame interval must be a positive number");
         if (std::abs(ivp.t1 - ivp.t0) / output.frameInterval > kMaxFrames)
@@ -169,15 +170,27 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
     const double hmax = std::min(def.hmax, span);
 
     std::unique_ptr<FrameSampler> sampler;
-    const bool frames = output.kind == OutputDef::Kind::Frames;
+    const bool frames = output.kind != OutputDef::Kind::EveryStep;
+    const bool steps = output.kind != OutputDef::Kind::Frames;
     const bool clampToFrames = frames && output.frameMode == FrameMode::Clamp;
+    double lastEmitted = std::numeric_limits<double>::quiet_NaN();
+    auto emit = [&observer, &lastEmitted](double t, const Vector &x) {
+        observer.onSample(t, x);
+        lastEmitted = t;
+    };
     if (frames) {
-        sampler = std::make_unique<FrameSampler>(t0, t1, output.frameInterval, output.frameMode,
-                                                 [&observer](double t, const Vector &x) { observer.onSample(t, x); });
+        sampler = std::make_unique<FrameSampler>(t0, t1, output.frameInterval, output.frameMode, emit);
         sampler->start(ivp.x0);
     } else {
-        observer.onSample(t0, ivp.x0);
+        emit(t0, ivp.x0);
     }
+    // A step's output: its frames, then its end unless a frame fell exactly on it.
+    auto emitStep = [&](const StepSpan &span) {
+        if (frames)
+            sampler->onStep(span);
+        if (steps && lastEmitted != span.tB)
+            emit(span.tB, span.xB);
+    };
 
     double t = t0;
     Vector x = ivp.x0, x1(n);
@@ -329,8 +342,8 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
                 if (i == event || (gStart[i] >= 0 && gEnd[i] < 0))
                     system.applyEvent(i, tEvent, xEvent);
             eventsWithoutProgress = std::abs(tEvent - t) <= 1e-12 * span ? eventsWithoutProgress + 1 : 0;
-            if (!frames)
-                observer.onSample(tEvent, xEvent);
+            if (steps)
+                emit(tEvent, xEvent); // after the jump: the new velocity
             t = tEvent;
             x = xEvent;
             // The state jumped: FSAL derivatives, Jacobians and extrapolations are no longer valid.
@@ -345,10 +358,7 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
                 break;
             }
         } else {
-            if (frames)
-                sampler->onStep(stepSpan);
-            else
-                observer.onSample(tNew, x1);
+            emitStep(stepSpan);
             t = tNew;
             x.swap(x1);
             if (eventCount > 0)

@@ -13,8 +13,8 @@ namespace fieldlab {
 /// Each stroke segment s with unit tangent tₛ weighs wₛ(p) = exp(−(dₛ(p)/r)²), dₛ the distance from
 /// p to the segment and r the radius. With W = Σ wₛ and V = Σ wₛ tₛ, the field is
 /// f(p) = speed · V / max(W, 1): the normalised blend of the nearby tangents where strokes are
-/// (W ≥ 1 on a stroke), fading like the Gaussian far from them (zero beyond 3r, where the grid
-/// ends). Grid spacing r/8, at most 512 nodes a side. Deterministic; autonomous (no t).
+/// (W ≥ 1 on a stroke), fading like the Gaussian far from them (zero beyond 3r plus one grid cell,
+/// where the grid ends). Grid spacing r/8, at most 512 nodes a side. Deterministic; autonomous (no t).
 class DrawnField final : public System {
 public:
     explicit DrawnField(const DrawnFieldDef &def);

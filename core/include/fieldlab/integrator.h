@@ -30,7 +30,11 @@ const char *runStatusName(RunStatus status);
 
 /// What is kept of a run (the observer decides, METHODS.md §4).
 struct OutputDef {
-    enum class Kind { EveryStep, Frames };
+    enum class Kind {
+        EveryStep,      ///< the end of every accepted step
+        Frames,         ///< regular frame times only
+        StepsAndFrames, ///< both, in time order: step ends, and frames inside long steps (for drawing)
+    };
     Kind kind = Kind::EveryStep;
     double frameInterval = 0.04;       ///< Δf of Frames, in units of t
     FrameMode frameMode = FrameMode::Hermite;

@@ -5,6 +5,7 @@
 #include "fieldlab/scene.h"
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -26,5 +27,14 @@ struct SceneRun {
 /// span, integrator-major.
 /// The field is built once and shared (runs are sequential). Throws like buildSystem.
 std::vector<SceneRun> solveScene(const Scene &scene, const OutputDef &output, RunControl *control = nullptr);
+
+/// The same, with the output policy chosen per integrator.
+std::vector<SceneRun> solveScene(const Scene &scene, const std::function<OutputDef(const IntegratorDef &)> &output,
+                                 RunControl *control = nullptr);
+
+/// What a picture needs of a run: every step end, plus the frames inside longer steps —
+/// interpolated linearly for fixed-step methods (their picture is their polyline), by the
+/// method's dense output or cubic Hermite for adaptive ones.
+OutputDef displayOutput(const Scene &scene, const IntegratorDef &integrator);
 
 } // namespace fieldlab

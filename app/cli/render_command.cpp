@@ -1,0 +1,106 @@
+#include "arguments.h"
+#include "commands.h"
+
+#include "render/scene_export.h"
+#include "render/scene_solution.h"
+
+#include "fieldlab/scene_file.h"
+
+#include <QGuiApplication>
+
+#include <cmath>
+#include <memory>
+#include <ostream>
+
+namespace fieldlab::cli {
+
+namespace {
+
+QSize parseSize(const std::string &text)
+{
+    const auto x = text.find('x');
+    if (x == std::string::npos)
+        throw UsageError("--size: expected WIDTHxHEIGHT, e.g. 1600x1000, got '" + text + "'");
+    const double w = parseNumber("size", text.substr(0, x)), h = parseNumber("size", text.substr(x + 1));
+    if (w != std::floor(w) || h != std::floor(h) || w < 16 || h < 16 || w > 16384 || h > 16384)
+        throw UsageError("--size: width and height must be whole numbers from 16 to 16384, got '" + text + "'");
+    return {int(w), int(h)};
+}
+
+/// The render command needs QtGui, and QtGui a platform: offscreen, so that no display is needed.
+std::unique_ptr<QGuiApplication> makeGuiApplication()
+{
+    if (QGuiApplication::instance() != nullptr)
+        return nullptr;
+    qputenv("QT_QPA_PLATFORM", "offscreen");
+    static int argc = 1;
+    static char name[] = "fieldlab-cli";
+    static char *argv[] = {name, nullptr};
+    return std::make_unique<QGuiApplication>(argc, argv);
+}
+
+} // namespace
+
+int runRender(const std::vector<std::string> &argList, std::ostream &out, std::ostream &err)
+{
+    const std::vector<OptionSpec> specs = {
+        {"output", "OUT", "the picture: OUT.png, OUT.svg or OUT.pdf (also -o)"},
+        {"size", "WxH", "picture size in pixels (default 1600x1000)"},
+        {"time", "T", "draw the animation frame at time T, heads included (default: whole trajectories)"},
+        {"scale", "S", "line, font and marker scale (default 1; 1.6 for a projector)"},
+        {"help", "", "this help"},
+    };
+    // -o is the one short option: the command line of every image tool has it.
+    std::vector<std::string> words = argList;
+    for (std::string &w : words)
+        if (w == "-o")
+            w = "--output";
+    const Arguments args("render", specs, words);
+    if (args.has("help")) {
+        out << "usage: fieldlab-cli render SCENE -o OUT.png|OUT.svg|OUT.pdf [--size WxH] [--time T] [--scale S]\n\n"
+               "Solves the scene and draws it as the window does.\n\n"
+            << optionsHelp(specs);
+        return kExitOk;
+    }
+    if (args.positional().size() != 1)
+        throw UsageError("render: expected one scene file");
+    if (!args.has("output"))
+        throw UsageError("-o: the output file is needed (OUT.png, OUT.svg or OUT.pdf)");
+    const std::string output = args.value("output");
+    const QSize size = args.has("size") ? parseSize(args.value("size")) : QSize(1600, 1000);
+    const double scale = args.number("scale", 1.0);
+    if (!(scale > 0.2 && scale < 10))
+        throw UsageError("--scale: must be between 0.2 and 10");
+    Scene scene;
+    try {
+        scene = loadSceneFile(args.positional().front());
+    } catch (const SceneError &e) {
+        throw UsageError(args.positional().front() + ": " + e.what());
+    }
+    double time = std::nan("");
+    if (args.has("time")) {
+        time = args.number("time", 0);
+        const double lo = std::min(scene.time.t0, scene.time.t1), hi = std::max(scene.time.t0, scene.time.t1);
+        if (time < lo || time > hi)
+            throw UsageError("--time: " + args.value("time") + " is outside the scene's time span");
+    }
+    const auto app = makeGuiApplication();
+    const SceneSolution solution = solveForDisplay(scene);
+    RenderStyle style;
+    style.scale = scale * std::max(1.0, size.height() / 1000.0);
+    QString error;
+    if (!exportPicture(solution.renderInput(scene, time), style, QString::fromStdString(output), size, &error)) {
+        err << "fieldlab-cli render: " << error.toStdString() << "\n";
+        return kExitUsage;
+    }
+    int stopped = 0;
+    for (const SceneRun &run : solution.runs)
+        stopped += run.result.status != RunStatus::Ok;
+    out << output << ": " << size.width() << "x" << size.height() << ", " << solution.runs.size() << " runs";
+    if (stopped > 0)
+        out << " (" << stopped << " stopped early, as the legend says)";
+    out << "\n";
+    return kExitOk;
+}
+
+} // namespace fieldlab::cli

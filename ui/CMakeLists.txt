@@ -1,0 +1,14 @@
+# fieldlab_render: QtGui only. Paints a scene on any QPaintDevice (widget, QImage, SVG, PDF).
+add_library(fieldlab_render STATIC
+  render/view_transform.cpp
+  render/axis_ticks.cpp
+  render/scene_renderer.cpp
+  render/scene_solution.cpp
+  render/scene_export.cpp
+)
+target_include_directories(fieldlab_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fieldlab_render PUBLIC fieldlab::core Qt6::Gui Qt6::Svg)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/widgets/CMakeLists.txt)
+  add_subdirectory(widgets)
+endif()

@@ -1,0 +1,42 @@
+#pragma once
+// What the renderer draws: the scene, its field and the trajectories computed for it.
+// The renderer only reads; it never integrates a trajectory.
+
+#include "fieldlab/integrator.h"
+#include "fieldlab/scene.h"
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace fieldlab {
+
+/// One computed trajectory: integrator i on seed j.
+struct RenderRun {
+    std::size_t integrator = 0;
+    std::size_t seed = 0;
+    const Trajectory *trajectory = nullptr; ///< every accepted step (and step records if kept)
+    RunStatus status = RunStatus::Ok;
+};
+
+struct RenderInput {
+    const Scene *scene = nullptr;
+    const System *field = nullptr;          ///< for the arrows and streamlines; may be null
+    std::vector<RenderRun> runs;
+    std::vector<const Trajectory *> exact;  ///< per seed, the exact or reference solution (may be null)
+    /// The animation time: curves up to it and a head at it. NaN draws whole trajectories.
+    double time = std::numeric_limits<double>::quiet_NaN();
+    int highlightedSeed = -1;               ///< drawn larger (the seed under the mouse)
+};
+
+/// Sizes in device-independent pixels, multiplied by scale (1 on a desk, ~1.6 on a projector).
+struct RenderStyle {
+    double scale = 1.0;
+    double lineWidth = 2.0;
+    double fontPixels = 13.0;
+    double headRadius = 5.5;
+    bool legend = true;
+    bool title = true;
+};
+
+} // namespace fieldlab

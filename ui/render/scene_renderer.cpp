@@ -1,0 +1,592 @@
+#include "render/scene_renderer.h"
+#include "render/axis_ticks.h"
+
+#include "fieldlab/methods.h"
+#include "fieldlab/particle_system.h"
+
+#include <QFont>
+#include <QFontMetricsF>
+#include <QPainterPath>
+
+#include <algorithm>
+#include <cmath>
+
+namespace fieldlab {
+
+namespace {
+
+/// Pixels further than this from the plot are clamped: QPainter misbehaves on huge coordinates,
+/// and a diverged Euler run reaches 1e300.
+constexpr double kPixelLimit = 1e5;
+
+QPointF clampPixel(QPointF p)
+{
+    return {std::clamp(p.x(), -kPixelLimit, kPixelLimit), std::clamp(p.y(), -kPixelLimit, kPixelLimit)};
+}
+
+QColor colorOf(const std::string &hex)
+{
+    const QColor c(QString::fromStdString(hex));
+    return c.isValid() ? c : QColor(Qt::black);
+}
+
+QString compact(double v) { return QString::number(v, 'g', 3); }
+
+/// The state used to evaluate a plane field at a drawn point: the drawn components set, the others
+/// taken from the first seed.
+Vector probeState(const RenderInput &input, int n)
+{
+    Vector x = Vector::Zero(n);
+    if (!input.scene->seeds.empty() && int(input.scene->seeds.front().size()) == n)
+        x = Eigen::Map<const Vector>(input.scene->seeds.front().data(), n);
+    return x;
+}
+
+/// Liang–Barsky: clips segment a→b to rect; false when nothing of it is inside.
+bool clipSegment(const QRectF &rect, QPointF &a, QPointF &b)
+{
+    const double dx = b.x() - a.x(), dy = b.y() - a.y();
+    double t0 = 0, t1 = 1;
+    const double p[4] = {-dx, dx, -dy, dy};
+    const double q[4] = {a.x() - rect.left(), rect.right() - a.x(), a.y() - rect.top(), rect.bottom() - a.y()};
+    for (int i = 0; i < 4; ++i) {
+        if (p[i] == 0) {
+            if (q[i] < 0)
+                return false;
+            continue;
+        }
+        const double r = q[i] / p[i];
+        if (p[i] < 0)
+            t0 = std::max(t0, r);
+        else
+            t1 = std::min(t1, r);
+        if (t0 > t1)
+            return false;
+    }
+    const QPointF start = a + t0 * QPointF(dx, dy), end = a + t1 * QPointF(dx, dy);
+    a = start;
+    b = end;
+    return true;
+}
+
+} // namespace
+
+QColor magnitudeColor(double u)
+{
+    // Samples of viridis, from slow (pale) to fast (dark): arrows read on a white background.
+    static const QColor ramp[] = {QColor(158, 202, 225), QColor(94, 201, 98), QColor(33, 145, 140),
+                                  QColor(59, 82, 139), QColor(68, 1, 84)};
+    u = std::clamp(std::isfinite(u) ? u : 0.0, 0.0, 1.0) * 4.0;
+    const int i = std::min(3, int(u));
+    const double f = u - i;
+    const QColor &a = ramp[i], &b = ramp[i + 1];
+    return QColor::fromRgbF(float(a.redF() + f * (b.redF() - a.redF())), float(a.greenF() + f * (b.greenF() - a.greenF())),
+                            float(a.blueF() + f * (b.blueF() - a.blueF())));
+}
+
+SceneRenderer::SceneRenderer(const RenderStyle &style) : m_style(style) {}
+
+QRectF SceneRenderer::plotRect(const QRectF &target) const
+{
+    const double s = m_style.scale;
+    const double font = m_style.fontPixels * s;
+    const double left = font * 6.4, bottom = font * 3.0, top = m_style.title ? font * 2.4 : font * 0.8;
+    const double right = font * 1.2;
+    return target.adjusted(left, top, -right, -bottom);
+}
+
+QString SceneRenderer::integratorLabel(const IntegratorDef &integrator)
+{
+    const SolverDef &s = integrator.solver;
+    QString label = QString::fromStdString(s.method);
+    if (isAdaptive(s)) {
+        const Tolerance &t = s.tolerance;
+        label += t.mode == ToleranceMode::Absolute ? QStringLiteral("  tol %1").arg(compact(t.tol))
+                 : t.atol == t.rtol                ? QStringLiteral("  tol %1").arg(compact(t.rtol))
+                                                   : QStringLiteral("  rtol %1, atol %2").arg(compact(t.rtol), compact(t.atol));
+    } else {
+        label += QStringLiteral("  h = %1").arg(compact(s.h));
+    }
+    if (findMethod(s.method) != nullptr && findMethod(s.method)->implicit && s.newton.mode == NewtonMode::Linearized)
+        label += QStringLiteral(" (linearized)");
+    return label;
+}
+
+QPointF SceneRenderer::worldPoint(const Trajectory &trajectory, std::size_t i, const ViewDef &view)
+{
+    const std::size_t n = std::size_t(trajectory.dimension);
+    const double *x = trajectory.states.data() + i * n;
+    return {x[std::size_t(view.axes[0])], x[std::size_t(view.axes[1])]};
+}
+
+bool SceneRenderer::stateAt(const Trajectory &trajectory, double t, Vector &out)
+{
+    const auto &times = trajectory.times;
+    if (times.empty())
+        return false;
+    const bool forward = times.back() >= times.front();
+    const double lo = forward ? times.front() : times.back(), hi = forward ? times.back() : times.front();
+    if (!(t >= lo && t <= hi))
+        return false;
+    const auto it = forward ? std::lower_bound(times.begin(), times.end(), t)
+                            : std::lower_bound(times.begin(), times.end(), t, std::greater<double>());
+    const std::size_t j = std::size_t(it - times.begin());
+    const int n = trajectory.dimension;
+    if (j == 0) {
+        out = trajectory.state(0);
+        return true;
+    }
+    const double t0 = times[j - 1], t1 = times[j];
+    const double u = t1 == t0 ? 1.0 : (t - t0) / (t1 - t0);
+    out = (1 - u) * Eigen::Map<const Vector>(trajectory.states.data() + (j - 1) * std::size_t(n), n) +
+          u * Eigen::Map<const Vector>(trajectory.states.data() + j * std::size_t(n), n);
+    return true;
+}
+
+void SceneRenderer::paintCurve(QPainter &p, const ViewTransform &view, const Trajectory &trajectory, double until,
+                               const QPen &pen, int xc, int yc) const
+{
+    p.setPen(pen);
+    const std::size_t n = std::size_t(trajectory.dimension);
+    const bool limited = std::isfinite(until);
+    const bool forward = trajectory.times.size() < 2 || trajectory.times.back() >= trajectory.times.front();
+    // Segments are clipped to a margin around the plot before stroking: a diverged run's
+    // zig-zag between ±1e100 would otherwise make the stroker fill a huge self-crossing outline.
+    const QRectF bounds = view.plot().adjusted(-20, -20, 20, 20);
+    QPolygonF line;
+    auto flush = [&] {
+        if (line.size() > 1)
+            p.drawPolyline(line);
+        line.clear();
+    };
+    bool havePrevious = false;
+    QPointF previous;
+    for (std::size_t i = 0; i < trajectory.size(); ++i) {
+        const double t = trajectory.times[i];
+        const double *x = trajectory.states.data() + i * n;
+        double wx = x[std::size_t(xc)], wy = x[std::size_t(yc)];
+        bool last = false;
+        if (limited && (forward ? t > until : t < until)) {
+            // End the curve exactly at the animation time.
+            Vector at;
+            if (!stateAt(trajectory, until, at))
+                break;
+            wx = at[xc];
+            wy = at[yc];
+            last = true;
+        }
+        if (!view.drawable(wx, wy)) {
+            flush();
+            havePrevious = false;
+            if (last)
+                break;
+            continue;
+        }
+        const QPointF current = view.toPixel(wx, wy);
+        if (havePrevious) {
+            QPointF a = previous, b = current;
+            if (clipSegment(bounds, a, b)) {
+                if (line.isEmpty() || line.last() != a) {
+                    flush();
+                    line << a;
+                }
+                line << b;
+            } else {
+                flush();
+            }
+        }
+        previous = current;
+        havePrevious = true;
+        if (last)
+            break;
+    }
+    flush();
+}
+
+void SceneRenderer::paintArrows(QPainter &p, const ViewTransform &view, const RenderInput &input) const
+{
+    const System &field = *input.field;
+    const int n = field.dimension();
+    const ViewDef &v = view.view();
+    if (v.logScale[0] || v.logScale[1])
+        return; // arrows in a log plane mislead more than they show
+    const double cell = 34.0 * m_style.scale;
+    const int nx = std::max(4, int(view.plot().width() / cell)), ny = std::max(4, int(view.plot().height() / cell));
+    Vector x = probeState(input, n), d(n);
+    const double t = std::isfinite(input.time) ? input.time : input.scene->time.t0;
+    struct Arrow {
+        QPointF at;
+        double dx, dy, magnitude;
+    };
+    std::vector<Arrow> arrows;
+    double largest = 0;
+    for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) {
+            const QPointF pixel(view.plot().left() + (i + 0.5) * view.plot().width() / nx,
+                                view.plot().top() + (j + 0.5) * view.plot().height() / ny);
+            const QPointF w = view.toWorld(pixel);
+            x[v.axes[0]] = w.x();
+            x[v.axes[1]] = w.y();
+            field.evaluate(t, x, d);
+            // Direction in pixels: world components scaled by the axes' pixels per unit.
+            const double px = d[v.axes[0]] / view.worldPerPixelX(), py = -d[v.axes[1]] / view.worldPerPixelY();
+            const double m = std::hypot(px, py);
+            if (!std::isfinite(m))
+                continue;
+            arrows.push_back({pixel, px, py, m});
+            largest = std::max(largest, m);
+        }
+    if (!(largest > 0))
+        return;
+    const double cellPixels = std::min(view.plot().width() / nx, view.plot().height() / ny);
+    for (const Arrow &a : arrows) {
+        if (!(a.magnitude > 0))
+            continue;
+        const double u = a.magnitude / largest;
+        const double length = cellPixels * 0.8 * (0.35 + 0.65 * std::sqrt(u));
+        const QPointF dir(a.dx / a.magnitude, a.dy / a.magnitude);
+        const QPointF tail = a.at - dir * (length / 2), tip = a.at + dir * (length / 2);
+        const QColor color = magnitudeColor(std::sqrt(u));
+        p.setPen(QPen(color, 1.3 * m_style.scale, Qt::SolidLine, Qt::RoundCap));
+        p.drawLine(tail, tip);
+        const QPointF normal(-dir.y(), dir.x());
+        const double head = std::min(6.0 * m_style.scale, length * 0.4);
+        QPolygonF headShape;
+        headShape << tip << tip - dir * head + normal * head * 0.45 << tip - dir * head - normal * head * 0.45;
+        p.setBrush(color);
+        p.setPen(Qt::NoPen);
+        p.drawPolygon(headShape);
+    }
+}
+
+void SceneRenderer::paintStreamlines(QPainter &p, const ViewTransform &view, const RenderInput &input) const
+{
+    const System &field = *input.field;
+    const int n = field.dimension();
+    const ViewDef &v = view.view();
+    if (v.logScale[0] || v.logScale[1])
+        return;
+    Vector x = probeState(input, n), k1(n), k2(n), k3(n), k4(n), stage(n);
+    const double t = std::isfinite(input.time) ? input.time : input.scene->time.t0;
+    const double pixelStep = 2.0 * m_style.scale;
+    const int grid = 14;
+    p.setPen(QPen(QColor(120, 150, 190, 150), 1.0 * m_style.scale));
+    // Steps are normalised to a fixed length in pixels: a streamline shows direction only.
+    auto direction = [&](const Vector &at, Vector &out) {
+        field.evaluate(t, at, out);
+        const double px = out[v.axes[0]] / view.worldPerPixelX(), py = out[v.axes[1]] / view.worldPerPixelY();
+        const double m = std::hypot(px, py);
+        if (!(m > 0) || !std::isfinite(m))
+            return false;
+        out /= m;
+        return true;
+    };
+    for (int j = 0; j < grid; ++j)
+        for (int i = 0; i < grid; ++i)
+            for (double sign : {1.0, -1.0}) {
+                const QPointF start(view.plot().left() + (i + 0.5) * view.plot().width() / grid,
+                                    view.plot().top() + (j + 0.5) * view.plot().height() / grid);
+                const QPointF w = view.toWorld(start);
+                x[v.axes[0]] = w.x();
+                x[v.axes[1]] = w.y();
+                QPolygonF line;
+                line << start;
+                for (int s = 0; s < 60; ++s) {
+                    if (!direction(x, k1))
+                        break;
+                    const double hs = sign * pixelStep;
+                    stage = x + 0.5 * hs * k1;
+                    if (!direction(stage, k2))
+                        break;
+                    stage = x + 0.5 * hs * k2;
+                    if (!direction(stage, k3))
+                        break;
+                    stage = x + hs * k3;
+                    if (!direction(stage, k4))
+                        break;
+                    x += hs / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+                    const QPointF q = view.toPixel(x[v.axes[0]], x[v.axes[1]]);
+                    if (!view.plot().contains(q))
+                        break;
+                    line << q;
+                }
+                if (line.size() > 1)
+                    p.drawPolyline(line);
+            }
+}
+
+void SceneRenderer::paintAxes(QPainter &p, const ViewTransform &view, const Scene &scene, const QStringList &names) const
+{
+    const double s = m_style.scale;
+    const QRectF plot = view.plot();
+    QFont font = p.font();
+    font.setPixelSize(int(std::round(m_style.fontPixels * s)));
+    p.setFont(font);
+    const QFontMetricsF metrics(font);
+    const QColor ink(40, 40, 40), grid(0, 0, 0, 22);
+    const ViewDef &v = scene.view;
+    const auto xTicks = v.logScale[0] ? logTicks(v.x[0], v.x[1]) : linearTicks(v.x[0], v.x[1], int(plot.width() / (90 * s)));
+    const auto yTicks = v.logScale[1] ? logTicks(v.y[0], v.y[1]) : linearTicks(v.y[0], v.y[1], int(plot.height() / (60 * s)));
+    for (const Tick &tick : xTicks) {
+        const double px = view.toPixel(tick.value, v.logScale[1] ? v.y[0] : 0.0).x();
+        p.setPen(QPen(grid, 1));
+        p.drawLine(QPointF(px, plot.top()), QPointF(px, plot.bottom()));
+        p.setPen(QPen(ink, 1.2 * s));
+        p.drawLine(QPointF(px, plot.bottom()), QPointF(px, plot.bottom() + 5 * s));
+        const double w = metrics.horizontalAdvance(tick.label);
+        p.drawText(QPointF(px - w / 2, plot.bottom() + 6 * s + metrics.ascent()), tick.label);
+    }
+    for (const Tick &tick : yTicks) {
+        const double py = view.toPixel(v.logScale[0] ? v.x[0] : 0.0, tick.value).y();
+        p.setPen(QPen(grid, 1));
+        p.drawLine(QPointF(plot.left(), py), QPointF(plot.right(), py));
+        p.setPen(QPen(ink, 1.2 * s));
+        p.drawLine(QPointF(plot.left() - 5 * s, py), QPointF(plot.left(), py));
+        const double w = metrics.horizontalAdvance(tick.label);
+        p.drawText(QPointF(plot.left() - 8 * s - w, py + metrics.ascent() / 2 - 1), tick.label);
+    }
+    p.setPen(QPen(ink, 1.4 * s));
+    p.setBrush(Qt::NoBrush);
+    p.drawRect(plot);
+    // Axis names: the drawn state components.
+    const QString xName = names.value(v.axes[0]), yName = names.value(v.axes[1]);
+    p.drawText(QPointF(plot.center().x() - metrics.horizontalAdvance(xName) / 2, plot.bottom() + 6 * s + 2.1 * metrics.height()),
+               xName);
+    p.save();
+    p.translate(plot.left() - m_style.fontPixels * s * 6.4 + metrics.ascent() + 2 * s,
+                plot.center().y() + metrics.horizontalAdvance(yName) / 2);
+    p.rotate(-90);
+    p.drawText(QPointF(0, 0), yName);
+    p.restore();
+    if (m_style.title) {
+        QFont titleFont = font;
+        titleFont.setPixelSize(int(std::round(m_style.fontPixels * 1.25 * s)));
+        titleFont.setBold(true);
+        p.setFont(titleFont);
+        p.drawText(QPointF(plot.left(), plot.top() - 0.7 * metrics.height()), QString::fromStdString(scene.title));
+        p.setFont(font);
+    }
+}
+
+void SceneRenderer::paintParticles(QPainter &p, const ViewTransform &view, const RenderInput &input) const
+{
+    const auto *particles = std::get_if<ParticlesDef>(&input.scene->field);
+    const double s = m_style.scale;
+    const int count = int(particles->particles.size());
+    const int m = 2 * count;
+    for (const RenderRun &run : input.runs) {
+        if (run.trajectory == nullptr || run.trajectory->size() == 0)
+            continue;
+        const IntegratorDef &integrator = input.scene->integrators[run.integrator];
+        const QColor color = colorOf(integrator.color);
+        // Paths of a few particles (all of them would hide the picture on a cloth).
+        if (count <= 12) {
+            QColor faint = color;
+            faint.setAlphaF(0.55f);
+            for (int i = 0; i < count; ++i)
+                if (!particles->particles[std::size_t(i)].fixed)
+                    paintCurve(p, view, *run.trajectory, input.time, QPen(faint, 1.2 * s), 2 * i, 2 * i + 1);
+        }
+        Vector state;
+        const double t = std::isfinite(input.time) ? input.time : run.trajectory->times.back();
+        if (!stateAt(*run.trajectory, t, state))
+            state = run.trajectory->state(run.trajectory->size() - 1);
+        if (state.size() != 2 * m || !state.head(m).allFinite())
+            continue;
+        auto at = [&](int i) { return clampPixel(view.toPixel(state[2 * i], state[2 * i + 1])); };
+        p.setPen(QPen(color, (count > 100 ? 1.0 : 2.0) * s));
+        for (const EffectDef &effect : particles->effects)
+            if (const auto *spring = std::get_if<SpringDef>(&effect))
+                p.drawLine(at(spring->a), at(spring->b));
+        const double r = (count > 100 ? 2.0 : 5.0) * s;
+        for (int i = 0; i < count; ++i) {
+            const bool fixed = particles->particles[std::size_t(i)].fixed;
+            p.setPen(QPen(Qt::white, 1.0 * s));
+            p.setBrush(fixed ? QColor(30, 30, 30) : color);
+            p.drawEllipse(at(i), fixed ? r * 1.3 : r, fixed ? r * 1.3 : r);
+        }
+    }
+    for (const EffectDef &effect : particles->effects)
+        if (const auto *ground = std::get_if<GroundDef>(&effect)) {
+            const double y = view.toPixel(0, ground->y).y();
+            p.setPen(QPen(QColor(90, 70, 50), 2.5 * s));
+            p.drawLine(QPointF(view.plot().left(), y), QPointF(view.plot().right(), y));
+        }
+}
+
+void SceneRenderer::paintLegend(QPainter &p, const QRectF &plot, const RenderInput &input) const
+{
+    const Scene &scene = *input.scene;
+    const double s = m_style.scale;
+    QFont font = p.font();
+    font.setPixelSize(int(std::round(m_style.fontPixels * s)));
+    p.setFont(font);
+    const QFontMetricsF metrics(font);
+    struct Entry {
+        QString label;
+        QColor color;
+        Qt::PenStyle style;
+    };
+    std::vector<Entry> entries;
+    for (std::size_t i = 0; i < scene.integrators.size(); ++i) {
+        const IntegratorDef &integrator = scene.integrators[i];
+        if (!integrator.enabled)
+            continue;
+        QString label = integratorLabel(integrator);
+        for (const RenderRun &run : input.runs)
+            if (run.integrator == i && run.status != RunStatus::Ok) {
+                label += QStringLiteral("  (%1)").arg(QString::fromLatin1(runStatusName(run.status)));
+                break;
+            }
+        entries.push_back({label, colorOf(integrator.color), Qt::SolidLine});
+    }
+    bool anyExact = false;
+    for (const Trajectory *e : input.exact)
+        anyExact |= e != nullptr;
+    if (anyExact && scene.show.exact)
+        entries.push_back({QStringLiteral("exact"), QColor(20, 20, 20), Qt::DashLine});
+    if (entries.empty())
+        return;
+    double width = 0;
+    for (const Entry &e : entries)
+        width = std::max(width, metrics.horizontalAdvance(e.label));
+    const double swatch = 26 * s, pad = 8 * s, rowHeight = metrics.height() * 1.25;
+    const QRectF box(plot.right() - width - swatch - 4 * pad, plot.top() + pad, width + swatch + 3 * pad,
+                     rowHeight * double(entries.size()) + pad);
+    p.setPen(QPen(QColor(0, 0, 0, 60), 1));
+    p.setBrush(QColor(255, 255, 255, 225));
+    p.drawRoundedRect(box, 4 * s, 4 * s);
+    double y = box.top() + pad / 2 + rowHeight / 2;
+    for (const Entry &e : entries) {
+        p.setPen(QPen(e.color, 3.0 * s, e.style, Qt::RoundCap));
+        p.drawLine(QPointF(box.left() + pad, y), QPointF(box.left() + pad + swatch, y));
+        p.setPen(QColor(30, 30, 30));
+        p.drawText(QPointF(box.left() + 2 * pad + swatch, y + metrics.ascent() / 2 - 1), e.label);
+        y += rowHeight;
+    }
+}
+
+void SceneRenderer::paint(QPainter &p, const QRectF &target, const RenderInput &input) const
+{
+    p.save();
+    p.setRenderHint(QPainter::Antialiasing, true);
+    p.setRenderHint(QPainter::TextAntialiasing, true);
+    p.fillRect(target, Qt::white);
+    if (input.scene == nullptr) {
+        p.restore();
+        return;
+    }
+    const Scene &scene = *input.scene;
+    const QRectF plot = plotRect(target);
+    const ViewTransform view(scene.view, plot);
+    const double s = m_style.scale;
+    const bool particleScene = std::holds_alternative<ParticlesDef>(scene.field);
+
+    QStringList names;
+    if (particleScene)
+        names << QStringLiteral("x") << QStringLiteral("y"); // particle positions, in the plane
+    else if (input.field != nullptr)
+        for (const std::string &name : input.field->variableNames())
+            names << QString::fromStdString(name);
+
+    p.save();
+    p.setClipRect(plot);
+    const bool planeField = input.field != nullptr && !particleScene;
+    if (planeField && scene.show.streamlines)
+        paintStreamlines(p, view, input);
+    if (planeField && scene.show.arrows)
+        paintArrows(p, view, input);
+    if (const auto *drawn = std::get_if<DrawnFieldDef>(&scene.field)) {
+        // The strokes themselves, wide and pale, under everything that moves.
+        p.setPen(QPen(QColor(230, 159, 0, 70), 2 * drawn->radius / view.worldPerPixelX() * 0.5, Qt::SolidLine,
+                      Qt::RoundCap, Qt::RoundJoin));
+        for (const auto &stroke : drawn->strokes) {
+            QPolygonF line;
+            for (const auto &point : stroke)
+                line << view.toPixel(point[0], point[1]);
+            p.drawPolyline(line);
+        }
+    }
+
+    if (particleScene) {
+        paintParticles(p, view, input);
+    } else {
+        // The exact solution under the methods, dashed.
+        if (scene.show.exact)
+            for (const Trajectory *exact : input.exact)
+                if (exact != nullptr) {
+                    QPen pen(QColor(20, 20, 20, 200), 1.6 * s, Qt::DashLine);
+                    pen.setDashPattern({5, 4});
+                    paintCurve(p, view, *exact, input.time, pen, scene.view.axes[0], scene.view.axes[1]);
+                }
+        for (const RenderRun &run : input.runs) {
+            if (run.trajectory == nullptr)
+                continue;
+            const IntegratorDef &integrator = scene.integrators[run.integrator];
+            const bool highlighted = int(run.seed) == input.highlightedSeed;
+            QPen pen(colorOf(integrator.color), (highlighted ? 1.5 : 1.0) * m_style.lineWidth * s, Qt::SolidLine,
+                     Qt::RoundCap, Qt::RoundJoin);
+            paintCurve(p, view, *run.trajectory, input.time, pen, scene.view.axes[0], scene.view.axes[1]);
+            if (scene.show.steps) {
+                // Accepted steps as dots, rejected attempts as crosses at their start.
+                p.setPen(Qt::NoPen);
+                p.setBrush(colorOf(integrator.color));
+                const double r = 2.2 * s;
+                Vector end;
+                for (const StepRecord &step : run.trajectory->steps) {
+                    const double tEnd = step.t + step.h;
+                    if (!step.accepted || (std::isfinite(input.time) && tEnd > input.time))
+                        continue;
+                    if (!stateAt(*run.trajectory, tEnd, end))
+                        continue;
+                    const double wx = end[scene.view.axes[0]], wy = end[scene.view.axes[1]];
+                    if (view.drawable(wx, wy))
+                        p.drawEllipse(clampPixel(view.toPixel(wx, wy)), r, r);
+                }
+                p.setPen(QPen(colorOf(integrator.color), 1.4 * s));
+                Vector state;
+                for (const StepRecord &step : run.trajectory->steps)
+                    if (!step.accepted && stateAt(*run.trajectory, step.t, state)) {
+                        const QPointF c = clampPixel(view.toPixel(state[scene.view.axes[0]], state[scene.view.axes[1]]));
+                        const double a = 3.5 * s;
+                        p.drawLine(c + QPointF(-a, -a), c + QPointF(a, a));
+                        p.drawLine(c + QPointF(-a, a), c + QPointF(a, -a));
+                    }
+            }
+        }
+        // Seeds, then the heads at the animation time.
+        for (std::size_t j = 0; j < scene.seeds.size(); ++j) {
+            const auto &seed = scene.seeds[j];
+            if (int(seed.size()) <= std::max(scene.view.axes[0], scene.view.axes[1]))
+                continue;
+            const double wx = seed[std::size_t(scene.view.axes[0])], wy = seed[std::size_t(scene.view.axes[1])];
+            if (!view.drawable(wx, wy))
+                continue;
+            const double r = (int(j) == input.highlightedSeed ? 6.5 : 4.5) * s;
+            p.setPen(QPen(QColor(30, 30, 30), 1.6 * s));
+            p.setBrush(Qt::white);
+            p.drawEllipse(view.toPixel(wx, wy), r, r);
+        }
+        if (std::isfinite(input.time))
+            for (const RenderRun &run : input.runs) {
+                Vector state;
+                if (run.trajectory == nullptr || !stateAt(*run.trajectory, input.time, state))
+                    continue;
+                const double wx = state[scene.view.axes[0]], wy = state[scene.view.axes[1]];
+                if (!view.drawable(wx, wy))
+                    continue;
+                p.setPen(QPen(Qt::white, 1.5 * s));
+                p.setBrush(colorOf(scene.integrators[run.integrator].color));
+                const double r = m_style.headRadius * s;
+                p.drawEllipse(clampPixel(view.toPixel(wx, wy)), r, r);
+            }
+    }
+    p.restore();
+
+    paintAxes(p, view, scene, names);
+    if (m_style.legend)
+        paintLegend(p, plot, input);
+    p.restore();
+}
+
+} // namespace fieldlab

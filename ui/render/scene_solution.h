@@ -1,0 +1,30 @@
+#pragma once
+// A scene solved for display: its field, every run and the exact curves, ready to render.
+
+#include "render/render_input.h"
+
+#include "fieldlab/scene_solver.h"
+
+#include <memory>
+#include <vector>
+
+namespace fieldlab {
+
+struct SceneSolution {
+    std::unique_ptr<System> field;
+    std::vector<SceneRun> runs;
+    std::vector<Trajectory> exact; ///< per seed; empty trajectories where there is no exact solution
+
+    /// The renderer's view of it at time t (NaN: whole trajectories).
+    RenderInput renderInput(const Scene &scene, double time) const;
+};
+
+/// The exact solution from seed sampled densely enough to draw (at least 400 points), or an empty
+/// trajectory when the field has none.
+Trajectory exactCurve(const System &field, const Scene &scene, const std::vector<double> &seed);
+
+/// Solves every integrator on every seed (every accepted step, step records kept when the scene
+/// shows steps) and the exact curves the scene shows.
+SceneSolution solveForDisplay(const Scene &scene);
+
+} // namespace fieldlab

@@ -1,0 +1,50 @@
+#include "render/view_transform.h"
+
+#include <cmath>
+
+namespace fieldlab {
+
+ViewTransform::ViewTransform(const ViewDef &view, const QRectF &plot) : m_view(view), m_plot(plot) {}
+
+double ViewTransform::axisToUnit(int axis, double w) const
+{
+    const auto &range = axis == 0 ? m_view.x : m_view.y;
+    if (m_view.logScale[std::size_t(axis)])
+        return (std::log10(w) - std::log10(range[0])) / (std::log10(range[1]) - std::log10(range[0]));
+    return (w - range[0]) / (range[1] - range[0]);
+}
+
+double ViewTransform::unitToAxis(int axis, double u) const
+{
+    const auto &range = axis == 0 ? m_view.x : m_view.y;
+    if (m_view.logScale[std::size_t(axis)])
+        return std::pow(10.0, std::log10(range[0]) + u * (std::log10(range[1]) - std::log10(range[0])));
+    return range[0] + u * (range[1] - range[0]);
+}
+
+QPointF ViewTransform::toPixel(double wx, double wy) const
+{
+    return {m_plot.left() + axisToUnit(0, wx) * m_plot.width(), m_plot.bottom() - axisToUnit(1, wy) * m_plot.height()};
+}
+
+QPointF ViewTransform::toWorld(const QPointF &p) const
+{
+    return {unitToAxis(0, (p.x() - m_plot.left()) / m_plot.width()),
+            unitToAxis(1, (m_plot.bottom() - p.y()) / m_plot.height())};
+}
+
+bool ViewTransform::drawable(double wx, double wy) const
+{
+    if (!std::isfinite(wx) || !std::isfinite(wy))
+        return false;
+    if (m_view.logScale[0] && !(wx > 0))
+        return false;
+    if (m_view.logScale[1] && !(wy > 0))
+        return false;
+    return true;
+}
+
+double ViewTransform::worldPerPixelX() const { return (m_view.x[1] - m_view.x[0]) / m_plot.width(); }
+double ViewTransform::worldPerPixelY() const { return (m_view.y[1] - m_view.y[0]) / m_plot.height(); }
+
+} // namespace fieldlab
