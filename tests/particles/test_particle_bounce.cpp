@@ -1,0 +1,345 @@
+// A ball dropped from rest at height H = 1 m onto the ground y = 0 with restitution e = 0.8,
+// g = 9.81 m/s²: impacts are events, located on the step's interpolant by bisection, the normal
+// velocity reflected and scaled by e, and the stepper restarted there (METHODS.md §7).
+//
+// Closed form: the first impact at t1 = √(2H/g) with speed v1 = √(2gH); after impact k the ball
+// leaves at e^k v1 and flies 2 e^k v1/g, so impact k is at
+//   t_k = t1 (1 + 2e + 2e² + … + 2e^{k−1}),
+// and the apex after impact k is at t_k + e^k v1/g with height e^{2k} H: apexes scale by e².
+//
+// Why the 1e-9 s asserted for RK4 and DOPRI5 (tighter than the 1e-6 s the lesson needs): between
+// impacts the path is a parabola. RK4 and DOPRI5 (orders 4 and 5) integrate x' = v, v' = g
+// exactly; RK4 has no dense output, and the event is located on the cubic Hermite through both
+// ends and their derivatives, which reproduces a parabola (and the linear velocity) exactly;
+// DOPRI5's continuous extension is of order 4, exact too. So the bisection (to θ within 1e-15)
+// finds the impact to round-off, the velocity at impact is exact, and no error accumulates but
+// round-off: ~1e-15 s per impact.
+//
+// Why Euler is held only to its first impact, with its own closed form: Euler's samples are exact
+// samples of the shifted parabola q(t) = H − (g/2) t (t − h) (y_n = H − g h² n(n−1)/2), which
+// lands at t_q = h/2 + √(h²/4 + 2H/g) ≈ t1 + h/2: an O(h) error, 5e-3 s at h = 0.01, that no
+// tolerance of 1e-6 can meet. The Hermite interpolant between Euler's samples uses f, whose
+// velocity −g t_n differs from q'(t_n) by −g h/2 at both ends, so it departs from q by
+// (g h²/2)|2θ³ − 3θ² + θ| ≤ (g h²/2)(√3/18), and its slope near the root is at least
+// g (t − h): the located impact is within √3 h² / (36 (t1 − h)) ≈ 1.1e-5 s of t_q. After that
+// the error compounds impact by impact (the rebound speed is Euler's, not the true one).
+//
+// Several balls dropped side by side from the same height land at the same instant: every one of
+// them must bounce (each is an event of its own, all crossing together), none may sink.
+//
+// Coming to rest (e = 0.5): the impacts accumulate at t∞ = t1 (1 + 2e/(1 − e)) = 3 t1; an impact
+// model cannot go past it, so the run must end there with its own status, not hang: the loop's
+// guard stops after three events without progress, as StepUnderflow ("bounces accumulate").
+// RK4 and DOPRI5 are exact between impacts, so they stop at t∞ to round-off. Implicit Euler
+// dissipates (x_n carries +g h t/2, its rebounds are lower), so it stops earlier than t∞. Euler
+// never comes to rest: it settles into a cycle of three steps, leaving the ground at w, at
+// y = h w, h(2w − gh), h(3w − 3gh) after each step, landing at the end of the third with
+// w − 3gh and leaving again at e(3gh − w): the fixed point w = 3e g h/(1 + e) = g h for
+// e = 0.5, with impacts 3h apart, to t1 (Ok). The guard must not take those impacts, which fall
+// at the very start of a step three steps after the previous one, for an accumulation.
+
+#include "particle_support.h"
+
+#include "fieldlab/particle_system.h"
+
+#include <QTest>
+
+#include <cmath>
+
+namespace fieldlab {
+
+using namespace fieldlab::test;
+
+namespace {
+
+constexpr double kH = 1.0, kGravity = 9.81;
+
+ParticlesDef ball(double restitution)
+{
+    ParticlesDef def;
+    def.particles = {particle(0, kH)};
+    def.effects = {gravity(0, -kGravity), ground(0, restitution)};
+    return def;
+}
+
+double firstImpact() { return std::sqrt(2 * kH / kGravity); }
+
+/// t_k of the header, k = 1, 2, …
+double impactTime(int k, double e)
+{
+    double sum = 1, power = 1;
+    for (int j = 1; j < k; ++j) {
+        power *= e;
+        sum += 2 * power;
+    }
+    return firstImpact() * sum;
+}
+
+struct Impact {
+    double t, vy;
+};
+
+/// Samples of an every-step trajectory that follow an event of particle p: exactly on the ground.
+std::vector<Impact> impacts(const Trajectory &trajectory, int p = 0)
+{
+    std::vector<Impact> list;
+    const int m = trajectory.dimension / 2;
+    for (std::size_t i = 1; i < trajectory.size(); ++i) {
+        const Vector x = trajectory.state(i);
+        if (x[2 * p + 1] == 0.0)
+            list.push_back({trajectory.times[i], x[m + 2 * p + 1]});
+    }
+    return list;
+}
+
+SolverDef solverFor(const QString &method, double h)
+{
+    return h > 0 ? fixedDef(method.toStdString(), h) : adaptiveDef(method.toStdString(), 1e-10);
+}
+
+} // namespace
+
+class TestParticleBounce : public QObject {
+    Q_OBJECT
+
+private slots:
+    void impactTimes_data();
+    void impactTimes();
+    void eulerFirstImpact();
+    void apexHeights();
+    void landingTogether_data();
+    void landingTogether();
+    void comesToRest_data();
+    void comesToRest();
+};
+
+void TestParticleBounce::impactTimes_data()
+{
+    QTest::addColumn<QString>("method");
+    QTest::addColumn<double>("h"); // 0: adaptive
+
+    QTest::newRow("rk4 h=0.05") << "rk4" << 0.05;
+    QTest::newRow("rk4 h=0.013") << "rk4" << 0.013;
+    QTest::newRow("dopri5 adaptive") << "dopri5" << 0.0;
+}
+
+void TestParticleBounce::impactTimes()
+{
+    QFETCH(QString, method);
+    QFETCH(double, h);
+
+    const double e = 0.8;
+    const ParticleSystem system(ball(e));
+    // Up to just before the sixth impact (t6 ≈ 2.88 s): five impacts.
+    const double tEnd = 0.5 * (impactTime(5, e) + impactTime(6, e));
+    Trajectory trajectory;
+    const RunResult result = run(system, solverFor(method, h), 0, tEnd, system.initialState(), trajectory);
+    QVERIFY2(result.status == RunStatus::Ok, msg(describe(result)));
+    const std::vector<Impact> found = impacts(trajectory);
+    QVERIFY2(found.size() == 5, msg(QStringLiteral("%1 impacts, expected 5").arg(found.size())));
+
+    const double v1 = std::sqrt(2 * kGravity * kH);
+    std::vector<double> timeErrors, speedErrors;
+    double worstTime = 0, worstSpeed = 0;
+    for (int k = 1; k <= 5; ++k) {
+        const Impact &impact = found[std::size_t(k - 1)];
+        timeErrors.push_back(impact.t - impactTime(k, e));
+        speedErrors.push_back(impact.vy / (std::pow(e, k) * v1) - 1);
+        worstTime = std::max(worstTime, std::abs(timeErrors.back()));
+        worstSpeed = std::max(worstSpeed, std::abs(speedErrors.back()));
+    }
+    const QString report = QStringLiteral("%1: impact time errors %2 s; rebound speed relative errors %3 (%4 steps)")
+                               .arg(QTest::currentDataTag(), list(timeErrors, 2), list(speedErrors, 2))
+                               .arg(result.stats.accepted);
+    qInfo("%s", qPrintable(report));
+    QVERIFY2(worstTime <= 1e-9, msg(report));
+    QVERIFY2(worstSpeed <= 1e-9, msg(report));
+}
+
+void TestParticleBounce::eulerFirstImpact()
+{
+    const double e = 0.8, h = 0.01;
+    const ParticleSystem system(ball(e));
+    Trajectory trajectory;
+    const RunResult result = run(system, fixedDef("euler", h), 0, 0.6, system.initialState(), trajectory);
+    QVERIFY2(result.status == RunStatus::Ok, msg(describe(result)));
+    const std::vector<Impact> found = impacts(trajectory);
+    QCOMPARE(found.size(), std::size_t(1));
+    const double t1 = firstImpact();
+    const double tq = h / 2 + std::sqrt(h * h / 4 + 2 * kH / kGravity);
+    const double bound = std::sqrt(3.0) * h * h / (36 * (t1 - h));
+    const double error = found[0].t - t1, fromShifted = found[0].t - tq;
+    const QString report = QStringLiteral("euler h=%1: first impact %2 s, t1 = %3 s: error %4 s (h/2 = %5); "
+                                          "%6 s from the shifted parabola's %7 s (bound %8 s)")
+                               .arg(h)
+                               .arg(found[0].t, 0, 'g', 12)
+                               .arg(t1, 0, 'g', 12)
+                               .arg(error, 0, 'e', 4)
+                               .arg(h / 2)
+                               .arg(fromShifted, 0, 'e', 2)
+                               .arg(tq, 0, 'g', 12)
+                               .arg(bound, 0, 'e', 2);
+    qInfo("%s", qPrintable(report));
+    QVERIFY2(std::abs(fromShifted) <= bound, msg(report));
+    // So the error is h/2 to within that bound and h²/(8 t1) (the shifted root's second term).
+    QVERIFY2(std::abs(error - h / 2) <= bound + h * h / (8 * t1), msg(report));
+}
+
+void TestParticleBounce::apexHeights()
+{
+    const double e = 0.8;
+    const ParticleSystem system(ball(e));
+    OutputDef output;
+    output.kind = OutputDef::Kind::Frames;
+    output.frameInterval = 1e-3;
+    output.frameMode = FrameMode::Hermite;
+    const double tEnd = 0.5 * (impactTime(5, e) + impactTime(6, e));
+    Trajectory trajectory;
+    const RunResult result = run(system, adaptiveDef("dopri5", 1e-10), 0, tEnd, system.initialState(), trajectory, output);
+    QVERIFY2(result.status == RunStatus::Ok, msg(describe(result)));
+
+    // The highest frame between impacts k and k+1, refined by the parabola through it and its two
+    // neighbours (exact for a parabola; the highest frame alone is within g Δf²/8 = 1.2e-6 m).
+    std::vector<double> apexes, ratios, errors;
+    double worst = 0;
+    for (int k = 1; k <= 4; ++k) {
+        const double a = impactTime(k, e), b = impactTime(k + 1, e);
+        std::size_t best = 0;
+        double top = -1;
+        for (std::size_t i = 0; i < trajectory.size(); ++i)
+            if (trajectory.times[i] > a + 0.01 && trajectory.times[i] < b - 0.01 && trajectory.state(i)[1] > top) {
+                top = trajectory.state(i)[1];
+                best = i;
+            }
+        QVERIFY2(best > 0 && best + 1 < trajectory.size(), msg(QStringLiteral("no apex after impact %1").arg(k)));
+        const double y0 = trajectory.state(best - 1)[1], y1 = top, y2 = trajectory.state(best + 1)[1];
+        const double curvature = y0 - 2 * y1 + y2;
+        const double apex = y1 - (y2 - y0) * (y2 - y0) / (8 * curvature);
+        apexes.push_back(apex);
+        if (k > 1)
+            ratios.push_back(apex / apexes[apexes.size() - 2]);
+        const double expected = std::pow(e, 2 * k) * kH;
+        errors.push_back(apex / expected - 1);
+        worst = std::max(worst, std::abs(errors.back()));
+        worst = std::max(worst, std::abs(top / expected - 1) - 1.2e-6 / expected); // the raw frame too
+    }
+    const QString report = QStringLiteral("dopri5 frames: apexes %1 m, successive ratios %2 (e² = %3), relative errors %4")
+                               .arg(list(apexes, 9), list(ratios, 9))
+                               .arg(e * e)
+                               .arg(list(errors, 2));
+    qInfo("%s", qPrintable(report));
+    QVERIFY2(worst <= 1e-4, msg(report));
+    for (double r : ratios)
+        QVERIFY2(std::abs(r / (e * e) - 1) <= 1e-4, msg(report));
+}
+
+void TestParticleBounce::landingTogether_data()
+{
+    QTest::addColumn<QString>("method");
+    QTest::addColumn<double>("h");
+    QTest::addColumn<int>("balls");
+
+    QTest::newRow("rk4 h=0.05, 2 balls") << "rk4" << 0.05 << 2;
+    QTest::newRow("rk4 h=0.013, 5 balls") << "rk4" << 0.013 << 5;
+    QTest::newRow("dopri5 adaptive, 5 balls") << "dopri5" << 0.0 << 5;
+}
+
+void TestParticleBounce::landingTogether()
+{
+    QFETCH(QString, method);
+    QFETCH(double, h);
+    QFETCH(int, balls);
+
+    const double e = 0.8;
+    ParticlesDef def = ball(e);
+    def.particles.clear();
+    for (int b = 0; b < balls; ++b)
+        def.particles.push_back(particle(0.3 * b, kH));
+    const ParticleSystem system(def);
+    const double tEnd = 0.5 * (impactTime(3, e) + impactTime(4, e)); // three impacts each
+    Trajectory trajectory;
+    const RunResult result = run(system, solverFor(method, h), 0, tEnd, system.initialState(), trajectory);
+    QVERIFY2(result.status == RunStatus::Ok, msg(describe(result)));
+    double lowest = 0;
+    for (std::size_t i = 0; i < trajectory.size(); ++i)
+        for (int b = 0; b < balls; ++b)
+            lowest = std::min(lowest, trajectory.state(i)[2 * b + 1]);
+    QVERIFY2(lowest >= -1e-12, msg(QStringLiteral("a ball sank to y = %1 m").arg(lowest)));
+    QVERIFY2(std::abs(lastState(trajectory)[1] - lastState(trajectory)[2 * balls - 1]) <= 1e-12,
+             msg(QStringLiteral("first and last ball apart: y = %1, %2")
+                     .arg(lastState(trajectory)[1])
+                     .arg(lastState(trajectory)[2 * balls - 1])));
+    for (int b = 0; b < balls; ++b) {
+        const std::vector<Impact> found = impacts(trajectory, b);
+        QVERIFY2(found.size() == 3, msg(QStringLiteral("ball %1: %2 impacts, expected 3").arg(b).arg(found.size())));
+        for (int k = 1; k <= 3; ++k)
+            QVERIFY2(std::abs(found[std::size_t(k - 1)].t - impactTime(k, e)) <= 1e-9,
+                     msg(QStringLiteral("ball %1, impact %2 at %3 s, closed form %4 s")
+                             .arg(b)
+                             .arg(k)
+                             .arg(found[std::size_t(k - 1)].t, 0, 'g', 15)
+                             .arg(impactTime(k, e), 0, 'g', 15)));
+    }
+}
+
+void TestParticleBounce::comesToRest_data()
+{
+    QTest::addColumn<QString>("method");
+    QTest::addColumn<double>("h");
+    QTest::addColumn<int>("expected"); // RunStatus
+
+    QTest::newRow("rk4 h=0.01") << "rk4" << 0.01 << int(RunStatus::StepUnderflow);
+    QTest::newRow("dopri5 adaptive") << "dopri5" << 0.0 << int(RunStatus::StepUnderflow);
+    QTest::newRow("implicit-euler h=0.01") << "implicit-euler" << 0.01 << int(RunStatus::StepUnderflow);
+    QTest::newRow("euler h=0.01") << "euler" << 0.01 << int(RunStatus::Ok);
+}
+
+void TestParticleBounce::comesToRest()
+{
+    QFETCH(QString, method);
+    QFETCH(double, h);
+    QFETCH(int, expected);
+
+    const double e = 0.5, t1 = 10;
+    const ParticleSystem system(ball(e));
+    SolverDef def = solverFor(method, h);
+    def.maxSteps = 100000;
+    Trajectory trajectory;
+    const RunResult result = run(system, def, 0, t1, system.initialState(), trajectory);
+    const double tRest = firstImpact() * (1 + 2 * e / (1 - e));
+    const std::vector<Impact> found = impacts(trajectory);
+    const QString report = QStringLiteral("%1: %2 (t∞ = %3 s, tEnd − t∞ = %4 s), %5 impacts, %6 accepted, %7 rejected steps")
+                               .arg(QTest::currentDataTag(), describe(result))
+                               .arg(tRest, 0, 'g', 12)
+                               .arg(result.tEnd - tRest, 0, 'e', 2)
+                               .arg(found.size())
+                               .arg(result.stats.accepted)
+                               .arg(result.stats.rejected);
+    qInfo("%s", qPrintable(report));
+    QVERIFY2(int(result.status) == expected, msg(report));
+    QVERIFY2(result.stats.accepted + result.stats.rejected < def.maxSteps, msg(report));
+    if (result.status == RunStatus::StepUnderflow) {
+        QVERIFY2(result.message.rfind("bounces accumulate at t = ", 0) == 0, msg(report));
+        if (method == "implicit-euler")
+            QVERIFY2(result.tEnd > firstImpact() && result.tEnd < tRest, msg(report));
+        else
+            QVERIFY2(std::abs(result.tEnd - tRest) <= 1e-9, msg(report));
+        return;
+    }
+    // Euler's cycle: impacts to the end, 3h apart, leaving at g h.
+    QCOMPARE(result.tEnd, t1);
+    QVERIFY2(found.size() >= 2 && found.back().t > t1 - 3 * h - 1e-9, msg(report));
+    const double spacing = found.back().t - found[found.size() - 2].t, rebound = found.back().vy;
+    const QString cycle = QStringLiteral("last impacts %1 s apart (3h = %2), leaving at %3 m/s (g h = %4)")
+                              .arg(spacing, 0, 'g', 12)
+                              .arg(3 * h)
+                              .arg(rebound, 0, 'g', 12)
+                              .arg(kGravity * h);
+    qInfo("%s", qPrintable(cycle));
+    QVERIFY2(std::abs(spacing / (3 * h) - 1) <= 1e-6 && std::abs(rebound / (kGravity * h) - 1) <= 1e-6, msg(cycle));
+}
+
+} // namespace fieldlab
+
+QTEST_APPLESS_MAIN(fieldlab::TestParticleBounce)
+#include "test_particle_bounce.moc"
