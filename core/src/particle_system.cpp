@@ -1,5 +1,4 @@
 #include "fieldlab/particle_system.h"
-#include "fieldlab/drawn_field.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -19,24 +18,6 @@ struct ParticleSystem::FieldForce {
     mutable Matrix J{Matrix::Zero(2, 2)};
 };
 
-namespace {
-
-std::unique_ptr<System> buildPlaneField(const PlaneFieldDef &def)
-{
-    return std::visit(
-        [](const auto &d) -> std::unique_ptr<System> {
-            using T = std::decay_t<decltype(d)>;
-            if constexpr (std::is_same_v<T, PresetFieldDef>)
-                return makePreset(d.name, d.parameters);
-            else if constexpr (std::is_same_v<T, ExpressionDef>)
-                return std::make_unique<ExpressionSystem>(d);
-            else
-                return std::make_unique<DrawnField>(d);
-        },
-        def);
-}
-
-} // namespace
 
 ParticleSystem::ParticleSystem(const ParticlesDef &def) : m_def(def), m_count(int(def.particles.size()))
 {

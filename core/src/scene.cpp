@@ -45,7 +45,7 @@ std::vector<std::vector<double>> initialStates(const Scene &scene)
     return {std::vector<double>(x0.data(), x0.data() + x0.size())};
 }
 
-std::unique_ptr<System> buildSystem(const FieldDef &field)
+std::unique_ptr<System> buildPlaneField(const PlaneFieldDef &field)
 {
     return std::visit(
         [](const auto &def) -> std::unique_ptr<System> {
@@ -54,10 +54,22 @@ std::unique_ptr<System> buildSystem(const FieldDef &field)
                 return makePreset(def.name, def.parameters);
             else if constexpr (std::is_same_v<T, ExpressionDef>)
                 return std::make_unique<ExpressionSystem>(def);
-            else if constexpr (std::is_same_v<T, DrawnFieldDef>)
-                return std::make_unique<DrawnField>(def);
             else
-                return std::make_unique<ParticleSystem>(def);
+                return std::make_unique<DrawnField>(def);
+        },
+        field);
+}
+
+std::unique_ptr<System> buildSystem(const FieldDef &field)
+{
+    if (const auto *particles = std::get_if<ParticlesDef>(&field))
+        return std::make_unique<ParticleSystem>(*particles);
+    return std::visit(
+        [](const auto &def) -> std::unique_ptr<System> {
+            if constexpr (std::is_same_v<std::decay_t<decltype(def)>, ParticlesDef>)
+                return nullptr; // handled above
+            else
+                return buildPlaneField(def);
         },
         field);
 }

@@ -5,6 +5,7 @@
 #include "fieldlab/presets.h"
 
 #include <array>
+#include <memory>
 #include <string>
 #include <variant>
 #include <vector>
@@ -27,5 +28,8 @@ struct DrawnFieldDef {
 
 /// A field of the plane, or of a state: what a scene or a field force names.
 using PlaneFieldDef = std::variant<PresetFieldDef, ExpressionDef, DrawnFieldDef>;
+
+/// The system a plane field describes. Throws std::invalid_argument or ExpressionError.
+std::unique_ptr<System> buildPlaneField(const PlaneFieldDef &field);
 
 } // namespace fieldlab
