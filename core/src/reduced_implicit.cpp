@@ -73,7 +73,9 @@ StepCode ReducedImplicit::step(Evaluator &f, double t, const Vector &x, double h
     const double gamma = h * m_b * m_c;
     const double tStage = t + m_c * h;
     const Vector &mass = m_system.masses();
-    f.f(t, x, m_f0);
+    // f0 weighs h(1 − b); with b = 1 only the linearized step uses it, and at the stage time.
+    const bool linearized = m_newton.mode == NewtonMode::Linearized;
+    f.f(linearized && m_b == 1.0 ? tStage : t, x, m_f0);
     if (!m_f0.allFinite())
         return StepCode::NonFinite;
     if (!assemble(f, tStage, x, gamma))
@@ -85,10 +87,18 @@ StepCode ReducedImplicit::step(Evaluator &f, double t, const Vector &x, double h
     };
 
     m_dv.setZero();
-    if (m_newton.mode == NewtonMode::Linearized) {
+    if (linearized) {
         ++f.stats().newtonIterations;
-        // S Δv = M h (a0 + h b c ∂a/∂x v0) = h (M a0) + h γ ∂F/∂x v0.
-        m_rhs = h * m_f0.tail(m_m);
+        // S Δv = M h [(1 − b) a(x0, t0) + b a(x0, t0 + ch) + b c h ∂a/∂x v0], as the dense step's
+        // (I − γJ) ΔX = h [(1 − b) f(X0, t0) + b f(X0, t0 + ch)] with Δx eliminated.
+        if (m_b == 1.0) {
+            m_rhs = h * m_f0.tail(m_m);
+        } else {
+            f.f(tStage, x, m_fStage);
+            if (!m_fStage.allFinite())
+                return StepCode::NonFinite;
+            m_rhs = (h * (1 - m_b)) * m_f0.tail(m_m) + (h * m_b) * m_fStage.tail(m_m);
+        }
         masked(m_rhs);
         Vector coupling = (h * gamma) * (m_dFdx * x.tail(m_m));
         for (int i = 0; i < m_m; ++i)
