@@ -9,3 +9,4 @@ fieldlab_add_qtest(test_particle_springs SOURCES test_particle_springs.cpp parti
 fieldlab_add_qtest(test_particle_stiff_chain SOURCES test_particle_stiff_chain.cpp particle_support.h)
 target_compile_definitions(test_particle_stiff_chain PRIVATE FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")
 fieldlab_add_qtest(test_particle_bounce SOURCES test_particle_bounce.cpp particle_support.h)
+fieldlab_add_qtest(test_particle_reduced SOURCES test_particle_reduced.cpp particle_support.h)

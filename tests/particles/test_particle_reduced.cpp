@@ -1,0 +1,231 @@
+// The reduced second-order implicit methods (ReducedImplicit, METHODS.md §6) against the dense
+// one-stage implicit methods applied to the very same equations.
+//
+// integrate() gives a ParticleSystem (a SecondOrderSystem) the reduced m×m sparse form; the same
+// particles seen through DenseView, a plain System that forwards evaluate() and jacobian() but is
+// not a SecondOrderSystem, get the dense 2m×2m OneStageImplicit. The system: three particles (the
+// first pinned), two springs, gravity.
+//
+// Theory:
+// - Full Newton: both solve the same implicit equations X1 = X0 + h[(1 − b) f0 + b f(X0 + c ΔX)]
+//   to the Newton tolerance 1e-12 (relative increments), so they agree to about that per step;
+//   the method is stable, so 100 steps keep the gap near 1e-11 — asserted 1e-8.
+//   (Their Newton strategies differ: the counts of iterations do.)
+// - Linearized: the dense step is one Newton step from X1 = X0, (I − γJ) ΔX = h f(X0, t0 + ch)
+//   (γ = h b c). Its x-rows say Δx = h v0 + γ Δv; putting that into the v-rows gives exactly the
+//   reduced step (I − γ ∂a/∂v − γ² ∂a/∂x) Δv = h (a0 + γ ∂a/∂x v0): the same algebra, Baraff &
+//   Witkin's for implicit Euler (γ = h), provided the reduced step, too, takes the implicit part
+//   of the force at the stage time t0 + ch. So the two differ only by the round-off of their different linear solves (sparse
+//   LDLᵀ of the mass-weighted m×m matrix, against dense partial-pivoting LU of the 2m×2m one),
+//   which the stable recursion does not amplify: asserted 1e-12 over 100 steps — far tighter than
+//   the full-mode bound, and far below the O(h²)-per-step gap between linearized and converged.
+// - The forced rows add a time-dependent field force, so that the stage time of each formula
+//   matters: f(X0, t1) for implicit Euler, f0 + f(X0, t1) for the trapezoid, f(X0, t0 + h/2) for
+//   the midpoint, in the reduced form as in the dense one.
+// - Gaps are relative to max |X| over the run (positions and velocities).
+// - The damped rows use the Jacobian without the non-symmetric damping term (both forms share it):
+//   in linearized mode both make the same approximate step; in full mode Newton still converges.
+
+#include "particle_support.h"
+
+#include "fieldlab/methods.h"
+#include "fieldlab/particle_system.h"
+
+#include <QTest>
+
+#include <cmath>
+
+namespace fieldlab {
+
+using namespace fieldlab::test;
+
+namespace {
+
+/// The particles as a generic first-order system: no SecondOrderSystem, so the dense methods.
+class DenseView final : public System {
+public:
+    explicit DenseView(const ParticleSystem &particles) : m_particles(particles) {}
+    int dimension() const override { return m_particles.dimension(); }
+    void evaluate(double t, const Vector &x, Vector &dxdt) const override { m_particles.evaluate(t, x, dxdt); }
+    bool hasJacobian() const override { return true; }
+    void jacobian(double t, const Vector &x, Matrix &J) const override { m_particles.jacobian(t, x, J); }
+    std::unique_ptr<System> clone() const override { return std::make_unique<DenseView>(m_particles); }
+
+private:
+    const ParticleSystem &m_particles;
+};
+
+ParticlesDef threeParticles(double damping, bool forced = false)
+{
+    ParticlesDef def;
+    def.particles = {particle(0, 0, 0, 0, 1, true), particle(0.8, -0.3, 0.2, 0.5, 0.7),
+                     particle(1.5, -0.9, -0.4, 0.1, 1.3)};
+    def.effects = {gravity(0, -9.81), spring(0, 1, 200, 0.7, damping), spring(1, 2, 150, 0.8, 0.6 * damping)};
+    if (forced) {
+        // A time-dependent push: a(t) makes the stage time of each formula matter.
+        ExpressionDef field;
+        field.rhs = {"2*sin(7*t)", "3*cos(5*t) + x"};
+        FieldForceDef push;
+        push.field = field;
+        push.scale = 1.0;
+        def.effects.push_back(push);
+    }
+    return def;
+}
+
+double maxGap(const Trajectory &a, const Trajectory &b)
+{
+    double gap = 0;
+    for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i)
+        gap = std::max(gap, (a.state(i) - b.state(i)).cwiseAbs().maxCoeff());
+    return gap;
+}
+
+} // namespace
+
+class TestParticleReduced : public QObject {
+    Q_OBJECT
+
+private slots:
+    void formsArePicked();
+    void reducedMatchesDense_data();
+    void reducedMatchesDense();
+    void linearizedIsBaraffWitkin();
+};
+
+void TestParticleReduced::formsArePicked()
+{
+    const ParticleSystem particles(threeParticles(0));
+    const DenseView view(particles);
+    for (const char *method : {"implicit-euler", "implicit-trapezoid", "implicit-midpoint"}) {
+        const SolverDef def = fixedDef(method, 0.01);
+        const std::string reduced = makeMethod(def, &particles).fixed->info().title;
+        const std::string dense = makeMethod(def, &view).fixed->info().title;
+        QVERIFY2(reduced.find("reduced second-order form") != std::string::npos, reduced.c_str());
+        QVERIFY2(dense.find("reduced") == std::string::npos, dense.c_str());
+    }
+}
+
+void TestParticleReduced::reducedMatchesDense_data()
+{
+    QTest::addColumn<QString>("method");
+    QTest::addColumn<QString>("newton");
+    QTest::addColumn<double>("damping");
+    QTest::addColumn<bool>("forced");
+    QTest::addColumn<double>("tolerance");
+
+    for (const char *method : {"implicit-euler", "implicit-trapezoid", "implicit-midpoint"})
+        for (int variant = 0; variant < 3; ++variant) {
+            const double damping = variant == 1 ? 2.0 : 0.0;
+            const bool forced = variant == 2;
+            const QByteArray tag = QByteArray(method) + (forced ? " forced" : damping > 0 ? " damped" : " undamped");
+            QTest::newRow(tag + " full") << method << "full" << damping << forced << 1e-8;
+            QTest::newRow(tag + " linearized") << method << "linearized" << damping << forced << 1e-12;
+        }
+}
+
+void TestParticleReduced::reducedMatchesDense()
+{
+    QFETCH(QString, method);
+    QFETCH(QString, newton);
+    QFETCH(double, damping);
+    QFETCH(bool, forced);
+    QFETCH(double, tolerance);
+
+    const ParticleSystem particles(threeParticles(damping, forced));
+    const DenseView view(particles);
+    const double h = 0.01, t1 = 1.0; // 100 steps
+    const SolverDef def = fixedDef(method.toStdString(), h, newtonMode(newton));
+    Trajectory reduced, dense;
+    const RunResult r = run(particles, def, 0, t1, particles.initialState(), reduced);
+    const RunResult d = run(view, def, 0, t1, particles.initialState(), dense);
+    QVERIFY2(r.status == RunStatus::Ok, msg("reduced: " + describe(r)));
+    QVERIFY2(d.status == RunStatus::Ok, msg("dense: " + describe(d)));
+    QCOMPARE(r.stats.accepted, std::int64_t(100));
+    QCOMPARE(reduced.size(), dense.size());
+
+    double scale = 1;
+    for (std::size_t i = 0; i < reduced.size(); ++i)
+        scale = std::max(scale, reduced.state(i).cwiseAbs().maxCoeff());
+    const double gap = maxGap(reduced, dense) / scale;
+    // The other Newton mode, for scale: how far linearized is from converged.
+    SolverDef other = def;
+    other.newton.mode = other.newton.mode == NewtonMode::Full ? NewtonMode::Linearized : NewtonMode::Full;
+    Trajectory otherRun;
+    run(particles, other, 0, t1, particles.initialState(), otherRun);
+    const double modeGap = maxGap(reduced, otherRun) / scale;
+    // The pinned particle never moved in either.
+    for (const Trajectory *tr : {&reduced, &dense})
+        for (int k : {0, 1, 6, 7})
+            QCOMPARE(tr->state(tr->size() - 1)[k], 0.0);
+    const QString report = QStringLiteral("%1: max |reduced − dense| / max |X| over 100 steps %2 (tolerance %3, "
+                                          "max |X| = %4); full vs linearized %5; Newton iterations reduced %6, "
+                                          "dense %7; f evaluations reduced %8, dense %9")
+                               .arg(QTest::currentDataTag())
+                               .arg(gap, 0, 'e', 2)
+                               .arg(tolerance, 0, 'e', 0)
+                               .arg(scale, 0, 'g', 3)
+                               .arg(modeGap, 0, 'e', 2)
+                               .arg(r.stats.newtonIterations)
+                               .arg(d.stats.newtonIterations)
+                               .arg(r.stats.fEvals)
+                               .arg(d.stats.fEvals);
+    qInfo("%s", qPrintable(report));
+    QVERIFY2(gap <= tolerance, msg(report));
+    // The same formula costs the same: one f per step (two for the trapezoid's f0 and f(X0, t1)).
+    if (newton == "linearized")
+        QVERIFY2(r.stats.fEvals == d.stats.fEvals && r.stats.fEvals == (method == "implicit-trapezoid" ? 200 : 100),
+                 msg(report));
+    QVERIFY2(modeGap > 1e3 * tolerance, msg(report)); // the modes really differ: the agreement is not vacuous
+}
+
+void TestParticleReduced::linearizedIsBaraffWitkin()
+{
+    // One linearized implicit Euler step of the reduced form against the formula of METHODS.md §6,
+    // (I − h ∂f/∂v − h² ∂f/∂x) Δv = h (f(x0, v0) + h ∂f/∂x v0), Δx = h (v0 + Δv), solved densely
+    // here (f = M⁻¹F; pinned coordinates: identity rows, Δv = 0).
+    const ParticleSystem particles(threeParticles(1.0));
+    const double h = 0.05;
+    const Vector X0 = particles.initialState();
+    const int n = particles.dimension(), m = n / 2;
+    Trajectory trajectory;
+    const RunResult result = run(particles, fixedDef("implicit-euler", h, NewtonMode::Linearized), 0, h, X0, trajectory);
+    QVERIFY2(result.status == RunStatus::Ok, msg(describe(result)));
+
+    SparseMatrix dFdx, dFdv;
+    particles.forceJacobians(0, X0, dFdx, dFdv);
+    Vector f0(n);
+    particles.evaluate(0, X0, f0);
+    Matrix A = Matrix::Identity(m, m);
+    Vector rhs(m);
+    const Vector &mass = particles.masses();
+    const Matrix ax = Matrix(dFdx), av = Matrix(dFdv);
+    const Vector v0 = X0.tail(m);
+    for (int i = 0; i < m; ++i) {
+        if (particles.isFixed(i)) {
+            rhs[i] = 0;
+            continue;
+        }
+        for (int j = 0; j < m; ++j)
+            if (!particles.isFixed(j))
+                A(i, j) -= (h * av(i, j) + h * h * ax(i, j)) / mass[i];
+        rhs[i] = h * (f0[m + i] + h * ax.row(i).dot(v0) / mass[i]);
+    }
+    const Vector dv = A.partialPivLu().solve(rhs);
+    Vector expected(n);
+    expected.head(m) = X0.head(m) + h * (v0 + dv);
+    expected.tail(m) = v0 + dv;
+    for (int i = 0; i < m; ++i)
+        if (particles.isFixed(i)) {
+            expected[i] = X0[i];
+            expected[m + i] = X0[m + i];
+        }
+    const double gap = (lastState(trajectory) - expected).cwiseAbs().maxCoeff();
+    qInfo("reduced linearized step vs the formula: %.2e", gap);
+    QVERIFY2(gap <= 1e-13, msg(QStringLiteral("gap %1").arg(gap, 0, 'e', 2)));
+}
+
+} // namespace fieldlab
+
+QTEST_APPLESS_MAIN(fieldlab::TestParticleReduced)
+#include "test_particle_reduced.moc"
