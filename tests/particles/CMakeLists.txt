@@ -10,3 +10,5 @@ fieldlab_add_qtest(test_particle_stiff_chain SOURCES test_particle_stiff_chain.c
 target_compile_definitions(test_particle_stiff_chain PRIVATE FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")
 fieldlab_add_qtest(test_particle_bounce SOURCES test_particle_bounce.cpp particle_support.h)
 fieldlab_add_qtest(test_particle_reduced SOURCES test_particle_reduced.cpp particle_support.h)
+fieldlab_add_qtest(test_particle_scene_file SOURCES test_particle_scene_file.cpp particle_support.h)
+target_compile_definitions(test_particle_scene_file PRIVATE FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")
