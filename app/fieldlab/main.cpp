@@ -1,0 +1,47 @@
+// fieldlab: the explorer window.
+
+#include "widgets/main_window.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QMessageBox>
+#include <QTimer>
+
+int main(int argc, char **argv)
+{
+    QApplication app(argc, argv);
+    QApplication::setApplicationName(QStringLiteral("FieldLab"));
+    QApplication::setOrganizationName(QStringLiteral("FieldLab"));
+    QApplication::setApplicationVersion(QStringLiteral(FIELDLAB_VERSION));
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral("Vector fields and ODE integrators for the classroom."));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    parser.addPositionalArgument(QStringLiteral("scene"), QStringLiteral("A scene file to open."), QStringLiteral("[scene]"));
+    QCommandLineOption screenshot(QStringLiteral("screenshot"),
+                                  QStringLiteral("Save a picture of the window to FILE once the runs are done, then quit."),
+                                  QStringLiteral("FILE"));
+    parser.addOption(screenshot);
+    parser.process(app);
+
+    fieldlab::MainWindow window;
+    if (!parser.positionalArguments().isEmpty()) {
+        QString error;
+        if (!window.openScene(parser.positionalArguments().constFirst(), &error))
+            QMessageBox::warning(&window, QStringLiteral("FieldLab"), error);
+    }
+    window.show();
+    if (parser.isSet(screenshot)) {
+        // For the guide and the README: the window as it looks once every run has arrived.
+        const QString file = parser.value(screenshot);
+        auto grab = [&window, file] {
+            window.grab().save(file);
+            QApplication::quit();
+        };
+        QObject::connect(window.engine(), &fieldlab::ComputeEngine::allFinished, &window,
+                         [grab] { QTimer::singleShot(300, grab); });
+        QTimer::singleShot(15000, grab);
+    }
+    return app.exec();
+}

@@ -1,0 +1,19 @@
+# fieldlab_widgets: the window, the canvas and the panels (Qt Widgets).
+find_package(QCustomPlotQt6 REQUIRED)
+qt_add_library(fieldlab_widgets STATIC
+  compute_engine.h compute_engine.cpp
+  canvas_widget.h canvas_widget.cpp
+  integrators_panel.h integrators_panel.cpp
+  scene_panel.h scene_panel.cpp
+  main_window.h main_window.cpp
+)
+set_target_properties(fieldlab_widgets PROPERTIES AUTOMOC ON)
+target_include_directories(fieldlab_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(fieldlab_widgets PUBLIC fieldlab_render Qt6::Widgets QCustomPlotQt6::QCustomPlotQt6)
+
+# The gallery, compiled in: the window opens its first lesson without any file.
+file(GLOB gallery CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/resources/scenes/*.json)
+qt_add_resources(fieldlab_widgets gallery
+  PREFIX "/"
+  BASE ${PROJECT_SOURCE_DIR}/resources
+  FILES ${gallery})

@@ -1,0 +1,280 @@
+#include "widgets/canvas_widget.h"
+
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QWheelEvent>
+
+#include <cmath>
+
+namespace fieldlab {
+
+CanvasWidget::CanvasWidget(QWidget *parent) : QWidget(parent)
+{
+    setMouseTracking(true);
+    setFocusPolicy(Qt::StrongFocus);
+    setMinimumSize(320, 240);
+    setAttribute(Qt::WA_OpaquePaintEvent);
+    setCursor(Qt::CrossCursor);
+}
+
+void CanvasWidget::setScene(const Scene *scene, const System *field)
+{
+    m_scene = scene;
+    m_field = field;
+    update();
+}
+
+void CanvasWidget::setEngine(const ComputeEngine *engine) { m_engine = engine; }
+
+void CanvasWidget::setExactCurves(const std::vector<Trajectory> *curves)
+{
+    m_exact = curves;
+    update();
+}
+
+void CanvasWidget::setTime(double time)
+{
+    m_time = time;
+    update();
+}
+
+void CanvasWidget::setMode(Mode mode)
+{
+    m_mode = mode;
+    setCursor(mode == Mode::Pan ? Qt::OpenHandCursor : Qt::CrossCursor);
+}
+
+void CanvasWidget::setRenderStyle(const RenderStyle &style)
+{
+    m_renderer.setStyle(style);
+    update();
+}
+
+ViewTransform CanvasWidget::transform() const
+{
+    return ViewTransform(m_scene ? m_scene->view : ViewDef{}, m_renderer.plotRect(QRectF(rect())));
+}
+
+QPointF CanvasWidget::toWorld(const QPointF &pixel) const { return transform().toWorld(pixel); }
+QPointF CanvasWidget::toPixel(const QPointF &world) const { return transform().toPixel(world.x(), world.y()); }
+
+int CanvasWidget::seedAt(const QPointF &pixel) const
+{
+    if (m_scene == nullptr)
+        return -1;
+    const ViewTransform view = transform();
+    int best = -1;
+    double bestDistance = 10.0 * m_renderer.style().scale;
+    for (std::size_t j = 0; j < m_scene->seeds.size(); ++j) {
+        const auto &seed = m_scene->seeds[j];
+        if (int(seed.size()) <= std::max(m_scene->view.axes[0], m_scene->view.axes[1]))
+            continue;
+        const QPointF p = view.toPixel(seed[std::size_t(m_scene->view.axes[0])], seed[std::size_t(m_scene->view.axes[1])]);
+        const double d = std::hypot(p.x() - pixel.x(), p.y() - pixel.y());
+        if (d <= bestDistance) {
+            bestDistance = d;
+            best = int(j);
+        }
+    }
+    return best;
+}
+
+void CanvasWidget::paintEvent(QPaintEvent *)
+{
+    QPainter painter(this);
+    RenderInput input;
+    input.scene = m_scene;
+    input.field = m_field;
+    input.time = m_time;
+    input.highlightedSeed = m_dragSeed >= 0 ? m_dragSeed : m_hoverSeed;
+    if (m_exact != nullptr)
+        for (const Trajectory &curve : *m_exact)
+            input.exact.push_back(curve.size() > 0 ? &curve : nullptr);
+    if (m_engine != nullptr)
+        for (const auto &[key, outcome] : m_engine->outcomes())
+            input.runs.push_back({key.first, key.second, &outcome->trajectory, outcome->result.status});
+    m_renderer.paint(painter, QRectF(rect()), input);
+    if (!m_stroke.empty()) {
+        const ViewTransform view = transform();
+        QPolygonF line;
+        for (const auto &p : m_stroke)
+            line << view.toPixel(p[0], p[1]);
+        painter.setRenderHint(QPainter::Antialiasing);
+        painter.setPen(QPen(QColor(230, 159, 0), 3 * m_renderer.style().scale, Qt::SolidLine, Qt::RoundCap));
+        painter.drawPolyline(line);
+    }
+}
+
+void CanvasWidget::mousePressEvent(QMouseEvent *event)
+{
+    if (m_scene == nullptr)
+        return;
+    const QPointF pos = event->position();
+    const bool inPlot = m_renderer.plotRect(QRectF(rect())).contains(pos);
+    if (event->button() == Qt::MiddleButton || (event->button() == Qt::LeftButton && m_mode == Mode::Pan)) {
+        m_panning = true;
+        m_panStart = pos;
+        m_panView = m_scene->view;
+        setCursor(Qt::ClosedHandCursor);
+        return;
+    }
+    if (!inPlot)
+        return;
+    if (event->button() == Qt::RightButton) {
+        const int seed = seedAt(pos);
+        if (seed >= 0)
+            emit seedRemoveRequested(seed);
+        return;
+    }
+    if (event->button() != Qt::LeftButton)
+        return;
+    switch (m_mode) {
+    case Mode::PlaceSeeds: {
+        const int seed = seedAt(pos);
+        if (seed >= 0) {
+            m_dragSeed = seed;
+        } else {
+            emit seedAddRequested(toWorld(pos));
+            m_dragSeed = int(m_scene->seeds.size()); // the seed just added, if it was
+        }
+        break;
+    }
+    case Mode::DrawField: {
+        const QPointF w = toWorld(pos);
+        m_stroke = {{w.x(), w.y()}};
+        break;
+    }
+    case Mode::EraseStrokes:
+        emit strokeEraseRequested(toWorld(pos));
+        break;
+    case Mode::Pan:
+        break;
+    }
+}
+
+void CanvasWidget::mouseMoveEvent(QMouseEvent *event)
+{
+    const QPointF pos = event->position();
+    if (m_panning && m_scene != nullptr) {
+        const ViewTransform startView(m_panView, m_renderer.plotRect(QRectF(rect())));
+        const QPointF a = startView.toWorld(m_panStart), b = startView.toWorld(pos);
+        ViewDef view = m_panView;
+        if (!view.logScale[0]) {
+            view.x[0] -= b.x() - a.x();
+            view.x[1] -= b.x() - a.x();
+        }
+        if (!view.logScale[1]) {
+            view.y[0] -= b.y() - a.y();
+            view.y[1] -= b.y() - a.y();
+        }
+        emit viewChangeRequested(view);
+        return;
+    }
+    if (m_dragSeed >= 0 && (event->buttons() & Qt::LeftButton) && m_scene != nullptr &&
+        m_dragSeed < int(m_scene->seeds.size())) {
+        emit seedMoveRequested(m_dragSeed, toWorld(pos), false);
+        return;
+    }
+    if (!m_stroke.empty() && (event->buttons() & Qt::LeftButton)) {
+        const QPointF w = toWorld(pos);
+        const QPointF last = toPixel(QPointF(m_stroke.back()[0], m_stroke.back()[1]));
+        if (std::hypot(last.x() - pos.x(), last.y() - pos.y()) >= 6) {
+            m_stroke.push_back({w.x(), w.y()});
+            emit strokeDrawn(m_stroke, false);
+            update();
+        }
+        return;
+    }
+    updateHover(pos);
+}
+
+void CanvasWidget::mouseReleaseEvent(QMouseEvent *event)
+{
+    if (m_panning) {
+        m_panning = false;
+        setCursor(m_mode == Mode::Pan ? Qt::OpenHandCursor : Qt::CrossCursor);
+        return;
+    }
+    if (m_dragSeed >= 0 && m_scene != nullptr && m_dragSeed < int(m_scene->seeds.size()) &&
+        event->button() == Qt::LeftButton)
+        emit seedMoveRequested(m_dragSeed, toWorld(event->position()), true);
+    m_dragSeed = -1;
+    if (!m_stroke.empty()) {
+        if (m_stroke.size() > 1)
+            emit strokeDrawn(m_stroke, true);
+        m_stroke.clear();
+        update();
+    }
+}
+
+void CanvasWidget::wheelEvent(QWheelEvent *event)
+{
+    if (m_scene == nullptr)
+        return;
+    // Zoom about the cursor: the world point under it stays under it.
+    const double factor = std::pow(0.85, event->angleDelta().y() / 120.0);
+    const QPointF anchor = toWorld(event->position());
+    ViewDef view = m_scene->view;
+    auto zoom = [factor](std::array<double, 2> &range, double at, bool log) {
+        if (log) {
+            const double l0 = std::log10(range[0]), l1 = std::log10(range[1]), la = std::log10(at);
+            range = {std::pow(10.0, la + (l0 - la) * factor), std::pow(10.0, la + (l1 - la) * factor)};
+        } else {
+            range = {at + (range[0] - at) * factor, at + (range[1] - at) * factor};
+        }
+    };
+    zoom(view.x, anchor.x(), view.logScale[0]);
+    zoom(view.y, anchor.y(), view.logScale[1]);
+    if (view.x[1] - view.x[0] > 1e-12 && view.y[1] - view.y[0] > 1e-12 && view.x[1] - view.x[0] < 1e12)
+        emit viewChangeRequested(view);
+    event->accept();
+}
+
+void CanvasWidget::keyPressEvent(QKeyEvent *event)
+{
+    if ((event->key() == Qt::Key_Delete || event->key() == Qt::Key_Backspace) && m_hoverSeed >= 0) {
+        emit seedRemoveRequested(m_hoverSeed);
+        m_hoverSeed = -1;
+        return;
+    }
+    QWidget::keyPressEvent(event);
+}
+
+void CanvasWidget::leaveEvent(QEvent *)
+{
+    m_hoverSeed = -1;
+    emit hovered(QString());
+    update();
+}
+
+void CanvasWidget::updateHover(const QPointF &pos)
+{
+    if (m_scene == nullptr)
+        return;
+    const int seed = seedAt(pos);
+    if (seed != m_hoverSeed) {
+        m_hoverSeed = seed;
+        update();
+    }
+    if (!m_renderer.plotRect(QRectF(rect())).contains(pos)) {
+        emit hovered(QString());
+        return;
+    }
+    const QPointF w = toWorld(pos);
+    QString text = QStringLiteral("(%1, %2)").arg(w.x(), 0, 'g', 4).arg(w.y(), 0, 'g', 4);
+    if (m_field != nullptr && !std::holds_alternative<ParticlesDef>(m_scene->field)) {
+        const int n = m_field->dimension();
+        Vector x = Vector::Zero(n), d(n);
+        if (!m_scene->seeds.empty() && int(m_scene->seeds.front().size()) == n)
+            x = Eigen::Map<const Vector>(m_scene->seeds.front().data(), n);
+        x[m_scene->view.axes[0]] = w.x();
+        x[m_scene->view.axes[1]] = w.y();
+        const double t = std::isfinite(m_time) ? m_time : m_scene->time.t0;
+        m_field->evaluate(t, x, d);
+        text += QStringLiteral("   f = (%1, %2)").arg(d[m_scene->view.axes[0]], 0, 'g', 4).arg(d[m_scene->view.axes[1]], 0, 'g', 4);
+    }
+    emit hovered(text);
+}
+
+} // namespace fieldlab

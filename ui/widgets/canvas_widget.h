@@ -1,0 +1,75 @@
+#pragma once
+// The phase plane: the field, the seeds and every integrator's trajectory, drawn by SceneRenderer.
+
+#include "render/scene_renderer.h"
+#include "widgets/compute_engine.h"
+
+#include <QWidget>
+
+#include <memory>
+#include <optional>
+
+namespace fieldlab {
+
+class CanvasWidget : public QWidget {
+    Q_OBJECT
+
+public:
+    enum class Mode { PlaceSeeds, Pan, DrawField, EraseStrokes };
+
+    explicit CanvasWidget(QWidget *parent = nullptr);
+
+    void setScene(const Scene *scene, const System *field);
+    void setEngine(const ComputeEngine *engine);
+    /// Exact (or reference) curves per seed, drawn dashed when the scene shows them.
+    void setExactCurves(const std::vector<Trajectory> *curves);
+    void setTime(double time);
+    double time() const { return m_time; }
+    void setMode(Mode mode);
+    Mode mode() const { return m_mode; }
+    void setRenderStyle(const RenderStyle &style);
+    const RenderStyle &renderStyle() const { return m_renderer.style(); }
+
+    /// World coordinates of a widget position, and back.
+    QPointF toWorld(const QPointF &pixel) const;
+    QPointF toPixel(const QPointF &world) const;
+    /// The seed under a widget position (within 10 px), or −1.
+    int seedAt(const QPointF &pixel) const;
+
+signals:
+    void seedAddRequested(const QPointF &world);
+    void seedMoveRequested(int seed, const QPointF &world, bool finished);
+    void seedRemoveRequested(int seed);
+    void viewChangeRequested(const ViewDef &view);
+    void strokeDrawn(const std::vector<std::array<double, 2>> &stroke, bool finished);
+    void strokeEraseRequested(const QPointF &world);
+    void hovered(const QString &readout);
+
+protected:
+    void paintEvent(QPaintEvent *event) override;
+    void mousePressEvent(QMouseEvent *event) override;
+    void mouseMoveEvent(QMouseEvent *event) override;
+    void mouseReleaseEvent(QMouseEvent *event) override;
+    void wheelEvent(QWheelEvent *event) override;
+    void keyPressEvent(QKeyEvent *event) override;
+    void leaveEvent(QEvent *event) override;
+
+private:
+    ViewTransform transform() const;
+    void updateHover(const QPointF &pixel);
+
+    const Scene *m_scene = nullptr;
+    const System *m_field = nullptr;
+    const ComputeEngine *m_engine = nullptr;
+    const std::vector<Trajectory> *m_exact = nullptr;
+    SceneRenderer m_renderer;
+    double m_time = std::numeric_limits<double>::quiet_NaN();
+    Mode m_mode = Mode::PlaceSeeds;
+    int m_dragSeed = -1, m_hoverSeed = -1;
+    bool m_panning = false;
+    QPointF m_panStart;
+    ViewDef m_panView;
+    std::vector<std::array<double, 2>> m_stroke;
+};
+
+} // namespace fieldlab

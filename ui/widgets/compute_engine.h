@@ -1,0 +1,74 @@
+#pragma once
+// Integrates a scene off the UI thread: one job per (integrator, seed), stale work cancelled the
+// moment anything changes, results delivered as they arrive. The GUI integrates a copy: each job
+// gets its own copy of the scene's field.
+
+#include "fieldlab/integrator.h"
+#include "fieldlab/scene.h"
+
+#include <QHash>
+#include <QObject>
+#include <QThreadPool>
+
+#include <atomic>
+#include <map>
+#include <memory>
+#include <utility>
+
+namespace fieldlab {
+
+/// What a run produced, shared with the renderer (immutable once delivered).
+struct RunOutcome {
+    Trajectory trajectory;
+    RunResult result;
+};
+
+class ComputeEngine : public QObject {
+    Q_OBJECT
+
+public:
+    explicit ComputeEngine(QObject *parent = nullptr);
+    ~ComputeEngine() override;
+
+    /// A new scene (or a new field, parameters, time span): everything is recomputed.
+    void setScene(const Scene &scene);
+    /// Only seed j changed (moved, added): its runs are recomputed.
+    void updateSeed(const Scene &scene, std::size_t seed);
+    /// A seed was removed: runs of later seeds shift down; nothing is recomputed.
+    void removeSeed(const Scene &scene, std::size_t seed);
+    /// Only integrator i changed: its runs are recomputed.
+    void updateIntegrator(const Scene &scene, std::size_t integrator);
+
+    /// The finished runs, by (integrator, seed).
+    const std::map<std::pair<std::size_t, std::size_t>, std::shared_ptr<const RunOutcome>> &outcomes() const
+    {
+        return m_outcomes;
+    }
+    /// Runs still computing.
+    int pending() const { return m_pending; }
+    /// Runs started since construction (tests count what a change recomputed).
+    int started() const { return m_started; }
+    /// Cancels everything in flight.
+    void cancelAll();
+    /// Blocks until every job has ended (tests, shutdown).
+    void waitForIdle();
+
+signals:
+    void runFinished(std::size_t integrator, std::size_t seed);
+    void allFinished();
+    void progressChanged(int done, int total);
+
+private:
+    struct Job;
+    void start(std::size_t integrator, std::size_t seed);
+    void cancelWhere(const std::function<bool(std::size_t, std::size_t)> &match);
+    void deliver(std::shared_ptr<Job> job, std::shared_ptr<RunOutcome> outcome);
+
+    Scene m_scene;
+    QThreadPool m_pool;
+    std::map<std::pair<std::size_t, std::size_t>, std::shared_ptr<const RunOutcome>> m_outcomes;
+    std::map<std::pair<std::size_t, std::size_t>, std::shared_ptr<Job>> m_running;
+    int m_pending = 0, m_total = 0, m_done = 0, m_started = 0;
+};
+
+} // namespace fieldlab

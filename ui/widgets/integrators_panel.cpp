@@ -1,0 +1,199 @@
+#include "widgets/integrators_panel.h"
+
+#include "fieldlab/methods.h"
+
+#include <QCheckBox>
+#include <QColorDialog>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+namespace fieldlab {
+
+namespace {
+
+enum Column { Enabled, Colour, Method, Step, Adaptive, Tol, Newton, Status, Steps, Rejected, Evals, Time, EndError, ColumnCount };
+
+QString number(double v) { return QString::number(v, 'g', 3); }
+
+} // namespace
+
+IntegratorsPanel::IntegratorsPanel(QWidget *parent) : QWidget(parent)
+{
+    m_table = new QTableWidget(0, ColumnCount, this);
+    m_table->setHorizontalHeaderLabels({tr("On"), tr("Colour"), tr("Method"), tr("h"), tr("Adaptive"), tr("Tolerance"),
+                                        tr("Newton"), tr("Status"), tr("Steps"), tr("Rejected"), tr("f evals"),
+                                        tr("Time"), tr("End error")});
+    m_table->verticalHeader()->setVisible(false);
+    m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
+    m_table->setSelectionMode(QAbstractItemView::SingleSelection);
+    m_add = new QPushButton(tr("Add integrator"), this);
+    m_remove = new QPushButton(tr("Remove"), this);
+    auto *buttons = new QHBoxLayout;
+    buttons->addWidget(m_add);
+    buttons->addWidget(m_remove);
+    buttons->addStretch();
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
+    layout->addWidget(m_table);
+    layout->addLayout(buttons);
+    connect(m_add, &QPushButton::clicked, this, &IntegratorsPanel::integratorAddRequested);
+    connect(m_remove, &QPushButton::clicked, this, [this] {
+        const int row = m_table->currentRow();
+        if (row >= 0)
+            emit integratorRemoveRequested(row);
+    });
+}
+
+void IntegratorsPanel::setIntegrators(const std::vector<IntegratorDef> &integrators)
+{
+    m_building = true;
+    m_integrators = integrators;
+    m_table->setRowCount(int(integrators.size()));
+    for (int row = 0; row < int(integrators.size()); ++row)
+        buildRow(row, integrators[std::size_t(row)]);
+    m_building = false;
+}
+
+void IntegratorsPanel::buildRow(int row, const IntegratorDef &integrator)
+{
+    const SolverDef &s = integrator.solver;
+    auto *enabled = new QCheckBox;
+    enabled->setChecked(integrator.enabled);
+    m_table->setCellWidget(row, Enabled, enabled);
+    auto *colour = new QPushButton;
+    colour->setFixedWidth(36);
+    colour->setStyleSheet(QStringLiteral("background-color: %1").arg(QString::fromStdString(integrator.color)));
+    colour->setAccessibleName(tr("Colour"));
+    m_table->setCellWidget(row, Colour, colour);
+    auto *method = new QComboBox;
+    for (const MethodInfo &m : methodCatalog())
+        method->addItem(QString::fromStdString(m.name));
+    method->setCurrentText(QString::fromStdString(s.method));
+    m_table->setCellWidget(row, Method, method);
+    auto *h = new QDoubleSpinBox;
+    h->setDecimals(6);
+    h->setRange(1e-6, 1e3);
+    h->setStepType(QAbstractSpinBox::AdaptiveDecimalStepType);
+    h->setValue(s.h > 0 ? s.h : 0.01);
+    h->setKeyboardTracking(false);
+    m_table->setCellWidget(row, Step, h);
+    auto *adaptive = new QCheckBox;
+    adaptive->setChecked(isAdaptive(s));
+    m_table->setCellWidget(row, Adaptive, adaptive);
+    auto *tol = new QLineEdit(number(s.tolerance.mode == ToleranceMode::Absolute ? s.tolerance.tol : s.tolerance.rtol));
+    tol->setToolTip(tr("Tolerance (%1)").arg(QString::fromUtf8(s.tolerance.normName())));
+    m_table->setCellWidget(row, Tol, tol);
+    auto *newton = new QComboBox;
+    newton->addItems({QStringLiteral("full"), QStringLiteral("linearized")});
+    newton->setCurrentIndex(s.newton.mode == NewtonMode::Full ? 0 : 1);
+    m_table->setCellWidget(row, Newton, newton);
+    for (int c = Status; c < ColumnCount; ++c) {
+        auto *item = new QTableWidgetItem;
+        item->setFlags(item->flags() & ~Qt::ItemIsEditable);
+        m_table->setItem(row, c, item);
+    }
+    // Settings that do not apply to this method are shown but greyed out.
+    const MethodInfo *info = findMethod(s.method);
+    tol->setEnabled(isAdaptive(s));
+    newton->setEnabled(info != nullptr && info->implicit);
+    adaptive->setEnabled(info == nullptr || !info->adaptiveOnly);
+    auto edited = [this, row] { emitRow(row); };
+    connect(enabled, &QCheckBox::toggled, this, edited);
+    connect(method, &QComboBox::currentTextChanged, this, edited);
+    connect(h, &QDoubleSpinBox::valueChanged, this, edited);
+    connect(adaptive, &QCheckBox::toggled, this, edited);
+    connect(tol, &QLineEdit::editingFinished, this, edited);
+    connect(newton, &QComboBox::currentIndexChanged, this, edited);
+    connect(colour, &QPushButton::clicked, this, [this, row, colour] {
+        const QColor chosen = QColorDialog::getColor(QColor(QString::fromStdString(m_integrators[std::size_t(row)].color)), this);
+        if (!chosen.isValid())
+            return;
+        m_integrators[std::size_t(row)].color = chosen.name().toStdString();
+        colour->setStyleSheet(QStringLiteral("background-color: %1").arg(chosen.name()));
+        emitRow(row);
+    });
+}
+
+void IntegratorsPanel::emitRow(int row)
+{
+    if (m_building || row < 0 || row >= int(m_integrators.size()))
+        return;
+    IntegratorDef integrator = m_integrators[std::size_t(row)];
+    SolverDef &s = integrator.solver;
+    integrator.enabled = qobject_cast<QCheckBox *>(m_table->cellWidget(row, Enabled))->isChecked();
+    s.method = qobject_cast<QComboBox *>(m_table->cellWidget(row, Method))->currentText().toStdString();
+    s.h = qobject_cast<QDoubleSpinBox *>(m_table->cellWidget(row, Step))->value();
+    const MethodInfo *info = findMethod(s.method);
+    s.adaptive = qobject_cast<QCheckBox *>(m_table->cellWidget(row, Adaptive))->isChecked() ||
+                 (info != nullptr && info->adaptiveOnly);
+    auto *tolEdit = qobject_cast<QLineEdit *>(m_table->cellWidget(row, Tol));
+    bool ok = false;
+    const double tol = tolEdit->text().toDouble(&ok);
+    if (ok && tol > 0 && std::isfinite(tol)) {
+        if (s.tolerance.mode == ToleranceMode::Absolute)
+            s.tolerance.tol = tol;
+        else
+            s.tolerance.atol = s.tolerance.rtol = tol;
+        tolEdit->setStyleSheet(QString());
+    } else {
+        // A bad tolerance keeps the previous one and says so where it was typed.
+        tolEdit->setStyleSheet(QStringLiteral("background-color: #fde0dc"));
+        tolEdit->setToolTip(tr("Tolerance: must be a positive number"));
+    }
+    s.newton.mode = qobject_cast<QComboBox *>(m_table->cellWidget(row, Newton))->currentIndex() == 0 ? NewtonMode::Full
+                                                                                                    : NewtonMode::Linearized;
+    m_integrators[std::size_t(row)] = integrator;
+    m_table->cellWidget(row, Tol)->setEnabled(isAdaptive(s));
+    m_table->cellWidget(row, Newton)->setEnabled(info != nullptr && info->implicit);
+    m_table->cellWidget(row, Adaptive)->setEnabled(info == nullptr || !info->adaptiveOnly);
+    emit integratorEdited(row, integrator);
+}
+
+void IntegratorsPanel::showStatistics(const Scene &scene, const ComputeEngine &engine, const std::vector<Trajectory> &exact)
+{
+    for (int row = 0; row < m_table->rowCount() && row < int(scene.integrators.size()); ++row) {
+        RunStats total;
+        int runs = 0;
+        QString status = QStringLiteral("ok");
+        double endError = 0;
+        bool haveError = false;
+        for (const auto &[key, outcome] : engine.outcomes()) {
+            if (int(key.first) != row)
+                continue;
+            ++runs;
+            const RunStats &s = outcome->result.stats;
+            total.accepted += s.accepted;
+            total.rejected += s.rejected;
+            total.fEvals += s.fEvals;
+            total.wallSeconds += s.wallSeconds;
+            if (outcome->result.status != RunStatus::Ok)
+                status = QString::fromLatin1(runStatusName(outcome->result.status));
+            if (key.second < exact.size() && exact[key.second].size() > 0 && outcome->trajectory.size() > 0 &&
+                outcome->result.status == RunStatus::Ok) {
+                const Vector a = outcome->trajectory.state(outcome->trajectory.size() - 1);
+                const Vector b = exact[key.second].state(exact[key.second].size() - 1);
+                endError = std::max(endError, (a - b).norm());
+                haveError = true;
+            }
+        }
+        auto set = [&](int column, const QString &text) { m_table->item(row, column)->setText(text); };
+        set(Status, runs == 0 ? QStringLiteral("…") : status);
+        set(Steps, QString::number(total.accepted));
+        set(Rejected, QString::number(total.rejected));
+        set(Evals, QString::number(total.fEvals));
+        set(Time, QStringLiteral("%1 ms").arg(total.wallSeconds * 1e3, 0, 'f', 2));
+        set(EndError, haveError ? number(endError) : QStringLiteral("—"));
+        m_table->item(row, Status)->setForeground(status == QLatin1String("ok") ? QColor(0, 110, 60) : QColor(190, 40, 20));
+    }
+}
+
+} // namespace fieldlab

@@ -1,0 +1,653 @@
+#include "widgets/main_window.h"
+#include "widgets/integrators_panel.h"
+#include "widgets/scene_panel.h"
+
+#include "render/scene_export.h"
+#include "render/scene_solution.h"
+
+#include "fieldlab/presets.h"
+#include "fieldlab/scene_file.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QComboBox>
+#include <QDir>
+#include <QDockWidget>
+#include <QFile>
+#include <QFileDialog>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QPainter>
+#include <QProgressBar>
+#include <QSaveFile>
+#include <QSlider>
+#include <QStatusBar>
+#include <QTextStream>
+#include <QTimer>
+#include <QToolBar>
+
+#include <cmath>
+
+namespace fieldlab {
+
+namespace {
+
+/// Seconds of wall time one pass over the scene's time span takes at speed 1×.
+constexpr double kSecondsPerSpan = 10.0;
+
+QString statusSentence(const Scene &scene, std::size_t integrator, const RunResult &result)
+{
+    return QStringLiteral("%1: %2").arg(QString::fromStdString(scene.integrators[integrator].solver.method),
+                                        QString::fromStdString(result.message));
+}
+
+} // namespace
+
+MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
+{
+    setWindowTitle(tr("FieldLab"));
+    m_canvas = new CanvasWidget(this);
+    setCentralWidget(m_canvas);
+    m_engine = new ComputeEngine(this);
+    m_canvas->setEngine(m_engine);
+    m_canvas->setExactCurves(&m_exact);
+    m_timer = new QTimer(this);
+    m_timer->setInterval(16);
+    m_hoverLabel = new QLabel(this);
+    m_timeLabel = new QLabel(this);
+    m_progress = new QProgressBar(this);
+    m_progress->setMaximumWidth(160);
+    m_progress->setVisible(false);
+    statusBar()->addPermanentWidget(m_hoverLabel);
+    statusBar()->addPermanentWidget(m_progress);
+    statusBar()->addPermanentWidget(m_timeLabel);
+
+    buildActions();
+    buildDocks();
+
+    connect(m_timer, &QTimer::timeout, this, &MainWindow::advanceAnimation);
+    connect(m_engine, &ComputeEngine::runFinished, this, &MainWindow::onRunFinished);
+    connect(m_engine, &ComputeEngine::allFinished, this, &MainWindow::onAllFinished);
+    connect(m_engine, &ComputeEngine::progressChanged, this, [this](int done, int total) {
+        m_progress->setVisible(total > 1 && done < total);
+        m_progress->setRange(0, total);
+        m_progress->setValue(done);
+    });
+    connect(m_canvas, &CanvasWidget::seedAddRequested, this, &MainWindow::addSeed);
+    connect(m_canvas, &CanvasWidget::seedMoveRequested, this, &MainWindow::moveSeed);
+    connect(m_canvas, &CanvasWidget::seedRemoveRequested, this, &MainWindow::removeSeed);
+    connect(m_canvas, &CanvasWidget::viewChangeRequested, this, &MainWindow::changeView);
+    connect(m_canvas, &CanvasWidget::strokeDrawn, this, &MainWindow::drawStroke);
+    connect(m_canvas, &CanvasWidget::strokeEraseRequested, this, &MainWindow::eraseStroke);
+    connect(m_canvas, &CanvasWidget::hovered, m_hoverLabel, &QLabel::setText);
+
+    populateGallery();
+    resize(1400, 900);
+    if (!openScene(galleryPaths().value(0)))
+        setScene(defaultScene());
+}
+
+MainWindow::~MainWindow()
+{
+    m_engine->cancelAll();
+    m_engine->waitForIdle();
+}
+
+QStringList MainWindow::galleryPaths()
+{
+    QStringList paths;
+    for (const QString &name : QDir(QStringLiteral(":/scenes")).entryList({QStringLiteral("*.json")}, QDir::Files, QDir::Name))
+        paths << QStringLiteral(":/scenes/") + name;
+    return paths;
+}
+
+void MainWindow::buildActions()
+{
+    QMenu *file = menuBar()->addMenu(tr("&File"));
+    file->addAction(tr("&Open…"), QKeySequence::Open, this, &MainWindow::openFileDialog);
+    file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, &MainWindow::saveFileDialog);
+    file->addAction(tr("&Export Image…"), QKeySequence(tr("Ctrl+E")), this, &MainWindow::exportImageDialog);
+    file->addAction(tr("Export &Data (CSV)…"), this, &MainWindow::exportCsvDialog);
+    file->addSeparator();
+    file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+    QToolBar *bar = addToolBar(tr("Animation"));
+    bar->setObjectName(QStringLiteral("animation"));
+    m_playAction = bar->addAction(tr("Play"), this, &MainWindow::togglePlaying);
+    m_playAction->setShortcut(Qt::Key_Space);
+    m_playAction->setToolTip(tr("Play or pause the animation (Space)"));
+    QAction *reset = bar->addAction(tr("Reset"), this, &MainWindow::resetAnimation);
+    reset->setShortcut(Qt::Key_Home);
+    m_timeSlider = new QSlider(Qt::Horizontal, bar);
+    m_timeSlider->setRange(0, 1000);
+    m_timeSlider->setMinimumWidth(260);
+    m_timeSlider->setAccessibleName(tr("Time"));
+    bar->addWidget(m_timeSlider);
+    connect(m_timeSlider, &QSlider::sliderMoved, this, [this](int position) {
+        m_time = m_scene.time.t0 + (m_scene.time.t1 - m_scene.time.t0) * position / 1000.0;
+        m_canvas->setTime(m_time);
+        updateTimeSlider();
+    });
+    m_speed = new QComboBox(bar);
+    for (const char *s : {"0.25×", "0.5×", "1×", "2×", "4×"})
+        m_speed->addItem(QString::fromUtf8(s));
+    m_speed->setCurrentIndex(2);
+    m_speed->setToolTip(tr("Animation speed"));
+    bar->addWidget(m_speed);
+
+    QToolBar *modes = addToolBar(tr("Mode"));
+    modes->setObjectName(QStringLiteral("modes"));
+    auto *group = new QActionGroup(this);
+    struct ModeAction {
+        QString text;
+        Qt::Key key;
+        CanvasWidget::Mode mode;
+    };
+    for (const ModeAction &m : {ModeAction{tr("Seeds"), Qt::Key_S, CanvasWidget::Mode::PlaceSeeds},
+                                ModeAction{tr("Pan"), Qt::Key_P, CanvasWidget::Mode::Pan},
+                                ModeAction{tr("Draw"), Qt::Key_D, CanvasWidget::Mode::DrawField},
+                                ModeAction{tr("Erase"), Qt::Key_E, CanvasWidget::Mode::EraseStrokes}}) {
+        QAction *a = modes->addAction(m.text);
+        a->setCheckable(true);
+        a->setShortcut(m.key);
+        a->setChecked(m.mode == CanvasWidget::Mode::PlaceSeeds);
+        group->addAction(a);
+        const CanvasWidget::Mode mode = m.mode;
+        connect(a, &QAction::triggered, this, [this, mode] { m_canvas->setMode(mode); });
+    }
+    QAction *fit = modes->addAction(tr("Fit"), this, &MainWindow::fitView);
+    fit->setShortcut(Qt::Key_F);
+    fit->setToolTip(tr("Fit the view to the trajectories (F)"));
+
+    QMenu *view = menuBar()->addMenu(tr("&View"));
+    struct Flag {
+        QString text;
+        bool ShowDef::*flag;
+    };
+    for (const Flag &f : {Flag{tr("Arrows"), &ShowDef::arrows}, Flag{tr("Streamlines"), &ShowDef::streamlines},
+                          Flag{tr("Exact solution"), &ShowDef::exact}, Flag{tr("Step markers"), &ShowDef::steps}}) {
+        QAction *a = view->addAction(f.text);
+        a->setCheckable(true);
+        a->setObjectName(QStringLiteral("show-") + f.text);
+        auto flag = f.flag;
+        connect(a, &QAction::toggled, this, [this, flag](bool on) { setShowFlag(flag, on); });
+        connect(this, &QObject::objectNameChanged, a, [] {}); // keeps the lambda's lifetime obvious
+    }
+    view->addAction(fit);
+}
+
+void MainWindow::buildDocks()
+{
+    m_scenePanel = new ScenePanel(this);
+    auto *sceneDock = new QDockWidget(tr("Scene"), this);
+    sceneDock->setObjectName(QStringLiteral("scene"));
+    sceneDock->setWidget(m_scenePanel);
+    addDockWidget(Qt::LeftDockWidgetArea, sceneDock);
+    connect(m_scenePanel, &ScenePanel::galleryActivated, this, [this](const QString &path) { openScene(path); });
+    connect(m_scenePanel, &ScenePanel::fieldEdited, this, &MainWindow::editField);
+
+    m_integratorsPanel = new IntegratorsPanel(this);
+    auto *integratorDock = new QDockWidget(tr("Integrators"), this);
+    integratorDock->setObjectName(QStringLiteral("integrators"));
+    integratorDock->setWidget(m_integratorsPanel);
+    addDockWidget(Qt::BottomDockWidgetArea, integratorDock);
+    connect(m_integratorsPanel, &IntegratorsPanel::integratorEdited, this, &MainWindow::editIntegrator);
+    connect(m_integratorsPanel, &IntegratorsPanel::integratorAddRequested, this, &MainWindow::addIntegrator);
+    connect(m_integratorsPanel, &IntegratorsPanel::integratorRemoveRequested, this, &MainWindow::removeIntegrator);
+}
+
+void MainWindow::populateGallery()
+{
+    QStringList titles, paths;
+    QList<QPixmap> thumbnails;
+    for (const QString &path : galleryPaths()) {
+        QFile file(path);
+        if (!file.open(QIODevice::ReadOnly))
+            continue;
+        try {
+            const Scene scene = parseScene(file.readAll().toStdString());
+            // Thumbnails come from the renderer itself; runs are skipped (a drawing of the field and
+            // seeds is enough at that size, and costs nothing at start-up).
+            QPixmap pixmap(240, 150);
+            pixmap.fill(Qt::white);
+            QPainter painter(&pixmap);
+            RenderStyle style;
+            style.scale = 0.45;
+            style.legend = false;
+            style.title = false;
+            const std::unique_ptr<System> field = buildSystem(scene.field);
+            RenderInput input;
+            input.scene = &scene;
+            input.field = field.get();
+            SceneRenderer(style).paint(painter, QRectF(0, 0, 240, 150), input);
+            painter.end();
+            titles << QString::fromStdString(scene.title);
+            paths << path;
+            thumbnails << pixmap;
+        } catch (const std::exception &) {
+            continue; // a broken resource is a build defect, caught by the gallery tests
+        }
+    }
+    m_scenePanel->setGallery(titles, paths, thumbnails);
+}
+
+bool MainWindow::openScene(const QString &path, QString *error)
+{
+    Scene scene;
+    try {
+        if (path.startsWith(QLatin1Char(':'))) {
+            QFile file(path);
+            if (!file.open(QIODevice::ReadOnly))
+                throw SceneError("", "cannot open " + path.toStdString());
+            scene = parseScene(file.readAll().toStdString());
+        } else {
+            scene = loadSceneFile(path.toStdString());
+        }
+        buildSystem(scene.field);
+    } catch (const std::exception &e) {
+        const QString message = tr("Cannot open %1: %2").arg(path, QString::fromUtf8(e.what()));
+        statusBar()->showMessage(message, 10000);
+        if (error != nullptr)
+            *error = message;
+        return false;
+    }
+    setScene(scene);
+    setWindowTitle(tr("FieldLab — %1").arg(QString::fromStdString(scene.title)));
+    return true;
+}
+
+void MainWindow::setScene(const Scene &scene)
+{
+    m_scene = scene;
+    m_time = scene.time.t0;
+    rebuildField();
+    m_scenePanel->showScene(m_scene);
+    m_integratorsPanel->setIntegrators(m_scene.integrators);
+    for (QAction *a : menuBar()->findChildren<QAction *>()) {
+        const QString name = a->objectName();
+        const QSignalBlocker block(a);
+        if (name == QLatin1String("show-Arrows"))
+            a->setChecked(m_scene.show.arrows);
+        else if (name == QLatin1String("show-Streamlines"))
+            a->setChecked(m_scene.show.streamlines);
+        else if (name == QLatin1String("show-Exact solution"))
+            a->setChecked(m_scene.show.exact);
+        else if (name == QLatin1String("show-Step markers"))
+            a->setChecked(m_scene.show.steps);
+    }
+    m_engine->setScene(m_scene);
+    m_canvas->setTime(m_playing ? m_time : std::nan(""));
+    updateTimeSlider();
+}
+
+void MainWindow::rebuildField()
+{
+    try {
+        m_field = buildSystem(m_scene.field);
+    } catch (const std::exception &e) {
+        m_field.reset();
+        statusBar()->showMessage(QString::fromUtf8(e.what()), 10000);
+    }
+    m_canvas->setScene(&m_scene, m_field.get());
+    computeExactCurves();
+}
+
+void MainWindow::computeExactCurves()
+{
+    m_exact.clear();
+    if (m_field && m_scene.show.exact)
+        for (const auto &seed : m_scene.seeds)
+            m_exact.push_back(exactCurve(*m_field, m_scene, seed));
+    m_canvas->update();
+}
+
+void MainWindow::onRunFinished()
+{
+    m_canvas->update();
+    m_integratorsPanel->showStatistics(m_scene, *m_engine, m_exact);
+}
+
+void MainWindow::onAllFinished()
+{
+    m_integratorsPanel->showStatistics(m_scene, *m_engine, m_exact);
+    QStringList problems;
+    for (const auto &[key, outcome] : m_engine->outcomes())
+        if (outcome->result.status != RunStatus::Ok && problems.size() < 3)
+            problems << statusSentence(m_scene, key.first, outcome->result);
+    if (!problems.isEmpty())
+        statusBar()->showMessage(problems.join(QStringLiteral("; ")));
+    else
+        statusBar()->showMessage(tr("%n run(s) reached t = %1", nullptr, int(m_engine->outcomes().size()))
+                                     .arg(m_scene.time.t1, 0, 'g', 4));
+    m_canvas->update();
+}
+
+void MainWindow::addSeed(const QPointF &world)
+{
+    if (std::holds_alternative<ParticlesDef>(m_scene.field)) {
+        statusBar()->showMessage(tr("A particle scene starts from its particles: seeds do not apply."), 5000);
+        return;
+    }
+    const int n = fieldDimension(m_scene.field);
+    std::vector<double> seed(std::size_t(n), 0.0);
+    if (!m_scene.seeds.empty())
+        seed = m_scene.seeds.front();
+    else if (const auto *preset = std::get_if<PresetFieldDef>(&m_scene.field))
+        if (const PresetInfo *info = findPreset(preset->name))
+            seed = info->x0;
+    seed.resize(std::size_t(n), 0.0);
+    seed[std::size_t(m_scene.view.axes[0])] = world.x();
+    seed[std::size_t(m_scene.view.axes[1])] = world.y();
+    m_scene.seeds.push_back(seed);
+    if (m_field)
+        m_exact.push_back(m_scene.show.exact ? exactCurve(*m_field, m_scene, seed) : Trajectory{});
+    m_engine->updateSeed(m_scene, m_scene.seeds.size() - 1);
+    m_canvas->update();
+}
+
+void MainWindow::moveSeed(int seed, const QPointF &world, bool)
+{
+    if (seed < 0 || seed >= int(m_scene.seeds.size()))
+        return;
+    auto &x = m_scene.seeds[std::size_t(seed)];
+    x[std::size_t(m_scene.view.axes[0])] = world.x();
+    x[std::size_t(m_scene.view.axes[1])] = world.y();
+    if (m_field && std::size_t(seed) < m_exact.size())
+        m_exact[std::size_t(seed)] = m_scene.show.exact ? exactCurve(*m_field, m_scene, x) : Trajectory{};
+    m_engine->updateSeed(m_scene, std::size_t(seed));
+    m_canvas->update();
+}
+
+void MainWindow::removeSeed(int seed)
+{
+    if (seed < 0 || seed >= int(m_scene.seeds.size()))
+        return;
+    m_scene.seeds.erase(m_scene.seeds.begin() + seed);
+    if (std::size_t(seed) < m_exact.size())
+        m_exact.erase(m_exact.begin() + seed);
+    m_engine->removeSeed(m_scene, std::size_t(seed));
+    m_canvas->update();
+}
+
+void MainWindow::changeView(const ViewDef &view)
+{
+    m_scene.view = view;
+    m_canvas->update();
+}
+
+void MainWindow::fitView()
+{
+    double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+    for (const auto &[key, outcome] : m_engine->outcomes()) {
+        const Trajectory &t = outcome->trajectory;
+        for (std::size_t i = 0; i < t.size(); ++i)
+            for (int a = 0; a < 2; ++a) {
+                const double v = t.states[i * std::size_t(t.dimension) + std::size_t(m_scene.view.axes[std::size_t(a)])];
+                if (std::isfinite(v) && std::abs(v) < 1e6) {
+                    lo[a] = std::min(lo[a], v);
+                    hi[a] = std::max(hi[a], v);
+                }
+            }
+    }
+    if (!(hi[0] > lo[0]) || !(hi[1] > lo[1]))
+        return;
+    ViewDef view = m_scene.view;
+    for (int a = 0; a < 2; ++a) {
+        auto &range = a == 0 ? view.x : view.y;
+        if (view.logScale[std::size_t(a)])
+            continue;
+        const double margin = 0.08 * (hi[a] - lo[a]);
+        range = {lo[a] - margin, hi[a] + margin};
+    }
+    changeView(view);
+}
+
+void MainWindow::togglePlaying()
+{
+    m_playing = !m_playing;
+    m_playAction->setText(m_playing ? tr("Pause") : tr("Play"));
+    if (m_playing) {
+        if (!std::isfinite(m_canvas->time()) || m_time >= std::max(m_scene.time.t0, m_scene.time.t1))
+            m_time = m_scene.time.t0;
+        m_canvas->setTime(m_time);
+        m_timer->start();
+    } else {
+        m_timer->stop();
+    }
+    updateTimeSlider();
+}
+
+void MainWindow::resetAnimation()
+{
+    m_time = m_scene.time.t0;
+    m_canvas->setTime(m_playing ? m_time : std::nan(""));
+    updateTimeSlider();
+}
+
+void MainWindow::advanceAnimation()
+{
+    static const double speeds[] = {0.25, 0.5, 1, 2, 4};
+    const double span = m_scene.time.t1 - m_scene.time.t0;
+    m_time += span * speeds[m_speed->currentIndex()] * (m_timer->interval() / 1000.0) / kSecondsPerSpan;
+    if ((span > 0 && m_time >= m_scene.time.t1) || (span < 0 && m_time <= m_scene.time.t1)) {
+        m_time = m_scene.time.t1;
+        togglePlaying();
+    }
+    m_canvas->setTime(m_time);
+    updateTimeSlider();
+}
+
+void MainWindow::updateTimeSlider()
+{
+    const double span = m_scene.time.t1 - m_scene.time.t0;
+    const QSignalBlocker block(m_timeSlider);
+    m_timeSlider->setValue(span != 0 ? int(std::round((m_time - m_scene.time.t0) / span * 1000)) : 0);
+    m_timeLabel->setText(tr("t = %1").arg(m_time, 0, 'g', 4));
+}
+
+void MainWindow::addIntegrator()
+{
+    IntegratorDef integrator;
+    integrator.solver.method = "rk4";
+    integrator.solver.h = m_scene.integrators.empty() ? 0.05 : m_scene.integrators.back().solver.h;
+    if (integrator.solver.h <= 0)
+        integrator.solver.h = 0.05;
+    integrator.color = integratorPalette()[m_scene.integrators.size() % integratorPalette().size()];
+    m_scene.integrators.push_back(integrator);
+    m_integratorsPanel->setIntegrators(m_scene.integrators);
+    m_engine->updateIntegrator(m_scene, m_scene.integrators.size() - 1);
+}
+
+void MainWindow::removeIntegrator(int row)
+{
+    if (row < 0 || row >= int(m_scene.integrators.size()))
+        return;
+    m_scene.integrators.erase(m_scene.integrators.begin() + row);
+    m_integratorsPanel->setIntegrators(m_scene.integrators);
+    m_engine->setScene(m_scene); // indices shift: recompute
+}
+
+void MainWindow::editIntegrator(int row, const IntegratorDef &integrator)
+{
+    if (row < 0 || row >= int(m_scene.integrators.size()))
+        return;
+    if (auto problem = validateSolverDef(integrator.solver)) {
+        statusBar()->showMessage(tr("Integrator %1: %2").arg(row + 1).arg(QString::fromStdString(*problem)), 8000);
+        return; // the previous settings stay
+    }
+    m_scene.integrators[std::size_t(row)] = integrator;
+    m_engine->updateIntegrator(m_scene, std::size_t(row));
+    m_canvas->update();
+}
+
+void MainWindow::editField(const FieldDef &field)
+{
+    const FieldDef previous = m_scene.field;
+    m_scene.field = field;
+    try {
+        buildSystem(field);
+    } catch (const std::exception &e) {
+        m_scene.field = previous;
+        statusBar()->showMessage(QString::fromUtf8(e.what()), 8000);
+        return;
+    }
+    rebuildField();
+    m_engine->setScene(m_scene);
+}
+
+void MainWindow::drawStroke(const std::vector<std::array<double, 2>> &stroke, bool finished)
+{
+    if (std::holds_alternative<ParticlesDef>(m_scene.field) || m_scene.seeds.empty() ||
+        fieldDimension(m_scene.field) != 2) {
+        if (finished)
+            statusBar()->showMessage(tr("Drawing makes a plane field: open a 2-D scene or the drawn-field lesson."), 6000);
+        return;
+    }
+    auto *drawn = std::get_if<DrawnFieldDef>(&m_scene.field);
+    if (drawn == nullptr) {
+        // The first stroke replaces the field with a drawn one.
+        m_scene.field = DrawnFieldDef{};
+        drawn = std::get_if<DrawnFieldDef>(&m_scene.field);
+        m_strokesBeforeDrawing = *drawn;
+        m_scenePanel->showScene(m_scene);
+    }
+    if (m_strokesBeforeDrawing.strokes.size() != drawn->strokes.size() && m_strokesBeforeDrawing.strokes.size() + 1 != drawn->strokes.size())
+        m_strokesBeforeDrawing = *drawn;
+    DrawnFieldDef updated = m_strokesBeforeDrawing;
+    updated.radius = drawn->radius;
+    updated.speed = drawn->speed;
+    updated.strokes.push_back(stroke);
+    *drawn = updated;
+    if (finished)
+        m_strokesBeforeDrawing = updated;
+    // The field updates as you paint.
+    rebuildField();
+    m_engine->setScene(m_scene);
+}
+
+void MainWindow::eraseStroke(const QPointF &world)
+{
+    auto *drawn = std::get_if<DrawnFieldDef>(&m_scene.field);
+    if (drawn == nullptr)
+        return;
+    const double reach = drawn->radius;
+    auto near = [&](const std::vector<DrawnFieldDef::Point> &stroke) {
+        for (const auto &p : stroke)
+            if (std::hypot(p[0] - world.x(), p[1] - world.y()) <= reach)
+                return true;
+        return false;
+    };
+    const auto before = drawn->strokes.size();
+    drawn->strokes.erase(std::remove_if(drawn->strokes.begin(), drawn->strokes.end(), near), drawn->strokes.end());
+    if (drawn->strokes.size() == before)
+        return;
+    m_strokesBeforeDrawing = *drawn;
+    rebuildField();
+    m_engine->setScene(m_scene);
+}
+
+void MainWindow::setShowFlag(bool ShowDef::*flag, bool on)
+{
+    m_scene.show.*flag = on;
+    if (flag == &ShowDef::exact)
+        computeExactCurves();
+    if (flag == &ShowDef::steps)
+        m_engine->setScene(m_scene); // step records are kept only when shown
+    m_canvas->update();
+}
+
+bool MainWindow::exportImage(const QString &fileName, const QSize &size, QString *error)
+{
+    RenderInput input;
+    input.scene = &m_scene;
+    input.field = m_field.get();
+    input.time = m_canvas->time();
+    for (const auto &[key, outcome] : m_engine->outcomes())
+        input.runs.push_back({key.first, key.second, &outcome->trajectory, outcome->result.status});
+    for (const Trajectory &curve : m_exact)
+        input.exact.push_back(curve.size() > 0 ? &curve : nullptr);
+    RenderStyle style = m_canvas->renderStyle();
+    style.scale *= std::max(1.0, size.height() / 1000.0);
+    return exportPicture(input, style, fileName, size, error);
+}
+
+bool MainWindow::exportCsv(const QString &fileName, QString *error)
+{
+    QSaveFile file(fileName);
+    if (!file.open(QIODevice::WriteOnly | QIODevice::Text)) {
+        if (error != nullptr)
+            *error = tr("%1: %2").arg(fileName, file.errorString());
+        return false;
+    }
+    QTextStream out(&file);
+    out << "integrator,method,seed,t";
+    if (m_field)
+        for (const std::string &name : m_field->variableNames())
+            out << ',' << QString::fromStdString(name);
+    out << '\n';
+    for (const auto &[key, outcome] : m_engine->outcomes()) {
+        const Trajectory &t = outcome->trajectory;
+        for (std::size_t i = 0; i < t.size(); ++i) {
+            out << key.first << ',' << QString::fromStdString(m_scene.integrators[key.first].solver.method) << ','
+                << key.second << ',' << QString::number(t.times[i], 'g', 17);
+            for (int c = 0; c < t.dimension; ++c)
+                out << ',' << QString::number(t.states[i * std::size_t(t.dimension) + std::size_t(c)], 'g', 17);
+            out << '\n';
+        }
+    }
+    out.flush();
+    if (!file.commit()) {
+        if (error != nullptr)
+            *error = tr("%1: %2").arg(fileName, file.errorString());
+        return false;
+    }
+    return true;
+}
+
+void MainWindow::openFileDialog()
+{
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open Scene"), QString(), tr("FieldLab scenes (*.json)"));
+    if (path.isEmpty())
+        return;
+    QString error;
+    if (!openScene(path, &error))
+        QMessageBox::warning(this, tr("Open Scene"), error);
+}
+
+void MainWindow::saveFileDialog()
+{
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save Scene"), QString(), tr("FieldLab scenes (*.json)"));
+    if (path.isEmpty())
+        return;
+    try {
+        saveSceneFile(path.toStdString(), m_scene);
+        statusBar()->showMessage(tr("Saved %1").arg(path), 5000);
+    } catch (const SceneError &e) {
+        QMessageBox::warning(this, tr("Save Scene"), QString::fromUtf8(e.what()));
+    }
+}
+
+void MainWindow::exportImageDialog()
+{
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export Image"), QString(),
+                                                      tr("Pictures (*.png *.svg *.pdf)"));
+    if (path.isEmpty())
+        return;
+    QString error;
+    if (!exportImage(path, QSize(1920, 1200), &error))
+        QMessageBox::warning(this, tr("Export Image"), error);
+}
+
+void MainWindow::exportCsvDialog()
+{
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export Data"), QString(), tr("CSV (*.csv)"));
+    if (path.isEmpty())
+        return;
+    QString error;
+    if (!exportCsv(path, &error))
+        QMessageBox::warning(this, tr("Export Data"), error);
+}
+
+} // namespace fieldlab
