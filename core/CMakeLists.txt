@@ -21,6 +21,7 @@ add_library(fieldlab_core
   src/scene_solver.cpp
   src/particle_system.cpp
   src/reduced_implicit.cpp
+  src/reference_solution.cpp
 )
 add_library(fieldlab::core ALIAS fieldlab_core)
 target_include_directories(fieldlab_core PUBLIC

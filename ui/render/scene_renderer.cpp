@@ -444,7 +444,9 @@ void SceneRenderer::paintLegend(QPainter &p, const QRectF &plot, const RenderInp
     for (const Trajectory *e : input.exact)
         anyExact |= e != nullptr;
     if (anyExact && scene.show.exact)
-        entries.push_back({QStringLiteral("exact"), QColor(20, 20, 20), Qt::DashLine});
+        entries.push_back({input.field != nullptr && !input.field->hasExactSolution() ? QStringLiteral("reference")
+                                                                                     : QStringLiteral("exact"),
+                           QColor(20, 20, 20), Qt::DashLine});
     if (entries.empty())
         return;
     double width = 0;
@@ -491,7 +493,9 @@ void SceneRenderer::paint(QPainter &p, const QRectF &target, const RenderInput &
 
     p.save();
     p.setClipRect(plot);
-    const bool planeField = input.field != nullptr && !particleScene;
+    // Arrows and streamlines only for plane fields: in a slice of a higher-dimensional state the
+    // hidden components are frozen at the seed's values and the picture would mislead.
+    const bool planeField = input.field != nullptr && !particleScene && input.field->dimension() == 2;
     if (planeField && scene.show.streamlines)
         paintStreamlines(p, view, input);
     if (planeField && scene.show.arrows)

@@ -1,5 +1,7 @@
 #include "render/scene_solution.h"
 
+#include "fieldlab/reference_solution.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -20,19 +22,14 @@ RenderInput SceneSolution::renderInput(const Scene &scene, double time) const
 
 Trajectory exactCurve(const System &field, const Scene &scene, const std::vector<double> &seed)
 {
-    Trajectory curve;
-    if (!field.hasExactSolution() || int(seed.size()) != field.dimension())
-        return curve;
+    if (int(seed.size()) != field.dimension() || std::holds_alternative<ParticlesDef>(scene.field))
+        return {};
     const double t0 = scene.time.t0, t1 = scene.time.t1;
-    const auto samples = std::size_t(std::clamp(std::abs(t1 - t0) / scene.time.frame, 400.0, 4000.0));
-    const Vector x0 = Eigen::Map<const Vector>(seed.data(), Eigen::Index(seed.size()));
-    Vector x(x0.size());
-    for (std::size_t i = 0; i <= samples; ++i) {
-        const double t = t0 + (t1 - t0) * double(i) / double(samples);
-        field.exactSolution(t0, x0, t, x);
-        curve.onSample(t, x);
-    }
-    return curve;
+    // At least 400 points, so that the dashed curve is smooth even for a coarse frame interval.
+    const double interval = std::min(scene.time.frame, std::abs(t1 - t0) / 400);
+    const InitialValueProblem ivp{t0, t1, Eigen::Map<const Vector>(seed.data(), Eigen::Index(seed.size()))};
+    ReferenceSolution reference = referenceSolution(field, ivp, interval);
+    return reference.ok ? std::move(reference.trajectory) : Trajectory{};
 }
 
 SceneSolution solveForDisplay(const Scene &scene)

@@ -19,8 +19,8 @@ struct SceneSolution {
     RenderInput renderInput(const Scene &scene, double time) const;
 };
 
-/// The exact solution from seed sampled densely enough to draw (at least 400 points), or an empty
-/// trajectory when the field has none.
+/// The exact solution from seed sampled densely enough to draw (at least 400 points); without a
+/// closed form, the reference solve of referenceSolution(); empty when that fails or for particles.
 Trajectory exactCurve(const System &field, const Scene &scene, const std::vector<double> &seed);
 
 /// Solves every integrator on every seed (every accepted step, step records kept when the scene
