@@ -33,14 +33,7 @@ bool IterationMatrix::factor(const Matrix &J, double gamma)
     if (!m_m.allFinite())
         return false;
     m_lu.compute(m_m);
-    // PartialPivLU does not fail on a singular matrix: look at U's diagonal and the estimated
-    // reciprocal condition number instead.
-    const auto diag = m_lu.matrixLU().diagonal();
-    for (Eigen::Index i = 0; i < n; ++i)
-        if (diag[i] == 0.0 || !std::isfinite(diag[i]))
-            return false;
-    const double rcond = m_lu.rcond();
-    if (!(rcond > 16 * std::numeric_limits<double>::epsilon()))
+    if (!pivotsRegular(m_lu.matrixLU().diagonal()))
         return false;
     m_valid = true;
     return true;

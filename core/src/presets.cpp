@@ -50,6 +50,19 @@ std::unique_ptr<System> compiled(std::vector<std::string> variables, F f, J jaco
 /// dX/dt = A X: f, J = A and the exact flow X(t) = exp(A (t − t0)) X0.
 std::unique_ptr<System> linear(std::vector<std::string> variables, const Matrix &A)
 {
+    if (A.rows() == 2) {
+        // The plane case, written out: a dynamic 2×2 product costs three times as much.
+        const double a = A(0, 0), b = A(0, 1), c = A(1, 0), d = A(1, 1);
+        return compiled(
+            std::move(variables),
+            [=](double, const Vector &x, Vector &dx) {
+                const double x0 = x[0], x1 = x[1];
+                dx[0] = a * x0 + b * x1;
+                dx[1] = c * x0 + d * x1;
+            },
+            [A](double, const Vector &, Matrix &J) { J = A; },
+            [A](double t0, const Vector &x0, double t, Vector &out) { out = (A * (t - t0)).exp() * x0; });
+    }
     return compiled(
         std::move(variables), [A](double, const Vector &x, Vector &d) { d.noalias() = A * x; },
         [A](double, const Vector &, Matrix &J) { J = A; },

@@ -107,12 +107,7 @@ bool Radau5::factorize(double h)
         return false;
     m_e1.compute(m_e1Matrix);
     m_e2.compute(m_e2Matrix);
-    const auto d1 = m_e1.matrixLU().diagonal();
-    const auto d2 = m_e2.matrixLU().diagonal();
-    for (int i = 0; i < m_n; ++i)
-        if (d1[i] == 0.0 || d2[i] == 0.0 || !std::isfinite(d1[i]) || !std::isfinite(std::abs(d2[i])))
-            return false;
-    if (!(m_e1.rcond() > 16 * kRoundoff) || !(m_e2.rcond() > 16 * kRoundoff))
+    if (!pivotsRegular(m_e1.matrixLU().diagonal()) || !pivotsRegular(m_e2.matrixLU().diagonal()))
         return false;
     m_factored = true;
     m_factoredH = h;
@@ -257,10 +252,12 @@ TryResult Radau5::tryStep(Evaluator &f, double t, const Vector &x, double h, Vec
         m_z3 = ti31 * m_k + ti32 * m_stage + ti33 * m_z3;
         m_z2 = m_tmp - alphn * m_w2 + betan * m_w3;
         m_z3 = m_z3 - alphn * m_w3 - betan * m_w2;
-        m_z1 = m_e1.solve(m_z1);
+        m_k.noalias() = m_e1.solve(m_z1);
+        m_z1.swap(m_k);
         for (int i = 0; i < m_n; ++i)
             m_complexRhs[i] = {m_z2[i], m_z3[i]};
-        m_complexRhs = m_e2.solve(m_complexRhs);
+        m_complexSolution.noalias() = m_e2.solve(m_complexRhs);
+        m_complexRhs.swap(m_complexSolution);
         m_z2 = m_complexRhs.real();
         m_z3 = m_complexRhs.imag();
 

@@ -5,6 +5,9 @@
 
 #include <Eigen/LU>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <string_view>
 
 namespace fieldlab {
@@ -25,13 +28,35 @@ struct NewtonDef {
     double maxContraction = 0.9; ///< a ratio ‖δₖ‖/‖δₖ₋₁‖ above this is divergence
 };
 
+/// Whether the pivots of an LU factorisation are usable: all finite, and the smallest above
+/// n·ε times the largest. A cheap stand-in for the condition number: rcond() costs ten times the
+/// factorisation of a small matrix.
+template <class Diagonal>
+bool pivotsRegular(const Diagonal &pivots)
+{
+    using std::abs;
+    double largest = 0, smallest = std::numeric_limits<double>::infinity();
+    for (Eigen::Index i = 0; i < pivots.size(); ++i) {
+        const double p = abs(pivots[i]);
+        if (!std::isfinite(p))
+            return false;
+        largest = std::max(largest, p);
+        smallest = std::min(smallest, p);
+    }
+    return smallest > double(pivots.size()) * std::numeric_limits<double>::epsilon() * largest && smallest > 0;
+}
+
 /// The LU factorisation of M = I − γ J (γ = h·b·c), with a singularity check.
 class IterationMatrix {
 public:
     /// Factors I − γJ. Returns false when M is singular to working precision (or not finite).
     bool factor(const Matrix &J, double gamma);
-    /// x ← M⁻¹ x.
-    void solve(Vector &x) const { x = m_lu.solve(x); }
+    /// x ← M⁻¹ x (through a scratch vector: Eigen's aliased solve would allocate).
+    void solve(Vector &x) const
+    {
+        m_scratch.noalias() = m_lu.solve(x);
+        x.swap(m_scratch);
+    }
     double gamma() const { return m_gamma; }
     bool valid() const { return m_valid; }
     void invalidate() { m_valid = false; }
@@ -39,6 +64,7 @@ public:
 private:
     Eigen::PartialPivLU<Matrix> m_lu;
     Matrix m_m;
+    mutable Vector m_scratch;
     double m_gamma = 0;
     bool m_valid = false;
 };

@@ -54,7 +54,7 @@ private:
     double m_factoredH = 0;
 
     Vector m_scale, m_f0, m_z1, m_z2, m_z3, m_w1, m_w2, m_w3, m_stage, m_k, m_errVec, m_tmp;
-    Eigen::VectorXcd m_complexRhs;
+    Eigen::VectorXcd m_complexRhs, m_complexSolution;
     // Collocation polynomial of the last accepted step (continuous output), around its end point.
     Vector m_cont0, m_cont1, m_cont2, m_cont3;
     double m_lastH = 0, m_lastT = 0;
