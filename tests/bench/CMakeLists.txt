@@ -10,3 +10,15 @@ target_compile_definitions(fieldlab-bench-steppers PRIVATE
 
 add_test(NAME bench_steppers_smoke COMMAND fieldlab-bench-steppers --quick)
 set_tests_properties(bench_steppers_smoke PROPERTIES LABELS bench TIMEOUT 120)
+
+# fieldlab-bench-cloth: ms per implicit-euler step of square cloths (16² … 128² particles) in the
+# reduced sparse form, full and linearized Newton, the time split by phase, the growth exponent, and
+# the dense path on the small sizes for comparison.
+add_executable(fieldlab-bench-cloth bench_cloth.cpp alloc_counter.cpp)
+target_link_libraries(fieldlab-bench-cloth PRIVATE fieldlab::core)
+target_compile_definitions(fieldlab-bench-cloth PRIVATE
+  FIELDLAB_BENCH_BUILD_TYPE="$<IF:$<BOOL:$<CONFIG>>,$<CONFIG>,unknown>"
+  FIELDLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/resources/scenes")
+
+add_test(NAME bench_cloth_smoke COMMAND fieldlab-bench-cloth --quick)
+set_tests_properties(bench_cloth_smoke PROPERTIES LABELS bench TIMEOUT 120)
