@@ -157,6 +157,13 @@ void MainWindow::buildActions()
         const CanvasWidget::Mode mode = m.mode;
         connect(a, &QAction::triggered, this, [this, mode] { m_canvas->setMode(mode); });
     }
+    QAction *stop = modes->addAction(tr("Stop"), this, [this] {
+        m_engine->cancelAll();
+        m_progress->setVisible(false);
+        statusBar()->showMessage(tr("Computation cancelled: the runs shown are those that had finished."), 6000);
+    });
+    stop->setShortcut(Qt::Key_Escape);
+    stop->setToolTip(tr("Cancel the runs in progress (Esc)"));
     QAction *fit = modes->addAction(tr("Fit"), this, &MainWindow::fitView);
     fit->setShortcut(Qt::Key_F);
     fit->setToolTip(tr("Fit the view to the trajectories (F)"));
