@@ -25,7 +25,6 @@ bool parseNewtonMode(std::string_view text, NewtonMode &mode)
 
 bool IterationMatrix::factor(const Matrix &J, double gamma)
 {
-    const Eigen::Index n = J.rows();
     m_m = -gamma * J;
     m_m.diagonal().array() += 1.0;
     m_gamma = gamma;
