@@ -1,5 +1,6 @@
 #include "fieldlab/reduced_implicit.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace fieldlab {
@@ -25,23 +26,29 @@ bool ReducedImplicit::assemble(Evaluator &f, double t, const Vector &x, double g
 {
     ++f.stats().jacobianEvals;
     m_system.forceJacobians(t, x, m_dFdx, m_dFdv);
-    m_S = -gamma * m_dFdv - (gamma * gamma) * m_dFdx;
+    SparseMatrix S = -gamma * m_dFdv - (gamma * gamma) * m_dFdx;
     const Vector &mass = m_system.masses();
     // Pinned coordinates: identity rows and columns (their Δv is zero).
-    for (int k = 0; k < m_S.outerSize(); ++k)
-        for (SparseMatrix::InnerIterator it(m_S, k); it; ++it)
+    for (int k = 0; k < S.outerSize(); ++k)
+        for (SparseMatrix::InnerIterator it(S, k); it; ++it)
             if (m_system.isFixed(int(it.row())) || m_system.isFixed(int(it.col())))
                 it.valueRef() = 0;
     SparseMatrix diagonal(m_m, m_m);
     diagonal.reserve(Eigen::VectorXi::Constant(m_m, 1));
     for (int i = 0; i < m_m; ++i)
         diagonal.insert(i, i) = m_system.isFixed(i) ? 1.0 : mass[i];
-    m_S += diagonal;
-    m_S.makeCompressed();
+    S += diagonal;
+    S.makeCompressed();
+    // The pattern can change between calls (a spring whose ends meet has no block then), and
+    // LDLᵀ's symbolic analysis holds only for the pattern it was made from (m_S, the last one).
+    const bool samePattern = m_patternAnalysed && S.nonZeros() == m_S.nonZeros() &&
+                             std::equal(S.outerIndexPtr(), S.outerIndexPtr() + m_m + 1, m_S.outerIndexPtr()) &&
+                             std::equal(S.innerIndexPtr(), S.innerIndexPtr() + S.nonZeros(), m_S.innerIndexPtr());
+    m_S = std::move(S);
     ++f.stats().luDecompositions;
     m_useLu = !m_system.symmetricJacobians();
     if (!m_useLu) {
-        if (!m_patternAnalysed) {
+        if (!samePattern) {
             m_ldlt.analyzePattern(m_S);
             m_patternAnalysed = true;
         }
