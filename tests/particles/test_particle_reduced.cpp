@@ -91,6 +91,8 @@ private slots:
     void reducedMatchesDense_data();
     void reducedMatchesDense();
     void linearizedIsBaraffWitkin();
+    void springEndsTogether_data();
+    void springEndsTogether();
 };
 
 void TestParticleReduced::formsArePicked()
@@ -223,6 +225,56 @@ void TestParticleReduced::linearizedIsBaraffWitkin()
     const double gap = (lastState(trajectory) - expected).cwiseAbs().maxCoeff();
     qInfo("reduced linearized step vs the formula: %.2e", gap);
     QVERIFY2(gap <= 1e-13, msg(QStringLiteral("gap %1").arg(gap, 0, 'e', 2)));
+}
+
+void TestParticleReduced::springEndsTogether_data()
+{
+    QTest::addColumn<QString>("method");
+    QTest::addColumn<QString>("newton");
+
+    QTest::newRow("implicit-euler linearized") << "implicit-euler" << "linearized";
+    QTest::newRow("implicit-trapezoid linearized") << "implicit-trapezoid" << "linearized";
+    QTest::newRow("implicit-euler full") << "implicit-euler" << "full";
+}
+
+void TestParticleReduced::springEndsTogether()
+{
+    // A particle that starts on its pin: the spring between them has no direction, hence no force
+    // and no Jacobian block at t0 (ParticleSystem skips it), and has both once gravity pulls the
+    // particle off. So the sparsity pattern of the reduced matrix changes after the first step;
+    // the LDLᵀ's symbolic analysis must follow it (it once factorised the new pattern with the old
+    // analysis and hung in the solve). Linearized, the reduced step is still the dense one.
+    // Full Newton meets a force that jumps at zero length (k·rest = 500 N in a direction set by
+    // the round-off of the first iterate): it need not converge, but it must end, with a status.
+    QFETCH(QString, method);
+    QFETCH(QString, newton);
+
+    ParticlesDef def;
+    def.particles = {particle(0, 0, 0, 0, 1, true), particle(0, 0), particle(1, 0)};
+    def.effects = {gravity(0, -9.81), spring(0, 1, 1000, 0.5), spring(1, 2, 1000, 1.0)};
+    const ParticleSystem particles(def);
+    const DenseView view(particles);
+    const SolverDef solver = fixedDef(method.toStdString(), 0.01, newtonMode(newton));
+    Trajectory reduced, dense;
+    const RunResult r = run(particles, solver, 0, 1, particles.initialState(), reduced);
+    const RunResult d = run(view, solver, 0, 1, particles.initialState(), dense);
+    const QString report = QStringLiteral("reduced %1 after %2 steps; dense %3 after %4 steps")
+                               .arg(describe(r))
+                               .arg(r.stats.accepted)
+                               .arg(describe(d))
+                               .arg(d.stats.accepted);
+    qInfo("%s", qPrintable(report));
+    if (newton == "full") {
+        for (const RunResult *result : {&r, &d})
+            QVERIFY2(result->status == RunStatus::Ok || result->status == RunStatus::NewtonFailure, msg(report));
+        return;
+    }
+    QVERIFY2(r.status == RunStatus::Ok && d.status == RunStatus::Ok, msg(report));
+    double scale = 1;
+    for (std::size_t i = 0; i < reduced.size(); ++i)
+        scale = std::max(scale, reduced.state(i).cwiseAbs().maxCoeff());
+    const double gap = maxGap(reduced, dense) / scale;
+    QVERIFY2(gap <= 1e-12, msg(report + QStringLiteral("; max |reduced − dense| / max |X| = %1").arg(gap, 0, 'e', 2)));
 }
 
 } // namespace fieldlab
