@@ -82,9 +82,14 @@ StepCode ReducedImplicit::step(Evaluator &f, double t, const Vector &x, double h
     const Vector &mass = m_system.masses();
     // f0 weighs h(1 − b); with b = 1 only the linearized step uses it, and at the stage time.
     const bool linearized = m_newton.mode == NewtonMode::Linearized;
-    f.f(linearized && m_b == 1.0 ? tStage : t, x, m_f0);
-    if (!m_f0.allFinite())
-        return StepCode::NonFinite;
+    // f(x0) enters only through the (1 − b) part, and the linearized right-hand side.
+    if (linearized || m_b != 1.0) {
+        f.f(linearized && m_b == 1.0 ? tStage : t, x, m_f0);
+        if (!m_f0.allFinite())
+            return StepCode::NonFinite;
+    } else {
+        m_f0.setZero();
+    }
     if (!assemble(f, tStage, x, gamma))
         return StepCode::SingularMatrix;
 
@@ -143,7 +148,11 @@ StepCode ReducedImplicit::step(Evaluator &f, double t, const Vector &x, double h
             if (k > 0 && rate > m_newton.maxContraction && fresh)
                 return StepCode::NewtonFailure;
             fresh = false;
-            if (k > 0 && rate > 0.1) {
+            // Refactor only when the iteration would not converge within its cap at this rate: one
+            // factorisation costs 15–30 solves, so a linear rate of 0.1–0.3 is cheaper to keep
+            // (bench_cloth), while a stiff spring that turns (rate near 1) needs a fresh matrix.
+            const int remaining = m_newton.maxIterations - 1 - k;
+            if (k > 0 && size * std::pow(rate, remaining) > m_newton.tolerance) {
                 // Slow: the Jacobian of x0 is too far from the solution's (a stiff spring that
                 // turns). Re-linearise at the current stage point: full Newton.
                 stageState(x, h, m_dv, m_stage);
