@@ -506,29 +506,25 @@ void MainWindow::editField(const FieldDef &field)
 
 void MainWindow::drawStroke(const std::vector<std::array<double, 2>> &stroke, bool finished)
 {
-    if (std::holds_alternative<ParticlesDef>(m_scene.field) || m_scene.seeds.empty() ||
-        fieldDimension(m_scene.field) != 2) {
+    if (std::holds_alternative<ParticlesDef>(m_scene.field) || fieldDimension(m_scene.field) != 2) {
         if (finished)
             statusBar()->showMessage(tr("Drawing makes a plane field: open a 2-D scene or the drawn-field lesson."), 6000);
         return;
     }
-    auto *drawn = std::get_if<DrawnFieldDef>(&m_scene.field);
-    if (drawn == nullptr) {
+    if (!std::holds_alternative<DrawnFieldDef>(m_scene.field)) {
         // The first stroke replaces the field with a drawn one.
         m_scene.field = DrawnFieldDef{};
-        drawn = std::get_if<DrawnFieldDef>(&m_scene.field);
-        m_strokesBeforeDrawing = *drawn;
         m_scenePanel->showScene(m_scene);
     }
-    if (m_strokesBeforeDrawing.strokes.size() != drawn->strokes.size() && m_strokesBeforeDrawing.strokes.size() + 1 != drawn->strokes.size())
-        m_strokesBeforeDrawing = *drawn;
-    DrawnFieldDef updated = m_strokesBeforeDrawing;
-    updated.radius = drawn->radius;
-    updated.speed = drawn->speed;
-    updated.strokes.push_back(stroke);
-    *drawn = updated;
+    auto &drawn = std::get<DrawnFieldDef>(m_scene.field);
+    if (!m_drawing) {
+        m_strokesBeforeDrawing = drawn; // the strokes this one is added to
+        m_drawing = true;
+    }
+    drawn.strokes = m_strokesBeforeDrawing.strokes;
+    drawn.strokes.push_back(stroke);
     if (finished)
-        m_strokesBeforeDrawing = updated;
+        m_drawing = false;
     // The field updates as you paint.
     rebuildField();
     m_engine->setScene(m_scene);
@@ -550,7 +546,6 @@ void MainWindow::eraseStroke(const QPointF &world)
     drawn->strokes.erase(std::remove_if(drawn->strokes.begin(), drawn->strokes.end(), near), drawn->strokes.end());
     if (drawn->strokes.size() == before)
         return;
-    m_strokesBeforeDrawing = *drawn;
     rebuildField();
     m_engine->setScene(m_scene);
 }

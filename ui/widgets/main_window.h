@@ -90,7 +90,8 @@ private:
     QProgressBar *m_progress;
     double m_time = 0;
     bool m_playing = false;
-    DrawnFieldDef m_strokesBeforeDrawing;
+    DrawnFieldDef m_strokesBeforeDrawing; // while a stroke is painted
+    bool m_drawing = false;
 };
 
 } // namespace fieldlab
