@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
+#include <optional>
 #include <ostream>
 
 namespace fieldlab::cli {
@@ -47,19 +48,31 @@ std::string pad(std::string s, std::size_t width)
     return s;
 }
 
-} // namespace
-
-int runMethods(const std::vector<std::string> &argList, std::ostream &out, std::ostream &)
+/// The shared front of the catalogue commands: --help (returns nothing: help was printed) or the
+/// output format.
+std::optional<std::string> catalogFormat(const char *command, const char *what, const std::vector<std::string> &argList,
+                                         std::ostream &out)
 {
-    const Arguments args("methods", kCatalogSpecs, argList);
+    const Arguments args(command, kCatalogSpecs, argList);
     if (args.has("help")) {
-        out << "usage: fieldlab-cli methods [--format table|json]\n\nLists every integration method.\n\n"
+        out << "usage: fieldlab-cli " << command << " [--format table|json]\n\n" << what << "\n\n"
             << optionsHelp(kCatalogSpecs);
-        return kExitOk;
+        return std::nullopt;
     }
     const std::string format = args.value("format", "table");
     if (format != "table" && format != "json")
         throw UsageError("--format: expected 'table' or 'json', got '" + format + "'");
+    return format;
+}
+
+} // namespace
+
+int runMethods(const std::vector<std::string> &argList, std::ostream &out, std::ostream &)
+{
+    const auto chosen = catalogFormat("methods", "Lists every integration method.", argList, out);
+    if (!chosen)
+        return kExitOk;
+    const std::string &format = *chosen;
     if (format == "json") {
         nlohmann::json list = nlohmann::json::array();
         for (const MethodInfo &m : methodCatalog())
@@ -90,15 +103,10 @@ int runMethods(const std::vector<std::string> &argList, std::ostream &out, std::
 
 int runPresets(const std::vector<std::string> &argList, std::ostream &out, std::ostream &)
 {
-    const Arguments args("presets", kCatalogSpecs, argList);
-    if (args.has("help")) {
-        out << "usage: fieldlab-cli presets [--format table|json]\n\nLists the compiled fields.\n\n"
-            << optionsHelp(kCatalogSpecs);
+    const auto chosen = catalogFormat("presets", "Lists the compiled fields.", argList, out);
+    if (!chosen)
         return kExitOk;
-    }
-    const std::string format = args.value("format", "table");
-    if (format != "table" && format != "json")
-        throw UsageError("--format: expected 'table' or 'json', got '" + format + "'");
+    const std::string &format = *chosen;
     if (format == "json") {
         nlohmann::json list = nlohmann::json::array();
         for (const PresetInfo &p : presetCatalog()) {
