@@ -22,3 +22,14 @@ target_compile_definitions(fieldlab-bench-cloth PRIVATE
 
 add_test(NAME bench_cloth_smoke COMMAND fieldlab-bench-cloth --quick)
 set_tests_properties(bench_cloth_smoke PROPERTIES LABELS bench TIMEOUT 120)
+
+# fieldlab-bench-ui: how fast the window answers — a moved seed until the repaint that shows it (on
+# the default scene), a full recompute of 100 seeds × 6 integrators through ComputeEngine, and
+# SceneRenderer::paint of 1,000 trajectories at 1920×1080. Runs on the offscreen platform.
+add_executable(fieldlab-bench-ui bench_ui.cpp)
+target_link_libraries(fieldlab-bench-ui PRIVATE fieldlab_widgets fieldlab::core)
+target_compile_definitions(fieldlab-bench-ui PRIVATE
+  FIELDLAB_BENCH_BUILD_TYPE="$<IF:$<BOOL:$<CONFIG>>,$<CONFIG>,unknown>")
+
+add_test(NAME bench_ui_smoke COMMAND fieldlab-bench-ui --quick)
+set_tests_properties(bench_ui_smoke PROPERTIES LABELS bench TIMEOUT 120 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")

@@ -1,0 +1,1082 @@
+// fieldlab-bench-ui: how fast the window answers.
+//
+//   1. A seed moved (MainWindow::moveSeed, what a drag calls) until the repaint that shows its new
+//      trajectories, on the default scene (":/scenes/01-euler-spiral.json"): the moveSeed() call
+//      itself, the call until every integrator's runFinished for that seed, and the paintEvent of
+//      the next (forced) repaint of the canvas. Median over moves of the seed along a circle.
+//   2. A full recompute of 100 seeds × 6 integrators (van der Pol, μ = 1, built here):
+//      ComputeEngine::setScene until allFinished, on an engine alone and inside a shown window
+//      (where every delivery also updates the panels and the canvas repaints as runs arrive).
+//   3. SceneRenderer::paint of 1,000 trajectories (200 seeds × 5 integrators, every step, 315
+//      points each) into a 1920×1080 QImage, arrows off and on; with how it scales in the number
+//      of runs and what plain QPainter strokes of the same polylines cost.
+//
+// Runs under the offscreen platform (set in main() before QApplication): it needs no display.
+// This is a measuring tool, not a test: nothing here asserts a timing. The exit status is non-zero
+// only when something does not work (a run fails, a wait times out, an option is wrong).
+
+#include "render/render_input.h"
+#include "render/scene_renderer.h"
+#include "widgets/canvas_widget.h"
+#include "widgets/compute_engine.h"
+#include "widgets/main_window.h"
+
+#include "fieldlab/integrator.h"
+#include "fieldlab/scene.h"
+#include "fieldlab/scene_file.h"
+#include "fieldlab/scene_solver.h"
+
+#include <QApplication>
+#include <QEvent>
+#include <QEventLoop>
+#include <QFile>
+#include <QGuiApplication>
+#include <QImage>
+#include <QPainter>
+#include <QProgressBar>
+#include <QThread>
+#include <QTimer>
+#include <QtGlobal>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <limits>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include <time.h>
+#include <unistd.h>
+
+#ifndef FIELDLAB_BENCH_BUILD_TYPE
+#define FIELDLAB_BENCH_BUILD_TYPE "unknown"
+#endif
+
+namespace {
+
+using namespace fieldlab;
+using Clock = std::chrono::steady_clock;
+
+constexpr double kFrameMs = 1000.0 / 60.0;  ///< one 60 Hz frame: the issue's target for a seed move
+constexpr double kInstantMs = 100.0;        ///< "feels instantaneous" (assumed target of a recompute)
+constexpr int kWaitTimeoutMs = 60000;       ///< a wait for the engine longer than this is a failure
+constexpr const char *kDefaultScene = ":/scenes/01-euler-spiral.json";
+constexpr const char *kComparisonScene = ":/scenes/07-van-der-pol.json";
+
+double msSince(Clock::time_point start)
+{
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+std::string fmt(const char *format, ...)
+{
+    char buffer[512];
+    va_list args;
+    va_start(args, format);
+    std::vsnprintf(buffer, sizeof buffer, format, args);
+    va_end(args);
+    return buffer;
+}
+
+/// Milliseconds with three significant figures or so.
+std::string ms(double v)
+{
+    if (!std::isfinite(v))
+        return "n/a";
+    return std::abs(v) >= 100 ? fmt("%.0f", v) : std::abs(v) >= 10 ? fmt("%.1f", v) : fmt("%.2f", v);
+}
+
+struct Summary {
+    double median = NAN, min = NAN, p90 = NAN, max = NAN;
+    int n = 0;
+};
+
+Summary summarise(std::vector<double> v)
+{
+    Summary s;
+    s.n = int(v.size());
+    if (v.empty())
+        return s;
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    s.median = n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+    s.min = v.front();
+    s.max = v.back();
+    s.p90 = v[std::min(n - 1, std::size_t(std::ceil(0.9 * double(n))) - 1)];
+    return s;
+}
+
+// ---- Settings -----------------------------------------------------------------------------------
+
+struct Settings {
+    bool quick = false;
+    bool csv = false;
+    int moves = 30;          ///< seed moves of benchmark 1
+    int recomputes = 7;      ///< repeats of the engine-alone recompute
+    int windowSeeds = 100;   ///< seeds of the recompute in the window (one run: it is slow)
+    int paintSeeds = 200;    ///< × 5 integrators: the trajectories painted
+    int paints = 9;          ///< most repeats of each paint (fewer when a paint is slow)
+    double paintBudgetMs = 3000; ///< timed paints of one case stop after about this long (≥ 3 of them)
+};
+
+bool parseArgs(int argc, char **argv, Settings &s)
+{
+    int moves = 0, repeats = 0;
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        auto number = [&](int &out) {
+            if (i + 1 >= argc) {
+                std::cerr << "fieldlab-bench-ui: " << arg << " needs a value\n";
+                return false;
+            }
+            out = std::atoi(argv[++i]);
+            if (out < 1 || out > 1000) {
+                std::cerr << "fieldlab-bench-ui: " << arg << " must be between 1 and 1000\n";
+                return false;
+            }
+            return true;
+        };
+        if (arg == "--quick") {
+            s.quick = true;
+        } else if (arg == "--format") {
+            if (i + 1 >= argc) {
+                std::cerr << "fieldlab-bench-ui: --format needs a value\n";
+                return false;
+            }
+            const std::string v = argv[++i];
+            if (v != "csv" && v != "table") {
+                std::cerr << "fieldlab-bench-ui: --format must be table or csv\n";
+                return false;
+            }
+            s.csv = v == "csv";
+        } else if (arg == "--moves") {
+            if (!number(moves))
+                return false;
+        } else if (arg == "--repeats") {
+            if (!number(repeats))
+                return false;
+        } else if (arg == "--help" || arg == "-h") {
+            std::cout << "usage: fieldlab-bench-ui [--quick] [--format table|csv] [--moves N] [--repeats N]\n"
+                         "  --quick      few repeats, rough figures (a few seconds)\n"
+                         "  --moves N    seed moves of benchmark 1 (default 30, quick 5)\n"
+                         "  --repeats N  repeats of the engine recompute and of each paint (default 7 and at most 9\n"
+                         "               within ~3 s per case; quick 2 and 1)\n";
+            std::exit(0);
+        } else {
+            std::cerr << "fieldlab-bench-ui: unknown option " << arg << " (try --help)\n";
+            return false;
+        }
+    }
+    if (s.quick) {
+        s.moves = 5;
+        s.recomputes = 2;
+        s.windowSeeds = 2;
+        s.paintSeeds = 10;
+        s.paints = 1;
+        s.paintBudgetMs = 0;
+    }
+    if (moves > 0)
+        s.moves = moves;
+    if (repeats > 0) {
+        s.recomputes = repeats;
+        s.paints = repeats;
+    }
+    return true;
+}
+
+// ---- Probes: what the UI thread spends, measured from outside the widgets ----------------------
+
+/// Times the paint events of one widget: the event is handed to the widget from inside the
+/// filter (within the repaint manager's painting context), so the figure is paintEvent() itself.
+class PaintProbe : public QObject {
+public:
+    explicit PaintProbe(QWidget *target) : m_target(target) { target->installEventFilter(this); }
+    int count = 0;
+    double totalMs = 0, lastMs = 0;
+
+protected:
+    bool eventFilter(QObject *watched, QEvent *event) override
+    {
+        if (watched != m_target || event->type() != QEvent::Paint || m_inside)
+            return false;
+        m_inside = true;
+        const auto start = Clock::now();
+        static_cast<QObject *>(m_target)->event(event);
+        lastMs = msSince(start);
+        m_inside = false;
+        ++count;
+        totalMs += lastMs;
+        return true;
+    }
+
+private:
+    QWidget *m_target;
+    bool m_inside = false;
+};
+
+/// Times the queued deliveries of an engine (its QMetaCallEvents: deliver() and every slot
+/// connected directly to runFinished, progressChanged and allFinished), i.e. the UI thread's
+/// share of each finished run.
+class DeliveryProbe : public QObject {
+public:
+    explicit DeliveryProbe(QObject *engine) : m_engine(engine) { engine->installEventFilter(this); }
+    int count = 0;
+    double totalMs = 0, maxMs = 0;
+    void reset() { count = 0, totalMs = maxMs = 0; }
+
+protected:
+    bool eventFilter(QObject *watched, QEvent *event) override
+    {
+        if (watched != m_engine || event->type() != QEvent::MetaCall || m_inside)
+            return false;
+        m_inside = true;
+        const auto start = Clock::now();
+        m_engine->event(event);
+        const double t = msSince(start);
+        m_inside = false;
+        ++count;
+        totalMs += t;
+        maxMs = std::max(maxMs, t);
+        return true;
+    }
+
+private:
+    QObject *m_engine;
+    bool m_inside = false;
+};
+
+/// Runs the event loop until done() holds (checked whenever one of the engine's signals fires),
+/// or the timeout passes. Returns whether done() holds.
+bool waitFor(const ComputeEngine *engine, const std::function<bool()> &done, int timeoutMs = kWaitTimeoutMs)
+{
+    if (done())
+        return true;
+    QEventLoop loop;
+    auto check = [&] {
+        if (done())
+            loop.quit();
+    };
+    const auto a = QObject::connect(engine, &ComputeEngine::runFinished, &loop, check);
+    const auto b = QObject::connect(engine, &ComputeEngine::allFinished, &loop, check);
+    QTimer::singleShot(timeoutMs, &loop, &QEventLoop::quit);
+    loop.exec();
+    QObject::disconnect(a);
+    QObject::disconnect(b);
+    return done();
+}
+
+/// Lets every posted event (pending repaints, late signals) run.
+void drainEvents()
+{
+    for (int i = 0; i < 3; ++i) {
+        QCoreApplication::sendPostedEvents();
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
+    }
+}
+
+std::size_t enabledIntegrators(const Scene &scene)
+{
+    std::size_t n = 0;
+    for (const IntegratorDef &i : scene.integrators)
+        n += i.enabled ? 1 : 0;
+    return n;
+}
+
+bool allComplete(const ComputeEngine &engine, const Scene &scene)
+{
+    if (engine.pending() != 0)
+        return false;
+    return engine.outcomes().size() == enabledIntegrators(scene) * initialStates(scene).size();
+}
+
+/// CPU time of the whole process (every thread), ms.
+double processCpuMs()
+{
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return double(ts.tv_sec) * 1e3 + double(ts.tv_nsec) * 1e-6;
+}
+
+/// Diagnosis only: the window's progress bar stops following the engine (and is hidden), to see
+/// what it costs. Returns whether there was a connection to remove.
+bool unhookProgressBar(MainWindow &window)
+{
+    const bool removed = QObject::disconnect(window.engine(), &ComputeEngine::progressChanged, &window, nullptr);
+    for (QProgressBar *bar : window.findChildren<QProgressBar *>())
+        bar->hide();
+    return removed;
+}
+
+IntegratorDef fixedStep(const std::string &method, double h, std::size_t index)
+{
+    IntegratorDef i;
+    i.solver.method = method;
+    i.solver.h = h;
+    i.color = integratorPalette()[index % integratorPalette().size()];
+    return i;
+}
+
+// ---- 1. A seed moved → the repaint that shows it -------------------------------------------------
+
+struct MoveResult {
+    std::string scene;           ///< resource path
+    bool unhooked = false;       ///< diagnosis: the progress bar disconnected
+    std::string title;
+    int integrators = 0, seeds = 0;
+    int canvasWidth = 0, canvasHeight = 0;
+    Summary call, delivered, paintEvent, repaint, sum;
+    double intermediatePaints = 0;   ///< paints of the canvas between the call and the last delivery, per move
+    double deliveryUiMs = 0;         ///< UI thread time in deliveries, per move
+    int runsRestarted = 0;           ///< per move (must be the enabled integrators)
+    bool ok = true;
+};
+
+MoveResult measureMoves(const QString &path, int moves, bool unhook, int &failures)
+{
+    MoveResult r;
+    r.scene = path.toStdString();
+    r.unhooked = unhook;
+    MainWindow window;
+    window.show();
+    if (unhook && !unhookProgressBar(window)) {
+        std::cerr << "fieldlab-bench-ui: the window's progressChanged connection was not found\n";
+        ++failures;
+    }
+    QString error;
+    if (!window.openScene(path, &error)) {
+        std::cerr << "fieldlab-bench-ui: " << error.toStdString() << '\n';
+        ++failures;
+        r.ok = false;
+        return r;
+    }
+    ComputeEngine *engine = window.engine();
+    CanvasWidget *canvas = window.canvas();
+    const Scene &scene = window.scene();
+    r.title = scene.title;
+    r.integrators = int(enabledIntegrators(scene));
+    r.seeds = int(scene.seeds.size());
+    if (!waitFor(engine, [&] { return allComplete(*engine, scene); })) {
+        std::cerr << "fieldlab-bench-ui: " << r.scene << ": the first computation did not finish\n";
+        ++failures;
+        r.ok = false;
+        return r;
+    }
+    drainEvents();
+    r.canvasWidth = canvas->width();
+    r.canvasHeight = canvas->height();
+    PaintProbe paints(canvas);
+    DeliveryProbe deliveries(engine);
+    canvas->repaint(); // warm: fonts, glyph caches
+    drainEvents();
+
+    // The seed moves on the circle about the origin through its start, one step per move.
+    const std::vector<double> start = scene.seeds.front();
+    const int ax = scene.view.axes[0], ay = scene.view.axes[1];
+    const double cx = 0, cy = 0;
+    const double radius = std::max(0.3, std::hypot(start[std::size_t(ax)] - cx, start[std::size_t(ay)] - cy));
+    const double phase = std::atan2(start[std::size_t(ay)] - cy, start[std::size_t(ax)] - cx);
+    const int warmUp = 2;
+    const std::size_t expected = enabledIntegrators(scene);
+    std::vector<double> call, delivered, paintEvent, repaint, sum;
+    double intermediate = 0, deliveryUi = 0;
+    int restarted = 0;
+    for (int k = 0; k < warmUp + moves; ++k) {
+        const double angle = phase + 2 * std::numbers::pi * double(k + 1) / double(moves);
+        const QPointF to(cx + radius * std::cos(angle), cy + radius * std::sin(angle));
+        std::size_t arrived = 0;
+        Clock::time_point lastArrival;
+        const auto connection = QObject::connect(engine, &ComputeEngine::runFinished, canvas,
+                                                 [&](std::size_t, std::size_t seed) {
+                                                     if (seed == 0) {
+                                                         ++arrived;
+                                                         lastArrival = Clock::now();
+                                                     }
+                                                 });
+        const int startedBefore = engine->started();
+        const int paintsBefore = paints.count;
+        deliveries.reset();
+        const auto t0 = Clock::now();
+        window.moveSeed(0, to, false);
+        const double tCall = msSince(t0);
+        const bool done = waitFor(engine, [&] { return arrived >= expected; });
+        QObject::disconnect(connection);
+        if (!done) {
+            std::cerr << "fieldlab-bench-ui: " << r.scene << ": move " << k << " was not delivered\n";
+            ++failures;
+            r.ok = false;
+            return r;
+        }
+        const double tDelivered = std::chrono::duration<double, std::milli>(lastArrival - t0).count();
+        const int between = paints.count - paintsBefore;
+        const double uiMs = deliveries.totalMs;
+        // The repaint that shows the new trajectories, forced now.
+        const int paintsBeforeRepaint = paints.count;
+        const auto t1 = Clock::now();
+        canvas->repaint();
+        const double tRepaint = msSince(t1);
+        if (paints.count != paintsBeforeRepaint + 1) {
+            std::cerr << "fieldlab-bench-ui: canvas->repaint() did not paint the canvas once ("
+                      << paints.count - paintsBeforeRepaint << " paints)\n";
+            ++failures;
+            r.ok = false;
+            return r;
+        }
+        const double tPaint = paints.lastMs;
+        const int runs = engine->started() - startedBefore;
+        drainEvents(); // the update() the deliveries asked for, untimed
+        if (k < warmUp)
+            continue;
+        call.push_back(tCall);
+        delivered.push_back(tDelivered);
+        paintEvent.push_back(tPaint);
+        repaint.push_back(tRepaint);
+        sum.push_back(tDelivered + tPaint);
+        intermediate += between;
+        deliveryUi += uiMs;
+        restarted = runs;
+        if (std::size_t(runs) != expected) {
+            std::cerr << "fieldlab-bench-ui: a move restarted " << runs << " runs, expected " << expected << '\n';
+            ++failures;
+        }
+    }
+    r.call = summarise(call);
+    r.delivered = summarise(delivered);
+    r.paintEvent = summarise(paintEvent);
+    r.repaint = summarise(repaint);
+    r.sum = summarise(sum);
+    r.intermediatePaints = intermediate / moves;
+    r.deliveryUiMs = deliveryUi / moves;
+    r.runsRestarted = restarted;
+    return r;
+}
+
+// ---- 2. Full recompute of 100 seeds × 6 integrators ---------------------------------------------
+
+Scene recomputeScene(bool exact)
+{
+    Scene scene;
+    scene.title = "Van der Pol, 100 seeds, 6 integrators";
+    scene.field = PresetFieldDef{"van-der-pol", {{"mu", 1.0}}};
+    scene.view.x = {-4, 4};
+    scene.view.y = {-4, 4};
+    scene.time = {0, 20, 0.04};
+    for (int j = 0; j < 10; ++j)
+        for (int i = 0; i < 10; ++i)
+            scene.seeds.push_back({-3.6 + 0.8 * i, -3.6 + 0.8 * j});
+    const double h = 0.05;
+    scene.integrators = {fixedStep("euler", h, 0), fixedStep("midpoint", h, 1), fixedStep("rk4", h, 2)};
+    IntegratorDef dopri5;
+    dopri5.solver.method = "dopri5";
+    dopri5.solver.adaptive = true;
+    dopri5.solver.h = 0;
+    dopri5.solver.tolerance = Tolerance::mixed(1e-6, 1e-6);
+    dopri5.color = integratorPalette()[3];
+    scene.integrators.push_back(dopri5);
+    scene.integrators.push_back(fixedStep("implicit-euler", h, 4));
+    scene.integrators.push_back(fixedStep("implicit-midpoint", h, 5));
+    scene.show.arrows = true;
+    scene.show.exact = exact;
+    return scene;
+}
+
+struct WindowRecompute {
+    std::string name;
+    int runs = 0;
+    double wallMs = NAN, callMs = NAN, uiMs = NAN, uiMaxMs = NAN, paintMs = NAN;
+    int paints = 0, deliveries = 0;
+};
+
+struct RecomputeResult {
+    int runs = 0;
+    long long samples = 0;         ///< trajectory samples delivered, all runs
+    Summary engineWall, engineCall, engineUi, engineCpu;
+    double engineUiMaxMs = 0;      ///< the longest single delivery
+    std::vector<WindowRecompute> window;
+    double exactCallMs = NAN;      ///< MainWindow::setScene() with the exact (reference) curves shown
+    double serialMs = NAN;         ///< solveScene() of the same scene on this thread: the work
+    std::vector<std::pair<std::string, double>> workPerIntegrator; ///< Σ run wall time, ms
+    int poolThreads = 0;
+};
+
+/// One recompute in a shown window: MainWindow::setScene(scene) until the engine's allFinished.
+WindowRecompute windowRecompute(MainWindow &window, const Scene &scene, const std::string &name, int &failures)
+{
+    WindowRecompute w;
+    w.name = name;
+    w.runs = int(enabledIntegrators(scene) * scene.seeds.size());
+    ComputeEngine *engine = window.engine();
+    PaintProbe paints(window.canvas());
+    DeliveryProbe deliveries(engine);
+    bool finished = false;
+    const auto connection = QObject::connect(engine, &ComputeEngine::allFinished, engine, [&] { finished = true; });
+    const auto t0 = Clock::now();
+    window.setScene(scene);
+    w.callMs = msSince(t0);
+    const bool done = waitFor(engine, [&] { return finished; }, 10 * kWaitTimeoutMs);
+    w.wallMs = msSince(t0);
+    QObject::disconnect(connection);
+    if (!done || !allComplete(*engine, scene)) {
+        std::cerr << "fieldlab-bench-ui: the recompute in the window (" << name << ") did not finish\n";
+        ++failures;
+    }
+    w.paints = paints.count;
+    w.paintMs = paints.totalMs;
+    w.uiMs = deliveries.totalMs;
+    w.uiMaxMs = deliveries.maxMs;
+    w.deliveries = deliveries.count;
+    drainEvents();
+    return w;
+}
+
+Scene withSeeds(Scene scene, int seeds)
+{
+    scene.seeds.resize(std::min(scene.seeds.size(), std::size_t(seeds)));
+    return scene;
+}
+
+RecomputeResult measureRecompute(const Settings &settings, int &failures)
+{
+    RecomputeResult r;
+    const Scene scene = recomputeScene(false);
+    r.runs = int(enabledIntegrators(scene) * scene.seeds.size());
+    r.poolThreads = QThread::idealThreadCount();
+
+    // Engine alone.
+    {
+        ComputeEngine engine;
+        DeliveryProbe deliveries(&engine);
+        std::vector<double> wall, call, ui, cpu;
+        for (int k = 0; k < 1 + settings.recomputes; ++k) {
+            bool finished = false;
+            const auto connection = QObject::connect(&engine, &ComputeEngine::allFinished, &engine, [&] { finished = true; });
+            deliveries.reset();
+            const double cpu0 = processCpuMs();
+            const auto t0 = Clock::now();
+            engine.setScene(scene);
+            const double tCall = msSince(t0);
+            const bool done = waitFor(&engine, [&] { return finished; });
+            const double tWall = msSince(t0);
+            const double tCpu = processCpuMs() - cpu0;
+            QObject::disconnect(connection);
+            if (!done || !allComplete(engine, scene)) {
+                std::cerr << "fieldlab-bench-ui: the recompute did not finish\n";
+                ++failures;
+                return r;
+            }
+            if (k == 0) { // warm-up; also the check and the counts
+                std::vector<double> work(scene.integrators.size(), 0.0);
+                r.samples = 0;
+                for (const auto &[key, outcome] : engine.outcomes()) {
+                    r.samples += (long long)outcome->trajectory.size();
+                    work[key.first] += outcome->result.stats.wallSeconds * 1e3;
+                    if (outcome->result.status != RunStatus::Ok) {
+                        std::cerr << "fieldlab-bench-ui: " << scene.integrators[key.first].solver.method << " on seed "
+                                  << key.second << ": " << outcome->result.message << '\n';
+                        ++failures;
+                    }
+                }
+                for (std::size_t i = 0; i < scene.integrators.size(); ++i)
+                    r.workPerIntegrator.emplace_back(scene.integrators[i].solver.method, work[i]);
+                continue;
+            }
+            wall.push_back(tWall);
+            call.push_back(tCall);
+            ui.push_back(deliveries.totalMs);
+            cpu.push_back(tCpu);
+            r.engineUiMaxMs = std::max(r.engineUiMaxMs, deliveries.maxMs);
+        }
+        r.engineWall = summarise(wall);
+        r.engineCall = summarise(call);
+        r.engineUi = summarise(ui);
+        r.engineCpu = summarise(cpu);
+    }
+
+    // The same work on this thread, one run after another.
+    {
+        const auto t0 = Clock::now();
+        const std::vector<SceneRun> runs = solveScene(scene, [&scene](const IntegratorDef &i) { return displayOutput(scene, i); });
+        r.serialMs = msSince(t0);
+        if (int(runs.size()) != r.runs) {
+            std::cerr << "fieldlab-bench-ui: solveScene gave " << runs.size() << " runs\n";
+            ++failures;
+        }
+    }
+
+    // In a shown window: the panels follow every delivery, the canvas repaints as runs arrive.
+    // Once each (the first of them takes tens of seconds with 100 seeds).
+    {
+        MainWindow window;
+        window.show();
+        ComputeEngine *engine = window.engine();
+        if (!waitFor(engine, [&] { return allComplete(*engine, window.scene()); })) {
+            std::cerr << "fieldlab-bench-ui: the window's first scene did not finish\n";
+            ++failures;
+            return r;
+        }
+        drainEvents();
+        const Scene windowScene = withSeeds(scene, settings.windowSeeds);
+        const std::string seeds = std::to_string(windowScene.seeds.size()) + " seeds";
+        r.window.push_back(windowRecompute(window, windowScene, "in the shown window, " + seeds, failures));
+
+        // With the exact curves shown: the window computes a reference solution per seed in
+        // setScene(). Only the call is timed; the runs it starts are cancelled.
+        const Scene withExact = withSeeds(recomputeScene(true), settings.windowSeeds);
+        const auto t0 = Clock::now();
+        window.setScene(withExact);
+        r.exactCallMs = msSince(t0);
+        engine->cancelAll();
+        engine->waitForIdle();
+        drainEvents();
+
+        // Diagnosis: the same without the progress bar.
+        if (!unhookProgressBar(window)) {
+            std::cerr << "fieldlab-bench-ui: the window's progressChanged connection was not found\n";
+            ++failures;
+        }
+        r.window.push_back(windowRecompute(window, windowScene,
+                                           "diagnosis: in the window, " + seeds + ", progress bar disconnected", failures));
+    }
+    return r;
+}
+
+// ---- 3. Painting 1,000 trajectories at 1920×1080 -------------------------------------------------
+
+Scene paintScene(int seeds)
+{
+    Scene scene;
+    scene.title = "Rotation, " + std::to_string(seeds) + " seeds, 5 integrators";
+    scene.field = PresetFieldDef{"rotation", {}};
+    scene.view.x = {-5, 5};
+    scene.view.y = {-3, 3};
+    scene.time = {0, 2 * std::numbers::pi, 0.04};
+    // Rows of 20 seeds, 0.3 apart, centred on the origin.
+    const int rows = (seeds + 19) / 20;
+    for (int k = 0; k < seeds; ++k)
+        scene.seeds.push_back({-2.85 + 0.3 * (k % 20), -0.15 * (rows - 1) + 0.3 * (k / 20)});
+    const double h = 0.02;
+    int index = 0;
+    for (const char *method : {"euler", "midpoint", "rk4", "implicit-euler", "implicit-midpoint"})
+        scene.integrators.push_back(fixedStep(method, h, std::size_t(index++)));
+    scene.show.exact = false;
+    return scene;
+}
+
+struct PaintCase {
+    std::string name;
+    int runs = 0;
+    long long points = 0;
+    bool arrows = false;
+    bool reference = false; ///< plain QPainter, not the renderer
+    bool summary = false;   ///< one of the target rows
+    Summary time;
+};
+
+struct PaintResult {
+    std::vector<PaintCase> cases;
+    double solveMs = 0;
+    int pointsPerRun = 0;
+    int runs = 0;
+};
+
+/// Paints with f() into image (cleared before each): one warm-up, then up to `repeats` timed
+/// paints, fewer once they have taken budgetMs (but at least 3, or `repeats` if fewer).
+Summary timePaints(QImage &image, int repeats, double budgetMs, const std::function<void(QPainter &)> &f)
+{
+    std::vector<double> times;
+    double spent = 0;
+    for (int k = 0; k < 1 + repeats; ++k) {
+        image.fill(Qt::white);
+        const auto t0 = Clock::now();
+        {
+            QPainter painter(&image);
+            f(painter);
+        }
+        const double t = msSince(t0);
+        if (k == 0)
+            continue;
+        times.push_back(t);
+        spent += t;
+        if (spent >= budgetMs && int(times.size()) >= std::min(3, repeats))
+            break;
+    }
+    return summarise(times);
+}
+
+PaintResult measurePaint(const Settings &settings, int &failures)
+{
+    PaintResult r;
+    Scene scene = paintScene(settings.paintSeeds);
+    OutputDef every;
+    every.kind = OutputDef::Kind::EveryStep;
+    const auto t0 = Clock::now();
+    const std::vector<SceneRun> runs = solveScene(scene, every);
+    r.solveMs = msSince(t0);
+    for (const SceneRun &run : runs)
+        if (run.result.status != RunStatus::Ok) {
+            std::cerr << "fieldlab-bench-ui: paint scene: " << scene.integrators[run.integrator].solver.method << ": "
+                      << run.result.message << '\n';
+            ++failures;
+        }
+    r.pointsPerRun = runs.empty() ? 0 : int(runs.front().trajectory.size());
+    r.runs = int(runs.size());
+    const std::unique_ptr<System> field = buildSystem(scene.field);
+    const std::size_t seedsTotal = scene.seeds.size();
+    const std::string all = fmt("%d trajectories", r.runs);
+
+    QImage image(1920, 1080, QImage::Format_ARGB32_Premultiplied);
+    const QRectF target(0, 0, image.width(), image.height());
+    const SceneRenderer renderer;
+
+    // The first `seeds` seeds of every integrator: seeds × 5 runs.
+    auto inputFor = [&](std::size_t seeds, double time) {
+        RenderInput input;
+        input.scene = &scene;
+        input.field = field.get();
+        input.time = time;
+        for (const SceneRun &run : runs)
+            if (run.seed < seeds)
+                input.runs.push_back({run.integrator, run.seed, &run.trajectory, run.result.status});
+        return input;
+    };
+    const double budget = settings.paintBudgetMs;
+    auto renderCase = [&](const std::string &name, std::size_t seeds, bool arrows, double time, bool summary) {
+        scene.show.arrows = arrows;
+        const RenderInput input = inputFor(seeds, time);
+        PaintCase c;
+        c.name = name;
+        c.runs = int(input.runs.size());
+        for (const RenderRun &run : input.runs)
+            c.points += (long long)run.trajectory->size();
+        c.arrows = arrows;
+        c.summary = summary;
+        c.time = timePaints(image, settings.paints, budget, [&](QPainter &p) { renderer.paint(p, target, input); });
+        r.cases.push_back(c);
+    };
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    renderCase(all + ", arrows off", seedsTotal, false, nan, true);
+    renderCase(all + ", arrows on", seedsTotal, true, nan, true);
+    renderCase(all + ", arrows on, an animation frame (curves up to t = span/2, heads)", seedsTotal, true,
+               scene.time.t1 / 2, true);
+    renderCase("no trajectories, arrows off (background, axes, legend)", 0, false, nan, false);
+    renderCase("no trajectories, arrows on", 0, true, nan, false);
+    if (!settings.quick)
+        for (std::size_t seeds : {20u, 50u, 100u})
+            if (seeds < seedsTotal)
+                renderCase(fmt("%zu trajectories, arrows off", seeds * 5), seeds, false, nan, false);
+
+    // The floor: the same polylines already in pixels, stroked by QPainter alone.
+    std::vector<QPolygonF> lines;
+    const ViewTransform view(scene.view, renderer.plotRect(target));
+    long long points = 0;
+    for (const SceneRun &run : runs) {
+        QPolygonF line;
+        for (std::size_t i = 0; i < run.trajectory.size(); ++i) {
+            const QPointF w = SceneRenderer::worldPoint(run.trajectory, i, scene.view);
+            line << view.toPixel(w.x(), w.y());
+        }
+        points += line.size();
+        lines.push_back(line);
+    }
+    const QRectF plot = view.plot();
+    auto reference = [&](const std::string &name, bool antialiased, double width) {
+        PaintCase c;
+        c.name = name;
+        c.runs = int(lines.size());
+        c.points = points;
+        c.reference = true;
+        c.time = timePaints(image, settings.paints, budget, [&](QPainter &p) {
+            p.setRenderHint(QPainter::Antialiasing, antialiased);
+            p.setClipRect(plot);
+            for (std::size_t k = 0; k < lines.size(); ++k) {
+                QPen pen(QColor(QString::fromStdString(scene.integrators[k / seedsTotal].color)), width,
+                         Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin);
+                pen.setCosmetic(width == 0);
+                p.setPen(pen);
+                p.drawPolyline(lines[k]);
+            }
+        });
+        r.cases.push_back(c);
+    };
+    reference("QPainter alone: 2 px round-joined pen, antialiased (what the renderer asks for)", true, 2.0);
+    reference("QPainter alone: 2 px pen, aliased", false, 2.0);
+    reference("QPainter alone: 1 px pen, antialiased", true, 1.0);
+    reference("QPainter alone: 1.5 px pen, antialiased", true, 1.5);
+    return r;
+}
+
+// ---- Output -------------------------------------------------------------------------------------
+
+std::string cpuName()
+{
+    std::ifstream in("/proc/cpuinfo");
+    std::string line;
+    while (std::getline(in, line))
+        if (line.rfind("model name", 0) == 0) {
+            const auto colon = line.find(':');
+            if (colon != std::string::npos)
+                return line.substr(colon + 2);
+        }
+    return "unknown CPU";
+}
+
+std::string loadAverage()
+{
+    std::ifstream in("/proc/loadavg");
+    double one = 0;
+    return in >> one ? fmt("%.1f", one) : std::string("unknown");
+}
+
+std::string verdict(double value, double target)
+{
+    if (!std::isfinite(value))
+        return "not measured";
+    return value <= target ? fmt("**met** (%.0f %% of it)", 100 * value / target)
+                           : fmt("**not met** (%.1f× over)", value / target);
+}
+
+void csvRow(const std::string &section, const std::string &name, const std::string &quantity, double value,
+            const std::string &unit)
+{
+    auto quoted = [](const std::string &s) {
+        if (s.find_first_of(",\"") == std::string::npos)
+            return s;
+        std::string out = "\"";
+        for (char c : s)
+            out += c == '"' ? std::string("\"\"") : std::string(1, c);
+        return out + "\"";
+    };
+    std::cout << section << ',' << quoted(name) << ',' << quantity << ',' << fmt("%.6g", value) << ',' << unit << '\n';
+}
+
+void csvSummary(const std::string &section, const std::string &name, const std::string &quantity, const Summary &s)
+{
+    csvRow(section, name, quantity + "_median", s.median, "ms");
+    csvRow(section, name, quantity + "_min", s.min, "ms");
+    csvRow(section, name, quantity + "_max", s.max, "ms");
+}
+
+std::string moveName(const MoveResult &m)
+{
+    return m.scene + (m.unhooked ? " (diagnosis: progress bar disconnected)" : "");
+}
+
+void printCsv(const std::vector<MoveResult> &moves, const RecomputeResult &rc, const PaintResult &paint)
+{
+    std::cout << "section,case,quantity,value,unit\n";
+    for (const MoveResult &m : moves) {
+        const std::string name = moveName(m);
+        csvSummary("seed-move", name, "call", m.call);
+        csvSummary("seed-move", name, "delivered", m.delivered);
+        csvSummary("seed-move", name, "paint_event", m.paintEvent);
+        csvSummary("seed-move", name, "repaint", m.repaint);
+        csvSummary("seed-move", name, "sum", m.sum);
+        csvRow("seed-move", name, "sum_p90", m.sum.p90, "ms");
+        csvRow("seed-move", name, "intermediate_paints", m.intermediatePaints, "per move");
+        csvRow("seed-move", name, "delivery_ui", m.deliveryUiMs, "ms per move");
+        csvRow("seed-move", name, "moves", m.sum.n, "count");
+        csvRow("seed-move", name, "integrators", m.integrators, "count");
+        csvRow("seed-move", name, "canvas_width", m.canvasWidth, "px");
+        csvRow("seed-move", name, "canvas_height", m.canvasHeight, "px");
+    }
+    csvSummary("recompute", "engine", "wall", rc.engineWall);
+    csvSummary("recompute", "engine", "set_scene_call", rc.engineCall);
+    csvSummary("recompute", "engine", "delivery_ui", rc.engineUi);
+    csvSummary("recompute", "engine", "cpu", rc.engineCpu);
+    csvRow("recompute", "engine", "runs", rc.runs, "count");
+    csvRow("recompute", "engine", "samples", double(rc.samples), "count");
+    csvRow("recompute", "engine", "pool_threads", rc.poolThreads, "count");
+    csvRow("recompute", "serial", "solve_scene", rc.serialMs, "ms");
+    for (const auto &[method, work] : rc.workPerIntegrator)
+        csvRow("recompute", method, "work", work, "ms");
+    for (const WindowRecompute &w : rc.window) {
+        csvRow("recompute", w.name, "wall", w.wallMs, "ms");
+        csvRow("recompute", w.name, "set_scene_call", w.callMs, "ms");
+        csvRow("recompute", w.name, "delivery_ui", w.uiMs, "ms");
+        csvRow("recompute", w.name, "delivery_ui_max", w.uiMaxMs, "ms");
+        csvRow("recompute", w.name, "paints", w.paints, "count");
+        csvRow("recompute", w.name, "paint_time", w.paintMs, "ms");
+        csvRow("recompute", w.name, "runs", w.runs, "count");
+    }
+    csvRow("recompute", "window with exact curves", "set_scene_call", rc.exactCallMs, "ms");
+    for (const PaintCase &c : paint.cases) {
+        const char *section = c.reference ? "paint-reference" : "paint";
+        csvSummary(section, c.name, "paint", c.time);
+        csvRow(section, c.name, "repeats", c.time.n, "count");
+        csvRow(section, c.name, "runs", c.runs, "count");
+        csvRow(section, c.name, "points", double(c.points), "count");
+    }
+}
+
+const PaintCase *findCase(const PaintResult &paint, const std::string &prefix)
+{
+    for (const PaintCase &c : paint.cases)
+        if (c.name.rfind(prefix, 0) == 0)
+            return &c;
+    return nullptr;
+}
+
+void printTable(const Settings &settings, const std::vector<MoveResult> &moves, const RecomputeResult &rc,
+                const PaintResult &paint, double totalSeconds)
+{
+    const MoveResult &m = moves.front();
+    std::cout << "# fieldlab-bench-ui\n\n";
+    std::cout << "- machine: " << cpuName() << ", " << sysconf(_SC_NPROCESSORS_ONLN) << " cores, load average "
+              << loadAverage() << " at the end; build " << FIELDLAB_BENCH_BUILD_TYPE << ", Qt " << qVersion()
+              << ", platform " << QGuiApplication::platformName().toStdString() << "; the engine's pool has "
+              << rc.poolThreads << " threads\n";
+    std::cout << "- " << (settings.quick ? "**--quick: rough figures, smaller cases**; " : "") << settings.moves
+              << " seed moves; " << settings.recomputes << " engine recomputes, one in the window; up to "
+              << settings.paints << " paints per case; each after a warm-up; medians; total " << fmt("%.1f", totalSeconds)
+              << " s\n\n";
+
+    std::cout << "## Summary\n\n";
+    std::cout << "| # | what | median | target | verdict |\n|---|---|---:|---|---|\n";
+    std::cout << "| 1 | seed moved → the repaint that shows it (" << m.title << ", " << m.integrators
+              << " integrators, canvas " << m.canvasWidth << "×" << m.canvasHeight << "): delivered + paintEvent | "
+              << ms(m.sum.median) << " ms | ≤ 16.7 ms: one 60 Hz frame (the issue) | " << verdict(m.sum.median, kFrameMs)
+              << " |\n";
+    std::cout << "| 2 | full recompute, " << rc.runs
+              << " runs (100 seeds × 6 integrators, van der Pol): ComputeEngine::setScene → allFinished | "
+              << ms(rc.engineWall.median) << " ms | ≤ 100 ms: feels instantaneous (assumed; the issue gives none) | "
+              << verdict(rc.engineWall.median, kInstantMs) << " |\n";
+    if (!rc.window.empty())
+        std::cout << "| 2 | the same through the shown window (" << rc.window.front().runs << " runs) | "
+                  << ms(rc.window.front().wallMs) << " ms | ≤ 100 ms (assumed) | " << verdict(rc.window.front().wallMs, kInstantMs)
+                  << " |\n";
+    for (const PaintCase &c : paint.cases)
+        if (c.summary)
+            std::cout << "| 3 | paint at 1920×1080: " << c.name << " | " << ms(c.time.median)
+                      << " ms | ≤ 16.7 ms: one frame (assumed: a drag or an animation repaints every frame) | "
+                      << verdict(c.time.median, kFrameMs) << " |\n";
+    std::cout << '\n';
+
+    std::cout << "## 1. A seed moved → the repaint that shows its new trajectories\n\n";
+    std::cout << "MainWindow::moveSeed(0, p) (what a drag calls), p stepping along the circle about the origin "
+                 "through the seed, the engine idle before each move. *delivered*: from the call to the last of "
+                 "the seed's runFinished, the event loop running as in the app; *paintEvent*: the canvas's "
+                 "paintEvent in a canvas->repaint() forced right after (*repaint()*: that whole call).\n\n";
+    std::cout << "| scene | integrators × seeds | canvas | moveSeed() call | delivered | paintEvent | repaint() | "
+                 "**delivered + paintEvent** | p90 | max | canvas paints before the last delivery | UI time in "
+                 "deliveries |\n";
+    std::cout << "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    for (const MoveResult &mv : moves)
+        std::cout << "| " << moveName(mv) << " | " << mv.integrators << " × " << mv.seeds << " | " << mv.canvasWidth
+                  << "×" << mv.canvasHeight << " | " << ms(mv.call.median) << " | " << ms(mv.delivered.median) << " | "
+                  << ms(mv.paintEvent.median) << " | " << ms(mv.repaint.median) << " | **" << ms(mv.sum.median)
+                  << "** | " << ms(mv.sum.p90) << " | " << ms(mv.sum.max) << " | " << fmt("%.1f", mv.intermediatePaints)
+                  << " | " << ms(mv.deliveryUiMs) << " |\n";
+    std::cout << "\nms, medians over the moves (" << m.sum.n << " on the default scene). The first row is the "
+                 "target. The second, for comparison, is a scene without a closed-form solution (moveSeed() "
+                 "recomputes its dashed reference curve on the UI thread). The third repeats the first with the "
+                 "window's progress bar disconnected from the engine, to show what it costs; the app never runs "
+                 "like that. *UI time in deliveries*: the UI thread inside the engine's queued deliveries (deliver() "
+                 "and every slot it signals), per move.\n\n";
+
+    std::cout << "## 2. Full recompute: 100 seeds × 6 integrators\n\n";
+    std::cout << "Van der Pol μ = 1, t ∈ [0, 20], a 10 × 10 grid of seeds over [−3.6, 3.6]²; euler, midpoint, rk4, "
+                 "implicit-euler, implicit-midpoint at h = 0.05 and dopri5 adaptive (mixed tolerance 1e-6); the "
+                 "engine's display output (every step, and the frames inside longer steps): "
+              << rc.runs << " runs, " << rc.samples << " samples; exact curves off.\n\n";
+    std::cout << "| variant | runs | wall: setScene → allFinished | setScene() call (UI thread blocked) | UI time in "
+                 "deliveries | longest delivery | canvas paints during | their paint time |\n";
+    std::cout << "|---|---:|---:|---:|---:|---:|---:|---:|\n";
+    std::cout << "| ComputeEngine alone (median of " << rc.engineWall.n << "; min " << ms(rc.engineWall.min) << ", max "
+              << ms(rc.engineWall.max) << ") | " << rc.runs << " | " << ms(rc.engineWall.median) << " | "
+              << ms(rc.engineCall.median) << " | " << ms(rc.engineUi.median) << " | " << ms(rc.engineUiMaxMs)
+              << " | — | — |\n";
+    for (const WindowRecompute &w : rc.window)
+        std::cout << "| " << w.name << " (MainWindow::setScene, once) | " << w.runs << " | " << ms(w.wallMs) << " | "
+                  << ms(w.callMs) << " | " << ms(w.uiMs) << " | " << ms(w.uiMaxMs) << " | " << w.paints << " | "
+                  << ms(w.paintMs) << " |\n";
+    std::cout << "\nms. *UI time in deliveries*: the UI thread inside the engine's queued deliveries (deliver() and "
+                 "every slot connected to its signals, the panels' included), summed over the recompute.\n\n";
+    std::cout << "- CPU time of the process during an engine recompute: " << ms(rc.engineCpu.median) << " ms, i.e. "
+              << fmt("%.2f", rc.engineCpu.median / rc.engineWall.median) << " cores busy on average\n";
+    std::cout << "- the same runs one after another on this thread (solveScene): " << ms(rc.serialMs)
+              << " ms, so the engine's " << rc.poolThreads << " threads give " << fmt("%.2f", rc.serialMs / rc.engineWall.median)
+              << "×\n";
+    std::cout << "- MainWindow::setScene() with the exact curves shown (a reference solve per seed, "
+              << (rc.window.empty() ? 0 : rc.window.front().runs / 6) << " seeds): " << ms(rc.exactCallMs)
+              << " ms in the call, on the UI thread\n";
+    std::cout << "- work per integrator (Σ of its runs' wall time, RunStats, warm-up recompute): ";
+    for (std::size_t i = 0; i < rc.workPerIntegrator.size(); ++i)
+        std::cout << (i > 0 ? ", " : "") << rc.workPerIntegrator[i].first << " " << ms(rc.workPerIntegrator[i].second)
+                  << " ms";
+    std::cout << "\n\n";
+
+    std::cout << "## 3. Painting trajectories at 1920×1080\n\n";
+    std::cout << "SceneRenderer::paint into a 1920×1080 QImage (ARGB32 premultiplied), default style (2 px "
+                 "antialiased curves); rotation field, "
+              << paint.runs / 5 << " seeds × 5 fixed-step integrators at h = 0.02 over one period, every step: "
+              << paint.pointsPerRun << " points per run (solved once, " << ms(paint.solveMs)
+              << " ms). Below the renderer's rows, the same polylines already in pixels stroked by QPainter alone.\n\n";
+    std::cout << "| case | runs | points | median | min | max | paints | µs per run |\n"
+                 "|---|---:|---:|---:|---:|---:|---:|---:|\n";
+    const PaintCase *base = findCase(paint, "no trajectories, arrows off");
+    const PaintCase *baseArrows = findCase(paint, "no trajectories, arrows on");
+    for (const PaintCase &c : paint.cases) {
+        const PaintCase *under = c.reference ? nullptr : c.arrows ? baseArrows : base;
+        const double perRun = c.runs > 0 ? 1e3 * (c.time.median - (under != nullptr ? under->time.median : 0)) / c.runs : NAN;
+        std::cout << "| " << c.name << " | " << c.runs << " | " << c.points << " | " << ms(c.time.median) << " | "
+                  << ms(c.time.min) << " | " << ms(c.time.max) << " | " << c.time.n << " | "
+                  << (c.runs > 0 ? fmt("%.1f", perRun) : "—") << " |\n";
+    }
+    std::cout << "\nms. *µs per run*: the renderer's rows less the same picture without trajectories.\n";
+}
+
+/// The offscreen platform's chatter (a dock's size hints, no XDG runtime directory) is dropped;
+/// everything else goes to stderr as usual.
+void quietMessages(QtMsgType type, const QMessageLogContext &context, const QString &message)
+{
+    if (message.contains(QLatin1String("propagateSizeHints")) || message.contains(QLatin1String("XDG_RUNTIME_DIR")))
+        return;
+    std::cerr << qFormatLogMessage(type, context, message).toStdString() << '\n';
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    Settings settings;
+    if (!parseArgs(argc, argv, settings))
+        return 2;
+    qputenv("QT_QPA_PLATFORM", "offscreen");
+    qInstallMessageHandler(quietMessages);
+    QApplication app(argc, argv);
+    const auto wallStart = Clock::now();
+    const bool progress = !settings.csv && isatty(STDERR_FILENO) != 0;
+    int failures = 0;
+
+    std::vector<MoveResult> moves;
+    try {
+        if (progress)
+            std::cerr << "1/3 seed moves …" << std::flush;
+        moves.push_back(measureMoves(QString::fromLatin1(kDefaultScene), settings.moves, false, failures));
+        moves.push_back(measureMoves(QString::fromLatin1(kComparisonScene), std::max(3, settings.moves / 2), false, failures));
+        moves.push_back(measureMoves(QString::fromLatin1(kDefaultScene), settings.moves, true, failures));
+        if (progress)
+            std::cerr << "\r2/3 recomputes …  " << std::flush;
+        const RecomputeResult recompute = measureRecompute(settings, failures);
+        if (progress)
+            std::cerr << "\r3/3 paints …      " << std::flush;
+        const PaintResult paint = measurePaint(settings, failures);
+        if (progress)
+            std::cerr << "\r                  \r" << std::flush;
+        const double seconds = msSince(wallStart) / 1e3;
+        if (settings.csv)
+            printCsv(moves, recompute, paint);
+        else
+            printTable(settings, moves, recompute, paint, seconds);
+    } catch (const std::exception &e) {
+        std::cerr << "fieldlab-bench-ui: " << e.what() << '\n';
+        return 1;
+    }
+    return failures > 0 ? 1 : 0;
+}
