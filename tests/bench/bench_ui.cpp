@@ -16,6 +16,7 @@
 // only when something does not work (a run fails, a wait times out, an option is wrong).
 
 #include "render/render_input.h"
+#include "render/scene_solution.h"
 #include "render/scene_renderer.h"
 #include "widgets/canvas_widget.h"
 #include "widgets/compute_engine.h"
@@ -323,6 +324,30 @@ IntegratorDef fixedStep(const std::string &method, double h, std::size_t index)
     return i;
 }
 
+/// Paints with f() into image (cleared before each): one warm-up, then up to `repeats` timed
+/// paints, fewer once they have taken budgetMs (but at least 3, or `repeats` if fewer).
+Summary timePaints(QImage &image, int repeats, double budgetMs, const std::function<void(QPainter &)> &f)
+{
+    std::vector<double> times;
+    double spent = 0;
+    for (int k = 0; k < 1 + repeats; ++k) {
+        image.fill(Qt::white);
+        const auto t0 = Clock::now();
+        {
+            QPainter painter(&image);
+            f(painter);
+        }
+        const double t = msSince(t0);
+        if (k == 0)
+            continue;
+        times.push_back(t);
+        spent += t;
+        if (spent >= budgetMs && int(times.size()) >= std::min(3, repeats))
+            break;
+    }
+    return summarise(times);
+}
+
 // ---- 1. A seed moved → the repaint that shows it -------------------------------------------------
 
 struct MoveResult {
@@ -336,7 +361,47 @@ struct MoveResult {
     double deliveryUiMs = 0;         ///< UI thread time in deliveries, per move
     int runsRestarted = 0;           ///< per move (must be the enabled integrators)
     bool ok = true;
+    /// What the canvas's picture costs, SceneRenderer::paint into a QImage of the canvas's size.
+    std::vector<std::pair<std::string, Summary>> breakdown;
 };
+
+/// The canvas's picture after the moves, drawn into an image of its size with parts left out.
+std::vector<std::pair<std::string, Summary>> paintBreakdown(const MainWindow &window, int repeats)
+{
+    std::vector<std::pair<std::string, Summary>> rows;
+    const CanvasWidget *canvas = window.canvas();
+    const std::unique_ptr<System> field = buildSystem(window.scene().field);
+    QImage image(canvas->size(), QImage::Format_ARGB32_Premultiplied);
+    const SceneRenderer renderer(canvas->renderStyle());
+    std::vector<Trajectory> exact;
+    for (const auto &seed : window.scene().seeds)
+        exact.push_back(window.scene().show.exact ? exactCurve(*field, window.scene(), seed) : Trajectory{});
+    struct Part {
+        const char *name;
+        bool runs, exact, arrows;
+    };
+    for (const Part &part : {Part{"all of it (as the canvas paints it)", true, true, true},
+                             Part{"arrows off", true, true, false}, Part{"exact curves off", true, false, true},
+                             Part{"trajectories and exact curves off", false, false, true},
+                             Part{"only the frame: background, axes, legend, seeds", false, false, false}}) {
+        Scene scene = window.scene();
+        scene.show.arrows = scene.show.arrows && part.arrows;
+        scene.show.exact = scene.show.exact && part.exact;
+        RenderInput input;
+        input.scene = &scene;
+        input.field = field.get();
+        if (part.runs)
+            for (const auto &[key, outcome] : window.engine()->outcomes())
+                input.runs.push_back({key.first, key.second, &outcome->trajectory, outcome->result.status});
+        if (part.exact)
+            for (const Trajectory &curve : exact)
+                input.exact.push_back(curve.size() > 0 ? &curve : nullptr);
+        rows.emplace_back(part.name, timePaints(image, repeats, 1000, [&](QPainter &p) {
+                              renderer.paint(p, QRectF(0, 0, image.width(), image.height()), input);
+                          }));
+    }
+    return rows;
+}
 
 MoveResult measureMoves(const QString &path, int moves, bool unhook, int &failures)
 {
@@ -454,6 +519,8 @@ MoveResult measureMoves(const QString &path, int moves, bool unhook, int &failur
     r.intermediatePaints = intermediate / moves;
     r.deliveryUiMs = deliveryUi / moves;
     r.runsRestarted = restarted;
+    if (!unhook)
+        r.breakdown = paintBreakdown(window, std::max(3, moves));
     return r;
 }
 
@@ -491,7 +558,12 @@ struct WindowRecompute {
     int runs = 0;
     double wallMs = NAN, callMs = NAN, uiMs = NAN, uiMaxMs = NAN, paintMs = NAN;
     int paints = 0, deliveries = 0;
+    bool stopped = false;   ///< not finished within the cap: cancelled, wallMs is the cap
+    int delivered = 0;      ///< runs delivered when stopped
 };
+
+/// A recompute through the window is stopped after this long (it can take tens of seconds).
+constexpr int kWindowCapMs = 60000;
 
 struct RecomputeResult {
     int runs = 0;
@@ -519,11 +591,16 @@ WindowRecompute windowRecompute(MainWindow &window, const Scene &scene, const st
     const auto t0 = Clock::now();
     window.setScene(scene);
     w.callMs = msSince(t0);
-    const bool done = waitFor(engine, [&] { return finished; }, 10 * kWaitTimeoutMs);
+    const bool done = waitFor(engine, [&] { return finished; }, kWindowCapMs);
     w.wallMs = msSince(t0);
     QObject::disconnect(connection);
-    if (!done || !allComplete(*engine, scene)) {
-        std::cerr << "fieldlab-bench-ui: the recompute in the window (" << name << ") did not finish\n";
+    if (!done) {
+        w.stopped = true;
+        w.delivered = int(engine->outcomes().size());
+        engine->cancelAll();
+        engine->waitForIdle();
+    } else if (!allComplete(*engine, scene)) {
+        std::cerr << "fieldlab-bench-ui: the recompute in the window (" << name << ") did not deliver every run\n";
         ++failures;
     }
     w.paints = paints.count;
@@ -684,30 +761,6 @@ struct PaintResult {
     int pointsPerRun = 0;
     int runs = 0;
 };
-
-/// Paints with f() into image (cleared before each): one warm-up, then up to `repeats` timed
-/// paints, fewer once they have taken budgetMs (but at least 3, or `repeats` if fewer).
-Summary timePaints(QImage &image, int repeats, double budgetMs, const std::function<void(QPainter &)> &f)
-{
-    std::vector<double> times;
-    double spent = 0;
-    for (int k = 0; k < 1 + repeats; ++k) {
-        image.fill(Qt::white);
-        const auto t0 = Clock::now();
-        {
-            QPainter painter(&image);
-            f(painter);
-        }
-        const double t = msSince(t0);
-        if (k == 0)
-            continue;
-        times.push_back(t);
-        spent += t;
-        if (spent >= budgetMs && int(times.size()) >= std::min(3, repeats))
-            break;
-    }
-    return summarise(times);
-}
 
 PaintResult measurePaint(const Settings &settings, int &failures)
 {
@@ -884,6 +937,8 @@ void printCsv(const std::vector<MoveResult> &moves, const RecomputeResult &rc, c
         csvRow("seed-move", name, "integrators", m.integrators, "count");
         csvRow("seed-move", name, "canvas_width", m.canvasWidth, "px");
         csvRow("seed-move", name, "canvas_height", m.canvasHeight, "px");
+        for (const auto &[part, t] : m.breakdown)
+            csvSummary("canvas-picture", m.scene + ": " + part, "paint", t);
     }
     csvSummary("recompute", "engine", "wall", rc.engineWall);
     csvSummary("recompute", "engine", "set_scene_call", rc.engineCall);
@@ -903,6 +958,9 @@ void printCsv(const std::vector<MoveResult> &moves, const RecomputeResult &rc, c
         csvRow("recompute", w.name, "paints", w.paints, "count");
         csvRow("recompute", w.name, "paint_time", w.paintMs, "ms");
         csvRow("recompute", w.name, "runs", w.runs, "count");
+        csvRow("recompute", w.name, "stopped_at_cap", w.stopped ? 1 : 0, "bool");
+        if (w.stopped)
+            csvRow("recompute", w.name, "delivered_when_stopped", w.delivered, "count");
     }
     csvRow("recompute", "window with exact curves", "set_scene_call", rc.exactCallMs, "ms");
     for (const PaintCase &c : paint.cases) {
@@ -948,7 +1006,7 @@ void printTable(const Settings &settings, const std::vector<MoveResult> &moves, 
               << verdict(rc.engineWall.median, kInstantMs) << " |\n";
     if (!rc.window.empty())
         std::cout << "| 2 | the same through the shown window (" << rc.window.front().runs << " runs) | "
-                  << ms(rc.window.front().wallMs) << " ms | ≤ 100 ms (assumed) | " << verdict(rc.window.front().wallMs, kInstantMs)
+                  << (rc.window.front().stopped ? "> " : "") << ms(rc.window.front().wallMs) << " ms | ≤ 100 ms (assumed) | " << verdict(rc.window.front().wallMs, kInstantMs)
                   << " |\n";
     for (const PaintCase &c : paint.cases)
         if (c.summary)
@@ -978,6 +1036,16 @@ void printTable(const Settings &settings, const std::vector<MoveResult> &moves, 
                  "window's progress bar disconnected from the engine, to show what it costs; the app never runs "
                  "like that. *UI time in deliveries*: the UI thread inside the engine's queued deliveries (deliver() "
                  "and every slot it signals), per move.\n\n";
+    for (const MoveResult &mv : moves) {
+        if (mv.breakdown.empty())
+            continue;
+        std::cout << "What the picture of " << mv.scene << " costs: SceneRenderer::paint into a " << mv.canvasWidth << "×"
+                  << mv.canvasHeight << " QImage after the moves, parts left out (ms)\n\n"
+                  << "| picture | median | min | max |\n|---|---:|---:|---:|\n";
+        for (const auto &[name, t] : mv.breakdown)
+            std::cout << "| " << name << " | " << ms(t.median) << " | " << ms(t.min) << " | " << ms(t.max) << " |\n";
+        std::cout << '\n';
+    }
 
     std::cout << "## 2. Full recompute: 100 seeds × 6 integrators\n\n";
     std::cout << "Van der Pol μ = 1, t ∈ [0, 20], a 10 × 10 grid of seeds over [−3.6, 3.6]²; euler, midpoint, rk4, "
@@ -992,7 +1060,8 @@ void printTable(const Settings &settings, const std::vector<MoveResult> &moves, 
               << ms(rc.engineCall.median) << " | " << ms(rc.engineUi.median) << " | " << ms(rc.engineUiMaxMs)
               << " | — | — |\n";
     for (const WindowRecompute &w : rc.window)
-        std::cout << "| " << w.name << " (MainWindow::setScene, once) | " << w.runs << " | " << ms(w.wallMs) << " | "
+        std::cout << "| " << w.name << " (MainWindow::setScene, once) | " << w.runs << " | "
+                  << (w.stopped ? fmt("> %.0f (stopped: %d runs delivered)", w.wallMs, w.delivered) : ms(w.wallMs)) << " | "
                   << ms(w.callMs) << " | " << ms(w.uiMs) << " | " << ms(w.uiMaxMs) << " | " << w.paints << " | "
                   << ms(w.paintMs) << " |\n";
     std::cout << "\nms. *UI time in deliveries*: the UI thread inside the engine's queued deliveries (deliver() and "
