@@ -45,10 +45,17 @@ Vector probeState(const RenderInput &input, int n)
 /// Liang–Barsky: clips segment a→b to rect; false when nothing of it is inside.
 bool clipSegment(const QRectF &rect, QPointF &a, QPointF &b)
 {
-    const double dx = b.x() - a.x(), dy = b.y() - a.y();
+    // A diverged run puts points 1e300 pixels away (or past the largest double): b − a would
+    // overflow and a + t·(b − a) cancel to nonsense. The arithmetic is done in units of the
+    // largest coordinate, and the coordinate of the edge crossed is set to the edge's.
+    if (!std::isfinite(a.x()) || !std::isfinite(a.y()) || !std::isfinite(b.x()) || !std::isfinite(b.y()))
+        return false;
+    const double s = std::max({1.0, std::abs(a.x()), std::abs(a.y()), std::abs(b.x()), std::abs(b.y())});
+    const double ax = a.x() / s, ay = a.y() / s, dx = b.x() / s - ax, dy = b.y() / s - ay;
     double t0 = 0, t1 = 1;
+    int enter = -1, leave = -1; // the edges (left, right, top, bottom) where the clipped part starts and ends
     const double p[4] = {-dx, dx, -dy, dy};
-    const double q[4] = {a.x() - rect.left(), rect.right() - a.x(), a.y() - rect.top(), rect.bottom() - a.y()};
+    const double q[4] = {ax - rect.left() / s, rect.right() / s - ax, ay - rect.top() / s, rect.bottom() / s - ay};
     for (int i = 0; i < 4; ++i) {
         if (p[i] == 0) {
             if (q[i] < 0)
@@ -56,14 +63,30 @@ bool clipSegment(const QRectF &rect, QPointF &a, QPointF &b)
             continue;
         }
         const double r = q[i] / p[i];
-        if (p[i] < 0)
-            t0 = std::max(t0, r);
-        else
-            t1 = std::min(t1, r);
+        if (p[i] < 0 && r > t0) {
+            t0 = r;
+            enter = i;
+        } else if (p[i] > 0 && r < t1) {
+            t1 = r;
+            leave = i;
+        }
         if (t0 > t1)
             return false;
     }
-    const QPointF start = a + t0 * QPointF(dx, dy), end = a + t1 * QPointF(dx, dy);
+    auto clipped = [&](double t, int edge) {
+        QPointF point((ax + t * dx) * s, (ay + t * dy) * s);
+        if (edge == 0)
+            point.setX(rect.left());
+        else if (edge == 1)
+            point.setX(rect.right());
+        else if (edge == 2)
+            point.setY(rect.top());
+        else
+            point.setY(rect.bottom());
+        return QPointF(std::clamp(point.x(), rect.left(), rect.right()), std::clamp(point.y(), rect.top(), rect.bottom()));
+    };
+    const QPointF start = enter < 0 ? a : clipped(t0, enter);
+    const QPointF end = leave < 0 ? b : clipped(t1, leave);
     a = start;
     b = end;
     return true;
