@@ -132,11 +132,14 @@ void CanvasWidget::mousePressEvent(QMouseEvent *event)
     switch (m_mode) {
     case Mode::PlaceSeeds: {
         const int seed = seedAt(pos);
+        m_dragMoved = false;
         if (seed >= 0) {
             m_dragSeed = seed;
         } else {
+            // The window adds the seed at once (a direct connection): it is the last one, if it was.
+            const std::size_t before = m_scene->seeds.size();
             emit seedAddRequested(toWorld(pos));
-            m_dragSeed = int(m_scene->seeds.size()); // the seed just added, if it was
+            m_dragSeed = m_scene->seeds.size() > before ? int(before) : -1;
         }
         break;
     }
@@ -173,6 +176,7 @@ void CanvasWidget::mouseMoveEvent(QMouseEvent *event)
     }
     if (m_dragSeed >= 0 && (event->buttons() & Qt::LeftButton) && m_scene != nullptr &&
         m_dragSeed < int(m_scene->seeds.size())) {
+        m_dragMoved = true;
         emit seedMoveRequested(m_dragSeed, toWorld(pos), false);
         return;
     }
@@ -196,7 +200,8 @@ void CanvasWidget::mouseReleaseEvent(QMouseEvent *event)
         setCursor(m_mode == Mode::Pan ? Qt::OpenHandCursor : Qt::CrossCursor);
         return;
     }
-    if (m_dragSeed >= 0 && m_scene != nullptr && m_dragSeed < int(m_scene->seeds.size()) &&
+    // A click on a seed without a move leaves it where it is.
+    if (m_dragSeed >= 0 && m_dragMoved && m_scene != nullptr && m_dragSeed < int(m_scene->seeds.size()) &&
         event->button() == Qt::LeftButton)
         emit seedMoveRequested(m_dragSeed, toWorld(event->position()), true);
     m_dragSeed = -1;

@@ -66,6 +66,7 @@ private:
     double m_time = std::numeric_limits<double>::quiet_NaN();
     Mode m_mode = Mode::PlaceSeeds;
     int m_dragSeed = -1, m_hoverSeed = -1;
+    bool m_dragMoved = false; ///< the dragged seed has moved since the press
     bool m_panning = false;
     QPointF m_panStart;
     ViewDef m_panView;
