@@ -85,12 +85,14 @@ void IntegratorsPanel::buildRow(int row, const IntegratorDef &integrator)
     h->setStepType(QAbstractSpinBox::AdaptiveDecimalStepType);
     h->setValue(s.h > 0 ? s.h : 0.01);
     h->setKeyboardTracking(false);
+    h->setProperty("shown", h->value());
     m_table->setCellWidget(row, Step, h);
     auto *adaptive = new QCheckBox;
     adaptive->setChecked(isAdaptive(s));
     m_table->setCellWidget(row, Adaptive, adaptive);
     auto *tol = new QLineEdit(number(s.tolerance.mode == ToleranceMode::Absolute ? s.tolerance.tol : s.tolerance.rtol));
     tol->setToolTip(tr("Tolerance (%1)").arg(QString::fromUtf8(s.tolerance.normName())));
+    tol->setProperty("shown", tol->text());
     m_table->setCellWidget(row, Tol, tol);
     auto *newton = new QComboBox;
     newton->addItems({QStringLiteral("full"), QStringLiteral("linearized")});
@@ -131,14 +133,24 @@ void IntegratorsPanel::emitRow(int row)
     SolverDef &s = integrator.solver;
     integrator.enabled = qobject_cast<QCheckBox *>(m_table->cellWidget(row, Enabled))->isChecked();
     s.method = qobject_cast<QComboBox *>(m_table->cellWidget(row, Method))->currentText().toStdString();
-    s.h = qobject_cast<QDoubleSpinBox *>(m_table->cellWidget(row, Step))->value();
+    // The h and tolerance cells show rounded values (six decimals, three digits, one tolerance for
+    // atol and rtol): a value is taken from its cell only when the cell changed, so that editing
+    // one setting never rounds another.
+    auto *hSpin = qobject_cast<QDoubleSpinBox *>(m_table->cellWidget(row, Step));
+    if (hSpin->value() != hSpin->property("shown").toDouble()) {
+        s.h = hSpin->value();
+        hSpin->setProperty("shown", s.h);
+    }
     const MethodInfo *info = findMethod(s.method);
     s.adaptive = qobject_cast<QCheckBox *>(m_table->cellWidget(row, Adaptive))->isChecked() ||
                  (info != nullptr && info->adaptiveOnly);
     auto *tolEdit = qobject_cast<QLineEdit *>(m_table->cellWidget(row, Tol));
     bool ok = false;
     const double tol = tolEdit->text().toDouble(&ok);
-    if (ok && tol > 0 && std::isfinite(tol)) {
+    if (tolEdit->text() == tolEdit->property("shown").toString()) {
+        tolEdit->setStyleSheet(QString());
+    } else if (ok && tol > 0 && std::isfinite(tol)) {
+        tolEdit->setProperty("shown", tolEdit->text());
         if (s.tolerance.mode == ToleranceMode::Absolute)
             s.tolerance.tol = tol;
         else
