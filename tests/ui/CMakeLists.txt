@@ -1,0 +1,7 @@
+# The explorer window and the pictures: canvas interaction, what a change recomputes, typed
+# fields, exports, the renderer's primitives and pixels, and fieldlab-cli render. The test names
+# start with test_ui_ so that `ctest -R ui` runs exactly these.
+
+set(FIELDLAB_SCENES_DIR "${PROJECT_SOURCE_DIR}/resources/scenes")
+
+fieldlab_add_qtest(test_ui_canvas_interaction SOURCES test_canvas_interaction.cpp ui_support.h LIBS fieldlab_widgets)
