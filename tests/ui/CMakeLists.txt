@@ -7,3 +7,5 @@ set(FIELDLAB_SCENES_DIR "${PROJECT_SOURCE_DIR}/resources/scenes")
 fieldlab_add_qtest(test_ui_canvas_interaction SOURCES test_canvas_interaction.cpp ui_support.h LIBS fieldlab_widgets)
 
 fieldlab_add_qtest(test_ui_recompute SOURCES test_recompute.cpp ui_support.h LIBS fieldlab_widgets)
+
+fieldlab_add_qtest(test_ui_expression_editing SOURCES test_expression_editing.cpp ui_support.h LIBS fieldlab_widgets)
