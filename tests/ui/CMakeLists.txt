@@ -9,3 +9,5 @@ fieldlab_add_qtest(test_ui_canvas_interaction SOURCES test_canvas_interaction.cp
 fieldlab_add_qtest(test_ui_recompute SOURCES test_recompute.cpp ui_support.h LIBS fieldlab_widgets)
 
 fieldlab_add_qtest(test_ui_expression_editing SOURCES test_expression_editing.cpp ui_support.h LIBS fieldlab_widgets)
+
+fieldlab_add_qtest(test_ui_exports SOURCES test_exports.cpp ui_support.h LIBS fieldlab_widgets)

@@ -1,0 +1,219 @@
+// What the window writes: MainWindow::exportImage as PNG (loads back at the requested size), SVG
+// (QSvgRenderer accepts it, it has strokes, its view box is the size), PDF (a PDF, its page the
+// size at 96 dpi), and exportCsv (a header, then exactly one row per sample of the engine's runs,
+// in the runs' own numbers). Failures say which file and why.
+
+#include "ui_support.h"
+
+#include <QFile>
+#include <QImage>
+#include <QRegularExpression>
+#include <QSvgRenderer>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <memory>
+
+namespace fieldlab {
+
+using namespace uitest;
+
+class TestExports : public QObject {
+    Q_OBJECT
+
+    std::unique_ptr<MainWindow> m_window;
+    std::unique_ptr<QTemporaryDir> m_dir;
+
+    void openAndWait(const QString &scene, int extraSeeds)
+    {
+        QString error;
+        QVERIFY2(m_window->openScene(scene, &error), qPrintable(error));
+        const ViewDef &view = m_window->scene().view;
+        for (int k = 0; k < extraSeeds; ++k) {
+            const double u = (k + 1.0) / (extraSeeds + 1.0);
+            m_window->addSeed(QPointF(view.x[0] + u * (view.x[1] - view.x[0]), view.y[0] + (1 - u) * (view.y[1] - view.y[0])));
+        }
+        QTRY_VERIFY_WITH_TIMEOUT(allComplete(*m_window->engine(), m_window->scene()), kComputeTimeoutMs);
+    }
+
+private slots:
+    void init()
+    {
+        m_dir = std::make_unique<QTemporaryDir>();
+        QVERIFY(m_dir->isValid());
+        m_window = std::make_unique<MainWindow>();
+        m_window->show();
+        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+    }
+
+    void cleanup()
+    {
+        m_window.reset();
+        m_dir.reset();
+    }
+
+    void pngHasTheRequestedSize_data()
+    {
+        QTest::addColumn<QSize>("size");
+        QTest::newRow("640x400") << QSize(640, 400);
+        QTest::newRow("1920x1200 (scaled up)") << QSize(1920, 1200);
+        QTest::newRow("smallest, 16x16") << QSize(16, 16);
+        QTest::newRow("tall, 300x900") << QSize(300, 900);
+    }
+
+    void pngHasTheRequestedSize()
+    {
+        QFETCH(QSize, size);
+        openAndWait(QStringLiteral(":/scenes/01-euler-spiral.json"), 0);
+        const QString file = m_dir->filePath(QStringLiteral("picture.png"));
+        QString error;
+        QVERIFY2(m_window->exportImage(file, size, &error), qPrintable(error));
+        QImage image;
+        QVERIFY2(image.load(file, "PNG"), "the PNG loads");
+        QCOMPARE(image.size(), size);
+        // Not a blank page: something besides the white background was drawn.
+        int inked = 0;
+        for (int y = 0; y < image.height(); ++y)
+            for (int x = 0; x < image.width(); ++x)
+                inked += image.pixel(x, y) != qRgb(255, 255, 255) ? 1 : 0;
+        QVERIFY2(inked > 0, "the picture has ink");
+    }
+
+    void svgParsesAndHasStrokes()
+    {
+        openAndWait(QStringLiteral(":/scenes/01-euler-spiral.json"), 1);
+        const QString file = m_dir->filePath(QStringLiteral("picture.svg"));
+        const QSize size(1200, 800);
+        QString error;
+        QVERIFY2(m_window->exportImage(file, size, &error), qPrintable(error));
+        QSvgRenderer svg(file);
+        QVERIFY2(svg.isValid(), "QSvgRenderer accepts the SVG");
+        QCOMPARE(svg.viewBoxF().size(), QSizeF(size));
+        QFile f(file);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QByteArray text = f.readAll();
+        QVERIFY2(text.contains("<path") || text.contains("<polyline"), "the SVG has strokes");
+        QVERIFY2(text.contains("Euler spirals out"), "the SVG carries the scene's title");
+    }
+
+    void pdfIsAPdfOfTheSize()
+    {
+        openAndWait(QStringLiteral(":/scenes/16-discontinuous.json"), 0);
+        const QString file = m_dir->filePath(QStringLiteral("picture.pdf"));
+        const QSize size(960, 600);
+        QString error;
+        QVERIFY2(m_window->exportImage(file, size, &error), qPrintable(error));
+        QFile f(file);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QByteArray bytes = f.readAll();
+        QVERIFY2(bytes.startsWith("%PDF"), qPrintable(QStringLiteral("starts with '%1'").arg(QString::fromLatin1(bytes.left(8)))));
+        QVERIFY2(bytes.trimmed().endsWith("%%EOF"), "ends with %%EOF");
+        // The page is the picture at 96 dpi: 960×600 px = 720×450 pt.
+        static const QRegularExpression box(QStringLiteral("/MediaBox\\s*\\[\\s*0\\s+0\\s+([0-9.]+)\\s+([0-9.]+)\\s*\\]"));
+        const auto match = box.match(QString::fromLatin1(bytes));
+        QVERIFY2(match.hasMatch(), "the PDF has a MediaBox");
+        const double w = match.captured(1).toDouble(), h = match.captured(2).toDouble();
+        QVERIFY2(std::abs(w - 720) <= 1 && std::abs(h - 450) <= 1,
+                 qPrintable(QStringLiteral("MediaBox %1 × %2 pt, expected 720 × 450").arg(w).arg(h)));
+    }
+
+    void csvHasOneRowPerSample_data()
+    {
+        QTest::addColumn<QString>("scene");
+        QTest::addColumn<int>("extraSeeds");
+        QTest::addColumn<QString>("header");
+        QTest::newRow("euler spiral") << ":/scenes/01-euler-spiral.json" << 0 << "integrator,method,seed,t,x,y";
+        QTest::newRow("euler spiral, 3 seeds") << ":/scenes/01-euler-spiral.json" << 2 << "integrator,method,seed,t,x,y";
+        QTest::newRow("discontinuous (a run that stops early)") << ":/scenes/16-discontinuous.json" << 0
+                                                                << "integrator,method,seed,t,x,y";
+        QTest::newRow("pendulum") << ":/scenes/06-pendulum.json" << 1 << "";
+    }
+
+    void csvHasOneRowPerSample()
+    {
+        QFETCH(QString, scene);
+        QFETCH(int, extraSeeds);
+        QFETCH(QString, header);
+        openAndWait(scene, extraSeeds);
+        const QString file = m_dir->filePath(QStringLiteral("runs.csv"));
+        QString error;
+        QVERIFY2(m_window->exportCsv(file, &error), qPrintable(error));
+        QFile f(file);
+        QVERIFY(f.open(QIODevice::ReadOnly | QIODevice::Text));
+        const QList<QByteArray> lines = f.readAll().split('\n');
+        QVERIFY2(!lines.isEmpty() && lines.last().isEmpty(), "the file ends with a newline");
+        const QList<QByteArray> rows = lines.mid(0, lines.size() - 1);
+
+        const auto &outcomes = m_window->engine()->outcomes();
+        QVERIFY(!outcomes.empty());
+        std::size_t samples = 0;
+        int dimension = outcomes.begin()->second->trajectory.dimension;
+        for (const auto &[key, outcome] : outcomes)
+            samples += outcome->trajectory.size();
+        QVERIFY2(std::size_t(rows.size()) == samples + 1,
+                 qPrintable(QStringLiteral("%1 lines for %2 samples plus the header").arg(rows.size()).arg(samples)));
+        const QList<QByteArray> columns = rows.first().split(',');
+        QCOMPARE(columns.size(), 4 + dimension);
+        QCOMPARE(columns.mid(0, 4), (QList<QByteArray>{"integrator", "method", "seed", "t"}));
+        if (!header.isEmpty())
+            QCOMPARE(QString::fromLatin1(rows.first()), header);
+
+        // Row by row, the runs in the engine's order, every number as the run has it.
+        int line = 1;
+        for (const auto &[key, outcome] : outcomes) {
+            const Trajectory &t = outcome->trajectory;
+            const std::string &method = m_window->scene().integrators[key.first].solver.method;
+            for (std::size_t i = 0; i < t.size(); ++i, ++line) {
+                const QList<QByteArray> cells = rows[line].split(',');
+                QVERIFY2(cells.size() == 4 + dimension, qPrintable(QStringLiteral("line %1 has %2 cells").arg(line + 1).arg(cells.size())));
+                QCOMPARE(cells[0].toULongLong(), qulonglong(key.first));
+                QCOMPARE(cells[1].toStdString(), method);
+                QCOMPARE(cells[2].toULongLong(), qulonglong(key.second));
+                QCOMPARE(cells[3].toDouble(), t.times[i]);
+                for (int c = 0; c < dimension; ++c)
+                    QCOMPARE(cells[4 + c].toDouble(), t.states[i * std::size_t(dimension) + std::size_t(c)]);
+            }
+        }
+    }
+
+    void failuresNameTheFile_data()
+    {
+        QTest::addColumn<QString>("name");
+        QTest::addColumn<QSize>("size");
+        QTest::addColumn<QString>("why");
+        QTest::newRow("missing folder, png") << "no/such/folder/picture.png" << QSize(400, 300) << "cannot write the PNG";
+        QTest::newRow("missing folder, svg") << "no/such/folder/picture.svg" << QSize(400, 300) << "cannot write the SVG";
+        QTest::newRow("missing folder, pdf") << "no/such/folder/picture.pdf" << QSize(400, 300) << "cannot write the PDF";
+        QTest::newRow("unknown format") << "picture.bmp" << QSize(400, 300) << "unknown picture format '.bmp'";
+        QTest::newRow("too small") << "picture.png" << QSize(15, 300) << "outside 16";
+        QTest::newRow("too large") << "picture.png" << QSize(400, 20000) << "outside 16";
+    }
+
+    void failuresNameTheFile()
+    {
+        QFETCH(QString, name);
+        QFETCH(QSize, size);
+        QFETCH(QString, why);
+        openAndWait(QStringLiteral(":/scenes/01-euler-spiral.json"), 0);
+        const QString file = m_dir->filePath(name);
+        QString error;
+        QVERIFY2(!m_window->exportImage(file, size, &error), "the export is refused");
+        QVERIFY2(error.startsWith(file + QStringLiteral(": ")) && error.contains(why),
+                 qPrintable(QStringLiteral("error '%1'").arg(error)));
+        QVERIFY2(!QFile::exists(file), "nothing is written");
+    }
+
+    void csvFailureNamesTheFile()
+    {
+        openAndWait(QStringLiteral(":/scenes/01-euler-spiral.json"), 0);
+        const QString file = m_dir->filePath(QStringLiteral("no/such/folder/runs.csv"));
+        QString error;
+        QVERIFY2(!m_window->exportCsv(file, &error), "the export is refused");
+        QVERIFY2(error.startsWith(file + QStringLiteral(": ")), qPrintable(QStringLiteral("error '%1'").arg(error)));
+    }
+};
+
+} // namespace fieldlab
+
+QTEST_MAIN(fieldlab::TestExports)
+#include "test_exports.moc"
