@@ -11,3 +11,5 @@ fieldlab_add_qtest(test_ui_recompute SOURCES test_recompute.cpp ui_support.h LIB
 fieldlab_add_qtest(test_ui_expression_editing SOURCES test_expression_editing.cpp ui_support.h LIBS fieldlab_widgets)
 
 fieldlab_add_qtest(test_ui_exports SOURCES test_exports.cpp ui_support.h LIBS fieldlab_widgets)
+
+fieldlab_add_qtest(test_ui_render_pixels SOURCES test_render_pixels.cpp LIBS fieldlab_render)
