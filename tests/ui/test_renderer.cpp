@@ -1,0 +1,331 @@
+// SceneRenderer through a recording paint device (recording_device.h): what it asks QPainter to
+// draw, primitive by primitive. Each enabled integrator's runs are polylines in its scene colour
+// that start at their seed and pass through the run's samples; the legend has one entry per
+// enabled integrator, labelled by SceneRenderer::integratorLabel; a disabled integrator draws
+// nothing; a diverged run (Euler on stiff drift, k = 1e6, h = 0.1: ×1e5 a step up to overflow) is
+// drawn only as segments clipped to the plot's 20 px margin — no coordinate anywhere beyond ±1e5 —
+// and painting it, recorded or rasterised, is quick.
+
+#include "recording_device.h"
+
+#include "render/scene_renderer.h"
+#include "render/scene_solution.h"
+
+#include "fieldlab/scene_file.h"
+
+#include <QDir>
+#include <QElapsedTimer>
+#include <QImage>
+#include <QSet>
+#include <QTest>
+
+#include <cmath>
+
+namespace fieldlab {
+
+using namespace uitest;
+
+namespace {
+
+/// Pixels of a recorded point against a computed one: both come from the same double arithmetic.
+constexpr double kPixelEpsilon = 1e-6;
+/// Painting the diverged run: a few milliseconds normally; a stroker fed 1e300 takes much longer.
+constexpr qint64 kQuickMs = 2000;
+
+QString scenesDir() { return QStringLiteral(FIELDLAB_SCENES_DIR); }
+
+double pixelDistance(const QPointF &a, const QPointF &b) { return std::hypot(a.x() - b.x(), a.y() - b.y()); }
+
+bool isTrajectoryPen(const PaintCall &call, const QColor &colour, const RenderStyle &style)
+{
+    return call.kind == PaintCall::Polyline && call.pen.color() == colour && call.pen.style() == Qt::SolidLine &&
+           std::abs(call.pen.widthF() - style.lineWidth * style.scale) < 1e-9;
+}
+
+struct Painted {
+    std::vector<PaintCall> calls;
+    QRectF plot;
+};
+
+/// The strings drawn: consecutive text items on one baseline are one drawText call split by
+/// script (a title with a μ is three items), joined back; each with where it starts.
+struct DrawnText {
+    QString text;
+    QPointF at;
+};
+
+std::vector<DrawnText> drawnTexts(const std::vector<PaintCall> &calls)
+{
+    std::vector<DrawnText> texts;
+    bool previousWasText = false;
+    for (const PaintCall &call : calls) {
+        const bool isText = call.kind == PaintCall::Text;
+        if (isText && previousWasText && texts.back().at.y() == call.points.first().y())
+            texts.back().text += call.text;
+        else if (isText)
+            texts.push_back({call.text, call.points.first()});
+        previousWasText = isText;
+    }
+    return texts;
+}
+
+Painted record(const Scene &scene, const SceneSolution &solution, const RenderStyle &style, QSize size)
+{
+    RecordingDevice device(size);
+    const SceneRenderer renderer(style);
+    const QRectF target(QPointF(0, 0), QSizeF(size));
+    QPainter painter(&device);
+    renderer.paint(painter, target, solution.renderInput(scene, std::nan("")));
+    painter.end();
+    return {device.calls(), renderer.plotRect(target)};
+}
+
+QString legendLabel(const Scene &scene, const SceneSolution &solution, std::size_t i)
+{
+    QString label = SceneRenderer::integratorLabel(scene.integrators[i]);
+    for (const SceneRun &run : solution.runs)
+        if (run.integrator == i && run.result.status != RunStatus::Ok)
+            return label + QStringLiteral("  (%1)").arg(QString::fromLatin1(runStatusName(run.result.status)));
+    return label;
+}
+
+/// x' = 1, y' = −k y with k = 1e6 from (0, 1e-5): Euler at h = 0.1 multiplies y by 1 − 1e5.
+Scene divergedScene()
+{
+    Scene scene;
+    scene.title = "Euler past 2/k";
+    scene.field = PresetFieldDef{"stiff-drift", {{"k", 1e6}}};
+    scene.view.x = {0, 10};
+    scene.view.y = {-2e-5, 2e-5};
+    scene.seeds = {{0, 1e-5}};
+    scene.time = {0, 10, 0.01};
+    IntegratorDef euler, implicitEuler;
+    euler.solver.method = "euler";
+    euler.solver.h = 0.1;
+    euler.color = "#d55e00";
+    implicitEuler.solver.method = "implicit-euler";
+    implicitEuler.solver.h = 0.1;
+    implicitEuler.color = "#009e73";
+    scene.integrators = {euler, implicitEuler};
+    return scene;
+}
+
+} // namespace
+
+class TestRenderer : public QObject {
+    Q_OBJECT
+
+private slots:
+    void runsLegendAndColours_data()
+    {
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<int>("disabled"); // an integrator switched off, or −1
+        QTest::addColumn<double>("scale");
+        for (const char *name : {"01-euler-spiral.json", "02-decay-stability.json", "04-harmonic-energy.json",
+                                 "07-van-der-pol.json", "09-lotka-volterra.json", "13-spiral-sink.json",
+                                 "16-discontinuous.json"})
+            QTest::newRow(name) << QDir(scenesDir()).filePath(QLatin1String(name)) << -1 << 1.0;
+        QTest::newRow("01, implicit euler off") << QDir(scenesDir()).filePath(QStringLiteral("01-euler-spiral.json")) << 2 << 1.0;
+        QTest::newRow("01, euler off, projector scale")
+            << QDir(scenesDir()).filePath(QStringLiteral("01-euler-spiral.json")) << 0 << 1.6;
+    }
+
+    void runsLegendAndColours()
+    {
+        QFETCH(QString, file);
+        QFETCH(int, disabled);
+        QFETCH(double, scale);
+        Scene scene = loadSceneFile(file.toStdString());
+        if (disabled >= 0)
+            scene.integrators[std::size_t(disabled)].enabled = false;
+        QSet<QRgb> colours;
+        for (const IntegratorDef &i : scene.integrators)
+            colours.insert(QColor(QString::fromStdString(i.color)).rgb());
+        QVERIFY2(colours.size() == int(scene.integrators.size()), "the scene's integrators have distinct colours");
+
+        const SceneSolution solution = solveForDisplay(scene);
+        RenderStyle style;
+        style.scale = scale;
+        const QSize size(1200, 800);
+        const Painted painted = record(scene, solution, style, size);
+        const ViewTransform view(scene.view, painted.plot);
+        const int ax = scene.view.axes[0], ay = scene.view.axes[1];
+
+        std::size_t enabledRuns = 0;
+        for (const SceneRun &run : solution.runs) {
+            QVERIFY2(scene.integrators[run.integrator].enabled, "only enabled integrators run");
+            ++enabledRuns;
+            const QColor colour(QString::fromStdString(scene.integrators[run.integrator].color));
+            const std::vector<double> &seed = scene.seeds[run.seed];
+            const QPointF seedPixel = view.toPixel(seed[std::size_t(ax)], seed[std::size_t(ay)]);
+            QVERIFY2(painted.plot.contains(seedPixel), "the seed is inside the plot");
+            // Its polyline: the integrator's colour and line width, starting at the seed.
+            const PaintCall *line = nullptr;
+            for (const PaintCall &call : painted.calls)
+                if (isTrajectoryPen(call, colour, style) && pixelDistance(call.points.first(), seedPixel) <= kPixelEpsilon) {
+                    line = &call;
+                    break;
+                }
+            QVERIFY2(line != nullptr,
+                     qPrintable(QStringLiteral("no %1 polyline of %2 starts at seed %3 (pixel %4, %5)")
+                                    .arg(colour.name(), QString::fromStdString(scene.integrators[run.integrator].solver.method))
+                                    .arg(run.seed).arg(seedPixel.x()).arg(seedPixel.y())));
+            const QPointF first = view.toWorld(line->points.first());
+            const double scaleX = std::abs(scene.view.x[1] - scene.view.x[0]), scaleY = std::abs(scene.view.y[1] - scene.view.y[0]);
+            QVERIFY2(std::abs(first.x() - seed[std::size_t(ax)]) <= 1e-9 * scaleX && std::abs(first.y() - seed[std::size_t(ay)]) <= 1e-9 * scaleY,
+                     qPrintable(QStringLiteral("the polyline starts at world (%1, %2), the seed is (%3, %4)")
+                                    .arg(first.x(), 0, 'g', 17).arg(first.y(), 0, 'g', 17)
+                                    .arg(seed[std::size_t(ax)], 0, 'g', 17).arg(seed[std::size_t(ay)], 0, 'g', 17)));
+            // … and passes through the run's samples, in order, until it ends or leaves the margin.
+            const Trajectory &t = run.trajectory;
+            QVERIFY2(line->points.size() >= 2 && std::size_t(line->points.size()) <= t.size(),
+                     qPrintable(QStringLiteral("%1 points for %2 samples").arg(line->points.size()).arg(t.size())));
+            for (int k = 0; k + 1 < line->points.size(); ++k) {
+                const QPointF w = SceneRenderer::worldPoint(t, std::size_t(k), scene.view);
+                const QPointF expected = view.toPixel(w.x(), w.y());
+                QVERIFY2(pixelDistance(line->points[k], expected) <= kPixelEpsilon,
+                         qPrintable(QStringLiteral("point %1 at (%2, %3), sample %1 at (%4, %5)")
+                                        .arg(k).arg(line->points[k].x()).arg(line->points[k].y()).arg(expected.x()).arg(expected.y())));
+            }
+        }
+        QCOMPARE(enabledRuns, scene.seeds.size() * [&] {
+            std::size_t n = 0;
+            for (const IntegratorDef &i : scene.integrators)
+                n += i.enabled;
+            return n;
+        }());
+
+        // The legend: one entry per enabled integrator, with its swatch; none for a disabled one.
+        for (std::size_t i = 0; i < scene.integrators.size(); ++i) {
+            const QColor colour(QString::fromStdString(scene.integrators[i].color));
+            const QString label = legendLabel(scene, solution, i);
+            std::vector<DrawnText> texts;
+            for (const DrawnText &text : drawnTexts(painted.calls))
+                if (text.text == label)
+                    texts.push_back(text);
+            if (!scene.integrators[i].enabled) {
+                QVERIFY2(texts.empty(), qPrintable(QStringLiteral("a legend entry '%1' for a disabled integrator").arg(label)));
+                for (const PaintCall &call : painted.calls)
+                    QVERIFY2(!(call.pen.color() == colour && call.pen.style() != Qt::NoPen &&
+                               (call.kind == PaintCall::Polyline || call.kind == PaintCall::Lines)),
+                             qPrintable(QStringLiteral("something is stroked in the disabled integrator's colour %1").arg(colour.name())));
+                continue;
+            }
+            QVERIFY2(texts.size() == 1, qPrintable(QStringLiteral("%1 legend entries '%2'").arg(texts.size()).arg(label)));
+            const QPointF at = texts.front().at;
+            QVERIFY2(painted.plot.contains(at), "the legend is inside the plot");
+            bool swatch = false;
+            for (const PaintCall &call : painted.calls)
+                if (call.kind == PaintCall::Lines && call.pen.color() == colour &&
+                    std::abs(call.pen.widthF() - 3.0 * style.scale) < 1e-9 && call.points.size() == 2) {
+                    const QPointF a = call.points[0], b = call.points[1];
+                    swatch |= a.y() == b.y() && b.x() < at.x() && std::abs(a.y() - at.y()) < style.fontPixels * scale;
+                }
+            QVERIFY2(swatch, qPrintable(QStringLiteral("no %1 swatch beside '%2'").arg(colour.name(), label)));
+        }
+        bool title = false;
+        for (const DrawnText &text : drawnTexts(painted.calls))
+            title |= text.text == QString::fromStdString(scene.title);
+        QVERIFY2(title, "the title is drawn");
+    }
+
+    void noLegendWithoutTheLegendStyle()
+    {
+        const Scene scene = loadSceneFile(QDir(scenesDir()).filePath(QStringLiteral("01-euler-spiral.json")).toStdString());
+        const SceneSolution solution = solveForDisplay(scene);
+        RenderStyle style;
+        style.legend = false;
+        const Painted painted = record(scene, solution, style, QSize(800, 600));
+        const std::vector<DrawnText> texts = drawnTexts(painted.calls);
+        QVERIFY2(texts.size() > 2, "the axes are labelled");
+        for (const DrawnText &text : texts)
+            for (std::size_t i = 0; i < scene.integrators.size(); ++i)
+                QVERIFY2(text.text != legendLabel(scene, solution, i),
+                         qPrintable(QStringLiteral("legend entry '%1' without a legend").arg(text.text)));
+    }
+
+    void divergedRunIsClippedAndQuick_data()
+    {
+        QTest::addColumn<QSize>("size");
+        QTest::newRow("1600x1000") << QSize(1600, 1000);
+        QTest::newRow("400x300") << QSize(400, 300);
+    }
+
+    void divergedRunIsClippedAndQuick()
+    {
+        QFETCH(QSize, size);
+        const Scene scene = divergedScene();
+        const SceneSolution solution = solveForDisplay(scene);
+        QCOMPARE(solution.runs.size(), std::size_t(2));
+        const SceneRun &euler = solution.runs[0];
+        QCOMPARE(euler.integrator, std::size_t(0));
+        QCOMPARE(euler.result.status, RunStatus::NonFinite);
+        double largest = 0;
+        for (double v : euler.trajectory.states)
+            if (std::isfinite(v))
+                largest = std::max(largest, std::abs(v));
+        QVERIFY2(largest > 1e250, qPrintable(QStringLiteral("Euler reached only |y| = %1").arg(largest)));
+        QCOMPARE(solution.runs[1].result.status, RunStatus::Ok);
+
+        RenderStyle style;
+        QElapsedTimer clock;
+        clock.start();
+        const Painted painted = record(scene, solution, style, size);
+        const qint64 recordedMs = clock.elapsed();
+        QVERIFY2(recordedMs < kQuickMs, qPrintable(QStringLiteral("recording took %1 ms").arg(recordedMs)));
+
+        // Nothing anywhere beyond ±1e5, nothing non-finite.
+        for (const PaintCall &call : painted.calls)
+            for (const QPointF &p : call.points)
+                QVERIFY2(std::isfinite(p.x()) && std::isfinite(p.y()) && std::abs(p.x()) <= 1e5 && std::abs(p.y()) <= 1e5,
+                         qPrintable(QStringLiteral("a primitive (kind %1, pen %2, %3 points) at (%4, %5)")
+                                        .arg(call.kind).arg(call.pen.color().name()).arg(call.points.size()).arg(p.x()).arg(p.y())));
+        // Euler's strokes are clipped to the plot and its 20 px margin; there are some.
+        const QRectF margin = painted.plot.adjusted(-20 - kPixelEpsilon, -20 - kPixelEpsilon, 20 + kPixelEpsilon, 20 + kPixelEpsilon);
+        const QColor colour(QString::fromStdString(scene.integrators[0].color));
+        int lines = 0;
+        for (const PaintCall &call : painted.calls) {
+            if (!isTrajectoryPen(call, colour, style))
+                continue;
+            ++lines;
+            for (const QPointF &p : call.points)
+                QVERIFY2(margin.contains(p), qPrintable(QStringLiteral("Euler drawn at (%1, %2), the plot is (%3, %4)–(%5, %6)")
+                                                            .arg(p.x()).arg(p.y()).arg(painted.plot.left()).arg(painted.plot.top())
+                                                            .arg(painted.plot.right()).arg(painted.plot.bottom())));
+        }
+        QVERIFY2(lines > 10, qPrintable(QStringLiteral("only %1 Euler polylines for its zig-zag").arg(lines)));
+        // The legend says how it ended.
+        bool legend = false;
+        for (const DrawnText &text : drawnTexts(painted.calls))
+            legend |= text.text == legendLabel(scene, solution, 0);
+        QVERIFY2(legend, qPrintable(QStringLiteral("no legend entry '%1'").arg(legendLabel(scene, solution, 0))));
+        QVERIFY(legendLabel(scene, solution, 0).endsWith(QStringLiteral("(non-finite)")));
+
+        // Rasterised, it is as quick, and Euler's colour is on the picture.
+        QImage image(size, QImage::Format_ARGB32_Premultiplied);
+        image.fill(Qt::white);
+        clock.restart();
+        {
+            QPainter painter(&image);
+            SceneRenderer(style).paint(painter, QRectF(QPointF(0, 0), QSizeF(size)), solution.renderInput(scene, std::nan("")));
+        }
+        const qint64 rasterMs = clock.elapsed();
+        QVERIFY2(rasterMs < kQuickMs, qPrintable(QStringLiteral("painting took %1 ms").arg(rasterMs)));
+        int eulerPixels = 0;
+        for (int y = 0; y < size.height(); ++y)
+            for (int x = 0; x < size.width(); ++x)
+            {
+                const QRgb p = image.pixel(x, y);
+                eulerPixels += std::abs(qRed(p) - colour.red()) <= 24 && std::abs(qGreen(p) - colour.green()) <= 24 &&
+                                       std::abs(qBlue(p) - colour.blue()) <= 24
+                                   ? 1
+                                   : 0;
+            }
+        QVERIFY2(eulerPixels > 0, "Euler's zig-zag shows on the picture");
+    }
+};
+
+} // namespace fieldlab
+
+QTEST_MAIN(fieldlab::TestRenderer)
+#include "test_renderer.moc"
