@@ -16,3 +16,8 @@ fieldlab_add_qtest(test_ui_render_pixels SOURCES test_render_pixels.cpp LIBS fie
 
 fieldlab_add_qtest(test_ui_renderer SOURCES test_renderer.cpp recording_device.h LIBS fieldlab_render)
 target_compile_definitions(test_ui_renderer PRIVATE FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")
+
+fieldlab_add_qtest(test_ui_render_cli SOURCES test_render_cli.cpp LIBS fieldlab_render)
+target_compile_definitions(test_ui_render_cli PRIVATE FIELDLAB_CLI_PATH="$<TARGET_FILE:fieldlab-cli>"
+                                                      FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")
+add_dependencies(test_ui_render_cli fieldlab-cli)
