@@ -45,8 +45,28 @@ bool ReducedImplicit::assemble(Evaluator &f, double t, const Vector &x, double g
                              std::equal(S.outerIndexPtr(), S.outerIndexPtr() + m_m + 1, m_S.outerIndexPtr()) &&
                              std::equal(S.innerIndexPtr(), S.innerIndexPtr() + S.nonZeros(), m_S.innerIndexPtr());
     m_S = std::move(S);
-    ++f.stats().luDecompositions;
     m_useLu = !m_system.symmetricJacobians();
+    // One solve a step (linearized): CG wins from ~4000 unknowns (128² cloth: 121 against 251 ms).
+    // Full Newton solves ~10 times with one matrix: one factorisation and cheap solves win there.
+    m_useCg = !m_useLu && m_m >= kIterativeCoordinates && m_newton.mode == NewtonMode::Linearized;
+    m_factored = false;
+    if (m_useCg) {
+        // Large symmetric systems: conjugate gradients, O(nnz) a solve, no fill-in. The first
+        // solve that does not converge falls back to the factorisation (see solve()).
+        m_cg.setTolerance(1e-14);
+        m_cg.setMaxIterations(std::max(100, m_m / 4));
+        m_cg.compute(m_S);
+        m_counter = &f.stats();
+        return m_cg.info() == Eigen::Success;
+    }
+    return factorize(f.stats(), samePattern);
+}
+
+bool ReducedImplicit::factorize(RunStats &stats, bool samePattern)
+{
+    ++stats.luDecompositions;
+    m_useCg = false;
+    m_factored = true;
     if (!m_useLu) {
         if (!samePattern) {
             m_ldlt.analyzePattern(m_S);
@@ -63,6 +83,16 @@ bool ReducedImplicit::assemble(Evaluator &f, double t, const Vector &x, double g
 
 bool ReducedImplicit::solve(Vector &rhs)
 {
+    if (m_useCg) {
+        Vector solution = m_cg.solve(rhs);
+        if (m_cg.info() == Eigen::Success && solution.allFinite()) {
+            rhs.swap(solution);
+            return true;
+        }
+        // Not converged (an indefinite S: springs compressed past their rest length): factorise.
+        if (!factorize(*m_counter, false))
+            return false;
+    }
     rhs = m_useLu ? Vector(m_lu.solve(rhs)) : Vector(m_ldlt.solve(rhs));
     return rhs.allFinite();
 }

@@ -6,6 +6,7 @@
 #include "fieldlab/stepper.h"
 
 #include <Eigen/SparseCholesky>
+#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseLU>
 
 namespace fieldlab {
@@ -15,11 +16,15 @@ namespace fieldlab {
 /// R(Δv) = Δv − h(1 − b) a0 − h b a(x0 + cΔx, v0 + cΔv) = 0 with the sparse, mass-weighted matrix
 /// S = M − γ ∂F/∂v − γ² ∂F/∂x  (for implicit Euler: Baraff & Witkin's (I − h∂f/∂v − h²∂f/∂x)).
 /// Linearized mode is the course's single step S Δv = M h (a0 + h b c ∂a/∂x v0).
-/// S is symmetric for springs and drag (sparse LDLᵀ), otherwise sparse LU. Pinned coordinates
-/// get identity rows. Cost per step is linear in the number of particles and springs, up to the
-/// fill-in of the factorisation.
+/// S is symmetric for springs and drag: sparse LDLᵀ, or — for the linearized step's single solve
+/// above kIterativeCoordinates unknowns — Jacobi-preconditioned conjugate gradients (O(nnz), no
+/// fill-in; LDLᵀ when CG does not converge); otherwise sparse LU. Pinned coordinates get identity
+/// rows.
 class ReducedImplicit final : public Stepper {
 public:
+    /// Unknowns (2 per particle) from which symmetric systems are solved iteratively: a 45×45 cloth.
+    static constexpr int kIterativeCoordinates = 4096;
+
     /// info: the catalogue entry of the dense method it replaces (same name, order, stability).
     ReducedImplicit(const SecondOrderSystem &system, const MethodInfo &info, double b, double c,
                     const NewtonDef &newton);
@@ -30,6 +35,7 @@ public:
 
 private:
     bool assemble(Evaluator &f, double t, const Vector &x, double gamma);
+    bool factorize(RunStats &stats, bool samePattern);
     bool solve(Vector &rhs);
     void stageState(const Vector &x, double h, const Vector &dv, Vector &stage) const;
 
@@ -41,6 +47,9 @@ private:
     SparseMatrix m_dFdx, m_dFdv, m_S;
     Eigen::SimplicialLDLT<SparseMatrix> m_ldlt;
     Eigen::SparseLU<SparseMatrix> m_lu;
+    Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, Eigen::DiagonalPreconditioner<double>> m_cg;
+    bool m_useCg = false, m_factored = false;
+    RunStats *m_counter = nullptr;
     bool m_useLu = false, m_patternAnalysed = false;
     Vector m_f0, m_fStage, m_stage, m_dv, m_rhs, m_v0;
 };
