@@ -22,6 +22,7 @@ add_library(fieldlab_core
   src/particle_system.cpp
   src/reduced_implicit.cpp
   src/reference_solution.cpp
+  src/equilibria.cpp
 )
 add_library(fieldlab::core ALIAS fieldlab_core)
 target_include_directories(fieldlab_core PUBLIC
