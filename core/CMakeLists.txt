@@ -23,6 +23,7 @@ add_library(fieldlab_core
   src/reduced_implicit.cpp
   src/reference_solution.cpp
   src/equilibria.cpp
+  src/work_precision.cpp
 )
 add_library(fieldlab::core ALIAS fieldlab_core)
 target_include_directories(fieldlab_core PUBLIC

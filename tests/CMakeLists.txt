@@ -14,6 +14,7 @@ add_subdirectory(core)
 add_subdirectory(cli)
 add_subdirectory(scene)
 add_subdirectory(particles)
+add_subdirectory(precision)
 add_subdirectory(analysis)
 add_subdirectory(ui)
 

@@ -1,0 +1,83 @@
+#pragma once
+// Work–precision runs: one problem, several methods, each swept over h or the tolerance; every
+// point records its error against one reference and what it cost (METHODS.md §2: "the cost is the
+// evaluations of f").
+
+#include "fieldlab/integrator.h"
+#include "fieldlab/system.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace fieldlab {
+
+/// A geometric range of h (fixed-step methods) or of the tolerance (adaptive ones).
+struct SweepDef {
+    double from = 0;  ///< first value (0: the default range of the method's kind)
+    double to = 0;    ///< last value
+    int count = 0;    ///< number of points, from and to included (0: the default, 6 or 7)
+};
+
+/// One method of a work–precision run: the template and its sweep.
+struct WorkPrecisionMethod {
+    SolverDef solver; ///< h (fixed) or the tolerance (adaptive) is replaced by the sweep's value
+    SweepDef sweep;   ///< empty: h from span/20 down ×32 in 6 points, or tol 1e-3 … 1e-9 in 7
+};
+
+/// What a work–precision run does.
+struct WorkPrecisionDef {
+    std::vector<WorkPrecisionMethod> methods;
+    double frameInterval = 0; ///< spacing of the frames errors are sampled at (0: span/100)
+    int repeats = 1;          ///< timed runs after the warm-up; the wall time is their median
+};
+
+/// One run of the sweep.
+struct WorkPrecisionPoint {
+    int methodIndex = 0;       ///< index into WorkPrecisionDef::methods
+    std::string method;        ///< method name
+    bool adaptive = false;     ///< the parameter is a tolerance, not h
+    double parameter = 0;      ///< h, or the tolerance
+    double finalError = 0;     ///< ‖x(t1) − ref(t1)‖∞ (+∞ when the run failed)
+    double maxError = 0;       ///< max over the frames of ‖x − ref‖∞ (+∞ when the run failed)
+    std::int64_t fEvals = 0;
+    std::int64_t jacobianEvals = 0;
+    std::int64_t luDecompositions = 0;
+    std::int64_t accepted = 0;
+    std::int64_t rejected = 0;
+    double wallSeconds = 0;    ///< median of the timed repeats, s
+    RunStatus status = RunStatus::Ok;
+    std::string message;       ///< the run's message ("" when it reached t1)
+    bool ok() const { return status == RunStatus::Ok; }
+};
+
+/// All the points of a run, failed ones included, with what they were measured against.
+struct WorkPrecisionResult {
+    std::string reference;     ///< "exact" or "<method> at <tol>"
+    bool referenceOk = false;  ///< false when the reference solve itself failed
+    int referenceSolves = 0;   ///< reference computations made: one per run
+    std::vector<WorkPrecisionPoint> points;
+};
+
+/// The slope of log(final error) against log(h) of one fixed-step method (the convergence view).
+struct OrderFit {
+    int methodIndex = 0;
+    std::string method;
+    double slope = 0;          ///< least-squares slope: the empirical order (NaN: fewer than 2 points)
+    int pointsUsed = 0;        ///< ok points with a positive finite error
+};
+
+/// The values a sweep visits: count points geometric between from and to.
+std::vector<double> sweepValues(const SweepDef &sweep);
+
+/// The sweep used for a method when its own is empty, for an interval of the given span.
+SweepDef defaultSweep(const SolverDef &solver, double span);
+
+/// Runs every method over its sweep on (system, ivp), against one reference computed once.
+WorkPrecisionResult runWorkPrecision(const System &system, const InitialValueProblem &ivp,
+                                     const WorkPrecisionDef &def);
+
+/// Fits the empirical order of each fixed-step method of result (least squares over its ok points).
+std::vector<OrderFit> fitOrders(const WorkPrecisionResult &result);
+
+} // namespace fieldlab

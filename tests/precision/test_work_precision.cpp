@@ -1,0 +1,263 @@
+// The work–precision runner: each fixed-step method's order is recovered from its sweep against
+// the exact solution (METHODS.md §2), adaptive errors fall with the tolerance, failed points are
+// kept with their status, and the reference is computed once — a tight solve where there is no
+// closed form.
+
+#include "fieldlab/methods.h"
+#include "fieldlab/presets.h"
+#include "fieldlab/work_precision.h"
+
+#include <QDebug>
+#include <QTest>
+
+#include <cmath>
+
+namespace fieldlab {
+
+namespace {
+
+Vector vec2(double a, double b)
+{
+    Vector v(2);
+    v << a, b;
+    return v;
+}
+
+InitialValueProblem ivp(double t1, const Vector &x0)
+{
+    InitialValueProblem p;
+    p.t0 = 0;
+    p.t1 = t1;
+    p.x0 = x0;
+    return p;
+}
+
+WorkPrecisionMethod fixedMethod(const std::string &name, double from, double to, int count)
+{
+    WorkPrecisionMethod m;
+    m.solver.method = name;
+    m.solver.adaptive = false;
+    m.sweep = {from, to, count};
+    return m;
+}
+
+} // namespace
+
+class TestWorkPrecision : public QObject {
+    Q_OBJECT
+
+private slots:
+    void sweepValues_data()
+    {
+        QTest::addColumn<double>("from");
+        QTest::addColumn<double>("to");
+        QTest::addColumn<int>("count");
+        QTest::newRow("halvings") << 0.1 << 0.00625 << 5;
+        QTest::newRow("tolerances") << 1e-3 << 1e-9 << 7;
+        QTest::newRow("single") << 0.5 << 0.5 << 1;
+    }
+    void sweepValues()
+    {
+        QFETCH(double, from);
+        QFETCH(double, to);
+        QFETCH(int, count);
+        const auto values = fieldlab::sweepValues({from, to, count});
+        QCOMPARE(int(values.size()), count);
+        QCOMPARE(values.front(), from);
+        QCOMPARE(values.back(), to);
+        for (std::size_t i = 1; i < values.size(); ++i)
+            QVERIFY(std::abs(values[i] / values[i - 1] - values[1] / values[0]) < 1e-9);
+    }
+
+    void defaultSweepHasFivePoints()
+    {
+        auto system = makePreset("harmonic");
+        WorkPrecisionDef def;
+        WorkPrecisionMethod rk4;
+        rk4.solver.method = "rk4";
+        WorkPrecisionMethod dopri5;
+        dopri5.solver.method = "dopri5";
+        dopri5.solver.adaptive = true;
+        def.methods = {rk4, dopri5};
+        const auto result = runWorkPrecision(*system, ivp(5, vec2(1, 0)), def);
+        int counts[2] = {0, 0};
+        for (const auto &p : result.points)
+            ++counts[p.methodIndex];
+        QVERIFY(counts[0] >= 5);
+        QVERIFY(counts[1] >= 5);
+        QCOMPARE(result.reference, std::string("exact"));
+    }
+
+    void recoversOrder_data()
+    {
+        QTest::addColumn<QString>("problem");
+        QTest::addColumn<QString>("method");
+        QTest::addColumn<double>("order");
+        QTest::addColumn<double>("h0");
+        // h0 as in tests/core/test_orders.cpp: the five steps h0 … h0/16 sit in the asymptotic range.
+        QTest::newRow("harmonic euler") << "harmonic" << "euler" << 1.0 << 0.02;
+        QTest::newRow("harmonic midpoint") << "harmonic" << "midpoint" << 2.0 << 0.1;
+        QTest::newRow("harmonic rk4") << "harmonic" << "rk4" << 4.0 << 0.2;
+        QTest::newRow("harmonic implicit-midpoint") << "harmonic" << "implicit-midpoint" << 2.0 << 0.1;
+        QTest::newRow("rotation euler") << "rotation" << "euler" << 1.0 << 0.02;
+        QTest::newRow("rotation midpoint") << "rotation" << "midpoint" << 2.0 << 0.1;
+        QTest::newRow("rotation rk4") << "rotation" << "rk4" << 4.0 << 0.2;
+        QTest::newRow("rotation implicit-midpoint") << "rotation" << "implicit-midpoint" << 2.0 << 0.1;
+    }
+    void recoversOrder()
+    {
+        QFETCH(QString, problem);
+        QFETCH(QString, method);
+        QFETCH(double, order);
+        QFETCH(double, h0);
+        auto system = makePreset(problem.toStdString());
+        WorkPrecisionDef def;
+        def.frameInterval = 0.5;
+        def.methods = {fixedMethod(method.toStdString(), h0, h0 / 16, 5)};
+        const auto result = runWorkPrecision(*system, ivp(10, vec2(1, 0)), def);
+        QCOMPARE(result.reference, std::string("exact"));
+        QCOMPARE(result.referenceSolves, 1);
+        QCOMPARE(int(result.points.size()), 5);
+        for (const auto &p : result.points) {
+            QVERIFY2(p.ok(), p.message.c_str());
+            QVERIFY(p.maxError >= p.finalError);
+            QVERIFY(p.fEvals > 0);
+        }
+        const auto fits = fitOrders(result);
+        QCOMPARE(int(fits.size()), 1);
+        QCOMPARE(fits[0].pointsUsed, 5);
+        qInfo().noquote() << problem << method << "measured order" << fits[0].slope;
+        QVERIFY2(std::abs(fits[0].slope - order) <= 0.2, qPrintable(QString::number(fits[0].slope)));
+    }
+
+    void adaptiveErrorFallsWithTolerance_data()
+    {
+        QTest::addColumn<QString>("problem");
+        QTest::addColumn<QString>("method");
+        QTest::newRow("harmonic dopri5") << "harmonic" << "dopri5";
+        QTest::newRow("rotation dopri5") << "rotation" << "dopri5";
+    }
+    void adaptiveErrorFallsWithTolerance()
+    {
+        QFETCH(QString, problem);
+        QFETCH(QString, method);
+        auto system = makePreset(problem.toStdString());
+        WorkPrecisionDef def;
+        WorkPrecisionMethod m;
+        m.solver.method = method.toStdString();
+        m.solver.adaptive = true;
+        m.sweep = {1e-3, 1e-9, 4};
+        def.methods = {m};
+        const auto result = runWorkPrecision(*system, ivp(10, vec2(1, 0)), def);
+        QCOMPARE(int(result.points.size()), 4);
+        for (std::size_t i = 0; i < result.points.size(); ++i) {
+            const auto &p = result.points[i];
+            QVERIFY2(p.ok(), p.message.c_str());
+            QVERIFY(p.adaptive);
+            QVERIFY(p.maxError >= p.finalError);
+            if (i > 0) {
+                QVERIFY(p.finalError < result.points[i - 1].finalError);
+                QVERIFY(p.fEvals > result.points[i - 1].fEvals);
+            }
+        }
+        QVERIFY(fitOrders(result).empty());
+    }
+
+    void failedPointIsKept_data()
+    {
+        QTest::addColumn<QString>("method");
+        QTest::addColumn<double>("k");
+        QTest::addColumn<double>("h");
+        QTest::addColumn<qint64>("maxSteps");
+        QTest::addColumn<int>("status");
+        // Euler at h = 10/k > 2/k on decay: |1 − kh| = 9 per step, overflows within the 500 steps.
+        QTest::newRow("euler beyond 2/k") << "euler" << 1000.0 << 0.01 << qint64(1000000)
+                                          << int(RunStatus::NonFinite);
+        QTest::newRow("max steps") << "rk4" << 1.0 << 0.001 << qint64(100) << int(RunStatus::MaxSteps);
+    }
+    void failedPointIsKept()
+    {
+        QFETCH(QString, method);
+        QFETCH(double, k);
+        QFETCH(double, h);
+        QFETCH(qint64, maxSteps);
+        QFETCH(int, status);
+        auto system = makePreset("decay", {{"k", k}});
+        WorkPrecisionDef def;
+        WorkPrecisionMethod failing = fixedMethod(method.toStdString(), h, h, 1);
+        failing.solver.maxSteps = maxSteps;
+        WorkPrecisionMethod fine = fixedMethod("implicit-euler", 0.01, 0.005, 2);
+        def.methods = {failing, fine};
+        Vector x0(1);
+        x0 << 1;
+        const auto result = runWorkPrecision(*system, ivp(5, x0), def);
+        QCOMPARE(int(result.points.size()), 3);
+        const auto &bad = result.points[0];
+        QCOMPARE(int(bad.status), status);
+        QVERIFY(!bad.ok());
+        QVERIFY(!bad.message.empty());
+        QVERIFY(std::isinf(bad.finalError));
+        QVERIFY(bad.maxError >= bad.finalError);
+        QVERIFY(result.points[1].ok());
+        QVERIFY(result.points[2].ok());
+        const auto fits = fitOrders(result);
+        QCOMPARE(int(fits.size()), 2);
+        QCOMPARE(fits[0].pointsUsed, 0);
+        QVERIFY(std::isnan(fits[0].slope));
+    }
+
+    void referenceSolveWithoutClosedForm()
+    {
+        auto system = makePreset("van-der-pol", {{"mu", 1.0}});
+        WorkPrecisionDef def;
+        def.frameInterval = 0.25;
+        WorkPrecisionMethod dopri5;
+        dopri5.solver.method = "dopri5";
+        dopri5.solver.adaptive = true;
+        dopri5.sweep = {1e-3, 1e-7, 3};
+        def.methods = {fixedMethod("rk4", 0.05, 0.0125, 3), dopri5};
+        const auto result = runWorkPrecision(*system, ivp(10, vec2(2, 0)), def);
+        QCOMPARE(result.referenceSolves, 1);
+        QVERIFY(result.referenceOk);
+        QVERIFY2(result.reference.find("dopri5") != std::string::npos, result.reference.c_str());
+        QCOMPARE(int(result.points.size()), 6);
+        for (std::size_t i = 0; i < result.points.size(); ++i) {
+            const auto &p = result.points[i];
+            QVERIFY2(p.ok(), p.message.c_str());
+            QVERIFY(p.maxError >= p.finalError);
+            QVERIFY(p.finalError > 0);
+            QVERIFY(p.wallSeconds >= 0);
+            if (i % 3 != 0)
+                QVERIFY(p.finalError < result.points[i - 1].finalError);
+        }
+        const auto fits = fitOrders(result);
+        QCOMPARE(int(fits.size()), 1);
+        qInfo() << "van der Pol rk4 measured order" << fits[0].slope;
+        QVERIFY(std::abs(fits[0].slope - 4) <= 0.3);
+    }
+
+    void implicitCountsJacobians()
+    {
+        auto system = makePreset("van-der-pol", {{"mu", 1.0}});
+        WorkPrecisionDef def;
+        WorkPrecisionMethod radau;
+        radau.solver.method = "radau5";
+        radau.solver.adaptive = true;
+        radau.sweep = {1e-4, 1e-6, 2};
+        def.methods = {fixedMethod("implicit-midpoint", 0.05, 0.05, 1), radau};
+        def.repeats = 3;
+        const auto result = runWorkPrecision(*system, ivp(5, vec2(2, 0)), def);
+        QCOMPARE(int(result.points.size()), 3);
+        for (const auto &p : result.points) {
+            QVERIFY2(p.ok(), p.message.c_str());
+            QVERIFY(p.jacobianEvals > 0);
+            QVERIFY(p.luDecompositions > 0);
+            QVERIFY(p.wallSeconds > 0);
+        }
+    }
+};
+
+} // namespace fieldlab
+
+QTEST_APPLESS_MAIN(fieldlab::TestWorkPrecision)
+#include "test_work_precision.moc"
