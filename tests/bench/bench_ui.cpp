@@ -20,6 +20,7 @@
 #include "render/scene_renderer.h"
 #include "widgets/canvas_widget.h"
 #include "widgets/compute_engine.h"
+#include "widgets/integrators_panel.h"
 #include "widgets/main_window.h"
 
 #include "fieldlab/integrator.h"
@@ -35,6 +36,7 @@
 #include <QImage>
 #include <QPainter>
 #include <QProgressBar>
+#include <QStatusBar>
 #include <QThread>
 #include <QTimer>
 #include <QtGlobal>
@@ -51,6 +53,7 @@
 #include <limits>
 #include <numbers>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <time.h>
@@ -124,7 +127,7 @@ struct Settings {
     int windowSeeds = 100;   ///< seeds of the recompute in the window (one run: it is slow)
     int paintSeeds = 200;    ///< × 5 integrators: the trajectories painted
     int paints = 9;          ///< most repeats of each paint (fewer when a paint is slow)
-    double paintBudgetMs = 3000; ///< timed paints of one case stop after about this long (≥ 3 of them)
+    double paintBudgetMs = 2000; ///< timed paints of one case stop after about this long (≥ 3 of them)
 };
 
 bool parseArgs(int argc, char **argv, Settings &s)
@@ -168,7 +171,7 @@ bool parseArgs(int argc, char **argv, Settings &s)
                          "  --quick      few repeats, rough figures (a few seconds)\n"
                          "  --moves N    seed moves of benchmark 1 (default 30, quick 5)\n"
                          "  --repeats N  repeats of the engine recompute and of each paint (default 7 and at most 9\n"
-                         "               within ~3 s per case; quick 2 and 1)\n";
+                         "               within ~2 s per case; quick 2 and 1)\n";
             std::exit(0);
         } else {
             std::cerr << "fieldlab-bench-ui: unknown option " << arg << " (try --help)\n";
@@ -230,17 +233,26 @@ public:
     explicit DeliveryProbe(QObject *engine) : m_engine(engine) { engine->installEventFilter(this); }
     int count = 0;
     double totalMs = 0, maxMs = 0;
-    void reset() { count = 0, totalMs = maxMs = 0; }
+    int paintsInside = 0;            ///< canvas paints that happened inside a delivery (synchronous repaints)
+    PaintProbe *paints = nullptr;    ///< the canvas's probe, to count them
+    void reset() { count = 0, totalMs = maxMs = 0, paintsInside = 0; }
+    /// Called before each delivery (a deadline can cancel the engine there).
+    std::function<void()> before;
 
 protected:
     bool eventFilter(QObject *watched, QEvent *event) override
     {
         if (watched != m_engine || event->type() != QEvent::MetaCall || m_inside)
             return false;
+        if (before)
+            before();
         m_inside = true;
+        const int paintsBefore = paints != nullptr ? paints->count : 0;
         const auto start = Clock::now();
         m_engine->event(event);
         const double t = msSince(start);
+        if (paints != nullptr)
+            paintsInside += paints->count - paintsBefore;
         m_inside = false;
         ++count;
         totalMs += t;
@@ -359,11 +371,87 @@ struct MoveResult {
     Summary call, delivered, paintEvent, repaint, sum;
     double intermediatePaints = 0;   ///< paints of the canvas between the call and the last delivery, per move
     double deliveryUiMs = 0;         ///< UI thread time in deliveries, per move
+    double paintsInDeliveries = 0;   ///< of the paints, those inside a delivery (synchronous), per move
     int runsRestarted = 0;           ///< per move (must be the enabled integrators)
     bool ok = true;
     /// What the canvas's picture costs, SceneRenderer::paint into a QImage of the canvas's size.
     std::vector<std::pair<std::string, Summary>> breakdown;
+    /// What a delivery's slots cost, each called alone (ms), and the canvas paints they caused.
+    std::vector<std::tuple<std::string, Summary, double>> slotCalls;
 };
+
+/// The slots a delivery runs, timed one by one on the window as it is: the integrators panel's
+/// statistics, and the progress bar's setValue() with the canvas dirty (as after a runFinished,
+/// whose slot calls canvas->update()) and clean.
+std::vector<std::tuple<std::string, Summary, double>> slotCosts(MainWindow &window, int repeats)
+{
+    std::vector<std::tuple<std::string, Summary, double>> rows;
+    CanvasWidget *canvas = window.canvas();
+    PaintProbe paints(canvas);
+    drainEvents();
+    std::vector<Trajectory> exact;
+    if (const std::unique_ptr<System> field = buildSystem(window.scene().field); window.scene().show.exact)
+        for (const auto &seed : window.scene().seeds)
+            exact.push_back(exactCurve(*field, window.scene(), seed));
+    std::vector<double> times;
+    for (int k = 0; k < repeats; ++k) {
+        const auto t0 = Clock::now();
+        window.integratorsPanel()->showStatistics(window.scene(), *window.engine(), exact);
+        times.push_back(msSince(t0));
+        drainEvents();
+    }
+    rows.emplace_back("IntegratorsPanel::showStatistics (every runFinished and allFinished)", summarise(times), 0.0);
+    times.clear();
+    for (int k = 0; k < repeats; ++k) {
+        const auto t0 = Clock::now();
+        window.integratorsPanel()->showStatistics(window.scene(), *window.engine(), exact);
+        QCoreApplication::processEvents();
+        times.push_back(msSince(t0));
+        drainEvents();
+    }
+    rows.emplace_back("the same, and the event-loop pass after it (the table's relayout and repaint)", summarise(times), 0.0);
+    for (bool dirty : {true, false}) {
+        times.clear();
+        const int before = paints.count;
+        for (int k = 0; k < repeats; ++k) {
+            if (dirty)
+                canvas->update();
+            const auto t0 = Clock::now();
+            window.statusBar()->showMessage(QStringLiteral("%1 run(s) reached t = 6.283").arg(k));
+            times.push_back(msSince(t0));
+            drainEvents();
+        }
+        rows.emplace_back(dirty ? "QStatusBar::showMessage (allFinished), canvas dirty" : "QStatusBar::showMessage, canvas clean",
+                          summarise(times), double(paints.count - before) / repeats);
+    }
+    QProgressBar *bar = window.findChild<QProgressBar *>();
+    if (bar == nullptr)
+        return rows;
+    const bool wasVisible = bar->isVisible();
+    bar->setRange(0, 4 * repeats + 4);
+    bar->setVisible(true);
+    drainEvents();
+    for (bool dirty : {true, false}) {
+        times.clear();
+        const int before = paints.count;
+        for (int k = 0; k < repeats; ++k) {
+            if (dirty)
+                canvas->update();
+            const auto t0 = Clock::now();
+            bar->setValue(bar->value() + 2); // a new percentage: the bar repaints itself
+            times.push_back(msSince(t0));
+            if (!dirty)
+                drainEvents();
+        }
+        drainEvents();
+        rows.emplace_back(dirty ? "QProgressBar::setValue, canvas dirty (as in a delivery)"
+                                : "QProgressBar::setValue, canvas clean",
+                          summarise(times), double(paints.count - before) / repeats);
+    }
+    bar->setVisible(wasVisible);
+    drainEvents();
+    return rows;
+}
 
 /// The canvas's picture after the moves, drawn into an image of its size with parts left out.
 std::vector<std::pair<std::string, Summary>> paintBreakdown(const MainWindow &window, int repeats)
@@ -438,6 +526,7 @@ MoveResult measureMoves(const QString &path, int moves, bool unhook, int &failur
     r.canvasHeight = canvas->height();
     PaintProbe paints(canvas);
     DeliveryProbe deliveries(engine);
+    deliveries.paints = &paints;
     canvas->repaint(); // warm: fonts, glyph caches
     drainEvents();
 
@@ -450,7 +539,7 @@ MoveResult measureMoves(const QString &path, int moves, bool unhook, int &failur
     const int warmUp = 2;
     const std::size_t expected = enabledIntegrators(scene);
     std::vector<double> call, delivered, paintEvent, repaint, sum;
-    double intermediate = 0, deliveryUi = 0;
+    double intermediate = 0, deliveryUi = 0, inside = 0;
     int restarted = 0;
     for (int k = 0; k < warmUp + moves; ++k) {
         const double angle = phase + 2 * std::numbers::pi * double(k + 1) / double(moves);
@@ -481,6 +570,7 @@ MoveResult measureMoves(const QString &path, int moves, bool unhook, int &failur
         const double tDelivered = std::chrono::duration<double, std::milli>(lastArrival - t0).count();
         const int between = paints.count - paintsBefore;
         const double uiMs = deliveries.totalMs;
+        const int paintsInDeliveries = deliveries.paintsInside;
         // The repaint that shows the new trajectories, forced now.
         const int paintsBeforeRepaint = paints.count;
         const auto t1 = Clock::now();
@@ -505,6 +595,7 @@ MoveResult measureMoves(const QString &path, int moves, bool unhook, int &failur
         sum.push_back(tDelivered + tPaint);
         intermediate += between;
         deliveryUi += uiMs;
+        inside += paintsInDeliveries;
         restarted = runs;
         if (std::size_t(runs) != expected) {
             std::cerr << "fieldlab-bench-ui: a move restarted " << runs << " runs, expected " << expected << '\n';
@@ -518,9 +609,12 @@ MoveResult measureMoves(const QString &path, int moves, bool unhook, int &failur
     r.sum = summarise(sum);
     r.intermediatePaints = intermediate / moves;
     r.deliveryUiMs = deliveryUi / moves;
+    r.paintsInDeliveries = inside / moves;
     r.runsRestarted = restarted;
-    if (!unhook)
+    if (!unhook) {
         r.breakdown = paintBreakdown(window, std::max(3, moves));
+        r.slotCalls = slotCosts(window, std::max(5, moves));
+    }
     return r;
 }
 
@@ -558,18 +652,21 @@ struct WindowRecompute {
     int runs = 0;
     double wallMs = NAN, callMs = NAN, uiMs = NAN, uiMaxMs = NAN, paintMs = NAN;
     int paints = 0, deliveries = 0;
+    int paintsInside = 0;   ///< of the paints, those inside a delivery (synchronous repaints)
     bool stopped = false;   ///< not finished within the cap: cancelled, wallMs is the cap
     int delivered = 0;      ///< runs delivered when stopped
 };
 
-/// A recompute through the window is stopped after this long (it can take tens of seconds).
-constexpr int kWindowCapMs = 60000;
+/// A recompute through the window is stopped after this long: it can take a minute, and the
+/// deliveries are queued events, so only a check between them can stop it.
+constexpr double kWindowCapMs = 40000;
 
 struct RecomputeResult {
     int runs = 0;
     long long samples = 0;         ///< trajectory samples delivered, all runs
     Summary engineWall, engineCall, engineUi, engineCpu;
     double engineUiMaxMs = 0;      ///< the longest single delivery
+    double callPerJobSmallUs = NAN; ///< setScene() call ÷ jobs with 25 seeds (150 jobs)
     std::vector<WindowRecompute> window;
     double exactCallMs = NAN;      ///< MainWindow::setScene() with the exact (reference) curves shown
     double serialMs = NAN;         ///< solveScene() of the same scene on this thread: the work
@@ -586,20 +683,33 @@ WindowRecompute windowRecompute(MainWindow &window, const Scene &scene, const st
     ComputeEngine *engine = window.engine();
     PaintProbe paints(window.canvas());
     DeliveryProbe deliveries(engine);
+    deliveries.paints = &paints;
+    QEventLoop loop;
     bool finished = false;
-    const auto connection = QObject::connect(engine, &ComputeEngine::allFinished, engine, [&] { finished = true; });
+    const auto connection = QObject::connect(engine, &ComputeEngine::allFinished, &loop, [&] {
+        finished = true;
+        loop.quit();
+    });
     const auto t0 = Clock::now();
+    deliveries.before = [&] {
+        if (!w.stopped && msSince(t0) > kWindowCapMs) {
+            w.stopped = true;
+            w.delivered = int(engine->outcomes().size());
+            engine->cancelAll(); // the deliveries still queued are dropped by the engine
+            loop.quit();
+        }
+    };
+    QTimer::singleShot(int(kWindowCapMs) + 10 * kWaitTimeoutMs, &loop, &QEventLoop::quit);
     window.setScene(scene);
     w.callMs = msSince(t0);
-    const bool done = waitFor(engine, [&] { return finished; }, kWindowCapMs);
+    if (!finished)
+        loop.exec();
     w.wallMs = msSince(t0);
     QObject::disconnect(connection);
-    if (!done) {
-        w.stopped = true;
-        w.delivered = int(engine->outcomes().size());
-        engine->cancelAll();
+    deliveries.before = nullptr;
+    if (w.stopped) {
         engine->waitForIdle();
-    } else if (!allComplete(*engine, scene)) {
+    } else if (!finished || !allComplete(*engine, scene)) {
         std::cerr << "fieldlab-bench-ui: the recompute in the window (" << name << ") did not deliver every run\n";
         ++failures;
     }
@@ -608,6 +718,7 @@ WindowRecompute windowRecompute(MainWindow &window, const Scene &scene, const st
     w.uiMs = deliveries.totalMs;
     w.uiMaxMs = deliveries.maxMs;
     w.deliveries = deliveries.count;
+    w.paintsInside = deliveries.paintsInside;
     drainEvents();
     return w;
 }
@@ -669,6 +780,24 @@ RecomputeResult measureRecompute(const Settings &settings, int &failures)
             cpu.push_back(tCpu);
             r.engineUiMaxMs = std::max(r.engineUiMaxMs, deliveries.maxMs);
         }
+        // How the call grows with the seeds: each job copies the whole scene.
+        const Scene small = withSeeds(scene, 25);
+        std::vector<double> smallCall;
+        for (int k = 0; k < 3; ++k) {
+            bool finished = false;
+            const auto connection = QObject::connect(&engine, &ComputeEngine::allFinished, &engine, [&] { finished = true; });
+            const auto t0 = Clock::now();
+            engine.setScene(small);
+            smallCall.push_back(msSince(t0));
+            const bool done = waitFor(&engine, [&] { return finished; });
+            QObject::disconnect(connection);
+            if (!done) {
+                std::cerr << "fieldlab-bench-ui: the 25-seed recompute did not finish\n";
+                ++failures;
+                return r;
+            }
+        }
+        r.callPerJobSmallUs = 1e3 * summarise(smallCall).median / double(enabledIntegrators(small) * small.seeds.size());
         r.engineWall = summarise(wall);
         r.engineCall = summarise(call);
         r.engineUi = summarise(ui);
@@ -933,12 +1062,17 @@ void printCsv(const std::vector<MoveResult> &moves, const RecomputeResult &rc, c
         csvRow("seed-move", name, "sum_p90", m.sum.p90, "ms");
         csvRow("seed-move", name, "intermediate_paints", m.intermediatePaints, "per move");
         csvRow("seed-move", name, "delivery_ui", m.deliveryUiMs, "ms per move");
+        csvRow("seed-move", name, "paints_inside_deliveries", m.paintsInDeliveries, "per move");
         csvRow("seed-move", name, "moves", m.sum.n, "count");
         csvRow("seed-move", name, "integrators", m.integrators, "count");
         csvRow("seed-move", name, "canvas_width", m.canvasWidth, "px");
         csvRow("seed-move", name, "canvas_height", m.canvasHeight, "px");
         for (const auto &[part, t] : m.breakdown)
             csvSummary("canvas-picture", m.scene + ": " + part, "paint", t);
+        for (const auto &[call, t, paintsPerCall] : m.slotCalls) {
+            csvSummary("delivery-slot", m.scene + ": " + call, "call", t);
+            csvRow("delivery-slot", m.scene + ": " + call, "canvas_paints_per_call", paintsPerCall, "count");
+        }
     }
     csvSummary("recompute", "engine", "wall", rc.engineWall);
     csvSummary("recompute", "engine", "set_scene_call", rc.engineCall);
@@ -947,6 +1081,8 @@ void printCsv(const std::vector<MoveResult> &moves, const RecomputeResult &rc, c
     csvRow("recompute", "engine", "runs", rc.runs, "count");
     csvRow("recompute", "engine", "samples", double(rc.samples), "count");
     csvRow("recompute", "engine", "pool_threads", rc.poolThreads, "count");
+    csvRow("recompute", "engine", "set_scene_call_per_job", 1e3 * rc.engineCall.median / rc.runs, "us");
+    csvRow("recompute", "engine 25 seeds", "set_scene_call_per_job", rc.callPerJobSmallUs, "us");
     csvRow("recompute", "serial", "solve_scene", rc.serialMs, "ms");
     for (const auto &[method, work] : rc.workPerIntegrator)
         csvRow("recompute", method, "work", work, "ms");
@@ -956,6 +1092,7 @@ void printCsv(const std::vector<MoveResult> &moves, const RecomputeResult &rc, c
         csvRow("recompute", w.name, "delivery_ui", w.uiMs, "ms");
         csvRow("recompute", w.name, "delivery_ui_max", w.uiMaxMs, "ms");
         csvRow("recompute", w.name, "paints", w.paints, "count");
+        csvRow("recompute", w.name, "paints_inside_deliveries", w.paintsInside, "count");
         csvRow("recompute", w.name, "paint_time", w.paintMs, "ms");
         csvRow("recompute", w.name, "runs", w.runs, "count");
         csvRow("recompute", w.name, "stopped_at_cap", w.stopped ? 1 : 0, "bool");
@@ -1021,15 +1158,15 @@ void printTable(const Settings &settings, const std::vector<MoveResult> &moves, 
                  "the seed's runFinished, the event loop running as in the app; *paintEvent*: the canvas's "
                  "paintEvent in a canvas->repaint() forced right after (*repaint()*: that whole call).\n\n";
     std::cout << "| scene | integrators × seeds | canvas | moveSeed() call | delivered | paintEvent | repaint() | "
-                 "**delivered + paintEvent** | p90 | max | canvas paints before the last delivery | UI time in "
-                 "deliveries |\n";
+                 "**delivered + paintEvent** | p90 | max | canvas paints before the last delivery (inside "
+                 "deliveries) | UI time in deliveries |\n";
     std::cout << "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const MoveResult &mv : moves)
         std::cout << "| " << moveName(mv) << " | " << mv.integrators << " × " << mv.seeds << " | " << mv.canvasWidth
                   << "×" << mv.canvasHeight << " | " << ms(mv.call.median) << " | " << ms(mv.delivered.median) << " | "
                   << ms(mv.paintEvent.median) << " | " << ms(mv.repaint.median) << " | **" << ms(mv.sum.median)
                   << "** | " << ms(mv.sum.p90) << " | " << ms(mv.sum.max) << " | " << fmt("%.1f", mv.intermediatePaints)
-                  << " | " << ms(mv.deliveryUiMs) << " |\n";
+                  << " (" << fmt("%.1f", mv.paintsInDeliveries) << ") | " << ms(mv.deliveryUiMs) << " |\n";
     std::cout << "\nms, medians over the moves (" << m.sum.n << " on the default scene). The first row is the "
                  "target. The second, for comparison, is a scene without a closed-form solution (moveSeed() "
                  "recomputes its dashed reference curve on the UI thread). The third repeats the first with the "
@@ -1045,6 +1182,14 @@ void printTable(const Settings &settings, const std::vector<MoveResult> &moves, 
         for (const auto &[name, t] : mv.breakdown)
             std::cout << "| " << name << " | " << ms(t.median) << " | " << ms(t.min) << " | " << ms(t.max) << " |\n";
         std::cout << '\n';
+        if (mv.slotCalls.empty())
+            continue;
+        std::cout << "What a delivery's slots cost on " << mv.scene << ", each called alone on the window (ms)\n\n"
+                  << "| call | median | min | max | canvas paints per call |\n|---|---:|---:|---:|---:|\n";
+        for (const auto &[name, t, paintsPerCall] : mv.slotCalls)
+            std::cout << "| " << name << " | " << ms(t.median) << " | " << ms(t.min) << " | " << ms(t.max) << " | "
+                      << fmt("%.2f", paintsPerCall) << " |\n";
+        std::cout << '\n';
     }
 
     std::cout << "## 2. Full recompute: 100 seeds × 6 integrators\n\n";
@@ -1053,7 +1198,7 @@ void printTable(const Settings &settings, const std::vector<MoveResult> &moves, 
                  "engine's display output (every step, and the frames inside longer steps): "
               << rc.runs << " runs, " << rc.samples << " samples; exact curves off.\n\n";
     std::cout << "| variant | runs | wall: setScene → allFinished | setScene() call (UI thread blocked) | UI time in "
-                 "deliveries | longest delivery | canvas paints during | their paint time |\n";
+                 "deliveries | longest delivery | canvas paints during (inside deliveries) | their paint time |\n";
     std::cout << "|---|---:|---:|---:|---:|---:|---:|---:|\n";
     std::cout << "| ComputeEngine alone (median of " << rc.engineWall.n << "; min " << ms(rc.engineWall.min) << ", max "
               << ms(rc.engineWall.max) << ") | " << rc.runs << " | " << ms(rc.engineWall.median) << " | "
@@ -1062,12 +1207,16 @@ void printTable(const Settings &settings, const std::vector<MoveResult> &moves, 
     for (const WindowRecompute &w : rc.window)
         std::cout << "| " << w.name << " (MainWindow::setScene, once) | " << w.runs << " | "
                   << (w.stopped ? fmt("> %.0f (stopped: %d runs delivered)", w.wallMs, w.delivered) : ms(w.wallMs)) << " | "
-                  << ms(w.callMs) << " | " << ms(w.uiMs) << " | " << ms(w.uiMaxMs) << " | " << w.paints << " | "
+                  << ms(w.callMs) << " | " << ms(w.uiMs) << " | " << ms(w.uiMaxMs) << " | " << w.paints << " ("
+                  << w.paintsInside << ") | "
                   << ms(w.paintMs) << " |\n";
     std::cout << "\nms. *UI time in deliveries*: the UI thread inside the engine's queued deliveries (deliver() and "
                  "every slot connected to its signals, the panels' included), summed over the recompute.\n\n";
     std::cout << "- CPU time of the process during an engine recompute: " << ms(rc.engineCpu.median) << " ms, i.e. "
               << fmt("%.2f", rc.engineCpu.median / rc.engineWall.median) << " cores busy on average\n";
+    std::cout << "- the setScene() call queues one job per run: " << fmt("%.1f", 1e3 * rc.engineCall.median / rc.runs)
+              << " µs per job with 100 seeds, " << fmt("%.1f", rc.callPerJobSmallUs)
+              << " µs with 25 (each job copies the whole scene)\n";
     std::cout << "- the same runs one after another on this thread (solveScene): " << ms(rc.serialMs)
               << " ms, so the engine's " << rc.poolThreads << " threads give " << fmt("%.2f", rc.serialMs / rc.engineWall.median)
               << "×\n";
