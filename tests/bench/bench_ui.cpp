@@ -393,23 +393,29 @@ std::vector<std::tuple<std::string, Summary, double>> slotCosts(MainWindow &wind
     if (const std::unique_ptr<System> field = buildSystem(window.scene().field); window.scene().show.exact)
         for (const auto &seed : window.scene().seeds)
             exact.push_back(exactCurve(*field, window.scene(), seed));
+    // The figures must change for the table to do anything: every call alternates between the
+    // window's outcomes and none.
+    const ComputeEngine none;
     std::vector<double> times;
     for (int k = 0; k < repeats; ++k) {
         const auto t0 = Clock::now();
-        window.integratorsPanel()->showStatistics(window.scene(), *window.engine(), exact);
+        window.integratorsPanel()->showStatistics(window.scene(), k % 2 == 0 ? none : *window.engine(), exact);
         times.push_back(msSince(t0));
         drainEvents();
     }
-    rows.emplace_back("IntegratorsPanel::showStatistics (every runFinished and allFinished)", summarise(times), 0.0);
+    rows.emplace_back("IntegratorsPanel::showStatistics, figures changed (every runFinished and allFinished)",
+                      summarise(times), 0.0);
     times.clear();
     for (int k = 0; k < repeats; ++k) {
         const auto t0 = Clock::now();
-        window.integratorsPanel()->showStatistics(window.scene(), *window.engine(), exact);
+        window.integratorsPanel()->showStatistics(window.scene(), (k + repeats) % 2 == 0 ? none : *window.engine(), exact);
         QCoreApplication::processEvents();
         times.push_back(msSince(t0));
         drainEvents();
     }
     rows.emplace_back("the same, and the event-loop pass after it (the table's relayout and repaint)", summarise(times), 0.0);
+    window.integratorsPanel()->showStatistics(window.scene(), *window.engine(), exact);
+    drainEvents();
     for (bool dirty : {true, false}) {
         times.clear();
         const int before = paints.count;
