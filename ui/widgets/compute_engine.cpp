@@ -16,7 +16,7 @@ struct ComputeEngine::Job {
 
 ComputeEngine::ComputeEngine(QObject *parent) : QObject(parent)
 {
-    // One core stays for the UI thread when there are few.
+    // Every core integrates: the UI thread only receives results and paints.
     m_pool.setMaxThreadCount(std::max(1, QThread::idealThreadCount()));
 }
 

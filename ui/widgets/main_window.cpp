@@ -70,11 +70,24 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     connect(m_timer, &QTimer::timeout, this, &MainWindow::advanceAnimation);
     connect(m_engine, &ComputeEngine::runFinished, this, &MainWindow::onRunFinished);
     connect(m_engine, &ComputeEngine::allFinished, this, &MainWindow::onAllFinished);
+    // QProgressBar::setValue repaints at once, flushing the dirty canvas inside every delivery
+    // (a 600-run recompute took 40 s that way, bench_ui): the bar follows at 10 Hz instead.
     connect(m_engine, &ComputeEngine::progressChanged, this, [this](int done, int total) {
-        m_progress->setVisible(total > 1 && done < total);
-        m_progress->setRange(0, total);
-        m_progress->setValue(done);
+        m_progressDone = done;
+        m_progressTotal = total;
     });
+    auto *progressTimer = new QTimer(this);
+    progressTimer->setInterval(100);
+    connect(progressTimer, &QTimer::timeout, this, [this] {
+        const bool busy = m_engine->pending() > 0 && m_progressTotal > 8;
+        if (busy != m_progress->isVisible())
+            m_progress->setVisible(busy);
+        if (busy && (m_progress->maximum() != m_progressTotal || m_progress->value() != m_progressDone)) {
+            m_progress->setRange(0, m_progressTotal);
+            m_progress->setValue(m_progressDone);
+        }
+    });
+    progressTimer->start();
     connect(m_canvas, &CanvasWidget::seedAddRequested, this, &MainWindow::addSeed);
     connect(m_canvas, &CanvasWidget::seedMoveRequested, this, &MainWindow::moveSeed);
     connect(m_canvas, &CanvasWidget::seedRemoveRequested, this, &MainWindow::removeSeed);

@@ -88,6 +88,7 @@ private:
     QAction *m_playAction = nullptr;
     QLabel *m_hoverLabel, *m_timeLabel;
     QProgressBar *m_progress;
+    int m_progressDone = 0, m_progressTotal = 0;
     double m_time = 0;
     bool m_playing = false;
     DrawnFieldDef m_strokesBeforeDrawing; // while a stroke is painted
