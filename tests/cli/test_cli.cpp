@@ -3,6 +3,8 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include "cli_process.h"
+
 #include <QProcess>
 #include <QTest>
 
@@ -10,27 +12,11 @@
 
 namespace {
 
-struct Outcome {
-    int exitCode = -1;
-    QByteArray out, err;
-};
+using Outcome = fieldlab::testing::CliOutcome;
 
 Outcome runCli(const QStringList &args)
 {
-    QProcess process;
-    process.start(QStringLiteral(FIELDLAB_CLI_PATH), args);
-    Outcome o;
-    if (!process.waitForFinished(60000)) {
-        process.kill();
-        process.waitForFinished();
-        o.err = "timed out";
-        return o;
-    }
-    // A crash (signal) is never an acceptable answer to any input.
-    o.exitCode = process.exitStatus() == QProcess::NormalExit ? process.exitCode() : 128;
-    o.out = process.readAllStandardOutput();
-    o.err = process.readAllStandardError();
-    return o;
+    return fieldlab::testing::runCliProcess(QStringLiteral(FIELDLAB_CLI_PATH), args, 60000);
 }
 
 QStringList words(const char *text) { return QString::fromUtf8(text).split(QLatin1Char(' '), Qt::SkipEmptyParts); }

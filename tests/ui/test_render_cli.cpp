@@ -5,6 +5,8 @@
 #include <QDir>
 #include <QFile>
 #include <QImage>
+#include "cli_process.h"
+
 #include <QProcess>
 #include <QSvgRenderer>
 #include <QTemporaryDir>
@@ -14,27 +16,11 @@ namespace fieldlab {
 
 namespace {
 
-struct Outcome {
-    int exitCode = -1;
-    QByteArray out, err;
-};
+using Outcome = fieldlab::testing::CliOutcome;
 
 Outcome runCli(const QStringList &args)
 {
-    QProcess process;
-    process.start(QStringLiteral(FIELDLAB_CLI_PATH), args);
-    Outcome o;
-    if (!process.waitForFinished(120000)) {
-        process.kill();
-        process.waitForFinished();
-        o.err = "timed out";
-        return o;
-    }
-    // A crash is never an answer.
-    o.exitCode = process.exitStatus() == QProcess::NormalExit ? process.exitCode() : 128;
-    o.out = process.readAllStandardOutput();
-    o.err = process.readAllStandardError();
-    return o;
+    return fieldlab::testing::runCliProcess(QStringLiteral(FIELDLAB_CLI_PATH), args, 120000);
 }
 
 QString scene(const char *name) { return QDir(QStringLiteral(FIELDLAB_SCENES_DIR)).filePath(QLatin1String(name)); }

@@ -193,7 +193,6 @@ void MainWindow::buildActions()
         a->setObjectName(QStringLiteral("show-") + f.text);
         auto flag = f.flag;
         connect(a, &QAction::toggled, this, [this, flag](bool on) { setShowFlag(flag, on); });
-        connect(this, &QObject::objectNameChanged, a, [] {}); // keeps the lambda's lifetime obvious
     }
     view->addAction(fit);
 }
