@@ -105,7 +105,7 @@ const MethodInfo &DormandPrince54::info() const
         i.evalsPerStep = 6;
         i.fsal = true;
         i.denseOutput = true;
-        i.realStabilityLimit = 3.306868535; // boundary of DOPRI5's stability region on the real axis
+        i.realStabilityLimit = 3.3065678926349458; // root of |1 + z + … + z⁵/120 + z⁶/600| = 1 on z < 0
         return i;
     }();
     return info;
