@@ -24,6 +24,8 @@ add_library(fieldlab_core
   src/reference_solution.cpp
   src/equilibria.cpp
   src/work_precision.cpp
+  src/stability_function.cpp
+  src/invariant.cpp
 )
 add_library(fieldlab::core ALIAS fieldlab_core)
 target_include_directories(fieldlab_core PUBLIC

@@ -16,6 +16,7 @@ add_subdirectory(cli)
 add_subdirectory(scene)
 add_subdirectory(particles)
 add_subdirectory(precision)
+add_subdirectory(stability)
 add_subdirectory(analysis)
 add_subdirectory(ui)
 

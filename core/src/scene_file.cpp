@@ -1,5 +1,6 @@
 #include "fieldlab/scene_file.h"
 #include "fieldlab/integrator.h"
+#include "fieldlab/invariant.h"
 #include "fieldlab/methods.h"
 #include "fieldlab/particle_system.h"
 
@@ -513,7 +514,8 @@ Scene parseScene(const std::string &text, const SceneLimits &limits)
     const Json doc = parseBounded(text, limits);
     const Reader r(limits);
     r.requireObject(doc, "");
-    r.allowKeys(doc, "", {"fieldlab", "title", "description", "field", "view", "seeds", "time", "integrators", "show"});
+    r.allowKeys(doc, "", {"fieldlab", "title", "description", "field", "view", "seeds", "time", "integrators", "show",
+                        "invariant"});
     const Json *version = r.find(doc, "fieldlab");
     if (version == nullptr)
         throw SceneError("fieldlab", "is missing: not a FieldLab scene (expected \"fieldlab\": 1)");
@@ -620,6 +622,18 @@ Scene parseScene(const std::string &text, const SceneLimits &limits)
         flag("exact", scene.show.exact);
         flag("steps", scene.show.steps);
         flag("error", scene.show.error);
+    }
+
+    if (const Json *invariant = r.find(doc, "invariant")) {
+        scene.invariant = r.string(*invariant, "invariant", kMaxExpressionLength);
+        try {
+            sceneInvariant(scene);
+        } catch (const ExpressionError &e) {
+            throw SceneError("invariant", e.position() >= 0 ? e.reason() + " at " + std::to_string(e.position())
+                                                            : e.reason());
+        } catch (const std::invalid_argument &e) {
+            throw SceneError("invariant", e.what());
+        }
     }
     return scene;
 }
@@ -751,6 +765,8 @@ std::string serializeScene(const Scene &scene)
     doc["integrators"] = std::move(integrators);
     doc["show"] = {{"arrows", scene.show.arrows}, {"streamlines", scene.show.streamlines},
                    {"exact", scene.show.exact}, {"steps", scene.show.steps}, {"error", scene.show.error}};
+    if (!scene.invariant.empty())
+        doc["invariant"] = scene.invariant;
     return doc.dump(2) + "\n";
 }
 

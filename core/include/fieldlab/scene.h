@@ -58,6 +58,9 @@ struct Scene {
     TimeDef time;
     std::vector<IntegratorDef> integrators;
     ShowDef show;
+    /// A conserved I(X, t) to plot the drift of: muparser text in the field's variables and
+    /// parameters ("": the preset's own, invariant.h, if it has one).
+    std::string invariant;
 };
 
 /// A new scene: the rotation field, one seed at (1, 0), Euler and RK4 at h = 0.1.

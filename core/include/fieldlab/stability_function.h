@@ -1,0 +1,55 @@
+#pragma once
+// Linear stability of the catalogue's methods: on x' = λx one step multiplies the state by the
+// stability function R(z), z = hλ (METHODS.md §2, §5). A step is stable where |R(z)| ≤ 1; the
+// eigenvalues of the Jacobian times h, placed on that region, say why Euler flies off.
+
+#include "fieldlab/system.h"
+
+#include <array>
+#include <complex>
+#include <string>
+#include <vector>
+
+namespace fieldlab {
+
+using Complex = std::complex<double>;
+
+/// Whether the method has a stability function here (every method of methodCatalog() has one).
+bool hasStabilityFunction(const std::string &method);
+
+/// R(z) = 1 + z bᵀ (I − zA)⁻¹ 1 from the method's Butcher tableau (A, b). Infinite at a pole
+/// (z = 1 for implicit Euler). Throws std::invalid_argument for an unknown method.
+Complex stabilityFunction(const std::string &method, Complex z);
+
+/// |R(z)| ≤ 1 (with a relative slack of 1e-12, so that the trapezoid's |R(iy)| = 1 counts as stable).
+bool isStable(const std::string &method, Complex z);
+
+/// The largest x with |R(−s)| ≤ 1 for every s in [0, x]: 2 for Euler, ≈ 2.785 for RK4 (explicit
+/// fixed steps must keep h|λ| ≤ x on stiff decay); +∞ when the whole negative real axis is stable.
+double realAxisStabilityLimit(const std::string &method);
+
+/// What the stability view draws: |R| sampled on a grid and the contour |R| = 1.
+struct StabilityRegionDef {
+    std::array<double, 2> re{-5.0, 3.0}; ///< range of Re z
+    std::array<double, 2> im{-4.0, 4.0}; ///< range of Im z
+    int columns = 241;                   ///< grid nodes along Re z (≥ 2)
+    int rows = 241;                      ///< grid nodes along Im z (≥ 2)
+};
+
+struct StabilityRegion {
+    StabilityRegionDef def;
+    /// |R| at node (i, j) = (re[0] + i·Δre, im[0] + j·Δim), stored row by row: modulus[j·columns + i].
+    std::vector<double> modulus;
+    /// The contour |R(z)| = 1 as polylines (marching squares, joined across cells); a closed
+    /// curve repeats its first point at the end.
+    std::vector<std::vector<Complex>> boundary;
+    bool stableAt(int i, int j) const { return modulus[std::size_t(j * def.columns + i)] <= 1.0; }
+};
+
+/// Samples |R| over def's window and traces its boundary. Throws like stabilityFunction.
+StabilityRegion stabilityRegion(const std::string &method, const StabilityRegionDef &def = {});
+
+/// The eigenvalues of ∂f/∂X at (t, x) (analytic Jacobian, else forward differences), in Eigen's order.
+std::vector<Complex> jacobianEigenvalues(const System &system, double t, const Vector &x);
+
+} // namespace fieldlab

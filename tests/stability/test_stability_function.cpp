@@ -1,0 +1,226 @@
+// The stability function of every method, against the steppers themselves and against theory:
+// on x' = λx a step multiplies the state by R(hλ) (METHODS.md §2, §5). Euler's region is the
+// disc |z + 1| ≤ 1, so hλ = −2.5 is outside it and inside implicit Euler's; the trapezoid rule is
+// neutral on the imaginary axis; the real-axis limits are 2 for Euler and ≈ 2.785 for RK4.
+
+#include "fieldlab/evaluator.h"
+#include "fieldlab/methods.h"
+#include "fieldlab/presets.h"
+#include "fieldlab/expression_system.h"
+#include "fieldlab/stability_function.h"
+
+#include <QTest>
+
+#include <cmath>
+#include <limits>
+
+namespace fieldlab {
+
+namespace {
+
+/// One step of h = 1 of the method itself on the real form of x' = λx: (u, v)' = (a u − b v,
+/// b u + a v) for λ = a + ib, from (1, 0); the result is (Re R(λ), Im R(λ)).
+Complex measuredAmplification(const std::string &method, Complex lambda)
+{
+    ExpressionDef def;
+    def.variables = {"u", "v"};
+    def.rhs = {"a*u - b*v", "b*u + a*v"};
+    def.parameters = {{"a", lambda.real()}, {"b", lambda.imag()}};
+    const ExpressionSystem system(def);
+    RunStats stats;
+    Evaluator f(system, stats);
+    auto stepper = makeStepper(method);
+    stepper->reset(2);
+    Vector x(2), x1(2);
+    x << 1, 0;
+    stepper->step(f, 0, x, 1.0, x1, nullptr);
+    return {x1[0], x1[1]};
+}
+
+/// The (2, 3) Padé approximant of eᶻ: Radau IIA's R, written independently of its tableau.
+Complex radauPade(Complex z)
+{
+    return (1.0 + 2.0 * z / 5.0 + z * z / 20.0) / (1.0 - 3.0 * z / 5.0 + 3.0 * z * z / 20.0 - z * z * z / 60.0);
+}
+
+} // namespace
+
+class TestStabilityFunction : public QObject {
+    Q_OBJECT
+
+private slots:
+    void matchesTheStepper_data()
+    {
+        QTest::addColumn<QString>("method");
+        QTest::addColumn<double>("re");
+        QTest::addColumn<double>("im");
+        for (const char *m : {"euler", "midpoint", "trapezoid", "rk4", "bs23", "dopri5", "implicit-euler",
+                              "implicit-trapezoid", "implicit-midpoint"})
+            for (Complex z : {Complex(-2.5, 0), Complex(-0.3, 1.7), Complex(0.4, -0.9), Complex(-7, 3)})
+                QTest::addRow("%s at %g%+gi", m, z.real(), z.imag()) << QString(m) << z.real() << z.imag();
+    }
+
+    void matchesTheStepper()
+    {
+        QFETCH(QString, method);
+        QFETCH(double, re);
+        QFETCH(double, im);
+        const Complex z(re, im);
+        const Complex formula = stabilityFunction(method.toStdString(), z);
+        const Complex measured = measuredAmplification(method.toStdString(), z);
+        QVERIFY2(std::abs(formula - measured) <= 1e-10 * std::max(1.0, std::abs(measured)),
+                 qPrintable(QString("R = %1%2i, the stepper gives %3%4i")
+                                .arg(formula.real()).arg(formula.imag(), 0, 'g', 12, QChar('+'))
+                                .arg(measured.real()).arg(measured.imag())));
+    }
+
+    void radauIsItsPadeApproximant()
+    {
+        for (Complex z : {Complex(-2.5, 0), Complex(-0.3, 1.7), Complex(0.4, -0.9), Complex(-70, 30), Complex(0, 5)})
+            QVERIFY(std::abs(stabilityFunction("radau5", z) - radauPade(z)) <= 1e-13 * std::abs(radauPade(z)) + 1e-15);
+        // L-stable: R(−∞) = 0; the trapezoid rule only A-stable: R(−∞) = −1 (it rings, METHODS.md §9).
+        QVERIFY(std::abs(stabilityFunction("radau5", Complex(-1e8, 0))) < 1e-7);
+        QVERIFY(std::abs(stabilityFunction("implicit-trapezoid", Complex(-1e8, 0)) + 1.0) < 1e-7);
+    }
+
+    void minusTwoPointFiveSeparatesEulerFromImplicitEuler()
+    {
+        const Complex z(-2.5, 0);
+        QCOMPARE(stabilityFunction("euler", z).real(), -1.5);
+        QVERIFY(!isStable("euler", z));
+        QCOMPARE(stabilityFunction("implicit-euler", z).real(), 1.0 / 3.5);
+        QVERIFY(isStable("implicit-euler", z));
+        QVERIFY(isStable("rk4", z));       // inside its limit 2.785
+        QVERIFY(!isStable("midpoint", z)); // past its limit 2
+    }
+
+    void trapezoidIsNeutralOnTheImaginaryAxis()
+    {
+        for (const char *m : {"implicit-trapezoid", "implicit-midpoint"})
+            for (double y : {0.01, 0.5, 1.0, 10.0, 1e4}) {
+                QVERIFY(std::abs(std::abs(stabilityFunction(m, Complex(0, y))) - 1.0) < 1e-12);
+                QVERIFY(isStable(m, Complex(0, y)));
+                QVERIFY(!isStable(m, Complex(1e-3, y))); // the right half-plane grows
+            }
+        // Euler grows there at any step: |1 + iy| = √(1 + y²) (the outward spiral of METHODS.md §2).
+        QCOMPARE(std::abs(stabilityFunction("euler", Complex(0, 0.1))), std::sqrt(1.01));
+    }
+
+    void realAxisLimits_data()
+    {
+        QTest::addColumn<QString>("method");
+        QTest::addColumn<double>("limit");
+        const double inf = std::numeric_limits<double>::infinity();
+        QTest::newRow("euler") << "euler" << 2.0;
+        QTest::newRow("midpoint") << "midpoint" << 2.0;
+        QTest::newRow("trapezoid") << "trapezoid" << 2.0;
+        QTest::newRow("rk4") << "rk4" << 2.785293563405282; // root of |1 + z + … + z⁴/24| = 1
+        QTest::newRow("bs23") << "bs23" << 2.512745326618329;
+        QTest::newRow("dopri5") << "dopri5" << 3.3065678926349458; // R = Σ zᵏ/k! (k ≤ 5) + z⁶/600
+        QTest::newRow("implicit-euler") << "implicit-euler" << inf;
+        QTest::newRow("implicit-trapezoid") << "implicit-trapezoid" << inf;
+        QTest::newRow("implicit-midpoint") << "implicit-midpoint" << inf;
+        QTest::newRow("radau5") << "radau5" << inf;
+    }
+
+    void realAxisLimits()
+    {
+        QFETCH(QString, method);
+        QFETCH(double, limit);
+        const double found = realAxisStabilityLimit(method.toStdString());
+        if (std::isinf(limit)) {
+            QVERIFY2(std::isinf(found), qPrintable(QString::number(found)));
+            return;
+        }
+        QVERIFY2(std::abs(found - limit) < 1e-6, qPrintable(QString("%1 against %2").arg(found, 0, 'g', 12).arg(limit)));
+        // The catalogue's stated limit is the same number.
+        QVERIFY(std::abs(findMethod(method.toStdString())->realStabilityLimit - found) < 1e-6);
+    }
+
+    void eulerOnDecayLimitsOneAndTwoOverK()
+    {
+        // x1 = R(−hk) x0: monotone (R ≥ 0) for h ≤ 1/k, alternating for 1/k < h ≤ 2/k, divergent past 2/k.
+        for (double hk = 0.05; hk < 4; hk += 0.05) {
+            const double r = stabilityFunction("euler", Complex(-hk, 0)).real();
+            if (hk <= 1.0 + 1e-12)
+                QVERIFY2(r >= -1e-12, qPrintable(QString::number(hk)));
+            else if (hk <= 2.0 + 1e-12)
+                QVERIFY2(r < 0 && r >= -1 - 1e-12, qPrintable(QString::number(hk)));
+            else
+                QVERIFY2(std::abs(r) > 1, qPrintable(QString::number(hk)));
+            // Implicit Euler: x1 = x0 / (1 + hk), monotone and decaying at every h.
+            const double ri = stabilityFunction("implicit-euler", Complex(-hk, 0)).real();
+            QVERIFY(ri > 0 && ri < 1);
+        }
+        QCOMPARE(stabilityFunction("euler", Complex(-1, 0)).real(), 0.0);
+    }
+
+    void eulerRegionIsTheUnitDiscAboutMinusOne()
+    {
+        const StabilityRegion region = stabilityRegion("euler");
+        QCOMPARE(int(region.boundary.size()), 1);
+        const auto &line = region.boundary.front();
+        QVERIFY(line.size() > 100);
+        QCOMPARE(line.front(), line.back()); // closed
+        const double dx = (region.def.re[1] - region.def.re[0]) / (region.def.columns - 1);
+        for (Complex z : line) // linear interpolation across a cell: error O(Δx²)
+            QVERIFY2(std::abs(std::abs(z + 1.0) - 1.0) < dx * dx,
+                     qPrintable(QString("%1%2i").arg(z.real()).arg(z.imag(), 0, 'g', 6, QChar('+'))));
+        // The stable nodes cover the disc: π within the cells crossed by the circle (2π·Δx).
+        int stable = 0;
+        for (int j = 0; j < region.def.rows; ++j)
+            for (int i = 0; i < region.def.columns; ++i)
+                stable += region.stableAt(i, j);
+        QVERIFY(std::abs(stable * dx * dx - M_PI) < 2 * M_PI * dx);
+    }
+
+    void implicitEulerRegionIsOutsideTheDiscAboutOne()
+    {
+        const StabilityRegion region = stabilityRegion("implicit-euler");
+        QCOMPARE(int(region.boundary.size()), 1);
+        const double dx = (region.def.re[1] - region.def.re[0]) / (region.def.columns - 1);
+        for (Complex z : region.boundary.front())
+            QVERIFY(std::abs(std::abs(z - 1.0) - 1.0) < dx * dx);
+        // The pole z = 1 is a grid node: it counts as unstable, not as NaN.
+        const int i = int(std::lround((1.0 - region.def.re[0]) / dx)), j = (region.def.rows - 1) / 2;
+        QVERIFY(!region.stableAt(i, j));
+    }
+
+    void rk4BoundaryHasUnitModulus()
+    {
+        const StabilityRegion region = stabilityRegion("rk4");
+        QVERIFY(!region.boundary.empty());
+        double leftmost = 0;
+        for (const auto &line : region.boundary)
+            for (Complex z : line) {
+                QVERIFY(std::abs(std::abs(stabilityFunction("rk4", z)) - 1.0) < 1e-2);
+                leftmost = std::min(leftmost, z.real());
+            }
+        QVERIFY(std::abs(leftmost + 2.785293563405282) < 1e-2);
+    }
+
+    void jacobianEigenvalues()
+    {
+        // Harmonic oscillator ω = 2 (analytic Jacobian): ±2i.
+        const auto harmonic = makePreset("harmonic", {{"omega", 2.0}});
+        Vector x(2);
+        x << 0.3, -0.1;
+        auto values = fieldlab::jacobianEigenvalues(*harmonic, 0, x);
+        QCOMPARE(int(values.size()), 2);
+        for (Complex v : values)
+            QVERIFY(std::abs(v.real()) < 1e-12 && std::abs(std::abs(v.imag()) - 2.0) < 1e-12);
+        // A typed field (forward differences): (−3x, −50y) has −3 and −50 to the differences' accuracy.
+        ExpressionDef def;
+        def.rhs = {"-3*x", "-50*y"};
+        const ExpressionSystem typed(def);
+        values = fieldlab::jacobianEigenvalues(typed, 0, x);
+        QCOMPARE(int(values.size()), 2);
+        const double a = std::min(values[0].real(), values[1].real()), b = std::max(values[0].real(), values[1].real());
+        QVERIFY(std::abs(a + 50) < 1e-5 && std::abs(b + 3) < 1e-5);
+    }
+};
+
+} // namespace fieldlab
+
+QTEST_APPLESS_MAIN(fieldlab::TestStabilityFunction)
+#include "test_stability_function.moc"
