@@ -6,6 +6,14 @@ qt_add_library(fieldlab_widgets STATIC
   integrators_panel.h integrators_panel.cpp
   scene_panel.h scene_panel.cpp
   main_window.h main_window.cpp
+  plots/analysis_plot.h plots/analysis_plot.cpp
+  plots/accuracy_cost_plot.h plots/accuracy_cost_plot.cpp
+  plots/convergence_plot.h plots/convergence_plot.cpp
+  plots/trajectory_error_plot.h plots/trajectory_error_plot.cpp
+  plots/step_size_plot.h plots/step_size_plot.cpp
+  plots/invariant_drift_plot.h plots/invariant_drift_plot.cpp
+  plots/stability_region_plot.h plots/stability_region_plot.cpp
+  plots/work_precision_curves.h plots/work_precision_curves.cpp
 )
 set_target_properties(fieldlab_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(fieldlab_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

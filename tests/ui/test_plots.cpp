@@ -1,0 +1,257 @@
+// The analysis plots, fed from real work–precision runs and trajectories: the series each shows
+// (count and names), the fitted slopes printed beside the guides, failed points left out of the
+// curves, the stability view's verdict on hλ = −2.5 for Euler and implicit Euler, and exports to
+// PNG (loads at its size), SVG (parses) and PDF.
+
+#include "widgets/plots/accuracy_cost_plot.h"
+#include "widgets/plots/convergence_plot.h"
+#include "widgets/plots/invariant_drift_plot.h"
+#include "widgets/plots/stability_region_plot.h"
+#include "widgets/plots/step_size_plot.h"
+#include "widgets/plots/trajectory_error_plot.h"
+#include "widgets/plots/work_precision_curves.h"
+
+#include "fieldlab/presets.h"
+
+#include <qcustomplot.h>
+
+#include <QFile>
+#include <QImage>
+#include <QSignalSpy>
+#include <QSvgRenderer>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+
+namespace fieldlab {
+
+namespace {
+
+WorkPrecisionMethod method(const std::string &name, bool adaptive, SweepDef sweep = {})
+{
+    WorkPrecisionMethod m;
+    m.solver.method = name;
+    m.solver.adaptive = adaptive;
+    m.sweep = sweep;
+    return m;
+}
+
+/// The rotation field over one turn (exact solution): Euler, midpoint, RK4 swept over h, DOPRI5 over tol.
+WorkPrecisionResult rotationRun()
+{
+    WorkPrecisionDef def;
+    def.methods = {method("euler", false, {0.02, 0.00125, 5}), method("midpoint", false, {0.1, 0.00625, 5}),
+                   method("rk4", false, {0.2, 0.0125, 5}), method("dopri5", true, {1e-3, 1e-9, 7})};
+    Vector x0(2);
+    x0 << 1, 0;
+    return runWorkPrecision(*makePreset("rotation"), {0, 2 * M_PI, x0}, def);
+}
+
+std::vector<CurveStyle> styles(const QStringList &names)
+{
+    std::vector<CurveStyle> list;
+    for (int i = 0; i < names.size(); ++i)
+        list.push_back({names[i], integratorColor(i), 0});
+    return list;
+}
+
+QCPGraph *graphNamed(QCustomPlot *plot, const QString &name)
+{
+    for (int i = 0; i < plot->graphCount(); ++i)
+        if (plot->graph(i)->name() == name)
+            return plot->graph(i);
+    return nullptr;
+}
+
+} // namespace
+
+class TestPlots : public QObject {
+    Q_OBJECT
+
+    WorkPrecisionResult m_run;
+    QTemporaryDir m_dir;
+
+private slots:
+    void initTestCase()
+    {
+        m_run = rotationRun();
+        QVERIFY(m_run.referenceOk);
+        QCOMPARE(QString::fromStdString(m_run.reference), QString("exact"));
+        // Keep the pictures for a look: FIELDLAB_KEEP_PLOTS=1 prints where they are.
+        m_dir.setAutoRemove(qEnvironmentVariableIsEmpty("FIELDLAB_KEEP_PLOTS"));
+        if (!m_dir.autoRemove())
+            qInfo() << "plots kept in" << m_dir.path();
+    }
+
+    void accuracyCostHasOneCurvePerMethodAndRingsTheCurrentSettings()
+    {
+        AccuracyCostPlot plot;
+        std::vector<CurveStyle> s = styles({"euler", "midpoint", "rk4", "dopri5"});
+        s[2].current = 0.05;  // rk4's third h: 0.2 · 2^−2
+        s[3].current = 1e-6;  // dopri5's fourth tolerance
+        plot.setCurves(costCurves(m_run, s));
+        QCOMPARE(plot.seriesNames(), QStringList({"euler", "midpoint", "rk4", "dopri5"}));
+        QCOMPARE(plot.plot()->graphCount(), 4 + 2);
+        const QCPGraph *ring = graphNamed(plot.plot(), "rk4: current settings");
+        QVERIFY(ring != nullptr);
+        QCOMPARE(ring->dataCount(), 1);
+        const WorkPrecisionPoint *rk4 = nullptr;
+        for (const WorkPrecisionPoint &p : m_run.points)
+            if (p.method == "rk4" && std::abs(p.parameter - 0.05) < 1e-12)
+                rk4 = &p;
+        QVERIFY(rk4 != nullptr);
+        QCOMPARE(ring->data()->at(0)->key, double(rk4->fEvals));
+        QCOMPARE(ring->data()->at(0)->value, rk4->finalError);
+        QVERIFY(graphNamed(plot.plot(), "dopri5: current settings") != nullptr);
+        QCOMPARE(plot.plot()->xAxis->label(), QString("f evaluations"));
+        // Every point is ok here: each curve has all of its sweep.
+        QCOMPARE(graphNamed(plot.plot(), "euler")->dataCount(), 5);
+        QCOMPARE(graphNamed(plot.plot(), "dopri5")->dataCount(), 7);
+
+        plot.setCostAxis(AccuracyCostPlot::CostAxis::WallTime);
+        QCOMPARE(plot.plot()->xAxis->label(), QString("wall time, s"));
+        QCOMPARE(ring->parentPlot(), plot.plot()); // (the old graphs are gone; fetch again)
+        ring = graphNamed(plot.plot(), "rk4: current settings");
+        QCOMPARE(ring->data()->at(0)->key, rk4->wallSeconds);
+    }
+
+    void failedPointsAreLeftOutOfTheCurve()
+    {
+        // Euler on decay k = 100 past h = 2/k diverges to infinity over 400 steps; h = 0.01 does not.
+        WorkPrecisionDef def;
+        def.methods = {method("euler", false, {0.1, 0.0025, 6})};
+        Vector x0(1);
+        x0 << 1;
+        const WorkPrecisionResult run = runWorkPrecision(*makePreset("decay", {{"k", 100}}), {0, 40, x0}, def);
+        int failed = 0, drawable = 0; // (an error of exactly 0 has no place on a log axis either)
+        for (const WorkPrecisionPoint &p : run.points) {
+            failed += p.status == RunStatus::NonFinite;
+            drawable += p.ok() && p.finalError > 0 && std::isfinite(p.finalError);
+        }
+        QVERIFY(failed >= 2); // h = 0.1 and 0.05: |R| = 9 and 4
+        AccuracyCostPlot plot;
+        plot.setCurves(costCurves(run, styles({"euler"})));
+        QCOMPARE(graphNamed(plot.plot(), "euler")->dataCount(), drawable);
+    }
+
+    void convergencePrintsTheFittedSlopesBesideTheGuides()
+    {
+        ConvergencePlot plot;
+        const auto curves = convergenceCurves(m_run, styles({"euler", "midpoint", "rk4", "dopri5"}));
+        QCOMPARE(int(curves.size()), 3); // dopri5 is adaptive: it has no h
+        plot.setCurves(curves);
+        QStringList expected;
+        for (const ConvergenceCurve &c : curves)
+            expected << QString("%1: slope %2").arg(c.name).arg(c.slope, 0, 'f', 2);
+        expected << "guide: slope 1" << "guide: slope 2" << "guide: slope 4" << "guide: slope 5";
+        QCOMPARE(plot.seriesNames(), expected);
+        // The printed slopes are the orders (METHODS.md §2): 1, 2, 4 within 0.15.
+        QVERIFY(std::abs(curves[0].slope - 1) < 0.15);
+        QVERIFY(std::abs(curves[1].slope - 2) < 0.15);
+        QVERIFY(std::abs(curves[2].slope - 4) < 0.15);
+        // A guide of slope p falls by 2^p per halving of h.
+        const QCPGraph *guide = graphNamed(plot.plot(), "guide: slope 4");
+        const auto a = guide->data()->at(0), b = guide->data()->at(1);
+        QVERIFY(std::abs(std::log(b->value / a->value) / std::log(b->key / a->key) - 4) < 1e-9);
+    }
+
+    void timePlotsHaveOneSeriesPerIntegrator()
+    {
+        const std::vector<PlotSeries> series{{"euler", integratorColor(0), {0, 1, 2}, {1e-3, 2e-3, 4e-3}},
+                                             {"rk4", integratorColor(1), {0, 1, 2}, {0, 1e-9, 2e-9}}};
+        TrajectoryErrorPlot errors;
+        errors.setSeries(series);
+        QCOMPARE(errors.seriesNames(), QStringList({"euler", "rk4"}));
+        QCOMPARE(graphNamed(errors.plot(), "rk4")->dataCount(), 2); // 0 has no place on a log axis
+        InvariantDriftPlot drift;
+        drift.setSeries("energy", series);
+        QCOMPARE(drift.seriesNames(), QStringList({"euler", "rk4"}));
+        drift.setSeries(QString(), {});
+        QVERIFY(drift.seriesNames().isEmpty());
+
+        StepSizePlot steps;
+        steps.setSeries({{"rk4", integratorColor(1), {0, 0.1, 0.2}, {0.1, 0.1, 0.1}, {}, {}},
+                         {"dopri5", integratorColor(2), {0, 0.05, 0.15}, {0.05, 0.1, 0.2}, {0.05}, {0.4}}});
+        QCOMPARE(steps.seriesNames(), QStringList({"rk4", "dopri5", "dopri5: rejected"}));
+        const QCPGraph *rejected = graphNamed(steps.plot(), "dopri5: rejected");
+        QCOMPARE(rejected->dataCount(), 1);
+        QCOMPARE(rejected->data()->at(0)->value, 0.4);
+    }
+
+    void stabilityViewJudgesMinusTwoPointFive_data()
+    {
+        QTest::addColumn<QString>("method");
+        QTest::addColumn<bool>("inside");
+        QTest::newRow("euler") << "euler" << false;
+        QTest::newRow("implicit-euler") << "implicit-euler" << true;
+        QTest::newRow("rk4") << "rk4" << true;
+    }
+
+    void stabilityViewJudgesMinusTwoPointFive()
+    {
+        QFETCH(QString, method);
+        QFETCH(bool, inside);
+        StabilityRegionPlot plot;
+        QSignalSpy spy(&plot, &StabilityRegionPlot::outsideChanged);
+        plot.setRegion(method, stabilityRegion(method.toStdString()));
+        plot.setPoints({Complex(-2.5, 0), Complex(-0.5, 0.25)});
+        QCOMPARE(int(plot.inside().size()), 2);
+        QCOMPARE(bool(plot.inside()[0]), inside);
+        QVERIFY(plot.inside()[1]);
+        QCOMPARE(graphNamed(plot.plot(), "hλ outside")->dataCount(), inside ? 0 : 1);
+        QCOMPARE(graphNamed(plot.plot(), "hλ inside")->dataCount(), inside ? 2 : 1);
+        QCOMPARE(plot.seriesNames(), QStringList({"stable: " + method, "|R(hλ)| = 1", "hλ inside", "hλ outside"}));
+        // The warning fires once when a point leaves, once when all are back.
+        QCOMPARE(spy.count(), inside ? 0 : 1);
+        plot.setPoints({Complex(-0.5, 0)});
+        QCOMPARE(spy.count(), inside ? 0 : 2);
+        QVERIFY(!plot.anyOutside());
+    }
+
+    void exports_data()
+    {
+        QTest::addColumn<QString>("suffix");
+        QTest::newRow("png") << "png";
+        QTest::newRow("svg") << "svg";
+        QTest::newRow("pdf") << "pdf";
+    }
+
+    void exports()
+    {
+        QFETCH(QString, suffix);
+        AccuracyCostPlot accuracy;
+        accuracy.setCurves(costCurves(m_run, styles({"euler", "midpoint", "rk4", "dopri5"})));
+        StabilityRegionPlot stability;
+        stability.setRegion("euler", stabilityRegion("euler"));
+        stability.setPoints({Complex(-2.5, 0), Complex(-0.5, 0.8), Complex(-0.5, -0.8)});
+        ConvergencePlot convergence;
+        convergence.setCurves(convergenceCurves(m_run, styles({"euler", "midpoint", "rk4", "dopri5"})));
+        const QSize size(900, 600);
+        for (const auto &[name, plot] : {std::pair<QString, AnalysisPlot *>{"accuracy", &accuracy},
+                                         {"stability", &stability}, {"convergence", &convergence}}) {
+            const QString file = m_dir.filePath(name + "." + suffix);
+            const QString error = plot->exportTo(file, size);
+            QVERIFY2(error.isEmpty(), qPrintable(error));
+            QFile f(file);
+            QVERIFY(f.open(QIODevice::ReadOnly));
+            const QByteArray bytes = f.readAll();
+            if (suffix == "png") {
+                const QImage image = QImage::fromData(bytes, "PNG");
+                QCOMPARE(image.size(), size);
+            } else if (suffix == "svg") {
+                QSvgRenderer renderer(bytes);
+                QVERIFY(renderer.isValid());
+                QVERIFY(bytes.contains("<path") || bytes.contains("<polyline"));
+            } else {
+                QVERIFY(bytes.startsWith("%PDF"));
+            }
+        }
+        QVERIFY(!accuracy.exportTo(m_dir.filePath("plot.gif")).isEmpty());
+    }
+};
+
+} // namespace fieldlab
+
+QTEST_MAIN(fieldlab::TestPlots)
+#include "test_plots.moc"

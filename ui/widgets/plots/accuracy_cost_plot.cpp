@@ -1,0 +1,48 @@
+#include "widgets/plots/accuracy_cost_plot.h"
+
+#include <qcustomplot.h>
+
+namespace fieldlab {
+
+AccuracyCostPlot::AccuracyCostPlot(QWidget *parent) : AnalysisPlot(parent)
+{
+    setLogAxes(true, true);
+    rebuild();
+}
+
+void AccuracyCostPlot::setCurves(const std::vector<CostCurve> &curves)
+{
+    m_curves = curves;
+    rebuild();
+}
+
+void AccuracyCostPlot::setCostAxis(CostAxis axis)
+{
+    if (axis == m_axis)
+        return;
+    m_axis = axis;
+    rebuild();
+}
+
+void AccuracyCostPlot::rebuild()
+{
+    clearPlot();
+    const bool time = m_axis == CostAxis::WallTime;
+    setLabels(QStringLiteral("Accuracy against cost"),
+              time ? QStringLiteral("wall time, s") : QStringLiteral("f evaluations"),
+              QStringLiteral("error at t1, ‖x − x_ref‖∞"));
+    for (const CostCurve &curve : m_curves) {
+        const QVector<double> &cost = time ? curve.seconds : curve.fEvals;
+        setLogData(addSeries(curve.name, curve.color), cost, curve.error, true, true);
+        if (curve.current < 0 || curve.current >= curve.error.size())
+            continue;
+        // The current settings: a large ring around the point, outside the legend.
+        QCPGraph *mark = addSeries(curve.name + QStringLiteral(": current settings"), curve.color, false);
+        mark->setLineStyle(QCPGraph::lsNone);
+        mark->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, QPen(curve.color, 3), Qt::NoBrush, 18));
+        setLogData(mark, {cost[curve.current]}, {curve.error[curve.current]}, true, true);
+    }
+    rescaleAndReplot();
+}
+
+} // namespace fieldlab

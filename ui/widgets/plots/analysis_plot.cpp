@@ -1,0 +1,202 @@
+#include "widgets/plots/analysis_plot.h"
+
+#include "fieldlab/scene.h"
+
+#include <qcustomplot.h>
+
+#include <QFileInfo>
+#include <QSvgGenerator>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+namespace fieldlab {
+
+namespace {
+
+constexpr int kTickPoints = 11, kLabelPoints = 12, kTitlePoints = 14;
+
+QFont pointFont(int points, bool bold = false)
+{
+    QFont font;
+    font.setPointSize(points);
+    font.setBold(bold);
+    return font;
+}
+
+void styleAxis(QCPAxis *axis)
+{
+    axis->setTickLabelFont(pointFont(kTickPoints));
+    axis->setLabelFont(pointFont(kLabelPoints));
+    axis->setBasePen(QPen(Qt::black, 1.2));
+    axis->setTickPen(QPen(Qt::black, 1.2));
+    axis->grid()->setPen(QPen(QColor(0, 0, 0, 40), 1, Qt::DotLine));
+}
+
+} // namespace
+
+QColor integratorColor(int index)
+{
+    const auto &palette = integratorPalette();
+    return QColor(QString::fromStdString(palette[std::size_t(index) % palette.size()]));
+}
+
+AnalysisPlot::AnalysisPlot(QWidget *parent) : QWidget(parent), m_plot(new QCustomPlot(this))
+{
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(m_plot);
+    setMinimumSize(320, 240);
+    m_plot->plotLayout()->insertRow(0);
+    m_title = new QCPTextElement(m_plot, QString(), pointFont(kTitlePoints, true));
+    m_plot->plotLayout()->addElement(0, 0, m_title);
+    styleAxis(m_plot->xAxis);
+    styleAxis(m_plot->yAxis);
+    // The legend in a column of its own at the right: inside the axes it covers some curve.
+    m_plot->legend->setVisible(true);
+    auto *side = new QCPLayoutGrid;
+    m_plot->plotLayout()->addElement(1, 1, side);
+    m_plot->plotLayout()->setColumnStretchFactor(1, 0.001);
+    side->setAutoMargins(QCP::msNone);
+    side->setMargins(QMargins(4, 0, 12, 0));
+    side->addElement(0, 0, m_plot->legend);
+    side->setRowStretchFactor(0, 0.001);
+    side->addElement(1, 0, new QCPLayoutElement(m_plot)); // pushes the legend to the top
+    m_plot->legend->setMargins(QMargins(8, 4, 8, 4));
+    m_plot->legend->setFont(pointFont(kTickPoints));
+    m_plot->legend->setBrush(QColor(255, 255, 255, 220));
+    m_plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+}
+
+QStringList AnalysisPlot::seriesNames() const
+{
+    QStringList names;
+    for (int i = 0; i < m_plot->legend->itemCount(); ++i)
+        if (auto *item = qobject_cast<QCPPlottableLegendItem *>(m_plot->legend->item(i)))
+            names << item->plottable()->name();
+    return names;
+}
+
+QString AnalysisPlot::exportTo(const QString &fileName, QSize size) const
+{
+    const QString suffix = QFileInfo(fileName).suffix().toLower();
+    if (size.width() <= 0 || size.height() <= 0)
+        return QStringLiteral("the size must be positive");
+    bool ok = false;
+    if (suffix == QLatin1String("png")) {
+        ok = m_plot->savePng(fileName, size.width(), size.height());
+    } else if (suffix == QLatin1String("pdf")) {
+        ok = m_plot->savePdf(fileName, size.width(), size.height());
+    } else if (suffix == QLatin1String("svg")) {
+        QSvgGenerator generator;
+        generator.setFileName(fileName);
+        generator.setSize(size);
+        generator.setViewBox(QRect(QPoint(0, 0), size));
+        generator.setTitle(m_title->text());
+        QCPPainter painter;
+        ok = painter.begin(&generator);
+        if (ok) {
+            m_plot->toPainter(&painter, size.width(), size.height());
+            ok = painter.end();
+        }
+    } else {
+        return QStringLiteral("'%1': the extension must be .png, .svg or .pdf").arg(fileName);
+    }
+    return ok ? QString() : QStringLiteral("cannot write '%1'").arg(fileName);
+}
+
+void AnalysisPlot::clearPlot()
+{
+    m_plot->clearPlottables();
+    m_plot->clearItems();
+}
+
+QCPGraph *AnalysisPlot::addSeries(const QString &name, const QColor &color, bool inLegend)
+{
+    QCPGraph *graph = m_plot->addGraph();
+    graph->setName(name);
+    graph->setPen(QPen(color, 2.5));
+    graph->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, color, color, 6));
+    if (!inLegend)
+        graph->removeFromLegend();
+    return graph;
+}
+
+void AnalysisPlot::setLogData(QCPGraph *graph, const QVector<double> &x, const QVector<double> &y, bool logX,
+                              bool logY)
+{
+    QVector<double> keys, values;
+    for (int i = 0; i < std::min(x.size(), y.size()); ++i) {
+        const bool show = std::isfinite(x[i]) && std::isfinite(y[i]) && (!logX || x[i] > 0) && (!logY || y[i] > 0);
+        if (show) {
+            keys << x[i];
+            values << y[i];
+        }
+    }
+    graph->setData(keys, values, true); // the caller's order is the curve's (a sweep is not sorted by cost)
+}
+
+void AnalysisPlot::setLogAxes(bool logX, bool logY)
+{
+    const auto apply = [](QCPAxis *axis, bool log) {
+        axis->setScaleType(log ? QCPAxis::stLogarithmic : QCPAxis::stLinear);
+        if (log) {
+            QSharedPointer<QCPAxisTickerLog> ticker(new QCPAxisTickerLog);
+            axis->setTicker(ticker);
+            axis->setNumberFormat("eb");
+            axis->setNumberPrecision(0);
+        } else {
+            axis->setTicker(QSharedPointer<QCPAxisTicker>(new QCPAxisTicker));
+            axis->setNumberFormat("g");
+            axis->setNumberPrecision(6);
+        }
+    };
+    apply(m_plot->xAxis, logX);
+    apply(m_plot->yAxis, logY);
+}
+
+void AnalysisPlot::showSeries(const std::vector<PlotSeries> &series, bool logX, bool logY)
+{
+    clearPlot();
+    for (const PlotSeries &s : series) {
+        QCPGraph *graph = addSeries(s.name, s.color);
+        graph->setScatterStyle(QCPScatterStyle::ssNone); // samples at every frame: a line reads better
+        setLogData(graph, s.x, s.y, logX, logY);
+    }
+    rescaleAndReplot();
+}
+
+void AnalysisPlot::setLabels(const QString &title, const QString &x, const QString &y)
+{
+    m_title->setText(title);
+    m_plot->xAxis->setLabel(x);
+    m_plot->yAxis->setLabel(y);
+}
+
+void AnalysisPlot::rescaleAndReplot()
+{
+    bool first = true;
+    for (int i = 0; i < m_plot->plottableCount(); ++i) {
+        QCPAbstractPlottable *p = m_plot->plottable(i);
+        if (p->property(kNotFitted).toBool() || p->interface1D() == nullptr || p->interface1D()->dataCount() == 0)
+            continue;
+        p->rescaleAxes(!first);
+        first = false;
+    }
+    for (QCPAxis *axis : {m_plot->xAxis, m_plot->yAxis}) {
+        QCPRange range = axis->range();
+        if (axis->scaleType() == QCPAxis::stLogarithmic && range.lower > 0) {
+            range.lower = std::pow(10.0, std::floor(std::log10(range.lower)));
+            range.upper = std::pow(10.0, std::ceil(std::log10(range.upper)));
+            if (range.upper <= range.lower)
+                range.upper = range.lower * 10;
+        } else {
+            const double margin = range.size() > 0 ? 0.05 * range.size() : 1.0;
+            range = QCPRange(range.lower - margin, range.upper + margin);
+        }
+        axis->setRange(range);
+    }
+    m_plot->replot();
+}
+
+} // namespace fieldlab

@@ -1,0 +1,32 @@
+#include "widgets/plots/step_size_plot.h"
+
+#include <qcustomplot.h>
+
+namespace fieldlab {
+
+StepSizePlot::StepSizePlot(QWidget *parent) : AnalysisPlot(parent)
+{
+    setLogAxes(false, true);
+    setSeries({});
+}
+
+void StepSizePlot::setSeries(const std::vector<StepSeries> &series)
+{
+    clearPlot();
+    setLabels(QStringLiteral("Step size along the trajectory"), QStringLiteral("t"), QStringLiteral("step size h"));
+    for (const StepSeries &s : series) {
+        QCPGraph *accepted = addSeries(s.name, s.color);
+        accepted->setLineStyle(QCPGraph::lsStepLeft); // h holds over its step
+        accepted->setScatterStyle(QCPScatterStyle::ssNone);
+        setLogData(accepted, s.t, s.h, false, true);
+        if (s.rejectedT.isEmpty())
+            continue;
+        QCPGraph *rejected = addSeries(s.name + QStringLiteral(": rejected"), s.color);
+        rejected->setLineStyle(QCPGraph::lsNone);
+        rejected->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCross, QPen(s.color, 2), Qt::NoBrush, 10));
+        setLogData(rejected, s.rejectedT, s.rejectedH, false, true);
+    }
+    rescaleAndReplot();
+}
+
+} // namespace fieldlab
