@@ -23,6 +23,9 @@ add_library(fieldlab_core
   src/reduced_implicit.cpp
   src/reference_solution.cpp
   src/equilibria.cpp
+  src/nullclines.cpp
+  src/closed_orbit.cpp
+  src/both_directions.cpp
   src/work_precision.cpp
   src/stability_function.cpp
   src/invariant.cpp

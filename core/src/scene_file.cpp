@@ -587,13 +587,19 @@ Scene parseScene(const std::string &text, const SceneLimits &limits)
 
     if (const Json *time = r.find(doc, "time")) {
         r.requireObject(*time, "time");
-        r.allowKeys(*time, "time", {"t0", "t1", "frame"});
+        r.allowKeys(*time, "time", {"t0", "t1", "frame", "direction"});
         if (const Json *t0 = r.find(*time, "t0"))
             scene.time.t0 = r.number(*t0, "time.t0");
         if (const Json *t1 = r.find(*time, "t1"))
             scene.time.t1 = r.number(*t1, "time.t1");
         if (const Json *frame = r.find(*time, "frame"))
             scene.time.frame = r.positive(*frame, "time.frame");
+        if (const Json *direction = r.find(*time, "direction")) {
+            const std::string d = r.string(*direction, "time.direction", 16);
+            if (d != "one-way" && d != "both")
+                throw SceneError("time.direction", "must be 'one-way' or 'both'");
+            scene.time.direction = d == "both" ? TimeDirection::Both : TimeDirection::OneWay;
+        }
         if (scene.time.t1 == scene.time.t0)
             throw SceneError("time.t1", "must differ from t0");
         if (std::abs(scene.time.t1 - scene.time.t0) / scene.time.frame > 1e6)
@@ -759,6 +765,9 @@ std::string serializeScene(const Scene &scene)
                    {"log", scene.view.logScale}};
     doc["seeds"] = scene.seeds;
     doc["time"] = {{"t0", scene.time.t0}, {"t1", scene.time.t1}, {"frame", scene.time.frame}};
+    // Written only when it is not the default, so a one-way scene stays readable by older builds.
+    if (scene.time.direction == TimeDirection::Both)
+        doc["time"]["direction"] = "both";
     nlohmann::ordered_json integrators = nlohmann::ordered_json::array();
     for (const IntegratorDef &def : scene.integrators)
         integrators.push_back(integratorJson(def));

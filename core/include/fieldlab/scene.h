@@ -25,10 +25,17 @@ struct ViewDef {
     std::array<bool, 2> logScale{false, false};
 };
 
+/// Which way a seed is integrated: toward t1 only, or also the same span the other way.
+enum class TimeDirection {
+    OneWay, ///< t0 to t1 (backward in time when t1 < t0)
+    Both,   ///< t0 to t0 − |t1 − t0| and t0 to t0 + |t1 − t0| (integrateBothDirections)
+};
+
 struct TimeDef {
     double t0 = 0;
     double t1 = 10;
     double frame = 0.04; ///< animation frame interval Δf (25 frames per unit time)
+    TimeDirection direction = TimeDirection::OneWay; ///< file key "direction": "one-way" or "both"
 };
 
 /// One racing integrator: a method, its settings and its colour.

@@ -1,0 +1,402 @@
+#include "fieldlab/closed_orbit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+namespace fieldlab {
+
+const char *orbitStabilityName(OrbitStability stability)
+{
+    switch (stability) {
+    case OrbitStability::Attracting: return "attracting";
+    case OrbitStability::Repelling: return "repelling";
+    case OrbitStability::Neutral: return "neutral";
+    }
+    return "?";
+}
+
+namespace {
+
+std::string formatNumber(double v)
+{
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.6g", v);
+    return buffer;
+}
+
+SolverDef orbitSolver(const ClosedOrbitDef &def)
+{
+    SolverDef solver;
+    solver.method = "dopri5";
+    solver.adaptive = true;
+    solver.h = 0;
+    solver.tolerance = Tolerance::mixed(def.tolerance, def.tolerance);
+    solver.maxSteps = def.maxSteps;
+    return solver;
+}
+
+struct LastSample final : Observer {
+    double t = 0;
+    Vector x;
+    void onSample(double time, const Vector &state) override
+    {
+        t = time;
+        x = state;
+    }
+};
+
+/// A return to the section, or why there is none.
+struct Return {
+    double t = 0;
+    Vector x;            ///< the crossing; without one, where the run ended
+    std::string failure; ///< empty when the return was found
+    bool timedOut = false; ///< no crossing within the budget (x, t: the end of the run)
+    double extent = 0;     ///< max |X(t) − X(start)| on the way: the size of the loop it made
+};
+
+/// The first-return map of the section Σ through the anchor a with normal ν, in the direction
+/// σ = ±1 of time: crossings where g(X) = σ (X − a)·ν goes from negative to non-negative.
+class ReturnMap {
+public:
+    ReturnMap(const System &system, const ClosedOrbitDef &def, double sign)
+        : m_system(system), m_def(def), m_sign(sign), m_solver(orbitSolver(def)), m_f(system.dimension())
+    {
+    }
+
+    /// Puts Σ through a, normal to f there (f(a) ≠ 0).
+    void anchorAt(double t, const Vector &a)
+    {
+        m_system.evaluate(t, a, m_f);
+        m_anchor = a;
+        m_normal = m_f / m_f.norm();
+    }
+
+    const Vector &anchor() const { return m_anchor; }
+    const Vector &normal() const { return m_normal; }
+
+    double g(const Vector &x) const { return m_sign * (x - m_anchor).dot(m_normal); }
+
+    /// The first crossing after leaving (t, x), at most budget away in |t|.
+    Return next(double t, const Vector &x, double budget)
+    {
+        Return r;
+        if (!(budget > 0)) {
+            r.failure = "no return to the section within maxTime";
+            return r;
+        }
+        RunControl control;
+        Watch watch(*this, control);
+        InitialValueProblem ivp{t, t + m_sign * budget, x};
+        const RunResult run = budgeted(ivp, watch, &control);
+        if (watch.escaped) {
+            r.failure = "the trajectory leaves for infinity (|X| > escapeRadius) near t = " + formatNumber(watch.tPrev);
+            return r;
+        }
+        if (!watch.crossed) {
+            r.timedOut = run.status == RunStatus::Ok;
+            r.failure = r.timedOut ? "no return to the section within maxTime" : "the search run stopped: " + run.message;
+            r.t = watch.tPrev;
+            r.x = watch.xPrev;
+            return r;
+        }
+        Return found = locate(watch.tPrev, watch.xPrev, std::abs(watch.tCross - watch.tPrev));
+        found.extent = watch.extent;
+        return found;
+    }
+
+private:
+    /// Watches a run for the first crossing and stops it there (or on an escape).
+    struct Watch final : Observer {
+        Watch(const ReturnMap &map, RunControl &control) : map(map), control(control) {}
+        const ReturnMap &map;
+        RunControl &control;
+        bool started = false, armed = false, crossed = false, escaped = false;
+        double tPrev = 0, gPrev = 0, tCross = 0, extent = 0;
+        Vector xPrev, start;
+
+        void onSample(double t, const Vector &x) override
+        {
+            if (crossed || escaped)
+                return;
+            const double gx = map.g(x);
+            // The start lies on Σ (g ≈ ±1e-16): only a sample after it can arm the detector.
+            if (started && armed && gPrev < 0 && gx >= 0
+                && (map.m_def.sectionRadius <= 0
+                    || (0.5 * (x + xPrev) - map.m_anchor).norm() <= map.m_def.sectionRadius)) {
+                crossed = true;
+                tCross = t;
+                control.cancel = true;
+                return;
+            }
+            if (!x.allFinite() || x.norm() > map.m_def.escapeRadius) {
+                escaped = true;
+                control.cancel = true;
+                return;
+            }
+            if (started && gx < 0)
+                armed = true;
+            if (!started)
+                start = x;
+            extent = std::max(extent, (x - start).norm());
+            started = true;
+            tPrev = t;
+            xPrev = x;
+            gPrev = gx;
+        }
+    };
+
+    /// A run that draws on the search's step budget (maxSteps for all runs of one direction).
+    RunResult budgeted(const InitialValueProblem &ivp, Observer &observer, RunControl *control = nullptr)
+    {
+        if (m_stepsLeft <= 0) {
+            RunResult r;
+            r.status = RunStatus::MaxSteps;
+            r.message = "the search used its maxSteps (" + std::to_string(m_def.maxSteps) + " steps)";
+            return r;
+        }
+        m_solver.maxSteps = m_stepsLeft;
+        RunResult r = integrate(m_system, m_solver, ivp, OutputDef{}, observer, control);
+        m_stepsLeft -= r.stats.accepted + r.stats.rejected;
+        if (r.status == RunStatus::MaxSteps)
+            r.message = "the search used its maxSteps (" + std::to_string(m_def.maxSteps) + " steps)";
+        return r;
+    }
+
+    /// X(t + σ s) from (t, x).
+    std::optional<Vector> flow(double t, const Vector &x, double s)
+    {
+        if (t + m_sign * s == t)
+            return x;
+        LastSample last;
+        InitialValueProblem ivp{t, t + m_sign * s, x};
+        if (budgeted(ivp, last).status != RunStatus::Ok)
+            return std::nullopt;
+        return last.x;
+    }
+
+    /// The crossing in [t, t + σ span] from the sample (t, x) before it: safeguarded Newton on
+    /// g(X(t + σ s)) = 0, whose s-derivative is ν·f.
+    Return locate(double t, const Vector &x, double span)
+    {
+        Return r;
+        double lo = 0, hi = span, s = 0.5 * span;
+        Vector at = x;
+        for (int it = 0; it < 40; ++it) {
+            const auto moved = flow(t, x, s);
+            if (!moved) {
+                r.failure = "the run locating a crossing failed near t = " + formatNumber(t);
+                return r;
+            }
+            at = *moved;
+            const double gs = g(at);
+            if (gs == 0)
+                break;
+            (gs < 0 ? lo : hi) = s;
+            m_system.evaluate(t + m_sign * s, at, m_f);
+            const double slope = m_f.dot(m_normal);
+            double next = slope != 0 ? s - gs / slope : 0.5 * (lo + hi);
+            if (!(next > lo && next < hi))
+                next = 0.5 * (lo + hi);
+            const bool done = std::abs(next - s) <= 4e-16 * (std::abs(t) + span) || hi - lo <= 4e-16 * std::abs(t);
+            s = next;
+            if (done)
+                break;
+        }
+        const auto moved = flow(t, x, s);
+        if (!moved) {
+            r.failure = "the run locating a crossing failed near t = " + formatNumber(t);
+            return r;
+        }
+        r.t = t + m_sign * s;
+        r.x = *moved;
+        return r;
+    }
+
+    const System &m_system;
+    const ClosedOrbitDef &m_def;
+    Vector m_anchor, m_normal;
+    double m_sign;
+    SolverDef m_solver;
+    Vector m_f;
+    std::int64_t m_stepsLeft = m_def.maxSteps;
+};
+
+/// A unit vector in Σ (orthogonal to ν): the plane's tangent, else the axis least along ν made
+/// orthogonal to it.
+Vector sectionDirection(const Vector &normal)
+{
+    if (normal.size() == 2)
+        return Vector((Vector(2) << -normal[1], normal[0]).finished());
+    Eigen::Index k = 0;
+    normal.cwiseAbs().minCoeff(&k);
+    Vector d = -normal[k] * normal;
+    d[k] += 1;
+    return d / d.norm();
+}
+
+/// One direction's search: iterate the returns to the fixed point, then the multiplier there.
+/// Σ starts through the seed; a run that does not come back to it within its chunk of time puts
+/// Σ through where it ended (past the transient: a seed outside a cycle's range has no return).
+ClosedOrbit search(const System &system, const Vector &seed, const ClosedOrbitDef &def, double sign)
+{
+    ClosedOrbit orbit;
+    const int n = system.dimension();
+    Vector f(n);
+    system.evaluate(def.t0, seed, f);
+    const double speed = f.norm();
+    ReturnMap map(system, def, sign);
+    map.anchorAt(def.t0, seed);
+
+    double t = def.t0, elapsed = 0, chunk = def.maxTime / 16;
+    Vector x = seed, previous = seed;
+    std::vector<double> along; // section coordinates (X − a)·τ of the plain iterates, for Aitken
+    while (orbit.returns < def.maxReturns) {
+        const Return r = map.next(t, x, std::min(chunk, def.maxTime - elapsed));
+        elapsed += std::abs(r.t - t);
+        if (r.timedOut) {
+            system.evaluate(r.t, r.x, f);
+            if (f.norm() <= 1e-6 * speed) {
+                orbit.message = "the trajectory converges to an equilibrium";
+                return orbit;
+            }
+            if (elapsed >= def.maxTime * (1 - 1e-12)) {
+                orbit.message = r.failure;
+                return orbit;
+            }
+            map.anchorAt(r.t, r.x);
+            x = previous = r.x;
+            t = r.t;
+            along.clear();
+            chunk *= 2;
+            continue;
+        }
+        if (!r.failure.empty()) {
+            orbit.message = r.failure;
+            return orbit;
+        }
+        ++orbit.returns;
+        const double distance = (r.x - x).norm();
+        // A spiral closing in on a focus also returns ever closer: a closed orbit is a loop of
+        // some size that its return misses by a tiny fraction of that size.
+        if (r.extent <= 1e-6 * (1 + x.norm())) {
+            orbit.message = "the returns converge to an equilibrium";
+            return orbit;
+        }
+        if (distance <= def.returnTolerance * (1 + x.norm()) && distance <= 1e-3 * r.extent) {
+            orbit.found = true;
+            orbit.period = std::abs(r.t - t);
+            orbit.point = r.x;
+            orbit.returnDistance = distance;
+            previous = x;
+            break;
+        }
+        system.evaluate(r.t, r.x, f);
+        if (f.norm() <= 1e-9 * speed) {
+            orbit.message = "the returns converge to an equilibrium";
+            return orbit;
+        }
+        previous = x;
+        x = r.x;
+        t = r.t;
+        // In the plane Σ is a line and P is monotone: Aitken's Δ² on three iterates jumps to the
+        // fixed point of a weakly attracting cycle, and to a repelling one the iterates leave.
+        if (n != 2)
+            continue;
+        const Vector tangent = sectionDirection(map.normal());
+        if (along.empty())
+            along.push_back((previous - map.anchor()).dot(tangent));
+        along.push_back((x - map.anchor()).dot(tangent));
+        if (along.size() == 3) {
+            const double d1 = along[1] - along[0], d2 = along[2] - along[1];
+            const double ratio = d2 / d1;
+            if (std::isfinite(ratio) && ratio > 0 && std::abs(1 - ratio) > 1e-3) {
+                const Vector jumped = map.anchor() + (along[2] + d2 * ratio / (1 - ratio)) * tangent;
+                if (def.sectionRadius <= 0 || (jumped - map.anchor()).norm() <= def.sectionRadius)
+                    x = jumped;
+            }
+            along.clear();
+        }
+    }
+    if (!orbit.found) {
+        orbit.message = "no closed orbit within " + std::to_string(def.maxReturns) + " returns";
+        return orbit;
+    }
+
+    // The multiplier by a central difference of P along Σ through the fixed point.
+    const Vector &normal = map.normal();
+    Vector d = n == 2 ? sectionDirection(normal) : Vector(orbit.point - previous);
+    d -= d.dot(normal) * normal;
+    if (!(d.norm() > 0))
+        d = sectionDirection(normal);
+    d.normalize();
+    const double delta = def.multiplierStep * (1 + orbit.point.norm());
+    const Return plus = map.next(t, orbit.point + delta * d, def.maxTime);
+    const Return minus = map.next(t, orbit.point - delta * d, def.maxTime);
+    if (!plus.failure.empty() || !minus.failure.empty()) {
+        orbit.message = "closed; its neighbours at " + formatNumber(delta) + " do not return, multiplier unknown";
+        orbit.multiplier = std::numeric_limits<double>::quiet_NaN();
+        return orbit;
+    }
+    orbit.multiplier = (plus.x - minus.x).dot(d) / (2 * delta);
+    orbit.message = "closed after " + std::to_string(orbit.returns) + " returns";
+    return orbit;
+}
+
+} // namespace
+
+ClosedOrbit findClosedOrbit(const System &system, const Vector &seed, const ClosedOrbitDef &def)
+{
+    ClosedOrbit orbit;
+    const int n = system.dimension();
+    if (seed.size() != n) {
+        orbit.message = "seed: has " + std::to_string(seed.size()) + " components, the field has " + std::to_string(n);
+        return orbit;
+    }
+    if (!seed.allFinite()) {
+        orbit.message = "seed: must be finite";
+        return orbit;
+    }
+    if (!(def.maxTime > 0) || def.maxReturns < 1 || !(def.tolerance > 0) || !(def.returnTolerance > 0)
+        || !(def.multiplierStep > 0) || !(def.neutralBand >= 0) || !(def.escapeRadius > 0) || def.maxSteps < 1) {
+        orbit.message = "ClosedOrbitDef: maxTime, maxReturns, tolerance, returnTolerance, multiplierStep, "
+                        "escapeRadius and maxSteps must be positive";
+        return orbit;
+    }
+    Vector f(n);
+    system.evaluate(def.t0, seed, f);
+    if (!f.allFinite() || f.norm() <= 1e-14 * (1 + seed.norm())) {
+        orbit.message = "the seed is an equilibrium (or f is not finite there): no section through it";
+        return orbit;
+    }
+
+    orbit = search(system, seed, def, +1);
+    if (!orbit.found && def.backward) {
+        const std::string forward = orbit.message;
+        ClosedOrbit reversed = search(system, seed, def, -1);
+        if (reversed.found) {
+            orbit = std::move(reversed);
+            orbit.foundBackward = true;
+            // The backward return map is the inverse of the forward one.
+            orbit.multiplier = 1 / orbit.multiplier;
+            orbit.message = "forward: " + forward + "; backward: " + orbit.message;
+        } else {
+            orbit.message = "forward: " + forward + "; backward: " + reversed.message;
+        }
+    }
+    if (!orbit.found)
+        return orbit;
+    const double m = std::abs(orbit.multiplier);
+    orbit.stability = !std::isfinite(m)                 ? OrbitStability::Neutral
+                      : m < 1 - def.neutralBand         ? OrbitStability::Attracting
+                      : m > 1 + def.neutralBand         ? OrbitStability::Repelling
+                                                        : OrbitStability::Neutral;
+
+    OutputDef output;
+    output.kind = OutputDef::Kind::StepsAndFrames;
+    output.frameInterval = orbit.period / 400;
+    integrate(system, orbitSolver(def), InitialValueProblem{def.t0, def.t0 + orbit.period, orbit.point}, output, orbit.cycle);
+    return orbit;
+}
+
+} // namespace fieldlab

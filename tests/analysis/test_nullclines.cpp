@@ -1,0 +1,203 @@
+// Nullclines: lines that cross the view, closed loops, several branches of one component, a root on
+// the grid's nodes, a discontinuity that is not a root, and bad settings refused by name.
+
+#include "fieldlab/expression_system.h"
+#include "fieldlab/nullclines.h"
+
+#include <QTest>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace fieldlab {
+
+namespace {
+
+ExpressionSystem field(const QString &rhs)
+{
+    ExpressionDef def;
+    def.rhs = splitComponents(rhs.toStdString());
+    return ExpressionSystem(def);
+}
+
+NullclineDef view(double xMin, double xMax, double yMin, double yMax)
+{
+    NullclineDef def;
+    def.xMin = xMin;
+    def.xMax = xMax;
+    def.yMin = yMin;
+    def.yMax = yMax;
+    return def;
+}
+
+/// Bound on how much shorter an inscribed polyline is than its curve: each chord c of a curve of
+/// curvature κ misses κ²c³/24, and a chord inside a cell is at most its diagonal d.
+double chordDeficit(double length, double curvature, const NullclineDef &def)
+{
+    const double d = std::hypot((def.xMax - def.xMin) / def.gridX, (def.yMax - def.yMin) / def.gridY);
+    return length * curvature * curvature * d * d / 24;
+}
+
+} // namespace
+
+class TestNullclines : public QObject {
+    Q_OBJECT
+
+private slots:
+    void branches_data()
+    {
+        QTest::addColumn<QString>("rhs");
+        QTest::addColumn<int>("component");
+        QTest::addColumn<int>("open");
+        QTest::addColumn<int>("closed");
+        QTest::addColumn<double>("length");    // of each branch, from theory
+        QTest::addColumn<double>("curvature"); // largest, for the chord bound (0: straight)
+        constexpr double pi = std::numbers::pi;
+        // View [-3, 3] × [-2, 2] for every row: lines x = ±1 run its full height, 4.
+        QTest::newRow("two lines x = ±1") << "x^2 - 1, 1" << 0 << 2 << 0 << 4.0 << 0.0;
+        QTest::newRow("unit circle") << "x^2 + y^2 - 1, 1" << 0 << 0 << 1 << 2 * pi << 1.0;
+        QTest::newRow("two circles of radius 1/2, f_y")
+            << "1, ((x - 1.5)^2 + y^2 - 0.25) * ((x + 1.5)^2 + y^2 - 0.25)" << 1 << 0 << 2 << pi << 2.0;
+        // f = y vanishes on a row of grid nodes: the branch is found once, along the view's width.
+        QTest::newRow("root on the nodes, y = 0") << "y, 1" << 0 << 1 << 0 << 6.0 << 0.0;
+    }
+
+    void branches()
+    {
+        QFETCH(QString, rhs);
+        QFETCH(int, component);
+        QFETCH(int, open);
+        QFETCH(int, closed);
+        QFETCH(double, length);
+        QFETCH(double, curvature);
+        const ExpressionSystem system = field(rhs);
+        const NullclineDef def = view(-3, 3, -2, 2);
+        const auto nullclines = findNullclines(system, def);
+        QCOMPARE(nullclines[0].component, 0);
+        QCOMPARE(nullclines[1].component, 1);
+        QVERIFY(nullclines[1 - component].branches.empty()); // the other component is 1: no root
+        const Nullcline &n = nullclines[std::size_t(component)];
+        QCOMPARE(n.jumps, 0);
+        int openCount = 0, closedCount = 0;
+        for (const Polyline &branch : n.branches) {
+            (branch.closed ? closedCount : openCount) += 1;
+            const double deficit = length - branch.length();
+            // Roots are located to ~1e-15 of a cell; the polyline is inscribed, so never longer.
+            const double bound = chordDeficit(length, curvature, def) + 1e-9;
+            QVERIFY2(deficit >= -1e-9 && deficit <= bound,
+                     qPrintable(QStringLiteral("length %1, theory %2, bound %3").arg(branch.length(), 0, 'g', 12)
+                                    .arg(length, 0, 'g', 12).arg(bound)));
+            for (const auto &p : branch.points) {
+                QVERIFY(p[0] >= def.xMin && p[0] <= def.xMax && p[1] >= def.yMin && p[1] <= def.yMax);
+                Vector x(2), f(2);
+                x << p[0], p[1];
+                system.evaluate(0, x, f);
+                QVERIFY2(std::abs(f[component]) < 1e-12, qPrintable(QString::number(f[component])));
+            }
+        }
+        QCOMPARE(openCount, open);
+        QCOMPARE(closedCount, closed);
+    }
+
+    void unitCircleLengthConverges()
+    {
+        // 2π − L ≤ 2π d²/24 on a 200² grid of [-2, 2]²: d = 0.028, so within 2.1e-4; and a finer
+        // grid must do better, as d².
+        const ExpressionSystem system = field("x^2 + y^2 - 1, 1");
+        NullclineDef def = view(-2, 2, -2, 2);
+        const double coarse = findNullclines(system, def)[0].branches.at(0).length();
+        def.gridX = def.gridY = 800;
+        const double fine = findNullclines(system, def)[0].branches.at(0).length();
+        const double twoPi = 2 * std::numbers::pi;
+        QVERIFY(twoPi - coarse > 0 && twoPi - coarse <= twoPi * 2 * 0.02 * 0.02 / 24);
+        QVERIFY(twoPi - fine > 0 && twoPi - fine < (twoPi - coarse) / 8);
+    }
+
+    void vanDerPolHasThreeBranchesOfItsCubicNullcline()
+    {
+        // f_y = (1 − x²)y − x = 0: y = x/(1 − x²), one branch on each side of the asymptotes x = ±1
+        // and one between them; f_x = y: the x axis, once.
+        const ExpressionSystem system = field("y, (1 - x^2)*y - x");
+        const NullclineDef def = view(-4, 4, -4, 4);
+        const auto n = findNullclines(system, def);
+        QCOMPARE(n[0].branches.size(), std::size_t(1));
+        QCOMPARE(n[0].branches[0].length(), 8.0);
+        QCOMPARE(n[1].branches.size(), std::size_t(3));
+        std::vector<double> middles;
+        for (const Polyline &b : n[1].branches) {
+            QVERIFY(!b.closed);
+            double xs = 0;
+            for (const auto &p : b.points)
+                xs += p[0];
+            middles.push_back(xs / double(b.points.size()));
+        }
+        std::sort(middles.begin(), middles.end());
+        QVERIFY(middles[0] < -1 && std::abs(middles[1]) < 1 && middles[2] > 1);
+    }
+
+    void heldComponentsOfAHigherDimensionalField()
+    {
+        // f_x = x² + y² − z² in the (x, y) plane at z = 0.5: a circle of radius 0.5.
+        ExpressionDef def;
+        def.variables = {"x", "y", "z"};
+        def.rhs = {"x^2 + y^2 - z^2", "1", "0"};
+        const ExpressionSystem system(def);
+        NullclineDef nd = view(-1, 1, -1, 1);
+        nd.held = Vector::Zero(3);
+        nd.held[2] = 0.5;
+        const auto n = findNullclines(system, nd);
+        QCOMPARE(n[0].branches.size(), std::size_t(1));
+        QVERIFY(n[0].branches[0].closed);
+        QVERIFY(std::abs(n[0].branches[0].length() - std::numbers::pi) < chordDeficit(std::numbers::pi, 2, nd));
+    }
+
+    void aJumpIsNotARoot()
+    {
+        // ±(1 + y²) changes sign across x = 0.1234 without vanishing anywhere: no nullcline, one
+        // refused crossing per row of nodes; the root of f_y = x − 0.1234 on the same line is kept.
+        const ExpressionSystem system = field("(x > 0.1234 ? 1 : -1)*(1 + y^2), x - 0.1234");
+        const NullclineDef def = view(-1, 1, -1, 1);
+        const auto n = findNullclines(system, def);
+        QVERIFY(n[0].branches.empty());
+        QCOMPARE(n[0].jumps, def.gridY + 1);
+        QCOMPARE(n[1].branches.size(), std::size_t(1));
+        QCOMPARE(n[1].branches[0].length(), 2.0);
+    }
+
+    void badSettingsAreRefusedByName_data()
+    {
+        QTest::addColumn<int>("gridX");
+        QTest::addColumn<double>("xMax");
+        QTest::addColumn<int>("yIndex");
+        QTest::addColumn<QString>("named");
+        QTest::newRow("grid of one cell") << 1 << 1.0 << 1 << "gridX";
+        QTest::newRow("grid too fine") << 100000 << 1.0 << 1 << "gridX";
+        QTest::newRow("empty view") << 10 << -1.0 << 1 << "xMax";
+        QTest::newRow("same component twice") << 10 << 1.0 << 0 << "yIndex";
+        QTest::newRow("component out of range") << 10 << 1.0 << 2 << "yIndex";
+    }
+
+    void badSettingsAreRefusedByName()
+    {
+        QFETCH(int, gridX);
+        QFETCH(double, xMax);
+        QFETCH(int, yIndex);
+        QFETCH(QString, named);
+        const ExpressionSystem system = field("x, y");
+        NullclineDef def = view(-1, xMax, -1, 1);
+        def.gridX = gridX;
+        def.yIndex = yIndex;
+        try {
+            findNullclines(system, def);
+            QFAIL("accepted");
+        } catch (const std::invalid_argument &e) {
+            QVERIFY2(QString::fromUtf8(e.what()).contains(named), e.what());
+        }
+    }
+};
+
+} // namespace fieldlab
+
+QTEST_GUILESS_MAIN(fieldlab::TestNullclines)
+#include "test_nullclines.moc"
