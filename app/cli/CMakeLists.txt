@@ -6,6 +6,7 @@ add_library(fieldlab_cli_lib STATIC
   catalog_commands.cpp
   demo_command.cpp
   render_command.cpp
+  analyze_command.cpp
   cli.cpp
 )
 target_include_directories(fieldlab_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

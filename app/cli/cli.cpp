@@ -16,7 +16,8 @@ const char *kUsage =
     "  methods   list the integration methods with their order and stability\n"
     "  presets   list the compiled fields\n"
     "  render    draw a scene to PNG, SVG or PDF, as the window shows it\n"
-    "  demo      the course's first lessons, as tables\n\n"
+    "  demo      the course's first lessons, as tables\n"
+    "  analyze   the phase plane: equilibria, nullclines, closed orbits and their periods\n\n"
     "'fieldlab-cli COMMAND --help' describes a command's options.\n";
 
 } // namespace
@@ -46,6 +47,8 @@ int runCli(const std::vector<std::string> &argv, std::ostream &out, std::ostream
             return runRender(rest, out, err);
         if (command == "demo")
             return runDemo(rest, out, err);
+        if (command == "analyze")
+            return runAnalyze(rest, out, err);
         err << "fieldlab-cli: unknown command '" << command << "'\n\n" << kUsage;
         return kExitUsage;
     } catch (const UsageError &e) {

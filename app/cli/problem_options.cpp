@@ -84,7 +84,7 @@ ParameterValues parseParameters(const Arguments &args)
 
 } // namespace
 
-Problem parseProblem(const Arguments &args)
+Problem parseField(const Arguments &args)
 {
     Problem problem;
     const bool preset = args.has("preset"), field = args.has("field");
@@ -118,6 +118,12 @@ Problem parseProblem(const Arguments &args)
         }
         problem.description = "field " + args.value("field");
     }
+    return problem;
+}
+
+Problem parseProblem(const Arguments &args)
+{
+    Problem problem = parseField(args);
     if (!args.has("x0"))
         throw UsageError("--x0: the initial state is needed");
     const std::vector<double> x0 = args.numbers("x0");

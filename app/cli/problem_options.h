@@ -26,6 +26,9 @@ std::vector<OptionSpec> solverOptionSpecs();
 /// --preset NAME | --field "RHS, …" [--vars] [--param N=V]… --x0 … [--t0] --t1. Throws UsageError.
 Problem parseProblem(const Arguments &args);
 
+/// The field alone: --preset NAME | --field "RHS, …" [--vars] [--param N=V]… (ivp left default).
+Problem parseField(const Arguments &args);
+
 /// --method, --h, --tol | --atol --rtol, --hmin, --hmax, --adaptive, --fixed, --newton, --max-steps.
 SolverDef parseSolver(const Arguments &args);
 

@@ -1,0 +1,193 @@
+// fieldlab-cli analyze as a script sees it: the JSON contract on a gallery scene and on presets
+// whose equilibria, nullclines and periods are known in closed form, and bad input refused by name.
+
+#include "cli_process.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTest>
+
+#include <cmath>
+#include <numbers>
+
+namespace {
+
+using Outcome = fieldlab::testing::CliOutcome;
+
+/// The Van der Pol cycle's period at μ = 1 (Hairer, Nørsett and Wanner).
+constexpr double kVanDerPolPeriod = 6.6632868593231;
+
+Outcome analyze(const QStringList &args)
+{
+    return fieldlab::testing::runCliProcess(QStringLiteral(FIELDLAB_CLI_PATH), QStringList{"analyze"} + args, 120000);
+}
+
+QJsonObject analyzeJson(const QStringList &args)
+{
+    const Outcome o = analyze(args + QStringList{"--format", "json"});
+    if (o.exitCode != 0)
+        qWarning("exit %d: %s", o.exitCode, o.err.constData());
+    return QJsonDocument::fromJson(o.out).object();
+}
+
+/// Complete elliptic integral of the first kind by the arithmetic–geometric mean: K = π / (2 AGM(1, k')).
+double ellipticK(double k)
+{
+    double a = 1, b = std::sqrt(1 - k * k);
+    for (int i = 0; i < 40; ++i) {
+        const double m = 0.5 * (a + b);
+        b = std::sqrt(a * b);
+        a = m;
+    }
+    return std::numbers::pi / (2 * a);
+}
+
+} // namespace
+
+class TestAnalyzeCli : public QObject {
+    Q_OBJECT
+
+private slots:
+    void vanDerPolSceneHasTheContractShapeAndNumbers()
+    {
+        const QJsonObject doc = analyzeJson({"--scene", QStringLiteral(FIELDLAB_SCENES_DIR "/07-van-der-pol.json")});
+        for (const char *key : {"equilibria", "nullclines", "orbits"})
+            QVERIFY2(doc[QLatin1String(key)].isArray(), key);
+        // One equilibrium, the origin: J = [[0, 1], [−1, μ]], λ = (μ ± i√(4 − μ²))/2 at μ = 1.
+        const QJsonArray equilibria = doc["equilibria"].toArray();
+        QCOMPARE(equilibria.size(), 1);
+        const QJsonObject origin = equilibria[0].toObject();
+        QCOMPARE(origin["kind"].toString(), QStringLiteral("unstable focus"));
+        QVERIFY(std::hypot(origin["x"].toArray()[0].toDouble(), origin["x"].toArray()[1].toDouble()) < 1e-10);
+        const QJsonArray lambda = origin["eigenvalues"].toArray();
+        QCOMPARE(lambda.size(), 2);
+        for (const QJsonValue &l : lambda) {
+            QVERIFY(std::abs(l.toArray()[0].toDouble() - 0.5) < 1e-9);
+            QVERIFY(std::abs(std::abs(l.toArray()[1].toDouble()) - std::sqrt(3.0) / 2) < 1e-9);
+        }
+        // f_x = y: the x axis across the view [-4, 4]; f_y = 0 on y = x/(1 − x²): three branches.
+        const QJsonArray nullclines = doc["nullclines"].toArray();
+        QCOMPARE(nullclines.size(), 2);
+        QCOMPARE(nullclines[0].toObject()["component"].toInt(), 0);
+        QCOMPARE(nullclines[0].toObject()["branches"].toInt(), 1);
+        QVERIFY(std::abs(nullclines[0].toObject()["lengths"].toArray()[0].toDouble() - 8) < 1e-9);
+        QCOMPARE(nullclines[1].toObject()["component"].toInt(), 1);
+        QCOMPARE(nullclines[1].toObject()["branches"].toInt(), 3);
+        // Both seeds, inside and outside, settle on the same attracting cycle.
+        const QJsonArray orbits = doc["orbits"].toArray();
+        QCOMPARE(orbits.size(), 2);
+        for (int j = 0; j < 2; ++j) {
+            const QJsonObject orbit = orbits[j].toObject();
+            QCOMPARE(orbit["seed"].toInt(), j);
+            QVERIFY2(std::abs(orbit["period"].toDouble() - kVanDerPolPeriod) < 1e-6 * kVanDerPolPeriod,
+                     qPrintable(QString::number(orbit["period"].toDouble(), 'g', 15)));
+            QCOMPARE(orbit["stable"].toBool(), true);
+            QCOMPARE(orbit["stability"].toString(), QStringLiteral("attracting"));
+        }
+    }
+
+    void pendulumPresetSaddlesCentreAndPeriod()
+    {
+        const QJsonObject doc = analyzeJson({"--preset", "pendulum", "--view", "-4:4:-4:4", "--x0", "1,0"});
+        // θ = −π, 0, π: saddles λ = ±√(g/L), a centre λ = ±i√(g/L) (g = 9.81, L = 1).
+        const double w = std::sqrt(9.81);
+        const QJsonArray equilibria = doc["equilibria"].toArray();
+        QCOMPARE(equilibria.size(), 3);
+        const char *kinds[] = {"saddle", "centre", "saddle"};
+        for (int k = 0; k < 3; ++k) {
+            const QJsonObject e = equilibria[k].toObject();
+            QCOMPARE(e["kind"].toString(), QString::fromLatin1(kinds[k]));
+            QVERIFY(std::abs(e["x"].toArray()[0].toDouble() - (k - 1) * std::numbers::pi) < 1e-9);
+            for (const QJsonValue &l : e["eigenvalues"].toArray())
+                QVERIFY(std::abs(std::hypot(l.toArray()[0].toDouble(), l.toArray()[1].toDouble()) - w) < 1e-7);
+        }
+        // f_θ = ω: the θ axis; f_ω = −(g/L) sin θ: the lines θ = −π, 0, π, each the view's height.
+        const QJsonArray nullclines = doc["nullclines"].toArray();
+        QCOMPARE(nullclines[0].toObject()["branches"].toInt(), 1);
+        QCOMPARE(nullclines[1].toObject()["branches"].toInt(), 3);
+        for (const QJsonValue &length : nullclines[1].toObject()["lengths"].toArray())
+            QVERIFY(std::abs(length.toDouble() - 8) < 1e-9);
+        // Amplitude 1 rad: T = 4 K(sin ½)/√(g/L), one of the centre's neutral orbits.
+        const QJsonArray orbits = doc["orbits"].toArray();
+        QCOMPARE(orbits.size(), 1);
+        const QJsonObject orbit = orbits[0].toObject();
+        const double period = 4 * ellipticK(std::sin(0.5)) / w;
+        QVERIFY2(std::abs(orbit["period"].toDouble() - period) < 1e-8 * period,
+                 qPrintable(QStringLiteral("%1 against %2").arg(orbit["period"].toDouble(), 0, 'g', 15).arg(period, 0, 'g', 15)));
+        QCOMPARE(orbit["stable"].toBool(), false);
+        QCOMPARE(orbit["stability"].toString(), QStringLiteral("neutral"));
+    }
+
+    void aRepellingCycleOfATypedField()
+    {
+        // Van der Pol with time reversed: the same cycle, repelling; the focus at the origin attracts.
+        const QJsonObject doc = analyzeJson({"--field", "-y, -((1 - x^2)*y - x)", "--x0", "0.1,0", "--grid", "50"});
+        QCOMPARE(doc["equilibria"].toArray()[0].toObject()["kind"].toString(), QStringLiteral("stable focus"));
+        const QJsonObject orbit = doc["orbits"].toArray()[0].toObject();
+        QVERIFY(std::abs(orbit["period"].toDouble() - kVanDerPolPeriod) < 1e-6 * kVanDerPolPeriod);
+        QCOMPARE(orbit["stable"].toBool(), false);
+        QCOMPARE(orbit["stability"].toString(), QStringLiteral("repelling"));
+        QCOMPARE(orbit["backward"].toBool(), true);
+    }
+
+    void seedsWithoutAnOrbitSayWhy()
+    {
+        // A saddle: every trajectory but the stable manifold leaves; nothing closes.
+        const QJsonObject doc = analyzeJson({"--field", "x, -y", "--x0", "1,1", "--orbit-time", "50"});
+        QCOMPARE(doc["orbits"].toArray().size(), 0);
+        const QJsonArray none = doc["no_orbit"].toArray();
+        QCOMPARE(none.size(), 1);
+        QCOMPARE(none[0].toObject()["seed"].toInt(), 0);
+        QVERIFY(!none[0].toObject()["message"].toString().isEmpty());
+    }
+
+    void tableNamesEachPart()
+    {
+        const Outcome o = analyze({"--preset", "van-der-pol"});
+        QCOMPARE(o.exitCode, 0);
+        const QString text = QString::fromUtf8(o.out);
+        QVERIFY2(text.contains("equilibria: 1") && text.contains("unstable focus"), o.out.constData());
+        QVERIFY2(text.contains("dy/dt = 0: 3 branches"), o.out.constData());
+        QVERIFY2(text.contains("period 6.66328685"), o.out.constData());
+        QVERIFY2(text.contains("attracting"), o.out.constData());
+    }
+
+    void badInputIsRefusedByName_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<QString>("named");
+        QTest::newRow("no field") << QStringList{} << "--preset or --field";
+        QTest::newRow("view of three numbers") << QStringList{"--preset", "rotation", "--view", "0:1:2"} << "--view";
+        QTest::newRow("empty view") << QStringList{"--preset", "rotation", "--view", "1:0:0:1"} << "XMIN must be below";
+        QTest::newRow("seed of the wrong size") << QStringList{"--preset", "rotation", "--x0", "1,2,3"} << "--x0: seed 0";
+        QTest::newRow("axes out of range") << QStringList{"--preset", "rotation", "--axes", "0,2"} << "--axes";
+        QTest::newRow("grid too fine") << QStringList{"--preset", "rotation", "--grid", "5000"} << "--grid";
+        QTest::newRow("orbit time") << QStringList{"--preset", "rotation", "--orbit-time", "0"} << "--orbit-time";
+        QTest::newRow("a line, not a plane") << QStringList{"--preset", "decay"} << "a phase plane needs 2";
+        QTest::newRow("scene and preset") << QStringList{"--scene", FIELDLAB_SCENES_DIR "/07-van-der-pol.json", "--preset", "rotation"} << "--preset: not with --scene";
+        QTest::newRow("missing scene") << QStringList{"--scene", "/nonexistent.json"} << "--scene";
+        QTest::newRow("format") << QStringList{"--preset", "rotation", "--format", "csv"} << "--format";
+    }
+
+    void badInputIsRefusedByName()
+    {
+        QFETCH(QStringList, args);
+        QFETCH(QString, named);
+        const Outcome o = analyze(args);
+        QCOMPARE(o.exitCode, 2);
+        QVERIFY2(QString::fromUtf8(o.err).contains(named), o.err.constData());
+        QVERIFY(o.out.isEmpty());
+    }
+
+    void helpDocumentsTheDefaults()
+    {
+        const Outcome o = analyze({"--help"});
+        QCOMPARE(o.exitCode, 0);
+        for (const char *word : {"--view", "-4:4:-4:4", "--x0", "repeatable", "--scene", "\"orbits\"", "repels"})
+            QVERIFY2(o.out.contains(word), word);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestAnalyzeCli)
+#include "test_analyze_cli.moc"
