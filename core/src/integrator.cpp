@@ -298,7 +298,9 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
             else
                 stepSpan.dense = [&](double theta, Vector &out) { method.adaptive->denseOutput(theta, out); };
         }
-        stepSpan.derivative = [&f](double tt, const Vector &xx, Vector &d) { f.f(tt, xx, d); };
+        // The end derivatives a Hermite frame needs are the output's cost, not the method's: they
+        // are not counted, so that f_evals is the same whatever the frames (METHODS.md §2).
+        stepSpan.derivative = [&system](double tt, const Vector &xx, Vector &d) { system.evaluate(tt, xx, d); };
 
         // An event inside the step cuts it at the crossing, applies the jump, and restarts there.
         int event = -1;
