@@ -64,12 +64,14 @@ public:
     {
     }
 
-    /// Puts Σ through a, normal to f there (f(a) ≠ 0).
-    void anchorAt(double t, const Vector &a)
+    /// Puts Σ through a, normal to f there (f(a) ≠ 0), counting crossings within radius of a
+    /// (0: any).
+    void anchorAt(double t, const Vector &a, double radius)
     {
         m_system.evaluate(t, a, m_f);
         m_anchor = a;
         m_normal = m_f / m_f.norm();
+        m_radius = radius;
     }
 
     const Vector &anchor() const { return m_anchor; }
@@ -122,8 +124,7 @@ private:
             const double gx = map.g(x);
             // The start lies on Σ (g ≈ ±1e-16): only a sample after it can arm the detector.
             if (started && armed && gPrev < 0 && gx >= 0
-                && (map.m_def.sectionRadius <= 0
-                    || (0.5 * (x + xPrev) - map.m_anchor).norm() <= map.m_def.sectionRadius)) {
+                && (map.m_radius <= 0 || (0.5 * (x + xPrev) - map.m_anchor).norm() <= map.m_radius)) {
                 crossed = true;
                 tCross = t;
                 control.cancel = true;
@@ -220,6 +221,7 @@ private:
     SolverDef m_solver;
     Vector m_f;
     std::int64_t m_stepsLeft = m_def.maxSteps;
+    double m_radius = 0;
 };
 
 /// A unit vector in Σ (orthogonal to ν): the plane's tangent, else the axis least along ν made
@@ -246,12 +248,18 @@ ClosedOrbit search(const System &system, const Vector &seed, const ClosedOrbitDe
     system.evaluate(def.t0, seed, f);
     const double speed = f.norm();
     ReturnMap map(system, def, sign);
-    map.anchorAt(def.t0, seed);
+    map.anchorAt(def.t0, seed, def.sectionRadius);
 
     double t = def.t0, elapsed = 0, chunk = def.maxTime / 16;
     Vector x = seed, previous = seed;
     std::vector<double> along; // section coordinates (X − a)·τ of the plain iterates, for Aitken
+    // The last starts (t, X) on this trajectory: a cycle that crosses Σ the same way m times a
+    // period (a winding one, or far sheets in n > 2) closes on the start m returns back.
+    std::vector<std::pair<double, Vector>> recent;
     while (orbit.returns < def.maxReturns) {
+        if (recent.size() == 4)
+            recent.erase(recent.begin());
+        recent.emplace_back(t, x);
         const Return r = map.next(t, x, std::min(chunk, def.maxTime - elapsed));
         elapsed += std::abs(r.t - t);
         if (r.timedOut) {
@@ -264,10 +272,11 @@ ClosedOrbit search(const System &system, const Vector &seed, const ClosedOrbitDe
                 orbit.message = r.failure;
                 return orbit;
             }
-            map.anchorAt(r.t, r.x);
+            map.anchorAt(r.t, r.x, def.sectionRadius);
             x = previous = r.x;
             t = r.t;
             along.clear();
+            recent.clear();
             chunk *= 2;
             continue;
         }
@@ -283,14 +292,23 @@ ClosedOrbit search(const System &system, const Vector &seed, const ClosedOrbitDe
             orbit.message = "the returns converge to an equilibrium";
             return orbit;
         }
-        if (distance <= def.returnTolerance * (1 + x.norm()) && distance <= 1e-3 * r.extent) {
-            orbit.found = true;
-            orbit.period = std::abs(r.t - t);
-            orbit.point = r.x;
-            orbit.returnDistance = distance;
-            previous = x;
-            break;
+        auto closes = [&](const Vector &start, double gap) {
+            return gap <= def.returnTolerance * (1 + start.norm()) && gap <= 1e-3 * r.extent;
+        };
+        for (std::size_t m = 1; m <= recent.size() && !orbit.found; ++m) {
+            const auto &[tStart, start] = recent[recent.size() - m];
+            const double gap = m == 1 ? distance : (r.x - start).norm();
+            if (closes(start, gap)) {
+                orbit.found = true;
+                orbit.period = std::abs(r.t - tStart);
+                orbit.point = r.x;
+                orbit.returnDistance = gap;
+                orbit.crossings = int(m);
+                previous = recent[recent.size() - 1].second;
+            }
         }
+        if (orbit.found)
+            break;
         system.evaluate(r.t, r.x, f);
         if (f.norm() <= 1e-9 * speed) {
             orbit.message = "the returns converge to an equilibrium";
@@ -299,6 +317,16 @@ ClosedOrbit search(const System &system, const Vector &seed, const ClosedOrbitDe
         previous = x;
         x = r.x;
         t = r.t;
+        // Returns that do not settle may hop between far sheets of Σ: put Σ through where the
+        // trajectory is now, past its transient, and count only crossings near it (a tenth of
+        // the last loop's size), where the cycle comes back and other sheets do not.
+        if (orbit.returns % 32 == 0) {
+            const double local = 0.1 * r.extent;
+            map.anchorAt(t, x, def.sectionRadius > 0 ? std::min(def.sectionRadius, local) : local);
+            along.clear();
+            recent.clear();
+            continue;
+        }
         // In the plane Σ is a line and P is monotone: Aitken's Δ² on three iterates jumps to the
         // fixed point of a weakly attracting cycle, and to a repelling one the iterates leave.
         if (n != 2)
@@ -312,8 +340,10 @@ ClosedOrbit search(const System &system, const Vector &seed, const ClosedOrbitDe
             const double ratio = d2 / d1;
             if (std::isfinite(ratio) && ratio > 0 && std::abs(1 - ratio) > 1e-3) {
                 const Vector jumped = map.anchor() + (along[2] + d2 * ratio / (1 - ratio)) * tangent;
-                if (def.sectionRadius <= 0 || (jumped - map.anchor()).norm() <= def.sectionRadius)
+                if (def.sectionRadius <= 0 || (jumped - map.anchor()).norm() <= def.sectionRadius) {
                     x = jumped;
+                    recent.clear();
+                }
             }
             along.clear();
         }
@@ -331,14 +361,24 @@ ClosedOrbit search(const System &system, const Vector &seed, const ClosedOrbitDe
         d = sectionDirection(normal);
     d.normalize();
     const double delta = def.multiplierStep * (1 + orbit.point.norm());
-    const Return plus = map.next(t, orbit.point + delta * d, def.maxTime);
-    const Return minus = map.next(t, orbit.point - delta * d, def.maxTime);
-    if (!plus.failure.empty() || !minus.failure.empty()) {
+    // P^m: the return to the same sheet of Σ, m crossings on.
+    auto returned = [&](Vector from) -> std::optional<Vector> {
+        for (int k = 0; k < orbit.crossings; ++k) {
+            const Return r = map.next(t, from, def.maxTime);
+            if (!r.failure.empty())
+                return std::nullopt;
+            from = r.x;
+        }
+        return from;
+    };
+    const auto plus = returned(orbit.point + delta * d);
+    const auto minus = returned(orbit.point - delta * d);
+    if (!plus || !minus) {
         orbit.message = "closed; its neighbours at " + formatNumber(delta) + " do not return, multiplier unknown";
         orbit.multiplier = std::numeric_limits<double>::quiet_NaN();
         return orbit;
     }
-    orbit.multiplier = (plus.x - minus.x).dot(d) / (2 * delta);
+    orbit.multiplier = (*plus - *minus).dot(d) / (2 * delta);
     orbit.message = "closed after " + std::to_string(orbit.returns) + " returns";
     return orbit;
 }

@@ -84,6 +84,62 @@ private slots:
         QCOMPARE(orbit.cycle.times.back() - orbit.cycle.times.front(), orbit.period);
     }
 
+    void aWavyCycleCrossesTheSectionSeveralTimes_data()
+    {
+        QTest::addColumn<double>("c");
+        QTest::addColumn<double>("k");
+        QTest::addColumn<double>("y0");
+        // The line through the seed cuts these cycles many times; the rows reach their answer by
+        // a return two sheets on, four sheets on, and by a local section past the transient.
+        QTest::newRow("c = 0.6, k = 6, inside") << 0.6 << 6.0 << -0.9;
+        QTest::newRow("c = 1, k = 12, outside") << 1.0 << 12.0 << 1.2;
+        QTest::newRow("c = 0.8, k = 8, inside") << 0.8 << 8.0 << -0.9;
+        QTest::newRow("c = 0.3, k = 3, near the focus") << 0.3 << 3.0 << 0.3;
+    }
+
+    void aWavyCycleCrossesTheSectionSeveralTimes()
+    {
+        QFETCH(double, c);
+        QFETCH(double, k);
+        QFETCH(double, y0);
+        // In (u, w) = (x, y − c sin kx) the flow is r' = r(1 − r²), θ' = 1: the cycle r = 1 of
+        // period 2π, the wave y = w + c sin kx in (x, y), multiplier e^{−2·2π} (r' linearised: −2).
+        ExpressionDef def;
+        def.parameters = {{"c", c}, {"k", k}};
+        const std::string w = "(y - c*sin(k*x))", r2 = "(x^2 + " + w + "^2)";
+        const std::string dx = "(-" + w + " + x*(1 - " + r2 + "))";
+        def.rhs = {dx, "(x + " + w + "*(1 - " + r2 + ")) + c*k*cos(k*x)*" + dx};
+        const ExpressionSystem system(def);
+        ClosedOrbitDef search;
+        search.sectionRadius = 6;
+        const ClosedOrbit orbit = findClosedOrbit(system, point(0, y0), search);
+        QVERIFY2(orbit.found, orbit.message.c_str());
+        qInfo("period %.15g, multiplier %.6g, %d crossings, %d returns", orbit.period, orbit.multiplier,
+              orbit.crossings, orbit.returns);
+        QVERIFY(std::abs(orbit.period - 2 * std::numbers::pi) < 1e-6 * 2 * std::numbers::pi);
+        QCOMPARE(orbit.stability, OrbitStability::Attracting);
+        QVERIFY(std::abs(std::log(orbit.multiplier) + 4 * std::numbers::pi) < 1e-2 * 4 * std::numbers::pi);
+        const double u = orbit.point[0], ww = orbit.point[1] - c * std::sin(k * orbit.point[0]);
+        QVERIFY(std::abs(std::hypot(u, ww) - 1) < 1e-8);
+    }
+
+    void aCycleOfAThreeDimensionalField()
+    {
+        // Van der Pol in (x, y) and dz/dt = −z: the cycle at z = 0 attracts in every direction
+        // (multipliers 8.6e-4 in the plane, e^{−T} ≈ 1.3e-3 along z); the section is a plane in R³.
+        ExpressionDef def;
+        def.variables = {"x", "y", "z"};
+        def.rhs = {"y", "(1 - x^2)*y - x", "-z"};
+        const ExpressionSystem system(def);
+        Vector seed(3);
+        seed << 0.5, 0.5, 1;
+        const ClosedOrbit orbit = findClosedOrbit(system, seed);
+        QVERIFY2(orbit.found, orbit.message.c_str());
+        QVERIFY(std::abs(orbit.period - kVanDerPolPeriod) / kVanDerPolPeriod < 1e-6);
+        QVERIFY(std::abs(orbit.point[2]) < 1e-8);
+        QCOMPARE(orbit.stability, OrbitStability::Attracting);
+    }
+
     void timeReversedVanDerPolRepels_data()
     {
         QTest::addColumn<double>("x");

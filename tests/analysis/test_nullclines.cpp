@@ -61,6 +61,8 @@ private slots:
             << "1, ((x - 1.5)^2 + y^2 - 0.25) * ((x + 1.5)^2 + y^2 - 0.25)" << 1 << 0 << 2 << pi << 2.0;
         // f = y vanishes on a row of grid nodes: the branch is found once, along the view's width.
         QTest::newRow("root on the nodes, y = 0") << "y, 1" << 0 << 1 << 0 << 6.0 << 0.0;
+        // √x is undefined (NaN) left of x = 0: those cells are skipped, the root x = 1/4 is whole.
+        QTest::newRow("f undefined on part of the view") << "sqrt(x) - 0.5, 1" << 0 << 1 << 0 << 4.0 << 0.0;
     }
 
     void branches()

@@ -48,6 +48,7 @@ struct ClosedOrbit {
     Vector point;                  ///< on the cycle and on Σ
     double returnDistance = 0;     ///< |P(point) − point|
     int returns = 0;               ///< returns to Σ computed, in the direction that found it
+    int crossings = 1;             ///< crossings of Σ (the same way) per period: 1, or up to 4 for a winding cycle
     Trajectory cycle;              ///< one forward period from point, for drawing (steps and frames)
     std::string message;           ///< how it was found, or why not ("converges to an equilibrium")
 };
