@@ -33,3 +33,11 @@ target_compile_definitions(fieldlab-bench-ui PRIVATE
 
 add_test(NAME bench_ui_smoke COMMAND fieldlab-bench-ui --quick)
 set_tests_properties(bench_ui_smoke PROPERTIES LABELS bench TIMEOUT 120 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+
+# fieldlab-bench-peers (peers/): FieldLab against Boost.Odeint, GSL odeiv2 and SUNDIALS CVODE on the
+# same problems. Configured only when the three are installed, built only on request (its target is
+# EXCLUDE_FROM_ALL), no ctest entry: ./test.sh never builds or runs it (peers/run.sh does).
+option(FIELDLAB_BUILD_PEERS "Configure tests/bench/peers when Boost, GSL and SUNDIALS are installed" ON)
+if(FIELDLAB_BUILD_PEERS)
+  add_subdirectory(peers)
+endif()
