@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -64,7 +65,8 @@ const char *kHelp =
     "JSON: {\"equilibria\": [{\"x\", \"kind\", \"eigenvalues\": [[re, im], ...]}],\n"
     "       \"nullclines\": [{\"component\", \"branches\", \"closed\", \"lengths\"}],\n"
     "       \"orbits\": [{\"seed\", \"period\", \"stable\", \"stability\", \"multiplier\", \"backward\", \"point\"}],\n"
-    "       \"no_orbit\": [{\"seed\", \"message\"}], ...}; \"stable\" is true for an attracting cycle.\n"
+    "       \"no_orbit\": [{\"seed\", \"message\"}], \"equilibria_continuum\", ...}; \"stable\" is true for an\n"
+    "attracting cycle; equilibria_continuum: f_I = f_J = 0 on the whole view, no equilibrium is isolated.\n"
     "Exit status: 0 analysed (finding nothing is an answer); 2 bad input.\n\n";
 
 std::array<double, 4> parseView(const std::string &text)
@@ -235,7 +237,16 @@ int runAnalyze(const std::vector<std::string> &argList, std::ostream &out, std::
     const std::vector<std::string> names = system.variableNames();
 
     auto clock = std::chrono::steady_clock::now();
-    const std::vector<Equilibrium> equilibria = findEquilibria(system, planeDef<EquilibriumSearchDef>(s));
+    const EquilibriumSearchDef eq = planeDef<EquilibriumSearchDef>(s);
+    std::vector<Equilibrium> equilibria = findEquilibria(system, eq);
+    // Every Newton start its own degenerate root: f_i and f_j vanish on the whole view (a particle
+    // scene's drawn positions have velocities for f, held at rest), and no root is isolated.
+    const bool continuum = int(equilibria.size()) == eq.gridX * eq.gridY &&
+                           std::all_of(equilibria.begin(), equilibria.end(), [](const Equilibrium &e) {
+                               return e.kind == EquilibriumKind::Degenerate;
+                           });
+    if (continuum)
+        equilibria.clear();
     const double equilibriaSeconds = secondsSince(clock);
 
     clock = std::chrono::steady_clock::now();
@@ -269,6 +280,7 @@ int runAnalyze(const std::vector<std::string> &argList, std::ostream &out, std::
             eqs.push_back({{"x", stateJson(e.x)}, {"kind", equilibriumKindName(e.kind)}, {"eigenvalues", lambda}});
         }
         doc["equilibria"] = std::move(eqs);
+        doc["equilibria_continuum"] = continuum;
         nlohmann::json ncs = nlohmann::json::array();
         for (const Nullcline &nc : nullclines) {
             nlohmann::json lengths = nlohmann::json::array();
@@ -312,7 +324,8 @@ int runAnalyze(const std::vector<std::string> &argList, std::ostream &out, std::
     out << s.description << ": " << names[std::size_t(s.axes[0])] << " in [" << formatNumber(s.view[0]) << ", "
         << formatNumber(s.view[1]) << "], " << names[std::size_t(s.axes[1])] << " in [" << formatNumber(s.view[2])
         << ", " << formatNumber(s.view[3]) << "]\n\n";
-    out << "equilibria: " << equilibria.size() << "\n";
+    out << "equilibria: " << equilibria.size()
+        << (continuum ? " isolated (f vanishes on the whole view in the drawn components)" : "") << "\n";
     for (const Equilibrium &e : equilibria) {
         out << "  " << formatState(e.x) << "  " << equilibriumKindName(e.kind) << "  eigenvalues";
         for (Eigen::Index k = 0; k < e.eigenvalues.size(); ++k) {

@@ -87,6 +87,18 @@ private slots:
         }
     }
 
+    void aParticleSceneAtRestHasNoIsolatedEquilibrium()
+    {
+        // The chain's drawn plane is particle 0's position, whose f is its velocity, held at 0:
+        // f_x = f_y = 0 everywhere in the view, a continuum, not 144 equilibria; no seeds, no orbits.
+        const QJsonObject doc = analyzeJson({"--scene", QStringLiteral(FIELDLAB_SCENES_DIR "/19-stiff-spring-chain.json")});
+        QCOMPARE(doc["equilibria_continuum"].toBool(), true);
+        QCOMPARE(doc["equilibria"].toArray().size(), 0);
+        QCOMPARE(doc["orbits"].toArray().size(), 0);
+        QCOMPARE(doc["nullclines"].toArray()[0].toObject()["branches"].toInt(), 0);
+        QCOMPARE(analyzeJson({"--preset", "van-der-pol"})["equilibria_continuum"].toBool(), false);
+    }
+
     void pendulumPresetSaddlesCentreAndPeriod()
     {
         const QJsonObject doc = analyzeJson({"--preset", "pendulum", "--view", "-4:4:-4:4", "--x0", "1,0"});
