@@ -2,6 +2,7 @@
 // trajectory runs through the seed in increasing t, and scenes say "direction" in their files.
 
 #include "fieldlab/both_directions.h"
+#include "fieldlab/methods.h"
 #include "fieldlab/presets.h"
 #include "fieldlab/scene_file.h"
 
@@ -42,6 +43,52 @@ class TestBothDirections : public QObject {
     Q_OBJECT
 
 private slots:
+    void everyMethodIntegratesBackward_data()
+    {
+        QTest::addColumn<QString>("method");
+        QTest::addColumn<bool>("adaptive");
+        QTest::addColumn<double>("bound");
+        // Rotation over T = 1 backward: fixed steps h = 1e-3 give an error ≲ T·h^p (Euler's
+        // growth (1 + h²)^{n/2} − 1 ≈ T·h/2); the bound is 2·T·h^p. Adaptive runs at 1e-9: 1e-6.
+        const double h = 1e-3;
+        for (const MethodInfo &info : methodCatalog()) {
+            const bool adaptive = info.adaptiveOnly || info.errorOrder > 0;
+            const double bound = adaptive ? 1e-6 : std::max(2 * std::pow(h, info.order), 1e-12);
+            QTest::newRow(info.name.c_str()) << QString::fromStdString(info.name) << adaptive << bound;
+        }
+    }
+
+    void everyMethodIntegratesBackward()
+    {
+        QFETCH(QString, method);
+        QFETCH(bool, adaptive);
+        QFETCH(double, bound);
+        const auto system = makePreset("rotation");
+        SolverDef def = dopri5(1e-9);
+        def.method = method.toStdString();
+        def.adaptive = adaptive;
+        def.h = adaptive ? 0 : 1e-3;
+        // Every step end, and regular frames, run downward in t to t1 < t0.
+        for (const auto kind : {OutputDef::Kind::EveryStep, OutputDef::Kind::Frames}) {
+            OutputDef output;
+            output.kind = kind;
+            output.frameInterval = 0.125;
+            Trajectory run;
+            const RunResult result = integrate(*system, def, {0.5, -0.5, point(1, 0)}, output, run);
+            QCOMPARE(result.status, RunStatus::Ok);
+            QCOMPARE(result.tEnd, -0.5);
+            QCOMPARE(run.times.back(), -0.5);
+            for (std::size_t k = 1; k < run.size(); ++k)
+                QVERIFY(run.times[k] < run.times[k - 1]);
+            if (kind == OutputDef::Kind::Frames) {
+                QCOMPARE(run.size(), std::size_t(9)); // 0.5, 0.375, …, −0.5
+                QCOMPARE(run.times[4], 0.0);
+            }
+            const double error = (run.state(run.size() - 1) - point(std::cos(1.0), -std::sin(1.0))).norm();
+            QVERIFY2(error < bound, qPrintable(QStringLiteral("error %1, bound %2").arg(error).arg(bound)));
+        }
+    }
+
     void backwardThenForwardReturnsToTheSeed_data()
     {
         QTest::addColumn<QString>("preset");
