@@ -4,7 +4,8 @@
 
 namespace fieldlab {
 
-ReferenceSolution referenceSolution(const System &system, const InitialValueProblem &ivp, double interval)
+ReferenceSolution referenceSolution(const System &system, const InitialValueProblem &ivp, double interval,
+                                    RunControl *control)
 {
     ReferenceSolution reference;
     const double span = ivp.t1 - ivp.t0;
@@ -38,11 +39,11 @@ ReferenceSolution referenceSolution(const System &system, const InitialValueProb
         // The explicit try is bounded so that a stiff problem falls through to radau5 quickly.
         def.maxSteps = def.method == "dopri5" ? 200000 : 1000000;
         Trajectory trajectory;
-        const RunResult result = integrate(system, def, ivp, output, trajectory);
+        const RunResult result = integrate(system, def, ivp, output, trajectory, control);
         reference.trajectory = std::move(trajectory);
         reference.source = std::string(method) + " at 1e-10";
         reference.ok = result.status == RunStatus::Ok;
-        if (reference.ok)
+        if (reference.ok || result.status == RunStatus::Cancelled)
             break;
     }
     return reference;

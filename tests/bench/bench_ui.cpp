@@ -389,17 +389,13 @@ std::vector<std::tuple<std::string, Summary, double>> slotCosts(MainWindow &wind
     CanvasWidget *canvas = window.canvas();
     PaintProbe paints(canvas);
     drainEvents();
-    std::vector<Trajectory> exact;
-    if (const std::unique_ptr<System> field = buildSystem(window.scene().field); window.scene().show.exact)
-        for (const auto &seed : window.scene().seeds)
-            exact.push_back(exactCurve(*field, window.scene(), seed));
     // The figures must change for the table to do anything: every call alternates between the
     // window's outcomes and none.
     const ComputeEngine none;
     std::vector<double> times;
     for (int k = 0; k < repeats; ++k) {
         const auto t0 = Clock::now();
-        window.integratorsPanel()->showStatistics(window.scene(), k % 2 == 0 ? none : *window.engine(), exact);
+        window.integratorsPanel()->showStatistics(window.scene(), k % 2 == 0 ? none : *window.engine());
         times.push_back(msSince(t0));
         drainEvents();
     }
@@ -408,13 +404,13 @@ std::vector<std::tuple<std::string, Summary, double>> slotCosts(MainWindow &wind
     times.clear();
     for (int k = 0; k < repeats; ++k) {
         const auto t0 = Clock::now();
-        window.integratorsPanel()->showStatistics(window.scene(), (k + repeats) % 2 == 0 ? none : *window.engine(), exact);
+        window.integratorsPanel()->showStatistics(window.scene(), (k + repeats) % 2 == 0 ? none : *window.engine());
         QCoreApplication::processEvents();
         times.push_back(msSince(t0));
         drainEvents();
     }
     rows.emplace_back("the same, and the event-loop pass after it (the table's relayout and repaint)", summarise(times), 0.0);
-    window.integratorsPanel()->showStatistics(window.scene(), *window.engine(), exact);
+    window.integratorsPanel()->showStatistics(window.scene(), *window.engine());
     drainEvents();
     for (bool dirty : {true, false}) {
         times.clear();
@@ -467,9 +463,6 @@ std::vector<std::pair<std::string, Summary>> paintBreakdown(const MainWindow &wi
     const std::unique_ptr<System> field = buildSystem(window.scene().field);
     QImage image(canvas->size(), QImage::Format_ARGB32_Premultiplied);
     const SceneRenderer renderer(canvas->renderStyle());
-    std::vector<Trajectory> exact;
-    for (const auto &seed : window.scene().seeds)
-        exact.push_back(window.scene().show.exact ? exactCurve(*field, window.scene(), seed) : Trajectory{});
     struct Part {
         const char *name;
         bool runs, exact, arrows;
@@ -481,19 +474,21 @@ std::vector<std::pair<std::string, Summary>> paintBreakdown(const MainWindow &wi
         Scene scene = window.scene();
         scene.show.arrows = scene.show.arrows && part.arrows;
         scene.show.exact = scene.show.exact && part.exact;
-        RenderInput input;
-        input.scene = &scene;
-        input.field = field.get();
-        if (part.runs)
-            for (const auto &[key, outcome] : window.engine()->outcomes())
-                input.runs.push_back({key.first, key.second, &outcome->trajectory, outcome->result.status});
-        if (part.exact)
-            for (const Trajectory &curve : exact)
-                input.exact.push_back(curve.size() > 0 ? &curve : nullptr);
+        RenderInput input = window.engine()->renderInput(scene, field.get(), std::nan(""));
+        if (!part.runs)
+            input.runs.clear();
+        if (!part.exact)
+            input.exact.clear();
         rows.emplace_back(part.name, timePaints(image, repeats, 1000, [&](QPainter &p) {
                               renderer.paint(p, QRectF(0, 0, image.width(), image.height()), input);
                           }));
     }
+    // What the canvas paints per frame: the overlay over its cached field layer.
+    const RenderInput input = window.engine()->renderInput(window.scene(), field.get(), std::nan(""));
+    rows.emplace_back("overlay only (the canvas keeps the field layer in an image)",
+                      timePaints(image, repeats, 1000, [&](QPainter &p) {
+                          renderer.paintOverlay(p, QRectF(0, 0, image.width(), image.height()), input);
+                      }));
     return rows;
 }
 
@@ -1226,7 +1221,7 @@ void printTable(const Settings &settings, const std::vector<MoveResult> &moves, 
     std::cout << "- the same runs one after another on this thread (solveScene): " << ms(rc.serialMs)
               << " ms, so the engine's " << rc.poolThreads << " threads give " << fmt("%.2f", rc.serialMs / rc.engineWall.median)
               << "×\n";
-    std::cout << "- MainWindow::setScene() with the exact curves shown (a reference solve per seed, "
+    std::cout << "- MainWindow::setScene() with the exact curves shown (the reference solves now run in the pool, "
               << (rc.window.empty() ? 0 : rc.window.front().runs / 6) << " seeds): " << ms(rc.exactCallMs)
               << " ms in the call, on the UI thread\n";
     std::cout << "- work per integrator (Σ of its runs' wall time, RunStats, warm-up recompute): ";

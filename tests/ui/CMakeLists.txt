@@ -10,6 +10,8 @@ fieldlab_add_qtest(test_ui_recompute SOURCES test_recompute.cpp ui_support.h LIB
 
 fieldlab_add_qtest(test_ui_expression_editing SOURCES test_expression_editing.cpp ui_support.h LIBS fieldlab_widgets)
 
+fieldlab_add_qtest(test_ui_step_size_editor SOURCES test_step_size_editor.cpp LIBS fieldlab_widgets)
+
 fieldlab_add_qtest(test_ui_exports SOURCES test_exports.cpp ui_support.h LIBS fieldlab_widgets)
 
 fieldlab_add_qtest(test_ui_plots SOURCES test_plots.cpp LIBS fieldlab_widgets)

@@ -160,8 +160,14 @@ private slots:
         const int started = engine()->started();
 
         QTest::mousePress(canvas(), Qt::LeftButton, Qt::NoModifier, from);
-        for (int k = 1; k <= steps; ++k)
+        for (int k = 1; k <= steps; ++k) {
             QTest::mouseMove(canvas(), from + (to - from) * k / steps);
+            // The seed's curves stay on screen until their replacements land (no blink).
+            for (std::size_t i = 0; i < scene().integrators.size(); ++i)
+                if (scene().integrators[i].enabled)
+                    QVERIFY2(engine()->outcomes().count({i, 0}) == 1,
+                             qPrintable(QStringLiteral("move %1: integrator %2's curve vanished").arg(k).arg(i)));
+        }
         QTest::mouseRelease(canvas(), Qt::LeftButton, Qt::NoModifier, to);
 
         QCOMPARE(scene().seeds.size(), std::size_t(1));
@@ -175,6 +181,11 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(allComplete(*engine(), scene()), kComputeTimeoutMs);
         QString why;
         QVERIFY2(runsStartAtSeed(0, &why), qPrintable(why));
+        // The exact curve was recomputed off the UI thread, from the new seed.
+        const Trajectory *exact = engine()->reference(0);
+        QVERIFY2(exact != nullptr && exact->size() > 1, "the moved seed has its exact curve");
+        QCOMPARE(exact->states[0], seed[0]);
+        QCOMPARE(exact->states[1], seed[1]);
         // RK4 (integrator 1) from the new seed stays on the circle through it: a run of the old
         // seed would stay on the unit circle instead.
         const Trajectory &rk4 = engine()->outcomes().at({1, 0})->trajectory;

@@ -1,7 +1,7 @@
 // Editing one integrator recomputes only its runs: ComputeEngine::started() grows by exactly the
 // number of seeds, the other integrators keep the very same RunOutcome objects, and the edited
 // integrator's new runs use the new step. The edit goes through the integrators panel's h cell
-// (the QDoubleSpinBox the user types into) or through its integratorEdited signal.
+// (the StepSizeEditor the user types into) or through its integratorEdited signal.
 
 #include "ui_support.h"
 
@@ -10,7 +10,7 @@
 #include "fieldlab/methods.h"
 
 #include <QAbstractButton>
-#include <QDoubleSpinBox>
+#include "widgets/step_size_editor.h"
 #include <QHeaderView>
 #include <QTableWidget>
 #include <QTest>
@@ -98,8 +98,8 @@ private slots:
             QTableWidget *table = m_window->integratorsPanel()->table();
             const int column = columnNamed(*table, QStringLiteral("h"));
             QVERIFY2(column >= 0, "the table has an h column");
-            auto *spin = qobject_cast<QDoubleSpinBox *>(table->cellWidget(row, column));
-            QVERIFY2(spin != nullptr, "the h cell is a spin box");
+            auto *spin = qobject_cast<StepSizeEditor *>(table->cellWidget(row, column));
+            QVERIFY2(spin != nullptr, "the h cell is a StepSizeEditor");
             QCOMPARE(spin->value(), original.solver.h);
             spin->setValue(h);
         } else {
@@ -162,7 +162,7 @@ private slots:
         QVERIFY2(m_window->openScene(scene, &error), qPrintable(error));
         const IntegratorDef original = m_window->scene().integrators[std::size_t(row)];
         QTableWidget *table = m_window->integratorsPanel()->table();
-        auto *spin = qobject_cast<QDoubleSpinBox *>(table->cellWidget(row, columnNamed(*table, QStringLiteral("h"))));
+        auto *spin = qobject_cast<StepSizeEditor *>(table->cellWidget(row, columnNamed(*table, QStringLiteral("h"))));
         QVERIFY(spin != nullptr);
 
         std::optional<IntegratorDef> emitted;

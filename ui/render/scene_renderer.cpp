@@ -493,9 +493,14 @@ void SceneRenderer::paintLegend(QPainter &p, const QRectF &plot, const RenderInp
 
 void SceneRenderer::paint(QPainter &p, const QRectF &target, const RenderInput &input) const
 {
+    paintFieldLayer(p, target, input);
+    paintOverlay(p, target, input);
+}
+
+void SceneRenderer::paintFieldLayer(QPainter &p, const QRectF &target, const RenderInput &input) const
+{
     p.save();
     p.setRenderHint(QPainter::Antialiasing, true);
-    p.setRenderHint(QPainter::TextAntialiasing, true);
     p.fillRect(target, Qt::white);
     if (input.scene == nullptr) {
         p.restore();
@@ -504,21 +509,11 @@ void SceneRenderer::paint(QPainter &p, const QRectF &target, const RenderInput &
     const Scene &scene = *input.scene;
     const QRectF plot = plotRect(target);
     const ViewTransform view(scene.view, plot);
-    const double s = m_style.scale;
-    const bool particleScene = std::holds_alternative<ParticlesDef>(scene.field);
-
-    QStringList names;
-    if (particleScene)
-        names << QStringLiteral("x") << QStringLiteral("y"); // particle positions, in the plane
-    else if (input.field != nullptr)
-        for (const std::string &name : input.field->variableNames())
-            names << QString::fromStdString(name);
-
-    p.save();
     p.setClipRect(plot);
     // Arrows and streamlines only for plane fields: in a slice of a higher-dimensional state the
     // hidden components are frozen at the seed's values and the picture would mislead.
-    const bool planeField = input.field != nullptr && !particleScene && input.field->dimension() == 2;
+    const bool planeField = input.field != nullptr && !std::holds_alternative<ParticlesDef>(scene.field) &&
+                            input.field->dimension() == 2;
     if (planeField && scene.show.streamlines)
         paintStreamlines(p, view, input);
     if (planeField && scene.show.arrows)
@@ -534,7 +529,38 @@ void SceneRenderer::paint(QPainter &p, const QRectF &target, const RenderInput &
             p.drawPolyline(line);
         }
     }
+    p.restore();
+}
 
+double SceneRenderer::curveWidth(std::size_t runCount) const
+{
+    // A thousand 2 px antialiased strokes cost Qt ~0.8 s at 1080p and merge into one blot;
+    // past a few hundred curves thin lines are both faster and easier to read.
+    return (runCount > kDenseRuns ? 1.0 : m_style.lineWidth) * m_style.scale;
+}
+
+void SceneRenderer::paintOverlay(QPainter &p, const QRectF &target, const RenderInput &input) const
+{
+    if (input.scene == nullptr)
+        return;
+    p.save();
+    p.setRenderHint(QPainter::Antialiasing, true);
+    p.setRenderHint(QPainter::TextAntialiasing, true);
+    const Scene &scene = *input.scene;
+    const QRectF plot = plotRect(target);
+    const ViewTransform view(scene.view, plot);
+    const double s = m_style.scale;
+    const bool particleScene = std::holds_alternative<ParticlesDef>(scene.field);
+
+    QStringList names;
+    if (particleScene)
+        names << QStringLiteral("x") << QStringLiteral("y"); // particle positions, in the plane
+    else if (input.field != nullptr)
+        for (const std::string &name : input.field->variableNames())
+            names << QString::fromStdString(name);
+
+    p.save();
+    p.setClipRect(plot);
     if (particleScene) {
         paintParticles(p, view, input);
     } else {
@@ -546,12 +572,13 @@ void SceneRenderer::paint(QPainter &p, const QRectF &target, const RenderInput &
                     pen.setDashPattern({5, 4});
                     paintCurve(p, view, *exact, input.time, pen, scene.view.axes[0], scene.view.axes[1]);
                 }
+        const double width = curveWidth(input.runs.size());
         for (const RenderRun &run : input.runs) {
             if (run.trajectory == nullptr)
                 continue;
             const IntegratorDef &integrator = scene.integrators[run.integrator];
             const bool highlighted = int(run.seed) == input.highlightedSeed;
-            QPen pen(colorOf(integrator.color), (highlighted ? 1.5 : 1.0) * m_style.lineWidth * s, Qt::SolidLine,
+            QPen pen(colorOf(integrator.color), (highlighted ? 1.5 : 1.0) * width, Qt::SolidLine,
                      Qt::RoundCap, Qt::RoundJoin);
             paintCurve(p, view, *run.trajectory, input.time, pen, scene.view.axes[0], scene.view.axes[1]);
             if (scene.show.steps) {

@@ -18,8 +18,18 @@ public:
     const RenderStyle &style() const { return m_style; }
     void setStyle(const RenderStyle &style) { m_style = style; }
 
-    /// Draws everything into target (device pixels of the painter).
+    /// Draws everything into target (device pixels of the painter): the field layer, then the overlay.
     void paint(QPainter &painter, const QRectF &target, const RenderInput &input) const;
+    /// The background: white, arrows or streamlines, drawn strokes. It depends on the field, the
+    /// view, the size and the time only, so a canvas may keep it in an image between frames.
+    void paintFieldLayer(QPainter &painter, const QRectF &target, const RenderInput &input) const;
+    /// What moves: exact curves, trajectories, step markers, seeds, heads, then axes and legend.
+    void paintOverlay(QPainter &painter, const QRectF &target, const RenderInput &input) const;
+
+    /// Runs beyond which curves are drawn 1 px wide (× scale) instead of lineWidth.
+    static constexpr std::size_t kDenseRuns = 300;
+    /// The pen width of a trajectory when runCount curves are drawn, in device pixels.
+    double curveWidth(std::size_t runCount) const;
 
     /// The plot rectangle inside target, after the margins for title, ticks and labels.
     QRectF plotRect(const QRectF &target) const;

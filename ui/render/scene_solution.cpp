@@ -20,7 +20,7 @@ RenderInput SceneSolution::renderInput(const Scene &scene, double time) const
     return input;
 }
 
-Trajectory exactCurve(const System &field, const Scene &scene, const std::vector<double> &seed)
+Trajectory exactCurve(const System &field, const Scene &scene, const std::vector<double> &seed, RunControl *control)
 {
     if (int(seed.size()) != field.dimension() || std::holds_alternative<ParticlesDef>(scene.field))
         return {};
@@ -28,7 +28,7 @@ Trajectory exactCurve(const System &field, const Scene &scene, const std::vector
     // At least 400 points, so that the dashed curve is smooth even for a coarse frame interval.
     const double interval = std::min(scene.time.frame, std::abs(t1 - t0) / 400);
     const InitialValueProblem ivp{t0, t1, Eigen::Map<const Vector>(seed.data(), Eigen::Index(seed.size()))};
-    ReferenceSolution reference = referenceSolution(field, ivp, interval);
+    ReferenceSolution reference = referenceSolution(field, ivp, interval, control);
     return reference.ok ? std::move(reference.trajectory) : Trajectory{};
 }
 

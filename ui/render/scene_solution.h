@@ -21,7 +21,9 @@ struct SceneSolution {
 
 /// The exact solution from seed sampled densely enough to draw (at least 400 points); without a
 /// closed form, the reference solve of referenceSolution(); empty when that fails or for particles.
-Trajectory exactCurve(const System &field, const Scene &scene, const std::vector<double> &seed);
+/// control (optional) cancels it: the curve is then empty.
+Trajectory exactCurve(const System &field, const Scene &scene, const std::vector<double> &seed,
+                      RunControl *control = nullptr);
 
 /// Solves every integrator on every seed (every accepted step, step records kept when the scene
 /// shows steps) and the exact curves the scene shows.

@@ -4,6 +4,7 @@ qt_add_library(fieldlab_widgets STATIC
   compute_engine.h compute_engine.cpp
   canvas_widget.h canvas_widget.cpp
   integrators_panel.h integrators_panel.cpp
+  step_size_editor.h step_size_editor.cpp
   scene_panel.h scene_panel.cpp
   main_window.h main_window.cpp
   plots/analysis_plot.h plots/analysis_plot.cpp

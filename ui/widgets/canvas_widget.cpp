@@ -22,16 +22,11 @@ void CanvasWidget::setScene(const Scene *scene, const System *field)
 {
     m_scene = scene;
     m_field = field;
+    ++m_fieldRevision; // a new field may sit at the old one's address
     update();
 }
 
 void CanvasWidget::setEngine(const ComputeEngine *engine) { m_engine = engine; }
-
-void CanvasWidget::setExactCurves(const std::vector<Trajectory> *curves)
-{
-    m_exact = curves;
-    update();
-}
 
 void CanvasWidget::setTime(double time)
 {
@@ -48,7 +43,41 @@ void CanvasWidget::setMode(Mode mode)
 void CanvasWidget::setRenderStyle(const RenderStyle &style)
 {
     m_renderer.setStyle(style);
+    ++m_fieldRevision;
     update();
+}
+
+bool CanvasWidget::FieldLayerKey::operator==(const FieldLayerKey &o) const
+{
+    const auto sameTime = [](double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); };
+    return revision == o.revision && size == o.size && ratio == o.ratio && x == o.x && y == o.y && axes == o.axes &&
+           logScale == o.logScale && arrows == o.arrows && streamlines == o.streamlines && sameTime(time, o.time);
+}
+
+const QImage &CanvasWidget::fieldLayer(const RenderInput &input)
+{
+    FieldLayerKey key;
+    key.revision = m_fieldRevision;
+    key.ratio = devicePixelRatioF();
+    key.size = size() * key.ratio;
+    if (m_scene != nullptr) {
+        key.x = m_scene->view.x;
+        key.y = m_scene->view.y;
+        key.axes = m_scene->view.axes;
+        key.logScale = m_scene->view.logScale;
+        key.arrows = m_scene->show.arrows;
+        key.streamlines = m_scene->show.streamlines;
+    }
+    // Arrows are evaluated at the animation time (a forced field changes); a still picture at t0.
+    key.time = m_time;
+    if (m_fieldLayer.isNull() || !(key == m_fieldLayerKey)) {
+        m_fieldLayer = QImage(key.size, QImage::Format_RGB32);
+        m_fieldLayer.setDevicePixelRatio(key.ratio);
+        QPainter painter(&m_fieldLayer);
+        m_renderer.paintFieldLayer(painter, QRectF(rect()), input);
+        m_fieldLayerKey = key;
+    }
+    return m_fieldLayer;
 }
 
 ViewTransform CanvasWidget::transform() const
@@ -84,17 +113,17 @@ void CanvasWidget::paintEvent(QPaintEvent *)
 {
     QPainter painter(this);
     RenderInput input;
-    input.scene = m_scene;
-    input.field = m_field;
-    input.time = m_time;
+    if (m_engine != nullptr && m_scene != nullptr) {
+        input = m_engine->renderInput(*m_scene, m_field, m_time);
+    } else {
+        input.scene = m_scene;
+        input.field = m_field;
+        input.time = m_time;
+    }
     input.highlightedSeed = m_dragSeed >= 0 ? m_dragSeed : m_hoverSeed;
-    if (m_exact != nullptr)
-        for (const Trajectory &curve : *m_exact)
-            input.exact.push_back(curve.size() > 0 ? &curve : nullptr);
-    if (m_engine != nullptr)
-        for (const auto &[key, outcome] : m_engine->outcomes())
-            input.runs.push_back({key.first, key.second, &outcome->trajectory, outcome->result.status});
-    m_renderer.paint(painter, QRectF(rect()), input);
+    // The field layer is kept in an image: dragging a seed or scrubbing redraws only what moves.
+    painter.drawImage(QPointF(0, 0), fieldLayer(input));
+    m_renderer.paintOverlay(painter, QRectF(rect()), input);
     if (!m_stroke.empty()) {
         const ViewTransform view = transform();
         QPolygonF line;

@@ -4,6 +4,7 @@
 #include "render/scene_renderer.h"
 #include "widgets/compute_engine.h"
 
+#include <QImage>
 #include <QWidget>
 
 #include <memory>
@@ -21,8 +22,6 @@ public:
 
     void setScene(const Scene *scene, const System *field);
     void setEngine(const ComputeEngine *engine);
-    /// Exact (or reference) curves per seed, drawn dashed when the scene shows them.
-    void setExactCurves(const std::vector<Trajectory> *curves);
     void setTime(double time);
     double time() const { return m_time; }
     void setMode(Mode mode);
@@ -57,12 +56,28 @@ protected:
 private:
     ViewTransform transform() const;
     void updateHover(const QPointF &pixel);
+    /// The arrows or streamlines, redrawn only when what they depend on changed.
+    const QImage &fieldLayer(const RenderInput &input);
+
+    struct FieldLayerKey {
+        int revision = -1;
+        QSize size;
+        double ratio = 1;
+        std::array<double, 2> x{}, y{};
+        std::array<int, 2> axes{};
+        std::array<bool, 2> logScale{};
+        bool arrows = false, streamlines = false;
+        double time = 0;
+        bool operator==(const FieldLayerKey &other) const;
+    };
 
     const Scene *m_scene = nullptr;
     const System *m_field = nullptr;
     const ComputeEngine *m_engine = nullptr;
-    const std::vector<Trajectory> *m_exact = nullptr;
     SceneRenderer m_renderer;
+    QImage m_fieldLayer;
+    FieldLayerKey m_fieldLayerKey;
+    int m_fieldRevision = 0;
     double m_time = std::numeric_limits<double>::quiet_NaN();
     Mode m_mode = Mode::PlaceSeeds;
     int m_dragSeed = -1, m_hoverSeed = -1;

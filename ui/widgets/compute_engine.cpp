@@ -2,10 +2,13 @@
 
 #include "fieldlab/particle_system.h"
 #include "fieldlab/scene_solver.h"
+#include "render/scene_solution.h"
 
 #include <QMetaObject>
 #include <QPointer>
 #include <QRunnable>
+
+#include <set>
 
 namespace fieldlab {
 
@@ -13,6 +16,45 @@ struct ComputeEngine::Job {
     std::size_t integrator = 0, seed = 0;
     RunControl control;
 };
+
+/// The scene as it was when the jobs were started, with its initial states worked out once.
+struct ComputeEngine::Snapshot {
+    Scene scene;
+    std::vector<std::vector<double>> starts; ///< empty when the scene has none (or is invalid)
+};
+
+void ComputeEngine::takeSnapshot(const Scene &scene)
+{
+    auto snapshot = std::make_shared<Snapshot>();
+    snapshot->scene = scene;
+    try {
+        snapshot->starts = initialStates(scene);
+    } catch (const std::exception &) {
+        snapshot->starts.clear(); // the jobs have nothing to start from; the scene's checks say why
+    }
+    m_snapshot = std::move(snapshot);
+}
+
+const Trajectory *ComputeEngine::reference(std::size_t seed) const
+{
+    const auto it = m_references.find(seed);
+    return it == m_references.end() ? nullptr : it->second.get();
+}
+
+RenderInput ComputeEngine::renderInput(const Scene &scene, const System *field, double time) const
+{
+    RenderInput input;
+    input.scene = &scene;
+    input.field = field;
+    input.time = time;
+    for (const auto &[key, outcome] : m_outcomes)
+        input.runs.push_back({key.first, key.second, &outcome->trajectory, outcome->result.status});
+    for (std::size_t j = 0; j < scene.seeds.size(); ++j) {
+        const Trajectory *curve = reference(j);
+        input.exact.push_back(curve != nullptr && curve->size() > 0 ? curve : nullptr);
+    }
+    return input;
+}
 
 ComputeEngine::ComputeEngine(QObject *parent) : QObject(parent)
 {
@@ -53,22 +95,27 @@ void ComputeEngine::start(std::size_t integrator, std::size_t seed)
     job->seed = seed;
     m_running[{integrator, seed}] = job;
     ++m_pending;
-    ++m_started;
+    if (integrator != kReference)
+        ++m_started;
     ++m_total;
-    // Everything the job needs is copied: the UI may change the scene while it runs.
-    const Scene scene = m_scene;
+    // The snapshot is shared, never changed: the UI may change the scene while the job runs.
+    const std::shared_ptr<const Snapshot> snapshot = m_snapshot;
     QPointer<ComputeEngine> self(this);
-    m_pool.start([self, job, scene] {
+    m_pool.start([self, job, snapshot] {
         auto outcome = std::make_shared<RunOutcome>();
+        const Scene &scene = snapshot->scene;
         try {
             const std::unique_ptr<System> system = buildSystem(scene.field);
-            const std::vector<std::vector<double>> starts = initialStates(scene);
-            const IntegratorDef &integrator = scene.integrators[job->integrator];
-            const std::vector<double> &x0 = starts[job->seed];
-            const InitialValueProblem ivp{scene.time.t0, scene.time.t1,
-                                          Eigen::Map<const Vector>(x0.data(), Eigen::Index(x0.size()))};
-            outcome->result = integrate(*system, integrator.solver, ivp, displayOutput(scene, integrator),
-                                        outcome->trajectory, &job->control);
+            if (job->integrator == kReference) {
+                outcome->trajectory = exactCurve(*system, scene, snapshot->starts[job->seed], &job->control);
+            } else {
+                const IntegratorDef &integrator = scene.integrators[job->integrator];
+                const std::vector<double> &x0 = snapshot->starts[job->seed];
+                const InitialValueProblem ivp{scene.time.t0, scene.time.t1,
+                                              Eigen::Map<const Vector>(x0.data(), Eigen::Index(x0.size()))};
+                outcome->result = integrate(*system, integrator.solver, ivp, displayOutput(scene, integrator),
+                                            outcome->trajectory, &job->control);
+            }
         } catch (const std::exception &e) {
             outcome->result.status = RunStatus::InvalidInput;
             outcome->result.message = e.what();
@@ -85,6 +132,15 @@ void ComputeEngine::start(std::size_t integrator, std::size_t seed)
     });
 }
 
+void ComputeEngine::startReference(std::size_t seed)
+{
+    // Particle scenes have no closed form to compare with, and their reference would be a second
+    // cloth solve as costly as the runs.
+    if (std::holds_alternative<ParticlesDef>(m_snapshot->scene.field) || seed >= m_snapshot->starts.size())
+        return;
+    start(kReference, seed);
+}
+
 void ComputeEngine::deliver(std::shared_ptr<Job> job, std::shared_ptr<RunOutcome> outcome)
 {
     const auto key = std::make_pair(job->integrator, job->seed);
@@ -94,9 +150,19 @@ void ComputeEngine::deliver(std::shared_ptr<Job> job, std::shared_ptr<RunOutcome
     m_running.erase(it);
     --m_pending;
     ++m_done;
-    m_outcomes[key] = std::move(outcome);
-    emit runFinished(key.first, key.second);
+    if (key.first == kReference) {
+        m_references[key.second] = std::make_shared<const Trajectory>(std::move(outcome->trajectory));
+        emit referenceFinished(key.second);
+    } else {
+        m_outcomes[key] = std::move(outcome);
+        emit runFinished(key.first, key.second);
+    }
     emit progressChanged(m_done, m_total);
+    finishDelivery();
+}
+
+void ComputeEngine::finishDelivery()
+{
     if (m_pending == 0) {
         m_done = m_total = 0;
         emit allFinished();
@@ -106,67 +172,85 @@ void ComputeEngine::deliver(std::shared_ptr<Job> job, std::shared_ptr<RunOutcome
 void ComputeEngine::setScene(const Scene &scene)
 {
     cancelAll();
-    m_scene = scene;
+    takeSnapshot(scene);
     m_outcomes.clear();
+    m_references.clear();
     m_done = m_total = 0;
-    std::size_t starts = 0;
-    try {
-        starts = initialStates(scene).size();
-    } catch (const std::exception &) {
-        starts = 0;
-    }
+    const std::size_t starts = m_snapshot->starts.size();
     for (std::size_t i = 0; i < scene.integrators.size(); ++i)
         if (scene.integrators[i].enabled)
             for (std::size_t j = 0; j < starts; ++j)
                 start(i, j);
-    if (m_pending == 0)
-        emit allFinished();
+    // After the runs: the pool is first in, first out, and the runs are what the class watches.
+    for (std::size_t j = 0; j < starts; ++j)
+        startReference(j);
+    finishDelivery();
 }
 
 void ComputeEngine::updateSeed(const Scene &scene, std::size_t seed)
 {
-    m_scene = scene;
+    takeSnapshot(scene);
     cancelWhere([seed](std::size_t, std::size_t j) { return j == seed; });
+    // The old curves stay on screen until their replacements land: erasing them first made a
+    // dragged seed's trajectories blink out on every move.
     for (std::size_t i = 0; i < scene.integrators.size(); ++i) {
-        m_outcomes.erase({i, seed});
-        if (scene.integrators[i].enabled)
+        if (scene.integrators[i].enabled && seed < m_snapshot->starts.size())
             start(i, seed);
+        else
+            m_outcomes.erase({i, seed});
     }
+    if (std::holds_alternative<ParticlesDef>(scene.field))
+        m_references.erase(seed);
+    else
+        startReference(seed);
 }
 
 void ComputeEngine::removeSeed(const Scene &scene, std::size_t seed)
 {
-    // Runs in flight for later seeds would land on the wrong index: restart them.
+    // Runs in flight for later seeds would land on the wrong index: they restart under their new
+    // index (an outcome kept on screen while its replacement ran is stale and is redone too).
+    const auto shift = [seed](std::size_t j) { return j > seed ? j - 1 : j; };
+    std::set<std::pair<std::size_t, std::size_t>> redo;
+    for (const auto &[key, job] : m_running)
+        if (key.second > seed)
+            redo.insert({key.first, shift(key.second)});
     cancelWhere([seed](std::size_t, std::size_t j) { return j >= seed; });
     std::map<std::pair<std::size_t, std::size_t>, std::shared_ptr<const RunOutcome>> shifted;
-    for (auto &[key, outcome] : m_outcomes) {
-        if (key.second == seed)
-            continue;
-        shifted[{key.first, key.second > seed ? key.second - 1 : key.second}] = outcome;
-    }
+    for (auto &[key, outcome] : m_outcomes)
+        if (key.second != seed)
+            shifted[{key.first, shift(key.second)}] = outcome;
     m_outcomes = std::move(shifted);
-    m_scene = scene;
+    std::map<std::size_t, std::shared_ptr<const Trajectory>> shiftedReferences;
+    for (auto &[j, curve] : m_references)
+        if (j != seed)
+            shiftedReferences[shift(j)] = curve;
+    m_references = std::move(shiftedReferences);
+    takeSnapshot(scene);
+    const std::size_t starts = m_snapshot->starts.size();
     for (std::size_t i = 0; i < scene.integrators.size(); ++i)
-        for (std::size_t j = seed; j < scene.seeds.size(); ++j)
-            if (scene.integrators[i].enabled && m_outcomes.count({i, j}) == 0)
+        for (std::size_t j = seed; j < starts; ++j)
+            if (scene.integrators[i].enabled && (m_outcomes.count({i, j}) == 0 || redo.count({i, j}) > 0))
                 start(i, j);
-    if (m_pending == 0)
-        emit allFinished();
+    for (std::size_t j = seed; j < starts; ++j)
+        if (m_references.count(j) == 0 || redo.count({kReference, j}) > 0)
+            startReference(j);
+    finishDelivery();
 }
 
 void ComputeEngine::updateIntegrator(const Scene &scene, std::size_t integrator)
 {
-    m_scene = scene;
+    takeSnapshot(scene);
     cancelWhere([integrator](std::size_t i, std::size_t) { return i == integrator; });
+    const bool enabled = integrator < scene.integrators.size() && scene.integrators[integrator].enabled;
+    // As for a moved seed, the old curves stay until the new ones replace them.
     for (auto it = m_outcomes.begin(); it != m_outcomes.end();)
-        it = it->first.first == integrator ? m_outcomes.erase(it) : std::next(it);
-    if (integrator < scene.integrators.size() && scene.integrators[integrator].enabled) {
-        const std::size_t starts = initialStates(scene).size();
-        for (std::size_t j = 0; j < starts; ++j)
+        it = it->first.first == integrator && (!enabled || it->first.second >= m_snapshot->starts.size())
+                 ? m_outcomes.erase(it)
+                 : std::next(it);
+    if (enabled)
+        for (std::size_t j = 0; j < m_snapshot->starts.size(); ++j)
             start(integrator, j);
-    }
-    if (m_pending == 0)
-        emit allFinished();
+    finishDelivery();
 }
 
 } // namespace fieldlab

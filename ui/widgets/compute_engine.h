@@ -1,10 +1,12 @@
 #pragma once
-// Integrates a scene off the UI thread: one job per (integrator, seed), stale work cancelled the
-// moment anything changes, results delivered as they arrive. The GUI integrates a copy: each job
-// gets its own copy of the scene's field.
+// Integrates a scene off the UI thread: one job per (integrator, seed) and one reference (exact or
+// tight) curve per seed, stale work cancelled the moment anything changes, results delivered as they
+// arrive. The GUI integrates a copy: the jobs of one change share an immutable snapshot of the
+// scene, and each builds its own field from it.
 
 #include "fieldlab/integrator.h"
 #include "fieldlab/scene.h"
+#include "render/render_input.h"
 
 #include <QHash>
 #include <QObject>
@@ -44,7 +46,16 @@ public:
     {
         return m_outcomes;
     }
-    /// Runs still computing.
+    /// The exact (or reference) curve of each seed whose solve has finished (empty: none exists).
+    const std::map<std::size_t, std::shared_ptr<const Trajectory>> &references() const { return m_references; }
+    /// The reference curve of seed j, or null while it computes (or for particle scenes).
+    const Trajectory *reference(std::size_t seed) const;
+
+    /// What the renderer draws of the finished work: every run and each seed's reference curve
+    /// (pointers into this engine, valid until its next change).
+    RenderInput renderInput(const Scene &scene, const System *field, double time) const;
+
+    /// Runs (and reference solves) still computing.
     int pending() const { return m_pending; }
     /// Runs started since construction (tests count what a change recomputed).
     int started() const { return m_started; }
@@ -55,18 +66,27 @@ public:
 
 signals:
     void runFinished(std::size_t integrator, std::size_t seed);
+    void referenceFinished(std::size_t seed);
     void allFinished();
     void progressChanged(int done, int total);
 
 private:
     struct Job;
+    struct Snapshot;
+    /// The integrator index of a reference job (in m_running only).
+    static constexpr std::size_t kReference = std::size_t(-1);
+
+    void takeSnapshot(const Scene &scene);
     void start(std::size_t integrator, std::size_t seed);
+    void startReference(std::size_t seed);
     void cancelWhere(const std::function<bool(std::size_t, std::size_t)> &match);
     void deliver(std::shared_ptr<Job> job, std::shared_ptr<RunOutcome> outcome);
+    void finishDelivery();
 
-    Scene m_scene;
+    std::shared_ptr<const Snapshot> m_snapshot;
     QThreadPool m_pool;
     std::map<std::pair<std::size_t, std::size_t>, std::shared_ptr<const RunOutcome>> m_outcomes;
+    std::map<std::size_t, std::shared_ptr<const Trajectory>> m_references;
     std::map<std::pair<std::size_t, std::size_t>, std::shared_ptr<Job>> m_running;
     int m_pending = 0, m_total = 0, m_done = 0, m_started = 0;
 };

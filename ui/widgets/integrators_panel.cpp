@@ -1,11 +1,11 @@
 #include "widgets/integrators_panel.h"
 
 #include "fieldlab/methods.h"
+#include "widgets/step_size_editor.h"
 
 #include <QCheckBox>
 #include <QColorDialog>
 #include <QComboBox>
-#include <QDoubleSpinBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLineEdit>
@@ -22,6 +22,9 @@ namespace {
 enum Column { Enabled, Colour, Method, Step, Adaptive, Tol, Newton, Status, Steps, Rejected, Evals, Time, EndError, ColumnCount };
 
 QString number(double v) { return QString::number(v, 'g', 3); }
+
+/// What the h cell shows for h = 0, an adaptive method choosing its own first step.
+constexpr double kShownAutomaticH = 0.01;
 
 } // namespace
 
@@ -79,13 +82,8 @@ void IntegratorsPanel::buildRow(int row, const IntegratorDef &integrator)
         method->addItem(QString::fromStdString(m.name));
     method->setCurrentText(QString::fromStdString(s.method));
     m_table->setCellWidget(row, Method, method);
-    auto *h = new QDoubleSpinBox;
-    h->setDecimals(6);
-    h->setRange(1e-6, 1e3);
-    h->setStepType(QAbstractSpinBox::AdaptiveDecimalStepType);
-    h->setValue(s.h > 0 ? s.h : 0.01);
-    h->setKeyboardTracking(false);
-    h->setProperty("shown", h->value());
+    auto *h = new StepSizeEditor;
+    h->setValue(s.h > 0 ? s.h : kShownAutomaticH);
     m_table->setCellWidget(row, Step, h);
     auto *adaptive = new QCheckBox;
     adaptive->setChecked(isAdaptive(s));
@@ -111,7 +109,7 @@ void IntegratorsPanel::buildRow(int row, const IntegratorDef &integrator)
     auto edited = [this, row] { emitRow(row); };
     connect(enabled, &QCheckBox::toggled, this, edited);
     connect(method, &QComboBox::currentTextChanged, this, edited);
-    connect(h, &QDoubleSpinBox::valueChanged, this, edited);
+    connect(h, &StepSizeEditor::valueChanged, this, edited);
     connect(adaptive, &QCheckBox::toggled, this, edited);
     connect(tol, &QLineEdit::editingFinished, this, edited);
     connect(newton, &QComboBox::currentIndexChanged, this, edited);
@@ -133,14 +131,12 @@ void IntegratorsPanel::emitRow(int row)
     SolverDef &s = integrator.solver;
     integrator.enabled = qobject_cast<QCheckBox *>(m_table->cellWidget(row, Enabled))->isChecked();
     s.method = qobject_cast<QComboBox *>(m_table->cellWidget(row, Method))->currentText().toStdString();
-    // The h and tolerance cells show rounded values (six decimals, three digits, one tolerance for
-    // atol and rtol): a value is taken from its cell only when the cell changed, so that editing
-    // one setting never rounds another.
-    auto *hSpin = qobject_cast<QDoubleSpinBox *>(m_table->cellWidget(row, Step));
-    if (hSpin->value() != hSpin->property("shown").toDouble()) {
-        s.h = hSpin->value();
-        hSpin->setProperty("shown", s.h);
-    }
+    // The h editor holds h exactly; the tolerance cell shows a rounded value (three digits, one
+    // tolerance for atol and rtol): it is taken only when the cell changed, so that editing one
+    // setting never rounds another.
+    auto *hEditor = qobject_cast<StepSizeEditor *>(m_table->cellWidget(row, Step));
+    if (hEditor->value() != (s.h > 0 ? s.h : kShownAutomaticH))
+        s.h = hEditor->value(); // h = 0 (an adaptive method's own first step) stays until edited
     const MethodInfo *info = findMethod(s.method);
     s.adaptive = qobject_cast<QCheckBox *>(m_table->cellWidget(row, Adaptive))->isChecked() ||
                  (info != nullptr && info->adaptiveOnly);
@@ -170,7 +166,7 @@ void IntegratorsPanel::emitRow(int row)
     emit integratorEdited(row, integrator);
 }
 
-void IntegratorsPanel::showStatistics(const Scene &scene, const ComputeEngine &engine, const std::vector<Trajectory> &exact)
+void IntegratorsPanel::showStatistics(const Scene &scene, const ComputeEngine &engine)
 {
     for (int row = 0; row < m_table->rowCount() && row < int(scene.integrators.size()); ++row) {
         RunStats total;
@@ -189,10 +185,11 @@ void IntegratorsPanel::showStatistics(const Scene &scene, const ComputeEngine &e
             total.wallSeconds += s.wallSeconds;
             if (outcome->result.status != RunStatus::Ok)
                 status = QString::fromLatin1(runStatusName(outcome->result.status));
-            if (key.second < exact.size() && exact[key.second].size() > 0 && outcome->trajectory.size() > 0 &&
+            const Trajectory *exact = engine.reference(key.second);
+            if (exact != nullptr && exact->size() > 0 && outcome->trajectory.size() > 0 &&
                 outcome->result.status == RunStatus::Ok) {
                 const Vector a = outcome->trajectory.state(outcome->trajectory.size() - 1);
-                const Vector b = exact[key.second].state(exact[key.second].size() - 1);
+                const Vector b = exact->state(exact->size() - 1);
                 endError = std::max(endError, (a - b).norm());
                 haveError = true;
             }

@@ -21,7 +21,7 @@ public:
     /// Rebuilds the rows from the scene's integrators.
     void setIntegrators(const std::vector<IntegratorDef> &integrators);
     /// Refreshes the statistics columns from the engine's outcomes (summed over seeds).
-    void showStatistics(const Scene &scene, const ComputeEngine &engine, const std::vector<Trajectory> &exact);
+    void showStatistics(const Scene &scene, const ComputeEngine &engine);
     QTableWidget *table() const { return m_table; }
 
 signals:

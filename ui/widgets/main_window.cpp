@@ -52,7 +52,6 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     setCentralWidget(m_canvas);
     m_engine = new ComputeEngine(this);
     m_canvas->setEngine(m_engine);
-    m_canvas->setExactCurves(&m_exact);
     m_timer = new QTimer(this);
     m_timer->setInterval(16);
     m_hoverLabel = new QLabel(this);
@@ -69,6 +68,7 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
 
     connect(m_timer, &QTimer::timeout, this, &MainWindow::advanceAnimation);
     connect(m_engine, &ComputeEngine::runFinished, this, &MainWindow::onRunFinished);
+    connect(m_engine, &ComputeEngine::referenceFinished, this, &MainWindow::onRunFinished);
     connect(m_engine, &ComputeEngine::allFinished, this, &MainWindow::onAllFinished);
     // QProgressBar::setValue repaints at once, flushing the dirty canvas inside every delivery
     // (a 600-run recompute took 40 s that way, bench_ui): the bar follows at 10 Hz instead.
@@ -310,27 +310,17 @@ void MainWindow::rebuildField()
         statusBar()->showMessage(QString::fromUtf8(e.what()), 10000);
     }
     m_canvas->setScene(&m_scene, m_field.get());
-    computeExactCurves();
-}
-
-void MainWindow::computeExactCurves()
-{
-    m_exact.clear();
-    if (m_field && m_scene.show.exact)
-        for (const auto &seed : m_scene.seeds)
-            m_exact.push_back(exactCurve(*m_field, m_scene, seed));
-    m_canvas->update();
 }
 
 void MainWindow::onRunFinished()
 {
     m_canvas->update();
-    m_integratorsPanel->showStatistics(m_scene, *m_engine, m_exact);
+    m_integratorsPanel->showStatistics(m_scene, *m_engine);
 }
 
 void MainWindow::onAllFinished()
 {
-    m_integratorsPanel->showStatistics(m_scene, *m_engine, m_exact);
+    m_integratorsPanel->showStatistics(m_scene, *m_engine);
     QStringList problems;
     for (const auto &[key, outcome] : m_engine->outcomes())
         if (outcome->result.status != RunStatus::Ok && problems.size() < 3)
@@ -360,8 +350,6 @@ void MainWindow::addSeed(const QPointF &world)
     seed[std::size_t(m_scene.view.axes[0])] = world.x();
     seed[std::size_t(m_scene.view.axes[1])] = world.y();
     m_scene.seeds.push_back(seed);
-    if (m_field)
-        m_exact.push_back(m_scene.show.exact ? exactCurve(*m_field, m_scene, seed) : Trajectory{});
     m_engine->updateSeed(m_scene, m_scene.seeds.size() - 1);
     m_canvas->update();
 }
@@ -373,8 +361,6 @@ void MainWindow::moveSeed(int seed, const QPointF &world, bool)
     auto &x = m_scene.seeds[std::size_t(seed)];
     x[std::size_t(m_scene.view.axes[0])] = world.x();
     x[std::size_t(m_scene.view.axes[1])] = world.y();
-    if (m_field && std::size_t(seed) < m_exact.size())
-        m_exact[std::size_t(seed)] = m_scene.show.exact ? exactCurve(*m_field, m_scene, x) : Trajectory{};
     m_engine->updateSeed(m_scene, std::size_t(seed));
     m_canvas->update();
 }
@@ -384,8 +370,6 @@ void MainWindow::removeSeed(int seed)
     if (seed < 0 || seed >= int(m_scene.seeds.size()))
         return;
     m_scene.seeds.erase(m_scene.seeds.begin() + seed);
-    if (std::size_t(seed) < m_exact.size())
-        m_exact.erase(m_exact.begin() + seed);
     m_engine->removeSeed(m_scene, std::size_t(seed));
     m_canvas->update();
 }
@@ -565,8 +549,6 @@ void MainWindow::eraseStroke(const QPointF &world)
 void MainWindow::setShowFlag(bool ShowDef::*flag, bool on)
 {
     m_scene.show.*flag = on;
-    if (flag == &ShowDef::exact)
-        computeExactCurves();
     if (flag == &ShowDef::steps)
         m_engine->setScene(m_scene); // step records are kept only when shown
     m_canvas->update();
@@ -574,14 +556,7 @@ void MainWindow::setShowFlag(bool ShowDef::*flag, bool on)
 
 bool MainWindow::exportImage(const QString &fileName, const QSize &size, QString *error)
 {
-    RenderInput input;
-    input.scene = &m_scene;
-    input.field = m_field.get();
-    input.time = m_canvas->time();
-    for (const auto &[key, outcome] : m_engine->outcomes())
-        input.runs.push_back({key.first, key.second, &outcome->trajectory, outcome->result.status});
-    for (const Trajectory &curve : m_exact)
-        input.exact.push_back(curve.size() > 0 ? &curve : nullptr);
+    const RenderInput input = m_engine->renderInput(m_scene, m_field.get(), m_canvas->time());
     RenderStyle style = m_canvas->renderStyle();
     style.scale *= std::max(1.0, size.height() / 1000.0);
     return exportPicture(input, style, fileName, size, error);

@@ -57,7 +57,6 @@ private:
     void buildActions();
     void buildDocks();
     void rebuildField();
-    void computeExactCurves();
     void onRunFinished();
     void onAllFinished();
     void advanceAnimation();
@@ -77,7 +76,6 @@ private:
 
     Scene m_scene;
     std::unique_ptr<System> m_field;
-    std::vector<Trajectory> m_exact;
     CanvasWidget *m_canvas;
     ComputeEngine *m_engine;
     ScenePanel *m_scenePanel = nullptr;

@@ -16,6 +16,8 @@ struct ReferenceSolution {
 
 /// X at t0, t0 + Δ, …, t1 (and t1): the exact solution, or dopri5 at rtol = atol = 1e-10 with its
 /// dense output, or — when that cannot finish (stiff: it runs into its step bound) — radau5 at 1e-10.
-ReferenceSolution referenceSolution(const System &system, const InitialValueProblem &ivp, double interval);
+/// control (optional) cancels the solve: then ok is false.
+ReferenceSolution referenceSolution(const System &system, const InitialValueProblem &ivp, double interval,
+                                    RunControl *control = nullptr);
 
 } // namespace fieldlab
