@@ -63,7 +63,8 @@ const char *kHelp =
     "defaults to -4:4:-4:4, the seeds to the preset's initial state (a typed field has none unless --x0\n"
     "is given), and the components not drawn are held at the first seed's values (else 0).\n"
     "JSON: {\"equilibria\": [{\"x\", \"kind\", \"eigenvalues\": [[re, im], ...]}],\n"
-    "       \"nullclines\": [{\"component\", \"branches\", \"closed\", \"lengths\"}],\n"
+    "       \"nullclines\": [{\"component\": 0 (f_I) | 1 (f_J), \"variable\", \"index\", \"branches\", \"closed\",\n"
+    "                       \"lengths\"}],\n"
     "       \"orbits\": [{\"seed\", \"period\", \"stable\", \"stability\", \"multiplier\", \"backward\", \"point\"}],\n"
     "       \"no_orbit\": [{\"seed\", \"message\"}], \"equilibria_continuum\", ...}; \"stable\" is true for an\n"
     "attracting cycle; equilibria_continuum: f_I = f_J = 0 on the whole view, no equilibrium is isolated.\n"
@@ -282,14 +283,17 @@ int runAnalyze(const std::vector<std::string> &argList, std::ostream &out, std::
         doc["equilibria"] = std::move(eqs);
         doc["equilibria_continuum"] = continuum;
         nlohmann::json ncs = nlohmann::json::array();
-        for (const Nullcline &nc : nullclines) {
+        for (std::size_t k = 0; k < nullclines.size(); ++k) {
+            const Nullcline &nc = nullclines[k];
             nlohmann::json lengths = nlohmann::json::array();
             int closed = 0;
             for (const Polyline &b : nc.branches) {
                 lengths.push_back(b.length());
                 closed += b.closed;
             }
-            ncs.push_back({{"component", nc.component},
+            ncs.push_back({{"component", k},
+                           {"variable", names[std::size_t(nc.component)]},
+                           {"index", nc.component},
                            {"branches", nc.branches.size()},
                            {"closed", closed},
                            {"lengths", lengths},

@@ -143,6 +143,25 @@ private slots:
         QCOMPARE(orbit["backward"].toBool(), true);
     }
 
+    void nullclinesOfOtherAxesNameTheirComponent()
+    {
+        // x' = y, y' = z − x, z' = x² + y² − 1 drawn in (x, z) at y = 0.5: f_x = 0.5 never vanishes;
+        // f_z = 0 on x² = 0.75, the lines x = ±√0.75 across the view's height 4.
+        const QJsonObject doc = analyzeJson({"--field", "y, z - x, x^2 + y^2 - 1", "--vars", "x,y,z", "--axes", "0,2",
+                                             "--x0", "0,0.5,0", "--view", "-2:2:-2:2", "--grid", "64"});
+        QCOMPARE(doc["axes"].toArray()[1].toInt(), 2);
+        const QJsonArray nullclines = doc["nullclines"].toArray();
+        QCOMPARE(nullclines[0].toObject()["component"].toInt(), 0);
+        QCOMPARE(nullclines[0].toObject()["branches"].toInt(), 0);
+        const QJsonObject fz = nullclines[1].toObject();
+        QCOMPARE(fz["component"].toInt(), 1);
+        QCOMPARE(fz["index"].toInt(), 2);
+        QCOMPARE(fz["variable"].toString(), QStringLiteral("z"));
+        QCOMPARE(fz["branches"].toInt(), 2);
+        for (const QJsonValue &length : fz["lengths"].toArray())
+            QVERIFY(std::abs(length.toDouble() - 4) < 1e-9);
+    }
+
     void seedsWithoutAnOrbitSayWhy()
     {
         // A saddle: every trajectory but the stable manifold leaves; nothing closes.
