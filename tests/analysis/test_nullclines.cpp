@@ -138,6 +138,24 @@ private slots:
         QVERIFY(middles[0] < -1 && std::abs(middles[1]) < 1 && middles[2] > 1);
     }
 
+    void crossingLinesMeetInASaddleCell()
+    {
+        // f = x·y vanishes on both axes; they cross inside one cell (the view is off-centre), where
+        // the centre's sign joins them pairwise: two open branches, ⌐ and ⌙ shaped, which together
+        // cover both axes but for the chords cut across that one cell.
+        const ExpressionSystem system = field("x*y, 1");
+        const NullclineDef def = view(-1.013, 1, -1.007, 1);
+        const auto n = findNullclines(system, def);
+        QCOMPARE(n[0].branches.size(), std::size_t(2));
+        double total = 0;
+        for (const Polyline &b : n[0].branches) {
+            QVERIFY(!b.closed);
+            total += b.length();
+        }
+        const double cell = std::hypot(2.013 / def.gridX, 2.007 / def.gridY);
+        QVERIFY2(total <= 2.013 + 2.007 && total > 2.013 + 2.007 - 2 * cell, qPrintable(QString::number(total)));
+    }
+
     void heldComponentsOfAHigherDimensionalField()
     {
         // f_x = x² + y² − z² in the (x, y) plane at z = 0.5: a circle of radius 0.5.
