@@ -17,6 +17,7 @@ const char *kUsage =
     "  presets   list the compiled fields\n"
     "  render    draw a scene to PNG, SVG or PDF, as the window shows it\n"
     "  demo      the course's first lessons, as tables\n"
+    "  bench     work against precision: each method swept over h or the tolerance, errors and costs\n"
     "  analyze   the phase plane: equilibria, nullclines, closed orbits and their periods\n\n"
     "'fieldlab-cli COMMAND --help' describes a command's options.\n";
 
@@ -47,6 +48,8 @@ int runCli(const std::vector<std::string> &argv, std::ostream &out, std::ostream
             return runRender(rest, out, err);
         if (command == "demo")
             return runDemo(rest, out, err);
+        if (command == "bench")
+            return runBench(rest, out, err);
         if (command == "analyze")
             return runAnalyze(rest, out, err);
         err << "fieldlab-cli: unknown command '" << command << "'\n\n" << kUsage;

@@ -18,6 +18,7 @@ int runMethods(const std::vector<std::string> &args, std::ostream &out, std::ost
 int runPresets(const std::vector<std::string> &args, std::ostream &out, std::ostream &err);
 int runRender(const std::vector<std::string> &args, std::ostream &out, std::ostream &err);
 int runDemo(const std::vector<std::string> &args, std::ostream &out, std::ostream &err);
+int runBench(const std::vector<std::string> &args, std::ostream &out, std::ostream &err);
 int runAnalyze(const std::vector<std::string> &args, std::ostream &out, std::ostream &err);
 
 /// Dispatches argv[1] to its command; `--help`, unknown commands and usage errors are handled here.

@@ -1,12 +1,11 @@
 #include "arguments.h"
 #include "commands.h"
+#include "offscreen_application.h"
 
 #include "render/scene_export.h"
 #include "render/scene_solution.h"
 
 #include "fieldlab/scene_file.h"
-
-#include <QGuiApplication>
 
 #include <cmath>
 #include <memory>
@@ -25,18 +24,6 @@ QSize parseSize(const std::string &text)
     if (w != std::floor(w) || h != std::floor(h) || w < 16 || h < 16 || w > 16384 || h > 16384)
         throw UsageError("--size: width and height must be whole numbers from 16 to 16384, got '" + text + "'");
     return {int(w), int(h)};
-}
-
-/// The render command needs QtGui, and QtGui a platform: offscreen, so that no display is needed.
-std::unique_ptr<QGuiApplication> makeGuiApplication()
-{
-    if (QGuiApplication::instance() != nullptr)
-        return nullptr;
-    qputenv("QT_QPA_PLATFORM", "offscreen");
-    static int argc = 1;
-    static char name[] = "fieldlab-cli";
-    static char *argv[] = {name, nullptr};
-    return std::make_unique<QGuiApplication>(argc, argv);
 }
 
 } // namespace
@@ -84,7 +71,7 @@ int runRender(const std::vector<std::string> &argList, std::ostream &out, std::o
         if (time < lo || time > hi)
             throw UsageError("--time: " + args.value("time") + " is outside the scene's time span");
     }
-    const auto app = makeGuiApplication();
+    const auto app = makeOffscreenApplication(false);
     const SceneSolution solution = solveForDisplay(scene);
     RenderStyle style;
     style.scale = scale * std::max(1.0, size.height() / 1000.0);

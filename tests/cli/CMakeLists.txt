@@ -1,3 +1,8 @@
 fieldlab_add_qtest(test_cli SOURCES test_cli.cpp LIBS fieldlab_cli_lib)
 target_compile_definitions(test_cli PRIVATE FIELDLAB_CLI_PATH="$<TARGET_FILE:fieldlab-cli>")
 add_dependencies(test_cli fieldlab-cli)
+
+fieldlab_add_qtest(test_cli_bench SOURCES test_cli_bench.cpp LIBS Qt6::Gui)
+target_compile_definitions(test_cli_bench PRIVATE FIELDLAB_CLI_PATH="$<TARGET_FILE:fieldlab-cli>"
+                                                  FIELDLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/resources/scenes")
+add_dependencies(test_cli_bench fieldlab-cli)

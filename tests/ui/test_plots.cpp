@@ -91,8 +91,8 @@ private slots:
         s[2].current = 0.05;  // rk4's third h: 0.2 · 2^−2
         s[3].current = 1e-6;  // dopri5's fourth tolerance
         plot.setCurves(costCurves(m_run, s));
-        QCOMPARE(plot.seriesNames(), QStringList({"euler", "midpoint", "rk4", "dopri5"}));
-        QCOMPARE(plot.plot()->graphCount(), 4 + 2);
+        QCOMPARE(plot.seriesNames(), QStringList({"euler", "midpoint", "rk4", "dopri5", "current settings"}));
+        QCOMPARE(plot.plot()->graphCount(), 4 + 2 + 1);
         const QCPGraph *ring = graphNamed(plot.plot(), "rk4: current settings");
         QVERIFY(ring != nullptr);
         QCOMPARE(ring->dataCount(), 1);

@@ -31,6 +31,7 @@ void AccuracyCostPlot::rebuild()
     setLabels(QStringLiteral("Accuracy against cost"),
               time ? QStringLiteral("wall time, s") : QStringLiteral("f evaluations"),
               QStringLiteral("error at t1, ‖x − x_ref‖∞"));
+    bool ringed = false;
     for (const CostCurve &curve : m_curves) {
         const QVector<double> &cost = time ? curve.seconds : curve.fEvals;
         setLogData(addSeries(curve.name, curve.color), cost, curve.error, true, true);
@@ -41,6 +42,12 @@ void AccuracyCostPlot::rebuild()
         mark->setLineStyle(QCPGraph::lsNone);
         mark->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, QPen(curve.color, 3), Qt::NoBrush, 18));
         setLogData(mark, {cost[curve.current]}, {curve.error[curve.current]}, true, true);
+        ringed = true;
+    }
+    if (ringed) { // one legend entry says what the rings mean
+        QCPGraph *key = addSeries(QStringLiteral("current settings"), Qt::black);
+        key->setLineStyle(QCPGraph::lsNone);
+        key->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, QPen(Qt::black, 3), Qt::NoBrush, 14));
     }
     rescaleAndReplot();
 }

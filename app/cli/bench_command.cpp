@@ -1,0 +1,325 @@
+// fieldlab-cli bench: the work–precision table of a problem or a scene (METHODS.md §2: "the cost
+// is the evaluations of f"), as a table, CSV or JSON, and optionally the accuracy-vs-cost plot.
+
+#include "arguments.h"
+#include "commands.h"
+#include "offscreen_application.h"
+#include "problem_options.h"
+
+#include "widgets/plots/accuracy_cost_plot.h"
+#include "widgets/plots/work_precision_curves.h"
+
+#include "fieldlab/methods.h"
+#include "fieldlab/scene_file.h"
+#include "fieldlab/work_precision.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <iomanip>
+#include <memory>
+#include <ostream>
+#include <sstream>
+
+namespace fieldlab::cli {
+
+namespace {
+
+std::vector<OptionSpec> benchSpecs()
+{
+    std::vector<OptionSpec> specs = {{"scene", "FILE", "bench a scene: its first seed (or --seed), its span and integrators"}};
+    for (OptionSpec &s : problemOptionSpecs())
+        specs.push_back(std::move(s));
+    specs.push_back({"methods", "a,b,…", "the methods to sweep (default: the scene's integrators, or "
+                                         "euler,midpoint,rk4,dopri5,radau5)"});
+    specs.push_back({"seed", "N", "the scene's seed to start from, 0-based (default 0)"});
+    specs.push_back({"sweep", "FROM:TO:COUNT", "h (fixed steps) or the tolerance (adaptive), COUNT points "
+                                               "geometric from FROM to TO, for every method"});
+    specs.push_back({"format", "table|csv|json", "output format (default table)"});
+    specs.push_back({"plot", "OUT.png|OUT.svg", "also draw accuracy against cost (PNG, SVG or PDF, 1200x800)"});
+    specs.push_back({"help", "", "this help"});
+    return specs;
+}
+
+/// What is benched: the system, its problem and, per method, the template and how it is drawn.
+struct Bench {
+    std::unique_ptr<System> system;
+    InitialValueProblem ivp;
+    std::string problem;
+    WorkPrecisionDef def;
+    std::vector<CurveStyle> styles;
+};
+
+/// A method named on the command line, in its default mode: embedded pairs and radau5 adaptive.
+SolverDef methodDefaults(const std::string &name)
+{
+    const MethodInfo *info = findMethod(name);
+    if (info == nullptr)
+        throw UsageError("--methods: unknown method '" + name + "' (see 'fieldlab-cli methods')");
+    SolverDef def = defaultSolverDef();
+    def.method = name;
+    def.adaptive = info->adaptiveOnly || info->errorOrder > 0;
+    return def;
+}
+
+std::vector<std::string> methodList(const std::string &text)
+{
+    std::vector<std::string> names;
+    std::stringstream stream(text);
+    std::string item;
+    while (std::getline(stream, item, ','))
+        if (!item.empty())
+            names.push_back(item);
+    if (names.empty())
+        throw UsageError("--methods: expected a list of method names, e.g. euler,rk4,dopri5");
+    return names;
+}
+
+SweepDef parseSweep(const std::string &text)
+{
+    const auto a = text.find(':'), b = text.rfind(':');
+    if (a == std::string::npos || a == b)
+        throw UsageError("--sweep: expected FROM:TO:COUNT, e.g. 0.1:0.001:6, got '" + text + "'");
+    SweepDef sweep;
+    sweep.from = parseNumber("sweep", text.substr(0, a));
+    sweep.to = parseNumber("sweep", text.substr(a + 1, b - a - 1));
+    const double count = parseNumber("sweep", text.substr(b + 1));
+    if (!(sweep.from > 0) || !(sweep.to > 0))
+        throw UsageError("--sweep: FROM and TO must be positive, got '" + text + "'");
+    if (count != std::floor(count) || count < 2 || count > 100)
+        throw UsageError("--sweep: COUNT must be a whole number from 2 to 100, got '" + text + "'");
+    sweep.count = int(count);
+    return sweep;
+}
+
+/// Adds one method to sweep, swept around current (its own h or tolerance) when that is given.
+void addMethod(Bench &bench, const SolverDef &solver, const QColor &color, double current)
+{
+    bench.def.methods.push_back({solver, current > 0 ? sweepAround(solver) : SweepDef{}});
+    bench.styles.push_back({QString(), color, current});
+}
+
+/// Each method once in the legend and the table ("rk4", "rk4 #2").
+void nameSeries(Bench &bench)
+{
+    std::vector<std::string> methods;
+    for (const WorkPrecisionMethod &m : bench.def.methods)
+        methods.push_back(m.solver.method);
+    const QStringList names = uniqueNames(methods);
+    for (std::size_t i = 0; i < bench.styles.size(); ++i)
+        bench.styles[i].name = names[int(i)];
+}
+
+Bench sceneBench(const Arguments &args)
+{
+    for (const OptionSpec &spec : problemOptionSpecs())
+        if (args.has(spec.name))
+            throw UsageError("--" + spec.name + ": not with --scene (the scene sets the problem)");
+    Scene scene;
+    try {
+        scene = loadSceneFile(args.value("scene"));
+    } catch (const SceneError &e) {
+        throw UsageError("--scene: " + std::string(e.what()));
+    }
+    const std::vector<std::vector<double>> states = initialStates(scene);
+    const long long seed = args.integer("seed", 0, 0, 1000000);
+    if (states.empty())
+        throw UsageError("--scene: the scene has no seed to start from");
+    if (seed >= (long long)states.size())
+        throw UsageError("--seed: the scene has " + std::to_string(states.size()) + " seeds (0 to " +
+                         std::to_string(states.size() - 1) + ")");
+    Bench bench;
+    bench.system = buildSystem(scene.field);
+    const std::vector<double> &x0 = states[std::size_t(seed)];
+    bench.ivp = {scene.time.t0, scene.time.t1, Eigen::Map<const Vector>(x0.data(), Eigen::Index(x0.size()))};
+    bench.problem = scene.title;
+    if (args.has("methods")) {
+        int i = 0;
+        for (const std::string &name : methodList(args.value("methods")))
+            addMethod(bench, methodDefaults(name), integratorColor(i++), 0);
+    } else {
+        for (const IntegratorDef &integrator : scene.integrators)
+            if (integrator.enabled)
+                addMethod(bench, integrator.solver, QColor(QString::fromStdString(integrator.color)),
+                          currentSetting(integrator.solver));
+    }
+    return bench;
+}
+
+Bench problemBench(const Arguments &args)
+{
+    if (args.has("seed"))
+        throw UsageError("--seed: only with --scene (give --x0 for a preset or a field)");
+    Problem problem = parseProblem(args);
+    Bench bench;
+    bench.system = std::move(problem.system);
+    bench.ivp = problem.ivp;
+    bench.problem = problem.description;
+    int i = 0;
+    for (const std::string &name : methodList(args.value("methods", "euler,midpoint,rk4,dopri5,radau5")))
+        addMethod(bench, methodDefaults(name), integratorColor(i++), 0);
+    return bench;
+}
+
+/// null where a number does not apply or is not finite (a diverged run's error).
+nlohmann::json number(double v, bool applies = true)
+{
+    return applies && std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
+std::string cell(double v, bool applies = true)
+{
+    if (!applies)
+        return "-";
+    if (!std::isfinite(v))
+        return std::isnan(v) ? "nan" : "inf";
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.3g", v);
+    return buffer;
+}
+
+std::string csvNumber(double v, bool applies = true)
+{
+    if (!applies || !std::isfinite(v))
+        return "";
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.17g", v);
+    return buffer;
+}
+
+void printJson(const Bench &bench, const WorkPrecisionResult &result, std::ostream &out)
+{
+    nlohmann::ordered_json doc;
+    doc["problem"] = bench.problem;
+    doc["reference"] = result.reference;
+    doc["reference_ok"] = result.referenceOk;
+    doc["t0"] = bench.ivp.t0;
+    doc["t1"] = bench.ivp.t1;
+    nlohmann::ordered_json points = nlohmann::ordered_json::array();
+    for (const WorkPrecisionPoint &p : result.points)
+        points.push_back({{"method", p.method},
+                          {"h", number(p.parameter, !p.adaptive)},
+                          {"tol", number(p.parameter, p.adaptive)},
+                          {"error", number(p.finalError)},
+                          {"max_error", number(p.maxError)},
+                          {"f_evals", p.fEvals},
+                          {"jacobian_evals", p.jacobianEvals},
+                          {"lu_decompositions", p.luDecompositions},
+                          {"wall_seconds", p.wallSeconds},
+                          {"status", runStatusName(p.status)},
+                          {"series", bench.styles[std::size_t(p.methodIndex)].name.toStdString()},
+                          {"accepted", p.accepted},
+                          {"rejected", p.rejected},
+                          {"message", p.message}});
+    doc["points"] = std::move(points);
+    nlohmann::ordered_json orders = nlohmann::ordered_json::array();
+    for (const OrderFit &fit : fitOrders(result))
+        orders.push_back({{"series", bench.styles[std::size_t(fit.methodIndex)].name.toStdString()},
+                          {"slope", number(fit.slope)},
+                          {"points", fit.pointsUsed}});
+    doc["orders"] = std::move(orders);
+    out << doc.dump(2) << "\n";
+}
+
+void printCsv(const WorkPrecisionResult &result, std::ostream &out)
+{
+    out << "method,h,tol,error,max_error,f_evals,jacobian_evals,lu_decompositions,wall_seconds,status\n";
+    for (const WorkPrecisionPoint &p : result.points)
+        out << p.method << "," << csvNumber(p.parameter, !p.adaptive) << "," << csvNumber(p.parameter, p.adaptive)
+            << "," << csvNumber(p.finalError) << "," << csvNumber(p.maxError) << "," << p.fEvals << ","
+            << p.jacobianEvals << "," << p.luDecompositions << "," << csvNumber(p.wallSeconds) << ","
+            << runStatusName(p.status) << "\n";
+}
+
+void printTable(const Bench &bench, const WorkPrecisionResult &result, std::ostream &out)
+{
+    out << bench.problem << ", t from " << bench.ivp.t0 << " to " << bench.ivp.t1 << "; errors against "
+        << result.reference << (result.referenceOk ? "" : " (the reference solve failed)") << "\n\n";
+    const int w = 11;
+    out << std::left << std::setw(20) << "method" << std::right;
+    for (const char *head : {"h", "tol", "error", "max error", "f evals", "jacobians", "LU", "wall s"})
+        out << std::setw(w) << head;
+    out << "  status\n";
+    for (const WorkPrecisionPoint &p : result.points) {
+        out << std::left << std::setw(20) << bench.styles[std::size_t(p.methodIndex)].name.toStdString() << std::right
+            << std::setw(w) << cell(p.parameter, !p.adaptive) << std::setw(w) << cell(p.parameter, p.adaptive)
+            << std::setw(w) << cell(p.finalError) << std::setw(w) << cell(p.maxError) << std::setw(w) << p.fEvals
+            << std::setw(w) << p.jacobianEvals << std::setw(w) << p.luDecompositions << std::setw(w)
+            << cell(p.wallSeconds) << "  " << runStatusName(p.status) << "\n";
+    }
+    const std::vector<OrderFit> fits = fitOrders(result);
+    if (!fits.empty()) {
+        out << "\nfitted order (slope of log error against log h):";
+        for (const OrderFit &fit : fits)
+            out << " " << bench.styles[std::size_t(fit.methodIndex)].name.toStdString() << " " << cell(fit.slope);
+        out << "\n";
+    }
+}
+
+} // namespace
+
+int runBench(const std::vector<std::string> &argList, std::ostream &out, std::ostream &err)
+{
+    const std::vector<OptionSpec> specs = benchSpecs();
+    const Arguments args("bench", specs, argList);
+    if (args.has("help")) {
+        out << "usage: fieldlab-cli bench (--scene FILE | --preset NAME --x0 … --t1 …) [--methods a,b,…] [--seed N]\n"
+               "                          [--sweep FROM:TO:COUNT] [--format table|csv|json] [--plot OUT.png|OUT.svg]\n\n"
+               "Sweeps each method over h (fixed steps) or the tolerance (adaptive) and prints the error at t1\n"
+               "against one reference (the exact solution, or a tight solve) with what each run cost.\n"
+               "Without --sweep a scene's integrator is swept around its own setting (h from 4h to h/8,\n"
+               "the tolerance from 1e3 to 1e-3 times its own), a named method over h from span/20 to\n"
+               "span/640 or the tolerance from 1e-3 to 1e-9. Failed runs stay in the table with their status.\n\n"
+            << optionsHelp(specs);
+        return kExitOk;
+    }
+    if (!args.positional().empty())
+        throw UsageError("bench: unexpected argument '" + args.positional().front() + "'");
+    const std::string format = args.value("format", "table");
+    if (format != "table" && format != "csv" && format != "json")
+        throw UsageError("--format: expected table, csv or json, got '" + format + "'");
+    const std::string plot = args.value("plot");
+    if (args.has("plot")) {
+        const auto dot = plot.rfind('.');
+        const std::string suffix = dot == std::string::npos ? "" : plot.substr(dot + 1);
+        if (suffix != "png" && suffix != "svg" && suffix != "pdf")
+            throw UsageError("--plot: the file must end in .png, .svg or .pdf, got '" + plot + "'");
+    }
+    Bench bench = args.has("scene") ? sceneBench(args) : problemBench(args);
+    if (bench.def.methods.empty())
+        throw UsageError("--scene: the scene has no enabled integrator (give --methods)");
+    nameSeries(bench);
+    if (args.has("sweep")) {
+        const SweepDef sweep = parseSweep(args.value("sweep"));
+        for (WorkPrecisionMethod &m : bench.def.methods)
+            m.sweep = sweep;
+    }
+
+    const WorkPrecisionResult result = runWorkPrecision(*bench.system, bench.ivp, bench.def);
+    if (format == "json")
+        printJson(bench, result, out);
+    else if (format == "csv")
+        printCsv(result, out);
+    else
+        printTable(bench, result, out);
+
+    if (args.has("plot")) {
+        const auto app = makeOffscreenApplication(true);
+        AccuracyCostPlot picture;
+        picture.setCurves(costCurves(result, bench.styles));
+        const QString error = picture.exportTo(QString::fromStdString(plot), AnalysisPlot::defaultExportSize());
+        if (!error.isEmpty()) {
+            err << "fieldlab-cli bench: --plot: " << error.toStdString() << "\n";
+            return kExitUsage;
+        }
+    }
+    if (!result.referenceOk) {
+        err << "fieldlab-cli bench: the reference solve (" << result.reference
+            << ") did not reach t1: the errors are not measured\n";
+        return kExitStoppedEarly;
+    }
+    return kExitOk;
+}
+
+} // namespace fieldlab::cli
