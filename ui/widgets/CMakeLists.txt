@@ -15,10 +15,13 @@ qt_add_library(fieldlab_widgets STATIC
   plots/invariant_drift_plot.h plots/invariant_drift_plot.cpp
   plots/stability_region_plot.h plots/stability_region_plot.cpp
   plots/work_precision_curves.h plots/work_precision_curves.cpp
+  analysis_dock.h analysis_dock.cpp
 )
 set_target_properties(fieldlab_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(fieldlab_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(fieldlab_widgets PUBLIC fieldlab_render Qt6::Widgets QCustomPlotQt6::QCustomPlotQt6)
+# The analysis dock computes its plots with QtConcurrent.
+target_link_libraries(fieldlab_widgets PRIVATE Qt6::Concurrent)
 
 # The gallery, compiled in: the window opens its first lesson without any file.
 file(GLOB gallery CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/resources/scenes/*.json)

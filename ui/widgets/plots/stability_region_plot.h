@@ -23,6 +23,7 @@ public:
     void setPoints(const std::vector<Complex> &hLambda);
 
     const QString &method() const { return m_method; }
+    const StabilityRegion &region() const { return m_region; }
     const std::vector<Complex> &points() const { return m_points; }
     /// Whether points()[i] lies inside the region.
     const std::vector<bool> &inside() const { return m_inside; }

@@ -1,0 +1,448 @@
+#include "widgets/analysis_dock.h"
+
+#include "widgets/plots/accuracy_cost_plot.h"
+#include "widgets/plots/convergence_plot.h"
+#include "widgets/plots/invariant_drift_plot.h"
+#include "widgets/plots/stability_region_plot.h"
+#include "widgets/plots/step_size_plot.h"
+#include "widgets/plots/trajectory_error_plot.h"
+#include "widgets/plots/work_precision_curves.h"
+
+#include "fieldlab/invariant.h"
+#include "fieldlab/reference_solution.h"
+
+#include <QComboBox>
+#include <QFileDialog>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QTabWidget>
+#include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include <algorithm>
+#include <cmath>
+
+namespace fieldlab {
+
+/// The work–precision run of the enabled integrators, each swept around its own setting.
+struct SweepAnalysis {
+    WorkPrecisionResult result;
+    std::vector<CurveStyle> styles;
+};
+
+/// Every enabled integrator's run from the seed, at the scene's frames, with its steps.
+struct TrajectoryAnalysis {
+    std::vector<std::size_t> integrators;  ///< the scene indices of the runs below
+    std::vector<Trajectory> runs;
+    std::vector<PlotSeries> errors, drift;
+    std::vector<StepSeries> steps;
+    QString invariantName;                 ///< empty: the scene has no invariant
+    std::unique_ptr<System> system;        ///< the field, for the Jacobian at a state
+};
+
+/// hλ at one state of one integrator, and its method's region when it had to be (re)computed.
+struct StabilityAnalysis {
+    int generation = 0;
+    std::size_t integrator = 0;
+    std::vector<Complex> hLambda;
+    std::shared_ptr<const StabilityRegion> region;
+    QString method;
+};
+
+namespace {
+
+std::vector<std::size_t> enabledIntegrators(const Scene &scene)
+{
+    std::vector<std::size_t> list;
+    for (std::size_t i = 0; i < scene.integrators.size(); ++i)
+        if (scene.integrators[i].enabled)
+            list.push_back(i);
+    return list;
+}
+
+QStringList seriesNames(const Scene &scene, const std::vector<std::size_t> &integrators)
+{
+    std::vector<std::string> methods;
+    for (std::size_t i : integrators)
+        methods.push_back(scene.integrators[i].solver.method);
+    return uniqueNames(methods);
+}
+
+QColor colorOf(const IntegratorDef &integrator) { return QColor(QString::fromStdString(integrator.color)); }
+
+InitialValueProblem problemOf(const Scene &scene, int seed)
+{
+    const std::vector<std::vector<double>> states = initialStates(scene);
+    const std::vector<double> &x0 = states.at(std::size_t(std::clamp(seed, 0, int(states.size()) - 1)));
+    return {scene.time.t0, scene.time.t1, Eigen::Map<const Vector>(x0.data(), Eigen::Index(x0.size()))};
+}
+
+std::shared_ptr<SweepAnalysis> computeSweep(const Scene &scene, int seed)
+{
+    auto analysis = std::make_shared<SweepAnalysis>();
+    const auto integrators = enabledIntegrators(scene);
+    const QStringList names = seriesNames(scene, integrators);
+    WorkPrecisionDef def;
+    for (std::size_t k = 0; k < integrators.size(); ++k) {
+        const IntegratorDef &integrator = scene.integrators[integrators[k]];
+        def.methods.push_back({integrator.solver, sweepAround(integrator.solver)});
+        analysis->styles.push_back({names[int(k)], colorOf(integrator), currentSetting(integrator.solver)});
+    }
+    const auto system = buildSystem(scene.field);
+    analysis->result = runWorkPrecision(*system, problemOf(scene, seed), def);
+    return analysis;
+}
+
+/// ‖run − reference‖∞ at the times both have (the frames t0 + kΔ and t1).
+PlotSeries errorAlong(const Trajectory &run, const Trajectory &reference, double interval)
+{
+    PlotSeries series;
+    const double slack = 1e-6 * interval;
+    std::size_t j = 0;
+    for (std::size_t i = 0; i < run.size(); ++i) {
+        while (j < reference.size() && std::abs(reference.times[j] - run.times[0]) < std::abs(run.times[i] - run.times[0]) - slack)
+            ++j;
+        if (j >= reference.size())
+            break;
+        if (std::abs(reference.times[j] - run.times[i]) <= slack) {
+            series.x << run.times[i];
+            series.y << (run.state(i) - reference.state(j)).cwiseAbs().maxCoeff();
+        }
+    }
+    return series;
+}
+
+/// The samples of run that are the start or the end of an accepted step (not frames between).
+std::vector<std::size_t> stepEnds(const Trajectory &run)
+{
+    std::vector<std::size_t> list;
+    if (run.size() == 0)
+        return list;
+    list.push_back(0);
+    const double t0 = run.times[0];
+    std::size_t i = 1;
+    for (const StepRecord &s : run.steps) {
+        if (!s.accepted)
+            continue;
+        const double end = std::abs(s.t + s.h - t0);
+        while (i < run.size() && std::abs(run.times[i] - t0) < end * (1 - 1e-12))
+            ++i;
+        if (i < run.size() && std::abs(std::abs(run.times[i] - t0) - end) <= 1e-12 * end)
+            list.push_back(i++);
+    }
+    return list;
+}
+
+std::shared_ptr<TrajectoryAnalysis> computeTrajectories(const Scene &scene, int seed, RunControl &control)
+{
+    auto analysis = std::make_shared<TrajectoryAnalysis>();
+    analysis->system = buildSystem(scene.field);
+    const InitialValueProblem ivp = problemOf(scene, seed);
+    analysis->integrators = enabledIntegrators(scene);
+    const QStringList names = seriesNames(scene, analysis->integrators);
+    OutputDef output;
+    // Step ends for the invariant (an interpolated frame is off the method's own states), frames
+    // for the error against the reference (sampled at the same frames).
+    output.kind = OutputDef::Kind::StepsAndFrames;
+    output.frameInterval = scene.time.frame;
+    output.recordSteps = true;
+    const ReferenceSolution reference = referenceSolution(*analysis->system, ivp, scene.time.frame, &control);
+    std::unique_ptr<Invariant> invariant;
+    try {
+        invariant = sceneInvariant(scene);
+    } catch (const std::exception &) {
+        // A scene file's invariant is checked on load; a field edited since may no longer fit it.
+    }
+    if (invariant)
+        analysis->invariantName = QString::fromStdString(invariant->info().name);
+    for (std::size_t k = 0; k < analysis->integrators.size() && !control.cancel; ++k) {
+        const IntegratorDef &integrator = scene.integrators[analysis->integrators[k]];
+        Trajectory run;
+        integrate(*analysis->system, integrator.solver, ivp, output, run, &control);
+        const QString name = names[int(k)];
+        const QColor color = colorOf(integrator);
+        if (reference.ok || reference.trajectory.size() > 0) {
+            PlotSeries error = errorAlong(run, reference.trajectory, scene.time.frame);
+            error.name = name;
+            error.color = color;
+            analysis->errors.push_back(std::move(error));
+        }
+        StepSeries steps{name, color, {}, {}, {}, {}};
+        for (const StepRecord &s : run.steps) {
+            (s.accepted ? steps.t : steps.rejectedT) << s.t;
+            (s.accepted ? steps.h : steps.rejectedH) << std::abs(s.h);
+        }
+        analysis->steps.push_back(std::move(steps));
+        if (invariant && run.size() > 0) {
+            PlotSeries drift{name, color, {}, {}};
+            const double i0 = invariant->value(run.times[0], run.state(0));
+            const double scale = i0 != 0 ? std::abs(i0) : 1.0; // relative, unless I(x0) = 0
+            for (std::size_t i : stepEnds(run)) {
+                drift.x << run.times[i];
+                drift.y << std::abs(invariant->value(run.times[i], run.state(i)) - i0) / scale;
+            }
+            analysis->drift.push_back(std::move(drift));
+        }
+        analysis->runs.push_back(std::move(run));
+    }
+    return analysis;
+}
+
+/// The window of the region plot: the usual one, widened to every hλ.
+StabilityRegionDef windowFor(const std::vector<Complex> &points)
+{
+    StabilityRegionDef def;
+    for (Complex z : points) {
+        if (!std::isfinite(z.real()) || !std::isfinite(z.imag()))
+            continue;
+        def.re = {std::min(def.re[0], 1.2 * z.real()), std::max(def.re[1], 1.2 * z.real())};
+        def.im = {std::min(def.im[0], -1.2 * std::abs(z.imag())), std::max(def.im[1], 1.2 * std::abs(z.imag()))};
+    }
+    return def;
+}
+
+} // namespace
+
+AnalysisDock::AnalysisDock(QWidget *parent)
+    : QDockWidget(tr("Analysis"), parent), m_tabs(new QTabWidget), m_costAxis(new QComboBox),
+      m_accuracy(new AccuracyCostPlot), m_convergence(new ConvergencePlot), m_error(new TrajectoryErrorPlot),
+      m_steps(new StepSizePlot), m_invariant(new InvariantDriftPlot), m_stability(new StabilityRegionPlot)
+{
+    setObjectName(QStringLiteral("analysisDock"));
+    m_tabs->addTab(m_accuracy, tr("Accuracy vs cost"));
+    m_tabs->addTab(m_convergence, tr("Convergence"));
+    m_tabs->addTab(m_error, tr("Error along t"));
+    m_tabs->addTab(m_steps, tr("Step size"));
+    m_tabs->addTab(m_invariant, tr("Invariant"));
+    m_tabs->addTab(m_stability, tr("Stability"));
+
+    m_costAxis->addItem(tr("against f evaluations"));
+    m_costAxis->addItem(tr("against wall time"));
+    auto *exportButton = new QPushButton(tr("Export…"));
+    auto *bar = new QHBoxLayout;
+    bar->addWidget(new QLabel(tr("Accuracy")));
+    bar->addWidget(m_costAxis);
+    bar->addStretch(1);
+    bar->addWidget(exportButton);
+    auto *page = new QWidget;
+    auto *layout = new QVBoxLayout(page);
+    layout->setContentsMargins(4, 4, 4, 4);
+    layout->addLayout(bar);
+    layout->addWidget(m_tabs, 1);
+    setWidget(page);
+
+    connect(m_costAxis, &QComboBox::currentIndexChanged, this, [this](int index) {
+        m_accuracy->setCostAxis(index == 1 ? AccuracyCostPlot::CostAxis::WallTime : AccuracyCostPlot::CostAxis::Evaluations);
+    });
+    connect(exportButton, &QPushButton::clicked, this, &AnalysisDock::exportCurrentPlot);
+    connect(m_tabs, &QTabWidget::currentChanged, this, [this] {
+        m_costAxis->setEnabled(currentTab() == AccuracyTab);
+        refresh();
+    });
+    connect(this, &QDockWidget::visibilityChanged, this, [this](bool) { refresh(); });
+    connect(&m_sweepWatcher, &QFutureWatcherBase::finished, this, &AnalysisDock::showSweep);
+    connect(&m_trajectoryWatcher, &QFutureWatcherBase::finished, this, &AnalysisDock::showTrajectories);
+    connect(&m_stabilityWatcher, &QFutureWatcherBase::finished, this, &AnalysisDock::showStability);
+    connect(m_stability, &StabilityRegionPlot::outsideChanged, this, [this](bool outside) {
+        if (outside)
+            m_warned = m_selected;
+        if (m_warned >= 0)
+            emit stabilityWarningChanged(m_warned, outside);
+        if (!outside)
+            m_warned = -1;
+    });
+}
+
+AnalysisDock::~AnalysisDock()
+{
+    // The jobs own their inputs; the trajectories stop at their next step, the rest is dropped.
+    if (m_trajectoryControl)
+        m_trajectoryControl->cancel = true;
+}
+
+AnalysisPlot *AnalysisDock::plot(Tab tab) const { return qobject_cast<AnalysisPlot *>(m_tabs->widget(int(tab))); }
+
+AnalysisDock::Tab AnalysisDock::currentTab() const { return Tab(m_tabs->currentIndex()); }
+
+void AnalysisDock::setCurrentTab(Tab tab) { m_tabs->setCurrentIndex(int(tab)); }
+
+bool AnalysisDock::tabVisible(Tab tab) const { return currentTab() == tab && m_tabs->widget(int(tab))->isVisible(); }
+
+void AnalysisDock::setScene(const Scene &scene)
+{
+    m_scene = std::make_shared<const Scene>(scene);
+    ++m_generation;
+    if (m_trajectoryControl)
+        m_trajectoryControl->cancel = true;
+    m_trajectories.reset();
+    refresh();
+}
+
+void AnalysisDock::setSeed(int seed)
+{
+    if (seed == m_seed)
+        return;
+    m_seed = seed;
+    if (m_scene)
+        setScene(*m_scene);
+}
+
+void AnalysisDock::setSelectedIntegrator(int integrator)
+{
+    m_selected = integrator;
+    refresh();
+}
+
+void AnalysisDock::setAnimationTime(double t)
+{
+    m_time = t;
+    if (tabVisible(StabilityTab))
+        startStability();
+}
+
+void AnalysisDock::refresh()
+{
+    if (!m_scene || !isVisible())
+        return;
+    const Tab tab = currentTab();
+    if (!tabVisible(tab))
+        return;
+    if ((tab == AccuracyTab || tab == ConvergenceTab) && m_sweepGeneration != m_generation)
+        startSweep();
+    if (tab >= ErrorTab) {
+        if (m_trajectoryGeneration != m_generation)
+            startTrajectories();
+        else if (tab == StabilityTab)
+            startStability();
+    }
+}
+
+void AnalysisDock::startSweep()
+{
+    m_sweepGeneration = m_generation;
+    ++m_sweepsStarted;
+    // runWorkPrecision cannot be stopped halfway: a stale sweep runs out and is dropped.
+    const auto scene = m_scene;
+    const int seed = m_seed;
+    m_sweepWatcher.setProperty("generation", m_generation);
+    m_sweepWatcher.setFuture(QtConcurrent::run([scene, seed] { return computeSweep(*scene, seed); }));
+}
+
+void AnalysisDock::showSweep()
+{
+    if (m_sweepWatcher.property("generation").toInt() != m_generation)
+        return;
+    const auto analysis = m_sweepWatcher.result();
+    m_accuracy->setCurves(costCurves(analysis->result, analysis->styles));
+    m_convergence->setCurves(convergenceCurves(analysis->result, analysis->styles));
+    emit tabUpdated(AccuracyTab);
+    emit tabUpdated(ConvergenceTab);
+}
+
+void AnalysisDock::startTrajectories()
+{
+    m_trajectoryGeneration = m_generation;
+    ++m_trajectoriesStarted;
+    if (m_trajectoryControl)
+        m_trajectoryControl->cancel = true;
+    m_trajectoryControl = std::make_shared<RunControl>();
+    const auto scene = m_scene;
+    const auto control = m_trajectoryControl;
+    const int seed = m_seed;
+    m_trajectoryWatcher.setProperty("generation", m_generation);
+    m_trajectoryWatcher.setFuture(
+        QtConcurrent::run([scene, seed, control] { return computeTrajectories(*scene, seed, *control); }));
+}
+
+void AnalysisDock::showTrajectories()
+{
+    if (m_trajectoryWatcher.property("generation").toInt() != m_generation)
+        return;
+    m_trajectories = m_trajectoryWatcher.result();
+    m_error->setSeries(m_trajectories->errors);
+    m_steps->setSeries(m_trajectories->steps);
+    m_invariant->setSeries(m_trajectories->invariantName, m_trajectories->drift);
+    emit tabUpdated(ErrorTab);
+    emit tabUpdated(StepSizeTab);
+    emit tabUpdated(InvariantTab);
+    if (tabVisible(StabilityTab))
+        startStability();
+}
+
+void AnalysisDock::startStability()
+{
+    if (!m_trajectories || !m_scene)
+        return;
+    if (m_stabilityWatcher.isRunning()) { // one at a time: the latest request follows it
+        m_stabilityPending = true;
+        return;
+    }
+    const auto &list = m_trajectories->integrators;
+    const auto found = std::find(list.begin(), list.end(), std::size_t(std::max(0, m_selected)));
+    if (found == list.end())
+        return;
+    const std::size_t k = std::size_t(found - list.begin());
+    const Trajectory &run = m_trajectories->runs[k];
+    if (run.size() == 0)
+        return;
+    // The state at the animation time (the last frame at or before it) and the step taken there.
+    const double t0 = run.times.front();
+    std::size_t i = 0;
+    while (i + 1 < run.size() && std::abs(run.times[i + 1] - t0) <= std::abs(m_time - t0))
+        ++i;
+    const SolverDef &solver = m_scene->integrators[*found].solver;
+    double h = std::abs(solver.h);
+    for (const StepRecord &s : run.steps)
+        if (s.accepted && std::abs(s.t - t0) <= std::abs(m_time - t0))
+            h = std::abs(s.h);
+    const QString method = QString::fromStdString(solver.method);
+    const std::shared_ptr<const TrajectoryAnalysis> data = m_trajectories;
+    const Vector x = run.state(i);
+    const double t = run.times[i];
+    const int generation = m_generation;
+    // The region is kept while the method and its window stay.
+    const bool sameMethod = m_stability->method() == method;
+    const StabilityRegionDef shown = m_stability->region().def;
+    m_stabilityWatcher.setFuture(QtConcurrent::run([=] {
+        auto analysis = std::make_shared<StabilityAnalysis>();
+        analysis->generation = generation;
+        analysis->integrator = *found;
+        analysis->method = method;
+        for (Complex lambda : jacobianEigenvalues(*data->system, t, x))
+            analysis->hLambda.push_back(h * lambda);
+        const StabilityRegionDef window = windowFor(analysis->hLambda);
+        if (!sameMethod || window.re != shown.re || window.im != shown.im)
+            analysis->region = std::make_shared<const StabilityRegion>(stabilityRegion(method.toStdString(), window));
+        return analysis;
+    }));
+}
+
+void AnalysisDock::showStability()
+{
+    const auto analysis = m_stabilityWatcher.result();
+    if (analysis->generation == m_generation) {
+        if (analysis->region)
+            m_stability->setRegion(analysis->method, *analysis->region);
+        m_stability->setPoints(analysis->hLambda);
+        emit tabUpdated(StabilityTab);
+    }
+    if (m_stabilityPending) {
+        m_stabilityPending = false;
+        startStability();
+    }
+}
+
+void AnalysisDock::exportCurrentPlot()
+{
+    const QString file = QFileDialog::getSaveFileName(this, tr("Export the plot"), QString(),
+                                                      tr("Pictures (*.png *.svg *.pdf)"));
+    if (file.isEmpty())
+        return;
+    const QString error = plot(currentTab())->exportTo(file, AnalysisPlot::defaultExportSize());
+    if (!error.isEmpty())
+        QMessageBox::warning(this, tr("Export"), error);
+}
+
+} // namespace fieldlab
