@@ -24,6 +24,18 @@ namespace fieldlab {
 
 using namespace uitest;
 
+namespace {
+
+/// FIELDLAB_KEEP_PLOTS=DIR keeps the dock's pictures there for a look.
+void keep(const AnalysisPlot *plot, const QString &name)
+{
+    const QString dir = qEnvironmentVariable("FIELDLAB_KEEP_PLOTS");
+    if (!dir.isEmpty())
+        QVERIFY(plot->exportTo(dir + "/" + name + ".png").isEmpty());
+}
+
+} // namespace
+
 class TestAnalysisDock : public QObject {
     Q_OBJECT
 
@@ -92,6 +104,8 @@ private slots:
         m_dock->setCurrentTab(AnalysisDock::StepSizeTab);
         QCOMPARE(m_dock->trajectoryRunsStarted(), 1);
         QCOMPARE(m_dock->stepSizePlot()->seriesNames().size(), 4);
+        keep(m_dock->invariantPlot(), "dock-invariant");
+        keep(m_dock->plot(AnalysisDock::ErrorTab), "dock-error");
     }
 
     void stabilityJudgesMinusTwoPointFive()
@@ -122,6 +136,7 @@ private slots:
             }
         }
         QCOMPARE(outside, 1);
+        keep(plot, "dock-stability");
         QTRY_COMPARE(warnings.count(), 1);
         QCOMPARE(warnings.at(0).at(0).toInt(), 2);
         QCOMPARE(warnings.at(0).at(1).toBool(), true);
@@ -145,6 +160,9 @@ private slots:
         QCOMPARE(m_dock->stepSizePlot()->seriesNames(),
                  QStringList({"euler", "rk4", "implicit-euler", "implicit-midpoint"}));
         QCOMPARE(m_dock->trajectoryRunsStarted(), 2);
+        m_dock->setScene(resourceScene(":/scenes/03-stiff-drift.json"));
+        QTRY_VERIFY_WITH_TIMEOUT(m_dock->stepSizePlot()->seriesNames().contains("dopri5: rejected"), kComputeTimeoutMs);
+        keep(m_dock->stepSizePlot(), "dock-steps");
     }
 };
 

@@ -174,6 +174,10 @@ private slots:
         steps.setSeries({{"rk4", integratorColor(1), {0, 0.1, 0.2}, {0.1, 0.1, 0.1}, {}, {}},
                          {"dopri5", integratorColor(2), {0, 0.05, 0.15}, {0.05, 0.1, 0.2}, {0.05}, {0.4}}});
         QCOMPARE(steps.seriesNames(), QStringList({"rk4", "dopri5", "dopri5: rejected"}));
+        // Each step holds its h to its end: rk4's line runs on to t = 0.3.
+        const QCPGraph *rk4 = graphNamed(steps.plot(), "rk4");
+        QCOMPARE(rk4->dataCount(), 4);
+        QCOMPARE((rk4->data()->constEnd() - 1)->key, 0.2 + 0.1);
         const QCPGraph *rejected = graphNamed(steps.plot(), "dopri5: rejected");
         QCOMPARE(rejected->dataCount(), 1);
         QCOMPARE(rejected->data()->at(0)->value, 0.4);

@@ -18,7 +18,14 @@ void StepSizePlot::setSeries(const std::vector<StepSeries> &series)
         QCPGraph *accepted = addSeries(s.name, s.color);
         accepted->setLineStyle(QCPGraph::lsStepLeft); // h holds over its step
         accepted->setScatterStyle(QCPScatterStyle::ssNone);
-        setLogData(accepted, s.t, s.h, false, true);
+        // A step drawn from its start holds its h to its end: close the last one at t_end.
+        QVector<double> t = s.t, h = s.h;
+        if (!t.isEmpty()) {
+            const double direction = t.size() > 1 && t[1] < t[0] ? -1.0 : 1.0;
+            t << t.last() + direction * h.last();
+            h << h.last();
+        }
+        setLogData(accepted, t, h, false, true);
         if (s.rejectedT.isEmpty())
             continue;
         QCPGraph *rejected = addSeries(s.name + QStringLiteral(": rejected"), s.color);
