@@ -1,5 +1,6 @@
 #include "fieldlab/nullclines.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -129,7 +130,10 @@ private:
             }
         }
         if (!(std::abs(fs) <= m_def.jumpFraction * std::max(std::abs(fa), std::abs(fb)))) {
-            ++jumps;
+            // Counted only inside the view, not in the padding ring of cells around it.
+            const bool inView = std::min({ax, ay, bx, by}) >= 1 && std::max(ax, bx) <= m_nx - 1 &&
+                                std::max(ay, by) <= m_ny - 1;
+            jumps += inView;
             index = -2;
             return -2;
         }
@@ -237,11 +241,93 @@ private:
     std::vector<std::array<int, 2>> m_links; ///< the (up to two) neighbours of each point
 };
 
+/// Marching squares for both components on def's grid, as it is.
+std::array<Nullcline, 2> traceOnGrid(const System &system, const NullclineDef &def);
+
+/// The parts of a branch inside the view (a branch of the padded grid may run past its border):
+/// cut where a chord leaves or enters, at the border.
+void clipToView(const Polyline &line, const NullclineDef &view, std::vector<Polyline> &out)
+{
+    using Point = std::array<double, 2>;
+    const double slack = 1e-12 * std::max(view.xMax - view.xMin, view.yMax - view.yMin);
+    auto inside = [&](const Point &p) {
+        return p[0] >= view.xMin - slack && p[0] <= view.xMax + slack && p[1] >= view.yMin - slack &&
+               p[1] <= view.yMax + slack;
+    };
+    // Where the chord from a (inside) to b (outside) meets the border.
+    auto border = [&](const Point &a, const Point &b) {
+        double s = 1;
+        for (int k = 0; k < 2; ++k) {
+            const double lo = k == 0 ? view.xMin : view.yMin, hi = k == 0 ? view.xMax : view.yMax;
+            if (b[k] < lo)
+                s = std::min(s, (lo - a[k]) / (b[k] - a[k]));
+            if (b[k] > hi)
+                s = std::min(s, (hi - a[k]) / (b[k] - a[k]));
+        }
+        return Point{std::clamp(a[0] + s * (b[0] - a[0]), view.xMin, view.xMax),
+                     std::clamp(a[1] + s * (b[1] - a[1]), view.yMin, view.yMax)};
+    };
+    const std::size_t n = line.points.size();
+    std::size_t first = 0;
+    if (line.closed) {
+        // A loop is cut open at a point outside, so no piece straddles its start.
+        while (first < n && inside(line.points[first]))
+            ++first;
+        if (first == n) {
+            out.push_back(line);
+            return;
+        }
+    }
+    const std::size_t count = line.closed ? n + 1 : n;
+    Polyline piece;
+    for (std::size_t k = 0; k < count; ++k) {
+        const Point &p = line.points[(first + k) % n];
+        if (inside(p)) {
+            if (piece.points.empty() && k > 0)
+                piece.points.push_back(border(p, line.points[(first + k - 1) % n]));
+            // Within the slack of the border: on it (the padded grid's nodes are off by an ulp).
+            piece.points.push_back({std::clamp(p[0], view.xMin, view.xMax), std::clamp(p[1], view.yMin, view.yMax)});
+        } else if (!piece.points.empty()) {
+            piece.points.push_back(border(piece.points.back(), p));
+            out.push_back(std::move(piece));
+            piece = Polyline{};
+        }
+    }
+    if (piece.points.size() >= 2)
+        out.push_back(std::move(piece));
+}
+
 } // namespace
 
 std::array<Nullcline, 2> findNullclines(const System &system, const NullclineDef &def)
 {
     validate(system, def);
+    // One cell of padding all round: a nullcline on the view's border (x = 0 of a population
+    // model viewed from 0) is a sign change of the padded grid, where the view alone sees f = 0
+    // on one side only.
+    const double cellX = (def.xMax - def.xMin) / def.gridX, cellY = (def.yMax - def.yMin) / def.gridY;
+    NullclineDef grid = def;
+    grid.xMin -= cellX;
+    grid.xMax += cellX;
+    grid.yMin -= cellY;
+    grid.yMax += cellY;
+    grid.gridX += 2;
+    grid.gridY += 2;
+    std::array<Nullcline, 2> padded = traceOnGrid(system, grid);
+    std::array<Nullcline, 2> result;
+    for (int c = 0; c < 2; ++c) {
+        result[std::size_t(c)].component = padded[std::size_t(c)].component;
+        result[std::size_t(c)].jumps = padded[std::size_t(c)].jumps;
+        for (const Polyline &line : padded[std::size_t(c)].branches)
+            clipToView(line, def, result[std::size_t(c)].branches);
+    }
+    return result;
+}
+
+namespace {
+
+std::array<Nullcline, 2> traceOnGrid(const System &system, const NullclineDef &def)
+{
     PlaneField field(system, def);
     const std::size_t nodes = std::size_t(def.gridX + 1) * std::size_t(def.gridY + 1);
     std::vector<double> values[2] = {std::vector<double>(nodes), std::vector<double>(nodes)};
@@ -257,5 +343,7 @@ std::array<Nullcline, 2> findNullclines(const System &system, const NullclineDef
     result[1] = ContourTracer(field, def, def.yIndex, values[1]).trace();
     return result;
 }
+
+} // namespace
 
 } // namespace fieldlab

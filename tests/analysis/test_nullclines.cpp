@@ -156,6 +156,31 @@ private slots:
         QVERIFY2(total <= 2.013 + 2.007 && total > 2.013 + 2.007 - 2 * cell, qPrintable(QString::number(total)));
     }
 
+    void nullclinesOnTheViewsBorder()
+    {
+        // Lotka–Volterra seen from the origin: f_x = x(α − βy) vanishes on x = 0, the view's left
+        // border, and on y = α/β; f_y = y(δx − γ) on y = 0, its bottom border, and on x = γ/δ.
+        // Each pair crosses (on the border): all of both lines, but for a corner cut in the cell
+        // where they meet, so the total is within a cell diagonal of 3.5 + 2.5.
+        const ExpressionSystem system = field("x*(2/3 - 4/3*y), y*(x - 1)");
+        const NullclineDef def = view(0, 3.5, 0, 2.5);
+        const auto n = findNullclines(system, def);
+        const double cell = std::hypot(3.5 / def.gridX, 2.5 / def.gridY);
+        for (const Nullcline &c : n) {
+            double total = 0;
+            bool onBorder = false;
+            for (const Polyline &b : c.branches) {
+                total += b.length();
+                for (const auto &p : b.points) {
+                    QVERIFY(p[0] >= 0 && p[0] <= 3.5 && p[1] >= 0 && p[1] <= 2.5);
+                    onBorder = onBorder || (c.component == 0 ? p[0] < 1e-12 && p[1] > 2 : p[1] < 1e-12 && p[0] < 0.5);
+                }
+            }
+            QVERIFY2(total <= 6 + 1e-9 && total > 6 - cell, qPrintable(QString::number(total, 'g', 12)));
+            QVERIFY(onBorder);
+        }
+    }
+
     void heldComponentsOfAHigherDimensionalField()
     {
         // f_x = x² + y² − z² in the (x, y) plane at z = 0.5: a circle of radius 0.5.
@@ -180,7 +205,7 @@ private slots:
         const NullclineDef def = view(-1, 1, -1, 1);
         const auto n = findNullclines(system, def);
         QVERIFY(n[0].branches.empty());
-        QCOMPARE(n[0].jumps, def.gridY + 1);
+        QCOMPARE(n[0].jumps, def.gridY + 1); // one per row of nodes in the view
         QCOMPARE(n[1].branches.size(), std::size_t(1));
         QCOMPARE(n[1].branches[0].length(), 2.0);
     }

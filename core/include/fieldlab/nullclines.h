@@ -1,6 +1,7 @@
 #pragma once
 // Nullclines f_c = 0 of the two drawn components of a field, as polylines in world coordinates:
-// marching squares on a grid over the view, each crossing located on its cell edge by regula falsi.
+// marching squares on a grid over the view (and one cell beyond it, so that a nullcline on the
+// border is seen), each crossing located on its cell edge by regula falsi, clipped to the view.
 
 #include "fieldlab/system.h"
 
