@@ -14,6 +14,7 @@
 #include <qcustomplot.h>
 
 #include <QMainWindow>
+#include <QMenuBar>
 #include <QSignalSpy>
 #include <QTest>
 
@@ -147,6 +148,30 @@ private slots:
         QTRY_COMPARE(warnings.count(), 2);
         QCOMPARE(warnings.at(1).at(0).toInt(), 2);
         QCOMPARE(warnings.at(1).at(1).toBool(), false);
+    }
+
+    void windowOffersTheDockInItsViewMenu()
+    {
+        MainWindow window; // opens the gallery's first lesson: Euler, RK4, implicit Euler and midpoint
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        auto *dock = window.findChild<AnalysisDock *>();
+        QVERIFY(dock != nullptr);
+        QVERIFY(!dock->isVisible());
+        QAction *toggle = nullptr;
+        for (QAction *menu : window.menuBar()->actions())
+            if (menu->menu() != nullptr && menu->text() == "&View")
+                for (QAction *a : menu->menu()->actions())
+                    if (a->text() == "Analysis")
+                        toggle = a;
+        QVERIFY(toggle != nullptr);
+        QTRY_VERIFY_WITH_TIMEOUT(allComplete(*window.engine(), window.scene()), kComputeTimeoutMs);
+        QCOMPARE(dock->sweepsStarted(), 0); // hidden: nothing computed
+        toggle->trigger();
+        QVERIFY(dock->isVisible());
+        QTRY_VERIFY_WITH_TIMEOUT(!dock->accuracyPlot()->seriesNames().isEmpty(), kComputeTimeoutMs);
+        QCOMPARE(dock->accuracyPlot()->seriesNames(),
+                 QStringList({"euler", "rk4", "implicit-euler", "implicit-midpoint", "current settings"}));
     }
 
     void newSceneDropsStaleResults()

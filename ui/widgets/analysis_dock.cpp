@@ -207,6 +207,7 @@ StabilityRegionDef windowFor(const std::vector<Complex> &points)
 
 AnalysisDock::AnalysisDock(QWidget *parent)
     : QDockWidget(tr("Analysis"), parent), m_tabs(new QTabWidget), m_costAxis(new QComboBox),
+      m_integratorChoice(new QComboBox),
       m_accuracy(new AccuracyCostPlot), m_convergence(new ConvergencePlot), m_error(new TrajectoryErrorPlot),
       m_steps(new StepSizePlot), m_invariant(new InvariantDriftPlot), m_stability(new StabilityRegionPlot)
 {
@@ -224,6 +225,8 @@ AnalysisDock::AnalysisDock(QWidget *parent)
     auto *bar = new QHBoxLayout;
     bar->addWidget(new QLabel(tr("Accuracy")));
     bar->addWidget(m_costAxis);
+    bar->addWidget(new QLabel(tr("Stability of")));
+    bar->addWidget(m_integratorChoice);
     bar->addStretch(1);
     bar->addWidget(exportButton);
     auto *page = new QWidget;
@@ -236,6 +239,7 @@ AnalysisDock::AnalysisDock(QWidget *parent)
     connect(m_costAxis, &QComboBox::currentIndexChanged, this, [this](int index) {
         m_accuracy->setCostAxis(index == 1 ? AccuracyCostPlot::CostAxis::WallTime : AccuracyCostPlot::CostAxis::Evaluations);
     });
+    connect(m_integratorChoice, &QComboBox::activated, this, &AnalysisDock::setSelectedIntegrator);
     connect(exportButton, &QPushButton::clicked, this, &AnalysisDock::exportCurrentPlot);
     connect(m_tabs, &QTabWidget::currentChanged, this, [this] {
         m_costAxis->setEnabled(currentTab() == AccuracyTab);
@@ -274,6 +278,12 @@ void AnalysisDock::setScene(const Scene &scene)
 {
     m_scene = std::make_shared<const Scene>(scene);
     ++m_generation;
+    m_integratorChoice->clear();
+    std::vector<std::string> methods;
+    for (const IntegratorDef &integrator : scene.integrators)
+        methods.push_back(integrator.solver.method);
+    m_integratorChoice->addItems(uniqueNames(methods));
+    m_integratorChoice->setCurrentIndex(m_selected);
     if (m_trajectoryControl)
         m_trajectoryControl->cancel = true;
     m_trajectories.reset();
@@ -292,6 +302,7 @@ void AnalysisDock::setSeed(int seed)
 void AnalysisDock::setSelectedIntegrator(int integrator)
 {
     m_selected = integrator;
+    m_integratorChoice->setCurrentIndex(integrator);
     refresh();
 }
 

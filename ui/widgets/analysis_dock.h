@@ -84,6 +84,7 @@ private:
 
     QTabWidget *m_tabs;
     QComboBox *m_costAxis;
+    QComboBox *m_integratorChoice; ///< whose stability region is drawn
     AccuracyCostPlot *m_accuracy;
     ConvergencePlot *m_convergence;
     TrajectoryErrorPlot *m_error;

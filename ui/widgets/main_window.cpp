@@ -1,4 +1,5 @@
 #include "widgets/main_window.h"
+#include "widgets/analysis_dock.h"
 #include "widgets/integrators_panel.h"
 #include "widgets/scene_panel.h"
 
@@ -215,6 +216,17 @@ void MainWindow::buildDocks()
     connect(m_integratorsPanel, &IntegratorsPanel::integratorEdited, this, &MainWindow::editIntegrator);
     connect(m_integratorsPanel, &IntegratorsPanel::integratorAddRequested, this, &MainWindow::addIntegrator);
     connect(m_integratorsPanel, &IntegratorsPanel::integratorRemoveRequested, this, &MainWindow::removeIntegrator);
+
+    // The analysis plots: hidden until asked for (View ▸ Analysis), and they compute only what
+    // they show; they follow the scene as the engine delivers it, and the animation time.
+    auto *analysis = new AnalysisDock(this);
+    addDockWidget(Qt::RightDockWidgetArea, analysis);
+    analysis->hide();
+    connect(m_engine, &ComputeEngine::allFinished, analysis, [this, analysis] { analysis->setScene(m_scene); });
+    connect(m_timeSlider, &QSlider::valueChanged, analysis, [this, analysis] { analysis->setAnimationTime(m_time); });
+    for (QAction *menu : menuBar()->actions())
+        if (menu->menu() != nullptr && menu->text() == tr("&View"))
+            menu->menu()->addAction(analysis->toggleViewAction());
 }
 
 void MainWindow::populateGallery()

@@ -51,8 +51,11 @@ bool StabilityRegionPlot::anyOutside() const
 void StabilityRegionPlot::rebuild()
 {
     clearPlot();
-    setLabels(m_method.isEmpty() ? QStringLiteral("Stability region")
-                                 : QStringLiteral("Stability region of %1: |R(hλ)| ≤ 1").arg(m_method),
+    QString title = m_method.isEmpty() ? QStringLiteral("Stability region")
+                                       : QStringLiteral("Stability region of %1: |R(hλ)| ≤ 1").arg(m_method);
+    if (anyOutside())
+        title += QStringLiteral(" — hλ outside: this step is unstable");
+    setLabels(title,
               QStringLiteral("Re(hλ)"), QStringLiteral("Im(hλ)"));
     const StabilityRegionDef &def = m_region.def;
     if (!m_region.modulus.empty()) {
