@@ -1,6 +1,7 @@
 #include "fieldlab/closed_orbit.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <optional>
 
@@ -59,8 +60,9 @@ struct Return {
 /// σ = ±1 of time: crossings where g(X) = σ (X − a)·ν goes from negative to non-negative.
 class ReturnMap {
 public:
-    ReturnMap(const System &system, const ClosedOrbitDef &def, double sign)
-        : m_system(system), m_def(def), m_sign(sign), m_solver(orbitSolver(def)), m_f(system.dimension())
+    ReturnMap(const System &system, const ClosedOrbitDef &def, double sign, const std::atomic<bool> *cancel)
+        : m_system(system), m_def(def), m_sign(sign), m_solver(orbitSolver(def)), m_f(system.dimension()),
+          m_cancel(cancel)
     {
     }
 
@@ -74,6 +76,7 @@ public:
         m_radius = radius;
     }
 
+    bool cancelled() const { return m_cancel != nullptr && m_cancel->load(std::memory_order_relaxed); }
     const Vector &anchor() const { return m_anchor; }
     const Vector &normal() const { return m_normal; }
 
@@ -121,6 +124,10 @@ private:
         {
             if (crossed || escaped)
                 return;
+            if (map.cancelled()) {
+                control.cancel = true;
+                return;
+            }
             const double gx = map.g(x);
             // The start lies on Σ (g ≈ ±1e-16): only a sample after it can arm the detector.
             if (started && armed && gPrev < 0 && gx >= 0
@@ -150,6 +157,12 @@ private:
     /// A run that draws on the search's step budget (maxSteps for all runs of one direction).
     RunResult budgeted(const InitialValueProblem &ivp, Observer &observer, RunControl *control = nullptr)
     {
+        if (cancelled()) {
+            RunResult r;
+            r.status = RunStatus::Cancelled;
+            r.message = "cancelled";
+            return r;
+        }
         if (m_stepsLeft <= 0) {
             RunResult r;
             r.status = RunStatus::MaxSteps;
@@ -222,6 +235,7 @@ private:
     Vector m_f;
     std::int64_t m_stepsLeft = m_def.maxSteps;
     double m_radius = 0;
+    const std::atomic<bool> *m_cancel;
 };
 
 /// A unit vector in Σ (orthogonal to ν): the plane's tangent, else the axis least along ν made
@@ -240,14 +254,15 @@ Vector sectionDirection(const Vector &normal)
 /// One direction's search: iterate the returns to the fixed point, then the multiplier there.
 /// Σ starts through the seed; a run that does not come back to it within its chunk of time puts
 /// Σ through where it ended (past the transient: a seed outside a cycle's range has no return).
-ClosedOrbit search(const System &system, const Vector &seed, const ClosedOrbitDef &def, double sign)
+ClosedOrbit search(const System &system, const Vector &seed, const ClosedOrbitDef &def, double sign,
+                   const std::atomic<bool> *cancel)
 {
     ClosedOrbit orbit;
     const int n = system.dimension();
     Vector f(n);
     system.evaluate(def.t0, seed, f);
     const double speed = f.norm();
-    ReturnMap map(system, def, sign);
+    ReturnMap map(system, def, sign, cancel);
     map.anchorAt(def.t0, seed, def.sectionRadius);
 
     double t = def.t0, elapsed = 0, chunk = def.maxTime / 16;
@@ -385,7 +400,8 @@ ClosedOrbit search(const System &system, const Vector &seed, const ClosedOrbitDe
 
 } // namespace
 
-ClosedOrbit findClosedOrbit(const System &system, const Vector &seed, const ClosedOrbitDef &def)
+ClosedOrbit findClosedOrbit(const System &system, const Vector &seed, const ClosedOrbitDef &def,
+                            const std::atomic<bool> *cancel)
 {
     ClosedOrbit orbit;
     const int n = system.dimension();
@@ -410,10 +426,11 @@ ClosedOrbit findClosedOrbit(const System &system, const Vector &seed, const Clos
         return orbit;
     }
 
-    orbit = search(system, seed, def, +1);
-    if (!orbit.found && def.backward) {
+    orbit = search(system, seed, def, +1, cancel);
+    const bool stopped = cancel != nullptr && cancel->load();
+    if (!orbit.found && def.backward && !stopped) {
         const std::string forward = orbit.message;
-        ClosedOrbit reversed = search(system, seed, def, -1);
+        ClosedOrbit reversed = search(system, seed, def, -1, cancel);
         if (reversed.found) {
             orbit = std::move(reversed);
             orbit.foundBackward = true;

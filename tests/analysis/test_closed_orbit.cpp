@@ -7,6 +7,7 @@
 
 #include <QTest>
 
+#include <atomic>
 #include <cmath>
 #include <numbers>
 
@@ -244,6 +245,17 @@ private slots:
         const ClosedOrbit orbit = findClosedOrbit(*system, point(2, 0), def);
         QVERIFY(!orbit.found);
         QVERIFY2(QString::fromStdString(orbit.message).contains("maxSteps (100 steps)"), orbit.message.c_str());
+    }
+
+    void aCancelledSearchEnds()
+    {
+        // Set before the start (as a window does when the seed moves again): no run gets going.
+        const auto system = makePreset("van-der-pol");
+        std::atomic<bool> cancel{true};
+        const ClosedOrbit orbit = findClosedOrbit(*system, point(0.1, 0), {}, &cancel);
+        QVERIFY(!orbit.found);
+        QVERIFY2(QString::fromStdString(orbit.message).contains("cancelled"), orbit.message.c_str());
+        QCOMPARE(orbit.returns, 0);
     }
 
     void badInputIsNamed()

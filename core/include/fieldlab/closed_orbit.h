@@ -6,6 +6,7 @@
 #include "fieldlab/integrator.h"
 #include "fieldlab/system.h"
 
+#include <atomic>
 #include <cstdint>
 #include <string>
 
@@ -55,6 +56,9 @@ struct ClosedOrbit {
 
 /// Searches a closed orbit from seed: forward, then (def.backward) in −t. Bounded by maxTime,
 /// maxReturns and maxSteps; never throws for bad input (found = false, message says what).
-ClosedOrbit findClosedOrbit(const System &system, const Vector &seed, const ClosedOrbitDef &def = {});
+/// Setting *cancel (e.g. &RunControl::cancel) from another thread ends the search soon after,
+/// with found = false and "cancelled" in the message.
+ClosedOrbit findClosedOrbit(const System &system, const Vector &seed, const ClosedOrbitDef &def = {},
+                            const std::atomic<bool> *cancel = nullptr);
 
 } // namespace fieldlab
