@@ -65,6 +65,24 @@ private slots:
                                                                                               << r.perStep << r.once << steps;
     }
 
+    void framesCostNoEvaluations()
+    {
+        // Hermite frames need f at the ends of the steps they fall in: the output's cost, not the
+        // method's. RK4 over 20 steps pays 4 · 20 whatever the frames (100 here, 5 per step).
+        const auto system = makePreset("rotation");
+        OutputDef frames;
+        frames.kind = OutputDef::Kind::Frames;
+        frames.frameInterval = 0.01;
+        frames.frameMode = FrameMode::Hermite;
+        for (const OutputDef &output : {OutputDef{}, frames}) {
+            Trajectory traj;
+            const RunResult result = run(*system, fixedDef("rk4", 0.05), 0, 1, vec({1, 0}), traj, output);
+            QVERIFY2(result.status == RunStatus::Ok, result.message.c_str());
+            QCOMPARE(int(traj.size()), output.kind == OutputDef::Kind::Frames ? 101 : 21);
+            QCOMPARE(result.stats.fEvals, std::int64_t(4 * 20));
+        }
+    }
+
     void explicitCounts()
     {
         // RK4: exactly 4N; DOPRI5 fixed: 6N + 1 (FSAL: k7 of a step is k1 of the next); BS23:
