@@ -23,6 +23,7 @@ add_library(fieldlab_core
   src/reduced_implicit.cpp
   src/reference_solution.cpp
   src/equilibria.cpp
+  src/contour.cpp
   src/nullclines.cpp
   src/closed_orbit.cpp
   src/both_directions.cpp

@@ -1,6 +1,8 @@
 // Nullclines: lines that cross the view, closed loops, several branches of one component, a root on
-// the grid's nodes, a discontinuity that is not a root, and bad settings refused by name.
+// the grid's nodes, a discontinuity that is not a root, and bad settings refused by name; the
+// contour tracer beneath them on a plain function.
 
+#include "fieldlab/contour.h"
 #include "fieldlab/expression_system.h"
 #include "fieldlab/nullclines.h"
 
@@ -8,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numbers>
 
 namespace fieldlab {
@@ -208,6 +211,36 @@ private slots:
         QCOMPARE(n[0].jumps, def.gridY + 1); // one per row of nodes in the view
         QCOMPARE(n[1].branches.size(), std::size_t(1));
         QCOMPARE(n[1].branches[0].length(), 2.0);
+    }
+
+    void contourOfAPlainFunction()
+    {
+        // traceZeroContour on its own, as a stability region would use it: |z| − 1 on [-2, 2]²
+        // gives the unit circle, a step in x gives its jumps' places and no branch.
+        ContourGrid grid;
+        grid.xMin = grid.yMin = -2;
+        grid.xMax = grid.yMax = 2;
+        grid.cellsX = grid.cellsY = 100;
+        auto sample = [&](const std::function<double(double, double)> &f) {
+            std::vector<double> v;
+            for (int j = 0; j <= grid.cellsY; ++j)
+                for (int i = 0; i <= grid.cellsX; ++i)
+                    v.push_back(f(grid.xMin + i * 0.04, grid.yMin + j * 0.04));
+            return v;
+        };
+        const auto circle = [](double x, double y) { return std::hypot(x, y) - 1; };
+        const Contour c = traceZeroContour(sample(circle), circle, grid);
+        QCOMPARE(c.branches.size(), std::size_t(1));
+        QVERIFY(c.branches[0].closed);
+        const double deficit = 2 * std::numbers::pi - c.branches[0].length();
+        QVERIFY(deficit > 0 && deficit < 2 * std::numbers::pi * 2 * 0.04 * 0.04 / 24);
+        QVERIFY(c.jumps.empty());
+        const auto step = [](double x, double) { return x > 0.1234 ? 1.0 : -1.0; };
+        const Contour s = traceZeroContour(sample(step), step, grid);
+        QVERIFY(s.branches.empty());
+        QCOMPARE(s.jumps.size(), std::size_t(grid.cellsY + 1));
+        for (const auto &p : s.jumps)
+            QVERIFY(std::abs(p[0] - 0.1234) < 1e-12);
     }
 
     void badSettingsAreRefusedByName_data()

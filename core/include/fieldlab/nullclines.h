@@ -3,6 +3,7 @@
 // marching squares on a grid over the view (and one cell beyond it, so that a nullcline on the
 // border is seen), each crossing located on its cell edge by regula falsi, clipped to the view.
 
+#include "fieldlab/contour.h"
 #include "fieldlab/system.h"
 
 #include <array>
@@ -28,17 +29,10 @@ struct NullclineDef {
     double jumpFraction = 1e-3;
 };
 
-/// One branch of a nullcline: points in (X_i, X_j), in order along the curve.
-struct Polyline {
-    std::vector<std::array<double, 2>> points;
-    bool closed = false; ///< a loop: the last point joins the first (which is not repeated)
-    double length() const; ///< sum of the chords, the closing one included
-};
-
 /// The branches of f_c = 0 in the view.
 struct Nullcline {
     int component = 0;             ///< c: the state component whose f vanishes
-    std::vector<Polyline> branches; ///< open ones end on the view's border (or at an undefined f)
+    std::vector<Polyline> branches; ///< in (X_i, X_j); open ones end on the view's border (or at an undefined f)
     int jumps = 0;                 ///< sign changes refused as discontinuities (jumpFraction)
 };
 
