@@ -4,6 +4,8 @@
 #include "fieldlab/equilibria.h"
 #include "fieldlab/presets.h"
 
+#include "plane_view.h"
+
 #include <QTest>
 
 #include <cmath>
@@ -37,12 +39,7 @@ Matrix matrix2(double a, double b, double c, double d)
 
 EquilibriumSearchDef view(double xMin, double xMax, double yMin, double yMax)
 {
-    EquilibriumSearchDef def;
-    def.xMin = xMin;
-    def.xMax = xMax;
-    def.yMin = yMin;
-    def.yMax = yMax;
-    return def;
+    return testing::planeView<EquilibriumSearchDef>(xMin, xMax, yMin, yMax);
 }
 
 } // namespace

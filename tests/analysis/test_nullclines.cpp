@@ -6,6 +6,8 @@
 #include "fieldlab/expression_system.h"
 #include "fieldlab/nullclines.h"
 
+#include "plane_view.h"
+
 #include <QTest>
 
 #include <algorithm>
@@ -26,12 +28,7 @@ ExpressionSystem field(const QString &rhs)
 
 NullclineDef view(double xMin, double xMax, double yMin, double yMax)
 {
-    NullclineDef def;
-    def.xMin = xMin;
-    def.xMax = xMax;
-    def.yMin = yMin;
-    def.yMax = yMax;
-    return def;
+    return testing::planeView<NullclineDef>(xMin, xMax, yMin, yMax);
 }
 
 /// Bound on how much shorter an inscribed polyline is than its curve: each chord c of a curve of
