@@ -564,14 +564,6 @@ void SceneRenderer::paintOverlay(QPainter &p, const QRectF &target, const Render
     if (particleScene) {
         paintParticles(p, view, input);
     } else {
-        // The exact solution under the methods, dashed.
-        if (scene.show.exact)
-            for (const Trajectory *exact : input.exact)
-                if (exact != nullptr) {
-                    QPen pen(QColor(20, 20, 20, 200), 1.6 * s, Qt::DashLine);
-                    pen.setDashPattern({5, 4});
-                    paintCurve(p, view, *exact, input.time, pen, scene.view.axes[0], scene.view.axes[1]);
-                }
         const double width = curveWidth(input.runs.size());
         for (const RenderRun &run : input.runs) {
             if (run.trajectory == nullptr)
@@ -608,6 +600,15 @@ void SceneRenderer::paintOverlay(QPainter &p, const QRectF &target, const Render
                     }
             }
         }
+        // The exact solution over the methods, dashed: a method on it shows through the gaps, and
+        // the class sees where the truth runs even under a curve that coincides with it.
+        if (scene.show.exact)
+            for (const Trajectory *exact : input.exact)
+                if (exact != nullptr) {
+                    QPen pen(QColor(20, 20, 20, 200), 1.6 * s, Qt::DashLine);
+                    pen.setDashPattern({5, 4});
+                    paintCurve(p, view, *exact, input.time, pen, scene.view.axes[0], scene.view.axes[1]);
+                }
         // Seeds, then the heads at the animation time.
         for (std::size_t j = 0; j < scene.seeds.size(); ++j) {
             const auto &seed = scene.seeds[j];

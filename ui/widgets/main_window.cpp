@@ -4,6 +4,7 @@
 #include "widgets/scene_panel.h"
 
 #include "render/scene_export.h"
+#include "widgets/export_size_dialog.h"
 #include "render/scene_solution.h"
 
 #include "fieldlab/presets.h"
@@ -23,6 +24,7 @@
 #include <QPainter>
 #include <QProgressBar>
 #include <QSaveFile>
+#include <QScrollArea>
 #include <QSlider>
 #include <QStatusBar>
 #include <QTextStream>
@@ -203,10 +205,19 @@ void MainWindow::buildDocks()
     m_scenePanel = new ScenePanel(this);
     auto *sceneDock = new QDockWidget(tr("Scene"), this);
     sceneDock->setObjectName(QStringLiteral("scene"));
-    sceneDock->setWidget(m_scenePanel);
+    // Gallery, field, parameters and view do not fit a short screen: the panel scrolls instead
+    // of squeezing its parts over each other.
+    auto *sceneScroll = new QScrollArea(sceneDock);
+    sceneScroll->setWidget(m_scenePanel);
+    sceneScroll->setWidgetResizable(true);
+    sceneScroll->setFrameShape(QFrame::NoFrame);
+    sceneScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    sceneScroll->setMinimumWidth(340);
+    sceneDock->setWidget(sceneScroll);
     addDockWidget(Qt::LeftDockWidgetArea, sceneDock);
     connect(m_scenePanel, &ScenePanel::galleryActivated, this, [this](const QString &path) { openScene(path); });
     connect(m_scenePanel, &ScenePanel::fieldEdited, this, &MainWindow::editField);
+    connect(m_scenePanel, &ScenePanel::viewEdited, this, &MainWindow::changeView);
 
     m_integratorsPanel = new IntegratorsPanel(this);
     auto *integratorDock = new QDockWidget(tr("Integrators"), this);
@@ -322,6 +333,7 @@ void MainWindow::rebuildField()
         statusBar()->showMessage(QString::fromUtf8(e.what()), 10000);
     }
     m_canvas->setScene(&m_scene, m_field.get());
+    showViewInPanel();
 }
 
 void MainWindow::onRunFinished()
@@ -389,7 +401,19 @@ void MainWindow::removeSeed(int seed)
 void MainWindow::changeView(const ViewDef &view)
 {
     m_scene.view = view;
+    showViewInPanel();
     m_canvas->update();
+}
+
+void MainWindow::showViewInPanel()
+{
+    QStringList names;
+    if (std::holds_alternative<ParticlesDef>(m_scene.field))
+        names << QStringLiteral("x") << QStringLiteral("y"); // particle positions, in the plane
+    else if (m_field)
+        for (const std::string &name : m_field->variableNames())
+            names << QString::fromStdString(name);
+    m_scenePanel->showView(m_scene.view, names);
 }
 
 void MainWindow::fitView()
@@ -636,9 +660,15 @@ void MainWindow::exportImageDialog()
                                                       tr("Pictures (*.png *.svg *.pdf)"));
     if (path.isEmpty())
         return;
+    ExportSizeDialog sizeDialog(m_canvas->size(), m_lastExportSize, this);
+    if (sizeDialog.exec() != QDialog::Accepted)
+        return;
+    m_lastExportSize = sizeDialog.chosenSize();
     QString error;
-    if (!exportImage(path, QSize(1920, 1200), &error))
+    if (!exportImage(path, m_lastExportSize, &error))
         QMessageBox::warning(this, tr("Export Image"), error);
+    else
+        statusBar()->showMessage(tr("Exported %1 (%2 × %3)").arg(path).arg(m_lastExportSize.width()).arg(m_lastExportSize.height()), 6000);
 }
 
 void MainWindow::exportCsvDialog()

@@ -57,6 +57,7 @@ private:
     void buildActions();
     void buildDocks();
     void rebuildField();
+    void showViewInPanel();
     void onRunFinished();
     void onAllFinished();
     void advanceAnimation();
@@ -91,6 +92,7 @@ private:
     bool m_playing = false;
     DrawnFieldDef m_strokesBeforeDrawing; // while a stroke is painted
     bool m_drawing = false;
+    QSize m_lastExportSize; ///< offered again by the next export (invalid: the canvas size)
 };
 
 } // namespace fieldlab

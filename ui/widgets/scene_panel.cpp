@@ -1,6 +1,7 @@
 #include "widgets/scene_panel.h"
 
 #include "fieldlab/presets.h"
+#include "widgets/view_range_editor.h"
 
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -38,7 +39,13 @@ ScenePanel::ScenePanel(QWidget *parent) : QWidget(parent)
     m_parameterBox = new QGroupBox(tr("Parameters"), this);
     m_parameterLayout = new QFormLayout(m_parameterBox);
     layout->addWidget(m_parameterBox);
+    auto *viewBox = new QGroupBox(tr("View"), this);
+    auto *viewLayout = new QVBoxLayout(viewBox);
+    m_view = new ViewRangeEditor(viewBox);
+    viewLayout->addWidget(m_view);
+    layout->addWidget(viewBox);
     layout->addStretch(1);
+    connect(m_view, &ViewRangeEditor::viewEdited, this, &ScenePanel::viewEdited);
 
     connect(m_gallery, &QListWidget::itemActivated, this,
             [this](QListWidgetItem *item) { emit galleryActivated(item->data(Qt::UserRole).toString()); });
@@ -61,6 +68,8 @@ QLineEdit *ScenePanel::componentEditor(int i) const
 }
 
 QString ScenePanel::fieldError() const { return m_error->text(); }
+
+void ScenePanel::showView(const ViewDef &view, const QStringList &variables) { m_view->showView(view, variables); }
 
 void ScenePanel::showScene(const Scene &scene)
 {
@@ -85,8 +94,10 @@ void ScenePanel::showScene(const Scene &scene)
         }
     } else if (const auto *preset = std::get_if<PresetFieldDef>(&scene.field)) {
         const PresetInfo *info = findPreset(preset->name);
-        m_expressionLayout->addWidget(new QLabel(QStringLiteral("<b>%1</b>: %2").arg(
-            QString::fromStdString(preset->name), info ? QString::fromStdString(info->description) : QString())));
+        auto *label = new QLabel(QStringLiteral("<b>%1</b>: %2").arg(
+            QString::fromStdString(preset->name), info ? QString::fromStdString(info->description) : QString()));
+        label->setWordWrap(true); // a long description must not widen the dock
+        m_expressionLayout->addWidget(label);
     } else if (std::holds_alternative<DrawnFieldDef>(scene.field)) {
         m_expressionLayout->addWidget(new QLabel(tr("A field drawn by hand: paint strokes in the Draw mode.")));
     } else {

@@ -1,6 +1,6 @@
 #pragma once
 // The scene: the gallery of lessons, the field as typed expressions (with the error under the
-// offending line; the last valid field stays in use), and a slider for every parameter.
+// offending line; the last valid field stays in use), a slider for every parameter, and the view.
 
 #include "fieldlab/scene.h"
 
@@ -13,6 +13,8 @@ class QListWidget;
 class QVBoxLayout;
 
 namespace fieldlab {
+
+class ViewRangeEditor;
 
 class ScenePanel : public QWidget {
     Q_OBJECT
@@ -29,11 +31,16 @@ public:
     QLineEdit *componentEditor(int i) const;
     /// The error shown under the expressions ("" when the field is valid).
     QString fieldError() const;
+    /// Shows the view (ranges, drawn components named by variables, log axes) without emitting.
+    void showView(const ViewDef &view, const QStringList &variables);
+    ViewRangeEditor *viewEditor() const { return m_view; }
 
 signals:
     void galleryActivated(const QString &path);
     /// A typed field that parsed: the new definition.
     void fieldEdited(const fieldlab::FieldDef &field);
+    /// The view typed or chosen in the panel (already checked).
+    void viewEdited(const fieldlab::ViewDef &view);
 
 private:
     void rebuildParameters(const Scene &scene);
@@ -47,6 +54,7 @@ private:
     QLabel *m_error;
     QWidget *m_parameterBox;
     QFormLayout *m_parameterLayout;
+    ViewRangeEditor *m_view;
     FieldDef m_field;
 };
 
