@@ -1,4 +1,5 @@
 #include "fieldlab/stability_function.h"
+#include "fieldlab/contour.h"
 #include "fieldlab/evaluator.h"
 
 #include <Eigen/Eigenvalues>
@@ -135,106 +136,32 @@ StabilityRegion stabilityRegion(const std::string &method, const StabilityRegion
     const double dx = (def.re[1] - def.re[0]) / (nx - 1), dy = (def.im[1] - def.im[0]) / (ny - 1);
     auto node = [&](int i, int j) { return Complex(def.re[0] + i * dx, def.im[0] + j * dy); };
     region.modulus.resize(std::size_t(nx) * std::size_t(ny));
-    // Level function: |R| − 1, a large positive value at a pole so that it counts as outside.
+    // |R| − 1 at the nodes; a pole (implicit Euler's z = 1) is non-finite: its cells are left out.
     std::vector<double> level(region.modulus.size());
     for (int j = 0; j < ny; ++j)
         for (int i = 0; i < nx; ++i) {
             const double m = std::abs(evaluate(t, node(i, j)));
             const std::size_t k = std::size_t(j * nx + i);
             region.modulus[k] = m;
-            level[k] = std::isfinite(m) ? m - 1.0 : 1e300;
+            level[k] = m - 1.0;
         }
-    auto value = [&](int i, int j) { return level[std::size_t(j * nx + i)]; };
-
-    // Marching squares. An edge crossing is keyed by its edge: horizontal edge (i, j) joins
-    // nodes (i, j)–(i+1, j), vertical edge (i, j) joins (i, j)–(i, j+1).
-    const long horizontalEdges = long(nx - 1) * ny;
-    auto hKey = [&](int i, int j) { return long(j) * (nx - 1) + i; };
-    auto vKey = [&](int i, int j) { return horizontalEdges + long(j) * nx + i; };
-    std::unordered_map<long, Complex> crossing;
-    auto cross = [&](long key, Complex a, double va, Complex b, double vb) {
-        if (crossing.count(key) == 0) {
-            const double s = va / (va - vb); // va and vb have opposite signs
-            crossing[key] = a + s * (b - a);
-        }
-        return key;
-    };
-    std::vector<std::array<long, 2>> segments;
-    for (int j = 0; j + 1 < ny; ++j)
-        for (int i = 0; i + 1 < nx; ++i) {
-            // Corners counter-clockwise from (i, j); edge e joins corner e and corner e + 1.
-            const std::array<double, 4> v{value(i, j), value(i + 1, j), value(i + 1, j + 1), value(i, j + 1)};
-            const std::array<Complex, 4> p{node(i, j), node(i + 1, j), node(i + 1, j + 1), node(i, j + 1)};
-            const std::array<long, 4> keys{hKey(i, j), vKey(i + 1, j), hKey(i, j + 1), vKey(i, j)};
-            std::array<bool, 4> in{};
-            int inside = 0;
-            for (int c = 0; c < 4; ++c)
-                inside += (in[std::size_t(c)] = v[std::size_t(c)] <= 0);
-            if (inside == 0 || inside == 4)
-                continue;
-            std::array<long, 4> edge{};
-            std::array<bool, 4> crosses{};
-            for (int e = 0; e < 4; ++e) {
-                const int a = e, b = (e + 1) % 4;
-                crosses[std::size_t(e)] = in[std::size_t(a)] != in[std::size_t(b)];
-                if (crosses[std::size_t(e)])
-                    edge[std::size_t(e)] = cross(keys[std::size_t(e)], p[std::size_t(a)], v[std::size_t(a)],
-                                                 p[std::size_t(b)], v[std::size_t(b)]);
-            }
-            const bool saddle = inside == 2 && in[0] == in[2];
-            if (!saddle) {
-                std::array<long, 2> s{};
-                int n = 0;
-                for (int e = 0; e < 4; ++e)
-                    if (crosses[std::size_t(e)])
-                        s[std::size_t(n++)] = edge[std::size_t(e)];
-                segments.push_back(s);
-                continue;
-            }
-            // A saddle cell: the centre decides which diagonal is connected; the two corners of the
-            // other class are each cut off by the pair of edges that meet at them.
-            const bool centreInside = (v[0] + v[1] + v[2] + v[3]) / 4 <= 0;
-            for (int c = 0; c < 4; ++c)
-                if (in[std::size_t(c)] != centreInside)
-                    segments.push_back({edge[std::size_t((c + 3) % 4)], edge[std::size_t(c)]});
-        }
-
-    // Join the segments into polylines: every crossing belongs to at most two cells.
-    std::unordered_map<long, std::array<int, 2>> atKey;
-    for (int s = 0; s < int(segments.size()); ++s)
-        for (long key : segments[std::size_t(s)]) {
-            auto [it, fresh] = atKey.try_emplace(key, std::array<int, 2>{-1, -1});
-            it->second[fresh ? 0 : 1] = s;
-        }
-    std::vector<bool> used(segments.size(), false);
-    auto walk = [&](int s, long key, std::vector<long> &chain) {
-        // From segment s's end `key`, append the keys of the segments that follow.
-        while (true) {
-            const std::array<int, 2> &pair = atKey[key];
-            const int next = pair[0] == s ? pair[1] : pair[0];
-            if (next < 0 || used[std::size_t(next)])
-                return;
-            used[std::size_t(next)] = true;
-            const auto &seg = segments[std::size_t(next)];
-            key = seg[0] == key ? seg[1] : seg[0];
-            chain.push_back(key);
-            s = next;
-        }
-    };
-    for (int s = 0; s < int(segments.size()); ++s) {
-        if (used[std::size_t(s)])
-            continue;
-        used[std::size_t(s)] = true;
-        std::vector<long> forward{segments[std::size_t(s)][0], segments[std::size_t(s)][1]};
-        walk(s, forward.back(), forward);
-        std::vector<long> backward;
-        walk(s, forward.front(), backward);
+    // The boundary |R| = 1 by the shared marching squares, each crossing located on |R| itself.
+    ContourGrid grid;
+    grid.xMin = def.re[0];
+    grid.xMax = def.re[1];
+    grid.yMin = def.im[0];
+    grid.yMax = def.im[1];
+    grid.cellsX = nx - 1;
+    grid.cellsY = ny - 1;
+    const Contour contour = traceZeroContour(
+        level, [&t](double re, double im) { return std::abs(evaluate(t, Complex(re, im))) - 1.0; }, grid);
+    for (const Polyline &branch : contour.branches) {
         std::vector<Complex> line;
-        line.reserve(forward.size() + backward.size());
-        for (auto it = backward.rbegin(); it != backward.rend(); ++it)
-            line.push_back(crossing[*it]);
-        for (long key : forward)
-            line.push_back(crossing[key]);
+        line.reserve(branch.points.size() + 1);
+        for (const auto &p : branch.points)
+            line.emplace_back(p[0], p[1]);
+        if (branch.closed && !line.empty())
+            line.push_back(line.front());
         region.boundary.push_back(std::move(line));
     }
     return region;

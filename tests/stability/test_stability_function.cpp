@@ -163,8 +163,8 @@ private slots:
         QVERIFY(line.size() > 100);
         QCOMPARE(line.front(), line.back()); // closed
         const double dx = (region.def.re[1] - region.def.re[0]) / (region.def.columns - 1);
-        for (Complex z : line) // linear interpolation across a cell: error O(Δx²)
-            QVERIFY2(std::abs(std::abs(z + 1.0) - 1.0) < dx * dx,
+        for (Complex z : line) // each crossing is located on |R| itself, not interpolated
+            QVERIFY2(std::abs(std::abs(z + 1.0) - 1.0) < 1e-9,
                      qPrintable(QString("%1%2i").arg(z.real()).arg(z.imag(), 0, 'g', 6, QChar('+'))));
         // The stable nodes cover the disc: π within the cells crossed by the circle (2π·Δx).
         int stable = 0;
@@ -180,7 +180,7 @@ private slots:
         QCOMPARE(int(region.boundary.size()), 1);
         const double dx = (region.def.re[1] - region.def.re[0]) / (region.def.columns - 1);
         for (Complex z : region.boundary.front())
-            QVERIFY(std::abs(std::abs(z - 1.0) - 1.0) < dx * dx);
+            QVERIFY(std::abs(std::abs(z - 1.0) - 1.0) < 1e-9);
         // The pole z = 1 is a grid node: it counts as unstable, not as NaN.
         const int i = int(std::lround((1.0 - region.def.re[0]) / dx)), j = (region.def.rows - 1) / 2;
         QVERIFY(!region.stableAt(i, j));
@@ -193,10 +193,10 @@ private slots:
         double leftmost = 0;
         for (const auto &line : region.boundary)
             for (Complex z : line) {
-                QVERIFY(std::abs(std::abs(stabilityFunction("rk4", z)) - 1.0) < 1e-2);
+                QVERIFY(std::abs(std::abs(stabilityFunction("rk4", z)) - 1.0) < 1e-9);
                 leftmost = std::min(leftmost, z.real());
             }
-        QVERIFY(std::abs(leftmost + 2.785293563405282) < 1e-2);
+        QVERIFY(std::abs(leftmost + 2.785293563405282) < 1e-9); // the real axis is a grid row
     }
 
     void jacobianEigenvalues()

@@ -40,8 +40,8 @@ struct StabilityRegion {
     StabilityRegionDef def;
     /// |R| at node (i, j) = (re[0] + i·Δre, im[0] + j·Δim), stored row by row: modulus[j·columns + i].
     std::vector<double> modulus;
-    /// The contour |R(z)| = 1 as polylines (marching squares, joined across cells); a closed
-    /// curve repeats its first point at the end.
+    /// The contour |R(z)| = 1 as polylines (traceZeroContour); a closed curve repeats its first
+    /// point at the end, so that it is drawn closed.
     std::vector<std::vector<Complex>> boundary;
     bool stableAt(int i, int j) const { return modulus[std::size_t(j * def.columns + i)] <= 1.0; }
 };
