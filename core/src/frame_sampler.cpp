@@ -63,6 +63,8 @@ void StepInterpolant::smooth(double theta, Vector &out)
     const StepSpan &span = m_span;
     if (span.dense) {
         span.dense(theta, out);
+        if (!out.allFinite())
+            linear(theta, out);
         return;
     }
     if (!span.derivative) {
@@ -75,11 +77,18 @@ void StepInterpolant::smooth(double theta, Vector &out)
         span.derivative(span.tA, span.xA, m_fA);
         span.derivative(span.tB, span.xB, m_fB);
         m_haveDerivatives = true;
+        m_derivativesFinite = m_fA.allFinite() && m_fB.allFinite();
+    }
+    if (!m_derivativesFinite) {
+        linear(theta, out);
+        return;
     }
     const double h = span.tB - span.tA;
     const double t2 = theta * theta, t3 = t2 * theta;
     out = (2 * t3 - 3 * t2 + 1) * span.xA + ((t3 - 2 * t2 + theta) * h) * m_fA + (-2 * t3 + 3 * t2) * span.xB +
           ((t3 - t2) * h) * m_fB;
+    if (!out.allFinite()) // |h f| past the largest double
+        linear(theta, out);
 }
 
 void StepInterpolant::linear(double theta, Vector &out) const { out = m_span.xA + theta * (m_span.xB - m_span.xA); }

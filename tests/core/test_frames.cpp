@@ -241,6 +241,30 @@ private slots:
         const double allowed = method == QLatin1String("implicit-midpoint") ? 1e-3 : 2e-6; // order 2 at h = 0.07
         QVERIFY2(roundTrip <= allowed, msg(QStringLiteral("%1: back at t0 with error %2").arg(method).arg(roundTrip)));
     }
+
+    void framesOfAStepWhoseEndHasNoDerivative()
+    {
+        // A soak finding (issue 6): f = (1, t > 0 ? -y : 1/t) is infinite at t0 = 0 only, where
+        // the implicit midpoint never evaluates it; its steps are finite and the run ends ok, but
+        // the cubic Hermite frames of the first step took f(t0) and came out NaN. Frames of such
+        // a step fall back to the chord: an ok run is finite everywhere.
+        ExpressionDef def;
+        def.rhs = {"1", "t > 0 ? -y : 1/t"};
+        const ExpressionSystem f(def);
+        const SolverDef solver = fixedDef("implicit-midpoint", 0.1);
+        InitialValueProblem ivp;
+        ivp.t0 = 0;
+        ivp.t1 = 1;
+        ivp.x0 = vec({0, 1});
+        Trajectory traj;
+        const RunResult r = integrate(f, solver, ivp, frames(0.01, FrameMode::Hermite), traj);
+        QVERIFY2(r.status == RunStatus::Ok, r.message.c_str());
+        QCOMPARE(int(traj.size()), 101);
+        for (std::size_t i = 0; i < traj.states.size(); ++i)
+            QVERIFY2(std::isfinite(traj.states[i]), msg(QStringLiteral("frame %1 (t = %2) is not finite").arg(i / 2).arg(traj.times[i / 2])));
+        // Past the first step the Hermite frames are back: y = e^{-t} to the method's accuracy.
+        QVERIFY(std::abs(traj.states.back() - std::exp(-1.0)) < 1e-2);
+    }
 };
 
 } // namespace fieldlab

@@ -32,7 +32,9 @@ struct StepSpan {
 class StepInterpolant {
 public:
     explicit StepInterpolant(const StepSpan &span) : m_span(span) {}
-    /// Dense output, or cubic Hermite: order 3 between the ends whatever the method.
+    /// Dense output, or cubic Hermite: order 3 between the ends whatever the method. Linear where
+    /// either is not finite (f undefined at an end the method never evaluated there, as the
+    /// implicit midpoint's t0 of y/t): the ends of an accepted step are finite, so are its frames.
     void smooth(double theta, Vector &out);
     /// xA + θ (xB − xA).
     void linear(double theta, Vector &out) const;
@@ -41,6 +43,7 @@ private:
     const StepSpan &m_span;
     Vector m_fA, m_fB;
     bool m_haveDerivatives = false;
+    bool m_derivativesFinite = false;
 };
 
 /// Emits X at regular frame times from the steps of a run, in either direction.
