@@ -35,6 +35,14 @@ void keep(const AnalysisPlot *plot, const QString &name)
         QVERIFY(plot->exportTo(dir + "/" + name + ".png").isEmpty());
 }
 
+/// The same for a whole window, as the screen shows it.
+void keepWindow(QWidget *window, const QString &name)
+{
+    const QString dir = qEnvironmentVariable("FIELDLAB_KEEP_PLOTS");
+    if (!dir.isEmpty())
+        QVERIFY(window->grab().save(dir + "/" + name + ".png"));
+}
+
 } // namespace
 
 class TestAnalysisDock : public QObject {
@@ -172,6 +180,9 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(!dock->accuracyPlot()->seriesNames().isEmpty(), kComputeTimeoutMs);
         QCOMPARE(dock->accuracyPlot()->seriesNames(),
                  QStringList({"euler", "rk4", "implicit-euler", "implicit-midpoint", "current settings"}));
+        dock->setCurrentTab(AnalysisDock::StabilityTab);
+        QTRY_VERIFY_WITH_TIMEOUT(dock->stabilityPlot()->method() == "euler", kComputeTimeoutMs);
+        keepWindow(&window, "window-stability");
     }
 
     void newSceneDropsStaleResults()

@@ -52,11 +52,17 @@ AnalysisPlot::AnalysisPlot(QWidget *parent) : QWidget(parent), m_plot(new QCusto
     m_plot->plotLayout()->addElement(0, 0, m_title);
     styleAxis(m_plot->xAxis);
     styleAxis(m_plot->yAxis);
-    // The legend in a column of its own at the right: inside the axes it covers some curve.
+    // The legend in a column of its own at the right (inside the axes it covers some curve), and
+    // the axes with it in a grid under the title, so that a long title does not squeeze the legend.
     m_plot->legend->setVisible(true);
+    QCPAxisRect *axes = m_plot->axisRect();
+    m_plot->plotLayout()->take(axes);
+    auto *body = new QCPLayoutGrid;
+    m_plot->plotLayout()->addElement(1, 0, body);
+    body->addElement(0, 0, axes);
     auto *side = new QCPLayoutGrid;
-    m_plot->plotLayout()->addElement(1, 1, side);
-    m_plot->plotLayout()->setColumnStretchFactor(1, 0.001);
+    body->addElement(0, 1, side);
+    body->setColumnStretchFactor(1, 0.001);
     side->setAutoMargins(QCP::msNone);
     side->setMargins(QMargins(4, 0, 12, 0));
     side->addElement(0, 0, m_plot->legend);

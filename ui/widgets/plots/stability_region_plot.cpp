@@ -54,7 +54,7 @@ void StabilityRegionPlot::rebuild()
     QString title = m_method.isEmpty() ? QStringLiteral("Stability region")
                                        : QStringLiteral("Stability region of %1: |R(hλ)| ≤ 1").arg(m_method);
     if (anyOutside())
-        title += QStringLiteral(" — hλ outside: this step is unstable");
+        title += QStringLiteral("\nhλ outside: this step is unstable");
     setLabels(title,
               QStringLiteral("Re(hλ)"), QStringLiteral("Im(hλ)"));
     const StabilityRegionDef &def = m_region.def;
