@@ -110,9 +110,15 @@ Problem parseField(const Arguments &args)
             problem.system = std::make_unique<ExpressionSystem>(def);
         } catch (const ExpressionError &e) {
             std::string where = "--field";
-            if (e.component() >= 0)
-                where += " component " + std::to_string(e.component() + 1) + " '" +
-                         def.rhs[std::size_t(e.component())] + "'";
+            if (e.component() >= 0) {
+                // Quote the component, but not a whole over-long one back at the user.
+                const std::string &text = def.rhs[std::size_t(e.component())];
+                std::size_t cut = text.size() > 60 ? 57 : text.size();
+                while (cut > 0 && cut < text.size() && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80)
+                    --cut; // not inside a UTF-8 sequence
+                where += " component " + std::to_string(e.component() + 1) + " '" + text.substr(0, cut) +
+                         (cut < text.size() ? "...'" : "'");
+            }
             throw UsageError(where + ": " + e.reason() +
                              (e.position() >= 0 ? " at " + std::to_string(e.position()) : std::string()));
         }
