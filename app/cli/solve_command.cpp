@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <ostream>
 
@@ -204,6 +205,12 @@ int runSolve(const std::vector<std::string> &argList, std::ostream &out, std::os
 
     Problem problem = parseProblem(args);
     const SolverDef solver = parseSolver(args);
+    // A fixed step longer than the whole span would silently be cut to the span: refuse it.
+    if (const double span = std::abs(problem.ivp.t1 - problem.ivp.t0); span > 0 && !isAdaptive(solver) && solver.h > span) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%.6g", span);
+        throw UsageError("--h: " + args.value("h") + " is longer than the time span |t1 - t0| = " + text);
+    }
     const OutputDef output = parseOutput(args);
 
     Trajectory trajectory;
