@@ -19,6 +19,7 @@ add_subdirectory(precision)
 add_subdirectory(stability)
 add_subdirectory(analysis)
 add_subdirectory(ui)
+add_subdirectory(soak)
 
 # The core never includes a Qt header (DEVELOPERS.md: "No Qt" in core/).
 add_test(NAME core_has_no_qt

@@ -6,3 +6,8 @@ fieldlab_add_qtest(test_cli_bench SOURCES test_cli_bench.cpp LIBS Qt6::Gui)
 target_compile_definitions(test_cli_bench PRIVATE FIELDLAB_CLI_PATH="$<TARGET_FILE:fieldlab-cli>"
                                                   FIELDLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/resources/scenes")
 add_dependencies(test_cli_bench fieldlab-cli)
+
+# The bad-input table of issue 6: exit status and message of every kind of bad input.
+fieldlab_add_qtest(test_cli_bad_input SOURCES test_cli_bad_input.cpp)
+target_compile_definitions(test_cli_bad_input PRIVATE FIELDLAB_CLI_PATH="$<TARGET_FILE:fieldlab-cli>")
+add_dependencies(test_cli_bad_input fieldlab-cli)

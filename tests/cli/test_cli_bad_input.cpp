@@ -1,0 +1,249 @@
+// The bad-input table of issue 6, through fieldlab-cli as a script meets it: one row per kind of
+// bad expression, setting, file and command line, each asserting the exit status (2 for bad input,
+// 3 for a run that ends early) and the message that names what is wrong and where. No input may
+// crash the CLI (an exit by a signal is reported as 128). Rows already in test_cli (unknown option,
+// missing value, malformed number, unknown preset, method and parameter, negative h, zero
+// tolerance, hmin > hmax, t1 = t0, a bad list item, an infinite number, too many frames) and the
+// scene loader's own table (tests/scene/test_scene_errors) are not repeated here.
+
+#include "cli_process.h"
+
+#include <QDir>
+#include <QFile>
+#include <QTemporaryDir>
+#include <QtTest/QtTest>
+
+using fieldlab::testing::runCliProcess;
+
+namespace {
+
+QString cli() { return QStringLiteral(FIELDLAB_CLI_PATH); }
+
+QByteArray rotationScene(const QByteArray &extra = {})
+{
+    return R"({"fieldlab": 1, "field": {"kind": "preset", "name": "rotation"})" + extra + "}";
+}
+
+} // namespace
+
+class TestCliBadInput : public QObject {
+    Q_OBJECT
+
+private slots:
+    void initTestCase();
+    void refused_data();
+    void refused();
+    void longTextIsNotEchoedWhole();
+
+private:
+    QTemporaryDir m_dir;
+    QString file(const QString &name) const { return m_dir.filePath(name); }
+    void write(const QString &name, const QByteArray &bytes) const
+    {
+        QFile f(file(name));
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(bytes);
+    }
+    bool m_permissionsBite = true;
+};
+
+void TestCliBadInput::initTestCase()
+{
+    QVERIFY(m_dir.isValid());
+    write("not-json.json", "hello, scene");
+    write("truncated.json", R"({"fieldlab": 1, "field": {"kind": "preset", "na)");
+    write("wrong-type.json", rotationScene(R"(, "seeds": "many")"));
+    write("version-7.json", R"({"fieldlab": 7, "field": {"kind": "preset", "name": "rotation"}})");
+    write("unknown-method.json", rotationScene(R"(, "integrators": [{"method": "rk9", "h": 0.1}])"));
+    write("unknown-preset.json", R"({"fieldlab": 1, "field": {"kind": "preset", "name": "vortex"}})");
+    QByteArray seeds = R"(, "seeds": [)";
+    for (int i = 0; i < 10001; ++i)
+        seeds += i ? ", [0, 0]" : "[0, 0]";
+    write("oversized-seeds.json", rotationScene(seeds + "]"));
+    write("deep.json", R"({"fieldlab": 1, "title": )" + QByteArray(100000, '[') + QByteArray(100000, ']') + "}");
+    write("huge.json", rotationScene(R"(, "title": ")" + QByteArray(9 << 20, 'a') + "\""));
+    write("seed-dimension.json", rotationScene(R"(, "seeds": [[1, 0], [1, 2, 3]])"));
+    write("frames.json", rotationScene(R"(, "time": {"t1": 1e9, "frame": 1e-3})"));
+    write("expression.json", R"({"fieldlab": 1, "field": {"kind": "expression", "rhs": ["y", "x/"]}})");
+    write("nan.json", rotationScene(R"(, "time": {"t1": NaN})"));
+    write("particles.json", R"({"fieldlab": 1, "field": {"kind": "particles", "particles": [)" +
+                                QByteArray("{\"x\": [0, 0]}, ").repeated(20000) + R"({"x": [0, 0]}]}})");
+    QVERIFY(QDir(m_dir.path()).mkdir("a-directory.json"));
+    write("valid.json", rotationScene());
+    write("unreadable.json", rotationScene());
+    QFile::setPermissions(file("unreadable.json"), QFileDevice::Permissions());
+    QFile probe(file("unreadable.json"));
+    m_permissionsBite = !probe.open(QIODevice::ReadOnly); // root reads it anyway
+}
+
+void TestCliBadInput::refused_data()
+{
+    QTest::addColumn<QStringList>("args"); // "@" starts the name of a file made by initTestCase
+    QTest::addColumn<int>("exitCode");
+    QTest::addColumn<QString>("message"); // a part of stderr that names what and where
+
+    const auto solve = [](const QString &field, const QString &x0, const QString &more = {}) {
+        QStringList a{"solve", "--field", field, "--x0", x0, "--t1", "1", "--method", "rk4", "--h", "0.1"};
+        if (!more.isEmpty())
+            a += more.split(' ');
+        return a;
+    };
+    const auto rotation = [](const QString &more) {
+        return QStringList{"solve", "--preset", "rotation", "--x0", "1,0", "--t1", "1"} + more.split(' ');
+    };
+    const auto check = [](const QString &name) { return QStringList{"check", "@" + name}; };
+
+    // Expressions.
+    QTest::newRow("expression: syntax error") << solve("y, x+", "1,0") << 2
+                                              << "--field component 2 ' x+': unexpected end of expression at 3";
+    QTest::newRow("expression: unknown variable") << solve("y, q", "1,0") << 2
+                                                  << "--field component 2 ' q': unknown variable 'q' at 1";
+    QTest::newRow("expression: unknown function") << solve("y, foo(x)", "1,0") << 2
+                                                  << "--field component 2 ' foo(x)': unknown function 'foo' at 1";
+    QTest::newRow("expression: fewer components than variables") << solve("y", "1,0", "--vars x,y") << 2
+                                                                 << "--field: the field has 1 components for 2 variables";
+    QTest::newRow("expression: more components than the state") << solve("y, x, 1", "1,0") << 2
+                                                               << "--x0: has 2 components, the field has 3";
+    QTest::newRow("expression: empty component") << solve("y,, x", "1,0,0", "--vars x,y,z") << 2
+                                                 << "--field component 2 '': is empty";
+    QTest::newRow("expression: blank component") << solve("y, ", "1,0") << 2 << "--field component 2 ' ': is empty";
+    QTest::newRow("expression: absurd length") << solve(QString("x+").repeated(3000) + "1, y", "1,0") << 2
+                                               << "is 6001 characters long (at most 4096)";
+    QTest::newRow("expression: absurd component count") << solve(QString("1,").repeated(64) + "1", "1") << 2
+                                                        << "--field: too many variables: 65 (at most 64)";
+    QTest::newRow("expression: a variable twice") << solve("y, x", "0,0", "--vars x,x") << 2
+                                                  << "--field: variable name 'x' is used twice";
+    QTest::newRow("expression: a comma at the top level of a scene's component") << check("expression.json") << 2
+                                                                                 << "field.rhs[1]: unexpected end of expression at 2";
+    // Run-time faults of a valid expression end the run (exit 3), they are not errors of it.
+    QTest::newRow("run time: division by zero") << solve("1/x, 0", "0,0") << 3
+                                                << "rk4: non-finite: diverged (non-finite) at t = 0";
+    QTest::newRow("run time: overflow")
+        << QStringList{"solve", "--field", "x^2, 0", "--x0", "1,0", "--t1", "2", "--method", "rk4", "--h", "0.01"} << 3
+        << "rk4: non-finite: diverged (non-finite) at t = 1.02";
+    QTest::newRow("run time: square root of a negative") << solve("sqrt(-1 - x^2), 0", "0,0") << 3 << "non-finite";
+
+    // Settings.
+    QTest::newRow("h = 0") << rotation("--method rk4 --h 0") << 2 << "--h: must be a positive number, got 0";
+    QTest::newRow("h longer than the span") << rotation("--method rk4 --h 5") << 2
+                                            << "--h: 5 is longer than the time span |t1 - t0| = 1";
+    QTest::newRow("tol < 0") << rotation("--method dopri5 --tol -1") << 2 << "--tol: must be a positive number, got -1";
+    QTest::newRow("atol NaN") << rotation("--method dopri5 --atol nan --rtol 1e-6") << 2 << "--atol: 'nan' is not a finite number";
+    QTest::newRow("hmin NaN") << rotation("--method dopri5 --hmin nan") << 2 << "--hmin: 'nan' is not a finite number";
+    QTest::newRow("hmax infinite") << rotation("--method dopri5 --hmax inf") << 2 << "--hmax: 'inf' is not a finite number";
+    QTest::newRow("h infinite") << rotation("--method rk4 --h inf") << 2 << "--h: 'inf' is not a finite number";
+    QTest::newRow("h beyond a double") << rotation("--method rk4 --h 1e999") << 2 << "--h: '1e999' is not a finite number";
+    QTest::newRow("t1 NaN") << QStringList{"solve", "--preset", "rotation", "--x0", "1,0", "--t1", "nan", "--method", "rk4", "--h", "0.1"}
+                            << 2 << "--t1: 'nan' is not a finite number";
+    QTest::newRow("t0 -inf") << rotation("--t0 -inf --method rk4 --h 0.1") << 2 << "--t0: '-inf' is not a finite number";
+    QTest::newRow("x0 with NaN") << QStringList{"solve", "--preset", "rotation", "--x0", "1,nan", "--t1", "1", "--method", "rk4", "--h", "0.1"}
+                                 << 2 << "--x0: item 2, 'nan', is not a finite number";
+    QTest::newRow("parameter NaN") << rotation("--param omega=nan --method rk4 --h 0.1") << 2
+                                   << "--param omega: 'nan' is not a finite number";
+    QTest::newRow("parameter infinite") << solve("y, -k*x", "1,0", "--param k=inf") << 2 << "--param k: 'inf' is not a finite number";
+    QTest::newRow("seed of the wrong dimension (analyze)") << QStringList{"analyze", "--preset", "rotation", "--x0", "1,0,0"} << 2
+                                                           << "--x0: seed 0 '1,0,0' has 3 components, the field has 2";
+    QTest::newRow("seed of the wrong dimension (scene)") << check("seed-dimension.json") << 2
+                                                         << "seeds[1]: has 3 components, the field has 2";
+    QTest::newRow("absurd step count") << rotation("--method rk4 --h 0.1 --max-steps 99999999999") << 2
+                                       << "--max-steps: must be between 1 and 1000000000, got 99999999999";
+    QTest::newRow("step count not whole") << rotation("--method rk4 --h 0.1 --max-steps 1.5") << 2
+                                          << "--max-steps: '1.5' is not a whole number";
+    QTest::newRow("step count negative") << rotation("--method rk4 --h 0.1 --max-steps -1") << 2
+                                         << "--max-steps: must be between 1 and 1000000000, got -1";
+    QTest::newRow("absurd frame count (scene)") << check("frames.json") << 2
+                                                << "time.frame: gives more than a million frames over the time span";
+    QTest::newRow("absurd seed count (scene)") << check("oversized-seeds.json") << 2 << "seeds: has 10001 seeds (at most 10000)";
+    QTest::newRow("absurd particle count (scene)") << check("particles.json") << 2
+                                                   << "field.particles: has 20001 particles (at most 20000)";
+    QTest::newRow("absurd sweep count (bench)")
+        << QStringList{"bench", "--preset", "decay", "--x0", "1", "--t1", "1", "--methods", "euler", "--sweep", "0.1:0.001:1000000"}
+        << 2 << "--sweep: COUNT must be a whole number from 2 to 100";
+
+    // Files.
+    QTest::newRow("file: not JSON") << check("not-json.json") << 2 << "not valid JSON, line 1, column 1";
+    QTest::newRow("file: truncated") << check("truncated.json") << 2 << "not valid JSON, line 1, column 48";
+    QTest::newRow("file: NaN is not JSON") << check("nan.json") << 2 << "not valid JSON";
+    QTest::newRow("file: wrong type") << check("wrong-type.json") << 2 << "seeds: must be an array, not a string";
+    QTest::newRow("file: unknown version") << check("version-7.json") << 2
+                                           << "fieldlab: format version 7 is not supported (this FieldLab reads version 1)";
+    QTest::newRow("file: unknown method") << check("unknown-method.json") << 2 << "integrators[0].method: unknown method 'rk9'";
+    QTest::newRow("file: unknown preset") << check("unknown-preset.json") << 2 << "field.name: unknown preset 'vortex'";
+    QTest::newRow("file: deep nesting") << check("deep.json") << 2 << "nesting deeper than 32 levels";
+    QTest::newRow("file: too large") << check("huge.json") << 2 << "bytes (at most 8388608)";
+    QTest::newRow("file: a directory") << check("a-directory.json") << 2 << "it is a directory";
+    QTest::newRow("file: a directory (solve --scene)") << QStringList{"solve", "--scene", "@a-directory.json"} << 2
+                                                       << "--scene: cannot open";
+    QTest::newRow("file: missing") << check("missing.json") << 2 << "no such file";
+    QTest::newRow("file: missing (render)") << QStringList{"render", "@missing.json", "-o", "@out.png"} << 2 << "no such file";
+    QTest::newRow("file: a device") << QStringList{"check", "/dev/zero"} << 2 << "cannot open '/dev/zero': not a regular file";
+    QTest::newRow("file: unreadable") << check("unreadable.json") << 2 << "cannot open";
+
+    // The command line.
+    QTest::newRow("cli: empty value") << rotation("--method rk4 --h=") << 2 << "--h: a number is missing";
+    QTest::newRow("cli: trailing letters") << rotation("--method rk4 --h 0.1abc") << 2 << "--h: '0.1abc' is not a number";
+    QTest::newRow("cli: option twice") << rotation("--method rk4 --h 0.1 --h 0.2") << 2 << "--h: given more than once";
+    QTest::newRow("cli: stray argument") << rotation("--method rk4 --h 0.1 extra") << 2 << "solve: unexpected argument 'extra'";
+    QTest::newRow("cli: single dash") << QStringList{"solve", "-x"} << 2 << "unknown option '-x' for 'solve'";
+    QTest::newRow("cli: bare double dash") << QStringList{"solve", "--"} << 2 << "unknown option '--' for 'solve'";
+    QTest::newRow("cli: list with a trailing comma") << QStringList{"solve", "--preset", "rotation", "--x0", "1,0,", "--t1", "1"}
+                                                     << 2 << "--x0: expected comma-separated numbers, got '1,0,'";
+    QTest::newRow("cli: empty list") << QStringList{"solve", "--preset", "rotation", "--x0", "", "--t1", "1"} << 2
+                                     << "--x0: expected comma-separated numbers, got ''";
+    QTest::newRow("cli: unknown option (render)") << QStringList{"render", "--bogus", "x"} << 2 << "unknown option '--bogus' for 'render'";
+    QTest::newRow("cli: unknown option (bench)") << QStringList{"bench", "--bogus"} << 2 << "unknown option '--bogus' for 'bench'";
+    QTest::newRow("cli: unknown option (analyze)") << QStringList{"analyze", "--bogus"} << 2 << "unknown option '--bogus' for 'analyze'";
+    QTest::newRow("cli: unknown option (check)") << QStringList{"check", "--bogus", "x"} << 2 << "unknown option '--bogus' for 'check'";
+    QTest::newRow("cli: missing value at the end (render)") << QStringList{"render", "@missing.json", "-o"} << 2
+                                                            << "--output: needs a value (OUT)";
+    QTest::newRow("cli: malformed view (analyze)") << QStringList{"analyze", "--preset", "rotation", "--view", "1:2:3"} << 2
+                                                   << "--view: expected XMIN:XMAX:YMIN:YMAX, got '1:2:3'";
+    QTest::newRow("cli: NaN in a view (analyze)") << QStringList{"analyze", "--preset", "rotation", "--view", "-1:1:nan:1"} << 2
+                                                  << "--view: 'nan' is not a finite number";
+    QTest::newRow("cli: malformed sweep (bench)")
+        << QStringList{"bench", "--preset", "decay", "--x0", "1", "--t1", "1", "--methods", "euler", "--sweep", "a:b:c"} << 2
+        << "--sweep: 'a' is not a number";
+    QTest::newRow("cli: NaN time (render)") << QStringList{"render", "@valid.json", "-o", "@out.png", "--time", "nan"} << 2
+                                            << "--time: 'nan' is not a finite number";
+    QTest::newRow("cli: check without a file") << QStringList{"check"} << 2 << "check: expected one scene file";
+    QTest::newRow("cli: check with two files") << QStringList{"check", "a.json", "b.json"} << 2 << "check: expected one scene file";
+}
+
+void TestCliBadInput::refused()
+{
+    QFETCH(QStringList, args);
+    QFETCH(int, exitCode);
+    QFETCH(QString, message);
+    if (QString::fromLatin1(QTest::currentDataTag()).contains("unreadable") && !m_permissionsBite)
+        QSKIP("running as root: a file without permissions is still readable");
+    for (QString &a : args)
+        if (a.startsWith('@'))
+            a = file(a.mid(1));
+    const auto o = runCliProcess(cli(), args, 60000);
+    const QString err = QString::fromUtf8(o.err);
+    QVERIFY2(o.exitCode >= 0 && o.exitCode < 128, qPrintable(QStringLiteral("crashed or hung (%1): %2").arg(o.exitCode).arg(err)));
+    QVERIFY2(err.contains(message), qPrintable(QStringLiteral("stderr '%1' lacks '%2'").arg(err.left(400), message)));
+    QCOMPARE(o.exitCode, exitCode);
+    QVERIFY2(err.size() < 600, qPrintable(QStringLiteral("a message of %1 characters").arg(err.size())));
+    QVERIFY(!QFile::exists(file("out.png"))); // nothing written for a refused input
+}
+
+void TestCliBadInput::longTextIsNotEchoedWhole()
+{
+    // The message quotes the start of an over-long component, not all of it (a finding of issue 6:
+    // a 6,000-character field came back whole on stderr).
+    const auto o = runCliProcess(cli(), {"solve", "--field", QString("x+").repeated(3000) + "1, y", "--x0", "1,0", "--t1", "1",
+                                         "--method", "rk4", "--h", "0.1"}, 60000);
+    const QString err = QString::fromUtf8(o.err);
+    QCOMPARE(o.exitCode, 2);
+    QVERIFY2(err.contains("--field component 1 'x+x+x+") && err.contains("...': is 6001 characters long"), qPrintable(err));
+    QVERIFY2(err.size() < 200, qPrintable(err));
+    // Cut at a character, not inside one: a component of 3,000 two-byte letters.
+    const auto u = runCliProcess(cli(), {"solve", "--field", QString::fromUtf8("é").repeated(3000) + ", y", "--x0", "1,0",
+                                         "--t1", "1", "--method", "rk4", "--h", "0.1"}, 60000);
+    QCOMPARE(u.exitCode, 2);
+    QVERIFY2(QString::fromUtf8(u.err).toUtf8() == u.err, "the quoted start is not valid UTF-8");
+}
+
+QTEST_GUILESS_MAIN(TestCliBadInput)
+#include "test_cli_bad_input.moc"
