@@ -67,6 +67,11 @@ private slots:
         QTest::newRow("unknown function, later") << xy << QStringList{"-y", "x*blorp (y)"} << 1 << 2 << "unknown function 'blorp'";
         QTest::newRow("too many arguments") << xy << QStringList{"-y", "sin(x, y)"} << 1 << -3 << "too many arguments for 'sin'";
         QTest::newRow("invalid character") << xy << QStringList{"-y", "x $ y"} << 1 << 2 << "unexpected character '$";
+        // Arithmetic only (issue 6, security): no random numbers, no strings, no string functions.
+        QTest::newRow("no random numbers") << xy << QStringList{"rnd()", "x"} << 0 << 0 << "unknown function 'rnd'";
+        QTest::newRow("no string functions") << xy << QStringList{"-y", "strfun1(\"/etc/passwd\")"} << 1 << 0
+                                             << "unknown function 'strfun1'";
+        QTest::newRow("no strings") << xy << QStringList{"\"abc\"", "x"} << 0 << 5 << "strings must only be used as function arguments";
         QTest::newRow("ternary without else") << QStringList{"x"} << QStringList{"x > 1 ? 1"} << 0 << -3 << "without its ':' part";
         QTest::newRow("empty component") << xy << QStringList{"-y", ""} << 1 << -1 << "is empty";
         QTest::newRow("blank component") << xy << QStringList{" \t", "x"} << 0 << -1 << "is empty";
