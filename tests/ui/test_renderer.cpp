@@ -177,15 +177,30 @@ private slots:
                                     .arg(first.x(), 0, 'g', 17).arg(first.y(), 0, 'g', 17)
                                     .arg(seed[std::size_t(ax)], 0, 'g', 17).arg(seed[std::size_t(ay)], 0, 'g', 17)));
             // … and passes through the run's samples, in order, until it ends or leaves the margin.
+            // A long curve is stroked in consecutive pieces that share their end points: chained
+            // back together they are the whole curve.
+            QPolygonF chain = line->points;
+            for (const PaintCall *next = line + 1; next < painted.calls.data() + painted.calls.size() &&
+                                                   isTrajectoryPen(*next, colour, style) && next->points.first() == chain.last();
+                 ++next)
+                chain += next->points.mid(1);
             const Trajectory &t = run.trajectory;
-            QVERIFY2(line->points.size() >= 2 && std::size_t(line->points.size()) <= t.size(),
-                     qPrintable(QStringLiteral("%1 points for %2 samples").arg(line->points.size()).arg(t.size())));
-            for (int k = 0; k + 1 < line->points.size(); ++k) {
+            QVERIFY2(chain.size() >= 2 && std::size_t(chain.size()) <= t.size(),
+                     qPrintable(QStringLiteral("%1 points for %2 samples").arg(chain.size()).arg(t.size())));
+            bool inside = true;
+            for (std::size_t k = 0; k < t.size(); ++k) {
+                const QPointF w = SceneRenderer::worldPoint(t, k, scene.view);
+                inside = inside && painted.plot.contains(view.toPixel(w.x(), w.y()));
+            }
+            if (inside)
+                QVERIFY2(std::size_t(chain.size()) == t.size(),
+                         qPrintable(QStringLiteral("the pieces join into %1 points of the %2 samples").arg(chain.size()).arg(t.size())));
+            for (int k = 0; k + 1 < chain.size(); ++k) {
                 const QPointF w = SceneRenderer::worldPoint(t, std::size_t(k), scene.view);
                 const QPointF expected = view.toPixel(w.x(), w.y());
-                QVERIFY2(pixelDistance(line->points[k], expected) <= kPixelEpsilon,
+                QVERIFY2(pixelDistance(chain[k], expected) <= kPixelEpsilon,
                          qPrintable(QStringLiteral("point %1 at (%2, %3), sample %1 at (%4, %5)")
-                                        .arg(k).arg(line->points[k].x()).arg(line->points[k].y()).arg(expected.x()).arg(expected.y())));
+                                        .arg(k).arg(chain[k].x()).arg(chain[k].y()).arg(expected.x()).arg(expected.y())));
             }
         }
         QCOMPARE(enabledRuns, scene.seeds.size() * [&] {

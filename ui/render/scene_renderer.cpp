@@ -34,6 +34,9 @@ QString compact(double v) { return QString::number(v, 'g', 3); }
 
 /// The state used to evaluate a plane field at a drawn point: the drawn components set, the others
 /// taken from the first seed.
+/// Points per stroked piece of a curve (see paintCurve).
+constexpr qsizetype kStrokePiece = 32;
+
 Vector probeState(const RenderInput &input, int n)
 {
     Vector x = Vector::Zero(n);
@@ -177,9 +180,14 @@ void SceneRenderer::paintCurve(QPainter &p, const ViewTransform &view, const Tra
     // zig-zag between ±1e100 would otherwise make the stroker fill a huge self-crossing outline.
     const QRectF bounds = view.plot().adjusted(-20, -20, 20, 20);
     QPolygonF line;
+    // A wide antialiased pen strokes a polyline as one outline whose fill cost grows faster than
+    // its length (1000 runs of 316 points: 2.7 s at 2 px against 0.14 s at 1 px). Pieces of
+    // kStrokePiece points, sharing their end points, cost little more than thin lines; round caps
+    // make the seams invisible.
     auto flush = [&] {
-        if (line.size() > 1)
-            p.drawPolyline(line);
+        const qsizetype n = line.size();
+        for (qsizetype start = 0; start + 1 < n; start += kStrokePiece - 1)
+            p.drawPolyline(line.constData() + start, int(std::min<qsizetype>(kStrokePiece, n - start)));
         line.clear();
     };
     bool havePrevious = false;
