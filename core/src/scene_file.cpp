@@ -539,6 +539,10 @@ Scene parseScene(const std::string &text, const SceneLimits &limits)
         throw SceneError("field", e.what());
     }
 
+    // The default axes [0, 1] name a component a 1-D field does not have (the renderer read past
+    // the end of each state, and the scene was written back with axes a reload refuses): x against
+    // itself there, the only axes such a file may give.
+    scene.view.axes = {0, std::max(0, std::min(1, dimension - 1))};
     if (const Json *view = r.find(doc, "view")) {
         r.requireObject(*view, "view");
         r.allowKeys(*view, "view", {"x", "y", "axes", "log"});

@@ -241,6 +241,34 @@ private slots:
         QVERIFY2(bits(s.seeds[0][1]) == 1, test::exactText(s.seeds[0][1]).c_str());
         QVERIFY2(s.seeds[1][0] == std::numeric_limits<double>::max(), test::exactText(s.seeds[1][0]).c_str());
     }
+
+    void oneDimensionalSceneWithoutAViewRoundTrips_data()
+    {
+        QTest::addColumn<QByteArray>("text");
+        QTest::newRow("typed") << QByteArray(R"({"fieldlab": 1, "field": {"kind": "expression", "variables": ["x"], "rhs": ["-k*x"],
+            "parameters": {"k": 2}}, "seeds": [[1]], "integrators": [{"method": "rk4", "h": 0.1}]})");
+        QTest::newRow("preset") << QByteArray(R"({"fieldlab": 1, "field": {"kind": "preset", "name": "decay"}, "seeds": [[1]]})");
+    }
+
+    void oneDimensionalSceneWithoutAViewRoundTrips()
+    {
+        // A fuzz finding (issue 6, fuzz_scene): a 1-D scene without "view" loaded with the default
+        // axes [0, 1]; the renderer read component 1 of a 1-D state (past the end of the last one)
+        // and the saved scene, axes [0, 1], was refused on reload ("view.axes[1]: must be a
+        // component index from 0 to 0"). Its axes are [0, 0], and it loads again as saved.
+        QFETCH(QByteArray, text);
+        const Scene scene = parseScene(text.toStdString());
+        QCOMPARE(scene.view.axes[0], 0);
+        QCOMPARE(scene.view.axes[1], 0);
+        const std::string saved = serializeScene(scene);
+        Scene again;
+        try {
+            again = parseScene(saved);
+        } catch (const SceneError &e) {
+            QFAIL(e.what());
+        }
+        QCOMPARE(serializeScene(again), saved);
+    }
 };
 
 } // namespace fieldlab
