@@ -32,6 +32,8 @@ int main(int argc, char **argv)
             QMessageBox::warning(&window, QStringLiteral("FieldLab"), error);
     }
     window.show();
+    if (!parser.isSet(screenshot))
+        QTimer::singleShot(0, &window, [&window] { window.offerRecovery(); }); // after a crash
     if (parser.isSet(screenshot)) {
         // For the guide and the README: the window as it looks once every run has arrived.
         const QString file = parser.value(screenshot);

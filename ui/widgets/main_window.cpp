@@ -5,6 +5,7 @@
 
 #include "render/scene_export.h"
 #include "widgets/export_size_dialog.h"
+#include "widgets/scene_recovery.h"
 #include "render/scene_solution.h"
 
 #include "fieldlab/presets.h"
@@ -24,6 +25,7 @@
 #include <QPainter>
 #include <QProgressBar>
 #include <QSaveFile>
+#include <QCloseEvent>
 #include <QScrollArea>
 #include <QSlider>
 #include <QStatusBar>
@@ -99,10 +101,25 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     connect(m_canvas, &CanvasWidget::strokeEraseRequested, this, &MainWindow::eraseStroke);
     connect(m_canvas, &CanvasWidget::hovered, m_hoverLabel, &QLabel::setText);
 
+    m_recovery = new SceneRecovery(SceneRecovery::defaultPath(), this);
+    m_ask = [this](const QString &question, QMessageBox::StandardButtons buttons) {
+        return QMessageBox::question(this, tr("FieldLab"), question, buttons);
+    };
+    // Every 30 s the scene is written to the recovery file if it changed (and only then).
+    m_autosave = new QTimer(this);
+    m_autosave->setInterval(30000);
+    connect(m_autosave, &QTimer::timeout, this, [this] {
+        QString error;
+        if (!m_recovery->autosave(m_scene, &error))
+            statusBar()->showMessage(tr("Autosave failed: %1").arg(error), 8000);
+    });
+    m_autosave->start();
+
     populateGallery();
     resize(1400, 900);
     if (!openScene(galleryPaths().value(0)))
         setScene(defaultScene());
+    m_recovery->setBaseline(m_scene);
 }
 
 MainWindow::~MainWindow()
@@ -215,7 +232,10 @@ void MainWindow::buildDocks()
     sceneScroll->setMinimumWidth(340);
     sceneDock->setWidget(sceneScroll);
     addDockWidget(Qt::LeftDockWidgetArea, sceneDock);
-    connect(m_scenePanel, &ScenePanel::galleryActivated, this, [this](const QString &path) { openScene(path); });
+    connect(m_scenePanel, &ScenePanel::galleryActivated, this, [this](const QString &path) {
+        if (confirmDiscardChanges())
+            openScene(path);
+    });
     connect(m_scenePanel, &ScenePanel::fieldEdited, this, &MainWindow::editField);
     connect(m_scenePanel, &ScenePanel::viewEdited, this, &MainWindow::changeView);
 
@@ -296,8 +316,94 @@ bool MainWindow::openScene(const QString &path, QString *error)
         return false;
     }
     setScene(scene);
+    m_filePath = path.startsWith(QLatin1Char(':')) ? QString() : path;
+    if (m_recovery != nullptr)
+        m_recovery->setBaseline(m_scene);
     setWindowTitle(tr("FieldLab — %1").arg(QString::fromStdString(scene.title)));
     return true;
+}
+
+bool MainWindow::saveScene(const QString &fileName, QString *error)
+{
+    try {
+        saveSceneFile(fileName.toStdString(), m_scene);
+    } catch (const std::exception &e) {
+        if (error != nullptr)
+            *error = QString::fromUtf8(e.what());
+        return false;
+    }
+    m_filePath = fileName;
+    m_recovery->setBaseline(m_scene);
+    statusBar()->showMessage(tr("Saved %1").arg(fileName), 5000);
+    return true;
+}
+
+bool MainWindow::isModified() const { return m_recovery->isModified(m_scene); }
+
+bool MainWindow::confirmDiscardChanges()
+{
+    if (!isModified())
+        return true;
+    const auto answer = m_ask(tr("The scene '%1' has changes that are not saved. Save them?")
+                                  .arg(QString::fromStdString(m_scene.title)),
+                              QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+    if (answer == QMessageBox::Discard)
+        return true;
+    if (answer != QMessageBox::Save)
+        return false;
+    if (m_filePath.isEmpty()) {
+        saveFileDialog();
+        return !isModified();
+    }
+    QString error;
+    if (saveScene(m_filePath, &error))
+        return true;
+    QMessageBox::warning(this, tr("Save Scene"), error);
+    return false;
+}
+
+void MainWindow::setRecoveryFile(const QString &path)
+{
+    delete m_recovery;
+    m_recovery = new SceneRecovery(path, this);
+    m_recovery->setBaseline(m_scene);
+}
+
+void MainWindow::setAutosaveInterval(int milliseconds) { m_autosave->setInterval(milliseconds); }
+
+bool MainWindow::offerRecovery()
+{
+    QString error;
+    const std::optional<Scene> recovered = SceneRecovery::recover(m_recovery->path(), &error);
+    if (!recovered) {
+        if (!error.isEmpty())
+            statusBar()->showMessage(tr("The recovery file could not be read (%1); it was left at %2")
+                                         .arg(error, m_recovery->path()), 10000);
+        return false;
+    }
+    const auto answer = m_ask(tr("FieldLab did not close properly last time. Restore the scene '%1' "
+                                 "as it was at its last autosave?")
+                                  .arg(QString::fromStdString(recovered->title)),
+                              QMessageBox::Yes | QMessageBox::No);
+    if (answer != QMessageBox::Yes) {
+        m_recovery->discard();
+        return false;
+    }
+    // Restored work is unsaved work: the baseline stays what it was, so it counts as modified.
+    setScene(*recovered);
+    m_filePath.clear();
+    statusBar()->showMessage(tr("Restored from %1").arg(m_recovery->path()), 8000);
+    return true;
+}
+
+void MainWindow::closeEvent(QCloseEvent *event)
+{
+    if (!confirmDiscardChanges()) {
+        event->ignore();
+        return;
+    }
+    m_recovery->discard();
+    event->accept();
 }
 
 void MainWindow::setScene(const Scene &scene)
@@ -633,6 +739,8 @@ bool MainWindow::exportCsv(const QString &fileName, QString *error)
 
 void MainWindow::openFileDialog()
 {
+    if (!confirmDiscardChanges())
+        return;
     const QString path = QFileDialog::getOpenFileName(this, tr("Open Scene"), QString(), tr("FieldLab scenes (*.json)"));
     if (path.isEmpty())
         return;
@@ -646,12 +754,9 @@ void MainWindow::saveFileDialog()
     const QString path = QFileDialog::getSaveFileName(this, tr("Save Scene"), QString(), tr("FieldLab scenes (*.json)"));
     if (path.isEmpty())
         return;
-    try {
-        saveSceneFile(path.toStdString(), m_scene);
-        statusBar()->showMessage(tr("Saved %1").arg(path), 5000);
-    } catch (const SceneError &e) {
-        QMessageBox::warning(this, tr("Save Scene"), QString::fromUtf8(e.what()));
-    }
+    QString error;
+    if (!saveScene(path, &error))
+        QMessageBox::warning(this, tr("Save Scene"), error);
 }
 
 void MainWindow::exportImageDialog()

@@ -8,7 +8,9 @@
 #include "fieldlab/scene.h"
 
 #include <QMainWindow>
+#include <QMessageBox>
 
+#include <functional>
 #include <memory>
 
 class QAction;
@@ -22,6 +24,7 @@ namespace fieldlab {
 
 class IntegratorsPanel;
 class ScenePanel;
+class SceneRecovery;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -41,6 +44,24 @@ public:
     /// The gallery, in order: the scenes compiled in as resources.
     static QStringList galleryPaths();
 
+    /// Saves the scene (atomically: a failed save leaves the old file as it was) and makes it
+    /// the baseline of the unsaved-changes check.
+    bool saveScene(const QString &fileName, QString *error = nullptr);
+    /// The scene differs from the one last opened or saved.
+    bool isModified() const;
+    /// Asks about unsaved changes (Save, Discard, Cancel) if there are any; true to go on.
+    bool confirmDiscardChanges();
+    /// Where the scene is autosaved while modified (tests point it at a temporary file).
+    void setRecoveryFile(const QString &path);
+    SceneRecovery *recovery() const { return m_recovery; }
+    /// The autosave period, 30 s by default.
+    void setAutosaveInterval(int milliseconds);
+    /// If an earlier session left a recovery file, offers to restore it; true if it was restored.
+    bool offerRecovery();
+    /// How the window asks a question: QMessageBox by default; tests answer without a dialog.
+    using Asker = std::function<QMessageBox::StandardButton(const QString &question, QMessageBox::StandardButtons buttons)>;
+    void setAsker(Asker asker) { m_ask = std::move(asker); }
+
     bool exportImage(const QString &fileName, const QSize &size, QString *error = nullptr);
     bool exportCsv(const QString &fileName, QString *error = nullptr);
 
@@ -52,6 +73,9 @@ public slots:
     void fitView();
     void togglePlaying();
     void resetAnimation();
+
+protected:
+    void closeEvent(QCloseEvent *event) override;
 
 private:
     void buildActions();
@@ -93,6 +117,10 @@ private:
     DrawnFieldDef m_strokesBeforeDrawing; // while a stroke is painted
     bool m_drawing = false;
     QSize m_lastExportSize; ///< offered again by the next export (invalid: the canvas size)
+    SceneRecovery *m_recovery = nullptr;
+    QTimer *m_autosave = nullptr;
+    QString m_filePath; ///< the file the scene came from or was saved to ("" for a gallery scene)
+    Asker m_ask;
 };
 
 } // namespace fieldlab
