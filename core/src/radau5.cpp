@@ -39,6 +39,83 @@ constexpr double ti31 = -0.50287263494578687595, ti32 = 2.5719269498556054292,
 
 constexpr double kRoundoff = std::numeric_limits<double>::epsilon();
 
+// The complex system ((α + iβ)/h − J) w = r in real arithmetic, after Hairer's DECC and SOLC:
+// pivots chosen by |Re| + |Im| and one reciprocal per pivot. Eigen's PartialPivLU on std::complex
+// scores every candidate pivot with |z| (a hypot call) and divides through __divdc3 (the C99
+// complex division with its inf/NaN cases): on the 2- and 3-equation problems of the lessons that
+// was a sixth of a radau5 step.
+bool factorComplex(Eigen::MatrixXcd &a, Eigen::VectorXi &pivots)
+{
+    const int n = int(a.rows());
+    for (int k = 0; k < n; ++k) {
+        int p = k;
+        double best = std::abs(a(k, k).real()) + std::abs(a(k, k).imag());
+        for (int i = k + 1; i < n; ++i) {
+            const double score = std::abs(a(i, k).real()) + std::abs(a(i, k).imag());
+            if (score > best) {
+                best = score;
+                p = i;
+            }
+        }
+        pivots[k] = p;
+        if (best == 0 || !std::isfinite(best))
+            return false;
+        if (p != k)
+            a.row(k).swap(a.row(p));
+        const double pr = a(k, k).real(), pi = a(k, k).imag(), d = pr * pr + pi * pi;
+        const double ir = pr / d, ii = -pi / d; // 1 / a(k, k)
+        for (int i = k + 1; i < n; ++i) {
+            const double xr = a(i, k).real(), xi = a(i, k).imag();
+            a(i, k) = {xr * ir - xi * ii, xr * ii + xi * ir};
+        }
+        for (int j = k + 1; j < n; ++j) {
+            const double ur = a(k, j).real(), ui = a(k, j).imag();
+            if (ur == 0 && ui == 0)
+                continue;
+            for (int i = k + 1; i < n; ++i) {
+                const double lr = a(i, k).real(), li = a(i, k).imag();
+                a(i, j) -= std::complex<double>(lr * ur - li * ui, lr * ui + li * ur);
+            }
+        }
+    }
+    return true;
+}
+
+/// Solves with the factors of factorComplex(): (re + i·im) is the right-hand side on entry and the
+/// solution on return.
+void solveComplex(const Eigen::MatrixXcd &lu, const Eigen::VectorXi &pivots, Vector &re, Vector &im)
+{
+    const int n = int(lu.rows());
+    for (int k = 0; k < n; ++k) {
+        const int p = pivots[k];
+        if (p != k) {
+            std::swap(re[k], re[p]);
+            std::swap(im[k], im[p]);
+        }
+    }
+    for (int i = 1; i < n; ++i) { // L y = b, unit diagonal
+        double sr = re[i], si = im[i];
+        for (int j = 0; j < i; ++j) {
+            const double lr = lu(i, j).real(), li = lu(i, j).imag();
+            sr -= lr * re[j] - li * im[j];
+            si -= lr * im[j] + li * re[j];
+        }
+        re[i] = sr;
+        im[i] = si;
+    }
+    for (int i = n - 1; i >= 0; --i) { // U x = y
+        double sr = re[i], si = im[i];
+        for (int j = i + 1; j < n; ++j) {
+            const double ur = lu(i, j).real(), ui = lu(i, j).imag();
+            sr -= ur * re[j] - ui * im[j];
+            si -= ur * im[j] + ui * re[j];
+        }
+        const double dr = lu(i, i).real(), di = lu(i, i).imag(), d = dr * dr + di * di;
+        re[i] = (sr * dr + si * di) / d;
+        im[i] = (si * dr - sr * di) / d;
+    }
+}
+
 } // namespace
 
 Radau5::Radau5(const Tolerance &tolerance, const Radau5Def &def)
@@ -83,7 +160,7 @@ void Radau5::reset(int n)
     for (Vector *v : {&m_scale, &m_f0, &m_z1, &m_z2, &m_z3, &m_w1, &m_w2, &m_w3, &m_stage, &m_k,
                       &m_errVec, &m_tmp, &m_cont0, &m_cont1, &m_cont2, &m_cont3, &m_x0Copy})
         v->setZero(n);
-    m_complexRhs.resize(n);
+    m_e2Pivots.resize(n);
     m_haveJacobian = m_jacobianCurrent = m_factored = false;
     m_haveF0 = m_haveCont = false;
     m_faccon = 1;
@@ -106,8 +183,9 @@ bool Radau5::factorize(double h)
     if (!m_e1Matrix.allFinite())
         return false;
     m_e1.compute(m_e1Matrix);
-    m_e2.compute(m_e2Matrix);
-    if (!pivotsRegular(m_e1.matrixLU().diagonal()) || !pivotsRegular(m_e2.matrixLU().diagonal()))
+    if (!factorComplex(m_e2Matrix, m_e2Pivots))
+        return false;
+    if (!pivotsRegular(m_e1.matrixLU().diagonal()) || !pivotsRegular(m_e2Matrix.diagonal()))
         return false;
     m_factored = true;
     m_factoredH = h;
@@ -254,12 +332,7 @@ TryResult Radau5::tryStep(Evaluator &f, double t, const Vector &x, double h, Vec
         m_z3 = m_z3 - alphn * m_w3 - betan * m_w2;
         m_k.noalias() = m_e1.solve(m_z1);
         m_z1.swap(m_k);
-        for (int i = 0; i < m_n; ++i)
-            m_complexRhs[i] = {m_z2[i], m_z3[i]};
-        m_complexSolution.noalias() = m_e2.solve(m_complexRhs);
-        m_complexRhs.swap(m_complexSolution);
-        m_z2 = m_complexRhs.real();
-        m_z3 = m_complexRhs.imag();
+        solveComplex(m_e2Matrix, m_e2Pivots, m_z2, m_z3);
 
         const double dyno = std::sqrt(((m_z1.array() / m_scale.array()).square().sum() +
                                        (m_z2.array() / m_scale.array()).square().sum() +

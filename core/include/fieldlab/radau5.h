@@ -47,14 +47,14 @@ private:
 
     Matrix m_J;
     Eigen::PartialPivLU<Matrix> m_e1;
-    Eigen::PartialPivLU<Eigen::MatrixXcd> m_e2;
     Matrix m_e1Matrix;
+    /// (α + iβ)/h − J, factored in place by factorComplex() (radau5.cpp), with its row swaps.
     Eigen::MatrixXcd m_e2Matrix;
+    Eigen::VectorXi m_e2Pivots;
     bool m_haveJacobian = false, m_jacobianCurrent = false, m_factored = false;
     double m_factoredH = 0;
 
     Vector m_scale, m_f0, m_z1, m_z2, m_z3, m_w1, m_w2, m_w3, m_stage, m_k, m_errVec, m_tmp;
-    Eigen::VectorXcd m_complexRhs, m_complexSolution;
     // Collocation polynomial of the last accepted step (continuous output), around its end point.
     Vector m_cont0, m_cont1, m_cont2, m_cont3;
     double m_lastH = 0, m_lastT = 0;
