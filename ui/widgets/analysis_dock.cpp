@@ -45,7 +45,6 @@ struct TrajectoryAnalysis {
 /// hλ at one state of one integrator, and its method's region when it had to be (re)computed.
 struct StabilityAnalysis {
     int generation = 0;
-    std::size_t integrator = 0;
     std::vector<Complex> hLambda;
     std::shared_ptr<const StabilityRegion> region;
     QString method;
@@ -419,7 +418,6 @@ void AnalysisDock::startStability()
     m_stabilityWatcher.setFuture(QtConcurrent::run([=] {
         auto analysis = std::make_shared<StabilityAnalysis>();
         analysis->generation = generation;
-        analysis->integrator = *found;
         analysis->method = method;
         for (Complex lambda : jacobianEigenvalues(*data->system, t, x))
             analysis->hLambda.push_back(h * lambda);
