@@ -75,6 +75,11 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     connect(m_engine, &ComputeEngine::runFinished, this, &MainWindow::onRunFinished);
     connect(m_engine, &ComputeEngine::referenceFinished, this, &MainWindow::onRunFinished);
     connect(m_engine, &ComputeEngine::allFinished, this, &MainWindow::onAllFinished);
+    m_statisticsTimer = new QTimer(this);
+    m_statisticsTimer->setSingleShot(true);
+    m_statisticsTimer->setInterval(100);
+    connect(m_statisticsTimer, &QTimer::timeout, this,
+            [this] { m_integratorsPanel->showStatistics(m_scene, *m_engine); });
     // QProgressBar::setValue repaints at once, flushing the dirty canvas inside every delivery
     // (a 600-run recompute took 40 s that way, bench_ui): the bar follows at 10 Hz instead.
     connect(m_engine, &ComputeEngine::progressChanged, this, [this](int done, int total) {
@@ -445,11 +450,15 @@ void MainWindow::rebuildField()
 void MainWindow::onRunFinished()
 {
     m_canvas->update();
-    m_integratorsPanel->showStatistics(m_scene, *m_engine);
+    // The table follows at 10 Hz: refilled on every delivery it took ~6 ms each, 36 s of the UI
+    // thread for 1,000 seeds × 6 integrators. allFinished refills it at once.
+    if (!m_statisticsTimer->isActive())
+        m_statisticsTimer->start();
 }
 
 void MainWindow::onAllFinished()
 {
+    m_statisticsTimer->stop();
     m_integratorsPanel->showStatistics(m_scene, *m_engine);
     QStringList problems;
     for (const auto &[key, outcome] : m_engine->outcomes())

@@ -119,6 +119,7 @@ private:
     QSize m_lastExportSize; ///< offered again by the next export (invalid: the canvas size)
     SceneRecovery *m_recovery = nullptr;
     QTimer *m_autosave = nullptr;
+    QTimer *m_statisticsTimer = nullptr; ///< refills the integrators' statistics at most at 10 Hz
     QString m_filePath; ///< the file the scene came from or was saved to ("" for a gallery scene)
     Asker m_ask;
 };
