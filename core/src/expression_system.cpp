@@ -164,15 +164,24 @@ struct ExpressionSystem::Impl {
             throw ExpressionError(-1, -1, "too many variables: " + std::to_string(n) + " (at most " +
                                               std::to_string(kMaxExpressionComponents) + ")");
         std::set<std::string> names{"t"};
+        // muparser's own constants (_pi, _e): defining a variable of that name throws its
+        // ParserError, which is no std::exception (a scene with the variable "_e" aborted the
+        // program), and a parameter of that name would be shadowed.
+        const mu::Parser builtins;
+        const auto isConstant = [&builtins](const std::string &name) { return builtins.GetConst().count(name) != 0; };
         for (const std::string &v : def.variables) {
             if (!isIdentifier(v))
                 throw ExpressionError(-1, -1, "variable name '" + v + "' is not a valid name");
+            if (isConstant(v))
+                throw ExpressionError(-1, -1, "variable name '" + v + "' is a built-in constant");
             if (!names.insert(v).second)
                 throw ExpressionError(-1, -1, "variable name '" + v + "' is used twice (or is 't')");
         }
         for (const auto &[name, value] : def.parameters) {
             if (!isIdentifier(name))
                 throw ExpressionError(-1, -1, "parameter name '" + name + "' is not a valid name");
+            if (isConstant(name))
+                throw ExpressionError(-1, -1, "parameter name '" + name + "' is a built-in constant");
             if (!names.insert(name).second)
                 throw ExpressionError(-1, -1, "parameter '" + name + "' has the name of a variable");
             if (!std::isfinite(value))
@@ -217,7 +226,13 @@ struct ExpressionSystem::Impl {
 ExpressionSystem::ExpressionSystem(const ExpressionDef &def) : m_impl(std::make_unique<Impl>())
 {
     m_impl->def = def;
-    m_impl->build();
+    try {
+        m_impl->build();
+    } catch (const mu::ParserError &e) {
+        // Every known case is refused above with its own words; this keeps an unforeseen one an
+        // answer (ParserError is not a std::exception: uncaught, it ends the program).
+        throw ExpressionError(-1, -1, "refused by the parser: " + e.GetMsg());
+    }
 }
 
 ExpressionSystem::~ExpressionSystem() = default;

@@ -111,6 +111,10 @@ void TestCliBadInput::refused_data()
                                                << "is 6001 characters long (at most 4096)";
     QTest::newRow("expression: absurd component count") << solve(QString("1,").repeated(64) + "1", "1") << 2
                                                         << "--field: too many variables: 65 (at most 64)";
+    QTest::newRow("expression: a variable named as a constant") << solve("1", "1", "--vars _e") << 2
+                                                                << "--field: variable name '_e' is a built-in constant";
+    QTest::newRow("expression: a parameter named as a constant") << solve("y, -x", "1,0", "--param _pi=3") << 2
+                                                                 << "--field: parameter name '_pi' is a built-in constant";
     QTest::newRow("expression: a variable twice") << solve("y, x", "0,0", "--vars x,x") << 2
                                                   << "--field: variable name 'x' is used twice";
     QTest::newRow("expression: a comma at the top level of a scene's component") << check("expression.json") << 2

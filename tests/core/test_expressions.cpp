@@ -81,6 +81,11 @@ private slots:
         QTest::newRow("no variables") << QStringList{} << QStringList{} << -1 << -1 << "at least one variable";
         QTest::newRow("variable twice") << QStringList{"x", "x"} << QStringList{"1", "2"} << -1 << -1 << "used twice";
         QTest::newRow("variable named t") << QStringList{"x", "t"} << QStringList{"1", "2"} << -1 << -1 << "'t'";
+        // A fuzz finding (issue 6, fuzz_expression: "_e\naw"): muparser's constants as variable
+        // names threw its ParserError out of the constructor, which is no std::exception: abort.
+        QTest::newRow("variable named _e") << QStringList{"_e"} << QStringList{"1"} << -1 << -1 << "'_e' is a built-in constant";
+        QTest::newRow("variable named _pi") << QStringList{"x", "_pi"} << QStringList{"1", "2"} << -1 << -1
+                                            << "'_pi' is a built-in constant";
         QTest::newRow("invalid variable name") << QStringList{"x", "2y"} << QStringList{"1", "2"} << -1 << -1 << "not a valid name";
         QTest::newRow("too long") << QStringList{"x"} << QStringList{QString(int(kMaxExpressionLength) + 1, QLatin1Char('x'))} << 0
                                   << -1 << "characters long";
