@@ -14,6 +14,8 @@ fieldlab_add_qtest(test_ui_step_size_editor SOURCES test_step_size_editor.cpp LI
 
 fieldlab_add_qtest(test_ui_view_range_editor SOURCES test_view_range_editor.cpp ui_support.h LIBS fieldlab_widgets)
 
+fieldlab_add_qtest(test_ui_stability_warning SOURCES test_stability_warning.cpp ui_support.h LIBS fieldlab_widgets)
+
 fieldlab_add_qtest(test_ui_scene_recovery SOURCES test_scene_recovery.cpp ui_support.h LIBS fieldlab_widgets)
 
 fieldlab_add_qtest(test_ui_export_size_dialog SOURCES test_export_size_dialog.cpp ui_support.h LIBS fieldlab_widgets)

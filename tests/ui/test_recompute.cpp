@@ -24,14 +24,6 @@ using namespace uitest;
 
 namespace {
 
-int columnNamed(const QTableWidget &table, const QString &name)
-{
-    for (int c = 0; c < table.columnCount(); ++c)
-        if (table.horizontalHeaderItem(c) != nullptr && table.horizontalHeaderItem(c)->text() == name)
-            return c;
-    return -1;
-}
-
 using Outcomes = std::map<std::pair<std::size_t, std::size_t>, std::shared_ptr<const RunOutcome>>;
 
 } // namespace

@@ -9,6 +9,7 @@
 
 #include <QFile>
 #include <QString>
+#include <QTableWidget>
 
 #include <cmath>
 
@@ -43,6 +44,15 @@ inline bool allComplete(const ComputeEngine &engine, const Scene &scene)
         if (!seedComplete(engine, scene, j))
             return false;
     return true;
+}
+
+/// The column of a table whose header reads name, or −1.
+inline int columnNamed(const QTableWidget &table, const QString &name)
+{
+    for (int c = 0; c < table.columnCount(); ++c)
+        if (table.horizontalHeaderItem(c) != nullptr && table.horizontalHeaderItem(c)->text() == name)
+            return c;
+    return -1;
 }
 
 /// The plot rectangle of the canvas, as its renderer lays it out.

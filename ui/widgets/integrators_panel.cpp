@@ -49,6 +49,10 @@ IntegratorsPanel::IntegratorsPanel(QWidget *parent) : QWidget(parent)
     layout->addWidget(m_table);
     layout->addLayout(buttons);
     connect(m_add, &QPushButton::clicked, this, &IntegratorsPanel::integratorAddRequested);
+    connect(m_table, &QTableWidget::currentCellChanged, this, [this](int row) {
+        if (row >= 0)
+            emit integratorSelected(row);
+    });
     connect(m_remove, &QPushButton::clicked, this, [this] {
         const int row = m_table->currentRow();
         if (row >= 0)
@@ -60,6 +64,7 @@ void IntegratorsPanel::setIntegrators(const std::vector<IntegratorDef> &integrat
 {
     m_building = true;
     m_integrators = integrators;
+    m_unstable.assign(integrators.size(), false);
     m_table->setRowCount(int(integrators.size()));
     for (int row = 0; row < int(integrators.size()); ++row)
         buildRow(row, integrators[std::size_t(row)]);
@@ -202,7 +207,31 @@ void IntegratorsPanel::showStatistics(const Scene &scene, const ComputeEngine &e
         set(Time, QStringLiteral("%1 ms").arg(total.wallSeconds * 1e3, 0, 'f', 2));
         set(EndError, haveError ? number(endError) : QStringLiteral("—"));
         m_table->item(row, Status)->setForeground(status == QLatin1String("ok") ? QColor(0, 110, 60) : QColor(190, 40, 20));
+        showStabilityWarning(row, std::size_t(row) < m_unstable.size() && m_unstable[std::size_t(row)]);
     }
+}
+
+void IntegratorsPanel::showStabilityWarning(int row, bool outside)
+{
+    if (row < 0 || row >= m_table->rowCount() || std::size_t(row) >= m_unstable.size())
+        return;
+    m_unstable[std::size_t(row)] = outside;
+    QTableWidgetItem *item = m_table->item(row, Status);
+    QString text = item->text();
+    const QString mark = QStringLiteral(" ⚠");
+    if (text.endsWith(mark))
+        text.chop(mark.size());
+    item->setText(outside ? text + mark : text);
+    item->setToolTip(outside ? tr("h·λ lies outside the method's region of absolute stability at the animation "
+                                  "point: the step amplifies errors (see the Stability tab)")
+                             : QString());
+    if (outside)
+        item->setForeground(QColor(190, 40, 20));
+}
+
+bool IntegratorsPanel::hasStabilityWarning(int row) const
+{
+    return row >= 0 && std::size_t(row) < m_unstable.size() && m_unstable[std::size_t(row)];
 }
 
 } // namespace fieldlab
