@@ -16,6 +16,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 option(FIELDLAB_BUILD_TESTS "Build the test suites" ON)
 option(FIELDLAB_BUILD_BENCH "Build the benchmark programs" ON)
+option(FIELDLAB_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang++; the fuzz preset)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
@@ -33,4 +34,8 @@ if(FIELDLAB_BUILD_TESTS)
   enable_testing()
   find_package(Qt6 REQUIRED COMPONENTS Test)
   add_subdirectory(tests)
+endif()
+
+if(FIELDLAB_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()

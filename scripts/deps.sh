@@ -7,6 +7,12 @@ FIELDLAB_BUILD_PACKAGES=(
   qt6-base-dev qt6-svg-dev qt6-l10n-tools libqcustomplot-dev libgl-dev
 )
 
+# The checks stage of test.sh (issue 6): clang and its runtime libraries for the libFuzzer targets
+# (libFuzzer, ASan and UBSan for clang). The g++ sanitizer runtimes come with g++ (libgcc-12-dev).
+FIELDLAB_CHECK_PACKAGES=(
+  clang libclang-rt-14-dev
+)
+
 fieldlab_missing_packages() {
   local missing=() p
   for p in "$@"; do

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Runs every libFuzzer target of the fuzz build for a bounded time on a copy of its seed corpus
+# (the source tree is never written). Fails on any crash, leak, timeout or out-of-memory; the
+# offending input is left in BUILD_DIR/fuzz-artifacts/.
+#   tests/fuzz/run.sh [BUILD_DIR [SECONDS]]     (defaults: build-fuzz, 60)
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+build=$(cd "${1:-$here/../../build-fuzz}" && pwd)
+seconds=${2:-${FIELDLAB_FUZZ_SECONDS:-60}}
+work="$build/fuzz-run"
+rm -rf "$work"
+mkdir -p "$work" "$build/fuzz-artifacts"
+status=0
+total=0
+for target in expression scene cli_arguments; do
+  exe="$build/fuzz/fuzz_$target"
+  corpus="$work/$target"
+  cp -r "$here/corpus/$target" "$corpus"
+  log="$work/$target.log"
+  echo "fuzz_$target: ${seconds} s on $(ls "$corpus" | wc -l) seed inputs"
+  if ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+     "$exe" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=16384 \
+            -print_final_stats=1 -artifact_prefix="$build/fuzz-artifacts/$target-" \
+            "$corpus" >"$log" 2>&1; then
+    runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+    echo "fuzz_$target: ok, ${runs:-?} inputs tried, corpus grew to $(ls "$corpus" | wc -l)"
+    total=$((total + ${runs:-0}))
+  else
+    status=1
+    echo "fuzz_$target: FAILED (crash, leak, timeout or out-of-memory); the report:" >&2
+    grep -v '^#[0-9]' "$log" | tail -60 >&2
+    ls -l "$build/fuzz-artifacts" >&2
+  fi
+done
+echo "fuzz: $total inputs tried in all"
+exit $status
