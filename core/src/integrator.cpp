@@ -300,7 +300,10 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
         }
         // The end derivatives a Hermite frame needs are the output's cost, not the method's: they
         // are not counted, so that f_evals is the same whatever the frames (METHODS.md §2).
-        stepSpan.derivative = [&system](double tt, const Vector &xx, Vector &d) { system.evaluate(tt, xx, d); };
+        stepSpan.derivative = [&system, &result](double tt, const Vector &xx, Vector &d) {
+            ++result.stats.outputEvals;
+            system.evaluate(tt, xx, d);
+        };
 
         // An event inside the step cuts it at the crossing, applies the jump, and restarts there.
         int event = -1;

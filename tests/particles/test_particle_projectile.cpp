@@ -189,8 +189,11 @@ void TestParticleProjectile::everyNamedEffectCounted()
     const SceneRun &run = runs[0];
     QVERIFY2(run.result.status == RunStatus::Ok, msg(describe(run.result)));
     const auto &e = run.effectEvaluations;
-    const std::int64_t f = run.result.stats.fEvals;
-    const QString text = counts(e) + QStringLiteral(", fEvals=%1").arg(f);
+    // Every evaluation of f, the method's and the output's (the interpolant the ground impacts are
+    // located on), evaluates every effect once.
+    const std::int64_t f = run.result.stats.fEvals + run.result.stats.outputEvals;
+    const QString text = counts(e) + QStringLiteral(", fEvals=%1, outputEvals=%2")
+                                         .arg(run.result.stats.fEvals).arg(run.result.stats.outputEvals);
     QVERIFY2(f > 0, msg(text));
     QVERIFY2(e.at("gravity") == f && e.at("drag") == f && e.at("field-force") == f, msg(text));
     QVERIFY2(e.at("spring") == 2 * f, msg(text)); // one per spring per f

@@ -10,6 +10,9 @@ struct RunStats {
     std::int64_t accepted = 0;          ///< accepted steps
     std::int64_t rejected = 0;          ///< rejected step attempts (adaptive methods, Newton failures)
     std::int64_t fEvals = 0;            ///< evaluations of f, including finite-difference Jacobians
+    /// Evaluations of f for the output alone (a Hermite frame's end derivatives, the interpolant an
+    /// event is located on): not the method's cost, so not in fEvals, but f ran.
+    std::int64_t outputEvals = 0;
     std::int64_t jacobianEvals = 0;     ///< Jacobian evaluations (analytic or finite differences)
     std::int64_t luDecompositions = 0;  ///< LU factorisations of Newton iteration matrices
     std::int64_t newtonIterations = 0;  ///< Newton iterations, summed over all steps
