@@ -600,9 +600,11 @@ Scene parseScene(const std::string &text, const SceneLimits &limits)
             scene.time.frame = r.positive(*frame, "time.frame");
         if (const Json *direction = r.find(*time, "direction")) {
             const std::string d = r.string(*direction, "time.direction", 16);
-            if (d != "one-way" && d != "both")
-                throw SceneError("time.direction", "must be 'one-way' or 'both'");
-            scene.time.direction = d == "both" ? TimeDirection::Both : TimeDirection::OneWay;
+            if (d != "one-way" && d != "both" && d != "backward")
+                throw SceneError("time.direction", "must be 'one-way', 'both' or 'backward'");
+            scene.time.direction = d == "both"       ? TimeDirection::Both
+                                   : d == "backward" ? TimeDirection::Backward
+                                                     : TimeDirection::OneWay;
         }
         if (scene.time.t1 == scene.time.t0)
             throw SceneError("time.t1", "must differ from t0");
@@ -622,7 +624,8 @@ Scene parseScene(const std::string &text, const SceneLimits &limits)
 
     if (const Json *show = r.find(doc, "show")) {
         r.requireObject(*show, "show");
-        r.allowKeys(*show, "show", {"arrows", "streamlines", "exact", "steps", "error"});
+        r.allowKeys(*show, "show",
+                    {"arrows", "streamlines", "exact", "steps", "error", "nullclines", "equilibria", "manifolds", "periods"});
         auto flag = [&](const char *key, bool &target) {
             if (const Json *v = r.find(*show, key))
                 target = r.boolean(*v, join("show", key));
@@ -632,6 +635,10 @@ Scene parseScene(const std::string &text, const SceneLimits &limits)
         flag("exact", scene.show.exact);
         flag("steps", scene.show.steps);
         flag("error", scene.show.error);
+        flag("nullclines", scene.show.nullclines);
+        flag("equilibria", scene.show.equilibria);
+        flag("manifolds", scene.show.manifolds);
+        flag("periods", scene.show.periods);
     }
 
     if (const Json *invariant = r.find(doc, "invariant")) {
@@ -772,12 +779,19 @@ std::string serializeScene(const Scene &scene)
     // Written only when it is not the default, so a one-way scene stays readable by older builds.
     if (scene.time.direction == TimeDirection::Both)
         doc["time"]["direction"] = "both";
+    else if (scene.time.direction == TimeDirection::Backward)
+        doc["time"]["direction"] = "backward";
     nlohmann::ordered_json integrators = nlohmann::ordered_json::array();
     for (const IntegratorDef &def : scene.integrators)
         integrators.push_back(integratorJson(def));
     doc["integrators"] = std::move(integrators);
     doc["show"] = {{"arrows", scene.show.arrows}, {"streamlines", scene.show.streamlines},
                    {"exact", scene.show.exact}, {"steps", scene.show.steps}, {"error", scene.show.error}};
+    // The phase-plane layers are written only when on, so older builds still read the scene.
+    for (const auto &[key, on] : {std::pair{"nullclines", scene.show.nullclines}, std::pair{"equilibria", scene.show.equilibria},
+                                  std::pair{"manifolds", scene.show.manifolds}, std::pair{"periods", scene.show.periods}})
+        if (on)
+            doc["show"][key] = true;
     if (!scene.invariant.empty())
         doc["invariant"] = scene.invariant;
     return doc.dump(2) + "\n";

@@ -1,4 +1,5 @@
 #include "fieldlab/scene_solver.h"
+#include "fieldlab/both_directions.h"
 #include "fieldlab/particle_system.h"
 
 namespace fieldlab {
@@ -18,6 +19,35 @@ OutputDef displayOutput(const Scene &scene, const IntegratorDef &integrator)
     return output;
 }
 
+RunResult integrateInDirection(const System &system, const Scene &scene, const SolverDef &solver, const Vector &x0,
+                               const OutputDef &output, Trajectory &trajectory, RunControl *control)
+{
+    const double t0 = scene.time.t0, t1 = scene.time.t1;
+    switch (scene.time.direction) {
+    case TimeDirection::OneWay:
+        break;
+    case TimeDirection::Backward:
+        return integrate(system, solver, {t0, t0 - (t1 - t0), x0}, output, trajectory, control);
+    case TimeDirection::Both: {
+        const BothDirections runs = integrateBothDirections(system, solver, {t0, t1, x0}, output, control);
+        trajectory = runs.joined();
+        trajectory.steps = runs.backward.steps;
+        trajectory.steps.insert(trajectory.steps.end(), runs.forward.steps.begin(), runs.forward.steps.end());
+        RunResult result = runs.backwardResult.status != RunStatus::Ok ? runs.backwardResult : runs.forwardResult;
+        const RunStats &b = runs.backwardResult.stats, &f = runs.forwardResult.stats;
+        result.stats.accepted = b.accepted + f.accepted;
+        result.stats.rejected = b.rejected + f.rejected;
+        result.stats.fEvals = b.fEvals + f.fEvals;
+        result.stats.jacobianEvals = b.jacobianEvals + f.jacobianEvals;
+        result.stats.luDecompositions = b.luDecompositions + f.luDecompositions;
+        result.stats.newtonIterations = b.newtonIterations + f.newtonIterations;
+        result.stats.wallSeconds = b.wallSeconds + f.wallSeconds;
+        return result;
+    }
+    }
+    return integrate(system, solver, {t0, t1, x0}, output, trajectory, control);
+}
+
 std::vector<SceneRun> solveScene(const Scene &scene, const std::function<OutputDef(const IntegratorDef &)> &output,
                                  RunControl *control)
 {
@@ -33,11 +63,11 @@ std::vector<SceneRun> solveScene(const Scene &scene, const std::function<OutputD
             run.integrator = i;
             run.seed = j;
             const std::vector<double> &seed = starts[j];
-            InitialValueProblem ivp{scene.time.t0, scene.time.t1,
-                                    Eigen::Map<const Vector>(seed.data(), Eigen::Index(seed.size()))};
             const auto *particles = dynamic_cast<const ParticleSystem *>(system.get());
             const auto before = particles ? particles->effectEvaluations() : std::map<std::string, std::int64_t>{};
-            run.result = integrate(*system, integrator.solver, ivp, output(integrator), run.trajectory, control);
+            const Vector x0 = Eigen::Map<const Vector>(seed.data(), Eigen::Index(seed.size()));
+            run.result = integrateInDirection(*system, scene, integrator.solver, x0, output(integrator), run.trajectory,
+                                              control);
             if (particles != nullptr)
                 for (const auto &[type, count] : particles->effectEvaluations())
                     run.effectEvaluations[type] = count - before.at(type);

@@ -25,17 +25,18 @@ struct ViewDef {
     std::array<bool, 2> logScale{false, false};
 };
 
-/// Which way a seed is integrated: toward t1 only, or also the same span the other way.
+/// Which way a seed is integrated: toward t1 only, the same span the other way, or both.
 enum class TimeDirection {
-    OneWay, ///< t0 to t1 (backward in time when t1 < t0)
-    Both,   ///< t0 to t0 − |t1 − t0| and t0 to t0 + |t1 − t0| (integrateBothDirections)
+    OneWay,   ///< t0 to t1 (backward in time when t1 < t0)
+    Both,     ///< t0 to t0 − |t1 − t0| and t0 to t0 + |t1 − t0| (integrateBothDirections)
+    Backward, ///< t0 to t0 − (t1 − t0): the span reversed, where the seed came from
 };
 
 struct TimeDef {
     double t0 = 0;
     double t1 = 10;
     double frame = 0.04; ///< animation frame interval Δf (25 frames per unit time)
-    TimeDirection direction = TimeDirection::OneWay; ///< file key "direction": "one-way" or "both"
+    TimeDirection direction = TimeDirection::OneWay; ///< file key "direction": "one-way", "both" or "backward"
 };
 
 /// One racing integrator: a method, its settings and its colour.
@@ -54,6 +55,10 @@ struct ShowDef {
     bool exact = true;  ///< the exact (or reference) solution, dashed
     bool steps = false; ///< step markers: accepted dots, rejected crosses
     bool error = false; ///< the error against the exact or reference solution
+    bool nullclines = false; ///< f_i = 0 and f_j = 0 of the drawn components, dashed
+    bool equilibria = false; ///< f = 0 in the view, a marker by linear kind
+    bool manifolds = false;  ///< stable and unstable manifolds of the saddles in the view
+    bool periods = false;    ///< "T = …" beside a seed whose trajectory settles on a closed orbit
 };
 
 struct Scene {

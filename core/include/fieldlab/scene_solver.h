@@ -32,6 +32,13 @@ std::vector<SceneRun> solveScene(const Scene &scene, const OutputDef &output, Ru
 std::vector<SceneRun> solveScene(const Scene &scene, const std::function<OutputDef(const IntegratorDef &)> &output,
                                  RunControl *control = nullptr);
 
+/// One seed's run over the scene's span in its direction (TimeDef::direction): t0 → t1; the span
+/// reversed, t0 → t0 − (t1 − t0); or both ways, joined into one trajectory in increasing t through
+/// the seed, covering [t0 − |t1 − t0|, t0 + |t1 − t0|] (step records of both runs kept). Both ways
+/// reports the first failure (backward, then forward) and the sum of both runs' costs.
+RunResult integrateInDirection(const System &system, const Scene &scene, const SolverDef &solver, const Vector &x0,
+                               const OutputDef &output, Trajectory &trajectory, RunControl *control = nullptr);
+
 /// What a picture needs of a run: every step end, plus the frames inside longer steps —
 /// interpolated linearly for fixed-step methods (their picture is their polyline), by the
 /// method's dense output or cubic Hermite for adaptive ones.
