@@ -4,6 +4,7 @@ add_library(fieldlab_render STATIC
   render/axis_ticks.cpp
   render/scene_renderer.cpp
   render/scene_solution.cpp
+  render/phase_portrait.cpp
   render/scene_export.cpp
 )
 target_include_directories(fieldlab_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

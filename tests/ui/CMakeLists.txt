@@ -35,3 +35,8 @@ fieldlab_add_qtest(test_ui_render_cli SOURCES test_render_cli.cpp LIBS fieldlab_
 target_compile_definitions(test_ui_render_cli PRIVATE FIELDLAB_CLI_PATH="$<TARGET_FILE:fieldlab-cli>"
                                                       FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")
 add_dependencies(test_ui_render_cli fieldlab-cli)
+
+fieldlab_add_qtest(test_ui_phase_render SOURCES test_ui_phase_render.cpp recording_device.h LIBS fieldlab_render)
+target_compile_definitions(test_ui_phase_render PRIVATE FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")
+
+fieldlab_add_qtest(test_ui_phase_window SOURCES test_ui_phase_window.cpp ui_support.h LIBS fieldlab_widgets)

@@ -4,6 +4,7 @@
 
 #include "fieldlab/integrator.h"
 #include "fieldlab/scene.h"
+#include "render/phase_portrait.h"
 
 #include <cmath>
 #include <limits>
@@ -27,6 +28,8 @@ struct RenderInput {
     /// The animation time: curves up to it and a head at it. NaN draws whole trajectories.
     double time = std::numeric_limits<double>::quiet_NaN();
     int highlightedSeed = -1;               ///< drawn larger (the seed under the mouse)
+    /// Nullclines, equilibria, manifolds and periods, drawn where the scene shows them (may be null).
+    const PhasePortrait *phase = nullptr;
 };
 
 /// Sizes in device-independent pixels, multiplied by scale (1 on a desk, ~1.6 on a projector).

@@ -445,7 +445,7 @@ void SceneRenderer::paintParticles(QPainter &p, const ViewTransform &view, const
         }
 }
 
-void SceneRenderer::paintLegend(QPainter &p, const QRectF &plot, const RenderInput &input) const
+QRectF SceneRenderer::paintLegend(QPainter &p, const QRectF &plot, const RenderInput &input) const
 {
     const Scene &scene = *input.scene;
     const double s = m_style.scale;
@@ -457,6 +457,8 @@ void SceneRenderer::paintLegend(QPainter &p, const QRectF &plot, const RenderInp
         QString label;
         QColor color;
         Qt::PenStyle style;
+        QVector<qreal> dashes = {};
+        int marker = -1; ///< an EquilibriumKind: a marker instead of a line
     };
     std::vector<Entry> entries;
     for (std::size_t i = 0; i < scene.integrators.size(); ++i) {
@@ -478,8 +480,33 @@ void SceneRenderer::paintLegend(QPainter &p, const QRectF &plot, const RenderInp
         entries.push_back({input.field != nullptr && !input.field->hasExactSolution() ? QStringLiteral("reference")
                                                                                      : QStringLiteral("exact"),
                            QColor(20, 20, 20), Qt::DashLine});
+    if (input.phase != nullptr && !std::holds_alternative<ParticlesDef>(scene.field)) {
+        const PhasePortrait &phase = *input.phase;
+        std::vector<std::string> names;
+        if (input.field != nullptr)
+            names = input.field->variableNames();
+        if (scene.show.nullclines && phase.nullclines)
+            for (int k = 0; k < 2; ++k) {
+                const std::size_t c = std::size_t(scene.view.axes[std::size_t(k)]);
+                const QString name = c < names.size() ? QString::fromStdString(names[c]) : QStringLiteral("x%1").arg(c);
+                entries.push_back({QStringLiteral("%1′ = 0").arg(name), nullclineColor(k), Qt::CustomDashLine,
+                                   k == 0 ? QVector<qreal>{5, 3} : QVector<qreal>{2, 2}});
+            }
+        if (scene.show.manifolds && !phase.manifolds.empty()) {
+            entries.push_back({QStringLiteral("unstable manifold"), manifoldColor(true), Qt::SolidLine});
+            entries.push_back({QStringLiteral("stable manifold"), manifoldColor(false), Qt::SolidLine});
+        }
+        if (scene.show.equilibria) {
+            // One entry per kind present, in the enum's order.
+            for (int kind = 0; kind <= int(EquilibriumKind::Degenerate); ++kind)
+                if (std::any_of(phase.equilibria.begin(), phase.equilibria.end(),
+                                [kind](const Equilibrium &e) { return int(e.kind) == kind; }))
+                    entries.push_back({QString::fromLatin1(equilibriumKindName(EquilibriumKind(kind))), QColor(25, 25, 25),
+                                       Qt::SolidLine, {}, kind});
+        }
+    }
     if (entries.empty())
-        return;
+        return {};
     double width = 0;
     for (const Entry &e : entries)
         width = std::max(width, metrics.horizontalAdvance(e.label));
@@ -491,11 +518,139 @@ void SceneRenderer::paintLegend(QPainter &p, const QRectF &plot, const RenderInp
     p.drawRoundedRect(box, 4 * s, 4 * s);
     double y = box.top() + pad / 2 + rowHeight / 2;
     for (const Entry &e : entries) {
-        p.setPen(QPen(e.color, 3.0 * s, e.style, Qt::RoundCap));
-        p.drawLine(QPointF(box.left() + pad, y), QPointF(box.left() + pad + swatch, y));
+        if (e.marker >= 0) {
+            paintEquilibriumMarker(p, QPointF(box.left() + pad + swatch / 2, y), EquilibriumKind(e.marker), 5.0 * s);
+        } else {
+            QPen pen(e.color, 3.0 * s, e.style, e.dashes.isEmpty() ? Qt::RoundCap : Qt::FlatCap);
+            if (!e.dashes.isEmpty())
+                pen.setDashPattern(e.dashes);
+            p.setPen(pen);
+            p.drawLine(QPointF(box.left() + pad, y), QPointF(box.left() + pad + swatch, y));
+        }
         p.setPen(QColor(30, 30, 30));
         p.drawText(QPointF(box.left() + 2 * pad + swatch, y + metrics.ascent() / 2 - 1), e.label);
         y += rowHeight;
+    }
+    return box;
+}
+
+QColor SceneRenderer::nullclineColor(int k) { return k == 0 ? QColor(0x88, 0x22, 0x55) : QColor(0x99, 0x99, 0x33); }
+
+QColor SceneRenderer::manifoldColor(bool unstable) { return unstable ? QColor(60, 60, 60) : QColor(150, 150, 150); }
+
+QString SceneRenderer::periodLabel(double period) { return QStringLiteral("T = %1").arg(period, 0, 'g', 4); }
+
+void SceneRenderer::paintEquilibriumMarker(QPainter &p, const QPointF &c, EquilibriumKind kind, double r)
+{
+    const QColor ink(25, 25, 25);
+    const bool stable = kind == EquilibriumKind::StableNode || kind == EquilibriumKind::StableFocus;
+    p.setPen(QPen(ink, std::max(1.0, r / 3.5), Qt::SolidLine, Qt::RoundCap, Qt::MiterJoin));
+    p.setBrush(stable ? QBrush(ink) : QBrush(Qt::white));
+    switch (kind) {
+    case EquilibriumKind::Saddle:
+        p.setPen(QPen(ink, std::max(1.5, r / 2.5), Qt::SolidLine, Qt::RoundCap));
+        p.drawLine(c + QPointF(-r, -r), c + QPointF(r, r));
+        p.drawLine(c + QPointF(-r, r), c + QPointF(r, -r));
+        break;
+    case EquilibriumKind::StableNode:
+    case EquilibriumKind::UnstableNode:
+        p.drawEllipse(c, r, r);
+        break;
+    case EquilibriumKind::StableFocus:
+    case EquilibriumKind::UnstableFocus:
+        p.drawRect(QRectF(c.x() - 0.9 * r, c.y() - 0.9 * r, 1.8 * r, 1.8 * r));
+        break;
+    case EquilibriumKind::Centre:
+        p.drawEllipse(c, r, r);
+        p.setBrush(ink);
+        p.drawEllipse(c, 0.3 * r, 0.3 * r);
+        break;
+    case EquilibriumKind::Degenerate:
+        p.drawPolygon(QPolygonF({c + QPointF(0, -1.1 * r), c + QPointF(r, 0.8 * r), c + QPointF(-r, 0.8 * r)}));
+        break;
+    }
+}
+
+void SceneRenderer::paintPhaseCurves(QPainter &p, const ViewTransform &view, const RenderInput &input) const
+{
+    const Scene &scene = *input.scene;
+    const double s = m_style.scale;
+    if (scene.show.manifolds)
+        for (const SaddleManifolds &m : input.phase->manifolds)
+            for (int unstable = 0; unstable < 2; ++unstable)
+                for (const Trajectory &branch : unstable ? m.unstable : m.stable) {
+                    const QPen pen(manifoldColor(unstable != 0), 1.3 * s, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin);
+                    paintCurve(p, view, branch, std::nan(""), pen, scene.view.axes[0], scene.view.axes[1]);
+                }
+    if (scene.show.nullclines && input.phase->nullclines)
+        for (int k = 0; k < 2; ++k) {
+            QPen pen(nullclineColor(k), 2.2 * s, Qt::CustomDashLine, Qt::FlatCap, Qt::RoundJoin);
+            // f_i = 0 long dashes, f_j = 0 short ones: the two read apart even in grey.
+            pen.setDashPattern(k == 0 ? QVector<qreal>{5, 3} : QVector<qreal>{2, 2});
+            p.setPen(pen);
+            p.setBrush(Qt::NoBrush);
+            for (const Polyline &branch : (*input.phase->nullclines)[std::size_t(k)].branches) {
+                QPolygonF line;
+                for (const auto &w : branch.points)
+                    if (view.drawable(w[0], w[1]))
+                        line << clampPixel(view.toPixel(w[0], w[1]));
+                if (branch.closed && !line.isEmpty())
+                    line << line.front();
+                p.drawPolyline(line);
+            }
+        }
+}
+
+void SceneRenderer::paintPhaseMarkers(QPainter &p, const ViewTransform &view, const RenderInput &input) const
+{
+    const Scene &scene = *input.scene;
+    const double s = m_style.scale;
+    const int xc = scene.view.axes[0], yc = scene.view.axes[1];
+    if (scene.show.equilibria)
+        for (const Equilibrium &e : input.phase->equilibria)
+            if (e.x.size() > std::max(xc, yc) && view.drawable(e.x[xc], e.x[yc]))
+                paintEquilibriumMarker(p, view.toPixel(e.x[xc], e.x[yc]), e.kind, 6.0 * s);
+}
+
+void SceneRenderer::paintPeriodLabels(QPainter &p, const ViewTransform &view, const RenderInput &input,
+                                      const QRectF &legend) const
+{
+    const Scene &scene = *input.scene;
+    const double s = m_style.scale;
+    const int xc = scene.view.axes[0], yc = scene.view.axes[1];
+    if (!scene.show.periods)
+        return;
+    QFont font = p.font();
+    font.setPixelSize(int(std::round(m_style.fontPixels * s)));
+    p.setFont(font);
+    const QFontMetricsF metrics(font);
+    for (std::size_t j = 0; j < input.phase->periods.size() && j < scene.seeds.size(); ++j) {
+        const double period = input.phase->periods[j];
+        const auto &seed = scene.seeds[j];
+        if (!std::isfinite(period) || int(seed.size()) <= std::max(xc, yc) ||
+            !view.drawable(seed[std::size_t(xc)], seed[std::size_t(yc)]))
+            continue;
+        const QPointF at = view.toPixel(seed[std::size_t(xc)], seed[std::size_t(yc)]);
+        const QString text = periodLabel(period);
+        // Above right of the seed, on a pale box so that it reads over curves and arrows; else the
+        // first other corner that keeps it inside the plot and off the legend.
+        const QSizeF size(metrics.horizontalAdvance(text) + 8 * s, metrics.height() + 2 * s);
+        const double gap = 8 * s;
+        QRectF box;
+        for (const QPointF corner : {QPointF(at.x() + gap, at.y() - gap - size.height()), QPointF(at.x() + gap, at.y() + gap),
+                                     QPointF(at.x() - gap - size.width(), at.y() - gap - size.height()),
+                                     QPointF(at.x() - gap - size.width(), at.y() + gap),
+                                     // a seed under the legend: the label just below it
+                                     QPointF(at.x() - size.width() / 2, legend.bottom() + gap)}) {
+            box = QRectF(corner, size);
+            if (view.plot().contains(box) && !box.intersects(legend))
+                break;
+        }
+        p.setPen(Qt::NoPen);
+        p.setBrush(QColor(255, 255, 255, 215));
+        p.drawRoundedRect(box, 3 * s, 3 * s);
+        p.setPen(QColor(20, 20, 20));
+        p.drawText(box, Qt::AlignCenter, text);
     }
 }
 
@@ -572,6 +727,8 @@ void SceneRenderer::paintOverlay(QPainter &p, const QRectF &target, const Render
     if (particleScene) {
         paintParticles(p, view, input);
     } else {
+        if (input.phase != nullptr)
+            paintPhaseCurves(p, view, input);
         const double width = curveWidth(input.runs.size());
         for (const RenderRun &run : input.runs) {
             if (run.trajectory == nullptr)
@@ -617,6 +774,8 @@ void SceneRenderer::paintOverlay(QPainter &p, const QRectF &target, const Render
                     pen.setDashPattern({5, 4});
                     paintCurve(p, view, *exact, input.time, pen, scene.view.axes[0], scene.view.axes[1]);
                 }
+        if (input.phase != nullptr)
+            paintPhaseMarkers(p, view, input);
         // Seeds, then the heads at the animation time.
         for (std::size_t j = 0; j < scene.seeds.size(); ++j) {
             const auto &seed = scene.seeds[j];
@@ -647,8 +806,10 @@ void SceneRenderer::paintOverlay(QPainter &p, const QRectF &target, const Render
     p.restore();
 
     paintAxes(p, view, scene, names);
-    if (m_style.legend)
-        paintLegend(p, plot, input);
+    const QRectF legend = m_style.legend ? paintLegend(p, plot, input) : QRectF();
+    // The labels after the legend, placed off it.
+    if (input.phase != nullptr && !particleScene)
+        paintPeriodLabels(p, view, input, legend);
     p.restore();
 }
 

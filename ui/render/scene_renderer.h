@@ -42,6 +42,17 @@ public:
     /// The legend label of an integrator: "rk4  h = 0.1", "dopri5  tol 1e-07".
     static QString integratorLabel(const IntegratorDef &integrator);
 
+    /// The dashed pen colour of nullcline k (0: f_i = 0, 1: f_j = 0): Paul Tol's wine and olive,
+    /// colour-blind safe and apart from the integrators' Okabe–Ito palette and the arrows' viridis.
+    static QColor nullclineColor(int k);
+    /// The colours of the unstable and stable manifolds of saddles (thin, solid).
+    static QColor manifoldColor(bool unstable);
+    /// An equilibrium's marker: saddle ×, node circle, focus square, centre ring with a dot,
+    /// degenerate triangle; stable ones filled, unstable ones hollow. radius in device pixels.
+    static void paintEquilibriumMarker(QPainter &p, const QPointF &centre, EquilibriumKind kind, double radius);
+    /// The label beside a seed whose trajectory settles on a closed orbit: "T = 6.663".
+    static QString periodLabel(double period);
+
 private:
     void paintArrows(QPainter &p, const ViewTransform &view, const RenderInput &input) const;
     void paintStreamlines(QPainter &p, const ViewTransform &view, const RenderInput &input) const;
@@ -49,7 +60,14 @@ private:
     void paintCurve(QPainter &p, const ViewTransform &view, const Trajectory &trajectory, double until,
                     const QPen &pen, int xComponent, int yComponent) const;
     void paintParticles(QPainter &p, const ViewTransform &view, const RenderInput &input) const;
-    void paintLegend(QPainter &p, const QRectF &plot, const RenderInput &input) const;
+    /// Returns the legend's box (empty when there is no entry).
+    QRectF paintLegend(QPainter &p, const QRectF &plot, const RenderInput &input) const;
+    /// Nullclines and manifolds, under the trajectories.
+    void paintPhaseCurves(QPainter &p, const ViewTransform &view, const RenderInput &input) const;
+    /// Equilibrium markers, over the trajectories.
+    void paintPhaseMarkers(QPainter &p, const ViewTransform &view, const RenderInput &input) const;
+    /// "T = …" beside the seeds on closed orbits, inside the plot and off the legend's box.
+    void paintPeriodLabels(QPainter &p, const ViewTransform &view, const RenderInput &input, const QRectF &legend) const;
 
     RenderStyle m_style;
 };

@@ -1,5 +1,6 @@
 #include "render/scene_solution.h"
 
+#include "fieldlab/both_directions.h"
 #include "fieldlab/reference_solution.h"
 
 #include <algorithm>
@@ -17,6 +18,7 @@ RenderInput SceneSolution::renderInput(const Scene &scene, double time) const
         input.runs.push_back({run.integrator, run.seed, &run.trajectory, run.result.status});
     for (const Trajectory &e : exact)
         input.exact.push_back(e.size() > 0 ? &e : nullptr);
+    input.phase = &phase;
     return input;
 }
 
@@ -27,9 +29,25 @@ Trajectory exactCurve(const System &field, const Scene &scene, const std::vector
     const double t0 = scene.time.t0, t1 = scene.time.t1;
     // At least 400 points, so that the dashed curve is smooth even for a coarse frame interval.
     const double interval = std::min(scene.time.frame, std::abs(t1 - t0) / 400);
-    const InitialValueProblem ivp{t0, t1, Eigen::Map<const Vector>(seed.data(), Eigen::Index(seed.size()))};
-    ReferenceSolution reference = referenceSolution(field, ivp, interval, control);
-    return reference.ok ? std::move(reference.trajectory) : Trajectory{};
+    const Vector x0 = Eigen::Map<const Vector>(seed.data(), Eigen::Index(seed.size()));
+    // The reference follows the runs' direction of time (integrateInDirection).
+    auto solve = [&](double end) {
+        ReferenceSolution reference = referenceSolution(field, {t0, end, x0}, interval, control);
+        return reference.ok ? std::move(reference.trajectory) : Trajectory{};
+    };
+    switch (scene.time.direction) {
+    case TimeDirection::OneWay:
+        break;
+    case TimeDirection::Backward:
+        return solve(t0 - (t1 - t0));
+    case TimeDirection::Both: {
+        BothDirections both;
+        both.backward = solve(t0 - std::abs(t1 - t0));
+        both.forward = solve(t0 + std::abs(t1 - t0));
+        return both.backward.size() > 0 && both.forward.size() > 0 ? both.joined() : Trajectory{};
+    }
+    }
+    return solve(t1);
 }
 
 SceneSolution solveForDisplay(const Scene &scene)
@@ -40,6 +58,7 @@ SceneSolution solveForDisplay(const Scene &scene)
     if (scene.show.exact)
         for (const auto &seed : scene.seeds)
             solution.exact.push_back(exactCurve(*solution.field, scene, seed));
+    solution.phase = computePhasePortrait(*solution.field, scene, PhaseRequest::shownBy(scene.show));
     return solution;
 }
 

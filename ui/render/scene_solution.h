@@ -14,6 +14,7 @@ struct SceneSolution {
     std::unique_ptr<System> field;
     std::vector<SceneRun> runs;
     std::vector<Trajectory> exact; ///< per seed; empty trajectories where there is no exact solution
+    PhasePortrait phase;           ///< the phase-plane layers the scene shows (ShowDef)
 
     /// The renderer's view of it at time t (NaN: whole trajectories).
     RenderInput renderInput(const Scene &scene, double time) const;
@@ -26,7 +27,7 @@ Trajectory exactCurve(const System &field, const Scene &scene, const std::vector
                       RunControl *control = nullptr);
 
 /// Solves every integrator on every seed (every accepted step, step records kept when the scene
-/// shows steps) and the exact curves the scene shows.
+/// shows steps), the exact curves and the phase-plane layers the scene shows.
 SceneSolution solveForDisplay(const Scene &scene);
 
 } // namespace fieldlab
