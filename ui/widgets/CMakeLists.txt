@@ -19,6 +19,9 @@ qt_add_library(fieldlab_widgets STATIC
   plots/stability_region_plot.h plots/stability_region_plot.cpp
   plots/work_precision_curves.h plots/work_precision_curves.cpp
   analysis_dock.h analysis_dock.cpp
+  phase_analysis.h phase_analysis.cpp
+  plots/time_series_plot.h plots/time_series_plot.cpp
+  time_series_dock.h time_series_dock.cpp
 )
 set_target_properties(fieldlab_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(fieldlab_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -1,13 +1,35 @@
 #include "widgets/canvas_widget.h"
 
+#include <QHelpEvent>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPainter>
+#include <QToolTip>
 #include <QWheelEvent>
 
 #include <cmath>
 
 namespace fieldlab {
+
+namespace {
+
+/// The index of the nearest of count points (pixelOf(i): its pixel, or none) within radius of
+/// pixel, or −1.
+template <class PixelOf> int nearestWithin(std::size_t count, const QPointF &pixel, double radius, PixelOf pixelOf)
+{
+    int best = -1;
+    for (std::size_t i = 0; i < count; ++i)
+        if (const std::optional<QPointF> p = pixelOf(i)) {
+            const double d = std::hypot(p->x() - pixel.x(), p->y() - pixel.y());
+            if (d <= radius) {
+                radius = d;
+                best = int(i);
+            }
+        }
+    return best;
+}
+
+} // namespace
 
 CanvasWidget::CanvasWidget(QWidget *parent) : QWidget(parent)
 {
@@ -28,9 +50,16 @@ void CanvasWidget::setScene(const Scene *scene, const System *field)
 
 void CanvasWidget::setEngine(const ComputeEngine *engine) { m_engine = engine; }
 
+void CanvasWidget::setPhasePortrait(const PhasePortrait *portrait)
+{
+    m_phase = portrait;
+    update();
+}
+
 void CanvasWidget::setTime(double time)
 {
     m_time = time;
+    emit timeChanged(time);
     update();
 }
 
@@ -93,20 +122,55 @@ int CanvasWidget::seedAt(const QPointF &pixel) const
     if (m_scene == nullptr)
         return -1;
     const ViewTransform view = transform();
-    int best = -1;
-    double bestDistance = 10.0 * m_renderer.style().scale;
-    for (std::size_t j = 0; j < m_scene->seeds.size(); ++j) {
+    const int xc = m_scene->view.axes[0], yc = m_scene->view.axes[1];
+    return nearestWithin(m_scene->seeds.size(), pixel, 10.0 * m_renderer.style().scale, [&](std::size_t j) {
         const auto &seed = m_scene->seeds[j];
-        if (int(seed.size()) <= std::max(m_scene->view.axes[0], m_scene->view.axes[1]))
-            continue;
-        const QPointF p = view.toPixel(seed[std::size_t(m_scene->view.axes[0])], seed[std::size_t(m_scene->view.axes[1])]);
-        const double d = std::hypot(p.x() - pixel.x(), p.y() - pixel.y());
-        if (d <= bestDistance) {
-            bestDistance = d;
-            best = int(j);
+        return int(seed.size()) > std::max(xc, yc)
+                   ? std::optional<QPointF>(view.toPixel(seed[std::size_t(xc)], seed[std::size_t(yc)]))
+                   : std::nullopt;
+    });
+}
+
+int CanvasWidget::equilibriumAt(const QPointF &pixel) const
+{
+    if (m_scene == nullptr || m_phase == nullptr || !m_scene->show.equilibria)
+        return -1;
+    const ViewTransform view = transform();
+    const int xc = m_scene->view.axes[0], yc = m_scene->view.axes[1];
+    return nearestWithin(m_phase->equilibria.size(), pixel, 10.0 * m_renderer.style().scale, [&](std::size_t k) {
+        const Vector &x = m_phase->equilibria[k].x;
+        return x.size() > std::max(xc, yc) && view.drawable(x[xc], x[yc])
+                   ? std::optional<QPointF>(view.toPixel(x[xc], x[yc]))
+                   : std::nullopt;
+    });
+}
+
+QString CanvasWidget::toolTipAt(const QPointF &pixel) const
+{
+    const int k = equilibriumAt(pixel);
+    if (k < 0)
+        return {};
+    const Equilibrium &e = m_phase->equilibria[std::size_t(k)];
+    QStringList at;
+    for (Eigen::Index i = 0; i < e.x.size(); ++i)
+        at << QString::number(e.x[i], 'g', 4);
+    return QStringLiteral("%1\nat (%2)").arg(QString::fromStdString(describeEquilibrium(e)), at.join(QStringLiteral(", ")));
+}
+
+bool CanvasWidget::event(QEvent *event)
+{
+    if (event->type() == QEvent::ToolTip) {
+        auto *help = static_cast<QHelpEvent *>(event);
+        const QString text = toolTipAt(help->pos());
+        if (text.isEmpty()) {
+            QToolTip::hideText();
+            event->ignore();
+        } else {
+            QToolTip::showText(help->globalPos(), text, this);
         }
+        return true;
     }
-    return best;
+    return QWidget::event(event);
 }
 
 void CanvasWidget::paintEvent(QPaintEvent *)
@@ -121,6 +185,7 @@ void CanvasWidget::paintEvent(QPaintEvent *)
         input.time = m_time;
     }
     input.highlightedSeed = m_dragSeed >= 0 ? m_dragSeed : m_hoverSeed;
+    input.phase = m_phase;
     // The field layer is kept in an image: dragging a seed or scrubbing redraws only what moves.
     painter.drawImage(QPointF(0, 0), fieldLayer(input));
     m_renderer.paintOverlay(painter, QRectF(rect()), input);
@@ -170,6 +235,8 @@ void CanvasWidget::mousePressEvent(QMouseEvent *event)
             emit seedAddRequested(toWorld(pos));
             m_dragSeed = m_scene->seeds.size() > before ? int(before) : -1;
         }
+        if (m_dragSeed >= 0)
+            emit seedSelected(m_dragSeed);
         break;
     }
     case Mode::DrawField: {
@@ -289,6 +356,8 @@ void CanvasWidget::updateHover(const QPointF &pos)
     const int seed = seedAt(pos);
     if (seed != m_hoverSeed) {
         m_hoverSeed = seed;
+        if (seed >= 0)
+            emit seedSelected(seed);
         update();
     }
     if (!m_renderer.plotRect(QRectF(rect())).contains(pos)) {

@@ -22,6 +22,9 @@ public:
 
     void setScene(const Scene *scene, const System *field);
     void setEngine(const ComputeEngine *engine);
+    /// The phase-plane layers drawn over the field (PhaseAnalysis::portrait(); may be null).
+    void setPhasePortrait(const PhasePortrait *portrait);
+    const PhasePortrait *phasePortrait() const { return m_phase; }
     void setTime(double time);
     double time() const { return m_time; }
     void setMode(Mode mode);
@@ -34,6 +37,10 @@ public:
     QPointF toPixel(const QPointF &world) const;
     /// The seed under a widget position (within 10 px), or −1.
     int seedAt(const QPointF &pixel) const;
+    /// The shown equilibrium under a widget position (within 10 px), or −1.
+    int equilibriumAt(const QPointF &pixel) const;
+    /// The tooltip at a widget position: an equilibrium's kind and eigenvalues, or "".
+    QString toolTipAt(const QPointF &pixel) const;
 
 signals:
     void seedAddRequested(const QPointF &world);
@@ -43,8 +50,13 @@ signals:
     void strokeDrawn(const std::vector<std::array<double, 2>> &stroke, bool finished);
     void strokeEraseRequested(const QPointF &world);
     void hovered(const QString &readout);
+    /// Seed j was clicked, dragged, added or hovered: the one the time series follows.
+    void seedSelected(int seed);
+    /// The animation time changed (NaN: whole trajectories are drawn).
+    void timeChanged(double time);
 
 protected:
+    bool event(QEvent *event) override;
     void paintEvent(QPaintEvent *event) override;
     void mousePressEvent(QMouseEvent *event) override;
     void mouseMoveEvent(QMouseEvent *event) override;
@@ -74,6 +86,7 @@ private:
     const Scene *m_scene = nullptr;
     const System *m_field = nullptr;
     const ComputeEngine *m_engine = nullptr;
+    const PhasePortrait *m_phase = nullptr;
     SceneRenderer m_renderer;
     QImage m_fieldLayer;
     FieldLayerKey m_fieldLayerKey;

@@ -111,10 +111,11 @@ void ComputeEngine::start(std::size_t integrator, std::size_t seed)
             } else {
                 const IntegratorDef &integrator = scene.integrators[job->integrator];
                 const std::vector<double> &x0 = snapshot->starts[job->seed];
-                const InitialValueProblem ivp{scene.time.t0, scene.time.t1,
-                                              Eigen::Map<const Vector>(x0.data(), Eigen::Index(x0.size()))};
-                outcome->result = integrate(*system, integrator.solver, ivp, displayOutput(scene, integrator),
-                                            outcome->trajectory, &job->control);
+                // The scene's direction of time: forward, the span reversed, or both ways joined.
+                outcome->result = integrateInDirection(*system, scene, integrator.solver,
+                                                       Eigen::Map<const Vector>(x0.data(), Eigen::Index(x0.size())),
+                                                       displayOutput(scene, integrator), outcome->trajectory,
+                                                       &job->control);
             }
         } catch (const std::exception &e) {
             outcome->result.status = RunStatus::InvalidInput;

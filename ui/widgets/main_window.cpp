@@ -1,6 +1,8 @@
 #include "widgets/main_window.h"
 #include "widgets/analysis_dock.h"
 #include "widgets/integrators_panel.h"
+#include "widgets/phase_analysis.h"
+#include "widgets/time_series_dock.h"
 #include "widgets/scene_panel.h"
 
 #include "render/scene_export.h"
@@ -48,6 +50,21 @@ QString statusSentence(const Scene &scene, std::size_t integrator, const RunResu
                                         QString::fromStdString(result.message));
 }
 
+/// Where the animation starts and ends: the runs' span in the scene's direction of time.
+std::pair<double, double> animatedSpan(const TimeDef &time)
+{
+    const double span = time.t1 - time.t0;
+    switch (time.direction) {
+    case TimeDirection::OneWay:
+        break;
+    case TimeDirection::Backward:
+        return {time.t0, time.t0 - span};
+    case TimeDirection::Both:
+        return {time.t0 - std::abs(span), time.t0 + std::abs(span)};
+    }
+    return {time.t0, time.t1};
+}
+
 } // namespace
 
 MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
@@ -57,6 +74,7 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     setCentralWidget(m_canvas);
     m_engine = new ComputeEngine(this);
     m_canvas->setEngine(m_engine);
+    m_phase = new PhaseAnalysis(this);
     m_timer = new QTimer(this);
     m_timer->setInterval(16);
     m_hoverLabel = new QLabel(this);
@@ -105,6 +123,11 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     connect(m_canvas, &CanvasWidget::strokeDrawn, this, &MainWindow::drawStroke);
     connect(m_canvas, &CanvasWidget::strokeEraseRequested, this, &MainWindow::eraseStroke);
     connect(m_canvas, &CanvasWidget::hovered, m_hoverLabel, &QLabel::setText);
+    // The phase-plane layers arrive from their own thread; the canvas draws the latest.
+    connect(m_phase, &PhaseAnalysis::portraitChanged, this, [this] { m_canvas->setPhasePortrait(m_phase->portrait()); });
+    connect(m_phase, &PhaseAnalysis::problemReported, this, [this](const QString &message) {
+        statusBar()->showMessage(message, 8000);
+    });
 
     m_recovery = new SceneRecovery(SceneRecovery::defaultPath(), this);
     m_ask = [this](const QString &question, QMessageBox::StandardButtons buttons) {
@@ -164,7 +187,8 @@ void MainWindow::buildActions()
     m_timeSlider->setAccessibleName(tr("Time"));
     bar->addWidget(m_timeSlider);
     connect(m_timeSlider, &QSlider::sliderMoved, this, [this](int position) {
-        m_time = m_scene.time.t0 + (m_scene.time.t1 - m_scene.time.t0) * position / 1000.0;
+        const auto [start, end] = animatedSpan(m_scene.time);
+        m_time = start + (end - start) * position / 1000.0;
         m_canvas->setTime(m_time);
         updateTimeSlider();
     });
@@ -219,7 +243,46 @@ void MainWindow::buildActions()
         auto flag = f.flag;
         connect(a, &QAction::toggled, this, [this, flag](bool on) { setShowFlag(flag, on); });
     }
+    buildPhaseActions(view);
     view->addAction(fit);
+}
+
+void MainWindow::buildPhaseActions(QMenu *view)
+{
+    view->addSeparator();
+    struct Flag {
+        QString text;
+        QString name;
+        bool ShowDef::*flag;
+    };
+    for (const Flag &f : {Flag{tr("Nullclines"), QStringLiteral("show-nullclines"), &ShowDef::nullclines},
+                          Flag{tr("Equilibria"), QStringLiteral("show-equilibria"), &ShowDef::equilibria},
+                          Flag{tr("Manifolds of saddles"), QStringLiteral("show-manifolds"), &ShowDef::manifolds},
+                          Flag{tr("Periods of closed orbits"), QStringLiteral("show-periods"), &ShowDef::periods}}) {
+        QAction *a = view->addAction(f.text);
+        a->setCheckable(true);
+        a->setObjectName(f.name);
+        auto flag = f.flag;
+        connect(a, &QAction::toggled, this, [this, flag](bool on) { setShowFlag(flag, on); });
+    }
+    QMenu *direction = view->addMenu(tr("Direction of time"));
+    auto *group = new QActionGroup(this);
+    struct Choice {
+        QString text;
+        QString name;
+        TimeDirection direction;
+    };
+    for (const Choice &c : {Choice{tr("Forward"), QStringLiteral("direction-forward"), TimeDirection::OneWay},
+                            Choice{tr("Backward"), QStringLiteral("direction-backward"), TimeDirection::Backward},
+                            Choice{tr("Both"), QStringLiteral("direction-both"), TimeDirection::Both}}) {
+        QAction *a = direction->addAction(c.text);
+        a->setCheckable(true);
+        a->setObjectName(c.name);
+        group->addAction(a);
+        const TimeDirection d = c.direction;
+        connect(a, &QAction::triggered, this, [this, d] { setTimeDirection(d); });
+    }
+    view->addSeparator();
 }
 
 void MainWindow::buildDocks()
@@ -267,6 +330,21 @@ void MainWindow::buildDocks()
     for (QAction *menu : menuBar()->actions())
         if (menu->menu() != nullptr && menu->text() == tr("&View"))
             menu->menu()->addAction(analysis->toggleViewAction());
+
+    // The selected seed's components against t, beside the canvas, following the animation.
+    m_timeSeries = new TimeSeriesDock(this);
+    addDockWidget(Qt::RightDockWidgetArea, m_timeSeries);
+    m_timeSeries->setSources(&m_scene, m_engine);
+    connect(m_canvas, &CanvasWidget::seedSelected, m_timeSeries, &TimeSeriesDock::selectSeed);
+    connect(m_canvas, &CanvasWidget::timeChanged, m_timeSeries, &TimeSeriesDock::setAnimationTime);
+    connect(m_engine, &ComputeEngine::allFinished, m_timeSeries, &TimeSeriesDock::refresh);
+    connect(m_engine, &ComputeEngine::runFinished, m_timeSeries, [this](std::size_t, std::size_t seed) {
+        if (int(seed) == m_timeSeries->seed())
+            m_timeSeries->refresh();
+    });
+    for (QAction *menu : menuBar()->actions())
+        if (menu->menu() != nullptr && menu->text() == tr("&View"))
+            menu->menu()->addAction(m_timeSeries->toggleViewAction());
 }
 
 void MainWindow::populateGallery()
@@ -418,7 +496,7 @@ void MainWindow::closeEvent(QCloseEvent *event)
 void MainWindow::setScene(const Scene &scene)
 {
     m_scene = scene;
-    m_time = scene.time.t0;
+    m_time = animatedSpan(scene.time).first;
     rebuildField();
     m_scenePanel->showScene(m_scene);
     m_integratorsPanel->setIntegrators(m_scene.integrators);
@@ -433,6 +511,18 @@ void MainWindow::setScene(const Scene &scene)
             a->setChecked(m_scene.show.exact);
         else if (name == QLatin1String("show-Step markers"))
             a->setChecked(m_scene.show.steps);
+        const TimeDirection direction = m_scene.time.direction;
+        const std::pair<const char *, bool> phaseChecks[] = {
+            {"show-nullclines", m_scene.show.nullclines},
+            {"show-equilibria", m_scene.show.equilibria},
+            {"show-manifolds", m_scene.show.manifolds},
+            {"show-periods", m_scene.show.periods},
+            {"direction-forward", direction == TimeDirection::OneWay},
+            {"direction-backward", direction == TimeDirection::Backward},
+            {"direction-both", direction == TimeDirection::Both}};
+        for (const auto &[actionName, on] : phaseChecks)
+            if (name == QLatin1String(actionName))
+                a->setChecked(on);
     }
     m_engine->setScene(m_scene);
     m_canvas->setTime(m_playing ? m_time : std::nan(""));
@@ -449,6 +539,7 @@ void MainWindow::rebuildField()
     }
     m_canvas->setScene(&m_scene, m_field.get());
     showViewInPanel();
+    m_phase->setScene(m_scene);
 }
 
 void MainWindow::onRunFinished()
@@ -494,6 +585,7 @@ void MainWindow::addSeed(const QPointF &world)
     seed[std::size_t(m_scene.view.axes[1])] = world.y();
     m_scene.seeds.push_back(seed);
     m_engine->updateSeed(m_scene, m_scene.seeds.size() - 1);
+    m_phase->setScene(m_scene);
     m_canvas->update();
 }
 
@@ -505,6 +597,7 @@ void MainWindow::moveSeed(int seed, const QPointF &world, bool)
     x[std::size_t(m_scene.view.axes[0])] = world.x();
     x[std::size_t(m_scene.view.axes[1])] = world.y();
     m_engine->updateSeed(m_scene, std::size_t(seed));
+    m_phase->setScene(m_scene);
     m_canvas->update();
 }
 
@@ -514,6 +607,8 @@ void MainWindow::removeSeed(int seed)
         return;
     m_scene.seeds.erase(m_scene.seeds.begin() + seed);
     m_engine->removeSeed(m_scene, std::size_t(seed));
+    m_phase->setScene(m_scene);
+    m_timeSeries->refresh();
     m_canvas->update();
 }
 
@@ -521,6 +616,8 @@ void MainWindow::changeView(const ViewDef &view)
 {
     m_scene.view = view;
     showViewInPanel();
+    m_phase->setScene(m_scene); // nullclines and equilibria are searched in the view
+    m_timeSeries->refresh();    // the drawn components may have changed
     m_canvas->update();
 }
 
@@ -533,6 +630,7 @@ void MainWindow::showViewInPanel()
         for (const std::string &name : m_field->variableNames())
             names << QString::fromStdString(name);
     m_scenePanel->showView(m_scene.view, names);
+    m_timeSeries->setVariableNames(names);
 }
 
 void MainWindow::fitView()
@@ -567,8 +665,9 @@ void MainWindow::togglePlaying()
     m_playing = !m_playing;
     m_playAction->setText(m_playing ? tr("Pause") : tr("Play"));
     if (m_playing) {
-        if (!std::isfinite(m_canvas->time()) || m_time >= std::max(m_scene.time.t0, m_scene.time.t1))
-            m_time = m_scene.time.t0;
+        const auto [start, end] = animatedSpan(m_scene.time);
+        if (!std::isfinite(m_canvas->time()) || (end - start) * (m_time - end) >= 0)
+            m_time = start;
         m_canvas->setTime(m_time);
         m_timer->start();
     } else {
@@ -579,7 +678,7 @@ void MainWindow::togglePlaying()
 
 void MainWindow::resetAnimation()
 {
-    m_time = m_scene.time.t0;
+    m_time = animatedSpan(m_scene.time).first;
     m_canvas->setTime(m_playing ? m_time : std::nan(""));
     updateTimeSlider();
 }
@@ -587,10 +686,11 @@ void MainWindow::resetAnimation()
 void MainWindow::advanceAnimation()
 {
     static const double speeds[] = {0.25, 0.5, 1, 2, 4};
-    const double span = m_scene.time.t1 - m_scene.time.t0;
+    const auto [start, end] = animatedSpan(m_scene.time);
+    const double span = end - start;
     m_time += span * speeds[m_speed->currentIndex()] * (m_timer->interval() / 1000.0) / kSecondsPerSpan;
-    if ((span > 0 && m_time >= m_scene.time.t1) || (span < 0 && m_time <= m_scene.time.t1)) {
-        m_time = m_scene.time.t1;
+    if ((span > 0 && m_time >= end) || (span < 0 && m_time <= end)) {
+        m_time = end;
         togglePlaying();
     }
     m_canvas->setTime(m_time);
@@ -599,9 +699,10 @@ void MainWindow::advanceAnimation()
 
 void MainWindow::updateTimeSlider()
 {
-    const double span = m_scene.time.t1 - m_scene.time.t0;
+    const auto [start, end] = animatedSpan(m_scene.time);
+    const double span = end - start;
     const QSignalBlocker block(m_timeSlider);
-    m_timeSlider->setValue(span != 0 ? int(std::round((m_time - m_scene.time.t0) / span * 1000)) : 0);
+    m_timeSlider->setValue(span != 0 ? int(std::round((m_time - start) / span * 1000)) : 0);
     m_timeLabel->setText(tr("t = %1").arg(m_time, 0, 'g', 4));
 }
 
@@ -706,12 +807,23 @@ void MainWindow::setShowFlag(bool ShowDef::*flag, bool on)
     m_scene.show.*flag = on;
     if (flag == &ShowDef::steps)
         m_engine->setScene(m_scene); // step records are kept only when shown
+    m_phase->setScene(m_scene);      // computes a phase-plane layer only while it is shown
     m_canvas->update();
+}
+
+void MainWindow::setTimeDirection(TimeDirection direction)
+{
+    if (m_scene.time.direction == direction)
+        return;
+    m_scene.time.direction = direction;
+    m_engine->setScene(m_scene);
+    resetAnimation(); // the runs now start elsewhere in t
 }
 
 bool MainWindow::exportImage(const QString &fileName, const QSize &size, QString *error)
 {
-    const RenderInput input = m_engine->renderInput(m_scene, m_field.get(), m_canvas->time());
+    RenderInput input = m_engine->renderInput(m_scene, m_field.get(), m_canvas->time());
+    input.phase = m_phase->portrait();
     RenderStyle style = m_canvas->renderStyle();
     style.scale *= std::max(1.0, size.height() / 1000.0);
     return exportPicture(input, style, fileName, size, error);

@@ -17,14 +17,17 @@ class QAction;
 class QLabel;
 class QSlider;
 class QComboBox;
+class QMenu;
 class QTimer;
 class QProgressBar;
 
 namespace fieldlab {
 
 class IntegratorsPanel;
+class PhaseAnalysis;
 class ScenePanel;
 class SceneRecovery;
+class TimeSeriesDock;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -41,6 +44,8 @@ public:
     ComputeEngine *engine() const { return m_engine; }
     ScenePanel *scenePanel() const { return m_scenePanel; }
     IntegratorsPanel *integratorsPanel() const { return m_integratorsPanel; }
+    PhaseAnalysis *phaseAnalysis() const { return m_phase; }
+    TimeSeriesDock *timeSeriesDock() const { return m_timeSeries; }
     /// The gallery, in order: the scenes compiled in as resources.
     static QStringList galleryPaths();
 
@@ -93,6 +98,8 @@ private:
     void drawStroke(const std::vector<std::array<double, 2>> &stroke, bool finished);
     void eraseStroke(const QPointF &world);
     void setShowFlag(bool ShowDef::*flag, bool on);
+    void setTimeDirection(TimeDirection direction);
+    void buildPhaseActions(QMenu *view);
     void openFileDialog();
     void saveFileDialog();
     void exportImageDialog();
@@ -105,6 +112,8 @@ private:
     ComputeEngine *m_engine;
     ScenePanel *m_scenePanel = nullptr;
     IntegratorsPanel *m_integratorsPanel = nullptr;
+    PhaseAnalysis *m_phase = nullptr;
+    TimeSeriesDock *m_timeSeries = nullptr;
     QTimer *m_timer;
     QSlider *m_timeSlider = nullptr;
     QComboBox *m_speed = nullptr;
