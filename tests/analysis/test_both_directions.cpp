@@ -171,6 +171,7 @@ private slots:
         QTest::newRow("absent: one way, as every version-1 file") << R"({"t0": 0, "t1": 5})" << int(TimeDirection::OneWay);
         QTest::newRow("one-way") << R"({"t1": -5, "direction": "one-way"})" << int(TimeDirection::OneWay);
         QTest::newRow("both") << R"({"t1": 5, "direction": "both"})" << int(TimeDirection::Both);
+        QTest::newRow("backward") << R"({"t1": 5, "direction": "backward"})" << int(TimeDirection::Backward);
     }
 
     void sceneDirection()
@@ -182,14 +183,14 @@ private slots:
         // Saved and read back the same; the default is not written, so older readers still accept it.
         const std::string text = serializeScene(scene);
         QCOMPARE(int(parseScene(text).time.direction), direction);
-        QCOMPARE(text.find("direction") != std::string::npos, direction == int(TimeDirection::Both));
+        QCOMPARE(text.find("direction") != std::string::npos, direction != int(TimeDirection::OneWay));
     }
 
     void badSceneDirectionNamesItsPath_data()
     {
         QTest::addColumn<QString>("time");
         QTest::addColumn<QString>("reason");
-        QTest::newRow("unknown word") << R"({"direction": "backwards"})" << "must be 'one-way' or 'both'";
+        QTest::newRow("unknown word") << R"({"direction": "backwards"})" << "must be 'one-way', 'both' or 'backward'";
         QTest::newRow("a number") << R"({"direction": -1})" << "must be a string";
         QTest::newRow("a flag") << R"({"direction": true})" << "must be a string";
     }

@@ -202,7 +202,9 @@ void AnalysisPlot::rescaleAndReplot()
         }
         axis->setRange(range);
     }
-    m_plot->replot();
+    // Queued: an immediate replot inside an engine delivery flushed the whole window, the canvas
+    // included, once per run (a moved seed took 48 ms instead of 9).
+    m_plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
 } // namespace fieldlab
