@@ -200,10 +200,7 @@ void ComputeEngine::updateSeed(const Scene &scene, std::size_t seed)
         else
             m_outcomes.erase({i, seed});
     }
-    if (std::holds_alternative<ParticlesDef>(scene.field))
-        m_references.erase(seed);
-    else
-        startReference(seed);
+    startReference(seed); // none for a particle scene: startReference() decides
 }
 
 void ComputeEngine::removeSeed(const Scene &scene, std::size_t seed)
