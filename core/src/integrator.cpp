@@ -216,6 +216,12 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
     int eventsWithoutProgress = 0;
     bool zeno = false;
 
+    // Fixed steps sit on a grid: step i starts at tGrid + i·h, computed rather than summed (a sum
+    // of N steps is off by up to N·ε·|t|, and its last step carries all of it). The grid restarts
+    // where a step is cut short: at a clamped frame and at an event.
+    double tGrid = t0;
+    std::int64_t gridIndex = 0;
+
     std::int64_t attempts = 0;
     double nextProgress = 1.0 / 64;
     RunStatus status = RunStatus::Ok;
@@ -232,7 +238,7 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
         }
         const double remaining = direction * (t1 - t);
         hTry = h;
-        double tNew = t + hTry;
+        double tNew = method.fixed ? tGrid + double(gridIndex + 1) * h : t + hTry;
         bool clipped = false;
         // Land exactly on t1, and never leave a sliver of less than 1 % of a step.
         if (std::abs(hTry) * 1.01 >= remaining) {
@@ -351,6 +357,8 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
                 emit(tEvent, xEvent); // after the jump: the new velocity
             t = tEvent;
             x = xEvent;
+            tGrid = tEvent;
+            gridIndex = 0;
             // The state jumped: FSAL derivatives, Jacobians and extrapolations are no longer valid.
             if (method.fixed)
                 method.fixed->reset(n);
@@ -364,6 +372,12 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
             }
         } else {
             emitStep(stepSpan);
+            if (clipped) {
+                tGrid = tNew;
+                gridIndex = 0;
+            } else {
+                ++gridIndex;
+            }
             t = tNew;
             x.swap(x1);
             if (eventCount > 0)

@@ -242,6 +242,57 @@ private slots:
         QVERIFY2(roundTrip <= allowed, msg(QStringLiteral("%1: back at t0 with error %2").arg(method).arg(roundTrip)));
     }
 
+    void fixedStepsOnTheirGrid_data()
+    {
+        QTest::addColumn<QString>("method");
+        QTest::addColumn<double>("t0");
+        QTest::addColumn<double>("h");
+        QTest::addColumn<int>("steps"); // whole steps of h before the last one
+        QTest::addColumn<double>("t1");
+        // t1 = t0 ± N·h as the double a reader computes: the last step is whole. 0.1 and 1/60
+        // are not binary fractions, so a sum of N steps drifts off i·h within the first hundred.
+        for (const char *method : {"euler", "rk4", "implicit-midpoint"}) {
+            const QString m = QString::fromLatin1(method);
+            QTest::newRow(qPrintable(m + QStringLiteral(" 0.1 × 1000 from 0.3"))) << m << 0.3 << 0.1 << 999 << 0.3 + 1000 * 0.1;
+            QTest::newRow(qPrintable(m + QStringLiteral(" 1/60 × 600 from 0"))) << m << 0.0 << 1.0 / 60 << 599 << 600 * (1.0 / 60);
+            QTest::newRow(qPrintable(m + QStringLiteral(" −0.01 × 700 from 2"))) << m << 2.0 << -0.01 << 699 << 2.0 - 700 * 0.01;
+            // 0.3 does not divide [0, 10]: 33 whole steps, then the last one of 0.1 to t1.
+            QTest::newRow(qPrintable(m + QStringLiteral(" 0.3 into [0, 10]"))) << m << 0.0 << 0.3 << 33 << 10.0;
+        }
+    }
+
+    void fixedStepsOnTheirGrid()
+    {
+        // A fixed-step run puts step i at t0 + i·h, computed, never accumulated (t += h drifts by
+        // N·ε·t: the rotation's RK4 error over 65,536 steps was 6.5e-12 instead of 1.1e-14), and its
+        // last step lands on t1 exactly.
+        QFETCH(QString, method);
+        QFETCH(double, t0);
+        QFETCH(double, h);
+        QFETCH(int, steps);
+        QFETCH(double, t1);
+        const auto system = makePreset("harmonic");
+        Trajectory traj;
+        OutputDef output;
+        output.recordSteps = true;
+        const RunResult result = run(*system, fixedDef(method, std::abs(h)), t0, t1, vec({1.0, 0.0}), traj, output);
+        QVERIFY2(result.status == RunStatus::Ok, result.message.c_str());
+        QCOMPARE(int(traj.steps.size()), steps + 1);
+        QCOMPARE(int(traj.size()), steps + 2);
+        for (int i = 0; i <= steps; ++i) {
+            const double expected = t0 + double(i) * h;
+            QVERIFY2(traj.times[std::size_t(i)] == expected && traj.steps[std::size_t(i)].t == expected,
+                     msg(QStringLiteral("step %1 at t = %2, expected t0 + %1·h = %3")
+                             .arg(i).arg(traj.steps[std::size_t(i)].t, 0, 'g', 17).arg(expected, 0, 'g', 17)));
+            if (i < steps)
+                QVERIFY2(traj.steps[std::size_t(i)].h == h, msg(QStringLiteral("step %1 of h = %2").arg(i).arg(traj.steps[std::size_t(i)].h, 0, 'g', 17)));
+        }
+        QVERIFY2(traj.times.back() == t1 && result.tEnd == t1,
+                 msg(QStringLiteral("the last sample at %1, t1 = %2").arg(traj.times.back(), 0, 'g', 17).arg(t1, 0, 'g', 17)));
+        QVERIFY2(traj.steps.back().h == t1 - traj.steps.back().t,
+                 msg(QStringLiteral("the last step is h = %1, not t1 − t").arg(traj.steps.back().h, 0, 'g', 17)));
+    }
+
     void framesOfAStepWhoseEndHasNoDerivative()
     {
         // A soak finding (issue 6): f = (1, t > 0 ? -y : 1/t) is infinite at t0 = 0 only, where
