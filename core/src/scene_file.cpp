@@ -514,8 +514,8 @@ Scene parseScene(const std::string &text, const SceneLimits &limits)
     const Json doc = parseBounded(text, limits);
     const Reader r(limits);
     r.requireObject(doc, "");
-    r.allowKeys(doc, "", {"fieldlab", "title", "description", "field", "view", "seeds", "time", "integrators", "show",
-                        "invariant"});
+    r.allowKeys(doc, "", {"fieldlab", "title", "description", "what_to_do", "what_to_look_for", "field", "view", "seeds",
+                        "time", "integrators", "show", "invariant"});
     const Json *version = r.find(doc, "fieldlab");
     if (version == nullptr)
         throw SceneError("fieldlab", "is missing: not a FieldLab scene (expected \"fieldlab\": 1)");
@@ -530,6 +530,10 @@ Scene parseScene(const std::string &text, const SceneLimits &limits)
     scene.title = r.find(doc, "title") ? r.string(doc["title"], "title", limits.textLength) : "Untitled";
     if (const Json *d = r.find(doc, "description"))
         scene.description = r.string(*d, "description", limits.textLength);
+    if (const Json *d = r.find(doc, "what_to_do"))
+        scene.whatToDo = r.string(*d, "what_to_do", limits.textLength);
+    if (const Json *d = r.find(doc, "what_to_look_for"))
+        scene.whatToLookFor = r.string(*d, "what_to_look_for", limits.textLength);
 
     scene.field = readField(r, r.require(doc, "field", ""), "field");
     int dimension = 0;
@@ -771,6 +775,12 @@ std::string serializeScene(const Scene &scene)
     doc["fieldlab"] = kSceneFormatVersion;
     doc["title"] = scene.title;
     doc["description"] = scene.description;
+    // The lesson texts are written only when set, so a scene without them stays readable by
+    // builds that do not know the keys.
+    if (!scene.whatToDo.empty())
+        doc["what_to_do"] = scene.whatToDo;
+    if (!scene.whatToLookFor.empty())
+        doc["what_to_look_for"] = scene.whatToLookFor;
     doc["field"] = fieldJson(scene.field);
     doc["view"] = {{"x", scene.view.x}, {"y", scene.view.y}, {"axes", scene.view.axes},
                    {"log", scene.view.logScale}};

@@ -137,6 +137,8 @@ inline std::string sceneDifference(const Scene &a, const Scene &b)
     SceneDiff d;
     d.text("title", a.title, b.title);
     d.text("description", a.description, b.description);
+    d.text("what_to_do", a.whatToDo, b.whatToDo);
+    d.text("what_to_look_for", a.whatToLookFor, b.whatToLookFor);
     compareField(d, a.field, b.field);
     for (std::size_t k = 0; k < 2; ++k) {
         const std::string i = "[" + std::to_string(k) + "]";

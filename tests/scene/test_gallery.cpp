@@ -113,6 +113,21 @@ private slots:
                                                 .arg(sentences).arg(QString::fromStdString(scene.description))));
     }
 
+    void lessonTextsAreWritten_data() { addSceneRows(); }
+
+    /// What a student does and what they should see, shown over the canvas (View ▸ What to Look
+    /// For): both present, each at least one whole sentence.
+    void lessonTextsAreWritten()
+    {
+        QFETCH(QString, file);
+        const Scene scene = loadSceneFile(file.toStdString());
+        for (const auto &[key, text] : {std::pair{"what_to_do", &scene.whatToDo}, std::pair{"what_to_look_for", &scene.whatToLookFor}}) {
+            QVERIFY2(!QString::fromStdString(*text).trimmed().isEmpty(), qPrintable(QStringLiteral("no \"%1\"").arg(key)));
+            QVERIFY2(sentenceCount(*text) >= 1,
+                     qPrintable(QStringLiteral("\"%1\" is not a sentence: \"%2\"").arg(key, QString::fromStdString(*text))));
+        }
+    }
+
     void solvesAsTheLessonSays_data() { addSceneRows(); }
 
     /// Every step kept: each run ends with exactly the status its integrator expects; each "ok"

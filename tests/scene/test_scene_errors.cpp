@@ -145,6 +145,10 @@ void TestSceneErrors::refused_data()
     QTest::newRow("unknown top-level key") << preset(R"("titel": "typo")") << d << "titel: unknown key";
     QTest::newRow("field missing") << QByteArray(R"({"fieldlab": 1, "title": "t"})") << d << "field: is missing";
     QTest::newRow("title not a string") << preset(R"("title": 3)") << d << "title: must be a string, not a number";
+    QTest::newRow("what_to_do not a string") << preset(R"("what_to_do": ["drag"])") << d
+                                             << "what_to_do: must be a string, not an array";
+    QTest::newRow("what_to_look_for not a string") << preset(R"("what_to_look_for": true)") << d
+                                                   << "what_to_look_for: must be a string, not a boolean";
 
     // --- Fields --------------------------------------------------------------------------------
     QTest::newRow("field an array") << withField("[]") << d << "field: must be an object, not an array";
@@ -323,6 +327,10 @@ void TestSceneErrors::refused_data()
                                     << "title: is 11 characters long (at most 10)";
     QTest::newRow("description too long") << preset(R"("description": ")" + QByteArray(10001, 'a') + "\"")
                                           << d << "description: is 10001 characters long (at most 10000)";
+    QTest::newRow("what_to_do too long") << preset(R"("what_to_do": ")" + QByteArray(10001, 'a') + "\"")
+                                         << d << "what_to_do: is 10001 characters long (at most 10000)";
+    QTest::newRow("what_to_look_for too long") << preset(R"("what_to_look_for": ")" + QByteArray(10001, 'a') + "\"")
+                                               << d << "what_to_look_for: is 10001 characters long (at most 10000)";
     QTest::newRow("too many variables")
         << withField(R"({"kind": "expression", "variables": ["x", "y"], "rhs": ["-y", "x"]})")
         << limits(&SceneLimits::dimension, 1) << "field.variables: has 2 items (at most 1)";

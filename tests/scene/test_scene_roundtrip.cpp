@@ -92,6 +92,8 @@ Scene everySettingScene()
     Scene s;
     s.title = "Quotes \" backslash \\ newline\n tab\t unicode \xc2\xb5 \xe2\x80\x93 control \x01 end";
     s.description = "Two sentences. And a second one!";
+    s.whatToDo = "Drag the seed to (2, 0).\nThen set h = 1/60 \"exactly\" \xe2\x80\x94 and press Space.";
+    s.whatToLookFor = "The radius grows by \xe2\x88\x9a(1 + h\xc2\xb2) a step: 1.005 at h = 0.1.";
     ExpressionDef e;
     e.variables = {"u", "v"};
     e.rhs = {"-w*v", "w*u + eps"};
@@ -187,8 +189,8 @@ private slots:
         QVERIFY2(lost.isEmpty(), qPrintable(lost));
 
         // Keys in the documented order.
-        const QStringList order{"fieldlab", "title", "description", "field", "view",
-                                "seeds",    "time",  "integrators", "show"};
+        const QStringList order{"fieldlab", "title", "description", "what_to_do", "what_to_look_for", "field",
+                                "view",     "seeds", "time",        "integrators", "show"};
         QCOMPARE(topLevelKeys(text1), order);
     }
 
@@ -240,6 +242,39 @@ private slots:
         QVERIFY2(std::signbit(s.seeds[0][0]) && s.seeds[0][0] == 0, test::exactText(s.seeds[0][0]).c_str());
         QVERIFY2(bits(s.seeds[0][1]) == 1, test::exactText(s.seeds[0][1]).c_str());
         QVERIFY2(s.seeds[1][0] == std::numeric_limits<double>::max(), test::exactText(s.seeds[1][0]).c_str());
+    }
+
+    void lessonTextsWrittenOnlyWhenSet_data()
+    {
+        QTest::addColumn<QString>("whatToDo");
+        QTest::addColumn<QString>("whatToLookFor");
+        QTest::addColumn<QStringList>("keys");
+        const QString head = QStringLiteral("fieldlab,title,description");
+        const QString tail = QStringLiteral("field,view,seeds,time,integrators,show");
+        QTest::newRow("neither") << QString() << QString() << (head + "," + tail).split(',');
+        QTest::newRow("what to do only") << QStringLiteral("Drag the seed.") << QString()
+                                         << (head + ",what_to_do," + tail).split(',');
+        QTest::newRow("what to look for only") << QString() << QStringLiteral("It spirals out.")
+                                               << (head + ",what_to_look_for," + tail).split(',');
+        QTest::newRow("both") << QStringLiteral("Drag the seed.") << QStringLiteral("It spirals out.")
+                              << (head + ",what_to_do,what_to_look_for," + tail).split(',');
+    }
+
+    /// A scene without lesson texts is written without their keys: builds that do not know
+    /// them refuse unknown keys, and still read it.
+    void lessonTextsWrittenOnlyWhenSet()
+    {
+        QFETCH(QString, whatToDo);
+        QFETCH(QString, whatToLookFor);
+        QFETCH(QStringList, keys);
+        Scene scene = defaultScene();
+        scene.whatToDo = whatToDo.toStdString();
+        scene.whatToLookFor = whatToLookFor.toStdString();
+        const std::string text = serializeScene(scene);
+        QCOMPARE(topLevelKeys(text), keys);
+        const Scene parsed = parseScene(text);
+        QCOMPARE(QString::fromStdString(parsed.whatToDo), whatToDo);
+        QCOMPARE(QString::fromStdString(parsed.whatToLookFor), whatToLookFor);
     }
 
     void oneDimensionalSceneWithoutAViewRoundTrips_data()

@@ -64,6 +64,12 @@ struct ShowDef {
 struct Scene {
     std::string title = "Untitled";
     std::string description;
+    /// The lesson's instructions to a student: which seed to drag, which slider or h to change
+    /// ("": none). File key "what_to_do", written only when set.
+    std::string whatToDo;
+    /// What the student should observe, with the course's numbers ("": none). File key
+    /// "what_to_look_for", written only when set.
+    std::string whatToLookFor;
     FieldDef field = PresetFieldDef{};
     ViewDef view;
     std::vector<std::vector<double>> seeds; ///< initial states, each of the field's dimension

@@ -29,7 +29,7 @@ struct SceneLimits {
     std::size_t integrators = 32;
     std::size_t strokes = 1000;
     std::size_t strokePoints = 100000;     ///< points of all strokes together
-    std::size_t textLength = 10000;        ///< title, description
+    std::size_t textLength = 10000;        ///< title, description, what_to_do, what_to_look_for
     std::size_t dimension = 64;            ///< state components of a typed field
     std::size_t particles = 20000;
     std::size_t effects = 100000;          ///< springs included
