@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # FieldLab's test command: installs what is missing, builds into build/, runs the whole suite, then
-# the checks of issue 6: the libFuzzer targets (build-fuzz/, about a minute each on a copy of their
-# seed corpora). FIELDLAB_QUICK_TEST=1 stops after the suite; arguments go to that ctest.
+# the checks of issue 6: the same suite built with AddressSanitizer and UndefinedBehaviorSanitizer
+# (build-sanitize/, zero reports allowed), and the libFuzzer targets (build-fuzz/, about a minute
+# each on a copy of their seed corpora). FIELDLAB_QUICK_TEST=1 stops after the suite; arguments go
+# to that ctest.
 set -euo pipefail
 cd "$(dirname "$0")"
 source scripts/deps.sh
@@ -22,6 +24,12 @@ if [ "$quick" = 1 ]; then
   echo "FieldLab test.sh: FIELDLAB_QUICK_TEST=1, the fuzz stage is skipped"
   exit 0
 fi
+
+stage "sanitize: ASan + UBSan build of the suite"
+cmake --preset sanitize >/dev/null
+cmake --build --preset sanitize -j"$(nproc)"
+stage "sanitize: the suite under ASan + UBSan"
+ctest --preset sanitize -j"$(nproc)"
 
 stage "fuzz: clang build of the libFuzzer targets"
 cmake --preset fuzz >/dev/null

@@ -111,8 +111,11 @@ private slots:
 
         plot.setCostAxis(AccuracyCostPlot::CostAxis::WallTime);
         QCOMPARE(plot.plot()->xAxis->label(), QString("wall time, s"));
-        QCOMPARE(ring->parentPlot(), plot.plot()); // (the old graphs are gone; fetch again)
+        // The curves are rebuilt for the new axis: the old graphs are deleted (ring dangles), the
+        // same set is there again.
+        QCOMPARE(plot.plot()->graphCount(), 4 + 2 + 1);
         ring = graphNamed(plot.plot(), "rk4: current settings");
+        QVERIFY(ring != nullptr);
         QCOMPARE(ring->data()->at(0)->key, rk4->wallSeconds);
     }
 
