@@ -1,7 +1,22 @@
 #include "fieldlab/embedded_rk.h"
 #include "fieldlab/explicit_rk.h"
 
+#include <cmath>
+#include <limits>
+
 namespace fieldlab {
+
+namespace {
+
+/// Whether the next step starts at the instant the FSAL derivative was taken, to rounding: the
+/// loop puts fixed step i + 1 at t0 + (i + 1)·h, the stepper's own sum t + h may differ in the
+/// last bits. A step from anywhere else evaluates its k1 afresh.
+bool sameInstant(double tFsal, double t)
+{
+    return std::abs(t - tFsal) <= 16 * std::numeric_limits<double>::epsilon() * (std::abs(t) + std::abs(tFsal));
+}
+
+} // namespace
 
 // ---- Bogacki–Shampine 3(2) ------------------------------------------------------------------
 
@@ -32,7 +47,7 @@ void BogackiShampine32::reset(int n)
 
 StepCode BogackiShampine32::step(Evaluator &f, double t, const Vector &x, double h, Vector &x1, Vector *err)
 {
-    if (!m_haveFsal || m_tFsal != t)
+    if (!m_haveFsal || !sameInstant(m_tFsal, t))
         f.f(t, x, m_k1);
     m_haveFsal = true; // m_k1 = f(x, t) stays valid for a retry from the same point
     m_tFsal = t;
@@ -61,6 +76,13 @@ void BogackiShampine32::accept()
     // interpolant still needs this step's k1, so the swap happens at the start of the next step.
     std::swap(m_k1, m_k4);
     m_tFsal = m_tStep + m_h;
+}
+
+void BogackiShampine32::seedDerivative(double t, const Vector &, const Vector &fx)
+{
+    m_k1 = fx;
+    m_haveFsal = true;
+    m_tFsal = t;
 }
 
 void BogackiShampine32::denseOutput(double theta, Vector &out) const
@@ -122,7 +144,7 @@ void DormandPrince54::reset(int n)
 StepCode DormandPrince54::step(Evaluator &f, double t, const Vector &x, double h, Vector &x1, Vector *err)
 {
     using namespace dp;
-    if (!m_haveFsal || m_tFsal != t)
+    if (!m_haveFsal || !sameInstant(m_tFsal, t))
         f.f(t, x, m_k1);
     m_haveFsal = true;
     m_tFsal = t;
@@ -159,6 +181,13 @@ void DormandPrince54::accept()
     m_r5 = m_h * (d1 * m_k1 + d3 * m_k3 + d4 * m_k4 + d5 * m_k5 + d6 * m_k6 + d7 * m_k7);
     std::swap(m_k1, m_k7);
     m_tFsal = m_tStep + m_h;
+}
+
+void DormandPrince54::seedDerivative(double t, const Vector &, const Vector &fx)
+{
+    m_k1 = fx;
+    m_haveFsal = true;
+    m_tFsal = t;
 }
 
 void DormandPrince54::denseOutput(double theta, Vector &out) const

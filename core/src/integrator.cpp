@@ -83,12 +83,14 @@ std::string describe(RunStatus status, double t, double h, const SolverDef &def,
 }
 
 /// Hairer's starting step (HINIT of DOPRI5): h ≈ (0.01 / max(‖f'‖, ‖f‖))^{1/p}, with the
-/// weighted Euclidean norms of the code; costs two evaluations.
+/// weighted Euclidean norms of the code; costs two evaluations, and leaves f0 = f(t0, x0) for
+/// the method's first stage.
 double initialStep(Evaluator &f, const Tolerance &tol, double t0, const Vector &x0, double direction,
-                   double hmax, double span, int order)
+                   double hmax, double span, int order, Vector &f0)
 {
     const int n = int(x0.size());
-    Vector f0(n), f1(n), x1(n);
+    Vector f1(n), x1(n);
+    f0.resize(n);
     f.f(t0, x0, f0);
     auto sumOfSquares = [&](const Vector &v) {
         double sum = 0;
@@ -201,8 +203,11 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
         h = direction * std::min(def.h, hmax);
     else if (info.implicit)
         h = direction * std::min({1e-6, hmax, span}); // RADAU5's default first step
-    else
-        h = direction * initialStep(f, def.tolerance, t0, x, direction, hmax, span, info.order);
+    else {
+        Vector f0;
+        h = direction * initialStep(f, def.tolerance, t0, x, direction, hmax, span, info.order, f0);
+        method.adaptive->seedDerivative(t0, x, f0);
+    }
     // hmin is the smallest |h| of an adaptive run, the first attempt included (asked for, or
     // RADAU5's 1e-6); hmax (already cut to the span) wins over hmin when the span is shorter.
     if (!method.fixed)

@@ -229,10 +229,11 @@ private slots:
 
     void arenstorfOrbitCloses()
     {
-        // Hairer's DOPRI5 at atol = rtol = 1e-7 closes the orbit with 1430 evaluations (217
-        // accepted, 21 rejected): the same method, controller (PI, β = 0.04) and norm must land
-        // close, and the orbit must close to well within what the tolerance allows after the
-        // error growth of the two close approaches to the Earth.
+        // Hairer's DOPRI5 (the 1996 Fortran code, compiled and run on this problem) at atol =
+        // rtol = 1e-7 makes 216 accepted and 24 rejected attempts (it reports 22: the rejections
+        // of the first step are not counted), 1442 evaluations of f, and closes the orbit to
+        // |Δ(x, y)| = 9.16e-6. The same method, controller (PI, β = 0.04), norm and starting step
+        // (HINIT, whose f(t0, y0) is the first stage's k1) take exactly its steps.
         const auto system = makePreset("arenstorf");
         const Vector x0 = presetX0("arenstorf");
         const double period = 17.0652165601579625588917206249;
@@ -246,10 +247,13 @@ private slots:
                                             "position error %4, velocity error %5")
                                  .arg(result.stats.accepted).arg(result.stats.rejected).arg(result.stats.fEvals)
                                  .arg(positionError, 0, 'e', 3).arg(velocityError, 0, 'e', 3);
-        QVERIFY2(positionError <= 1e-4, msg(QStringLiteral("orbit does not close: |Δ(x, y)| = %1").arg(positionError)));
-        QVERIFY2(result.stats.fEvals <= 1500, msg(QStringLiteral("%1 f evaluations (Hairer: 1430)").arg(result.stats.fEvals)));
-        // FSAL: 6 new evaluations per attempt, plus the first k1 and the two of the initial step guess.
-        QCOMPARE(result.stats.fEvals, 6 * (result.stats.accepted + result.stats.rejected) + 1 + 2);
+        QCOMPARE(result.stats.accepted, std::int64_t(216));
+        QCOMPARE(result.stats.rejected, std::int64_t(24));
+        QCOMPARE(result.stats.fEvals, std::int64_t(1442));
+        // FSAL: 6 new evaluations per attempt, plus the two of the initial step guess, the first
+        // of which is the first step's k1.
+        QCOMPARE(result.stats.fEvals, 6 * (result.stats.accepted + result.stats.rejected) + 2);
+        QVERIFY2(positionError <= 9.17e-6, msg(QStringLiteral("orbit closes to |Δ(x, y)| = %1 (Hairer: 9.16e-6)").arg(positionError)));
     }
 };
 

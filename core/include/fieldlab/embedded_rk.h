@@ -16,6 +16,7 @@ public:
     void reset(int n) override;
     StepCode step(Evaluator &f, double t, const Vector &x, double h, Vector &x1, Vector *err) override;
     void accept() override;
+    void seedDerivative(double t, const Vector &x, const Vector &fx) override;
     bool hasDenseOutput() const override { return true; }
     /// Cubic Hermite from the FSAL end derivatives: O(h³), the method's own order.
     void denseOutput(double theta, Vector &out) const override;
@@ -36,6 +37,7 @@ public:
     void reset(int n) override;
     StepCode step(Evaluator &f, double t, const Vector &x, double h, Vector &x1, Vector *err) override;
     void accept() override;
+    void seedDerivative(double t, const Vector &x, const Vector &fx) override;
     bool hasDenseOutput() const override { return true; }
     void denseOutput(double theta, Vector &out) const override;
 
@@ -58,6 +60,7 @@ public:
     const MethodInfo &info() const override { return m_info; }
     void reset(int n) override;
     TryResult tryStep(Evaluator &f, double t, const Vector &x, double h, Vector &x1) override;
+    void seedDerivative(double t, const Vector &x, const Vector &fx) override { m_pair->seedDerivative(t, x, fx); }
     bool hasDenseOutput() const override { return m_pair->hasDenseOutput(); }
     void denseOutput(double theta, Vector &out) const override { m_pair->denseOutput(theta, out); }
 

@@ -36,6 +36,16 @@ public:
     /// The last step() is kept and the next one starts from its end.
     virtual void accept() {}
 
+    /// fx = f(t, x) is already known, x being the state the next step starts from (the loop's
+    /// initial-step estimate evaluated it): an FSAL method takes it as its first stage instead
+    /// of evaluating it again, as Hairer's DOPRI5 shares it with HINIT. Others ignore it.
+    virtual void seedDerivative(double t, const Vector &x, const Vector &fx)
+    {
+        (void)t;
+        (void)x;
+        (void)fx;
+    }
+
     /// Whether denseOutput() interpolates the last accepted step with the method's own extension.
     virtual bool hasDenseOutput() const { return false; }
 
@@ -61,6 +71,14 @@ public:
 
     /// Tries a step of size h from (t, x). On acceptance x1 holds the new state.
     virtual TryResult tryStep(Evaluator &f, double t, const Vector &x, double h, Vector &x1) = 0;
+
+    /// As Stepper::seedDerivative: fx = f(t, x) at the state the next attempt starts from.
+    virtual void seedDerivative(double t, const Vector &x, const Vector &fx)
+    {
+        (void)t;
+        (void)x;
+        (void)fx;
+    }
 
     virtual bool hasDenseOutput() const { return false; }
     virtual void denseOutput(double theta, Vector &out) const;

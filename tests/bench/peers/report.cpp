@@ -330,12 +330,19 @@ void printTargets(std::ostream &out, const std::vector<ProblemResults> &all)
         line(fl, "no more f evals than Hairer's DOPRI5 (1430) for no worse error");
         line(find(all, "arenstorf", "GSL", "rkf45", "", s), "");
         out << "| Hairer's DOPRI5 (quoted, not run here) | | | | 1430 | | | |\n";
+        // Hairer's 1996 Fortran DOPRI5 compiled with gfortran and run on this problem outside this
+        // program (RESULTS.md): FCN = 1442, 216 accepted steps, closing error 9.16e-6.
+        out << "| Hairer's DOPRI5 (run once outside this program) | 9.16e-6 | 216 | 22 | 1442 | | | |\n";
         if (ok(boost) && ok(fl)) {
             const bool met = fl->outcome.fEvals <= 1430 && fl->error <= boost->error;
             out << "\nFieldLab's dopri5: " << fl->outcome.fEvals << " f evals (≤ 1430: "
                 << (fl->outcome.fEvals <= 1430 ? "yes" : "no") << "), closing error " << sci(fl->error)
                 << " against Boost's " << sci(boost->error) << " (no worse: " << (fl->error <= boost->error ? "yes" : "no")
                 << "): " << verdict(met) << ".\n";
+            const bool asHairer = fl->outcome.fEvals <= 1442 && fl->error <= 9.165e-6;
+            out << "Against Hairer's code as run: " << fl->outcome.fEvals << " f evals (≤ 1442: "
+                << (fl->outcome.fEvals <= 1442 ? "yes" : "no") << "), closing error " << sci(fl->error)
+                << " (no worse than 9.16e-6: " << (fl->error <= 9.165e-6 ? "yes" : "no") << "): " << verdict(asHairer) << ".\n";
         }
     }
 
