@@ -37,3 +37,8 @@ target_include_directories(fieldlab_core PUBLIC
 # nlohmann_json is header-only: it reads scene files and adds nothing to the link.
 target_link_libraries(fieldlab_core PUBLIC Eigen3::Eigen PRIVATE muparser::muparser nlohmann_json::nlohmann_json)
 set_target_properties(fieldlab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The small-state kernels of explicit_rk.cpp (n ≤ 4) are scalar loops on purpose: the field writes a
+# stage component by component, and a vectorised read of it as one packet stalls on store
+# forwarding. Eigen's own (intrinsic) vectorisation of the general path is not affected.
+set_source_files_properties(src/explicit_rk.cpp PROPERTIES COMPILE_OPTIONS
+  "$<$<CXX_COMPILER_ID:GNU>:-fno-tree-slp-vectorize;-fno-tree-loop-vectorize>;$<$<CXX_COMPILER_ID:Clang>:-fno-slp-vectorize;-fno-vectorize>")

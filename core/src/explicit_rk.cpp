@@ -1,8 +1,44 @@
 #include "fieldlab/explicit_rk.h"
 
+#include <cmath>
+
 namespace fieldlab {
 
 namespace {
+
+/// RK4 on a state of N ≤ 4 components: the same arithmetic as the Eigen expressions of
+/// RungeKutta4::step, operation for operation (so bit for bit the same steps), written as scalar
+/// loops of a compile-time length. On n = 2 the field stores a stage's components one by one and
+/// Eigen's vectorised sums read them back at once as one 16-byte packet, which the CPU cannot
+/// forward from two 8-byte stores: a stall on every stage (45 % of a rotation step's time). The
+/// stage buffers are the stepper's own, sized by reset(): nothing is allocated per step.
+template <int N>
+StepCode rungeKutta4Small(Evaluator &f, double t, const Vector &x, double h, Vector &x1, Vector &k1, Vector &k2,
+                          Vector &k3, Vector &k4, Vector &stage)
+{
+    const double half = 0.5 * h, sixth = h / 6.0;
+    const double *x0 = x.data();
+    double *s = stage.data();
+    const double *a = k1.data(), *b = k2.data(), *c = k3.data(), *d = k4.data();
+    f.f(t, x, k1);
+    for (int i = 0; i < N; ++i)
+        s[i] = x0[i] + half * a[i];
+    f.f(t + half, stage, k2);
+    for (int i = 0; i < N; ++i)
+        s[i] = x0[i] + half * b[i];
+    f.f(t + half, stage, k3);
+    for (int i = 0; i < N; ++i)
+        s[i] = x0[i] + h * c[i];
+    f.f(t + h, stage, k4);
+    x1.resize(N);
+    double *out = x1.data();
+    bool finite = true;
+    for (int i = 0; i < N; ++i) {
+        out[i] = x0[i] + sixth * (((a[i] + 2.0 * b[i]) + 2.0 * c[i]) + d[i]);
+        finite = finite && std::isfinite(out[i]);
+    }
+    return finite ? StepCode::Ok : StepCode::NonFinite;
+}
 
 MethodInfo explicitInfo(const char *name, const char *title, int order, int stages, double limit)
 {
@@ -95,6 +131,13 @@ void RungeKutta4::reset(int n)
 
 StepCode RungeKutta4::step(Evaluator &f, double t, const Vector &x, double h, Vector &x1, Vector *)
 {
+    switch (x.size()) {
+    case 1: return rungeKutta4Small<1>(f, t, x, h, x1, m_k1, m_k2, m_k3, m_k4, m_stage);
+    case 2: return rungeKutta4Small<2>(f, t, x, h, x1, m_k1, m_k2, m_k3, m_k4, m_stage);
+    case 3: return rungeKutta4Small<3>(f, t, x, h, x1, m_k1, m_k2, m_k3, m_k4, m_stage);
+    case 4: return rungeKutta4Small<4>(f, t, x, h, x1, m_k1, m_k2, m_k3, m_k4, m_stage);
+    default: break;
+    }
     const double half = 0.5 * h;
     f.f(t, x, m_k1);
     m_stage = x + half * m_k1;

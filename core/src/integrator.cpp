@@ -193,6 +193,20 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
         if (steps && lastEmitted != span.tB)
             emit(span.tB, span.xB);
     };
+    // The interpolants of a step, built once for the run (a std::function per step cost more
+    // than a 2-D RK4 step's arithmetic) and handed to a StepSpan only when it is used.
+    std::function<void(double, Vector &)> dense;
+    if (hasDense && method.fixed)
+        dense = [&method](double theta, Vector &out) { method.fixed->denseOutput(theta, out); };
+    else if (hasDense)
+        dense = [&method](double theta, Vector &out) { method.adaptive->denseOutput(theta, out); };
+    // The end derivatives a Hermite frame needs are the output's cost, not the method's: they
+    // are not counted, so that f_evals is the same whatever the frames (METHODS.md §2).
+    const std::function<void(double, const Vector &, Vector &)> derivative =
+        [&system, &result](double tt, const Vector &xx, Vector &d) {
+            ++result.stats.outputEvals;
+            system.evaluate(tt, xx, d);
+        };
 
     double t = t0;
     Vector x = ivp.x0, x1(n);
@@ -229,6 +243,24 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
 
     std::int64_t attempts = 0;
     double nextProgress = 1.0 / 64;
+    // The step to tNew is kept: a whole step moves along the grid, a cut one restarts it there.
+    auto advance = [&](double tNew, bool cut) {
+        if (cut) {
+            tGrid = tNew;
+            gridIndex = 0;
+        } else {
+            ++gridIndex;
+        }
+        t = tNew;
+        x.swap(x1);
+    };
+    auto reportProgress = [&] {
+        const double done = std::abs(t - t0) / span;
+        if (done >= nextProgress) {
+            control->progress(std::min(done, 1.0));
+            nextProgress = std::floor(done * 64 + 1) / 64;
+        }
+    };
     RunStatus status = RunStatus::Ok;
     double hTry = h;
 
@@ -302,19 +334,18 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
         if (method.fixed && output.recordSteps)
             observer.onStep({t, hTry, true, errorNorm});
 
-        StepSpan stepSpan{t, tNew, x, x1, {}, {}};
-        if (hasDense) {
-            if (method.fixed)
-                stepSpan.dense = [&](double theta, Vector &out) { method.fixed->denseOutput(theta, out); };
-            else
-                stepSpan.dense = [&](double theta, Vector &out) { method.adaptive->denseOutput(theta, out); };
+        // A step with no event function and no frame inside it needs no interpolant: its end is
+        // its whole output (FrameSampler::onStep would find nothing due either).
+        const bool frameDue = frames && direction * (sampler->nextFrame() - tNew) <= 1e-12 * std::abs(tNew - t);
+        if (eventCount == 0 && !frameDue) {
+            if (steps && lastEmitted != tNew)
+                emit(tNew, x1);
+            advance(tNew, clipped);
+            if (control != nullptr && control->progress)
+                reportProgress();
+            continue;
         }
-        // The end derivatives a Hermite frame needs are the output's cost, not the method's: they
-        // are not counted, so that f_evals is the same whatever the frames (METHODS.md §2).
-        stepSpan.derivative = [&system, &result](double tt, const Vector &xx, Vector &d) {
-            ++result.stats.outputEvals;
-            system.evaluate(tt, xx, d);
-        };
+        StepSpan stepSpan{t, tNew, x, x1, dense, derivative};
 
         // An event inside the step cuts it at the crossing, applies the jump, and restarts there.
         int event = -1;
@@ -377,26 +408,14 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
             }
         } else {
             emitStep(stepSpan);
-            if (clipped) {
-                tGrid = tNew;
-                gridIndex = 0;
-            } else {
-                ++gridIndex;
-            }
-            t = tNew;
-            x.swap(x1);
+            advance(tNew, clipped);
             if (eventCount > 0)
                 gStart = gEnd;
             eventsWithoutProgress = 0; // a whole step between two events is progress
         }
 
-        if (control != nullptr && control->progress) {
-            const double done = std::abs(t - t0) / span;
-            if (done >= nextProgress) {
-                control->progress(std::min(done, 1.0));
-                nextProgress = std::floor(done * 64 + 1) / 64;
-            }
-        }
+        if (control != nullptr && control->progress)
+            reportProgress();
     }
 
     result.status = status;

@@ -212,6 +212,7 @@ public:
         double t = 0;
         double h = fixed != nullptr ? m_def.h : std::min(m_def.h, hmax);
         m_x = m_x0;
+        std::int64_t index = 0; // fixed steps at t = index·h, as integrate() puts them
         while (t1 - t > 0) {
             if (counts.attempts >= m_def.maxSteps) {
                 counts.ok = false;
@@ -220,7 +221,7 @@ public:
             }
             // Land exactly on t1, as integrate() does.
             const double remaining = t1 - t;
-            double hTry = h, tNew = t + hTry;
+            double hTry = h, tNew = fixed != nullptr ? double(index + 1) * h : t + hTry;
             bool clipped = false;
             if (hTry * 1.01 >= remaining) {
                 hTry = remaining;
@@ -250,6 +251,7 @@ public:
                 h = clipped ? std::max(proposed, std::min(std::abs(h), hmax)) : proposed;
             }
             ++counts.accepted;
+            ++index;
             t = tNew;
             m_x.swap(m_x1);
         }
