@@ -39,6 +39,73 @@ constexpr double ti31 = -0.50287263494578687595, ti32 = 2.5719269498556054292,
 
 constexpr double kRoundoff = std::numeric_limits<double>::epsilon();
 
+/// Partial pivoting of column k: the row of the largest score(a(i, k)), i ≥ k, swapped into row k
+/// and recorded in pivots[k]. False when the column is zero or not finite below the diagonal.
+template <class M, class Score>
+bool pivotInto(M &a, int k, Eigen::VectorXi &pivots, Score score)
+{
+    int p = k;
+    double best = score(a(k, k));
+    for (int i = k + 1; i < int(a.rows()); ++i) {
+        const double s = score(a(i, k));
+        if (s > best) {
+            best = s;
+            p = i;
+        }
+    }
+    pivots[k] = p;
+    if (best == 0 || !std::isfinite(best))
+        return false;
+    if (p != k)
+        a.row(k).swap(a.row(p));
+    return true;
+}
+
+// The real system (γ/h − J) w = r, after Hairer's DEC and SOL: partial pivoting in place, no
+// blocking, no permutation object. Eigen's PartialPivLU and its solve are built for large
+// matrices; on the 2 and 3 equations of the lessons their set-up was 15 % of a radau5 step.
+bool factorReal(Matrix &a, Eigen::VectorXi &pivots)
+{
+    const int n = int(a.rows());
+    for (int k = 0; k < n; ++k) {
+        if (!pivotInto(a, k, pivots, [](double v) { return std::abs(v); }))
+            return false;
+        const double pivot = a(k, k);
+        for (int i = k + 1; i < n; ++i)
+            a(i, k) /= pivot;
+        for (int j = k + 1; j < n; ++j) {
+            const double u = a(k, j);
+            if (u == 0)
+                continue;
+            for (int i = k + 1; i < n; ++i)
+                a(i, j) -= a(i, k) * u;
+        }
+    }
+    return true;
+}
+
+/// Solves with the factors of factorReal(): b is the right-hand side on entry and the solution on
+/// return.
+void solveReal(const Matrix &lu, const Eigen::VectorXi &pivots, Vector &b)
+{
+    const int n = int(lu.rows());
+    for (int k = 0; k < n; ++k)
+        if (pivots[k] != k)
+            std::swap(b[k], b[pivots[k]]);
+    for (int i = 1; i < n; ++i) { // L y = b, unit diagonal
+        double s = b[i];
+        for (int j = 0; j < i; ++j)
+            s -= lu(i, j) * b[j];
+        b[i] = s;
+    }
+    for (int i = n - 1; i >= 0; --i) { // U x = y
+        double s = b[i];
+        for (int j = i + 1; j < n; ++j)
+            s -= lu(i, j) * b[j];
+        b[i] = s / lu(i, i);
+    }
+}
+
 // The complex system ((α + iβ)/h − J) w = r in real arithmetic, after Hairer's DECC and SOLC:
 // pivots chosen by |Re| + |Im| and one reciprocal per pivot. Eigen's PartialPivLU on std::complex
 // scores every candidate pivot with |z| (a hypot call) and divides through __divdc3 (the C99
@@ -48,20 +115,8 @@ bool factorComplex(Eigen::MatrixXcd &a, Eigen::VectorXi &pivots)
 {
     const int n = int(a.rows());
     for (int k = 0; k < n; ++k) {
-        int p = k;
-        double best = std::abs(a(k, k).real()) + std::abs(a(k, k).imag());
-        for (int i = k + 1; i < n; ++i) {
-            const double score = std::abs(a(i, k).real()) + std::abs(a(i, k).imag());
-            if (score > best) {
-                best = score;
-                p = i;
-            }
-        }
-        pivots[k] = p;
-        if (best == 0 || !std::isfinite(best))
+        if (!pivotInto(a, k, pivots, [](std::complex<double> v) { return std::abs(v.real()) + std::abs(v.imag()); }))
             return false;
-        if (p != k)
-            a.row(k).swap(a.row(p));
         const double pr = a(k, k).real(), pi = a(k, k).imag(), d = pr * pr + pi * pi;
         const double ir = pr / d, ii = -pi / d; // 1 / a(k, k)
         for (int i = k + 1; i < n; ++i) {
@@ -160,6 +215,7 @@ void Radau5::reset(int n)
     for (Vector *v : {&m_scale, &m_f0, &m_z1, &m_z2, &m_z3, &m_w1, &m_w2, &m_w3, &m_stage, &m_k,
                       &m_errVec, &m_tmp, &m_cont0, &m_cont1, &m_cont2, &m_cont3, &m_x0Copy})
         v->setZero(n);
+    m_e1Pivots.resize(n);
     m_e2Pivots.resize(n);
     m_haveJacobian = m_jacobianCurrent = m_factored = false;
     m_haveF0 = m_haveCont = false;
@@ -182,10 +238,9 @@ bool Radau5::factorize(double h)
     m_factored = false;
     if (!m_e1Matrix.allFinite())
         return false;
-    m_e1.compute(m_e1Matrix);
-    if (!factorComplex(m_e2Matrix, m_e2Pivots))
+    if (!factorReal(m_e1Matrix, m_e1Pivots) || !factorComplex(m_e2Matrix, m_e2Pivots))
         return false;
-    if (!pivotsRegular(m_e1.matrixLU().diagonal()) || !pivotsRegular(m_e2Matrix.diagonal()))
+    if (!pivotsRegular(m_e1Matrix.diagonal()) || !pivotsRegular(m_e2Matrix.diagonal()))
         return false;
     m_factored = true;
     m_factoredH = h;
@@ -196,7 +251,8 @@ double Radau5::estimateError(Evaluator &f, double t, const Vector &x, double h)
 {
     const double hee1 = dd1 / h, hee2 = dd2 / h, hee3 = dd3 / h;
     m_tmp = hee1 * m_z1 + hee2 * m_z2 + hee3 * m_z3;  // Hairer's F2
-    m_errVec = m_e1.solve(m_f0 + m_tmp);
+    m_errVec = m_f0 + m_tmp;
+    solveReal(m_e1Matrix, m_e1Pivots, m_errVec);
     auto norm = [&] {
         const double s = (m_errVec.array() / m_scale.array()).square().sum();
         return std::max(std::sqrt(s / m_n), 1e-10);
@@ -206,7 +262,8 @@ double Radau5::estimateError(Evaluator &f, double t, const Vector &x, double h)
         // A second, better-filtered estimate where the first one is least reliable.
         m_stage = x + m_errVec;
         f.f(t, m_stage, m_k);
-        m_errVec = m_e1.solve(m_k + m_tmp);
+        m_errVec = m_k + m_tmp;
+        solveReal(m_e1Matrix, m_e1Pivots, m_errVec);
         err = norm();
     }
     return std::isfinite(err) ? err : std::numeric_limits<double>::infinity();
@@ -322,16 +379,16 @@ TryResult Radau5::tryStep(Evaluator &f, double t, const Vector &x, double h, Vec
             result.errorNorm = inf;
             return reject(0.5 * h);
         }
-        // Right-hand sides in the eigenbasis of A⁻¹, then one real and one complex solve.
-        m_k = m_z1;
-        m_stage = m_z2;
-        m_z1 = ti11 * m_k + ti12 * m_stage + ti13 * m_z3 - fac1 * m_w1;
-        m_tmp = ti21 * m_k + ti22 * m_stage + ti23 * m_z3;
-        m_z3 = ti31 * m_k + ti32 * m_stage + ti33 * m_z3;
-        m_z2 = m_tmp - alphn * m_w2 + betan * m_w3;
-        m_z3 = m_z3 - alphn * m_w3 - betan * m_w2;
-        m_k.noalias() = m_e1.solve(m_z1);
-        m_z1.swap(m_k);
+        // Right-hand sides in the eigenbasis of A⁻¹, then one real and one complex solve. One
+        // loop over the components, in the order of operations of the vector expressions it
+        // replaces (five of them, each a pass with its own set-up on a 3-vector).
+        for (int i = 0; i < m_n; ++i) {
+            const double a1 = m_z1[i], a2 = m_z2[i], a3 = m_z3[i];
+            m_z1[i] = ti11 * a1 + ti12 * a2 + ti13 * a3 - fac1 * m_w1[i];
+            m_z2[i] = ti21 * a1 + ti22 * a2 + ti23 * a3 - alphn * m_w2[i] + betan * m_w3[i];
+            m_z3[i] = ti31 * a1 + ti32 * a2 + ti33 * a3 - alphn * m_w3[i] - betan * m_w2[i];
+        }
+        solveReal(m_e1Matrix, m_e1Pivots, m_z1);
         solveComplex(m_e2Matrix, m_e2Pivots, m_z2, m_z3);
 
         const double dyno = std::sqrt(((m_z1.array() / m_scale.array()).square().sum() +
@@ -348,7 +405,10 @@ TryResult Radau5::tryStep(Evaluator &f, double t, const Vector &x, double h, Vec
             thqold = thq;
             if (m_theta < 0.99) {
                 m_faccon = m_theta / (1.0 - m_theta);
-                const double dyth = m_faccon * dyno * std::pow(m_theta, nit - 1 - newt) / fnewt;
+                double thetaPower = 1; // θ^(nit − 1 − newt), a small whole power
+                for (int k = newt + 1; k < nit; ++k)
+                    thetaPower *= m_theta;
+                const double dyth = m_faccon * dyno * thetaPower / fnewt;
                 if (dyth >= 1.0) {
                     // Converging, but too slowly to finish within nit: retry with a smaller h.
                     const double qnewt = std::max(1e-4, std::min(20.0, dyth));
@@ -370,12 +430,12 @@ TryResult Radau5::tryStep(Evaluator &f, double t, const Vector &x, double h, Vec
             }
         }
         dynold = std::max(dyno, kRoundoff);
-        m_w1 += m_z1;
-        m_w2 += m_z2;
-        m_w3 += m_z3;
-        m_z1 = t11 * m_w1 + t12 * m_w2 + t13 * m_w3;
-        m_z2 = t21 * m_w1 + t22 * m_w2 + t23 * m_w3;
-        m_z3 = t31 * m_w1 + m_w2;
+        for (int i = 0; i < m_n; ++i) {
+            const double w1 = m_w1[i] += m_z1[i], w2 = m_w2[i] += m_z2[i], w3 = m_w3[i] += m_z3[i];
+            m_z1[i] = t11 * w1 + t12 * w2 + t13 * w3;
+            m_z2[i] = t21 * w1 + t22 * w2 + t23 * w3;
+            m_z3[i] = t31 * w1 + w2;
+        }
         if (m_faccon * dyno <= fnewt)
             break;
     }
@@ -384,7 +444,8 @@ TryResult Radau5::tryStep(Evaluator &f, double t, const Vector &x, double h, Vec
     result.errorNorm = err;
     const double safe = m_def.safety;
     const double fac = std::min(safe, safe * (1 + 2 * nit) / double(newt + 2 * nit));
-    double quot = std::max(m_def.minQuotient, std::min(m_def.maxQuotient, std::pow(err, 0.25) / fac));
+    // x^¼ as two square roots: correctly rounded each, and a tenth of the cost of pow.
+    double quot = std::max(m_def.minQuotient, std::min(m_def.maxQuotient, std::sqrt(std::sqrt(err)) / fac));
     double hNew = h / quot;
 
     if (err < 1.0) {
@@ -392,7 +453,7 @@ TryResult Radau5::tryStep(Evaluator &f, double t, const Vector &x, double h, Vec
         ++m_acceptedCount;
         if (m_acceptedCount > 1) {
             // Gustafsson's predictive controller.
-            double facgus = (m_hAccepted / h) * std::pow(err * err / m_errAccepted, 0.25) / safe;
+            double facgus = (m_hAccepted / h) * std::sqrt(std::sqrt(err * err / m_errAccepted)) / safe;
             facgus = std::max(m_def.minQuotient, std::min(m_def.maxQuotient, facgus));
             quot = std::max(quot, facgus);
             hNew = h / quot;

@@ -46,8 +46,9 @@ private:
     int m_n = 0;
 
     Matrix m_J;
-    Eigen::PartialPivLU<Matrix> m_e1;
+    /// γ/h − J, factored in place by factorReal() (radau5.cpp), with its row swaps.
     Matrix m_e1Matrix;
+    Eigen::VectorXi m_e1Pivots;
     /// (α + iβ)/h − J, factored in place by factorComplex() (radau5.cpp), with its row swaps.
     Eigen::MatrixXcd m_e2Matrix;
     Eigen::VectorXi m_e2Pivots;
