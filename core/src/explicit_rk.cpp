@@ -2,16 +2,39 @@
 
 #include <cmath>
 
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
+
 namespace fieldlab {
 
 namespace {
 
+/// out[i] = value(i) for i < N. A load is forwarded from an earlier store only when that one
+/// store covers it: a packet load of two 8-byte stores stalls (45 % of a rotation step's time
+/// went to that stall, Eigen's vectorised stage sums reading the k the field had written
+/// component by component). So the components are loaded one by one, and stored one by one on
+/// n ≤ 2, where a field reads its state component by component, or two at a time as one 16-byte
+/// packet on n = 3, 4, where a compiled field may copy a pair as a packet (Arenstorf's
+/// (x, y)' = (u, v): 1.24 → 1.82× Boost's time with single stores, 1.28× with pairs).
+template <int N, class Value>
+inline void storePairs(double *out, Value value)
+{
+    int i = 0;
+#ifdef __SSE2__
+    for (; N > 2 && i + 1 < N; i += 2) {
+        const double lo = value(i), hi = value(i + 1);
+        _mm_storeu_pd(out + i, _mm_set_pd(hi, lo));
+    }
+#endif
+    for (; i < N; ++i)
+        out[i] = value(i);
+}
+
 /// RK4 on a state of N ≤ 4 components: the same arithmetic as the Eigen expressions of
-/// RungeKutta4::step, operation for operation (so bit for bit the same steps), written as scalar
-/// loops of a compile-time length. On n = 2 the field stores a stage's components one by one and
-/// Eigen's vectorised sums read them back at once as one 16-byte packet, which the CPU cannot
-/// forward from two 8-byte stores: a stall on every stage (45 % of a rotation step's time). The
-/// stage buffers are the stepper's own, sized by reset(): nothing is allocated per step.
+/// RungeKutta4::step, operation for operation (so bit for bit the same steps), on components
+/// loaded one by one and stored by storePairs(). The stage buffers are the stepper's own, sized
+/// by reset(): nothing is allocated per step.
 template <int N>
 StepCode rungeKutta4Small(Evaluator &f, double t, const Vector &x, double h, Vector &x1, Vector &k1, Vector &k2,
                           Vector &k3, Vector &k4, Vector &stage)
@@ -21,22 +44,18 @@ StepCode rungeKutta4Small(Evaluator &f, double t, const Vector &x, double h, Vec
     double *s = stage.data();
     const double *a = k1.data(), *b = k2.data(), *c = k3.data(), *d = k4.data();
     f.f(t, x, k1);
-    for (int i = 0; i < N; ++i)
-        s[i] = x0[i] + half * a[i];
+    storePairs<N>(s, [&](int i) { return x0[i] + half * a[i]; });
     f.f(t + half, stage, k2);
-    for (int i = 0; i < N; ++i)
-        s[i] = x0[i] + half * b[i];
+    storePairs<N>(s, [&](int i) { return x0[i] + half * b[i]; });
     f.f(t + half, stage, k3);
-    for (int i = 0; i < N; ++i)
-        s[i] = x0[i] + h * c[i];
+    storePairs<N>(s, [&](int i) { return x0[i] + h * c[i]; });
     f.f(t + h, stage, k4);
     x1.resize(N);
     double *out = x1.data();
+    storePairs<N>(out, [&](int i) { return x0[i] + sixth * (((a[i] + 2.0 * b[i]) + 2.0 * c[i]) + d[i]); });
     bool finite = true;
-    for (int i = 0; i < N; ++i) {
-        out[i] = x0[i] + sixth * (((a[i] + 2.0 * b[i]) + 2.0 * c[i]) + d[i]);
+    for (int i = 0; i < N; ++i)
         finite = finite && std::isfinite(out[i]);
-    }
     return finite ? StepCode::Ok : StepCode::NonFinite;
 }
 
