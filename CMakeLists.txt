@@ -20,6 +20,15 @@ option(FIELDLAB_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang+
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+# Installed layout (GNUInstallDirs): bin/fieldlab and bin/fieldlab-cli; the gallery in
+# share/fieldlab/scenes; the desktop entry, icons and metainfo under the freedesktop names of
+# FIELDLAB_APP_ID; README and licence in share/doc/fieldlab. tests/install holds the list.
+include(GNUInstallDirs)
+set(FIELDLAB_APP_ID org.fieldlab.FieldLab)
+set(FIELDLAB_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/fieldlab)
+# The translations (.qm), where they are installed rather than compiled in, go here.
+set(FIELDLAB_INSTALL_TRANSLATIONSDIR ${FIELDLAB_INSTALL_DATADIR}/translations)
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(muparser REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -29,6 +38,10 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Svg PrintSupport Concu
 add_subdirectory(core)
 add_subdirectory(ui)
 add_subdirectory(app)
+add_subdirectory(resources)
+# share/doc/fieldlab, the Debian package's name (CMAKE_INSTALL_DOCDIR would say FieldLab).
+install(FILES README.md COPYING DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/doc/fieldlab)
+include(cmake/packaging.cmake)
 
 if(FIELDLAB_BUILD_TESTS)
   enable_testing()

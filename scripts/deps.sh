@@ -13,6 +13,11 @@ FIELDLAB_CHECK_PACKAGES=(
   clang libclang-rt-14-dev
 )
 
+# The package stage (scripts/package.sh): dpkg-shlibdeps, which writes the .deb's Depends line.
+FIELDLAB_PACKAGE_PACKAGES=(
+  dpkg-dev
+)
+
 fieldlab_missing_packages() {
   local missing=() p
   for p in "$@"; do

@@ -20,6 +20,7 @@ add_subdirectory(stability)
 add_subdirectory(analysis)
 add_subdirectory(ui)
 add_subdirectory(soak)
+add_subdirectory(install)
 
 # The core never includes a Qt header (DEVELOPERS.md: "No Qt" in core/).
 add_test(NAME core_has_no_qt

@@ -19,7 +19,8 @@ const char *kUsage =
     "  demo      the course's first lessons, as tables\n"
     "  bench     work against precision: each method swept over h or the tolerance, errors and costs\n"
     "  analyze   the phase plane: equilibria, nullclines, closed orbits and their periods\n\n"
-    "'fieldlab-cli COMMAND --help' describes a command's options.\n";
+    "'fieldlab-cli COMMAND --help' describes a command's options; 'fieldlab-cli --version' prints\n"
+    "the version.\n";
 
 } // namespace
 
@@ -34,6 +35,10 @@ int runCli(const std::vector<std::string> &argv, std::ostream &out, std::ostream
     try {
         if (command == "--help" || command == "-h" || command == "help") {
             out << kUsage;
+            return kExitOk;
+        }
+        if (command == "--version") {
+            out << "fieldlab-cli " FIELDLAB_VERSION "\n";
             return kExitOk;
         }
         if (command == "solve")

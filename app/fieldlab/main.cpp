@@ -4,6 +4,7 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QIcon>
 #include <QMessageBox>
 #include <QTimer>
 
@@ -13,6 +14,9 @@ int main(int argc, char **argv)
     QApplication::setApplicationName(QStringLiteral("FieldLab"));
     QApplication::setOrganizationName(QStringLiteral("FieldLab"));
     QApplication::setApplicationVersion(QStringLiteral(FIELDLAB_VERSION));
+    // The installed icon and desktop entry's name: docks and taskbars match the window to them.
+    QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/" FIELDLAB_APP_ID ".svg")));
+    QGuiApplication::setDesktopFileName(QStringLiteral(FIELDLAB_APP_ID));
 
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral("Vector fields and ODE integrators for the classroom."));
