@@ -41,6 +41,10 @@ add_subdirectory(app)
 add_subdirectory(resources)
 # share/doc/fieldlab, the Debian package's name (CMAKE_INSTALL_DOCDIR would say FieldLab).
 install(FILES README.md COPYING DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/doc/fieldlab)
+# The guide and its pictures beside it, where the README's links find them.
+install(FILES docs/guide.md DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/doc/fieldlab/docs)
+install(DIRECTORY docs/screenshots DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/doc/fieldlab/docs
+        FILES_MATCHING PATTERN "*.png")
 include(cmake/packaging.cmake)
 
 if(FIELDLAB_BUILD_TESTS)

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Regenerates the pictures in docs/screenshots/ from the gallery, with the built binaries.
+# Regenerates every picture in docs/screenshots/ (the README's and the guide's) from the gallery,
+# with the built binaries: scripts/screenshots.sh [BIN_DIR, default build/bin].
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=${1:-build/bin}
@@ -14,6 +15,8 @@ sed 's/"show": {/"show": {"nullclines": true, "equilibria": true, "periods": tru
   resources/scenes/07-van-der-pol.json > "$phase"
 "$bin/fieldlab" "$phase" --screenshot "$out/window-van-der-pol-phase.png"
 rm -f "$phase"
-for scene in 01-euler-spiral 03-stiff-drift 10-arenstorf 20-cloth 21-bouncing-ball; do
-  "$bin/fieldlab-cli" render "resources/scenes/$scene.json" -o "$out/$scene.png" --size 1200x750
+# Every lesson of the gallery, for docs/guide.md (and the README's table), drawn from the scene itself.
+for scene in resources/scenes/*.json; do
+  name=$(basename "$scene" .json)
+  "$bin/fieldlab-cli" render "$scene" -o "$out/$name.png" --size 1200x750
 done

@@ -21,6 +21,7 @@ add_subdirectory(analysis)
 add_subdirectory(ui)
 add_subdirectory(soak)
 add_subdirectory(install)
+add_subdirectory(docs)
 
 # The core never includes a Qt header (DEVELOPERS.md: "No Qt" in core/).
 add_test(NAME core_has_no_qt

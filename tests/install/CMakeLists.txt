@@ -5,6 +5,7 @@ add_test(NAME install_tree
                  -DBUILD_DIR=${CMAKE_BINARY_DIR}
                  -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/prefix
                  -DSCENES_DIR=${PROJECT_SOURCE_DIR}/resources/scenes
+                 -DSCREENSHOTS_DIR=${PROJECT_SOURCE_DIR}/docs/screenshots
                  -DAPP_ID=${FIELDLAB_APP_ID}
                  -DVERSION=${PROJECT_VERSION}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_install.cmake)

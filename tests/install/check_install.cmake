@@ -1,4 +1,4 @@
-# cmake -DBUILD_DIR=… -DPREFIX=… -DSCENES_DIR=… -DAPP_ID=… -DVERSION=… -P check_install.cmake
+# cmake -DBUILD_DIR=… -DPREFIX=… -DSCENES_DIR=… -DSCREENSHOTS_DIR=… -DAPP_ID=… -DVERSION=… -P check_install.cmake
 # Installs the build into PREFIX (emptied first) and checks the tree file by file.
 
 function(fail message)
@@ -24,6 +24,7 @@ set(expected
   share/applications/${APP_ID}.desktop
   share/doc/fieldlab/COPYING
   share/doc/fieldlab/README.md
+  share/doc/fieldlab/docs/guide.md
   share/icons/hicolor/128x128/apps/${APP_ID}.png
   share/icons/hicolor/256x256/apps/${APP_ID}.png
   share/icons/hicolor/48x48/apps/${APP_ID}.png
@@ -31,6 +32,10 @@ set(expected
   share/metainfo/${APP_ID}.metainfo.xml)
 foreach(scene IN LISTS scenes)
   list(APPEND expected share/fieldlab/scenes/${scene})
+endforeach()
+file(GLOB screenshots RELATIVE ${SCREENSHOTS_DIR} ${SCREENSHOTS_DIR}/*.png)
+foreach(picture IN LISTS screenshots)
+  list(APPEND expected share/doc/fieldlab/docs/screenshots/${picture})
 endforeach()
 list(SORT expected)
 file(GLOB_RECURSE installed RELATIVE ${PREFIX} ${PREFIX}/*)
