@@ -6,6 +6,8 @@ add_library(fieldlab_render STATIC
   render/scene_solution.cpp
   render/phase_portrait.cpp
   render/scene_export.cpp
+  render/run_status_label.h render/run_status_label.cpp
+  render/gallery_text.h
 )
 target_include_directories(fieldlab_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fieldlab_render PUBLIC fieldlab::core Qt6::Gui Qt6::Svg)

@@ -1,5 +1,6 @@
 #include "render/scene_export.h"
 
+#include <QCoreApplication>
 #include <QFileInfo>
 #include <QImage>
 #include <QPageSize>
@@ -19,7 +20,7 @@ bool exportPicture(const RenderInput &input, const RenderStyle &style, const QSt
         return false;
     };
     if (size.width() < 16 || size.height() < 16 || size.width() > 16384 || size.height() > 16384)
-        return fail(QStringLiteral("size %1×%2 is outside 16…16384 pixels").arg(size.width()).arg(size.height()));
+        return fail(QCoreApplication::translate("SceneExport", "size %1×%2 is outside 16…16384 pixels").arg(size.width()).arg(size.height()));
     if (suffix == QLatin1String("png")) {
         QImage image(size, QImage::Format_ARGB32_Premultiplied);
         image.fill(Qt::white);
@@ -27,7 +28,7 @@ bool exportPicture(const RenderInput &input, const RenderStyle &style, const QSt
         renderer.paint(painter, QRectF(QPointF(0, 0), QSizeF(size)), input);
         painter.end();
         if (!image.save(fileName, "PNG"))
-            return fail(QStringLiteral("cannot write the PNG (missing folder or no permission)"));
+            return fail(QCoreApplication::translate("SceneExport", "cannot write the PNG (missing folder or no permission)"));
         return true;
     }
     if (suffix == QLatin1String("svg")) {
@@ -39,7 +40,7 @@ bool exportPicture(const RenderInput &input, const RenderStyle &style, const QSt
         generator.setDescription(QStringLiteral("FieldLab"));
         QPainter painter;
         if (!painter.begin(&generator))
-            return fail(QStringLiteral("cannot write the SVG (missing folder or no permission)"));
+            return fail(QCoreApplication::translate("SceneExport", "cannot write the SVG (missing folder or no permission)"));
         renderer.paint(painter, QRectF(QPointF(0, 0), QSizeF(size)), input);
         painter.end();
         return true;
@@ -53,12 +54,12 @@ bool exportPicture(const RenderInput &input, const RenderStyle &style, const QSt
         writer.setCreator(QStringLiteral("FieldLab"));
         QPainter painter;
         if (!painter.begin(&writer))
-            return fail(QStringLiteral("cannot write the PDF (missing folder or no permission)"));
+            return fail(QCoreApplication::translate("SceneExport", "cannot write the PDF (missing folder or no permission)"));
         renderer.paint(painter, QRectF(QPointF(0, 0), QSizeF(size)), input);
         painter.end();
         return true;
     }
-    return fail(QStringLiteral("unknown picture format '.%1' (png, svg or pdf)").arg(suffix));
+    return fail(QCoreApplication::translate("SceneExport", "unknown picture format '.%1' (png, svg or pdf)").arg(suffix));
 }
 
 } // namespace fieldlab

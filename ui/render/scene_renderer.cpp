@@ -1,9 +1,12 @@
 #include "render/scene_renderer.h"
 #include "render/axis_ticks.h"
+#include "render/gallery_text.h"
+#include "render/run_status_label.h"
 
 #include "fieldlab/methods.h"
 #include "fieldlab/particle_system.h"
 
+#include <QCoreApplication>
 #include <QFont>
 #include <QFontMetricsF>
 #include <QPainterPath>
@@ -134,7 +137,7 @@ QString SceneRenderer::integratorLabel(const IntegratorDef &integrator)
         label += QStringLiteral("  h = %1").arg(compact(s.h));
     }
     if (findMethod(s.method) != nullptr && findMethod(s.method)->implicit && s.newton.mode == NewtonMode::Linearized)
-        label += QStringLiteral(" (linearized)");
+        label += QStringLiteral(" (%1)").arg(QCoreApplication::translate("SceneRenderer", "linearized", "Newton iteration"));
     return label;
 }
 
@@ -394,7 +397,7 @@ void SceneRenderer::paintAxes(QPainter &p, const ViewTransform &view, const Scen
         titleFont.setPixelSize(int(std::round(m_style.fontPixels * 1.25 * s)));
         titleFont.setBold(true);
         p.setFont(titleFont);
-        p.drawText(QPointF(plot.left(), plot.top() - 0.7 * metrics.height()), QString::fromStdString(scene.title));
+        p.drawText(QPointF(plot.left(), plot.top() - 0.7 * metrics.height()), galleryText(scene.title));
         p.setFont(font);
     }
 }
@@ -468,7 +471,7 @@ QRectF SceneRenderer::paintLegend(QPainter &p, const QRectF &plot, const RenderI
         QString label = integratorLabel(integrator);
         for (const RenderRun &run : input.runs)
             if (run.integrator == i && run.status != RunStatus::Ok) {
-                label += QStringLiteral("  (%1)").arg(QString::fromLatin1(runStatusName(run.status)));
+                label += QStringLiteral("  (%1)").arg(runStatusLabel(run.status));
                 break;
             }
         entries.push_back({label, colorOf(integrator.color), Qt::SolidLine});
@@ -477,8 +480,8 @@ QRectF SceneRenderer::paintLegend(QPainter &p, const QRectF &plot, const RenderI
     for (const Trajectory *e : input.exact)
         anyExact |= e != nullptr;
     if (anyExact && scene.show.exact)
-        entries.push_back({input.field != nullptr && !input.field->hasExactSolution() ? QStringLiteral("reference")
-                                                                                     : QStringLiteral("exact"),
+        entries.push_back({input.field != nullptr && !input.field->hasExactSolution() ? QCoreApplication::translate("SceneRenderer", "reference")
+                                                                                     : QCoreApplication::translate("SceneRenderer", "exact"),
                            QColor(20, 20, 20), Qt::DashLine});
     if (input.phase != nullptr && !std::holds_alternative<ParticlesDef>(scene.field)) {
         const PhasePortrait &phase = *input.phase;
@@ -493,8 +496,8 @@ QRectF SceneRenderer::paintLegend(QPainter &p, const QRectF &plot, const RenderI
                                    k == 0 ? QVector<qreal>{5, 3} : QVector<qreal>{2, 2}});
             }
         if (scene.show.manifolds && !phase.manifolds.empty()) {
-            entries.push_back({QStringLiteral("unstable manifold"), manifoldColor(true), Qt::SolidLine});
-            entries.push_back({QStringLiteral("stable manifold"), manifoldColor(false), Qt::SolidLine});
+            entries.push_back({QCoreApplication::translate("SceneRenderer", "unstable manifold"), manifoldColor(true), Qt::SolidLine});
+            entries.push_back({QCoreApplication::translate("SceneRenderer", "stable manifold"), manifoldColor(false), Qt::SolidLine});
         }
         if (scene.show.equilibria) {
             // One entry per kind present, in the enum's order.

@@ -154,7 +154,7 @@ QString CanvasWidget::toolTipAt(const QPointF &pixel) const
     QStringList at;
     for (Eigen::Index i = 0; i < e.x.size(); ++i)
         at << QString::number(e.x[i], 'g', 4);
-    return QStringLiteral("%1\nat (%2)").arg(QString::fromStdString(describeEquilibrium(e)), at.join(QStringLiteral(", ")));
+    return tr("%1\nat (%2)", "an equilibrium's kind and where it is").arg(QString::fromStdString(describeEquilibrium(e)), at.join(QStringLiteral(", ")));
 }
 
 bool CanvasWidget::event(QEvent *event)

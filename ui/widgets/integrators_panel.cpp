@@ -1,6 +1,7 @@
 #include "widgets/integrators_panel.h"
 
 #include "fieldlab/methods.h"
+#include "render/run_status_label.h"
 #include "widgets/step_size_editor.h"
 
 #include <QCheckBox>
@@ -98,7 +99,7 @@ void IntegratorsPanel::buildRow(int row, const IntegratorDef &integrator)
     tol->setProperty("shown", tol->text());
     m_table->setCellWidget(row, Tol, tol);
     auto *newton = new QComboBox;
-    newton->addItems({QStringLiteral("full"), QStringLiteral("linearized")});
+    newton->addItems({tr("full", "Newton iteration"), tr("linearized", "Newton iteration")});
     newton->setCurrentIndex(s.newton.mode == NewtonMode::Full ? 0 : 1);
     m_table->setCellWidget(row, Newton, newton);
     for (int c = Status; c < ColumnCount; ++c) {
@@ -176,7 +177,7 @@ void IntegratorsPanel::showStatistics(const Scene &scene, const ComputeEngine &e
     for (int row = 0; row < m_table->rowCount() && row < int(scene.integrators.size()); ++row) {
         RunStats total;
         int runs = 0;
-        QString status = QStringLiteral("ok");
+        RunStatus status = RunStatus::Ok;
         double endError = 0;
         bool haveError = false;
         for (const auto &[key, outcome] : engine.outcomes()) {
@@ -189,7 +190,7 @@ void IntegratorsPanel::showStatistics(const Scene &scene, const ComputeEngine &e
             total.fEvals += s.fEvals;
             total.wallSeconds += s.wallSeconds;
             if (outcome->result.status != RunStatus::Ok)
-                status = QString::fromLatin1(runStatusName(outcome->result.status));
+                status = outcome->result.status;
             const Trajectory *exact = engine.reference(key.second);
             if (exact != nullptr && exact->size() > 0 && outcome->trajectory.size() > 0 &&
                 outcome->result.status == RunStatus::Ok) {
@@ -200,13 +201,13 @@ void IntegratorsPanel::showStatistics(const Scene &scene, const ComputeEngine &e
             }
         }
         auto set = [&](int column, const QString &text) { m_table->item(row, column)->setText(text); };
-        set(Status, runs == 0 ? QStringLiteral("…") : status);
+        set(Status, runs == 0 ? QStringLiteral("…") : runStatusLabel(status));
         set(Steps, QString::number(total.accepted));
         set(Rejected, QString::number(total.rejected));
         set(Evals, QString::number(total.fEvals));
-        set(Time, QStringLiteral("%1 ms").arg(total.wallSeconds * 1e3, 0, 'f', 2));
+        set(Time, tr("%1 ms").arg(total.wallSeconds * 1e3, 0, 'f', 2));
         set(EndError, haveError ? number(endError) : QStringLiteral("—"));
-        m_table->item(row, Status)->setForeground(status == QLatin1String("ok") ? QColor(0, 110, 60) : QColor(190, 40, 20));
+        m_table->item(row, Status)->setForeground(status == RunStatus::Ok ? QColor(0, 110, 60) : QColor(190, 40, 20));
         showStabilityWarning(row, std::size_t(row) < m_unstable.size() && m_unstable[std::size_t(row)]);
     }
 }

@@ -5,6 +5,7 @@
 #include "widgets/time_series_dock.h"
 #include "widgets/scene_panel.h"
 
+#include "render/gallery_text.h"
 #include "render/scene_export.h"
 #include "widgets/export_size_dialog.h"
 #include "widgets/scene_recovery.h"
@@ -46,8 +47,8 @@ constexpr double kSecondsPerSpan = 10.0;
 
 QString statusSentence(const Scene &scene, std::size_t integrator, const RunResult &result)
 {
-    return QStringLiteral("%1: %2").arg(QString::fromStdString(scene.integrators[integrator].solver.method),
-                                        QString::fromStdString(result.message));
+    return QCoreApplication::translate("MainWindow", "%1: %2")
+        .arg(QString::fromStdString(scene.integrators[integrator].solver.method), QString::fromStdString(result.message));
 }
 
 /// Where the animation starts and ends: the runs' span in the scene's direction of time.
@@ -193,8 +194,8 @@ void MainWindow::buildActions()
         updateTimeSlider();
     });
     m_speed = new QComboBox(bar);
-    for (const char *s : {"0.25×", "0.5×", "1×", "2×", "4×"})
-        m_speed->addItem(QString::fromUtf8(s));
+    for (const double s : {0.25, 0.5, 1.0, 2.0, 4.0})
+        m_speed->addItem(QStringLiteral("%1×").arg(s));
     m_speed->setCurrentIndex(2);
     m_speed->setToolTip(tr("Animation speed"));
     bar->addWidget(m_speed);
@@ -233,13 +234,16 @@ void MainWindow::buildActions()
     QMenu *view = menuBar()->addMenu(tr("&View"));
     struct Flag {
         QString text;
+        QString name; // the action's object name, the same in every language
         bool ShowDef::*flag;
     };
-    for (const Flag &f : {Flag{tr("Arrows"), &ShowDef::arrows}, Flag{tr("Streamlines"), &ShowDef::streamlines},
-                          Flag{tr("Exact solution"), &ShowDef::exact}, Flag{tr("Step markers"), &ShowDef::steps}}) {
+    for (const Flag &f : {Flag{tr("Arrows"), QStringLiteral("show-Arrows"), &ShowDef::arrows},
+                          Flag{tr("Streamlines"), QStringLiteral("show-Streamlines"), &ShowDef::streamlines},
+                          Flag{tr("Exact solution"), QStringLiteral("show-Exact solution"), &ShowDef::exact},
+                          Flag{tr("Step markers"), QStringLiteral("show-Step markers"), &ShowDef::steps}}) {
         QAction *a = view->addAction(f.text);
         a->setCheckable(true);
-        a->setObjectName(QStringLiteral("show-") + f.text);
+        a->setObjectName(f.name);
         auto flag = f.flag;
         connect(a, &QAction::toggled, this, [this, flag](bool on) { setShowFlag(flag, on); });
     }
@@ -372,7 +376,7 @@ void MainWindow::populateGallery()
             input.field = field.get();
             SceneRenderer(style).paint(painter, QRectF(0, 0, 240, 150), input);
             painter.end();
-            titles << QString::fromStdString(scene.title);
+            titles << galleryText(scene.title);
             paths << path;
             thumbnails << pixmap;
         } catch (const std::exception &) {
@@ -406,7 +410,7 @@ bool MainWindow::openScene(const QString &path, QString *error)
     m_filePath = path.startsWith(QLatin1Char(':')) ? QString() : path;
     if (m_recovery != nullptr)
         m_recovery->setBaseline(m_scene);
-    setWindowTitle(tr("FieldLab — %1").arg(QString::fromStdString(scene.title)));
+    setWindowTitle(tr("FieldLab — %1").arg(galleryText(scene.title)));
     return true;
 }
 
@@ -432,7 +436,7 @@ bool MainWindow::confirmDiscardChanges()
     if (!isModified())
         return true;
     const auto answer = m_ask(tr("The scene '%1' has changes that are not saved. Save them?")
-                                  .arg(QString::fromStdString(m_scene.title)),
+                                  .arg(galleryText(m_scene.title)),
                               QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
     if (answer == QMessageBox::Discard)
         return true;
@@ -470,7 +474,7 @@ bool MainWindow::offerRecovery()
     }
     const auto answer = m_ask(tr("FieldLab did not close properly last time. Restore the scene '%1' "
                                  "as it was at its last autosave?")
-                                  .arg(QString::fromStdString(recovered->title)),
+                                  .arg(galleryText(recovered->title)),
                               QMessageBox::Yes | QMessageBox::No);
     if (answer != QMessageBox::Yes) {
         m_recovery->discard();

@@ -1,8 +1,10 @@
 #include "widgets/scene_panel.h"
 
 #include "fieldlab/presets.h"
+#include "render/gallery_text.h"
 #include "widgets/view_range_editor.h"
 
+#include <QCoreApplication>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGroupBox>
@@ -22,6 +24,10 @@ ScenePanel::ScenePanel(QWidget *parent) : QWidget(parent)
     layout->setContentsMargins(4, 4, 4, 4);
     m_gallery = new QListWidget(this);
     m_gallery->setIconSize(QSize(120, 75));
+    // Titles wrap beside their thumbnails instead of running off the dock (French ones are longer).
+    m_gallery->setWordWrap(true);
+    m_gallery->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    m_gallery->setResizeMode(QListView::Adjust);
     m_gallery->setMinimumHeight(220);
     m_gallery->setAccessibleName(tr("Gallery"));
     layout->addWidget(new QLabel(tr("<b>Gallery</b>")));
@@ -59,6 +65,7 @@ void ScenePanel::setGallery(const QStringList &titles, const QStringList &paths,
     for (int i = 0; i < titles.size(); ++i) {
         auto *item = new QListWidgetItem(thumbnails.value(i), titles[i], m_gallery);
         item->setData(Qt::UserRole, paths[i]);
+        item->setToolTip(titles[i]);
     }
 }
 
@@ -74,7 +81,7 @@ void ScenePanel::showView(const ViewDef &view, const QStringList &variables) { m
 void ScenePanel::showScene(const Scene &scene)
 {
     m_field = scene.field;
-    m_description->setText(QString::fromStdString(scene.description));
+    m_description->setText(galleryText(scene.description));
     // Expressions: one line per component.
     while (QLayoutItem *item = m_expressionLayout->takeAt(0)) {
         if (item->widget() != nullptr && item->widget() != m_error)
@@ -95,7 +102,8 @@ void ScenePanel::showScene(const Scene &scene)
     } else if (const auto *preset = std::get_if<PresetFieldDef>(&scene.field)) {
         const PresetInfo *info = findPreset(preset->name);
         auto *label = new QLabel(QStringLiteral("<b>%1</b>: %2").arg(
-            QString::fromStdString(preset->name), info ? QString::fromStdString(info->description) : QString()));
+            QString::fromStdString(preset->name),
+            info ? QCoreApplication::translate("Presets", info->description.c_str()) : QString()));
         label->setWordWrap(true); // a long description must not widen the dock
         m_expressionLayout->addWidget(label);
     } else if (std::holds_alternative<DrawnFieldDef>(scene.field)) {
@@ -125,9 +133,16 @@ void ScenePanel::tryExpressions()
         emit fieldEdited(m_field);
     } catch (const ExpressionError &e) {
         // The previous field stays in use; the message sits under the offending line.
-        QString where = e.component() >= 0 ? tr("d%1/dt: ").arg(QString::fromStdString(candidate.variables[std::size_t(e.component())])) : QString();
-        m_error->setText(where + QString::fromStdString(e.reason()) +
-                         (e.position() >= 0 ? tr(" at %1").arg(e.position()) : QString()));
+        const QString reason = QString::fromStdString(e.reason());
+        const QString variable = e.component() >= 0 ? QString::fromStdString(candidate.variables[std::size_t(e.component())]) : QString();
+        if (e.component() >= 0 && e.position() >= 0)
+            m_error->setText(tr("d%1/dt: %2 at %3").arg(variable, reason).arg(e.position()));
+        else if (e.component() >= 0)
+            m_error->setText(tr("d%1/dt: %2").arg(variable, reason));
+        else if (e.position() >= 0)
+            m_error->setText(tr("%1 at %2").arg(reason).arg(e.position()));
+        else
+            m_error->setText(reason);
         if (e.component() >= 0 && e.component() < int(m_components.size())) {
             m_components[std::size_t(e.component())]->setStyleSheet(QStringLiteral("background-color: #fde0dc"));
             m_expressionLayout->removeWidget(m_error);

@@ -51,8 +51,8 @@ void TimeSeriesDock::refresh()
             if (c >= trajectory.dimension)
                 continue;
             TimeSeriesCurve curve;
-            curve.name = SceneRenderer::integratorLabel(scene.integrators[i]) + QStringLiteral(": ") +
-                         m_names.value(c, QStringLiteral("x%1").arg(c));
+            curve.name = tr("%1: %2", "integrator: component")
+                             .arg(SceneRenderer::integratorLabel(scene.integrators[i]), m_names.value(c, QStringLiteral("x%1").arg(c)));
             curve.color = color;
             curve.dashed = a == 1;
             const std::size_t n = std::size_t(trajectory.dimension);

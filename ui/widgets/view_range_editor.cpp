@@ -74,7 +74,8 @@ bool ViewRangeEditor::parseView(const ViewDef &base, const std::array<QString, 4
 {
     if (badEntry != nullptr)
         *badEntry = -1;
-    static const char *names[] = {"x from", "x to", "y from", "y to"};
+    static const char *const names[] = {QT_TR_NOOP("x from"), QT_TR_NOOP("x to"), QT_TR_NOOP("y from"),
+                                        QT_TR_NOOP("y to")};
     std::array<double, 4> v{};
     for (std::size_t i = 0; i < 4; ++i) {
         bool ok = false;
@@ -82,7 +83,7 @@ bool ViewRangeEditor::parseView(const ViewDef &base, const std::array<QString, 4
         if (!ok || !std::isfinite(v[i])) {
             if (badEntry != nullptr)
                 *badEntry = int(i);
-            error = tr("%1: '%2' is not a number").arg(QLatin1String(names[i]), ranges[i]);
+            error = tr("%1: '%2' is not a number").arg(tr(names[i]), ranges[i]);
             return false;
         }
     }

@@ -28,9 +28,9 @@ void AccuracyCostPlot::rebuild()
 {
     clearPlot();
     const bool time = m_axis == CostAxis::WallTime;
-    setLabels(QStringLiteral("Accuracy against cost"),
-              time ? QStringLiteral("wall time, s") : QStringLiteral("f evaluations"),
-              QStringLiteral("error at t1, ‖x − x_ref‖∞"));
+    setLabels(tr("Accuracy against cost"),
+              time ? tr("wall time, s") : tr("f evaluations"),
+              tr("error at t1, ‖x − x_ref‖∞"));
     bool ringed = false;
     for (const CostCurve &curve : m_curves) {
         const QVector<double> &cost = time ? curve.seconds : curve.fEvals;
@@ -38,14 +38,14 @@ void AccuracyCostPlot::rebuild()
         if (curve.current < 0 || curve.current >= curve.error.size())
             continue;
         // The current settings: a large ring around the point, outside the legend.
-        QCPGraph *mark = addSeries(curve.name + QStringLiteral(": current settings"), curve.color, false);
+        QCPGraph *mark = addSeries(tr("%1: current settings").arg(curve.name), curve.color, false);
         mark->setLineStyle(QCPGraph::lsNone);
         mark->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, QPen(curve.color, 3), Qt::NoBrush, 18));
         setLogData(mark, {cost[curve.current]}, {curve.error[curve.current]}, true, true);
         ringed = true;
     }
     if (ringed) { // one legend entry says what the rings mean
-        QCPGraph *key = addSeries(QStringLiteral("current settings"), Qt::black);
+        QCPGraph *key = addSeries(tr("current settings"), Qt::black);
         key->setLineStyle(QCPGraph::lsNone);
         key->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, QPen(Qt::black, 3), Qt::NoBrush, 14));
     }

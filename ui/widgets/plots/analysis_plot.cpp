@@ -87,7 +87,7 @@ QString AnalysisPlot::exportTo(const QString &fileName, QSize size) const
 {
     const QString suffix = QFileInfo(fileName).suffix().toLower();
     if (size.width() <= 0 || size.height() <= 0)
-        return QStringLiteral("the size must be positive");
+        return tr("the size must be positive");
     bool ok = false;
     if (suffix == QLatin1String("png")) {
         ok = m_plot->savePng(fileName, size.width(), size.height());
@@ -106,9 +106,9 @@ QString AnalysisPlot::exportTo(const QString &fileName, QSize size) const
             ok = painter.end();
         }
     } else {
-        return QStringLiteral("'%1': the extension must be .png, .svg or .pdf").arg(fileName);
+        return tr("'%1': the extension must be .png, .svg or .pdf").arg(fileName);
     }
-    return ok ? QString() : QStringLiteral("cannot write '%1'").arg(fileName);
+    return ok ? QString() : tr("cannot write '%1'").arg(fileName);
 }
 
 void AnalysisPlot::clearPlot()

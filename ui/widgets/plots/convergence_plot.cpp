@@ -14,15 +14,15 @@ ConvergencePlot::ConvergencePlot(QWidget *parent) : AnalysisPlot(parent)
 
 QString ConvergencePlot::curveName(const ConvergenceCurve &curve)
 {
-    return std::isfinite(curve.slope) ? QStringLiteral("%1: slope %2").arg(curve.name).arg(curve.slope, 0, 'f', 2)
-                                      : QStringLiteral("%1: slope n/a").arg(curve.name);
+    return std::isfinite(curve.slope) ? tr("%1: slope %2").arg(curve.name).arg(curve.slope, 0, 'f', 2)
+                                      : tr("%1: slope n/a").arg(curve.name);
 }
 
 void ConvergencePlot::setCurves(const std::vector<ConvergenceCurve> &curves)
 {
     clearPlot();
-    setLabels(QStringLiteral("Convergence"), QStringLiteral("step size h"),
-              QStringLiteral("error at t1, ‖x − x_ref‖∞"));
+    setLabels(tr("Convergence"), tr("step size h"),
+              tr("error at t1, ‖x − x_ref‖∞"));
     // The guides pass through the geometric mean of the errors at the largest h of all curves.
     double hMax = 0, hMin = INFINITY;
     for (const ConvergenceCurve &c : curves)
@@ -46,7 +46,7 @@ void ConvergencePlot::setCurves(const std::vector<ConvergenceCurve> &curves)
         const QVector<Qt::PenStyle> dashes{Qt::DotLine, Qt::DashLine, Qt::DashDotLine, Qt::DashDotDotLine};
         int k = 0;
         for (int p : guideSlopes()) {
-            QCPGraph *guide = addSeries(QStringLiteral("guide: slope %1").arg(p), QColor(90, 90, 90));
+            QCPGraph *guide = addSeries(tr("guide: slope %1").arg(p), QColor(90, 90, 90));
             guide->setPen(QPen(QColor(90, 90, 90), 1.5, dashes[k++ % dashes.size()]));
             guide->setScatterStyle(QCPScatterStyle::ssNone);
             guide->setData({hMin, hMax}, {anchor * std::pow(hMin / hMax, p), anchor});

@@ -51,12 +51,12 @@ bool StabilityRegionPlot::anyOutside() const
 void StabilityRegionPlot::rebuild()
 {
     clearPlot();
-    QString title = m_method.isEmpty() ? QStringLiteral("Stability region")
-                                       : QStringLiteral("Stability region of %1: |R(hλ)| ≤ 1").arg(m_method);
+    QString title = m_method.isEmpty() ? tr("Stability region")
+                                       : tr("Stability region of %1: |R(hλ)| ≤ 1").arg(m_method);
     if (anyOutside())
-        title += QStringLiteral("\nhλ outside: this step is unstable");
+        title += tr("\nhλ outside: this step is unstable");
     setLabels(title,
-              QStringLiteral("Re(hλ)"), QStringLiteral("Im(hλ)"));
+              tr("Re(hλ)"), tr("Im(hλ)"));
     const StabilityRegionDef &def = m_region.def;
     if (!m_region.modulus.empty()) {
         auto *map = new QCPColorMap(plot()->xAxis, plot()->yAxis);
@@ -74,7 +74,7 @@ void StabilityRegionPlot::rebuild()
         map->setGradient(gradient);
         map->setDataRange(QCPRange(0, 1));
         map->setInterpolate(false);
-        QCPGraph *swatch = addSeries(QStringLiteral("stable: %1").arg(m_method), kRegionFill);
+        QCPGraph *swatch = addSeries(tr("stable: %1").arg(m_method), kRegionFill);
         swatch->setPen(Qt::NoPen);
         swatch->setBrush(kRegionFill);
         swatch->setScatterStyle(QCPScatterStyle::ssNone);
@@ -102,7 +102,7 @@ void StabilityRegionPlot::rebuild()
                 im << m_points[k].imag();
             }
         const QColor color = in ? kInside : kOutside;
-        QCPGraph *graph = addSeries(in ? QStringLiteral("hλ inside") : QStringLiteral("hλ outside"), color);
+        QCPGraph *graph = addSeries(in ? tr("hλ inside") : tr("hλ outside"), color);
         graph->setLineStyle(QCPGraph::lsNone);
         graph->setScatterStyle(in ? QCPScatterStyle(QCPScatterStyle::ssDisc, color, color, 11)
                                   : QCPScatterStyle(QCPScatterStyle::ssCross, QPen(color, 3), Qt::NoBrush, 14));

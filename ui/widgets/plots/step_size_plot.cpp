@@ -13,7 +13,7 @@ StepSizePlot::StepSizePlot(QWidget *parent) : AnalysisPlot(parent)
 void StepSizePlot::setSeries(const std::vector<StepSeries> &series)
 {
     clearPlot();
-    setLabels(QStringLiteral("Step size along the trajectory"), QStringLiteral("t"), QStringLiteral("step size h"));
+    setLabels(tr("Step size along the trajectory"), QStringLiteral("t"), tr("step size h"));
     for (const StepSeries &s : series) {
         QCPGraph *accepted = addSeries(s.name, s.color);
         accepted->setLineStyle(QCPGraph::lsStepLeft); // h holds over its step
@@ -28,7 +28,7 @@ void StepSizePlot::setSeries(const std::vector<StepSeries> &series)
         setLogData(accepted, t, h, false, true);
         if (s.rejectedT.isEmpty())
             continue;
-        QCPGraph *rejected = addSeries(s.name + QStringLiteral(": rejected"), s.color);
+        QCPGraph *rejected = addSeries(tr("%1: rejected").arg(s.name), s.color);
         rejected->setLineStyle(QCPGraph::lsNone);
         rejected->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCross, QPen(s.color, 2), Qt::NoBrush, 10));
         setLogData(rejected, s.rejectedT, s.rejectedH, false, true);

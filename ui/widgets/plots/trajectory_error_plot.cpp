@@ -10,8 +10,8 @@ TrajectoryErrorPlot::TrajectoryErrorPlot(QWidget *parent) : AnalysisPlot(parent)
 
 void TrajectoryErrorPlot::setSeries(const std::vector<PlotSeries> &series)
 {
-    setLabels(QStringLiteral("Error along the trajectory"), QStringLiteral("t"),
-              QStringLiteral("error, ‖x(t) − x_ref(t)‖∞"));
+    setLabels(tr("Error along the trajectory"), QStringLiteral("t"),
+              tr("error, ‖x(t) − x_ref(t)‖∞"));
     showSeries(series, false, true);
 }
 
