@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages FieldLab needs, when they are missing. Sourced by run.sh and test.sh.
 
+# qt6-l10n-tools compiles the translations (lrelease) and checks them (lupdate, in the suite);
+# qt6-translations-l10n is Qt's own French for the standard dialogs and buttons (optional at run time).
 FIELDLAB_BUILD_PACKAGES=(
   cmake ninja-build g++
   libeigen3-dev libmuparser-dev nlohmann-json3-dev
   qt6-base-dev qt6-svg-dev qt6-l10n-tools libqcustomplot-dev libgl-dev
+  qt6-translations-l10n
 )
 
 # The checks stage of test.sh (issue 6): clang and its runtime libraries for the libFuzzer targets

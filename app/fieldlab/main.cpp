@@ -1,11 +1,14 @@
 // fieldlab: the explorer window.
 
 #include "widgets/main_window.h"
+#include "widgets/translations.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QMessageBox>
 #include <QTimer>
+
+#include <cstdio>
 
 int main(int argc, char **argv)
 {
@@ -23,7 +26,20 @@ int main(int argc, char **argv)
                                   QStringLiteral("Save a picture of the window to FILE once the runs are done, then quit."),
                                   QStringLiteral("FILE"));
     parser.addOption(screenshot);
+    QCommandLineOption language(QStringLiteral("lang"),
+                                QStringLiteral("The window's language: %1 (default: from the system locale).")
+                                    .arg(fieldlab::availableLanguages().join(QStringLiteral(" or "))),
+                                QStringLiteral("LANG"));
+    parser.addOption(language);
     parser.process(app);
+
+    // Before any widget exists: every tr() is resolved when the window builds itself.
+    const QString chosen = parser.isSet(language) ? parser.value(language) : fieldlab::languageForLocale(QLocale::system());
+    const fieldlab::InstalledTranslations installed = fieldlab::installTranslations(chosen);
+    if (!installed.ok) {
+        std::fprintf(stderr, "fieldlab: --lang: %s\n", qUtf8Printable(installed.error));
+        return 2;
+    }
 
     fieldlab::MainWindow window;
     if (!parser.positionalArguments().isEmpty()) {

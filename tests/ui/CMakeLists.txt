@@ -40,3 +40,13 @@ fieldlab_add_qtest(test_ui_phase_render SOURCES test_ui_phase_render.cpp recordi
 target_compile_definitions(test_ui_phase_render PRIVATE FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")
 
 fieldlab_add_qtest(test_ui_phase_window SOURCES test_ui_phase_window.cpp ui_support.h LIBS fieldlab_widgets)
+
+# The French translation complete (lupdate over the sources against resources/translations/*.ts),
+# the gallery's texts listed, the catalogues loaded, the window in French, fieldlab --lang.
+fieldlab_add_qtest(test_ui_translations SOURCES test_translations.cpp ui_support.h LIBS fieldlab_widgets)
+target_include_directories(test_ui_translations PRIVATE ${PROJECT_SOURCE_DIR}/resources/translations)
+target_compile_definitions(test_ui_translations PRIVATE FIELDLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                        FIELDLAB_LUPDATE="${FIELDLAB_LUPDATE}"
+                                                        FIELDLAB_CMAKE="${CMAKE_COMMAND}"
+                                                        FIELDLAB_APP="$<TARGET_FILE:fieldlab>")
+add_dependencies(test_ui_translations fieldlab)

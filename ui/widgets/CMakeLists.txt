@@ -22,6 +22,7 @@ qt_add_library(fieldlab_widgets STATIC
   phase_analysis.h phase_analysis.cpp
   plots/time_series_plot.h plots/time_series_plot.cpp
   time_series_dock.h time_series_dock.cpp
+  translations.h translations.cpp
 )
 set_target_properties(fieldlab_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(fieldlab_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
@@ -35,3 +36,6 @@ qt_add_resources(fieldlab_widgets gallery
   PREFIX "/"
   BASE ${PROJECT_SOURCE_DIR}/resources
   FILES ${gallery})
+
+# The French translation (and the English plural forms), compiled in.
+include(${PROJECT_SOURCE_DIR}/resources/translations/translations.cmake)
