@@ -397,7 +397,10 @@ void SceneRenderer::paintAxes(QPainter &p, const ViewTransform &view, const Scen
         titleFont.setPixelSize(int(std::round(m_style.fontPixels * 1.25 * s)));
         titleFont.setBold(true);
         p.setFont(titleFont);
-        p.drawText(QPointF(plot.left(), plot.top() - 0.7 * metrics.height()), galleryText(scene.title));
+        // A long title (a translated one) is cut with an ellipsis at the picture's right margin.
+        const double room = plot.width() + m_style.fontPixels * s * 1.2;
+        p.drawText(QPointF(plot.left(), plot.top() - 0.7 * metrics.height()),
+                   QFontMetricsF(titleFont).elidedText(galleryText(scene.title), Qt::ElideRight, room));
         p.setFont(font);
     }
 }
