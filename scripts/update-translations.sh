@@ -25,7 +25,8 @@ for ts in "$dir/fieldlab_fr.ts" "$dir/fieldlab_en.ts"; do
   if [ "$count" -gt 0 ]; then
     echo "$ts: $count message(s) to translate:"
     # The source line before each unfinished translation.
-    grep -B4 'type="unfinished"' "$ts" | sed -n 's/^ *<source>\(.*\)<\/source>$/  \1/p'
+    grep -B4 'type="unfinished"' "$ts" | sed -n 's/^ *<source>\(.*\)<\/source>$/  \1/p' |
+      sed "s/&lt;/</g; s/&gt;/>/g; s/&quot;/\"/g; s/&apos;/'/g; s/&amp;/\&/g"
   else
     echo "$ts: complete"
   fi
