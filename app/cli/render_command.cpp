@@ -35,6 +35,7 @@ int runRender(const std::vector<std::string> &argList, std::ostream &out, std::o
         {"size", "WxH", "picture size in pixels (default 1600x1000)"},
         {"time", "T", "draw the animation frame at time T, heads included (default: whole trajectories)"},
         {"scale", "S", "line, font and marker scale (default 1; 1.6 for a projector)"},
+        {"presentation", "", "draw at the window's presentation scale, 1.8 (instead of --scale)"},
         {"help", "", "this help"},
     };
     // -o is the one short option: the command line of every image tool has it.
@@ -44,7 +45,7 @@ int runRender(const std::vector<std::string> &argList, std::ostream &out, std::o
             w = "--output";
     const Arguments args("render", specs, words);
     if (args.has("help")) {
-        out << "usage: fieldlab-cli render SCENE -o OUT.png|OUT.svg|OUT.pdf [--size WxH] [--time T] [--scale S]\n\n"
+        out << "usage: fieldlab-cli render SCENE -o OUT.png|OUT.svg|OUT.pdf [--size WxH] [--time T] [--scale S | --presentation]\n\n"
                "Solves the scene and draws it as the window does.\n\n"
             << optionsHelp(specs);
         return kExitOk;
@@ -55,7 +56,9 @@ int runRender(const std::vector<std::string> &argList, std::ostream &out, std::o
         throw UsageError("-o: the output file is needed (OUT.png, OUT.svg or OUT.pdf)");
     const std::string output = args.value("output");
     const QSize size = args.has("size") ? parseSize(args.value("size")) : QSize(1600, 1000);
-    const double scale = args.number("scale", 1.0);
+    if (args.has("presentation") && args.has("scale"))
+        throw UsageError("--presentation: sets the scale itself; give it or --scale, not both");
+    const double scale = args.has("presentation") ? kPresentationScale : args.number("scale", 1.0);
     if (!(scale > 0.2 && scale < 10))
         throw UsageError("--scale: must be between 0.2 and 10");
     Scene scene;

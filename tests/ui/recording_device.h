@@ -23,6 +23,7 @@ struct PaintCall {
     QBrush brush;
     QPolygonF points; ///< device coordinates (the painter's transform applied); lines as point pairs
     QString text;     ///< Text: the item's text
+    QFont font;       ///< Text: the item's font
 };
 
 class RecordingEngine final : public QPaintEngine {
@@ -104,7 +105,7 @@ public:
     }
     void drawTextItem(const QPointF &p, const QTextItem &item) override
     {
-        record(PaintCall::Text, QPolygonF(QList<QPointF>{p}), item.text());
+        record(PaintCall::Text, QPolygonF(QList<QPointF>{p}), item.text(), item.font());
     }
     void drawPixmap(const QRectF &r, const QPixmap &, const QRectF &) override { record(PaintCall::Pixmap, QPolygonF(r)); }
     void drawTiledPixmap(const QRectF &r, const QPixmap &, const QPointF &) override { record(PaintCall::Pixmap, QPolygonF(r)); }
@@ -114,9 +115,9 @@ public:
     }
 
 private:
-    void record(PaintCall::Kind kind, const QPolygonF &points, const QString &text = {})
+    void record(PaintCall::Kind kind, const QPolygonF &points, const QString &text = {}, const QFont &font = {})
     {
-        calls.push_back({kind, m_pen, m_brush, m_transform.map(points), text});
+        calls.push_back({kind, m_pen, m_brush, m_transform.map(points), text, font});
     }
 
     QPen m_pen;

@@ -1,6 +1,7 @@
 // fieldlab-cli render as a script uses it: a gallery scene to PNG, SVG and PDF (exit 0, each file
 // valid, the PNG exactly --size), --time inside the span draws that frame; and every wrong
-// invocation exits 2 with a message naming what is wrong, leaving no picture behind.
+// invocation exits 2 with a message naming what is wrong, leaving no picture behind; --presentation
+// draws the picture of --scale 1.8.
 
 #include <QDir>
 #include <QFile>
@@ -118,6 +119,24 @@ private slots:
                  "the frame at T differs from the whole trajectories");
     }
 
+    /// --presentation draws at the window's presentation scale: the picture of --scale 1.8, and
+    /// not the one at scale 1.
+    void presentationIsScale1Point8()
+    {
+        QStringList files;
+        for (const QStringList &extra : {QStringList{QStringLiteral("--presentation")},
+                                         QStringList{QStringLiteral("--scale"), QStringLiteral("1.8")}, QStringList{}}) {
+            files << m_dir.filePath(QStringLiteral("presentation-%1.png").arg(files.size()));
+            const Outcome o = runCli(QStringList{QStringLiteral("render"), scene("07-van-der-pol.json"), QStringLiteral("-o"),
+                                                 files.back(), QStringLiteral("--size"), QStringLiteral("900x600")} + extra);
+            QVERIFY2(o.exitCode == 0, qPrintable(describe(o)));
+        }
+        const QImage presentation(files[0]), scaled(files[1]), plain(files[2]);
+        QCOMPARE(presentation.size(), QSize(900, 600));
+        QVERIFY(presentation == scaled);
+        QVERIFY(presentation != plain);
+    }
+
     void badInvocationsExit2_data()
     {
         QTest::addColumn<QStringList>("args");
@@ -143,6 +162,8 @@ private slots:
         const QString missing = m_dir.filePath(QStringLiteral("no-such-scene.json"));
         QTest::newRow("missing scene file") << QStringList{"render", missing, "-o", out} << missing << out;
         QTest::newRow("no scene at all") << QStringList{"render", "-o", out} << "scene" << out;
+        QTest::newRow("presentation and scale")
+            << QStringList{"render", spiral, "-o", out, "--presentation", "--scale", "2"} << "--presentation" << out;
     }
 
     void badInvocationsExit2()

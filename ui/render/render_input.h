@@ -32,7 +32,11 @@ struct RenderInput {
     const PhasePortrait *phase = nullptr;
 };
 
-/// Sizes in device-independent pixels, multiplied by scale (1 on a desk, ~1.6 on a projector).
+/// The scale of presentation mode (fieldlab-cli render --presentation): 13 px labels become 23 px,
+/// 2 px curves 3.6 px, legible from the back of a lecture room on a 1080p projector.
+constexpr double kPresentationScale = 1.8;
+
+/// Sizes in device-independent pixels, multiplied by scale (1 on a desk, kPresentationScale on a projector).
 struct RenderStyle {
     double scale = 1.0;
     double lineWidth = 2.0;

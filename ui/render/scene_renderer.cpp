@@ -112,14 +112,13 @@ QColor magnitudeColor(double u)
 
 SceneRenderer::SceneRenderer(const RenderStyle &style) : m_style(style) {}
 
-QRectF SceneRenderer::plotRect(const QRectF &target) const
+QMarginsF SceneRenderer::plotMargins() const
 {
-    const double s = m_style.scale;
-    const double font = m_style.fontPixels * s;
-    const double left = font * 6.4, bottom = font * 3.0, top = m_style.title ? font * 2.4 : font * 0.8;
-    const double right = font * 1.2;
-    return target.adjusted(left, top, -right, -bottom);
+    const double font = m_style.fontPixels * m_style.scale;
+    return QMarginsF(font * 6.4, m_style.title ? font * 2.4 : font * 0.8, font * 1.2, font * 3.0);
 }
+
+QRectF SceneRenderer::plotRect(const QRectF &target) const { return target.marginsRemoved(plotMargins()); }
 
 QString SceneRenderer::integratorLabel(const IntegratorDef &integrator)
 {
@@ -360,7 +359,7 @@ void SceneRenderer::paintAxes(QPainter &p, const ViewTransform &view, const Scen
     const auto yTicks = v.logScale[1] ? logTicks(v.y[0], v.y[1]) : linearTicks(v.y[0], v.y[1], int(plot.height() / (60 * s)));
     for (const Tick &tick : xTicks) {
         const double px = view.toPixel(tick.value, v.logScale[1] ? v.y[0] : 0.0).x();
-        p.setPen(QPen(grid, 1));
+        p.setPen(QPen(grid, 1.0 * s));
         p.drawLine(QPointF(px, plot.top()), QPointF(px, plot.bottom()));
         p.setPen(QPen(ink, 1.2 * s));
         p.drawLine(QPointF(px, plot.bottom()), QPointF(px, plot.bottom() + 5 * s));
@@ -369,7 +368,7 @@ void SceneRenderer::paintAxes(QPainter &p, const ViewTransform &view, const Scen
     }
     for (const Tick &tick : yTicks) {
         const double py = view.toPixel(v.logScale[0] ? v.x[0] : 0.0, tick.value).y();
-        p.setPen(QPen(grid, 1));
+        p.setPen(QPen(grid, 1.0 * s));
         p.drawLine(QPointF(plot.left(), py), QPointF(plot.right(), py));
         p.setPen(QPen(ink, 1.2 * s));
         p.drawLine(QPointF(plot.left() - 5 * s, py), QPointF(plot.left(), py));
@@ -513,7 +512,7 @@ QRectF SceneRenderer::paintLegend(QPainter &p, const QRectF &plot, const RenderI
     const double swatch = 26 * s, pad = 8 * s, rowHeight = metrics.height() * 1.25;
     const QRectF box(plot.right() - width - swatch - 4 * pad, plot.top() + pad, width + swatch + 3 * pad,
                      rowHeight * double(entries.size()) + pad);
-    p.setPen(QPen(QColor(0, 0, 0, 60), 1));
+    p.setPen(QPen(QColor(0, 0, 0, 60), 1.0 * s));
     p.setBrush(QColor(255, 255, 255, 225));
     p.drawRoundedRect(box, 4 * s, 4 * s);
     double y = box.top() + pad / 2 + rowHeight / 2;

@@ -6,6 +6,7 @@
 #include "render/view_transform.h"
 
 #include <QColor>
+#include <QMarginsF>
 #include <QPainter>
 #include <QRectF>
 
@@ -33,6 +34,8 @@ public:
 
     /// The plot rectangle inside target, after the margins for title, ticks and labels.
     QRectF plotRect(const QRectF &target) const;
+    /// Those margins (left, top, right, bottom) in device pixels: they grow with the style's scale.
+    QMarginsF plotMargins() const;
 
     /// Where trajectory sample i of run lies in world coordinates of the drawn axes.
     static QPointF worldPoint(const Trajectory &trajectory, std::size_t i, const ViewDef &view);

@@ -22,6 +22,10 @@ qt_add_library(fieldlab_widgets STATIC
   phase_analysis.h phase_analysis.cpp
   plots/time_series_plot.h plots/time_series_plot.cpp
   time_series_dock.h time_series_dock.cpp
+  key_bindings.h
+  lesson_overlay.h lesson_overlay.cpp
+  presentation_mode.h presentation_mode.cpp
+  shortcuts_dialog.h shortcuts_dialog.cpp
 )
 set_target_properties(fieldlab_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(fieldlab_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -1,6 +1,10 @@
 #include "widgets/main_window.h"
 #include "widgets/analysis_dock.h"
 #include "widgets/integrators_panel.h"
+#include "widgets/key_bindings.h"
+#include "widgets/lesson_overlay.h"
+#include "widgets/presentation_mode.h"
+#include "widgets/shortcuts_dialog.h"
 #include "widgets/phase_analysis.h"
 #include "widgets/time_series_dock.h"
 #include "widgets/scene_panel.h"
@@ -35,6 +39,7 @@
 #include <QTimer>
 #include <QToolBar>
 
+#include <algorithm>
 #include <cmath>
 
 namespace fieldlab {
@@ -86,6 +91,23 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     statusBar()->addPermanentWidget(m_progress);
     statusBar()->addPermanentWidget(m_timeLabel);
 
+    // The overlay is a child of the canvas: it follows its size, and exports never see it.
+    m_overlay = new LessonOverlay(m_canvas);
+    m_overlay->setPlotMargins(SceneRenderer(m_canvas->renderStyle()).plotMargins());
+    // The panel goes where the fewest trajectory samples are drawn (a few hundred per run).
+    m_overlay->setOccupancy([this](const QRectF &rect) {
+        int inside = 0;
+        const std::size_t ax = std::size_t(m_scene.view.axes[0]), ay = std::size_t(m_scene.view.axes[1]);
+        for (const auto &[key, outcome] : m_engine->outcomes()) {
+            const Trajectory &t = outcome->trajectory;
+            const std::size_t d = std::size_t(t.dimension), stride = std::max<std::size_t>(1, t.size() / 400);
+            if (d <= std::max(ax, ay))
+                continue;
+            for (std::size_t i = 0; i < t.size(); i += stride)
+                inside += rect.contains(m_canvas->toPixel(QPointF(t.states[i * d + ax], t.states[i * d + ay])));
+        }
+        return inside;
+    });
     buildActions();
     buildDocks();
 
@@ -93,6 +115,7 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     connect(m_engine, &ComputeEngine::runFinished, this, &MainWindow::onRunFinished);
     connect(m_engine, &ComputeEngine::referenceFinished, this, &MainWindow::onRunFinished);
     connect(m_engine, &ComputeEngine::allFinished, this, &MainWindow::onAllFinished);
+    connect(m_engine, &ComputeEngine::allFinished, m_overlay, &LessonOverlay::updatePlacement);
     m_statisticsTimer = new QTimer(this);
     m_statisticsTimer->setSingleShot(true);
     m_statisticsTimer->setInterval(100);
@@ -177,10 +200,18 @@ void MainWindow::buildActions()
     QToolBar *bar = addToolBar(tr("Animation"));
     bar->setObjectName(QStringLiteral("animation"));
     m_playAction = bar->addAction(tr("Play"), this, &MainWindow::togglePlaying);
-    m_playAction->setShortcut(Qt::Key_Space);
+    m_playAction->setShortcut(keys::playPause());
     m_playAction->setToolTip(tr("Play or pause the animation (Space)"));
     QAction *reset = bar->addAction(tr("Reset"), this, &MainWindow::resetAnimation);
-    reset->setShortcut(Qt::Key_Home);
+    reset->setShortcut(keys::resetAnimation());
+    m_stepBack = bar->addAction(tr("Step Back"), this, [this] { stepFrame(-1); });
+    m_stepBack->setIconText(tr("◀ Frame"));
+    m_stepBack->setShortcuts(keys::stepBack(false));
+    m_stepBack->setToolTip(tr("One animation frame back (comma; Left while presenting)"));
+    m_stepForward = bar->addAction(tr("Step Forward"), this, [this] { stepFrame(+1); });
+    m_stepForward->setIconText(tr("Frame ▶"));
+    m_stepForward->setShortcuts(keys::stepForward(false));
+    m_stepForward->setToolTip(tr("One animation frame forward (full stop; Right while presenting)"));
     m_timeSlider = new QSlider(Qt::Horizontal, bar);
     m_timeSlider->setRange(0, 1000);
     m_timeSlider->setMinimumWidth(260);
@@ -204,13 +235,13 @@ void MainWindow::buildActions()
     auto *group = new QActionGroup(this);
     struct ModeAction {
         QString text;
-        Qt::Key key;
+        QKeySequence key;
         CanvasWidget::Mode mode;
     };
-    for (const ModeAction &m : {ModeAction{tr("Seeds"), Qt::Key_S, CanvasWidget::Mode::PlaceSeeds},
-                                ModeAction{tr("Pan"), Qt::Key_P, CanvasWidget::Mode::Pan},
-                                ModeAction{tr("Draw"), Qt::Key_D, CanvasWidget::Mode::DrawField},
-                                ModeAction{tr("Erase"), Qt::Key_E, CanvasWidget::Mode::EraseStrokes}}) {
+    for (const ModeAction &m : {ModeAction{tr("Seeds"), keys::placeSeeds(), CanvasWidget::Mode::PlaceSeeds},
+                                ModeAction{tr("Pan"), keys::pan(), CanvasWidget::Mode::Pan},
+                                ModeAction{tr("Draw"), keys::drawField(), CanvasWidget::Mode::DrawField},
+                                ModeAction{tr("Erase"), keys::eraseStrokes(), CanvasWidget::Mode::EraseStrokes}}) {
         QAction *a = modes->addAction(m.text);
         a->setCheckable(true);
         a->setShortcut(m.key);
@@ -220,14 +251,19 @@ void MainWindow::buildActions()
         connect(a, &QAction::triggered, this, [this, mode] { m_canvas->setMode(mode); });
     }
     QAction *stop = modes->addAction(tr("Stop"), this, [this] {
+        // Esc leaves presentation mode first; pressed again, it cancels.
+        if (m_presentation->isActive()) {
+            m_presentation->setActive(false);
+            return;
+        }
         m_engine->cancelAll();
         m_progress->setVisible(false);
         statusBar()->showMessage(tr("Computation cancelled: the runs shown are those that had finished."), 6000);
     });
-    stop->setShortcut(Qt::Key_Escape);
-    stop->setToolTip(tr("Cancel the runs in progress (Esc)"));
+    stop->setShortcut(keys::stop());
+    stop->setToolTip(tr("Cancel the runs in progress, or leave presentation mode (Esc)"));
     QAction *fit = modes->addAction(tr("Fit"), this, &MainWindow::fitView);
-    fit->setShortcut(Qt::Key_F);
+    fit->setShortcut(keys::fitView());
     fit->setToolTip(tr("Fit the view to the trajectories (F)"));
 
     QMenu *view = menuBar()->addMenu(tr("&View"));
@@ -245,6 +281,122 @@ void MainWindow::buildActions()
     }
     buildPhaseActions(view);
     view->addAction(fit);
+    buildPresentationActions(view, bar);
+}
+
+void MainWindow::buildPresentationActions(QMenu *view, QToolBar *animation)
+{
+    view->addSeparator();
+    view->setToolTipsVisible(true); // the lesson overlay's says when a scene has no texts
+    m_overlayAction = view->addAction(tr("What to Look For"));
+    m_overlayAction->setObjectName(QStringLiteral("lesson-overlay"));
+    m_overlayAction->setCheckable(true);
+    m_overlayAction->setShortcut(keys::lessonOverlay());
+    connect(m_overlayAction, &QAction::toggled, m_overlay, &LessonOverlay::setRequested);
+
+    QAction *presenting = view->addAction(tr("Presentation Mode"));
+    presenting->setObjectName(QStringLiteral("presentation-mode"));
+    presenting->setCheckable(true);
+    presenting->setShortcut(keys::presentationMode());
+    presenting->setIconText(tr("Leave Presentation")); // its button on the toolbar while presenting
+    presenting->setToolTip(tr("Full screen without the docks, with larger text and thicker curves (F11; Esc leaves)"));
+    m_presentation = new PresentationMode(this, m_canvas, m_overlay, animation, this);
+    m_presentation->setToggleAction(presenting);
+    connect(presenting, &QAction::toggled, m_presentation, &PresentationMode::setActive);
+    // The arrows step frames only while presenting: otherwise they belong to the docks' tables,
+    // sliders and editors.
+    connect(m_presentation, &PresentationMode::activeChanged, this, [this](bool on) {
+        m_stepForward->setShortcuts(keys::stepForward(on));
+        m_stepBack->setShortcuts(keys::stepBack(on));
+    });
+    addAction(presenting); // with the menu bar hidden, F11 still reaches it
+
+    QAction *next = view->addAction(tr("Next Lesson"), this, [this] { openAdjacentLesson(+1); });
+    next->setShortcut(keys::nextScene());
+    QAction *previous = view->addAction(tr("Previous Lesson"), this, [this] { openAdjacentLesson(-1); });
+    previous->setShortcut(keys::previousScene());
+
+    // One Help menu, whoever adds to it first.
+    QMenu *help = nullptr;
+    for (QAction *menu : menuBar()->actions())
+        if (menu->menu() != nullptr && menu->text() == tr("&Help"))
+            help = menu->menu();
+    if (help == nullptr)
+        help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&Keyboard Shortcuts…"), this, &MainWindow::showShortcuts);
+}
+
+QList<QAction *> MainWindow::shortcutActions() const
+{
+    QList<QAction *> found;
+    std::function<void(const QList<QAction *> &)> add = [&](const QList<QAction *> &actions) {
+        for (QAction *a : actions) {
+            if (a->menu() != nullptr)
+                add(a->menu()->actions());
+            else if (!a->shortcuts().isEmpty() && !found.contains(a))
+                found << a;
+        }
+    };
+    for (const QToolBar *bar : findChildren<QToolBar *>())
+        add(bar->actions());
+    add(menuBar()->actions());
+    add(actions());
+    return found;
+}
+
+void MainWindow::showShortcuts()
+{
+    ShortcutsDialog dialog(shortcutActions(), this);
+    dialog.exec();
+}
+
+void MainWindow::updateLessonOverlay()
+{
+    m_overlay->setLesson(QString::fromStdString(m_scene.title), QString::fromStdString(m_scene.whatToDo),
+                         QString::fromStdString(m_scene.whatToLookFor));
+    const QString tip = m_overlay->hasLesson()
+                            ? tr("Show what to do and what to look for in this lesson over the canvas (%1)")
+                                  .arg(keys::lessonOverlay().toString(QKeySequence::NativeText))
+                            : tr("This scene has no lesson texts to show.");
+    m_overlayAction->setToolTip(tip);
+    m_overlayAction->setStatusTip(tip);
+}
+
+void MainWindow::stepFrame(int direction)
+{
+    if (m_playing)
+        togglePlaying();
+    const auto [start, end] = animatedSpan(m_scene.time);
+    const double frame = m_scene.time.frame;
+    if (start == end || !(frame > 0))
+        return;
+    const double sign = end > start ? 1.0 : -1.0;
+    const double frames = std::abs(end - start) / frame; // the last one may be partial: it ends at `end`
+    // Counted from the start, so that n frames forward and n back return exactly where they began;
+    // a time between frames (a paused animation) goes to the neighbouring frame.
+    const double at = (m_time - start) * sign / frame;
+    constexpr double kSlack = 1e-9;
+    double n = direction > 0 ? std::floor(at + kSlack) + 1 : std::ceil(at - kSlack) - 1;
+    n = std::clamp(n, 0.0, std::ceil(frames - kSlack));
+    m_time = n >= frames ? end : start + sign * n * frame;
+    m_canvas->setTime(m_time);
+    updateTimeSlider();
+}
+
+void MainWindow::openAdjacentLesson(int delta)
+{
+    const QStringList paths = galleryPaths();
+    if (paths.isEmpty())
+        return;
+    const int target = m_galleryIndex < 0 ? (delta > 0 ? 0 : int(paths.size()) - 1) : m_galleryIndex + delta;
+    if (target < 0 || target >= int(paths.size())) {
+        statusBar()->showMessage(target < 0 ? tr("This is the first lesson of the gallery.")
+                                            : tr("This is the last lesson of the gallery."),
+                                 5000);
+        return;
+    }
+    if (confirmDiscardChanges())
+        openScene(paths[target]);
 }
 
 void MainWindow::buildPhaseActions(QMenu *view)
@@ -403,6 +555,7 @@ bool MainWindow::openScene(const QString &path, QString *error)
         return false;
     }
     setScene(scene);
+    m_galleryIndex = int(galleryPaths().indexOf(path));
     m_filePath = path.startsWith(QLatin1Char(':')) ? QString() : path;
     if (m_recovery != nullptr)
         m_recovery->setBaseline(m_scene);
@@ -496,8 +649,10 @@ void MainWindow::closeEvent(QCloseEvent *event)
 void MainWindow::setScene(const Scene &scene)
 {
     m_scene = scene;
+    m_galleryIndex = -1; // openScene says when it is a lesson
     m_time = animatedSpan(scene.time).first;
     rebuildField();
+    updateLessonOverlay();
     m_scenePanel->showScene(m_scene);
     m_integratorsPanel->setIntegrators(m_scene.integrators);
     for (QAction *a : menuBar()->findChildren<QAction *>()) {

@@ -20,11 +20,14 @@ class QComboBox;
 class QMenu;
 class QTimer;
 class QProgressBar;
+class QToolBar;
 
 namespace fieldlab {
 
 class IntegratorsPanel;
+class LessonOverlay;
 class PhaseAnalysis;
+class PresentationMode;
 class ScenePanel;
 class SceneRecovery;
 class TimeSeriesDock;
@@ -46,6 +49,16 @@ public:
     IntegratorsPanel *integratorsPanel() const { return m_integratorsPanel; }
     PhaseAnalysis *phaseAnalysis() const { return m_phase; }
     TimeSeriesDock *timeSeriesDock() const { return m_timeSeries; }
+    /// The lesson's texts over the canvas (View ▸ What to Look For).
+    LessonOverlay *lessonOverlay() const { return m_overlay; }
+    /// Full screen, docks hidden, everything drawn larger (View ▸ Presentation Mode, F11).
+    PresentationMode *presentation() const { return m_presentation; }
+    /// The scene's place in galleryPaths(), or −1 for a scene from a file or made in the window.
+    int galleryIndex() const { return m_galleryIndex; }
+    bool isPlaying() const { return m_playing; }
+    /// Every action of the window that has a key, toolbars first, then the menus in order (the
+    /// keyboard shortcuts dialog lists them).
+    QList<QAction *> shortcutActions() const;
     /// The gallery, in order: the scenes compiled in as resources.
     static QStringList galleryPaths();
 
@@ -78,6 +91,15 @@ public slots:
     void fitView();
     void togglePlaying();
     void resetAnimation();
+    /// Moves the animation one frame (the scene's time.frame) forward (+1) or back (−1) and pauses.
+    /// Times are t0 + n·frame exactly; the last frame is the span's end; the start and the end stop it.
+    void stepFrame(int direction);
+    /// Opens the next (+1) or previous (−1) lesson of the gallery, after asking about unsaved
+    /// changes. The ends stop it (the status bar says so); a scene that is not a lesson goes to the
+    /// first lesson forward and the last one backward.
+    void openAdjacentLesson(int delta);
+    /// Help ▸ Keyboard Shortcuts.
+    void showShortcuts();
 
 protected:
     void closeEvent(QCloseEvent *event) override;
@@ -100,6 +122,9 @@ private:
     void setShowFlag(bool ShowDef::*flag, bool on);
     void setTimeDirection(TimeDirection direction);
     void buildPhaseActions(QMenu *view);
+    void buildPresentationActions(QMenu *view, QToolBar *animation);
+    /// The overlay's title and texts from the scene, and what its action's tooltip says.
+    void updateLessonOverlay();
     void openFileDialog();
     void saveFileDialog();
     void exportImageDialog();
@@ -114,6 +139,11 @@ private:
     IntegratorsPanel *m_integratorsPanel = nullptr;
     PhaseAnalysis *m_phase = nullptr;
     TimeSeriesDock *m_timeSeries = nullptr;
+    LessonOverlay *m_overlay = nullptr;
+    PresentationMode *m_presentation = nullptr;
+    QAction *m_overlayAction = nullptr;
+    QAction *m_stepForward = nullptr, *m_stepBack = nullptr;
+    int m_galleryIndex = -1;
     QTimer *m_timer;
     QSlider *m_timeSlider = nullptr;
     QComboBox *m_speed = nullptr;
