@@ -50,3 +50,6 @@ target_compile_definitions(test_ui_translations PRIVATE FIELDLAB_SOURCE_DIR="${P
                                                         FIELDLAB_CMAKE="${CMAKE_COMMAND}"
                                                         FIELDLAB_APP="$<TARGET_FILE:fieldlab>")
 add_dependencies(test_ui_translations fieldlab)
+
+fieldlab_add_qtest(test_ui_presentation SOURCES test_presentation.cpp recording_device.h ui_support.h LIBS fieldlab_widgets)
+target_compile_definitions(test_ui_presentation PRIVATE FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")
