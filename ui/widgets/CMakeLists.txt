@@ -9,6 +9,7 @@ qt_add_library(fieldlab_widgets STATIC
   export_size_dialog.h export_size_dialog.cpp
   scene_recovery.h scene_recovery.cpp
   scene_panel.h scene_panel.cpp
+  scene_commands.h scene_commands.cpp
   main_window.h main_window.cpp
   plots/analysis_plot.h plots/analysis_plot.cpp
   plots/accuracy_cost_plot.h plots/accuracy_cost_plot.cpp

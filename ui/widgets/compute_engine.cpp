@@ -205,31 +205,47 @@ void ComputeEngine::updateSeed(const Scene &scene, std::size_t seed)
 
 void ComputeEngine::removeSeed(const Scene &scene, std::size_t seed)
 {
+    renumberSeeds(scene, seed, [seed](std::size_t j) -> std::optional<std::size_t> {
+        if (j == seed)
+            return std::nullopt;
+        return j > seed ? j - 1 : j;
+    });
+}
+
+void ComputeEngine::insertSeed(const Scene &scene, std::size_t seed)
+{
+    renumberSeeds(scene, seed, [seed](std::size_t j) -> std::optional<std::size_t> { return j >= seed ? j + 1 : j; });
+}
+
+void ComputeEngine::renumberSeeds(const Scene &scene, std::size_t first,
+                                  const std::function<std::optional<std::size_t>(std::size_t)> &renumber)
+{
     // Runs in flight for later seeds would land on the wrong index: they restart under their new
     // index (an outcome kept on screen while its replacement ran is stale and is redone too).
-    const auto shift = [seed](std::size_t j) { return j > seed ? j - 1 : j; };
     std::set<std::pair<std::size_t, std::size_t>> redo;
     for (const auto &[key, job] : m_running)
-        if (key.second > seed)
-            redo.insert({key.first, shift(key.second)});
-    cancelWhere([seed](std::size_t, std::size_t j) { return j >= seed; });
+        if (key.second >= first)
+            if (const auto j = renumber(key.second))
+                redo.insert({key.first, *j});
+    cancelWhere([first](std::size_t, std::size_t j) { return j >= first; });
     std::map<std::pair<std::size_t, std::size_t>, std::shared_ptr<const RunOutcome>> shifted;
     for (auto &[key, outcome] : m_outcomes)
-        if (key.second != seed)
-            shifted[{key.first, shift(key.second)}] = outcome;
+        if (const auto j = renumber(key.second))
+            shifted[{key.first, *j}] = outcome;
     m_outcomes = std::move(shifted);
     std::map<std::size_t, std::shared_ptr<const Trajectory>> shiftedReferences;
-    for (auto &[j, curve] : m_references)
-        if (j != seed)
-            shiftedReferences[shift(j)] = curve;
+    for (auto &[seed, curve] : m_references)
+        if (const auto j = renumber(seed))
+            shiftedReferences[*j] = curve;
     m_references = std::move(shiftedReferences);
+    // What has no outcome under its new index (an inserted seed, a restarted run) is computed.
     takeSnapshot(scene);
     const std::size_t starts = m_snapshot->starts.size();
     for (std::size_t i = 0; i < scene.integrators.size(); ++i)
-        for (std::size_t j = seed; j < starts; ++j)
+        for (std::size_t j = first; j < starts; ++j)
             if (scene.integrators[i].enabled && (m_outcomes.count({i, j}) == 0 || redo.count({i, j}) > 0))
                 start(i, j);
-    for (std::size_t j = seed; j < starts; ++j)
+    for (std::size_t j = first; j < starts; ++j)
         if (m_references.count(j) == 0 || redo.count({kReference, j}) > 0)
             startReference(j);
     finishDelivery();

@@ -13,8 +13,10 @@
 #include <QThreadPool>
 
 #include <atomic>
+#include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <utility>
 
 namespace fieldlab {
@@ -38,6 +40,9 @@ public:
     void updateSeed(const Scene &scene, std::size_t seed);
     /// A seed was removed: runs of later seeds shift down; nothing is recomputed.
     void removeSeed(const Scene &scene, std::size_t seed);
+    /// A seed was inserted at index seed (an undone removal): later seeds' runs shift up, only its
+    /// own are computed.
+    void insertSeed(const Scene &scene, std::size_t seed);
     /// Only integrator i changed: its runs are recomputed.
     void updateIntegrator(const Scene &scene, std::size_t integrator);
 
@@ -79,6 +84,9 @@ private:
     void takeSnapshot(const Scene &scene);
     void start(std::size_t integrator, std::size_t seed);
     void startReference(std::size_t seed);
+    /// Seeds from first on take the index renumber(j) (none: dropped); what then lacks an outcome is computed.
+    void renumberSeeds(const Scene &scene, std::size_t first,
+                       const std::function<std::optional<std::size_t>(std::size_t)> &renumber);
     void cancelWhere(const std::function<bool(std::size_t, std::size_t)> &match);
     void deliver(std::shared_ptr<Job> job, std::shared_ptr<RunOutcome> outcome);
     void finishDelivery();

@@ -2,6 +2,7 @@
 #include "widgets/analysis_dock.h"
 #include "widgets/integrators_panel.h"
 #include "widgets/phase_analysis.h"
+#include "widgets/scene_commands.h"
 #include "widgets/time_series_dock.h"
 #include "widgets/scene_panel.h"
 
@@ -14,17 +15,21 @@
 #include "fieldlab/scene_file.h"
 
 #include <QAction>
+#include <QAbstractSpinBox>
 #include <QActionGroup>
 #include <QApplication>
 #include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
+#include <QKeyEvent>
 #include <QFile>
 #include <QFileDialog>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPainter>
+#include <QPlainTextEdit>
 #include <QProgressBar>
 #include <QSaveFile>
 #include <QCloseEvent>
@@ -33,13 +38,18 @@
 #include <QStatusBar>
 #include <QTextStream>
 #include <QTimer>
+#include <QTextEdit>
 #include <QToolBar>
+#include <QUndoStack>
 
 #include <cmath>
 
 namespace fieldlab {
 
 namespace {
+
+/// Redo keys besides the platform's: Ctrl+Shift+Z and Ctrl+Y, both common.
+const QList<QKeySequence> kExtraRedoKeys = {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)};
 
 /// Seconds of wall time one pass over the scene's time span takes at speed 1×.
 constexpr double kSecondsPerSpan = 10.0;
@@ -70,6 +80,8 @@ std::pair<double, double> animatedSpan(const TimeDef &time)
 MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
 {
     setWindowTitle(tr("FieldLab"));
+    m_undo = new QUndoStack(this);
+    qApp->installEventFilter(this); // gestures: see eventFilter
     m_canvas = new CanvasWidget(this);
     setCentralWidget(m_canvas);
     m_engine = new ComputeEngine(this);
@@ -173,6 +185,7 @@ void MainWindow::buildActions()
     file->addAction(tr("Export &Data (CSV)…"), this, &MainWindow::exportCsvDialog);
     file->addSeparator();
     file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+    buildEditMenu();
 
     QToolBar *bar = addToolBar(tr("Animation"));
     bar->setObjectName(QStringLiteral("animation"));
@@ -245,6 +258,51 @@ void MainWindow::buildActions()
     }
     buildPhaseActions(view);
     view->addAction(fit);
+}
+
+void MainWindow::buildEditMenu()
+{
+    QMenu *edit = menuBar()->addMenu(tr("&Edit"));
+    m_undoAction = m_undo->createUndoAction(this, tr("Undo"));
+    m_undoAction->setObjectName(QStringLiteral("undo"));
+    m_undoAction->setShortcuts(QKeySequence::Undo);
+    m_redoAction = m_undo->createRedoAction(this, tr("Redo"));
+    m_redoAction->setObjectName(QStringLiteral("redo"));
+    // The platform's Redo, and both Ctrl+Shift+Z and Ctrl+Y whatever the platform prefers.
+    QList<QKeySequence> redoKeys = QKeySequence::keyBindings(QKeySequence::Redo);
+    for (const QKeySequence &key : kExtraRedoKeys)
+        if (!redoKeys.contains(key))
+            redoKeys << key;
+    m_redoAction->setShortcuts(redoKeys);
+    edit->addAction(m_undoAction);
+    edit->addAction(m_redoAction);
+}
+
+bool MainWindow::eventFilter(QObject *watched, QEvent *event)
+{
+    switch (event->type()) {
+    case QEvent::MouseButtonPress:
+    case QEvent::FocusIn:
+        ++m_gesture;
+        break;
+    case QEvent::ShortcutOverride: {
+        // A focused text editor keeps its own keys (Qt gives it Ctrl+Z and the platform's Redo);
+        // the redo keys added above must not reach the scene's stack from inside one either.
+        const auto *key = static_cast<QKeyEvent *>(event);
+        const bool textEditor = qobject_cast<QLineEdit *>(watched) != nullptr ||
+                                qobject_cast<QPlainTextEdit *>(watched) != nullptr ||
+                                qobject_cast<QTextEdit *>(watched) != nullptr ||
+                                qobject_cast<QAbstractSpinBox *>(watched) != nullptr;
+        if (textEditor && kExtraRedoKeys.contains(QKeySequence(key->keyCombination()))) {
+            event->accept();
+            return true;
+        }
+        break;
+    }
+    default:
+        break;
+    }
+    return QMainWindow::eventFilter(watched, event);
 }
 
 void MainWindow::buildPhaseActions(QMenu *view)
@@ -406,6 +464,7 @@ bool MainWindow::openScene(const QString &path, QString *error)
     m_filePath = path.startsWith(QLatin1Char(':')) ? QString() : path;
     if (m_recovery != nullptr)
         m_recovery->setBaseline(m_scene);
+    m_undo->setClean();
     setWindowTitle(tr("FieldLab — %1").arg(QString::fromStdString(scene.title)));
     return true;
 }
@@ -421,6 +480,7 @@ bool MainWindow::saveScene(const QString &fileName, QString *error)
     }
     m_filePath = fileName;
     m_recovery->setBaseline(m_scene);
+    m_undo->setClean();
     statusBar()->showMessage(tr("Saved %1").arg(fileName), 5000);
     return true;
 }
@@ -500,6 +560,15 @@ void MainWindow::setScene(const Scene &scene)
     rebuildField();
     m_scenePanel->showScene(m_scene);
     m_integratorsPanel->setIntegrators(m_scene.integrators);
+    showChecksInMenu();
+    m_engine->setScene(m_scene);
+    m_canvas->setTime(m_playing ? m_time : std::nan(""));
+    updateTimeSlider();
+    m_undo->clear(); // another scene: the steps of this one no longer apply
+}
+
+void MainWindow::showChecksInMenu()
+{
     for (QAction *a : menuBar()->findChildren<QAction *>()) {
         const QString name = a->objectName();
         const QSignalBlocker block(a);
@@ -524,9 +593,6 @@ void MainWindow::setScene(const Scene &scene)
             if (name == QLatin1String(actionName))
                 a->setChecked(on);
     }
-    m_engine->setScene(m_scene);
-    m_canvas->setTime(m_playing ? m_time : std::nan(""));
-    updateTimeSlider();
 }
 
 void MainWindow::rebuildField()
@@ -583,30 +649,55 @@ void MainWindow::addSeed(const QPointF &world)
     seed.resize(std::size_t(n), 0.0);
     seed[std::size_t(m_scene.view.axes[0])] = world.x();
     seed[std::size_t(m_scene.view.axes[1])] = world.y();
-    m_scene.seeds.push_back(seed);
-    m_engine->updateSeed(m_scene, m_scene.seeds.size() - 1);
-    m_phase->setScene(m_scene);
-    m_canvas->update();
+    m_undo->push(new SeedCommand(this, m_gesture, SeedCommand::Kind::Add, m_scene.seeds.size(), {}, seed));
 }
 
 void MainWindow::moveSeed(int seed, const QPointF &world, bool)
 {
     if (seed < 0 || seed >= int(m_scene.seeds.size()))
         return;
-    auto &x = m_scene.seeds[std::size_t(seed)];
+    const std::vector<double> &before = m_scene.seeds[std::size_t(seed)];
+    std::vector<double> x = before;
     x[std::size_t(m_scene.view.axes[0])] = world.x();
     x[std::size_t(m_scene.view.axes[1])] = world.y();
-    m_engine->updateSeed(m_scene, std::size_t(seed));
-    m_phase->setScene(m_scene);
-    m_canvas->update();
+    // The moves of one drag merge into one step (into the seed's addition if the drag placed it).
+    m_undo->push(new SeedCommand(this, m_gesture, SeedCommand::Kind::Move, std::size_t(seed), before, x));
 }
 
 void MainWindow::removeSeed(int seed)
 {
     if (seed < 0 || seed >= int(m_scene.seeds.size()))
         return;
-    m_scene.seeds.erase(m_scene.seeds.begin() + seed);
-    m_engine->removeSeed(m_scene, std::size_t(seed));
+    m_undo->push(new SeedCommand(this, m_gesture, SeedCommand::Kind::Remove, std::size_t(seed),
+                                 m_scene.seeds[std::size_t(seed)], {}));
+}
+
+void MainWindow::insertSeedAt(std::size_t seed, const std::vector<double> &x)
+{
+    seed = std::min(seed, m_scene.seeds.size());
+    m_scene.seeds.insert(m_scene.seeds.begin() + std::ptrdiff_t(seed), x);
+    m_engine->insertSeed(m_scene, seed); // only its runs; later seeds' shift up
+    m_phase->setScene(m_scene);
+    m_timeSeries->refresh();
+    m_canvas->update();
+}
+
+void MainWindow::placeSeed(std::size_t seed, const std::vector<double> &x)
+{
+    if (seed >= m_scene.seeds.size())
+        return;
+    m_scene.seeds[seed] = x;
+    m_engine->updateSeed(m_scene, seed);
+    m_phase->setScene(m_scene);
+    m_canvas->update();
+}
+
+void MainWindow::eraseSeedAt(std::size_t seed)
+{
+    if (seed >= m_scene.seeds.size())
+        return;
+    m_scene.seeds.erase(m_scene.seeds.begin() + std::ptrdiff_t(seed));
+    m_engine->removeSeed(m_scene, seed);
     m_phase->setScene(m_scene);
     m_timeSeries->refresh();
     m_canvas->update();
@@ -714,18 +805,16 @@ void MainWindow::addIntegrator()
     if (integrator.solver.h <= 0)
         integrator.solver.h = 0.05;
     integrator.color = integratorPalette()[m_scene.integrators.size() % integratorPalette().size()];
-    m_scene.integrators.push_back(integrator);
-    m_integratorsPanel->setIntegrators(m_scene.integrators);
-    m_engine->updateIntegrator(m_scene, m_scene.integrators.size() - 1);
+    m_undo->push(new IntegratorCommand(this, m_gesture, IntegratorCommand::Kind::Add, m_scene.integrators.size(), {},
+                                       integrator));
 }
 
 void MainWindow::removeIntegrator(int row)
 {
     if (row < 0 || row >= int(m_scene.integrators.size()))
         return;
-    m_scene.integrators.erase(m_scene.integrators.begin() + row);
-    m_integratorsPanel->setIntegrators(m_scene.integrators);
-    m_engine->setScene(m_scene); // indices shift: recompute
+    m_undo->push(new IntegratorCommand(this, m_gesture, IntegratorCommand::Kind::Remove, std::size_t(row),
+                                       m_scene.integrators[std::size_t(row)], {}));
 }
 
 void MainWindow::editIntegrator(int row, const IntegratorDef &integrator)
@@ -736,23 +825,97 @@ void MainWindow::editIntegrator(int row, const IntegratorDef &integrator)
         statusBar()->showMessage(tr("Integrator %1: %2").arg(row + 1).arg(QString::fromStdString(*problem)), 8000);
         return; // the previous settings stay
     }
-    m_scene.integrators[std::size_t(row)] = integrator;
-    m_engine->updateIntegrator(m_scene, std::size_t(row));
+    // A row re-sent unchanged (a tolerance cell left as it was) is no step.
+    Scene edited = m_scene;
+    edited.integrators[std::size_t(row)] = integrator;
+    if (serializeScene(edited) == serializeScene(m_scene))
+        return;
+    m_undo->push(new IntegratorCommand(this, m_gesture, IntegratorCommand::Kind::Edit, std::size_t(row),
+                                       m_scene.integrators[std::size_t(row)], integrator));
+}
+
+void MainWindow::insertIntegratorAt(std::size_t row, const IntegratorDef &integrator)
+{
+    row = std::min(row, m_scene.integrators.size());
+    m_scene.integrators.insert(m_scene.integrators.begin() + std::ptrdiff_t(row), integrator);
+    m_integratorsPanel->setIntegrators(m_scene.integrators);
+    if (row + 1 == m_scene.integrators.size())
+        m_engine->updateIntegrator(m_scene, row); // only its runs
+    else
+        m_engine->setScene(m_scene); // indices shift: recompute
     m_canvas->update();
 }
 
+void MainWindow::eraseIntegratorAt(std::size_t row)
+{
+    if (row >= m_scene.integrators.size())
+        return;
+    m_scene.integrators.erase(m_scene.integrators.begin() + std::ptrdiff_t(row));
+    m_integratorsPanel->setIntegrators(m_scene.integrators);
+    if (row == m_scene.integrators.size())
+        m_engine->updateIntegrator(m_scene, row); // the last one: its runs go, nothing else moves
+    else
+        m_engine->setScene(m_scene); // indices shift: recompute
+    m_canvas->update();
+}
+
+void MainWindow::applyIntegrator(std::size_t row, const IntegratorDef &integrator, bool showInPanel)
+{
+    if (row >= m_scene.integrators.size())
+        return;
+    m_scene.integrators[row] = integrator;
+    if (showInPanel)
+        m_integratorsPanel->setIntegrators(m_scene.integrators);
+    m_engine->updateIntegrator(m_scene, row);
+    m_canvas->update();
+}
+
+namespace {
+
+/// The one parameter whose value differs between two fields that are otherwise the same, or "".
+std::string changedParameter(const FieldDef &before, const FieldDef &after)
+{
+    const std::map<std::string, double> *a = nullptr, *b = nullptr;
+    if (const auto *p = std::get_if<PresetFieldDef>(&before), *q = std::get_if<PresetFieldDef>(&after);
+        p != nullptr && q != nullptr && p->name == q->name) {
+        a = &p->parameters;
+        b = &q->parameters;
+    } else if (const auto *e = std::get_if<ExpressionDef>(&before), *f = std::get_if<ExpressionDef>(&after);
+               e != nullptr && f != nullptr && e->variables == f->variables && e->rhs == f->rhs) {
+        a = &e->parameters;
+        b = &f->parameters;
+    }
+    if (a == nullptr)
+        return {};
+    for (const auto &[name, value] : *b)
+        if (a->count(name) == 0 || a->at(name) != value)
+            return name;
+    return {};
+}
+
+} // namespace
+
 void MainWindow::editField(const FieldDef &field)
 {
-    const FieldDef previous = m_scene.field;
-    m_scene.field = field;
     try {
         buildSystem(field);
     } catch (const std::exception &e) {
-        m_scene.field = previous;
         statusBar()->showMessage(QString::fromUtf8(e.what()), 8000);
-        return;
+        return; // the previous field stays
     }
+    const std::string parameter = changedParameter(m_scene.field, field);
+    const QString text = parameter.empty() ? tr("Edit Field")
+                                           : tr("Change Parameter %1").arg(QString::fromStdString(parameter));
+    // A typing run or a slider sweep is one step.
+    m_undo->push(new FieldCommand(this, m_gesture, text, m_scene.field, field, true));
+}
+
+void MainWindow::applyField(const FieldDef &field, bool showInPanel)
+{
+    m_scene.field = field;
     rebuildField();
+    if (showInPanel)
+        m_scenePanel->showScene(m_scene);
     m_engine->setScene(m_scene);
 }
 
@@ -763,6 +926,8 @@ void MainWindow::drawStroke(const std::vector<std::array<double, 2>> &stroke, bo
             statusBar()->showMessage(tr("Drawing makes a plane field: open a 2-D scene or the drawn-field lesson."), 6000);
         return;
     }
+    if (!m_drawing)
+        m_fieldBeforeDrawing = m_scene.field;
     if (!std::holds_alternative<DrawnFieldDef>(m_scene.field)) {
         // The first stroke replaces the field with a drawn one.
         m_scene.field = DrawnFieldDef{};
@@ -780,6 +945,8 @@ void MainWindow::drawStroke(const std::vector<std::array<double, 2>> &stroke, bo
     // The field updates as you paint.
     rebuildField();
     m_engine->setScene(m_scene);
+    if (finished) // the stroke is one step, made already
+        m_undo->push(new FieldCommand(this, m_gesture, tr("Draw Stroke"), m_fieldBeforeDrawing, m_scene.field, false, true));
 }
 
 void MainWindow::eraseStroke(const QPointF &world)
@@ -787,6 +954,7 @@ void MainWindow::eraseStroke(const QPointF &world)
     auto *drawn = std::get_if<DrawnFieldDef>(&m_scene.field);
     if (drawn == nullptr)
         return;
+    const FieldDef before = m_scene.field;
     const double reach = drawn->radius;
     auto near = [&](const std::vector<DrawnFieldDef::Point> &stroke) {
         for (const auto &p : stroke)
@@ -794,17 +962,25 @@ void MainWindow::eraseStroke(const QPointF &world)
                 return true;
         return false;
     };
-    const auto before = drawn->strokes.size();
+    const auto count = drawn->strokes.size();
     drawn->strokes.erase(std::remove_if(drawn->strokes.begin(), drawn->strokes.end(), near), drawn->strokes.end());
-    if (drawn->strokes.size() == before)
+    if (drawn->strokes.size() == count)
         return;
     rebuildField();
     m_engine->setScene(m_scene);
+    m_undo->push(new FieldCommand(this, m_gesture, tr("Erase Stroke"), before, m_scene.field, false, true));
 }
 
 void MainWindow::setShowFlag(bool ShowDef::*flag, bool on)
 {
+    if (m_scene.show.*flag != on)
+        m_undo->push(new ShowFlagCommand(this, m_gesture, flag, on));
+}
+
+void MainWindow::applyShowFlag(bool ShowDef::*flag, bool on)
+{
     m_scene.show.*flag = on;
+    showChecksInMenu();
     if (flag == &ShowDef::steps)
         m_engine->setScene(m_scene); // step records are kept only when shown
     m_phase->setScene(m_scene);      // computes a phase-plane layer only while it is shown
@@ -813,9 +989,14 @@ void MainWindow::setShowFlag(bool ShowDef::*flag, bool on)
 
 void MainWindow::setTimeDirection(TimeDirection direction)
 {
-    if (m_scene.time.direction == direction)
-        return;
+    if (m_scene.time.direction != direction)
+        m_undo->push(new TimeDirectionCommand(this, m_gesture, m_scene.time.direction, direction));
+}
+
+void MainWindow::applyTimeDirection(TimeDirection direction)
+{
     m_scene.time.direction = direction;
+    showChecksInMenu();
     m_engine->setScene(m_scene);
     resetAnimation(); // the runs now start elsewhere in t
 }

@@ -20,6 +20,7 @@ class QComboBox;
 class QMenu;
 class QTimer;
 class QProgressBar;
+class QUndoStack;
 
 namespace fieldlab {
 
@@ -67,6 +68,29 @@ public:
     using Asker = std::function<QMessageBox::StandardButton(const QString &question, QMessageBox::StandardButtons buttons)>;
     void setAsker(Asker asker) { m_ask = std::move(asker); }
 
+    /// Every edit of the scene, one command each; opening or setting a scene clears it. Pan, zoom
+    /// and fit are navigation and stay out of it.
+    QUndoStack *undoStack() const { return m_undo; }
+    /// Edit ▸ Undo and Redo, their text naming the step ("Undo Move Seed").
+    QAction *undoAction() const { return m_undoAction; }
+    QAction *redoAction() const { return m_redoAction; }
+    /// Counts the user's gestures (a new one at every mouse press and focus change): the edits of
+    /// one gesture — a drag, a slider sweep, a typing run — merge into one undo step.
+    int gesture() const { return m_gesture; }
+
+    // The edits themselves, without an undo step: the commands of the undo stack apply them
+    // (scene_commands.h), and the live edits push those commands. Each recomputes only what it
+    // changes; showInPanel rebuilds the panel's widgets (not while they are the ones editing).
+    void insertSeedAt(std::size_t seed, const std::vector<double> &x);
+    void placeSeed(std::size_t seed, const std::vector<double> &x);
+    void eraseSeedAt(std::size_t seed);
+    void applyField(const FieldDef &field, bool showInPanel);
+    void insertIntegratorAt(std::size_t row, const IntegratorDef &integrator);
+    void eraseIntegratorAt(std::size_t row);
+    void applyIntegrator(std::size_t row, const IntegratorDef &integrator, bool showInPanel);
+    void applyShowFlag(bool ShowDef::*flag, bool on);
+    void applyTimeDirection(TimeDirection direction);
+
     bool exportImage(const QString &fileName, const QSize &size, QString *error = nullptr);
     bool exportCsv(const QString &fileName, QString *error = nullptr);
 
@@ -81,6 +105,8 @@ public slots:
 
 protected:
     void closeEvent(QCloseEvent *event) override;
+    /// Installed on the application: a mouse press or a focus change starts a new gesture.
+    bool eventFilter(QObject *watched, QEvent *event) override;
 
 private:
     void buildActions();
@@ -100,6 +126,9 @@ private:
     void setShowFlag(bool ShowDef::*flag, bool on);
     void setTimeDirection(TimeDirection direction);
     void buildPhaseActions(QMenu *view);
+    void buildEditMenu();
+    /// The View menu's checks follow the scene's flags and direction of time (without emitting).
+    void showChecksInMenu();
     void openFileDialog();
     void saveFileDialog();
     void exportImageDialog();
@@ -124,6 +153,7 @@ private:
     double m_time = 0;
     bool m_playing = false;
     DrawnFieldDef m_strokesBeforeDrawing; // while a stroke is painted
+    FieldDef m_fieldBeforeDrawing;        // the field the stroke's undo restores
     bool m_drawing = false;
     QSize m_lastExportSize; ///< offered again by the next export (invalid: the canvas size)
     SceneRecovery *m_recovery = nullptr;
@@ -131,6 +161,9 @@ private:
     QTimer *m_statisticsTimer = nullptr; ///< refills the integrators' statistics at most at 10 Hz
     QString m_filePath; ///< the file the scene came from or was saved to ("" for a gallery scene)
     Asker m_ask;
+    QUndoStack *m_undo = nullptr;
+    QAction *m_undoAction = nullptr, *m_redoAction = nullptr;
+    int m_gesture = 0;
 };
 
 } // namespace fieldlab
