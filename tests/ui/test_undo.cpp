@@ -388,7 +388,7 @@ private slots:
         QCOMPARE(items[0], m_window->undoAction());
         QCOMPARE(items[1], m_window->redoAction());
         QVERIFY(m_window->undoAction()->shortcuts().contains(QKeySequence(Qt::CTRL | Qt::Key_Z)));
-        QVERIFY(m_window->redoAction()->shortcuts().contains(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)));
+        QCOMPARE(m_window->redoAction()->shortcut(), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)); // the one shown
         QVERIFY(m_window->redoAction()->shortcuts().contains(QKeySequence(Qt::CTRL | Qt::Key_Y)));
     }
 

@@ -268,9 +268,10 @@ void MainWindow::buildEditMenu()
     m_undoAction->setShortcuts(QKeySequence::Undo);
     m_redoAction = m_undo->createRedoAction(this, tr("Redo"));
     m_redoAction->setObjectName(QStringLiteral("redo"));
-    // The platform's Redo, and both Ctrl+Shift+Z and Ctrl+Y whatever the platform prefers.
-    QList<QKeySequence> redoKeys = QKeySequence::keyBindings(QKeySequence::Redo);
-    for (const QKeySequence &key : kExtraRedoKeys)
+    // Ctrl+Shift+Z first (the one the menu shows), the platform's Redo, and Ctrl+Y whatever the
+    // platform prefers.
+    QList<QKeySequence> redoKeys = {kExtraRedoKeys.front()};
+    for (const QKeySequence &key : QKeySequence::keyBindings(QKeySequence::Redo) + kExtraRedoKeys)
         if (!redoKeys.contains(key))
             redoKeys << key;
     m_redoAction->setShortcuts(redoKeys);
