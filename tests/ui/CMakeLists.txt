@@ -53,3 +53,5 @@ add_dependencies(test_ui_translations fieldlab)
 
 fieldlab_add_qtest(test_ui_presentation SOURCES test_presentation.cpp recording_device.h ui_support.h LIBS fieldlab_widgets)
 target_compile_definitions(test_ui_presentation PRIVATE FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")
+
+fieldlab_add_qtest(test_ui_undo SOURCES test_undo.cpp ui_support.h LIBS fieldlab_widgets)
