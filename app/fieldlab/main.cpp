@@ -5,6 +5,8 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QMessageBox>
+#include <QSettings>
+#include <QTemporaryDir>
 #include <QTimer>
 
 int main(int argc, char **argv)
@@ -25,15 +27,24 @@ int main(int argc, char **argv)
     parser.addOption(screenshot);
     parser.process(app);
 
+    // A picture for the README shows the window as anyone first gets it: this user's settings are
+    // neither read nor written.
+    QTemporaryDir freshSettings;
+    if (parser.isSet(screenshot))
+        QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, freshSettings.path());
+
     fieldlab::MainWindow window;
-    if (!parser.positionalArguments().isEmpty()) {
-        QString error;
-        if (!window.openScene(parser.positionalArguments().constFirst(), &error))
-            QMessageBox::warning(&window, QStringLiteral("FieldLab"), error);
-    }
+    // The scene asked for, or the last one; a file that cannot be opened leaves the first lesson
+    // on the screen, and says why once the window is up.
+    QString error;
+    window.startUp(parser.positionalArguments().value(0), &error);
     window.show();
     if (!parser.isSet(screenshot))
-        QTimer::singleShot(0, &window, [&window] { window.offerRecovery(); }); // after a crash
+        QTimer::singleShot(0, &window, [&window, error] {
+            if (!error.isEmpty())
+                QMessageBox::warning(&window, QObject::tr("Open Scene"), error);
+            window.offerRecovery(); // after a crash
+        });
     if (parser.isSet(screenshot)) {
         // For the guide and the README: the window as it looks once every run has arrived.
         const QString file = parser.value(screenshot);

@@ -40,3 +40,5 @@ fieldlab_add_qtest(test_ui_phase_render SOURCES test_ui_phase_render.cpp recordi
 target_compile_definitions(test_ui_phase_render PRIVATE FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")
 
 fieldlab_add_qtest(test_ui_phase_window SOURCES test_ui_phase_window.cpp ui_support.h LIBS fieldlab_widgets)
+
+fieldlab_add_qtest(test_ui_files SOURCES test_files.cpp ui_support.h LIBS fieldlab_widgets)

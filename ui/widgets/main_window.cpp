@@ -8,6 +8,7 @@
 #include "render/scene_export.h"
 #include "widgets/export_size_dialog.h"
 #include "widgets/scene_recovery.h"
+#include "widgets/window_settings.h"
 #include "render/scene_solution.h"
 
 #include "fieldlab/presets.h"
@@ -19,11 +20,15 @@
 #include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QFile>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QMimeData>
 #include <QPainter>
 #include <QProgressBar>
 #include <QSaveFile>
@@ -43,6 +48,30 @@ namespace {
 
 /// Seconds of wall time one pass over the scene's time span takes at speed 1×.
 constexpr double kSecondsPerSpan = 10.0;
+
+/// The version of the saved dock and toolbar layout: raise it when the docks change, so that an
+/// older layout is not restored onto docks it does not know.
+constexpr int kLayoutVersion = 1;
+
+/// A file name made of a scene's title: the characters that some file system refuses replaced by '-'.
+QString fileNameFromTitle(const std::string &title, const QString &suffix)
+{
+    QString name = QString::fromStdString(title).trimmed();
+    for (QChar &c : name)
+        if (c.unicode() < 0x20 || QStringLiteral("/\\:*?\"<>|").contains(c))
+            c = QLatin1Char('-');
+    if (name.isEmpty() || name.startsWith(QLatin1Char('.')))
+        name.prepend(QStringLiteral("scene"));
+    return name + QLatin1Char('.') + suffix;
+}
+
+/// The one local file dragged onto the window, or "" for anything else (several files, a web link, text).
+QString droppedFile(const QMimeData *mime)
+{
+    if (mime == nullptr || !mime->hasUrls() || mime->urls().size() != 1 || !mime->urls().constFirst().isLocalFile())
+        return QString();
+    return mime->urls().constFirst().toLocalFile();
+}
 
 QString statusSentence(const Scene &scene, std::size_t integrator, const RunResult &result)
 {
@@ -70,6 +99,14 @@ std::pair<double, double> animatedSpan(const TimeDef &time)
 MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
 {
     setWindowTitle(tr("FieldLab"));
+    setAcceptDrops(true);
+    m_settings = std::make_unique<WindowSettings>();
+    m_lastExportSize = m_settings->exportSize();
+    m_warn = [this](const QString &title, const QString &message) { QMessageBox::warning(this, title, message); };
+    m_chooseFile = [this](QFileDialog::AcceptMode mode, const QString &caption, const QString &start, const QString &filter) {
+        return mode == QFileDialog::AcceptOpen ? QFileDialog::getOpenFileName(this, caption, start, filter)
+                                               : QFileDialog::getSaveFileName(this, caption, start, filter);
+    };
     m_canvas = new CanvasWidget(this);
     setCentralWidget(m_canvas);
     m_engine = new ComputeEngine(this);
@@ -145,9 +182,23 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
 
     populateGallery();
     resize(1400, 900);
-    if (!openScene(galleryPaths().value(0)))
-        setScene(defaultScene());
-    m_recovery->setBaseline(m_scene);
+    // The first lesson, not remembered as the last scene: startUp() still has to read that one.
+    if (!loadScene(galleryPaths().value(0), nullptr))
+        adoptScene(defaultScene(), QString());
+    watchForEdits();
+}
+
+bool MainWindow::startUp(const QString &file, QString *error)
+{
+    restoreGeometry(m_settings->geometry());
+    restoreState(m_settings->windowState(), kLayoutVersion);
+    // A file asked for on the command line wins over the last scene, even when it cannot be opened.
+    if (!file.isEmpty())
+        return openScene(file, error);
+    const QString last = m_settings->lastScene();
+    if (!last.isEmpty() && QFileInfo::exists(last))
+        openScene(last); // a last scene that no longer reads says so in the status bar
+    return true;
 }
 
 MainWindow::~MainWindow()
@@ -164,15 +215,70 @@ QStringList MainWindow::galleryPaths()
     return paths;
 }
 
-void MainWindow::buildActions()
+void MainWindow::buildFileMenu()
 {
     QMenu *file = menuBar()->addMenu(tr("&File"));
-    file->addAction(tr("&Open…"), QKeySequence::Open, this, &MainWindow::openFileDialog);
-    file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, &MainWindow::saveFileDialog);
-    file->addAction(tr("&Export Image…"), QKeySequence(tr("Ctrl+E")), this, &MainWindow::exportImageDialog);
-    file->addAction(tr("Export &Data (CSV)…"), this, &MainWindow::exportCsvDialog);
+    auto add = [this, file](const QString &text, const char *name, const QKeySequence &keys, auto slot) {
+        QAction *action = file->addAction(text, keys, this, slot);
+        action->setObjectName(QLatin1String(name));
+        return action;
+    };
+    add(tr("&New"), "file-new", QKeySequence::New, &MainWindow::newScene);
+    add(tr("&Open…"), "file-open", QKeySequence::Open, &MainWindow::openFileDialog);
+    m_recentMenu = file->addMenu(tr("&Recent Scenes"));
+    m_recentMenu->setObjectName(QStringLiteral("file-recent"));
+    m_recentMenu->setToolTipsVisible(true);
     file->addSeparator();
-    file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+    add(tr("&Save"), "file-save", QKeySequence::Save, &MainWindow::saveToCurrentFile);
+    add(tr("Save &As…"), "file-save-as", QKeySequence::SaveAs, &MainWindow::saveFileDialog);
+    m_revertAction = add(tr("Re&vert"), "file-revert", QKeySequence(), &MainWindow::revertToSaved);
+    m_revertAction->setToolTip(tr("Reload the scene as it was last saved"));
+    file->addSeparator();
+    add(tr("&Export Image…"), "file-export-image", QKeySequence(tr("Ctrl+E")), &MainWindow::exportImageDialog);
+    add(tr("Export &Data (CSV)…"), "file-export-data", QKeySequence(), &MainWindow::exportCsvDialog);
+    file->addSeparator();
+    add(tr("&Quit"), "file-quit", QKeySequence::Quit, &QWidget::close);
+    rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu()
+{
+    // Later, not at once: this runs inside the triggered() of one of the actions it replaces.
+    for (QAction *old : m_recentMenu->actions()) {
+        m_recentMenu->removeAction(old);
+        old->deleteLater();
+    }
+    const QStringList paths = m_settings->recentScenes();
+    QStringList names;
+    for (const QString &path : paths)
+        names << QFileInfo(path).fileName();
+    for (int i = 0; i < paths.size(); ++i) {
+        QString name = names[i];
+        // Two lessons of the same name from different folders: the folder tells them apart.
+        if (names.count(name) > 1)
+            name = tr("%1 (%2)").arg(name, QDir::toNativeSeparators(QFileInfo(paths[i]).absolutePath()));
+        name.replace(QLatin1Char('&'), QStringLiteral("&&"));
+        QAction *action = m_recentMenu->addAction(tr("&%1 %2").arg(i + 1).arg(name));
+        action->setObjectName(QStringLiteral("recent-%1").arg(i + 1));
+        action->setToolTip(QDir::toNativeSeparators(paths[i]));
+        action->setStatusTip(QDir::toNativeSeparators(paths[i]));
+        const QString path = paths[i];
+        connect(action, &QAction::triggered, this, [this, path] { openRecentScene(path); });
+    }
+    if (paths.isEmpty())
+        m_recentMenu->addAction(tr("No recent scenes"))->setEnabled(false);
+    m_recentMenu->addSeparator();
+    QAction *clear = m_recentMenu->addAction(tr("&Clear Recent"), this, [this] {
+        m_settings->clearRecentScenes();
+        rebuildRecentMenu();
+    });
+    clear->setObjectName(QStringLiteral("file-clear-recent"));
+    clear->setEnabled(!paths.isEmpty());
+}
+
+void MainWindow::buildActions()
+{
+    buildFileMenu();
 
     QToolBar *bar = addToolBar(tr("Animation"));
     bar->setObjectName(QStringLiteral("animation"));
@@ -384,6 +490,14 @@ void MainWindow::populateGallery()
 
 bool MainWindow::openScene(const QString &path, QString *error)
 {
+    if (!loadScene(path, error))
+        return false;
+    rememberScene(path);
+    return true;
+}
+
+bool MainWindow::loadScene(const QString &path, QString *error)
+{
     Scene scene;
     try {
         if (path.startsWith(QLatin1Char(':'))) {
@@ -402,12 +516,82 @@ bool MainWindow::openScene(const QString &path, QString *error)
             *error = message;
         return false;
     }
+    adoptScene(scene, path.startsWith(QLatin1Char(':')) ? QString() : QFileInfo(path).absoluteFilePath());
+    return true;
+}
+
+void MainWindow::adoptScene(const Scene &scene, const QString &filePath)
+{
     setScene(scene);
-    m_filePath = path.startsWith(QLatin1Char(':')) ? QString() : path;
+    m_filePath = filePath;
     if (m_recovery != nullptr)
         m_recovery->setBaseline(m_scene);
-    setWindowTitle(tr("FieldLab — %1").arg(QString::fromStdString(scene.title)));
-    return true;
+    updateWindowTitle();
+    updateModifiedState();
+}
+
+void MainWindow::rememberScene(const QString &path)
+{
+    m_settings->setLastScene(path);
+    if (path.startsWith(QLatin1Char(':')))
+        return; // a lesson of the gallery is in the gallery, not among the recent files
+    m_settings->addRecentScene(path);
+    rebuildRecentMenu();
+}
+
+void MainWindow::newScene()
+{
+    if (!confirmDiscardChanges())
+        return;
+    // A blank board for the class: the rotation field, Euler against RK4 at h = 0.1, and no seeds
+    // until the teacher clicks them in.
+    Scene scene = defaultScene();
+    scene.title = tr("Untitled").toStdString();
+    scene.description.clear();
+    scene.seeds.clear();
+    adoptScene(scene, QString());
+    statusBar()->showMessage(tr("A new scene: click the canvas to drop seeds."), 6000);
+}
+
+void MainWindow::updateWindowTitle()
+{
+    const QString name = m_filePath.isEmpty() ? QString::fromStdString(m_scene.title) : QFileInfo(m_filePath).fileName();
+    setWindowTitle(tr("%1[*] — FieldLab").arg(name));
+}
+
+void MainWindow::updateModifiedState()
+{
+    const bool modified = m_recovery != nullptr && isModified();
+    setWindowModified(modified);
+    m_revertAction->setEnabled(modified && !m_filePath.isEmpty());
+}
+
+void MainWindow::watchForEdits()
+{
+    // Every edit starts from one of these; comparing the scene with the saved one costs a
+    // serialisation, so a drag or a typed field is checked at most 10 times a second.
+    m_modifiedCheck = new QTimer(this);
+    m_modifiedCheck->setSingleShot(true);
+    m_modifiedCheck->setInterval(100);
+    connect(m_modifiedCheck, &QTimer::timeout, this, &MainWindow::updateModifiedState);
+    auto later = [this] {
+        if (!m_modifiedCheck->isActive())
+            m_modifiedCheck->start();
+    };
+    connect(m_canvas, &CanvasWidget::seedAddRequested, this, later);
+    connect(m_canvas, &CanvasWidget::seedMoveRequested, this, later);
+    connect(m_canvas, &CanvasWidget::seedRemoveRequested, this, later);
+    connect(m_canvas, &CanvasWidget::viewChangeRequested, this, later);
+    connect(m_canvas, &CanvasWidget::strokeDrawn, this, later);
+    connect(m_canvas, &CanvasWidget::strokeEraseRequested, this, later);
+    connect(m_scenePanel, &ScenePanel::fieldEdited, this, later);
+    connect(m_scenePanel, &ScenePanel::viewEdited, this, later);
+    connect(m_integratorsPanel, &IntegratorsPanel::integratorEdited, this, later);
+    connect(m_integratorsPanel, &IntegratorsPanel::integratorAddRequested, this, later);
+    connect(m_integratorsPanel, &IntegratorsPanel::integratorRemoveRequested, this, later);
+    // The View menu's layers and direction of time, Fit, and whatever menu or toolbar action comes.
+    for (QAction *action : findChildren<QAction *>())
+        connect(action, &QAction::triggered, this, later);
 }
 
 bool MainWindow::saveScene(const QString &fileName, QString *error)
@@ -419,8 +603,11 @@ bool MainWindow::saveScene(const QString &fileName, QString *error)
             *error = QString::fromUtf8(e.what());
         return false;
     }
-    m_filePath = fileName;
+    m_filePath = QFileInfo(fileName).absoluteFilePath();
     m_recovery->setBaseline(m_scene);
+    rememberScene(m_filePath);
+    updateWindowTitle();
+    updateModifiedState();
     statusBar()->showMessage(tr("Saved %1").arg(fileName), 5000);
     return true;
 }
@@ -438,15 +625,7 @@ bool MainWindow::confirmDiscardChanges()
         return true;
     if (answer != QMessageBox::Save)
         return false;
-    if (m_filePath.isEmpty()) {
-        saveFileDialog();
-        return !isModified();
-    }
-    QString error;
-    if (saveScene(m_filePath, &error))
-        return true;
-    QMessageBox::warning(this, tr("Save Scene"), error);
-    return false;
+    return saveToCurrentFile();
 }
 
 void MainWindow::setRecoveryFile(const QString &path)
@@ -454,6 +633,7 @@ void MainWindow::setRecoveryFile(const QString &path)
     delete m_recovery;
     m_recovery = new SceneRecovery(path, this);
     m_recovery->setBaseline(m_scene);
+    updateModifiedState();
 }
 
 void MainWindow::setAutosaveInterval(int milliseconds) { m_autosave->setInterval(milliseconds); }
@@ -479,6 +659,8 @@ bool MainWindow::offerRecovery()
     // Restored work is unsaved work: the baseline stays what it was, so it counts as modified.
     setScene(*recovered);
     m_filePath.clear();
+    updateWindowTitle();
+    updateModifiedState();
     statusBar()->showMessage(tr("Restored from %1").arg(m_recovery->path()), 8000);
     return true;
 }
@@ -490,7 +672,25 @@ void MainWindow::closeEvent(QCloseEvent *event)
         return;
     }
     m_recovery->discard();
+    m_settings->setWindowLayout(saveGeometry(), saveState(kLayoutVersion));
     event->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent *event)
+{
+    if (!droppedFile(event->mimeData()).isEmpty())
+        event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent *event)
+{
+    const QString path = droppedFile(event->mimeData());
+    if (path.isEmpty())
+        return;
+    event->acceptProposedAction();
+    // The question about unsaved changes is modal: asked once the drop has returned, so that the
+    // file manager the file came from is not held in the middle of its drag.
+    QTimer::singleShot(0, this, [this, path] { openAfterAsking(path); });
 }
 
 void MainWindow::setScene(const Scene &scene)
@@ -862,53 +1062,127 @@ bool MainWindow::exportCsv(const QString &fileName, QString *error)
     return true;
 }
 
+QString MainWindow::suggestedFileName(const QString &suffix) const
+{
+    if (m_filePath.isEmpty())
+        return fileNameFromTitle(m_scene.title, suffix);
+    return QFileInfo(m_filePath).completeBaseName() + QLatin1Char('.') + suffix;
+}
+
+QString MainWindow::chooseFile(QFileDialog::AcceptMode mode, const QString &caption, const QString &filter,
+                              const QString &suggestedName)
+{
+    const QString folder = m_settings->lastFolder();
+    const QString start = suggestedName.isEmpty() ? folder : folder.isEmpty() ? suggestedName : QDir(folder).filePath(suggestedName);
+    const QString path = m_chooseFile(mode, caption, start, filter);
+    if (!path.isEmpty())
+        m_settings->setLastFolder(QFileInfo(path).absolutePath());
+    return path;
+}
+
 void MainWindow::openFileDialog()
 {
     if (!confirmDiscardChanges())
         return;
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open Scene"), QString(), tr("FieldLab scenes (*.json)"));
-    if (path.isEmpty())
-        return;
-    QString error;
-    if (!openScene(path, &error))
-        QMessageBox::warning(this, tr("Open Scene"), error);
+    const QString path = chooseFile(QFileDialog::AcceptOpen, tr("Open Scene"), tr("FieldLab scenes (*.json)"));
+    if (!path.isEmpty())
+        openOrWarn(path);
 }
 
-void MainWindow::saveFileDialog()
+bool MainWindow::openOrWarn(const QString &path)
 {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Save Scene"), QString(), tr("FieldLab scenes (*.json)"));
+    QString error;
+    if (openScene(path, &error))
+        return true;
+    m_warn(tr("Open Scene"), error);
+    return false;
+}
+
+bool MainWindow::openAfterAsking(const QString &path) { return confirmDiscardChanges() && openOrWarn(path); }
+
+void MainWindow::openRecentScene(const QString &path)
+{
+    if (!QFileInfo::exists(path)) {
+        m_settings->removeRecentScene(path);
+        rebuildRecentMenu();
+        statusBar()->showMessage(tr("%1 no longer exists; it was removed from the recent scenes.")
+                                     .arg(QDir::toNativeSeparators(path)), 10000);
+        return;
+    }
+    openAfterAsking(path);
+}
+
+bool MainWindow::saveOrWarn(const QString &path)
+{
+    QString error;
+    if (saveScene(path, &error))
+        return true;
+    m_warn(tr("Save Scene"), error);
+    return false;
+}
+
+bool MainWindow::saveToCurrentFile() { return m_filePath.isEmpty() ? saveFileDialog() : saveOrWarn(m_filePath); }
+
+bool MainWindow::saveFileDialog()
+{
+    QString path = chooseFile(QFileDialog::AcceptSave, tr("Save Scene"), tr("FieldLab scenes (*.json)"),
+                              suggestedFileName(QStringLiteral("json")));
     if (path.isEmpty())
+        return false;
+    if (QFileInfo(path).suffix().isEmpty()) {
+        // Typed without its suffix: the Open dialog lists *.json files only. The dialog asked
+        // about replacing the name typed, not this one.
+        path += QStringLiteral(".json");
+        if (QFileInfo::exists(path)
+            && m_ask(tr("%1 already exists. Replace it?").arg(QDir::toNativeSeparators(path)),
+                     QMessageBox::Yes | QMessageBox::No) != QMessageBox::Yes)
+            return false;
+    }
+    return saveOrWarn(path);
+}
+
+void MainWindow::revertToSaved()
+{
+    if (m_filePath.isEmpty() || !isModified())
+        return;
+    // Saving first would make Revert a no-op: the question is only whether to drop the changes.
+    const auto answer = m_ask(tr("Discard the changes to '%1' and reload it as it was last saved?")
+                                  .arg(QFileInfo(m_filePath).fileName()),
+                              QMessageBox::Discard | QMessageBox::Cancel);
+    if (answer != QMessageBox::Discard)
         return;
     QString error;
-    if (!saveScene(path, &error))
-        QMessageBox::warning(this, tr("Save Scene"), error);
+    if (!openScene(m_filePath, &error))
+        m_warn(tr("Revert"), error);
 }
 
 void MainWindow::exportImageDialog()
 {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export Image"), QString(),
-                                                      tr("Pictures (*.png *.svg *.pdf)"));
+    const QString path = chooseFile(QFileDialog::AcceptSave, tr("Export Image"), tr("Pictures (*.png *.svg *.pdf)"),
+                                    suggestedFileName(QStringLiteral("png")));
     if (path.isEmpty())
         return;
     ExportSizeDialog sizeDialog(m_canvas->size(), m_lastExportSize, this);
     if (sizeDialog.exec() != QDialog::Accepted)
         return;
     m_lastExportSize = sizeDialog.chosenSize();
+    m_settings->setExportSize(m_lastExportSize);
     QString error;
     if (!exportImage(path, m_lastExportSize, &error))
-        QMessageBox::warning(this, tr("Export Image"), error);
+        m_warn(tr("Export Image"), error);
     else
         statusBar()->showMessage(tr("Exported %1 (%2 × %3)").arg(path).arg(m_lastExportSize.width()).arg(m_lastExportSize.height()), 6000);
 }
 
 void MainWindow::exportCsvDialog()
 {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export Data"), QString(), tr("CSV (*.csv)"));
+    const QString path = chooseFile(QFileDialog::AcceptSave, tr("Export Data"), tr("CSV (*.csv)"),
+                                    suggestedFileName(QStringLiteral("csv")));
     if (path.isEmpty())
         return;
     QString error;
     if (!exportCsv(path, &error))
-        QMessageBox::warning(this, tr("Export Data"), error);
+        m_warn(tr("Export Data"), error);
 }
 
 } // namespace fieldlab

@@ -7,6 +7,7 @@
 
 #include "fieldlab/scene.h"
 
+#include <QFileDialog>
 #include <QMainWindow>
 #include <QMessageBox>
 
@@ -28,6 +29,7 @@ class PhaseAnalysis;
 class ScenePanel;
 class SceneRecovery;
 class TimeSeriesDock;
+class WindowSettings;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -66,6 +68,20 @@ public:
     /// How the window asks a question: QMessageBox by default; tests answer without a dialog.
     using Asker = std::function<QMessageBox::StandardButton(const QString &question, QMessageBox::StandardButtons buttons)>;
     void setAsker(Asker asker) { m_ask = std::move(asker); }
+    /// How the window says that something failed (a file not opened, saved or exported):
+    /// QMessageBox::warning by default; tests record it.
+    using Warner = std::function<void(const QString &title, const QString &message)>;
+    void setWarner(Warner warner) { m_warn = std::move(warner); }
+    /// How the window asks for a file: QFileDialog by default; tests answer without a dialog.
+    /// start: the last folder used, with a suggested file name when saving. "" means cancelled.
+    using FileChooser = std::function<QString(QFileDialog::AcceptMode mode, const QString &caption,
+                                              const QString &start, const QString &filter)>;
+    void setFileChooser(FileChooser chooser) { m_chooseFile = std::move(chooser); }
+
+    /// Before the window is first shown: restores the last session's geometry and docks, then
+    /// opens file — or, without one, the last scene if it still exists (the gallery's first lesson
+    /// otherwise). False with the loader's reason when file cannot be opened; the lesson stays.
+    bool startUp(const QString &file = QString(), QString *error = nullptr);
 
     bool exportImage(const QString &fileName, const QSize &size, QString *error = nullptr);
     bool exportCsv(const QString &fileName, QString *error = nullptr);
@@ -81,6 +97,9 @@ public slots:
 
 protected:
     void closeEvent(QCloseEvent *event) override;
+    /// A single local file dragged onto the window is opened as a scene.
+    void dragEnterEvent(QDragEnterEvent *event) override;
+    void dropEvent(QDropEvent *event) override;
 
 private:
     void buildActions();
@@ -100,8 +119,31 @@ private:
     void setShowFlag(bool ShowDef::*flag, bool on);
     void setTimeDirection(TimeDirection direction);
     void buildPhaseActions(QMenu *view);
+    void buildFileMenu();
+    /// Opens path without remembering it as the last or a recent scene.
+    bool loadScene(const QString &path, QString *error);
+    /// The scene now shown came from filePath ("" for none): the baseline, the title, the marker.
+    void adoptScene(const Scene &scene, const QString &filePath);
+    void rememberScene(const QString &path);
+    void newScene();
     void openFileDialog();
-    void saveFileDialog();
+    /// Asks about unsaved changes, then opens path; says why if it could not.
+    bool openAfterAsking(const QString &path);
+    bool openOrWarn(const QString &path);
+    bool saveOrWarn(const QString &path);
+    void openRecentScene(const QString &path);
+    void rebuildRecentMenu();
+    bool saveToCurrentFile();
+    bool saveFileDialog();
+    void revertToSaved();
+    /// What a save or export dialog proposes: the scene file's name, or its title, with suffix.
+    QString suggestedFileName(const QString &suffix) const;
+    QString chooseFile(QFileDialog::AcceptMode mode, const QString &caption, const QString &filter,
+                       const QString &suggestedName = QString());
+    void updateWindowTitle();
+    /// The [*] marker and Revert follow isModified(); after a user action, at most 10 times a second.
+    void updateModifiedState();
+    void watchForEdits();
     void exportImageDialog();
     void exportCsvDialog();
     void populateGallery();
@@ -131,6 +173,12 @@ private:
     QTimer *m_statisticsTimer = nullptr; ///< refills the integrators' statistics at most at 10 Hz
     QString m_filePath; ///< the file the scene came from or was saved to ("" for a gallery scene)
     Asker m_ask;
+    Warner m_warn;
+    FileChooser m_chooseFile;
+    std::unique_ptr<WindowSettings> m_settings;
+    QMenu *m_recentMenu = nullptr;
+    QAction *m_revertAction = nullptr;
+    QTimer *m_modifiedCheck = nullptr;
 };
 
 } // namespace fieldlab
