@@ -55,3 +55,5 @@ fieldlab_add_qtest(test_ui_presentation SOURCES test_presentation.cpp recording_
 target_compile_definitions(test_ui_presentation PRIVATE FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")
 
 fieldlab_add_qtest(test_ui_undo SOURCES test_undo.cpp ui_support.h LIBS fieldlab_widgets)
+
+fieldlab_add_qtest(test_ui_files SOURCES test_files.cpp ui_support.h LIBS fieldlab_widgets)

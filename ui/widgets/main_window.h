@@ -7,6 +7,7 @@
 
 #include "fieldlab/scene.h"
 
+#include <QFileDialog>
 #include <QMainWindow>
 #include <QMessageBox>
 
@@ -32,6 +33,7 @@ class PresentationMode;
 class ScenePanel;
 class SceneRecovery;
 class TimeSeriesDock;
+class WindowSettings;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -80,6 +82,20 @@ public:
     /// How the window asks a question: QMessageBox by default; tests answer without a dialog.
     using Asker = std::function<QMessageBox::StandardButton(const QString &question, QMessageBox::StandardButtons buttons)>;
     void setAsker(Asker asker) { m_ask = std::move(asker); }
+    /// How the window says that something failed (a file not opened, saved or exported):
+    /// QMessageBox::warning by default; tests record it.
+    using Warner = std::function<void(const QString &title, const QString &message)>;
+    void setWarner(Warner warner) { m_warn = std::move(warner); }
+    /// How the window asks for a file: QFileDialog by default; tests answer without a dialog.
+    /// start: the last folder used, with a suggested file name when saving. "" means cancelled.
+    using FileChooser = std::function<QString(QFileDialog::AcceptMode mode, const QString &caption,
+                                              const QString &start, const QString &filter)>;
+    void setFileChooser(FileChooser chooser) { m_chooseFile = std::move(chooser); }
+
+    /// Before the window is first shown: restores the last session's geometry and docks, then
+    /// opens file — or, without one, the last scene if it still exists (the gallery's first lesson
+    /// otherwise). False with the loader's reason when file cannot be opened; the lesson stays.
+    bool startUp(const QString &file = QString(), QString *error = nullptr);
 
     /// Every edit of the scene, one command each; opening or setting a scene clears it. Pan, zoom
     /// and fit are navigation and stay out of it.
@@ -129,6 +145,9 @@ protected:
     void closeEvent(QCloseEvent *event) override;
     /// Installed on the application: a mouse press or a focus change starts a new gesture.
     bool eventFilter(QObject *watched, QEvent *event) override;
+    /// A single local file dragged onto the window is opened as a scene.
+    void dragEnterEvent(QDragEnterEvent *event) override;
+    void dropEvent(QDropEvent *event) override;
 
 private:
     void buildActions();
@@ -154,8 +173,31 @@ private:
     void buildEditMenu();
     /// The View menu's checks follow the scene's flags and direction of time (without emitting).
     void showChecksInMenu();
+    void buildFileMenu();
+    /// Opens path without remembering it as the last or a recent scene.
+    bool loadScene(const QString &path, QString *error);
+    /// The scene now shown came from filePath ("" for none): the baseline, the title, the marker.
+    void adoptScene(const Scene &scene, const QString &filePath);
+    void rememberScene(const QString &path);
+    void newScene();
     void openFileDialog();
-    void saveFileDialog();
+    /// Asks about unsaved changes, then opens path; says why if it could not.
+    bool openAfterAsking(const QString &path);
+    bool openOrWarn(const QString &path);
+    bool saveOrWarn(const QString &path);
+    void openRecentScene(const QString &path);
+    void rebuildRecentMenu();
+    bool saveToCurrentFile();
+    bool saveFileDialog();
+    void revertToSaved();
+    /// What a save or export dialog proposes: the scene file's name, or its title, with suffix.
+    QString suggestedFileName(const QString &suffix) const;
+    QString chooseFile(QFileDialog::AcceptMode mode, const QString &caption, const QString &filter,
+                       const QString &suggestedName = QString());
+    void updateWindowTitle();
+    /// The [*] marker and Revert follow isModified(); after a user action, at most 10 times a second.
+    void updateModifiedState();
+    void watchForEdits();
     void exportImageDialog();
     void exportCsvDialog();
     void populateGallery();
@@ -194,6 +236,12 @@ private:
     QUndoStack *m_undo = nullptr;
     QAction *m_undoAction = nullptr, *m_redoAction = nullptr;
     int m_gesture = 0;
+    Warner m_warn;
+    FileChooser m_chooseFile;
+    std::unique_ptr<WindowSettings> m_settings;
+    QMenu *m_recentMenu = nullptr;
+    QAction *m_revertAction = nullptr;
+    QTimer *m_modifiedCheck = nullptr;
 };
 
 } // namespace fieldlab
