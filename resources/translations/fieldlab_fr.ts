@@ -233,6 +233,236 @@
         <extracomment>21-bouncing-ball.json: description</extracomment>
         <translation>Une balle lâchée d’un mètre rebondit sur le sol avec un coefficient de restitution de 0.8. Chaque impact est localisé sur l’interpolant du pas, la vitesse est réfléchie et l’intégration repart de là&#xa0;: les instants des rebonds coïncident avec la formule exacte, quel que soit le pas.</translation>
     </message>
+    <message>
+        <source>Press Space to play one turn (t = 2π). Then, in the Integrators dock, set Euler&apos;s h to 0.05 and then 0.01; drag the seed out to (2, 0).</source>
+        <extracomment>01-euler-spiral.json: what_to_do</extracomment>
+        <translation>Appuyez sur Space pour jouer un tour (t = 2π). Ensuite, dans le panneau Intégrateurs, réglez le pas h d&apos;Euler sur 0.05 puis sur 0.01&#xa0;; faites glisser le point initial jusqu&apos;en (2, 0).</translation>
+    </message>
+    <message>
+        <source>Each Euler step multiplies the radius by √(1 + h²): after one turn at h = 0.1 Euler ends at radius 1.37, outside the dashed circle, and implicit Euler inside at 0.73 (= 1/1.37). RK4 and the implicit midpoint stay on the circle. Euler&apos;s gap r − 1 is 0.37, 0.17 and 0.03 at h = 0.1, 0.05 and 0.01: it shrinks with h but never closes, and it is the same in proportion for every seed.</source>
+        <extracomment>01-euler-spiral.json: what_to_look_for</extracomment>
+        <translation>Chaque pas d&apos;Euler multiplie le rayon par √(1 + h²)&#xa0;: après un tour avec h = 0.1, Euler explicite finit au rayon 1.37, à l&apos;extérieur du cercle en pointillés, et Euler implicite à l&apos;intérieur, à 0.73 (= 1/1.37). RK4 et le point milieu implicite restent sur le cercle. L&apos;écart r − 1 d&apos;Euler vaut 0.37, 0.17 et 0.03 pour h = 0.1, 0.05 et 0.01&#xa0;: il diminue avec h mais ne s&apos;annule jamais, et il est proportionnellement le même pour chaque point initial.</translation>
+    </message>
+    <message>
+        <source>Press Space and watch the four curves leave y = 1. Then set the first Euler&apos;s h to 1 (= 1/k) and then to 2 (= 2/k); finally drag the k slider to 2.</source>
+        <extracomment>02-decay-stability.json: what_to_do</extracomment>
+        <translation>Appuyez sur Space et regardez les quatre courbes quitter y = 1. Réglez ensuite le pas h du premier Euler sur 1 (= 1/k), puis sur 2 (= 2/k)&#xa0;; enfin, faites glisser le curseur k jusqu&apos;à 2.</translation>
+    </message>
+    <message>
+        <source>Each Euler step multiplies y by 1 − kh: 0.5 at h = 0.5, a monotone decay; −0.5 at h = 1.5, past 1/k = 1, so the sign flips every step yet it decays; −1.5 at h = 2.5, past 2/k = 2, so it flips and grows (5.06 at t = 10, off the picture). At h = 1/k y drops to 0 in one step; at h = 2/k it flips between +1 and −1 for ever. Implicit Euler multiplies by 1/(1 + kh) = 0.29 at h = 2.5: stable at every h. At k = 2 the limits halve and h = 1.5 diverges too.</source>
+        <extracomment>02-decay-stability.json: what_to_look_for</extracomment>
+        <translation>Chaque pas d&apos;Euler multiplie y par 1 − kh&#xa0;: 0.5 pour h = 0.5, une décroissance monotone&#xa0;; −0.5 pour h = 1.5, au-delà de 1/k = 1, si bien que le signe change à chaque pas mais y décroît quand même&#xa0;; −1.5 pour h = 2.5, au-delà de 2/k = 2, si bien que le signe change et que y croît (5.06 à t = 10, hors de l&apos;image). Pour h = 1/k, y tombe à 0 en un seul pas&#xa0;; pour h = 2/k, il oscille indéfiniment entre +1 et −1. Euler implicite multiplie par 1/(1 + kh) = 0.29 pour h = 2.5&#xa0;: il est stable quel que soit h. Pour k = 2, les limites sont divisées par deux et h = 1.5 diverge lui aussi.</translation>
+    </message>
+    <message>
+        <source>Press Space. Set the first Euler&apos;s h from 0.0019 to 0.002 (= 2/k) and then to 0.0025; open View ▸ Analysis ▸ Step size to see the steps dopri5 and radau5 choose; then drag the k slider down to 500.</source>
+        <extracomment>03-stiff-drift.json: what_to_do</extracomment>
+        <translation>Appuyez sur Space. Faites passer le pas h du premier Euler de 0.0019 à 0.002 (= 2/k), puis à 0.0025&#xa0;; ouvrez Affichage ▸ Analyse ▸ Taille du pas pour voir les pas que choisissent dopri5 et radau5&#xa0;; faites enfin descendre le curseur k jusqu&apos;à 500.</translation>
+    </message>
+    <message>
+        <source>The exact y falls from 0.00001 to 0 within t = 0.005 and nothing happens after that. Euler multiplies y by 1 − kh: −0.9 at h = 0.0019, a zig-zag that dies out; −1.1 at h = 0.0021, 10 % growth a step that leaves the picture after 8 steps (t = 0.017). Implicit Euler strides to t = 1 in 10 steps of 0.1. Adaptive dopri5 survives but its h is held near its stability limit 3.3/k: 306 steps; radau5 needs 9. At k = 500 the limit 2/k is 0.004 and both Euler rows are stable.</source>
+        <extracomment>03-stiff-drift.json: what_to_look_for</extracomment>
+        <translation>La solution exacte y passe de 0.00001 à 0 en moins de t = 0.005, puis plus rien ne se passe. Euler multiplie y par 1 − kh&#xa0;: −0.9 pour h = 0.0019, un zigzag qui s&apos;amortit&#xa0;; −1.1 pour h = 0.0021, soit une croissance de 10&#xa0;% par pas, qui sort de l&apos;image au bout de 8 pas (t = 0.017). Euler implicite atteint t = 1 à grandes enjambées, en 10 pas de 0.1. L&apos;intégrateur adaptatif dopri5 s&apos;en sort, mais son pas h reste bloqué près de sa limite de stabilité 3.3/k&#xa0;: 306 pas&#xa0;; radau5 n&apos;en a besoin que de 9. Pour k = 500, la limite 2/k vaut 0.004 et les deux lignes Euler sont stables.</translation>
+    </message>
+    <message>
+        <source>Press Space and let it run to t = 30; open View ▸ Analysis ▸ Invariant to see each method&apos;s energy against t. Then set Euler&apos;s h to 0.025 and the implicit midpoint&apos;s to 1.</source>
+        <extracomment>04-harmonic-energy.json: what_to_do</extracomment>
+        <translation>Appuyez sur Space et laissez tourner jusqu&apos;à t = 30&#xa0;; ouvrez Affichage ▸ Analyse ▸ Invariant pour voir l&apos;énergie de chaque méthode en fonction de t. Réglez ensuite le pas h d&apos;Euler sur 0.025 et celui du point milieu implicite sur 1.</translation>
+    </message>
+    <message>
+        <source>Each Euler step multiplies the energy by 1 + h²: after 600 steps of 0.05 it is 4.5 times larger (the amplitude 2.1 times); implicit Euler divides it by as much (amplitude 0.47). RK4 at h = 0.3 loses only 0.1 % in its 100 steps, and the implicit midpoint keeps the energy exactly, even at h = 1. At h = 0.025 Euler&apos;s energy grows 2.1 times instead of 4.5: the drift halves in the exponent.</source>
+        <extracomment>04-harmonic-energy.json: what_to_look_for</extracomment>
+        <translation>Chaque pas d&apos;Euler multiplie l&apos;énergie par 1 + h²&#xa0;: après 600 pas de 0.05, elle est 4.5 fois plus grande (l&apos;amplitude 2.1 fois)&#xa0;; Euler implicite la divise d&apos;autant (amplitude 0.47). RK4 avec h = 0.3 ne perd que 0.1&#xa0;% en 100 pas, et le point milieu implicite conserve exactement l&apos;énergie, même avec h = 1. Avec h = 0.025, l&apos;énergie d&apos;Euler est multipliée par 2.1 au lieu de 4.5&#xa0;: la dérive est divisée par deux dans l&apos;exposant.</translation>
+    </message>
+    <message>
+        <source>Press Space. Drag a seed anywhere: every start spirals in. Then type c = 2 and then c = 5 in the Parameters box (or open the next two lessons), and back to 0.5.</source>
+        <extracomment>05a-damped-spring-c0.5.json: what_to_do</extracomment>
+        <translation>Appuyez sur Space. Déposez un point initial n&apos;importe où&#xa0;: tous les départs s&apos;enroulent en spirale vers l&apos;origine. Tapez ensuite c = 2, puis c = 5 dans le champ Paramètres (ou ouvrez les deux leçons suivantes), puis revenez à 0.5.</translation>
+    </message>
+    <message>
+        <source>c² = 0.25 &lt; 4km = 4: the eigenvalues −0.25 ± 0.97i make a spiral, one turn every 2π/0.97 = 6.5 s, the amplitude shrinking to 0.2 of itself each turn (e^(−0.25 · 6.5)). Euler at h = 0.1 damps too little, |1 + hλ| = 0.980 a step against the true e^(−0.025) = 0.975, and lags outside the dashed exact curve; RK4 sits on it.</source>
+        <extracomment>05a-damped-spring-c0.5.json: what_to_look_for</extracomment>
+        <translation>c² = 0.25 &lt; 4km = 4&#xa0;: les valeurs propres −0.25 ± 0.97i donnent une spirale, à raison d&apos;un tour toutes les 2π/0.97 = 6.5 s, l&apos;amplitude étant réduite à 0.2 fois sa valeur à chaque tour (e^(−0.25 · 6.5)). Euler avec h = 0.1 n&apos;amortit pas assez, |1 + hλ| = 0.980 par pas contre la valeur exacte e^(−0.025) = 0.975, et reste à la traîne à l&apos;extérieur de la courbe exacte en pointillés&#xa0;; RK4 reste dessus.</translation>
+    </message>
+    <message>
+        <source>Press Space. Type c = 1 and then c = 3 in the Parameters box and compare with c = 2; drag the seed at (−1, 1) to (−1, 2).</source>
+        <extracomment>05b-damped-spring-c2.json: what_to_do</extracomment>
+        <translation>Appuyez sur Space. Tapez c = 1, puis c = 3 dans le champ Paramètres et comparez avec c = 2&#xa0;; faites glisser le point initial situé en (−1, 1) jusqu&apos;en (−1, 2).</translation>
+    </message>
+    <message>
+        <source>c² = 4km: the double eigenvalue −1 gives x(t) = (x0 + (v0 + x0) t) e^(−t), the fastest return without overshoot. From (1, 0) x stays positive and is down to 0.04 at t = 5. The seed (−1, 1) lies on the eigenvector v = −x and comes straight in along it; from (−1, 2) it crosses x = 0 once, at t = 1, and never again. At c = 1 the curve from (1, 0) overshoots to x = −0.16 and spirals in; at c = 3 it creeps in more slowly than at c = 2.</source>
+        <extracomment>05b-damped-spring-c2.json: what_to_look_for</extracomment>
+        <translation>c² = 4km&#xa0;: la valeur propre double −1 donne x(t) = (x0 + (v0 + x0) t) e^(−t), le retour le plus rapide sans dépassement. Depuis (1, 0), x reste positif et ne vaut plus que 0.04 à t = 5. Le point initial (−1, 1) se trouve sur le vecteur propre v = −x et arrive en ligne droite le long de celui-ci&#xa0;; depuis (−1, 2), elle traverse x = 0 une seule fois, à t = 1, et plus jamais ensuite. Pour c = 1, la courbe issue de (1, 0) dépasse jusqu&apos;à x = −0.16 et s&apos;enroule en spirale&#xa0;; pour c = 3, elle approche plus lentement que pour c = 2.</translation>
+    </message>
+    <message>
+        <source>Press Space. Then set Euler&apos;s h to 0.5 in the Integrators dock, and back to 0.1.</source>
+        <extracomment>05c-damped-spring-c5.json: what_to_do</extracomment>
+        <translation>Appuyez sur Space. Réglez ensuite le pas h d&apos;Euler sur 0.5 dans le panneau Intégrateurs, puis revenez à 0.1.</translation>
+    </message>
+    <message>
+        <source>c² = 25 &gt; 4km = 4: two real eigenvalues, −0.21 and −4.79. Each trajectory first falls fast onto the slow line v = −0.21x, then creeps along it into the origin without oscillating. At h = 0.5 Euler is past 2/4.79 = 0.42 for the fast eigenvalue: its curve zig-zags and grows 1.4 times a step although the true motion is a creep. Strong damping makes the problem stiff.</source>
+        <extracomment>05c-damped-spring-c5.json: what_to_look_for</extracomment>
+        <translation>c² = 25 &gt; 4km = 4&#xa0;: deux valeurs propres réelles, −0.21 et −4.79. Chaque trajectoire tombe d&apos;abord rapidement sur la droite lente v = −0.21x, puis glisse lentement le long de celle-ci jusqu&apos;à l&apos;origine, sans osciller. Avec h = 0.5, Euler dépasse 2/4.79 = 0.42 pour la valeur propre rapide&#xa0;: sa courbe zigzague et croît de 1.4 fois par pas, alors que le vrai mouvement est une lente approche. Un fort amortissement rend le problème raide.</translation>
+    </message>
+    <message>
+        <source>Press Space. Turn on View ▸ Equilibria and View ▸ Manifolds of saddles to draw the separatrix; drag the seed at (3.1, 0) toward the saddle at (π, 0); then set Euler&apos;s h to 0.002.</source>
+        <extracomment>06-pendulum.json: what_to_do</extracomment>
+        <translation>Appuyez sur Space. Activez Affichage ▸ Points d&apos;équilibre et Affichage ▸ Variétés des cols pour tracer la séparatrice&#xa0;; faites glisser le point initial situé en (3.1, 0) vers le col en (π, 0)&#xa0;; réglez ensuite le pas h d&apos;Euler sur 0.002.</translation>
+    </message>
+    <message>
+        <source>RK4&apos;s swing from θ = 0.5 takes 2.04 s, close to a spring&apos;s 2π/√(g/L) = 2.01 s; from θ = 2.5 it takes 3.30 s, and from θ = 3.1, just below the saddle, 6.72 s. The seed (−6.2, 7) is above the separatrix (ω = 2√(g/L) = 6.26 at the bottom) and goes over the top for ever. Euler at h = 0.02 gains energy every swing: from 0.5 its swing has grown to 1.2 by t = 10, and from 2.5 and 3.1 it goes over the top, which the pendulum never does. At h = 0.002 the swings grow only to 0.54 and 2.68.</source>
+        <extracomment>06-pendulum.json: what_to_look_for</extracomment>
+        <translation>L&apos;oscillation de RK4 depuis θ = 0.5 dure 2.04 s, proche des 2π/√(g/L) = 2.01 s d&apos;un ressort&#xa0;; depuis θ = 2.5 elle dure 3.30 s, et depuis θ = 3.1, juste sous le col, 6.72 s. Le point initial (−6.2, 7) est au-dessus de la séparatrice (ω = 2√(g/L) = 6.26 en bas) et passe par-dessus le sommet indéfiniment. Euler avec h = 0.02 gagne de l&apos;énergie à chaque oscillation&#xa0;: depuis 0.5, son amplitude atteint 1.2 à t = 10, et depuis 2.5 et 3.1 il passe par-dessus le sommet, ce que le pendule ne fait jamais. Avec h = 0.002, les amplitudes ne croissent que jusqu&apos;à 0.54 et 2.68.</translation>
+    </message>
+    <message>
+        <source>Press Space. Drag either seed anywhere, inside the cycle or outside; turn on View ▸ Periods of closed orbits and View ▸ Nullclines. Then set Euler&apos;s h to 0.01.</source>
+        <extracomment>07-van-der-pol.json: what_to_do</extracomment>
+        <translation>Appuyez sur Space. Faites glisser l&apos;un ou l&apos;autre point initial n&apos;importe où, à l&apos;intérieur ou à l&apos;extérieur du cycle&#xa0;; activez Affichage ▸ Périodes des orbites fermées et Affichage ▸ Isoclines nulles. Réglez ensuite le pas h d&apos;Euler sur 0.01.</translation>
+    </message>
+    <message>
+        <source>Every start winds onto one closed orbit, which crosses the x axis at x = ±2.01 and has the period T = 6.663 (the label beside a seed). The origin is an unstable focus: the seed at (0.1, 0) spirals out of it onto the cycle. Euler&apos;s cycle at h = 0.05 is larger, reaching x = 2.11; at h = 0.01 it reaches 2.03.</source>
+        <extracomment>07-van-der-pol.json: what_to_look_for</extracomment>
+        <translation>Tous les départs s&apos;enroulent sur une même orbite fermée, qui coupe l&apos;axe des x en x = ±2.01 et a pour période T = 6.663 (l&apos;étiquette à côté d&apos;un point initial). L&apos;origine est un foyer instable&#xa0;: le point initial en (0.1, 0) s&apos;en éloigne en spirale jusqu&apos;au cycle limite. Le cycle d&apos;Euler avec h = 0.05 est plus grand et atteint x = 2.11&#xa0;; avec h = 0.01, il atteint 2.03.</translation>
+    </message>
+    <message>
+        <source>Press Space and read the Steps and f evals columns of the Integrators dock. Then type mu = 10 in the Parameters box and read them again; open View ▸ Analysis ▸ Step size.</source>
+        <extracomment>08-van-der-pol-stiff.json: what_to_do</extracomment>
+        <translation>Appuyez sur Space et lisez les colonnes Pas et Évaluations de f du panneau Intégrateurs. Tapez ensuite mu = 10 dans le champ Paramètres et relisez-les&#xa0;; ouvrez Affichage ▸ Analyse ▸ Taille du pas.</translation>
+    </message>
+    <message>
+        <source>x creeps from 2 down to 1 close to y = 0, then jumps to −2 within a fraction of a time unit (y reaches ±1333 on the way), and back: one cycle takes about (3 − 2 ln 2) μ = 1614. radau5 reaches t = 3000 in 517 steps, its h growing to 191 on the slow parts, and implicit Euler in 3205. dopri5 stops at its 20,000-step bound at t = 22 (status max-steps): stability holds its h below 0.0044 even where nothing moves. At μ = 10 the same 20,000 steps take dopri5 to t = 1466.</source>
+        <extracomment>08-van-der-pol-stiff.json: what_to_look_for</extracomment>
+        <translation>x descend lentement de 2 à 1 près de y = 0, puis saute à −2 en une fraction d&apos;unité de temps (y atteint ±1333 au passage), et revient&#xa0;: un cycle dure environ (3 − 2 ln 2) μ = 1614. radau5 atteint t = 3000 en 517 pas, son pas h montant jusqu&apos;à 191 sur les parties lentes, et Euler implicite en 3205. dopri5 s&apos;arrête à sa limite de 20 000 pas à t = 22 (statut max-steps)&#xa0;: la stabilité maintient son pas h sous 0.0044, même là où rien ne bouge. Pour μ = 10, les mêmes 20 000 pas mènent dopri5 jusqu&apos;à t = 1466.</translation>
+    </message>
+    <message>
+        <source>Press Space. Turn on View ▸ Equilibria and drag a seed toward the centre at (1, 0.5), then far from it; then set Euler&apos;s h to 0.01.</source>
+        <extracomment>09-lotka-volterra.json: what_to_do</extracomment>
+        <translation>Appuyez sur Space. Activez Affichage ▸ Points d&apos;équilibre et faites glisser un point initial vers le centre en (1, 0.5), puis loin de lui&#xa0;; réglez ensuite le pas h d&apos;Euler sur 0.01.</translation>
+    </message>
+    <message>
+        <source>Around the centre (γ/δ, α/β) = (1, 0.5) every orbit is closed: the prey x peak first and the predators y a quarter of a turn later, one turn every 8.0 for the seed (1, 1). RK4 at h = 0.1 closes every orbit: the conserved δx − γ ln x + βy − α ln y keeps 7 digits. Euler at h = 0.05 spirals outward and raises it from 2.33 to 2.60 by t = 25 from (1, 1); at h = 0.01 only to 2.37.</source>
+        <extracomment>09-lotka-volterra.json: what_to_look_for</extracomment>
+        <translation>Autour du centre (γ/δ, α/β) = (1, 0.5), toutes les orbites sont fermées&#xa0;: les proies x culminent d&apos;abord, puis les prédateurs y un quart de tour plus tard, à raison d&apos;un tour toutes les 8.0 pour le point initial (1, 1). RK4 avec h = 0.1 referme chaque orbite&#xa0;: la quantité conservée δx − γ ln x + βy − α ln y garde 7 chiffres. Euler avec h = 0.05 s&apos;éloigne en spirale et la fait passer de 2.33 à 2.60 à t = 25 depuis (1, 1)&#xa0;; avec h = 0.01, seulement à 2.37.</translation>
+    </message>
+    <message>
+        <source>Press Space and follow the craft from its start at (0.994, 0), 0.006 from the Moon at (0.988, 0), round the Earth at (−0.012, 0). Turn on View ▸ Step markers; then set RK4&apos;s h to 0.001 and compare its f evals with dopri5&apos;s.</source>
+        <extracomment>10-arenstorf.json: what_to_do</extracomment>
+        <translation>Appuyez sur Space et suivez le vaisseau depuis son départ en (0.994, 0), à 0.006 de la Lune située en (0.988, 0), autour de la Terre en (−0.012, 0). Activez Affichage ▸ Marqueurs de pas&#xa0;; réglez ensuite le pas h de RK4 sur 0.001 et comparez ses évaluations de f à celles de dopri5.</translation>
+    </message>
+    <message>
+        <source>dopri5 closes the orbit at t = 17.065, one period, with 1443 f evaluations (216 accepted and 24 rejected steps; Hairer&apos;s own code takes 1430): its steps shrink to 0.0001 beside the Moon and grow to 0.18 far from it. RK4 at h = 0.01 spends 6828 evaluations and loses the orbit at its start beside the Moon, is flung round and round the Earth and leaves the picture, ending at (−14.7, −6.4); at h = 0.001 it closes the orbit to 0.005, for 68,264 evaluations, 47 times dopri5&apos;s.</source>
+        <extracomment>10-arenstorf.json: what_to_look_for</extracomment>
+        <translation>dopri5 referme l&apos;orbite à t = 17.065, soit une période, avec 1443 évaluations de f (216 pas acceptés et 24 rejetés&#xa0;; le code de Hairer lui-même en fait 1430)&#xa0;: ses pas se réduisent à 0.0001 près de la Lune et atteignent 0.18 loin d&apos;elle. RK4 avec h = 0.01 dépense 6828 évaluations et perd l&apos;orbite dès le départ, près de la Lune&#xa0;; il est projeté autour de la Terre encore et encore, puis sort de l&apos;image et finit en (−14.7, −6.4)&#xa0;; avec h = 0.001, il referme l&apos;orbite à 0.005 près, pour 68 264 évaluations, soit 47 fois celles de dopri5.</translation>
+    </message>
+    <message>
+        <source>Press Space: the first frame already reaches t = 1e8, so watch the step markers. Open View ▸ Analysis ▸ Step size to see h grow over 16 decades, and compare the Steps columns of the two rows.</source>
+        <extracomment>11-robertson.json: what_to_do</extracomment>
+        <translation>Appuyez sur Space&#xa0;: la première image atteint déjà t = 1e8, alors observez les marqueurs de pas. Ouvrez Affichage ▸ Analyse ▸ Taille du pas pour voir h croître sur 16 décades, et comparez les colonnes Pas des deux lignes.</translation>
+    </message>
+    <message>
+        <source>Along the curve y1 (horizontal) falls from 1 toward 2.08e-8 while y2 (vertical) rises to its plateau of 3.65e-5 and then decays, to 8.33e-14 at t = 1e11, the published values. radau5 gets there in 208 steps, h growing from 1e-6 to 3e10; implicit Euler at rtol 1e-3 needs 527 steps and 11,391 f evaluations, and ends 4 % off (y1 = 2.17e-8).</source>
+        <extracomment>11-robertson.json: what_to_look_for</extracomment>
+        <translation>Le long de la courbe, y1 (horizontal) descend de 1 vers 2.08e-8 tandis que y2 (vertical) monte jusqu&apos;à son palier de 3.65e-5 puis décroît jusqu&apos;à 8.33e-14 à t = 1e11, les valeurs publiées. radau5 y parvient en 208 pas, h passant de 1e-6 à 3e10&#xa0;; Euler implicite avec rtol 1e-3 a besoin de 527 pas et de 11 391 évaluations de f, et finit avec 4&#xa0;% d&apos;erreur (y1 = 2.17e-8).</translation>
+    </message>
+    <message>
+        <source>Drag the seed at (0.01, 1.8) onto the y axis, then just across it; turn on View ▸ Manifolds of saddles. Then drag the lambda slider to 2.</source>
+        <extracomment>12-saddle.json: what_to_do</extracomment>
+        <translation>Faites glisser le point initial situé en (0.01, 1.8) sur l&apos;axe des y, puis juste de l&apos;autre côté&#xa0;; activez Affichage ▸ Variétés des cols. Faites ensuite glisser le curseur lambda jusqu&apos;à 2.</translation>
+    </message>
+    <message>
+        <source>x grows as e^t and y falls as e^(−t), so xy stays constant: the orbits are hyperbolas. From (0.01, 1.8) RK4 ends at x = 0.55 (0.01 e^4) and y = 0.033; Euler lags at x = 0.45 (0.01 × 1.1^40). The seeds at x = ±0.01 leave in opposite directions, and a seed exactly on the y axis runs into the saddle. At lambda = 2 they leave twice as fast.</source>
+        <extracomment>12-saddle.json: what_to_look_for</extracomment>
+        <translation>x croît comme e^t et y décroît comme e^(−t), donc xy reste constant&#xa0;: les orbites sont des hyperboles. Depuis (0.01, 1.8), RK4 finit en x = 0.55 (0.01 e^4) et y = 0.033&#xa0;; Euler reste en retard, à x = 0.45 (0.01 × 1.1^40). Les points initiaux en x = ±0.01 partent dans des directions opposées, et un point initial exactement sur l&apos;axe des y file droit vers le col. Pour lambda = 2, elles s&apos;éloignent deux fois plus vite.</translation>
+    </message>
+    <message>
+        <source>Press Space. Set Euler&apos;s h to 0.4 and then 0.1; then drag the a slider to 0 (a centre) and type a = −0.1 in the Parameters box (a source).</source>
+        <extracomment>13-spiral-sink.json: what_to_do</extracomment>
+        <translation>Appuyez sur Space. Réglez le pas h d&apos;Euler sur 0.4, puis sur 0.1&#xa0;; faites ensuite glisser le curseur a jusqu&apos;à 0 (un centre) et tapez a = −0.1 dans le champ Paramètres (une source).</translation>
+    </message>
+    <message>
+        <source>The eigenvalues −0.2 ± i turn the state once every 2π = 6.3 while the radius falls as e^(−0.2t), to 0.018 of itself by t = 20. Euler at h = 0.2 shrinks the radius by |1 + hλ| = 0.981 a step against the true e^(−0.04) = 0.961: it spirals in half as fast. At h = 0.4, |1 + hλ| = 1.003 &gt; 1: Euler spirals out of a sink.</source>
+        <extracomment>13-spiral-sink.json: what_to_look_for</extracomment>
+        <translation>Les valeurs propres −0.2 ± i font tourner l&apos;état d&apos;un tour toutes les 2π = 6.3, tandis que le rayon décroît comme e^(−0.2t), jusqu&apos;à 0.018 fois sa valeur à t = 20. Euler avec h = 0.2 réduit le rayon de |1 + hλ| = 0.981 par pas, contre la valeur exacte e^(−0.04) = 0.961&#xa0;: sa spirale se resserre deux fois moins vite. Avec h = 0.4, |1 + hλ| = 1.003 &gt; 1&#xa0;: Euler s&apos;éloigne en spirale d&apos;un puits.</translation>
+    </message>
+    <message>
+        <source>Press Space. Set the implicit midpoint&apos;s h to 0.5 and then 1; set Euler&apos;s h to 0.01; drag a seed.</source>
+        <extracomment>14-center.json: what_to_do</extracomment>
+        <translation>Appuyez sur Space. Réglez le pas h du point milieu implicite sur 0.5, puis sur 1&#xa0;; réglez le pas h d&apos;Euler sur 0.01&#xa0;; faites glisser un point initial.</translation>
+    </message>
+    <message>
+        <source>The eigenvalues ±i√2 give the ellipses x² + 2y² = c, one turn every 2π/√2 = 4.44 (3.4 turns by t = 15). Euler multiplies x² + 2y² by 1 + 2h² a step: 4.5 times after 300 steps of 0.05, so the outer orbit leaves the picture. The implicit midpoint keeps x² + 2y² exactly at any h, even 1, where only its phase lags; RK4 at h = 0.1 loses 5 parts in a million a turn.</source>
+        <extracomment>14-center.json: what_to_look_for</extracomment>
+        <translation>Les valeurs propres ±i√2 donnent les ellipses x² + 2y² = c, à raison d&apos;un tour toutes les 2π/√2 = 4.44 (3.4 tours à t = 15). Euler multiplie x² + 2y² par 1 + 2h² à chaque pas&#xa0;: 4.5 fois après 300 pas de 0.05, si bien que l&apos;orbite extérieure sort de l&apos;image. Le point milieu implicite conserve exactement x² + 2y² quel que soit h, même 1, où seule sa phase prend du retard&#xa0;; RK4 avec h = 0.1 perd 5 millionièmes par tour.</translation>
+    </message>
+    <message>
+        <source>Press Space. Drag a seed onto a stroke and then far from both; press D and paint a stroke of your own, E to erase one, S to place seeds again.</source>
+        <extracomment>15-drawn-field.json: what_to_do</extracomment>
+        <translation>Appuyez sur Space. Faites glisser un point initial sur un tracé, puis loin des deux&#xa0;; appuyez sur D et peignez votre propre tracé, sur E pour en effacer un, sur S pour revenir au placement des points initiaux.</translation>
+    </message>
+    <message>
+        <source>Within about the radius 0.6 of a stroke the flow runs along it at speed 1; far from both strokes the field is zero, and the seed at (0, 0) does not move. RK4 at h = 0.05 goes round the loop of radius 1.5 on it; Euler at h = 0.2 cuts outside at every turn and drifts off it, out to x = 2.2. The seed on the straight current is carried along it out of the picture, and slows to a stop at x = 5.1, past the stroke&apos;s end at x = 4.</source>
+        <extracomment>15-drawn-field.json: what_to_look_for</extracomment>
+        <translation>À moins d&apos;environ 0.6 d&apos;un tracé, le flot le suit à la vitesse 1&#xa0;; loin des deux tracés, le champ de vecteurs est nul et le point initial en (0, 0) ne bouge pas. RK4 avec h = 0.05 parcourt la boucle de rayon 1.5 en restant dessus&#xa0;; Euler avec h = 0.2 coupe vers l&apos;extérieur à chaque tour et s&apos;en écarte, jusqu&apos;à x = 2.2. Le point initial posé sur le courant rectiligne est emportée le long de celui-ci hors de l&apos;image, et ralentit jusqu&apos;à s&apos;arrêter en x = 5.1, au-delà de l&apos;extrémité du tracé en x = 4.</translation>
+    </message>
+    <message>
+        <source>Press Space with the step markers on and read dopri5&apos;s status in the Integrators dock. Then set dopri5&apos;s tolerance to 1e-3, and drag a seed up or down.</source>
+        <extracomment>16-discontinuous.json: what_to_do</extracomment>
+        <translation>Appuyez sur Space avec les marqueurs de pas activés et lisez le statut de dopri5 dans le panneau Intégrateurs. Réglez ensuite la tolérance de dopri5 sur 1e-3, et faites glisser un point initial vers le haut ou vers le bas.</translation>
+    </message>
+    <message>
+        <source>Each seed reaches y = 0 at t = |y0| (t = 1 and 0.7) and should then stay on the line, where the field jumps between −1 and +1. dopri5 at tolerance 1e-9 shrinks its step to hmin = 1e-6 at the jump and stops there: step-underflow at t = 0.999999 and 0.699999. At 1e-3 it accepts the error and reaches t = 3 (43 steps, 12 rejected), wobbling within 0.003 of the line. Euler at h = 0.07 jumps across the line every step, zig-zagging within 0.05 of it; RK4 hovers 0.02 off it.</source>
+        <extracomment>16-discontinuous.json: what_to_look_for</extracomment>
+        <translation>Chaque point initial atteint y = 0 à t = |y0| (t = 1 et 0.7) et devrait ensuite rester sur la droite, où le champ saute entre −1 et +1. dopri5 avec une tolérance de 1e-9 réduit son pas jusqu&apos;à hmin = 1e-6 au niveau du saut et s&apos;y arrête&#xa0;: step-underflow à t = 0.999999 et 0.699999. Avec 1e-3, il accepte l&apos;erreur et atteint t = 3 (43 pas, dont 12 rejetés), en oscillant à moins de 0.003 de la droite. Euler avec h = 0.07 saute par-dessus la droite à chaque pas, en zigzaguant à moins de 0.05 d&apos;elle&#xa0;; RK4 flotte à 0.02 de celle-ci.</translation>
+    </message>
+    <message>
+        <source>Press Space; turn on View ▸ Nullclines and View ▸ Periods of closed orbits. Then drag the I slider (the input current) to 0, to 1 and to 1.5.</source>
+        <extracomment>17-fitzhugh-nagumo.json: what_to_do</extracomment>
+        <translation>Appuyez sur Space&#xa0;; activez Affichage ▸ Isoclines nulles et Affichage ▸ Périodes des orbites fermées. Faites ensuite glisser le curseur I (le courant d&apos;entrée) jusqu&apos;à 0, puis 1 et 1.5.</translation>
+    </message>
+    <message>
+        <source>At I = 0.5 both starts end on one relaxation cycle: v jumps between −1.97 and +1.85, riding the cubic nullcline w = v − v³/3 + I, one spike every T = 39.5. Below I = 0.33 the neuron rests at a stable equilibrium (v = −1.20 at I = 0); above I = 1.42 it is held excited (v = 1.03 at I = 1.5); in between it fires (T = 36.7 at I = 1). Euler at h = 0.1 keeps nearly the same cycle (T = 39.5).</source>
+        <extracomment>17-fitzhugh-nagumo.json: what_to_look_for</extracomment>
+        <translation>Pour I = 0.5, les deux départs finissent sur un même cycle de relaxation&#xa0;: v saute entre −1.97 et +1.85 en suivant l&apos;isocline nulle cubique w = v − v³/3 + I, avec une impulsion toutes les T = 39.5. En dessous de I = 0.33, le neurone est au repos en un point d&apos;équilibre stable (v = −1.20 pour I = 0)&#xa0;; au-dessus de I = 1.42, il reste excité (v = 1.03 pour I = 1.5)&#xa0;; entre les deux, il émet des impulsions (T = 36.7 pour I = 1). Euler avec h = 0.1 conserve presque le même cycle (T = 39.5).</translation>
+    </message>
+    <message>
+        <source>Press Space; turn on View ▸ Equilibria and View ▸ Periods of closed orbits. Drag the b slider below 2 (= 1 + a²) and back up to 3; drag a seed inside and outside the cycle.</source>
+        <extracomment>18-brusselator.json: what_to_do</extracomment>
+        <translation>Appuyez sur Space&#xa0;; activez Affichage ▸ Points d&apos;équilibre et Affichage ▸ Périodes des orbites fermées. Faites descendre le curseur b sous 2 (= 1 + a²), puis remontez-le à 3&#xa0;; faites glisser un point initial à l&apos;intérieur et à l&apos;extérieur du cycle.</translation>
+    </message>
+    <message>
+        <source>At b = 3 the equilibrium (a, b/a) = (1, 3) is an unstable focus and both starts end on one cycle, x between 0.37 and 3.75, of period T = 7.16. Lower b and the cycle shrinks (T = 6.58 at b = 2.5); below b = 2 it is gone and every trajectory spirals into the equilibrium (1, b).</source>
+        <extracomment>18-brusselator.json: what_to_look_for</extracomment>
+        <translation>Pour b = 3, le point d&apos;équilibre (a, b/a) = (1, 3) est un foyer instable et les deux départs finissent sur un même cycle limite, avec x entre 0.37 et 3.75, de période T = 7.16. Si l&apos;on diminue b, le cycle rétrécit (T = 6.58 pour b = 2.5)&#xa0;; en dessous de b = 2, il disparaît et toutes les trajectoires s&apos;enroulent en spirale vers le point d&apos;équilibre (1, b).</translation>
+    </message>
+    <message>
+        <source>Press Space. Uncheck the first two rows to watch the implicit ones alone; then check RK4 again and set its h to 0.004, then 0.006; set Euler&apos;s h to 0.001.</source>
+        <extracomment>19-stiff-spring-chain.json: what_to_do</extracomment>
+        <translation>Appuyez sur Space. Décochez les deux premières lignes pour observer les intégrateurs implicites seuls&#xa0;; recochez ensuite RK4 et réglez son pas h sur 0.004, puis sur 0.006&#xa0;; réglez le pas h d&apos;Euler sur 0.001.</translation>
+    </message>
+    <message>
+        <source>The chain&apos;s fastest mode rings at about 2√(k/m) = 630 rad/s, so h = 1/60 s is 10 times past RK4&apos;s limit: Euler and RK4 end non-finite (RK4 at t = 1.02). RK4 is stable below 2.83/630 = 0.0045 (at 0.004 it swings like the implicit rows; at 0.006 it still explodes, at t = 1.39). Euler has no stable step on an undamped spring: even at h = 0.001 it explodes, at t = 2.34. Both implicit Euler rows, full Newton and the course&apos;s single linearised step (I − h ∂f/∂v − h² ∂f/∂x) Δv = h (f0 + h ∂f/∂x v0), swing the chain down like a pendulum in 180 steps each, and the swing dies away: they lose energy instead of gaining it.</source>
+        <extracomment>19-stiff-spring-chain.json: what_to_look_for</extracomment>
+        <translation>Le mode le plus rapide de la chaîne vibre à environ 2√(k/m) = 630 rad/s, si bien que h = 1/60 s dépasse 10 fois la limite de RK4&#xa0;: Euler et RK4 finissent avec des valeurs non finies (RK4 à t = 1.02). RK4 est stable en dessous de 2.83/630 = 0.0045 (à 0.004, il oscille comme les lignes implicites&#xa0;; à 0.006, il explose encore, à t = 1.39). Euler n&apos;a aucun pas stable sur un ressort non amorti&#xa0;: même avec h = 0.001, il explose, à t = 2.34. Les deux lignes Euler implicite, Newton complet et le pas linéarisé unique du cours (I − h ∂f/∂v − h² ∂f/∂x) Δv = h (f0 + h ∂f/∂x v0), font descendre la chaîne en la balançant comme un pendule, en 180 pas chacune, et l&apos;oscillation s&apos;éteint&#xa0;: elles perdent de l&apos;énergie au lieu d&apos;en gagner.</translation>
+    </message>
+    <message>
+        <source>Press Space. Click Add integrator in the Integrators dock: a second row, RK4 at h = 1/30, races the same cloth. Then set that row&apos;s h to 0.01.</source>
+        <extracomment>20-cloth.json: what_to_do</extracomment>
+        <translation>Appuyez sur Space. Cliquez sur Ajouter un intégrateur dans le panneau Intégrateurs&#xa0;: une deuxième ligne, RK4 avec h = 1/30, fait la course sur le même tissu. Réglez ensuite le pas h de cette ligne sur 0.01.</translation>
+    </message>
+    <message>
+        <source>The sheet falls from its three pins and sags between them. Implicit Euler takes 90 steps of 1/30 s, each one sparse solve of (I − h ∂f/∂v − h² ∂f/∂x) Δv = h (f0 + h ∂f/∂x v0) over the 1482 springs (90 factorisations). RK4 at the same h = 1/30 is past its stability limit: the cloth tears apart and the run ends non-finite at t = 2.9. At h = 0.01 RK4 is stable, 300 steps: these springs are soft; the stiff chain of lesson 19 would need h 20 times smaller.</source>
+        <extracomment>20-cloth.json: what_to_look_for</extracomment>
+        <translation>Le drap tombe depuis ses trois points d&apos;attache et s&apos;affaisse entre eux. Euler implicite effectue 90 pas de 1/30 s, chacun étant une résolution creuse de (I − h ∂f/∂v − h² ∂f/∂x) Δv = h (f0 + h ∂f/∂x v0) sur les 1482 ressorts (90 factorisations). RK4, avec le même h = 1/30, dépasse sa limite de stabilité&#xa0;: le tissu se déchire et le calcul finit avec des valeurs non finies à t = 2.9. Avec h = 0.01, RK4 est stable, en 300 pas&#xa0;: ces ressorts sont souples&#xa0;; la chaîne raide de la leçon 19 exigerait un pas h 20 fois plus petit.</translation>
+    </message>
+    <message>
+        <source>Press Space and follow the three balls, one per integrator. Then set RK4&apos;s h to 0.2 and Euler&apos;s to 0.01.</source>
+        <extracomment>21-bouncing-ball.json: what_to_do</extracomment>
+        <translation>Appuyez sur Space et suivez les trois balles, une par intégrateur. Réglez ensuite le pas h de RK4 sur 0.2 et celui d&apos;Euler sur 0.01.</translation>
+    </message>
+    <message>
+        <source>The ball hits the floor at t = 0.452, 1.174, 1.752, 2.214 and 2.584 s, leaving each time with 0.8 of its speed, so each bounce rises 0.64 of the last: 0.64, 0.41, 0.26 m. RK4 and dopri5 land on these times at any step, even h = 0.2: each impact is found on the step&apos;s interpolant, the velocity reflected and the integration restarted, and a free flight under gravity is a parabola they integrate exactly (both end at the height 0.069 at t = 3). Euler lags each fall and bounces late and high: it ends at 0.49 with h = 0.05, at 0.12 with h = 0.01.</source>
+        <extracomment>21-bouncing-ball.json: what_to_look_for</extracomment>
+        <translation>La balle touche le sol à t = 0.452, 1.174, 1.752, 2.214 et 2.584 s, en repartant chaque fois avec 0.8 fois sa vitesse, si bien que chaque rebond monte à 0.64 fois la hauteur du précédent&#xa0;: 0.64, 0.41, 0.26 m. RK4 et dopri5 retrouvent ces instants quel que soit le pas, même h = 0.2&#xa0;: chaque impact est localisé sur l&apos;interpolant du pas, la vitesse est réfléchie et l&apos;intégration redémarre, et un vol libre sous l&apos;effet de la gravité est une parabole qu&apos;ils intègrent exactement (tous deux finissent à la hauteur 0.069 à t = 3). Euler prend du retard à chaque chute et rebondit trop tard et trop haut&#xa0;: il finit à 0.49 avec h = 0.05, et à 0.12 avec h = 0.01.</translation>
+    </message>
 </context>
 <context>
     <name>Invariant</name>
@@ -341,6 +571,13 @@
         <source>centre (−2y, x): ellipses x² + 2y² = const</source>
         <extracomment>preset center</extracomment>
         <translation>centre (−2y, x)&#xa0;: des ellipses x² + 2y² = const</translation>
+    </message>
+</context>
+<context>
+    <name>QObject</name>
+    <message>
+        <source>Open Scene</source>
+        <translation>Ouvrir une scène</translation>
     </message>
 </context>
 <context>
@@ -727,6 +964,21 @@ en (%2)</translation>
     </message>
 </context>
 <context>
+    <name>fieldlab::LessonOverlay</name>
+    <message>
+        <source>What to do</source>
+        <translation>À faire</translation>
+    </message>
+    <message>
+        <source>What to look for</source>
+        <translation>À observer</translation>
+    </message>
+    <message>
+        <source>Press %1 to hide this panel.</source>
+        <translation>Appuyez sur %1 pour masquer ce panneau.</translation>
+    </message>
+</context>
+<context>
     <name>fieldlab::MainWindow</name>
     <message>
         <source>FieldLab</source>
@@ -817,10 +1069,6 @@ en (%2)</translation>
         <translation>Calcul annulé&#xa0;: les calculs affichés sont ceux qui étaient terminés.</translation>
     </message>
     <message>
-        <source>Cancel the runs in progress (Esc)</source>
-        <translation>Annuler les calculs en cours (Échap)</translation>
-    </message>
-    <message>
         <source>Fit</source>
         <translation>Ajuster</translation>
     </message>
@@ -891,10 +1139,6 @@ en (%2)</translation>
     <message>
         <source>Cannot open %1: %2</source>
         <translation>Impossible d’ouvrir %1&#xa0;: %2</translation>
-    </message>
-    <message>
-        <source>FieldLab — %1</source>
-        <translation>FieldLab — %1</translation>
     </message>
     <message>
         <source>Saved %1</source>
@@ -979,6 +1223,174 @@ en (%2)</translation>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
+    <message>
+        <source>&amp;New</source>
+        <translation>&amp;Nouveau</translation>
+    </message>
+    <message>
+        <source>&amp;Recent Scenes</source>
+        <translation>Scènes &amp;récentes</translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation>&amp;Enregistrer</translation>
+    </message>
+    <message>
+        <source>Re&amp;vert</source>
+        <translation>Re&amp;venir à la version enregistrée</translation>
+    </message>
+    <message>
+        <source>Reload the scene as it was last saved</source>
+        <translation>Recharger la scène telle qu&apos;elle a été enregistrée pour la dernière fois</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>&amp;%1 %2</source>
+        <translation>&amp;%1 %2</translation>
+    </message>
+    <message>
+        <source>No recent scenes</source>
+        <translation>Aucune scène récente</translation>
+    </message>
+    <message>
+        <source>&amp;Clear Recent</source>
+        <translation>&amp;Effacer la liste</translation>
+    </message>
+    <message>
+        <source>Step Back</source>
+        <translation>Image précédente</translation>
+    </message>
+    <message>
+        <source>◀ Frame</source>
+        <translation>◀ Image</translation>
+    </message>
+    <message>
+        <source>One animation frame back (comma; Left while presenting)</source>
+        <translation>Reculer d&apos;une image de l&apos;animation (virgule&#xa0;; Flèche gauche en mode présentation)</translation>
+    </message>
+    <message>
+        <source>Step Forward</source>
+        <translation>Image suivante</translation>
+    </message>
+    <message>
+        <source>Frame ▶</source>
+        <translation>Image ▶</translation>
+    </message>
+    <message>
+        <source>One animation frame forward (full stop; Right while presenting)</source>
+        <translation>Avancer d&apos;une image de l&apos;animation (point&#xa0;; Flèche droite en mode présentation)</translation>
+    </message>
+    <message>
+        <source>Cancel the runs in progress, or leave presentation mode (Esc)</source>
+        <translation>Annuler les calculs en cours ou quitter le mode présentation (Échap)</translation>
+    </message>
+    <message>
+        <source>What to Look For</source>
+        <translation>À observer</translation>
+    </message>
+    <message>
+        <source>Presentation Mode</source>
+        <translation>Mode présentation</translation>
+    </message>
+    <message>
+        <source>Leave Presentation</source>
+        <translation>Quitter le mode présentation</translation>
+    </message>
+    <message>
+        <source>Full screen without the docks, with larger text and thicker curves (F11; Esc leaves)</source>
+        <translation>Plein écran sans les panneaux, avec un texte plus grand et des courbes plus épaisses (F11&#xa0;; Échap pour quitter)</translation>
+    </message>
+    <message>
+        <source>Next Lesson</source>
+        <translation>Leçon suivante</translation>
+    </message>
+    <message>
+        <source>Previous Lesson</source>
+        <translation>Leçon précédente</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>Aid&amp;e</translation>
+    </message>
+    <message>
+        <source>&amp;Keyboard Shortcuts…</source>
+        <translation>&amp;Raccourcis clavier…</translation>
+    </message>
+    <message>
+        <source>Show what to do and what to look for in this lesson over the canvas (%1)</source>
+        <translation>Afficher par-dessus le canevas ce qu&apos;il faut faire et ce qu&apos;il faut observer dans cette leçon (%1)</translation>
+    </message>
+    <message>
+        <source>This scene has no lesson texts to show.</source>
+        <translation>Cette scène n&apos;a aucun texte de leçon à afficher.</translation>
+    </message>
+    <message>
+        <source>This is the first lesson of the gallery.</source>
+        <translation>C&apos;est la première leçon de la galerie.</translation>
+    </message>
+    <message>
+        <source>This is the last lesson of the gallery.</source>
+        <translation>C&apos;est la dernière leçon de la galerie.</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>&amp;Édition</translation>
+    </message>
+    <message>
+        <source>Undo</source>
+        <translation>Annuler</translation>
+    </message>
+    <message>
+        <source>Redo</source>
+        <translation>Rétablir</translation>
+    </message>
+    <message>
+        <source>Untitled</source>
+        <translation>Sans titre</translation>
+    </message>
+    <message>
+        <source>A new scene: click the canvas to drop seeds.</source>
+        <translation>Nouvelle scène&#xa0;: cliquez sur le canevas pour déposer des points initiaux.</translation>
+    </message>
+    <message>
+        <source>%1[*] — FieldLab</source>
+        <translation>%1[*] — FieldLab</translation>
+    </message>
+    <message>
+        <source>Edit Field</source>
+        <translation>Modifier le champ</translation>
+    </message>
+    <message>
+        <source>Change Parameter %1</source>
+        <translation>Changer le paramètre %1</translation>
+    </message>
+    <message>
+        <source>Draw Stroke</source>
+        <translation>Dessiner un tracé</translation>
+    </message>
+    <message>
+        <source>Erase Stroke</source>
+        <translation>Effacer le tracé</translation>
+    </message>
+    <message>
+        <source>%1 no longer exists; it was removed from the recent scenes.</source>
+        <translation>%1 n&apos;existe plus&#xa0;; elle a été retirée des scènes récentes.</translation>
+    </message>
+    <message>
+        <source>%1 already exists. Replace it?</source>
+        <translation>%1 existe déjà. Voulez-vous le remplacer&#xa0;?</translation>
+    </message>
+    <message>
+        <source>Discard the changes to &apos;%1&apos; and reload it as it was last saved?</source>
+        <translation>Abandonner les modifications de «&#xa0;%1&#xa0;» et la recharger telle qu&apos;elle a été enregistrée pour la dernière fois&#xa0;?</translation>
+    </message>
+    <message>
+        <source>Revert</source>
+        <translation>Revenir à la version enregistrée</translation>
+    </message>
 </context>
 <context>
     <name>fieldlab::PhaseAnalysis</name>
@@ -989,6 +1401,145 @@ en (%2)</translation>
     <message>
         <source>Phase plane: %1</source>
         <translation>Plan de phase&#xa0;: %1</translation>
+    </message>
+</context>
+<context>
+    <name>fieldlab::SceneCommand</name>
+    <message>
+        <source>Add Seed</source>
+        <translation>Ajouter un point initial</translation>
+    </message>
+    <message>
+        <source>Move Seed</source>
+        <translation>Déplacer le point initial</translation>
+    </message>
+    <message>
+        <source>Remove Seed</source>
+        <translation>Supprimer le point initial</translation>
+    </message>
+    <message>
+        <source>Add Integrator</source>
+        <translation>Ajouter un intégrateur</translation>
+    </message>
+    <message>
+        <source>Remove Integrator</source>
+        <translation>Supprimer l&apos;intégrateur</translation>
+    </message>
+    <message>
+        <source>Enable Integrator</source>
+        <translation>Activer l&apos;intégrateur</translation>
+    </message>
+    <message>
+        <source>Disable Integrator</source>
+        <translation>Désactiver l&apos;intégrateur</translation>
+    </message>
+    <message>
+        <source>Change Method</source>
+        <translation>Changer la méthode</translation>
+    </message>
+    <message>
+        <source>Change Step Size</source>
+        <translation>Changer le pas</translation>
+    </message>
+    <message>
+        <source>Change Adaptivity</source>
+        <translation>Changer l&apos;adaptativité</translation>
+    </message>
+    <message>
+        <source>Change Tolerance</source>
+        <translation>Changer la tolérance</translation>
+    </message>
+    <message>
+        <source>Change Newton Mode</source>
+        <translation>Changer le mode de Newton</translation>
+    </message>
+    <message>
+        <source>Change Colour</source>
+        <translation>Changer la couleur</translation>
+    </message>
+    <message>
+        <source>Change Integrator</source>
+        <translation>Changer l&apos;intégrateur</translation>
+    </message>
+    <message>
+        <source>Show Arrows</source>
+        <translation>Afficher les flèches</translation>
+    </message>
+    <message>
+        <source>Hide Arrows</source>
+        <translation>Masquer les flèches</translation>
+    </message>
+    <message>
+        <source>Show Streamlines</source>
+        <translation>Afficher les lignes de courant</translation>
+    </message>
+    <message>
+        <source>Hide Streamlines</source>
+        <translation>Masquer les lignes de courant</translation>
+    </message>
+    <message>
+        <source>Show Exact Solution</source>
+        <translation>Afficher la solution exacte</translation>
+    </message>
+    <message>
+        <source>Hide Exact Solution</source>
+        <translation>Masquer la solution exacte</translation>
+    </message>
+    <message>
+        <source>Show Step Markers</source>
+        <translation>Afficher les marqueurs de pas</translation>
+    </message>
+    <message>
+        <source>Hide Step Markers</source>
+        <translation>Masquer les marqueurs de pas</translation>
+    </message>
+    <message>
+        <source>Show Error</source>
+        <translation>Afficher l&apos;erreur</translation>
+    </message>
+    <message>
+        <source>Hide Error</source>
+        <translation>Masquer l&apos;erreur</translation>
+    </message>
+    <message>
+        <source>Show Nullclines</source>
+        <translation>Afficher les isoclines nulles</translation>
+    </message>
+    <message>
+        <source>Hide Nullclines</source>
+        <translation>Masquer les isoclines nulles</translation>
+    </message>
+    <message>
+        <source>Show Equilibria</source>
+        <translation>Afficher les points d&apos;équilibre</translation>
+    </message>
+    <message>
+        <source>Hide Equilibria</source>
+        <translation>Masquer les points d&apos;équilibre</translation>
+    </message>
+    <message>
+        <source>Show Manifolds</source>
+        <translation>Afficher les variétés</translation>
+    </message>
+    <message>
+        <source>Hide Manifolds</source>
+        <translation>Masquer les variétés</translation>
+    </message>
+    <message>
+        <source>Show Periods</source>
+        <translation>Afficher les périodes</translation>
+    </message>
+    <message>
+        <source>Hide Periods</source>
+        <translation>Masquer les périodes</translation>
+    </message>
+    <message>
+        <source>Change View Flag</source>
+        <translation>Changer l&apos;option d&apos;affichage</translation>
+    </message>
+    <message>
+        <source>Change Direction of Time</source>
+        <translation>Changer le sens du temps</translation>
     </message>
 </context>
 <context>
@@ -1032,6 +1583,53 @@ en (%2)</translation>
     <message>
         <source>%1 at %2</source>
         <translation>%1 à la position %2</translation>
+    </message>
+</context>
+<context>
+    <name>fieldlab::ShortcutsDialog</name>
+    <message>
+        <source>Keyboard Shortcuts</source>
+        <translation>Raccourcis clavier</translation>
+    </message>
+    <message>
+        <source>Click</source>
+        <translation>Clic</translation>
+    </message>
+    <message>
+        <source>Drop a seed (drag it to move it)</source>
+        <translation>Déposer un point initial (faites-le glisser pour le déplacer)</translation>
+    </message>
+    <message>
+        <source>Right-click, Delete</source>
+        <translation>Clic droit, Suppr</translation>
+    </message>
+    <message>
+        <source>Remove the seed under the mouse</source>
+        <translation>Supprimer le point initial sous la souris</translation>
+    </message>
+    <message>
+        <source>Wheel</source>
+        <translation>Molette</translation>
+    </message>
+    <message>
+        <source>Zoom about the cursor</source>
+        <translation>Zoomer autour du curseur</translation>
+    </message>
+    <message>
+        <source>Middle-drag</source>
+        <translation>Glisser avec le bouton du milieu</translation>
+    </message>
+    <message>
+        <source>Pan the view</source>
+        <translation>Déplacer la vue</translation>
+    </message>
+    <message>
+        <source>Keys</source>
+        <translation>Touches</translation>
+    </message>
+    <message>
+        <source>Action</source>
+        <translation>Action</translation>
     </message>
 </context>
 <context>

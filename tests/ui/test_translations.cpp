@@ -242,8 +242,8 @@ private slots:
         QVERIFY(committed.open(QIODevice::ReadOnly));
         QVERIFY2(fresh.readAll() == committed.readAll(),
                  "resources/translations/gallery_strings.h differs from the scene files: run scripts/update-translations.sh");
-        // 23 scenes, a title and a description each.
-        QCOMPARE(int(std::size(kGalleryStrings)), 46);
+        // 23 scenes, each with a title, a description, what to do and what to look for.
+        QCOMPARE(int(std::size(kGalleryStrings)), 4 * 23);
     }
 
     void presetListMatchesCatalogue()
@@ -316,7 +316,7 @@ private slots:
             menus << a->text();
         QCOMPARE(menus.value(0), QStringLiteral("&Fichier"));
         QVERIFY2(menus.contains(QStringLiteral("&Affichage")), qPrintable(menus.join(QLatin1Char(','))));
-        QCOMPARE(window.windowTitle(), QStringLiteral("FieldLab — Euler part en spirale vers l’extérieur"));
+        QCOMPARE(window.windowTitle(), QStringLiteral("Euler part en spirale vers l’extérieur[*] — FieldLab"));
 
         // The gallery lists the translated titles, in the order of the files.
         QListWidget *gallery = window.scenePanel()->gallery();
