@@ -239,6 +239,8 @@ bool MainWindow::startUp(const QString &file, QString *error)
 
 MainWindow::~MainWindow()
 {
+    // The stack is a child: QObject deletes it after this destructor, and its clear() then signals.
+    disconnect(m_undo, nullptr, this, nullptr);
     m_engine->cancelAll();
     m_engine->waitForIdle();
 }
