@@ -389,21 +389,10 @@ void MainWindow::buildActions()
     fit->setToolTip(tr("Fit the view to the trajectories (F)"));
 
     QMenu *view = menuBar()->addMenu(tr("&View"));
-    struct Flag {
-        QString text;
-        QString name; // the action's object name, the same in every language
-        bool ShowDef::*flag;
-    };
-    for (const Flag &f : {Flag{tr("Arrows"), QStringLiteral("show-Arrows"), &ShowDef::arrows},
-                          Flag{tr("Streamlines"), QStringLiteral("show-Streamlines"), &ShowDef::streamlines},
-                          Flag{tr("Exact solution"), QStringLiteral("show-Exact solution"), &ShowDef::exact},
-                          Flag{tr("Step markers"), QStringLiteral("show-Step markers"), &ShowDef::steps}}) {
-        QAction *a = view->addAction(f.text);
-        a->setCheckable(true);
-        a->setObjectName(f.name);
-        auto flag = f.flag;
-        connect(a, &QAction::toggled, this, [this, flag](bool on) { setShowFlag(flag, on); });
-    }
+    addShowFlagActions(view, {{tr("Arrows"), QStringLiteral("show-Arrows"), &ShowDef::arrows},
+                              {tr("Streamlines"), QStringLiteral("show-Streamlines"), &ShowDef::streamlines},
+                              {tr("Exact solution"), QStringLiteral("show-Exact solution"), &ShowDef::exact},
+                              {tr("Step markers"), QStringLiteral("show-Step markers"), &ShowDef::steps}});
     buildPhaseActions(view);
     view->addAction(fit);
     buildPresentationActions(view, bar);
@@ -572,21 +561,10 @@ bool MainWindow::eventFilter(QObject *watched, QEvent *event)
 void MainWindow::buildPhaseActions(QMenu *view)
 {
     view->addSeparator();
-    struct Flag {
-        QString text;
-        QString name;
-        bool ShowDef::*flag;
-    };
-    for (const Flag &f : {Flag{tr("Nullclines"), QStringLiteral("show-nullclines"), &ShowDef::nullclines},
-                          Flag{tr("Equilibria"), QStringLiteral("show-equilibria"), &ShowDef::equilibria},
-                          Flag{tr("Manifolds of saddles"), QStringLiteral("show-manifolds"), &ShowDef::manifolds},
-                          Flag{tr("Periods of closed orbits"), QStringLiteral("show-periods"), &ShowDef::periods}}) {
-        QAction *a = view->addAction(f.text);
-        a->setCheckable(true);
-        a->setObjectName(f.name);
-        auto flag = f.flag;
-        connect(a, &QAction::toggled, this, [this, flag](bool on) { setShowFlag(flag, on); });
-    }
+    addShowFlagActions(view, {{tr("Nullclines"), QStringLiteral("show-nullclines"), &ShowDef::nullclines},
+                              {tr("Equilibria"), QStringLiteral("show-equilibria"), &ShowDef::equilibria},
+                              {tr("Manifolds of saddles"), QStringLiteral("show-manifolds"), &ShowDef::manifolds},
+                              {tr("Periods of closed orbits"), QStringLiteral("show-periods"), &ShowDef::periods}});
     QMenu *direction = view->addMenu(tr("Direction of time"));
     auto *group = new QActionGroup(this);
     struct Choice {
@@ -603,8 +581,21 @@ void MainWindow::buildPhaseActions(QMenu *view)
         group->addAction(a);
         const TimeDirection d = c.direction;
         connect(a, &QAction::triggered, this, [this, d] { setTimeDirection(d); });
+        m_directionActions.push_back({a, d});
     }
     view->addSeparator();
+}
+
+void MainWindow::addShowFlagActions(QMenu *menu, std::initializer_list<ShowFlagAction> flags)
+{
+    for (const ShowFlagAction &f : flags) {
+        QAction *a = menu->addAction(f.text);
+        a->setCheckable(true);
+        a->setObjectName(f.name); // the same in every language: tests find the action by it
+        auto flag = f.flag;
+        connect(a, &QAction::toggled, this, [this, flag](bool on) { setShowFlag(flag, on); });
+        m_showActions.push_back({a, flag});
+    }
 }
 
 void MainWindow::buildDocks()
@@ -931,29 +922,13 @@ void MainWindow::setScene(const Scene &scene)
 
 void MainWindow::showChecksInMenu()
 {
-    for (QAction *a : menuBar()->findChildren<QAction *>()) {
-        const QString name = a->objectName();
-        const QSignalBlocker block(a);
-        if (name == QLatin1String("show-Arrows"))
-            a->setChecked(m_scene.show.arrows);
-        else if (name == QLatin1String("show-Streamlines"))
-            a->setChecked(m_scene.show.streamlines);
-        else if (name == QLatin1String("show-Exact solution"))
-            a->setChecked(m_scene.show.exact);
-        else if (name == QLatin1String("show-Step markers"))
-            a->setChecked(m_scene.show.steps);
-        const TimeDirection direction = m_scene.time.direction;
-        const std::pair<const char *, bool> phaseChecks[] = {
-            {"show-nullclines", m_scene.show.nullclines},
-            {"show-equilibria", m_scene.show.equilibria},
-            {"show-manifolds", m_scene.show.manifolds},
-            {"show-periods", m_scene.show.periods},
-            {"direction-forward", direction == TimeDirection::OneWay},
-            {"direction-backward", direction == TimeDirection::Backward},
-            {"direction-both", direction == TimeDirection::Both}};
-        for (const auto &[actionName, on] : phaseChecks)
-            if (name == QLatin1String(actionName))
-                a->setChecked(on);
+    for (const auto &[action, flag] : m_showActions) {
+        const QSignalBlocker block(action);
+        action->setChecked(m_scene.show.*flag);
+    }
+    for (const auto &[action, direction] : m_directionActions) {
+        const QSignalBlocker block(action);
+        action->setChecked(m_scene.time.direction == direction);
     }
 }
 

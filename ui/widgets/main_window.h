@@ -12,7 +12,10 @@
 #include <QMessageBox>
 
 #include <functional>
+#include <initializer_list>
 #include <memory>
+#include <utility>
+#include <vector>
 
 class QAction;
 class QLabel;
@@ -167,6 +170,13 @@ private:
     void setShowFlag(bool ShowDef::*flag, bool on);
     void setTimeDirection(TimeDirection direction);
     void buildPhaseActions(QMenu *view);
+    /// A View-menu check for each flag of ShowDef; its object name is the same in every language.
+    struct ShowFlagAction {
+        QString text;
+        QString name;
+        bool ShowDef::*flag;
+    };
+    void addShowFlagActions(QMenu *menu, std::initializer_list<ShowFlagAction> flags);
     void buildPresentationActions(QMenu *view, QToolBar *animation);
     /// The overlay's title and texts from the scene, and what its action's tooltip says.
     void updateLessonOverlay();
@@ -214,6 +224,9 @@ private:
     PresentationMode *m_presentation = nullptr;
     QAction *m_overlayAction = nullptr;
     QAction *m_stepForward = nullptr, *m_stepBack = nullptr;
+    /// The View menu's checks and what each shows: showChecksInMenu() sets them from the scene.
+    std::vector<std::pair<QAction *, bool ShowDef::*>> m_showActions;
+    std::vector<std::pair<QAction *, TimeDirection>> m_directionActions;
     int m_galleryIndex = -1;
     QTimer *m_timer;
     QSlider *m_timeSlider = nullptr;
