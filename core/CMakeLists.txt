@@ -30,6 +30,7 @@ add_library(fieldlab_core
   src/work_precision.cpp
   src/stability_function.cpp
   src/invariant.cpp
+  src/output_file.cpp
 )
 add_library(fieldlab::core ALIAS fieldlab_core)
 target_include_directories(fieldlab_core PUBLIC

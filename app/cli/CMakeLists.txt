@@ -10,6 +10,7 @@ add_library(fieldlab_cli_lib STATIC
   offscreen_application.cpp
   analyze_command.cpp
   cli.cpp
+  terminal_text.cpp
 )
 target_include_directories(fieldlab_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(fieldlab_cli_lib PRIVATE FIELDLAB_VERSION="${PROJECT_VERSION}")

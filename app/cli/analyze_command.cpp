@@ -1,6 +1,7 @@
 // fieldlab-cli analyze: the phase plane of a field — equilibria, nullclines, closed orbits.
 
 #include "commands.h"
+#include "json_text.h"
 #include "problem_options.h"
 
 #include "fieldlab/closed_orbit.h"
@@ -15,6 +16,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <new>
 #include <cstdio>
 #include <ostream>
 #include <sstream>
@@ -106,6 +108,8 @@ Subject sceneSubject(const Arguments &args)
     try {
         s.system = buildSystem(scene.field);
         states = initialStates(scene);
+    } catch (const std::bad_alloc &) {
+        throw; // not a fault of the input: the command reports it (cli.cpp)
     } catch (const std::exception &e) {
         throw UsageError("--scene: field: " + std::string(e.what()));
     }
@@ -321,7 +325,7 @@ int runAnalyze(const std::vector<std::string> &argList, std::ostream &out, std::
         doc["wall_seconds"] = {{"equilibria", equilibriaSeconds},
                                {"nullclines", nullclineSeconds},
                                {"orbits", orbitSeconds}};
-        out << doc.dump() << "\n";
+        out << jsonText(doc) << "\n";
         return kExitOk;
     }
 

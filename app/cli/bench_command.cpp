@@ -3,9 +3,11 @@
 
 #include "arguments.h"
 #include "commands.h"
+#include "json_text.h"
 #include "offscreen_application.h"
 #include "problem_options.h"
 
+#include "render/scene_export.h"
 #include "widgets/plots/accuracy_cost_plot.h"
 #include "widgets/plots/work_precision_curves.h"
 
@@ -219,7 +221,7 @@ void printJson(const Bench &bench, const WorkPrecisionResult &result, std::ostre
                           {"slope", number(fit.slope)},
                           {"points", fit.pointsUsed}});
     doc["orders"] = std::move(orders);
-    out << doc.dump(2) << "\n";
+    out << jsonText(doc, 2) << "\n";
 }
 
 void printCsv(const WorkPrecisionResult &result, std::ostream &out)
@@ -281,10 +283,11 @@ int runBench(const std::vector<std::string> &argList, std::ostream &out, std::os
         throw UsageError("--format: expected table, csv or json, got '" + format + "'");
     const std::string plot = args.value("plot");
     if (args.has("plot")) {
-        const auto dot = plot.rfind('.');
-        const std::string suffix = dot == std::string::npos ? "" : plot.substr(dot + 1);
-        if (suffix != "png" && suffix != "svg" && suffix != "pdf")
-            throw UsageError("--plot: the file must end in .png, .svg or .pdf, got '" + plot + "'");
+        std::vector<std::string> inputs;
+        if (args.has("scene"))
+            inputs.push_back(args.value("scene"));
+        if (auto problem = checkPictureFile(QString::fromStdString(plot), inputs))
+            throw UsageError("--plot " + plot + ": " + problem->toStdString());
     }
     Bench bench = args.has("scene") ? sceneBench(args) : problemBench(args);
     if (bench.def.methods.empty())
@@ -311,7 +314,7 @@ int runBench(const std::vector<std::string> &argList, std::ostream &out, std::os
         const QString error = picture.exportTo(QString::fromStdString(plot), AnalysisPlot::defaultExportSize());
         if (!error.isEmpty()) {
             err << "fieldlab-cli bench: --plot: " << error.toStdString() << "\n";
-            return kExitUsage;
+            return kExitFailure;
         }
     }
     if (!result.referenceOk) {

@@ -1,5 +1,6 @@
 #include "arguments.h"
 #include "commands.h"
+#include "json_text.h"
 
 #include "fieldlab/methods.h"
 #include "fieldlab/presets.h"
@@ -84,7 +85,7 @@ int runMethods(const std::vector<std::string> &argList, std::ostream &out, std::
                             {"adaptive_only", m.adaptiveOnly},
                             {"real_stability_limit", m.implicit ? nlohmann::json(nullptr) : nlohmann::json(m.realStabilityLimit)},
                             {"stability", stability(m)}});
-        out << list.dump(2) << "\n";
+        out << jsonText(list, 2) << "\n";
         return kExitOk;
     }
     out << pad("method", 20) << pad("order", 7) << pad("estimate", 10) << pad("stages", 8) << pad("f/step", 8)
@@ -116,7 +117,7 @@ int runPresets(const std::vector<std::string> &argList, std::ostream &out, std::
             list.push_back({{"name", p.name}, {"description", p.description}, {"variables", p.variables},
                             {"parameters", params}, {"x0", p.x0}, {"t1", p.t1}, {"exact", p.exact}});
         }
-        out << list.dump(2) << "\n";
+        out << jsonText(list, 2) << "\n";
         return kExitOk;
     }
     for (const PresetInfo &p : presetCatalog()) {

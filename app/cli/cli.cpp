@@ -1,6 +1,8 @@
 #include "arguments.h"
 #include "commands.h"
+#include "terminal_text.h"
 
+#include <new>
 #include <ostream>
 
 namespace fieldlab::cli {
@@ -24,14 +26,10 @@ const char *kUsage =
 
 } // namespace
 
-int runCli(const std::vector<std::string> &argv, std::ostream &out, std::ostream &err)
+namespace {
+
+int dispatch(const std::string &command, const std::vector<std::string> &rest, std::ostream &out, std::ostream &err)
 {
-    if (argv.size() < 2) {
-        err << kUsage;
-        return kExitUsage;
-    }
-    const std::string &command = argv[1];
-    const std::vector<std::string> rest(argv.begin() + 2, argv.end());
     try {
         if (command == "--help" || command == "-h" || command == "help") {
             out << kUsage;
@@ -62,11 +60,45 @@ int runCli(const std::vector<std::string> &argv, std::ostream &out, std::ostream
     } catch (const UsageError &e) {
         err << "fieldlab-cli " << command << ": " << e.what() << "\n";
         return kExitUsage;
+    } catch (const std::bad_alloc &) {
+        // The scene limits and the memory budget are meant to make this unreachable; if the
+        // machine has less memory than they assume, it is still an answer, not an abort.
+        err << "fieldlab-cli " << command << ": out of memory while running '" << command
+            << "': the machine has less memory than this input needs\n";
+        return kExitFailure;
     } catch (const std::exception &e) {
         // Nothing should reach here; if it does, it is still an answer, not a crash.
         err << "fieldlab-cli " << command << ": internal error: " << e.what() << "\n";
-        return 1;
+        return kExitFailure;
     }
+}
+
+} // namespace
+
+int runCli(const std::vector<std::string> &argv, std::ostream &out, std::ostream &err)
+{
+    // Every byte printed passes through one filter (terminal_text.h): a scene's text never reaches
+    // the terminal raw.
+    PrintableStreambuf safeOutBuffer(out.rdbuf()), safeErrBuffer(err.rdbuf());
+    std::ostream safeOut(&safeOutBuffer), safeErr(&safeErrBuffer);
+    if (argv.size() < 2) {
+        safeErr << kUsage;
+        return kExitUsage;
+    }
+    const std::string &command = argv[1];
+    const std::vector<std::string> rest(argv.begin() + 2, argv.end());
+    int status = dispatch(command, rest, safeOut, safeErr);
+    safeOutBuffer.finish();
+    safeOut.flush();
+    // A result that did not reach its reader is no result (a full disk, a closed stdout).
+    if (safeOutBuffer.failed() || !out) {
+        safeErr << "fieldlab-cli " << command << ": cannot write the output: "
+                << describeWriteError(safeOutBuffer.writeError()) << "\n";
+        status = kExitFailure;
+    }
+    safeErrBuffer.finish();
+    safeErr.flush();
+    return status;
 }
 
 } // namespace fieldlab::cli

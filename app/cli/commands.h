@@ -1,6 +1,7 @@
 #pragma once
 // The commands of fieldlab-cli. Each returns the process exit status: 0 ok, 2 bad input,
-// 3 a run that stopped early (the status says why).
+// 3 a run that stopped early (the status says why), 1 a failure of the machine: the output could
+// not be written, or memory ran out.
 
 #include <iosfwd>
 #include <string>
@@ -9,6 +10,7 @@
 namespace fieldlab::cli {
 
 constexpr int kExitOk = 0;
+constexpr int kExitFailure = 1;
 constexpr int kExitUsage = 2;
 constexpr int kExitStoppedEarly = 3;
 

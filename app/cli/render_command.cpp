@@ -61,6 +61,10 @@ int runRender(const std::vector<std::string> &argList, std::ostream &out, std::o
     const double scale = args.has("presentation") ? kPresentationScale : args.number("scale", 1.0);
     if (!(scale > 0.2 && scale < 10))
         throw UsageError("--scale: must be between 0.2 and 10");
+    // Checked before the scene is solved, and against the scene itself: `-o` naming the input
+    // (through a link, or a scene named .png) would replace the user's file with a picture.
+    if (auto problem = checkPictureFile(QString::fromStdString(output), {args.positional().front()}))
+        throw UsageError("-o " + output + ": " + problem->toStdString());
     Scene scene;
     try {
         scene = loadSceneFile(args.positional().front());
@@ -81,7 +85,7 @@ int runRender(const std::vector<std::string> &argList, std::ostream &out, std::o
     QString error;
     if (!exportPicture(solution.renderInput(scene, time), style, QString::fromStdString(output), size, &error)) {
         err << "fieldlab-cli render: " << error.toStdString() << "\n";
-        return kExitUsage;
+        return kExitFailure;
     }
     int stopped = 0;
     for (const SceneRun &run : solution.runs)

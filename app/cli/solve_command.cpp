@@ -1,4 +1,5 @@
 #include "commands.h"
+#include "json_text.h"
 #include "problem_options.h"
 
 #include "fieldlab/integrator.h"
@@ -8,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <new>
 #include <cstdio>
 #include <ostream>
 
@@ -55,21 +57,66 @@ nlohmann::json statsJson(const RunStats &stats)
             {"wall_seconds", stats.wallSeconds}};
 }
 
-nlohmann::json samplesJson(const Trajectory &trajectory, int n)
-{
-    nlohmann::json samples = nlohmann::json::array();
-    for (std::size_t i = 0; i < trajectory.size(); ++i)
-        samples.push_back({{"t", trajectory.times[i]},
-                           {"x", vectorJson(trajectory.states.data() + i * std::size_t(n), n)}});
-    return samples;
-}
+/// A run's samples written as they come (solve keeps none in memory): CSV rows after a prefix,
+/// or the items of a JSON "samples" array. `header` is written before the first sample only, so
+/// that a run refused before its first step prints nothing.
+class SampleWriter final : public Observer {
+public:
+    SampleWriter(std::ostream &out, bool json, int dimension) : m_out(out), m_json(json), m_n(dimension) {}
 
-void writeCsvRow(std::ostream &out, const std::string &prefix, const Trajectory &trajectory, std::size_t i, int n)
+    void start(std::string header, std::string csvPrefix = {})
+    {
+        m_header = std::move(header);
+        m_prefix = std::move(csvPrefix);
+        m_count = 0;
+    }
+    /// Writes the header if no sample did; returns the number of samples written.
+    std::size_t finish()
+    {
+        writeHeader();
+        return m_count;
+    }
+    /// Times of the samples, kept only when asked (the exact solution of solve's JSON).
+    std::vector<double> *keptTimes = nullptr;
+
+    void onSample(double t, const Vector &x) override
+    {
+        writeHeader();
+        if (keptTimes != nullptr)
+            keptTimes->push_back(t);
+        if (m_json) {
+            m_out << (m_count > 0 ? ",{\"t\":" : "{\"t\":") << jsonText(t) << ",\"x\":" << jsonText(vectorJson(x.data(), m_n))
+                  << "}";
+        } else {
+            m_out << m_prefix << formatNumber(t);
+            for (int j = 0; j < m_n; ++j)
+                m_out << "," << formatNumber(x[j]);
+            m_out << "\n";
+        }
+        ++m_count;
+    }
+
+private:
+    void writeHeader()
+    {
+        if (!m_header.empty()) {
+            m_out << m_header;
+            m_header.clear();
+        }
+    }
+
+    std::ostream &m_out;
+    bool m_json;
+    int m_n;
+    std::string m_header, m_prefix;
+    std::size_t m_count = 0;
+};
+
+/// `"key":value` members of a JSON object, without the braces, for text written in pieces.
+std::string jsonMembers(const nlohmann::json &object)
 {
-    out << prefix << formatNumber(trajectory.times[i]);
-    for (int j = 0; j < n; ++j)
-        out << "," << formatNumber(trajectory.states[i * std::size_t(n) + std::size_t(j)]);
-    out << "\n";
+    const std::string text = jsonText(object);
+    return text.size() > 2 ? text.substr(1, text.size() - 2) : std::string();
 }
 
 OutputDef parseOutput(const Arguments &args, double defaultFrames = 0)
@@ -104,52 +151,59 @@ int solveSceneFile(const Arguments &args, const std::string &format, std::ostrea
         throw UsageError("--scene: " + std::string(e.what()));
     }
     const OutputDef output = parseOutput(args);
-    const std::vector<SceneRun> runs = solveScene(scene, output);
     const auto system = buildSystem(scene.field);
     const int n = system->dimension();
-    bool allOk = true;
-    for (const SceneRun &run : runs)
-        if (run.result.status != RunStatus::Ok) {
-            allOk = false;
-            err << "fieldlab-cli solve: integrator " << run.integrator << " ("
-                << scene.integrators[run.integrator].solver.method << "), seed " << run.seed << ": "
-                << runStatusName(run.result.status) << ": " << run.result.message << "\n";
-        }
-    if (format == "json") {
-        nlohmann::json doc;
-        doc["scene"] = scene.title;
-        doc["variables"] = system->variableNames();
-        nlohmann::json list = nlohmann::json::array();
-        for (const SceneRun &run : runs) {
-            nlohmann::json stats = statsJson(run.result.stats);
-            if (!run.effectEvaluations.empty())
-                stats["effects"] = run.effectEvaluations;
-            list.push_back({{"integrator", run.integrator},
-                            {"method", scene.integrators[run.integrator].solver.method},
-                            {"seed", run.seed},
-                            {"status", runStatusName(run.result.status)},
-                            {"expected", scene.integrators[run.integrator].expect},
-                            {"message", run.result.message},
-                            {"t_end", run.result.tEnd},
-                            {"stats", std::move(stats)},
-                            {"samples", samplesJson(run.trajectory, n)}});
-        }
-        doc["runs"] = std::move(list);
-        out << doc.dump() << "\n";
+    const bool json = format == "json";
+    // The samples go out as each run makes them: memory does not grow with the output.
+    if (json) {
+        out << "{" << jsonMembers({{"scene", scene.title}, {"variables", system->variableNames()}}) << ",\"runs\":[";
     } else {
         out << "integrator,method,seed,t";
         for (const std::string &name : system->variableNames())
             out << "," << name;
         out << "\n";
-        for (const SceneRun &run : runs) {
-            const std::string prefix = std::to_string(run.integrator) + "," +
-                                       scene.integrators[run.integrator].solver.method + "," +
-                                       std::to_string(run.seed) + ",";
-            for (std::size_t i = 0; i < run.trajectory.size(); ++i)
-                writeCsvRow(out, prefix, run.trajectory, i, n);
-        }
     }
-    return allOk ? kExitOk : kExitStoppedEarly;
+    SampleWriter writer(out, json, n);
+    bool allOk = true, refused = false, first = true;
+    forEachSceneRun(
+        scene, [&output](const IntegratorDef &) { return output; },
+        [&](std::size_t integrator, std::size_t seed) -> Observer & {
+            const std::string &method = scene.integrators[integrator].solver.method;
+            if (json)
+                writer.start(std::string(first ? "" : ",") + "{" +
+                             jsonMembers({{"integrator", integrator},
+                                          {"method", method},
+                                          {"seed", seed},
+                                          {"expected", scene.integrators[integrator].expect}}) +
+                             ",\"samples\":[");
+            else
+                writer.start({}, std::to_string(integrator) + "," + method + "," + std::to_string(seed) + ",");
+            first = false;
+            return writer;
+        },
+        [&](SceneRun &&run) {
+            writer.finish();
+            if (json) {
+                nlohmann::json stats = statsJson(run.result.stats);
+                if (!run.effectEvaluations.empty())
+                    stats["effects"] = run.effectEvaluations;
+                out << "]," << jsonMembers({{"status", runStatusName(run.result.status)},
+                                            {"message", run.result.message},
+                                            {"t_end", run.result.tEnd},
+                                            {"stats", std::move(stats)}})
+                    << "}";
+            }
+            if (run.result.status != RunStatus::Ok) {
+                allOk = false;
+                refused = refused || run.result.status == RunStatus::InvalidInput;
+                err << "fieldlab-cli solve: integrator " << run.integrator << " ("
+                    << scene.integrators[run.integrator].solver.method << "), seed " << run.seed << ": "
+                    << runStatusName(run.result.status) << ": " << run.result.message << "\n";
+            }
+        });
+    if (json)
+        out << "]}\n";
+    return refused ? kExitUsage : allOk ? kExitOk : kExitStoppedEarly;
 }
 
 } // namespace
@@ -173,6 +227,8 @@ int runCheck(const std::vector<std::string> &argList, std::ostream &out, std::os
         return kExitOk;
     } catch (const SceneError &e) {
         err << file << ": " << e.what() << "\n";
+    } catch (const std::bad_alloc &) {
+        throw; // not a fault of the input: the command reports it (cli.cpp)
     } catch (const std::exception &e) {
         err << file << ": field: " << e.what() << "\n";
     }
@@ -213,43 +269,49 @@ int runSolve(const std::vector<std::string> &argList, std::ostream &out, std::os
     }
     const OutputDef output = parseOutput(args);
 
-    Trajectory trajectory;
-    const RunResult result = integrate(*problem.system, solver, problem.ivp, output, trajectory);
+    const int n = problem.system->dimension();
+    const std::vector<std::string> names = problem.system->variableNames();
+    const bool json = format == "json";
+    // Samples are written as they come; only their times are kept, for the exact solution.
+    SampleWriter writer(out, json, n);
+    std::vector<double> times;
+    if (json) {
+        writer.start("{" + jsonMembers({{"method", solver.method},
+                                        {"adaptive", isAdaptive(solver)},
+                                        {"problem", problem.description},
+                                        {"variables", names}}) +
+                     ",\"samples\":[");
+        if (problem.system->hasExactSolution())
+            writer.keptTimes = &times;
+    } else {
+        std::string header = "t";
+        for (const std::string &name : names)
+            header += "," + name;
+        writer.start(header + "\n");
+    }
+    const RunResult result = integrate(*problem.system, solver, problem.ivp, output, writer);
     if (result.status == RunStatus::InvalidInput) {
         err << "fieldlab-cli solve: " << result.message << "\n";
         return kExitUsage;
     }
-    const int n = problem.system->dimension();
-    const std::vector<std::string> names = problem.system->variableNames();
-
-    if (format == "json") {
-        nlohmann::json doc;
-        doc["method"] = solver.method;
-        doc["adaptive"] = isAdaptive(solver);
-        doc["problem"] = problem.description;
-        doc["variables"] = names;
-        doc["status"] = runStatusName(result.status);
-        doc["message"] = result.message;
-        doc["t_end"] = result.tEnd;
-        doc["stats"] = statsJson(result.stats);
-        doc["samples"] = samplesJson(trajectory, n);
+    writer.finish();
+    if (json) {
+        nlohmann::json rest = {{"status", runStatusName(result.status)},
+                               {"message", result.message},
+                               {"t_end", result.tEnd},
+                               {"stats", statsJson(result.stats)}};
+        out << "]," << jsonMembers(rest);
         if (problem.system->hasExactSolution()) {
-            nlohmann::json exact = nlohmann::json::array();
+            out << ",\"exact\":[";
             Vector xe(n);
-            for (std::size_t i = 0; i < trajectory.size(); ++i) {
-                problem.system->exactSolution(problem.ivp.t0, problem.ivp.x0, trajectory.times[i], xe);
-                exact.push_back({{"t", trajectory.times[i]}, {"x", vectorJson(xe.data(), n)}});
+            for (std::size_t i = 0; i < times.size(); ++i) {
+                problem.system->exactSolution(problem.ivp.t0, problem.ivp.x0, times[i], xe);
+                out << (i > 0 ? ",{\"t\":" : "{\"t\":") << jsonText(times[i]) << ",\"x\":" << jsonText(vectorJson(xe.data(), n))
+                    << "}";
             }
-            doc["exact"] = std::move(exact);
+            out << "]";
         }
-        out << doc.dump() << "\n";
-    } else {
-        out << "t";
-        for (const std::string &name : names)
-            out << "," << name;
-        out << "\n";
-        for (std::size_t i = 0; i < trajectory.size(); ++i)
-            writeCsvRow(out, "", trajectory, i, n);
+        out << "}\n";
     }
     if (result.status != RunStatus::Ok) {
         err << "fieldlab-cli solve: " << solver.method << ": " << runStatusName(result.status) << ": "

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
+#include <optional>
 #include <set>
 
 namespace fieldlab {
@@ -51,6 +53,44 @@ bool isIdentifier(const std::string &name)
 bool isBlank(const std::string &s)
 {
     return std::all_of(s.begin(), s.end(), [](char c) { return std::isspace(static_cast<unsigned char>(c)); });
+}
+
+/// A character an expression may not hold, and where: a control character but the tab (a JSON "\u0000"
+/// would end muparser's C string there and silently drop the rest), or an assignment: muparser
+/// evaluates `x = 5`, `x += 1` and writes the variable, so that `x=5, x` or `(t=t+1)*0 + t`
+/// would change the state or the time the next component reads. An expression only reads.
+struct ImpureText {
+    int position;
+    std::string reason;
+};
+
+std::optional<ImpureText> findImpureText(const std::string &text)
+{
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const auto c = static_cast<unsigned char>(text[i]);
+        if ((c < 0x20 && c != '\t') || c == 0x7f) { // a tab is blank space, as for muparser
+            char code[16];
+            std::snprintf(code, sizeof code, "U+%04X", unsigned(c));
+            return ImpureText{int(i), std::string("control character ") + code + " is not allowed"};
+        }
+    }
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        if (text[i] != '=')
+            continue;
+        if (i + 1 < text.size() && text[i + 1] == '=') { // ==, a comparison
+            ++i;
+            continue;
+        }
+        const char before = i > 0 ? text[i - 1] : '\0';
+        if (before == '<' || before == '>' || before == '!')
+            continue; // <=, >=, !=
+        if (before == '+' || before == '-' || before == '*' || before == '/')
+            return ImpureText{int(i - 1), std::string("assignment '") + before +
+                                              "=' is not allowed: an expression only reads its variables"};
+        return ImpureText{int(i), "assignment '=' is not allowed: an expression only reads its variables "
+                                  "(for a comparison write '==')"};
+    }
+    return std::nullopt;
 }
 
 /// muparser's error, in the words a teacher reads.
@@ -133,6 +173,8 @@ struct ExpressionSystem::Impl {
         for (std::size_t i = 0; i < rhs.size(); ++i) {
             const std::string &text = rhs[i];
             const int component = int(i);
+            if (const auto impure = findImpureText(text))
+                throw ExpressionError(component, impure->position, impure->reason);
             if (isBlank(text))
                 throw ExpressionError(component, -1, "is empty");
             if (text.size() > kMaxExpressionLength)

@@ -1,15 +1,20 @@
 #include "fieldlab/scene_file.h"
+#include "fieldlab/scene_solver.h"
 #include "fieldlab/integrator.h"
 #include "fieldlab/invariant.h"
 #include "fieldlab/methods.h"
+#include "fieldlab/output_file.h"
 #include "fieldlab/particle_system.h"
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <new>
 #include <set>
 #include <sstream>
 #include <system_error>
@@ -108,8 +113,12 @@ public:
         if (!v.is_string())
             throw SceneError(path, "must be a string, not " + typeName(v));
         const std::string s = v.get<std::string>();
-        if (s.size() > maxLength)
-            throw SceneError(path, "is " + std::to_string(s.size()) + " characters long (at most " +
+        // Characters, not bytes: "é" is one (the parser has checked that the text is UTF-8, so
+        // every byte but the continuation bytes 10xxxxxx starts a character).
+        const auto characters = std::size_t(std::count_if(
+            s.begin(), s.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xc0) != 0x80; }));
+        if (characters > maxLength)
+            throw SceneError(path, "is " + std::to_string(characters) + " characters long (at most " +
                                        std::to_string(maxLength) + ")");
         return s;
     }
@@ -465,23 +474,82 @@ IntegratorDef readIntegrator(const Reader &r, const Json &v, const std::string &
 struct TooDeep {
 };
 
+/// Stops the parser at a key given twice in one object (JSON would keep the last silently).
+struct DuplicateKey {
+    std::string path;
+};
+
+/// Where the parser is, for the path of a duplicate key: one frame per open object or array.
+class ParsePosition {
+public:
+    void open(bool array) { m_frames.push_back({array, 0, {}, {}}); }
+    void close()
+    {
+        m_frames.pop_back();
+        elementDone();
+    }
+    void elementDone()
+    {
+        if (!m_frames.empty() && m_frames.back().array)
+            ++m_frames.back().index;
+    }
+    void key(const std::string &name)
+    {
+        Frame &f = m_frames.back();
+        f.key = name;
+        if (!f.keys.insert(name).second)
+            throw DuplicateKey{path()};
+    }
+
+private:
+    std::string path() const
+    {
+        std::string p;
+        for (const Frame &f : m_frames) {
+            if (f.array)
+                p += "[" + std::to_string(f.index) + "]";
+            else
+                p += (p.empty() ? "" : ".") + f.key;
+        }
+        return p;
+    }
+    struct Frame {
+        bool array;
+        std::size_t index;
+        std::string key;
+        std::set<std::string> keys;
+    };
+    std::vector<Frame> m_frames;
+};
+
 Json parseBounded(const std::string &text, const SceneLimits &limits)
 {
     if (text.size() > limits.fileBytes)
         throw SceneError("", "the file is " + std::to_string(text.size()) + " bytes (at most " +
                                  std::to_string(limits.fileBytes) + ")");
     const auto depthLimit = int(limits.nesting);
+    ParsePosition position;
     try {
-        return Json::parse(text, [depthLimit](int depth, Json::parse_event_t event, Json &) {
+        return Json::parse(text, [depthLimit, &position](int depth, Json::parse_event_t event, Json &parsed) {
             // An array or object that starts at depth d is level d + 1 (the document is level 1):
             // checked when it opens, so that an empty one counts too.
             const bool opens = event == Json::parse_event_t::array_start || event == Json::parse_event_t::object_start;
             if (depth > depthLimit || (opens && depth >= depthLimit))
                 throw TooDeep{};
+            switch (event) {
+            case Json::parse_event_t::object_start: position.open(false); break;
+            case Json::parse_event_t::array_start: position.open(true); break;
+            case Json::parse_event_t::object_end:
+            case Json::parse_event_t::array_end: position.close(); break;
+            case Json::parse_event_t::key: position.key(parsed.get<std::string>()); break;
+            case Json::parse_event_t::value: position.elementDone(); break;
+            }
             return true;
         });
     } catch (const TooDeep &) {
         throw SceneError("", "nesting deeper than " + std::to_string(limits.nesting) + " levels");
+    } catch (const DuplicateKey &e) {
+        throw SceneError(e.path, "is given twice: a key may appear once in an object");
     } catch (const Json::parse_error &e) {
         // Line and column of the byte where parsing stopped.
         const std::size_t at = std::min<std::size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());
@@ -539,6 +607,8 @@ Scene parseScene(const std::string &text, const SceneLimits &limits)
     int dimension = 0;
     try {
         dimension = fieldDimension(scene.field);
+    } catch (const std::bad_alloc &) {
+        throw; // not a fault of the input: the command reports it (cli.cpp)
     } catch (const std::exception &e) {
         throw SceneError("field", e.what());
     }
@@ -656,6 +726,9 @@ Scene parseScene(const std::string &text, const SceneLimits &limits)
             throw SceneError("invariant", e.what());
         }
     }
+    // Each limit alone is not enough: 100 seeds × 32 integrators × 1e6 frames are each allowed.
+    if (auto problem = checkKeptNumbers(scene))
+        throw SceneError("", *problem);
     return scene;
 }
 
@@ -812,6 +885,8 @@ Scene loadSceneFile(const std::string &fileName, const SceneLimits &limits)
     namespace fs = std::filesystem;
     std::error_code ec;
     const fs::file_status status = fs::status(fileName, ec);
+    if (ec && ec.value() != ENOENT)
+        throw SceneError("", "cannot open '" + fileName + "': " + describeFileError(ec.value()));
     if (ec || !fs::exists(status))
         throw SceneError("", "cannot open '" + fileName + "': no such file");
     if (fs::is_directory(status))

@@ -1,6 +1,9 @@
 #include "fieldlab/scene_solver.h"
-#include "fieldlab/both_directions.h"
 #include "fieldlab/particle_system.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 
 namespace fieldlab {
 
@@ -22,19 +25,40 @@ OutputDef displayOutput(const Scene &scene, const IntegratorDef &integrator)
 RunResult integrateInDirection(const System &system, const Scene &scene, const SolverDef &solver, const Vector &x0,
                                const OutputDef &output, Trajectory &trajectory, RunControl *control)
 {
+    return integrateInDirection(system, scene, solver, x0, output, static_cast<Observer &>(trajectory), control);
+}
+
+RunResult integrateInDirection(const System &system, const Scene &scene, const SolverDef &solver, const Vector &x0,
+                               const OutputDef &output, Observer &observer, RunControl *control)
+{
     const double t0 = scene.time.t0, t1 = scene.time.t1;
     switch (scene.time.direction) {
     case TimeDirection::OneWay:
         break;
     case TimeDirection::Backward:
-        return integrate(system, solver, {t0, t0 - (t1 - t0), x0}, output, trajectory, control);
+        return integrate(system, solver, {t0, t0 - (t1 - t0), x0}, output, observer, control);
     case TimeDirection::Both: {
-        const BothDirections runs = integrateBothDirections(system, solver, {t0, t1, x0}, output, control);
-        trajectory = runs.joined();
-        trajectory.steps = runs.backward.steps;
-        trajectory.steps.insert(trajectory.steps.end(), runs.forward.steps.begin(), runs.forward.steps.end());
-        RunResult result = runs.backwardResult.status != RunStatus::Ok ? runs.backwardResult : runs.forwardResult;
-        const RunStats &b = runs.backwardResult.stats, &f = runs.forwardResult.stats;
+        // The backward half is held to be reversed; the forward half goes out as it comes.
+        const double reach = std::abs(t1 - t0);
+        Trajectory backward;
+        const RunResult backwardResult = integrate(system, solver, {t0, t0 - reach, x0}, output, backward, control);
+        for (const StepRecord &step : backward.steps)
+            observer.onStep(step);
+        for (std::size_t k = backward.size(); k-- > 1;)
+            observer.onSample(backward.times[k], backward.state(k));
+        // The seed comes once, with the forward run; unless that run was refused before its first sample.
+        struct SeedWatch final : Observer {
+            Observer &next;
+            bool any = false;
+            explicit SeedWatch(Observer &o) : next(o) {}
+            void onSample(double t, const Vector &x) override { any = true; next.onSample(t, x); }
+            void onStep(const StepRecord &step) override { next.onStep(step); }
+        } forward(observer);
+        const RunResult forwardResult = integrate(system, solver, {t0, t0 + reach, x0}, output, forward, control);
+        if (!forward.any && backward.size() > 0)
+            observer.onSample(backward.times[0], backward.state(0));
+        RunResult result = backwardResult.status != RunStatus::Ok ? backwardResult : forwardResult;
+        const RunStats &b = backwardResult.stats, &f = forwardResult.stats;
         result.stats.accepted = b.accepted + f.accepted;
         result.stats.rejected = b.rejected + f.rejected;
         result.stats.fEvals = b.fEvals + f.fEvals;
@@ -45,15 +69,16 @@ RunResult integrateInDirection(const System &system, const Scene &scene, const S
         return result;
     }
     }
-    return integrate(system, solver, {t0, t1, x0}, output, trajectory, control);
+    return integrate(system, solver, {t0, t1, x0}, output, observer, control);
 }
 
-std::vector<SceneRun> solveScene(const Scene &scene, const std::function<OutputDef(const IntegratorDef &)> &output,
-                                 RunControl *control)
+void forEachSceneRun(const Scene &scene, const std::function<OutputDef(const IntegratorDef &)> &output,
+                     const std::function<Observer &(std::size_t integrator, std::size_t seed)> &begin,
+                     const std::function<void(SceneRun &&run)> &end, RunControl *control)
 {
     const std::unique_ptr<System> system = buildSystem(scene.field);
     const std::vector<std::vector<double>> starts = initialStates(scene);
-    std::vector<SceneRun> runs;
+    const auto *particles = dynamic_cast<const ParticleSystem *>(system.get());
     for (std::size_t i = 0; i < scene.integrators.size(); ++i) {
         const IntegratorDef &integrator = scene.integrators[i];
         if (!integrator.enabled)
@@ -63,17 +88,124 @@ std::vector<SceneRun> solveScene(const Scene &scene, const std::function<OutputD
             run.integrator = i;
             run.seed = j;
             const std::vector<double> &seed = starts[j];
-            const auto *particles = dynamic_cast<const ParticleSystem *>(system.get());
             const auto before = particles ? particles->effectEvaluations() : std::map<std::string, std::int64_t>{};
             const Vector x0 = Eigen::Map<const Vector>(seed.data(), Eigen::Index(seed.size()));
-            run.result = integrateInDirection(*system, scene, integrator.solver, x0, output(integrator), run.trajectory,
-                                              control);
+            run.result = integrateInDirection(*system, scene, integrator.solver, x0, output(integrator), begin(i, j), control);
             if (particles != nullptr)
                 for (const auto &[type, count] : particles->effectEvaluations())
                     run.effectEvaluations[type] = count - before.at(type);
-            runs.push_back(std::move(run));
+            end(std::move(run));
         }
     }
+}
+
+namespace {
+
+std::string format(double v)
+{
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.3g", v);
+    return buffer;
+}
+
+double directions(const Scene &scene) { return scene.time.direction == TimeDirection::Both ? 2.0 : 1.0; }
+
+/// The numbers one sample and one step of the run keep.
+double numbersPerStep(const Scene &scene, int n) { return double(n + 1) + (scene.show.steps ? 4.0 : 0.0); }
+
+std::size_t enabledIntegrators(const Scene &scene)
+{
+    return std::size_t(std::count_if(scene.integrators.begin(), scene.integrators.end(),
+                                     [](const IntegratorDef &i) { return i.enabled; }));
+}
+
+} // namespace
+
+KeptEstimate estimateKeptNumbers(const Scene &scene)
+{
+    KeptEstimate e;
+    const int n = fieldDimension(scene.field);
+    const double span = std::abs(scene.time.t1 - scene.time.t0);
+    const double frames = directions(scene) * (span / scene.time.frame + 1);
+    e.numbersPerSample = double(n + 1);
+    const std::size_t seeds = initialStates(scene).size();
+    e.runs = enabledIntegrators(scene) * seeds;
+    for (const IntegratorDef &integrator : scene.integrators) {
+        if (!integrator.enabled)
+            continue;
+        double steps = 0;
+        if (!isAdaptive(integrator.solver) && integrator.solver.h > 0)
+            steps = directions(scene) * std::min(std::ceil(span / integrator.solver.h), double(integrator.solver.maxSteps));
+        else
+            e.adaptiveRuns += seeds;
+        e.samplesPerRun = std::max(e.samplesPerRun, frames + steps);
+        e.numbers += double(seeds) * (frames * e.numbersPerSample + steps * numbersPerStep(scene, n));
+    }
+    return e;
+}
+
+std::optional<std::string> checkKeptNumbers(const Scene &scene)
+{
+    const KeptEstimate e = estimateKeptNumbers(scene);
+    if (!(e.numbers > kMaxKeptNumbers))
+        return std::nullopt;
+    return "the runs would keep about " + format(e.numbers) + " numbers in memory (" + std::to_string(e.runs) +
+           " runs of up to " + format(e.samplesPerRun) + " samples, " + format(e.numbersPerSample) +
+           " numbers each); at most " + format(kMaxKeptNumbers) + " (" + format(kMaxKeptNumbers * 8 / 1e9) +
+           " GB): use fewer seeds, integrators, frames or steps";
+}
+
+SolverDef keptSolver(const Scene &scene, const IntegratorDef &integrator)
+{
+    SolverDef solver = integrator.solver;
+    const KeptEstimate e = estimateKeptNumbers(scene);
+    const int n = fieldDimension(scene.field);
+    double share = 0;
+    if (e.numbers <= kMaxKeptNumbers) {
+        // Fixed steps are counted in the estimate the loader checked; what it leaves is shared by
+        // the adaptive runs alike.
+        if (!isAdaptive(solver))
+            return solver;
+        share = (kMaxKeptNumbers - e.numbers) / double(std::max<std::size_t>(1, e.adaptiveRuns));
+    } else {
+        // A scene edited past the budget (seeds added in the window): every run its equal share.
+        const double span = std::abs(scene.time.t1 - scene.time.t0);
+        const double frames = directions(scene) * (span / scene.time.frame + 1);
+        share = kMaxKeptNumbers / double(std::max<std::size_t>(1, e.runs)) - frames * e.numbersPerSample;
+    }
+    const double steps = share / numbersPerStep(scene, n) / directions(scene);
+    if (steps < double(solver.maxSteps))
+        solver.maxSteps = std::max<std::int64_t>(1, std::int64_t(steps));
+    return solver;
+}
+
+void explainKeptBound(const Scene &scene, const IntegratorDef &integrator, RunResult &result)
+{
+    if (result.status != RunStatus::MaxSteps)
+        return;
+    const SolverDef kept = keptSolver(scene, integrator);
+    if (kept.maxSteps < integrator.solver.maxSteps)
+        result.message += ": the memory budget of the scene's runs (" + format(kMaxKeptNumbers) +
+                          " numbers) allows this run " + std::to_string(kept.maxSteps) + " steps";
+}
+
+std::vector<SceneRun> solveScene(const Scene &scene, const std::function<OutputDef(const IntegratorDef &)> &output,
+                                 RunControl *control)
+{
+    // The runs are kept: each is bounded by its share of the memory budget.
+    Scene bounded = scene;
+    for (IntegratorDef &integrator : bounded.integrators)
+        integrator.solver = keptSolver(scene, integrator);
+    std::vector<SceneRun> runs;
+    Trajectory current;
+    forEachSceneRun(
+        bounded, output, [&current](std::size_t, std::size_t) -> Observer & { return current = Trajectory{}; },
+        [&](SceneRun &&run) {
+            run.trajectory = std::move(current);
+            explainKeptBound(scene, scene.integrators[run.integrator], run.result);
+            runs.push_back(std::move(run));
+        },
+        control);
     return runs;
 }
 

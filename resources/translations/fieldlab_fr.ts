@@ -622,20 +622,28 @@
         <translation>la taille %1×%2 sort de l’intervalle 16…16384 pixels</translation>
     </message>
     <message>
-        <source>cannot write the PNG (missing folder or no permission)</source>
-        <translation>impossible d’écrire le PNG (dossier absent ou permission refusée)</translation>
-    </message>
-    <message>
-        <source>cannot write the SVG (missing folder or no permission)</source>
-        <translation>impossible d’écrire le SVG (dossier absent ou permission refusée)</translation>
-    </message>
-    <message>
-        <source>cannot write the PDF (missing folder or no permission)</source>
-        <translation>impossible d’écrire le PDF (dossier absent ou permission refusée)</translation>
-    </message>
-    <message>
         <source>unknown picture format &apos;.%1&apos; (png, svg or pdf)</source>
         <translation>format d’image inconnu «&#xa0;.%1&#xa0;» (png, svg ou pdf)</translation>
+    </message>
+    <message>
+        <source>cannot write the picture: %1</source>
+        <translation>impossible d’écrire l’image&#xa0;: %1</translation>
+    </message>
+    <message>
+        <source>out of memory for a %1×%2 picture</source>
+        <translation>mémoire insuffisante pour une image de %1×%2</translation>
+    </message>
+    <message>
+        <source>cannot encode the PNG</source>
+        <translation>impossible d’encoder le PNG</translation>
+    </message>
+    <message>
+        <source>cannot draw the SVG</source>
+        <translation>impossible de dessiner le SVG</translation>
+    </message>
+    <message>
+        <source>cannot draw the PDF</source>
+        <translation>impossible de dessiner le PDF</translation>
     </message>
 </context>
 <context>
@@ -759,12 +767,8 @@
         <translation>la taille doit être positive</translation>
     </message>
     <message>
-        <source>&apos;%1&apos;: the extension must be .png, .svg or .pdf</source>
-        <translation>«&#xa0;%1&#xa0;»&#xa0;: l’extension doit être .png, .svg ou .pdf</translation>
-    </message>
-    <message>
-        <source>cannot write &apos;%1&apos;</source>
-        <translation>impossible d’écrire «&#xa0;%1&#xa0;»</translation>
+        <source>cannot draw &apos;%1&apos;</source>
+        <translation>impossible de dessiner «&#xa0;%1&#xa0;»</translation>
     </message>
 </context>
 <context>

@@ -11,3 +11,9 @@ add_dependencies(test_cli_bench fieldlab-cli)
 fieldlab_add_qtest(test_cli_bad_input SOURCES test_cli_bad_input.cpp)
 target_compile_definitions(test_cli_bad_input PRIVATE FIELDLAB_CLI_PATH="$<TARGET_FILE:fieldlab-cli>")
 add_dependencies(test_cli_bad_input fieldlab-cli)
+
+# Hostile input, round two (issue 14): printed text, SVG as XML, outputs that are never the input,
+# write errors, streaming and memory.
+fieldlab_add_qtest(test_cli_hostile SOURCES test_cli_hostile.cpp LIBS fieldlab_cli_lib)
+target_compile_definitions(test_cli_hostile PRIVATE FIELDLAB_CLI_PATH="$<TARGET_FILE:fieldlab-cli>")
+add_dependencies(test_cli_hostile fieldlab-cli)

@@ -69,6 +69,37 @@ void TestCliBadInput::initTestCase()
     write("particles.json", R"({"fieldlab": 1, "field": {"kind": "particles", "particles": [)" +
                                 QByteArray("{\"x\": [0, 0]}, ").repeated(20000) + R"({"x": [0, 0]}]}})");
     QVERIFY(QDir(m_dir.path()).mkdir("a-directory.json"));
+    // Issue 14: expressions only read, keys are given once, limits count characters and their product.
+    write("assignment-invariant.json", rotationScene(R"(, "invariant": "x=100")"));
+    write("assignment-exact.json", R"json({"fieldlab": 1, "field": {"kind": "expression", "rhs": ["y", "-x"],
+                                           "exact": ["x0*cos(t) + y0*sin(t)", "y=0"]}})json");
+    write("nul-in-rhs.json", R"({"fieldlab": 1, "field": {"kind": "expression", "rhs": ["y\u0000 + 1e9", "-x"]}})");
+    write("control-in-rhs.json", R"({"fieldlab": 1, "field": {"kind": "expression", "rhs": ["y", "-x\u0001"]}})");
+    write("assignment-particle-force.json",
+          R"({"fieldlab": 1, "field": {"kind": "particles", "particles": [{"x": [0, 0]}],
+              "effects": [{"type": "field-force", "field": {"kind": "expression", "rhs": ["x=1", "0"]}}]}})");
+    write("duplicate-key.json", R"({"fieldlab": 1, "title": "a", "title": "b", "field": {"kind": "preset", "name": "rotation"}})");
+    write("duplicate-nested-key.json", rotationScene(R"(, "integrators": [{"method": "rk4", "h": 0.1}, {"method": "euler", "h": 0.1, "h": 0.2}])"));
+    write("duplicate-field-key.json", R"({"fieldlab": 1, "field": {"kind": "preset", "name": "rotation", "name": "saddle"}})");
+    QByteArray accented;
+    for (int i = 0; i < 10000; ++i)
+        accented += "\u00e9";
+    write("title-10000-characters.json", rotationScene(R"(, "title": ")" + accented + "\"") );
+    write("title-10001-characters.json", rotationScene(R"(, "title": ")" + accented + "e\""));
+    QByteArray manySeeds = R"(, "seeds": [)";
+    for (int i = 0; i < 100; ++i)
+        manySeeds += i ? ", [1, 0]" : "[1, 0]";
+    QByteArray manyIntegrators = R"(, "integrators": [)";
+    for (int i = 0; i < 32; ++i)
+        manyIntegrators += i ? R"(, {"method": "dopri5", "adaptive": true})" : R"({"method": "dopri5", "adaptive": true})";
+    write("budget-frames.json", rotationScene(manySeeds + "]" + manyIntegrators + R"(], "time": {"t1": 900, "frame": 0.001})"));
+    write("budget-steps.json", rotationScene(R"(, "seeds": [[1, 0]], "integrators": [{"method": "euler", "h": 1e-8, "max_steps": 1000000000}], "time": {"t1": 10})"));
+    QByteArray twoHundredSeeds = R"(, "seeds": [)";
+    for (int i = 0; i < 200; ++i)
+        twoHundredSeeds += i ? ", [1, 0]" : "[1, 0]";
+    write("budget-seeds.json", rotationScene(twoHundredSeeds + R"(], "integrators": [{"method": "rk4", "h": 1e-5}], "time": {"t1": 10})"));
+    QFile::link(file("loop-b.json"), file("loop-a.json"));
+    QFile::link(file("loop-a.json"), file("loop-b.json"));
     write("valid.json", rotationScene());
     write("unreadable.json", rotationScene());
     QFile::setPermissions(file("unreadable.json"), QFileDevice::Permissions());
@@ -119,6 +150,53 @@ void TestCliBadInput::refused_data()
                                                   << "--field: variable name 'x' is used twice";
     QTest::newRow("expression: a comma at the top level of a scene's component") << check("expression.json") << 2
                                                                                  << "field.rhs[1]: unexpected end of expression at 2";
+    // Expressions only read (issue 14): muparser's assignments would write the state or t.
+    const QString assignment = "assignment '=' is not allowed: an expression only reads its variables (for a comparison write '==')";
+    QTest::newRow("expression: an assignment to a variable") << solve("x=5, x", "1,0") << 2
+                                                             << "--field component 1 'x=5': " + assignment + " at 1";
+    QTest::newRow("expression: an assignment to t") << solve("y, (t=t+1)*0+t", "1,0") << 2
+                                                    << "--field component 2 ' (t=t+1)*0+t': " + assignment + " at 3";
+    QTest::newRow("expression: a compound assignment") << solve("x+=1, y", "1,0") << 2
+                                                       << "--field component 1 'x+=1': assignment '+=' is not allowed: an expression only reads its variables at 1";
+    QTest::newRow("expression: a compound assignment /=") << solve("y, x/=2", "1,0") << 2
+                                                          << "--field component 2 ' x/=2': assignment '/=' is not allowed";
+    QTest::newRow("expression: an assignment (analyze)") << QStringList{"analyze", "--field", "x=0, y"} << 2
+                                                         << "--field component 1 'x=0': " + assignment + " at 1";
+    QTest::newRow("expression: an assignment (bench)")
+        << QStringList{"bench", "--field", "x=1", "--x0", "1", "--t1", "1", "--methods", "euler"} << 2
+        << "--field component 1 'x=1': " + assignment + " at 1";
+    QTest::newRow("expression: an assigned invariant") << check("assignment-invariant.json") << 2
+                                                       << "invariant: " + assignment + " at 1";
+    QTest::newRow("expression: an assignment in the exact solution") << check("assignment-exact.json") << 2
+                                                                     << "field.exact[1]: " + assignment + " at 1";
+    QTest::newRow("expression: an assignment in a particle field force") << check("assignment-particle-force.json") << 2
+                                                                         << "field.effects[0].field.rhs[0]: " + assignment + " at 1";
+    QTest::newRow("expression: a NUL inside") << check("nul-in-rhs.json") << 2
+                                              << "field.rhs[0]: control character U+0000 is not allowed at 1";
+    QTest::newRow("expression: a control character inside") << check("control-in-rhs.json") << 2
+                                                             << "field.rhs[1]: control character U+0001 is not allowed at 2";
+    QTest::newRow("expression: a carriage return") << solve("y,\r-x", "1,0") << 2
+                                                  << "control character U+000D is not allowed at 0";
+    QTest::newRow("expression: an escape sequence") << solve("y, -x\x1b[2J", "1,0") << 2
+                                                   << "control character U+001B is not allowed at 3";
+
+    // Keys once, characters not bytes, and the product of the limits (issue 14).
+    QTest::newRow("file: a key twice") << check("duplicate-key.json") << 2 << "title: is given twice: a key may appear once in an object";
+    QTest::newRow("file: a key twice, nested") << check("duplicate-nested-key.json") << 2 << "integrators[1].h: is given twice";
+    QTest::newRow("file: a key twice in the field") << check("duplicate-field-key.json") << 2 << "field.name: is given twice";
+    QTest::newRow("file: a title of 10,001 characters") << check("title-10001-characters.json") << 2
+                                                        << "title: is 10001 characters long (at most 10000)";
+    QTest::newRow("file: a loop of symbolic links") << check("loop-a.json") << 2 << "a loop of symbolic links";
+    QTest::newRow("memory: seeds × integrators × frames")
+        << check("budget-frames.json") << 2
+        << "the runs would keep about 8.64e+09 numbers in memory (3200 runs of up to 9e+05 samples, 3 numbers each); at most 2e+08 (1.6 GB)";
+    QTest::newRow("memory: Euler at h = 1e-8") << check("budget-steps.json") << 2 << "the runs would keep about 3e+09 numbers in memory";
+    QTest::newRow("memory: 200 seeds × 1e6 steps") << check("budget-seeds.json") << 2 << "the runs would keep about 6e+08 numbers in memory";
+    QTest::newRow("memory: solve refuses it too") << QStringList{"solve", "--scene", "@budget-steps.json"} << 2
+                                                  << "the runs would keep about 3e+09";
+    QTest::newRow("memory: render refuses it too") << QStringList{"render", "@budget-seeds.json", "-o", "@budget.png"} << 2
+                                                   << "the runs would keep about 6e+08";
+
     // Run-time faults of a valid expression end the run (exit 3), they are not errors of it.
     QTest::newRow("run time: division by zero") << solve("1/x, 0", "0,0") << 3
                                                 << "rk4: non-finite: diverged (non-finite) at t = 0";

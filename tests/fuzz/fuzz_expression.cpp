@@ -47,11 +47,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
         Vector x(n), dxdt(n);
         Matrix J;
         const double probes[] = {0.0, 1.0, -1.5, 1e300, -0.0};
+        Vector again(n);
         for (const double p : probes) {
             x.setConstant(p);
             system.evaluate(p, x, dxdt);
             if (dxdt.size() != n)
                 __builtin_trap();
+            // An expression only reads: the same state gives the same values, bit for bit (an
+            // assignment such as `x=5, x` would change what the second evaluation reads).
+            system.evaluate(p, x, again);
+            for (int i = 0; i < n; ++i)
+                if (!(dxdt[i] == again[i] || (std::isnan(dxdt[i]) && std::isnan(again[i]))))
+                    __builtin_trap();
         }
         if (system.hasJacobian())
             system.jacobian(0.5, x, J);

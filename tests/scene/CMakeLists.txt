@@ -14,3 +14,6 @@ fieldlab_add_qtest(test_drawn_field SOURCES test_drawn_field.cpp)
 
 fieldlab_add_qtest(test_gallery SOURCES test_gallery.cpp)
 target_compile_definitions(test_gallery PRIVATE FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")
+
+fieldlab_add_qtest(test_memory_budget SOURCES test_memory_budget.cpp)
+target_compile_definitions(test_memory_budget PRIVATE FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")

@@ -5,7 +5,9 @@
 
 #include "ui_support.h"
 
+#include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QImage>
 #include <QRegularExpression>
 #include <QSvgRenderer>
@@ -181,10 +183,13 @@ private slots:
         QTest::addColumn<QString>("name");
         QTest::addColumn<QSize>("size");
         QTest::addColumn<QString>("why");
-        QTest::newRow("missing folder, png") << "no/such/folder/picture.png" << QSize(400, 300) << "cannot write the PNG";
-        QTest::newRow("missing folder, svg") << "no/such/folder/picture.svg" << QSize(400, 300) << "cannot write the SVG";
-        QTest::newRow("missing folder, pdf") << "no/such/folder/picture.pdf" << QSize(400, 300) << "cannot write the PDF";
+        QTest::newRow("missing folder, png") << "no/such/folder/picture.png" << QSize(400, 300) << "no/such/folder' does not exist";
+        QTest::newRow("missing folder, svg") << "no/such/folder/picture.svg" << QSize(400, 300) << "no/such/folder' does not exist";
+        QTest::newRow("missing folder, pdf") << "no/such/folder/picture.pdf" << QSize(400, 300) << "no/such/folder' does not exist";
         QTest::newRow("unknown format") << "picture.bmp" << QSize(400, 300) << "unknown picture format '.bmp'";
+        QTest::newRow("a file where the folder should be") << "plain.txt/picture.png" << QSize(400, 300)
+                                                           << "a part of the path is not a folder";
+        QTest::newRow("a folder") << "a-folder.png" << QSize(400, 300) << "it is a folder";
         QTest::newRow("too small") << "picture.png" << QSize(15, 300) << "outside 16";
         QTest::newRow("too large") << "picture.png" << QSize(400, 20000) << "outside 16";
     }
@@ -196,11 +201,15 @@ private slots:
         QFETCH(QString, why);
         openAndWait(QStringLiteral(":/scenes/01-euler-spiral.json"), 0);
         const QString file = m_dir->filePath(name);
+        QFile plain(m_dir->filePath(QStringLiteral("plain.txt")));
+        QVERIFY(plain.open(QIODevice::WriteOnly));
+        plain.close();
+        QDir().mkpath(m_dir->filePath(QStringLiteral("a-folder.png")));
         QString error;
         QVERIFY2(!m_window->exportImage(file, size, &error), "the export is refused");
         QVERIFY2(error.startsWith(file + QStringLiteral(": ")) && error.contains(why),
                  qPrintable(QStringLiteral("error '%1'").arg(error)));
-        QVERIFY2(!QFile::exists(file), "nothing is written");
+        QVERIFY2(!QFileInfo(file).isFile(), "nothing is written");
     }
 
     void csvFailureNamesTheFile()

@@ -1,5 +1,9 @@
 #include "render/scene_export.h"
+#include "render/gallery_text.h"
 
+#include "fieldlab/output_file.h"
+
+#include <QBuffer>
 #include <QCoreApplication>
 #include <QFileInfo>
 #include <QImage>
@@ -8,6 +12,32 @@
 #include <QSvgGenerator>
 
 namespace fieldlab {
+
+QString svgMetadataText(const QString &text)
+{
+    // QSvgGenerator copies its title and description into the file as they are: escaped here, so
+    // that "Tom & Jerry <3" or "</title><script>" stay text and the file stays XML.
+    return text.toHtmlEscaped();
+}
+
+std::optional<QString> checkPictureFile(const QString &fileName, const std::vector<std::string> &inputs)
+{
+    // What the path is comes first: "/dev/full" is a device before it is a name without an extension.
+    if (auto problem = checkOutputFile(fileName.toStdString(), inputs))
+        return QString::fromStdString(*problem);
+    const QString suffix = QFileInfo(fileName).suffix().toLower();
+    if (suffix != QLatin1String("png") && suffix != QLatin1String("svg") && suffix != QLatin1String("pdf"))
+        return QCoreApplication::translate("SceneExport", "unknown picture format '.%1' (png, svg or pdf)").arg(suffix);
+    return std::nullopt;
+}
+
+std::optional<QString> writePictureFile(const QString &fileName, const QByteArray &bytes)
+{
+    if (auto problem = writeFileAtomically(fileName.toStdString(), std::string_view(bytes.constData(), std::size_t(bytes.size()))))
+        return fileName + QStringLiteral(": ") +
+               QCoreApplication::translate("SceneExport", "cannot write the picture: %1").arg(QString::fromStdString(*problem));
+    return std::nullopt;
+}
 
 bool exportPicture(const RenderInput &input, const RenderStyle &style, const QString &fileName, const QSize &size,
                    QString *error)
@@ -21,45 +51,56 @@ bool exportPicture(const RenderInput &input, const RenderStyle &style, const QSt
     };
     if (size.width() < 16 || size.height() < 16 || size.width() > 16384 || size.height() > 16384)
         return fail(QCoreApplication::translate("SceneExport", "size %1×%2 is outside 16…16384 pixels").arg(size.width()).arg(size.height()));
+    if (auto problem = checkPictureFile(fileName))
+        return fail(*problem);
+    const QString title = input.scene ? galleryText(input.scene->title) : QString();
+    // The picture is made in memory and written in one piece (writePictureFile): a failed write
+    // never leaves half a picture where a good file was.
+    QByteArray bytes;
+    QBuffer buffer(&bytes);
+    buffer.open(QIODevice::WriteOnly);
     if (suffix == QLatin1String("png")) {
         QImage image(size, QImage::Format_ARGB32_Premultiplied);
+        if (image.isNull())
+            return fail(QCoreApplication::translate("SceneExport", "out of memory for a %1×%2 picture").arg(size.width()).arg(size.height()));
         image.fill(Qt::white);
         QPainter painter(&image);
         renderer.paint(painter, QRectF(QPointF(0, 0), QSizeF(size)), input);
         painter.end();
-        if (!image.save(fileName, "PNG"))
-            return fail(QCoreApplication::translate("SceneExport", "cannot write the PNG (missing folder or no permission)"));
-        return true;
-    }
-    if (suffix == QLatin1String("svg")) {
+        if (!image.save(&buffer, "PNG"))
+            return fail(QCoreApplication::translate("SceneExport", "cannot encode the PNG"));
+    } else if (suffix == QLatin1String("svg")) {
         QSvgGenerator generator;
-        generator.setFileName(fileName);
+        generator.setOutputDevice(&buffer);
         generator.setSize(size);
         generator.setViewBox(QRect(QPoint(0, 0), size));
-        generator.setTitle(input.scene ? QString::fromStdString(input.scene->title) : QString());
+        generator.setTitle(svgMetadataText(title));
         generator.setDescription(QStringLiteral("FieldLab"));
         QPainter painter;
         if (!painter.begin(&generator))
-            return fail(QCoreApplication::translate("SceneExport", "cannot write the SVG (missing folder or no permission)"));
+            return fail(QCoreApplication::translate("SceneExport", "cannot draw the SVG"));
         renderer.paint(painter, QRectF(QPointF(0, 0), QSizeF(size)), input);
         painter.end();
-        return true;
-    }
-    if (suffix == QLatin1String("pdf")) {
-        QPdfWriter writer(fileName);
+    } else {
+        QPdfWriter writer(&buffer);
         writer.setResolution(96);
         writer.setPageSize(QPageSize(QSizeF(size) * (25.4 / 96.0), QPageSize::Millimeter));
         writer.setPageMargins(QMarginsF(0, 0, 0, 0));
-        writer.setTitle(input.scene ? QString::fromStdString(input.scene->title) : QString());
+        writer.setTitle(title);
         writer.setCreator(QStringLiteral("FieldLab"));
         QPainter painter;
         if (!painter.begin(&writer))
-            return fail(QCoreApplication::translate("SceneExport", "cannot write the PDF (missing folder or no permission)"));
+            return fail(QCoreApplication::translate("SceneExport", "cannot draw the PDF"));
         renderer.paint(painter, QRectF(QPointF(0, 0), QSizeF(size)), input);
         painter.end();
-        return true;
     }
-    return fail(QCoreApplication::translate("SceneExport", "unknown picture format '.%1' (png, svg or pdf)").arg(suffix));
+    buffer.close();
+    if (auto problem = writePictureFile(fileName, bytes)) {
+        if (error != nullptr)
+            *error = *problem;
+        return false;
+    }
+    return true;
 }
 
 } // namespace fieldlab

@@ -3,13 +3,31 @@
 
 #include "render/scene_renderer.h"
 
+#include <QByteArray>
 #include <QSize>
 #include <QString>
 
+#include <optional>
+#include <string>
+#include <vector>
+
 namespace fieldlab {
 
+/// A title or description for QSvgGenerator::setTitle/setDescription, which write it into the
+/// file unescaped: XML-escaped, so that any text a scene holds leaves the SVG well-formed.
+QString svgMetadataText(const QString &text);
+
+/// Why fileName cannot take a picture, or nothing: an extension other than .png, .svg, .pdf, or
+/// what checkOutputFile (output_file.h) refuses — a folder, a device, one of the inputs.
+std::optional<QString> checkPictureFile(const QString &fileName, const std::vector<std::string> &inputs = {});
+
+/// Writes a picture's bytes atomically (writeFileAtomically): the error ("FILE: cannot write the
+/// picture: no space left on the device") or nothing.
+std::optional<QString> writePictureFile(const QString &fileName, const QByteArray &bytes);
+
 /// Writes the picture to fileName; the format follows the extension (.png, .svg, .pdf).
-/// Returns false and sets error (naming the file and why) on failure.
+/// Returns false and sets error (naming the file and why) on failure. The file is written whole or
+/// not at all, and a folder, a device or a pipe is refused.
 bool exportPicture(const RenderInput &input, const RenderStyle &style, const QString &fileName, const QSize &size,
                    QString *error);
 

@@ -112,10 +112,12 @@ void ComputeEngine::start(std::size_t integrator, std::size_t seed)
                 const IntegratorDef &integrator = scene.integrators[job->integrator];
                 const std::vector<double> &x0 = snapshot->starts[job->seed];
                 // The scene's direction of time: forward, the span reversed, or both ways joined.
-                outcome->result = integrateInDirection(*system, scene, integrator.solver,
+                // The run keeps its samples: bounded by its share of the scene's memory budget.
+                outcome->result = integrateInDirection(*system, scene, keptSolver(scene, integrator),
                                                        Eigen::Map<const Vector>(x0.data(), Eigen::Index(x0.size())),
                                                        displayOutput(scene, integrator), outcome->trajectory,
                                                        &job->control);
+                explainKeptBound(scene, integrator, outcome->result);
             }
         } catch (const std::exception &e) {
             outcome->result.status = RunStatus::InvalidInput;

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,12 +26,21 @@ struct SceneRun {
 
 /// Solves every enabled integrator on every initial state (initialStates) over the scene's time
 /// span, integrator-major.
-/// The field is built once and shared (runs are sequential). Throws like buildSystem.
+/// The field is built once and shared (runs are sequential). Throws like buildSystem. Each run's
+/// step bound is keptSolver's.
 std::vector<SceneRun> solveScene(const Scene &scene, const OutputDef &output, RunControl *control = nullptr);
 
 /// The same, with the output policy chosen per integrator.
 std::vector<SceneRun> solveScene(const Scene &scene, const std::function<OutputDef(const IntegratorDef &)> &output,
                                  RunControl *control = nullptr);
+
+/// Every enabled integrator on every initial state, integrator-major, as solveScene, without
+/// keeping the samples: each run's go to the observer `begin(integrator, seed)` returns, as they
+/// come, and its outcome (a SceneRun with an empty trajectory) to `end`. fieldlab-cli solve streams
+/// through it; solveScene keeps them.
+void forEachSceneRun(const Scene &scene, const std::function<OutputDef(const IntegratorDef &)> &output,
+                     const std::function<Observer &(std::size_t integrator, std::size_t seed)> &begin,
+                     const std::function<void(SceneRun &&run)> &end, RunControl *control = nullptr);
 
 /// One seed's run over the scene's span in its direction (TimeDef::direction): t0 → t1; the span
 /// reversed, t0 → t0 − (t1 − t0); or both ways, joined into one trajectory in increasing t through
@@ -38,6 +48,41 @@ std::vector<SceneRun> solveScene(const Scene &scene, const std::function<OutputD
 /// reports the first failure (backward, then forward) and the sum of both runs' costs.
 RunResult integrateInDirection(const System &system, const Scene &scene, const SolverDef &solver, const Vector &x0,
                                const OutputDef &output, Trajectory &trajectory, RunControl *control = nullptr);
+
+/// The same, the samples given to observer as they come, in increasing t for both ways: the
+/// backward half is held until its run ends, then given reversed (its seed once).
+RunResult integrateInDirection(const System &system, const Scene &scene, const SolverDef &solver, const Vector &x0,
+                               const OutputDef &output, Observer &observer, RunControl *control = nullptr);
+
+/// The most numbers the runs of one scene may keep in memory together (the samples a picture or
+/// the window holds): 2e8 doubles, 1.6 GB.
+inline constexpr double kMaxKeptNumbers = 2e8;
+
+/// What the runs of a scene would keep, counted before they run: every enabled integrator on every
+/// initial state, each sample its time and state (and a step record of 4 numbers when the steps
+/// are shown), frames over the whole span (both ways: twice), fixed steps counted exactly.
+/// Adaptive steps are not known in advance: keptSolver bounds them.
+struct KeptEstimate {
+    std::size_t runs = 0;        ///< integrators × initial states
+    std::size_t adaptiveRuns = 0; ///< those of an adaptive method
+    double samplesPerRun = 0;    ///< the largest: frames + fixed steps
+    double numbersPerSample = 0; ///< n + 1
+    double numbers = 0;          ///< the whole scene's
+};
+KeptEstimate estimateKeptNumbers(const Scene &scene);
+
+/// Why the scene's runs cannot be kept within kMaxKeptNumbers, with the estimate, or nothing.
+/// The scene loader refuses such a scene (check, solve, render and the window alike).
+std::optional<std::string> checkKeptNumbers(const Scene &scene);
+
+/// integrator.solver, with an adaptive method's step bound cut to its share of what the estimate
+/// leaves of kMaxKeptNumbers, for runs that keep their samples (solveScene, the window): however
+/// many steps an adaptive method takes, the scene stays within its memory budget. A fixed-step
+/// solver is returned as it is (its steps are in the estimate).
+SolverDef keptSolver(const Scene &scene, const IntegratorDef &integrator);
+
+/// Says in result's message when keptSolver's bound, not the scene's max_steps, ended the run.
+void explainKeptBound(const Scene &scene, const IntegratorDef &integrator, RunResult &result);
 
 /// What a picture needs of a run: every step end, plus the frames inside longer steps —
 /// interpolated linearly for fixed-step methods (their picture is their polyline), by the

@@ -1,10 +1,14 @@
 #include "widgets/plots/analysis_plot.h"
 
 #include "fieldlab/scene.h"
+#include "render/scene_export.h"
 
 #include <qcustomplot.h>
 
+#include <QBuffer>
 #include <QFileInfo>
+#include <QPageSize>
+#include <QPdfWriter>
 #include <QSvgGenerator>
 #include <QVBoxLayout>
 
@@ -88,27 +92,51 @@ QString AnalysisPlot::exportTo(const QString &fileName, QSize size) const
     const QString suffix = QFileInfo(fileName).suffix().toLower();
     if (size.width() <= 0 || size.height() <= 0)
         return tr("the size must be positive");
+    if (auto problem = checkPictureFile(fileName))
+        return fileName + QStringLiteral(": ") + *problem;
+    // Drawn in memory and written in one piece, as the scene's pictures are (scene_export.h).
+    QByteArray bytes;
+    QBuffer buffer(&bytes);
+    buffer.open(QIODevice::WriteOnly);
     bool ok = false;
     if (suffix == QLatin1String("png")) {
-        ok = m_plot->savePng(fileName, size.width(), size.height());
+        ok = m_plot->toPixmap(size.width(), size.height()).save(&buffer, "PNG");
     } else if (suffix == QLatin1String("pdf")) {
-        ok = m_plot->savePdf(fileName, size.width(), size.height());
-    } else if (suffix == QLatin1String("svg")) {
+        QPdfWriter writer(&buffer);
+        writer.setResolution(96);
+        writer.setPageSize(QPageSize(QSizeF(size) * (25.4 / 96.0), QPageSize::Millimeter));
+        writer.setPageMargins(QMarginsF(0, 0, 0, 0));
+        writer.setTitle(m_title->text());
+        writer.setCreator(QStringLiteral("FieldLab"));
+        QCPPainter painter;
+        ok = painter.begin(&writer);
+        if (ok) {
+            painter.setMode(QCPPainter::pmVectorized);
+            painter.setMode(QCPPainter::pmNoCaching);
+            const double scale = double(writer.width()) / size.width();
+            painter.scale(scale, scale);
+            m_plot->toPainter(&painter, size.width(), size.height());
+            ok = painter.end();
+        }
+    } else {
         QSvgGenerator generator;
-        generator.setFileName(fileName);
+        generator.setOutputDevice(&buffer);
         generator.setSize(size);
         generator.setViewBox(QRect(QPoint(0, 0), size));
-        generator.setTitle(m_title->text());
+        generator.setTitle(svgMetadataText(m_title->text()));
         QCPPainter painter;
         ok = painter.begin(&generator);
         if (ok) {
             m_plot->toPainter(&painter, size.width(), size.height());
             ok = painter.end();
         }
-    } else {
-        return tr("'%1': the extension must be .png, .svg or .pdf").arg(fileName);
     }
-    return ok ? QString() : tr("cannot write '%1'").arg(fileName);
+    buffer.close();
+    if (!ok)
+        return tr("cannot draw '%1'").arg(fileName);
+    if (auto problem = writePictureFile(fileName, bytes))
+        return *problem;
+    return {};
 }
 
 void AnalysisPlot::clearPlot()
