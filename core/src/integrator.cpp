@@ -165,6 +165,16 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
     const MethodInfo &info = method.fixed ? method.fixed->info() : method.adaptive->info();
     const bool hasDense = method.fixed ? method.fixed->hasDenseOutput() : method.adaptive->hasDenseOutput();
 
+    // Events are one-sided (System::eventCount): a start on the forbidden side (a particle below
+    // a ground) would never be seen to cross, and passing through is no answer, so it is refused.
+    if (system.eventCount() > 0) {
+        if (std::string side = system.forbiddenSide(ivp.t0, ivp.x0); !side.empty()) {
+            result.status = RunStatus::InvalidInput;
+            result.message = std::move(side);
+            return result;
+        }
+    }
+
     const double t0 = ivp.t0, t1 = ivp.t1;
     const double direction = t1 > t0 ? 1.0 : -1.0;
     const double span = std::abs(t1 - t0);

@@ -1,6 +1,7 @@
 #include "fieldlab/particle_system.h"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace fieldlab {
@@ -9,6 +10,29 @@ const char *effectTypeName(const EffectDef &effect)
 {
     static const char *names[] = {"gravity", "drag", "spring", "field-force", "ground"};
     return names[effect.index()];
+}
+
+std::optional<BelowGround> firstBelowGround(const ParticlesDef &def, const std::function<double(int)> &heightOf)
+{
+    // Below any ground is below the highest one (the first of equal heights is named).
+    int highest = -1;
+    double top = 0;
+    for (std::size_t e = 0; e < def.effects.size(); ++e)
+        if (const auto *g = std::get_if<GroundDef>(&def.effects[e]); g != nullptr && (highest < 0 || g->y > top)) {
+            highest = int(e);
+            top = g->y;
+        }
+    if (highest < 0)
+        return std::nullopt;
+    for (std::size_t i = 0; i < def.particles.size(); ++i) {
+        const double y = heightOf(int(i));
+        if (def.particles[i].fixed || !(y < top))
+            continue;
+        char numbers[64];
+        std::snprintf(numbers, sizeof numbers, "(y = %.6g < %.6g)", y, top);
+        return BelowGround{int(i), "starts below the ground effects[" + std::to_string(highest) + "] " + numbers};
+    }
+    return std::nullopt;
 }
 
 struct ParticleSystem::FieldForce {
@@ -234,6 +258,12 @@ void ParticleSystem::eventFunctions(double, const Vector &X, Vector &g) const
     for (std::size_t k = 0; k < m_grounds.size(); ++k)
         for (std::size_t p = 0; p < free; ++p)
             g[Eigen::Index(k * free + p)] = X[2 * m_free[p] + 1] - m_grounds[k].y;
+}
+
+std::string ParticleSystem::forbiddenSide(double, const Vector &X) const
+{
+    const auto below = firstBelowGround(m_def, [&X](int i) { return X[2 * i + 1]; });
+    return below ? "particles[" + std::to_string(below->particle) + "]: " + below->reason : std::string();
 }
 
 void ParticleSystem::applyEvent(int i, double, Vector &X) const

@@ -370,6 +370,9 @@ ParticlesDef readParticles(const Reader &r, const Json &v, const std::string &pa
         for (std::size_t i = 0; i < items.size(); ++i)
             def.effects.push_back(readEffect(r, items[i], index(ep, i), int(def.particles.size())));
     }
+    // A ground is one-sided: a scene that puts a free particle below one is refused, not resolved.
+    if (const auto below = firstBelowGround(def, [&def](int i) { return def.particles[std::size_t(i)].x[1]; }))
+        throw SceneError(index(listPath, std::size_t(below->particle)), below->reason);
     return def;
 }
 

@@ -1,6 +1,7 @@
 #include "fieldlab/system.h"
 #include "fieldlab/stepper.h"
 
+#include <cstdio>
 #include <stdexcept>
 
 namespace fieldlab {
@@ -18,6 +19,22 @@ void System::exactSolution(double, const Vector &, double, Vector &) const
 void System::eventFunctions(double, const Vector &, Vector &) const {}
 
 void System::applyEvent(int, double, Vector &) const {}
+
+std::string System::forbiddenSide(double t, const Vector &x) const
+{
+    const int count = eventCount();
+    if (count == 0)
+        return {};
+    Vector g(count);
+    eventFunctions(t, x, g);
+    for (int i = 0; i < count; ++i)
+        if (!(g[i] >= 0)) {
+            char value[32];
+            std::snprintf(value, sizeof value, "%.6g", g[i]);
+            return "x0: starts on the forbidden side of event " + std::to_string(i) + " (g = " + value + " < 0)";
+        }
+    return {};
+}
 
 std::vector<std::string> System::variableNames() const
 {

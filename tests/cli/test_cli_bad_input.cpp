@@ -68,6 +68,13 @@ void TestCliBadInput::initTestCase()
     write("nan.json", rotationScene(R"(, "time": {"t1": NaN})"));
     write("particles.json", R"({"fieldlab": 1, "field": {"kind": "particles", "particles": [)" +
                                 QByteArray("{\"x\": [0, 0]}, ").repeated(20000) + R"({"x": [0, 0]}]}})");
+    // A ground is one-sided: particle 1 starts below the higher of two grounds (effects[2]), and
+    // particle 2 below a ground under upward gravity (it would rise through it).
+    write("below-ground.json", R"({"fieldlab": 1, "field": {"kind": "particles", "particles": [{"x": [0, 1]},
+        {"x": [1, 0.25]}], "effects": [{"type": "gravity"}, {"type": "ground", "y": 0},
+        {"type": "ground", "y": 0.5}]}})");
+    write("rising-through-ground.json", R"({"fieldlab": 1, "field": {"kind": "particles", "particles": [{"x": [0, 1]},
+        {"x": [0, 2]}, {"x": [1, -1]}], "effects": [{"type": "gravity", "g": [0, 9.81]}, {"type": "ground", "y": 0}]}})");
     QVERIFY(QDir(m_dir.path()).mkdir("a-directory.json"));
     write("valid.json", rotationScene());
     write("unreadable.json", rotationScene());
@@ -160,6 +167,13 @@ void TestCliBadInput::refused_data()
     QTest::newRow("absurd seed count (scene)") << check("oversized-seeds.json") << 2 << "seeds: has 10001 seeds (at most 10000)";
     QTest::newRow("absurd particle count (scene)") << check("particles.json") << 2
                                                    << "field.particles: has 20001 particles (at most 20000)";
+    const QString below = QStringLiteral("field.particles[1]: starts below the ground effects[2] (y = 0.25 < 0.5)");
+    QTest::newRow("particle below a ground (check)") << check("below-ground.json") << 2 << below;
+    QTest::newRow("particle below a ground (solve)") << QStringList{"solve", "--scene", "@below-ground.json"} << 2 << below;
+    QTest::newRow("particle below a ground (render)")
+        << QStringList{"render", "@below-ground.json", "-o", "@out.png"} << 2 << below;
+    QTest::newRow("particle rising through a ground (check)")
+        << check("rising-through-ground.json") << 2 << "field.particles[2]: starts below the ground effects[1] (y = -1 < 0)";
     QTest::newRow("absurd sweep count (bench)")
         << QStringList{"bench", "--preset", "decay", "--x0", "1", "--t1", "1", "--methods", "euler", "--sweep", "0.1:0.001:1000000"}
         << 2 << "--sweep: COUNT must be a whole number from 2 to 100";

@@ -18,7 +18,8 @@ namespace fieldlab {
 /// Only the effects named in the definition are built; each type keeps its own evaluation
 /// counters (forces and Jacobians), so that a run can prove which code it touched. Counters are
 /// per object: give each thread its own clone(). Ground effects are events: gᵢ = yᵢ − ground for
-/// every free particle, and the jump reflects the normal velocity times the restitution.
+/// every free particle, and the jump reflects the normal velocity times the restitution. A ground
+/// is one-sided (gᵢ < 0, below it, is forbidden): a particle can meet it only from above.
 class ParticleSystem final : public SecondOrderSystem {
 public:
     explicit ParticleSystem(const ParticlesDef &def);
@@ -40,6 +41,8 @@ public:
     int eventCount() const override;
     void eventFunctions(double t, const Vector &x, Vector &g) const override;
     void applyEvent(int i, double t, Vector &x) const override;
+    /// "particles[i]: starts below the ground effects[k] (y = … < …)" (firstBelowGround), or empty.
+    std::string forbiddenSide(double t, const Vector &x) const override;
 
     int particleCount() const { return m_count; }
     /// The initial state the definition gives.

@@ -5,6 +5,9 @@
 #include "fieldlab/field_def.h"
 
 #include <array>
+#include <functional>
+#include <optional>
+#include <string>
 #include <variant>
 #include <vector>
 
@@ -44,6 +47,8 @@ struct FieldForceDef {
 
 /// A floor y = height: a particle crossing it downward bounces, its normal velocity reflected and
 /// scaled by restitution (0: stops, 1: elastic). The course's rigid impact (METHODS.md §7).
+/// A ground is one-sided: the half-space below it is forbidden to every free particle (a state
+/// that starts there is refused; one on the floor itself is in contact and allowed).
 struct GroundDef {
     double y = 0;
     double restitution = 0.9;
@@ -58,5 +63,16 @@ struct ParticlesDef {
     std::vector<ParticleDef> particles;
     std::vector<EffectDef> effects;
 };
+
+/// A free particle below a ground: which particle, and why ("starts below the ground effects[k]
+/// (y = -1 < 0)", k the effect's index in the definition).
+struct BelowGround {
+    int particle = 0;
+    std::string reason;
+};
+
+/// The first free particle (by index) whose height heightOf(i), m, lies below the highest ground
+/// of def (below any ground is below the highest), or nullopt. O(particles + effects).
+std::optional<BelowGround> firstBelowGround(const ParticlesDef &def, const std::function<double(int)> &heightOf);
 
 } // namespace fieldlab

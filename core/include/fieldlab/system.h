@@ -45,6 +45,8 @@ public:
 
     /// Number of event functions gᵢ(X, t): a crossing of gᵢ from positive to non-positive is a
     /// jump of the state (a bounce), located and applied by the integration loop (METHODS.md §7).
+    /// Events are one-sided: gᵢ ≥ 0 is the allowed side and gᵢ < 0 is forbidden, so a state can
+    /// only meet an event from the allowed side; integrate() refuses an x0 with some gᵢ < 0.
     virtual int eventCount() const { return 0; }
 
     /// g = (g₁ … g_m) at (x, t); g is already sized eventCount().
@@ -52,6 +54,10 @@ public:
 
     /// Applies the jump of event i at the crossing (t, x), in place.
     virtual void applyEvent(int i, double t, Vector &x) const;
+
+    /// Why x at t is on the forbidden side of an event (some gᵢ < 0), said with the path of what is
+    /// wrong ("particles[2]: starts below the ground effects[0] (y = -1 < 0)"); empty when none is.
+    virtual std::string forbiddenSide(double t, const Vector &x) const;
 };
 
 } // namespace fieldlab
