@@ -13,6 +13,7 @@ add_library(fieldlab_core
   src/methods.cpp
   src/frame_sampler.cpp
   src/integrator.cpp
+  src/zeno_guard.cpp
   src/presets.cpp
   src/expression_system.cpp
   src/drawn_field.cpp

@@ -1,6 +1,7 @@
 #include "fieldlab/integrator.h"
 #include "fieldlab/evaluator.h"
 #include "fieldlab/methods.h"
+#include "fieldlab/zeno_guard.h"
 
 #include <algorithm>
 #include <chrono>
@@ -242,7 +243,7 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
     Vector gStart(eventCount), gEnd(eventCount), xEvent(n);
     if (eventCount > 0)
         system.eventFunctions(t, x, gStart);
-    int eventsWithoutProgress = 0;
+    ZenoGuard zenoGuard(span);
     bool zeno = false;
 
     // Fixed steps sit on a grid: step i starts at tGrid + i·h, computed rather than summed (a sum
@@ -396,9 +397,10 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
             // together, the one left below the ground would never be seen to cross again.
             system.eventFunctions(tEvent, xEvent, gEnd);
             for (int i = 0; i < eventCount; ++i)
-                if (i == event || (gStart[i] >= 0 && gEnd[i] < 0))
+                if (i == event || (gStart[i] >= 0 && gEnd[i] < 0)) {
                     system.applyEvent(i, tEvent, xEvent);
-            eventsWithoutProgress = std::abs(tEvent - t) <= 1e-12 * span ? eventsWithoutProgress + 1 : 0;
+                    zeno = zenoGuard.onEvent(i, tEvent) || zeno;
+                }
             if (steps)
                 emit(tEvent, xEvent); // after the jump: the new velocity
             t = tEvent;
@@ -411,17 +413,17 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
             else
                 method.adaptive->reset(n);
             system.eventFunctions(t, x, gStart);
-            if (eventsWithoutProgress >= 3) {
-                zeno = true; // bounces accumulating at one instant (a ball coming to rest)
+            if (zeno) { // impacts accumulating at t∞ (a ball coming to rest): see ZenoGuard
                 status = RunStatus::StepUnderflow;
                 break;
             }
         } else {
             emitStep(stepSpan);
             advance(tNew, clipped);
-            if (eventCount > 0)
+            if (eventCount > 0) {
                 gStart = gEnd;
-            eventsWithoutProgress = 0; // a whole step between two events is progress
+                zenoGuard.wholeStep(); // a whole step between two events is progress
+            }
         }
 
         if (control != nullptr && control->progress)

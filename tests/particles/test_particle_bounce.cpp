@@ -29,7 +29,8 @@
 //
 // Coming to rest (e = 0.5): the impacts accumulate at t∞ = t1 (1 + 2e/(1 − e)) = 3 t1; an impact
 // model cannot go past it, so the run must end there with its own status, not hang: the loop's
-// guard stops after three events without progress, as StepUnderflow ("bounces accumulate").
+// guard (ZenoGuard) stops once the geometric rest of the impacts is below the time resolution, as
+// StepUnderflow ("bounces accumulate").
 // RK4 and DOPRI5 are exact between impacts, so they stop at t∞ to round-off. Implicit Euler
 // dissipates (x_n carries +g h t/2, its rebounds are lower), so it stops earlier than t∞. Euler
 // never comes to rest: it settles into a cycle of three steps, leaving the ground at w, at
@@ -37,14 +38,38 @@
 // w − 3gh and leaving again at e(3gh − w): the fixed point w = 3e g h/(1 + e) = g h for
 // e = 0.5, with impacts 3h apart, to t1 (Ok). The guard must not take those impacts, which fall
 // at the very start of a step three steps after the previous one, for an accumulation.
+//
+// Any set of grounds and balls (ZenoGuard, METHODS.md §7): a ball dropped from h0 above the ground
+// it lands on (the highest under it), restitution e, accumulates at
+//   t∞ = t_first + 2 e v1/(g (1 − e)),  v1 = √(2 g h0), t_first = √(2 h0/g),
+// whatever the other grounds and balls. On a ground at y = 0 the intervals shrink geometrically to
+// the time resolution, and RK4 and DOPRI5 stop at t∞ to 1e-9 s, as above. On a ground at y ≠ 0 the
+// height is kept to ulp(y)/2 (5.6e-17 m at 0.5), so the intervals stop shrinking at about
+// 2√(2 ulp/g) ≈ 1e-8 s: the run stops within a few such intervals of t∞, held to 1e-7 s (measured
+// 2e-8 to 6e-8 s). Radau IIA (tol 1e-10) solves its stages to Newton's tolerance, not exactly: its
+// impacts carry their own error (2e-6 s at t∞ on the ground at 0, where no floor arises; 8e-6 s
+// for e = 0.9, whose thirty-odd impacts compound it), held to 2e-5 s. The first ball to come to
+// rest ends the run (two balls dropped from 1 m and 2 m: the one from 1 m, at 3 t_first).
+// Legitimate long sequences must not stop: an elastic ball (e = 1) bounces with the period
+// 2 t_first forever, and five such balls from different heights interleave their impacts; each
+// reaches t1 with the closed-form number of impacts.
+//
+// A ground is one-sided: the half-space below it is forbidden. A free particle that starts below a
+// ground (below the highest one is below one), under either sign of gravity (rising through it from
+// below would cross it the wrong way), is refused as invalid input naming the particle and the
+// ground; a particle on the ground itself is in contact and starts; a fixed particle is not
+// touched by grounds.
 
 #include "particle_support.h"
 
 #include "fieldlab/particle_system.h"
+#include "fieldlab/zeno_guard.h"
 
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace fieldlab {
 
@@ -79,14 +104,15 @@ struct Impact {
     double t, vy;
 };
 
-/// Samples of an every-step trajectory that follow an event of particle p: exactly on the ground.
-std::vector<Impact> impacts(const Trajectory &trajectory, int p = 0)
+/// Samples of an every-step trajectory that follow an event of particle p: exactly on the ground
+/// at height floor (the jump puts the particle there).
+std::vector<Impact> impacts(const Trajectory &trajectory, int p = 0, double floor = 0)
 {
     std::vector<Impact> list;
     const int m = trajectory.dimension / 2;
     for (std::size_t i = 1; i < trajectory.size(); ++i) {
         const Vector x = trajectory.state(i);
-        if (x[2 * p + 1] == 0.0)
+        if (x[2 * p + 1] == floor)
             list.push_back({trajectory.times[i], x[m + 2 * p + 1]});
     }
     return list;
@@ -95,6 +121,42 @@ std::vector<Impact> impacts(const Trajectory &trajectory, int p = 0)
 SolverDef solverFor(const QString &method, double h)
 {
     return h > 0 ? fixedDef(method.toStdString(), h) : adaptiveDef(method.toStdString(), 1e-10);
+}
+
+/// "0.5:0.8, 0:0.5" → grounds (height:restitution), in that order, under gravity (0, −g).
+ParticlesDef scene(const QString &grounds, const QString &heights)
+{
+    ParticlesDef def;
+    int b = 0;
+    for (const QString &h : heights.split(','))
+        def.particles.push_back(particle(0.3 * b++, h.toDouble()));
+    def.effects = {gravity(0, -kGravity)};
+    for (const QString &g : grounds.split(',')) {
+        const QStringList parts = g.trimmed().split(':');
+        def.effects.push_back(ground(parts[0].toDouble(), parts[1].toDouble()));
+    }
+    return def;
+}
+
+/// The ground a ball starting at y lands on: the highest (the first listed of equal ones, whose
+/// jump applies first and leaves the others nothing to reflect).
+GroundDef landing(const ParticlesDef &def)
+{
+    GroundDef top;
+    bool any = false;
+    for (const EffectDef &e : def.effects)
+        if (const auto *g = std::get_if<GroundDef>(&e); g != nullptr && (!any || g->y > top.y)) {
+            top = *g;
+            any = true;
+        }
+    return top;
+}
+
+/// t∞ = t_first + 2 e v1/(g (1 − e)) of a ball dropped from h0 above its ground, e < 1.
+double restTime(double h0, double e)
+{
+    const double v1 = std::sqrt(2 * kGravity * h0), tFirst = std::sqrt(2 * h0 / kGravity);
+    return tFirst + 2 * e * v1 / (kGravity * (1 - e));
 }
 
 } // namespace
@@ -111,6 +173,14 @@ private slots:
     void landingTogether();
     void comesToRest_data();
     void comesToRest();
+    void accumulation_data();
+    void accumulation();
+    void elasticForever_data();
+    void elasticForever();
+    void zenoGuard_data();
+    void zenoGuard();
+    void startsBelowGround_data();
+    void startsBelowGround();
 };
 
 void TestParticleBounce::impactTimes_data()
@@ -337,6 +407,279 @@ void TestParticleBounce::comesToRest()
                               .arg(kGravity * h);
     qInfo("%s", qPrintable(cycle));
     QVERIFY2(std::abs(spacing / (3 * h) - 1) <= 1e-6 && std::abs(rebound / (kGravity * h) - 1) <= 1e-6, msg(cycle));
+}
+
+void TestParticleBounce::accumulation_data()
+{
+    QTest::addColumn<QString>("method");
+    QTest::addColumn<double>("h");          // 0: adaptive
+    QTest::addColumn<QString>("grounds");   // height:restitution, …
+    QTest::addColumn<QString>("heights");   // the balls' starting heights
+    QTest::addColumn<double>("tolerance");  // on tEnd − t∞, s (header)
+
+    QTest::newRow("rk4 h=0.01, one ground at 0") << "rk4" << 0.01 << "0:0.5" << "1" << 1e-9;
+    QTest::newRow("dopri5, one ground at 0, e=0.9") << "dopri5" << 0.0 << "0:0.9" << "1" << 1e-9;
+    QTest::newRow("dopri5, one ground at 0, e=0") << "dopri5" << 0.0 << "0:0" << "1" << 1e-9;
+    QTest::newRow("dopri5, one ground at 0.5") << "dopri5" << 0.0 << "0.5:0.5" << "1" << 1e-7;
+    QTest::newRow("dopri5, grounds at 0 and 0.5") << "dopri5" << 0.0 << "0:0.5, 0.5:0.5" << "1" << 1e-7;
+    QTest::newRow("rk4 h=0.01, grounds at 0.5 and 0") << "rk4" << 0.01 << "0.5:0.5, 0:0.5" << "1" << 1e-7;
+    QTest::newRow("rk4 h=0.1, grounds at -2 and -1, e=0.7") << "rk4" << 0.1 << "-2:0.7, -1:0.7" << "1" << 1e-7;
+    QTest::newRow("rk4 h=0.05, equal grounds at 0, e=0.5 and 0.8") << "rk4" << 0.05 << "0:0.5, 0:0.8" << "1" << 1e-9;
+    QTest::newRow("dopri5, two balls from 1 m and 2 m") << "dopri5" << 0.0 << "0:0.5" << "1,2" << 1e-9;
+    QTest::newRow("rk4 h=0.01, two balls from 2 m and 1 m, grounds at 0 and -1")
+        << "rk4" << 0.01 << "0:0.5, -1:0.8" << "2,1" << 1e-9;
+    QTest::newRow("radau5, one ground at 0") << "radau5" << 0.0 << "0:0.5" << "1" << 2e-5;
+    QTest::newRow("radau5, one ground at 0.5") << "radau5" << 0.0 << "0.5:0.5" << "1" << 2e-5;
+    QTest::newRow("radau5, grounds at 0 and 0.5, e=0.9") << "radau5" << 0.0 << "0:0.9, 0.5:0.9" << "1" << 2e-5;
+}
+
+void TestParticleBounce::accumulation()
+{
+    QFETCH(QString, method);
+    QFETCH(double, h);
+    QFETCH(QString, grounds);
+    QFETCH(QString, heights);
+    QFETCH(double, tolerance);
+
+    const ParticlesDef def = scene(grounds, heights);
+    const ParticleSystem system(def);
+    const GroundDef floor = landing(def);
+    double tRest = 1e300;
+    for (const ParticleDef &p : def.particles)
+        tRest = std::min(tRest, restTime(p.x[1] - floor.y, floor.restitution));
+    SolverDef solver = solverFor(method, h);
+    solver.maxSteps = 100000;
+    Trajectory trajectory;
+    const RunResult result = run(system, solver, 0, 20, system.initialState(), trajectory);
+    const QString report = QStringLiteral("%1: %2 (t∞ = %3 s, tEnd − t∞ = %4 s), %5 accepted, %6 rejected steps")
+                               .arg(QTest::currentDataTag(), describe(result))
+                               .arg(tRest, 0, 'g', 12)
+                               .arg(result.tEnd - tRest, 0, 'e', 2)
+                               .arg(result.stats.accepted)
+                               .arg(result.stats.rejected);
+    qInfo("%s", qPrintable(report));
+    QVERIFY2(result.status == RunStatus::StepUnderflow, msg(report));
+    QVERIFY2(result.stats.accepted + result.stats.rejected < solver.maxSteps / 10, msg(report));
+    char at[32];
+    std::snprintf(at, sizeof at, "%.6g", result.tEnd);
+    QCOMPARE(QString::fromStdString(result.message),
+             QStringLiteral("bounces accumulate at t = %1 (the body comes to rest: resting contact is beyond an impact model)")
+                 .arg(at));
+    QVERIFY2(std::abs(result.tEnd - tRest) <= tolerance, msg(report));
+}
+
+void TestParticleBounce::elasticForever_data()
+{
+    QTest::addColumn<QString>("method");
+    QTest::addColumn<double>("h");
+    QTest::addColumn<QString>("grounds");
+    QTest::addColumn<QString>("heights");
+
+    QTest::newRow("rk4 h=0.05, ground at 0") << "rk4" << 0.05 << "0:1" << "1";
+    QTest::newRow("dopri5, ground at 0") << "dopri5" << 0.0 << "0:1" << "1";
+    QTest::newRow("dopri5, ground at 0.5") << "dopri5" << 0.0 << "0.5:1" << "1";
+    QTest::newRow("rk4 h=0.01, grounds at 0.5 and 0") << "rk4" << 0.01 << "0.5:1, 0:1" << "1.5";
+    QTest::newRow("dopri5, five balls") << "dopri5" << 0.0 << "0:1" << "0.5,0.8,1.3,1.7,2.2";
+}
+
+void TestParticleBounce::elasticForever()
+{
+    QFETCH(QString, method);
+    QFETCH(double, h);
+    QFETCH(QString, grounds);
+    QFETCH(QString, heights);
+
+    const double t1 = 100;
+    const ParticlesDef def = scene(grounds, heights);
+    const ParticleSystem system(def);
+    const GroundDef floor = landing(def);
+    Trajectory trajectory;
+    const RunResult result = run(system, solverFor(method, h), 0, t1, system.initialState(), trajectory);
+    QVERIFY2(result.status == RunStatus::Ok, msg(describe(result)));
+    QCOMPARE(result.tEnd, t1);
+    for (int b = 0; b < int(def.particles.size()); ++b) {
+        // Impacts at t_first (2k + 1), k = 0, 1, …: floor((t1 − t_first)/(2 t_first)) + 1 of them.
+        const double tFirst = std::sqrt(2 * (def.particles[std::size_t(b)].x[1] - floor.y) / kGravity);
+        const double periods = (t1 - tFirst) / (2 * tFirst);
+        QVERIFY2(std::abs(periods - std::round(periods)) > 1e-3, "t1 too near an impact to count");
+        const std::size_t expected = std::size_t(std::floor(periods)) + 1;
+        const std::vector<Impact> found = impacts(trajectory, b, floor.y);
+        QVERIFY2(found.size() == expected,
+                 msg(QStringLiteral("ball %1: %2 impacts, closed form %3").arg(b).arg(found.size()).arg(expected)));
+        QVERIFY2(std::abs(found.back().t - tFirst * double(2 * expected - 1)) <= 1e-8,
+                 msg(QStringLiteral("ball %1: last impact at %2 s, closed form %3 s")
+                         .arg(b)
+                         .arg(found.back().t, 0, 'g', 15)
+                         .arg(tFirst * double(2 * expected - 1), 0, 'g', 15)));
+    }
+}
+
+void TestParticleBounce::zenoGuard_data()
+{
+    QTest::addColumn<QString>("sequence");
+    QTest::addColumn<bool>("accumulates");
+
+    QTest::newRow("geometric r=0.5") << "geometric" << true;
+    QTest::newRow("geometric, alternating between two functions") << "alternating" << true;
+    QTest::newRow("geometric, then stalled at 1e-8 within first steps") << "stalled" << true;
+    QTest::newRow("stops dead: intervals of 1e-15") << "dead" << true;
+    QTest::newRow("one geometric among nineteen periodic") << "one among many" << true;
+    QTest::newRow("constant period 0.9") << "periodic" << false;
+    QTest::newRow("twenty functions, incommensurate periods") << "many periodic" << false;
+    QTest::newRow("geometric, then 1e-8 apart after whole steps") << "step-resolved" << false;
+}
+
+void TestParticleBounce::zenoGuard()
+{
+    QFETCH(QString, sequence);
+    QFETCH(bool, accumulates);
+
+    // A span of 10 s: the time resolution is 1e-11 s.
+    ZenoGuard guard(10);
+    double t = 0, fired = -1, expected = -1, within = 0;
+    // Feeds event i at t; false when the guard said Zeno.
+    const auto event = [&](int i) {
+        if (fired < 0 && guard.onEvent(i, t))
+            fired = t;
+        return fired < 0;
+    };
+    if (sequence == "geometric" || sequence == "alternating") {
+        // τ_k = 2 (1 − 2^−k) → 2 (r = 0.5), or τ = Σ 0.7^k → 1/(1 − 0.7) over two functions.
+        const double r = sequence == "geometric" ? 0.5 : 0.7;
+        double d = sequence == "geometric" ? 1 : r;
+        expected = sequence == "geometric" ? 2 : r / (1 - r);
+        within = 1e-10;
+        for (int k = 0; k < 200 && event(sequence == "geometric" ? 0 : k % 2); ++k, d *= r)
+            t += d;
+    } else if (sequence == "stalled") {
+        double d = 0.45;
+        for (int k = 0; k < 10000; ++k) {
+            if (!event(0))
+                break;
+            if (d > 1e-8) {
+                d *= 0.5;
+            } else if (expected < 0) {
+                expected = t; // the floor is reached here: the guard must stop within ten intervals
+                within = 10e-8;
+            }
+            t += d > 1e-8 ? d : 1e-8 * (k % 2 ? 1.01 : 0.99);
+        }
+    } else if (sequence == "dead") {
+        t = 1;
+        expected = 1;
+        within = 1e-14;
+        for (int k = 0; k < 100 && event(0); ++k)
+            t += 1e-15;
+    } else if (sequence == "one among many") {
+        // Ball 0 comes to rest at 2 (intervals 2^−k) while nineteen others bounce every 0.1·(1 + i/20) s.
+        double d = 1, next0 = 0;
+        std::vector<double> next(20, 0);
+        for (int i = 1; i < 20; ++i)
+            next[std::size_t(i)] = 0.01 * i;
+        expected = 2;
+        within = 1e-10;
+        for (int k = 0; k < 100000; ++k) {
+            int i = 0;
+            for (int j = 1; j < 20; ++j)
+                if (next[std::size_t(j)] < next[std::size_t(i)])
+                    i = j;
+            if (next0 <= next[std::size_t(i)])
+                i = 0;
+            t = i == 0 ? next0 : next[std::size_t(i)];
+            if (!event(i))
+                break;
+            if (i == 0) {
+                next0 += d;
+                d *= 0.5;
+            } else {
+                next[std::size_t(i)] += 0.1 * (1 + i / 20.0);
+            }
+        }
+    } else if (sequence == "periodic") {
+        for (int k = 0; k < 100000 && event(0); ++k)
+            t += 0.9;
+    } else if (sequence == "many periodic") {
+        std::vector<double> next(20), period(20);
+        for (int i = 0; i < 20; ++i) {
+            period[std::size_t(i)] = 0.5 + std::sqrt(2.0) * i / 7;
+            next[std::size_t(i)] = std::fmod(std::sqrt(3.0) * i, 1.0);
+        }
+        for (int k = 0; k < 100000; ++k) {
+            const auto i = std::size_t(std::min_element(next.begin(), next.end()) - next.begin());
+            t = next[i];
+            if (!event(int(i)))
+                break;
+            next[i] += period[i];
+        }
+    } else if (sequence == "step-resolved") {
+        // Euler's cycle, scaled down: impacts 1e-8 apart after the fall, whole steps between them.
+        double d = 0.45;
+        for (int k = 0; k < 100000 && event(0); ++k) {
+            d = std::max(0.5 * d, 1e-8);
+            guard.wholeStep();
+            guard.wholeStep();
+            t += d;
+        }
+    }
+    const QString report = QStringLiteral("%1: %2 (expected at %3 s)")
+                               .arg(sequence,
+                                    fired < 0 ? QStringLiteral("never fired")
+                                              : QStringLiteral("fired at t = %1 s").arg(fired, 0, 'g', 15))
+                               .arg(expected, 0, 'g', 15);
+    qInfo("%s", qPrintable(report));
+    QCOMPARE(fired >= 0, accumulates);
+    if (accumulates)
+        QVERIFY2(std::abs(fired - expected) <= within, msg(report));
+}
+
+void TestParticleBounce::startsBelowGround_data()
+{
+    QTest::addColumn<double>("gravityY");
+    QTest::addColumn<QString>("grounds");
+    QTest::addColumn<QString>("heights");
+    QTest::addColumn<QString>("message"); // empty: the run starts
+
+    QTest::newRow("below the ground") << -kGravity << "0:0.5" << "1,-1"
+                                      << "particles[1]: starts below the ground effects[1] (y = -1 < 0)";
+    QTest::newRow("below, rising under upward gravity") << kGravity << "0:0.5" << "-0.5"
+                                                        << "particles[0]: starts below the ground effects[1] (y = -0.5 < 0)";
+    QTest::newRow("between two grounds: below the higher") << -kGravity << "0:0.5, 2:0.5" << "3,1"
+                                                           << "particles[1]: starts below the ground effects[2] (y = 1 < 2)";
+    QTest::newRow("a hair below") << -kGravity << "0.5:0.5" << "0.49999999999999994"
+                                  << "particles[0]: starts below the ground effects[1] (y = 0.5 < 0.5)";
+    QTest::newRow("on the ground: contact, starts") << -kGravity << "0:0.5" << "0" << "";
+}
+
+void TestParticleBounce::startsBelowGround()
+{
+    QFETCH(double, gravityY);
+    QFETCH(QString, grounds);
+    QFETCH(QString, heights);
+    QFETCH(QString, message);
+
+    ParticlesDef def = scene(grounds, heights);
+    def.effects[0] = gravity(0, gravityY);
+    const ParticleSystem system(def);
+    Trajectory trajectory;
+    const RunResult result = run(system, fixedDef("rk4", 0.01), 0, 1, system.initialState(), trajectory);
+    qInfo("%s: %s", QTest::currentDataTag(), qPrintable(describe(result)));
+    if (message.isEmpty()) {
+        QVERIFY2(result.status != RunStatus::InvalidInput, msg(describe(result)));
+        for (std::size_t i = 0; i < trajectory.size(); ++i)
+            QVERIFY2(trajectory.state(i)[1] >= 0, msg(QStringLiteral("sank to %1 m").arg(trajectory.state(i)[1])));
+        return;
+    }
+    QCOMPARE(int(result.status), int(RunStatus::InvalidInput));
+    QCOMPARE(QString::fromStdString(result.message), message);
+    QCOMPARE(trajectory.size(), std::size_t(0)); // refused before the first sample
+    // A fixed particle is not touched by the grounds: pinned below one, it is no refusal.
+    def.particles.back().fixed = true;
+    const ParticleSystem pinned(def);
+    if (def.particles.size() > 1) {
+        Trajectory again;
+        const RunResult ok = run(pinned, fixedDef("rk4", 0.01), 0, 0.1, pinned.initialState(), again);
+        QVERIFY2(ok.status == RunStatus::Ok, msg(describe(ok)));
+    }
 }
 
 } // namespace fieldlab
