@@ -26,10 +26,9 @@ void Evaluator::jacobian(double t, const Vector &x, Matrix &J, const Vector *fx)
         fx = &m_fBase;
     }
     m_xPerturbed = x;
-    const double eps = std::numeric_limits<double>::epsilon();
     for (int j = 0; j < m_n; ++j) {
         const double xj = x[j];
-        double delta = std::sqrt(eps * std::max(1e-5, std::abs(xj)));
+        double delta = differenceIncrement(xj);
         // Make the increment exactly representable so that (x + δ) − x == δ.
         const double shifted = xj + delta;
         delta = shifted - xj;

@@ -30,18 +30,24 @@ FrameSampler::FrameSampler(double t0, double t1, double interval, FrameMode mode
       m_mode(mode), m_emit(std::move(emit))
 {
     const double span = std::abs(t1 - t0);
-    // Regular frames t0 + kΔ, k = 0 … K; then t1 itself when it is not one of them.
-    const auto regular = std::int64_t(std::floor(span / m_interval * (1 + 1e-12))) + 1;
-    const double last = t0 + m_direction * double(regular - 1) * m_interval;
-    m_count = regular + (std::abs(t1 - last) > 1e-9 * m_interval ? 1 : 0);
+    // Regular frames t0 + kΔ, k = 0 … K, none past t1 (K is cut where rounding put t0 + KΔ there);
+    // the last is replaced by t1 when it is within 1e-9 Δ of it, otherwise t1 follows it. So the
+    // last frame is t1 exactly whatever Δ (10⁹ × the span included: K = 0, frames t0 and t1).
+    auto k = std::int64_t(std::floor(span / m_interval));
+    while (k > 0 && m_direction * (t1 - regularTime(k)) < 0)
+        --k;
+    const bool lastIsT1 = k > 0 && std::abs(t1 - regularTime(k)) <= 1e-9 * m_interval;
+    m_count = lastIsT1 ? k + 1 : k + 2;
 }
+
+double FrameSampler::regularTime(std::int64_t k) const { return m_t0 + m_direction * (double(k) * m_interval); }
 
 double FrameSampler::frameTime(std::int64_t k) const
 {
     // The last frame is t1 exactly, whether it is a regular one or the extra one.
     if (k >= m_count - 1)
         return m_t1;
-    return m_t0 + m_direction * double(k) * m_interval;
+    return regularTime(k);
 }
 
 void FrameSampler::start(const Vector &x0)
@@ -100,7 +106,9 @@ void FrameSampler::onStep(const StepSpan &span)
     StepInterpolant interpolant(span);
     while (!finished()) {
         const double tf = frameTime(m_next);
-        if (m_direction * (tf - span.tB) > slack)
+        // A frame past tB waits for the next step, however close: emitted now it would come
+        // before the step end tB in the samples (StepsAndFrames) and break their time order.
+        if (m_direction * (tf - span.tB) > 0)
             return;
         const double theta = h == 0 ? 1.0 : (tf - span.tA) / h;
         if (std::abs(tf - span.tB) <= slack) {

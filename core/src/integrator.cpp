@@ -9,6 +9,7 @@
 #include <limits>
 #include <memory>
 #include <stdexcept>
+#include <tuple>
 
 namespace fieldlab {
 
@@ -47,9 +48,23 @@ constexpr double kMaxFrames = 1e7;
 
 std::string format(double v)
 {
+    if (std::isnan(v))
+        return "nan"; // not "-nan": the sign of a NaN (sqrt(−1) sets it) means nothing to a reader
     char buffer[32];
     std::snprintf(buffer, sizeof buffer, "%.6g", v);
     return buffer;
+}
+
+/// "(1, -2.5)": the first six components, then how many there are.
+std::string formatState(const Vector &x)
+{
+    std::string text = "(";
+    const Eigen::Index shown = std::min<Eigen::Index>(x.size(), 6);
+    for (Eigen::Index i = 0; i < shown; ++i)
+        text += (i > 0 ? ", " : "") + format(x[i]);
+    if (x.size() > shown)
+        text += ", … of " + std::to_string(x.size()) + " components";
+    return text + ")";
 }
 
 RunStatus statusOf(StepCode code)
@@ -71,7 +86,7 @@ std::string describe(RunStatus status, double t, double h, const SolverDef &def,
     case RunStatus::NonFinite: return "diverged (non-finite)" + at;
     case RunStatus::StepUnderflow:
         return "step size fell to hmin = " + format(def.hmin) + at +
-               " — the field is probably discontinuous or too stiff there";
+               ": the error estimate stays above the tolerance; the field may be discontinuous or stiff there";
     case RunStatus::MaxSteps: return "stopped after " + std::to_string(steps) + " steps (max-steps)" + at;
     case RunStatus::NewtonFailure:
         return "Newton iteration did not converge" + at + " (h = " + format(std::abs(h)) + ")";
@@ -80,6 +95,138 @@ std::string describe(RunStatus status, double t, double h, const SolverDef &def,
     case RunStatus::InvalidInput: return "invalid input";
     }
     return {};
+}
+
+/// How the loop saw the steps collapse; diagnose() looks closer.
+enum class Collapse {
+    None,
+    TimeResolution, ///< t + h == t: the step is below the spacing of the doubles at t
+    ErrorAtHmin,    ///< an attempt of |h| = hmin was rejected
+};
+
+/// Where and how a run stopped early, as the loop left it.
+struct Stop {
+    RunStatus status;
+    Collapse collapse;
+    double t;              ///< the last accepted time
+    const Vector &x;       ///< the last accepted state
+    double h;              ///< signed size of the attempt that failed
+    const Vector &trial;   ///< that attempt's end, whatever the method left there
+    double errorNorm;      ///< its scaled error (adaptive methods), NaN where there is none
+    bool shrinking;        ///< the attempts before it were rejected
+};
+
+/// "f[2] = nan" for the first component of fx that is not finite (NaN only, when nanOnly).
+std::optional<std::string> nonFiniteComponent(const Vector &fx, bool nanOnly = false)
+{
+    for (Eigen::Index i = 0; i < fx.size(); ++i)
+        if (nanOnly ? std::isnan(fx[i]) : !std::isfinite(fx[i]))
+            return "f[" + std::to_string(i) + "] = " + format(fx[i]);
+    return std::nullopt;
+}
+
+/// Whether |x| grows faster than any exponential at (t, x), in the direction of the run: |x| is at
+/// least 100 × max(1, |x0|), moving outward, and its e-folding time |x| / |d|x|/dt| is below 1 % of
+/// the time elapsed since t0 (an exponential keeps its e-folding time; a blow-up x' ~ x^p, p > 1,
+/// shrinks it like |x|^{1−p}).
+bool blowsUp(const Vector &x, const Vector &fx, double elapsed, double x0Size, double direction)
+{
+    const double size = x.stableNorm();
+    if (!(std::isfinite(size) && size >= 100 * std::max(1.0, x0Size)))
+        return false;
+    const double radialSpeed = direction * (x / size).dot(fx); // d|x|/d|t|, +∞ when f overflowed outward
+    return radialSpeed > 0 && size / radialSpeed <= 0.01 * elapsed;
+}
+
+/// Names the cause of an early stop (METHODS.md §9): a field that is not finite (where, and the
+/// component), a solution that blows up, a time too large for the step, a tolerance below the
+/// round-off of the state; what remains is the error estimate staying above the tolerance. The
+/// evaluations of f it makes are counted as output evaluations, not as the method's cost.
+std::pair<RunStatus, std::string> diagnose(const System &system, RunStats &stats, const SolverDef &def,
+                                           const InitialValueProblem &ivp, const Stop &stop, std::int64_t attempts)
+{
+    const bool fails = stop.status == RunStatus::StepUnderflow || stop.status == RunStatus::NonFinite ||
+                       stop.status == RunStatus::NewtonFailure || stop.status == RunStatus::SingularMatrix;
+    if (!fails)
+        return {stop.status, describe(stop.status, stop.t, stop.h, def, attempts)};
+    const double direction = ivp.t1 > ivp.t0 ? 1.0 : -1.0;
+    if (stop.collapse == Collapse::TimeResolution) {
+        std::string text = "time too large for this step: t = " + format(stop.t) + " has a resolution of " +
+                           format(timeResolution(stop.t, direction)) + ", the step is " + format(std::abs(stop.h));
+        if (stop.shrinking)
+            text += " (the steps shrank to it after rejected attempts: the field may be discontinuous or stiff there)";
+        return {RunStatus::StepUnderflow, text};
+    }
+    const int n = int(stop.x.size());
+    Vector fx(n);
+    auto field = [&](double t, const Vector &x, Vector &out) {
+        ++stats.outputEvals;
+        system.evaluate(t, x, out);
+    };
+    auto notFiniteAt = [](double t, const Vector &x, const std::string &component) {
+        return "the field is not finite at t = " + format(t) + ", x = " + formatState(x) + ": " + component;
+    };
+    field(stop.t, stop.x, fx);
+    if (auto nan = nonFiniteComponent(fx, true))
+        return {RunStatus::NonFinite, notFiniteAt(stop.t, stop.x, *nan)};
+    if (blowsUp(stop.x, fx, std::abs(stop.t - ivp.t0), ivp.x0.stableNorm(), direction))
+        return {stop.status == RunStatus::NonFinite ? RunStatus::NonFinite : RunStatus::StepUnderflow,
+                "the solution blows up near t = " + format(stop.t) + " (|x| = " + format(stop.x.stableNorm()) + ")"};
+    if (auto inf = nonFiniteComponent(fx))
+        return {RunStatus::NonFinite, notFiniteAt(stop.t, stop.x, *inf)};
+    // f is finite at the state; a finite error estimate means every stage was, too. Otherwise
+    // look where the attempt went: its end, the Euler step from the state, and (an implicit
+    // method without an analytic Jacobian, up to 64 components) the points of the Evaluator's
+    // forward differences x + δⱼeⱼ, δⱼ = √(ε · max(10⁻⁵, |xⱼ|)).
+    if (stop.status != RunStatus::StepUnderflow || !std::isfinite(stop.errorNorm)) {
+        Vector probe(n), fp(n);
+        const double tp = stop.t + stop.h;
+        const std::string inStep = ", within the step of h = " + format(std::abs(stop.h)) + " from t = " + format(stop.t);
+        for (int k = 0; k < 2; ++k) {
+            probe = k == 0 ? stop.trial : Vector(stop.x + stop.h * fx);
+            if (probe.size() != n || !probe.allFinite())
+                continue;
+            field(tp, probe, fp);
+            if (auto bad = nonFiniteComponent(fp))
+                return {RunStatus::NonFinite, notFiniteAt(tp, probe, *bad) + inStep};
+        }
+        const MethodInfo *info = findMethod(def.method);
+        if (info != nullptr && info->implicit && !system.hasJacobian() && n <= 64)
+            for (int j = 0; j < n; ++j) {
+                probe = stop.x;
+                probe[j] += Evaluator::differenceIncrement(stop.x[j]);
+                field(stop.t, probe, fp);
+                if (auto bad = nonFiniteComponent(fp))
+                    return {RunStatus::NonFinite, notFiniteAt(stop.t, probe, *bad) +
+                                                      " (a finite difference of the Jacobian evaluates it there)"};
+            }
+        if (stop.status == RunStatus::StepUnderflow)
+            return {RunStatus::NonFinite, "the field is not finite within h = " + format(std::abs(stop.h)) +
+                                              " of t = " + format(stop.t) + ", x = " + formatState(stop.x) +
+                                              " (a stage of the step evaluated it there)"};
+    }
+    if (stop.status == RunStatus::NonFinite)
+        return {stop.status, "diverged (non-finite) at t = " + format(stop.t) + ": the step of h = " +
+                                 format(std::abs(stop.h)) + " from |x| = " + format(stop.x.stableNorm()) +
+                                 " gave a non-finite state"};
+    if (stop.status != RunStatus::StepUnderflow)
+        return {stop.status, describe(stop.status, stop.t, stop.h, def, attempts)};
+    // Round-off bounds every error estimate below by about ε|xᵢ|: a tolerance under 100 ε|xᵢ| is
+    // never met. (A relative part rtol ≥ 100 ε keeps the mixed norm clear of this; rtol = 0 or
+    // the absolute norm does not.)
+    const Tolerance &tol = def.tolerance;
+    const double eps = std::numeric_limits<double>::epsilon();
+    for (int i = 0; i < n; ++i) {
+        const double scale = tol.mode == ToleranceMode::Absolute ? tol.tol : tol.atol + tol.rtol * std::abs(stop.x[i]);
+        if (scale < 100 * eps * std::abs(stop.x[i]))
+            return {stop.status, "step size fell to hmin = " + format(def.hmin) + " at t = " + format(stop.t) +
+                                     ": the tolerance " + format(scale) + " of x[" + std::to_string(i) + "] = " +
+                                     format(stop.x[i]) + " is below its round-off (100 ε |x| = " +
+                                     format(100 * eps * std::abs(stop.x[i])) + "), no step can meet it"};
+    }
+    return {stop.status, "step size fell to hmin = " + format(def.hmin) + " at t = " + format(stop.t) +
+                             ": the error estimate stays above the tolerance (" + format(stop.errorNorm) +
+                             " times it at h = hmin); the field may be discontinuous or stiff there"};
 }
 
 /// Hairer's starting step (HINIT of DOPRI5): h ≈ (0.01 / max(‖f'‖, ‖f‖))^{1/p}, with the
@@ -92,6 +239,8 @@ double initialStep(Evaluator &f, const Tolerance &tol, double t0, const Vector &
     Vector f1(n), x1(n);
     f0.resize(n);
     f.f(t0, x0, f0);
+    if (!f0.allFinite())
+        return std::min(1e-6, span); // the run stops before its first step (the caller checks f0)
     auto sumOfSquares = [&](const Vector &v) {
         double sum = 0;
         for (int i = 0; i < n; ++i) {
@@ -114,8 +263,48 @@ double initialStep(Evaluator &f, const Tolerance &tol, double t0, const Vector &
     return std::isfinite(h) && h > 0 ? h : std::min(1e-6, span);
 }
 
-std::optional<std::string> validateRun(const System &system, const SolverDef &def,
-                                       const InitialValueProblem &ivp, const OutputDef &output)
+} // namespace
+
+double timeResolution(double t, double direction)
+{
+    return std::abs(std::nextafter(t, direction * std::numeric_limits<double>::infinity()) - t);
+}
+
+std::optional<std::string> validateTimeSpan(double t0, double t1)
+{
+    if (!std::isfinite(t0))
+        return std::string("t0: must be a finite number");
+    if (!std::isfinite(t1))
+        return std::string("t1: must be a finite number");
+    if (t1 == t0)
+        return std::string("t1: must differ from t0");
+    if (!std::isfinite(t1 - t0))
+        return "t1: the span t1 − t0 overflows a double (t0 = " + format(t0) + ", t1 = " + format(t1) + ")";
+    return std::nullopt;
+}
+
+std::optional<std::string> validateFrames(double t0, double t1, const OutputDef &output)
+{
+    if (output.kind == OutputDef::Kind::EveryStep)
+        return std::nullopt;
+    const double interval = output.frameInterval;
+    if (!(std::isfinite(interval) && interval > 0))
+        return std::string("frames: the frame interval must be a positive number");
+    if (std::abs(t1 - t0) / interval > kMaxFrames)
+        return "frames: " + format(std::abs(t1 - t0) / interval) + " frames is too many (at most " +
+               format(kMaxFrames) + ")";
+    // Frame times t0 + kΔ are rounded to the doubles near t: below a few of their spacings, two
+    // frames would round to one time (or out of order).
+    const double resolution = timeResolution(std::max(std::abs(t0), std::abs(t1)));
+    if (interval < 4 * resolution)
+        return "frames: the interval " + format(interval) + " is too short for times near " +
+               format(std::max(std::abs(t0), std::abs(t1))) + ", whose resolution is " + format(resolution) +
+               " (at least " + format(4 * resolution) + ")";
+    return std::nullopt;
+}
+
+std::optional<std::string> validateRun(const System &system, const SolverDef &def, const InitialValueProblem &ivp,
+                                       const OutputDef &output)
 {
     if (auto problem = validateSolverDef(def))
         return problem;
@@ -125,23 +314,10 @@ std::optional<std::string> validateRun(const System &system, const SolverDef &de
     for (int i = 0; i < n; ++i)
         if (!std::isfinite(ivp.x0[i]))
             return "x0[" + std::to_string(i) + "]: must be a finite number";
-    if (!std::isfinite(ivp.t0))
-        return std::string("t0: must be a finite number");
-    if (!std::isfinite(ivp.t1))
-        return std::string("t1: must be a finite number");
-    if (ivp.t1 == ivp.t0)
-        return std::string("t1: must differ from t0");
-    if (output.kind != OutputDef::Kind::EveryStep) {
-        if (!(std::isfinite(output.frameInterval) && output.frameInterval > 0))
-            return std::string("frames: the frame interval must be a positive number");
-        if (std::abs(ivp.t1 - ivp.t0) / output.frameInterval > kMaxFrames)
-            return "frames: " + format(std::abs(ivp.t1 - ivp.t0) / output.frameInterval) +
-                   " frames is too many (at most " + format(kMaxFrames) + ")";
-    }
-    return std::nullopt;
+    if (auto problem = validateTimeSpan(ivp.t0, ivp.t1))
+        return problem;
+    return validateFrames(ivp.t0, ivp.t1, output);
 }
-
-} // namespace
 
 RunResult integrate(const System &system, const SolverDef &def, const InitialValueProblem &ivp,
                     const OutputDef &output, Observer &observer, RunControl *control)
@@ -209,8 +385,9 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
         };
 
     double t = t0;
-    Vector x = ivp.x0, x1(n);
+    Vector x = ivp.x0, x1 = Vector::Zero(n);
     double h;
+    bool notFiniteAtStart = false;
     if (method.fixed)
         h = direction * def.h;
     else if (def.h > 0)
@@ -221,7 +398,12 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
         Vector f0;
         h = direction * initialStep(f, def.tolerance, t0, x, direction, hmax, span, info.order, f0);
         method.adaptive->seedDerivative(t0, x, f0);
+        notFiniteAtStart = !f0.allFinite(); // every stage of an explicit method starts from f0
     }
+    // An automatic first step is a guess: far from 0 it starts no shorter than 64 spacings of the
+    // doubles at t0 (16 at 1e17), which t + h can resolve; the controller shrinks it if it must.
+    if (!method.fixed && def.h == 0)
+        h = direction * std::max(std::abs(h), std::min(64 * timeResolution(t0, direction), hmax));
     // hmin is the smallest |h| of an adaptive run, the first attempt included (asked for, or
     // RADAU5's 1e-6); hmax (already cut to the span) wins over hmin when the span is shorter.
     if (!method.fixed)
@@ -261,10 +443,13 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
             nextProgress = std::floor(done * 64 + 1) / 64;
         }
     };
-    RunStatus status = RunStatus::Ok;
+    RunStatus status = notFiniteAtStart ? RunStatus::NonFinite : RunStatus::Ok;
     double hTry = h;
+    Collapse collapse = Collapse::None;
+    double errorNorm = std::numeric_limits<double>::quiet_NaN();
+    bool shrinking = false; // the last attempt was rejected
 
-    while (direction * (t1 - t) > 0) {
+    while (status == RunStatus::Ok && direction * (t1 - t) > 0) {
         if (control != nullptr && control->cancel.load(std::memory_order_relaxed)) {
             status = RunStatus::Cancelled;
             break;
@@ -293,10 +478,11 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
         }
         if (tNew == t || t + hTry == t) {
             status = RunStatus::StepUnderflow;
+            collapse = Collapse::TimeResolution;
             break;
         }
         ++attempts;
-        double errorNorm = 0;
+        errorNorm = method.fixed ? 0.0 : std::numeric_limits<double>::quiet_NaN();
         if (method.fixed) {
             const StepCode code = method.fixed->step(f, t, x, hTry, x1, nullptr);
             if (code != StepCode::Ok) {
@@ -317,11 +503,14 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
                 ++result.stats.rejected;
                 if (std::abs(hTry) <= hmin * (1 + 1e-9)) {
                     status = RunStatus::StepUnderflow;
+                    collapse = Collapse::ErrorAtHmin;
                     break;
                 }
                 h = direction * std::clamp(std::abs(r.hNext), hmin, hmax);
+                shrinking = true;
                 continue;
             }
+            shrinking = false;
             const double proposed = std::clamp(std::abs(r.hNext), hmin, hmax);
             // A step shortened to meet t1 or a frame says nothing against the longer one.
             h = direction * (clipped ? std::max(proposed, std::min(std::abs(h), hmax)) : proposed);
@@ -423,6 +612,9 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
     result.message = zeno ? "bounces accumulate at t = " + format(t) +
                                 " (the body comes to rest: resting contact is beyond an impact model)"
                           : describe(status, t, hTry, def, attempts);
+    if (!zeno && status != RunStatus::Ok)
+        std::tie(result.status, result.message) =
+            diagnose(system, result.stats, def, ivp, {status, collapse, t, x, hTry, x1, errorNorm, shrinking}, attempts);
     result.stats.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - clockStart).count();
     return result;
 }

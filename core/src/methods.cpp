@@ -7,6 +7,7 @@
 #include "fieldlab/step_doubling.h"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace fieldlab {
@@ -70,6 +71,13 @@ namespace {
 
 bool positive(double v) { return std::isfinite(v) && v > 0; }
 
+std::string formatSetting(double v, int digits = 3)
+{
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
+    return buffer;
+}
+
 } // namespace
 
 std::optional<std::string> validateSolverDef(const SolverDef &def)
@@ -92,6 +100,12 @@ std::optional<std::string> validateSolverDef(const SolverDef &def)
                 return std::string("rtol: must be a non-negative number");
             if (tol.atol == 0 && tol.rtol == 0)
                 return std::string("atol, rtol: at least one must be positive");
+            // Round-off alone makes a relative error of ε per step: a relative part below 100 ε
+            // asks for digits a double does not have (0 is fine: a purely absolute mixed norm).
+            // atol and the absolute tol are in the units of x, so no bound holds for every field.
+            if (tol.rtol > 0 && tol.rtol < kSmallestRtol)
+                return "rtol: " + formatSetting(tol.rtol) + " is below 100 ε = " + formatSetting(kSmallestRtol, 2) +
+                       " (a double has no more digits; give 0 for a purely absolute tolerance)";
         }
         if (!positive(def.hmin))
             return std::string("hmin: must be a positive number");

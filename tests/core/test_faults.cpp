@@ -131,6 +131,9 @@ private slots:
         // of it, ~1e-8), and not far past it (a method whose stages all stayed inside may have
         // stepped over the edge once, blind, but never twice: the next step samples f beyond it).
         QVERIFY2(result.tEnd >= 1 - 1e-6 && result.tEnd <= 1.1, msg(QStringLiteral("tEnd = %1").arg(result.tEnd, 0, 'g', 12)));
+        QVERIFY2(result.status == RunStatus::NonFinite && result.message.find("the field is not finite") == 0 &&
+                     result.message.find(": f[0] = nan") != std::string::npos,
+                 result.message.c_str());
         for (double v : traj.states)
             QVERIFY2(std::isfinite(v), "a non-finite sample was emitted");
         for (const StepRecord &s : traj.steps)
@@ -167,29 +170,216 @@ private slots:
         }
     }
 
-    void blowUpEndsInUnderflow_data()
+    void blowUpIsDiagnosed_data()
+    {
+        // Closed-form blow-ups: x' = x² from x0 blows up at t* = t0 + 1/x0 (x = x0/(1 − x0(t − t0)));
+        // x' = 1 + x² from 0 at t* = π/2 (x = tan t); x' = x² from x0 = −1 backward, at t* = −1.
+        QTest::addColumn<QString>("method");
+        QTest::addColumn<QString>("rhs");
+        QTest::addColumn<double>("x0");
+        QTest::addColumn<double>("t1");
+        QTest::addColumn<double>("tStar");
+        for (const char *m : adaptiveMethods()) {
+            QTest::newRow(qPrintable(QStringLiteral("%1 x^2 from 1").arg(m))) << QString::fromLatin1(m) << "x^2" << 1.0 << 2.0 << 1.0;
+            QTest::newRow(qPrintable(QStringLiteral("%1 x^2 from 4").arg(m))) << QString::fromLatin1(m) << "x^2" << 4.0 << 2.0 << 0.25;
+            QTest::newRow(qPrintable(QStringLiteral("%1 1+x^2 from 0").arg(m))) << QString::fromLatin1(m) << "1 + x^2" << 0.0 << 2.0
+                                                                                 << M_PI / 2;
+            QTest::newRow(qPrintable(QStringLiteral("%1 x^2 from -1 backward").arg(m)))
+                << QString::fromLatin1(m) << "x^2" << -1.0 << -2.0 << -1.0;
+        }
+    }
+
+    void blowUpIsDiagnosed()
+    {
+        // With a relative tolerance h shrinks like the distance to the singularity until it is
+        // pinned at hmin: StepUnderflow, diagnosed as a blow-up ("|x| grows without bound as h
+        // shrinks"), not blamed on stiffness, at a t close to t*. Order-1 methods misjudge the
+        // blow-up time by O(tol^{1/2}) ≈ 1e-3; the others (order ≥ 2 at tol 1e-8) within 1e-5.
+        QFETCH(QString, method);
+        QFETCH(QString, rhs);
+        QFETCH(double, x0);
+        QFETCH(double, t1);
+        QFETCH(double, tStar);
+        const auto system = typedField(qPrintable(rhs));
+        Trajectory traj;
+        const RunResult result = run(*system, adaptiveDef(method, Tolerance::mixed(1e-8, 1e-8)), 0, t1, vec({x0}), traj);
+        const QString message = QString::fromStdString(result.message);
+        QVERIFY2(result.status == RunStatus::StepUnderflow,
+                 msg(QStringLiteral("%1 ended %2: %3").arg(method, runStatusName(result.status), message)));
+        const int order = findMethod(method.toStdString())->order;
+        const double slack = order == 1 ? 1e-2 : 1e-5;
+        QVERIFY2(std::abs(result.tEnd - tStar) <= slack,
+                 msg(QStringLiteral("tEnd = %1, t* = %2").arg(result.tEnd, 0, 'g', 12).arg(tStar, 0, 'g', 12)));
+        QVERIFY2(std::isfinite(traj.states.back()) && std::abs(traj.states.back()) > 1e6,
+                 msg(QStringLiteral("x(tEnd) = %1").arg(traj.states.back())));
+        // The message says where, as the run ended: "near t = <tEnd to 6 digits> (|x| = …)".
+        const QString expected = QStringLiteral("the solution blows up near t = %1 (|x| = ").arg(result.tEnd, 0, 'g', 6);
+        QVERIFY2(message.startsWith(expected), msg(QStringLiteral("'%1' does not start '%2'").arg(message, expected)));
+    }
+
+    void fieldNotFiniteAtTheStart_data()
+    {
+        QTest::addColumn<QString>("method");
+        QTest::addColumn<bool>("adaptive");
+        for (const char *m : adaptiveMethods()) {
+            QTest::newRow(qPrintable(QStringLiteral("%1 adaptive").arg(m))) << QString::fromLatin1(m) << true;
+            if (QLatin1String(m) != QLatin1String("radau5"))
+                QTest::newRow(qPrintable(QStringLiteral("%1 fixed").arg(m))) << QString::fromLatin1(m) << false;
+        }
+    }
+
+    void fieldNotFiniteAtTheStart()
+    {
+        // f = sqrt(−1 − x²) is NaN everywhere: the run ends NonFinite at t0 without a step, and the
+        // message says where and which component, not "step size fell to hmin". An explicit
+        // adaptive run sees it in f(t0, x0) of its starting-step estimate and makes no attempt.
+        QFETCH(QString, method);
+        QFETCH(bool, adaptive);
+        const auto system = typedField("sqrt(-1 - x^2)");
+        const SolverDef def = adaptive ? adaptiveDef(method, Tolerance::mixed(1e-6, 1e-6)) : fixedDef(method, 0.1);
+        Trajectory traj;
+        OutputDef output;
+        output.recordSteps = true;
+        const RunResult result = run(*system, def, 0, 1, vec({0.0}), traj, output);
+        QVERIFY2(result.status == RunStatus::NonFinite,
+                 msg(QStringLiteral("ended %1: %2").arg(runStatusName(result.status), result.message.c_str())));
+        QCOMPARE(result.message, std::string("the field is not finite at t = 0, x = (0): f[0] = nan"));
+        QCOMPARE(result.tEnd, 0.0);
+        QCOMPARE(result.stats.accepted, std::int64_t(0));
+        QCOMPARE(int(traj.size()), 1);
+        if (adaptive && !findMethod(method.toStdString())->implicit) {
+            QCOMPARE(result.stats.fEvals, std::int64_t(1)); // f(t0, x0), nothing more
+            QCOMPARE(int(traj.steps.size()), 0);           // no attempt
+        }
+    }
+
+    void fieldNotFiniteInPartOfThePlane_data()
     {
         QTest::addColumn<QString>("method");
         for (const char *m : adaptiveMethods())
             QTest::newRow(m) << QString::fromLatin1(m);
     }
 
-    void blowUpEndsInUnderflow()
+    void fieldNotFiniteInPartOfThePlane()
     {
-        // x' = x², x0 = 1: x = 1/(1 − t) has no continuation past t = 1. With a relative
-        // tolerance, h shrinks like the distance to the singularity until it is pinned at hmin:
-        // StepUnderflow near t = 1 (order-1 methods misjudge the blow-up time by O(tol^{1/2})),
-        // with a huge but finite last state.
+        // x' = −1, y' = sqrt(x) from (1, 0): x = 1 − t reaches the edge x = 0 of the domain of
+        // f[1] at t = 1. The run ends NonFinite close to t = 1 with the place and the component.
         QFETCH(QString, method);
-        const auto system = typedField("x^2");
+        ExpressionDef def;
+        def.variables = {"x", "y"};
+        def.rhs = {"-1", "sqrt(x)"};
+        const ExpressionSystem system(def);
         Trajectory traj;
-        const RunResult result = run(*system, adaptiveDef(method, Tolerance::mixed(1e-6, 1e-6)), 0, 2, vec({1.0}), traj);
-        QVERIFY2(result.status == RunStatus::StepUnderflow,
-                 msg(QStringLiteral("%1 ended %2: %3").arg(method, runStatusName(result.status), result.message.c_str())));
-        QVERIFY2(std::abs(result.tEnd - 1) <= 1e-2, msg(QStringLiteral("tEnd = %1").arg(result.tEnd, 0, 'g', 12)));
-        QVERIFY2(std::isfinite(traj.states.back()) && traj.states.back() > 1e6,
-                 msg(QStringLiteral("x(tEnd) = %1").arg(traj.states.back())));
-        QVERIFY(QString::fromStdString(result.message).contains(QLatin1String("hmin")));
+        const RunResult result = run(system, adaptiveDef(method, Tolerance::mixed(1e-6, 1e-6)), 0, 2, vec({1.0, 0.0}), traj);
+        const QString message = QString::fromStdString(result.message);
+        QVERIFY2(result.status == RunStatus::NonFinite,
+                 msg(QStringLiteral("ended %1: %2").arg(runStatusName(result.status), message)));
+        QVERIFY2(message.startsWith(QLatin1String("the field is not finite at t = ")) &&
+                     message.contains(QLatin1String(": f[1] = nan")),
+                 msg(message));
+        QVERIFY2(result.tEnd >= 1 - 1e-6 && result.tEnd <= 1.1, msg(QStringLiteral("tEnd = %1").arg(result.tEnd, 0, 'g', 12)));
+    }
+
+    void timeTooLargeForTheStep_data()
+    {
+        QTest::addColumn<QString>("method");
+        QTest::addColumn<double>("h"); // 0: adaptive
+        QTest::addColumn<double>("t0");
+        QTest::addColumn<double>("t1");
+        QTest::addColumn<QString>("expected");
+        const QString message = QStringLiteral("time too large for this step: t = %1 has a resolution of %2, the step is ");
+        QTest::newRow("rk4 at 1e17") << "rk4" << 0.01 << 1e17 << 2e17 << message.arg("1e+17", "16") + "0.01";
+        QTest::newRow("rk4 at -1e17 backward") << "rk4" << 0.01 << -1e17 << -2e17 << message.arg("-1e+17", "16") + "0.01";
+        QTest::newRow("rk4 at 2^60") << "rk4" << 100.0 << std::ldexp(1.0, 60) << std::ldexp(1.0, 61)
+                                     << message.arg("1.15292e+18", "256") + "100";
+        // Adaptive runs start at 64 spacings of t0 (1024 at 1e17) and shrink towards the step the
+        // field needs (x' = −1000 x: about 1e-3), which the time cannot resolve. (Not radau5: it
+        // is L-stable, and its steps of 1024 decay x to 0 within the tolerance.)
+        QTest::newRow("dopri5 at 1e17") << "dopri5" << 0.0 << 1e17 << 2e17 << message.arg("1e+17", "16");
+        QTest::newRow("rk4 adaptive at 1e17") << "rk4" << 0.0 << 1e17 << 2e17 << message.arg("1e+17", "16");
+        QTest::newRow("bs23 at -1e17 backward") << "bs23" << 0.0 << -1e17 << -2e17 << message.arg("-1e+17", "16");
+    }
+
+    void timeTooLargeForTheStep()
+    {
+        // t + h == t: the doubles near t are further apart than the step. Not a stiff field: the
+        // message gives the resolution of t (ulp: 16 at 1e17) and the step.
+        QFETCH(QString, method);
+        QFETCH(double, h);
+        QFETCH(double, t0);
+        QFETCH(double, t1);
+        QFETCH(QString, expected);
+        const auto system = typedField(h > 0 ? "1" : "-1000*x");
+        const SolverDef def = h > 0 ? fixedDef(method, h) : adaptiveDef(method, Tolerance::mixed(1e-6, 1e-6));
+        Trajectory traj;
+        const RunResult result = run(*system, def, t0, t1, vec({h > 0 ? 0.0 : 1.0}), traj);
+        QCOMPARE(result.status, RunStatus::StepUnderflow);
+        const QString message = QString::fromStdString(result.message);
+        QVERIFY2(message.startsWith(expected), msg(QStringLiteral("'%1' does not start '%2'").arg(message, expected)));
+        if (h > 0) {
+            QCOMPARE(message, expected);
+            QCOMPARE(result.tEnd, t0);
+        } else {
+            QVERIFY2(message.endsWith(QLatin1String(" (the steps shrank to it after rejected attempts: the field may be "
+                                                    "discontinuous or stiff there)")),
+                     msg(message));
+            QVERIFY(result.stats.rejected > 0);
+        }
+        QCOMPARE(timeResolution(1e17), 16.0);
+        QCOMPARE(timeResolution(-1e17, -1), 16.0);
+    }
+
+    void toleranceBelowTheRoundOffIsNamed()
+    {
+        // An absolute tolerance is in the units of x, so 1e-300 is not refused up front (x may be
+        // that small); against x ≈ 1, whose round-off is about ε, no step meets it, and the
+        // message says so instead of blaming the field.
+        const auto system = typedField("x");
+        Trajectory traj;
+        const RunResult result = run(*system, adaptiveDef("dopri5", Tolerance::absolute(1e-300)), 0, 1, vec({1.0}), traj);
+        QCOMPARE(result.status, RunStatus::StepUnderflow);
+        const QString message = QString::fromStdString(result.message);
+        QVERIFY2(message.contains(QString::fromUtf8(": the tolerance 1e-300 of x[0] = 1 is below its round-off "
+                                                    "(100 ε |x| = 2.22045e-14), no step can meet it")),
+                 msg(message));
+    }
+
+    void smallestRelativeTolerance_data()
+    {
+        QTest::addColumn<double>("atol");
+        QTest::addColumn<double>("rtol");
+        QTest::addColumn<QString>("refusal"); // empty: accepted
+        const double eps = std::numeric_limits<double>::epsilon();
+        QTest::newRow("rtol 1e-300") << 1e-6 << 1e-300 << "rtol: 1e-300 is below 100 ε = 2.2e-14";
+        QTest::newRow("rtol 1e-15") << 0.0 << 1e-15 << "rtol: 1e-15 is below 100 ε = 2.2e-14";
+        QTest::newRow("rtol just below 100 ε") << 1e-6 << std::nextafter(100 * eps, 0.0) << "rtol: 2.22e-14 is below 100 ε";
+        QTest::newRow("rtol 100 ε") << 1e-6 << 100 * eps << "";
+        QTest::newRow("rtol 0, atol 1e-10 (absolute mixed norm)") << 1e-10 << 0.0 << "";
+        QTest::newRow("atol 0, rtol 1e-8") << 0.0 << 1e-8 << "";
+        QTest::newRow("atol 1e-300, rtol 1e-8") << 1e-300 << 1e-8 << "";
+    }
+
+    void smallestRelativeTolerance()
+    {
+        // rtol < 100 ε asks for digits a double does not have: refused as bad input. rtol = 0
+        // (an absolute mixed norm) and any atol ≥ 0 are legitimate: atol is in the units of x.
+        QFETCH(double, atol);
+        QFETCH(double, rtol);
+        QFETCH(QString, refusal);
+        const SolverDef def = adaptiveDef("dopri5", Tolerance::mixed(atol, rtol));
+        const auto problem = validateSolverDef(def);
+        QCOMPARE(problem.has_value(), !refusal.isEmpty());
+        if (problem)
+            QVERIFY2(QString::fromStdString(*problem).startsWith(refusal), problem->c_str());
+        QCOMPARE(kSmallestRtol, 100 * std::numeric_limits<double>::epsilon());
+        // Accepted settings run (x' = −x from 1 over [0, 1]: x(1) = e^{-1}).
+        if (!problem) {
+            const auto system = typedField("-x");
+            Trajectory traj;
+            const RunResult result = run(*system, def, 0, 1, vec({1.0}), traj);
+            QVERIFY2(result.status == RunStatus::Ok, result.message.c_str());
+            QVERIFY(std::abs(traj.states.back() - std::exp(-1.0)) < 1e-5);
+        }
     }
 
     void boundedJumpIsCrossed_data()
@@ -256,6 +446,12 @@ private slots:
         QVERIFY2(result.status == RunStatus::StepUnderflow,
                  msg(QStringLiteral("%1 ended %2: %3").arg(method, runStatusName(result.status), result.message.c_str())));
         QVERIFY2(result.tEnd > 1 - 1e-4 && result.tEnd <= 1 + 1e-12, msg(QStringLiteral("tEnd = %1").arg(result.tEnd, 0, 'g', 12)));
+        // A finite field, a bounded state, a tolerance above round-off: what remains is named so.
+        const QString message = QString::fromStdString(result.message);
+        QVERIFY2(message.startsWith(QLatin1String("step size fell to hmin = 1e-06 at t = ")) &&
+                     message.contains(QLatin1String(": the error estimate stays above the tolerance (")) &&
+                     message.endsWith(QLatin1String("; the field may be discontinuous or stiff there")),
+                 msg(message));
     }
 
     void maxSteps_data()
@@ -404,6 +600,11 @@ private slots:
         QTest::newRow("max-steps 0") << "maxsteps" << "max-steps:";
         QTest::newRow("newton iterations 0") << "newton" << "newton iterations:";
         QTest::newRow("frame interval 0") << "frames" << "frames:";
+        QTest::newRow("span overflows") << "spanoverflow" << "t1: the span t1 − t0 overflows a double (t0 = -1e+308, t1 = 1e+308)";
+        QTest::newRow("rtol below 100 ε") << "rtoltiny" << "rtol: 1e-300 is below 100 ε = 2.2e-14";
+        QTest::newRow("frames below the resolution of t")
+            << "framesfine" << "frames: the interval 1 is too short for times near 1e+17, whose resolution is 16 (at least 64)";
+        QTest::newRow("frame interval past 1e7 frames") << "framesmany" << "frames: 1e+08 frames is too many (at most 1e+07)";
     }
 
     void invalidSettings()
@@ -444,6 +645,10 @@ private slots:
         else if (setting == "maxsteps") def.maxSteps = 0;
         else if (setting == "newton") { def.method = "implicit-euler"; def.newton.maxIterations = 0; }
         else if (setting == "frames") { output.kind = OutputDef::Kind::Frames; output.frameInterval = 0; }
+        else if (setting == "spanoverflow") { ivp.t0 = -1e308; ivp.t1 = 1e308; }
+        else if (setting == "rtoltiny") adaptive(Tolerance::mixed(1e-6, 1e-300));
+        else if (setting == "framesfine") { ivp.t0 = 1e17; ivp.t1 = 1e17 + 1024; output.kind = OutputDef::Kind::Frames; output.frameInterval = 1; }
+        else if (setting == "framesmany") { output.kind = OutputDef::Kind::StepsAndFrames; output.frameInterval = 1e-8; }
         else QFAIL("unknown row");
 
         Trajectory traj;

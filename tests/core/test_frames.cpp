@@ -293,6 +293,87 @@ private slots:
                  msg(QStringLiteral("the last step is h = %1, not t1 − t").arg(traj.steps.back().h, 0, 'g', 17)));
     }
 
+    void lastSampleIsTheEndTime_data()
+    {
+        QTest::addColumn<QString>("method");
+        QTest::addColumn<QString>("mode");
+        QTest::addColumn<bool>("withSteps"); // StepsAndFrames, or frames only
+        for (const char *method : {"rk4", "dopri5"})
+            for (const char *mode : {"clamp", "linear", "hermite"})
+                for (bool withSteps : {false, true})
+                    QTest::newRow(qPrintable(QStringLiteral("%1 %2%3").arg(method, mode, withSteps ? " with steps" : "")))
+                        << QString::fromLatin1(method) << QString::fromLatin1(mode) << withSteps;
+    }
+
+    void lastSampleIsTheEndTime()
+    {
+        // A property over many spans: whatever t0 (0, tiny, 1e17, 7e300), the span (1e-300 …
+        // 1e300), the direction and the frame interval Δ (1e-3 of the span … 1e300 times it, not
+        // dividing it, within 1e-12 of dividing it; 1e-8 of it is refused: 1e8 frames), an ok run's samples start at t0, are strictly
+        // monotone in the direction of t1 and end at t1 exactly; frames are t0 + kΔ, none
+        // missing (the gap before t1 is at most Δ). A Δ the validation refuses ends InvalidInput
+        // with validateFrames' message. (Issue 14: Δ ≥ 1e9 × the span dropped the t1 sample.)
+        QFETCH(QString, method);
+        QFETCH(QString, mode);
+        QFETCH(bool, withSteps);
+        const auto system = [] {
+            ExpressionDef def;
+            def.variables = {"x"};
+            def.rhs = {"1"};
+            return std::make_unique<ExpressionSystem>(def);
+        }();
+        int runs = 0, refused = 0;
+        for (double t0 : {0.0, -3.5, 1e-300, 1e17, -1e17, 7e300})
+            for (double span : {1e-300, 1e-10, 1.0, 7.3, 1e3, 1e20, 1e300})
+                for (double direction : {1.0, -1.0})
+                    for (double ratio : {1e-8, 1e-3, 0.013, 0.1, 1.0 / 3, 1 - 1e-12, 1.0, 1 + 1e-12, 1.0000001, 3.0, 1e9, 1e12, 1e300}) {
+                        const double t1 = t0 + direction * span, interval = ratio * span;
+                        // Spans the doubles near t0 cannot resolve are another test's (time too large).
+                        if (!std::isfinite(t1) || !std::isfinite(interval) || interval < std::numeric_limits<double>::min() ||
+                            std::abs(t1 - t0) < 1e4 * timeResolution(std::max(std::abs(t0), std::abs(t1))))
+                            continue;
+                        SolverDef def = method == QLatin1String("rk4") ? fixedDef(method, std::abs(t1 - t0) / 3.7)
+                                                                       : adaptiveDef(method, Tolerance::mixed(1e-8, 1e-8));
+                        OutputDef output = frames(interval, frameMode(mode));
+                        if (withSteps)
+                            output.kind = OutputDef::Kind::StepsAndFrames;
+                        InitialValueProblem ivp;
+                        ivp.t0 = t0;
+                        ivp.t1 = t1;
+                        ivp.x0 = vec({0.0});
+                        Trajectory traj;
+                        const RunResult result = integrate(*system, def, ivp, output, traj);
+                        const QString where = QStringLiteral("t0 = %1, t1 = %2, Δ = %3")
+                                                  .arg(t0, 0, 'g', 17).arg(t1, 0, 'g', 17).arg(interval, 0, 'g', 17);
+                        if (const auto problem = validateFrames(t0, t1, output)) {
+                            ++refused;
+                            QVERIFY2(result.status == RunStatus::InvalidInput && result.message == *problem,
+                                     msg(where + ": " + QString::fromStdString(result.message)));
+                            continue;
+                        }
+                        ++runs;
+                        QVERIFY2(result.status == RunStatus::Ok, msg(where + ": " + QString::fromStdString(result.message)));
+                        QVERIFY2(traj.size() >= 2 && traj.times.front() == t0, msg(where));
+                        QVERIFY2(traj.times.back() == t1,
+                                 msg(where + QStringLiteral(": the last sample is at %1").arg(traj.times.back(), 0, 'g', 17)));
+                        for (std::size_t i = 1; i < traj.size(); ++i)
+                            QVERIFY2(direction * (traj.times[i] - traj.times[i - 1]) > 0,
+                                     msg(where + QStringLiteral(": sample %1 at %2 after %3")
+                                                     .arg(i).arg(traj.times[i], 0, 'g', 17).arg(traj.times[i - 1], 0, 'g', 17)));
+                        if (withSteps)
+                            continue;
+                        for (std::size_t k = 0; k + 1 < traj.size(); ++k)
+                            QVERIFY2(traj.times[k] == t0 + direction * (double(k) * interval),
+                                     msg(where + QStringLiteral(": frame %1 at %2").arg(k).arg(traj.times[k], 0, 'g', 17)));
+                        // Δ, give or take the rounding of t0 + kΔ to the doubles near t.
+                        const double gap = direction * (t1 - traj.times[traj.size() - 2]);
+                        const double rounding = 2 * timeResolution(std::max(std::abs(t0), std::abs(t1)));
+                        QVERIFY2(gap > 0 && gap <= interval * (1 + 1e-9) + rounding,
+                                 msg(where + QStringLiteral(": a gap of %1 before t1").arg(gap, 0, 'g', 17)));
+                    }
+        QVERIFY2(runs > 400 && refused > 0, msg(QStringLiteral("%1 runs, %2 refused").arg(runs).arg(refused)));
+    }
+
     void framesOfAStepWhoseEndHasNoDerivative()
     {
         // A soak finding (issue 6): f = (1, t > 0 ? -y : 1/t) is infinite at t0 = 0 only, where

@@ -4,6 +4,10 @@
 #include "fieldlab/run_stats.h"
 #include "fieldlab/system.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 namespace fieldlab {
 
 /// Evaluates a System for one run and counts what it costs.
@@ -24,6 +28,12 @@ public:
     {
         ++m_stats.fEvals;
         m_system.evaluate(t, x, dxdt);
+    }
+
+    /// The forward-difference increment of component xj: δ = √(ε · max(10⁻⁵, |xj|)).
+    static double differenceIncrement(double xj)
+    {
+        return std::sqrt(std::numeric_limits<double>::epsilon() * std::max(1e-5, std::abs(xj)));
     }
 
     /// J = ∂f/∂X at (x, t). fx, when given, must be f(x, t) (it saves one evaluation for differences).

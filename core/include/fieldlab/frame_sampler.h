@@ -65,6 +65,8 @@ public:
 
 private:
     double frameTime(std::int64_t k) const;
+    /// t0 + kΔ in the direction of t1.
+    double regularTime(std::int64_t k) const;
 
     double m_t0, m_t1, m_interval;
     double m_direction;

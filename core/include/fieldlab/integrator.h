@@ -9,6 +9,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -90,6 +91,22 @@ struct InitialValueProblem {
     double t1 = 1;        ///< may be below t0: integrates backward
     Vector x0;
 };
+
+/// The spacing of doubles at t: |nextafter(t, ±∞) − t| in the direction of travel (16 at 1e17).
+double timeResolution(double t, double direction = 1.0);
+
+/// Why a run from t0 to t1 cannot be made ("t0: must be a finite number", "t1: the span t1 − t0
+/// overflows a double …"), or nothing. Shared by integrate(), the CLI options and the scene loader.
+std::optional<std::string> validateTimeSpan(double t0, double t1);
+
+/// Why output's frames cannot cover [t0, t1] ("frames: …": not positive, more than 10⁷ frames, or
+/// shorter than 4 × the resolution of t, where consecutive frame times would round together).
+std::optional<std::string> validateFrames(double t0, double t1, const OutputDef &output);
+
+/// Everything integrate() refuses as InvalidInput before the first step, with the same message:
+/// the solver settings (validateSolverDef), x0, the span and the frames.
+std::optional<std::string> validateRun(const System &system, const SolverDef &def, const InitialValueProblem &ivp,
+                                       const OutputDef &output);
 
 /// Integrates system from ivp.t0 to ivp.t1 with the method def describes, giving the samples to
 /// observer. Never throws for bad settings: they end as InvalidInput with the message.

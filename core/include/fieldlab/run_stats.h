@@ -11,7 +11,8 @@ struct RunStats {
     std::int64_t rejected = 0;          ///< rejected step attempts (adaptive methods, Newton failures)
     std::int64_t fEvals = 0;            ///< evaluations of f, including finite-difference Jacobians
     /// Evaluations of f for the output alone (a Hermite frame's end derivatives, the interpolant an
-    /// event is located on): not the method's cost, so not in fEvals, but f ran.
+    /// event is located on, the diagnosis of an early stop): not the method's cost, so not in
+    /// fEvals, but f ran.
     std::int64_t outputEvals = 0;
     std::int64_t jacobianEvals = 0;     ///< Jacobian evaluations (analytic or finite differences)
     std::int64_t luDecompositions = 0;  ///< LU factorisations of Newton iteration matrices

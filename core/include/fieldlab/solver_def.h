@@ -24,6 +24,10 @@ struct SolverDef {
     std::int64_t maxSteps = 1'000'000; ///< bound on accepted + rejected steps
 };
 
+/// Smallest positive rtol, 100 ε ≈ 2.2e-14: round-off alone is a relative error of ε a step, so a
+/// relative tolerance below this cannot be met (rtol = 0, a purely absolute mixed norm, is allowed).
+constexpr double kSmallestRtol = 100 * std::numeric_limits<double>::epsilon();
+
 /// rk4 at h = 0.01, mixed tolerance 1e-6, full Newton, a million steps at most.
 SolverDef defaultSolverDef();
 
