@@ -3,6 +3,8 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
+#include <optional>
 #include <sstream>
 
 namespace fieldlab::cli {
@@ -22,18 +24,36 @@ const std::vector<std::string> kNone;
 
 } // namespace
 
+namespace {
+
+/// The number text says, or why it is none: "is not a number", "is not a finite number" (past the
+/// largest double), "is below the smallest normal double (2.2e-308)". Subnormal values (and those
+/// that round to 0) are refused for every option: they carry fewer than 53 bits, and a step, a
+/// tolerance or a state that small is a typing error, not a setting (give 0 for zero).
+std::optional<std::string> numberProblem(const std::string &t, double &v)
+{
+    if (t.empty())
+        return std::string("a number is missing");
+    char *end = nullptr;
+    errno = 0;
+    v = std::strtod(t.c_str(), &end);
+    if (end == t.c_str() || *end != '\0')
+        return std::string("is not a number");
+    if (!std::isfinite(v) || (errno == ERANGE && std::abs(v) > 1))
+        return std::string("is not a finite number");
+    if (errno == ERANGE || (v != 0 && std::abs(v) < std::numeric_limits<double>::min()))
+        return std::string("is below the smallest normal double (2.2e-308)");
+    return std::nullopt;
+}
+
+} // namespace
+
 double parseNumber(const std::string &option, const std::string &text)
 {
     const std::string t = trimmed(text);
-    if (t.empty())
-        throw UsageError("--" + option + ": a number is missing");
-    char *end = nullptr;
-    errno = 0;
-    const double v = std::strtod(t.c_str(), &end);
-    if (end == t.c_str() || *end != '\0')
-        throw UsageError("--" + option + ": '" + text + "' is not a number");
-    if (!std::isfinite(v) || errno == ERANGE)
-        throw UsageError("--" + option + ": '" + text + "' is not a finite number");
+    double v = 0;
+    if (auto problem = numberProblem(t, v))
+        throw UsageError("--" + option + ": " + (t.empty() ? *problem : "'" + text + "' " + *problem));
     return v;
 }
 
@@ -44,12 +64,15 @@ std::vector<double> parseNumberList(const std::string &option, const std::string
     std::string item;
     int index = 0;
     while (std::getline(stream, item, ',')) {
-        try {
-            list.push_back(parseNumber(option, item));
-        } catch (const UsageError &) {
-            throw UsageError("--" + option + ": item " + std::to_string(index + 1) + ", '" + trimmed(item) +
-                             "', is not a finite number");
+        double v = 0;
+        if (auto problem = numberProblem(trimmed(item), v)) {
+            // An empty item or a word is not a number; past the largest double, not a finite one.
+            const std::string why = *problem == "a number is missing" || *problem == "is not a number"
+                                        ? "is not a finite number"
+                                        : *problem;
+            throw UsageError("--" + option + ": item " + std::to_string(index + 1) + ", '" + trimmed(item) + "', " + why);
         }
+        list.push_back(v);
         ++index;
     }
     if (list.empty() || (!text.empty() && text.back() == ','))

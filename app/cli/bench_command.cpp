@@ -93,6 +93,13 @@ SweepDef parseSweep(const std::string &text)
     return sweep;
 }
 
+std::string formatSweepValue(double v)
+{
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.3g", v);
+    return buffer;
+}
+
 /// Adds one method to sweep, swept around current (its own h or tolerance) when that is given.
 void addMethod(Bench &bench, const SolverDef &solver, const QColor &color, double current)
 {
@@ -292,8 +299,13 @@ int runBench(const std::vector<std::string> &argList, std::ostream &out, std::os
     nameSeries(bench);
     if (args.has("sweep")) {
         const SweepDef sweep = parseSweep(args.value("sweep"));
-        for (WorkPrecisionMethod &m : bench.def.methods)
+        for (WorkPrecisionMethod &m : bench.def.methods) {
             m.sweep = sweep;
+            // A point the core would refuse (rtol below 100 ε) is refused here, not run.
+            for (double value : sweepValues(sweep))
+                if (auto refused = validateSolverDef(pointSolver(m.solver, value)))
+                    throw UsageError("--sweep: " + m.solver.method + " at " + formatSweepValue(value) + ": " + *refused);
+        }
     }
 
     const WorkPrecisionResult result = runWorkPrecision(*bench.system, bench.ivp, bench.def);

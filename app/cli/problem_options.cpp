@@ -1,6 +1,7 @@
 #include "problem_options.h"
 
 #include "fieldlab/expression_system.h"
+#include "fieldlab/integrator.h"
 #include "fieldlab/methods.h"
 #include "fieldlab/presets.h"
 
@@ -143,6 +144,9 @@ Problem parseProblem(const Arguments &args)
     problem.ivp.t1 = args.number("t1", 0.0);
     if (problem.ivp.t1 == problem.ivp.t0)
         throw UsageError("--t1: must differ from t0 (" + args.value("t1") + ")");
+    // What integrate() would refuse, refused here with the same words (a span that overflows).
+    if (auto refused = validateTimeSpan(problem.ivp.t0, problem.ivp.t1))
+        throw UsageError("--" + *refused);
     return problem;
 }
 
@@ -209,6 +213,9 @@ SolverDef parseSolver(const Arguments &args)
             throw UsageError("--newton: expected 'full' or 'linearized', got '" + args.value("newton") + "'");
     }
     def.maxSteps = args.integer("max-steps", def.maxSteps, 1, 1'000'000'000);
+    // The rules beyond a sign (rtol below 100 ε): the core's, named as the options are.
+    if (auto refused = validateSolverDef(def))
+        throw UsageError("--" + *refused);
     return def;
 }
 

@@ -104,7 +104,14 @@ int solveSceneFile(const Arguments &args, const std::string &format, std::ostrea
         throw UsageError("--scene: " + std::string(e.what()));
     }
     const OutputDef output = parseOutput(args);
+    for (const RunSpan &span : directionSpans(scene.time))
+        if (auto refused = validateFrames(span.t0, span.t1, output))
+            throw UsageError("--" + *refused);
     const std::vector<SceneRun> runs = solveScene(scene, output);
+    for (const SceneRun &run : runs)
+        if (run.result.status == RunStatus::InvalidInput) // refused before its first step: bad input
+            throw UsageError("--scene: integrator " + std::to_string(run.integrator) + ", seed " +
+                             std::to_string(run.seed) + ": " + run.result.message);
     const auto system = buildSystem(scene.field);
     const int n = system->dimension();
     bool allOk = true;
@@ -212,6 +219,8 @@ int runSolve(const std::vector<std::string> &argList, std::ostream &out, std::os
         throw UsageError("--h: " + args.value("h") + " is longer than the time span |t1 - t0| = " + text);
     }
     const OutputDef output = parseOutput(args);
+    if (auto refused = validateFrames(problem.ivp.t0, problem.ivp.t1, output))
+        throw UsageError("--" + *refused);
 
     Trajectory trajectory;
     const RunResult result = integrate(*problem.system, solver, problem.ivp, output, trajectory);

@@ -3,6 +3,7 @@
 #include "fieldlab/invariant.h"
 #include "fieldlab/methods.h"
 #include "fieldlab/particle_system.h"
+#include "fieldlab/scene_solver.h"
 
 #include <nlohmann/json.hpp>
 
@@ -456,8 +457,14 @@ IntegratorDef readIntegrator(const Reader &r, const Json &v, const std::string &
         if (!known)
             throw SceneError(join(path, "expect"), "unknown run status '" + def.expect + "'");
     }
-    if (auto problem = validateSolverDef(s))
+    if (auto problem = validateSolverDef(s)) {
+        // "rtol: …" names a key of this integrator: integrators[i].rtol.
+        const auto colon = problem->find(": ");
+        const std::string key = problem->substr(0, colon);
+        if (colon != std::string::npos && !key.empty() && key.find_first_not_of("abcdefghijklmnopqrstuvwxyz_") == std::string::npos)
+            throw SceneError(join(path, key), problem->substr(colon + 2));
         throw SceneError(path, *problem);
+    }
     return def;
 }
 
@@ -610,10 +617,9 @@ Scene parseScene(const std::string &text, const SceneLimits &limits)
                                    : d == "backward" ? TimeDirection::Backward
                                                      : TimeDirection::OneWay;
         }
-        if (scene.time.t1 == scene.time.t0)
-            throw SceneError("time.t1", "must differ from t0");
-        if (std::abs(scene.time.t1 - scene.time.t0) / scene.time.frame > 1e6)
-            throw SceneError("time.frame", "gives more than a million frames over the time span");
+        // Every run the direction makes, checked as integrate() checks it: no command refuses later.
+        if (auto problem = validateSceneTime(scene.time))
+            throw SceneError(problem->path, problem->reason);
     }
 
     if (const Json *integrators = r.find(doc, "integrators")) {

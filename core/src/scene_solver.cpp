@@ -2,6 +2,9 @@
 #include "fieldlab/both_directions.h"
 #include "fieldlab/particle_system.h"
 
+#include <cmath>
+#include <cstdio>
+
 namespace fieldlab {
 
 std::vector<SceneRun> solveScene(const Scene &scene, const OutputDef &output, RunControl *control)
@@ -19,6 +22,49 @@ OutputDef displayOutput(const Scene &scene, const IntegratorDef &integrator)
     return output;
 }
 
+std::vector<RunSpan> directionSpans(const TimeDef &time)
+{
+    const double t0 = time.t0, t1 = time.t1, reach = std::abs(t1 - t0);
+    switch (time.direction) {
+    case TimeDirection::OneWay: break;
+    case TimeDirection::Backward: return {{t0, t0 - (t1 - t0)}};
+    case TimeDirection::Both: return {{t0, t0 - reach}, {t0, t0 + reach}}; // as integrateBothDirections
+    }
+    return {{t0, t1}};
+}
+
+std::optional<SceneProblem> validateSceneTime(const TimeDef &time)
+{
+    // The span as written first: its message names t0 or t1.
+    if (auto problem = validateTimeSpan(time.t0, time.t1)) {
+        const auto colon = problem->find(": ");
+        return SceneProblem{"time." + problem->substr(0, colon), problem->substr(colon + 2)};
+    }
+    const char *name = time.direction == TimeDirection::Both ? "both ways" : "backward";
+    const char *formula = time.direction == TimeDirection::Both ? "t0 ± |t1 − t0|" : "t0 − (t1 − t0)";
+    auto number = [](double v) {
+        char buffer[32];
+        std::snprintf(buffer, sizeof buffer, "%.6g", v);
+        return std::string(buffer);
+    };
+    OutputDef frames;
+    frames.kind = OutputDef::Kind::Frames;
+    frames.frameInterval = time.frame;
+    const std::vector<RunSpan> spans = directionSpans(time);
+    for (const RunSpan &span : spans)
+        if (!std::isfinite(span.t1) || span.t1 == span.t0)
+            return SceneProblem{"time", std::string("the run ") + name + " from t0 = " + number(time.t0) + " ends at " +
+                                            formula + " = " + number(span.t1) + ", " +
+                                            (std::isfinite(span.t1) ? "which rounds to t0" : "which overflows a double")};
+    // A scene's own bound (its frames are kept for drawing), tighter than integrate()'s 10⁷.
+    if (std::abs(time.t1 - time.t0) / time.frame > 1e6)
+        return SceneProblem{"time.frame", "gives more than a million frames over the time span"};
+    for (const RunSpan &span : spans)
+        if (auto problem = validateFrames(span.t0, span.t1, frames))
+            return SceneProblem{"time.frame", problem->substr(problem->find(": ") + 2)};
+    return std::nullopt;
+}
+
 RunResult integrateInDirection(const System &system, const Scene &scene, const SolverDef &solver, const Vector &x0,
                                const OutputDef &output, Trajectory &trajectory, RunControl *control)
 {
@@ -26,8 +72,10 @@ RunResult integrateInDirection(const System &system, const Scene &scene, const S
     switch (scene.time.direction) {
     case TimeDirection::OneWay:
         break;
-    case TimeDirection::Backward:
-        return integrate(system, solver, {t0, t0 - (t1 - t0), x0}, output, trajectory, control);
+    case TimeDirection::Backward: {
+        const RunSpan span = directionSpans(scene.time).front();
+        return integrate(system, solver, {span.t0, span.t1, x0}, output, trajectory, control);
+    }
     case TimeDirection::Both: {
         const BothDirections runs = integrateBothDirections(system, solver, {t0, t1, x0}, output, control);
         trajectory = runs.joined();

@@ -22,21 +22,6 @@ double maxAbsDifference(const Vector &a, const Vector &b)
     return std::isfinite(d) ? d : kInf;
 }
 
-// The solver of one point: the template with h or the tolerance set to value.
-SolverDef pointSolver(const SolverDef &base, double value)
-{
-    SolverDef def = base;
-    if (isAdaptive(def)) {
-        if (def.tolerance.mode == ToleranceMode::Absolute)
-            def.tolerance.tol = value;
-        else
-            def.tolerance = Tolerance::mixed(value, value);
-    } else {
-        def.h = value;
-    }
-    return def;
-}
-
 // Errors of a run's frames against the reference's frames, matched by time.
 void measureErrors(const Trajectory &run, const Trajectory &reference, double interval,
                    WorkPrecisionPoint &point)
@@ -63,6 +48,20 @@ void measureErrors(const Trajectory &run, const Trajectory &reference, double in
 }
 
 } // namespace
+
+SolverDef pointSolver(const SolverDef &base, double value)
+{
+    SolverDef def = base;
+    if (isAdaptive(def)) {
+        if (def.tolerance.mode == ToleranceMode::Absolute)
+            def.tolerance.tol = value;
+        else
+            def.tolerance = Tolerance::mixed(value, value);
+    } else {
+        def.h = value;
+    }
+    return def;
+}
 
 std::vector<double> sweepValues(const SweepDef &sweep)
 {

@@ -70,6 +70,12 @@ void TestCliBadInput::initTestCase()
                                 QByteArray("{\"x\": [0, 0]}, ").repeated(20000) + R"({"x": [0, 0]}]}})");
     QVERIFY(QDir(m_dir.path()).mkdir("a-directory.json"));
     write("valid.json", rotationScene());
+    write("backward-overflow.json", rotationScene(R"(, "time": {"t0": -1.7e308, "t1": -1e308, "frame": 1e303, "direction": "backward"})"));
+    write("both-overflow.json", rotationScene(R"(, "time": {"t0": 1.7e308, "t1": 1e308, "frame": 1e303, "direction": "both"})"));
+    write("span-overflow.json", rotationScene(R"(, "time": {"t0": 1e308, "t1": -1e308, "frame": 1e303, "direction": "both"})"));
+    write("fine-frames.json", rotationScene(R"(, "time": {"t0": 1e17, "t1": 1.00000000000001e17, "frame": 1})"));
+    write("large-time.json", rotationScene(R"(, "seeds": [[1, 0]], "integrators": [{"method": "rk4", "h": 0.01}], "time": {"t0": 1e17, "t1": 1.00000000000001e17, "frame": 100})"));
+    write("tiny-rtol.json", rotationScene(R"(, "integrators": [{"method": "dopri5", "adaptive": true, "atol": 1e-9, "rtol": 1e-16}])"));
     write("unreadable.json", rotationScene());
     QFile::setPermissions(file("unreadable.json"), QFileDevice::Permissions());
     QFile probe(file("unreadable.json"));
@@ -92,6 +98,9 @@ void TestCliBadInput::refused_data()
         return QStringList{"solve", "--preset", "rotation", "--x0", "1,0", "--t1", "1"} + more.split(' ');
     };
     const auto check = [](const QString &name) { return QStringList{"check", "@" + name}; };
+    const auto typed = [](const QString &rhs, const QString &x0, const QString &more) {
+        return QStringList{"solve", "--field", rhs, "--x0", x0} + more.split(' ');
+    };
 
     // Expressions.
     QTest::newRow("expression: syntax error") << solve("y, x+", "1,0") << 2
@@ -120,12 +129,83 @@ void TestCliBadInput::refused_data()
     QTest::newRow("expression: a comma at the top level of a scene's component") << check("expression.json") << 2
                                                                                  << "field.rhs[1]: unexpected end of expression at 2";
     // Run-time faults of a valid expression end the run (exit 3), they are not errors of it.
+    // Each says its cause (issue 14): where f is not finite and which component, a blow-up and
+    // when, a time too large for the step; not "discontinuous or too stiff".
     QTest::newRow("run time: division by zero") << solve("1/x, 0", "0,0") << 3
-                                                << "rk4: non-finite: diverged (non-finite) at t = 0";
+                                                << "rk4: non-finite: the field is not finite at t = 0, x = (0, 0): f[0] = inf";
     QTest::newRow("run time: overflow")
-        << QStringList{"solve", "--field", "x^2, 0", "--x0", "1,0", "--t1", "2", "--method", "rk4", "--h", "0.01"} << 3
-        << "rk4: non-finite: diverged (non-finite) at t = 1.02";
-    QTest::newRow("run time: square root of a negative") << solve("sqrt(-1 - x^2), 0", "0,0") << 3 << "non-finite";
+        << typed("x^2, 0", "1,0", "--t1 2 --method rk4 --h 0.01") << 3
+        << "rk4: non-finite: the solution blows up near t = 1.02 (|x| = 4.77518e+173)";
+    QTest::newRow("run time: square root of a negative") << solve("sqrt(-1 - x^2), 0", "0,0") << 3
+                                                         << "rk4: non-finite: the field is not finite at t = 0, x = (0, 0): f[0] = nan";
+    QTest::newRow("run time: NaN at the start (adaptive)")
+        << typed("sqrt(-1-x^2)", "0", "--t1 1 --method dopri5") << 3
+        << "dopri5: non-finite: the field is not finite at t = 0, x = (0): f[0] = nan";
+    QTest::newRow("run time: NaN in part of the plane")
+        << typed("-1, sqrt(x)", "1,0", "--t1 2 --method dopri5") << 3
+        << "dopri5: non-finite: the field is not finite at t = 1, x = (";
+    QTest::newRow("run time: blow-up (adaptive)")
+        << typed("x^2", "1", "--t1 2 --method dopri5") << 3
+        << "dopri5: step-underflow: the solution blows up near t = 1 (|x| = ";
+    QTest::newRow("run time: blow-up of tan t (adaptive)")
+        << typed("1 + x^2", "0", "--t1 2 --method dopri5") << 3
+        << "dopri5: step-underflow: the solution blows up near t = 1.5708 (|x| = ";
+    QTest::newRow("run time: time too large for the step")
+        << typed("1", "0", "--t0 1e17 --t1 2e17 --method rk4 --h 0.01") << 3
+        << "rk4: step-underflow: time too large for this step: t = 1e+17 has a resolution of 16, the step is 0.01";
+    QTest::newRow("run time: time too large for the step (scene)") << QStringList{"solve", "--scene", "@large-time.json"} << 3
+        << "integrator 0 (rk4), seed 0: step-underflow: time too large for this step: t = 1e+17 has a resolution of 16, the step is 0.01";
+    QTest::newRow("run time: tolerance below the round-off")
+        << typed("x", "1", "--t1 1 --method dopri5 --tol 1e-300") << 3
+        << ": the tolerance 1e-300 of x[0] = 1 is below its round-off (100 ε |x| = 2.22045e-14), no step can meet it";
+
+    // Spans, tolerances and frames a run cannot make are bad input (exit 2), refused alike by
+    // check, solve, render and bench with the same message.
+    QTest::newRow("span overflows") << typed("1", "0", "--t0 -1e308 --t1 1e308 --method dopri5") << 2 << "--t1: the span t1 − t0 overflows a double (t0 = -1e+308, t1 = 1e+308)";
+    QTest::newRow("span overflows (bench)") << QStringList{"bench", "--field", "1", "--x0", "0", "--t0", "-1e308", "--t1", "1e308"}
+                                            << 2 << "--t1: the span t1 − t0 overflows a double (t0 = -1e+308, t1 = 1e+308)";
+    const QString backward = "time: the run backward from t0 = -1.7e+308 ends at t0 − (t1 − t0) = -inf, which overflows a double";
+    QTest::newRow("backward run overflows (check)") << check("backward-overflow.json") << 2 << backward;
+    QTest::newRow("backward run overflows (solve)") << QStringList{"solve", "--scene", "@backward-overflow.json"} << 2 << backward;
+    QTest::newRow("backward run overflows (render)") << QStringList{"render", "@backward-overflow.json", "-o", "@out.png"} << 2
+                                                     << backward;
+    QTest::newRow("backward run overflows (bench)") << QStringList{"bench", "--scene", "@backward-overflow.json"} << 2 << backward;
+    QTest::newRow("backward run overflows (analyze)") << QStringList{"analyze", "--scene", "@backward-overflow.json"} << 2
+                                                      << backward;
+    const QString both = "time: the run both ways from t0 = 1.7e+308 ends at t0 ± |t1 − t0| = inf, which overflows a double";
+    QTest::newRow("run both ways overflows (check)") << check("both-overflow.json") << 2 << both;
+    QTest::newRow("run both ways overflows (solve)") << QStringList{"solve", "--scene", "@both-overflow.json"} << 2 << both;
+    QTest::newRow("span of a scene overflows (solve)") << QStringList{"solve", "--scene", "@span-overflow.json"} << 2
+                                                       << "time.t1: the span t1 − t0 overflows a double (t0 = 1e+308, t1 = -1e+308)";
+    const QString fine = "time.frame: the interval 1 is too short for times near 1e+17, whose resolution is 16 (at least 64)";
+    QTest::newRow("frames below the resolution of t (check)") << check("fine-frames.json") << 2 << fine;
+    QTest::newRow("frames below the resolution of t (solve)") << QStringList{"solve", "--scene", "@fine-frames.json"} << 2 << fine;
+    QTest::newRow("--frames below the resolution of t (solve --scene)")
+        << QStringList{"solve", "--scene", "@large-time.json", "--frames", "1"} << 2
+        << "--frames: the interval 1 is too short for times near 1e+17, whose resolution is 16 (at least 64)";
+    QTest::newRow("--frames past 1e7 frames (solve --scene)") << QStringList{"solve", "--scene", "@valid.json", "--frames", "1e-7"}
+                                                              << 2 << "--frames: 1e+08 frames is too many (at most 1e+07)";
+    QTest::newRow("--frames below the resolution of t (solve)")
+        << typed("1", "0", "--t0 1e17 --t1 1.0000000000001e17 --method rk4 --h 1000 --frames 1") << 2
+        << "fieldlab-cli solve: --frames: the interval 1 is too short for times near 1e+17, whose resolution is 16";
+    QTest::newRow("rtol below 100 ε") << rotation("--method dopri5 --atol 1e-300 --rtol 1e-300") << 2
+                                      << "--rtol: 1e-300 is below 100 ε = 2.2e-14 (a double has no more digits; give 0 for a "
+                                         "purely absolute tolerance)";
+    QTest::newRow("rtol below 100 ε (scene)") << check("tiny-rtol.json") << 2 << "integrators[0].rtol: 1e-16 is below 100 ε = 2.2e-14";
+    QTest::newRow("rtol below 100 ε (bench sweep)")
+        << QStringList{"bench", "--preset", "decay", "--x0", "1", "--t1", "1", "--methods", "dopri5", "--sweep", "1e-6:1e-16:3"}
+        << 2 << "--sweep: dopri5 at 1e-16: rtol: 1e-16 is below 100 ε = 2.2e-14";
+    QTest::newRow("subnormal hmin") << rotation("--method dopri5 --hmin 1e-320") << 2
+                                    << "--hmin: '1e-320' is below the smallest normal double (2.2e-308)";
+    QTest::newRow("hmin that rounds to 0") << rotation("--method dopri5 --hmin 1e-400") << 2
+                                           << "--hmin: '1e-400' is below the smallest normal double (2.2e-308)";
+    QTest::newRow("subnormal tolerance") << rotation("--method dopri5 --tol 4e-320") << 2
+                                         << "--tol: '4e-320' is below the smallest normal double (2.2e-308)";
+    QTest::newRow("subnormal x0 item") << QStringList{"solve", "--preset", "rotation", "--x0", "1,1e-310", "--t1", "1", "--method",
+                                                      "rk4", "--h", "0.1"}
+                                       << 2 << "--x0: item 2, '1e-310', is below the smallest normal double (2.2e-308)";
+    QTest::newRow("subnormal parameter") << rotation("--param omega=-1e-315 --method rk4 --h 0.1") << 2
+                                         << "--param omega: '-1e-315' is below the smallest normal double (2.2e-308)";
 
     // Settings.
     QTest::newRow("h = 0") << rotation("--method rk4 --h 0") << 2 << "--h: must be a positive number, got 0";

@@ -250,6 +250,18 @@ void TestSceneErrors::refused_data()
                                      << "time.frame: gives more than a million frames over the time span";
     QTest::newRow("time.t1 a string") << preset(R"("time": {"t1": "10"})") << d
                                       << "time.t1: must be a number, not a string";
+    // The runs the direction makes are checked as integrate() checks them (issue 14).
+    QTest::newRow("span overflows") << preset(R"("time": {"t0": -1e308, "t1": 1e308, "frame": 1e303})") << d
+                                    << "time.t1: the span t1 − t0 overflows a double (t0 = -1e+308, t1 = 1e+308)";
+    QTest::newRow("backward run overflows")
+        << preset(R"("time": {"t0": -1.7e308, "t1": -1e308, "frame": 1e303, "direction": "backward"})") << d
+        << "time: the run backward from t0 = -1.7e+308 ends at t0 − (t1 − t0) = -inf, which overflows a double";
+    QTest::newRow("run both ways overflows")
+        << preset(R"("time": {"t0": 1.7e308, "t1": 1e308, "frame": 1e303, "direction": "both"})") << d
+        << "time: the run both ways from t0 = 1.7e+308 ends at t0 ± |t1 − t0| = inf, which overflows a double";
+    QTest::newRow("frames below the resolution of t")
+        << preset(R"("time": {"t0": 1e17, "t1": 1.00000000000001e17, "frame": 1})") << d
+        << "time.frame: the interval 1 is too short for times near 1e+17, whose resolution is 16 (at least 64)";
 
     // --- Integrators ---------------------------------------------------------------------------------
     QTest::newRow("integrators[2].h negative")
@@ -272,6 +284,10 @@ void TestSceneErrors::refused_data()
     QTest::newRow("hmin > hmax")
         << withIntegrators(R"({"method": "dopri5", "adaptive": true, "hmin": 0.1, "hmax": 0.01})") << d
         << "integrators[0].hmin: must not exceed hmax";
+    QTest::newRow("rtol below 100 ε")
+        << withIntegrators(R"({"method": "dopri5", "adaptive": true, "atol": 1e-300, "rtol": 1e-300})") << d
+        << "integrators[0].rtol: 1e-300 is below 100 ε = 2.2e-14 (a double has no more digits; give 0 for a purely "
+           "absolute tolerance)";
     QTest::newRow("atol and rtol zero")
         << withIntegrators(R"({"method": "dopri5", "adaptive": true, "atol": 0, "rtol": 0})") << d
         << "integrators[0].atol: atol and rtol cannot both be zero";

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,26 @@ std::vector<SceneRun> solveScene(const Scene &scene, const std::function<OutputD
 /// reports the first failure (backward, then forward) and the sum of both runs' costs.
 RunResult integrateInDirection(const System &system, const Scene &scene, const SolverDef &solver, const Vector &x0,
                                const OutputDef &output, Trajectory &trajectory, RunControl *control = nullptr);
+
+/// The time span of one run: from t0 to t1.
+struct RunSpan {
+    double t0, t1;
+};
+
+/// The runs the scene's direction makes, as integrateInDirection makes them: t0 → t1; the span
+/// reversed, t0 → t0 − (t1 − t0); or both ways, t0 → t0 − |t1 − t0| and t0 → t0 + |t1 − t0|.
+std::vector<RunSpan> directionSpans(const TimeDef &time);
+
+/// A refused setting of a scene: its JSON path ("time.frame") and why.
+struct SceneProblem {
+    std::string path, reason;
+};
+
+/// Why the scene's time cannot run in its direction: each run of directionSpans checked by
+/// validateTimeSpan (an end that overflows a double, a span that rounds to nothing) and its frames
+/// by validateFrames; or nothing. The scene loader refuses with it, so `check` and every command
+/// that runs a scene refuse the same files with the same message.
+std::optional<SceneProblem> validateSceneTime(const TimeDef &time);
 
 /// What a picture needs of a run: every step end, plus the frames inside longer steps —
 /// interpolated linearly for fixed-step methods (their picture is their polyline), by the

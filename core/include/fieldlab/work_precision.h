@@ -67,6 +67,9 @@ struct OrderFit {
     int pointsUsed = 0;        ///< ok points with a positive finite error
 };
 
+/// The solver of one point: base with h (fixed-step) or the tolerance (atol = rtol, or tol) set to value.
+SolverDef pointSolver(const SolverDef &base, double value);
+
 /// The values a sweep visits: count points geometric between from and to.
 std::vector<double> sweepValues(const SweepDef &sweep);
 
