@@ -167,13 +167,17 @@ std::pair<RunStatus, std::string> diagnose(const System &system, RunStats &stats
         return "the field is not finite at t = " + format(t) + ", x = " + formatState(x) + ": " + component;
     };
     field(stop.t, stop.x, fx);
-    if (auto nan = nonFiniteComponent(fx, true))
-        return {RunStatus::NonFinite, notFiniteAt(stop.t, stop.x, *nan)};
+    const double size = stop.x.stableNorm();
     if (blowsUp(stop.x, fx, std::abs(stop.t - ivp.t0), ivp.x0.stableNorm(), direction))
         return {stop.status == RunStatus::NonFinite ? RunStatus::NonFinite : RunStatus::StepUnderflow,
-                "the solution blows up near t = " + format(stop.t) + " (|x| = " + format(stop.x.stableNorm()) + ")"};
-    if (auto inf = nonFiniteComponent(fx))
-        return {RunStatus::NonFinite, notFiniteAt(stop.t, stop.x, *inf)};
+                "the solution blows up near t = " + format(stop.t) + " (|x| = " + format(size) + ")"};
+    // Past 1e150 products of components overflow: an infinite or NaN f there is the size of the
+    // state (an unstable method's growth), not a point where the field is undefined.
+    if (!fx.allFinite() && !(size <= 1e150))
+        return {RunStatus::NonFinite, "diverged (non-finite) at t = " + format(stop.t) + ": f overflows at |x| = " +
+                                          format(size) + " (" + *nonFiniteComponent(fx) + ")"};
+    if (auto bad = nonFiniteComponent(fx))
+        return {RunStatus::NonFinite, notFiniteAt(stop.t, stop.x, *bad)};
     // f is finite at the state; a finite error estimate means every stage was, too. Otherwise
     // look where the attempt went: its end, the Euler step from the state, and (an implicit
     // method without an analytic Jacobian, up to 64 components) the points of the Evaluator's
@@ -207,8 +211,7 @@ std::pair<RunStatus, std::string> diagnose(const System &system, RunStats &stats
     }
     if (stop.status == RunStatus::NonFinite)
         return {stop.status, "diverged (non-finite) at t = " + format(stop.t) + ": the step of h = " +
-                                 format(std::abs(stop.h)) + " from |x| = " + format(stop.x.stableNorm()) +
-                                 " gave a non-finite state"};
+                                 format(std::abs(stop.h)) + " from |x| = " + format(size) + " gave a non-finite state"};
     if (stop.status != RunStatus::StepUnderflow)
         return {stop.status, describe(stop.status, stop.t, stop.h, def, attempts)};
     // Round-off bounds every error estimate below by about ε|xᵢ|: a tolerance under 100 ε|xᵢ| is

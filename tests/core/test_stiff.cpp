@@ -83,7 +83,9 @@ private slots:
             QVERIFY2(result.status == RunStatus::NonFinite,
                      msg(QStringLiteral("%1 ended %2 (%3), expected non-finite").arg(method, runStatusName(result.status), result.message.c_str())));
             QVERIFY2(result.tEnd < t1, msg(QStringLiteral("tEnd = %1").arg(result.tEnd)));
-            QVERIFY(QString::fromStdString(result.message).contains(QLatin1String("non-finite")));
+            // Diverged: not "the field is not finite" (f only overflows at the state's size).
+            QVERIFY2(QString::fromStdString(result.message).startsWith(QLatin1String("diverged (non-finite) at t = ")),
+                     result.message.c_str());
             // A genuine overflow, not a spurious stop: the last sample kept is astronomically large.
             const double lastY = std::abs(lastState(traj)[1]);
             QVERIFY2(lastY > 1e250 && std::isfinite(lastY), msg(QStringLiteral("last finite |y| = %1").arg(lastY)));
