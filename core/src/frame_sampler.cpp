@@ -33,7 +33,10 @@ FrameSampler::FrameSampler(double t0, double t1, double interval, FrameMode mode
     // Regular frames t0 + kΔ, k = 0 … K, none past t1 (K is cut where rounding put t0 + KΔ there);
     // the last is replaced by t1 when it is within 1e-9 Δ of it, otherwise t1 follows it. So the
     // last frame is t1 exactly whatever Δ (10⁹ × the span included: K = 0, frames t0 and t1).
-    auto k = std::int64_t(std::floor(span / m_interval));
+    // (At most 2^62, NaN and ∞ included, so that the conversion is defined for any interval;
+    // integrate() allows 10⁷ frames.)
+    const double ratio = std::floor(span / m_interval);
+    auto k = ratio < 0x1p62 ? std::int64_t(ratio) : std::int64_t(1) << 62;
     while (k > 0 && m_direction * (t1 - regularTime(k)) < 0)
         --k;
     const bool lastIsT1 = k > 0 && std::abs(t1 - regularTime(k)) <= 1e-9 * m_interval;
