@@ -151,8 +151,24 @@ int solveSceneFile(const Arguments &args, const std::string &format, std::ostrea
         throw UsageError("--scene: " + std::string(e.what()));
     }
     const OutputDef output = parseOutput(args);
+    for (const RunSpan &span : directionSpans(scene.time))
+        if (auto refused = validateFrames(span.t0, span.t1, output))
+            throw UsageError("--" + *refused);
     const auto system = buildSystem(scene.field);
     const int n = system->dimension();
+    // What integrate() would refuse before a first step is bad input, said before any output.
+    const std::vector<std::vector<double>> starts = initialStates(scene);
+    for (std::size_t i = 0; i < scene.integrators.size(); ++i) {
+        if (!scene.integrators[i].enabled)
+            continue;
+        for (std::size_t j = 0; j < starts.size(); ++j) {
+            const Vector x0 = Eigen::Map<const Vector>(starts[j].data(), Eigen::Index(starts[j].size()));
+            for (const RunSpan &span : directionSpans(scene.time))
+                if (auto refused = validateRun(*system, scene.integrators[i].solver, {span.t0, span.t1, x0}, output))
+                    throw UsageError("--scene: integrator " + std::to_string(i) + ", seed " + std::to_string(j) + ": " +
+                                     *refused);
+        }
+    }
     const bool json = format == "json";
     // The samples go out as each run makes them: memory does not grow with the output.
     if (json) {
@@ -268,6 +284,8 @@ int runSolve(const std::vector<std::string> &argList, std::ostream &out, std::os
         throw UsageError("--h: " + args.value("h") + " is longer than the time span |t1 - t0| = " + text);
     }
     const OutputDef output = parseOutput(args);
+    if (auto refused = validateFrames(problem.ivp.t0, problem.ivp.t1, output))
+        throw UsageError("--" + *refused);
 
     const int n = problem.system->dimension();
     const std::vector<std::string> names = problem.system->variableNames();

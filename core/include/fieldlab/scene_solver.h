@@ -84,6 +84,26 @@ SolverDef keptSolver(const Scene &scene, const IntegratorDef &integrator);
 /// Says in result's message when keptSolver's bound, not the scene's max_steps, ended the run.
 void explainKeptBound(const Scene &scene, const IntegratorDef &integrator, RunResult &result);
 
+/// The time span of one run: from t0 to t1.
+struct RunSpan {
+    double t0, t1;
+};
+
+/// The runs the scene's direction makes, as integrateInDirection makes them: t0 → t1; the span
+/// reversed, t0 → t0 − (t1 − t0); or both ways, t0 → t0 − |t1 − t0| and t0 → t0 + |t1 − t0|.
+std::vector<RunSpan> directionSpans(const TimeDef &time);
+
+/// A refused setting of a scene: its JSON path ("time.frame") and why.
+struct SceneProblem {
+    std::string path, reason;
+};
+
+/// Why the scene's time cannot run in its direction: each run of directionSpans checked by
+/// validateTimeSpan (an end that overflows a double, a span that rounds to nothing) and its frames
+/// by validateFrames; or nothing. The scene loader refuses with it, so `check` and every command
+/// that runs a scene refuse the same files with the same message.
+std::optional<SceneProblem> validateSceneTime(const TimeDef &time);
+
 /// What a picture needs of a run: every step end, plus the frames inside longer steps —
 /// interpolated linearly for fixed-step methods (their picture is their polyline), by the
 /// method's dense output or cubic Hermite for adaptive ones.
