@@ -1,6 +1,7 @@
 # fieldlab_core: the numerical library. C++20, Eigen and muparser; no Qt, no drawing.
 add_library(fieldlab_core
   src/system.cpp
+  src/second_order_system.cpp
   src/evaluator.cpp
   src/tolerance.cpp
   src/step_controller.cpp

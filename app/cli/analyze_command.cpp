@@ -5,6 +5,7 @@
 
 #include "fieldlab/closed_orbit.h"
 #include "fieldlab/equilibria.h"
+#include "fieldlab/evaluator.h"
 #include "fieldlab/nullclines.h"
 #include "fieldlab/presets.h"
 #include "fieldlab/scene_file.h"
@@ -68,6 +69,8 @@ const char *kHelp =
     "       \"orbits\": [{\"seed\", \"period\", \"stable\", \"stability\", \"multiplier\", \"backward\", \"point\"}],\n"
     "       \"no_orbit\": [{\"seed\", \"message\"}], \"equilibria_continuum\", ...}; \"stable\" is true for an\n"
     "attracting cycle; equilibria_continuum: f_I = f_J = 0 on the whole view, no equilibrium is isolated.\n"
+    "A field of more than 4096 state components (a particle scene of over 1024 particles) is refused:\n"
+    "the analysis works on the dense n × n Jacobian.\n"
     "Exit status: 0 analysed (finding nothing is an answer); 2 bad input.\n\n";
 
 std::array<double, 4> parseView(const std::string &text)
@@ -235,6 +238,12 @@ int runAnalyze(const std::vector<std::string> &argList, std::ostream &out, std::
     if (s.axes[0] >= n || s.axes[1] >= n)
         throw UsageError("view axes " + std::to_string(s.axes[0]) + "," + std::to_string(s.axes[1]) +
                          ": the field has " + std::to_string(n) + " components");
+    if (n > kMaxDenseDimension)
+        // Its Newton steps and eigenvalues work on the whole n×n Jacobian, dense.
+        throw UsageError("analyze: " + std::to_string(n) + " state components; phase-plane analysis needs a 2-D "
+                         "field (or at most " + std::to_string(kMaxDenseDimension) + " components: its dense " +
+                         std::to_string(n) + " × " + std::to_string(n) + " Jacobian would take " +
+                         denseMatrixSize(n) + ")");
     const std::vector<std::string> names = system.variableNames();
 
     auto clock = std::chrono::steady_clock::now();

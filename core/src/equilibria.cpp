@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace fieldlab {
 
@@ -79,6 +80,8 @@ Vector baseState(const System &system, const EquilibriumSearchDef &def)
 Equilibrium analyseEquilibrium(const System &system, const Vector &x, const EquilibriumSearchDef &def)
 {
     const int n = system.dimension();
+    if (auto problem = denseJacobianProblem(n))
+        throw std::invalid_argument(*problem);
     RunStats stats;
     Evaluator evaluator(system, stats);
     Vector f(n);
@@ -146,6 +149,8 @@ std::vector<Equilibrium> findEquilibria(const System &system, const EquilibriumS
         || def.xIndex == def.yIndex || !(def.xMax > def.xMin) || !(def.yMax > def.yMin) || def.gridX < 1
         || def.gridY < 1)
         return found;
+    if (auto problem = denseJacobianProblem(n))
+        throw std::invalid_argument(*problem); // every Newton step takes J (n×n) and a root its eigenvalues
     const double width = def.xMax - def.xMin, height = def.yMax - def.yMin;
     const double diagonal = std::hypot(width, height);
     const double maxStep = def.maxStepFraction * diagonal;

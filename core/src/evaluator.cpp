@@ -2,9 +2,34 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <stdexcept>
 
 namespace fieldlab {
+
+std::string denseMatrixSize(int n)
+{
+    const double bytes = double(n) * double(n) * double(sizeof(double));
+    char size[32];
+    if (bytes >= 1e9)
+        std::snprintf(size, sizeof size, "%.3g GB", bytes / 1e9);
+    else if (bytes >= 1e6)
+        std::snprintf(size, sizeof size, "%.3g MB", bytes / 1e6);
+    else
+        std::snprintf(size, sizeof size, "%.3g kB", bytes / 1e3);
+    return size;
+}
+
+std::optional<std::string> denseJacobianProblem(int n)
+{
+    if (n <= kMaxDenseDimension)
+        return std::nullopt;
+    const std::string count = std::to_string(n);
+    return "the field has " + count + " state components: a dense " + count + " × " + count +
+           " Jacobian would take " + denseMatrixSize(n) + " (at most " + std::to_string(kMaxDenseDimension) +
+           " components without a sparse Jacobian)";
+}
 
 Evaluator::Evaluator(const System &system, RunStats &stats)
     : m_system(system), m_stats(stats), m_n(system.dimension())
@@ -13,6 +38,8 @@ Evaluator::Evaluator(const System &system, RunStats &stats)
 
 void Evaluator::jacobian(double t, const Vector &x, Matrix &J, const Vector *fx)
 {
+    if (auto problem = denseJacobianProblem(m_n))
+        throw std::length_error(*problem);
     ++m_stats.jacobianEvals;
     J.resize(m_n, m_n);
     if (m_system.hasJacobian()) {

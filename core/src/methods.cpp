@@ -1,5 +1,6 @@
 #include "fieldlab/methods.h"
 #include "fieldlab/embedded_rk.h"
+#include "fieldlab/evaluator.h"
 #include "fieldlab/explicit_rk.h"
 #include "fieldlab/implicit_one_stage.h"
 #include "fieldlab/radau5.h"
@@ -128,6 +129,20 @@ std::unique_ptr<Stepper> makeReduced(const SolverDef &def, const System *system)
 }
 
 } // namespace
+
+std::optional<std::string> denseMethodProblem(const SolverDef &def, const System &system)
+{
+    const MethodInfo *info = findMethod(def.method);
+    if (info == nullptr || !info->implicit)
+        return std::nullopt;
+    // radau5 factors sparse matrices given a sparse J; the others go reduced on a SecondOrderSystem.
+    const bool sparse = def.method == "radau5" ? system.hasSparseJacobian() : makeReduced(def, &system) != nullptr;
+    if (sparse)
+        return std::nullopt;
+    if (auto problem = denseJacobianProblem(system.dimension()))
+        return def.method + ": " + *problem;
+    return std::nullopt;
+}
 
 MethodInstance makeMethod(const SolverDef &def, const System *system)
 {

@@ -208,24 +208,6 @@ void ParticleSystem::forceJacobians(double t, const Vector &X, SparseMatrix &dFd
     dFdv.setFromTriplets(tv.begin(), tv.end());
 }
 
-void ParticleSystem::jacobian(double t, const Vector &X, Matrix &J) const
-{
-    const int m = 2 * m_count;
-    SparseMatrix dFdx, dFdv;
-    forceJacobians(t, X, dFdx, dFdv);
-    J.setZero(2 * m, 2 * m);
-    for (int i = 0; i < m; ++i)
-        if (!m_fixed[std::size_t(i / 2)])
-            J(i, m + i) = 1.0;
-    const Matrix ax = Matrix(dFdx), av = Matrix(dFdv);
-    for (int i = 0; i < m; ++i) {
-        if (m_fixed[std::size_t(i / 2)])
-            continue;
-        J.block(m + i, 0, 1, m) = ax.row(i) / m_masses[i];
-        J.block(m + i, m, 1, m) = av.row(i) / m_masses[i];
-    }
-}
-
 int ParticleSystem::eventCount() const { return int(m_grounds.size() * m_free.size()); }
 
 void ParticleSystem::eventFunctions(double, const Vector &X, Vector &g) const

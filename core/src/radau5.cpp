@@ -211,7 +211,10 @@ const MethodInfo &Radau5::info() const
 void Radau5::reset(int n)
 {
     m_n = n;
-    m_J.resize(n, n);
+    // Sized by the first Jacobian, dense or sparse: a system with a sparse one never gets n×n.
+    m_J.resize(0, 0);
+    m_analysedOuter.clear();
+    m_analysedInner.clear();
     for (Vector *v : {&m_scale, &m_f0, &m_z1, &m_z2, &m_z3, &m_w1, &m_w2, &m_w3, &m_stage, &m_k,
                       &m_errVec, &m_tmp, &m_cont0, &m_cont1, &m_cont2, &m_cont3, &m_x0Copy})
         v->setZero(n);
@@ -227,8 +230,157 @@ void Radau5::reset(int n)
     m_singularCount = 0;
 }
 
+bool Radau5::takeJacobian(Evaluator &f, double t, const Vector &x)
+{
+    if (!m_sparse) {
+        f.jacobian(t, x, m_J, &m_f0);
+        return m_J.allFinite();
+    }
+    f.sparseJacobian(t, x, m_sparseJ);
+    m_sparseJ.makeCompressed();
+    if (m_sparseJ.rows() != m_n || m_sparseJ.cols() != m_n ||
+        !Eigen::Map<const Vector>(m_sparseJ.valuePtr(), m_sparseJ.nonZeros()).allFinite())
+        return false;
+    // The second-order form: the first m rows hold only J(i, m + i).
+    const int m = m_n / 2;
+    m_secondOrder = m_n % 2 == 0;
+    m_D.setZero(m);
+    std::vector<Eigen::Triplet<double>> a, b;
+    for (int k = 0; k < m_sparseJ.outerSize() && m_secondOrder; ++k)
+        for (SparseMatrix::InnerIterator it(m_sparseJ, k); it; ++it) {
+            const int r = int(it.row()), c = int(it.col());
+            if (r < m) {
+                if (c != m + r) {
+                    m_secondOrder = false;
+                    break;
+                }
+                m_D[r] = it.value();
+            } else if (c < m) {
+                a.emplace_back(r - m, c, it.value());
+            } else {
+                b.emplace_back(r - m, c - m, it.value());
+            }
+        }
+    const int size = m_secondOrder ? m : m_n;
+    if (m_identity.rows() != size) {
+        m_identity.resize(size, size);
+        m_identity.setIdentity();
+        m_complexIdentity = m_identity.cast<std::complex<double>>();
+    }
+    if (m_secondOrder) {
+        m_half = m;
+        m_A.resize(m, m);
+        m_A.setFromTriplets(a.begin(), a.end());
+        m_B.resize(m, m);
+        m_B.setFromTriplets(b.begin(), b.end());
+        m_AD = m_A * m_D.asDiagonal();
+        m_complexB = m_B.cast<std::complex<double>>();
+        m_complexAD = m_AD.cast<std::complex<double>>();
+        m_sparseJ.resize(0, 0); // its blocks are what the solves use
+    } else {
+        m_complexJ = m_sparseJ.cast<std::complex<double>>();
+    }
+    return true;
+}
+
+bool Radau5::factorizeSparse(double h)
+{
+    const double fac1 = kGamma / h;
+    const std::complex<double> shift(kAlpha / h, kBeta / h);
+    m_factored = false;
+    if (!std::isfinite(fac1 * fac1) || !std::isfinite(std::norm(shift)))
+        return false;
+    if (m_secondOrder) {
+        m_e1Sparse = (fac1 * fac1) * m_identity - fac1 * m_B - m_AD;
+        m_e2Sparse = (shift * shift) * m_complexIdentity - shift * m_complexB - m_complexAD;
+    } else {
+        m_e1Sparse = fac1 * m_identity - m_sparseJ;
+        m_e2Sparse = shift * m_complexIdentity - m_complexJ;
+    }
+    m_e1Sparse.makeCompressed();
+    m_e2Sparse.makeCompressed();
+    const Eigen::Index nnz = m_e1Sparse.nonZeros();
+    const int size = int(m_e1Sparse.rows());
+    if (!Eigen::Map<const Vector>(m_e1Sparse.valuePtr(), nnz).allFinite())
+        return false;
+    const int *outer = m_e1Sparse.outerIndexPtr(), *inner = m_e1Sparse.innerIndexPtr();
+    const bool samePattern = m_analysedOuter.size() == std::size_t(size) + 1 &&
+                             m_analysedInner.size() == std::size_t(nnz) &&
+                             std::equal(outer, outer + size + 1, m_analysedOuter.begin()) &&
+                             std::equal(inner, inner + nnz, m_analysedInner.begin());
+    if (!samePattern) {
+        // COLAMD ordering and the elimination tree: once per pattern, shared by every h and J.
+        m_e1Lu.analyzePattern(m_e1Sparse);
+        m_e2Lu.analyzePattern(m_e2Sparse);
+        m_analysedOuter.assign(outer, outer + size + 1);
+        m_analysedInner.assign(inner, inner + nnz);
+    }
+    m_e1Lu.factorize(m_e1Sparse);
+    if (m_e1Lu.info() != Eigen::Success)
+        return false;
+    m_e2Lu.factorize(m_e2Sparse);
+    if (m_e2Lu.info() != Eigen::Success)
+        return false;
+    m_e1Shift = fac1;
+    m_e2Shift = shift;
+    m_factored = true;
+    m_factoredH = h;
+    return true;
+}
+
+void Radau5::solveE1(Vector &b)
+{
+    if (!m_sparse) {
+        solveReal(m_e1Matrix, m_e1Pivots, b);
+        return;
+    }
+    if (!m_secondOrder) {
+        m_realSolution = m_e1Lu.solve(b);
+        b.swap(m_realSolution);
+        return;
+    }
+    const int m = m_half;
+    m_realRhs = m_e1Shift * b.tail(m) + m_A * b.head(m);
+    m_realSolution = m_e1Lu.solve(m_realRhs);
+    b.head(m) = (b.head(m) + m_D.cwiseProduct(m_realSolution)) / m_e1Shift;
+    b.tail(m) = m_realSolution;
+}
+
+void Radau5::solveE2(Vector &re, Vector &im)
+{
+    if (!m_sparse) {
+        solveComplex(m_e2Matrix, m_e2Pivots, re, im);
+        return;
+    }
+    if (!m_secondOrder) {
+        m_complexRhs.resize(m_n);
+        m_complexRhs.real() = re;
+        m_complexRhs.imag() = im;
+        m_complexSolution = m_e2Lu.solve(m_complexRhs);
+        re = m_complexSolution.real();
+        im = m_complexSolution.imag();
+        return;
+    }
+    const int m = m_half;
+    m_complexX.resize(m);
+    m_complexX.real() = re.head(m);
+    m_complexX.imag() = im.head(m);
+    m_complexRhs.resize(m);
+    m_complexRhs.real() = m_A * re.head(m);
+    m_complexRhs.imag() = m_A * im.head(m);
+    m_complexRhs += m_e2Shift * (re.tail(m) + std::complex<double>(0, 1) * im.tail(m));
+    m_complexSolution = m_e2Lu.solve(m_complexRhs);
+    m_complexX = (m_complexX + m_D.cwiseProduct(m_complexSolution)) / m_e2Shift;
+    re.head(m) = m_complexX.real();
+    im.head(m) = m_complexX.imag();
+    re.tail(m) = m_complexSolution.real();
+    im.tail(m) = m_complexSolution.imag();
+}
+
 bool Radau5::factorize(double h)
 {
+    if (m_sparse)
+        return factorizeSparse(h);
     const double fac1 = kGamma / h;
     const std::complex<double> shift(kAlpha / h, kBeta / h);
     m_e1Matrix = -m_J;
@@ -252,7 +404,7 @@ double Radau5::estimateError(Evaluator &f, double t, const Vector &x, double h)
     const double hee1 = dd1 / h, hee2 = dd2 / h, hee3 = dd3 / h;
     m_tmp = hee1 * m_z1 + hee2 * m_z2 + hee3 * m_z3;  // Hairer's F2
     m_errVec = m_f0 + m_tmp;
-    solveReal(m_e1Matrix, m_e1Pivots, m_errVec);
+    solveE1(m_errVec);
     auto norm = [&] {
         const double s = (m_errVec.array() / m_scale.array()).square().sum();
         return std::max(std::sqrt(s / m_n), 1e-10);
@@ -263,7 +415,7 @@ double Radau5::estimateError(Evaluator &f, double t, const Vector &x, double h)
         m_stage = x + m_errVec;
         f.f(t, m_stage, m_k);
         m_errVec = m_k + m_tmp;
-        solveReal(m_e1Matrix, m_e1Pivots, m_errVec);
+        solveE1(m_errVec);
         err = norm();
     }
     return std::isfinite(err) ? err : std::numeric_limits<double>::infinity();
@@ -273,6 +425,10 @@ TryResult Radau5::tryStep(Evaluator &f, double t, const Vector &x, double h, Vec
 {
     TryResult result;
     RunStats &stats = f.stats();
+    if (const bool sparse = m_def.sparse && f.system().hasSparseJacobian(); sparse != m_sparse) {
+        m_sparse = sparse;
+        m_haveJacobian = m_factored = false;
+    }
     const int nit = m_def.maxNewtonIterations;
     const double inf = std::numeric_limits<double>::infinity();
 
@@ -301,8 +457,7 @@ TryResult Radau5::tryStep(Evaluator &f, double t, const Vector &x, double h, Vec
         m_scale.setConstant(m_atol / std::sqrt(double(m_n)));
 
     if (!m_haveJacobian) {
-        f.jacobian(t, x, m_J, &m_f0);
-        if (!m_J.allFinite()) {
+        if (!takeJacobian(f, t, x)) {
             // J is taken at the step's start, whatever h: a smaller step cannot mend it. It is
             // not a singular matrix either (factorize() would say so and halve h five times).
             result.code = StepCode::NonFinite;
@@ -388,8 +543,8 @@ TryResult Radau5::tryStep(Evaluator &f, double t, const Vector &x, double h, Vec
             m_z2[i] = ti21 * a1 + ti22 * a2 + ti23 * a3 - alphn * m_w2[i] + betan * m_w3[i];
             m_z3[i] = ti31 * a1 + ti32 * a2 + ti33 * a3 - alphn * m_w3[i] - betan * m_w2[i];
         }
-        solveReal(m_e1Matrix, m_e1Pivots, m_z1);
-        solveComplex(m_e2Matrix, m_e2Pivots, m_z2, m_z3);
+        solveE1(m_z1);
+        solveE2(m_z2, m_z3);
 
         const double dyno = std::sqrt(((m_z1.array() / m_scale.array()).square().sum() +
                                        (m_z2.array() / m_scale.array()).square().sum() +

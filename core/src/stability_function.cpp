@@ -169,6 +169,8 @@ StabilityRegion stabilityRegion(const std::string &method, const StabilityRegion
 
 std::vector<Complex> jacobianEigenvalues(const System &system, double t, const Vector &x)
 {
+    if (denseJacobianProblem(system.dimension()))
+        return {}; // an n×n eigenproblem of that size is beyond the memory bound
     RunStats stats;
     Evaluator evaluator(system, stats);
     Matrix j(system.dimension(), system.dimension());

@@ -10,6 +10,11 @@ void System::jacobian(double, const Vector &, Matrix &) const
     throw std::logic_error("System::jacobian called on a system without an analytic Jacobian");
 }
 
+void System::sparseJacobian(double, const Vector &, SparseMatrix &) const
+{
+    throw std::logic_error("System::sparseJacobian called on a system without a sparse Jacobian");
+}
+
 void System::exactSolution(double, const Vector &, double, Vector &) const
 {
     throw std::logic_error("System::exactSolution called on a system without an exact solution");

@@ -57,9 +57,11 @@ EquilibriumKind classifyEigenvalues(const Eigen::VectorXcd &eigenvalues, double 
 
 /// Every distinct equilibrium Newton finds from the grid of starts, inside the view, sorted by
 /// (X_i, X_j); damped: each Newton step is bounded by maxStepFraction of the view diagonal.
+/// Throws std::invalid_argument (denseJacobianProblem) beyond kMaxDenseDimension components.
 std::vector<Equilibrium> findEquilibria(const System &system, const EquilibriumSearchDef &def);
 
-/// The linearisation at x: eigenvalues, kind and saddle directions (x is taken as given).
+/// The linearisation at x: eigenvalues, kind and saddle directions (x is taken as given). Throws
+/// like findEquilibria.
 Equilibrium analyseEquilibrium(const System &system, const Vector &x, const EquilibriumSearchDef &def);
 
 /// How saddle manifolds are traced: dopri5 at a tight mixed tolerance from X* ± ε v.

@@ -4,7 +4,21 @@
 #include "fieldlab/run_stats.h"
 #include "fieldlab/system.h"
 
+#include <optional>
+#include <string>
+
 namespace fieldlab {
+
+/// Largest state dimension n given a dense n×n Jacobian (finite differences, or an implicit method
+/// on a system without a sparse Jacobian): 4096, a 128 MiB matrix (radau5 keeps four of that size).
+constexpr int kMaxDenseDimension = 4096;
+
+/// The size of a dense n×n matrix of doubles, n²·8 bytes, as "51.2 GB" or "134 MB" (3 digits).
+std::string denseMatrixSize(int n);
+
+/// Why a dense n×n Jacobian is refused for n state components — "the field has n state components: a
+/// dense n × n Jacobian would take B (at most 4096 components …)" — or nullopt when n ≤ kMaxDenseDimension.
+std::optional<std::string> denseJacobianProblem(int n);
 
 /// Evaluates a System for one run and counts what it costs.
 ///
@@ -27,7 +41,17 @@ public:
     }
 
     /// J = ∂f/∂X at (x, t). fx, when given, must be f(x, t) (it saves one evaluation for differences).
+    /// Throws std::length_error (denseJacobianProblem) beyond kMaxDenseDimension: callers refuse
+    /// such systems up front, this is the backstop against an n×n allocation.
     void jacobian(double t, const Vector &x, Matrix &J, const Vector *fx = nullptr);
+
+    /// J = ∂f/∂X at (x, t), sparse, counted as a Jacobian evaluation like jacobian(). Only for a
+    /// system with hasSparseJacobian().
+    void sparseJacobian(double t, const Vector &x, SparseMatrix &J)
+    {
+        ++m_stats.jacobianEvals;
+        m_system.sparseJacobian(t, x, J);
+    }
 
 private:
     const System &m_system;

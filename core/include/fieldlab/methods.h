@@ -6,6 +6,8 @@
 #include "fieldlab/system.h"
 
 #include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
 namespace fieldlab {
@@ -28,5 +30,11 @@ struct MethodInstance {
 /// Builds what def asks for; throws std::invalid_argument with the validation message. Given a
 /// SecondOrderSystem, the one-stage implicit methods take the reduced sparse form (METHODS.md §6).
 MethodInstance makeMethod(const SolverDef &def, const System *system = nullptr);
+
+/// Why def's method cannot run on system within bounded memory, or nullopt: an implicit method
+/// that would build a dense n×n Jacobian (radau5 on a system without a sparse Jacobian, a one-stage
+/// implicit method outside the reduced form) beyond kMaxDenseDimension components. The message
+/// starts with the method's name and gives the size (denseJacobianProblem).
+std::optional<std::string> denseMethodProblem(const SolverDef &def, const System &system);
 
 } // namespace fieldlab

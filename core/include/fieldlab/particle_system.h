@@ -27,8 +27,6 @@ public:
 
     int dimension() const override { return 4 * m_count; }
     void evaluate(double t, const Vector &x, Vector &dxdt) const override;
-    bool hasJacobian() const override { return true; }
-    void jacobian(double t, const Vector &x, Matrix &J) const override;
     std::vector<std::string> variableNames() const override;
     std::unique_ptr<System> clone() const override { return std::make_unique<ParticleSystem>(*this); }
 

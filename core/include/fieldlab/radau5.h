@@ -6,8 +6,10 @@
 #include "fieldlab/tolerance.h"
 
 #include <Eigen/LU>
+#include <Eigen/SparseLU>
 
 #include <complex>
+#include <vector>
 
 namespace fieldlab {
 
@@ -20,12 +22,20 @@ struct Radau5Def {
     double jacobianReuse = 0.001; ///< keep J when the Newton contraction was below this (THET)
     double hmin = 1e-12;
     double hmax = 1e300;
+    /// Sparse LU when the system has a sparse Jacobian (System::hasSparseJacobian()); false: dense
+    /// n×n matrices whatever the system.
+    bool sparse = true;
 };
 
 /// Radau IIA order 5: the collocation equations solved by simplified Newton in the transformed
 /// variables (one real n×n and one complex n×n LU per factorisation), the embedded error
 /// estimate filtered by (I − hγ₀J)⁻¹, Gustafsson's predictive step control, and the collocation
 /// polynomial as dense output. A Newton failure is a rejection with h halved.
+///
+/// Dense n×n by default (Hairer's DEC/DECC, fast on small n). For a system with a sparse Jacobian
+/// (a particle scene) both matrices are sparse and factored by Eigen's SparseLU (COLAMD ordering,
+/// analysed once per pattern), and nothing n×n is allocated; when J has the second-order form
+/// [[0, D], [A, B]] (D diagonal) they are the m×m Schur complements c² − cB − AD (m = n/2).
 class Radau5 final : public AdaptiveStepper {
 public:
     Radau5(const Tolerance &tolerance, const Radau5Def &def = {});
@@ -38,6 +48,13 @@ public:
 
 private:
     bool factorize(double h);
+    bool factorizeSparse(double h);
+    /// Takes J at (t, x) into m_J or, sparse, m_sparseJ; false when it is not finite.
+    bool takeJacobian(Evaluator &f, double t, const Vector &x);
+    /// b ← (γ/h − J)⁻¹ b.
+    void solveE1(Vector &b);
+    /// (re + i·im) ← ((α + iβ)/h − J)⁻¹ (re + i·im).
+    void solveE2(Vector &re, Vector &im);
     double estimateError(Evaluator &f, double t, const Vector &x, double h);
 
     Tolerance m_userTolerance;
@@ -52,6 +69,27 @@ private:
     /// (α + iβ)/h − J, factored in place by factorComplex() (radau5.cpp), with its row swaps.
     Eigen::MatrixXcd m_e2Matrix;
     Eigen::VectorXi m_e2Pivots;
+
+    using ComplexSparseMatrix = Eigen::SparseMatrix<std::complex<double>>;
+    bool m_sparse = false;       // this run's path: sparse LU
+    // J = [[0, D], [A, B]] with D diagonal (x' = D v: a second-order system written as X = (x, v)):
+    // each system c w = J w + r is solved through its m×m Schur complement
+    // (c² − cB − AD) w_v = c r_v + A r_x, w_x = (r_x + D w_v)/c, on half the unknowns with far less fill.
+    bool m_secondOrder = false;
+    int m_half = 0;
+    Vector m_D;
+    SparseMatrix m_sparseJ, m_A, m_B, m_AD, m_identity; // m_sparseJ: J as given (not second order)
+    ComplexSparseMatrix m_complexJ, m_complexB, m_complexAD, m_complexIdentity;
+    SparseMatrix m_e1Sparse;
+    ComplexSparseMatrix m_e2Sparse;
+    Eigen::SparseLU<SparseMatrix> m_e1Lu;
+    Eigen::SparseLU<ComplexSparseMatrix> m_e2Lu;
+    double m_e1Shift = 0;
+    std::complex<double> m_e2Shift;
+    // The pattern the LUs were analysed for (outer and inner indices); a new one is analysed again.
+    std::vector<int> m_analysedOuter, m_analysedInner;
+    Eigen::VectorXcd m_complexRhs, m_complexSolution, m_complexX;
+    Vector m_realRhs, m_realSolution;
     bool m_haveJacobian = false, m_jacobianCurrent = false, m_factored = false;
     double m_factoredH = 0;
 

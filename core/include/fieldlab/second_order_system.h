@@ -3,13 +3,9 @@
 
 #include "fieldlab/system.h"
 
-#include <Eigen/SparseCore>
-
 #include <vector>
 
 namespace fieldlab {
-
-using SparseMatrix = Eigen::SparseMatrix<double>;
 
 /// X = (x₁ … x_m, v₁ … v_m), n = 2m: x' = v, v' = a(x, v, t) = M⁻¹ F(x, v, t).
 ///
@@ -31,6 +27,14 @@ public:
 
     /// Whether both force Jacobians are symmetric (then the reduced matrix is, and LDLᵀ applies).
     virtual bool symmetricJacobians() const = 0;
+
+    /// J = [[0, I], [M⁻¹∂F/∂x, M⁻¹∂F/∂v]] from forceJacobians(), pinned coordinates' rows zero
+    /// (their x' = v' = 0): 2m + nnz(∂F/∂x) + nnz(∂F/∂v) entries at most.
+    bool hasSparseJacobian() const override { return true; }
+    void sparseJacobian(double t, const Vector &x, SparseMatrix &J) const override;
+    /// The same J, dense (n×n: for small systems only).
+    bool hasJacobian() const override { return true; }
+    void jacobian(double t, const Vector &x, Matrix &J) const override;
 };
 
 } // namespace fieldlab

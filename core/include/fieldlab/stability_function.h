@@ -49,7 +49,8 @@ struct StabilityRegion {
 /// Samples |R| over def's window and traces its boundary. Throws like stabilityFunction.
 StabilityRegion stabilityRegion(const std::string &method, const StabilityRegionDef &def = {});
 
-/// The eigenvalues of ∂f/∂X at (t, x) (analytic Jacobian, else forward differences), in Eigen's order.
+/// The eigenvalues of ∂f/∂X at (t, x) (analytic Jacobian, else forward differences), in Eigen's order;
+/// empty when J is not finite or the dimension exceeds kMaxDenseDimension (evaluator.h).
 std::vector<Complex> jacobianEigenvalues(const System &system, double t, const Vector &x);
 
 } // namespace fieldlab

@@ -31,6 +31,14 @@ public:
     /// J = ∂f/∂X at (x, t), n×n, already sized. Only called when hasJacobian() is true.
     virtual void jacobian(double t, const Vector &x, Matrix &J) const;
 
+    /// Whether sparseJacobian() is available: J is mostly zeros and known without an n×n matrix
+    /// (a particle system). Methods that factor n×n systems then use sparse LU (radau5).
+    virtual bool hasSparseJacobian() const { return false; }
+
+    /// J = ∂f/∂X at (x, t) as a compressed sparse n×n matrix (the same values as jacobian()).
+    /// Only called when hasSparseJacobian() is true.
+    virtual void sparseJacobian(double t, const Vector &x, SparseMatrix &J) const;
+
     /// Whether exactSolution() is available (closed form of the initial value problem).
     virtual bool hasExactSolution() const { return false; }
 

@@ -2,6 +2,7 @@
 // Basic numeric types of the FieldLab core.
 
 #include <Eigen/Core>
+#include <Eigen/SparseCore>
 
 namespace fieldlab {
 
@@ -9,5 +10,7 @@ namespace fieldlab {
 using Vector = Eigen::VectorXd;
 /// A dense n×n matrix (Jacobians, Newton iteration matrices).
 using Matrix = Eigen::MatrixXd;
+/// A sparse matrix, column-major (force Jacobians, the Jacobian of a particle system).
+using SparseMatrix = Eigen::SparseMatrix<double>;
 
 } // namespace fieldlab
