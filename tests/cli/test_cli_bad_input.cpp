@@ -68,6 +68,9 @@ void TestCliBadInput::initTestCase()
     write("nan.json", rotationScene(R"(, "time": {"t1": NaN})"));
     write("particles.json", R"({"fieldlab": 1, "field": {"kind": "particles", "particles": [)" +
                                 QByteArray("{\"x\": [0, 0]}, ").repeated(20000) + R"({"x": [0, 0]}]}})");
+    // 1025 particles: 4100 state components, past analyze's dense-Jacobian bound of 4096.
+    write("analyze-particles.json", R"({"fieldlab": 1, "field": {"kind": "particles", "particles": [)" +
+                                        QByteArray("{\"x\": [0, 0]}, ").repeated(1024) + R"({"x": [0, 0]}]}})");
     QVERIFY(QDir(m_dir.path()).mkdir("a-directory.json"));
     write("valid.json", rotationScene());
     write("unreadable.json", rotationScene());
@@ -160,6 +163,10 @@ void TestCliBadInput::refused_data()
     QTest::newRow("absurd seed count (scene)") << check("oversized-seeds.json") << 2 << "seeds: has 10001 seeds (at most 10000)";
     QTest::newRow("absurd particle count (scene)") << check("particles.json") << 2
                                                    << "field.particles: has 20001 particles (at most 20000)";
+    QTest::newRow("analyze: a particle scene beyond the dense bound")
+        << QStringList{"analyze", "--scene", "@analyze-particles.json"} << 2
+        << "analyze: 4100 state components; phase-plane analysis needs a 2-D field (or at most 4096 components: "
+           "its dense 4100 × 4100 Jacobian would take 134 MB)";
     QTest::newRow("absurd sweep count (bench)")
         << QStringList{"bench", "--preset", "decay", "--x0", "1", "--t1", "1", "--methods", "euler", "--sweep", "0.1:0.001:1000000"}
         << 2 << "--sweep: COUNT must be a whole number from 2 to 100";

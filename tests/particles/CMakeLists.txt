@@ -12,3 +12,7 @@ fieldlab_add_qtest(test_particle_bounce SOURCES test_particle_bounce.cpp particl
 fieldlab_add_qtest(test_particle_reduced SOURCES test_particle_reduced.cpp particle_support.h)
 fieldlab_add_qtest(test_particle_scene_file SOURCES test_particle_scene_file.cpp particle_support.h)
 target_compile_definitions(test_particle_scene_file PRIVATE FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")
+# radau5's sparse path: against the dense one, its order, and a 19,881-particle cloth under ulimit -v.
+fieldlab_add_qtest(test_particle_radau5 SOURCES test_particle_radau5.cpp particle_support.h)
+target_compile_definitions(test_particle_radau5 PRIVATE FIELDLAB_CLI_PATH="$<TARGET_FILE:fieldlab-cli>")
+add_dependencies(test_particle_radau5 fieldlab-cli)

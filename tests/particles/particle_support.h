@@ -10,10 +10,26 @@
 #include <QString>
 
 #include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace fieldlab::test {
+
+/// The particles as a generic first-order system: no SecondOrderSystem and no sparse Jacobian, so
+/// integrate() gives them the dense methods (OneStageImplicit, radau5's dense LU).
+class DenseView final : public System {
+public:
+    explicit DenseView(const ParticleSystem &particles) : m_particles(particles) {}
+    int dimension() const override { return m_particles.dimension(); }
+    void evaluate(double t, const Vector &x, Vector &dxdt) const override { m_particles.evaluate(t, x, dxdt); }
+    bool hasJacobian() const override { return true; }
+    void jacobian(double t, const Vector &x, Matrix &J) const override { m_particles.jacobian(t, x, J); }
+    std::unique_ptr<System> clone() const override { return std::make_unique<DenseView>(m_particles); }
+
+private:
+    const ParticleSystem &m_particles;
+};
 
 inline ParticleDef particle(double x, double y, double vx = 0, double vy = 0, double mass = 1, bool fixed = false)
 {

@@ -41,20 +41,6 @@ using namespace fieldlab::test;
 
 namespace {
 
-/// The particles as a generic first-order system: no SecondOrderSystem, so the dense methods.
-class DenseView final : public System {
-public:
-    explicit DenseView(const ParticleSystem &particles) : m_particles(particles) {}
-    int dimension() const override { return m_particles.dimension(); }
-    void evaluate(double t, const Vector &x, Vector &dxdt) const override { m_particles.evaluate(t, x, dxdt); }
-    bool hasJacobian() const override { return true; }
-    void jacobian(double t, const Vector &x, Matrix &J) const override { m_particles.jacobian(t, x, J); }
-    std::unique_ptr<System> clone() const override { return std::make_unique<DenseView>(m_particles); }
-
-private:
-    const ParticleSystem &m_particles;
-};
-
 ParticlesDef threeParticles(double damping, bool forced = false)
 {
     ParticlesDef def;
