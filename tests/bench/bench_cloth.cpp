@@ -1,4 +1,5 @@
-// fieldlab-bench-cloth: the cost of one implicit-euler step of a square cloth, against its size.
+// fieldlab-bench-cloth: the cost of one implicit-euler step of a square cloth, against its size,
+// and of radau5 (sparse LU) over the same time.
 //
 // The cloths are built like the gallery's 20 × 20 cloth (resources/scenes/20-cloth.json, checked
 // at startup against the file): structural springs k = 50 N/m, damping 0.01 N·s/m, shear springs
@@ -20,6 +21,9 @@
 // S = M − h ∂F/∂v − h² ∂F/∂x (the same Eigen operations as ReducedImplicit::assemble), the sparse
 // LDLᵀ factorisation, one solve and one f are each timed alone at the fallen state and multiplied by
 // how many of them a step makes; "rest" is what the measured step has beyond their sum.
+//
+// radau5: one integrate() run at atol = rtol = 1e-3 from the fallen state over 1/30 s (one
+// implicit-euler step), timed once: steps, factorisations, wall and CPU time.
 //
 // This is a measuring tool, not a test: nothing here asserts a timing. The exit status is non-zero
 // only when a run fails (a step that is not ok) or the options are wrong.
@@ -571,6 +575,15 @@ DensePhases measureDensePhases(const DenseView &system, double t, const Vector &
 
 // ---- One cloth ----------------------------------------------------------------------------------
 
+/// One radau5 run of integrate() from the fallen state over one implicit-euler step's time, 1/30 s.
+struct Radau5Timing {
+    bool ok = false;
+    std::string error;
+    RunStats stats;
+    double wallSeconds = 0, cpuSeconds = 0;
+    double gap = -1; ///< max |X_radau5 − X_reduced full| ÷ max |X| at the end (implicit Euler's own error)
+};
+
 struct ClothResult {
     int side = 0;
     int particles = 0, springs = 0, unknowns = 0;  ///< unknowns: the reduced system's m = 2N
@@ -581,7 +594,43 @@ struct ClothResult {
     StepTiming denseTiming[2];
     DensePhases densePhases;
     double gap[2] = {-1, -1};  ///< dense vs reduced end states, relative to max |X|
+    Radau5Timing radau5;
 };
+
+/// radau5 at atol = rtol = kRadau5Tol over [t0, t0 + kH] from x0, through integrate() (so the
+/// ParticleSystem's sparse path: SparseLU of the two m × m Schur complements).
+constexpr double kRadau5Tol = 1e-3;
+
+Radau5Timing timeRadau5(const ParticleSystem &particles, double t0, const Vector &x0, const Vector &reducedEnd)
+{
+    Radau5Timing timing;
+    SolverDef def = defaultSolverDef();
+    def.method = "radau5";
+    def.adaptive = true;
+    def.h = 0;
+    def.tolerance = Tolerance::mixed(kRadau5Tol, kRadau5Tol);
+    InitialValueProblem ivp;
+    ivp.t0 = t0;
+    ivp.t1 = t0 + kH;
+    ivp.x0 = x0;
+    OutputDef output;
+    output.kind = OutputDef::Kind::Frames;
+    output.frameInterval = kH;
+    LastSample last;
+    const Stopwatch watch;
+    const RunResult r = integrate(particles, def, ivp, output, last);
+    timing.wallSeconds = watch.wallSeconds();
+    timing.cpuSeconds = watch.cpuSeconds();
+    timing.stats = r.stats;
+    if (r.status != RunStatus::Ok) {
+        timing.error = "radau5: " + r.message;
+        return timing;
+    }
+    if (reducedEnd.size() == last.x.size())
+        timing.gap = (last.x - reducedEnd).cwiseAbs().maxCoeff() / reducedEnd.cwiseAbs().maxCoeff();
+    timing.ok = true;
+    return timing;
+}
 
 /// A dense run slower than this is timed once, without a warm-up.
 double denseSlowSeconds(const Settings &settings) { return settings.quick ? 0.05 : 3.0; }
@@ -631,6 +680,18 @@ ClothResult measureCloth(int side, bool withDense, const Settings &settings, int
         }
     }
     result.phases = measureReducedPhases(particles, t0, x, settings);
+    {
+        // implicit-euler's one step of kH from the same state, for the gap.
+        StepRunner one(particles, NewtonMode::Full, t0, x, 1);
+        RunStats stats;
+        std::string error;
+        const bool stepped = one.run(stats, error);
+        result.radau5 = timeRadau5(particles, t0, x, stepped ? one.state() : Vector());
+        if (!result.radau5.ok) {
+            ++failures;
+            std::cerr << "fieldlab-bench-cloth: " << side << "² " << result.radau5.error << '\n';
+        }
+    }
 
     if (withDense) {
         result.dense = true;
@@ -1017,6 +1078,18 @@ int main(int argc, char **argv)
                     for (const auto &[name, value] : parts)
                         csv.row("split", "reduced", modeNames[k], c.side, c.particles, name, value);
                 }
+            if (c.radau5.ok) {
+                const Radau5Timing &r = c.radau5;
+                const std::pair<const char *, double> values[] = {
+                    {"accepted", double(r.stats.accepted)},      {"rejected", double(r.stats.rejected)},
+                    {"lu_decompositions", double(r.stats.luDecompositions)}, {"f_evals", double(r.stats.fEvals)},
+                    {"wall_seconds", r.wallSeconds},             {"cpu_seconds", r.cpuSeconds},
+                    {"gap_to_implicit_euler", r.gap}};
+                for (const auto &[name, value] : values)
+                    csv.row("radau5", "sparse", "", c.side, c.particles, name, value);
+            } else {
+                csv.row("radau5", "sparse", "", c.side, c.particles, "failed", 1);
+            }
             if (c.dense) {
                 for (int k = 0; k < 2; ++k) {
                     csvStep(csv, c, "dense", modeNames[k], c.denseTiming[k]);
@@ -1176,6 +1249,37 @@ int main(int argc, char **argv)
     std::cout << "p: least-squares slope of log(time) against log(N), time ∝ N^p. Linear in the cloth's size is p = 1; a sparse "
                  "Cholesky of a 2-D grid costs O(N^1.5) flops even with the best (nested-dissection) ordering, and "
                  "its fill is O(N log N).\n\n";
+
+    std::cout << "## radau5 (sparse LU of the m × m Schur complements) over one implicit-euler step, 1/30 s\n\n";
+    {
+        std::vector<std::vector<std::string>> rows;
+        for (const ClothResult &c : results) {
+            const Radau5Timing &r = c.radau5;
+            if (!r.ok) {
+                rows.push_back({sideName(c.side), std::to_string(c.particles), "FAILED", "-", "-", "-", "-", "-", "-",
+                                "-", "-", "-"});
+                continue;
+            }
+            const double steps = double(std::max<std::int64_t>(1, r.stats.accepted));
+            const double lus = double(std::max<std::int64_t>(1, r.stats.luDecompositions));
+            rows.push_back({sideName(c.side), std::to_string(c.particles), std::to_string(4 * c.particles),
+                            std::to_string(r.stats.accepted) + " / " + std::to_string(r.stats.rejected),
+                            std::to_string(r.stats.luDecompositions), std::to_string(r.stats.fEvals),
+                            fmt("%.3f", r.wallSeconds), fmt("%.3f", r.cpuSeconds), fmtMs(r.wallSeconds * 1e3 / steps),
+                            fmtMs(r.cpuSeconds * 1e3 / lus),
+                            c.reduced[0].ok ? fmtMs(c.reduced[0].msPerStep) : "-", fmt("%.1e", r.gap)});
+        }
+        printTable({"cloth", "particles", "n = 4N", "accepted / rejected", "LU pairs", "f evals", "wall s", "CPU s",
+                    "ms/step", "CPU ms per LU pair (all included)", "implicit-euler ms/step (reduced, full)",
+                    "gap to implicit Euler"},
+                   rows, 2);
+    }
+    std::cout << "One integrate() run of radau5 at atol = rtol = 1e-3 from the fallen state to t0 + 1/30 s, timed "
+                 "once (automatic first step). Its real system γ/h − J and complex system (α + iβ)/h − J are solved "
+                 "through their m × m Schur complements c² − c M⁻¹∂F/∂v − M⁻¹∂F/∂x by Eigen's SparseLU (COLAMD), "
+                 "never an n × n matrix. CPU ms per LU pair: the run's CPU time ÷ its factorisations (f, Jacobians "
+                 "and solves included). Gap: max |X_radau5 − X_implicit-euler| ÷ max |X| after 1/30 s, mostly "
+                 "implicit Euler's own O(h²) error.\n\n";
 
     std::cout << "## Dense path (OneStageImplicit, 4N × 4N LU) against the reduced form\n\n";
     {
