@@ -693,6 +693,12 @@ ClothResult measureCloth(int side, bool withDense, const Settings &settings, int
         }
     }
 
+    if (withDense && 4 * result.particles > kMaxDenseDimension) {
+        // integrate() refuses a dense n × n Jacobian there (denseMethodProblem): not measured.
+        std::cerr << "fieldlab-bench-cloth: " << side << "²: no dense path beyond " << kMaxDenseDimension
+                  << " state components (" << *denseJacobianProblem(4 * result.particles) << ")\n";
+        withDense = false;
+    }
     if (withDense) {
         result.dense = true;
         const DenseView view(particles);
@@ -892,7 +898,8 @@ void usage(std::ostream &out)
            "  --layout        spacing: 0.2 m between neighbours, the cloth grows (default);\n"
            "                  size: the cloth stays 3.8 m wide, the spacing shrinks\n"
            "  --sides         cloth sides to measure (default 16,32,64,128)\n"
-           "  --dense-sides   sides also measured through the dense path (default 16,32; 'none')\n"
+           "  --dense-sides   sides also measured through the dense path (default 16,32; 'none'; at most 32,\n"
+           "                  4096 state components: beyond, a dense Jacobian is refused)\n"
            "  --repeats N     timed runs per measurement (default: 7, 5 or 3 by the cost of a run)\n"
            "  --steps K       steps per run (default 10)\n";
 }
