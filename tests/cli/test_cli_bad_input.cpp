@@ -75,6 +75,9 @@ void TestCliBadInput::initTestCase()
         {"type": "ground", "y": 0.5}]}})");
     write("rising-through-ground.json", R"({"fieldlab": 1, "field": {"kind": "particles", "particles": [{"x": [0, 1]},
         {"x": [0, 2]}, {"x": [1, -1]}], "effects": [{"type": "gravity", "g": [0, 9.81]}, {"type": "ground", "y": 0}]}})");
+    // 1025 particles: 4100 state components, past analyze's dense-Jacobian bound of 4096.
+    write("analyze-particles.json", R"({"fieldlab": 1, "field": {"kind": "particles", "particles": [)" +
+                                        QByteArray("{\"x\": [0, 0]}, ").repeated(1024) + R"({"x": [0, 0]}]}})");
     QVERIFY(QDir(m_dir.path()).mkdir("a-directory.json"));
     // Issue 14: expressions only read, keys are given once, limits count characters and their product.
     write("assignment-invariant.json", rotationScene(R"(, "invariant": "x=100")"));
@@ -332,6 +335,10 @@ void TestCliBadInput::refused_data()
         << QStringList{"render", "@below-ground.json", "-o", "@out.png"} << 2 << below;
     QTest::newRow("particle rising through a ground (check)")
         << check("rising-through-ground.json") << 2 << "field.particles[2]: starts below the ground effects[1] (y = -1 < 0)";
+    QTest::newRow("analyze: a particle scene beyond the dense bound")
+        << QStringList{"analyze", "--scene", "@analyze-particles.json"} << 2
+        << "analyze: 4100 state components; phase-plane analysis needs a 2-D field (or at most 4096 components: "
+           "its dense 4100 × 4100 Jacobian would take 134 MB)";
     QTest::newRow("absurd sweep count (bench)")
         << QStringList{"bench", "--preset", "decay", "--x0", "1", "--t1", "1", "--methods", "euler", "--sweep", "0.1:0.001:1000000"}
         << 2 << "--sweep: COUNT must be a whole number from 2 to 100";
