@@ -278,6 +278,9 @@ private slots:
 
     void bigClothInBoundedMemory()
     {
+#if defined(__SANITIZE_ADDRESS__)
+        QSKIP("AddressSanitizer reserves terabytes of address space: ulimit -v cannot be applied");
+#endif
         // 71² = 5,041 particles, n = 20,164: the dense path would need n² · 8 bytes = 3.25 GB per
         // matrix; here 1 GB of address space must do for the whole process.
         const int side = 71;
