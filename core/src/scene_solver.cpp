@@ -74,47 +74,38 @@ RunResult integrateInDirection(const System &system, const Scene &scene, const S
 RunResult integrateInDirection(const System &system, const Scene &scene, const SolverDef &solver, const Vector &x0,
                                const OutputDef &output, Observer &observer, RunControl *control)
 {
-    const double t0 = scene.time.t0, t1 = scene.time.t1;
-    switch (scene.time.direction) {
-    case TimeDirection::OneWay:
-        break;
-    case TimeDirection::Backward: {
-        const RunSpan span = directionSpans(scene.time).front();
-        return integrate(system, solver, {span.t0, span.t1, x0}, output, observer, control);
-    }
-    case TimeDirection::Both: {
-        // The backward half is held to be reversed; the forward half goes out as it comes.
-        const double reach = std::abs(t1 - t0);
-        Trajectory backward;
-        const RunResult backwardResult = integrate(system, solver, {t0, t0 - reach, x0}, output, backward, control);
-        for (const StepRecord &step : backward.steps)
-            observer.onStep(step);
-        for (std::size_t k = backward.size(); k-- > 1;)
-            observer.onSample(backward.times[k], backward.state(k));
-        // The seed comes once, with the forward run; unless that run was refused before its first sample.
-        struct SeedWatch final : Observer {
-            Observer &next;
-            bool any = false;
-            explicit SeedWatch(Observer &o) : next(o) {}
-            void onSample(double t, const Vector &x) override { any = true; next.onSample(t, x); }
-            void onStep(const StepRecord &step) override { next.onStep(step); }
-        } forward(observer);
-        const RunResult forwardResult = integrate(system, solver, {t0, t0 + reach, x0}, output, forward, control);
-        if (!forward.any && backward.size() > 0)
-            observer.onSample(backward.times[0], backward.state(0));
-        RunResult result = backwardResult.status != RunStatus::Ok ? backwardResult : forwardResult;
-        const RunStats &b = backwardResult.stats, &f = forwardResult.stats;
-        result.stats.accepted = b.accepted + f.accepted;
-        result.stats.rejected = b.rejected + f.rejected;
-        result.stats.fEvals = b.fEvals + f.fEvals;
-        result.stats.jacobianEvals = b.jacobianEvals + f.jacobianEvals;
-        result.stats.luDecompositions = b.luDecompositions + f.luDecompositions;
-        result.stats.newtonIterations = b.newtonIterations + f.newtonIterations;
-        result.stats.wallSeconds = b.wallSeconds + f.wallSeconds;
-        return result;
-    }
-    }
-    return integrate(system, solver, {t0, t1, x0}, output, observer, control);
+    // The spans are the ones the loader validated: one run, or both ways from the seed.
+    const std::vector<RunSpan> spans = directionSpans(scene.time);
+    if (spans.size() == 1)
+        return integrate(system, solver, {spans[0].t0, spans[0].t1, x0}, output, observer, control);
+    // The backward half is held to be reversed; the forward half goes out as it comes.
+    Trajectory backward;
+    const RunResult backwardResult = integrate(system, solver, {spans[0].t0, spans[0].t1, x0}, output, backward, control);
+    for (const StepRecord &step : backward.steps)
+        observer.onStep(step);
+    for (std::size_t k = backward.size(); k-- > 1;)
+        observer.onSample(backward.times[k], backward.state(k));
+    // The seed comes once, with the forward run; unless that run was refused before its first sample.
+    struct SeedWatch final : Observer {
+        Observer &next;
+        bool any = false;
+        explicit SeedWatch(Observer &o) : next(o) {}
+        void onSample(double t, const Vector &x) override { any = true; next.onSample(t, x); }
+        void onStep(const StepRecord &step) override { next.onStep(step); }
+    } forward(observer);
+    const RunResult forwardResult = integrate(system, solver, {spans[1].t0, spans[1].t1, x0}, output, forward, control);
+    if (!forward.any && backward.size() > 0)
+        observer.onSample(backward.times[0], backward.state(0));
+    RunResult result = backwardResult.status != RunStatus::Ok ? backwardResult : forwardResult;
+    const RunStats &b = backwardResult.stats, &f = forwardResult.stats;
+    result.stats.accepted = b.accepted + f.accepted;
+    result.stats.rejected = b.rejected + f.rejected;
+    result.stats.fEvals = b.fEvals + f.fEvals;
+    result.stats.jacobianEvals = b.jacobianEvals + f.jacobianEvals;
+    result.stats.luDecompositions = b.luDecompositions + f.luDecompositions;
+    result.stats.newtonIterations = b.newtonIterations + f.newtonIterations;
+    result.stats.wallSeconds = b.wallSeconds + f.wallSeconds;
+    return result;
 }
 
 void forEachSceneRun(const Scene &scene, const std::function<OutputDef(const IntegratorDef &)> &output,
