@@ -32,6 +32,9 @@ set(FIELDLAB_INSTALL_TRANSLATIONSDIR ${FIELDLAB_INSTALL_DATADIR}/translations)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(muparser REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# GiNaC differentiates typed fields (their exact Jacobians); Debian ships no CMake package for it.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GiNaC REQUIRED IMPORTED_TARGET ginac)
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Svg PrintSupport Concurrent)
 

@@ -1,4 +1,4 @@
-# fieldlab_core: the numerical library. C++20, Eigen and muparser; no Qt, no drawing.
+# fieldlab_core: the numerical library. C++20, Eigen, muparser and GiNaC; no Qt, no drawing.
 add_library(fieldlab_core
   src/system.cpp
   src/second_order_system.cpp
@@ -17,6 +17,7 @@ add_library(fieldlab_core
   src/zeno_guard.cpp
   src/presets.cpp
   src/expression_system.cpp
+  src/symbolic_jacobian.cpp
   src/drawn_field.cpp
   src/scene.cpp
   src/scene_file.cpp
@@ -38,7 +39,8 @@ add_library(fieldlab::core ALIAS fieldlab_core)
 target_include_directories(fieldlab_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 # nlohmann_json is header-only: it reads scene files and adds nothing to the link.
-target_link_libraries(fieldlab_core PUBLIC Eigen3::Eigen PRIVATE muparser::muparser nlohmann_json::nlohmann_json)
+target_link_libraries(fieldlab_core PUBLIC Eigen3::Eigen
+  PRIVATE muparser::muparser nlohmann_json::nlohmann_json PkgConfig::GiNaC)
 set_target_properties(fieldlab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The small-state kernels of explicit_rk.cpp (n ≤ 4) are scalar loops on purpose: the field writes a
 # stage component by component, and a vectorised read of it as one packet stalls on store

@@ -5,7 +5,7 @@
 # qt6-translations-l10n is Qt's own French for the standard dialogs and buttons (optional at run time).
 FIELDLAB_BUILD_PACKAGES=(
   cmake ninja-build g++
-  libeigen3-dev libmuparser-dev nlohmann-json3-dev
+  libeigen3-dev libmuparser-dev nlohmann-json3-dev libginac-dev pkgconf
   qt6-base-dev qt6-svg-dev qt6-l10n-tools libqcustomplot-dev libgl-dev
   qt6-translations-l10n
 )

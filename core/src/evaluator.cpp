@@ -31,6 +31,14 @@ std::optional<std::string> denseJacobianProblem(int n)
            " components without a sparse Jacobian)";
 }
 
+double differenceFloor(const Tolerance &tolerance)
+{
+    if (tolerance.mode != ToleranceMode::Mixed || !(tolerance.rtol > 0) || !(tolerance.atol > 0))
+        return 0;
+    const double floor = tolerance.atol / tolerance.rtol;
+    return std::isfinite(floor) && floor >= 1e-150 ? floor : 0.0;
+}
+
 Evaluator::Evaluator(const System &system, RunStats &stats)
     : m_system(system), m_stats(stats), m_n(system.dimension())
 {
@@ -55,7 +63,7 @@ void Evaluator::jacobian(double t, const Vector &x, Matrix &J, const Vector *fx)
     m_xPerturbed = x;
     for (int j = 0; j < m_n; ++j) {
         const double xj = x[j];
-        double delta = differenceIncrement(xj);
+        double delta = differenceIncrement(xj, m_differenceFloor);
         // Make the increment exactly representable so that (x + δ) − x == δ.
         const double shifted = xj + delta;
         delta = shifted - xj;

@@ -1,5 +1,7 @@
 #include "fieldlab/expression_system.h"
 
+#include "fieldlab/symbolic_jacobian.h"
+
 #include <muParser.h>
 
 #include <algorithm>
@@ -134,6 +136,71 @@ std::string explain(const mu::ParserError &e, const std::string &expression)
     return message;
 }
 
+/// Longest text handed to one muparser parser: muparser refuses more than MaxLenExpression
+/// (20,000 characters), so a long list of expressions is split over several parsers.
+constexpr std::size_t kBatchLength = 19000;
+
+/// Several expressions evaluated in as few muparser calls as their length allows: muparser
+/// evaluates a comma-separated list in one call and returns every value at once.
+class ExpressionBatch {
+public:
+    /// Parses texts (each at most kBatchLength long) with the names bind defines; throws
+    /// mu::ParserError as muparser does.
+    template <class Bind> void set(const std::vector<std::string> &texts, Bind bind)
+    {
+        m_parsers.clear();
+        m_counts.clear();
+        m_size = texts.size();
+        std::string joined;
+        int count = 0;
+        const auto flush = [&] {
+            if (count == 0)
+                return;
+            auto parser = std::make_unique<mu::Parser>();
+            bind(*parser);
+            parser->SetExpr(joined);
+            int results = 0;
+            parser->Eval(results);
+            if (results != count)
+                throw mu::ParserError("a comma at the top level of a component");
+            m_parsers.push_back(std::move(parser));
+            m_counts.push_back(count);
+            joined.clear();
+            count = 0;
+        };
+        for (const std::string &text : texts) {
+            if (count > 0 && joined.size() + 1 + text.size() > kBatchLength)
+                flush();
+            joined += (count ? "," : "") + text;
+            ++count;
+        }
+        flush();
+    }
+
+    /// Writes the size() values at out.
+    void evaluate(double *out) const
+    {
+        for (std::size_t p = 0; p < m_parsers.size(); ++p) {
+            int count = 0;
+            const double *values = m_parsers[p]->Eval(count);
+            out = std::copy(values, values + m_counts[p], out);
+        }
+    }
+
+    std::size_t size() const { return m_size; }
+
+private:
+    std::vector<std::unique_ptr<mu::Parser>> m_parsers;
+    std::vector<int> m_counts;
+    std::size_t m_size = 0;
+};
+
+/// Whether a and b are the same value of a field, up to the rounding of two ways of writing it.
+bool sameValue(double a, double b)
+{
+    return std::abs(a - b) <= 1e-8 * std::max({1.0, std::abs(a), std::abs(b)});
+}
+
 } // namespace
 
 struct ExpressionSystem::Impl {
@@ -144,9 +211,15 @@ struct ExpressionSystem::Impl {
     mutable double time = 0;
     mutable std::vector<double> initial;
     mutable double initialTime = 0;
-    mu::Parser field;
-    mu::Parser exact;
+    ExpressionBatch field;
+    ExpressionBatch exact;
     bool hasExact = false;
+    // The symbolic Jacobian: its nonzero entries, at row·n + column, evaluated as one batch.
+    std::shared_ptr<const SymbolicJacobian> symbolic;
+    std::string jacobianProblem;
+    std::vector<int> jacobianIndex;
+    ExpressionBatch jacobian;
+    mutable std::vector<double> jacobianValues;
 
     void bindField(mu::Parser &p) const
     {
@@ -232,15 +305,9 @@ struct ExpressionSystem::Impl {
         if (def.rhs.size() != def.variables.size())
             throw ExpressionError(-1, -1, "the field has " + std::to_string(def.rhs.size()) +
                                               " components for " + std::to_string(n) + " variables");
-        state.assign(std::size_t(n), 0.0);
+        state.assign(std::size_t(n), 0.0); // the storage checkComponents' parsers read
         initial.assign(std::size_t(n), 0.0);
         checkComponents(def.rhs, false);
-        std::string joined;
-        for (std::size_t i = 0; i < def.rhs.size(); ++i)
-            joined += (i ? "," : "") + def.rhs[i];
-        bindField(field);
-        field.SetExpr(joined);
-        field.Eval();
 
         hasExact = !def.exact.empty();
         if (hasExact) {
@@ -255,12 +322,76 @@ struct ExpressionSystem::Impl {
             } catch (const ExpressionError &e) {
                 throw ExpressionError(e.component(), e.position(), "exact solution: " + e.reason());
             }
-            std::string exactJoined;
-            for (std::size_t i = 0; i < def.exact.size(); ++i)
-                exactJoined += (i ? "," : "") + def.exact[i];
-            bindExact(exact);
-            exact.SetExpr(exactJoined);
-            exact.Eval();
+        }
+        compile();
+        differentiate();
+    }
+
+    /// Parses what build() validated (and a clone copies): the field, the exact solution, the
+    /// symbolic Jacobian's entries.
+    void compile()
+    {
+        n = int(def.variables.size());
+        hasExact = !def.exact.empty();
+        state.resize(std::size_t(n)); // parsers keep pointers into these: never reallocated after this
+        initial.resize(std::size_t(n));
+        field.set(def.rhs, [this](mu::Parser &p) { bindField(p); });
+        if (hasExact)
+            exact.set(def.exact, [this](mu::Parser &p) { bindExact(p); });
+        compileJacobian();
+    }
+
+    void compileJacobian()
+    {
+        if (!symbolic)
+            return;
+        std::vector<std::string> texts;
+        for (int k : jacobianIndex)
+            texts.push_back(symbolic->entries[std::size_t(k)]);
+        jacobian.set(texts, [this](mu::Parser &p) { bindField(p); });
+        jacobianValues.assign(texts.size(), 0.0);
+    }
+
+    /// The symbolic Jacobian, kept only if the symbolic form of f reads back as the same field:
+    /// at three states its values must match the typed text's (a check of the reader's grammar
+    /// against muparser's), and every derivative must parse.
+    void differentiate()
+    {
+        SymbolicJacobianResult result = differentiateField(def.rhs, def.variables);
+        if (!result.jacobian) {
+            jacobianProblem = result.problem;
+            return;
+        }
+        try {
+            ExpressionBatch reprinted;
+            reprinted.set(result.jacobian->field, [this](mu::Parser &p) { bindField(p); });
+            static const double samples[] = {0.73, -1.31, 2.17, -0.41, 1.93, -2.63, 0.29};
+            std::vector<double> typed(static_cast<std::size_t>(n)), symbolicValues(static_cast<std::size_t>(n));
+            for (int k = 0; k < 3; ++k) {
+                for (int i = 0; i < n; ++i)
+                    state[std::size_t(i)] = samples[std::size_t(i + 3 * k) % 7];
+                time = samples[std::size_t(2 * k + 1) % 7];
+                field.evaluate(typed.data());
+                reprinted.evaluate(symbolicValues.data());
+                for (int i = 0; i < n; ++i) {
+                    const double a = typed[std::size_t(i)], b = symbolicValues[std::size_t(i)];
+                    if (std::isfinite(a) && std::isfinite(b) && !sameValue(a, b)) {
+                        jacobianProblem = "the symbolic form of component " + std::to_string(i + 1) +
+                                          " does not evaluate as the typed text";
+                        return;
+                    }
+                }
+            }
+            symbolic = result.jacobian;
+            jacobianIndex.clear();
+            for (int k = 0; k < n * n; ++k)
+                if (symbolic->entries[std::size_t(k)] != "0")
+                    jacobianIndex.push_back(k);
+            compileJacobian();
+        } catch (const mu::ParserError &e) {
+            symbolic.reset();
+            jacobianIndex.clear();
+            jacobianProblem = "a derivative does not parse: " + e.GetMsg();
         }
     }
 };
@@ -277,6 +408,15 @@ ExpressionSystem::ExpressionSystem(const ExpressionDef &def) : m_impl(std::make_
     }
 }
 
+ExpressionSystem::ExpressionSystem(const Impl &validated) : m_impl(std::make_unique<Impl>())
+{
+    m_impl->def = validated.def;
+    m_impl->symbolic = validated.symbolic;
+    m_impl->jacobianProblem = validated.jacobianProblem;
+    m_impl->jacobianIndex = validated.jacobianIndex;
+    m_impl->compile();
+}
+
 ExpressionSystem::~ExpressionSystem() = default;
 
 int ExpressionSystem::dimension() const { return m_impl->n; }
@@ -286,10 +426,25 @@ void ExpressionSystem::evaluate(double t, const Vector &x, Vector &dxdt) const
     Impl &d = *m_impl;
     std::copy(x.data(), x.data() + d.n, d.state.begin());
     d.time = t;
-    int count = 0;
-    const double *values = d.field.Eval(count);
-    std::copy(values, values + d.n, dxdt.data());
+    d.field.evaluate(dxdt.data());
 }
+
+bool ExpressionSystem::hasJacobian() const { return m_impl->symbolic != nullptr; }
+
+void ExpressionSystem::jacobian(double t, const Vector &x, Matrix &J) const
+{
+    Impl &d = *m_impl;
+    std::copy(x.data(), x.data() + d.n, d.state.begin());
+    d.time = t;
+    d.jacobian.evaluate(d.jacobianValues.data());
+    J.setZero();
+    for (std::size_t k = 0; k < d.jacobianIndex.size(); ++k)
+        J(d.jacobianIndex[k] / d.n, d.jacobianIndex[k] % d.n) = d.jacobianValues[k];
+}
+
+const SymbolicJacobian *ExpressionSystem::symbolicJacobian() const { return m_impl->symbolic.get(); }
+
+const std::string &ExpressionSystem::jacobianProblem() const { return m_impl->jacobianProblem; }
 
 bool ExpressionSystem::hasExactSolution() const { return m_impl->hasExact; }
 
@@ -299,16 +454,29 @@ void ExpressionSystem::exactSolution(double t0, const Vector &x0, double t, Vect
     std::copy(x0.data(), x0.data() + d.n, d.initial.begin());
     d.initialTime = t0;
     d.time = t;
-    int count = 0;
-    const double *values = d.exact.Eval(count);
     out.resize(d.n);
-    std::copy(values, values + d.n, out.data());
+    d.exact.evaluate(out.data());
 }
 
 std::vector<std::string> ExpressionSystem::variableNames() const { return m_impl->def.variables; }
 
-std::unique_ptr<System> ExpressionSystem::clone() const { return std::make_unique<ExpressionSystem>(m_impl->def); }
+std::unique_ptr<System> ExpressionSystem::clone() const
+{
+    // Validated and differentiated once: a clone only parses again (its parsers read its own storage).
+    return std::unique_ptr<System>(new ExpressionSystem(*m_impl));
+}
 
 const ExpressionDef &ExpressionSystem::definition() const { return m_impl->def; }
+
+ExpressionDef expressionOfPreset(const std::string &name, const ParameterValues &values)
+{
+    const ParameterValues resolved = presetParameters(name, values);
+    const PresetInfo &info = *findPreset(name);
+    ExpressionDef def;
+    def.variables = info.variables;
+    def.rhs = info.formula;
+    def.parameters.insert(resolved.begin(), resolved.end());
+    return def;
+}
 
 } // namespace fieldlab

@@ -196,10 +196,11 @@ std::pair<RunStatus, std::string> diagnose(const System &system, RunStats &stats
                 return {RunStatus::NonFinite, notFiniteAt(tp, probe, *bad) + inStep};
         }
         const MethodInfo *info = findMethod(def.method);
+        const double floor = isAdaptive(def) ? differenceFloor(def.tolerance) : 0.0;
         if (info != nullptr && info->implicit && !system.hasJacobian() && n <= 64)
             for (int j = 0; j < n; ++j) {
                 probe = stop.x;
-                probe[j] += Evaluator::differenceIncrement(stop.x[j]);
+                probe[j] += Evaluator::differenceIncrement(stop.x[j], floor);
                 field(stop.t, probe, fp);
                 if (auto bad = nonFiniteComponent(fp))
                     return {RunStatus::NonFinite, notFiniteAt(stop.t, probe, *bad) +
@@ -340,6 +341,8 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
     MethodInstance method = makeMethod(def, &system);
     const int n = system.dimension();
     Evaluator f(system, result.stats);
+    if (isAdaptive(def))
+        f.setDifferenceFloor(differenceFloor(def.tolerance));
     if (method.fixed)
         method.fixed->reset(n);
     else

@@ -93,14 +93,16 @@ const std::vector<PresetEntry> &entries()
         };
 
         add({"rotation", "rigid rotation (−ωy, ωx): circles; Euler spirals out, implicit Euler in",
-             {"x", "y"}, {{"omega", 1.0, "angular speed, rad per unit time"}}, {1, 0}, 6.283185307179586, true},
+             {"x", "y"}, {{"omega", 1.0, "angular speed, rad per unit time"}}, {1, 0}, 6.283185307179586, true,
+             {"-omega*y", "omega*x"}},
             [](const ParameterValues &p) {
                 const double w = p.at("omega");
                 return linear({"x", "y"}, matrix2(0, -w, w, 0));
             });
 
         add({"decay", "exponential decay −kx: Euler oscillates past h = 1/k and diverges past 2/k",
-             {"x"}, {{"k", 1.0, "decay rate, 1 per unit time"}}, {1}, 5, true},
+             {"x"}, {{"k", 1.0, "decay rate, 1 per unit time"}}, {1}, 5, true,
+             {"-k*x"}},
             [](const ParameterValues &p) {
                 Matrix A(1, 1);
                 A(0, 0) = -p.at("k");
@@ -108,7 +110,8 @@ const std::vector<PresetEntry> &entries()
             });
 
         add({"stiff-drift", "(1, −ky): nothing happens in y, yet explicit steps must stay below 2/k",
-             {"x", "y"}, {{"k", 1000.0, "stiffness of y, 1 per unit time"}}, {0, 1e-5}, 1, true},
+             {"x", "y"}, {{"k", 1000.0, "stiffness of y, 1 per unit time"}}, {0, 1e-5}, 1, true,
+             {"1", "-k*y"}},
             [](const ParameterValues &p) {
                 const double k = p.at("k");
                 return compiled(
@@ -125,7 +128,8 @@ const std::vector<PresetEntry> &entries()
             });
 
         add({"harmonic", "harmonic oscillator (v, −ω²x): energy drift per method",
-             {"x", "v"}, {{"omega", 1.0, "angular frequency, rad per unit time"}}, {1, 0}, 20, true},
+             {"x", "v"}, {{"omega", 1.0, "angular frequency, rad per unit time"}}, {1, 0}, 20, true,
+             {"v", "-omega^2*x"}},
             [](const ParameterValues &p) {
                 const double w = p.at("omega");
                 return linear({"x", "v"}, matrix2(0, 1, -w * w, 0));
@@ -134,14 +138,16 @@ const std::vector<PresetEntry> &entries()
         add({"damped-spring", "mass on a damped spring (v, −(kx + cv)/m): regimes by c² − 4km",
              {"x", "v"},
              {{"k", 1.0, "stiffness, N/m"}, {"c", 0.5, "damping, N·s/m"}, {"m", 1.0, "mass, kg"}},
-             {1, 0}, 20, true},
+             {1, 0}, 20, true,
+             {"v", "-(k*x + c*v)/m"}},
             [](const ParameterValues &p) {
                 const double k = p.at("k"), c = p.at("c"), m = p.at("m");
                 return linear({"x", "v"}, matrix2(0, 1, -k / m, -c / m));
             });
 
         add({"pendulum", "pendulum (ω, −(g/L) sin θ): centres at θ = 2πk, saddles at θ = π + 2πk",
-             {"theta", "omega"}, {{"g", 9.81, "gravity, m/s²"}, {"L", 1.0, "length, m"}}, {1, 0}, 10, false},
+             {"theta", "omega"}, {{"g", 9.81, "gravity, m/s²"}, {"L", 1.0, "length, m"}}, {1, 0}, 10, false,
+             {"omega", "-(g/L)*sin(theta)"}},
             [](const ParameterValues &p) {
                 const double w2 = p.at("g") / p.at("L");
                 return compiled(
@@ -154,7 +160,8 @@ const std::vector<PresetEntry> &entries()
             });
 
         add({"van-der-pol", "Van der Pol (y, μ(1 − x²)y − x): a limit cycle, stiff as μ grows",
-             {"x", "y"}, {{"mu", 1.0, "nonlinear damping"}}, {2, 0}, 20, false},
+             {"x", "y"}, {{"mu", 1.0, "nonlinear damping"}}, {2, 0}, 20, false,
+             {"y", "mu*(1 - x^2)*y - x"}},
             [](const ParameterValues &p) {
                 const double mu = p.at("mu");
                 return compiled(
@@ -169,7 +176,8 @@ const std::vector<PresetEntry> &entries()
             });
 
         add({"vdpol-testset", "Van der Pol of the Hairer–Wanner test set: y2' = ((1 − y1²)y2 − y1)/ε",
-             {"y1", "y2"}, {{"eps", 1e-6, "stiffness parameter ε"}}, {2, 0}, 2, false},
+             {"y1", "y2"}, {{"eps", 1e-6, "stiffness parameter ε"}}, {2, 0}, 2, false,
+             {"y2", "((1 - y1^2)*y2 - y1)/eps"}},
             [](const ParameterValues &p) {
                 const double eps = p.at("eps");
                 return compiled(
@@ -187,7 +195,8 @@ const std::vector<PresetEntry> &entries()
              {"x", "y"},
              {{"alpha", 2.0 / 3.0, "prey growth"}, {"beta", 4.0 / 3.0, "predation"},
               {"delta", 1.0, "predator growth per prey"}, {"gamma", 1.0, "predator death"}},
-             {1, 1}, 20, false},
+             {1, 1}, 20, false,
+             {"alpha*x - beta*x*y", "delta*x*y - gamma*y"}},
             [](const ParameterValues &p) {
                 const double a = p.at("alpha"), b = p.at("beta"), dl = p.at("delta"), g = p.at("gamma");
                 return compiled(
@@ -205,7 +214,8 @@ const std::vector<PresetEntry> &entries()
              {"v", "w"},
              {{"a", 0.7, "recovery offset"}, {"b", 0.8, "recovery feedback"},
               {"tau", 12.5, "recovery time scale"}, {"I", 0.5, "input current"}},
-             {-1, 1}, 100, false},
+             {-1, 1}, 100, false,
+             {"v - v^3/3 - w + I", "(v + a - b*w)/tau"}},
             [](const ParameterValues &p) {
                 const double a = p.at("a"), b = p.at("b"), tau = p.at("tau"), I = p.at("I");
                 return compiled(
@@ -221,7 +231,11 @@ const std::vector<PresetEntry> &entries()
 
         add({"arenstorf", "Arenstorf orbit of the restricted three-body problem: periodic, needs adaptive steps",
              {"x", "y", "vx", "vy"}, {{"mu", 0.012277471, "mass ratio of the Moon"}},
-             {0.994, 0, 0, -2.00158510637908252240537862224}, 17.0652165601579625588917206249, false},
+             {0.994, 0, 0, -2.00158510637908252240537862224}, 17.0652165601579625588917206249, false,
+             {"vx",
+              "vy",
+              "x + 2*vy - (1 - mu)*(x + mu)/((x + mu)^2 + y^2)^1.5 - mu*(x - (1 - mu))/((x - (1 - mu))^2 + y^2)^1.5",
+              "y - 2*vx - (1 - mu)*y/((x + mu)^2 + y^2)^1.5 - mu*y/((x - (1 - mu))^2 + y^2)^1.5"}},
             [](const ParameterValues &p) {
                 const double mu = p.at("mu"), mup = 1 - mu;
                 return compiled(
@@ -255,7 +269,8 @@ const std::vector<PresetEntry> &entries()
         add({"robertson", "Robertson's chemical kinetics: the classic stiff benchmark (log axes)",
              {"y1", "y2", "y3"}, {{"k1", 0.04, "rate of A → B"}, {"k2", 3e7, "rate of 2B → B + C"},
                                   {"k3", 1e4, "rate of B + C → A + C"}},
-             {1, 0, 0}, 40, false},
+             {1, 0, 0}, 40, false,
+             {"-k1*y1 + k3*y2*y3", "k1*y1 - k3*y2*y3 - k2*y2^2", "k2*y2^2"}},
             [](const ParameterValues &p) {
                 const double k1 = p.at("k1"), k2 = p.at("k2"), k3 = p.at("k3");
                 return compiled(
@@ -275,7 +290,8 @@ const std::vector<PresetEntry> &entries()
             });
 
         add({"brusselator", "Brusselator (a + x²y − (b + 1)x, bx − x²y): a limit cycle for b > 1 + a²",
-             {"x", "y"}, {{"a", 1.0, "feed rate"}, {"b", 3.0, "conversion rate"}}, {1.5, 3}, 20, false},
+             {"x", "y"}, {{"a", 1.0, "feed rate"}, {"b", 3.0, "conversion rate"}}, {1.5, 3}, 20, false,
+             {"a + x^2*y - (b + 1)*x", "b*x - x^2*y"}},
             [](const ParameterValues &p) {
                 const double a = p.at("a"), b = p.at("b");
                 return compiled(
@@ -290,20 +306,23 @@ const std::vector<PresetEntry> &entries()
             });
 
         add({"saddle", "saddle (λx, −μy): one stable and one unstable direction",
-             {"x", "y"}, {{"lambda", 1.0, "unstable rate"}, {"mu", 1.0, "stable rate"}}, {0.01, 1}, 5, true},
+             {"x", "y"}, {{"lambda", 1.0, "unstable rate"}, {"mu", 1.0, "stable rate"}}, {0.01, 1}, 5, true,
+             {"lambda*x", "-mu*y"}},
             [](const ParameterValues &p) {
                 return linear({"x", "y"}, matrix2(p.at("lambda"), 0, 0, -p.at("mu")));
             });
 
         add({"spiral-sink", "stable focus (−ax − ωy, ωx − ay): spirals into the origin",
-             {"x", "y"}, {{"a", 0.2, "decay rate"}, {"omega", 1.0, "angular speed"}}, {1, 0}, 20, true},
+             {"x", "y"}, {{"a", 0.2, "decay rate"}, {"omega", 1.0, "angular speed"}}, {1, 0}, 20, true,
+             {"-a*x - omega*y", "omega*x - a*y"}},
             [](const ParameterValues &p) {
                 const double a = p.at("a"), w = p.at("omega");
                 return linear({"x", "y"}, matrix2(-a, -w, w, -a));
             });
 
         add({"center", "centre (−2y, x): ellipses x² + 2y² = const",
-             {"x", "y"}, {}, {1, 0}, 10, true},
+             {"x", "y"}, {}, {1, 0}, 10, true,
+             {"-2*y", "x"}},
             [](const ParameterValues &) { return linear({"x", "y"}, matrix2(0, -2, 1, 0)); });
 
         return e;
@@ -332,29 +351,36 @@ const PresetInfo *findPreset(const std::string &name)
     return nullptr;
 }
 
+ParameterValues presetParameters(const std::string &name, const ParameterValues &values)
+{
+    const PresetInfo *info = findPreset(name);
+    if (info == nullptr)
+        throw std::invalid_argument("unknown preset '" + name + "' (see `fieldlab-cli presets`)");
+    ParameterValues resolved;
+    for (const ParameterInfo &p : info->parameters)
+        resolved[p.name] = p.value;
+    for (const auto &[key, value] : values) {
+        if (resolved.count(key) == 0) {
+            std::string known;
+            for (const ParameterInfo &p : info->parameters)
+                known += (known.empty() ? "" : ", ") + p.name;
+            throw std::invalid_argument("parameter '" + key + "' is not a parameter of preset '" + name + "' (" +
+                                        (known.empty() ? "it has none" : "it has: " + known) + ")");
+        }
+        if (!std::isfinite(value))
+            throw std::invalid_argument("parameter '" + key + "': must be a finite number");
+        resolved[key] = value;
+    }
+    return resolved;
+}
+
 std::unique_ptr<System> makePreset(const std::string &name, const ParameterValues &values)
 {
-    for (const PresetEntry &entry : entries()) {
-        if (entry.info.name != name)
-            continue;
-        ParameterValues resolved;
-        for (const ParameterInfo &p : entry.info.parameters)
-            resolved[p.name] = p.value;
-        for (const auto &[key, value] : values) {
-            if (resolved.count(key) == 0) {
-                std::string known;
-                for (const ParameterInfo &p : entry.info.parameters)
-                    known += (known.empty() ? "" : ", ") + p.name;
-                throw std::invalid_argument("parameter '" + key + "' is not a parameter of preset '" + name +
-                                            "' (" + (known.empty() ? "it has none" : "it has: " + known) + ")");
-            }
-            if (!std::isfinite(value))
-                throw std::invalid_argument("parameter '" + key + "': must be a finite number");
-            resolved[key] = value;
-        }
-        return entry.make(resolved);
-    }
-    throw std::invalid_argument("unknown preset '" + name + "' (see `fieldlab-cli presets`)");
+    const ParameterValues resolved = presetParameters(name, values);
+    for (const PresetEntry &entry : entries())
+        if (entry.info.name == name)
+            return entry.make(resolved);
+    throw std::logic_error("preset '" + name + "' is catalogued without a builder");
 }
 
 } // namespace fieldlab

@@ -112,8 +112,22 @@ inline QString list(const std::vector<double> &values, int precision = 3)
 /// Holds a QVERIFY2 message alive for the duration of the macro.
 inline QByteArray msg(const QString &text) { return text.toUtf8(); }
 
+/// A field with its Jacobian hidden, so that the Evaluator differences it: how a drawn field, or a
+/// typed one the symbolic form cannot write, is integrated.
+class WithoutJacobian final : public System {
+public:
+    explicit WithoutJacobian(std::unique_ptr<System> inner) : m_inner(std::move(inner)) {}
+    int dimension() const override { return m_inner->dimension(); }
+    void evaluate(double t, const Vector &x, Vector &dxdt) const override { m_inner->evaluate(t, x, dxdt); }
+    std::vector<std::string> variableNames() const override { return m_inner->variableNames(); }
+    std::unique_ptr<System> clone() const override { return std::make_unique<WithoutJacobian>(m_inner->clone()); }
+
+private:
+    std::unique_ptr<System> m_inner;
+};
+
 /// The logistic equation with a time-varying rate, typed: nonlinear, non-autonomous (the stage
-/// times matter), and its Jacobian comes from finite differences. Exact solution in closed form.
+/// times matter), with its symbolic Jacobian. Exact solution in closed form.
 inline std::unique_ptr<ExpressionSystem> logisticField()
 {
     ExpressionDef def;

@@ -130,7 +130,8 @@ private slots:
         QFETCH(bool, analytic);
         QFETCH(int, fPerStep);
         const int steps = 50, n = 2;
-        const std::unique_ptr<System> system = analytic ? makePreset("rotation") : std::unique_ptr<System>(typedPreset("rotation"));
+        const std::unique_ptr<System> system =
+            analytic ? makePreset("rotation") : std::make_unique<WithoutJacobian>(typedPreset("rotation"));
         QCOMPARE(system->hasJacobian(), analytic);
         Trajectory traj;
         const RunResult result = run(*system, fixedDef(method, 0.02, NewtonMode::Linearized), 0, 1, vec({1, 0}), traj);
@@ -170,13 +171,13 @@ private slots:
 
     void finiteDifferenceJacobian()
     {
-        // Forward differences with δⱼ = √(ε·max(1e-5, |xⱼ|)) (Hairer & Wanner): truncation
+        // Forward differences with δⱼ = √(ε·max(1e-5, |xⱼ|)) (no tolerance: RADAU5's): truncation
         // δ·|f''|/2 plus cancellation ε·|f|/δ, both ~√ε ≈ 1.5e-8 relative for O(1) data. Against
         // the analytic Jacobian of the compiled preset the error must be below 1e-6 of ‖J‖ at
         // random states (kept 0.3 away from Arenstorf's two singular points).
         QFETCH(QString, preset);
         const auto compiled = makePreset(preset.toStdString());
-        const auto typedField = typedPreset(preset);
+        const auto typedField = std::make_unique<WithoutJacobian>(typedPreset(preset));
         QVERIFY(compiled->hasJacobian());
         QVERIFY(!typedField->hasJacobian());
         const int n = compiled->dimension();
@@ -241,7 +242,7 @@ private slots:
         QFETCH(QString, method);
         QFETCH(QString, newton);
         const auto compiled = makePreset("van-der-pol");
-        const auto typedField = typedPreset("van-der-pol");
+        const auto typedField = std::make_unique<WithoutJacobian>(typedPreset("van-der-pol"));
         const SolverDef def = method == QLatin1String("radau5") ? adaptiveDef(method, Tolerance::mixed(1e-8, 1e-8))
                                                                 : fixedDef(method, 0.01, newtonMode(newton));
         Trajectory a, b;

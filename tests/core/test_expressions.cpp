@@ -128,7 +128,11 @@ private slots:
         const ExpressionSystem system(def);
         QCOMPARE(system.dimension(), 2);
         QVERIFY(system.hasExactSolution());
-        QVERIFY(!system.hasJacobian()); // finite differences, counted by the Evaluator
+        QVERIFY2(system.hasJacobian(), system.jacobianProblem().c_str()); // symbolic: ∂(−w²x)/∂x = −w²
+        Matrix J(2, 2);
+        system.jacobian(0.3, vec({0.5, -1.5}), J);
+        QCOMPARE(J(1, 0), -4.0);
+        QCOMPARE(J(0, 1), 1.0);
         QCOMPARE(system.variableNames(), (std::vector<std::string>{"x", "v"}));
         Vector d(2);
         system.evaluate(0.3, vec({0.5, -1.5}), d);

@@ -110,7 +110,7 @@ private slots:
     void leavingTheDomainOfF()
     {
         // f = 1 while x ≤ 1, NaN beyond (compiled, with an analytic Jacobian; and typed as
-        // 1 + 0·sqrt(1 − x), whose Jacobian comes from finite differences). From x0 = 0 the
+        // 1 + 0·sqrt(1 − x), whose symbolic Jacobian is 0). From x0 = 0 the
         // solution reaches the edge at t = 1. Every attempt that samples f beyond the edge gets
         // a NaN estimate: rejected, h shrinks, and the run must end NonFinite or StepUnderflow
         // close to t = 1, with every sample finite and every accepted step's error ≤ 1.
@@ -435,8 +435,8 @@ private slots:
         // The same jump with tol = 1e-10 and hmin = 1e-6: crossing needs h ≈ tol/[f] ≈ 1e-10,
         // below hmin, so a method that sees the jump is pinned at hmin right before it and must
         // report StepUnderflow there (METHODS.md §3: "must be reported, not hidden").
-        // (Implicit Euler is left out: landing exactly on x = 1, its finite-difference Jacobian
-        // straddles the jump and Newton fails first — reported as NewtonFailure, also not Ok.)
+        // (Implicit Euler is left out: it lands exactly on x = 1, where its Newton iteration
+        // meets the jump.)
         QFETCH(QString, method);
         const auto system = typedField("1 + (x > 1)");
         SolverDef def = adaptiveDef(method, Tolerance::mixed(1e-10, 1e-10));

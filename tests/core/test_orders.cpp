@@ -60,8 +60,8 @@ private slots:
             {"implicit-midpoint", "linearized", 2, 0.1},
         };
         // Two problems: a linear 2-D system with an analytic Jacobian (the damped-spring preset,
-        // exact flow exp(A t)), and a typed nonlinear, non-autonomous scalar field whose Jacobian
-        // comes from finite differences (so the stage times and the linearised Newton step of
+        // exact flow exp(A t)), and a typed nonlinear, non-autonomous scalar field with its
+        // symbolic Jacobian (so the stage times and the linearised Newton step of
         // the implicit methods are exercised on a genuinely nonlinear f).
         for (const char *problem : {"damped-spring", "logistic"})
             for (const Row &r : rows)

@@ -19,6 +19,7 @@
 // - forceJacobians() is symmetric when symmetricJacobians() says so (springs, damped or not, and
 //   drag: each block is a polynomial in uuᵀ), and a rotational field force really is not.
 
+#include "difference_jacobian.h"
 #include "particle_support.h"
 
 #include "fieldlab/particle_system.h"
@@ -36,25 +37,6 @@ namespace fieldlab {
 using namespace fieldlab::test;
 
 namespace {
-
-/// Central differences of f(t, ·) at X.
-Matrix finiteDifferenceJacobian(const System &system, double t, const Vector &X)
-{
-    const int n = system.dimension();
-    Matrix J(n, n);
-    Vector plus(n), minus(n), fp(n), fm(n);
-    for (int j = 0; j < n; ++j) {
-        const double delta = 1e-6 * std::max(1.0, std::abs(X[j]));
-        plus = X;
-        minus = X;
-        plus[j] += delta;
-        minus[j] -= delta;
-        system.evaluate(t, plus, fp);
-        system.evaluate(t, minus, fm);
-        J.col(j) = (fp - fm) / (plus[j] - minus[j]);
-    }
-    return J;
-}
 
 double maxAbs(const Matrix &m) { return m.size() == 0 ? 0.0 : m.cwiseAbs().maxCoeff(); }
 
@@ -222,7 +204,7 @@ void TestParticleSprings::jacobianMatchesDifferences()
     const int n = system.dimension();
     Matrix J(n, n);
     system.jacobian(t, X, J);
-    const Matrix fd = finiteDifferenceJacobian(system, t, X);
+    const Matrix fd = testing::centralDifferenceJacobian(system, t, X);
     const double scale = std::max(1.0, maxAbs(J));
     const double difference = maxAbs(J - fd) / scale;
     const QString report = QStringLiteral("max |J − J_fd| / max|J| = %1 (max|J| = %2)")
@@ -264,7 +246,7 @@ void TestParticleSprings::dampedSpringDropsOnlyTheDocumentedTerm()
     const int n = system.dimension(), m = n / 2;
     Matrix J(n, n);
     system.jacobian(0, X, J);
-    const Matrix fd = finiteDifferenceJacobian(system, 0, X);
+    const Matrix fd = testing::centralDifferenceJacobian(system, 0, X);
 
     // ∂a/∂v (the velocity columns) is exact: −c uuᵀ/mass per block.
     const double scale = std::max(1.0, maxAbs(J));

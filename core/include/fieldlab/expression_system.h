@@ -1,6 +1,8 @@
 #pragma once
 // Fields typed by the user, evaluated by muparser (arithmetic only: no I/O, no callbacks).
 
+#include "fieldlab/presets.h"
+#include "fieldlab/symbolic_jacobian.h"
 #include "fieldlab/system.h"
 
 #include <map>
@@ -45,6 +47,10 @@ public:
 
     int dimension() const override;
     void evaluate(double t, const Vector &x, Vector &dxdt) const override;
+    /// True when the field was differentiated symbolically (symbolic_jacobian.h); otherwise the
+    /// Evaluator's finite differences stand in and jacobianProblem() says why.
+    bool hasJacobian() const override;
+    void jacobian(double t, const Vector &x, Matrix &J) const override;
     bool hasExactSolution() const override;
     void exactSolution(double t0, const Vector &x0, double t, Vector &out) const override;
     std::vector<std::string> variableNames() const override;
@@ -52,10 +58,21 @@ public:
 
     const ExpressionDef &definition() const;
 
+    /// ∂fᵢ/∂xⱼ as texts when hasJacobian(), else null.
+    const SymbolicJacobian *symbolicJacobian() const;
+
+    /// Why the field has no symbolic Jacobian ("function 'foo' in a derivative"), empty when it has one.
+    const std::string &jacobianProblem() const;
+
 private:
     struct Impl;
+    explicit ExpressionSystem(const Impl &validated); // clone(): no validation, no differentiation
     std::unique_ptr<Impl> m_impl;
 };
+
+/// The preset's formula as a typed field, with the preset's parameters at their defaults
+/// overridden by values. Throws std::invalid_argument for an unknown preset or parameter.
+ExpressionDef expressionOfPreset(const std::string &name, const ParameterValues &values = {});
 
 /// Splits "RHS1, RHS2, ..." at the commas that are not inside parentheses.
 std::vector<std::string> splitComponents(const std::string &text);

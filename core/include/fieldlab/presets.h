@@ -27,12 +27,19 @@ struct PresetInfo {
     std::vector<double> x0;              ///< a sensible initial state
     double t1 = 10;                      ///< a sensible end time (from t0 = 0)
     bool exact = false;                  ///< has a closed-form solution
+    /// f typed in the expression language, one text per component, in the preset's own variable
+    /// and parameter names ("-omega*y", "omega*x"): what a typed copy of the preset starts from.
+    std::vector<std::string> formula;
 };
 
 /// Every preset, in the order `fieldlab-cli presets` lists them.
 const std::vector<PresetInfo> &presetCatalog();
 
 const PresetInfo *findPreset(const std::string &name);
+
+/// The preset's parameters at their defaults, overridden by values. Throws std::invalid_argument
+/// for an unknown preset or parameter name, or a value that is not finite, naming it.
+ParameterValues presetParameters(const std::string &name, const ParameterValues &values = {});
 
 /// Builds a preset with its defaults overridden by values. Throws std::invalid_argument for an
 /// unknown preset or parameter name, naming it.
