@@ -7,6 +7,7 @@
 #include "fieldlab/closed_orbit.h"
 #include "fieldlab/equilibria.h"
 #include "fieldlab/evaluator.h"
+#include "fieldlab/expression_system.h"
 #include "fieldlab/nullclines.h"
 #include "fieldlab/presets.h"
 #include "fieldlab/scene_file.h"
@@ -65,7 +66,10 @@ const char *kHelp =
     "A scene gives the field, the view, the axes, the seeds and t0; with --preset or --field the view\n"
     "defaults to -4:4:-4:4, the seeds to the preset's initial state (a typed field has none unless --x0\n"
     "is given), and the components not drawn are held at the first seed's values (else 0).\n"
-    "JSON: {\"equilibria\": [{\"x\", \"kind\", \"eigenvalues\": [[re, im], ...]}],\n"
+    "JSON: {\"equilibria\": [{\"x\", \"kind\", \"eigenvalues\": [[re, im], ...], \"jacobian\": [[...], ...],\n"
+    "                      \"jacobian_components\", \"trace\", \"determinant\"}],\n"
+    "       \"jacobian_method\": \"analytic\" | \"symbolic\" | \"finite differences: WHY\",\n"
+    "       \"jacobian_symbolic\": [[\"d f1/d x1\", ...], ...] (a typed field),\n"
     "       \"nullclines\": [{\"component\": 0 (f_I) | 1 (f_J), \"variable\", \"index\", \"branches\", \"closed\",\n"
     "                       \"lengths\"}],\n"
     "       \"orbits\": [{\"seed\", \"period\", \"stable\", \"stability\", \"multiplier\", \"backward\", \"point\"}],\n"
@@ -291,9 +295,34 @@ int runAnalyze(const std::vector<std::string> &argList, std::ostream &out, std::
             nlohmann::json lambda = nlohmann::json::array();
             for (Eigen::Index k = 0; k < e.eigenvalues.size(); ++k)
                 lambda.push_back({numberJson(e.eigenvalues[k].real()), numberJson(e.eigenvalues[k].imag())});
-            eqs.push_back({{"x", stateJson(e.x)}, {"kind", equilibriumKindName(e.kind)}, {"eigenvalues", lambda}});
+            nlohmann::json rows = nlohmann::json::array();
+            for (Eigen::Index r = 0; r < e.linearisation.rows(); ++r) {
+                nlohmann::json row = nlohmann::json::array();
+                for (Eigen::Index c = 0; c < e.linearisation.cols(); ++c)
+                    row.push_back(numberJson(e.linearisation(r, c)));
+                rows.push_back(std::move(row));
+            }
+            eqs.push_back({{"x", stateJson(e.x)},
+                           {"kind", equilibriumKindName(e.kind)},
+                           {"eigenvalues", lambda},
+                           {"jacobian", std::move(rows)},
+                           {"jacobian_components", e.linearisationComponents},
+                           {"trace", numberJson(e.linearisation.trace())},
+                           {"determinant", numberJson(e.linearisation.determinant())}});
         }
         doc["equilibria"] = std::move(eqs);
+        doc["jacobian_method"] = jacobianSource(system);
+        if (const auto *typed = dynamic_cast<const ExpressionSystem *>(&system); typed && typed->symbolicJacobian()) {
+            nlohmann::json symbolic = nlohmann::json::array();
+            const SymbolicJacobian &sj = *typed->symbolicJacobian();
+            for (int r = 0; r < sj.n; ++r) {
+                nlohmann::json row = nlohmann::json::array();
+                for (int c = 0; c < sj.n; ++c)
+                    row.push_back(sj.entries[std::size_t(r * sj.n + c)]);
+                symbolic.push_back(std::move(row));
+            }
+            doc["jacobian_symbolic"] = std::move(symbolic);
+        }
         doc["equilibria_continuum"] = continuum;
         nlohmann::json ncs = nlohmann::json::array();
         for (std::size_t k = 0; k < nullclines.size(); ++k) {
@@ -341,6 +370,7 @@ int runAnalyze(const std::vector<std::string> &argList, std::ostream &out, std::
     out << s.description << ": " << names[std::size_t(s.axes[0])] << " in [" << formatNumber(s.view[0]) << ", "
         << formatNumber(s.view[1]) << "], " << names[std::size_t(s.axes[1])] << " in [" << formatNumber(s.view[2])
         << ", " << formatNumber(s.view[3]) << "]\n\n";
+    out << "Jacobian: " << jacobianSource(system) << "\n";
     out << "equilibria: " << equilibria.size()
         << (continuum ? " isolated (f vanishes on the whole view in the drawn components)" : "") << "\n";
     for (const Equilibrium &e : equilibria) {
@@ -351,7 +381,8 @@ int runAnalyze(const std::vector<std::string> &argList, std::ostream &out, std::
             if (l.imag() != 0)
                 out << (l.imag() < 0 ? " - " : " + ") << formatNumber(std::abs(l.imag())) << "i";
         }
-        out << "\n";
+        out << "  trace " << formatNumber(e.linearisation.trace()) << ", det "
+            << formatNumber(e.linearisation.determinant()) << "\n";
     }
     out << "\nnullclines:\n";
     for (const Nullcline &nc : nullclines) {

@@ -113,6 +113,8 @@ Equilibrium analyseEquilibrium(const System &system, const Vector &x, const Equi
     }
     Eigen::EigenSolver<Matrix> solver(A, true);
     e.eigenvalues = solver.eigenvalues();
+    e.linearisation = A;
+    e.linearisationComponents = index;
     e.kind = classifyEigenvalues(e.eigenvalues, def.eigenTolerance);
     if (e.kind == EquilibriumKind::Saddle) {
         int iu = -1, is = -1;

@@ -219,6 +219,7 @@ struct ExpressionSystem::Impl {
     std::string jacobianProblem;
     std::vector<int> jacobianIndex;
     ExpressionBatch jacobian;
+    bool keepsNonNegative = false;
     mutable std::vector<double> jacobianValues;
 
     void bindField(mu::Parser &p) const
@@ -325,6 +326,7 @@ struct ExpressionSystem::Impl {
         }
         compile();
         differentiate();
+        keepsNonNegative = keepsNonNegativeOrthant(def.rhs, def.variables, def.parameters);
     }
 
     /// Parses what build() validated (and a clone copies): the field, the exact solution, the
@@ -414,6 +416,7 @@ ExpressionSystem::ExpressionSystem(const Impl &validated) : m_impl(std::make_uni
     m_impl->symbolic = validated.symbolic;
     m_impl->jacobianProblem = validated.jacobianProblem;
     m_impl->jacobianIndex = validated.jacobianIndex;
+    m_impl->keepsNonNegative = validated.keepsNonNegative;
     m_impl->compile();
 }
 
@@ -442,6 +445,8 @@ void ExpressionSystem::jacobian(double t, const Vector &x, Matrix &J) const
         J(d.jacobianIndex[k] / d.n, d.jacobianIndex[k] % d.n) = d.jacobianValues[k];
 }
 
+bool ExpressionSystem::keepsNonNegative() const { return m_impl->keepsNonNegative; }
+
 const SymbolicJacobian *ExpressionSystem::symbolicJacobian() const { return m_impl->symbolic.get(); }
 
 const std::string &ExpressionSystem::jacobianProblem() const { return m_impl->jacobianProblem; }
@@ -467,6 +472,14 @@ std::unique_ptr<System> ExpressionSystem::clone() const
 }
 
 const ExpressionDef &ExpressionSystem::definition() const { return m_impl->def; }
+
+std::string jacobianSource(const System &system)
+{
+    const auto *typed = dynamic_cast<const ExpressionSystem *>(&system);
+    if (typed != nullptr)
+        return typed->hasJacobian() ? "symbolic" : "finite differences: " + typed->jacobianProblem();
+    return system.hasJacobian() || system.hasSparseJacobian() ? "analytic" : "finite differences";
+}
 
 ExpressionDef expressionOfPreset(const std::string &name, const ParameterValues &values)
 {

@@ -428,6 +428,16 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
     if (!method.fixed)
         h = direction * std::min(std::max(std::abs(h), hmin), hmax);
 
+    // A field that keeps the non-negative orthant, started in it and run with error control, is kept
+    // in it (System::keepsNonNegative); fixed steps have no tolerance to measure an excursion by.
+    const bool nonNegative = !method.fixed && system.keepsNonNegative() && ivp.x0.minCoeff() >= 0;
+    // How far x1 is out of the orthant, in the tolerance's norm (> 1: beyond it).
+    Vector below(n);
+    const auto orthantExcess = [&](const Vector &from, const Vector &to) {
+        below = to.cwiseMin(0.0);
+        return def.tolerance.errorNorm(below, from, to);
+    };
+
     // Events (bounces): g at the start of the current step, and a guard against Zeno sequences.
     const int eventCount = system.eventCount();
     Vector gStart(eventCount), gEnd(eventCount), xEvent(n);
@@ -516,16 +526,21 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
                 status = statusOf(r.code);
                 break;
             }
+            // Out of an invariant orthant by more than the tolerance: the exact solution cannot be
+            // there, so the step is wrong whatever its error estimate says (a rejection, at half
+            // the step, as Shampine, Sandu & Thompson's non-negative codes do).
+            const bool leftOrthant = r.accepted && nonNegative && orthantExcess(x, x1) > 1;
+            const bool accepted = r.accepted && !leftOrthant;
             if (output.recordSteps)
-                observer.onStep({t, hTry, r.accepted, r.errorNorm});
-            if (!r.accepted) {
+                observer.onStep({t, hTry, accepted, r.errorNorm});
+            if (!accepted) {
                 ++result.stats.rejected;
                 if (std::abs(hTry) <= hmin * (1 + 1e-9)) {
                     status = RunStatus::StepUnderflow;
                     collapse = Collapse::ErrorAtHmin;
                     break;
                 }
-                h = direction * std::clamp(std::abs(r.hNext), hmin, hmax);
+                h = direction * std::clamp(leftOrthant ? std::abs(hTry) / 2 : std::abs(r.hNext), hmin, hmax);
                 shrinking = true;
                 continue;
             }
@@ -537,6 +552,15 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
         if (!x1.allFinite()) {
             status = RunStatus::NonFinite;
             break;
+        }
+        if (nonNegative && x1.minCoeff() < 0) {
+            // Within the tolerance of the orthant: back onto it, and the next step starts from
+            // f at the projected state (an FSAL derivative of the unprojected one would not be).
+            x1 = x1.cwiseMax(0.0);
+            Vector fx(n);
+            f.f(tNew, x1, fx);
+            method.adaptive->seedDerivative(tNew, x1, fx);
+            ++result.stats.projections;
         }
         ++result.stats.accepted;
         if (method.fixed && output.recordSteps)

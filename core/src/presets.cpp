@@ -1,5 +1,7 @@
 #include "fieldlab/presets.h"
 
+#include "fieldlab/symbolic_jacobian.h"
+
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include <cmath>
@@ -12,10 +14,21 @@ namespace {
 
 using ExactFn = std::function<void(double t0, const Vector &x0, double t, Vector &out)>;
 
+/// What every compiled preset knows beyond f: whether it keeps the non-negative orthant, shown
+/// from its formula when it is made (one fact, in the formula).
+class PresetSystem : public System {
+public:
+    bool keepsNonNegative() const override { return m_keepsNonNegative; }
+    void setKeepsNonNegative(bool keeps) { m_keepsNonNegative = keeps; }
+
+private:
+    bool m_keepsNonNegative = false;
+};
+
 /// A compiled field: f and J are lambdas inlined into the virtual calls, so a preset costs one
 /// indirect call per evaluation and nothing else.
 template <class F, class J>
-class CompiledSystem final : public System {
+class CompiledSystem final : public PresetSystem {
 public:
     CompiledSystem(std::vector<std::string> variables, F f, J jacobian, ExactFn exact)
         : m_variables(std::move(variables)), m_f(f), m_jacobian(jacobian), m_exact(std::move(exact))
@@ -378,8 +391,12 @@ std::unique_ptr<System> makePreset(const std::string &name, const ParameterValue
 {
     const ParameterValues resolved = presetParameters(name, values);
     for (const PresetEntry &entry : entries())
-        if (entry.info.name == name)
-            return entry.make(resolved);
+        if (entry.info.name == name) {
+            std::unique_ptr<System> system = entry.make(resolved);
+            static_cast<PresetSystem &>(*system).setKeepsNonNegative(
+                keepsNonNegativeOrthant(entry.info.formula, entry.info.variables, resolved));
+            return system;
+        }
     throw std::logic_error("preset '" + name + "' is catalogued without a builder");
 }
 

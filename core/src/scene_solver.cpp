@@ -97,14 +97,8 @@ RunResult integrateInDirection(const System &system, const Scene &scene, const S
     if (!forward.any && backward.size() > 0)
         observer.onSample(backward.times[0], backward.state(0));
     RunResult result = backwardResult.status != RunStatus::Ok ? backwardResult : forwardResult;
-    const RunStats &b = backwardResult.stats, &f = forwardResult.stats;
-    result.stats.accepted = b.accepted + f.accepted;
-    result.stats.rejected = b.rejected + f.rejected;
-    result.stats.fEvals = b.fEvals + f.fEvals;
-    result.stats.jacobianEvals = b.jacobianEvals + f.jacobianEvals;
-    result.stats.luDecompositions = b.luDecompositions + f.luDecompositions;
-    result.stats.newtonIterations = b.newtonIterations + f.newtonIterations;
-    result.stats.wallSeconds = b.wallSeconds + f.wallSeconds;
+    result.stats = backwardResult.stats;
+    result.stats += forwardResult.stats;
     return result;
 }
 

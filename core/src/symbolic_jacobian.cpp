@@ -5,6 +5,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <list>
 #include <map>
 #include <mutex>
@@ -229,7 +230,16 @@ private:
         GiNaC::ex base = primary();
         if (!accept("^"))
             return base;
-        return GiNaC::pow(base, signedPower());
+        GiNaC::ex exponent = signedPower();
+        // GiNaC raises numbers exactly: 2^2^2^2^2^2 would be an integer of 2^65536 bits. Past
+        // double's range the field's value is infinite anyway; leave it to differences.
+        if (GiNaC::is_a<GiNaC::numeric>(base) && GiNaC::is_a<GiNaC::numeric>(exponent)) {
+            const GiNaC::numeric b = GiNaC::ex_to<GiNaC::numeric>(base), k = GiNaC::ex_to<GiNaC::numeric>(exponent);
+            const double bits = std::abs(k.to_double()) * std::abs(std::log2(std::abs(b.to_double())));
+            if (!b.is_zero() && !(bits < 2100))
+                throw Unsupported("a number beyond double's range");
+        }
+        return GiNaC::pow(base, exponent);
     }
 
     GiNaC::ex primary()
@@ -579,16 +589,20 @@ private:
     }
 };
 
-SymbolicJacobian differentiate(const std::vector<std::string> &rhs, const std::vector<std::string> &variables)
-{
-    std::map<std::string, GiNaC::realsymbol> symbols;
+/// The symbols of the state variables, and of every other name the texts read (constants of the
+/// differentiation: t, the parameters, _pi, _e; muparser has already refused unknown names).
+struct Symbols {
+    std::map<std::string, GiNaC::realsymbol> byName;
     std::vector<GiNaC::realsymbol> state;
+};
+
+Symbols collectSymbols(const std::vector<std::string> &rhs, const std::vector<std::string> &variables)
+{
+    Symbols symbols;
     for (const std::string &v : variables) {
-        state.emplace_back(v);
-        symbols.emplace(v, state.back());
+        symbols.state.emplace_back(v);
+        symbols.byName.emplace(v, symbols.state.back());
     }
-    // Every other name the field may read is a constant of the differentiation: collect the names
-    // the texts use (muparser has already refused unknown ones).
     for (const std::string &text : rhs)
         for (std::size_t i = 0; i < text.size();) {
             const auto c = static_cast<unsigned char>(text[i]);
@@ -597,8 +611,8 @@ SymbolicJacobian differentiate(const std::vector<std::string> &rhs, const std::v
                 while (j < text.size() && (std::isalnum(static_cast<unsigned char>(text[j])) || text[j] == '_'))
                     ++j;
                 const std::string name = text.substr(i, j - i);
-                if (symbols.count(name) == 0)
-                    symbols.emplace(name, GiNaC::realsymbol(name));
+                if (symbols.byName.count(name) == 0)
+                    symbols.byName.emplace(name, GiNaC::realsymbol(name));
                 i = j;
             } else if (std::isdigit(c) || c == '.') {
                 // Skip a number with its exponent, so that 1e5 is not read as the name e5.
@@ -615,13 +629,21 @@ SymbolicJacobian differentiate(const std::vector<std::string> &rhs, const std::v
                 ++i;
             }
         }
+    return symbols;
+}
+
+SymbolicJacobian differentiate(const std::vector<std::string> &rhs, const std::vector<std::string> &variables)
+{
+    const Symbols symbols = collectSymbols(rhs, variables);
+    const std::map<std::string, GiNaC::realsymbol> &byName = symbols.byName;
+    const std::vector<GiNaC::realsymbol> &state = symbols.state;
     const int n = int(variables.size());
     SymbolicJacobian result;
     result.n = n;
     Printer printer(kMaxDerivativeLength);
     std::size_t total = 0;
     for (const std::string &text : rhs) {
-        const GiNaC::ex f = Reader(text, symbols).read();
+        const GiNaC::ex f = Reader(text, byName).read();
         result.field.push_back(printer.print(f));
         for (int j = 0; j < n; ++j) {
             std::string entry = printer.print(f.diff(state[std::size_t(j)]));
@@ -643,25 +665,120 @@ std::mutex &symbolicLock()
     return lock;
 }
 
-} // namespace
+/// An upper bound of the number of terms e expands to (a sum adds, a product and an integer
+/// power multiply), so that (a + b + c)^1000 is never expanded.
+double expandedTerms(const GiNaC::ex &e)
+{
+    if (GiNaC::is_a<GiNaC::add>(e)) {
+        double terms = 0;
+        for (std::size_t i = 0; i < e.nops(); ++i)
+            terms += expandedTerms(e.op(i));
+        return terms;
+    }
+    if (GiNaC::is_a<GiNaC::mul>(e)) {
+        double terms = 1;
+        for (std::size_t i = 0; i < e.nops(); ++i)
+            terms *= expandedTerms(e.op(i));
+        return terms;
+    }
+    if (GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::numeric>(e.op(1)) &&
+        GiNaC::ex_to<GiNaC::numeric>(e.op(1)).is_pos_integer())
+        return std::pow(expandedTerms(e.op(0)), GiNaC::ex_to<GiNaC::numeric>(e.op(1)).to_double());
+    return 1;
+}
 
-SymbolicJacobianResult differentiateField(const std::vector<std::string> &rhs, const std::vector<std::string> &variables)
+/// Whether polynomial p (expanded) has only non-negative numeric coefficients and no symbol but
+/// the state's.
+bool nonNegativeCoefficients(const GiNaC::ex &p, const GiNaC::lst &state)
+{
+    if (!p.is_polynomial(state))
+        return false;
+    const auto termIsNonNegative = [&state](const GiNaC::ex &term) {
+        GiNaC::ex rest = term;
+        for (const GiNaC::ex &v : state)
+            rest = rest.subs(v == 1);
+        return GiNaC::is_a<GiNaC::numeric>(rest) && GiNaC::ex_to<GiNaC::numeric>(rest).is_real() &&
+               !GiNaC::ex_to<GiNaC::numeric>(rest).is_negative();
+    };
+    if (!GiNaC::is_a<GiNaC::add>(p))
+        return termIsNonNegative(p);
+    for (std::size_t i = 0; i < p.nops(); ++i)
+        if (!termIsNonNegative(p.op(i)))
+            return false;
+    return true;
+}
+
+/// The last results of a symbolic computation, by the text of its inputs: a parameter sweep, a
+/// clone per run and the checks of a scene panel build the same field again and again.
+template <class Value>
+class RecentResults {
+public:
+    const Value *find(const std::string &key)
+    {
+        for (auto it = m_entries.begin(); it != m_entries.end(); ++it)
+            if (it->first == key) {
+                m_entries.splice(m_entries.begin(), m_entries, it);
+                return &m_entries.front().second;
+            }
+        return nullptr;
+    }
+
+    void insert(const std::string &key, const Value &value)
+    {
+        m_entries.emplace_front(key, value);
+        if (m_entries.size() > 32)
+            m_entries.pop_back();
+    }
+
+private:
+    std::list<std::pair<std::string, Value>> m_entries;
+};
+
+std::string cacheKey(const std::vector<std::string> &rhs, const std::vector<std::string> &variables)
 {
     std::string key;
     for (const std::string &v : variables)
         key += v + ',';
     for (const std::string &r : rhs)
         key += '\n' + r;
-    // The last fields differentiated: a parameter sweep, a clone per run and the checks of a
-    // scene panel build the same field again and again.
-    static std::list<std::pair<std::string, SymbolicJacobianResult>> cache;
-    constexpr std::size_t kCacheSize = 32;
-    const std::lock_guard<std::mutex> guard(symbolicLock());
-    for (auto it = cache.begin(); it != cache.end(); ++it)
-        if (it->first == key) {
-            cache.splice(cache.begin(), cache, it);
-            return it->second;
+    return key;
+}
+
+bool provesNonNegativeOrthant(const std::vector<std::string> &rhs, const std::vector<std::string> &variables,
+                              const std::map<std::string, double> &constants)
+{
+    try {
+        const Symbols symbols = collectSymbols(rhs, variables);
+        GiNaC::lst values, state;
+        for (const GiNaC::realsymbol &v : symbols.state)
+            state.append(v);
+        const std::map<std::string, double> builtins = {{"_pi", 3.141592653589793}, {"_e", 2.718281828459045}};
+        for (const auto &[name, symbol] : symbols.byName) {
+            if (const auto c = constants.find(name); c != constants.end())
+                values.append(symbol == GiNaC::numeric(c->second));
+            else if (const auto b = builtins.find(name); b != builtins.end())
+                values.append(symbol == GiNaC::numeric(b->second));
         }
+        for (std::size_t i = 0; i < rhs.size(); ++i) {
+            const GiNaC::ex face = Reader(rhs[i], symbols.byName).read().subs(values).subs(symbols.state[i] == 0);
+            if (expandedTerms(face) > 1e4 || !nonNegativeCoefficients(face.expand(), state))
+                return false;
+        }
+        return true;
+    } catch (const std::exception &) {
+        return false; // not shown (Unsupported, or GiNaC refusing a value)
+    }
+}
+
+} // namespace
+
+SymbolicJacobianResult differentiateField(const std::vector<std::string> &rhs, const std::vector<std::string> &variables)
+{
+    const std::string key = cacheKey(rhs, variables);
+    static RecentResults<SymbolicJacobianResult> cache;
+    const std::lock_guard<std::mutex> guard(symbolicLock());
+    if (const SymbolicJacobianResult *known = cache.find(key))
+        return *known;
     SymbolicJacobianResult result;
     try {
         result.jacobian = std::make_shared<const SymbolicJacobian>(differentiate(rhs, variables));
@@ -672,10 +789,29 @@ SymbolicJacobianResult differentiateField(const std::vector<std::string> &rhs, c
         // or infinity there, and differences are the honest fallback.
         result.problem = std::string("the symbolic form was refused: ") + e.what();
     }
-    cache.emplace_front(key, result);
-    if (cache.size() > kCacheSize)
-        cache.pop_back();
+    cache.insert(key, result);
     return result;
+}
+
+
+bool keepsNonNegativeOrthant(const std::vector<std::string> &rhs, const std::vector<std::string> &variables,
+                             const std::map<std::string, double> &constants)
+{
+    if (rhs.size() != variables.size())
+        return false;
+    std::string key = cacheKey(rhs, variables);
+    for (const auto &[name, value] : constants) {
+        char number[32];
+        std::snprintf(number, sizeof number, "%a", value); // exact: the sign test depends on the value
+        key += '\n' + name + '=' + number;
+    }
+    static RecentResults<bool> cache;
+    const std::lock_guard<std::mutex> guard(symbolicLock());
+    if (const bool *known = cache.find(key))
+        return *known;
+    const bool keeps = provesNonNegativeOrthant(rhs, variables, constants);
+    cache.insert(key, keeps);
+    return keeps;
 }
 
 } // namespace fieldlab

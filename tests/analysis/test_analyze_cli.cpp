@@ -162,6 +162,44 @@ private slots:
             QVERIFY(std::abs(length.toDouble() - 4) < 1e-9);
     }
 
+    void equilibriaCarryTheirJacobian()
+    {
+        // J at each equilibrium, its trace and determinant, from the symbolic Jacobian of the typed
+        // field: the double well (y, x − x³ − 0.3y) has foci at (±1, 0) with J = [[0, 1], [−2, −0.3]],
+        // λ = −0.15 ± i√1.9775 — the same to rounding at both (differences gave 1.4062360951 and
+        // 1.4062361269).
+        const QJsonObject doc = analyzeJson({"--field", "y, x - x^3 - 0.3*y", "--view", "-2:2:-2:2"});
+        QCOMPARE(doc["jacobian_method"].toString(), QStringLiteral("symbolic"));
+        const QJsonArray symbolic = doc["jacobian_symbolic"].toArray();
+        QCOMPARE(symbolic[0].toArray()[0].toString(), QStringLiteral("0"));
+        QCOMPARE(symbolic[0].toArray()[1].toString(), QStringLiteral("1"));
+        QCOMPARE(symbolic[1].toArray()[0].toString(), QStringLiteral("1 - 3*x^2"));
+        QCOMPARE(symbolic[1].toArray()[1].toString(), QStringLiteral("-3/10"));
+        const QJsonArray equilibria = doc["equilibria"].toArray();
+        QCOMPARE(equilibria.size(), 3);
+        int foci = 0;
+        for (const QJsonValue &value : equilibria) {
+            const QJsonObject e = value.toObject();
+            const double x = e["x"].toArray()[0].toDouble();
+            const QJsonArray J = e["jacobian"].toArray();
+            QCOMPARE(J.size(), 2);
+            QVERIFY(std::abs(J[1].toArray()[0].toDouble() - (1 - 3 * x * x)) <= 1e-12);
+            QVERIFY(std::abs(e["trace"].toDouble() + 0.3) <= 1e-12);
+            if (std::abs(x) < 0.5) {
+                QVERIFY(std::abs(e["determinant"].toDouble() + 1) <= 1e-12);
+                continue;
+            }
+            ++foci;
+            QVERIFY(std::abs(e["determinant"].toDouble() - 2) <= 1e-12);
+            for (const QJsonValue &lambda : e["eigenvalues"].toArray())
+                QVERIFY2(std::abs(std::abs(lambda.toArray()[1].toDouble()) - std::sqrt(1.9775)) <= 1e-12,
+                         qPrintable(QString::number(lambda.toArray()[1].toDouble(), 'g', 17)));
+        }
+        QCOMPARE(foci, 2);
+        // A compiled preset's Jacobian is its own, written by hand.
+        QCOMPARE(analyzeJson({"--preset", "van-der-pol"})["jacobian_method"].toString(), QStringLiteral("analytic"));
+    }
+
     void seedsWithoutAnOrbitSayWhy()
     {
         // A saddle: every trajectory but the stable manifold leaves; nothing closes.
@@ -179,6 +217,7 @@ private slots:
         QCOMPARE(o.exitCode, 0);
         const QString text = QString::fromUtf8(o.out);
         QVERIFY2(text.contains("equilibria: 1") && text.contains("unstable focus"), o.out.constData());
+        QVERIFY2(text.contains("Jacobian: analytic") && text.contains("trace 1, det 1"), o.out.constData());
         QVERIFY2(text.contains("dy/dt = 0: 3 branches"), o.out.constData());
         QVERIFY2(text.contains("period 6.66328685"), o.out.constData());
         QVERIFY2(text.contains("attracting"), o.out.constData());

@@ -94,9 +94,7 @@ std::vector<FieldCase> makeFields()
         FieldCase c;
         c.name = "rotation";
         c.compiled = makePreset("rotation");
-        ExpressionDef def;
-        def.rhs = {"-y", "x"};
-        c.expression = std::make_unique<ExpressionSystem>(def);
+        c.expression = std::make_unique<ExpressionSystem>(expressionOfPreset("rotation"));
         c.x0 = Vector(2);
         c.x0 << 1, 0;
         c.t1 = 20 * std::numbers::pi; // ten turns
@@ -106,10 +104,7 @@ std::vector<FieldCase> makeFields()
         FieldCase c;
         c.name = "van-der-pol mu=1";
         c.compiled = makePreset("van-der-pol", {{"mu", 1.0}});
-        ExpressionDef def;
-        def.rhs = {"y", "mu*(1-x^2)*y-x"};
-        def.parameters = {{"mu", 1.0}};
-        c.expression = std::make_unique<ExpressionSystem>(def);
+        c.expression = std::make_unique<ExpressionSystem>(expressionOfPreset("van-der-pol", {{"mu", 1.0}}));
         c.x0 = Vector(2);
         c.x0 << 2, 0;
         c.t1 = 20; // about three cycles of the limit cycle
@@ -434,6 +429,9 @@ Timing measure(Runner &runner, const Settings &settings)
 
 // ---- Output -------------------------------------------------------------------------------------
 
+/// One figure when compiled and expression agree, "compiled / expression" when they differ.
+std::string bothOrEach(const std::string &a, const std::string &b) { return a == b ? a : a + " / " + b; }
+
 std::string fmt(const char *format, double v)
 {
     char buffer[64];
@@ -754,8 +752,8 @@ int main(int argc, char **argv)
     std::cout << "- fixed step h = " << kStep << "; adaptive: mixed tolerance atol = rtol = " << kTolerance
               << ", first try h = " << kStep << "; rotation over t ∈ [0, 20π] from (1, 0), van-der-pol (μ = 1) over "
                  "[0, 20] from (2, 0)\n";
-    std::cout << "- compiled = makePreset(); expression = ExpressionSystem (muparser), no analytic Jacobian, "
-                 "so implicit methods difference f for J\n";
+    std::cout << "- compiled = makePreset(); expression = ExpressionSystem of the preset's formula (muparser), "
+                 "its Jacobian differentiated symbolically and evaluated by muparser too\n";
     std::cout << "- a step is an accepted step; adaptive rows include the rejected attempts' cost; f/step counts "
                  "finite-difference Jacobian evaluations; ns/f = ns/step ÷ f/step\n";
     std::cout << "- allocs/step: heap allocations per accepted step, the run's fixed ones spread over it"
@@ -795,10 +793,9 @@ int main(int argc, char **argv)
                 };
                 auto rate = [](const Timing &t) { return t.ok ? fmtRate(t.mstepsPerSecond()) : std::string("-"); };
                 auto perF = [](const Timing &t) { return t.ok ? fmtNs(t.nsPerF()) : std::string("-"); };
-                auto pair = [](const std::string &a, const std::string &b) { return a == b ? a : a + " / " + b; };
-                const std::string fPerStep = pair(c.ok ? fmt("%.2f", c.fPerStep()) : "-", e.ok ? fmt("%.2f", e.fPerStep()) : "-");
-                const std::string steps = pair(std::to_string(c.stepsPerRun), std::to_string(e.stepsPerRun));
-                const std::string allocs = pair(c.ok ? fmtAllocs(c.allocsPerStep()) : "-", e.ok ? fmtAllocs(e.allocsPerStep()) : "-");
+                const std::string fPerStep = bothOrEach(c.ok ? fmt("%.2f", c.fPerStep()) : "-", e.ok ? fmt("%.2f", e.fPerStep()) : "-");
+                const std::string steps = bothOrEach(std::to_string(c.stepsPerRun), std::to_string(e.stepsPerRun));
+                const std::string allocs = bothOrEach(c.ok ? fmtAllocs(c.allocsPerStep()) : "-", e.ok ? fmtAllocs(e.allocsPerStep()) : "-");
                 const std::string ratio = c.ok && e.ok ? fmt("%.2f", e.nsPerStep / c.nsPerStep) : "-";
                 rows.push_back({method.label, field.name, ns(c), ns(e), ratio, rate(c), rate(e), fPerStep, perF(c),
                                 perF(e), steps, allocs});
@@ -812,7 +809,6 @@ int main(int argc, char **argv)
     // Where the implicit methods' time goes.
     {
         std::vector<std::vector<std::string>> rows;
-        auto pair = [](const std::string &a, const std::string &b) { return a == b ? a : a + " / " + b; };
         for (const MethodCase &method : methods) {
             const MethodInfo *info = findMethod(method.def.method);
             if (info == nullptr || !info->implicit)
@@ -823,13 +819,13 @@ int main(int argc, char **argv)
                 if (!c.ok || !e.ok)
                     continue;
                 auto per = [&](std::int64_t Timing::*member) {
-                    return pair(fmt("%.2f", c.perStep(c.*member)), fmt("%.2f", e.perStep(e.*member)));
+                    return bothOrEach(fmt("%.2f", c.perStep(c.*member)), fmt("%.2f", e.perStep(e.*member)));
                 };
                 rows.push_back({method.label, field.name, per(&Timing::newtonPerRun), per(&Timing::jacobiansPerRun),
                                 per(&Timing::lusPerRun), per(&Timing::fEvalsPerRun),
-                                pair(std::to_string(c.attemptsPerRun - c.stepsPerRun),
+                                bothOrEach(std::to_string(c.attemptsPerRun - c.stepsPerRun),
                                      std::to_string(e.attemptsPerRun - e.stepsPerRun)),
-                                pair(fmtAllocs(c.allocsPerStep()), fmtAllocs(e.allocsPerStep()))});
+                                bothOrEach(fmtAllocs(c.allocsPerStep()), fmtAllocs(e.allocsPerStep()))});
             }
         }
         if (!rows.empty()) {
@@ -838,6 +834,40 @@ int main(int argc, char **argv)
                         "allocs/step"},
                        rows, 2);
         }
+    }
+
+    {
+        // The stiff cases of the typed-fields issue: radau5 through integrate(), typed ÷ preset.
+        struct StiffCase {
+            const char *preset;
+            double t1, atol, rtol;
+        };
+        std::vector<std::vector<std::string>> rows;
+        for (const StiffCase &k : {StiffCase{"vdpol-testset", 2, 1e-6, 1e-6}, StiffCase{"robertson", 1e11, 1e-10, 1e-6}}) {
+            const auto compiled = makePreset(k.preset);
+            const ExpressionSystem typed(expressionOfPreset(k.preset));
+            SolverDef def = defaultSolverDef();
+            def.method = "radau5";
+            def.adaptive = true;
+            def.h = 0;
+            def.tolerance = Tolerance::mixed(k.atol, k.rtol);
+            Vector x0(Eigen::Index(findPreset(k.preset)->x0.size()));
+            for (Eigen::Index i = 0; i < x0.size(); ++i)
+                x0[i] = findPreset(k.preset)->x0[std::size_t(i)];
+            IntegrateRunner c(*compiled, def, x0, k.t1), e(typed, def, x0, k.t1);
+            const Timing tc = measure(c, settings), te = measure(e, settings);
+            if (!tc.ok || !te.ok) {
+                std::cerr << "stiff " << k.preset << ": " << (tc.ok ? te.error : tc.error) << "\n";
+                ++failures;
+                continue;
+            }
+            const double runC = tc.nsPerStep * double(tc.stepsPerRun), runE = te.nsPerStep * double(te.stepsPerRun);
+            rows.push_back({k.preset, bothOrEach(std::to_string(tc.stepsPerRun), std::to_string(te.stepsPerRun)),
+                            fmt("%.1f", runC / 1e3) + (tc.noisy() ? " ~" : ""), fmt("%.1f", runE / 1e3) + (te.noisy() ? " ~" : ""),
+                            fmt("%.2f", runE / runC)});
+        }
+        std::cout << "## Stiff: radau5 through integrate(), typed ÷ preset (symbolic J against hand-written J)\n\n";
+        printTable({"field", "steps", "preset µs/run", "typed µs/run", "ratio"}, rows, 1);
     }
 
     std::cout << "Ratio = expression ns/step ÷ compiled ns/step. Where compiled and expression differ in f "

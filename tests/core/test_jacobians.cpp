@@ -2,7 +2,7 @@
 // preset's to rounding, agrees with high-order differences for every function of the language,
 // follows the documented convention at kinks, and falls back on differences — scaled by the
 // tolerance — only where the symbolic form cannot say. Stiff problems typed by hand then run as
-// their compiled presets do and reach the published references.
+// their compiled presets do and reach the published references (test_orthant: and stay ≥ 0).
 
 #include "difference_jacobian.h"
 #include "support.h"
@@ -315,43 +315,6 @@ private slots:
             const double allowed = system->hasJacobian() ? 2 * std::max(presetError, 1e-3) : 1.0;
             QVERIFY2(error <= allowed, msg(QStringLiteral("%1: error %2 against the preset's %3 (at most %4)")
                                                .arg(which).arg(error).arg(presetError).arg(allowed)));
-        }
-    }
-
-    void robertsonStaysNonNegative_data()
-    {
-        QTest::addColumn<double>("rtol");
-        for (double rtol : {1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10})
-            QTest::newRow(qPrintable(QStringLiteral("rtol %1").arg(rtol))) << rtol;
-    }
-
-    void robertsonStaysNonNegative()
-    {
-        // Concentrations: typed Robertson to t = 1e11 at atol = 1e-4·rtol keeps every yᵢ ≥ −10·atol
-        // (the global error of a long stiff run is a small multiple of the local tolerance, as in
-        // testSetReferences) at every step and y1 + y2 + y3 = 1 to 10·rtol, or the run is not ok. Not ≥ 0: no
-        // Runge–Kutta method of order above 1 preserves positivity for every step (Bolley &
-        // Crouzeix, 1978); what the tolerance promises is an error of about atol where y ≈ 0, and
-        // before the symbolic Jacobian the run ended "ok" at y1 = −1.37e-8 for atol = 1e-8 with y3 > 1.
-        QFETCH(double, rtol);
-        const double atol = 1e-4 * rtol;
-        const ExpressionSystem typed(expressionOfPreset("robertson"));
-        Trajectory traj;
-        const RunResult result = run(typed, adaptiveDef("radau5", Tolerance::mixed(atol, rtol)), 0, 1e11,
-                                     presetX0("robertson"), traj);
-        if (result.status != RunStatus::Ok)
-            return;
-        double lowest = 0;
-        for (std::size_t k = 0; k < traj.size(); ++k)
-            lowest = std::min(lowest, traj.state(k).minCoeff());
-        qInfo().noquote() << QStringLiteral("rtol %1, atol %2: %3 steps, lowest yᵢ %4 = %5·atol")
-                                 .arg(rtol).arg(atol).arg(result.stats.accepted).arg(lowest).arg(lowest / atol);
-        for (std::size_t k = 0; k < traj.size(); ++k) {
-            const Vector y = traj.state(k);
-            QVERIFY2(y.minCoeff() >= -10 * atol, msg(QStringLiteral("rtol %1: y = (%2, %3, %4) at t = %5")
-                                                    .arg(rtol).arg(y[0]).arg(y[1]).arg(y[2]).arg(traj.times[k])));
-            QVERIFY2(std::abs(y.sum() - 1) <= 10 * rtol,
-                     msg(QStringLiteral("rtol %1: mass %2 at t = %3").arg(rtol).arg(y.sum(), 0, 'g', 12).arg(traj.times[k])));
         }
     }
 

@@ -45,7 +45,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
         if (n <= 0 || std::size_t(n) != def.variables.size())
             __builtin_trap(); // an accepted field has one component per variable
         Vector x(n), dxdt(n);
-        Matrix J;
+        Matrix J(n, n), cloneJ(n, n);
         const double probes[] = {0.0, 1.0, -1.5, 1e300, -0.0};
         Vector again(n);
         for (const double p : probes) {
@@ -60,12 +60,21 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
                 if (!(dxdt[i] == again[i] || (std::isnan(dxdt[i]) && std::isnan(again[i]))))
                     __builtin_trap();
         }
-        if (system.hasJacobian())
-            system.jacobian(0.5, x, J);
         if (system.hasExactSolution())
             system.exactSolution(0, x, 1, dxdt);
         const auto copy = system.clone();
         copy->evaluate(0, x, dxdt);
+        // The symbolic Jacobian evaluates, and a clone's is the same, bit for bit.
+        if (system.hasJacobian() != copy->hasJacobian())
+            __builtin_trap();
+        if (system.hasJacobian()) {
+            x.setConstant(0.5);
+            system.jacobian(0.5, x, J);
+            copy->jacobian(0.5, x, cloneJ);
+            for (int k = 0; k < n * n; ++k)
+                if (!(J.data()[k] == cloneJ.data()[k] || (std::isnan(J.data()[k]) && std::isnan(cloneJ.data()[k]))))
+                    __builtin_trap();
+        }
     } catch (const ExpressionError &) {
     }
     return 0;

@@ -9,6 +9,7 @@
 #include <QRunnable>
 
 #include <set>
+#include <stdexcept>
 
 namespace fieldlab {
 
@@ -17,10 +18,14 @@ struct ComputeEngine::Job {
     RunControl control;
 };
 
-/// The scene as it was when the jobs were started, with its initial states worked out once.
+/// The scene as it was when the jobs were started, with its field built and its initial states
+/// worked out once: each job integrates its own clone (a typed field is not parsed and
+/// differentiated again per integrator and seed).
 struct ComputeEngine::Snapshot {
     Scene scene;
     std::vector<std::vector<double>> starts; ///< empty when the scene has none (or is invalid)
+    std::unique_ptr<const System> system;    ///< null when the field cannot be built
+    std::string systemProblem;               ///< why, then
 };
 
 void ComputeEngine::takeSnapshot(const Scene &scene)
@@ -31,6 +36,11 @@ void ComputeEngine::takeSnapshot(const Scene &scene)
         snapshot->starts = initialStates(scene);
     } catch (const std::exception &) {
         snapshot->starts.clear(); // the jobs have nothing to start from; the scene's checks say why
+    }
+    try {
+        snapshot->system = buildSystem(scene.field);
+    } catch (const std::exception &e) {
+        snapshot->systemProblem = e.what();
     }
     m_snapshot = std::move(snapshot);
 }
@@ -105,7 +115,9 @@ void ComputeEngine::start(std::size_t integrator, std::size_t seed)
         auto outcome = std::make_shared<RunOutcome>();
         const Scene &scene = snapshot->scene;
         try {
-            const std::unique_ptr<System> system = buildSystem(scene.field);
+            if (!snapshot->system)
+                throw std::invalid_argument(snapshot->systemProblem);
+            const std::unique_ptr<System> system = snapshot->system->clone();
             if (job->integrator == kReference) {
                 outcome->trajectory = exactCurve(*system, scene, snapshot->starts[job->seed], &job->control);
             } else {

@@ -45,6 +45,8 @@ const char *equilibriumKindName(EquilibriumKind kind);
 struct Equilibrium {
     Vector x;                     ///< full state
     Eigen::VectorXcd eigenvalues; ///< of the drawn 2×2 block of J for a plane field, of J for n-D
+    Matrix linearisation;         ///< the matrix the eigenvalues are of: J = ∂f/∂X at x, or its block
+    std::vector<int> linearisationComponents; ///< the state components its rows and columns are
     EquilibriumKind kind = EquilibriumKind::Degenerate;
     Vector unstableDirection;     ///< saddles: unit eigenvector of the largest λ > 0 (full state)
     Vector stableDirection;       ///< saddles: unit eigenvector of the smallest λ < 0 (full state)

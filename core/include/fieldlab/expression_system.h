@@ -51,6 +51,8 @@ public:
     /// Evaluator's finite differences stand in and jacobianProblem() says why.
     bool hasJacobian() const override;
     void jacobian(double t, const Vector &x, Matrix &J) const override;
+    /// Shown symbolically when the field is built (keepsNonNegativeOrthant): Robertson, Lotka–Volterra.
+    bool keepsNonNegative() const override;
     bool hasExactSolution() const override;
     void exactSolution(double t0, const Vector &x0, double t, Vector &out) const override;
     std::vector<std::string> variableNames() const override;
@@ -69,6 +71,10 @@ private:
     explicit ExpressionSystem(const Impl &validated); // clone(): no validation, no differentiation
     std::unique_ptr<Impl> m_impl;
 };
+
+/// Where a system's Jacobian comes from, as a user reads it: "analytic" (written by hand: a preset,
+/// a particle system), "symbolic" (a typed field differentiated), or "finite differences: WHY".
+std::string jacobianSource(const System &system);
 
 /// The preset's formula as a typed field, with the preset's parameters at their defaults
 /// overridden by values. Throws std::invalid_argument for an unknown preset or parameter.

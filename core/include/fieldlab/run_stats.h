@@ -9,6 +9,7 @@ namespace fieldlab {
 struct RunStats {
     std::int64_t accepted = 0;          ///< accepted steps
     std::int64_t rejected = 0;          ///< rejected step attempts (adaptive methods, Newton failures)
+    std::int64_t projections = 0;       ///< accepted steps projected back onto an invariant orthant
     std::int64_t fEvals = 0;            ///< evaluations of f, including finite-difference Jacobians
     /// Evaluations of f for the output alone (a Hermite frame's end derivatives, the interpolant an
     /// event is located on, the diagnosis of an early stop): not the method's cost, so not in
@@ -18,6 +19,21 @@ struct RunStats {
     std::int64_t luDecompositions = 0;  ///< LU factorisations of Newton iteration matrices
     std::int64_t newtonIterations = 0;  ///< Newton iterations, summed over all steps
     double wallSeconds = 0.0;           ///< wall time of the whole run, s
+
+    /// The cost of two runs as one (a seed integrated backward and forward in time).
+    RunStats &operator+=(const RunStats &o)
+    {
+        accepted += o.accepted;
+        rejected += o.rejected;
+        projections += o.projections;
+        fEvals += o.fEvals;
+        outputEvals += o.outputEvals;
+        jacobianEvals += o.jacobianEvals;
+        luDecompositions += o.luDecompositions;
+        newtonIterations += o.newtonIterations;
+        wallSeconds += o.wallSeconds;
+        return *this;
+    }
 };
 
 } // namespace fieldlab

@@ -2,6 +2,7 @@
 // The exact Jacobian of a typed field: its expressions differentiated symbolically (GiNaC) and
 // written back in the expression language, so that the same evaluator (muparser) computes them.
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -30,6 +31,13 @@ struct SymbolicJacobianResult {
 };
 
 SymbolicJacobianResult differentiateField(const std::vector<std::string> &rhs, const std::vector<std::string> &variables);
+
+/// Whether the typed field keeps the non-negative orthant (System::keepsNonNegative), proved
+/// symbolically: for every i, fᵢ with xᵢ = 0 expands to a polynomial in the other state variables
+/// whose coefficients — the constants at their values — are all ≥ 0, so fᵢ ≥ 0 on that face.
+/// False when that is not shown: a negative coefficient, a term in t, a function, a large expansion.
+bool keepsNonNegativeOrthant(const std::vector<std::string> &rhs, const std::vector<std::string> &variables,
+                             const std::map<std::string, double> &constants);
 
 /// Longest derivative text kept (characters): beyond it the Jacobian falls back on differences.
 inline constexpr std::size_t kMaxDerivativeLength = 16000;

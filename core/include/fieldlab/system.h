@@ -45,6 +45,12 @@ public:
     /// X(t) for X(t0) = x0, written to out (sized n). Only called when hasExactSolution().
     virtual void exactSolution(double t0, const Vector &x0, double t, Vector &out) const;
 
+    /// Whether the non-negative orthant is invariant: fᵢ(X, t) ≥ 0 wherever Xᵢ = 0 and X ≥ 0
+    /// (quasi-positivity), so that a solution starting with X ≥ 0 keeps X ≥ 0 — concentrations,
+    /// populations. The adaptive loop then rejects a step that leaves the orthant by more than the
+    /// tolerance and projects a smaller excursion back to 0 (Shampine, Sandu & Thompson, 2005).
+    virtual bool keepsNonNegative() const { return false; }
+
     /// Names of the state components, e.g. {"x", "y"}; used for CSV headers and the UI.
     virtual std::vector<std::string> variableNames() const;
 
