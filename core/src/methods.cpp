@@ -68,6 +68,41 @@ bool isAdaptive(const SolverDef &def)
     return def.adaptive || (info != nullptr && info->adaptiveOnly);
 }
 
+bool adaptiveByDefault(const MethodInfo &info) { return info.adaptiveOnly || info.errorOrder > 0; }
+
+StepChoice chooseStepControl(const MethodInfo &info, const StepSettings &given)
+{
+    StepChoice choice;
+    choice.adaptive = given.adaptive.value_or(adaptiveByDefault(info));
+    if (info.adaptiveOnly && !choice.adaptive)
+        choice.problem = StepProblem::NoFixedMode;
+    else if (!choice.adaptive && !given.step && given.adaptive)
+        choice.problem = StepProblem::FixedWithoutStep;
+    else if (!choice.adaptive && !given.step)
+        // A tolerance alone does not switch step doubling on: which mode runs is said, not guessed.
+        choice.problem = given.tolerance ? StepProblem::ToleranceWithoutStep : StepProblem::StepMissing;
+    return choice;
+}
+
+std::string stepProblemText(StepProblem problem, const std::string &method, const StepSettingNames &names)
+{
+    switch (problem) {
+    case StepProblem::None:
+        return {};
+    case StepProblem::NoFixedMode:
+        return method + " has no fixed-step mode";
+    case StepProblem::StepMissing:
+        return "is missing: " + method + " is a fixed-step method (or give " + names.adaptive +
+               " to control the step by a tolerance)";
+    case StepProblem::FixedWithoutStep:
+        return "is missing: " + names.fixed + " runs " + method + " at a fixed step";
+    case StepProblem::ToleranceWithoutStep:
+        return method + " is a fixed-step method: give " + names.h + ", or " + names.adaptive +
+               " to control the step by the tolerance";
+    }
+    return {};
+}
+
 namespace {
 
 bool positive(double v) { return std::isfinite(v) && v > 0; }

@@ -397,19 +397,28 @@ IntegratorDef readIntegrator(const Reader &r, const Json &v, const std::string &
     const MethodInfo *info = findMethod(s.method);
     if (info == nullptr)
         throw SceneError(join(path, "method"), "unknown method '" + s.method + "'");
-    s.adaptive = info->adaptiveOnly;
-    if (const Json *a = r.find(v, "adaptive"))
-        s.adaptive = r.boolean(*a, join(path, "adaptive"));
-    if (info->adaptiveOnly && !s.adaptive)
-        throw SceneError(join(path, "adaptive"), s.method + " has no fixed-step mode");
-    if (const Json *h = r.find(v, "h")) {
-        s.h = s.adaptive && h->is_number() && h->get<double>() == 0 ? 0.0 : r.positive(*h, join(path, "h"));
-    } else if (!s.adaptive) {
-        throw SceneError(join(path, "h"), "is missing (a fixed-step method needs its step)");
-    } else {
-        s.h = 0;
-    }
+    const Json *h = r.find(v, "h");
     const Json *tol = r.find(v, "tol"), *atol = r.find(v, "atol"), *rtol = r.find(v, "rtol");
+    // One rule with the CLI and the window (adaptiveByDefault): files written by the window always
+    // say "adaptive", so only hand-written ones take the default.
+    StepSettings given;
+    if (const Json *a = r.find(v, "adaptive"))
+        given.adaptive = r.boolean(*a, join(path, "adaptive"));
+    given.step = h != nullptr;
+    given.tolerance = tol != nullptr || atol != nullptr || rtol != nullptr;
+    const StepChoice choice = chooseStepControl(*info, given);
+    if (choice.problem != StepProblem::None) {
+        static const StepSettingNames names{R"("h")", R"("adaptive": true)", R"("adaptive": false)"};
+        const std::string where = choice.problem == StepProblem::NoFixedMode            ? join(path, "adaptive")
+                                  : choice.problem == StepProblem::ToleranceWithoutStep ? path
+                                                                                        : join(path, "h");
+        throw SceneError(where, stepProblemText(choice.problem, s.method, names));
+    }
+    s.adaptive = choice.adaptive;
+    if (h != nullptr)
+        s.h = s.adaptive && h->is_number() && h->get<double>() == 0 ? 0.0 : r.positive(*h, join(path, "h"));
+    else
+        s.h = 0;
     if (tol)
         s.tolerance.tol = r.positive(*tol, join(path, "tol"));
     if (atol) {

@@ -6,6 +6,10 @@
 
 #include <QDir>
 #include <QElapsedTimer>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QRegularExpression>
 #include <QSet>
 #include <QTest>
@@ -62,6 +66,31 @@ private slots:
             euler |= i.solver.method == "euler";
         QVERIFY2(euler, qPrintable(files.first() + QStringLiteral(": races no Euler integrator")));
         QVERIFY2(QString::fromStdString(first.title).contains(QStringLiteral("Euler")), first.title.c_str());
+    }
+
+    void integratorsKeepTheirStepMode_data() { addSceneRows(); }
+
+    /// The gallery loads to the runs it always had (issue 15, the same defaults everywhere): an
+    /// integrator's mode is its "adaptive" key where it has one, and otherwise what builds before
+    /// the one rule gave a file without it (fixed, but for radau5); h is the file's, or 0 (automatic).
+    void integratorsKeepTheirStepMode()
+    {
+        QFETCH(QString, file);
+        QFile raw(file);
+        QVERIFY(raw.open(QIODevice::ReadOnly));
+        const QJsonArray written = QJsonDocument::fromJson(raw.readAll()).object()[QStringLiteral("integrators")].toArray();
+        const Scene scene = loadSceneFile(file.toStdString());
+        QCOMPARE(scene.integrators.size(), std::size_t(written.size()));
+        for (qsizetype i = 0; i < written.size(); ++i) {
+            const QJsonObject keys = written[i].toObject();
+            const SolverDef &s = scene.integrators[std::size_t(i)].solver;
+            const bool before = keys.contains(QStringLiteral("adaptive")) ? keys[QStringLiteral("adaptive")].toBool()
+                                                                          : s.method == "radau5";
+            QVERIFY2(s.adaptive == before, qPrintable(QStringLiteral("integrators[%1] (%2): adaptive %3, was %4")
+                                                          .arg(i).arg(QString::fromStdString(s.method))
+                                                          .arg(s.adaptive).arg(before)));
+            QCOMPARE(s.h, keys[QStringLiteral("h")].toDouble(0));
+        }
     }
 
     void sceneIsComplete_data() { addSceneRows(); }

@@ -2,6 +2,7 @@
 // why ("integrators[2].h: must be a positive number"), and nothing else is ever thrown.
 
 #include "fieldlab/scene_file.h"
+#include "step_modes.h"
 
 #include <QDir>
 #include <QFile>
@@ -91,6 +92,8 @@ private slots:
     void everyPrefixIsRefusedCleanly_data();
     void everyPrefixIsRefusedCleanly();
     void mutationsAreRefusedCleanly();
+    void stepModeFollowsTheOneRule_data();
+    void stepModeFollowsTheOneRule();
 };
 
 void TestSceneErrors::refused_data()
@@ -269,7 +272,8 @@ void TestSceneErrors::refused_data()
                               {"method": "midpoint", "h": -0.1})")
         << d << "integrators[2].h: must be a positive number";
     QTest::newRow("h missing for a fixed step") << withIntegrators(R"({"method": "euler"})") << d
-                                                << "integrators[0].h: is missing (a fixed-step method needs its step)";
+                                                << "integrators[0].h: is missing: euler is a fixed-step method (or give "
+                                                   "\"adaptive\": true to control the step by a tolerance)";
     QTest::newRow("unknown method") << withIntegrators(R"({"method": "rk5", "h": 0.1})") << d
                                     << "integrators[0].method: unknown method 'rk5'";
     QTest::newRow("bad newton mode")
@@ -370,6 +374,69 @@ void TestSceneErrors::refused()
     QVERIFY2(!o.parsed, "parsed without an error");
     QVERIFY2(o.sceneError, o.message.c_str());
     QCOMPARE(QString::fromStdString(o.message), message);
+}
+
+/// Each method × what the integrator says about its step (issue 15, "the same defaults
+/// everywhere"): bs23, dopri5 and radau5 are adaptive unless told "adaptive": false, the others are
+/// fixed unless told true; h is the step, or an adaptive run's first try (0: automatic). The table
+/// is the course's (step_modes.h), shared with the CLI's suite.
+void TestSceneErrors::stepModeFollowsTheOneRule_data()
+{
+    QTest::addColumn<QByteArray>("integrator");
+    QTest::addColumn<QString>("message"); // empty: loads
+    QTest::addColumn<bool>("adaptive");
+    QTest::addColumn<double>("h");
+    for (const testing::StepCase &c : testing::stepCases()) {
+        const QString m = QString::fromStdString(c.method);
+        QString message;
+        switch (c.expect) {
+        case testing::StepExpect::Loads:
+            break;
+        case testing::StepExpect::StepMissing:
+            message = QStringLiteral("integrators[0].h: is missing: %1 is a fixed-step method (or give "
+                                     "\"adaptive\": true to control the step by a tolerance)")
+                          .arg(m);
+            break;
+        case testing::StepExpect::ToleranceWithoutStep:
+            message = QStringLiteral("integrators[0]: %1 is a fixed-step method: give \"h\", or "
+                                     "\"adaptive\": true to control the step by the tolerance")
+                          .arg(m);
+            break;
+        case testing::StepExpect::NoFixedMode:
+            message = QStringLiteral("integrators[0].adaptive: %1 has no fixed-step mode").arg(m);
+            break;
+        case testing::StepExpect::FixedWithoutStep:
+            message = QStringLiteral("integrators[0].h: is missing: \"adaptive\": false runs %1 at a fixed step").arg(m);
+            break;
+        }
+        QTest::newRow(qPrintable(m + QStringLiteral(", ") + QString::fromStdString(c.what)))
+            << QByteArray::fromStdString(R"({"method": ")" + c.method + "\"" + c.sceneKeys + "}") << message
+            << c.adaptive << c.h;
+    }
+}
+
+void TestSceneErrors::stepModeFollowsTheOneRule()
+{
+    QFETCH(QByteArray, integrator);
+    QFETCH(QString, message);
+    QFETCH(bool, adaptive);
+    QFETCH(double, h);
+    const Outcome o = attempt(withIntegrators(integrator).toStdString());
+    if (!message.isEmpty()) {
+        QVERIFY2(!o.parsed, "parsed without an error");
+        QVERIFY2(o.sceneError, o.message.c_str());
+        QCOMPARE(QString::fromStdString(o.message), message);
+        return;
+    }
+    QVERIFY2(o.parsed, o.message.c_str());
+    QCOMPARE(o.scene.integrators.size(), std::size_t(1));
+    const SolverDef &s = o.scene.integrators.front().solver;
+    QCOMPARE(s.adaptive, adaptive);
+    QCOMPARE(s.h, h);
+    // What the window writes back says "adaptive", so the file keeps its meaning in any later build.
+    const Scene again = parseScene(serializeScene(o.scene));
+    QCOMPARE(again.integrators.front().solver.adaptive, adaptive);
+    QCOMPARE(again.integrators.front().solver.h, h);
 }
 
 /// path() and reason() are the two halves of what(): "path: reason".

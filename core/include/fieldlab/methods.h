@@ -18,6 +18,49 @@ const std::vector<MethodInfo> &methodCatalog();
 /// The catalogue entry of a method name, or nullptr.
 const MethodInfo *findMethod(const std::string &name);
 
+/// Whether a method controls its step by a tolerance when its settings do not say: the embedded
+/// pairs (bs23, dopri5: their error estimate costs nothing) and radau5 (no fixed-step mode) do; the
+/// others step at a fixed h unless told to (step doubling costs 1.5× the evaluations). The one rule
+/// of the CLI, the scene files, the window and bench.
+bool adaptiveByDefault(const MethodInfo &info);
+
+/// What one integrator's settings say about its step, as a scene file or a command line gives them.
+struct StepSettings {
+    std::optional<bool> adaptive; ///< "adaptive": true/false, --adaptive/--fixed; nullopt: not said
+    bool step = false;            ///< h given
+    bool tolerance = false;       ///< tol, atol or rtol given
+};
+
+/// Why step settings are refused; each message is stepProblemText's.
+enum class StepProblem {
+    None,
+    NoFixedMode,          ///< fixed steps asked of radau5: "radau5 has no fixed-step mode"
+    StepMissing,          ///< a method fixed by default, no h, no tolerance
+    FixedWithoutStep,     ///< fixed steps asked for, no h
+    ToleranceWithoutStep, ///< a method fixed by default, a tolerance but no h (adaptive was not asked for)
+};
+
+/// The step control the settings choose for the method (adaptive, or adaptiveByDefault when not
+/// said), or why they are refused.
+struct StepChoice {
+    bool adaptive = false;
+    StepProblem problem = StepProblem::None;
+};
+StepChoice chooseStepControl(const MethodInfo &info, const StepSettings &given);
+
+/// How a front end spells the step settings in its messages.
+struct StepSettingNames {
+    std::string h;        ///< `"h"` in a scene file, `--h` on the command line
+    std::string adaptive; ///< `"adaptive": true`, `--adaptive`
+    std::string fixed;    ///< `"adaptive": false`, `--fixed`
+};
+
+/// The refusal of problem for method, without the setting it is about (the front end names it:
+/// the adaptive setting for NoFixedMode, h for StepMissing and FixedWithoutStep, the tolerance or the
+/// integrator for ToleranceWithoutStep), e.g. "rk4 is a fixed-step method: give --h, or --adaptive
+/// to control the step by the tolerance".
+std::string stepProblemText(StepProblem problem, const std::string &method, const StepSettingNames &names);
+
 /// A fixed-step method of the given name, or nullptr (unknown, or radau5).
 std::unique_ptr<Stepper> makeStepper(const std::string &name, const NewtonDef &newton = {});
 
