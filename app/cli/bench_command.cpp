@@ -61,7 +61,7 @@ SolverDef methodDefaults(const std::string &name)
         throw UsageError("--methods: unknown method '" + name + "' (see 'fieldlab-cli methods')");
     SolverDef def = defaultSolverDef();
     def.method = name;
-    def.adaptive = info->adaptiveOnly || info->errorOrder > 0;
+    def.adaptive = adaptiveByDefault(*info);
     return def;
 }
 

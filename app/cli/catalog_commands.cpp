@@ -82,7 +82,7 @@ int runMethods(const std::vector<std::string> &argList, std::ostream &out, std::
                             {"evals_per_step", m.evalsPerStep}, {"implicit", m.implicit},
                             {"a_stable", m.aStable}, {"l_stable", m.lStable}, {"symplectic", m.symplectic},
                             {"fsal", m.fsal}, {"dense_output", m.denseOutput},
-                            {"adaptive_only", m.adaptiveOnly},
+                            {"adaptive_only", m.adaptiveOnly}, {"adaptive_by_default", adaptiveByDefault(m)},
                             {"real_stability_limit", m.implicit ? nlohmann::json(nullptr) : nlohmann::json(m.realStabilityLimit)},
                             {"stability", stability(m)}});
         out << jsonText(list, 2) << "\n";
@@ -97,8 +97,9 @@ int runMethods(const std::vector<std::string> &argList, std::ostream &out, std::
             << pad(std::to_string(m.evalsPerStep) + (m.implicit ? "/it" : "") + (m.fsal ? " fsal" : ""), 8)
             << pad(m.implicit ? "implicit" : "explicit", 10) << stability(m) << "\n";
     }
-    out << "\nAny method but radau5 runs at a fixed step; --adaptive adds step doubling (bs23, dopri5\n"
-           "and radau5 use their embedded estimate). Implicit methods take --newton full|linearized.\n";
+    out << "\nbs23, dopri5 and radau5 control the step by their embedded estimate unless told --fixed (radau5\n"
+           "has no fixed-step mode); the others run at a fixed --h unless told --adaptive (step doubling).\n"
+           "Scene files and the window follow the same rule. Implicit methods take --newton full|linearized.\n";
     return kExitOk;
 }
 

@@ -161,16 +161,26 @@ SolverDef parseSolver(const Arguments &args)
         throw UsageError("--method: unknown method '" + def.method + "' (see 'fieldlab-cli methods')");
     if (args.has("fixed") && args.has("adaptive"))
         throw UsageError("--fixed and --adaptive: give one of them");
-    if (args.has("fixed") && info->adaptiveOnly)
-        throw UsageError("--fixed: " + def.method + " has no fixed-step mode");
-    // Embedded pairs are adaptive unless told otherwise; the others are fixed unless told otherwise.
-    def.adaptive = args.has("adaptive") || info->adaptiveOnly || (info->errorOrder > 0 && !args.has("fixed"));
+    // The scene files' rule (adaptiveByDefault): embedded pairs and radau5 adaptive unless --fixed.
+    StepSettings given;
+    if (args.has("fixed") || args.has("adaptive"))
+        given.adaptive = args.has("adaptive");
+    given.step = args.has("h");
+    given.tolerance = args.has("tol") || args.has("atol") || args.has("rtol");
+    const StepChoice choice = chooseStepControl(*info, given);
+    if (choice.problem != StepProblem::None) {
+        const std::string option = choice.problem == StepProblem::NoFixedMode ? "--fixed"
+                                   : choice.problem != StepProblem::ToleranceWithoutStep ? "--h"
+                                   : args.has("tol")                                     ? "--tol"
+                                   : args.has("atol")                                    ? "--atol"
+                                                                                         : "--rtol";
+        throw UsageError(option + ": " + stepProblemText(choice.problem, def.method, {"--h", "--adaptive", "--fixed"}));
+    }
+    def.adaptive = choice.adaptive;
     if (args.has("h")) {
         def.h = args.number("h", 0);
         if (!(def.h > 0))
             throw UsageError("--h: must be a positive number, got " + args.value("h"));
-    } else if (!def.adaptive) {
-        throw UsageError("--h: needed for the fixed-step method '" + def.method + "' (or give --adaptive)");
     } else {
         def.h = 0;
     }

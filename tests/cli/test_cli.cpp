@@ -4,8 +4,14 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include "cli_process.h"
+#include "problem_options.h"
+#include "step_modes.h"
 
+#include "fieldlab/methods.h"
+
+#include <QFile>
 #include <QProcess>
+#include <QTemporaryDir>
 #include <QTest>
 
 #include <cmath>
@@ -20,6 +26,21 @@ Outcome runCli(const QStringList &args)
 }
 
 QStringList words(const char *text) { return QString::fromUtf8(text).split(QLatin1Char(' '), Qt::SkipEmptyParts); }
+
+/// The solver options of a command line, parsed as solve parses them: the SolverDef, or the
+/// UsageError's message in *refused.
+fieldlab::SolverDef solverOf(const QString &options, QString *refused)
+{
+    std::vector<std::string> list;
+    for (const QString &w : options.split(QLatin1Char(' '), Qt::SkipEmptyParts))
+        list.push_back(w.toStdString());
+    try {
+        return fieldlab::cli::parseSolver(fieldlab::cli::Arguments("solve", fieldlab::cli::solverOptionSpecs(), list));
+    } catch (const fieldlab::cli::UsageError &e) {
+        *refused = QString::fromUtf8(e.what());
+    }
+    return {};
+}
 
 } // namespace
 
@@ -130,7 +151,8 @@ private slots:
         QTest::newRow("negative h") << "solve --preset rotation --x0 1,0 --t1 1 --method rk4 --h -1"
                                     << "--h: must be a positive number";
         QTest::newRow("fixed without h") << "solve --preset rotation --x0 1,0 --t1 1 --method rk4"
-                                         << "--h: needed for the fixed-step method";
+                                         << "--h: is missing: rk4 is a fixed-step method (or give --adaptive to "
+                                            "control the step by a tolerance)";
         QTest::newRow("zero tolerance")
             << "solve --preset rotation --x0 1,0 --t1 1 --method dopri5 --tol 0" << "--tol: must be a positive";
         QTest::newRow("hmin above hmax")
@@ -160,6 +182,115 @@ private slots:
         QCOMPARE(o.exitCode, 2);
         QVERIFY2(QString::fromUtf8(o.err).contains(message), o.err.constData());
         QVERIFY(o.out.isEmpty());
+    }
+
+    /// Each method × what the options say about the step: the scene files' rule and table
+    /// (step_modes.h, issue 15), spelled as options.
+    void stepModeFollowsTheOneRule_data()
+    {
+        QTest::addColumn<QString>("options");
+        QTest::addColumn<QString>("message"); // empty: accepted
+        QTest::addColumn<bool>("adaptive");
+        QTest::addColumn<double>("h");
+        using fieldlab::testing::StepExpect;
+        for (const fieldlab::testing::StepCase &c : fieldlab::testing::stepCases()) {
+            if (c.options == "-")
+                continue;
+            const QString m = QString::fromStdString(c.method);
+            QString message;
+            switch (c.expect) {
+            case StepExpect::Loads:
+                break;
+            case StepExpect::StepMissing:
+                message = QStringLiteral("--h: is missing: %1 is a fixed-step method (or give --adaptive to control "
+                                         "the step by a tolerance)")
+                              .arg(m);
+                break;
+            case StepExpect::ToleranceWithoutStep:
+                message = QStringLiteral("%1: %2 is a fixed-step method: give --h, or --adaptive to control the step "
+                                         "by the tolerance")
+                              .arg(QString::fromStdString(c.toleranceOption), m);
+                break;
+            case StepExpect::NoFixedMode:
+                message = QStringLiteral("--fixed: %1 has no fixed-step mode").arg(m);
+                break;
+            case StepExpect::FixedWithoutStep:
+                message = QStringLiteral("--h: is missing: --fixed runs %1 at a fixed step").arg(m);
+                break;
+            }
+            QTest::newRow(qPrintable(m + QStringLiteral(", ") + QString::fromStdString(c.what)))
+                << QStringLiteral("--method %1 %2").arg(m, QString::fromStdString(c.options)) << message << c.adaptive
+                << c.h;
+        }
+    }
+
+    void stepModeFollowsTheOneRule()
+    {
+        QFETCH(QString, options);
+        QFETCH(QString, message);
+        QFETCH(bool, adaptive);
+        QFETCH(double, h);
+        QString refused;
+        const fieldlab::SolverDef def = solverOf(options, &refused);
+        QCOMPARE(refused, message);
+        if (!message.isEmpty())
+            return;
+        QCOMPARE(def.adaptive, adaptive);
+        QCOMPARE(def.h, h);
+        QCOMPARE(fieldlab::isAdaptive(def), adaptive);
+    }
+
+    /// The same integrator on the command line and in a scene file is the same run: as many steps,
+    /// rejections and evaluations (the loader and the options choose the mode by one rule).
+    void optionsAndSceneFileRunTheSameSteps_data()
+    {
+        QTest::addColumn<QString>("options");
+        QTest::addColumn<QString>("integrator");
+        QTest::newRow("dopri5, a mixed tolerance") << "--method dopri5 --atol 1e-10 --rtol 1e-10"
+                                                   << "{\"method\": \"dopri5\", \"atol\": 1e-10, \"rtol\": 1e-10}";
+        QTest::newRow("dopri5, defaults") << "--method dopri5" << "{\"method\": \"dopri5\"}";
+        QTest::newRow("dopri5, h the first try")
+            << "--method dopri5 --h 0.5 --tol 1e-8" << "{\"method\": \"dopri5\", \"h\": 0.5, \"tol\": 1e-8}";
+        QTest::newRow("bs23, an absolute tolerance") << "--method bs23 --tol 1e-7" << "{\"method\": \"bs23\", \"tol\": 1e-7}";
+        QTest::newRow("radau5, a mixed tolerance")
+            << "--method radau5 --atol 1e-8 --rtol 1e-8" << "{\"method\": \"radau5\", \"atol\": 1e-8, \"rtol\": 1e-8}";
+        QTest::newRow("dopri5 fixed") << "--method dopri5 --fixed --h 0.1"
+                                      << "{\"method\": \"dopri5\", \"adaptive\": false, \"h\": 0.1}";
+        QTest::newRow("rk4 step doubling") << "--method rk4 --adaptive --tol 1e-8"
+                                           << "{\"method\": \"rk4\", \"adaptive\": true, \"tol\": 1e-8}";
+    }
+
+    void optionsAndSceneFileRunTheSameSteps()
+    {
+        QFETCH(QString, options);
+        QFETCH(QString, integrator);
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        const QString file = dir.filePath(QStringLiteral("same.json"));
+        {
+            QFile out(file);
+            QVERIFY(out.open(QIODevice::WriteOnly));
+            out.write(("{\"fieldlab\": 1, \"field\": {\"kind\": \"preset\", \"name\": \"van-der-pol\"}, "
+                       "\"seeds\": [[2, 0]], \"time\": {\"t0\": 0, \"t1\": 20}, \"integrators\": [" +
+                       integrator + "]}")
+                          .toUtf8());
+        }
+        const Outcome scene = runCli({QStringLiteral("solve"), QStringLiteral("--scene"), file, QStringLiteral("--format"),
+                                      QStringLiteral("json")});
+        QVERIFY2(scene.exitCode == 0, scene.err.constData());
+        const Outcome direct = runCli(words("solve --preset van-der-pol --x0 2,0 --t1 20 --format json") +
+                                      options.split(QLatin1Char(' ')));
+        QVERIFY2(direct.exitCode == 0, direct.err.constData());
+        const QJsonObject a = QJsonDocument::fromJson(scene.out).object()[QStringLiteral("runs")].toArray()[0]
+                                  .toObject()[QStringLiteral("stats")].toObject();
+        const QJsonObject b = QJsonDocument::fromJson(direct.out).object()[QStringLiteral("stats")].toObject();
+        QVERIFY2(b[QStringLiteral("accepted")].toInt() > 10, direct.out.left(200).constData());
+        for (const char *key : {"accepted", "rejected", "f_evals"})
+            QVERIFY2(a[QLatin1String(key)].toInt() == b[QLatin1String(key)].toInt(),
+                     qPrintable(QStringLiteral("%1: the scene file %2, the options %3")
+                                    .arg(QLatin1String(key))
+                                    .arg(a[QLatin1String(key)].toInt())
+                                    .arg(b[QLatin1String(key)].toInt())));
     }
 
     void catalogsListEverything()
