@@ -57,3 +57,6 @@ target_compile_definitions(test_ui_presentation PRIVATE FIELDLAB_SCENES_DIR="${F
 fieldlab_add_qtest(test_ui_undo SOURCES test_undo.cpp ui_support.h LIBS fieldlab_widgets)
 
 fieldlab_add_qtest(test_ui_files SOURCES test_files.cpp ui_support.h LIBS fieldlab_widgets)
+
+# A method picked in a row takes its default mode, by the scene files' and the CLI's rule.
+fieldlab_add_qtest(test_ui_integrators_panel SOURCES test_integrators_panel.cpp ui_support.h LIBS fieldlab_widgets)

@@ -11,6 +11,7 @@
 #include <QHeaderView>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QSignalBlocker>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
@@ -144,8 +145,15 @@ void IntegratorsPanel::emitRow(int row)
     if (hEditor->value() != (s.h > 0 ? s.h : kShownAutomaticH))
         s.h = hEditor->value(); // h = 0 (an adaptive method's own first step) stays until edited
     const MethodInfo *info = findMethod(s.method);
-    s.adaptive = qobject_cast<QCheckBox *>(m_table->cellWidget(row, Adaptive))->isChecked() ||
-                 (info != nullptr && info->adaptiveOnly);
+    auto *adaptiveBox = qobject_cast<QCheckBox *>(m_table->cellWidget(row, Adaptive));
+    if (info != nullptr && s.method != m_integrators[std::size_t(row)].solver.method) {
+        // A method picked takes its default mode, by the rule of the scene files and the CLI.
+        const QSignalBlocker block(adaptiveBox);
+        adaptiveBox->setChecked(adaptiveByDefault(*info));
+    }
+    s.adaptive = adaptiveBox->isChecked() || (info != nullptr && info->adaptiveOnly);
+    if (!s.adaptive && s.h <= 0)
+        s.h = hEditor->value(); // an adaptive run's automatic first step, now fixed: the h shown
     auto *tolEdit = qobject_cast<QLineEdit *>(m_table->cellWidget(row, Tol));
     bool ok = false;
     const double tol = tolEdit->text().toDouble(&ok);
