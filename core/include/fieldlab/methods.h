@@ -20,7 +20,7 @@ const MethodInfo *findMethod(const std::string &name);
 
 /// Whether a method controls its step by a tolerance when its settings do not say: the embedded
 /// pairs (bs23, dopri5: their error estimate costs nothing) and radau5 (no fixed-step mode) do; the
-/// others step at a fixed h unless told to (step doubling costs 1.5× the evaluations). The one rule
+/// others step at a fixed h unless told to (step doubling takes a step and two half steps for each step it keeps). The one rule
 /// of the CLI, the scene files, the window and bench.
 bool adaptiveByDefault(const MethodInfo &info);
 
