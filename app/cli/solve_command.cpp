@@ -50,7 +50,6 @@ nlohmann::json statsJson(const RunStats &stats)
 {
     return {{"accepted", stats.accepted},
             {"rejected", stats.rejected},
-            {"projections", stats.projections},
             {"f_evals", stats.fEvals},
             {"jacobian_evals", stats.jacobianEvals},
             {"lu_decompositions", stats.luDecompositions},

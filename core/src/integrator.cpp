@@ -103,6 +103,7 @@ enum class Collapse {
     None,
     TimeResolution, ///< t + h == t: the step is below the spacing of the doubles at t
     ErrorAtHmin,    ///< an attempt of |h| = hmin was rejected
+    LeftOrthant,    ///< an attempt of |h| = hmin left the non-negative orthant the field keeps
 };
 
 /// Where and how a run stopped early, as the loop left it.
@@ -158,6 +159,15 @@ std::pair<RunStatus, std::string> diagnose(const System &system, RunStats &stats
             text += " (the steps shrank to it after rejected attempts: the field may be discontinuous or stiff there)";
         return {RunStatus::StepUnderflow, text};
     }
+    if (stop.collapse == Collapse::LeftOrthant) {
+        Eigen::Index i = 0;
+        const double lowest = stop.trial.minCoeff(&i);
+        return {RunStatus::StepUnderflow,
+                "the solution left x ≥ 0, which this field keeps (every fᵢ ≥ 0 where xᵢ = 0): x[" + std::to_string(i) +
+                    "] = " + format(lowest) + " near t = " + format(stop.t) +
+                    ", where no solution from x0 ≥ 0 can be; the absolute tolerance lets components this small "
+                    "change sign: lower atol"};
+    }
     const int n = int(stop.x.size());
     Vector fx(n);
     auto field = [&](double t, const Vector &x, Vector &out) {
@@ -182,7 +192,7 @@ std::pair<RunStatus, std::string> diagnose(const System &system, RunStats &stats
     // f is finite at the state; a finite error estimate means every stage was, too. Otherwise
     // look where the attempt went: its end, the Euler step from the state, and (an implicit
     // method without an analytic Jacobian, up to 64 components) the points of the Evaluator's
-    // forward differences x + δⱼeⱼ, δⱼ = √(ε · max(10⁻⁵, |xⱼ|)).
+    // forward differences x + δⱼeⱼ (Evaluator::differenceIncrement).
     if (stop.status != RunStatus::StepUnderflow || !std::isfinite(stop.errorNorm)) {
         Vector probe(n), fp(n);
         const double tp = stop.t + stop.h;
@@ -428,9 +438,11 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
     if (!method.fixed)
         h = direction * std::min(std::max(std::abs(h), hmin), hmax);
 
-    // A field that keeps the non-negative orthant, started in it and run with error control, is kept
-    // in it (System::keepsNonNegative); fixed steps have no tolerance to measure an excursion by.
-    const bool nonNegative = !method.fixed && system.keepsNonNegative() && ivp.x0.minCoeff() >= 0;
+    // A field that keeps the non-negative orthant, started in it and run forward with error control,
+    // must stay within the tolerance of it (System::keepsNonNegative). Backward in time the orthant
+    // is not invariant (x' = −x leaves it), and fixed steps have no tolerance to measure by.
+    const bool nonNegative = !method.fixed && direction > 0 && system.keepsNonNegative() && ivp.x0.minCoeff() >= 0;
+    bool leftOrthantLast = false; // the last attempt was rejected for leaving it
     // How far x1 is out of the orthant, in the tolerance's norm (> 1: beyond it).
     Vector below(n);
     const auto orthantExcess = [&](const Vector &from, const Vector &to) {
@@ -507,7 +519,7 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
         }
         if (tNew == t || t + hTry == t) {
             status = RunStatus::StepUnderflow;
-            collapse = Collapse::TimeResolution;
+            collapse = leftOrthantLast ? Collapse::LeftOrthant : Collapse::TimeResolution;
             break;
         }
         ++attempts;
@@ -527,17 +539,19 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
                 break;
             }
             // Out of an invariant orthant by more than the tolerance: the exact solution cannot be
-            // there, so the step is wrong whatever its error estimate says (a rejection, at half
-            // the step, as Shampine, Sandu & Thompson's non-negative codes do).
+            // there, so the step is wrong whatever its error estimate says (rejected, retried at half
+            // the step). Nothing is projected back: a projection would also stabilise an explicit
+            // method on a stiff component that decays to 0, and hide the lesson of its step limit.
             const bool leftOrthant = r.accepted && nonNegative && orthantExcess(x, x1) > 1;
             const bool accepted = r.accepted && !leftOrthant;
+            leftOrthantLast = leftOrthant;
             if (output.recordSteps)
                 observer.onStep({t, hTry, accepted, r.errorNorm});
             if (!accepted) {
                 ++result.stats.rejected;
                 if (std::abs(hTry) <= hmin * (1 + 1e-9)) {
                     status = RunStatus::StepUnderflow;
-                    collapse = Collapse::ErrorAtHmin;
+                    collapse = leftOrthant ? Collapse::LeftOrthant : Collapse::ErrorAtHmin;
                     break;
                 }
                 h = direction * std::clamp(leftOrthant ? std::abs(hTry) / 2 : std::abs(r.hNext), hmin, hmax);
@@ -552,15 +566,6 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
         if (!x1.allFinite()) {
             status = RunStatus::NonFinite;
             break;
-        }
-        if (nonNegative && x1.minCoeff() < 0) {
-            // Within the tolerance of the orthant: back onto it, and the next step starts from
-            // f at the projected state (an FSAL derivative of the unprojected one would not be).
-            x1 = x1.cwiseMax(0.0);
-            Vector fx(n);
-            f.f(tNew, x1, fx);
-            method.adaptive->seedDerivative(tNew, x1, fx);
-            ++result.stats.projections;
         }
         ++result.stats.accepted;
         if (method.fixed && output.recordSteps)

@@ -474,7 +474,8 @@ private:
 
     Piece sum(const GiNaC::ex &e)
     {
-        // Terms in GiNaC's canonical order, the constant last.
+        // Terms in GiNaC's canonical order, the constant last — or first when it is positive and
+        // the first term is not (1 - 3*x^2 rather than -3*x^2 + 1).
         std::vector<GiNaC::ex> terms;
         GiNaC::ex constant = 0;
         for (std::size_t i = 0; i < e.nops(); ++i) {
@@ -483,8 +484,12 @@ private:
             else
                 terms.push_back(e.op(i));
         }
-        if (!constant.is_zero())
-            terms.push_back(constant);
+        if (!constant.is_zero()) {
+            if (!isNegative(constant) && !terms.empty() && isNegative(terms.front()))
+                terms.insert(terms.begin(), constant);
+            else
+                terms.push_back(constant);
+        }
         std::string s;
         for (std::size_t i = 0; i < terms.size(); ++i) {
             const bool negative = isNegative(terms[i]);

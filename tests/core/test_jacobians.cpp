@@ -8,10 +8,13 @@
 #include "support.h"
 
 #include "fieldlab/evaluator.h"
+#include "fieldlab/scene_file.h"
 #include "fieldlab/symbolic_jacobian.h"
 
+#include <QDir>
 #include <QTest>
 
+#include <optional>
 #include <random>
 
 namespace fieldlab {
@@ -82,6 +85,56 @@ private slots:
             QVERIFY2((symbolic - analytic).norm() <= 1e-12 * (1 + analytic.norm()),
                      msg(QStringLiteral("%1 at trial %2: J differs by %3 (‖J‖ = %4)")
                              .arg(preset).arg(trial).arg((symbolic - analytic).norm()).arg(analytic.norm())));
+        }
+    }
+
+    void galleryFields_data()
+    {
+        QTest::addColumn<QString>("file");
+        const QDir dir(QStringLiteral(FIELDLAB_SCENES_DIR));
+        for (const QString &name : dir.entryList({QStringLiteral("*.json")}, QDir::Files, QDir::Name))
+            QTest::newRow(qPrintable(name)) << dir.filePath(name);
+    }
+
+    void galleryFields()
+    {
+        // Every plane field of the gallery typed (a preset through its formula at the scene's
+        // parameters, an expression as written): symbolic J against Richardson differences at random
+        // states of the scene's view (held components at the first seed), to 1e-7 of ‖J‖ + 1.
+        QFETCH(QString, file);
+        const Scene scene = loadSceneFile(file.toStdString());
+        std::optional<ExpressionDef> def;
+        if (const auto *preset = std::get_if<PresetFieldDef>(&scene.field))
+            def = expressionOfPreset(preset->name, preset->parameters);
+        else if (const auto *typed = std::get_if<ExpressionDef>(&scene.field))
+            def = *typed;
+        if (!def)
+            QSKIP("a drawn or particle field: no formula to differentiate");
+        const ExpressionSystem system(*def);
+        QVERIFY2(system.hasJacobian(), system.jacobianProblem().c_str());
+        const int n = system.dimension();
+        std::mt19937 random(23);
+        std::uniform_real_distribution<double> unit(0, 1);
+        const ViewDef &view = scene.view;
+        for (int trial = 0; trial < 20; ++trial) {
+            Vector x = Vector::Constant(n, 0.5);
+            if (!scene.seeds.empty() && int(scene.seeds[0].size()) == n)
+                for (int i = 0; i < n; ++i)
+                    x[i] = scene.seeds[0][std::size_t(i)];
+            for (int a = 0; a < 2; ++a) {
+                const auto range = a == 0 ? view.x : view.y;
+                const double u = unit(random);
+                x[view.axes[std::size_t(a)]] = view.logScale[std::size_t(a)]
+                                                   ? range[0] * std::pow(range[1] / range[0], u)
+                                                   : range[0] + u * (range[1] - range[0]);
+            }
+            const double t = scene.time.t0 + unit(random) * (scene.time.t1 - scene.time.t0);
+            const Matrix symbolic = jacobianOf(system, t, x), differences = testing::richardsonJacobian(system, t, x);
+            if (!differences.allFinite())
+                continue; // outside the field's domain
+            QVERIFY2((symbolic - differences).norm() <= 1e-7 * (1 + differences.norm()),
+                     msg(QStringLiteral("%1 at trial %2: symbolic and differences differ by %3 (‖J‖ = %4)")
+                             .arg(file).arg(trial).arg((symbolic - differences).norm()).arg(differences.norm())));
         }
     }
 

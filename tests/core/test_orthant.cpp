@@ -1,9 +1,9 @@
 // A field that keeps the non-negative orthant (concentrations, populations) is recognised from its
-// formula, and an adaptive run started in the orthant stays in it: a step that leaves it by more
-// than the tolerance is rejected, a smaller excursion is projected back (Shampine, Sandu &
-// Thompson, "Non-negative solutions of ODEs", 2005). Without that, radau5 on Robertson at
-// rtol 1e-2 / atol 1e-6 let y1 cross 0 near t = 2.7e10, where the exact flow blows up, and ended
-// "ok" at y1 = −2.5e7.
+// formula, and an adaptive run started in the orthant stays within the tolerance of it: a step that
+// leaves it by more is rejected (after Shampine, Sandu & Thompson, "Non-negative solutions of
+// ODEs", 2005), and a run that cannot stay says so. Before, radau5 on Robertson at rtol 1e-2 /
+// atol 1e-6 let y1 cross 0 near t = 2.7e10, where the exact flow blows up, and ended "ok" at
+// y1 = −2.5e7.
 
 #include "support.h"
 
@@ -89,8 +89,10 @@ private slots:
 
     void robertsonStaysNonNegative()
     {
-        // Typed Robertson to t = 1e11 at atol = 1e-4·rtol, every sample ≥ 0 and y1 + y2 + y3 = 1 to
-        // 10·rtol: the run is ok and physical, at every tolerance.
+        // Typed Robertson to t = 1e11 at atol = 1e-4·rtol: either the run is ok, every sample is
+        // ≥ −2√3·atol (the scaled RMS norm of the negative parts is at most 1: each at most
+        // √n·(atol + rtol·|yᵢ|)), y1 + y2 + y3 = 1 to 10·rtol and y1(1e11) is the published value;
+        // or it stops and says that it left the orthant.
         QFETCH(QString, method);
         QFETCH(double, rtol);
         const double atol = 1e-4 * rtol;
@@ -99,14 +101,20 @@ private slots:
         Trajectory traj;
         const RunResult result = run(typed, adaptiveDef(method, Tolerance::mixed(atol, rtol)), 0, 1e11,
                                      presetX0("robertson"), traj);
-        QVERIFY2(result.status == RunStatus::Ok, result.message.c_str());
-        qInfo().noquote() << QStringLiteral("%1 rtol %2: %3 + %4 steps, %5 projected")
+        double lowest = 0;
+        for (std::size_t k = 0; k < traj.size(); ++k)
+            lowest = std::min(lowest, traj.state(k).minCoeff());
+        qInfo().noquote() << QStringLiteral("%1 rtol %2: %3 + %4 steps, lowest yᵢ %5, %6")
                                  .arg(method).arg(rtol).arg(result.stats.accepted).arg(result.stats.rejected)
-                                 .arg(result.stats.projections);
+                                 .arg(lowest).arg(QString::fromStdString(result.message));
+        if (result.status != RunStatus::Ok) {
+            QVERIFY2(QString::fromStdString(result.message).contains(QStringLiteral("left x ≥ 0")), result.message.c_str());
+            return;
+        }
         for (std::size_t k = 0; k < traj.size(); ++k) {
             const Vector y = traj.state(k);
-            QVERIFY2(y.minCoeff() >= 0, msg(QStringLiteral("y = (%1, %2, %3) at t = %4")
-                                                .arg(y[0]).arg(y[1]).arg(y[2]).arg(traj.times[k])));
+            QVERIFY2(y.minCoeff() >= -2 * std::sqrt(3.0) * atol,
+                     msg(QStringLiteral("y = (%1, %2, %3) at t = %4").arg(y[0]).arg(y[1]).arg(y[2]).arg(traj.times[k])));
             QVERIFY2(std::abs(y.sum() - 1) <= 10 * rtol,
                      msg(QStringLiteral("mass %1 at t = %2").arg(y.sum(), 0, 'g', 12).arg(traj.times[k])));
         }
@@ -116,9 +124,9 @@ private slots:
                  msg(QStringLiteral("y1(1e11) = %1").arg(end[0])));
     }
 
-    void otherFieldsAreNotProjected()
+    void otherFieldsLeaveTheOrthant()
     {
-        // dx/dt = −1 leaves the orthant, as it should: x(2) = −1, nothing projected.
+        // dx/dt = −1 leaves the orthant, as it should: x(2) = −1, nothing rejected for it.
         ExpressionDef def;
         def.variables = {"x"};
         def.rhs = {"-1"};
@@ -127,8 +135,36 @@ private slots:
         Trajectory traj;
         const RunResult result = run(system, adaptiveDef("dopri5", Tolerance::mixed(1e-8, 1e-8)), 0, 2, vec({1}), traj);
         QVERIFY2(result.status == RunStatus::Ok, result.message.c_str());
-        QCOMPARE(result.stats.projections, std::int64_t(0));
         QVERIFY(std::abs(lastState(traj)[0] + 1) <= 1e-12);
+    }
+
+    void backwardInTimeIsLeftAlone()
+    {
+        // x' = 1 − x keeps x ≥ 0 forward in time, not backward: from x0 = 0.5 the solution
+        // 1 − 0.5·e^{−t} is 1 − 0.5e² < 0 at t = −2, and the run goes there.
+        ExpressionDef def;
+        def.variables = {"x"};
+        def.rhs = {"1 - x"};
+        const ExpressionSystem system(def);
+        QVERIFY(system.keepsNonNegative());
+        Trajectory traj;
+        const RunResult result = run(system, adaptiveDef("dopri5", Tolerance::mixed(1e-9, 1e-9)), 0, -2, vec({0.5}), traj);
+        QVERIFY2(result.status == RunStatus::Ok, result.message.c_str());
+        QVERIFY(std::abs(lastState(traj)[0] - (1 - 0.5 * std::exp(2.0))) <= 1e-7);
+    }
+
+    void leavingIsNamed()
+    {
+        // Robertson at rtol 1e-2 / atol 1e-6 cannot stay (y1 ≈ 2e-8 is below what atol resolves):
+        // the run stops and says where and why, not "ok" at y1 = −2.5e7.
+        const ExpressionSystem typed(expressionOfPreset("robertson"));
+        Trajectory traj;
+        const RunResult result = run(typed, adaptiveDef("radau5", Tolerance::mixed(1e-6, 1e-2)), 0, 1e11,
+                                     presetX0("robertson"), traj);
+        QCOMPARE(result.status, RunStatus::StepUnderflow);
+        QVERIFY2(QString::fromStdString(result.message).contains(QStringLiteral("left x ≥ 0")), result.message.c_str());
+        QVERIFY2(QString::fromStdString(result.message).contains(QStringLiteral("lower atol")), result.message.c_str());
+        QVERIFY(result.tEnd > 1e10 && result.tEnd < 1e11);
     }
 
     void aStartOutsideIsLeftAlone()
@@ -139,7 +175,6 @@ private slots:
         const RunResult result =
             run(*system, adaptiveDef("dopri5", Tolerance::mixed(1e-8, 1e-8)), 0, 1, vec({-1, 1}), traj);
         QVERIFY2(result.status == RunStatus::Ok, result.message.c_str());
-        QCOMPARE(result.stats.projections, std::int64_t(0));
         QVERIFY(lastState(traj)[0] < 0);
     }
 };

@@ -9,7 +9,6 @@ namespace fieldlab {
 struct RunStats {
     std::int64_t accepted = 0;          ///< accepted steps
     std::int64_t rejected = 0;          ///< rejected step attempts (adaptive methods, Newton failures)
-    std::int64_t projections = 0;       ///< accepted steps projected back onto an invariant orthant
     std::int64_t fEvals = 0;            ///< evaluations of f, including finite-difference Jacobians
     /// Evaluations of f for the output alone (a Hermite frame's end derivatives, the interpolant an
     /// event is located on, the diagnosis of an early stop): not the method's cost, so not in
@@ -25,7 +24,6 @@ struct RunStats {
     {
         accepted += o.accepted;
         rejected += o.rejected;
-        projections += o.projections;
         fEvals += o.fEvals;
         outputEvals += o.outputEvals;
         jacobianEvals += o.jacobianEvals;

@@ -48,7 +48,8 @@ public:
     /// Whether the non-negative orthant is invariant: fᵢ(X, t) ≥ 0 wherever Xᵢ = 0 and X ≥ 0
     /// (quasi-positivity), so that a solution starting with X ≥ 0 keeps X ≥ 0 — concentrations,
     /// populations. The adaptive loop then rejects a step that leaves the orthant by more than the
-    /// tolerance and projects a smaller excursion back to 0 (Shampine, Sandu & Thompson, 2005).
+    /// tolerance: no solution is there (after Shampine, Sandu & Thompson, 2005, without their
+    /// projection), and a run that cannot stay says so instead of ending "ok" off the orthant.
     virtual bool keepsNonNegative() const { return false; }
 
     /// Names of the state components, e.g. {"x", "y"}; used for CSV headers and the UI.
