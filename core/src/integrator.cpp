@@ -162,9 +162,11 @@ std::pair<RunStatus, std::string> diagnose(const System &system, RunStats &stats
     if (stop.collapse == Collapse::LeftOrthant) {
         Eigen::Index i = 0;
         const double lowest = stop.trial.minCoeff(&i);
+        const std::vector<std::string> names = system.variableNames();
+        const std::string name = std::size_t(i) < names.size() ? names[std::size_t(i)] : "x[" + std::to_string(i) + "]";
         return {RunStatus::StepUnderflow,
-                "the solution left x ≥ 0, which this field keeps (every fᵢ ≥ 0 where xᵢ = 0): x[" + std::to_string(i) +
-                    "] = " + format(lowest) + " near t = " + format(stop.t) +
+                "the solution left x ≥ 0, which this field keeps (every fᵢ ≥ 0 where xᵢ = 0): " + name +
+                    " = " + format(lowest) + " near t = " + format(stop.t) +
                     ", where no solution from x0 ≥ 0 can be; the absolute tolerance lets components this small "
                     "change sign: lower atol"};
     }
