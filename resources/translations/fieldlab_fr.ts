@@ -968,6 +968,53 @@ en (%2)</translation>
     </message>
 </context>
 <context>
+    <name>fieldlab::JacobianView</name>
+    <message>
+        <source>Jacobian</source>
+        <translation>Jacobienne</translation>
+    </message>
+    <message>
+        <source>Where J is evaluated: a seed, or an equilibrium shown in the view</source>
+        <translation>Où J est évaluée&#xa0;: une graine, ou un équilibre affiché dans la vue</translation>
+    </message>
+    <message>
+        <source>finite differences: %1</source>
+        <translation>différences finies&#xa0;: %1</translation>
+    </message>
+    <message>
+        <source>compiled analytically; the preset has no formula to show</source>
+        <translation>calculée analytiquement ; le champ prédéfini n’a pas de formule à afficher</translation>
+    </message>
+    <message>
+        <source>finite differences: a drawn field has no formula</source>
+        <translation>différences finies&#xa0;: un champ dessiné n’a pas de formule</translation>
+    </message>
+    <message>
+        <source>from the preset&apos;s formula</source>
+        <translation>d’après la formule du champ prédéfini</translation>
+    </message>
+    <message>
+        <source>Seed %1 (%2)</source>
+        <translation>Graine %1 (%2)</translation>
+    </message>
+    <message>
+        <source>Equilibrium (%1)</source>
+        <translation>Équilibre (%1)</translation>
+    </message>
+    <message>
+        <source>Add a seed or show the equilibria to evaluate J at a point.</source>
+        <translation>Ajoutez une graine ou affichez les équilibres pour évaluer J en un point.</translation>
+    </message>
+    <message>
+        <source>tr J = %1, det J = %2, λ = %3</source>
+        <translation>tr J = %1, det J = %2, λ = %3</translation>
+    </message>
+    <message>
+        <source>not finite</source>
+        <translation>non finies</translation>
+    </message>
+</context>
+<context>
     <name>fieldlab::LessonOverlay</name>
     <message>
         <source>What to do</source>
@@ -1395,6 +1442,54 @@ en (%2)</translation>
         <source>Revert</source>
         <translation>Revenir à la version enregistrée</translation>
     </message>
+    <message>
+        <source>Untitled (from %1)</source>
+        <translation>Sans titre (d’après %1)</translation>
+    </message>
+    <message>
+        <source>%1 refused: %2</source>
+        <translation>%1 refusé&#xa0;: %2</translation>
+    </message>
+    <message>
+        <source>Type Field</source>
+        <translation>Saisir le champ</translation>
+    </message>
+    <message>
+        <source>Edit Title</source>
+        <translation>Modifier le titre</translation>
+    </message>
+    <message>
+        <source>Edit Description</source>
+        <translation>Modifier la description</translation>
+    </message>
+    <message>
+        <source>Change Time Span</source>
+        <translation>Modifier l’intervalle de temps</translation>
+    </message>
+    <message>
+        <source>Add Variable %1</source>
+        <translation>Ajouter la variable %1</translation>
+    </message>
+    <message>
+        <source>Remove Variable %1</source>
+        <translation>Supprimer la variable %1</translation>
+    </message>
+    <message>
+        <source>Add Parameter %1</source>
+        <translation>Ajouter le paramètre %1</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not a name: a letter, then letters, digits or _</source>
+        <translation>«&#xa0;%1&#xa0;» n’est pas un nom&#xa0;: une lettre, puis des lettres, des chiffres ou _</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is taken already</source>
+        <translation>«&#xa0;%1&#xa0;» est déjà pris</translation>
+    </message>
+    <message>
+        <source>Remove Parameter %1</source>
+        <translation>Supprimer le paramètre %1</translation>
+    </message>
 </context>
 <context>
     <name>fieldlab::PhaseAnalysis</name>
@@ -1587,6 +1682,90 @@ en (%2)</translation>
     <message>
         <source>%1 at %2</source>
         <translation>%1 à la position %2</translation>
+    </message>
+    <message>
+        <source>name</source>
+        <translation>nom</translation>
+    </message>
+    <message>
+        <source>Add Parameter</source>
+        <translation>Ajouter un paramètre</translation>
+    </message>
+    <message>
+        <source>A new parameter needs a name</source>
+        <translation>Un nouveau paramètre doit avoir un nom</translation>
+    </message>
+    <message>
+        <source>Scene</source>
+        <translation>Scène</translation>
+    </message>
+    <message>
+        <source>Every run ends at t1</source>
+        <translation>Chaque calcul s’arrête à t1</translation>
+    </message>
+    <message>
+        <source>Title</source>
+        <translation>Titre</translation>
+    </message>
+    <message>
+        <source>Description</source>
+        <translation>Description</translation>
+    </message>
+    <message>
+        <source>t0</source>
+        <translation>t0</translation>
+    </message>
+    <message>
+        <source>t1</source>
+        <translation>t1</translation>
+    </message>
+    <message>
+        <source>Type This Field</source>
+        <translation>Saisir ce champ</translation>
+    </message>
+    <message>
+        <source>Replace the preset by its formula as expressions you can edit</source>
+        <translation>Remplacer le champ prédéfini par sa formule, en expressions modifiables</translation>
+    </message>
+    <message>
+        <source>This preset has no formula to type</source>
+        <translation>Ce champ prédéfini n’a pas de formule à saisir</translation>
+    </message>
+    <message>
+        <source>Remove the variable %1</source>
+        <translation>Supprimer la variable %1</translation>
+    </message>
+    <message>
+        <source>Add Variable</source>
+        <translation>Ajouter une variable</translation>
+    </message>
+    <message>
+        <source>One more state component, with its own dX/dt line (0 until typed)</source>
+        <translation>Une composante d’état de plus, avec sa propre ligne dX/dt (0 tant qu’elle n’est pas saisie)</translation>
+    </message>
+    <message>
+        <source>The slider&apos;s left end</source>
+        <translation>L’extrémité gauche du curseur</translation>
+    </message>
+    <message>
+        <source>The slider&apos;s right end</source>
+        <translation>L’extrémité droite du curseur</translation>
+    </message>
+    <message>
+        <source>slider from</source>
+        <translation>curseur de</translation>
+    </message>
+    <message>
+        <source>to</source>
+        <translation>à</translation>
+    </message>
+    <message>
+        <source>Remove the parameter %1</source>
+        <translation>Supprimer le paramètre %1</translation>
+    </message>
+    <message>
+        <source>The slider of %1 needs from &lt; to</source>
+        <translation>Le curseur de %1 demande de &lt; à</translation>
     </message>
 </context>
 <context>

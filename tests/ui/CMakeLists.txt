@@ -57,3 +57,5 @@ target_compile_definitions(test_ui_presentation PRIVATE FIELDLAB_SCENES_DIR="${F
 fieldlab_add_qtest(test_ui_undo SOURCES test_undo.cpp ui_support.h LIBS fieldlab_widgets)
 
 fieldlab_add_qtest(test_ui_files SOURCES test_files.cpp ui_support.h LIBS fieldlab_widgets)
+
+fieldlab_add_qtest(test_ui_field_editor SOURCES test_field_editor.cpp ui_support.h LIBS fieldlab_widgets)

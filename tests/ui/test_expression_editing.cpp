@@ -3,8 +3,9 @@
 // field unchanged, no run restarted, the canvas still paints; fixing it puts the new field in use
 // and its runs are recomputed from it.
 //
-// The typed suffixes are chosen so that every prefix is invalid too (the panel tries the field at
-// every key): no intermediate text can sneak into use before the check.
+// The typed suffixes are chosen so that every prefix is invalid too: the panel tries the field once
+// typing pauses (ScenePanel::kTypingPauseMs) or at Enter, and no intermediate text may sneak into
+// use before the check however the keys are timed.
 
 #include "ui_support.h"
 
@@ -128,7 +129,9 @@ private slots:
         QTest::keyClicks(edit, typed);
 
         QCOMPARE(edit->text(), QString::fromStdString(original.rhs[std::size_t(component)]) + typed);
-        QCOMPARE(m_window->scenePanel()->fieldError(), error);
+        // The error once typing has paused.
+        QTRY_COMPARE_WITH_TIMEOUT(m_window->scenePanel()->fieldError(), error, 10000);
+        QVERIFY(!m_window->scenePanel()->hasPendingExpressions());
         const ExpressionDef *inUse = expressionOf(m_window->scene());
         QVERIFY2(inUse != nullptr && inUse->rhs == original.rhs && inUse->variables == original.variables,
                  "the scene still has the previous field");
@@ -145,6 +148,7 @@ private slots:
             QTest::keyClick(edit, Qt::Key_Backspace);
         QTest::keyClicks(edit, fix);
         QCOMPARE(edit->text(), fixed);
+        QTest::keyClick(edit, Qt::Key_Return); // Enter applies it without waiting for the pause
         QCOMPARE(m_window->scenePanel()->fieldError(), QString());
         inUse = expressionOf(m_window->scene());
         QVERIFY(inUse != nullptr);

@@ -201,8 +201,9 @@ class TestUndo : public QObject {
             canvas()->setMode(CanvasWidget::Mode::EraseStrokes);
             QTest::mouseClick(canvas(), Qt::LeftButton, Qt::NoModifier, pixelOf(-1, 1));
         } else if (edit == QLatin1String("typed field")) {
-            // Each of "+0", "+0.", "+0.5" and "+0.5*x" parses: four field edits, one step.
+            // Applied at Enter (not at each key, though "+0", "+0.", "+0.5" and "+0.5*x" all parse): one step.
             QTest::keyClicks(m_window->scenePanel()->componentEditor(0), QStringLiteral("+0.5*x"));
+            QTest::keyClick(m_window->scenePanel()->componentEditor(0), Qt::Key_Return);
         } else if (edit == QLatin1String("parameter slider")) {
             auto *slider = m_window->scenePanel()->findChild<QSlider *>();
             QVERIFY(slider != nullptr);
@@ -401,6 +402,7 @@ private slots:
         editor->setFocus();
         QTRY_VERIFY(editor->hasFocus());
         QTest::keyClicks(editor, QStringLiteral("+0.5*x"));
+        QTest::keyClick(editor, Qt::Key_Return);
         QCOMPARE(stack()->count(), 1);
         QSignalSpy undone(m_window->undoAction(), &QAction::triggered);
         QSignalSpy redone(m_window->redoAction(), &QAction::triggered);

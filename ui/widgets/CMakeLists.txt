@@ -10,6 +10,7 @@ qt_add_library(fieldlab_widgets STATIC
   scene_recovery.h scene_recovery.cpp
   window_settings.h window_settings.cpp
   scene_panel.h scene_panel.cpp
+  jacobian_view.h jacobian_view.cpp
   scene_commands.h scene_commands.cpp
   main_window.h main_window.cpp
   plots/analysis_plot.h plots/analysis_plot.cpp

@@ -9,6 +9,7 @@
 #include "widgets/scene_commands.h"
 #include "widgets/time_series_dock.h"
 #include "widgets/scene_panel.h"
+#include "widgets/jacobian_view.h"
 
 #include "render/gallery_text.h"
 #include "render/scene_export.h"
@@ -53,6 +54,8 @@
 #include <QUndoStack>
 
 #include <algorithm>
+#include <array>
+#include <cctype>
 #include <cmath>
 
 namespace fieldlab {
@@ -619,6 +622,15 @@ void MainWindow::buildDocks()
     });
     connect(m_scenePanel, &ScenePanel::fieldEdited, this, &MainWindow::editField);
     connect(m_scenePanel, &ScenePanel::viewEdited, this, &MainWindow::changeView);
+    connect(m_scenePanel, &ScenePanel::typeFieldRequested, this, &MainWindow::typeField);
+    connect(m_scenePanel, &ScenePanel::titleEdited, this, &MainWindow::editTitle);
+    connect(m_scenePanel, &ScenePanel::descriptionEdited, this, &MainWindow::editDescription);
+    connect(m_scenePanel, &ScenePanel::timeSpanEdited, this, &MainWindow::editTimeSpan);
+    connect(m_scenePanel, &ScenePanel::variableAddRequested, this, &MainWindow::addVariable);
+    connect(m_scenePanel, &ScenePanel::variableRemoveRequested, this, &MainWindow::removeVariable);
+    connect(m_scenePanel, &ScenePanel::parameterAddRequested, this, &MainWindow::addParameter);
+    connect(m_scenePanel, &ScenePanel::parameterRemoveRequested, this, &MainWindow::removeParameter);
+    connectJacobianView();
 
     m_integratorsPanel = new IntegratorsPanel(this);
     auto *integratorDock = new QDockWidget(tr("Integrators"), this);
@@ -725,6 +737,7 @@ bool MainWindow::loadScene(const QString &path, QString *error)
     }
     adoptScene(scene, path.startsWith(QLatin1Char(':')) ? QString() : QFileInfo(path).absoluteFilePath());
     m_galleryIndex = int(galleryPaths().indexOf(path)); // Page Down goes on from a lesson
+    updateWindowTitle();
     return true;
 }
 
@@ -732,6 +745,7 @@ void MainWindow::adoptScene(const Scene &scene, const QString &filePath)
 {
     setScene(scene);
     m_filePath = filePath;
+    m_opened = m_scene;
     if (m_recovery != nullptr)
         m_recovery->setBaseline(m_scene);
     m_undo->setClean();
@@ -762,9 +776,32 @@ void MainWindow::newScene()
     statusBar()->showMessage(tr("A new scene: click the canvas to drop seeds."), 6000);
 }
 
+namespace {
+
+/// The field is another one, not the same one with other parameter values or strokes: another
+/// kind, another preset, other variables or formulas.
+bool fieldReplaced(const FieldDef &before, const FieldDef &after)
+{
+    if (before.index() != after.index())
+        return true;
+    if (const auto *p = std::get_if<PresetFieldDef>(&before))
+        return p->name != std::get<PresetFieldDef>(after).name;
+    if (const auto *e = std::get_if<ExpressionDef>(&before)) {
+        const auto &f = std::get<ExpressionDef>(after);
+        return e->variables != f.variables || e->rhs != f.rhs;
+    }
+    return false;
+}
+
+} // namespace
+
 void MainWindow::updateWindowTitle()
 {
-    const QString name = m_filePath.isEmpty() ? galleryText(m_scene.title) : QFileInfo(m_filePath).fileName();
+    QString name = m_filePath.isEmpty() ? galleryText(m_scene.title) : QFileInfo(m_filePath).fileName();
+    // A lesson whose field was replaced is not that lesson any more, unless the user named it.
+    if (m_filePath.isEmpty() && m_galleryIndex >= 0 && m_scene.title == m_opened.title &&
+        fieldReplaced(m_opened.field, m_scene.field))
+        name = tr("Untitled (from %1)").arg(galleryText(m_opened.title));
     setWindowTitle(tr("%1[*] — FieldLab").arg(name));
 }
 
@@ -814,6 +851,7 @@ bool MainWindow::saveScene(const QString &fileName, QString *error)
         return false;
     }
     m_filePath = QFileInfo(fileName).absoluteFilePath();
+    m_opened = m_scene;
     m_recovery->setBaseline(m_scene);
     m_undo->setClean();
     rememberScene(m_filePath);
@@ -908,6 +946,7 @@ void MainWindow::setScene(const Scene &scene)
 {
     m_scene = scene;
     m_galleryIndex = -1; // openScene says when it is a lesson
+    m_scenePanel->forgetSliderRanges();
     m_time = animatedSpan(scene.time).first;
     rebuildField();
     updateLessonOverlay();
@@ -943,6 +982,8 @@ void MainWindow::rebuildField()
     m_canvas->setScene(&m_scene, m_field.get());
     showViewInPanel();
     m_phase->setScene(m_scene);
+    m_scenePanel->jacobianView()->setField(m_scene.field, m_field.get(), m_scene.time.t0);
+    m_scenePanel->jacobianView()->setSeeds(m_scene.seeds);
 }
 
 void MainWindow::onRunFinished()
@@ -1016,6 +1057,7 @@ void MainWindow::insertSeedAt(std::size_t seed, const std::vector<double> &x)
     m_engine->insertSeed(m_scene, seed); // only its runs; later seeds' shift up
     m_phase->setScene(m_scene);
     m_timeSeries->refresh();
+    m_scenePanel->jacobianView()->setSeeds(m_scene.seeds);
     m_canvas->update();
 }
 
@@ -1026,6 +1068,7 @@ void MainWindow::placeSeed(std::size_t seed, const std::vector<double> &x)
     m_scene.seeds[seed] = x;
     m_engine->updateSeed(m_scene, seed);
     m_phase->setScene(m_scene);
+    m_scenePanel->jacobianView()->setSeeds(m_scene.seeds);
     m_canvas->update();
 }
 
@@ -1037,6 +1080,7 @@ void MainWindow::eraseSeedAt(std::size_t seed)
     m_engine->removeSeed(m_scene, seed);
     m_phase->setScene(m_scene);
     m_timeSeries->refresh();
+    m_scenePanel->jacobianView()->setSeeds(m_scene.seeds);
     m_canvas->update();
 }
 
@@ -1254,6 +1298,212 @@ void MainWindow::applyField(const FieldDef &field, bool showInPanel)
     if (showInPanel)
         m_scenePanel->showScene(m_scene);
     m_engine->setScene(m_scene);
+    updateWindowTitle();
+}
+
+namespace {
+
+/// What the runs depend on: the scene without its texts (a title typed recomputes nothing).
+std::string runsKey(Scene scene)
+{
+    scene.title.clear();
+    scene.description.clear();
+    scene.whatToDo.clear();
+    scene.whatToLookFor.clear();
+    return serializeScene(scene);
+}
+
+} // namespace
+
+void MainWindow::applyEditedScene(const Scene &scene, bool showInPanel)
+{
+    const bool runsChange = runsKey(scene) != runsKey(m_scene);
+    const bool spanChanged = scene.time.t0 != m_scene.time.t0 || scene.time.t1 != m_scene.time.t1;
+    m_scene = scene;
+    if (runsChange) {
+        rebuildField();
+        m_engine->setScene(m_scene); // every run, to the new end
+        m_timeSeries->refresh();
+    }
+    if (spanChanged)
+        resetAnimation();
+    if (showInPanel)
+        m_scenePanel->showScene(m_scene);
+    updateLessonOverlay();
+    updateWindowTitle();
+    m_canvas->update();
+}
+
+void MainWindow::pushSceneEdit(const Scene &after, const QString &text, bool mergeable, bool panelShowsIt)
+{
+    try {
+        // The loader's own checks: what the window accepts, the file accepts when read back.
+        parseScene(serializeScene(after));
+        buildSystem(after.field);
+    } catch (const std::exception &e) {
+        const QString message = tr("%1 refused: %2").arg(text, QString::fromUtf8(e.what()));
+        statusBar()->showMessage(message, 8000);
+        if (panelShowsIt)
+            m_scenePanel->showScene(m_scene); // the boxes go back to the scene in use
+        m_scenePanel->showFieldError(message);
+        return;
+    }
+    m_undo->push(new SceneEditCommand(this, m_gesture, text, m_scene, after, mergeable, panelShowsIt));
+}
+
+void MainWindow::typeField()
+{
+    const auto *preset = std::get_if<PresetFieldDef>(&m_scene.field);
+    if (preset == nullptr)
+        return;
+    Scene after = m_scene;
+    try {
+        after.field = expressionOfPreset(preset->name, preset->parameters);
+    } catch (const std::exception &e) {
+        statusBar()->showMessage(QString::fromUtf8(e.what()), 8000);
+        return;
+    }
+    pushSceneEdit(after, tr("Type Field"), false, false);
+}
+
+void MainWindow::editTitle(const QString &title)
+{
+    Scene after = m_scene;
+    after.title = title.toStdString();
+    pushSceneEdit(after, tr("Edit Title"), true, true);
+}
+
+void MainWindow::editDescription(const QString &description)
+{
+    Scene after = m_scene;
+    after.description = description.toStdString();
+    pushSceneEdit(after, tr("Edit Description"), true, true);
+}
+
+void MainWindow::editTimeSpan(double t0, double t1)
+{
+    if (t0 == m_scene.time.t0 && t1 == m_scene.time.t1)
+        return;
+    Scene after = m_scene;
+    after.time.t0 = t0;
+    after.time.t1 = t1;
+    pushSceneEdit(after, tr("Change Time Span"), true, true);
+}
+
+void MainWindow::addVariable()
+{
+    const auto *expression = std::get_if<ExpressionDef>(&m_scene.field);
+    if (expression == nullptr)
+        return;
+    ExpressionDef field = *expression;
+    auto taken = [&field](const std::string &name) {
+        return name == "t" || std::find(field.variables.begin(), field.variables.end(), name) != field.variables.end() ||
+               field.parameters.count(name) > 0;
+    };
+    std::string name;
+    for (const char *candidate : {"z", "w", "u", "v"})
+        if (!taken(candidate)) {
+            name = candidate;
+            break;
+        }
+    for (std::size_t k = field.variables.size() + 1; name.empty(); ++k)
+        if (!taken("x" + std::to_string(k)))
+            name = "x" + std::to_string(k);
+    field.variables.push_back(name);
+    field.rhs.push_back("0"); // at rest until its line is typed
+    field.exact.clear();      // the closed form was of the smaller system
+    Scene after = m_scene;
+    after.field = field;
+    for (std::vector<double> &seed : after.seeds)
+        seed.push_back(0.0);
+    pushSceneEdit(after, tr("Add Variable %1").arg(QString::fromStdString(name)), false, false);
+}
+
+void MainWindow::removeVariable(int component)
+{
+    const auto *expression = std::get_if<ExpressionDef>(&m_scene.field);
+    if (expression == nullptr || component < 0 || component >= int(expression->variables.size()) ||
+        expression->variables.size() <= 2)
+        return;
+    const auto k = std::size_t(component);
+    ExpressionDef field = *expression;
+    const QString name = QString::fromStdString(field.variables[k]);
+    field.variables.erase(field.variables.begin() + std::ptrdiff_t(k));
+    field.rhs.erase(field.rhs.begin() + std::ptrdiff_t(k));
+    field.exact.clear();
+    Scene after = m_scene;
+    after.field = field;
+    for (std::vector<double> &seed : after.seeds)
+        if (seed.size() > k)
+            seed.erase(seed.begin() + std::ptrdiff_t(k));
+    // The drawn components follow the renumbering; one that was removed becomes the first free one.
+    std::array<int, 2> &axes = after.view.axes;
+    for (int &axis : axes)
+        if (axis > component)
+            --axis;
+        else if (axis == component)
+            axis = -1;
+    for (int a = 0; a < 2; ++a)
+        if (axes[std::size_t(a)] < 0)
+            for (int c = 0; c < int(field.variables.size()); ++c)
+                if (c != axes[std::size_t(1 - a)]) {
+                    axes[std::size_t(a)] = c;
+                    break;
+                }
+    pushSceneEdit(after, tr("Remove Variable %1").arg(name), false, false);
+}
+
+void MainWindow::addParameter(const QString &name, double value)
+{
+    const auto *expression = std::get_if<ExpressionDef>(&m_scene.field);
+    if (expression == nullptr)
+        return;
+    const std::string key = name.toStdString();
+    const QString text = tr("Add Parameter %1").arg(name);
+    const bool identifier = !key.empty() && (std::isalpha(static_cast<unsigned char>(key[0])) || key[0] == '_') &&
+                            std::all_of(key.begin(), key.end(), [](char c) {
+                                return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+                            });
+    QString problem;
+    if (!identifier)
+        problem = tr("'%1' is not a name: a letter, then letters, digits or _").arg(name);
+    else if (key == "t" || expression->parameters.count(key) > 0 ||
+             std::find(expression->variables.begin(), expression->variables.end(), key) != expression->variables.end())
+        problem = tr("'%1' is taken already").arg(name);
+    if (!problem.isEmpty()) {
+        const QString message = tr("%1 refused: %2").arg(text, problem);
+        m_scenePanel->showFieldError(message);
+        statusBar()->showMessage(message, 8000);
+        return;
+    }
+    ExpressionDef field = *expression;
+    field.parameters[key] = value;
+    Scene after = m_scene;
+    after.field = field;
+    pushSceneEdit(after, text, false, false);
+}
+
+void MainWindow::removeParameter(const QString &name)
+{
+    const auto *expression = std::get_if<ExpressionDef>(&m_scene.field);
+    if (expression == nullptr || expression->parameters.count(name.toStdString()) == 0)
+        return;
+    ExpressionDef field = *expression;
+    field.parameters.erase(name.toStdString());
+    Scene after = m_scene;
+    after.field = field;
+    // A parameter still used by a formula is refused with the formula's error.
+    pushSceneEdit(after, tr("Remove Parameter %1").arg(name), false, false);
+}
+
+void MainWindow::connectJacobianView()
+{
+    JacobianView *view = m_scenePanel->jacobianView();
+    connect(m_canvas, &CanvasWidget::seedSelected, view, &JacobianView::selectSeed);
+    connect(m_phase, &PhaseAnalysis::portraitChanged, view, [this, view] {
+        const PhasePortrait *portrait = m_phase->portrait();
+        view->setEquilibria(portrait != nullptr ? portrait->equilibria : std::vector<Equilibrium>{});
+    });
 }
 
 void MainWindow::drawStroke(const std::vector<std::array<double, 2>> &stroke, bool finished)
@@ -1284,6 +1534,8 @@ void MainWindow::drawStroke(const std::vector<std::array<double, 2>> &stroke, bo
     m_engine->setScene(m_scene);
     if (finished) // the stroke is one step, made already
         m_undo->push(new FieldCommand(this, m_gesture, tr("Draw Stroke"), m_fieldBeforeDrawing, m_scene.field, false, true));
+    if (finished)
+        updateWindowTitle(); // the first stroke replaced the lesson's field
 }
 
 void MainWindow::eraseStroke(const QPointF &world)

@@ -122,6 +122,9 @@ public:
     void applyIntegrator(std::size_t row, const IntegratorDef &integrator, bool showInPanel);
     void applyShowFlag(bool ShowDef::*flag, bool on);
     void applyTimeDirection(TimeDirection direction);
+    /// The whole scene replaced by an edit of the panel (title, description, time span, a
+    /// variable or parameter added or removed, a preset typed): recomputes only if the runs change.
+    void applyEditedScene(const Scene &scene, bool showInPanel);
 
     bool exportImage(const QString &fileName, const QSize &size, QString *error = nullptr);
     bool exportCsv(const QString &fileName, QString *error = nullptr);
@@ -165,6 +168,19 @@ private:
     void removeIntegrator(int row);
     void editIntegrator(int row, const IntegratorDef &integrator);
     void editField(const FieldDef &field);
+    /// Pushes an edit of the scene as one undo step, after the loader's own checks (a refused
+    /// edit says why, under the field and in the status bar, and changes nothing).
+    void pushSceneEdit(const Scene &after, const QString &text, bool mergeable, bool panelShowsIt);
+    void typeField();
+    void editTitle(const QString &title);
+    void editDescription(const QString &description);
+    void editTimeSpan(double t0, double t1);
+    void addVariable();
+    void removeVariable(int component);
+    void addParameter(const QString &name, double value);
+    void removeParameter(const QString &name);
+    /// The Jacobian view follows the field, the seeds and the equilibria found.
+    void connectJacobianView();
     void drawStroke(const std::vector<std::array<double, 2>> &stroke, bool finished);
     void eraseStroke(const QPointF &world);
     void setShowFlag(bool ShowDef::*flag, bool on);
@@ -213,6 +229,9 @@ private:
     void populateGallery();
 
     Scene m_scene;
+    /// The scene as opened or saved last: a lesson whose field was replaced is no longer named
+    /// by its title ("Untitled (from …)").
+    Scene m_opened;
     std::unique_ptr<System> m_field;
     CanvasWidget *m_canvas;
     ComputeEngine *m_engine;

@@ -109,6 +109,30 @@ bool FieldCommand::mergeWith(const QUndoCommand *other)
     return true;
 }
 
+SceneEditCommand::SceneEditCommand(MainWindow *window, int gesture, const QString &text, Scene before, Scene after,
+                                   bool mergeable, bool panelShowsIt)
+    : SceneCommand(window, gesture, text), m_before(std::move(before)), m_after(std::move(after)),
+      m_mergeable(mergeable), m_panelShowsIt(panelShowsIt)
+{
+}
+
+void SceneEditCommand::redo()
+{
+    m_window->applyEditedScene(m_after, m_pushed || !m_panelShowsIt);
+    m_pushed = true;
+}
+
+void SceneEditCommand::undo() { m_window->applyEditedScene(m_before, true); }
+
+bool SceneEditCommand::mergeWith(const QUndoCommand *other)
+{
+    const auto *edit = dynamic_cast<const SceneEditCommand *>(other);
+    if (edit == nullptr || !edit->m_mergeable || edit->m_gesture != m_gesture || edit->text() != text())
+        return false;
+    m_after = edit->m_after;
+    return true;
+}
+
 namespace {
 
 QString integratorText(IntegratorCommand::Kind kind, const IntegratorDef &before, const IntegratorDef &after)

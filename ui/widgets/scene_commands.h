@@ -18,7 +18,7 @@ class MainWindow;
 /// QUndoCommand::id() of the commands that merge: the seed moves of a drag (into the seed's
 /// addition when the drag placed it), the field edits of a typing run or a slider sweep, the
 /// settings of one integrator.
-enum SceneCommandId { SeedCommandId = 1, FieldCommandId, IntegratorCommandId };
+enum SceneCommandId { SeedCommandId = 1, FieldCommandId, IntegratorCommandId, SceneEditCommandId };
 
 /// What the commands share: the window they edit and the gesture they belong to.
 class SceneCommand : public QUndoCommand {
@@ -91,6 +91,26 @@ private:
     Kind m_kind;
     std::size_t m_row;
     IntegratorDef m_before, m_after;
+};
+
+/// An edit of the scene beyond its field alone: its title, description or time span typed in the
+/// panel, or a variable added or removed (which reshapes the seeds too). Holds both whole scenes.
+class SceneEditCommand : public SceneCommand {
+public:
+    /// mergeable: the typing of one gesture in one box (same text) is one step; panelShowsIt: the
+    /// live edit came from a panel box that already shows it (rebuilding it would take its focus).
+    SceneEditCommand(MainWindow *window, int gesture, const QString &text, Scene before, Scene after, bool mergeable,
+                     bool panelShowsIt);
+
+    void undo() override;
+    void redo() override;
+    int id() const override { return m_mergeable ? SceneEditCommandId : -1; }
+    bool mergeWith(const QUndoCommand *other) override;
+
+private:
+    Scene m_before, m_after;
+    bool m_mergeable;
+    bool m_panelShowsIt;
 };
 
 /// A View menu flag saved in the scene (arrows, streamlines, exact solution, steps, phase layers).

@@ -2,6 +2,7 @@
 
 #include "fieldlab/presets.h"
 #include "render/gallery_text.h"
+#include "widgets/jacobian_view.h"
 #include "widgets/view_range_editor.h"
 
 #include <QCoreApplication>
@@ -10,10 +11,16 @@
 #include <QGroupBox>
 #include <QLabel>
 #include <QLineEdit>
+#include <QPlainTextEdit>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QTimer>
+#include <QToolButton>
 #include <QListWidget>
 #include <QSlider>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 namespace fieldlab {
@@ -35,6 +42,7 @@ ScenePanel::ScenePanel(QWidget *parent) : QWidget(parent)
     m_description = new QLabel(this);
     m_description->setWordWrap(true);
     layout->addWidget(m_description);
+    buildHeader(layout);
 
     m_expressionBox = new QGroupBox(tr("Field"), this);
     m_expressionLayout = new QVBoxLayout(m_expressionBox);
@@ -45,6 +53,30 @@ ScenePanel::ScenePanel(QWidget *parent) : QWidget(parent)
     m_parameterBox = new QGroupBox(tr("Parameters"), this);
     m_parameterLayout = new QFormLayout(m_parameterBox);
     layout->addWidget(m_parameterBox);
+    // Adding a parameter (typed fields): its name, then the button.
+    m_newParameter = new QWidget(this);
+    auto *newRow = new QHBoxLayout(m_newParameter);
+    newRow->setContentsMargins(0, 0, 0, 0);
+    m_newParameterName = new QLineEdit(m_newParameter);
+    m_newParameterName->setObjectName(QStringLiteral("new-parameter-name"));
+    m_newParameterName->setPlaceholderText(tr("name"));
+    auto *addParameter = new QPushButton(tr("Add Parameter"), m_newParameter);
+    addParameter->setObjectName(QStringLiteral("add-parameter"));
+    newRow->addWidget(m_newParameterName, 1);
+    newRow->addWidget(addParameter);
+    layout->addWidget(m_newParameter);
+    auto requestParameter = [this] {
+        const QString name = m_newParameterName->text().trimmed();
+        if (name.isEmpty()) {
+            showFieldError(tr("A new parameter needs a name"));
+            return;
+        }
+        emit parameterAddRequested(name, 1.0);
+    };
+    connect(addParameter, &QPushButton::clicked, this, requestParameter);
+    connect(m_newParameterName, &QLineEdit::returnPressed, this, requestParameter);
+    m_jacobian = new JacobianView(this);
+    layout->addWidget(m_jacobian);
     auto *viewBox = new QGroupBox(tr("View"), this);
     auto *viewLayout = new QVBoxLayout(viewBox);
     m_view = new ViewRangeEditor(viewBox);
@@ -52,6 +84,12 @@ ScenePanel::ScenePanel(QWidget *parent) : QWidget(parent)
     layout->addWidget(viewBox);
     layout->addStretch(1);
     connect(m_view, &ViewRangeEditor::viewEdited, this, &ScenePanel::viewEdited);
+    // A typed expression is tried once the typing pauses: the texts in between ("sin(", "x*") are
+    // no field and must not flash errors or restart the runs.
+    m_typingPause = new QTimer(this);
+    m_typingPause->setSingleShot(true);
+    m_typingPause->setInterval(kTypingPauseMs);
+    connect(m_typingPause, &QTimer::timeout, this, &ScenePanel::commitExpressions);
 
     connect(m_gallery, &QListWidget::itemActivated, this,
             [this](QListWidgetItem *item) { emit galleryActivated(item->data(Qt::UserRole).toString()); });
@@ -78,27 +116,79 @@ QString ScenePanel::fieldError() const { return m_error->text(); }
 
 void ScenePanel::showView(const ViewDef &view, const QStringList &variables) { m_view->showView(view, variables); }
 
+void ScenePanel::buildHeader(QVBoxLayout *layout)
+{
+    m_header = new QGroupBox(tr("Scene"), this);
+    auto *form = new QFormLayout(m_header);
+    m_title = new QLineEdit(m_header);
+    m_title->setObjectName(QStringLiteral("scene-title"));
+    m_descriptionEdit = new QPlainTextEdit(m_header);
+    m_descriptionEdit->setObjectName(QStringLiteral("scene-description"));
+    m_descriptionEdit->setTabChangesFocus(true);
+    m_descriptionEdit->setMaximumHeight(80);
+    auto spin = [this](const char *name) {
+        auto *box = new QDoubleSpinBox(m_header);
+        box->setObjectName(QLatin1String(name));
+        box->setRange(-1e9, 1e9);
+        box->setDecimals(6);
+        box->setStepType(QAbstractSpinBox::AdaptiveDecimalStepType);
+        box->setKeyboardTracking(false); // a value typed is taken at Enter or when the box is left
+        return box;
+    };
+    m_t0 = spin("time-start");
+    m_t1 = spin("time-end");
+    m_t1->setToolTip(tr("Every run ends at t1"));
+    form->addRow(tr("Title"), m_title);
+    form->addRow(tr("Description"), m_descriptionEdit);
+    form->addRow(tr("t0"), m_t0);
+    form->addRow(tr("t1"), m_t1);
+    layout->addWidget(m_header);
+    connect(m_title, &QLineEdit::textEdited, this, &ScenePanel::titleEdited);
+    connect(m_descriptionEdit, &QPlainTextEdit::textChanged, this,
+            [this] { emit descriptionEdited(m_descriptionEdit->toPlainText()); });
+    // The other end stays as the scene has it, not as the box rounds it (t1 = 2π shows 6.283185).
+    connect(m_t0, &QDoubleSpinBox::valueChanged, this, [this](double t0) { emit timeSpanEdited(t0, m_span.second); });
+    connect(m_t1, &QDoubleSpinBox::valueChanged, this, [this](double t1) { emit timeSpanEdited(m_span.first, t1); });
+}
+
+void ScenePanel::showHeader(const Scene &scene)
+{
+    const bool typed = std::holds_alternative<ExpressionDef>(scene.field);
+    m_header->setVisible(typed);
+    m_description->setVisible(!typed);
+    m_newParameter->setVisible(typed);
+    if (!typed)
+        return;
+    const QSignalBlocker blockTitle(m_title), blockDescription(m_descriptionEdit), blockT0(m_t0), blockT1(m_t1);
+    if (m_title->text() != QString::fromStdString(scene.title))
+        m_title->setText(QString::fromStdString(scene.title));
+    if (m_descriptionEdit->toPlainText() != QString::fromStdString(scene.description))
+        m_descriptionEdit->setPlainText(QString::fromStdString(scene.description));
+    m_span = {scene.time.t0, scene.time.t1};
+    m_t0->setValue(scene.time.t0);
+    m_t1->setValue(scene.time.t1);
+}
+
 void ScenePanel::showScene(const Scene &scene)
 {
     m_field = scene.field;
+    m_pending = false;
+    m_typingPause->stop();
     m_description->setText(galleryText(scene.description));
+    showHeader(scene);
     // Expressions: one line per component.
     while (QLayoutItem *item = m_expressionLayout->takeAt(0)) {
-        if (item->widget() != nullptr && item->widget() != m_error)
+        if (item->widget() != nullptr && item->widget() != m_error) {
+            // Out of the panel at once (findChild, focus), deleted once its signal has returned.
+            item->widget()->hide();
+            item->widget()->setParent(nullptr);
             item->widget()->deleteLater();
+        }
         delete item;
     }
     m_components.clear();
     if (const auto *expression = std::get_if<ExpressionDef>(&scene.field)) {
-        for (std::size_t i = 0; i < expression->rhs.size(); ++i) {
-            auto *edit = new QLineEdit(QString::fromStdString(expression->rhs[i]), m_expressionBox);
-            edit->setPlaceholderText(QStringLiteral("d%1/dt").arg(QString::fromStdString(expression->variables[i])));
-            edit->setToolTip(QStringLiteral("d%1/dt").arg(QString::fromStdString(expression->variables[i])));
-            m_expressionLayout->addWidget(new QLabel(QStringLiteral("d%1/dt =").arg(QString::fromStdString(expression->variables[i]))));
-            m_expressionLayout->addWidget(edit);
-            connect(edit, &QLineEdit::textEdited, this, &ScenePanel::tryExpressions);
-            m_components.push_back(edit);
-        }
+        showExpressions(*expression);
     } else if (const auto *preset = std::get_if<PresetFieldDef>(&scene.field)) {
         const PresetInfo *info = findPreset(preset->name);
         auto *label = new QLabel(QStringLiteral("<b>%1</b>: %2").arg(
@@ -106,6 +196,14 @@ void ScenePanel::showScene(const Scene &scene)
             info ? QCoreApplication::translate("Presets", info->description.c_str()) : QString()));
         label->setWordWrap(true); // a long description must not widen the dock
         m_expressionLayout->addWidget(label);
+        auto *type = new QPushButton(tr("Type This Field"), m_expressionBox);
+        type->setObjectName(QStringLiteral("type-field"));
+        const bool hasFormula = info != nullptr && !info->formula.empty();
+        type->setEnabled(hasFormula);
+        type->setToolTip(hasFormula ? tr("Replace the preset by its formula as expressions you can edit")
+                                    : tr("This preset has no formula to type"));
+        m_expressionLayout->addWidget(type);
+        connect(type, &QPushButton::clicked, this, &ScenePanel::typeFieldRequested);
     } else if (std::holds_alternative<DrawnFieldDef>(scene.field)) {
         m_expressionLayout->addWidget(new QLabel(tr("A field drawn by hand: paint strokes in the Draw mode.")));
     } else {
@@ -116,10 +214,64 @@ void ScenePanel::showScene(const Scene &scene)
     rebuildParameters(scene);
 }
 
-void ScenePanel::tryExpressions()
+void ScenePanel::showExpressions(const ExpressionDef &expression)
 {
+    const bool removable = expression.rhs.size() > 2; // the plane is the least the canvas draws
+    for (std::size_t i = 0; i < expression.rhs.size(); ++i) {
+        const QString variable = QString::fromStdString(expression.variables[i]);
+        auto *edit = new QLineEdit(QString::fromStdString(expression.rhs[i]), m_expressionBox);
+        edit->setPlaceholderText(QStringLiteral("d%1/dt").arg(variable));
+        edit->setToolTip(QStringLiteral("d%1/dt").arg(variable));
+        auto *heading = new QWidget(m_expressionBox);
+        auto *row = new QHBoxLayout(heading);
+        row->setContentsMargins(0, 0, 0, 0);
+        row->addWidget(new QLabel(QStringLiteral("d%1/dt =").arg(variable)), 1);
+        if (removable) {
+            auto *remove = new QToolButton(heading);
+            remove->setText(QStringLiteral("−"));
+            remove->setObjectName(QStringLiteral("remove-variable-%1").arg(i));
+            remove->setToolTip(tr("Remove the variable %1").arg(variable));
+            row->addWidget(remove);
+            const int component = int(i);
+            // Queued: the answer rebuilds these rows, the button among them.
+            connect(remove, &QToolButton::clicked, this, [this, component] { emit variableRemoveRequested(component); },
+                    Qt::QueuedConnection);
+        }
+        m_expressionLayout->addWidget(heading);
+        m_expressionLayout->addWidget(edit);
+        connect(edit, &QLineEdit::textEdited, this, [this] {
+            m_pending = true;
+            m_typingPause->start(kTypingPauseMs); // restarted at every key
+        });
+        // Enter applies it at once; leaving the line, as soon as the event loop is back (not inside
+        // the focus change: the window may be closing) unless typing resumes in another line.
+        connect(edit, &QLineEdit::returnPressed, this, &ScenePanel::commitExpressions);
+        connect(edit, &QLineEdit::editingFinished, this, [this] {
+            if (m_pending)
+                m_typingPause->start(0);
+        });
+        m_components.push_back(edit);
+    }
+    if (expression.rhs.size() < kMaxExpressionComponents) {
+        auto *add = new QPushButton(tr("Add Variable"), m_expressionBox);
+        add->setObjectName(QStringLiteral("add-variable"));
+        add->setToolTip(tr("One more state component, with its own dX/dt line (0 until typed)"));
+        m_expressionLayout->addWidget(add);
+        connect(add, &QPushButton::clicked, this, &ScenePanel::variableAddRequested, Qt::QueuedConnection);
+    }
+}
+
+void ScenePanel::showFieldError(const QString &message)
+{
+    m_error->setText(message);
+}
+
+void ScenePanel::commitExpressions()
+{
+    m_typingPause->stop();
+    m_pending = false;
     auto *expression = std::get_if<ExpressionDef>(&m_field);
-    if (expression == nullptr)
+    if (expression == nullptr || m_components.size() != expression->rhs.size())
         return;
     ExpressionDef candidate = *expression;
     for (std::size_t i = 0; i < m_components.size(); ++i)
@@ -129,6 +281,8 @@ void ScenePanel::tryExpressions()
     try {
         ExpressionSystem check(candidate);
         m_error->clear();
+        if (candidate.rhs == expression->rhs)
+            return; // back to the field in use: nothing to apply
         *expression = candidate;
         emit fieldEdited(m_field);
     } catch (const ExpressionError &e) {
@@ -152,11 +306,20 @@ void ScenePanel::tryExpressions()
     }
 }
 
+std::pair<double, double> ScenePanel::sliderRange(const std::string &name, double value) const
+{
+    if (auto it = m_ranges.find(name); it != m_ranges.end() && it->second.first <= value && value <= it->second.second)
+        return it->second;
+    const double span = std::max(1.0, std::abs(value) * 4);
+    return {value >= 0 ? 0.0 : -span, span};
+}
+
 void ScenePanel::rebuildParameters(const Scene &scene)
 {
     while (m_parameterLayout->rowCount() > 0)
         m_parameterLayout->removeRow(0);
     std::map<std::string, double> values;
+    const bool typed = std::holds_alternative<ExpressionDef>(scene.field);
     if (const auto *preset = std::get_if<PresetFieldDef>(&scene.field)) {
         if (const PresetInfo *info = findPreset(preset->name))
             for (const ParameterInfo &p : info->parameters)
@@ -166,26 +329,38 @@ void ScenePanel::rebuildParameters(const Scene &scene)
     }
     m_parameterBox->setVisible(!values.empty());
     for (const auto &[name, value] : values) {
+        const QString qname = QString::fromStdString(name);
         auto *spin = new QDoubleSpinBox(m_parameterBox);
-        const double span = std::max(1.0, std::abs(value) * 4);
-        spin->setRange(-span * 10, span * 10);
+        spin->setObjectName(QStringLiteral("parameter-") + qname);
+        const auto [lo, hi] = sliderRange(name, value);
+        const double reach = std::max({1.0, std::abs(value) * 4, std::abs(lo), std::abs(hi)}) * 10;
+        spin->setRange(-reach, reach);
         spin->setDecimals(std::abs(value) < 0.01 && value != 0 ? 8 : 4);
         spin->setStepType(QAbstractSpinBox::AdaptiveDecimalStepType);
         spin->setValue(value);
         spin->setKeyboardTracking(false);
         auto *slider = new QSlider(Qt::Horizontal, m_parameterBox);
+        slider->setObjectName(QStringLiteral("parameter-slider-") + qname);
         slider->setRange(0, 1000);
-        const double lo = value >= 0 ? 0.0 : -span, hi = value >= 0 ? span : span;
-        auto toSlider = [lo, hi](double v) { return int(std::round((v - lo) / (hi - lo) * 1000)); };
-        slider->setValue(toSlider(value));
         auto *row = new QWidget(m_parameterBox);
-        auto *rowLayout = new QHBoxLayout(row);
-        rowLayout->setContentsMargins(0, 0, 0, 0);
+        auto *rows = new QVBoxLayout(row);
+        rows->setContentsMargins(0, 0, 0, 0);
+        auto *rowLayout = new QHBoxLayout;
         rowLayout->addWidget(slider, 1);
         rowLayout->addWidget(spin);
-        m_parameterLayout->addRow(QString::fromStdString(name), row);
-        connect(slider, &QSlider::sliderMoved, spin, [spin, lo, hi](int position) { spin->setValue(lo + (hi - lo) * position / 1000.0); });
+        rows->addLayout(rowLayout);
+        m_parameterLayout->addRow(qname, row);
         const std::string key = name;
+        // The slider maps 0…1000 onto the range in use (chosen below for a typed field).
+        auto toSlider = [this, key](double v) {
+            const auto [a, b] = sliderRange(key, v);
+            return int(std::round((v - a) / (b - a) * 1000));
+        };
+        slider->setValue(toSlider(value));
+        connect(slider, &QSlider::sliderMoved, spin, [this, key, spin](int position) {
+            const auto [a, b] = sliderRange(key, spin->value());
+            spin->setValue(a + (b - a) * position / 1000.0);
+        });
         connect(spin, &QDoubleSpinBox::valueChanged, this, [this, key](double v) {
             if (auto *preset = std::get_if<PresetFieldDef>(&m_field))
                 preset->parameters[key] = v;
@@ -193,6 +368,49 @@ void ScenePanel::rebuildParameters(const Scene &scene)
                 expression->parameters[key] = v;
             emit fieldEdited(m_field);
         });
+        if (!typed)
+            continue;
+        // A typed field's parameter: the slider's range, and a button to remove it.
+        auto *rangeLayout = new QHBoxLayout;
+        auto rangeBox = [this, row, qname](const QString &name, double v) {
+            auto *box = new QDoubleSpinBox(row);
+            box->setObjectName(name + qname);
+            box->setRange(-1e9, 1e9);
+            box->setDecimals(4);
+            box->setKeyboardTracking(false);
+            box->setValue(v);
+            return box;
+        };
+        QDoubleSpinBox *from = rangeBox(QStringLiteral("parameter-min-"), lo);
+        QDoubleSpinBox *to = rangeBox(QStringLiteral("parameter-max-"), hi);
+        from->setToolTip(tr("The slider's left end"));
+        to->setToolTip(tr("The slider's right end"));
+        rangeLayout->addWidget(new QLabel(tr("slider from"), row));
+        rangeLayout->addWidget(from, 1);
+        rangeLayout->addWidget(new QLabel(tr("to"), row));
+        rangeLayout->addWidget(to, 1);
+        auto *remove = new QToolButton(row);
+        remove->setText(QStringLiteral("−"));
+        remove->setObjectName(QStringLiteral("remove-parameter-") + qname);
+        remove->setToolTip(tr("Remove the parameter %1").arg(qname));
+        rangeLayout->addWidget(remove);
+        rows->addLayout(rangeLayout);
+        auto setRange = [this, key, from, to, slider, spin] {
+            if (!(from->value() < to->value())) {
+                showFieldError(tr("The slider of %1 needs from < to").arg(QString::fromStdString(key)));
+                return;
+            }
+            m_error->clear();
+            // The range is the panel's, not the scene's: choosing it changes no field and is no undo step.
+            m_ranges[key] = {from->value(), to->value()};
+            const QSignalBlocker block(slider);
+            const double v = std::clamp(spin->value(), from->value(), to->value());
+            slider->setValue(int(std::round((v - from->value()) / (to->value() - from->value()) * 1000)));
+        };
+        connect(from, &QDoubleSpinBox::valueChanged, this, setRange);
+        connect(to, &QDoubleSpinBox::valueChanged, this, setRange);
+        connect(remove, &QToolButton::clicked, this, [this, qname] { emit parameterRemoveRequested(qname); },
+                Qt::QueuedConnection);
     }
 }
 
