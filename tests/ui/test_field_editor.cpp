@@ -26,6 +26,7 @@
 #include <QToolButton>
 #include <QUndoStack>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <memory>
@@ -489,6 +490,52 @@ private slots:
         jacobian()->selectPoint(int(m_window->scene().seeds.size()));
         emit m_window->canvas()->seedSelected(0);
         QCOMPARE(jacobian()->currentPoint(), 0);
+        // Hovering the equilibrium's marker on the canvas selects it here.
+        const Vector &at = equilibria[nearest].x;
+        QTest::mouseMove(m_window->canvas(), QPoint(2, 2)); // from elsewhere: a move to where the mouse is is none
+        QTest::mouseMove(m_window->canvas(), m_window->canvas()->toPixel(QPointF(at[0], at[1])).toPoint());
+        QTRY_COMPARE(jacobian()->currentPoint(), int(m_window->scene().seeds.size() + nearest));
+        QVERIFY(std::abs(jacobian()->trace() - trace) < 1e-9);
+        waitForRuns();
+    }
+
+    // n = 3: Lorenz at the origin, J = [[-10, 10, 0], [28, -1, 0], [0, 0, -8/3]]: λ = -8/3 and the
+    // roots of λ² + 11λ − 270, (−11 ± √1201)/2; tr J = −41/3, det J = 720.
+    void jacobianOfThreeComponents()
+    {
+        Scene scene;
+        ExpressionDef lorenz;
+        lorenz.variables = {"x", "y", "z"};
+        lorenz.rhs = {"10*(y-x)", "x*(28-z)-y", "x*y-8/3*z"};
+        scene.field = lorenz;
+        scene.seeds = {{1, 1, 1}, {0, 0, 0}};
+        scene.time = {0, 1, 0.02};
+        IntegratorDef rk4;
+        rk4.solver.method = "rk4";
+        rk4.solver.h = 0.01;
+        scene.integrators = {rk4};
+        m_window->setScene(scene);
+        QCOMPARE(jacobian()->symbolicEntries().size(), std::size_t(9));
+        QCOMPARE(jacobian()->symbolicEntries()[2], std::string("0"));
+        QCOMPARE(jacobian()->pointCount(), 2);
+        emit m_window->canvas()->seedSelected(1);
+        QCOMPARE(jacobian()->currentPoint(), 1);
+        QVERIFY(std::abs(jacobian()->trace() + 41.0 / 3) < 1e-9);
+        QVERIFY(std::abs(jacobian()->determinant() - 720) < 1e-9);
+        std::vector<double> lambda;
+        for (const std::complex<double> &l : jacobian()->eigenvalues()) {
+            QVERIFY(std::abs(l.imag()) < 1e-12);
+            lambda.push_back(l.real());
+        }
+        std::sort(lambda.begin(), lambda.end());
+        QCOMPARE(lambda.size(), std::size_t(3));
+        QVERIFY(std::abs(lambda[0] - (-11 - std::sqrt(1201.0)) / 2) < 1e-9);
+        QVERIFY(std::abs(lambda[1] + 8.0 / 3) < 1e-9);
+        QVERIFY(std::abs(lambda[2] - (-11 + std::sqrt(1201.0)) / 2) < 1e-9);
+        // At (1, 1, 1): ∂(x(28 − z) − y)/∂z = −x = −1, ∂(xy − 8z/3)/∂x = y = 1.
+        emit m_window->canvas()->seedSelected(0);
+        QCOMPARE(jacobian()->numericEntries()[5], -1.0);
+        QCOMPARE(jacobian()->numericEntries()[6], 1.0);
         waitForRuns();
     }
 

@@ -345,6 +345,7 @@ void CanvasWidget::keyPressEvent(QKeyEvent *event)
 void CanvasWidget::leaveEvent(QEvent *)
 {
     m_hoverSeed = -1;
+    m_hoverEquilibrium = -1;
     emit hovered(QString());
     update();
 }
@@ -359,6 +360,12 @@ void CanvasWidget::updateHover(const QPointF &pos)
         if (seed >= 0)
             emit seedSelected(seed);
         update();
+    }
+    const int equilibrium = seed >= 0 ? -1 : equilibriumAt(pos);
+    if (equilibrium != m_hoverEquilibrium) {
+        m_hoverEquilibrium = equilibrium;
+        if (equilibrium >= 0)
+            emit equilibriumSelected(equilibrium);
     }
     if (!m_renderer.plotRect(QRectF(rect())).contains(pos)) {
         emit hovered(QString());

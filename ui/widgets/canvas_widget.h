@@ -52,6 +52,8 @@ signals:
     void hovered(const QString &readout);
     /// Seed j was clicked, dragged, added or hovered: the one the time series follows.
     void seedSelected(int seed);
+    /// The shown equilibrium k (of the phase portrait's list) was hovered: the Jacobian view's point.
+    void equilibriumSelected(int equilibrium);
     /// The animation time changed (NaN: whole trajectories are drawn).
     void timeChanged(double time);
 
@@ -94,6 +96,7 @@ private:
     double m_time = std::numeric_limits<double>::quiet_NaN();
     Mode m_mode = Mode::PlaceSeeds;
     int m_dragSeed = -1, m_hoverSeed = -1;
+    int m_hoverEquilibrium = -1; ///< the shown equilibrium under the mouse, −1 for none
     bool m_dragMoved = false; ///< the dragged seed has moved since the press
     bool m_panning = false;
     QPointF m_panStart;

@@ -167,6 +167,12 @@ void JacobianView::selectSeed(int seed)
         m_point->setCurrentIndex(seed);
 }
 
+void JacobianView::selectEquilibrium(int equilibrium)
+{
+    if (equilibrium >= 0 && equilibrium < int(m_equilibria.size()))
+        m_point->setCurrentIndex(int(m_seeds.size()) + equilibrium);
+}
+
 void JacobianView::selectPoint(int index) { m_point->setCurrentIndex(index); }
 
 void JacobianView::rebuildPoints()

@@ -32,6 +32,8 @@ public:
     void setEquilibria(const std::vector<Equilibrium> &equilibria);
     /// Makes seed j the point (the canvas selected it).
     void selectSeed(int seed);
+    /// Makes equilibrium k (of the list setEquilibria gave) the point (hovered on the canvas).
+    void selectEquilibrium(int equilibrium);
     /// Makes entry i of the point list the point: the seeds first, then the equilibria.
     void selectPoint(int index);
 

@@ -1500,6 +1500,7 @@ void MainWindow::connectJacobianView()
 {
     JacobianView *view = m_scenePanel->jacobianView();
     connect(m_canvas, &CanvasWidget::seedSelected, view, &JacobianView::selectSeed);
+    connect(m_canvas, &CanvasWidget::equilibriumSelected, view, &JacobianView::selectEquilibrium);
     connect(m_phase, &PhaseAnalysis::portraitChanged, view, [this, view] {
         const PhasePortrait *portrait = m_phase->portrait();
         view->setEquilibria(portrait != nullptr ? portrait->equilibria : std::vector<Equilibrium>{});
