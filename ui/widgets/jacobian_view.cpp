@@ -8,6 +8,7 @@
 #include <QLabel>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 namespace fieldlab {
@@ -16,6 +17,8 @@ namespace {
 
 /// Beyond this many components the formulas are listed (the nonzero ones) instead of tabled.
 constexpr int kTabledComponents = 6;
+/// Nor when an entry is longer than this (characters): a wide table would widen the dock.
+constexpr qsizetype kTabledLength = 14;
 /// Beyond this many components J is not evaluated here (an n-body state: the panel would be a wall).
 constexpr int kMaxEvaluated = 64;
 
@@ -53,9 +56,11 @@ QString list(const std::vector<std::string> &variables, const std::vector<QStrin
     return lines.join(QStringLiteral("<br>"));
 }
 
+/// A table while it fits the dock (few components, short entries), the nonzero entries listed otherwise.
 QString cellsOf(const std::vector<std::string> &variables, const std::vector<QString> &cells, const QString &zero)
 {
-    return int(variables.size()) <= kTabledComponents ? table(variables, cells) : list(variables, cells, zero);
+    const bool narrow = std::all_of(cells.begin(), cells.end(), [](const QString &c) { return c.size() <= kTabledLength; });
+    return int(variables.size()) <= kTabledComponents && narrow ? table(variables, cells) : list(variables, cells, zero);
 }
 
 } // namespace
@@ -73,6 +78,7 @@ JacobianView::JacobianView(QWidget *parent) : QGroupBox(tr("Jacobian"), parent)
     m_point->setToolTip(tr("Where J is evaluated: a seed, or an equilibrium shown in the view"));
     layout->addWidget(m_point);
     m_numbersLabel = new QLabel(this);
+    m_numbersLabel->setWordWrap(true);
     m_numbersLabel->setTextInteractionFlags(Qt::TextSelectableByMouse);
     layout->addWidget(m_numbersLabel);
     m_summary = new QLabel(this);
