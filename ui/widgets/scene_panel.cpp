@@ -160,10 +160,11 @@ void ScenePanel::showHeader(const Scene &scene)
     if (!typed)
         return;
     const QSignalBlocker blockTitle(m_title), blockDescription(m_descriptionEdit), blockT0(m_t0), blockT1(m_t1);
-    if (m_title->text() != QString::fromStdString(scene.title))
-        m_title->setText(QString::fromStdString(scene.title));
-    if (m_descriptionEdit->toPlainText() != QString::fromStdString(scene.description))
-        m_descriptionEdit->setPlainText(QString::fromStdString(scene.description));
+    // A lesson's texts as the gallery shows them (in the user's language); what is typed is the user's.
+    if (m_title->text() != galleryText(scene.title))
+        m_title->setText(galleryText(scene.title));
+    if (m_descriptionEdit->toPlainText() != galleryText(scene.description))
+        m_descriptionEdit->setPlainText(galleryText(scene.description));
     m_span = {scene.time.t0, scene.time.t1};
     m_t0->setValue(scene.time.t0);
     m_t1->setValue(scene.time.t1);
