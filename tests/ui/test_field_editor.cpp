@@ -22,6 +22,7 @@
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSlider>
+#include <QTemporaryDir>
 #include <QTest>
 #include <QToolButton>
 #include <QUndoStack>
@@ -190,6 +191,35 @@ private slots:
             QVERIFY2(std::abs(x[0] - std::exp(-end) * std::cos(end)) < 1e-6, qPrintable(QString::number(x[0])));
             QVERIFY2(std::abs(x[1] + std::exp(-end) * std::sin(end)) < 1e-6, qPrintable(QString::number(x[1])));
         }
+    }
+
+    // Saving in the middle of typing saves what was typed (it is applied first), and a text that
+    // does not parse is not saved: the file has the field in use.
+    void savingWhileTypingSavesTheTypedField_data()
+    {
+        QTest::addColumn<QString>("typed");
+        QTest::addColumn<QString>("saved");
+        QTest::newRow("valid") << "-x + y" << "-x + y";
+        QTest::newRow("invalid") << "-x +" << "-omega*y";
+    }
+
+    void savingWhileTypingSavesTheTypedField()
+    {
+        QFETCH(QString, typed);
+        QFETCH(QString, saved);
+        newTypedScene();
+        typeComponent(0, typed);
+        QVERIFY(panel()->hasPendingExpressions());
+        QTemporaryDir dir;
+        const QString file = dir.filePath(QStringLiteral("typed.json"));
+        QString problem;
+        QVERIFY2(m_window->saveScene(file, &problem), qPrintable(problem));
+        QVERIFY(!panel()->hasPendingExpressions());
+        const Scene read = loadSceneFile(file.toStdString());
+        QVERIFY(expressionOf(read) != nullptr);
+        QCOMPARE(QString::fromStdString(expressionOf(read)->rhs[0]), saved);
+        QCOMPARE(QString::fromStdString(expressionOf(m_window->scene())->rhs[0]), saved);
+        waitForRuns();
     }
 
     void invalidIntermediateTextNeverCommitted_data()

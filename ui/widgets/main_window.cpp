@@ -843,6 +843,9 @@ void MainWindow::watchForEdits()
 
 bool MainWindow::saveScene(const QString &fileName, QString *error)
 {
+    // Ctrl+S in the middle of typing saves what was typed, not the field before the pause.
+    if (m_scenePanel->hasPendingExpressions())
+        m_scenePanel->commitExpressions();
     try {
         saveSceneFile(fileName.toStdString(), m_scene);
     } catch (const std::exception &e) {
