@@ -19,6 +19,7 @@ for target in expression scene cli_arguments; do
   log="$work/$target.log"
   echo "fuzz_$target: ${seconds} s on $(ls "$corpus" | wc -l) seed inputs"
   if ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+     LSAN_OPTIONS=suppressions="$here/../sanitize/lsan.supp":print_suppressions=0 \
      "$exe" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=16384 \
             -print_final_stats=1 -artifact_prefix="$build/fuzz-artifacts/$target-" \
             "$corpus" >"$log" 2>&1; then
