@@ -765,7 +765,12 @@ bool provesNonNegativeOrthant(const std::vector<std::string> &rhs, const std::ve
                 values.append(symbol == GiNaC::numeric(b->second));
         }
         for (std::size_t i = 0; i < rhs.size(); ++i) {
-            const GiNaC::ex face = Reader(rhs[i], symbols.byName).read().subs(values).subs(symbols.state[i] == 0);
+            const GiNaC::ex f = Reader(rhs[i], symbols.byName).read().subs(values);
+            // Only a polynomial in the state can pass, and substituting 0 in anything else (1/x)
+            // may throw.
+            if (!f.is_polynomial(state))
+                return false;
+            const GiNaC::ex face = f.subs(symbols.state[i] == 0);
             if (expandedTerms(face) > 1e4 || !nonNegativeCoefficients(face.expand(), state))
                 return false;
         }
