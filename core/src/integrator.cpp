@@ -446,7 +446,7 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
     const bool nonNegative = !method.fixed && direction > 0 && system.keepsNonNegative() && ivp.x0.minCoeff() >= 0;
     bool leftOrthantLast = false; // the last attempt was rejected for leaving it
     // How far x1 is out of the orthant, in the tolerance's norm (> 1: beyond it).
-    Vector below(n);
+    Vector below(nonNegative ? n : 0); // no allocation for the runs that never measure it
     const auto orthantExcess = [&](const Vector &from, const Vector &to) {
         below = to.cwiseMin(0.0);
         return def.tolerance.errorNorm(below, from, to);

@@ -1,5 +1,6 @@
 #include "widgets/jacobian_view.h"
 
+#include "fieldlab/evaluator.h"
 #include "fieldlab/expression_system.h"
 
 #include <Eigen/Eigenvalues>
@@ -223,22 +224,11 @@ void JacobianView::evaluatePoint()
         m_summary->setText(n > 0 ? tr("Add a seed or show the equilibria to evaluate J at a point.") : QString());
         return;
     }
+    // The Evaluator's J: the analytic or symbolic one, else its forward differences — the matrix
+    // the analysis classifies equilibria by.
     Matrix J(n, n);
-    if (m_system->hasJacobian()) {
-        m_system->jacobian(m_t, x, J);
-    } else {
-        // Central differences, h relative to the component (the Evaluator's rule for a smooth f).
-        Vector plus(n), minus(n), probe = x;
-        for (int j = 0; j < n; ++j) {
-            const double h = 1e-6 * std::max(1.0, std::abs(x[j]));
-            probe[j] = x[j] + h;
-            m_system->evaluate(m_t, probe, plus);
-            probe[j] = x[j] - h;
-            m_system->evaluate(m_t, probe, minus);
-            probe[j] = x[j];
-            J.col(j) = (plus - minus) / (2 * h);
-        }
-    }
+    RunStats stats;
+    Evaluator(*m_system, stats).jacobian(m_t, x, J);
     std::vector<QString> cells;
     for (int i = 0; i < n; ++i)
         for (int j = 0; j < n; ++j) {
