@@ -14,11 +14,17 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
-option(FIELDLAB_BUILD_TESTS "Build the test suites" ON)
-option(FIELDLAB_BUILD_BENCH "Build the benchmark programs" ON)
+# OFF: the core alone, without Qt (what the fuzz targets need); the suites and the benchmarks then
+# cannot be built.
+option(FIELDLAB_BUILD_GUI "Build the window, fieldlab-cli and their Qt libraries" ON)
+option(FIELDLAB_BUILD_TESTS "Build the test suites (needs FIELDLAB_BUILD_GUI)" ON)
+option(FIELDLAB_BUILD_BENCH "Build the benchmark programs (needs FIELDLAB_BUILD_TESTS)" ON)
 option(FIELDLAB_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang++; the fuzz preset)" OFF)
+if(NOT FIELDLAB_BUILD_GUI AND FIELDLAB_BUILD_TESTS)
+  message(FATAL_ERROR "FIELDLAB_BUILD_TESTS needs FIELDLAB_BUILD_GUI (the suites are Qt Test programs): set both OFF for a core-only build")
+endif()
 
-add_compile_options(-Wall -Wextra -Wpedantic)
+include(cmake/build_options.cmake)
 
 # Installed layout (GNUInstallDirs): bin/fieldlab and bin/fieldlab-cli; the gallery in
 # share/fieldlab/scenes; the desktop entry, icons and metainfo under the freedesktop names of
@@ -36,19 +42,21 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GiNaC REQUIRED IMPORTED_TARGET ginac)
 
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Svg PrintSupport Concurrent)
-
 add_subdirectory(core)
-add_subdirectory(ui)
-add_subdirectory(app)
-add_subdirectory(resources)
-# share/doc/fieldlab, the Debian package's name (CMAKE_INSTALL_DOCDIR would say FieldLab).
-install(FILES README.md COPYING DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/doc/fieldlab)
-# The guide and its pictures beside it, where the README's links find them.
-install(FILES docs/guide.md DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/doc/fieldlab/docs)
-install(DIRECTORY docs/screenshots DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/doc/fieldlab/docs
-        FILES_MATCHING PATTERN "*.png")
-include(cmake/packaging.cmake)
+
+if(FIELDLAB_BUILD_GUI)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Svg PrintSupport Concurrent)
+  add_subdirectory(ui)
+  add_subdirectory(app)
+  add_subdirectory(resources)
+  # share/doc/fieldlab, the Debian package's name (CMAKE_INSTALL_DOCDIR would say FieldLab).
+  install(FILES README.md COPYING DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/doc/fieldlab)
+  # The guide and its pictures beside it, where the README's links find them.
+  install(FILES docs/guide.md DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/doc/fieldlab/docs)
+  install(DIRECTORY docs/screenshots DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/doc/fieldlab/docs
+          FILES_MATCHING PATTERN "*.png")
+  include(cmake/packaging.cmake)
+endif()
 
 if(FIELDLAB_BUILD_TESTS)
   enable_testing()

@@ -5,7 +5,8 @@ set -euo pipefail
 cd "$(dirname "$0")"
 source scripts/deps.sh
 fieldlab_ensure_packages "${FIELDLAB_BUILD_PACKAGES[@]}"
-fieldlab_build build >/dev/null
+# Only the two programs: the suites and the benchmarks are test.sh's.
+FIELDLAB_BUILD_TARGETS="fieldlab fieldlab-cli" fieldlab_build build >/dev/null
 if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
   exec build/bin/fieldlab "$@"
 fi

@@ -2,8 +2,9 @@
 # FieldLab's test command: installs what is missing, builds into build/, runs the whole suite, then
 # the checks of issue 6: the same suite built with AddressSanitizer and UndefinedBehaviorSanitizer
 # (build-sanitize/, zero reports allowed), and the libFuzzer targets (build-fuzz/, about a minute
-# each on a copy of their seed corpora). FIELDLAB_QUICK_TEST=1 stops after the suite; arguments go
-# to that ctest.
+# of processor time each, side by side, on a copy of their seed corpora). FIELDLAB_QUICK_TEST=1
+# stops after the suite; arguments go to that ctest. Each build compiles through ccache when it is
+# installed (the checks' packages include it) and links with lld (docs/guide.md, "Building").
 set -euo pipefail
 cd "$(dirname "$0")"
 source scripts/deps.sh

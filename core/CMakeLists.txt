@@ -40,7 +40,7 @@ target_include_directories(fieldlab_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 # nlohmann_json is header-only: it reads scene files and adds nothing to the link.
 target_link_libraries(fieldlab_core PUBLIC Eigen3::Eigen
-  PRIVATE muparser::muparser nlohmann_json::nlohmann_json PkgConfig::GiNaC)
+  PRIVATE fieldlab::warnings muparser::muparser nlohmann_json::nlohmann_json PkgConfig::GiNaC)
 set_target_properties(fieldlab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The small-state kernels of explicit_rk.cpp (n ≤ 4) are scalar loops on purpose: the field writes a
 # stage component by component, and a vectorised read of it as one packet stalls on store

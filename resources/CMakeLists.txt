@@ -11,7 +11,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/${FIELDLAB_APP_ID}.metainfo.xml DESTIN
 set(icon_svg ${CMAKE_CURRENT_SOURCE_DIR}/icons/${FIELDLAB_APP_ID}.svg)
 install(FILES ${icon_svg} DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
 add_executable(svg_to_png icons/svg_to_png.cpp)
-target_link_libraries(svg_to_png PRIVATE Qt6::Gui Qt6::Svg)
+target_link_libraries(svg_to_png PRIVATE Qt6::Gui Qt6::Svg fieldlab::warnings)
 # A build tool, not a program of the package: kept out of build/bin.
 set_target_properties(svg_to_png PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set(icon_pngs)

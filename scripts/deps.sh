@@ -3,8 +3,9 @@
 
 # qt6-l10n-tools compiles the translations (lrelease) and checks them (lupdate, in the suite);
 # qt6-translations-l10n is Qt's own French for the standard dialogs and buttons (optional at run time).
+# lld links the programs and the suites (about four times faster than ld.bfd on their debug info).
 FIELDLAB_BUILD_PACKAGES=(
-  cmake ninja-build g++
+  cmake ninja-build g++ lld
   libeigen3-dev libmuparser-dev nlohmann-json3-dev libginac-dev pkgconf
   qt6-base-dev qt6-svg-dev qt6-l10n-tools libqcustomplot-dev libgl-dev
   qt6-translations-l10n
@@ -12,8 +13,9 @@ FIELDLAB_BUILD_PACKAGES=(
 
 # The checks stage of test.sh (issue 6): clang and its runtime libraries for the libFuzzer targets
 # (libFuzzer, ASan and UBSan for clang). The g++ sanitizer runtimes come with g++ (libgcc-12-dev).
+# ccache keeps the objects of one run of test.sh for the next (the build uses it when present).
 FIELDLAB_CHECK_PACKAGES=(
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev ccache
 )
 
 # The package stage (scripts/package.sh): dpkg-shlibdeps, which writes the .deb's Depends line.
@@ -48,10 +50,14 @@ fieldlab_ensure_packages() {
   $sudo apt-get install -y --no-install-recommends $missing
 }
 
-# fieldlab_build [BUILD_DIR] [CMAKE ARGS...]: configures with Ninja and builds on every core.
+# fieldlab_build [BUILD_DIR] [CMAKE ARGS...]: configures with Ninja and builds everything on every
+# core; FIELDLAB_BUILD_TARGETS (space-separated) builds only those targets instead.
 fieldlab_build() {
   local dir=${1:-build}
   shift || true
   cmake -S . -B "$dir" -G Ninja "$@"
-  cmake --build "$dir" -j"$(nproc)"
+  local targets=()
+  # shellcheck disable=SC2206
+  [ -n "${FIELDLAB_BUILD_TARGETS:-}" ] && targets=(--target ${FIELDLAB_BUILD_TARGETS})
+  cmake --build "$dir" -j"$(nproc)" "${targets[@]}"
 }

@@ -9,7 +9,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-lupdate=${LUPDATE:-/usr/lib/qt6/bin/lupdate}
+# Qt's own tool directory (as the build finds lrelease: resources/translations/translations.cmake).
+lupdate=${LUPDATE:-$(qtpaths6 --query QT_INSTALL_BINS 2>/dev/null)/lupdate}
 [ -x "$lupdate" ] || { echo "update-translations: $lupdate not found (apt-get install qt6-l10n-tools, or set LUPDATE)" >&2; exit 1; }
 
 dir=resources/translations

@@ -10,7 +10,7 @@ add_library(fieldlab_render STATIC
   render/gallery_text.h
 )
 target_include_directories(fieldlab_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fieldlab_render PUBLIC fieldlab::core Qt6::Gui Qt6::Svg)
+target_link_libraries(fieldlab_render PUBLIC fieldlab::core Qt6::Gui Qt6::Svg PRIVATE fieldlab::warnings)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/widgets/CMakeLists.txt)
   add_subdirectory(widgets)

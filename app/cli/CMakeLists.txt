@@ -14,10 +14,10 @@ add_library(fieldlab_cli_lib STATIC
 )
 target_include_directories(fieldlab_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(fieldlab_cli_lib PRIVATE FIELDLAB_VERSION="${PROJECT_VERSION}")
-target_link_libraries(fieldlab_cli_lib PUBLIC fieldlab::core fieldlab_render PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(fieldlab_cli_lib PUBLIC fieldlab::core fieldlab_render PRIVATE nlohmann_json::nlohmann_json fieldlab::warnings)
 # bench --plot draws with the window's own accuracy-vs-cost plot.
 target_link_libraries(fieldlab_cli_lib PRIVATE fieldlab_widgets)
 
 add_executable(fieldlab-cli main.cpp)
-target_link_libraries(fieldlab-cli PRIVATE fieldlab_cli_lib)
+target_link_libraries(fieldlab-cli PRIVATE fieldlab_cli_lib fieldlab::warnings)
 install(TARGETS fieldlab-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

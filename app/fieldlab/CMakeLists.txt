@@ -1,5 +1,5 @@
 add_executable(fieldlab main.cpp)
-target_link_libraries(fieldlab PRIVATE fieldlab_widgets)
+target_link_libraries(fieldlab PRIVATE fieldlab_widgets fieldlab::warnings)
 target_compile_definitions(fieldlab PRIVATE FIELDLAB_VERSION="${PROJECT_VERSION}")
 # The window's icon, the same SVG as the installed one.
 qt_add_resources(fieldlab icon

@@ -4,7 +4,7 @@
 # fieldlab-bench-steppers: ns per step of every method of the catalogue, compiled vs typed fields,
 # raw stepper loop vs the full integrate() path. Goes to build/bin (CMAKE_RUNTIME_OUTPUT_DIRECTORY).
 add_executable(fieldlab-bench-steppers bench_steppers.cpp alloc_counter.cpp)
-target_link_libraries(fieldlab-bench-steppers PRIVATE fieldlab::core)
+target_link_libraries(fieldlab-bench-steppers PRIVATE fieldlab::core fieldlab::warnings)
 target_compile_definitions(fieldlab-bench-steppers PRIVATE
   FIELDLAB_BENCH_BUILD_TYPE="$<IF:$<BOOL:$<CONFIG>>,$<CONFIG>,unknown>")
 
@@ -15,7 +15,7 @@ set_tests_properties(bench_steppers_smoke PROPERTIES LABELS bench TIMEOUT 120)
 # reduced sparse form, full and linearized Newton, the time split by phase, the growth exponent, and
 # the dense path on the small sizes for comparison.
 add_executable(fieldlab-bench-cloth bench_cloth.cpp alloc_counter.cpp)
-target_link_libraries(fieldlab-bench-cloth PRIVATE fieldlab::core)
+target_link_libraries(fieldlab-bench-cloth PRIVATE fieldlab::core fieldlab::warnings)
 target_compile_definitions(fieldlab-bench-cloth PRIVATE
   FIELDLAB_BENCH_BUILD_TYPE="$<IF:$<BOOL:$<CONFIG>>,$<CONFIG>,unknown>"
   FIELDLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/resources/scenes")

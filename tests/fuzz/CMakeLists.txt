@@ -6,7 +6,7 @@ endif()
 
 function(fieldlab_add_fuzzer name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE fieldlab::core)
+  target_link_libraries(${name} PRIVATE fieldlab::core fieldlab::warnings)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
 endfunction()

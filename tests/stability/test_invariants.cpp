@@ -126,10 +126,10 @@ private slots:
     {
         for (const char *file : {"04-harmonic-energy.json", "06-pendulum.json", "09-lotka-volterra.json",
                                  "10-arenstorf.json"}) {
-            const Scene scene = loadSceneFile(std::string(FIELDLAB_SCENES_DIR) + "/" + file);
+            const Scene scene = loadSceneFile(std::string(FIELDLAB_SCENES_DIR "/").append(file));
             QVERIFY2(sceneInvariant(scene) != nullptr, file);
         }
-        const Scene stiff = loadSceneFile(std::string(FIELDLAB_SCENES_DIR) + "/03-stiff-drift.json");
+        const Scene stiff = loadSceneFile(FIELDLAB_SCENES_DIR "/03-stiff-drift.json");
         QVERIFY(sceneInvariant(stiff) == nullptr);
     }
 

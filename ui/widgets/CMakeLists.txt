@@ -34,8 +34,11 @@ qt_add_library(fieldlab_widgets STATIC
 set_target_properties(fieldlab_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(fieldlab_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(fieldlab_widgets PUBLIC fieldlab_render Qt6::Widgets QCustomPlotQt6::QCustomPlotQt6)
+# Qt Widgets and QCustomPlot parsed once for the library's thirty files instead of once each.
+target_precompile_headers(fieldlab_widgets PRIVATE <QtWidgets> <qcustomplot.h>
+                          <algorithm> <cmath> <memory> <optional> <string> <vector>)
 # The analysis dock computes its plots with QtConcurrent.
-target_link_libraries(fieldlab_widgets PRIVATE Qt6::Concurrent)
+target_link_libraries(fieldlab_widgets PRIVATE Qt6::Concurrent fieldlab::warnings)
 
 # The gallery, compiled in: the window opens its first lesson without any file.
 file(GLOB gallery CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/resources/scenes/*.json)
