@@ -61,3 +61,7 @@ fieldlab_add_qtest(test_ui_files SOURCES test_files.cpp ui_support.h LIBS fieldl
 # A method picked in a row takes its default mode, by the scene files' and the CLI's rule.
 fieldlab_add_qtest(test_ui_integrators_panel SOURCES test_integrators_panel.cpp ui_support.h LIBS fieldlab_widgets)
 fieldlab_add_qtest(test_ui_field_editor SOURCES test_field_editor.cpp ui_support.h LIBS fieldlab_widgets)
+
+# The scene document alone, without a window: change signals by kind, undo/redo, the modified
+# mark by revision, recovery, refused edits.
+fieldlab_add_qtest(test_ui_scene_document SOURCES test_scene_document.cpp LIBS fieldlab_widgets)

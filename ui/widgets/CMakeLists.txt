@@ -11,6 +11,8 @@ qt_add_library(fieldlab_widgets STATIC
   window_settings.h window_settings.cpp
   scene_panel.h scene_panel.cpp
   jacobian_view.h jacobian_view.cpp
+  scene_document.h scene_document.cpp
+  animation_clock.h animation_clock.cpp
   scene_commands.h scene_commands.cpp
   main_window.h main_window.cpp
   plots/analysis_plot.h plots/analysis_plot.cpp

@@ -1,5 +1,6 @@
 #include "widgets/main_window.h"
 #include "widgets/analysis_dock.h"
+#include "widgets/animation_clock.h"
 #include "widgets/integrators_panel.h"
 #include "widgets/key_bindings.h"
 #include "widgets/lesson_overlay.h"
@@ -7,6 +8,7 @@
 #include "widgets/shortcuts_dialog.h"
 #include "widgets/phase_analysis.h"
 #include "widgets/scene_commands.h"
+#include "widgets/scene_document.h"
 #include "widgets/time_series_dock.h"
 #include "widgets/scene_panel.h"
 #include "widgets/jacobian_view.h"
@@ -65,9 +67,6 @@ namespace {
 /// Redo keys besides the platform's: Ctrl+Shift+Z and Ctrl+Y, both common.
 const QList<QKeySequence> kExtraRedoKeys = {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)};
 
-/// Seconds of wall time one pass over the scene's time span takes at speed 1×.
-constexpr double kSecondsPerSpan = 10.0;
-
 /// The version of the saved dock and toolbar layout: raise it when the docks change, so that an
 /// older layout is not restored onto docks it does not know.
 constexpr int kLayoutVersion = 1;
@@ -98,27 +97,12 @@ QString statusSentence(const Scene &scene, std::size_t integrator, const RunResu
         .arg(QString::fromStdString(scene.integrators[integrator].solver.method), QString::fromStdString(result.message));
 }
 
-/// Where the animation starts and ends: the runs' span in the scene's direction of time.
-std::pair<double, double> animatedSpan(const TimeDef &time)
-{
-    const double span = time.t1 - time.t0;
-    switch (time.direction) {
-    case TimeDirection::OneWay:
-        break;
-    case TimeDirection::Backward:
-        return {time.t0, time.t0 - span};
-    case TimeDirection::Both:
-        return {time.t0 - std::abs(span), time.t0 + std::abs(span)};
-    }
-    return {time.t0, time.t1};
-}
-
 } // namespace
 
 MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
 {
     setWindowTitle(tr("FieldLab"));
-    m_undo = new QUndoStack(this);
+    m_document = new SceneDocument(SceneRecovery::defaultPath(), this);
     qApp->installEventFilter(this); // gestures: see eventFilter
     setAcceptDrops(true);
     m_settings = std::make_unique<WindowSettings>();
@@ -133,8 +117,7 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     m_engine = new ComputeEngine(this);
     m_canvas->setEngine(m_engine);
     m_phase = new PhaseAnalysis(this);
-    m_timer = new QTimer(this);
-    m_timer->setInterval(16);
+    m_clock = new AnimationClock(m_document, this);
     m_hoverLabel = new QLabel(this);
     m_timeLabel = new QLabel(this);
     m_progress = new QProgressBar(this);
@@ -150,7 +133,7 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     // The panel goes where the fewest trajectory samples are drawn (a few hundred per run).
     m_overlay->setOccupancy([this](const QRectF &rect) {
         int inside = 0;
-        const std::size_t ax = std::size_t(m_scene.view.axes[0]), ay = std::size_t(m_scene.view.axes[1]);
+        const std::size_t ax = std::size_t(scene().view.axes[0]), ay = std::size_t(scene().view.axes[1]);
         for (const auto &[key, outcome] : m_engine->outcomes()) {
             const Trajectory &t = outcome->trajectory;
             const std::size_t d = std::size_t(t.dimension), stride = std::max<std::size_t>(1, t.size() / 400);
@@ -164,7 +147,12 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     buildActions();
     buildDocks();
 
-    connect(m_timer, &QTimer::timeout, this, &MainWindow::advanceAnimation);
+    connect(m_clock, &AnimationClock::playingChanged, this,
+            [this](bool playing) { m_playAction->setText(playing ? tr("Pause") : tr("Play")); });
+    connect(m_clock, &AnimationClock::timeChanged, this, [this] {
+        m_canvas->setTime(m_clock->shownTime());
+        updateTimeSlider();
+    });
     connect(m_engine, &ComputeEngine::runFinished, this, &MainWindow::onRunFinished);
     connect(m_engine, &ComputeEngine::referenceFinished, this, &MainWindow::onRunFinished);
     connect(m_engine, &ComputeEngine::allFinished, this, &MainWindow::onAllFinished);
@@ -173,7 +161,7 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     m_statisticsTimer->setSingleShot(true);
     m_statisticsTimer->setInterval(100);
     connect(m_statisticsTimer, &QTimer::timeout, this,
-            [this] { m_integratorsPanel->showStatistics(m_scene, *m_engine); });
+            [this] { m_integratorsPanel->showStatistics(scene(), *m_engine); });
     // QProgressBar::setValue repaints at once, flushing the dirty canvas inside every delivery
     // (a 600-run recompute took 40 s that way, bench_ui): the bar follows at 10 Hz instead.
     connect(m_engine, &ComputeEngine::progressChanged, this, [this](int done, int total) {
@@ -205,26 +193,19 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
         statusBar()->showMessage(message, 8000);
     });
 
-    m_recovery = new SceneRecovery(SceneRecovery::defaultPath(), this);
     m_ask = [this](const QString &question, QMessageBox::StandardButtons buttons) {
         return QMessageBox::question(this, tr("FieldLab"), question, buttons);
     };
-    // Every 30 s the scene is written to the recovery file if it changed (and only then).
-    m_autosave = new QTimer(this);
-    m_autosave->setInterval(30000);
-    connect(m_autosave, &QTimer::timeout, this, [this] {
-        QString error;
-        if (!m_recovery->autosave(m_scene, &error))
-            statusBar()->showMessage(tr("Autosave failed: %1").arg(error), 8000);
+    connect(m_document, &SceneDocument::autosaveFailed, this, [this](const QString &error) {
+        statusBar()->showMessage(tr("Autosave failed: %1").arg(error), 8000);
     });
-    m_autosave->start();
+    connectDocument();
 
     populateGallery();
     resize(1400, 900);
     // The first lesson, not remembered as the last scene: startUp() still has to read that one.
     if (!loadScene(galleryPaths().value(0), nullptr))
         adoptScene(defaultScene(), QString());
-    watchForEdits();
 }
 
 bool MainWindow::startUp(const QString &file, QString *error)
@@ -242,8 +223,9 @@ bool MainWindow::startUp(const QString &file, QString *error)
 
 MainWindow::~MainWindow()
 {
-    // The stack is a child: QObject deletes it after this destructor, and its clear() then signals.
-    disconnect(m_undo, nullptr, this, nullptr);
+    // The document is a child: QObject deletes it after this destructor, and its stack's clear() then signals.
+    disconnect(m_document, nullptr, this, nullptr);
+    disconnect(m_document->undoStack(), nullptr, this, nullptr);
     m_engine->cancelAll();
     m_engine->waitForIdle();
 }
@@ -342,17 +324,16 @@ void MainWindow::buildActions()
     m_timeSlider->setMinimumWidth(260);
     m_timeSlider->setAccessibleName(tr("Time"));
     bar->addWidget(m_timeSlider);
-    connect(m_timeSlider, &QSlider::sliderMoved, this, [this](int position) {
-        const auto [start, end] = animatedSpan(m_scene.time);
-        m_time = start + (end - start) * position / 1000.0;
-        m_canvas->setTime(m_time);
-        updateTimeSlider();
-    });
+    connect(m_timeSlider, &QSlider::sliderMoved, m_clock, [this](int position) { m_clock->seek(position / 1000.0); });
     m_speed = new QComboBox(bar);
     for (const double s : {0.25, 0.5, 1.0, 2.0, 4.0})
         m_speed->addItem(QStringLiteral("%1×").arg(s));
     m_speed->setCurrentIndex(2);
     m_speed->setToolTip(tr("Animation speed"));
+    connect(m_speed, &QComboBox::currentIndexChanged, m_clock, [this](int index) {
+        static const double speeds[] = {0.25, 0.5, 1, 2, 4};
+        m_clock->setSpeed(speeds[index]);
+    });
     bar->addWidget(m_speed);
 
     QToolBar *modes = addToolBar(tr("Mode"));
@@ -469,7 +450,7 @@ void MainWindow::showShortcuts()
 
 void MainWindow::updateLessonOverlay()
 {
-    m_overlay->setLesson(galleryText(m_scene.title), galleryText(m_scene.whatToDo), galleryText(m_scene.whatToLookFor));
+    m_overlay->setLesson(galleryText(scene().title), galleryText(scene().whatToDo), galleryText(scene().whatToLookFor));
     const QString tip = m_overlay->hasLesson()
                             ? tr("Show what to do and what to look for in this lesson over the canvas (%1)")
                                   .arg(keys::lessonOverlay().toString(QKeySequence::NativeText))
@@ -478,26 +459,7 @@ void MainWindow::updateLessonOverlay()
     m_overlayAction->setStatusTip(tip);
 }
 
-void MainWindow::stepFrame(int direction)
-{
-    if (m_playing)
-        togglePlaying();
-    const auto [start, end] = animatedSpan(m_scene.time);
-    const double frame = m_scene.time.frame;
-    if (start == end || !(frame > 0))
-        return;
-    const double sign = end > start ? 1.0 : -1.0;
-    const double frames = std::abs(end - start) / frame; // the last one may be partial: it ends at `end`
-    // Counted from the start, so that n frames forward and n back return exactly where they began;
-    // a time between frames (a paused animation) goes to the neighbouring frame.
-    const double at = (m_time - start) * sign / frame;
-    constexpr double kSlack = 1e-9;
-    double n = direction > 0 ? std::floor(at + kSlack) + 1 : std::ceil(at - kSlack) - 1;
-    n = std::clamp(n, 0.0, std::ceil(frames - kSlack));
-    m_time = n >= frames ? end : start + sign * n * frame;
-    m_canvas->setTime(m_time);
-    updateTimeSlider();
-}
+void MainWindow::stepFrame(int direction) { m_clock->stepFrame(direction); }
 
 void MainWindow::openAdjacentLesson(int delta)
 {
@@ -518,10 +480,10 @@ void MainWindow::openAdjacentLesson(int delta)
 void MainWindow::buildEditMenu()
 {
     QMenu *edit = menuBar()->addMenu(tr("&Edit"));
-    m_undoAction = m_undo->createUndoAction(this, tr("Undo"));
+    m_undoAction = m_document->undoStack()->createUndoAction(this, tr("Undo"));
     m_undoAction->setObjectName(QStringLiteral("undo"));
     m_undoAction->setShortcuts(QKeySequence::Undo);
-    m_redoAction = m_undo->createRedoAction(this, tr("Redo"));
+    m_redoAction = m_document->undoStack()->createRedoAction(this, tr("Redo"));
     m_redoAction->setObjectName(QStringLiteral("redo"));
     // Ctrl+Shift+Z first (the one the menu shows), the platform's Redo, and Ctrl+Y whatever the
     // platform prefers.
@@ -646,8 +608,8 @@ void MainWindow::buildDocks()
     auto *analysis = new AnalysisDock(this);
     addDockWidget(Qt::RightDockWidgetArea, analysis);
     analysis->hide();
-    connect(m_engine, &ComputeEngine::allFinished, analysis, [this, analysis] { analysis->setScene(m_scene); });
-    connect(m_timeSlider, &QSlider::valueChanged, analysis, [this, analysis] { analysis->setAnimationTime(m_time); });
+    connect(m_engine, &ComputeEngine::allFinished, analysis, [this, analysis] { analysis->setScene(scene()); });
+    connect(m_timeSlider, &QSlider::valueChanged, analysis, [this, analysis] { analysis->setAnimationTime(m_clock->time()); });
     // The stability tab shows the integrator selected in the panel; the panel marks a row whose
     // hλ leaves the method's region.
     connect(m_integratorsPanel, &IntegratorsPanel::integratorSelected, analysis, &AnalysisDock::setSelectedIntegrator);
@@ -659,7 +621,7 @@ void MainWindow::buildDocks()
     // The selected seed's components against t, beside the canvas, following the animation.
     m_timeSeries = new TimeSeriesDock(this);
     addDockWidget(Qt::RightDockWidgetArea, m_timeSeries);
-    m_timeSeries->setSources(&m_scene, m_engine);
+    m_timeSeries->setSources(&scene(), m_engine);
     connect(m_canvas, &CanvasWidget::seedSelected, m_timeSeries, &TimeSeriesDock::selectSeed);
     connect(m_canvas, &CanvasWidget::timeChanged, m_timeSeries, &TimeSeriesDock::setAnimationTime);
     connect(m_engine, &ComputeEngine::allFinished, m_timeSeries, &TimeSeriesDock::refresh);
@@ -743,12 +705,7 @@ bool MainWindow::loadScene(const QString &path, QString *error)
 
 void MainWindow::adoptScene(const Scene &scene, const QString &filePath)
 {
-    setScene(scene);
-    m_filePath = filePath;
-    m_opened = m_scene;
-    if (m_recovery != nullptr)
-        m_recovery->setBaseline(m_scene);
-    m_undo->setClean();
+    m_document->adopt(scene, filePath);
     updateWindowTitle();
     updateModifiedState();
 }
@@ -797,48 +754,20 @@ bool fieldReplaced(const FieldDef &before, const FieldDef &after)
 
 void MainWindow::updateWindowTitle()
 {
-    QString name = m_filePath.isEmpty() ? galleryText(m_scene.title) : QFileInfo(m_filePath).fileName();
+    const QString &path = m_document->filePath();
+    const Scene &opened = m_document->baseline();
+    QString name = path.isEmpty() ? galleryText(scene().title) : QFileInfo(path).fileName();
     // A lesson whose field was replaced is not that lesson any more, unless the user named it.
-    if (m_filePath.isEmpty() && m_galleryIndex >= 0 && m_scene.title == m_opened.title &&
-        fieldReplaced(m_opened.field, m_scene.field))
-        name = tr("Untitled (from %1)").arg(galleryText(m_opened.title));
+    if (path.isEmpty() && m_galleryIndex >= 0 && scene().title == opened.title && fieldReplaced(opened.field, scene().field))
+        name = tr("Untitled (from %1)").arg(galleryText(opened.title));
     setWindowTitle(tr("%1[*] — FieldLab").arg(name));
 }
 
 void MainWindow::updateModifiedState()
 {
-    const bool modified = m_recovery != nullptr && isModified();
+    const bool modified = isModified();
     setWindowModified(modified);
-    m_revertAction->setEnabled(modified && !m_filePath.isEmpty());
-}
-
-void MainWindow::watchForEdits()
-{
-    // Every edit starts from one of these; comparing the scene with the saved one costs a
-    // serialisation, so a drag or a typed field is checked at most 10 times a second.
-    m_modifiedCheck = new QTimer(this);
-    m_modifiedCheck->setSingleShot(true);
-    m_modifiedCheck->setInterval(100);
-    connect(m_modifiedCheck, &QTimer::timeout, this, &MainWindow::updateModifiedState);
-    auto later = [this] {
-        if (!m_modifiedCheck->isActive())
-            m_modifiedCheck->start();
-    };
-    connect(m_canvas, &CanvasWidget::seedAddRequested, this, later);
-    connect(m_canvas, &CanvasWidget::seedMoveRequested, this, later);
-    connect(m_canvas, &CanvasWidget::seedRemoveRequested, this, later);
-    connect(m_canvas, &CanvasWidget::viewChangeRequested, this, later);
-    connect(m_canvas, &CanvasWidget::strokeDrawn, this, later);
-    connect(m_canvas, &CanvasWidget::strokeEraseRequested, this, later);
-    connect(m_scenePanel, &ScenePanel::fieldEdited, this, later);
-    connect(m_scenePanel, &ScenePanel::viewEdited, this, later);
-    connect(m_integratorsPanel, &IntegratorsPanel::integratorEdited, this, later);
-    connect(m_integratorsPanel, &IntegratorsPanel::integratorAddRequested, this, later);
-    connect(m_integratorsPanel, &IntegratorsPanel::integratorRemoveRequested, this, later);
-    connect(m_undo, &QUndoStack::indexChanged, this, later); // an undo or redo, by key or menu
-    // The View menu's layers and direction of time, Fit, and whatever menu or toolbar action comes.
-    for (QAction *action : findChildren<QAction *>())
-        connect(action, &QAction::triggered, this, later);
+    m_revertAction->setEnabled(modified && !m_document->filePath().isEmpty());
 }
 
 bool MainWindow::saveScene(const QString &fileName, QString *error)
@@ -847,31 +776,28 @@ bool MainWindow::saveScene(const QString &fileName, QString *error)
     if (m_scenePanel->hasPendingExpressions())
         m_scenePanel->commitExpressions();
     try {
-        saveSceneFile(fileName.toStdString(), m_scene);
+        saveSceneFile(fileName.toStdString(), scene());
     } catch (const std::exception &e) {
         if (error != nullptr)
             *error = QString::fromUtf8(e.what());
         return false;
     }
-    m_filePath = QFileInfo(fileName).absoluteFilePath();
-    m_opened = m_scene;
-    m_recovery->setBaseline(m_scene);
-    m_undo->setClean();
-    rememberScene(m_filePath);
+    m_document->markSaved(QFileInfo(fileName).absoluteFilePath());
+    rememberScene(m_document->filePath());
     updateWindowTitle();
     updateModifiedState();
     statusBar()->showMessage(tr("Saved %1").arg(fileName), 5000);
     return true;
 }
 
-bool MainWindow::isModified() const { return m_recovery->isModified(m_scene); }
+bool MainWindow::isModified() const { return m_document->isModified(); }
 
 bool MainWindow::confirmDiscardChanges()
 {
     if (!isModified())
         return true;
     const auto answer = m_ask(tr("The scene '%1' has changes that are not saved. Save them?")
-                                  .arg(galleryText(m_scene.title)),
+                                  .arg(galleryText(scene().title)),
                               QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
     if (answer == QMessageBox::Discard)
         return true;
@@ -882,22 +808,20 @@ bool MainWindow::confirmDiscardChanges()
 
 void MainWindow::setRecoveryFile(const QString &path)
 {
-    delete m_recovery;
-    m_recovery = new SceneRecovery(path, this);
-    m_recovery->setBaseline(m_scene);
+    m_document->setRecoveryFile(path);
     updateModifiedState();
 }
 
-void MainWindow::setAutosaveInterval(int milliseconds) { m_autosave->setInterval(milliseconds); }
+void MainWindow::setAutosaveInterval(int milliseconds) { m_document->setAutosaveInterval(milliseconds); }
 
 bool MainWindow::offerRecovery()
 {
     QString error;
-    const std::optional<Scene> recovered = SceneRecovery::recover(m_recovery->path(), &error);
+    const std::optional<Scene> recovered = SceneRecovery::recover(recovery()->path(), &error);
     if (!recovered) {
         if (!error.isEmpty())
             statusBar()->showMessage(tr("The recovery file could not be read (%1); it was left at %2")
-                                         .arg(error, m_recovery->path()), 10000);
+                                         .arg(error, recovery()->path()), 10000);
         return false;
     }
     const auto answer = m_ask(tr("FieldLab did not close properly last time. Restore the scene '%1' "
@@ -905,15 +829,14 @@ bool MainWindow::offerRecovery()
                                   .arg(galleryText(recovered->title)),
                               QMessageBox::Yes | QMessageBox::No);
     if (answer != QMessageBox::Yes) {
-        m_recovery->discard();
+        recovery()->discard();
         return false;
     }
     // Restored work is unsaved work: the baseline stays what it was, so it counts as modified.
-    setScene(*recovered);
-    m_filePath.clear();
+    m_document->restore(*recovered);
     updateWindowTitle();
     updateModifiedState();
-    statusBar()->showMessage(tr("Restored from %1").arg(m_recovery->path()), 8000);
+    statusBar()->showMessage(tr("Restored from %1").arg(recovery()->path()), 8000);
     return true;
 }
 
@@ -923,7 +846,7 @@ void MainWindow::closeEvent(QCloseEvent *event)
         event->ignore();
         return;
     }
-    m_recovery->discard();
+    recovery()->discard();
     m_settings->setWindowLayout(saveGeometry(), saveState(kLayoutVersion));
     event->accept();
 }
@@ -945,48 +868,137 @@ void MainWindow::dropEvent(QDropEvent *event)
     QTimer::singleShot(0, this, [this, path] { openAfterAsking(path); });
 }
 
-void MainWindow::setScene(const Scene &scene)
+void MainWindow::setScene(const Scene &scene) { m_document->setScene(scene); }
+
+void MainWindow::connectDocument()
 {
-    m_scene = scene;
+    SceneDocument *d = m_document;
+    connect(d, &SceneDocument::sceneReplaced, this, &MainWindow::showNewScene);
+    connect(d, &SceneDocument::seedInserted, this, [this](std::size_t seed) {
+        m_engine->insertSeed(scene(), seed); // only its runs; later seeds' shift up
+        seedsChanged(true);
+    });
+    connect(d, &SceneDocument::seedMoved, this, [this](std::size_t seed) {
+        m_engine->updateSeed(scene(), seed);
+        seedsChanged(false);
+    });
+    connect(d, &SceneDocument::seedRemoved, this, [this](std::size_t seed) {
+        m_engine->removeSeed(scene(), seed);
+        seedsChanged(true);
+    });
+    connect(d, &SceneDocument::viewChanged, this, [this] {
+        showViewInPanel();
+        m_phase->setScene(scene()); // nullclines and equilibria are searched in the view
+        m_timeSeries->refresh();    // the drawn components may have changed
+        m_canvas->update();
+    });
+    connect(d, &SceneDocument::fieldChanged, this, [this](bool showInPanel) {
+        rebuildField();
+        if (showInPanel)
+            m_scenePanel->showScene(scene());
+        m_engine->setScene(scene());
+        updateWindowTitle();
+    });
+    connect(d, &SceneDocument::integratorInserted, this, [this](std::size_t row) {
+        m_integratorsPanel->setIntegrators(scene().integrators);
+        if (row + 1 == scene().integrators.size())
+            m_engine->updateIntegrator(scene(), row); // only its runs
+        else
+            m_engine->setScene(scene()); // indices shift: recompute
+        m_canvas->update();
+    });
+    connect(d, &SceneDocument::integratorRemoved, this, [this](std::size_t row) {
+        m_integratorsPanel->setIntegrators(scene().integrators);
+        if (row == scene().integrators.size())
+            m_engine->updateIntegrator(scene(), row); // the last one: its runs go, nothing else moves
+        else
+            m_engine->setScene(scene()); // indices shift: recompute
+        m_canvas->update();
+    });
+    connect(d, &SceneDocument::integratorChanged, this, [this](std::size_t row, bool showInPanel) {
+        // Not while the row's own widgets are editing: rebuilding the row would delete the sender.
+        if (showInPanel)
+            m_integratorsPanel->setIntegrators(scene().integrators);
+        m_engine->updateIntegrator(scene(), row);
+        m_canvas->update();
+    });
+    connect(d, &SceneDocument::showFlagChanged, this, [this](ShowFlag flag) {
+        showChecksInMenu();
+        if (flag == &ShowDef::steps)
+            m_engine->setScene(scene()); // step records are kept only when shown
+        m_phase->setScene(scene());      // computes a phase-plane layer only while it is shown
+        m_canvas->update();
+    });
+    connect(d, &SceneDocument::timeDirectionChanged, this, [this] {
+        showChecksInMenu();
+        m_engine->setScene(scene());
+        resetAnimation(); // the runs now start elsewhere in t
+    });
+    connect(d, &SceneDocument::sceneEdited, this, [this](bool runsChanged, bool spanChanged, bool showInPanel) {
+        if (runsChanged) {
+            rebuildField();
+            m_engine->setScene(scene()); // every run, to the new end
+            m_timeSeries->refresh();
+        }
+        if (spanChanged)
+            resetAnimation();
+        if (showInPanel)
+            m_scenePanel->showScene(scene());
+        updateLessonOverlay();
+        updateWindowTitle();
+        m_canvas->update();
+    });
+    connect(d, &SceneDocument::modifiedChanged, this, &MainWindow::updateModifiedState);
+    connect(d, &SceneDocument::pathChanged, this, &MainWindow::updateModifiedState);
+}
+
+void MainWindow::seedsChanged(bool countChanged)
+{
+    m_phase->setScene(scene());
+    if (countChanged)
+        m_timeSeries->refresh();
+    m_scenePanel->jacobianView()->setSeeds(scene().seeds);
+    m_canvas->update();
+}
+
+void MainWindow::showNewScene()
+{
     m_galleryIndex = -1; // openScene says when it is a lesson
     m_scenePanel->forgetSliderRanges();
-    m_time = animatedSpan(scene.time).first;
     rebuildField();
     updateLessonOverlay();
-    m_scenePanel->showScene(m_scene);
-    m_integratorsPanel->setIntegrators(m_scene.integrators);
+    m_scenePanel->showScene(scene());
+    m_integratorsPanel->setIntegrators(scene().integrators);
     showChecksInMenu();
-    m_engine->setScene(m_scene);
-    m_canvas->setTime(m_playing ? m_time : std::nan(""));
-    updateTimeSlider();
-    m_undo->clear(); // another scene: the steps of this one no longer apply
+    m_engine->setScene(scene());
+    m_clock->reset();
 }
 
 void MainWindow::showChecksInMenu()
 {
     for (const auto &[action, flag] : m_showActions) {
         const QSignalBlocker block(action);
-        action->setChecked(m_scene.show.*flag);
+        action->setChecked(scene().show.*flag);
     }
     for (const auto &[action, direction] : m_directionActions) {
         const QSignalBlocker block(action);
-        action->setChecked(m_scene.time.direction == direction);
+        action->setChecked(scene().time.direction == direction);
     }
 }
 
 void MainWindow::rebuildField()
 {
     try {
-        m_field = buildSystem(m_scene.field);
+        m_field = buildSystem(scene().field);
     } catch (const std::exception &e) {
         m_field.reset();
         statusBar()->showMessage(QString::fromUtf8(e.what()), 10000);
     }
-    m_canvas->setScene(&m_scene, m_field.get());
+    m_canvas->setScene(&scene(), m_field.get());
     showViewInPanel();
-    m_phase->setScene(m_scene);
-    m_scenePanel->jacobianView()->setField(m_scene.field, m_field.get(), m_scene.time.t0);
-    m_scenePanel->jacobianView()->setSeeds(m_scene.seeds);
+    m_phase->setScene(scene());
+    m_scenePanel->jacobianView()->setField(scene().field, m_field.get(), scene().time.t0);
+    m_scenePanel->jacobianView()->setSeeds(scene().seeds);
 }
 
 void MainWindow::onRunFinished()
@@ -1001,110 +1013,69 @@ void MainWindow::onRunFinished()
 void MainWindow::onAllFinished()
 {
     m_statisticsTimer->stop();
-    m_integratorsPanel->showStatistics(m_scene, *m_engine);
+    m_integratorsPanel->showStatistics(scene(), *m_engine);
     QStringList problems;
     for (const auto &[key, outcome] : m_engine->outcomes())
         if (outcome->result.status != RunStatus::Ok && problems.size() < 3)
-            problems << statusSentence(m_scene, key.first, outcome->result);
+            problems << statusSentence(scene(), key.first, outcome->result);
     if (!problems.isEmpty())
         statusBar()->showMessage(problems.join(QStringLiteral("; ")));
     else
         statusBar()->showMessage(tr("%n run(s) reached t = %1", nullptr, int(m_engine->outcomes().size()))
-                                     .arg(m_scene.time.t1, 0, 'g', 4));
+                                     .arg(scene().time.t1, 0, 'g', 4));
     m_canvas->update();
 }
 
 void MainWindow::addSeed(const QPointF &world)
 {
-    if (std::holds_alternative<ParticlesDef>(m_scene.field)) {
+    if (std::holds_alternative<ParticlesDef>(scene().field)) {
         statusBar()->showMessage(tr("A particle scene starts from its particles: seeds do not apply."), 5000);
         return;
     }
-    const int n = fieldDimension(m_scene.field);
+    const int n = fieldDimension(scene().field);
     std::vector<double> seed(std::size_t(n), 0.0);
-    if (!m_scene.seeds.empty())
-        seed = m_scene.seeds.front();
-    else if (const auto *preset = std::get_if<PresetFieldDef>(&m_scene.field))
+    if (!scene().seeds.empty())
+        seed = scene().seeds.front();
+    else if (const auto *preset = std::get_if<PresetFieldDef>(&scene().field))
         if (const PresetInfo *info = findPreset(preset->name))
             seed = info->x0;
     seed.resize(std::size_t(n), 0.0);
-    seed[std::size_t(m_scene.view.axes[0])] = world.x();
-    seed[std::size_t(m_scene.view.axes[1])] = world.y();
-    m_undo->push(new SeedCommand(this, m_gesture, SeedCommand::Kind::Add, m_scene.seeds.size(), {}, seed));
+    seed[std::size_t(scene().view.axes[0])] = world.x();
+    seed[std::size_t(scene().view.axes[1])] = world.y();
+    m_document->undoStack()->push(new SeedCommand(m_document, m_gesture, SeedCommand::Kind::Add, scene().seeds.size(), {}, seed));
 }
 
 void MainWindow::moveSeed(int seed, const QPointF &world, bool)
 {
-    if (seed < 0 || seed >= int(m_scene.seeds.size()))
+    if (seed < 0 || seed >= int(scene().seeds.size()))
         return;
-    const std::vector<double> &before = m_scene.seeds[std::size_t(seed)];
+    const std::vector<double> &before = scene().seeds[std::size_t(seed)];
     std::vector<double> x = before;
-    x[std::size_t(m_scene.view.axes[0])] = world.x();
-    x[std::size_t(m_scene.view.axes[1])] = world.y();
+    x[std::size_t(scene().view.axes[0])] = world.x();
+    x[std::size_t(scene().view.axes[1])] = world.y();
     // The moves of one drag merge into one step (into the seed's addition if the drag placed it).
-    m_undo->push(new SeedCommand(this, m_gesture, SeedCommand::Kind::Move, std::size_t(seed), before, x));
+    m_document->undoStack()->push(new SeedCommand(m_document, m_gesture, SeedCommand::Kind::Move, std::size_t(seed), before, x));
 }
 
 void MainWindow::removeSeed(int seed)
 {
-    if (seed < 0 || seed >= int(m_scene.seeds.size()))
+    if (seed < 0 || seed >= int(scene().seeds.size()))
         return;
-    m_undo->push(new SeedCommand(this, m_gesture, SeedCommand::Kind::Remove, std::size_t(seed),
-                                 m_scene.seeds[std::size_t(seed)], {}));
+    m_document->undoStack()->push(new SeedCommand(m_document, m_gesture, SeedCommand::Kind::Remove, std::size_t(seed),
+                                 scene().seeds[std::size_t(seed)], {}));
 }
 
-void MainWindow::insertSeedAt(std::size_t seed, const std::vector<double> &x)
-{
-    seed = std::min(seed, m_scene.seeds.size());
-    m_scene.seeds.insert(m_scene.seeds.begin() + std::ptrdiff_t(seed), x);
-    m_engine->insertSeed(m_scene, seed); // only its runs; later seeds' shift up
-    m_phase->setScene(m_scene);
-    m_timeSeries->refresh();
-    m_scenePanel->jacobianView()->setSeeds(m_scene.seeds);
-    m_canvas->update();
-}
-
-void MainWindow::placeSeed(std::size_t seed, const std::vector<double> &x)
-{
-    if (seed >= m_scene.seeds.size())
-        return;
-    m_scene.seeds[seed] = x;
-    m_engine->updateSeed(m_scene, seed);
-    m_phase->setScene(m_scene);
-    m_scenePanel->jacobianView()->setSeeds(m_scene.seeds);
-    m_canvas->update();
-}
-
-void MainWindow::eraseSeedAt(std::size_t seed)
-{
-    if (seed >= m_scene.seeds.size())
-        return;
-    m_scene.seeds.erase(m_scene.seeds.begin() + std::ptrdiff_t(seed));
-    m_engine->removeSeed(m_scene, seed);
-    m_phase->setScene(m_scene);
-    m_timeSeries->refresh();
-    m_scenePanel->jacobianView()->setSeeds(m_scene.seeds);
-    m_canvas->update();
-}
-
-void MainWindow::changeView(const ViewDef &view)
-{
-    m_scene.view = view;
-    showViewInPanel();
-    m_phase->setScene(m_scene); // nullclines and equilibria are searched in the view
-    m_timeSeries->refresh();    // the drawn components may have changed
-    m_canvas->update();
-}
+void MainWindow::changeView(const ViewDef &view) { m_document->setView(view); }
 
 void MainWindow::showViewInPanel()
 {
     QStringList names;
-    if (std::holds_alternative<ParticlesDef>(m_scene.field))
+    if (std::holds_alternative<ParticlesDef>(scene().field))
         names << QStringLiteral("x") << QStringLiteral("y"); // particle positions, in the plane
     else if (m_field)
         for (const std::string &name : m_field->variableNames())
             names << QString::fromStdString(name);
-    m_scenePanel->showView(m_scene.view, names);
+    m_scenePanel->showView(scene().view, names);
     m_timeSeries->setVariableNames(names);
 }
 
@@ -1115,7 +1086,7 @@ void MainWindow::fitView()
         const Trajectory &t = outcome->trajectory;
         for (std::size_t i = 0; i < t.size(); ++i)
             for (int a = 0; a < 2; ++a) {
-                const double v = t.states[i * std::size_t(t.dimension) + std::size_t(m_scene.view.axes[std::size_t(a)])];
+                const double v = t.states[i * std::size_t(t.dimension) + std::size_t(scene().view.axes[std::size_t(a)])];
                 if (std::isfinite(v) && std::abs(v) < 1e6) {
                     lo[a] = std::min(lo[a], v);
                     hi[a] = std::max(hi[a], v);
@@ -1124,7 +1095,7 @@ void MainWindow::fitView()
     }
     if (!(hi[0] > lo[0]) || !(hi[1] > lo[1]))
         return;
-    ViewDef view = m_scene.view;
+    ViewDef view = scene().view;
     for (int a = 0; a < 2; ++a) {
         auto &range = a == 0 ? view.x : view.y;
         if (view.logScale[std::size_t(a)])
@@ -1135,123 +1106,56 @@ void MainWindow::fitView()
     changeView(view);
 }
 
-void MainWindow::togglePlaying()
-{
-    m_playing = !m_playing;
-    m_playAction->setText(m_playing ? tr("Pause") : tr("Play"));
-    if (m_playing) {
-        const auto [start, end] = animatedSpan(m_scene.time);
-        if (!std::isfinite(m_canvas->time()) || (end - start) * (m_time - end) >= 0)
-            m_time = start;
-        m_canvas->setTime(m_time);
-        m_timer->start();
-    } else {
-        m_timer->stop();
-    }
-    updateTimeSlider();
-}
+bool MainWindow::isPlaying() const { return m_clock->isPlaying(); }
 
-void MainWindow::resetAnimation()
-{
-    m_time = animatedSpan(m_scene.time).first;
-    m_canvas->setTime(m_playing ? m_time : std::nan(""));
-    updateTimeSlider();
-}
+void MainWindow::togglePlaying() { m_clock->togglePlaying(); }
 
-void MainWindow::advanceAnimation()
-{
-    static const double speeds[] = {0.25, 0.5, 1, 2, 4};
-    const auto [start, end] = animatedSpan(m_scene.time);
-    const double span = end - start;
-    m_time += span * speeds[m_speed->currentIndex()] * (m_timer->interval() / 1000.0) / kSecondsPerSpan;
-    if ((span > 0 && m_time >= end) || (span < 0 && m_time <= end)) {
-        m_time = end;
-        togglePlaying();
-    }
-    m_canvas->setTime(m_time);
-    updateTimeSlider();
-}
+void MainWindow::resetAnimation() { m_clock->reset(); }
 
 void MainWindow::updateTimeSlider()
 {
-    const auto [start, end] = animatedSpan(m_scene.time);
-    const double span = end - start;
+    const auto [start, end] = m_clock->span();
+    const double span = end - start, time = m_clock->time();
     const QSignalBlocker block(m_timeSlider);
-    m_timeSlider->setValue(span != 0 ? int(std::round((m_time - start) / span * 1000)) : 0);
-    m_timeLabel->setText(tr("t = %1").arg(m_time, 0, 'g', 4));
+    m_timeSlider->setValue(span != 0 ? int(std::round((time - start) / span * 1000)) : 0);
+    m_timeLabel->setText(tr("t = %1").arg(time, 0, 'g', 4));
 }
 
 void MainWindow::addIntegrator()
 {
     IntegratorDef integrator;
     integrator.solver.method = "rk4";
-    integrator.solver.h = m_scene.integrators.empty() ? 0.05 : m_scene.integrators.back().solver.h;
+    integrator.solver.h = scene().integrators.empty() ? 0.05 : scene().integrators.back().solver.h;
     if (integrator.solver.h <= 0)
         integrator.solver.h = 0.05;
-    integrator.color = integratorPalette()[m_scene.integrators.size() % integratorPalette().size()];
-    m_undo->push(new IntegratorCommand(this, m_gesture, IntegratorCommand::Kind::Add, m_scene.integrators.size(), {},
+    integrator.color = integratorPalette()[scene().integrators.size() % integratorPalette().size()];
+    m_document->undoStack()->push(new IntegratorCommand(m_document, m_gesture, IntegratorCommand::Kind::Add, scene().integrators.size(), {},
                                        integrator));
 }
 
 void MainWindow::removeIntegrator(int row)
 {
-    if (row < 0 || row >= int(m_scene.integrators.size()))
+    if (row < 0 || row >= int(scene().integrators.size()))
         return;
-    m_undo->push(new IntegratorCommand(this, m_gesture, IntegratorCommand::Kind::Remove, std::size_t(row),
-                                       m_scene.integrators[std::size_t(row)], {}));
+    m_document->undoStack()->push(new IntegratorCommand(m_document, m_gesture, IntegratorCommand::Kind::Remove, std::size_t(row),
+                                       scene().integrators[std::size_t(row)], {}));
 }
 
 void MainWindow::editIntegrator(int row, const IntegratorDef &integrator)
 {
-    if (row < 0 || row >= int(m_scene.integrators.size()))
+    if (row < 0 || row >= int(scene().integrators.size()))
         return;
     if (auto problem = validateSolverDef(integrator.solver)) {
         statusBar()->showMessage(tr("Integrator %1: %2").arg(row + 1).arg(QString::fromStdString(*problem)), 8000);
         return; // the previous settings stay
     }
     // A row re-sent unchanged (a tolerance cell left as it was) is no step.
-    Scene edited = m_scene;
+    Scene edited = scene();
     edited.integrators[std::size_t(row)] = integrator;
-    if (serializeScene(edited) == serializeScene(m_scene))
+    if (serializeScene(edited) == serializeScene(scene()))
         return;
-    m_undo->push(new IntegratorCommand(this, m_gesture, IntegratorCommand::Kind::Edit, std::size_t(row),
-                                       m_scene.integrators[std::size_t(row)], integrator));
-}
-
-void MainWindow::insertIntegratorAt(std::size_t row, const IntegratorDef &integrator)
-{
-    row = std::min(row, m_scene.integrators.size());
-    m_scene.integrators.insert(m_scene.integrators.begin() + std::ptrdiff_t(row), integrator);
-    m_integratorsPanel->setIntegrators(m_scene.integrators);
-    if (row + 1 == m_scene.integrators.size())
-        m_engine->updateIntegrator(m_scene, row); // only its runs
-    else
-        m_engine->setScene(m_scene); // indices shift: recompute
-    m_canvas->update();
-}
-
-void MainWindow::eraseIntegratorAt(std::size_t row)
-{
-    if (row >= m_scene.integrators.size())
-        return;
-    m_scene.integrators.erase(m_scene.integrators.begin() + std::ptrdiff_t(row));
-    m_integratorsPanel->setIntegrators(m_scene.integrators);
-    if (row == m_scene.integrators.size())
-        m_engine->updateIntegrator(m_scene, row); // the last one: its runs go, nothing else moves
-    else
-        m_engine->setScene(m_scene); // indices shift: recompute
-    m_canvas->update();
-}
-
-void MainWindow::applyIntegrator(std::size_t row, const IntegratorDef &integrator, bool showInPanel)
-{
-    if (row >= m_scene.integrators.size())
-        return;
-    m_scene.integrators[row] = integrator;
-    if (showInPanel)
-        m_integratorsPanel->setIntegrators(m_scene.integrators);
-    m_engine->updateIntegrator(m_scene, row);
-    m_canvas->update();
+    m_document->undoStack()->push(new IntegratorCommand(m_document, m_gesture, IntegratorCommand::Kind::Edit, std::size_t(row),
+                                       scene().integrators[std::size_t(row)], integrator));
 }
 
 namespace {
@@ -1287,79 +1191,30 @@ void MainWindow::editField(const FieldDef &field)
         statusBar()->showMessage(QString::fromUtf8(e.what()), 8000);
         return; // the previous field stays
     }
-    const std::string parameter = changedParameter(m_scene.field, field);
+    const std::string parameter = changedParameter(scene().field, field);
     const QString text = parameter.empty() ? tr("Edit Field")
                                            : tr("Change Parameter %1").arg(QString::fromStdString(parameter));
     // A typing run or a slider sweep is one step.
-    m_undo->push(new FieldCommand(this, m_gesture, text, m_scene.field, field, true));
-}
-
-void MainWindow::applyField(const FieldDef &field, bool showInPanel)
-{
-    m_scene.field = field;
-    rebuildField();
-    if (showInPanel)
-        m_scenePanel->showScene(m_scene);
-    m_engine->setScene(m_scene);
-    updateWindowTitle();
-}
-
-namespace {
-
-/// What the runs depend on: the scene without its texts (a title typed recomputes nothing).
-std::string runsKey(Scene scene)
-{
-    scene.title.clear();
-    scene.description.clear();
-    scene.whatToDo.clear();
-    scene.whatToLookFor.clear();
-    return serializeScene(scene);
-}
-
-} // namespace
-
-void MainWindow::applyEditedScene(const Scene &scene, bool showInPanel)
-{
-    const bool runsChange = runsKey(scene) != runsKey(m_scene);
-    const bool spanChanged = scene.time.t0 != m_scene.time.t0 || scene.time.t1 != m_scene.time.t1;
-    m_scene = scene;
-    if (runsChange) {
-        rebuildField();
-        m_engine->setScene(m_scene); // every run, to the new end
-        m_timeSeries->refresh();
-    }
-    if (spanChanged)
-        resetAnimation();
-    if (showInPanel)
-        m_scenePanel->showScene(m_scene);
-    updateLessonOverlay();
-    updateWindowTitle();
-    m_canvas->update();
+    m_document->undoStack()->push(new FieldCommand(m_document, m_gesture, text, scene().field, field, true));
 }
 
 void MainWindow::pushSceneEdit(const Scene &after, const QString &text, bool mergeable, bool panelShowsIt)
 {
-    try {
-        // The loader's own checks: what the window accepts, the file accepts when read back.
-        parseScene(serializeScene(after));
-        buildSystem(after.field);
-    } catch (const std::exception &e) {
-        const QString message = tr("%1 refused: %2").arg(text, QString::fromUtf8(e.what()));
-        statusBar()->showMessage(message, 8000);
-        if (panelShowsIt)
-            m_scenePanel->showScene(m_scene); // the boxes go back to the scene in use
-        m_scenePanel->showFieldError(message);
+    QString message;
+    if (m_document->pushSceneEdit(after, text, m_gesture, mergeable, panelShowsIt, &message))
         return;
-    }
-    m_undo->push(new SceneEditCommand(this, m_gesture, text, m_scene, after, mergeable, panelShowsIt));
+    statusBar()->showMessage(message, 8000);
+    if (panelShowsIt)
+        m_scenePanel->showScene(scene()); // the boxes go back to the scene in use
+    m_scenePanel->showFieldError(message);
 }
 
 void MainWindow::typeField()
 {
-    const auto *preset = std::get_if<PresetFieldDef>(&m_scene.field);
+    const auto *preset = std::get_if<PresetFieldDef>(&scene().field);
     if (preset == nullptr)
         return;
-    Scene after = m_scene;
+    Scene after = scene();
     try {
         after.field = expressionOfPreset(preset->name, preset->parameters);
     } catch (const std::exception &e) {
@@ -1371,23 +1226,23 @@ void MainWindow::typeField()
 
 void MainWindow::editTitle(const QString &title)
 {
-    Scene after = m_scene;
+    Scene after = scene();
     after.title = title.toStdString();
     pushSceneEdit(after, tr("Edit Title"), true, true);
 }
 
 void MainWindow::editDescription(const QString &description)
 {
-    Scene after = m_scene;
+    Scene after = scene();
     after.description = description.toStdString();
     pushSceneEdit(after, tr("Edit Description"), true, true);
 }
 
 void MainWindow::editTimeSpan(double t0, double t1)
 {
-    if (t0 == m_scene.time.t0 && t1 == m_scene.time.t1)
+    if (t0 == scene().time.t0 && t1 == scene().time.t1)
         return;
-    Scene after = m_scene;
+    Scene after = scene();
     after.time.t0 = t0;
     after.time.t1 = t1;
     pushSceneEdit(after, tr("Change Time Span"), true, true);
@@ -1395,7 +1250,7 @@ void MainWindow::editTimeSpan(double t0, double t1)
 
 void MainWindow::addVariable()
 {
-    const auto *expression = std::get_if<ExpressionDef>(&m_scene.field);
+    const auto *expression = std::get_if<ExpressionDef>(&scene().field);
     if (expression == nullptr)
         return;
     ExpressionDef field = *expression;
@@ -1415,7 +1270,7 @@ void MainWindow::addVariable()
     field.variables.push_back(name);
     field.rhs.push_back("0"); // at rest until its line is typed
     field.exact.clear();      // the closed form was of the smaller system
-    Scene after = m_scene;
+    Scene after = scene();
     after.field = field;
     for (std::vector<double> &seed : after.seeds)
         seed.push_back(0.0);
@@ -1424,7 +1279,7 @@ void MainWindow::addVariable()
 
 void MainWindow::removeVariable(int component)
 {
-    const auto *expression = std::get_if<ExpressionDef>(&m_scene.field);
+    const auto *expression = std::get_if<ExpressionDef>(&scene().field);
     if (expression == nullptr || component < 0 || component >= int(expression->variables.size()) ||
         expression->variables.size() <= 2)
         return;
@@ -1434,7 +1289,7 @@ void MainWindow::removeVariable(int component)
     field.variables.erase(field.variables.begin() + std::ptrdiff_t(k));
     field.rhs.erase(field.rhs.begin() + std::ptrdiff_t(k));
     field.exact.clear();
-    Scene after = m_scene;
+    Scene after = scene();
     after.field = field;
     for (std::vector<double> &seed : after.seeds)
         if (seed.size() > k)
@@ -1458,7 +1313,7 @@ void MainWindow::removeVariable(int component)
 
 void MainWindow::addParameter(const QString &name, double value)
 {
-    const auto *expression = std::get_if<ExpressionDef>(&m_scene.field);
+    const auto *expression = std::get_if<ExpressionDef>(&scene().field);
     if (expression == nullptr)
         return;
     const std::string key = name.toStdString();
@@ -1481,19 +1336,19 @@ void MainWindow::addParameter(const QString &name, double value)
     }
     ExpressionDef field = *expression;
     field.parameters[key] = value;
-    Scene after = m_scene;
+    Scene after = scene();
     after.field = field;
     pushSceneEdit(after, text, false, false);
 }
 
 void MainWindow::removeParameter(const QString &name)
 {
-    const auto *expression = std::get_if<ExpressionDef>(&m_scene.field);
+    const auto *expression = std::get_if<ExpressionDef>(&scene().field);
     if (expression == nullptr || expression->parameters.count(name.toStdString()) == 0)
         return;
     ExpressionDef field = *expression;
     field.parameters.erase(name.toStdString());
-    Scene after = m_scene;
+    Scene after = scene();
     after.field = field;
     // A parameter still used by a formula is refused with the formula's error.
     pushSceneEdit(after, tr("Remove Parameter %1").arg(name), false, false);
@@ -1512,20 +1367,17 @@ void MainWindow::connectJacobianView()
 
 void MainWindow::drawStroke(const std::vector<std::array<double, 2>> &stroke, bool finished)
 {
-    if (std::holds_alternative<ParticlesDef>(m_scene.field) || fieldDimension(m_scene.field) != 2) {
+    if (std::holds_alternative<ParticlesDef>(scene().field) || fieldDimension(scene().field) != 2) {
         if (finished)
             statusBar()->showMessage(tr("Drawing makes a plane field: open a 2-D scene or the drawn-field lesson."), 6000);
         return;
     }
-    if (!m_drawing)
-        m_fieldBeforeDrawing = m_scene.field;
-    if (!std::holds_alternative<DrawnFieldDef>(m_scene.field)) {
-        // The first stroke replaces the field with a drawn one.
-        m_scene.field = DrawnFieldDef{};
-        m_scenePanel->showScene(m_scene);
-    }
-    auto &drawn = std::get<DrawnFieldDef>(m_scene.field);
+    const auto *current = std::get_if<DrawnFieldDef>(&scene().field);
+    // The first stroke replaces the field with a drawn one, which the panel then shows.
+    DrawnFieldDef drawn = current != nullptr ? *current : DrawnFieldDef{};
     if (!m_drawing) {
+        m_fieldBeforeDrawing = scene().field;
+        m_revisionBeforeDrawing = m_document->revision();
         m_strokesBeforeDrawing = drawn; // the strokes this one is added to
         m_drawing = true;
     }
@@ -1534,69 +1386,50 @@ void MainWindow::drawStroke(const std::vector<std::array<double, 2>> &stroke, bo
     if (finished)
         m_drawing = false;
     // The field updates as you paint.
-    rebuildField();
-    m_engine->setScene(m_scene);
+    m_document->setField(drawn, current == nullptr);
     if (finished) // the stroke is one step, made already
-        m_undo->push(new FieldCommand(this, m_gesture, tr("Draw Stroke"), m_fieldBeforeDrawing, m_scene.field, false, true));
-    if (finished)
-        updateWindowTitle(); // the first stroke replaced the lesson's field
+        m_document->undoStack()->push(new FieldCommand(m_document, m_gesture, tr("Draw Stroke"), m_fieldBeforeDrawing,
+                                                       scene().field, m_revisionBeforeDrawing));
 }
 
 void MainWindow::eraseStroke(const QPointF &world)
 {
-    auto *drawn = std::get_if<DrawnFieldDef>(&m_scene.field);
-    if (drawn == nullptr)
+    const auto *current = std::get_if<DrawnFieldDef>(&scene().field);
+    if (current == nullptr)
         return;
-    const FieldDef before = m_scene.field;
-    const double reach = drawn->radius;
+    const FieldDef before = scene().field;
+    DrawnFieldDef drawn = *current;
+    const double reach = drawn.radius;
     auto near = [&](const std::vector<DrawnFieldDef::Point> &stroke) {
         for (const auto &p : stroke)
             if (std::hypot(p[0] - world.x(), p[1] - world.y()) <= reach)
                 return true;
         return false;
     };
-    const auto count = drawn->strokes.size();
-    drawn->strokes.erase(std::remove_if(drawn->strokes.begin(), drawn->strokes.end(), near), drawn->strokes.end());
-    if (drawn->strokes.size() == count)
+    const auto count = drawn.strokes.size();
+    drawn.strokes.erase(std::remove_if(drawn.strokes.begin(), drawn.strokes.end(), near), drawn.strokes.end());
+    if (drawn.strokes.size() == count)
         return;
-    rebuildField();
-    m_engine->setScene(m_scene);
-    m_undo->push(new FieldCommand(this, m_gesture, tr("Erase Stroke"), before, m_scene.field, false, true));
+    const std::uint64_t revision = m_document->revision();
+    m_document->setField(drawn, false);
+    m_document->undoStack()->push(new FieldCommand(m_document, m_gesture, tr("Erase Stroke"), before, scene().field, revision));
 }
 
 void MainWindow::setShowFlag(bool ShowDef::*flag, bool on)
 {
-    if (m_scene.show.*flag != on)
-        m_undo->push(new ShowFlagCommand(this, m_gesture, flag, on));
-}
-
-void MainWindow::applyShowFlag(bool ShowDef::*flag, bool on)
-{
-    m_scene.show.*flag = on;
-    showChecksInMenu();
-    if (flag == &ShowDef::steps)
-        m_engine->setScene(m_scene); // step records are kept only when shown
-    m_phase->setScene(m_scene);      // computes a phase-plane layer only while it is shown
-    m_canvas->update();
+    if (scene().show.*flag != on)
+        m_document->undoStack()->push(new ShowFlagCommand(m_document, m_gesture, flag, on));
 }
 
 void MainWindow::setTimeDirection(TimeDirection direction)
 {
-    if (m_scene.time.direction != direction)
-        m_undo->push(new TimeDirectionCommand(this, m_gesture, m_scene.time.direction, direction));
-}
-
-void MainWindow::applyTimeDirection(TimeDirection direction)
-{
-    m_scene.time.direction = direction;
-    showChecksInMenu();
-    m_engine->setScene(m_scene);
-    resetAnimation(); // the runs now start elsewhere in t
+    if (scene().time.direction != direction)
+        m_document->undoStack()->push(new TimeDirectionCommand(m_document, m_gesture, scene().time.direction, direction));
 }
 
 bool MainWindow::exportImage(const QString &fileName, const QSize &size, QString *error)
 {
-    RenderInput input = m_engine->renderInput(m_scene, m_field.get(), m_canvas->time());
+    RenderInput input = m_engine->renderInput(scene(), m_field.get(), m_canvas->time());
     input.phase = m_phase->portrait();
     RenderStyle style = m_canvas->renderStyle();
     style.scale *= std::max(1.0, size.height() / 1000.0);
@@ -1620,7 +1453,7 @@ bool MainWindow::exportCsv(const QString &fileName, QString *error)
     for (const auto &[key, outcome] : m_engine->outcomes()) {
         const Trajectory &t = outcome->trajectory;
         for (std::size_t i = 0; i < t.size(); ++i) {
-            out << key.first << ',' << QString::fromStdString(m_scene.integrators[key.first].solver.method) << ','
+            out << key.first << ',' << QString::fromStdString(scene().integrators[key.first].solver.method) << ','
                 << key.second << ',' << QString::number(t.times[i], 'g', 17);
             for (int c = 0; c < t.dimension; ++c)
                 out << ',' << QString::number(t.states[i * std::size_t(t.dimension) + std::size_t(c)], 'g', 17);
@@ -1638,9 +1471,9 @@ bool MainWindow::exportCsv(const QString &fileName, QString *error)
 
 QString MainWindow::suggestedFileName(const QString &suffix) const
 {
-    if (m_filePath.isEmpty())
-        return fileNameFromTitle(m_scene.title, suffix);
-    return QFileInfo(m_filePath).completeBaseName() + QLatin1Char('.') + suffix;
+    if (m_document->filePath().isEmpty())
+        return fileNameFromTitle(scene().title, suffix);
+    return QFileInfo(m_document->filePath()).completeBaseName() + QLatin1Char('.') + suffix;
 }
 
 QString MainWindow::chooseFile(QFileDialog::AcceptMode mode, const QString &caption, const QString &filter,
@@ -1695,7 +1528,7 @@ bool MainWindow::saveOrWarn(const QString &path)
     return false;
 }
 
-bool MainWindow::saveToCurrentFile() { return m_filePath.isEmpty() ? saveFileDialog() : saveOrWarn(m_filePath); }
+bool MainWindow::saveToCurrentFile() { return m_document->filePath().isEmpty() ? saveFileDialog() : saveOrWarn(m_document->filePath()); }
 
 bool MainWindow::saveFileDialog()
 {
@@ -1717,16 +1550,16 @@ bool MainWindow::saveFileDialog()
 
 void MainWindow::revertToSaved()
 {
-    if (m_filePath.isEmpty() || !isModified())
+    if (m_document->filePath().isEmpty() || !isModified())
         return;
     // Saving first would make Revert a no-op: the question is only whether to drop the changes.
     const auto answer = m_ask(tr("Discard the changes to '%1' and reload it as it was last saved?")
-                                  .arg(QFileInfo(m_filePath).fileName()),
+                                  .arg(QFileInfo(m_document->filePath()).fileName()),
                               QMessageBox::Discard | QMessageBox::Cancel);
     if (answer != QMessageBox::Discard)
         return;
     QString error;
-    if (!openScene(m_filePath, &error))
+    if (!openScene(m_document->filePath(), &error))
         m_warn(tr("Revert"), error);
 }
 

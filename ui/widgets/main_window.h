@@ -4,6 +4,7 @@
 
 #include "widgets/canvas_widget.h"
 #include "widgets/compute_engine.h"
+#include "widgets/scene_document.h"
 
 #include "fieldlab/scene.h"
 
@@ -13,6 +14,7 @@
 
 #include <functional>
 #include <initializer_list>
+#include <cstdint>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -29,6 +31,7 @@ class QUndoStack;
 
 namespace fieldlab {
 
+class AnimationClock;
 class IntegratorsPanel;
 class LessonOverlay;
 class PhaseAnalysis;
@@ -48,7 +51,9 @@ public:
     /// Opens a scene file or a ":/scenes/…" resource; on failure keeps the current scene and says why.
     bool openScene(const QString &path, QString *error = nullptr);
     void setScene(const Scene &scene);
-    const Scene &scene() const { return m_scene; }
+    const Scene &scene() const { return m_document->scene(); }
+    /// The scene, its undo stack, its file, its baseline and its recovery file.
+    SceneDocument *document() const { return m_document; }
     CanvasWidget *canvas() const { return m_canvas; }
     ComputeEngine *engine() const { return m_engine; }
     ScenePanel *scenePanel() const { return m_scenePanel; }
@@ -61,7 +66,7 @@ public:
     PresentationMode *presentation() const { return m_presentation; }
     /// The scene's place in galleryPaths(), or −1 for a scene from a file or made in the window.
     int galleryIndex() const { return m_galleryIndex; }
-    bool isPlaying() const { return m_playing; }
+    bool isPlaying() const;
     /// Every action of the window that has a key, toolbars first, then the menus in order (the
     /// keyboard shortcuts dialog lists them).
     QList<QAction *> shortcutActions() const;
@@ -77,7 +82,7 @@ public:
     bool confirmDiscardChanges();
     /// Where the scene is autosaved while modified (tests point it at a temporary file).
     void setRecoveryFile(const QString &path);
-    SceneRecovery *recovery() const { return m_recovery; }
+    SceneRecovery *recovery() const { return m_document->recovery(); }
     /// The autosave period, 30 s by default.
     void setAutosaveInterval(int milliseconds);
     /// If an earlier session left a recovery file, offers to restore it; true if it was restored.
@@ -102,29 +107,13 @@ public:
 
     /// Every edit of the scene, one command each; opening or setting a scene clears it. Pan, zoom
     /// and fit are navigation and stay out of it.
-    QUndoStack *undoStack() const { return m_undo; }
+    QUndoStack *undoStack() const { return m_document->undoStack(); }
     /// Edit ▸ Undo and Redo, their text naming the step ("Undo Move Seed").
     QAction *undoAction() const { return m_undoAction; }
     QAction *redoAction() const { return m_redoAction; }
     /// Counts the user's gestures (a new one at every mouse press and focus change): the edits of
     /// one gesture — a drag, a slider sweep, a typing run — merge into one undo step.
     int gesture() const { return m_gesture; }
-
-    // The edits themselves, without an undo step: the commands of the undo stack apply them
-    // (scene_commands.h), and the live edits push those commands. Each recomputes only what it
-    // changes; showInPanel rebuilds the panel's widgets (not while they are the ones editing).
-    void insertSeedAt(std::size_t seed, const std::vector<double> &x);
-    void placeSeed(std::size_t seed, const std::vector<double> &x);
-    void eraseSeedAt(std::size_t seed);
-    void applyField(const FieldDef &field, bool showInPanel);
-    void insertIntegratorAt(std::size_t row, const IntegratorDef &integrator);
-    void eraseIntegratorAt(std::size_t row);
-    void applyIntegrator(std::size_t row, const IntegratorDef &integrator, bool showInPanel);
-    void applyShowFlag(bool ShowDef::*flag, bool on);
-    void applyTimeDirection(TimeDirection direction);
-    /// The whole scene replaced by an edit of the panel (title, description, time span, a
-    /// variable or parameter added or removed, a preset typed): recomputes only if the runs change.
-    void applyEditedScene(const Scene &scene, bool showInPanel);
 
     bool exportImage(const QString &fileName, const QSize &size, QString *error = nullptr);
     bool exportCsv(const QString &fileName, QString *error = nullptr);
@@ -158,11 +147,17 @@ protected:
 private:
     void buildActions();
     void buildDocks();
+    /// Each kind of change of the document recomputes only what it changes (the undo commands
+    /// apply their edits to the document, and these follow).
+    void connectDocument();
+    /// Another scene altogether: every panel shows it, every run is recomputed.
+    void showNewScene();
+    /// A seed added, moved or removed: the layers and views that follow the seeds.
+    void seedsChanged(bool countChanged);
     void rebuildField();
     void showViewInPanel();
     void onRunFinished();
     void onAllFinished();
-    void advanceAnimation();
     void updateTimeSlider();
     void addIntegrator();
     void removeIntegrator(int row);
@@ -221,17 +216,13 @@ private:
     QString chooseFile(QFileDialog::AcceptMode mode, const QString &caption, const QString &filter,
                        const QString &suggestedName = QString());
     void updateWindowTitle();
-    /// The [*] marker and Revert follow isModified(); after a user action, at most 10 times a second.
+    /// The [*] marker and Revert follow isModified() (the document says when it changes).
     void updateModifiedState();
-    void watchForEdits();
     void exportImageDialog();
     void exportCsvDialog();
     void populateGallery();
 
-    Scene m_scene;
-    /// The scene as opened or saved last: a lesson whose field was replaced is no longer named
-    /// by its title ("Untitled (from …)").
-    Scene m_opened;
+    SceneDocument *m_document;
     std::unique_ptr<System> m_field;
     CanvasWidget *m_canvas;
     ComputeEngine *m_engine;
@@ -247,25 +238,20 @@ private:
     std::vector<std::pair<QAction *, bool ShowDef::*>> m_showActions;
     std::vector<std::pair<QAction *, TimeDirection>> m_directionActions;
     int m_galleryIndex = -1;
-    QTimer *m_timer;
+    AnimationClock *m_clock;
     QSlider *m_timeSlider = nullptr;
     QComboBox *m_speed = nullptr;
     QAction *m_playAction = nullptr;
     QLabel *m_hoverLabel, *m_timeLabel;
     QProgressBar *m_progress;
     int m_progressDone = 0, m_progressTotal = 0;
-    double m_time = 0;
-    bool m_playing = false;
     DrawnFieldDef m_strokesBeforeDrawing; // while a stroke is painted
     FieldDef m_fieldBeforeDrawing;        // the field the stroke's undo restores
+    std::uint64_t m_revisionBeforeDrawing = 0; // the document's revision that undo returns to
     bool m_drawing = false;
     QSize m_lastExportSize; ///< offered again by the next export (invalid: the canvas size)
-    SceneRecovery *m_recovery = nullptr;
-    QTimer *m_autosave = nullptr;
     QTimer *m_statisticsTimer = nullptr; ///< refills the integrators' statistics at most at 10 Hz
-    QString m_filePath; ///< the file the scene came from or was saved to ("" for a gallery scene)
     Asker m_ask;
-    QUndoStack *m_undo = nullptr;
     QAction *m_undoAction = nullptr, *m_redoAction = nullptr;
     int m_gesture = 0;
     Warner m_warn;
@@ -273,7 +259,6 @@ private:
     std::unique_ptr<WindowSettings> m_settings;
     QMenu *m_recentMenu = nullptr;
     QAction *m_revertAction = nullptr;
-    QTimer *m_modifiedCheck = nullptr;
 };
 
 } // namespace fieldlab

@@ -1,17 +1,42 @@
 #include "widgets/scene_commands.h"
 
-#include "widgets/main_window.h"
-
 #include <utility>
 
 // The texts are in one context for the translators (QUndoCommand is not a QObject).
 
 namespace fieldlab {
 
-SceneCommand::SceneCommand(MainWindow *window, int gesture, const QString &text)
-    : m_window(window), m_gesture(gesture)
+SceneCommand::SceneCommand(SceneDocument *document, int gesture, const QString &text)
+    : m_document(document), m_gesture(gesture)
 {
     setText(text);
+}
+
+void SceneCommand::redo()
+{
+    const std::uint64_t before = m_document->revision();
+    apply();
+    if (m_recorded) {
+        m_document->setRevision(m_revisionAfter);
+    } else {
+        m_revisionBefore = before;
+        m_revisionAfter = m_document->revision();
+        m_recorded = true;
+    }
+    m_pushed = true;
+}
+
+void SceneCommand::undo()
+{
+    revert();
+    m_document->setRevision(m_revisionBefore);
+}
+
+void SceneCommand::recordAppliedEdit(std::uint64_t revisionBefore)
+{
+    m_revisionBefore = revisionBefore;
+    m_revisionAfter = m_document->revision();
+    m_recorded = true;
 }
 
 namespace {
@@ -31,40 +56,39 @@ QString seedText(SeedCommand::Kind kind)
 
 } // namespace
 
-SeedCommand::SeedCommand(MainWindow *window, int gesture, Kind kind, std::size_t seed, std::vector<double> before,
+SeedCommand::SeedCommand(SceneDocument *document, int gesture, Kind kind, std::size_t seed, std::vector<double> before,
                          std::vector<double> after)
-    : SceneCommand(window, gesture, seedText(kind)), m_kind(kind), m_seed(seed), m_before(std::move(before)),
+    : SceneCommand(document, gesture, seedText(kind)), m_kind(kind), m_seed(seed), m_before(std::move(before)),
       m_after(std::move(after))
 {
 }
 
-void SeedCommand::redo()
+void SeedCommand::apply()
 {
     switch (m_kind) {
     case Kind::Add:
-        m_window->insertSeedAt(m_seed, m_after);
+        m_document->insertSeed(m_seed, m_after);
         break;
     case Kind::Move:
-        m_window->placeSeed(m_seed, m_after);
+        m_document->moveSeed(m_seed, m_after);
         break;
     case Kind::Remove:
-        m_window->eraseSeedAt(m_seed);
+        m_document->removeSeed(m_seed);
         break;
     }
-    m_pushed = true;
 }
 
-void SeedCommand::undo()
+void SeedCommand::revert()
 {
     switch (m_kind) {
     case Kind::Add:
-        m_window->eraseSeedAt(m_seed);
+        m_document->removeSeed(m_seed);
         break;
     case Kind::Move:
-        m_window->placeSeed(m_seed, m_before);
+        m_document->moveSeed(m_seed, m_before);
         break;
     case Kind::Remove:
-        m_window->insertSeedAt(m_seed, m_before);
+        m_document->insertSeed(m_seed, m_before);
         break;
     }
 }
@@ -75,30 +99,37 @@ bool SeedCommand::mergeWith(const QUndoCommand *other)
     if (move == nullptr || move->m_kind != Kind::Move || move->m_seed != m_seed || move->m_gesture != m_gesture)
         return false;
     m_after = move->m_after;
+    takeEndOf(*move);
     return true;
 }
 
-FieldCommand::FieldCommand(MainWindow *window, int gesture, const QString &text, FieldDef before, FieldDef after,
-                           bool mergeable, bool alreadyApplied)
-    : SceneCommand(window, gesture, text), m_before(std::move(before)), m_after(std::move(after)),
-      m_mergeable(mergeable)
+FieldCommand::FieldCommand(SceneDocument *document, int gesture, const QString &text, FieldDef before, FieldDef after,
+                           bool mergeable)
+    : SceneCommand(document, gesture, text), m_before(std::move(before)), m_after(std::move(after)),
+      m_mergeable(mergeable), m_skipFirstRedo(false)
 {
-    m_pushed = alreadyApplied;
-    m_skipFirstRedo = alreadyApplied;
 }
 
-void FieldCommand::redo()
+FieldCommand::FieldCommand(SceneDocument *document, int gesture, const QString &text, FieldDef before, FieldDef after,
+                           std::uint64_t revisionBefore)
+    : SceneCommand(document, gesture, text), m_before(std::move(before)), m_after(std::move(after)),
+      m_mergeable(false), m_skipFirstRedo(true)
+{
+    m_pushed = true;
+    recordAppliedEdit(revisionBefore);
+}
+
+void FieldCommand::apply()
 {
     if (m_skipFirstRedo) {
         m_skipFirstRedo = false;
         return;
     }
     // The live edit came from the panel, which shows it already (and is in the middle of its signal).
-    m_window->applyField(m_after, m_pushed);
-    m_pushed = true;
+    m_document->setField(m_after, m_pushed);
 }
 
-void FieldCommand::undo() { m_window->applyField(m_before, true); }
+void FieldCommand::revert() { m_document->setField(m_before, true); }
 
 bool FieldCommand::mergeWith(const QUndoCommand *other)
 {
@@ -106,23 +137,23 @@ bool FieldCommand::mergeWith(const QUndoCommand *other)
     if (edit == nullptr || !edit->m_mergeable || edit->m_gesture != m_gesture)
         return false;
     m_after = edit->m_after;
+    takeEndOf(*edit);
     return true;
 }
 
-SceneEditCommand::SceneEditCommand(MainWindow *window, int gesture, const QString &text, Scene before, Scene after,
+SceneEditCommand::SceneEditCommand(SceneDocument *document, int gesture, const QString &text, Scene before, Scene after,
                                    bool mergeable, bool panelShowsIt)
-    : SceneCommand(window, gesture, text), m_before(std::move(before)), m_after(std::move(after)),
+    : SceneCommand(document, gesture, text), m_before(std::move(before)), m_after(std::move(after)),
       m_mergeable(mergeable), m_panelShowsIt(panelShowsIt)
 {
 }
 
-void SceneEditCommand::redo()
+void SceneEditCommand::apply()
 {
-    m_window->applyEditedScene(m_after, m_pushed || !m_panelShowsIt);
-    m_pushed = true;
+    m_document->setEditedScene(m_after, m_pushed || !m_panelShowsIt);
 }
 
-void SceneEditCommand::undo() { m_window->applyEditedScene(m_before, true); }
+void SceneEditCommand::revert() { m_document->setEditedScene(m_before, true); }
 
 bool SceneEditCommand::mergeWith(const QUndoCommand *other)
 {
@@ -130,6 +161,7 @@ bool SceneEditCommand::mergeWith(const QUndoCommand *other)
     if (edit == nullptr || !edit->m_mergeable || edit->m_gesture != m_gesture || edit->text() != text())
         return false;
     m_after = edit->m_after;
+    takeEndOf(*edit);
     return true;
 }
 
@@ -150,9 +182,9 @@ QString integratorText(IntegratorCommand::Kind kind, const IntegratorDef &before
 
 } // namespace
 
-IntegratorCommand::IntegratorCommand(MainWindow *window, int gesture, Kind kind, std::size_t row,
+IntegratorCommand::IntegratorCommand(SceneDocument *document, int gesture, Kind kind, std::size_t row,
                                      IntegratorDef before, IntegratorDef after)
-    : SceneCommand(window, gesture, integratorText(kind, before, after)), m_kind(kind), m_row(row),
+    : SceneCommand(document, gesture, integratorText(kind, before, after)), m_kind(kind), m_row(row),
       m_before(std::move(before)), m_after(std::move(after))
 {
 }
@@ -177,35 +209,34 @@ QString IntegratorCommand::editText(const IntegratorDef &before, const Integrato
     return QCoreApplication::translate("fieldlab::SceneCommand", "Change Integrator");
 }
 
-void IntegratorCommand::redo()
+void IntegratorCommand::apply()
 {
     switch (m_kind) {
     case Kind::Add:
-        m_window->insertIntegratorAt(m_row, m_after);
+        m_document->insertIntegrator(m_row, m_after);
         break;
     case Kind::Remove:
-        m_window->eraseIntegratorAt(m_row);
+        m_document->removeIntegrator(m_row);
         break;
     case Kind::Edit:
         // The live edit came from the row's own widgets: rebuilding the row under them would
         // delete the sender of the signal.
-        m_window->applyIntegrator(m_row, m_after, m_pushed);
+        m_document->setIntegrator(m_row, m_after, m_pushed);
         break;
     }
-    m_pushed = true;
 }
 
-void IntegratorCommand::undo()
+void IntegratorCommand::revert()
 {
     switch (m_kind) {
     case Kind::Add:
-        m_window->eraseIntegratorAt(m_row);
+        m_document->removeIntegrator(m_row);
         break;
     case Kind::Remove:
-        m_window->insertIntegratorAt(m_row, m_before);
+        m_document->insertIntegrator(m_row, m_before);
         break;
     case Kind::Edit:
-        m_window->applyIntegrator(m_row, m_before, true);
+        m_document->setIntegrator(m_row, m_before, true);
         break;
     }
 }
@@ -216,14 +247,15 @@ bool IntegratorCommand::mergeWith(const QUndoCommand *other)
     if (edit == nullptr || edit->m_kind != Kind::Edit || edit->m_row != m_row || edit->m_gesture != m_gesture)
         return false;
     m_after = edit->m_after;
+    takeEndOf(*edit);
     return true;
 }
 
-QString ShowFlagCommand::flagText(bool ShowDef::*flag, bool on)
+QString ShowFlagCommand::flagText(ShowFlag flag, bool on)
 {
     // Whole phrases for the translators, one pair per flag.
     struct Texts {
-        bool ShowDef::*flag;
+        ShowFlag flag;
         const char *show, *hide;
     };
     static const Texts texts[] = {
@@ -252,22 +284,22 @@ QString ShowFlagCommand::flagText(bool ShowDef::*flag, bool on)
     return QCoreApplication::translate("fieldlab::SceneCommand", "Change View Flag");
 }
 
-ShowFlagCommand::ShowFlagCommand(MainWindow *window, int gesture, bool ShowDef::*flag, bool on)
-    : SceneCommand(window, gesture, flagText(flag, on)), m_flag(flag), m_on(on)
+ShowFlagCommand::ShowFlagCommand(SceneDocument *document, int gesture, ShowFlag flag, bool on)
+    : SceneCommand(document, gesture, flagText(flag, on)), m_flag(flag), m_on(on)
 {
 }
 
-void ShowFlagCommand::redo() { m_window->applyShowFlag(m_flag, m_on); }
+void ShowFlagCommand::apply() { m_document->setShowFlag(m_flag, m_on); }
 
-void ShowFlagCommand::undo() { m_window->applyShowFlag(m_flag, !m_on); }
+void ShowFlagCommand::revert() { m_document->setShowFlag(m_flag, !m_on); }
 
-TimeDirectionCommand::TimeDirectionCommand(MainWindow *window, int gesture, TimeDirection before, TimeDirection after)
-    : SceneCommand(window, gesture, QCoreApplication::translate("fieldlab::SceneCommand", "Change Direction of Time")), m_before(before), m_after(after)
+TimeDirectionCommand::TimeDirectionCommand(SceneDocument *document, int gesture, TimeDirection before, TimeDirection after)
+    : SceneCommand(document, gesture, QCoreApplication::translate("fieldlab::SceneCommand", "Change Direction of Time")), m_before(before), m_after(after)
 {
 }
 
-void TimeDirectionCommand::redo() { m_window->applyTimeDirection(m_after); }
+void TimeDirectionCommand::apply() { m_document->setTimeDirection(m_after); }
 
-void TimeDirectionCommand::undo() { m_window->applyTimeDirection(m_before); }
+void TimeDirectionCommand::revert() { m_document->setTimeDirection(m_before); }
 
 } // namespace fieldlab

@@ -26,6 +26,7 @@ void SceneRecovery::setBaseline(const Scene &scene)
     // offerRecovery(), which the window calls once it is up.
     if (!m_written.empty())
         discard();
+    Q_EMIT baselineChanged();
 }
 
 bool SceneRecovery::isModified(const Scene &scene) const { return serializeScene(scene) != m_baseline; }

@@ -40,6 +40,10 @@ public:
     /// The scene in a recovery file left by an earlier session, if there is a readable one.
     static std::optional<Scene> recover(const QString &path, QString *error = nullptr);
 
+signals:
+    /// setBaseline() ran: the scene given is now the one compared with.
+    void baselineChanged();
+
 private:
     QString m_path;
     std::string m_baseline; ///< serializeScene() of the baseline

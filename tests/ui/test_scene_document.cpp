@@ -1,0 +1,347 @@
+// The scene document without a window: each kind of edit says what it changed (one signal of its
+// kind, nothing else), undo and redo bring back exactly the JSON before and after it, the
+// "modified" mark follows the revision (an undo back to the saved scene is unmodified, a redo
+// past it modified again), the recovery file is written while modified and reads back as the
+// scene, and an edit the file would refuse is refused with the scene, the stack and the revision
+// as they were.
+
+#include "widgets/scene_commands.h"
+#include "widgets/scene_document.h"
+#include "widgets/scene_recovery.h"
+
+#include "fieldlab/scene_file.h"
+
+#include <QFileInfo>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QUndoStack>
+
+namespace fieldlab {
+
+namespace {
+
+/// x' = a·x − y, y' = x + a·y with a = −0.1: two seeds, Euler and RK4.
+Scene spiralScene()
+{
+    Scene scene;
+    scene.title = "Spiral";
+    ExpressionDef field;
+    field.variables = {"x", "y"};
+    field.rhs = {"a*x - y", "x + a*y"};
+    field.parameters = {{"a", -0.1}};
+    scene.field = field;
+    scene.seeds = {{1, 0}, {-0.5, 0.8}};
+    scene.time = {0, 4, 0.04};
+    IntegratorDef euler, rk4;
+    euler.solver.method = "euler";
+    euler.solver.h = 0.1;
+    rk4.solver.method = "rk4";
+    rk4.solver.h = 0.1;
+    rk4.color = "#d55e00";
+    scene.integrators = {euler, rk4};
+    return scene;
+}
+
+/// The same field with another parameter value, or other formulas.
+FieldDef spiralField(const char *xRhs, double a)
+{
+    ExpressionDef field = std::get<ExpressionDef>(spiralScene().field);
+    field.rhs[0] = xRhs;
+    field.parameters["a"] = a;
+    return field;
+}
+
+/// The names of the document's signals, in the order they came.
+class SignalLog {
+public:
+    explicit SignalLog(SceneDocument &d)
+    {
+        auto log = [this](const char *name) { return [this, name] { m_names << QString::fromLatin1(name); }; };
+        QObject::connect(&d, &SceneDocument::sceneReplaced, &d, log("sceneReplaced"));
+        QObject::connect(&d, &SceneDocument::seedInserted, &d, log("seedInserted"));
+        QObject::connect(&d, &SceneDocument::seedMoved, &d, log("seedMoved"));
+        QObject::connect(&d, &SceneDocument::seedRemoved, &d, log("seedRemoved"));
+        QObject::connect(&d, &SceneDocument::viewChanged, &d, log("viewChanged"));
+        QObject::connect(&d, &SceneDocument::fieldChanged, &d, log("fieldChanged"));
+        QObject::connect(&d, &SceneDocument::integratorInserted, &d, log("integratorInserted"));
+        QObject::connect(&d, &SceneDocument::integratorRemoved, &d, log("integratorRemoved"));
+        QObject::connect(&d, &SceneDocument::integratorChanged, &d, log("integratorChanged"));
+        QObject::connect(&d, &SceneDocument::showFlagChanged, &d, log("showFlagChanged"));
+        QObject::connect(&d, &SceneDocument::timeDirectionChanged, &d, log("timeDirectionChanged"));
+        QObject::connect(&d, &SceneDocument::sceneEdited, &d, log("sceneEdited"));
+        QObject::connect(&d, &SceneDocument::pathChanged, &d, log("pathChanged"));
+    }
+    /// The signals since the last take().
+    QStringList take() { return std::exchange(m_names, {}); }
+
+private:
+    QStringList m_names;
+};
+
+/// One undo step of each kind, made on d as the window's live edits make it.
+QUndoCommand *makeEdit(SceneDocument &d, const QString &kind, int gesture = 1)
+{
+    const Scene &s = d.scene();
+    if (kind == "add seed")
+        return new SeedCommand(&d, gesture, SeedCommand::Kind::Add, s.seeds.size(), {}, {0.25, -0.5});
+    if (kind == "move seed")
+        return new SeedCommand(&d, gesture, SeedCommand::Kind::Move, 0, s.seeds[0], {0.25 + 0.5 * gesture, 0.125});
+    if (kind == "remove seed")
+        return new SeedCommand(&d, gesture, SeedCommand::Kind::Remove, 1, s.seeds[1], {});
+    if (kind == "field")
+        return new FieldCommand(&d, gesture, "Change Parameter a", s.field, spiralField("a*x - y", -0.3), true);
+    IntegratorDef midpoint;
+    midpoint.solver.method = "midpoint";
+    midpoint.solver.h = 0.05;
+    if (kind == "add integrator")
+        return new IntegratorCommand(&d, gesture, IntegratorCommand::Kind::Add, s.integrators.size(), {}, midpoint);
+    if (kind == "remove integrator")
+        return new IntegratorCommand(&d, gesture, IntegratorCommand::Kind::Remove, 0, s.integrators[0], {});
+    if (kind == "edit integrator")
+        return new IntegratorCommand(&d, gesture, IntegratorCommand::Kind::Edit, 1, s.integrators[1], midpoint);
+    if (kind == "show flag")
+        return new ShowFlagCommand(&d, gesture, &ShowDef::nullclines, true);
+    if (kind == "time direction")
+        return new TimeDirectionCommand(&d, gesture, s.time.direction, TimeDirection::Both);
+    Scene after = s;
+    after.title = "Spiral, retitled";
+    return new SceneEditCommand(&d, gesture, "Edit Title", s, after, true, false);
+}
+
+} // namespace
+
+class TestSceneDocument : public QObject {
+    Q_OBJECT
+
+    QTemporaryDir m_dir;
+
+    QString path(const QString &name) const { return m_dir.filePath(name); }
+
+private slots:
+    void initTestCase() { QVERIFY(m_dir.isValid()); }
+
+    void editSaysWhatChangedAndUndoRedoRestoreExactly_data()
+    {
+        QTest::addColumn<QString>("kind");
+        QTest::addColumn<QString>("signal");     // of the edit and of its redo
+        QTest::addColumn<QString>("undoSignal"); // of its undo
+        QTest::newRow("seed added") << "add seed" << "seedInserted" << "seedRemoved";
+        QTest::newRow("seed moved") << "move seed" << "seedMoved" << "seedMoved";
+        QTest::newRow("seed removed") << "remove seed" << "seedRemoved" << "seedInserted";
+        QTest::newRow("parameter changed") << "field" << "fieldChanged" << "fieldChanged";
+        QTest::newRow("integrator added") << "add integrator" << "integratorInserted" << "integratorRemoved";
+        QTest::newRow("integrator removed") << "remove integrator" << "integratorRemoved" << "integratorInserted";
+        QTest::newRow("integrator edited") << "edit integrator" << "integratorChanged" << "integratorChanged";
+        QTest::newRow("layer shown") << "show flag" << "showFlagChanged" << "showFlagChanged";
+        QTest::newRow("direction of time") << "time direction" << "timeDirectionChanged" << "timeDirectionChanged";
+        QTest::newRow("title typed") << "title" << "sceneEdited" << "sceneEdited";
+    }
+
+    void editSaysWhatChangedAndUndoRedoRestoreExactly()
+    {
+        QFETCH(QString, kind);
+        QFETCH(QString, signal);
+        QFETCH(QString, undoSignal);
+        SceneDocument d(path("recovery.json"));
+        d.adopt(spiralScene(), QString());
+        SignalLog log(d);
+        const std::string before = serializeScene(d.scene());
+
+        d.undoStack()->push(makeEdit(d, kind));
+        const std::string after = serializeScene(d.scene());
+        QVERIFY2(after != before, "the edit changed the scene");
+        QCOMPARE(log.take(), QStringList({signal}));
+        QCOMPARE(d.undoStack()->count(), 1);
+
+        d.undoStack()->undo();
+        QCOMPARE(serializeScene(d.scene()), before);
+        QCOMPARE(log.take(), QStringList({undoSignal}));
+        d.undoStack()->redo();
+        QCOMPARE(serializeScene(d.scene()), after);
+        QCOMPARE(log.take(), QStringList({signal}));
+    }
+
+    void viewChangeIsNoStep()
+    {
+        SceneDocument d(path("recovery.json"));
+        d.adopt(spiralScene(), QString());
+        SignalLog log(d);
+        ViewDef view = d.scene().view;
+        view.x = {-4, 4};
+        d.setView(view);
+        QCOMPARE(log.take(), QStringList({"viewChanged"}));
+        QCOMPARE(d.scene().view.x, (std::array<double, 2>{-4, 4}));
+        QCOMPARE(d.undoStack()->count(), 0);
+        QVERIFY2(d.isModified(), "a view change is saved with the scene");
+    }
+
+    void modifiedFollowsTheRevision_data()
+    {
+        // steps: e = an edit (a new gesture each), m = a seed move in the gesture of the last edit
+        // (it merges), u = undo, r = redo, s = save.
+        QTest::addColumn<QString>("steps");
+        QTest::addColumn<bool>("modified");
+        QTest::addColumn<bool>("atSavedRevision");
+        QTest::newRow("nothing") << "" << false << true;
+        QTest::newRow("edit") << "e" << true << false;
+        QTest::newRow("edit, undo back to the baseline") << "eu" << false << true;
+        QTest::newRow("edit, undo, redo") << "eur" << true << false;
+        QTest::newRow("edit, save") << "es" << false << true;
+        QTest::newRow("edit, save, undo") << "esu" << true << false;
+        QTest::newRow("edit, save, undo, redo back to the save") << "esur" << false << true;
+        QTest::newRow("two edits, save, two undos, two redos") << "eesuurr" << false << true;
+        // QUndoStack merges nothing into the step at its clean index: a move of the same gesture
+        // after a save is a step of its own, and undoing it returns to the save.
+        QTest::newRow("save, then a move of the same gesture") << "esm" << true << false;
+        QTest::newRow("that move undone: back to the save") << "esmu" << false << true;
+        QTest::newRow("two moves of one gesture merged, undone at once") << "emu" << false << true;
+    }
+
+    void modifiedFollowsTheRevision()
+    {
+        QFETCH(QString, steps);
+        QFETCH(bool, modified);
+        QFETCH(bool, atSavedRevision);
+        SceneDocument d(path("recovery.json"));
+        d.adopt(spiralScene(), QString());
+        bool reported = false;
+        connect(&d, &SceneDocument::modifiedChanged, this, [&reported](bool on) { reported = on; });
+        std::uint64_t saved = d.revision();
+        int gesture = 0;
+        for (const QChar step : steps) {
+            switch (step.toLatin1()) {
+            case 'e':
+                d.undoStack()->push(makeEdit(d, "move seed", ++gesture));
+                break;
+            case 'm':
+                d.undoStack()->push(new SeedCommand(&d, gesture, SeedCommand::Kind::Move, 0, d.scene().seeds[0], {-1.5, 0.5}));
+                break;
+            case 'u':
+                d.undoStack()->undo();
+                break;
+            case 'r':
+                d.undoStack()->redo();
+                break;
+            case 's':
+                saveSceneFile(path("saved.json").toStdString(), d.scene());
+                d.markSaved(path("saved.json"));
+                saved = d.revision();
+                break;
+            }
+        }
+        QCOMPARE(d.isModified(), modified);
+        QCOMPARE(d.revision() == saved, atSavedRevision);
+        // The signal follows within a pause of the edits (at most 10 times a second).
+        QTRY_COMPARE(reported, modified);
+    }
+
+    void editTakenBackByHandIsUnmodified()
+    {
+        SceneDocument d(path("recovery.json"));
+        d.adopt(spiralScene(), QString());
+        d.undoStack()->push(makeEdit(d, "add seed"));
+        QVERIFY(d.isModified());
+        d.undoStack()->push(new SeedCommand(&d, 2, SeedCommand::Kind::Remove, 2, d.scene().seeds[2], {}));
+        QCOMPARE(d.undoStack()->count(), 2);
+        QVERIFY2(!d.isModified(), "the scene is the saved one again, though by two steps");
+    }
+
+    void recoveryWrittenAndReadBack_data()
+    {
+        QTest::addColumn<QString>("steps"); // e = an edit, u = undo
+        QTest::addColumn<bool>("written");
+        QTest::newRow("unchanged: nothing to recover") << "" << false;
+        QTest::newRow("an edit") << "e" << true;
+        QTest::newRow("two edits") << "ee" << true;
+        QTest::newRow("undone back to the baseline: removed") << "eu" << false;
+    }
+
+    void recoveryWrittenAndReadBack()
+    {
+        QFETCH(QString, steps);
+        QFETCH(bool, written);
+        const QString file = path("recovery-" + steps + ".json");
+        SceneDocument d(path("unused.json"));
+        d.adopt(spiralScene(), QString());
+        d.setRecoveryFile(file);
+        QCOMPARE(d.recovery()->path(), file);
+        int gesture = 0;
+        for (const QChar step : steps) {
+            if (step == QLatin1Char('e')) {
+                const QString kind = gesture % 2 == 0 ? "add seed" : "field";
+                d.undoStack()->push(makeEdit(d, kind, ++gesture));
+            } else
+                d.undoStack()->undo();
+            QString error;
+            QVERIFY2(d.autosave(&error), qPrintable(error)); // after each step, as the timer would
+        }
+        QCOMPARE(QFileInfo::exists(file), written);
+        const std::optional<Scene> recovered = SceneRecovery::recover(file);
+        QCOMPARE(recovered.has_value(), written);
+        if (recovered)
+            QCOMPARE(serializeScene(*recovered), serializeScene(d.scene()));
+    }
+
+    void restoredSceneIsUnsavedWork()
+    {
+        SceneDocument d(path("recovery.json"));
+        d.adopt(spiralScene(), path("spiral.json"));
+        Scene restored = spiralScene();
+        restored.seeds.push_back({0.5, 0.5});
+        d.restore(restored);
+        QCOMPARE(serializeScene(d.scene()), serializeScene(restored));
+        QVERIFY(d.isModified());
+        QCOMPARE(d.filePath(), QString());
+        QCOMPARE(d.baseline().seeds.size(), 2u);
+    }
+
+    void badEditIsRefused_data()
+    {
+        QTest::addColumn<QString>("what");
+        QTest::addColumn<QString>("reason"); // a part of the message
+        QTest::newRow("a formula that does not parse") << "formula" << "field";
+        QTest::newRow("an unknown symbol") << "symbol" << "q";
+        QTest::newRow("a seed of the wrong dimension") << "seed" << "seeds[3]";
+        QTest::newRow("a frame interval of zero") << "frame" << "time.frame";
+    }
+
+    void badEditIsRefused()
+    {
+        QFETCH(QString, what);
+        QFETCH(QString, reason);
+        SceneDocument d(path("recovery.json"));
+        d.adopt(spiralScene(), QString());
+        d.undoStack()->push(makeEdit(d, "add seed"));
+        SignalLog log(d);
+        const std::string before = serializeScene(d.scene());
+        const std::uint64_t revision = d.revision();
+        Scene after = d.scene();
+        if (what == "formula")
+            after.field = spiralField("a*x -* y", -0.1);
+        else if (what == "symbol")
+            after.field = spiralField("a*x - q", -0.1);
+        else if (what == "seed")
+            after.seeds.push_back({1, 2, 3});
+        else
+            after.time.frame = 0;
+        QString error;
+        QVERIFY(!d.pushSceneEdit(after, "Edit Scene", 7, false, false, &error));
+        QVERIFY2(error.startsWith("Edit Scene refused: "), qPrintable(error));
+        QVERIFY2(error.contains(reason), qPrintable(error));
+        QCOMPARE(serializeScene(d.scene()), before);
+        QCOMPARE(d.revision(), revision);
+        QCOMPARE(d.undoStack()->count(), 1);
+        QCOMPARE(log.take(), QStringList());
+        // The same edit made good is accepted.
+        after = d.scene();
+        after.title = "Spiral, retitled";
+        QVERIFY2(d.pushSceneEdit(after, "Edit Title", 8, true, false, &error), qPrintable(error));
+        QCOMPARE(log.take(), QStringList({"sceneEdited"}));
+        QCOMPARE(d.undoStack()->count(), 2);
+    }
+};
+
+} // namespace fieldlab
+
+QTEST_MAIN(fieldlab::TestSceneDocument)
+#include "test_scene_document.moc"

@@ -1,0 +1,134 @@
+#pragma once
+// The scene being edited, as a document: the Scene, its undo stack, the file it came from, the
+// baseline it is compared with (the scene as last opened or saved) and its recovery file. Every
+// change goes through here and is announced by kind, so that the window recomputes only what
+// changed and the undo commands (scene_commands.h) need no window.
+
+#include "fieldlab/scene.h"
+
+#include <QObject>
+#include <QString>
+
+#include <cstdint>
+#include <vector>
+
+class QTimer;
+class QUndoStack;
+
+namespace fieldlab {
+
+class SceneRecovery;
+
+/// One of the View menu's flags saved in the scene (ShowDef::arrows, ShowDef::nullclines, …).
+using ShowFlag = bool ShowDef::*;
+
+class SceneDocument : public QObject {
+    Q_OBJECT
+
+public:
+    /// recoveryPath: where the scene is autosaved while modified (SceneRecovery::defaultPath() in the window).
+    explicit SceneDocument(const QString &recoveryPath, QObject *parent = nullptr);
+    ~SceneDocument() override;
+
+    const Scene &scene() const { return m_scene; }
+    /// Every edit of the scene, one command each; a new scene clears it.
+    QUndoStack *undoStack() const { return m_undo; }
+    /// The file the scene came from or was saved to ("" for a gallery scene or a new one).
+    const QString &filePath() const { return m_filePath; }
+    /// The scene as it was opened or saved last.
+    const Scene &baseline() const { return m_baseline; }
+
+    /// Another scene to edit (opened, new, restored, set by a test): the undo steps of the previous
+    /// one no longer apply. The baseline and the file stay.
+    void setScene(const Scene &scene);
+    /// The scene opened from filePath ("" for none): it is the baseline, unmodified.
+    void adopt(const Scene &scene, const QString &filePath);
+    /// The scene was written to filePath: it becomes the baseline.
+    void markSaved(const QString &filePath);
+    /// Restored from the recovery file: unsaved work, of no file; the baseline stays.
+    void restore(const Scene &scene);
+
+    /// The state of the scene, one number per state: each edit makes a new one, an undo or redo
+    /// returns to the one its command recorded (scene_commands.h).
+    std::uint64_t revision() const { return m_revision; }
+    void setRevision(std::uint64_t revision);
+    /// The scene differs from the baseline. The revision decides without looking at the scene when it
+    /// is the saved one; otherwise the scene is compared as saved JSON once per revision (an edit
+    /// taken back by hand, a seed added then removed, is no change).
+    bool isModified() const;
+
+    // The edits, without an undo step: the commands apply them, and a live edit that needs no
+    // step (a pan, a stroke being painted) calls them directly. Each says what it changed.
+    void insertSeed(std::size_t seed, const std::vector<double> &x);
+    void moveSeed(std::size_t seed, const std::vector<double> &x);
+    void removeSeed(std::size_t seed);
+    void setView(const ViewDef &view);
+    /// showInPanel: the panel must show the new field (false while its own widgets are the ones editing).
+    void setField(const FieldDef &field, bool showInPanel);
+    void insertIntegrator(std::size_t row, const IntegratorDef &integrator);
+    void removeIntegrator(std::size_t row);
+    void setIntegrator(std::size_t row, const IntegratorDef &integrator, bool showInPanel);
+    void setShowFlag(ShowFlag flag, bool on);
+    void setTimeDirection(TimeDirection direction);
+    /// The whole scene replaced by an edit (title, description, time span, a variable or parameter
+    /// added or removed, a preset typed).
+    void setEditedScene(const Scene &scene, bool showInPanel);
+
+    /// Pushes an edit of the whole scene as one undo step, after the loader's own checks (what the
+    /// document accepts, the file accepts when read back). False with the reason, "<text> refused: …",
+    /// when refused: the scene and the stack are then as they were.
+    bool pushSceneEdit(const Scene &after, const QString &text, int gesture, bool mergeable, bool panelShowsIt,
+                       QString *error = nullptr);
+
+    SceneRecovery *recovery() const { return m_recovery; }
+    /// Autosaves to path from now on; the scene as it is becomes the baseline.
+    void setRecoveryFile(const QString &path);
+    /// The autosave period, 30 s by default.
+    void setAutosaveInterval(int milliseconds);
+    /// Writes the recovery file if the scene is modified (SceneRecovery::autosave).
+    bool autosave(QString *error = nullptr);
+
+signals:
+    /// Another scene altogether (setScene, adopt, restore).
+    void sceneReplaced();
+    void seedInserted(std::size_t seed);
+    void seedMoved(std::size_t seed);
+    void seedRemoved(std::size_t seed);
+    void viewChanged();
+    void fieldChanged(bool showInPanel);
+    void integratorInserted(std::size_t row);
+    void integratorRemoved(std::size_t row);
+    void integratorChanged(std::size_t row, bool showInPanel);
+    void showFlagChanged(fieldlab::ShowFlag flag);
+    void timeDirectionChanged();
+    /// A whole-scene edit: runsChanged, whether anything the runs depend on changed (not only the
+    /// texts); spanChanged, whether t0 or t1 did.
+    void sceneEdited(bool runsChanged, bool spanChanged, bool showInPanel);
+    /// The file the scene belongs to changed (opened, saved elsewhere, restored).
+    void pathChanged();
+    /// isModified() changed: at once when the scene returns to the saved revision, otherwise at most
+    /// 10 times a second (a drag or a typing run is compared once per pause, not once per event).
+    void modifiedChanged(bool modified);
+    void autosaveFailed(const QString &error);
+
+private:
+    /// A new revision: the scene changed.
+    void touch();
+    void scheduleModifiedCheck();
+    void reportModified();
+    void watchRecovery();
+
+    Scene m_scene;
+    Scene m_baseline;
+    QString m_filePath;
+    QUndoStack *m_undo;
+    SceneRecovery *m_recovery = nullptr;
+    QTimer *m_autosave;
+    QTimer *m_modifiedCheck;
+    std::uint64_t m_revision = 0, m_lastRevision = 0, m_savedRevision = 0;
+    mutable std::uint64_t m_comparedRevision = 0; ///< the revision m_comparedModified was found for
+    mutable bool m_comparedModified = false;
+    bool m_reportedModified = false;
+};
+
+} // namespace fieldlab
