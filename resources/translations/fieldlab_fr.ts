@@ -1187,34 +1187,6 @@ en (%2)</translation>
         <source>Integrators</source>
         <translation>Intégrateurs</translation>
     </message>
-    <message>
-        <source>Cannot open %1: %2</source>
-        <translation>Impossible d’ouvrir %1&#xa0;: %2</translation>
-    </message>
-    <message>
-        <source>Saved %1</source>
-        <translation>%1 enregistré</translation>
-    </message>
-    <message>
-        <source>The scene &apos;%1&apos; has changes that are not saved. Save them?</source>
-        <translation>La scène «&#xa0;%1&#xa0;» a des modifications non enregistrées. Les enregistrer&#xa0;?</translation>
-    </message>
-    <message>
-        <source>Save Scene</source>
-        <translation>Enregistrer la scène</translation>
-    </message>
-    <message>
-        <source>The recovery file could not be read (%1); it was left at %2</source>
-        <translation>Le fichier de récupération n’a pas pu être lu (%1)&#xa0;; il a été laissé en %2</translation>
-    </message>
-    <message>
-        <source>FieldLab did not close properly last time. Restore the scene &apos;%1&apos; as it was at its last autosave?</source>
-        <translation>FieldLab ne s’est pas fermé correctement la dernière fois. Restaurer la scène «&#xa0;%1&#xa0;» telle qu’elle était à sa dernière sauvegarde automatique&#xa0;?</translation>
-    </message>
-    <message>
-        <source>Restored from %1</source>
-        <translation>Restaurée depuis %1</translation>
-    </message>
     <message numerus="yes">
         <source>%n run(s) reached t = %1</source>
         <translation>
@@ -1243,18 +1215,6 @@ en (%2)</translation>
         <translation>Le dessin crée un champ plan&#xa0;: ouvrez une scène en 2D ou la leçon du champ dessiné.</translation>
     </message>
     <message>
-        <source>%1: %2</source>
-        <translation>%1&#xa0;: %2</translation>
-    </message>
-    <message>
-        <source>Open Scene</source>
-        <translation>Ouvrir une scène</translation>
-    </message>
-    <message>
-        <source>FieldLab scenes (*.json)</source>
-        <translation>Scènes FieldLab (*.json)</translation>
-    </message>
-    <message>
         <source>Export Image</source>
         <translation>Exporter l’image</translation>
     </message>
@@ -1265,14 +1225,6 @@ en (%2)</translation>
     <message>
         <source>Exported %1 (%2 × %3)</source>
         <translation>%1 exporté (%2 × %3)</translation>
-    </message>
-    <message>
-        <source>Export Data</source>
-        <translation>Exporter les données</translation>
-    </message>
-    <message>
-        <source>CSV (*.csv)</source>
-        <translation>CSV (*.csv)</translation>
     </message>
     <message>
         <source>&amp;New</source>
@@ -1399,14 +1351,6 @@ en (%2)</translation>
         <translation>Rétablir</translation>
     </message>
     <message>
-        <source>Untitled</source>
-        <translation>Sans titre</translation>
-    </message>
-    <message>
-        <source>A new scene: click the canvas to drop seeds.</source>
-        <translation>Nouvelle scène&#xa0;: cliquez sur le canevas pour déposer des points initiaux.</translation>
-    </message>
-    <message>
         <source>%1[*] — FieldLab</source>
         <translation>%1[*] — FieldLab</translation>
     </message>
@@ -1425,22 +1369,6 @@ en (%2)</translation>
     <message>
         <source>Erase Stroke</source>
         <translation>Effacer le tracé</translation>
-    </message>
-    <message>
-        <source>%1 no longer exists; it was removed from the recent scenes.</source>
-        <translation>%1 n&apos;existe plus&#xa0;; elle a été retirée des scènes récentes.</translation>
-    </message>
-    <message>
-        <source>%1 already exists. Replace it?</source>
-        <translation>%1 existe déjà. Voulez-vous le remplacer&#xa0;?</translation>
-    </message>
-    <message>
-        <source>Discard the changes to &apos;%1&apos; and reload it as it was last saved?</source>
-        <translation>Abandonner les modifications de «&#xa0;%1&#xa0;» et la recharger telle qu&apos;elle a été enregistrée pour la dernière fois&#xa0;?</translation>
-    </message>
-    <message>
-        <source>Revert</source>
-        <translation>Revenir à la version enregistrée</translation>
     </message>
     <message>
         <source>Untitled (from %1)</source>
@@ -1500,6 +1428,13 @@ en (%2)</translation>
     <message>
         <source>Phase plane: %1</source>
         <translation>Plan de phase&#xa0;: %1</translation>
+    </message>
+</context>
+<context>
+    <name>fieldlab::RunsCsv</name>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1&#xa0;: %2</translation>
     </message>
 </context>
 <context>
@@ -1639,6 +1574,88 @@ en (%2)</translation>
     <message>
         <source>Change Direction of Time</source>
         <translation>Changer le sens du temps</translation>
+    </message>
+</context>
+<context>
+    <name>fieldlab::SceneDocument</name>
+    <message>
+        <source>%1 refused: %2</source>
+        <translation>%1 refusé&#xa0;: %2</translation>
+    </message>
+</context>
+<context>
+    <name>fieldlab::SceneFileController</name>
+    <message>
+        <source>FieldLab</source>
+        <translation>FieldLab</translation>
+    </message>
+    <message>
+        <source>Cannot open %1: %2</source>
+        <translation>Impossible d’ouvrir %1&#xa0;: %2</translation>
+    </message>
+    <message>
+        <source>Untitled</source>
+        <translation>Sans titre</translation>
+    </message>
+    <message>
+        <source>A new scene: click the canvas to drop seeds.</source>
+        <translation>Nouvelle scène&#xa0;: cliquez sur le canevas pour déposer des points initiaux.</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 enregistré</translation>
+    </message>
+    <message>
+        <source>The scene &apos;%1&apos; has changes that are not saved. Save them?</source>
+        <translation>La scène «&#xa0;%1&#xa0;» a des modifications non enregistrées. Les enregistrer&#xa0;?</translation>
+    </message>
+    <message>
+        <source>The recovery file could not be read (%1); it was left at %2</source>
+        <translation>Le fichier de récupération n’a pas pu être lu (%1)&#xa0;; il a été laissé en %2</translation>
+    </message>
+    <message>
+        <source>FieldLab did not close properly last time. Restore the scene &apos;%1&apos; as it was at its last autosave?</source>
+        <translation>FieldLab ne s’est pas fermé correctement la dernière fois. Restaurer la scène «&#xa0;%1&#xa0;» telle qu’elle était à sa dernière sauvegarde automatique&#xa0;?</translation>
+    </message>
+    <message>
+        <source>Restored from %1</source>
+        <translation>Restaurée depuis %1</translation>
+    </message>
+    <message>
+        <source>Open Scene</source>
+        <translation>Ouvrir une scène</translation>
+    </message>
+    <message>
+        <source>FieldLab scenes (*.json)</source>
+        <translation>Scènes FieldLab (*.json)</translation>
+    </message>
+    <message>
+        <source>%1 no longer exists; it was removed from the recent scenes.</source>
+        <translation>%1 n&apos;existe plus&#xa0;; elle a été retirée des scènes récentes.</translation>
+    </message>
+    <message>
+        <source>Save Scene</source>
+        <translation>Enregistrer la scène</translation>
+    </message>
+    <message>
+        <source>%1 already exists. Replace it?</source>
+        <translation>%1 existe déjà. Voulez-vous le remplacer&#xa0;?</translation>
+    </message>
+    <message>
+        <source>Discard the changes to &apos;%1&apos; and reload it as it was last saved?</source>
+        <translation>Abandonner les modifications de «&#xa0;%1&#xa0;» et la recharger telle qu&apos;elle a été enregistrée pour la dernière fois&#xa0;?</translation>
+    </message>
+    <message>
+        <source>Revert</source>
+        <translation>Revenir à la version enregistrée</translation>
+    </message>
+    <message>
+        <source>Export Data</source>
+        <translation>Exporter les données</translation>
+    </message>
+    <message>
+        <source>CSV (*.csv)</source>
+        <translation>CSV (*.csv)</translation>
     </message>
 </context>
 <context>

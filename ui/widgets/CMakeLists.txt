@@ -12,6 +12,9 @@ qt_add_library(fieldlab_widgets STATIC
   scene_panel.h scene_panel.cpp
   jacobian_view.h jacobian_view.cpp
   scene_document.h scene_document.cpp
+  scene_file_controller.h scene_file_controller.cpp
+  runs_csv.h runs_csv.cpp
+  scene_thumbnail.h scene_thumbnail.cpp
   animation_clock.h animation_clock.cpp
   scene_commands.h scene_commands.cpp
   main_window.h main_window.cpp

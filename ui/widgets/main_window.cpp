@@ -9,6 +9,9 @@
 #include "widgets/phase_analysis.h"
 #include "widgets/scene_commands.h"
 #include "widgets/scene_document.h"
+#include "widgets/scene_file_controller.h"
+#include "widgets/runs_csv.h"
+#include "widgets/scene_thumbnail.h"
 #include "widgets/time_series_dock.h"
 #include "widgets/scene_panel.h"
 #include "widgets/jacobian_view.h"
@@ -71,18 +74,6 @@ const QList<QKeySequence> kExtraRedoKeys = {QKeySequence(Qt::CTRL | Qt::SHIFT | 
 /// older layout is not restored onto docks it does not know.
 constexpr int kLayoutVersion = 1;
 
-/// A file name made of a scene's title: the characters that some file system refuses replaced by '-'.
-QString fileNameFromTitle(const std::string &title, const QString &suffix)
-{
-    QString name = QString::fromStdString(title).trimmed();
-    for (QChar &c : name)
-        if (c.unicode() < 0x20 || QStringLiteral("/\\:*?\"<>|").contains(c))
-            c = QLatin1Char('-');
-    if (name.isEmpty() || name.startsWith(QLatin1Char('.')))
-        name.prepend(QStringLiteral("scene"));
-    return name + QLatin1Char('.') + suffix;
-}
-
 /// The one local file dragged onto the window, or "" for anything else (several files, a web link, text).
 QString droppedFile(const QMimeData *mime)
 {
@@ -107,11 +98,7 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     setAcceptDrops(true);
     m_settings = std::make_unique<WindowSettings>();
     m_lastExportSize = m_settings->exportSize();
-    m_warn = [this](const QString &title, const QString &message) { QMessageBox::warning(this, title, message); };
-    m_chooseFile = [this](QFileDialog::AcceptMode mode, const QString &caption, const QString &start, const QString &filter) {
-        return mode == QFileDialog::AcceptOpen ? QFileDialog::getOpenFileName(this, caption, start, filter)
-                                               : QFileDialog::getSaveFileName(this, caption, start, filter);
-    };
+    m_files = new SceneFileController(m_document, m_settings.get(), this);
     m_canvas = new CanvasWidget(this);
     setCentralWidget(m_canvas);
     m_engine = new ComputeEngine(this);
@@ -193,9 +180,14 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
         statusBar()->showMessage(message, 8000);
     });
 
-    m_ask = [this](const QString &question, QMessageBox::StandardButtons buttons) {
-        return QMessageBox::question(this, tr("FieldLab"), question, buttons);
-    };
+    connect(m_files, &SceneFileController::statusMessage, statusBar(), &QStatusBar::showMessage);
+    connect(m_files, &SceneFileController::sceneOpened, this, &MainWindow::updateWindowTitle);
+    connect(m_files, &SceneFileController::recentScenesChanged, this, &MainWindow::rebuildRecentMenu);
+    connect(m_files, &SceneFileController::aboutToSave, m_scenePanel, [this] {
+        // Ctrl+S in the middle of typing saves what was typed, not the field before the pause.
+        if (m_scenePanel->hasPendingExpressions())
+            m_scenePanel->commitExpressions();
+    });
     connect(m_document, &SceneDocument::autosaveFailed, this, [this](const QString &error) {
         statusBar()->showMessage(tr("Autosave failed: %1").arg(error), 8000);
     });
@@ -204,8 +196,8 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     populateGallery();
     resize(1400, 900);
     // The first lesson, not remembered as the last scene: startUp() still has to read that one.
-    if (!loadScene(galleryPaths().value(0), nullptr))
-        adoptScene(defaultScene(), QString());
+    if (!m_files->loadScene(galleryPaths().value(0), nullptr))
+        m_document->adopt(defaultScene(), QString());
 }
 
 bool MainWindow::startUp(const QString &file, QString *error)
@@ -230,37 +222,31 @@ MainWindow::~MainWindow()
     m_engine->waitForIdle();
 }
 
-QStringList MainWindow::galleryPaths()
-{
-    QStringList paths;
-    for (const QString &name : QDir(QStringLiteral(":/scenes")).entryList({QStringLiteral("*.json")}, QDir::Files, QDir::Name))
-        paths << QStringLiteral(":/scenes/") + name;
-    return paths;
-}
-
 void MainWindow::buildFileMenu()
 {
     QMenu *file = menuBar()->addMenu(tr("&File"));
-    auto add = [this, file](const QString &text, const char *name, const QKeySequence &keys, auto slot) {
-        QAction *action = file->addAction(text, keys, this, slot);
+    auto add = [file](const QString &text, const char *name, const QKeySequence &keys, const auto *receiver, auto slot) {
+        QAction *action = file->addAction(text, keys, receiver, slot);
         action->setObjectName(QLatin1String(name));
         return action;
     };
-    add(tr("&New"), "file-new", QKeySequence::New, &MainWindow::newScene);
-    add(tr("&Open…"), "file-open", QKeySequence::Open, &MainWindow::openFileDialog);
+    add(tr("&New"), "file-new", QKeySequence::New, m_files, &SceneFileController::newScene);
+    add(tr("&Open…"), "file-open", QKeySequence::Open, m_files, &SceneFileController::openFileDialog);
     m_recentMenu = file->addMenu(tr("&Recent Scenes"));
     m_recentMenu->setObjectName(QStringLiteral("file-recent"));
     m_recentMenu->setToolTipsVisible(true);
     file->addSeparator();
-    add(tr("&Save"), "file-save", QKeySequence::Save, &MainWindow::saveToCurrentFile);
-    add(tr("Save &As…"), "file-save-as", QKeySequence::SaveAs, &MainWindow::saveFileDialog);
-    m_revertAction = add(tr("Re&vert"), "file-revert", QKeySequence(), &MainWindow::revertToSaved);
+    add(tr("&Save"), "file-save", QKeySequence::Save, m_files, &SceneFileController::saveToCurrentFile);
+    add(tr("Save &As…"), "file-save-as", QKeySequence::SaveAs, m_files, &SceneFileController::saveFileDialog);
+    m_revertAction = add(tr("Re&vert"), "file-revert", QKeySequence(), m_files, &SceneFileController::revertToSaved);
     m_revertAction->setToolTip(tr("Reload the scene as it was last saved"));
     file->addSeparator();
-    add(tr("&Export Image…"), "file-export-image", QKeySequence(tr("Ctrl+E")), &MainWindow::exportImageDialog);
-    add(tr("Export &Data (CSV)…"), "file-export-data", QKeySequence(), &MainWindow::exportCsvDialog);
+    add(tr("&Export Image…"), "file-export-image", QKeySequence(tr("Ctrl+E")), this, &MainWindow::exportImageDialog);
+    add(tr("Export &Data (CSV)…"), "file-export-data", QKeySequence(), this, [this] {
+        m_files->exportCsvDialog(m_field ? m_field->variableNames() : std::vector<std::string>{}, *m_engine);
+    });
     file->addSeparator();
-    add(tr("&Quit"), "file-quit", QKeySequence::Quit, &QWidget::close);
+    add(tr("&Quit"), "file-quit", QKeySequence::Quit, this, &QWidget::close);
     rebuildRecentMenu();
 }
 
@@ -286,7 +272,7 @@ void MainWindow::rebuildRecentMenu()
         action->setToolTip(QDir::toNativeSeparators(paths[i]));
         action->setStatusTip(QDir::toNativeSeparators(paths[i]));
         const QString path = paths[i];
-        connect(action, &QAction::triggered, this, [this, path] { openRecentScene(path); });
+        connect(action, &QAction::triggered, this, [this, path] { m_files->openRecentScene(path); });
     }
     if (paths.isEmpty())
         m_recentMenu->addAction(tr("No recent scenes"))->setEnabled(false);
@@ -466,7 +452,8 @@ void MainWindow::openAdjacentLesson(int delta)
     const QStringList paths = galleryPaths();
     if (paths.isEmpty())
         return;
-    const int target = m_galleryIndex < 0 ? (delta > 0 ? 0 : int(paths.size()) - 1) : m_galleryIndex + delta;
+    const int index = galleryIndex();
+    const int target = index < 0 ? (delta > 0 ? 0 : int(paths.size()) - 1) : index + delta;
     if (target < 0 || target >= int(paths.size())) {
         statusBar()->showMessage(target < 0 ? tr("This is the first lesson of the gallery.")
                                             : tr("This is the last lesson of the gallery."),
@@ -644,93 +631,14 @@ void MainWindow::populateGallery()
             continue;
         try {
             const Scene scene = parseScene(file.readAll().toStdString());
-            // Thumbnails come from the renderer itself; runs are skipped (a drawing of the field and
-            // seeds is enough at that size, and costs nothing at start-up).
-            QPixmap pixmap(240, 150);
-            pixmap.fill(Qt::white);
-            QPainter painter(&pixmap);
-            RenderStyle style;
-            style.scale = 0.45;
-            style.legend = false;
-            style.title = false;
-            const std::unique_ptr<System> field = buildSystem(scene.field);
-            RenderInput input;
-            input.scene = &scene;
-            input.field = field.get();
-            SceneRenderer(style).paint(painter, QRectF(0, 0, 240, 150), input);
-            painter.end();
+            thumbnails << sceneThumbnail(scene);
             titles << galleryText(scene.title);
             paths << path;
-            thumbnails << pixmap;
         } catch (const std::exception &) {
             continue; // a broken resource is a build defect, caught by the gallery tests
         }
     }
     m_scenePanel->setGallery(titles, paths, thumbnails);
-}
-
-bool MainWindow::openScene(const QString &path, QString *error)
-{
-    if (!loadScene(path, error))
-        return false;
-    rememberScene(path);
-    return true;
-}
-
-bool MainWindow::loadScene(const QString &path, QString *error)
-{
-    Scene scene;
-    try {
-        if (path.startsWith(QLatin1Char(':'))) {
-            QFile file(path);
-            if (!file.open(QIODevice::ReadOnly))
-                throw SceneError("", "cannot open " + path.toStdString());
-            scene = parseScene(file.readAll().toStdString());
-        } else {
-            scene = loadSceneFile(path.toStdString());
-        }
-        buildSystem(scene.field);
-    } catch (const std::exception &e) {
-        const QString message = tr("Cannot open %1: %2").arg(path, QString::fromUtf8(e.what()));
-        statusBar()->showMessage(message, 10000);
-        if (error != nullptr)
-            *error = message;
-        return false;
-    }
-    adoptScene(scene, path.startsWith(QLatin1Char(':')) ? QString() : QFileInfo(path).absoluteFilePath());
-    m_galleryIndex = int(galleryPaths().indexOf(path)); // Page Down goes on from a lesson
-    updateWindowTitle();
-    return true;
-}
-
-void MainWindow::adoptScene(const Scene &scene, const QString &filePath)
-{
-    m_document->adopt(scene, filePath);
-    updateWindowTitle();
-    updateModifiedState();
-}
-
-void MainWindow::rememberScene(const QString &path)
-{
-    m_settings->setLastScene(path);
-    if (path.startsWith(QLatin1Char(':')))
-        return; // a lesson of the gallery is in the gallery, not among the recent files
-    m_settings->addRecentScene(path);
-    rebuildRecentMenu();
-}
-
-void MainWindow::newScene()
-{
-    if (!confirmDiscardChanges())
-        return;
-    // A blank board for the class: the rotation field, Euler against RK4 at h = 0.1, and no seeds
-    // until the teacher clicks them in.
-    Scene scene = defaultScene();
-    scene.title = tr("Untitled").toStdString();
-    scene.description.clear();
-    scene.seeds.clear();
-    adoptScene(scene, QString());
-    statusBar()->showMessage(tr("A new scene: click the canvas to drop seeds."), 6000);
 }
 
 namespace {
@@ -758,7 +666,7 @@ void MainWindow::updateWindowTitle()
     const Scene &opened = m_document->baseline();
     QString name = path.isEmpty() ? galleryText(scene().title) : QFileInfo(path).fileName();
     // A lesson whose field was replaced is not that lesson any more, unless the user named it.
-    if (path.isEmpty() && m_galleryIndex >= 0 && scene().title == opened.title && fieldReplaced(opened.field, scene().field))
+    if (path.isEmpty() && galleryIndex() >= 0 && scene().title == opened.title && fieldReplaced(opened.field, scene().field))
         name = tr("Untitled (from %1)").arg(galleryText(opened.title));
     setWindowTitle(tr("%1[*] — FieldLab").arg(name));
 }
@@ -770,41 +678,25 @@ void MainWindow::updateModifiedState()
     m_revertAction->setEnabled(modified && !m_document->filePath().isEmpty());
 }
 
-bool MainWindow::saveScene(const QString &fileName, QString *error)
-{
-    // Ctrl+S in the middle of typing saves what was typed, not the field before the pause.
-    if (m_scenePanel->hasPendingExpressions())
-        m_scenePanel->commitExpressions();
-    try {
-        saveSceneFile(fileName.toStdString(), scene());
-    } catch (const std::exception &e) {
-        if (error != nullptr)
-            *error = QString::fromUtf8(e.what());
-        return false;
-    }
-    m_document->markSaved(QFileInfo(fileName).absoluteFilePath());
-    rememberScene(m_document->filePath());
-    updateWindowTitle();
-    updateModifiedState();
-    statusBar()->showMessage(tr("Saved %1").arg(fileName), 5000);
-    return true;
-}
-
 bool MainWindow::isModified() const { return m_document->isModified(); }
 
-bool MainWindow::confirmDiscardChanges()
-{
-    if (!isModified())
-        return true;
-    const auto answer = m_ask(tr("The scene '%1' has changes that are not saved. Save them?")
-                                  .arg(galleryText(scene().title)),
-                              QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
-    if (answer == QMessageBox::Discard)
-        return true;
-    if (answer != QMessageBox::Save)
-        return false;
-    return saveToCurrentFile();
-}
+QStringList MainWindow::galleryPaths() { return SceneFileController::galleryPaths(); }
+
+int MainWindow::galleryIndex() const { return m_files->galleryIndex(); }
+
+bool MainWindow::openScene(const QString &path, QString *error) { return m_files->openScene(path, error); }
+
+bool MainWindow::saveScene(const QString &fileName, QString *error) { return m_files->saveScene(fileName, error); }
+
+bool MainWindow::confirmDiscardChanges() { return m_files->confirmDiscardChanges(); }
+
+bool MainWindow::offerRecovery() { return m_files->offerRecovery(); }
+
+void MainWindow::setAsker(Asker asker) { m_files->setAsker(std::move(asker)); }
+
+void MainWindow::setWarner(Warner warner) { m_files->setWarner(std::move(warner)); }
+
+void MainWindow::setFileChooser(FileChooser chooser) { m_files->setFileChooser(std::move(chooser)); }
 
 void MainWindow::setRecoveryFile(const QString &path)
 {
@@ -813,32 +705,6 @@ void MainWindow::setRecoveryFile(const QString &path)
 }
 
 void MainWindow::setAutosaveInterval(int milliseconds) { m_document->setAutosaveInterval(milliseconds); }
-
-bool MainWindow::offerRecovery()
-{
-    QString error;
-    const std::optional<Scene> recovered = SceneRecovery::recover(recovery()->path(), &error);
-    if (!recovered) {
-        if (!error.isEmpty())
-            statusBar()->showMessage(tr("The recovery file could not be read (%1); it was left at %2")
-                                         .arg(error, recovery()->path()), 10000);
-        return false;
-    }
-    const auto answer = m_ask(tr("FieldLab did not close properly last time. Restore the scene '%1' "
-                                 "as it was at its last autosave?")
-                                  .arg(galleryText(recovered->title)),
-                              QMessageBox::Yes | QMessageBox::No);
-    if (answer != QMessageBox::Yes) {
-        recovery()->discard();
-        return false;
-    }
-    // Restored work is unsaved work: the baseline stays what it was, so it counts as modified.
-    m_document->restore(*recovered);
-    updateWindowTitle();
-    updateModifiedState();
-    statusBar()->showMessage(tr("Restored from %1").arg(recovery()->path()), 8000);
-    return true;
-}
 
 void MainWindow::closeEvent(QCloseEvent *event)
 {
@@ -865,7 +731,7 @@ void MainWindow::dropEvent(QDropEvent *event)
     event->acceptProposedAction();
     // The question about unsaved changes is modal: asked once the drop has returned, so that the
     // file manager the file came from is not held in the middle of its drag.
-    QTimer::singleShot(0, this, [this, path] { openAfterAsking(path); });
+    QTimer::singleShot(0, this, [this, path] { m_files->openAfterAsking(path); });
 }
 
 void MainWindow::setScene(const Scene &scene) { m_document->setScene(scene); }
@@ -949,7 +815,10 @@ void MainWindow::connectDocument()
         m_canvas->update();
     });
     connect(d, &SceneDocument::modifiedChanged, this, &MainWindow::updateModifiedState);
-    connect(d, &SceneDocument::pathChanged, this, &MainWindow::updateModifiedState);
+    connect(d, &SceneDocument::pathChanged, this, [this] {
+        updateWindowTitle();
+        updateModifiedState();
+    });
 }
 
 void MainWindow::seedsChanged(bool countChanged)
@@ -963,7 +832,6 @@ void MainWindow::seedsChanged(bool countChanged)
 
 void MainWindow::showNewScene()
 {
-    m_galleryIndex = -1; // openScene says when it is a lesson
     m_scenePanel->forgetSliderRanges();
     rebuildField();
     updateLessonOverlay();
@@ -1438,135 +1306,13 @@ bool MainWindow::exportImage(const QString &fileName, const QSize &size, QString
 
 bool MainWindow::exportCsv(const QString &fileName, QString *error)
 {
-    QSaveFile file(fileName);
-    if (!file.open(QIODevice::WriteOnly | QIODevice::Text)) {
-        if (error != nullptr)
-            *error = tr("%1: %2").arg(fileName, file.errorString());
-        return false;
-    }
-    QTextStream out(&file);
-    out << "integrator,method,seed,t";
-    if (m_field)
-        for (const std::string &name : m_field->variableNames())
-            out << ',' << QString::fromStdString(name);
-    out << '\n';
-    for (const auto &[key, outcome] : m_engine->outcomes()) {
-        const Trajectory &t = outcome->trajectory;
-        for (std::size_t i = 0; i < t.size(); ++i) {
-            out << key.first << ',' << QString::fromStdString(scene().integrators[key.first].solver.method) << ','
-                << key.second << ',' << QString::number(t.times[i], 'g', 17);
-            for (int c = 0; c < t.dimension; ++c)
-                out << ',' << QString::number(t.states[i * std::size_t(t.dimension) + std::size_t(c)], 'g', 17);
-            out << '\n';
-        }
-    }
-    out.flush();
-    if (!file.commit()) {
-        if (error != nullptr)
-            *error = tr("%1: %2").arg(fileName, file.errorString());
-        return false;
-    }
-    return true;
-}
-
-QString MainWindow::suggestedFileName(const QString &suffix) const
-{
-    if (m_document->filePath().isEmpty())
-        return fileNameFromTitle(scene().title, suffix);
-    return QFileInfo(m_document->filePath()).completeBaseName() + QLatin1Char('.') + suffix;
-}
-
-QString MainWindow::chooseFile(QFileDialog::AcceptMode mode, const QString &caption, const QString &filter,
-                              const QString &suggestedName)
-{
-    const QString folder = m_settings->lastFolder();
-    const QString start = suggestedName.isEmpty() ? folder : folder.isEmpty() ? suggestedName : QDir(folder).filePath(suggestedName);
-    const QString path = m_chooseFile(mode, caption, start, filter);
-    if (!path.isEmpty())
-        m_settings->setLastFolder(QFileInfo(path).absolutePath());
-    return path;
-}
-
-void MainWindow::openFileDialog()
-{
-    if (!confirmDiscardChanges())
-        return;
-    const QString path = chooseFile(QFileDialog::AcceptOpen, tr("Open Scene"), tr("FieldLab scenes (*.json)"));
-    if (!path.isEmpty())
-        openOrWarn(path);
-}
-
-bool MainWindow::openOrWarn(const QString &path)
-{
-    QString error;
-    if (openScene(path, &error))
-        return true;
-    m_warn(tr("Open Scene"), error);
-    return false;
-}
-
-bool MainWindow::openAfterAsking(const QString &path) { return confirmDiscardChanges() && openOrWarn(path); }
-
-void MainWindow::openRecentScene(const QString &path)
-{
-    if (!QFileInfo::exists(path)) {
-        m_settings->removeRecentScene(path);
-        rebuildRecentMenu();
-        statusBar()->showMessage(tr("%1 no longer exists; it was removed from the recent scenes.")
-                                     .arg(QDir::toNativeSeparators(path)), 10000);
-        return;
-    }
-    openAfterAsking(path);
-}
-
-bool MainWindow::saveOrWarn(const QString &path)
-{
-    QString error;
-    if (saveScene(path, &error))
-        return true;
-    m_warn(tr("Save Scene"), error);
-    return false;
-}
-
-bool MainWindow::saveToCurrentFile() { return m_document->filePath().isEmpty() ? saveFileDialog() : saveOrWarn(m_document->filePath()); }
-
-bool MainWindow::saveFileDialog()
-{
-    QString path = chooseFile(QFileDialog::AcceptSave, tr("Save Scene"), tr("FieldLab scenes (*.json)"),
-                              suggestedFileName(QStringLiteral("json")));
-    if (path.isEmpty())
-        return false;
-    if (QFileInfo(path).suffix().isEmpty()) {
-        // Typed without its suffix: the Open dialog lists *.json files only. The dialog asked
-        // about replacing the name typed, not this one.
-        path += QStringLiteral(".json");
-        if (QFileInfo::exists(path)
-            && m_ask(tr("%1 already exists. Replace it?").arg(QDir::toNativeSeparators(path)),
-                     QMessageBox::Yes | QMessageBox::No) != QMessageBox::Yes)
-            return false;
-    }
-    return saveOrWarn(path);
-}
-
-void MainWindow::revertToSaved()
-{
-    if (m_document->filePath().isEmpty() || !isModified())
-        return;
-    // Saving first would make Revert a no-op: the question is only whether to drop the changes.
-    const auto answer = m_ask(tr("Discard the changes to '%1' and reload it as it was last saved?")
-                                  .arg(QFileInfo(m_document->filePath()).fileName()),
-                              QMessageBox::Discard | QMessageBox::Cancel);
-    if (answer != QMessageBox::Discard)
-        return;
-    QString error;
-    if (!openScene(m_document->filePath(), &error))
-        m_warn(tr("Revert"), error);
+    return writeRunsCsv(fileName, scene(), m_field ? m_field->variableNames() : std::vector<std::string>{}, *m_engine, error);
 }
 
 void MainWindow::exportImageDialog()
 {
-    const QString path = chooseFile(QFileDialog::AcceptSave, tr("Export Image"), tr("Pictures (*.png *.svg *.pdf)"),
-                                    suggestedFileName(QStringLiteral("png")));
+    const QString path = m_files->chooseFile(QFileDialog::AcceptSave, tr("Export Image"), tr("Pictures (*.png *.svg *.pdf)"),
+                                             m_files->suggestedFileName(QStringLiteral("png")));
     if (path.isEmpty())
         return;
     ExportSizeDialog sizeDialog(m_canvas->size(), m_lastExportSize, this);
@@ -1576,20 +1322,9 @@ void MainWindow::exportImageDialog()
     m_settings->setExportSize(m_lastExportSize);
     QString error;
     if (!exportImage(path, m_lastExportSize, &error))
-        m_warn(tr("Export Image"), error);
+        m_files->warn(tr("Export Image"), error);
     else
         statusBar()->showMessage(tr("Exported %1 (%2 × %3)").arg(path).arg(m_lastExportSize.width()).arg(m_lastExportSize.height()), 6000);
-}
-
-void MainWindow::exportCsvDialog()
-{
-    const QString path = chooseFile(QFileDialog::AcceptSave, tr("Export Data"), tr("CSV (*.csv)"),
-                                    suggestedFileName(QStringLiteral("csv")));
-    if (path.isEmpty())
-        return;
-    QString error;
-    if (!exportCsv(path, &error))
-        m_warn(tr("Export Data"), error);
 }
 
 } // namespace fieldlab

@@ -5,6 +5,7 @@
 #include "widgets/canvas_widget.h"
 #include "widgets/compute_engine.h"
 #include "widgets/scene_document.h"
+#include "widgets/scene_file_controller.h"
 
 #include "fieldlab/scene.h"
 
@@ -65,7 +66,7 @@ public:
     /// Full screen, docks hidden, everything drawn larger (View ▸ Presentation Mode, F11).
     PresentationMode *presentation() const { return m_presentation; }
     /// The scene's place in galleryPaths(), or −1 for a scene from a file or made in the window.
-    int galleryIndex() const { return m_galleryIndex; }
+    int galleryIndex() const;
     bool isPlaying() const;
     /// Every action of the window that has a key, toolbars first, then the menus in order (the
     /// keyboard shortcuts dialog lists them).
@@ -88,17 +89,16 @@ public:
     /// If an earlier session left a recovery file, offers to restore it; true if it was restored.
     bool offerRecovery();
     /// How the window asks a question: QMessageBox by default; tests answer without a dialog.
-    using Asker = std::function<QMessageBox::StandardButton(const QString &question, QMessageBox::StandardButtons buttons)>;
-    void setAsker(Asker asker) { m_ask = std::move(asker); }
+    using Asker = SceneFileController::Asker;
+    void setAsker(Asker asker);
     /// How the window says that something failed (a file not opened, saved or exported):
     /// QMessageBox::warning by default; tests record it.
-    using Warner = std::function<void(const QString &title, const QString &message)>;
-    void setWarner(Warner warner) { m_warn = std::move(warner); }
+    using Warner = SceneFileController::Warner;
+    void setWarner(Warner warner);
     /// How the window asks for a file: QFileDialog by default; tests answer without a dialog.
     /// start: the last folder used, with a suggested file name when saving. "" means cancelled.
-    using FileChooser = std::function<QString(QFileDialog::AcceptMode mode, const QString &caption,
-                                              const QString &start, const QString &filter)>;
-    void setFileChooser(FileChooser chooser) { m_chooseFile = std::move(chooser); }
+    using FileChooser = SceneFileController::FileChooser;
+    void setFileChooser(FileChooser chooser);
 
     /// Before the window is first shown: restores the last session's geometry and docks, then
     /// opens file — or, without one, the last scene if it still exists (the gallery's first lesson
@@ -195,34 +195,16 @@ private:
     /// The View menu's checks follow the scene's flags and direction of time (without emitting).
     void showChecksInMenu();
     void buildFileMenu();
-    /// Opens path without remembering it as the last or a recent scene.
-    bool loadScene(const QString &path, QString *error);
-    /// The scene now shown came from filePath ("" for none): the baseline, the title, the marker.
-    void adoptScene(const Scene &scene, const QString &filePath);
-    void rememberScene(const QString &path);
-    void newScene();
-    void openFileDialog();
-    /// Asks about unsaved changes, then opens path; says why if it could not.
-    bool openAfterAsking(const QString &path);
-    bool openOrWarn(const QString &path);
-    bool saveOrWarn(const QString &path);
-    void openRecentScene(const QString &path);
+    /// File ▸ Recent Scenes from the settings; its actions open through the file controller.
     void rebuildRecentMenu();
-    bool saveToCurrentFile();
-    bool saveFileDialog();
-    void revertToSaved();
-    /// What a save or export dialog proposes: the scene file's name, or its title, with suffix.
-    QString suggestedFileName(const QString &suffix) const;
-    QString chooseFile(QFileDialog::AcceptMode mode, const QString &caption, const QString &filter,
-                       const QString &suggestedName = QString());
     void updateWindowTitle();
     /// The [*] marker and Revert follow isModified() (the document says when it changes).
     void updateModifiedState();
     void exportImageDialog();
-    void exportCsvDialog();
     void populateGallery();
 
     SceneDocument *m_document;
+    SceneFileController *m_files = nullptr;
     std::unique_ptr<System> m_field;
     CanvasWidget *m_canvas;
     ComputeEngine *m_engine;
@@ -237,7 +219,6 @@ private:
     /// The View menu's checks and what each shows: showChecksInMenu() sets them from the scene.
     std::vector<std::pair<QAction *, bool ShowDef::*>> m_showActions;
     std::vector<std::pair<QAction *, TimeDirection>> m_directionActions;
-    int m_galleryIndex = -1;
     AnimationClock *m_clock;
     QSlider *m_timeSlider = nullptr;
     QComboBox *m_speed = nullptr;
@@ -251,11 +232,8 @@ private:
     bool m_drawing = false;
     QSize m_lastExportSize; ///< offered again by the next export (invalid: the canvas size)
     QTimer *m_statisticsTimer = nullptr; ///< refills the integrators' statistics at most at 10 Hz
-    Asker m_ask;
     QAction *m_undoAction = nullptr, *m_redoAction = nullptr;
     int m_gesture = 0;
-    Warner m_warn;
-    FileChooser m_chooseFile;
     std::unique_ptr<WindowSettings> m_settings;
     QMenu *m_recentMenu = nullptr;
     QAction *m_revertAction = nullptr;
