@@ -20,35 +20,32 @@ namespace fieldlab {
 
 namespace {
 
-/// x' = a·x − y, y' = x + a·y with a = −0.1: two seeds, Euler and RK4.
-Scene spiralScene()
+/// The oscillator's field with v' = vRhs and damping c.
+FieldDef oscillatorField(const char *vRhs, double c)
 {
-    Scene scene;
-    scene.title = "Spiral";
     ExpressionDef field;
-    field.variables = {"x", "y"};
-    field.rhs = {"a*x - y", "x + a*y"};
-    field.parameters = {{"a", -0.1}};
-    scene.field = field;
-    scene.seeds = {{1, 0}, {-0.5, 0.8}};
-    scene.time = {0, 4, 0.04};
-    IntegratorDef euler, rk4;
-    euler.solver.method = "euler";
-    euler.solver.h = 0.1;
-    rk4.solver.method = "rk4";
-    rk4.solver.h = 0.1;
-    rk4.color = "#d55e00";
-    scene.integrators = {euler, rk4};
-    return scene;
+    field.variables = {"x", "v"};
+    field.rhs = {"v", vRhs};
+    field.parameters = {{"c", c}};
+    return field;
 }
 
-/// The same field with another parameter value, or other formulas.
-FieldDef spiralField(const char *xRhs, double a)
+/// A damped oscillator x' = v, v' = −x − c·v with c = 0.2: two seeds, midpoint and RK4.
+Scene oscillatorScene()
 {
-    ExpressionDef field = std::get<ExpressionDef>(spiralScene().field);
-    field.rhs[0] = xRhs;
-    field.parameters["a"] = a;
-    return field;
+    Scene scene;
+    scene.title = "Damped oscillator";
+    scene.field = oscillatorField("-x - c*v", 0.2);
+    scene.seeds = {{1, 0}, {0, 1.5}};
+    scene.time = {0, 6, 0.05};
+    for (const char *method : {"midpoint", "rk4"}) {
+        IntegratorDef integrator;
+        integrator.solver.method = method;
+        integrator.solver.h = 0.05;
+        scene.integrators.push_back(integrator);
+    }
+    scene.integrators[1].color = "#009e73";
+    return scene;
 }
 
 /// The names of the document's signals, in the order they came.
@@ -89,7 +86,7 @@ QUndoCommand *makeEdit(SceneDocument &d, const QString &kind, int gesture = 1)
     if (kind == "remove seed")
         return new SeedCommand(&d, gesture, SeedCommand::Kind::Remove, 1, s.seeds[1], {});
     if (kind == "field")
-        return new FieldCommand(&d, gesture, "Change Parameter a", s.field, spiralField("a*x - y", -0.3), true);
+        return new FieldCommand(&d, gesture, "Change Parameter c", s.field, oscillatorField("-x - c*v", 0.5), true);
     IntegratorDef midpoint;
     midpoint.solver.method = "midpoint";
     midpoint.solver.h = 0.05;
@@ -104,7 +101,7 @@ QUndoCommand *makeEdit(SceneDocument &d, const QString &kind, int gesture = 1)
     if (kind == "time direction")
         return new TimeDirectionCommand(&d, gesture, s.time.direction, TimeDirection::Both);
     Scene after = s;
-    after.title = "Spiral, retitled";
+    after.title = "Damped oscillator, retitled";
     return new SceneEditCommand(&d, gesture, "Edit Title", s, after, true, false);
 }
 
@@ -143,7 +140,7 @@ private slots:
         QFETCH(QString, signal);
         QFETCH(QString, undoSignal);
         SceneDocument d(path("recovery.json"));
-        d.adopt(spiralScene(), QString());
+        d.adopt(oscillatorScene(), QString());
         SignalLog log(d);
         const std::string before = serializeScene(d.scene());
 
@@ -164,7 +161,7 @@ private slots:
     void viewChangeIsNoStep()
     {
         SceneDocument d(path("recovery.json"));
-        d.adopt(spiralScene(), QString());
+        d.adopt(oscillatorScene(), QString());
         SignalLog log(d);
         ViewDef view = d.scene().view;
         view.x = {-4, 4};
@@ -203,7 +200,7 @@ private slots:
         QFETCH(bool, modified);
         QFETCH(bool, atSavedRevision);
         SceneDocument d(path("recovery.json"));
-        d.adopt(spiralScene(), QString());
+        d.adopt(oscillatorScene(), QString());
         bool reported = false;
         connect(&d, &SceneDocument::modifiedChanged, this, [&reported](bool on) { reported = on; });
         std::uint64_t saved = d.revision();
@@ -238,7 +235,7 @@ private slots:
     void editTakenBackByHandIsUnmodified()
     {
         SceneDocument d(path("recovery.json"));
-        d.adopt(spiralScene(), QString());
+        d.adopt(oscillatorScene(), QString());
         d.undoStack()->push(makeEdit(d, "add seed"));
         QVERIFY(d.isModified());
         d.undoStack()->push(new SeedCommand(&d, 2, SeedCommand::Kind::Remove, 2, d.scene().seeds[2], {}));
@@ -262,7 +259,7 @@ private slots:
         QFETCH(bool, written);
         const QString file = path("recovery-" + steps + ".json");
         SceneDocument d(path("unused.json"));
-        d.adopt(spiralScene(), QString());
+        d.adopt(oscillatorScene(), QString());
         d.setRecoveryFile(file);
         QCOMPARE(d.recovery()->path(), file);
         int gesture = 0;
@@ -285,8 +282,8 @@ private slots:
     void restoredSceneIsUnsavedWork()
     {
         SceneDocument d(path("recovery.json"));
-        d.adopt(spiralScene(), path("spiral.json"));
-        Scene restored = spiralScene();
+        d.adopt(oscillatorScene(), path("oscillator.json"));
+        Scene restored = oscillatorScene();
         restored.seeds.push_back({0.5, 0.5});
         d.restore(restored);
         QCOMPARE(serializeScene(d.scene()), serializeScene(restored));
@@ -310,16 +307,16 @@ private slots:
         QFETCH(QString, what);
         QFETCH(QString, reason);
         SceneDocument d(path("recovery.json"));
-        d.adopt(spiralScene(), QString());
+        d.adopt(oscillatorScene(), QString());
         d.undoStack()->push(makeEdit(d, "add seed"));
         SignalLog log(d);
         const std::string before = serializeScene(d.scene());
         const std::uint64_t revision = d.revision();
         Scene after = d.scene();
         if (what == "formula")
-            after.field = spiralField("a*x -* y", -0.1);
+            after.field = oscillatorField("-x -* c*v", 0.2);
         else if (what == "symbol")
-            after.field = spiralField("a*x - q", -0.1);
+            after.field = oscillatorField("-x - q*v", 0.2);
         else if (what == "seed")
             after.seeds.push_back({1, 2, 3});
         else
@@ -334,7 +331,7 @@ private slots:
         QCOMPARE(log.take(), QStringList());
         // The same edit made good is accepted.
         after = d.scene();
-        after.title = "Spiral, retitled";
+        after.title = "Damped oscillator, retitled";
         QVERIFY2(d.pushSceneEdit(after, "Edit Title", 8, true, false, &error), qPrintable(error));
         QCOMPARE(log.take(), QStringList({"sceneEdited"}));
         QCOMPARE(d.undoStack()->count(), 2);

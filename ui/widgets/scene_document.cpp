@@ -27,6 +27,25 @@ std::string runsKey(Scene scene)
     return serializeScene(scene);
 }
 
+/// Inserts item at index (at the end if past it); returns where it went.
+template <class T>
+std::size_t insertAt(std::vector<T> &list, std::size_t index, const T &item)
+{
+    index = std::min(index, list.size());
+    list.insert(list.begin() + std::ptrdiff_t(index), item);
+    return index;
+}
+
+/// Erases the item at index; false if there is none.
+template <class T>
+bool eraseAt(std::vector<T> &list, std::size_t index)
+{
+    if (index >= list.size())
+        return false;
+    list.erase(list.begin() + std::ptrdiff_t(index));
+    return true;
+}
+
 } // namespace
 
 SceneDocument::SceneDocument(const QString &recoveryPath, QObject *parent)
@@ -136,8 +155,7 @@ bool SceneDocument::isModified() const
 
 void SceneDocument::insertSeed(std::size_t seed, const std::vector<double> &x)
 {
-    seed = std::min(seed, m_scene.seeds.size());
-    m_scene.seeds.insert(m_scene.seeds.begin() + std::ptrdiff_t(seed), x);
+    seed = insertAt(m_scene.seeds, seed, x);
     touch();
     emit seedInserted(seed);
 }
@@ -153,9 +171,8 @@ void SceneDocument::moveSeed(std::size_t seed, const std::vector<double> &x)
 
 void SceneDocument::removeSeed(std::size_t seed)
 {
-    if (seed >= m_scene.seeds.size())
+    if (!eraseAt(m_scene.seeds, seed))
         return;
-    m_scene.seeds.erase(m_scene.seeds.begin() + std::ptrdiff_t(seed));
     touch();
     emit seedRemoved(seed);
 }
@@ -176,17 +193,15 @@ void SceneDocument::setField(const FieldDef &field, bool showInPanel)
 
 void SceneDocument::insertIntegrator(std::size_t row, const IntegratorDef &integrator)
 {
-    row = std::min(row, m_scene.integrators.size());
-    m_scene.integrators.insert(m_scene.integrators.begin() + std::ptrdiff_t(row), integrator);
+    row = insertAt(m_scene.integrators, row, integrator);
     touch();
     emit integratorInserted(row);
 }
 
 void SceneDocument::removeIntegrator(std::size_t row)
 {
-    if (row >= m_scene.integrators.size())
+    if (!eraseAt(m_scene.integrators, row))
         return;
-    m_scene.integrators.erase(m_scene.integrators.begin() + std::ptrdiff_t(row));
     touch();
     emit integratorRemoved(row);
 }
