@@ -1375,48 +1375,8 @@ en (%2)</translation>
         <translation>Sans titre (d’après %1)</translation>
     </message>
     <message>
-        <source>%1 refused: %2</source>
-        <translation>%1 refusé&#xa0;: %2</translation>
-    </message>
-    <message>
         <source>Type Field</source>
         <translation>Saisir le champ</translation>
-    </message>
-    <message>
-        <source>Edit Title</source>
-        <translation>Modifier le titre</translation>
-    </message>
-    <message>
-        <source>Edit Description</source>
-        <translation>Modifier la description</translation>
-    </message>
-    <message>
-        <source>Change Time Span</source>
-        <translation>Modifier l’intervalle de temps</translation>
-    </message>
-    <message>
-        <source>Add Variable %1</source>
-        <translation>Ajouter la variable %1</translation>
-    </message>
-    <message>
-        <source>Remove Variable %1</source>
-        <translation>Supprimer la variable %1</translation>
-    </message>
-    <message>
-        <source>Add Parameter %1</source>
-        <translation>Ajouter le paramètre %1</translation>
-    </message>
-    <message>
-        <source>&apos;%1&apos; is not a name: a letter, then letters, digits or _</source>
-        <translation>«&#xa0;%1&#xa0;» n’est pas un nom&#xa0;: une lettre, puis des lettres, des chiffres ou _</translation>
-    </message>
-    <message>
-        <source>&apos;%1&apos; is taken already</source>
-        <translation>«&#xa0;%1&#xa0;» est déjà pris</translation>
-    </message>
-    <message>
-        <source>Remove Parameter %1</source>
-        <translation>Supprimer le paramètre %1</translation>
     </message>
 </context>
 <context>
@@ -1581,6 +1541,42 @@ en (%2)</translation>
     <message>
         <source>%1 refused: %2</source>
         <translation>%1 refusé&#xa0;: %2</translation>
+    </message>
+    <message>
+        <source>Edit Title</source>
+        <translation>Modifier le titre</translation>
+    </message>
+    <message>
+        <source>Edit Description</source>
+        <translation>Modifier la description</translation>
+    </message>
+    <message>
+        <source>Change Time Span</source>
+        <translation>Modifier l’intervalle de temps</translation>
+    </message>
+    <message>
+        <source>Add Variable %1</source>
+        <translation>Ajouter la variable %1</translation>
+    </message>
+    <message>
+        <source>Remove Variable %1</source>
+        <translation>Supprimer la variable %1</translation>
+    </message>
+    <message>
+        <source>Add Parameter %1</source>
+        <translation>Ajouter le paramètre %1</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not a name: a letter, then letters, digits or _</source>
+        <translation>«&#xa0;%1&#xa0;» n’est pas un nom&#xa0;: une lettre, puis des lettres, des chiffres ou _</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is taken already</source>
+        <translation>«&#xa0;%1&#xa0;» est déjà pris</translation>
+    </message>
+    <message>
+        <source>Remove Parameter %1</source>
+        <translation>Supprimer le paramètre %1</translation>
     </message>
 </context>
 <context>

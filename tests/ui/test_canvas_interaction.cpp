@@ -3,6 +3,7 @@
 // it, removes it. Everything through QTest mouse and key events on the real MainWindow.
 
 #include "ui_support.h"
+#include "window_fixture.h"
 
 #include <QSignalSpy>
 #include <QTest>
@@ -78,10 +79,7 @@ class TestCanvasInteraction : public QObject {
 private slots:
     void init()
     {
-        m_window = std::make_unique<MainWindow>();
-        m_window->resize(1200, 800);
-        m_window->show();
-        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+        QVERIFY(showWindow(m_window, {QSize(1200, 800), QString()}));
         QString error;
         QVERIFY2(m_window->openScene(QStringLiteral(":/scenes/01-euler-spiral.json"), &error), qPrintable(error));
         QCOMPARE(scene().seeds.size(), std::size_t(1));

@@ -4,6 +4,7 @@
 // in the runs' own numbers). Failures say which file and why.
 
 #include "ui_support.h"
+#include "window_fixture.h"
 
 #include <QDir>
 #include <QFile>
@@ -43,9 +44,7 @@ private slots:
     {
         m_dir = std::make_unique<QTemporaryDir>();
         QVERIFY(m_dir->isValid());
-        m_window = std::make_unique<MainWindow>();
-        m_window->show();
-        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+        QVERIFY(showWindow(m_window));
     }
 
     void cleanup()

@@ -8,6 +8,7 @@
 // use before the check however the keys are timed.
 
 #include "ui_support.h"
+#include "window_fixture.h"
 
 #include "widgets/scene_panel.h"
 
@@ -61,9 +62,7 @@ class TestExpressionEditing : public QObject {
 private slots:
     void init()
     {
-        m_window = std::make_unique<MainWindow>();
-        m_window->show();
-        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+        QVERIFY(showWindow(m_window));
     }
 
     void cleanup() { m_window.reset(); }

@@ -5,6 +5,7 @@
 // formulas of J, and at a seed or an equilibrium its numbers, trace, determinant and eigenvalues.
 
 #include "ui_support.h"
+#include "window_fixture.h"
 
 #include "render/gallery_text.h"
 
@@ -87,11 +88,8 @@ class TestFieldEditor : public QObject {
 private slots:
     void init()
     {
-        m_window = std::make_unique<MainWindow>();
-        m_window->setRecoveryFile(QDir::temp().filePath(QStringLiteral("fieldlab-test-field-editor-recovery.json")));
+        QVERIFY(showWindow(m_window, {QSize(), QDir::temp().filePath(QStringLiteral("fieldlab-test-field-editor-recovery.json"))}));
         m_window->setAsker([](const QString &, QMessageBox::StandardButtons) { return QMessageBox::Discard; });
-        m_window->show();
-        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
     }
 
     void cleanup() { m_window.reset(); }

@@ -4,6 +4,7 @@
 // (the StepSizeEditor the user types into) or through its integratorEdited signal.
 
 #include "ui_support.h"
+#include "window_fixture.h"
 
 #include "widgets/integrators_panel.h"
 
@@ -36,9 +37,7 @@ class TestRecompute : public QObject {
 private slots:
     void init()
     {
-        m_window = std::make_unique<MainWindow>();
-        m_window->show();
-        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+        QVERIFY(showWindow(m_window));
     }
 
     void cleanup() { m_window.reset(); }

@@ -336,6 +336,62 @@ private slots:
         QCOMPARE(log.take(), QStringList({"sceneEdited"}));
         QCOMPARE(d.undoStack()->count(), 2);
     }
+
+    void panelEdits_data()
+    {
+        QTest::addColumn<QString>("edit");
+        QTest::addColumn<bool>("accepted");
+        QTest::addColumn<QString>("expected"); // the message when refused; the field's variables, the first seed and the undo text when accepted
+        QTest::newRow("add variable") << "add variable" << true << "x,v,z | 1,0,0 | Add Variable z";
+        QTest::newRow("add parameter") << "add parameter k" << true << "x,v | 1,0 | Add Parameter k";
+        QTest::newRow("time span") << "time span" << true << "x,v | 1,0 | Change Time Span";
+        QTest::newRow("parameter not a name") << "add parameter 2k" << false
+                                              << "Add Parameter 2k refused: '2k' is not a name: a letter, then letters, digits or _";
+        QTest::newRow("parameter taken by a variable") << "add parameter v" << false << "Add Parameter v refused: 'v' is taken already";
+        QTest::newRow("parameter still used") << "remove parameter c" << false << "Remove Parameter c refused: ";
+        QTest::newRow("two variables are the fewest") << "remove variable" << true << "x,v | 1,0 | ";
+    }
+
+    void panelEdits()
+    {
+        QFETCH(QString, edit);
+        QFETCH(bool, accepted);
+        QFETCH(QString, expected);
+        SceneDocument d(path("recovery.json"));
+        d.adopt(oscillatorScene(), QString());
+        const std::string before = serializeScene(d.scene());
+        QString error;
+        bool ok = false;
+        if (edit == "add variable")
+            ok = d.addVariable(1, &error);
+        else if (edit == "remove variable")
+            ok = d.removeVariable(0, 1, &error);
+        else if (edit == "time span")
+            ok = d.editTimeSpan(0, 3, 1, &error);
+        else if (edit.startsWith("add parameter "))
+            ok = d.addParameter(edit.mid(14), 0.5, 1, &error);
+        else
+            ok = d.removeParameter(edit.mid(17), 1, &error);
+        QCOMPARE(ok, accepted);
+        if (!accepted) {
+            QVERIFY2(error.startsWith(expected), qPrintable(error));
+            QCOMPARE(serializeScene(d.scene()), before);
+            QCOMPARE(d.undoStack()->count(), 0);
+            return;
+        }
+        const auto &field = std::get<ExpressionDef>(d.scene().field);
+        QStringList variables, seed;
+        for (const std::string &v : field.variables)
+            variables << QString::fromStdString(v);
+        for (double x : d.scene().seeds[0])
+            seed << QString::number(x);
+        const QString undoText = d.undoStack()->count() > 0 ? d.undoStack()->text(0) : QString();
+        QCOMPARE(variables.join(',') + " | " + seed.join(',') + " | " + undoText, expected);
+        if (d.undoStack()->count() > 0) {
+            d.undoStack()->undo();
+            QCOMPARE(serializeScene(d.scene()), before);
+        }
+    }
 };
 
 } // namespace fieldlab

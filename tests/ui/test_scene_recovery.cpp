@@ -5,6 +5,7 @@
 // window offers to restore, exactly as it was.
 
 #include "ui_support.h"
+#include "window_fixture.h"
 
 #include "widgets/scene_panel.h"
 #include "widgets/scene_recovery.h"
@@ -91,10 +92,7 @@ private slots:
     void init()
     {
         QVERIFY(m_dir.isValid());
-        m_window = std::make_unique<MainWindow>();
-        m_window->setRecoveryFile(path("recovery.json"));
-        m_window->show();
-        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+        QVERIFY(showWindow(m_window, {QSize(), path("recovery.json")}));
         m_asked = 0;
     }
 

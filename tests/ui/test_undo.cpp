@@ -8,6 +8,7 @@
 // editor keeps Ctrl+Z for itself.
 
 #include "ui_support.h"
+#include "window_fixture.h"
 
 #include "widgets/integrators_panel.h"
 #include "widgets/scene_panel.h"
@@ -241,11 +242,7 @@ private slots:
 
     void init()
     {
-        m_window = std::make_unique<MainWindow>();
-        m_window->resize(1200, 800);
-        m_window->setRecoveryFile(m_dir.filePath(QStringLiteral("recovery.json")));
-        m_window->show();
-        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+        QVERIFY(showWindow(m_window, {QSize(1200, 800), m_dir.filePath(QStringLiteral("recovery.json"))}));
     }
 
     void cleanup() { m_window.reset(); }

@@ -3,6 +3,7 @@
 // marks the entry and keeps the view; a pan on the canvas shows up in the entries.
 
 #include "ui_support.h"
+#include "window_fixture.h"
 
 #include "widgets/scene_panel.h"
 #include "widgets/view_range_editor.h"
@@ -35,9 +36,7 @@ class TestViewRangeEditor : public QObject {
 private slots:
     void init()
     {
-        m_window = std::make_unique<MainWindow>();
-        m_window->show();
-        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+        QVERIFY(showWindow(m_window));
     }
 
     void cleanup() { m_window.reset(); }

@@ -572,13 +572,34 @@ void MainWindow::buildDocks()
     connect(m_scenePanel, &ScenePanel::fieldEdited, this, &MainWindow::editField);
     connect(m_scenePanel, &ScenePanel::viewEdited, this, &MainWindow::changeView);
     connect(m_scenePanel, &ScenePanel::typeFieldRequested, this, &MainWindow::typeField);
-    connect(m_scenePanel, &ScenePanel::titleEdited, this, &MainWindow::editTitle);
-    connect(m_scenePanel, &ScenePanel::descriptionEdited, this, &MainWindow::editDescription);
-    connect(m_scenePanel, &ScenePanel::timeSpanEdited, this, &MainWindow::editTimeSpan);
-    connect(m_scenePanel, &ScenePanel::variableAddRequested, this, &MainWindow::addVariable);
-    connect(m_scenePanel, &ScenePanel::variableRemoveRequested, this, &MainWindow::removeVariable);
-    connect(m_scenePanel, &ScenePanel::parameterAddRequested, this, &MainWindow::addParameter);
-    connect(m_scenePanel, &ScenePanel::parameterRemoveRequested, this, &MainWindow::removeParameter);
+    // The panel's edits of the whole scene: the document refuses what the file would, and says why.
+    // A refused edit of a box the panel shows goes back to the scene in use.
+    auto edit = [this](bool panelShowsIt, auto apply) {
+        QString message;
+        if (!apply(m_document, m_gesture, &message))
+            showRefusal(message, panelShowsIt);
+    };
+    connect(m_scenePanel, &ScenePanel::titleEdited, this, [edit](const QString &title) {
+        edit(true, [&](SceneDocument *d, int gesture, QString *error) { return d->editTitle(title, gesture, error); });
+    });
+    connect(m_scenePanel, &ScenePanel::descriptionEdited, this, [edit](const QString &text) {
+        edit(true, [&](SceneDocument *d, int gesture, QString *error) { return d->editDescription(text, gesture, error); });
+    });
+    connect(m_scenePanel, &ScenePanel::timeSpanEdited, this, [edit](double t0, double t1) {
+        edit(true, [&](SceneDocument *d, int gesture, QString *error) { return d->editTimeSpan(t0, t1, gesture, error); });
+    });
+    connect(m_scenePanel, &ScenePanel::variableAddRequested, this, [edit] {
+        edit(false, [&](SceneDocument *d, int gesture, QString *error) { return d->addVariable(gesture, error); });
+    });
+    connect(m_scenePanel, &ScenePanel::variableRemoveRequested, this, [edit](int component) {
+        edit(false, [&](SceneDocument *d, int gesture, QString *error) { return d->removeVariable(component, gesture, error); });
+    });
+    connect(m_scenePanel, &ScenePanel::parameterAddRequested, this, [edit](const QString &name, double value) {
+        edit(false, [&](SceneDocument *d, int gesture, QString *error) { return d->addParameter(name, value, gesture, error); });
+    });
+    connect(m_scenePanel, &ScenePanel::parameterRemoveRequested, this, [edit](const QString &name) {
+        edit(false, [&](SceneDocument *d, int gesture, QString *error) { return d->removeParameter(name, gesture, error); });
+    });
     connectJacobianView();
 
     m_integratorsPanel = new IntegratorsPanel(this);
@@ -1069,8 +1090,12 @@ void MainWindow::editField(const FieldDef &field)
 void MainWindow::pushSceneEdit(const Scene &after, const QString &text, bool mergeable, bool panelShowsIt)
 {
     QString message;
-    if (m_document->pushSceneEdit(after, text, m_gesture, mergeable, panelShowsIt, &message))
-        return;
+    if (!m_document->pushSceneEdit(after, text, m_gesture, mergeable, panelShowsIt, &message))
+        showRefusal(message, panelShowsIt);
+}
+
+void MainWindow::showRefusal(const QString &message, bool panelShowsIt)
+{
     statusBar()->showMessage(message, 8000);
     if (panelShowsIt)
         m_scenePanel->showScene(scene()); // the boxes go back to the scene in use
@@ -1090,136 +1115,6 @@ void MainWindow::typeField()
         return;
     }
     pushSceneEdit(after, tr("Type Field"), false, false);
-}
-
-void MainWindow::editTitle(const QString &title)
-{
-    Scene after = scene();
-    after.title = title.toStdString();
-    pushSceneEdit(after, tr("Edit Title"), true, true);
-}
-
-void MainWindow::editDescription(const QString &description)
-{
-    Scene after = scene();
-    after.description = description.toStdString();
-    pushSceneEdit(after, tr("Edit Description"), true, true);
-}
-
-void MainWindow::editTimeSpan(double t0, double t1)
-{
-    if (t0 == scene().time.t0 && t1 == scene().time.t1)
-        return;
-    Scene after = scene();
-    after.time.t0 = t0;
-    after.time.t1 = t1;
-    pushSceneEdit(after, tr("Change Time Span"), true, true);
-}
-
-void MainWindow::addVariable()
-{
-    const auto *expression = std::get_if<ExpressionDef>(&scene().field);
-    if (expression == nullptr)
-        return;
-    ExpressionDef field = *expression;
-    auto taken = [&field](const std::string &name) {
-        return name == "t" || std::find(field.variables.begin(), field.variables.end(), name) != field.variables.end() ||
-               field.parameters.count(name) > 0;
-    };
-    std::string name;
-    for (const char *candidate : {"z", "w", "u", "v"})
-        if (!taken(candidate)) {
-            name = candidate;
-            break;
-        }
-    for (std::size_t k = field.variables.size() + 1; name.empty(); ++k)
-        if (!taken("x" + std::to_string(k)))
-            name = "x" + std::to_string(k);
-    field.variables.push_back(name);
-    field.rhs.push_back("0"); // at rest until its line is typed
-    field.exact.clear();      // the closed form was of the smaller system
-    Scene after = scene();
-    after.field = field;
-    for (std::vector<double> &seed : after.seeds)
-        seed.push_back(0.0);
-    pushSceneEdit(after, tr("Add Variable %1").arg(QString::fromStdString(name)), false, false);
-}
-
-void MainWindow::removeVariable(int component)
-{
-    const auto *expression = std::get_if<ExpressionDef>(&scene().field);
-    if (expression == nullptr || component < 0 || component >= int(expression->variables.size()) ||
-        expression->variables.size() <= 2)
-        return;
-    const auto k = std::size_t(component);
-    ExpressionDef field = *expression;
-    const QString name = QString::fromStdString(field.variables[k]);
-    field.variables.erase(field.variables.begin() + std::ptrdiff_t(k));
-    field.rhs.erase(field.rhs.begin() + std::ptrdiff_t(k));
-    field.exact.clear();
-    Scene after = scene();
-    after.field = field;
-    for (std::vector<double> &seed : after.seeds)
-        if (seed.size() > k)
-            seed.erase(seed.begin() + std::ptrdiff_t(k));
-    // The drawn components follow the renumbering; one that was removed becomes the first free one.
-    std::array<int, 2> &axes = after.view.axes;
-    for (int &axis : axes)
-        if (axis > component)
-            --axis;
-        else if (axis == component)
-            axis = -1;
-    for (int a = 0; a < 2; ++a)
-        if (axes[std::size_t(a)] < 0)
-            for (int c = 0; c < int(field.variables.size()); ++c)
-                if (c != axes[std::size_t(1 - a)]) {
-                    axes[std::size_t(a)] = c;
-                    break;
-                }
-    pushSceneEdit(after, tr("Remove Variable %1").arg(name), false, false);
-}
-
-void MainWindow::addParameter(const QString &name, double value)
-{
-    const auto *expression = std::get_if<ExpressionDef>(&scene().field);
-    if (expression == nullptr)
-        return;
-    const std::string key = name.toStdString();
-    const QString text = tr("Add Parameter %1").arg(name);
-    const bool identifier = !key.empty() && (std::isalpha(static_cast<unsigned char>(key[0])) || key[0] == '_') &&
-                            std::all_of(key.begin(), key.end(), [](char c) {
-                                return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
-                            });
-    QString problem;
-    if (!identifier)
-        problem = tr("'%1' is not a name: a letter, then letters, digits or _").arg(name);
-    else if (key == "t" || expression->parameters.count(key) > 0 ||
-             std::find(expression->variables.begin(), expression->variables.end(), key) != expression->variables.end())
-        problem = tr("'%1' is taken already").arg(name);
-    if (!problem.isEmpty()) {
-        const QString message = tr("%1 refused: %2").arg(text, problem);
-        m_scenePanel->showFieldError(message);
-        statusBar()->showMessage(message, 8000);
-        return;
-    }
-    ExpressionDef field = *expression;
-    field.parameters[key] = value;
-    Scene after = scene();
-    after.field = field;
-    pushSceneEdit(after, text, false, false);
-}
-
-void MainWindow::removeParameter(const QString &name)
-{
-    const auto *expression = std::get_if<ExpressionDef>(&scene().field);
-    if (expression == nullptr || expression->parameters.count(name.toStdString()) == 0)
-        return;
-    ExpressionDef field = *expression;
-    field.parameters.erase(name.toStdString());
-    Scene after = scene();
-    after.field = field;
-    // A parameter still used by a formula is refused with the formula's error.
-    pushSceneEdit(after, tr("Remove Parameter %1").arg(name), false, false);
 }
 
 void MainWindow::connectJacobianView()

@@ -167,13 +167,9 @@ private:
     /// edit says why, under the field and in the status bar, and changes nothing).
     void pushSceneEdit(const Scene &after, const QString &text, bool mergeable, bool panelShowsIt);
     void typeField();
-    void editTitle(const QString &title);
-    void editDescription(const QString &description);
-    void editTimeSpan(double t0, double t1);
-    void addVariable();
-    void removeVariable(int component);
-    void addParameter(const QString &name, double value);
-    void removeParameter(const QString &name);
+    /// A refused edit: says why under the field and in the status bar; panelShowsIt: the panel's
+    /// boxes go back to the scene in use.
+    void showRefusal(const QString &message, bool panelShowsIt);
     /// The Jacobian view follows the field, the seeds and the equilibria found.
     void connectJacobianView();
     void drawStroke(const std::vector<std::array<double, 2>> &stroke, bool finished);

@@ -9,6 +9,8 @@
 #include <QUndoStack>
 
 #include <algorithm>
+#include <array>
+#include <cctype>
 #include <limits>
 
 namespace fieldlab {
@@ -252,6 +254,141 @@ bool SceneDocument::pushSceneEdit(const Scene &after, const QString &text, int g
     }
     m_undo->push(new SceneEditCommand(this, gesture, text, m_scene, after, mergeable, panelShowsIt));
     return true;
+}
+
+bool SceneDocument::editTitle(const QString &title, int gesture, QString *error)
+{
+    Scene after = m_scene;
+    after.title = title.toStdString();
+    return pushSceneEdit(after, tr("Edit Title"), gesture, true, true, error);
+}
+
+
+bool SceneDocument::editDescription(const QString &description, int gesture, QString *error)
+{
+    Scene after = m_scene;
+    after.description = description.toStdString();
+    return pushSceneEdit(after, tr("Edit Description"), gesture, true, true, error);
+}
+
+
+bool SceneDocument::editTimeSpan(double t0, double t1, int gesture, QString *error)
+{
+    if (t0 == m_scene.time.t0 && t1 == m_scene.time.t1)
+        return true;
+    Scene after = m_scene;
+    after.time.t0 = t0;
+    after.time.t1 = t1;
+    return pushSceneEdit(after, tr("Change Time Span"), gesture, true, true, error);
+}
+
+
+bool SceneDocument::addVariable(int gesture, QString *error)
+{
+    const auto *expression = std::get_if<ExpressionDef>(&m_scene.field);
+    if (expression == nullptr)
+        return true;
+    ExpressionDef field = *expression;
+    auto taken = [&field](const std::string &name) {
+        return name == "t" || std::find(field.variables.begin(), field.variables.end(), name) != field.variables.end() ||
+               field.parameters.count(name) > 0;
+    };
+    std::string name;
+    for (const char *candidate : {"z", "w", "u", "v"})
+        if (!taken(candidate)) {
+            name = candidate;
+            break;
+        }
+    for (std::size_t k = field.variables.size() + 1; name.empty(); ++k)
+        if (!taken("x" + std::to_string(k)))
+            name = "x" + std::to_string(k);
+    field.variables.push_back(name);
+    field.rhs.push_back("0"); // at rest until its line is typed
+    field.exact.clear();      // the closed form was of the smaller system
+    Scene after = m_scene;
+    after.field = field;
+    for (std::vector<double> &seed : after.seeds)
+        seed.push_back(0.0);
+    return pushSceneEdit(after, tr("Add Variable %1").arg(QString::fromStdString(name)), gesture, false, false, error);
+}
+
+
+bool SceneDocument::removeVariable(int component, int gesture, QString *error)
+{
+    const auto *expression = std::get_if<ExpressionDef>(&m_scene.field);
+    if (expression == nullptr || component < 0 || component >= int(expression->variables.size()) ||
+        expression->variables.size() <= 2)
+        return true;
+    const auto k = std::size_t(component);
+    ExpressionDef field = *expression;
+    const QString name = QString::fromStdString(field.variables[k]);
+    field.variables.erase(field.variables.begin() + std::ptrdiff_t(k));
+    field.rhs.erase(field.rhs.begin() + std::ptrdiff_t(k));
+    field.exact.clear();
+    Scene after = m_scene;
+    after.field = field;
+    for (std::vector<double> &seed : after.seeds)
+        if (seed.size() > k)
+            seed.erase(seed.begin() + std::ptrdiff_t(k));
+    // The drawn components follow the renumbering; one that was removed becomes the first free one.
+    std::array<int, 2> &axes = after.view.axes;
+    for (int &axis : axes)
+        if (axis > component)
+            --axis;
+        else if (axis == component)
+            axis = -1;
+    for (int a = 0; a < 2; ++a)
+        if (axes[std::size_t(a)] < 0)
+            for (int c = 0; c < int(field.variables.size()); ++c)
+                if (c != axes[std::size_t(1 - a)]) {
+                    axes[std::size_t(a)] = c;
+                    break;
+                }
+    return pushSceneEdit(after, tr("Remove Variable %1").arg(name), gesture, false, false, error);
+}
+
+
+bool SceneDocument::addParameter(const QString &name, double value, int gesture, QString *error)
+{
+    const auto *expression = std::get_if<ExpressionDef>(&m_scene.field);
+    if (expression == nullptr)
+        return true;
+    const std::string key = name.toStdString();
+    const QString text = tr("Add Parameter %1").arg(name);
+    const bool identifier = !key.empty() && (std::isalpha(static_cast<unsigned char>(key[0])) || key[0] == '_') &&
+                            std::all_of(key.begin(), key.end(), [](char c) {
+                                return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+                            });
+    QString problem;
+    if (!identifier)
+        problem = tr("'%1' is not a name: a letter, then letters, digits or _").arg(name);
+    else if (key == "t" || expression->parameters.count(key) > 0 ||
+             std::find(expression->variables.begin(), expression->variables.end(), key) != expression->variables.end())
+        problem = tr("'%1' is taken already").arg(name);
+    if (!problem.isEmpty()) {
+        if (error != nullptr)
+            *error = tr("%1 refused: %2").arg(text, problem);
+        return false;
+    }
+    ExpressionDef field = *expression;
+    field.parameters[key] = value;
+    Scene after = m_scene;
+    after.field = field;
+    return pushSceneEdit(after, text, gesture, false, false, error);
+}
+
+
+bool SceneDocument::removeParameter(const QString &name, int gesture, QString *error)
+{
+    const auto *expression = std::get_if<ExpressionDef>(&m_scene.field);
+    if (expression == nullptr || expression->parameters.count(name.toStdString()) == 0)
+        return true;
+    ExpressionDef field = *expression;
+    field.parameters.erase(name.toStdString());
+    Scene after = m_scene;
+    after.field = field;
+    // A parameter still used by a formula is refused with the formula's error.
+    return pushSceneEdit(after, tr("Remove Parameter %1").arg(name), gesture, false, false, error);
 }
 
 void SceneDocument::setRecoveryFile(const QString &path)

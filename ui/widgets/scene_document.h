@@ -80,6 +80,24 @@ public:
     bool pushSceneEdit(const Scene &after, const QString &text, int gesture, bool mergeable, bool panelShowsIt,
                        QString *error = nullptr);
 
+    // The panel's edits of the whole scene, each one undo step through pushSceneEdit (gesture: the
+    // user's gesture, see MainWindow::gesture()). True when pushed or when there is nothing to do
+    // (the same time span, a variable asked of a field that has none); false with the reason when
+    // refused, the scene and the stack as they were.
+    bool editTitle(const QString &title, int gesture, QString *error = nullptr);
+    bool editDescription(const QString &description, int gesture, QString *error = nullptr);
+    bool editTimeSpan(double t0, double t1, int gesture, QString *error = nullptr);
+    /// A typed field gains a variable (z, w, u, v, then x4, x5, …) at rest (its line "0"), and
+    /// every seed a 0 for it; the exact solution, of the smaller system, is dropped.
+    bool addVariable(int gesture, QString *error = nullptr);
+    /// A typed field of three variables or more loses one; the seeds lose its component, and a
+    /// drawn axis on it moves to the first free one.
+    bool removeVariable(int component, int gesture, QString *error = nullptr);
+    /// Refused unless name is an identifier not yet taken (t, a variable or a parameter).
+    bool addParameter(const QString &name, double value, int gesture, QString *error = nullptr);
+    /// Refused (by the field's own error) while a formula still uses it.
+    bool removeParameter(const QString &name, int gesture, QString *error = nullptr);
+
     SceneRecovery *recovery() const { return m_recovery; }
     /// Autosaves to path from now on; the scene as it is becomes the baseline.
     void setRecoveryFile(const QString &path);
