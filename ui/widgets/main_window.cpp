@@ -42,17 +42,13 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenuBar>
-#include <QMessageBox>
 #include <QMimeData>
-#include <QPainter>
 #include <QPlainTextEdit>
 #include <QProgressBar>
-#include <QSaveFile>
 #include <QCloseEvent>
 #include <QScrollArea>
 #include <QSlider>
 #include <QStatusBar>
-#include <QTextStream>
 #include <QTimer>
 #include <QTextEdit>
 #include <QToolBar>
@@ -60,7 +56,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cctype>
 #include <cmath>
 
 namespace fieldlab {
