@@ -21,6 +21,9 @@ add_library(fieldlab_core
   src/drawn_field.cpp
   src/scene.cpp
   src/scene_file.cpp
+  src/field_codec.cpp
+  src/particles_codec.cpp
+  src/integrator_codec.cpp
   src/scene_solver.cpp
   src/particle_system.cpp
   src/reduced_implicit.cpp

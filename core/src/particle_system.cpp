@@ -1,15 +1,26 @@
 #include "fieldlab/particle_system.h"
 
+#include "effects/effect_list.h"
+
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
 namespace fieldlab {
 
-const char *effectTypeName(const EffectDef &effect)
+const char *effectTypeName(const EffectDef &effect) { return effects::kNames[effect.index()]; }
+
+EffectShape effectShapes(const ParticlesDef &def)
 {
-    static const char *names[] = {"gravity", "drag", "spring", "field-force", "ground"};
-    return names[effect.index()];
+    EffectShape shape;
+    for (const EffectDef &effect : def.effects)
+        std::visit(
+            [&shape](const auto &d) {
+                if constexpr (effects::HasShape<std::decay_t<decltype(d)>>)
+                    EffectTraits<std::decay_t<decltype(d)>>::shape(d, shape);
+            },
+            effect);
+    return shape;
 }
 
 std::optional<BelowGround> firstBelowGround(const ParticlesDef &def, const std::function<double(int)> &heightOf)
@@ -35,13 +46,60 @@ std::optional<BelowGround> firstBelowGround(const ParticlesDef &def, const std::
     return std::nullopt;
 }
 
-struct ParticleSystem::FieldForce {
-    std::unique_ptr<System> field;
-    double scale = 1;
-    mutable Vector point{Vector::Zero(2)}, value{Vector::Zero(2)};
-    mutable Matrix J{Matrix::Zero(2, 2)};
+/// The built effects of one type; each call evaluates all of them and says how many it evaluated
+/// (0 for a type without that part: gravity has no Jacobian, a ground no force).
+class EffectGroup {
+public:
+    virtual ~EffectGroup() = default;
+    virtual void add(const EffectDef &effect, int index, int particleCount) = 0;
+    virtual std::int64_t addForces(const ParticleState &s, Eigen::Ref<Vector> F) const = 0;
+    virtual std::int64_t addJacobians(const ParticleState &s, Triplets &dFdx, Triplets &dFdv) const = 0;
+    virtual double energy(const ParticleState &s) const = 0;
+    virtual bool symmetric() const = 0;
 };
 
+namespace {
+
+template <class Def>
+class TypedGroup final : public EffectGroup {
+public:
+    void add(const EffectDef &effect, int index, int particleCount) override
+    {
+        m_items.push_back(effects::build(std::get<Def>(effect), index, particleCount));
+    }
+    std::int64_t addForces(const ParticleState &s, Eigen::Ref<Vector> F) const override
+    {
+        if constexpr (effects::HasForce<Def>) {
+            for (const auto &item : m_items)
+                EffectTraits<Def>::addForce(item, s, F);
+            return std::int64_t(m_items.size());
+        }
+        return 0;
+    }
+    std::int64_t addJacobians(const ParticleState &s, Triplets &dFdx, Triplets &dFdv) const override
+    {
+        if constexpr (effects::HasJacobian<Def>) {
+            for (const auto &item : m_items)
+                EffectTraits<Def>::addJacobian(item, s, dFdx, dFdv);
+            return std::int64_t(m_items.size());
+        }
+        return 0;
+    }
+    double energy(const ParticleState &s) const override
+    {
+        double e = 0;
+        if constexpr (effects::HasEnergy<Def>)
+            for (const auto &item : m_items)
+                e += EffectTraits<Def>::energy(item, s);
+        return e;
+    }
+    bool symmetric() const override { return m_items.empty() || effects::symmetricJacobian<Def>(); }
+
+private:
+    std::vector<effects::Model<Def>> m_items;
+};
+
+} // namespace
 
 ParticleSystem::ParticleSystem(const ParticlesDef &def) : m_def(def), m_count(int(def.particles.size()))
 {
@@ -58,27 +116,17 @@ ParticleSystem::ParticleSystem(const ParticlesDef &def) : m_def(def), m_count(in
         if (!p.fixed)
             m_free.push_back(i);
     }
+    effects::forEachType([this]<class Def>(std::size_t) { m_groups.push_back(std::make_unique<TypedGroup<Def>>()); });
     for (std::size_t e = 0; e < def.effects.size(); ++e) {
         const EffectDef &effect = def.effects[e];
-        if (const auto *g = std::get_if<GravityDef>(&effect))
-            m_gravity.push_back(*g);
-        else if (const auto *d = std::get_if<DragDef>(&effect))
-            m_drag.push_back(*d);
-        else if (const auto *s = std::get_if<SpringDef>(&effect)) {
-            if (s->a < 0 || s->b < 0 || s->a >= m_count || s->b >= m_count || s->a == s->b)
-                throw std::invalid_argument("effects[" + std::to_string(e) +
-                                            "]: a spring joins two different existing particles");
-            m_springs.push_back(*s);
-        } else if (const auto *f = std::get_if<FieldForceDef>(&effect)) {
-            auto force = std::make_unique<FieldForce>();
-            force->field = buildPlaneField(f->field);
-            if (force->field->dimension() != 2)
-                throw std::invalid_argument("effects[" + std::to_string(e) + "].field: must be a 2-D field");
-            force->scale = f->scale;
-            m_fieldForces.push_back(std::move(force));
-        } else if (const auto *g = std::get_if<GroundDef>(&effect))
+        m_groups[effect.index()]->add(effect, int(e), m_count);
+        if (const auto *g = std::get_if<GroundDef>(&effect))
             m_grounds.push_back(*g);
     }
+    for (const auto &group : m_groups)
+        m_symmetric = m_symmetric && group->symmetric();
+    m_forceCounts.assign(effects::kTypeCount, 0);
+    m_jacobianCounts.assign(effects::kTypeCount, 0);
     m_force.resize(2 * m_count);
 }
 
@@ -112,40 +160,10 @@ std::vector<std::string> ParticleSystem::variableNames() const
 void ParticleSystem::addForces(double t, const Vector &X, Eigen::Ref<Vector> F) const
 {
     const int m = 2 * m_count;
-    const auto x = X.head(m);
-    const auto v = X.tail(m);
+    const ParticleState state{t, X.head(m), X.tail(m), m_masses, m_fixed, m_count};
     F.setZero();
-    for (const GravityDef &g : m_gravity) {
-        ++m_forceCounts[Gravity];
-        for (int i = 0; i < m_count; ++i) {
-            F[2 * i] += m_masses[2 * i] * g.g[0];
-            F[2 * i + 1] += m_masses[2 * i] * g.g[1];
-        }
-    }
-    for (const DragDef &d : m_drag) {
-        ++m_forceCounts[Drag];
-        F -= d.k * v;
-    }
-    m_forceCounts[Spring] += std::int64_t(m_springs.size());
-    for (const SpringDef &s : m_springs) {
-        const Eigen::Vector2d d = x.segment<2>(2 * s.a) - x.segment<2>(2 * s.b);
-        const double length = d.norm();
-        if (!(length > 0))
-            continue; // coincident ends: no direction, no force
-        const Eigen::Vector2d u = d / length;
-        const Eigen::Vector2d dv = v.segment<2>(2 * s.a) - v.segment<2>(2 * s.b);
-        const Eigen::Vector2d f = -(s.k * (length - s.rest) + s.damping * dv.dot(u)) * u;
-        F.segment<2>(2 * s.a) += f;
-        F.segment<2>(2 * s.b) -= f;
-    }
-    for (const auto &ff : m_fieldForces) {
-        ++m_forceCounts[FieldForceType];
-        for (int i = 0; i < m_count; ++i) {
-            ff->point << x[2 * i], x[2 * i + 1];
-            ff->field->evaluate(t, ff->point, ff->value);
-            F.segment<2>(2 * i) += ff->scale * ff->value;
-        }
-    }
+    for (std::size_t k = 0; k < m_groups.size(); ++k)
+        m_forceCounts[k] += m_groups[k]->addForces(state, F);
 }
 
 void ParticleSystem::evaluate(double t, const Vector &X, Vector &dxdt) const
@@ -166,66 +184,10 @@ void ParticleSystem::evaluate(double t, const Vector &X, Vector &dxdt) const
 void ParticleSystem::forceJacobians(double t, const Vector &X, SparseMatrix &dFdx, SparseMatrix &dFdv) const
 {
     const int m = 2 * m_count;
-    const auto x = X.head(m);
-    const auto v = X.tail(m);
-    std::vector<Eigen::Triplet<double>> tx, tv;
-    tx.reserve(16 * m_springs.size() + 4 * std::size_t(m_count) * m_fieldForces.size());
-    tv.reserve(16 * m_springs.size() + std::size_t(m) * m_drag.size());
-    for (const DragDef &d : m_drag) {
-        ++m_jacobianCounts[Drag];
-        for (int i = 0; i < m; ++i)
-            tv.emplace_back(i, i, -d.k);
-    }
-    m_jacobianCounts[Spring] += std::int64_t(m_springs.size());
-    for (const SpringDef &s : m_springs) {
-        const Eigen::Vector2d d = x.segment<2>(2 * s.a) - x.segment<2>(2 * s.b);
-        const double length = d.norm();
-        if (!(length > 0))
-            continue;
-        const Eigen::Vector2d u = d / length;
-        const Eigen::Vector2d dv = v.segment<2>(2 * s.a) - v.segment<2>(2 * s.b);
-        const Eigen::Matrix2d uu = u * u.transpose();
-        const Eigen::Matrix2d P = Eigen::Matrix2d::Identity() - uu;
-        // ∂F_a/∂x_a = −k[uuᵀ + (1 − rest/L)(I − uuᵀ)] − c (Δv·u)/L (I − uuᵀ). The damping term's
-        // non-symmetric part u Δvᵀ(I − uuᵀ)/L is dropped, as Baraff & Witkin do, to keep the
-        // reduced matrix symmetric; Newton then converges linearly instead of quadratically.
-        const Eigen::Matrix2d Kx = -s.k * (uu + (1 - s.rest / length) * P) - s.damping * dv.dot(u) / length * P;
-        const Eigen::Matrix2d Kv = -s.damping * uu;
-        const int ends[2] = {s.a, s.b};
-        for (int p = 0; p < 2; ++p)
-            for (int q = 0; q < 2; ++q) {
-                const double sign = p == q ? 1.0 : -1.0;
-                for (int r = 0; r < 2; ++r)
-                    for (int c = 0; c < 2; ++c) {
-                        tx.emplace_back(2 * ends[p] + r, 2 * ends[q] + c, sign * Kx(r, c));
-                        if (s.damping != 0)
-                            tv.emplace_back(2 * ends[p] + r, 2 * ends[q] + c, sign * Kv(r, c));
-                    }
-            }
-    }
-    for (const auto &ff : m_fieldForces) {
-        ++m_jacobianCounts[FieldForceType];
-        for (int i = 0; i < m_count; ++i) {
-            ff->point << x[2 * i], x[2 * i + 1];
-            if (ff->field->hasJacobian()) {
-                ff->field->jacobian(t, ff->point, ff->J);
-            } else {
-                // Central differences of the plane field (its evaluations count as field-force ones).
-                for (int c = 0; c < 2; ++c) {
-                    const double h = 1e-6 * std::max(1.0, std::abs(ff->point[c]));
-                    Vector plus = ff->point, minus = ff->point, fp(2), fm(2);
-                    plus[c] += h;
-                    minus[c] -= h;
-                    ff->field->evaluate(t, plus, fp);
-                    ff->field->evaluate(t, minus, fm);
-                    ff->J.col(c) = (fp - fm) / (2 * h);
-                }
-            }
-            for (int r = 0; r < 2; ++r)
-                for (int c = 0; c < 2; ++c)
-                    tx.emplace_back(2 * i + r, 2 * i + c, ff->scale * ff->J(r, c));
-        }
-    }
+    const ParticleState state{t, X.head(m), X.tail(m), m_masses, m_fixed, m_count};
+    Triplets tx, tv;
+    for (std::size_t k = 0; k < m_groups.size(); ++k)
+        m_jacobianCounts[k] += m_groups[k]->addJacobians(state, tx, tv);
     dFdx.resize(m, m);
     dFdv.resize(m, m);
     dFdx.setFromTriplets(tx.begin(), tx.end());
@@ -254,45 +216,39 @@ void ParticleSystem::applyEvent(int i, double, Vector &X) const
     const GroundDef &ground = m_grounds[std::size_t(i) / free];
     const int particle = m_free[std::size_t(i) % free];
     const int m = 2 * m_count;
-    ++m_forceCounts[Ground];
+    ++m_forceCounts[effects::indexOf<GroundDef>()];
     X[2 * particle + 1] = ground.y;
     double &vy = X[m + 2 * particle + 1];
     if (vy < 0)
         vy = -ground.restitution * vy;
 }
 
-std::map<std::string, std::int64_t> ParticleSystem::effectEvaluations() const
+namespace {
+
+std::map<std::string, std::int64_t> byName(const std::vector<std::int64_t> &counts)
 {
-    static const char *names[] = {"gravity", "drag", "spring", "field-force", "ground"};
-    std::map<std::string, std::int64_t> counts;
-    for (int k = 0; k < TypeCount; ++k)
-        counts[names[k]] = m_forceCounts[std::size_t(k)];
-    return counts;
+    std::map<std::string, std::int64_t> named;
+    for (std::size_t k = 0; k < counts.size(); ++k)
+        named[effects::kNames[k]] = counts[k];
+    return named;
 }
 
-std::map<std::string, std::int64_t> ParticleSystem::effectJacobianEvaluations() const
-{
-    static const char *names[] = {"gravity", "drag", "spring", "field-force", "ground"};
-    std::map<std::string, std::int64_t> counts;
-    for (int k = 0; k < TypeCount; ++k)
-        counts[names[k]] = m_jacobianCounts[std::size_t(k)];
-    return counts;
-}
+} // namespace
+
+std::map<std::string, std::int64_t> ParticleSystem::effectEvaluations() const { return byName(m_forceCounts); }
+
+std::map<std::string, std::int64_t> ParticleSystem::effectJacobianEvaluations() const { return byName(m_jacobianCounts); }
 
 double ParticleSystem::energy(const Vector &X) const
 {
     const int m = 2 * m_count;
     double e = 0;
     for (int i = 0; i < m_count; ++i)
-        if (!m_fixed[std::size_t(i)]) {
+        if (!m_fixed[std::size_t(i)])
             e += 0.5 * m_masses[2 * i] * X.segment<2>(m + 2 * i).squaredNorm();
-            for (const GravityDef &g : m_gravity)
-                e -= m_masses[2 * i] * (g.g[0] * X[2 * i] + g.g[1] * X[2 * i + 1]);
-        }
-    for (const SpringDef &s : m_springs) {
-        const double stretch = (X.segment<2>(2 * s.a) - X.segment<2>(2 * s.b)).norm() - s.rest;
-        e += 0.5 * s.k * stretch * stretch;
-    }
+    const ParticleState state{0, X.head(m), X.tail(m), m_masses, m_fixed, m_count};
+    for (const auto &group : m_groups)
+        e += group->energy(state);
     return e;
 }
 

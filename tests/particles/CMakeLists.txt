@@ -16,3 +16,5 @@ target_compile_definitions(test_particle_scene_file PRIVATE FIELDLAB_SCENES_DIR=
 fieldlab_add_qtest(test_particle_radau5 SOURCES test_particle_radau5.cpp particle_support.h)
 target_compile_definitions(test_particle_radau5 PRIVATE FIELDLAB_CLI_PATH="$<TARGET_FILE:fieldlab-cli>")
 add_dependencies(test_particle_radau5 fieldlab-cli)
+# The wind effect: its closed form (terminal velocity), drag at still air, its Jacobian, its file.
+fieldlab_add_qtest(test_particle_wind SOURCES test_particle_wind.cpp particle_support.h)

@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -65,6 +66,26 @@ inline GroundDef ground(double y, double restitution)
     g.y = y;
     g.restitution = restitution;
     return g;
+}
+
+inline WindDef wind(double wx, double wy, double k)
+{
+    WindDef d;
+    d.w = {wx, wy};
+    d.k = k;
+    return d;
+}
+
+/// What building a ParticleSystem of def throws (std::invalid_argument's message), or
+/// "built without complaint".
+inline QString buildVerdict(const ParticlesDef &def)
+{
+    try {
+        ParticleSystem system(def);
+    } catch (const std::invalid_argument &e) {
+        return QString::fromUtf8(e.what());
+    }
+    return QStringLiteral("built without complaint");
 }
 
 inline NewtonMode newtonMode(const QString &name)

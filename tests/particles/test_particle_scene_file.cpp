@@ -195,7 +195,7 @@ void TestParticleSceneFile::refused_data()
     row("restitution negative", particleScene(spring + R"(, {"type": "ground", "restitution": -0.1})"),
         "field.effects[1].restitution: must be between 0 and 1");
     row("unknown effect type", particleScene(R"({"type": "gravity"}, {"type": "magnet", "strength": 3})"),
-        "field.effects[1].type: unknown effect 'magnet' (gravity, drag, spring, field-force or ground)");
+        "field.effects[1].type: unknown effect 'magnet' (gravity, drag, wind, spring, field-force or ground)");
     row("effect without type", particleScene(R"({"g": [0, -1]})"), "field.effects[0].type: is missing");
     row("unknown key in an effect", particleScene(R"({"type": "gravity", "g": [0, -1], "mass": 2})"),
         "field.effects[0].mass: unknown key");

@@ -410,6 +410,8 @@ void SceneRenderer::paintParticles(QPainter &p, const ViewTransform &view, const
     const double s = m_style.scale;
     const int count = int(particles->particles.size());
     const int m = 2 * count;
+    // What the effects draw (springs' lines, grounds' floors), from their registrations.
+    const EffectShape shape = effectShapes(*particles);
     for (const RenderRun &run : input.runs) {
         if (run.trajectory == nullptr || run.trajectory->size() == 0)
             continue;
@@ -431,9 +433,8 @@ void SceneRenderer::paintParticles(QPainter &p, const ViewTransform &view, const
             continue;
         auto at = [&](int i) { return clampPixel(view.toPixel(state[2 * i], state[2 * i + 1])); };
         p.setPen(QPen(color, (count > 100 ? 1.0 : 2.0) * s));
-        for (const EffectDef &effect : particles->effects)
-            if (const auto *spring = std::get_if<SpringDef>(&effect))
-                p.drawLine(at(spring->a), at(spring->b));
+        for (const auto &[a, b] : shape.links)
+            p.drawLine(at(a), at(b));
         const double r = (count > 100 ? 2.0 : 5.0) * s;
         for (int i = 0; i < count; ++i) {
             const bool fixed = particles->particles[std::size_t(i)].fixed;
@@ -442,12 +443,11 @@ void SceneRenderer::paintParticles(QPainter &p, const ViewTransform &view, const
             p.drawEllipse(at(i), fixed ? r * 1.3 : r, fixed ? r * 1.3 : r);
         }
     }
-    for (const EffectDef &effect : particles->effects)
-        if (const auto *ground = std::get_if<GroundDef>(&effect)) {
-            const double y = view.toPixel(0, ground->y).y();
-            p.setPen(QPen(QColor(90, 70, 50), 2.5 * s));
-            p.drawLine(QPointF(view.plot().left(), y), QPointF(view.plot().right(), y));
-        }
+    for (const double floor : shape.floors) {
+        const double y = view.toPixel(0, floor).y();
+        p.setPen(QPen(QColor(90, 70, 50), 2.5 * s));
+        p.drawLine(QPointF(view.plot().left(), y), QPointF(view.plot().right(), y));
+    }
 }
 
 QRectF SceneRenderer::paintLegend(QPainter &p, const QRectF &plot, const RenderInput &input) const

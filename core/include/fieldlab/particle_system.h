@@ -13,6 +13,8 @@
 
 namespace fieldlab {
 
+class EffectGroup; // the built effects of one type (particle_system.cpp)
+
 /// N particles in the plane: X = (x₁, y₁, …, x_N, y_N, vx₁, vy₁, …, vx_N, vy_N), n = 4N.
 ///
 /// Only the effects named in the definition are built; each type keeps its own evaluation
@@ -34,7 +36,7 @@ public:
     const Vector &masses() const override { return m_masses; }
     bool isFixed(int coordinate) const override { return m_fixed[std::size_t(coordinate / 2)]; }
     void forceJacobians(double t, const Vector &x, SparseMatrix &dFdx, SparseMatrix &dFdv) const override;
-    bool symmetricJacobians() const override { return m_fieldForces.empty(); }
+    bool symmetricJacobians() const override { return m_symmetric; }
 
     int eventCount() const override;
     void eventFunctions(double t, const Vector &x, Vector &g) const override;
@@ -55,9 +57,6 @@ public:
     double energy(const Vector &x) const;
 
 private:
-    struct FieldForce;
-    enum Type { Gravity, Drag, Spring, FieldForceType, Ground, TypeCount };
-
     void addForces(double t, const Vector &x, Eigen::Ref<Vector> force) const;
 
     ParticlesDef m_def;
@@ -65,13 +64,11 @@ private:
     Vector m_masses;          // per coordinate
     std::vector<bool> m_fixed;// per particle
     std::vector<int> m_free;  // free particles, for the ground events
-    std::vector<GravityDef> m_gravity;
-    std::vector<DragDef> m_drag;
-    std::vector<SpringDef> m_springs;
-    std::vector<std::unique_ptr<FieldForce>> m_fieldForces;
-    std::vector<GroundDef> m_grounds;
-    mutable std::array<std::int64_t, TypeCount> m_forceCounts{};
-    mutable std::array<std::int64_t, TypeCount> m_jacobianCounts{};
+    std::vector<std::unique_ptr<EffectGroup>> m_groups; // one per effect type, in EffectDef's order
+    std::vector<GroundDef> m_grounds;                   // the events
+    bool m_symmetric = true;
+    mutable std::vector<std::int64_t> m_forceCounts;    // per effect type
+    mutable std::vector<std::int64_t> m_jacobianCounts;
     mutable Vector m_force;
 };
 

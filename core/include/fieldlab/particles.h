@@ -1,6 +1,8 @@
 #pragma once
 // Particle scenes: point masses in the plane and the effects (forces, contacts) that act on them.
-// Only the effects a scene lists are built and evaluated.
+// Only the effects a scene lists are built and evaluated. Each effect's behaviour (scene-file
+// name, reader and writer, force, Jacobian, what the picture draws) is registered once, in its file
+// core/src/effects/<name>.h.
 
 #include "fieldlab/field_def.h"
 
@@ -30,6 +32,13 @@ struct DragDef {
     double k = 0.1;
 };
 
+/// Drag relative to a uniform air velocity w: F = −k (v − w), k in kg/s as drag's (w = 0 is drag).
+/// A particle of mass m under wind alone tends to w: v(t) = w + (v0 − w) e^{−k t / m}.
+struct WindDef {
+    std::array<double, 2> w{0, 0}; ///< air velocity, m/s
+    double k = 0.1;                ///< kg/s, ≥ 0
+};
+
 /// Damped Hooke spring between particles a and b:
 /// F_a = −[k (|d| − rest) + damping (Δv · d̂)] d̂ with d = x_a − x_b; F_b = −F_a.
 struct SpringDef {
@@ -54,15 +63,27 @@ struct GroundDef {
     double restitution = 0.9;
 };
 
-using EffectDef = std::variant<GravityDef, DragDef, SpringDef, FieldForceDef, GroundDef>;
+/// Every effect, in the order their forces are summed (wind right after drag, so that wind at
+/// w = 0 gives drag's f bit for bit). Each has its file core/src/effects/<name>.h.
+using EffectDef = std::variant<GravityDef, DragDef, WindDef, SpringDef, FieldForceDef, GroundDef>;
 
-/// The type names of the effects, as in scene files: "gravity", "drag", "spring", "field-force", "ground".
+/// The type name of an effect, as in scene files: "gravity", "drag", "wind", "spring", "field-force", "ground".
 const char *effectTypeName(const EffectDef &effect);
+
+/// What a picture of the effects shows: lines between particles (springs) and floors (grounds).
+/// Forces without a shape (gravity, drag, wind, field forces) add nothing.
+struct EffectShape {
+    std::vector<std::array<int, 2>> links; ///< particle index pairs
+    std::vector<double> floors;            ///< heights y, m
+};
 
 struct ParticlesDef {
     std::vector<ParticleDef> particles;
     std::vector<EffectDef> effects;
 };
+
+/// The shapes of all the effects of def, in their order. O(effects).
+EffectShape effectShapes(const ParticlesDef &def);
 
 /// A free particle below a ground: which particle, and why ("starts below the ground effects[k]
 /// (y = -1 < 0)", k the effect's index in the definition).
