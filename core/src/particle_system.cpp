@@ -54,6 +54,8 @@ public:
     virtual void add(const EffectDef &effect, int index, int particleCount) = 0;
     virtual std::int64_t addForces(const ParticleState &s, Eigen::Ref<Vector> F) const = 0;
     virtual std::int64_t addJacobians(const ParticleState &s, Triplets &dFdx, Triplets &dFdv) const = 0;
+    /// The entries addJacobians adds to dFdx and dFdv at most.
+    virtual std::array<std::size_t, 2> jacobianEntries(int particleCount) const = 0;
     virtual double energy(const ParticleState &s) const = 0;
     virtual bool symmetric() const = 0;
 };
@@ -84,6 +86,16 @@ public:
             return std::int64_t(m_items.size());
         }
         return 0;
+    }
+    std::array<std::size_t, 2> jacobianEntries(int particleCount) const override
+    {
+        std::array<std::size_t, 2> sum{0, 0};
+        for (const auto &item : m_items) {
+            const auto entries = effects::jacobianEntries<Def>(item, particleCount);
+            sum[0] += entries[0];
+            sum[1] += entries[1];
+        }
+        return sum;
     }
     double energy(const ParticleState &s) const override
     {
@@ -186,6 +198,14 @@ void ParticleSystem::forceJacobians(double t, const Vector &X, SparseMatrix &dFd
     const int m = 2 * m_count;
     const ParticleState state{t, X.head(m), X.tail(m), m_masses, m_fixed, m_count};
     Triplets tx, tv;
+    std::array<std::size_t, 2> entries{0, 0};
+    for (const auto &group : m_groups) {
+        const auto e = group->jacobianEntries(m_count);
+        entries[0] += e[0];
+        entries[1] += e[1];
+    }
+    tx.reserve(entries[0]);
+    tv.reserve(entries[1]);
     for (std::size_t k = 0; k < m_groups.size(); ++k)
         m_jacobianCounts[k] += m_groups[k]->addJacobians(state, tx, tv);
     dFdx.resize(m, m);

@@ -22,6 +22,11 @@ struct EffectTraits<DragDef> {
     static void addForce(const DragDef &d, const ParticleState &s, Eigen::Ref<Vector> F) { F -= d.k * s.v; }
 
     /// ∂F/∂v = −k I.
+    static std::array<std::size_t, 2> jacobianEntries(const DragDef &, int particleCount)
+    {
+        return effects::velocityDampingEntries(particleCount);
+    }
+
     static void addJacobian(const DragDef &d, const ParticleState &s, Triplets &, Triplets &dFdv)
     {
         effects::addVelocityDamping(d.k, s, dFdv);

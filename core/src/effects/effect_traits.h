@@ -11,6 +11,8 @@
 
 #include <Eigen/Sparse>
 
+#include <array>
+#include <cstddef>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -38,6 +40,8 @@ using Triplets = std::vector<Eigen::Triplet<double>>;
 ///       the evaluation state, validated (default: a copy of the definition; effect = its index)
 ///   static void addForce(const Model &, const ParticleState &, Eigen::Ref<Vector> F);   adds F, N
 ///   static void addJacobian(const Model &, const ParticleState &, Triplets &dFdx, Triplets &dFdv);
+///   static std::array<std::size_t, 2> jacobianEntries(const Model &, int particleCount);
+///       how many entries addJacobian adds to dFdx and dFdv at most (reserved once per assembly)
 ///   static double energy(const Model &, const ParticleState &);                 potential energy, J
 ///   static void shape(const Def &, EffectShape &);                            what the picture draws
 ///   static constexpr bool symmetricJacobian = false;                  if ∂F/∂x is not symmetric
@@ -77,6 +81,15 @@ concept HasJacobian = requires(const Model<Def> &m, const ParticleState &s, Trip
     EffectTraits<Def>::addJacobian(m, s, t, t);
 };
 template <class Def>
+std::array<std::size_t, 2> jacobianEntries(const Model<Def> &m, int particleCount)
+{
+    if constexpr (requires { EffectTraits<Def>::jacobianEntries(m, particleCount); })
+        return EffectTraits<Def>::jacobianEntries(m, particleCount);
+    else
+        return {0, 0};
+}
+
+template <class Def>
 concept HasEnergy = requires(const Model<Def> &m, const ParticleState &s) { EffectTraits<Def>::energy(m, s); };
 template <class Def>
 concept HasShape = requires(const Def &d, EffectShape &shape) { EffectTraits<Def>::shape(d, shape); };
@@ -89,6 +102,9 @@ constexpr bool symmetricJacobian()
     else
         return true;
 }
+
+/// The entries of addVelocityDamping: none in dFdx, 2N in dFdv.
+inline std::array<std::size_t, 2> velocityDampingEntries(int particleCount) { return {0, 2 * std::size_t(particleCount)}; }
 
 /// ∂F/∂v += −k I over every velocity component (drag, wind).
 inline void addVelocityDamping(double k, const ParticleState &s, Triplets &dFdv)

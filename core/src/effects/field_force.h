@@ -71,6 +71,11 @@ struct EffectTraits<FieldForceDef> {
         }
     }
 
+    static std::array<std::size_t, 2> jacobianEntries(const Model &, int particleCount)
+    {
+        return {4 * std::size_t(particleCount), 0};
+    }
+
     static void addJacobian(const Model &ff, const ParticleState &s, Triplets &dFdx, Triplets &)
     {
         for (int i = 0; i < s.count; ++i) {

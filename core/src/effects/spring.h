@@ -64,6 +64,8 @@ struct EffectTraits<SpringDef> {
         F.segment<2>(2 * s.b) -= f;
     }
 
+    static std::array<std::size_t, 2> jacobianEntries(const SpringDef &, int) { return {16, 16}; }
+
     static void addJacobian(const SpringDef &s, const ParticleState &state, Triplets &dFdx, Triplets &dFdv)
     {
         const Eigen::Vector2d d = state.x.segment<2>(2 * s.a) - state.x.segment<2>(2 * s.b);

@@ -48,6 +48,11 @@ struct EffectTraits<WindDef> {
     }
 
     /// ∂F/∂v = −k I, as drag's.
+    static std::array<std::size_t, 2> jacobianEntries(const WindDef &, int particleCount)
+    {
+        return effects::velocityDampingEntries(particleCount);
+    }
+
     static void addJacobian(const WindDef &d, const ParticleState &s, Triplets &, Triplets &dFdv)
     {
         effects::addVelocityDamping(d.k, s, dFdv);
