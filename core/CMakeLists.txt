@@ -5,12 +5,14 @@ add_library(fieldlab_core
   src/evaluator.cpp
   src/tolerance.cpp
   src/step_controller.cpp
+  src/butcher_tableau.cpp
   src/explicit_rk.cpp
   src/embedded_rk.cpp
   src/step_doubling.cpp
   src/newton.cpp
   src/implicit_one_stage.cpp
   src/radau5.cpp
+  src/method_registry.cpp
   src/methods.cpp
   src/frame_sampler.cpp
   src/integrator.cpp

@@ -20,22 +20,16 @@ bool sameInstant(double tFsal, double t)
 
 // ---- Bogacki–Shampine 3(2) ------------------------------------------------------------------
 
-const MethodInfo &BogackiShampine32::info() const
+namespace bs {
+constexpr double a21 = 0.5, a32 = 0.75;
+constexpr double b1 = 2.0 / 9.0, b2 = 1.0 / 3.0, b3 = 4.0 / 9.0;
+} // namespace bs
+
+ButcherTableau BogackiShampine32::tableau()
 {
-    static const MethodInfo info = [] {
-        MethodInfo i;
-        i.name = "bs23";
-        i.title = "Bogacki–Shampine 3(2)";
-        i.order = 3;
-        i.errorOrder = 2;
-        i.stages = 4;
-        i.evalsPerStep = 3;
-        i.fsal = true;
-        i.denseOutput = true;
-        i.realStabilityLimit = 2.512745326618329; // |1 + z + z²/2 + z³/6| = 1
-        return i;
-    }();
-    return info;
+    using namespace bs;
+    // The FSAL fourth stage carries no weight in the solution and is left out.
+    return butcherTableau({{}, {a21}, {0, a32}}, {b1, b2, b3});
 }
 
 void BogackiShampine32::reset(int n)
@@ -51,11 +45,12 @@ StepCode BogackiShampine32::step(Evaluator &f, double t, const Vector &x, double
         f.f(t, x, m_k1);
     m_haveFsal = true; // m_k1 = f(x, t) stays valid for a retry from the same point
     m_tFsal = t;
-    m_stage = x + (0.5 * h) * m_k1;
-    f.f(t + 0.5 * h, m_stage, m_k2);
-    m_stage = x + (0.75 * h) * m_k2;
-    f.f(t + 0.75 * h, m_stage, m_k3);
-    x1 = x + h * ((2.0 / 9.0) * m_k1 + (1.0 / 3.0) * m_k2 + (4.0 / 9.0) * m_k3);
+    using namespace bs;
+    m_stage = x + (a21 * h) * m_k1;
+    f.f(t + a21 * h, m_stage, m_k2);
+    m_stage = x + (a32 * h) * m_k2;
+    f.f(t + a32 * h, m_stage, m_k3);
+    x1 = x + h * (b1 * m_k1 + b2 * m_k2 + b3 * m_k3);
     if (!allFinite(x1))
         return StepCode::NonFinite;
     f.f(t + h, x1, m_k4);
@@ -115,22 +110,17 @@ constexpr double d1 = -12715105075.0 / 11282082432, d3 = 87487479700.0 / 3270041
                  d6 = -1453857185.0 / 822651844, d7 = 69997945.0 / 29380423;
 } // namespace dp
 
-const MethodInfo &DormandPrince54::info() const
+ButcherTableau DormandPrince54::tableau()
 {
-    static const MethodInfo info = [] {
-        MethodInfo i;
-        i.name = "dopri5";
-        i.title = "Dormand–Prince 5(4)";
-        i.order = 5;
-        i.errorOrder = 4;
-        i.stages = 7;
-        i.evalsPerStep = 6;
-        i.fsal = true;
-        i.denseOutput = true;
-        i.realStabilityLimit = 3.3065678926349458; // root of |1 + z + … + z⁵/120 + z⁶/600| = 1 on z < 0
-        return i;
-    }();
-    return info;
+    using namespace dp;
+    // The seventh (FSAL) stage carries no weight in the solution and is left out.
+    return butcherTableau({{},
+                           {a21},
+                           {a31, a32},
+                           {a41, a42, a43},
+                           {a51, a52, a53, a54},
+                           {a61, a62, a63, a64, a65}},
+                          {a71, 0, a73, a74, a75, a76});
 }
 
 void DormandPrince54::reset(int n)

@@ -59,84 +59,109 @@ StepCode rungeKutta4Small(Evaluator &f, double t, const Vector &x, double h, Vec
     return finite ? StepCode::Ok : StepCode::NonFinite;
 }
 
-MethodInfo explicitInfo(const char *name, const char *title, int order, int stages, double limit)
-{
-    MethodInfo info;
-    info.name = name;
-    info.title = title;
-    info.order = order;
-    info.stages = stages;
-    info.evalsPerStep = stages;
-    info.realStabilityLimit = limit;
-    return info;
-}
-
 } // namespace
 
-const MethodInfo &Euler::info() const
+ExplicitRungeKutta::ExplicitRungeKutta(const MethodInfo &info, const ButcherTableau &tableau)
+    : m_info(info), m_tableau(tableau), m_k(std::size_t(tableau.stages()))
 {
-    static const MethodInfo info = explicitInfo("euler", "forward Euler", 1, 1, 2.0);
-    return info;
+    const int s = tableau.stages();
+    auto terms = [s](auto weight, int count) {
+        Combination c;
+        for (int j = 0; j < count && j < s; ++j)
+            if (weight(j) != 0) {
+                c.stage.push_back(j);
+                c.weight.push_back(weight(j));
+            }
+        return c;
+    };
+    for (int i = 1; i < s; ++i)
+        m_rows.push_back(terms([&](int j) { return tableau.a(i, j); }, i));
+    m_rows.push_back(terms([&](int j) { return tableau.b[j]; }, s));
 }
 
-void Euler::reset(int n) { m_k1.resize(n); }
-
-StepCode Euler::step(Evaluator &f, double t, const Vector &x, double h, Vector &x1, Vector *)
+void ExplicitRungeKutta::reset(int n)
 {
-    f.f(t, x, m_k1);
-    x1 = x + h * m_k1;
-    return allFinite(x1) ? StepCode::Ok : StepCode::NonFinite;
-}
-
-const MethodInfo &Midpoint::info() const
-{
-    static const MethodInfo info = explicitInfo("midpoint", "explicit midpoint", 2, 2, 2.0);
-    return info;
-}
-
-void Midpoint::reset(int n)
-{
-    m_k1.resize(n);
-    m_k2.resize(n);
+    for (Vector &k : m_k)
+        k.resize(n);
     m_stage.resize(n);
+    m_sum.resize(n);
 }
 
-StepCode Midpoint::step(Evaluator &f, double t, const Vector &x, double h, Vector &x1, Vector *)
+void ExplicitRungeKutta::combine(const Vector &x, double h, const Combination &terms, Vector &out)
 {
-    f.f(t, x, m_k1);
-    m_stage = x + (0.5 * h) * m_k1;
-    f.f(t + 0.5 * h, m_stage, m_k2);
-    x1 = x + h * m_k2;
+    const std::size_t count = terms.stage.size();
+    if (count == 0) {
+        out = x;
+        return;
+    }
+    const auto k = [&](std::size_t m) -> const Vector & { return m_k[std::size_t(terms.stage[m])]; };
+    if (count == 1) {
+        out.noalias() = x + (h * terms.weight[0]) * k(0);
+        return;
+    }
+    m_sum.noalias() = terms.weight[0] * k(0);
+    for (std::size_t m = 1; m < count; ++m)
+        m_sum.noalias() += terms.weight[m] * k(m);
+    out.noalias() = x + h * m_sum;
+}
+
+template <int N>
+void ExplicitRungeKutta::combineSmall(const double *x, double h, const Combination &terms, double *out) const
+{
+    const std::size_t count = terms.stage.size();
+    const double *w = terms.weight.data();
+    const auto k = [&](std::size_t m) { return m_k[std::size_t(terms.stage[m])].data(); };
+    if (count == 0) {
+        storePairs<N>(out, [&](int i) { return x[i]; });
+    } else if (count == 1) {
+        const double hw = h * w[0];
+        const double *k0 = k(0);
+        storePairs<N>(out, [&](int i) { return x[i] + hw * k0[i]; });
+    } else {
+        storePairs<N>(out, [&](int i) {
+            double sum = w[0] * k(0)[i];
+            for (std::size_t m = 1; m < count; ++m)
+                sum += w[m] * k(m)[i];
+            return x[i] + h * sum;
+        });
+    }
+}
+
+template <int N>
+StepCode ExplicitRungeKutta::stepSmall(Evaluator &f, double t, const Vector &x, double h, Vector &x1)
+{
+    const int s = m_tableau.stages();
+    f.f(t, x, m_k[0]);
+    for (int i = 1; i < s; ++i) {
+        combineSmall<N>(x.data(), h, m_rows[std::size_t(i - 1)], m_stage.data());
+        f.f(t + m_tableau.c[i] * h, m_stage, m_k[std::size_t(i)]);
+    }
+    x1.resize(N);
+    double *out = x1.data();
+    combineSmall<N>(x.data(), h, m_rows.back(), out);
+    bool finite = true;
+    for (int i = 0; i < N; ++i)
+        finite = finite && std::isfinite(out[i]);
+    return finite ? StepCode::Ok : StepCode::NonFinite;
+}
+
+StepCode ExplicitRungeKutta::step(Evaluator &f, double t, const Vector &x, double h, Vector &x1, Vector *)
+{
+    switch (x.size()) {
+    case 1: return stepSmall<1>(f, t, x, h, x1);
+    case 2: return stepSmall<2>(f, t, x, h, x1);
+    case 3: return stepSmall<3>(f, t, x, h, x1);
+    case 4: return stepSmall<4>(f, t, x, h, x1);
+    default: break;
+    }
+    const int s = m_tableau.stages();
+    f.f(t, x, m_k[0]);
+    for (int i = 1; i < s; ++i) {
+        combine(x, h, m_rows[std::size_t(i - 1)], m_stage);
+        f.f(t + m_tableau.c[i] * h, m_stage, m_k[std::size_t(i)]);
+    }
+    combine(x, h, m_rows.back(), x1);
     return allFinite(x1) ? StepCode::Ok : StepCode::NonFinite;
-}
-
-const MethodInfo &Trapezoid::info() const
-{
-    static const MethodInfo info = explicitInfo("trapezoid", "explicit trapezoid (Heun)", 2, 2, 2.0);
-    return info;
-}
-
-void Trapezoid::reset(int n)
-{
-    m_k1.resize(n);
-    m_k2.resize(n);
-    m_stage.resize(n);
-}
-
-StepCode Trapezoid::step(Evaluator &f, double t, const Vector &x, double h, Vector &x1, Vector *)
-{
-    f.f(t, x, m_k1);
-    m_stage = x + h * m_k1;
-    f.f(t + h, m_stage, m_k2);
-    x1 = x + (0.5 * h) * (m_k1 + m_k2);
-    return allFinite(x1) ? StepCode::Ok : StepCode::NonFinite;
-}
-
-const MethodInfo &RungeKutta4::info() const
-{
-    // Real-axis limit of R(z) = 1 + z + z²/2 + z³/6 + z⁴/24: |R(−2.7853)| = 1.
-    static const MethodInfo info = explicitInfo("rk4", "classical Runge–Kutta", 4, 4, 2.785293563405282);
-    return info;
 }
 
 void RungeKutta4::reset(int n)

@@ -7,21 +7,6 @@ namespace fieldlab {
 
 namespace {
 
-MethodInfo implicitInfo(const char *name, const char *title, int order, bool lStable, bool symplectic)
-{
-    MethodInfo info;
-    info.name = name;
-    info.title = title;
-    info.order = order;
-    info.stages = 1;
-    info.evalsPerStep = 2; // f0 and one Newton iteration at least
-    info.implicit = true;
-    info.aStable = true;
-    info.lStable = lStable;
-    info.symplectic = symplectic;
-    return info;
-}
-
 /// max |δᵢ| / (1 + |xᵢ|): the Newton increment relative to the state.
 double relativeSize(const Vector &delta, const Vector &x)
 {
@@ -29,24 +14,6 @@ double relativeSize(const Vector &delta, const Vector &x)
 }
 
 } // namespace
-
-const MethodInfo &ImplicitEuler::info() const
-{
-    static const MethodInfo info = implicitInfo("implicit-euler", "implicit (backward) Euler", 1, true, false);
-    return info;
-}
-
-const MethodInfo &ImplicitTrapezoid::info() const
-{
-    static const MethodInfo info = implicitInfo("implicit-trapezoid", "implicit trapezoid (Crank–Nicolson)", 2, false, false);
-    return info;
-}
-
-const MethodInfo &ImplicitMidpoint::info() const
-{
-    static const MethodInfo info = implicitInfo("implicit-midpoint", "implicit midpoint", 2, false, true);
-    return info;
-}
 
 void OneStageImplicit::reset(int n)
 {

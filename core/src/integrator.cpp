@@ -1,5 +1,6 @@
 #include "fieldlab/integrator.h"
 #include "fieldlab/evaluator.h"
+#include "fieldlab/method_registry.h"
 #include "fieldlab/methods.h"
 #include "fieldlab/zeno_guard.h"
 
@@ -423,8 +424,8 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
         h = direction * def.h;
     else if (def.h > 0)
         h = direction * std::min(def.h, hmax);
-    else if (info.implicit)
-        h = direction * std::min({1e-6, hmax, span}); // RADAU5's default first step
+    else if (const double first = findMethodEntry(def.method)->firstStep; first > 0)
+        h = direction * std::min({first, hmax, span}); // the method's own first step (RADAU5's 1e-6)
     else {
         Vector f0;
         h = direction * initialStep(f, def.tolerance, t0, x, direction, hmax, span, info.order, f0);

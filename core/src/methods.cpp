@@ -1,10 +1,8 @@
 #include "fieldlab/methods.h"
 #include "fieldlab/embedded_rk.h"
 #include "fieldlab/evaluator.h"
-#include "fieldlab/explicit_rk.h"
-#include "fieldlab/implicit_one_stage.h"
-#include "fieldlab/radau5.h"
-#include "fieldlab/reduced_implicit.h"
+#include "fieldlab/method_registry.h"
+#include "fieldlab/second_order_system.h"
 #include "fieldlab/step_doubling.h"
 
 #include <cmath>
@@ -19,10 +17,8 @@ const std::vector<MethodInfo> &methodCatalog()
 {
     static const std::vector<MethodInfo> catalog = [] {
         std::vector<MethodInfo> list;
-        for (const char *name : {"euler", "midpoint", "trapezoid", "rk4", "bs23", "dopri5",
-                                 "implicit-euler", "implicit-trapezoid", "implicit-midpoint"})
-            list.push_back(makeStepper(name)->info());
-        list.push_back(Radau5(Tolerance{}).info());
+        for (const MethodEntry &entry : methodRegistry())
+            list.push_back(entry.info);
         return list;
     }();
     return catalog;
@@ -30,36 +26,16 @@ const std::vector<MethodInfo> &methodCatalog()
 
 const MethodInfo *findMethod(const std::string &name)
 {
-    for (const MethodInfo &info : methodCatalog())
-        if (info.name == name)
-            return &info;
-    return nullptr;
+    const MethodEntry *entry = findMethodEntry(name);
+    return entry == nullptr ? nullptr : &entry->info;
 }
 
 std::unique_ptr<Stepper> makeStepper(const std::string &name, const NewtonDef &newton)
 {
-    if (name == "euler")
-        return std::make_unique<Euler>();
-    if (name == "midpoint")
-        return std::make_unique<Midpoint>();
-    if (name == "trapezoid")
-        return std::make_unique<Trapezoid>();
-    if (name == "rk4")
-        return std::make_unique<RungeKutta4>();
-    if (name == "bs23")
-        return std::make_unique<BogackiShampine32>();
-    if (name == "dopri5")
-        return std::make_unique<DormandPrince54>();
-    std::unique_ptr<OneStageImplicit> implicit;
-    if (name == "implicit-euler")
-        implicit = std::make_unique<ImplicitEuler>();
-    else if (name == "implicit-trapezoid")
-        implicit = std::make_unique<ImplicitTrapezoid>();
-    else if (name == "implicit-midpoint")
-        implicit = std::make_unique<ImplicitMidpoint>();
-    if (implicit)
-        implicit->setNewton(newton);
-    return implicit;
+    const MethodEntry *entry = findMethodEntry(name);
+    if (entry == nullptr || entry->fixed == nullptr)
+        return nullptr;
+    return entry->fixed(*entry, newton);
 }
 
 bool isAdaptive(const SolverDef &def)
@@ -161,31 +137,26 @@ std::optional<std::string> validateSolverDef(const SolverDef &def)
 
 namespace {
 
-/// The reduced second-order form of a one-stage implicit method, or nullptr when it does not apply.
-std::unique_ptr<Stepper> makeReduced(const SolverDef &def, const System *system)
+/// The method's reduced second-order form on system, or nullptr when it does not apply.
+std::unique_ptr<Stepper> makeReduced(const MethodEntry &entry, const NewtonDef &newton, const System *system)
 {
     const auto *secondOrder = dynamic_cast<const SecondOrderSystem *>(system);
-    if (secondOrder == nullptr)
+    if (secondOrder == nullptr || entry.reduced == nullptr)
         return nullptr;
-    const MethodInfo *info = findMethod(def.method);
-    if (def.method == "implicit-euler")
-        return std::make_unique<ReducedImplicit>(*secondOrder, *info, 1.0, 1.0, def.newton);
-    if (def.method == "implicit-trapezoid")
-        return std::make_unique<ReducedImplicit>(*secondOrder, *info, 0.5, 1.0, def.newton);
-    if (def.method == "implicit-midpoint")
-        return std::make_unique<ReducedImplicit>(*secondOrder, *info, 1.0, 0.5, def.newton);
-    return nullptr;
+    return entry.reduced(entry, *secondOrder, newton);
 }
 
 } // namespace
 
 std::optional<std::string> denseMethodProblem(const SolverDef &def, const System &system)
 {
-    const MethodInfo *info = findMethod(def.method);
-    if (info == nullptr || !info->implicit)
+    const MethodEntry *entry = findMethodEntry(def.method);
+    if (entry == nullptr || !entry->info.implicit)
         return std::nullopt;
     // radau5 factors sparse matrices given a sparse J; the others go reduced on a SecondOrderSystem.
-    const bool sparse = def.method == "radau5" ? system.hasSparseJacobian() : makeReduced(def, &system) != nullptr;
+    const bool sparse = entry->sparseJacobian ? system.hasSparseJacobian()
+                                              : entry->reduced != nullptr &&
+                                                    dynamic_cast<const SecondOrderSystem *>(&system) != nullptr;
     if (sparse)
         return std::nullopt;
     if (auto problem = denseJacobianProblem(system.dimension()))
@@ -197,36 +168,26 @@ MethodInstance makeMethod(const SolverDef &def, const System *system)
 {
     if (auto problem = validateSolverDef(def))
         throw std::invalid_argument(*problem);
+    const MethodEntry &entry = *findMethodEntry(def.method);
     MethodInstance instance;
-    StepControllerDef controller = defaultStepControllerDef();
-    controller.hmin = def.hmin;
-    controller.hmax = def.hmax;
-    if (def.method == "radau5") {
-        Radau5Def radau;
-        radau.hmin = def.hmin;
-        radau.hmax = std::isfinite(def.hmax) ? def.hmax : 1e300;
-        instance.adaptive = std::make_unique<Radau5>(def.tolerance, radau);
+    if (entry.adaptive != nullptr) {
+        instance.adaptive = entry.adaptive(entry, def);
         return instance;
     }
-    std::unique_ptr<Stepper> stepper = makeReduced(def, system);
+    std::unique_ptr<Stepper> stepper = makeReduced(entry, def.newton, system);
     if (!stepper)
-        stepper = makeStepper(def.method, def.newton);
+        stepper = entry.fixed(entry, def.newton);
     if (!def.adaptive) {
         instance.fixed = std::move(stepper);
         return instance;
     }
-    if (stepper->info().errorOrder > 0) {
-        // Embedded pairs use Hairer's DOPRI5 controller: safety 0.9, change in [0.2, 10], PI β = 0.04.
-        controller.safety = 0.9;
-        controller.minFactor = 0.2;
-        controller.maxFactor = 10.0;
-        controller.beta = def.method == "dopri5" ? 0.04 : 0.0;
-        if (def.method == "bs23")
-            controller.maxFactor = 5.0;
+    StepControllerDef controller = entry.controller;
+    controller.hmin = def.hmin;
+    controller.hmax = def.hmax;
+    if (entry.info.errorOrder > 0)
         instance.adaptive = std::make_unique<EmbeddedAdaptive>(std::move(stepper), def.tolerance, controller);
-    } else {
+    else
         instance.adaptive = std::make_unique<StepDoubling>(std::move(stepper), def.tolerance, controller);
-    }
     return instance;
 }
 

@@ -1,4 +1,5 @@
 #include "fieldlab/radau5.h"
+#include "fieldlab/method_registry.h"
 
 #include <algorithm>
 #include <cmath>
@@ -174,7 +175,12 @@ void solveComplex(const Eigen::MatrixXcd &lu, const Eigen::VectorXi &pivots, Vec
 } // namespace
 
 Radau5::Radau5(const Tolerance &tolerance, const Radau5Def &def)
-    : m_userTolerance(tolerance), m_def(def)
+    : Radau5(findMethodEntry("radau5")->info, tolerance, def)
+{
+}
+
+Radau5::Radau5(const MethodInfo &info, const Tolerance &tolerance, const Radau5Def &def)
+    : m_info(info), m_userTolerance(tolerance), m_def(def)
 {
     // RADAU5 works with rtol' = 0.1 rtol^{2/3} and atol' = rtol' · atol/rtol, so that the user's
     // tolerance means about what it means for the explicit pairs.
@@ -186,26 +192,6 @@ Radau5::Radau5(const Tolerance &tolerance, const Radau5Def &def)
         m_rtol = 0;
         m_atol = 0.1 * std::pow(a, 2.0 / 3.0);
     }
-}
-
-const MethodInfo &Radau5::info() const
-{
-    static const MethodInfo info = [] {
-        MethodInfo i;
-        i.name = "radau5";
-        i.title = "Radau IIA order 5";
-        i.order = 5;
-        i.errorOrder = 3;
-        i.stages = 3;
-        i.evalsPerStep = 3; // per Newton iteration, plus one f at each new step
-        i.implicit = true;
-        i.aStable = true;
-        i.lStable = true;
-        i.denseOutput = true;
-        i.adaptiveOnly = true;
-        return i;
-    }();
-    return info;
 }
 
 void Radau5::reset(int n)

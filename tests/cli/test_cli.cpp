@@ -301,8 +301,18 @@ private slots:
         QStringList names;
         for (const QJsonValue &m : list)
             names << m.toObject()["name"].toString();
-        QCOMPARE(names, QStringList({"euler", "midpoint", "trapezoid", "rk4", "bs23", "dopri5", "implicit-euler",
-                                     "implicit-trapezoid", "implicit-midpoint", "radau5"}));
+        // Every method of the catalogue, in its order: the course's ten among them.
+        QStringList catalogue;
+        for (const fieldlab::MethodInfo &m : fieldlab::methodCatalog())
+            catalogue << QString::fromStdString(m.name);
+        QCOMPARE(names, catalogue);
+        qsizetype at = -1;
+        for (const char *name : {"euler", "midpoint", "trapezoid", "rk4", "bs23", "dopri5", "implicit-euler",
+                                 "implicit-trapezoid", "implicit-midpoint", "radau5"}) {
+            const qsizetype next = names.indexOf(QLatin1String(name));
+            QVERIFY2(next > at, name);
+            at = next;
+        }
         const QJsonObject radau = list.last().toObject();
         QCOMPARE(radau["order"].toInt(), 5);
         QVERIFY(radau["l_stable"].toBool());

@@ -137,11 +137,13 @@ inline std::unique_ptr<ExpressionSystem> logisticField()
     return std::make_unique<ExpressionSystem>(def);
 }
 
-/// Every method of the catalogue that can run adaptively (radau5 always does).
+/// Every method of the catalogue: each can run adaptively (radau5 always does).
 inline std::vector<const char *> adaptiveMethods()
 {
-    return {"euler", "midpoint", "trapezoid", "rk4", "bs23", "dopri5",
-            "implicit-euler", "implicit-trapezoid", "implicit-midpoint", "radau5"};
+    std::vector<const char *> names;
+    for (const MethodInfo &info : methodCatalog())
+        names.push_back(info.name.c_str()); // the catalogue is static
+    return names;
 }
 
 } // namespace fieldlab::test

@@ -4,6 +4,8 @@
 
 #include "support.h"
 
+#include "method_theory.h"
+
 #include "fieldlab/evaluator.h"
 
 #include <QDebug>
@@ -113,16 +115,16 @@ private slots:
         //   local error ∝ h^{p+1} ∝ tol, N ∝ tol^{-1/(p+1)} → global ∝ tol^{p/(p+1)};
         // - radau5 controls an O(h⁴) estimate against rtol' = 0.1·rtol^{2/3} and advances with
         //   order 5: h ∝ rtol^{1/6}, local ∝ h⁶ ∝ rtol → global ∝ rtol^{5/6}.
-        QTest::newRow("dopri5") << "dopri5" << 1.0 << 1e-9;
-        QTest::newRow("bs23") << "bs23" << 1.0 << 1e-9;
-        QTest::newRow("rk4 (step doubling)") << "rk4" << 4.0 / 5.0 << 1e-9;
-        QTest::newRow("radau5") << "radau5" << 5.0 / 6.0 << 1e-9;
-        QTest::newRow("euler (step doubling)") << "euler" << 1.0 / 2.0 << 1e-6;
-        QTest::newRow("midpoint (step doubling)") << "midpoint" << 2.0 / 3.0 << 1e-9;
-        QTest::newRow("trapezoid (step doubling)") << "trapezoid" << 2.0 / 3.0 << 1e-9;
-        QTest::newRow("implicit-euler (step doubling)") << "implicit-euler" << 1.0 / 2.0 << 1e-6;
-        QTest::newRow("implicit-trapezoid (step doubling)") << "implicit-trapezoid" << 2.0 / 3.0 << 1e-9;
-        QTest::newRow("implicit-midpoint (step doubling)") << "implicit-midpoint" << 2.0 / 3.0 << 1e-9;
+        // Every method of the catalogue; an order-1 method stops at 1e-6 (below, its steps number millions).
+        for (const MethodInfo &info : methodCatalog()) {
+            const testing::MethodTheory *theory = testing::methodTheory(info.name);
+            QVERIFY2(theory != nullptr, qPrintable(QString::fromStdString(info.name + ": no row in method_theory.h")));
+            const double p = theory->order;
+            const bool doubling = !theory->embedded;
+            const double slope = info.name == "radau5" ? 5.0 / 6.0 : doubling ? p / (p + 1) : 1.0;
+            const QString row = QString::fromStdString(info.name) + (doubling ? QStringLiteral(" (step doubling)") : QString());
+            QTest::newRow(qPrintable(row)) << QString::fromStdString(info.name) << slope << (p == 1 ? 1e-6 : 1e-9);
+        }
     }
 
     void globalErrorFallsWithTolerance()

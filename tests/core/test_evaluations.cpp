@@ -4,6 +4,8 @@
 
 #include "support.h"
 
+#include "method_theory.h"
+
 #include "fieldlab/evaluator.h"
 
 #include <QTest>
@@ -54,15 +56,14 @@ private slots:
         QTest::addColumn<int>("perStep");
         QTest::addColumn<int>("once"); // FSAL: the first step's k1 is not shared with anything
         QTest::addColumn<int>("steps");
-        struct Row {
-            const char *method;
-            int perStep, once;
-        };
-        for (const Row &r : {Row{"euler", 1, 0}, Row{"midpoint", 2, 0}, Row{"trapezoid", 2, 0}, Row{"rk4", 4, 0},
-                             Row{"bs23", 3, 1}, Row{"dopri5", 6, 1}})
+        // Every explicit method of the catalogue, its counts from method_theory.h.
+        for (const std::string &m : testing::catalogMethods([](const MethodInfo &i) { return !i.implicit; })) {
+            const testing::MethodTheory *theory = testing::methodTheory(m);
+            QVERIFY2(theory != nullptr, qPrintable(QString::fromStdString(m + ": no row in method_theory.h")));
             for (int steps : {1, 7, 100, 1000})
-                QTest::newRow(qPrintable(QStringLiteral("%1 N=%2").arg(r.method).arg(steps))) << QString::fromLatin1(r.method)
-                                                                                              << r.perStep << r.once << steps;
+                QTest::newRow(qPrintable(QStringLiteral("%1 N=%2").arg(QString::fromStdString(m)).arg(steps)))
+                    << QString::fromStdString(m) << theory->evalsPerStep << (theory->fsal ? 1 : 0) << steps;
+        }
     }
 
     void framesCostNoEvaluations()

@@ -4,6 +4,11 @@
 
 #include "support.h"
 
+#include "method_theory.h"
+
+#include "fieldlab/explicit_rk.h"
+#include "fieldlab/method_registry.h"
+
 #include <QDebug>
 #include <QTest>
 
@@ -39,34 +44,33 @@ private slots:
         // expansion is negligible, large enough that round-off (~1e-15 per step) stays ≥ 100×
         // below the smallest error. Dormand–Prince has tiny principal error constants, so it needs
         // the largest h0 (METHODS.md's "dopri5: larger h").
+        // Every method of the catalogue with a fixed-step mode (the implicit ones in both Newton
+        // modes); the order and h0 are its row of method_theory.h.
         struct Row {
-            const char *method;
+            std::string method;
             const char *newton;
             int order;
             double h0;
         };
-        const Row rows[] = {
-            {"euler", "full", 1, 0.02},
-            {"midpoint", "full", 2, 0.1},
-            {"trapezoid", "full", 2, 0.1},
-            {"rk4", "full", 4, 0.2},
-            {"bs23", "full", 3, 0.2},
-            {"dopri5", "full", 5, 0.4},
-            {"implicit-euler", "full", 1, 0.02},
-            {"implicit-euler", "linearized", 1, 0.02},
-            {"implicit-trapezoid", "full", 2, 0.1},
-            {"implicit-trapezoid", "linearized", 2, 0.1},
-            {"implicit-midpoint", "full", 2, 0.1},
-            {"implicit-midpoint", "linearized", 2, 0.1},
-        };
+        std::vector<Row> rows;
+        for (const MethodInfo &info : methodCatalog()) {
+            if (info.adaptiveOnly)
+                continue;
+            const testing::MethodTheory *theory = testing::methodTheory(info.name);
+            QVERIFY2(theory != nullptr, qPrintable(QStringLiteral("%1: no row in method_theory.h")
+                                                       .arg(QString::fromStdString(info.name))));
+            for (const char *newton : {"full", "linearized"})
+                if (info.implicit || newton == std::string("full"))
+                    rows.push_back({info.name, newton, theory->order, theory->orderH0});
+        }
         // Two problems: a linear 2-D system with an analytic Jacobian (the damped-spring preset,
         // exact flow exp(A t)), and a typed nonlinear, non-autonomous scalar field with its
         // symbolic Jacobian (so the stage times and the linearised Newton step of
         // the implicit methods are exercised on a genuinely nonlinear f).
         for (const char *problem : {"damped-spring", "logistic"})
             for (const Row &r : rows)
-                QTest::newRow(qPrintable(QStringLiteral("%1 %2 %3").arg(problem, r.method, r.newton)))
-                    << QString::fromLatin1(problem) << QString::fromLatin1(r.method)
+                QTest::newRow(qPrintable(QStringLiteral("%1 %2 %3").arg(problem, QString::fromStdString(r.method), r.newton)))
+                    << QString::fromLatin1(problem) << QString::fromStdString(r.method)
                     << QString::fromLatin1(r.newton) << r.order << r.h0;
     }
 
@@ -125,6 +129,49 @@ private slots:
                          .arg(list(errors))
                          .arg(h0)
                          .arg(list(local, 2))));
+    }
+
+    void stepsFollowTheTableau_data()
+    {
+        QTest::addColumn<QString>("method");
+        for (const std::string &m : testing::catalogMethods([](const MethodInfo &i) { return !i.implicit; }))
+            QTest::newRow(m.c_str()) << QString::fromStdString(m);
+    }
+
+    void stepsFollowTheTableau()
+    {
+        // Each explicit stepper (RK4's written-out specialisation, the embedded pairs' own code,
+        // the generic one and its path for small states) takes the step the registry's tableau
+        // says, to rounding: the generic ExplicitRungeKutta over the same tableau, on a 6-D state
+        // (past the small-state path) whose first two components are the 2-D state.
+        QFETCH(QString, method);
+        const MethodEntry *entry = findMethodEntry(method.toStdString());
+        QVERIFY(entry != nullptr && entry->tableau.isExplicit());
+        ExpressionDef def2, def6;
+        def2.variables = {"x", "y"};
+        def2.rhs = {"-y + sin(t)*x", "x - y*y/4"};
+        def6.variables = {"x", "y", "a", "b", "c", "d"};
+        def6.rhs = {"-y + sin(t)*x", "x - y*y/4", "a", "b", "c", "d"};
+        const ExpressionSystem small(def2), large(def6);
+        RunStats stats;
+        Evaluator f2(small, stats), f6(large, stats);
+        auto stepper = makeStepper(method.toStdString());
+        ExplicitRungeKutta generic(entry->info, entry->tableau);
+        stepper->reset(2);
+        generic.reset(6);
+        Vector x2 = vec({0.7, -0.3}), x6 = Vector::Zero(6), y2(2), y6(6);
+        x6.head(2) = x2;
+        const double h = 0.05;
+        for (int i = 0; i < 5; ++i) {
+            QCOMPARE(stepper->step(f2, i * h, x2, h, y2, nullptr), StepCode::Ok);
+            stepper->accept();
+            QCOMPARE(generic.step(f6, i * h, x6, h, y6, nullptr), StepCode::Ok);
+            QVERIFY2((y2 - y6.head(2)).norm() <= 1e-15 * y2.norm(),
+                     msg(QStringLiteral("step %1: %2 against the tableau's %3").arg(i).arg(list({y2[0], y2[1]}))
+                             .arg(list({y6[0], y6[1]}))));
+            x2 = y2;
+            x6 = y6;
+        }
     }
 
     void cleanupTestCase()

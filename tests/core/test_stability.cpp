@@ -7,6 +7,8 @@
 
 #include "support.h"
 
+#include "method_theory.h"
+
 #include "fieldlab/evaluator.h"
 #include "fieldlab/radau5.h"
 
@@ -21,23 +23,12 @@ using Complex = std::complex<double>;
 
 namespace {
 
-/// Stability function of a method at z (the amplification of one step on x' = λx).
+/// Stability function of a method at z (the amplification of one step on x' = λx), in closed
+/// form (method_theory.h); NaN for a method without its row there.
 Complex stabilityFunction(const QString &method, Complex z)
 {
-    const Complex one(1.0, 0.0);
-    if (method == QLatin1String("euler"))
-        return one + z;
-    if (method == QLatin1String("midpoint") || method == QLatin1String("trapezoid"))
-        return one + z + z * z / 2.0;
-    if (method == QLatin1String("rk4"))
-        return one + z + z * z / 2.0 + z * z * z / 6.0 + z * z * z * z / 24.0;
-    if (method == QLatin1String("implicit-euler"))
-        return one / (one - z);
-    if (method == QLatin1String("implicit-trapezoid") || method == QLatin1String("implicit-midpoint"))
-        return (one + z / 2.0) / (one - z / 2.0);
-    if (method == QLatin1String("radau5")) // the (2,3) Padé approximant of e^z
-        return (one + 2.0 * z / 5.0 + z * z / 20.0) / (one - 3.0 * z / 5.0 + 3.0 * z * z / 20.0 - z * z * z / 60.0);
-    return Complex(NAN, NAN);
+    const testing::MethodTheory *theory = testing::methodTheory(method.toStdString());
+    return theory == nullptr ? Complex(NAN, NAN) : theory->stability(z);
 }
 
 double relative(double a, double b) { return std::abs(a - b) / std::abs(b); }

@@ -5,6 +5,8 @@
 
 #include "support.h"
 
+#include "method_theory.h"
+
 #include <QDebug>
 #include <QTest>
 
@@ -16,23 +18,12 @@ using namespace fieldlab::test;
 
 namespace {
 
-/// R(z) of each method on y' = λy, z = hλ (real here).
+/// R(z) of each method on y' = λy, z = hλ (real here), in closed form (method_theory.h); NaN for
+/// a method without its row there, which fails the comparison.
 double stability(const QString &method, double z)
 {
-    const double z2 = z * z, z3 = z2 * z, z4 = z3 * z, z5 = z4 * z, z6 = z5 * z;
-    if (method == QLatin1String("euler"))
-        return 1 + z;
-    if (method == QLatin1String("midpoint") || method == QLatin1String("trapezoid"))
-        return 1 + z + z2 / 2;
-    if (method == QLatin1String("bs23")) // three stages of order 3: the Taylor polynomial
-        return 1 + z + z2 / 2 + z3 / 6;
-    if (method == QLatin1String("rk4"))
-        return 1 + z + z2 / 2 + z3 / 6 + z4 / 24;
-    if (method == QLatin1String("dopri5")) // six stages of order 5: Taylor to z⁵ plus z⁶/600
-        return 1 + z + z2 / 2 + z3 / 6 + z4 / 24 + z5 / 120 + z6 / 600;
-    if (method == QLatin1String("implicit-euler"))
-        return 1 / (1 - z);
-    return (1 + z / 2) / (1 - z / 2); // implicit trapezoid and midpoint
+    const testing::MethodTheory *theory = testing::methodTheory(method.toStdString());
+    return theory == nullptr ? NAN : theory->stability(z).real();
 }
 
 } // namespace
@@ -46,12 +37,19 @@ private slots:
         QTest::addColumn<QString>("method");
         QTest::addColumn<QString>("newton");
         QTest::addColumn<bool>("explodes");
-        for (const char *m : {"euler", "midpoint", "trapezoid", "rk4", "bs23", "dopri5"})
-            QTest::newRow(m) << QString::fromLatin1(m) << "full" << true;
-        for (const char *m : {"implicit-euler", "implicit-trapezoid", "implicit-midpoint"})
-            for (const char *newton : {"full", "linearized"})
-                QTest::newRow(qPrintable(QStringLiteral("%1 %2").arg(m, newton))) << QString::fromLatin1(m)
-                                                                                   << QString::fromLatin1(newton) << false;
+        // Every fixed-step method of the catalogue: the explicit ones explode, the implicit ones
+        // (in both Newton modes) stay bounded.
+        for (const MethodInfo &info : methodCatalog()) {
+            const QString m = QString::fromStdString(info.name);
+            if (info.adaptiveOnly)
+                continue;
+            if (!info.implicit)
+                QTest::newRow(qPrintable(m)) << m << "full" << true;
+            else
+                for (const char *newton : {"full", "linearized"})
+                    QTest::newRow(qPrintable(QStringLiteral("%1 %2").arg(m, newton))) << m << QString::fromLatin1(newton)
+                                                                                       << false;
+        }
     }
 
     void stiffDrift()

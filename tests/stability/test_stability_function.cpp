@@ -9,6 +9,8 @@
 #include "fieldlab/expression_system.h"
 #include "fieldlab/stability_function.h"
 
+#include "method_theory.h"
+
 #include <QTest>
 
 #include <cmath>
@@ -54,10 +56,11 @@ private slots:
         QTest::addColumn<QString>("method");
         QTest::addColumn<double>("re");
         QTest::addColumn<double>("im");
-        for (const char *m : {"euler", "midpoint", "trapezoid", "rk4", "bs23", "dopri5", "implicit-euler",
-                              "implicit-trapezoid", "implicit-midpoint"})
+        // Every method with a fixed-step mode: one step of it is the amplification R(z).
+        for (const std::string &m : testing::catalogMethods([](const MethodInfo &i) { return !i.adaptiveOnly; }))
             for (Complex z : {Complex(-2.5, 0), Complex(-0.3, 1.7), Complex(0.4, -0.9), Complex(-7, 3)})
-                QTest::addRow("%s at %g%+gi", m, z.real(), z.imag()) << QString(m) << z.real() << z.imag();
+                QTest::addRow("%s at %g%+gi", m.c_str(), z.real(), z.imag()) << QString::fromStdString(m) << z.real()
+                                                                             << z.imag();
     }
 
     void matchesTheStepper()
@@ -72,6 +75,46 @@ private slots:
                  qPrintable(QString("R = %1%2i, the stepper gives %3%4i")
                                 .arg(formula.real()).arg(formula.imag(), 0, 'g', 12, QChar('+'))
                                 .arg(measured.real()).arg(measured.imag())));
+    }
+
+    void everyMethodHasItsTheory()
+    {
+        // The rows of method_theory.h are the catalogue's, with the same order (a new method of
+        // the registry needs its row there).
+        QStringList catalogue, theory;
+        for (const std::string &m : testing::catalogMethods())
+            catalogue << QString::fromStdString(m);
+        for (const testing::MethodTheory &t : testing::methodTheories())
+            theory << QString::fromLatin1(t.name);
+        QCOMPARE(catalogue, theory);
+        for (const MethodInfo &info : methodCatalog()) {
+            const testing::MethodTheory *t = testing::methodTheory(info.name);
+            QCOMPARE(info.order, t->order);
+            QCOMPARE(info.adaptiveOnly, !t->fixedMode);
+            QCOMPARE(info.errorOrder > 0, t->embedded);
+        }
+    }
+
+    void stabilityFunctionIsTheClosedForm_data()
+    {
+        QTest::addColumn<QString>("method");
+        for (const std::string &m : testing::catalogMethods())
+            QTest::newRow(m.c_str()) << QString::fromStdString(m);
+    }
+
+    void stabilityFunctionIsTheClosedForm()
+    {
+        // R from the registry's tableau, 1 + z bᵀ(I − zA)⁻¹1, is the closed form theory gives.
+        QFETCH(QString, method);
+        const testing::MethodTheory *theory = testing::methodTheory(method.toStdString());
+        QVERIFY2(theory != nullptr, "no row in method_theory.h");
+        for (Complex z : {Complex(-2.5, 0), Complex(-0.3, 1.7), Complex(0.4, -0.9), Complex(-7, 3), Complex(0, 5),
+                          Complex(-20, 10)}) {
+            const Complex tableau = stabilityFunction(method.toStdString(), z), closed = theory->stability(z);
+            QVERIFY2(std::abs(tableau - closed) <= 1e-12 * std::max(1.0, std::abs(closed)),
+                     qPrintable(QString("at %1%2i: %3 against %4").arg(z.real()).arg(z.imag(), 0, 'g', 6, QChar('+'))
+                                    .arg(std::abs(tableau), 0, 'g', 17).arg(std::abs(closed), 0, 'g', 17)));
+        }
     }
 
     void radauIsItsPadeApproximant()
@@ -108,19 +151,16 @@ private slots:
 
     void realAxisLimits_data()
     {
+        // Every method of the catalogue, its limit the root of |R(−x)| = 1 of its closed form
+        // (method_theory.h): 2 for Euler and the order-2 methods, ≈ 2.5127 for the cubic Taylor
+        // polynomial (rk3, bs23), ≈ 2.785 for RK4, +∞ for the A-stable ones.
         QTest::addColumn<QString>("method");
         QTest::addColumn<double>("limit");
-        const double inf = std::numeric_limits<double>::infinity();
-        QTest::newRow("euler") << "euler" << 2.0;
-        QTest::newRow("midpoint") << "midpoint" << 2.0;
-        QTest::newRow("trapezoid") << "trapezoid" << 2.0;
-        QTest::newRow("rk4") << "rk4" << 2.785293563405282; // root of |1 + z + … + z⁴/24| = 1
-        QTest::newRow("bs23") << "bs23" << 2.512745326618329;
-        QTest::newRow("dopri5") << "dopri5" << 3.3065678926349458; // R = Σ zᵏ/k! (k ≤ 5) + z⁶/600
-        QTest::newRow("implicit-euler") << "implicit-euler" << inf;
-        QTest::newRow("implicit-trapezoid") << "implicit-trapezoid" << inf;
-        QTest::newRow("implicit-midpoint") << "implicit-midpoint" << inf;
-        QTest::newRow("radau5") << "radau5" << inf;
+        for (const std::string &m : testing::catalogMethods()) {
+            const testing::MethodTheory *theory = testing::methodTheory(m);
+            QVERIFY2(theory != nullptr, qPrintable(QString::fromStdString(m + ": no row in method_theory.h")));
+            QTest::newRow(m.c_str()) << QString::fromStdString(m) << theory->realLimit;
+        }
     }
 
     void realAxisLimits()
@@ -135,6 +175,11 @@ private slots:
         QVERIFY2(std::abs(found - limit) < 1e-6, qPrintable(QString("%1 against %2").arg(found, 0, 'g', 12).arg(limit)));
         // The catalogue's stated limit is the same number.
         QVERIFY(std::abs(findMethod(method.toStdString())->realStabilityLimit - found) < 1e-6);
+        // And the stated limit is the root of the closed form: |R(−x)| = 1 there, to rounding.
+        const testing::MethodTheory *theory = testing::methodTheory(method.toStdString());
+        QVERIFY2(std::abs(std::abs(theory->stability(Complex(-found, 0))) - 1.0) < 1e-12,
+                 qPrintable(QString("|R(−%1)| = %2").arg(found, 0, 'g', 17)
+                                .arg(std::abs(theory->stability(Complex(-found, 0))), 0, 'g', 17)));
     }
 
     void eulerOnDecayLimitsOneAndTwoOverK()

@@ -4,6 +4,8 @@
 // otherwise, the others fixed; radau5 has no fixed-step mode. Stated here, not taken from the
 // code under test, so that a changed rule fails.
 
+#include "method_theory.h"
+
 #include <string>
 #include <vector>
 
@@ -27,15 +29,15 @@ struct StepCase {
 inline std::vector<StepCase> stepCases()
 {
     struct Mode {
-        const char *method;
+        std::string method;
         bool adaptiveByDefault;
         bool hasFixedMode;
     };
-    const Mode modes[] = {{"euler", false, true},          {"midpoint", false, true},
-                          {"trapezoid", false, true},      {"rk4", false, true},
-                          {"bs23", true, true},            {"dopri5", true, true},
-                          {"implicit-euler", false, true}, {"implicit-trapezoid", false, true},
-                          {"implicit-midpoint", false, true}, {"radau5", true, false}};
+    // Every method of method_theory.h (which test_stability_function holds to the catalogue): the
+    // embedded estimates are adaptive by default.
+    std::vector<Mode> modes;
+    for (const MethodTheory &t : methodTheories())
+        modes.push_back({t.name, t.embedded, t.fixedMode});
     std::vector<StepCase> cases;
     for (const Mode &m : modes) {
         const bool byDefault = m.adaptiveByDefault;

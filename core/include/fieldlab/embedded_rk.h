@@ -1,6 +1,7 @@
 #pragma once
 // Embedded Runge–Kutta pairs: the error estimate comes for free from shared stages (METHODS.md §3).
 
+#include "fieldlab/butcher_tableau.h"
 #include "fieldlab/step_controller.h"
 #include "fieldlab/stepper.h"
 #include "fieldlab/tolerance.h"
@@ -12,7 +13,12 @@ namespace fieldlab {
 /// Bogacki–Shampine 3(2): order 3 with an order-2 estimate; FSAL, 3 new evaluations per step.
 class BogackiShampine32 final : public Stepper {
 public:
-    const MethodInfo &info() const override;
+    /// info outlives the stepper (the registry's entries are static).
+    explicit BogackiShampine32(const MethodInfo &info) : m_info(info) {}
+    /// The coefficients step() is written with (A, the advancing weights b, c).
+    static ButcherTableau tableau();
+
+    const MethodInfo &info() const override { return m_info; }
     void reset(int n) override;
     StepCode step(Evaluator &f, double t, const Vector &x, double h, Vector &x1, Vector *err) override;
     void accept() override;
@@ -22,6 +28,7 @@ public:
     void denseOutput(double theta, Vector &out) const override;
 
 private:
+    const MethodInfo &m_info;
     Vector m_k1, m_k2, m_k3, m_k4, m_stage;
     Vector m_x0, m_x1;
     double m_h = 0, m_tStep = 0;
@@ -33,7 +40,12 @@ private:
 /// per accepted step), and its order-4 continuous extension for dense output.
 class DormandPrince54 final : public Stepper {
 public:
-    const MethodInfo &info() const override;
+    /// info outlives the stepper (the registry's entries are static).
+    explicit DormandPrince54(const MethodInfo &info) : m_info(info) {}
+    /// The coefficients step() is written with (A, the advancing weights b, c).
+    static ButcherTableau tableau();
+
+    const MethodInfo &info() const override { return m_info; }
     void reset(int n) override;
     StepCode step(Evaluator &f, double t, const Vector &x, double h, Vector &x1, Vector *err) override;
     void accept() override;
@@ -42,6 +54,7 @@ public:
     void denseOutput(double theta, Vector &out) const override;
 
 private:
+    const MethodInfo &m_info;
     Vector m_k1, m_k2, m_k3, m_k4, m_k5, m_k6, m_k7, m_stage;
     Vector m_x0, m_x1;
     // Coefficients of the continuous extension of the last accepted step.

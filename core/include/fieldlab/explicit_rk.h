@@ -1,48 +1,59 @@
 #pragma once
-// The course's explicit fixed-step methods (METHODS.md §2).
+// Explicit Runge–Kutta methods (METHODS.md §2): one stepper for every tableau, and classical RK4's
+// own small-state path as a specialisation.
 
+#include "fieldlab/butcher_tableau.h"
 #include "fieldlab/stepper.h"
+
+#include <vector>
 
 namespace fieldlab {
 
-/// Forward Euler: X1 = X0 + h f(X0, t0). Order 1, 1 evaluation; stable for hλ ∈ [−2, 0] on decay.
-class Euler final : public Stepper {
+/// An explicit Runge–Kutta method given by its tableau: kᵢ = f(t + cᵢh, X0 + h Σⱼ<ᵢ aᵢⱼ kⱼ),
+/// X1 = X0 + h Σ bᵢ kᵢ; s evaluations a step. Zero coefficients are skipped (an infinite k times
+/// a zero weight would make a NaN the method never computes). States of at most 4 components take
+/// a path of their own with the same arithmetic.
+class ExplicitRungeKutta : public Stepper {
 public:
-    const MethodInfo &info() const override;
+    /// info and tableau outlive the stepper (the registry's entries are static).
+    ExplicitRungeKutta(const MethodInfo &info, const ButcherTableau &tableau);
+
+    const MethodInfo &info() const override { return m_info; }
     void reset(int n) override;
     StepCode step(Evaluator &f, double t, const Vector &x, double h, Vector &x1, Vector *err) override;
 
-private:
-    Vector m_k1;
-};
-
-/// Explicit midpoint: fm = f(X0 + h/2 f0, t0 + h/2); X1 = X0 + h fm. Order 2, 2 evaluations.
-class Midpoint final : public Stepper {
-public:
-    const MethodInfo &info() const override;
-    void reset(int n) override;
-    StepCode step(Evaluator &f, double t, const Vector &x, double h, Vector &x1, Vector *err) override;
+protected:
+    const ButcherTableau &tableau() const { return m_tableau; }
 
 private:
-    Vector m_k1, m_k2, m_stage;
+    /// The non-zero weights of one combination x + h Σⱼ wⱼ kⱼ (a row of A, or b).
+    struct Combination {
+        std::vector<int> stage;
+        std::vector<double> weight;
+    };
+    /// out = x + h Σⱼ wⱼ kⱼ: (h w) k for a single term (Euler's and the midpoint rule's own
+    /// arithmetic), else the weighted sum left to right, then times h.
+    void combine(const Vector &x, double h, const Combination &terms, Vector &out);
+    /// The same on N ≤ 4 components, operation for operation, loaded one by one and stored as
+    /// RK4's small path does (explicit_rk.cpp: store-forwarding stalls).
+    template <int N>
+    void combineSmall(const double *x, double h, const Combination &terms, double *out) const;
+    template <int N>
+    StepCode stepSmall(Evaluator &f, double t, const Vector &x, double h, Vector &x1);
+
+    const MethodInfo &m_info;
+    const ButcherTableau &m_tableau;
+    std::vector<Combination> m_rows; ///< stage i ≥ 1 at m_rows[i − 1]; b last
+    std::vector<Vector> m_k;
+    Vector m_stage, m_sum;
 };
 
-/// Explicit trapezoid (Heun, improved Euler): f1 = f(X0 + h f0, t1); X1 = X0 + h/2 (f0 + f1).
-class Trapezoid final : public Stepper {
+/// Classical Runge–Kutta, X1 = X0 + h/6 (k1 + 2k2 + 2k3 + k4): its tableau's steps written out,
+/// with a path for states of at most 4 components that avoids store-forwarding stalls (the
+/// explorer's 2-D fields; explicit_rk.cpp).
+class RungeKutta4 final : public ExplicitRungeKutta {
 public:
-    const MethodInfo &info() const override;
-    void reset(int n) override;
-    StepCode step(Evaluator &f, double t, const Vector &x, double h, Vector &x1, Vector *err) override;
-
-private:
-    Vector m_k1, m_k2, m_stage;
-};
-
-/// Classical Runge–Kutta: X1 = X0 + h/6 (k1 + 2k2 + 2k3 + k4). Order 4, 4 evaluations;
-/// stable on the negative real axis down to hλ ≈ −2.785.
-class RungeKutta4 final : public Stepper {
-public:
-    const MethodInfo &info() const override;
+    using ExplicitRungeKutta::ExplicitRungeKutta;
     void reset(int n) override;
     StepCode step(Evaluator &f, double t, const Vector &x, double h, Vector &x1, Vector *err) override;
 

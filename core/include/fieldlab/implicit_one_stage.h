@@ -14,20 +14,26 @@ namespace fieldlab {
 /// course's formulas: (I/h − J) ΔX = f(X0, t1), (2/h I − J) ΔX = f0 + f(X0, t1),
 /// (I/h − J/2) ΔX = f(X0, t0 + h/2). The Full mode iterates to convergence and keeps J (and its
 /// LU while h·b·c is unchanged) from step to step, refreshing it when convergence slows.
-class OneStageImplicit : public Stepper {
+///
+/// Implicit Euler is b = c = 1 (L-stable; spirals inward on the rotation field), the trapezoid
+/// (Crank–Nicolson) b = ½, c = 1 (A-stable, not L-stable: it rings on stiff decay, R(∞) = −1), the
+/// implicit midpoint b = 1, c = ½ (A-stable, symplectic: keeps the rotation radius).
+class OneStageImplicit final : public Stepper {
 public:
+    /// info outlives the stepper (the registry's entries are static).
+    OneStageImplicit(const MethodInfo &info, double b, double c) : m_info(info), m_b(b), m_c(c) {}
+
+    const MethodInfo &info() const override { return m_info; }
     void reset(int n) override;
     StepCode step(Evaluator &f, double t, const Vector &x, double h, Vector &x1, Vector *err) override;
     void setNewton(const NewtonDef &def) { m_newton = def; }
-
-protected:
-    OneStageImplicit(double b, double c) : m_b(b), m_c(c) {}
 
 private:
     enum class Attempt { Converged, Diverged, Singular, NonFinite };
     Attempt iterate(Evaluator &f, double t, const Vector &x, double h, Vector &x1, bool freshJacobian);
     bool refreshJacobian(Evaluator &f, double tStage, const Vector &at);
 
+    const MethodInfo &m_info;
     double m_b, m_c;
     NewtonDef m_newton;
     Matrix m_J;
@@ -35,29 +41,6 @@ private:
     bool m_jacobianStale = true;
     IterationMatrix m_matrix;
     Vector m_f0, m_stage, m_fStage, m_residual;
-};
-
-/// Backward Euler: X1 = X0 + h f(X1, t1). Order 1, L-stable; spirals inward on the rotation field.
-class ImplicitEuler final : public OneStageImplicit {
-public:
-    ImplicitEuler() : OneStageImplicit(1.0, 1.0) {}
-    const MethodInfo &info() const override;
-};
-
-/// Implicit trapezoid (Crank–Nicolson): X1 = X0 + h/2 (f0 + f(X1, t1)). Order 2, A-stable but not
-/// L-stable: on stiff decay it rings (R(∞) = −1).
-class ImplicitTrapezoid final : public OneStageImplicit {
-public:
-    ImplicitTrapezoid() : OneStageImplicit(0.5, 1.0) {}
-    const MethodInfo &info() const override;
-};
-
-/// Implicit midpoint: X1 = X0 + h f((X0 + X1)/2, t0 + h/2). Order 2, A-stable, symplectic: keeps
-/// the rotation radius.
-class ImplicitMidpoint final : public OneStageImplicit {
-public:
-    ImplicitMidpoint() : OneStageImplicit(1.0, 0.5) {}
-    const MethodInfo &info() const override;
 };
 
 } // namespace fieldlab

@@ -20,7 +20,7 @@ struct MethodInfo {
     bool fsal = false;            ///< first stage of a step is the last of the previous one
     bool denseOutput = false;     ///< has its own continuous extension between steps
     bool adaptiveOnly = false;    ///< has no fixed-step mode (radau5)
-    double realStabilityLimit = 0;///< largest |hλ| on the negative real axis that is stable (explicit)
+    double realStabilityLimit = 0;///< largest |hλ| on the negative real axis that is stable (explicit methods; computed from the tableau)
 };
 
 } // namespace fieldlab

@@ -38,9 +38,12 @@ struct Radau5Def {
 /// [[0, D], [A, B]] (D diagonal) they are the m×m Schur complements c² − cB − AD (m = n/2).
 class Radau5 final : public AdaptiveStepper {
 public:
-    Radau5(const Tolerance &tolerance, const Radau5Def &def = {});
+    /// info outlives the method (the registry's entries are static).
+    Radau5(const MethodInfo &info, const Tolerance &tolerance, const Radau5Def &def = {});
+    /// With the registry's entry "radau5".
+    explicit Radau5(const Tolerance &tolerance, const Radau5Def &def = {});
 
-    const MethodInfo &info() const override;
+    const MethodInfo &info() const override { return m_info; }
     void reset(int n) override;
     TryResult tryStep(Evaluator &f, double t, const Vector &x, double h, Vector &x1) override;
     bool hasDenseOutput() const override { return true; }
@@ -57,6 +60,7 @@ private:
     void solveE2(Vector &re, Vector &im);
     double estimateError(Evaluator &f, double t, const Vector &x, double h);
 
+    const MethodInfo &m_info;
     Tolerance m_userTolerance;
     double m_atol = 0, m_rtol = 0;  // RADAU5's internal tolerances derived from the user's
     Radau5Def m_def;

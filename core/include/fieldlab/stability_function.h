@@ -3,6 +3,7 @@
 // stability function R(z), z = hλ (METHODS.md §2, §5). A step is stable where |R(z)| ≤ 1; the
 // eigenvalues of the Jacobian times h, placed on that region, say why Euler flies off.
 
+#include "fieldlab/butcher_tableau.h"
 #include "fieldlab/system.h"
 
 #include <array>
@@ -17,9 +18,11 @@ using Complex = std::complex<double>;
 /// Whether the method has a stability function here (every method of methodCatalog() has one).
 bool hasStabilityFunction(const std::string &method);
 
-/// R(z) = 1 + z bᵀ (I − zA)⁻¹ 1 from the method's Butcher tableau (A, b). Infinite at a pole
+/// R(z) = 1 + z bᵀ (I − zA)⁻¹ 1 from the method's Butcher tableau (A, b) in the registry. Infinite at a pole
 /// (z = 1 for implicit Euler). Throws std::invalid_argument for an unknown method.
 Complex stabilityFunction(const std::string &method, Complex z);
+/// The same from a tableau itself.
+Complex stabilityFunction(const ButcherTableau &tableau, Complex z);
 
 /// |R(z)| ≤ 1 (with a relative slack of 1e-12, so that the trapezoid's |R(iy)| = 1 counts as stable).
 bool isStable(const std::string &method, Complex z);
@@ -27,6 +30,8 @@ bool isStable(const std::string &method, Complex z);
 /// The largest x with |R(−s)| ≤ 1 for every s in [0, x]: 2 for Euler, ≈ 2.785 for RK4 (explicit
 /// fixed steps must keep h|λ| ≤ x on stiff decay); +∞ when the whole negative real axis is stable.
 double realAxisStabilityLimit(const std::string &method);
+/// The same from a tableau: where the registry takes MethodInfo::realStabilityLimit from.
+double realAxisStabilityLimit(const ButcherTableau &tableau);
 
 /// What the stability view draws: |R| sampled on a grid and the contour |R| = 1.
 struct StabilityRegionDef {

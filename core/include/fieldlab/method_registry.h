@@ -1,0 +1,52 @@
+#pragma once
+// The method registry: one entry per method, holding every fact about it that the rest of the
+// program used to keep in step by hand — its catalogue line, its Butcher tableau (so its stability
+// function, region and real-axis limit), how it is built, and how an adaptive run controls it.
+// Adding an explicit Runge–Kutta method is one entry in method_registry.cpp (docs/guide.md,
+// "For developers").
+
+#include "fieldlab/butcher_tableau.h"
+#include "fieldlab/method_info.h"
+#include "fieldlab/solver_def.h"
+#include "fieldlab/step_controller.h"
+#include "fieldlab/stepper.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace fieldlab {
+
+class SecondOrderSystem;
+
+/// Everything FieldLab knows about one method.
+struct MethodEntry {
+    MethodInfo info;
+    /// The coefficients its steps follow (the advancing weights of an embedded pair); its
+    /// stability function R(z) = 1 + z bᵀ(I − zA)⁻¹1 and info.realStabilityLimit come from it.
+    ButcherTableau tableau;
+    // The factories are given the entry itself: the steppers refer to its info and tableau.
+    /// A fixed-step stepper; null for a method without a fixed-step mode (info.adaptiveOnly).
+    std::unique_ptr<Stepper> (*fixed)(const MethodEntry &, const NewtonDef &) = nullptr;
+    /// Its reduced sparse form on a SecondOrderSystem (METHODS.md §6); null where it has none.
+    std::unique_ptr<Stepper> (*reduced)(const MethodEntry &, const SecondOrderSystem &, const NewtonDef &) = nullptr;
+    /// Its own adaptive method (radau5). Null: `fixed` (or `reduced`) under `controller`, by the
+    /// embedded estimate when info.errorOrder > 0, by step doubling otherwise.
+    std::unique_ptr<AdaptiveStepper> (*adaptive)(const MethodEntry &, const SolverDef &) = nullptr;
+    /// The step-size controller of an adaptive run (its hmin and hmax are the run's).
+    StepControllerDef controller = defaultStepControllerDef();
+    /// |h| of an automatic first step; 0: estimated from f at the start (Hairer's HINIT), which
+    /// says nothing about a stiff problem, so the implicit methods start at RADAU5's 1e-6.
+    double firstStep = 0;
+    /// Whether it factors sparse matrices when the system gives a sparse Jacobian (radau5); a
+    /// method with a `reduced` form is sparse on a SecondOrderSystem instead.
+    bool sparseJacobian = false;
+};
+
+/// Every method, in the order the UI, the CLI's `methods` and methodCatalog() list them.
+const std::vector<MethodEntry> &methodRegistry();
+
+/// The entry of a method name, or nullptr.
+const MethodEntry *findMethodEntry(const std::string &name);
+
+} // namespace fieldlab

@@ -1,0 +1,160 @@
+#include "fieldlab/method_registry.h"
+#include "fieldlab/embedded_rk.h"
+#include "fieldlab/explicit_rk.h"
+#include "fieldlab/implicit_one_stage.h"
+#include "fieldlab/radau5.h"
+#include "fieldlab/reduced_implicit.h"
+#include "fieldlab/stability_function.h"
+
+#include <cmath>
+
+namespace fieldlab {
+
+namespace {
+
+MethodInfo baseInfo(const char *name, const char *title, int order, int stages)
+{
+    MethodInfo info;
+    info.name = name;
+    info.title = title;
+    info.order = order;
+    info.stages = stages;
+    info.evalsPerStep = stages;
+    return info;
+}
+
+/// An explicit Runge–Kutta method: s stages and s evaluations a step, its real-axis limit from
+/// its tableau, the generic stepper, step doubling under the course's controller when adaptive.
+MethodEntry explicitRk(const char *name, const char *title, int order, ButcherTableau tableau)
+{
+    MethodEntry e;
+    e.info = baseInfo(name, title, order, tableau.stages());
+    e.info.realStabilityLimit = realAxisStabilityLimit(tableau);
+    e.tableau = std::move(tableau);
+    e.fixed = [](const MethodEntry &m, const NewtonDef &) -> std::unique_ptr<Stepper> {
+        return std::make_unique<ExplicitRungeKutta>(m.info, m.tableau);
+    };
+    return e;
+}
+
+/// An embedded FSAL pair with dense output, under Hairer's DOPRI5 controller (safety 0.9, change
+/// in [0.2, maxFactor], PI memory β): its error estimate costs nothing, so it is adaptive by default.
+template <class Pair>
+MethodEntry embeddedPair(const char *name, const char *title, int order, int errorOrder, double maxFactor,
+                         double beta)
+{
+    MethodEntry e;
+    e.tableau = Pair::tableau();
+    e.info = baseInfo(name, title, order, e.tableau.stages() + 1); // + the FSAL stage
+    e.info.evalsPerStep = e.tableau.stages();
+    e.info.errorOrder = errorOrder;
+    e.info.fsal = true;
+    e.info.denseOutput = true;
+    e.info.realStabilityLimit = realAxisStabilityLimit(e.tableau);
+    e.fixed = [](const MethodEntry &m, const NewtonDef &) -> std::unique_ptr<Stepper> {
+        return std::make_unique<Pair>(m.info);
+    };
+    e.controller.safety = 0.9;
+    e.controller.minFactor = 0.2;
+    e.controller.maxFactor = maxFactor;
+    e.controller.beta = beta;
+    return e;
+}
+
+/// A one-stage implicit method X1 = X0 + h[(1 − b) f(X0, t0) + b f(X0 + c(X1 − X0), t0 + ch)],
+/// stated by its tableau in two stages: A = [[0, 0], [c(1 − b), cb]], weights (1 − b, b). Newton
+/// solves it (f0 and one iteration at least: 2 evaluations); on a SecondOrderSystem it takes the
+/// reduced sparse form; adaptive, it starts at RADAU5's 1e-6.
+MethodEntry oneStageImplicit(const char *name, const char *title, int order, double b, double c, bool lStable,
+                             bool symplectic)
+{
+    MethodEntry e;
+    e.info = baseInfo(name, title, order, 1);
+    e.info.evalsPerStep = 2;
+    e.info.implicit = true;
+    e.info.aStable = true;
+    e.info.lStable = lStable;
+    e.info.symplectic = symplectic;
+    e.tableau = butcherTableau({{}, {c * (1 - b), c * b}}, {1 - b, b});
+    e.fixed = [](const MethodEntry &m, const NewtonDef &newton) -> std::unique_ptr<Stepper> {
+        auto stepper = std::make_unique<OneStageImplicit>(m.info, m.tableau.b[1], m.tableau.c[1]);
+        stepper->setNewton(newton);
+        return stepper;
+    };
+    e.reduced = [](const MethodEntry &m, const SecondOrderSystem &system,
+                   const NewtonDef &newton) -> std::unique_ptr<Stepper> {
+        return std::make_unique<ReducedImplicit>(system, m.info, m.tableau.b[1], m.tableau.c[1], newton);
+    };
+    e.firstStep = 1e-6;
+    return e;
+}
+
+/// Radau IIA, 3 stages, order 5, L-stable: its own adaptive method (no fixed-step mode), sparse LU
+/// given a sparse Jacobian, first step RADAU5's 1e-6.
+MethodEntry radau5()
+{
+    MethodEntry e;
+    e.info = baseInfo("radau5", "Radau IIA order 5", 5, 3); // 3 evaluations per Newton iteration
+    e.info.errorOrder = 3;
+    e.info.implicit = true;
+    e.info.aStable = true;
+    e.info.lStable = true;
+    e.info.denseOutput = true;
+    e.info.adaptiveOnly = true;
+    const double r6 = std::sqrt(6.0);
+    e.tableau = butcherTableau({{(88 - 7 * r6) / 360, (296 - 169 * r6) / 1800, (-2 + 3 * r6) / 225},
+                                {(296 + 169 * r6) / 1800, (88 + 7 * r6) / 360, (-2 - 3 * r6) / 225},
+                                {(16 - r6) / 36, (16 + r6) / 36, 1.0 / 9}},
+                               {(16 - r6) / 36, (16 + r6) / 36, 1.0 / 9});
+    e.adaptive = [](const MethodEntry &m, const SolverDef &def) -> std::unique_ptr<AdaptiveStepper> {
+        Radau5Def radau;
+        radau.hmin = def.hmin;
+        radau.hmax = std::isfinite(def.hmax) ? def.hmax : 1e300;
+        return std::make_unique<Radau5>(m.info, def.tolerance, radau);
+    };
+    e.firstStep = 1e-6;
+    e.sparseJacobian = true;
+    return e;
+}
+
+std::vector<MethodEntry> buildRegistry()
+{
+    std::vector<MethodEntry> list;
+    list.push_back(explicitRk("euler", "forward Euler", 1, butcherTableau({{}}, {1})));
+    list.push_back(explicitRk("midpoint", "explicit midpoint", 2, butcherTableau({{}, {0.5}}, {0, 1})));
+    list.push_back(explicitRk("trapezoid", "explicit trapezoid (Heun)", 2, butcherTableau({{}, {1}}, {0.5, 0.5})));
+    list.push_back(explicitRk("rk3", "Kutta's third order", 3,
+                              butcherTableau({{}, {0.5}, {-1, 2}}, {1.0 / 6, 2.0 / 3, 1.0 / 6})));
+    MethodEntry rk4 = explicitRk("rk4", "classical Runge–Kutta", 4,
+                                 butcherTableau({{}, {0.5}, {0, 0.5}, {0, 0, 1}}, {1.0 / 6, 1.0 / 3, 1.0 / 3, 1.0 / 6}));
+    rk4.fixed = [](const MethodEntry &m, const NewtonDef &) -> std::unique_ptr<Stepper> {
+        return std::make_unique<RungeKutta4>(m.info, m.tableau); // its small-state path
+    };
+    list.push_back(std::move(rk4));
+    list.push_back(embeddedPair<BogackiShampine32>("bs23", "Bogacki–Shampine 3(2)", 3, 2, 5.0, 0.0));
+    list.push_back(embeddedPair<DormandPrince54>("dopri5", "Dormand–Prince 5(4)", 5, 4, 10.0, 0.04));
+    list.push_back(oneStageImplicit("implicit-euler", "implicit (backward) Euler", 1, 1.0, 1.0, true, false));
+    list.push_back(oneStageImplicit("implicit-trapezoid", "implicit trapezoid (Crank–Nicolson)", 2, 0.5, 1.0, false,
+                                    false));
+    list.push_back(oneStageImplicit("implicit-midpoint", "implicit midpoint", 2, 1.0, 0.5, false, true));
+    list.push_back(radau5());
+    return list;
+}
+
+} // namespace
+
+const std::vector<MethodEntry> &methodRegistry()
+{
+    static const std::vector<MethodEntry> registry = buildRegistry();
+    return registry;
+}
+
+const MethodEntry *findMethodEntry(const std::string &name)
+{
+    for (const MethodEntry &entry : methodRegistry())
+        if (entry.info.name == name)
+            return &entry;
+    return nullptr;
+}
+
+} // namespace fieldlab

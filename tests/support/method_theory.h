@@ -1,0 +1,98 @@
+#pragma once
+// What theory says of each method of the catalogue, written down independently of the code under
+// test (METHODS.md): the suites generate their rows by iterating methodCatalog() and take the
+// expected numbers from here, so a method added to the registry without its row here fails
+// (methodTheory() of an unknown name is a failure, not a skip).
+
+#include "fieldlab/methods.h"
+
+#include <cmath>
+#include <complex>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace fieldlab::testing {
+
+using Complex = std::complex<double>;
+
+/// One method as the course states it.
+struct MethodTheory {
+    const char *name;
+    int order;                   ///< global order
+    /// R(z) in closed form: the amplification of one step on x' = λx, z = hλ.
+    Complex (*stability)(Complex z);
+    /// Largest x with |R(−s)| ≤ 1 on [0, x] (the root of |R(−x)| = 1; +∞ for an A-stable method).
+    double realLimit;
+    int evalsPerStep;            ///< f evaluations per fixed step (FSAL counted once; implicit: 0, they vary)
+    bool fsal;                   ///< first stage = last of the previous step: one evaluation more in a run
+    bool embedded;               ///< an embedded error estimate: adaptive unless told otherwise
+    bool fixedMode;              ///< has a fixed-step mode (radau5 has none)
+    double orderH0;              ///< largest of five halvings of h in the asymptotic range (test_orders)
+};
+
+/// The Taylor polynomial of eᶻ of degree p: R of every explicit method of p stages and order p ≤ 4.
+inline Complex taylor(Complex z, int p)
+{
+    Complex sum = 1, term = 1;
+    for (int k = 1; k <= p; ++k) {
+        term *= z / double(k);
+        sum += term;
+    }
+    return sum;
+}
+
+inline const std::vector<MethodTheory> &methodTheories()
+{
+    const double inf = std::numeric_limits<double>::infinity();
+    static const std::vector<MethodTheory> theories = {
+        {"euler", 1, [](Complex z) { return taylor(z, 1); }, 2.0, 1, false, false, true, 0.02},
+        {"midpoint", 2, [](Complex z) { return taylor(z, 2); }, 2.0, 2, false, false, true, 0.1},
+        {"trapezoid", 2, [](Complex z) { return taylor(z, 2); }, 2.0, 2, false, false, true, 0.1},
+        // Kutta's third order: three stages of order 3, R the cubic Taylor polynomial, whose
+        // |R(−x)| = 1 at x = 2.5127453266183286 (the real root of x³ − 3x² + 6x − 12 = 0).
+        {"rk3", 3, [](Complex z) { return taylor(z, 3); }, 2.512745326618329, 3, false, false, true, 0.2},
+        {"rk4", 4, [](Complex z) { return taylor(z, 4); }, 2.785293563405282, 4, false, false, true, 0.2},
+        {"bs23", 3, [](Complex z) { return taylor(z, 3); }, 2.512745326618329, 3, true, true, true, 0.2},
+        // Six stages of order 5: Taylor to z⁵ plus z⁶/600.
+        {"dopri5", 5, [](Complex z) { return taylor(z, 5) + std::pow(z, 6) / 600.0; }, 3.3065678926349458, 6, true,
+         true, true, 0.4},
+        {"implicit-euler", 1, [](Complex z) { return 1.0 / (1.0 - z); }, inf, 0, false, false, true, 0.02},
+        {"implicit-trapezoid", 2, [](Complex z) { return (1.0 + z / 2.0) / (1.0 - z / 2.0); }, inf, 0, false, false, true, 0.1},
+        {"implicit-midpoint", 2, [](Complex z) { return (1.0 + z / 2.0) / (1.0 - z / 2.0); }, inf, 0, false, false, true, 0.1},
+        // The (2, 3) Padé approximant of eᶻ.
+        {"radau5", 5,
+         [](Complex z) {
+             return (1.0 + 2.0 * z / 5.0 + z * z / 20.0) / (1.0 - 3.0 * z / 5.0 + 3.0 * z * z / 20.0 - z * z * z / 60.0);
+         },
+         inf, 0, false, true, false, 0},
+    };
+    return theories;
+}
+
+/// The theory of a method, or nullptr: a catalogue method without one is a missing test row.
+inline const MethodTheory *methodTheory(const std::string &name)
+{
+    for (const MethodTheory &t : methodTheories())
+        if (name == t.name)
+            return &t;
+    return nullptr;
+}
+
+/// The catalogue's method names for which keep(info) holds, in catalogue order.
+template <class Keep>
+std::vector<std::string> catalogMethods(Keep keep)
+{
+    std::vector<std::string> names;
+    for (const MethodInfo &info : methodCatalog())
+        if (keep(info))
+            names.push_back(info.name);
+    return names;
+}
+
+inline std::vector<std::string> catalogMethods()
+{
+    return catalogMethods([](const MethodInfo &) { return true; });
+}
+
+} // namespace fieldlab::testing
