@@ -15,6 +15,8 @@ add_library(fieldlab_core
   src/method_registry.cpp
   src/methods.cpp
   src/frame_sampler.cpp
+  src/event_locator.cpp
+  src/output_policy.cpp
   src/integrator.cpp
   src/zeno_guard.cpp
   src/presets.cpp

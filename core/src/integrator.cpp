@@ -1,7 +1,9 @@
 #include "fieldlab/integrator.h"
 #include "fieldlab/evaluator.h"
+#include "fieldlab/event_locator.h"
 #include "fieldlab/method_registry.h"
 #include "fieldlab/methods.h"
+#include "fieldlab/output_policy.h"
 #include "fieldlab/zeno_guard.h"
 
 #include <algorithm>
@@ -379,28 +381,8 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
     const double hmin = def.hmin;
     const double hmax = std::min(def.hmax, span);
 
-    std::unique_ptr<FrameSampler> sampler;
-    const bool frames = output.kind != OutputDef::Kind::EveryStep;
-    const bool steps = output.kind != OutputDef::Kind::Frames;
-    const bool clampToFrames = frames && output.frameMode == FrameMode::Clamp;
-    double lastEmitted = std::numeric_limits<double>::quiet_NaN();
-    auto emit = [&observer, &lastEmitted](double t, const Vector &x) {
-        observer.onSample(t, x);
-        lastEmitted = t;
-    };
-    if (frames) {
-        sampler = std::make_unique<FrameSampler>(t0, t1, output.frameInterval, output.frameMode, emit);
-        sampler->start(ivp.x0);
-    } else {
-        emit(t0, ivp.x0);
-    }
-    // A step's output: its frames, then its end unless a frame fell exactly on it.
-    auto emitStep = [&](const StepSpan &span) {
-        if (frames)
-            sampler->onStep(span);
-        if (steps && lastEmitted != span.tB)
-            emit(span.tB, span.xB);
-    };
+    OutputPolicy samples(output, t0, t1, observer);
+    samples.start(t0, ivp.x0);
     // The interpolants of a step, built once for the run (a std::function per step cost more
     // than a 2-D RK4 step's arithmetic) and handed to a StepSpan only when it is used.
     std::function<void(double, Vector &)> dense;
@@ -512,8 +494,8 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
             tNew = t1;
             clipped = true;
         }
-        if (clampToFrames) {
-            const double tf = sampler->nextFrame();
+        if (samples.clampsToFrames()) {
+            const double tf = samples.nextFrame();
             if (direction * (tNew - tf) > 0 || std::abs(tf - tNew) <= 0.01 * std::abs(hTry)) {
                 hTry = tf - t;
                 tNew = tf;
@@ -576,10 +558,8 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
 
         // A step with no event function and no frame inside it needs no interpolant: its end is
         // its whole output (FrameSampler::onStep would find nothing due either).
-        const bool frameDue = frames && direction * (sampler->nextFrame() - tNew) <= 1e-12 * std::abs(tNew - t);
-        if (eventCount == 0 && !frameDue) {
-            if (steps && lastEmitted != tNew)
-                emit(tNew, x1);
+        if (eventCount == 0 && !samples.frameDue(t, tNew, direction)) {
+            samples.stepEnd(tNew, x1);
             advance(tNew, clipped);
             if (control != nullptr && control->progress)
                 reportProgress();
@@ -592,26 +572,9 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
         double thetaEvent = 1;
         if (eventCount > 0) {
             system.eventFunctions(tNew, x1, gEnd);
-            StepInterpolant interpolant(stepSpan);
-            Vector g(eventCount);
-            for (int i = 0; i < eventCount; ++i) {
-                if (!(gStart[i] >= 0 && gEnd[i] < 0))
-                    continue;
-                // Bisection on the step's interpolant: 60 halvings reach the round-off of θ.
-                double lo = 0, hi = 1;
-                for (int k = 0; k < 60 && hi - lo > 1e-15; ++k) {
-                    const double mid = 0.5 * (lo + hi);
-                    interpolant.smooth(mid, xEvent);
-                    system.eventFunctions(t + mid * (tNew - t), xEvent, g);
-                    (g[i] >= 0 ? lo : hi) = mid;
-                }
-                if (hi < thetaEvent) {
-                    thetaEvent = hi;
-                    event = i;
-                }
-            }
-            if (event >= 0)
-                interpolant.smooth(thetaEvent, xEvent);
+            const EventCrossing crossing = locateEvent(system, stepSpan, gStart, gEnd, xEvent);
+            event = crossing.event;
+            thetaEvent = crossing.theta;
         }
 
         if (event >= 0) {
@@ -620,8 +583,7 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
             StepSpan cut{t, tEvent, x, xEvent, {}, stepSpan.derivative};
             if (dense)
                 cut.dense = [&dense, thetaEvent](double theta, Vector &out) { dense(theta * thetaEvent, out); };
-            if (frames)
-                sampler->onStep(cut);
+            samples.framesUpTo(cut);
             // Every crossing up to tEvent jumps, not only the first found: of two balls landing
             // together, the one left below the ground would never be seen to cross again.
             system.eventFunctions(tEvent, xEvent, gEnd);
@@ -630,8 +592,7 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
                     system.applyEvent(i, tEvent, xEvent);
                     zeno = zenoGuard.onEvent(i, tEvent) || zeno;
                 }
-            if (steps)
-                emit(tEvent, xEvent); // after the jump: the new velocity
+            samples.afterJump(tEvent, xEvent); // after the jump: the new velocity
             t = tEvent;
             x = xEvent;
             tGrid = tEvent;
@@ -647,7 +608,7 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
                 break;
             }
         } else {
-            emitStep(stepSpan);
+            samples.step(stepSpan);
             advance(tNew, clipped);
             if (eventCount > 0) {
                 gStart = gEnd;

@@ -1,0 +1,48 @@
+#include "fieldlab/output_policy.h"
+
+namespace fieldlab {
+
+OutputPolicy::OutputPolicy(const OutputDef &def, double t0, double t1, Observer &observer)
+    : m_observer(observer),
+      m_steps(def.kind != OutputDef::Kind::Frames),
+      m_clamp(def.kind != OutputDef::Kind::EveryStep && def.frameMode == FrameMode::Clamp)
+{
+    if (def.kind != OutputDef::Kind::EveryStep)
+        m_sampler = std::make_unique<FrameSampler>(t0, t1, def.frameInterval, def.frameMode,
+                                                   [this](double t, const Vector &x) { emit(t, x); });
+}
+
+void OutputPolicy::start(double t0, const Vector &x0)
+{
+    if (m_sampler)
+        m_sampler->start(x0);
+    else
+        emit(t0, x0);
+}
+
+void OutputPolicy::step(const StepSpan &span)
+{
+    if (m_sampler)
+        m_sampler->onStep(span);
+    stepEnd(span.tB, span.xB);
+}
+
+void OutputPolicy::framesUpTo(const StepSpan &cut)
+{
+    if (m_sampler)
+        m_sampler->onStep(cut);
+}
+
+void OutputPolicy::afterJump(double t, const Vector &x)
+{
+    if (m_steps)
+        emit(t, x);
+}
+
+void OutputPolicy::emit(double t, const Vector &x)
+{
+    m_observer.onSample(t, x);
+    m_lastEmitted = t;
+}
+
+} // namespace fieldlab
