@@ -5,14 +5,18 @@ add_library(fieldlab_core
   src/evaluator.cpp
   src/tolerance.cpp
   src/step_controller.cpp
+  src/butcher_tableau.cpp
   src/explicit_rk.cpp
   src/embedded_rk.cpp
   src/step_doubling.cpp
   src/newton.cpp
   src/implicit_one_stage.cpp
   src/radau5.cpp
+  src/method_registry.cpp
   src/methods.cpp
   src/frame_sampler.cpp
+  src/event_locator.cpp
+  src/output_policy.cpp
   src/integrator.cpp
   src/zeno_guard.cpp
   src/presets.cpp
