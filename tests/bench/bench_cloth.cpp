@@ -29,6 +29,7 @@
 // only when a run fails (a step that is not ok) or the options are wrong.
 
 #include "alloc_counter.h"
+#include "bench_arguments.h"
 
 #include "fieldlab/evaluator.h"
 #include "fieldlab/integrator.h"
@@ -65,6 +66,8 @@
 #ifndef FIELDLAB_SCENES_DIR
 #define FIELDLAB_SCENES_DIR ""
 #endif
+
+using fieldlab::bench::BenchArguments;
 
 namespace {
 
@@ -924,63 +927,35 @@ bool parseSides(const std::string &text, std::vector<int> &sides)
 bool parseArgs(int argc, char **argv, Settings &s)
 {
     bool sidesGiven = false, denseGiven = false;
-    for (int i = 1; i < argc; ++i) {
-        const std::string arg = argv[i];
-        auto value = [&](std::string &out) {
-            if (i + 1 >= argc) {
-                std::cerr << "fieldlab-bench-cloth: " << arg << " needs a value\n";
-                return false;
-            }
-            out = argv[++i];
-            return true;
-        };
+    BenchArguments args("fieldlab-bench-cloth", argc, argv);
+    while (args.next()) {
         std::string v;
-        if (arg == "--quick") {
+        if (args.is("--quick")) {
             s.quick = true;
-        } else if (arg == "--format") {
-            if (!value(v))
+        } else if (args.is("--format")) {
+            if (!args.choice(v, {"table", "csv"}))
                 return false;
-            if (v == "csv" || v == "table") {
-                s.csv = v == "csv";
-            } else {
-                std::cerr << "fieldlab-bench-cloth: --format must be table or csv\n";
+            s.csv = v == "csv";
+        } else if (args.is("--layout")) {
+            if (!args.choice(v, {"spacing", "size"}))
                 return false;
-            }
-        } else if (arg == "--layout") {
-            if (!value(v))
+            s.layout = v == "spacing" ? Layout::Spacing : Layout::Size;
+        } else if (args.is("--sides") || args.is("--dense-sides")) {
+            if (!args.value(v))
                 return false;
-            if (v == "spacing" || v == "size") {
-                s.layout = v == "spacing" ? Layout::Spacing : Layout::Size;
-            } else {
-                std::cerr << "fieldlab-bench-cloth: --layout must be spacing or size\n";
-                return false;
-            }
-        } else if (arg == "--sides" || arg == "--dense-sides") {
-            if (!value(v))
-                return false;
-            const bool dense = arg == "--dense-sides";
-            if (!parseSides(v, dense ? s.denseSides : s.sides) || (!dense && s.sides.empty())) {
-                std::cerr << "fieldlab-bench-cloth: " << arg << " takes sides between 3 and 512, comma-separated"
-                          << (dense ? ", or none" : "") << '\n';
-                return false;
-            }
+            const bool dense = args.is("--dense-sides");
+            if (!parseSides(v, dense ? s.denseSides : s.sides) || (!dense && s.sides.empty()))
+                return args.fail(args.option() + " takes sides between 3 and 512, comma-separated" +
+                                 (dense ? ", or none" : ""));
             (dense ? denseGiven : sidesGiven) = true;
-        } else if (arg == "--repeats" || arg == "--steps") {
-            if (!value(v))
+        } else if (args.is("--repeats") || args.is("--steps")) {
+            if (!args.integer(args.is("--repeats") ? s.repeats : s.steps, 1, 1000))
                 return false;
-            const int n = std::atoi(v.c_str());
-            if (n < 1 || n > 1000) {
-                std::cerr << "fieldlab-bench-cloth: " << arg << " must be between 1 and 1000\n";
-                return false;
-            }
-            (arg == "--repeats" ? s.repeats : s.steps) = n;
-        } else if (arg == "--help" || arg == "-h") {
+        } else if (args.isHelp()) {
             usage(std::cout);
             std::exit(0);
         } else {
-            std::cerr << "fieldlab-bench-cloth: unknown option " << arg << '\n';
-            usage(std::cerr);
-            return false;
+            return args.unknown(usage);
         }
     }
     if (s.quick) {

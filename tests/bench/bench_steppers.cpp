@@ -13,6 +13,7 @@
 // only when a run itself fails (a status other than ok) or the options are wrong.
 
 #include "alloc_counter.h"
+#include "bench_arguments.h"
 
 #include "fieldlab/evaluator.h"
 #include "fieldlab/expression_system.h"
@@ -41,6 +42,8 @@
 #ifndef FIELDLAB_BENCH_BUILD_TYPE
 #define FIELDLAB_BENCH_BUILD_TYPE "unknown"
 #endif
+
+using fieldlab::bench::BenchArguments;
 
 namespace {
 
@@ -548,58 +551,31 @@ void usage(std::ostream &out)
 bool parseArgs(int argc, char **argv, Settings &s)
 {
     bool repeatsGiven = false, minGiven = false;
-    for (int i = 1; i < argc; ++i) {
-        const std::string arg = argv[i];
-        auto value = [&](std::string &out) {
-            if (i + 1 >= argc) {
-                std::cerr << "fieldlab-bench-steppers: " << arg << " needs a value\n";
-                return false;
-            }
-            out = argv[++i];
-            return true;
-        };
+    BenchArguments args("fieldlab-bench-steppers", argc, argv);
+    while (args.next()) {
         std::string v;
-        if (arg == "--quick") {
+        if (args.is("--quick")) {
             s.quick = true;
-        } else if (arg == "--format") {
-            if (!value(v))
+        } else if (args.is("--format")) {
+            if (!args.choice(v, {"table", "csv"}))
                 return false;
-            if (v == "csv")
-                s.csv = true;
-            else if (v == "table")
-                s.csv = false;
-            else {
-                std::cerr << "fieldlab-bench-steppers: --format must be table or csv\n";
+            s.csv = v == "csv";
+        } else if (args.is("--repeats")) {
+            if (!args.integer(s.repeats, 1, 1000))
                 return false;
-            }
-        } else if (arg == "--repeats") {
-            if (!value(v))
-                return false;
-            s.repeats = std::atoi(v.c_str());
-            if (s.repeats < 1 || s.repeats > 1000) {
-                std::cerr << "fieldlab-bench-steppers: --repeats must be between 1 and 1000\n";
-                return false;
-            }
             repeatsGiven = true;
-        } else if (arg == "--min-ms") {
-            if (!value(v))
+        } else if (args.is("--min-ms")) {
+            if (!args.number(s.minMs, 0, 60'000))
                 return false;
-            s.minMs = std::atof(v.c_str());
-            if (!(s.minMs >= 0 && s.minMs <= 60'000)) {
-                std::cerr << "fieldlab-bench-steppers: --min-ms must be between 0 and 60000\n";
-                return false;
-            }
             minGiven = true;
-        } else if (arg == "--filter") {
-            if (!value(s.filter))
+        } else if (args.is("--filter")) {
+            if (!args.value(s.filter))
                 return false;
-        } else if (arg == "--help" || arg == "-h") {
+        } else if (args.isHelp()) {
             usage(std::cout);
             std::exit(0);
         } else {
-            std::cerr << "fieldlab-bench-steppers: unknown option " << arg << '\n';
-            usage(std::cerr);
-            return false;
+            return args.unknown(usage);
         }
     }
     if (s.quick) {

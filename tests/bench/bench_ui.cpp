@@ -15,6 +15,7 @@
 // This is a measuring tool, not a test: nothing here asserts a timing. The exit status is non-zero
 // only when something does not work (a run fails, a wait times out, an option is wrong).
 
+#include "bench_arguments.h"
 #include "render/render_input.h"
 #include "render/scene_solution.h"
 #include "render/scene_renderer.h"
@@ -62,6 +63,8 @@
 #ifndef FIELDLAB_BENCH_BUILD_TYPE
 #define FIELDLAB_BENCH_BUILD_TYPE "unknown"
 #endif
+
+using fieldlab::bench::BenchArguments;
 
 namespace {
 
@@ -133,40 +136,22 @@ struct Settings {
 bool parseArgs(int argc, char **argv, Settings &s)
 {
     int moves = 0, repeats = 0;
-    for (int i = 1; i < argc; ++i) {
-        const std::string arg = argv[i];
-        auto number = [&](int &out) {
-            if (i + 1 >= argc) {
-                std::cerr << "fieldlab-bench-ui: " << arg << " needs a value\n";
-                return false;
-            }
-            out = std::atoi(argv[++i]);
-            if (out < 1 || out > 1000) {
-                std::cerr << "fieldlab-bench-ui: " << arg << " must be between 1 and 1000\n";
-                return false;
-            }
-            return true;
-        };
-        if (arg == "--quick") {
+    BenchArguments args("fieldlab-bench-ui", argc, argv);
+    while (args.next()) {
+        std::string v;
+        if (args.is("--quick")) {
             s.quick = true;
-        } else if (arg == "--format") {
-            if (i + 1 >= argc) {
-                std::cerr << "fieldlab-bench-ui: --format needs a value\n";
+        } else if (args.is("--format")) {
+            if (!args.choice(v, {"table", "csv"}))
                 return false;
-            }
-            const std::string v = argv[++i];
-            if (v != "csv" && v != "table") {
-                std::cerr << "fieldlab-bench-ui: --format must be table or csv\n";
-                return false;
-            }
             s.csv = v == "csv";
-        } else if (arg == "--moves") {
-            if (!number(moves))
+        } else if (args.is("--moves")) {
+            if (!args.integer(moves, 1, 1000))
                 return false;
-        } else if (arg == "--repeats") {
-            if (!number(repeats))
+        } else if (args.is("--repeats")) {
+            if (!args.integer(repeats, 1, 1000))
                 return false;
-        } else if (arg == "--help" || arg == "-h") {
+        } else if (args.isHelp()) {
             std::cout << "usage: fieldlab-bench-ui [--quick] [--format table|csv] [--moves N] [--repeats N]\n"
                          "  --quick      few repeats, rough figures (a few seconds)\n"
                          "  --moves N    seed moves of benchmark 1 (default 30, quick 5)\n"
@@ -174,8 +159,7 @@ bool parseArgs(int argc, char **argv, Settings &s)
                          "               within ~2 s per case; quick 2 and 1)\n";
             std::exit(0);
         } else {
-            std::cerr << "fieldlab-bench-ui: unknown option " << arg << " (try --help)\n";
-            return false;
+            return args.unknown();
         }
     }
     if (s.quick) {
