@@ -1,32 +1,18 @@
 #pragma once
-// Small helpers shared by the core suites: building states, running a problem, fitting slopes.
-// Nothing here decides a verdict; every assertion lives in the suite that states its theory.
+// Helpers of the core suites beyond run_support.h's: preset states, a field without its Jacobian,
+// the typed logistic field, the methods that run adaptively.
 
 #include "fieldlab/expression_system.h"
-#include "fieldlab/integrator.h"
 #include "fieldlab/methods.h"
 #include "fieldlab/presets.h"
 
-#include <QByteArray>
-#include <QString>
+#include "run_support.h"
 
-#include <cmath>
-#include <initializer_list>
-#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
 
-namespace fieldlab::test {
-
-inline Vector vec(std::initializer_list<double> values)
-{
-    Vector v(Eigen::Index(values.size()));
-    Eigen::Index i = 0;
-    for (double d : values)
-        v[i++] = d;
-    return v;
-}
+namespace fieldlab::testing {
 
 inline Vector presetX0(const std::string &name)
 {
@@ -36,81 +22,6 @@ inline Vector presetX0(const std::string &name)
         v[Eigen::Index(i)] = info->x0[i];
     return v;
 }
-
-inline NewtonMode newtonMode(const QString &name)
-{
-    NewtonMode mode = NewtonMode::Full;
-    parseNewtonMode(name.toStdString(), mode);
-    return mode;
-}
-
-/// A fixed-step definition of method at step h.
-inline SolverDef fixedDef(const QString &method, double h, NewtonMode newton = NewtonMode::Full)
-{
-    SolverDef def;
-    def.method = method.toStdString();
-    def.h = h;
-    def.adaptive = false;
-    def.newton.mode = newton;
-    return def;
-}
-
-/// An adaptive definition with an automatic first step.
-inline SolverDef adaptiveDef(const QString &method, const Tolerance &tolerance)
-{
-    SolverDef def;
-    def.method = method.toStdString();
-    def.h = 0;
-    def.adaptive = true;
-    def.tolerance = tolerance;
-    return def;
-}
-
-inline RunResult run(const System &system, const SolverDef &def, double t0, double t1, const Vector &x0,
-                     Trajectory &trajectory, const OutputDef &output = {}, RunControl *control = nullptr)
-{
-    InitialValueProblem ivp;
-    ivp.t0 = t0;
-    ivp.t1 = t1;
-    ivp.x0 = x0;
-    return integrate(system, def, ivp, output, trajectory, control);
-}
-
-inline Vector lastState(const Trajectory &trajectory) { return trajectory.state(trajectory.size() - 1); }
-
-inline Vector exact(const System &system, double t0, const Vector &x0, double t)
-{
-    Vector out(system.dimension());
-    system.exactSolution(t0, x0, t, out);
-    return out;
-}
-
-/// Least-squares slope of log(y) against log(x).
-inline double logLogSlope(const std::vector<double> &x, const std::vector<double> &y)
-{
-    const std::size_t n = x.size();
-    double sx = 0, sy = 0, sxx = 0, sxy = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        const double lx = std::log(x[i]), ly = std::log(y[i]);
-        sx += lx;
-        sy += ly;
-        sxx += lx * lx;
-        sxy += lx * ly;
-    }
-    return (n * sxy - sx * sy) / (n * sxx - sx * sx);
-}
-
-/// "1.23e-04, 5.6e-05, …" for failure messages.
-inline QString list(const std::vector<double> &values, int precision = 3)
-{
-    QString text;
-    for (double v : values)
-        text += (text.isEmpty() ? QString() : QStringLiteral(", ")) + QString::number(v, 'e', precision);
-    return text;
-}
-
-/// Holds a QVERIFY2 message alive for the duration of the macro.
-inline QByteArray msg(const QString &text) { return text.toUtf8(); }
 
 /// A field with its Jacobian hidden, so that the Evaluator differences it: how a drawn field, or a
 /// typed one the symbolic form cannot write, is integrated.
@@ -146,4 +57,4 @@ inline std::vector<const char *> adaptiveMethods()
     return names;
 }
 
-} // namespace fieldlab::test
+} // namespace fieldlab::testing

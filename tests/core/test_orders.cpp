@@ -16,7 +16,7 @@
 
 namespace fieldlab {
 
-using namespace fieldlab::test;
+using namespace fieldlab::testing;
 
 class TestOrders : public QObject {
     Q_OBJECT

@@ -13,7 +13,7 @@
 
 namespace fieldlab {
 
-using namespace fieldlab::test;
+using namespace fieldlab::testing;
 
 class TestOrthant : public QObject {
     Q_OBJECT

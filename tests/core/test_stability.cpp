@@ -18,7 +18,7 @@
 
 namespace fieldlab {
 
-using namespace fieldlab::test;
+using namespace fieldlab::testing;
 using Complex = std::complex<double>;
 
 namespace {

@@ -1,21 +1,21 @@
 #pragma once
-// Small helpers shared by the particle suites: building particle definitions, solver settings and
-// runs. Nothing here decides a verdict; every assertion lives in the suite that states its theory.
+// Helpers of the particle suites beyond run_support.h's: particle and effect definitions, the
+// dense view of a particle system, what building one says.
 
 #include "fieldlab/integrator.h"
 #include "fieldlab/particle_system.h"
 #include "fieldlab/solver_def.h"
 
-#include <QByteArray>
+#include "run_support.h"
+
 #include <QString>
 
-#include <cmath>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-namespace fieldlab::test {
+namespace fieldlab::testing {
 
 /// The particles as a generic first-order system: no SecondOrderSystem and no sparse Jacobian, so
 /// integrate() gives them the dense methods (OneStageImplicit, radau5's dense LU).
@@ -88,62 +88,4 @@ inline QString buildVerdict(const ParticlesDef &def)
     return QStringLiteral("built without complaint");
 }
 
-inline NewtonMode newtonMode(const QString &name)
-{
-    NewtonMode mode = NewtonMode::Full;
-    parseNewtonMode(name.toStdString(), mode);
-    return mode;
-}
-
-/// A fixed-step definition of method at step h.
-inline SolverDef fixedDef(const std::string &method, double h, NewtonMode newton = NewtonMode::Full)
-{
-    SolverDef def;
-    def.method = method;
-    def.h = h;
-    def.adaptive = false;
-    def.newton.mode = newton;
-    return def;
-}
-
-/// An adaptive definition (mixed tolerance atol = rtol = tol) with an automatic first step.
-inline SolverDef adaptiveDef(const std::string &method, double tol)
-{
-    SolverDef def;
-    def.method = method;
-    def.h = 0;
-    def.adaptive = true;
-    def.tolerance = Tolerance::mixed(tol, tol);
-    return def;
-}
-
-inline RunResult run(const System &system, const SolverDef &def, double t0, double t1, const Vector &x0,
-                     Trajectory &trajectory, const OutputDef &output = {})
-{
-    InitialValueProblem ivp;
-    ivp.t0 = t0;
-    ivp.t1 = t1;
-    ivp.x0 = x0;
-    return integrate(system, def, ivp, output, trajectory);
-}
-
-inline Vector lastState(const Trajectory &trajectory) { return trajectory.state(trajectory.size() - 1); }
-
-/// "ok: reached t = 1" for failure messages.
-inline QString describe(const RunResult &result)
-{
-    return QStringLiteral("%1: %2").arg(runStatusName(result.status), QString::fromStdString(result.message));
-}
-
-inline QString list(const std::vector<double> &values, int precision = 3)
-{
-    QString text;
-    for (double v : values)
-        text += (text.isEmpty() ? QString() : QStringLiteral(", ")) + QString::number(v, 'e', precision);
-    return text;
-}
-
-/// Holds a QVERIFY2 message alive for the duration of the macro.
-inline QByteArray msg(const QString &text) { return text.toUtf8(); }
-
-} // namespace fieldlab::test
+} // namespace fieldlab::testing

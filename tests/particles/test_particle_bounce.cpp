@@ -73,7 +73,7 @@
 
 namespace fieldlab {
 
-using namespace fieldlab::test;
+using namespace fieldlab::testing;
 
 namespace {
 

@@ -25,7 +25,7 @@
 
 namespace fieldlab {
 
-using namespace fieldlab::test;
+using namespace fieldlab::testing;
 
 namespace {
 

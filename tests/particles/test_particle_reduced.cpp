@@ -37,7 +37,7 @@
 
 namespace fieldlab {
 
-using namespace fieldlab::test;
+using namespace fieldlab::testing;
 
 namespace {
 

@@ -17,7 +17,7 @@ Q_DECLARE_METATYPE(fieldlab::ParticlesDef)
 
 namespace fieldlab {
 
-using namespace fieldlab::test;
+using namespace fieldlab::testing;
 
 namespace {
 

@@ -34,7 +34,7 @@ Q_DECLARE_METATYPE(fieldlab::ParticlesDef)
 
 namespace fieldlab {
 
-using namespace fieldlab::test;
+using namespace fieldlab::testing;
 
 namespace {
 

@@ -30,7 +30,7 @@ Q_DECLARE_METATYPE(fieldlab::SolverDef)
 
 namespace fieldlab {
 
-using namespace fieldlab::test;
+using namespace fieldlab::testing;
 
 namespace {
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace fieldlab::test {
+namespace fieldlab::testing {
 
 inline std::string exactText(double d)
 {
@@ -164,4 +164,4 @@ inline std::string sceneDifference(const Scene &a, const Scene &b)
     return d.first();
 }
 
-} // namespace fieldlab::test
+} // namespace fieldlab::testing

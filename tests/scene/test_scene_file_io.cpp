@@ -139,7 +139,7 @@ private slots:
         SceneLimits limits;
         limits.fileBytes = text.size();
         const Scene loaded = loadSceneFile(path.toStdString(), limits);
-        const std::string difference = test::sceneDifference(loaded, sampleScene("at the bound"));
+        const std::string difference = testing::sceneDifference(loaded, sampleScene("at the bound"));
         QVERIFY2(difference.empty(), difference.c_str());
     }
 
@@ -152,7 +152,7 @@ private slots:
         saveSceneFile(path.toStdString(), scene);
         QCOMPARE(readAll(path), QByteArray::fromStdString(serializeScene(scene)));
         QCOMPARE(entries(dir.path()), QStringList{QStringLiteral("lesson.json")});
-        const std::string difference = test::sceneDifference(loadSceneFile(path.toStdString()), scene);
+        const std::string difference = testing::sceneDifference(loadSceneFile(path.toStdString()), scene);
         QVERIFY2(difference.empty(), difference.c_str());
 
         // A second save over the first, and a save to a new name.

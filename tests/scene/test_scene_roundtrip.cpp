@@ -174,7 +174,7 @@ private slots:
         const Scene second = parseScene(text1);
         const std::string text2 = serializeScene(second);
         QVERIFY2(text1 == text2, "serialize(parse(serialize(scene))) differs from serialize(scene)");
-        const std::string difference = test::sceneDifference(first, second);
+        const std::string difference = testing::sceneDifference(first, second);
         QVERIFY2(difference.empty(), difference.c_str());
 
         // Nothing the file says is lost or altered by loading and saving it.
@@ -214,7 +214,7 @@ private slots:
                              QString::fromStdString(e.what()) + QStringLiteral("\n") +
                              QString::fromStdString(text1)));
         }
-        const std::string difference = test::sceneDifference(scene, parsed);
+        const std::string difference = testing::sceneDifference(scene, parsed);
         QVERIFY2(difference.empty(), difference.c_str());
         QVERIFY2(serializeScene(parsed) == text1, "the second serialization differs from the first");
     }
@@ -230,18 +230,18 @@ private slots:
             QVERIFY2(s->seeds.size() == 1 && s->seeds[0].size() == 4,
                      qPrintable(QStringLiteral("seeds: %1").arg(s->seeds.size())));
             QVERIFY2(bits(s->seeds[0][3]) == bits(seed),
-                     (test::exactText(s->seeds[0][3]) + " vs " + test::exactText(seed)).c_str());
-            QVERIFY2(bits(s->seeds[0][0]) == bits(0.994), test::exactText(s->seeds[0][0]).c_str());
-            QVERIFY2(bits(s->time.t1) == bits(t1), (test::exactText(s->time.t1) + " vs " + test::exactText(t1)).c_str());
+                     (testing::exactText(s->seeds[0][3]) + " vs " + testing::exactText(seed)).c_str());
+            QVERIFY2(bits(s->seeds[0][0]) == bits(0.994), testing::exactText(s->seeds[0][0]).c_str());
+            QVERIFY2(bits(s->time.t1) == bits(t1), (testing::exactText(s->time.t1) + " vs " + testing::exactText(t1)).c_str());
         }
     }
 
     void negativeZeroAndDenormalsSurvive()
     {
         const Scene s = parseScene(serializeScene(everySettingScene()));
-        QVERIFY2(std::signbit(s.seeds[0][0]) && s.seeds[0][0] == 0, test::exactText(s.seeds[0][0]).c_str());
-        QVERIFY2(bits(s.seeds[0][1]) == 1, test::exactText(s.seeds[0][1]).c_str());
-        QVERIFY2(s.seeds[1][0] == std::numeric_limits<double>::max(), test::exactText(s.seeds[1][0]).c_str());
+        QVERIFY2(std::signbit(s.seeds[0][0]) && s.seeds[0][0] == 0, testing::exactText(s.seeds[0][0]).c_str());
+        QVERIFY2(bits(s.seeds[0][1]) == 1, testing::exactText(s.seeds[0][1]).c_str());
+        QVERIFY2(s.seeds[1][0] == std::numeric_limits<double>::max(), testing::exactText(s.seeds[1][0]).c_str());
     }
 
     void lessonTextsWrittenOnlyWhenSet_data()

@@ -10,7 +10,7 @@
 
 #include <memory>
 
-namespace fieldlab::uitest {
+namespace fieldlab::testing {
 
 struct WindowSetup {
     QSize size;           ///< invalid: the window's own (1400 × 900)
@@ -29,4 +29,4 @@ inline bool showWindow(std::unique_ptr<MainWindow> &window, const WindowSetup &s
     return QTest::qWaitForWindowExposed(window.get());
 }
 
-} // namespace fieldlab::uitest
+} // namespace fieldlab::testing

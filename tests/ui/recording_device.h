@@ -14,7 +14,7 @@
 #include <memory>
 #include <vector>
 
-namespace fieldlab::uitest {
+namespace fieldlab::testing {
 
 struct PaintCall {
     enum Kind { Polyline, Polygon, Lines, Path, Ellipse, Rects, Points, Text, Pixmap, Image };
@@ -158,4 +158,4 @@ private:
     std::unique_ptr<RecordingEngine> m_engine;
 };
 
-} // namespace fieldlab::uitest
+} // namespace fieldlab::testing

@@ -23,7 +23,7 @@
 
 namespace fieldlab {
 
-using namespace uitest;
+using namespace testing;
 
 namespace {
 

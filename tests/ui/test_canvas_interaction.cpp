@@ -12,7 +12,7 @@
 
 namespace fieldlab {
 
-using namespace uitest;
+using namespace testing;
 
 namespace {
 

@@ -13,7 +13,7 @@
 
 namespace fieldlab {
 
-using namespace uitest;
+using namespace testing;
 
 class TestExportSizeDialog : public QObject {
     Q_OBJECT

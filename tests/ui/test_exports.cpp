@@ -19,7 +19,7 @@
 
 namespace fieldlab {
 
-using namespace uitest;
+using namespace testing;
 
 class TestExports : public QObject {
     Q_OBJECT

@@ -38,7 +38,7 @@
 
 namespace fieldlab {
 
-using namespace uitest;
+using namespace testing;
 
 namespace {
 

@@ -18,7 +18,7 @@
 
 namespace fieldlab {
 
-using namespace uitest;
+using namespace testing;
 
 class TestIntegratorsPanel : public QObject {
     Q_OBJECT

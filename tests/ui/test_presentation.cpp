@@ -28,7 +28,7 @@
 
 namespace fieldlab {
 
-using namespace uitest;
+using namespace testing;
 
 namespace {
 

@@ -13,7 +13,7 @@
 
 namespace fieldlab {
 
-using namespace uitest;
+using namespace testing;
 
 class TestStabilityWarning : public QObject {
     Q_OBJECT

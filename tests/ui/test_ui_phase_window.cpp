@@ -20,7 +20,7 @@
 
 namespace fieldlab {
 
-using namespace uitest;
+using namespace testing;
 
 namespace {
 

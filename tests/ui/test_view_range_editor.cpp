@@ -17,7 +17,7 @@
 
 namespace fieldlab {
 
-using namespace uitest;
+using namespace testing;
 
 class TestViewRangeEditor : public QObject {
     Q_OBJECT

@@ -13,7 +13,7 @@
 
 #include <cmath>
 
-namespace fieldlab::uitest {
+namespace fieldlab::testing {
 
 /// How long a test waits for the engine: generous, the runs share two cores with other builds.
 constexpr int kComputeTimeoutMs = 120000;
@@ -73,4 +73,4 @@ inline Scene resourceScene(const QString &path)
 /// The distance between two world points.
 inline double distance(const QPointF &a, double x, double y) { return std::hypot(a.x() - x, a.y() - y); }
 
-} // namespace fieldlab::uitest
+} // namespace fieldlab::testing
