@@ -29,10 +29,21 @@ Complex evaluate(const ButcherTableau &t, Complex z)
 {
     const int s = int(t.b.size());
     const ComplexMatrix m = ComplexMatrix::Identity(s, s) - z * t.a.cast<Complex>();
-    const Eigen::FullPivLU<ComplexMatrix> lu(m);
-    if (!lu.isInvertible())
-        return {std::numeric_limits<double>::infinity(), 0.0};
-    const ComplexVector k = lu.solve(ComplexVector::Ones(s));
+    ComplexVector k;
+    if (t.a.isLowerTriangular(0.0)) {
+        // Explicit and diagonally implicit methods: forward substitution, exact where I − zA is
+        // unit triangular. A pivoting LU would call it singular once |z| is large (its determinant
+        // is 1 but its entries grow like |z|), and the stability view would show a pole that is not there.
+        for (int i = 0; i < s; ++i)
+            if (m(i, i) == Complex(0, 0))
+                return {std::numeric_limits<double>::infinity(), 0.0}; // a pole: 1 − z aᵢᵢ = 0
+        k = m.triangularView<Eigen::Lower>().solve(ComplexVector::Ones(s));
+    } else {
+        const Eigen::FullPivLU<ComplexMatrix> lu(m);
+        if (!lu.isInvertible())
+            return {std::numeric_limits<double>::infinity(), 0.0};
+        k = lu.solve(ComplexVector::Ones(s));
+    }
     return 1.0 + z * t.b.cast<Complex>().dot(k); // dot() conjugates its left side; b is real
 }
 

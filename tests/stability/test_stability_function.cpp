@@ -117,6 +117,26 @@ private slots:
         }
     }
 
+    void stabilityFunctionFarFromTheOrigin_data() { stabilityFunctionIsTheClosedForm_data(); }
+
+    void stabilityFunctionFarFromTheOrigin()
+    {
+        // Far out in the plane, where the stability view's wide windows reach: an explicit method's
+        // I − zA has determinant 1 but entries of size |z|, and R is still its polynomial (no pole);
+        // an implicit method's R tends to its limit at infinity.
+        QFETCH(QString, method);
+        const testing::MethodTheory *theory = testing::methodTheory(method.toStdString());
+        QVERIFY2(theory != nullptr, "no row in method_theory.h");
+        for (Complex z : {Complex(-1e3, 0), Complex(-4e3, 3e3), Complex(0, 1e3), Complex(-1e4, 0), Complex(250, -700)}) {
+            const Complex tableau = stabilityFunction(method.toStdString(), z), closed = theory->stability(z);
+            QVERIFY2(std::isfinite(std::abs(tableau)), qPrintable(QString("R(%1%2i) is not finite")
+                                                                      .arg(z.real()).arg(z.imag(), 0, 'g', 6, QChar('+'))));
+            QVERIFY2(std::abs(tableau - closed) <= 1e-10 * std::max(1.0, std::abs(closed)),
+                     qPrintable(QString("at %1%2i: %3 against %4").arg(z.real()).arg(z.imag(), 0, 'g', 6, QChar('+'))
+                                    .arg(std::abs(tableau), 0, 'g', 17).arg(std::abs(closed), 0, 'g', 17)));
+        }
+    }
+
     void radauIsItsPadeApproximant()
     {
         for (Complex z : {Complex(-2.5, 0), Complex(-0.3, 1.7), Complex(0.4, -0.9), Complex(-70, 30), Complex(0, 5)})
