@@ -159,8 +159,7 @@ private slots:
         ExplicitRungeKutta generic(entry->info, entry->tableau);
         stepper->reset(2);
         generic.reset(6);
-        Vector x2 = vec({0.7, -0.3}), x6 = Vector::Zero(6), y2(2), y6(6);
-        x6.head(2) = x2;
+        Vector x2 = vec({0.7, -0.3}), x6 = vec({0.7, -0.3, 0, 0, 0, 0}), y2(2), y6(6);
         const double h = 0.05;
         for (int i = 0; i < 5; ++i) {
             QCOMPARE(stepper->step(f2, i * h, x2, h, y2, nullptr), StepCode::Ok);
