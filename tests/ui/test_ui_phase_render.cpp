@@ -32,7 +32,7 @@ constexpr double kVanDerPolPeriod = 6.6632868593231;
 
 Scene galleryScene(const char *name)
 {
-    return loadSceneFile(std::string(FIELDLAB_SCENES_DIR) + "/" + name);
+    return loadSceneFile(std::string(FIELDLAB_SCENES_DIR "/").append(name));
 }
 
 struct Painted {
