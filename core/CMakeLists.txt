@@ -17,6 +17,10 @@ add_library(fieldlab_core
   src/frame_sampler.cpp
   src/event_locator.cpp
   src/output_policy.cpp
+  src/controlled_stepper.cpp
+  src/initial_step.cpp
+  src/run_report.cpp
+  src/run_validation.cpp
   src/integrator.cpp
   src/zeno_guard.cpp
   src/presets.cpp

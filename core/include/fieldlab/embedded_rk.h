@@ -72,6 +72,11 @@ public:
 
     const MethodInfo &info() const override { return m_info; }
     void reset(int n) override;
+    void startRun(int n) override
+    {
+        reset(n);
+        m_controller.startRun();
+    }
     TryResult tryStep(Evaluator &f, double t, const Vector &x, double h, Vector &x1) override;
     void seedDerivative(double t, const Vector &x, const Vector &fx) override { m_pair->seedDerivative(t, x, fx); }
     bool hasDenseOutput() const override { return m_pair->hasDenseOutput(); }

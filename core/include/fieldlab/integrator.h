@@ -15,6 +15,8 @@
 
 namespace fieldlab {
 
+class ControlledStepper;
+
 /// How a run ended. Never a silent `ok`: every early stop has its own status.
 enum class RunStatus {
     Ok,             ///< reached t1
@@ -109,8 +111,15 @@ std::optional<std::string> validateRun(const System &system, const SolverDef &de
                                        const OutputDef &output);
 
 /// Integrates system from ivp.t0 to ivp.t1 with the method def describes, giving the samples to
-/// observer. Never throws for bad settings: they end as InvalidInput with the message.
+/// observer. Never throws for bad settings: they end as InvalidInput with the message. Builds the
+/// method (ControlledStepper) and runs the overload's loop.
 RunResult integrate(const System &system, const SolverDef &def, const InitialValueProblem &ivp,
+                    const OutputDef &output, Observer &observer, RunControl *control = nullptr);
+
+/// The same run with a method already built for system (a window keeps one per integrator): the
+/// result is bit for bit integrate(system, stepper.def(), …)'s. A stepper built for another system
+/// is refused as InvalidInput.
+RunResult integrate(const System &system, ControlledStepper &stepper, const InitialValueProblem &ivp,
                     const OutputDef &output, Observer &observer, RunControl *control = nullptr);
 
 } // namespace fieldlab

@@ -35,6 +35,13 @@ public:
 
     Decision decide(double errorNorm, double h);
 
+    /// A new run: no memory of the errors of the last one (as just constructed).
+    void startRun()
+    {
+        m_previousError = kNoPreviousError;
+        m_lastRejected = false;
+    }
+
     const StepControllerDef &def() const { return m_def; }
 
     /// |h| limited to [hmin, hmax], sign kept.
@@ -43,7 +50,8 @@ public:
 private:
     StepControllerDef m_def;
     double m_alpha;
-    double m_previousError = 1e-4;
+    static constexpr double kNoPreviousError = 1e-4;
+    double m_previousError = kNoPreviousError;
     bool m_lastRejected = false;
 };
 

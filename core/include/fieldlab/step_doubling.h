@@ -21,6 +21,11 @@ public:
 
     const MethodInfo &info() const override { return m_info; }
     void reset(int n) override;
+    void startRun(int n) override
+    {
+        reset(n);
+        m_controller.startRun();
+    }
     TryResult tryStep(Evaluator &f, double t, const Vector &x, double h, Vector &x1) override;
 
 private:

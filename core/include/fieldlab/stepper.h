@@ -67,7 +67,12 @@ public:
     virtual ~AdaptiveStepper() = default;
 
     virtual const MethodInfo &info() const = 0;
+
+    /// Forgets the caches of the last step (a jump of the state); the controller's memory stays.
     virtual void reset(int n) = 0;
+
+    /// Prepares for a new run of dimension n: reset(n), and the controller forgets the last run.
+    virtual void startRun(int n) { reset(n); }
 
     /// Tries a step of size h from (t, x). On acceptance x1 holds the new state.
     virtual TryResult tryStep(Evaluator &f, double t, const Vector &x, double h, Vector &x1) = 0;

@@ -1,0 +1,85 @@
+#pragma once
+// Fixed and adaptive methods behind one controlled step, as Boost.Odeint keeps its controlled
+// steppers apart from the loop: a fixed step is a controller that always accepts. The loop
+// (integrator.h) asks for attempts; the method and its controller answer.
+
+#include "fieldlab/methods.h"
+
+namespace fieldlab {
+
+/// One attempt of a controlled step.
+struct StepAttempt {
+    StepCode code = StepCode::Ok;
+    bool accepted = true;
+    double errorNorm = 0; ///< scaled error: ≤ 1 within tolerance; 0 for a fixed step
+    double hNext = 0;     ///< signed step to try next; an adaptive one within [hmin, hmax]
+};
+
+/// A method built for a system (makeMethod) and the step-size control of a run. Built once, it
+/// serves any number of runs of that system (integrate(system, stepper, …)): startRun() forgets
+/// everything of the last run, so that each gives what a fresh build would.
+class ControlledStepper {
+public:
+    /// Builds def's method for system; throws std::invalid_argument with the validation message.
+    /// system must outlive it (a reduced implicit method refers to it).
+    ControlledStepper(const SolverDef &def, const System &system);
+
+    /// The settings it was built from.
+    const SolverDef &def() const { return m_def; }
+
+    /// Whether it was built for this very system.
+    bool builtFor(const System &system) const { return &system == m_system; }
+
+    const MethodInfo &info() const { return m_fixed ? m_fixed->info() : m_adaptive->info(); }
+
+    /// Whether every step is kept at the size asked for (a fixed-step method on a grid of h).
+    bool fixedStep() const { return m_fixed != nullptr; }
+
+    bool hasDenseOutput() const { return m_fixed ? m_fixed->hasDenseOutput() : m_adaptive->hasDenseOutput(); }
+
+    /// X(t + θh) on the last accepted step (only when hasDenseOutput()).
+    void denseOutput(double theta, Vector &out) const
+    {
+        if (m_fixed)
+            m_fixed->denseOutput(theta, out);
+        else
+            m_adaptive->denseOutput(theta, out);
+    }
+
+    /// A new run of dimension n whose adaptive steps stay within hmin ≤ |h| ≤ hmax: every cache
+    /// (FSAL derivatives, Jacobians, factorisations) and the controller's memory are forgotten.
+    void startRun(int n, double hmin, double hmax);
+
+    /// The state jumped (an event): its caches are no longer valid. The controller's memory is
+    /// kept, as within a run (StepController).
+    void reset(int n);
+
+    /// As Stepper::seedDerivative: fx = f(t, x) at the state the next attempt starts from.
+    void seedDerivative(double t, const Vector &x, const Vector &fx);
+
+    /// Tries hTry from (t, x), x1 the new state. h is the run's step, of which hTry is h itself or
+    /// a shorter one to land on t1 or a frame (clipped). A fixed step is accepted with h unchanged;
+    /// an adaptive one proposes its next step, a clipped one no shorter than min(|h|, hmax).
+    StepAttempt tryStep(Evaluator &f, double t, const Vector &x, double h, double hTry, bool clipped, Vector &x1)
+    {
+        if (m_fixed) {
+            const StepCode code = m_fixed->step(f, t, x, hTry, x1, nullptr);
+            if (code == StepCode::Ok)
+                m_fixed->accept();
+            return {code, true, 0.0, h};
+        }
+        return tryAdaptive(f, t, x, h, hTry, clipped, x1);
+    }
+
+private:
+    StepAttempt tryAdaptive(Evaluator &f, double t, const Vector &x, double h, double hTry, bool clipped, Vector &x1);
+
+    SolverDef m_def;
+    const System *m_system;
+    MethodInstance m_method;
+    Stepper *m_fixed = nullptr;
+    AdaptiveStepper *m_adaptive = nullptr;
+    double m_hmin = 0, m_hmax = 0;
+};
+
+} // namespace fieldlab

@@ -1,0 +1,75 @@
+#include "fieldlab/integrator.h"
+#include "fieldlab/methods.h"
+#include "run_report.h"
+
+#include <cmath>
+#include <limits>
+
+namespace fieldlab {
+
+namespace {
+
+/// Largest number of frames a run may ask for (bounds memory: 10⁷ frames of a 2-D state ≈ 240 MB).
+constexpr double kMaxFrames = 1e7;
+
+} // namespace
+
+using detail::formatNumber;
+
+double timeResolution(double t, double direction)
+{
+    return std::abs(std::nextafter(t, direction * std::numeric_limits<double>::infinity()) - t);
+}
+
+std::optional<std::string> validateTimeSpan(double t0, double t1)
+{
+    if (!std::isfinite(t0))
+        return std::string("t0: must be a finite number");
+    if (!std::isfinite(t1))
+        return std::string("t1: must be a finite number");
+    if (t1 == t0)
+        return std::string("t1: must differ from t0");
+    if (!std::isfinite(t1 - t0))
+        return "t1: the span t1 − t0 overflows a double (t0 = " + formatNumber(t0) + ", t1 = " + formatNumber(t1) + ")";
+    return std::nullopt;
+}
+
+std::optional<std::string> validateFrames(double t0, double t1, const OutputDef &output)
+{
+    if (output.kind == OutputDef::Kind::EveryStep)
+        return std::nullopt;
+    const double interval = output.frameInterval;
+    if (!(std::isfinite(interval) && interval > 0))
+        return std::string("frames: the frame interval must be a positive number");
+    if (std::abs(t1 - t0) / interval > kMaxFrames)
+        return "frames: " + formatNumber(std::abs(t1 - t0) / interval) + " frames is too many (at most " +
+               formatNumber(kMaxFrames) + ")";
+    // Frame times t0 + kΔ are rounded to the doubles near t: below a few of their spacings, two
+    // frames would round to one time (or out of order).
+    const double resolution = timeResolution(std::max(std::abs(t0), std::abs(t1)));
+    if (interval < 4 * resolution)
+        return "frames: the interval " + formatNumber(interval) + " is too short for times near " +
+               formatNumber(std::max(std::abs(t0), std::abs(t1))) + ", whose resolution is " + formatNumber(resolution) +
+               " (at least " + formatNumber(4 * resolution) + ")";
+    return std::nullopt;
+}
+
+std::optional<std::string> validateRun(const System &system, const SolverDef &def, const InitialValueProblem &ivp,
+                                       const OutputDef &output)
+{
+    if (auto problem = validateSolverDef(def))
+        return problem;
+    if (auto problem = denseMethodProblem(def, system))
+        return problem;
+    const int n = system.dimension();
+    if (ivp.x0.size() != n)
+        return "x0: has " + std::to_string(ivp.x0.size()) + " components, the field has " + std::to_string(n);
+    for (int i = 0; i < n; ++i)
+        if (!std::isfinite(ivp.x0[i]))
+            return "x0[" + std::to_string(i) + "]: must be a finite number";
+    if (auto problem = validateTimeSpan(ivp.t0, ivp.t1))
+        return problem;
+    return validateFrames(ivp.t0, ivp.t1, output);
+}
+
+} // namespace fieldlab
