@@ -1,0 +1,250 @@
+// A method built once (ControlledStepper) runs as integrate(system, SolverDef) builds it: every
+// sample, step record, status, message and count bit for bit, for every method of the catalogue.
+// And a built method reused gives each run what a fresh build would: the caches of the last run
+// (FSAL derivatives, Newton Jacobians and factorisations, RADAU5's extrapolation) and the
+// controller's memory (its last error, its last rejection) do not leak into the next.
+
+#include "support.h"
+
+#include "fieldlab/controlled_stepper.h"
+#include "fieldlab/particle_system.h"
+
+#include <QTest>
+
+#include <cstring>
+
+namespace fieldlab {
+
+using namespace fieldlab::test;
+
+namespace {
+
+/// The problems a row runs: nonlinear with rejections (van der Pol, μ = 5), stiff (Robertson),
+/// and a ball bouncing on a ground (events, a SecondOrderSystem: the reduced implicit form).
+std::unique_ptr<System> makeField(const QString &field)
+{
+    if (field == QLatin1String("bouncing-ball")) {
+        ParticlesDef def;
+        ParticleDef ball;
+        ball.x = {0, 1};
+        ball.v = {0.5, 0};
+        def.particles = {ball};
+        GroundDef ground;
+        ground.restitution = 0.8;
+        def.effects = {GravityDef{}, ground};
+        return std::make_unique<ParticleSystem>(def);
+    }
+    if (field == QLatin1String("van-der-pol"))
+        return makePreset("van-der-pol", {{"mu", 5.0}});
+    return makePreset(field.toStdString());
+}
+
+/// Two runs of a field: the one compared (b), and another one before it (a) that ends where b
+/// starts, from another state, so that a cached derivative of a's end would be wrong for b.
+struct Runs {
+    InitialValueProblem a, b;
+};
+
+Runs runsOf(const QString &field, const System &system)
+{
+    Runs runs;
+    if (field == QLatin1String("bouncing-ball")) {
+        const Vector x0 = static_cast<const ParticleSystem &>(system).initialState();
+        Vector other = x0;
+        other[1] += 0.5; // higher up
+        runs.a = {-1.0, 0.0, other};
+        runs.b = {0.0, 2.0, x0};
+    } else if (field == QLatin1String("robertson")) {
+        runs.a = {-0.3, 0.0, vec({0.9, 0.0, 0.1})};
+        runs.b = {0.0, 0.4, vec({1.0, 0.0, 0.0})};
+    } else {
+        runs.a = {-2.0, 0.0, vec({1.0, -1.0})};
+        runs.b = {0.0, 6.0, vec({2.0, 0.0})};
+    }
+    return runs;
+}
+
+/// Every step end and every step attempt.
+OutputDef everything()
+{
+    OutputDef output;
+    output.kind = OutputDef::Kind::StepsAndFrames;
+    output.frameInterval = 0.05;
+    output.recordSteps = true;
+    return output;
+}
+
+struct Outcome {
+    RunResult result;
+    Trajectory trajectory;
+};
+
+Outcome fresh(const System &system, const SolverDef &def, const InitialValueProblem &ivp)
+{
+    Outcome out;
+    out.result = integrate(system, def, ivp, everything(), out.trajectory);
+    return out;
+}
+
+Outcome withBuilt(const System &system, ControlledStepper &stepper, const InitialValueProblem &ivp)
+{
+    Outcome out;
+    out.result = integrate(system, stepper, ivp, everything(), out.trajectory);
+    return out;
+}
+
+bool sameBits(const std::vector<double> &a, const std::vector<double> &b)
+{
+    return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+}
+
+bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+/// What differs between two outcomes (everything but the wall time), or "" when nothing does.
+QString difference(const Outcome &x, const Outcome &y)
+{
+    const RunResult &a = x.result, &b = y.result;
+    if (a.status != b.status)
+        return QStringLiteral("status %1 vs %2").arg(runStatusName(a.status), runStatusName(b.status));
+    if (a.message != b.message)
+        return QStringLiteral("message \"%1\" vs \"%2\"").arg(QString::fromStdString(a.message),
+                                                              QString::fromStdString(b.message));
+    if (!sameBits(a.tEnd, b.tEnd))
+        return QStringLiteral("tEnd %1 vs %2").arg(a.tEnd, 0, 'g', 17).arg(b.tEnd, 0, 'g', 17);
+    const RunStats &s = a.stats, &t = b.stats;
+    const std::vector<std::int64_t> sc = {s.accepted, s.rejected, s.fEvals, s.outputEvals, s.jacobianEvals,
+                                          s.luDecompositions, s.newtonIterations};
+    const std::vector<std::int64_t> tc = {t.accepted, t.rejected, t.fEvals, t.outputEvals, t.jacobianEvals,
+                                          t.luDecompositions, t.newtonIterations};
+    for (std::size_t i = 0; i < sc.size(); ++i)
+        if (sc[i] != tc[i])
+            return QStringLiteral("count %1 (accepted, rejected, f, output f, J, LU, Newton): %2 vs %3")
+                .arg(i)
+                .arg(sc[i])
+                .arg(tc[i]);
+    if (!sameBits(x.trajectory.times, y.trajectory.times) || !sameBits(x.trajectory.states, y.trajectory.states))
+        return QStringLiteral("samples differ (%1 vs %2 of them)").arg(x.trajectory.size()).arg(y.trajectory.size());
+    const auto &p = x.trajectory.steps, &q = y.trajectory.steps;
+    if (p.size() != q.size())
+        return QStringLiteral("%1 vs %2 step records").arg(p.size()).arg(q.size());
+    for (std::size_t i = 0; i < p.size(); ++i)
+        if (!sameBits(p[i].t, q[i].t) || !sameBits(p[i].h, q[i].h) || p[i].accepted != q[i].accepted ||
+            !sameBits(p[i].errorNorm, q[i].errorNorm))
+            return QStringLiteral("step record %1 differs").arg(i);
+    return {};
+}
+
+} // namespace
+
+class TestBuiltMethod : public QObject {
+    Q_OBJECT
+
+private:
+    /// Every method of the catalogue × its step modes × the three problems.
+    static void rows() { rowsBody(); }
+    static SolverDef rowDef()
+    {
+        QFETCH(QString, method);
+        QFETCH(bool, adaptive);
+        QFETCH(double, h);
+        if (!adaptive)
+            return fixedDef(method, h);
+        SolverDef def = adaptiveDef(method, Tolerance::mixed(1e-5, 1e-5));
+        def.h = h;
+        def.maxSteps = 4000; // an explicit method on Robertson stops at it (max-steps)
+        return def;
+    }
+    static void rowsBody()
+    {
+        QTest::addColumn<QString>("field");
+        QTest::addColumn<QString>("method");
+        QTest::addColumn<bool>("adaptive");
+        QTest::addColumn<double>("h"); // 0: an automatic first step
+        for (const MethodInfo &info : methodCatalog()) {
+            const QString method = QString::fromStdString(info.name);
+            for (const char *field : {"van-der-pol", "robertson", "bouncing-ball"}) {
+                // Explicit fixed steps on Robertson diverge: a non-finite end, compared too.
+                if (!info.adaptiveOnly)
+                    QTest::addRow("%s fixed %s", info.name.c_str(), field)
+                        << field << method << false << (std::strcmp(field, "robertson") == 0 ? 1e-4 : 0.02);
+                QTest::addRow("%s adaptive %s", info.name.c_str(), field) << field << method << true << 0.0;
+                // A first step given: no initial estimate seeds the FSAL derivative at t0.
+                QTest::addRow("%s adaptive h given %s", info.name.c_str(), field) << field << method << true << 1e-3;
+                // A first step far too long: rejected at once (RADAU5's first rejection takes 0.1 h).
+                QTest::addRow("%s adaptive h too long %s", info.name.c_str(), field) << field << method << true << 0.5;
+            }
+        }
+    }
+
+private slots:
+    void builtEqualsDefinition_data() { rows(); }
+    /// integrate(system, stepper, …) is integrate(system, stepper.def(), …), bit for bit.
+    void builtEqualsDefinition()
+    {
+        QFETCH(QString, field);
+        const SolverDef def = rowDef();
+        const std::unique_ptr<System> system = makeField(field);
+        const Runs runs = runsOf(field, *system);
+        const Outcome expected = fresh(*system, def, runs.b);
+        ControlledStepper stepper(def, *system);
+        const Outcome built = withBuilt(*system, stepper, runs.b);
+        const QString diff = difference(expected, built);
+        QVERIFY2(diff.isEmpty(), msg(diff));
+        QVERIFY2(expected.result.stats.accepted > 0, msg(QString::fromStdString(expected.result.message)));
+    }
+
+    void reuseEqualsFreshBuilds_data() { rows(); }
+    /// One stepper for run a, then run b, then b again: each b is a fresh build's b.
+    void reuseEqualsFreshBuilds()
+    {
+        QFETCH(QString, field);
+        const SolverDef def = rowDef();
+        const std::unique_ptr<System> system = makeField(field);
+        const Runs runs = runsOf(field, *system);
+        const Outcome expectedA = fresh(*system, def, runs.a);
+        const Outcome expectedB = fresh(*system, def, runs.b);
+        ControlledStepper stepper(def, *system);
+        const Outcome a = withBuilt(*system, stepper, runs.a);
+        const Outcome b = withBuilt(*system, stepper, runs.b);
+        const Outcome again = withBuilt(*system, stepper, runs.b);
+        QString diff = difference(expectedA, a);
+        QVERIFY2(diff.isEmpty(), msg("run a: " + diff));
+        diff = difference(expectedB, b);
+        QVERIFY2(diff.isEmpty(), msg("run b after a: " + diff));
+        diff = difference(expectedB, again);
+        QVERIFY2(diff.isEmpty(), msg("run b after b: " + diff));
+    }
+
+    /// A stepper is built for one system: another one is refused, by name of the method.
+    void anotherSystemRefused()
+    {
+        const std::unique_ptr<System> rotation = makePreset("rotation");
+        const std::unique_ptr<System> other = makePreset("rotation");
+        ControlledStepper stepper(fixedDef(QStringLiteral("rk4"), 0.1), *rotation);
+        Trajectory trajectory;
+        const RunResult r = integrate(*other, stepper, {0.0, 1.0, vec({1.0, 0.0})}, {}, trajectory);
+        QCOMPARE(r.status, RunStatus::InvalidInput);
+        QCOMPARE(QString::fromStdString(r.message), QStringLiteral("method: rk4 was built for another system"));
+        QCOMPARE(trajectory.size(), std::size_t(0));
+    }
+
+    /// The overload validates the run as integrate(SolverDef) does, with the same message.
+    void invalidRunRefusedAlike()
+    {
+        const std::unique_ptr<System> rotation = makePreset("rotation");
+        const SolverDef def = fixedDef(QStringLiteral("rk4"), 0.1);
+        ControlledStepper stepper(def, *rotation);
+        const InitialValueProblem ivp{0.0, 0.0, vec({1.0, 0.0})};
+        Trajectory t1, t2;
+        const RunResult expected = integrate(*rotation, def, ivp, {}, t1);
+        const RunResult built = integrate(*rotation, stepper, ivp, {}, t2);
+        QCOMPARE(built.status, RunStatus::InvalidInput);
+        QCOMPARE(built.message, expected.message);
+        QCOMPARE(built.message, std::string("t1: must differ from t0"));
+    }
+};
+
+} // namespace fieldlab
+
+QTEST_APPLESS_MAIN(fieldlab::TestBuiltMethod)
+#include "test_built_method.moc"
