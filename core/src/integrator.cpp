@@ -210,6 +210,39 @@ Attempt nextAttempt(double t, double h, double t1, double direction, const StepG
     return a;
 }
 
+/// What became of an accepted step given to the output.
+enum class StepEnd {
+    Whole,  ///< its end is the next step's start
+    Jumped, ///< an event cut it: (t, x) is the state after the jump
+    Zeno,   ///< as Jumped, and the impacts accumulate (ZenoGuard)
+};
+
+/// The interpolants of a step, built once for the run (a std::function per step cost more than a
+/// 2-D RK4 step's arithmetic) and handed to a StepSpan only when it is used.
+struct Interpolants {
+    std::function<void(double, Vector &)> dense;
+    std::function<void(double, const Vector &, Vector &)> derivative;
+};
+
+/// Gives the accepted step from (t, x) to (tNew, x1) to the output, cut at the first event inside
+/// it. A step with no event function and no frame inside it needs no interpolant: its end is its
+/// whole output (FrameSampler::onStep would find nothing due either).
+StepEnd giveStep(Events &events, OutputPolicy &samples, const Interpolants &interpolants, double direction,
+                 double &t, double tNew, Vector &x, const Vector &x1)
+{
+    if (!events.any() && !samples.frameDue(t, tNew, direction)) {
+        samples.stepEnd(tNew, x1);
+        return StepEnd::Whole;
+    }
+    const StepSpan span{t, tNew, x, x1, interpolants.dense, interpolants.derivative};
+    // An event inside the step cuts it at the crossing, applies the jump, and restarts there.
+    if (const EventCrossing crossing = events.any() ? events.locate(span) : EventCrossing{}; crossing.event >= 0)
+        return events.cut(span, crossing, samples, t, x) ? StepEnd::Jumped : StepEnd::Zeno;
+    samples.step(span);
+    events.wholeStep();
+    return StepEnd::Whole;
+}
+
 /// The loop of a run with a validated definition and a built method.
 RunResult run(const System &system, ControlledStepper &stepper, const SolverDef &def, const InitialValueProblem &ivp,
               const OutputDef &output, Observer &observer, RunControl *control, Clock::time_point clockStart)
@@ -238,18 +271,15 @@ RunResult run(const System &system, ControlledStepper &stepper, const SolverDef 
 
     OutputPolicy samples(output, t0, t1, observer);
     samples.start(t0, ivp.x0);
-    // The interpolants of a step, built once for the run (a std::function per step cost more
-    // than a 2-D RK4 step's arithmetic) and handed to a StepSpan only when it is used.
-    std::function<void(double, Vector &)> dense;
+    Interpolants interpolants;
     if (stepper.hasDenseOutput())
-        dense = [&stepper](double theta, Vector &out) { stepper.denseOutput(theta, out); };
+        interpolants.dense = [&stepper](double theta, Vector &out) { stepper.denseOutput(theta, out); };
     // The end derivatives a Hermite frame needs are the output's cost, not the method's: they
     // are not counted, so that f_evals is the same whatever the frames (METHODS.md §2).
-    const std::function<void(double, const Vector &, Vector &)> derivative =
-        [&system, &result](double tt, const Vector &xx, Vector &d) {
-            ++result.stats.outputEvals;
-            system.evaluate(tt, xx, d);
-        };
+    interpolants.derivative = [&system, &result](double tt, const Vector &xx, Vector &d) {
+        ++result.stats.outputEvals;
+        system.evaluate(tt, xx, d);
+    };
 
     const FirstStep first = firstStep(stepper, f, def, ivp, hmax);
     double t = t0, h = first.h;
@@ -318,32 +348,20 @@ RunResult run(const System &system, ControlledStepper &stepper, const SolverDef 
         }
         ++result.stats.accepted;
 
-        // A step with no event function and no frame inside it needs no interpolant: its end is
-        // its whole output (FrameSampler::onStep would find nothing due either).
-        if (!events.any() && !samples.frameDue(t, tNew, direction)) {
-            samples.stepEnd(tNew, x1);
+        const StepEnd end = giveStep(events, samples, interpolants, direction, t, tNew, x, x1);
+        if (end == StepEnd::Whole) {
+            grid.advance(tNew, next.clipped);
+            t = tNew;
+            x.swap(x1);
         } else {
-            const StepSpan stepSpan{t, tNew, x, x1, dense, derivative};
-            // An event inside the step cuts it at the crossing, applies the jump, and restarts there.
-            if (const EventCrossing crossing = events.any() ? events.locate(stepSpan) : EventCrossing{};
-                crossing.event >= 0) {
-                const bool onward = events.cut(stepSpan, crossing, samples, t, x);
-                grid.restartAt(t);
-                // The state jumped: FSAL derivatives, Jacobians and extrapolations are no longer valid.
-                stepper.reset(n);
-                if (!onward) { // impacts accumulating at t∞ (a ball coming to rest): see ZenoGuard
-                    status = RunStatus::StepUnderflow;
-                    break;
-                }
-                progress.at(t);
-                continue;
+            grid.restartAt(t);
+            // The state jumped: FSAL derivatives, Jacobians and extrapolations are no longer valid.
+            stepper.reset(n);
+            if (end == StepEnd::Zeno) { // impacts accumulating at t∞ (a ball coming to rest): see ZenoGuard
+                status = RunStatus::StepUnderflow;
+                break;
             }
-            samples.step(stepSpan);
-            events.wholeStep();
         }
-        grid.advance(tNew, next.clipped);
-        t = tNew;
-        x.swap(x1);
         progress.at(t);
     }
 
