@@ -1,8 +1,5 @@
 #include "fieldlab/controlled_stepper.h"
 
-#include <algorithm>
-#include <cmath>
-
 namespace fieldlab {
 
 ControlledStepper::ControlledStepper(const SolverDef &def, const System &system)
@@ -38,19 +35,6 @@ void ControlledStepper::seedDerivative(double t, const Vector &x, const Vector &
         m_fixed->seedDerivative(t, x, fx);
     else
         m_adaptive->seedDerivative(t, x, fx);
-}
-
-StepAttempt ControlledStepper::tryAdaptive(Evaluator &f, double t, const Vector &x, double h, double hTry,
-                                           bool clipped, Vector &x1)
-{
-    const TryResult r = m_adaptive->tryStep(f, t, x, hTry, x1);
-    if (r.code != StepCode::Ok)
-        return {r.code, r.accepted, r.errorNorm, h}; // the run ends here
-    const double direction = h < 0 ? -1.0 : 1.0;
-    const double proposed = std::clamp(std::abs(r.hNext), m_hmin, m_hmax);
-    // A step shortened to meet t1 or a frame says nothing against the longer one.
-    const double next = r.accepted && clipped ? std::max(proposed, std::min(std::abs(h), m_hmax)) : proposed;
-    return {r.code, r.accepted, r.errorNorm, direction * next};
 }
 
 } // namespace fieldlab

@@ -5,6 +5,9 @@
 
 #include "fieldlab/methods.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace fieldlab {
 
 /// One attempt of a controlled step.
@@ -72,7 +75,16 @@ public:
     }
 
 private:
-    StepAttempt tryAdaptive(Evaluator &f, double t, const Vector &x, double h, double hTry, bool clipped, Vector &x1);
+    StepAttempt tryAdaptive(Evaluator &f, double t, const Vector &x, double h, double hTry, bool clipped, Vector &x1)
+    {
+        const TryResult r = m_adaptive->tryStep(f, t, x, hTry, x1);
+        if (r.code != StepCode::Ok)
+            return {r.code, r.accepted, r.errorNorm, h}; // the run ends here
+        const double proposed = std::clamp(std::abs(r.hNext), m_hmin, m_hmax);
+        // A step shortened to meet t1 or a frame says nothing against the longer one.
+        const double next = r.accepted && clipped ? std::max(proposed, std::min(std::abs(h), m_hmax)) : proposed;
+        return {r.code, r.accepted, r.errorNorm, h < 0 ? -next : next};
+    }
 
     SolverDef m_def;
     const System *m_system;
