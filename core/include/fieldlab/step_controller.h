@@ -20,8 +20,9 @@ StepControllerDef defaultStepControllerDef();
 
 /// Decides acceptance and the next step size from a scaled error norm.
 ///
-/// The PI memory (the previous accepted error) survives restarts on purpose: resetting it on every
-/// drag of a seed made OrdinaryDiffEq's h oscillate with period two (METHODS.md §9, #4371).
+/// The PI memory (the previous accepted error) survives restarts within a run (an event's reset)
+/// on purpose: resetting it on every restart made OrdinaryDiffEq's h oscillate with period two
+/// (METHODS.md §9, #4371). A new run starts as a freshly built controller does (startRun).
 class StepController {
 public:
     /// errorOrder j: the estimate is O(h^{j+1}), so α = 1/(j+1) (minus 0.75β for PI control).
