@@ -20,8 +20,9 @@ StepControllerDef defaultStepControllerDef();
 
 /// Decides acceptance and the next step size from a scaled error norm.
 ///
-/// The PI memory (the previous accepted error) survives restarts on purpose: resetting it on every
-/// drag of a seed made OrdinaryDiffEq's h oscillate with period two (METHODS.md §9, #4371).
+/// The PI memory (the previous accepted error) survives restarts within a run (an event's reset)
+/// on purpose: resetting it on every restart made OrdinaryDiffEq's h oscillate with period two
+/// (METHODS.md §9, #4371). A new run starts as a freshly built controller does (startRun).
 class StepController {
 public:
     /// errorOrder j: the estimate is O(h^{j+1}), so α = 1/(j+1) (minus 0.75β for PI control).
@@ -35,6 +36,13 @@ public:
 
     Decision decide(double errorNorm, double h);
 
+    /// A new run: no memory of the errors of the last one (as just constructed).
+    void startRun()
+    {
+        m_previousError = kNoPreviousError;
+        m_lastRejected = false;
+    }
+
     const StepControllerDef &def() const { return m_def; }
 
     /// |h| limited to [hmin, hmax], sign kept.
@@ -43,7 +51,8 @@ public:
 private:
     StepControllerDef m_def;
     double m_alpha;
-    double m_previousError = 1e-4;
+    static constexpr double kNoPreviousError = 1e-4;
+    double m_previousError = kNoPreviousError;
     bool m_lastRejected = false;
 };
 
