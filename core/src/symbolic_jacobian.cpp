@@ -2,6 +2,7 @@
 
 #include <ginac/ginac.h>
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -71,6 +72,22 @@ REGISTER_FUNCTION(fl_or, derivative_func(flatDerivative2))
 struct Unsupported : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
+
+/// Largest degree a power may reach in the symbolic form. GiNaC expands (y/2)^n into y^n·2^-n with
+/// 2^-n exact, so (y/2)^9^9 would compute an integer of 387 million bits; well before that the
+/// coefficients leave double's range anyway, and differences take over.
+constexpr double kMaxExponent = 4096;
+
+/// The largest product of numeric exponents along a path of e: y^3 gives 3, (y^3 + 1)^5 gives 15.
+double exponentBound(const GiNaC::ex &e)
+{
+    if (GiNaC::is_a<GiNaC::power>(e) && GiNaC::is_a<GiNaC::numeric>(e.op(1)))
+        return std::abs(GiNaC::ex_to<GiNaC::numeric>(e.op(1)).to_double()) * exponentBound(e.op(0));
+    double bound = 1;
+    for (std::size_t i = 0; i < e.nops(); ++i)
+        bound = std::max(bound, exponentBound(e.op(i)));
+    return bound;
+}
 
 /// Deepest nesting the recursive reader follows (an expression of 4096 characters can nest 2000
 /// parentheses; the evaluator handles that, the symbolic form gives up and differences take over).
@@ -238,6 +255,9 @@ private:
             const double bits = std::abs(k.to_double()) * std::abs(std::log2(std::abs(b.to_double())));
             if (!b.is_zero() && !(bits < 2100))
                 throw Unsupported("a number beyond double's range");
+        } else if (GiNaC::is_a<GiNaC::numeric>(exponent) &&
+                   !(std::abs(GiNaC::ex_to<GiNaC::numeric>(exponent).to_double()) * exponentBound(base) <= kMaxExponent)) {
+            throw Unsupported("a power of degree beyond 4096");
         }
         return GiNaC::pow(base, exponent);
     }

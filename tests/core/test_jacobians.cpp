@@ -248,6 +248,9 @@ private slots:
         for (int i = 0; i < 250; ++i)
             deep = QStringLiteral("sin(%1)").arg(deep);
         QTest::newRow("nested 250 deep") << deep + ", x" << "nested";
+        // GiNaC would raise the coefficient exactly: 2^-387420489 (a fuzzer's input hung on it).
+        QTest::newRow("(y/2)^9^9") << "x <= 1 ? y : 3*(y/2)^9^9 - 1, x" << "degree";
+        QTest::newRow("a power of a power past 4096") << "((y/2)^100)^100 + y, x" << "degree";
     }
 
     void fallsBackOnDifferences()
