@@ -38,7 +38,6 @@ using namespace fieldlab::testing;
 
 namespace {
 
-double maxAbs(const Matrix &m) { return m.size() == 0 ? 0.0 : m.cwiseAbs().maxCoeff(); }
 
 FieldForceDef expressionForce(const std::vector<std::string> &rhs, double scale)
 {
@@ -204,9 +203,7 @@ void TestParticleSprings::jacobianMatchesDifferences()
     const int n = system.dimension();
     Matrix J(n, n);
     system.jacobian(t, X, J);
-    const Matrix fd = testing::centralDifferenceJacobian(system, t, X);
-    const double scale = std::max(1.0, maxAbs(J));
-    const double difference = maxAbs(J - fd) / scale;
+    const double difference = testing::differenceFromCentral(system, t, X, J);
     const QString report = QStringLiteral("max |J − J_fd| / max|J| = %1 (max|J| = %2)")
                                .arg(difference, 0, 'e', 2)
                                .arg(maxAbs(J), 0, 'g', 6);

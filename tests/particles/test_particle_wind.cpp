@@ -34,7 +34,6 @@ using namespace fieldlab::testing;
 
 namespace {
 
-double maxAbs(const Matrix &m) { return m.size() == 0 ? 0.0 : m.cwiseAbs().maxCoeff(); }
 
 /// Generic positions and velocities, the first particle pinned.
 std::vector<ParticleDef> fourParticles()
@@ -184,8 +183,7 @@ void TestParticleWind::jacobianMatchesDifferences()
     const int n = system.dimension();
     Matrix J(n, n);
     system.jacobian(t, X, J);
-    const Matrix fd = testing::centralDifferenceJacobian(system, t, X);
-    const double difference = maxAbs(J - fd) / std::max(1.0, maxAbs(J));
+    const double difference = testing::differenceFromCentral(system, t, X, J);
     const QString report = QStringLiteral("max |J − J_fd| / max|J| = %1").arg(difference, 0, 'e', 2);
     qInfo("%s", qPrintable(report));
     QVERIFY2(difference <= 1e-6, msg(report));

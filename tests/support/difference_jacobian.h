@@ -35,4 +35,13 @@ inline Matrix richardsonJacobian(const System &system, double t, const Vector &X
     return (4 * centralDifferenceJacobian(system, t, X, relative / 2) - centralDifferenceJacobian(system, t, X, relative)) / 3;
 }
 
+/// The largest |entry| of m (0 for an empty matrix).
+inline double maxAbs(const Matrix &m) { return m.size() == 0 ? 0.0 : m.cwiseAbs().maxCoeff(); }
+
+/// max |J − J_fd| / max(1, max |J|): how far an analytic J at (t, X) is from central differences.
+inline double differenceFromCentral(const System &system, double t, const Vector &X, const Matrix &J)
+{
+    return maxAbs(J - centralDifferenceJacobian(system, t, X)) / std::max(1.0, maxAbs(J));
+}
+
 } // namespace fieldlab::testing
