@@ -38,7 +38,6 @@ using namespace fieldlab::testing;
 
 namespace {
 
-
 FieldForceDef expressionForce(const std::vector<std::string> &rhs, double scale)
 {
     ExpressionDef field;

@@ -34,7 +34,6 @@ using namespace fieldlab::testing;
 
 namespace {
 
-
 /// Generic positions and velocities, the first particle pinned.
 std::vector<ParticleDef> fourParticles()
 {
