@@ -1,60 +1,72 @@
 # fieldlab_core: the numerical library. C++20, Eigen, muparser and GiNaC; no Qt, no drawing.
-add_library(fieldlab_core
-  src/system.cpp
-  src/second_order_system.cpp
-  src/evaluator.cpp
-  src/tolerance.cpp
-  src/step_controller.cpp
-  src/butcher_tableau.cpp
-  src/explicit_rk.cpp
-  src/embedded_rk.cpp
-  src/step_doubling.cpp
-  src/newton.cpp
-  src/implicit_one_stage.cpp
-  src/radau5.cpp
-  src/method_registry.cpp
-  src/methods.cpp
-  src/frame_sampler.cpp
-  src/event_locator.cpp
-  src/output_policy.cpp
-  src/controlled_stepper.cpp
-  src/initial_step.cpp
-  src/run_report.cpp
-  src/run_validation.cpp
-  src/integrator.cpp
-  src/zeno_guard.cpp
-  src/presets.cpp
-  src/expression_system.cpp
-  src/symbolic_jacobian.cpp
-  src/drawn_field.cpp
-  src/scene.cpp
-  src/scene_file.cpp
-  src/field_codec.cpp
-  src/particles_codec.cpp
-  src/integrator_codec.cpp
-  src/scene_solver.cpp
-  src/particle_system.cpp
-  src/reduced_implicit.cpp
-  src/reference_solution.cpp
-  src/equilibria.cpp
-  src/contour.cpp
-  src/nullclines.cpp
-  src/closed_orbit.cpp
-  src/both_directions.cpp
-  src/work_precision.cpp
-  src/stability_function.cpp
-  src/invariant.cpp
-  src/output_file.cpp
-)
-add_library(fieldlab::core ALIAS fieldlab_core)
-target_include_directories(fieldlab_core PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-# nlohmann_json is header-only: it reads scene files and adds nothing to the link.
-target_link_libraries(fieldlab_core PUBLIC Eigen3::Eigen
-  PRIVATE fieldlab::warnings muparser::muparser nlohmann_json::nlohmann_json PkgConfig::GiNaC)
-set_target_properties(fieldlab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+#
+# It is six static libraries, one folder each, every folder holding its public headers
+# (include/fieldlab/) and its sources (src/). A library sees the headers of the libraries it links
+# and no others, so a layer that includes one above it does not compile:
+#
+#   ode        the system, its evaluator and counters, steppers' interface, controller, Newton, tableaus
+#   methods    the steppers, the method registry, stability functions          (links ode)
+#   integrate  integrate(): controlled steps, first step, events, output, reports (links methods)
+#   fields     presets, typed expressions and their symbolic Jacobian, drawn fields (links ode)
+#   analysis   equilibria, nullclines, closed orbits, work–precision sweeps     (links integrate)
+#   scene      scenes, particles and their effects, scene files, scene solving, what a scene displays
+#              (phase portrait, solution)                       (links fields, integrate, analysis)
+#
+# fieldlab::core is all of them, what the programs, the interface and the tests link.
+
+# fieldlab_core_library(NAME SOURCES file... [PUBLIC lib...] [PRIVATE lib...]): the library
+# fieldlab_NAME from NAME/src/, its headers in NAME/include/.
+function(fieldlab_core_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  list(TRANSFORM ARG_SOURCES PREPEND ${name}/src/)
+  add_library(fieldlab_${name} STATIC ${ARG_SOURCES})
+  add_library(fieldlab::${name} ALIAS fieldlab_${name})
+  target_include_directories(fieldlab_${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${name}/include>)
+  target_link_libraries(fieldlab_${name} PUBLIC ${ARG_PUBLIC} PRIVATE fieldlab::warnings ${ARG_PRIVATE})
+  set_target_properties(fieldlab_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endfunction()
+
+fieldlab_core_library(ode
+  SOURCES system.cpp second_order_system.cpp evaluator.cpp tolerance.cpp step_controller.cpp
+          butcher_tableau.cpp newton.cpp frame_sampler.cpp zeno_guard.cpp contour.cpp
+  PUBLIC Eigen3::Eigen)
+
+fieldlab_core_library(methods
+  SOURCES explicit_rk.cpp embedded_rk.cpp step_doubling.cpp implicit_one_stage.cpp radau5.cpp
+          reduced_implicit.cpp method_registry.cpp methods.cpp stability_function.cpp
+  PUBLIC fieldlab::ode)
 # The small-state kernels of explicit_rk.cpp (n ≤ 4) are scalar loops on purpose: the field writes a
 # stage component by component, and a vectorised read of it as one packet stalls on store
 # forwarding. Eigen's own (intrinsic) vectorisation of the general path is not affected.
-set_source_files_properties(src/explicit_rk.cpp PROPERTIES COMPILE_OPTIONS
+set_source_files_properties(methods/src/explicit_rk.cpp PROPERTIES COMPILE_OPTIONS
   "$<$<CXX_COMPILER_ID:GNU>:-fno-tree-slp-vectorize;-fno-tree-loop-vectorize>;$<$<CXX_COMPILER_ID:Clang>:-fno-slp-vectorize;-fno-vectorize>")
+
+fieldlab_core_library(integrate
+  SOURCES controlled_stepper.cpp initial_step.cpp event_locator.cpp output_policy.cpp
+          run_report.cpp run_validation.cpp integrator.cpp reference_solution.cpp
+          both_directions.cpp
+  PUBLIC fieldlab::methods)
+
+fieldlab_core_library(fields
+  SOURCES presets.cpp expression_system.cpp symbolic_jacobian.cpp drawn_field.cpp
+  PUBLIC fieldlab::ode
+  PRIVATE muparser::muparser PkgConfig::GiNaC)
+
+fieldlab_core_library(analysis
+  SOURCES equilibria.cpp nullclines.cpp closed_orbit.cpp work_precision.cpp streamlines.cpp
+          trajectory_error.cpp
+  PUBLIC fieldlab::integrate)
+
+# nlohmann_json is header-only: it reads scene files and adds nothing to the link.
+fieldlab_core_library(scene
+  SOURCES scene.cpp scene_file.cpp field_codec.cpp particles_codec.cpp integrator_codec.cpp
+          scene_solver.cpp particle_system.cpp invariant.cpp output_file.cpp phase_portrait.cpp
+          scene_solution.cpp
+  PUBLIC fieldlab::fields fieldlab::integrate fieldlab::analysis
+  PRIVATE nlohmann_json::nlohmann_json)
+
+add_library(fieldlab_core INTERFACE)
+add_library(fieldlab::core ALIAS fieldlab_core)
+target_link_libraries(fieldlab_core INTERFACE
+  fieldlab::ode fieldlab::methods fieldlab::integrate fieldlab::fields fieldlab::analysis fieldlab::scene)

@@ -3,8 +3,7 @@ add_library(fieldlab_render STATIC
   render/view_transform.cpp
   render/axis_ticks.cpp
   render/scene_renderer.cpp
-  render/scene_solution.cpp
-  render/phase_portrait.cpp
+  render/render_input.h render/render_input.cpp
   render/scene_export.cpp
   render/run_status_label.h render/run_status_label.cpp
   render/gallery_text.h

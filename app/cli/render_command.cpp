@@ -3,7 +3,7 @@
 #include "offscreen_application.h"
 
 #include "render/scene_export.h"
-#include "render/scene_solution.h"
+#include "fieldlab/scene_solution.h"
 
 #include "fieldlab/scene_file.h"
 
@@ -83,7 +83,7 @@ int runRender(const std::vector<std::string> &argList, std::ostream &out, std::o
     RenderStyle style;
     style.scale = scale * std::max(1.0, size.height() / 1000.0);
     QString error;
-    if (!exportPicture(solution.renderInput(scene, time), style, QString::fromStdString(output), size, &error)) {
+    if (!exportPicture(renderInput(solution, scene, time), style, QString::fromStdString(output), size, &error)) {
         err << "fieldlab-cli render: " << error.toStdString() << "\n";
         return kExitFailure;
     }

@@ -1,4 +1,4 @@
-// The descriptions of the compiled fields (core/src/presets.cpp), for lupdate: the scene panel shows
+// The descriptions of the compiled fields (core/fields/src/presets.cpp), for lupdate: the scene panel shows
 // them translated in the context "Presets" (presetDescription()). Kept by hand: test_ui_translations
 // fails when this list and presetCatalog() differ.
 #pragma once

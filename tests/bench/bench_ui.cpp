@@ -17,7 +17,7 @@
 
 #include "bench_arguments.h"
 #include "render/render_input.h"
-#include "render/scene_solution.h"
+#include "fieldlab/scene_solution.h"
 #include "render/scene_renderer.h"
 #include "widgets/canvas_widget.h"
 #include "widgets/compute_engine.h"

@@ -9,7 +9,7 @@
 #include "recording_device.h"
 #include "ui_support.h"
 
-#include "render/scene_solution.h"
+#include "fieldlab/scene_solution.h"
 #include "widgets/lesson_overlay.h"
 #include "widgets/presentation_mode.h"
 #include "widgets/shortcuts_dialog.h"
@@ -103,7 +103,7 @@ Recorded recordAt(double scale, const Scene &scene, const SceneSolution &solutio
     style.scale = scale;
     RecordingDevice device(QSize(1200, 800));
     QPainter painter(&device);
-    SceneRenderer(style).paint(painter, QRectF(0, 0, 1200, 800), solution.renderInput(scene, std::nan("")));
+    SceneRenderer(style).paint(painter, QRectF(0, 0, 1200, 800), renderInput(solution, scene, std::nan("")));
     painter.end();
     Recorded r;
     const QColor euler(QString::fromStdString(scene.integrators[0].color));

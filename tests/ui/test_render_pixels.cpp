@@ -12,7 +12,7 @@
 // pixels within 3 pixels of the spiral through their angle and at least 3 pixels beyond r = 1.
 
 #include "render/scene_renderer.h"
-#include "render/scene_solution.h"
+#include "fieldlab/scene_solution.h"
 #include "render/view_transform.h"
 
 #include <QImage>
@@ -95,7 +95,7 @@ private slots:
         image.fill(Qt::white);
         {
             QPainter painter(&image);
-            renderer.paint(painter, QRectF(QPointF(0, 0), QSizeF(size)), solution.renderInput(scene, std::nan("")));
+            renderer.paint(painter, QRectF(QPointF(0, 0), QSizeF(size)), renderInput(solution, scene, std::nan("")));
         }
         const QRectF plot = renderer.plotRect(QRectF(QPointF(0, 0), QSizeF(size)));
         const ViewTransform view(scene.view, plot);

@@ -9,7 +9,7 @@
 #include "recording_device.h"
 
 #include "render/scene_renderer.h"
-#include "render/scene_solution.h"
+#include "fieldlab/scene_solution.h"
 
 #include "fieldlab/scene_file.h"
 
@@ -75,7 +75,7 @@ Painted record(const Scene &scene, const SceneSolution &solution, const RenderSt
     const SceneRenderer renderer(style);
     const QRectF target(QPointF(0, 0), QSizeF(size));
     QPainter painter(&device);
-    renderer.paint(painter, target, solution.renderInput(scene, std::nan("")));
+    renderer.paint(painter, target, renderInput(solution, scene, std::nan("")));
     painter.end();
     return {device.calls(), renderer.plotRect(target)};
 }
@@ -322,7 +322,7 @@ private slots:
         clock.restart();
         {
             QPainter painter(&image);
-            SceneRenderer(style).paint(painter, QRectF(QPointF(0, 0), QSizeF(size)), solution.renderInput(scene, std::nan("")));
+            SceneRenderer(style).paint(painter, QRectF(QPointF(0, 0), QSizeF(size)), renderInput(solution, scene, std::nan("")));
         }
         const qint64 rasterMs = clock.elapsed();
         QVERIFY2(rasterMs < kQuickMs, qPrintable(QStringLiteral("painting took %1 ms").arg(rasterMs)));

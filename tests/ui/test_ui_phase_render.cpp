@@ -9,7 +9,7 @@
 #include "recording_device.h"
 
 #include "render/scene_renderer.h"
-#include "render/scene_solution.h"
+#include "fieldlab/scene_solution.h"
 #include "render/view_transform.h"
 
 #include "fieldlab/scene_file.h"
@@ -46,7 +46,7 @@ Painted record(const Scene &scene, const SceneSolution &solution, QSize size = Q
     const SceneRenderer renderer;
     const QRectF target(QPointF(0, 0), QSizeF(size));
     QPainter painter(&device);
-    renderer.paint(painter, target, solution.renderInput(scene, std::nan("")));
+    renderer.paint(painter, target, renderInput(solution, scene, std::nan("")));
     painter.end();
     return {device.calls(), renderer.plotRect(target)};
 }

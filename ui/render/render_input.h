@@ -4,7 +4,8 @@
 
 #include "fieldlab/integrator.h"
 #include "fieldlab/scene.h"
-#include "render/phase_portrait.h"
+#include "fieldlab/phase_portrait.h"
+#include "fieldlab/scene_solution.h"
 
 #include <cmath>
 #include <limits>
@@ -45,5 +46,9 @@ struct RenderStyle {
     bool legend = true;
     bool title = true;
 };
+
+/// The renderer's view of a solved scene at time t (NaN: whole trajectories); solution must
+/// have been solved for scene, and both must outlive the result (it points into them).
+RenderInput renderInput(const SceneSolution &solution, const Scene &scene, double time);
 
 } // namespace fieldlab

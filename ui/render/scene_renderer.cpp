@@ -5,6 +5,7 @@
 
 #include "fieldlab/methods.h"
 #include "fieldlab/particle_system.h"
+#include "fieldlab/streamlines.h"
 
 #include <QCoreApplication>
 #include <QFont>
@@ -294,55 +295,33 @@ void SceneRenderer::paintArrows(QPainter &p, const ViewTransform &view, const Re
 
 void SceneRenderer::paintStreamlines(QPainter &p, const ViewTransform &view, const RenderInput &input) const
 {
-    const System &field = *input.field;
-    const int n = field.dimension();
     const ViewDef &v = view.view();
     if (v.logScale[0] || v.logScale[1])
         return;
-    Vector x = probeState(input, n), k1(n), k2(n), k3(n), k4(n), stage(n);
-    const double t = std::isfinite(input.time) ? input.time : input.scene->time.t0;
-    const double pixelStep = 2.0 * m_style.scale;
+    // Traced in pixels (fixed steps of 2 px, at most 60 each way from a 14 × 14 grid): a
+    // streamline shows direction only.
+    StreamlineDef def;
+    def.axes = v.axes;
+    def.unit = {view.worldPerPixelX(), view.worldPerPixelY()};
+    def.step = 2.0 * m_style.scale;
+    def.maxSteps = 60;
+    def.t = std::isfinite(input.time) ? input.time : input.scene->time.t0;
+    const QPointF corner0 = view.toWorld(view.plot().topLeft()), corner1 = view.toWorld(view.plot().bottomRight());
+    def.xRange = {corner0.x(), corner1.x()};
+    def.yRange = {corner0.y(), corner1.y()};
+    Vector start = probeState(input, input.field->dimension());
     const int grid = 14;
     p.setPen(QPen(QColor(120, 150, 190, 150), 1.0 * m_style.scale));
-    // Steps are normalised to a fixed length in pixels: a streamline shows direction only.
-    auto direction = [&](const Vector &at, Vector &out) {
-        field.evaluate(t, at, out);
-        const double px = out[v.axes[0]] / view.worldPerPixelX(), py = out[v.axes[1]] / view.worldPerPixelY();
-        const double m = std::hypot(px, py);
-        if (!(m > 0) || !std::isfinite(m))
-            return false;
-        out /= m;
-        return true;
-    };
     for (int j = 0; j < grid; ++j)
         for (int i = 0; i < grid; ++i)
-            for (double sign : {1.0, -1.0}) {
-                const QPointF start(view.plot().left() + (i + 0.5) * view.plot().width() / grid,
-                                    view.plot().top() + (j + 0.5) * view.plot().height() / grid);
-                const QPointF w = view.toWorld(start);
-                x[v.axes[0]] = w.x();
-                x[v.axes[1]] = w.y();
+            for (double direction : {1.0, -1.0}) {
+                const QPointF w = view.toWorld(QPointF(view.plot().left() + (i + 0.5) * view.plot().width() / grid,
+                                                       view.plot().top() + (j + 0.5) * view.plot().height() / grid));
+                start[v.axes[0]] = w.x();
+                start[v.axes[1]] = w.y();
                 QPolygonF line;
-                line << start;
-                for (int s = 0; s < 60; ++s) {
-                    if (!direction(x, k1))
-                        break;
-                    const double hs = sign * pixelStep;
-                    stage = x + 0.5 * hs * k1;
-                    if (!direction(stage, k2))
-                        break;
-                    stage = x + 0.5 * hs * k2;
-                    if (!direction(stage, k3))
-                        break;
-                    stage = x + hs * k3;
-                    if (!direction(stage, k4))
-                        break;
-                    x += hs / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
-                    const QPointF q = view.toPixel(x[v.axes[0]], x[v.axes[1]]);
-                    if (!view.plot().contains(q))
-                        break;
-                    line << q;
-                }
+                for (const auto &[x, y] : traceStreamline(*input.field, start, direction, def))
+                    line << view.toPixel(x, y);
                 if (line.size() > 1)
                     p.drawPolyline(line);
             }

@@ -10,6 +10,7 @@
 
 #include "fieldlab/invariant.h"
 #include "fieldlab/reference_solution.h"
+#include "fieldlab/trajectory_error.h"
 
 #include <QComboBox>
 #include <QFileDialog>
@@ -94,46 +95,6 @@ std::shared_ptr<SweepAnalysis> computeSweep(const Scene &scene, int seed)
     return analysis;
 }
 
-/// ‖run − reference‖∞ at the times both have (the frames t0 + kΔ and t1).
-PlotSeries errorAlong(const Trajectory &run, const Trajectory &reference, double interval)
-{
-    PlotSeries series;
-    const double slack = 1e-6 * interval;
-    std::size_t j = 0;
-    for (std::size_t i = 0; i < run.size(); ++i) {
-        while (j < reference.size() && std::abs(reference.times[j] - run.times[0]) < std::abs(run.times[i] - run.times[0]) - slack)
-            ++j;
-        if (j >= reference.size())
-            break;
-        if (std::abs(reference.times[j] - run.times[i]) <= slack) {
-            series.x << run.times[i];
-            series.y << (run.state(i) - reference.state(j)).cwiseAbs().maxCoeff();
-        }
-    }
-    return series;
-}
-
-/// The samples of run that are the start or the end of an accepted step (not frames between).
-std::vector<std::size_t> stepEnds(const Trajectory &run)
-{
-    std::vector<std::size_t> list;
-    if (run.size() == 0)
-        return list;
-    list.push_back(0);
-    const double t0 = run.times[0];
-    std::size_t i = 1;
-    for (const StepRecord &s : run.steps) {
-        if (!s.accepted)
-            continue;
-        const double end = std::abs(s.t + s.h - t0);
-        while (i < run.size() && std::abs(run.times[i] - t0) < end * (1 - 1e-12))
-            ++i;
-        if (i < run.size() && std::abs(std::abs(run.times[i] - t0) - end) <= 1e-12 * end)
-            list.push_back(i++);
-    }
-    return list;
-}
-
 std::shared_ptr<TrajectoryAnalysis> computeTrajectories(const Scene &scene, int seed, RunControl &control)
 {
     auto analysis = std::make_shared<TrajectoryAnalysis>();
@@ -163,10 +124,9 @@ std::shared_ptr<TrajectoryAnalysis> computeTrajectories(const Scene &scene, int 
         const QString name = names[int(k)];
         const QColor color = colorOf(integrator);
         if (reference.ok || reference.trajectory.size() > 0) {
-            PlotSeries error = errorAlong(run, reference.trajectory, scene.time.frame);
-            error.name = name;
-            error.color = color;
-            analysis->errors.push_back(std::move(error));
+            const ErrorSeries error = errorAlong(run, reference.trajectory, scene.time.frame);
+            analysis->errors.push_back({name, color, QVector<double>(error.t.begin(), error.t.end()),
+                                        QVector<double>(error.error.begin(), error.error.end())});
         }
         StepSeries steps{name, color, {}, {}, {}, {}};
         for (const StepRecord &s : run.steps) {

@@ -2,7 +2,7 @@
 
 #include "fieldlab/particle_system.h"
 #include "fieldlab/scene_solver.h"
-#include "render/scene_solution.h"
+#include "fieldlab/scene_solution.h"
 
 #include <QMetaObject>
 #include <QPointer>

@@ -21,7 +21,7 @@
 #include "widgets/export_size_dialog.h"
 #include "widgets/scene_recovery.h"
 #include "widgets/window_settings.h"
-#include "render/scene_solution.h"
+#include "fieldlab/scene_solution.h"
 
 #include "fieldlab/presets.h"
 #include "fieldlab/scene_file.h"

@@ -3,7 +3,7 @@
 // of closed orbits), computed off the UI thread only while a layer is shown, the stale search
 // cancelled as soon as the field, its parameters, the view or the seeds change.
 
-#include "render/phase_portrait.h"
+#include "fieldlab/phase_portrait.h"
 
 #include <QObject>
 #include <QThreadPool>

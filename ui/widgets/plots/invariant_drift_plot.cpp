@@ -6,7 +6,7 @@ namespace fieldlab {
 
 namespace {
 
-// The names of the built-in invariants (core/src/invariant.cpp), for lupdate: the title shows them
+// The names of the built-in invariants (core/scene/src/invariant.cpp), for lupdate: the title shows them
 // translated (context "Invariant"); a scene's own invariant name is shown as written.
 [[maybe_unused]] const char *const kInvariantNames[] = {
     QT_TRANSLATE_NOOP("Invariant", "radius²"),

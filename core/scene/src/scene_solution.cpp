@@ -1,4 +1,4 @@
-#include "render/scene_solution.h"
+#include "fieldlab/scene_solution.h"
 
 #include "fieldlab/both_directions.h"
 #include "fieldlab/reference_solution.h"
@@ -7,20 +7,6 @@
 #include <cmath>
 
 namespace fieldlab {
-
-RenderInput SceneSolution::renderInput(const Scene &scene, double time) const
-{
-    RenderInput input;
-    input.scene = &scene;
-    input.field = field.get();
-    input.time = time;
-    for (const SceneRun &run : runs)
-        input.runs.push_back({run.integrator, run.seed, &run.trajectory, run.result.status});
-    for (const Trajectory &e : exact)
-        input.exact.push_back(e.size() > 0 ? &e : nullptr);
-    input.phase = &phase;
-    return input;
-}
 
 Trajectory exactCurve(const System &field, const Scene &scene, const std::vector<double> &seed, RunControl *control)
 {

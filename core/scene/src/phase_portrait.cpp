@@ -1,4 +1,4 @@
-#include "render/phase_portrait.h"
+#include "fieldlab/phase_portrait.h"
 
 #include <algorithm>
 #include <cstdio>

@@ -2,7 +2,7 @@
 // Particle scenes: point masses in the plane and the effects (forces, contacts) that act on them.
 // Only the effects a scene lists are built and evaluated. Each effect's behaviour (scene-file
 // name, reader and writer, force, Jacobian, what the picture draws) is registered once, in its file
-// core/src/effects/<name>.h.
+// core/scene/src/effects/<name>.h.
 
 #include "fieldlab/field_def.h"
 
@@ -64,7 +64,7 @@ struct GroundDef {
 };
 
 /// Every effect, in the order their forces are summed (wind right after drag, so that wind at
-/// w = 0 gives drag's f bit for bit). Each has its file core/src/effects/<name>.h.
+/// w = 0 gives drag's f bit for bit). Each has its file core/scene/src/effects/<name>.h.
 using EffectDef = std::variant<GravityDef, DragDef, WindDef, SpringDef, FieldForceDef, GroundDef>;
 
 /// The type name of an effect, as in scene files: "gravity", "drag", "wind", "spring", "field-force", "ground".

@@ -1,8 +1,8 @@
 #pragma once
-// A scene solved for display: its field, every run and the exact curves, ready to render.
+// A scene solved for display: its field, every run, the exact curves and the phase-plane layers,
+// all a picture of it needs (fieldlab-cli render draws it with renderInput(), render_input.h).
 
-#include "render/render_input.h"
-
+#include "fieldlab/phase_portrait.h"
 #include "fieldlab/scene_solver.h"
 
 #include <memory>
@@ -15,9 +15,6 @@ struct SceneSolution {
     std::vector<SceneRun> runs;
     std::vector<Trajectory> exact; ///< per seed; empty trajectories where there is no exact solution
     PhasePortrait phase;           ///< the phase-plane layers the scene shows (ShowDef)
-
-    /// The renderer's view of it at time t (NaN: whole trajectories).
-    RenderInput renderInput(const Scene &scene, double time) const;
 };
 
 /// The exact solution from seed sampled densely enough to draw (at least 400 points); without a

@@ -1,5 +1,5 @@
 #pragma once
-// What one particle effect registers, once, in its own file core/src/effects/<name>.h: a
+// What one particle effect registers, once, in its own file core/scene/src/effects/<name>.h: a
 // specialisation of EffectTraits<Def> for its definition struct (particles.h). The particle system
 // (forces, Jacobians, energy, counters), the scene-file codec (reader, writer, the "type" name),
 // effectTypeName() and the renderer's shapes all come from it; effect_list.h includes every file.
