@@ -25,6 +25,12 @@ function(fieldlab_core_library name)
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${name}/include>)
   target_link_libraries(fieldlab_${name} PUBLIC ${ARG_PUBLIC} PRIVATE fieldlab::warnings ${ARG_PRIVATE})
   set_target_properties(fieldlab_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  # "name:dep,dep" for tests/check_core_layers.cmake, which checks every include against it.
+  set(layers ${ARG_PUBLIC} ${ARG_PRIVATE})
+  list(FILTER layers INCLUDE REGEX "^fieldlab::")
+  list(TRANSFORM layers REPLACE "^fieldlab::" "")
+  list(JOIN layers "," layers)
+  set_property(GLOBAL APPEND PROPERTY FIELDLAB_CORE_LAYERS "${name}:${layers}")
 endfunction()
 
 fieldlab_core_library(ode
@@ -49,7 +55,7 @@ fieldlab_core_library(integrate
   PUBLIC fieldlab::methods)
 
 fieldlab_core_library(fields
-  SOURCES presets.cpp expression_system.cpp symbolic_jacobian.cpp drawn_field.cpp
+  SOURCES presets.cpp expression_system.cpp symbolic_jacobian.cpp drawn_field.cpp plane_field.cpp
   PUBLIC fieldlab::ode
   PRIVATE muparser::muparser PkgConfig::GiNaC)
 

@@ -93,6 +93,13 @@ add_subdirectory(docs)
 add_test(NAME core_has_no_qt
          COMMAND ${CMAKE_COMMAND} -DCORE_DIR=${PROJECT_SOURCE_DIR}/core
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_core_has_no_qt.cmake)
+# Each core library includes only its own headers and those of the libraries it links.
+get_property(core_layers GLOBAL PROPERTY FIELDLAB_CORE_LAYERS)
+string(REPLACE ";" "|" core_layers "${core_layers}")
+add_test(NAME core_layers
+         COMMAND ${CMAKE_COMMAND} -DCORE_DIR=${PROJECT_SOURCE_DIR}/core "-DLAYERS=${core_layers}"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_core_layers.cmake)
+set_tests_properties(core_has_no_qt core_layers PROPERTIES LABELS core)
 
 if(FIELDLAB_BUILD_BENCH)
   add_subdirectory(bench)

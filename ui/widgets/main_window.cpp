@@ -23,6 +23,7 @@
 #include "widgets/window_settings.h"
 #include "fieldlab/scene_solution.h"
 
+#include "fieldlab/expression_system.h"
 #include "fieldlab/presets.h"
 #include "fieldlab/scene_file.h"
 

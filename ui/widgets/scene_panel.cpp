@@ -1,5 +1,6 @@
 #include "widgets/scene_panel.h"
 
+#include "fieldlab/expression_system.h"
 #include "fieldlab/presets.h"
 #include "render/gallery_text.h"
 #include "widgets/jacobian_view.h"

@@ -1,5 +1,6 @@
 #include "fieldlab/scene.h"
-#include "fieldlab/drawn_field.h"
+#include "fieldlab/plane_field.h"
+#include "fieldlab/presets.h"
 #include "fieldlab/particle_system.h"
 
 #include <stdexcept>
@@ -43,21 +44,6 @@ std::vector<std::vector<double>> initialStates(const Scene &scene)
     const ParticleSystem system(*particles);
     const Vector x0 = system.initialState();
     return {std::vector<double>(x0.data(), x0.data() + x0.size())};
-}
-
-std::unique_ptr<System> buildPlaneField(const PlaneFieldDef &field)
-{
-    return std::visit(
-        [](const auto &def) -> std::unique_ptr<System> {
-            using T = std::decay_t<decltype(def)>;
-            if constexpr (std::is_same_v<T, PresetFieldDef>)
-                return makePreset(def.name, def.parameters);
-            else if constexpr (std::is_same_v<T, ExpressionDef>)
-                return std::make_unique<ExpressionSystem>(def);
-            else
-                return std::make_unique<DrawnField>(def);
-        },
-        field);
 }
 
 std::unique_ptr<System> buildSystem(const FieldDef &field)

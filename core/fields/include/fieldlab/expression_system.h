@@ -1,6 +1,7 @@
 #pragma once
 // Fields typed by the user, evaluated by muparser (arithmetic only: no I/O, no callbacks).
 
+#include "fieldlab/expression_def.h"
 #include "fieldlab/presets.h"
 #include "fieldlab/symbolic_jacobian.h"
 #include "fieldlab/system.h"
@@ -25,19 +26,6 @@ private:
     int m_component, m_position;
     std::string m_reason;
 };
-
-/// What a typed field is made of.
-struct ExpressionDef {
-    std::vector<std::string> variables{"x", "y"}; ///< state names, one per component
-    std::vector<std::string> rhs;                 ///< f components, one per variable
-    std::map<std::string, double> parameters;     ///< named constants
-    /// Optional closed form in t and the initial values named <variable>0 (x0, y0, …) and t0.
-    std::vector<std::string> exact;
-};
-
-/// Limits that keep a typed field harmless and fast.
-inline constexpr std::size_t kMaxExpressionLength = 4096;
-inline constexpr std::size_t kMaxExpressionComponents = 64;
 
 /// f(X, t) from expressions. Construction validates everything and throws ExpressionError.
 class ExpressionSystem final : public System {

@@ -1,11 +1,10 @@
 #pragma once
-// The kinds of plane field a scene (or a field force) can name.
+// The kinds of plane field a scene (or a field force) can name, as data (plane_field.h builds them).
 
-#include "fieldlab/expression_system.h"
-#include "fieldlab/presets.h"
+#include "fieldlab/expression_def.h"
+#include "fieldlab/parameter_values.h"
 
 #include <array>
-#include <memory>
 #include <string>
 #include <variant>
 #include <vector>
@@ -28,8 +27,5 @@ struct DrawnFieldDef {
 
 /// A field of the plane, or of a state: what a scene or a field force names.
 using PlaneFieldDef = std::variant<PresetFieldDef, ExpressionDef, DrawnFieldDef>;
-
-/// The system a plane field describes. Throws std::invalid_argument or ExpressionError.
-std::unique_ptr<System> buildPlaneField(const PlaneFieldDef &field);
 
 } // namespace fieldlab

@@ -1,6 +1,7 @@
 #pragma once
 // Compiled fields with analytic Jacobians and, where one exists, their exact solution.
 
+#include "fieldlab/parameter_values.h"
 #include "fieldlab/system.h"
 
 #include <map>
@@ -15,8 +16,6 @@ struct ParameterInfo {
     double value;            ///< default
     std::string description; ///< "decay rate, 1/s"
 };
-
-using ParameterValues = std::map<std::string, double>;
 
 /// A named field of the gallery: `rotation`, `van-der-pol`, `robertson`, …
 struct PresetInfo {

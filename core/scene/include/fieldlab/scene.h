@@ -5,6 +5,7 @@
 #include "fieldlab/field_def.h"
 #include "fieldlab/particles.h"
 #include "fieldlab/solver_def.h"
+#include "fieldlab/system.h"
 
 #include <array>
 #include <memory>

@@ -3,7 +3,7 @@
 
 #include "effect_traits.h"
 
-#include "fieldlab/field_def.h"
+#include "fieldlab/plane_field.h"
 #include "fieldlab/system.h"
 
 #include <algorithm>

@@ -1,0 +1,26 @@
+#pragma once
+// A typed field as data: its variables, right-hand sides, parameters and closed form, as texts
+// (expression_system.h checks and evaluates them).
+
+#include "fieldlab/parameter_values.h"
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace fieldlab {
+
+/// What a typed field is made of.
+struct ExpressionDef {
+    std::vector<std::string> variables{"x", "y"}; ///< state names, one per component
+    std::vector<std::string> rhs;                 ///< f components, one per variable
+    ParameterValues parameters;                   ///< named constants
+    /// Optional closed form in t and the initial values named <variable>0 (x0, y0, …) and t0.
+    std::vector<std::string> exact;
+};
+
+/// Limits that keep a typed field harmless and fast.
+inline constexpr std::size_t kMaxExpressionLength = 4096;
+inline constexpr std::size_t kMaxExpressionComponents = 64;
+
+} // namespace fieldlab
