@@ -57,17 +57,32 @@ function(fieldlab_add_qtest name)
   fieldlab_test_usage(${name})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/support)
-  set_target_properties(${name} PROPERTIES AUTOMOC ON RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  # moc for the suite's own Q_OBJECT class, which its source includes as "<stem>.moc". Not AUTOMOC:
+  # it hands moc every include directory, and moc then reads Qt Test and Eigen through before it
+  # reaches the class (about 1 s a suite; 0.02 s without them, for the same output, the class and
+  # its macros being in the suite's own file).
+  set(moc_dir ${CMAKE_CURRENT_BINARY_DIR}/${name}_moc)
+  file(MAKE_DIRECTORY ${moc_dir})
+  target_include_directories(${name} PRIVATE ${moc_dir})
+  foreach(source IN LISTS ARG_SOURCES)
+    cmake_path(ABSOLUTE_PATH source BASE_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR} OUTPUT_VARIABLE path)
+    file(STRINGS ${path} declares REGEX "Q_OBJECT")
+    if(declares)
+      cmake_path(GET path STEM stem)
+      add_custom_command(OUTPUT ${moc_dir}/${stem}.moc
+                         COMMAND Qt6::moc ${path} -o ${moc_dir}/${stem}.moc
+                         DEPENDS ${path} Qt6::moc COMMENT "moc ${stem}.cpp" VERBATIM)
+      target_sources(${name} PRIVATE ${moc_dir}/${stem}.moc)
+      set_property(SOURCE ${path} APPEND PROPERTY OBJECT_DEPENDS ${moc_dir}/${stem}.moc)
+    endif()
+  endforeach()
   if(FIELDLAB_TEST_PCH)
     fieldlab_test_pch_name(pch "${ARG_LIBS}")
     if(NOT TARGET ${pch})
       message(FATAL_ERROR "${name}: no precompiled header for the suites that link '${ARG_LIBS}': add fieldlab_add_test_pch(${ARG_LIBS}) in tests/CMakeLists.txt")
     endif()
     target_precompile_headers(${name} REUSE_FROM ${pch})
-    # AUTOMOC's file is empty for most suites: loading the header (several hundred MB with the
-    # debug information) would cost it more than it saves.
-    set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/${name}_autogen/mocs_compilation.cpp
-                                PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
   endif()
   add_test(NAME ${name} COMMAND ${name})
   cmake_path(GET CMAKE_CURRENT_SOURCE_DIR FILENAME folder)
