@@ -12,6 +12,8 @@
 
 #include <cmath>
 
+Q_DECLARE_METATYPE(fieldlab::Tolerance)
+
 namespace fieldlab {
 
 namespace {
@@ -67,6 +69,76 @@ private slots:
         QCOMPARE(values.back(), to);
         for (std::size_t i = 1; i < values.size(); ++i)
             QVERIFY(std::abs(values[i] / values[i - 1] - values[1] / values[0]) < 1e-9);
+    }
+
+    // The sweep through an integrator's own setting v (the analysis dock's and bench's default):
+    // fixed h from 4v to v/8 by halves, v the third of 6 points; a tolerance in 7 points a decade
+    // apart down to max(10⁻³·v, 10⁻⁹); nothing for a setting that is not positive.
+    void sweepAround_data()
+    {
+        QTest::addColumn<QString>("method");
+        QTest::addColumn<bool>("adaptive");
+        QTest::addColumn<double>("h");
+        QTest::addColumn<Tolerance>("tolerance");
+        QTest::addColumn<double>("setting"); // currentSetting
+        QTest::addColumn<double>("from");
+        QTest::addColumn<double>("to");
+        QTest::addColumn<int>("count");
+        const Tolerance mixed = Tolerance::mixed(1e-6, 1e-6);
+        QTest::newRow("rk4 h 0.1") << "rk4" << false << 0.1 << mixed << 0.1 << 0.4 << 0.0125 << 6;
+        QTest::newRow("euler h 0.004") << "euler" << false << 0.004 << mixed << 0.004 << 0.016 << 0.0005 << 6;
+        QTest::newRow("dopri5 rtol 1e-4") << "dopri5" << true << 0.01 << Tolerance::mixed(1e-8, 1e-4) << 1e-4 << 1e-1
+                                          << 1e-7 << 7;
+        QTest::newRow("bs23 absolute 1e-2") << "bs23" << true << 0.01 << Tolerance::absolute(1e-2) << 1e-2 << 1e1
+                                            << 1e-5 << 7;
+        QTest::newRow("dopri5 rtol 0: atol") << "dopri5" << true << 0.01 << Tolerance::mixed(1e-5, 0) << 1e-5 << 1e-2
+                                             << 1e-8 << 7;
+        // radau5 has no fixed mode: adaptive whatever the flag says, so its tolerance is swept.
+        QTest::newRow("radau5 rtol 1e-3") << "radau5" << false << 0.01 << Tolerance::mixed(1e-3, 1e-3) << 1e-3 << 1.0
+                                          << 1e-6 << 7;
+        // 10⁻³·v below 10⁻⁹: the floor.
+        QTest::newRow("dopri5 rtol 1e-8: floor") << "dopri5" << true << 0.01 << Tolerance::mixed(1e-8, 1e-8) << 1e-8
+                                                 << 1e-3 << 1e-9 << 7;
+        QTest::newRow("dopri5 absolute 1e-12: floor") << "dopri5" << true << 0.01 << Tolerance::absolute(1e-12) << 1e-12
+                                                      << 1e-3 << 1e-9 << 7;
+        QTest::newRow("rk4 h 0") << "rk4" << false << 0.0 << mixed << 0.0 << 0.0 << 0.0 << 0;
+        QTest::newRow("rk4 h -0.1") << "rk4" << false << -0.1 << mixed << -0.1 << 0.0 << 0.0 << 0;
+        QTest::newRow("rk4 h NaN") << "rk4" << false << std::nan("") << mixed << std::nan("") << 0.0 << 0.0 << 0;
+        QTest::newRow("dopri5 absolute 0") << "dopri5" << true << 0.01 << Tolerance::absolute(0) << 0.0 << 0.0 << 0.0 << 0;
+        QTest::newRow("dopri5 rtol 0 atol -1") << "dopri5" << true << 0.01 << Tolerance::mixed(-1, 0) << -1.0 << 0.0
+                                               << 0.0 << 0;
+    }
+    void sweepAround()
+    {
+        QFETCH(QString, method);
+        QFETCH(bool, adaptive);
+        QFETCH(double, h);
+        QFETCH(Tolerance, tolerance);
+        QFETCH(double, setting);
+        QFETCH(double, from);
+        QFETCH(double, to);
+        QFETCH(int, count);
+        SolverDef solver;
+        solver.method = method.toStdString();
+        solver.adaptive = adaptive;
+        solver.h = h;
+        solver.tolerance = tolerance;
+        const double current = currentSetting(solver);
+        QVERIFY2(current == setting || (std::isnan(current) && std::isnan(setting)), qPrintable(QString::number(current)));
+        const SweepDef sweep = fieldlab::sweepAround(solver);
+        QCOMPARE(sweep.count, count);
+        // Relative 1e-12: the bounds are v times a power of ten or of two, a rounding or two.
+        QVERIFY2(std::abs(sweep.from - from) <= 1e-12 * from, qPrintable(QString::number(sweep.from, 'g', 17)));
+        QVERIFY2(std::abs(sweep.to - to) <= 1e-12 * to, qPrintable(QString::number(sweep.to, 'g', 17)));
+        const std::vector<double> values = fieldlab::sweepValues(sweep);
+        QCOMPARE(int(values.size()), count);
+        if (count == 0)
+            return;
+        const double ratio = isAdaptive(solver) ? 0.1 : 0.5;
+        for (std::size_t i = 1; i < values.size(); ++i)
+            QVERIFY2(std::abs(values[i] / values[i - 1] - ratio) < 1e-12, qPrintable(QString::number(values[i], 'g', 17)));
+        if (!isAdaptive(solver))
+            QVERIFY(std::abs(values[2] - setting) <= 1e-12 * setting); // h itself, the third point
     }
 
     void defaultSweepHasFivePoints()

@@ -86,6 +86,26 @@ SweepDef defaultSweep(const SolverDef &solver, double span)
     return {from, from / 32, 6};
 }
 
+double currentSetting(const SolverDef &solver)
+{
+    if (!isAdaptive(solver))
+        return solver.h;
+    const Tolerance &t = solver.tolerance;
+    return t.mode == ToleranceMode::Absolute ? t.tol : t.rtol > 0 ? t.rtol : t.atol;
+}
+
+SweepDef sweepAround(const SolverDef &solver)
+{
+    const double value = currentSetting(solver);
+    if (!(value > 0))
+        return {};
+    if (!isAdaptive(solver))
+        return {value * 4, value / 8, 6};
+    // No tighter than 1e-9: the reference solve runs at 1e-10, and a point at it measures nothing.
+    const double tightest = std::max(value * 1e-3, 1e-9);
+    return {tightest * 1e6, tightest, 7};
+}
+
 WorkPrecisionResult runWorkPrecision(const System &system, const InitialValueProblem &ivp,
                                      const WorkPrecisionDef &def)
 {

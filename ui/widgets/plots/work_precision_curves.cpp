@@ -1,31 +1,9 @@
 #include "widgets/plots/work_precision_curves.h"
 
-#include "fieldlab/methods.h"
-
 #include <algorithm>
 #include <cmath>
 
 namespace fieldlab {
-
-double currentSetting(const SolverDef &solver)
-{
-    if (!isAdaptive(solver))
-        return solver.h;
-    const Tolerance &t = solver.tolerance;
-    return t.mode == ToleranceMode::Absolute ? t.tol : t.rtol > 0 ? t.rtol : t.atol;
-}
-
-SweepDef sweepAround(const SolverDef &solver)
-{
-    const double value = currentSetting(solver);
-    if (!(value > 0))
-        return {};
-    if (!isAdaptive(solver))
-        return {value * 4, value / 8, 6};
-    // No tighter than 1e-9: the reference solve runs at 1e-10, and a point at it measures nothing.
-    const double tightest = std::max(value * 1e-3, 1e-9);
-    return {tightest * 1e6, tightest, 7};
-}
 
 QStringList uniqueNames(const std::vector<std::string> &methods)
 {

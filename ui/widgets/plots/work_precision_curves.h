@@ -1,5 +1,5 @@
 #pragma once
-// Work–precision sweeps around an integrator's settings, and from a run to the curves of the accuracy-vs-cost and convergence plots: one per
+// From a work–precision run to the curves of the accuracy-vs-cost and convergence plots: one per
 // method of the run, in its order. Shared by the analysis dock and `fieldlab-cli bench --plot`.
 
 #include "widgets/plots/accuracy_cost_plot.h"
@@ -10,14 +10,6 @@
 #include <vector>
 
 namespace fieldlab {
-
-/// The h (fixed step) or the tolerance (adaptive: rtol of a mixed one) the integrator runs at.
-double currentSetting(const SolverDef &solver);
-
-/// A sweep through the integrator's own setting, so that its curve shows where it stands: h from
-/// 4h to h/8 by halves (6 points, h the third), or seven decades of tolerance down to 10⁻³ times
-/// its own, but no tighter than 10⁻⁹ (the reference's 10⁻¹⁰ would be measured against itself).
-SweepDef sweepAround(const SolverDef &solver);
 
 /// The legend names of a list of methods: each method once, repeats numbered ("rk4", "rk4 #2").
 QStringList uniqueNames(const std::vector<std::string> &methods);

@@ -76,6 +76,16 @@ std::vector<double> sweepValues(const SweepDef &sweep);
 /// The sweep used for a method when its own is empty, for an interval of the given span.
 SweepDef defaultSweep(const SolverDef &solver, double span);
 
+/// The setting v a solver runs at: h (fixed step), or the tolerance (adaptive): tol of an absolute
+/// one, rtol of a mixed one (atol when rtol is 0).
+double currentSetting(const SolverDef &solver);
+
+/// A sweep through the solver's own setting v = currentSetting(solver), so that its curve shows
+/// where it stands: h from 4v to v/8 by halves (6 points, v the third), or seven decades of
+/// tolerance from 10⁶·t down to t = max(10⁻³·v, 10⁻⁹) (7 points; no tighter than 10⁻⁹, since the
+/// reference solve runs at 10⁻¹⁰). Empty (count 0) when v is not positive.
+SweepDef sweepAround(const SolverDef &solver);
+
 /// Runs every method over its sweep on (system, ivp), against one reference computed once.
 WorkPrecisionResult runWorkPrecision(const System &system, const InitialValueProblem &ivp,
                                      const WorkPrecisionDef &def);
