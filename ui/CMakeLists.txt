@@ -1,4 +1,5 @@
-# fieldlab_render: QtGui only. Paints a scene on any QPaintDevice (widget, QImage, SVG, PDF).
+# fieldlab_render: QtGui only. Paints a scene, and the accuracy-vs-cost picture, on any QPaintDevice
+# (widget, QImage, SVG, PDF).
 add_library(fieldlab_render STATIC
   render/view_transform.cpp
   render/axis_ticks.cpp
@@ -7,6 +8,7 @@ add_library(fieldlab_render STATIC
   render/scene_export.cpp
   render/run_status_label.h render/run_status_label.cpp
   render/gallery_text.h
+  render/cost_plot.h render/cost_plot.cpp
 )
 target_include_directories(fieldlab_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fieldlab_render PUBLIC fieldlab::core Qt6::Gui Qt6::Svg PRIVATE fieldlab::warnings)

@@ -2,6 +2,33 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="fr_FR" sourcelanguage="en">
 <context>
+    <name>CostPlot</name>
+    <message>
+        <source>Accuracy against cost</source>
+        <translation>Précision en fonction du coût</translation>
+    </message>
+    <message>
+        <source>wall time, s</source>
+        <translation>temps écoulé, s</translation>
+    </message>
+    <message>
+        <source>f evaluations</source>
+        <translation>évaluations de f</translation>
+    </message>
+    <message>
+        <source>error at t1, ‖x − x_ref‖∞</source>
+        <translation>erreur en t1, ‖x − x_ref‖∞</translation>
+    </message>
+    <message>
+        <source>current settings</source>
+        <translation>réglages actuels</translation>
+    </message>
+    <message>
+        <source>%1: current settings</source>
+        <translation>%1&#xa0;: réglages actuels</translation>
+    </message>
+</context>
+<context>
     <name>Gallery</name>
     <message>
         <source>Euler spirals out</source>
@@ -668,33 +695,6 @@
     <message>
         <source>stable manifold</source>
         <translation>variété stable</translation>
-    </message>
-</context>
-<context>
-    <name>fieldlab::AccuracyCostPlot</name>
-    <message>
-        <source>Accuracy against cost</source>
-        <translation>Précision en fonction du coût</translation>
-    </message>
-    <message>
-        <source>wall time, s</source>
-        <translation>temps écoulé, s</translation>
-    </message>
-    <message>
-        <source>f evaluations</source>
-        <translation>évaluations de f</translation>
-    </message>
-    <message>
-        <source>error at t1, ‖x − x_ref‖∞</source>
-        <translation>erreur en t1, ‖x − x_ref‖∞</translation>
-    </message>
-    <message>
-        <source>%1: current settings</source>
-        <translation>%1&#xa0;: réglages actuels</translation>
-    </message>
-    <message>
-        <source>current settings</source>
-        <translation>réglages actuels</translation>
     </message>
 </context>
 <context>

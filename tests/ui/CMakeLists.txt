@@ -28,6 +28,9 @@ fieldlab_add_qtest(test_ui_analysis_dock SOURCES test_analysis_dock.cpp ui_suppo
 
 fieldlab_add_qtest(test_ui_render_pixels SOURCES test_render_pixels.cpp LIBS fieldlab_render)
 
+# The accuracy-vs-cost picture fieldlab-cli bench --plot draws (render/cost_plot.h), without widgets.
+fieldlab_add_qtest(test_ui_cost_plot SOURCES test_cost_plot.cpp recording_device.h LIBS fieldlab_render)
+
 fieldlab_add_qtest(test_ui_renderer SOURCES test_renderer.cpp recording_device.h LIBS fieldlab_render)
 target_compile_definitions(test_ui_renderer PRIVATE FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")
 

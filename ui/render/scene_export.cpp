@@ -39,11 +39,11 @@ std::optional<QString> writePictureFile(const QString &fileName, const QByteArra
     return std::nullopt;
 }
 
-bool exportPicture(const RenderInput &input, const RenderStyle &style, const QString &fileName, const QSize &size,
-                   QString *error)
+bool exportPainting(const QString &fileName, const QSize &size, const QString &title,
+                    const std::function<void(QPainter &, const QRectF &)> &paint, QString *error)
 {
-    const SceneRenderer renderer(style);
     const QString suffix = QFileInfo(fileName).suffix().toLower();
+    const QRectF target(QPointF(0, 0), QSizeF(size));
     auto fail = [&](const QString &why) {
         if (error != nullptr)
             *error = fileName + QStringLiteral(": ") + why;
@@ -53,7 +53,6 @@ bool exportPicture(const RenderInput &input, const RenderStyle &style, const QSt
         return fail(QCoreApplication::translate("SceneExport", "size %1×%2 is outside 16…16384 pixels").arg(size.width()).arg(size.height()));
     if (auto problem = checkPictureFile(fileName))
         return fail(*problem);
-    const QString title = input.scene ? galleryText(input.scene->title) : QString();
     // The picture is made in memory and written in one piece (writePictureFile): a failed write
     // never leaves half a picture where a good file was.
     QByteArray bytes;
@@ -65,7 +64,7 @@ bool exportPicture(const RenderInput &input, const RenderStyle &style, const QSt
             return fail(QCoreApplication::translate("SceneExport", "out of memory for a %1×%2 picture").arg(size.width()).arg(size.height()));
         image.fill(Qt::white);
         QPainter painter(&image);
-        renderer.paint(painter, QRectF(QPointF(0, 0), QSizeF(size)), input);
+        paint(painter, target);
         painter.end();
         if (!image.save(&buffer, "PNG"))
             return fail(QCoreApplication::translate("SceneExport", "cannot encode the PNG"));
@@ -79,7 +78,7 @@ bool exportPicture(const RenderInput &input, const RenderStyle &style, const QSt
         QPainter painter;
         if (!painter.begin(&generator))
             return fail(QCoreApplication::translate("SceneExport", "cannot draw the SVG"));
-        renderer.paint(painter, QRectF(QPointF(0, 0), QSizeF(size)), input);
+        paint(painter, target);
         painter.end();
     } else {
         QPdfWriter writer(&buffer);
@@ -91,7 +90,7 @@ bool exportPicture(const RenderInput &input, const RenderStyle &style, const QSt
         QPainter painter;
         if (!painter.begin(&writer))
             return fail(QCoreApplication::translate("SceneExport", "cannot draw the PDF"));
-        renderer.paint(painter, QRectF(QPointF(0, 0), QSizeF(size)), input);
+        paint(painter, target);
         painter.end();
     }
     buffer.close();
@@ -101,6 +100,15 @@ bool exportPicture(const RenderInput &input, const RenderStyle &style, const QSt
         return false;
     }
     return true;
+}
+
+bool exportPicture(const RenderInput &input, const RenderStyle &style, const QString &fileName, const QSize &size,
+                   QString *error)
+{
+    const SceneRenderer renderer(style);
+    const QString title = input.scene ? galleryText(input.scene->title) : QString();
+    return exportPainting(fileName, size, title,
+                          [&](QPainter &painter, const QRectF &target) { renderer.paint(painter, target, input); }, error);
 }
 
 } // namespace fieldlab

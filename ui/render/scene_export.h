@@ -7,6 +7,7 @@
 #include <QSize>
 #include <QString>
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,6 +25,13 @@ std::optional<QString> checkPictureFile(const QString &fileName, const std::vect
 /// Writes a picture's bytes atomically (writeFileAtomically): the error ("FILE: cannot write the
 /// picture: no space left on the device") or nothing.
 std::optional<QString> writePictureFile(const QString &fileName, const QByteArray &bytes);
+
+/// Draws a picture with paint(painter, rect of size at the origin) into fileName as PNG (on white),
+/// SVG or PDF by the extension, title in the SVG's and PDF's metadata. Returns false and sets error
+/// (naming the file and why) on failure: a size outside 16…16384 px, a refused file
+/// (checkPictureFile), a failed write. The file is written whole or not at all.
+bool exportPainting(const QString &fileName, const QSize &size, const QString &title,
+                    const std::function<void(QPainter &, const QRectF &)> &paint, QString *error);
 
 /// Writes the picture to fileName; the format follows the extension (.png, .svg, .pdf).
 /// Returns false and sets error (naming the file and why) on failure. The file is written whole or

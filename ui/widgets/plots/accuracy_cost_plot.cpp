@@ -28,9 +28,8 @@ void AccuracyCostPlot::rebuild()
 {
     clearPlot();
     const bool time = m_axis == CostAxis::WallTime;
-    setLabels(tr("Accuracy against cost"),
-              time ? tr("wall time, s") : tr("f evaluations"),
-              tr("error at t1, ‖x − x_ref‖∞"));
+    const CostPlotTexts texts = costPlotTexts(m_axis);
+    setLabels(texts.title, texts.costLabel, texts.errorLabel);
     bool ringed = false;
     for (const CostCurve &curve : m_curves) {
         const QVector<double> &cost = time ? curve.seconds : curve.fEvals;
@@ -38,14 +37,14 @@ void AccuracyCostPlot::rebuild()
         if (curve.current < 0 || curve.current >= curve.error.size())
             continue;
         // The current settings: a large ring around the point, outside the legend.
-        QCPGraph *mark = addSeries(tr("%1: current settings").arg(curve.name), curve.color, false);
+        QCPGraph *mark = addSeries(currentSettingsOf(curve.name), curve.color, false);
         mark->setLineStyle(QCPGraph::lsNone);
         mark->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, QPen(curve.color, 3), Qt::NoBrush, 18));
         setLogData(mark, {cost[curve.current]}, {curve.error[curve.current]}, true, true);
         ringed = true;
     }
     if (ringed) { // one legend entry says what the rings mean
-        QCPGraph *key = addSeries(tr("current settings"), Qt::black);
+        QCPGraph *key = addSeries(texts.currentSettings, Qt::black);
         key->setLineStyle(QCPGraph::lsNone);
         key->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, QPen(Qt::black, 3), Qt::NoBrush, 14));
     }

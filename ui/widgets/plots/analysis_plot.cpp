@@ -1,6 +1,5 @@
 #include "widgets/plots/analysis_plot.h"
 
-#include "fieldlab/scene.h"
 #include "render/scene_export.h"
 
 #include <qcustomplot.h>
@@ -38,12 +37,6 @@ void styleAxis(QCPAxis *axis)
 }
 
 } // namespace
-
-QColor integratorColor(int index)
-{
-    const auto &palette = integratorPalette();
-    return QColor(QString::fromStdString(palette[std::size_t(index) % palette.size()]));
-}
 
 AnalysisPlot::AnalysisPlot(QWidget *parent) : QWidget(parent), m_plot(new QCustomPlot(this))
 {

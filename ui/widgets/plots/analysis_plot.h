@@ -3,6 +3,8 @@
 // integrators' colour-blind-safe colours), log axes where asked, a legend, and export to PNG, SVG
 // and PDF by the file's extension.
 
+#include "render/cost_plot.h" // integratorColor
+
 #include <QColor>
 #include <QSize>
 #include <QStringList>
@@ -15,9 +17,6 @@ class QCPTextElement;
 class QCustomPlot;
 
 namespace fieldlab {
-
-/// The colour of the i-th integrator: the scene palette (Okabe–Ito), as the canvas draws it.
-QColor integratorColor(int index);
 
 /// A named series of (x, y) samples of one integrator.
 struct PlotSeries {

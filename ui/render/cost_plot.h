@@ -1,0 +1,107 @@
+#pragma once
+// Accuracy against cost drawn by QPainter on any paint device (QtGui only): log–log final error
+// against f evaluations or wall time, one polyline with markers per method, the integrator's
+// current settings ringed, decade ticks, a legend. `fieldlab-cli bench --plot` draws it without
+// Qt Widgets; the window's interactive AccuracyCostPlot shows the same curves and texts.
+
+#include "fieldlab/scene.h"
+#include "fieldlab/work_precision.h"
+
+#include <QColor>
+#include <QPainter>
+#include <QRectF>
+#include <QSize>
+#include <QString>
+#include <QStringList>
+#include <QVector>
+
+#include <string>
+#include <vector>
+
+namespace fieldlab {
+
+/// The colour of the i-th integrator: the scene palette (Okabe–Ito), as the canvas draws it.
+QColor integratorColor(int index);
+
+/// The legend names of a list of methods: each method once, repeats numbered ("rk4", "rk4 #2").
+QStringList uniqueNames(const std::vector<std::string> &methods);
+
+/// How method i of a run is drawn.
+struct CurveStyle {
+    QString name;
+    QColor color;
+    double current = 0; ///< the integrator's own h or tolerance, ringed on its curve (0: none)
+};
+
+/// One method's sweep, in sweep order.
+struct CostCurve {
+    QString name;
+    QColor color;
+    QVector<double> fEvals;  ///< f evaluations of each point
+    QVector<double> seconds; ///< wall time of each point, s
+    QVector<double> error;   ///< final error ‖x(t1) − ref(t1)‖∞ (+∞ for a failed point: not drawn)
+    int current = -1;        ///< index of the point at the integrator's own h or tolerance (−1: none)
+};
+
+/// One curve per style (index = WorkPrecisionPoint::methodIndex), points in sweep order; the point
+/// whose h or tolerance is within 1 % of the style's current one is the curve's current point.
+std::vector<CostCurve> costCurves(const WorkPrecisionResult &result, const std::vector<CurveStyle> &styles);
+
+/// What the horizontal axis counts.
+enum class CostAxis { Evaluations, WallTime };
+
+/// The picture's texts, translated (context "CostPlot"): the window's plot shows the same ones.
+struct CostPlotTexts {
+    QString title;           ///< "Accuracy against cost"
+    QString costLabel;       ///< "f evaluations" or "wall time, s"
+    QString errorLabel;      ///< "error at t1, ‖x − x_ref‖∞"
+    QString currentSettings; ///< the legend entry of the rings
+};
+CostPlotTexts costPlotTexts(CostAxis axis);
+/// The name of the ring on a curve: "rk4: current settings".
+QString currentSettingsOf(const QString &curveName);
+
+/// The accuracy-vs-cost picture of a set of curves.
+class CostPlot {
+public:
+    explicit CostPlot(std::vector<CostCurve> curves, CostAxis axis = CostAxis::Evaluations);
+
+    /// The axes' ranges (log–log): the drawn points' cost and error widened to whole decades
+    /// (10⁰…10¹ on an axis without any point).
+    const ViewDef &view() const { return m_view; }
+    const CostPlotTexts &texts() const { return m_texts; }
+    /// The legend's entries in order: each curve's name, then "current settings" when a ring is drawn.
+    QStringList legendNames() const;
+
+    /// The axes' rectangle inside target, after the margins of the title, the tick labels, the
+    /// axis titles and (on the right) the legend.
+    QRectF plotRect(const QRectF &target) const;
+    /// Where the point (cost, error) is drawn when the picture fills target.
+    QPointF toPixel(const QRectF &target, double cost, double error) const;
+    /// Whether a point has a place on the axes: cost and error finite and positive.
+    static bool drawable(double cost, double error);
+
+    /// Paints the whole picture, its white background included, into target.
+    void paint(QPainter &painter, const QRectF &target) const;
+
+    /// The size of a picture in a file when none is given, pixels.
+    static QSize defaultExportSize() { return {1200, 800}; }
+
+private:
+    const QVector<double> &costs(const CostCurve &curve) const;
+    bool ringed(const CostCurve &curve) const;
+    double legendWidth() const;
+    void paintAxes(QPainter &p, const QRectF &plot, const QRectF &target) const;
+    void paintLegend(QPainter &p, const QRectF &plot) const;
+
+    std::vector<CostCurve> m_curves;
+    CostAxis m_axis;
+    CostPlotTexts m_texts;
+    ViewDef m_view;
+};
+
+/// Writes plot to fileName as PNG, SVG or PDF (by the extension) at size pixels, whole or not at
+/// all (exportPainting). Returns false and sets error (naming the file and why) on failure.
+bool exportCostPlot(const CostPlot &plot, const QString &fileName, const QSize &size, QString *error);
+
+} // namespace fieldlab
