@@ -94,6 +94,12 @@ add_test(NAME core_has_no_qt
          COMMAND ${CMAKE_COMMAND} -DCORE_DIR=${PROJECT_SOURCE_DIR}/core
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_core_has_no_qt.cmake)
 
+# fieldlab-cli draws its pictures with fieldlab_render (QtGui) and links no Qt Widgets.
+add_test(NAME cli_has_no_widgets
+         COMMAND ${CMAKE_COMMAND} -DEXECUTABLE=$<TARGET_FILE:fieldlab-cli>
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli_has_no_widgets.cmake)
+set_tests_properties(cli_has_no_widgets PROPERTIES LABELS cli)
+
 if(FIELDLAB_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

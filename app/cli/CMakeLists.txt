@@ -14,9 +14,9 @@ add_library(fieldlab_cli_lib STATIC
 )
 target_include_directories(fieldlab_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(fieldlab_cli_lib PRIVATE FIELDLAB_VERSION="${PROJECT_VERSION}")
+# QtGui only (fieldlab_render draws every picture, bench --plot's too): no Qt Widgets, which
+# tests/check_cli_has_no_widgets.cmake checks on the executable.
 target_link_libraries(fieldlab_cli_lib PUBLIC fieldlab::core fieldlab_render PRIVATE nlohmann_json::nlohmann_json fieldlab::warnings)
-# bench --plot draws with the window's own accuracy-vs-cost plot.
-target_link_libraries(fieldlab_cli_lib PRIVATE fieldlab_widgets)
 
 add_executable(fieldlab-cli main.cpp)
 target_link_libraries(fieldlab-cli PRIVATE fieldlab_cli_lib fieldlab::warnings)

@@ -7,9 +7,8 @@
 #include "offscreen_application.h"
 #include "problem_options.h"
 
+#include "render/cost_plot.h"
 #include "render/scene_export.h"
-#include "widgets/plots/accuracy_cost_plot.h"
-#include "widgets/plots/work_precision_curves.h"
 
 #include "fieldlab/methods.h"
 #include "fieldlab/scene_file.h"
@@ -320,11 +319,10 @@ int runBench(const std::vector<std::string> &argList, std::ostream &out, std::os
         printTable(bench, result, out);
 
     if (args.has("plot")) {
-        const auto app = makeOffscreenApplication(true);
-        AccuracyCostPlot picture;
-        picture.setCurves(costCurves(result, bench.styles));
-        const QString error = picture.exportTo(QString::fromStdString(plot), AnalysisPlot::defaultExportSize());
-        if (!error.isEmpty()) {
+        const auto app = makeOffscreenApplication();
+        const CostPlot picture(costCurves(result, bench.styles));
+        QString error;
+        if (!exportCostPlot(picture, QString::fromStdString(plot), CostPlot::defaultExportSize(), &error)) {
             err << "fieldlab-cli bench: --plot: " << error.toStdString() << "\n";
             return kExitFailure;
         }

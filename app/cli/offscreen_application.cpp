@@ -1,10 +1,8 @@
 #include "offscreen_application.h"
 
-#include <QApplication>
-
 namespace fieldlab::cli {
 
-std::unique_ptr<QGuiApplication> makeOffscreenApplication(bool widgets)
+std::unique_ptr<QGuiApplication> makeOffscreenApplication()
 {
     if (QGuiApplication::instance() != nullptr)
         return nullptr;
@@ -12,8 +10,6 @@ std::unique_ptr<QGuiApplication> makeOffscreenApplication(bool widgets)
     static int argc = 1;
     static char name[] = "fieldlab-cli";
     static char *argv[] = {name, nullptr};
-    if (widgets)
-        return std::make_unique<QApplication>(argc, argv);
     return std::make_unique<QGuiApplication>(argc, argv);
 }
 

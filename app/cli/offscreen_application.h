@@ -1,6 +1,6 @@
 #pragma once
 // Drawing from the command line needs a Qt application, and it a platform: offscreen, so that no
-// display is needed.
+// display is needed. A QGuiApplication: the pictures are QtGui's (fieldlab_render), never widgets.
 
 #include <QGuiApplication>
 
@@ -8,8 +8,7 @@
 
 namespace fieldlab::cli {
 
-/// A QApplication when widgets are drawn (QCustomPlot's plots), else a QGuiApplication; nullptr
-/// when an application exists already (the tests').
-std::unique_ptr<QGuiApplication> makeOffscreenApplication(bool widgets);
+/// A QGuiApplication on the offscreen platform; nullptr when an application exists already (the tests').
+std::unique_ptr<QGuiApplication> makeOffscreenApplication();
 
 } // namespace fieldlab::cli

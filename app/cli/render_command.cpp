@@ -78,7 +78,7 @@ int runRender(const std::vector<std::string> &argList, std::ostream &out, std::o
         if (time < lo || time > hi)
             throw UsageError("--time: " + args.value("time") + " is outside the scene's time span");
     }
-    const auto app = makeOffscreenApplication(false);
+    const auto app = makeOffscreenApplication();
     const SceneSolution solution = solveForDisplay(scene);
     RenderStyle style;
     style.scale = scale * std::max(1.0, size.height() / 1000.0);
