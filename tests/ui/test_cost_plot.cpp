@@ -345,27 +345,33 @@ private slots:
             QVERIFY2(texts.contains(text), qPrintable(text));
     }
 
-    // The files: PNG at its size, SVG naming each curve, PDF; a refused name leaves nothing.
+    // The files: PNG at its size (the smallest one too), SVG naming each curve, PDF; a refused name
+    // or size leaves nothing.
     void exports_data()
     {
         QTest::addColumn<QString>("name");
+        QTest::addColumn<QSize>("size");
         QTest::addColumn<bool>("ok");
-        QTest::newRow("png") << "plot.png" << true;
-        QTest::newRow("svg") << "plot.svg" << true;
-        QTest::newRow("pdf") << "plot.PDF" << true;
-        QTest::newRow("gif refused") << "plot.gif" << false;
+        QTest::newRow("png") << "plot.png" << CostPlot::defaultExportSize() << true;
+        QTest::newRow("svg") << "plot.svg" << CostPlot::defaultExportSize() << true;
+        QTest::newRow("pdf") << "plot.PDF" << CostPlot::defaultExportSize() << true;
+        // The smallest picture exportPainting takes: the margins do not fit, the axes shrink to 8 px.
+        QTest::newRow("png 16×16") << "tiny.png" << QSize(16, 16) << true;
+        QTest::newRow("gif refused") << "plot.gif" << CostPlot::defaultExportSize() << false;
+        QTest::newRow("15 px refused") << "plot.png" << QSize(15, 800) << false;
     }
     void exports()
     {
         QFETCH(QString, name);
+        QFETCH(QSize, size);
         QFETCH(bool, ok);
         QTemporaryDir dir;
         const QString file = dir.filePath(name);
         const CostPlot plot({powerCurve("euler", 0, 20, 2e-2, 1, 6), powerCurve("rk4 #2", 1, 80, 4e-8, 4, 6)});
         QString error;
-        QCOMPARE(exportCostPlot(plot, file, CostPlot::defaultExportSize(), &error), ok);
+        QCOMPARE(exportCostPlot(plot, file, size, &error), ok);
         if (!ok) {
-            QVERIFY2(error.contains(file) && error.contains("gif"), qPrintable(error));
+            QVERIFY2(error.startsWith(file + ": ") && (error.contains("gif") || error.contains("15×800")), qPrintable(error));
             QVERIFY(!QFile::exists(file));
             return;
         }
@@ -375,7 +381,7 @@ private slots:
         const QByteArray bytes = in.readAll();
         if (name.endsWith("png")) {
             const QImage image = QImage::fromData(bytes, "PNG");
-            QCOMPARE(image.size(), QSize(1200, 800));
+            QCOMPARE(image.size(), size);
             QVERIFY(near(image.pixel(1, 1), Qt::white));
         } else if (name.endsWith("svg")) {
             for (const char *text : {"euler", "rk4 #2", "<title>Accuracy against cost</title>"})
