@@ -116,6 +116,12 @@ add_test(NAME core_layers
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_core_layers.cmake)
 set_tests_properties(core_has_no_qt core_layers PROPERTIES LABELS core)
 
+# fieldlab-cli draws its pictures with fieldlab_render (QtGui) and links no Qt Widgets.
+add_test(NAME cli_has_no_widgets
+         COMMAND ${CMAKE_COMMAND} -DEXECUTABLE=$<TARGET_FILE:fieldlab-cli>
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli_has_no_widgets.cmake)
+set_tests_properties(cli_has_no_widgets PROPERTIES LABELS cli)
+
 if(FIELDLAB_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
