@@ -49,7 +49,7 @@ fieldlab_core_library(integrate
   PUBLIC fieldlab::methods)
 
 fieldlab_core_library(fields
-  SOURCES presets.cpp expression_system.cpp symbolic_jacobian.cpp drawn_field.cpp
+  SOURCES presets.cpp expression_system.cpp expression_program.cpp symbolic_jacobian.cpp drawn_field.cpp
   PUBLIC fieldlab::ode
   PRIVATE muparser::muparser PkgConfig::GiNaC)
 

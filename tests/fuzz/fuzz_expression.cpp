@@ -8,10 +8,21 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <string>
 #include <vector>
 
 using namespace fieldlab;
+
+namespace {
+
+/// The same double, bit for bit, or NaN for both.
+bool sameBits(double a, double b)
+{
+    return (std::isnan(a) && std::isnan(b)) || std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+} // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {
@@ -57,7 +68,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
             // assignment such as `x=5, x` would change what the second evaluation reads).
             system.evaluate(p, x, again);
             for (int i = 0; i < n; ++i)
-                if (!(dxdt[i] == again[i] || (std::isnan(dxdt[i]) && std::isnan(again[i]))))
+                if (!sameBits(dxdt[i], again[i]))
+                    __builtin_trap();
+            // FieldLab's program gives muparser's numbers, bit for bit.
+            system.evaluateByParser(p, x, again);
+            for (int i = 0; i < n; ++i)
+                if (!sameBits(dxdt[i], again[i]))
                     __builtin_trap();
         }
         if (system.hasExactSolution())
@@ -72,7 +88,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
             system.jacobian(0.5, x, J);
             copy->jacobian(0.5, x, cloneJ);
             for (int k = 0; k < n * n; ++k)
-                if (!(J.data()[k] == cloneJ.data()[k] || (std::isnan(J.data()[k]) && std::isnan(cloneJ.data()[k]))))
+                if (!sameBits(J.data()[k], cloneJ.data()[k]))
                     __builtin_trap();
         }
     } catch (const ExpressionError &) {

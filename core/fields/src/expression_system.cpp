@@ -1,5 +1,6 @@
 #include "fieldlab/expression_system.h"
 
+#include "expression_program.h"
 #include "fieldlab/symbolic_jacobian.h"
 
 #include <muParser.h>
@@ -141,7 +142,9 @@ std::string explain(const mu::ParserError &e, const std::string &expression)
 constexpr std::size_t kBatchLength = 19000;
 
 /// Several expressions evaluated in as few muparser calls as their length allows: muparser
-/// evaluates a comma-separated list in one call and returns every value at once.
+/// evaluates a comma-separated list in one call and returns every value at once. Each parser's
+/// bytecode is then translated into an ExpressionProgram, which evaluates the same numbers faster;
+/// a parser whose bytecode the translator does not know stays evaluated by muparser.
 class ExpressionBatch {
 public:
     /// Parses texts (each at most kBatchLength long) with the names bind defines; throws
@@ -149,6 +152,7 @@ public:
     template <class Bind> void set(const std::vector<std::string> &texts, Bind bind)
     {
         m_parsers.clear();
+        m_programs.clear();
         m_counts.clear();
         m_size = texts.size();
         std::string joined;
@@ -163,6 +167,7 @@ public:
             parser->Eval(results);
             if (results != count)
                 throw mu::ParserError("a comma at the top level of a component");
+            m_programs.push_back(ExpressionProgram::translate(*parser, count));
             m_parsers.push_back(std::move(parser));
             m_counts.push_back(count);
             joined.clear();
@@ -181,16 +186,41 @@ public:
     void evaluate(double *out) const
     {
         for (std::size_t p = 0; p < m_parsers.size(); ++p) {
+            if (m_programs[p]) {
+                m_programs[p]->evaluate(out);
+            } else {
+                int count = 0;
+                const double *values = m_parsers[p]->Eval(count);
+                std::copy(values, values + m_counts[p], out);
+            }
+            out += m_counts[p];
+        }
+    }
+
+    /// Writes the size() values at out as muparser evaluates them, never through a program.
+    void evaluateWithParser(double *out) const
+    {
+        for (std::size_t p = 0; p < m_parsers.size(); ++p) {
             int count = 0;
             const double *values = m_parsers[p]->Eval(count);
             out = std::copy(values, values + m_counts[p], out);
         }
     }
 
+    /// True when every expression is evaluated by an ExpressionProgram.
+    bool translated() const
+    {
+        return std::all_of(m_programs.begin(), m_programs.end(), [](const auto &p) { return p != nullptr; });
+    }
+
+    /// The one program evaluating the whole batch, or null (several parsers, or one muparser keeps).
+    const ExpressionProgram *single() const { return m_programs.size() == 1 ? m_programs[0].get() : nullptr; }
+
     std::size_t size() const { return m_size; }
 
 private:
     std::vector<std::unique_ptr<mu::Parser>> m_parsers;
+    std::vector<std::unique_ptr<ExpressionProgram>> m_programs; ///< null where muparser evaluates
     std::vector<int> m_counts;
     std::size_t m_size = 0;
 };
@@ -212,6 +242,7 @@ struct ExpressionSystem::Impl {
     mutable std::vector<double> initial;
     mutable double initialTime = 0;
     ExpressionBatch field;
+    const ExpressionProgram *fieldProgram = nullptr; // field.single(): f without the batch's loop
     ExpressionBatch exact;
     bool hasExact = false;
     // The symbolic Jacobian: its nonzero entries, at row·n + column, evaluated as one batch.
@@ -338,6 +369,7 @@ struct ExpressionSystem::Impl {
         state.resize(std::size_t(n)); // parsers keep pointers into these: never reallocated after this
         initial.resize(std::size_t(n));
         field.set(def.rhs, [this](mu::Parser &p) { bindField(p); });
+        fieldProgram = field.single();
         if (hasExact)
             exact.set(def.exact, [this](mu::Parser &p) { bindExact(p); });
         compileJacobian();
@@ -429,7 +461,24 @@ void ExpressionSystem::evaluate(double t, const Vector &x, Vector &dxdt) const
     Impl &d = *m_impl;
     std::copy(x.data(), x.data() + d.n, d.state.begin());
     d.time = t;
-    d.field.evaluate(dxdt.data());
+    if (d.fieldProgram != nullptr)
+        d.fieldProgram->evaluate(dxdt.data());
+    else
+        d.field.evaluate(dxdt.data());
+}
+
+bool ExpressionSystem::evaluatedByProgram() const
+{
+    const Impl &d = *m_impl;
+    return d.field.translated() && (!d.hasExact || d.exact.translated()) && (!d.symbolic || d.jacobian.translated());
+}
+
+void ExpressionSystem::evaluateByParser(double t, const Vector &x, Vector &dxdt) const
+{
+    Impl &d = *m_impl;
+    std::copy(x.data(), x.data() + d.n, d.state.begin());
+    d.time = t;
+    d.field.evaluateWithParser(dxdt.data());
 }
 
 bool ExpressionSystem::hasJacobian() const { return m_impl->symbolic != nullptr; }

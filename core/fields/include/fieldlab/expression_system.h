@@ -60,6 +60,15 @@ public:
 
     const ExpressionDef &definition() const;
 
+    /// True when f, the symbolic Jacobian and the exact solution are all evaluated by FieldLab's own
+    /// program (expression_program.h) rather than by muparser's interpreter; false when a part of
+    /// them has a bytecode the program does not translate, which muparser then keeps evaluating.
+    bool evaluatedByProgram() const;
+
+    /// f evaluated by muparser's interpreter, never by the program: the reference that evaluate()
+    /// must equal bit for bit (the differential tests and the fuzz target compare the two).
+    void evaluateByParser(double t, const Vector &x, Vector &dxdt) const;
+
     /// ∂fᵢ/∂xⱼ as texts when hasJacobian(), else null.
     const SymbolicJacobian *symbolicJacobian() const;
 
