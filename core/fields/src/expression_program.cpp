@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <iterator>
 
 namespace fieldlab {
 
@@ -241,7 +242,13 @@ std::unique_ptr<ExpressionProgram> ExpressionProgram::translate(const mu::Parser
             return temporaries + r.temporary;
         return nullptr;
     };
+    b.code.push_back(Instruction{Op::End});
+    b.operands.push_back({kNone, kNone, kNone, kNone});
     program->m_code = std::move(b.code);
+    std::vector<bool> target(program->m_code.size() + 1, false); // where a jump lands
+    for (const Instruction &in : program->m_code)
+        if (in.op == Op::Jump || in.op == Op::JumpIfZero)
+            target[std::size_t(in.jump)] = true;
     for (std::size_t k = 0; k < program->m_code.size(); ++k) {
         Instruction &in = program->m_code[k];
         const Builder::Pending &p = b.operands[k];
@@ -249,88 +256,201 @@ std::unique_ptr<ExpressionProgram> ExpressionProgram::translate(const mu::Parser
         in.a = resolve(p.a);
         in.b = resolve(p.b);
         in.c = resolve(p.c);
+        // The previous instruction's result is still in the register when nothing jumps here.
+        const Builder::Pending *previous = k > 0 && !target[k] ? &b.operands[k - 1] : nullptr;
+        const auto justComputed = [previous](const Ref &r) {
+            return previous != nullptr && r.temporary >= 0 && previous->dst.temporary == r.temporary;
+        };
+        const int variants = registerVariants(in.op);
+        if (variants >= 1 && justComputed(p.a))
+            in.op = Op(int(in.op) + 1);
+        else if (variants == 2 && justComputed(p.b))
+            in.op = Op(int(in.op) + 2);
     }
     for (const Ref &r : b.arguments)
         program->m_arguments.push_back(resolve(r));
-    for (const Ref &r : b.stack)
-        program->m_results.push_back(resolve(r));
+    // Without jumps the last instruction writing a result's temporary computes its final value:
+    // it writes into out instead (nothing reads a result's temporary after that).
+    const bool straight = std::none_of(program->m_code.begin(), program->m_code.end(), [](const Instruction &in) {
+        return in.op == Op::Jump || in.op == Op::JumpIfZero || in.op == Op::JumpIfZeroA;
+    });
+    program->m_resultCount = results;
+    for (std::size_t k = 0; k < b.stack.size(); ++k) {
+        const Ref &r = b.stack[k];
+        int writer = -1;
+        for (std::size_t j = 0; straight && r.temporary >= 0 && j < b.operands.size(); ++j)
+            if (b.operands[j].dst.temporary == r.temporary)
+                writer = int(j);
+        if (writer >= 0)
+            program->m_code[std::size_t(writer)].output = int(k);
+        else
+            program->m_copies.emplace_back(int(k), resolve(r));
+    }
     program->m_gather.assign(std::size_t(b.gather), 0.0);
     return program;
 }
 
+int ExpressionProgram::registerVariants(Op op)
+{
+    if (int(op) <= int(Op::OrB))
+        return int(op) % 3 == 0 ? 2 : 0;
+    return op == Op::Negate || op == Op::Move || op == Op::Call1 || op == Op::JumpIfZero ? 1 : 0;
+}
+
+// Threaded dispatch (a GNU extension GCC and Clang share): each handler jumps to the next one
+// through the table itself, so every operation has its own indirect jump and the processor
+// predicts a program's sequence of operations; one switch in a loop shares a single jump among
+// all of them and mispredicts most of a field such as Robertson's (13 instructions of 8 kinds).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpedantic"
+
+// GCC would otherwise merge the handlers' identical tails into one shared jump again.
+#if defined(__GNUC__) && !defined(__clang__)
+__attribute__((optimize("no-crossjumping", "no-gcse")))
+#endif
 void ExpressionProgram::evaluate(double *out) const
 {
+#define FIELDLAB_LABEL(name) &&op_##name,
+    static const void *const handlers[] = {FIELDLAB_EXPRESSION_OPS(FIELDLAB_LABEL)};
+#undef FIELDLAB_LABEL
+    static_assert(std::size(handlers) == std::size_t(Op::End) + 1);
+
     const Instruction *const code = m_code.data();
-    const std::size_t size = m_code.size();
-    for (std::size_t pc = 0; pc < size; ++pc) {
-        const Instruction &in = code[pc];
-        switch (in.op) {
-        case Op::Le: *in.dst = *in.a <= *in.b; continue;
-        case Op::Ge: *in.dst = *in.a >= *in.b; continue;
-        case Op::Ne: *in.dst = *in.a != *in.b; continue;
-        case Op::Eq: *in.dst = *in.a == *in.b; continue;
-        case Op::Lt: *in.dst = *in.a < *in.b; continue;
-        case Op::Gt: *in.dst = *in.a > *in.b; continue;
-        case Op::Add: *in.dst = *in.a + *in.b; continue;
-        case Op::Sub: *in.dst = *in.a - *in.b; continue;
-        case Op::Mul: *in.dst = *in.a * *in.b; continue;
-        case Op::Div: *in.dst = *in.a / *in.b; continue;
-        case Op::Pow: *in.dst = std::pow(*in.a, *in.b); continue; // muparser's MathImpl::Pow
-        case Op::And: *in.dst = *in.a && *in.b; continue;
-        case Op::Or: *in.dst = *in.a || *in.b; continue;
-        case Op::MulAdd: *in.dst = *in.a * in.k1 + in.k2; continue;
-        case Op::Square: {
-            const double v = *in.a;
-            *in.dst = v * v;
-            continue;
-        }
-        case Op::Cube: {
-            const double v = *in.a;
-            *in.dst = v * v * v;
-            continue;
-        }
-        case Op::Fourth: {
-            const double v = *in.a;
-            *in.dst = v * v * v * v;
-            continue;
-        }
-        case Op::Negate: *in.dst = -*in.a; continue;
-        case Op::Move: *in.dst = *in.a; continue;
-        case Op::Call0: *in.dst = in.fun.call_fun<0>(); continue;
-        case Op::Call1: *in.dst = in.fun.call_fun<1>(*in.a); continue;
-        case Op::Call2: *in.dst = in.fun.call_fun<2>(*in.a, *in.b); continue;
-        case Op::Call3: *in.dst = in.fun.call_fun<3>(*in.a, *in.b, *in.c); continue;
-        case Op::CallFixed: {
-            double *v = m_gather.data();
-            for (int k = 0; k < in.count; ++k)
-                v[k] = *m_arguments[std::size_t(in.first + k)];
-            switch (in.count) {
-            case 4: *in.dst = in.fun.call_fun<4>(v[0], v[1], v[2], v[3]); break;
-            case 5: *in.dst = in.fun.call_fun<5>(v[0], v[1], v[2], v[3], v[4]); break;
-            case 6: *in.dst = in.fun.call_fun<6>(v[0], v[1], v[2], v[3], v[4], v[5]); break;
-            case 7: *in.dst = in.fun.call_fun<7>(v[0], v[1], v[2], v[3], v[4], v[5], v[6]); break;
-            case 8: *in.dst = in.fun.call_fun<8>(v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7]); break;
-            case 9: *in.dst = in.fun.call_fun<9>(v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8]); break;
-            default: *in.dst = in.fun.call_fun<10>(v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8], v[9]); break;
-            }
-            continue;
-        }
-        case Op::CallMulti: {
-            double *v = m_gather.data();
-            for (int k = 0; k < in.count; ++k)
-                v[k] = *m_arguments[std::size_t(in.first + k)];
-            *in.dst = in.fun.call_multfun(v, in.count);
-            continue;
-        }
-        case Op::JumpIfZero:
-            if (*in.a == 0)
-                pc = std::size_t(in.jump) - 1;
-            continue;
-        case Op::Jump: pc = std::size_t(in.jump) - 1; continue;
-        }
-    }
-    for (const double *r : m_results)
-        *out++ = *r;
+    const Instruction *in = code;
+    double value = 0; // the last instruction's result, kept in a register
+
+// Stores the result (into out when it is one of the program's results) and goes on.
+#define FIELDLAB_NEXT                                                                              \
+    do {                                                                                           \
+        *(in->output >= 0 ? out + in->output : in->dst) = value;                                   \
+        ++in;                                                                                      \
+        goto *handlers[std::size_t(in->op)];                                                       \
+    } while (0)
+#define FIELDLAB_GO(index)                                                                         \
+    do {                                                                                           \
+        in = code + (index);                                                                       \
+        goto *handlers[std::size_t(in->op)];                                                       \
+    } while (0)
+// The three forms of a binary operator: both operands loaded, the first or the second from the
+// register (the previous instruction's result).
+#define FIELDLAB_BINARY(name, expression)                                                          \
+    op_##name : {                                                                                  \
+        const double a = *in->a, b = *in->b;                                                       \
+        value = (expression);                                                                      \
+    }                                                                                              \
+    FIELDLAB_NEXT;                                                                                 \
+    op_##name##A : {                                                                               \
+        const double a = value, b = *in->b;                                                        \
+        value = (expression);                                                                      \
+    }                                                                                              \
+    FIELDLAB_NEXT;                                                                                 \
+    op_##name##B : {                                                                               \
+        const double a = *in->a, b = value;                                                        \
+        value = (expression);                                                                      \
+    }                                                                                              \
+    FIELDLAB_NEXT;
+
+    goto *handlers[std::size_t(in->op)];
+    FIELDLAB_BINARY(Le, a <= b)
+    FIELDLAB_BINARY(Ge, a >= b)
+    FIELDLAB_BINARY(Ne, a != b)
+    FIELDLAB_BINARY(Eq, a == b)
+    FIELDLAB_BINARY(Lt, a < b)
+    FIELDLAB_BINARY(Gt, a > b)
+    FIELDLAB_BINARY(Add, a + b)
+    FIELDLAB_BINARY(Sub, a - b)
+    FIELDLAB_BINARY(Mul, a * b)
+    FIELDLAB_BINARY(Div, a / b)
+    FIELDLAB_BINARY(Pow, std::pow(a, b)) // muparser's MathImpl::Pow
+    FIELDLAB_BINARY(And, a && b)
+    FIELDLAB_BINARY(Or, a || b)
+op_MulAdd:
+    value = *in->a * in->k1 + in->k2;
+    FIELDLAB_NEXT;
+op_Square : {
+    const double v = *in->a;
+    value = v * v;
 }
+    FIELDLAB_NEXT;
+op_Cube : {
+    const double v = *in->a;
+    value = v * v * v;
+}
+    FIELDLAB_NEXT;
+op_Fourth : {
+    const double v = *in->a;
+    value = v * v * v * v;
+}
+    FIELDLAB_NEXT;
+op_Negate:
+    value = -*in->a;
+    FIELDLAB_NEXT;
+op_NegateA:
+    value = -value;
+    FIELDLAB_NEXT;
+op_Move:
+    value = *in->a;
+    FIELDLAB_NEXT;
+op_MoveA:
+    FIELDLAB_NEXT;
+op_Call0:
+    value = in->fun.call_fun<0>();
+    FIELDLAB_NEXT;
+op_Call1:
+    value = in->fun.call_fun<1>(*in->a);
+    FIELDLAB_NEXT;
+op_Call1A:
+    value = in->fun.call_fun<1>(value);
+    FIELDLAB_NEXT;
+op_Call2:
+    value = in->fun.call_fun<2>(*in->a, *in->b);
+    FIELDLAB_NEXT;
+op_Call3:
+    value = in->fun.call_fun<3>(*in->a, *in->b, *in->c);
+    FIELDLAB_NEXT;
+op_CallFixed : {
+    double *v = gather(*in);
+    switch (in->count) {
+    case 4: value = in->fun.call_fun<4>(v[0], v[1], v[2], v[3]); break;
+    case 5: value = in->fun.call_fun<5>(v[0], v[1], v[2], v[3], v[4]); break;
+    case 6: value = in->fun.call_fun<6>(v[0], v[1], v[2], v[3], v[4], v[5]); break;
+    case 7: value = in->fun.call_fun<7>(v[0], v[1], v[2], v[3], v[4], v[5], v[6]); break;
+    case 8: value = in->fun.call_fun<8>(v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7]); break;
+    case 9: value = in->fun.call_fun<9>(v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8]); break;
+    default: value = in->fun.call_fun<10>(v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8], v[9]); break;
+    }
+}
+    FIELDLAB_NEXT;
+op_CallMulti:
+    value = in->fun.call_multfun(gather(*in), in->count);
+    FIELDLAB_NEXT;
+op_JumpIfZero:
+    if (*in->a == 0)
+        FIELDLAB_GO(in->jump);
+    FIELDLAB_GO(in - code + 1);
+op_JumpIfZeroA:
+    if (value == 0)
+        FIELDLAB_GO(in->jump);
+    FIELDLAB_GO(in - code + 1);
+op_Jump:
+    FIELDLAB_GO(in->jump);
+op_End:
+    for (const auto &[k, where] : m_copies)
+        out[k] = *where;
+#undef FIELDLAB_NEXT
+#undef FIELDLAB_GO
+}
+
+#pragma GCC diagnostic pop
+
+double *ExpressionProgram::gather(const Instruction &in) const
+{
+    double *v = m_gather.data();
+    for (int k = 0; k < in.count; ++k)
+        v[k] = *m_arguments[std::size_t(in.first + k)];
+    return v;
+}
+
+#undef FIELDLAB_BINARY
 
 } // namespace fieldlab

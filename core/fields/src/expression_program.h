@@ -5,6 +5,7 @@
 #include <muParser.h>
 
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace fieldlab {
@@ -16,8 +17,9 @@ namespace fieldlab {
 /// (x^2 → x·x, 2·x + 3 → one multiply-add) are then muparser's by construction, so the program
 /// gives the same numbers as muparser for every text muparser accepts; a second grammar could only
 /// drift from it. What this saves is muparser's interpretation overhead: variables and constants
-/// are operands read in place (not pushed on a stack), the arithmetic is inline, and a program
-/// writes its results straight into the caller's array.
+/// are operands read in place (not pushed on a stack), the arithmetic is inline, an intermediate
+/// value stays in a register, and a program without ?: writes its results straight into the
+/// caller's array.
 class ExpressionProgram {
 public:
     /// The program of parser's expression, which must have been evaluated once (muparser builds its
@@ -32,7 +34,7 @@ public:
     /// was given (DefineVar).
     void evaluate(double *out) const;
 
-    int results() const { return int(m_results.size()); }
+    int results() const { return m_resultCount; }
 
 private:
     ExpressionProgram() = default;
@@ -40,22 +42,38 @@ private:
     // One operation per muparser command. The arithmetic is written exactly as muparser 2.3.3 writes
     // it in ParserBase::ParseCmdCodeBulk (same operand order, same `buf * buf * buf`), and the core is
     // built without FMA code generation, so no multiply-add is contracted where muparser's is not.
-    enum class Op : unsigned char {
-        Le, Ge, Ne, Eq, Lt, Gt, Add, Sub, Mul, Div, Pow, And, Or, // dst = a ∘ b
-        MulAdd,                                                   // dst = a·k1 + k2  (cmVARMUL)
-        Square, Cube, Fourth,                                     // dst = a², a³, a⁴ as products (cmVARPOWn)
-        Negate,                                                   // dst = −a  (muparser's infix '-')
-        Move,                                                     // dst = a
-        Call0, Call1, Call2, Call3, CallFixed, CallMulti,         // dst = f(…) through muparser's callback
-        JumpIfZero,                                               // if a == 0: go to jump  (cmIF)
-        Jump,                                                     // go to jump  (cmELSE)
-    };
+    //
+    // An operation reading the value the instruction just before it computed takes it from a
+    // register (the variants …A: first operand, …B: second) instead of loading it back from the
+    // temporary it was stored to: a chain such as ((1 − y²)·y2 − y)/ε then runs at the speed of
+    // its arithmetic, not of store-to-load forwarding. Each operation still stores its result.
+    //
+    // The list is an X-macro so that evaluate()'s table of handlers follows the enum's order.
+#define FIELDLAB_EXPRESSION_OPS(X)                                                                 \
+    /* dst = a ∘ b */                                                                              \
+    X(Le) X(LeA) X(LeB) X(Ge) X(GeA) X(GeB) X(Ne) X(NeA) X(NeB) X(Eq) X(EqA) X(EqB)               \
+    X(Lt) X(LtA) X(LtB) X(Gt) X(GtA) X(GtB) X(Add) X(AddA) X(AddB) X(Sub) X(SubA) X(SubB)         \
+    X(Mul) X(MulA) X(MulB) X(Div) X(DivA) X(DivB) X(Pow) X(PowA) X(PowB) X(And) X(AndA) X(AndB)   \
+    X(Or) X(OrA) X(OrB)                                                                            \
+    X(MulAdd)                           /* dst = a·k1 + k2  (cmVARMUL) */                          \
+    X(Square) X(Cube) X(Fourth)         /* dst = a², a³, a⁴ as products (cmVARPOWn) */             \
+    X(Negate) X(NegateA)                /* dst = −a  (muparser's infix '-') */                     \
+    X(Move) X(MoveA)                    /* dst = a */                                              \
+    X(Call0) X(Call1) X(Call1A) X(Call2) X(Call3) /* dst = f(…) through muparser's callback */     \
+    X(CallFixed) X(CallMulti)           /* … the arguments gathered from m_arguments */            \
+    X(JumpIfZero) X(JumpIfZeroA)        /* if a == 0: go to jump  (cmIF) */                        \
+    X(Jump)                             /* go to jump  (cmELSE) */                                 \
+    X(End)                              /* the last instruction */
+#define FIELDLAB_ENUMERATOR(name) name,
+    enum class Op : unsigned char { FIELDLAB_EXPRESSION_OPS(FIELDLAB_ENUMERATOR) };
+#undef FIELDLAB_ENUMERATOR
 
     struct Instruction {
         Op op;
         int count = 0;            ///< number of arguments (CallFixed, CallMulti), from `first` in m_arguments
         int first = 0;
         int jump = 0;             ///< index of the next instruction when a jump is taken
+        int output = -1;          ///< the result this instruction writes straight into out, or −1
         double *dst = nullptr;
         const double *a = nullptr, *b = nullptr, *c = nullptr;
         double k1 = 0, k2 = 0;
@@ -63,8 +81,18 @@ private:
     };
     struct Builder;
 
+    /// How many register variants op has (…A, …B just after it in Op): 2 for a binary operator, 1
+    /// for an operation of one operand that may be a temporary, 0 otherwise.
+    static int registerVariants(Op op);
+
+    /// The arguments of a CallFixed or CallMulti instruction, copied side by side into m_gather.
+    double *gather(const Instruction &in) const;
+
     std::vector<Instruction> m_code;
-    std::vector<const double *> m_results;   ///< where each result is when the code has run
+    /// The results no instruction writes into out (a variable, a constant, the value of a ?:):
+    /// their index and where they are when the code has run.
+    std::vector<std::pair<int, const double *>> m_copies;
+    int m_resultCount = 0;
     std::vector<const double *> m_arguments; ///< operands of the functions of several arguments
     std::unique_ptr<double[]> m_values;      ///< constants, then temporaries: never reallocated
     mutable std::vector<double> m_gather;    ///< scratch for the arguments of sum, min, max, avg

@@ -459,7 +459,8 @@ int ExpressionSystem::dimension() const { return m_impl->n; }
 void ExpressionSystem::evaluate(double t, const Vector &x, Vector &dxdt) const
 {
     Impl &d = *m_impl;
-    std::copy(x.data(), x.data() + d.n, d.state.begin());
+    for (int i = 0; i < d.n; ++i) // not std::copy: a call to memmove costs more than a field of 2
+        d.state[std::size_t(i)] = x[i];
     d.time = t;
     if (d.fieldProgram != nullptr)
         d.fieldProgram->evaluate(dxdt.data());
