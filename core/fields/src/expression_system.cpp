@@ -249,9 +249,18 @@ struct ExpressionSystem::Impl {
     std::shared_ptr<const SymbolicJacobian> symbolic;
     std::string jacobianProblem;
     std::vector<int> jacobianIndex;
+    std::vector<int> jacobianRows, jacobianColumns; // of each entry of jacobianIndex
     ExpressionBatch jacobian;
     bool keepsNonNegative = false;
     mutable std::vector<double> jacobianValues;
+
+    /// Puts (t, x) where the parsers and programs read the state (bound by pointer).
+    void load(double t, const Vector &x) const
+    {
+        for (int i = 0; i < n; ++i) // not std::copy: a call to memmove costs more than a field of 2
+            state[std::size_t(i)] = x[i];
+        time = t;
+    }
 
     void bindField(mu::Parser &p) const
     {
@@ -380,8 +389,13 @@ struct ExpressionSystem::Impl {
         if (!symbolic)
             return;
         std::vector<std::string> texts;
-        for (int k : jacobianIndex)
+        jacobianRows.clear();
+        jacobianColumns.clear();
+        for (int k : jacobianIndex) {
             texts.push_back(symbolic->entries[std::size_t(k)]);
+            jacobianRows.push_back(k / n); // once here, not two integer divisions per entry and call
+            jacobianColumns.push_back(k % n);
+        }
         jacobian.set(texts, [this](mu::Parser &p) { bindField(p); });
         jacobianValues.assign(texts.size(), 0.0);
     }
@@ -458,10 +472,8 @@ int ExpressionSystem::dimension() const { return m_impl->n; }
 
 void ExpressionSystem::evaluate(double t, const Vector &x, Vector &dxdt) const
 {
-    Impl &d = *m_impl;
-    for (int i = 0; i < d.n; ++i) // not std::copy: a call to memmove costs more than a field of 2
-        d.state[std::size_t(i)] = x[i];
-    d.time = t;
+    const Impl &d = *m_impl;
+    d.load(t, x);
     if (d.fieldProgram != nullptr)
         d.fieldProgram->evaluate(dxdt.data());
     else
@@ -476,9 +488,8 @@ bool ExpressionSystem::evaluatedByProgram() const
 
 void ExpressionSystem::evaluateByParser(double t, const Vector &x, Vector &dxdt) const
 {
-    Impl &d = *m_impl;
-    std::copy(x.data(), x.data() + d.n, d.state.begin());
-    d.time = t;
+    const Impl &d = *m_impl;
+    d.load(t, x);
     d.field.evaluateWithParser(dxdt.data());
 }
 
@@ -486,13 +497,12 @@ bool ExpressionSystem::hasJacobian() const { return m_impl->symbolic != nullptr;
 
 void ExpressionSystem::jacobian(double t, const Vector &x, Matrix &J) const
 {
-    Impl &d = *m_impl;
-    std::copy(x.data(), x.data() + d.n, d.state.begin());
-    d.time = t;
+    const Impl &d = *m_impl;
+    d.load(t, x);
     d.jacobian.evaluate(d.jacobianValues.data());
     J.setZero();
     for (std::size_t k = 0; k < d.jacobianIndex.size(); ++k)
-        J(d.jacobianIndex[k] / d.n, d.jacobianIndex[k] % d.n) = d.jacobianValues[k];
+        J(d.jacobianRows[k], d.jacobianColumns[k]) = d.jacobianValues[k];
 }
 
 bool ExpressionSystem::keepsNonNegative() const { return m_impl->keepsNonNegative; }
