@@ -2,7 +2,8 @@
 //
 // For each method (fixed step; implicit ones in both Newton modes; the adaptive variants at one
 // tolerance) on two 2-D fields (the linear "rotation" and the nonlinear "van-der-pol", μ = 1),
-// each as a compiled preset and as the same field typed as expressions (muparser), it measures
+// each as a compiled preset and as the same field typed as expressions (parsed by muparser,
+// evaluated by FieldLab's program of muparser's bytecode), it measures
 //   (a) raw:       makeMethod + Evaluator + step()/accept() (tryStep() for adaptive methods) in a
 //                  tight loop over the run, no output;
 //   (b) integrate: the full integrate() path, OutputDef every step, into an Observer that only counts.
@@ -728,8 +729,9 @@ int main(int argc, char **argv)
     std::cout << "- fixed step h = " << kStep << "; adaptive: mixed tolerance atol = rtol = " << kTolerance
               << ", first try h = " << kStep << "; rotation over t ∈ [0, 20π] from (1, 0), van-der-pol (μ = 1) over "
                  "[0, 20] from (2, 0)\n";
-    std::cout << "- compiled = makePreset(); expression = ExpressionSystem of the preset's formula (muparser), "
-                 "its Jacobian differentiated symbolically and evaluated by muparser too\n";
+    std::cout << "- compiled = makePreset(); expression = ExpressionSystem of the preset's formula (parsed by "
+                 "muparser, evaluated by FieldLab's program of its bytecode), its Jacobian differentiated "
+                 "symbolically and evaluated the same way\n";
     std::cout << "- a step is an accepted step; adaptive rows include the rejected attempts' cost; f/step counts "
                  "finite-difference Jacobian evaluations; ns/f = ns/step ÷ f/step\n";
     std::cout << "- allocs/step: heap allocations per accepted step, the run's fixed ones spread over it"

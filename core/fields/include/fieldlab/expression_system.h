@@ -1,5 +1,6 @@
 #pragma once
-// Fields typed by the user, evaluated by muparser (arithmetic only: no I/O, no callbacks).
+// Fields typed by the user: parsed and validated by muparser (arithmetic only: no I/O, no callbacks),
+// evaluated by FieldLab's program of muparser's bytecode (expression_program.h), the same numbers.
 
 #include "fieldlab/presets.h"
 #include "fieldlab/symbolic_jacobian.h"
