@@ -1,5 +1,6 @@
 #pragma once
-// Fields typed by the user, evaluated by muparser (arithmetic only: no I/O, no callbacks).
+// Fields typed by the user: parsed and validated by muparser (arithmetic only: no I/O, no callbacks),
+// evaluated by FieldLab's program of muparser's bytecode (expression_program.h), the same numbers.
 
 #include "fieldlab/expression_def.h"
 #include "fieldlab/presets.h"
@@ -47,6 +48,15 @@ public:
     std::unique_ptr<System> clone() const override;
 
     const ExpressionDef &definition() const;
+
+    /// True when f, the symbolic Jacobian and the exact solution are all evaluated by FieldLab's own
+    /// program (expression_program.h) rather than by muparser's interpreter; false when a part of
+    /// them has a bytecode the program does not translate, which muparser then keeps evaluating.
+    bool evaluatedByProgram() const;
+
+    /// f evaluated by muparser's interpreter, never by the program: the reference that evaluate()
+    /// must equal bit for bit (the differential tests and the fuzz target compare the two).
+    void evaluateByParser(double t, const Vector &x, Vector &dxdt) const;
 
     /// ∂fᵢ/∂xⱼ as texts when hasJacobian(), else null.
     const SymbolicJacobian *symbolicJacobian() const;
