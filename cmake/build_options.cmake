@@ -47,3 +47,16 @@ if(FIELDLAB_USE_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
     endif()
   endif()
 endif()
+
+# Unity builds of the libraries: each compiles its sources in batches of up to eight, so that Eigen,
+# Qt and the standard library are parsed once a batch instead of once a file (measured cold, without
+# ccache, on 2 cores: the core 205 → 121 processor-seconds, fieldlab_widgets 415 → 223). A source
+# with its own COMPILE_OPTIONS stays alone (CMake's rule); one whose file-local types would clash
+# sets SKIP_UNITY_BUILD_INCLUSION. OFF compiles file by file, as one edits and debugs.
+option(FIELDLAB_UNITY_BUILD "Compile FieldLab's libraries as unity builds" ON)
+# fieldlab_unity_build(TARGET...): a unity build of each target when FIELDLAB_UNITY_BUILD is on.
+function(fieldlab_unity_build)
+  if(FIELDLAB_UNITY_BUILD)
+    set_target_properties(${ARGN} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  endif()
+endfunction()

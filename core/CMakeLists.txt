@@ -25,6 +25,7 @@ function(fieldlab_core_library name)
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${name}/include>)
   target_link_libraries(fieldlab_${name} PUBLIC ${ARG_PUBLIC} PRIVATE fieldlab::warnings ${ARG_PRIVATE})
   set_target_properties(fieldlab_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  fieldlab_unity_build(fieldlab_${name})
   # "name:dep,dep" for tests/check_core_layers.cmake, which checks every include against it.
   set(layers ${ARG_PUBLIC} ${ARG_PRIVATE})
   list(FILTER layers INCLUDE REGEX "^fieldlab::")
@@ -59,6 +60,9 @@ fieldlab_core_library(fields
           plane_field.cpp
   PUBLIC fieldlab::ode
   PRIVATE muparser::muparser PkgConfig::GiNaC)
+# ExpressionSystem::Impl holds types of the file's anonymous namespace, which GCC refuses
+# (-Wsubobject-linkage) in any file but the one compiled.
+set_source_files_properties(fields/src/expression_system.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 fieldlab_core_library(analysis
   SOURCES equilibria.cpp nullclines.cpp closed_orbit.cpp work_precision.cpp streamlines.cpp

@@ -12,6 +12,7 @@ add_library(fieldlab_render STATIC
 )
 target_include_directories(fieldlab_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fieldlab_render PUBLIC fieldlab::core Qt6::Gui Qt6::Svg PRIVATE fieldlab::warnings)
+fieldlab_unity_build(fieldlab_render)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/widgets/CMakeLists.txt)
   add_subdirectory(widgets)

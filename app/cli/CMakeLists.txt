@@ -17,6 +17,7 @@ target_compile_definitions(fieldlab_cli_lib PRIVATE FIELDLAB_VERSION="${PROJECT_
 # QtGui only (fieldlab_render draws every picture, bench --plot's too): no Qt Widgets, which
 # tests/check_cli_has_no_widgets.cmake checks on the executable.
 target_link_libraries(fieldlab_cli_lib PUBLIC fieldlab::core fieldlab_render PRIVATE nlohmann_json::nlohmann_json fieldlab::warnings)
+fieldlab_unity_build(fieldlab_cli_lib)
 
 add_executable(fieldlab-cli main.cpp)
 target_link_libraries(fieldlab-cli PRIVATE fieldlab_cli_lib fieldlab::warnings)

@@ -44,6 +44,7 @@ target_precompile_headers(fieldlab_widgets PRIVATE <QtWidgets> <qcustomplot.h>
                           <algorithm> <cmath> <memory> <optional> <string> <vector>)
 # The analysis dock computes its plots with QtConcurrent.
 target_link_libraries(fieldlab_widgets PRIVATE Qt6::Concurrent fieldlab::warnings)
+fieldlab_unity_build(fieldlab_widgets)
 
 # The gallery, compiled in: the window opens its first lesson without any file.
 file(GLOB gallery CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/resources/scenes/*.json)
