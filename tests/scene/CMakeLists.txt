@@ -1,4 +1,5 @@
-# The scene layer: the file format, its errors and I/O, drawn fields, and the gallery of lessons.
+# The scene layer: the file format, its errors and I/O, drawn fields, the gallery of lessons, and
+# how a scene runs its integrators.
 
 set(FIELDLAB_SCENES_DIR "${PROJECT_SOURCE_DIR}/resources/scenes")
 
@@ -17,3 +18,6 @@ target_compile_definitions(test_gallery PRIVATE FIELDLAB_SCENES_DIR="${FIELDLAB_
 
 fieldlab_add_qtest(test_memory_budget SOURCES test_memory_budget.cpp)
 target_compile_definitions(test_memory_budget PRIVATE FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")
+
+fieldlab_add_qtest(test_scene_runs SOURCES test_scene_runs.cpp)
+target_compile_definitions(test_scene_runs PRIVATE FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")

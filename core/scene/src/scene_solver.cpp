@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 namespace fieldlab {
 
@@ -74,13 +75,27 @@ RunResult integrateInDirection(const System &system, const Scene &scene, const S
 RunResult integrateInDirection(const System &system, const Scene &scene, const SolverDef &solver, const Vector &x0,
                                const OutputDef &output, Observer &observer, RunControl *control)
 {
+    std::optional<ControlledStepper> stepper;
+    try {
+        stepper.emplace(solver, system);
+    } catch (const std::exception &) {
+        // Settings no method is built from: integrate() ends the run with its own message.
+        const RunSpan span = directionSpans(scene.time).front();
+        return integrate(system, solver, {span.t0, span.t1, x0}, output, observer, control);
+    }
+    return integrateInDirection(system, scene, *stepper, x0, output, observer, control);
+}
+
+RunResult integrateInDirection(const System &system, const Scene &scene, ControlledStepper &stepper, const Vector &x0,
+                               const OutputDef &output, Observer &observer, RunControl *control)
+{
     // The spans are the ones the loader validated: one run, or both ways from the seed.
     const std::vector<RunSpan> spans = directionSpans(scene.time);
     if (spans.size() == 1)
-        return integrate(system, solver, {spans[0].t0, spans[0].t1, x0}, output, observer, control);
+        return integrate(system, stepper, {spans[0].t0, spans[0].t1, x0}, output, observer, control);
     // The backward half is held to be reversed; the forward half goes out as it comes.
     Trajectory backward;
-    const RunResult backwardResult = integrate(system, solver, {spans[0].t0, spans[0].t1, x0}, output, backward, control);
+    const RunResult backwardResult = integrate(system, stepper, {spans[0].t0, spans[0].t1, x0}, output, backward, control);
     for (const StepRecord &step : backward.steps)
         observer.onStep(step);
     for (std::size_t k = backward.size(); k-- > 1;)
@@ -93,7 +108,7 @@ RunResult integrateInDirection(const System &system, const Scene &scene, const S
         void onSample(double t, const Vector &x) override { any = true; next.onSample(t, x); }
         void onStep(const StepRecord &step) override { next.onStep(step); }
     } forward(observer);
-    const RunResult forwardResult = integrate(system, solver, {spans[1].t0, spans[1].t1, x0}, output, forward, control);
+    const RunResult forwardResult = integrate(system, stepper, {spans[1].t0, spans[1].t1, x0}, output, forward, control);
     if (!forward.any && backward.size() > 0)
         observer.onSample(backward.times[0], backward.state(0));
     RunResult result = backwardResult.status != RunStatus::Ok ? backwardResult : forwardResult;
@@ -113,6 +128,13 @@ void forEachSceneRun(const Scene &scene, const std::function<OutputDef(const Int
         const IntegratorDef &integrator = scene.integrators[i];
         if (!integrator.enabled)
             continue;
+        // One method per integrator for all its seeds; settings it cannot be built from end each
+        // run as integrate() ends it (InvalidInput, with the message).
+        std::optional<ControlledStepper> stepper;
+        try {
+            stepper.emplace(integrator.solver, *system);
+        } catch (const std::exception &) {
+        }
         for (std::size_t j = 0; j < starts.size(); ++j) {
             SceneRun run;
             run.integrator = i;
@@ -120,7 +142,9 @@ void forEachSceneRun(const Scene &scene, const std::function<OutputDef(const Int
             const std::vector<double> &seed = starts[j];
             const auto before = particles ? particles->effectEvaluations() : std::map<std::string, std::int64_t>{};
             const Vector x0 = Eigen::Map<const Vector>(seed.data(), Eigen::Index(seed.size()));
-            run.result = integrateInDirection(*system, scene, integrator.solver, x0, output(integrator), begin(i, j), control);
+            run.result = stepper ? integrateInDirection(*system, scene, *stepper, x0, output(integrator), begin(i, j), control)
+                                 : integrateInDirection(*system, scene, integrator.solver, x0, output(integrator),
+                                                        begin(i, j), control);
             if (particles != nullptr)
                 for (const auto &[type, count] : particles->effectEvaluations())
                     run.effectEvaluations[type] = count - before.at(type);

@@ -116,9 +116,9 @@ std::optional<std::string> validateRun(const System &system, const SolverDef &de
 RunResult integrate(const System &system, const SolverDef &def, const InitialValueProblem &ivp,
                     const OutputDef &output, Observer &observer, RunControl *control = nullptr);
 
-/// The same run with a method already built for system (a window keeps one per integrator): the
-/// result is bit for bit integrate(system, stepper.def(), …)'s. A stepper built for another system
-/// is refused as InvalidInput.
+/// The same run with a method already built for system (a scene keeps one per integrator for all
+/// its runs, forEachSceneRun): the result is bit for bit integrate(system, stepper.def(), …)'s.
+/// A stepper built for another system is refused as InvalidInput.
 RunResult integrate(const System &system, ControlledStepper &stepper, const InitialValueProblem &ivp,
                     const OutputDef &output, Observer &observer, RunControl *control = nullptr);
 

@@ -1,6 +1,7 @@
 #pragma once
 // Runs a scene headless: every enabled integrator on every seed.
 
+#include "fieldlab/controlled_stepper.h"
 #include "fieldlab/integrator.h"
 #include "fieldlab/scene.h"
 
@@ -50,8 +51,14 @@ RunResult integrateInDirection(const System &system, const Scene &scene, const S
                                const OutputDef &output, Trajectory &trajectory, RunControl *control = nullptr);
 
 /// The same, the samples given to observer as they come, in increasing t for both ways: the
-/// backward half is held until its run ends, then given reversed (its seed once).
+/// backward half is held until its run ends, then given reversed (its seed once). The method is
+/// built once for both halves; settings it cannot be built from end as integrate() ends them.
 RunResult integrateInDirection(const System &system, const Scene &scene, const SolverDef &solver, const Vector &x0,
+                               const OutputDef &output, Observer &observer, RunControl *control = nullptr);
+
+/// The same with a method already built for system (one per integrator serves all its seeds and
+/// both halves): bit for bit the run of integrateInDirection(system, scene, stepper.def(), …).
+RunResult integrateInDirection(const System &system, const Scene &scene, ControlledStepper &stepper, const Vector &x0,
                                const OutputDef &output, Observer &observer, RunControl *control = nullptr);
 
 /// The most numbers the runs of one scene may keep in memory together (the samples a picture or
