@@ -1,6 +1,8 @@
 #include "fieldlab/explicit_rk.h"
 
+#include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #ifdef __SSE2__
 #include <emmintrin.h>
@@ -31,6 +33,21 @@ inline void storePairs(double *out, Value value)
         out[i] = value(i);
 }
 
+/// Whether v's N components are finite, loaded one by one (N = 0: any n, by Eigen).
+template <int N>
+bool finiteN(const Vector &v)
+{
+    if constexpr (N == 0) {
+        return allFinite(v);
+    } else {
+        const double *p = v.data();
+        bool finite = true;
+        for (int i = 0; i < N; ++i)
+            finite = finite && std::isfinite(p[i]);
+        return finite;
+    }
+}
+
 /// RK4 on a state of N ≤ 4 components: the same arithmetic as the Eigen expressions of
 /// RungeKutta4::step, operation for operation (so bit for bit the same steps), on components
 /// loaded one by one and stored by storePairs(). The stage buffers are the stepper's own, sized
@@ -53,10 +70,33 @@ StepCode rungeKutta4Small(Evaluator &f, double t, const Vector &x, double h, Vec
     x1.resize(N);
     double *out = x1.data();
     storePairs<N>(out, [&](int i) { return x0[i] + sixth * (((a[i] + 2.0 * b[i]) + 2.0 * c[i]) + d[i]); });
-    bool finite = true;
-    for (int i = 0; i < N; ++i)
-        finite = finite && std::isfinite(out[i]);
-    return finite ? StepCode::Ok : StepCode::NonFinite;
+    return finiteN<N>(x1) ? StepCode::Ok : StepCode::NonFinite;
+}
+
+/// body(std::integral_constant<int, N>{}) with N = n for the small states n ≤ 4, N = 0 (any n) beyond.
+template <class Body>
+decltype(auto) bySize(Eigen::Index n, Body &&body)
+{
+    switch (n) {
+    case 1: return body(std::integral_constant<int, 1>{});
+    case 2: return body(std::integral_constant<int, 2>{});
+    case 3: return body(std::integral_constant<int, 3>{});
+    case 4: return body(std::integral_constant<int, 4>{});
+    default: return body(std::integral_constant<int, 0>{});
+    }
+}
+
+/// The non-zero terms among the first `count` weights.
+template <class Combination, class Weight>
+Combination nonZeroTerms(Weight weight, int count)
+{
+    Combination c;
+    for (int j = 0; j < count; ++j)
+        if (weight(j) != 0) {
+            c.stage.push_back(j);
+            c.weight.push_back(weight(j));
+        }
+    return c;
 }
 
 } // namespace
@@ -65,18 +105,16 @@ ExplicitRungeKutta::ExplicitRungeKutta(const MethodInfo &info, const ButcherTabl
     : m_info(info), m_tableau(tableau), m_k(std::size_t(tableau.stages()))
 {
     const int s = tableau.stages();
-    auto terms = [s](auto weight, int count) {
-        Combination c;
-        for (int j = 0; j < count && j < s; ++j)
-            if (weight(j) != 0) {
-                c.stage.push_back(j);
-                c.weight.push_back(weight(j));
-            }
-        return c;
-    };
     for (int i = 1; i < s; ++i)
-        m_rows.push_back(terms([&](int j) { return tableau.a(i, j); }, i));
-    m_rows.push_back(terms([&](int j) { return tableau.b[j]; }, s));
+        m_rows.push_back(nonZeroTerms<Combination>([&](int j) { return tableau.a(i, j); }, i));
+    m_rows.push_back(nonZeroTerms<Combination>([&](int j) { return tableau.b[j]; }, s));
+}
+
+int ExplicitRungeKutta::addCombination(const Vector &w)
+{
+    const int count = std::min(int(w.size()), m_tableau.stages());
+    m_rows.push_back(nonZeroTerms<Combination>([&](int j) { return w[j]; }, count));
+    return int(m_rows.size()) - 1;
 }
 
 void ExplicitRungeKutta::reset(int n)
@@ -87,81 +125,121 @@ void ExplicitRungeKutta::reset(int n)
     m_sum.resize(n);
 }
 
-void ExplicitRungeKutta::combine(const Vector &x, double h, const Combination &terms, Vector &out)
+template <int N>
+void ExplicitRungeKutta::combineN(const Vector *x, double h, const Combination &terms, Vector &out)
 {
-    const std::size_t count = terms.stage.size();
-    if (count == 0) {
-        out = x;
-        return;
+    if constexpr (N > 0) {
+        out.resize(N);
+        if (x != nullptr)
+            combineSmall<N, true>(x->data(), h, terms, out.data());
+        else
+            combineSmall<N, false>(nullptr, h, terms, out.data());
+    } else {
+        const std::size_t count = terms.stage.size();
+        const auto k = [&](std::size_t m) -> const Vector & { return m_k[std::size_t(terms.stage[m])]; };
+        if (count == 0) {
+            if (x != nullptr)
+                out = *x;
+            else
+                out.setZero(m_stage.size());
+        } else if (count == 1) {
+            if (x != nullptr)
+                out.noalias() = *x + (h * terms.weight[0]) * k(0);
+            else
+                out.noalias() = (h * terms.weight[0]) * k(0);
+        } else {
+            m_sum.noalias() = terms.weight[0] * k(0);
+            for (std::size_t m = 1; m < count; ++m)
+                m_sum.noalias() += terms.weight[m] * k(m);
+            if (x != nullptr)
+                out.noalias() = *x + h * m_sum;
+            else
+                out.noalias() = h * m_sum;
+        }
     }
-    const auto k = [&](std::size_t m) -> const Vector & { return m_k[std::size_t(terms.stage[m])]; };
-    if (count == 1) {
-        out.noalias() = x + (h * terms.weight[0]) * k(0);
-        return;
-    }
-    m_sum.noalias() = terms.weight[0] * k(0);
-    for (std::size_t m = 1; m < count; ++m)
-        m_sum.noalias() += terms.weight[m] * k(m);
-    out.noalias() = x + h * m_sum;
 }
 
-template <int N>
+template <int N, bool WithX>
 void ExplicitRungeKutta::combineSmall(const double *x, double h, const Combination &terms, double *out) const
 {
     const std::size_t count = terms.stage.size();
     const double *w = terms.weight.data();
     const auto k = [&](std::size_t m) { return m_k[std::size_t(terms.stage[m])].data(); };
+    // x[i] + v, or v alone: the same roundings as the Eigen expressions of combineN<0>.
+    const auto plusX = [&](int i, double v) {
+        if constexpr (WithX)
+            return x[i] + v;
+        else
+            return v;
+    };
     if (count == 0) {
-        storePairs<N>(out, [&](int i) { return x[i]; });
+        storePairs<N>(out, [&](int i) { return plusX(i, 0.0); });
     } else if (count == 1) {
         const double hw = h * w[0];
         const double *k0 = k(0);
-        storePairs<N>(out, [&](int i) { return x[i] + hw * k0[i]; });
+        storePairs<N>(out, [&](int i) { return plusX(i, hw * k0[i]); });
     } else {
         storePairs<N>(out, [&](int i) {
             double sum = w[0] * k(0)[i];
             for (std::size_t m = 1; m < count; ++m)
                 sum += w[m] * k(m)[i];
-            return x[i] + h * sum;
+            return plusX(i, h * sum);
         });
     }
 }
 
 template <int N>
-StepCode ExplicitRungeKutta::stepSmall(Evaluator &f, double t, const Vector &x, double h, Vector &x1)
+void ExplicitRungeKutta::stagesN(Evaluator &f, double t, const Vector &x, double h, int last)
+{
+    for (int i = 1; i < last; ++i) {
+        combineN<N>(&x, h, m_rows[std::size_t(i - 1)], m_stage);
+        f.f(t + m_tableau.c[i] * h, m_stage, m_k[std::size_t(i)]);
+    }
+}
+
+template <int N>
+StepCode ExplicitRungeKutta::stepN(Evaluator &f, double t, const Vector &x, double h, Vector &x1)
 {
     const int s = m_tableau.stages();
     f.f(t, x, m_k[0]);
-    for (int i = 1; i < s; ++i) {
-        combineSmall<N>(x.data(), h, m_rows[std::size_t(i - 1)], m_stage.data());
-        f.f(t + m_tableau.c[i] * h, m_stage, m_k[std::size_t(i)]);
-    }
-    x1.resize(N);
-    double *out = x1.data();
-    combineSmall<N>(x.data(), h, m_rows.back(), out);
-    bool finite = true;
-    for (int i = 0; i < N; ++i)
-        finite = finite && std::isfinite(out[i]);
-    return finite ? StepCode::Ok : StepCode::NonFinite;
+    stagesN<N>(f, t, x, h, s);
+    combineN<N>(&x, h, m_rows[std::size_t(s - 1)], x1);
+    return finiteN<N>(x1) ? StepCode::Ok : StepCode::NonFinite;
 }
 
 StepCode ExplicitRungeKutta::step(Evaluator &f, double t, const Vector &x, double h, Vector &x1, Vector *)
 {
-    switch (x.size()) {
-    case 1: return stepSmall<1>(f, t, x, h, x1);
-    case 2: return stepSmall<2>(f, t, x, h, x1);
-    case 3: return stepSmall<3>(f, t, x, h, x1);
-    case 4: return stepSmall<4>(f, t, x, h, x1);
-    default: break;
-    }
-    const int s = m_tableau.stages();
-    f.f(t, x, m_k[0]);
-    for (int i = 1; i < s; ++i) {
-        combine(x, h, m_rows[std::size_t(i - 1)], m_stage);
-        f.f(t + m_tableau.c[i] * h, m_stage, m_k[std::size_t(i)]);
-    }
-    combine(x, h, m_rows.back(), x1);
-    return allFinite(x1) ? StepCode::Ok : StepCode::NonFinite;
+    return bySize(x.size(), [&](auto n) { return stepN<decltype(n)::value>(f, t, x, h, x1); });
+}
+
+void ExplicitRungeKutta::evaluateStages(Evaluator &f, double t, const Vector &x, double h, int last)
+{
+    bySize(x.size(), [&](auto n) { stagesN<decltype(n)::value>(f, t, x, h, last); });
+}
+
+void ExplicitRungeKutta::combine(const Vector *x, double h, int index, Vector &out)
+{
+    const Combination &terms = m_rows[std::size_t(index)];
+    bySize(m_stage.size(), [&](auto n) { combineN<decltype(n)::value>(x, h, terms, out); });
+}
+
+void ExplicitRungeKutta::copyState(const Vector &from, Vector &to) const
+{
+    bySize(from.size(), [&](auto n) {
+        constexpr int N = decltype(n)::value;
+        if constexpr (N == 0) {
+            to = from;
+        } else {
+            to.resize(N);
+            const double *p = from.data();
+            storePairs<N>(to.data(), [&](int i) { return p[i]; });
+        }
+    });
+}
+
+bool ExplicitRungeKutta::finiteState(const Vector &v) const
+{
+    return bySize(v.size(), [&](auto n) { return finiteN<decltype(n)::value>(v); });
 }
 
 void RungeKutta4::reset(int n)

@@ -39,26 +39,51 @@ MethodEntry explicitRk(const char *name, const char *title, int order, ButcherTa
 
 /// An embedded FSAL pair with dense output, under Hairer's DOPRI5 controller (safety 0.9, change
 /// in [0.2, maxFactor], PI memory β): its error estimate costs nothing, so it is adaptive by default.
-template <class Pair>
 MethodEntry embeddedPair(const char *name, const char *title, int order, int errorOrder, double maxFactor,
-                         double beta)
+                         double beta, EmbeddedTableau tableau)
 {
     MethodEntry e;
-    e.tableau = Pair::tableau();
-    e.info = baseInfo(name, title, order, e.tableau.stages() + 1); // + the FSAL stage
-    e.info.evalsPerStep = e.tableau.stages();
+    e.embedded = std::move(tableau);
+    e.tableau = e.embedded.advancing();
+    e.info = baseInfo(name, title, order, e.embedded.stages()); // with the FSAL stage
+    e.info.evalsPerStep = e.embedded.stages() - 1;
     e.info.errorOrder = errorOrder;
     e.info.fsal = true;
     e.info.denseOutput = true;
     e.info.realStabilityLimit = realAxisStabilityLimit(e.tableau);
     e.fixed = [](const MethodEntry &m, const NewtonDef &) -> std::unique_ptr<Stepper> {
-        return std::make_unique<Pair>(m.info);
+        return std::make_unique<EmbeddedRungeKutta>(m.info, m.embedded);
     };
     e.controller.safety = 0.9;
     e.controller.minFactor = 0.2;
     e.controller.maxFactor = maxFactor;
     e.controller.beta = beta;
     return e;
+}
+
+/// Bogacki–Shampine 3(2): b̂ = (7/24, 1/4, 1/3, 1/8); dense output the cubic Hermite, O(h³).
+EmbeddedTableau bogackiShampine32()
+{
+    return embeddedTableau({{}, {0.5}, {0, 0.75}, {2.0 / 9, 1.0 / 3, 4.0 / 9}}, {0, 0.5, 0.75, 1},
+                           {-5.0 / 72, 1.0 / 12, 1.0 / 9, -0.125});
+}
+
+/// Dormand–Prince 5(4) as in Hairer's DOPRI5: e = b − b̂ his E1…E7, and his order-4 continuous
+/// extension D1…D7.
+EmbeddedTableau dormandPrince54()
+{
+    return embeddedTableau(
+        {{},
+         {1.0 / 5},
+         {3.0 / 40, 9.0 / 40},
+         {44.0 / 45, -56.0 / 15, 32.0 / 9},
+         {19372.0 / 6561, -25360.0 / 2187, 64448.0 / 6561, -212.0 / 729},
+         {9017.0 / 3168, -355.0 / 33, 46732.0 / 5247, 49.0 / 176, -5103.0 / 18656},
+         {35.0 / 384, 0, 500.0 / 1113, 125.0 / 192, -2187.0 / 6784, 11.0 / 84}},
+        {0, 1.0 / 5, 3.0 / 10, 4.0 / 5, 8.0 / 9, 1, 1},
+        {71.0 / 57600, 0, -71.0 / 16695, 71.0 / 1920, -17253.0 / 339200, 22.0 / 525, -1.0 / 40},
+        {-12715105075.0 / 11282082432, 0, 87487479700.0 / 32700410799, -10690763975.0 / 1880347072,
+         701980252875.0 / 199316789632, -1453857185.0 / 822651844, 69997945.0 / 29380423});
 }
 
 /// A one-stage implicit method X1 = X0 + h[(1 − b) f(X0, t0) + b f(X0 + c(X1 − X0), t0 + ch)],
@@ -131,8 +156,8 @@ std::vector<MethodEntry> buildRegistry()
         return std::make_unique<RungeKutta4>(m.info, m.tableau); // its small-state path
     };
     list.push_back(std::move(rk4));
-    list.push_back(embeddedPair<BogackiShampine32>("bs23", "Bogacki–Shampine 3(2)", 3, 2, 5.0, 0.0));
-    list.push_back(embeddedPair<DormandPrince54>("dopri5", "Dormand–Prince 5(4)", 5, 4, 10.0, 0.04));
+    list.push_back(embeddedPair("bs23", "Bogacki–Shampine 3(2)", 3, 2, 5.0, 0.0, bogackiShampine32()));
+    list.push_back(embeddedPair("dopri5", "Dormand–Prince 5(4)", 5, 4, 10.0, 0.04, dormandPrince54()));
     list.push_back(oneStageImplicit("implicit-euler", "implicit (backward) Euler", 1, 1.0, 1.0, true, false));
     list.push_back(oneStageImplicit("implicit-trapezoid", "implicit trapezoid (Crank–Nicolson)", 2, 0.5, 1.0, false,
                                     false));

@@ -2,65 +2,65 @@
 // Embedded Runge–Kutta pairs: the error estimate comes for free from shared stages (METHODS.md §3).
 
 #include "fieldlab/butcher_tableau.h"
+#include "fieldlab/explicit_rk.h"
 #include "fieldlab/step_controller.h"
 #include "fieldlab/stepper.h"
 #include "fieldlab/tolerance.h"
 
+#include <initializer_list>
 #include <memory>
 
 namespace fieldlab {
 
-/// Bogacki–Shampine 3(2): order 3 with an order-2 estimate; FSAL, 3 new evaluations per step.
-class BogackiShampine32 final : public Stepper {
-public:
-    /// info outlives the stepper (the registry's entries are static).
-    explicit BogackiShampine32(const MethodInfo &info) : m_info(info) {}
-    /// The coefficients step() is written with (A, the advancing weights b, c).
-    static ButcherTableau tableau();
+/// The coefficients of an embedded FSAL pair: an explicit tableau whose last stage is the first
+/// stage of the next step (its row of A is b, its node 1, its weight 0), the error weights, and
+/// the dense output.
+struct EmbeddedTableau {
+    ButcherTableau method; ///< s stages, the FSAL one last; c the published nodes
+    Vector e;              ///< s error weights e = b − b̂: x1 − x̂1 = h Σ eᵢ kᵢ
+    /// s weights of the order-4 continuous extension's last term h Σ dᵢ kᵢ (Hairer's DOPRI5 D1…D7);
+    /// empty: the cubic Hermite from the step's end derivatives, O(h³).
+    Vector d;
 
-    const MethodInfo &info() const override { return m_info; }
-    void reset(int n) override;
-    StepCode step(Evaluator &f, double t, const Vector &x, double h, Vector &x1, Vector *err) override;
-    void accept() override;
-    void seedDerivative(double t, const Vector &x, const Vector &fx) override;
-    bool hasDenseOutput() const override { return true; }
-    /// Cubic Hermite from the FSAL end derivatives: O(h³), the method's own order.
-    void denseOutput(double theta, Vector &out) const override;
-
-private:
-    const MethodInfo &m_info;
-    Vector m_k1, m_k2, m_k3, m_k4, m_stage;
-    Vector m_x0, m_x1;
-    double m_h = 0, m_tStep = 0;
-    double m_tFsal = 0;     // m_k1 = f at (m_tFsal, the state the next step starts from)
-    bool m_haveFsal = false;
+    int stages() const { return method.stages(); }
+    bool empty() const { return method.empty(); }
+    /// The s − 1 stages the solution is made of (the FSAL stage carries no weight), c the row sums
+    /// of A: the tableau of the stability function R(z) and of the real-axis limit.
+    ButcherTableau advancing() const;
 };
 
-/// Dormand–Prince 5(4) as in Hairer's DOPRI5: order 5, order-4 estimate, FSAL (6 new evaluations
-/// per accepted step), and its order-4 continuous extension for dense output.
-class DormandPrince54 final : public Stepper {
-public:
-    /// info outlives the stepper (the registry's entries are static).
-    explicit DormandPrince54(const MethodInfo &info) : m_info(info) {}
-    /// The coefficients step() is written with (A, the advancing weights b, c).
-    static ButcherTableau tableau();
+/// The pair of rows a (the FSAL stage's last: b = its weights), published nodes c, error weights
+/// e and dense-output weights d (empty: cubic Hermite); each list may be shorter than s (the rest is 0).
+EmbeddedTableau embeddedTableau(std::initializer_list<std::initializer_list<double>> a, std::initializer_list<double> c,
+                                std::initializer_list<double> e, std::initializer_list<double> d = {});
 
-    const MethodInfo &info() const override { return m_info; }
+/// An embedded FSAL pair given by its tableau (Bogacki–Shampine 3(2), Dormand–Prince 5(4) as in
+/// Hairer's DOPRI5): X1 = X0 + h Σ bᵢ kᵢ with ExplicitRungeKutta's stages and combinations (its
+/// small-state path too), err = h Σ eᵢ kᵢ, and kₛ = f(X1, t + h) taken as the next step's k₁: s − 1
+/// new evaluations per step; a retry from the same point reuses k₁ as well.
+class EmbeddedRungeKutta final : public ExplicitRungeKutta {
+public:
+    /// info and tableau outlive the stepper (the registry's entries are static).
+    EmbeddedRungeKutta(const MethodInfo &info, const EmbeddedTableau &tableau);
+
     void reset(int n) override;
     StepCode step(Evaluator &f, double t, const Vector &x, double h, Vector &x1, Vector *err) override;
     void accept() override;
     void seedDerivative(double t, const Vector &x, const Vector &fx) override;
     bool hasDenseOutput() const override { return true; }
+    /// Hairer's continuous extension x0 + θ(r2 + (1 − θ)(r3 + θ(r4 + (1 − θ) r5))) with
+    /// r5 = h Σ dᵢ kᵢ, or without d the cubic Hermite on (x0, f0, x1, f1).
     void denseOutput(double theta, Vector &out) const override;
 
 private:
-    const MethodInfo &m_info;
-    Vector m_k1, m_k2, m_k3, m_k4, m_k5, m_k6, m_k7, m_stage;
+    int m_fsal;           ///< s − 1: the stage f(X1, t + h)
+    int m_error;          ///< combine()'s index of e
+    int m_dense = -1;     ///< combine()'s index of d; −1: cubic Hermite
     Vector m_x0, m_x1;
-    // Coefficients of the continuous extension of the last accepted step.
+    // Coefficients of the continuous extension of the last accepted step (with d).
     Vector m_r1, m_r2, m_r3, m_r4, m_r5;
     double m_h = 0, m_tStep = 0;
-    double m_tFsal = 0;     // m_k1 = f at (m_tFsal, the state the next step starts from)
+    double m_tFsal = 0;   // stage(0) = f at (m_tFsal, the state the next step starts from)
     bool m_haveFsal = false;
 };
 

@@ -12,7 +12,8 @@ namespace fieldlab {
 /// An explicit Runge–Kutta method given by its tableau: kᵢ = f(t + cᵢh, X0 + h Σⱼ<ᵢ aᵢⱼ kⱼ),
 /// X1 = X0 + h Σ bᵢ kᵢ; s evaluations a step. Zero coefficients are skipped (an infinite k times
 /// a zero weight would make a NaN the method never computes). States of at most 4 components take
-/// a path of their own with the same arithmetic.
+/// a path of their own with the same arithmetic. Its stages and combinations are the building
+/// blocks of the embedded pairs too (EmbeddedRungeKutta, embedded_rk.h).
 class ExplicitRungeKutta : public Stepper {
 public:
     /// info and tableau outlive the stepper (the registry's entries are static).
@@ -24,6 +25,22 @@ public:
 
 protected:
     const ButcherTableau &tableau() const { return m_tableau; }
+    /// kᵢ, i < s (sized by reset()).
+    Vector &stage(int i) { return m_k[std::size_t(i)]; }
+    const Vector &stage(int i) const { return m_k[std::size_t(i)]; }
+    /// kᵢ = f(t + cᵢh, x + h Σⱼ<ᵢ aᵢⱼ kⱼ) for i = 1 … last − 1, k₀ being in stage(0) already.
+    void evaluateStages(Evaluator &f, double t, const Vector &x, double h, int last);
+    /// Registers the combination Σⱼ wⱼ kⱼ of weights w (s of them, zeros skipped); its index for
+    /// combine().
+    int addCombination(const Vector &w);
+    /// combine()'s index of the solution's weights b.
+    int solutionIndex() const { return m_tableau.stages() - 1; }
+    /// out = x + h Σⱼ wⱼ kⱼ over the combination `index`; without x (nullptr), out = h Σⱼ wⱼ kⱼ.
+    void combine(const Vector *x, double h, int index, Vector &out);
+    /// to = from; component by component on small states (a stage the field wrote one by one).
+    void copyState(const Vector &from, Vector &to) const;
+    /// Whether every component of v is finite (loaded one by one on small states).
+    bool finiteState(const Vector &v) const;
 
 private:
     /// The non-zero weights of one combination x + h Σⱼ wⱼ kⱼ (a row of A, or b).
@@ -31,19 +48,22 @@ private:
         std::vector<int> stage;
         std::vector<double> weight;
     };
-    /// out = x + h Σⱼ wⱼ kⱼ: (h w) k for a single term (Euler's and the midpoint rule's own
-    /// arithmetic), else the weighted sum left to right, then times h.
-    void combine(const Vector &x, double h, const Combination &terms, Vector &out);
-    /// The same on N ≤ 4 components, operation for operation, loaded one by one and stored as
-    /// RK4's small path does (explicit_rk.cpp: store-forwarding stalls).
+    /// out = x + h Σⱼ wⱼ kⱼ (x null: h Σⱼ wⱼ kⱼ): (h w) k for a single term (Euler's and the
+    /// midpoint rule's own arithmetic), else the weighted sum left to right, then times h. N = 0:
+    /// any n, by Eigen; N = 1 … 4: the same operation for operation, loaded one by one and stored
+    /// as RK4's small path does (explicit_rk.cpp: store-forwarding stalls).
     template <int N>
+    void combineN(const Vector *x, double h, const Combination &terms, Vector &out);
+    template <int N, bool WithX>
     void combineSmall(const double *x, double h, const Combination &terms, double *out) const;
     template <int N>
-    StepCode stepSmall(Evaluator &f, double t, const Vector &x, double h, Vector &x1);
+    void stagesN(Evaluator &f, double t, const Vector &x, double h, int last);
+    template <int N>
+    StepCode stepN(Evaluator &f, double t, const Vector &x, double h, Vector &x1);
 
     const MethodInfo &m_info;
     const ButcherTableau &m_tableau;
-    std::vector<Combination> m_rows; ///< stage i ≥ 1 at m_rows[i − 1]; b last
+    std::vector<Combination> m_rows; ///< stage i ≥ 1 at m_rows[i − 1]; b at s − 1; then addCombination()'s
     std::vector<Vector> m_k;
     Vector m_stage, m_sum;
 };

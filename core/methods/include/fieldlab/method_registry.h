@@ -6,6 +6,7 @@
 // "For developers").
 
 #include "fieldlab/butcher_tableau.h"
+#include "fieldlab/embedded_rk.h"
 #include "fieldlab/method_info.h"
 #include "fieldlab/solver_def.h"
 #include "fieldlab/step_controller.h"
@@ -25,6 +26,8 @@ struct MethodEntry {
     /// The coefficients its steps follow (the advancing weights of an embedded pair); its
     /// stability function R(z) = 1 + z bᵀ(I − zA)⁻¹1 and info.realStabilityLimit come from it.
     ButcherTableau tableau;
+    /// An embedded pair's full tableau (its FSAL stage, error weights, dense output); empty otherwise.
+    EmbeddedTableau embedded;
     // The factories are given the entry itself: the steppers refer to its info and tableau.
     /// A fixed-step stepper; null for a method without a fixed-step mode (info.adaptiveOnly).
     std::unique_ptr<Stepper> (*fixed)(const MethodEntry &, const NewtonDef &) = nullptr;
