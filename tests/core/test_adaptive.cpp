@@ -12,6 +12,9 @@
 #include <QTest>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
 
 namespace fieldlab {
 
@@ -42,6 +45,63 @@ public:
 private:
     std::unique_ptr<System> m_inner;
 };
+
+/// f(x) = J x with one entry per row of J, each a power of two (so f is exact in double): two
+/// rotations (rates 1 and 2) and a decay (rate 1/2), the first n components.
+class ExactLinearSystem final : public System {
+public:
+    explicit ExactLinearSystem(int n) : m_n(n) {}
+    int dimension() const override { return m_n; }
+    void evaluate(double, const Vector &x, Vector &dxdt) const override
+    {
+        dxdt.resize(m_n);
+        for (int i = 0; i < m_n; ++i)
+            dxdt[i] = rate(i) * x[partner(i)];
+    }
+    std::unique_ptr<System> clone() const override { return std::make_unique<ExactLinearSystem>(m_n); }
+
+    /// (J x)ᵢ = rate(i) · x[partner(i)].
+    static int partner(int i) { return i == 4 ? 4 : i ^ 1; }
+    static double rate(int i)
+    {
+        static const double rates[] = {-1, 1, -2, 2, -0.5};
+        return rates[i];
+    }
+
+private:
+    int m_n;
+};
+
+/// A pair as its authors publish it: A with the FSAL stage's row last (= b), and b̂ over the
+/// s stages, FSAL included (Bogacki & Shampine 1989; Dormand & Prince 1980, Hairer's DOPRI5).
+struct PublishedPair {
+    std::vector<std::vector<long double>> a;
+    std::vector<long double> bHat;
+};
+
+/// The published pair of an embedded explicit method of the catalogue, or nullptr.
+const PublishedPair *publishedPair(const QString &method)
+{
+    static const PublishedPair bs23{{{},
+                                     {1.0L / 2},
+                                     {0, 3.0L / 4},
+                                     {2.0L / 9, 1.0L / 3, 4.0L / 9}},
+                                    {7.0L / 24, 1.0L / 4, 1.0L / 3, 1.0L / 8}};
+    static const PublishedPair dopri5{{{},
+                                       {1.0L / 5},
+                                       {3.0L / 40, 9.0L / 40},
+                                       {44.0L / 45, -56.0L / 15, 32.0L / 9},
+                                       {19372.0L / 6561, -25360.0L / 2187, 64448.0L / 6561, -212.0L / 729},
+                                       {9017.0L / 3168, -355.0L / 33, 46732.0L / 5247, 49.0L / 176, -5103.0L / 18656},
+                                       {35.0L / 384, 0, 500.0L / 1113, 125.0L / 192, -2187.0L / 6784, 11.0L / 84}},
+                                      {5179.0L / 57600, 0, 7571.0L / 16695, 393.0L / 640, -92097.0L / 339200,
+                                       187.0L / 2100, 1.0L / 40}};
+    if (method == QLatin1String("bs23"))
+        return &bs23;
+    if (method == QLatin1String("dopri5"))
+        return &dopri5;
+    return nullptr;
+}
 
 } // namespace
 
@@ -100,6 +160,85 @@ private slots:
             QVERIFY2(estimates[i] > trueErrors[i],
                      msg(QStringLiteral("%1, h = %2: estimate %3 below the true local error %4")
                              .arg(method).arg(hs[i]).arg(estimates[i]).arg(trueErrors[i])));
+    }
+
+    void embeddedEstimateIsPublishedPair_data()
+    {
+        QTest::addColumn<QString>("method");
+        QTest::addColumn<int>("n"); // 2: the small-state path; 5: the general one
+        QTest::addColumn<double>("h");
+        // Every embedded explicit pair of the catalogue, each with its published coefficients here.
+        for (const std::string &name : catalogMethods([](const MethodInfo &i) { return i.errorOrder > 0 && !i.implicit; })) {
+            const QString method = QString::fromStdString(name);
+            QVERIFY2(publishedPair(method) != nullptr, qPrintable(method + QStringLiteral(": no published pair here")));
+            for (int n : {2, 5})
+                for (double h : {0.5, 0.2})
+                    QTest::newRow(qPrintable(QStringLiteral("%1 n=%2 h=%3").arg(method).arg(n).arg(h))) << method << n << h;
+        }
+    }
+
+    void embeddedEstimateIsPublishedPair()
+    {
+        // err is x1 − x̂1 of the published pair, sign included (METHODS.md §9): on f = J x, x1 and
+        // x̂1 recomputed in long double from the papers' A, b and b̂ (not from e = b − b̂ as the
+        // stepper has it). Agreement to 1e-15·|x0| is rounding (k in double is off by ~1e-16·|x|,
+        // times |eᵢ| < 0.1); a coefficient wrong in its 14th digit, or a flipped sign, is not.
+        QFETCH(QString, method);
+        QFETCH(int, n);
+        QFETCH(double, h);
+        const PublishedPair &pair = *publishedPair(method);
+        const ExactLinearSystem system(n);
+        Vector x0(n);
+        const double start[] = {0.6, 0.8, -0.3, 1.1, 0.9};
+        for (int i = 0; i < n; ++i)
+            x0[i] = start[i];
+        const double t0 = 0.3;
+
+        using Long = std::vector<long double>;
+        const auto field = [&](const Long &x) {
+            Long fx(std::size_t(n), 0);
+            for (int i = 0; i < n; ++i)
+                fx[std::size_t(i)] = (long double)ExactLinearSystem::rate(i) * x[std::size_t(ExactLinearSystem::partner(i))];
+            return fx;
+        };
+        const auto combination = [&](const std::vector<Long> &k, const Long &w) {
+            Long out(static_cast<std::size_t>(n), 0.0L);
+            for (int i = 0; i < n; ++i) {
+                long double sum = 0;
+                for (std::size_t j = 0; j < w.size() && j < k.size(); ++j)
+                    sum += w[j] * k[j][std::size_t(i)];
+                out[std::size_t(i)] = (long double)x0[i] + (long double)h * sum;
+            }
+            return out;
+        };
+        const std::size_t s = pair.a.size();
+        std::vector<Long> k;
+        Long x(x0.data(), x0.data() + n);
+        k.push_back(field(x));
+        for (std::size_t i = 1; i < s; ++i) // the last, FSAL stage is evaluated at x1 = its row's sum
+            k.push_back(field(combination(k, pair.a[i])));
+        const Long x1Published = combination(k, pair.a[s - 1]);
+        const Long xHat = combination(k, pair.bHat);
+
+        RunStats stats;
+        Evaluator f(system, stats);
+        auto stepper = makeStepper(method.toStdString());
+        stepper->reset(n);
+        Vector x1(n), err(n);
+        QVERIFY(stepper->step(f, t0, x0, h, x1, &err) == StepCode::Ok);
+        QCOMPARE(stats.fEvals, std::int64_t(s)); // a first step: k1 and the FSAL stage included
+        const double scale = x0.norm();
+        double x1Gap = 0, errGap = 0, errSize = 0;
+        for (int i = 0; i < n; ++i) {
+            const long double published = x1Published[std::size_t(i)] - xHat[std::size_t(i)];
+            x1Gap = std::max(x1Gap, double(std::abs((long double)x1[i] - x1Published[std::size_t(i)])));
+            errGap = std::max(errGap, double(std::abs((long double)err[i] - published)));
+            errSize = std::max(errSize, double(std::abs(published)));
+        }
+        QVERIFY2(errSize > 1e-9 * scale, msg(QStringLiteral("%1: the estimate %2 is too small to say anything").arg(method).arg(errSize)));
+        QVERIFY2(x1Gap <= 1e-15 * scale, msg(QStringLiteral("%1: x1 is %2 from the published b's").arg(method).arg(x1Gap)));
+        QVERIFY2(errGap <= 1e-15 * scale,
+                 msg(QStringLiteral("%1: err is %2 from x1 − x̂1 = %3 (published b̂)").arg(method).arg(errGap).arg(errSize)));
     }
 
     void globalErrorFallsWithTolerance_data()
