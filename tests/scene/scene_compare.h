@@ -91,6 +91,16 @@ inline void compareField(SceneDiff &d, const FieldDef &a, const FieldDef &b)
         d.texts("field.variables", ea->variables, eb.variables);
         d.texts("field.rhs", ea->rhs, eb.rhs);
         d.parameters("field.parameters", ea->parameters, eb.parameters);
+        d.integer("field.ranges.size", (long long)ea->ranges.size(), (long long)eb.ranges.size());
+        for (const auto &[name, range] : ea->ranges) {
+            const auto it = eb.ranges.find(name);
+            if (it == eb.ranges.end()) {
+                d.text("field.ranges." + name, "given", "absent");
+                continue;
+            }
+            d.number("field.ranges." + name + "[0]", range[0], it->second[0]);
+            d.number("field.ranges." + name + "[1]", range[1], it->second[1]);
+        }
         d.texts("field.exact", ea->exact, eb.exact);
     } else if (const auto *da = std::get_if<DrawnFieldDef>(&a)) {
         const auto &db = std::get<DrawnFieldDef>(b);

@@ -210,6 +210,32 @@ void TestSceneErrors::refused_data()
     QTest::newRow("exact of the wrong size")
         << withField(R"({"kind": "expression", "rhs": ["-y", "x"], "exact": ["x0"]})") << d
         << "field: the exact solution has 1 components for 2 variables";
+    // Slider ranges (issue 15): a parameter's, finite, min below max, around its value (refused,
+    // not clamped: which of the two the writer meant is theirs to say).
+    {
+        const QByteArray head = R"({"kind": "expression", "rhs": ["-k*y", "x"], "parameters": {"k": 3}, "ranges": )";
+        QTest::newRow("ranges: of no parameter") << withField(head + R"({"q": [0, 1]}})") << d
+                                                 << "field.ranges.q: is not a parameter of the field";
+        QTest::newRow("ranges: min above max") << withField(head + R"({"k": [4, 1]}})") << d
+                                               << "field.ranges.k: min must be below max";
+        QTest::newRow("ranges: min equal to max") << withField(head + R"({"k": [3, 3]}})") << d
+                                                  << "field.ranges.k: min must be below max";
+        QTest::newRow("ranges: one number") << withField(head + R"({"k": [0]}})") << d
+                                            << "field.ranges.k: must be [min, max]";
+        QTest::newRow("ranges: three numbers") << withField(head + R"({"k": [0, 1, 2]}})") << d
+                                               << "field.ranges.k: has 3 numbers (at most 2)";
+        QTest::newRow("ranges: not a number") << withField(head + R"({"k": ["low", 5]}})") << d
+                                              << "field.ranges.k[0]: must be a number, not a string";
+        QTest::newRow("ranges: value below") << withField(head + R"({"k": [3.5, 10]}})") << d
+                                             << "field.ranges.k: must hold the value of k, 3";
+        QTest::newRow("ranges: value above") << withField(head + R"({"k": [-1, 2.9999999999999996]}})") << d
+                                             << "field.ranges.k: must hold the value of k, 3";
+        QTest::newRow("ranges: not an object") << withField(head + R"([0, 1]})") << d
+                                               << "field.ranges: must be an object, not an array";
+        QTest::newRow("ranges: of a preset")
+            << withField(R"({"kind": "preset", "name": "rotation", "ranges": {"omega": [0, 2]}})") << d
+            << "field.ranges: unknown key";
+    }
     QTest::newRow("drawn: strokes missing") << withField(R"({"kind": "drawn"})") << d << "field.strokes: is missing";
     QTest::newRow("drawn: a point of three numbers")
         << withField(R"({"kind": "drawn", "strokes": [[[0, 0], [1, 2, 3]]]})") << d

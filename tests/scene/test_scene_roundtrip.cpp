@@ -75,15 +75,28 @@ QString lostIn(const QJsonValue &file, const QJsonValue &saved, const QString &p
     return {};
 }
 
-/// The top-level keys of pretty-printed JSON text, in the order they appear.
-QStringList topLevelKeys(const std::string &text)
+/// The keys written at indent spaces in pretty-printed JSON text, in the order they appear.
+QStringList keysAt(const QString &text, int indent)
 {
     QStringList keys;
-    static const QRegularExpression key(QStringLiteral("^  \"([^\"]+)\":"), QRegularExpression::MultilineOption);
-    auto it = key.globalMatch(QString::fromStdString(text));
+    const QRegularExpression key(QStringLiteral("^%1\"([^\"]+)\":").arg(QString(indent, QLatin1Char(' '))),
+                                 QRegularExpression::MultilineOption);
+    auto it = key.globalMatch(text);
     while (it.hasNext())
         keys << it.next().captured(1);
     return keys;
+}
+
+/// The top-level keys of pretty-printed JSON text, in the order they appear.
+QStringList topLevelKeys(const std::string &text) { return keysAt(QString::fromStdString(text), 2); }
+
+/// The keys of the field object in pretty-printed scene text, in the order they appear.
+QStringList fieldKeys(const std::string &text)
+{
+    const QString all = QString::fromStdString(text);
+    const qsizetype start = all.indexOf(QStringLiteral("\n  \"field\": {"));
+    const qsizetype end = all.indexOf(QStringLiteral("\n  },"), start);
+    return keysAt(all.mid(start, end - start), 4);
 }
 
 /// A scene that sets every field away from its default, with doubles that are hard to print.
@@ -98,6 +111,7 @@ Scene everySettingScene()
     e.variables = {"u", "v"};
     e.rhs = {"-w*v", "w*u + eps"};
     e.parameters = {{"w", 1.0 / 3.0}, {"eps", 5e-324}};
+    e.ranges = {{"w", {-0.1, 1.0 / 3.0}}, {"eps", {-5e-324, 1e-300}}}; // a value on a range's end
     e.exact = {"u0*cos(w*(t-t0)) - v0*sin(w*(t-t0))", "u0*sin(w*(t-t0)) + v0*cos(w*(t-t0))"};
     s.field = e;
     s.view.x = {-1e-300, 1e300};
@@ -242,6 +256,45 @@ private slots:
         QVERIFY2(std::signbit(s.seeds[0][0]) && s.seeds[0][0] == 0, testing::exactText(s.seeds[0][0]).c_str());
         QVERIFY2(bits(s.seeds[0][1]) == 1, testing::exactText(s.seeds[0][1]).c_str());
         QVERIFY2(s.seeds[1][0] == std::numeric_limits<double>::max(), testing::exactText(s.seeds[1][0]).c_str());
+    }
+
+    void typedFieldKeysInTheDocumentedOrder_data()
+    {
+        QTest::addColumn<bool>("withRanges");
+        QTest::addColumn<bool>("withExact");
+        QTest::addColumn<QStringList>("keys");
+        const QStringList head{"kind", "variables", "rhs", "parameters"};
+        QTest::newRow("no ranges: written as before") << false << false << head;
+        QTest::newRow("ranges") << true << false << (head + QStringList{"ranges"});
+        QTest::newRow("ranges and exact") << true << true << (head + QStringList{"ranges", "exact"});
+        QTest::newRow("exact only") << false << true << (head + QStringList{"exact"});
+    }
+
+    /// The typed field's keys in the guide's order; "ranges" only when a slider's range was chosen,
+    /// so that a file of a build without ranges is written as that build wrote it.
+    void typedFieldKeysInTheDocumentedOrder()
+    {
+        QFETCH(bool, withRanges);
+        QFETCH(bool, withExact);
+        QFETCH(QStringList, keys);
+        Scene scene = defaultScene();
+        ExpressionDef e;
+        e.rhs = {"-w*y", "w*x"};
+        e.parameters = {{"w", 2}, {"a", -1}};
+        if (withRanges)
+            e.ranges = {{"w", {0, 4}}, {"a", {-2, 0}}};
+        if (withExact)
+            e.exact = {"x0*cos(w*(t-t0)) - y0*sin(w*(t-t0))", "x0*sin(w*(t-t0)) + y0*cos(w*(t-t0))"};
+        scene.field = e;
+        const std::string text = serializeScene(scene);
+        QCOMPARE(fieldKeys(text), keys);
+        const Scene parsed = parseScene(text);
+        const auto &ranges = std::get<ExpressionDef>(parsed.field).ranges;
+        QCOMPARE(ranges.size(), withRanges ? std::size_t(2) : std::size_t(0));
+        if (withRanges) {
+            QCOMPARE(ranges.at("w")[1], 4.0);
+            QCOMPARE(ranges.at("a")[0], -2.0);
+        }
     }
 
     void lessonTextsWrittenOnlyWhenSet_data()

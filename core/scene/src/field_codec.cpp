@@ -6,6 +6,8 @@
 #include "fieldlab/drawn_field.h"
 #include "fieldlab/field_def.h"
 
+#include <charconv>
+
 namespace fieldlab::codec {
 
 namespace {
@@ -39,9 +41,38 @@ void writePreset(const PresetFieldDef &def, OJson &j)
     j["parameters"] = OJson(def.parameters);
 }
 
+/// A number as the shortest text that reads back as it (1, 0.1, 1e-300).
+std::string shortest(double value)
+{
+    char buffer[32];
+    const auto end = std::to_chars(buffer, buffer + sizeof buffer, value).ptr;
+    return std::string(buffer, end);
+}
+
+/// "ranges": {"k": [0, 10]}, the sliders of some parameters. Each must be a parameter's, finite,
+/// min below max, and hold the parameter's value: a value outside is refused, not clamped, since
+/// a file saying both is wrong in one of them and only its writer knows which.
+std::map<std::string, std::array<double, 2>> readRanges(const Reader &r, const Json &v, const std::string &path,
+                                                        const ParameterValues &parameters)
+{
+    r.requireObject(v, path);
+    std::map<std::string, std::array<double, 2>> ranges;
+    for (const auto &item : v.items()) {
+        const std::string where = join(path, item.key());
+        const auto parameter = parameters.find(item.key());
+        if (parameter == parameters.end())
+            throw SceneError(where, "is not a parameter of the field");
+        const std::array<double, 2> range = r.range(item.value(), where);
+        if (!(range[0] <= parameter->second && parameter->second <= range[1]))
+            throw SceneError(where, "must hold the value of " + item.key() + ", " + shortest(parameter->second));
+        ranges[item.key()] = range;
+    }
+    return ranges;
+}
+
 ExpressionDef readExpression(const Reader &r, const Json &v, const std::string &path)
 {
-    r.allowKeys(v, path, {"kind", "variables", "rhs", "parameters", "exact"});
+    r.allowKeys(v, path, {"kind", "variables", "rhs", "parameters", "ranges", "exact"});
     ExpressionDef def;
     const std::size_t maxDim = r.limits().dimension;
     def.variables = r.find(v, "variables") ? strings(r, v["variables"], join(path, "variables"), maxDim)
@@ -49,6 +80,8 @@ ExpressionDef readExpression(const Reader &r, const Json &v, const std::string &
     def.rhs = strings(r, r.require(v, "rhs", path), join(path, "rhs"), maxDim);
     if (const Json *p = r.find(v, "parameters"))
         def.parameters = r.parameters(*p, join(path, "parameters"));
+    if (const Json *ranges = r.find(v, "ranges"))
+        def.ranges = readRanges(r, *ranges, join(path, "ranges"), def.parameters);
     if (const Json *e = r.find(v, "exact"))
         def.exact = strings(r, *e, join(path, "exact"), maxDim);
     try {
@@ -72,6 +105,8 @@ void writeExpression(const ExpressionDef &def, OJson &j)
     j["variables"] = def.variables;
     j["rhs"] = def.rhs;
     j["parameters"] = OJson(def.parameters);
+    if (!def.ranges.empty()) // absent when none was chosen: such a file reads as before
+        j["ranges"] = OJson(def.ranges);
     if (!def.exact.empty())
         j["exact"] = def.exact;
 }
