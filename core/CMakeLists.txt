@@ -57,7 +57,7 @@ fieldlab_core_library(integrate
 
 fieldlab_core_library(fields
   SOURCES presets.cpp expression_system.cpp expression_program.cpp symbolic_jacobian.cpp drawn_field.cpp
-          plane_field.cpp
+          plane_field.cpp expression_names.cpp
   PUBLIC fieldlab::ode
   PRIVATE muparser::muparser PkgConfig::GiNaC)
 # ExpressionSystem::Impl holds types of the file's anonymous namespace, which GCC refuses

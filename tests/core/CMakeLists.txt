@@ -7,6 +7,7 @@ fieldlab_add_qtest(test_adaptive SOURCES test_adaptive.cpp support.h)
 fieldlab_add_qtest(test_stiff SOURCES test_stiff.cpp support.h)
 fieldlab_add_qtest(test_faults SOURCES test_faults.cpp support.h)
 fieldlab_add_qtest(test_expressions SOURCES test_expressions.cpp support.h)
+fieldlab_add_qtest(test_expression_names SOURCES test_expression_names.cpp)
 fieldlab_add_qtest(test_expression_program SOURCES test_expression_program.cpp support.h)
 # The differential test evaluates every expression with a muparser parser of its own as well.
 target_link_libraries(test_expression_program PRIVATE muparser::muparser)
