@@ -1578,6 +1578,14 @@ en (%2)</translation>
         <source>Remove Parameter %1</source>
         <translation>Supprimer le paramètre %1</translation>
     </message>
+    <message>
+        <source>Change Slider Range %1</source>
+        <translation>Modifier les bornes du curseur de %1</translation>
+    </message>
+    <message>
+        <source>Rename Variable %1 to %2</source>
+        <translation>Renommer la variable %1 en %2</translation>
+    </message>
 </context>
 <context>
     <name>fieldlab::SceneFileController</name>
@@ -1779,6 +1787,10 @@ en (%2)</translation>
     <message>
         <source>The slider of %1 needs from &lt; to</source>
         <translation>Le curseur de %1 demande de &lt; à</translation>
+    </message>
+    <message>
+        <source>The name of the variable: Enter renames it in every formula</source>
+        <translation>Le nom de la variable&#xa0;: Entrée la renomme dans toutes les formules</translation>
     </message>
 </context>
 <context>

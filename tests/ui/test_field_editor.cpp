@@ -18,6 +18,7 @@
 #include <QAction>
 #include <QDir>
 #include <QDoubleSpinBox>
+#include <QFile>
 #include <QLineEdit>
 #include <QPlainTextEdit>
 #include <QPushButton>
@@ -29,6 +30,7 @@
 #include <QUndoStack>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <complex>
 #include <memory>
@@ -83,6 +85,17 @@ class TestFieldEditor : public QObject {
         QTest::keyClick(edit, Qt::Key_A, Qt::ControlModifier);
         QTest::keyClick(edit, Qt::Key_Delete);
         QTest::keyClicks(edit, text);
+    }
+
+    /// Types name into variable i's name box and presses Enter.
+    void typeVariableName(int i, const QString &name)
+    {
+        QLineEdit *box = panel()->variableNameEditor(i);
+        QVERIFY(box != nullptr);
+        box->setFocus();
+        QTest::keyClick(box, Qt::Key_A, Qt::ControlModifier);
+        QTest::keyClicks(box, name);
+        QTest::keyClick(box, Qt::Key_Return);
     }
 
 private slots:
@@ -427,6 +440,178 @@ private slots:
         QCOMPARE(expressionOf(m_window->scene())->parameters.at("k"), 5.0);
         // The range chosen stays with the parameter while the scene is the same.
         QCOMPARE(named<QDoubleSpinBox>(QStringLiteral("parameter-max-k"))->value(), 10.0);
+        waitForRuns();
+    }
+
+    /// The slider's ends are the scene's (issue 15): one undo step each, saved and read back, the
+    /// value's box bounded by them, a value outside moved to the nearer end in the same step.
+    void sliderRangeIsSavedInTheScene()
+    {
+        newTypedScene();
+        const int steps = m_window->undoStack()->count();
+        QVERIFY(expressionOf(m_window->scene())->ranges.empty());
+        auto *to = named<QDoubleSpinBox>(QStringLiteral("parameter-max-omega"));
+        auto *from = named<QDoubleSpinBox>(QStringLiteral("parameter-min-omega"));
+        QVERIFY(to != nullptr && from != nullptr);
+        QCOMPARE(from->value(), 0.0); // the window's default for omega = 1: 0 … 4
+        QCOMPARE(to->value(), 4.0);
+        to->setValue(3);
+        const auto range = [this] { return expressionOf(m_window->scene())->ranges.at("omega"); };
+        QCOMPARE(range(), (std::array<double, 2>{0, 3}));
+        QCOMPARE(m_window->undoStack()->count(), steps + 1);
+        QCOMPARE(m_window->undoStack()->undoText(), QStringLiteral("Change Slider Range omega"));
+        QTRY_VERIFY(m_window->isWindowModified());
+        // From 2: omega = 1 is moved to 2 in the same step (the same gesture merges the two ends).
+        from->setValue(2);
+        QCOMPARE(range(), (std::array<double, 2>{2, 3}));
+        QCOMPARE(expressionOf(m_window->scene())->parameters.at("omega"), 2.0);
+        QCOMPARE(m_window->undoStack()->count(), steps + 1);
+        auto *spin = named<QDoubleSpinBox>(QStringLiteral("parameter-omega"));
+        auto *slider = named<QSlider>(QStringLiteral("parameter-slider-omega"));
+        QCOMPARE(spin->value(), 2.0);
+        QCOMPARE(spin->maximum(), 3.0); // the saved range bounds the value too
+        QCOMPARE(slider->value(), 0);
+        slider->setSliderDown(true);
+        slider->setSliderPosition(500);
+        slider->setSliderDown(false);
+        QCOMPARE(expressionOf(m_window->scene())->parameters.at("omega"), 2.5);
+        // An end past the other is refused by the panel, and nothing changes.
+        from->setValue(3.5);
+        QCOMPARE(panel()->fieldError(), QStringLiteral("The slider of omega needs from < to"));
+        QCOMPARE(range(), (std::array<double, 2>{2, 3}));
+
+        QTemporaryDir dir;
+        const QString file = dir.filePath(QStringLiteral("ranged.json"));
+        QString problem;
+        QVERIFY2(m_window->saveScene(file, &problem), qPrintable(problem));
+        QTRY_VERIFY(!m_window->isWindowModified());
+        const Scene read = loadSceneFile(file.toStdString());
+        QCOMPARE(expressionOf(read)->ranges.at("omega"), (std::array<double, 2>{2, 3}));
+        QCOMPARE(expressionOf(read)->parameters.at("omega"), 2.5);
+        QVERIFY2(m_window->openScene(file, &problem), qPrintable(problem));
+        QCOMPARE(named<QDoubleSpinBox>(QStringLiteral("parameter-min-omega"))->value(), 2.0);
+        QCOMPARE(named<QDoubleSpinBox>(QStringLiteral("parameter-max-omega"))->value(), 3.0);
+        QCOMPARE(named<QSlider>(QStringLiteral("parameter-slider-omega"))->value(), 500);
+        waitForRuns();
+    }
+
+    /// Undoing a range edit brings back the range and the value it moved, and the saved scene.
+    void sliderRangeEditIsUndone()
+    {
+        newTypedScene();
+        QTemporaryDir dir;
+        const QString file = dir.filePath(QStringLiteral("plain.json"));
+        QString problem;
+        QVERIFY2(m_window->saveScene(file, &problem), qPrintable(problem));
+        QTRY_VERIFY(!m_window->isWindowModified());
+        const int steps = m_window->undoStack()->count();
+        named<QDoubleSpinBox>(QStringLiteral("parameter-min-omega"))->setValue(1.5);
+        QCOMPARE(expressionOf(m_window->scene())->parameters.at("omega"), 1.5);
+        QTRY_VERIFY(m_window->isWindowModified());
+        m_window->undoStack()->undo();
+        QCOMPARE(m_window->undoStack()->count(), steps + 1);
+        QCOMPARE(m_window->undoStack()->index(), steps);
+        QVERIFY(expressionOf(m_window->scene())->ranges.empty());
+        QCOMPARE(expressionOf(m_window->scene())->parameters.at("omega"), 1.0);
+        QVERIFY(!m_window->isWindowModified());
+        QCOMPARE(named<QDoubleSpinBox>(QStringLiteral("parameter-min-omega"))->value(), 0.0);
+        QCOMPARE(named<QDoubleSpinBox>(QStringLiteral("parameter-omega"))->value(), 1.0);
+        waitForRuns();
+    }
+
+    void fileWithoutRangesHasTheDefaultSlider_data()
+    {
+        QTest::addColumn<QString>("ranges");
+        QTest::addColumn<double>("min");
+        QTest::addColumn<double>("max");
+        QTest::newRow("none: the window's 0 … 4k") << "" << 0.0 << 10.0;
+        QTest::newRow("saved") << ", \"ranges\": {\"k\": [-1, 5]}" << -1.0 << 5.0;
+    }
+
+    void fileWithoutRangesHasTheDefaultSlider()
+    {
+        QFETCH(QString, ranges);
+        QFETCH(double, min);
+        QFETCH(double, max);
+        QTemporaryDir dir;
+        const QString file = dir.filePath(QStringLiteral("k.json"));
+        QFile out(file);
+        QVERIFY(out.open(QIODevice::WriteOnly));
+        out.write(QStringLiteral("{\"fieldlab\": 1, \"field\": {\"kind\": \"expression\", \"rhs\": [\"-k*y\", \"x\"], "
+                                 "\"parameters\": {\"k\": 2.5}%1}, \"seeds\": [[1, 0]]}")
+                      .arg(ranges)
+                      .toUtf8());
+        out.close();
+        QString problem;
+        QVERIFY2(m_window->openScene(file, &problem), qPrintable(problem));
+        QCOMPARE(named<QDoubleSpinBox>(QStringLiteral("parameter-min-k"))->value(), min);
+        QCOMPARE(named<QDoubleSpinBox>(QStringLiteral("parameter-max-k"))->value(), max);
+        QCOMPARE(named<QSlider>(QStringLiteral("parameter-slider-k"))->value(), int(std::round((2.5 - min) / (max - min) * 1000)));
+        // Saved again unchanged: no ranges key appears that the file did not have.
+        const QString again = dir.filePath(QStringLiteral("again.json"));
+        QVERIFY2(m_window->saveScene(again, &problem), qPrintable(problem));
+        QCOMPARE(expressionOf(loadSceneFile(again.toStdString()))->ranges.size(), ranges.isEmpty() ? std::size_t(0) : std::size_t(1));
+        waitForRuns();
+    }
+
+    /// Renaming a variable renames its every use, token by token, in one undo step; seeds and view stay.
+    void variableIsRenamedEverywhere()
+    {
+        newTypedScene();
+        emit m_window->canvas()->seedAddRequested(QPointF(1, 0.5));
+        // xx, a name that begins as x does: a parameter, so that the line parses.
+        panel()->findChild<QLineEdit *>(QStringLiteral("new-parameter-name"))->setText(QStringLiteral("xx"));
+        QTest::mouseClick(named<QPushButton>(QStringLiteral("add-parameter")), Qt::LeftButton);
+        QTRY_VERIFY(named<QDoubleSpinBox>(QStringLiteral("parameter-xx")) != nullptr);
+        typeComponent(1, QStringLiteral("omega*x + 0*exp(x)*xx"));
+        QTest::keyClick(panel()->componentEditor(1), Qt::Key_Return);
+        QCOMPARE(expressionOf(m_window->scene())->rhs[1], std::string("omega*x + 0*exp(x)*xx"));
+        const Scene before = m_window->scene();
+        const int steps = m_window->undoStack()->count();
+        typeVariableName(0, QStringLiteral("p"));
+        QTRY_COMPARE(expressionOf(m_window->scene())->variables, (std::vector<std::string>{"p", "y"}));
+        QCOMPARE(expressionOf(m_window->scene())->rhs, (std::vector<std::string>{"-omega*y", "omega*p + 0*exp(p)*xx"}));
+        QCOMPARE(m_window->scene().seeds, before.seeds);
+        QCOMPARE(m_window->scene().view.axes, before.view.axes);
+        QCOMPARE(m_window->scene().view.x, before.view.x);
+        QCOMPARE(m_window->undoStack()->count(), steps + 1);
+        QCOMPARE(m_window->undoStack()->undoText(), QStringLiteral("Rename Variable x to p"));
+        QTRY_COMPARE(panel()->componentEditor(1)->text(), QStringLiteral("omega*p + 0*exp(p)*xx"));
+        QCOMPARE(panel()->variableNameEditor(0)->text(), QStringLiteral("p"));
+        QVERIFY(panel()->fieldError().isEmpty());
+        waitForRuns();
+        m_window->undoStack()->undo();
+        QCOMPARE(expressionOf(m_window->scene())->variables, (std::vector<std::string>{"x", "y"}));
+        QCOMPARE(expressionOf(m_window->scene())->rhs, expressionOf(before)->rhs);
+        QTRY_COMPARE(panel()->variableNameEditor(0)->text(), QStringLiteral("x"));
+        waitForRuns();
+    }
+
+    void refusedNameKeepsTheOldOne_data()
+    {
+        QTest::addColumn<QString>("name");
+        QTest::addColumn<QString>("message");
+        const QString head = QStringLiteral("Rename Variable x to %1 refused: ");
+        QTest::newRow("another variable") << "y" << head.arg("y") + "'y' is a variable already";
+        QTest::newRow("a parameter") << "omega" << head.arg("omega") + "'omega' is a parameter";
+        QTest::newRow("time") << "t" << head.arg("t") + "'t' is the time";
+        QTest::newRow("a constant") << "_pi" << head.arg("_pi") + "'_pi' is a muparser constant";
+        QTest::newRow("a function") << "exp" << head.arg("exp") + "'exp' is a function";
+        QTest::newRow("not a name") << "2x" << head.arg("2x") + "'2x' is not a name: a letter or _, then letters, digits or _ (at most 64)";
+    }
+
+    void refusedNameKeepsTheOldOne()
+    {
+        QFETCH(QString, name);
+        QFETCH(QString, message);
+        newTypedScene();
+        const std::string before = serializeScene(m_window->scene());
+        const int steps = m_window->undoStack()->count();
+        typeVariableName(0, name);
+        QTRY_COMPARE(panel()->fieldError(), message);
+        QCOMPARE(serializeScene(m_window->scene()), before);
+        QCOMPARE(m_window->undoStack()->count(), steps);
+        QCOMPARE(panel()->variableNameEditor(0)->text(), QStringLiteral("x")); // the box shows the name in use
         waitForRuns();
     }
 

@@ -12,6 +12,7 @@
 #include "fieldlab/scene_file.h"
 
 #include <QFileInfo>
+#include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
@@ -337,6 +338,81 @@ private slots:
         QCOMPARE(d.undoStack()->count(), 2);
     }
 
+    /// A variable renamed in every formula that reads it: the right-hand sides, the closed form (its
+    /// initial value too) and the invariant, token by token; seeds and view as they were.
+    void renameReachesEveryFormula()
+    {
+        SceneDocument d(path("recovery.json"));
+        Scene scene = oscillatorScene();
+        auto &field = std::get<ExpressionDef>(scene.field);
+        field.rhs = {"v", "-x - c*v + 0*xx"};
+        field.parameters["xx"] = 1;
+        field.exact = {"x0*cos(t-t0) + v0*sin(t-t0)", "-x0*sin(t-t0) + v0*cos(t-t0)"};
+        scene.invariant = "v^2/2 + x^2/2 + 0*exp(x)*xx";
+        scene.view.axes = {1, 0};
+        d.adopt(scene, QString());
+        const std::string before = serializeScene(d.scene());
+        SignalLog log(d);
+        QString error;
+        QVERIFY2(d.renameVariable(0, " pos ", 1, &error), qPrintable(error));
+        QCOMPARE(log.take(), QStringList({"sceneEdited"}));
+        const auto &renamed = std::get<ExpressionDef>(d.scene().field);
+        QCOMPARE(renamed.variables, (std::vector<std::string>{"pos", "v"}));
+        QCOMPARE(renamed.rhs, (std::vector<std::string>{"v", "-pos - c*v + 0*xx"}));
+        QCOMPARE(renamed.exact, (std::vector<std::string>{"pos0*cos(t-t0) + v0*sin(t-t0)", "-pos0*sin(t-t0) + v0*cos(t-t0)"}));
+        QCOMPARE(d.scene().invariant, std::string("v^2/2 + pos^2/2 + 0*exp(pos)*xx"));
+        QCOMPARE(d.scene().seeds, scene.seeds);
+        QCOMPARE(d.scene().view.axes, scene.view.axes);
+        QCOMPARE(d.undoStack()->count(), 1);
+        QVERIFY(d.isModified());
+        d.undoStack()->undo();
+        QCOMPARE(serializeScene(d.scene()), before);
+        QVERIFY(!d.isModified());
+        // With a closed form, a name that is another variable's initial value is refused.
+        QVERIFY(!d.renameVariable(0, "v0", 2, &error));
+        QCOMPARE(error, QStringLiteral("Rename Variable x to v0 refused: 'v0' is the initial value of v in the exact solution"));
+        QCOMPARE(serializeScene(d.scene()), before);
+    }
+
+    /// A slider's range is the scene's: one undo step (a gesture's edits of one parameter merge),
+    /// saved, a value outside moved to the nearer end with it; a range alone recomputes nothing.
+    void sliderRangeIsOneStepOfTheScene()
+    {
+        SceneDocument d(path("recovery.json"));
+        d.adopt(oscillatorScene(), QString()); // c = 0.2
+        const std::string before = serializeScene(d.scene());
+        QSignalSpy edited(&d, &SceneDocument::sceneEdited);
+        const auto field = [&d] { return std::get<ExpressionDef>(d.scene().field); };
+        QString error;
+        QVERIFY2(d.editParameterRange("c", 0.5, 2, 1, &error), qPrintable(error));
+        QCOMPARE(field().parameters.at("c"), 0.5); // moved into the range
+        QCOMPARE(field().ranges.at("c"), (std::array<double, 2>{0.5, 2}));
+        QCOMPARE(edited.takeFirst().at(0).toBool(), true); // the value moved: the runs change
+        QVERIFY(d.isModified());
+        QVERIFY2(d.editParameterRange("c", 0.5, 3, 1, &error), qPrintable(error)); // the same gesture
+        QCOMPARE(d.undoStack()->count(), 1);
+        QCOMPARE(edited.takeFirst().at(0).toBool(), false); // the range alone: nothing to recompute
+        QVERIFY2(d.editParameterRange("c", 0, 3, 2, &error), qPrintable(error));
+        QCOMPARE(d.undoStack()->count(), 2);
+        QCOMPARE(field().parameters.at("c"), 0.5);
+        QVERIFY(d.editParameterRange("c", 0, 3, 3, &error)); // the range in use: nothing to do
+        QCOMPARE(d.undoStack()->count(), 2);
+        const Scene read = parseScene(serializeScene(d.scene()));
+        QCOMPARE(std::get<ExpressionDef>(read.field).ranges.at("c"), (std::array<double, 2>{0, 3}));
+        // Removing the parameter takes its range along (c still used: first drop it from the line).
+        Scene unused = d.scene();
+        std::get<ExpressionDef>(unused.field).rhs[1] = "-x";
+        QVERIFY2(d.pushSceneEdit(unused, "Edit Field", 4, false, false, &error), qPrintable(error));
+        QVERIFY2(d.removeParameter("c", 5, &error), qPrintable(error));
+        QVERIFY(field().ranges.empty());
+        d.undoStack()->undo();
+        QCOMPARE(field().ranges.at("c"), (std::array<double, 2>{0, 3}));
+        while (d.undoStack()->canUndo())
+            d.undoStack()->undo();
+        QCOMPARE(serializeScene(d.scene()), before);
+        QVERIFY(!d.isModified());
+    }
+
     void panelEdits_data()
     {
         QTest::addColumn<QString>("edit");
@@ -350,6 +426,17 @@ private slots:
         QTest::newRow("parameter taken by a variable") << "add parameter v" << false << "Add Parameter v refused: 'v' is taken already";
         QTest::newRow("parameter still used") << "remove parameter c" << false << "Remove Parameter c refused: ";
         QTest::newRow("two variables are the fewest") << "remove variable" << true << "x,v | 1,0 | ";
+        QTest::newRow("rename a variable") << "rename x to q" << true << "q,v | 1,0 | Rename Variable x to q";
+        QTest::newRow("rename to a variable") << "rename x to v" << false
+                                              << "Rename Variable x to v refused: 'v' is a variable already";
+        QTest::newRow("rename to a function") << "rename x to sqrt" << false
+                                              << "Rename Variable x to sqrt refused: 'sqrt' is a function";
+        QTest::newRow("rename to the same") << "rename x to x" << true << "x,v | 1,0 | ";
+        QTest::newRow("slider range") << "range c 0 1" << true << "x,v | 1,0 | Change Slider Range c";
+        QTest::newRow("slider range of no width") << "range c 1 1" << false
+                                                  << "Change Slider Range c refused: field.ranges.c: min must be below max";
+        QTest::newRow("slider range backwards") << "range c 1 0" << false
+                                                << "Change Slider Range c refused: field.ranges.c: min must be below max";
     }
 
     void panelEdits()
@@ -368,6 +455,10 @@ private slots:
             ok = d.removeVariable(0, 1, &error);
         else if (edit == "time span")
             ok = d.editTimeSpan(0, 3, 1, &error);
+        else if (edit.startsWith("rename x to "))
+            ok = d.renameVariable(0, edit.mid(12), 1, &error);
+        else if (edit.startsWith("range c "))
+            ok = d.editParameterRange("c", edit.split(' ')[2].toDouble(), edit.split(' ')[3].toDouble(), 1, &error);
         else if (edit.startsWith("add parameter "))
             ok = d.addParameter(edit.mid(14), 0.5, 1, &error);
         else

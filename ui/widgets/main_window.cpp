@@ -596,6 +596,12 @@ void MainWindow::buildDocks()
     connect(m_scenePanel, &ScenePanel::parameterRemoveRequested, this, [edit](const QString &name) {
         edit(false, [&](SceneDocument *d, int gesture, QString *error) { return d->removeParameter(name, gesture, error); });
     });
+    connect(m_scenePanel, &ScenePanel::parameterRangeEdited, this, [edit](const QString &name, double min, double max) {
+        edit(true, [&](SceneDocument *d, int gesture, QString *error) { return d->editParameterRange(name, min, max, gesture, error); });
+    });
+    connect(m_scenePanel, &ScenePanel::variableRenameRequested, this, [edit](int component, const QString &name) {
+        edit(true, [&](SceneDocument *d, int gesture, QString *error) { return d->renameVariable(component, name, gesture, error); });
+    });
     connectJacobianView();
 
     m_integratorsPanel = new IntegratorsPanel(this);
@@ -849,7 +855,6 @@ void MainWindow::seedsChanged(bool countChanged)
 
 void MainWindow::showNewScene()
 {
-    m_scenePanel->forgetSliderRanges();
     rebuildField();
     updateLessonOverlay();
     m_scenePanel->showScene(scene());

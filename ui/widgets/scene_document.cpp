@@ -3,6 +3,7 @@
 #include "widgets/scene_commands.h"
 #include "widgets/scene_recovery.h"
 
+#include "fieldlab/expression_names.h"
 #include "fieldlab/scene_file.h"
 
 #include <QTimer>
@@ -10,8 +11,8 @@
 
 #include <algorithm>
 #include <array>
-#include <cctype>
 #include <limits>
+#include <stdexcept>
 
 namespace fieldlab {
 
@@ -19,13 +20,16 @@ namespace {
 
 constexpr std::uint64_t kNoRevision = std::numeric_limits<std::uint64_t>::max();
 
-/// What the runs depend on: the scene without its texts (a title typed recomputes nothing).
+/// What the runs depend on: the scene without its texts and its sliders' ranges (a title typed,
+/// a slider's range chosen, recomputes nothing).
 std::string runsKey(Scene scene)
 {
     scene.title.clear();
     scene.description.clear();
     scene.whatToDo.clear();
     scene.whatToLookFor.clear();
+    if (auto *expression = std::get_if<ExpressionDef>(&scene.field))
+        expression->ranges.clear();
     return serializeScene(scene);
 }
 
@@ -355,12 +359,8 @@ bool SceneDocument::addParameter(const QString &name, double value, int gesture,
         return true;
     const std::string key = name.toStdString();
     const QString text = tr("Add Parameter %1").arg(name);
-    const bool identifier = !key.empty() && (std::isalpha(static_cast<unsigned char>(key[0])) || key[0] == '_') &&
-                            std::all_of(key.begin(), key.end(), [](char c) {
-                                return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
-                            });
     QString problem;
-    if (!identifier)
+    if (!isExpressionName(key))
         problem = tr("'%1' is not a name: a letter, then letters, digits or _").arg(name);
     else if (key == "t" || expression->parameters.count(key) > 0 ||
              std::find(expression->variables.begin(), expression->variables.end(), key) != expression->variables.end())
@@ -385,10 +385,56 @@ bool SceneDocument::removeParameter(const QString &name, int gesture, QString *e
         return true;
     ExpressionDef field = *expression;
     field.parameters.erase(name.toStdString());
+    field.ranges.erase(name.toStdString()); // its slider goes with it (and comes back with an undo)
     Scene after = m_scene;
     after.field = field;
     // A parameter still used by a formula is refused with the formula's error.
     return pushSceneEdit(after, tr("Remove Parameter %1").arg(name), gesture, false, false, error);
+}
+
+bool SceneDocument::editParameterRange(const QString &name, double min, double max, int gesture, QString *error)
+{
+    const auto *expression = std::get_if<ExpressionDef>(&m_scene.field);
+    const std::string key = name.toStdString();
+    if (expression == nullptr || expression->parameters.count(key) == 0)
+        return true;
+    const std::array<double, 2> range{min, max};
+    if (const auto it = expression->ranges.find(key); it != expression->ranges.end() && it->second == range)
+        return true;
+    ExpressionDef field = *expression;
+    field.ranges[key] = range;
+    // A value outside the new range moves to its nearer end, in the same step (the file would refuse
+    // it outside). A range that is no range is left for the file's check to refuse and name.
+    if (min < max) {
+        double &value = field.parameters[key];
+        value = std::clamp(value, min, max);
+    }
+    Scene after = m_scene;
+    after.field = field;
+    return pushSceneEdit(after, tr("Change Slider Range %1").arg(name), gesture, true, true, error);
+}
+
+bool SceneDocument::renameVariable(int component, const QString &name, int gesture, QString *error)
+{
+    const auto *expression = std::get_if<ExpressionDef>(&m_scene.field);
+    if (expression == nullptr || component < 0 || component >= int(expression->variables.size()))
+        return true;
+    const std::string from = expression->variables[std::size_t(component)];
+    const std::string to = name.trimmed().toStdString();
+    if (to == from)
+        return true;
+    const QString text = tr("Rename Variable %1 to %2").arg(QString::fromStdString(from), name.trimmed());
+    Scene after = m_scene;
+    try {
+        after.field = fieldlab::renameVariable(*expression, from, to);
+    } catch (const std::invalid_argument &e) {
+        if (error != nullptr)
+            *error = tr("%1 refused: %2").arg(text, QString::fromUtf8(e.what()));
+        return false;
+    }
+    // The invariant reads the state too; the seeds and the view are by component, not by name.
+    after.invariant = renameTokens(after.invariant, {{from, to}});
+    return pushSceneEdit(after, text, gesture, false, false, error);
 }
 
 void SceneDocument::setRecoveryFile(const QString &path)

@@ -95,8 +95,17 @@ public:
     bool removeVariable(int component, int gesture, QString *error = nullptr);
     /// Refused unless name is an identifier not yet taken (t, a variable or a parameter).
     bool addParameter(const QString &name, double value, int gesture, QString *error = nullptr);
-    /// Refused (by the field's own error) while a formula still uses it.
+    /// Refused (by the field's own error) while a formula still uses it; its slider's range goes with it.
     bool removeParameter(const QString &name, int gesture, QString *error = nullptr);
+    /// The slider of a typed field's parameter runs from min to max, saved in the scene; a value
+    /// outside moves to the nearer end in the same step. Refused as the file would refuse it
+    /// (min < max, finite). The steps of one gesture on one parameter merge.
+    bool editParameterRange(const QString &name, double min, double max, int gesture, QString *error = nullptr);
+    /// A typed field's variable renamed (renameVariable of expression_names.h) in every right-hand
+    /// side, the exact solution and the invariant; seeds and view unchanged. Refused, with why,
+    /// unless the name is free (an identifier, not t, a variable, a parameter, a muparser constant
+    /// or function).
+    bool renameVariable(int component, const QString &name, int gesture, QString *error = nullptr);
 
     SceneRecovery *recovery() const { return m_recovery; }
     /// Autosaves to path from now on; the scene as it is becomes the baseline.

@@ -23,6 +23,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 namespace fieldlab {
 
@@ -113,6 +114,11 @@ QLineEdit *ScenePanel::componentEditor(int i) const
     return i >= 0 && i < int(m_components.size()) ? m_components[std::size_t(i)] : nullptr;
 }
 
+QLineEdit *ScenePanel::variableNameEditor(int i) const
+{
+    return i >= 0 && i < int(m_variableNames.size()) ? m_variableNames[std::size_t(i)] : nullptr;
+}
+
 QString ScenePanel::fieldError() const { return m_error->text(); }
 
 void ScenePanel::showView(const ViewDef &view, const QStringList &variables) { m_view->showView(view, variables); }
@@ -189,6 +195,7 @@ void ScenePanel::showScene(const Scene &scene)
         delete item;
     }
     m_components.clear();
+    m_variableNames.clear();
     if (const auto *expression = std::get_if<ExpressionDef>(&scene.field)) {
         showExpressions(*expression);
     } else if (const auto *preset = std::get_if<PresetFieldDef>(&scene.field)) {
@@ -216,6 +223,47 @@ void ScenePanel::showScene(const Scene &scene)
     rebuildParameters(scene);
 }
 
+QWidget *ScenePanel::variableHeading(std::size_t i, const QString &variable, bool removable)
+{
+    auto *heading = new QWidget(m_expressionBox);
+    auto *row = new QHBoxLayout(heading);
+    row->setContentsMargins(0, 0, 0, 0);
+    row->setSpacing(1);
+    // d[name]/dt =: the name is a box of its own, renamed at Enter in every formula that uses it.
+    auto *name = new QLineEdit(variable, heading);
+    name->setObjectName(QStringLiteral("variable-name-%1").arg(i));
+    name->setToolTip(tr("The name of the variable: Enter renames it in every formula"));
+    name->setMaximumWidth(name->fontMetrics().horizontalAdvance(QStringLiteral("MMMMMMMM")));
+    row->addWidget(new QLabel(QStringLiteral("d"), heading));
+    row->addWidget(name);
+    row->addWidget(new QLabel(QStringLiteral("/dt ="), heading), 1);
+    const int component = int(i);
+    connect(name, &QLineEdit::editingFinished, this, [this, component, name, variable] {
+        const QString typed = name->text().trimmed();
+        if (typed == variable)
+            return;
+        // Queued: the answer rebuilds these rows, the box among them. Typing pending in a line is
+        // applied first, so that the rename sees it.
+        QMetaObject::invokeMethod(this, [this, component, typed] {
+            if (m_pending)
+                commitExpressions();
+            emit variableRenameRequested(component, typed);
+        }, Qt::QueuedConnection);
+    });
+    m_variableNames.push_back(name);
+    if (removable) {
+        auto *remove = new QToolButton(heading);
+        remove->setText(QStringLiteral("−"));
+        remove->setObjectName(QStringLiteral("remove-variable-%1").arg(i));
+        remove->setToolTip(tr("Remove the variable %1").arg(variable));
+        row->addWidget(remove);
+        // Queued: the answer rebuilds these rows, the button among them.
+        connect(remove, &QToolButton::clicked, this, [this, component] { emit variableRemoveRequested(component); },
+                Qt::QueuedConnection);
+    }
+    return heading;
+}
+
 void ScenePanel::showExpressions(const ExpressionDef &expression)
 {
     const bool removable = expression.rhs.size() > 2; // the plane is the least the canvas draws
@@ -224,21 +272,7 @@ void ScenePanel::showExpressions(const ExpressionDef &expression)
         auto *edit = new QLineEdit(QString::fromStdString(expression.rhs[i]), m_expressionBox);
         edit->setPlaceholderText(QStringLiteral("d%1/dt").arg(variable));
         edit->setToolTip(QStringLiteral("d%1/dt").arg(variable));
-        auto *heading = new QWidget(m_expressionBox);
-        auto *row = new QHBoxLayout(heading);
-        row->setContentsMargins(0, 0, 0, 0);
-        row->addWidget(new QLabel(QStringLiteral("d%1/dt =").arg(variable)), 1);
-        if (removable) {
-            auto *remove = new QToolButton(heading);
-            remove->setText(QStringLiteral("−"));
-            remove->setObjectName(QStringLiteral("remove-variable-%1").arg(i));
-            remove->setToolTip(tr("Remove the variable %1").arg(variable));
-            row->addWidget(remove);
-            const int component = int(i);
-            // Queued: the answer rebuilds these rows, the button among them.
-            connect(remove, &QToolButton::clicked, this, [this, component] { emit variableRemoveRequested(component); },
-                    Qt::QueuedConnection);
-        }
+        QWidget *heading = variableHeading(i, variable, removable);
         m_expressionLayout->addWidget(heading);
         m_expressionLayout->addWidget(edit);
         connect(edit, &QLineEdit::textEdited, this, [this] {
@@ -310,16 +344,30 @@ void ScenePanel::commitExpressions()
 
 std::pair<double, double> ScenePanel::sliderRange(const std::string &name, double value) const
 {
-    if (auto it = m_ranges.find(name); it != m_ranges.end() && it->second.first <= value && value <= it->second.second)
-        return it->second;
+    if (const auto *expression = std::get_if<ExpressionDef>(&m_field))
+        if (const auto it = expression->ranges.find(name); it != expression->ranges.end())
+            return {it->second[0], it->second[1]};
     const double span = std::max(1.0, std::abs(value) * 4);
     return {value >= 0 ? 0.0 : -span, span};
 }
 
 void ScenePanel::rebuildParameters(const Scene &scene)
 {
-    while (m_parameterLayout->rowCount() > 0)
-        m_parameterLayout->removeRow(0);
+    // Out of the panel at once, deleted once the event loop is back: the edit being answered may
+    // have come from one of these rows' own boxes, still inside its signal.
+    while (m_parameterLayout->rowCount() > 0) {
+        const QFormLayout::TakeRowResult row = m_parameterLayout->takeRow(0);
+        for (QLayoutItem *item : {row.labelItem, row.fieldItem}) {
+            if (item == nullptr)
+                continue;
+            if (QWidget *widget = item->widget()) {
+                widget->hide();
+                widget->setParent(nullptr);
+                widget->deleteLater();
+            }
+            delete item;
+        }
+    }
     std::map<std::string, double> values;
     const bool typed = std::holds_alternative<ExpressionDef>(scene.field);
     if (const auto *preset = std::get_if<PresetFieldDef>(&scene.field)) {
@@ -330,90 +378,109 @@ void ScenePanel::rebuildParameters(const Scene &scene)
         values = expression->parameters;
     }
     m_parameterBox->setVisible(!values.empty());
-    for (const auto &[name, value] : values) {
-        const QString qname = QString::fromStdString(name);
-        auto *spin = new QDoubleSpinBox(m_parameterBox);
-        spin->setObjectName(QStringLiteral("parameter-") + qname);
-        const auto [lo, hi] = sliderRange(name, value);
-        const double reach = std::max({1.0, std::abs(value) * 4, std::abs(lo), std::abs(hi)}) * 10;
-        spin->setRange(-reach, reach);
-        spin->setDecimals(std::abs(value) < 0.01 && value != 0 ? 8 : 4);
-        spin->setStepType(QAbstractSpinBox::AdaptiveDecimalStepType);
-        spin->setValue(value);
-        spin->setKeyboardTracking(false);
-        auto *slider = new QSlider(Qt::Horizontal, m_parameterBox);
-        slider->setObjectName(QStringLiteral("parameter-slider-") + qname);
-        slider->setRange(0, 1000);
-        auto *row = new QWidget(m_parameterBox);
-        auto *rows = new QVBoxLayout(row);
-        rows->setContentsMargins(0, 0, 0, 0);
-        auto *rowLayout = new QHBoxLayout;
-        rowLayout->addWidget(slider, 1);
-        rowLayout->addWidget(spin);
-        rows->addLayout(rowLayout);
-        m_parameterLayout->addRow(qname, row);
-        const std::string key = name;
-        // The slider maps 0…1000 onto the range in use (chosen below for a typed field).
-        auto toSlider = [this, key](double v) {
-            const auto [a, b] = sliderRange(key, v);
-            return int(std::round((v - a) / (b - a) * 1000));
-        };
-        slider->setValue(toSlider(value));
-        connect(slider, &QSlider::sliderMoved, spin, [this, key, spin](int position) {
-            const auto [a, b] = sliderRange(key, spin->value());
-            spin->setValue(a + (b - a) * position / 1000.0);
-        });
-        connect(spin, &QDoubleSpinBox::valueChanged, this, [this, key](double v) {
-            if (auto *preset = std::get_if<PresetFieldDef>(&m_field))
-                preset->parameters[key] = v;
-            else if (auto *expression = std::get_if<ExpressionDef>(&m_field))
-                expression->parameters[key] = v;
-            emit fieldEdited(m_field);
-        });
-        if (!typed)
-            continue;
-        // A typed field's parameter: the slider's range, and a button to remove it.
-        auto *rangeLayout = new QHBoxLayout;
-        auto rangeBox = [this, row, qname](const QString &name, double v) {
-            auto *box = new QDoubleSpinBox(row);
-            box->setObjectName(name + qname);
-            box->setRange(-1e9, 1e9);
-            box->setDecimals(4);
-            box->setKeyboardTracking(false);
-            box->setValue(v);
-            return box;
-        };
-        QDoubleSpinBox *from = rangeBox(QStringLiteral("parameter-min-"), lo);
-        QDoubleSpinBox *to = rangeBox(QStringLiteral("parameter-max-"), hi);
-        from->setToolTip(tr("The slider's left end"));
-        to->setToolTip(tr("The slider's right end"));
-        rangeLayout->addWidget(new QLabel(tr("slider from"), row));
-        rangeLayout->addWidget(from, 1);
-        rangeLayout->addWidget(new QLabel(tr("to"), row));
-        rangeLayout->addWidget(to, 1);
-        auto *remove = new QToolButton(row);
-        remove->setText(QStringLiteral("−"));
-        remove->setObjectName(QStringLiteral("remove-parameter-") + qname);
-        remove->setToolTip(tr("Remove the parameter %1").arg(qname));
-        rangeLayout->addWidget(remove);
-        rows->addLayout(rangeLayout);
-        auto setRange = [this, key, from, to, slider, spin] {
-            if (!(from->value() < to->value())) {
-                showFieldError(tr("The slider of %1 needs from < to").arg(QString::fromStdString(key)));
-                return;
-            }
-            m_error->clear();
-            // The range is the panel's, not the scene's: choosing it changes no field and is no undo step.
-            m_ranges[key] = {from->value(), to->value()};
-            const QSignalBlocker block(slider);
-            const double v = std::clamp(spin->value(), from->value(), to->value());
-            slider->setValue(int(std::round((v - from->value()) / (to->value() - from->value()) * 1000)));
-        };
-        connect(from, &QDoubleSpinBox::valueChanged, this, setRange);
-        connect(to, &QDoubleSpinBox::valueChanged, this, setRange);
-        connect(remove, &QToolButton::clicked, this, [this, qname] { emit parameterRemoveRequested(qname); },
-                Qt::QueuedConnection);
-    }
+    for (const auto &[name, value] : values)
+        addParameterRow(name, value, typed);
+}
+
+void ScenePanel::addParameterRow(const std::string &key, double value, bool typed)
+{
+    const QString qname = QString::fromStdString(key);
+    auto *spin = new QDoubleSpinBox(m_parameterBox);
+    spin->setObjectName(QStringLiteral("parameter-") + qname);
+    const auto [lo, hi] = sliderRange(key, value);
+    const auto *expression = std::get_if<ExpressionDef>(&m_field);
+    const bool saved = expression != nullptr && expression->ranges.count(key) != 0;
+    // A saved range bounds the value too (the file refuses a value outside it); the default one
+    // follows the value, which may go ten times beyond it.
+    const double reach = std::max({1.0, std::abs(value) * 4, std::abs(lo), std::abs(hi)}) * 10;
+    spin->setRange(saved ? lo : -reach, saved ? hi : reach);
+    spin->setDecimals(std::abs(value) < 0.01 && value != 0 ? 8 : 4);
+    spin->setStepType(QAbstractSpinBox::AdaptiveDecimalStepType);
+    spin->setValue(value);
+    spin->setKeyboardTracking(false);
+    auto *slider = new QSlider(Qt::Horizontal, m_parameterBox);
+    slider->setObjectName(QStringLiteral("parameter-slider-") + qname);
+    slider->setRange(0, 1000);
+    auto *row = new QWidget(m_parameterBox);
+    auto *rows = new QVBoxLayout(row);
+    rows->setContentsMargins(0, 0, 0, 0);
+    auto *rowLayout = new QHBoxLayout;
+    rowLayout->addWidget(slider, 1);
+    rowLayout->addWidget(spin);
+    rows->addLayout(rowLayout);
+    m_parameterLayout->addRow(qname, row);
+    // The slider maps 0…1000 onto the range in use.
+    auto position = [](double v, double a, double b) { return int(std::round((std::clamp(v, a, b) - a) / (b - a) * 1000)); };
+    slider->setValue(position(value, lo, hi));
+    connect(slider, &QSlider::sliderMoved, spin, [this, key, spin](int at) {
+        const auto [a, b] = sliderRange(key, spin->value());
+        spin->setValue(a + (b - a) * at / 1000.0);
+    });
+    connect(spin, &QDoubleSpinBox::valueChanged, this, [this, key](double v) {
+        if (auto *preset = std::get_if<PresetFieldDef>(&m_field)) {
+            preset->parameters[key] = v;
+        } else if (auto *field = std::get_if<ExpressionDef>(&m_field)) {
+            // The box rounds its ends to its decimals: the value stays inside the saved range itself.
+            if (const auto it = field->ranges.find(key); it != field->ranges.end())
+                v = std::clamp(v, it->second[0], it->second[1]);
+            field->parameters[key] = v;
+        }
+        emit fieldEdited(m_field);
+    });
+    if (!typed)
+        return;
+    // A typed field's parameter: the slider's range, and a button to remove it.
+    auto *rangeLayout = new QHBoxLayout;
+    auto rangeBox = [row, qname](const QString &name, double v) {
+        auto *box = new QDoubleSpinBox(row);
+        box->setObjectName(name + qname);
+        box->setRange(-1e9, 1e9);
+        box->setDecimals(4);
+        box->setKeyboardTracking(false);
+        box->setValue(v);
+        return box;
+    };
+    QDoubleSpinBox *from = rangeBox(QStringLiteral("parameter-min-"), lo);
+    QDoubleSpinBox *to = rangeBox(QStringLiteral("parameter-max-"), hi);
+    from->setToolTip(tr("The slider's left end"));
+    to->setToolTip(tr("The slider's right end"));
+    rangeLayout->addWidget(new QLabel(tr("slider from"), row));
+    rangeLayout->addWidget(from, 1);
+    rangeLayout->addWidget(new QLabel(tr("to"), row));
+    rangeLayout->addWidget(to, 1);
+    auto *remove = new QToolButton(row);
+    remove->setText(QStringLiteral("−"));
+    remove->setObjectName(QStringLiteral("remove-parameter-") + qname);
+    remove->setToolTip(tr("Remove the parameter %1").arg(qname));
+    rangeLayout->addWidget(remove);
+    rows->addLayout(rangeLayout);
+    auto setRange = [this, key, qname, from, to, slider, spin, position] {
+        const double a = from->value(), b = to->value();
+        if (!(a < b)) {
+            showFieldError(tr("The slider of %1 needs from < to").arg(qname));
+            return;
+        }
+        auto *field = std::get_if<ExpressionDef>(&m_field);
+        if (field == nullptr)
+            return;
+        m_error->clear();
+        // The range is the scene's: saved with it, one undo step (SceneDocument::editParameterRange).
+        // The value moves into it if outside, in the same step, as the document does.
+        double &v = field->parameters[key];
+        v = std::clamp(v, a, b);
+        field->ranges[key] = {a, b};
+        {
+            const QSignalBlocker blockSpin(spin), blockSlider(slider);
+            spin->setRange(a, b);
+            spin->setValue(v);
+            slider->setValue(position(v, a, b));
+        }
+        emit parameterRangeEdited(qname, a, b);
+    };
+    connect(from, &QDoubleSpinBox::valueChanged, this, setRange);
+    connect(to, &QDoubleSpinBox::valueChanged, this, setRange);
+    connect(remove, &QToolButton::clicked, this, [this, qname] { emit parameterRemoveRequested(qname); },
+            Qt::QueuedConnection);
 }
 
 } // namespace fieldlab

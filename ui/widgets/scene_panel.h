@@ -2,13 +2,13 @@
 // The scene: the gallery of lessons, the field as typed expressions (with the error under the
 // offending line; the last valid field stays in use), a slider for every parameter, the field's
 // Jacobian, and the view. A preset field can be switched to its typed formula; a typed field's
-// title, description, variables, parameters and time span are edited here too.
+// title, description, variables (added, removed, renamed), parameters (with their sliders' ranges,
+// saved in the scene) and time span are edited here too.
 
 #include "fieldlab/scene.h"
 
 #include <QWidget>
 
-#include <map>
 #include <utility>
 
 class QDoubleSpinBox;
@@ -39,11 +39,11 @@ public:
     void setGallery(const QStringList &titles, const QStringList &paths, const QList<QPixmap> &thumbnails);
     /// Shows the scene's field and parameters for editing.
     void showScene(const Scene &scene);
-    /// Another scene: the sliders' ranges chosen for this one no longer apply.
-    void forgetSliderRanges() { m_ranges.clear(); }
     QListWidget *gallery() const { return m_gallery; }
     /// The editor line of component i of a typed field (tests type into it).
     QLineEdit *componentEditor(int i) const;
+    /// The name box of variable i of a typed field (Enter renames it).
+    QLineEdit *variableNameEditor(int i) const;
     /// The error shown under the expressions ("" when the field is valid).
     QString fieldError() const;
     /// Says why an edit of the field was refused, under the expressions.
@@ -70,13 +70,22 @@ signals:
     void timeSpanEdited(double t0, double t1);
     void variableAddRequested();
     void variableRemoveRequested(int component);
+    /// The name typed for variable component (Enter or leaving the box), not yet checked.
+    void variableRenameRequested(int component, const QString &name);
     void parameterAddRequested(const QString &name, double value);
     void parameterRemoveRequested(const QString &name);
+    /// A typed field's parameter's slider now runs from min to max (min < max); its value, if
+    /// outside, is moved to the nearer end in the same edit.
+    void parameterRangeEdited(const QString &name, double min, double max);
 
 private:
     void rebuildParameters(const Scene &scene);
-    /// The slider's range of a parameter: the one chosen in the panel, or a span around value.
+    /// The slider's range of a parameter: the typed field's saved one, or a span around value.
     std::pair<double, double> sliderRange(const std::string &name, double value) const;
+    /// The parameter's row (value, slider, range) for name; typed: the field is typed.
+    void addParameterRow(const std::string &name, double value, bool typed);
+    /// The heading of variable i's line: d[name]/dt =, and its − when removable.
+    QWidget *variableHeading(std::size_t i, const QString &variable, bool removable);
     void buildHeader(QVBoxLayout *layout);
     void showHeader(const Scene &scene);
     void showExpressions(const ExpressionDef &expression);
@@ -91,6 +100,7 @@ private:
     QWidget *m_expressionBox;
     QVBoxLayout *m_expressionLayout;
     std::vector<QLineEdit *> m_components;
+    std::vector<QLineEdit *> m_variableNames;
     QLabel *m_error;
     QWidget *m_parameterBox;
     QFormLayout *m_parameterLayout;
@@ -100,8 +110,7 @@ private:
     ViewRangeEditor *m_view;
     QTimer *m_typingPause;
     bool m_pending = false;
-    FieldDef m_field;
-    std::map<std::string, std::pair<double, double>> m_ranges; ///< slider ranges chosen, by parameter
+    FieldDef m_field; ///< the field as the panel shows it (a range chosen here is in it at once)
 };
 
 } // namespace fieldlab
