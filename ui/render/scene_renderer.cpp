@@ -311,6 +311,7 @@ void SceneRenderer::paintStreamlines(QPainter &p, const ViewTransform &view, con
     def.yRange = {corner0.y(), corner1.y()};
     Vector start = probeState(input, input.field->dimension());
     const int grid = 14;
+    StreamlineTracer tracer(*input.field, def);
     p.setPen(QPen(QColor(120, 150, 190, 150), 1.0 * m_style.scale));
     for (int j = 0; j < grid; ++j)
         for (int i = 0; i < grid; ++i)
@@ -320,7 +321,7 @@ void SceneRenderer::paintStreamlines(QPainter &p, const ViewTransform &view, con
                 start[v.axes[0]] = w.x();
                 start[v.axes[1]] = w.y();
                 QPolygonF line;
-                for (const auto &[x, y] : traceStreamline(*input.field, start, direction, def))
+                for (const auto &[x, y] : tracer.trace(start, direction))
                     line << view.toPixel(x, y);
                 if (line.size() > 1)
                     p.drawPolyline(line);

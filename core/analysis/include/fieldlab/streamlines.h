@@ -5,6 +5,7 @@
 #include "fieldlab/system.h"
 
 #include <array>
+#include <memory>
 #include <vector>
 
 namespace fieldlab {
@@ -21,11 +22,27 @@ struct StreamlineDef {
     std::array<double, 2> yRange{-1, 1};
 };
 
-/// The streamline through start (a whole state: the drawn components are the ones that move in a
-/// plane field), followed forward (direction +1) or backward (−1) along the unit-speed field
-/// dX/ds = f(X, t)/‖f‖, ‖f‖ = hypot(f_x / unit_x, f_y / unit_y), by the registry's rk4 at
-/// ds = step. The drawn components of each point from start on; the line ends before a point
-/// where f vanishes or is not finite, before the first point outside the box, or after maxSteps.
+/// Traces streamlines of one field under one definition, reusing one rk4 stepper and its buffers
+/// for every line (a picture traces hundreds). field and def must outlive it.
+class StreamlineTracer {
+public:
+    StreamlineTracer(const System &field, const StreamlineDef &def);
+    ~StreamlineTracer();
+
+    /// The streamline through start (a whole state: the drawn components are the ones that move in
+    /// a plane field), followed forward (direction +1) or backward (−1) along the unit-speed field
+    /// dX/ds = f(X, t)/‖f‖, ‖f‖ = hypot(f_x / unit_x, f_y / unit_y), by the registry's rk4 at
+    /// ds = step. The drawn components of each point from start on; the line ends before a point
+    /// where f vanishes or is not finite, before the first point outside the box, or after
+    /// maxSteps. Empty when start, the axes or the step do not fit.
+    std::vector<std::array<double, 2>> trace(const Vector &start, double direction);
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> m_impl;
+};
+
+/// One streamline: StreamlineTracer(field, def).trace(start, direction).
 std::vector<std::array<double, 2>> traceStreamline(const System &field, const Vector &start, double direction,
                                                    const StreamlineDef &def);
 
