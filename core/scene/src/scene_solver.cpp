@@ -72,18 +72,30 @@ RunResult integrateInDirection(const System &system, const Scene &scene, const S
     return integrateInDirection(system, scene, solver, x0, output, static_cast<Observer &>(trajectory), control);
 }
 
-RunResult integrateInDirection(const System &system, const Scene &scene, const SolverDef &solver, const Vector &x0,
-                               const OutputDef &output, Observer &observer, RunControl *control)
+namespace {
+
+/// solver's method built for system, or nothing for settings no method is built from (integrate()
+/// then ends the run with its own message).
+std::optional<ControlledStepper> buildMethod(const SolverDef &solver, const System &system)
 {
     std::optional<ControlledStepper> stepper;
     try {
         stepper.emplace(solver, system);
     } catch (const std::exception &) {
-        // Settings no method is built from: integrate() ends the run with its own message.
-        const RunSpan span = directionSpans(scene.time).front();
-        return integrate(system, solver, {span.t0, span.t1, x0}, output, observer, control);
     }
-    return integrateInDirection(system, scene, *stepper, x0, output, observer, control);
+    return stepper;
+}
+
+} // namespace
+
+RunResult integrateInDirection(const System &system, const Scene &scene, const SolverDef &solver, const Vector &x0,
+                               const OutputDef &output, Observer &observer, RunControl *control)
+{
+    std::optional<ControlledStepper> stepper = buildMethod(solver, system);
+    if (stepper)
+        return integrateInDirection(system, scene, *stepper, x0, output, observer, control);
+    const RunSpan span = directionSpans(scene.time).front();
+    return integrate(system, solver, {span.t0, span.t1, x0}, output, observer, control);
 }
 
 RunResult integrateInDirection(const System &system, const Scene &scene, ControlledStepper &stepper, const Vector &x0,
@@ -130,11 +142,7 @@ void forEachSceneRun(const Scene &scene, const std::function<OutputDef(const Int
             continue;
         // One method per integrator for all its seeds; settings it cannot be built from end each
         // run as integrate() ends it (InvalidInput, with the message).
-        std::optional<ControlledStepper> stepper;
-        try {
-            stepper.emplace(integrator.solver, *system);
-        } catch (const std::exception &) {
-        }
+        std::optional<ControlledStepper> stepper = buildMethod(integrator.solver, *system);
         for (std::size_t j = 0; j < starts.size(); ++j) {
             SceneRun run;
             run.integrator = i;
