@@ -109,7 +109,7 @@ CostPlot::CostPlot(std::vector<CostCurve> curves, CostAxis axis)
 {
     double costLo = kInf, costHi = -kInf, errorLo = kInf, errorHi = -kInf;
     for (const CostCurve &curve : m_curves) {
-        const QVector<double> &cost = costs(curve);
+        const QVector<double> &cost = costs(curve, m_axis);
         for (int i = 0; i < std::min(cost.size(), curve.error.size()); ++i)
             if (drawable(cost[i], curve.error[i])) {
                 costLo = std::min(costLo, cost[i]);
@@ -128,14 +128,14 @@ bool CostPlot::drawable(double cost, double error)
     return std::isfinite(cost) && cost > 0 && std::isfinite(error) && error > 0;
 }
 
-const QVector<double> &CostPlot::costs(const CostCurve &curve) const
+const QVector<double> &CostPlot::costs(const CostCurve &curve, CostAxis axis)
 {
-    return m_axis == CostAxis::WallTime ? curve.seconds : curve.fEvals;
+    return axis == CostAxis::WallTime ? curve.seconds : curve.fEvals;
 }
 
-bool CostPlot::ringed(const CostCurve &curve) const
+bool CostPlot::ringed(const CostCurve &curve, CostAxis axis)
 {
-    const QVector<double> &cost = costs(curve);
+    const QVector<double> &cost = costs(curve, axis);
     return curve.current >= 0 && curve.current < std::min(cost.size(), curve.error.size()) &&
            drawable(cost[curve.current], curve.error[curve.current]);
 }
@@ -146,7 +146,7 @@ QStringList CostPlot::legendNames() const
     bool rings = false;
     for (const CostCurve &curve : m_curves) {
         names << curve.name;
-        rings |= ringed(curve);
+        rings |= ringed(curve, m_axis);
     }
     if (rings)
         names << m_texts.currentSettings;
@@ -196,7 +196,7 @@ void CostPlot::paint(QPainter &painter, const QRectF &target) const
     for (const CostCurve &curve : m_curves) {
         // The sweep's order is the curve's (a sweep is not sorted by cost); failed points are left
         // out, as the window's plot leaves them.
-        const QVector<double> &cost = costs(curve);
+        const QVector<double> &cost = costs(curve, m_axis);
         QPolygonF line;
         for (int i = 0; i < std::min(cost.size(), curve.error.size()); ++i)
             if (drawable(cost[i], curve.error[i]))
@@ -208,7 +208,7 @@ void CostPlot::paint(QPainter &painter, const QRectF &target) const
         painter.setBrush(curve.color);
         for (const QPointF &point : line)
             painter.drawEllipse(point, kMarkerRadius, kMarkerRadius);
-        if (ringed(curve)) {
+        if (ringed(curve, m_axis)) {
             painter.setPen(QPen(curve.color, kRingWidth));
             painter.setBrush(Qt::NoBrush);
             painter.drawEllipse(view.toPixel(cost[curve.current], curve.error[curve.current]), kRingRadius, kRingRadius);

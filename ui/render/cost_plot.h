@@ -80,6 +80,10 @@ public:
     QPointF toPixel(const QRectF &target, double cost, double error) const;
     /// Whether a point has a place on the axes: cost and error finite and positive.
     static bool drawable(double cost, double error);
+    /// The cost coordinates of curve on axis: its f evaluations or its wall times.
+    static const QVector<double> &costs(const CostCurve &curve, CostAxis axis);
+    /// Whether curve's current-settings point is ringed on axis: it exists and is drawable.
+    static bool ringed(const CostCurve &curve, CostAxis axis);
 
     /// Paints the whole picture, its white background included, into target.
     void paint(QPainter &painter, const QRectF &target) const;
@@ -88,8 +92,6 @@ public:
     static QSize defaultExportSize() { return {1200, 800}; }
 
 private:
-    const QVector<double> &costs(const CostCurve &curve) const;
-    bool ringed(const CostCurve &curve) const;
     double legendWidth() const;
     void paintAxes(QPainter &p, const QRectF &plot, const QRectF &target) const;
     void paintLegend(QPainter &p, const QRectF &plot) const;

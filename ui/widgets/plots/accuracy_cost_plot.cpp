@@ -27,14 +27,14 @@ void AccuracyCostPlot::setCostAxis(CostAxis axis)
 void AccuracyCostPlot::rebuild()
 {
     clearPlot();
-    const bool time = m_axis == CostAxis::WallTime;
     const CostPlotTexts texts = costPlotTexts(m_axis);
     setLabels(texts.title, texts.costLabel, texts.errorLabel);
     bool ringed = false;
     for (const CostCurve &curve : m_curves) {
-        const QVector<double> &cost = time ? curve.seconds : curve.fEvals;
+        const QVector<double> &cost = CostPlot::costs(curve, m_axis);
         setLogData(addSeries(curve.name, curve.color), cost, curve.error, true, true);
-        if (curve.current < 0 || curve.current >= curve.error.size())
+        // As the exported picture: a ring, and its legend entries, only where the point is drawn.
+        if (!CostPlot::ringed(curve, m_axis))
             continue;
         // The current settings: a large ring around the point, outside the legend.
         QCPGraph *mark = addSeries(currentSettingsOf(curve.name), curve.color, false);
