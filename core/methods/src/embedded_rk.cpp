@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 namespace fieldlab {
@@ -16,14 +18,23 @@ bool sameInstant(double tFsal, double t)
     return std::abs(t - tFsal) <= 16 * std::numeric_limits<double>::epsilon() * (std::abs(t) + std::abs(tFsal));
 }
 
-/// The s values of list, the rest 0.
-Vector padded(std::initializer_list<double> list, int s)
+/// A registry entry's coefficients that do not fit its stages: a mistake in the source, said at
+/// start-up rather than dropped or written past the matrix.
+void requireFits(std::size_t count, int s, const char *what)
 {
+    if (count > std::size_t(s))
+        throw std::logic_error(std::string("embedded tableau: ") + what + " has " + std::to_string(count) +
+                               " values for " + std::to_string(s) + " stages");
+}
+
+/// The values of list, then zeros up to s.
+Vector padded(std::initializer_list<double> list, int s, const char *what)
+{
+    requireFits(list.size(), s, what);
     Vector v = Vector::Zero(s);
     int i = 0;
     for (double value : list)
-        if (i < s)
-            v[i++] = value;
+        v[i++] = value;
     return v;
 }
 
@@ -39,6 +50,7 @@ EmbeddedTableau embeddedTableau(std::initializer_list<std::initializer_list<doub
     t.method.a = Matrix::Zero(s, s);
     int i = 0;
     for (const auto &row : a) {
+        requireFits(row.size(), s, "a row of A");
         int j = 0;
         for (double value : row)
             t.method.a(i, j++) = value;
@@ -47,10 +59,10 @@ EmbeddedTableau embeddedTableau(std::initializer_list<std::initializer_list<doub
     // The FSAL stage is evaluated at X1 itself: its row of A is the solution's weights.
     t.method.b = t.method.a.row(s - 1).transpose();
     // The published nodes, not the row sums: t + cᵢh as the pair's authors evaluate it.
-    t.method.c = padded(c, s);
-    t.e = padded(e, s);
+    t.method.c = padded(c, s, "c");
+    t.e = padded(e, s, "e");
     if (d.size() > 0)
-        t.d = padded(d, s);
+        t.d = padded(d, s, "d");
     return t;
 }
 
