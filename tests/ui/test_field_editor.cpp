@@ -479,6 +479,13 @@ private slots:
         from->setValue(3.5);
         QCOMPARE(panel()->fieldError(), QStringLiteral("The slider of omega needs from < to"));
         QCOMPARE(range(), (std::array<double, 2>{2, 3}));
+        // The box shows the range the scene holds again, so that editing the other end next
+        // cannot save the refused value: to = 5 gives [2, 5], not [3.5, 5].
+        QCOMPARE(from->value(), 2.0);
+        to->setValue(5);
+        QCOMPARE(range(), (std::array<double, 2>{2, 5}));
+        to->setValue(3);
+        QCOMPARE(range(), (std::array<double, 2>{2, 3}));
 
         QTemporaryDir dir;
         const QString file = dir.filePath(QStringLiteral("ranged.json"));

@@ -454,15 +454,23 @@ void ScenePanel::addParameterRow(const std::string &key, double value, bool type
     remove->setToolTip(tr("Remove the parameter %1").arg(qname));
     rangeLayout->addWidget(remove);
     rows->addLayout(rangeLayout);
-    auto setRange = [this, key, qname, from, to, slider, spin, position] {
-        const double a = from->value(), b = to->value();
-        if (!(a < b)) {
-            showFieldError(tr("The slider of %1 needs from < to").arg(qname));
-            return;
-        }
+    // One end edited: the other is the range's own (saved, or the slider's), not its box's
+    // four-decimal text. A refused range puts both boxes back: they show what the scene holds.
+    auto setRange = [this, key, qname, from, to, slider, spin, position, lo, hi](bool fromEdited) {
         auto *field = std::get_if<ExpressionDef>(&m_field);
         if (field == nullptr)
             return;
+        const auto saved = field->ranges.find(key);
+        const double oldA = saved != field->ranges.end() ? saved->second[0] : lo;
+        const double oldB = saved != field->ranges.end() ? saved->second[1] : hi;
+        const double a = fromEdited ? from->value() : oldA, b = fromEdited ? oldB : to->value();
+        if (!(a < b)) {
+            showFieldError(tr("The slider of %1 needs from < to").arg(qname));
+            const QSignalBlocker blockFrom(from), blockTo(to);
+            from->setValue(oldA);
+            to->setValue(oldB);
+            return;
+        }
         m_error->clear();
         // The range is the scene's: saved with it, one undo step (SceneDocument::editParameterRange).
         // The value moves into it if outside, in the same step, as the document does.
@@ -477,8 +485,8 @@ void ScenePanel::addParameterRow(const std::string &key, double value, bool type
         }
         emit parameterRangeEdited(qname, a, b);
     };
-    connect(from, &QDoubleSpinBox::valueChanged, this, setRange);
-    connect(to, &QDoubleSpinBox::valueChanged, this, setRange);
+    connect(from, &QDoubleSpinBox::valueChanged, this, [setRange] { setRange(true); });
+    connect(to, &QDoubleSpinBox::valueChanged, this, [setRange] { setRange(false); });
     connect(remove, &QToolButton::clicked, this, [this, qname] { emit parameterRemoveRequested(qname); },
             Qt::QueuedConnection);
 }
