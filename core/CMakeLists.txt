@@ -63,6 +63,9 @@ fieldlab_core_library(fields
 # ExpressionSystem::Impl holds types of the file's anonymous namespace, which GCC refuses
 # (-Wsubobject-linkage) in any file but the one compiled.
 set_source_files_properties(fields/src/expression_system.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+# The program gives muparser's numbers bit for bit only if no multiply-add is contracted into an
+# FMA where muparser's is not (GCC contracts by default wherever the target has FMA: -march, aarch64).
+set_source_files_properties(fields/src/expression_program.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 
 fieldlab_core_library(analysis
   SOURCES equilibria.cpp nullclines.cpp closed_orbit.cpp work_precision.cpp streamlines.cpp

@@ -276,7 +276,9 @@ private slots:
             }
             ++functions;
         }
-        QVERIFY(functions >= 20); // sin … abs, sum, avg, min, max: muparser 2.3.3 defines 25
+        // sin … abs, sum, avg, min, max: muparser 2.3.3 defines 26. Another count means another
+        // muparser, whose functions the translator must be checked against.
+        QCOMPARE(functions, 26);
     }
 
     /// The exact solution is evaluated by the program too, with t, t0 and x0, y0, z0.

@@ -40,8 +40,9 @@ private:
     ExpressionProgram() = default;
 
     // One operation per muparser command. The arithmetic is written exactly as muparser 2.3.3 writes
-    // it in ParserBase::ParseCmdCodeBulk (same operand order, same `buf * buf * buf`), and the core is
-    // built without FMA code generation, so no multiply-add is contracted where muparser's is not.
+    // it in ParserBase::ParseCmdCodeBulk (same operand order, same `buf * buf * buf`), and this file is
+    // compiled with -ffp-contract=off (core/CMakeLists.txt), so no multiply-add is contracted where
+    // muparser's is not.
     //
     // An operation reading the value the instruction just before it computed takes it from a
     // register (the variants …A: first operand, …B: second) instead of loading it back from the

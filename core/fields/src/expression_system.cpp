@@ -1,6 +1,7 @@
 #include "fieldlab/expression_system.h"
 
 #include "expression_program.h"
+#include "fieldlab/expression_names.h"
 #include "fieldlab/symbolic_jacobian.h"
 
 #include <muParser.h>
@@ -42,16 +43,6 @@ std::vector<std::string> splitComponents(const std::string &text)
 }
 
 namespace {
-
-bool isIdentifier(const std::string &name)
-{
-    if (name.empty() || name.size() > 64)
-        return false;
-    if (!(std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_'))
-        return false;
-    return std::all_of(name.begin(), name.end(),
-                       [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
-}
 
 bool isBlank(const std::string &s)
 {
@@ -108,7 +99,7 @@ std::string explain(const mu::ParserError &e, const std::string &expression)
             ++i;
         if (i < expression.size() && expression[i] == '(')
             return "unknown function '" + token + "'";
-        if (!token.empty() && isIdentifier(token))
+        if (!token.empty() && isExpressionName(token))
             return "unknown variable '" + token + "'";
         return "unexpected character '" + token + "'";
     }
@@ -326,7 +317,7 @@ struct ExpressionSystem::Impl {
         const mu::Parser builtins;
         const auto isConstant = [&builtins](const std::string &name) { return builtins.GetConst().count(name) != 0; };
         for (const std::string &v : def.variables) {
-            if (!isIdentifier(v))
+            if (!isExpressionName(v))
                 throw ExpressionError(-1, -1, "variable name '" + v + "' is not a valid name");
             if (isConstant(v))
                 throw ExpressionError(-1, -1, "variable name '" + v + "' is a built-in constant");
@@ -334,7 +325,7 @@ struct ExpressionSystem::Impl {
                 throw ExpressionError(-1, -1, "variable name '" + v + "' is used twice (or is 't')");
         }
         for (const auto &[name, value] : def.parameters) {
-            if (!isIdentifier(name))
+            if (!isExpressionName(name))
                 throw ExpressionError(-1, -1, "parameter name '" + name + "' is not a valid name");
             if (isConstant(name))
                 throw ExpressionError(-1, -1, "parameter name '" + name + "' is a built-in constant");
