@@ -314,9 +314,19 @@ private slots:
         for (const Decades &range : {x, y})
             for (const Tick &tick : logTicks(range[0], range[1]))
                 QVERIFY2(texts.contains(tick.label), qPrintable(tick.label));
-        // The decade labels are the first and last: 10^k with k the range's exponents.
-        QVERIFY(texts.contains(logTicks(x[0], x[1]).front().label));
-        QCOMPARE(int(logTicks(x[0], x[1]).size()), int(std::lround(std::log10(x[1] / x[0]))) + 1);
+        // The ends of each axis are labelled 10^k with k the range's exponents, spelt out here
+        // apart from logTicks: "10⁻¹⁴", "10³".
+        const auto decadeLabel = [](double value) {
+            static const char *const superscripts[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
+            const long k = std::lround(std::log10(value));
+            QString label = QStringLiteral("10") + (k < 0 ? QStringLiteral("⁻") : QString());
+            for (const QChar c : QString::number(std::labs(k)))
+                label += QString::fromUtf8(superscripts[c.digitValue()]);
+            return label;
+        };
+        for (const Decades &range : {x, y})
+            for (double end : range)
+                QVERIFY2(texts.contains(decadeLabel(end)), qPrintable(decadeLabel(end)));
     }
 
     // The legend names each curve, in order, and the picture carries the window's texts.
