@@ -8,6 +8,7 @@
 #include "problem_options.h"
 
 #include "render/cost_plot.h"
+#include "render/integrator_pen.h"
 #include "render/scene_export.h"
 
 #include "fieldlab/methods.h"
@@ -143,14 +144,13 @@ Bench sceneBench(const Arguments &args)
     bench.ivp = {scene.time.t0, scene.time.t1, Eigen::Map<const Vector>(x0.data(), Eigen::Index(x0.size()))};
     bench.problem = scene.title;
     if (args.has("methods")) {
-        int i = 0;
         for (const std::string &name : methodList(args.value("methods")))
-            addMethod(bench, methodDefaults(name), integratorColor(i++), 0);
+            addMethod(bench, methodDefaults(name), methodQColor(name), 0);
     } else {
-        for (const IntegratorDef &integrator : scene.integrators)
-            if (integrator.enabled)
-                addMethod(bench, integrator.solver, QColor(QString::fromStdString(integrator.color)),
-                          currentSetting(integrator.solver));
+        for (std::size_t i = 0; i < scene.integrators.size(); ++i)
+            if (scene.integrators[i].enabled)
+                addMethod(bench, scene.integrators[i].solver, integratorColor(scene.integrators, i),
+                          currentSetting(scene.integrators[i].solver));
     }
     return bench;
 }
@@ -164,9 +164,8 @@ Bench problemBench(const Arguments &args)
     bench.system = std::move(problem.system);
     bench.ivp = problem.ivp;
     bench.problem = problem.description;
-    int i = 0;
     for (const std::string &name : methodList(args.value("methods", "euler,midpoint,rk4,dopri5,radau5")))
-        addMethod(bench, methodDefaults(name), integratorColor(i++), 0);
+        addMethod(bench, methodDefaults(name), methodQColor(name), 0);
     return bench;
 }
 

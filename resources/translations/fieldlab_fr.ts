@@ -866,6 +866,14 @@ en (%2)</translation>
 <context>
     <name>fieldlab::IntegratorsPanel</name>
     <message>
+        <source>The colour of %1, the same in every lesson</source>
+        <translation>La couleur de %1, la même dans toutes les leçons</translation>
+    </message>
+    <message>
+        <source>This scene&apos;s colour for the row</source>
+        <translation>La couleur choisie par cette scène pour la ligne</translation>
+    </message>
+    <message>
         <source>On</source>
         <translation>Actif</translation>
     </message>

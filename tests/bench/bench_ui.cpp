@@ -311,12 +311,11 @@ bool unhookProgressBar(MainWindow &window)
     return removed;
 }
 
-IntegratorDef fixedStep(const std::string &method, double h, std::size_t index)
+IntegratorDef fixedStep(const std::string &method, double h)
 {
     IntegratorDef i;
     i.solver.method = method;
     i.solver.h = h;
-    i.color = integratorPalette()[index % integratorPalette().size()];
     return i;
 }
 
@@ -617,16 +616,15 @@ Scene recomputeScene(bool exact)
         for (int i = 0; i < 10; ++i)
             scene.seeds.push_back({-3.6 + 0.8 * i, -3.6 + 0.8 * j});
     const double h = 0.05;
-    scene.integrators = {fixedStep("euler", h, 0), fixedStep("midpoint", h, 1), fixedStep("rk4", h, 2)};
+    scene.integrators = {fixedStep("euler", h), fixedStep("midpoint", h), fixedStep("rk4", h)};
     IntegratorDef dopri5;
     dopri5.solver.method = "dopri5";
     dopri5.solver.adaptive = true;
     dopri5.solver.h = 0;
     dopri5.solver.tolerance = Tolerance::mixed(1e-6, 1e-6);
-    dopri5.color = integratorPalette()[3];
     scene.integrators.push_back(dopri5);
-    scene.integrators.push_back(fixedStep("implicit-euler", h, 4));
-    scene.integrators.push_back(fixedStep("implicit-midpoint", h, 5));
+    scene.integrators.push_back(fixedStep("implicit-euler", h));
+    scene.integrators.push_back(fixedStep("implicit-midpoint", h));
     scene.show.arrows = true;
     scene.show.exact = exact;
     return scene;
@@ -852,9 +850,8 @@ Scene paintScene(int seeds)
     for (int k = 0; k < seeds; ++k)
         scene.seeds.push_back({-2.85 + 0.3 * (k % 20), -0.15 * (rows - 1) + 0.3 * (k / 20)});
     const double h = 0.02;
-    int index = 0;
     for (const char *method : {"euler", "midpoint", "rk4", "implicit-euler", "implicit-midpoint"})
-        scene.integrators.push_back(fixedStep(method, h, std::size_t(index++)));
+        scene.integrators.push_back(fixedStep(method, h));
     scene.show.exact = false;
     return scene;
 }

@@ -21,3 +21,5 @@ target_compile_definitions(test_memory_budget PRIVATE FIELDLAB_SCENES_DIR="${FIE
 
 fieldlab_add_qtest(test_scene_runs SOURCES test_scene_runs.cpp)
 target_compile_definitions(test_scene_runs PRIVATE FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")
+
+fieldlab_add_qtest(test_integrator_style SOURCES test_integrator_style.cpp)

@@ -1,6 +1,7 @@
 // The gallery of lessons (resources/scenes): every scene loads, builds, says what it teaches, and
 // when solved ends every run exactly as its integrator's "expect" says.
 
+#include "fieldlab/integrator_style.h"
 #include "fieldlab/scene_file.h"
 #include "fieldlab/scene_solver.h"
 
@@ -122,11 +123,17 @@ private slots:
             QVERIFY2(int(starts[i].size()) == system->dimension(),
                      qPrintable(QStringLiteral("initial state %1 has %2 components, the field %3")
                                     .arg(i).arg(starts[i].size()).arg(system->dimension())));
-        QSet<QString> colours;
+        // One colour per method in every lesson: no lesson picks its own, and two rows of one
+        // method differ by their dashes.
+        QSet<QPair<QString, int>> looks;
         for (std::size_t i = 0; i < scene.integrators.size(); ++i) {
-            const QString c = QString::fromStdString(scene.integrators[i].color).toLower();
-            QVERIFY2(!colours.contains(c), qPrintable(QStringLiteral("integrators[%1] repeats the colour %2").arg(i).arg(c)));
-            colours.insert(c);
+            QVERIFY2(scene.integrators[i].color.empty(),
+                     qPrintable(QStringLiteral("integrators[%1] chooses the colour %2, not its method's").arg(i).arg(QString::fromStdString(scene.integrators[i].color))));
+            const IntegratorStyle style = integratorStyle(scene.integrators, i);
+            QCOMPARE(style.color, methodColor(scene.integrators[i].solver.method));
+            const QPair<QString, int> look{QString::fromStdString(style.color), style.variant};
+            QVERIFY2(!looks.contains(look), qPrintable(QStringLiteral("integrators[%1] looks like an earlier row").arg(i)));
+            looks.insert(look);
         }
     }
 

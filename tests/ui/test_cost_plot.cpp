@@ -13,6 +13,7 @@
 
 #include "render/axis_ticks.h"
 #include "render/cost_plot.h"
+#include "render/integrator_pen.h"
 
 #include <QFile>
 #include <QImage>
@@ -74,9 +75,10 @@ bool markerNear(const QImage &image, const QPointF &p, const QColor &c, int radi
 /// A curve with costs f·(2^k) and errors e0·(2^k)^(−slope): a line of that slope on log–log axes.
 CostCurve powerCurve(const QString &name, int colour, double f0, double e0, double slope, int count)
 {
+    static const char *const methods[] = {"euler", "rk4", "implicit-euler", "dopri5", "radau5", "midpoint"};
     CostCurve curve;
     curve.name = name;
-    curve.color = integratorColor(colour);
+    curve.color = methodQColor(methods[colour % 6]);
     for (int k = 0; k < count; ++k) {
         const double f = f0 * std::pow(2.0, k);
         curve.fEvals << f;
@@ -229,7 +231,7 @@ private slots:
         QFETCH(double, badError);
         CostCurve curve;
         curve.name = "euler";
-        curve.color = integratorColor(0);
+        curve.color = methodQColor("euler");
         // A failed point between two good ones, and it the one of the current settings.
         curve.fEvals = {10, badCost, 1000};
         curve.seconds = {1e-6, 1e-5, 1e-4};
@@ -303,7 +305,7 @@ private slots:
         QFETCH(Decades, y);
         CostCurve curve;
         curve.name = "rk4";
-        curve.color = integratorColor(1);
+        curve.color = methodQColor("rk4");
         curve.fEvals = cost;
         curve.seconds = cost;
         curve.error = error;

@@ -11,6 +11,8 @@
 #include "widgets/plots/trajectory_error_plot.h"
 #include "widgets/plots/work_precision_curves.h"
 
+#include "render/integrator_pen.h"
+
 #include "fieldlab/presets.h"
 
 #include <qcustomplot.h>
@@ -52,7 +54,7 @@ std::vector<CurveStyle> styles(const QStringList &names)
 {
     std::vector<CurveStyle> list;
     for (int i = 0; i < names.size(); ++i)
-        list.push_back({names[i], integratorColor(i), 0});
+        list.push_back({names[i], methodQColor(names[i].toStdString()), 0});
     return list;
 }
 
@@ -161,8 +163,8 @@ private slots:
 
     void timePlotsHaveOneSeriesPerIntegrator()
     {
-        const std::vector<PlotSeries> series{{"euler", integratorColor(0), {0, 1, 2}, {1e-3, 2e-3, 4e-3}},
-                                             {"rk4", integratorColor(1), {0, 1, 2}, {0, 1e-9, 2e-9}}};
+        const std::vector<PlotSeries> series{{"euler", methodQColor("euler"), {0, 1, 2}, {1e-3, 2e-3, 4e-3}},
+                                             {"rk4", methodQColor("rk4"), {0, 1, 2}, {0, 1e-9, 2e-9}}};
         TrajectoryErrorPlot errors;
         errors.setSeries(series);
         QCOMPARE(errors.seriesNames(), QStringList({"euler", "rk4"}));
@@ -174,8 +176,8 @@ private slots:
         QVERIFY(drift.seriesNames().isEmpty());
 
         StepSizePlot steps;
-        steps.setSeries({{"rk4", integratorColor(1), {0, 0.1, 0.2}, {0.1, 0.1, 0.1}, {}, {}},
-                         {"dopri5", integratorColor(2), {0, 0.05, 0.15}, {0.05, 0.1, 0.2}, {0.05}, {0.4}}});
+        steps.setSeries({{"rk4", methodQColor("rk4"), {0, 0.1, 0.2}, {0.1, 0.1, 0.1}, {}, {}},
+                         {"dopri5", methodQColor("dopri5"), {0, 0.05, 0.15}, {0.05, 0.1, 0.2}, {0.05}, {0.4}}});
         QCOMPARE(steps.seriesNames(), QStringList({"rk4", "dopri5", "dopri5: rejected"}));
         // Each step holds its h to its end: rk4's line runs on to t = 0.3.
         const QCPGraph *rk4 = graphNamed(steps.plot(), "rk4");

@@ -10,6 +10,7 @@
 #include "ui_support.h"
 
 #include "fieldlab/scene_solution.h"
+#include "render/integrator_pen.h"
 #include "widgets/lesson_overlay.h"
 #include "widgets/presentation_mode.h"
 #include "widgets/shortcuts_dialog.h"
@@ -106,7 +107,7 @@ Recorded recordAt(double scale, const Scene &scene, const SceneSolution &solutio
     SceneRenderer(style).paint(painter, QRectF(0, 0, 1200, 800), renderInput(solution, scene, std::nan("")));
     painter.end();
     Recorded r;
-    const QColor euler(QString::fromStdString(scene.integrators[0].color));
+    const QColor euler = integratorColor(scene.integrators, 0);
     for (const PaintCall &call : device.calls()) {
         if (call.kind == PaintCall::Text)
             r.textPixels << call.font.pixelSize();

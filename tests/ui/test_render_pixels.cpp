@@ -11,6 +11,7 @@
 // plus the pixel's own half-diagonal, plus the chord sag of the 0.1 rad steps < 0.3 px); Euler
 // pixels within 3 pixels of the spiral through their angle and at least 3 pixels beyond r = 1.
 
+#include "render/integrator_pen.h"
 #include "render/scene_renderer.h"
 #include "fieldlab/scene_solution.h"
 #include "render/view_transform.h"
@@ -102,8 +103,8 @@ private slots:
         const double pixelWorld = std::max(view.worldPerPixelX(), view.worldPerPixelY());
         const double tolerance = kPixelTolerance * pixelWorld;
 
-        const QColor eulerColour(QString::fromStdString(scene.integrators[0].color));
-        const QColor rk4Colour(QString::fromStdString(scene.integrators[1].color));
+        const QColor eulerColour = integratorColor(scene.integrators, 0);
+        const QColor rk4Colour = integratorColor(scene.integrators, 1);
         std::vector<Sample> euler, rk4;
         for (int y = 0; y < size.height(); ++y)
             for (int x = 0; x < size.width(); ++x) {

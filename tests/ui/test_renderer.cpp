@@ -8,6 +8,7 @@
 
 #include "recording_device.h"
 
+#include "render/integrator_pen.h"
 #include "render/scene_renderer.h"
 #include "fieldlab/scene_solution.h"
 
@@ -36,9 +37,16 @@ QString scenesDir() { return QStringLiteral(FIELDLAB_SCENES_DIR); }
 
 double pixelDistance(const QPointF &a, const QPointF &b) { return std::hypot(a.x() - b.x(), a.y() - b.y()); }
 
-bool isTrajectoryPen(const PaintCall &call, const QColor &colour, const RenderStyle &style)
+/// A stroke in `pen`'s colour and dash pattern (integratorPen of a row).
+bool samePenLook(const QPen &drawn, const QPen &pen)
 {
-    return call.kind == PaintCall::Polyline && call.pen.color() == colour && call.pen.style() == Qt::SolidLine &&
+    return drawn.color() == pen.color() && drawn.style() == pen.style() && drawn.dashPattern() == pen.dashPattern();
+}
+
+/// A trajectory's polyline in `pen`'s look, at the style's line width.
+bool isTrajectoryPen(const PaintCall &call, const QPen &pen, const RenderStyle &style)
+{
+    return call.kind == PaintCall::Polyline && samePenLook(call.pen, pen) &&
            std::abs(call.pen.widthF() - style.lineWidth * style.scale) < 1e-9;
 }
 
@@ -138,10 +146,14 @@ private slots:
         Scene scene = loadSceneFile(file.toStdString());
         if (disabled >= 0)
             scene.integrators[std::size_t(disabled)].enabled = false;
-        QSet<QRgb> colours;
-        for (const IntegratorDef &i : scene.integrators)
-            colours.insert(QColor(QString::fromStdString(i.color)).rgb());
-        QVERIFY2(colours.size() == int(scene.integrators.size()), "the scene's integrators have distinct colours");
+        // Each row its own look: a colour, or the same colour with its own dashes.
+        QSet<QPair<QRgb, int>> looks;
+        for (std::size_t i = 0; i < scene.integrators.size(); ++i) {
+            const IntegratorStyle look = integratorStyle(scene.integrators, i);
+            QCOMPARE(integratorColor(scene.integrators, i), QColor(QString::fromStdString(methodColor(scene.integrators[i].solver.method))));
+            looks.insert({integratorColor(scene.integrators, i).rgb(), look.variant});
+        }
+        QVERIFY2(looks.size() == int(scene.integrators.size()), "the scene's integrators look distinct");
 
         const SceneSolution solution = solveForDisplay(scene);
         RenderStyle style;
@@ -155,7 +167,7 @@ private slots:
         for (const SceneRun &run : solution.runs) {
             QVERIFY2(scene.integrators[run.integrator].enabled, "only enabled integrators run");
             ++enabledRuns;
-            const QColor colour(QString::fromStdString(scene.integrators[run.integrator].color));
+            const QPen colour = integratorPen(scene.integrators, run.integrator, 1.0);
             const std::vector<double> &seed = scene.seeds[run.seed];
             const QPointF seedPixel = view.toPixel(seed[std::size_t(ax)], seed[std::size_t(ay)]);
             QVERIFY2(painted.plot.contains(seedPixel), "the seed is inside the plot");
@@ -168,7 +180,7 @@ private slots:
                 }
             QVERIFY2(line != nullptr,
                      qPrintable(QStringLiteral("no %1 polyline of %2 starts at seed %3 (pixel %4, %5)")
-                                    .arg(colour.name(), QString::fromStdString(scene.integrators[run.integrator].solver.method))
+                                    .arg(colour.color().name(), QString::fromStdString(scene.integrators[run.integrator].solver.method))
                                     .arg(run.seed).arg(seedPixel.x()).arg(seedPixel.y())));
             const QPointF first = view.toWorld(line->points.first());
             const double scaleX = std::abs(scene.view.x[1] - scene.view.x[0]), scaleY = std::abs(scene.view.y[1] - scene.view.y[0]);
@@ -212,7 +224,8 @@ private slots:
 
         // The legend: one entry per enabled integrator, with its swatch; none for a disabled one.
         for (std::size_t i = 0; i < scene.integrators.size(); ++i) {
-            const QColor colour(QString::fromStdString(scene.integrators[i].color));
+            const QPen pen = integratorPen(scene.integrators, i, 1.0);
+            const QColor colour = pen.color();
             const QString label = legendLabel(scene, solution, i);
             std::vector<DrawnText> texts;
             for (const DrawnText &text : drawnTexts(painted.calls))
@@ -221,7 +234,7 @@ private slots:
             if (!scene.integrators[i].enabled) {
                 QVERIFY2(texts.empty(), qPrintable(QStringLiteral("a legend entry '%1' for a disabled integrator").arg(label)));
                 for (const PaintCall &call : painted.calls)
-                    QVERIFY2(!(call.pen.color() == colour && call.pen.style() != Qt::NoPen &&
+                    QVERIFY2(!(samePenLook(call.pen, pen) &&
                                (call.kind == PaintCall::Polyline || call.kind == PaintCall::Lines)),
                              qPrintable(QStringLiteral("something is stroked in the disabled integrator's colour %1").arg(colour.name())));
                 continue;
@@ -231,7 +244,7 @@ private slots:
             QVERIFY2(painted.plot.contains(at), "the legend is inside the plot");
             bool swatch = false;
             for (const PaintCall &call : painted.calls)
-                if (call.kind == PaintCall::Lines && call.pen.color() == colour &&
+                if (call.kind == PaintCall::Lines && samePenLook(call.pen, pen) &&
                     std::abs(call.pen.widthF() - 3.0 * style.scale) < 1e-9 && call.points.size() == 2) {
                     const QPointF a = call.points[0], b = call.points[1];
                     swatch |= a.y() == b.y() && b.x() < at.x() && std::abs(a.y() - at.y()) < style.fontPixels * scale;
@@ -297,7 +310,7 @@ private slots:
                                         .arg(call.kind).arg(call.pen.color().name()).arg(call.points.size()).arg(p.x()).arg(p.y())));
         // Euler's strokes are clipped to the plot and its 20 px margin; there are some.
         const QRectF margin = painted.plot.adjusted(-20 - kPixelEpsilon, -20 - kPixelEpsilon, 20 + kPixelEpsilon, 20 + kPixelEpsilon);
-        const QColor colour(QString::fromStdString(scene.integrators[0].color));
+        const QPen colour = integratorPen(scene.integrators, 0, 1.0);
         int lines = 0;
         for (const PaintCall &call : painted.calls) {
             if (!isTrajectoryPen(call, colour, style))
@@ -331,8 +344,8 @@ private slots:
             for (int x = 0; x < size.width(); ++x)
             {
                 const QRgb p = image.pixel(x, y);
-                eulerPixels += std::abs(qRed(p) - colour.red()) <= 24 && std::abs(qGreen(p) - colour.green()) <= 24 &&
-                                       std::abs(qBlue(p) - colour.blue()) <= 24
+                eulerPixels += std::abs(qRed(p) - colour.color().red()) <= 24 && std::abs(qGreen(p) - colour.color().green()) <= 24 &&
+                                       std::abs(qBlue(p) - colour.color().blue()) <= 24
                                    ? 1
                                    : 0;
             }

@@ -46,12 +46,6 @@ std::array<double, 2> decades(double lo, double hi)
 
 } // namespace
 
-QColor integratorColor(int index)
-{
-    const auto &palette = integratorPalette();
-    return QColor(QString::fromStdString(palette[std::size_t(index) % palette.size()]));
-}
-
 QStringList uniqueNames(const std::vector<std::string> &methods)
 {
     QStringList names;

@@ -20,9 +20,6 @@
 
 namespace fieldlab {
 
-/// The colour of the i-th integrator: the scene palette (Okabe–Ito), as the canvas draws it.
-QColor integratorColor(int index);
-
 /// The legend names of a list of methods: each method once, repeats numbered ("rk4", "rk4 #2").
 QStringList uniqueNames(const std::vector<std::string> &methods);
 

@@ -1,6 +1,7 @@
 #include "render/scene_renderer.h"
 #include "render/axis_ticks.h"
 #include "render/gallery_text.h"
+#include "render/integrator_pen.h"
 #include "render/run_status_label.h"
 
 #include "fieldlab/methods.h"
@@ -26,12 +27,6 @@ constexpr double kPixelLimit = 1e5;
 QPointF clampPixel(QPointF p)
 {
     return {std::clamp(p.x(), -kPixelLimit, kPixelLimit), std::clamp(p.y(), -kPixelLimit, kPixelLimit)};
-}
-
-QColor colorOf(const std::string &hex)
-{
-    const QColor c(QString::fromStdString(hex));
-    return c.isValid() ? c : QColor(Qt::black);
 }
 
 QString compact(double v) { return QString::number(v, 'g', 3); }
@@ -395,8 +390,7 @@ void SceneRenderer::paintParticles(QPainter &p, const ViewTransform &view, const
     for (const RenderRun &run : input.runs) {
         if (run.trajectory == nullptr || run.trajectory->size() == 0)
             continue;
-        const IntegratorDef &integrator = input.scene->integrators[run.integrator];
-        const QColor color = colorOf(integrator.color);
+        const QColor color = integratorColor(input.scene->integrators, run.integrator);
         // Paths of a few particles (all of them would hide the picture on a cloth).
         if (count <= 12) {
             QColor faint = color;
@@ -456,7 +450,8 @@ QRectF SceneRenderer::paintLegend(QPainter &p, const QRectF &plot, const RenderI
                 label += QStringLiteral("  (%1)").arg(runStatusLabel(run.status));
                 break;
             }
-        entries.push_back({label, colorOf(integrator.color), Qt::SolidLine});
+        const QVector<qreal> dashes = variantDashes(integratorStyle(scene.integrators, i).variant);
+        entries.push_back({label, integratorColor(scene.integrators, i), dashes.isEmpty() ? Qt::SolidLine : Qt::CustomDashLine, dashes});
     }
     bool anyExact = false;
     for (const Trajectory *e : input.exact)
@@ -718,15 +713,14 @@ void SceneRenderer::paintOverlay(QPainter &p, const QRectF &target, const Render
         for (const RenderRun &run : input.runs) {
             if (run.trajectory == nullptr)
                 continue;
-            const IntegratorDef &integrator = scene.integrators[run.integrator];
             const bool highlighted = int(run.seed) == input.highlightedSeed;
-            QPen pen(colorOf(integrator.color), (highlighted ? 1.5 : 1.0) * width, Qt::SolidLine,
-                     Qt::RoundCap, Qt::RoundJoin);
+            const QPen pen = integratorPen(scene.integrators, run.integrator, (highlighted ? 1.5 : 1.0) * width);
+            const QColor color = pen.color();
             paintCurve(p, view, *run.trajectory, input.time, pen, scene.view.axes[0], scene.view.axes[1]);
             if (scene.show.steps) {
                 // Accepted steps as dots, rejected attempts as crosses at their start.
                 p.setPen(Qt::NoPen);
-                p.setBrush(colorOf(integrator.color));
+                p.setBrush(color);
                 const double r = 2.2 * s;
                 Vector end;
                 for (const StepRecord &step : run.trajectory->steps) {
@@ -739,7 +733,7 @@ void SceneRenderer::paintOverlay(QPainter &p, const QRectF &target, const Render
                     if (view.drawable(wx, wy))
                         p.drawEllipse(clampPixel(view.toPixel(wx, wy)), r, r);
                 }
-                p.setPen(QPen(colorOf(integrator.color), 1.4 * s));
+                p.setPen(QPen(color, 1.4 * s));
                 Vector state;
                 for (const StepRecord &step : run.trajectory->steps)
                     if (!step.accepted && stateAt(*run.trajectory, step.t, state)) {
@@ -783,7 +777,7 @@ void SceneRenderer::paintOverlay(QPainter &p, const QRectF &target, const Render
                 if (!view.drawable(wx, wy))
                     continue;
                 p.setPen(QPen(Qt::white, 1.5 * s));
-                p.setBrush(colorOf(scene.integrators[run.integrator].color));
+                p.setBrush(integratorColor(scene.integrators, run.integrator));
                 const double r = m_style.headRadius * s;
                 p.drawEllipse(clampPixel(view.toPixel(wx, wy)), r, r);
             }

@@ -8,6 +8,8 @@
 #include "widgets/plots/trajectory_error_plot.h"
 #include "widgets/plots/work_precision_curves.h"
 
+#include "render/integrator_pen.h"
+
 #include "fieldlab/invariant.h"
 #include "fieldlab/reference_solution.h"
 #include "fieldlab/trajectory_error.h"
@@ -70,8 +72,6 @@ QStringList seriesNames(const Scene &scene, const std::vector<std::size_t> &inte
     return uniqueNames(methods);
 }
 
-QColor colorOf(const IntegratorDef &integrator) { return QColor(QString::fromStdString(integrator.color)); }
-
 InitialValueProblem problemOf(const Scene &scene, int seed)
 {
     const std::vector<std::vector<double>> states = initialStates(scene);
@@ -88,7 +88,7 @@ std::shared_ptr<SweepAnalysis> computeSweep(const Scene &scene, int seed)
     for (std::size_t k = 0; k < integrators.size(); ++k) {
         const IntegratorDef &integrator = scene.integrators[integrators[k]];
         def.methods.push_back({integrator.solver, sweepAround(integrator.solver)});
-        analysis->styles.push_back({names[int(k)], colorOf(integrator), currentSetting(integrator.solver)});
+        analysis->styles.push_back({names[int(k)], integratorColor(scene.integrators, integrators[k]), currentSetting(integrator.solver)});
     }
     const auto system = buildSystem(scene.field);
     analysis->result = runWorkPrecision(*system, problemOf(scene, seed), def);
@@ -122,7 +122,7 @@ std::shared_ptr<TrajectoryAnalysis> computeTrajectories(const Scene &scene, int 
         Trajectory run;
         integrate(*analysis->system, integrator.solver, ivp, output, run, &control);
         const QString name = names[int(k)];
-        const QColor color = colorOf(integrator);
+        const QColor color = integratorColor(scene.integrators, analysis->integrators[k]);
         if (reference.ok || reference.trajectory.size() > 0) {
             const ErrorSeries error = errorAlong(run, reference.trajectory, scene.time.frame);
             analysis->errors.push_back({name, color, QVector<double>(error.t.begin(), error.t.end()),

@@ -1,6 +1,7 @@
 #include "widgets/integrators_panel.h"
 
 #include "fieldlab/methods.h"
+#include "render/integrator_pen.h"
 #include "render/run_status_label.h"
 #include "widgets/step_size_editor.h"
 
@@ -10,6 +11,8 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLineEdit>
+#include <QPainter>
+#include <QPixmap>
 #include <QPushButton>
 #include <QSignalBlocker>
 #include <QTableWidget>
@@ -24,6 +27,30 @@ namespace {
 enum Column { Enabled, Colour, Method, Step, Adaptive, Tol, Newton, Status, Steps, Rejected, Evals, Time, EndError, ColumnCount };
 
 QString number(double v) { return QString::number(v, 'g', 3); }
+
+/// The row's swatch: filled with exactly the curve's colour; a later row of the same colour also
+/// shows its curve's dash pattern, in white across the middle.
+void showSwatch(QPushButton *button, const std::vector<IntegratorDef> &integrators, std::size_t row)
+{
+    const IntegratorStyle style = integratorStyle(integrators, row);
+    button->setStyleSheet(QStringLiteral("background-color: %1").arg(QString::fromStdString(style.color)));
+    button->setIcon(QIcon());
+    if (style.variant > 0) {
+        QPixmap pixmap(28, 12);
+        pixmap.fill(Qt::transparent);
+        QPainter p(&pixmap);
+        QPen pen(Qt::white, 3, Qt::SolidLine, Qt::FlatCap);
+        pen.setDashPattern(variantDashes(style.variant));
+        p.setPen(pen);
+        p.drawLine(QPointF(0, 6), QPointF(28, 6));
+        p.end();
+        button->setIcon(QIcon(pixmap));
+        button->setIconSize(pixmap.size());
+    }
+    button->setToolTip(integrators[row].color.empty()
+                           ? IntegratorsPanel::tr("The colour of %1, the same in every lesson").arg(QString::fromStdString(integrators[row].solver.method))
+                           : IntegratorsPanel::tr("This scene's colour for the row"));
+}
 
 /// What the h cell shows for h = 0, an adaptive method choosing its own first step.
 constexpr double kShownAutomaticH = 0.01;
@@ -81,7 +108,7 @@ void IntegratorsPanel::buildRow(int row, const IntegratorDef &integrator)
     m_table->setCellWidget(row, Enabled, enabled);
     auto *colour = new QPushButton;
     colour->setFixedWidth(36);
-    colour->setStyleSheet(QStringLiteral("background-color: %1").arg(QString::fromStdString(integrator.color)));
+    showSwatch(colour, m_integrators, std::size_t(row));
     colour->setAccessibleName(tr("Colour"));
     m_table->setCellWidget(row, Colour, colour);
     auto *method = new QComboBox;
@@ -121,11 +148,11 @@ void IntegratorsPanel::buildRow(int row, const IntegratorDef &integrator)
     connect(tol, &QLineEdit::editingFinished, this, edited);
     connect(newton, &QComboBox::currentIndexChanged, this, edited);
     connect(colour, &QPushButton::clicked, this, [this, row, colour] {
-        const QColor chosen = QColorDialog::getColor(QColor(QString::fromStdString(m_integrators[std::size_t(row)].color)), this);
+        const QColor chosen = QColorDialog::getColor(integratorColor(m_integrators, std::size_t(row)), this);
         if (!chosen.isValid())
             return;
         m_integrators[std::size_t(row)].color = chosen.name().toStdString();
-        colour->setStyleSheet(QStringLiteral("background-color: %1").arg(chosen.name()));
+        showSwatch(colour, m_integrators, std::size_t(row));
         emitRow(row);
     });
 }

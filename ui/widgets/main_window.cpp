@@ -1018,7 +1018,6 @@ void MainWindow::addIntegrator()
     integrator.solver.h = scene().integrators.empty() ? 0.05 : scene().integrators.back().solver.h;
     if (integrator.solver.h <= 0)
         integrator.solver.h = 0.05;
-    integrator.color = integratorPalette()[scene().integrators.size() % integratorPalette().size()];
     m_document->undoStack()->push(new IntegratorCommand(m_document, m_gesture, IntegratorCommand::Kind::Add, scene().integrators.size(), {},
                                        integrator));
 }

@@ -1,5 +1,6 @@
 #include "widgets/time_series_dock.h"
 
+#include "render/integrator_pen.h"
 #include "render/scene_renderer.h"
 
 namespace fieldlab {
@@ -45,7 +46,7 @@ void TimeSeriesDock::refresh()
         if (int(j) != seed || i >= scene.integrators.size() || !scene.integrators[i].enabled)
             continue;
         const Trajectory &trajectory = outcome->trajectory;
-        const QColor color(QString::fromStdString(scene.integrators[i].color));
+        const QColor color = integratorColor(scene.integrators, i);
         for (int a = 0; a < 2; ++a) {
             const int c = scene.view.axes[std::size_t(a)];
             if (c >= trajectory.dimension)

@@ -130,7 +130,8 @@ OJson writeIntegrator(const IntegratorDef &def)
         j["hmax"] = s.hmax;
     j["newton"] = newtonModeName(s.newton.mode);
     j["max_steps"] = s.maxSteps;
-    j["color"] = def.color;
+    if (!def.color.empty())
+        j["color"] = def.color;
     j["enabled"] = def.enabled;
     j["expect"] = def.expect;
     return j;

@@ -7,14 +7,6 @@
 
 namespace fieldlab {
 
-const std::vector<std::string> &integratorPalette()
-{
-    // Okabe & Ito (2008): distinguishable with every common colour-vision deficiency.
-    static const std::vector<std::string> palette = {"#d55e00", "#0072b2", "#009e73", "#cc79a7",
-                                                     "#e69f00", "#56b4e9", "#000000", "#f0e442"};
-    return palette;
-}
-
 Scene defaultScene()
 {
     Scene scene;
@@ -27,11 +19,9 @@ Scene defaultScene()
     IntegratorDef euler;
     euler.solver.method = "euler";
     euler.solver.h = 0.1;
-    euler.color = integratorPalette()[0];
     IntegratorDef rk4;
     rk4.solver.method = "rk4";
     rk4.solver.h = 0.1;
-    rk4.color = integratorPalette()[1];
     scene.integrators = {euler, rk4};
     return scene;
 }

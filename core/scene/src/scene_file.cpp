@@ -315,10 +315,7 @@ Scene parseScene(const std::string &text, const SceneLimits &limits)
     if (const Json *integrators = r.find(doc, "integrators")) {
         const Json &list = r.array(*integrators, "integrators", limits.integrators, "integrators");
         for (std::size_t i = 0; i < list.size(); ++i) {
-            IntegratorDef def = codec::readIntegrator(r, list[i], index("integrators", i));
-            if (!r.find(list[i], "color"))
-                def.color = integratorPalette()[i % integratorPalette().size()];
-            scene.integrators.push_back(std::move(def));
+            scene.integrators.push_back(codec::readIntegrator(r, list[i], index("integrators", i)));
         }
     }
 

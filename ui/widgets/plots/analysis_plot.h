@@ -3,7 +3,7 @@
 // integrators' colour-blind-safe colours), log axes where asked, a legend, and export to PNG, SVG
 // and PDF by the file's extension.
 
-#include "render/cost_plot.h" // integratorColor
+#include "render/cost_plot.h" // CurveStyle, uniqueNames: what the plots share with the exported picture
 
 #include <QColor>
 #include <QSize>

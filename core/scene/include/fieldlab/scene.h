@@ -43,7 +43,8 @@ struct TimeDef {
 /// One racing integrator: a method, its settings and its colour.
 struct IntegratorDef {
     SolverDef solver;
-    std::string color = "#0072b2"; ///< "#rrggbb"
+    /// "#rrggbb" when the scene chose one; empty for the method's own colour (integratorStyle()).
+    std::string color;
     bool enabled = true;
     /// How the lesson expects this integrator's runs to end: "ok", or the failure it demonstrates
     /// ("non-finite" for Euler past 2/k). The tests hold every gallery scene to it.
@@ -95,8 +96,5 @@ std::unique_ptr<System> buildSystem(const FieldDef &field);
 /// The initial states to integrate: the seeds, or for a particle scene the one state its
 /// particles give. Throws like buildSystem.
 std::vector<std::vector<double>> initialStates(const Scene &scene);
-
-/// The Okabe–Ito colour-blind-safe palette, for integrators in order.
-const std::vector<std::string> &integratorPalette();
 
 } // namespace fieldlab
