@@ -69,7 +69,7 @@ set_source_files_properties(fields/src/expression_program.cpp PROPERTIES COMPILE
 
 fieldlab_core_library(analysis
   SOURCES equilibria.cpp nullclines.cpp closed_orbit.cpp work_precision.cpp streamlines.cpp
-          trajectory_error.cpp
+          trajectory_error.cpp stability_check.cpp
   PUBLIC fieldlab::integrate)
 
 # nlohmann_json is header-only: it reads scene files and adds nothing to the link.

@@ -13,3 +13,5 @@ fieldlab_add_qtest(test_analysis_cli SOURCES test_analyze_cli.cpp)
 target_compile_definitions(test_analysis_cli PRIVATE FIELDLAB_CLI_PATH="$<TARGET_FILE:fieldlab-cli>"
                            FIELDLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/resources/scenes")
 add_dependencies(test_analysis_cli fieldlab-cli)
+fieldlab_add_qtest(test_analysis_stability_check SOURCES test_stability_check.cpp)
+target_compile_definitions(test_analysis_stability_check PRIVATE FIELDLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/resources/scenes")

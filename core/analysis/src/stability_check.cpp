@@ -1,0 +1,191 @@
+#include "fieldlab/stability_check.h"
+
+#include "fieldlab/methods.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace fieldlab {
+
+namespace {
+
+/// isStable's slack: the trapezoid's |R(iy)| = 1 and Euler's |R(−2)| = 1 are inside.
+constexpr double kStableSlack = 1e-12;
+
+bool stepDoubling(const SolverDef &solver)
+{
+    const MethodInfo *info = findMethod(solver.method);
+    return solver.adaptive && info != nullptr && !info->adaptiveOnly && info->errorOrder == 0;
+}
+
+/// log|R| − 2·max(0, Re z): > 0 where the step grows a perturbation faster than the exact flow's
+/// e^{Re z} squared (for Re z ≤ 0: where |R| > 1 at all).
+double excess(double amplification, Complex z) { return std::log(amplification) - 2 * std::max(0.0, z.real()); }
+
+/// The index of the last sample at time t (the state a step starting at t started from), or −1.
+/// times is monotone, increasing or decreasing.
+std::ptrdiff_t sampleAt(const std::vector<double> &times, double t)
+{
+    if (times.empty())
+        return -1;
+    const bool increasing = times.back() >= times.front();
+    const auto end = increasing ? std::upper_bound(times.begin(), times.end(), t)
+                                : std::upper_bound(times.begin(), times.end(), t, std::greater<double>());
+    if (end == times.begin() || *(end - 1) != t)
+        return -1;
+    return (end - times.begin()) - 1;
+}
+
+StabilityFinding finding(const StabilityStep &step, Complex lambda, double amplification)
+{
+    return {step.t, step.h, lambda, amplification, std::exp((step.h * lambda).real())};
+}
+
+/// A mode followed from step to step for the adaptive rule: its last λ and the log of the growth
+/// accumulated since it last stood at 1, with the step where that began.
+struct Mode {
+    Complex lambda;
+    double logGrowth = 0;
+    StabilityFinding start;
+};
+
+} // namespace
+
+std::int64_t checkedStepBudget(int n)
+{
+    const double cube = 10.0 * std::pow(double(std::max(n, 1)), 3);
+    return std::clamp<std::int64_t>(std::int64_t(1e8 / cube), 1, 20000);
+}
+
+double stepAmplification(const SolverDef &solver, Complex z)
+{
+    if (stepDoubling(solver))
+        return std::norm(stabilityFunction(solver.method, 0.5 * z)); // |R(z/2)|²
+    return std::abs(stabilityFunction(solver.method, z));
+}
+
+StepStability classifyStep(const SolverDef &solver, Complex z)
+{
+    const double amplification = stepAmplification(solver, z);
+    if (!(amplification > 1 + kStableSlack))
+        return StepStability::Inside;
+    return excess(amplification, z) > 0 ? StepStability::MethodUnstable : StepStability::ProblemGrows;
+}
+
+Complex regionPoint(const SolverDef &solver, Complex z) { return stepDoubling(solver) ? 0.5 * z : z; }
+
+const StabilityStep *StabilityReport::stepAt(double time) const
+{
+    const StabilityStep *nearest = nullptr;
+    double distance = std::numeric_limits<double>::infinity();
+    for (const StabilityStep &s : history) {
+        const double lo = std::min(s.t, s.t + s.h), hi = std::max(s.t, s.t + s.h);
+        if (lo <= time && time < hi)
+            return &s;
+        const double d = time < lo ? lo - time : time - hi;
+        if (d < distance) {
+            distance = d;
+            nearest = &s;
+        }
+    }
+    return nearest;
+}
+
+StabilityReport checkStability(const System &system, const SolverDef &solver, const Trajectory &run)
+{
+    StabilityReport report;
+    report.adaptive = isAdaptive(solver);
+    const int n = system.dimension();
+    for (const StepRecord &s : run.steps)
+        report.steps += s.accepted ? 1 : 0;
+    if (!hasStabilityFunction(solver.method)) {
+        report.notChecked = solver.method + " has no stability function";
+        return report;
+    }
+    if (n > kMaxCheckedDimension) {
+        report.notChecked = std::to_string(n) + " components: the eigenvalues of the " + std::to_string(n) + "×" +
+                            std::to_string(n) + " Jacobian at every step are not computed (at most " +
+                            std::to_string(kMaxCheckedDimension) + ")";
+        return report;
+    }
+    if (report.steps == 0) {
+        report.notChecked = "the run took no step";
+        return report;
+    }
+    const std::int64_t budget = checkedStepBudget(n);
+    report.stride = (report.steps + budget - 1) / budget;
+    const double logBound = std::log(kAdaptiveGrowthBound);
+    std::vector<Mode> modes;
+    std::int64_t accepted = -1;
+    for (const StepRecord &record : run.steps) {
+        if (!record.accepted || ++accepted % report.stride != 0)
+            continue;
+        const std::ptrdiff_t i = sampleAt(run.times, record.t);
+        if (i < 0)
+            continue;
+        const Vector x = run.state(std::size_t(i));
+        if (!x.allFinite())
+            continue;
+        StabilityStep step{record.t, record.h, jacobianEigenvalues(system, record.t, x)};
+        if (step.lambda.empty())
+            continue;
+        ++report.checkedSteps;
+        // The worst λ of each kind at this step.
+        double worstExcess = -std::numeric_limits<double>::infinity(), worstGrowth = 0;
+        std::optional<StabilityFinding> method, growth;
+        std::vector<Mode> next;
+        std::vector<bool> taken(modes.size(), false);
+        for (Complex lambda : step.lambda) {
+            const Complex z = step.h * lambda;
+            const double amplification = stepAmplification(solver, z);
+            const StepStability verdict = classifyStep(solver, z);
+            if (verdict == StepStability::MethodUnstable && excess(amplification, z) > worstExcess) {
+                worstExcess = excess(amplification, z);
+                method = finding(step, lambda, amplification);
+            } else if (verdict == StepStability::ProblemGrows && amplification > worstGrowth) {
+                worstGrowth = amplification;
+                growth = finding(step, lambda, amplification);
+            }
+            if (!report.adaptive)
+                continue;
+            // The adaptive rule follows each mode: the nearest λ of the previous step not yet taken.
+            std::ptrdiff_t match = -1;
+            for (std::size_t k = 0; k < modes.size(); ++k)
+                if (!taken[k] && (match < 0 || std::abs(modes[k].lambda - lambda) <
+                                                   std::abs(modes[std::size_t(match)].lambda - lambda)))
+                    match = std::ptrdiff_t(k);
+            Mode mode = match >= 0 ? modes[std::size_t(match)] : Mode{};
+            if (match >= 0)
+                taken[std::size_t(match)] = true;
+            const double s = std::max(excess(amplification, z), -std::numeric_limits<double>::max());
+            if (mode.logGrowth <= 0 && s > 0)
+                mode.start = finding(step, lambda, amplification); // an episode begins
+            mode.lambda = lambda;
+            mode.logGrowth = std::max(0.0, mode.logGrowth + s);
+            report.peakGrowth = std::max(report.peakGrowth, std::exp(std::min(mode.logGrowth, 700.0)));
+            if (!report.unstable && mode.logGrowth > logBound)
+                report.unstable = mode.start;
+            next.push_back(mode);
+        }
+        modes = std::move(next);
+        if (method) {
+            ++report.outsideSteps;
+            if (!report.adaptive && !report.unstable)
+                report.unstable = method;
+            if (report.adaptive && !report.heldAtLimit)
+                report.heldAtLimit = method;
+        }
+        if (growth && !report.grows)
+            report.grows = growth;
+        report.history.push_back(std::move(step));
+    }
+    report.checked = report.checkedSteps > 0;
+    if (!report.checked)
+        report.notChecked = "no step had a finite Jacobian at its start";
+    if (report.unstable)
+        report.heldAtLimit.reset();
+    return report;
+}
+
+} // namespace fieldlab
