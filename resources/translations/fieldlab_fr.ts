@@ -2,6 +2,31 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="fr_FR" sourcelanguage="en">
 <context>
+    <name>AnalysisDock</name>
+    <message>
+        <source>not checked: %1</source>
+        <translation>non vérifié&#xa0;: %1</translation>
+    </message>
+    <message>
+        <source>the problem itself grows here: λ = %1</source>
+        <translation>le problème lui-même croît ici&#xa0;: λ = %1</translation>
+    </message>
+    <message>
+        <source>t = %1: h = %2, λ = %3</source>
+        <translation>t = %1&#xa0;: h = %2, λ = %3</translation>
+    </message>
+    <message>
+        <source> (step doubling: (h/2)λ shown)</source>
+        <translation> (pas doublé&#xa0;: (h/2)λ affiché)</translation>
+    </message>
+    <message>
+        <source>
+held at its limit by the error control: growth at most ×%1</source>
+        <translation>
+maintenu à sa limite par le contrôle de l’erreur&#xa0;: croissance d’au plus ×%1</translation>
+    </message>
+</context>
+<context>
     <name>CostPlot</name>
     <message>
         <source>Accuracy against cost</source>
@@ -948,8 +973,32 @@ en (%2)</translation>
         <translation>%1 ms</translation>
     </message>
     <message>
-        <source>h·λ lies outside the method&apos;s region of absolute stability at the animation point: the step amplifies errors (see the Stability tab)</source>
-        <translation>h·λ sort de la région de stabilité absolue de la méthode à l’instant de l’animation&#xa0;: le pas amplifie les erreurs (voir l’onglet Stabilité)</translation>
+        <source>Stability not checked: %1</source>
+        <translation>Stabilité non vérifiée&#xa0;: %1</translation>
+    </message>
+    <message>
+        <source>Unstable steps from t = %1: λ = %2, h = %3, |R(hλ)| = %4 &gt; 1, and the growth outside the stability region passed ×%5 despite the error control (see the Stability tab)</source>
+        <translation>Pas instables depuis t = %1&#xa0;: λ = %2, h = %3, |R(hλ)| = %4 &gt; 1, et la croissance hors de la région de stabilité a dépassé ×%5 malgré le contrôle de l’erreur (voir l’onglet Stabilité)</translation>
+    </message>
+    <message>
+        <source>Unstable steps from t = %1: λ = %2, h = %3, |R(hλ)| = %4 &gt; 1 while the exact solution does not grow: the step amplifies errors (see the Stability tab)</source>
+        <translation>Pas instables depuis t = %1&#xa0;: λ = %2, h = %3, |R(hλ)| = %4 &gt; 1 alors que la solution exacte ne croît pas&#xa0;: le pas amplifie les erreurs (voir l’onglet Stabilité)</translation>
+    </message>
+    <message>
+        <source>h held at the stability limit by the error control: %1 of %2 steps outside the region, their growth bounded (at most ×%3)</source>
+        <translation>h maintenu à la limite de stabilité par le contrôle de l’erreur&#xa0;: %1 pas sur %2 hors de la région, leur croissance bornée (au plus ×%3)</translation>
+    </message>
+    <message>
+        <source>The problem itself grows here: λ = %1 at t = %2 (|R(hλ)| = %3, the exact solution&apos;s e^(Re hλ) = %4): not an instability of the method</source>
+        <translation>Le problème lui-même croît ici&#xa0;: λ = %1 à t = %2 (|R(hλ)| = %3, e^(Re hλ) = %4 pour la solution exacte)&#xa0;: ce n’est pas une instabilité de la méthode</translation>
+    </message>
+    <message>
+        <source>(one step in %1 checked)</source>
+        <translation>(un pas sur %1 vérifié)</translation>
+    </message>
+    <message>
+        <source>Seed %1: %2</source>
+        <translation>Graine %1&#xa0;: %2</translation>
     </message>
 </context>
 <context>
@@ -1851,12 +1900,6 @@ en (%2)</translation>
         <translation>Région de stabilité de %1&#xa0;: |R(hλ)| ≤ 1</translation>
     </message>
     <message>
-        <source>
-hλ outside: this step is unstable</source>
-        <translation>
-hλ à l’extérieur&#xa0;: ce pas est instable</translation>
-    </message>
-    <message>
         <source>Re(hλ)</source>
         <translation>Re(hλ)</translation>
     </message>
@@ -1875,6 +1918,26 @@ hλ à l’extérieur&#xa0;: ce pas est instable</translation>
     <message>
         <source>hλ outside</source>
         <translation>hλ à l’extérieur</translation>
+    </message>
+    <message>
+        <source>
+hλ outside, but the exact solution grows too</source>
+        <translation>
+hλ hors de la région, mais la solution exacte croît aussi</translation>
+    </message>
+    <message>
+        <source>hλ along the run</source>
+        <translation>hλ le long du calcul</translation>
+    </message>
+    <message>
+        <source>hλ outside: the problem grows</source>
+        <translation>hλ hors de la région&#xa0;: le problème croît</translation>
+    </message>
+    <message>
+        <source>
+hλ outside: this step amplifies errors</source>
+        <translation>
+hλ hors de la région&#xa0;: ce pas amplifie les erreurs</translation>
     </message>
 </context>
 <context>

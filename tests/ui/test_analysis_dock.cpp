@@ -125,7 +125,6 @@ private slots:
         const Scene scene = resourceScene(":/scenes/02-decay-stability.json");
         QCOMPARE(QString::fromStdString(scene.integrators[2].solver.method), QString("euler"));
         QCOMPARE(scene.integrators[2].solver.h, 2.5);
-        QSignalSpy warnings(m_dock, &AnalysisDock::stabilityWarningChanged);
         m_dock->setCurrentTab(AnalysisDock::StabilityTab);
         m_dock->setSelectedIntegrator(2);
         m_dock->setScene(scene);
@@ -145,17 +144,12 @@ private slots:
             }
         }
         QCOMPARE(outside, 1);
+        QVERIFY(plot->anyOutside());
         keep(plot, "dock-stability");
-        QTRY_COMPARE(warnings.count(), 1);
-        QCOMPARE(warnings.at(0).at(0).toInt(), 2);
-        QCOMPARE(warnings.at(0).at(1).toBool(), true);
 
-        m_dock->setSelectedIntegrator(3); // implicit Euler at the same h: inside, the warning is lifted
+        m_dock->setSelectedIntegrator(3); // implicit Euler at the same h: inside
         QTRY_VERIFY_WITH_TIMEOUT(plot->method() == "implicit-euler", kComputeTimeoutMs);
         QVERIFY(!plot->anyOutside());
-        QTRY_COMPARE(warnings.count(), 2);
-        QCOMPARE(warnings.at(1).at(0).toInt(), 2);
-        QCOMPARE(warnings.at(1).at(1).toBool(), false);
     }
 
     void windowOffersTheDockInItsViewMenu()

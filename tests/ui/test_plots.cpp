@@ -200,7 +200,6 @@ private slots:
         QFETCH(QString, method);
         QFETCH(bool, inside);
         StabilityRegionPlot plot;
-        QSignalSpy spy(&plot, &StabilityRegionPlot::outsideChanged);
         plot.setRegion(method, stabilityRegion(method.toStdString()));
         plot.setPoints({Complex(-2.5, 0), Complex(-0.5, 0.25)});
         QCOMPARE(int(plot.inside().size()), 2);
@@ -209,11 +208,16 @@ private slots:
         QCOMPARE(graphNamed(plot.plot(), "hλ outside")->dataCount(), inside ? 0 : 1);
         QCOMPARE(graphNamed(plot.plot(), "hλ inside")->dataCount(), inside ? 2 : 1);
         QCOMPARE(plot.seriesNames(), QStringList({"stable: " + method, "|R(hλ)| = 1", "hλ inside", "hλ outside"}));
-        // The warning fires once when a point leaves, once when all are back.
-        QCOMPARE(spy.count(), inside ? 0 : 1);
+        QCOMPARE(plot.anyOutside(), !inside);
         plot.setPoints({Complex(-0.5, 0)});
-        QCOMPARE(spy.count(), inside ? 0 : 2);
         QVERIFY(!plot.anyOutside());
+        // Judged outside because the problem grows: its own series, not the method's warning.
+        plot.setPoints({Complex(0.5, 0)}, {StepStability::ProblemGrows});
+        QVERIFY(!plot.anyOutside());
+        QCOMPARE(graphNamed(plot.plot(), "hλ outside: the problem grows")->dataCount(), 1);
+        QCOMPARE(graphNamed(plot.plot(), "hλ outside")->dataCount(), 0);
+        plot.setTrail({Complex(-0.1, 0), Complex(-0.2, 0)});
+        QCOMPARE(graphNamed(plot.plot(), "hλ along the run")->dataCount(), 2);
     }
 
     void exports_data()

@@ -1,12 +1,17 @@
-// The integrators panel's stability warning: a row whose hλ leaves the method's region is marked
-// (⚠ and a tooltip) and stays marked across statistics refreshes until the analysis clears it;
-// selecting a row names it to the analysis dock. In the window the dock's signal reaches the panel.
+// The integrators panel's stability warning comes from every run's own per-step check, the
+// Analysis dock closed: Stiff drift's Euler at h = 0.0021 (|1 − 2.1| = 1.1 > 1) carries the ⚠ and
+// its tooltip names t = 0 and λ = −1000; Euler at 0.0019 does not; dopri5 is held at its limit
+// by its error control and is not flagged; Arenstorf's accurate dopri5 is not flagged, its tooltip
+// says the problem itself grows. The Stability tab shows hλ of the step at the animation time
+// (−2.1 at t = 0.001), with the run's other steps as a trail, and moves as the time does.
 
 #include "ui_support.h"
 
 #include "widgets/analysis_dock.h"
 #include "widgets/integrators_panel.h"
+#include "widgets/plots/stability_region_plot.h"
 
+#include <QRegularExpression>
 #include <QSignalSpy>
 #include <QTableWidget>
 #include <QTest>
@@ -20,47 +25,107 @@ class TestStabilityWarning : public QObject {
 
     static int statusColumn(const QTableWidget &table) { return columnNamed(table, QStringLiteral("Status")); }
 
-private slots:
-    void warningMarksTheRow_data()
+    /// The number after "name = " in text (NaN when there is none).
+    static double numberAfter(const QString &text, const QString &name)
     {
-        QTest::addColumn<int>("row");
-        QTest::newRow("first") << 0;
-        QTest::newRow("last") << 3;
+        const QRegularExpression pattern(QRegularExpression::escape(name + " = ") + "([−-]?[0-9.e+-]+)");
+        const QRegularExpressionMatch match = pattern.match(text);
+        return match.hasMatch() ? match.captured(1).replace(QStringLiteral("−"), QStringLiteral("-")).toDouble() : NAN;
     }
 
-    void warningMarksTheRow()
+    /// A window showing the lesson file, its runs done, the Analysis dock never opened.
+    static void openLesson(MainWindow &window, const QString &file)
     {
-        QFETCH(int, row);
-        MainWindow window;
         window.show();
         QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QString error;
+        QVERIFY2(window.openScene(file, &error), qPrintable(error));
         QTRY_VERIFY_WITH_TIMEOUT(allComplete(*window.engine(), window.scene()), kComputeTimeoutMs);
+        QVERIFY(!window.findChild<AnalysisDock *>()->isVisible());
+    }
+
+private slots:
+    void rowsAreFlaggedWithoutTheDock_data()
+    {
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<int>("row");
+        QTest::addColumn<bool>("flagged");
+        QTest::addColumn<QString>("says"); // what the tooltip must say
+        QTest::newRow("stiff drift euler h = 0.0019") << ":/scenes/03-stiff-drift.json" << 0 << false << "";
+        QTest::newRow("stiff drift euler h = 0.0021") << ":/scenes/03-stiff-drift.json" << 1 << true << "Unstable steps";
+        QTest::newRow("stiff drift implicit-euler") << ":/scenes/03-stiff-drift.json" << 2 << false << "";
+        QTest::newRow("stiff drift dopri5") << ":/scenes/03-stiff-drift.json" << 3 << false << "held at the stability limit";
+        QTest::newRow("arenstorf dopri5") << ":/scenes/10-arenstorf.json" << 1 << false << "The problem itself grows here";
+    }
+
+    void rowsAreFlaggedWithoutTheDock()
+    {
+        QFETCH(QString, file);
+        QFETCH(int, row);
+        QFETCH(bool, flagged);
+        QFETCH(QString, says);
+        MainWindow window;
+        openLesson(window, file);
         IntegratorsPanel *panel = window.integratorsPanel();
         QTableWidget *table = panel->table();
         const int status = statusColumn(*table);
         QVERIFY(status >= 0);
-        const QString before = table->item(row, status)->text();
-        QVERIFY(!before.contains(QStringLiteral("⚠")));
-
-        // As the analysis dock says it (its signal is connected to the panel).
-        auto *dock = window.findChild<AnalysisDock *>();
-        QVERIFY(dock != nullptr);
-        emit dock->stabilityWarningChanged(row, true);
-        QVERIFY(panel->hasStabilityWarning(row));
-        QCOMPARE(table->item(row, status)->text(), before + QStringLiteral(" ⚠"));
-        QVERIFY2(table->item(row, status)->toolTip().contains(QStringLiteral("stability")),
-                 qPrintable(table->item(row, status)->toolTip()));
-        for (int other = 0; other < table->rowCount(); ++other)
-            if (other != row)
-                QVERIFY(!panel->hasStabilityWarning(other));
-        // A statistics refresh keeps the mark.
+        const QString text = table->item(row, status)->text();
+        const QString tip = table->item(row, status)->toolTip();
+        QCOMPARE(panel->hasStabilityWarning(row), flagged);
+        QCOMPARE(text.endsWith(QStringLiteral(" ⚠")), flagged);
+        QCOMPARE(panel->stabilityNote(row), tip);
+        QVERIFY2(tip.contains(says), qPrintable(tip));
+        if (!flagged)
+            QVERIFY2(!tip.contains(QStringLiteral("Unstable")), qPrintable(tip));
+        if (flagged) {
+            // When |R(hλ)| > 1 first held, and for which λ: t = 0, λ = −1000 (±1 %), |R| = 1.1.
+            QCOMPARE(numberAfter(tip, QStringLiteral("from t")), 0.0);
+            const double lambda = numberAfter(tip, QStringLiteral("λ"));
+            QVERIFY2(std::abs(lambda + 1000) <= 10, qPrintable(tip));
+            QVERIFY2(std::abs(numberAfter(tip, QStringLiteral("|R(hλ)|")) - 1.1) < 1e-3, qPrintable(tip));
+        }
+        // A statistics refresh keeps what the checks found.
         panel->showStatistics(window.scene(), *window.engine());
-        QCOMPARE(table->item(row, status)->text(), before + QStringLiteral(" ⚠"));
-        // Cleared by the analysis, it goes.
-        emit dock->stabilityWarningChanged(row, false);
-        QVERIFY(!panel->hasStabilityWarning(row));
-        QCOMPARE(table->item(row, status)->text(), before);
-        QVERIFY(table->item(row, status)->toolTip().isEmpty());
+        QCOMPARE(table->item(row, status)->text(), text);
+        QCOMPARE(table->item(row, status)->toolTip(), tip);
+    }
+
+    void stabilityTabFollowsTheAnimationTime()
+    {
+        MainWindow window;
+        openLesson(window, QStringLiteral(":/scenes/03-stiff-drift.json"));
+        auto *dock = window.findChild<AnalysisDock *>();
+        dock->show();
+        dock->setCurrentTab(AnalysisDock::StabilityTab);
+        StabilityRegionPlot *plot = dock->stabilityPlot();
+        auto pointsAt = [&](int integrator, double t) {
+            dock->setSelectedIntegrator(integrator);
+            dock->setAnimationTime(t);
+        };
+        // Euler at h = 0.0021, t = 0.001: the first step's hλ = 0.0021 · (0, −1000) = 0 and −2.1.
+        pointsAt(1, 0.001);
+        QTRY_VERIFY_WITH_TIMEOUT(plot->method() == "euler" && plot->points().size() == 2 && !plot->trail().empty(),
+                                 kComputeTimeoutMs);
+        double mostNegative = 0;
+        for (Complex z : plot->points())
+            mostNegative = std::min(mostNegative, z.real());
+        QVERIFY2(std::abs(mostNegative + 2.1) <= 0.02 * 2.1, qPrintable(QString::number(mostNegative)));
+        QVERIFY(plot->anyOutside());
+        // dopri5's steps grow from its first: its hλ at t = 0.3 is far from the one at t = 0.0001.
+        pointsAt(3, 0.0001);
+        QTRY_VERIFY_WITH_TIMEOUT(plot->method() == "dopri5", kComputeTimeoutMs);
+        auto stiffest = [&] {
+            double z = 0;
+            for (Complex p : plot->points())
+                z = std::min(z, p.real());
+            return z;
+        };
+        const double early = stiffest();
+        pointsAt(3, 0.3);
+        const double later = stiffest();
+        QVERIFY2(early > -1.0 && later < -2.0, qPrintable(QString("%1 then %2").arg(early).arg(later)));
+        QVERIFY(plot->trail().size() > 100);
     }
 
     void selectingARowNamesIt()
@@ -77,10 +142,10 @@ private slots:
     {
         MainWindow window;
         IntegratorsPanel *panel = window.integratorsPanel();
-        panel->showStabilityWarning(-1, true);
-        panel->showStabilityWarning(99, true);
-        for (int row = 0; row < panel->table()->rowCount(); ++row)
-            QVERIFY(!panel->hasStabilityWarning(row));
+        QVERIFY(!panel->hasStabilityWarning(-1));
+        QVERIFY(!panel->hasStabilityWarning(99));
+        QVERIFY(panel->stabilityNote(-1).isEmpty());
+        QVERIFY(panel->stabilityNote(99).isEmpty());
     }
 };
 

@@ -10,6 +10,7 @@
 
 #include "fieldlab/invariant.h"
 #include "fieldlab/reference_solution.h"
+#include "fieldlab/stability_check.h"
 #include "fieldlab/trajectory_error.h"
 
 #include <QComboBox>
@@ -40,13 +41,17 @@ struct TrajectoryAnalysis {
     std::vector<PlotSeries> errors, drift;
     std::vector<StepSeries> steps;
     QString invariantName;                 ///< empty: the scene has no invariant
-    std::unique_ptr<System> system;        ///< the field, for the Jacobian at a state
+    std::vector<StabilityReport> stability; ///< each run's steps checked (hλ of every step)
 };
 
-/// hλ at one state of one integrator, and its method's region when it had to be (re)computed.
+/// hλ at the animation time of one integrator's run, its trail, and its method's region when it
+/// had to be (re)computed.
 struct StabilityAnalysis {
     int generation = 0;
     std::vector<Complex> hLambda;
+    std::vector<StepStability> verdicts;
+    std::vector<Complex> trail;
+    QString note;
     std::shared_ptr<const StabilityRegion> region;
     QString method;
 };
@@ -98,7 +103,7 @@ std::shared_ptr<SweepAnalysis> computeSweep(const Scene &scene, int seed)
 std::shared_ptr<TrajectoryAnalysis> computeTrajectories(const Scene &scene, int seed, RunControl &control)
 {
     auto analysis = std::make_shared<TrajectoryAnalysis>();
-    analysis->system = buildSystem(scene.field);
+    const std::unique_ptr<System> system = buildSystem(scene.field);
     const InitialValueProblem ivp = problemOf(scene, seed);
     analysis->integrators = enabledIntegrators(scene);
     const QStringList names = seriesNames(scene, analysis->integrators);
@@ -108,7 +113,7 @@ std::shared_ptr<TrajectoryAnalysis> computeTrajectories(const Scene &scene, int 
     output.kind = OutputDef::Kind::StepsAndFrames;
     output.frameInterval = scene.time.frame;
     output.recordSteps = true;
-    const ReferenceSolution reference = referenceSolution(*analysis->system, ivp, scene.time.frame, &control);
+    const ReferenceSolution reference = referenceSolution(*system, ivp, scene.time.frame, &control);
     std::unique_ptr<Invariant> invariant;
     try {
         invariant = sceneInvariant(scene);
@@ -120,7 +125,8 @@ std::shared_ptr<TrajectoryAnalysis> computeTrajectories(const Scene &scene, int 
     for (std::size_t k = 0; k < analysis->integrators.size() && !control.cancel; ++k) {
         const IntegratorDef &integrator = scene.integrators[analysis->integrators[k]];
         Trajectory run;
-        integrate(*analysis->system, integrator.solver, ivp, output, run, &control);
+        integrate(*system, integrator.solver, ivp, output, run, &control);
+        analysis->stability.push_back(checkStability(*system, integrator.solver, run));
         const QString name = names[int(k)];
         const QColor color = colorOf(integrator);
         if (reference.ok || reference.trajectory.size() > 0) {
@@ -208,14 +214,6 @@ AnalysisDock::AnalysisDock(QWidget *parent)
     connect(&m_sweepWatcher, &QFutureWatcherBase::finished, this, &AnalysisDock::showSweep);
     connect(&m_trajectoryWatcher, &QFutureWatcherBase::finished, this, &AnalysisDock::showTrajectories);
     connect(&m_stabilityWatcher, &QFutureWatcherBase::finished, this, &AnalysisDock::showStability);
-    connect(m_stability, &StabilityRegionPlot::outsideChanged, this, [this](bool outside) {
-        if (outside)
-            m_warned = m_selected;
-        if (m_warned >= 0)
-            emit stabilityWarningChanged(m_warned, outside);
-        if (!outside)
-            m_warned = -1;
-    });
 }
 
 AnalysisDock::~AnalysisDock()
@@ -341,62 +339,104 @@ void AnalysisDock::showTrajectories()
         startStability();
 }
 
+namespace {
+
+/// The most trail points drawn: longer runs show every k-th step.
+constexpr std::size_t kMaxTrailPoints = 4000;
+
+/// What the Stability tab shows of report at time: hλ of the step that holds it (z/2 for step
+/// doubling: its two half steps are the method's), each judged, the other steps as a trail, and
+/// a line that says when and with which h.
+void viewAt(const StabilityReport &report, const SolverDef &solver, double time, StabilityAnalysis &view)
+{
+    std::size_t points = 0;
+    for (const StabilityStep &s : report.history)
+        points += s.lambda.size();
+    const std::size_t every = std::max<std::size_t>(1, (points + kMaxTrailPoints - 1) / kMaxTrailPoints);
+    std::size_t k = 0;
+    for (const StabilityStep &s : report.history)
+        for (Complex lambda : s.lambda)
+            if (k++ % every == 0)
+                view.trail.push_back(regionPoint(solver, s.h * lambda));
+    const StabilityStep *step = report.stepAt(time);
+    if (step == nullptr) {
+        view.note = report.checked ? QString()
+                                   : AnalysisDock::tr("not checked: %1").arg(QString::fromStdString(report.notChecked));
+        return;
+    }
+    QStringList lambdas;
+    QString grows;
+    for (Complex lambda : step->lambda) {
+        const Complex z = step->h * lambda;
+        view.hLambda.push_back(regionPoint(solver, z));
+        view.verdicts.push_back(classifyStep(solver, z));
+        lambdas << StabilityRegionPlot::complexText(lambda);
+        if (view.verdicts.back() == StepStability::ProblemGrows && grows.isEmpty())
+            grows = AnalysisDock::tr("the problem itself grows here: λ = %1").arg(StabilityRegionPlot::complexText(lambda));
+    }
+    view.note = AnalysisDock::tr("t = %1: h = %2, λ = %3")
+                    .arg(QString::number(time, 'g', 4), QString::number(step->h, 'g', 3),
+                         lambdas.join(QStringLiteral(", ")));
+    if (regionPoint(solver, Complex(1, 0)) != Complex(1, 0))
+        view.note += AnalysisDock::tr(" (step doubling: (h/2)λ shown)");
+    const bool outside =
+        std::find(view.verdicts.begin(), view.verdicts.end(), StepStability::MethodUnstable) != view.verdicts.end();
+    if (outside && report.adaptive && !report.unstable)
+        view.note += AnalysisDock::tr("\nheld at its limit by the error control: growth at most ×%1")
+                         .arg(QString::number(report.peakGrowth, 'g', 3));
+    if (!grows.isEmpty())
+        view.note += QLatin1Char('\n') + grows;
+}
+
+} // namespace
+
 void AnalysisDock::startStability()
 {
     if (!m_trajectories || !m_scene)
         return;
-    if (m_stabilityWatcher.isRunning()) { // one at a time: the latest request follows it
-        m_stabilityPending = true;
-        return;
-    }
     const auto &list = m_trajectories->integrators;
     const auto found = std::find(list.begin(), list.end(), std::size_t(std::max(0, m_selected)));
     if (found == list.end())
         return;
     const std::size_t k = std::size_t(found - list.begin());
-    const Trajectory &run = m_trajectories->runs[k];
-    if (run.size() == 0)
-        return;
-    // The state at the animation time (the last frame at or before it) and the step taken there.
-    const double t0 = run.times.front();
-    std::size_t i = 0;
-    while (i + 1 < run.size() && std::abs(run.times[i + 1] - t0) <= std::abs(m_time - t0))
-        ++i;
-    const SolverDef &solver = m_scene->integrators[*found].solver;
-    double h = std::abs(solver.h);
-    for (const StepRecord &s : run.steps)
-        if (s.accepted && std::abs(s.t - t0) <= std::abs(m_time - t0))
-            h = std::abs(s.h);
-    const QString method = QString::fromStdString(solver.method);
-    const std::shared_ptr<const TrajectoryAnalysis> data = m_trajectories;
-    const Vector x = run.state(i);
-    const double t = run.times[i];
-    const int generation = m_generation;
-    // The region is kept while the method and its window stay.
-    const bool sameMethod = m_stability->method() == method;
+    // hλ of the step at the animation time, from the run's own check: no eigenproblem here.
+    auto analysis = std::make_shared<StabilityAnalysis>();
+    analysis->generation = m_generation;
+    analysis->method = QString::fromStdString(m_scene->integrators[*found].solver.method);
+    viewAt(m_trajectories->stability[k], m_scene->integrators[*found].solver, m_time, *analysis);
+    // The region is kept while the method and its window stay; only a new one is computed off the UI thread.
+    const StabilityRegionDef window = windowFor(analysis->hLambda);
     const StabilityRegionDef shown = m_stability->region().def;
-    m_stabilityWatcher.setFuture(QtConcurrent::run([=] {
-        auto analysis = std::make_shared<StabilityAnalysis>();
-        analysis->generation = generation;
-        analysis->method = method;
-        for (Complex lambda : jacobianEigenvalues(*data->system, t, x))
-            analysis->hLambda.push_back(h * lambda);
-        const StabilityRegionDef window = windowFor(analysis->hLambda);
-        if (!sameMethod || window.re != shown.re || window.im != shown.im)
-            analysis->region = std::make_shared<const StabilityRegion>(stabilityRegion(method.toStdString(), window));
+    if (m_stability->method() == analysis->method && window.re == shown.re && window.im == shown.im) {
+        showStabilityAnalysis(*analysis);
+        return;
+    }
+    if (m_stabilityWatcher.isRunning()) { // one at a time: the latest request follows it
+        m_stabilityPending = true;
+        return;
+    }
+    m_stabilityWatcher.setFuture(QtConcurrent::run([analysis, window] {
+        analysis->region =
+            std::make_shared<const StabilityRegion>(stabilityRegion(analysis->method.toStdString(), window));
         return analysis;
     }));
 }
 
+void AnalysisDock::showStabilityAnalysis(const StabilityAnalysis &analysis)
+{
+    if (analysis.generation != m_generation)
+        return;
+    if (analysis.region)
+        m_stability->setRegion(analysis.method, *analysis.region);
+    m_stability->setTrail(analysis.trail);
+    m_stability->setNote(analysis.note);
+    m_stability->setPoints(analysis.hLambda, analysis.verdicts);
+    emit tabUpdated(StabilityTab);
+}
+
 void AnalysisDock::showStability()
 {
-    const auto analysis = m_stabilityWatcher.result();
-    if (analysis->generation == m_generation) {
-        if (analysis->region)
-            m_stability->setRegion(analysis->method, *analysis->region);
-        m_stability->setPoints(analysis->hLambda);
-        emit tabUpdated(StabilityTab);
-    }
+    showStabilityAnalysis(*m_stabilityWatcher.result());
     if (m_stabilityPending) {
         m_stabilityPending = false;
         startStability();

@@ -61,14 +61,12 @@ public slots:
     void setSeed(int seed);
     /// The integrator whose stability region is drawn (a row of the integrators panel).
     void setSelectedIntegrator(int integrator);
-    /// The animation time: hλ is taken at the selected integrator's state there, live.
+    /// The animation time: the Stability tab shows hλ of the selected run's step there, live.
     void setAnimationTime(double t);
     /// Asks for a file and exports the visible plot (PNG, SVG or PDF).
     void exportCurrentPlot();
 
 signals:
-    /// The hλ of integrator's current state left its stability region (outside) or came back.
-    void stabilityWarningChanged(int integrator, bool outside);
     /// A tab's plot shows new results.
     void tabUpdated(fieldlab::AnalysisDock::Tab tab);
 
@@ -81,6 +79,7 @@ private:
     void showSweep();
     void showTrajectories();
     void showStability();
+    void showStabilityAnalysis(const StabilityAnalysis &analysis);
 
     QTabWidget *m_tabs;
     QComboBox *m_costAxis;
@@ -106,7 +105,6 @@ private:
     QFutureWatcher<std::shared_ptr<StabilityAnalysis>> m_stabilityWatcher;
     std::shared_ptr<const TrajectoryAnalysis> m_trajectories;
     bool m_stabilityPending = false; ///< a request came while one was computing
-    int m_warned = -1;               ///< integrator whose row carries the warning (−1: none)
 };
 
 } // namespace fieldlab

@@ -125,11 +125,18 @@ void ComputeEngine::start(std::size_t integrator, std::size_t seed)
                 const std::vector<double> &x0 = snapshot->starts[job->seed];
                 // The scene's direction of time: forward, the span reversed, or both ways joined.
                 // The run keeps its samples: bounded by its share of the scene's memory budget.
-                outcome->result = integrateInDirection(*system, scene, keptSolver(scene, integrator),
+                const SolverDef solver = keptSolver(scene, integrator);
+                OutputDef output = displayOutput(scene, integrator);
+                const bool showSteps = output.recordSteps;
+                output.recordSteps = true; // the stability check reads every accepted step
+                outcome->result = integrateInDirection(*system, scene, solver,
                                                        Eigen::Map<const Vector>(x0.data(), Eigen::Index(x0.size())),
-                                                       displayOutput(scene, integrator), outcome->trajectory,
-                                                       &job->control);
+                                                       output, outcome->trajectory, &job->control);
                 explainKeptBound(scene, integrator, outcome->result);
+                if (!job->control.cancel && outcome->result.status != RunStatus::InvalidInput)
+                    outcome->stability = checkStability(*system, solver, outcome->trajectory);
+                if (!showSteps) // the records were the check's; the picture does not keep them
+                    std::vector<StepRecord>().swap(outcome->trajectory.steps);
             }
         } catch (const std::exception &e) {
             outcome->result.status = RunStatus::InvalidInput;

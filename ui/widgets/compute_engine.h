@@ -6,6 +6,7 @@
 
 #include "fieldlab/integrator.h"
 #include "fieldlab/scene.h"
+#include "fieldlab/stability_check.h"
 #include "render/render_input.h"
 
 #include <QHash>
@@ -25,6 +26,8 @@ namespace fieldlab {
 struct RunOutcome {
     Trajectory trajectory;
     RunResult result;
+    /// Each accepted step's hλ against the method's region, checked for every run (the panel's ⚠).
+    StabilityReport stability;
 };
 
 class ComputeEngine : public QObject {

@@ -2,6 +2,7 @@
 
 #include "fieldlab/methods.h"
 #include "render/run_status_label.h"
+#include "widgets/plots/stability_region_plot.h"
 #include "widgets/step_size_editor.h"
 
 #include <QCheckBox>
@@ -216,26 +217,73 @@ void IntegratorsPanel::showStatistics(const Scene &scene, const ComputeEngine &e
         set(Time, tr("%1 ms").arg(total.wallSeconds * 1e3, 0, 'f', 2));
         set(EndError, haveError ? number(endError) : QStringLiteral("—"));
         m_table->item(row, Status)->setForeground(status == RunStatus::Ok ? QColor(0, 110, 60) : QColor(190, 40, 20));
-        showStabilityWarning(row, std::size_t(row) < m_unstable.size() && m_unstable[std::size_t(row)]);
+        showStability(row, scene, engine);
     }
 }
 
-void IntegratorsPanel::showStabilityWarning(int row, bool outside)
+QString IntegratorsPanel::stabilityText(const StabilityReport &r)
 {
-    if (row < 0 || row >= m_table->rowCount() || std::size_t(row) >= m_unstable.size())
-        return;
-    m_unstable[std::size_t(row)] = outside;
+    if (!r.checked && r.notChecked.empty())
+        return {}; // the run did not start: its status says why
+    if (!r.checked)
+        return tr("Stability not checked: %1").arg(QString::fromStdString(r.notChecked));
+    QStringList lines;
+    if (r.unstable) {
+        const StabilityFinding &f = *r.unstable;
+        lines << (r.adaptive ? tr("Unstable steps from t = %1: λ = %2, h = %3, |R(hλ)| = %4 > 1, and the growth "
+                                  "outside the stability region passed ×%5 despite the error control (see the "
+                                  "Stability tab)")
+                                   .arg(number(f.t), StabilityRegionPlot::complexText(f.lambda), number(f.h), number(f.amplification))
+                                   .arg(kAdaptiveGrowthBound)
+                             : tr("Unstable steps from t = %1: λ = %2, h = %3, |R(hλ)| = %4 > 1 while the exact "
+                                  "solution does not grow: the step amplifies errors (see the Stability tab)")
+                                   .arg(number(f.t), StabilityRegionPlot::complexText(f.lambda), number(f.h), number(f.amplification)));
+    } else if (r.heldAtLimit) {
+        lines << tr("h held at the stability limit by the error control: %1 of %2 steps outside the region, their "
+                    "growth bounded (at most ×%3)")
+                     .arg(r.outsideSteps)
+                     .arg(r.checkedSteps)
+                     .arg(number(r.peakGrowth));
+    }
+    if (r.grows)
+        lines << tr("The problem itself grows here: λ = %1 at t = %2 (|R(hλ)| = %3, the exact solution's e^(Re hλ) "
+                    "= %4): not an instability of the method")
+                     .arg(StabilityRegionPlot::complexText(r.grows->lambda), number(r.grows->t), number(r.grows->amplification),
+                          number(r.grows->flowGrowth));
+    if (r.stride > 1)
+        lines << tr("(one step in %1 checked)").arg(r.stride);
+    return lines.join(QLatin1Char('\n'));
+}
+
+void IntegratorsPanel::showStability(int row, const Scene &scene, const ComputeEngine &engine)
+{
+    // The first seed whose run is unstable, else every seed's note; the seed is named when there are several.
+    bool unstable = false;
+    QStringList notes;
+    for (const auto &[key, outcome] : engine.outcomes()) {
+        if (int(key.first) != row)
+            continue;
+        const QString text = stabilityText(outcome->stability);
+        const QString note = scene.seeds.size() > 1 ? tr("Seed %1: %2").arg(key.second + 1).arg(text) : text;
+        if (outcome->stability.unstable && !unstable) {
+            unstable = true;
+            notes.clear();
+        }
+        if (!text.isEmpty() && (!unstable || outcome->stability.unstable) && notes.size() < 3)
+            notes << note;
+    }
+    m_unstable[std::size_t(row)] = unstable;
     QTableWidgetItem *item = m_table->item(row, Status);
-    QString text = item->text();
-    const QString mark = QStringLiteral(" ⚠");
-    if (text.endsWith(mark))
-        text.chop(mark.size());
-    item->setText(outside ? text + mark : text);
-    item->setToolTip(outside ? tr("h·λ lies outside the method's region of absolute stability at the animation "
-                                  "point: the step amplifies errors (see the Stability tab)")
-                             : QString());
-    if (outside)
+    if (unstable)
+        item->setText(item->text() + QStringLiteral(" ⚠"));
+    item->setToolTip(notes.join(QStringLiteral("\n\n")));
+    if (unstable)
         item->setForeground(QColor(190, 40, 20));
+}
+
+QString IntegratorsPanel::stabilityNote(int row) const
+{
+    return row >= 0 && row < m_table->rowCount() ? m_table->item(row, Status)->toolTip() : QString();
 }
 
 bool IntegratorsPanel::hasStabilityWarning(int row) const

@@ -23,10 +23,14 @@ public:
     /// Refreshes the statistics columns from the engine's outcomes (summed over seeds).
     void showStatistics(const Scene &scene, const ComputeEngine &engine);
     QTableWidget *table() const { return m_table; }
-    /// Marks row's status when h times the Jacobian's eigenvalues at the animation point lies
-    /// outside the method's region of absolute stability (the analysis dock finds it).
-    void showStabilityWarning(int row, bool outside);
+    /// Whether row's status carries the ⚠ of an unstable step (the runs' stability checks: the
+    /// method's |R(hλ)| > 1 where the exact solution does not grow as fast).
     bool hasStabilityWarning(int row) const;
+    /// What the checks of row's runs found, as its status tooltip says it ("" when nothing).
+    QString stabilityNote(int row) const;
+    /// One run's check in words: when and for which λ |R(hλ)| > 1 first held, or that the problem
+    /// itself grows there, or that an adaptive run was held at its limit, or why it was not checked.
+    static QString stabilityText(const StabilityReport &report);
 
 signals:
     void integratorEdited(int row, const fieldlab::IntegratorDef &integrator);
@@ -38,12 +42,13 @@ signals:
 private:
     void buildRow(int row, const IntegratorDef &integrator);
     void emitRow(int row);
+    void showStability(int row, const Scene &scene, const ComputeEngine &engine);
 
     QTableWidget *m_table;
     QPushButton *m_add, *m_remove;
     std::vector<IntegratorDef> m_integrators;
     bool m_building = false;
-    std::vector<bool> m_unstable; ///< per row: hλ outside the stability region
+    std::vector<bool> m_unstable; ///< per row: a run's check found an unstable step
 };
 
 } // namespace fieldlab

@@ -620,10 +620,9 @@ void MainWindow::buildDocks()
     analysis->hide();
     connect(m_engine, &ComputeEngine::allFinished, analysis, [this, analysis] { analysis->setScene(scene()); });
     connect(m_timeSlider, &QSlider::valueChanged, analysis, [this, analysis] { analysis->setAnimationTime(m_clock->time()); });
-    // The stability tab shows the integrator selected in the panel; the panel marks a row whose
-    // hλ leaves the method's region.
+    // The stability tab shows the integrator selected in the panel; the panel's ⚠ comes from each
+    // run's own stability check (ComputeEngine), whether the dock was opened or not.
     connect(m_integratorsPanel, &IntegratorsPanel::integratorSelected, analysis, &AnalysisDock::setSelectedIntegrator);
-    connect(analysis, &AnalysisDock::stabilityWarningChanged, m_integratorsPanel, &IntegratorsPanel::showStabilityWarning);
     for (QAction *menu : menuBar()->actions())
         if (menu->menu() != nullptr && menu->text() == tr("&View"))
             menu->menu()->addAction(analysis->toggleViewAction());

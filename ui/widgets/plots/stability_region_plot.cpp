@@ -10,6 +10,8 @@ const QColor kRegionFill(86, 180, 233, 110); // Okabe–Ito sky blue, translucen
 const QColor kBoundary(0, 114, 178);         // blue
 const QColor kInside(0, 158, 115);           // bluish green
 const QColor kOutside(213, 94, 0);           // vermillion
+const QColor kGrows(230, 159, 0);            // orange: outside where the problem itself grows
+const QColor kTrail(0, 0, 0, 60);            // faint grey
 
 } // namespace
 
@@ -28,24 +30,48 @@ void StabilityRegionPlot::setRegion(const QString &method, const StabilityRegion
     setPoints(m_points);
 }
 
-void StabilityRegionPlot::setPoints(const std::vector<Complex> &hLambda)
+void StabilityRegionPlot::setPoints(const std::vector<Complex> &hLambda, const std::vector<StepStability> &verdicts)
 {
     m_points = hLambda;
     m_inside.clear();
-    if (hasStabilityFunction(m_method.toStdString()))
-        for (Complex z : m_points)
-            m_inside.push_back(isStable(m_method.toStdString(), z));
+    m_verdicts.clear();
+    const bool judged = verdicts.size() == hLambda.size() && !verdicts.empty();
+    if (hasStabilityFunction(m_method.toStdString()) || judged)
+        for (std::size_t k = 0; k < m_points.size(); ++k) {
+            m_verdicts.push_back(judged ? verdicts[k]
+                                 : isStable(m_method.toStdString(), m_points[k]) ? StepStability::Inside
+                                                                                 : StepStability::MethodUnstable);
+            m_inside.push_back(m_verdicts.back() == StepStability::Inside);
+        }
     rebuild();
-    const bool outside = anyOutside();
-    if (outside != m_wasOutside) {
-        m_wasOutside = outside;
-        emit outsideChanged(outside);
-    }
+}
+
+void StabilityRegionPlot::setTrail(const std::vector<Complex> &hLambda)
+{
+    m_trail = hLambda;
+    rebuild();
+}
+
+void StabilityRegionPlot::setNote(const QString &note)
+{
+    m_note = note;
+    rebuild();
+}
+
+QString StabilityRegionPlot::complexText(Complex z)
+{
+    const auto number = [](double v) { return QString::number(v, 'g', 4); };
+    if (std::abs(z.imag()) <= 1e-9 * std::abs(z))
+        return number(z.real());
+    const QString im = number(std::abs(z.imag())) + QStringLiteral("i");
+    if (std::abs(z.real()) <= 1e-9 * std::abs(z))
+        return (z.imag() < 0 ? QStringLiteral("-") : QString()) + im;
+    return number(z.real()) + (z.imag() < 0 ? QStringLiteral(" − ") : QStringLiteral(" + ")) + im;
 }
 
 bool StabilityRegionPlot::anyOutside() const
 {
-    return std::find(m_inside.begin(), m_inside.end(), false) != m_inside.end();
+    return std::find(m_verdicts.begin(), m_verdicts.end(), StepStability::MethodUnstable) != m_verdicts.end();
 }
 
 void StabilityRegionPlot::rebuild()
@@ -54,7 +80,11 @@ void StabilityRegionPlot::rebuild()
     QString title = m_method.isEmpty() ? tr("Stability region")
                                        : tr("Stability region of %1: |R(hλ)| ≤ 1").arg(m_method);
     if (anyOutside())
-        title += tr("\nhλ outside: this step is unstable");
+        title += tr("\nhλ outside: this step amplifies errors");
+    else if (std::find(m_verdicts.begin(), m_verdicts.end(), StepStability::ProblemGrows) != m_verdicts.end())
+        title += tr("\nhλ outside, but the exact solution grows too");
+    if (!m_note.isEmpty())
+        title += QLatin1Char('\n') + m_note;
     setLabels(title,
               tr("Re(hλ)"), tr("Im(hλ)"));
     const StabilityRegionDef &def = m_region.def;
@@ -94,18 +124,39 @@ void StabilityRegionPlot::rebuild()
             first = false;
         }
     }
-    for (bool in : {true, false}) {
+    if (!m_trail.empty()) {
+        // The run's other steps: faint, small, under the points of the animation time.
         QVector<double> re, im;
-        for (std::size_t k = 0; k < m_points.size() && k < m_inside.size(); ++k)
-            if (m_inside[k] == in) {
+        for (Complex z : m_trail) {
+            re << z.real();
+            im << z.imag();
+        }
+        QCPGraph *trail = addSeries(tr("hλ along the run"), kTrail);
+        trail->setLineStyle(QCPGraph::lsNone);
+        trail->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, kTrail, kTrail, 4));
+        trail->setData(re, im);
+        trail->setProperty(kNotFitted, true);
+    }
+    for (StepStability kind : {StepStability::Inside, StepStability::MethodUnstable, StepStability::ProblemGrows}) {
+        QVector<double> re, im;
+        for (std::size_t k = 0; k < m_points.size() && k < m_verdicts.size(); ++k)
+            if (m_verdicts[k] == kind) {
                 re << m_points[k].real();
                 im << m_points[k].imag();
             }
-        const QColor color = in ? kInside : kOutside;
-        QCPGraph *graph = addSeries(in ? tr("hλ inside") : tr("hλ outside"), color);
+        if (kind == StepStability::ProblemGrows && re.isEmpty())
+            continue; // its legend entry only where the problem grows
+        const QColor color = kind == StepStability::Inside ? kInside : kind == StepStability::MethodUnstable ? kOutside : kGrows;
+        QCPGraph *graph = addSeries(kind == StepStability::Inside           ? tr("hλ inside")
+                                    : kind == StepStability::MethodUnstable ? tr("hλ outside")
+                                                                             : tr("hλ outside: the problem grows"),
+                                    color);
         graph->setLineStyle(QCPGraph::lsNone);
-        graph->setScatterStyle(in ? QCPScatterStyle(QCPScatterStyle::ssDisc, color, color, 11)
-                                  : QCPScatterStyle(QCPScatterStyle::ssCross, QPen(color, 3), Qt::NoBrush, 14));
+        graph->setScatterStyle(kind == StepStability::Inside
+                                   ? QCPScatterStyle(QCPScatterStyle::ssDisc, color, color, 11)
+                               : kind == StepStability::MethodUnstable
+                                   ? QCPScatterStyle(QCPScatterStyle::ssCross, QPen(color, 3), Qt::NoBrush, 14)
+                                   : QCPScatterStyle(QCPScatterStyle::ssDiamond, QPen(color.darker(), 2), color, 13));
         graph->setData(re, im);
     }
     // The axes of the complex plane.
