@@ -278,6 +278,31 @@ private slots:
         }
     }
 
+    void bothWaysReadsBackwardSteps()
+    {
+        // Stiff drift both ways from t = 0, Euler at h = 0.0015: forward z = −1.5, |R| = 0.5;
+        // backward z = +1.5, |R| = 2.5 ≤ e^{2·1.5}: the exact solution grows backward in time as fast.
+        Scene scene = loadSceneFile(std::string(FIELDLAB_SCENES_DIR) + "/03-stiff-drift.json");
+        scene.time.t1 = 0.03;
+        scene.time.direction = TimeDirection::Both;
+        const std::unique_ptr<System> system = buildSystem(scene.field);
+        const SolverDef solver = fixedDef("euler", 0.0015);
+        Trajectory run;
+        OutputDef output = displayOutput(scene, scene.integrators[0]);
+        output.recordSteps = true;
+        integrateInDirection(*system, scene, solver, vec({0.0, 1e-5}), output, run);
+        const StabilityReport r = checkStability(*system, solver, run);
+        QCOMPARE(r.steps, std::int64_t(40));
+        QVERIFY2(r.checkedSteps == r.steps, describe(r));
+        QVERIFY2(!r.unstable && r.grows, describe(r));
+        QCOMPARE(r.grows->t, 0.0);
+        QCOMPARE(r.grows->h, -0.0015);
+        QVERIFY(std::abs(r.grows->amplification - 2.5) < 1e-9);
+        // The step holding t = −0.001 is the first backward one, t = 0.001 the first forward one.
+        QCOMPARE(r.stepAt(-0.001)->h, -0.0015);
+        QCOMPARE(r.stepAt(0.001)->h, 0.0015);
+    }
+
     void arenstorf_data()
     {
         QTest::addColumn<int>("integrator");
