@@ -306,21 +306,31 @@ private slots:
     void arenstorf_data()
     {
         QTest::addColumn<int>("integrator");
-        QTest::newRow("dopri5") << 1;
+        QTest::addColumn<bool>("flagged");
+        QTest::newRow("rk4 h = 0.01") << 0 << true;
+        QTest::newRow("dopri5") << 1 << false;
     }
 
     void arenstorf()
     {
-        // The craft beside the Moon: J has a real eigenvalue > 0 (the problem itself grows there);
-        // dopri5 at 1e-7 follows it accurately, so it is not the method's instability.
+        // The craft beside the Moon: J has real eigenvalues ±315 (tidal). The problem itself grows
+        // along +315; dopri5 at 1e-7 follows it accurately, so it is not the method's instability.
+        // RK4 at h = 0.01 puts the decaying −315 at z = −3.15, past its limit 2.785: flagged at t = 0
+        // (it loses the orbit there, as the lesson says).
         QFETCH(int, integrator);
+        QFETCH(bool, flagged);
         static const SceneChecks checks = checkScene("10-arenstorf.json");
         const StabilityReport &r = checks.reports.at(std::size_t(integrator));
         qInfo("%s", describe(r).constData());
         QVERIFY2(r.checked && r.checkedSteps == r.steps, describe(r));
-        QVERIFY2(!r.unstable, describe(r));
+        QVERIFY2(bool(r.unstable) == flagged, describe(r));
         QVERIFY2(r.grows, describe(r));
         QVERIFY(r.grows->lambda.real() > 0);
+        if (flagged) {
+            QCOMPARE(r.unstable->t, 0.0);
+            QVERIFY2(std::abs(r.unstable->lambda.real() + 315) < 1 && r.unstable->lambda.imag() == 0, describe(r));
+            QVERIFY(r.unstable->amplification > 1);
+        }
     }
 };
 
