@@ -157,6 +157,7 @@ inline std::string sceneDifference(const Scene &a, const Scene &b)
         d.integer("view.axes" + i, a.view.axes[k], b.view.axes[k]);
         d.flag("view.log" + i, a.view.logScale[k], b.view.logScale[k]);
     }
+    d.integer("view.aspect", int(a.view.aspect), int(b.view.aspect));
     d.integer("seeds.size", (long long)a.seeds.size(), (long long)b.seeds.size());
     for (std::size_t i = 0; i < std::min(a.seeds.size(), b.seeds.size()); ++i)
         d.numbers("seeds[" + std::to_string(i) + "]", a.seeds[i], b.seeds[i]);

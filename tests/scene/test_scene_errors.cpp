@@ -269,6 +269,18 @@ void TestSceneErrors::refused_data()
     QTest::newRow("log y axis from zero") << preset(R"("view": {"y": [0, 1], "log": [false, true]})") << d
                                           << "view.y: a log axis needs a positive range";
     QTest::newRow("view unknown key") << preset(R"("view": {"zoom": 2})") << d << "view.zoom: unknown key";
+    QTest::newRow("view.aspect unknown") << preset(R"("view": {"aspect": "square"})") << d
+                                         << "view.aspect: must be 'equal' or 'free'";
+    QTest::newRow("view.aspect in capitals") << preset(R"("view": {"aspect": "Equal"})") << d
+                                             << "view.aspect: must be 'equal' or 'free'";
+    QTest::newRow("view.aspect a flag") << preset(R"("view": {"aspect": true})") << d
+                                        << "view.aspect: must be a string, not a boolean";
+    QTest::newRow("view.aspect equal on a log axis")
+        << preset(R"("view": {"x": [0.1, 10], "log": [true, false], "aspect": "equal"})") << d
+        << "view.aspect: equal scales need two linear axes (this view has a log axis)";
+    QTest::newRow("view.aspect free for particles")
+        << withField(R"({"kind": "particles", "particles": [{"x": [0, 0]}]})", R"("view": {"aspect": "free"})") << d
+        << "view.aspect: a particle scene is always drawn at equal scales (its axes are space)";
 
     // --- Time ----------------------------------------------------------------------------------------
     QTest::newRow("time.t1 == t0") << preset(R"("time": {"t0": 1, "t1": 1})") << d << "time.t1: must differ from t0";

@@ -357,6 +357,75 @@ private slots:
         }
         QCOMPARE(serializeScene(again), saved);
     }
+
+    void viewAspectWrittenOnlyWhenSet_data()
+    {
+        QTest::addColumn<int>("aspect"); // a ViewAspect
+        QTest::addColumn<QString>("written"); // the value of "view.aspect", "" for no key
+        QTest::newRow("not said") << int(ViewAspect::Auto) << QString();
+        QTest::newRow("equal") << int(ViewAspect::Equal) << QStringLiteral("equal");
+        QTest::newRow("free") << int(ViewAspect::Free) << QStringLiteral("free");
+    }
+
+    /// An old scene (no "aspect") is written as before; a said aspect is written and read back.
+    void viewAspectWrittenOnlyWhenSet()
+    {
+        QFETCH(int, aspect);
+        QFETCH(QString, written);
+        Scene scene = defaultScene();
+        scene.view.aspect = ViewAspect(aspect);
+        const std::string text = serializeScene(scene);
+        const QJsonObject view = QJsonDocument::fromJson(QByteArray::fromStdString(text)).object()["view"].toObject();
+        QCOMPARE(view.contains("aspect"), !written.isEmpty());
+        QCOMPARE(view["aspect"].toString(), written);
+        const QStringList keys = view.keys();
+        QCOMPARE(keys.size(), written.isEmpty() ? 4 : 5);
+        QCOMPARE(int(parseScene(text).view.aspect), aspect);
+    }
+
+    void equalScalesByScene_data()
+    {
+        QTest::addColumn<QByteArray>("text");
+        QTest::addColumn<bool>("equal");
+        const auto scene = [](const char *field, const char *view) {
+            return QByteArray(R"({"fieldlab": 1, "field": )") + field + R"(, "view": )" + view + "}";
+        };
+        const char *rotation = R"({"kind": "preset", "name": "rotation"})";
+        const char *drift = R"({"kind": "preset", "name": "stiff-drift"})";
+        QTest::newRow("a plane field: equal") << scene(rotation, "{}") << true;
+        QTest::newRow("a plane field, said free") << scene(rotation, R"({"aspect": "free"})") << false;
+        QTest::newRow("a log axis: free") << scene(rotation, R"({"x": [0.1, 10], "log": [true, false]})") << false;
+        QTest::newRow("a log y axis: free") << scene(rotation, R"({"y": [0.1, 10], "log": [false, true]})") << false;
+        QTest::newRow("t on an axis (x' = 1, a preset): free") << scene(drift, "{}") << false;
+        QTest::newRow("t on an axis, said equal") << scene(drift, R"({"aspect": "equal"})") << true;
+        QTest::newRow("t on the y axis (typed y' = 1): free")
+            << scene(R"({"kind": "expression", "rhs": ["-x", " 1 "]})", "{}") << false;
+        QTest::newRow("a typed rate 1 + x is no clock")
+            << scene(R"({"kind": "expression", "rhs": ["1 + x", "-y"]})", "{}") << true;
+        QTest::newRow("a 1-D field, x against itself: free")
+            << scene(R"({"kind": "preset", "name": "decay"})", "{}") << false;
+        QTest::newRow("two positions of a 4-D field: equal")
+            << scene(R"({"kind": "preset", "name": "arenstorf"})", R"({"axes": [0, 1]})") << true;
+        QTest::newRow("particles: equal") << scene(R"({"kind": "particles", "particles": [{"x": [0, 0]}]})", "{}") << true;
+        QTest::newRow("particles, said equal")
+            << scene(R"({"kind": "particles", "particles": [{"x": [0, 0]}]})", R"({"aspect": "equal"})") << true;
+        // The gallery: Robertson's log axes, the clocks of the drift lessons and the lessons that
+        // say "free" (θ against ω; x against a y a thousand times larger) are free, the rest equal.
+        const QStringList free = {"02-decay-stability.json", "03-stiff-drift.json", "06-pendulum.json",
+                                  "08-van-der-pol-stiff.json", "11-robertson.json", "16-discontinuous.json"};
+        for (const QString &f : galleryFiles()) {
+            QFile in(QDir(scenesDir()).filePath(f));
+            QVERIFY(in.open(QIODevice::ReadOnly));
+            QTest::newRow(qPrintable(QStringLiteral("gallery ") + f)) << in.readAll() << !free.contains(f);
+        }
+    }
+
+    void equalScalesByScene()
+    {
+        QFETCH(QByteArray, text);
+        QFETCH(bool, equal);
+        QCOMPARE(equalScales(parseScene(text.toStdString())), equal);
+    }
 };
 
 } // namespace fieldlab

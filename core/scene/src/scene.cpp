@@ -60,6 +60,52 @@ std::unique_ptr<System> buildSystem(const FieldDef &field)
         field);
 }
 
+namespace {
+
+/// Whether component c of a plane field advances as t does: its rate, as typed, is the constant 1.
+bool isClock(const FieldDef &field, int c)
+{
+    const std::vector<std::string> *rhs = nullptr;
+    if (const auto *preset = std::get_if<PresetFieldDef>(&field)) {
+        if (const PresetInfo *info = findPreset(preset->name))
+            rhs = &info->formula;
+    } else if (const auto *expression = std::get_if<ExpressionDef>(&field)) {
+        rhs = &expression->rhs;
+    }
+    if (rhs == nullptr || c < 0 || std::size_t(c) >= rhs->size())
+        return false;
+    const std::string &text = (*rhs)[std::size_t(c)];
+    const std::size_t first = text.find_first_not_of(" \t"), last = text.find_last_not_of(" \t");
+    if (first == std::string::npos)
+        return false;
+    const std::string trimmed = text.substr(first, last - first + 1);
+    return trimmed == "1" || trimmed == "1.0";
+}
+
+} // namespace
+
+bool equalScales(const Scene &scene)
+{
+    if (std::holds_alternative<ParticlesDef>(scene.field))
+        return true;
+    const ViewDef &v = scene.view;
+    if (v.logScale[0] || v.logScale[1])
+        return false;
+    if (v.aspect != ViewAspect::Auto)
+        return v.aspect == ViewAspect::Equal;
+    return v.axes[0] != v.axes[1] && !isClock(scene.field, v.axes[0]) && !isClock(scene.field, v.axes[1]);
+}
+
+std::optional<std::string> aspectProblem(const Scene &scene, ViewAspect aspect)
+{
+    const bool particles = std::holds_alternative<ParticlesDef>(scene.field);
+    if (aspect == ViewAspect::Free && particles)
+        return "a particle scene is always drawn at equal scales (its axes are space)";
+    if (aspect == ViewAspect::Equal && !particles && (scene.view.logScale[0] || scene.view.logScale[1]))
+        return "equal scales need two linear axes (this view has a log axis)";
+    return std::nullopt;
+}
+
 int fieldDimension(const FieldDef &field)
 {
     if (const auto *preset = std::get_if<PresetFieldDef>(&field)) {

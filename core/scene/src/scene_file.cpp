@@ -145,7 +145,7 @@ Json parseBounded(const std::string &text, const SceneLimits &limits)
 void readView(const Reader &r, const Json &v, int dimension, ViewDef &view)
 {
     r.requireObject(v, "view");
-    r.allowKeys(v, "view", {"x", "y", "axes", "log"});
+    r.allowKeys(v, "view", {"x", "y", "axes", "log", "aspect"});
     if (const Json *x = r.find(v, "x"))
         view.x = r.range(*x, "view.x");
     if (const Json *y = r.find(v, "y"))
@@ -172,11 +172,21 @@ void readView(const Reader &r, const Json &v, int dimension, ViewDef &view)
         if (view.logScale[1] && view.y[0] <= 0)
             throw SceneError("view.y", "a log axis needs a positive range");
     }
+    if (const Json *aspect = r.find(v, "aspect")) {
+        const std::string a = r.string(*aspect, "view.aspect", 16);
+        if (a != "equal" && a != "free")
+            throw SceneError("view.aspect", "must be 'equal' or 'free'");
+        view.aspect = a == "equal" ? ViewAspect::Equal : ViewAspect::Free;
+    }
 }
 
 OJson writeView(const ViewDef &view)
 {
-    return {{"x", view.x}, {"y", view.y}, {"axes", view.axes}, {"log", view.logScale}};
+    OJson j = {{"x", view.x}, {"y", view.y}, {"axes", view.axes}, {"log", view.logScale}};
+    // Written only when said, so that a scene without it is written as before.
+    if (view.aspect != ViewAspect::Auto)
+        j["aspect"] = view.aspect == ViewAspect::Equal ? "equal" : "free";
+    return j;
 }
 
 TimeDef readTime(const Reader &r, const Json &v)
@@ -293,6 +303,8 @@ Scene parseScene(const std::string &text, const SceneLimits &limits)
     scene.view.axes = {0, std::max(0, std::min(1, dimension - 1))};
     if (const Json *view = r.find(doc, "view"))
         readView(r, *view, dimension, scene.view);
+    if (auto problem = aspectProblem(scene, scene.view.aspect))
+        throw SceneError("view.aspect", *problem);
 
     const bool particleScene = std::holds_alternative<ParticlesDef>(scene.field);
     if (const Json *seeds = r.find(doc, "seeds"); seeds != nullptr && particleScene) {

@@ -9,6 +9,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -18,12 +19,20 @@ namespace fieldlab {
 /// One of the field kinds of a scene file.
 using FieldDef = std::variant<PresetFieldDef, ExpressionDef, DrawnFieldDef, ParticlesDef>;
 
+/// How the view's two axes are scaled against each other (file key "view.aspect").
+enum class ViewAspect {
+    Auto,  ///< not said: equal or free by the scene (equalScales), and not written back
+    Equal, ///< "equal": 1 unit across is 1 unit up; the short side's range grows to fill the plot
+    Free,  ///< "free": each range stretched over its side of the plot
+};
+
 /// What part of the state space is drawn.
 struct ViewDef {
-    std::array<double, 2> x{-2.0, 2.0};
+    std::array<double, 2> x{-2.0, 2.0}; ///< with y, the region that must be visible
     std::array<double, 2> y{-2.0, 2.0};
     std::array<int, 2> axes{0, 1};     ///< state components drawn horizontally and vertically
     std::array<bool, 2> logScale{false, false};
+    ViewAspect aspect = ViewAspect::Auto;
 };
 
 /// Which way a seed is integrated: toward t1 only, the same span the other way, or both.
@@ -95,6 +104,15 @@ std::unique_ptr<System> buildSystem(const FieldDef &field);
 /// The initial states to integrate: the seeds, or for a particle scene the one state its
 /// particles give. Throws like buildSystem.
 std::vector<std::vector<double>> initialStates(const Scene &scene);
+
+/// Whether the scene is drawn at equal scales on both axes. A particle scene always is (its axes
+/// are space). Otherwise view.aspect when set; when not, equal for two distinct linear axes of
+/// which neither is a clock (a component whose rate is the constant 1, that is t), free otherwise.
+bool equalScales(const Scene &scene);
+
+/// Why the scene cannot be drawn at that aspect, or nothing: equal scales need two linear axes,
+/// and a particle scene is never free. The problem names no key; the caller says where.
+std::optional<std::string> aspectProblem(const Scene &scene, ViewAspect aspect);
 
 /// The Okabe–Ito colour-blind-safe palette, for integrators in order.
 const std::vector<std::string> &integratorPalette();
