@@ -36,6 +36,7 @@ int runRender(const std::vector<std::string> &argList, std::ostream &out, std::o
         {"time", "T", "draw the animation frame at time T, heads included (default: whole trajectories)"},
         {"scale", "S", "line, font and marker scale (default 1; 1.6 for a projector)"},
         {"presentation", "", "draw at the window's presentation scale, 1.8 (instead of --scale)"},
+        {"aspect", "A", "equal: 1 unit across = 1 unit up; free: each range fills its side (default: the scene's)"},
         {"help", "", "this help"},
     };
     // -o is the one short option: the command line of every image tool has it.
@@ -45,7 +46,8 @@ int runRender(const std::vector<std::string> &argList, std::ostream &out, std::o
             w = "--output";
     const Arguments args("render", specs, words);
     if (args.has("help")) {
-        out << "usage: fieldlab-cli render SCENE -o OUT.png|OUT.svg|OUT.pdf [--size WxH] [--time T] [--scale S | --presentation]\n\n"
+        out << "usage: fieldlab-cli render SCENE -o OUT.png|OUT.svg|OUT.pdf [--size WxH] [--time T]\n"
+               "                           [--scale S | --presentation] [--aspect equal|free]\n\n"
                "Solves the scene and draws it as the window does.\n\n"
             << optionsHelp(specs);
         return kExitOk;
@@ -71,6 +73,15 @@ int runRender(const std::vector<std::string> &argList, std::ostream &out, std::o
     } catch (const SceneError &e) {
         throw UsageError(args.positional().front() + ": " + e.what());
     }
+    if (args.has("aspect")) {
+        const std::string aspect = args.value("aspect");
+        if (aspect != "equal" && aspect != "free")
+            throw UsageError("--aspect: must be 'equal' or 'free', got '" + aspect + "'");
+        const ViewAspect wanted = aspect == "equal" ? ViewAspect::Equal : ViewAspect::Free;
+        if (auto problem = aspectProblem(scene, wanted))
+            throw UsageError("--aspect " + aspect + ": " + *problem);
+        scene.view.aspect = wanted;
+    }
     double time = std::nan("");
     if (args.has("time")) {
         time = args.number("time", 0);
@@ -79,9 +90,12 @@ int runRender(const std::vector<std::string> &argList, std::ostream &out, std::o
             throw UsageError("--time: " + args.value("time") + " is outside the scene's time span");
     }
     const auto app = makeOffscreenApplication();
-    const SceneSolution solution = solveForDisplay(scene);
     RenderStyle style;
     style.scale = scale * std::max(1.0, size.height() / 1000.0);
+    // The region drawn at this size (grown on the short side at equal scales): the phase-plane
+    // layers are searched over all of it, not only over the part the scene asks to see.
+    scene.view = SceneRenderer(style).transform(scene, QRectF(QPointF(0, 0), QSizeF(size))).view();
+    const SceneSolution solution = solveForDisplay(scene);
     QString error;
     if (!exportPicture(renderInput(solution, scene, time), style, QString::fromStdString(output), size, &error)) {
         err << "fieldlab-cli render: " << error.toStdString() << "\n";

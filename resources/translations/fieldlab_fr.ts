@@ -1128,6 +1128,14 @@ en (%2)</translation>
         <translation>Ajuster la vue aux trajectoires (F)</translation>
     </message>
     <message>
+        <source>Equal Scales</source>
+        <translation>Échelles égales</translation>
+    </message>
+    <message>
+        <source>One unit across is one unit up: a circle is drawn round (off: each range fills its side)</source>
+        <translation>Une unité en largeur vaut une unité en hauteur&#xa0;: un cercle est dessiné rond (désactivé&#xa0;: chaque intervalle remplit son côté)</translation>
+    </message>
+    <message>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>

@@ -940,7 +940,7 @@ PaintResult measurePaint(const Settings &settings, int &failures)
 
     // The floor: the same polylines already in pixels, stroked by QPainter alone.
     std::vector<QPolygonF> lines;
-    const ViewTransform view(scene.view, renderer.plotRect(target));
+    const ViewTransform view = renderer.transform(scene, target);
     long long points = 0;
     for (const SceneRun &run : runs) {
         QPolygonF line;

@@ -42,6 +42,12 @@ add_dependencies(test_ui_render_cli fieldlab-cli)
 fieldlab_add_qtest(test_ui_phase_render SOURCES test_ui_phase_render.cpp recording_device.h LIBS fieldlab_render)
 target_compile_definitions(test_ui_phase_render PRIVATE FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")
 
+# Equal scales: a circle drawn round in the canvas, presentation mode, exports and render.
+fieldlab_add_qtest(test_ui_equal_aspect SOURCES test_equal_aspect.cpp ui_support.h LIBS fieldlab_widgets)
+target_compile_definitions(test_ui_equal_aspect PRIVATE FIELDLAB_CLI_PATH="$<TARGET_FILE:fieldlab-cli>"
+                                                        FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")
+add_dependencies(test_ui_equal_aspect fieldlab-cli)
+
 fieldlab_add_qtest(test_ui_phase_window SOURCES test_ui_phase_window.cpp ui_support.h LIBS fieldlab_widgets)
 
 # The French translation complete (lupdate over the sources against resources/translations/*.ts),

@@ -1,5 +1,5 @@
 // The picture says what the numbers say: the rotation field rendered into a QImage, every pixel
-// of RK4's colour mapped back to the world (ViewTransform on SceneRenderer::plotRect) lies on the
+// of RK4's colour mapped back to the world (ViewTransform::ofScene on SceneRenderer::plotRect) lies on the
 // unit circle, and every pixel of Euler's colour past the first quarter turn lies outside it, on
 // Euler's spiral r = (1 + h²)^(n/2).
 //
@@ -98,7 +98,7 @@ private slots:
             renderer.paint(painter, QRectF(QPointF(0, 0), QSizeF(size)), renderInput(solution, scene, std::nan("")));
         }
         const QRectF plot = renderer.plotRect(QRectF(QPointF(0, 0), QSizeF(size)));
-        const ViewTransform view(scene.view, plot);
+        const ViewTransform view = ViewTransform::ofScene(scene, plot);
         const double pixelWorld = std::max(view.worldPerPixelX(), view.worldPerPixelY());
         const double tolerance = kPixelTolerance * pixelWorld;
 

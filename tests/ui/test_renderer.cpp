@@ -148,7 +148,7 @@ private slots:
         style.scale = scale;
         const QSize size(1200, 800);
         const Painted painted = record(scene, solution, style, size);
-        const ViewTransform view(scene.view, painted.plot);
+        const ViewTransform view = ViewTransform::ofScene(scene, painted.plot);
         const int ax = scene.view.axes[0], ay = scene.view.axes[1];
 
         std::size_t enabledRuns = 0;

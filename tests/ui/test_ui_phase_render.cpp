@@ -85,7 +85,7 @@ private slots:
         const SceneSolution solution = solveForDisplay(scene);
         QVERIFY(solution.phase.nullclines.has_value());
         const Painted painted = record(scene, solution);
-        const ViewTransform view(scene.view, painted.plot);
+        const ViewTransform view = ViewTransform::ofScene(scene, painted.plot);
         const std::vector<QPolygonF> lines = nullclineLines(painted, component);
         QVERIFY2(!lines.empty(), "no dashed polyline in the nullcline's colour");
         // Pixels per world unit (linear axes): the first-order distance of a point to f_c = 0 is
@@ -120,7 +120,7 @@ private slots:
         QCOMPARE(equilibria[1].kind, EquilibriumKind::Centre);
         QVERIFY(std::abs(equilibria[1].x[0] - 1.0) < 1e-9 && std::abs(equilibria[1].x[1] - 0.5) < 1e-9);
         const Painted painted = record(scene, solution);
-        const ViewTransform view(scene.view, painted.plot);
+        const ViewTransform view = ViewTransform::ofScene(scene, painted.plot);
         const double r = 6.0; // marker radius at scale 1
 
         // The saddle: two crossing strokes from c ± (r, r) and c ± (r, −r).
@@ -161,7 +161,7 @@ private slots:
         for (double period : solution.phase.periods)
             QVERIFY2(std::abs(period - kVanDerPolPeriod) < 1e-6, qPrintable(QString::number(period, 'g', 12)));
         const Painted painted = record(scene, solution);
-        const ViewTransform view(scene.view, painted.plot);
+        const ViewTransform view = ViewTransform::ofScene(scene, painted.plot);
         for (const auto &seed : scene.seeds) {
             const QPointF at = view.toPixel(seed[0], seed[1]);
             bool labelled = false;

@@ -124,6 +124,11 @@ QMarginsF SceneRenderer::plotMargins() const
 
 QRectF SceneRenderer::plotRect(const QRectF &target) const { return target.marginsRemoved(plotMargins()); }
 
+ViewTransform SceneRenderer::transform(const Scene &scene, const QRectF &target) const
+{
+    return ViewTransform::ofScene(scene, plotRect(target));
+}
+
 QString SceneRenderer::integratorLabel(const IntegratorDef &integrator)
 {
     const SolverDef &s = integrator.solver;
@@ -337,7 +342,7 @@ void SceneRenderer::paintAxes(QPainter &p, const ViewTransform &view, const Scen
     p.setFont(font);
     const QFontMetricsF metrics(font);
     const QColor ink(40, 40, 40), grid(0, 0, 0, 22);
-    const ViewDef &v = scene.view;
+    const ViewDef &v = view.view(); // the ranges drawn, grown at equal scales
     const auto xTicks = v.logScale[0] ? logTicks(v.x[0], v.x[1]) : linearTicks(v.x[0], v.x[1], int(plot.width() / (90 * s)));
     const auto yTicks = v.logScale[1] ? logTicks(v.y[0], v.y[1]) : linearTicks(v.y[0], v.y[1], int(plot.height() / (60 * s)));
     for (const Tick &tick : xTicks) {
@@ -656,7 +661,7 @@ void SceneRenderer::paintFieldLayer(QPainter &p, const QRectF &target, const Ren
     }
     const Scene &scene = *input.scene;
     const QRectF plot = plotRect(target);
-    const ViewTransform view(scene.view, plot);
+    const ViewTransform view = ViewTransform::ofScene(scene, plot);
     p.setClipRect(plot);
     // Arrows and streamlines only for plane fields: in a slice of a higher-dimensional state the
     // hidden components are frozen at the seed's values and the picture would mislead.
@@ -696,7 +701,7 @@ void SceneRenderer::paintOverlay(QPainter &p, const QRectF &target, const Render
     p.setRenderHint(QPainter::TextAntialiasing, true);
     const Scene &scene = *input.scene;
     const QRectF plot = plotRect(target);
-    const ViewTransform view(scene.view, plot);
+    const ViewTransform view = ViewTransform::ofScene(scene, plot);
     const double s = m_style.scale;
     const bool particleScene = std::holds_alternative<ParticlesDef>(scene.field);
 

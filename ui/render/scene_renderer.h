@@ -34,6 +34,9 @@ public:
 
     /// The plot rectangle inside target, after the margins for title, ticks and labels.
     QRectF plotRect(const QRectF &target) const;
+    /// The world ↔ pixel mapping of scene drawn into target: its plot rectangle, at equal scales
+    /// where the scene is (ViewTransform::ofScene). The canvas maps the mouse with it.
+    ViewTransform transform(const Scene &scene, const QRectF &target) const;
     /// Those margins (left, top, right, bottom) in device pixels: they grow with the style's scale.
     QMarginsF plotMargins() const;
 

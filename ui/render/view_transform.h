@@ -9,9 +9,19 @@
 namespace fieldlab {
 
 /// Maps the view's ranges (linear or logarithmic per axis) onto a pixel rectangle, y upward.
+/// Every pixel of a scene's picture (curves, arrows, seeds, the mouse, zoom and pan) is mapped by
+/// the one ofScene() gives, so that what is drawn and what is clicked agree.
 class ViewTransform {
 public:
-    ViewTransform(const ViewDef &view, const QRectF &plot);
+    /// equal: the view's ranges grown on the short side (equalScaled) before they are mapped.
+    ViewTransform(const ViewDef &view, const QRectF &plot, bool equal = false);
+    /// The transform scene is drawn with in plot: at equal scales where equalScales(scene) says so.
+    static ViewTransform ofScene(const Scene &scene, const QRectF &plot);
+    /// view with the range of its short side grown about its centre so that one unit spans as many
+    /// pixels across as up in a plot of that size: the view is the region that must be visible,
+    /// and the plot is filled. s = max(Δx/W, Δy/H) units per pixel, then Δx' = sW, Δy' = sH.
+    /// Unchanged on a log axis, or for an empty plot.
+    static ViewDef equalScaled(const ViewDef &view, const QSizeF &plot);
 
     QPointF toPixel(double wx, double wy) const;
     QPointF toWorld(const QPointF &pixel) const;
@@ -19,6 +29,7 @@ public:
     bool drawable(double wx, double wy) const;
 
     const QRectF &plot() const { return m_plot; }
+    /// The ranges drawn: the scene's view, grown on the short side at equal scales.
     const ViewDef &view() const { return m_view; }
     /// World units per pixel on the horizontal axis (linear axes).
     double worldPerPixelX() const;

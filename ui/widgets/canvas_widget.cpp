@@ -3,6 +3,7 @@
 #include <QHelpEvent>
 #include <QKeyEvent>
 #include <QMouseEvent>
+#include <QResizeEvent>
 #include <QPainter>
 #include <QToolTip>
 #include <QWheelEvent>
@@ -74,7 +75,16 @@ void CanvasWidget::setRenderStyle(const RenderStyle &style)
     m_renderer.setStyle(style);
     ++m_fieldRevision;
     update();
+    emit plotResized(); // the margins grow with the style's scale
 }
+
+void CanvasWidget::resizeEvent(QResizeEvent *event)
+{
+    QWidget::resizeEvent(event);
+    emit plotResized();
+}
+
+QSizeF CanvasWidget::plotSize() const { return m_renderer.plotRect(QRectF(rect())).size(); }
 
 bool CanvasWidget::FieldLayerKey::operator==(const FieldLayerKey &o) const
 {
@@ -90,10 +100,11 @@ const QImage &CanvasWidget::fieldLayer(const RenderInput &input)
     key.ratio = devicePixelRatioF();
     key.size = size() * key.ratio;
     if (m_scene != nullptr) {
-        key.x = m_scene->view.x;
-        key.y = m_scene->view.y;
-        key.axes = m_scene->view.axes;
-        key.logScale = m_scene->view.logScale;
+        const ViewDef drawn = transform().view(); // the ranges drawn: equal scales grow one of them
+        key.x = drawn.x;
+        key.y = drawn.y;
+        key.axes = drawn.axes;
+        key.logScale = drawn.logScale;
         key.arrows = m_scene->show.arrows;
         key.streamlines = m_scene->show.streamlines;
     }
@@ -111,7 +122,8 @@ const QImage &CanvasWidget::fieldLayer(const RenderInput &input)
 
 ViewTransform CanvasWidget::transform() const
 {
-    return ViewTransform(m_scene ? m_scene->view : ViewDef{}, m_renderer.plotRect(QRectF(rect())));
+    return m_scene != nullptr ? m_renderer.transform(*m_scene, QRectF(rect()))
+                              : ViewTransform(ViewDef{}, m_renderer.plotRect(QRectF(rect())));
 }
 
 QPointF CanvasWidget::toWorld(const QPointF &pixel) const { return transform().toWorld(pixel); }
@@ -256,7 +268,8 @@ void CanvasWidget::mouseMoveEvent(QMouseEvent *event)
 {
     const QPointF pos = event->position();
     if (m_panning && m_scene != nullptr) {
-        const ViewTransform startView(m_panView, m_renderer.plotRect(QRectF(rect())));
+        // The view as it was at the press, drawn as the scene is (equal scales or not).
+        const ViewTransform startView(m_panView, m_renderer.plotRect(QRectF(rect())), equalScales(*m_scene));
         const QPointF a = startView.toWorld(m_panStart), b = startView.toWorld(pos);
         ViewDef view = m_panView;
         if (!view.logScale[0]) {

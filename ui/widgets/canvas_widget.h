@@ -32,6 +32,8 @@ public:
     void setRenderStyle(const RenderStyle &style);
     const RenderStyle &renderStyle() const { return m_renderer.style(); }
 
+    /// The plot rectangle's size in widget pixels (the canvas without the axes' margins).
+    QSizeF plotSize() const;
     /// World coordinates of a widget position, and back.
     QPointF toWorld(const QPointF &pixel) const;
     QPointF toPixel(const QPointF &world) const;
@@ -56,6 +58,9 @@ signals:
     void equilibriumSelected(int equilibrium);
     /// The animation time changed (NaN: whole trajectories are drawn).
     void timeChanged(double time);
+    /// The plot's size changed (a resize, or presentation mode's margins): at equal scales the
+    /// region shown changed with it.
+    void plotResized();
 
 protected:
     bool event(QEvent *event) override;
@@ -66,6 +71,7 @@ protected:
     void wheelEvent(QWheelEvent *event) override;
     void keyPressEvent(QKeyEvent *event) override;
     void leaveEvent(QEvent *event) override;
+    void resizeEvent(QResizeEvent *event) override;
 
 private:
     ViewTransform transform() const;

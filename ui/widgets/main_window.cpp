@@ -172,6 +172,10 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     connect(m_canvas, &CanvasWidget::hovered, m_hoverLabel, &QLabel::setText);
     // The phase-plane layers arrive from their own thread; the canvas draws the latest.
     connect(m_phase, &PhaseAnalysis::portraitChanged, this, [this] { m_canvas->setPhasePortrait(m_phase->portrait()); });
+    connect(m_canvas, &CanvasWidget::plotResized, this, [this] {
+        m_phase->setPlotSize(m_canvas->plotSize()); // the region shown at equal scales
+        m_phase->setScene(scene());
+    });
     connect(m_phase, &PhaseAnalysis::problemReported, this, [this](const QString &message) {
         statusBar()->showMessage(message, 8000);
     });
@@ -361,6 +365,11 @@ void MainWindow::buildActions()
                               {tr("Step markers"), QStringLiteral("show-Step markers"), &ShowDef::steps}});
     buildPhaseActions(view);
     view->addAction(fit);
+    m_equalScalesAction = view->addAction(tr("Equal Scales"));
+    m_equalScalesAction->setObjectName(QStringLiteral("equal-scales"));
+    m_equalScalesAction->setCheckable(true);
+    m_equalScalesAction->setToolTip(tr("One unit across is one unit up: a circle is drawn round (off: each range fills its side)"));
+    connect(m_equalScalesAction, &QAction::toggled, this, &MainWindow::setEqualScales);
     buildPresentationActions(view, bar);
 }
 
@@ -776,6 +785,7 @@ void MainWindow::connectDocument()
         seedsChanged(true);
     });
     connect(d, &SceneDocument::viewChanged, this, [this] {
+        showAspectInMenu();
         showViewInPanel();
         m_phase->setScene(scene()); // nullclines and equilibria are searched in the view
         m_timeSeries->refresh();    // the drawn components may have changed
@@ -860,6 +870,7 @@ void MainWindow::showNewScene()
     m_scenePanel->showScene(scene());
     m_integratorsPanel->setIntegrators(scene().integrators);
     showChecksInMenu();
+    showAspectInMenu();
     m_engine->setScene(scene());
     m_clock->reset();
 }
@@ -955,7 +966,37 @@ void MainWindow::removeSeed(int seed)
                                  scene().seeds[std::size_t(seed)], {}));
 }
 
-void MainWindow::changeView(const ViewDef &view) { m_document->setView(view); }
+void MainWindow::changeView(const ViewDef &view)
+{
+    ViewDef changed = view;
+    // A log axis turned on ends equal scales: the scene file refuses "equal" with a log axis.
+    if (changed.aspect == ViewAspect::Equal && (changed.logScale[0] || changed.logScale[1]))
+        changed.aspect = ViewAspect::Auto;
+    m_document->setView(changed);
+}
+
+void MainWindow::setEqualScales(bool on)
+{
+    const ViewAspect aspect = on ? ViewAspect::Equal : ViewAspect::Free;
+    if (auto problem = aspectProblem(scene(), aspect)) {
+        statusBar()->showMessage(QString::fromStdString(*problem), 6000);
+        showAspectInMenu();
+        return;
+    }
+    if (equalScales(scene()) == on)
+        return;
+    ViewDef view = scene().view;
+    view.aspect = aspect;
+    changeView(view);
+}
+
+void MainWindow::showAspectInMenu()
+{
+    const QSignalBlocker block(m_equalScalesAction);
+    m_equalScalesAction->setChecked(equalScales(scene()));
+    // A particle scene is always equal and a log axis never: nothing to choose there.
+    m_equalScalesAction->setEnabled(!aspectProblem(scene(), ViewAspect::Equal) && !aspectProblem(scene(), ViewAspect::Free));
+}
 
 void MainWindow::showViewInPanel()
 {
@@ -1197,6 +1238,15 @@ bool MainWindow::exportImage(const QString &fileName, const QSize &size, QString
     input.phase = m_phase->portrait();
     RenderStyle style = m_canvas->renderStyle();
     style.scale *= std::max(1.0, size.height() / 1000.0);
+    // At equal scales a picture of another shape shows another region than the canvas: its
+    // phase-plane layers are searched over what it shows, as fieldlab-cli render does.
+    PhasePortrait own;
+    if (input.phase != nullptr && m_field && equalScales(scene())) {
+        Scene drawn = scene();
+        drawn.view = SceneRenderer(style).transform(scene(), QRectF(QPointF(0, 0), QSizeF(size))).view();
+        own = computePhasePortrait(*m_field, drawn, PhaseRequest::shownBy(drawn.show));
+        input.phase = &own;
+    }
     return exportPicture(input, style, fileName, size, error);
 }
 

@@ -124,6 +124,10 @@ public slots:
     void removeSeed(int seed);
     void changeView(const ViewDef &view);
     void fitView();
+    /// View ▸ Equal Scales: the scene's view.aspect, equal or free (a view change, as zoom is).
+    void setEqualScales(bool on);
+    /// The check of View ▸ Equal Scales from the scene; disabled where the scene decides itself.
+    void showAspectInMenu();
     void togglePlaying();
     void resetAnimation();
     /// Moves the animation one frame (the scene's time.frame) forward (+1) or back (−1) and pauses.
@@ -211,6 +215,7 @@ private:
     LessonOverlay *m_overlay = nullptr;
     PresentationMode *m_presentation = nullptr;
     QAction *m_overlayAction = nullptr;
+    QAction *m_equalScalesAction = nullptr;
     QAction *m_stepForward = nullptr, *m_stepBack = nullptr;
     /// The View menu's checks and what each shows: showChecksInMenu() sets them from the scene.
     std::vector<std::pair<QAction *, bool ShowDef::*>> m_showActions;

@@ -1,6 +1,7 @@
 #include "widgets/phase_analysis.h"
 
 #include "fieldlab/scene_file.h"
+#include "render/view_transform.h"
 
 #include <QElapsedTimer>
 #include <QMetaObject>
@@ -20,11 +21,11 @@ namespace {
 
 /// What the layers depend on, as text: the field, the view, the seeds, t0, the span (manifolds)
 /// and the request. Integrators, colours and the other show flags do not count.
-std::string keyOf(const Scene &scene, const PhaseRequest &request)
+std::string keyOf(const Scene &scene, const ViewDef &searched, const PhaseRequest &request)
 {
     Scene reduced;
     reduced.field = scene.field;
-    reduced.view = scene.view;
+    reduced.view = searched;
     reduced.seeds = scene.seeds;
     reduced.time = scene.time;
     reduced.show = {};
@@ -74,9 +75,11 @@ void PhaseAnalysis::setScene(const Scene &scene)
         emit problemReported(tr("Nullclines, equilibria and periods are not computed for particle scenes."));
         return;
     }
+    // The region the canvas shows, as ViewTransform maps it.
+    const ViewDef searched = equalScales(scene) ? ViewTransform::equalScaled(scene.view, m_plotSize) : scene.view;
     std::string key;
     try {
-        key = keyOf(scene, request);
+        key = keyOf(scene, searched, request);
     } catch (const std::exception &e) {
         emit problemReported(tr("Phase plane: %1").arg(QString::fromUtf8(e.what())));
         return;
@@ -88,6 +91,7 @@ void PhaseAnalysis::setScene(const Scene &scene)
     m_key = key;
     auto job = std::make_shared<Job>();
     job->scene = scene;
+    job->scene.view = searched;
     job->request = request;
     m_running = job;
     ++m_started;

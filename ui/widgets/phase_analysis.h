@@ -6,6 +6,7 @@
 #include "fieldlab/phase_portrait.h"
 
 #include <QObject>
+#include <QSizeF>
 #include <QThreadPool>
 
 #include <atomic>
@@ -23,6 +24,10 @@ public:
 
     /// The scene changed: the layers it shows are recomputed if what they depend on changed.
     void setScene(const Scene &scene);
+    /// The canvas's plot, in pixels: at equal scales the layers are searched over all that it
+    /// shows (the view grown on its short side), not only over the scene's view. Takes effect at
+    /// the next setScene.
+    void setPlotSize(const QSizeF &plot) { m_plotSize = plot; }
     /// The latest finished layers (kept while newer ones compute), or null when none is shown.
     const PhasePortrait *portrait() const { return m_portrait.get(); }
     /// A search is in flight.
@@ -48,6 +53,7 @@ private:
     std::shared_ptr<const PhasePortrait> m_portrait;
     std::shared_ptr<Job> m_running;
     std::string m_key; ///< what the current (or running) layers were computed from
+    QSizeF m_plotSize;
     int m_started = 0;
     double m_lastSeconds = 0;
 };
