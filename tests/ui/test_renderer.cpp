@@ -43,11 +43,12 @@ bool samePenLook(const QPen &drawn, const QPen &pen)
     return drawn.color() == pen.color() && drawn.style() == pen.style() && drawn.dashPattern() == pen.dashPattern();
 }
 
-/// A trajectory's polyline in `pen`'s look, at the style's line width.
-bool isTrajectoryPen(const PaintCall &call, const QPen &pen, const RenderStyle &style)
+/// A trajectory's polyline in `pen`'s look, at the style's line width (half of it for a run
+/// that failed: drawn thin).
+bool isTrajectoryPen(const PaintCall &call, const QPen &pen, const RenderStyle &style, bool failed = false)
 {
     return call.kind == PaintCall::Polyline && samePenLook(call.pen, pen) &&
-           std::abs(call.pen.widthF() - style.lineWidth * style.scale) < 1e-9;
+           std::abs(call.pen.widthF() - (failed ? 0.5 : 1.0) * style.lineWidth * style.scale) < 1e-9;
 }
 
 struct Painted {
@@ -174,7 +175,8 @@ private slots:
             // Its polyline: the integrator's colour and line width, starting at the seed.
             const PaintCall *line = nullptr;
             for (const PaintCall &call : painted.calls)
-                if (isTrajectoryPen(call, colour, style) && pixelDistance(call.points.first(), seedPixel) <= kPixelEpsilon) {
+                if (isTrajectoryPen(call, colour, style, run.result.status != RunStatus::Ok) &&
+                    pixelDistance(call.points.first(), seedPixel) <= kPixelEpsilon) {
                     line = &call;
                     break;
                 }
@@ -193,7 +195,8 @@ private slots:
             // back together they are the whole curve.
             QPolygonF chain = line->points;
             for (const PaintCall *next = line + 1; next < painted.calls.data() + painted.calls.size() &&
-                                                   isTrajectoryPen(*next, colour, style) && next->points.first() == chain.last();
+                                                   isTrajectoryPen(*next, colour, style, run.result.status != RunStatus::Ok) &&
+                                                   next->points.first() == chain.last();
                  ++next)
                 chain += next->points.mid(1);
             const Trajectory &t = run.trajectory;
@@ -272,6 +275,51 @@ private slots:
                          qPrintable(QStringLiteral("legend entry '%1' without a legend").arg(text.text)));
     }
 
+    void leavingRunEndsWhereItLeaves_data()
+    {
+        QTest::addColumn<double>("h");
+        QTest::addColumn<QSize>("size");
+        // Stiff drift, k = 1000, y0 = 1e-5, view |y| ≤ 2e-5: Euler multiplies y by 1 − hk.
+        QTest::newRow("h = 0.0021 (×−1.1), wide") << 0.0021 << QSize(1000, 700);
+        QTest::newRow("h = 0.0021, tall") << 0.0021 << QSize(500, 900);
+        QTest::newRow("h = 0.0025 (×−1.5)") << 0.0025 << QSize(1000, 700);
+        QTest::newRow("h = 0.003 (×−2)") << 0.003 << QSize(800, 800);
+    }
+
+    /// A run that grows out of the view is drawn up to where it leaves for good, not as a zig-zag
+    /// across the canvas between points outside it (the frames interpolated on those crossings
+    /// inside the view are not visits).
+    void leavingRunEndsWhereItLeaves()
+    {
+        QFETCH(double, h);
+        QFETCH(QSize, size);
+        Scene scene = loadSceneFile(QDir(scenesDir()).filePath(QStringLiteral("03-stiff-drift.json")).toStdString());
+        scene.integrators.resize(1);
+        scene.integrators[0].solver.method = "euler";
+        scene.integrators[0].solver.h = h;
+        scene.integrators[0].solver.adaptive = false;
+        const SceneSolution solution = solveForDisplay(scene);
+        RenderStyle style;
+        const Painted painted = record(scene, solution, style, size);
+        const ViewTransform view(scene.view, painted.plot);
+        // The closed form y_k = y0 (1 − hk)^k: the first step end beyond the plot's 20 px margin.
+        const double k = 1000, y0 = scene.seeds[0][1];
+        int leaves = 0;
+        while (painted.plot.adjusted(0, -20, 0, 20).contains(QPointF(painted.plot.center().x(), view.toPixel(0, y0 * std::pow(1 - h * k, leaves)).y())))
+            ++leaves;
+        QVERIFY(leaves > 1);
+        double right = -1e300;
+        const QPen pen = integratorPen(scene.integrators, 0, 1.0);
+        for (const PaintCall &call : painted.calls)
+            if (isTrajectoryPen(call, pen, style))
+                for (const QPointF &p : call.points)
+                    right = std::max(right, p.x());
+        // Drawn through step `leaves − 1` (inside) to step `leaves` (outside, clipped), no further.
+        const double last = view.toPixel(leaves * h, 0).x(), before = view.toPixel((leaves - 1) * h, 0).x();
+        QVERIFY2(right >= before - 1e-6 && right <= last + 1e-6,
+                 qPrintable(QStringLiteral("drawn to x = %1 px; it leaves between %2 and %3 px (step %4)").arg(right).arg(before).arg(last).arg(leaves)));
+    }
+
     void divergedRunIsClippedAndQuick_data()
     {
         QTest::addColumn<QSize>("size");
@@ -308,20 +356,30 @@ private slots:
                 QVERIFY2(std::isfinite(p.x()) && std::isfinite(p.y()) && std::abs(p.x()) <= 1e5 && std::abs(p.y()) <= 1e5,
                          qPrintable(QStringLiteral("a primitive (kind %1, pen %2, %3 points) at (%4, %5)")
                                         .arg(call.kind).arg(call.pen.color().name()).arg(call.points.size()).arg(p.x()).arg(p.y())));
-        // Euler's strokes are clipped to the plot and its 20 px margin; there are some.
+        // Euler's strokes are clipped to the plot and its 20 px margin, and thin (it failed).
+        // Its first step multiplies y by 1 − hk = −99 999: it leaves the plot at once and never
+        // comes back, so all that is drawn is that one step, from the seed to the margin; not
+        // the zig-zag across the canvas of the 99 steps after it.
         const QRectF margin = painted.plot.adjusted(-20 - kPixelEpsilon, -20 - kPixelEpsilon, 20 + kPixelEpsilon, 20 + kPixelEpsilon);
         const QPen colour = integratorPen(scene.integrators, 0, 1.0);
-        int lines = 0;
+        std::vector<const PaintCall *> lines;
         for (const PaintCall &call : painted.calls) {
-            if (!isTrajectoryPen(call, colour, style))
+            QVERIFY2(!isTrajectoryPen(call, colour, style, false), "the failed run is drawn at full width");
+            if (!isTrajectoryPen(call, colour, style, true))
                 continue;
-            ++lines;
+            lines.push_back(&call);
             for (const QPointF &p : call.points)
                 QVERIFY2(margin.contains(p), qPrintable(QStringLiteral("Euler drawn at (%1, %2), the plot is (%3, %4)–(%5, %6)")
                                                             .arg(p.x()).arg(p.y()).arg(painted.plot.left()).arg(painted.plot.top())
                                                             .arg(painted.plot.right()).arg(painted.plot.bottom())));
         }
-        QVERIFY2(lines > 10, qPrintable(QStringLiteral("only %1 Euler polylines for its zig-zag").arg(lines)));
+        QCOMPARE(lines.size(), std::size_t(1));
+        QCOMPARE(lines.front()->points.size(), qsizetype(2));
+        const ViewTransform view(scene.view, painted.plot);
+        QVERIFY(pixelDistance(lines.front()->points[0], view.toPixel(0, 1e-5)) <= kPixelEpsilon);
+        const double endY = lines.front()->points[1].y();
+        QVERIFY2(std::min(std::abs(endY - (painted.plot.top() - 20)), std::abs(endY - (painted.plot.bottom() + 20))) < 1e-6,
+                 qPrintable(QStringLiteral("the step ends at y = %1 px, not on the margin").arg(endY)));
         // The legend says how it ended.
         bool legend = false;
         for (const DrawnText &text : drawnTexts(painted.calls))

@@ -31,6 +31,45 @@ QPointF clampPixel(QPointF p)
 
 QString compact(double v) { return QString::number(v, 'g', 3); }
 
+/// How many points of a run to draw: up to the first turn of the curve past its last visit to the
+/// plot (and its margin). Past that, a run that has left for good only crosses the plot between
+/// points outside it: a diverging Euler run zig-zags across the whole canvas at every step, hiding
+/// everything under hundreds of lines that say nothing more than "it left". A point on the straight
+/// line between its neighbours (a linearly interpolated frame inside one step) is not a visit.
+std::size_t pointsUntilLastVisit(const ViewTransform &view, const Trajectory &trajectory, int xc, int yc, double margin)
+{
+    const QRectF bounds = view.plot().adjusted(-margin, -margin, margin, margin);
+    const std::size_t n = std::size_t(trajectory.dimension), count = trajectory.size();
+    auto pixel = [&](std::size_t i, QPointF &out) {
+        const double *x = trajectory.states.data() + i * n;
+        const double wx = x[std::size_t(xc)], wy = x[std::size_t(yc)];
+        if (!view.drawable(wx, wy))
+            return false;
+        out = view.toPixel(wx, wy);
+        return std::isfinite(out.x()) && std::isfinite(out.y());
+    };
+    // Whether point i is a corner of the polyline, not a point along one of its straight pieces.
+    auto turns = [&](std::size_t i) {
+        QPointF a, b, c;
+        if (i == 0 || i + 1 >= count || !pixel(i - 1, a) || !pixel(i, b) || !pixel(i + 1, c))
+            return true;
+        const QPointF u = b - a, v = c - b;
+        const double cross = u.x() * v.y() - u.y() * v.x(), dot = u.x() * v.x() + u.y() * v.y();
+        const double scale = std::hypot(u.x(), u.y()) * std::hypot(v.x(), v.y());
+        return !(dot > 0 && std::abs(cross) <= 1e-9 * scale);
+    };
+    std::size_t end = count; // the corner after the last visit: where drawing stops
+    for (std::size_t i = count; i-- > 0;) {
+        QPointF at;
+        if (!turns(i))
+            continue;
+        if (pixel(i, at) && bounds.contains(at))
+            return end;
+        end = i + 1;
+    }
+    return 0;
+}
+
 /// The state used to evaluate a plane field at a drawn point: the drawn components set, the others
 /// taken from the first seed.
 /// Points per stroked piece of a curve (see paintCurve).
@@ -168,7 +207,7 @@ bool SceneRenderer::stateAt(const Trajectory &trajectory, double t, Vector &out)
 }
 
 void SceneRenderer::paintCurve(QPainter &p, const ViewTransform &view, const Trajectory &trajectory, double until,
-                               const QPen &pen, int xc, int yc) const
+                               const QPen &pen, int xc, int yc, std::size_t vertices) const
 {
     p.setPen(pen);
     const std::size_t n = std::size_t(trajectory.dimension);
@@ -190,7 +229,7 @@ void SceneRenderer::paintCurve(QPainter &p, const ViewTransform &view, const Tra
     };
     bool havePrevious = false;
     QPointF previous;
-    for (std::size_t i = 0; i < trajectory.size(); ++i) {
+    for (std::size_t i = 0; i < std::min(trajectory.size(), vertices); ++i) {
         const double t = trajectory.times[i];
         const double *x = trajectory.states.data() + i * n;
         double wx = x[std::size_t(xc)], wy = x[std::size_t(yc)];
@@ -714,9 +753,12 @@ void SceneRenderer::paintOverlay(QPainter &p, const QRectF &target, const Render
             if (run.trajectory == nullptr)
                 continue;
             const bool highlighted = int(run.seed) == input.highlightedSeed;
-            const QPen pen = integratorPen(scene.integrators, run.integrator, (highlighted ? 1.5 : 1.0) * width);
+            const std::size_t shown = pointsUntilLastVisit(view, *run.trajectory, scene.view.axes[0], scene.view.axes[1], 20);
+            // A failed run (diverged, stopped) is drawn thin: the eye goes to the runs that work.
+            const double failedWidth = run.status == RunStatus::Ok ? 1.0 : 0.5;
+            const QPen pen = integratorPen(scene.integrators, run.integrator, (highlighted ? 1.5 : 1.0) * failedWidth * width);
             const QColor color = pen.color();
-            paintCurve(p, view, *run.trajectory, input.time, pen, scene.view.axes[0], scene.view.axes[1]);
+            paintCurve(p, view, *run.trajectory, input.time, pen, scene.view.axes[0], scene.view.axes[1], shown);
             if (scene.show.steps) {
                 // Accepted steps as dots, rejected attempts as crosses at their start.
                 p.setPen(Qt::NoPen);

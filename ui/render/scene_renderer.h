@@ -10,6 +10,9 @@
 #include <QPainter>
 #include <QRectF>
 
+#include <cstddef>
+#include <limits>
+
 namespace fieldlab {
 
 class SceneRenderer {
@@ -60,8 +63,10 @@ private:
     void paintArrows(QPainter &p, const ViewTransform &view, const RenderInput &input) const;
     void paintStreamlines(QPainter &p, const ViewTransform &view, const RenderInput &input) const;
     void paintAxes(QPainter &p, const ViewTransform &view, const Scene &scene, const QStringList &names) const;
+    /// The trajectory up to `until` (NaN: all of it) and its first `vertices` points.
     void paintCurve(QPainter &p, const ViewTransform &view, const Trajectory &trajectory, double until,
-                    const QPen &pen, int xComponent, int yComponent) const;
+                    const QPen &pen, int xComponent, int yComponent,
+                    std::size_t vertices = std::numeric_limits<std::size_t>::max()) const;
     void paintParticles(QPainter &p, const ViewTransform &view, const RenderInput &input) const;
     /// Returns the legend's box (empty when there is no entry).
     QRectF paintLegend(QPainter &p, const QRectF &plot, const RenderInput &input) const;
