@@ -301,7 +301,7 @@ private slots:
         const SceneSolution solution = solveForDisplay(scene);
         RenderStyle style;
         const Painted painted = record(scene, solution, style, size);
-        const ViewTransform view(scene.view, painted.plot);
+        const ViewTransform view = ViewTransform::ofScene(scene, painted.plot);
         // The closed form y_k = y0 (1 − hk)^k: the first step end beyond the plot's 20 px margin.
         const double k = 1000, y0 = scene.seeds[0][1];
         int leaves = 0;
@@ -375,7 +375,7 @@ private slots:
         }
         QCOMPARE(lines.size(), std::size_t(1));
         QCOMPARE(lines.front()->points.size(), qsizetype(2));
-        const ViewTransform view(scene.view, painted.plot);
+        const ViewTransform view = ViewTransform::ofScene(scene, painted.plot);
         QVERIFY(pixelDistance(lines.front()->points[0], view.toPixel(0, 1e-5)) <= kPixelEpsilon);
         const double endY = lines.front()->points[1].y();
         QVERIFY2(std::min(std::abs(endY - (painted.plot.top() - 20)), std::abs(endY - (painted.plot.bottom() + 20))) < 1e-6,
