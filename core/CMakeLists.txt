@@ -68,7 +68,7 @@ set_source_files_properties(fields/src/expression_system.cpp PROPERTIES SKIP_UNI
 set_source_files_properties(fields/src/expression_program.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 
 fieldlab_core_library(analysis
-  SOURCES equilibria.cpp nullclines.cpp closed_orbit.cpp work_precision.cpp streamlines.cpp
+  SOURCES equilibria.cpp nullclines.cpp closed_orbit.cpp work_precision.cpp order_fit.cpp streamlines.cpp
           trajectory_error.cpp
   PUBLIC fieldlab::integrate)
 

@@ -4,6 +4,7 @@
 // closed form.
 
 #include "fieldlab/methods.h"
+#include "fieldlab/order_fit.h"
 #include "fieldlab/presets.h"
 #include "fieldlab/work_precision.h"
 
@@ -40,6 +41,7 @@ WorkPrecisionMethod fixedMethod(const std::string &name, double from, double to,
     m.solver.method = name;
     m.solver.adaptive = false;
     m.sweep = {from, to, count};
+    m.extend = false; // exactly the sweep asked for: these tests count its points
     return m;
 }
 
@@ -197,9 +199,11 @@ private slots:
         }
         const auto fits = fitOrders(result);
         QCOMPARE(int(fits.size()), 1);
-        QCOMPARE(fits[0].pointsUsed, 5);
-        qInfo().noquote() << problem << method << "measured order" << fits[0].slope;
-        QVERIFY2(std::abs(fits[0].slope - order) <= 0.2, qPrintable(QString::number(fits[0].slope)));
+        QVERIFY(fits[0].asymptotic);
+        QVERIFY(fits[0].pointsUsed >= kMinimumStretch);
+        QCOMPARE(fits[0].nominalOrder, int(order));
+        qInfo().noquote() << problem << method << "measured order" << fits[0].order;
+        QVERIFY2(std::abs(fits[0].order - order) <= 0.2, qPrintable(QString::number(fits[0].order)));
     }
 
     void adaptiveErrorFallsWithTolerance_data()
@@ -219,6 +223,7 @@ private slots:
         m.solver.method = method.toStdString();
         m.solver.adaptive = true;
         m.sweep = {1e-3, 1e-9, 4};
+        m.extend = false;
         def.methods = {m};
         const auto result = runWorkPrecision(*system, ivp(10, vec2(1, 0)), def);
         QCOMPARE(int(result.points.size()), 4);
@@ -232,7 +237,11 @@ private slots:
                 QVERIFY(p.fEvals > result.points[i - 1].fEvals);
             }
         }
-        QVERIFY(fitOrders(result).empty());
+        // Four points fit against 1/(f evaluations): three slopes, an order only if they agree.
+        const auto fits = fitOrders(result);
+        QCOMPARE(int(fits.size()), 1);
+        QVERIFY(fits[0].adaptive);
+        QVERIFY(!fits[0].asymptotic || std::abs(fits[0].order - 5) <= 0.3);
     }
 
     void failedPointIsKept_data()
@@ -275,7 +284,9 @@ private slots:
         const auto fits = fitOrders(result);
         QCOMPARE(int(fits.size()), 2);
         QCOMPARE(fits[0].pointsUsed, 0);
-        QVERIFY(std::isnan(fits[0].slope));
+        QVERIFY(!fits[0].asymptotic);
+        QVERIFY(std::isnan(fits[0].order));
+        QCOMPARE(int(fits[0].verdicts[0]), int(FitVerdict::Failed));
     }
 
     void referenceSolveWithoutClosedForm()
@@ -287,25 +298,28 @@ private slots:
         dopri5.solver.method = "dopri5";
         dopri5.solver.adaptive = true;
         dopri5.sweep = {1e-3, 1e-7, 3};
-        def.methods = {fixedMethod("rk4", 0.05, 0.0125, 3), dopri5};
+        dopri5.extend = false;
+        def.methods = {fixedMethod("rk4", 0.05, 0.00625, 4), dopri5};
         const auto result = runWorkPrecision(*system, ivp(10, vec2(2, 0)), def);
-        QCOMPARE(result.referenceSolves, 1);
+        QCOMPARE(result.referenceSolves, 2); // the reference and its check at 10 × its tolerance
+        QVERIFY(result.referenceFinalError > 0);
         QVERIFY(result.referenceOk);
         QVERIFY2(result.reference.find("dopri5") != std::string::npos, result.reference.c_str());
-        QCOMPARE(int(result.points.size()), 6);
+        QCOMPARE(int(result.points.size()), 7);
         for (std::size_t i = 0; i < result.points.size(); ++i) {
             const auto &p = result.points[i];
             QVERIFY2(p.ok(), p.message.c_str());
             QVERIFY(p.maxError >= p.finalError);
             QVERIFY(p.finalError > 0);
             QVERIFY(p.wallSeconds >= 0);
-            if (i % 3 != 0)
+            if (i != 0 && i != 4)
                 QVERIFY(p.finalError < result.points[i - 1].finalError);
         }
         const auto fits = fitOrders(result);
-        QCOMPARE(int(fits.size()), 1);
-        qInfo() << "van der Pol rk4 measured order" << fits[0].slope;
-        QVERIFY(std::abs(fits[0].slope - 4) <= 0.3);
+        QCOMPARE(int(fits.size()), 2);
+        qInfo() << "van der Pol rk4 measured order" << fits[0].order;
+        QVERIFY(fits[0].asymptotic);
+        QVERIFY(std::abs(fits[0].order - 4) <= 0.3);
     }
 
     void implicitCountsJacobians()
@@ -316,6 +330,7 @@ private slots:
         radau.solver.method = "radau5";
         radau.solver.adaptive = true;
         radau.sweep = {1e-4, 1e-6, 2};
+        radau.extend = false;
         def.methods = {fixedMethod("implicit-midpoint", 0.05, 0.05, 1), radau};
         def.repeats = 3;
         const auto result = runWorkPrecision(*system, ivp(5, vec2(2, 0)), def);

@@ -1,5 +1,6 @@
 #include "fieldlab/work_precision.h"
 
+#include "fieldlab/order_fit.h"
 #include "fieldlab/reference_solution.h"
 
 #include <algorithm>
@@ -13,38 +14,166 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// ‖a − b‖∞, +∞ when either is non-finite.
-double maxAbsDifference(const Vector &a, const Vector &b)
-{
-    if (a.size() != b.size())
-        return kInf;
-    const double d = (a - b).cwiseAbs().maxCoeff();
-    return std::isfinite(d) ? d : kInf;
-}
-
-// Errors of a run's frames against the reference's frames, matched by time.
-void measureErrors(const Trajectory &run, const Trajectory &reference, double interval,
-                   WorkPrecisionPoint &point)
-{
-    double maxError = 0;
-    const double slack = 1e-6 * interval;
-    std::size_t j = 0;
-    for (std::size_t i = 0; i < run.size(); ++i) {
-        const double t = run.times[i];
-        while (j < reference.size() && std::abs(reference.times[j] - t) > slack &&
-               std::abs(reference.times[j] - reference.times.front()) < std::abs(t - reference.times.front()))
-            ++j;
-        if (j >= reference.size())
-            break;
-        if (std::abs(reference.times[j] - t) <= slack)
-            maxError = std::max(maxError, maxAbsDifference(run.state(i), reference.state(j)));
+/// One work–precision run in progress: the reference, every point's samples (to be measured again
+/// when the reference is tightened) and the result.
+class Sweeper {
+public:
+    Sweeper(const System &system, const InitialValueProblem &ivp, const WorkPrecisionDef &def)
+        : m_system(system), m_ivp(ivp), m_def(def)
+    {
+        const double span = ivp.t1 - ivp.t0;
+        m_interval = def.frameInterval > 0 ? def.frameInterval : std::abs(span) > 0 ? std::abs(span) / 100 : 1.0;
+        m_output.kind = OutputDef::Kind::Frames;
+        m_output.frameInterval = m_interval;
+        m_output.frameMode = FrameMode::Hermite;
+        setReference(estimatedReference(system, ivp, m_interval, kReferenceTolerance));
+        m_result.referenceSolves = m_reference.tolerance > 0 ? 2 : 1;
     }
-    double finalError = kInf;
-    if (run.size() > 0 && reference.size() > 0 &&
-        std::abs(run.times.back() - reference.times.back()) <= slack)
-        finalError = maxAbsDifference(run.state(run.size() - 1), reference.state(reference.size() - 1));
-    point.finalError = finalError;
-    point.maxError = std::max(maxError, finalError);
+
+    WorkPrecisionResult &result() { return m_result; }
+
+    /// Runs method m at value and appends its point.
+    const WorkPrecisionPoint &run(int m, double value)
+    {
+        const SolverDef &base = m_def.methods[std::size_t(m)].solver;
+        WorkPrecisionPoint point;
+        point.methodIndex = m;
+        point.method = base.method;
+        point.adaptive = isAdaptive(base);
+        point.parameter = value;
+        const SolverDef solver = pointSolver(base, value);
+
+        // The warm-up run gives the samples and the counts.
+        Trajectory trajectory;
+        auto start = std::chrono::steady_clock::now();
+        const RunResult run = integrate(m_system, solver, m_ivp, m_output, trajectory);
+        const double warmSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        point.status = run.status;
+        point.message = run.message;
+        point.fEvals = run.stats.fEvals;
+        point.jacobianEvals = run.stats.jacobianEvals;
+        point.luDecompositions = run.stats.luDecompositions;
+        point.accepted = run.stats.accepted;
+        point.rejected = run.stats.rejected;
+
+        std::vector<double> times;
+        if (run.status == RunStatus::Ok) {
+            for (int r = 0; r < std::max(m_def.repeats, 0); ++r) {
+                Trajectory again;
+                start = std::chrono::steady_clock::now();
+                integrate(m_system, solver, m_ivp, m_output, again);
+                times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+            }
+        }
+        if (times.empty()) {
+            point.wallSeconds = warmSeconds;
+        } else {
+            std::sort(times.begin(), times.end());
+            const std::size_t n = times.size();
+            point.wallSeconds = n % 2 ? times[n / 2] : 0.5 * (times[n / 2 - 1] + times[n / 2]);
+        }
+        measure(point, trajectory);
+        m_runs.push_back(std::move(trajectory));
+        m_result.points.push_back(std::move(point));
+        return m_result.points.back();
+    }
+
+    /// The reference at a tenth of its tolerance, every point measured again; false (nothing
+    /// changed) when it is exact, already the tightest, or the tighter solve fails.
+    bool tighten()
+    {
+        if (!(m_reference.tolerance > 0) || m_reference.tolerance <= kTightestReferenceTolerance * 1.01)
+            return false;
+        const double tolerance = std::max(m_reference.tolerance / 10, kTightestReferenceTolerance);
+        ReferenceSolution tighter = estimatedReference(m_system, m_ivp, m_interval, tolerance, &m_reference);
+        ++m_result.referenceSolves;
+        if (!tighter.ok)
+            return false;
+        setReference(std::move(tighter));
+        for (std::size_t i = 0; i < m_runs.size(); ++i)
+            measure(m_result.points[i], m_runs[i]);
+        return true;
+    }
+
+private:
+    void setReference(ReferenceSolution reference)
+    {
+        m_reference = std::move(reference);
+        m_result.reference = m_reference.source;
+        m_result.referenceOk = m_reference.ok;
+        m_result.referenceTolerance = m_reference.tolerance;
+        m_result.referenceFinalError = m_reference.finalError;
+        m_result.referenceMaxError = m_reference.maxError;
+        m_result.solutionScale = largestNorm(m_reference.trajectory);
+    }
+
+    void measure(WorkPrecisionPoint &point, const Trajectory &trajectory) const
+    {
+        if (point.status == RunStatus::Ok && m_reference.ok) {
+            const SampleDifference d = sampleDifference(trajectory, m_reference.trajectory, m_interval);
+            point.finalError = d.finalError;
+            point.maxError = d.maxError;
+            if (point.message.rfind("reference failed", 0) == 0)
+                point.message.clear();
+        } else {
+            point.finalError = kInf;
+            point.maxError = kInf;
+            if (point.status == RunStatus::Ok)
+                point.message = "reference failed: " + m_reference.source;
+        }
+    }
+
+    const System &m_system;
+    const InitialValueProblem &m_ivp;
+    const WorkPrecisionDef &m_def;
+    double m_interval = 1;
+    OutputDef m_output;
+    ReferenceSolution m_reference;
+    std::vector<Trajectory> m_runs; ///< the samples of m_result.points[i]
+    WorkPrecisionResult m_result;
+};
+
+/// Continues method m's sweep at ratio (< 1) past its last point until its order shows, the
+/// finest point is at round-off or at the reference's accuracy with no tighter reference, or
+/// the budget (points, f evaluations) is spent.
+void extendSweep(Sweeper &sweeper, const WorkPrecisionDef &def, int m, double ratio, int count)
+{
+    WorkPrecisionResult &result = sweeper.result();
+    std::int64_t spent = 0;
+    for (const WorkPrecisionPoint &p : result.points)
+        if (p.methodIndex == m)
+            spent += p.fEvals;
+    double value = result.points.back().parameter;
+    const bool adaptive = result.points.back().adaptive;
+    while (count < def.maxPoints) {
+        const OrderFit fit = fitOrder(result, m);
+        if (fit.asymptotic || fit.verdicts.empty())
+            return;
+        const FitVerdict finest = fit.verdicts.back();
+        if (finest == FitVerdict::AtReference) {
+            if (sweeper.tighten())
+                continue;
+            return;
+        }
+        if (finest == FitVerdict::AtRoundoff)
+            return;
+        value *= ratio;
+        if (adaptive) {
+            // A tolerance the reference is not ten times tighter than measures the reference.
+            if (value < 10 * kSmallestRtol)
+                return;
+            while (result.referenceTolerance > 0 && value < 10 * result.referenceTolerance)
+                if (!sweeper.tighten())
+                    return;
+        }
+        // Cost grows as 1/h for fixed steps; an adaptive run costs more at a tighter tolerance.
+        const double last = double(std::max<std::int64_t>(result.points.back().fEvals, 1));
+        const double expected = adaptive ? 2 * last : last / ratio;
+        if (double(spent) + expected > double(def.evaluationBudget))
+            return;
+        spent += sweeper.run(m, value).fEvals;
+        ++count;
+    }
 }
 
 } // namespace
@@ -109,114 +238,19 @@ SweepDef sweepAround(const SolverDef &solver)
 WorkPrecisionResult runWorkPrecision(const System &system, const InitialValueProblem &ivp,
                                      const WorkPrecisionDef &def)
 {
-    WorkPrecisionResult result;
+    Sweeper sweeper(system, ivp, def);
     const double span = ivp.t1 - ivp.t0;
-    const double interval = def.frameInterval > 0 ? def.frameInterval
-                            : std::abs(span) > 0   ? std::abs(span) / 100
-                                                   : 1.0;
-
-    // The reference: computed once, reused by every point.
-    const ReferenceSolution reference = referenceSolution(system, ivp, interval);
-    result.referenceSolves = 1;
-    result.reference = reference.source;
-    result.referenceOk = reference.ok;
-
-    OutputDef output;
-    output.kind = OutputDef::Kind::Frames;
-    output.frameInterval = interval;
-    output.frameMode = FrameMode::Hermite;
-    const int repeats = std::max(def.repeats, 0);
-
     for (std::size_t m = 0; m < def.methods.size(); ++m) {
         const WorkPrecisionMethod &entry = def.methods[m];
         const SweepDef sweep = entry.sweep.count > 0 ? entry.sweep : defaultSweep(entry.solver, span);
-        for (double value : sweepValues(sweep)) {
-            WorkPrecisionPoint point;
-            point.methodIndex = int(m);
-            point.method = entry.solver.method;
-            point.adaptive = isAdaptive(entry.solver);
-            point.parameter = value;
-            const SolverDef solver = pointSolver(entry.solver, value);
-
-            // The warm-up run gives the samples and the counts.
-            Trajectory trajectory;
-            auto start = std::chrono::steady_clock::now();
-            const RunResult run = integrate(system, solver, ivp, output, trajectory);
-            double warmSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-            point.status = run.status;
-            point.message = run.message;
-            point.fEvals = run.stats.fEvals;
-            point.jacobianEvals = run.stats.jacobianEvals;
-            point.luDecompositions = run.stats.luDecompositions;
-            point.accepted = run.stats.accepted;
-            point.rejected = run.stats.rejected;
-            if (run.status == RunStatus::Ok && reference.ok) {
-                measureErrors(trajectory, reference.trajectory, interval, point);
-            } else {
-                point.finalError = kInf;
-                point.maxError = kInf;
-                if (run.status == RunStatus::Ok)
-                    point.message = "reference failed: " + reference.source;
-            }
-
-            std::vector<double> times;
-            if (run.status == RunStatus::Ok) {
-                for (int r = 0; r < repeats; ++r) {
-                    Trajectory again;
-                    start = std::chrono::steady_clock::now();
-                    integrate(system, solver, ivp, output, again);
-                    times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-                }
-            }
-            if (times.empty()) {
-                point.wallSeconds = warmSeconds;
-            } else {
-                std::sort(times.begin(), times.end());
-                const std::size_t n = times.size();
-                point.wallSeconds = n % 2 ? times[n / 2] : 0.5 * (times[n / 2 - 1] + times[n / 2]);
-            }
-            result.points.push_back(std::move(point));
-        }
+        const std::vector<double> values = sweepValues(sweep);
+        for (double value : values)
+            sweeper.run(int(m), value);
+        if (entry.extend && values.size() >= 2 && values.back() < values[values.size() - 2] &&
+            sweeper.result().referenceOk)
+            extendSweep(sweeper, def, int(m), values.back() / values[values.size() - 2], int(values.size()));
     }
-    return result;
-}
-
-std::vector<OrderFit> fitOrders(const WorkPrecisionResult &result)
-{
-    std::vector<OrderFit> fits;
-    for (const WorkPrecisionPoint &point : result.points) {
-        if (point.adaptive)
-            continue;
-        auto it = std::find_if(fits.begin(), fits.end(),
-                               [&](const OrderFit &f) { return f.methodIndex == point.methodIndex; });
-        if (it == fits.end()) {
-            OrderFit fit;
-            fit.methodIndex = point.methodIndex;
-            fit.method = point.method;
-            fits.push_back(fit);
-        }
-    }
-    for (OrderFit &fit : fits) {
-        double sx = 0, sy = 0, sxx = 0, sxy = 0;
-        int n = 0;
-        for (const WorkPrecisionPoint &point : result.points) {
-            if (point.methodIndex != fit.methodIndex || !point.ok() || !(point.parameter > 0) ||
-                !(point.finalError > 0) || !std::isfinite(point.finalError))
-                continue;
-            const double x = std::log(point.parameter);
-            const double y = std::log(point.finalError);
-            sx += x;
-            sy += y;
-            sxx += x * x;
-            sxy += x * y;
-            ++n;
-        }
-        fit.pointsUsed = n;
-        const double denominator = double(n) * sxx - sx * sx;
-        fit.slope = n >= 2 && denominator != 0 ? (double(n) * sxy - sx * sy) / denominator
-                                               : std::numeric_limits<double>::quiet_NaN();
-    }
-    return fits;
+    return std::move(sweeper.result());
 }
 
 } // namespace fieldlab

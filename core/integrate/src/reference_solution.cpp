@@ -1,11 +1,69 @@
 #include "fieldlab/reference_solution.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 
 namespace fieldlab {
 
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// ‖a − b‖∞, +∞ when either is non-finite.
+double maxAbsDifference(const Vector &a, const Vector &b)
+{
+    if (a.size() != b.size())
+        return kInf;
+    const double d = (a - b).cwiseAbs().maxCoeff();
+    return std::isfinite(d) ? d : kInf;
+}
+
+std::string toleranceText(double tolerance)
+{
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%g", tolerance);
+    return buffer;
+}
+
+} // namespace
+
+SampleDifference sampleDifference(const Trajectory &run, const Trajectory &reference, double interval)
+{
+    SampleDifference d;
+    const double slack = 1e-6 * std::abs(interval);
+    std::size_t j = 0;
+    for (std::size_t i = 0; i < run.size(); ++i) {
+        const double t = run.times[i];
+        while (j < reference.size() && std::abs(reference.times[j] - t) > slack &&
+               std::abs(reference.times[j] - reference.times.front()) < std::abs(t - reference.times.front()))
+            ++j;
+        if (j >= reference.size())
+            break;
+        if (std::abs(reference.times[j] - t) <= slack)
+            d.maxError = std::max(d.maxError, maxAbsDifference(run.state(i), reference.state(j)));
+    }
+    d.finalError = kInf;
+    if (run.size() > 0 && reference.size() > 0 && std::abs(run.times.back() - reference.times.back()) <= slack)
+        d.finalError = maxAbsDifference(run.state(run.size() - 1), reference.state(reference.size() - 1));
+    d.maxError = std::max(d.maxError, d.finalError);
+    return d;
+}
+
+double largestNorm(const Trajectory &trajectory)
+{
+    double largest = 0;
+    for (std::size_t i = 0; i < trajectory.size(); ++i) {
+        const double n = trajectory.state(i).cwiseAbs().maxCoeff();
+        if (std::isfinite(n))
+            largest = std::max(largest, n);
+    }
+    return largest;
+}
+
 ReferenceSolution referenceSolution(const System &system, const InitialValueProblem &ivp, double interval,
-                                    RunControl *control)
+                                    RunControl *control, double tolerance)
 {
     ReferenceSolution reference;
     const double span = ivp.t1 - ivp.t0;
@@ -35,17 +93,44 @@ ReferenceSolution referenceSolution(const System &system, const InitialValueProb
         def.method = method;
         def.adaptive = true;
         def.h = 0;
-        def.tolerance = Tolerance::mixed(1e-10, 1e-10);
+        def.tolerance = Tolerance::mixed(tolerance, tolerance);
         // The explicit try is bounded so that a stiff problem falls through to radau5 quickly.
         def.maxSteps = def.method == "dopri5" ? 200000 : 1000000;
         Trajectory trajectory;
         const RunResult result = integrate(system, def, ivp, output, trajectory, control);
         reference.trajectory = std::move(trajectory);
-        reference.source = std::string(method) + " at 1e-10";
+        reference.source = std::string(method) + " at " + toleranceText(tolerance);
+        reference.tolerance = tolerance;
         reference.ok = result.status == RunStatus::Ok;
         if (reference.ok || result.status == RunStatus::Cancelled)
             break;
     }
+    return reference;
+}
+
+ReferenceSolution estimatedReference(const System &system, const InitialValueProblem &ivp, double interval,
+                                     double tolerance, const ReferenceSolution *check, RunControl *control)
+{
+    ReferenceSolution reference = referenceSolution(system, ivp, interval, control, tolerance);
+    if (!reference.ok || reference.tolerance == 0)
+        return reference;
+    // The check must be the same method (a dopri5 check of a radau5 reference measures dopri5).
+    const std::string method = reference.source.substr(0, reference.source.find(' '));
+    ReferenceSolution own;
+    if (check == nullptr || !check->ok || check->source.substr(0, check->source.find(' ')) != method ||
+        !(check->tolerance > tolerance)) {
+        own = referenceSolution(system, ivp, interval, control, 10 * tolerance);
+        check = &own;
+    }
+    const double ratio = check->tolerance / tolerance;
+    const double floor = std::numeric_limits<double>::epsilon() * largestNorm(reference.trajectory);
+    if (!check->ok) {
+        reference.finalError = reference.maxError = kInf;
+        return reference;
+    }
+    const SampleDifference d = sampleDifference(check->trajectory, reference.trajectory, interval);
+    reference.finalError = std::max(d.finalError / ratio, floor);
+    reference.maxError = std::max(d.maxError / ratio, floor);
     return reference;
 }
 

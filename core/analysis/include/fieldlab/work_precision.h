@@ -23,6 +23,9 @@ struct SweepDef {
 struct WorkPrecisionMethod {
     SolverDef solver; ///< h (fixed) or the tolerance (adaptive) is replaced by the sweep's value
     SweepDef sweep;   ///< empty: h from span/20 down ×32 in 6 points, or tol 1e-3 … 1e-9 in 7
+    /// Continue the sweep past its last value, at its own ratio, until the method's order shows
+    /// (an asymptotic stretch, order_fit.h) or the budget of WorkPrecisionDef is spent.
+    bool extend = true;
 };
 
 /// What a work–precision run does.
@@ -30,6 +33,11 @@ struct WorkPrecisionDef {
     std::vector<WorkPrecisionMethod> methods;
     double frameInterval = 0; ///< spacing of the frames errors are sampled at (0: span/100)
     int repeats = 1;          ///< timed runs after the warm-up; the wall time is their median
+    /// f evaluations one method's sweep may spend in all, extension included (a count, not a
+    /// time: the same sweep on every machine). A point is not started when its expected cost
+    /// (the last one's times the step ratio) would pass it.
+    std::int64_t evaluationBudget = 4'000'000;
+    int maxPoints = 16;       ///< points of one method, extension included
 };
 
 /// One run of the sweep.
@@ -55,16 +63,12 @@ struct WorkPrecisionPoint {
 struct WorkPrecisionResult {
     std::string reference;     ///< "exact" or "<method> at <tol>"
     bool referenceOk = false;  ///< false when the reference solve itself failed
-    int referenceSolves = 0;   ///< reference computations made: one per run
-    std::vector<WorkPrecisionPoint> points;
-};
-
-/// The slope of log(final error) against log(h) of one fixed-step method (the convergence view).
-struct OrderFit {
-    int methodIndex = 0;
-    std::string method;
-    double slope = 0;          ///< least-squares slope: the empirical order (NaN: fewer than 2 points)
-    int pointsUsed = 0;        ///< ok points with a positive finite error
+    int referenceSolves = 0;   ///< reference solves made (each level: the reference and its check)
+    double referenceTolerance = 0;  ///< of the reference the errors are measured against (0: exact)
+    double referenceFinalError = 0; ///< its own estimated error at t1, ‖·‖∞ (0: exact)
+    double referenceMaxError = 0;   ///< its own estimated largest error over the frames, ‖·‖∞
+    double solutionScale = 0;       ///< max over the reference's frames of ‖x‖∞
+    std::vector<WorkPrecisionPoint> points; ///< each method's sweep in order, extension after it
 };
 
 /// The solver of one point: base with h (fixed-step) or the tolerance (atol = rtol, or tol) set to value.
@@ -86,11 +90,12 @@ double currentSetting(const SolverDef &solver);
 /// reference solve runs at 10⁻¹⁰). Empty (count 0) when v is not positive.
 SweepDef sweepAround(const SolverDef &solver);
 
-/// Runs every method over its sweep on (system, ivp), against one reference computed once.
+/// Runs every method over its sweep on (system, ivp), against one reference with its own error
+/// estimated (estimatedReference, first at kReferenceTolerance). A method that extends continues
+/// its sweep toward small h or tight tolerances until fitOrder finds its asymptotic stretch, within
+/// def's budget; when its finest points are at the reference's accuracy, the reference is tightened
+/// (÷10, down to kTightestReferenceTolerance) and every point measured again.
 WorkPrecisionResult runWorkPrecision(const System &system, const InitialValueProblem &ivp,
                                      const WorkPrecisionDef &def);
-
-/// Fits the empirical order of each fixed-step method of result (least squares over its ok points).
-std::vector<OrderFit> fitOrders(const WorkPrecisionResult &result);
 
 } // namespace fieldlab
