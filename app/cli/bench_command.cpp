@@ -11,6 +11,7 @@
 #include "render/scene_export.h"
 
 #include "fieldlab/methods.h"
+#include "fieldlab/order_fit.h"
 #include "fieldlab/scene_file.h"
 #include "fieldlab/work_precision.h"
 
@@ -61,6 +62,10 @@ SolverDef methodDefaults(const std::string &name)
     SolverDef def = defaultSolverDef();
     def.method = name;
     def.adaptive = adaptiveByDefault(*info);
+    // As `solve` without --h: an adaptive run chooses its own first step, so that the same method
+    // at the same tolerance costs the same f evaluations in both commands.
+    if (def.adaptive)
+        def.h = 0;
     return def;
 }
 
@@ -198,14 +203,25 @@ std::string csvNumber(double v, bool applies = true)
 
 void printJson(const Bench &bench, const WorkPrecisionResult &result, std::ostream &out)
 {
+    const std::vector<OrderFit> fits = fitOrders(result);
     nlohmann::ordered_json doc;
     doc["problem"] = bench.problem;
     doc["reference"] = result.reference;
     doc["reference_ok"] = result.referenceOk;
+    doc["reference_tolerance"] = number(result.referenceTolerance, result.referenceTolerance > 0);
+    doc["reference_error"] = number(result.referenceFinalError);
+    doc["reference_max_error"] = number(result.referenceMaxError);
+    doc["reference_solves"] = result.referenceSolves;
+    doc["solution_scale"] = result.solutionScale;
     doc["t0"] = bench.ivp.t0;
     doc["t1"] = bench.ivp.t1;
+    std::vector<std::string> verdicts(result.points.size());
+    for (const OrderFit &fit : fits)
+        for (std::size_t k = 0; k < fit.points.size(); ++k)
+            verdicts[std::size_t(fit.points[k])] = fitVerdictText(fit.verdicts[k]);
     nlohmann::ordered_json points = nlohmann::ordered_json::array();
-    for (const WorkPrecisionPoint &p : result.points)
+    for (std::size_t i = 0; i < result.points.size(); ++i) {
+        const WorkPrecisionPoint &p = result.points[i];
         points.push_back({{"method", p.method},
                           {"h", number(p.parameter, !p.adaptive)},
                           {"tol", number(p.parameter, p.adaptive)},
@@ -219,13 +235,30 @@ void printJson(const Bench &bench, const WorkPrecisionResult &result, std::ostre
                           {"series", bench.styles[std::size_t(p.methodIndex)].name.toStdString()},
                           {"accepted", p.accepted},
                           {"rejected", p.rejected},
-                          {"message", p.message}});
+                          {"message", p.message},
+                          {"fit", verdicts[i]}});
+    }
     doc["points"] = std::move(points);
     nlohmann::ordered_json orders = nlohmann::ordered_json::array();
-    for (const OrderFit &fit : fitOrders(result))
-        orders.push_back({{"series", bench.styles[std::size_t(fit.methodIndex)].name.toStdString()},
-                          {"slope", number(fit.slope)},
-                          {"points", fit.pointsUsed}});
+    for (const OrderFit &fit : fits) {
+        const QString &series = bench.styles[std::size_t(fit.methodIndex)].name;
+        nlohmann::ordered_json used = nlohmann::ordered_json::array(), left = nlohmann::ordered_json::array();
+        for (std::size_t k = 0; k < fit.points.size(); ++k) {
+            if (fit.verdicts[k] == FitVerdict::Used)
+                used.push_back(fit.points[k]);
+            else
+                left.push_back({{"point", fit.points[k]}, {"reason", fitVerdictText(fit.verdicts[k])}});
+        }
+        orders.push_back({{"series", series.toStdString()},
+                          {"method", fit.method},
+                          {"nominal_order", fit.nominalOrder},
+                          {"against", fit.adaptive ? "1/f_evals" : "h"},
+                          {"asymptotic", fit.asymptotic},
+                          {"fitted_order", number(fit.order, fit.asymptotic)},
+                          {"label", fitLabel(series, fit).toStdString()},
+                          {"points_used", std::move(used)},
+                          {"left_out", std::move(left)}});
+    }
     doc["orders"] = std::move(orders);
     out << jsonText(doc, 2) << "\n";
 }
@@ -243,25 +276,33 @@ void printCsv(const WorkPrecisionResult &result, std::ostream &out)
 void printTable(const Bench &bench, const WorkPrecisionResult &result, std::ostream &out)
 {
     out << bench.problem << ", t from " << bench.ivp.t0 << " to " << bench.ivp.t1 << "; errors against "
-        << result.reference << (result.referenceOk ? "" : " (the reference solve failed)") << "\n\n";
+        << result.reference << (result.referenceOk ? "" : " (the reference solve failed)");
+    if (result.referenceOk && result.referenceTolerance > 0)
+        out << ", its own error about " << cell(result.referenceFinalError) << " at t1";
+    out << "\n\n";
+    const std::vector<OrderFit> fits = fitOrders(result);
+    std::vector<FitVerdict> verdicts(result.points.size(), FitVerdict::Used);
+    for (const OrderFit &fit : fits)
+        for (std::size_t k = 0; k < fit.points.size(); ++k)
+            verdicts[std::size_t(fit.points[k])] = fit.verdicts[k];
     const int w = 11;
     out << std::left << std::setw(20) << "method" << std::right;
     for (const char *head : {"h", "tol", "error", "max error", "f evals", "jacobians", "LU", "wall s"})
         out << std::setw(w) << head;
-    out << "  status\n";
-    for (const WorkPrecisionPoint &p : result.points) {
+    out << "  status, fit\n";
+    for (std::size_t i = 0; i < result.points.size(); ++i) {
+        const WorkPrecisionPoint &p = result.points[i];
         out << std::left << std::setw(20) << bench.styles[std::size_t(p.methodIndex)].name.toStdString() << std::right
             << std::setw(w) << cell(p.parameter, !p.adaptive) << std::setw(w) << cell(p.parameter, p.adaptive)
             << std::setw(w) << cell(p.finalError) << std::setw(w) << cell(p.maxError) << std::setw(w) << p.fEvals
             << std::setw(w) << p.jacobianEvals << std::setw(w) << p.luDecompositions << std::setw(w)
-            << cell(p.wallSeconds) << "  " << runStatusName(p.status) << "\n";
+            << cell(p.wallSeconds) << "  " << runStatusName(p.status) << ", " << fitVerdictText(verdicts[i]) << "\n";
     }
-    const std::vector<OrderFit> fits = fitOrders(result);
     if (!fits.empty()) {
-        out << "\nfitted order (slope of log error against log h):";
+        out << "\nfitted order (slope of log error against log h, or against log 1/f evals when adaptive,"
+               " over the asymptotic range only):\n";
         for (const OrderFit &fit : fits)
-            out << " " << bench.styles[std::size_t(fit.methodIndex)].name.toStdString() << " " << cell(fit.slope);
-        out << "\n";
+            out << "  " << fitLabel(bench.styles[std::size_t(fit.methodIndex)].name, fit).toStdString() << "\n";
     }
 }
 
@@ -274,11 +315,18 @@ int runBench(const std::vector<std::string> &argList, std::ostream &out, std::os
     if (args.has("help")) {
         out << "usage: fieldlab-cli bench (--scene FILE | --preset NAME --x0 … --t1 …) [--methods a,b,…] [--seed N]\n"
                "                          [--sweep FROM:TO:COUNT] [--format table|csv|json] [--plot OUT.png|OUT.svg]\n\n"
-               "Sweeps each method over h (fixed steps) or the tolerance (adaptive) and prints the error at t1\n"
-               "against one reference (the exact solution, or a tight solve) with what each run cost.\n"
-               "Without --sweep a scene's integrator is swept around its own setting (h from 4h to h/8,\n"
-               "the tolerance from 1e3 to 1e-3 times its own), a named method over h from span/20 to\n"
-               "span/640 or the tolerance from 1e-3 to 1e-9. Failed runs stay in the table with their status.\n\n"
+               "Sweeps each method over h (fixed steps) or the tolerance (adaptive) and prints the error at t1,\n"
+               "the max norm ||x(t1) - x_ref(t1)||_inf (the largest component), against one reference (the\n"
+               "exact solution, or a dopri5 or radau5 solve at 1e-10 whose own error is estimated from a second\n"
+               "solve at 1e-9), with what each run cost. Without --sweep a scene's integrator is swept around\n"
+               "its own setting (h from 4h to h/8, the tolerance from 1e3 to 1e-3 times its own), a named\n"
+               "method over h from span/20 to span/640 or the tolerance from 1e-3 to 1e-9; then the sweep\n"
+               "continues (h halved, the tolerance tightened) until the method's order shows, within 4e6 f\n"
+               "evaluations and 16 points a method, the reference tightened to 1e-13 where the errors reach it.\n"
+               "The fitted order is the slope over the asymptotic range only (consecutive slopes within 0.2,\n"
+               "four points at least), beside the method's order; points left out say why (diverged, at the\n"
+               "reference's accuracy, at round-off, ...). Adaptive runs choose their first step, as solve does.\n"
+               "Failed runs stay in the table with their status.\n\n"
             << optionsHelp(specs);
         return kExitOk;
     }
@@ -303,6 +351,7 @@ int runBench(const std::vector<std::string> &argList, std::ostream &out, std::os
         const SweepDef sweep = parseSweep(args.value("sweep"));
         for (WorkPrecisionMethod &m : bench.def.methods) {
             m.sweep = sweep;
+            m.extend = false; // the sweep asked for, exactly
             // A point the core would refuse (rtol below 100 ε) is refused here, not run.
             for (double value : sweepValues(sweep))
                 if (auto refused = validateSolverDef(pointSolver(m.solver, value)))

@@ -15,6 +15,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
 
 namespace {
@@ -54,7 +55,10 @@ private slots:
         QCOMPARE(doc["problem"].toString(), QString("preset rotation"));
         QCOMPARE(doc["reference"].toString(), QString("exact"));
         const QJsonArray points = doc["points"].toArray();
-        QCOMPARE(points.size(), 6 + 6 + 7); // the default sweeps: 6 values of h, 7 tolerances
+        // The default sweeps (6 values of h, 7 tolerances) come first; each may continue past them
+        // until its order shows.
+        QVERIFY(pointsOf(doc, "euler").size() >= 6 && pointsOf(doc, "rk4").size() >= 6);
+        QVERIFY(pointsOf(doc, "dopri5").size() >= 7);
         for (const QJsonValue &v : points) {
             const QJsonObject p = v.toObject();
             for (const char *key : {"method", "h", "tol", "error", "max_error", "f_evals", "jacobian_evals",
@@ -105,9 +109,9 @@ private slots:
         const QList<QByteArray> lines = csv.out.trimmed().split('\n');
         QCOMPARE(lines.first(), QByteArray("method,h,tol,error,max_error,f_evals,jacobian_evals,lu_decompositions,"
                                            "wall_seconds,status"));
-        QCOMPARE(lines.size(), 1 + 6 + 7);
+        QVERIFY(lines.size() >= 1 + 6 + 7);
         QVERIFY(lines[1].startsWith("midpoint,0.5,,")); // span/20, no tolerance
-        QVERIFY(lines[7].startsWith("dopri5,,0.001,"));
+        QCOMPARE(int(std::count_if(lines.begin(), lines.end(), [](const QByteArray &l) { return l.startsWith("dopri5,,0.001,"); })), 1);
         for (int i = 1; i < lines.size(); ++i)
             QCOMPARE(lines[i].split(',').size(), 10);
 
@@ -115,9 +119,9 @@ private slots:
         QCOMPARE(table.exitCode, 0);
         const QString text = QString::fromUtf8(table.out);
         QVERIFY(text.contains("errors against exact"));
-        QCOMPARE(text.count(QRegularExpression("^midpoint ", QRegularExpression::MultilineOption)), 6);
-        QCOMPARE(text.count(QRegularExpression("^dopri5 ", QRegularExpression::MultilineOption)), 7);
-        QVERIFY(text.contains(QRegularExpression("fitted order .*: midpoint 2\\.0\\d")));
+        QVERIFY(text.count(QRegularExpression("^midpoint ", QRegularExpression::MultilineOption)) >= 6);
+        QVERIFY(text.count(QRegularExpression("^dopri5 ", QRegularExpression::MultilineOption)) >= 7);
+        QVERIFY2(text.contains(QRegularExpression("midpoint: 2\\.0\\d \\(order 2\\)")), table.out.constData());
     }
 
     void sceneUsesItsSeedSpanAndIntegrators()
@@ -126,11 +130,12 @@ private slots:
         QVERIFY2(o.exitCode == 0, o.err.constData());
         const QJsonObject doc = QJsonDocument::fromJson(o.out).object();
         QCOMPARE(doc["problem"].toString(), QString("Arenstorf orbit: fixed steps versus adaptive"));
-        QCOMPARE(doc["reference"].toString(), QString("dopri5 at 1e-10"));
+        // dopri5 at 1e-10 first, tightened as the sweeps reached its accuracy.
+        QVERIFY2(doc["reference"].toString().startsWith("dopri5 at 1e-1"), qPrintable(doc["reference"].toString()));
         QCOMPARE(doc["t1"].toDouble(), 17.065216560157964);
         const auto rk4 = pointsOf(doc, "rk4"), dopri5 = pointsOf(doc, "dopri5");
-        QCOMPARE(rk4.size(), 6);
-        QCOMPARE(dopri5.size(), 7);
+        QVERIFY(rk4.size() >= 6);
+        QVERIFY(dopri5.size() >= 7);
         // Swept through the scene's own settings: rk4's h = 0.01 third, dopri5's 1e-7 fifth (the
         // decades from 1e-3 down to 1e-9, as tight as a sweep goes against a 1e-10 reference).
         QVERIFY(std::abs(rk4[2]["h"].toDouble() / 0.01 - 1) < 1e-9);

@@ -21,6 +21,7 @@ namespace {
 // Sizes in pixels of the picture: at 1200×800 as large as the window's plot at 11–14 pt.
 constexpr double kFontPixels = 15, kTitlePixels = 19;
 constexpr double kLineWidth = 2.5, kMarkerRadius = 3.5, kRingRadius = 9, kRingWidth = 3;
+constexpr double kOutlierSize = 12;
 constexpr double kTickLength = 6, kSampleLength = 36, kLegendGap = 14, kLegendPadding = 10;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -62,6 +63,16 @@ QStringList uniqueNames(const std::vector<std::string> &methods)
     return names;
 }
 
+QString fitLabel(const QString &name, const OrderFit &fit)
+{
+    if (!fit.asymptotic)
+        return QCoreApplication::translate("CostPlot", "%1: no asymptotic range in this sweep").arg(name);
+    const QString order = QString::number(fit.order, 'f', 2);
+    if (fit.nominalOrder <= 0)
+        return QCoreApplication::translate("CostPlot", "%1: %2").arg(name, order);
+    return QCoreApplication::translate("CostPlot", "%1: %2 (order %3)").arg(name, order).arg(fit.nominalOrder);
+}
+
 std::vector<CostCurve> costCurves(const WorkPrecisionResult &result, const std::vector<CurveStyle> &styles)
 {
     std::vector<CostCurve> curves(styles.size());
@@ -70,6 +81,22 @@ std::vector<CostCurve> costCurves(const WorkPrecisionResult &result, const std::
         curves[i].name = styles[i].name;
         curves[i].color = styles[i].color;
     }
+    std::vector<bool> outlier(result.points.size(), false);
+    for (const OrderFit &fit : fitOrders(result)) {
+        for (std::size_t k = 0; k < fit.points.size(); ++k)
+            outlier[std::size_t(fit.points[k])] = isOutlier(fit.verdicts[k]);
+        if (fit.methodIndex < 0 || std::size_t(fit.methodIndex) >= curves.size())
+            continue;
+        CostCurve &c = curves[std::size_t(fit.methodIndex)];
+        c.label = fitLabel(c.name, fit);
+        if (fit.asymptotic) {
+            // Positions among the method's points are the curve's indices: both in sweep order.
+            c.fitFrom = fit.coarsestUsed;
+            c.fitTo = fit.finestUsed;
+            c.fitError[0] = fit.fittedError(result.points[std::size_t(fit.points[std::size_t(c.fitFrom)])]);
+            c.fitError[1] = fit.fittedError(result.points[std::size_t(fit.points[std::size_t(c.fitTo)])]);
+        }
+    }
     for (const WorkPrecisionPoint &p : result.points) {
         if (p.methodIndex < 0 || std::size_t(p.methodIndex) >= curves.size())
             continue;
@@ -77,6 +104,7 @@ std::vector<CostCurve> costCurves(const WorkPrecisionResult &result, const std::
         c.fEvals << double(p.fEvals);
         c.seconds << p.wallSeconds;
         c.error << (p.ok() ? p.finalError : kInf);
+        c.outlier << outlier[std::size_t(&p - result.points.data())];
         // The point nearest the integrator's own setting, in ratio, within 1 %.
         const double current = styles[std::size_t(p.methodIndex)].current;
         if (current > 0) {
@@ -96,7 +124,8 @@ CostPlotTexts costPlotTexts(CostAxis axis)
             axis == CostAxis::WallTime ? QCoreApplication::translate("CostPlot", "wall time, s")
                                        : QCoreApplication::translate("CostPlot", "f evaluations"),
             QCoreApplication::translate("CostPlot", "error at t1, ‖x − x_ref‖∞"),
-            QCoreApplication::translate("CostPlot", "current settings")};
+            QCoreApplication::translate("CostPlot", "current settings"),
+            QCoreApplication::translate("CostPlot", "diverged or failed (at the edge)")};
 }
 
 QString currentSettingsOf(const QString &curveName)
@@ -110,13 +139,16 @@ CostPlot::CostPlot(std::vector<CostCurve> curves, CostAxis axis)
     double costLo = kInf, costHi = -kInf, errorLo = kInf, errorHi = -kInf;
     for (const CostCurve &curve : m_curves) {
         const QVector<double> &cost = costs(curve, m_axis);
-        for (int i = 0; i < std::min(cost.size(), curve.error.size()); ++i)
-            if (drawable(cost[i], curve.error[i])) {
-                costLo = std::min(costLo, cost[i]);
-                costHi = std::max(costHi, cost[i]);
+        for (int i = 0; i < std::min(cost.size(), curve.error.size()); ++i) {
+            if (onAxes(curve, m_axis, i)) {
                 errorLo = std::min(errorLo, curve.error[i]);
                 errorHi = std::max(errorHi, curve.error[i]);
             }
+            if (onAxes(curve, m_axis, i) || markedOutlier(curve, m_axis, i)) {
+                costLo = std::min(costLo, cost[i]);
+                costHi = std::max(costHi, cost[i]);
+            }
+        }
     }
     m_view.x = decades(costLo, costHi);
     m_view.y = decades(errorLo, errorHi);
@@ -133,23 +165,39 @@ const QVector<double> &CostPlot::costs(const CostCurve &curve, CostAxis axis)
     return axis == CostAxis::WallTime ? curve.seconds : curve.fEvals;
 }
 
-bool CostPlot::ringed(const CostCurve &curve, CostAxis axis)
+bool CostPlot::onAxes(const CostCurve &curve, CostAxis axis, int i)
 {
     const QVector<double> &cost = costs(curve, axis);
-    return curve.current >= 0 && curve.current < std::min(cost.size(), curve.error.size()) &&
-           drawable(cost[curve.current], curve.error[curve.current]);
+    return i >= 0 && i < std::min(cost.size(), curve.error.size()) && drawable(cost[i], curve.error[i]) &&
+           !(i < curve.outlier.size() && curve.outlier[i]);
+}
+
+bool CostPlot::markedOutlier(const CostCurve &curve, CostAxis axis, int i)
+{
+    const QVector<double> &cost = costs(curve, axis);
+    return i >= 0 && i < std::min(cost.size(), curve.outlier.size()) && curve.outlier[i] && std::isfinite(cost[i]) &&
+           cost[i] > 0;
+}
+
+bool CostPlot::ringed(const CostCurve &curve, CostAxis axis)
+{
+    return onAxes(curve, axis, curve.current);
 }
 
 QStringList CostPlot::legendNames() const
 {
     QStringList names;
-    bool rings = false;
+    bool rings = false, outliers = false;
     for (const CostCurve &curve : m_curves) {
-        names << curve.name;
+        names << (curve.label.isEmpty() ? curve.name : curve.label);
         rings |= ringed(curve, m_axis);
+        for (int i = 0; i < curve.outlier.size(); ++i)
+            outliers |= markedOutlier(curve, m_axis, i);
     }
     if (rings)
         names << m_texts.currentSettings;
+    if (outliers)
+        names << m_texts.outliers;
     return names;
 }
 
@@ -194,13 +242,22 @@ void CostPlot::paint(QPainter &painter, const QRectF &target) const
     const ViewTransform view(m_view, plot);
     paintAxes(painter, plot, target);
     for (const CostCurve &curve : m_curves) {
-        // The sweep's order is the curve's (a sweep is not sorted by cost); failed points are left
-        // out, as the window's plot leaves them.
+        // The sweep's order is the curve's (a sweep is not sorted by cost); outliers are not on
+        // the line, but marked at the top edge, as the window's plot marks them.
         const QVector<double> &cost = costs(curve, m_axis);
         QPolygonF line;
         for (int i = 0; i < std::min(cost.size(), curve.error.size()); ++i)
-            if (drawable(cost[i], curve.error[i]))
+            if (onAxes(curve, m_axis, i))
                 line << view.toPixel(cost[i], curve.error[i]);
+            else if (markedOutlier(curve, m_axis, i))
+                paintOutlier(painter, QPointF(view.toPixel(cost[i], m_view.y[1]).x(), plot.top()), curve.color);
+        if (curve.fitFrom >= 0 && curve.fitTo >= 0 && curve.fitFrom < cost.size() && curve.fitTo < cost.size() &&
+            drawable(cost[curve.fitFrom], curve.fitError[0]) && drawable(cost[curve.fitTo], curve.fitError[1])) {
+            // The fitted line over exactly its stretch, dashed beside the measured polyline.
+            painter.setPen(QPen(curve.color.darker(140), kLineWidth * 0.8, Qt::DashLine, Qt::FlatCap));
+            painter.drawLine(view.toPixel(cost[curve.fitFrom], curve.fitError[0]),
+                             view.toPixel(cost[curve.fitTo], curve.fitError[1]));
+        }
         painter.setPen(QPen(curve.color, kLineWidth, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
         painter.setBrush(Qt::NoBrush);
         painter.drawPolyline(line);
@@ -300,6 +357,8 @@ void CostPlot::paintLegend(QPainter &p, const QRectF &plot) const
             p.setPen(Qt::NoPen);
             p.setBrush(color);
             p.drawEllipse(sample, kMarkerRadius, kMarkerRadius);
+        } else if (names[i] == m_texts.outliers) {
+            paintOutlier(p, sample + QPointF(0, -kOutlierSize / 2), Qt::black);
         } else { // the rings' entry
             p.setPen(QPen(Qt::black, kRingWidth));
             p.setBrush(Qt::NoBrush);
@@ -308,6 +367,15 @@ void CostPlot::paintLegend(QPainter &p, const QRectF &plot) const
         p.setPen(kInk);
         p.drawText(QPointF(box.left() + kLegendPadding + kSampleLength + 8, y + metrics.ascent() / 2 - 1), names[i]);
     }
+}
+
+void CostPlot::paintOutlier(QPainter &p, const QPointF &edge, const QColor &color)
+{
+    // A hollow triangle hanging from the edge, pointing up and out: "off the top of the axes".
+    const QPolygonF triangle{edge, edge + QPointF(-kOutlierSize / 2, kOutlierSize), edge + QPointF(kOutlierSize / 2, kOutlierSize)};
+    p.setPen(QPen(color, 2.0));
+    p.setBrush(Qt::white);
+    p.drawPolygon(triangle);
 }
 
 bool exportCostPlot(const CostPlot &plot, const QString &fileName, const QSize &size, QString *error)
