@@ -27,6 +27,22 @@
         <source>%1: current settings</source>
         <translation>%1&#xa0;: réglages actuels</translation>
     </message>
+    <message>
+        <source>%1: no asymptotic range in this sweep</source>
+        <translation>%1&#xa0;: pas de régime asymptotique dans ce balayage</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1&#xa0;: %2</translation>
+    </message>
+    <message>
+        <source>%1: %2 (order %3)</source>
+        <translation>%1&#xa0;: %2 (ordre %3)</translation>
+    </message>
+    <message>
+        <source>diverged or failed (at the edge)</source>
+        <translation>divergé ou échoué (au bord)</translation>
+    </message>
 </context>
 <context>
     <name>Gallery</name>
@@ -783,14 +799,6 @@ en (%2)</translation>
 </context>
 <context>
     <name>fieldlab::ConvergencePlot</name>
-    <message>
-        <source>%1: slope %2</source>
-        <translation>%1&#xa0;: pente %2</translation>
-    </message>
-    <message>
-        <source>%1: slope n/a</source>
-        <translation>%1&#xa0;: pente indéterminée</translation>
-    </message>
     <message>
         <source>Convergence</source>
         <translation>Convergence</translation>

@@ -25,6 +25,7 @@ fieldlab_add_qtest(test_ui_exports SOURCES test_exports.cpp ui_support.h LIBS fi
 fieldlab_add_qtest(test_ui_plots SOURCES test_plots.cpp LIBS fieldlab_widgets)
 
 fieldlab_add_qtest(test_ui_analysis_dock SOURCES test_analysis_dock.cpp ui_support.h LIBS fieldlab_widgets)
+fieldlab_add_qtest(test_ui_analysis_dock_size SOURCES test_analysis_dock_size.cpp LIBS fieldlab_widgets)
 
 fieldlab_add_qtest(test_ui_render_pixels SOURCES test_render_pixels.cpp LIBS fieldlab_render)
 

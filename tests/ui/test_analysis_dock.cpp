@@ -43,6 +43,15 @@ void keepWindow(QWidget *window, const QString &name)
         QVERIFY(window->grab().save(dir + "/" + name + ".png"));
 }
 
+/// The legend's names without their fits ("rk4: 3.98 (order 4)" → "rk4").
+QStringList methodsOf(const QStringList &names)
+{
+    QStringList methods;
+    for (const QString &name : names)
+        methods << name.section(QStringLiteral(": "), 0, 0);
+    return methods;
+}
+
 } // namespace
 
 class TestAnalysisDock : public QObject {
@@ -78,7 +87,7 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(!m_dock->accuracyPlot()->seriesNames().isEmpty(), kComputeTimeoutMs);
         QCOMPARE(m_dock->sweepsStarted(), 1);
         QCOMPARE(m_dock->trajectoryRunsStarted(), 0);
-        QCOMPARE(m_dock->accuracyPlot()->seriesNames(),
+        QCOMPARE(methodsOf(m_dock->accuracyPlot()->seriesNames()),
                  QStringList({"euler", "implicit-euler", "rk4", "implicit-midpoint", "current settings"}));
         // Every curve rings the integrator's own h (0.05, 0.05, 0.3, 0.3: the third of its sweep).
         int rings = 0;
@@ -178,7 +187,7 @@ private slots:
         toggle->trigger();
         QVERIFY(dock->isVisible());
         QTRY_VERIFY_WITH_TIMEOUT(!dock->accuracyPlot()->seriesNames().isEmpty(), kComputeTimeoutMs);
-        QCOMPARE(dock->accuracyPlot()->seriesNames(),
+        QCOMPARE(methodsOf(dock->accuracyPlot()->seriesNames()),
                  QStringList({"euler", "rk4", "implicit-euler", "implicit-midpoint", "current settings"}));
         dock->setCurrentTab(AnalysisDock::StabilityTab);
         QTRY_VERIFY_WITH_TIMEOUT(dock->stabilityPlot()->method() == "euler", kComputeTimeoutMs);

@@ -20,6 +20,7 @@
 #include <QSignalSpy>
 #include <QSvgRenderer>
 #include <QTemporaryDir>
+#include <QRegularExpression>
 #include <QTest>
 
 #include <cmath>
@@ -34,6 +35,7 @@ WorkPrecisionMethod method(const std::string &name, bool adaptive, SweepDef swee
     m.solver.method = name;
     m.solver.adaptive = adaptive;
     m.sweep = sweep;
+    m.extend = false; // the sweeps below are the ones the tests count
     return m;
 }
 
@@ -90,9 +92,18 @@ private slots:
         std::vector<CurveStyle> s = styles({"euler", "midpoint", "rk4", "dopri5"});
         s[2].current = 0.05;  // rk4's third h: 0.2 · 2^−2
         s[3].current = 1e-6;  // dopri5's fourth tolerance
-        plot.setCurves(costCurves(m_run, s));
-        QCOMPARE(plot.seriesNames(), QStringList({"euler", "midpoint", "rk4", "dopri5", "current settings"}));
-        QCOMPARE(plot.plot()->graphCount(), 4 + 2 + 1);
+        const std::vector<CostCurve> curves = costCurves(m_run, s);
+        plot.setCurves(curves);
+        // Each curve named with its fit ("rk4: 4.00 (order 4)"), and a dashed line per fit.
+        QStringList labels;
+        int fits = 0;
+        for (const CostCurve &c : curves) {
+            labels << c.label;
+            QVERIFY2(c.label.startsWith(c.name + ": "), qPrintable(c.label));
+            fits += c.fitFrom >= 0;
+        }
+        QCOMPARE(plot.seriesNames(), labels + QStringList({"current settings"}));
+        QCOMPARE(plot.plot()->graphCount(), 4 + fits + 2 + 1);
         const QCPGraph *ring = graphNamed(plot.plot(), "rk4: current settings");
         QVERIFY(ring != nullptr);
         QCOMPARE(ring->dataCount(), 1);
@@ -106,14 +117,14 @@ private slots:
         QVERIFY(graphNamed(plot.plot(), "dopri5: current settings") != nullptr);
         QCOMPARE(plot.plot()->xAxis->label(), QString("f evaluations"));
         // Every point is ok here: each curve has all of its sweep.
-        QCOMPARE(graphNamed(plot.plot(), "euler")->dataCount(), 5);
-        QCOMPARE(graphNamed(plot.plot(), "dopri5")->dataCount(), 7);
+        QCOMPARE(graphNamed(plot.plot(), curves[0].label)->dataCount(), 5);
+        QCOMPARE(graphNamed(plot.plot(), curves[3].label)->dataCount(), 7);
 
         plot.setCostAxis(AccuracyCostPlot::CostAxis::WallTime);
         QCOMPARE(plot.plot()->xAxis->label(), QString("wall time, s"));
         // The curves are rebuilt for the new axis: the old graphs are deleted (ring dangles), the
         // same set is there again.
-        QCOMPARE(plot.plot()->graphCount(), 4 + 2 + 1);
+        QCOMPARE(plot.plot()->graphCount(), 4 + fits + 2 + 1);
         ring = graphNamed(plot.plot(), "rk4: current settings");
         QVERIFY(ring != nullptr);
         QCOMPARE(ring->data()->at(0)->key, rk4->wallSeconds);
@@ -130,12 +141,16 @@ private slots:
         int failed = 0, drawable = 0; // (an error of exactly 0 has no place on a log axis either)
         for (const WorkPrecisionPoint &p : run.points) {
             failed += p.status == RunStatus::NonFinite;
-            drawable += p.ok() && p.finalError > 0 && std::isfinite(p.finalError);
+            // A finite error past 10³ × (1 + max‖x‖) has diverged too: marked at the edge, not drawn.
+            drawable += p.ok() && p.finalError > 0 && p.finalError <= 1e3 * (1 + run.solutionScale);
         }
         QVERIFY(failed >= 2); // h = 0.1 and 0.05: |R| = 9 and 4
         AccuracyCostPlot plot;
-        plot.setCurves(costCurves(run, styles({"euler"})));
-        QCOMPARE(graphNamed(plot.plot(), "euler")->dataCount(), drawable);
+        const std::vector<CostCurve> curves = costCurves(run, styles({"euler"}));
+        plot.setCurves(curves);
+        QCOMPARE(graphNamed(plot.plot(), curves[0].label)->dataCount(), drawable);
+        // The failed points are marked at the top edge, with their legend entry.
+        QVERIFY(plot.seriesNames().contains("diverged or failed (at the edge)"));
     }
 
     void convergencePrintsTheFittedSlopesBesideTheGuides()
@@ -146,13 +161,23 @@ private slots:
         plot.setCurves(curves);
         QStringList expected;
         for (const ConvergenceCurve &c : curves)
-            expected << QString("%1: slope %2").arg(c.name).arg(c.slope, 0, 'f', 2);
+            expected << c.label;
         expected << "guide: slope 1" << "guide: slope 2" << "guide: slope 4" << "guide: slope 5";
         QCOMPARE(plot.seriesNames(), expected);
-        // The printed slopes are the orders (METHODS.md §2): 1, 2, 4 within 0.15.
-        QVERIFY(std::abs(curves[0].slope - 1) < 0.15);
-        QVERIFY(std::abs(curves[1].slope - 2) < 0.15);
-        QVERIFY(std::abs(curves[2].slope - 4) < 0.15);
+        // The printed orders are the methods' (METHODS.md §2): 1, 2, 4 within 0.15, each beside
+        // its nominal order, its line drawn over exactly its stretch.
+        const int nominal[3] = {1, 2, 4};
+        for (int i = 0; i < 3; ++i) {
+            const QRegularExpressionMatch m =
+                QRegularExpression(R"(^\S+: (\d\.\d\d) \(order (\d)\)$)").match(curves[std::size_t(i)].label);
+            QVERIFY2(m.hasMatch(), qPrintable(curves[std::size_t(i)].label));
+            QVERIFY2(std::abs(m.captured(1).toDouble() - nominal[i]) < 0.15, qPrintable(curves[std::size_t(i)].label));
+            QCOMPARE(m.captured(2).toInt(), nominal[i]);
+            QVERIFY(curves[std::size_t(i)].fitted);
+            QVERIFY(curves[std::size_t(i)].fitH[0] > curves[std::size_t(i)].fitH[1]);
+            QVERIFY(curves[std::size_t(i)].fitH[0] <= curves[std::size_t(i)].h.front());
+            QVERIFY(curves[std::size_t(i)].fitH[1] >= curves[std::size_t(i)].h.back());
+        }
         // A guide of slope p falls by 2^p per halving of h.
         const QCPGraph *guide = graphNamed(plot.plot(), "guide: slope 4");
         const auto a = guide->data()->at(0), b = guide->data()->at(1);

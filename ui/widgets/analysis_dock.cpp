@@ -16,6 +16,7 @@
 #include <QFileDialog>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QMainWindow>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QTabWidget>
@@ -204,7 +205,11 @@ AnalysisDock::AnalysisDock(QWidget *parent)
         m_costAxis->setEnabled(currentTab() == AccuracyTab);
         refresh();
     });
-    connect(this, &QDockWidget::visibilityChanged, this, [this](bool) { refresh(); });
+    connect(this, &QDockWidget::visibilityChanged, this, [this](bool visible) {
+        if (visible)
+            openAtUsableSize();
+        refresh();
+    });
     connect(&m_sweepWatcher, &QFutureWatcherBase::finished, this, &AnalysisDock::showSweep);
     connect(&m_trajectoryWatcher, &QFutureWatcherBase::finished, this, &AnalysisDock::showTrajectories);
     connect(&m_stabilityWatcher, &QFutureWatcherBase::finished, this, &AnalysisDock::showStability);
@@ -270,6 +275,33 @@ void AnalysisDock::setAnimationTime(double t)
     m_time = t;
     if (tabVisible(StabilityTab))
         startStability();
+}
+
+void AnalysisDock::openAtUsableSize()
+{
+    auto *window = qobject_cast<QMainWindow *>(parentWidget());
+    if (m_sized || window == nullptr || isFloating())
+        return;
+    m_sized = true;
+    const int wanted = window->height() * 60 / 100;
+    window->resizeDocks({this}, {std::max(width(), std::min(680, window->width() * 45 / 100))}, Qt::Horizontal);
+    window->resizeDocks({this}, {std::max(height(), wanted)}, Qt::Vertical);
+    // Where the docks beside it in the area leave it less than that (their own least heights),
+    // it shares their place as a tab, in front, rather than squeezing its plots to a strip.
+    const Qt::DockWidgetArea area = window->dockWidgetArea(this);
+    int total = height(), others = 0;
+    QDockWidget *neighbour = nullptr;
+    for (QDockWidget *dock : window->findChildren<QDockWidget *>())
+        if (dock != this && dock->isVisible() && !dock->isFloating() && window->dockWidgetArea(dock) == area &&
+            window->tabifiedDockWidgets(dock).isEmpty()) {
+            total += dock->height();
+            others += dock->minimumSizeHint().height();
+            neighbour = neighbour != nullptr ? neighbour : dock;
+        }
+    if (neighbour != nullptr && total - others < wanted) {
+        window->tabifyDockWidget(neighbour, this);
+        raise();
+    }
 }
 
 void AnalysisDock::refresh()

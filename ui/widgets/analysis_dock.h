@@ -73,6 +73,9 @@ signals:
     void tabUpdated(fieldlab::AnalysisDock::Tab tab);
 
 private:
+    /// On the first showing in a window's dock area: at least a usable plot (about 45 % of the
+    /// window's width, at most 680 px, and 60 % of its height), not the strip the area would leave.
+    void openAtUsableSize();
     void refresh();
     bool tabVisible(Tab tab) const;
     void startSweep();
@@ -107,6 +110,7 @@ private:
     std::shared_ptr<const TrajectoryAnalysis> m_trajectories;
     bool m_stabilityPending = false; ///< a request came while one was computing
     int m_warned = -1;               ///< integrator whose row carries the warning (−1: none)
+    bool m_sized = false;            ///< openAtUsableSize has run
 };
 
 } // namespace fieldlab

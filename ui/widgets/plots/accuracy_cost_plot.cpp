@@ -1,6 +1,10 @@
 #include "widgets/plots/accuracy_cost_plot.h"
 
+#include "widgets/plots/work_precision_curves.h"
+
 #include <qcustomplot.h>
+
+#include <cmath>
 
 namespace fieldlab {
 
@@ -30,9 +34,33 @@ void AccuracyCostPlot::rebuild()
     const CostPlotTexts texts = costPlotTexts(m_axis);
     setLabels(texts.title, texts.costLabel, texts.errorLabel);
     bool ringed = false;
+    std::vector<OutlierMarks> outliers;
+    double logSum = 0;
+    int onAxes = 0;
     for (const CostCurve &curve : m_curves) {
         const QVector<double> &cost = CostPlot::costs(curve, m_axis);
-        setLogData(addSeries(curve.name, curve.color), cost, curve.error, true, true);
+        // As the exported picture: outliers off the line, marked at the top edge; the fit dashed
+        // over exactly its stretch.
+        QVector<double> x, y;
+        OutlierMarks marks{nullptr, {}};
+        for (int i = 0; i < std::min(cost.size(), curve.error.size()); ++i) {
+            if (CostPlot::onAxes(curve, m_axis, i)) {
+                x << cost[i];
+                y << curve.error[i];
+                logSum += std::log(curve.error[i]);
+                ++onAxes;
+            } else if (CostPlot::markedOutlier(curve, m_axis, i)) {
+                marks.x << cost[i];
+            }
+        }
+        setLogData(addSeries(curve.label.isEmpty() ? curve.name : curve.label, curve.color), x, y, true, true);
+        if (curve.fitFrom >= 0 && curve.fitTo >= 0 && curve.fitFrom < cost.size() && curve.fitTo < cost.size())
+            addFitLine(addSeries(QString(), curve.color, false), curve.color, {cost[curve.fitFrom], cost[curve.fitTo]},
+                       {curve.fitError[0], curve.fitError[1]});
+        if (!marks.x.isEmpty()) {
+            marks.graph = addSeries(QString(), curve.color, false);
+            outliers.push_back(std::move(marks));
+        }
         // As the exported picture: a ring, and its legend entries, only where the point is drawn.
         if (!CostPlot::ringed(curve, m_axis))
             continue;
@@ -48,7 +76,11 @@ void AccuracyCostPlot::rebuild()
         key->setLineStyle(QCPGraph::lsNone);
         key->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, QPen(Qt::black, 3), Qt::NoBrush, 14));
     }
+    if (!outliers.empty())
+        addOutlierKey(addSeries(texts.outliers, Qt::black));
+    stageOutliers(outliers, onAxes > 0 ? std::exp(logSum / onAxes) : 1.0);
     rescaleAndReplot();
+    pinToTopEdge(plot(), outliers);
 }
 
 } // namespace fieldlab

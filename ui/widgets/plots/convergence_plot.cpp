@@ -1,10 +1,31 @@
 #include "widgets/plots/convergence_plot.h"
 
+#include "widgets/plots/work_precision_curves.h"
+
 #include <qcustomplot.h>
 
 #include <cmath>
 
 namespace fieldlab {
+
+namespace {
+
+/// The geometric mean of the errors on the axes (1 when there is none).
+template <class OnAxes>
+double middleError(const std::vector<ConvergenceCurve> &curves, OnAxes onAxes)
+{
+    double sum = 0;
+    int n = 0;
+    for (const ConvergenceCurve &c : curves)
+        for (int i = 0; i < c.h.size(); ++i)
+            if (onAxes(c, i)) {
+                sum += std::log(c.error[i]);
+                ++n;
+            }
+    return n > 0 ? std::exp(sum / n) : 1.0;
+}
+
+} // namespace
 
 ConvergencePlot::ConvergencePlot(QWidget *parent) : AnalysisPlot(parent)
 {
@@ -14,8 +35,7 @@ ConvergencePlot::ConvergencePlot(QWidget *parent) : AnalysisPlot(parent)
 
 QString ConvergencePlot::curveName(const ConvergenceCurve &curve)
 {
-    return std::isfinite(curve.slope) ? tr("%1: slope %2").arg(curve.name).arg(curve.slope, 0, 'f', 2)
-                                      : tr("%1: slope n/a").arg(curve.name);
+    return curve.label.isEmpty() ? curve.name : curve.label;
 }
 
 void ConvergencePlot::setCurves(const std::vector<ConvergenceCurve> &curves)
@@ -24,10 +44,13 @@ void ConvergencePlot::setCurves(const std::vector<ConvergenceCurve> &curves)
     setLabels(tr("Convergence"), tr("step size h"),
               tr("error at t1, ‖x − x_ref‖∞"));
     // The guides pass through the geometric mean of the errors at the largest h of all curves.
+    auto onAxes = [](const ConvergenceCurve &c, int i) {
+        return std::isfinite(c.error[i]) && c.error[i] > 0 && !(i < c.outlier.size() && c.outlier[i]);
+    };
     double hMax = 0, hMin = INFINITY;
     for (const ConvergenceCurve &c : curves)
         for (int i = 0; i < c.h.size(); ++i)
-            if (std::isfinite(c.error[i]) && c.error[i] > 0) {
+            if (onAxes(c, i)) {
                 hMax = std::max(hMax, c.h[i]);
                 hMin = std::min(hMin, c.h[i]);
             }
@@ -35,12 +58,31 @@ void ConvergencePlot::setCurves(const std::vector<ConvergenceCurve> &curves)
     int n = 0;
     for (const ConvergenceCurve &c : curves)
         for (int i = 0; i < c.h.size(); ++i)
-            if (c.h[i] == hMax && std::isfinite(c.error[i]) && c.error[i] > 0) {
+            if (c.h[i] == hMax && onAxes(c, i)) {
                 logSum += std::log(c.error[i]);
                 ++n;
             }
-    for (const ConvergenceCurve &curve : curves)
-        setLogData(addSeries(curveName(curve), curve.color), curve.h, curve.error, true, true);
+    std::vector<OutlierMarks> outliers;
+    for (const ConvergenceCurve &curve : curves) {
+        QVector<double> h, error;
+        OutlierMarks marks{nullptr, {}};
+        for (int i = 0; i < curve.h.size(); ++i) {
+            if (onAxes(curve, i)) {
+                h << curve.h[i];
+                error << curve.error[i];
+            } else if (i < curve.outlier.size() && curve.outlier[i]) {
+                marks.x << curve.h[i];
+            }
+        }
+        setLogData(addSeries(curveName(curve), curve.color), h, error, true, true);
+        if (curve.fitted)
+            addFitLine(addSeries(QString(), curve.color, false), curve.color, {curve.fitH[0], curve.fitH[1]},
+                       {curve.fitError[0], curve.fitError[1]});
+        if (!marks.x.isEmpty()) {
+            marks.graph = addSeries(QString(), curve.color, false);
+            outliers.push_back(std::move(marks));
+        }
+    }
     if (n > 0 && hMin < hMax) {
         const double anchor = std::exp(logSum / n);
         const QVector<Qt::PenStyle> dashes{Qt::DotLine, Qt::DashLine, Qt::DashDotLine, Qt::DashDotDotLine};
@@ -53,7 +95,11 @@ void ConvergencePlot::setCurves(const std::vector<ConvergenceCurve> &curves)
             guide->setProperty(kNotFitted, true); // a steep guide must not squash the methods
         }
     }
+    if (!outliers.empty())
+        addOutlierKey(addSeries(costPlotTexts(CostAxis::Evaluations).outliers, Qt::black));
+    stageOutliers(outliers, middleError(curves, onAxes));
     rescaleAndReplot();
+    pinToTopEdge(plot(), outliers);
 }
 
 } // namespace fieldlab
