@@ -301,7 +301,7 @@ private slots:
         dopri5.extend = false;
         def.methods = {fixedMethod("rk4", 0.05, 0.00625, 4), dopri5};
         const auto result = runWorkPrecision(*system, ivp(10, vec2(2, 0)), def);
-        QCOMPARE(result.referenceSolves, 2); // the reference and its check at 10 × its tolerance
+        QCOMPARE(result.referenceSolves, 3); // the reference and its checks at 10 and 100 × its tolerance
         QVERIFY(result.referenceFinalError > 0);
         QVERIFY(result.referenceOk);
         QVERIFY2(result.reference.find("dopri5") != std::string::npos, result.reference.c_str());

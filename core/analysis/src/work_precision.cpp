@@ -27,7 +27,7 @@ public:
         m_output.frameInterval = m_interval;
         m_output.frameMode = FrameMode::Hermite;
         setReference(estimatedReference(system, ivp, m_interval, kReferenceTolerance));
-        m_result.referenceSolves = m_reference.tolerance > 0 ? 2 : 1;
+        m_result.referenceSolves = m_level.reference.tolerance > 0 ? 3 : 1;
     }
 
     WorkPrecisionResult &result() { return m_result; }
@@ -82,12 +82,13 @@ public:
     /// changed) when it is exact, already the tightest, or the tighter solve fails.
     bool tighten()
     {
-        if (!(m_reference.tolerance > 0) || m_reference.tolerance <= kTightestReferenceTolerance * 1.01)
+        const double current = m_level.reference.tolerance;
+        if (!(current > 0) || current <= kTightestReferenceTolerance * 1.01)
             return false;
-        const double tolerance = std::max(m_reference.tolerance / 10, kTightestReferenceTolerance);
-        ReferenceSolution tighter = estimatedReference(m_system, m_ivp, m_interval, tolerance, &m_reference);
-        ++m_result.referenceSolves;
-        if (!tighter.ok)
+        const double tolerance = std::max(current / 10, kTightestReferenceTolerance);
+        EstimatedReference tighter = estimatedReference(m_system, m_ivp, m_interval, tolerance, &m_level);
+        m_result.referenceSolves += tighter.check.tolerance == current ? 1 : 3;
+        if (!tighter.reference.ok)
             return false;
         setReference(std::move(tighter));
         for (std::size_t i = 0; i < m_runs.size(); ++i)
@@ -96,21 +97,23 @@ public:
     }
 
 private:
-    void setReference(ReferenceSolution reference)
+    void setReference(EstimatedReference level)
     {
-        m_reference = std::move(reference);
-        m_result.reference = m_reference.source;
-        m_result.referenceOk = m_reference.ok;
-        m_result.referenceTolerance = m_reference.tolerance;
-        m_result.referenceFinalError = m_reference.finalError;
-        m_result.referenceMaxError = m_reference.maxError;
-        m_result.solutionScale = largestNorm(m_reference.trajectory);
+        m_level = std::move(level);
+        const ReferenceSolution &r = m_level.reference;
+        m_result.reference = r.source;
+        m_result.referenceOk = r.ok;
+        m_result.referenceTolerance = r.tolerance;
+        m_result.referenceFinalError = r.finalError;
+        m_result.referenceMaxError = r.maxError;
+        m_result.solutionScale = largestNorm(r.trajectory);
     }
 
     void measure(WorkPrecisionPoint &point, const Trajectory &trajectory) const
     {
-        if (point.status == RunStatus::Ok && m_reference.ok) {
-            const SampleDifference d = sampleDifference(trajectory, m_reference.trajectory, m_interval);
+        const ReferenceSolution &reference = m_level.reference;
+        if (point.status == RunStatus::Ok && reference.ok) {
+            const SampleDifference d = sampleDifference(trajectory, reference.trajectory, m_interval);
             point.finalError = d.finalError;
             point.maxError = d.maxError;
             if (point.message.rfind("reference failed", 0) == 0)
@@ -119,7 +122,7 @@ private:
             point.finalError = kInf;
             point.maxError = kInf;
             if (point.status == RunStatus::Ok)
-                point.message = "reference failed: " + m_reference.source;
+                point.message = "reference failed: " + reference.source;
         }
     }
 
@@ -128,7 +131,7 @@ private:
     const WorkPrecisionDef &m_def;
     double m_interval = 1;
     OutputDef m_output;
-    ReferenceSolution m_reference;
+    EstimatedReference m_level;     ///< the reference and the looser solves of its estimate
     std::vector<Trajectory> m_runs; ///< the samples of m_result.points[i]
     WorkPrecisionResult m_result;
 };

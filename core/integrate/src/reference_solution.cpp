@@ -108,30 +108,41 @@ ReferenceSolution referenceSolution(const System &system, const InitialValueProb
     return reference;
 }
 
-ReferenceSolution estimatedReference(const System &system, const InitialValueProblem &ivp, double interval,
-                                     double tolerance, const ReferenceSolution *check, RunControl *control)
+EstimatedReference estimatedReference(const System &system, const InitialValueProblem &ivp, double interval,
+                                      double tolerance, const EstimatedReference *previous, RunControl *control)
 {
-    ReferenceSolution reference = referenceSolution(system, ivp, interval, control, tolerance);
+    EstimatedReference level;
+    level.reference = referenceSolution(system, ivp, interval, control, tolerance);
+    ReferenceSolution &reference = level.reference;
     if (!reference.ok || reference.tolerance == 0)
-        return reference;
-    // The check must be the same method (a dopri5 check of a radau5 reference measures dopri5).
-    const std::string method = reference.source.substr(0, reference.source.find(' '));
-    ReferenceSolution own;
-    if (check == nullptr || !check->ok || check->source.substr(0, check->source.find(' ')) != method ||
-        !(check->tolerance > tolerance)) {
-        own = referenceSolution(system, ivp, interval, control, 10 * tolerance);
-        check = &own;
+        return level;
+    // The checks must be the same method (a dopri5 check of a radau5 reference measures dopri5).
+    auto method = [](const ReferenceSolution &r) { return r.source.substr(0, r.source.find(' ')); };
+    if (previous != nullptr && previous->reference.ok && previous->check.ok &&
+        method(previous->reference) == method(reference) && method(previous->check) == method(reference) &&
+        std::abs(previous->reference.tolerance / tolerance - 10) < 1e-6) {
+        level.check = previous->reference;
+        level.looser = previous->check;
+    } else {
+        level.check = referenceSolution(system, ivp, interval, control, 10 * tolerance);
+        level.looser = referenceSolution(system, ivp, interval, control, 100 * tolerance);
     }
-    const double ratio = check->tolerance / tolerance;
     const double floor = std::numeric_limits<double>::epsilon() * largestNorm(reference.trajectory);
-    if (!check->ok) {
+    if (!level.check.ok) {
         reference.finalError = reference.maxError = kInf;
-        return reference;
+        return level;
     }
-    const SampleDifference d = sampleDifference(check->trajectory, reference.trajectory, interval);
-    reference.finalError = std::max(d.finalError / ratio, floor);
-    reference.maxError = std::max(d.maxError / ratio, floor);
-    return reference;
+    const SampleDifference d1 = sampleDifference(level.check.trajectory, reference.trajectory, interval);
+    SampleDifference d2{kInf, kInf};
+    if (level.looser.ok)
+        d2 = sampleDifference(level.looser.trajectory, level.check.trajectory, interval);
+    auto estimate = [&](double near, double far) {
+        const double q = std::min(far / near, 10.0);
+        return std::max(q >= 2 && std::isfinite(q) ? near / (q - 1) : near, floor);
+    };
+    reference.finalError = estimate(d1.finalError, d2.finalError);
+    reference.maxError = std::max(estimate(d1.maxError, d2.maxError), reference.finalError);
+    return level;
 }
 
 } // namespace fieldlab

@@ -31,14 +31,22 @@ struct ReferenceSolution {
 ReferenceSolution referenceSolution(const System &system, const InitialValueProblem &ivp, double interval,
                                     RunControl *control = nullptr, double tolerance = kReferenceTolerance);
 
-/// The reference at tolerance with its own error estimated: a second solve by the same method at
-/// 10 × tolerance, and, since the methods' global errors are about proportional to the tolerance,
-/// error(ref) ≈ ‖ref₁₀ − ref‖∞ / 10 (at t1, and the largest over the samples), never below
-/// ε·max‖ref‖∞. The closed form has no error (0). check (optional) is that looser solve when the
-/// caller has it already (the reference of the previous, looser, level).
-ReferenceSolution estimatedReference(const System &system, const InitialValueProblem &ivp, double interval,
-                                     double tolerance, const ReferenceSolution *check = nullptr,
-                                     RunControl *control = nullptr);
+/// A reference with its own error estimated, and the two looser solves the estimate came from.
+struct EstimatedReference {
+    ReferenceSolution reference; ///< at the tolerance: what errors are measured against
+    ReferenceSolution check;     ///< the same method at 10 × the tolerance
+    ReferenceSolution looser;    ///< at 100 × the tolerance
+};
+
+/// The reference at tolerance with its own error estimated from the observed convergence of the
+/// same method at 100, 10 and 1 × tolerance: with d₁ = ‖ref₁₀ − ref‖∞ and d₂ = ‖ref₁₀₀ − ref₁₀‖∞,
+/// the errors fall by q = d₂/d₁ per decade of tolerance, so error(ref) ≈ d₁/(q − 1), q taken at
+/// most 10 (no better than proportional to the tolerance); where q < 2 the solves do not converge
+/// visibly and the estimate is d₁ itself. Never below ε·max‖ref‖∞; the closed form has none (0).
+/// previous (optional): the level at 10 × tolerance, whose reference and check are reused.
+EstimatedReference estimatedReference(const System &system, const InitialValueProblem &ivp, double interval,
+                                      double tolerance, const EstimatedReference *previous = nullptr,
+                                      RunControl *control = nullptr);
 
 /// ‖a(t) − b(t)‖∞ at each common sample time (matched within 10⁻⁶ of interval): the largest and
 /// the one at t1 (+∞ where the sizes differ or a value is not finite; finalError +∞ when either
