@@ -151,6 +151,118 @@ private slots:
         QVERIFY(methods.out.contains("\nbs23,,0.0001,"));
     }
 
+    // Per method the fitted order, the points it used and why the others were left out; the
+    // reference's tolerance and its own estimated error. Each row: the problem, a method, its
+    // nominal order, and whether it must show it (fixed steps on a smooth closed form) or may say
+    // "no asymptotic range" (Stiff drift, where every error is at round-off or diverged).
+    void jsonReportsEachFit_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<QString>("method");
+        QTest::addColumn<int>("nominal");
+        QTest::addColumn<bool>("mustFit");
+        QTest::addColumn<double>("tolerance"); // of the fitted order around the nominal one
+        const QStringList gaussian = words("--field -2*t*x --vars x --x0 1 --t1 2");
+        QTest::newRow("gaussian rk4") << gaussian + words("--methods rk4") << "rk4" << 4 << true << 0.1;
+        QTest::newRow("gaussian midpoint") << gaussian + words("--methods midpoint") << "midpoint" << 2 << true << 0.3;
+        QTest::newRow("logistic euler") << words("--field x*(1-x) --vars x --x0 0.1 --t1 6 --methods euler")
+                                        << "euler" << 1 << true << 0.3;
+        QTest::newRow("stiff drift euler") << QStringList{"--scene", scene("03-stiff-drift.json"), "--methods", "euler"}
+                                           << "euler" << 1 << false << 0.3;
+    }
+    void jsonReportsEachFit()
+    {
+        QFETCH(QStringList, args);
+        QFETCH(QString, method);
+        QFETCH(int, nominal);
+        QFETCH(bool, mustFit);
+        QFETCH(double, tolerance);
+        const Outcome o = runCli(QStringList{"bench"} + args + words("--format json"));
+        QVERIFY2(o.exitCode == 0, o.err.constData());
+        const QJsonObject doc = QJsonDocument::fromJson(o.out).object();
+        for (const char *key : {"reference_tolerance", "reference_error", "reference_max_error", "reference_solves",
+                                "solution_scale"})
+            QVERIFY2(doc.contains(QLatin1String(key)), key);
+        const bool exact = doc["reference"].toString() == "exact";
+        QCOMPARE(doc["reference_tolerance"].isNull(), exact);
+        if (!exact) // a solve's error is estimated, and below its tolerance's size
+            QVERIFY(doc["reference_error"].toDouble() > 0 && doc["reference_error"].toDouble() < 1e-8);
+        const QJsonArray points = doc["points"].toArray();
+        const QJsonArray orders = doc["orders"].toArray();
+        QCOMPARE(orders.size(), 1);
+        const QJsonObject fit = orders[0].toObject();
+        QCOMPARE(fit["method"].toString(), method);
+        QCOMPARE(fit["nominal_order"].toInt(), nominal);
+        QCOMPARE(fit["against"].toString(), QString("h"));
+        // Every point of the method once: used, or left out with its reason.
+        QList<int> seen;
+        for (const QJsonValue &v : fit["points_used"].toArray()) {
+            seen << v.toInt();
+            QCOMPARE(points[v.toInt()].toObject()["fit"].toString(), QString("used"));
+        }
+        for (const QJsonValue &v : fit["left_out"].toArray()) {
+            const QJsonObject left = v.toObject();
+            seen << left["point"].toInt();
+            QVERIFY(!left["reason"].toString().isEmpty());
+            QCOMPARE(points[left["point"].toInt()].toObject()["fit"].toString(), left["reason"].toString());
+            // Within 10 × the reference's error: left out as at the reference's accuracy.
+            const QJsonObject p = points[left["point"].toInt()].toObject();
+            if (p["error"].isDouble() && p["error"].toDouble() <= 10 * doc["reference_error"].toDouble())
+                QCOMPARE(left["reason"].toString(), QString("at the reference's accuracy"));
+        }
+        std::sort(seen.begin(), seen.end());
+        QCOMPARE(seen.size(), points.size());
+        for (int i = 0; i < seen.size(); ++i)
+            QCOMPARE(seen[i], i);
+        const bool asymptotic = fit["asymptotic"].toBool();
+        QCOMPARE(fit["fitted_order"].isNull(), !asymptotic);
+        if (mustFit)
+            QVERIFY2(asymptotic, qPrintable(fit["label"].toString()));
+        if (asymptotic) {
+            const double order = fit["fitted_order"].toDouble();
+            QVERIFY2(std::abs(order - nominal) <= tolerance, qPrintable(fit["label"].toString()));
+            QVERIFY(fit["points_used"].toArray().size() >= 4);
+            QCOMPARE(fit["label"].toString(),
+                     QString("%1: %2 (order %3)").arg(method).arg(order, 0, 'f', 2).arg(nominal));
+        } else {
+            QCOMPARE(fit["label"].toString(), method + ": no asymptotic range in this sweep");
+            QVERIFY(fit["points_used"].toArray().isEmpty());
+        }
+    }
+
+    // bench and solve run an adaptive method the same way (its own first step): the same f.
+    void adaptiveCostsWhatSolveCosts_data()
+    {
+        QTest::addColumn<QString>("method");
+        QTest::addColumn<QString>("problem");
+        QTest::newRow("dopri5 harmonic") << "dopri5" << "--preset harmonic --x0 1,0 --t1 10";
+        QTest::newRow("bs23 harmonic") << "bs23" << "--preset harmonic --x0 1,0 --t1 10";
+        QTest::newRow("radau5 van der pol") << "radau5" << "--preset van-der-pol --x0 2,0 --t1 5";
+    }
+    void adaptiveCostsWhatSolveCosts()
+    {
+        QFETCH(QString, method);
+        QFETCH(QString, problem);
+        const Outcome bench = runCli(words("bench " + problem + " --methods " + method +
+                                           " --sweep 1e-6:1e-6:2 --format json"));
+        QVERIFY2(bench.exitCode == 0, bench.err.constData());
+        const int benchEvals = QJsonDocument::fromJson(bench.out).object()["points"].toArray()[0].toObject()["f_evals"].toInt();
+        const Outcome solve = runCli(words("solve " + problem + " --method " + method +
+                                           " --atol 1e-6 --rtol 1e-6 --format json"));
+        QVERIFY2(solve.exitCode == 0, solve.err.constData());
+        const int solveEvals = QJsonDocument::fromJson(solve.out).object()["stats"].toObject()["f_evals"].toInt();
+        QVERIFY(solveEvals > 0);
+        QCOMPARE(benchEvals, solveEvals);
+    }
+
+    void helpNamesTheNorm()
+    {
+        const Outcome o = runCli(words("bench --help"));
+        QCOMPARE(o.exitCode, 0);
+        QVERIFY(o.out.contains("||x(t1) - x_ref(t1)||_inf"));
+        QVERIFY(o.out.contains("asymptotic range"));
+    }
+
     void badInputNamesTheOption_data()
     {
         QTest::addColumn<QStringList>("args");

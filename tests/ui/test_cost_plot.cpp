@@ -250,6 +250,56 @@ private slots:
         QVERIFY(count > 100); // the line itself is there
     }
 
+    // A diverged point (Stiff drift's Euler: 1e102, 1e112) or a failed one is an outlier: the error
+    // axis spans the other points only, and the outlier is a triangle of the curve's colour on the
+    // axes' top edge at its cost, with a legend entry saying so; and the fitted line is drawn
+    // over exactly its stretch.
+    void outliersAreMarkedAtTheEdge_data()
+    {
+        QTest::addColumn<double>("outlierError");
+        QTest::addColumn<double>("outlierCost");
+        QTest::addColumn<double>("costFrom"); // the cost axis' first decade: the outlier's cost counts
+        QTest::newRow("diverged 1e110") << 1e110 << 100.0 << 100.0;
+        QTest::newRow("diverged 1e112, cheapest") << 1.6e112 << 10.0 << 10.0;
+        QTest::newRow("failed") << kInf << 300.0 << 100.0;
+    }
+    void outliersAreMarkedAtTheEdge()
+    {
+        QFETCH(double, outlierError);
+        QFETCH(double, outlierCost);
+        QFETCH(double, costFrom);
+        CostCurve curve;
+        curve.name = "euler";
+        curve.color = integratorColor(0);
+        curve.fEvals = {outlierCost, 1000, 2000, 4000, 8000};
+        curve.seconds = {1e-6, 1e-5, 2e-5, 4e-5, 8e-5};
+        curve.error = {outlierError, 8e-3, 4e-3, 2e-3, 1e-3};
+        curve.outlier = {true, false, false, false, false};
+        curve.label = "euler: 1.00 (order 1)";
+        curve.fitFrom = 1;
+        curve.fitTo = 4;
+        curve.fitError[0] = 8e-3;
+        curve.fitError[1] = 1e-3;
+        const CostPlot plot({curve});
+        QCOMPARE(plot.view().y, (Decades{1e-3, 1e-2})); // not up to 1e110
+        QCOMPARE(plot.view().x, (Decades{costFrom, 10000}));
+        QCOMPARE(plot.legendNames(), QStringList({"euler: 1.00 (order 1)", "diverged or failed (at the edge)"}));
+        const QSize size(900, 600);
+        const QImage image = paint(plot, size);
+        const QRectF axes = plot.plotRect(QRectF(QPointF(0, 0), QSizeF(size)));
+        // The triangle: its 12 px hang below the top edge at the outlier's cost.
+        const QPointF top = expectedPixel(axes, plot.view().x, plot.view().y, outlierCost, plot.view().y[1]);
+        QVERIFY(std::abs(top.y() - axes.top()) < 1);
+        QVERIFY2(colourNear(image, top + QPointF(0, 8), curve.color, 4), "no triangle at the top edge");
+        // Nothing of the curve's colour below the triangle at that cost: the point is not on the axes.
+        for (double y = axes.top() + 16; y < axes.bottom(); y += 1)
+            QVERIFY2(!near(image.pixel(int(std::round(top.x())), int(y)), curve.color) || outlierCost >= 1000,
+                     qPrintable(QString::number(y)));
+        // The fitted line's middle, dashed in the curve's darker colour, on the stretch.
+        const QPointF middle = expectedPixel(axes, plot.view().x, plot.view().y, std::sqrt(1000.0 * 8000), std::sqrt(8e-6));
+        QVERIFY(colourNear(image, middle, curve.color.darker(140), 4) || colourNear(image, middle, curve.color, 4));
+    }
+
     // The current settings: a ring of 9 px around its point (its four compass points in the curve's
     // colour), and one legend entry saying what rings mean; none without a current point.
     void currentPointIsRinged_data()

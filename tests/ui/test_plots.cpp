@@ -153,6 +153,50 @@ private slots:
         QVERIFY(plot.seriesNames().contains("diverged or failed (at the edge)"));
     }
 
+    // The window's plots as the picture: a diverged point (1e110) is a triangle on the top edge,
+    // not a point stretching the error axis.
+    void outliersDoNotStretchTheWindowsAxes_data()
+    {
+        QTest::addColumn<double>("outlierError");
+        QTest::newRow("diverged 1e110") << 1e110;
+        QTest::newRow("failed") << double(INFINITY);
+    }
+    void outliersDoNotStretchTheWindowsAxes()
+    {
+        QFETCH(double, outlierError);
+        ConvergenceCurve c;
+        c.name = c.label = "euler";
+        c.color = integratorColor(0);
+        c.h = {0.1, 0.05, 0.025, 0.0125};
+        c.error = {outlierError, 4e-3, 2e-3, 1e-3};
+        c.outlier = {true, false, false, false};
+        ConvergencePlot convergence;
+        convergence.setCurves({c});
+        QVERIFY2(convergence.plot()->yAxis->range().upper <= 1e-2, qPrintable(QString::number(convergence.plot()->yAxis->range().upper)));
+        QVERIFY(convergence.plot()->xAxis->range().upper >= 0.1); // its h counts
+        QVERIFY(convergence.seriesNames().contains("diverged or failed (at the edge)"));
+        int pinned = 0;
+        for (int i = 0; i < convergence.plot()->graphCount(); ++i) {
+            const QCPGraph *g = convergence.plot()->graph(i);
+            for (int k = 0; k < g->dataCount(); ++k)
+                pinned += g->data()->at(k)->key == 0.1 && g->data()->at(k)->value <= convergence.plot()->yAxis->range().upper &&
+                          g->data()->at(k)->value > 0.5 * convergence.plot()->yAxis->range().upper;
+        }
+        QCOMPARE(pinned, 1);
+
+        CostCurve cost;
+        cost.name = cost.label = "euler";
+        cost.color = c.color;
+        cost.fEvals = {10, 20, 40, 80};
+        cost.seconds = {1e-6, 2e-6, 4e-6, 8e-6};
+        cost.error = c.error;
+        cost.outlier = c.outlier;
+        AccuracyCostPlot accuracy;
+        accuracy.setCurves({cost});
+        QVERIFY(accuracy.plot()->yAxis->range().upper <= 1e-2);
+        QVERIFY(accuracy.seriesNames().contains("diverged or failed (at the edge)"));
+    }
+
     void convergencePrintsTheFittedSlopesBesideTheGuides()
     {
         ConvergencePlot plot;
