@@ -295,9 +295,20 @@ private slots:
         for (double y = axes.top() + 16; y < axes.bottom(); y += 1)
             QVERIFY2(!near(image.pixel(int(std::round(top.x())), int(y)), curve.color) || outlierCost >= 1000,
                      qPrintable(QString::number(y)));
-        // The fitted line's middle, dashed in the curve's darker colour, on the stretch.
-        const QPointF middle = expectedPixel(axes, plot.view().x, plot.view().y, std::sqrt(1000.0 * 8000), std::sqrt(8e-6));
-        QVERIFY(colourNear(image, middle, curve.color.darker(140), 4) || colourNear(image, middle, curve.color, 4));
+        // The fitted line: an 11 px band of the curve's colour at alpha 70 over white, seen 4 px
+        // beside the measured line at its middle; and not past the stretch's ends.
+        auto blend = [&](const QColor &c) {
+            const double a = 70.0 / 255;
+            return QColor(int(std::round(a * c.red() + (1 - a) * 255)), int(std::round(a * c.green() + (1 - a) * 255)),
+                          int(std::round(a * c.blue() + (1 - a) * 255)));
+        };
+        const QPointF from = expectedPixel(axes, plot.view().x, plot.view().y, 1000, 8e-3),
+                      to = expectedPixel(axes, plot.view().x, plot.view().y, 8000, 1e-3);
+        const QPointF middle = (from + to) / 2, along = (to - from) / std::hypot(to.x() - from.x(), to.y() - from.y());
+        const QPoint beside = (middle + 4 * QPointF(-along.y(), along.x())).toPoint(); // 4 px across the line
+        QVERIFY2(near(image.pixel(beside), blend(curve.color)), qPrintable(QColor(image.pixel(beside)).name()));
+        const QPointF beyond = expectedPixel(axes, plot.view().x, plot.view().y, 8000 * 1.5, 1e-3 / 1.5);
+        QVERIFY(!colourNear(image, beyond, blend(curve.color), 2));
     }
 
     // The current settings: a ring of 9 px around its point (its four compass points in the curve's

@@ -21,7 +21,8 @@ namespace {
 // Sizes in pixels of the picture: at 1200×800 as large as the window's plot at 11–14 pt.
 constexpr double kFontPixels = 15, kTitlePixels = 19;
 constexpr double kLineWidth = 2.5, kMarkerRadius = 3.5, kRingRadius = 9, kRingWidth = 3;
-constexpr double kOutlierSize = 12;
+constexpr double kOutlierSize = 12, kFitWidth = 11;
+constexpr int kFitAlpha = 70;
 constexpr double kTickLength = 6, kSampleLength = 36, kLegendGap = 14, kLegendPadding = 10;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -253,8 +254,11 @@ void CostPlot::paint(QPainter &painter, const QRectF &target) const
                 paintOutlier(painter, QPointF(view.toPixel(cost[i], m_view.y[1]).x(), plot.top()), curve.color);
         if (curve.fitFrom >= 0 && curve.fitTo >= 0 && curve.fitFrom < cost.size() && curve.fitTo < cost.size() &&
             drawable(cost[curve.fitFrom], curve.fitError[0]) && drawable(cost[curve.fitTo], curve.fitError[1])) {
-            // The fitted line over exactly its stretch, dashed beside the measured polyline.
-            painter.setPen(QPen(curve.color.darker(140), kLineWidth * 0.8, Qt::DashLine, Qt::FlatCap));
+            // The fitted line over exactly its stretch: a translucent band under the measured line,
+            // which it follows where the order shows.
+            QColor band = curve.color;
+            band.setAlpha(kFitAlpha);
+            painter.setPen(QPen(band, kFitWidth, Qt::SolidLine, Qt::RoundCap));
             painter.drawLine(view.toPixel(cost[curve.fitFrom], curve.fitError[0]),
                              view.toPixel(cost[curve.fitTo], curve.fitError[1]));
         }

@@ -39,7 +39,7 @@ void AccuracyCostPlot::rebuild()
     int onAxes = 0;
     for (const CostCurve &curve : m_curves) {
         const QVector<double> &cost = CostPlot::costs(curve, m_axis);
-        // As the exported picture: outliers off the line, marked at the top edge; the fit dashed
+        // As the exported picture: outliers off the line, marked at the top edge; the fit a band
         // over exactly its stretch.
         QVector<double> x, y;
         OutlierMarks marks{nullptr, {}};

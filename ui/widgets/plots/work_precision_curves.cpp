@@ -49,7 +49,10 @@ std::vector<ConvergenceCurve> convergenceCurves(const WorkPrecisionResult &resul
 
 void addFitLine(QCPGraph *graph, const QColor &color, const QVector<double> &x, const QVector<double> &y)
 {
-    graph->setPen(QPen(color.darker(140), 2.0, Qt::DashLine));
+    // As the exported picture: a translucent band along the measured line over the stretch.
+    QColor band = color;
+    band.setAlpha(70);
+    graph->setPen(QPen(band, 11, Qt::SolidLine, Qt::RoundCap));
     graph->setScatterStyle(QCPScatterStyle::ssNone);
     graph->setData(x, y);
 }

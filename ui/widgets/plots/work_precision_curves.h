@@ -27,7 +27,7 @@ struct OutlierMarks {
     QVector<double> x;
 };
 
-/// graph as the fitted line over its stretch: dashed, darker than the curve, no markers.
+/// graph as the fitted line over its stretch: a translucent band of the curve's colour, no markers.
 void addFitLine(QCPGraph *graph, const QColor &color, const QVector<double> &x, const QVector<double> &y);
 /// graph as the legend's key of the outliers: a hollow triangle, no line.
 void addOutlierKey(QCPGraph *graph);
