@@ -296,11 +296,22 @@ private slots:
         }
     }
 
+    // A point's work: n per f evaluation, n² per Jacobian, n³/3 per LU.
+    void pointWorkCountsComponents()
+    {
+        WorkPrecisionPoint p;
+        p.fEvals = 10;
+        p.jacobianEvals = 2;
+        p.luDecompositions = 3;
+        QCOMPARE(pointWork(p, 6), 6.0 * 10 + 36 * 2 + 216.0 / 3 * 3);
+        QCOMPARE(pointWork(p, 1), 10.0 + 2 + 1);
+    }
+
     // The sweep goes on past its last value until the order shows, and no further.
     void sweepExtendsUntilTheOrderShows()
     {
         // Arenstorf's rk4 from the scene's h = 0.01: six points say nothing; the extension halves
-        // h until the fit has its four points.
+        // h until the fit has its four points. Work: 4 components an f evaluation, 4 per stage.
         auto system = makePreset("arenstorf");
         WorkPrecisionDef def;
         WorkPrecisionMethod rk4 = named("rk4");
@@ -314,18 +325,18 @@ private slots:
         QVERIFY(int(result.points.size()) <= def.maxPoints);
         QVERIFY(fit.asymptotic);
         QCOMPARE(fit.finestUsed, int(result.points.size()) - 1); // it stopped as soon as the order showed
-        std::int64_t spent = 0;
+        double spent = 0;
         for (const WorkPrecisionPoint &p : result.points)
-            spent += p.fEvals;
-        QVERIFY(spent <= def.evaluationBudget);
+            spent += pointWork(p, 4);
+        QVERIFY(spent <= def.workBudget);
         // A budget too small for that: the sweep stops within it and says "none".
-        def.evaluationBudget = 200000;
+        def.workBudget = 800000;
         const WorkPrecisionResult small =
             runWorkPrecision(*system, {0, 17.065216560157964, vec({0.994, 0, 0, -2.0015851063790824})}, def);
         spent = 0;
         for (const WorkPrecisionPoint &p : small.points)
-            spent += p.fEvals;
-        QVERIFY(spent <= def.evaluationBudget);
+            spent += pointWork(p, 4);
+        QVERIFY(spent <= def.workBudget);
         QVERIFY(!fitOrder(small, 0).asymptotic);
     }
 };

@@ -139,13 +139,13 @@ private:
 /// Continues method m's sweep at ratio (< 1) past its last point until its order shows, the
 /// finest point is at round-off or at the reference's accuracy with no tighter reference, or
 /// the budget (points, f evaluations) is spent.
-void extendSweep(Sweeper &sweeper, const WorkPrecisionDef &def, int m, double ratio, int count)
+void extendSweep(Sweeper &sweeper, const WorkPrecisionDef &def, int m, double ratio, int count, int dimension)
 {
     WorkPrecisionResult &result = sweeper.result();
-    std::int64_t spent = 0;
+    double spent = 0;
     for (const WorkPrecisionPoint &p : result.points)
         if (p.methodIndex == m)
-            spent += p.fEvals;
+            spent += pointWork(p, dimension);
     double value = result.points.back().parameter;
     const bool adaptive = result.points.back().adaptive;
     while (count < def.maxPoints) {
@@ -169,17 +169,23 @@ void extendSweep(Sweeper &sweeper, const WorkPrecisionDef &def, int m, double ra
                 if (!sweeper.tighten())
                     return;
         }
-        // Cost grows as 1/h for fixed steps; an adaptive run costs more at a tighter tolerance.
-        const double last = double(std::max<std::int64_t>(result.points.back().fEvals, 1));
+        // Work grows as 1/h for fixed steps; an adaptive run costs more at a tighter tolerance.
+        const double last = std::max(pointWork(result.points.back(), dimension), 1.0);
         const double expected = adaptive ? 2 * last : last / ratio;
-        if (double(spent) + expected > double(def.evaluationBudget))
+        if (spent + expected > def.workBudget)
             return;
-        spent += sweeper.run(m, value).fEvals;
+        spent += pointWork(sweeper.run(m, value), dimension);
         ++count;
     }
 }
 
 } // namespace
+
+double pointWork(const WorkPrecisionPoint &point, int dimension)
+{
+    const double n = std::max(dimension, 1);
+    return n * double(point.fEvals) + n * n * double(point.jacobianEvals) + n * n * n / 3 * double(point.luDecompositions);
+}
 
 SolverDef pointSolver(const SolverDef &base, double value)
 {
@@ -251,7 +257,8 @@ WorkPrecisionResult runWorkPrecision(const System &system, const InitialValuePro
             sweeper.run(int(m), value);
         if (entry.extend && values.size() >= 2 && values.back() < values[values.size() - 2] &&
             sweeper.result().referenceOk)
-            extendSweep(sweeper, def, int(m), values.back() / values[values.size() - 2], int(values.size()));
+            extendSweep(sweeper, def, int(m), values.back() / values[values.size() - 2], int(values.size()),
+                        int(ivp.x0.size()));
     }
     return std::move(sweeper.result());
 }

@@ -33,10 +33,10 @@ struct WorkPrecisionDef {
     std::vector<WorkPrecisionMethod> methods;
     double frameInterval = 0; ///< spacing of the frames errors are sampled at (0: span/100)
     int repeats = 1;          ///< timed runs after the warm-up; the wall time is their median
-    /// f evaluations one method's sweep may spend in all, extension included (a count, not a
-    /// time: the same sweep on every machine). A point is not started when its expected cost
-    /// (the last one's times the step ratio) would pass it.
-    std::int64_t evaluationBudget = 4'000'000;
+    /// Work one method's sweep may spend in all, extension included, counted as pointWork (a
+    /// count, not a time: the same sweep on every machine). A point is not started when its
+    /// expected work (the last one's times the step ratio) would pass it.
+    double workBudget = 1.6e7;
     int maxPoints = 16;       ///< points of one method, extension included
 };
 
@@ -70,6 +70,11 @@ struct WorkPrecisionResult {
     double solutionScale = 0;       ///< max over the reference's frames of ‖x‖∞
     std::vector<WorkPrecisionPoint> points; ///< each method's sweep in order, extension after it
 };
+
+/// The work of a point in state components computed, from its counts on a state of dimension n:
+/// n a component per f evaluation, n² per Jacobian, n³/3 per LU factorisation. Arenstorf's rk4 down
+/// to h = 4e-5 (n = 4, 3.5e6 f evaluations) is 1.4e7.
+double pointWork(const WorkPrecisionPoint &point, int dimension);
 
 /// The solver of one point: base with h (fixed-step) or the tolerance (atol = rtol, or tol) set to value.
 SolverDef pointSolver(const SolverDef &base, double value);
