@@ -71,6 +71,9 @@ signals:
     void tabUpdated(fieldlab::AnalysisDock::Tab tab);
 
 private:
+    /// On the first showing in a window's dock area: at least a usable plot (about 45 % of the
+    /// window's width, at most 680 px, and 60 % of its height), not the strip the area would leave.
+    void openAtUsableSize();
     void refresh();
     bool tabVisible(Tab tab) const;
     void startSweep();
@@ -105,6 +108,7 @@ private:
     QFutureWatcher<std::shared_ptr<StabilityAnalysis>> m_stabilityWatcher;
     std::shared_ptr<const TrajectoryAnalysis> m_trajectories;
     bool m_stabilityPending = false; ///< a request came while one was computing
+    bool m_sized = false;            ///< openAtUsableSize has run
 };
 
 } // namespace fieldlab
