@@ -72,9 +72,14 @@ const char *kHelp =
     "       \"jacobian_symbolic\": [[\"d f1/d x1\", ...], ...] (a typed field),\n"
     "       \"nullclines\": [{\"component\": 0 (f_I) | 1 (f_J), \"variable\", \"index\", \"branches\", \"closed\",\n"
     "                       \"lengths\"}],\n"
-    "       \"orbits\": [{\"seed\", \"period\", \"stable\", \"stability\", \"multiplier\", \"backward\", \"point\"}],\n"
+    "       \"orbits\": [{\"seed\", \"period\", \"stable\", \"stability\", \"multiplier\", \"log_multiplier\",\n"
+    "                   \"characteristic_exponent\", \"multiplier_method\", \"backward\", \"point\"}],\n"
     "       \"no_orbit\": [{\"seed\", \"message\"}], \"equilibria_continuum\", ...}; \"stable\" is true for an\n"
     "attracting cycle; equilibria_continuum: f_I = f_J = 0 on the whole view, no equilibrium is isolated.\n"
+    "A cycle's multiplier m is the derivative of its return map: in the plane m = exp(log_multiplier),\n"
+    "log_multiplier = the integral of div f over one period (\"divergence integral\"), in more\n"
+    "dimensions a difference of returns along one direction of the section (\"finite difference\");\n"
+    "characteristic_exponent = log_multiplier / period.\n"
     "A field of more than 4096 state components (a particle scene of over 1024 particles) is refused:\n"
     "the analysis works on the dense n × n Jacobian.\n"
     "Exit status: 0 analysed (finding nothing is an answer); 2 bad input.\n\n";
@@ -354,6 +359,9 @@ int runAnalyze(const std::vector<std::string> &argList, std::ostream &out, std::
                              {"stable", o.stability == OrbitStability::Attracting},
                              {"stability", orbitStabilityName(o.stability)},
                              {"multiplier", numberJson(o.multiplier)},
+                             {"log_multiplier", numberJson(o.logMultiplier)},
+                             {"characteristic_exponent", numberJson(o.logMultiplier / o.period)},
+                             {"multiplier_method", o.multiplierMethod},
                              {"backward", o.foundBackward},
                              {"point", stateJson(o.point)},
                              {"returns", o.returns}});
@@ -403,7 +411,8 @@ int runAnalyze(const std::vector<std::string> &argList, std::ostream &out, std::
         out << "  seed " << j << " " << formatState(s.seeds[j]) << ": ";
         if (o.found)
             out << "period " << formatNumber(o.period, 12) << ", " << orbitStabilityName(o.stability)
-                << " (multiplier " << formatNumber(o.multiplier) << ")" << (o.foundBackward ? ", found backward" : "")
+                << " (multiplier " << formatNumber(o.multiplier) << ", ln m = " << formatNumber(o.logMultiplier) << ", by "
+                << o.multiplierMethod << ")" << (o.foundBackward ? ", found backward" : "")
                 << "\n";
         else
             out << "none: " << o.message << "\n";

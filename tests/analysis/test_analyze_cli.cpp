@@ -143,6 +143,39 @@ private slots:
         QCOMPARE(orbit["backward"].toBool(), true);
     }
 
+    void aStronglyAttractingCycleHasItsPositiveMultiplier_data()
+    {
+        QTest::addColumn<QString>("rhs");
+        QTest::addColumn<double>("logMultiplier");
+        // The Hopf normal form r' = r(μ − r²), θ' = ω: the cycle r = √μ, div f = −2μ on it, so
+        // ln m = −4πμ/ω (a difference of returns gave −8e-12 for such an m).
+        QTest::newRow("μ = 3, ω = 1: ln m = −12π") << "3*x - y - x*(x^2 + y^2), x + 3*y - y*(x^2 + y^2)"
+                                                   << -12 * std::numbers::pi;
+        QTest::newRow("μ = 5, ω = 2: ln m = −10π") << "5*x - 2*y - x*(x^2 + y^2), 2*x + 5*y - y*(x^2 + y^2)"
+                                                   << -10 * std::numbers::pi;
+        // Time reversed: found backward, repelling, ln m = +4πμ/ω = 2π at μ = 1, ω = 2.
+        QTest::newRow("μ = 1, ω = 2 reversed: ln m = 2π") << "-(x - 2*y - x*(x^2 + y^2)), -(2*x + y - y*(x^2 + y^2))"
+                                                          << 2 * std::numbers::pi;
+    }
+
+    void aStronglyAttractingCycleHasItsPositiveMultiplier()
+    {
+        QFETCH(QString, rhs);
+        QFETCH(double, logMultiplier);
+        const QJsonObject doc = analyzeJson({"--field", rhs, "--x0", "0.5,0", "--grid", "20"});
+        const QJsonArray orbits = doc["orbits"].toArray();
+        QCOMPARE(orbits.size(), 1);
+        const QJsonObject orbit = orbits[0].toObject();
+        QCOMPARE(orbit["multiplier_method"].toString(), QStringLiteral("divergence integral"));
+        const double lm = orbit["log_multiplier"].toDouble();
+        QVERIFY2(std::abs(lm - logMultiplier) < 1e-7 * std::abs(logMultiplier), qPrintable(QString::number(lm, 'g', 15)));
+        QVERIFY(orbit["multiplier"].toDouble() > 0);
+        QVERIFY(std::abs(orbit["multiplier"].toDouble() - std::exp(logMultiplier)) < 1e-6 * std::exp(logMultiplier));
+        QVERIFY(std::abs(orbit["characteristic_exponent"].toDouble() - lm / orbit["period"].toDouble()) < 1e-12 * std::abs(lm));
+        QCOMPARE(orbit["stable"].toBool(), logMultiplier < 0);
+        QCOMPARE(orbit["backward"].toBool(), logMultiplier > 0);
+    }
+
     void nullclinesOfOtherAxesNameTheirComponent()
     {
         // x' = y, y' = z − x, z' = x² + y² − 1 drawn in (x, z) at y = 0.5: f_x = 0.5 never vanishes;

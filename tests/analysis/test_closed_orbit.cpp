@@ -7,9 +7,14 @@
 
 #include <QTest>
 
+#include <array>
 #include <atomic>
 #include <cmath>
+#include <functional>
+#include <limits>
 #include <numbers>
+#include <string>
+#include <vector>
 
 namespace fieldlab {
 
@@ -41,6 +46,83 @@ double divergenceIntegral(const Trajectory &cycle, double mu)
         sum += 0.5 * (cycle.times[k] - cycle.times[k - 1]) * mu * ((1 - a * a) + (1 - b * b));
     }
     return sum;
+}
+
+
+/// A planar field written twice: as text for the search, and as code for the test's own integral.
+struct PlanarCase {
+    const char *name;
+    const char *rhs;
+    double x, y; ///< the seed
+    std::function<std::array<double, 2>(double, double)> f;
+    std::function<double(double, double)> divergence; ///< ∂f₁/∂x + ∂f₂/∂y, by hand
+    double closedForm; ///< ln m in closed form, or NaN
+};
+
+/// The Hopf normal form r' = r(μ − r²), θ' = ω in (x, y): its cycle r = √μ has period 2π/ω and
+/// div f = 2μ − 4r² = −2μ on it, so ln m = −2μ · 2π/ω = −4πμ/ω. Time reversed (sign −1): the same
+/// cycle repelling, ln m = +4πμ/ω.
+PlanarCase hopf(const char *name, double mu, double omega, double sign, double x0)
+{
+    const std::string m = std::to_string(mu), w = std::to_string(omega), s = sign < 0 ? "-" : "";
+    static std::vector<std::string> texts; // the rows' rhs outlive the table
+    texts.push_back(s + "(" + m + "*x - " + w + "*y - x*(x^2 + y^2)), " + s + "(" + w + "*x + " + m +
+                    "*y - y*(x^2 + y^2))");
+    return {name,
+            texts.back().c_str(),
+            x0,
+            0,
+            [=](double x, double y) {
+                const double r2 = x * x + y * y;
+                return std::array<double, 2>{sign * (mu * x - omega * y - x * r2), sign * (omega * x + mu * y - y * r2)};
+            },
+            [=](double x, double y) { return sign * (2 * mu - 4 * (x * x + y * y)); },
+            sign * -4 * std::numbers::pi * mu / omega};
+}
+
+const std::vector<PlanarCase> &planarCases()
+{
+    static const std::vector<PlanarCase> cases = [] {
+        std::vector<PlanarCase> c;
+        c.push_back(hopf("Hopf μ = 0.25, ω = 1: m = e^{−π}", 0.25, 1, 1, 0.1));
+        c.push_back(hopf("Hopf μ = 3, ω = 1: m = e^{−12π} ≈ 4e-17", 3, 1, 1, 0.2));
+        c.push_back(hopf("Hopf μ = 2, ω = 0.5: m = e^{−16π} ≈ 1e-22", 2, 0.5, 1, 3));
+        c.push_back(hopf("Hopf μ = 1, ω = 2, time reversed: m = e^{2π}", 1, 2, -1, 0.5));
+        // FitzHugh–Nagumo off the gallery's parameters (a = 0.7, b = 0.8, τ = 10, I = 0.6):
+        // div f = 1 − x² − b/τ; strongly attracting, m ≈ 1e-14.
+        c.push_back({"FitzHugh–Nagumo τ = 10, I = 0.6", "x - x^3/3 - y + 0.6, (x + 0.7 - 0.8*y)/10", -1, 1,
+                     [](double x, double y) {
+                         return std::array<double, 2>{x - x * x * x / 3 - y + 0.6, (x + 0.7 - 0.8 * y) / 10};
+                     },
+                     [](double x, double) { return 1 - x * x - 0.08; }, std::numeric_limits<double>::quiet_NaN()});
+        // Rayleigh's oscillator x'' − μ(1 − x'²)x' + x = 0 at μ = 3: div f = μ(1 − 3y²).
+        c.push_back({"Rayleigh μ = 3", "y, 3*(1 - y^2)*y - x", 0.5, 0,
+                     [](double x, double y) { return std::array<double, 2>{y, 3 * (1 - y * y) * y - x}; },
+                     [](double, double y) { return 3 * (1 - 3 * y * y); }, std::numeric_limits<double>::quiet_NaN()});
+        return c;
+    }();
+    return cases;
+}
+
+/// ∫₀ᵀ div f dt from (x, y) by the test's own classical RK4 on (x, y, L)' = (f, div f), steps
+/// steps; also where the run ends, so that the caller sees it closed on its start.
+std::array<double, 3> rk4DivergenceIntegral(const PlanarCase &c, double x, double y, double period, int steps)
+{
+    const double h = period / steps;
+    auto rate = [&](const std::array<double, 3> &s) {
+        const auto f = c.f(s[0], s[1]);
+        return std::array<double, 3>{f[0], f[1], c.divergence(s[0], s[1])};
+    };
+    std::array<double, 3> s{x, y, 0};
+    for (int k = 0; k < steps; ++k) {
+        auto add = [&](const std::array<double, 3> &d, double a) {
+            return std::array<double, 3>{s[0] + a * d[0], s[1] + a * d[1], s[2] + a * d[2]};
+        };
+        const auto k1 = rate(s), k2 = rate(add(k1, h / 2)), k3 = rate(add(k2, h / 2)), k4 = rate(add(k3, h));
+        for (int i = 0; i < 3; ++i)
+            s[i] += h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+    }
+    return s;
 }
 
 } // namespace
@@ -83,6 +165,42 @@ private slots:
         QVERIFY(orbit.cycle.size() > 100);
         QVERIFY((orbit.cycle.state(orbit.cycle.size() - 1) - orbit.cycle.state(0)).norm() < 1e-7);
         QCOMPARE(orbit.cycle.times.back() - orbit.cycle.times.front(), orbit.period);
+    }
+
+    void thePlanarMultiplierIsTheDivergenceIntegral_data()
+    {
+        QTest::addColumn<int>("index");
+        for (std::size_t k = 0; k < planarCases().size(); ++k)
+            QTest::newRow(planarCases()[k].name) << int(k);
+    }
+
+    void thePlanarMultiplierIsTheDivergenceIntegral()
+    {
+        QFETCH(int, index);
+        const PlanarCase &c = planarCases()[std::size_t(index)];
+        const ExpressionSystem system = field(QString::fromUtf8(c.rhs));
+        const ClosedOrbit orbit = findClosedOrbit(system, point(c.x, c.y));
+        QVERIFY2(orbit.found, orbit.message.c_str());
+        QCOMPARE(QString::fromStdString(orbit.multiplierMethod), QStringLiteral("divergence integral"));
+        // The reference: ∮ div f dt by the test's RK4 along the cycle, in the direction in which it
+        // attracts (h = T/20000: RK4's error ~ (h/T)⁴ is far below the tolerance), checked closed.
+        const double sign = orbit.foundBackward ? -1 : 1;
+        const auto end = rk4DivergenceIntegral(c, orbit.point[0], orbit.point[1], sign * orbit.period, 20000);
+        QVERIFY2(std::hypot(end[0] - orbit.point[0], end[1] - orbit.point[1]) < 1e-7 * (1 + orbit.point.norm()),
+                 "the test's run from the cycle's point over its period does not close");
+        const double reference = sign * end[2];
+        qInfo("period %.12g, ln m = %.12g, test's integral %.12g, closed form %.12g, m = %.6g", orbit.period,
+              orbit.logMultiplier, reference, c.closedForm, orbit.multiplier);
+        QVERIFY2(std::abs(orbit.logMultiplier - reference) <= 1e-7 * std::abs(reference),
+                 qPrintable(QStringLiteral("ln m %1 against %2").arg(orbit.logMultiplier, 0, 'g', 15).arg(reference, 0, 'g', 15)));
+        if (std::isfinite(c.closedForm))
+            QVERIFY2(std::abs(orbit.logMultiplier - c.closedForm) <= 1e-7 * std::abs(c.closedForm),
+                     qPrintable(QStringLiteral("ln m %1 against %2").arg(orbit.logMultiplier, 0, 'g', 15).arg(c.closedForm, 0, 'g', 15)));
+        // A planar cycle's multiplier is positive, however strongly it attracts.
+        QVERIFY(orbit.multiplier > 0);
+        QVERIFY(std::abs(orbit.multiplier - std::exp(reference)) <= 1e-6 * std::exp(reference));
+        QCOMPARE(orbit.stability, reference < 0 ? OrbitStability::Attracting : OrbitStability::Repelling);
+        QCOMPARE(orbit.foundBackward, reference > 0);
     }
 
     void aWavyCycleCrossesTheSectionSeveralTimes_data()

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
+#include <memory>
 #include <optional>
 
 namespace fieldlab {
@@ -238,6 +240,65 @@ private:
     const std::atomic<bool> *m_cancel;
 };
 
+/// The plane's flow with the divergence integral beside it: (x, y, L)' = (f(x, y), div f(x, y)),
+/// div f = tr ∂f/∂X from the analytic Jacobian, else central differences (error ~ε^{2/3}·|f‴|).
+class DivergenceFlow final : public System {
+public:
+    explicit DivergenceFlow(const System &plane) : m_plane(plane), m_x(2), m_f(2), m_plus(2), m_minus(2), m_J(2, 2) {}
+
+    int dimension() const override { return 3; }
+    void evaluate(double t, const Vector &x, Vector &dxdt) const override
+    {
+        m_x = x.head(2);
+        m_plane.evaluate(t, m_x, m_f);
+        dxdt.head(2) = m_f;
+        dxdt[2] = divergence(t);
+    }
+    std::unique_ptr<System> clone() const override { return std::make_unique<DivergenceFlow>(m_plane); }
+
+private:
+    double divergence(double t) const
+    {
+        if (m_plane.hasJacobian()) {
+            m_plane.jacobian(t, m_x, m_J);
+            return m_J.trace();
+        }
+        double sum = 0;
+        for (int j = 0; j < 2; ++j) {
+            const double step = std::cbrt(std::numeric_limits<double>::epsilon()) * std::max(1.0, std::abs(m_x[j]));
+            Vector at = m_x;
+            at[j] = m_x[j] + step;
+            m_plane.evaluate(t, at, m_plus);
+            at[j] = m_x[j] - step;
+            m_plane.evaluate(t, at, m_minus);
+            sum += (m_plus[j] - m_minus[j]) / (2 * step);
+        }
+        return sum;
+    }
+
+    const System &m_plane;
+    // Scratch of evaluate(), which is const: a DivergenceFlow is used on one thread (clone()).
+    mutable Vector m_x, m_f, m_plus, m_minus;
+    mutable Matrix m_J;
+};
+
+/// ln m = ∮ div f dt over one period of a planar cycle through point, integrated in the direction
+/// sign in which the cycle attracts (so that the run stays on it): −1 gives ∫ from 0 to −T, whose
+/// negative is the forward exponent. Nothing when the run fails.
+std::optional<double> divergenceExponent(const System &plane, const ClosedOrbitDef &def, const Vector &point,
+                                         double period, double sign)
+{
+    const DivergenceFlow flow(plane);
+    Vector start(3);
+    start << point[0], point[1], 0;
+    LastSample last;
+    const RunResult run =
+        integrate(flow, orbitSolver(def), InitialValueProblem{def.t0, def.t0 + sign * period, start}, OutputDef{}, last);
+    if (run.status != RunStatus::Ok || !std::isfinite(last.x[2]))
+        return std::nullopt;
+    return sign * last.x[2];
+}
+
 /// A unit vector in Σ (orthogonal to ν): the plane's tangent, else the axis least along ν made
 /// orthogonal to it.
 Vector sectionDirection(const Vector &normal)
@@ -368,6 +429,9 @@ ClosedOrbit search(const System &system, const Vector &seed, const ClosedOrbitDe
         return orbit;
     }
 
+    orbit.message = "closed after " + std::to_string(orbit.returns) + " returns";
+    if (n == 2)
+        return orbit; // its multiplier is the divergence integral (findClosedOrbit)
     // The multiplier by a central difference of P along Σ through the fixed point.
     const Vector &normal = map.normal();
     Vector d = n == 2 ? sectionDirection(normal) : Vector(orbit.point - previous);
@@ -394,7 +458,6 @@ ClosedOrbit search(const System &system, const Vector &seed, const ClosedOrbitDe
         return orbit;
     }
     orbit.multiplier = (*plus - *minus).dot(d) / (2 * delta);
-    orbit.message = "closed after " + std::to_string(orbit.returns) + " returns";
     return orbit;
 }
 
@@ -443,11 +506,29 @@ ClosedOrbit findClosedOrbit(const System &system, const Vector &seed, const Clos
     }
     if (!orbit.found)
         return orbit;
-    const double m = std::abs(orbit.multiplier);
-    orbit.stability = !std::isfinite(m)                 ? OrbitStability::Neutral
-                      : m < 1 - def.neutralBand         ? OrbitStability::Attracting
-                      : m > 1 + def.neutralBand         ? OrbitStability::Repelling
-                                                        : OrbitStability::Neutral;
+    if (n == 2) {
+        // A difference of returns is rounding for a strongly attracting cycle (−8e-12 where m is
+        // 2e-17): in the plane m is exp ∮ div f dt, integrated where the cycle attracts.
+        if (const auto exponent =
+                divergenceExponent(system, def, orbit.point, orbit.period, orbit.foundBackward ? -1 : +1)) {
+            orbit.logMultiplier = *exponent;
+            orbit.multiplier = std::exp(*exponent);
+            orbit.multiplierMethod = "divergence integral";
+        } else {
+            orbit.multiplier = orbit.logMultiplier = std::numeric_limits<double>::quiet_NaN();
+            orbit.multiplierMethod = "divergence integral";
+            orbit.message += "; the run along the cycle failed, multiplier unknown";
+        }
+    }
+    if (orbit.multiplierMethod.empty()) {
+        orbit.multiplierMethod = "finite difference";
+        orbit.logMultiplier = std::log(std::abs(orbit.multiplier));
+    }
+    const double lm = orbit.logMultiplier;
+    orbit.stability = std::isnan(lm)                       ? OrbitStability::Neutral
+                      : lm < std::log1p(-def.neutralBand)  ? OrbitStability::Attracting
+                      : lm > std::log1p(def.neutralBand)   ? OrbitStability::Repelling
+                                                           : OrbitStability::Neutral;
 
     OutputDef output;
     output.kind = OutputDef::Kind::StepsAndFrames;

@@ -43,7 +43,16 @@ struct ClosedOrbitDef {
 struct ClosedOrbit {
     bool found = false;
     double period = 0;             ///< T > 0, in units of t
-    double multiplier = 0;         ///< m = ∂P/∂s of the forward return map along Σ (Floquet multiplier)
+    /// m = ∂P/∂s of the forward return map along Σ (the Floquet multiplier). In the plane m =
+    /// exp ∮ div f dt > 0 (Liouville), from the integral along one period, so that a strongly
+    /// attracting cycle's m (10⁻¹⁷) is not the rounding of a difference; in n > 2 a central
+    /// difference of P along one direction of Σ, finite only while |m| ≫ 1e-9.
+    double multiplier = 0;
+    /// ln m, the exponent of the forward return map: in the plane ∮ div f dt exactly as integrated
+    /// (finite where m underflows to 0), in n > 2 ln |m|. Negative: the cycle attracts.
+    double logMultiplier = 0;
+    /// "divergence integral" (the plane) or "finite difference" (n > 2): how multiplier was found.
+    std::string multiplierMethod;
     OrbitStability stability = OrbitStability::Neutral;
     bool foundBackward = false;    ///< found by integrating in −t (the cycle repels forward)
     Vector point;                  ///< on the cycle and on Σ
