@@ -8,6 +8,7 @@
 #include <QJsonObject>
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -174,6 +175,39 @@ private slots:
         QVERIFY(std::abs(orbit["characteristic_exponent"].toDouble() - lm / orbit["period"].toDouble()) < 1e-12 * std::abs(lm));
         QCOMPARE(orbit["stable"].toBool(), logMultiplier < 0);
         QCOMPARE(orbit["backward"].toBool(), logMultiplier > 0);
+    }
+
+    void crossingNullclinesAreWholeLines_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<QList<double>>("fx"); // lengths of the f_x branches, ascending
+        QTest::addColumn<QList<double>>("fy");
+        // x = 0 and y = 0.3 in the ±4 view: two lines of length 8 (the tracer said 7.68 and 8.28).
+        QTest::newRow("x(y − 0.3)") << QStringList{"--field", "x*(y - 0.3), 1"} << QList<double>{8, 8} << QList<double>{};
+        // Lotka–Volterra: x = 0 and y = α/β; y = 0 and x = γ/δ, each crossing the other.
+        QTest::newRow("Lotka–Volterra, ±4") << QStringList{"--preset", "lotka-volterra"} << QList<double>{8, 8}
+                                            << QList<double>{8, 8};
+        QTest::newRow("Lotka–Volterra from the origin")
+            << QStringList{"--preset", "lotka-volterra", "--view", "0:6:0:6"} << QList<double>{6, 6} << QList<double>{6, 6};
+    }
+
+    void crossingNullclinesAreWholeLines()
+    {
+        QFETCH(QStringList, args);
+        QFETCH(QList<double>, fx);
+        QFETCH(QList<double>, fy);
+        const QJsonArray nullclines = analyzeJson(args + QStringList{"--x0", "1,1"})["nullclines"].toArray();
+        const QList<double> expected[2] = {fx, fy};
+        for (int c = 0; c < 2; ++c) {
+            const QJsonObject nc = nullclines[c].toObject();
+            QCOMPARE(nc["branches"].toInt(), int(expected[c].size()));
+            QList<double> lengths;
+            for (const QJsonValue &v : nc["lengths"].toArray())
+                lengths.push_back(v.toDouble());
+            std::sort(lengths.begin(), lengths.end());
+            for (qsizetype k = 0; k < lengths.size(); ++k)
+                QVERIFY2(std::abs(lengths[k] - expected[c][k]) < 1e-9, qPrintable(QString::number(lengths[k], 'g', 15)));
+        }
     }
 
     void nullclinesOfOtherAxesNameTheirComponent()

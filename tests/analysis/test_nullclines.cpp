@@ -1,6 +1,7 @@
 // Nullclines: lines that cross the view, closed loops, several branches of one component, a root on
-// the grid's nodes, a discontinuity that is not a root, and bad settings refused by name; the
-// contour tracer beneath them on a plain function.
+// the grid's nodes, branches that cross (straight through) and that only come close (apart), a
+// discontinuity that is not a root, and bad settings refused by name; the contour tracer beneath
+// them on a plain function.
 
 #include "fieldlab/contour.h"
 #include "fieldlab/expression_system.h"
@@ -14,6 +15,7 @@
 #include <cmath>
 #include <functional>
 #include <numbers>
+#include <vector>
 
 namespace fieldlab {
 
@@ -138,45 +140,130 @@ private slots:
         QVERIFY(middles[0] < -1 && std::abs(middles[1]) < 1 && middles[2] > 1);
     }
 
-    void crossingLinesMeetInASaddleCell()
+    void crossingBranchesGoStraightThrough_data()
     {
-        // f = x·y vanishes on both axes; they cross inside one cell (the view is off-centre), where
-        // the centre's sign joins them pairwise: two open branches, ⌐ and ⌙ shaped, which together
-        // cover both axes but for the chords cut across that one cell.
-        const ExpressionSystem system = field("x*y, 1");
-        const NullclineDef def = view(-1.013, 1, -1.007, 1);
-        const auto n = findNullclines(system, def);
-        QCOMPARE(n[0].branches.size(), std::size_t(2));
-        double total = 0;
-        for (const Polyline &b : n[0].branches) {
-            QVERIFY(!b.closed);
-            total += b.length();
+        QTest::addColumn<QString>("rhs");
+        QTest::addColumn<QList<double>>("box");       // xMin, xMax, yMin, yMax
+        QTest::addColumn<QList<double>>("lengths");   // of the curves, ascending, from theory
+        QTest::addColumn<QList<double>>("curvatures"); // the largest of each, for the chord bound
+        QTest::addColumn<int>("closed");
+        const QList<double> wide{-4, 4, -4, 4};
+        // The lines x = 0 and y = 0.3: x = 0 runs along a column of nodes of the ±4 view's grid
+        // (f = 0 there), so no cell is a saddle and the tracer had them turn into each other:
+        // lengths 7.68 and 8.28.
+        QTest::newRow("x = 0 on the nodes crosses y = 0.3") << "x*(y - 0.3)" << wide << QList<double>{8, 8}
+                                                             << QList<double>{0, 0} << 0;
+        QTest::newRow("both axes, crossing on a node") << "x*y" << wide << QList<double>{8, 8} << QList<double>{0, 0} << 0;
+        QTest::newRow("crossing inside a saddle cell") << "(x - 0.1)*(y - 0.3)" << wide << QList<double>{8, 8}
+                                                       << QList<double>{0, 0} << 0;
+        QTest::newRow("both axes of an off-centre view")
+            << "x*y" << QList<double>{-1.013, 1, -1.007, 1} << QList<double>{2.007, 2.013} << QList<double>{0, 0} << 0;
+        // y = 0.3x + 0.1 and y = −0.2x + 0.05 at 28° to each other, across the view's width 8.
+        QTest::newRow("two slanted lines") << "(y - 0.3*x - 0.1)*(y + 0.2*x - 0.05)" << wide
+                                           << QList<double>{8 * std::sqrt(1.04), 8 * std::sqrt(1.09)}
+                                           << QList<double>{0, 0} << 0;
+        // Lotka–Volterra's prey nullclines over the whole plane: x = 0 and y = α/β = 1/2.
+        QTest::newRow("Lotka–Volterra, f_x") << "x*(2/3 - 4/3*y)" << wide << QList<double>{8, 8} << QList<double>{0, 0} << 0;
+        // The circle r = 2 (length 4π, κ = 1/2) cut twice by the line y = 1/2.
+        QTest::newRow("a circle crossing a line") << "(x^2 + y^2 - 4)*(y - 0.5)" << wide
+                                                  << QList<double>{8, 4 * std::numbers::pi} << QList<double>{0, 0.5} << 1;
+        // y = x² for |x| ≤ 2, ∫√(1 + 4x²) dx = 2√17 + asinh(4)/2 (κ ≤ 2), and y = −x across the view
+        // (8√2): they cross at (0, 0) and, at 18°, at (−1, 1).
+        QTest::newRow("a parabola crossing a line twice")
+            << "(y - x^2)*(y + x)" << wide << QList<double>{2 * std::sqrt(17.0) + std::asinh(4.0) / 2, 8 * std::sqrt(2.0)}
+            << QList<double>{2, 0} << 0;
+        // The lemniscate (x² + y²)² = a²(x² − y²), a = 2: one closed curve through its own crossing,
+        // length 4a ∫₀¹ dt/√(1 − t⁴) = 4a · 1.3110287771461 (κ ≤ 3/a).
+        QTest::newRow("a lemniscate crosses itself") << "(x^2 + y^2)^2 - 4*(x^2 - y^2)" << wide
+                                                     << QList<double>{8 * 1.3110287771461} << QList<double>{1.5} << 1;
+    }
+
+    void crossingBranchesGoStraightThrough()
+    {
+        QFETCH(QString, rhs);
+        QFETCH(QList<double>, box);
+        QFETCH(QList<double>, lengths);
+        QFETCH(QList<double>, curvatures);
+        QFETCH(int, closed);
+        const ExpressionSystem system = field(rhs + ", 1");
+        const NullclineDef def = view(box[0], box[1], box[2], box[3]);
+        const Nullcline n = findNullclines(system, def)[0];
+        QCOMPARE(n.branches.size(), std::size_t(lengths.size()));
+        std::vector<const Polyline *> sorted;
+        for (const Polyline &b : n.branches)
+            sorted.push_back(&b);
+        std::sort(sorted.begin(), sorted.end(), [](const Polyline *a, const Polyline *b) { return a->length() < b->length(); });
+        int closedCount = 0;
+        for (std::size_t k = 0; k < sorted.size(); ++k) {
+            const Polyline &b = *sorted[k];
+            closedCount += b.closed;
+            const double length = lengths[qsizetype(k)];
+            const double deficit = length - b.length();
+            const double bound = chordDeficit(length, curvatures[qsizetype(k)], def) + 1e-9;
+            QVERIFY2(deficit >= -1e-9 && deficit <= bound,
+                     qPrintable(QStringLiteral("length %1, theory %2, bound %3").arg(b.length(), 0, 'g', 12)
+                                    .arg(length, 0, 'g', 12).arg(bound)));
+            // Every point is a root, the crossings through which the branches are joined too.
+            for (const auto &p : b.points) {
+                Vector x(2), f(2);
+                x << p[0], p[1];
+                system.evaluate(0, x, f);
+                QVERIFY2(std::abs(f[0]) < 1e-12, qPrintable(QString::number(f[0])));
+            }
         }
-        const double cell = std::hypot(2.013 / def.gridX, 2.007 / def.gridY);
-        QVERIFY2(total <= 2.013 + 2.007 && total > 2.013 + 2.007 - 2 * cell, qPrintable(QString::number(total)));
+        QCOMPARE(closedCount, closed);
+    }
+
+    void branchesThatOnlyComeCloseAreNotJoined_data()
+    {
+        QTest::addColumn<QString>("rhs");
+        QTest::addColumn<int>("branches");
+        // xy = 0.05: two hyperbola branches 2√0.1 ≈ 0.63 apart at their vertices (f's saddle at
+        // the origin has f = −0.05, far from 0); (x² − 1)(y² − 1) = 0.01: the four lines x, y = ±1
+        // pulled apart at their crossings (saddles of f = −0.01, the branches 0.14 apart there),
+        // a closed loop round the centre and an arc in each corner.
+        QTest::newRow("hyperbola") << "x*y - 0.05" << 2;
+        QTest::newRow("four lines pulled apart") << "(x^2 - 1)*(y^2 - 1) - 0.01" << 5;
+    }
+
+    void branchesThatOnlyComeCloseAreNotJoined()
+    {
+        QFETCH(QString, rhs);
+        QFETCH(int, branches);
+        const ExpressionSystem system = field(rhs + ", 1");
+        const Nullcline n = findNullclines(system, view(-4, 4, -4, 4))[0];
+        QCOMPARE(int(n.branches.size()), branches);
+        for (const Polyline &b : n.branches)
+            for (const auto &p : b.points) {
+                Vector x(2), f(2);
+                x << p[0], p[1];
+                system.evaluate(0, x, f);
+                QVERIFY2(std::abs(f[0]) < 1e-12, qPrintable(QString::number(f[0])));
+            }
     }
 
     void nullclinesOnTheViewsBorder()
     {
         // Lotka–Volterra seen from the origin: f_x = x(α − βy) vanishes on x = 0, the view's left
         // border, and on y = α/β; f_y = y(δx − γ) on y = 0, its bottom border, and on x = γ/δ.
-        // Each pair crosses (on the border): all of both lines, but for a corner cut in the cell
-        // where they meet, so the total is within a cell diagonal of 3.5 + 2.5.
+        // Each pair crosses on the border, and each line goes straight through: 2.5 and 3.5.
         const ExpressionSystem system = field("x*(2/3 - 4/3*y), y*(x - 1)");
         const NullclineDef def = view(0, 3.5, 0, 2.5);
         const auto n = findNullclines(system, def);
-        const double cell = std::hypot(3.5 / def.gridX, 2.5 / def.gridY);
         for (const Nullcline &c : n) {
-            double total = 0;
             bool onBorder = false;
+            QCOMPARE(c.branches.size(), std::size_t(2));
+            std::vector<double> lengths;
             for (const Polyline &b : c.branches) {
-                total += b.length();
+                lengths.push_back(b.length());
                 for (const auto &p : b.points) {
                     QVERIFY(p[0] >= 0 && p[0] <= 3.5 && p[1] >= 0 && p[1] <= 2.5);
                     onBorder = onBorder || (c.component == 0 ? p[0] < 1e-12 && p[1] > 2 : p[1] < 1e-12 && p[0] < 0.5);
                 }
             }
-            QVERIFY2(total <= 6 + 1e-9 && total > 6 - cell, qPrintable(QString::number(total, 'g', 12)));
+            std::sort(lengths.begin(), lengths.end());
+            QVERIFY2(std::abs(lengths[0] - 2.5) < 1e-9 && std::abs(lengths[1] - 3.5) < 1e-9,
+                     qPrintable(QStringLiteral("%1, %2").arg(lengths[0], 0, 'g', 12).arg(lengths[1], 0, 'g', 12)));
             QVERIFY(onBorder);
         }
     }

@@ -24,6 +24,10 @@ struct ContourGrid {
     /// A sign change whose |f| at the located point exceeds this · max(|f| at the edge's ends) is a
     /// jump of a discontinuous function, not a root (typical 1e-3).
     double jumpFraction = 1e-3;
+    /// Two branches cross where f has a saddle (∇f = 0, det ∂²f < 0) with |f| ≤ this · |λ|max · d²
+    /// (λ: the Hessian's eigenvalues, d: the cell diagonal): they are joined straight through it.
+    /// A hyperbola whose branches pass within about 0.1 d of each other counts as crossing lines.
+    double crossingFraction = 1e-3;
 };
 
 /// The branches of f = 0 on the grid.
