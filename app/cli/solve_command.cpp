@@ -57,6 +57,14 @@ nlohmann::json statsJson(const RunStats &stats)
             {"wall_seconds", stats.wallSeconds}};
 }
 
+/// What stderr says of frames the hull rule changed (StepInterpolant).
+std::string limitedFramesNote(std::int64_t frames)
+{
+    return std::to_string(frames) + (frames == 1 ? " frame" : " frames") +
+           " kept between the two steps around them (monotone slopes, where the cubic through the steps "
+           "overshoots): the steps are too long for the curve there";
+}
+
 /// A run's samples written as they come (solve keeps none in memory): CSV rows after a prefix,
 /// or the items of a JSON "samples" array. `header` is written before the first sample only, so
 /// that a run refused before its first step prints nothing.
@@ -206,9 +214,14 @@ int solveSceneFile(const Arguments &args, const std::string &format, std::ostrea
                 out << "]," << jsonMembers({{"status", runStatusName(run.result.status)},
                                             {"message", run.result.message},
                                             {"t_end", run.result.tEnd},
+                                            {"limited_frames", run.result.limitedFrames},
                                             {"stats", std::move(stats)}})
                     << "}";
             }
+            if (run.result.limitedFrames > 0)
+                err << "fieldlab-cli solve: integrator " << run.integrator << " ("
+                    << scene.integrators[run.integrator].solver.method << "), seed " << run.seed << ": "
+                    << limitedFramesNote(run.result.limitedFrames) << "\n";
             if (run.result.status != RunStatus::Ok) {
                 allOk = false;
                 refused = refused || run.result.status == RunStatus::InvalidInput;
@@ -317,6 +330,7 @@ int runSolve(const std::vector<std::string> &argList, std::ostream &out, std::os
         nlohmann::json rest = {{"status", runStatusName(result.status)},
                                {"message", result.message},
                                {"t_end", result.tEnd},
+                               {"limited_frames", result.limitedFrames},
                                {"stats", statsJson(result.stats)}};
         out << "]," << jsonMembers(rest);
         if (problem.system->hasExactSolution()) {
@@ -331,6 +345,8 @@ int runSolve(const std::vector<std::string> &argList, std::ostream &out, std::os
         }
         out << "}\n";
     }
+    if (result.limitedFrames > 0)
+        err << "fieldlab-cli solve: " << solver.method << ": " << limitedFramesNote(result.limitedFrames) << "\n";
     if (result.status != RunStatus::Ok) {
         err << "fieldlab-cli solve: " << solver.method << ": " << runStatusName(result.status) << ": "
             << result.message << "\n";

@@ -14,6 +14,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
 
 namespace {
@@ -99,6 +100,29 @@ private slots:
         QCOMPARE(samples.size(), 11);
         for (int i = 0; i < samples.size(); ++i)
             QVERIFY(std::abs(samples[i].toObject()["t"].toDouble() - 0.1 * i) < 1e-12);
+    }
+
+    void framesOfADivergingRunStayBetweenTheirSteps()
+    {
+        // x' = x² from 1, rk4 at h = 0.3: steps 1.43, 2.49, 8.93, 1.4e5, 1.2e70, then non-finite.
+        // Every frame lies between the steps around it (t = 1 printed −4.3e8), none is past t = 1.5,
+        // and the frames the limiter changed are counted and said.
+        const Outcome o = runCli(words("solve --field x^2 --x0 1 --t1 2 --method rk4 --h 0.3 --frames 0.25 --format json"));
+        QCOMPARE(o.exitCode, 3);
+        const QJsonObject doc = QJsonDocument::fromJson(o.out).object();
+        const QJsonArray samples = doc["samples"].toArray();
+        QCOMPARE(samples.size(), 7); // t = 0, 0.25, …, 1.5
+        const double steps[] = {1, 1.4282241018560955, 2.4936089770072396, 8.9280962791383338, 139633.6586282092,
+                                1.2198751271550574e+70};
+        for (const QJsonValue &v : samples) {
+            const double t = v.toObject()["t"].toDouble(), x = v.toObject()["x"].toArray()[0].toDouble();
+            QVERIFY(t <= 1.5 + 1e-12);
+            const int k = std::min(4, int(std::floor(t / 0.3 + 1e-9)));
+            QVERIFY2(x >= steps[k] * (1 - 1e-12) && x <= steps[std::min(5, k + 1)] * (1 + 1e-12),
+                     qPrintable(QStringLiteral("x(%1) = %2").arg(t).arg(x, 0, 'g', 17)));
+        }
+        QVERIFY(doc["limited_frames"].toInt() > 0);
+        QVERIFY2(o.err.contains("kept between the two steps around them"), o.err.constData());
     }
 
     void earlyStopExitsThreeWithSamples_data()

@@ -1,12 +1,15 @@
 // Output at animation frames (METHODS.md §4): samples exactly at t0 + kΔ and at t1, in clamp,
 // linear and hermite modes, forward and backward; linear frames are the chord of their step;
 // the interpolants have the order theory gives them (the dense-output pitfall of §9); and a
-// backward run is the forward run of the time-reversed field.
+// backward run is the forward run of the time-reversed field; a frame stays within what its
+// step's ends say (monotone ends: their hull) on diverging, stiff and oscillating runs.
 
 #include "support.h"
 
 #include <QTest>
 
+#include <algorithm>
+#include <cmath>
 #include <set>
 
 namespace fieldlab {
@@ -372,6 +375,83 @@ private slots:
                                  msg(where + QStringLiteral(": a gap of %1 before t1").arg(gap, 0, 'g', 17)));
                     }
         QVERIFY2(runs > 400 && refused > 0, msg(QStringLiteral("%1 runs, %2 refused").arg(runs).arg(refused)));
+    }
+
+    void framesStayWithinTheirSteps_data()
+    {
+        QTest::addColumn<QString>("rhs");
+        QTest::addColumn<QString>("method");
+        QTest::addColumn<double>("h"); // fixed step; 0: adaptive at 1e-8
+        QTest::addColumn<double>("x0");
+        QTest::addColumn<double>("t1");
+        QTest::addColumn<double>("frame");
+        QTest::addColumn<bool>("limits"); // whether the hull rule must change some frame
+        // x' = x² from 1 blows up at t = 1; rk4's steps stay positive (1.43, 2.49, 8.93, 1.4e5,
+        // 1.2e70) but the cubic through the last ones, with h f_B = 4e139, gave −4.3e8 at t = 1.
+        QTest::newRow("diverging x², rk4 h = 0.3") << "x^2" << "rk4" << 0.3 << 1.0 << 2.0 << 0.25 << true;
+        QTest::newRow("diverging x², dopri5 fixed h = 0.3 (dense output)") << "x^2" << "dopri5" << 0.3 << 1.0 << 2.0 << 0.05 << true;
+        QTest::newRow("diverging eˣ, rk4 h = 0.15") << "exp(x)" << "rk4" << 0.15 << 0.0 << 2.0 << 0.04 << true;
+        // x' = −50(x − cos t): Euler at λh = 1.95 flips the error's sign every step (turning points:
+        // the cubic may go out by its slope bound); rk4 at λh = 2.5 decays monotonically, R = 0.65,
+        // but with end slopes h f ≈ 7 Δ in the transient, where the cubic overshoots its steps.
+        QTest::newRow("stiff, euler λh = 1.95") << "-50*(x - cos(t))" << "euler" << 0.039 << 0.0 << 1.0 << 0.01 << false;
+        QTest::newRow("stiff, rk4 λh = 2.5") << "-50*(x - cos(t))" << "rk4" << 0.05 << 0.0 << 1.0 << 0.01 << true;
+        // Resolved oscillations: the frames are the plain interpolant, untouched.
+        QTest::newRow("oscillating, rk4 h = 0.5") << "cos(3*t) - 0.1*x" << "rk4" << 0.5 << 1.0 << 10.0 << 0.1 << false;
+        QTest::newRow("oscillating, dopri5 adaptive") << "cos(3*t) - 0.1*x" << "dopri5" << 0.0 << 1.0 << 10.0 << 0.1 << false;
+    }
+
+    void framesStayWithinTheirSteps()
+    {
+        QFETCH(QString, rhs);
+        QFETCH(QString, method);
+        QFETCH(double, h);
+        QFETCH(double, x0);
+        QFETCH(double, t1);
+        QFETCH(double, frame);
+        QFETCH(bool, limits);
+        ExpressionDef def;
+        def.variables = {"x"};
+        def.rhs = {rhs.toStdString()};
+        const ExpressionSystem system(def);
+        const SolverDef solver = h > 0 ? fixedDef(method, h) : adaptiveDef(method, Tolerance::mixed(1e-8, 1e-8));
+        const InitialValueProblem ivp{0, t1, vec({x0})};
+        Trajectory steps, shown;
+        const RunResult stepRun = integrate(system, solver, ivp, OutputDef{}, steps);
+        const RunResult frameRun = integrate(system, solver, ivp, frames(frame, FrameMode::Hermite), shown);
+        QCOMPARE(frameRun.status, stepRun.status);
+        QCOMPARE(frameRun.tEnd, stepRun.tEnd);
+        qInfo("%lld of %zu frames kept to their steps", static_cast<long long>(frameRun.limitedFrames), shown.size());
+        QCOMPARE(frameRun.limitedFrames > 0, limits);
+        Vector fa(1), fb(1);
+        for (std::size_t k = 0; k < shown.size(); ++k) {
+            const double tf = shown.times[k], xf = shown.states[k];
+            // No frame past the last finite step, and none that is not finite.
+            QVERIFY2(tf <= steps.times.back() && std::isfinite(xf), msg(QStringLiteral("frame at t = %1").arg(tf)));
+            const auto after = std::lower_bound(steps.times.begin(), steps.times.end(), tf);
+            if (*after == tf)
+                continue; // a step end
+            const std::size_t b = std::size_t(after - steps.times.begin());
+            const double tA = steps.times[b - 1], tB = steps.times[b], xA = steps.states[b - 1], xB = steps.states[b];
+            system.evaluate(tA, steps.state(b - 1), fa);
+            system.evaluate(tB, steps.state(b), fb);
+            const double step = tB - tA, delta = xB - xA;
+            const bool monotone = delta != 0 && step * fa[0] * delta >= 0 && step * fb[0] * delta >= 0;
+            // Monotone ends: inside their hull; a turning point: out by at most h·max|f|/4.
+            const double slack = (monotone ? 0 : 0.25 * step * std::max(std::abs(fa[0]), std::abs(fb[0]))) +
+                                 1e-14 * std::max(std::abs(xA), std::abs(xB));
+            QVERIFY2(xf >= std::min(xA, xB) - slack && xf <= std::max(xA, xB) + slack,
+                     msg(QStringLiteral("frame x(%1) = %2 outside [%3, %4] by more than %5")
+                             .arg(tf).arg(xf, 0, 'g', 17).arg(std::min(xA, xB), 0, 'g', 17).arg(std::max(xA, xB), 0, 'g', 17).arg(slack)));
+            if (!limits && method == QLatin1String("rk4")) {
+                // Untouched: the cubic Hermite through both ends, as written here.
+                const double th = (tf - tA) / step, t2 = th * th, t3 = t2 * th;
+                const double cubic = (2 * t3 - 3 * t2 + 1) * xA + (t3 - 2 * t2 + th) * step * fa[0] +
+                                     (-2 * t3 + 3 * t2) * xB + (t3 - t2) * step * fb[0];
+                QVERIFY2(std::abs(xf - cubic) <= 1e-13 * (1 + std::abs(cubic)),
+                         msg(QStringLiteral("frame x(%1) = %2, the cubic %3").arg(tf).arg(xf, 0, 'g', 17).arg(cubic, 0, 'g', 17)));
+            }
+        }
     }
 
     void framesOfAStepWhoseEndHasNoDerivative()

@@ -367,6 +367,7 @@ RunResult run(const System &system, ControlledStepper &stepper, const SolverDef 
 
     result.status = status;
     result.tEnd = t;
+    result.limitedFrames = samples.limitedFrames();
     result.message = events.zeno() ? zenoMessage(t) : describe(status, t, hTry, def, attempts);
     if (!events.zeno() && status != RunStatus::Ok)
         std::tie(result.status, result.message) =

@@ -1,5 +1,6 @@
 #include "fieldlab/frame_sampler.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -69,6 +70,13 @@ bool FrameSampler::finished() const { return m_next >= m_count; }
 
 void StepInterpolant::smooth(double theta, Vector &out)
 {
+    unlimited(theta, out);
+    if (keepToTheEnds(theta, out))
+        ++m_limited;
+}
+
+void StepInterpolant::unlimited(double theta, Vector &out)
+{
     const StepSpan &span = m_span;
     if (span.dense) {
         span.dense(theta, out);
@@ -76,19 +84,7 @@ void StepInterpolant::smooth(double theta, Vector &out)
             linear(theta, out);
         return;
     }
-    if (!span.derivative) {
-        linear(theta, out);
-        return;
-    }
-    if (!m_haveDerivatives) {
-        m_fA.resize(span.xA.size());
-        m_fB.resize(span.xA.size());
-        span.derivative(span.tA, span.xA, m_fA);
-        span.derivative(span.tB, span.xB, m_fB);
-        m_haveDerivatives = true;
-        m_derivativesFinite = m_fA.allFinite() && m_fB.allFinite();
-    }
-    if (!m_derivativesFinite) {
+    if (!derivatives()) {
         linear(theta, out);
         return;
     }
@@ -98,6 +94,72 @@ void StepInterpolant::smooth(double theta, Vector &out)
           ((t3 - t2) * h) * m_fB;
     if (!out.allFinite()) // |h f| past the largest double
         linear(theta, out);
+}
+
+bool StepInterpolant::derivatives()
+{
+    const StepSpan &span = m_span;
+    if (!span.derivative)
+        return false;
+    if (!m_haveDerivatives) {
+        m_fA.resize(span.xA.size());
+        m_fB.resize(span.xA.size());
+        span.derivative(span.tA, span.xA, m_fA);
+        span.derivative(span.tB, span.xB, m_fB);
+        m_haveDerivatives = true;
+        m_derivativesFinite = m_fA.allFinite() && m_fB.allFinite();
+    }
+    return m_derivativesFinite;
+}
+
+bool StepInterpolant::keepToTheEnds(double theta, Vector &out)
+{
+    const StepSpan &span = m_span;
+    auto outside = [&](Eigen::Index i, double slack) {
+        return out[i] < std::min(span.xA[i], span.xB[i]) - slack || out[i] > std::max(span.xA[i], span.xB[i]) + slack;
+    };
+    if (span.dense) {
+        // A dense output is looked at only when it leaves the hull: no derivative is evaluated
+        // for the common case.
+        bool any = false;
+        for (Eigen::Index i = 0; i < out.size() && !any; ++i)
+            any = outside(i, 0);
+        if (!any)
+            return false;
+        if (!derivatives()) {
+            linear(theta, out); // nothing says where the curve turns: the chord, inside the hull
+            return true;
+        }
+    } else if (!m_derivativesFinite) {
+        return false; // unlimited() gave the chord
+    }
+    const double h = span.tB - span.tA;
+    const double t2 = theta * theta, t3 = t2 * theta;
+    const double h00 = 2 * t3 - 3 * t2 + 1, h10 = t3 - 2 * t2 + theta, h01 = -2 * t3 + 3 * t2, h11 = t3 - t2;
+    bool changed = false;
+    for (Eigen::Index i = 0; i < out.size(); ++i) {
+        const double xa = span.xA[i], xb = span.xB[i], delta = xb - xa;
+        double a = h * m_fA[i], b = h * m_fB[i]; // the end slopes over the step
+        if (!std::isfinite(a) || !std::isfinite(b))
+            continue; // unlimited() gave the chord
+        const bool monotone = delta != 0 && a * delta >= 0 && b * delta >= 0;
+        const double r = monotone ? std::hypot(a / delta, b / delta) : 0;
+        double value = out[i];
+        // The Hermite cubic is limited on the whole step (so its frames stay continuous), a dense
+        // output only where it leaves the hull.
+        if (monotone && (span.dense ? outside(i, 0) : r > 3)) {
+            if (r > 3) {
+                a *= 3 / r;
+                b *= 3 / r;
+            }
+            value = std::clamp(h00 * xa + h10 * a + h01 * xb + h11 * b, std::min(xa, xb), std::max(xa, xb));
+        } else if (!monotone && span.dense && outside(i, 0.25 * std::max(std::abs(a), std::abs(b)))) {
+            value = h00 * xa + h10 * a + h01 * xb + h11 * b; // within the slope bound by construction
+        }
+        changed = changed || value != out[i];
+        out[i] = value;
+    }
+    return changed;
 }
 
 void StepInterpolant::linear(double theta, Vector &out) const { out = m_span.xA + theta * (m_span.xB - m_span.xA); }
@@ -112,7 +174,7 @@ void FrameSampler::onStep(const StepSpan &span)
         // A frame past tB waits for the next step, however close: emitted now it would come
         // before the step end tB in the samples (StepsAndFrames) and break their time order.
         if (m_direction * (tf - span.tB) > 0)
-            return;
+            break;
         const double theta = h == 0 ? 1.0 : (tf - span.tA) / h;
         if (std::abs(tf - span.tB) <= slack) {
             m_emit(tf, span.xB);
@@ -126,6 +188,7 @@ void FrameSampler::onStep(const StepSpan &span)
         }
         ++m_next;
     }
+    m_limited += interpolant.limited();
 }
 
 } // namespace fieldlab

@@ -126,6 +126,7 @@ RunResult integrateInDirection(const System &system, const Scene &scene, Control
     RunResult result = backwardResult.status != RunStatus::Ok ? backwardResult : forwardResult;
     result.stats = backwardResult.stats;
     result.stats += forwardResult.stats;
+    result.limitedFrames = backwardResult.limitedFrames + forwardResult.limitedFrames;
     return result;
 }
 

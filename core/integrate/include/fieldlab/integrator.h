@@ -85,6 +85,9 @@ struct RunResult {
     std::string message;  ///< in words: "diverged (non-finite) at t = 3.21"
     double tEnd = 0;      ///< where the run stopped
     RunStats stats;
+    /// Hermite frames that left the hull of their step's ends and were kept to it (StepInterpolant):
+    /// the steps there are too long for the curve; 0 on a run that resolves it.
+    std::int64_t limitedFrames = 0;
 };
 
 /// The time span and the initial state of an initial value problem.

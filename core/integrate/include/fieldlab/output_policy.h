@@ -5,6 +5,7 @@
 #include "fieldlab/frame_sampler.h"
 #include "fieldlab/integrator.h"
 
+#include <cstdint>
 #include <limits>
 #include <memory>
 
@@ -24,6 +25,8 @@ public:
     bool clampsToFrames() const { return m_clamp; }
     /// The next frame time not yet given (only with frames).
     double nextFrame() const { return m_sampler->nextFrame(); }
+    /// Frames the interpolant's hull rule changed (FrameSampler::limitedFrames; 0 without frames).
+    std::int64_t limitedFrames() const { return m_sampler ? m_sampler->limitedFrames() : 0; }
     /// Whether a frame is due within the step from t to tNew (its end included, to rounding).
     bool frameDue(double t, double tNew, double direction) const
     {
