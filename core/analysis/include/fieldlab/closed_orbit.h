@@ -35,7 +35,7 @@ struct ClosedOrbitDef {
     double sectionRadius = 0;
     double escapeRadius = 1e8;     ///< |X| beyond which the trajectory has left for infinity
     double neutralBand = 1e-3;     ///< |m| within 1 ± this is Neutral
-    double multiplierStep = 1e-5;  ///< finite-difference offset along Σ for m, times (1 + |X|)
+    double multiplierStep = 1e-5;  ///< finite-difference offset along Σ for m in n > 2, times (1 + |X|)
     std::int64_t maxSteps = 1'000'000; ///< dopri5 step attempts of all runs in one direction
 };
 
