@@ -8,6 +8,7 @@
 #include <QJsonObject>
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -141,6 +142,72 @@ private slots:
         QCOMPARE(orbit["stable"].toBool(), false);
         QCOMPARE(orbit["stability"].toString(), QStringLiteral("repelling"));
         QCOMPARE(orbit["backward"].toBool(), true);
+    }
+
+    void aStronglyAttractingCycleHasItsPositiveMultiplier_data()
+    {
+        QTest::addColumn<QString>("rhs");
+        QTest::addColumn<double>("logMultiplier");
+        // The Hopf normal form r' = r(μ − r²), θ' = ω: the cycle r = √μ, div f = −2μ on it, so
+        // ln m = −4πμ/ω (a difference of returns gave −8e-12 for such an m).
+        QTest::newRow("μ = 3, ω = 1: ln m = −12π") << "3*x - y - x*(x^2 + y^2), x + 3*y - y*(x^2 + y^2)"
+                                                   << -12 * std::numbers::pi;
+        QTest::newRow("μ = 5, ω = 2: ln m = −10π") << "5*x - 2*y - x*(x^2 + y^2), 2*x + 5*y - y*(x^2 + y^2)"
+                                                   << -10 * std::numbers::pi;
+        // Time reversed: found backward, repelling, ln m = +4πμ/ω = 2π at μ = 1, ω = 2.
+        QTest::newRow("μ = 1, ω = 2 reversed: ln m = 2π") << "-(x - 2*y - x*(x^2 + y^2)), -(2*x + y - y*(x^2 + y^2))"
+                                                          << 2 * std::numbers::pi;
+    }
+
+    void aStronglyAttractingCycleHasItsPositiveMultiplier()
+    {
+        QFETCH(QString, rhs);
+        QFETCH(double, logMultiplier);
+        const QJsonObject doc = analyzeJson({"--field", rhs, "--x0", "0.5,0", "--grid", "20"});
+        const QJsonArray orbits = doc["orbits"].toArray();
+        QCOMPARE(orbits.size(), 1);
+        const QJsonObject orbit = orbits[0].toObject();
+        QCOMPARE(orbit["multiplier_method"].toString(), QStringLiteral("divergence integral"));
+        const double lm = orbit["log_multiplier"].toDouble();
+        QVERIFY2(std::abs(lm - logMultiplier) < 1e-7 * std::abs(logMultiplier), qPrintable(QString::number(lm, 'g', 15)));
+        QVERIFY(orbit["multiplier"].toDouble() > 0);
+        QVERIFY(std::abs(orbit["multiplier"].toDouble() - std::exp(logMultiplier)) < 1e-6 * std::exp(logMultiplier));
+        QVERIFY(std::abs(orbit["characteristic_exponent"].toDouble() - lm / orbit["period"].toDouble()) < 1e-12 * std::abs(lm));
+        QCOMPARE(orbit["stable"].toBool(), logMultiplier < 0);
+        QCOMPARE(orbit["backward"].toBool(), logMultiplier > 0);
+    }
+
+    void crossingNullclinesAreWholeLines_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<QList<double>>("fx"); // lengths of the f_x branches, ascending
+        QTest::addColumn<QList<double>>("fy");
+        // x = 0 and y = 0.3 in the ±4 view: two lines of length 8 (the tracer said 7.68 and 8.28).
+        QTest::newRow("x(y − 0.3)") << QStringList{"--field", "x*(y - 0.3), 1"} << QList<double>{8, 8} << QList<double>{};
+        // Lotka–Volterra: x = 0 and y = α/β; y = 0 and x = γ/δ, each crossing the other.
+        QTest::newRow("Lotka–Volterra, ±4") << QStringList{"--preset", "lotka-volterra"} << QList<double>{8, 8}
+                                            << QList<double>{8, 8};
+        QTest::newRow("Lotka–Volterra from the origin")
+            << QStringList{"--preset", "lotka-volterra", "--view", "0:6:0:6"} << QList<double>{6, 6} << QList<double>{6, 6};
+    }
+
+    void crossingNullclinesAreWholeLines()
+    {
+        QFETCH(QStringList, args);
+        QFETCH(QList<double>, fx);
+        QFETCH(QList<double>, fy);
+        const QJsonArray nullclines = analyzeJson(args + QStringList{"--x0", "1,1"})["nullclines"].toArray();
+        const QList<double> expected[2] = {fx, fy};
+        for (int c = 0; c < 2; ++c) {
+            const QJsonObject nc = nullclines[c].toObject();
+            QCOMPARE(nc["branches"].toInt(), int(expected[c].size()));
+            QList<double> lengths;
+            for (const QJsonValue &v : nc["lengths"].toArray())
+                lengths.push_back(v.toDouble());
+            std::sort(lengths.begin(), lengths.end());
+            for (qsizetype k = 0; k < lengths.size(); ++k)
+                QVERIFY2(std::abs(lengths[k] - expected[c][k]) < 1e-9, qPrintable(QString::number(lengths[k], 'g', 15)));
+        }
     }
 
     void nullclinesOfOtherAxesNameTheirComponent()

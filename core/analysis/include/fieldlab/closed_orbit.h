@@ -35,7 +35,7 @@ struct ClosedOrbitDef {
     double sectionRadius = 0;
     double escapeRadius = 1e8;     ///< |X| beyond which the trajectory has left for infinity
     double neutralBand = 1e-3;     ///< |m| within 1 ± this is Neutral
-    double multiplierStep = 1e-5;  ///< finite-difference offset along Σ for m, times (1 + |X|)
+    double multiplierStep = 1e-5;  ///< finite-difference offset along Σ for m in n > 2, times (1 + |X|)
     std::int64_t maxSteps = 1'000'000; ///< dopri5 step attempts of all runs in one direction
 };
 
@@ -43,7 +43,16 @@ struct ClosedOrbitDef {
 struct ClosedOrbit {
     bool found = false;
     double period = 0;             ///< T > 0, in units of t
-    double multiplier = 0;         ///< m = ∂P/∂s of the forward return map along Σ (Floquet multiplier)
+    /// m = ∂P/∂s of the forward return map along Σ (the Floquet multiplier). In the plane m =
+    /// exp ∮ div f dt > 0 (Liouville), from the integral along one period, so that a strongly
+    /// attracting cycle's m (10⁻¹⁷) is not the rounding of a difference; in n > 2 a central
+    /// difference of P along one direction of Σ, finite only while |m| ≫ 1e-9.
+    double multiplier = 0;
+    /// ln m, the exponent of the forward return map: in the plane ∮ div f dt exactly as integrated
+    /// (finite where m underflows to 0), in n > 2 ln |m|. Negative: the cycle attracts.
+    double logMultiplier = 0;
+    /// "divergence integral" (the plane) or "finite difference" (n > 2): how multiplier was found.
+    std::string multiplierMethod;
     OrbitStability stability = OrbitStability::Neutral;
     bool foundBackward = false;    ///< found by integrating in −t (the cycle repels forward)
     Vector point;                  ///< on the cycle and on Σ
