@@ -66,15 +66,21 @@ const char *kHelp =
     "A scene gives the field, the view, the axes, the seeds and t0; with --preset or --field the view\n"
     "defaults to -4:4:-4:4, the seeds to the preset's initial state (a typed field has none unless --x0\n"
     "is given), and the components not drawn are held at the first seed's values (else 0).\n"
-    "JSON: {\"equilibria\": [{\"x\", \"kind\", \"eigenvalues\": [[re, im], ...], \"jacobian\": [[...], ...],\n"
-    "                      \"jacobian_components\", \"trace\", \"determinant\"}],\n"
+    "JSON: {\"equilibria\": [{\"x\", \"kind\", \"evidence\", \"lyapunov_coefficient\", \"eigenvalues\": [[re, im], ...],\n"
+    "                      \"jacobian\": [[...], ...], \"jacobian_components\", \"trace\", \"determinant\"}],\n"
+    "       \"equilibrium_curves\": [{\"points\": [[x, y], ...], \"closed\", \"length\"}],\n"
     "       \"jacobian_method\": \"analytic\" | \"symbolic\" | \"finite differences: WHY\",\n"
     "       \"jacobian_symbolic\": [[\"d f1/d x1\", ...], ...] (a typed field),\n"
     "       \"nullclines\": [{\"component\": 0 (f_I) | 1 (f_J), \"variable\", \"index\", \"branches\", \"closed\",\n"
     "                       \"lengths\"}],\n"
     "       \"orbits\": [{\"seed\", \"period\", \"stable\", \"stability\", \"multiplier\", \"backward\", \"point\"}],\n"
     "       \"no_orbit\": [{\"seed\", \"message\"}], \"equilibria_continuum\", ...}; \"stable\" is true for an\n"
-    "attracting cycle; equilibria_continuum: f_I = f_J = 0 on the whole view, no equilibrium is isolated.\n"
+    "attracting cycle; equilibria_continuum: f_I = f_J = 0 along curves (equilibrium_curves) or on the\n"
+    "whole view (equilibria_whole_view); \"equilibria\" holds the isolated ones only. Kinds: saddle,\n"
+    "stable/unstable node, star node (J = λI), degenerate node (Jordan block), focus, weak focus (λ = ±iω,\n"
+    "spiralling by the first Lyapunov coefficient or the return map), centre (the return map closes),\n"
+    "linear centre: undecided, saddle-node, non-isolated, degenerate: zero eigenvalue, higher order,\n"
+    "degenerate: double zero eigenvalue; \"evidence\" says how a kind the eigenvalues leave open was decided.\n"
     "A field of more than 4096 state components (a particle scene of over 1024 particles) is refused:\n"
     "the analysis works on the dense n × n Jacobian.\n"
     "Exit status: 0 analysed (finding nothing is an answer); 2 bad input.\n\n";
@@ -253,18 +259,20 @@ int runAnalyze(const std::vector<std::string> &argList, std::ostream &out, std::
                          std::to_string(n) + " × " + std::to_string(n) + " Jacobian would take " +
                          denseMatrixSize(n) + ")");
     const std::vector<std::string> names = system.variableNames();
+    // A view whose width overflows a double (±1.7e308) has no grid to search or draw: refused by name.
+    if (!std::isfinite(s.view[1] - s.view[0]) || !std::isfinite(s.view[3] - s.view[2]) ||
+        !std::isfinite(std::hypot(s.view[1] - s.view[0], s.view[3] - s.view[2])))
+        throw UsageError(std::string(args.has("scene") ? "--scene: view" : "--view") + " " + formatNumber(s.view[0]) + ":" +
+                         formatNumber(s.view[1]) + ":" + formatNumber(s.view[2]) + ":" + formatNumber(s.view[3]) +
+                         ": its width or diagonal overflows a double (above 1.8e308); narrow it");
 
     auto clock = std::chrono::steady_clock::now();
     const EquilibriumSearchDef eq = planeDef<EquilibriumSearchDef>(s);
-    std::vector<Equilibrium> equilibria = findEquilibria(system, eq);
-    // Every Newton start its own degenerate root: f_i and f_j vanish on the whole view (a particle
-    // scene's drawn positions have velocities for f, held at rest), and no root is isolated.
-    const bool continuum = int(equilibria.size()) == eq.gridX * eq.gridY &&
-                           std::all_of(equilibria.begin(), equilibria.end(), [](const Equilibrium &e) {
-                               return e.kind == EquilibriumKind::Degenerate;
-                           });
-    if (continuum)
-        equilibria.clear();
+    // f_i = f_j = 0 on the whole view (a particle scene's drawn positions have velocities for f, held
+    // at rest) or along curves: those are reported as such, not as isolated points.
+    const EquilibriumSet set = findEquilibriumSet(system, eq);
+    const std::vector<Equilibrium> &equilibria = set.isolated;
+    const bool continuum = set.continuum();
     const double equilibriaSeconds = secondsSince(clock);
 
     clock = std::chrono::steady_clock::now();
@@ -304,6 +312,8 @@ int runAnalyze(const std::vector<std::string> &argList, std::ostream &out, std::
             }
             eqs.push_back({{"x", stateJson(e.x)},
                            {"kind", equilibriumKindName(e.kind)},
+                           {"evidence", e.evidence},
+                           {"lyapunov_coefficient", numberJson(e.lyapunovCoefficient)},
                            {"eigenvalues", lambda},
                            {"jacobian", std::move(rows)},
                            {"jacobian_components", e.linearisationComponents},
@@ -324,6 +334,15 @@ int runAnalyze(const std::vector<std::string> &argList, std::ostream &out, std::
             doc["jacobian_symbolic"] = std::move(symbolic);
         }
         doc["equilibria_continuum"] = continuum;
+        doc["equilibria_whole_view"] = set.wholeView;
+        nlohmann::json curves = nlohmann::json::array();
+        for (const Polyline &c : set.curves) {
+            nlohmann::json points = nlohmann::json::array();
+            for (const auto &q : c.points)
+                points.push_back({q[0], q[1]});
+            curves.push_back({{"points", std::move(points)}, {"closed", c.closed}, {"length", c.length()}});
+        }
+        doc["equilibrium_curves"] = std::move(curves);
         nlohmann::json ncs = nlohmann::json::array();
         for (std::size_t k = 0; k < nullclines.size(); ++k) {
             const Nullcline &nc = nullclines[k];
@@ -372,7 +391,7 @@ int runAnalyze(const std::vector<std::string> &argList, std::ostream &out, std::
         << ", " << formatNumber(s.view[3]) << "]\n\n";
     out << "Jacobian: " << jacobianSource(system) << "\n";
     out << "equilibria: " << equilibria.size()
-        << (continuum ? " isolated (f vanishes on the whole view in the drawn components)" : "") << "\n";
+        << (set.wholeView ? " isolated (f vanishes on the whole view in the drawn components)" : "") << "\n";
     for (const Equilibrium &e : equilibria) {
         out << "  " << formatState(e.x) << "  " << equilibriumKindName(e.kind) << "  eigenvalues";
         for (Eigen::Index k = 0; k < e.eigenvalues.size(); ++k) {
@@ -383,6 +402,14 @@ int runAnalyze(const std::vector<std::string> &argList, std::ostream &out, std::
         }
         out << "  trace " << formatNumber(e.linearisation.trace()) << ", det "
             << formatNumber(e.linearisation.determinant()) << "\n";
+        if (!e.evidence.empty())
+            out << "    " << e.evidence << "\n";
+    }
+    if (!set.curves.empty()) {
+        out << "curves of equilibria: " << set.curves.size() << ", lengths";
+        for (std::size_t k = 0; k < set.curves.size(); ++k)
+            out << (k ? ", " : " ") << formatNumber(set.curves[k].length()) << (set.curves[k].closed ? " (closed)" : "");
+        out << "\n";
     }
     out << "\nnullclines:\n";
     for (const Nullcline &nc : nullclines) {

@@ -696,6 +696,10 @@
         <source>stable manifold</source>
         <translation>variété stable</translation>
     </message>
+    <message>
+        <source>curve of equilibria</source>
+        <translation>courbe d’équilibres</translation>
+    </message>
 </context>
 <context>
     <name>fieldlab::AnalysisDock</name>

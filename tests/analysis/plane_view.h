@@ -1,5 +1,10 @@
 #pragma once
-// The view rectangle of a plane-analysis definition (equilibria, nullclines), for the tests.
+// The view rectangle of a plane-analysis definition (equilibria, nullclines), and a typed field,
+// for the tests.
+
+#include "fieldlab/expression_system.h"
+
+#include <QString>
 
 namespace fieldlab::testing {
 
@@ -12,6 +17,14 @@ template <class Def> Def planeView(double xMin, double xMax, double yMin, double
     def.yMin = yMin;
     def.yMax = yMax;
     return def;
+}
+
+/// The typed field "RHS1, RHS2" in x, y.
+inline ExpressionSystem typedField(const QString &rhs)
+{
+    ExpressionDef def;
+    def.rhs = splitComponents(rhs.toStdString());
+    return ExpressionSystem(def);
 }
 
 } // namespace fieldlab::testing

@@ -3,9 +3,11 @@
 
 #include "cli_process.h"
 
+#include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QTemporaryDir>
 #include <QTest>
 
 #include <cmath>
@@ -223,6 +225,112 @@ private slots:
         QVERIFY2(text.contains("attracting"), o.out.constData());
     }
 
+    void curvesOfEquilibriaInJson_data()
+    {
+        QTest::addColumn<QString>("field");
+        QTest::addColumn<int>("curves");
+        QTest::addColumn<double>("length"); // exact, in the view [-4, 4]²
+        QTest::addColumn<int>("isolated");
+        QTest::newRow("line y = x") << "x - y, 2*(x - y)" << 1 << 8 * std::sqrt(2.0) << 0;
+        QTest::newRow("x axis") << "y, -y" << 1 << 8.0 << 0;
+        QTest::newRow("x axis of y(x^2+y^2-1), -y") << "y*(x^2+y^2-1), -y" << 1 << 8.0 << 0;
+        QTest::newRow("circle") << "x^2+y^2-1, 0" << 1 << 2 * std::numbers::pi << 0;
+        // (x − 1)(y − x), (x − 1)(x + y): the line x = 1 (height 8), and off it y = x = −y, the origin,
+        // with J = [[1, −1], [−1, −1]]: λ = ±√2, an isolated saddle.
+        QTest::newRow("line x = 1 and a saddle") << "(x-1)*(y-x), (x-1)*(x+y)" << 1 << 8.0 << 1;
+    }
+
+    void curvesOfEquilibriaInJson()
+    {
+        QFETCH(QString, field);
+        QFETCH(int, curves);
+        QFETCH(double, length);
+        QFETCH(int, isolated);
+        const QJsonObject doc = analyzeJson({"--field", field});
+        QCOMPARE(doc["equilibria_continuum"].toBool(), true);
+        QCOMPARE(doc["equilibria_whole_view"].toBool(), false);
+        const QJsonArray found = doc["equilibrium_curves"].toArray();
+        QCOMPARE(found.size(), curves);
+        double total = 0;
+        for (const QJsonValue &c : found) {
+            const QJsonArray points = c.toObject()["points"].toArray();
+            QVERIFY(points.size() >= 2);
+            // The JSON's length is the chords' sum of its points.
+            double chords = 0;
+            for (qsizetype k = 1; k < points.size(); ++k)
+                chords += std::hypot(points[k].toArray()[0].toDouble() - points[k - 1].toArray()[0].toDouble(),
+                                     points[k].toArray()[1].toDouble() - points[k - 1].toArray()[1].toDouble());
+            if (c.toObject()["closed"].toBool())
+                chords += std::hypot(points.first().toArray()[0].toDouble() - points.last().toArray()[0].toDouble(),
+                                     points.first().toArray()[1].toDouble() - points.last().toArray()[1].toDouble());
+            QVERIFY(std::abs(chords - c.toObject()["length"].toDouble()) <= 1e-9 * chords);
+            total += chords;
+        }
+        // Chords of 0.0113 (10⁻³ of the diagonal) under-run the unit circle by 5e-6 of its length.
+        QVERIFY2(std::abs(total - length) <= 1e-4 * length, qPrintable(QString::number(total, 'g', 12)));
+        const QJsonArray points = doc["equilibria"].toArray();
+        QCOMPARE(points.size(), isolated);
+        for (const QJsonValue &e : points)
+            QVERIFY(std::hypot(e.toObject()["x"].toArray()[0].toDouble(), e.toObject()["x"].toArray()[1].toDouble()) < 1e-12);
+    }
+
+    void kindsTheLinearisationLeavesOpen_data()
+    {
+        QTest::addColumn<QString>("field");
+        QTest::addColumn<QString>("kind");
+        QTest::newRow("star") << "-x, -y" << "stable star node";
+        QTest::newRow("Jordan") << "x+y, y" << "unstable degenerate node";
+        QTest::newRow("saddle-node") << "x^2, -y" << "saddle-node";
+        QTest::newRow("weak focus, r' = r^3") << "-y + x*(x^2+y^2), x + y*(x^2+y^2)" << "unstable weak focus";
+        QTest::newRow("weak focus, r' = -r^3") << "-y - x*(x^2+y^2), x - y*(x^2+y^2)" << "stable weak focus";
+        QTest::newRow("harmonic oscillator") << "y, -x" << "centre";
+    }
+
+    void kindsTheLinearisationLeavesOpen()
+    {
+        QFETCH(QString, field);
+        QFETCH(QString, kind);
+        const QJsonObject doc = analyzeJson({"--field", field, "--view", "-1:1:-1:1"});
+        const QJsonArray equilibria = doc["equilibria"].toArray();
+        QCOMPARE(equilibria.size(), 1);
+        const QJsonObject e = equilibria[0].toObject();
+        QCOMPARE(e["kind"].toString(), kind);
+        if (kind.contains(QStringLiteral("weak focus")) || kind == QStringLiteral("centre") || kind == QStringLiteral("saddle-node"))
+            QVERIFY(!e["evidence"].toString().isEmpty());
+        if (kind.contains(QStringLiteral("weak focus")))
+            QVERIFY(std::abs(std::abs(e["lyapunov_coefficient"].toDouble()) - 1) <= 1e-9); // r' = ±r³: a = ±1
+    }
+
+    void aHugeViewFindsTheUnitScaleOrigin()
+    {
+        // ±1e300: the view's own grid starts at ±8e298; the nested grids around 0 find the focus.
+        const QJsonObject doc = analyzeJson({"--preset", "van-der-pol", "--view=-1e300:1e300:-1e300:1e300"});
+        const QJsonArray equilibria = doc["equilibria"].toArray();
+        QCOMPARE(equilibria.size(), 1);
+        QCOMPARE(equilibria[0].toObject()["kind"].toString(), QStringLiteral("unstable focus"));
+        QVERIFY(std::hypot(equilibria[0].toObject()["x"].toArray()[0].toDouble(), equilibria[0].toObject()["x"].toArray()[1].toDouble()) < 1e-12);
+    }
+
+    void aSceneWiderThanADoubleIsRefusedByAnalyzeAndRender()
+    {
+        // view.x = ±1.7e308: max − min = inf, every point would map to the picture's corner.
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("huge.json"));
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write(R"({"fieldlab": 1, "field": {"kind": "preset", "name": "van-der-pol"},
+                      "view": {"x": [-1.7e308, 1.7e308], "y": [-4, 4]}})");
+        file.close();
+        const Outcome a = analyze({"--scene", path});
+        QCOMPARE(a.exitCode, 2);
+        QVERIFY2(a.err.contains("view.x") && a.err.contains("wider than a double"), a.err.constData());
+        const Outcome r = fieldlab::testing::runCliProcess(QStringLiteral(FIELDLAB_CLI_PATH),
+                                                           {"render", path, "-o", dir.filePath(QStringLiteral("huge.png"))}, 120000);
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains("view.x"), r.err.constData());
+        QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("huge.png"))));
+    }
+
     void badInputIsRefusedByName_data()
     {
         QTest::addColumn<QStringList>("args");
@@ -238,6 +346,8 @@ private slots:
         QTest::newRow("scene and preset") << QStringList{"--scene", FIELDLAB_SCENES_DIR "/07-van-der-pol.json", "--preset", "rotation"} << "--preset: not with --scene";
         QTest::newRow("missing scene") << QStringList{"--scene", "/nonexistent.json"} << "--scene";
         QTest::newRow("format") << QStringList{"--preset", "rotation", "--format", "csv"} << "--format";
+        QTest::newRow("view wider than a double") << QStringList{"--preset", "van-der-pol", "--view=-1.7e308:1.7e308:-1:1"}
+                                                  << "--view -1.7e+308:1.7e+308:-1:1: its width or diagonal overflows";
     }
 
     void badInputIsRefusedByName()

@@ -59,11 +59,15 @@ private slots:
         QTest::newRow("unstable node") << matrix2(2, 1, 0, 1) << int(EquilibriumKind::UnstableNode);
         QTest::newRow("stable focus") << matrix2(-0.2, -1, 1, -0.2) << int(EquilibriumKind::StableFocus);
         QTest::newRow("unstable focus") << matrix2(0.5, -2, 3, 0.1) << int(EquilibriumKind::UnstableFocus);
+        // A linear field's centre: the return map closes (to rounding), a confirmed centre.
         QTest::newRow("centre") << matrix2(0, -1, 1, 0) << int(EquilibriumKind::Centre);
         QTest::newRow("centre, elliptic") << matrix2(1, -2, 5, -1) << int(EquilibriumKind::Centre);
-        QTest::newRow("degenerate, zero eigenvalue") << matrix2(1, 0, 0, 0) << int(EquilibriumKind::Degenerate);
-        QTest::newRow("degenerate, repeated (star)") << matrix2(-1, 0, 0, -1) << int(EquilibriumKind::Degenerate);
-        QTest::newRow("degenerate, repeated (Jordan)") << matrix2(2, 1, 0, 2) << int(EquilibriumKind::Degenerate);
+        // A zero eigenvalue of a linear field: the line X_x = c_x of equilibria.
+        QTest::newRow("zero eigenvalue: non-isolated") << matrix2(1, 0, 0, 0) << int(EquilibriumKind::NonIsolated);
+        QTest::newRow("repeated, star, stable") << matrix2(-1, 0, 0, -1) << int(EquilibriumKind::StableStarNode);
+        QTest::newRow("repeated, star, unstable") << matrix2(0.5, 0, 0, 0.5) << int(EquilibriumKind::UnstableStarNode);
+        QTest::newRow("repeated, Jordan, unstable") << matrix2(2, 1, 0, 2) << int(EquilibriumKind::UnstableDegenerateNode);
+        QTest::newRow("repeated, Jordan, stable") << matrix2(-1, 0, 3, -1) << int(EquilibriumKind::StableDegenerateNode);
     }
 
     void linearKinds()
@@ -73,7 +77,7 @@ private slots:
         Vector c(2);
         c << 0.3, -0.2;
         const AffineSystem system(a, c);
-        if (kind == int(EquilibriumKind::Degenerate) && std::abs(a.determinant()) < 1e-14) {
+        if (kind == int(EquilibriumKind::NonIsolated)) {
             // A zero eigenvalue: a line of equilibria, Newton's matrix is singular; the type is
             // that of the linearisation at c.
             const Equilibrium e = analyseEquilibrium(system, c, view(-1, 1, -1, 1));

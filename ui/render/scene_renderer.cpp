@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace fieldlab {
 
@@ -26,6 +27,19 @@ constexpr double kPixelLimit = 1e5;
 QPointF clampPixel(QPointF p)
 {
     return {std::clamp(p.x(), -kPixelLimit, kPixelLimit), std::clamp(p.y(), -kPixelLimit, kPixelLimit)};
+}
+
+/// A polyline of the plane (a nullcline branch, a curve of equilibria) in the current pen, its
+/// undrawable points skipped, a closed one closed.
+void drawPlanePolyline(QPainter &p, const ViewTransform &view, const Polyline &curve)
+{
+    QPolygonF line;
+    for (const auto &w : curve.points)
+        if (view.drawable(w[0], w[1]))
+            line << clampPixel(view.toPixel(w[0], w[1]));
+    if (curve.closed && !line.isEmpty())
+        line << line.front();
+    p.drawPolyline(line);
 }
 
 QColor colorOf(const std::string &hex)
@@ -482,8 +496,11 @@ QRectF SceneRenderer::paintLegend(QPainter &p, const QRectF &plot, const RenderI
             entries.push_back({QCoreApplication::translate("SceneRenderer", "stable manifold"), manifoldColor(false), Qt::SolidLine});
         }
         if (scene.show.equilibria) {
+            if (!phase.equilibriumCurves.empty())
+                entries.push_back({QCoreApplication::translate("SceneRenderer", "curve of equilibria"), equilibriumCurveColor(),
+                                   Qt::SolidLine});
             // One entry per kind present, in the enum's order.
-            for (int kind = 0; kind <= int(EquilibriumKind::Degenerate); ++kind)
+            for (int kind = 0; kind < kEquilibriumKindCount; ++kind)
                 if (std::any_of(phase.equilibria.begin(), phase.equilibria.end(),
                                 [kind](const Equilibrium &e) { return int(e.kind) == kind; }))
                     entries.push_back({QString::fromLatin1(equilibriumKindName(EquilibriumKind(kind))), QColor(25, 25, 25),
@@ -525,12 +542,15 @@ QColor SceneRenderer::manifoldColor(bool unstable) { return unstable ? QColor(60
 
 QString SceneRenderer::periodLabel(double period) { return QStringLiteral("T = %1").arg(period, 0, 'g', 4); }
 
+QColor SceneRenderer::equilibriumCurveColor() { return QColor(25, 25, 25); }
+
 void SceneRenderer::paintEquilibriumMarker(QPainter &p, const QPointF &c, EquilibriumKind kind, double r)
 {
     const QColor ink(25, 25, 25);
-    const bool stable = kind == EquilibriumKind::StableNode || kind == EquilibriumKind::StableFocus;
+    // Filled: attracting; open: not (the node's, focus's and weak focus's stable twins).
     p.setPen(QPen(ink, std::max(1.0, r / 3.5), Qt::SolidLine, Qt::RoundCap, Qt::MiterJoin));
-    p.setBrush(stable ? QBrush(ink) : QBrush(Qt::white));
+    p.setBrush(isStableKind(kind) ? QBrush(ink) : QBrush(Qt::white));
+    const QPolygonF triangle({c + QPointF(0, -1.1 * r), c + QPointF(r, 0.8 * r), c + QPointF(-r, 0.8 * r)});
     switch (kind) {
     case EquilibriumKind::Saddle:
         p.setPen(QPen(ink, std::max(1.5, r / 2.5), Qt::SolidLine, Qt::RoundCap));
@@ -541,17 +561,63 @@ void SceneRenderer::paintEquilibriumMarker(QPainter &p, const QPointF &c, Equili
     case EquilibriumKind::UnstableNode:
         p.drawEllipse(c, r, r);
         break;
+    case EquilibriumKind::StableStarNode:
+    case EquilibriumKind::UnstableStarNode:
+        // A node with rays: every direction is an eigen-direction.
+        p.drawEllipse(c, 0.8 * r, 0.8 * r);
+        for (int k = 0; k < 8; ++k) {
+            const double a = k * std::numbers::pi / 4;
+            const QPointF d(std::cos(a), std::sin(a));
+            p.drawLine(c + 0.8 * r * d, c + 1.4 * r * d);
+        }
+        break;
+    case EquilibriumKind::StableDegenerateNode:
+    case EquilibriumKind::UnstableDegenerateNode:
+        // A node with one bar: a single eigen-direction.
+        p.drawEllipse(c, r, r);
+        p.drawLine(c + QPointF(-1.5 * r, 0), c + QPointF(1.5 * r, 0));
+        break;
     case EquilibriumKind::StableFocus:
     case EquilibriumKind::UnstableFocus:
         p.drawRect(QRectF(c.x() - 0.9 * r, c.y() - 0.9 * r, 1.8 * r, 1.8 * r));
+        break;
+    case EquilibriumKind::StableWeakFocus:
+    case EquilibriumKind::UnstableWeakFocus:
+        // A focus drawn as a diamond: it spirals, but only through its nonlinear terms.
+        p.drawPolygon(QPolygonF({c + QPointF(0, -1.2 * r), c + QPointF(1.2 * r, 0), c + QPointF(0, 1.2 * r), c + QPointF(-1.2 * r, 0)}));
         break;
     case EquilibriumKind::Centre:
         p.drawEllipse(c, r, r);
         p.setBrush(ink);
         p.drawEllipse(c, 0.3 * r, 0.3 * r);
         break;
-    case EquilibriumKind::Degenerate:
-        p.drawPolygon(QPolygonF({c + QPointF(0, -1.1 * r), c + QPointF(r, 0.8 * r), c + QPointF(-r, 0.8 * r)}));
+    case EquilibriumKind::LinearCentre: {
+        // The centre's ring dashed: a centre of the linearisation only, undecided.
+        QPen pen = p.pen();
+        pen.setStyle(Qt::DashLine);
+        p.setPen(pen);
+        p.drawEllipse(c, r, r);
+        p.setBrush(ink);
+        p.drawEllipse(c, 0.3 * r, 0.3 * r);
+        break;
+    }
+    case EquilibriumKind::SaddleNode:
+        // Half node, half saddle: a circle, one half filled.
+        p.drawEllipse(c, r, r);
+        p.setBrush(ink);
+        p.drawPie(QRectF(c.x() - r, c.y() - r, 2 * r, 2 * r), 90 * 16, 180 * 16);
+        break;
+    case EquilibriumKind::NonIsolated:
+        p.setBrush(ink);
+        p.drawEllipse(c, 0.5 * r, 0.5 * r);
+        break;
+    case EquilibriumKind::DegenerateHigherOrder:
+    case EquilibriumKind::NonHyperbolic:
+        p.drawPolygon(triangle);
+        break;
+    case EquilibriumKind::DegenerateDoubleZero:
+        p.drawPolygon(triangle);
+        p.drawLine(c + QPointF(-r, 0.2 * r), c + QPointF(r, 0.2 * r));
         break;
     }
 }
@@ -574,15 +640,8 @@ void SceneRenderer::paintPhaseCurves(QPainter &p, const ViewTransform &view, con
             pen.setDashPattern(k == 0 ? QVector<qreal>{5, 3} : QVector<qreal>{2, 2});
             p.setPen(pen);
             p.setBrush(Qt::NoBrush);
-            for (const Polyline &branch : (*input.phase->nullclines)[std::size_t(k)].branches) {
-                QPolygonF line;
-                for (const auto &w : branch.points)
-                    if (view.drawable(w[0], w[1]))
-                        line << clampPixel(view.toPixel(w[0], w[1]));
-                if (branch.closed && !line.isEmpty())
-                    line << line.front();
-                p.drawPolyline(line);
-            }
+            for (const Polyline &branch : (*input.phase->nullclines)[std::size_t(k)].branches)
+                drawPlanePolyline(p, view, branch);
         }
 }
 
@@ -591,6 +650,13 @@ void SceneRenderer::paintPhaseMarkers(QPainter &p, const ViewTransform &view, co
     const Scene &scene = *input.scene;
     const double s = m_style.scale;
     const int xc = scene.view.axes[0], yc = scene.view.axes[1];
+    if (scene.show.equilibria && !input.phase->equilibriumCurves.empty()) {
+        // Curves of equilibria: a thick line, wider than any trajectory, under the markers.
+        p.setPen(QPen(equilibriumCurveColor(), 5.0 * s, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+        p.setBrush(Qt::NoBrush);
+        for (const Polyline &curve : input.phase->equilibriumCurves)
+            drawPlanePolyline(p, view, curve);
+    }
     if (scene.show.equilibria)
         for (const Equilibrium &e : input.phase->equilibria)
             if (e.x.size() > std::max(xc, yc) && view.drawable(e.x[xc], e.x[yc]))

@@ -50,9 +50,13 @@ public:
     static QColor nullclineColor(int k);
     /// The colours of the unstable and stable manifolds of saddles (thin, solid).
     static QColor manifoldColor(bool unstable);
-    /// An equilibrium's marker: saddle ×, node circle, focus square, centre ring with a dot,
-    /// degenerate triangle; stable ones filled, unstable ones hollow. radius in device pixels.
+    /// An equilibrium's marker: saddle ×, node circle (star node with rays, degenerate node with a bar),
+    /// focus square, weak focus diamond, centre ring with a dot (dashed: linear centre, undecided),
+    /// saddle-node half-filled circle, degenerate triangle; stable ones filled, unstable ones hollow.
+    /// radius in device pixels.
     static void paintEquilibriumMarker(QPainter &p, const QPointF &centre, EquilibriumKind kind, double radius);
+    /// The ink of curves of equilibria (drawn 5 px wide at scale 1).
+    static QColor equilibriumCurveColor();
     /// The label beside a seed whose trajectory settles on a closed orbit: "T = 6.663".
     static QString periodLabel(double period);
 

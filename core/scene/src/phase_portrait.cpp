@@ -47,6 +47,8 @@ std::string describeEquilibrium(const Equilibrium &e)
         if (l.imag() != 0)
             text += (l.imag() > 0 ? " + " : " - ") + compact(std::abs(l.imag())) + "i";
     }
+    if (!e.evidence.empty())
+        text += "\n" + e.evidence; // how a kind the eigenvalues leave open was decided
     return text;
 }
 
@@ -78,14 +80,11 @@ PhasePortrait computePhasePortrait(const System &field, const Scene &scene, cons
     if ((request.equilibria || request.manifolds) && !cancelled(cancel)) {
         try {
             const EquilibriumSearchDef def = planeOf<EquilibriumSearchDef>(scene, n);
-            portrait.equilibria = findEquilibria(field, def);
-            // Every start its own degenerate root: f vanishes on the whole view, nothing is isolated.
-            if (int(portrait.equilibria.size()) == def.gridX * def.gridY &&
-                std::all_of(portrait.equilibria.begin(), portrait.equilibria.end(),
-                            [](const Equilibrium &e) { return e.kind == EquilibriumKind::Degenerate; })) {
-                portrait.equilibria.clear();
+            EquilibriumSet set = findEquilibriumSet(field, def);
+            portrait.equilibria = std::move(set.isolated);
+            portrait.equilibriumCurves = std::move(set.curves);
+            if (set.wholeView)
                 problems.push_back("equilibria: f vanishes on the whole view");
-            }
             portrait.equilibriaSearched = true;
         } catch (const std::exception &e) {
             problems.push_back(std::string("equilibria: ") + e.what());

@@ -162,6 +162,14 @@ void readView(const Reader &r, const Json &v, int dimension, ViewDef &view)
             view.axes[std::size_t(k)] = int(a[std::size_t(k)]);
         }
     }
+    // A width that overflows a double has no scale to draw or search at (every point maps to the
+    // corner): refused here, where the window, render and analyze all read a scene.
+    if (!std::isfinite(view.x[1] - view.x[0]))
+        throw SceneError("view.x", "is wider than a double holds (max − min overflows): narrow it");
+    if (!std::isfinite(view.y[1] - view.y[0]))
+        throw SceneError("view.y", "is wider than a double holds (max − min overflows): narrow it");
+    if (!std::isfinite(std::hypot(view.x[1] - view.x[0], view.y[1] - view.y[0])))
+        throw SceneError("view", "its diagonal overflows a double: narrow view.x or view.y");
     if (const Json *log = r.find(v, "log")) {
         const Json &l = r.array(*log, "view.log", 2, "flags");
         if (l.size() != 2)

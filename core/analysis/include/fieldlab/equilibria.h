@@ -1,11 +1,14 @@
 #pragma once
 // Equilibria f(X*) = 0 of a field in a view rectangle, their linear type, and saddle manifolds.
 
+#include "fieldlab/contour.h"
 #include "fieldlab/integrator.h"
 #include "fieldlab/system.h"
 
 #include <Eigen/Core>
 
+#include <limits>
+#include <string>
 #include <vector>
 
 namespace fieldlab {
@@ -25,21 +28,43 @@ struct EquilibriumSearchDef {
     double residualTolerance = 1e-11;  ///< accept when |(f_i, f_j)| ≤ this · (1 + |f| scale)
     double duplicateFraction = 1e-6;   ///< two roots closer than this · view diagonal are one
     double eigenTolerance = 1e-8;      ///< relative: |Re λ|, |λ|, |λ₁ − λ₂| ≤ this · max|λ| count as 0
+    double rankTolerance = 1e-8;       ///< σ_min ≤ this · σ_max of the drawn block of J: singular (curves)
+    /// The same in the search's Newton steps: tighter, so that Newton reaches a multiple root (x³ = 0)
+    /// instead of stopping where J's small singular value is dropped.
+    double searchRankTolerance = 1e-12;
+    double curveStepFraction = 1e-3;   ///< chord of a traced curve of equilibria: this · view diagonal
+    double returnMapTolerance = 1e-9;  ///< centre confirmed when |r(2π) − r| ≤ this · r at every radius
 };
 
-/// Linear type of an equilibrium, from the eigenvalues λ of J = ∂f/∂X there (linear sense: a
-/// Centre of the linearisation may be a weak focus of the nonlinear field).
+/// Type of an equilibrium: from the eigenvalues λ of J = ∂f/∂X there, and where the linearisation
+/// does not decide (a zero λ, purely imaginary λ) from the nonlinear terms of the drawn plane.
 enum class EquilibriumKind {
-    Saddle,        ///< real λ of both signs
-    StableNode,    ///< real λ, all < 0, distinct
-    UnstableNode,  ///< real λ, all > 0, distinct
-    StableFocus,   ///< complex λ, all Re λ < 0
-    UnstableFocus, ///< complex λ, all Re λ > 0
-    Centre,        ///< purely imaginary λ (linear sense)
-    Degenerate,    ///< a zero λ, or repeated real λ within the tolerance
+    Saddle,                 ///< real λ of both signs
+    StableNode,             ///< real λ, all < 0, distinct
+    UnstableNode,           ///< real λ, all > 0, distinct
+    StableFocus,            ///< complex λ, all Re λ < 0
+    UnstableFocus,          ///< complex λ, all Re λ > 0
+    Centre,                 ///< λ = ±iω and a nonlinear centre: the return map closes to returnMapTolerance
+    StableStarNode,         ///< repeated λ < 0, J = λ I (every direction an eigenvector)
+    UnstableStarNode,       ///< repeated λ > 0, J = λ I
+    StableDegenerateNode,   ///< repeated λ < 0, J a Jordan block (one eigen-direction)
+    UnstableDegenerateNode, ///< repeated λ > 0, J a Jordan block
+    StableWeakFocus,        ///< λ = ±iω, orbits spiral in: first Lyapunov coefficient < 0 or the return map
+    UnstableWeakFocus,      ///< λ = ±iω, orbits spiral out: first Lyapunov coefficient > 0 or the return map
+    LinearCentre,           ///< λ = ±iω, the nonlinear terms undecided (a centre or a weak focus)
+    SaddleNode,             ///< one zero λ, the centre-manifold flow u' = a u² with a ≠ 0
+    NonIsolated,            ///< a zero λ along a curve of equilibria through the point
+    DegenerateHigherOrder,  ///< one zero λ, isolated, a = 0: the type is of higher order
+    DegenerateDoubleZero,   ///< both λ zero (J nilpotent or 0), isolated
+    NonHyperbolic,          ///< n > 2: imaginary λ together with hyperbolic ones
 };
+inline constexpr int kEquilibriumKindCount = int(EquilibriumKind::NonHyperbolic) + 1;
 
+/// "saddle", "stable star node", "linear centre: undecided", "degenerate: double zero eigenvalue", …
 const char *equilibriumKindName(EquilibriumKind kind);
+
+/// Attracting kinds (all nearby orbits tend to the point): the stable nodes and foci.
+bool isStableKind(EquilibriumKind kind);
 
 /// One equilibrium X* with f(X*) = 0 in the drawn components.
 struct Equilibrium {
@@ -47,23 +72,50 @@ struct Equilibrium {
     Eigen::VectorXcd eigenvalues; ///< of the drawn 2×2 block of J for a plane field, of J for n-D
     Matrix linearisation;         ///< the matrix the eigenvalues are of: J = ∂f/∂X at x, or its block
     std::vector<int> linearisationComponents; ///< the state components its rows and columns are
-    EquilibriumKind kind = EquilibriumKind::Degenerate;
+    EquilibriumKind kind = EquilibriumKind::DegenerateDoubleZero;
+    /// How a kind the eigenvalues alone do not decide was decided ("first Lyapunov coefficient
+    /// a = 1 ± 1e-12", "return map: |Δr|/r ≤ 1e-12 at r = …", "a = 0 and no curve: …"); "" otherwise.
+    std::string evidence;
+    /// Guckenheimer–Holmes a = (1/16)[f_uuu + f_uvv + g_uuv + g_vvv + (f_uv(f_uu + f_vv) − g_uv(g_uu + g_vv)
+    /// − f_uu g_uu + f_vv g_vv)/ω] in coordinates u, v of unit length where J = [[0, −ω], [ω, 0]];
+    /// NaN unless the linearisation is a centre.
+    double lyapunovCoefficient = std::numeric_limits<double>::quiet_NaN();
     Vector unstableDirection;     ///< saddles: unit eigenvector of the largest λ > 0 (full state)
     Vector stableDirection;       ///< saddles: unit eigenvector of the smallest λ < 0 (full state)
     double residual = 0;          ///< |(f_i, f_j)(X*)|
 };
 
-/// Classifies eigenvalues: real parts' signs, imaginary parts, zero or repeated within
-/// tol · max|λ| (EquilibriumKind).
-EquilibriumKind classifyEigenvalues(const Eigen::VectorXcd &eigenvalues, double tol = 1e-8);
+/// The linear kind of a matrix A with eigenvalues λ: real parts' signs, imaginary parts, zero or
+/// repeated within tol · max(max|λ|, scale) (scale: the field's rates nearby, 0 for A alone); repeated real λ: a star node when ‖A − λI‖ ≤ tol · max|λ|, else a
+/// degenerate (Jordan) node. A zero λ gives DegenerateHigherOrder (one) or DegenerateDoubleZero
+/// (all), purely imaginary λ LinearCentre: analyseEquilibrium refines those with the nonlinear terms.
+EquilibriumKind classifyLinearisation(const Matrix &a, const Eigen::VectorXcd &eigenvalues, double tol = 1e-8,
+                                     double scale = 0);
 
-/// Every distinct equilibrium Newton finds from the grid of starts, inside the view, sorted by
-/// (X_i, X_j); damped: each Newton step is bounded by maxStepFraction of the view diagonal.
-/// Throws std::invalid_argument (denseJacobianProblem) beyond kMaxDenseDimension components.
+/// The equilibria in a view: the isolated points and the curves of equilibria (continua).
+struct EquilibriumSet {
+    std::vector<Equilibrium> isolated; ///< sorted by (X_i, X_j); none within ½ chord of a curve
+    std::vector<Polyline> curves;      ///< in (X_i, X_j), chords ≤ curveStepFraction · view diagonal
+    bool wholeView = false;            ///< f_i = f_j = 0 on the whole view: nothing is isolated
+    bool continuum() const { return wholeView || !curves.empty(); }
+};
+
+/// Every distinct equilibrium Newton finds from the grid of starts, inside the view: damped Newton
+/// (each step bounded by maxStepFraction of the view diagonal), a least-squares minimum-norm step where
+/// the drawn block of J is singular, so that starts also land on curves of equilibria; such points
+/// (NonIsolated) are traced into polylines by continuation along the null vector of J. A view of more
+/// than 10 units is also searched on nested grids around its centre, each a tenth of the last, down to
+/// 10 units: equilibria at unit scale are found in a view of ±1e300. Throws std::invalid_argument for a
+/// view whose width or height overflows (naming it), and (denseJacobianProblem) beyond
+/// kMaxDenseDimension components.
+EquilibriumSet findEquilibriumSet(const System &system, const EquilibriumSearchDef &def);
+
+/// The isolated equilibria of findEquilibriumSet.
 std::vector<Equilibrium> findEquilibria(const System &system, const EquilibriumSearchDef &def);
 
-/// The linearisation at x: eigenvalues, kind and saddle directions (x is taken as given). Throws
-/// like findEquilibria.
+/// The equilibrium at x (taken as given): eigenvalues, kind (linear, refined by the nonlinear terms
+/// of the drawn plane where the linearisation does not decide) and saddle directions. Throws like
+/// findEquilibria.
 Equilibrium analyseEquilibrium(const System &system, const Vector &x, const EquilibriumSearchDef &def);
 
 /// How saddle manifolds are traced: dopri5 at a tight mixed tolerance from X* ± ε v.

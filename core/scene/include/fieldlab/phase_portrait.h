@@ -31,7 +31,8 @@ struct PhaseRequest {
 
 struct PhasePortrait {
     std::optional<std::array<Nullcline, 2>> nullclines; ///< f_i = 0, f_j = 0 of the drawn components
-    std::vector<Equilibrium> equilibria;                ///< in the view
+    std::vector<Equilibrium> equilibria;                ///< in the view, isolated
+    std::vector<Polyline> equilibriumCurves;            ///< curves of equilibria in (X_i, X_j)
     bool equilibriaSearched = false;
     std::vector<SaddleManifolds> manifolds;             ///< one per saddle of equilibria
     /// Per seed: the period of the closed orbit its trajectory settles on, NaN where none was found.
@@ -45,7 +46,8 @@ struct PhasePortrait {
 PhasePortrait computePhasePortrait(const System &field, const Scene &scene, const PhaseRequest &request,
                                    const std::atomic<bool> *cancel = nullptr);
 
-/// "saddle  λ = 1, −1" for a tooltip: the kind and the eigenvalues (3 significant digits).
+/// "saddle  λ = 1, −1" for a tooltip: the kind and the eigenvalues (3 significant digits), then on a
+/// second line the evidence of a kind decided by the nonlinear terms.
 std::string describeEquilibrium(const Equilibrium &e);
 
 } // namespace fieldlab
