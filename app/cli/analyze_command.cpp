@@ -76,7 +76,8 @@ const char *kHelp =
     "       \"orbits\": [{\"seed\", \"period\", \"stable\", \"stability\", \"multiplier\", \"backward\", \"point\"}],\n"
     "       \"no_orbit\": [{\"seed\", \"message\"}], \"equilibria_continuum\", ...}; \"stable\" is true for an\n"
     "attracting cycle; equilibria_continuum: f_I = f_J = 0 along curves (equilibrium_curves) or on the\n"
-    "whole view (equilibria_whole_view); \"equilibria\" holds the isolated ones only. Kinds: saddle,\n"
+    "whole view (equilibria_whole_view) or a part of it (equilibria_area); \"equilibria\" holds the\n"
+    "isolated ones only. Kinds: saddle,\n"
     "stable/unstable node, star node (J = λI), degenerate node (Jordan block), focus, weak focus (λ = ±iω,\n"
     "spiralling by the first Lyapunov coefficient or the return map), centre (the return map closes),\n"
     "linear centre: undecided, saddle-node, non-isolated, degenerate: zero eigenvalue, higher order,\n"
@@ -335,6 +336,7 @@ int runAnalyze(const std::vector<std::string> &argList, std::ostream &out, std::
         }
         doc["equilibria_continuum"] = continuum;
         doc["equilibria_whole_view"] = set.wholeView;
+        doc["equilibria_area"] = set.area;
         nlohmann::json curves = nlohmann::json::array();
         for (const Polyline &c : set.curves) {
             nlohmann::json points = nlohmann::json::array();
@@ -391,7 +393,10 @@ int runAnalyze(const std::vector<std::string> &argList, std::ostream &out, std::
         << ", " << formatNumber(s.view[3]) << "]\n\n";
     out << "Jacobian: " << jacobianSource(system) << "\n";
     out << "equilibria: " << equilibria.size()
-        << (set.wholeView ? " isolated (f vanishes on the whole view in the drawn components)" : "") << "\n";
+        << (set.wholeView ? " isolated (f vanishes on the whole view in the drawn components)"
+            : set.area    ? " isolated (f vanishes on a part of the view in the drawn components)"
+                          : "")
+        << "\n";
     for (const Equilibrium &e : equilibria) {
         out << "  " << formatState(e.x) << "  " << equilibriumKindName(e.kind) << "  eigenvalues";
         for (Eigen::Index k = 0; k < e.eigenvalues.size(); ++k) {

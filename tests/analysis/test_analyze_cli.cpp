@@ -301,6 +301,19 @@ private slots:
             QVERIFY(std::abs(std::abs(e["lyapunov_coefficient"].toDouble()) - 1) <= 1e-9); // r' = ±r³: a = ±1
     }
 
+    void aDrawnFieldsZeroAreaIsNotListedPointByPoint()
+    {
+        // The drawn field vanishes far from its strokes: an area of equilibria, not 44 "degenerate"
+        // points nor continuation curves wandering in it; its one vortex stays, undecided or not.
+        const QJsonObject doc = analyzeJson({"--scene", QStringLiteral(FIELDLAB_SCENES_DIR "/15-drawn-field.json")});
+        QCOMPARE(doc["equilibria_area"].toBool(), true);
+        QCOMPARE(doc["equilibria_continuum"].toBool(), true);
+        for (const QJsonValue &e : doc["equilibria"].toArray())
+            QVERIFY(e.toObject()["kind"].toString() != QStringLiteral("non-isolated"));
+        QVERIFY(doc["equilibria"].toArray().size() <= 2);
+        QVERIFY(doc["equilibrium_curves"].toArray().size() <= 4);
+    }
+
     void aHugeViewFindsTheUnitScaleOrigin()
     {
         // ±1e300: the view's own grid starts at ±8e298; the nested grids around 0 find the focus.

@@ -767,17 +767,43 @@ EquilibriumSet findEquilibriumSet(const System &system, const EquilibriumSearchD
                 return true;
         return false;
     };
-    for (const Equilibrium &e : analysed) {
+    // A root with roots at L and L/10 in all eight axis and diagonal directions lies in an area where
+    // f vanishes (not at the crossing of x y = 0's axes): no curve to trace through it, not isolated.
+    auto inArea = [&](const Point &p) {
+        const double length = probeLength(def, p), h = std::sqrt(0.5);
+        for (const double s : {length, 0.1 * length})
+            for (const Point &d : {Point(1, 0), Point(-1, 0), Point(0, 1), Point(0, -1), Point(h, h), Point(-h, -h),
+                                   Point(h, -h), Point(-h, h)})
+                if (!plane.isRoot(plane.F(p + s * d), p + s * d))
+                    return false;
+        return true;
+    };
+    std::vector<bool> area(analysed.size(), false);
+    for (std::size_t k = 0; k < analysed.size(); ++k) {
+        const EquilibriumKind kind = analysed[k].kind;
+        if (kind == EquilibriumKind::NonIsolated || kind == EquilibriumKind::DegenerateDoubleZero)
+            area[k] = inArea(Point(analysed[k].x[i], analysed[k].x[j]));
+        set.area = set.area || area[k];
+    }
+    for (std::size_t k = 0; k < analysed.size(); ++k) {
+        const Equilibrium &e = analysed[k];
         const Point p(e.x[i], e.x[j]);
-        if (e.kind != EquilibriumKind::NonIsolated || nearCurve(p))
+        if (area[k] || e.kind != EquilibriumKind::NonIsolated || nearCurve(p))
             continue;
         Polyline curve = traceCurve(plane, p, ds);
-        if (curve.points.size() >= 2)
+        // A "curve" that runs into an area of zeros is the continuation wandering in it, not a curve.
+        bool wanders = false;
+        for (std::size_t q = 0; q < curve.points.size() && !wanders; q += 8)
+            wanders = inArea(Point(curve.points[q][0], curve.points[q][1]));
+        set.area = set.area || wanders;
+        if (curve.points.size() >= 2 && !wanders)
             set.curves.push_back(std::move(curve));
     }
-    for (Equilibrium &e : analysed)
-        if (!nearCurve(Point(e.x[i], e.x[j])))
-            set.isolated.push_back(std::move(e));
+    // Next to an area of zeros, non-isolated points are its border, not points to list one by one.
+    for (std::size_t k = 0; k < analysed.size(); ++k)
+        if (!area[k] && !nearCurve(Point(analysed[k].x[i], analysed[k].x[j])) &&
+            !(set.area && analysed[k].kind == EquilibriumKind::NonIsolated))
+            set.isolated.push_back(std::move(analysed[k]));
     return set;
 }
 

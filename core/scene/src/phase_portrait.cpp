@@ -85,6 +85,8 @@ PhasePortrait computePhasePortrait(const System &field, const Scene &scene, cons
             portrait.equilibriumCurves = std::move(set.curves);
             if (set.wholeView)
                 problems.push_back("equilibria: f vanishes on the whole view");
+            else if (set.area)
+                problems.push_back("equilibria: f vanishes on a part of the view");
             portrait.equilibriaSearched = true;
         } catch (const std::exception &e) {
             problems.push_back(std::string("equilibria: ") + e.what());

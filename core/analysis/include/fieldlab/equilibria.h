@@ -97,7 +97,10 @@ struct EquilibriumSet {
     std::vector<Equilibrium> isolated; ///< sorted by (X_i, X_j); none within ½ chord of a curve
     std::vector<Polyline> curves;      ///< in (X_i, X_j), chords ≤ curveStepFraction · view diagonal
     bool wholeView = false;            ///< f_i = f_j = 0 on the whole view: nothing is isolated
-    bool continuum() const { return wholeView || !curves.empty(); }
+    /// f_i = f_j = 0 on a part of the view of positive area (a drawn field far from its strokes):
+    /// its points are neither isolated nor traced as curves.
+    bool area = false;
+    bool continuum() const { return wholeView || area || !curves.empty(); }
 };
 
 /// Every distinct equilibrium Newton finds from the grid of starts, inside the view: damped Newton
