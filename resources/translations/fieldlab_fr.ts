@@ -737,6 +737,10 @@ maintenu à sa limite par le contrôle de l’erreur&#xa0;: croissance d’au pl
         <source>stable manifold</source>
         <translation>variété stable</translation>
     </message>
+    <message>
+        <source>curve of equilibria</source>
+        <translation>courbe d’équilibres</translation>
+    </message>
 </context>
 <context>
     <name>fieldlab::AnalysisDock</name>
