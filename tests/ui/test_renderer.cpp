@@ -275,6 +275,43 @@ private slots:
                          qPrintable(QStringLiteral("legend entry '%1' without a legend").arg(text.text)));
     }
 
+    void unsolvedParticlesDrawnWhereTheyStart_data()
+    {
+        QTest::addColumn<QString>("file");
+        for (const char *name : {"19-stiff-spring-chain.json", "20-cloth.json", "21-bouncing-ball.json"})
+            QTest::newRow(name) << QDir(scenesDir()).filePath(QLatin1String(name));
+    }
+
+    /// Before anything is solved (a gallery thumbnail), a particle scene shows its particles at
+    /// their initial positions: one disc per particle, centred on it.
+    void unsolvedParticlesDrawnWhereTheyStart()
+    {
+        QFETCH(QString, file);
+        const Scene scene = loadSceneFile(file.toStdString());
+        const std::vector<double> start = initialStates(scene).front();
+        const std::size_t count = start.size() / 4;
+        RecordingDevice device(QSize(600, 400));
+        const SceneRenderer renderer{RenderStyle{}};
+        const QRectF target(0, 0, 600, 400);
+        QPainter painter(&device);
+        RenderInput input;
+        input.scene = &scene;
+        renderer.paint(painter, target, input);
+        painter.end();
+        const ViewTransform view = ViewTransform::ofScene(scene, renderer.plotRect(target));
+        std::size_t discs = 0;
+        for (const PaintCall &call : device.calls())
+            if (call.kind == PaintCall::Ellipse)
+                for (std::size_t i = 0; i < count; ++i) {
+                    const QPointF centre = view.toPixel(start[2 * i], start[2 * i + 1]);
+                    if (pixelDistance(call.points.boundingRect().center(), centre) < 1e-6) {
+                        ++discs;
+                        break;
+                    }
+                }
+        QCOMPARE(discs, count);
+    }
+
     void leavingRunEndsWhereItLeaves_data()
     {
         QTest::addColumn<double>("h");

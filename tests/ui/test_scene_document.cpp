@@ -97,8 +97,6 @@ QUndoCommand *makeEdit(SceneDocument &d, const QString &kind, int gesture = 1)
         return new IntegratorCommand(&d, gesture, IntegratorCommand::Kind::Remove, 0, s.integrators[0], {});
     if (kind == "edit integrator")
         return new IntegratorCommand(&d, gesture, IntegratorCommand::Kind::Edit, 1, s.integrators[1], midpoint);
-    if (kind == "show flag")
-        return new ShowFlagCommand(&d, gesture, &ShowDef::nullclines, true);
     if (kind == "time direction")
         return new TimeDirectionCommand(&d, gesture, s.time.direction, TimeDirection::Both);
     Scene after = s;
@@ -130,7 +128,6 @@ private slots:
         QTest::newRow("integrator added") << "add integrator" << "integratorInserted" << "integratorRemoved";
         QTest::newRow("integrator removed") << "remove integrator" << "integratorRemoved" << "integratorInserted";
         QTest::newRow("integrator edited") << "edit integrator" << "integratorChanged" << "integratorChanged";
-        QTest::newRow("layer shown") << "show flag" << "showFlagChanged" << "showFlagChanged";
         QTest::newRow("direction of time") << "time direction" << "timeDirectionChanged" << "timeDirectionChanged";
         QTest::newRow("title typed") << "title" << "sceneEdited" << "sceneEdited";
     }
@@ -157,6 +154,29 @@ private slots:
         d.undoStack()->redo();
         QCOMPARE(serializeScene(d.scene()), after);
         QCOMPARE(log.take(), QStringList({signal}));
+    }
+
+    /// A View layer turned on or off is not an edit of the lesson: no undo step, not modified, and
+    /// an edit undone afterwards leaves the layer as it is.
+    void layerIsNotAnEdit()
+    {
+        SceneDocument d(path("recovery.json"));
+        d.adopt(oscillatorScene(), QString());
+        SignalLog log(d);
+        const std::uint64_t revision = d.revision();
+        d.setShowFlag(&ShowDef::nullclines, true);
+        QCOMPARE(log.take(), QStringList({"showFlagChanged"}));
+        QVERIFY(d.scene().show.nullclines);
+        QCOMPARE(d.undoStack()->count(), 0);
+        QCOMPARE(d.revision(), revision);
+        QVERIFY2(!d.isModified(), "a layer turned on marks the scene modified");
+
+        d.undoStack()->push(makeEdit(d, "title"));
+        QVERIFY(d.isModified());
+        d.setShowFlag(&ShowDef::streamlines, true);
+        d.undoStack()->undo();
+        QVERIFY2(!d.isModified(), "back at the saved revision");
+        QVERIFY2(d.scene().show.nullclines && d.scene().show.streamlines, "undoing an edit turned a layer off");
     }
 
     void viewChangeIsNoStep()

@@ -10,7 +10,9 @@
 #include "ui_support.h"
 #include "window_fixture.h"
 
+#include "fieldlab/scene_file.h"
 #include "widgets/integrators_panel.h"
+#include "widgets/scene_file_controller.h"
 #include "widgets/scene_panel.h"
 #include "widgets/scene_recovery.h"
 #include "widgets/step_size_editor.h"
@@ -19,8 +21,11 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QFile>
 #include <QLineEdit>
+#include <QListWidget>
 #include <QMenuBar>
+#include <QMessageBox>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QTemporaryDir>
@@ -226,10 +231,6 @@ class TestUndo : public QObject {
             slider->setSliderDown(false);
         } else if (edit == QLatin1String("disable integrator")) {
             qobject_cast<QCheckBox *>(table()->cellWidget(1, 0))->setChecked(false);
-        } else if (edit == QLatin1String("show flag")) {
-            menuAction(QStringLiteral("show-Arrows"))->trigger();
-        } else if (edit == QLatin1String("step markers")) {
-            menuAction(QStringLiteral("show-Step markers"))->trigger();
         } else if (edit == QLatin1String("time direction")) {
             menuAction(QStringLiteral("direction-backward"))->trigger();
         } else {
@@ -246,6 +247,65 @@ private slots:
     }
 
     void cleanup() { m_window.reset(); }
+
+    void layersAreNotEditsAndOutliveTheLesson_data()
+    {
+        QTest::addColumn<QString>("action"); // the View menu's check
+        QTest::addColumn<QString>("flag");   // what it shows
+        QTest::newRow("arrows off") << QStringLiteral("show-Arrows") << QStringLiteral("arrows");
+        QTest::newRow("step markers on") << QStringLiteral("show-Step markers") << QStringLiteral("steps");
+        QTest::newRow("nullclines on") << QStringLiteral("show-nullclines") << QStringLiteral("nullclines");
+        QTest::newRow("equilibria on") << QStringLiteral("show-equilibria") << QStringLiteral("equilibria");
+    }
+
+    /// Turning a View layer on or off is not an edit of the lesson: no undo step, nothing to
+    /// save, Page Down does not ask. A layer turned on stays on in the next lessons; one turned
+    /// off is back to what each lesson says.
+    void layersAreNotEditsAndOutliveTheLesson()
+    {
+        QFETCH(QString, action);
+        QFETCH(QString, flag);
+        const std::map<QString, bool ShowDef::*> flags{{"arrows", &ShowDef::arrows}, {"steps", &ShowDef::steps},
+                                                       {"nullclines", &ShowDef::nullclines}, {"equilibria", &ShowDef::equilibria}};
+        const auto shown = flags.at(flag);
+        int asked = 0;
+        m_window->setAsker([&asked](const QString &, QMessageBox::StandardButtons) {
+            ++asked;
+            return QMessageBox::Cancel;
+        });
+        const QStringList lessons = SceneFileController::galleryPaths();
+        QVERIFY(m_window->openScene(lessons[0]));
+        QCOMPARE(m_window->scenePanel()->gallery()->currentRow(), 0);
+        const bool lessonSays = scene().show.*shown;
+
+        menuAction(action)->trigger();
+        QCOMPARE(scene().show.*shown, !lessonSays);
+        QCOMPARE(stack()->count(), 0);
+        QVERIFY2(!m_window->isModified(), "a layer toggled marks the lesson modified");
+
+        // Page Down, twice: no question, and the highlight follows.
+        for (int k = 1; k <= 2; ++k) {
+            m_window->openAdjacentLesson(+1);
+            QCOMPARE(asked, 0);
+            QCOMPARE(m_window->scenePanel()->gallery()->currentRow(), k);
+            QFile file(lessons[k]);
+            QVERIFY(file.open(QIODevice::ReadOnly));
+            const Scene own = parseScene(file.readAll().toStdString());
+            const bool expected = lessonSays ? own.show.*shown : true; // on stays on; off gives the lesson's own
+            QCOMPARE(scene().show.*shown, expected);
+            QCOMPARE(menuAction(action)->isChecked(), expected);
+            QVERIFY(!m_window->isModified());
+        }
+        // Turned off again: the next lesson shows it as it says.
+        if (!lessonSays) {
+            menuAction(action)->trigger();
+            m_window->openAdjacentLesson(+1);
+            QFile file(lessons[3]);
+            QVERIFY(file.open(QIODevice::ReadOnly));
+            QCOMPARE(scene().show.*shown, parseScene(file.readAll().toStdString()).show.*shown);
+        }
+        QCOMPARE(asked, 0);
+    }
 
     void editIsOneStepUndoneAndRedoneExactly_data()
     {
@@ -269,8 +329,6 @@ private slots:
         QTest::newRow("change method") << QStringLiteral("change method") << false << QStringLiteral("Undo Change Method") << 2 << 2;
         QTest::newRow("h slider") << QStringLiteral("h slider") << false << QStringLiteral("Undo Change Step Size") << 2 << 2;
         QTest::newRow("disable integrator") << QStringLiteral("disable integrator") << false << QStringLiteral("Undo Disable Integrator") << 2 << 0;
-        QTest::newRow("show flag") << QStringLiteral("show flag") << false << QStringLiteral("Undo Hide Arrows") << 0 << 0;
-        QTest::newRow("step markers") << QStringLiteral("step markers") << false << QStringLiteral("Undo Show Step Markers") << 4 << 4;
         QTest::newRow("time direction") << QStringLiteral("time direction") << false << QStringLiteral("Undo Change Direction of Time") << 4 << 4;
     }
 

@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 
 namespace fieldlab {
 
@@ -431,6 +432,23 @@ void SceneRenderer::paintParticles(QPainter &p, const ViewTransform &view, const
     const int m = 2 * count;
     // What the effects draw (springs' lines, grounds' floors), from their registrations.
     const EffectShape shape = effectShapes(*particles);
+    // The particles at one state, with the links between them, in one colour.
+    auto paintState = [&](const Vector &state, const QColor &color) {
+        if (state.size() != 2 * m || !state.head(m).allFinite())
+            return;
+        auto at = [&](int i) { return clampPixel(view.toPixel(state[2 * i], state[2 * i + 1])); };
+        p.setPen(QPen(color, (count > 100 ? 1.0 : 2.0) * s));
+        for (const auto &[a, b] : shape.links)
+            p.drawLine(at(a), at(b));
+        const double r = (count > 100 ? 2.0 : 5.0) * s;
+        for (int i = 0; i < count; ++i) {
+            const bool fixed = particles->particles[std::size_t(i)].fixed;
+            p.setPen(QPen(Qt::white, 1.0 * s));
+            p.setBrush(fixed ? QColor(30, 30, 30) : color);
+            p.drawEllipse(at(i), fixed ? r * 1.3 : r, fixed ? r * 1.3 : r);
+        }
+    };
+    bool drawn = false;
     for (const RenderRun &run : input.runs) {
         if (run.trajectory == nullptr || run.trajectory->size() == 0)
             continue;
@@ -447,18 +465,17 @@ void SceneRenderer::paintParticles(QPainter &p, const ViewTransform &view, const
         const double t = std::isfinite(input.time) ? input.time : run.trajectory->times.back();
         if (!stateAt(*run.trajectory, t, state))
             state = run.trajectory->state(run.trajectory->size() - 1);
-        if (state.size() != 2 * m || !state.head(m).allFinite())
-            continue;
-        auto at = [&](int i) { return clampPixel(view.toPixel(state[2 * i], state[2 * i + 1])); };
-        p.setPen(QPen(color, (count > 100 ? 1.0 : 2.0) * s));
-        for (const auto &[a, b] : shape.links)
-            p.drawLine(at(a), at(b));
-        const double r = (count > 100 ? 2.0 : 5.0) * s;
-        for (int i = 0; i < count; ++i) {
-            const bool fixed = particles->particles[std::size_t(i)].fixed;
-            p.setPen(QPen(Qt::white, 1.0 * s));
-            p.setBrush(fixed ? QColor(30, 30, 30) : color);
-            p.drawEllipse(at(i), fixed ? r * 1.3 : r, fixed ? r * 1.3 : r);
+        paintState(state, color);
+        drawn = true;
+    }
+    // Nothing solved yet (a gallery thumbnail, the first frame of a lesson): the particles where
+    // they start, in grey, so that a chain, a cloth or a ball is never a blank picture.
+    if (!drawn) {
+        try {
+            const std::vector<double> start = initialStates(*input.scene).front();
+            paintState(Eigen::Map<const Vector>(start.data(), Eigen::Index(start.size())), QColor(110, 110, 110));
+        } catch (const std::exception &) {
+            // A definition that cannot be built has nothing to show; its error is reported where it is edited.
         }
     }
     for (const double floor : shape.floors) {

@@ -181,7 +181,11 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     });
 
     connect(m_files, &SceneFileController::statusMessage, statusBar(), &QStatusBar::showMessage);
-    connect(m_files, &SceneFileController::sceneOpened, this, &MainWindow::updateWindowTitle);
+    connect(m_files, &SceneFileController::sceneOpened, this, [this] {
+        updateWindowTitle();
+        if (m_scenePanel != nullptr)
+            m_scenePanel->highlightLesson(galleryPaths().value(galleryIndex()));
+    });
     connect(m_files, &SceneFileController::recentScenesChanged, this, &MainWindow::rebuildRecentMenu);
     connect(m_files, &SceneFileController::aboutToSave, m_scenePanel, [this] {
         // Ctrl+S in the middle of typing saves what was typed, not the field before the pause.
@@ -670,6 +674,7 @@ void MainWindow::populateGallery()
         }
     }
     m_scenePanel->setGallery(titles, paths, thumbnails);
+    m_scenePanel->highlightLesson(galleryPaths().value(galleryIndex()));
 }
 
 namespace {
@@ -864,6 +869,13 @@ void MainWindow::seedsChanged(bool countChanged)
 
 void MainWindow::showNewScene()
 {
+    {
+        // Before anything is computed for the new scene, so each layer is computed once.
+        const QSignalBlocker quiet(m_document);
+        for (const ShowFlag flag : m_layersTurnedOn)
+            if (!(scene().show.*flag))
+                m_document->setShowFlag(flag, true);
+    }
     rebuildField();
     updateLessonOverlay();
     m_scenePanel->showScene(scene());
@@ -1220,8 +1232,14 @@ void MainWindow::eraseStroke(const QPointF &world)
 
 void MainWindow::setShowFlag(bool ShowDef::*flag, bool on)
 {
+    // The teacher's choice outlives the lesson: a layer turned on stays on in the next ones.
+    const auto chosen = std::find(m_layersTurnedOn.begin(), m_layersTurnedOn.end(), flag);
+    if (on && chosen == m_layersTurnedOn.end())
+        m_layersTurnedOn.push_back(flag);
+    else if (!on && chosen != m_layersTurnedOn.end())
+        m_layersTurnedOn.erase(chosen);
     if (scene().show.*flag != on)
-        m_document->undoStack()->push(new ShowFlagCommand(m_document, m_gesture, flag, on));
+        m_document->setShowFlag(flag, on);
 }
 
 void MainWindow::setTimeDirection(TimeDirection direction)

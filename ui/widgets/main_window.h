@@ -219,6 +219,9 @@ private:
     QAction *m_stepForward = nullptr, *m_stepBack = nullptr;
     /// The View menu's checks and what each shows: showChecksInMenu() sets them from the scene.
     std::vector<std::pair<QAction *, bool ShowDef::*>> m_showActions;
+    /// The layers the user turned on in the View menu and has not turned off since: every scene
+    /// opened after shows them too (the rest as the scene says).
+    std::vector<bool ShowDef::*> m_layersTurnedOn;
     std::vector<std::pair<QAction *, TimeDirection>> m_directionActions;
     AnimationClock *m_clock;
     QSlider *m_timeSlider = nullptr;

@@ -251,48 +251,6 @@ bool IntegratorCommand::mergeWith(const QUndoCommand *other)
     return true;
 }
 
-QString ShowFlagCommand::flagText(ShowFlag flag, bool on)
-{
-    // Whole phrases for the translators, one pair per flag.
-    struct Texts {
-        ShowFlag flag;
-        const char *show, *hide;
-    };
-    static const Texts texts[] = {
-        {&ShowDef::arrows, QT_TRANSLATE_NOOP("fieldlab::SceneCommand", "Show Arrows"),
-         QT_TRANSLATE_NOOP("fieldlab::SceneCommand", "Hide Arrows")},
-        {&ShowDef::streamlines, QT_TRANSLATE_NOOP("fieldlab::SceneCommand", "Show Streamlines"),
-         QT_TRANSLATE_NOOP("fieldlab::SceneCommand", "Hide Streamlines")},
-        {&ShowDef::exact, QT_TRANSLATE_NOOP("fieldlab::SceneCommand", "Show Exact Solution"),
-         QT_TRANSLATE_NOOP("fieldlab::SceneCommand", "Hide Exact Solution")},
-        {&ShowDef::steps, QT_TRANSLATE_NOOP("fieldlab::SceneCommand", "Show Step Markers"),
-         QT_TRANSLATE_NOOP("fieldlab::SceneCommand", "Hide Step Markers")},
-        {&ShowDef::error, QT_TRANSLATE_NOOP("fieldlab::SceneCommand", "Show Error"),
-         QT_TRANSLATE_NOOP("fieldlab::SceneCommand", "Hide Error")},
-        {&ShowDef::nullclines, QT_TRANSLATE_NOOP("fieldlab::SceneCommand", "Show Nullclines"),
-         QT_TRANSLATE_NOOP("fieldlab::SceneCommand", "Hide Nullclines")},
-        {&ShowDef::equilibria, QT_TRANSLATE_NOOP("fieldlab::SceneCommand", "Show Equilibria"),
-         QT_TRANSLATE_NOOP("fieldlab::SceneCommand", "Hide Equilibria")},
-        {&ShowDef::manifolds, QT_TRANSLATE_NOOP("fieldlab::SceneCommand", "Show Manifolds"),
-         QT_TRANSLATE_NOOP("fieldlab::SceneCommand", "Hide Manifolds")},
-        {&ShowDef::periods, QT_TRANSLATE_NOOP("fieldlab::SceneCommand", "Show Periods"),
-         QT_TRANSLATE_NOOP("fieldlab::SceneCommand", "Hide Periods")},
-    };
-    for (const Texts &t : texts)
-        if (t.flag == flag)
-            return QCoreApplication::translate("fieldlab::SceneCommand", on ? t.show : t.hide);
-    return QCoreApplication::translate("fieldlab::SceneCommand", "Change View Flag");
-}
-
-ShowFlagCommand::ShowFlagCommand(SceneDocument *document, int gesture, ShowFlag flag, bool on)
-    : SceneCommand(document, gesture, flagText(flag, on)), m_flag(flag), m_on(on)
-{
-}
-
-void ShowFlagCommand::apply() { m_document->setShowFlag(m_flag, m_on); }
-
-void ShowFlagCommand::revert() { m_document->setShowFlag(m_flag, !m_on); }
-
 TimeDirectionCommand::TimeDirectionCommand(SceneDocument *document, int gesture, TimeDirection before, TimeDirection after)
     : SceneCommand(document, gesture, QCoreApplication::translate("fieldlab::SceneCommand", "Change Direction of Time")), m_before(before), m_after(after)
 {

@@ -135,22 +135,6 @@ private:
     bool m_panelShowsIt;
 };
 
-/// A View menu flag saved in the scene (arrows, streamlines, exact solution, steps, phase layers).
-class ShowFlagCommand : public SceneCommand {
-public:
-    ShowFlagCommand(SceneDocument *document, int gesture, ShowFlag flag, bool on);
-
-    void apply() override;
-    void revert() override;
-
-    /// "Show Arrows", "Hide Nullclines": the undo text of turning flag on or off.
-    static QString flagText(ShowFlag flag, bool on);
-
-private:
-    ShowFlag m_flag;
-    bool m_on;
-};
-
 /// The direction of time (forward, backward, both).
 class TimeDirectionCommand : public SceneCommand {
 public:

@@ -224,7 +224,6 @@ void SceneDocument::setIntegrator(std::size_t row, const IntegratorDef &integrat
 void SceneDocument::setShowFlag(ShowFlag flag, bool on)
 {
     m_scene.show.*flag = on;
-    touch();
     emit showFlagChanged(flag);
 }
 
@@ -239,7 +238,9 @@ void SceneDocument::setEditedScene(const Scene &scene, bool showInPanel)
 {
     const bool runsChanged = runsKey(scene) != runsKey(m_scene);
     const bool spanChanged = scene.time.t0 != m_scene.time.t0 || scene.time.t1 != m_scene.time.t1;
+    const ShowDef layers = m_scene.show;
     m_scene = scene;
+    m_scene.show = layers;
     touch();
     emit sceneEdited(runsChanged, spanChanged, showInPanel);
 }

@@ -68,10 +68,14 @@ public:
     void insertIntegrator(std::size_t row, const IntegratorDef &integrator);
     void removeIntegrator(std::size_t row);
     void setIntegrator(std::size_t row, const IntegratorDef &integrator, bool showInPanel);
+    /// A View layer on or off. Not an edit of the lesson: no new revision, so turning layers on
+    /// and off neither marks the scene modified nor asks to save it; it is saved with the scene
+    /// when the scene is (the layers as they are shown).
     void setShowFlag(ShowFlag flag, bool on);
     void setTimeDirection(TimeDirection direction);
     /// The whole scene replaced by an edit (title, description, time span, a variable or parameter
-    /// added or removed, a preset typed).
+    /// added or removed, a preset typed). The layers shown stay as they are: they are not part of
+    /// an edit, so undoing one does not turn a layer off.
     void setEditedScene(const Scene &scene, bool showInPanel);
 
     /// Pushes an edit of the whole scene as one undo step, after the loader's own checks (what the

@@ -491,4 +491,16 @@ void ScenePanel::addParameterRow(const std::string &key, double value, bool type
             Qt::QueuedConnection);
 }
 
+void ScenePanel::highlightLesson(const QString &path)
+{
+    for (int row = 0; row < m_gallery->count(); ++row)
+        if (!path.isEmpty() && m_gallery->item(row)->data(Qt::UserRole).toString() == path) {
+            m_gallery->setCurrentRow(row);
+            m_gallery->scrollToItem(m_gallery->item(row));
+            return;
+        }
+    m_gallery->setCurrentRow(-1);
+    m_gallery->clearSelection();
+}
+
 } // namespace fieldlab

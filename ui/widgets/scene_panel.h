@@ -40,6 +40,9 @@ public:
     /// Shows the scene's field and parameters for editing.
     void showScene(const Scene &scene);
     QListWidget *gallery() const { return m_gallery; }
+    /// Highlights the gallery entry of `path` (a lesson opened by Page Down, a click or File ▸
+    /// Open), or none when the scene is not a lesson of the gallery.
+    void highlightLesson(const QString &path);
     /// The editor line of component i of a typed field (tests type into it).
     QLineEdit *componentEditor(int i) const;
     /// The name box of variable i of a typed field (Enter renames it).
