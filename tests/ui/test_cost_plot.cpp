@@ -272,7 +272,7 @@ private slots:
         QFETCH(double, costFrom);
         CostCurve curve;
         curve.name = "euler";
-        curve.color = integratorColor(0);
+        curve.color = methodQColor("euler");
         curve.fEvals = {outlierCost, 1000, 2000, 4000, 8000};
         curve.seconds = {1e-6, 1e-5, 2e-5, 4e-5, 8e-5};
         curve.error = {outlierError, 8e-3, 4e-3, 2e-3, 1e-3};

@@ -168,7 +168,7 @@ private slots:
         QFETCH(double, outlierError);
         ConvergenceCurve c;
         c.name = c.label = "euler";
-        c.color = integratorColor(0);
+        c.color = methodQColor("euler");
         c.h = {0.1, 0.05, 0.025, 0.0125};
         c.error = {outlierError, 4e-3, 2e-3, 1e-3};
         c.outlier = {true, false, false, false};
