@@ -383,7 +383,6 @@ private slots:
         QTest::newRow("a seed dropped on the canvas") << int(Edit::SeedAdded);
         QTest::newRow("an integrator added") << int(Edit::IntegratorAdded);
         QTest::newRow("a field typed") << int(Edit::FieldTyped);
-        QTest::newRow("View ▸ Equilibria") << int(Edit::LayerShown);
         QTest::newRow("View ▸ Direction of time ▸ Both") << int(Edit::DirectionChanged);
     }
 
@@ -400,6 +399,23 @@ private slots:
         action(*m_window, "file-save")->trigger();
         QVERIFY(!m_window->isWindowModified());
         QCOMPARE(fileJson(file), json(m_window->scene()));
+    }
+
+    /// A layer turned on is not an edit: no modified mark (Page Down does not ask), but a save
+    /// writes the layers as they are shown.
+    void layerLeavesTheMarkerOff()
+    {
+        const QString file = writeLesson(QStringLiteral("lesson.json"));
+        QVERIFY(m_window->openScene(file));
+        QVERIFY(!m_window->scene().show.equilibria);
+        edit(*m_window, Edit::LayerShown);
+        QVERIFY(m_window->scene().show.equilibria);
+        QVERIFY(!m_window->isModified());
+        QTest::qWait(200); // past the modified check's pause
+        QVERIFY(!m_window->isWindowModified());
+        action(*m_window, "file-save")->trigger();
+        QCOMPARE(fileJson(file), json(m_window->scene()));
+        QVERIFY(loadSceneFile(file.toStdString()).show.equilibria);
     }
 
     void markerClearsWhenTheEditIsTakenBack()
