@@ -985,10 +985,6 @@ en (%2)</translation>
         <translation>linéarisée</translation>
     </message>
     <message>
-        <source>Tolerance: must be a positive number</source>
-        <translation>Tolérance&#xa0;: doit être un nombre positif</translation>
-    </message>
-    <message>
         <source>%1 ms</source>
         <translation>%1 ms</translation>
     </message>
@@ -1909,6 +1905,22 @@ hλ hors de la région&#xa0;: ce pas amplifie les erreurs</translation>
     <message>
         <source>&apos;%1&apos; is not a step size: type a positive number or a quotient such as 1/60</source>
         <translation>«&#xa0;%1&#xa0;» n’est pas un pas&#xa0;: tapez un nombre positif ou un quotient comme 1/60</translation>
+    </message>
+    <message>
+        <source>Tolerance on a logarithmic scale: one decade per %1 notches</source>
+        <translation>Tolérance sur une échelle logarithmique&#xa0;: une décade pour %1 crans</translation>
+    </message>
+    <message>
+        <source>Tolerance</source>
+        <translation>Tolérance</translation>
+    </message>
+    <message>
+        <source>Tolerance exactly: a number (1e-6, 0.001)</source>
+        <translation>Tolérance exactement&#xa0;: un nombre (1e-6, 0.001)</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not a tolerance: type a positive number such as 1e-6</source>
+        <translation>«&#xa0;%1&#xa0;» n’est pas une tolérance&#xa0;: tapez un nombre positif comme 1e-6</translation>
     </message>
 </context>
 <context>

@@ -1,16 +1,21 @@
 // The integrators panel picks a method's mode by the rule of the scene files and the CLI (issue 15,
 // "the same defaults everywhere"): a row switched to bs23, dopri5 or radau5 becomes adaptive, one
 // switched to any other method steps at a fixed h (the h shown when the run had chosen its own
-// first step); the Adaptive box shows the mode, and toggling it alone keeps the method.
+// first step); the Adaptive box shows the mode, and toggling it alone keeps the method. The h
+// cell's slider spans at least 100 px a decade in the table as laid out (issue 13); the Tol cell
+// is a logarithmic slider beside an exact entry, each following the other.
 
 #include "ui_support.h"
 
 #include "widgets/integrators_panel.h"
+#include "widgets/step_size_editor.h"
 
 #include "fieldlab/solver_def.h"
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QLineEdit>
+#include <QSlider>
 #include <QTableWidget>
 #include <QTest>
 
@@ -94,6 +99,92 @@ private slots:
         QVERIFY(!sent.solver.adaptive);
         QCOMPARE(sent.solver.h, 0.05);
         QVERIFY(!box->isChecked());
+    }
+
+    void hSliderSpansADecadePer100Pixels()
+    {
+        IntegratorsPanel panel;
+        IntegratorDef fixed, adaptive;
+        fixed.solver.method = "rk4";
+        fixed.solver.h = 0.05;
+        adaptive.solver.method = "dopri5";
+        adaptive.solver.adaptive = true;
+        panel.setIntegrators({fixed, adaptive});
+        panel.show(); // the panel's default size
+        QVERIFY(QTest::qWaitForWindowExposed(&panel));
+        const QTableWidget &table = *panel.table();
+        for (int row = 0; row < 2; ++row) {
+            auto *h = qobject_cast<StepSizeEditor *>(table.cellWidget(row, columnNamed(table, QStringLiteral("h"))));
+            auto *tol = qobject_cast<StepSizeEditor *>(table.cellWidget(row, columnNamed(table, QStringLiteral("Tolerance"))));
+            QVERIFY(h != nullptr && tol != nullptr);
+            QVERIFY2(h->pixelsPerDecade() >= StepSizeEditor::kPixelsPerDecade,
+                     qPrintable(QStringLiteral("row %1: h slider %2 px a decade (%3 px wide)").arg(row).arg(h->pixelsPerDecade()).arg(h->slider()->width())));
+            QVERIFY2(tol->pixelsPerDecade() >= StepSizeEditor::kTolerancePixelsPerDecade,
+                     qPrintable(QStringLiteral("row %1: tolerance slider %2 px a decade").arg(row).arg(tol->pixelsPerDecade())));
+            QCOMPARE(tol->isEnabled(), row == 1); // a tolerance only for the adaptive row
+        }
+    }
+
+    void toleranceSliderAndEntryFollowEachOther_data()
+    {
+        QTest::addColumn<int>("notch");      // the slider moved to it, or −1
+        QTest::addColumn<QString>("typed");  // else the entry typed
+        QTest::addColumn<bool>("accepted");  // an edit sent
+        QTest::addColumn<double>("tol");     // the row's atol = rtol after it
+        QTest::addColumn<int>("sliderAt");   // the slider's notch after it
+        QTest::addColumn<QString>("shown");  // the entry's text after it
+        // The row starts at 1e-6: notch 24 · log10(1e-6 / 1e-12) = 144 of 264.
+        QTest::newRow("slider a decade up") << 168 << "" << true << 1e-5 << 168 << "1e-05";
+        QTest::newRow("slider 7 notches up: 1e-6 · 10^(7/24) = 1.957e-6") << 151 << "" << true << 1.96e-6 << 151 << "1.96e-06";
+        QTest::newRow("slider to the tightest") << 0 << "" << true << 1e-12 << 0 << "1e-12";
+        QTest::newRow("entry 1e-8") << -1 << "1e-8" << true << 1e-8 << 96 << "1e-8";
+        QTest::newRow("entry 1/1000") << -1 << "1/1000" << true << 1e-3 << 216 << "1/1000";
+        QTest::newRow("entry above the slider pins it") << -1 << "0.5" << true << 0.5 << 264 << "0.5";
+        QTest::newRow("entry garbage keeps 1e-6") << -1 << "tight" << false << 1e-6 << 144 << "tight";
+        QTest::newRow("entry negative keeps 1e-6") << -1 << "-1e-8" << false << 1e-6 << 144 << "-1e-8";
+        QTest::newRow("entry zero keeps 1e-6") << -1 << "0" << false << 1e-6 << 144 << "0";
+    }
+
+    void toleranceSliderAndEntryFollowEachOther()
+    {
+        QFETCH(int, notch);
+        QFETCH(QString, typed);
+        QFETCH(bool, accepted);
+        QFETCH(double, tol);
+        QFETCH(int, sliderAt);
+        QFETCH(QString, shown);
+        IntegratorsPanel panel;
+        IntegratorDef row;
+        row.solver.method = "dopri5";
+        row.solver.adaptive = true;
+        row.solver.tolerance = Tolerance::mixed(1e-6, 1e-6);
+        panel.setIntegrators({row});
+        std::vector<IntegratorDef> edited;
+        connect(&panel, &IntegratorsPanel::integratorEdited, this,
+                [&edited](int, const IntegratorDef &sent) { edited.push_back(sent); });
+        const QTableWidget &table = *panel.table();
+        auto *editor = qobject_cast<StepSizeEditor *>(table.cellWidget(0, columnNamed(table, QStringLiteral("Tolerance"))));
+        QVERIFY(editor != nullptr);
+        QCOMPARE(editor->slider()->value(), 144);
+        if (notch >= 0) {
+            editor->slider()->setValue(notch);
+        } else {
+            editor->entry()->setText(typed);
+            emit editor->entry()->editingFinished();
+        }
+        QCOMPARE(edited.size(), std::size_t(accepted ? 1 : 0));
+        if (accepted) {
+            QCOMPARE(edited.front().solver.tolerance.rtol, tol);
+            QCOMPARE(edited.front().solver.tolerance.atol, tol);
+            QCOMPARE(edited.front().solver.h, row.solver.h); // the tolerance alone changed
+        }
+        QCOMPARE(editor->value(), tol);
+        QCOMPARE(editor->slider()->value(), sliderAt);
+        QCOMPARE(editor->entry()->text(), shown);
+        QCOMPARE(editor->entry()->property("invalid").toBool(), !accepted);
+        if (!accepted)
+            QVERIFY2(editor->entry()->toolTip().contains(QStringLiteral("'%1' is not a tolerance").arg(typed)),
+                     qPrintable(editor->entry()->toolTip()));
     }
 };
 

@@ -1,12 +1,16 @@
 // The h editor: the exact entry keeps what was typed to the last bit (1/60 is 1.0/60, not
 // 0.016667), a bad entry keeps the previous h and marks the field, and the slider is logarithmic:
-// 24 notches a decade from 1e-5 to 10, each notch a factor 10^(1/24) ≈ 1.10 apart.
+// 24 notches a decade from 1e-5 to 10, each notch a factor 10^(1/24) ≈ 1.10 apart, and wide:
+// a drag of 100 px moves h at most one decade. An h that is exactly 1.0/n (n ≤ 10000) shows as
+// "1/n" whoever set it (a scene file's 0.016666666666666666 is 1/60).
 
 #include "widgets/step_size_editor.h"
 
 #include <QLineEdit>
 #include <QSignalSpy>
 #include <QSlider>
+#include <QStyle>
+#include <QStyleOptionSlider>
 #include <QTest>
 
 #include <cmath>
@@ -36,6 +40,11 @@ private slots:
         QTest::newRow("nan") << "nan" << false << 0.0;
         QTest::newRow("infinite") << "inf" << false << 0.0;
         QTest::newRow("two slashes") << "1/2/3" << false << 0.0;
+        QTest::newRow("letter in the denominator") << "1/6o" << false << 0.0;
+        QTest::newRow("trailing garbage") << "0.01x" << false << 0.0;
+        QTest::newRow("decimal comma") << "0,01" << false << 0.0;
+        QTest::newRow("quotient of decimals") << "0.5/30" << true << 0.5 / 30;
+        QTest::newRow("the shown 1/9999") << "1/9999" << true << 1.0 / 9999;
     }
 
     void parsesEntries()
@@ -47,6 +56,79 @@ private slots:
         QCOMPARE(StepSizeEditor::parse(text, parsed), valid);
         if (valid)
             QCOMPARE(parsed, h); // exactly: the entry is not rounded
+    }
+
+    void showsExactTexts_data()
+    {
+        QTest::addColumn<double>("h");
+        QTest::addColumn<QString>("shown");
+        QTest::newRow("1/60 (0.016666666666666666)") << 1.0 / 60 << "1/60";
+        QTest::newRow("1/3") << 1.0 / 3 << "1/3";
+        QTest::newRow("1/7") << 1.0 / 7 << "1/7";
+        QTest::newRow("1/9999") << 1.0 / 9999 << "1/9999";
+        QTest::newRow("1/1024: a short decimal wins only when exact") << 1.0 / 1024 << "1/1024";
+        QTest::newRow("1/10000 is 0.0001") << 1.0 / 10000 << "0.0001";
+        QTest::newRow("0.1") << 0.1 << "0.1";
+        QTest::newRow("0.5, not 1/2") << 0.5 << "0.5";
+        QTest::newRow("0.0166666 typed as a decimal") << 0.0166666 << "0.0166666";
+        QTest::newRow("0.016666666666666 is not 1/60") << 0.016666666666666 << "0.016666666666666";
+        QTest::newRow("one ulp above 1/60") << std::nextafter(1.0 / 60, 1.0) << "0.01666666666666667";
+        QTest::newRow("2/3 is not 1/n") << 2.0 / 3 << "0.6666666666666666";
+        QTest::newRow("1/10007: past the largest denominator") << 1.0 / 10007 << "9.9930048965724e-05";
+        QTest::newRow("2.5e-3") << 2.5e-3 << "0.0025";
+    }
+
+    void showsExactTexts()
+    {
+        QFETCH(double, h);
+        QFETCH(QString, shown);
+        QCOMPARE(StepSizeEditor::text(h), shown);
+        StepSizeEditor editor;
+        editor.setValue(h);
+        QCOMPARE(editor.entry()->text(), shown);
+        QCOMPARE(editor.entry()->cursorPosition(), 0); // a narrow entry shows the start, not the last digits
+        double back = 0;
+        QVERIFY(StepSizeEditor::parse(shown, back));
+        QCOMPARE(back, h); // what is shown is exactly the value
+    }
+
+    void dragOf100PixelsMovesAtMostADecade_data()
+    {
+        QTest::addColumn<double>("h");
+        QTest::addColumn<int>("dx");
+        QTest::newRow("from 1e-4 right") << 1e-4 << 100;
+        QTest::newRow("from 0.01 right") << 0.01 << 100;
+        QTest::newRow("from 1 left") << 1.0 << -100;
+    }
+
+    void dragOf100PixelsMovesAtMostADecade()
+    {
+        QFETCH(double, h);
+        QFETCH(int, dx);
+        StepSizeEditor editor;
+        editor.setValue(h);
+        editor.show(); // at its own size: the least the table gives it
+        QVERIFY(QTest::qWaitForWindowExposed(&editor));
+        QVERIFY2(editor.pixelsPerDecade() >= StepSizeEditor::kPixelsPerDecade,
+                 qPrintable(QStringLiteral("%1 px a decade, slider %2 px wide").arg(editor.pixelsPerDecade()).arg(editor.slider()->width())));
+        QSlider *slider = editor.slider();
+        QStyleOptionSlider option;
+        option.initFrom(slider);
+        option.orientation = Qt::Horizontal;
+        option.minimum = slider->minimum();
+        option.maximum = slider->maximum();
+        option.sliderPosition = option.sliderValue = slider->value();
+        const QPoint from = slider->style()->subControlRect(QStyle::CC_Slider, &option, QStyle::SC_SliderHandle, slider).center();
+        const int before = slider->value();
+        QTest::mousePress(slider, Qt::LeftButton, Qt::NoModifier, from);
+        for (int k = 1; k <= 10; ++k)
+            QTest::mouseMove(slider, from + QPoint(dx * k / 10, 0));
+        QTest::mouseRelease(slider, Qt::LeftButton, Qt::NoModifier, from + QPoint(dx, 0));
+        const int moved = std::abs(slider->value() - before);
+        // At ≥ 100 px a decade, 100 px is at most 24 notches; the drag did move (≥ half a decade).
+        QVERIFY2(moved <= StepSizeEditor::kNotchesPerDecade && moved >= StepSizeEditor::kNotchesPerDecade / 2,
+                 qPrintable(QStringLiteral("a drag of %1 px moved %2 notches").arg(dx).arg(moved)));
+        QCOMPARE(editor.value() > h, dx > 0);
     }
 
     void sliderIsLogarithmic_data()

@@ -11,7 +11,6 @@
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
-#include <QLineEdit>
 #include <QPainter>
 #include <QPixmap>
 #include <QPushButton>
@@ -52,6 +51,9 @@ void showSwatch(QPushButton *button, const std::vector<IntegratorDef> &integrato
                            ? IntegratorsPanel::tr("The colour of %1, the same in every lesson").arg(QString::fromStdString(integrators[row].solver.method))
                            : IntegratorsPanel::tr("This scene's colour for the row"));
 }
+
+/// The one tolerance the Tol cell shows: tol, or rtol of a mixed tolerance (atol may differ).
+double shownTolerance(const SolverDef &s) { return s.tolerance.mode == ToleranceMode::Absolute ? s.tolerance.tol : s.tolerance.rtol; }
 
 /// What the h cell shows for h = 0, an adaptive method choosing its own first step.
 constexpr double kShownAutomaticH = 0.01;
@@ -123,9 +125,10 @@ void IntegratorsPanel::buildRow(int row, const IntegratorDef &integrator)
     auto *adaptive = new QCheckBox;
     adaptive->setChecked(isAdaptive(s));
     m_table->setCellWidget(row, Adaptive, adaptive);
-    auto *tol = new QLineEdit(number(s.tolerance.mode == ToleranceMode::Absolute ? s.tolerance.tol : s.tolerance.rtol));
-    tol->setToolTip(tr("Tolerance (%1)").arg(QString::fromUtf8(s.tolerance.normName())));
-    tol->setProperty("shown", tol->text());
+    // The tolerance: a logarithmic slider beside an exact entry (one value for atol and rtol).
+    auto *tol = new StepSizeEditor(StepSizeEditor::Quantity::Tolerance);
+    tol->setValue(shownTolerance(s));
+    tol->setHint(tr("Tolerance (%1)").arg(QString::fromUtf8(s.tolerance.normName())));
     m_table->setCellWidget(row, Tol, tol);
     auto *newton = new QComboBox;
     newton->addItems({tr("full", "Newton iteration"), tr("linearized", "Newton iteration")});
@@ -146,7 +149,7 @@ void IntegratorsPanel::buildRow(int row, const IntegratorDef &integrator)
     connect(method, &QComboBox::currentTextChanged, this, edited);
     connect(h, &StepSizeEditor::valueChanged, this, edited);
     connect(adaptive, &QCheckBox::toggled, this, edited);
-    connect(tol, &QLineEdit::editingFinished, this, edited);
+    connect(tol, &StepSizeEditor::valueChanged, this, edited);
     connect(newton, &QComboBox::currentIndexChanged, this, edited);
     connect(colour, &QPushButton::clicked, this, [this, row, colour] {
         const QColor chosen = QColorDialog::getColor(integratorColor(m_integrators, std::size_t(row)), this);
@@ -166,9 +169,9 @@ void IntegratorsPanel::emitRow(int row)
     SolverDef &s = integrator.solver;
     integrator.enabled = qobject_cast<QCheckBox *>(m_table->cellWidget(row, Enabled))->isChecked();
     s.method = qobject_cast<QComboBox *>(m_table->cellWidget(row, Method))->currentText().toStdString();
-    // The h editor holds h exactly; the tolerance cell shows a rounded value (three digits, one
-    // tolerance for atol and rtol): it is taken only when the cell changed, so that editing one
-    // setting never rounds another.
+    // The h and tolerance editors hold their values exactly; the tolerance cell shows one value
+    // for atol and rtol: it is taken only when the cell changed, so that editing one setting
+    // never changes another.
     auto *hEditor = qobject_cast<StepSizeEditor *>(m_table->cellWidget(row, Step));
     if (hEditor->value() != (s.h > 0 ? s.h : kShownAutomaticH))
         s.h = hEditor->value(); // h = 0 (an adaptive method's own first step) stays until edited
@@ -182,22 +185,13 @@ void IntegratorsPanel::emitRow(int row)
     s.adaptive = adaptiveBox->isChecked() || (info != nullptr && info->adaptiveOnly);
     if (!s.adaptive && s.h <= 0)
         s.h = hEditor->value(); // an adaptive run's automatic first step, now fixed: the h shown
-    auto *tolEdit = qobject_cast<QLineEdit *>(m_table->cellWidget(row, Tol));
-    bool ok = false;
-    const double tol = tolEdit->text().toDouble(&ok);
-    if (tolEdit->text() == tolEdit->property("shown").toString()) {
-        tolEdit->setStyleSheet(QString());
-    } else if (ok && tol > 0 && std::isfinite(tol)) {
-        tolEdit->setProperty("shown", tolEdit->text());
+    // A bad tolerance entry is refused by the editor, which keeps the previous one.
+    const double tol = qobject_cast<StepSizeEditor *>(m_table->cellWidget(row, Tol))->value();
+    if (tol != shownTolerance(s)) {
         if (s.tolerance.mode == ToleranceMode::Absolute)
             s.tolerance.tol = tol;
         else
             s.tolerance.atol = s.tolerance.rtol = tol;
-        tolEdit->setStyleSheet(QString());
-    } else {
-        // A bad tolerance keeps the previous one and says so where it was typed.
-        tolEdit->setStyleSheet(QStringLiteral("background-color: #fde0dc"));
-        tolEdit->setToolTip(tr("Tolerance: must be a positive number"));
     }
     s.newton.mode = qobject_cast<QComboBox *>(m_table->cellWidget(row, Newton))->currentIndex() == 0 ? NewtonMode::Full
                                                                                                     : NewtonMode::Linearized;

@@ -4,6 +4,8 @@
 #include <QLineEdit>
 #include <QSignalBlocker>
 #include <QSlider>
+#include <QStyle>
+#include <QStyleOptionSlider>
 
 #include <algorithm>
 #include <cmath>
@@ -12,8 +14,10 @@ namespace fieldlab {
 
 namespace {
 
-const int kNotches = int(std::lround(StepSizeEditor::kNotchesPerDecade *
-                                     std::log10(StepSizeEditor::kMaximum / StepSizeEditor::kMinimum)));
+int notchCount(double minimum, double maximum)
+{
+    return int(std::lround(StepSizeEditor::kNotchesPerDecade * std::log10(maximum / minimum)));
+}
 
 bool parseNumber(const QString &text, double &value)
 {
@@ -22,19 +26,39 @@ bool parseNumber(const QString &text, double &value)
     return ok && std::isfinite(value);
 }
 
+QStyleOptionSlider sliderOption(const QSlider &slider)
+{
+    QStyleOptionSlider option;
+    option.initFrom(&slider);
+    option.subControls = QStyle::SC_None;
+    option.orientation = slider.orientation();
+    option.minimum = slider.minimum();
+    option.maximum = slider.maximum();
+    option.sliderPosition = option.sliderValue = slider.value();
+    return option;
+}
+
 } // namespace
 
-StepSizeEditor::StepSizeEditor(QWidget *parent) : QWidget(parent)
+StepSizeEditor::StepSizeEditor(Quantity quantity, QWidget *parent)
+    : QWidget(parent), m_quantity(quantity), m_minimum(quantity == Quantity::StepSize ? kMinimum : kToleranceMinimum),
+      m_maximum(quantity == Quantity::StepSize ? kMaximum : kToleranceMaximum), m_value(quantity == Quantity::StepSize ? 0.01 : 1e-6)
 {
+    const bool step = quantity == Quantity::StepSize;
     m_slider = new QSlider(Qt::Horizontal, this);
-    m_slider->setRange(0, kNotches);
+    m_slider->setRange(0, notchCount(m_minimum, m_maximum));
     m_slider->setPageStep(kNotchesPerDecade / 2);
-    m_slider->setMinimumWidth(90);
-    m_slider->setToolTip(tr("h on a logarithmic scale: one decade per %1 notches").arg(kNotchesPerDecade));
+    // Wide enough that a decade spans its pixels: the groove less the handle covers all notches.
+    const QStyleOptionSlider option = sliderOption(*m_slider);
+    const int handle = m_slider->style()->pixelMetric(QStyle::PM_SliderLength, &option, m_slider);
+    const double decades = std::log10(m_maximum / m_minimum);
+    m_slider->setMinimumWidth(int(std::ceil(decades * (step ? kPixelsPerDecade : kTolerancePixelsPerDecade))) + handle + 4);
+    m_slider->setToolTip(step ? tr("h on a logarithmic scale: one decade per %1 notches").arg(kNotchesPerDecade)
+                              : tr("Tolerance on a logarithmic scale: one decade per %1 notches").arg(kNotchesPerDecade));
     m_entry = new QLineEdit(this);
     m_entry->setMinimumWidth(80);
-    m_entry->setToolTip(tr("h exactly: a number (0.01, 2.5e-3) or a quotient (1/60)"));
-    m_entry->setAccessibleName(tr("Step size h"));
+    m_entry->setAccessibleName(step ? tr("Step size h") : tr("Tolerance"));
+    setHint(step ? tr("h exactly: a number (0.01, 2.5e-3) or a quotient (1/60)") : tr("Tolerance exactly: a number (1e-6, 0.001)"));
     auto *layout = new QHBoxLayout(this);
     layout->setContentsMargins(2, 0, 2, 0);
     layout->setSpacing(4);
@@ -43,11 +67,17 @@ StepSizeEditor::StepSizeEditor(QWidget *parent) : QWidget(parent)
     showValue();
     connect(m_slider, &QSlider::valueChanged, this, [this](int notch) {
         // The notch's value, rounded to three significant digits: the slider picks round numbers.
-        const double h = QString::number(valueOfNotch(notch), 'g', 3).toDouble();
-        if (notchOf(m_value) != notch)
+        const double h = QString::number(valueOfNotch(notch, m_minimum), 'g', 3).toDouble();
+        if (notchOf(m_value, m_minimum, m_maximum) != notch)
             setValue(h);
     });
     connect(m_entry, &QLineEdit::editingFinished, this, &StepSizeEditor::takeEntry);
+}
+
+void StepSizeEditor::setHint(const QString &hint)
+{
+    m_hint = hint;
+    m_entry->setToolTip(hint);
 }
 
 bool StepSizeEditor::parse(const QString &text, double &h)
@@ -69,14 +99,40 @@ bool StepSizeEditor::parse(const QString &text, double &h)
     return true;
 }
 
-int StepSizeEditor::notchOf(double h)
+QString StepSizeEditor::text(double h)
+{
+    const QString decimal = QString::number(h, 'g', 6);
+    if (decimal.toDouble() == h)
+        return decimal;
+    // 1/60 is 0.016666666666666666: a student reads the quotient, the run uses the same double.
+    if (h > 0 && 1 / h <= kLargestDenominator + 0.5) {
+        const long n = std::lround(1 / h);
+        if (n >= 2 && 1.0 / double(n) == h)
+            return QStringLiteral("1/%1").arg(n);
+    }
+    return QString::number(h, 'g', QLocale::FloatingPointShortest);
+}
+
+int StepSizeEditor::notchOf(double h, double minimum, double maximum)
 {
     if (!(h > 0))
         return 0;
-    return std::clamp(int(std::lround(kNotchesPerDecade * std::log10(h / kMinimum))), 0, kNotches);
+    return std::clamp(int(std::lround(kNotchesPerDecade * std::log10(h / minimum))), 0, notchCount(minimum, maximum));
 }
 
-double StepSizeEditor::valueOfNotch(int notch) { return kMinimum * std::pow(10.0, double(notch) / kNotchesPerDecade); }
+double StepSizeEditor::valueOfNotch(int notch, double minimum)
+{
+    return minimum * std::pow(10.0, double(notch) / kNotchesPerDecade);
+}
+
+double StepSizeEditor::pixelsPerDecade() const
+{
+    const QStyleOptionSlider option = sliderOption(*m_slider);
+    const QRect groove = m_slider->style()->subControlRect(QStyle::CC_Slider, &option, QStyle::SC_SliderGroove, m_slider);
+    const QRect handle = m_slider->style()->subControlRect(QStyle::CC_Slider, &option, QStyle::SC_SliderHandle, m_slider);
+    // QSlider maps a position over the groove less the handle onto its whole range.
+    return double(groove.width() - handle.width()) * kNotchesPerDecade / (m_slider->maximum() - m_slider->minimum());
+}
 
 void StepSizeEditor::setValue(double h)
 {
@@ -92,16 +148,12 @@ void StepSizeEditor::setValue(double h)
 void StepSizeEditor::showValue()
 {
     const QSignalBlocker block(m_slider);
-    m_slider->setValue(notchOf(m_value));
-    // What was typed stays as typed ("1/60"); otherwise the shortest text that reads back to h.
+    m_slider->setValue(notchOf(m_value, m_minimum, m_maximum));
+    // What was typed stays as typed ("2/120"); otherwise the text that reads back to h.
     double typed = 0;
-    QString text = m_typed;
-    if (!parse(text, typed) || typed != m_value) {
-        text = QString::number(m_value, 'g', 6);
-        if (text.toDouble() != m_value)
-            text = QString::number(m_value, 'g', 17);
-    }
+    const QString text = parse(m_typed, typed) && typed == m_value ? m_typed : StepSizeEditor::text(m_value);
     m_entry->setText(text);
+    m_entry->setCursorPosition(0); // a long text shows its start, not its last digits
     m_entry->setStyleSheet(QString());
     m_entry->setProperty("invalid", false);
 }
@@ -110,14 +162,15 @@ void StepSizeEditor::takeEntry()
 {
     double h = 0;
     if (!parse(m_entry->text(), h)) {
-        // A bad entry keeps the previous h and says so where it was typed.
+        // A bad entry keeps the previous value and says so where it was typed.
         m_entry->setStyleSheet(QStringLiteral("background-color: #fde0dc"));
         m_entry->setProperty("invalid", true);
-        m_entry->setToolTip(tr("'%1' is not a step size: type a positive number or a quotient such as 1/60")
-                                .arg(m_entry->text()));
+        m_entry->setToolTip(m_quantity == Quantity::StepSize
+                                ? tr("'%1' is not a step size: type a positive number or a quotient such as 1/60").arg(m_entry->text())
+                                : tr("'%1' is not a tolerance: type a positive number such as 1e-6").arg(m_entry->text()));
         return;
     }
-    m_entry->setToolTip(tr("h exactly: a number (0.01, 2.5e-3) or a quotient (1/60)"));
+    m_entry->setToolTip(m_hint);
     m_typed = m_entry->text().trimmed();
     setValue(h);
 }
