@@ -10,10 +10,12 @@
 #include "widgets/integrators_panel.h"
 #include "widgets/step_size_editor.h"
 
+#include "fieldlab/integrator_style.h"
 #include "fieldlab/solver_def.h"
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QImage>
 #include <QLineEdit>
 #include <QSlider>
 #include <QTableWidget>
@@ -99,6 +101,38 @@ private slots:
         QVERIFY(!sent.solver.adaptive);
         QCOMPARE(sent.solver.h, 0.05);
         QVERIFY(!box->isChecked());
+    }
+
+    void swatchIsTheCurvesColour_data()
+    {
+        QTest::addColumn<QStringList>("methods");
+        QTest::newRow("euler, rk4") << QStringList{"euler", "rk4"};
+        QTest::newRow("radau5, dopri5, implicit-euler") << QStringList{"radau5", "dopri5", "implicit-euler"};
+    }
+
+    /// The row's swatch, as painted, is the method's colour exactly (not a shaded bevel over it).
+    void swatchIsTheCurvesColour()
+    {
+        QFETCH(QStringList, methods);
+        std::vector<IntegratorDef> rows;
+        for (const QString &m : methods) {
+            IntegratorDef row;
+            row.solver.method = m.toStdString();
+            row.solver.h = 0.1;
+            rows.push_back(row);
+        }
+        IntegratorsPanel panel;
+        panel.setIntegrators(rows);
+        panel.resize(1400, 300);
+        panel.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&panel));
+        const QTableWidget &table = *panel.table();
+        for (int row = 0; row < int(rows.size()); ++row) {
+            QWidget *swatch = table.cellWidget(row, columnNamed(table, QStringLiteral("Colour")));
+            const QImage image = swatch->grab().toImage();
+            const QColor painted = image.pixelColor(image.width() / 2, image.height() / 2);
+            QCOMPARE(painted.name(), QString::fromStdString(methodColor(rows[std::size_t(row)].solver.method)));
+        }
     }
 
     void hSliderSpansADecadePer100Pixels()

@@ -33,7 +33,10 @@ QString number(double v) { return QString::number(v, 'g', 3); }
 void showSwatch(QPushButton *button, const std::vector<IntegratorDef> &integrators, std::size_t row)
 {
     const IntegratorStyle style = integratorStyle(integrators, row);
-    button->setStyleSheet(QStringLiteral("background-color: %1").arg(QString::fromStdString(style.color)));
+    // With a border of its own the style sheet paints the button flat: the swatch is the curve's
+    // colour exactly, not the style's shaded bevel over it.
+    button->setStyleSheet(QStringLiteral("background-color: %1; border: 1px solid #505050; border-radius: 2px")
+                              .arg(QString::fromStdString(style.color)));
     button->setIcon(QIcon());
     if (style.variant > 0) {
         QPixmap pixmap(28, 12);

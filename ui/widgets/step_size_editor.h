@@ -28,8 +28,8 @@ public:
     static constexpr int kNotchesPerDecade = 24;
     /// The h slider's least groove length per decade (px): a drag of 100 px moves h at most ×10.
     static constexpr int kPixelsPerDecade = 100;
-    /// The tolerance slider's (orders of magnitude matter there, 11 decades of them): 30 px.
-    static constexpr int kTolerancePixelsPerDecade = 30;
+    /// The tolerance slider's (orders of magnitude matter there, 11 decades of them): 15 px.
+    static constexpr int kTolerancePixelsPerDecade = 15;
     /// Largest n for which an h exactly equal (in double) to 1/n is shown as "1/n".
     static constexpr int kLargestDenominator = 10000;
 
