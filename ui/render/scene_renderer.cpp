@@ -525,8 +525,8 @@ QRectF SceneRenderer::paintLegend(QPainter &p, const QRectF &plot, const RenderI
                 label += QStringLiteral("  (%1)").arg(runStatusLabel(run.status));
                 break;
             }
-        const QVector<qreal> dashes = variantDashes(integratorStyle(scene.integrators, i).variant);
-        entries.push_back({label, integratorColor(scene.integrators, i), dashes.isEmpty() ? Qt::SolidLine : Qt::CustomDashLine, dashes});
+        const QPen pen = integratorPen(scene.integrators, i, 1.0); // the curve's colour and dashes
+        entries.push_back({label, pen.color(), pen.style(), pen.dashPattern()});
     }
     bool anyExact = false;
     for (const Trajectory *e : input.exact)
