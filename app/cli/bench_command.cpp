@@ -323,8 +323,9 @@ int runBench(const std::vector<std::string> &argList, std::ostream &out, std::os
                "continues (h halved, the tolerance tightened) until the method's order shows, within 16 points\n"
                "and a work of 1.6e7 a method (n per f evaluation, n^2 per Jacobian, n^3/3 per LU, n the state's\n"
                "dimension), the reference tightened to 1e-13 where the errors reach it.\n"
-               "The fitted order is the slope over the asymptotic range only (consecutive slopes within 0.2,\n"
-               "four points at least), beside the method's order; points left out say why (diverged, at the\n"
+               "The fitted order is the slope over the asymptotic range only (consecutive slopes within "
+            << kSlopeAgreement << ",\n"
+            << kMinimumStretch << " points at least), beside the method's order; points left out say why (diverged, at the\n"
                "reference's accuracy, at round-off, ...). Adaptive runs choose their first step, as solve does.\n"
                "Failed runs stay in the table with their status.\n\n"
             << optionsHelp(specs);
