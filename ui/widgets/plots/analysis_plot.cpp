@@ -163,23 +163,25 @@ void AnalysisPlot::setLogData(QCPGraph *graph, const QVector<double> &x, const Q
     graph->setData(keys, values, true); // the caller's order is the curve's (a sweep is not sorted by cost)
 }
 
+void AnalysisPlot::setAxisScale(QCPAxis *axis, bool log)
+{
+    axis->setScaleType(log ? QCPAxis::stLogarithmic : QCPAxis::stLinear);
+    if (log) {
+        QSharedPointer<QCPAxisTickerLog> ticker(new QCPAxisTickerLog);
+        axis->setTicker(ticker);
+        axis->setNumberFormat("eb");
+        axis->setNumberPrecision(0);
+    } else {
+        axis->setTicker(QSharedPointer<QCPAxisTicker>(new QCPAxisTicker));
+        axis->setNumberFormat("g");
+        axis->setNumberPrecision(6);
+    }
+}
+
 void AnalysisPlot::setLogAxes(bool logX, bool logY)
 {
-    const auto apply = [](QCPAxis *axis, bool log) {
-        axis->setScaleType(log ? QCPAxis::stLogarithmic : QCPAxis::stLinear);
-        if (log) {
-            QSharedPointer<QCPAxisTickerLog> ticker(new QCPAxisTickerLog);
-            axis->setTicker(ticker);
-            axis->setNumberFormat("eb");
-            axis->setNumberPrecision(0);
-        } else {
-            axis->setTicker(QSharedPointer<QCPAxisTicker>(new QCPAxisTicker));
-            axis->setNumberFormat("g");
-            axis->setNumberPrecision(6);
-        }
-    };
-    apply(m_plot->xAxis, logX);
-    apply(m_plot->yAxis, logY);
+    setAxisScale(m_plot->xAxis, logX);
+    setAxisScale(m_plot->yAxis, logY);
 }
 
 void AnalysisPlot::showSeries(const std::vector<PlotSeries> &series, bool logX, bool logY)

@@ -12,6 +12,7 @@
 
 #include <vector>
 
+class QCPAxis;
 class QCPGraph;
 class QCPTextElement;
 class QCustomPlot;
@@ -51,6 +52,8 @@ protected:
     /// Drops the points a log axis cannot show (non-finite, ≤ 0) and adds what is left to graph.
     static void setLogData(QCPGraph *graph, const QVector<double> &x, const QVector<double> &y, bool logX,
                            bool logY);
+    /// A log (ticks at powers of ten, "10ⁿ" labels) or linear scale on axis.
+    static void setAxisScale(QCPAxis *axis, bool log);
     void setLogAxes(bool logX, bool logY);
     /// Replaces the plot's content with one line per series (time plots: linear x, log y).
     void showSeries(const std::vector<PlotSeries> &series, bool logX, bool logY);
