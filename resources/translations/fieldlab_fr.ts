@@ -1945,10 +1945,6 @@ hλ hors de la région&#xa0;: ce pas amplifie les erreurs</translation>
         <translation>Séries temporelles</translation>
     </message>
     <message>
-        <source>Time series: not shown for particle scenes</source>
-        <translation>Séries temporelles&#xa0;: non affichées pour les scènes de particules</translation>
-    </message>
-    <message>
         <source>%1: %2</source>
         <comment>integrator: component</comment>
         <translation>%1&#xa0;: %2</translation>
@@ -1957,16 +1953,21 @@ hλ hors de la région&#xa0;: ce pas amplifie les erreurs</translation>
         <source>Seed %1 against t</source>
         <translation>Point initial %1 en fonction de t</translation>
     </message>
-</context>
-<context>
-    <name>fieldlab::TimeSeriesPlot</name>
     <message>
-        <source>Time series</source>
-        <translation>Séries temporelles</translation>
+        <source>This scene has no particles to plot against t.</source>
+        <translation>Cette scène n’a aucune particule à tracer en fonction de t.</translation>
     </message>
     <message>
-        <source>horizontal (solid), vertical (dashed)</source>
-        <translation>horizontale (trait plein), verticale (tirets)</translation>
+        <source>Click a seed to plot it against t. This scene has none yet: click in the plane to place one.</source>
+        <translation>Cliquez sur un point initial pour le tracer en fonction de t. Cette scène n’en a pas encore&#xa0;: cliquez dans le plan pour en placer un.</translation>
+    </message>
+    <message>
+        <source>Particle %1 (pinned) against t</source>
+        <translation>Particule %1 (fixée) en fonction de t</translation>
+    </message>
+    <message>
+        <source>Particle %1 against t</source>
+        <translation>Particule %1 en fonction de t</translation>
     </message>
 </context>
 <context>

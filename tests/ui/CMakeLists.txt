@@ -50,6 +50,7 @@ target_compile_definitions(test_ui_equal_aspect PRIVATE FIELDLAB_CLI_PATH="$<TAR
 add_dependencies(test_ui_equal_aspect fieldlab-cli)
 
 fieldlab_add_qtest(test_ui_phase_window SOURCES test_ui_phase_window.cpp ui_support.h LIBS fieldlab_widgets)
+fieldlab_add_qtest(test_ui_time_series_dock SOURCES test_time_series_dock.cpp ui_support.h LIBS fieldlab_widgets)
 
 # The French translation complete (lupdate over the sources against resources/translations/*.ts),
 # the gallery's texts listed, the catalogues loaded, the window in French, fieldlab --lang.

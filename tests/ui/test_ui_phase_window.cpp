@@ -2,7 +2,8 @@
 // manifolds, periods) and the direction of time; a layer is computed off the UI thread only while
 // its toggle is on, and the canvas is handed it; hovering Lotka–Volterra's saddle gives a tooltip
 // with its kind and eigenvalues (α = 2/3 and −γ = −1); the time-series dock shows one graph per
-// enabled integrator and drawn component, named, holding the trajectory's samples, with its time
+// enabled integrator and drawn component, named, holding the trajectory's samples (a panel per
+// component, the legend naming each integrator once), with its time
 // line at the animation time; particle scenes compute no layer and say so.
 
 #include "ui_support.h"
@@ -108,18 +109,30 @@ private slots:
         QCOMPARE(dock->seed(), 1);
         QCustomPlot *plot = dock->plot()->plot();
         const Scene &scene = window.scene();
-        QCOMPARE(plot->graphCount(), 2 * int(enabledIntegrators(scene)));
+        // One panel per drawn component; the legend names each enabled integrator once.
+        QCOMPARE(dock->plot()->panelCount(), 2);
         QStringList expected;
         for (const IntegratorDef &i : scene.integrators)
             if (i.enabled)
-                for (const char *name : {"x", "y"})
-                    expected << SceneRenderer::integratorLabel(i) + QStringLiteral(": ") + QString::fromLatin1(name);
+                expected << SceneRenderer::integratorLabel(i);
         QStringList names = dock->plot()->seriesNames();
-        names.sort();
-        expected.sort();
-        QCOMPARE(names, expected);
+        QCOMPARE(names.size(), expected.size());
+        for (int k = 0; k < names.size(); ++k) // a run that did not end well says how after its label
+            QVERIFY2(names[k].startsWith(expected[k]), qPrintable(names[k] + QStringLiteral(" / ") + expected[k]));
+        QStringList graphNames, expectedGraphs;
+        for (const QString &label : expected)
+            for (const char *name : {"x", "y"})
+                expectedGraphs << label + QStringLiteral(": ") + QString::fromLatin1(name);
+        for (int g = 0; g < plot->graphCount(); ++g)
+            if (!plot->graph(g)->property("notFitted").toBool()) // not a legend swatch
+                graphNames << plot->graph(g)->name();
+        graphNames.sort();
+        expectedGraphs.sort();
+        QCOMPARE(graphNames, expectedGraphs);
         // Each graph holds its run's samples of its component, in order.
         for (int g = 0; g < plot->graphCount(); ++g) {
+            if (plot->graph(g)->property("notFitted").toBool())
+                continue;
             const QString name = plot->graph(g)->name();
             std::size_t integrator = scene.integrators.size();
             for (std::size_t i = 0; i < scene.integrators.size(); ++i)

@@ -645,6 +645,8 @@ void MainWindow::buildDocks()
     addDockWidget(Qt::RightDockWidgetArea, m_timeSeries);
     m_timeSeries->setSources(&scene(), m_engine);
     connect(m_canvas, &CanvasWidget::seedSelected, m_timeSeries, &TimeSeriesDock::selectSeed);
+    // A particle scene has no seeds: a click in the plane picks the particle drawn nearest to it.
+    connect(m_canvas, &CanvasWidget::seedAddRequested, m_timeSeries, &TimeSeriesDock::selectParticleNear);
     connect(m_canvas, &CanvasWidget::timeChanged, m_timeSeries, &TimeSeriesDock::setAnimationTime);
     connect(m_engine, &ComputeEngine::allFinished, m_timeSeries, &TimeSeriesDock::refresh);
     connect(m_engine, &ComputeEngine::runFinished, m_timeSeries, [this](std::size_t, std::size_t seed) {

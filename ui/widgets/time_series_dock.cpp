@@ -1,9 +1,63 @@
 #include "widgets/time_series_dock.h"
 
 #include "render/integrator_pen.h"
+#include "render/run_status_label.h"
 #include "render/scene_renderer.h"
 
+#include <cmath>
+#include <limits>
+
 namespace fieldlab {
+
+namespace {
+
+constexpr double kPenWidth = 2.0;
+
+/// The span the runs cover: t0 to t1, reversed or both ways as the scene's direction says.
+std::array<double, 2> timeSpan(const TimeDef &time)
+{
+    const double span = time.t1 - time.t0;
+    switch (time.direction) {
+    case TimeDirection::Backward:
+        return {time.t0 - span, time.t0};
+    case TimeDirection::Both:
+        return {time.t0 - std::abs(span), time.t0 + std::abs(span)};
+    case TimeDirection::OneWay:
+        break;
+    }
+    return {time.t0, time.t1};
+}
+
+/// Component c of every sample of a run, with its times.
+TimeSeriesCurve componentCurve(const RunOutcome &run, int c, int panel, const QString &name, const QPen &pen)
+{
+    const Trajectory &trajectory = run.trajectory;
+    TimeSeriesCurve curve;
+    curve.name = name;
+    curve.pen = pen;
+    curve.panel = panel;
+    curve.diverged = run.result.status != RunStatus::Ok;
+    if (curve.diverged) { // thin and faint, as the canvas draws it: it must not flood the panel
+        curve.pen.setWidthF(1.0);
+        QColor faint = curve.pen.color();
+        faint.setAlphaF(0.6f);
+        curve.pen.setColor(faint);
+    }
+    const std::size_t n = std::size_t(trajectory.dimension);
+    for (std::size_t k = 0; k < trajectory.size(); ++k) {
+        curve.t << trajectory.times[k];
+        curve.value << trajectory.states[k * n + std::size_t(c)];
+    }
+    return curve;
+}
+
+} // namespace
+
+bool logTimeAxis(const Scene &scene)
+{
+    return (scene.view.logScale[0] || scene.view.logScale[1]) && scene.time.direction == TimeDirection::OneWay &&
+           scene.time.t0 >= 0 && scene.time.t1 > 1e3;
+}
 
 TimeSeriesDock::TimeSeriesDock(QWidget *parent) : QDockWidget(tr("Time series"), parent), m_plot(new TimeSeriesPlot(this))
 {
@@ -28,47 +82,154 @@ void TimeSeriesDock::selectSeed(int seed)
     refresh();
 }
 
+void TimeSeriesDock::selectParticleNear(const QPointF &world)
+{
+    if (m_scene == nullptr || m_engine == nullptr)
+        return;
+    const auto *particles = std::get_if<ParticlesDef>(&m_scene->field);
+    if (particles == nullptr || particles->particles.empty())
+        return;
+    // Where the canvas draws them now: each run's state at the animation time (its last sample
+    // when whole paths are shown), or where they start while nothing is solved.
+    std::vector<Vector> states;
+    for (const auto &[key, outcome] : m_engine->outcomes()) {
+        const Trajectory &trajectory = outcome->trajectory;
+        if (trajectory.size() == 0)
+            continue;
+        const double t = std::isfinite(m_plot->markedTime()) ? m_plot->markedTime() : trajectory.times.back();
+        Vector state;
+        if (!SceneRenderer::stateAt(trajectory, t, state))
+            state = trajectory.state(trajectory.size() - 1);
+        states.push_back(std::move(state));
+    }
+    if (states.empty()) {
+        Vector start(Eigen::Index(2 * particles->particles.size()));
+        for (std::size_t i = 0; i < particles->particles.size(); ++i) {
+            start[Eigen::Index(2 * i)] = particles->particles[i].x[0];
+            start[Eigen::Index(2 * i + 1)] = particles->particles[i].x[1];
+        }
+        states.push_back(std::move(start));
+    }
+    int nearest = -1;
+    double best = std::numeric_limits<double>::infinity();
+    for (const Vector &state : states)
+        for (std::size_t i = 0; i < particles->particles.size() && Eigen::Index(2 * i + 1) < state.size(); ++i) {
+            const double d = std::hypot(state[Eigen::Index(2 * i)] - world.x(), state[Eigen::Index(2 * i + 1)] - world.y());
+            if (std::isfinite(d) && d < best) {
+                best = d;
+                nearest = int(i);
+            }
+        }
+    if (nearest < 0 || nearest == m_particle)
+        return;
+    m_particle = nearest;
+    m_particleScene = QString::fromStdString(m_scene->title);
+    refresh();
+}
+
 void TimeSeriesDock::setAnimationTime(double t) { m_plot->setTime(t); }
+
+std::vector<TimeSeriesKey> TimeSeriesDock::integratorKeys(const Scene &scene, std::size_t seed) const
+{
+    std::vector<TimeSeriesKey> keys;
+    for (std::size_t i = 0; i < scene.integrators.size(); ++i) {
+        if (!scene.integrators[i].enabled)
+            continue;
+        QString label = SceneRenderer::integratorLabel(scene.integrators[i]);
+        // As the canvas's legend says it: how a run that did not end well ended.
+        const auto run = m_engine->outcomes().find({i, seed});
+        if (run != m_engine->outcomes().end() && run->second->result.status != RunStatus::Ok)
+            label += QStringLiteral("  (%1)").arg(runStatusLabel(run->second->result.status));
+        keys.push_back({label, integratorPen(scene.integrators, i, kPenWidth)});
+    }
+    return keys;
+}
 
 void TimeSeriesDock::refresh()
 {
     if (m_scene == nullptr || m_engine == nullptr)
         return;
     const Scene &scene = *m_scene;
-    if (std::holds_alternative<ParticlesDef>(scene.field)) {
-        m_plot->setCurves(tr("Time series: not shown for particle scenes"), {}, false, false);
+    if (const auto *particles = std::get_if<ParticlesDef>(&scene.field)) {
+        if (particles->particles.empty())
+            m_plot->showMessage(tr("This scene has no particles to plot against t."));
+        else
+            m_plot->setContent(particleContent(scene, *particles));
         return;
     }
-    const int seed = m_seed < int(scene.seeds.size()) ? m_seed : 0;
-    std::vector<TimeSeriesCurve> curves;
+    if (scene.seeds.empty()) {
+        m_plot->showMessage(tr("Click a seed to plot it against t. This scene has none yet: click in the plane to place one."));
+        return;
+    }
+    m_plot->setContent(seedContent(scene, m_seed < int(scene.seeds.size()) ? m_seed : 0));
+}
+
+TimeSeriesContent TimeSeriesDock::seedContent(const Scene &scene, int seed) const
+{
+    TimeSeriesContent content;
+    content.title = tr("Seed %1 against t").arg(seed + 1);
+    content.logT = logTimeAxis(scene);
+    content.timeRange = timeSpan(scene.time);
+    content.keys = integratorKeys(scene, std::size_t(seed));
+    // The drawn components, one panel each: their own scales (θ and ω differ), log where the view is.
+    std::vector<int> components;
+    for (int a = 0; a < 2; ++a) {
+        const int c = scene.view.axes[std::size_t(a)];
+        if (a == 1 && c == components.front())
+            continue;
+        components.push_back(c);
+        content.panels.push_back({m_names.value(c, QStringLiteral("x%1").arg(c + 1)), scene.view.logScale[std::size_t(a)],
+                                  a == 0 ? scene.view.x : scene.view.y});
+    }
     for (const auto &[key, outcome] : m_engine->outcomes()) {
         const auto [i, j] = key;
         if (int(j) != seed || i >= scene.integrators.size() || !scene.integrators[i].enabled)
             continue;
-        const Trajectory &trajectory = outcome->trajectory;
-        const QColor color = integratorColor(scene.integrators, i);
-        for (int a = 0; a < 2; ++a) {
-            const int c = scene.view.axes[std::size_t(a)];
-            if (c >= trajectory.dimension)
-                continue;
-            TimeSeriesCurve curve;
-            curve.name = tr("%1: %2", "integrator: component")
-                             .arg(SceneRenderer::integratorLabel(scene.integrators[i]), m_names.value(c, QStringLiteral("x%1").arg(c)));
-            curve.color = color;
-            curve.dashed = a == 1;
-            const std::size_t n = std::size_t(trajectory.dimension);
-            for (std::size_t k = 0; k < trajectory.size(); ++k) {
-                curve.t << trajectory.times[k];
-                curve.value << trajectory.states[k * n + std::size_t(c)];
-            }
-            curves.push_back(std::move(curve));
-        }
+        const QPen pen = integratorPen(scene.integrators, i, kPenWidth);
+        const QString label = SceneRenderer::integratorLabel(scene.integrators[i]);
+        for (std::size_t p = 0; p < components.size(); ++p)
+            if (components[p] < outcome->trajectory.dimension)
+                content.curves.push_back(componentCurve(*outcome, components[p], int(p),
+                                                        tr("%1: %2", "integrator: component").arg(label, content.panels[p].label), pen));
     }
-    // Log axes where the view has them (Robertson): t too when the span starts at 0 or later and
-    // covers decades, since its runs take steps from 1e-6 to 1e10.
-    const bool logValue = scene.view.logScale[0] || scene.view.logScale[1];
-    const bool logT = logValue && scene.time.t0 >= 0 && scene.time.t1 > 1e3;
-    m_plot->setCurves(tr("Seed %1 against t").arg(seed + 1), curves, logT, logValue);
+    return content;
+}
+
+TimeSeriesContent TimeSeriesDock::particleContent(const Scene &scene, const ParticlesDef &particles)
+{
+    const int count = int(particles.particles.size());
+    // A new scene starts from its first free particle (a pinned one only sits still).
+    if (m_particleScene != QString::fromStdString(scene.title) || m_particle < 0 || m_particle >= count) {
+        m_particle = 0;
+        for (int i = count - 1; i >= 0; --i)
+            if (!particles.particles[std::size_t(i)].fixed)
+                m_particle = i;
+        m_particleScene = QString::fromStdString(scene.title);
+    }
+    const int p = m_particle;
+    TimeSeriesContent content;
+    content.title = particles.particles[std::size_t(p)].fixed ? tr("Particle %1 (pinned) against t").arg(p + 1)
+                                                              : tr("Particle %1 against t").arg(p + 1);
+    content.timeLabel = QStringLiteral("t (s)");
+    content.timeRange = timeSpan(scene.time);
+    content.keys = integratorKeys(scene, 0);
+    // X = (x₁, y₁, …, x_N, y_N, vx₁, vy₁, …): particle p's position at 2p, its velocity at 2N + 2p.
+    const std::array<int, 4> components{2 * p, 2 * p + 1, 2 * count + 2 * p, 2 * count + 2 * p + 1};
+    content.panels = {{QStringLiteral("x (m)"), false, scene.view.x},
+                      {QStringLiteral("y (m)"), false, scene.view.y},
+                      {QStringLiteral("vx (m/s)"), false, {-1, 1}},
+                      {QStringLiteral("vy (m/s)"), false, {-1, 1}}};
+    for (const auto &[key, outcome] : m_engine->outcomes()) {
+        const std::size_t i = key.first;
+        if (i >= scene.integrators.size() || !scene.integrators[i].enabled || outcome->trajectory.dimension != 4 * count)
+            continue;
+        const QPen pen = integratorPen(scene.integrators, i, kPenWidth);
+        const QString label = SceneRenderer::integratorLabel(scene.integrators[i]);
+        for (std::size_t k = 0; k < components.size(); ++k)
+            content.curves.push_back(componentCurve(*outcome, components[k], int(k),
+                                                    tr("%1: %2", "integrator: component").arg(label, content.panels[k].label), pen));
+    }
+    return content;
 }
 
 } // namespace fieldlab

@@ -1,13 +1,19 @@
 #pragma once
-// A dock beside the canvas: the drawn components of the selected seed against t, one curve per
-// enabled integrator, with a line at the animation time (TimeSeriesPlot).
+// A dock beside the canvas: what the selected seed or particle does against t, one curve per
+// enabled integrator in its own pen, with a line at the animation time (TimeSeriesPlot). A plane
+// field shows its two drawn components; a particle scene one particle's x, y, vx and vy.
 
 #include "widgets/compute_engine.h"
 #include "widgets/plots/time_series_plot.h"
 
 #include <QDockWidget>
+#include <QPointF>
 
 namespace fieldlab {
+
+/// Whether the scene's t is read on a log axis: its components are drawn on log axes and its span
+/// starts at t0 ≥ 0 and reaches t1 > 1000 (Robertson: steps from 1e-6 to 1e10 over 0 … 1e11).
+bool logTimeAxis(const Scene &scene);
 
 class TimeSeriesDock : public QDockWidget {
     Q_OBJECT
@@ -20,22 +26,34 @@ public:
     /// The components' names, in state order (the field's variables).
     void setVariableNames(const QStringList &names);
     int seed() const { return m_seed; }
+    /// The particle shown in a particle scene (its index in the scene's list).
+    int particle() const { return m_particle; }
     TimeSeriesPlot *plot() const { return m_plot; }
 
 public slots:
     /// Follows seed j (clicked, dragged or hovered on the canvas).
     void selectSeed(int seed);
+    /// In a particle scene, follows the particle drawn nearest to world (m) at the animation time.
+    void selectParticleNear(const QPointF &world);
     /// Rebuilds the curves from the engine's finished runs.
     void refresh();
     /// Moves the time line (NaN hides it).
     void setAnimationTime(double t);
 
 private:
+    TimeSeriesContent seedContent(const Scene &scene, int seed) const;
+    TimeSeriesContent particleContent(const Scene &scene, const ParticlesDef &particles);
+    /// The legend's entries: every enabled integrator in its pen, with how its run of seed ended
+    /// when it did not end well.
+    std::vector<TimeSeriesKey> integratorKeys(const Scene &scene, std::size_t seed) const;
+
     const Scene *m_scene = nullptr;
     const ComputeEngine *m_engine = nullptr;
     QStringList m_names;
     TimeSeriesPlot *m_plot;
     int m_seed = 0;
+    int m_particle = -1;     ///< −1: the scene's first free particle
+    QString m_particleScene; ///< the scene m_particle was chosen in (another one starts afresh)
 };
 
 } // namespace fieldlab
