@@ -77,6 +77,35 @@ void checkTicksApart(const QCPAxis *axis)
     }
 }
 
+/// The legend names each enabled integrator once, and every entry is whole inside the widget: its
+/// rectangle holds the swatch, the padding and the text's full width.
+void checkLegendWhole(TimeSeriesPlot *series, const Scene &scene)
+{
+    QCustomPlot *plot = series->plot();
+    QCPLegend *legend = plot->legend;
+    QCOMPARE(series->seriesNames().size(), int(enabledIntegrators(scene)));
+    const QRect viewport = plot->viewport();
+    QVERIFY2(viewport.contains(legend->outerRect()), qPrintable(QStringLiteral("legend %1,%2 %3×%4 in %5×%6")
+                                                               .arg(legend->outerRect().x())
+                                                               .arg(legend->outerRect().y())
+                                                               .arg(legend->outerRect().width())
+                                                               .arg(legend->outerRect().height())
+                                                               .arg(viewport.width())
+                                                               .arg(viewport.height())));
+    const QFontMetrics metrics(legend->font());
+    for (int i = 0; i < legend->itemCount(); ++i) {
+        auto *item = qobject_cast<QCPPlottableLegendItem *>(legend->item(i));
+        if (item == nullptr)
+            continue;
+        const QString text = item->plottable()->name();
+        const int needed = legend->iconSize().width() + legend->iconTextPadding() + metrics.horizontalAdvance(text);
+        QVERIFY2(item->rect().width() >= needed && item->rect().height() >= metrics.height(),
+                 qPrintable(QStringLiteral("'%1': %2 × %3 px for %4 × %5").arg(text).arg(item->rect().width())
+                                .arg(item->rect().height()).arg(needed).arg(metrics.height())));
+        QVERIFY2(viewport.contains(item->outerRect()), qPrintable(text));
+    }
+}
+
 } // namespace
 
 class TestTimeSeriesDock : public QObject {
@@ -163,29 +192,7 @@ private slots:
             }
             QVERIFY2(samples > 10, qPrintable(at + QStringLiteral(": %1 samples").arg(samples)));
         }
-        // The legend names each enabled integrator once, every entry whole inside the widget.
-        QCPLegend *legend = plot->legend;
-        QCOMPARE(series->seriesNames().size(), int(enabledIntegrators(window.scene())));
-        const QRect viewport = plot->viewport();
-        QVERIFY2(viewport.contains(legend->outerRect()), qPrintable(QStringLiteral("legend %1,%2 %3×%4 in %5×%6")
-                                                                   .arg(legend->outerRect().x())
-                                                                   .arg(legend->outerRect().y())
-                                                                   .arg(legend->outerRect().width())
-                                                                   .arg(legend->outerRect().height())
-                                                                   .arg(viewport.width())
-                                                                   .arg(viewport.height())));
-        const QFontMetrics metrics(legend->font());
-        for (int i = 0; i < legend->itemCount(); ++i) {
-            auto *item = qobject_cast<QCPPlottableLegendItem *>(legend->item(i));
-            if (item == nullptr)
-                continue;
-            const QString text = item->plottable()->name();
-            const int needed = legend->iconSize().width() + legend->iconTextPadding() + metrics.horizontalAdvance(text);
-            QVERIFY2(item->rect().width() >= needed && item->rect().height() >= metrics.height(),
-                     qPrintable(QStringLiteral("'%1': %2 × %3 px for %4 × %5").arg(text).arg(item->rect().width())
-                                    .arg(item->rect().height()).arg(needed).arg(metrics.height())));
-            QVERIFY2(viewport.contains(item->outerRect()), qPrintable(text));
-        }
+        checkLegendWhole(series, window.scene());
     }
 
     void aSceneWithoutSeedsSaysClickASeed_data()
@@ -222,6 +229,7 @@ private slots:
         QVERIFY(series->plot()->isVisible());
         QCOMPARE(series->panelCount(), 2);
         QCOMPARE(dataGraphs(series->plot(), series->panel(0)).size(), int(enabledIntegrators(window.scene())));
+        checkLegendWhole(series, window.scene());
     }
 
     void aClickPicksTheNearestParticle()
