@@ -4,7 +4,8 @@
 // legend entries were cut), and a scene without seeds (a centred "click a seed", not an empty
 // plot). Each panel has labelled axes whose ranges hold every sample of the runs that ended well,
 // tick labels that do not overlap, a usable size, and a legend whose entries are whole inside the
-// widget. A click picks the particle nearest to it.
+// widget; a title too long for the dock is elided rather than widening the plot. A click picks the
+// particle nearest to it.
 
 #include "ui_support.h"
 
@@ -230,6 +231,31 @@ private slots:
         QCOMPARE(series->panelCount(), 2);
         QCOMPARE(dataGraphs(series->plot(), series->panel(0)).size(), int(enabledIntegrators(window.scene())));
         checkLegendWhole(series, window.scene());
+    }
+
+    void aLongTitleIsElidedAndLeavesThePanelsTheirWidth()
+    {
+        TimeSeriesPlot series;
+        TimeSeriesContent content;
+        content.title = QStringLiteral("Particle 1 (pinned) against t, in a language whose words are long, very long");
+        content.panels = {{QStringLiteral("x (m)"), false, {0, 1}}};
+        TimeSeriesCurve curve;
+        curve.name = QStringLiteral("rk4: x");
+        curve.pen = QPen(Qt::blue, 2);
+        curve.t = {0, 1, 2};
+        curve.value = {0, 0.5, 1};
+        content.curves = {curve};
+        series.resize(420, 400);
+        series.show();
+        series.setContent(content);
+        QCoreApplication::processEvents();
+        series.plot()->replot(QCustomPlot::rpImmediateRefresh);
+        auto *title = qobject_cast<QCPTextElement *>(series.plot()->plotLayout()->element(0, 0));
+        QVERIFY(title != nullptr);
+        QVERIFY2(title->text().endsWith(QChar(0x2026)), qPrintable(title->text()));
+        QVERIFY(QFontMetrics(title->font()).horizontalAdvance(title->text()) <= series.plot()->width());
+        QVERIFY2(series.panel(0)->width() >= kMinimumPanelWidth && series.panel(0)->outerRect().right() <= series.plot()->width(),
+                 qPrintable(QStringLiteral("%1 px").arg(series.panel(0)->width())));
     }
 
     void aClickPicksTheNearestParticle()

@@ -2,6 +2,7 @@
 
 #include <qcustomplot.h>
 
+#include <QFontMetrics>
 #include <QLabel>
 #include <QVBoxLayout>
 
@@ -120,6 +121,7 @@ void TimeSeriesPlot::setContent(const TimeSeriesContent &content)
     clearPlot(); // removes the time lines too (items)
     m_timeLines.clear();
     setPanelCount(int(content.panels.size()));
+    m_title = content.title;
     setLabels(content.title, QString(), QString());
     for (std::size_t k = 0; k < m_panels.size(); ++k) {
         QCPAxisRect *rect = m_panels[k];
@@ -241,6 +243,9 @@ void TimeSeriesPlot::layOutForWidth()
     // made smaller than that scrolls the window's layout instead of squeezing the plot.
     constexpr int kTitleAndAxis = 120;
     setMinimumHeight(kTitleAndAxis + panelCount() * kPanelMinimumHeight + legendHeight);
+    // A title wider than the plot would widen the layout past it and squeeze the panels: elided.
+    if (auto *title = qobject_cast<QCPTextElement *>(plot()->plotLayout()->element(0, 0)))
+        title->setText(QFontMetrics(title->font()).elidedText(m_title, Qt::ElideRight, std::max(plot()->width() - 16, 40)));
     // Ticks: at most one label per kTickPitch pixels across, kValueTickPitch up a panel.
     const int across = std::clamp((width() - 80) / kTickPitch, 2, 6);
     const int panelHeight = (height() - kTitleAndAxis - legendHeight) / std::max(panelCount(), 1);

@@ -90,6 +90,7 @@ private:
     QCPMarginGroup *m_margins = nullptr;
     std::vector<QCPItemStraightLine *> m_timeLines; ///< one per panel
     QLabel *m_message = nullptr;
+    QString m_title; ///< in full (the shown one is elided to the width)
     double m_time = std::numeric_limits<double>::quiet_NaN();
 };
 
