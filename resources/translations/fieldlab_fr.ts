@@ -741,6 +741,21 @@ maintenu à sa limite par le contrôle de l’erreur&#xa0;: croissance d’au pl
         <source>curve of equilibria</source>
         <translation>courbe d’équilibres</translation>
     </message>
+    <message>
+        <source>≈ exact</source>
+        <comment>legend: the run lies on the exact curve</comment>
+        <translation>≈ exacte</translation>
+    </message>
+    <message>
+        <source>≈ reference</source>
+        <comment>legend: the run lies on the reference curve</comment>
+        <translation>≈ référence</translation>
+    </message>
+    <message>
+        <source>≈ %1</source>
+        <comment>legend: the run lies on another integrator&apos;s run</comment>
+        <translation>≈ %1</translation>
+    </message>
 </context>
 <context>
     <name>fieldlab::AnalysisDock</name>

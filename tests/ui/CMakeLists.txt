@@ -75,3 +75,7 @@ fieldlab_add_qtest(test_ui_field_editor SOURCES test_field_editor.cpp ui_support
 # The scene document alone, without a window: change signals by kind, undo/redo, the modified
 # mark by revision, recovery, refused edits.
 fieldlab_add_qtest(test_ui_scene_document SOURCES test_scene_document.cpp LIBS fieldlab_widgets)
+
+# Curves that lie on one another on screen: the rule, and the lessons' legends that say so.
+fieldlab_add_qtest(test_ui_curve_coincidence SOURCES test_curve_coincidence.cpp recording_device.h LIBS fieldlab_render)
+target_compile_definitions(test_ui_curve_coincidence PRIVATE FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")

@@ -89,9 +89,12 @@ Painted record(const Scene &scene, const SceneSolution &solution, const RenderSt
     return {device.calls(), renderer.plotRect(target)};
 }
 
-QString legendLabel(const Scene &scene, const SceneSolution &solution, std::size_t i)
+/// The legend's label of row i; note: what the row says of where its runs lie (coincidenceNote).
+QString legendLabel(const Scene &scene, const SceneSolution &solution, std::size_t i, const QString &note = {})
 {
     QString label = SceneRenderer::integratorLabel(scene.integrators[i]);
+    if (!note.isEmpty())
+        label += QStringLiteral("  ") + note;
     for (const SceneRun &run : solution.runs)
         if (run.integrator == i && run.result.status != RunStatus::Ok)
             return label + QStringLiteral("  (%1)").arg(QString::fromLatin1(runStatusName(run.result.status)));
@@ -163,12 +166,19 @@ private slots:
         const Painted painted = record(scene, solution, style, size);
         const ViewTransform view = ViewTransform::ofScene(scene, painted.plot);
         const int ax = scene.view.axes[0], ay = scene.view.axes[1];
+        // A run drawn over another it lies on is dashed, and its legend row says so
+        // (test_ui_curve_coincidence tests which ones).
+        const RenderInput input = renderInput(solution, scene, std::nan(""));
+        const std::vector<RunCoincidence> coincident = runCoincidences(view, input, SceneRenderer::kDenseRuns);
 
         std::size_t enabledRuns = 0;
-        for (const SceneRun &run : solution.runs) {
+        for (std::size_t k = 0; k < solution.runs.size(); ++k) {
+            const SceneRun &run = solution.runs[k];
             QVERIFY2(scene.integrators[run.integrator].enabled, "only enabled integrators run");
             ++enabledRuns;
-            const QPen colour = integratorPen(scene.integrators, run.integrator, 1.0);
+            QPen colour = integratorPen(scene.integrators, run.integrator, 1.0);
+            if (coincident[k].under >= 0)
+                dashOverCoincident(colour);
             const std::vector<double> &seed = scene.seeds[run.seed];
             const QPointF seedPixel = view.toPixel(seed[std::size_t(ax)], seed[std::size_t(ay)]);
             QVERIFY2(painted.plot.contains(seedPixel), "the seed is inside the plot");
@@ -227,9 +237,12 @@ private slots:
 
         // The legend: one entry per enabled integrator, with its swatch; none for a disabled one.
         for (std::size_t i = 0; i < scene.integrators.size(); ++i) {
-            const QPen pen = integratorPen(scene.integrators, i, 1.0);
+            QPen pen = integratorPen(scene.integrators, i, 1.0);
+            const CoincidenceNote note = coincidenceNote(input, coincident, i);
+            if (note.dashed)
+                dashOverCoincident(pen);
             const QColor colour = pen.color();
-            const QString label = legendLabel(scene, solution, i);
+            const QString label = legendLabel(scene, solution, i, note.text);
             std::vector<DrawnText> texts;
             for (const DrawnText &text : drawnTexts(painted.calls))
                 if (text.text == label)

@@ -1,5 +1,6 @@
 #include "render/scene_renderer.h"
 #include "render/axis_ticks.h"
+#include "render/curve_coincidence.h"
 #include "render/gallery_text.h"
 #include "render/integrator_pen.h"
 #include "render/run_status_label.h"
@@ -438,7 +439,8 @@ void SceneRenderer::paintAxes(QPainter &p, const ViewTransform &view, const Scen
     }
 }
 
-void SceneRenderer::paintParticles(QPainter &p, const ViewTransform &view, const RenderInput &input) const
+void SceneRenderer::paintParticles(QPainter &p, const ViewTransform &view, const RenderInput &input,
+                                   const std::vector<RunCoincidence> &coincident) const
 {
     const auto *particles = std::get_if<ParticlesDef>(&input.scene->field);
     const double s = m_style.scale;
@@ -447,15 +449,23 @@ void SceneRenderer::paintParticles(QPainter &p, const ViewTransform &view, const
     // What the effects draw (springs' lines, grounds' floors), from their registrations.
     const EffectShape shape = effectShapes(*particles);
     // The particles at one state, with the links between them, in one colour.
-    auto paintState = [&](const Vector &state, const QColor &color) {
+    // A particle a plot's size or more outside it has flown off (a diverged run): it and its links
+    // are left out, rather than drawn as lines across the whole canvas toward ±1e5.
+    const QRectF reach = view.plot().adjusted(-view.plot().width(), -view.plot().height(), view.plot().width(),
+                                              view.plot().height());
+    auto paintState = [&](const Vector &state, const QColor &color, bool failed) {
         if (state.size() != 2 * m || !state.head(m).allFinite())
             return;
         auto at = [&](int i) { return clampPixel(view.toPixel(state[2 * i], state[2 * i + 1])); };
-        p.setPen(QPen(color, (count > 100 ? 1.0 : 2.0) * s));
+        auto near = [&](int i) { return reach.contains(at(i)); };
+        p.setPen(QPen(color, (count > 100 ? 1.0 : 2.0) * (failed ? 0.5 : 1.0) * s));
         for (const auto &[a, b] : shape.links)
-            p.drawLine(at(a), at(b));
+            if (near(a) && near(b))
+                p.drawLine(at(a), at(b));
         const double r = (count > 100 ? 2.0 : 5.0) * s;
         for (int i = 0; i < count; ++i) {
+            if (!near(i))
+                continue;
             const bool fixed = particles->particles[std::size_t(i)].fixed;
             p.setPen(QPen(Qt::white, 1.0 * s));
             p.setBrush(fixed ? QColor(30, 30, 30) : color);
@@ -463,23 +473,30 @@ void SceneRenderer::paintParticles(QPainter &p, const ViewTransform &view, const
         }
     };
     bool drawn = false;
-    for (const RenderRun &run : input.runs) {
+    for (std::size_t k = 0; k < input.runs.size(); ++k) {
+        const RenderRun &run = input.runs[k];
         if (run.trajectory == nullptr || run.trajectory->size() == 0)
             continue;
         const QColor color = integratorColor(input.scene->integrators, run.integrator);
+        const bool failed = run.status != RunStatus::Ok;
         // Paths of a few particles (all of them would hide the picture on a cloth).
         if (count <= 12) {
             QColor faint = color;
             faint.setAlphaF(0.55f);
+            // A failed run's paths thin and cut where they leave for good, as a plane run's.
+            QPen path(faint, (failed ? 0.6 : 1.2) * s);
+            if (coincident[k].under >= 0)
+                dashOverCoincident(path); // on another run's path: that one shows through the gaps
             for (int i = 0; i < count; ++i)
                 if (!particles->particles[std::size_t(i)].fixed)
-                    paintCurve(p, view, *run.trajectory, input.time, QPen(faint, 1.2 * s), 2 * i, 2 * i + 1);
+                    paintCurve(p, view, *run.trajectory, input.time, path, 2 * i, 2 * i + 1,
+                               pointsUntilLastVisit(view, *run.trajectory, 2 * i, 2 * i + 1, 20));
         }
         Vector state;
         const double t = std::isfinite(input.time) ? input.time : run.trajectory->times.back();
         if (!stateAt(*run.trajectory, t, state))
             state = run.trajectory->state(run.trajectory->size() - 1);
-        paintState(state, color);
+        paintState(state, color, failed);
         drawn = true;
     }
     // Nothing solved yet (a gallery thumbnail, the first frame of a lesson): the particles where
@@ -487,7 +504,7 @@ void SceneRenderer::paintParticles(QPainter &p, const ViewTransform &view, const
     if (!drawn) {
         try {
             const std::vector<double> start = initialStates(*input.scene).front();
-            paintState(Eigen::Map<const Vector>(start.data(), Eigen::Index(start.size())), QColor(110, 110, 110));
+            paintState(Eigen::Map<const Vector>(start.data(), Eigen::Index(start.size())), QColor(110, 110, 110), false);
         } catch (const std::exception &) {
             // A definition that cannot be built has nothing to show; its error is reported where it is edited.
         }
@@ -499,7 +516,8 @@ void SceneRenderer::paintParticles(QPainter &p, const ViewTransform &view, const
     }
 }
 
-QRectF SceneRenderer::paintLegend(QPainter &p, const QRectF &plot, const RenderInput &input) const
+QRectF SceneRenderer::paintLegend(QPainter &p, const QRectF &plot, const RenderInput &input,
+                                  const std::vector<RunCoincidence> &coincident) const
 {
     const Scene &scene = *input.scene;
     const double s = m_style.scale;
@@ -525,7 +543,12 @@ QRectF SceneRenderer::paintLegend(QPainter &p, const QRectF &plot, const RenderI
                 label += QStringLiteral("  (%1)").arg(runStatusLabel(run.status));
                 break;
             }
-        const QPen pen = integratorPen(scene.integrators, i, 1.0); // the curve's colour and dashes
+        QPen pen = integratorPen(scene.integrators, i, 1.0); // the curve's colour and dashes
+        const CoincidenceNote note = coincidenceNote(input, coincident, i);
+        if (note.dashed)
+            dashOverCoincident(pen);
+        if (!note.text.isEmpty())
+            label += QStringLiteral("  ") + note.text;
         entries.push_back({label, pen.color(), pen.style(), pen.dashPattern()});
     }
     bool anyExact = false;
@@ -829,22 +852,27 @@ void SceneRenderer::paintOverlay(QPainter &p, const QRectF &target, const Render
         for (const std::string &name : input.field->variableNames())
             names << QString::fromStdString(name);
 
+    // Runs that lie on the exact curve or on another run: marked, so that none vanishes unseen.
+    const std::vector<RunCoincidence> coincident = runCoincidences(view, input, kDenseRuns);
     p.save();
     p.setClipRect(plot);
     if (particleScene) {
-        paintParticles(p, view, input);
+        paintParticles(p, view, input, coincident);
     } else {
         if (input.phase != nullptr)
             paintPhaseCurves(p, view, input);
         const double width = curveWidth(input.runs.size());
-        for (const RenderRun &run : input.runs) {
+        for (std::size_t k = 0; k < input.runs.size(); ++k) {
+            const RenderRun &run = input.runs[k];
             if (run.trajectory == nullptr)
                 continue;
             const bool highlighted = int(run.seed) == input.highlightedSeed;
             const std::size_t shown = pointsUntilLastVisit(view, *run.trajectory, scene.view.axes[0], scene.view.axes[1], 20);
             // A failed run (diverged, stopped) is drawn thin: the eye goes to the runs that work.
             const double failedWidth = run.status == RunStatus::Ok ? 1.0 : 0.5;
-            const QPen pen = integratorPen(scene.integrators, run.integrator, (highlighted ? 1.5 : 1.0) * failedWidth * width);
+            QPen pen = integratorPen(scene.integrators, run.integrator, (highlighted ? 1.5 : 1.0) * failedWidth * width);
+            if (coincident[k].under >= 0)
+                dashOverCoincident(pen); // the run it lies on shows through the gaps
             const QColor color = pen.color();
             paintCurve(p, view, *run.trajectory, input.time, pen, scene.view.axes[0], scene.view.axes[1], shown);
             if (scene.show.steps) {
@@ -879,7 +907,7 @@ void SceneRenderer::paintOverlay(QPainter &p, const QRectF &target, const Render
         if (scene.show.exact)
             for (const Trajectory *exact : input.exact)
                 if (exact != nullptr) {
-                    QPen pen(QColor(20, 20, 20, 200), 1.6 * s, Qt::DashLine);
+                    QPen pen(QColor(20, 20, 20, 200), 1.1 * s, Qt::DashLine); // thin: the runs under it show
                     pen.setDashPattern({5, 4});
                     paintCurve(p, view, *exact, input.time, pen, scene.view.axes[0], scene.view.axes[1]);
                 }
@@ -915,7 +943,7 @@ void SceneRenderer::paintOverlay(QPainter &p, const QRectF &target, const Render
     p.restore();
 
     paintAxes(p, view, scene, names);
-    const QRectF legend = m_style.legend ? paintLegend(p, plot, input) : QRectF();
+    const QRectF legend = m_style.legend ? paintLegend(p, plot, input, coincident) : QRectF();
     // The labels after the legend, placed off it.
     if (input.phase != nullptr && !particleScene)
         paintPeriodLabels(p, view, input, legend);

@@ -2,6 +2,7 @@
 // Paints a scene, its field and its trajectories on any QPaintDevice through QPainter: the canvas
 // on screen and the headless export share this code, so an export is the picture on screen.
 
+#include "render/curve_coincidence.h"
 #include "render/render_input.h"
 #include "render/view_transform.h"
 
@@ -74,9 +75,13 @@ private:
     void paintCurve(QPainter &p, const ViewTransform &view, const Trajectory &trajectory, double until,
                     const QPen &pen, int xComponent, int yComponent,
                     std::size_t vertices = std::numeric_limits<std::size_t>::max()) const;
-    void paintParticles(QPainter &p, const ViewTransform &view, const RenderInput &input) const;
-    /// Returns the legend's box (empty when there is no entry).
-    QRectF paintLegend(QPainter &p, const QRectF &plot, const RenderInput &input) const;
+    /// coincident: runCoincidences of input (a path on another run's is dashed).
+    void paintParticles(QPainter &p, const ViewTransform &view, const RenderInput &input,
+                        const std::vector<RunCoincidence> &coincident) const;
+    /// Returns the legend's box (empty when there is no entry). A row whose runs lie on the exact
+    /// curve or another row's says so (coincidenceNote).
+    QRectF paintLegend(QPainter &p, const QRectF &plot, const RenderInput &input,
+                       const std::vector<RunCoincidence> &coincident) const;
     /// Nullclines and manifolds, under the trajectories.
     void paintPhaseCurves(QPainter &p, const ViewTransform &view, const RenderInput &input) const;
     /// Equilibrium markers, over the trajectories.
