@@ -11,6 +11,7 @@ add_library(fieldlab_render STATIC
   render/cost_plot.h render/cost_plot.cpp
   render/integrator_pen.h render/integrator_pen.cpp
   render/curve_coincidence.h render/curve_coincidence.cpp
+  render/label_placement.h render/label_placement.cpp
 )
 target_include_directories(fieldlab_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fieldlab_render PUBLIC fieldlab::core Qt6::Gui Qt6::Svg PRIVATE fieldlab::warnings)

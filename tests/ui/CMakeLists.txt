@@ -79,3 +79,7 @@ fieldlab_add_qtest(test_ui_scene_document SOURCES test_scene_document.cpp LIBS f
 # Curves that lie on one another on screen: the rule, and the lessons' legends that say so.
 fieldlab_add_qtest(test_ui_curve_coincidence SOURCES test_curve_coincidence.cpp recording_device.h LIBS fieldlab_render)
 target_compile_definitions(test_ui_curve_coincidence PRIVATE FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")
+
+# Labels on the plot placed apart: the placer, and the pendulum's period labels at two sizes.
+fieldlab_add_qtest(test_ui_label_placement SOURCES test_label_placement.cpp recording_device.h LIBS fieldlab_render)
+target_compile_definitions(test_ui_label_placement PRIVATE FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")

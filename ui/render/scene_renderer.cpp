@@ -3,6 +3,7 @@
 #include "render/curve_coincidence.h"
 #include "render/gallery_text.h"
 #include "render/integrator_pen.h"
+#include "render/label_placement.h"
 #include "render/run_status_label.h"
 
 #include "fieldlab/methods.h"
@@ -754,33 +755,43 @@ void SceneRenderer::paintPeriodLabels(QPainter &p, const ViewTransform &view, co
     font.setPixelSize(int(std::round(m_style.fontPixels * s)));
     p.setFont(font);
     const QFontMetricsF metrics(font);
+    // One placer for the plot's labels: off the legend, the seeds and the equilibria's markers,
+    // and off one another (at the pendulum's saddle two seeds' labels fell on each other).
+    LabelPlacer placer(view.plot());
+    placer.avoid(legend);
+    // The pixel of a state's drawn components, if it has them and they can be drawn.
+    auto drawnAt = [&](const auto &x, QPointF &at) {
+        using Index = decltype(x.size());
+        if (int(x.size()) <= std::max(xc, yc) || !view.drawable(x[Index(xc)], x[Index(yc)]))
+            return false;
+        at = view.toPixel(x[Index(xc)], x[Index(yc)]);
+        return true;
+    };
+    auto avoidDisc = [&](const QPointF &c, double r) { placer.avoid(QRectF(c.x() - r, c.y() - r, 2 * r, 2 * r)); };
+    QPointF at;
+    for (const auto &seed : scene.seeds)
+        if (drawnAt(seed, at))
+            avoidDisc(at, 5.5 * s);
+    if (scene.show.equilibria)
+        for (const Equilibrium &e : input.phase->equilibria)
+            if (drawnAt(e.x, at))
+                avoidDisc(at, 8.0 * s);
     for (std::size_t j = 0; j < input.phase->periods.size() && j < scene.seeds.size(); ++j) {
         const double period = input.phase->periods[j];
-        const auto &seed = scene.seeds[j];
-        if (!std::isfinite(period) || int(seed.size()) <= std::max(xc, yc) ||
-            !view.drawable(seed[std::size_t(xc)], seed[std::size_t(yc)]))
+        if (!std::isfinite(period) || !drawnAt(scene.seeds[j], at))
             continue;
-        const QPointF at = view.toPixel(seed[std::size_t(xc)], seed[std::size_t(yc)]);
         const QString text = periodLabel(period);
-        // Above right of the seed, on a pale box so that it reads over curves and arrows; else the
-        // first other corner that keeps it inside the plot and off the legend.
+        // On a pale box, so that it reads over curves and arrows; a label with no free place is
+        // left out rather than drawn over another.
         const QSizeF size(metrics.horizontalAdvance(text) + 8 * s, metrics.height() + 2 * s);
-        const double gap = 8 * s;
-        QRectF box;
-        for (const QPointF corner : {QPointF(at.x() + gap, at.y() - gap - size.height()), QPointF(at.x() + gap, at.y() + gap),
-                                     QPointF(at.x() - gap - size.width(), at.y() - gap - size.height()),
-                                     QPointF(at.x() - gap - size.width(), at.y() + gap),
-                                     // a seed under the legend: the label just below it
-                                     QPointF(at.x() - size.width() / 2, legend.bottom() + gap)}) {
-            box = QRectF(corner, size);
-            if (view.plot().contains(box) && !box.intersects(legend))
-                break;
-        }
+        const std::optional<QRectF> box = placer.place(at, size, 8 * s);
+        if (!box)
+            continue;
         p.setPen(Qt::NoPen);
         p.setBrush(QColor(255, 255, 255, 215));
-        p.drawRoundedRect(box, 3 * s, 3 * s);
+        p.drawRoundedRect(*box, 3 * s, 3 * s);
         p.setPen(QColor(20, 20, 20));
-        p.drawText(box, Qt::AlignCenter, text);
+        p.drawText(*box, Qt::AlignCenter, text);
     }
 }
 
