@@ -1105,6 +1105,11 @@ en (%2)</translation>
         <translation>À observer</translation>
     </message>
     <message>
+        <source>More (%1/%2) ▸</source>
+        <comment>lesson panel: click to see the next page</comment>
+        <translation>Suite (%1/%2) ▸</translation>
+    </message>
+    <message>
         <source>Press %1 to hide this panel.</source>
         <translation>Appuyez sur %1 pour masquer ce panneau.</translation>
     </message>

@@ -11,6 +11,7 @@
 
 #include "fieldlab/scene_solution.h"
 #include "render/integrator_pen.h"
+#include "render/scene_renderer.h"
 #include "widgets/lesson_overlay.h"
 #include "widgets/presentation_mode.h"
 #include "widgets/shortcuts_dialog.h"
@@ -443,6 +444,102 @@ private slots:
         const bool top = overlay.corner() == LessonOverlay::Corner::TopLeft;
         QCOMPARE(right ? plot.right() - overlay.geometry().right() > 0 && overlay.x() > 500 : overlay.x() < 100, true);
         QCOMPARE(top ? overlay.y() < 100 : overlay.geometry().bottom() > 600, true);
+    }
+
+    void theOverlayNeverCoversASeed_data()
+    {
+        QTest::addColumn<QPointF>("seed"); // where a seed is drawn, in the canvas's pixels
+        QTest::addColumn<int>("avoided");  // the corner it is in
+        // The plot is 80..980 × 30..660; the panel is about 380 px wide.
+        QTest::newRow("seed at the lower left") << QPointF(150, 600) << int(LessonOverlay::Corner::BottomLeft);
+        QTest::newRow("seed at the upper left") << QPointF(150, 80) << int(LessonOverlay::Corner::TopLeft);
+        QTest::newRow("seed at the lower right") << QPointF(900, 600) << int(LessonOverlay::Corner::BottomRight);
+    }
+
+    void theOverlayNeverCoversASeed()
+    {
+        QFETCH(QPointF, seed);
+        QFETCH(int, avoided);
+        QWidget canvas;
+        canvas.resize(1000, 700);
+        canvas.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&canvas));
+        LessonOverlay overlay(&canvas);
+        overlay.setPlotMargins(QMarginsF(80, 30, 20, 40));
+        overlay.setLesson(QStringLiteral("A lesson"), QStringLiteral("Drag the seed."), QStringLiteral("It spirals out."));
+        overlay.setRequested(true);
+        // No curve anywhere: without the seed the panel would take its first corner, the lower left.
+        overlay.setOccupancy([](const QRectF &) { return 0; });
+        overlay.setSeeds([&] { return std::vector<QPointF>{seed}; });
+        QVERIFY(overlay.isVisible());
+        QVERIFY(int(overlay.corner()) != avoided);
+        const QRectF panel = QRectF(overlay.geometry()).adjusted(-8, -8, 8, 8);
+        QVERIFY2(!panel.contains(seed), qPrintable(QStringLiteral("the panel %1,%2 %3×%4 covers the seed")
+                                                       .arg(panel.x()).arg(panel.y()).arg(panel.width()).arg(panel.height())));
+        // A seed weighs more than curves: crowded curves elsewhere do not send the panel onto it.
+        overlay.setOccupancy([&](const QRectF &r) { return r.contains(seed) ? 0 : 100; });
+        QVERIFY(int(overlay.corner()) != avoided);
+    }
+
+    void theOverlayTakesAtMostAQuarter_data()
+    {
+        QTest::addColumn<QSize>("canvas");
+        QTest::addColumn<double>("scale");
+        QTest::addColumn<bool>("paged"); // the text is too long for a quarter even at the smallest size
+        QTest::newRow("1400x900") << QSize(1400, 900) << 1.0 << false;
+        QTest::newRow("900x560") << QSize(900, 560) << 1.0 << false;
+        QTest::newRow("600x400") << QSize(600, 400) << 1.0 << true;
+        QTest::newRow("1920x1080 presenting") << QSize(1920, 1080) << kPresentationScale << false;
+        QTest::newRow("1000x700 presenting") << QSize(1000, 700) << kPresentationScale << true;
+    }
+
+    void theOverlayTakesAtMostAQuarter()
+    {
+        QFETCH(QSize, canvas);
+        QFETCH(double, scale);
+        QFETCH(bool, paged);
+        // The longest lesson texts of the gallery.
+        QString whatToDo, whatToLookFor;
+        for (const QString &path : MainWindow::galleryPaths()) {
+            const Scene lesson = resourceScene(path);
+            whatToDo = std::max(whatToDo, QString::fromStdString(lesson.whatToDo),
+                                [](const QString &a, const QString &b) { return a.size() < b.size(); });
+            whatToLookFor = std::max(whatToLookFor, QString::fromStdString(lesson.whatToLookFor),
+                                     [](const QString &a, const QString &b) { return a.size() < b.size(); });
+        }
+        QWidget parent;
+        parent.resize(canvas);
+        parent.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&parent));
+        LessonOverlay overlay(&parent);
+        overlay.setScale(scale);
+        overlay.setPlotMargins(SceneRenderer(RenderStyle{scale}).plotMargins());
+        overlay.setLesson(QStringLiteral("A stiff spring chain: explicit methods explode"), whatToDo, whatToLookFor);
+        overlay.setRequested(true);
+        QVERIFY(overlay.isVisible());
+        const double share = double(overlay.width()) * overlay.height() / (double(canvas.width()) * canvas.height());
+        QVERIFY2(share <= 0.25 + 1e-9, qPrintable(QStringLiteral("the panel covers %1 % of the canvas").arg(100 * share)));
+        QVERIFY(overlay.shownBodyPixelSize() >= overlay.minimumBodyPixelSize());
+        QVERIFY(overlay.shownBodyPixelSize() <= overlay.bodyPixelSize());
+        QCOMPARE(overlay.pageCount() > 1, paged);
+        if (!paged) {
+            QVERIFY(overlay.moreRect().isEmpty());
+            return;
+        }
+        // Every page keeps within the quarter; a click on "more" turns to the next, the last back
+        // to the first; the click goes no further (the canvas adds no seed there).
+        QCOMPARE(overlay.page(), 0);
+        for (int k = 1; k <= overlay.pageCount(); ++k) {
+            const QRectF more = overlay.moreRect();
+            QVERIFY(!more.isEmpty() && QRectF(overlay.geometry()).contains(more.center()));
+            QTest::mouseClick(&parent, Qt::LeftButton, {}, more.center().toPoint());
+            QCOMPARE(overlay.page(), k % overlay.pageCount());
+            const double pageShare = double(overlay.width()) * overlay.height() / (double(canvas.width()) * canvas.height());
+            QVERIFY2(pageShare <= 0.25 + 1e-9, qPrintable(QString::number(pageShare)));
+        }
+        // A click elsewhere turns nothing.
+        QTest::mouseClick(&parent, Qt::LeftButton, {}, QPoint(canvas.width() - 5, 5));
+        QCOMPARE(overlay.page(), 0);
     }
 
     void theOverlayStaysOutOfExports()

@@ -127,6 +127,15 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
         }
         return inside;
     });
+    // … and never over a seed.
+    m_overlay->setSeeds([this] {
+        std::vector<QPointF> pixels;
+        const std::size_t ax = std::size_t(scene().view.axes[0]), ay = std::size_t(scene().view.axes[1]);
+        for (const auto &seed : scene().seeds)
+            if (seed.size() > std::max(ax, ay))
+                pixels.push_back(m_canvas->toPixel(QPointF(seed[ax], seed[ay])));
+        return pixels;
+    });
     buildActions();
     buildDocks();
 
