@@ -120,6 +120,20 @@ Recorded recordAt(double scale, const Scene &scene, const SceneSolution &solutio
     return r;
 }
 
+/// A shown 1000 × 700 canvas with a lesson panel over its plot (margins 80, 30, 20, 40).
+struct OverlayOnCanvas {
+    static inline const QMarginsF margins{80, 30, 20, 40};
+    QWidget canvas;
+    LessonOverlay overlay{&canvas};
+    OverlayOnCanvas()
+    {
+        canvas.resize(1000, 700);
+        canvas.show();
+        overlay.setPlotMargins(margins);
+    }
+    bool exposed() { return QTest::qWaitForWindowExposed(&canvas); }
+};
+
 } // namespace
 
 class TestPresentation : public QObject {
@@ -460,12 +474,9 @@ private slots:
     {
         QFETCH(QPointF, seed);
         QFETCH(int, avoided);
-        QWidget canvas;
-        canvas.resize(1000, 700);
-        canvas.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&canvas));
-        LessonOverlay overlay(&canvas);
-        overlay.setPlotMargins(QMarginsF(80, 30, 20, 40));
+        OverlayOnCanvas shown;
+        QVERIFY(shown.exposed());
+        LessonOverlay &overlay = shown.overlay;
         overlay.setLesson(QStringLiteral("A lesson"), QStringLiteral("Drag the seed."), QStringLiteral("It spirals out."));
         overlay.setRequested(true);
         // No curve anywhere: without the seed the panel would take its first corner, the lower left.
@@ -479,6 +490,35 @@ private slots:
         // A seed weighs more than curves: crowded curves elsewhere do not send the panel onto it.
         overlay.setOccupancy([&](const QRectF &r) { return r.contains(seed) ? 0 : 100; });
         QVERIFY(int(overlay.corner()) != avoided);
+    }
+
+    void theOverlayNeverCoversTheLegend_data()
+    {
+        QTest::addColumn<double>("legendWidth"); // the legend's width, at the plot's upper right
+        QTest::newRow("a short legend") << 200.0;
+        QTest::newRow("a legend across the plot: the panel goes below it") << 880.0;
+    }
+
+    void theOverlayNeverCoversTheLegend()
+    {
+        QFETCH(double, legendWidth);
+        OverlayOnCanvas shown;
+        QVERIFY(shown.exposed());
+        LessonOverlay &overlay = shown.overlay;
+        const QString longText = QStringLiteral("Watch the curve. ").repeated(40);
+        overlay.setLesson(QStringLiteral("A lesson"), longText, longText);
+        // Curves everywhere but at the upper left: without the legend the panel would go there.
+        overlay.setOccupancy([](const QRectF &r) { return r.top() < 200 && r.left() < 300 ? 0 : 100; });
+        const QRectF fromCorner(-legendWidth - 8, 8, legendWidth, 150);
+        overlay.setLegend([&] { return fromCorner; });
+        overlay.setRequested(true);
+        const QRectF legend = fromCorner.translated(QPointF(980, 30));
+        QVERIFY2(!QRectF(overlay.geometry()).intersects(legend),
+                 qPrintable(QStringLiteral("the panel %1,%2 %3×%4 covers the legend").arg(overlay.x()).arg(overlay.y())
+                                .arg(overlay.width()).arg(overlay.height())));
+        // It stays in the plot and within a quarter of the canvas.
+        QVERIFY(QRectF(shown.canvas.rect()).marginsRemoved(OverlayOnCanvas::margins).contains(QRectF(overlay.geometry())));
+        QVERIFY(overlay.width() * overlay.height() <= 0.25 * 1000 * 700);
     }
 
     void theOverlayTakesAtMostAQuarter_data()

@@ -843,7 +843,7 @@ double SceneRenderer::curveWidth(std::size_t runCount) const
     return (runCount > kDenseRuns ? 1.0 : m_style.lineWidth) * m_style.scale;
 }
 
-void SceneRenderer::paintOverlay(QPainter &p, const QRectF &target, const RenderInput &input) const
+void SceneRenderer::paintOverlay(QPainter &p, const QRectF &target, const RenderInput &input, QRectF *legendBox) const
 {
     if (input.scene == nullptr)
         return;
@@ -955,6 +955,8 @@ void SceneRenderer::paintOverlay(QPainter &p, const QRectF &target, const Render
 
     paintAxes(p, view, scene, names);
     const QRectF legend = m_style.legend ? paintLegend(p, plot, input, coincident) : QRectF();
+    if (legendBox != nullptr)
+        *legendBox = legend;
     // The labels after the legend, placed off it.
     if (input.phase != nullptr && !particleScene)
         paintPeriodLabels(p, view, input, legend);

@@ -28,8 +28,9 @@ public:
     /// The background: white, arrows or streamlines, drawn strokes. It depends on the field, the
     /// view, the size and the time only, so a canvas may keep it in an image between frames.
     void paintFieldLayer(QPainter &painter, const QRectF &target, const RenderInput &input) const;
-    /// What moves: exact curves, trajectories, step markers, seeds, heads, then axes and legend.
-    void paintOverlay(QPainter &painter, const QRectF &target, const RenderInput &input) const;
+    /// What moves: exact curves, trajectories, step markers, seeds, heads, then axes and legend;
+    /// legendBox (if given) receives the legend's box (empty without a legend).
+    void paintOverlay(QPainter &painter, const QRectF &target, const RenderInput &input, QRectF *legendBox = nullptr) const;
 
     /// Runs beyond which curves are drawn 1 px wide (× scale) instead of lineWidth.
     static constexpr std::size_t kDenseRuns = 300;

@@ -200,7 +200,9 @@ void CanvasWidget::paintEvent(QPaintEvent *)
     input.phase = m_phase;
     // The field layer is kept in an image: dragging a seed or scrubbing redraws only what moves.
     painter.drawImage(QPointF(0, 0), fieldLayer(input));
-    m_renderer.paintOverlay(painter, QRectF(rect()), input);
+    QRectF legend;
+    m_renderer.paintOverlay(painter, QRectF(rect()), input, &legend);
+    m_legendFromCorner = legend.isEmpty() ? QRectF() : legend.translated(-m_renderer.plotRect(QRectF(rect())).topRight());
     if (!m_stroke.empty()) {
         const ViewTransform view = transform();
         QPolygonF line;

@@ -34,6 +34,9 @@ public:
 
     /// The plot rectangle's size in widget pixels (the canvas without the axes' margins).
     QSizeF plotSize() const;
+    /// The legend's box as last painted, relative to the plot's upper right corner (it stays there
+    /// at any size); empty without a legend.
+    const QRectF &legendFromCorner() const { return m_legendFromCorner; }
     /// World coordinates of a widget position, and back.
     QPointF toWorld(const QPointF &pixel) const;
     QPointF toPixel(const QPointF &world) const;
@@ -96,6 +99,7 @@ private:
     const ComputeEngine *m_engine = nullptr;
     const PhasePortrait *m_phase = nullptr;
     SceneRenderer m_renderer;
+    QRectF m_legendFromCorner;
     QImage m_fieldLayer;
     FieldLayerKey m_fieldLayerKey;
     int m_fieldRevision = 0;

@@ -6,6 +6,7 @@
 #include <QFontMetricsF>
 #include <QPainter>
 #include <QPainterPath>
+#include <QTimer>
 
 #include <algorithm>
 #include <cmath>
@@ -84,6 +85,12 @@ void LessonOverlay::updatePlacement()
 int LessonOverlay::bodyPixelSize() const { return int(std::round(kBodyPixels * m_scale)); }
 
 int LessonOverlay::minimumBodyPixelSize() const { return int(std::round(kMinBodyPixels * m_scale)); }
+
+void LessonOverlay::setLegend(LegendBox legend)
+{
+    m_legend = std::move(legend);
+    relayout();
+}
 
 void LessonOverlay::setSeeds(SeedPixels seeds)
 {
@@ -187,6 +194,8 @@ void LessonOverlay::relayout()
     const double gap = kGap * m_scale;
     const double roomHeight = std::max(40.0, plot.height() - 2 * gap);
     const double maxArea = kMaxCanvasShare * canvas.width() * canvas.height();
+    m_legendUsed = m_legend ? m_legend() : QRectF();
+    const QRectF legend = m_legendUsed.isEmpty() ? QRectF() : m_legendUsed.translated(plot.topRight());
 
     // The panel takes at most 42 % of the plot's width and a quarter of the canvas: the text
     // shrinks (down to a legible 11 px × scale) rather than run off a short canvas, and past that
@@ -199,7 +208,10 @@ void LessonOverlay::relayout()
         pad = 12.0 * s;
         const double body = kBodyPixels * s;
         const double width = std::max(160.0, std::min({plot.width() * 0.42, body * 34, plot.width() - 2 * gap}));
-        const double maxHeight = std::min(roomHeight, maxArea / width);
+        // Below the legend where the panel cannot sit beside it (a narrow canvas).
+        const bool besideLegend = legend.isEmpty() || legend.left() >= plot.left() + gap + width + gap;
+        const double room = besideLegend ? roomHeight : std::max(40.0, plot.bottom() - legend.bottom() - 2 * gap);
+        const double maxHeight = std::min(room, maxArea / width);
         QFont hint = font();
         hint.setPixelSize(int(std::round(body * 0.8)));
         hint.setItalic(true);
@@ -237,8 +249,11 @@ void LessonOverlay::relayout()
         const double top = corner == Corner::TopLeft ? plot.top() + gap : plot.bottom() - gap - panel.height();
         return QRectF(left, top, panel.width(), panel.height());
     };
-    // The legend fills the plot's upper right, up to about a third of its height with six rows.
+    // The legend fills the plot's upper right (up to about a third of its height with six rows;
+    // across most of a narrow canvas).
     auto fits = [&](Corner corner) {
+        if (!legend.isEmpty())
+            return !placed(corner).intersects(legend);
         return corner != Corner::BottomRight || placed(corner).top() >= plot.top() + 0.35 * plot.height();
     };
     // A corner over a seed hides what the lesson asks to look at: the seeds covered come first,
@@ -294,6 +309,10 @@ void LessonOverlay::relayout()
 
 void LessonOverlay::paintEvent(QPaintEvent *)
 {
+    // The canvas paints its legend before its children: a legend that has changed since the panel
+    // was placed (the first picture of a scene, a row added) places it again, once painting is done.
+    if (m_legend && m_legend() != m_legendUsed)
+        QTimer::singleShot(0, this, [this] { relayout(); });
     QPainter p(this);
     p.drawImage(QPointF(0, 0), m_picture);
 }

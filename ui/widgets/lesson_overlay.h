@@ -50,6 +50,10 @@ public:
     /// The panel takes the corner with the least drawn under it, and keeps its corner unless
     /// another has less. Without it, the lower left.
     void setOccupancy(Occupancy occupancy);
+    /// The legend's box relative to the plot's upper right corner: the panel takes no corner that
+    /// covers it. Without it, the lower right only when it stays below the plot's upper 35 %.
+    using LegendBox = std::function<QRectF()>;
+    void setLegend(LegendBox legend);
     /// The seeds' pixels in the parent: the panel never takes a corner that covers one.
     using SeedPixels = std::function<std::vector<QPointF>()>;
     void setSeeds(SeedPixels seeds);
@@ -96,6 +100,8 @@ private:
     QMarginsF m_plotMargins;
     Occupancy m_occupancy;
     SeedPixels m_seeds;
+    LegendBox m_legend;
+    QRectF m_legendUsed; ///< the legend's box the panel was last placed by
     QList<Page> m_pages;
     int m_page = 0;
     int m_shownBodyPixels = 0;

@@ -127,9 +127,14 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
         }
         return inside;
     });
-    // … and never over a seed.
+    // … never over the legend …
+    m_overlay->setLegend([this] { return m_canvas->legendFromCorner(); });
+    // … and never over a seed (in a particle scene: over a particle where it starts).
     m_overlay->setSeeds([this] {
         std::vector<QPointF> pixels;
+        if (const auto *particles = std::get_if<ParticlesDef>(&scene().field))
+            for (const auto &particle : particles->particles)
+                pixels.push_back(m_canvas->toPixel(QPointF(particle.x[0], particle.x[1])));
         const std::size_t ax = std::size_t(scene().view.axes[0]), ay = std::size_t(scene().view.axes[1]);
         for (const auto &seed : scene().seeds)
             if (seed.size() > std::max(ax, ay))
