@@ -741,6 +741,21 @@ maintenu à sa limite par le contrôle de l’erreur&#xa0;: croissance d’au pl
         <source>curve of equilibria</source>
         <translation>courbe d’équilibres</translation>
     </message>
+    <message>
+        <source>≈ exact</source>
+        <comment>legend: the run lies on the exact curve</comment>
+        <translation>≈ exacte</translation>
+    </message>
+    <message>
+        <source>≈ reference</source>
+        <comment>legend: the run lies on the reference curve</comment>
+        <translation>≈ référence</translation>
+    </message>
+    <message>
+        <source>≈ %1</source>
+        <comment>legend: the run lies on another integrator&apos;s run</comment>
+        <translation>≈ %1</translation>
+    </message>
 </context>
 <context>
     <name>fieldlab::AnalysisDock</name>
@@ -1088,6 +1103,11 @@ en (%2)</translation>
     <message>
         <source>What to look for</source>
         <translation>À observer</translation>
+    </message>
+    <message>
+        <source>More (%1/%2) ▸</source>
+        <comment>lesson panel: click to see the next page</comment>
+        <translation>Suite (%1/%2) ▸</translation>
     </message>
     <message>
         <source>Press %1 to hide this panel.</source>

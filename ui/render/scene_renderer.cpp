@@ -1,7 +1,9 @@
 #include "render/scene_renderer.h"
 #include "render/axis_ticks.h"
+#include "render/curve_coincidence.h"
 #include "render/gallery_text.h"
 #include "render/integrator_pen.h"
+#include "render/label_placement.h"
 #include "render/run_status_label.h"
 
 #include "fieldlab/methods.h"
@@ -438,7 +440,8 @@ void SceneRenderer::paintAxes(QPainter &p, const ViewTransform &view, const Scen
     }
 }
 
-void SceneRenderer::paintParticles(QPainter &p, const ViewTransform &view, const RenderInput &input) const
+void SceneRenderer::paintParticles(QPainter &p, const ViewTransform &view, const RenderInput &input,
+                                   const std::vector<RunCoincidence> &coincident) const
 {
     const auto *particles = std::get_if<ParticlesDef>(&input.scene->field);
     const double s = m_style.scale;
@@ -447,15 +450,23 @@ void SceneRenderer::paintParticles(QPainter &p, const ViewTransform &view, const
     // What the effects draw (springs' lines, grounds' floors), from their registrations.
     const EffectShape shape = effectShapes(*particles);
     // The particles at one state, with the links between them, in one colour.
-    auto paintState = [&](const Vector &state, const QColor &color) {
+    // A particle a plot's size or more outside it has flown off (a diverged run): it and its links
+    // are left out, rather than drawn as lines across the whole canvas toward ±1e5.
+    const QRectF reach = view.plot().adjusted(-view.plot().width(), -view.plot().height(), view.plot().width(),
+                                              view.plot().height());
+    auto paintState = [&](const Vector &state, const QColor &color, bool failed) {
         if (state.size() != 2 * m || !state.head(m).allFinite())
             return;
         auto at = [&](int i) { return clampPixel(view.toPixel(state[2 * i], state[2 * i + 1])); };
-        p.setPen(QPen(color, (count > 100 ? 1.0 : 2.0) * s));
+        auto near = [&](int i) { return reach.contains(at(i)); };
+        p.setPen(QPen(color, (count > 100 ? 1.0 : 2.0) * (failed ? 0.5 : 1.0) * s));
         for (const auto &[a, b] : shape.links)
-            p.drawLine(at(a), at(b));
+            if (near(a) && near(b))
+                p.drawLine(at(a), at(b));
         const double r = (count > 100 ? 2.0 : 5.0) * s;
         for (int i = 0; i < count; ++i) {
+            if (!near(i))
+                continue;
             const bool fixed = particles->particles[std::size_t(i)].fixed;
             p.setPen(QPen(Qt::white, 1.0 * s));
             p.setBrush(fixed ? QColor(30, 30, 30) : color);
@@ -463,23 +474,30 @@ void SceneRenderer::paintParticles(QPainter &p, const ViewTransform &view, const
         }
     };
     bool drawn = false;
-    for (const RenderRun &run : input.runs) {
+    for (std::size_t k = 0; k < input.runs.size(); ++k) {
+        const RenderRun &run = input.runs[k];
         if (run.trajectory == nullptr || run.trajectory->size() == 0)
             continue;
         const QColor color = integratorColor(input.scene->integrators, run.integrator);
+        const bool failed = run.status != RunStatus::Ok;
         // Paths of a few particles (all of them would hide the picture on a cloth).
         if (count <= 12) {
             QColor faint = color;
             faint.setAlphaF(0.55f);
+            // A failed run's paths thin and cut where they leave for good, as a plane run's.
+            QPen path(faint, (failed ? 0.6 : 1.2) * s);
+            if (coincident[k].under >= 0)
+                dashOverCoincident(path); // on another run's path: that one shows through the gaps
             for (int i = 0; i < count; ++i)
                 if (!particles->particles[std::size_t(i)].fixed)
-                    paintCurve(p, view, *run.trajectory, input.time, QPen(faint, 1.2 * s), 2 * i, 2 * i + 1);
+                    paintCurve(p, view, *run.trajectory, input.time, path, 2 * i, 2 * i + 1,
+                               pointsUntilLastVisit(view, *run.trajectory, 2 * i, 2 * i + 1, 20));
         }
         Vector state;
         const double t = std::isfinite(input.time) ? input.time : run.trajectory->times.back();
         if (!stateAt(*run.trajectory, t, state))
             state = run.trajectory->state(run.trajectory->size() - 1);
-        paintState(state, color);
+        paintState(state, color, failed);
         drawn = true;
     }
     // Nothing solved yet (a gallery thumbnail, the first frame of a lesson): the particles where
@@ -487,7 +505,7 @@ void SceneRenderer::paintParticles(QPainter &p, const ViewTransform &view, const
     if (!drawn) {
         try {
             const std::vector<double> start = initialStates(*input.scene).front();
-            paintState(Eigen::Map<const Vector>(start.data(), Eigen::Index(start.size())), QColor(110, 110, 110));
+            paintState(Eigen::Map<const Vector>(start.data(), Eigen::Index(start.size())), QColor(110, 110, 110), false);
         } catch (const std::exception &) {
             // A definition that cannot be built has nothing to show; its error is reported where it is edited.
         }
@@ -499,7 +517,8 @@ void SceneRenderer::paintParticles(QPainter &p, const ViewTransform &view, const
     }
 }
 
-QRectF SceneRenderer::paintLegend(QPainter &p, const QRectF &plot, const RenderInput &input) const
+QRectF SceneRenderer::paintLegend(QPainter &p, const QRectF &plot, const RenderInput &input,
+                                  const std::vector<RunCoincidence> &coincident) const
 {
     const Scene &scene = *input.scene;
     const double s = m_style.scale;
@@ -525,7 +544,12 @@ QRectF SceneRenderer::paintLegend(QPainter &p, const QRectF &plot, const RenderI
                 label += QStringLiteral("  (%1)").arg(runStatusLabel(run.status));
                 break;
             }
-        const QPen pen = integratorPen(scene.integrators, i, 1.0); // the curve's colour and dashes
+        QPen pen = integratorPen(scene.integrators, i, 1.0); // the curve's colour and dashes
+        const CoincidenceNote note = coincidenceNote(input, coincident, i);
+        if (note.dashed)
+            dashOverCoincident(pen);
+        if (!note.text.isEmpty())
+            label += QStringLiteral("  ") + note.text;
         entries.push_back({label, pen.color(), pen.style(), pen.dashPattern()});
     }
     bool anyExact = false;
@@ -731,33 +755,43 @@ void SceneRenderer::paintPeriodLabels(QPainter &p, const ViewTransform &view, co
     font.setPixelSize(int(std::round(m_style.fontPixels * s)));
     p.setFont(font);
     const QFontMetricsF metrics(font);
+    // One placer for the plot's labels: off the legend, the seeds and the equilibria's markers,
+    // and off one another (at the pendulum's saddle two seeds' labels fell on each other).
+    LabelPlacer placer(view.plot());
+    placer.avoid(legend);
+    // The pixel of a state's drawn components, if it has them and they can be drawn.
+    auto drawnAt = [&](const auto &x, QPointF &at) {
+        using Index = decltype(x.size());
+        if (int(x.size()) <= std::max(xc, yc) || !view.drawable(x[Index(xc)], x[Index(yc)]))
+            return false;
+        at = view.toPixel(x[Index(xc)], x[Index(yc)]);
+        return true;
+    };
+    auto avoidDisc = [&](const QPointF &c, double r) { placer.avoid(QRectF(c.x() - r, c.y() - r, 2 * r, 2 * r)); };
+    QPointF at;
+    for (const auto &seed : scene.seeds)
+        if (drawnAt(seed, at))
+            avoidDisc(at, 5.5 * s);
+    if (scene.show.equilibria)
+        for (const Equilibrium &e : input.phase->equilibria)
+            if (drawnAt(e.x, at))
+                avoidDisc(at, 8.0 * s);
     for (std::size_t j = 0; j < input.phase->periods.size() && j < scene.seeds.size(); ++j) {
         const double period = input.phase->periods[j];
-        const auto &seed = scene.seeds[j];
-        if (!std::isfinite(period) || int(seed.size()) <= std::max(xc, yc) ||
-            !view.drawable(seed[std::size_t(xc)], seed[std::size_t(yc)]))
+        if (!std::isfinite(period) || !drawnAt(scene.seeds[j], at))
             continue;
-        const QPointF at = view.toPixel(seed[std::size_t(xc)], seed[std::size_t(yc)]);
         const QString text = periodLabel(period);
-        // Above right of the seed, on a pale box so that it reads over curves and arrows; else the
-        // first other corner that keeps it inside the plot and off the legend.
+        // On a pale box, so that it reads over curves and arrows; a label with no free place is
+        // left out rather than drawn over another.
         const QSizeF size(metrics.horizontalAdvance(text) + 8 * s, metrics.height() + 2 * s);
-        const double gap = 8 * s;
-        QRectF box;
-        for (const QPointF corner : {QPointF(at.x() + gap, at.y() - gap - size.height()), QPointF(at.x() + gap, at.y() + gap),
-                                     QPointF(at.x() - gap - size.width(), at.y() - gap - size.height()),
-                                     QPointF(at.x() - gap - size.width(), at.y() + gap),
-                                     // a seed under the legend: the label just below it
-                                     QPointF(at.x() - size.width() / 2, legend.bottom() + gap)}) {
-            box = QRectF(corner, size);
-            if (view.plot().contains(box) && !box.intersects(legend))
-                break;
-        }
+        const std::optional<QRectF> box = placer.place(at, size, 8 * s);
+        if (!box)
+            continue;
         p.setPen(Qt::NoPen);
         p.setBrush(QColor(255, 255, 255, 215));
-        p.drawRoundedRect(box, 3 * s, 3 * s);
+        p.drawRoundedRect(*box, 3 * s, 3 * s);
         p.setPen(QColor(20, 20, 20));
-        p.drawText(box, Qt::AlignCenter, text);
+        p.drawText(*box, Qt::AlignCenter, text);
     }
 }
 
@@ -809,7 +843,7 @@ double SceneRenderer::curveWidth(std::size_t runCount) const
     return (runCount > kDenseRuns ? 1.0 : m_style.lineWidth) * m_style.scale;
 }
 
-void SceneRenderer::paintOverlay(QPainter &p, const QRectF &target, const RenderInput &input) const
+void SceneRenderer::paintOverlay(QPainter &p, const QRectF &target, const RenderInput &input, QRectF *legendBox) const
 {
     if (input.scene == nullptr)
         return;
@@ -829,22 +863,27 @@ void SceneRenderer::paintOverlay(QPainter &p, const QRectF &target, const Render
         for (const std::string &name : input.field->variableNames())
             names << QString::fromStdString(name);
 
+    // Runs that lie on the exact curve or on another run: marked, so that none vanishes unseen.
+    const std::vector<RunCoincidence> coincident = runCoincidences(view, input, kDenseRuns);
     p.save();
     p.setClipRect(plot);
     if (particleScene) {
-        paintParticles(p, view, input);
+        paintParticles(p, view, input, coincident);
     } else {
         if (input.phase != nullptr)
             paintPhaseCurves(p, view, input);
         const double width = curveWidth(input.runs.size());
-        for (const RenderRun &run : input.runs) {
+        for (std::size_t k = 0; k < input.runs.size(); ++k) {
+            const RenderRun &run = input.runs[k];
             if (run.trajectory == nullptr)
                 continue;
             const bool highlighted = int(run.seed) == input.highlightedSeed;
             const std::size_t shown = pointsUntilLastVisit(view, *run.trajectory, scene.view.axes[0], scene.view.axes[1], 20);
             // A failed run (diverged, stopped) is drawn thin: the eye goes to the runs that work.
             const double failedWidth = run.status == RunStatus::Ok ? 1.0 : 0.5;
-            const QPen pen = integratorPen(scene.integrators, run.integrator, (highlighted ? 1.5 : 1.0) * failedWidth * width);
+            QPen pen = integratorPen(scene.integrators, run.integrator, (highlighted ? 1.5 : 1.0) * failedWidth * width);
+            if (coincident[k].under >= 0)
+                dashOverCoincident(pen); // the run it lies on shows through the gaps
             const QColor color = pen.color();
             paintCurve(p, view, *run.trajectory, input.time, pen, scene.view.axes[0], scene.view.axes[1], shown);
             if (scene.show.steps) {
@@ -879,7 +918,7 @@ void SceneRenderer::paintOverlay(QPainter &p, const QRectF &target, const Render
         if (scene.show.exact)
             for (const Trajectory *exact : input.exact)
                 if (exact != nullptr) {
-                    QPen pen(QColor(20, 20, 20, 200), 1.6 * s, Qt::DashLine);
+                    QPen pen(QColor(20, 20, 20, 200), 1.1 * s, Qt::DashLine); // thin: the runs under it show
                     pen.setDashPattern({5, 4});
                     paintCurve(p, view, *exact, input.time, pen, scene.view.axes[0], scene.view.axes[1]);
                 }
@@ -915,7 +954,9 @@ void SceneRenderer::paintOverlay(QPainter &p, const QRectF &target, const Render
     p.restore();
 
     paintAxes(p, view, scene, names);
-    const QRectF legend = m_style.legend ? paintLegend(p, plot, input) : QRectF();
+    const QRectF legend = m_style.legend ? paintLegend(p, plot, input, coincident) : QRectF();
+    if (legendBox != nullptr)
+        *legendBox = legend;
     // The labels after the legend, placed off it.
     if (input.phase != nullptr && !particleScene)
         paintPeriodLabels(p, view, input, legend);

@@ -2,6 +2,7 @@
 // Paints a scene, its field and its trajectories on any QPaintDevice through QPainter: the canvas
 // on screen and the headless export share this code, so an export is the picture on screen.
 
+#include "render/curve_coincidence.h"
 #include "render/render_input.h"
 #include "render/view_transform.h"
 
@@ -27,8 +28,9 @@ public:
     /// The background: white, arrows or streamlines, drawn strokes. It depends on the field, the
     /// view, the size and the time only, so a canvas may keep it in an image between frames.
     void paintFieldLayer(QPainter &painter, const QRectF &target, const RenderInput &input) const;
-    /// What moves: exact curves, trajectories, step markers, seeds, heads, then axes and legend.
-    void paintOverlay(QPainter &painter, const QRectF &target, const RenderInput &input) const;
+    /// What moves: exact curves, trajectories, step markers, seeds, heads, then axes and legend;
+    /// legendBox (if given) receives the legend's box (empty without a legend).
+    void paintOverlay(QPainter &painter, const QRectF &target, const RenderInput &input, QRectF *legendBox = nullptr) const;
 
     /// Runs beyond which curves are drawn 1 px wide (× scale) instead of lineWidth.
     static constexpr std::size_t kDenseRuns = 300;
@@ -74,9 +76,13 @@ private:
     void paintCurve(QPainter &p, const ViewTransform &view, const Trajectory &trajectory, double until,
                     const QPen &pen, int xComponent, int yComponent,
                     std::size_t vertices = std::numeric_limits<std::size_t>::max()) const;
-    void paintParticles(QPainter &p, const ViewTransform &view, const RenderInput &input) const;
-    /// Returns the legend's box (empty when there is no entry).
-    QRectF paintLegend(QPainter &p, const QRectF &plot, const RenderInput &input) const;
+    /// coincident: runCoincidences of input (a path on another run's is dashed).
+    void paintParticles(QPainter &p, const ViewTransform &view, const RenderInput &input,
+                        const std::vector<RunCoincidence> &coincident) const;
+    /// Returns the legend's box (empty when there is no entry). A row whose runs lie on the exact
+    /// curve or another row's says so (coincidenceNote).
+    QRectF paintLegend(QPainter &p, const QRectF &plot, const RenderInput &input,
+                       const std::vector<RunCoincidence> &coincident) const;
     /// Nullclines and manifolds, under the trajectories.
     void paintPhaseCurves(QPainter &p, const ViewTransform &view, const RenderInput &input) const;
     /// Equilibrium markers, over the trajectories.
