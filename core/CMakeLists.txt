@@ -66,6 +66,12 @@ set_source_files_properties(fields/src/expression_system.cpp PROPERTIES SKIP_UNI
 # The program gives muparser's numbers bit for bit only if no multiply-add is contracted into an
 # FMA where muparser's is not (GCC contracts by default wherever the target has FMA: -march, aarch64).
 set_source_files_properties(fields/src/expression_program.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+# The presets instantiate the explicit methods' compiled steps (step_kernel.h) with their f inline:
+# the stages then live in registers, and the SLP vectoriser pairs two of them through the stack (two
+# 8-byte stores read back as one 16-byte load, which stalls on store forwarding: 38 % of an RK4
+# rotation step under perf). Scalar code is what the kernels are written for.
+set_source_files_properties(fields/src/presets.cpp PROPERTIES COMPILE_OPTIONS
+  "$<$<CXX_COMPILER_ID:GNU>:-fno-tree-slp-vectorize;-fno-tree-loop-vectorize>;$<$<CXX_COMPILER_ID:Clang>:-fno-slp-vectorize;-fno-vectorize>")
 
 fieldlab_core_library(analysis
   SOURCES equilibria.cpp nullclines.cpp closed_orbit.cpp work_precision.cpp order_fit.cpp streamlines.cpp

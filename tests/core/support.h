@@ -1,6 +1,6 @@
 #pragma once
-// Helpers of the core suites beyond run_support.h's: preset states, a field without its Jacobian,
-// the typed logistic field, the methods that run adaptively.
+// Helpers of the core suites beyond run_support.h's: preset states, a field without its Jacobian or
+// its compiled steps, the typed logistic field, the methods that run adaptively.
 
 #include "fieldlab/expression_system.h"
 #include "fieldlab/methods.h"
@@ -35,6 +35,22 @@ public:
 
 private:
     std::unique_ptr<System> m_inner;
+};
+
+/// The same field without its compiled steps (System::stepKernel): f and J through the virtual
+/// calls only, as a field of any size or a typed one is stepped.
+class WithoutKernel final : public System {
+public:
+    explicit WithoutKernel(const System &field) : m_field(field) {}
+    int dimension() const override { return m_field.dimension(); }
+    void evaluate(double t, const Vector &x, Vector &dxdt) const override { m_field.evaluate(t, x, dxdt); }
+    bool hasJacobian() const override { return m_field.hasJacobian(); }
+    void jacobian(double t, const Vector &x, Matrix &J) const override { m_field.jacobian(t, x, J); }
+    std::vector<std::string> variableNames() const override { return m_field.variableNames(); }
+    std::unique_ptr<System> clone() const override { return std::make_unique<WithoutKernel>(m_field); }
+
+private:
+    const System &m_field;
 };
 
 /// The logistic equation with a time-varying rate, typed: nonlinear, non-autonomous (the stage

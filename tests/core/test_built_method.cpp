@@ -4,14 +4,13 @@
 // (FSAL derivatives, Newton Jacobians and factorisations, RADAU5's extrapolation) and the
 // controller's memory (its last error, its last rejection) do not leak into the next.
 
+#include "run_comparison.h"
 #include "support.h"
 
 #include "fieldlab/controlled_stepper.h"
 #include "fieldlab/particle_system.h"
 
 #include <QTest>
-
-#include <cstring>
 
 namespace fieldlab {
 
@@ -74,11 +73,6 @@ OutputDef everything()
     return output;
 }
 
-struct Outcome {
-    RunResult result;
-    Trajectory trajectory;
-};
-
 Outcome fresh(const System &system, const SolverDef &def, const InitialValueProblem &ivp)
 {
     Outcome out;
@@ -91,47 +85,6 @@ Outcome withBuilt(const System &system, ControlledStepper &stepper, const Initia
     Outcome out;
     out.result = integrate(system, stepper, ivp, everything(), out.trajectory);
     return out;
-}
-
-bool sameBits(const std::vector<double> &a, const std::vector<double> &b)
-{
-    return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
-}
-
-bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-
-/// What differs between two outcomes (everything but the wall time), or "" when nothing does.
-QString difference(const Outcome &x, const Outcome &y)
-{
-    const RunResult &a = x.result, &b = y.result;
-    if (a.status != b.status)
-        return QStringLiteral("status %1 vs %2").arg(runStatusName(a.status), runStatusName(b.status));
-    if (a.message != b.message)
-        return QStringLiteral("message \"%1\" vs \"%2\"").arg(QString::fromStdString(a.message),
-                                                              QString::fromStdString(b.message));
-    if (!sameBits(a.tEnd, b.tEnd))
-        return QStringLiteral("tEnd %1 vs %2").arg(a.tEnd, 0, 'g', 17).arg(b.tEnd, 0, 'g', 17);
-    const RunStats &s = a.stats, &t = b.stats;
-    const std::vector<std::int64_t> sc = {s.accepted, s.rejected, s.fEvals, s.outputEvals, s.jacobianEvals,
-                                          s.luDecompositions, s.newtonIterations};
-    const std::vector<std::int64_t> tc = {t.accepted, t.rejected, t.fEvals, t.outputEvals, t.jacobianEvals,
-                                          t.luDecompositions, t.newtonIterations};
-    for (std::size_t i = 0; i < sc.size(); ++i)
-        if (sc[i] != tc[i])
-            return QStringLiteral("count %1 (accepted, rejected, f, output f, J, LU, Newton): %2 vs %3")
-                .arg(i)
-                .arg(sc[i])
-                .arg(tc[i]);
-    if (!sameBits(x.trajectory.times, y.trajectory.times) || !sameBits(x.trajectory.states, y.trajectory.states))
-        return QStringLiteral("samples differ (%1 vs %2 of them)").arg(x.trajectory.size()).arg(y.trajectory.size());
-    const auto &p = x.trajectory.steps, &q = y.trajectory.steps;
-    if (p.size() != q.size())
-        return QStringLiteral("%1 vs %2 step records").arg(p.size()).arg(q.size());
-    for (std::size_t i = 0; i < p.size(); ++i)
-        if (!sameBits(p[i].t, q[i].t) || !sameBits(p[i].h, q[i].h) || p[i].accepted != q[i].accepted ||
-            !sameBits(p[i].errorNorm, q[i].errorNorm))
-            return QStringLiteral("step record %1 differs").arg(i);
-    return {};
 }
 
 } // namespace

@@ -1,5 +1,6 @@
 #include "fieldlab/presets.h"
 
+#include "fieldlab/step_kernel.h"
 #include "fieldlab/symbolic_jacobian.h"
 
 #include <unsupported/Eigen/MatrixFunctions>
@@ -25,13 +26,26 @@ private:
     bool m_keepsNonNegative = false;
 };
 
+/// The compiled steps of a field of N components (N = 0: of any size, none).
+template <int N, class F>
+struct FieldSteps : CompiledSteps<N, F> {
+    explicit FieldSteps(const F &f) : CompiledSteps<N, F>(f) {}
+    const StepKernel *kernel() const { return this; }
+};
+template <class F>
+struct FieldSteps<0, F> {
+    explicit FieldSteps(const F &) {}
+    const StepKernel *kernel() const { return nullptr; }
+};
+
 /// A compiled field: f and J are lambdas inlined into the virtual calls, so a preset costs one
-/// indirect call per evaluation and nothing else.
-template <class F, class J>
-class CompiledSystem final : public PresetSystem {
+/// indirect call per evaluation and nothing else; for N > 0 components f is a generic lambda
+/// also instantiated into the explicit methods' steps (System::stepKernel), one call a step.
+template <int N, class F, class J>
+class CompiledSystem final : public PresetSystem, private FieldSteps<N, F> {
 public:
     CompiledSystem(std::vector<std::string> variables, F f, J jacobian, ExactFn exact)
-        : m_variables(std::move(variables)), m_f(f), m_jacobian(jacobian), m_exact(std::move(exact))
+        : FieldSteps<N, F>(f), m_variables(std::move(variables)), m_f(f), m_jacobian(jacobian), m_exact(std::move(exact))
     {
     }
 
@@ -45,6 +59,7 @@ public:
         m_exact(t0, x0, t, out);
     }
     std::vector<std::string> variableNames() const override { return m_variables; }
+    const StepKernel *stepKernel() const override { return FieldSteps<N, F>::kernel(); }
     std::unique_ptr<System> clone() const override { return std::make_unique<CompiledSystem>(*this); }
 
 private:
@@ -54,10 +69,19 @@ private:
     ExactFn m_exact;
 };
 
-template <class F, class J>
+/// A compiled field of N state components (0: any number, f on Vector only).
+template <int N, class F, class J>
 std::unique_ptr<System> compiled(std::vector<std::string> variables, F f, J jacobian, ExactFn exact = {})
 {
-    return std::make_unique<CompiledSystem<F, J>>(std::move(variables), f, jacobian, std::move(exact));
+    if (N > 0 && variables.size() != std::size_t(N))
+        throw std::logic_error("compiled: the field's variables are not its N components");
+    return std::make_unique<CompiledSystem<N, F, J>>(std::move(variables), f, jacobian, std::move(exact));
+}
+
+/// The exact flow of dX/dt = A X: X(t) = exp(A (t − t0)) X0.
+ExactFn linearFlow(const Matrix &A)
+{
+    return [A](double t0, const Vector &x0, double t, Vector &out) { out = (A * (t - t0)).exp() * x0; };
 }
 
 /// dX/dt = A X: f, J = A and the exact flow X(t) = exp(A (t − t0)) X0.
@@ -66,23 +90,18 @@ std::unique_ptr<System> linear(std::vector<std::string> variables, const Matrix 
     if (A.rows() == 2) {
         // The plane case, written out: a dynamic 2×2 product costs three times as much.
         const double a = A(0, 0), b = A(0, 1), c = A(1, 0), d = A(1, 1);
-        return compiled(
+        return compiled<2>(
             std::move(variables),
-            [=](double, const Vector &x, Vector &dx) {
+            [=](double, const auto &x, auto &dx) {
                 const double x0 = x[0], x1 = x[1];
                 dx[0] = a * x0 + b * x1;
                 dx[1] = c * x0 + d * x1;
             },
-            [A](double, const Vector &, Matrix &J) { J = A; },
-            [A](double t0, const Vector &x0, double t, Vector &out) { out = (A * (t - t0)).exp() * x0; });
+            [A](double, const Vector &, Matrix &J) { J = A; }, linearFlow(A));
     }
-    return compiled(
+    return compiled<0>(
         std::move(variables), [A](double, const Vector &x, Vector &d) { d.noalias() = A * x; },
-        [A](double, const Vector &, Matrix &J) { J = A; },
-        [A](double t0, const Vector &x0, double t, Vector &out) {
-            const Matrix flow = (A * (t - t0)).exp();
-            out = flow * x0;
-        });
+        [A](double, const Vector &, Matrix &J) { J = A; }, linearFlow(A));
 }
 
 Matrix matrix2(double a, double b, double c, double d)
@@ -109,8 +128,18 @@ const std::vector<PresetEntry> &entries()
              {"x", "y"}, {{"omega", 1.0, "angular speed, rad per unit time"}}, {1, 0}, 6.283185307179586, true,
              {"-omega*y", "omega*x"}},
             [](const ParameterValues &p) {
+                // Written out rather than linear()'s a x + b y: two products a step fewer on the
+                // steps' critical path, the same numbers (0·x + b·y is b·y).
                 const double w = p.at("omega");
-                return linear({"x", "y"}, matrix2(0, -w, w, 0));
+                const Matrix A = matrix2(0, -w, w, 0);
+                return compiled<2>(
+                    {"x", "y"},
+                    [w](double, const auto &x, auto &d) {
+                        const double x0 = x[0], x1 = x[1];
+                        d[0] = -w * x1;
+                        d[1] = w * x0;
+                    },
+                    [A](double, const Vector &, Matrix &J) { J = A; }, linearFlow(A));
             });
 
         add({"decay", "exponential decay −kx: Euler oscillates past h = 1/k and diverges past 2/k",
@@ -127,9 +156,9 @@ const std::vector<PresetEntry> &entries()
              {"1", "-k*y"}},
             [](const ParameterValues &p) {
                 const double k = p.at("k");
-                return compiled(
+                return compiled<2>(
                     {"x", "y"},
-                    [k](double, const Vector &x, Vector &d) {
+                    [k](double, const auto &x, auto &d) {
                         d[0] = 1.0;
                         d[1] = -k * x[1];
                     },
@@ -163,9 +192,9 @@ const std::vector<PresetEntry> &entries()
              {"omega", "-(g/L)*sin(theta)"}},
             [](const ParameterValues &p) {
                 const double w2 = p.at("g") / p.at("L");
-                return compiled(
+                return compiled<2>(
                     {"theta", "omega"},
-                    [w2](double, const Vector &x, Vector &d) {
+                    [w2](double, const auto &x, auto &d) {
                         d[0] = x[1];
                         d[1] = -w2 * std::sin(x[0]);
                     },
@@ -177,9 +206,9 @@ const std::vector<PresetEntry> &entries()
              {"y", "mu*(1 - x^2)*y - x"}},
             [](const ParameterValues &p) {
                 const double mu = p.at("mu");
-                return compiled(
+                return compiled<2>(
                     {"x", "y"},
-                    [mu](double, const Vector &x, Vector &d) {
+                    [mu](double, const auto &x, auto &d) {
                         d[0] = x[1];
                         d[1] = mu * (1 - x[0] * x[0]) * x[1] - x[0];
                     },
@@ -193,9 +222,9 @@ const std::vector<PresetEntry> &entries()
              {"y2", "((1 - y1^2)*y2 - y1)/eps"}},
             [](const ParameterValues &p) {
                 const double eps = p.at("eps");
-                return compiled(
+                return compiled<2>(
                     {"y1", "y2"},
-                    [eps](double, const Vector &x, Vector &d) {
+                    [eps](double, const auto &x, auto &d) {
                         d[0] = x[1];
                         d[1] = ((1 - x[0] * x[0]) * x[1] - x[0]) / eps;
                     },
@@ -212,9 +241,9 @@ const std::vector<PresetEntry> &entries()
              {"alpha*x - beta*x*y", "delta*x*y - gamma*y"}},
             [](const ParameterValues &p) {
                 const double a = p.at("alpha"), b = p.at("beta"), dl = p.at("delta"), g = p.at("gamma");
-                return compiled(
+                return compiled<2>(
                     {"x", "y"},
-                    [=](double, const Vector &x, Vector &d) {
+                    [=](double, const auto &x, auto &d) {
                         d[0] = a * x[0] - b * x[0] * x[1];
                         d[1] = dl * x[0] * x[1] - g * x[1];
                     },
@@ -231,9 +260,9 @@ const std::vector<PresetEntry> &entries()
              {"v - v^3/3 - w + I", "(v + a - b*w)/tau"}},
             [](const ParameterValues &p) {
                 const double a = p.at("a"), b = p.at("b"), tau = p.at("tau"), I = p.at("I");
-                return compiled(
+                return compiled<2>(
                     {"v", "w"},
-                    [=](double, const Vector &x, Vector &d) {
+                    [=](double, const auto &x, auto &d) {
                         d[0] = x[0] - x[0] * x[0] * x[0] / 3 - x[1] + I;
                         d[1] = (x[0] + a - b * x[1]) / tau;
                     },
@@ -251,9 +280,9 @@ const std::vector<PresetEntry> &entries()
               "y - 2*vx - (1 - mu)*y/((x + mu)^2 + y^2)^1.5 - mu*y/((x - (1 - mu))^2 + y^2)^1.5"}},
             [](const ParameterValues &p) {
                 const double mu = p.at("mu"), mup = 1 - mu;
-                return compiled(
+                return compiled<4>(
                     {"x", "y", "vx", "vy"},
-                    [=](double, const Vector &s, Vector &d) {
+                    [=](double, const auto &s, auto &d) {
                         const double x = s[0], y = s[1], vx = s[2], vy = s[3];
                         const double r1 = std::hypot(x + mu, y), r2 = std::hypot(x - mup, y);
                         const double d1 = r1 * r1 * r1, d2 = r2 * r2 * r2;
@@ -286,9 +315,9 @@ const std::vector<PresetEntry> &entries()
              {"-k1*y1 + k3*y2*y3", "k1*y1 - k3*y2*y3 - k2*y2^2", "k2*y2^2"}},
             [](const ParameterValues &p) {
                 const double k1 = p.at("k1"), k2 = p.at("k2"), k3 = p.at("k3");
-                return compiled(
+                return compiled<3>(
                     {"y1", "y2", "y3"},
-                    [=](double, const Vector &y, Vector &d) {
+                    [=](double, const auto &y, auto &d) {
                         const double a = -k1 * y[0] + k3 * y[1] * y[2];
                         const double c = k2 * y[1] * y[1];
                         d[0] = a;
@@ -307,9 +336,9 @@ const std::vector<PresetEntry> &entries()
              {"a + x^2*y - (b + 1)*x", "b*x - x^2*y"}},
             [](const ParameterValues &p) {
                 const double a = p.at("a"), b = p.at("b");
-                return compiled(
+                return compiled<2>(
                     {"x", "y"},
-                    [=](double, const Vector &x, Vector &d) {
+                    [=](double, const auto &x, auto &d) {
                         d[0] = a + x[0] * x[0] * x[1] - (b + 1) * x[0];
                         d[1] = b * x[0] - x[0] * x[0] * x[1];
                     },

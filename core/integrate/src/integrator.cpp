@@ -69,6 +69,15 @@ public:
         m_origin = t;
         m_index = 0;
     }
+    /// Where the grid restarted, and the steps made since: the current time is origin + index·h.
+    double origin() const { return m_origin; }
+    std::int64_t index() const { return m_index; }
+    /// `count` whole steps of h made at once (gridSteps); returns the time they end at.
+    double advanceWhole(std::int64_t count, double h)
+    {
+        m_index += count;
+        return m_origin + double(m_index) * h;
+    }
 
 private:
     double m_origin;
@@ -210,6 +219,25 @@ Attempt nextAttempt(double t, double h, double t1, double direction, const StepG
     return a;
 }
 
+/// At most this many steps go to the method in one call, between two looks at cancel and progress.
+constexpr std::int64_t kGridChunk = 1 << 14;
+
+/// How many whole steps of h from t the loop can hand to the method at once (gridSteps): steps
+/// nothing needs to see one by one — the output keeps no step ends, no event can cut them — that
+/// end two steps short of t1 and of the next frame, where nextAttempt may clip and a frame wants
+/// its step's interpolant.
+std::int64_t wholeGridSteps(double t, double h, double t1, double direction, const OutputPolicy &samples,
+                            std::int64_t stepsLeft)
+{
+    double limit = direction * (t1 - t);
+    if (samples.hasFrames())
+        limit = std::min(limit, direction * (samples.nextFrame() - t));
+    const double room = limit / std::abs(h);
+    if (!(room > 3))
+        return 0;
+    return std::min({std::int64_t(std::min(room, double(kGridChunk) + 2)) - 2, stepsLeft, kGridChunk});
+}
+
 /// What became of an accepted step given to the output.
 enum class StepEnd {
     Whole,  ///< its end is the next step's start
@@ -291,6 +319,9 @@ RunResult run(const System &system, ControlledStepper &stepper, const SolverDef 
     Progress progress(control, t0, span);
 
     std::int64_t attempts = 0;
+    // Fixed steps that nothing watches one by one go to the method in runs (Stepper::gridSteps),
+    // the same steps on the same grid: a field's compiled steps then make one call per run of them.
+    bool wholeSteps = stepper.fixedStep() && !events.any() && !output.recordSteps && !samples.keepsStepEnds();
     RunStatus status = first.notFiniteAtStart ? RunStatus::NonFinite : RunStatus::Ok;
     double hTry = h;
     Collapse collapse = Collapse::None;
@@ -304,6 +335,23 @@ RunResult run(const System &system, ControlledStepper &stepper, const SolverDef 
         if (attempts >= def.maxSteps) {
             status = RunStatus::MaxSteps;
             break;
+        }
+        if (wholeSteps) {
+            const std::int64_t count = wholeGridSteps(t, h, t1, direction, samples, def.maxSteps - attempts);
+            const std::int64_t done = count > 0 ? stepper.gridSteps(f, grid.origin(), h, grid.index(), count, x) : 0;
+            if (done > 0) {
+                t = grid.advanceWhole(done, h);
+                attempts += done;
+                result.stats.accepted += done;
+                progress.at(t);
+            }
+            if (count > 0 && done == count)
+                continue;
+            // count = 0: t1 or a frame is near, this step goes one by one (runs resume past the
+            // frame). done < count: the method cannot make runs, or a step ahead is not finite,
+            // which the step-by-step path finds and reports.
+            if (count > 0)
+                wholeSteps = false;
         }
         const Attempt next = nextAttempt(t, h, t1, direction, grid, samples);
         hTry = next.hTry;

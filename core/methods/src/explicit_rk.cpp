@@ -1,4 +1,5 @@
 #include "fieldlab/explicit_rk.h"
+#include "fieldlab/step_kernel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -48,28 +49,20 @@ bool finiteN(const Vector &v)
     }
 }
 
-/// RK4 on a state of N ≤ 4 components: the same arithmetic as the Eigen expressions of
-/// RungeKutta4::step, operation for operation (so bit for bit the same steps), on components
-/// loaded one by one and stored by storePairs(). The stage buffers are the stepper's own, sized
-/// by reset(): nothing is allocated per step.
+/// RK4 on a state of N ≤ 4 components: rk4Arithmetic (step_kernel.h), the same arithmetic as the
+/// Eigen expressions of RungeKutta4::step, operation for operation (so bit for bit the same
+/// steps), on components loaded one by one and stored by storePairs(). The stage buffers are the
+/// stepper's own, sized by reset(): nothing is allocated per step.
 template <int N>
 StepCode rungeKutta4Small(Evaluator &f, double t, const Vector &x, double h, Vector &x1, Vector &k1, Vector &k2,
                           Vector &k3, Vector &k4, Vector &stage)
 {
-    const double half = 0.5 * h, sixth = h / 6.0;
-    const double *x0 = x.data();
-    double *s = stage.data();
-    const double *a = k1.data(), *b = k2.data(), *c = k3.data(), *d = k4.data();
-    f.f(t, x, k1);
-    storePairs<N>(s, [&](int i) { return x0[i] + half * a[i]; });
-    f.f(t + half, stage, k2);
-    storePairs<N>(s, [&](int i) { return x0[i] + half * b[i]; });
-    f.f(t + half, stage, k3);
-    storePairs<N>(s, [&](int i) { return x0[i] + h * c[i]; });
-    f.f(t + h, stage, k4);
     x1.resize(N);
-    double *out = x1.data();
-    storePairs<N>(out, [&](int i) { return x0[i] + sixth * (((a[i] + 2.0 * b[i]) + 2.0 * c[i]) + d[i]); });
+    Vector *const k[] = {&k1, &k2, &k3, &k4};
+    const auto eval = [&](int i, double ti) { f.f(ti, i == 0 ? x : stage, *k[i]); };
+    const auto store = [](double *out, auto value) { storePairs<N>(out, value); };
+    rk4Arithmetic<N>(eval, store, t, x.data(), h, x1.data(), k1.data(), k2.data(), k3.data(), k4.data(),
+                     stage.data());
     return finiteN<N>(x1) ? StepCode::Ok : StepCode::NonFinite;
 }
 
@@ -251,8 +244,25 @@ void RungeKutta4::reset(int n)
     m_stage.resize(n);
 }
 
+std::int64_t RungeKutta4::gridSteps(Evaluator &f, double origin, double h, std::int64_t first, std::int64_t count,
+                                    Vector &x)
+{
+    const StepKernel *kernel = f.kernel();
+    if (kernel == nullptr)
+        return 0;
+    const std::int64_t done = kernel->rk4Steps(origin, h, first, count, x.data());
+    f.countEvaluations(4 * done);
+    return done;
+}
+
 StepCode RungeKutta4::step(Evaluator &f, double t, const Vector &x, double h, Vector &x1, Vector *)
 {
+    if (const StepKernel *kernel = f.kernel()) {
+        x1.resize(x.size());
+        kernel->rk4Step(t, x.data(), h, x1.data());
+        f.countEvaluations(4);
+        return finiteState(x1) ? StepCode::Ok : StepCode::NonFinite;
+    }
     switch (x.size()) {
     case 1: return rungeKutta4Small<1>(f, t, x, h, x1, m_k1, m_k2, m_k3, m_k4, m_stage);
     case 2: return rungeKutta4Small<2>(f, t, x, h, x1, m_k1, m_k2, m_k3, m_k4, m_stage);
@@ -268,7 +278,8 @@ StepCode RungeKutta4::step(Evaluator &f, double t, const Vector &x, double h, Ve
     f.f(t + half, m_stage, m_k3);
     m_stage = x + h * m_k3;
     f.f(t + h, m_stage, m_k4);
-    x1 = x + (h / 6.0) * (m_k1 + 2.0 * m_k2 + 2.0 * m_k3 + m_k4);
+    const double sixth = h / 6.0, third = h / 3.0;
+    x1 = x + sixth * m_k1 + third * m_k2 + third * m_k3 + sixth * m_k4;
     return allFinite(x1) ? StepCode::Ok : StepCode::NonFinite;
 }
 

@@ -40,7 +40,7 @@ double differenceFloor(const Tolerance &tolerance)
 }
 
 Evaluator::Evaluator(const System &system, RunStats &stats)
-    : m_system(system), m_stats(stats), m_n(system.dimension())
+    : m_system(system), m_stats(stats), m_n(system.dimension()), m_kernel(system.stepKernel())
 {
 }
 

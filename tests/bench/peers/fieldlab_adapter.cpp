@@ -1,13 +1,16 @@
-// FieldLab's side: the problem's shared f and J behind a thin System wrapper (one virtual call per
-// evaluation, as a compiled preset costs), solved through integrate() as the application and the
-// CLI do, and for RK4 also through the bare stepper loop (what a step costs without integrate()'s
-// output and bookkeeping).
+// FieldLab's side: the problem's compiled preset (the field the application and the CLI run, its f
+// checked against the shared one by checkPresets()), solved through integrate() as they do, and for
+// RK4 also through the bare stepper loop (what a step costs without integrate()'s output and
+// bookkeeping). The shared f behind a thin System wrapper (one virtual call per evaluation, no
+// compiled steps) is measured beside them for the explicit methods: what a field without
+// System::stepKernel costs.
 
 #include "contestants.h"
 
 #include "fieldlab/evaluator.h"
 #include "fieldlab/integrator.h"
 #include "fieldlab/methods.h"
+#include "fieldlab/presets.h"
 
 #include <memory>
 
@@ -28,7 +31,7 @@ public:
     std::unique_ptr<System> clone() const override { return std::make_unique<SharedSystem>(); }
 };
 
-/// Keeps the last sample only: what a caller that wants y(t1) needs from integrate().
+/// Keeps the last sample: y(t1), of the run's two frames at t0 and t1.
 struct LastSample final : Observer {
     Vector last;
     void onSample(double, const Vector &x) override { last = x; }
@@ -48,10 +51,25 @@ Outcome outcomeOf(const RunResult &result, const Vector &y)
     return o;
 }
 
+/// The problem's compiled preset, built once.
 template <class P>
-Outcome solveIntegrate(const std::string &method, const Setting &s)
+const System &presetOf()
+{
+    static const std::unique_ptr<System> preset = makePreset(P::info().name, P::info().presetValues);
+    return *preset;
+}
+
+/// The shared f behind a wrapper, built once.
+template <class P>
+const System &wrapperOf()
 {
     static const SharedSystem<P> system;
+    return system;
+}
+
+template <class P>
+Outcome solveIntegrate(const System &system, const std::string &method, const Setting &s)
+{
     const ProblemInfo &info = P::info();
     SolverDef def;
     def.method = method;
@@ -66,8 +84,11 @@ Outcome solveIntegrate(const std::string &method, const Setting &s)
     InitialValueProblem ivp;
     ivp.t1 = info.t1;
     ivp.x0 = Eigen::Map<const Vector>(info.y0.data(), P::n);
+    // y(t1) only, as Boost's integrate_n_steps and integrate_adaptive without an observer give it:
+    // frames at t0 and t1 (a frame on a step end is that end, not an interpolation).
     OutputDef output;
-    output.kind = OutputDef::Kind::EveryStep;
+    output.kind = OutputDef::Kind::Frames;
+    output.frameInterval = info.t1;
     LastSample observer;
     const RunResult result = integrate(system, def, ivp, output, observer);
     return outcomeOf(result, observer.last);
@@ -75,9 +96,8 @@ Outcome solveIntegrate(const std::string &method, const Setting &s)
 
 /// RK4 without integrate(): makeStepper, an Evaluator and step()/accept() over the same steps.
 template <class P>
-Outcome solveRk4Loop(const Setting &s)
+Outcome solveRk4Loop(const System &system, const Setting &s)
 {
-    static const SharedSystem<P> system;
     const ProblemInfo &info = P::info();
     const std::unique_ptr<Stepper> stepper = makeStepper("rk4");
     RunResult result;
@@ -108,11 +128,15 @@ std::vector<Contestant> contestantsFor()
         list.push_back({"FieldLab", std::move(method), std::move(path), kind, true, solve});
     };
     if (!info.stiff) {
-        add("rk4", "integrate()", RunKind::FixedStep, [](const Setting &s) { return solveIntegrate<P>("rk4", s); });
-        add("rk4", "stepper loop", RunKind::FixedStep, [](const Setting &s) { return solveRk4Loop<P>(s); });
-        add("dopri5", "integrate()", RunKind::Adaptive, [](const Setting &s) { return solveIntegrate<P>("dopri5", s); });
+        add("rk4", "integrate()", RunKind::FixedStep, [](const Setting &s) { return solveIntegrate<P>(presetOf<P>(), "rk4", s); });
+        add("rk4", "stepper loop", RunKind::FixedStep, [](const Setting &s) { return solveRk4Loop<P>(presetOf<P>(), s); });
+        add("rk4", "integrate(), no kernel", RunKind::FixedStep,
+            [](const Setting &s) { return solveIntegrate<P>(wrapperOf<P>(), "rk4", s); });
+        add("dopri5", "integrate()", RunKind::Adaptive, [](const Setting &s) { return solveIntegrate<P>(presetOf<P>(), "dopri5", s); });
+        add("dopri5", "integrate(), no kernel", RunKind::Adaptive,
+            [](const Setting &s) { return solveIntegrate<P>(wrapperOf<P>(), "dopri5", s); });
     } else {
-        add("radau5", "integrate()", RunKind::Stiff, [](const Setting &s) { return solveIntegrate<P>("radau5", s); });
+        add("radau5", "integrate()", RunKind::Stiff, [](const Setting &s) { return solveIntegrate<P>(presetOf<P>(), "radau5", s); });
     }
     return list;
 }

@@ -66,7 +66,7 @@ const ProblemInfo &Rotation::info()
         i.id = ProblemId::Rotation;
         i.name = "rotation";
         i.description = "(−y, x) from (1, 0) over one period t = 2π";
-        i.presetValues = {{"omega", 1.0}};
+        i.presetValues = {{"omega", Rotation::omega}};
         i.y0 = {1, 0};
         i.t1 = 2 * std::numbers::pi;
         i.errorName = "max |y − exact|";

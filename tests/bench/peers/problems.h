@@ -62,16 +62,20 @@ struct ProblemInfo {
 
 struct Rotation {
     static constexpr int n = 2;
+    /// ω = 1, a value at run time as the preset's parameter is: every solver computes the same f,
+    /// (−ωy, ωx), products included (a constant folded into one solver's f would leave it two
+    /// multiplications a step short on the critical path).
+    static inline double omega = 1.0;
     static void rhs(double, const double *y, double *dy)
     {
-        dy[0] = -y[1];
-        dy[1] = y[0];
+        dy[0] = -omega * y[1];
+        dy[1] = omega * y[0];
     }
     static void jacobian(double, const double *, JacobianView J)
     {
         J(0, 0) = 0;
-        J(0, 1) = -1;
-        J(1, 0) = 1;
+        J(0, 1) = -omega;
+        J(1, 0) = omega;
         J(1, 1) = 0;
     }
     static const ProblemInfo &info();

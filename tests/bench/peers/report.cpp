@@ -298,8 +298,9 @@ void printTargets(std::ostream &out, const std::vector<ProblemResults> &all)
         const Measurement *boost = find(all, "rotation", "Boost.Odeint", "runge_kutta4", "", s);
         const Measurement *flIntegrate = find(all, "rotation", "FieldLab", "rk4", "integrate()", s);
         const Measurement *flLoop = find(all, "rotation", "FieldLab", "rk4", "stepper loop", s);
+        const Measurement *flNoKernel = find(all, "rotation", "FieldLab", "rk4", "integrate(), no kernel", s);
         const Measurement *gsl = find(all, "rotation", "GSL", "rk4", "", s);
-        for (const Measurement *m : {boost, flIntegrate, flLoop, gsl}) {
+        for (const Measurement *m : {boost, flIntegrate, flLoop, flNoKernel, gsl}) {
             if (!ok(m))
                 continue;
             const double steps = double(m->outcome.accepted);
@@ -308,13 +309,14 @@ void printTargets(std::ostream &out, const std::vector<ProblemResults> &all)
                 << (m == boost ? "about 10 ns a step" : "") << " |\n";
         }
         if (ok(boost) && ok(flIntegrate) && ok(flLoop)) {
-            out << "\nFieldLab at or below Boost.Odeint: through integrate() "
-                << verdict(flIntegrate->wallSeconds <= boost->wallSeconds) << " ("
-                << fixed3(flIntegrate->wallSeconds / boost->wallSeconds) << "× in wall time, "
-                << fixed3(flIntegrate->cpuSeconds / boost->cpuSeconds) << "× in CPU time), the stepper loop "
-                << verdict(flLoop->wallSeconds <= boost->wallSeconds) << " ("
-                << fixed3(flLoop->wallSeconds / boost->wallSeconds) << "×, "
-                << fixed3(flLoop->cpuSeconds / boost->cpuSeconds) << "×).\n";
+            // CPU time: on a shared machine the wall clock counts the other processes' turns too.
+            out << "\nFieldLab at or below Boost.Odeint in CPU time: through integrate() "
+                << verdict(flIntegrate->cpuSeconds <= boost->cpuSeconds) << " ("
+                << fixed3(flIntegrate->cpuSeconds / boost->cpuSeconds) << "× in CPU time, "
+                << fixed3(flIntegrate->wallSeconds / boost->wallSeconds) << "× in wall time), the stepper loop "
+                << verdict(flLoop->cpuSeconds <= boost->cpuSeconds) << " ("
+                << fixed3(flLoop->cpuSeconds / boost->cpuSeconds) << "×, "
+                << fixed3(flLoop->wallSeconds / boost->wallSeconds) << "×).\n";
         }
     }
 

@@ -74,6 +74,13 @@ public:
         return tryAdaptive(f, t, x, h, hTry, clipped, x1);
     }
 
+    /// Whole fixed steps on the grid in one call (Stepper::gridSteps); 0 for an adaptive method,
+    /// or a fixed one that cannot.
+    std::int64_t gridSteps(Evaluator &f, double origin, double h, std::int64_t first, std::int64_t count, Vector &x)
+    {
+        return m_fixed ? m_fixed->gridSteps(f, origin, h, first, count, x) : 0;
+    }
+
 private:
     StepAttempt tryAdaptive(Evaluator &f, double t, const Vector &x, double h, double hTry, bool clipped, Vector &x1)
     {

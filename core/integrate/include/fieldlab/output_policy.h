@@ -21,6 +21,10 @@ public:
 
     /// The sample at t0: the first frame, or the first step end.
     void start(double t0, const Vector &x0);
+    /// Whether the end of every step is given (EveryStep, StepsAndFrames).
+    bool keepsStepEnds() const { return m_steps; }
+    /// Whether frames are given (Frames, StepsAndFrames).
+    bool hasFrames() const { return m_sampler != nullptr; }
     /// Whether a step must not pass the next frame (FrameMode::Clamp).
     bool clampsToFrames() const { return m_clamp; }
     /// The next frame time not yet given (only with frames).

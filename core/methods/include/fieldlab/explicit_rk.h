@@ -68,7 +68,7 @@ private:
     Vector m_stage, m_sum;
 };
 
-/// Classical Runge–Kutta, X1 = X0 + h/6 (k1 + 2k2 + 2k3 + k4): its tableau's steps written out,
+/// Classical Runge–Kutta, X1 = X0 + h/6 k1 + h/3 k2 + h/3 k3 + h/6 k4: its tableau's steps written out,
 /// with a path for states of at most 4 components that avoids store-forwarding stalls (the
 /// explorer's 2-D fields; explicit_rk.cpp).
 class RungeKutta4 final : public ExplicitRungeKutta {
@@ -76,6 +76,9 @@ public:
     using ExplicitRungeKutta::ExplicitRungeKutta;
     void reset(int n) override;
     StepCode step(Evaluator &f, double t, const Vector &x, double h, Vector &x1, Vector *err) override;
+    /// By the field's compiled steps when it has them (StepKernel::rk4Steps), else none.
+    std::int64_t gridSteps(Evaluator &f, double origin, double h, std::int64_t first, std::int64_t count,
+                           Vector &x) override;
 
 private:
     Vector m_k1, m_k2, m_k3, m_k4, m_stage;

@@ -53,6 +53,12 @@ public:
         m_system.evaluate(t, x, dxdt);
     }
 
+    /// The system's compiled steps (System::stepKernel), or null; a stepper that takes them counts
+    /// their evaluations with countEvaluations().
+    const StepKernel *kernel() const { return m_kernel; }
+    /// k evaluations of f made by the kernel.
+    void countEvaluations(std::int64_t k) { m_stats.fEvals += k; }
+
     /// The forward-difference increment of component xj: δ = √ε · max(|xj|, floor) for the floor
     /// of a tolerance, δ = √(ε · max(10⁻⁵, |xj|)) for floor 0 (no tolerance).
     static double differenceIncrement(double xj, double floor = 0)
@@ -84,6 +90,7 @@ private:
     const System &m_system;
     RunStats &m_stats;
     int m_n;
+    const StepKernel *m_kernel;
     double m_differenceFloor = 0; // 0: no tolerance, RADAU5's increment
     Vector m_xPerturbed, m_fBase, m_fPerturbed;
 };

@@ -5,6 +5,8 @@
 #include "fieldlab/evaluator.h"
 #include "fieldlab/method_info.h"
 
+#include <cstdint>
+
 namespace fieldlab {
 
 /// How a single step ended.
@@ -35,6 +37,22 @@ public:
 
     /// The last step() is kept and the next one starts from its end.
     virtual void accept() {}
+
+    /// Steps of h in place on x, step i from t = origin + (first + i)·h for i < count, each as
+    /// step() and accept() would make it, when the method can make them in one call (a field's
+    /// compiled steps: System::stepKernel); stops before a step whose end is not finite. Returns
+    /// the steps made: 0 when it cannot, and the loop steps one by one.
+    virtual std::int64_t gridSteps(Evaluator &f, double origin, double h, std::int64_t first, std::int64_t count,
+                                   Vector &x)
+    {
+        (void)f;
+        (void)origin;
+        (void)h;
+        (void)first;
+        (void)count;
+        (void)x;
+        return 0;
+    }
 
     /// fx = f(t, x) is already known, x being the state the next step starts from (the loop's
     /// initial-step estimate evaluated it): an FSAL method takes it as its first stage instead

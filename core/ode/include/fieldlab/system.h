@@ -9,6 +9,8 @@
 
 namespace fieldlab {
 
+class StepKernel;
+
 /// A first-order system dX/dt = f(X, t) of fixed dimension n.
 ///
 /// f must be a pure function of its arguments (METHODS.md §2, programming note): multi-stage
@@ -54,6 +56,10 @@ public:
 
     /// Names of the state components, e.g. {"x", "y"}; used for CSV headers and the UI.
     virtual std::vector<std::string> variableNames() const;
+
+    /// The field's own compiled steps (step_kernel.h), or null: a preset compiled for its state size
+    /// offers them, and the explicit methods then make one call a step instead of one an evaluation.
+    virtual const StepKernel *stepKernel() const { return nullptr; }
 
     /// An independent copy, safe to use on another thread.
     virtual std::unique_ptr<System> clone() const = 0;

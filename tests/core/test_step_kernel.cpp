@@ -1,0 +1,157 @@
+// A preset's compiled steps (System::stepKernel) are the general steppers' steps: every preset
+// that offers them, run with and without them (the same f behind a System that offers none), gives
+// the same run bit for bit — samples, counts, status and message — whatever the output asks for:
+// every step (one kernel call a step), frames only (runs of whole steps between frames, one call
+// each), the ends only (one run), backward, and a run that diverges on the way.
+
+#include "run_comparison.h"
+#include "support.h"
+
+#include "fieldlab/presets.h"
+#include "fieldlab/step_kernel.h"
+
+#include <QTest>
+
+namespace fieldlab {
+
+using namespace fieldlab::testing;
+
+namespace {
+
+Outcome run(const System &system, const SolverDef &def, const InitialValueProblem &ivp, const OutputDef &output)
+{
+    Outcome out;
+    out.result = integrate(system, def, ivp, output, out.trajectory);
+    return out;
+}
+
+OutputDef outputOf(const QString &kind, double span)
+{
+    OutputDef output;
+    if (kind == QLatin1String("every step")) {
+        output.kind = OutputDef::Kind::EveryStep;
+    } else if (kind == QLatin1String("frames")) {
+        output.kind = OutputDef::Kind::Frames;
+        output.frameInterval = std::abs(span) / 37; // frames off the step grid, inside steps
+    } else if (kind == QLatin1String("clamped frames")) {
+        output.kind = OutputDef::Kind::Frames;
+        output.frameInterval = std::abs(span) / 37;
+        output.frameMode = FrameMode::Clamp; // steps cut at every frame: the grid restarts there
+    } else {
+        output.kind = OutputDef::Kind::Frames;
+        output.frameInterval = std::abs(span); // t0 and t1 only
+    }
+    return output;
+}
+
+} // namespace
+
+class TestStepKernel : public QObject {
+    Q_OBJECT
+
+private slots:
+    /// The presets of two, three and four components compile their steps; a field of any size
+    /// (linear() beyond the plane) does not need to.
+    void presetsOfFixedSizeHaveThem_data()
+    {
+        QTest::addColumn<QString>("preset");
+        for (const char *name : {"rotation", "harmonic", "pendulum", "van-der-pol", "arenstorf", "robertson",
+                                 "lotka-volterra", "brusselator", "stiff-drift"})
+            QTest::newRow(name) << name;
+    }
+    void presetsOfFixedSizeHaveThem()
+    {
+        QFETCH(QString, preset);
+        QVERIFY(makePreset(preset.toStdString())->stepKernel() != nullptr);
+    }
+
+    void sameRunsWithAndWithout_data()
+    {
+        QTest::addColumn<QString>("preset");
+        QTest::addColumn<QString>("output");
+        QTest::addColumn<double>("h");
+        QTest::addColumn<double>("t1");
+        int kernels = 0;
+        for (const PresetInfo &info : presetCatalog()) {
+            if (makePreset(info.name)->stepKernel() == nullptr)
+                continue;
+            ++kernels;
+            for (const char *output : {"every step", "frames", "clamped frames", "ends"}) {
+                // h does not divide the span: the last step is clipped to land on t1.
+                QTest::addRow("%s, %s", info.name.c_str(), output) << QString::fromStdString(info.name) << output
+                                                                   << info.t1 / 997.3 << info.t1;
+                QTest::addRow("%s, %s, backward", info.name.c_str(), output)
+                    << QString::fromStdString(info.name) << output << -info.t1 / 501.7 << -info.t1;
+            }
+        }
+        QVERIFY(kernels >= 9);
+        // hλ = −10 per step: RK4's |R| ≈ 291, the state overflows after some 125 steps.
+        for (const char *output : {"every step", "frames", "ends"})
+            QTest::addRow("stiff-drift diverging, %s", output) << "stiff-drift" << output << 0.01 << 10.0;
+    }
+    void sameRunsWithAndWithout()
+    {
+        QFETCH(QString, preset);
+        QFETCH(QString, output);
+        QFETCH(double, h);
+        QFETCH(double, t1);
+        const std::unique_ptr<System> field = makePreset(preset.toStdString());
+        const WithoutKernel plain(*field);
+        QVERIFY(plain.stepKernel() == nullptr);
+        const InitialValueProblem ivp{0.0, t1, presetX0(preset.toStdString())};
+        const SolverDef def = fixedDef(QStringLiteral("rk4"), std::abs(h));
+        const OutputDef out = outputOf(output, t1);
+        const Outcome compiled = run(*field, def, ivp, out);
+        const Outcome general = run(plain, def, ivp, out);
+        const QString diff = difference(general, compiled);
+        QVERIFY2(diff.isEmpty(), msg(diff));
+        // The stiff presets at a thousandth of their span are past RK4's limit and blow up, both
+        // ways alike (compared above); every other run reaches t1.
+        const bool stiff = preset == QLatin1String("robertson") || preset == QLatin1String("vdpol-testset") ||
+                           (preset == QLatin1String("stiff-drift") && (t1 < 0 || t1 == 10.0));
+        if (stiff) {
+            QCOMPARE(compiled.result.status, RunStatus::NonFinite);
+            QVERIFY(std::abs(compiled.result.tEnd) > 0 && std::abs(compiled.result.tEnd) < std::abs(t1));
+        } else {
+            QVERIFY2(compiled.result.status == RunStatus::Ok, msg(QString::fromStdString(compiled.result.message)));
+        }
+    }
+
+    /// rk4Steps is rk4Step applied count times, on the loop's grid t = origin + (first + i)·h.
+    void runOfStepsIsTheSteps()
+    {
+        const std::unique_ptr<System> field = makePreset("van-der-pol", {{"mu", 2.0}});
+        const StepKernel *kernel = field->stepKernel();
+        QVERIFY(kernel != nullptr);
+        const double origin = 0.3, h = 0.0123;
+        double one[2] = {2.0, 0.5}, run[2] = {2.0, 0.5}, next[2];
+        for (int i = 0; i < 100; ++i) {
+            kernel->rk4Step(origin + double(7 + i) * h, one, h, next);
+            one[0] = next[0];
+            one[1] = next[1];
+        }
+        QCOMPARE(kernel->rk4Steps(origin, h, 7, 100, run), std::int64_t(100));
+        QVERIFY(sameBits(one[0], run[0]) && sameBits(one[1], run[1]));
+    }
+
+    /// A run of steps stops before the first step whose end is not finite, the state left at
+    /// the last finite one.
+    void runStopsBeforeNonFinite()
+    {
+        const std::unique_ptr<System> field = makePreset("stiff-drift");
+        const StepKernel *kernel = field->stepKernel();
+        double x[2] = {0.0, 1.0};
+        const std::int64_t done = kernel->rk4Steps(0.0, 0.01, 0, 1000, x);
+        QVERIFY2(done > 50 && done < 1000, msg(QString::number(done)));
+        QVERIFY(std::isfinite(x[0]) && std::isfinite(x[1]));
+        QCOMPARE(x[0], 0.01 * double(done)); // x' = 1: exact for RK4
+        double next[2];
+        kernel->rk4Step(0.01 * double(done), x, 0.01, next);
+        QVERIFY(!std::isfinite(next[1]));
+    }
+};
+
+} // namespace fieldlab
+
+QTEST_APPLESS_MAIN(fieldlab::TestStepKernel)
+#include "test_step_kernel.moc"
