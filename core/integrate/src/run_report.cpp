@@ -3,6 +3,7 @@
 #include "fieldlab/methods.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -53,9 +54,11 @@ std::string formatNumber(double v)
 {
     if (std::isnan(v))
         return "nan"; // not "-nan": the sign of a NaN (sqrt(−1) sets it) means nothing to a reader
+    // printf's %.6g, which to_chars' general format with a precision is defined to give, without
+    // the locale and the format parsing: every run's message ("reached t = …") is formatted.
     char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.6g", v);
-    return buffer;
+    const auto end = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::general, 6).ptr;
+    return std::string(buffer, end);
 }
 
 RunStatus statusOf(StepCode code)
