@@ -2,7 +2,8 @@
 // that offers them, run with and without them (the same f behind a System that offers none), gives
 // the same run bit for bit — samples, counts, status and message — whatever the output asks for:
 // every step (one kernel call a step), frames only (runs of whole steps between frames, one call
-// each), the ends only (one run), backward, and a run that diverges on the way.
+// each), the ends only (one run), backward, and a run that diverges on the way; RK4 fixed, and
+// dopri5 fixed and adaptive (its attempts, rejections and FSAL stages).
 
 #include "run_comparison.h"
 #include "support.h"
@@ -71,23 +72,34 @@ private slots:
         QTest::addColumn<QString>("output");
         QTest::addColumn<double>("h");
         QTest::addColumn<double>("t1");
+        QTest::addColumn<QString>("method");
+        QTest::addColumn<bool>("adaptive");
         int kernels = 0;
         for (const PresetInfo &info : presetCatalog()) {
             if (makePreset(info.name)->stepKernel() == nullptr)
                 continue;
             ++kernels;
+            const QString name = QString::fromStdString(info.name);
             for (const char *output : {"every step", "frames", "clamped frames", "ends"}) {
-                // h does not divide the span: the last step is clipped to land on t1.
-                QTest::addRow("%s, %s", info.name.c_str(), output) << QString::fromStdString(info.name) << output
-                                                                   << info.t1 / 997.3 << info.t1;
-                QTest::addRow("%s, %s, backward", info.name.c_str(), output)
-                    << QString::fromStdString(info.name) << output << -info.t1 / 501.7 << -info.t1;
+                for (const char *method : {"rk4", "dopri5"}) {
+                    // h does not divide the span: the last step is clipped to land on t1.
+                    QTest::addRow("%s %s, %s", method, info.name.c_str(), output)
+                        << name << output << info.t1 / 997.3 << info.t1 << method << false;
+                    QTest::addRow("%s %s, %s, backward", method, info.name.c_str(), output)
+                        << name << output << -info.t1 / 501.7 << -info.t1 << method << false;
+                }
+                QTest::addRow("dopri5 adaptive %s, %s", info.name.c_str(), output)
+                    << name << output << 0.0 << info.t1 << "dopri5" << true;
+                QTest::addRow("dopri5 adaptive %s, %s, backward", info.name.c_str(), output)
+                    << name << output << 0.0 << -info.t1 << "dopri5" << true;
             }
         }
         QVERIFY(kernels >= 9);
-        // hλ = −10 per step: RK4's |R| ≈ 291, the state overflows after some 125 steps.
-        for (const char *output : {"every step", "frames", "ends"})
-            QTest::addRow("stiff-drift diverging, %s", output) << "stiff-drift" << output << 0.01 << 10.0;
+        // hλ = −10 per step: RK4's |R| ≈ 291 (dopri5's more), the state overflows on the way.
+        for (const char *method : {"rk4", "dopri5"})
+            for (const char *output : {"every step", "frames", "ends"})
+                QTest::addRow("%s stiff-drift diverging, %s", method, output)
+                    << "stiff-drift" << output << 0.01 << 10.0 << method << false;
     }
     void sameRunsWithAndWithout()
     {
@@ -95,11 +107,17 @@ private slots:
         QFETCH(QString, output);
         QFETCH(double, h);
         QFETCH(double, t1);
+        QFETCH(QString, method);
+        QFETCH(bool, adaptive);
         const std::unique_ptr<System> field = makePreset(preset.toStdString());
         const WithoutKernel plain(*field);
         QVERIFY(plain.stepKernel() == nullptr);
         const InitialValueProblem ivp{0.0, t1, presetX0(preset.toStdString())};
-        const SolverDef def = fixedDef(QStringLiteral("rk4"), std::abs(h));
+        SolverDef def = fixedDef(method, std::abs(h));
+        if (adaptive) {
+            def = adaptiveDef(method, Tolerance::mixed(1e-6, 1e-6));
+            def.maxSteps = 20000; // dopri5 on the stiff presets stops at it (max-steps), alike
+        }
         const OutputDef out = outputOf(output, t1);
         const Outcome compiled = run(*field, def, ivp, out);
         const Outcome general = run(plain, def, ivp, out);
@@ -109,7 +127,9 @@ private slots:
         // ways alike (compared above); every other run reaches t1.
         const bool stiff = preset == QLatin1String("robertson") || preset == QLatin1String("vdpol-testset") ||
                            (preset == QLatin1String("stiff-drift") && (t1 < 0 || t1 == 10.0));
-        if (stiff) {
+        if (stiff && adaptive) {
+            QVERIFY(compiled.result.stats.rejected > 0 || compiled.result.status != RunStatus::Ok);
+        } else if (stiff) {
             QCOMPARE(compiled.result.status, RunStatus::NonFinite);
             QVERIFY(std::abs(compiled.result.tEnd) > 0 && std::abs(compiled.result.tEnd) < std::abs(t1));
         } else {

@@ -1,5 +1,6 @@
 #include "fieldlab/embedded_rk.h"
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -9,6 +10,9 @@
 namespace fieldlab {
 
 namespace {
+
+/// The most stages a compiled pair has (DormandPrince54's 7).
+constexpr int kMaxCompiledStages = 8;
 
 /// Whether the next step starts at the instant the FSAL derivative was taken, to rounding: the
 /// loop puts fixed step i + 1 at t0 + (i + 1)·h, the stepper's own sum t + h may differ in the
@@ -79,7 +83,8 @@ ButcherTableau EmbeddedTableau::advancing() const
 // ---- The stepper ----------------------------------------------------------------------------
 
 EmbeddedRungeKutta::EmbeddedRungeKutta(const MethodInfo &info, const EmbeddedTableau &tableau)
-    : ExplicitRungeKutta(info, tableau.method), m_fsal(tableau.stages() - 1), m_error(addCombination(tableau.e))
+    : ExplicitRungeKutta(info, tableau.method), m_compiled(tableau.compiled), m_fsal(tableau.stages() - 1),
+      m_error(addCombination(tableau.e))
 {
     if (tableau.d.size() > 0)
         m_dense = addCombination(tableau.d);
@@ -102,13 +107,27 @@ StepCode EmbeddedRungeKutta::step(Evaluator &f, double t, const Vector &x, doubl
         f.f(t, x, stage(0));
     m_haveFsal = true; // stage(0) = f(x, t) stays valid for a retry from the same point
     m_tFsal = t;
-    evaluateStages(f, t, x, h, m_fsal);
-    combine(&x, h, solutionIndex(), x1);
-    if (!finiteState(x1))
-        return StepCode::NonFinite;
-    f.f(t + h, x1, stage(m_fsal));
-    if (err != nullptr)
-        combine(nullptr, h, m_error, *err);
+    if (const StepKernel *kernel = m_compiled != nullptr ? f.kernel() : nullptr) {
+        // The field's compiled attempt: the same stages, sums and FSAL stage in one call.
+        std::array<double *, kMaxCompiledStages> k{};
+        for (int i = 0; i <= m_fsal; ++i)
+            k[std::size_t(i)] = stage(i).data();
+        x1.resize(x.size());
+        if (err != nullptr)
+            err->resize(x.size());
+        const bool finite = (kernel->*m_compiled)(t, x.data(), h, k.data(), x1.data(), err ? err->data() : nullptr);
+        f.countEvaluations(finite ? m_fsal : m_fsal - 1);
+        if (!finite)
+            return StepCode::NonFinite;
+    } else {
+        evaluateStages(f, t, x, h, m_fsal);
+        combine(&x, h, solutionIndex(), x1);
+        if (!finiteState(x1))
+            return StepCode::NonFinite;
+        f.f(t + h, x1, stage(m_fsal));
+        if (err != nullptr)
+            combine(nullptr, h, m_error, *err);
+    }
     copyState(x, m_x0);
     copyState(x1, m_x1);
     m_h = h;

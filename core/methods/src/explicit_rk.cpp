@@ -155,30 +155,11 @@ void ExplicitRungeKutta::combineN(const Vector *x, double h, const Combination &
 template <int N, bool WithX>
 void ExplicitRungeKutta::combineSmall(const double *x, double h, const Combination &terms, double *out) const
 {
-    const std::size_t count = terms.stage.size();
     const double *w = terms.weight.data();
-    const auto k = [&](std::size_t m) { return m_k[std::size_t(terms.stage[m])].data(); };
-    // x[i] + v, or v alone: the same roundings as the Eigen expressions of combineN<0>.
-    const auto plusX = [&](int i, double v) {
-        if constexpr (WithX)
-            return x[i] + v;
-        else
-            return v;
-    };
-    if (count == 0) {
-        storePairs<N>(out, [&](int i) { return plusX(i, 0.0); });
-    } else if (count == 1) {
-        const double hw = h * w[0];
-        const double *k0 = k(0);
-        storePairs<N>(out, [&](int i) { return plusX(i, hw * k0[i]); });
-    } else {
-        storePairs<N>(out, [&](int i) {
-            double sum = w[0] * k(0)[i];
-            for (std::size_t m = 1; m < count; ++m)
-                sum += w[m] * k(m)[i];
-            return plusX(i, h * sum);
-        });
-    }
+    combineTerms<N, WithX>(
+        x, h, int(terms.stage.size()), [&](int m) { return w[m]; },
+        [&](int m) { return m_k[std::size_t(terms.stage[std::size_t(m)])].data(); }, out,
+        [](double *to, auto value) { storePairs<N>(to, value); });
 }
 
 template <int N>

@@ -1,4 +1,5 @@
 #include "fieldlab/method_registry.h"
+#include "fieldlab/dormand_prince.h"
 #include "fieldlab/embedded_rk.h"
 #include "fieldlab/explicit_rk.h"
 #include "fieldlab/implicit_one_stage.h"
@@ -72,18 +73,8 @@ EmbeddedTableau bogackiShampine32()
 /// extension D1…D7.
 EmbeddedTableau dormandPrince54()
 {
-    return embeddedTableau(
-        {{},
-         {1.0 / 5},
-         {3.0 / 40, 9.0 / 40},
-         {44.0 / 45, -56.0 / 15, 32.0 / 9},
-         {19372.0 / 6561, -25360.0 / 2187, 64448.0 / 6561, -212.0 / 729},
-         {9017.0 / 3168, -355.0 / 33, 46732.0 / 5247, 49.0 / 176, -5103.0 / 18656},
-         {35.0 / 384, 0, 500.0 / 1113, 125.0 / 192, -2187.0 / 6784, 11.0 / 84}},
-        {0, 1.0 / 5, 3.0 / 10, 4.0 / 5, 8.0 / 9, 1, 1},
-        {71.0 / 57600, 0, -71.0 / 16695, 71.0 / 1920, -17253.0 / 339200, 22.0 / 525, -1.0 / 40},
-        {-12715105075.0 / 11282082432, 0, 87487479700.0 / 32700410799, -10690763975.0 / 1880347072,
-         701980252875.0 / 199316789632, -1453857185.0 / 822651844, 69997945.0 / 29380423});
+    using P = DormandPrince54;
+    return embeddedTableau(P::a, P::c, P::e, P::d, &StepKernel::dopri5Step);
 }
 
 /// A one-stage implicit method X1 = X0 + h[(1 − b) f(X0, t0) + b f(X0 + c(X1 − X0), t0 + ch)],

@@ -2,11 +2,13 @@
 // Embedded Runge–Kutta pairs: the error estimate comes for free from shared stages (METHODS.md §3).
 
 #include "fieldlab/butcher_tableau.h"
+#include "fieldlab/step_kernel.h"
 #include "fieldlab/explicit_rk.h"
 #include "fieldlab/step_controller.h"
 #include "fieldlab/stepper.h"
 #include "fieldlab/tolerance.h"
 
+#include <array>
 #include <initializer_list>
 #include <memory>
 
@@ -21,6 +23,9 @@ struct EmbeddedTableau {
     /// s weights of the order-4 continuous extension's last term h Σ dᵢ kᵢ (Hairer's DOPRI5 D1…D7);
     /// empty: the cubic Hermite from the step's end derivatives, O(h³).
     Vector d;
+    /// The attempt a field's compiled steps make of this very pair (StepKernel::dopri5Step), or
+    /// null: the stages through the Evaluator only.
+    CompiledPairStep compiled = nullptr;
 
     int stages() const { return method.stages(); }
     bool empty() const { return method.empty(); }
@@ -33,6 +38,30 @@ struct EmbeddedTableau {
 /// e and dense-output weights d (empty: cubic Hermite); each list may be shorter than s (the rest is 0).
 EmbeddedTableau embeddedTableau(std::initializer_list<std::initializer_list<double>> a, std::initializer_list<double> c,
                                 std::initializer_list<double> e, std::initializer_list<double> d = {});
+
+/// The same from a table of S stages (DormandPrince54), with the compiled attempt of that pair.
+template <std::size_t S>
+EmbeddedTableau embeddedTableau(const std::array<std::array<double, S>, S> &a, const std::array<double, S> &c,
+                                const std::array<double, S> &e, const std::array<double, S> &d,
+                                CompiledPairStep compiled)
+{
+    EmbeddedTableau t;
+    const int s = int(S);
+    t.method.a = Matrix::Zero(s, s);
+    t.method.c = Vector::Zero(s);
+    t.e = Vector::Zero(s);
+    t.d = Vector::Zero(s);
+    for (int i = 0; i < s; ++i) {
+        for (int j = 0; j < s; ++j)
+            t.method.a(i, j) = a[std::size_t(i)][std::size_t(j)];
+        t.method.c[i] = c[std::size_t(i)];
+        t.e[i] = e[std::size_t(i)];
+        t.d[i] = d[std::size_t(i)];
+    }
+    t.method.b = t.method.a.row(s - 1).transpose(); // the FSAL stage is evaluated at X1 itself
+    t.compiled = compiled;
+    return t;
+}
 
 /// An embedded FSAL pair given by its tableau (Bogacki–Shampine 3(2), Dormand–Prince 5(4) as in
 /// Hairer's DOPRI5): X1 = X0 + h Σ bᵢ kᵢ with ExplicitRungeKutta's stages and combinations (its
@@ -53,6 +82,7 @@ public:
     void denseOutput(double theta, Vector &out) const override;
 
 private:
+    CompiledPairStep m_compiled; ///< the tableau's compiled attempt, or null
     int m_fsal;           ///< s − 1: the stage f(X1, t + h)
     int m_error;          ///< combine()'s index of e
     int m_dense = -1;     ///< combine()'s index of d; −1: cubic Hermite

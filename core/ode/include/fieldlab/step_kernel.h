@@ -3,9 +3,12 @@
 // state of compile-time size. One indirect call a step instead of one per evaluation, and the
 // stages stay in registers (the steppers reach it through System::stepKernel()).
 
+#include "fieldlab/dormand_prince.h"
+
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <utility>
 
 namespace fieldlab {
 
@@ -23,7 +26,68 @@ public:
     /// registers between them. Stops before a step whose end is not finite, x left at the last
     /// finite state; returns the steps made (4 evaluations each).
     virtual std::int64_t rk4Steps(double origin, double h, std::int64_t first, std::int64_t count, double *x) const = 0;
+
+    /// One attempt of the Dormand–Prince 5(4) pair (DormandPrince54) from (t, x), k[0] = f(t, x)
+    /// given (FSAL): the stages k[1] … k[5], x1 = x + h Σ bᵢkᵢ and, when x1 is finite, the FSAL stage
+    /// k[6] = f(t + h, x1) and (err not null) err = h Σ eᵢkᵢ. Each k[i] is n doubles. Returns whether
+    /// x1 is finite (5 evaluations if not, 6 if so).
+    virtual bool dopri5Step(double t, const double *x, double h, double *const *k, double *x1, double *err) const = 0;
 };
+
+/// An embedded pair's attempt by a field's compiled steps, as StepKernel::dopri5Step.
+using CompiledPairStep = bool (StepKernel::*)(double t, const double *x, double h, double *const *k, double *x1,
+                                              double *err) const;
+
+/// The non-zero terms of the first `upTo` weights of a row: what a combination sums.
+template <std::size_t S>
+struct WeightTerms {
+    int count = 0;
+    std::array<int, S> stage{};
+    std::array<double, S> weight{};
+};
+
+template <std::size_t S>
+constexpr WeightTerms<S> nonZeroTerms(const std::array<double, S> &w, int upTo)
+{
+    WeightTerms<S> terms;
+    for (int j = 0; j < upTo; ++j)
+        if (w[std::size_t(j)] != 0) {
+            terms.stage[std::size_t(terms.count)] = j;
+            terms.weight[std::size_t(terms.count)] = w[std::size_t(j)];
+            ++terms.count;
+        }
+    return terms;
+}
+
+/// out = x + h Σₘ wₘ kₘ over `count` terms (WithX false: without x), component by component with
+/// the explicit methods' roundings: no term x (+ 0); one term x + (h·w₀)·k₀ (Euler's and the
+/// midpoint rule's own arithmetic); several x + h·((w₀k₀ + w₁k₁) + …), left to right. weight(m)
+/// and stage(m) give term m's weight and stage; store(out, v) writes v(i) for i < N.
+template <int N, bool WithX, class Weight, class Stage, class Store>
+inline void combineTerms(const double *x, double h, int count, Weight &&weight, Stage &&stage, double *out,
+                         Store &&store)
+{
+    const auto plusX = [&](int i, double v) {
+        if constexpr (WithX)
+            return x[i] + v;
+        else
+            return v;
+    };
+    if (count == 0) {
+        store(out, [&](int i) { return plusX(i, 0.0); });
+    } else if (count == 1) {
+        const double hw = h * weight(0);
+        const double *k0 = stage(0);
+        store(out, [&](int i) { return plusX(i, hw * k0[i]); });
+    } else {
+        store(out, [&](int i) {
+            double sum = weight(0) * stage(0)[i];
+            for (int m = 1; m < count; ++m)
+                sum += weight(m) * stage(m)[i];
+            return plusX(i, h * sum);
+        });
+    }
+}
 
 /// Classical RK4 on N components: k₁ = f(t, x), k₂ = f(t + h/2, x + h/2·k₁), k₃ = f(t + h/2,
 /// x + h/2·k₂), k₄ = f(t + h, x + h·k₃), x₁ = (((x + h/6·k₁) + h/3·k₂) + h/3·k₃) + h/6·k₄,
@@ -85,15 +149,60 @@ public:
         return done;
     }
 
+    bool dopri5Step(double t, const double *x, double h, double *const *k, double *x1, double *err) const override
+    {
+        using P = DormandPrince54;
+        State in, stage{}, ks[P::stages]{}, out{};
+        for (int i = 0; i < N; ++i) {
+            in[std::size_t(i)] = x[i];
+            ks[0][std::size_t(i)] = k[0][i];
+        }
+        // x + h Σ wₘ kₘ (or without x) over a row's non-zero terms, a constant of the type: the
+        // loops unroll on the coefficients.
+        const auto combineRow = [&](auto row, auto withX, double *to) {
+            constexpr WeightTerms<P::stages> terms = decltype(row)::value;
+            const auto weight = [&](int m) { return terms.weight[std::size_t(m)]; };
+            const auto from = [&](int m) { return ks[std::size_t(terms.stage[std::size_t(m)])].data(); };
+            combineTerms<N, decltype(withX)::value>(in.data(), h, terms.count, weight, from, to, store);
+        };
+        using WithX = std::true_type;
+        // Stages 1 … 5 from their rows of A.
+        [&]<std::size_t... I>(std::index_sequence<I...>) {
+            ((combineRow(std::integral_constant<WeightTerms<P::stages>, nonZeroTerms(P::a[I + 1], int(I) + 1)>{},
+                         WithX{}, stage.data()),
+              m_field(t + P::c[I + 1] * h, stage, ks[I + 1])),
+             ...);
+        }(std::make_index_sequence<5>{});
+        // x1 by b, the FSAL stage's row.
+        combineRow(std::integral_constant<WeightTerms<P::stages>, nonZeroTerms(P::a[6], 6)>{}, WithX{}, out.data());
+        bool finite = true;
+        for (int i = 0; i < N; ++i)
+            finite = finite && std::isfinite(out[std::size_t(i)]);
+        if (finite) {
+            m_field(t + h, out, ks[6]);
+            if (err != nullptr)
+                combineRow(std::integral_constant<WeightTerms<P::stages>, nonZeroTerms(P::e, P::stages)>{}, std::false_type{},
+                           err);
+        }
+        for (int i = 0; i < N; ++i) {
+            x1[i] = out[std::size_t(i)];
+            for (int j = 1; j < (finite ? 7 : 6); ++j)
+                k[j][i] = ks[j][std::size_t(i)];
+        }
+        return finite;
+    }
+
 private:
+    /// Writes v(i), i < N, one by one: the kernels keep their stages in registers.
+    static constexpr auto store = [](double *to, auto value) {
+        for (int i = 0; i < N; ++i)
+            to[i] = value(i);
+    };
+
     State rk4(double t, const State &x, double h) const
     {
         State stage{}, k[4]{}, x1{}; // zeros the compiler drops: every entry is written before it is read
         const auto eval = [&](int i, double ti) { m_field(ti, i == 0 ? x : stage, k[i]); };
-        const auto store = [](double *out, auto value) {
-            for (int i = 0; i < N; ++i)
-                out[i] = value(i);
-        };
         rk4Arithmetic<N>(eval, store, t, x.data(), h, x1.data(), k[0].data(), k[1].data(), k[2].data(), k[3].data(),
                          stage.data());
         return x1;
