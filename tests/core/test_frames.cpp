@@ -3,6 +3,8 @@
 // the interpolants have the order theory gives them (the dense-output pitfall of §9); and a
 // backward run is the forward run of the time-reversed field; a frame stays within what its
 // step's ends say (monotone ends: their hull) on diverging, stiff and oscillating runs.
+// Geometric frames (a logarithmic time axis): t0, then t_first·r^k with a constant ratio up to t1
+// exactly; runs sample at them in every mode; bad settings are refused with the setting named.
 
 #include "support.h"
 
@@ -145,6 +147,147 @@ private slots:
             QVERIFY2(error <= global + chord, msg(QStringLiteral("frame at %1: error %2 > %3 + %4")
                                                       .arg(traj.times[k]).arg(error).arg(global).arg(chord)));
         }
+    }
+
+    void geometricFrameTimes_data()
+    {
+        QTest::addColumn<double>("t0");
+        QTest::addColumn<double>("first");
+        QTest::addColumn<double>("t1");
+        QTest::addColumn<int>("count");
+        QTest::newRow("Robertson: 1e-6 to 1e11, 20 a decade") << 0.0 << 1e-6 << 1e11 << 341;
+        QTest::newRow("t0 = 0.5, 1 to 1000") << 0.5 << 1.0 << 1e3 << 61;
+        QTest::newRow("two frames: first and t1") << 0.0 << 0.01 << 10.0 << 2;
+        QTest::newRow("a thousand frames over 3 to 7") << 2.0 << 3.0 << 7.0 << 1000;
+    }
+
+    void geometricFrameTimes()
+    {
+        QFETCH(double, t0);
+        QFETCH(double, first);
+        QFETCH(double, t1);
+        QFETCH(int, count);
+        const FrameTimes times = FrameTimes::geometric(t0, t1, first, count);
+        QCOMPARE(times.size(), std::int64_t(count) + 1);
+        QVERIFY(times.at(0) == t0);
+        QVERIFY2(times.at(1) == first, msg(QStringLiteral("first frame %1").arg(times.at(1), 0, 'g', 17)));
+        QVERIFY2(times.at(count) == t1, msg(QStringLiteral("last frame %1").arg(times.at(count), 0, 'g', 17)));
+        // r = (t1/t_first)^(1/(count − 1)), computed here apart from the code.
+        const double r = std::pow(t1 / first, 1.0 / (count - 1));
+        QVERIFY2(std::abs(times.ratio() / r - 1) <= 1e-12, msg(QStringLiteral("ratio %1, expected %2").arg(times.ratio()).arg(r)));
+        for (int k = 1; k < count; ++k) {
+            const double ratio = times.at(k + 1) / times.at(k);
+            QVERIFY2(std::abs(ratio / r - 1) <= 1e-12,
+                     msg(QStringLiteral("t_%1/t_%2 = %3, expected %4").arg(k + 1).arg(k).arg(ratio, 0, 'g', 17).arg(r, 0, 'g', 17)));
+        }
+        // Positions count frames: k at frame k, log-linear between them; timeAt is its inverse.
+        for (int k = 0; k <= count; ++k) {
+            QVERIFY2(std::abs(times.position(times.at(k)) - k) <= 1e-9,
+                     msg(QStringLiteral("position of frame %1: %2").arg(k).arg(times.position(times.at(k)), 0, 'g', 17)));
+            QVERIFY(times.timeAt(k) == times.at(k));
+        }
+        QCOMPARE(times.length(), double(count));
+        const double half = times.timeAt(count - 0.5); // halfway in log t between the last two frames
+        QVERIFY2(std::abs(half / std::sqrt(times.at(count - 1) * t1) - 1) <= 1e-12, msg(QString::number(half, 'g', 17)));
+    }
+
+    void uniformFrameTimesUnchanged()
+    {
+        // 0.3 to 2.05 every 0.1: t0 + kΔ for k = 0…17, then t1; positions in units of Δ.
+        const FrameTimes times = FrameTimes::uniform(0.3, 2.05, 0.1);
+        QCOMPARE(times.size(), std::int64_t(19));
+        for (int k = 0; k < 18; ++k)
+            QVERIFY(times.at(k) == 0.3 + double(k) * 0.1);
+        QVERIFY(times.at(18) == 2.05);
+        QVERIFY(std::abs(times.length() - 17.5) <= 1e-12);
+        QVERIFY(std::abs(times.position(1.0) - 7) <= 1e-12);
+        QVERIFY(times.timeAt(times.length()) == 2.05);
+        QCOMPARE(times.ratio(), 1.0);
+    }
+
+    void runsSampleAtGeometricFrames_data()
+    {
+        QTest::addColumn<QString>("method");
+        QTest::addColumn<QString>("mode");
+        for (const char *method : {"rk4", "dopri5", "radau5"})
+            for (const char *mode : {"clamp", "linear", "hermite"})
+                QTest::newRow(qPrintable(QStringLiteral("%1 %2").arg(method, mode)))
+                    << QString::fromLatin1(method) << QString::fromLatin1(mode);
+    }
+
+    void runsSampleAtGeometricFrames()
+    {
+        // The oscillator from t0 = 0 with 60 frames from 0.01 to 20: every sample is a frame
+        // time of FrameTimes::geometric, bit for bit, and close to the solution there.
+        QFETCH(QString, method);
+        QFETCH(QString, mode);
+        const auto system = makePreset("harmonic");
+        const Vector x0 = vec({1.0, 0.0});
+        OutputDef output = frames(0, frameMode(mode));
+        output.frameSpacing = FrameSpacing::Geometric;
+        output.firstFrame = 0.01;
+        output.frameCount = 60;
+        Trajectory traj;
+        const RunResult result = run(*system, definition(method), 0, 20, x0, traj, output);
+        QVERIFY2(result.status == RunStatus::Ok, result.message.c_str());
+        const FrameTimes times = FrameTimes::geometric(0, 20, 0.01, 60);
+        QCOMPARE(std::int64_t(traj.size()), times.size());
+        // The method's global error over t ≤ 20 (RK4 at h = 0.07: ≈ 20 h⁴/120 = 4e-6; the pairs at
+        // 1e-8), plus for linear frames the chord's h²/8·max|x''| (= 1) of the longest step.
+        double chord = 0;
+        if (mode == QLatin1String("linear")) {
+            Trajectory steps;
+            run(*system, definition(method), 0, 20, x0, steps);
+            for (std::size_t i = 1; i < steps.size(); ++i)
+                chord = std::max(chord, std::pow(steps.times[i] - steps.times[i - 1], 2) / 8);
+        }
+        for (std::size_t k = 0; k < traj.size(); ++k) {
+            QVERIFY2(traj.times[k] == times.at(std::int64_t(k)),
+                     msg(QStringLiteral("sample %1 at %2, frame at %3").arg(k).arg(traj.times[k], 0, 'g', 17)
+                             .arg(times.at(std::int64_t(k)), 0, 'g', 17)));
+            const double error = (traj.state(k) - exact(*system, 0, x0, traj.times[k])).norm();
+            QVERIFY2(error <= 1e-5 + chord, msg(QStringLiteral("frame at %1: error %2 > 1e-5 + %3").arg(traj.times[k]).arg(error).arg(chord)));
+        }
+    }
+
+    void badGeometricFramesRefused_data()
+    {
+        QTest::addColumn<double>("t0");
+        QTest::addColumn<double>("t1");
+        QTest::addColumn<double>("first");
+        QTest::addColumn<int>("count");
+        QTest::addColumn<QString>("message");
+        QTest::newRow("t0 < 0") << -1.0 << 10.0 << 1.0 << 10 << "frames: geometric frames need 0 ≤ t0 < t1 (t0 = -1, t1 = 10)";
+        QTest::newRow("backward") << 10.0 << 1.0 << 2.0 << 10 << "frames: geometric frames need 0 ≤ t0 < t1 (t0 = 10, t1 = 1)";
+        QTest::newRow("first at t0") << 0.0 << 10.0 << 0.0 << 10
+                                     << "frames: the first geometric frame 0 must lie between t0 = 0 and t1 = 10";
+        QTest::newRow("first past t1") << 0.0 << 10.0 << 20.0 << 10
+                                       << "frames: the first geometric frame 20 must lie between t0 = 0 and t1 = 10";
+        QTest::newRow("one frame") << 0.0 << 10.0 << 1.0 << 1 << "frames: 1 geometric frames: from 2 to 1e+07";
+        QTest::newRow("frames that round together") << 0.0 << 1.000001 << 1.0 << 9000000
+                                                    << "frames: 9000000 geometric frames from the first to t1 are too many: their ratio would be 1 + 1.11111e-13 (at least 1 + 1e-9)";
+    }
+
+    void badGeometricFramesRefused()
+    {
+        QFETCH(double, t0);
+        QFETCH(double, t1);
+        QFETCH(double, first);
+        QFETCH(int, count);
+        QFETCH(QString, message);
+        OutputDef output = frames(0, FrameMode::Hermite);
+        output.frameSpacing = FrameSpacing::Geometric;
+        output.firstFrame = first;
+        output.frameCount = count;
+        const auto problem = validateFrames(t0, t1, output);
+        QVERIFY2(problem.has_value(), "accepted");
+        QVERIFY2(QString::fromStdString(*problem).startsWith(message), problem->c_str());
+        // integrate() refuses it the same way, before a first step.
+        const auto system = makePreset("harmonic");
+        Trajectory traj;
+        const RunResult result = run(*system, definition("rk4"), t0, t1, vec({1.0, 0.0}), traj, output);
+        QCOMPARE(int(result.status), int(RunStatus::InvalidInput));
+        QCOMPARE(traj.size(), std::size_t(0));
     }
 
     void interpolantOrder_data()

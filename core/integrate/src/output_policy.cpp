@@ -8,8 +8,15 @@ OutputPolicy::OutputPolicy(const OutputDef &def, double t0, double t1, Observer 
       m_clamp(def.kind != OutputDef::Kind::EveryStep && def.frameMode == FrameMode::Clamp)
 {
     if (def.kind != OutputDef::Kind::EveryStep)
-        m_sampler = std::make_unique<FrameSampler>(t0, t1, def.frameInterval, def.frameMode,
+        m_sampler = std::make_unique<FrameSampler>(frameTimes(def, t0, t1), def.frameMode,
                                                    [this](double t, const Vector &x) { emit(t, x); });
+}
+
+FrameTimes frameTimes(const OutputDef &output, double t0, double t1)
+{
+    if (output.frameSpacing == FrameSpacing::Geometric)
+        return FrameTimes::geometric(t0, t1, output.firstFrame, output.frameCount);
+    return FrameTimes::uniform(t0, t1, output.frameInterval);
 }
 
 void OutputPolicy::start(double t0, const Vector &x0)

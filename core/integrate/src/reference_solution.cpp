@@ -62,6 +62,37 @@ double largestNorm(const Trajectory &trajectory)
     return largest;
 }
 
+namespace {
+
+/// dopri5, or radau5 where it cannot finish, at tolerance, sampled at output's frames.
+ReferenceSolution solvedReference(const System &system, const InitialValueProblem &ivp, OutputDef output,
+                                  RunControl *control, double tolerance)
+{
+    ReferenceSolution reference;
+    output.kind = OutputDef::Kind::Frames;
+    output.frameMode = FrameMode::Hermite;
+    for (const char *method : {"dopri5", "radau5"}) {
+        SolverDef def;
+        def.method = method;
+        def.adaptive = true;
+        def.h = 0;
+        def.tolerance = Tolerance::mixed(tolerance, tolerance);
+        // The explicit try is bounded so that a stiff problem falls through to radau5 quickly.
+        def.maxSteps = def.method == "dopri5" ? 200000 : 1000000;
+        Trajectory trajectory;
+        const RunResult result = integrate(system, def, ivp, output, trajectory, control);
+        reference.trajectory = std::move(trajectory);
+        reference.source = std::string(method) + " at " + toleranceText(tolerance);
+        reference.tolerance = tolerance;
+        reference.ok = result.status == RunStatus::Ok;
+        if (reference.ok || result.status == RunStatus::Cancelled)
+            break;
+    }
+    return reference;
+}
+
+} // namespace
+
 ReferenceSolution referenceSolution(const System &system, const InitialValueProblem &ivp, double interval,
                                     RunControl *control, double tolerance)
 {
@@ -85,26 +116,26 @@ ReferenceSolution referenceSolution(const System &system, const InitialValueProb
         return reference;
     }
     OutputDef output;
-    output.kind = OutputDef::Kind::Frames;
     output.frameInterval = step;
-    output.frameMode = FrameMode::Hermite;
-    for (const char *method : {"dopri5", "radau5"}) {
-        SolverDef def;
-        def.method = method;
-        def.adaptive = true;
-        def.h = 0;
-        def.tolerance = Tolerance::mixed(tolerance, tolerance);
-        // The explicit try is bounded so that a stiff problem falls through to radau5 quickly.
-        def.maxSteps = def.method == "dopri5" ? 200000 : 1000000;
-        Trajectory trajectory;
-        const RunResult result = integrate(system, def, ivp, output, trajectory, control);
-        reference.trajectory = std::move(trajectory);
-        reference.source = std::string(method) + " at " + toleranceText(tolerance);
-        reference.tolerance = tolerance;
-        reference.ok = result.status == RunStatus::Ok;
-        if (reference.ok || result.status == RunStatus::Cancelled)
-            break;
+    return solvedReference(system, ivp, output, control, tolerance);
+}
+
+ReferenceSolution referenceSolution(const System &system, const InitialValueProblem &ivp, const OutputDef &frames,
+                                    RunControl *control, double tolerance)
+{
+    if (frames.frameSpacing == FrameSpacing::Uniform)
+        return referenceSolution(system, ivp, frames.frameInterval, control, tolerance);
+    if (!system.hasExactSolution())
+        return solvedReference(system, ivp, frames, control, tolerance);
+    ReferenceSolution reference;
+    const FrameTimes times = frameTimes(frames, ivp.t0, ivp.t1);
+    Vector x(system.dimension());
+    for (std::int64_t k = 0; k < times.size(); ++k) {
+        system.exactSolution(ivp.t0, ivp.x0, times.at(k), x);
+        reference.trajectory.onSample(times.at(k), x);
     }
+    reference.source = "exact";
+    reference.ok = true;
     return reference;
 }
 

@@ -16,6 +16,30 @@ constexpr double kMaxFrames = 1e7;
 
 using detail::formatNumber;
 
+namespace {
+
+std::optional<std::string> validateGeometricFrames(double t0, double t1, const OutputDef &output)
+{
+    const double first = output.firstFrame;
+    if (!(t0 >= 0) || !(t1 > t0))
+        return "frames: geometric frames need 0 ≤ t0 < t1 (t0 = " + formatNumber(t0) + ", t1 = " + formatNumber(t1) + ")";
+    if (!(first > t0 && first < t1))
+        return "frames: the first geometric frame " + formatNumber(first) + " must lie between t0 = " + formatNumber(t0) +
+               " and t1 = " + formatNumber(t1);
+    if (output.frameCount < 2 || double(output.frameCount) > kMaxFrames)
+        return "frames: " + std::to_string(output.frameCount) + " geometric frames: from 2 to " + formatNumber(kMaxFrames);
+    // The first gap t_first − t0 and each ratio r = t_{k+1}/t_k must leave the frames distinct doubles.
+    if (first - t0 < 4 * timeResolution(first))
+        return "frames: the first geometric frame " + formatNumber(first) + " is too close to t0 = " + formatNumber(t0);
+    const double growth = std::expm1(std::log(t1 / first) / double(output.frameCount - 1)); // r − 1
+    if (!(growth >= 1e-9))
+        return "frames: " + std::to_string(output.frameCount) + " geometric frames from the first to t1 are too many: " +
+               "their ratio would be 1 + " + formatNumber(growth) + " (at least 1 + 1e-9)";
+    return std::nullopt;
+}
+
+} // namespace
+
 double timeResolution(double t, double direction)
 {
     return std::abs(std::nextafter(t, direction * std::numeric_limits<double>::infinity()) - t);
@@ -38,6 +62,8 @@ std::optional<std::string> validateFrames(double t0, double t1, const OutputDef 
 {
     if (output.kind == OutputDef::Kind::EveryStep)
         return std::nullopt;
+    if (output.frameSpacing == FrameSpacing::Geometric)
+        return validateGeometricFrames(t0, t1, output);
     const double interval = output.frameInterval;
     if (!(std::isfinite(interval) && interval > 0))
         return std::string("frames: the frame interval must be a positive number");

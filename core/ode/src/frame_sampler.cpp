@@ -26,47 +26,110 @@ bool parseFrameMode(const std::string &text, FrameMode &mode)
     return false;
 }
 
-FrameSampler::FrameSampler(double t0, double t1, double interval, FrameMode mode, Emit emit)
-    : m_t0(t0), m_t1(t1), m_interval(std::abs(interval)), m_direction(t1 >= t0 ? 1.0 : -1.0),
-      m_mode(mode), m_emit(std::move(emit))
+FrameTimes FrameTimes::uniform(double t0, double t1, double interval)
 {
+    FrameTimes f;
+    f.m_t0 = t0;
+    f.m_t1 = t1;
+    f.m_direction = t1 >= t0 ? 1.0 : -1.0;
+    f.m_interval = std::abs(interval);
     const double span = std::abs(t1 - t0);
     // Regular frames t0 + kΔ, k = 0 … K, none past t1 (K is cut where rounding put t0 + KΔ there);
     // the last is replaced by t1 when it is within 1e-9 Δ of it, otherwise t1 follows it. So the
     // last frame is t1 exactly whatever Δ (10⁹ × the span included: K = 0, frames t0 and t1).
     // (At most 2^62, NaN and ∞ included, so that the conversion is defined for any interval;
     // integrate() allows 10⁷ frames.)
-    const double ratio = std::floor(span / m_interval);
+    const double ratio = std::floor(span / f.m_interval);
     auto k = ratio < 0x1p62 ? std::int64_t(ratio) : std::int64_t(1) << 62;
-    while (k > 0 && m_direction * (t1 - regularTime(k)) < 0)
+    while (k > 0 && f.m_direction * (t1 - f.regularTime(k)) < 0)
         --k;
-    const bool lastIsT1 = k > 0 && std::abs(t1 - regularTime(k)) <= 1e-9 * m_interval;
-    m_count = lastIsT1 ? k + 1 : k + 2;
+    const bool lastIsT1 = k > 0 && std::abs(t1 - f.regularTime(k)) <= 1e-9 * f.m_interval;
+    f.m_size = lastIsT1 ? k + 1 : k + 2;
+    return f;
 }
 
-double FrameSampler::regularTime(std::int64_t k) const { return m_t0 + m_direction * (double(k) * m_interval); }
+FrameTimes FrameTimes::geometric(double t0, double t1, double first, std::int64_t count)
+{
+    FrameTimes f;
+    f.m_spacing = FrameSpacing::Geometric;
+    f.m_t0 = t0;
+    f.m_t1 = t1;
+    // Settings validateFrames refuses give the two frames t0 and t1 rather than a division by 0.
+    const bool valid = count >= 2 && t0 >= 0 && first > t0 && t1 > first && std::isfinite(t1);
+    f.m_first = valid ? first : t1;
+    f.m_size = valid ? count + 1 : 2;
+    // log r = log(t1/t_first)/(count − 1): t_k = t_first·exp(k log r) keeps every ratio
+    // t_{k+1}/t_k equal to r within a few rounding errors, where r^k would carry r's own.
+    f.m_logRatio = valid ? std::log(t1 / first) / double(count - 1) : 0;
+    f.m_ratio = std::exp(f.m_logRatio);
+    return f;
+}
 
-double FrameSampler::frameTime(std::int64_t k) const
+double FrameTimes::regularTime(std::int64_t k) const { return m_t0 + m_direction * (double(k) * m_interval); }
+
+double FrameTimes::at(std::int64_t k) const
 {
     // The last frame is t1 exactly, whether it is a regular one or the extra one.
-    if (k >= m_count - 1)
+    if (k >= m_size - 1)
         return m_t1;
-    return regularTime(k);
+    if (m_spacing == FrameSpacing::Uniform)
+        return regularTime(k);
+    return k <= 0 ? m_t0 : timeAt(double(k));
+}
+
+double FrameTimes::length() const
+{
+    return m_spacing == FrameSpacing::Uniform ? std::abs(m_t1 - m_t0) / m_interval : double(m_size - 1);
+}
+
+double FrameTimes::position(double t) const
+{
+    double p = 0;
+    if (m_spacing == FrameSpacing::Uniform)
+        p = m_direction * (t - m_t0) / m_interval;
+    else if (t < m_first)
+        p = (t - m_t0) / (m_first - m_t0);
+    else
+        p = m_logRatio > 0 ? 1 + std::log(t / m_first) / m_logRatio : length();
+    return std::clamp(std::isnan(p) ? 0.0 : p, 0.0, length());
+}
+
+double FrameTimes::timeAt(double p) const
+{
+    if (!(p > 0))
+        return m_t0;
+    if (p >= length())
+        return m_t1;
+    if (m_spacing == FrameSpacing::Uniform)
+        return m_t0 + m_direction * (p * m_interval);
+    if (p < 1)
+        return m_t0 + p * (m_first - m_t0);
+    return m_first * std::exp((p - 1) * m_logRatio);
+}
+
+FrameSampler::FrameSampler(double t0, double t1, double interval, FrameMode mode, Emit emit)
+    : FrameSampler(FrameTimes::uniform(t0, t1, interval), mode, std::move(emit))
+{
+}
+
+FrameSampler::FrameSampler(FrameTimes times, FrameMode mode, Emit emit)
+    : m_times(times), m_direction(times.t1() >= times.t0() ? 1.0 : -1.0), m_mode(mode), m_emit(std::move(emit))
+{
 }
 
 void FrameSampler::start(const Vector &x0)
 {
     m_next = 0;
-    m_emit(m_t0, x0);
+    m_emit(m_times.t0(), x0);
     m_next = 1;
 }
 
 double FrameSampler::nextFrame() const
 {
-    return finished() ? m_direction * std::numeric_limits<double>::infinity() : frameTime(m_next);
+    return finished() ? m_direction * std::numeric_limits<double>::infinity() : m_times.at(m_next);
 }
 
-bool FrameSampler::finished() const { return m_next >= m_count; }
+bool FrameSampler::finished() const { return m_next >= m_times.size(); }
 
 void StepInterpolant::smooth(double theta, Vector &out)
 {
@@ -170,7 +233,7 @@ void FrameSampler::onStep(const StepSpan &span)
     const double slack = 1e-12 * std::abs(h);
     StepInterpolant interpolant(span);
     while (!finished()) {
-        const double tf = frameTime(m_next);
+        const double tf = m_times.at(m_next);
         // A frame past tB waits for the next step, however close: emitted now it would come
         // before the step end tB in the samples (StepsAndFrames) and break their time order.
         if (m_direction * (tf - span.tB) > 0)

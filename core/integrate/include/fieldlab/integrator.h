@@ -39,7 +39,10 @@ struct OutputDef {
         StepsAndFrames, ///< both, in time order: step ends, and frames inside long steps (for drawing)
     };
     Kind kind = Kind::EveryStep;
-    double frameInterval = 0.04;       ///< Δf of Frames, in units of t
+    FrameSpacing frameSpacing = FrameSpacing::Uniform;
+    double frameInterval = 0.04;       ///< Δf of uniform frames, in units of t
+    double firstFrame = 0;             ///< t_first of geometric frames (the one after t0), in units of t
+    std::int64_t frameCount = 0;       ///< geometric frames t_first·r^k from t_first to t1 (t0 not counted)
     FrameMode frameMode = FrameMode::Hermite;
     bool recordSteps = false;          ///< also report each attempt to Observer::onStep
 };
@@ -105,8 +108,12 @@ double timeResolution(double t, double direction = 1.0);
 std::optional<std::string> validateTimeSpan(double t0, double t1);
 
 /// Why output's frames cannot cover [t0, t1] ("frames: …": not positive, more than 10⁷ frames, or
-/// shorter than 4 × the resolution of t, where consecutive frame times would round together).
+/// shorter than 4 × the resolution of t, where consecutive frame times would round together;
+/// geometric frames: 0 ≤ t0 < t_first < t1, from 2 to 10⁷ frames, r − 1 ≥ 1e-9).
 std::optional<std::string> validateFrames(double t0, double t1, const OutputDef &output);
+
+/// The frame times of output's frames from t0 to t1 (FrameTimes::uniform or ::geometric).
+FrameTimes frameTimes(const OutputDef &output, double t0, double t1);
 
 /// Everything integrate() refuses as InvalidInput before the first step, with the same message:
 /// the solver settings (validateSolverDef), x0, the span and the frames.

@@ -1,6 +1,6 @@
 #pragma once
-// What a run gives its observer (METHODS.md §4): the end of every accepted step, the regular
-// frames, or both in time order.
+// What a run gives its observer (METHODS.md §4): the end of every accepted step, the frames
+// (uniform or geometric), or both in time order.
 
 #include "fieldlab/frame_sampler.h"
 #include "fieldlab/integrator.h"
@@ -14,7 +14,7 @@ namespace fieldlab {
 /// The output of one run, as OutputDef asks for it.
 class OutputPolicy {
 public:
-    /// Frames (when asked for) at t0 + kΔ up to t1; the samples go to observer.
+    /// Frames (when asked for) at frameTimes(def, t0, t1); the samples go to observer.
     OutputPolicy(const OutputDef &def, double t0, double t1, Observer &observer);
     OutputPolicy(const OutputPolicy &) = delete;
     OutputPolicy &operator=(const OutputPolicy &) = delete;

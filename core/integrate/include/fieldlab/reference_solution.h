@@ -31,6 +31,10 @@ struct ReferenceSolution {
 ReferenceSolution referenceSolution(const System &system, const InitialValueProblem &ivp, double interval,
                                     RunControl *control = nullptr, double tolerance = kReferenceTolerance);
 
+/// The same at frames' frame times (frameTimes: uniform at frames.frameInterval, or geometric).
+ReferenceSolution referenceSolution(const System &system, const InitialValueProblem &ivp, const OutputDef &frames,
+                                    RunControl *control = nullptr, double tolerance = kReferenceTolerance);
+
 /// A reference with its own error estimated, and the two looser solves the estimate came from.
 struct EstimatedReference {
     ReferenceSolution reference; ///< at the tolerance: what errors are measured against

@@ -1,5 +1,6 @@
 #pragma once
-// Output at animation frames t₀, t₀ + Δf, t₀ + 2Δf, … (METHODS.md §4).
+// Output at animation frames t₀, t₀ + Δf, t₀ + 2Δf, … or, on a logarithmic time axis, at
+// t₀ and geometric frames t_first·r^k (METHODS.md §4).
 
 #include "fieldlab/types.h"
 
@@ -16,6 +17,56 @@ enum class FrameMode {
 
 const char *frameModeName(FrameMode mode);
 bool parseFrameMode(const std::string &text, FrameMode &mode);
+
+/// How the frames of a run are spaced in time.
+enum class FrameSpacing {
+    Uniform,   ///< t₀ + kΔ up to t₁: equal steps in t
+    Geometric, ///< t₀, then t_first·r^k up to t₁: equal steps in log t (Robertson's 1e-6 to 1e11)
+};
+
+/// The frame times of one run, in order from t₀ to t₁ (both included): the one place they are
+/// computed, for the runs' output (FrameSampler), the window's animation clock and frame keys,
+/// and the command line.
+class FrameTimes {
+public:
+    /// t₀ + kΔ (Δ = |interval|, toward t₁), k = 0 … K, none past t₁, then t₁ (which replaces the
+    /// last when within 1e-9 Δ of it): the last frame is t₁ exactly whatever Δ.
+    static FrameTimes uniform(double t0, double t1, double interval);
+    /// t₀, then t_first·r^k, k = 0 … count − 1, r = (t₁/t_first)^(1/(count − 1)), the last t₁
+    /// exactly; needs 0 ≤ t₀ < t_first < t₁ and count ≥ 2 (validateFrames says so).
+    static FrameTimes geometric(double t0, double t1, double first, std::int64_t count);
+
+    /// Frames, t₀ and t₁ included.
+    std::int64_t size() const { return m_size; }
+    /// Frame k (0: t₀, size() − 1: t₁).
+    double at(std::int64_t k) const;
+    double t0() const { return m_t0; }
+    double t1() const { return m_t1; }
+    FrameSpacing spacing() const { return m_spacing; }
+    /// The ratio r = t_{k+1}/t_k of geometric frames (1 for uniform ones).
+    double ratio() const { return m_ratio; }
+
+    /// Where t is among the frames, 0 at t₀: k at frame k; between frames linear in t (uniform,
+    /// (t − t₀)/Δ, so that the last partial frame ends at length()), or in log t between
+    /// geometric frames (k + log(t/t_k)/log r), linear from t₀ to t_first. Clamped to [0, length()].
+    double position(double t) const;
+    /// The time at position p (position's inverse; clamped to t₀ … t₁).
+    double timeAt(double p) const;
+    /// position(t₁): |t₁ − t₀|/Δ uniform, count geometric.
+    double length() const;
+
+private:
+    FrameTimes() = default;
+    /// t₀ + kΔ in the direction of t₁.
+    double regularTime(std::int64_t k) const;
+
+    FrameSpacing m_spacing = FrameSpacing::Uniform;
+    double m_t0 = 0, m_t1 = 0, m_direction = 1;
+    double m_interval = 0;            ///< Δ, uniform
+    double m_first = 0, m_ratio = 1;  ///< t_first and r, geometric
+    double m_logRatio = 0;            ///< log r
+    std::int64_t m_size = 0;
+};
 
 /// The interpolants available on one step [tA, tB] for FrameSampler::onStep.
 struct StepSpan {
@@ -68,13 +119,15 @@ private:
     std::int64_t m_limited = 0;
 };
 
-/// Emits X at regular frame times from the steps of a run, in either direction.
+/// Emits X at the frame times from the steps of a run, in either direction.
 class FrameSampler {
 public:
     using Emit = std::function<void(double t, const Vector &x)>;
 
     /// Frames at t0 + kΔ (Δ = |interval|, direction of t1 − t0) up to t1 included.
     FrameSampler(double t0, double t1, double interval, FrameMode mode, Emit emit);
+    /// Frames at the given times.
+    FrameSampler(FrameTimes times, FrameMode mode, Emit emit);
 
     FrameMode mode() const { return m_mode; }
     /// The frame at t0.
@@ -89,15 +142,11 @@ public:
     std::int64_t limitedFrames() const { return m_limited; }
 
 private:
-    double frameTime(std::int64_t k) const;
-    /// t0 + kΔ in the direction of t1.
-    double regularTime(std::int64_t k) const;
-
-    double m_t0, m_t1, m_interval;
+    FrameTimes m_times;
     double m_direction;
     FrameMode m_mode;
     Emit m_emit;
-    std::int64_t m_next = 0, m_count = 0, m_limited = 0;
+    std::int64_t m_next = 0, m_limited = 0;
     Vector m_out;
 };
 
