@@ -164,6 +164,9 @@ inline std::string sceneDifference(const Scene &a, const Scene &b)
     d.number("time.t0", a.time.t0, b.time.t0);
     d.number("time.t1", a.time.t1, b.time.t1);
     d.number("time.frame", a.time.frame, b.time.frame);
+    d.integer("time.frames", int(a.time.frames), int(b.time.frames));
+    d.number("time.first_frame", a.time.firstFrame, b.time.firstFrame);
+    d.integer("time.frame_count", (long long)a.time.frameCount, (long long)b.time.frameCount);
     d.integer("integrators.size", (long long)a.integrators.size(), (long long)b.integrators.size());
     for (std::size_t i = 0; i < std::min(a.integrators.size(), b.integrators.size()); ++i)
         compareIntegrator(d, "integrators[" + std::to_string(i) + "]", a.integrators[i], b.integrators[i]);

@@ -303,6 +303,47 @@ void TestSceneErrors::refused_data()
     QTest::newRow("frames below the resolution of t")
         << preset(R"("time": {"t0": 1e17, "t1": 1.00000000000001e17, "frame": 1})") << d
         << "time.frame: the interval 1 is too short for times near 1e+17, whose resolution is 16 (at least 64)";
+    // Geometric frames (issue 13): each refusal names the key to change.
+    const auto geometric = [](const char *keys) {
+        return preset(QByteArray(R"("time": {"t1": 1e3, "frames": "geometric", )") + keys + "}");
+    };
+    QTest::newRow("time.frames unknown") << preset(R"("time": {"frames": "logarithmic"})") << d
+                                         << "time.frames: must be 'uniform' or 'geometric'";
+    QTest::newRow("time.frames a number") << preset(R"("time": {"frames": 2})") << d
+                                          << "time.frames: must be a string, not a number";
+    QTest::newRow("geometric without first_frame") << geometric(R"("frame_count": 10)") << d
+                                                   << "time.first_frame: is missing";
+    QTest::newRow("geometric without frame_count") << geometric(R"("first_frame": 0.001)") << d
+                                                   << "time.frame_count: is missing";
+    QTest::newRow("geometric with an interval") << geometric(R"("first_frame": 0.001, "frame_count": 10, "frame": 1)") << d
+                                                << "time.frame: not with geometric frames: they take time.first_frame and time.frame_count";
+    QTest::newRow("frame_count fractional") << geometric(R"("first_frame": 0.001, "frame_count": 10.5)") << d
+                                            << "time.frame_count: must be a whole number from 2 to 100000";
+    QTest::newRow("frame_count one") << geometric(R"("first_frame": 0.001, "frame_count": 1)") << d
+                                     << "time.frame_count: must be a whole number from 2 to 100000";
+    QTest::newRow("frame_count too many") << geometric(R"("first_frame": 0.001, "frame_count": 100001)") << d
+                                          << "time.frame_count: must be a whole number from 2 to 100000";
+    QTest::newRow("frame_count a string") << geometric(R"("first_frame": 0.001, "frame_count": "10")") << d
+                                          << "time.frame_count: must be a whole number from 2 to 100000";
+    QTest::newRow("first_frame zero") << geometric(R"("first_frame": 0, "frame_count": 10)") << d
+                                      << "time.first_frame: must be a positive number";
+    QTest::newRow("first_frame past t1") << geometric(R"("first_frame": 2000, "frame_count": 10)") << d
+                                         << "time.first_frame: must lie between t0 = 0 and t1 = 1000, got 2000";
+    QTest::newRow("first_frame before t0") << geometric(R"("t0": 5, "first_frame": 1, "frame_count": 10)") << d
+                                           << "time.first_frame: must lie between t0 = 5 and t1 = 1000, got 1";
+    QTest::newRow("geometric from t0 < 0") << geometric(R"("t0": -1, "first_frame": 1, "frame_count": 10)") << d
+                                           << "time.t0: geometric frames need t0 ≥ 0 (log t), got -1";
+    QTest::newRow("geometric backward in time") << preset(R"("time": {"t0": 10, "t1": 1, "frames": "geometric", "first_frame": 5, "frame_count": 10})") << d
+                                                << "time.t1: geometric frames run forward: t1 must exceed t0 = 10";
+    QTest::newRow("geometric both ways") << geometric(R"("first_frame": 1, "frame_count": 10, "direction": "both")") << d
+                                         << "time.frames: geometric frames run one way, forward: not with time.direction";
+    QTest::newRow("geometric frames that round together")
+        << preset(R"("time": {"t0": 0, "t1": 1.000001, "frames": "geometric", "first_frame": 1, "frame_count": 100000})") << d
+        << "time.frame_count: 100000 geometric frames from the first to t1 are too many: their ratio would be 1 + 1.00001e-11 (at least 1 + 1e-9)";
+    QTest::newRow("first_frame with uniform frames") << preset(R"("time": {"first_frame": 1})") << d
+                                                     << "time.first_frame: only with \"frames\": \"geometric\" (uniform frames take time.frame)";
+    QTest::newRow("frame_count with uniform frames") << preset(R"("time": {"frames": "uniform", "frame_count": 10})") << d
+                                                     << "time.frame_count: only with \"frames\": \"geometric\" (uniform frames take time.frame)";
 
     // --- Integrators ---------------------------------------------------------------------------------
     QTest::newRow("integrators[2].h negative")

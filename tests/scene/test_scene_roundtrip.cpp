@@ -383,6 +383,45 @@ private slots:
         QCOMPARE(int(parseScene(text).view.aspect), aspect);
     }
 
+    void framesWrittenOnlyWhenGeometric_data()
+    {
+        QTest::addColumn<bool>("geometric");
+        QTest::addColumn<QStringList>("keys"); // of "time", in the written order
+        QTest::newRow("uniform: written as before") << false << QStringList{"t0", "t1", "frame"};
+        QTest::newRow("geometric") << true << QStringList{"t0", "t1", "frames", "first_frame", "frame_count"};
+    }
+
+    /// A uniform scene is written as scenes were before geometric frames; geometric ones are
+    /// written with their keys and read back.
+    void framesWrittenOnlyWhenGeometric()
+    {
+        QFETCH(bool, geometric);
+        QFETCH(QStringList, keys);
+        Scene scene = defaultScene();
+        if (geometric) {
+            scene.time.frames = FrameSpacing::Geometric;
+            scene.time.firstFrame = 1e-3;
+            scene.time.frameCount = 120;
+        }
+        const std::string text = serializeScene(scene);
+        // The keys of the "time" object (it holds no nested object), in the order written.
+        const QString all = QString::fromStdString(text);
+        const qsizetype at = all.indexOf(QStringLiteral("\"time\""));
+        QVERIFY(at >= 0);
+        const qsizetype open = all.indexOf('{', at);
+        const QString time = all.mid(open + 1, all.indexOf('}', open) - open - 1);
+        QStringList written;
+        QRegularExpressionMatchIterator it = QRegularExpression(QStringLiteral("\"(\\w+)\"\\s*:")).globalMatch(time);
+        while (it.hasNext())
+            written.append(it.next().captured(1));
+        QCOMPARE(written, keys);
+        const Scene back = parseScene(text);
+        QCOMPARE(int(back.time.frames), int(scene.time.frames));
+        QCOMPARE(back.time.firstFrame, scene.time.firstFrame);
+        QCOMPARE(back.time.frameCount, scene.time.frameCount);
+        QCOMPARE(serializeScene(back), text);
+    }
+
     void equalScalesByScene_data()
     {
         QTest::addColumn<QByteArray>("text");

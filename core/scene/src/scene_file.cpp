@@ -197,17 +197,45 @@ OJson writeView(const ViewDef &view)
     return j;
 }
 
+/// "frames" of "time", and the keys that go with it: "frame" (uniform) or "first_frame" and
+/// "frame_count" (geometric).
+void readFrames(const Reader &r, const Json &v, TimeDef &time)
+{
+    if (const Json *frames = r.find(v, "frames")) {
+        const std::string f = r.string(*frames, "time.frames", 16);
+        if (f != "uniform" && f != "geometric")
+            throw SceneError("time.frames", "must be 'uniform' or 'geometric'");
+        time.frames = f == "geometric" ? FrameSpacing::Geometric : FrameSpacing::Uniform;
+    }
+    if (time.frames == FrameSpacing::Uniform) {
+        for (const char *key : {"first_frame", "frame_count"})
+            if (r.find(v, key) != nullptr)
+                throw SceneError(join("time", key), "only with \"frames\": \"geometric\" (uniform frames take time.frame)");
+        if (const Json *frame = r.find(v, "frame"))
+            time.frame = r.positive(*frame, "time.frame");
+        return;
+    }
+    if (r.find(v, "frame") != nullptr)
+        throw SceneError("time.frame", "not with geometric frames: they take time.first_frame and time.frame_count");
+    time.firstFrame = r.positive(r.require(v, "first_frame", "time"), "time.first_frame");
+    const Json &count = r.require(v, "frame_count", "time");
+    const double n = count.is_number() ? count.get<double>() : NAN;
+    if (!(n >= 2 && n <= kMaxGeometricFrames) || n != std::floor(n))
+        throw SceneError("time.frame_count", "must be a whole number from 2 to " +
+                                                 std::to_string(std::int64_t(kMaxGeometricFrames)));
+    time.frameCount = std::int64_t(n);
+}
+
 TimeDef readTime(const Reader &r, const Json &v)
 {
     TimeDef time;
     r.requireObject(v, "time");
-    r.allowKeys(v, "time", {"t0", "t1", "frame", "direction"});
+    r.allowKeys(v, "time", {"t0", "t1", "frame", "direction", "frames", "first_frame", "frame_count"});
     if (const Json *t0 = r.find(v, "t0"))
         time.t0 = r.number(*t0, "time.t0");
     if (const Json *t1 = r.find(v, "t1"))
         time.t1 = r.number(*t1, "time.t1");
-    if (const Json *frame = r.find(v, "frame"))
-        time.frame = r.positive(*frame, "time.frame");
+    readFrames(r, v, time);
     if (const Json *direction = r.find(v, "direction")) {
         const std::string d = r.string(*direction, "time.direction", 16);
         if (d != "one-way" && d != "both" && d != "backward")
@@ -224,7 +252,15 @@ TimeDef readTime(const Reader &r, const Json &v)
 
 OJson writeTime(const TimeDef &time)
 {
-    OJson j = {{"t0", time.t0}, {"t1", time.t1}, {"frame", time.frame}};
+    OJson j = {{"t0", time.t0}, {"t1", time.t1}};
+    // Geometric frames only when said, so that a uniform scene is written as before.
+    if (time.frames == FrameSpacing::Geometric) {
+        j["frames"] = "geometric";
+        j["first_frame"] = time.firstFrame;
+        j["frame_count"] = time.frameCount;
+    } else {
+        j["frame"] = time.frame;
+    }
     // Written only when it is not the default, so a one-way scene stays readable by older builds.
     if (time.direction == TimeDirection::Both)
         j["direction"] = "both";

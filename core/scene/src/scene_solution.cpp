@@ -13,12 +13,14 @@ Trajectory exactCurve(const System &field, const Scene &scene, const std::vector
     if (int(seed.size()) != field.dimension() || std::holds_alternative<ParticlesDef>(scene.field))
         return {};
     const double t0 = scene.time.t0, t1 = scene.time.t1;
-    // At least 400 points, so that the dashed curve is smooth even for a coarse frame interval.
-    const double interval = std::min(scene.time.frame, std::abs(t1 - t0) / 400);
+    // At least 400 points, so that the dashed curve is smooth even for coarse frames.
+    OutputDef frames = sceneFrames(scene.time);
+    frames.frameInterval = std::min(scene.time.frame, std::abs(t1 - t0) / 400);
+    frames.frameCount = std::max<std::int64_t>(scene.time.frameCount, 400);
     const Vector x0 = Eigen::Map<const Vector>(seed.data(), Eigen::Index(seed.size()));
     // The reference follows the runs' direction of time (integrateInDirection).
     auto solve = [&](double end) {
-        ReferenceSolution reference = referenceSolution(field, {t0, end, x0}, interval, control);
+        ReferenceSolution reference = referenceSolution(field, {t0, end, x0}, frames, control);
         return reference.ok ? std::move(reference.trajectory) : Trajectory{};
     };
     switch (scene.time.direction) {

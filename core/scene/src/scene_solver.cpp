@@ -13,11 +13,48 @@ std::vector<SceneRun> solveScene(const Scene &scene, const OutputDef &output, Ru
     return solveScene(scene, [&output](const IntegratorDef &) { return output; }, control);
 }
 
-OutputDef displayOutput(const Scene &scene, const IntegratorDef &integrator)
+OutputDef sceneFrames(const TimeDef &time)
 {
     OutputDef output;
+    output.kind = OutputDef::Kind::Frames;
+    output.frameSpacing = time.frames;
+    output.frameInterval = time.frame;
+    output.firstFrame = time.firstFrame;
+    output.frameCount = time.frameCount;
+    return output;
+}
+
+double framesPerRun(const TimeDef &time)
+{
+    if (time.frames == FrameSpacing::Geometric)
+        return double(time.frameCount) + 1;
+    return std::abs(time.t1 - time.t0) / time.frame + 1;
+}
+
+std::pair<double, double> animatedSpan(const TimeDef &time)
+{
+    const double span = time.t1 - time.t0;
+    switch (time.direction) {
+    case TimeDirection::OneWay:
+        break;
+    case TimeDirection::Backward:
+        return {time.t0, time.t0 - span};
+    case TimeDirection::Both:
+        return {time.t0 - std::abs(span), time.t0 + std::abs(span)};
+    }
+    return {time.t0, time.t1};
+}
+
+FrameTimes animationFrames(const TimeDef &time)
+{
+    const auto [start, end] = animatedSpan(time);
+    return frameTimes(sceneFrames(time), start, end);
+}
+
+OutputDef displayOutput(const Scene &scene, const IntegratorDef &integrator)
+{
+    OutputDef output = sceneFrames(scene.time);
     output.kind = OutputDef::Kind::StepsAndFrames;
-    output.frameInterval = scene.time.frame;
     output.frameMode = isAdaptive(integrator.solver) ? FrameMode::Hermite : FrameMode::Linear;
     output.recordSteps = scene.show.steps;
     return output;
@@ -34,6 +71,41 @@ std::vector<RunSpan> directionSpans(const TimeDef &time)
     return {{t0, t1}};
 }
 
+namespace {
+
+std::string shortNumber(double v)
+{
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.6g", v);
+    return buffer;
+}
+
+/// Geometric frames t_first·r^k need a run forward from t0 ≥ 0 (log t is defined), with the
+/// first frame inside the span; each refusal names the key to change.
+std::optional<SceneProblem> validateGeometricTime(const TimeDef &time, const OutputDef &frames)
+{
+    if (time.direction != TimeDirection::OneWay)
+        return SceneProblem{"time.frames", "geometric frames run one way, forward: not with time.direction"};
+    if (time.t0 < 0)
+        return SceneProblem{"time.t0", "geometric frames need t0 ≥ 0 (log t), got " + shortNumber(time.t0)};
+    if (!(time.t1 > time.t0))
+        return SceneProblem{"time.t1", "geometric frames run forward: t1 must exceed t0 = " + shortNumber(time.t0)};
+    if (!(time.firstFrame > time.t0 && time.firstFrame < time.t1))
+        return SceneProblem{"time.first_frame", "must lie between t0 = " + shortNumber(time.t0) + " and t1 = " +
+                                                    shortNumber(time.t1) + ", got " + shortNumber(time.firstFrame)};
+    if (time.firstFrame - time.t0 < 4 * timeResolution(time.firstFrame))
+        return SceneProblem{"time.first_frame", "is too close to t0 = " + shortNumber(time.t0) + " to be a frame of its own"};
+    if (!(time.frameCount >= 2 && double(time.frameCount) <= kMaxGeometricFrames))
+        return SceneProblem{"time.frame_count", "must be a whole number from 2 to " +
+                                                    std::to_string(std::int64_t(kMaxGeometricFrames))};
+    // What is left to refuse is the ratio: so many frames that consecutive ones would round together.
+    if (auto problem = validateFrames(time.t0, time.t1, frames))
+        return SceneProblem{"time.frame_count", problem->substr(problem->find(": ") + 2)};
+    return std::nullopt;
+}
+
+} // namespace
+
 std::optional<SceneProblem> validateSceneTime(const TimeDef &time)
 {
     // The span as written first: its message names t0 or t1.
@@ -43,20 +115,15 @@ std::optional<SceneProblem> validateSceneTime(const TimeDef &time)
     }
     const char *name = time.direction == TimeDirection::Both ? "both ways" : "backward";
     const char *formula = time.direction == TimeDirection::Both ? "t0 ± |t1 − t0|" : "t0 − (t1 − t0)";
-    auto number = [](double v) {
-        char buffer[32];
-        std::snprintf(buffer, sizeof buffer, "%.6g", v);
-        return std::string(buffer);
-    };
-    OutputDef frames;
-    frames.kind = OutputDef::Kind::Frames;
-    frames.frameInterval = time.frame;
+    const OutputDef frames = sceneFrames(time);
     const std::vector<RunSpan> spans = directionSpans(time);
     for (const RunSpan &span : spans)
         if (!std::isfinite(span.t1) || span.t1 == span.t0)
-            return SceneProblem{"time", std::string("the run ") + name + " from t0 = " + number(time.t0) + " ends at " +
-                                            formula + " = " + number(span.t1) + ", " +
+            return SceneProblem{"time", std::string("the run ") + name + " from t0 = " + shortNumber(time.t0) + " ends at " +
+                                            formula + " = " + shortNumber(span.t1) + ", " +
                                             (std::isfinite(span.t1) ? "which rounds to t0" : "which overflows a double")};
+    if (time.frames == FrameSpacing::Geometric)
+        return validateGeometricTime(time, frames);
     // A scene's own bound (its frames are kept for drawing), tighter than integrate()'s 10⁷.
     if (std::abs(time.t1 - time.t0) / time.frame > 1e6)
         return SceneProblem{"time.frame", "gives more than a million frames over the time span"};
@@ -189,7 +256,7 @@ KeptEstimate estimateKeptNumbers(const Scene &scene)
     KeptEstimate e;
     const int n = fieldDimension(scene.field);
     const double span = std::abs(scene.time.t1 - scene.time.t0);
-    const double frames = directions(scene) * (span / scene.time.frame + 1);
+    const double frames = directions(scene) * framesPerRun(scene.time);
     e.numbersPerSample = double(n + 1);
     const std::size_t seeds = initialStates(scene).size();
     e.runs = enabledIntegrators(scene) * seeds;
@@ -232,8 +299,7 @@ SolverDef keptSolver(const Scene &scene, const IntegratorDef &integrator)
         share = (kMaxKeptNumbers - e.numbers) / double(std::max<std::size_t>(1, e.adaptiveRuns));
     } else {
         // A scene edited past the budget (seeds added in the window): every run its equal share.
-        const double span = std::abs(scene.time.t1 - scene.time.t0);
-        const double frames = directions(scene) * (span / scene.time.frame + 1);
+        const double frames = directions(scene) * framesPerRun(scene.time);
         share = kMaxKeptNumbers / double(std::max<std::size_t>(1, e.runs)) - frames * e.numbersPerSample;
     }
     const double steps = share / numbersPerStep(scene, n) / directions(scene);

@@ -3,11 +3,13 @@
 // the time span and what to show. Plain data; scene_file.h reads and writes it.
 
 #include "fieldlab/field_def.h"
+#include "fieldlab/frame_sampler.h"
 #include "fieldlab/particles.h"
 #include "fieldlab/solver_def.h"
 #include "fieldlab/system.h"
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -45,8 +47,13 @@ enum class TimeDirection {
 struct TimeDef {
     double t0 = 0;
     double t1 = 10;
-    double frame = 0.04; ///< animation frame interval Δf (25 frames per unit time)
+    double frame = 0.04; ///< uniform: animation frame interval Δf (25 frames per unit time)
     TimeDirection direction = TimeDirection::OneWay; ///< file key "direction": "one-way", "both" or "backward"
+    /// File key "frames": "uniform" (every time.frame) or "geometric" (time.frame_count frames
+    /// from time.first_frame to t1, equal steps in log t); written only when geometric.
+    FrameSpacing frames = FrameSpacing::Uniform;
+    double firstFrame = 0;        ///< geometric: t_first, the frame after t0 (file key "first_frame")
+    std::int64_t frameCount = 0;  ///< geometric: frames from t_first to t1 (file key "frame_count")
 };
 
 /// One racing integrator: a method, its settings and its colour.

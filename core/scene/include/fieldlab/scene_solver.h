@@ -10,6 +10,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace fieldlab {
@@ -107,9 +108,30 @@ struct SceneProblem {
 
 /// Why the scene's time cannot run in its direction: each run of directionSpans checked by
 /// validateTimeSpan (an end that overflows a double, a span that rounds to nothing) and its frames
-/// by validateFrames; or nothing. The scene loader refuses with it, so `check` and every command
+/// by validateFrames (geometric frames: one way forward from t0 ≥ 0, t0 < first_frame < t1); or
+/// nothing. The scene loader refuses with it, so `check` and every command
 /// that runs a scene refuse the same files with the same message.
 std::optional<SceneProblem> validateSceneTime(const TimeDef &time);
+
+/// The most geometric frames a scene may ask for (time.frame_count): 10⁵, 6000 a decade over
+/// Robertson's 17.
+inline constexpr double kMaxGeometricFrames = 1e5;
+
+/// The scene's frames as an output (kind Frames): every time.frame, or geometric (time.frames).
+/// Its frame times on a run are frameTimes(sceneFrames(time), span.t0, span.t1).
+OutputDef sceneFrames(const TimeDef &time);
+
+/// The frames of the scene's runs over one of its directions (directionSpans), t0 and t1 included.
+double framesPerRun(const TimeDef &time);
+
+/// Where the animation starts and ends: the runs' span in the scene's direction of time (both
+/// ways: t0 − |t1 − t0| to t0 + |t1 − t0|).
+std::pair<double, double> animatedSpan(const TimeDef &time);
+
+/// The frames the animation steps through over animatedSpan (the window's frame keys and time
+/// slider, render --frame): frameTimes of sceneFrames, the runs' own frame times where the span
+/// is one run's.
+FrameTimes animationFrames(const TimeDef &time);
 
 /// What a picture needs of a run: every step end, plus the frames inside longer steps —
 /// interpolated linearly for fixed-step methods (their picture is their polyline), by the
