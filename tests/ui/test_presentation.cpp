@@ -11,8 +11,10 @@
 
 #include "fieldlab/scene_solution.h"
 #include "render/integrator_pen.h"
+#include "widgets/animation_clock.h"
 #include "widgets/lesson_overlay.h"
 #include "widgets/presentation_mode.h"
+#include "widgets/scene_document.h"
 #include "widgets/shortcuts_dialog.h"
 
 #include <QAction>
@@ -343,6 +345,99 @@ private slots:
         QVERIFY(!window.isPlaying());
         const double n = (window.canvas()->time() - t0) / frame;
         QCOMPARE(n, std::round(n));
+    }
+
+    void geometricFramesStepOneFrame_data()
+    {
+        QTest::addColumn<bool>("presenting");
+        QTest::addColumn<int>("steps");
+        QTest::newRow("Robertson, the frame keys") << false << 25;
+        QTest::newRow("Robertson, presenting: the arrows") << true << 3;
+    }
+
+    /// Robertson's frames are geometric (issue 13): t0, 1e-6, 1e-6·r, … to 1e11, r = 10^(1/20);
+    /// each key moves exactly one of them, both ways.
+    void geometricFramesStepOneFrame()
+    {
+        QFETCH(bool, presenting);
+        QFETCH(int, steps);
+        ShownWindow w;
+        MainWindow &window = w.window;
+        QVERIFY(w.ready());
+        const Scene scene = resourceScene(QStringLiteral(":/scenes/11-robertson.json"));
+        QCOMPARE(int(scene.time.frames), int(FrameSpacing::Geometric));
+        window.setScene(scene);
+        if (presenting)
+            window.presentation()->setActive(true);
+        const Qt::Key forward = presenting ? Qt::Key_Right : Qt::Key_Period;
+        const Qt::Key back = presenting ? Qt::Key_Left : Qt::Key_Comma;
+        // The frames stated apart from the code: t_n = 1e-6 · 10^((n − 1)/20) for n ≥ 1.
+        auto expected = [](int n) { return n == 0 ? 0.0 : 1e-6 * std::pow(10.0, (n - 1) / 20.0); };
+        for (int n = 1; n <= steps; ++n) {
+            QTest::keyClick(&window, forward);
+            const double t = window.canvas()->time();
+            QVERIFY2(std::abs(t / expected(n) - 1) <= 1e-12, qPrintable(QStringLiteral("frame %1 at %2, expected %3")
+                                                                            .arg(n).arg(t, 0, 'g', 17).arg(expected(n), 0, 'g', 17)));
+        }
+        for (int n = steps - 1; n >= 0; --n) {
+            QTest::keyClick(&window, back);
+            const double t = window.canvas()->time();
+            QVERIFY2(n == 0 ? t == 0 : std::abs(t / expected(n) - 1) <= 1e-12,
+                     qPrintable(QStringLiteral("back to frame %1 at %2").arg(n).arg(t, 0, 'g', 17)));
+        }
+    }
+
+    void clockOnGeometricFrames_data()
+    {
+        QTest::addColumn<double>("fraction");
+        QTest::addColumn<double>("time"); // what seek(fraction) gives, stated apart from the code
+        // 341 frames after t0 = 0: position p = fraction · 341; t = 1e-6 · 10^((p − 1)/20) for p ≥ 1.
+        QTest::newRow("the start") << 0.0 << 0.0;
+        QTest::newRow("one frame in: the first frame") << 1.0 / 341 << 1e-6;
+        QTest::newRow("half-way: 10^2.5") << 0.5 << 1e-6 * std::pow(10.0, (170.5 - 1) / 20);
+        QTest::newRow("three quarters") << 0.75 << 1e-6 * std::pow(10.0, (255.75 - 1) / 20);
+        QTest::newRow("the end") << 1.0 << 1e11;
+    }
+
+    /// The time slider and playing map the animation's clock to geometric frames: seek and the
+    /// slider's fraction are each other's inverse, and playing at 1× goes through 17 decades
+    /// in 10 s, 1.7 decades each second wherever it is.
+    void clockOnGeometricFrames()
+    {
+        QFETCH(double, fraction);
+        QFETCH(double, time);
+        QTemporaryDir dir;
+        SceneDocument document(dir.filePath(QStringLiteral("recovery.json")));
+        document.setScene(resourceScene(QStringLiteral(":/scenes/11-robertson.json")));
+        AnimationClock clock(&document);
+        clock.seek(fraction);
+        QVERIFY2(time == 0 ? clock.time() == 0 : std::abs(clock.time() / time - 1) <= 1e-12,
+                 qPrintable(QStringLiteral("seek(%1) at t = %2, expected %3").arg(fraction).arg(clock.time(), 0, 'g', 17).arg(time, 0, 'g', 17)));
+        QVERIFY(std::abs(clock.fraction() - fraction) <= 1e-12);
+        if (fraction >= 1.0 / 341 && fraction <= 0.75) {
+            const double before = clock.time();
+            clock.advanceBy(1.0); // one second of wall time at 1×: 341 frames / 10 s, 20 a decade
+            const double decades = std::log10(clock.time() / before);
+            QVERIFY2(std::abs(decades - 1.705) <= 1e-9, qPrintable(QStringLiteral("%1 decades in a second").arg(decades, 0, 'g', 17)));
+        }
+    }
+
+    void clockOnUniformFramesUnchanged()
+    {
+        // The Euler spiral: frames every 0.02 over [0, 2π]; a second at 1× is a tenth of the span.
+        QTemporaryDir dir;
+        SceneDocument document(dir.filePath(QStringLiteral("recovery.json")));
+        const Scene scene = resourceScene(QStringLiteral(":/scenes/01-euler-spiral.json"));
+        document.setScene(scene);
+        AnimationClock clock(&document);
+        const double span = scene.time.t1 - scene.time.t0;
+        clock.seek(0.25);
+        QVERIFY(std::abs(clock.time() - (scene.time.t0 + 0.25 * span)) <= 1e-12);
+        clock.advanceBy(1.0);
+        QVERIFY(std::abs(clock.time() - (scene.time.t0 + 0.35 * span)) <= 1e-12);
+        clock.stepFrame(+1);
+        const double n = (clock.time() - scene.time.t0) / scene.time.frame;
+        QVERIFY2(n == std::round(n) && clock.time() > scene.time.t0 + 0.35 * span, qPrintable(QString::number(n, 'g', 17)));
     }
 
     void stepForwardStopsAtTheEnd()

@@ -12,6 +12,7 @@
 
 #include "fieldlab/invariant.h"
 #include "fieldlab/reference_solution.h"
+#include "fieldlab/scene_solver.h"
 #include "fieldlab/stability_check.h"
 #include "fieldlab/trajectory_error.h"
 
@@ -108,13 +109,15 @@ std::shared_ptr<TrajectoryAnalysis> computeTrajectories(const Scene &scene, int 
     const InitialValueProblem ivp = problemOf(scene, seed);
     analysis->integrators = enabledIntegrators(scene);
     const QStringList names = seriesNames(scene, analysis->integrators);
-    OutputDef output;
     // Step ends for the invariant (an interpolated frame is off the method's own states), frames
-    // for the error against the reference (sampled at the same frames).
+    // for the error against the reference (sampled at the same frames, uniform or geometric).
+    OutputDef output = sceneFrames(scene.time);
     output.kind = OutputDef::Kind::StepsAndFrames;
-    output.frameInterval = scene.time.frame;
     output.recordSteps = true;
-    const ReferenceSolution reference = referenceSolution(*system, ivp, scene.time.frame, &control);
+    const ReferenceSolution reference = referenceSolution(*system, ivp, sceneFrames(scene.time), &control);
+    // Both have the same frame times, bit for bit: matched within 10⁻⁶ of the shortest gap.
+    const double gap = scene.time.frames == FrameSpacing::Geometric ? scene.time.firstFrame - scene.time.t0
+                                                                    : scene.time.frame;
     std::unique_ptr<Invariant> invariant;
     try {
         invariant = sceneInvariant(scene);
@@ -131,7 +134,7 @@ std::shared_ptr<TrajectoryAnalysis> computeTrajectories(const Scene &scene, int 
         const QString name = names[int(k)];
         const QColor color = integratorColor(scene.integrators, analysis->integrators[k]);
         if (reference.ok || reference.trajectory.size() > 0) {
-            const ErrorSeries error = errorAlong(run, reference.trajectory, scene.time.frame);
+            const ErrorSeries error = errorAlong(run, reference.trajectory, gap);
             analysis->errors.push_back({name, color, QVector<double>(error.t.begin(), error.t.end()),
                                         QVector<double>(error.error.begin(), error.error.end())});
         }

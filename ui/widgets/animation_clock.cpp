@@ -16,20 +16,6 @@ constexpr double kSecondsPerSpan = 10.0;
 
 } // namespace
 
-std::pair<double, double> animatedSpan(const TimeDef &time)
-{
-    const double span = time.t1 - time.t0;
-    switch (time.direction) {
-    case TimeDirection::OneWay:
-        break;
-    case TimeDirection::Backward:
-        return {time.t0, time.t0 - span};
-    case TimeDirection::Both:
-        return {time.t0 - std::abs(span), time.t0 + std::abs(span)};
-    }
-    return {time.t0, time.t1};
-}
-
 AnimationClock::AnimationClock(const SceneDocument *document, QObject *parent)
     : QObject(parent), m_document(document), m_timer(new QTimer(this)), m_shownTime(std::nan(""))
 {
@@ -71,37 +57,46 @@ void AnimationClock::stepFrame(int direction)
 {
     if (m_playing)
         togglePlaying();
-    const auto [start, end] = span();
-    const double frame = m_document->scene().time.frame;
-    if (start == end || !(frame > 0))
+    const FrameTimes frames = this->frames();
+    if (!(frames.length() > 0))
         return;
-    const double sign = end > start ? 1.0 : -1.0;
-    const double frames = std::abs(end - start) / frame; // the last one may be partial: it ends at `end`
     // Counted from the start, so that n frames forward and n back return exactly where they began;
     // a time between frames (a paused animation) goes to the neighbouring frame.
-    const double at = (m_time - start) * sign / frame;
+    const double at = frames.position(m_time);
     constexpr double kSlack = 1e-9;
-    double n = direction > 0 ? std::floor(at + kSlack) + 1 : std::ceil(at - kSlack) - 1;
-    n = std::clamp(n, 0.0, std::ceil(frames - kSlack));
-    m_time = n >= frames ? end : start + sign * n * frame;
+    const double n = direction > 0 ? std::floor(at + kSlack) + 1 : std::ceil(at - kSlack) - 1;
+    m_time = frames.at(std::int64_t(std::clamp(n, 0.0, double(frames.size() - 1))));
     show(m_time);
 }
 
 void AnimationClock::seek(double fraction)
 {
-    const auto [start, end] = span();
-    m_time = start + (end - start) * fraction;
+    const FrameTimes frames = this->frames();
+    m_time = frames.timeAt(fraction * frames.length());
     show(m_time);
 }
 
-void AnimationClock::advance()
+double AnimationClock::fraction() const
 {
-    const auto [start, end] = span();
-    const double span = end - start;
-    m_time += span * m_speed * (m_timer->interval() / 1000.0) / kSecondsPerSpan;
-    if ((span > 0 && m_time >= end) || (span < 0 && m_time <= end)) {
-        m_time = end;
-        togglePlaying();
+    const FrameTimes frames = this->frames();
+    return frames.length() > 0 ? frames.position(m_time) / frames.length() : 0.0;
+}
+
+FrameTimes AnimationClock::frames() const { return animationFrames(m_document->scene().time); }
+
+void AnimationClock::advance() { advanceBy(m_timer->interval() / 1000.0); }
+
+void AnimationClock::advanceBy(double seconds)
+{
+    // A constant rate in frames: uniform frames, a constant rate in t; geometric ones, in log t.
+    const FrameTimes frames = this->frames();
+    const double length = frames.length();
+    const double p = frames.position(m_time) + length * m_speed * seconds / kSecondsPerSpan;
+    m_time = frames.timeAt(p);
+    if (p >= length) {
+        m_time = frames.t1();
+        if (m_playing)
+            togglePlaying();
     }
     show(m_time);
 }

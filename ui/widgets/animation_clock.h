@@ -1,8 +1,12 @@
 #pragma once
 // The animation's time: where the canvas draws the runs up to, playing at a speed (one pass over
-// the span in 10 s at 1×), stepping a frame (the scene's time.frame) at a time, or set by the
-// time slider. It reads the span and the direction of time from the document, so it never holds
-// a stale copy of them.
+// the span in 10 s at 1×), stepping a frame at a time, or set by the time slider. Its frames are
+// the scene's (animationFrames, scene_solver.h): every time.frame, or geometric ones on a
+// logarithmic time axis, where playing moves at a constant rate in frames, so that each decade of
+// t takes the same wall time. It reads the span, the frames and the direction of time from the
+// document, so it never holds a stale copy of them.
+
+#include "fieldlab/scene_solver.h"
 
 #include <QObject>
 
@@ -13,10 +17,6 @@ class QTimer;
 namespace fieldlab {
 
 class SceneDocument;
-struct TimeDef;
-
-/// Where the animation starts and ends: the runs' span in the scene's direction of time.
-std::pair<double, double> animatedSpan(const TimeDef &time);
 
 class AnimationClock : public QObject {
     Q_OBJECT
@@ -37,11 +37,18 @@ public:
     void togglePlaying();
     /// Back to the start; whole runs are shown unless playing.
     void reset();
-    /// One frame forward (+1) or back (−1), pausing. Times are t0 + n·frame exactly; the last
-    /// frame is the span's end; the start and the end stop it.
+    /// One frame forward (+1) or back (−1), pausing. Times are the frames' exactly (t0 + n·frame,
+    /// or t_first·r^n); the last frame is the span's end; the start and the end stop it.
     void stepFrame(int direction);
-    /// The time at fraction (0 to 1) of the span, as the time slider sets it.
+    /// The time at fraction (0 to 1) of the frames (of the span, for uniform ones; of log t for
+    /// geometric ones), as the time slider sets it.
     void seek(double fraction);
+    /// Where time() is, as seek's fraction: the time slider's position.
+    double fraction() const;
+    /// What one tick of the playing animation does after `seconds` of wall time: the position
+    /// among the frames moves by length · speed · seconds / 10 s (a constant rate in t for
+    /// uniform frames, in log t for geometric ones); at the end the animation stops there.
+    void advanceBy(double seconds);
 
 signals:
     void playingChanged(bool playing);
@@ -49,6 +56,7 @@ signals:
     void timeChanged();
 
 private:
+    FrameTimes frames() const;
     void advance();
     void show(double time);
 

@@ -1056,10 +1056,10 @@ void MainWindow::resetAnimation() { m_clock->reset(); }
 
 void MainWindow::updateTimeSlider()
 {
-    const auto [start, end] = m_clock->span();
-    const double span = end - start, time = m_clock->time();
+    const double time = m_clock->time();
     const QSignalBlocker block(m_timeSlider);
-    m_timeSlider->setValue(span != 0 ? int(std::round((time - start) / span * 1000)) : 0);
+    // At the clock's fraction: of the span, or of log t on geometric frames (seek's inverse).
+    m_timeSlider->setValue(int(std::round(m_clock->fraction() * 1000)));
     m_timeLabel->setText(tr("t = %1").arg(time, 0, 'g', 4));
 }
 
