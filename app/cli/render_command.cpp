@@ -34,6 +34,7 @@ int runRender(const std::vector<std::string> &argList, std::ostream &out, std::o
         {"output", "OUT", "the picture: OUT.png, OUT.svg or OUT.pdf (also -o)"},
         {"size", "WxH", "picture size in pixels (default 1600x1000)"},
         {"time", "T", "draw the animation frame at time T, heads included (default: whole trajectories)"},
+        {"frame", "K", "draw the scene's animation frame K (0: the start; as the frame keys step, geometric frames included)"},
         {"scale", "S", "line, font and marker scale (default 1; 1.6 for a projector)"},
         {"presentation", "", "draw at the window's presentation scale, 1.8 (instead of --scale)"},
         {"aspect", "A", "equal: 1 unit across = 1 unit up; free: each range fills its side (default: the scene's)"},
@@ -46,7 +47,7 @@ int runRender(const std::vector<std::string> &argList, std::ostream &out, std::o
             w = "--output";
     const Arguments args("render", specs, words);
     if (args.has("help")) {
-        out << "usage: fieldlab-cli render SCENE -o OUT.png|OUT.svg|OUT.pdf [--size WxH] [--time T]\n"
+        out << "usage: fieldlab-cli render SCENE -o OUT.png|OUT.svg|OUT.pdf [--size WxH] [--time T | --frame K]\n"
                "                           [--scale S | --presentation] [--aspect equal|free]\n\n"
                "Solves the scene and draws it as the window does.\n\n"
             << optionsHelp(specs);
@@ -83,6 +84,16 @@ int runRender(const std::vector<std::string> &argList, std::ostream &out, std::o
         scene.view.aspect = wanted;
     }
     double time = std::nan("");
+    if (args.has("time") && args.has("frame"))
+        throw UsageError("--frame: sets the time itself; give it or --time, not both");
+    if (args.has("frame")) {
+        const FrameTimes frames = animationFrames(scene.time);
+        const double k = args.number("frame", 0);
+        if (k != std::floor(k) || k < 0 || k >= double(frames.size()))
+            throw UsageError("--frame: " + args.value("frame") + " is not a frame of the scene: from 0 to " +
+                             std::to_string(frames.size() - 1));
+        time = frames.at(std::int64_t(k));
+    }
     if (args.has("time")) {
         time = args.number("time", 0);
         const double lo = std::min(scene.time.t0, scene.time.t1), hi = std::max(scene.time.t0, scene.time.t1);

@@ -24,7 +24,9 @@ std::vector<OptionSpec> solveSpecs()
         specs.push_back(std::move(s));
     for (OptionSpec &s : solverOptionSpecs())
         specs.push_back(std::move(s));
-    specs.push_back({"frames", "DT", "output at regular frame times t0 + k·DT instead of every step"});
+    specs.push_back({"frames", "DT|scene",
+                     "output at regular frame times t0 + k·DT instead of every step; with --scene, 'scene': "
+                     "at the scene's own frames (time.frame, or geometric ones)"});
     specs.push_back({"frame-mode", "clamp|linear|hermite", "how frames are found (default hermite)"});
     specs.push_back({"format", "csv|json", "output format (default csv)"});
     specs.push_back({"help", "", "this help"});
@@ -127,16 +129,23 @@ std::string jsonMembers(const nlohmann::json &object)
     return text.size() > 2 ? text.substr(1, text.size() - 2) : std::string();
 }
 
-OutputDef parseOutput(const Arguments &args, double defaultFrames = 0)
+/// --frames DT, or --frames scene: the frames of sceneTime (solve --scene), uniform or geometric.
+OutputDef parseOutput(const Arguments &args, const TimeDef *sceneTime = nullptr)
 {
     OutputDef output;
     if (args.has("frame-mode") && !args.has("frames"))
         throw UsageError("--frame-mode: only with --frames");
-    if (args.has("frames") || defaultFrames > 0) {
+    if (args.has("frames") && args.value("frames") == "scene") {
+        if (sceneTime == nullptr)
+            throw UsageError("--frames scene: only with --scene (the scene's own frames)");
+        output = sceneFrames(*sceneTime);
+    } else if (args.has("frames")) {
         output.kind = OutputDef::Kind::Frames;
-        output.frameInterval = args.number("frames", defaultFrames);
+        output.frameInterval = args.number("frames", 0);
         if (!(output.frameInterval > 0))
             throw UsageError("--frames: must be a positive number, got " + args.value("frames"));
+    }
+    if (output.kind == OutputDef::Kind::Frames) {
         if (args.has("frame-mode") && !parseFrameMode(args.value("frame-mode"), output.frameMode))
             throw UsageError("--frame-mode: expected clamp, linear or hermite, got '" + args.value("frame-mode") + "'");
     }
@@ -158,7 +167,7 @@ int solveSceneFile(const Arguments &args, const std::string &format, std::ostrea
     } catch (const SceneError &e) {
         throw UsageError("--scene: " + std::string(e.what()));
     }
-    const OutputDef output = parseOutput(args);
+    const OutputDef output = parseOutput(args, &scene.time);
     for (const RunSpan &span : directionSpans(scene.time))
         if (auto refused = validateFrames(span.t0, span.t1, output))
             throw UsageError("--" + *refused);
@@ -269,7 +278,7 @@ int runSolve(const std::vector<std::string> &argList, std::ostream &out, std::os
     const std::vector<OptionSpec> specs = solveSpecs();
     const Arguments args("solve", specs, argList);
     if (args.has("help")) {
-        out << "usage: fieldlab-cli solve --scene FILE [--frames DT] [--format csv|json]\n"
+        out << "usage: fieldlab-cli solve --scene FILE [--frames DT|scene] [--format csv|json]\n"
                "       fieldlab-cli solve (--preset NAME | --field \"RHS1, RHS2, ...\" [--vars x,y]) "
                "[--param NAME=VALUE]...\n"
                "    --x0 \"V1,V2,...\" [--t0 T0] --t1 T1 --method NAME [--h H] [--tol TOL | --atol A --rtol R]\n"

@@ -422,9 +422,9 @@ maintenu à sa limite par le contrôle de l’erreur&#xa0;: croissance d’au pl
         <translation>dopri5 referme l&apos;orbite à t = 17.065, soit une période, avec 1443 évaluations de f (216 pas acceptés et 24 rejetés&#xa0;; le code de Hairer lui-même en fait 1430)&#xa0;: ses pas se réduisent à 0.0001 près de la Lune et atteignent 0.18 loin d&apos;elle. RK4 avec h = 0.01 dépense 6828 évaluations et perd l&apos;orbite dès le départ, près de la Lune&#xa0;; il est projeté autour de la Terre encore et encore, puis sort de l&apos;image et finit en (−14.7, −6.4)&#xa0;; avec h = 0.001, il referme l&apos;orbite à 0.005 près, pour 68 264 évaluations, soit 47 fois celles de dopri5.</translation>
     </message>
     <message>
-        <source>Press Space: the first frame already reaches t = 1e8, so watch the step markers. Open View ▸ Analysis ▸ Step size to see h grow over 16 decades, and compare the Steps columns of the two rows.</source>
+        <source>Press Space: the frames are geometric, 20 a decade from t = 1e-6, so every decade of t takes the same time on screen and Frame ▶ steps a twentieth of a decade. Open View ▸ Analysis ▸ Step size to see h grow over 16 decades, and compare the Steps columns of the two rows.</source>
         <extracomment>11-robertson.json: what_to_do</extracomment>
-        <translation>Appuyez sur Space&#xa0;: la première image atteint déjà t = 1e8, alors observez les marqueurs de pas. Ouvrez Affichage ▸ Analyse ▸ Taille du pas pour voir h croître sur 16 décades, et comparez les colonnes Pas des deux lignes.</translation>
+        <translation>Appuyez sur Space&#xa0;: les images sont géométriques, 20 par décade à partir de t = 1e-6, si bien que chaque décade de t dure le même temps à l&apos;écran et qu&apos;Image ▶ avance d&apos;un vingtième de décade. Ouvrez Affichage ▸ Analyse ▸ Taille du pas pour voir h croître sur 16 décades, et comparez les colonnes Pas des deux lignes.</translation>
     </message>
     <message>
         <source>Along the curve y1 (horizontal) falls from 1 toward 2.08e-8 while y2 (vertical) rises to its plateau of 3.65e-5 and then decays, to 8.33e-14 at t = 1e11, the published values. radau5 gets there in 208 steps, h growing from 1e-6 to 3e10; implicit Euler at rtol 1e-3 needs 527 steps and 11,391 f evaluations, and ends 4 % off (y1 = 2.17e-8).</source>

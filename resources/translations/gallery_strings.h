@@ -108,7 +108,7 @@ inline const char *const kGalleryStrings[] = {
     //: 11-robertson.json: description
     QT_TRANSLATE_NOOP("Gallery", "Three species react on time scales from 1e-5 to 1e11. On log axes y1 falls while y2 rises to its 1e-5 plateau then decays. radau5 needs a few hundred steps to reach t = 1e11."),
     //: 11-robertson.json: what_to_do
-    QT_TRANSLATE_NOOP("Gallery", "Press Space: the first frame already reaches t = 1e8, so watch the step markers. Open View ▸ Analysis ▸ Step size to see h grow over 16 decades, and compare the Steps columns of the two rows."),
+    QT_TRANSLATE_NOOP("Gallery", "Press Space: the frames are geometric, 20 a decade from t = 1e-6, so every decade of t takes the same time on screen and Frame ▶ steps a twentieth of a decade. Open View ▸ Analysis ▸ Step size to see h grow over 16 decades, and compare the Steps columns of the two rows."),
     //: 11-robertson.json: what_to_look_for
     QT_TRANSLATE_NOOP("Gallery", "Along the curve y1 (horizontal) falls from 1 toward 2.08e-8 while y2 (vertical) rises to its plateau of 3.65e-5 and then decays, to 8.33e-14 at t = 1e11, the published values. radau5 gets there in 208 steps, h growing from 1e-6 to 3e10; implicit Euler at rtol 1e-3 needs 527 steps and 11,391 f evaluations, and ends 4 % off (y1 = 2.17e-8)."),
     //: 12-saddle.json: title

@@ -1,5 +1,6 @@
 fieldlab_add_qtest(test_cli SOURCES test_cli.cpp LIBS fieldlab_cli_lib)
-target_compile_definitions(test_cli PRIVATE FIELDLAB_CLI_PATH="$<TARGET_FILE:fieldlab-cli>")
+target_compile_definitions(test_cli PRIVATE FIELDLAB_CLI_PATH="$<TARGET_FILE:fieldlab-cli>"
+                                            FIELDLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/resources/scenes")
 add_dependencies(test_cli fieldlab-cli)
 
 fieldlab_add_qtest(test_cli_bench SOURCES test_cli_bench.cpp LIBS Qt6::Gui)

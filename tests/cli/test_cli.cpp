@@ -102,6 +102,28 @@ private slots:
             QVERIFY(std::abs(samples[i].toObject()["t"].toDouble() - 0.1 * i) < 1e-12);
     }
 
+    void sceneFramesAreTheScenesGeometricFrames()
+    {
+        // Robertson's frames: t0 = 0, then 1e-6 · 10^(k/20), k = 0 … 340, the last 1e11 exactly;
+        // y1(1e11) = 2.08e-8, the published value (Hairer & Wanner).
+        const QString file = QStringLiteral(FIELDLAB_SCENES_DIR "/11-robertson.json");
+        const Outcome o = runCli({QStringLiteral("solve"), QStringLiteral("--scene"), file, QStringLiteral("--frames"),
+                                  QStringLiteral("scene")});
+        QCOMPARE(o.exitCode, 0);
+        QList<QByteArray> rows;
+        for (const QByteArray &line : o.out.split('\n'))
+            if (line.startsWith("0,radau5,"))
+                rows.append(line);
+        QCOMPARE(rows.size(), 342);
+        QCOMPARE(rows.first().split(',')[3].toDouble(), 0.0);
+        for (int k = 1; k < rows.size(); ++k) {
+            const double t = rows[k].split(',')[3].toDouble(), expected = 1e-6 * std::pow(10.0, (k - 1) / 20.0);
+            QVERIFY2(std::abs(t / expected - 1) <= 1e-12, qPrintable(QStringLiteral("frame %1 at %2").arg(k).arg(t, 0, 'g', 17)));
+        }
+        QCOMPARE(rows.last().split(',')[3].toDouble(), 1e11);
+        QVERIFY(std::abs(rows.last().split(',')[4].toDouble() / 2.08e-8 - 1) < 0.01);
+    }
+
     void framesOfADivergingRunStayBetweenTheirSteps()
     {
         // x' = x² from 1, rk4 at h = 0.3: steps 1.43, 2.49, 8.93, 1.4e5, 1.2e70, then non-finite.

@@ -111,6 +111,7 @@ void TestCliBadInput::initTestCase()
     QFile::link(file("loop-b.json"), file("loop-a.json"));
     QFile::link(file("loop-a.json"), file("loop-b.json"));
     write("valid.json", rotationScene());
+    write("geometric.json", rotationScene(R"(, "time": {"t1": 100, "frames": "geometric", "first_frame": 0.01, "frame_count": 10})"));
     write("backward-overflow.json", rotationScene(R"(, "time": {"t0": -1.7e308, "t1": -1e308, "frame": 1e303, "direction": "backward"})"));
     write("both-overflow.json", rotationScene(R"(, "time": {"t0": 1.7e308, "t1": 1e308, "frame": 1e303, "direction": "both"})"));
     write("span-overflow.json", rotationScene(R"(, "time": {"t0": 1e308, "t1": -1e308, "frame": 1e303, "direction": "both"})"));
@@ -388,6 +389,16 @@ void TestCliBadInput::refused_data()
         << "--sweep: 'a' is not a number";
     QTest::newRow("cli: NaN time (render)") << QStringList{"render", "@valid.json", "-o", "@out.png", "--time", "nan"} << 2
                                             << "--time: 'nan' is not a finite number";
+    QTest::newRow("cli: a frame past the last (render)") << QStringList{"render", "@geometric.json", "-o", "@out.png", "--frame", "11"} << 2
+                                                         << "--frame: 11 is not a frame of the scene: from 0 to 10";
+    QTest::newRow("cli: a fractional frame (render)") << QStringList{"render", "@geometric.json", "-o", "@out.png", "--frame", "2.5"} << 2
+                                                      << "--frame: 2.5 is not a frame of the scene: from 0 to 10";
+    QTest::newRow("cli: --frame and --time (render)")
+        << QStringList{"render", "@geometric.json", "-o", "@out.png", "--frame", "2", "--time", "1"} << 2
+        << "--frame: sets the time itself; give it or --time, not both";
+    QTest::newRow("cli: --frames scene without a scene (solve)")
+        << QStringList{"solve", "--preset", "decay", "--x0", "1", "--t1", "1", "--method", "rk4", "--h", "0.1", "--frames", "scene"} << 2
+        << "--frames scene: only with --scene (the scene's own frames)";
     QTest::newRow("cli: check without a file") << QStringList{"check"} << 2 << "check: expected one scene file";
     QTest::newRow("cli: check with two files") << QStringList{"check", "a.json", "b.json"} << 2 << "check: expected one scene file";
 }
