@@ -39,12 +39,13 @@ struct OutputDef {
         StepsAndFrames, ///< both, in time order: step ends, and frames inside long steps (for drawing)
     };
     Kind kind = Kind::EveryStep;
-    FrameSpacing frameSpacing = FrameSpacing::Uniform;
     double frameInterval = 0.04;       ///< Δf of uniform frames, in units of t
-    double firstFrame = 0;             ///< t_first of geometric frames (the one after t0), in units of t
-    std::int64_t frameCount = 0;       ///< geometric frames t_first·r^k from t_first to t1 (t0 not counted)
     FrameMode frameMode = FrameMode::Hermite;
     bool recordSteps = false;          ///< also report each attempt to Observer::onStep
+    // After the older members, so that {kind, interval, mode, steps} initialisers keep their meaning.
+    FrameSpacing frameSpacing = FrameSpacing::Uniform;
+    double firstFrame = 0;             ///< t_first of geometric frames (the one after t0), in units of t
+    std::int64_t frameCount = 0;       ///< geometric frames t_first·r^k from t_first to t1 (t0 not counted)
 };
 
 /// One step attempt, for step-size plots and step markers.
