@@ -11,7 +11,7 @@ namespace fieldlab::keys {
 
 inline QKeySequence playPause() { return QKeySequence(Qt::Key_Space); }
 inline QKeySequence resetAnimation() { return QKeySequence(Qt::Key_Home); }
-/// One animation frame (the scene's time.frame) forward or back; the animation pauses.
+/// One of the scene's animation frames (time.frame, or geometric ones) forward or back; the animation pauses.
 inline QList<QKeySequence> stepForward(bool presenting)
 {
     QList<QKeySequence> keys{QKeySequence(Qt::Key_Period)};

@@ -130,8 +130,9 @@ public slots:
     void showAspectInMenu();
     void togglePlaying();
     void resetAnimation();
-    /// Moves the animation one frame (the scene's time.frame) forward (+1) or back (−1) and pauses.
-    /// Times are t0 + n·frame exactly; the last frame is the span's end; the start and the end stop it.
+    /// Moves the animation one of the scene's frames (every time.frame, or geometric) forward (+1)
+    /// or back (−1) and pauses. Times are the frames' exactly (AnimationClock::stepFrame); the last
+    /// frame is the span's end; the start and the end stop it.
     void stepFrame(int direction);
     /// Opens the next (+1) or previous (−1) lesson of the gallery, after asking about unsaved
     /// changes. The ends stop it (the status bar says so); a scene that is not a lesson goes to the
