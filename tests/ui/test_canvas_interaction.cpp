@@ -5,6 +5,7 @@
 #include "ui_support.h"
 #include "window_fixture.h"
 
+#include <QLabel>
 #include <QSignalSpy>
 #include <QTest>
 
@@ -192,6 +193,47 @@ private slots:
         const double r0 = std::hypot(seed[0], seed[1]), r1 = end.norm();
         QVERIFY2(std::abs(r1 - r0) <= 1e-4 * r0,
                  qPrintable(QStringLiteral("rk4 ends at radius %1, the moved seed has radius %2").arg(r1, 0, 'g', 12).arg(r0, 0, 'g', 12)));
+    }
+
+    void readoutFollowsTheCursorDuringAndAfterADrag_data()
+    {
+        QTest::addColumn<double>("fx");
+        QTest::addColumn<double>("fy");
+        QTest::newRow("to the upper left") << 0.2 << 0.2;
+        QTest::newRow("to the lower right") << 0.8 << 0.85;
+    }
+
+    void readoutFollowsTheCursorDuringAndAfterADrag()
+    {
+        QFETCH(double, fx);
+        QFETCH(double, fy);
+        auto readoutAt = [this](const QPoint &pixel) {
+            const QPointF w = canvas()->toWorld(QPointF(pixel));
+            return QStringLiteral("(%1, %2)").arg(w.x(), 0, 'g', 4).arg(w.y(), 0, 'g', 4);
+        };
+        QLabel *label = m_window->findChild<QLabel *>(QStringLiteral("hoverReadout"));
+        QVERIFY2(label != nullptr, "the status bar has its read-out label");
+        const QPoint from = seedPixel(*canvas(), scene().seeds[0]);
+        const QPoint to = plotPixel(*canvas(), fx, fy);
+        QTest::mousePress(canvas(), Qt::LeftButton, Qt::NoModifier, from);
+        for (int k = 1; k <= 5; ++k) {
+            const QPoint at = from + (to - from) * k / 5;
+            QTest::mouseMove(canvas(), at);
+            // While the seed is dragged the read-out says where it goes.
+            QVERIFY2(label->text().startsWith(readoutAt(at)),
+                     qPrintable(QStringLiteral("move %1 of the drag: read-out '%2', expected '%3…'")
+                                    .arg(k).arg(label->text(), readoutAt(at))));
+        }
+        QTest::mouseRelease(canvas(), Qt::LeftButton, Qt::NoModifier, to);
+        QTRY_VERIFY_WITH_TIMEOUT(allComplete(*engine(), scene()), kComputeTimeoutMs);
+        // After the drag, every further move of the mouse is read out where the cursor is.
+        for (const QPointF &f : {QPointF(0.5, 0.5), QPointF(0.1, 0.9), QPointF(0.9, 0.1)}) {
+            const QPoint at = plotPixel(*canvas(), f.x(), f.y());
+            QTest::mouseMove(canvas(), at);
+            QVERIFY2(label->text().startsWith(readoutAt(at)),
+                     qPrintable(QStringLiteral("after the drag, at (%1, %2) of the plot: read-out '%3', expected '%4…'")
+                                    .arg(f.x()).arg(f.y()).arg(label->text(), readoutAt(at))));
+        }
     }
 
     void pressOnEmptySpaceThenDragPlacesTheNewSeedWhereReleased()

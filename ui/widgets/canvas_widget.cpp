@@ -287,6 +287,7 @@ void CanvasWidget::mouseMoveEvent(QMouseEvent *event)
         m_dragSeed < int(m_scene->seeds.size())) {
         m_dragMoved = true;
         emit seedMoveRequested(m_dragSeed, toWorld(pos), false);
+        readOut(pos); // the status bar follows the dragged seed, as it follows the cursor
         return;
     }
     if (!m_stroke.empty() && (event->buttons() & Qt::LeftButton)) {
@@ -380,6 +381,13 @@ void CanvasWidget::updateHover(const QPointF &pos)
         if (equilibrium >= 0)
             emit equilibriumSelected(equilibrium);
     }
+    readOut(pos);
+}
+
+void CanvasWidget::readOut(const QPointF &pos)
+{
+    if (m_scene == nullptr)
+        return;
     if (!m_renderer.plotRect(QRectF(rect())).contains(pos)) {
         emit hovered(QString());
         return;

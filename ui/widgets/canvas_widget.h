@@ -76,6 +76,8 @@ protected:
 private:
     ViewTransform transform() const;
     void updateHover(const QPointF &pixel);
+    /// The status bar's read-out at a widget position: the world point and f there ("" off the plot).
+    void readOut(const QPointF &pixel);
     /// The arrows or streamlines, redrawn only when what they depend on changed.
     const QImage &fieldLayer(const RenderInput &input);
 
