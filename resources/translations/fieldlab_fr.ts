@@ -1016,6 +1016,19 @@ en (%2)</translation>
         <source>Seed %1: %2</source>
         <translation>Graine %1&#xa0;: %2</translation>
     </message>
+    <message>
+        <source>%1 (seed %2)</source>
+        <comment>end error</comment>
+        <translation>%1 (graine %2)</translation>
+    </message>
+    <message>
+        <source>End error at seed %1: %2, the distance at the end from the exact or reference solution (the largest of the %3 seeds)</source>
+        <translation>Erreur finale à la graine %1&#xa0;: %2, la distance à la fin à la solution exacte ou de référence (la plus grande des %3 graines)</translation>
+    </message>
+    <message>
+        <source>End error: %1, the distance at the end from the exact or reference solution</source>
+        <translation>Erreur finale&#xa0;: %1, la distance à la fin à la solution exacte ou de référence</translation>
+    </message>
 </context>
 <context>
     <name>fieldlab::InvariantDriftPlot</name>

@@ -2,10 +2,12 @@
 // "the same defaults everywhere"): a row switched to bs23, dopri5 or radau5 becomes adaptive, one
 // switched to any other method steps at a fixed h (the h shown when the run had chosen its own
 // first step); the Adaptive box shows the mode, and toggling it alone keeps the method. The h
-// cell's slider spans at least 100 px a decade in the table as laid out (issue 13); the Tol cell
-// is a logarithmic slider beside an exact entry, each following the other.
+// cell's slider is dragged 100 px a decade, and the whole table fits a 1400 px window (issue 13); the
+// Tol cell is a logarithmic slider beside an exact entry, each following the other; "End error"
+// names the seed it is of.
 
 #include "ui_support.h"
+#include "window_fixture.h"
 
 #include "widgets/integrators_panel.h"
 #include "widgets/step_size_editor.h"
@@ -15,12 +17,15 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QHeaderView>
 #include <QImage>
 #include <QLineEdit>
+#include <QScrollBar>
 #include <QSlider>
 #include <QTableWidget>
 #include <QTest>
 
+#include <memory>
 #include <vector>
 
 namespace fieldlab {
@@ -156,6 +161,96 @@ private slots:
             QVERIFY2(tol->pixelsPerDecade() >= StepSizeEditor::kTolerancePixelsPerDecade,
                      qPrintable(QStringLiteral("row %1: tolerance slider %2 px a decade").arg(row).arg(tol->pixelsPerDecade())));
             QCOMPARE(tol->isEnabled(), row == 1); // a tolerance only for the adaptive row
+        }
+    }
+
+    void tableFitsTheWindow_data()
+    {
+        QTest::addColumn<QString>("scene");
+        QTest::addColumn<QSize>("size");
+        QTest::newRow("Euler spiral at 1400 × 900") << QStringLiteral(":/scenes/01-euler-spiral.json") << QSize(1400, 900);
+        QTest::newRow("stiff drift at 1400 × 900") << QStringLiteral(":/scenes/03-stiff-drift.json") << QSize(1400, 900);
+        QTest::newRow("pendulum at 1400 × 900") << QStringLiteral(":/scenes/06-pendulum.json") << QSize(1400, 900);
+    }
+
+    void tableFitsTheWindow()
+    {
+        QFETCH(QString, scene);
+        QFETCH(QSize, size);
+        std::unique_ptr<MainWindow> window;
+        QVERIFY(showWindow(window, {size, QString()}));
+        QString error;
+        QVERIFY2(window->openScene(scene, &error), qPrintable(error));
+        QTRY_VERIFY_WITH_TIMEOUT(allComplete(*window->engine(), window->scene()), kComputeTimeoutMs);
+        QTableWidget *table = window->integratorsPanel()->table();
+        QCoreApplication::processEvents();
+        const int last = table->columnCount() - 1;
+        const QHeaderView *header = table->horizontalHeader();
+        const int right = header->sectionPosition(last) + header->sectionSize(last);
+        // Every column, the last ("End error") too, inside the table's view: no horizontal scrolling.
+        QVERIFY2(right <= table->viewport()->width() && !table->horizontalScrollBar()->isVisible(),
+                 qPrintable(QStringLiteral("the columns end at %1 px, the table shows %2 px (scroll bar %3)")
+                                .arg(right).arg(table->viewport()->width()).arg(table->horizontalScrollBar()->isVisible())));
+        // And a drag on the h slider still moves a decade per 100 px.
+        for (int row = 0; row < table->rowCount(); ++row) {
+            auto *h = qobject_cast<StepSizeEditor *>(table->cellWidget(row, columnNamed(*table, QStringLiteral("h"))));
+            QVERIFY(h != nullptr);
+            QCOMPARE(h->pixelsPerDecade(), double(StepSizeEditor::kPixelsPerDecade));
+        }
+    }
+
+    void endErrorNamesItsSeed_data()
+    {
+        QTest::addColumn<QString>("scene");
+        QTest::newRow("pendulum, four seeds") << QStringLiteral(":/scenes/06-pendulum.json");
+        QTest::newRow("Euler spiral, one seed") << QStringLiteral(":/scenes/01-euler-spiral.json");
+    }
+
+    void endErrorNamesItsSeed()
+    {
+        QFETCH(QString, scene);
+        std::unique_ptr<MainWindow> window;
+        QVERIFY(showWindow(window));
+        QString error;
+        QVERIFY2(window->openScene(scene, &error), qPrintable(error));
+        const ComputeEngine &engine = *window->engine();
+        QTRY_VERIFY_WITH_TIMEOUT(allComplete(engine, window->scene()) &&
+                                     engine.reference(window->scene().seeds.size() - 1) != nullptr,
+                                 kComputeTimeoutMs);
+        QCoreApplication::processEvents();
+        const QTableWidget &table = *window->integratorsPanel()->table();
+        const int column = columnNamed(table, QStringLiteral("End error"));
+        const std::size_t seeds = window->scene().seeds.size();
+        for (int row = 0; row < table.rowCount(); ++row) {
+            // The seed whose run ends farthest from its exact curve, worked out here from the runs.
+            double worst = -1;
+            std::size_t worstSeed = 0;
+            for (std::size_t j = 0; j < seeds; ++j) {
+                const auto it = engine.outcomes().find({std::size_t(row), j});
+                const Trajectory *exact = engine.reference(j);
+                if (it == engine.outcomes().end() || exact == nullptr || exact->size() == 0 ||
+                    it->second->result.status != RunStatus::Ok)
+                    continue;
+                const Trajectory &run = it->second->trajectory;
+                const double e = (run.state(run.size() - 1) - exact->state(exact->size() - 1)).norm();
+                if (e > worst) {
+                    worst = e;
+                    worstSeed = j;
+                }
+            }
+            const QString cell = table.item(row, column)->text(), tip = table.item(row, column)->toolTip();
+            if (worst < 0) {
+                QCOMPARE(cell, QStringLiteral("—"));
+                continue;
+            }
+            const QString value = QString::number(worst, 'g', 3);
+            if (seeds > 1) {
+                QCOMPARE(cell, QStringLiteral("%1 (seed %2)").arg(value).arg(worstSeed + 1));
+                QVERIFY2(tip.startsWith(QStringLiteral("End error at seed %1: %2").arg(worstSeed + 1).arg(value)), qPrintable(tip));
+            } else {
+                QCOMPARE(cell, value);
+                QVERIFY2(tip.startsWith(QStringLiteral("End error: %1").arg(value)), qPrintable(tip));
+            }
         }
     }
 

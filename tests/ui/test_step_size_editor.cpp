@@ -92,25 +92,31 @@ private slots:
         QCOMPARE(back, h); // what is shown is exactly the value
     }
 
-    void dragOf100PixelsMovesAtMostADecade_data()
+    void dragOf100PixelsMovesADecadeAtAnyWidth_data()
     {
         QTest::addColumn<double>("h");
         QTest::addColumn<int>("dx");
-        QTest::newRow("from 1e-4 right") << 1e-4 << 100;
-        QTest::newRow("from 0.01 right") << 0.01 << 100;
-        QTest::newRow("from 1 left") << 1.0 << -100;
+        QTest::addColumn<int>("width"); // the editor's width, 0 for its own (the least the table gives it)
+        QTest::newRow("from 1e-4 right, own width") << 1e-4 << 100 << 0;
+        QTest::newRow("from 0.01 right, own width") << 0.01 << 100 << 0;
+        QTest::newRow("from 1 left, own width") << 1.0 << -100 << 0;
+        QTest::newRow("from 0.01 right 50 px, own width") << 0.01 << 50 << 0;
+        QTest::newRow("from 0.01 right, 900 px wide") << 0.01 << 100 << 900;
+        QTest::newRow("from 1 left, 900 px wide") << 1.0 << -100 << 900;
     }
 
-    void dragOf100PixelsMovesAtMostADecade()
+    void dragOf100PixelsMovesADecadeAtAnyWidth()
     {
         QFETCH(double, h);
         QFETCH(int, dx);
+        QFETCH(int, width);
         StepSizeEditor editor;
         editor.setValue(h);
-        editor.show(); // at its own size: the least the table gives it
+        if (width > 0)
+            editor.resize(width, editor.sizeHint().height());
+        editor.show();
         QVERIFY(QTest::qWaitForWindowExposed(&editor));
-        QVERIFY2(editor.pixelsPerDecade() >= StepSizeEditor::kPixelsPerDecade,
-                 qPrintable(QStringLiteral("%1 px a decade, slider %2 px wide").arg(editor.pixelsPerDecade()).arg(editor.slider()->width())));
+        QCOMPARE(editor.pixelsPerDecade(), double(StepSizeEditor::kPixelsPerDecade));
         QSlider *slider = editor.slider();
         QStyleOptionSlider option;
         option.initFrom(slider);
@@ -124,11 +130,14 @@ private slots:
         for (int k = 1; k <= 10; ++k)
             QTest::mouseMove(slider, from + QPoint(dx * k / 10, 0));
         QTest::mouseRelease(slider, Qt::LeftButton, Qt::NoModifier, from + QPoint(dx, 0));
-        const int moved = std::abs(slider->value() - before);
-        // At ≥ 100 px a decade, 100 px is at most 24 notches; the drag did move (≥ half a decade).
-        QVERIFY2(moved <= StepSizeEditor::kNotchesPerDecade && moved >= StepSizeEditor::kNotchesPerDecade / 2,
-                 qPrintable(QStringLiteral("a drag of %1 px moved %2 notches").arg(dx).arg(moved)));
-        QCOMPARE(editor.value() > h, dx > 0);
+        // 24 notches a decade at 100 px a decade: dx px move 24 · dx / 100 notches, at any width.
+        const int expected = int(std::lround(StepSizeEditor::kNotchesPerDecade * dx / double(StepSizeEditor::kPixelsPerDecade)));
+        QVERIFY2(slider->value() - before == expected,
+                 qPrintable(QStringLiteral("a drag of %1 px on a %2 px slider moved %3 notches, expected %4")
+                                .arg(dx).arg(slider->width()).arg(slider->value() - before).arg(expected)));
+        const double decades = std::log10(editor.value() / h);
+        QVERIFY2(std::abs(decades - dx / double(StepSizeEditor::kPixelsPerDecade)) <= 0.01,
+                 qPrintable(QStringLiteral("h went from %1 to %2: %3 decades for %4 px").arg(h).arg(editor.value()).arg(decades).arg(dx)));
     }
 
     void sliderIsLogarithmic_data()

@@ -212,6 +212,7 @@ void IntegratorsPanel::showStatistics(const Scene &scene, const ComputeEngine &e
         int runs = 0;
         RunStatus status = RunStatus::Ok;
         double endError = 0;
+        std::size_t errorSeed = 0; // the seed whose run ends farthest from its exact solution
         bool haveError = false;
         for (const auto &[key, outcome] : engine.outcomes()) {
             if (int(key.first) != row)
@@ -229,7 +230,10 @@ void IntegratorsPanel::showStatistics(const Scene &scene, const ComputeEngine &e
                 outcome->result.status == RunStatus::Ok) {
                 const Vector a = outcome->trajectory.state(outcome->trajectory.size() - 1);
                 const Vector b = exact->state(exact->size() - 1);
-                endError = std::max(endError, (a - b).norm());
+                if (!haveError || (a - b).norm() > endError) {
+                    endError = (a - b).norm();
+                    errorSeed = key.second;
+                }
                 haveError = true;
             }
         }
@@ -239,7 +243,19 @@ void IntegratorsPanel::showStatistics(const Scene &scene, const ComputeEngine &e
         set(Rejected, QString::number(total.rejected));
         set(Evals, QString::number(total.fEvals));
         set(Time, tr("%1 ms").arg(total.wallSeconds * 1e3, 0, 'f', 2));
-        set(EndError, haveError ? number(endError) : QStringLiteral("—"));
+        // The largest over the seeds, and whose it is: the cell names the seed when there are several.
+        const bool severalSeeds = scene.seeds.size() > 1;
+        set(EndError, !haveError     ? QStringLiteral("—")
+                      : severalSeeds ? tr("%1 (seed %2)", "end error").arg(number(endError)).arg(errorSeed + 1)
+                                     : number(endError));
+        m_table->item(row, EndError)
+            ->setToolTip(!haveError     ? QString()
+                         : severalSeeds ? tr("End error at seed %1: %2, the distance at the end from the exact or reference "
+                                             "solution (the largest of the %3 seeds)")
+                                              .arg(errorSeed + 1)
+                                              .arg(number(endError))
+                                              .arg(scene.seeds.size())
+                                        : tr("End error: %1, the distance at the end from the exact or reference solution").arg(number(endError)));
         m_table->item(row, Status)->setForeground(status == RunStatus::Ok ? QColor(0, 110, 60) : QColor(190, 40, 20));
         showStability(row, scene, engine);
     }

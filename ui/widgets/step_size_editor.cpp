@@ -2,6 +2,7 @@
 
 #include <QHBoxLayout>
 #include <QLineEdit>
+#include <QMouseEvent>
 #include <QSignalBlocker>
 #include <QSlider>
 #include <QStyle>
@@ -38,6 +39,66 @@ QStyleOptionSlider sliderOption(const QSlider &slider)
     return option;
 }
 
+/// A slider whose handle, dragged, moves a fixed number of notches per pixel whatever the
+/// slider's width: the table keeps it short and a drag still moves h by one decade per
+/// kPixelsPerDecade. A press off the handle pages as QSlider does.
+class DecadeSlider : public QSlider {
+public:
+    DecadeSlider(double pixelsPerDecade, QWidget *parent)
+        : QSlider(Qt::Horizontal, parent), m_notchesPerPixel(StepSizeEditor::kNotchesPerDecade / pixelsPerDecade)
+    {
+    }
+
+    double pixelsPerDecade() const { return StepSizeEditor::kNotchesPerDecade / m_notchesPerPixel; }
+
+protected:
+    void mousePressEvent(QMouseEvent *event) override
+    {
+        const QStyleOptionSlider option = sliderOption(*this);
+        const QRect handle = style()->subControlRect(QStyle::CC_Slider, &option, QStyle::SC_SliderHandle, this);
+        if (event->button() != Qt::LeftButton || !handle.contains(event->position().toPoint())) {
+            QSlider::mousePressEvent(event);
+            return;
+        }
+        m_dragging = true;
+        m_pressX = event->position().x();
+        m_pressValue = value();
+        setSliderDown(true);
+        event->accept();
+    }
+
+    void mouseMoveEvent(QMouseEvent *event) override
+    {
+        if (!m_dragging) {
+            QSlider::mouseMoveEvent(event);
+            return;
+        }
+        const double notches = (event->position().x() - m_pressX) * m_notchesPerPixel;
+        setSliderPosition(std::clamp(m_pressValue + int(std::lround(notches)), minimum(), maximum()));
+        event->accept();
+    }
+
+    void mouseReleaseEvent(QMouseEvent *event) override
+    {
+        if (!m_dragging) {
+            QSlider::mouseReleaseEvent(event);
+            return;
+        }
+        m_dragging = false;
+        setSliderDown(false);
+        event->accept();
+    }
+
+private:
+    double m_notchesPerPixel;
+    bool m_dragging = false;
+    double m_pressX = 0;
+    int m_pressValue = 0;
+};
+
+/// The sliders' width in the table (px): short, since the drag's rate does not depend on it.
+constexpr int kSliderWidth = 140;
+
 } // namespace
 
 StepSizeEditor::StepSizeEditor(Quantity quantity, QWidget *parent)
@@ -45,14 +106,10 @@ StepSizeEditor::StepSizeEditor(Quantity quantity, QWidget *parent)
       m_maximum(quantity == Quantity::StepSize ? kMaximum : kToleranceMaximum), m_value(quantity == Quantity::StepSize ? 0.01 : 1e-6)
 {
     const bool step = quantity == Quantity::StepSize;
-    m_slider = new QSlider(Qt::Horizontal, this);
+    m_slider = new DecadeSlider(step ? kPixelsPerDecade : kTolerancePixelsPerDecade, this);
     m_slider->setRange(0, notchCount(m_minimum, m_maximum));
     m_slider->setPageStep(kNotchesPerDecade / 2);
-    // Wide enough that a decade spans its pixels: the groove less the handle covers all notches.
-    const QStyleOptionSlider option = sliderOption(*m_slider);
-    const int handle = m_slider->style()->pixelMetric(QStyle::PM_SliderLength, &option, m_slider);
-    const double decades = std::log10(m_maximum / m_minimum);
-    m_slider->setMinimumWidth(int(std::ceil(decades * (step ? kPixelsPerDecade : kTolerancePixelsPerDecade))) + handle + 4);
+    m_slider->setMinimumWidth(kSliderWidth);
     m_slider->setToolTip(step ? tr("h on a logarithmic scale: one decade per %1 notches").arg(kNotchesPerDecade)
                               : tr("Tolerance on a logarithmic scale: one decade per %1 notches").arg(kNotchesPerDecade));
     m_entry = new QLineEdit(this);
@@ -125,14 +182,7 @@ double StepSizeEditor::valueOfNotch(int notch, double minimum)
     return minimum * std::pow(10.0, double(notch) / kNotchesPerDecade);
 }
 
-double StepSizeEditor::pixelsPerDecade() const
-{
-    const QStyleOptionSlider option = sliderOption(*m_slider);
-    const QRect groove = m_slider->style()->subControlRect(QStyle::CC_Slider, &option, QStyle::SC_SliderGroove, m_slider);
-    const QRect handle = m_slider->style()->subControlRect(QStyle::CC_Slider, &option, QStyle::SC_SliderHandle, m_slider);
-    // QSlider maps a position over the groove less the handle onto its whole range.
-    return double(groove.width() - handle.width()) * kNotchesPerDecade / (m_slider->maximum() - m_slider->minimum());
-}
+double StepSizeEditor::pixelsPerDecade() const { return static_cast<const DecadeSlider *>(m_slider)->pixelsPerDecade(); }
 
 void StepSizeEditor::setValue(double h)
 {

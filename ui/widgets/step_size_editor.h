@@ -1,7 +1,7 @@
 #pragma once
 // A positive setting on a logarithmic scale: the step size h (a logarithmic slider to sweep it by
-// ear, 24 notches a decade from 1e-5 to 10, at least 100 px a decade so that a drag of 100 px moves
-// at most ×10) or an adaptive run's tolerance (1e-12 … 0.1), beside an exact entry ("0.01",
+// ear, 24 notches a decade from 1e-5 to 10; its handle dragged 100 px moves ×10 whatever the
+// slider's width, so that the table keeps it short) or an adaptive run's tolerance (1e-12 … 0.1), beside an exact entry ("0.01",
 // "1/60", "2.5e-3") that keeps what was typed to the last bit and shows an h = 1/n as "1/n".
 
 #include <QWidget>
@@ -26,7 +26,7 @@ public:
     static constexpr double kToleranceMinimum = 1e-12; ///< smallest tolerance on the slider
     static constexpr double kToleranceMaximum = 0.1;   ///< largest tolerance on the slider
     static constexpr int kNotchesPerDecade = 24;
-    /// The h slider's least groove length per decade (px): a drag of 100 px moves h at most ×10.
+    /// The h slider's drag per decade (px): a drag of 100 px moves h ×10.
     static constexpr int kPixelsPerDecade = 100;
     /// The tolerance slider's (orders of magnitude matter there, 11 decades of them): 15 px.
     static constexpr int kTolerancePixelsPerDecade = 15;
@@ -50,7 +50,8 @@ public:
     /// The value at a notch: minimum · 10^(notch / 24).
     static double valueOfNotch(int notch, double minimum = kMinimum);
 
-    /// The slider's groove length per decade as laid out now (px): (groove − handle) · 24 / notches.
+    /// How far the slider's handle is dragged for a decade (px), whatever the slider's width:
+    /// kPixelsPerDecade for h, kTolerancePixelsPerDecade for a tolerance.
     double pixelsPerDecade() const;
 
     QSlider *slider() const { return m_slider; }
