@@ -4,7 +4,8 @@
 # fails when the committed list differs from the scene files.
 #
 # A text key is a top-level key of a scene whose value is shown to the user; its value is a string
-# or an array of strings. A new one is covered by adding its name here.
+# or an array of strings. A new one is covered by adding its name here. The labels of "marks" are
+# read apart, below.
 set(text_keys title description what_to_do what_to_look_for)
 
 if(NOT DEFINED SCENES_DIR OR NOT DEFINED OUTPUT)
@@ -48,6 +49,18 @@ foreach(scene IN LISTS scenes)
       message(FATAL_ERROR "${name}: ${key} is ${type}, not a text")
     endif()
   endforeach()
+  # The landmarks' labels: "marks": [{"at": [x, y], "label": "Earth"}, …].
+  string(JSON marks_count ERROR_VARIABLE no_marks LENGTH "${json}" marks)
+  if(NOT no_marks AND marks_count GREATER 0)
+    math(EXPR last "${marks_count} - 1")
+    foreach(i RANGE ${last})
+      string(JSON value ERROR_VARIABLE no_label GET "${json}" marks ${i} label)
+      if(NOT no_label)
+        c_literal("${value}" literal)
+        string(APPEND body "    //: ${name}: marks[${i}].label\n    QT_TRANSLATE_NOOP(\"Gallery\", ${literal}),\n")
+      endif()
+    endforeach()
+  endif()
 endforeach()
 
 file(WRITE "${OUTPUT}" "// Generated from resources/scenes/*.json by scripts/update-translations.sh: do not edit.

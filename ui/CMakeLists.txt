@@ -10,6 +10,7 @@ add_library(fieldlab_render STATIC
   render/gallery_text.h
   render/cost_plot.h render/cost_plot.cpp
   render/integrator_pen.h render/integrator_pen.cpp
+  render/scene_marks.h render/scene_marks.cpp
 )
 target_include_directories(fieldlab_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fieldlab_render PUBLIC fieldlab::core Qt6::Gui Qt6::Svg PRIVATE fieldlab::warnings)

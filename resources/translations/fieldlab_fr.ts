@@ -531,6 +531,16 @@ maintenu à sa limite par le contrôle de l’erreur&#xa0;: croissance d’au pl
         <extracomment>21-bouncing-ball.json: what_to_look_for</extracomment>
         <translation>La balle touche le sol à t = 0.452, 1.174, 1.752, 2.214 et 2.584 s, en repartant chaque fois avec 0.8 fois sa vitesse, si bien que chaque rebond monte à 0.64 fois la hauteur du précédent&#xa0;: 0.64, 0.41, 0.26 m. RK4 et dopri5 retrouvent ces instants quel que soit le pas, même h = 0.2&#xa0;: chaque impact est localisé sur l&apos;interpolant du pas, la vitesse est réfléchie et l&apos;intégration redémarre, et un vol libre sous l&apos;effet de la gravité est une parabole qu&apos;ils intègrent exactement (tous deux finissent à la hauteur 0.069 à t = 3). Euler prend du retard à chaque chute et rebondit trop tard et trop haut&#xa0;: il finit à 0.49 avec h = 0.05, et à 0.12 avec h = 0.01.</translation>
     </message>
+    <message>
+        <source>Earth</source>
+        <extracomment>10-arenstorf.json: marks[0].label</extracomment>
+        <translation>Terre</translation>
+    </message>
+    <message>
+        <source>Moon</source>
+        <extracomment>10-arenstorf.json: marks[1].label</extracomment>
+        <translation>Lune</translation>
+    </message>
 </context>
 <context>
     <name>Invariant</name>

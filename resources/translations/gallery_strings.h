@@ -103,6 +103,10 @@ inline const char *const kGalleryStrings[] = {
     QT_TRANSLATE_NOOP("Gallery", "Press Space and follow the craft from its start at (0.994, 0), 0.006 from the Moon at (0.988, 0), round the Earth at (−0.012, 0). Turn on View ▸ Step markers; then set RK4's h to 0.001 and compare its f evals with dopri5's."),
     //: 10-arenstorf.json: what_to_look_for
     QT_TRANSLATE_NOOP("Gallery", "dopri5 closes the orbit at t = 17.065, one period, with 1443 f evaluations (216 accepted and 24 rejected steps; Hairer's own code takes 1430): its steps shrink to 0.0001 beside the Moon and grow to 0.18 far from it. RK4 at h = 0.01 spends 6828 evaluations and loses the orbit at its start beside the Moon, is flung round and round the Earth and leaves the picture, ending at (−14.7, −6.4); at h = 0.001 it closes the orbit to 0.005, for 68,264 evaluations, 47 times dopri5's."),
+    //: 10-arenstorf.json: marks[0].label
+    QT_TRANSLATE_NOOP("Gallery", "Earth"),
+    //: 10-arenstorf.json: marks[1].label
+    QT_TRANSLATE_NOOP("Gallery", "Moon"),
     //: 11-robertson.json: title
     QT_TRANSLATE_NOOP("Gallery", "Robertson kinetics: the classic stiff benchmark"),
     //: 11-robertson.json: description

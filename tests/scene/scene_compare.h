@@ -172,6 +172,12 @@ inline std::string sceneDifference(const Scene &a, const Scene &b)
     d.flag("show.exact", a.show.exact, b.show.exact);
     d.flag("show.steps", a.show.steps, b.show.steps);
     d.flag("show.error", a.show.error, b.show.error);
+    d.integer("marks.size", (long long)a.marks.size(), (long long)b.marks.size());
+    for (std::size_t i = 0; i < std::min(a.marks.size(), b.marks.size()); ++i) {
+        const std::string path = "marks[" + std::to_string(i) + "]";
+        d.numbers(path + ".at", {a.marks[i].at[0], a.marks[i].at[1]}, {b.marks[i].at[0], b.marks[i].at[1]});
+        d.text(path + ".label", a.marks[i].label, b.marks[i].label);
+    }
     return d.first();
 }
 

@@ -398,6 +398,29 @@ void TestSceneErrors::refused_data()
     QTest::newRow("too many seed components")
         << preset(R"("seeds": [[0, 0, 0]])") << limits(&SceneLimits::dimension, 2)
         << "seeds[0]: has 3 numbers (at most 2)";
+    // --- Landmarks ------------------------------------------------------------------------
+    QTest::newRow("marks not an array") << preset(R"("marks": {"at": [0, 0]})") << d
+                                        << "marks: must be an array, not an object";
+    QTest::newRow("a mark not an object") << preset(R"("marks": [[0, 0]])") << d
+                                          << "marks[0]: must be an object {\"at\": [x, y], \"label\": \"…\"}";
+    QTest::newRow("a mark without its point") << preset(R"("marks": [{"at": [0, 0]}, {"label": "Moon"}])") << d
+                                              << "marks[1].at: is missing";
+    QTest::newRow("a mark at one number") << preset(R"("marks": [{"at": [1]}])") << d
+                                          << "marks[0].at: must be a point [x, y] of the drawn axes";
+    QTest::newRow("a mark at three numbers") << preset(R"("marks": [{"at": [1, 2, 3]}])") << d
+                                             << "marks[0].at: has 3 numbers (at most 2)";
+    QTest::newRow("a mark at a text") << preset(R"("marks": [{"at": [1, "y"]}])") << d
+                                      << "marks[0].at[1]: must be a number, not a string";
+    QTest::newRow("a mark's label a number") << preset(R"("marks": [{"at": [1, 0], "label": 3}])") << d
+                                             << "marks[0].label: must be a string, not a number";
+    QTest::newRow("a mark's label too long")
+        << preset(R"("marks": [{"at": [1, 0], "label": ")" + QByteArray(81, 'a') + "\"}]") << d
+        << "marks[0].label: is 81 characters long (at most 80)";
+    QTest::newRow("a mark's unknown key") << preset(R"("marks": [{"at": [1, 0], "colour": "red"}])") << d
+                                          << "marks[0].colour: unknown key";
+    QTest::newRow("too many marks")
+        << preset("\"marks\": [" + QByteArray("{\"at\": [0, 0]},").repeated(64) + "{\"at\": [0, 0]}]") << d
+        << "marks: has 65 marks (at most 64)";
     QTest::newRow("text longer than the file bound")
         << preset() << limits(&SceneLimits::fileBytes, 40)
         << QStringLiteral("the file is %1 bytes (at most 40)").arg(preset().size());

@@ -203,8 +203,10 @@ private slots:
         QVERIFY2(lost.isEmpty(), qPrintable(lost));
 
         // Keys in the documented order.
-        const QStringList order{"fieldlab", "title", "description", "what_to_do", "what_to_look_for", "field",
-                                "view",     "seeds", "time",        "integrators", "show"};
+        QStringList order{"fieldlab", "title", "description", "what_to_do", "what_to_look_for", "field",
+                          "view",     "seeds", "time",        "integrators", "show"};
+        if (!first.marks.empty())
+            order << QStringLiteral("marks"); // written only when the scene has some
         QCOMPARE(topLevelKeys(text1), order);
     }
 
@@ -328,6 +330,35 @@ private slots:
         const Scene parsed = parseScene(text);
         QCOMPARE(QString::fromStdString(parsed.whatToDo), whatToDo);
         QCOMPARE(QString::fromStdString(parsed.whatToLookFor), whatToLookFor);
+    }
+
+    void marksWrittenOnlyWhenSet_data()
+    {
+        QTest::addColumn<int>("count");
+        QTest::addColumn<bool>("labelled");
+        QTest::newRow("none: no key") << 0 << true;
+        QTest::newRow("one with a label") << 1 << true;
+        QTest::newRow("three without labels") << 3 << false;
+    }
+
+    /// "marks" appears only when the scene has some, after "show"; each survives bit for bit, and
+    /// a mark without a label is written without the key.
+    void marksWrittenOnlyWhenSet()
+    {
+        QFETCH(int, count);
+        QFETCH(bool, labelled);
+        Scene scene = defaultScene();
+        for (int i = 0; i < count; ++i)
+            scene.marks.push_back({{0.1 * i - 1.0 / 3, -0.012277471 * i}, labelled ? "Moon" : ""});
+        const std::string text = serializeScene(scene);
+        QStringList keys = QStringLiteral("fieldlab,title,description,field,view,seeds,time,integrators,show").split(',');
+        if (count > 0)
+            keys << QStringLiteral("marks");
+        QCOMPARE(topLevelKeys(text), keys);
+        QCOMPARE(text.find("\"label\"") != std::string::npos, count > 0 && labelled);
+        const Scene parsed = parseScene(text);
+        const std::string diff = testing::sceneDifference(scene, parsed);
+        QVERIFY2(diff.empty(), diff.c_str());
     }
 
     void oneDimensionalSceneWithoutAViewRoundTrips_data()

@@ -28,6 +28,8 @@ fieldlab_add_qtest(test_ui_analysis_dock SOURCES test_analysis_dock.cpp ui_suppo
 fieldlab_add_qtest(test_ui_analysis_dock_size SOURCES test_analysis_dock_size.cpp LIBS fieldlab_widgets)
 
 fieldlab_add_qtest(test_ui_render_pixels SOURCES test_render_pixels.cpp LIBS fieldlab_render)
+fieldlab_add_qtest(test_ui_scene_marks SOURCES test_scene_marks.cpp LIBS fieldlab_widgets)
+target_compile_definitions(test_ui_scene_marks PRIVATE FIELDLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/resources/scenes")
 
 # The accuracy-vs-cost picture fieldlab-cli bench --plot draws (render/cost_plot.h), without widgets.
 fieldlab_add_qtest(test_ui_cost_plot SOURCES test_cost_plot.cpp recording_device.h LIBS fieldlab_render)

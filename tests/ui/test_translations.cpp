@@ -242,8 +242,9 @@ private slots:
         QVERIFY(committed.open(QIODevice::ReadOnly));
         QVERIFY2(fresh.readAll() == committed.readAll(),
                  "resources/translations/gallery_strings.h differs from the scene files: run scripts/update-translations.sh");
-        // 23 scenes, each with a title, a description, what to do and what to look for.
-        QCOMPARE(int(std::size(kGalleryStrings)), 4 * 23);
+        // 23 scenes, each with a title, a description, what to do and what to look for, and
+        // Arenstorf's two marks (the Earth and the Moon).
+        QCOMPARE(int(std::size(kGalleryStrings)), 4 * 23 + 2);
     }
 
     void presetListMatchesCatalogue()

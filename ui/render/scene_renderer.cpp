@@ -2,6 +2,7 @@
 #include "render/axis_ticks.h"
 #include "render/gallery_text.h"
 #include "render/integrator_pen.h"
+#include "render/scene_marks.h"
 #include "render/run_status_label.h"
 
 #include "fieldlab/methods.h"
@@ -912,6 +913,7 @@ void SceneRenderer::paintOverlay(QPainter &p, const QRectF &target, const Render
                 p.drawEllipse(clampPixel(view.toPixel(wx, wy)), r, r);
             }
     }
+    paintMarks(p, view, scene.marks, s, m_style.fontPixels); // the lesson's landmarks, over the curves
     p.restore();
 
     paintAxes(p, view, scene, names);

@@ -267,6 +267,40 @@ OJson writeShow(const ShowDef &show)
     return j;
 }
 
+/// "marks": each an object {"at": [x, y], "label": text}; the label may be left out.
+std::vector<MarkDef> readMarks(const Reader &r, const Json &v)
+{
+    const Json &list = r.array(v, "marks", kMaxMarks, "marks");
+    std::vector<MarkDef> marks;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+        const std::string path = index("marks", i);
+        if (!list[i].is_object())
+            throw SceneError(path, "must be an object {\"at\": [x, y], \"label\": \"…\"}");
+        r.allowKeys(list[i], path, {"at", "label"});
+        MarkDef mark;
+        const std::vector<double> at = r.numbers(r.require(list[i], "at", path), join(path, "at"), 2);
+        if (at.size() != 2)
+            throw SceneError(join(path, "at"), "must be a point [x, y] of the drawn axes");
+        mark.at = {at[0], at[1]};
+        if (const Json *label = r.find(list[i], "label"))
+            mark.label = r.string(*label, join(path, "label"), kMaxMarkLabel);
+        marks.push_back(std::move(mark));
+    }
+    return marks;
+}
+
+OJson writeMarks(const std::vector<MarkDef> &marks)
+{
+    OJson list = OJson::array();
+    for (const MarkDef &mark : marks) {
+        OJson j = {{"at", mark.at}};
+        if (!mark.label.empty())
+            j["label"] = mark.label;
+        list.push_back(std::move(j));
+    }
+    return list;
+}
+
 } // namespace
 
 Scene parseScene(const std::string &text, const SceneLimits &limits)
@@ -275,7 +309,7 @@ Scene parseScene(const std::string &text, const SceneLimits &limits)
     const Reader r(limits);
     r.requireObject(doc, "");
     r.allowKeys(doc, "", {"fieldlab", "title", "description", "what_to_do", "what_to_look_for", "field", "view", "seeds",
-                        "time", "integrators", "show", "invariant"});
+                        "time", "integrators", "show", "marks", "invariant"});
     const Json *version = r.find(doc, "fieldlab");
     if (version == nullptr)
         throw SceneError("fieldlab", "is missing: not a FieldLab scene (expected \"fieldlab\": 1)");
@@ -341,6 +375,8 @@ Scene parseScene(const std::string &text, const SceneLimits &limits)
 
     if (const Json *show = r.find(doc, "show"))
         readShow(r, *show, scene.show);
+    if (const Json *marks = r.find(doc, "marks"))
+        scene.marks = readMarks(r, *marks);
 
     if (const Json *invariant = r.find(doc, "invariant")) {
         scene.invariant = r.string(*invariant, "invariant", kMaxExpressionLength);
@@ -380,6 +416,9 @@ std::string serializeScene(const Scene &scene)
         integrators.push_back(codec::writeIntegrator(def));
     doc["integrators"] = std::move(integrators);
     doc["show"] = writeShow(scene.show);
+    // Written only when there are some, so that a scene without them is written as before.
+    if (!scene.marks.empty())
+        doc["marks"] = writeMarks(scene.marks);
     if (!scene.invariant.empty())
         doc["invariant"] = scene.invariant;
     return doc.dump(2) + "\n";

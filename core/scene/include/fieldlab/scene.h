@@ -72,6 +72,17 @@ struct ShowDef {
     bool periods = false;    ///< "T = …" beside a seed whose trajectory settles on a closed orbit
 };
 
+/// A landmark of the lesson drawn on the plot: a small disc and its label at a point of the two
+/// drawn axes (Arenstorf's Earth and Moon). File key "marks": [{"at": [x, y], "label": "Earth"}].
+struct MarkDef {
+    std::array<double, 2> at{0, 0}; ///< in the units of view.axes, as the seeds' drawn components
+    std::string label;              ///< English, shown translated like the scene's texts ("": a disc alone)
+};
+
+/// The most marks a scene may have, and the longest label (characters).
+constexpr std::size_t kMaxMarks = 64;
+constexpr std::size_t kMaxMarkLabel = 80;
+
 struct Scene {
     std::string title = "Untitled";
     std::string description;
@@ -87,6 +98,7 @@ struct Scene {
     TimeDef time;
     std::vector<IntegratorDef> integrators;
     ShowDef show;
+    std::vector<MarkDef> marks; ///< landmarks on the plot; file key "marks", written only when there are some
     /// A conserved I(X, t) to plot the drift of: muparser text in the field's variables and
     /// parameters ("": the preset's own, invariant.h, if it has one).
     std::string invariant;
