@@ -9,6 +9,9 @@ fieldlab_add_qtest(test_particle_springs SOURCES test_particle_springs.cpp parti
 fieldlab_add_qtest(test_particle_stiff_chain SOURCES test_particle_stiff_chain.cpp particle_support.h)
 target_compile_definitions(test_particle_stiff_chain PRIVATE FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")
 fieldlab_add_qtest(test_particle_bounce SOURCES test_particle_bounce.cpp particle_support.h)
+# The bouncing ball's closed form (ballistic_flight.h): the formula, a tight dopri5 run, the lesson.
+fieldlab_add_qtest(test_particle_ballistic_flight SOURCES test_ballistic_flight.cpp particle_support.h)
+target_compile_definitions(test_particle_ballistic_flight PRIVATE FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")
 fieldlab_add_qtest(test_particle_reduced SOURCES test_particle_reduced.cpp particle_support.h)
 fieldlab_add_qtest(test_particle_scene_file SOURCES test_particle_scene_file.cpp particle_support.h)
 target_compile_definitions(test_particle_scene_file PRIVATE FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")

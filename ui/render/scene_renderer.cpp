@@ -32,6 +32,14 @@ QPointF clampPixel(QPointF p)
     return {std::clamp(p.x(), -kPixelLimit, kPixelLimit), std::clamp(p.y(), -kPixelLimit, kPixelLimit)};
 }
 
+/// The exact solution's pen at scale s: dark, dashed, over the methods' curves.
+QPen exactPen(double s)
+{
+    QPen pen(QColor(20, 20, 20, 200), 1.6 * s, Qt::DashLine);
+    pen.setDashPattern({5, 4});
+    return pen;
+}
+
 /// A polyline of the plane (a nullcline branch, a curve of equilibria) in the current pen, its
 /// undrawable points skipped, a closed one closed.
 void drawPlanePolyline(QPainter &p, const ViewTransform &view, const Polyline &curve)
@@ -483,6 +491,13 @@ void SceneRenderer::paintParticles(QPainter &p, const ViewTransform &view, const
         paintState(state, color);
         drawn = true;
     }
+    // The closed form where one is known (a bouncing ball), dashed over the runs' paths as on a plane.
+    if (input.scene->show.exact && count <= 12)
+        for (const Trajectory *exact : input.exact)
+            if (exact != nullptr)
+                for (int i = 0; i < count; ++i)
+                    if (!particles->particles[std::size_t(i)].fixed)
+                        paintCurve(p, view, *exact, input.time, exactPen(s), 2 * i, 2 * i + 1);
     // Nothing solved yet (a gallery thumbnail, the first frame of a lesson): the particles where
     // they start, in grey, so that a chain, a cloth or a ball is never a blank picture.
     if (!drawn) {
@@ -529,14 +544,17 @@ QRectF SceneRenderer::paintLegend(QPainter &p, const QRectF &plot, const RenderI
         const QPen pen = integratorPen(scene.integrators, i, 1.0); // the curve's colour and dashes
         entries.push_back({label, pen.color(), pen.style(), pen.dashPattern()});
     }
+    // A particle scene's exact curve is its closed form (ballistic_flight.h), never a reference solve.
+    const bool particleScene = std::holds_alternative<ParticlesDef>(scene.field);
     bool anyExact = false;
     for (const Trajectory *e : input.exact)
         anyExact |= e != nullptr;
     if (anyExact && scene.show.exact)
-        entries.push_back({input.field != nullptr && !input.field->hasExactSolution() ? QCoreApplication::translate("SceneRenderer", "reference")
+        entries.push_back({input.field != nullptr && !input.field->hasExactSolution() && !particleScene
+                               ? QCoreApplication::translate("SceneRenderer", "reference")
                                                                                      : QCoreApplication::translate("SceneRenderer", "exact"),
                            QColor(20, 20, 20), Qt::DashLine});
-    if (input.phase != nullptr && !std::holds_alternative<ParticlesDef>(scene.field)) {
+    if (input.phase != nullptr && !particleScene) {
         const PhasePortrait &phase = *input.phase;
         std::vector<std::string> names;
         if (input.field != nullptr)
@@ -879,11 +897,8 @@ void SceneRenderer::paintOverlay(QPainter &p, const QRectF &target, const Render
         // the class sees where the truth runs even under a curve that coincides with it.
         if (scene.show.exact)
             for (const Trajectory *exact : input.exact)
-                if (exact != nullptr) {
-                    QPen pen(QColor(20, 20, 20, 200), 1.6 * s, Qt::DashLine);
-                    pen.setDashPattern({5, 4});
-                    paintCurve(p, view, *exact, input.time, pen, scene.view.axes[0], scene.view.axes[1]);
-                }
+                if (exact != nullptr)
+                    paintCurve(p, view, *exact, input.time, exactPen(s), scene.view.axes[0], scene.view.axes[1]);
         if (input.phase != nullptr)
             paintPhaseMarkers(p, view, input);
         // Seeds, then the heads at the animation time.

@@ -1,5 +1,6 @@
 #include "widgets/compute_engine.h"
 
+#include "fieldlab/ballistic_flight.h"
 #include "fieldlab/particle_system.h"
 #include "fieldlab/scene_solver.h"
 #include "fieldlab/scene_solution.h"
@@ -59,7 +60,9 @@ RenderInput ComputeEngine::renderInput(const Scene &scene, const System *field, 
     input.time = time;
     for (const auto &[key, outcome] : m_outcomes)
         input.runs.push_back({key.first, key.second, &outcome->trajectory, outcome->result.status});
-    for (std::size_t j = 0; j < scene.seeds.size(); ++j) {
+    // A particle scene's one start has no seed of its own.
+    const std::size_t starts = std::holds_alternative<ParticlesDef>(scene.field) ? 1 : scene.seeds.size();
+    for (std::size_t j = 0; j < starts; ++j) {
         const Trajectory *curve = reference(j);
         input.exact.push_back(curve != nullptr && curve->size() > 0 ? curve : nullptr);
     }
@@ -156,9 +159,10 @@ void ComputeEngine::start(std::size_t integrator, std::size_t seed)
 
 void ComputeEngine::startReference(std::size_t seed)
 {
-    // Particle scenes have no closed form to compare with, and their reference would be a second
-    // cloth solve as costly as the runs.
-    if (std::holds_alternative<ParticlesDef>(m_snapshot->scene.field) || seed >= m_snapshot->starts.size())
+    // A particle scene has an exact curve only where its closed form is known (ballistic_flight.h):
+    // a numerical reference would be a second cloth solve as costly as the runs.
+    const auto *particles = std::get_if<ParticlesDef>(&m_snapshot->scene.field);
+    if ((particles != nullptr && !hasBallisticClosedForm(*particles)) || seed >= m_snapshot->starts.size())
         return;
     start(kReference, seed);
 }

@@ -1,5 +1,6 @@
 #include "fieldlab/scene_solution.h"
 
+#include "fieldlab/ballistic_flight.h"
 #include "fieldlab/both_directions.h"
 #include "fieldlab/reference_solution.h"
 
@@ -10,11 +11,14 @@ namespace fieldlab {
 
 Trajectory exactCurve(const System &field, const Scene &scene, const std::vector<double> &seed, RunControl *control)
 {
-    if (int(seed.size()) != field.dimension() || std::holds_alternative<ParticlesDef>(scene.field))
+    if (int(seed.size()) != field.dimension())
         return {};
     const double t0 = scene.time.t0, t1 = scene.time.t1;
     // At least 400 points, so that the dashed curve is smooth even for a coarse frame interval.
     const double interval = std::min(scene.time.frame, std::abs(t1 - t0) / 400);
+    // Particles have an exact curve where their closed form is known (gravity and a floor), forward in time.
+    if (const auto *particles = std::get_if<ParticlesDef>(&scene.field))
+        return scene.time.direction == TimeDirection::OneWay ? ballisticFlight(*particles, seed, t0, t1, interval) : Trajectory{};
     const Vector x0 = Eigen::Map<const Vector>(seed.data(), Eigen::Index(seed.size()));
     // The reference follows the runs' direction of time (integrateInDirection).
     auto solve = [&](double end) {
@@ -42,7 +46,7 @@ SceneSolution solveForDisplay(const Scene &scene)
     solution.field = buildSystem(scene.field);
     solution.runs = solveScene(scene, [&scene](const IntegratorDef &i) { return displayOutput(scene, i); });
     if (scene.show.exact)
-        for (const auto &seed : scene.seeds)
+        for (const auto &seed : std::holds_alternative<ParticlesDef>(scene.field) ? initialStates(scene) : scene.seeds)
             solution.exact.push_back(exactCurve(*solution.field, scene, seed));
     solution.phase = computePhasePortrait(*solution.field, scene, PhaseRequest::shownBy(scene.show));
     return solution;

@@ -18,7 +18,8 @@ struct SceneSolution {
 };
 
 /// The exact solution from seed sampled densely enough to draw (at least 400 points); without a
-/// closed form, the reference solve of referenceSolution(); empty when that fails or for particles.
+/// closed form, the reference solve of referenceSolution(); empty when that fails. For particles the
+/// closed form of ballisticFlight() where it applies (gravity and one floor, one way), else empty.
 /// control (optional) cancels it: the curve is then empty.
 Trajectory exactCurve(const System &field, const Scene &scene, const std::vector<double> &seed,
                       RunControl *control = nullptr);
