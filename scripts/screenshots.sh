@@ -15,6 +15,15 @@ sed 's/"show": {/"show": {"nullclines": true, "equilibria": true, "periods": tru
   resources/scenes/07-van-der-pol.json > "$phase"
 "$bin/fieldlab" "$phase" --screenshot "$out/window-van-der-pol-phase.png"
 rm -f "$phase"
+# Presentation mode as a class sees it on a 1080p projector: the window's own F11 (--presentation)
+# on an offscreen screen of 1920 × 1080 (the offscreen platform's screen is 800 × 600 otherwise).
+screen=$(mktemp --suffix=.json)
+cat > "$screen" <<'JSON'
+{"screens": [{"name": "Projector", "x": 0, "y": 0, "width": 1920, "height": 1080, "logicalDpi": 96, "logicalBaseDpi": 96, "dpr": 1}]}
+JSON
+QT_QPA_PLATFORM="offscreen:configfile=$screen" "$bin/fieldlab" resources/scenes/10-arenstorf.json --presentation \
+  --screenshot "$out/window-presentation.png"
+rm -f "$screen"
 # Every lesson of the gallery, for docs/guide.md (and the README's table), drawn from the scene itself.
 for scene in resources/scenes/*.json; do
   name=$(basename "$scene" .json)

@@ -1,6 +1,7 @@
 // fieldlab: the explorer window.
 
 #include "widgets/main_window.h"
+#include "widgets/presentation_mode.h"
 #include "widgets/translations.h"
 
 #include <QApplication>
@@ -32,6 +33,10 @@ int main(int argc, char **argv)
                                   QStringLiteral("Save a picture of the window to FILE once the runs are done, then quit."),
                                   QStringLiteral("FILE"));
     parser.addOption(screenshot);
+    QCommandLineOption presentation(QStringLiteral("presentation"),
+                                    QStringLiteral("Start in presentation mode (View > Presentation Mode, F11): full screen, "
+                                                   "the docks hidden, everything drawn larger; with --screenshot, its picture."));
+    parser.addOption(presentation);
     QCommandLineOption language(QStringLiteral("lang"),
                                 QStringLiteral("The window's language: %1 (default: from the system locale).")
                                     .arg(fieldlab::availableLanguages().join(QStringLiteral(" or "))),
@@ -58,6 +63,9 @@ int main(int argc, char **argv)
     QString error;
     window.startUp(parser.positionalArguments().value(0), &error);
     window.show();
+    // Through the window's own action, as F11 does: the screenshot shows what a class sees.
+    if (parser.isSet(presentation))
+        window.presentation()->setActive(true);
     if (!parser.isSet(screenshot))
         QTimer::singleShot(0, &window, [&window, error] {
             if (!error.isEmpty())
