@@ -29,10 +29,14 @@ std::string stability(const MethodInfo &m)
         s = "A-stable";
     if (m.symplectic)
         s += s.empty() ? "symplectic" : ", symplectic";
+    if (m.secondOrder)
+        return "symplectic if a = a(x); oscillator hω < 2"; // no R(z): a method of x'' = a(x)
     if (!m.implicit) {
         char buffer[64];
         std::snprintf(buffer, sizeof buffer, "real axis hλ ≥ −%.4g", m.realStabilityLimit);
         s = buffer;
+        if (m.multistepSteps > 0)
+            s += ", " + std::to_string(m.multistepSteps) + "-step, RK4 start";
     }
     return s;
 }
@@ -83,7 +87,10 @@ int runMethods(const std::vector<std::string> &argList, std::ostream &out, std::
                             {"a_stable", m.aStable}, {"l_stable", m.lStable}, {"symplectic", m.symplectic},
                             {"fsal", m.fsal}, {"dense_output", m.denseOutput},
                             {"adaptive_only", m.adaptiveOnly}, {"adaptive_by_default", adaptiveByDefault(m)},
-                            {"real_stability_limit", m.implicit ? nlohmann::json(nullptr) : nlohmann::json(m.realStabilityLimit)},
+                            {"fixed_only", m.fixedOnly}, {"second_order", m.secondOrder},
+                            {"multistep_steps", m.multistepSteps},
+                            {"real_stability_limit", m.implicit || m.secondOrder ? nlohmann::json(nullptr)
+                                                                                 : nlohmann::json(m.realStabilityLimit)},
                             {"stability", stability(m)}});
         out << jsonText(list, 2) << "\n";
         return kExitOk;
@@ -92,14 +99,17 @@ int runMethods(const std::vector<std::string> &argList, std::ostream &out, std::
         << pad("kind", 10) << "stability\n";
     for (const MethodInfo &m : methodCatalog()) {
         out << pad(m.name, 20) << pad(std::to_string(m.order), 7)
-            << pad(m.errorOrder > 0 ? "order " + std::to_string(m.errorOrder) : "doubling", 10)
+            << pad(m.errorOrder > 0 ? "order " + std::to_string(m.errorOrder) : m.fixedOnly ? "none" : "doubling", 10)
             << pad(std::to_string(m.stages), 8)
             << pad(std::to_string(m.evalsPerStep) + (m.implicit ? "/it" : "") + (m.fsal ? " fsal" : ""), 8)
             << pad(m.implicit ? "implicit" : "explicit", 10) << stability(m) << "\n";
     }
     out << "\nbs23, dopri5 and radau5 control the step by their embedded estimate unless told --fixed (radau5\n"
-           "has no fixed-step mode); the others run at a fixed --h unless told --adaptive (step doubling).\n"
-           "Scene files and the window follow the same rule. Implicit methods take --newton full|linearized.\n";
+           "has no fixed-step mode); the others run at a fixed --h unless told --adaptive (step doubling);\n"
+           "ab4 and abm4 have no adaptive mode (their first 3 steps, and 3 after an event or a change of h,\n"
+           "are RK4's). symplectic-euler and verlet step X = (x, v): particle scenes, second-order presets,\n"
+           "typed fields with \"second_order\": true. Scene files and the window follow the same rule.\n"
+           "Implicit methods take --newton full|linearized.\n";
     return kExitOk;
 }
 

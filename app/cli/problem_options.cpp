@@ -169,7 +169,8 @@ SolverDef parseSolver(const Arguments &args)
     given.tolerance = args.has("tol") || args.has("atol") || args.has("rtol");
     const StepChoice choice = chooseStepControl(*info, given);
     if (choice.problem != StepProblem::None) {
-        const std::string option = choice.problem == StepProblem::NoFixedMode ? "--fixed"
+        const std::string option = choice.problem == StepProblem::NoFixedMode      ? "--fixed"
+                                   : choice.problem == StepProblem::NoAdaptiveMode ? "--adaptive"
                                    : choice.problem != StepProblem::ToleranceWithoutStep ? "--h"
                                    : args.has("tol")                                     ? "--tol"
                                    : args.has("atol")                                    ? "--atol"

@@ -48,13 +48,16 @@ nlohmann::json vectorJson(const double *x, int n)
 
 nlohmann::json statsJson(const RunStats &stats)
 {
-    return {{"accepted", stats.accepted},
-            {"rejected", stats.rejected},
-            {"f_evals", stats.fEvals},
-            {"jacobian_evals", stats.jacobianEvals},
-            {"lu_decompositions", stats.luDecompositions},
-            {"newton_iterations", stats.newtonIterations},
-            {"wall_seconds", stats.wallSeconds}};
+    nlohmann::json j = {{"accepted", stats.accepted},
+                        {"rejected", stats.rejected},
+                        {"f_evals", stats.fEvals},
+                        {"jacobian_evals", stats.jacobianEvals},
+                        {"lu_decompositions", stats.luDecompositions},
+                        {"newton_iterations", stats.newtonIterations},
+                        {"wall_seconds", stats.wallSeconds}};
+    if (stats.starterSteps > 0) // a multistep method: the steps its RK4 starter took (of accepted)
+        j["starter_steps"] = stats.starterSteps;
+    return j;
 }
 
 /// What stderr says of frames the hull rule changed (StepInterpolant).
@@ -176,6 +179,8 @@ int solveSceneFile(const Arguments &args, const std::string &format, std::ostrea
                     throw UsageError("--scene: integrator " + std::to_string(i) + ", seed " + std::to_string(j) + ": " +
                                      *refused);
         }
+        if (auto note = methodNote(scene.integrators[i].solver, *system))
+            err << "fieldlab-cli solve: integrator " << i << ": note: " << *note << "\n";
     }
     const bool json = format == "json";
     // The samples go out as each run makes them: memory does not grow with the output.
@@ -325,6 +330,8 @@ int runSolve(const std::vector<std::string> &argList, std::ostream &out, std::os
         err << "fieldlab-cli solve: " << result.message << "\n";
         return kExitUsage;
     }
+    if (auto note = methodNote(solver, *problem.system))
+        err << "fieldlab-cli solve: note: " << *note << "\n";
     writer.finish();
     if (json) {
         nlohmann::json rest = {{"status", runStatusName(result.status)},

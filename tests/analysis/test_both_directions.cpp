@@ -51,6 +51,7 @@ private slots:
         // Rotation over T = 1 backward: fixed steps h = 1e-3 give an error ≲ T·h^p (Euler's
         // growth (1 + h²)^{n/2} − 1 ≈ T·h/2); the bound is 2·T·h^p. Adaptive runs at 1e-9: 1e-6.
         const double h = 1e-3;
+        // (The methods of X = (x, v) run on the harmonic oscillator, the rotation's second-order twin.)
         for (const MethodInfo &info : methodCatalog()) {
             const bool adaptive = info.adaptiveOnly || info.errorOrder > 0;
             const double bound = adaptive ? 1e-6 : std::max(2 * std::pow(h, info.order), 1e-12);
@@ -63,7 +64,8 @@ private slots:
         QFETCH(QString, method);
         QFETCH(bool, adaptive);
         QFETCH(double, bound);
-        const auto system = makePreset("rotation");
+        const bool secondOrder = findMethod(method.toStdString())->secondOrder;
+        const auto system = makePreset(secondOrder ? "harmonic" : "rotation");
         SolverDef def = dopri5(1e-9);
         def.method = method.toStdString();
         def.adaptive = adaptive;
@@ -84,7 +86,9 @@ private slots:
                 QCOMPARE(run.size(), std::size_t(9)); // 0.5, 0.375, …, −0.5
                 QCOMPARE(run.times[4], 0.0);
             }
-            const double error = (run.state(run.size() - 1) - point(std::cos(1.0), -std::sin(1.0))).norm();
+            // From (1, 0) at t = 0.5 to t = −0.5: the rotation turns by −1, the oscillator (x, v) too, mirrored.
+            const Vector expected = secondOrder ? point(std::cos(1.0), std::sin(1.0)) : point(std::cos(1.0), -std::sin(1.0));
+            const double error = (run.state(run.size() - 1) - expected).norm();
             QVERIFY2(error < bound, qPrintable(QStringLiteral("error %1, bound %2").arg(error).arg(bound)));
         }
     }

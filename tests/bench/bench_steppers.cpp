@@ -663,6 +663,9 @@ int main(int argc, char **argv)
             for (const FieldCase &field : fields)
                 for (const char *system : systems) {
                     const System &sys = std::string(system) == "compiled" ? *field.compiled : *field.expression;
+                    // verlet and symplectic-euler step X = (x, v): van-der-pol is, the rotation is not.
+                    if (secondOrderProblem(method.def, sys))
+                        continue;
                     Timing t;
                     if (std::string(path) == "raw") {
                         RawRunner runner(sys, method.def, field.x0, field.t1);

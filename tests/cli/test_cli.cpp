@@ -241,6 +241,10 @@ private slots:
             case StepExpect::FixedWithoutStep:
                 message = QStringLiteral("--h: is missing: --fixed runs %1 at a fixed step").arg(m);
                 break;
+            case StepExpect::NoAdaptiveMode:
+                message = QStringLiteral("--adaptive: %1 has no adaptive mode: a multistep method keeps a history of "
+                                         "equal steps").arg(m);
+                break;
             }
             QTest::newRow(qPrintable(m + QStringLiteral(", ") + QString::fromStdString(c.what)))
                 << QStringLiteral("--method %1 %2").arg(m, QString::fromStdString(c.options)) << message << c.adaptive
@@ -337,7 +341,7 @@ private slots:
             QVERIFY2(next > at, name);
             at = next;
         }
-        const QJsonObject radau = list.last().toObject();
+        const QJsonObject radau = list[names.indexOf(QLatin1String("radau5"))].toObject();
         QCOMPARE(radau["order"].toInt(), 5);
         QVERIFY(radau["l_stable"].toBool());
         QCOMPARE(list[0].toObject()["real_stability_limit"].toDouble(), 2.0);

@@ -2,6 +2,7 @@
 # against the theory of METHODS.md. They are appless (the core has no Qt) and fast.
 
 fieldlab_add_qtest(test_orders SOURCES test_orders.cpp support.h)
+fieldlab_add_qtest(test_geometric SOURCES test_geometric.cpp support.h)
 fieldlab_add_qtest(test_stability SOURCES test_stability.cpp support.h)
 fieldlab_add_qtest(test_adaptive SOURCES test_adaptive.cpp support.h)
 fieldlab_add_qtest(test_stiff SOURCES test_stiff.cpp support.h)

@@ -48,12 +48,42 @@ inline std::unique_ptr<ExpressionSystem> logisticField()
     return std::make_unique<ExpressionSystem>(def);
 }
 
-/// Every method of the catalogue: each can run adaptively (radau5 always does).
+/// The global errors at t1 of fixed steps h0, h0/2, … h0/16 against reference, and their
+/// least-squares slope in log–log: a method's empirical order. failure: the message of a run that
+/// did not reach t1 (then the rest is partial).
+struct OrderMeasurement {
+    std::vector<double> hs, errors;
+    double slope = NAN;
+    std::string failure;
+};
+
+inline OrderMeasurement measureOrder(const System &system, const std::string &method, NewtonMode newton, double h0,
+                                     double t1, const Vector &x0, const Vector &reference)
+{
+    OrderMeasurement m;
+    for (int k = 0; k < 5; ++k) {
+        const double h = h0 / double(1 << k);
+        Trajectory trajectory;
+        const RunResult result = run(system, fixedDef(method, h, newton), 0, t1, x0, trajectory);
+        if (result.status != RunStatus::Ok) {
+            m.failure = result.message;
+            return m;
+        }
+        m.hs.push_back(h);
+        m.errors.push_back((lastState(trajectory) - reference).norm());
+    }
+    m.slope = logLogSlope(m.hs, m.errors);
+    return m;
+}
+
+/// Every method of the catalogue that can run adaptively on any field (radau5 always does): not
+/// ab4 and abm4 (fixed steps only), nor symplectic-euler and verlet (X = (x, v) only, test_geometric).
 inline std::vector<const char *> adaptiveMethods()
 {
     std::vector<const char *> names;
     for (const MethodInfo &info : methodCatalog())
-        names.push_back(info.name.c_str()); // the catalogue is static
+        if (!info.fixedOnly && !info.secondOrder)
+            names.push_back(info.name.c_str()); // the catalogue is static
     return names;
 }
 

@@ -256,6 +256,8 @@ private slots:
         //   order 5: h ∝ rtol^{1/6}, local ∝ h⁶ ∝ rtol → global ∝ rtol^{5/6}.
         // Every method of the catalogue; an order-1 method stops at 1e-6 (below, its steps number millions).
         for (const MethodInfo &info : methodCatalog()) {
+            if (info.fixedOnly)
+                continue; // ab4, abm4: no adaptive mode
             const testing::MethodTheory *theory = testing::methodTheory(info.name);
             QVERIFY2(theory != nullptr, qPrintable(QString::fromStdString(info.name + ": no row in method_theory.h")));
             const double p = theory->order;

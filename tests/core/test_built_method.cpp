@@ -163,10 +163,14 @@ private:
         for (const MethodInfo &info : methodCatalog()) {
             const QString method = QString::fromStdString(info.name);
             for (const char *field : {"van-der-pol", "robertson", "bouncing-ball"}) {
+                if (info.secondOrder && std::strcmp(field, "robertson") == 0)
+                    continue; // not X = (x, v)
                 // Explicit fixed steps on Robertson diverge: a non-finite end, compared too.
                 if (!info.adaptiveOnly)
                     QTest::addRow("%s fixed %s", info.name.c_str(), field)
                         << field << method << false << (std::strcmp(field, "robertson") == 0 ? 1e-4 : 0.02);
+                if (info.fixedOnly)
+                    continue;
                 QTest::addRow("%s adaptive %s", info.name.c_str(), field) << field << method << true << 0.0;
                 // A first step given: no initial estimate seeds the FSAL derivative at t0.
                 QTest::addRow("%s adaptive h given %s", info.name.c_str(), field) << field << method << true << 1e-3;

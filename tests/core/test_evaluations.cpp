@@ -95,13 +95,18 @@ private slots:
         QFETCH(int, perStep);
         QFETCH(int, once);
         QFETCH(int, steps);
-        const auto system = makePreset("rotation");
+        // A method of X = (x, v) on the harmonic oscillator, the rotation's second-order twin.
+        const MethodInfo &info = *findMethod(method.toStdString());
+        const auto system = makePreset(info.secondOrder ? "harmonic" : "rotation");
         Trajectory traj;
         const RunResult result = run(*system, fixedDef(method, 1.0 / steps), 0, 1, vec({1, 0}), traj);
         QVERIFY2(result.status == RunStatus::Ok, result.message.c_str());
         QCOMPARE(result.stats.accepted, std::int64_t(steps));
         QCOMPARE(result.stats.rejected, std::int64_t(0));
-        QCOMPARE(result.stats.fEvals, std::int64_t(perStep) * steps + once);
+        // A 4-step method's first 3 steps are RK4's (4 evaluations each), said in the statistics.
+        const std::int64_t started = std::min<std::int64_t>(steps, std::max(0, info.multistepSteps - 1));
+        QCOMPARE(result.stats.starterSteps, started);
+        QCOMPARE(result.stats.fEvals, 4 * started + std::int64_t(perStep) * (steps - started) + once);
         QCOMPARE(result.stats.jacobianEvals, std::int64_t(0));
         QCOMPARE(result.stats.luDecompositions, std::int64_t(0));
         QCOMPARE(findMethod(method.toStdString())->evalsPerStep, perStep);

@@ -388,11 +388,13 @@ private slots:
         QTest::addColumn<bool>("seesTheEnd"); // the estimate samples f at the end of the step
         // Euler and both midpoint rules sample f only at t, t + h/4, t + h/2, t + 3h/4 (step
         // doubling) or at midpoints: a step whose samples all fall before the jump is accepted
-        // blind. The others sample f at the end state (an FSAL stage, k4 of RK4, the implicit
+        // blind (gauss4 too). The others sample f at the end state (an FSAL stage, k4 of RK4, the implicit
         // stage at c = 1, Radau's c₃ = 1), so a step that crosses the jump is always seen.
         for (const char *m : adaptiveMethods()) {
             const QString name = QString::fromLatin1(m);
-            const bool blind = name == QLatin1String("euler") || name.endsWith(QLatin1String("midpoint"));
+            // gauss4 too: its nodes ½ ∓ √3/6 are inside the step (its end is never evaluated).
+            const bool blind = name == QLatin1String("euler") || name.endsWith(QLatin1String("midpoint")) ||
+                               name == QLatin1String("gauss4");
             QTest::newRow(m) << name << !blind;
         }
     }

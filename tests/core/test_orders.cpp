@@ -67,11 +67,20 @@ private slots:
         // exact flow exp(A t)), and a typed nonlinear, non-autonomous scalar field with its
         // symbolic Jacobian (so the stage times and the linearised Newton step of
         // the implicit methods are exercised on a genuinely nonlinear f).
+        // A method of X = (x, v) runs on the damped spring only (logistic is first order): its
+        // order on a problem of x'' = a(x) and another closed form are test_geometric's.
+        // gauss4's single linearised Newton step is a W-method of order 2 on a nonlinear field
+        // (test_geometric); on the linear damped spring it is the collocation's 4.
         for (const char *problem : {"damped-spring", "logistic"})
             for (const Row &r : rows)
-                QTest::newRow(qPrintable(QStringLiteral("%1 %2 %3").arg(problem, QString::fromStdString(r.method), r.newton)))
-                    << QString::fromLatin1(problem) << QString::fromStdString(r.method)
-                    << QString::fromLatin1(r.newton) << r.order << r.h0;
+                if (problem == std::string("damped-spring") || !findMethod(r.method)->secondOrder)
+                    QTest::newRow(qPrintable(QStringLiteral("%1 %2 %3").arg(problem, QString::fromStdString(r.method), r.newton)))
+                        << QString::fromLatin1(problem) << QString::fromStdString(r.method)
+                        << QString::fromLatin1(r.newton)
+                        << (r.method == "gauss4" && r.newton == std::string("linearized") && problem == std::string("logistic")
+                                ? 2
+                                : r.order)
+                        << r.h0;
     }
 
     void empiricalOrder()
@@ -85,7 +94,7 @@ private slots:
         // The catalogue must claim the order we are about to measure.
         const MethodInfo *info = findMethod(method.toStdString());
         QVERIFY(info != nullptr);
-        QCOMPARE(info->order, order);
+        QVERIFY(info->order == order || (method == QLatin1String("gauss4") && newton == QLatin1String("linearized")));
 
         std::unique_ptr<System> system;
         Vector x0;
@@ -101,16 +110,10 @@ private slots:
         }
         const Vector reference = exact(*system, 0, x0, t1);
 
-        std::vector<double> hs, errors;
-        for (int k = 0; k < 5; ++k) {
-            const double h = h0 / double(1 << k);
-            Trajectory trajectory;
-            const RunResult result = run(*system, fixedDef(method, h, newtonMode(newton)), 0, t1, x0, trajectory);
-            QVERIFY2(result.status == RunStatus::Ok, result.message.c_str());
-            hs.push_back(h);
-            errors.push_back((lastState(trajectory) - reference).norm());
-        }
-        const double slope = logLogSlope(hs, errors);
+        const OrderMeasurement measured = measureOrder(*system, method.toStdString(), newtonMode(newton), h0, t1, x0, reference);
+        QVERIFY2(measured.failure.empty(), measured.failure.c_str());
+        const std::vector<double> &errors = measured.errors;
+        const double slope = measured.slope;
         std::vector<double> local;
         for (std::size_t i = 1; i < errors.size(); ++i)
             local.push_back(std::log2(errors[i - 1] / errors[i]));
@@ -134,7 +137,8 @@ private slots:
     void stepsFollowTheTableau_data()
     {
         QTest::addColumn<QString>("method");
-        for (const std::string &m : testing::catalogMethods([](const MethodInfo &i) { return !i.implicit; }))
+        for (const std::string &m : testing::catalogMethods(
+                 [](const MethodInfo &i) { return !i.implicit && !i.secondOrder && i.multistepSteps == 0; }))
             QTest::newRow(m.c_str()) << QString::fromStdString(m);
     }
 

@@ -28,7 +28,7 @@ namespace {
 Complex stabilityFunction(const QString &method, Complex z)
 {
     const testing::MethodTheory *theory = testing::methodTheory(method.toStdString());
-    return theory == nullptr ? Complex(NAN, NAN) : theory->stability(z);
+    return theory == nullptr || theory->stability == nullptr ? Complex(NAN, NAN) : theory->stability(z);
 }
 
 double relative(double a, double b) { return std::abs(a - b) / std::abs(b); }

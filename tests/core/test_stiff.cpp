@@ -23,7 +23,7 @@ namespace {
 double stability(const QString &method, double z)
 {
     const testing::MethodTheory *theory = testing::methodTheory(method.toStdString());
-    return theory == nullptr ? NAN : theory->stability(z).real();
+    return theory == nullptr || theory->stability == nullptr ? NAN : theory->stability(z).real();
 }
 
 } // namespace
@@ -41,7 +41,7 @@ private slots:
         // (in both Newton modes) stay bounded.
         for (const MethodInfo &info : methodCatalog()) {
             const QString m = QString::fromStdString(info.name);
-            if (info.adaptiveOnly)
+            if (info.adaptiveOnly || info.secondOrder) // stiff-drift is not X = (x, v)
                 continue;
             if (!info.implicit)
                 QTest::newRow(qPrintable(m)) << m << "full" << true;
@@ -69,7 +69,8 @@ private slots:
         QVERIFY2(traj.size() >= 2, result.message.c_str());
 
         // The first step's amplification of y is the stability function, to rounding.
-        const double R = stability(method, -h * k);
+        // A multistep method's first step is its RK4 starter's.
+        const double R = stability(findMethod(method.toStdString())->multistepSteps > 0 ? QStringLiteral("rk4") : method, -h * k);
         const double ratio = traj.states[3] / traj.states[1];
         QVERIFY2(std::abs(ratio - R) <= 1e-12 * std::abs(R),
                  msg(QStringLiteral("%1: y1/y0 = %2, R(-1e5) = %3").arg(method).arg(ratio, 0, 'g', 16).arg(R, 0, 'g', 16)));

@@ -446,6 +446,10 @@ void TestSceneErrors::stepModeFollowsTheOneRule_data()
         case testing::StepExpect::FixedWithoutStep:
             message = QStringLiteral("integrators[0].h: is missing: \"adaptive\": false runs %1 at a fixed step").arg(m);
             break;
+        case testing::StepExpect::NoAdaptiveMode:
+            message = QStringLiteral("integrators[0].adaptive: %1 has no adaptive mode: a multistep method keeps a "
+                                     "history of equal steps").arg(m);
+            break;
         }
         QTest::newRow(qPrintable(m + QStringLiteral(", ") + QString::fromStdString(c.what)))
             << QByteArray::fromStdString(R"({"method": ")" + c.method + "\"" + c.sceneKeys + "}") << message

@@ -217,7 +217,7 @@ SolverDef randomSolver(Generator &g)
     SolverDef def;
     const MethodInfo &m = g.pick(methodCatalog());
     def.method = m.name;
-    def.adaptive = m.adaptiveOnly || g.chance(0.5);
+    def.adaptive = m.adaptiveOnly || (!m.fixedOnly && g.chance(0.5)); // ab4, abm4: fixed only
     def.h = g.chance(0.2) && def.adaptive ? 0 : g.logUniform(1e-4, 1);
     if (g.chance(0.5))
         def.tolerance = Tolerance::absolute(g.logUniform(1e-10, 1e-2));

@@ -47,6 +47,9 @@ Complex radauPade(Complex z)
 
 } // namespace
 
+/// A one-step method of x' = f(X): it has R(z) (not verlet's x'' = a(x), not a multistep method).
+bool oneStep(const MethodInfo &info) { return !info.secondOrder && info.multistepSteps == 0; }
+
 class TestStabilityFunction : public QObject {
     Q_OBJECT
 
@@ -57,7 +60,7 @@ private slots:
         QTest::addColumn<double>("re");
         QTest::addColumn<double>("im");
         // Every method with a fixed-step mode: one step of it is the amplification R(z).
-        for (const std::string &m : testing::catalogMethods([](const MethodInfo &i) { return !i.adaptiveOnly; }))
+        for (const std::string &m : testing::catalogMethods([](const MethodInfo &i) { return !i.adaptiveOnly && oneStep(i); }))
             for (Complex z : {Complex(-2.5, 0), Complex(-0.3, 1.7), Complex(0.4, -0.9), Complex(-7, 3)})
                 QTest::addRow("%s at %g%+gi", m.c_str(), z.real(), z.imag()) << QString::fromStdString(m) << z.real()
                                                                              << z.imag();
@@ -98,7 +101,7 @@ private slots:
     void stabilityFunctionIsTheClosedForm_data()
     {
         QTest::addColumn<QString>("method");
-        for (const std::string &m : testing::catalogMethods())
+        for (const std::string &m : testing::catalogMethods(oneStep))
             QTest::newRow(m.c_str()) << QString::fromStdString(m);
     }
 
@@ -176,7 +179,9 @@ private slots:
         // polynomial (rk3, bs23), ≈ 2.785 for RK4, +∞ for the A-stable ones.
         QTest::addColumn<QString>("method");
         QTest::addColumn<double>("limit");
-        for (const std::string &m : testing::catalogMethods()) {
+        // The multistep methods' growth is the largest root of their characteristic polynomial; the
+        // methods of x'' = a(x) have none (hasStabilityRegion).
+        for (const std::string &m : testing::catalogMethods([](const MethodInfo &i) { return !i.secondOrder; })) {
             const testing::MethodTheory *theory = testing::methodTheory(m);
             QVERIFY2(theory != nullptr, qPrintable(QString::fromStdString(m + ": no row in method_theory.h")));
             QTest::newRow(m.c_str()) << QString::fromStdString(m) << theory->realLimit;
@@ -192,11 +197,19 @@ private slots:
             QVERIFY2(std::isinf(found), qPrintable(QString::number(found)));
             return;
         }
-        QVERIFY2(std::abs(found - limit) < 1e-6, qPrintable(QString("%1 against %2").arg(found, 0, 'g', 12).arg(limit)));
+        const testing::MethodTheory *theory = testing::methodTheory(method.toStdString());
+        // ABM4 PECE's theory row is the boundary locus read to 4 digits (test_multistep finds it to 1e-9).
+        const double slack = theory->kind == testing::MethodTheory::Kind::Multistep && limit != 0.3 ? 1e-4 : 1e-6;
+        QVERIFY2(std::abs(found - limit) < slack, qPrintable(QString("%1 against %2").arg(found, 0, 'g', 12).arg(limit)));
         // The catalogue's stated limit is the same number.
         QVERIFY(std::abs(findMethod(method.toStdString())->realStabilityLimit - found) < 1e-6);
+        if (theory->stability == nullptr) {
+            // A multistep method: its largest root is on the unit circle there.
+            QVERIFY2(std::abs(stepGrowth(method.toStdString(), Complex(-found, 0)) - 1.0) < 1e-9,
+                     qPrintable(QString("growth %1").arg(stepGrowth(method.toStdString(), Complex(-found, 0)), 0, 'g', 17)));
+            return;
+        }
         // And the stated limit is the root of the closed form: |R(−x)| = 1 there, to rounding.
-        const testing::MethodTheory *theory = testing::methodTheory(method.toStdString());
         QVERIFY2(std::abs(std::abs(theory->stability(Complex(-found, 0))) - 1.0) < 1e-12,
                  qPrintable(QString("|R(−%1)| = %2").arg(found, 0, 'g', 17)
                                 .arg(std::abs(theory->stability(Complex(-found, 0))), 0, 'g', 17)));

@@ -29,6 +29,10 @@ struct MethodTheory {
     bool embedded;               ///< an embedded error estimate: adaptive unless told otherwise
     bool fixedMode;              ///< has a fixed-step mode (radau5 has none)
     double orderH0;              ///< largest of five halvings of h in the asymptotic range (test_orders)
+    /// How it is applied beyond x' = f(X): a method of X = (x, v) only (no R(z): stability null,
+    /// realLimit NaN), or a multistep method (stability null: its growth is the largest root of
+    /// ρ(ζ) − zσ(ζ); realLimit where that root leaves the unit disc on the negative real axis).
+    enum class Kind { OneStep, SecondOrder, Multistep } kind = Kind::OneStep;
 };
 
 /// The Taylor polynomial of eᶻ of degree p: R of every explicit method of p stages and order p ≤ 4.
@@ -66,6 +70,16 @@ inline const std::vector<MethodTheory> &methodTheories()
              return (1.0 + 2.0 * z / 5.0 + z * z / 20.0) / (1.0 - 3.0 * z / 5.0 + 3.0 * z * z / 20.0 - z * z * z / 60.0);
          },
          inf, 0, false, true, false, 0},
+        // The geometric methods of x'' = a(x): no R(z) of x' = λx; one evaluation a step (verlet: FSAL).
+        {"symplectic-euler", 1, nullptr, NAN, 1, false, false, true, 0.02, MethodTheory::Kind::SecondOrder},
+        {"verlet", 2, nullptr, NAN, 1, true, false, true, 0.1, MethodTheory::Kind::SecondOrder},
+        // Gauss–Legendre 2: the (2, 2) Padé approximant of eᶻ, A-stable.
+        {"gauss4", 4, [](Complex z) { return (1.0 + z / 2.0 + z * z / 12.0) / (1.0 - z / 2.0 + z * z / 12.0); }, inf, 0,
+         false, false, true, 0.4},
+        // AB4 leaves the unit disc at ζ = −1: z = ρ(−1)/σ(−1) = 2 / (−160/24) = −3/10. ABM4 PECE
+        // leaves it at a complex ζ: its limit is the boundary locus's, ≈ 1.285 (test_multistep).
+        {"ab4", 4, nullptr, 0.3, 1, false, false, true, 0.1, MethodTheory::Kind::Multistep},
+        {"abm4", 4, nullptr, 1.2848, 2, false, false, true, 0.05, MethodTheory::Kind::Multistep},
     };
     return theories;
 }

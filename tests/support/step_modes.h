@@ -1,7 +1,7 @@
 #pragma once
 // The course's table of step modes (issue 15, "the same defaults everywhere"), for the suites that
 // hold the scene files and the CLI to it: bs23, dopri5 and radau5 are adaptive unless told
-// otherwise, the others fixed; radau5 has no fixed-step mode. Stated here, not taken from the
+// otherwise, the others fixed; radau5 has no fixed-step mode, the multistep ab4 and abm4 no adaptive one. Stated here, not taken from the
 // code under test, so that a changed rule fails.
 
 #include "method_theory.h"
@@ -12,7 +12,7 @@
 namespace fieldlab::testing {
 
 /// What a row expects: loaded, or refused for one of the reasons of the one rule.
-enum class StepExpect { Loads, StepMissing, ToleranceWithoutStep, NoFixedMode, FixedWithoutStep };
+enum class StepExpect { Loads, StepMissing, ToleranceWithoutStep, NoFixedMode, FixedWithoutStep, NoAdaptiveMode };
 
 /// One method × what the integrator says about its step, in both spellings.
 struct StepCase {
@@ -32,17 +32,19 @@ inline std::vector<StepCase> stepCases()
         std::string method;
         bool adaptiveByDefault;
         bool hasFixedMode;
+        bool hasAdaptiveMode;
     };
     // Every method of method_theory.h (which test_stability_function holds to the catalogue): the
     // embedded estimates are adaptive by default.
     std::vector<Mode> modes;
     for (const MethodTheory &t : methodTheories())
-        modes.push_back({t.name, t.embedded, t.fixedMode});
+        modes.push_back({t.name, t.embedded, t.fixedMode, t.kind != MethodTheory::Kind::Multistep});
     std::vector<StepCase> cases;
     for (const Mode &m : modes) {
         const bool byDefault = m.adaptiveByDefault;
         const StepExpect fixedFails = m.hasFixedMode ? StepExpect::Loads : StepExpect::NoFixedMode;
         const StepExpect fixedNoStep = m.hasFixedMode ? StepExpect::FixedWithoutStep : StepExpect::NoFixedMode;
+        const StepExpect adaptiveAsked = m.hasAdaptiveMode ? StepExpect::Loads : StepExpect::NoAdaptiveMode;
         auto add = [&](const char *what, const char *keys, const char *options, const char *tolerance,
                        StepExpect expect, bool adaptive, double h) {
             cases.push_back({m.method, what, keys, options, tolerance, expect, adaptive, h});
@@ -60,10 +62,10 @@ inline std::vector<StepCase> stepCases()
         add("fixed asked for, a tolerance, no h", R"(, "adaptive": false, "tol": 1e-6)", "--fixed --tol 1e-6", "",
             fixedNoStep, false, 0);
         add("adaptive asked for, no h", R"(, "adaptive": true, "tol": 1e-6)", "--adaptive --tol 1e-6", "",
-            StepExpect::Loads, true, 0);
+            adaptiveAsked, true, 0);
         add("adaptive asked for, h the first try", R"(, "adaptive": true, "h": 0.05)", "--adaptive --h 0.05", "",
-            StepExpect::Loads, true, 0.05);
-        add("adaptive asked for, h 0: automatic", R"(, "adaptive": true, "h": 0)", "-", "", StepExpect::Loads, true, 0);
+            adaptiveAsked, true, 0.05);
+        add("adaptive asked for, h 0: automatic", R"(, "adaptive": true, "h": 0)", "-", "", adaptiveAsked, true, 0);
     }
     return cases;
 }

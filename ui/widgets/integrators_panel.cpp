@@ -146,7 +146,7 @@ void IntegratorsPanel::buildRow(int row, const IntegratorDef &integrator)
     const MethodInfo *info = findMethod(s.method);
     tol->setEnabled(isAdaptive(s));
     newton->setEnabled(info != nullptr && info->implicit);
-    adaptive->setEnabled(info == nullptr || !info->adaptiveOnly);
+    adaptive->setEnabled(info == nullptr || !(info->adaptiveOnly || info->fixedOnly));
     auto edited = [this, row] { emitRow(row); };
     connect(enabled, &QCheckBox::toggled, this, edited);
     connect(method, &QComboBox::currentTextChanged, this, edited);
@@ -185,7 +185,8 @@ void IntegratorsPanel::emitRow(int row)
         const QSignalBlocker block(adaptiveBox);
         adaptiveBox->setChecked(adaptiveByDefault(*info));
     }
-    s.adaptive = adaptiveBox->isChecked() || (info != nullptr && info->adaptiveOnly);
+    // The box is greyed out where the method has one mode (radau5 adaptive, ab4 and abm4 fixed).
+    s.adaptive = info != nullptr && info->fixedOnly ? false : adaptiveBox->isChecked() || (info != nullptr && info->adaptiveOnly);
     if (!s.adaptive && s.h <= 0)
         s.h = hEditor->value(); // an adaptive run's automatic first step, now fixed: the h shown
     // A bad tolerance entry is refused by the editor, which keeps the previous one.
@@ -201,7 +202,7 @@ void IntegratorsPanel::emitRow(int row)
     m_integrators[std::size_t(row)] = integrator;
     m_table->cellWidget(row, Tol)->setEnabled(isAdaptive(s));
     m_table->cellWidget(row, Newton)->setEnabled(info != nullptr && info->implicit);
-    m_table->cellWidget(row, Adaptive)->setEnabled(info == nullptr || !info->adaptiveOnly);
+    m_table->cellWidget(row, Adaptive)->setEnabled(info == nullptr || !(info->adaptiveOnly || info->fixedOnly));
     emit integratorEdited(row, integrator);
 }
 

@@ -243,6 +243,7 @@ struct ExpressionSystem::Impl {
     std::vector<int> jacobianRows, jacobianColumns; // of each entry of jacobianIndex
     ExpressionBatch jacobian;
     bool keepsNonNegative = false;
+    std::optional<SecondOrderStructure> secondOrder; // declared and checked
     mutable std::vector<double> jacobianValues;
 
     /// Puts (t, x) where the parsers and programs read the state (bound by pointer).
@@ -358,6 +359,12 @@ struct ExpressionSystem::Impl {
         compile();
         differentiate();
         keepsNonNegative = keepsNonNegativeOrthant(def.rhs, def.variables, def.parameters);
+        if (def.secondOrder) {
+            SecondOrderCheck check = checkSecondOrder(def.rhs, def.variables);
+            if (!check.structure)
+                throw ExpressionError(check.component, -1, "second_order: " + check.problem);
+            secondOrder = check.structure;
+        }
     }
 
     /// Parses what build() validated (and a clone copies): the field, the exact solution, the
@@ -454,6 +461,7 @@ ExpressionSystem::ExpressionSystem(const Impl &validated) : m_impl(std::make_uni
     m_impl->jacobianProblem = validated.jacobianProblem;
     m_impl->jacobianIndex = validated.jacobianIndex;
     m_impl->keepsNonNegative = validated.keepsNonNegative;
+    m_impl->secondOrder = validated.secondOrder;
     m_impl->compile();
 }
 
@@ -498,6 +506,8 @@ void ExpressionSystem::jacobian(double t, const Vector &x, Matrix &J) const
 
 bool ExpressionSystem::keepsNonNegative() const { return m_impl->keepsNonNegative; }
 
+std::optional<SecondOrderStructure> ExpressionSystem::secondOrderStructure() const { return m_impl->secondOrder; }
+
 const SymbolicJacobian *ExpressionSystem::symbolicJacobian() const { return m_impl->symbolic.get(); }
 
 const std::string &ExpressionSystem::jacobianProblem() const { return m_impl->jacobianProblem; }
@@ -540,6 +550,7 @@ ExpressionDef expressionOfPreset(const std::string &name, const ParameterValues 
     def.variables = info.variables;
     def.rhs = info.formula;
     def.parameters.insert(resolved.begin(), resolved.end());
+    def.secondOrder = checkSecondOrder(def.rhs, def.variables).structure.has_value(); // as the preset is
     return def;
 }
 

@@ -20,9 +20,12 @@ class PresetSystem : public System {
 public:
     bool keepsNonNegative() const override { return m_keepsNonNegative; }
     void setKeepsNonNegative(bool keeps) { m_keepsNonNegative = keeps; }
+    std::optional<SecondOrderStructure> secondOrderStructure() const override { return m_secondOrder; }
+    void setSecondOrder(std::optional<SecondOrderStructure> structure) { m_secondOrder = structure; }
 
 private:
     bool m_keepsNonNegative = false;
+    std::optional<SecondOrderStructure> m_secondOrder;
 };
 
 /// A compiled field: f and J are lambdas inlined into the virtual calls, so a preset costs one
@@ -395,6 +398,9 @@ std::unique_ptr<System> makePreset(const std::string &name, const ParameterValue
             std::unique_ptr<System> system = entry.make(resolved);
             static_cast<PresetSystem &>(*system).setKeepsNonNegative(
                 keepsNonNegativeOrthant(entry.info.formula, entry.info.variables, resolved));
+            // Second order when its formula is (harmonic, damped-spring, pendulum, …): the fact is in the formula.
+            static_cast<PresetSystem &>(*system).setSecondOrder(
+                checkSecondOrder(entry.info.formula, entry.info.variables).structure);
             return system;
         }
     throw std::logic_error("preset '" + name + "' is catalogued without a builder");

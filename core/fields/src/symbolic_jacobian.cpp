@@ -844,4 +844,38 @@ bool keepsNonNegativeOrthant(const std::vector<std::string> &rhs, const std::vec
     return keeps;
 }
 
+SecondOrderCheck checkSecondOrder(const std::vector<std::string> &rhs, const std::vector<std::string> &variables)
+{
+    SecondOrderCheck check;
+    const std::size_t n = variables.size();
+    if (n == 0 || n % 2 != 0 || rhs.size() != n) {
+        check.problem = "a second-order field has an even number of variables, the positions then their velocities (it has " +
+                        std::to_string(n) + ")";
+        return check;
+    }
+    const std::size_t m = n / 2;
+    auto trimmed = [](const std::string &text) {
+        const auto first = text.find_first_not_of(" \t");
+        const auto last = text.find_last_not_of(" \t");
+        return first == std::string::npos ? std::string() : text.substr(first, last - first + 1);
+    };
+    for (std::size_t i = 0; i < m; ++i)
+        if (trimmed(rhs[i]) != variables[m + i]) {
+            check.component = int(i);
+            check.problem = "a second-order field's " + variables[i] + "' must be its velocity '" + variables[m + i] +
+                            "' (positions first, then velocities), not '" + rhs[i] + "'";
+            return check;
+        }
+    bool velocityDependent = true;
+    const SymbolicJacobianResult derivatives = differentiateField(rhs, variables);
+    if (derivatives.jacobian) {
+        velocityDependent = false;
+        for (std::size_t i = m; i < n; ++i)
+            for (std::size_t j = m; j < n; ++j)
+                velocityDependent = velocityDependent || derivatives.jacobian->entries[i * n + j] != "0";
+    }
+    check.structure = SecondOrderStructure{int(m), velocityDependent};
+    return check;
+}
+
 } // namespace fieldlab

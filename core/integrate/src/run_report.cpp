@@ -151,7 +151,9 @@ std::pair<RunStatus, std::string> diagnose(const System &system, RunStats &stats
         const std::string inStep = ", within the step of h = " + formatNumber(std::abs(stop.h)) + " from t = " + formatNumber(stop.t);
         for (int k = 0; k < 2; ++k) {
             probe = k == 0 ? stop.trial : Vector(stop.x + stop.h * fx);
-            if (probe.size() != n || !probe.allFinite())
+            // Past 1e150 an overflow of f is the probe's size, as at the state (abm4's prediction
+            // from a state near 1e303 on stiff decay).
+            if (probe.size() != n || !probe.allFinite() || !(probe.stableNorm() <= 1e150))
                 continue;
             field(tp, probe, fp);
             if (auto bad = nonFiniteComponent(fp))

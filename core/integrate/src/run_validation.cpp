@@ -61,6 +61,8 @@ std::optional<std::string> validateRun(const System &system, const SolverDef &de
         return problem;
     if (auto problem = denseMethodProblem(def, system))
         return problem;
+    if (auto problem = secondOrderProblem(def, system))
+        return problem;
     const int n = system.dimension();
     if (ivp.x0.size() != n)
         return "x0: has " + std::to_string(ivp.x0.size()) + " components, the field has " + std::to_string(n);

@@ -1,5 +1,7 @@
 #include "fieldlab/implicit_one_stage.h"
 
+#include "newton_progress.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -71,18 +73,8 @@ OneStageImplicit::Attempt OneStageImplicit::iterate(Evaluator &f, double t, cons
         if (linearized)
             return Attempt::Converged;
         const double size = relativeSize(m_residual, x1);
-        if (size <= m_newton.tolerance)
-            return Attempt::Converged;
-        if (k > 0) {
-            const double rate = size / previous;
-            // Stagnation at round-off is convergence; growth is divergence.
-            if (rate >= 1.0 && size < 1e3 * m_newton.tolerance)
-                return Attempt::Converged;
-            if (rate > m_newton.maxContraction)
-                return Attempt::Diverged;
-            if (rate > 0.5)
-                m_jacobianStale = true; // slow: refresh J at the next step
-        }
+        if (auto verdict = detail::judgeIteration(m_newton, k, size, previous, m_jacobianStale))
+            return *verdict;
         previous = size;
     }
     return Attempt::Diverged;
@@ -98,20 +90,7 @@ StepCode OneStageImplicit::step(Evaluator &f, double t, const Vector &x, double 
     Attempt attempt = iterate(f, t, x, h, x1, fresh);
     if ((attempt == Attempt::Diverged || attempt == Attempt::Singular) && !fresh)
         attempt = iterate(f, t, x, h, x1, true); // a stale J may be the cause: one more try
-    switch (attempt) {
-    case Attempt::Converged:
-        return StepCode::Ok;
-    case Attempt::Diverged:
-        m_jacobianStale = true;
-        return StepCode::NewtonFailure;
-    case Attempt::Singular:
-        m_jacobianStale = true;
-        return StepCode::SingularMatrix;
-    case Attempt::NonFinite:
-        m_jacobianStale = true;
-        return StepCode::NonFinite;
-    }
-    return StepCode::NonFinite;
+    return detail::stepCodeOf(attempt, m_jacobianStale);
 }
 
 } // namespace fieldlab

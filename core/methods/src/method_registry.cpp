@@ -1,6 +1,9 @@
 #include "fieldlab/method_registry.h"
+#include "fieldlab/adams.h"
 #include "fieldlab/embedded_rk.h"
 #include "fieldlab/explicit_rk.h"
+#include "fieldlab/gauss_legendre.h"
+#include "fieldlab/geometric.h"
 #include "fieldlab/implicit_one_stage.h"
 #include "fieldlab/radau5.h"
 #include "fieldlab/reduced_implicit.h"
@@ -142,6 +145,64 @@ MethodEntry radau5()
     return e;
 }
 
+/// A geometric method of X = (x, v): explicit, symplectic when a depends on x only, no stability
+/// function of x' = λx (it is not a method of first-order systems).
+template <class Method>
+MethodEntry secondOrderMethod(const char *name, const char *title, int order, bool fsal)
+{
+    MethodEntry e;
+    e.info = baseInfo(name, title, order, 1);
+    e.info.symplectic = true;
+    e.info.secondOrder = true;
+    e.info.fsal = fsal;
+    e.secondOrder = [](const MethodEntry &m, const SecondOrderStructure &structure) -> std::unique_ptr<Stepper> {
+        return std::make_unique<Method>(m.info, structure);
+    };
+    return e;
+}
+
+/// Gauss–Legendre, 2 stages (METHODS.md §10): order 4, A-stable, symplectic; 2 evaluations per
+/// Newton iteration; adaptive by step doubling, from RADAU5's first step.
+MethodEntry gauss4()
+{
+    MethodEntry e;
+    e.info = baseInfo("gauss4", "Gauss–Legendre 2-stage", 4, 2);
+    e.info.implicit = true;
+    e.info.aStable = true;
+    e.info.symplectic = true;
+    const double r3 = std::sqrt(3.0);
+    e.tableau = butcherTableau({{0.25, 0.25 - r3 / 6}, {0.25 + r3 / 6, 0.25}}, {0.5, 0.5});
+    e.fixed = [](const MethodEntry &m, const NewtonDef &newton) -> std::unique_ptr<Stepper> {
+        auto stepper = std::make_unique<GaussLegendre4>(m.info);
+        stepper->setNewton(newton);
+        return stepper;
+    };
+    e.coupledStages = 2;
+    e.firstStep = 1e-6;
+    return e;
+}
+
+/// AB4 (corrector false) or ABM4 PECE: fixed step only, 4 steps, started by RK4; the real-axis
+/// limit from the roots of its characteristic polynomial.
+MethodEntry adams4(const char *name, const char *title, bool corrector, double (*amplification)(Complex))
+{
+    MethodEntry e;
+    e.info = baseInfo(name, title, 4, corrector ? 2 : 1);
+    e.info.fixedOnly = true;
+    e.info.multistepSteps = 4;
+    e.amplification = amplification;
+    e.info.realStabilityLimit = realAxisStabilityLimit(amplification);
+    if (corrector)
+        e.fixed = [](const MethodEntry &m, const NewtonDef &) -> std::unique_ptr<Stepper> {
+            return std::make_unique<AdamsFourth>(m.info, true);
+        };
+    else
+        e.fixed = [](const MethodEntry &m, const NewtonDef &) -> std::unique_ptr<Stepper> {
+            return std::make_unique<AdamsFourth>(m.info, false);
+        };
+    return e;
+}
+
 std::vector<MethodEntry> buildRegistry()
 {
     std::vector<MethodEntry> list;
@@ -163,6 +224,11 @@ std::vector<MethodEntry> buildRegistry()
                                     false));
     list.push_back(oneStageImplicit("implicit-midpoint", "implicit midpoint", 2, 1.0, 0.5, false, true));
     list.push_back(radau5());
+    list.push_back(secondOrderMethod<SymplecticEuler>("symplectic-euler", "symplectic (semi-implicit) Euler", 1, false));
+    list.push_back(secondOrderMethod<VelocityVerlet>("verlet", "Störmer–Verlet (velocity form)", 2, true));
+    list.push_back(gauss4());
+    list.push_back(adams4("ab4", "Adams–Bashforth 4", false, adamsBashforth4Amplification));
+    list.push_back(adams4("abm4", "Adams–Bashforth–Moulton 4 (PECE)", true, adamsMoulton4PeceAmplification));
     return list;
 }
 

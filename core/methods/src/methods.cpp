@@ -52,6 +52,8 @@ StepChoice chooseStepControl(const MethodInfo &info, const StepSettings &given)
     choice.adaptive = given.adaptive.value_or(adaptiveByDefault(info));
     if (info.adaptiveOnly && !choice.adaptive)
         choice.problem = StepProblem::NoFixedMode;
+    else if (info.fixedOnly && choice.adaptive)
+        choice.problem = StepProblem::NoAdaptiveMode;
     else if (!choice.adaptive && !given.step && given.adaptive)
         choice.problem = StepProblem::FixedWithoutStep;
     else if (!choice.adaptive && !given.step)
@@ -67,6 +69,8 @@ std::string stepProblemText(StepProblem problem, const std::string &method, cons
         return {};
     case StepProblem::NoFixedMode:
         return method + " has no fixed-step mode";
+    case StepProblem::NoAdaptiveMode:
+        return method + " has no adaptive mode: a multistep method keeps a history of equal steps";
     case StepProblem::StepMissing:
         return "is missing: " + method + " is a fixed-step method (or give " + names.adaptive +
                " to control the step by a tolerance)";
@@ -97,6 +101,8 @@ std::optional<std::string> validateSolverDef(const SolverDef &def)
     if (findMethod(def.method) == nullptr)
         return "method: unknown method '" + def.method + "' (see `fieldlab-cli methods`)";
     const bool adaptive = isAdaptive(def);
+    if (adaptive && findMethod(def.method)->fixedOnly)
+        return "adaptive: " + def.method + " has no adaptive mode: a multistep method keeps a history of equal steps";
     if (!adaptive && !positive(def.h))
         return std::string("h: must be a positive number");
     if (adaptive && !(std::isfinite(def.h) && def.h >= 0))
@@ -161,7 +167,36 @@ std::optional<std::string> denseMethodProblem(const SolverDef &def, const System
         return std::nullopt;
     if (auto problem = denseJacobianProblem(system.dimension()))
         return def.method + ": " + *problem;
+    const int coupled = entry->coupledStages * system.dimension();
+    if (coupled > kMaxDenseDimension)
+        return def.method + ": its Newton matrix couples " + std::to_string(entry->coupledStages) + " stages, " +
+               std::to_string(coupled) + " × " + std::to_string(coupled) + " (" + denseMatrixSize(coupled) +
+               "): at most " + std::to_string(kMaxDenseDimension / entry->coupledStages) + " state components";
     return std::nullopt;
+}
+
+std::optional<std::string> secondOrderProblem(const SolverDef &def, const System &system)
+{
+    const MethodEntry *entry = findMethodEntry(def.method);
+    if (entry == nullptr || entry->secondOrder == nullptr || system.secondOrderStructure())
+        return std::nullopt;
+    return "method: " + def.method +
+           " steps positions and velocities (X = (x, v), x' = v): it runs on a particle scene, a preset whose "
+           "formula starts with the velocities (harmonic, damped-spring, pendulum, …) or a typed field declared "
+           "\"second_order\": true; this field is not second order";
+}
+
+std::optional<std::string> methodNote(const SolverDef &def, const System &system)
+{
+    const MethodEntry *entry = findMethodEntry(def.method);
+    if (entry == nullptr || entry->secondOrder == nullptr)
+        return std::nullopt;
+    const std::optional<SecondOrderStructure> structure = system.secondOrderStructure();
+    if (!structure || !structure->velocityDependent)
+        return std::nullopt;
+    return def.method + ": the acceleration depends on the velocity here (drag, damping): the method is neither "
+                        "symplectic nor time-reversible" +
+           std::string(def.method == "verlet" ? " (order 2 still, at 2 evaluations a step)" : "");
 }
 
 MethodInstance makeMethod(const SolverDef &def, const System *system)
@@ -174,9 +209,21 @@ MethodInstance makeMethod(const SolverDef &def, const System *system)
         instance.adaptive = entry.adaptive(entry, def);
         return instance;
     }
-    std::unique_ptr<Stepper> stepper = makeReduced(entry, def.newton, system);
-    if (!stepper)
-        stepper = entry.fixed(entry, def.newton);
+    std::unique_ptr<Stepper> stepper;
+    if (entry.secondOrder != nullptr) {
+        if (system != nullptr)
+            if (auto problem = secondOrderProblem(def, *system))
+                throw std::invalid_argument(*problem);
+        const std::optional<SecondOrderStructure> structure =
+            system != nullptr ? system->secondOrderStructure() : std::nullopt;
+        if (!structure)
+            throw std::invalid_argument("method: " + def.method + " needs the system it steps (X = (x, v))");
+        stepper = entry.secondOrder(entry, *structure);
+    } else {
+        stepper = makeReduced(entry, def.newton, system);
+        if (!stepper)
+            stepper = entry.fixed(entry, def.newton);
+    }
     if (!def.adaptive) {
         instance.fixed = std::move(stepper);
         return instance;

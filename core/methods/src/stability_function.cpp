@@ -4,9 +4,11 @@
 #include "fieldlab/method_registry.h"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/Dense>
 #include <Eigen/LU>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 
@@ -20,8 +22,13 @@ using ComplexVector = Eigen::VectorXcd;
 const ButcherTableau &requireTableau(const std::string &method)
 {
     const MethodEntry *entry = findMethodEntry(method);
-    if (entry == nullptr || entry->tableau.empty())
+    if (entry == nullptr)
         throw std::invalid_argument("unknown method '" + method + "' (see `fieldlab-cli methods`)");
+    if (entry->tableau.empty())
+        throw std::invalid_argument(method + (entry->amplification != nullptr
+                                                  ? " is a multistep method: it has no R(z) of one-step form, only the "
+                                                    "growth of its characteristic polynomial"
+                                                  : " steps x'' = a(x), not x' = λx: it has no stability function"));
     return entry->tableau;
 }
 
@@ -49,26 +56,36 @@ Complex evaluate(const ButcherTableau &t, Complex z)
 
 bool stableModulus(double modulus) { return modulus <= 1.0 + 1e-12; }
 
-} // namespace
-
-bool hasStabilityFunction(const std::string &method)
+/// The largest |ζ| among the roots of ζ⁴ + c₁ζ³ + c₂ζ² + c₃ζ + c₄ (the eigenvalues of its companion matrix).
+double largestRoot(Complex c1, Complex c2, Complex c3, Complex c4)
 {
-    const MethodEntry *entry = findMethodEntry(method);
-    return entry != nullptr && !entry->tableau.empty();
+    Eigen::Matrix4cd companion = Eigen::Matrix4cd::Zero();
+    companion(0, 0) = -c1;
+    companion(0, 1) = -c2;
+    companion(0, 2) = -c3;
+    companion(0, 3) = -c4;
+    companion(1, 0) = companion(2, 1) = companion(3, 2) = 1.0;
+    const Eigen::ComplexEigenSolver<Eigen::Matrix4cd> solver(companion, false);
+    if (solver.info() != Eigen::Success)
+        return std::numeric_limits<double>::infinity();
+    return solver.eigenvalues().cwiseAbs().maxCoeff();
 }
 
-Complex stabilityFunction(const ButcherTableau &tableau, Complex z) { return evaluate(tableau, z); }
-
-Complex stabilityFunction(const std::string &method, Complex z) { return evaluate(requireTableau(method), z); }
-
-bool isStable(const std::string &method, Complex z) { return stableModulus(std::abs(stabilityFunction(method, z))); }
-
-double realAxisStabilityLimit(const std::string &method) { return realAxisStabilityLimit(requireTableau(method)); }
-
-double realAxisStabilityLimit(const ButcherTableau &t)
+/// The growth of a step at z: |R(z)| of a one-step method, the largest root of a multistep one.
+std::function<double(Complex)> growthOf(const std::string &method)
 {
-    // |R| ≤ 1 without isStable's slack: the limit is where |R| = 1 itself (exactly 2 for Euler).
-    auto stable = [&t](double x) { return std::abs(evaluate(t, Complex(-x, 0))) <= 1.0; };
+    const MethodEntry *entry = findMethodEntry(method);
+    if (entry != nullptr && entry->amplification != nullptr)
+        return entry->amplification;
+    const ButcherTableau &t = requireTableau(method);
+    return [&t](Complex z) { return std::abs(evaluate(t, z)); };
+}
+
+/// The largest x with growth(−s) ≤ 1 for every s in [0, x] (without isStable's slack: the limit is
+/// where the growth is 1 itself, exactly 2 for Euler).
+double realAxisLimit(const std::function<double(Complex)> &growth)
+{
+    auto stable = [&growth](double x) { return growth(Complex(-x, 0)) <= 1.0; };
     // March out in steps of 1/64 until the first unstable point (every explicit limit of the
     // catalogue is below 4; an A-stable method stays stable to the end of the search), then bisect.
     constexpr double step = 1.0 / 64, far = 1e4;
@@ -85,9 +102,55 @@ double realAxisStabilityLimit(const ButcherTableau &t)
     return lo;
 }
 
+} // namespace
+
+double adamsBashforth4Amplification(Complex z)
+{
+    // ρ(ζ) − zσ(ζ) = ζ⁴ − ζ³ − (z/24)(55ζ³ − 59ζ² + 37ζ − 9).
+    const Complex w = z / 24.0;
+    return largestRoot(-1.0 - 55.0 * w, 59.0 * w, -37.0 * w, 9.0 * w);
+}
+
+double adamsMoulton4PeceAmplification(Complex z)
+{
+    // x₊ = (1 + 28w + 495w²) xₙ − (5w + 531w²) xₙ₋₁ + (w + 333w²) xₙ₋₂ − 81w² xₙ₋₃, w = z/24: the
+    // corrector 9x* + 19xₙ − 5xₙ₋₁ + xₙ₋₂ with the AB4 prediction x* put in.
+    const Complex w = z / 24.0, w2 = w * w;
+    return largestRoot(-1.0 - 28.0 * w - 495.0 * w2, 5.0 * w + 531.0 * w2, -w - 333.0 * w2, 81.0 * w2);
+}
+
+bool hasStabilityRegion(const std::string &method)
+{
+    const MethodEntry *entry = findMethodEntry(method);
+    return entry != nullptr && (!entry->tableau.empty() || entry->amplification != nullptr);
+}
+
+double stepGrowth(const std::string &method, Complex z) { return growthOf(method)(z); }
+
+bool hasStabilityFunction(const std::string &method)
+{
+    const MethodEntry *entry = findMethodEntry(method);
+    return entry != nullptr && !entry->tableau.empty();
+}
+
+Complex stabilityFunction(const ButcherTableau &tableau, Complex z) { return evaluate(tableau, z); }
+
+Complex stabilityFunction(const std::string &method, Complex z) { return evaluate(requireTableau(method), z); }
+
+bool isStable(const std::string &method, Complex z) { return stableModulus(stepGrowth(method, z)); }
+
+double realAxisStabilityLimit(const std::string &method) { return realAxisLimit(growthOf(method)); }
+
+double realAxisStabilityLimit(const ButcherTableau &t)
+{
+    return realAxisLimit([&t](Complex z) { return std::abs(evaluate(t, z)); });
+}
+
+double realAxisStabilityLimit(double (*amplification)(Complex)) { return realAxisLimit(amplification); }
+
 StabilityRegion stabilityRegion(const std::string &method, const StabilityRegionDef &def)
 {
-    const ButcherTableau &t = requireTableau(method);
+    const std::function<double(Complex)> growth = growthOf(method);
     if (def.columns < 2 || def.rows < 2 || !(def.re[0] < def.re[1]) || !(def.im[0] < def.im[1]))
         throw std::invalid_argument("stability region: needs a window with re[0] < re[1], im[0] < im[1] "
                                     "and at least 2×2 nodes");
@@ -101,7 +164,7 @@ StabilityRegion stabilityRegion(const std::string &method, const StabilityRegion
     std::vector<double> level(region.modulus.size());
     for (int j = 0; j < ny; ++j)
         for (int i = 0; i < nx; ++i) {
-            const double m = std::abs(evaluate(t, node(i, j)));
+            const double m = growth(node(i, j));
             const std::size_t k = std::size_t(j * nx + i);
             region.modulus[k] = m;
             level[k] = m - 1.0;
@@ -115,7 +178,7 @@ StabilityRegion stabilityRegion(const std::string &method, const StabilityRegion
     grid.cellsX = nx - 1;
     grid.cellsY = ny - 1;
     const Contour contour = traceZeroContour(
-        level, [&t](double re, double im) { return std::abs(evaluate(t, Complex(re, im))) - 1.0; }, grid);
+        level, [&growth](double re, double im) { return growth(Complex(re, im)) - 1.0; }, grid);
     for (const Polyline &branch : contour.branches) {
         std::vector<Complex> line;
         line.reserve(branch.points.size() + 1);

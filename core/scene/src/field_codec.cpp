@@ -72,7 +72,7 @@ std::map<std::string, std::array<double, 2>> readRanges(const Reader &r, const J
 
 ExpressionDef readExpression(const Reader &r, const Json &v, const std::string &path)
 {
-    r.allowKeys(v, path, {"kind", "variables", "rhs", "parameters", "ranges", "exact"});
+    r.allowKeys(v, path, {"kind", "variables", "rhs", "parameters", "ranges", "exact", "second_order"});
     ExpressionDef def;
     const std::size_t maxDim = r.limits().dimension;
     def.variables = r.find(v, "variables") ? strings(r, v["variables"], join(path, "variables"), maxDim)
@@ -84,6 +84,8 @@ ExpressionDef readExpression(const Reader &r, const Json &v, const std::string &
         def.ranges = readRanges(r, *ranges, join(path, "ranges"), def.parameters);
     if (const Json *e = r.find(v, "exact"))
         def.exact = strings(r, *e, join(path, "exact"), maxDim);
+    if (const Json *second = r.find(v, "second_order"))
+        def.secondOrder = r.boolean(*second, join(path, "second_order"));
     try {
         ExpressionSystem check(def);
     } catch (const ExpressionError &e) {
@@ -109,6 +111,8 @@ void writeExpression(const ExpressionDef &def, OJson &j)
         j["ranges"] = OJson(def.ranges);
     if (!def.exact.empty())
         j["exact"] = def.exact;
+    if (def.secondOrder)
+        j["second_order"] = true;
 }
 
 DrawnFieldDef readDrawn(const Reader &r, const Json &v, const std::string &path)

@@ -34,7 +34,8 @@ IntegratorDef readIntegrator(const Reader &r, const Json &v, const std::string &
     const StepChoice choice = chooseStepControl(*info, given);
     if (choice.problem != StepProblem::None) {
         static const StepSettingNames names{R"("h")", R"("adaptive": true)", R"("adaptive": false)"};
-        const std::string where = choice.problem == StepProblem::NoFixedMode            ? join(path, "adaptive")
+        const std::string where = choice.problem == StepProblem::NoFixedMode ||
+                                          choice.problem == StepProblem::NoAdaptiveMode ? join(path, "adaptive")
                                   : choice.problem == StepProblem::ToleranceWithoutStep ? path
                                                                                         : join(path, "h");
         throw SceneError(where, stepProblemText(choice.problem, s.method, names));

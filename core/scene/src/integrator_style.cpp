@@ -11,7 +11,7 @@ namespace {
 
 // Chosen so that the methods a lesson races against each other differ most (Euler against RK4,
 // the implicit methods and the adaptive pairs), Okabe & Ito's set for the common ones.
-constexpr std::array<std::pair<std::string_view, std::string_view>, 11> kMethodColors{{
+constexpr std::array<std::pair<std::string_view, std::string_view>, 16> kMethodColors{{
     {"euler", "#d55e00"},              // vermillion (Okabe–Ito)
     {"rk4", "#0072b2"},                // blue (Okabe–Ito)
     {"implicit-euler", "#009e73"},     // bluish green (Okabe–Ito)
@@ -23,6 +23,11 @@ constexpr std::array<std::pair<std::string_view, std::string_view>, 11> kMethodC
     {"rk3", "#44aa99"},                // teal (Tol muted)
     {"implicit-midpoint", "#882255"},  // wine (Tol muted)
     {"implicit-trapezoid", "#cc6677"}, // rose (Tol muted)
+    {"symplectic-euler", "#117733"},   // green (Tol muted)
+    {"verlet", "#aa4499"},             // purple (Tol muted)
+    {"gauss4", "#ddcc77"},             // sand (Tol muted)
+    {"ab4", "#88ccee"},                // cyan (Tol muted)
+    {"abm4", "#661100"},               // brown (Tol's dark set)
 }};
 
 // For a method the table does not name yet: still its own colour in every scene.

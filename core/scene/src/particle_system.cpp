@@ -134,6 +134,12 @@ ParticleSystem::ParticleSystem(const ParticlesDef &def) : m_def(def), m_count(in
         m_groups[effect.index()]->add(effect, int(e), m_count);
         if (const auto *g = std::get_if<GroundDef>(&effect))
             m_grounds.push_back(*g);
+        if (const auto *d = std::get_if<DragDef>(&effect))
+            m_velocityDependent = m_velocityDependent || d->k != 0;
+        if (const auto *w = std::get_if<WindDef>(&effect))
+            m_velocityDependent = m_velocityDependent || w->k != 0;
+        if (const auto *s = std::get_if<SpringDef>(&effect))
+            m_velocityDependent = m_velocityDependent || s->damping != 0;
     }
     for (const auto &group : m_groups)
         m_symmetric = m_symmetric && group->symmetric();

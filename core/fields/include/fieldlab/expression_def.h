@@ -22,6 +22,9 @@ struct ExpressionDef {
     std::map<std::string, std::array<double, 2>> ranges;
     /// Optional closed form in t and the initial values named <variable>0 (x0, y0, …) and t0.
     std::vector<std::string> exact;
+    /// Declared second order (file key "second_order"): variables the positions then their
+    /// velocities, the first half of rhs the velocities' names; checked (checkSecondOrder).
+    bool secondOrder = false;
 };
 
 /// Limits that keep a typed field harmless and fast.

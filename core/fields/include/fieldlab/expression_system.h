@@ -42,6 +42,8 @@ public:
     void jacobian(double t, const Vector &x, Matrix &J) const override;
     /// Shown symbolically when the field is built (keepsNonNegativeOrthant): Robertson, Lotka–Volterra.
     bool keepsNonNegative() const override;
+    /// Only when declared (ExpressionDef::secondOrder), checked by checkSecondOrder when built.
+    std::optional<SecondOrderStructure> secondOrderStructure() const override;
     bool hasExactSolution() const override;
     void exactSolution(double t0, const Vector &x0, double t, Vector &out) const override;
     std::vector<std::string> variableNames() const override;

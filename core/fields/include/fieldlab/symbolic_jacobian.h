@@ -2,8 +2,11 @@
 // The exact Jacobian of a typed field: its expressions differentiated symbolically (GiNaC) and
 // written back in the expression language, so that the same evaluator (muparser) computes them.
 
+#include "fieldlab/system.h"
+
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +41,17 @@ SymbolicJacobianResult differentiateField(const std::vector<std::string> &rhs, c
 /// False when that is not shown: a negative coefficient, a term in t, a function, a large expansion.
 bool keepsNonNegativeOrthant(const std::vector<std::string> &rhs, const std::vector<std::string> &variables,
                              const std::map<std::string, double> &constants);
+
+/// Whether a typed field is second order (System::secondOrderStructure): n = 2m variables listed as
+/// the positions then their velocities, fᵢ typed as exactly the name of variable m + i for i < m
+/// (x' = v); the acceleration depends on v unless its symbolic derivatives in every velocity vanish
+/// identically (a field without a symbolic Jacobian counts as depending on v).
+struct SecondOrderCheck {
+    std::optional<SecondOrderStructure> structure;
+    int component = -1;  ///< the component that breaks the structure (−1: the whole field)
+    std::string problem; ///< why it is not second order, empty when it is
+};
+SecondOrderCheck checkSecondOrder(const std::vector<std::string> &rhs, const std::vector<std::string> &variables);
 
 /// Longest derivative text kept (characters): beyond it the Jacobian falls back on differences.
 inline constexpr std::size_t kMaxDerivativeLength = 16000;

@@ -6,6 +6,10 @@
 
 namespace fieldlab {
 
+namespace detail {
+enum class NewtonAttempt; // newton_progress.h
+}
+
 /// A one-stage implicit method X1 = X0 + h[(1 − b) f(X0, t0) + b f(X0 + c(X1 − X0), t0 + c h)]:
 /// implicit Euler (b = 1, c = 1), trapezoid (b = ½, c = 1), midpoint (b = 1, c = ½).
 ///
@@ -29,7 +33,7 @@ public:
     void setNewton(const NewtonDef &def) { m_newton = def; }
 
 private:
-    enum class Attempt { Converged, Diverged, Singular, NonFinite };
+    using Attempt = detail::NewtonAttempt;
     Attempt iterate(Evaluator &f, double t, const Vector &x, double h, Vector &x1, bool freshJacobian);
     bool refreshJacobian(Evaluator &f, double tStage, const Vector &at);
 

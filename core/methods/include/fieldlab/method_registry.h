@@ -12,6 +12,7 @@
 #include "fieldlab/step_controller.h"
 #include "fieldlab/stepper.h"
 
+#include <complex>
 #include <memory>
 #include <string>
 #include <vector>
@@ -33,6 +34,14 @@ struct MethodEntry {
     std::unique_ptr<Stepper> (*fixed)(const MethodEntry &, const NewtonDef &) = nullptr;
     /// Its reduced sparse form on a SecondOrderSystem (METHODS.md §6); null where it has none.
     std::unique_ptr<Stepper> (*reduced)(const MethodEntry &, const SecondOrderSystem &, const NewtonDef &) = nullptr;
+    /// Its stepper on X = (x, v) (symplectic Euler, Verlet), for a system with a second-order
+    /// structure; such a method has no `fixed` and is refused elsewhere (secondOrderProblem).
+    std::unique_ptr<Stepper> (*secondOrder)(const MethodEntry &, const SecondOrderStructure &) = nullptr;
+    /// A multistep method's growth factor on x' = λx at z = hλ: the largest |ζ| among the roots of
+    /// its characteristic polynomial (it has no R(z) of one-step form, so no tableau); null otherwise.
+    double (*amplification)(std::complex<double> z) = nullptr;
+    /// How many stages the Newton matrix couples: it is (coupledStages·n)² (gauss4: 2).
+    int coupledStages = 1;
     /// Its own adaptive method (radau5). Null: `fixed` (or `reduced`) under `controller`, by the
     /// embedded estimate when info.errorOrder > 0, by step doubling otherwise.
     std::unique_ptr<AdaptiveStepper> (*adaptive)(const MethodEntry &, const SolverDef &) = nullptr;

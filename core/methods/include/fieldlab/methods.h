@@ -35,6 +35,7 @@ struct StepSettings {
 enum class StepProblem {
     None,
     NoFixedMode,          ///< fixed steps asked of radau5: "radau5 has no fixed-step mode"
+    NoAdaptiveMode,       ///< adaptive steps asked of a multistep method (ab4, abm4)
     StepMissing,          ///< a method fixed by default, no h, no tolerance
     FixedWithoutStep,     ///< fixed steps asked for, no h
     ToleranceWithoutStep, ///< a method fixed by default, a tolerance but no h (adaptive was not asked for)
@@ -56,12 +57,13 @@ struct StepSettingNames {
 };
 
 /// The refusal of problem for method, without the setting it is about (the front end names it:
-/// the adaptive setting for NoFixedMode, h for StepMissing and FixedWithoutStep, the tolerance or the
+/// the adaptive setting for NoFixedMode and NoAdaptiveMode, h for StepMissing and FixedWithoutStep, the tolerance or the
 /// integrator for ToleranceWithoutStep), e.g. "rk4 is a fixed-step method: give --h, or --adaptive
 /// to control the step by the tolerance".
 std::string stepProblemText(StepProblem problem, const std::string &method, const StepSettingNames &names);
 
-/// A fixed-step method of the given name, or nullptr (unknown, or radau5).
+/// A fixed-step method of the given name, or nullptr (unknown, radau5, or a method of X = (x, v)
+/// such as verlet, which needs its system: makeMethod).
 std::unique_ptr<Stepper> makeStepper(const std::string &name, const NewtonDef &newton = {});
 
 /// A method built from a definition: exactly one of the two is set.
@@ -71,7 +73,8 @@ struct MethodInstance {
 };
 
 /// Builds what def asks for; throws std::invalid_argument with the validation message. Given a
-/// SecondOrderSystem, the one-stage implicit methods take the reduced sparse form (METHODS.md §6).
+/// SecondOrderSystem, the one-stage implicit methods take the reduced sparse form (METHODS.md §6);
+/// a method of X = (x, v) (symplectic-euler, verlet) needs a system with secondOrderStructure().
 MethodInstance makeMethod(const SolverDef &def, const System *system = nullptr);
 
 /// Why def's method cannot run on system within bounded memory, or nullopt: an implicit method
@@ -79,5 +82,14 @@ MethodInstance makeMethod(const SolverDef &def, const System *system = nullptr);
 /// implicit method outside the reduced form) beyond kMaxDenseDimension components. The message
 /// starts with the method's name and gives the size (denseJacobianProblem).
 std::optional<std::string> denseMethodProblem(const SolverDef &def, const System &system);
+
+/// Why def's method cannot run on system for want of a second-order structure (symplectic-euler
+/// and verlet on a field that is not X = (x, v)), "method: verlet steps positions and velocities …",
+/// or nullopt.
+std::optional<std::string> secondOrderProblem(const SolverDef &def, const System &system);
+
+/// What a run of def's method on system should say beside its result, or nullopt: a geometric
+/// method whose acceleration depends on v is neither symplectic nor reversible there.
+std::optional<std::string> methodNote(const SolverDef &def, const System &system);
 
 } // namespace fieldlab

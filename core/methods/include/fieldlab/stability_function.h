@@ -24,6 +24,19 @@ Complex stabilityFunction(const std::string &method, Complex z);
 /// The same from a tableau itself.
 Complex stabilityFunction(const ButcherTableau &tableau, Complex z);
 
+/// Whether the method has a stability region: a stability function, or (a multistep method) the
+/// growth factor of its characteristic polynomial. The geometric methods of x'' = a(x) have none.
+bool hasStabilityRegion(const std::string &method);
+
+/// The growth of one step on x' = λx at z = hλ: |R(z)|, or for a multistep method the largest |ζ|
+/// among the roots of ρ(ζ) − zσ(ζ) (of its PECE polynomial for abm4). Throws like stabilityFunction.
+double stepGrowth(const std::string &method, Complex z);
+
+/// AB4's growth: the largest root of ζ⁴ − ζ³ − (z/24)(55ζ³ − 59ζ² + 37ζ − 9).
+double adamsBashforth4Amplification(Complex z);
+/// ABM4 PECE's: the largest root of ζ⁴ − (1 + 28w + 495w²)ζ³ + (5w + 531w²)ζ² − (w + 333w²)ζ + 81w², w = z/24.
+double adamsMoulton4PeceAmplification(Complex z);
+
 /// |R(z)| ≤ 1 (with a relative slack of 1e-12, so that the trapezoid's |R(iy)| = 1 counts as stable).
 bool isStable(const std::string &method, Complex z);
 
@@ -32,6 +45,8 @@ bool isStable(const std::string &method, Complex z);
 double realAxisStabilityLimit(const std::string &method);
 /// The same from a tableau: where the registry takes MethodInfo::realStabilityLimit from.
 double realAxisStabilityLimit(const ButcherTableau &tableau);
+/// The same from a multistep method's growth factor (AB4 ≈ 0.3, ABM4 PECE ≈ 1.28).
+double realAxisStabilityLimit(double (*amplification)(Complex));
 
 /// What the stability view draws: |R| sampled on a grid and the contour |R| = 1.
 struct StabilityRegionDef {
@@ -51,7 +66,8 @@ struct StabilityRegion {
     bool stableAt(int i, int j) const { return modulus[std::size_t(j * def.columns + i)] <= 1.0; }
 };
 
-/// Samples |R| over def's window and traces its boundary. Throws like stabilityFunction.
+/// Samples the growth (stepGrowth: |R|, or a multistep method's largest root) over def's window
+/// and traces its boundary. Throws for a method without a region (hasStabilityRegion).
 StabilityRegion stabilityRegion(const std::string &method, const StabilityRegionDef &def = {});
 
 /// The eigenvalues of ∂f/∂X at (t, x) (analytic Jacobian, else forward differences), in Eigen's order;

@@ -20,6 +20,9 @@ struct MethodInfo {
     bool fsal = false;            ///< first stage of a step is the last of the previous one
     bool denseOutput = false;     ///< has its own continuous extension between steps
     bool adaptiveOnly = false;    ///< has no fixed-step mode (radau5)
+    bool fixedOnly = false;       ///< has no adaptive mode (the multistep methods: step doubling would break their history)
+    bool secondOrder = false;     ///< steps X = (x, v) with x' = v: needs System::secondOrderStructure()
+    int multistepSteps = 0;       ///< k of a k-step method (0: one-step); its first k − 1 steps are RK4's
     double realStabilityLimit = 0;///< largest |hλ| on the negative real axis that is stable (explicit methods; computed from the tableau)
 };
 

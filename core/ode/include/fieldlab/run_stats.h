@@ -17,6 +17,9 @@ struct RunStats {
     std::int64_t jacobianEvals = 0;     ///< Jacobian evaluations (analytic or finite differences)
     std::int64_t luDecompositions = 0;  ///< LU factorisations of Newton iteration matrices
     std::int64_t newtonIterations = 0;  ///< Newton iterations, summed over all steps
+    /// Steps a multistep method took with its RK4 starter (at the start, after each event and each
+    /// change of h such as a clamped frame): included in accepted, 4 evaluations each.
+    std::int64_t starterSteps = 0;
     double wallSeconds = 0.0;           ///< wall time of the whole run, s
 
     /// The cost of two runs as one (a seed integrated backward and forward in time).
@@ -29,6 +32,7 @@ struct RunStats {
         jacobianEvals += o.jacobianEvals;
         luDecompositions += o.luDecompositions;
         newtonIterations += o.newtonIterations;
+        starterSteps += o.starterSteps;
         wallSeconds += o.wallSeconds;
         return *this;
     }

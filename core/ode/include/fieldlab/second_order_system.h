@@ -32,6 +32,13 @@ public:
     /// (their x' = v' = 0): 2m + nnz(∂F/∂x) + nnz(∂F/∂v) entries at most.
     bool hasSparseJacobian() const override { return true; }
     void sparseJacobian(double t, const Vector &x, SparseMatrix &J) const override;
+    /// Whether F depends on v (drag, damped springs): Verlet is then not symplectic.
+    virtual bool forceDependsOnVelocity() const { return true; }
+    std::optional<SecondOrderStructure> secondOrderStructure() const override
+    {
+        return SecondOrderStructure{coordinates(), forceDependsOnVelocity()};
+    }
+
     /// The same J, dense (n×n: for small systems only).
     bool hasJacobian() const override { return true; }
     void jacobian(double t, const Vector &x, Matrix &J) const override;

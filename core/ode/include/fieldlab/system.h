@@ -4,10 +4,18 @@
 #include "fieldlab/types.h"
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace fieldlab {
+
+/// The second-order structure of a state X = (x₁ … x_m, v₁ … v_m), n = 2m: x' = v exactly and
+/// v' = a(x, v, t) (METHODS.md §1). What the geometric methods (symplectic Euler, Verlet) step.
+struct SecondOrderStructure {
+    int coordinates = 0;           ///< m: the positions, the first half of X
+    bool velocityDependent = true; ///< whether a depends on v: Verlet is then neither symplectic nor reversible
+};
 
 /// A first-order system dX/dt = f(X, t) of fixed dimension n.
 ///
@@ -51,6 +59,10 @@ public:
     /// tolerance: no solution is there (after Shampine, Sandu & Thompson, 2005, without their
     /// projection), and a run that cannot stay says so instead of ending "ok" off the orthant.
     virtual bool keepsNonNegative() const { return false; }
+
+    /// The second-order structure, when f is (v, a(x, v, t)) by construction (a particle system) or by
+    /// declaration (a typed field's "second_order", a preset whose formula is); nullopt otherwise.
+    virtual std::optional<SecondOrderStructure> secondOrderStructure() const { return std::nullopt; }
 
     /// Names of the state components, e.g. {"x", "y"}; used for CSV headers and the UI.
     virtual std::vector<std::string> variableNames() const;

@@ -37,6 +37,8 @@ public:
     bool isFixed(int coordinate) const override { return m_fixed[std::size_t(coordinate / 2)]; }
     void forceJacobians(double t, const Vector &x, SparseMatrix &dFdx, SparseMatrix &dFdv) const override;
     bool symmetricJacobians() const override { return m_symmetric; }
+    /// A drag, a wind or a damped spring with a non-zero coefficient makes F depend on v.
+    bool forceDependsOnVelocity() const override { return m_velocityDependent; }
 
     int eventCount() const override;
     void eventFunctions(double t, const Vector &x, Vector &g) const override;
@@ -67,6 +69,7 @@ private:
     std::vector<std::unique_ptr<EffectGroup>> m_groups; // one per effect type, in EffectDef's order
     std::vector<GroundDef> m_grounds;                   // the events
     bool m_symmetric = true;
+    bool m_velocityDependent = false;
     mutable std::vector<std::int64_t> m_forceCounts;    // per effect type
     mutable std::vector<std::int64_t> m_jacobianCounts;
     mutable Vector m_force;
