@@ -189,7 +189,7 @@ struct RunCounts {
 class RawRunner {
 public:
     RawRunner(const System &system, const SolverDef &def, const Vector &x0, double t1)
-        : m_system(system), m_def(def), m_x0(x0), m_t1(t1), m_method(makeMethod(def)),
+        : m_system(system), m_def(def), m_x0(x0), m_t1(t1), m_method(makeMethod(def, &system)),
           m_n(system.dimension()), m_x(m_n), m_x1(m_n)
     {
     }

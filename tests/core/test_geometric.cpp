@@ -218,6 +218,9 @@ private slots:
         // Without a system there is nothing to step.
         QVERIFY(makeStepper(method.toStdString()) == nullptr);
         QVERIFY(!hasStabilityRegion(method.toStdString()));
+        // The Stability tab gets an empty region for it, not an exception.
+        const StabilityRegion none = stabilityRegion(method.toStdString());
+        QVERIFY(none.modulus.empty() && none.boundary.empty());
     }
 
     void secondOrderDeclarations()
@@ -333,6 +336,14 @@ private slots:
         QVERIFY(hasStabilityRegion(method.toStdString()));
         QVERIFY(isStable(method.toStdString(), {-0.98 * computed, 0}));
         QVERIFY(!isStable(method.toStdString(), {-1.02 * computed, 0}));
+        StabilityRegionDef window;
+        window.re = {-2, 0.5};
+        window.im = {-1.5, 1.5};
+        window.columns = window.rows = 101;
+        const StabilityRegion region = stabilityRegion(method.toStdString(), window);
+        QVERIFY(!region.boundary.empty());
+        QVERIFY(region.stableAt(int(std::lround((-0.9 * computed + 2) / 0.025)), 50));
+        QVERIFY(!region.stableAt(int(std::lround((-1.1 * computed + 2) / 0.025)), 50));
         // And the stepper itself: decay x' = −x at h = 0.98 and 1.02 times the limit, 2000 steps.
         const auto decay = makePreset("decay");
         for (double factor : {0.98, 1.02}) {

@@ -60,9 +60,10 @@ std::int64_t checkedStepBudget(int n)
 
 double stepAmplification(const SolverDef &solver, Complex z)
 {
+    // stepGrowth: |R(z)|, or a multistep method's largest characteristic root.
     if (stepDoubling(solver))
-        return std::norm(stabilityFunction(solver.method, 0.5 * z)); // |R(z/2)|²
-    return std::abs(stabilityFunction(solver.method, z));
+        return std::pow(stepGrowth(solver.method, 0.5 * z), 2); // |R(z/2)|²
+    return stepGrowth(solver.method, z);
 }
 
 StepStability classifyStep(const SolverDef &solver, Complex z)
@@ -99,7 +100,7 @@ StabilityReport checkStability(const System &system, const SolverDef &solver, co
     const int n = system.dimension();
     for (const StepRecord &s : run.steps)
         report.steps += s.accepted ? 1 : 0;
-    if (!hasStabilityFunction(solver.method)) {
+    if (!hasStabilityRegion(solver.method)) {
         report.notChecked = solver.method + " has no stability function";
         return report;
     }

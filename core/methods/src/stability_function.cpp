@@ -150,6 +150,11 @@ double realAxisStabilityLimit(double (*amplification)(Complex)) { return realAxi
 
 StabilityRegion stabilityRegion(const std::string &method, const StabilityRegionDef &def)
 {
+    if (findMethodEntry(method) != nullptr && !hasStabilityRegion(method)) {
+        StabilityRegion none; // verlet, symplectic-euler: a method of x'' = a(x) has no region of x' = λx
+        none.def = def;
+        return none;
+    }
     const std::function<double(Complex)> growth = growthOf(method);
     if (def.columns < 2 || def.rows < 2 || !(def.re[0] < def.re[1]) || !(def.im[0] < def.im[1]))
         throw std::invalid_argument("stability region: needs a window with re[0] < re[1], im[0] < im[1] "

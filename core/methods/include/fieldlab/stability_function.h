@@ -67,7 +67,8 @@ struct StabilityRegion {
 };
 
 /// Samples the growth (stepGrowth: |R|, or a multistep method's largest root) over def's window
-/// and traces its boundary. Throws for a method without a region (hasStabilityRegion).
+/// and traces its boundary. A method without a region (hasStabilityRegion: verlet, symplectic-euler)
+/// gives an empty one, no modulus and no boundary; an unknown method throws.
 StabilityRegion stabilityRegion(const std::string &method, const StabilityRegionDef &def = {});
 
 /// The eigenvalues of ∂f/∂X at (t, x) (analytic Jacobian, else forward differences), in Eigen's order;
