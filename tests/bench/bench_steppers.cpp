@@ -189,7 +189,7 @@ struct RunCounts {
 class RawRunner {
 public:
     RawRunner(const System &system, const SolverDef &def, const Vector &x0, double t1)
-        : m_system(system), m_def(def), m_x0(x0), m_t1(t1), m_method(makeMethod(def)),
+        : m_system(system), m_def(def), m_x0(x0), m_t1(t1), m_method(makeMethod(def, &system)),
           m_n(system.dimension()), m_x(m_n), m_x1(m_n)
     {
     }
@@ -663,6 +663,9 @@ int main(int argc, char **argv)
             for (const FieldCase &field : fields)
                 for (const char *system : systems) {
                     const System &sys = std::string(system) == "compiled" ? *field.compiled : *field.expression;
+                    // verlet and symplectic-euler step X = (x, v): van-der-pol is, the rotation is not.
+                    if (secondOrderProblem(method.def, sys))
+                        continue;
                     Timing t;
                     if (std::string(path) == "raw") {
                         RawRunner runner(sys, method.def, field.x0, field.t1);
