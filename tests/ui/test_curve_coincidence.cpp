@@ -1,7 +1,8 @@
 // Curves that coincide on screen (render/curve_coincidence.h): the rule on made-up pixel curves
 // (identical ones coincide; 5 px apart, or together for only half their length, they do not), and
-// on lessons: the bouncing ball's dopri5 lies on RK4 (its legend row says so and its path is
-// dashed, so that RK4 shows through), lesson 1's RK4 lies on the exact circle and Euler does not.
+// on lessons: the bouncing ball's dopri5 lies on its closed form and on RK4 (its legend row says so
+// and its path is dashed, so that RK4 shows through), lesson 1's RK4 lies on the exact circle and
+// Euler does not.
 
 #include "recording_device.h"
 
@@ -106,7 +107,8 @@ private slots:
         QTest::addColumn<QString>("method"); // the row
         QTest::addColumn<QString>("note");   // what its legend entry ends with ("" nothing)
         QTest::addColumn<bool>("dashed");    // drawn dashed over the run it lies on
-        QTest::newRow("ball: dopri5 on rk4") << "21-bouncing-ball.json" << "dopri5" << "≈ rk4  h = 0.05" << true;
+        // The ball's closed form is shown (ballistic_flight.h): dopri5 lies on it, and over rk4.
+        QTest::newRow("ball: dopri5 on the closed form") << "21-bouncing-ball.json" << "dopri5" << "≈ exact" << true;
         QTest::newRow("ball: euler apart") << "21-bouncing-ball.json" << "euler" << "" << false;
         QTest::newRow("lesson 1: rk4 on the circle") << "01-euler-spiral.json" << "rk4" << "≈ exact" << false;
         QTest::newRow("lesson 1: euler apart") << "01-euler-spiral.json" << "euler" << "" << false;

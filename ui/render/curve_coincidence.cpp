@@ -183,8 +183,7 @@ CoincidenceNote coincidenceNote(const RenderInput &input, const std::vector<RunC
     if (runs == 0)
         return note;
     if (input.scene->show.exact && withExact == runs && onExact == runs) {
-        const bool exact = input.field == nullptr || input.field->hasExactSolution();
-        note.text = exact ? QCoreApplication::translate("SceneRenderer", "≈ exact", "legend: the run lies on the exact curve")
+        note.text = input.exactIsClosedForm() ? QCoreApplication::translate("SceneRenderer", "≈ exact", "legend: the run lies on the exact curve")
                           : QCoreApplication::translate("SceneRenderer", "≈ reference", "legend: the run lies on the reference curve");
     } else if (onOther == runs && other >= 0) {
         note.text = QCoreApplication::translate("SceneRenderer", "≈ %1", "legend: the run lies on another integrator's run")

@@ -2,6 +2,13 @@
 
 namespace fieldlab {
 
+bool RenderInput::exactIsClosedForm() const
+{
+    // A particle scene's exact curve is its closed form (ballistic_flight.h), never a reference solve.
+    const bool particles = scene != nullptr && std::holds_alternative<ParticlesDef>(scene->field);
+    return particles || field == nullptr || field->hasExactSolution();
+}
+
 RenderInput renderInput(const SceneSolution &solution, const Scene &scene, double time)
 {
     RenderInput input;

@@ -31,6 +31,10 @@ struct RenderInput {
     int highlightedSeed = -1;               ///< drawn larger (the seed under the mouse)
     /// Nullclines, equilibria, manifolds and periods, drawn where the scene shows them (may be null).
     const PhasePortrait *phase = nullptr;
+
+    /// Whether the exact curves are closed forms (the field's exact solution, a particle scene's
+    /// ballistic flight) rather than tight reference solves: "exact" or "reference" in the legend.
+    bool exactIsClosedForm() const;
 };
 
 /// The scale of presentation mode (fieldlab-cli render --presentation): 13 px labels become 23 px,

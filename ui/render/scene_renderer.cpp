@@ -568,15 +568,13 @@ QRectF SceneRenderer::paintLegend(QPainter &p, const QRectF &plot, const RenderI
             label += QStringLiteral("  ") + note.text;
         entries.push_back({label, pen.color(), pen.style(), pen.dashPattern()});
     }
-    // A particle scene's exact curve is its closed form (ballistic_flight.h), never a reference solve.
     const bool particleScene = std::holds_alternative<ParticlesDef>(scene.field);
     bool anyExact = false;
     for (const Trajectory *e : input.exact)
         anyExact |= e != nullptr;
     if (anyExact && scene.show.exact)
-        entries.push_back({input.field != nullptr && !input.field->hasExactSolution() && !particleScene
-                               ? QCoreApplication::translate("SceneRenderer", "reference")
-                                                                                     : QCoreApplication::translate("SceneRenderer", "exact"),
+        entries.push_back({input.exactIsClosedForm() ? QCoreApplication::translate("SceneRenderer", "exact")
+                                                     : QCoreApplication::translate("SceneRenderer", "reference"),
                            QColor(20, 20, 20), Qt::DashLine});
     if (input.phase != nullptr && !particleScene) {
         const PhasePortrait &phase = *input.phase;
