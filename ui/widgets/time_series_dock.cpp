@@ -55,8 +55,7 @@ TimeSeriesCurve componentCurve(const RunOutcome &run, int c, int panel, const QS
 
 bool logTimeAxis(const Scene &scene)
 {
-    return (scene.view.logScale[0] || scene.view.logScale[1]) && scene.time.direction == TimeDirection::OneWay &&
-           scene.time.t0 >= 0 && scene.time.t1 > 1e3;
+    return scene.time.frames == FrameSpacing::Geometric;
 }
 
 TimeSeriesDock::TimeSeriesDock(QWidget *parent) : QDockWidget(tr("Time series"), parent), m_plot(new TimeSeriesPlot(this))

@@ -11,8 +11,8 @@
 
 namespace fieldlab {
 
-/// Whether the scene's t is read on a log axis: its components are drawn on log axes and its span
-/// starts at t0 ≥ 0 and reaches t1 > 1000 (Robertson: steps from 1e-6 to 1e10 over 0 … 1e11).
+/// Whether the scene's t is read on a log axis: its frames are geometric (time.frames, Robertson's
+/// 1e-6 … 1e11), so its time is logarithmic.
 bool logTimeAxis(const Scene &scene);
 
 class TimeSeriesDock : public QDockWidget {
