@@ -26,13 +26,24 @@ std::vector<std::pair<int, int>> drawnPairs(const Scene &scene)
     return pairs;
 }
 
-/// kCoincidenceSamples times evenly over the span of trajectory (its drawn polyline, resampled).
-std::vector<double> sampleTimes(const Trajectory &trajectory)
+/// kCoincidenceSamples times over the span of trajectory (its drawn polyline, resampled): evenly,
+/// or on a scene of geometric frames (time.frames) evenly in log t from its first time after t0 —
+/// Robertson's curves live in 1e-6 … 1e11, of which even times would all fall in the last decade.
+std::vector<double> sampleTimes(const Trajectory &trajectory, bool geometric)
 {
     std::vector<double> times;
     if (trajectory.size() < 2)
         return times;
     const double t0 = trajectory.times.front(), t1 = trajectory.times.back();
+    const double first = trajectory.times[1];
+    if (geometric && t0 >= 0 && first > 0 && t1 > first) {
+        times.push_back(t0);
+        const double ratio = std::log(t1 / first);
+        for (int k = 0; k < kCoincidenceSamples - 1; ++k)
+            times.push_back(first * std::exp(ratio * k / (kCoincidenceSamples - 2)));
+        times.back() = t1;
+        return times;
+    }
     for (int k = 0; k < kCoincidenceSamples; ++k)
         times.push_back(t0 + (t1 - t0) * k / (kCoincidenceSamples - 1));
     return times;
@@ -90,9 +101,9 @@ bool liesOn(const std::vector<QPointF> &a, const std::vector<QPointF> &b, double
 
 /// Whether a and b coincide on every drawn pair, at the sample times of a.
 bool trajectoriesCoincide(const ViewTransform &view, const Trajectory &a, const Trajectory &b,
-                          const std::vector<std::pair<int, int>> &pairs)
+                          const std::vector<std::pair<int, int>> &pairs, bool geometric)
 {
-    const std::vector<double> timesA = sampleTimes(a), timesB = sampleTimes(b);
+    const std::vector<double> timesA = sampleTimes(a, geometric), timesB = sampleTimes(b, geometric);
     if (timesA.empty() || timesB.empty() || pairs.empty())
         return false;
     for (const auto &[xc, yc] : pairs) {
@@ -134,16 +145,18 @@ std::vector<RunCoincidence> runCoincidences(const ViewTransform &view, const Ren
         return found;
     const auto pairs = drawnPairs(*input.scene);
     const bool showExact = input.scene->show.exact;
+    const bool geometric = input.scene->time.frames == FrameSpacing::Geometric;
     for (std::size_t k = 0; k < input.runs.size(); ++k) {
         const RenderRun &run = input.runs[k];
         if (run.trajectory == nullptr || run.status != RunStatus::Ok)
             continue;
         if (showExact && run.seed < input.exact.size() && input.exact[run.seed] != nullptr)
-            found[k].exact = trajectoriesCoincide(view, *run.trajectory, *input.exact[run.seed], pairs);
+            found[k].exact = trajectoriesCoincide(view, *run.trajectory, *input.exact[run.seed], pairs, geometric);
         for (std::size_t j = 0; j < k && found[k].under < 0; ++j) {
             const RenderRun &other = input.runs[j];
             if (other.seed == run.seed && other.integrator != run.integrator && other.trajectory != nullptr &&
-                other.status == RunStatus::Ok && trajectoriesCoincide(view, *run.trajectory, *other.trajectory, pairs))
+                other.status == RunStatus::Ok &&
+                trajectoriesCoincide(view, *run.trajectory, *other.trajectory, pairs, geometric))
                 found[k].under = int(j);
         }
     }
