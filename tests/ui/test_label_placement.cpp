@@ -2,7 +2,8 @@
 // (labels at one anchor fan out around it, each inside the bounds and off what it must avoid; a
 // label with no free place is dropped), and the pendulum with its period labels shown, whose seeds
 // at θ = 2.5 and 3.1 beside the saddle put "T = 3.296" over "T = 6.717" before: at two render
-// sizes no two label boxes intersect, none leaves the plot or covers the legend.
+// sizes no two label boxes intersect, none leaves the plot or covers the legend — also with
+// landmarks on the seeds, whose names share the placer with the periods.
 
 #include "recording_device.h"
 
@@ -93,17 +94,25 @@ private slots:
     {
         QTest::addColumn<QSize>("size");
         QTest::addColumn<double>("scale");
-        QTest::newRow("1600x1000") << QSize(1600, 1000) << 1.0;
-        QTest::newRow("800x500") << QSize(800, 500) << 1.0;
-        QTest::newRow("1600x1000 presenting") << QSize(1600, 1000) << kPresentationScale;
+        QTest::addColumn<bool>("marks");
+        QTest::newRow("1600x1000") << QSize(1600, 1000) << 1.0 << false;
+        QTest::newRow("800x500") << QSize(800, 500) << 1.0 << false;
+        QTest::newRow("1600x1000 presenting") << QSize(1600, 1000) << kPresentationScale << false;
+        QTest::newRow("1600x1000, marks on the seeds") << QSize(1600, 1000) << 1.0 << true;
+        QTest::newRow("800x500, marks on the seeds") << QSize(800, 500) << 1.0 << true;
     }
 
     void pendulumPeriodLabelsApart()
     {
         QFETCH(QSize, size);
         QFETCH(double, scale);
+        QFETCH(bool, marks);
         Scene scene = loadSceneFile(QDir(scenesDir()).filePath(QStringLiteral("06-pendulum.json")).toStdString());
         scene.show.periods = scene.show.equilibria = scene.show.manifolds = scene.show.nullclines = true;
+        // Landmarks on the seeds themselves: their names want the very spots the periods want.
+        if (marks)
+            for (const auto &seed : scene.seeds)
+                scene.marks.push_back({{seed[0], seed[1]}, "Landmark"});
         const SceneSolution solution = solveForDisplay(scene);
         RenderStyle style;
         style.scale = scale;
@@ -116,8 +125,14 @@ private slots:
         const QRectF plot = renderer.plotRect(target);
 
         // Each drawn text's box from its baseline and font; the period labels apart from the rest.
+        // The marks' names are glyph paths on a halo (scene_marks.cpp): their dark fill's bounds.
         std::vector<QRectF> labels, others;
+        int markNames = 0;
         for (const PaintCall &call : device.calls()) {
+            if (call.kind == PaintCall::Path && call.brush.style() != Qt::NoBrush && call.brush.color() == QColor(30, 30, 30)) {
+                labels.push_back(call.points.boundingRect());
+                ++markNames;
+            }
             if (call.kind != PaintCall::Text)
                 continue;
             const QFontMetricsF metrics(call.font);
@@ -126,7 +141,9 @@ private slots:
             (call.text.startsWith(QStringLiteral("T = ")) ? labels : others).push_back(box);
         }
         // Seeds at θ = 0.5, 2.5 and 3.1 are on closed orbits (the fourth runs over the top).
-        QVERIFY2(labels.size() >= 3, qPrintable(QString::number(labels.size())));
+        QVERIFY2(int(labels.size()) - markNames >= 3, qPrintable(QString::number(labels.size())));
+        if (marks)
+            QVERIFY2(markNames >= 3, qPrintable(QString::number(markNames)));
         QString which;
         QVERIFY2(!anyOverlap(labels, which), qPrintable(which));
         for (const QRectF &label : labels) {

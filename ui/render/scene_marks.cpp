@@ -9,10 +9,30 @@
 
 namespace fieldlab {
 
-void paintMarks(QPainter &p, const ViewTransform &view, const std::vector<MarkDef> &marks, double scale, double fontPixels)
+std::vector<QPointF> markCentres(const ViewTransform &view, const std::vector<MarkDef> &marks)
 {
-    if (marks.empty())
-        return;
+    std::vector<QPointF> centres;
+    for (const MarkDef &mark : marks)
+        if (view.drawable(mark.at[0], mark.at[1]) && view.plot().contains(view.toPixel(mark.at[0], mark.at[1])))
+            centres.push_back(view.toPixel(mark.at[0], mark.at[1]));
+    return centres;
+}
+
+void paintMarkDiscs(QPainter &p, const ViewTransform &view, const std::vector<MarkDef> &marks, double scale)
+{
+    p.save();
+    p.setRenderHint(QPainter::Antialiasing, true);
+    p.setPen(QPen(Qt::white, 1.2 * scale));
+    p.setBrush(QColor(40, 40, 40));
+    const double r = markRadius(scale);
+    for (const QPointF &c : markCentres(view, marks))
+        p.drawEllipse(c, r, r);
+    p.restore();
+}
+
+void paintMarkLabels(QPainter &p, const ViewTransform &view, const std::vector<MarkDef> &marks, double scale,
+                     double fontPixels, LabelPlacer &placer)
+{
     p.save();
     p.setRenderHint(QPainter::Antialiasing, true);
     QFont font = p.font();
@@ -20,28 +40,21 @@ void paintMarks(QPainter &p, const ViewTransform &view, const std::vector<MarkDe
     font.setBold(true);
     p.setFont(font);
     const QFontMetricsF metrics(font);
-    const QRectF plot = view.plot();
-    const double r = 4.0 * scale;
+    const double r = markRadius(scale);
     for (const MarkDef &mark : marks) {
-        if (!view.drawable(mark.at[0], mark.at[1]))
+        if (mark.label.empty() || !view.drawable(mark.at[0], mark.at[1]))
             continue;
         const QPointF c = view.toPixel(mark.at[0], mark.at[1]);
-        if (!plot.contains(c))
-            continue;
-        // A dark disc ringed in white: it stays visible over curves of any colour.
-        p.setPen(QPen(Qt::white, 1.2 * scale));
-        p.setBrush(QColor(40, 40, 40));
-        p.drawEllipse(c, r, r);
-        if (mark.label.empty())
+        if (!view.plot().contains(c))
             continue;
         const QString label = galleryText(mark.label);
-        const double width = metrics.horizontalAdvance(label);
-        // Right of the disc, or left of it where the label would leave the plot.
-        const double x = c.x() + r + 3 * scale + width <= plot.right() ? c.x() + r + 3 * scale : c.x() - r - 3 * scale - width;
-        const QPointF at(x, c.y() - r - 2 * scale);
+        const QSizeF size(metrics.horizontalAdvance(label) + 2 * scale, metrics.height());
+        const std::optional<QRectF> box = placer.place(c, size, r + 2 * scale);
+        if (!box)
+            continue;
         // A white halo under the text: legible over the arrows and the curves.
         QPainterPath path;
-        path.addText(at, font, label);
+        path.addText(QPointF(box->left() + scale, box->top() + metrics.ascent()), font, label);
         p.setPen(QPen(QColor(255, 255, 255, 220), 3 * scale, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
         p.setBrush(Qt::NoBrush);
         p.drawPath(path);

@@ -1,18 +1,30 @@
 #pragma once
 // A scene's landmarks (Scene::marks): a small filled disc at each point of the drawn axes and its
-// label beside it, translated like the gallery's texts. Apart from the renderer's other layers so
-// that placing labels elsewhere (period labels, the legend) does not touch it.
+// label beside it, translated like the gallery's texts, placed by the plot's LabelPlacer with the
+// renderer's other labels.
 
 #include "fieldlab/scene.h"
+#include "render/label_placement.h"
 #include "render/view_transform.h"
 
 #include <QPainter>
 
 namespace fieldlab {
 
-/// The marks of scene over the plot of view: a dark disc of radius 4 · scale px and its label in a
-/// fontPixels · scale px font, above and right of the disc (left of it near the plot's right edge).
-/// Marks outside the drawable world (a log axis at ≤ 0) or the plot are skipped.
-void paintMarks(QPainter &p, const ViewTransform &view, const std::vector<MarkDef> &marks, double scale, double fontPixels);
+/// The centres of the marks that are drawn: inside the plot of view and its drawable world (a log
+/// axis at ≤ 0 is not), in pixels; the others are skipped.
+std::vector<QPointF> markCentres(const ViewTransform &view, const std::vector<MarkDef> &marks);
+
+/// The radius of a mark's disc, 4 · scale px.
+inline double markRadius(double scale) { return 4.0 * scale; }
+
+/// The marks' discs over the plot of view: dark, ringed in white, so that they show over curves
+/// of any colour.
+void paintMarkDiscs(QPainter &p, const ViewTransform &view, const std::vector<MarkDef> &marks, double scale);
+
+/// The marks' labels in a bold fontPixels · scale px font on a white halo, each where placer finds
+/// it a free spot beside its disc (above right first); one with none is left out.
+void paintMarkLabels(QPainter &p, const ViewTransform &view, const std::vector<MarkDef> &marks, double scale,
+                     double fontPixels, LabelPlacer &placer);
 
 } // namespace fieldlab

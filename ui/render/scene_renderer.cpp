@@ -760,20 +760,19 @@ void SceneRenderer::paintPhaseMarkers(QPainter &p, const ViewTransform &view, co
                 paintEquilibriumMarker(p, view.toPixel(e.x[xc], e.x[yc]), e.kind, 6.0 * s);
 }
 
-void SceneRenderer::paintPeriodLabels(QPainter &p, const ViewTransform &view, const RenderInput &input,
-                                      const QRectF &legend) const
+void SceneRenderer::paintPlotLabels(QPainter &p, const ViewTransform &view, const RenderInput &input,
+                                    const QRectF &legend) const
 {
     const Scene &scene = *input.scene;
     const double s = m_style.scale;
     const int xc = scene.view.axes[0], yc = scene.view.axes[1];
-    if (!scene.show.periods)
+    // Periods are the phase plane's; a particle scene has none.
+    const bool periods = scene.show.periods && input.phase != nullptr && !std::holds_alternative<ParticlesDef>(scene.field);
+    if (scene.marks.empty() && !periods)
         return;
-    QFont font = p.font();
-    font.setPixelSize(int(std::round(m_style.fontPixels * s)));
-    p.setFont(font);
-    const QFontMetricsF metrics(font);
-    // One placer for the plot's labels: off the legend, the seeds and the equilibria's markers,
-    // and off one another (at the pendulum's saddle two seeds' labels fell on each other).
+    // One placer for every label on the plot: off the legend, the seeds, the equilibria's markers
+    // and the marks' discs, and off one another (at the pendulum's saddle two seeds' labels fell on
+    // each other).
     LabelPlacer placer(view.plot());
     placer.avoid(legend);
     // The pixel of a state's drawn components, if it has them and they can be drawn.
@@ -789,10 +788,20 @@ void SceneRenderer::paintPeriodLabels(QPainter &p, const ViewTransform &view, co
     for (const auto &seed : scene.seeds)
         if (drawnAt(seed, at))
             avoidDisc(at, 5.5 * s);
-    if (scene.show.equilibria)
+    if (scene.show.equilibria && input.phase != nullptr)
         for (const Equilibrium &e : input.phase->equilibria)
             if (drawnAt(e.x, at))
                 avoidDisc(at, 8.0 * s);
+    for (const QPointF &c : markCentres(view, scene.marks))
+        avoidDisc(c, markRadius(s));
+    // The lesson's landmarks first: they name the picture.
+    paintMarkLabels(p, view, scene.marks, s, m_style.fontPixels, placer);
+    if (!periods)
+        return;
+    QFont font = p.font();
+    font.setPixelSize(int(std::round(m_style.fontPixels * s)));
+    p.setFont(font);
+    const QFontMetricsF metrics(font);
     for (std::size_t j = 0; j < input.phase->periods.size() && j < scene.seeds.size(); ++j) {
         const double period = input.phase->periods[j];
         if (!std::isfinite(period) || !drawnAt(scene.seeds[j], at))
@@ -965,7 +974,7 @@ void SceneRenderer::paintOverlay(QPainter &p, const QRectF &target, const Render
                 p.drawEllipse(clampPixel(view.toPixel(wx, wy)), r, r);
             }
     }
-    paintMarks(p, view, scene.marks, s, m_style.fontPixels); // the lesson's landmarks, over the curves
+    paintMarkDiscs(p, view, scene.marks, s); // the lesson's landmarks, over the curves (their labels below)
     p.restore();
 
     paintAxes(p, view, scene, names);
@@ -973,8 +982,7 @@ void SceneRenderer::paintOverlay(QPainter &p, const QRectF &target, const Render
     if (legendBox != nullptr)
         *legendBox = legend;
     // The labels after the legend, placed off it.
-    if (input.phase != nullptr && !particleScene)
-        paintPeriodLabels(p, view, input, legend);
+    paintPlotLabels(p, view, input, legend);
     p.restore();
 }
 

@@ -87,8 +87,9 @@ private:
     void paintPhaseCurves(QPainter &p, const ViewTransform &view, const RenderInput &input) const;
     /// Equilibrium markers, over the trajectories.
     void paintPhaseMarkers(QPainter &p, const ViewTransform &view, const RenderInput &input) const;
-    /// "T = …" beside the seeds on closed orbits, inside the plot and off the legend's box.
-    void paintPeriodLabels(QPainter &p, const ViewTransform &view, const RenderInput &input, const QRectF &legend) const;
+    /// The labels on the plot, by one LabelPlacer: the marks' names, then "T = …" beside the seeds on
+    /// closed orbits; inside the plot, off the legend's box, the markers and one another.
+    void paintPlotLabels(QPainter &p, const ViewTransform &view, const RenderInput &input, const QRectF &legend) const;
 
     RenderStyle m_style;
 };
