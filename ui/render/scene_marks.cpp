@@ -9,13 +9,14 @@
 
 namespace fieldlab {
 
-std::vector<QPointF> markCentres(const ViewTransform &view, const std::vector<MarkDef> &marks)
+std::vector<DrawnMark> drawnMarks(const ViewTransform &view, const std::vector<MarkDef> &marks)
 {
-    std::vector<QPointF> centres;
+    std::vector<DrawnMark> drawn;
     for (const MarkDef &mark : marks)
-        if (view.drawable(mark.at[0], mark.at[1]) && view.plot().contains(view.toPixel(mark.at[0], mark.at[1])))
-            centres.push_back(view.toPixel(mark.at[0], mark.at[1]));
-    return centres;
+        if (view.drawable(mark.at[0], mark.at[1]))
+            if (const QPointF c = view.toPixel(mark.at[0], mark.at[1]); view.plot().contains(c))
+                drawn.push_back({&mark, c});
+    return drawn;
 }
 
 void paintMarkDiscs(QPainter &p, const ViewTransform &view, const std::vector<MarkDef> &marks, double scale)
@@ -25,8 +26,8 @@ void paintMarkDiscs(QPainter &p, const ViewTransform &view, const std::vector<Ma
     p.setPen(QPen(Qt::white, 1.2 * scale));
     p.setBrush(QColor(40, 40, 40));
     const double r = markRadius(scale);
-    for (const QPointF &c : markCentres(view, marks))
-        p.drawEllipse(c, r, r);
+    for (const DrawnMark &m : drawnMarks(view, marks))
+        p.drawEllipse(m.centre, r, r);
     p.restore();
 }
 
@@ -41,15 +42,12 @@ void paintMarkLabels(QPainter &p, const ViewTransform &view, const std::vector<M
     p.setFont(font);
     const QFontMetricsF metrics(font);
     const double r = markRadius(scale);
-    for (const MarkDef &mark : marks) {
-        if (mark.label.empty() || !view.drawable(mark.at[0], mark.at[1]))
+    for (const DrawnMark &m : drawnMarks(view, marks)) {
+        if (m.mark->label.empty())
             continue;
-        const QPointF c = view.toPixel(mark.at[0], mark.at[1]);
-        if (!view.plot().contains(c))
-            continue;
-        const QString label = galleryText(mark.label);
+        const QString label = galleryText(m.mark->label);
         const QSizeF size(metrics.horizontalAdvance(label) + 2 * scale, metrics.height());
-        const std::optional<QRectF> box = placer.place(c, size, r + 2 * scale);
+        const std::optional<QRectF> box = placer.place(m.centre, size, r + 2 * scale);
         if (!box)
             continue;
         // A white halo under the text: legible over the arrows and the curves.

@@ -11,9 +11,15 @@
 
 namespace fieldlab {
 
-/// The centres of the marks that are drawn: inside the plot of view and its drawable world (a log
-/// axis at ≤ 0 is not), in pixels; the others are skipped.
-std::vector<QPointF> markCentres(const ViewTransform &view, const std::vector<MarkDef> &marks);
+/// A mark that is drawn and its disc's centre, in pixels.
+struct DrawnMark {
+    const MarkDef *mark;
+    QPointF centre;
+};
+
+/// The marks that are drawn: inside the plot of view and its drawable world (a log axis at ≤ 0 is
+/// not); the others are skipped.
+std::vector<DrawnMark> drawnMarks(const ViewTransform &view, const std::vector<MarkDef> &marks);
 
 /// The radius of a mark's disc, 4 · scale px.
 inline double markRadius(double scale) { return 4.0 * scale; }

@@ -792,8 +792,8 @@ void SceneRenderer::paintPlotLabels(QPainter &p, const ViewTransform &view, cons
         for (const Equilibrium &e : input.phase->equilibria)
             if (drawnAt(e.x, at))
                 avoidDisc(at, 8.0 * s);
-    for (const QPointF &c : markCentres(view, scene.marks))
-        avoidDisc(c, markRadius(s));
+    for (const DrawnMark &m : drawnMarks(view, scene.marks))
+        avoidDisc(m.centre, markRadius(s));
     // The lesson's landmarks first: they name the picture.
     paintMarkLabels(p, view, scene.marks, s, m_style.fontPixels, placer);
     if (!periods)
