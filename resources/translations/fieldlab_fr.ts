@@ -541,6 +541,46 @@ maintenu à sa limite par le contrôle de l’erreur&#xa0;: croissance d’au pl
         <extracomment>10-arenstorf.json: marks[1].label</extracomment>
         <translation>Lune</translation>
     </message>
+    <message>
+        <source>Leapfrog keeps the energy</source>
+        <extracomment>22-leapfrog-energy.json: title</extracomment>
+        <translation>Saute-mouton garde l&apos;énergie</translation>
+    </message>
+    <message>
+        <source>Press Space and let it run to t = 100; open View ▸ Analysis ▸ Invariant to see each method&apos;s energy against t. Then set Verlet&apos;s h to 0.0625, which costs as many f evaluations as RK4 at 0.25.</source>
+        <extracomment>22-leapfrog-energy.json: what_to_do</extracomment>
+        <translation>Appuyez sur Space et laissez aller jusqu&apos;à t = 100&#xa0;; ouvrez Affichage ▸ Analyse ▸ Invariant pour voir l&apos;énergie de chaque méthode en fonction de t. Puis réglez le h de Verlet à 0,0625, qui coûte autant d&apos;évaluations de f que RK4 à 0,25.</translation>
+    </message>
+    <message>
+        <source>Adams needs a start and a small step</source>
+        <extracomment>23-adams-start.json: title</extracomment>
+        <translation>Adams a besoin d&apos;un démarrage et d&apos;un petit pas</translation>
+    </message>
+    <message>
+        <source>x&apos; = 1, y&apos; = −ky with k = 10: the horizontal axis is time, so each curve is y(t). Adams–Bashforth 4 reuses the slopes of its last four steps, one f evaluation a step, but it cannot start alone (its first three steps are RK4&apos;s) and it is stable only for hk below 0.3; the Adams–Bashforth–Moulton corrector widens that to 1.285 for a second evaluation.</source>
+        <extracomment>23-adams-start.json: description</extracomment>
+        <translation>x&apos; = 1, y&apos; = −ky avec k = 10&#xa0;: l&apos;axe horizontal est le temps, chaque courbe est donc y(t). Adams–Bashforth 4 réutilise les pentes de ses quatre derniers pas, une évaluation de f par pas, mais il ne peut pas démarrer seul (ses trois premiers pas sont ceux de RK4) et il n&apos;est stable que pour hk inférieur à 0,3&#xa0;; le correcteur d&apos;Adams–Bashforth–Moulton élargit cette limite à 1,285 pour une deuxième évaluation.</translation>
+    </message>
+    <message>
+        <source>Press Space and watch the four curves leave y = 1; in the Integrators dock, hover over each Adams run&apos;s Steps to see how many of them were its RK4 start. Then set the first AB4&apos;s h to 0.03, at its limit 0.3/k.</source>
+        <extracomment>23-adams-start.json: what_to_do</extracomment>
+        <translation>Appuyez sur Space et regardez les quatre courbes quitter y = 1&#xa0;; dans le panneau Intégrateurs, survolez la colonne Pas de chaque méthode d&apos;Adams pour voir combien de ses pas ont été son démarrage par RK4. Puis réglez le h du premier AB4 à 0,03, à sa limite 0,3/k.</translation>
+    </message>
+    <message>
+        <source>RK4&apos;s orbit shrinks inward: it loses 8 % of the swing energy E + g/L in its first 10 s and 61 % by t = 100, when it swings to only 0.61 rad. Verlet&apos;s energy error wobbles within 14 % of the swing energy, as large in the first ten seconds as in the last and never growing: its orbit is a slightly deformed closed curve. Gauss–Legendre, of order 4, stays within 0.04 %. At h = 0.0625 Verlet&apos;s error falls 16-fold, to 0.9 %: order 2, and still bounded.</source>
+        <extracomment>22-leapfrog-energy.json: what_to_look_for</extracomment>
+        <translation>L&apos;orbite de RK4 rétrécit vers l&apos;intérieur&#xa0;: il perd 8&#xa0;% de l&apos;énergie d&apos;oscillation E + g/L dans ses 10 premières secondes et 61&#xa0;% à t = 100, où il n&apos;oscille plus que jusqu&apos;à 0,61 rad. L&apos;erreur d&apos;énergie de Verlet oscille à moins de 14&#xa0;% de l&apos;énergie d&apos;oscillation, aussi grande dans les dix dernières secondes que dans les dix premières, sans jamais croître&#xa0;: son orbite est une courbe fermée un peu déformée, jamais une spirale. Gauss–Legendre, d&apos;ordre 4, reste à moins de 0,04&#xa0;%. À h = 0,0625 l&apos;erreur de Verlet est divisée par 16, à 0,9&#xa0;%&#xa0;: ordre 2, et toujours bornée.</translation>
+    </message>
+    <message>
+        <source>At RK4&apos;s step h = 0.1 (hk = 1), AB4&apos;s error is multiplied by −2.53 a step, flipping and growing out of the picture: |y| = 1e17 at t = 5. ABM4 at the same step is stable (−7e-7 at t = 5) and RK4 decays to 5e-22 (the exact e^(−50) is 1.9e-22). AB4 at h = 0.025 decays too, for 209 f evaluations against RK4&apos;s 200: one a step instead of four, plus 9 for its three RK4 starting steps. At h = 0.03, exactly its limit 0.3/k, AB4 flips between ±9e-5 for ever: its root −1 neither grows nor decays.</source>
+        <extracomment>23-adams-start.json: what_to_look_for</extracomment>
+        <translation>Au pas de RK4 h = 0,1 (hk = 1), l&apos;erreur d&apos;AB4 est multipliée par −2,53 à chaque pas, changeant de signe et grandissant hors de l&apos;image&#xa0;: |y| = 1e17 à t = 5. ABM4 au même pas est stable (−7e-7 à t = 5) et RK4 décroît jusqu&apos;à 5e-22 (l&apos;exacte e^(−50) vaut 1,9e-22). AB4 à h = 0,025 décroît lui aussi, pour 209 évaluations de f contre 200 pour RK4&#xa0;: une par pas au lieu de quatre, plus 9 pour ses trois pas de démarrage par RK4. À h = 0,03, exactement sa limite 0,3/k, AB4 oscille entre ±9e-5 pour toujours&#xa0;: sa racine −1 ne croît ni ne décroît.</translation>
+    </message>
+    <message>
+        <source>The pendulum from θ = 1 rad, at rest, for 100 s (48 swings) at one step h = 0.25 for all three methods, each drawn through its own steps, eight a swing. RK4 is the more accurate per step, yet it loses energy every swing and spirals in; Störmer–Verlet (leapfrog) and the Gauss–Legendre method are symplectic: their energy error stays bounded for ever.</source>
+        <extracomment>22-leapfrog-energy.json: description</extracomment>
+        <translation>Le pendule lâché sans vitesse de θ = 1 rad, pendant 100 s (48 oscillations), au même pas h = 0,25 pour les trois méthodes, chacune tracée par ses propres pas, huit par oscillation. RK4 est le plus précis par pas, et pourtant il perd de l&apos;énergie à chaque oscillation et s&apos;enroule vers le centre&#xa0;; Störmer–Verlet (saute-mouton) et la méthode de Gauss–Legendre sont symplectiques&#xa0;: leur erreur d&apos;énergie reste bornée pour toujours.</translation>
+    </message>
 </context>
 <context>
     <name>Invariant</name>
@@ -1053,6 +1093,10 @@ en (%2)</translation>
     <message>
         <source>End error: %1, the distance at the end from the exact or reference solution</source>
         <translation>Erreur finale&#xa0;: %1, la distance à la fin à la solution exacte ou de référence</translation>
+    </message>
+    <message>
+        <source>%1 accepted steps, of which %2 by the RK4 starter (at the start, after each event and each change of step)</source>
+        <translation>%1 pas acceptés, dont %2 par le démarreur RK4 (au début, après chaque événement et chaque changement de pas)</translation>
     </message>
 </context>
 <context>

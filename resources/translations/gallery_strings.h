@@ -195,6 +195,22 @@ inline const char *const kGalleryStrings[] = {
     QT_TRANSLATE_NOOP("Gallery", "Press Space and follow the three balls, one per integrator. Then set RK4's h to 0.2 and Euler's to 0.01."),
     //: 21-bouncing-ball.json: what_to_look_for
     QT_TRANSLATE_NOOP("Gallery", "The ball hits the floor at t = 0.452, 1.174, 1.752, 2.214 and 2.584 s, leaving each time with 0.8 of its speed, so each bounce rises 0.64 of the last: 0.64, 0.41, 0.26 m. RK4 and dopri5 land on these times at any step, even h = 0.2: each impact is found on the step's interpolant, the velocity reflected and the integration restarted, and a free flight under gravity is a parabola they integrate exactly (both end at the height 0.069 at t = 3). Euler lags each fall and bounces late and high: it ends at 0.49 with h = 0.05, at 0.12 with h = 0.01."),
+    //: 22-leapfrog-energy.json: title
+    QT_TRANSLATE_NOOP("Gallery", "Leapfrog keeps the energy"),
+    //: 22-leapfrog-energy.json: description
+    QT_TRANSLATE_NOOP("Gallery", "The pendulum from θ = 1 rad, at rest, for 100 s (48 swings) at one step h = 0.25 for all three methods, each drawn through its own steps, eight a swing. RK4 is the more accurate per step, yet it loses energy every swing and spirals in; Störmer–Verlet (leapfrog) and the Gauss–Legendre method are symplectic: their energy error stays bounded for ever."),
+    //: 22-leapfrog-energy.json: what_to_do
+    QT_TRANSLATE_NOOP("Gallery", "Press Space and let it run to t = 100; open View ▸ Analysis ▸ Invariant to see each method's energy against t. Then set Verlet's h to 0.0625, which costs as many f evaluations as RK4 at 0.25."),
+    //: 22-leapfrog-energy.json: what_to_look_for
+    QT_TRANSLATE_NOOP("Gallery", "RK4's orbit shrinks inward: it loses 8 % of the swing energy E + g/L in its first 10 s and 61 % by t = 100, when it swings to only 0.61 rad. Verlet's energy error wobbles within 14 % of the swing energy, as large in the first ten seconds as in the last and never growing: its orbit is a slightly deformed closed curve. Gauss–Legendre, of order 4, stays within 0.04 %. At h = 0.0625 Verlet's error falls 16-fold, to 0.9 %: order 2, and still bounded."),
+    //: 23-adams-start.json: title
+    QT_TRANSLATE_NOOP("Gallery", "Adams needs a start and a small step"),
+    //: 23-adams-start.json: description
+    QT_TRANSLATE_NOOP("Gallery", "x' = 1, y' = −ky with k = 10: the horizontal axis is time, so each curve is y(t). Adams–Bashforth 4 reuses the slopes of its last four steps, one f evaluation a step, but it cannot start alone (its first three steps are RK4's) and it is stable only for hk below 0.3; the Adams–Bashforth–Moulton corrector widens that to 1.285 for a second evaluation."),
+    //: 23-adams-start.json: what_to_do
+    QT_TRANSLATE_NOOP("Gallery", "Press Space and watch the four curves leave y = 1; in the Integrators dock, hover over each Adams run's Steps to see how many of them were its RK4 start. Then set the first AB4's h to 0.03, at its limit 0.3/k."),
+    //: 23-adams-start.json: what_to_look_for
+    QT_TRANSLATE_NOOP("Gallery", "At RK4's step h = 0.1 (hk = 1), AB4's error is multiplied by −2.53 a step, flipping and growing out of the picture: |y| = 1e17 at t = 5. ABM4 at the same step is stable (−7e-7 at t = 5) and RK4 decays to 5e-22 (the exact e^(−50) is 1.9e-22). AB4 at h = 0.025 decays too, for 209 f evaluations against RK4's 200: one a step instead of four, plus 9 for its three RK4 starting steps. At h = 0.03, exactly its limit 0.3/k, AB4 flips between ±9e-5 for ever: its root −1 neither grows nor decays."),
 };
 
 } // namespace fieldlab

@@ -23,3 +23,6 @@ fieldlab_add_qtest(test_scene_runs SOURCES test_scene_runs.cpp)
 target_compile_definitions(test_scene_runs PRIVATE FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")
 
 fieldlab_add_qtest(test_integrator_style SOURCES test_integrator_style.cpp)
+
+fieldlab_add_qtest(test_lesson_figures SOURCES test_lesson_figures.cpp)
+target_compile_definitions(test_lesson_figures PRIVATE FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")

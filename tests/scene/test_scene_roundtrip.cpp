@@ -482,7 +482,8 @@ private slots:
         // The gallery: Robertson's log axes, the clocks of the drift lessons and the lessons that
         // say "free" (θ against ω; x against a y a thousand times larger) are free, the rest equal.
         const QStringList free = {"02-decay-stability.json", "03-stiff-drift.json", "06-pendulum.json",
-                                  "08-van-der-pol-stiff.json", "11-robertson.json", "16-discontinuous.json"};
+                                  "08-van-der-pol-stiff.json", "11-robertson.json", "16-discontinuous.json",
+                                  "22-leapfrog-energy.json", "23-adams-start.json"};
         for (const QString &f : galleryFiles()) {
             QFile in(QDir(scenesDir()).filePath(f));
             QVERIFY(in.open(QIODevice::ReadOnly));

@@ -18,6 +18,7 @@
 #include "fieldlab/presets.h"
 
 #include <QApplication>
+#include <QDir>
 #include <QFile>
 #include <QLabel>
 #include <QLibraryInfo>
@@ -41,6 +42,12 @@ namespace {
 
 const QString kSourceDir = QStringLiteral(FIELDLAB_SOURCE_DIR);
 const QString kTranslationsDir = kSourceDir + QStringLiteral("/resources/translations");
+
+/// The lessons of the gallery: one scene file each in resources/scenes.
+int galleryFileCount()
+{
+    return int(QDir(kSourceDir + QStringLiteral("/resources/scenes")).entryList({QStringLiteral("*.json")}, QDir::Files).size());
+}
 
 /// One message of a .ts file, as lupdate identifies it.
 struct MessageKey {
@@ -242,9 +249,9 @@ private slots:
         QVERIFY(committed.open(QIODevice::ReadOnly));
         QVERIFY2(fresh.readAll() == committed.readAll(),
                  "resources/translations/gallery_strings.h differs from the scene files: run scripts/update-translations.sh");
-        // 23 scenes, each with a title, a description, what to do and what to look for, and
-        // Arenstorf's two marks (the Earth and the Moon).
-        QCOMPARE(int(std::size(kGalleryStrings)), 4 * 23 + 2);
+        // Each scene with a title, a description, what to do and what to look for, and Arenstorf's
+        // two marks (the Earth and the Moon).
+        QCOMPARE(int(std::size(kGalleryStrings)), 4 * galleryFileCount() + 2);
     }
 
     void presetListMatchesCatalogue()
@@ -321,7 +328,7 @@ private slots:
 
         // The gallery lists the translated titles, in the order of the files.
         QListWidget *gallery = window.scenePanel()->gallery();
-        QCOMPARE(gallery->count(), 23);
+        QCOMPARE(gallery->count(), galleryFileCount());
         QCOMPARE(gallery->item(0)->text(), QStringLiteral("Euler part en spirale vers l’extérieur"));
         QCOMPARE(gallery->item(13)->text(), QStringLiteral("Col")); // 12-saddle.json
         bool described = false;

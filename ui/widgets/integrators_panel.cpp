@@ -219,11 +219,7 @@ void IntegratorsPanel::showStatistics(const Scene &scene, const ComputeEngine &e
             if (int(key.first) != row)
                 continue;
             ++runs;
-            const RunStats &s = outcome->result.stats;
-            total.accepted += s.accepted;
-            total.rejected += s.rejected;
-            total.fEvals += s.fEvals;
-            total.wallSeconds += s.wallSeconds;
+            total += outcome->result.stats;
             if (outcome->result.status != RunStatus::Ok)
                 status = outcome->result.status;
             const Trajectory *exact = engine.reference(key.second);
@@ -241,6 +237,14 @@ void IntegratorsPanel::showStatistics(const Scene &scene, const ComputeEngine &e
         auto set = [&](int column, const QString &text) { m_table->item(row, column)->setText(text); };
         set(Status, runs == 0 ? QStringLiteral("…") : runStatusLabel(status));
         set(Steps, QString::number(total.accepted));
+        // A multistep method cannot start alone: say which of its steps were its one-step starter's.
+        m_table->item(row, Steps)
+            ->setToolTip(total.starterSteps > 0
+                             ? tr("%1 accepted steps, of which %2 by the RK4 starter (at the start, after each event "
+                                  "and each change of step)")
+                                   .arg(total.accepted)
+                                   .arg(total.starterSteps)
+                             : QString());
         set(Rejected, QString::number(total.rejected));
         set(Evals, QString::number(total.fEvals));
         set(Time, tr("%1 ms").arg(total.wallSeconds * 1e3, 0, 'f', 2));
