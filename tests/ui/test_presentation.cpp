@@ -19,6 +19,7 @@
 #include "widgets/shortcuts_dialog.h"
 
 #include <QAction>
+#include <QDir>
 #include <QDockWidget>
 #include <QMenuBar>
 #include <QStatusBar>
@@ -264,7 +265,8 @@ private slots:
         QFETCH(QString, message);
         QFETCH(int, asked);
         const QStringList paths = MainWindow::galleryPaths();
-        QCOMPARE(paths.size(), 23);
+        // The window's gallery is the scene files, each once.
+        QCOMPARE(paths.size(), QDir(QStringLiteral(FIELDLAB_SCENES_DIR)).entryList({QStringLiteral("*.json")}, QDir::Files).size());
         ShownWindow w;
         MainWindow &window = w.window;
         QVERIFY(w.ready());
