@@ -18,7 +18,7 @@
 // heap allocations) are those of the timed runs ÷ K.
 //
 // The split by phase is measured from outside: forceJacobians, the assembly of
-// S = M − h ∂F/∂v − h² ∂F/∂x (the same Eigen operations as ReducedImplicit::assemble), the sparse
+// S = M − h ∂F/∂v − h² ∂F/∂x (ReducedMatrixAssembly, as ReducedImplicit::assemble), the sparse
 // LDLᵀ factorisation, one solve and one f are each timed alone at the fallen state and multiplied by
 // how many of them a step makes; "rest" is what the measured step has beyond their sum.
 //
@@ -35,9 +35,11 @@
 #include "fieldlab/integrator.h"
 #include "fieldlab/methods.h"
 #include "fieldlab/particle_system.h"
+#include "fieldlab/reduced_implicit.h"
 #include "fieldlab/scene_file.h"
 #include "fieldlab/stepper.h"
 
+#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
 
 #include <algorithm>
@@ -498,29 +500,22 @@ ReducedPhases measureReducedPhases(const ParticleSystem &particles, double t, co
         consume(dxdt[0]);
     };
     auto jacobians = [&] { system.forceJacobians(t, x, dFdx, dFdv); };
-    auto assemble = [&] {
-        S = -gamma * dFdv - (gamma * gamma) * dFdx;
-        const Vector &mass = system.masses();
-        for (int k = 0; k < S.outerSize(); ++k)
-            for (SparseMatrix::InnerIterator it(S, k); it; ++it)
-                if (system.isFixed(int(it.row())) || system.isFixed(int(it.col())))
-                    it.valueRef() = 0;
-        SparseMatrix diagonal(m, m);
-        diagonal.reserve(Eigen::VectorXi::Constant(m, 1));
-        for (int i = 0; i < m; ++i)
-            diagonal.insert(i, i) = system.isFixed(i) ? 1.0 : mass[i];
-        S += diagonal;
-        S.makeCompressed();
-    };
+    ReducedMatrixAssembly assembly;
+    auto assemble = [&] { assembly.assemble(system, dFdx, dFdv, gamma, S); };
     auto analyse = [&] { ldlt.analyzePattern(S); };
     auto factor = [&] {
         ldlt.factorize(S);
         consume(ldlt.vectorD()[0]);
     };
     Vector rhs = (dxdt.tail(m).array() * system.masses().array()).matrix();
+    // Above kIterativeCoordinates the step solves S by conjugate gradients (ReducedImplicit): the
+    // solve phase is then one CG solve to the linearized step's tolerance (full Newton's inexact
+    // solves stop earlier, at its forcing terms).
+    const bool iterative = m >= ReducedImplicit::kIterativeCoordinates;
+    Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, Eigen::DiagonalPreconditioner<double>> cg;
     auto solve = [&] {
         Vector r = rhs;
-        r = Vector(ldlt.solve(r));
+        r = iterative ? Vector(cg.solve(r)) : Vector(ldlt.solve(r));
         consume(r[0]);
     };
 
@@ -533,6 +528,11 @@ ReducedPhases measureReducedPhases(const ParticleSystem &particles, double t, co
     if (ldlt.info() != Eigen::Success)
         std::cerr << "fieldlab-bench-cloth: the replica LDLT failed at m = " << m << '\n';
     rhs = (dxdt.tail(m).array() * system.masses().array()).matrix();
+    if (iterative) {
+        cg.setTolerance(ReducedImplicit::kLinearizedSolveTolerance);
+        cg.setMaxIterations(ReducedImplicit::cgIterationCap(m));
+        cg.compute(S);
+    }
     p.solve = measurePhase(solve, settings);
     p.nnzS = S.nonZeros();
     p.nnzL = ldlt.matrixL().nestedExpression().nonZeros();
@@ -1139,10 +1139,12 @@ int main(int argc, char **argv)
               << ", after a warm-up run through integrate()" << (settings.quick ? " (--quick: rough figures)" : "")
               << "; total " << fmt("%.1f", wallSeconds) << " s\n";
     std::cout << "- full = Newton to 1e-12 (the reduced form linearises at X0 and re-assembles and refactors "
-                 "when an iteration contracts by less than 10×); linearized = one solve with J(X0), the course's "
-                 "formula\n\n";
+                 "when an iteration contracts by less than 10×; from m = "
+              << ReducedImplicit::kIterativeCoordinates
+              << " unknowns inexact Newton, each correction by CG to the Eisenstat–Walker forcing term); "
+                 "linearized = one solve with J(X0), the course's formula (by CG from the same size)\n\n";
 
-    std::cout << "## Reduced form (ReducedImplicit: m × m sparse LDLᵀ, m = 2N)\n\n";
+    std::cout << "## Reduced form (ReducedImplicit: m × m sparse LDLᵀ or CG, m = 2N)\n\n";
     {
         std::vector<std::vector<std::string>> rows;
         for (const ClothResult &c : results)

@@ -10,6 +10,7 @@
 
 #include <QString>
 
+#include <cmath>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -74,6 +75,31 @@ inline WindDef wind(double wx, double wy, double k)
     d.w = {wx, wy};
     d.k = k;
     return d;
+}
+
+/// side × side cloth like the gallery's (structural k = 50 damped 0.01, shear k = 10), spacing s,
+/// the top corners pinned, gravity and drag.
+inline ParticlesDef cloth(int side, double s = 0.2)
+{
+    ParticlesDef def;
+    for (int r = 0; r < side; ++r)
+        for (int c = 0; c < side; ++c)
+            def.particles.push_back(particle(c * s, -0.999 * s * r, 0, 0, 0.01, r == 0 && (c == 0 || c == side - 1)));
+    def.effects.push_back(gravity(0, -9.81));
+    def.effects.push_back(DragDef{0.02});
+    for (int r = 0; r < side; ++r)
+        for (int c = 0; c < side; ++c) {
+            const int i = r * side + c;
+            if (c + 1 < side)
+                def.effects.push_back(spring(i, i + 1, 50, s, 0.01));
+            if (r + 1 < side)
+                def.effects.push_back(spring(i, i + side, 50, s, 0.01));
+            if (r + 1 < side && c + 1 < side)
+                def.effects.push_back(spring(i, i + side + 1, 10, s * std::sqrt(2.0)));
+            if (r + 1 < side && c > 0)
+                def.effects.push_back(spring(i, i + side - 1, 10, s * std::sqrt(2.0)));
+        }
+    return def;
 }
 
 /// What building a ParticleSystem of def throws (std::invalid_argument's message), or

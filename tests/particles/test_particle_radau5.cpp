@@ -46,31 +46,6 @@ using namespace fieldlab::testing;
 
 namespace {
 
-/// side × side cloth like the gallery's (structural k = 50 damped 0.01, shear k = 10), spacing s,
-/// the top corners pinned, gravity and drag.
-ParticlesDef cloth(int side, double s = 0.2)
-{
-    ParticlesDef def;
-    for (int r = 0; r < side; ++r)
-        for (int c = 0; c < side; ++c)
-            def.particles.push_back(particle(c * s, -0.999 * s * r, 0, 0, 0.01, r == 0 && (c == 0 || c == side - 1)));
-    def.effects.push_back(gravity(0, -9.81));
-    def.effects.push_back(DragDef{0.02});
-    for (int r = 0; r < side; ++r)
-        for (int c = 0; c < side; ++c) {
-            const int i = r * side + c;
-            if (c + 1 < side)
-                def.effects.push_back(spring(i, i + 1, 50, s, 0.01));
-            if (r + 1 < side)
-                def.effects.push_back(spring(i, i + side, 50, s, 0.01));
-            if (r + 1 < side && c + 1 < side)
-                def.effects.push_back(spring(i, i + side + 1, 10, s * std::sqrt(2.0)));
-            if (r + 1 < side && c > 0)
-                def.effects.push_back(spring(i, i + side - 1, 10, s * std::sqrt(2.0)));
-        }
-    return def;
-}
-
 /// A pinned particle at the origin and a free one of mass m at (L + A, 0) on a spring k, rest L.
 ParticlesDef oscillator(double k, double m, double rest, double amplitude)
 {

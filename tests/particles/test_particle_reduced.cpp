@@ -30,6 +30,7 @@
 
 #include "fieldlab/methods.h"
 #include "fieldlab/particle_system.h"
+#include "fieldlab/reduced_implicit.h"
 
 #include <QTest>
 
@@ -79,6 +80,8 @@ private slots:
     void linearizedIsBaraffWitkin();
     void springEndsTogether_data();
     void springEndsTogether();
+    void largeFullNewtonSolvesItsEquations_data();
+    void largeFullNewtonSolvesItsEquations();
 };
 
 void TestParticleReduced::formsArePicked()
@@ -211,6 +214,60 @@ void TestParticleReduced::linearizedIsBaraffWitkin()
     const double gap = (lastState(trajectory) - expected).cwiseAbs().maxCoeff();
     qInfo("reduced linearized step vs the formula: %.2e", gap);
     QVERIFY2(gap <= 1e-13, msg(QStringLiteral("gap %1").arg(gap, 0, 'e', 2)));
+}
+
+void TestParticleReduced::largeFullNewtonSolvesItsEquations_data()
+{
+    QTest::addColumn<int>("side");
+    // 2·side² unknowns: 40² solves S by LDLᵀ, 46² (4232 ≥ kIterativeCoordinates) by inexact Newton
+    // on conjugate gradients; both must solve implicit Euler's equations, not only approach them.
+    QTest::newRow("40² (LDLᵀ)") << 40;
+    QTest::newRow("46² (inexact Newton, CG)") << 46;
+}
+
+/// Full Newton's end state satisfies implicit Euler's equations, x1 = x0 + h v1 and
+/// v1 = v0 + h M⁻¹F(x1, v1), to the Newton tolerance; the linearized step (one Newton step) does
+/// not: its residual is the O(h²) it leaves, far above.
+void TestParticleReduced::largeFullNewtonSolvesItsEquations()
+{
+    QFETCH(int, side);
+    const ParticleSystem particles(cloth(side));
+    const int n = particles.dimension(), m = n / 2;
+    QCOMPARE(m >= ReducedImplicit::kIterativeCoordinates, side == 46);
+    const double h = 1.0 / 30;
+    // From the state after three frames of falling, where the springs are stretched.
+    Trajectory fall;
+    QVERIFY(run(particles, fixedDef("implicit-euler", h, NewtonMode::Linearized), 0, 3 * h, particles.initialState(), fall)
+                .status == RunStatus::Ok);
+    const Vector X0 = lastState(fall);
+    auto residual = [&](const Vector &X1) {
+        Vector f1(n);
+        particles.evaluate(3 * h + h, X1, f1);
+        double worst = 0;
+        for (int i = 0; i < m; ++i) {
+            if (particles.isFixed(i))
+                continue;
+            worst = std::max(worst, std::abs(X1[i] - X0[i] - h * X1[m + i]) / (1 + std::abs(X1[i])));
+            worst = std::max(worst, std::abs(X1[m + i] - X0[m + i] - h * f1[m + i]) / (1 + std::abs(X1[m + i])));
+        }
+        return worst;
+    };
+    double residuals[2] = {0, 0};
+    for (NewtonMode mode : {NewtonMode::Full, NewtonMode::Linearized}) {
+        Trajectory step;
+        const RunResult result = run(particles, fixedDef("implicit-euler", h, mode), 3 * h, 4 * h, X0, step);
+        QVERIFY2(result.status == RunStatus::Ok, msg(describe(result)));
+        residuals[mode == NewtonMode::Full ? 0 : 1] = residual(lastState(step));
+        if (mode == NewtonMode::Full && side == 46)
+            QVERIFY2(result.stats.luDecompositions == 0,
+                     msg(QStringLiteral("%1 factorisations: CG fell back to LDLᵀ").arg(result.stats.luDecompositions)));
+    }
+    qInfo("%d²: implicit Euler residual %.2e full Newton, %.2e linearized", side, residuals[0], residuals[1]);
+    // The Newton tolerance 1e-12 bounds the last correction relative to 1 + |Δv|; the residual of
+    // the v-rows is that times S's norm over M's, h² k/m ≈ 5.6 for these springs: 1e-10 with margin.
+    QVERIFY2(residuals[0] <= 1e-10, msg(QStringLiteral("full Newton residual %1").arg(residuals[0])));
+    QVERIFY2(residuals[1] >= 1e3 * residuals[0] && residuals[1] >= 1e-6,
+             msg(QStringLiteral("linearized residual %1").arg(residuals[1])));
 }
 
 void TestParticleReduced::springEndsTogether_data()

@@ -5,6 +5,28 @@
 
 namespace fieldlab {
 
+void ReducedMatrixAssembly::assemble(const SecondOrderSystem &system, const SparseMatrix &dFdx, const SparseMatrix &dFdv,
+                                     double gamma, SparseMatrix &S)
+{
+    // Pinned coordinates get identity rows and columns (their Δv is zero); their entries stay in
+    // the pattern as zeros, so that pinning never changes it.
+    const Vector &mass = system.masses();
+    m_entries.clear();
+    auto addScaled = [&](const SparseMatrix &J, double scale) {
+        for (int k = 0; k < J.outerSize(); ++k)
+            for (SparseMatrix::InnerIterator it(J, k); it; ++it) {
+                const int r = int(it.row()), c = int(it.col());
+                m_entries.emplace_back(r, c, system.isFixed(r) || system.isFixed(c) ? 0.0 : scale * it.value());
+            }
+    };
+    addScaled(dFdv, -gamma);
+    addScaled(dFdx, -gamma * gamma);
+    const int m = system.coordinates();
+    for (int i = 0; i < m; ++i)
+        m_entries.emplace_back(i, i, system.isFixed(i) ? 1.0 : mass[i]);
+    m_assembler.assemble(m_entries, m, m, S);
+}
+
 ReducedImplicit::ReducedImplicit(const SecondOrderSystem &system, const MethodInfo &info, double b, double c,
                                  const NewtonDef &newton)
     : m_system(system), m_info(info), m_b(b), m_c(c), m_newton(newton)
@@ -26,35 +48,21 @@ bool ReducedImplicit::assemble(Evaluator &f, double t, const Vector &x, double g
 {
     ++f.stats().jacobianEvals;
     m_system.forceJacobians(t, x, m_dFdx, m_dFdv);
-    SparseMatrix S = -gamma * m_dFdv - (gamma * gamma) * m_dFdx;
-    const Vector &mass = m_system.masses();
-    // Pinned coordinates: identity rows and columns (their Δv is zero).
-    for (int k = 0; k < S.outerSize(); ++k)
-        for (SparseMatrix::InnerIterator it(S, k); it; ++it)
-            if (m_system.isFixed(int(it.row())) || m_system.isFixed(int(it.col())))
-                it.valueRef() = 0;
-    SparseMatrix diagonal(m_m, m_m);
-    diagonal.reserve(Eigen::VectorXi::Constant(m_m, 1));
-    for (int i = 0; i < m_m; ++i)
-        diagonal.insert(i, i) = m_system.isFixed(i) ? 1.0 : mass[i];
-    S += diagonal;
-    S.makeCompressed();
-    // The pattern can change between calls (a spring whose ends meet has no block then), and
-    // LDLᵀ's symbolic analysis holds only for the pattern it was made from (m_S, the last one).
-    const bool samePattern = m_patternAnalysed && S.nonZeros() == m_S.nonZeros() &&
-                             std::equal(S.outerIndexPtr(), S.outerIndexPtr() + m_m + 1, m_S.outerIndexPtr()) &&
-                             std::equal(S.innerIndexPtr(), S.innerIndexPtr() + S.nonZeros(), m_S.innerIndexPtr());
-    m_S = std::move(S);
+    m_sAssembly.assemble(m_system, m_dFdx, m_dFdv, gamma, m_S);
+    // LDLᵀ's symbolic analysis holds only for the pattern it was made from (a spring whose ends
+    // meet has no block, and the pattern changes then).
+    const bool samePattern = m_patternAnalysed && m_sAssembly.patternKept();
     m_useLu = !m_system.symmetricJacobians();
-    // One solve a step (linearized): CG wins from ~4000 unknowns (128² cloth: 121 against 251 ms).
-    // Full Newton solves ~10 times with one matrix: one factorisation and cheap solves win there.
-    m_useCg = !m_useLu && m_m >= kIterativeCoordinates && m_newton.mode == NewtonMode::Linearized;
+    // Large symmetric systems: conjugate gradients, O(nnz) a solve, no fill-in, where LDLᵀ's
+    // fill grows as N log N and its flops as N^1.5. S = M − γ∂F/∂v − γ²∂F/∂x has its condition
+    // number bounded by the stiffness of one spring, not by the cloth's size, so CG's iterations
+    // stay the same as the cloth grows. The first solve that does not converge falls back to the
+    // factorisation (see solve()).
+    m_useCg = !m_useLu && m_m >= kIterativeCoordinates;
     m_factored = false;
     if (m_useCg) {
-        // Large symmetric systems: conjugate gradients, O(nnz) a solve, no fill-in. The first
-        // solve that does not converge falls back to the factorisation (see solve()).
-        m_cg.setTolerance(1e-14);
-        m_cg.setMaxIterations(std::max(100, m_m / 4));
+        m_cg.setTolerance(kLinearizedSolveTolerance);
+        m_cg.setMaxIterations(cgIterationCap(m_m));
         m_cg.compute(m_S);
         m_counter = &f.stats();
         return m_cg.info() == Eigen::Success;
@@ -95,6 +103,19 @@ bool ReducedImplicit::solve(Vector &rhs)
     }
     rhs = m_useLu ? Vector(m_lu.solve(rhs)) : Vector(m_ldlt.solve(rhs));
     return rhs.allFinite();
+}
+
+double ReducedImplicit::inexactNewtonForcing(double previousForcing, double residual, double previousResidual)
+{
+    // Eisenstat & Walker (1996), choice 2 with γ = 0.9, α = 2: η = γ (‖Rₖ‖/‖Rₖ₋₁‖)², kept from
+    // falling faster than γ ηₖ₋₁² while that is still large, within [kMinForcing, kMaxForcing].
+    constexpr double gamma = 0.9;
+    const double ratio = previousResidual > 0 ? residual / previousResidual : 0.0;
+    double eta = gamma * ratio * ratio;
+    const double floor = gamma * previousForcing * previousForcing;
+    if (floor > 0.1)
+        eta = std::max(eta, floor);
+    return std::clamp(eta, kMinForcing, kMaxForcing);
 }
 
 void ReducedImplicit::stageState(const Vector &x, double h, const Vector &dv, Vector &stage) const
@@ -161,6 +182,13 @@ StepCode ReducedImplicit::step(Evaluator &f, double t, const Vector &x, double h
             if (!m_rhs.allFinite())
                 return StepCode::NonFinite;
             masked(m_rhs);
+            if (m_useCg) {
+                // Inexact Newton: the correction only as exact as the residual's progress calls for.
+                const double residual = m_rhs.norm();
+                m_forcing = k == 0 ? kMaxForcing : inexactNewtonForcing(m_forcing, residual, m_previousResidual);
+                m_previousResidual = residual;
+                m_cg.setTolerance(m_forcing);
+            }
             if (!solve(m_rhs))
                 return StepCode::NonFinite;
             m_dv += m_rhs;

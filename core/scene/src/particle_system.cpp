@@ -203,21 +203,22 @@ void ParticleSystem::forceJacobians(double t, const Vector &X, SparseMatrix &dFd
 {
     const int m = 2 * m_count;
     const ParticleState state{t, X.head(m), X.tail(m), m_masses, m_fixed, m_count};
-    Triplets tx, tv;
-    std::array<std::size_t, 2> entries{0, 0};
-    for (const auto &group : m_groups) {
-        const auto e = group->jacobianEntries(m_count);
-        entries[0] += e[0];
-        entries[1] += e[1];
+    if (m_dFdxTriplets.capacity() == 0 && m_dFdvTriplets.capacity() == 0) {
+        std::array<std::size_t, 2> entries{0, 0};
+        for (const auto &group : m_groups) {
+            const auto e = group->jacobianEntries(m_count);
+            entries[0] += e[0];
+            entries[1] += e[1];
+        }
+        m_dFdxTriplets.reserve(entries[0]);
+        m_dFdvTriplets.reserve(entries[1]);
     }
-    tx.reserve(entries[0]);
-    tv.reserve(entries[1]);
+    m_dFdxTriplets.clear();
+    m_dFdvTriplets.clear();
     for (std::size_t k = 0; k < m_groups.size(); ++k)
-        m_jacobianCounts[k] += m_groups[k]->addJacobians(state, tx, tv);
-    dFdx.resize(m, m);
-    dFdv.resize(m, m);
-    dFdx.setFromTriplets(tx.begin(), tx.end());
-    dFdv.setFromTriplets(tv.begin(), tv.end());
+        m_jacobianCounts[k] += m_groups[k]->addJacobians(state, m_dFdxTriplets, m_dFdvTriplets);
+    m_dFdxAssembly.assemble(m_dFdxTriplets, m, m, dFdx);
+    m_dFdvAssembly.assemble(m_dFdvTriplets, m, m, dFdv);
 }
 
 int ParticleSystem::eventCount() const { return int(m_grounds.size() * m_free.size()); }

@@ -3,6 +3,7 @@
 
 #include "fieldlab/particles.h"
 #include "fieldlab/second_order_system.h"
+#include "fieldlab/sparse_assembly.h"
 
 #include <array>
 #include <cstdint>
@@ -73,6 +74,9 @@ private:
     mutable std::vector<std::int64_t> m_forceCounts;    // per effect type
     mutable std::vector<std::int64_t> m_jacobianCounts;
     mutable Vector m_force;
+    // forceJacobians' triplets and assemblies, kept so that a step after the first allocates nothing.
+    mutable Triplets m_dFdxTriplets, m_dFdvTriplets;
+    mutable SparseAssembler m_dFdxAssembly, m_dFdvAssembly;
 };
 
 } // namespace fieldlab

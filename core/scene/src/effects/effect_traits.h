@@ -7,6 +7,7 @@
 #include "../scene_codec.h"
 
 #include "fieldlab/particles.h"
+#include "fieldlab/sparse_assembly.h"
 #include "fieldlab/types.h"
 
 #include <Eigen/Sparse>
@@ -28,8 +29,6 @@ struct ParticleState {
     const std::vector<bool> &fixed;
     int count;
 };
-
-using Triplets = std::vector<Eigen::Triplet<double>>;
 
 /// Specialised once per effect. Required:
 ///   static constexpr const char *name = "wind";       the scene file's "type", the counters' key
