@@ -76,6 +76,9 @@ constexpr double kInstantMs = 100.0;        ///< "feels instantaneous" (assumed 
 constexpr int kWaitTimeoutMs = 60000;       ///< a wait for the engine longer than this is a failure
 constexpr const char *kDefaultScene = ":/scenes/01-euler-spiral.json";
 constexpr const char *kComparisonScene = ":/scenes/07-van-der-pol.json";
+constexpr int kCanvasWidth = 1920, kCanvasHeight = 1080; ///< the canvas of every window case (the issue's)
+constexpr double kMoveTargetMs = 8.0;       ///< the issue: seed drag → the repaint that shows it, 10 seeds × 6 integrators
+constexpr double kFullRedrawMs = 50.0;      ///< the issue: a full redraw after a change, 1,000 trajectories
 
 double msSince(Clock::time_point start)
 {
@@ -319,6 +322,18 @@ IntegratorDef fixedStep(const std::string &method, double h)
     return i;
 }
 
+/// euler, midpoint, rk4 at h, dopri5 adaptive (mixed tolerance 1e-6), implicit-euler, implicit-midpoint at h.
+std::vector<IntegratorDef> sixIntegrators(double h)
+{
+    IntegratorDef dopri5;
+    dopri5.solver.method = "dopri5";
+    dopri5.solver.adaptive = true;
+    dopri5.solver.h = 0;
+    dopri5.solver.tolerance = Tolerance::mixed(1e-6, 1e-6);
+    return {fixedStep("euler", h), fixedStep("midpoint", h), fixedStep("rk4", h), dopri5, fixedStep("implicit-euler", h),
+            fixedStep("implicit-midpoint", h)};
+}
+
 /// Paints with f() into image (cleared before each): one warm-up, then up to `repeats` timed
 /// paints, fewer once they have taken budgetMs (but at least 3, or `repeats` if fewer).
 Summary timePaints(QImage &image, int repeats, double budgetMs, const std::function<void(QPainter &)> &f)
@@ -475,13 +490,44 @@ std::vector<std::pair<std::string, Summary>> paintBreakdown(const MainWindow &wi
     return rows;
 }
 
-MoveResult measureMoves(const QString &path, int moves, bool unhook, int &failures)
+/// The window's canvas made kCanvasWidth × kCanvasHeight (the issue's 1080p), the docks as they are.
+bool resizeCanvas(MainWindow &window)
+{
+    window.show();
+    drainEvents();
+    const QSize want(kCanvasWidth, kCanvasHeight);
+    for (int k = 0; k < 3 && window.canvas()->size() != want; ++k) {
+        window.resize(window.size() + want - window.canvas()->size());
+        drainEvents();
+    }
+    return window.canvas()->size() == want;
+}
+
+/// The target case of benchmark 1: the default scene with 10 seeds on a ring and the six
+/// integrators at the scene's h.
+void tenSeedsSixIntegrators(Scene &scene)
+{
+    scene.title = "Euler spirals out, 10 seeds, 6 integrators";
+    scene.seeds.clear();
+    for (int j = 0; j < 10; ++j) {
+        const double angle = 2 * std::numbers::pi * j / 10, radius = 0.6 + 0.1 * j;
+        scene.seeds.push_back({radius * std::cos(angle), radius * std::sin(angle)});
+    }
+    scene.integrators = sixIntegrators(scene.integrators.empty() ? 0.1 : scene.integrators.front().solver.h);
+}
+
+/// edit (if any) changes the opened scene before the moves (MainWindow::setScene).
+MoveResult measureMoves(const QString &path, int moves, bool unhook, int &failures,
+                        const std::function<void(Scene &)> &edit = nullptr)
 {
     MoveResult r;
-    r.scene = path.toStdString();
+    r.scene = path.toStdString() + (edit ? " edited" : "");
     r.unhooked = unhook;
     MainWindow window;
-    window.show();
+    if (!resizeCanvas(window)) {
+        std::cerr << "fieldlab-bench-ui: the canvas could not be made " << kCanvasWidth << "×" << kCanvasHeight << '\n';
+        ++failures;
+    }
     if (unhook && !unhookProgressBar(window)) {
         std::cerr << "fieldlab-bench-ui: the window's progressChanged connection was not found\n";
         ++failures;
@@ -492,6 +538,11 @@ MoveResult measureMoves(const QString &path, int moves, bool unhook, int &failur
         ++failures;
         r.ok = false;
         return r;
+    }
+    if (edit) {
+        Scene edited = window.scene();
+        edit(edited);
+        window.setScene(edited);
     }
     ComputeEngine *engine = window.engine();
     CanvasWidget *canvas = window.canvas();
@@ -615,16 +666,7 @@ Scene recomputeScene(bool exact)
     for (int j = 0; j < 10; ++j)
         for (int i = 0; i < 10; ++i)
             scene.seeds.push_back({-3.6 + 0.8 * i, -3.6 + 0.8 * j});
-    const double h = 0.05;
-    scene.integrators = {fixedStep("euler", h), fixedStep("midpoint", h), fixedStep("rk4", h)};
-    IntegratorDef dopri5;
-    dopri5.solver.method = "dopri5";
-    dopri5.solver.adaptive = true;
-    dopri5.solver.h = 0;
-    dopri5.solver.tolerance = Tolerance::mixed(1e-6, 1e-6);
-    scene.integrators.push_back(dopri5);
-    scene.integrators.push_back(fixedStep("implicit-euler", h));
-    scene.integrators.push_back(fixedStep("implicit-midpoint", h));
+    scene.integrators = sixIntegrators(0.05);
     scene.show.arrows = true;
     scene.show.exact = exact;
     return scene;
@@ -835,6 +877,73 @@ RecomputeResult measureRecompute(const Settings &settings, int &failures)
     return r;
 }
 
+// ---- 4. Reference solves off the UI thread --------------------------------------------------------
+
+/// Stiff scenes whose dashed reference curves are tight solves (no closed form).
+constexpr const char *kStiffScenes[] = {":/scenes/08-van-der-pol-stiff.json", ":/scenes/11-robertson.json"};
+
+struct ReferenceCalls {
+    std::string scene;
+    double openMs = NAN;       ///< MainWindow::openScene(), the UI thread blocked
+    Summary moveCall;          ///< MainWindow::moveSeed(), the UI thread blocked
+    double longestDeliveryMs = NAN; ///< the longest single delivery (its slots included) while they ran
+    double settleMs = NAN;     ///< openScene() until allFinished (the solves, in the pool)
+};
+
+/// What the UI thread spends on a stiff scene's reference solves: if they ran there, opening the
+/// scene or moving a seed would block it for the solve.
+std::vector<ReferenceCalls> measureReferenceCalls(int moves, int &failures)
+{
+    std::vector<ReferenceCalls> rows;
+    for (const char *path : kStiffScenes) {
+        ReferenceCalls row;
+        row.scene = path;
+        MainWindow window;
+        resizeCanvas(window);
+        ComputeEngine *engine = window.engine();
+        if (!waitFor(engine, [&] { return allComplete(*engine, window.scene()); })) {
+            ++failures;
+            return rows;
+        }
+        drainEvents();
+        DeliveryProbe deliveries(engine);
+        QString error;
+        const auto t0 = Clock::now();
+        if (!window.openScene(QString::fromLatin1(path), &error)) {
+            std::cerr << "fieldlab-bench-ui: " << error.toStdString() << '\n';
+            ++failures;
+            return rows;
+        }
+        row.openMs = msSince(t0);
+        if (!waitFor(engine, [&] { return allComplete(*engine, window.scene()) && engine->references().size() >= window.scene().seeds.size(); })) {
+            std::cerr << "fieldlab-bench-ui: " << path << ": the runs did not finish\n";
+            ++failures;
+            return rows;
+        }
+        row.settleMs = msSince(t0);
+        drainEvents();
+        std::vector<double> calls;
+        const std::vector<double> start = window.scene().seeds.front();
+        const int ax = window.scene().view.axes[0], ay = window.scene().view.axes[1];
+        for (int k = 0; k < moves; ++k) {
+            const double f = 1.0 + 0.02 * (k % 2 == 0 ? 1 : -1);
+            const QPointF to(start[std::size_t(ax)] * f, start[std::size_t(ay)] * f);
+            const auto t1 = Clock::now();
+            window.moveSeed(0, to, false);
+            calls.push_back(msSince(t1));
+            if (!waitFor(engine, [&] { return engine->pending() == 0; })) {
+                ++failures;
+                return rows;
+            }
+            drainEvents();
+        }
+        row.moveCall = summarise(calls);
+        row.longestDeliveryMs = deliveries.maxMs;
+        rows.push_back(row);
+    }
+    return rows;
+}
+
 // ---- 3. Painting 1,000 trajectories at 1920×1080 -------------------------------------------------
 
 Scene paintScene(int seeds)
@@ -863,6 +972,8 @@ struct PaintCase {
     bool arrows = false;
     bool reference = false; ///< plain QPainter, not the renderer
     bool summary = false;   ///< one of the target rows
+    bool window = false;    ///< the canvas of a shown window (its paintEvent), not SceneRenderer::paint
+    double target = kFrameMs; ///< the verdict's bound of a summary row
     Summary time;
 };
 
@@ -973,6 +1084,83 @@ PaintResult measurePaint(const Settings &settings, int &failures)
     reference("QPainter alone: 1 px pen, antialiased", true, 1.0);
     reference("QPainter alone: 1.5 px pen, antialiased", true, 1.5);
     return r;
+}
+
+/// The same trajectories in a shown window: its engine computes the paint scene, the canvas is
+/// 1920×1080, and canvas->repaint() is timed (its paintEvent) with nothing changed, after the
+/// animation time moved, after a layer was toggled (the exact curves, on and off) and after the view
+/// was zoomed (in and out): what a frame of a drag, a hover or an animation costs on screen.
+void measureCanvasPaints(const Settings &settings, PaintResult &r, int &failures)
+{
+    MainWindow window;
+    if (!resizeCanvas(window)) {
+        std::cerr << "fieldlab-bench-ui: the canvas could not be made " << kCanvasWidth << "×" << kCanvasHeight << '\n';
+        ++failures;
+    }
+    ComputeEngine *engine = window.engine();
+    CanvasWidget *canvas = window.canvas();
+    Scene scene = paintScene(settings.paintSeeds);
+    for (const bool arrows : {false, true}) {
+        scene.show.arrows = arrows;
+        window.setScene(scene);
+        if (!waitFor(engine, [&] { return allComplete(*engine, window.scene()); })) {
+            std::cerr << "fieldlab-bench-ui: the window's paint scene did not finish\n";
+            ++failures;
+            return;
+        }
+        drainEvents();
+        int runs = 0;
+        long long points = 0;
+        for (const auto &[key, outcome] : engine->outcomes()) {
+            ++runs;
+            points += (long long)outcome->trajectory.size();
+        }
+        PaintProbe probe(canvas);
+        const std::string all = fmt("%d trajectories, arrows %s", runs, arrows ? "on" : "off");
+        auto timed = [&](const std::string &name, double target, const std::function<void(int)> &change) {
+            std::vector<double> times;
+            double spent = 0;
+            for (int k = 0; k < 1 + std::max(3, settings.paints); ++k) {
+                change(k);
+                canvas->repaint();
+                if (k == 0)
+                    continue;
+                times.push_back(probe.lastMs);
+                spent += probe.lastMs;
+                if (spent >= settings.paintBudgetMs && times.size() >= 3)
+                    break;
+            }
+            drainEvents();
+            PaintCase c;
+            c.name = "canvas (window, paintEvent): " + all + ", " + name;
+            c.runs = runs;
+            c.points = points;
+            c.arrows = arrows;
+            c.summary = true;
+            c.window = true;
+            c.target = target;
+            c.time = summarise(times);
+            r.cases.push_back(c);
+        };
+        timed("a repaint with nothing changed", kFrameMs, [](int) {});
+        const double t1 = scene.time.t1;
+        timed("after the animation time moved", kFullRedrawMs,
+              [&](int k) { canvas->setTime(t1 * (k % 2 == 0 ? 0.4 : 0.6)); });
+        canvas->setTime(std::numeric_limits<double>::quiet_NaN());
+        timed("after a layer was toggled (exact curves)", kFullRedrawMs,
+              [&](int) { window.document()->setShowFlag(&ShowDef::exact, !window.scene().show.exact); });
+        const ViewDef view = window.scene().view;
+        timed("after the view was zoomed", kFullRedrawMs, [&](int k) {
+            ViewDef zoomed = view;
+            const double f = k % 2 == 0 ? 0.9 : 1.0;
+            zoomed.x = {view.x[0] * f, view.x[1] * f};
+            zoomed.y = {view.y[0] * f, view.y[1] * f};
+            window.changeView(zoomed);
+        });
+        engine->cancelAll();
+        engine->waitForIdle();
+        drainEvents();
+    }
 }
 
 // ---- Output -------------------------------------------------------------------------------------
@@ -1100,7 +1288,7 @@ const PaintCase *findCase(const PaintResult &paint, const std::string &prefix)
 }
 
 void printTable(const Settings &settings, const std::vector<MoveResult> &moves, const RecomputeResult &rc,
-                const PaintResult &paint, double totalSeconds)
+                const PaintResult &paint, const std::vector<ReferenceCalls> &references, double totalSeconds)
 {
     const MoveResult &m = moves.front();
     std::cout << "# fieldlab-bench-ui\n\n";
@@ -1115,23 +1303,34 @@ void printTable(const Settings &settings, const std::vector<MoveResult> &moves, 
 
     std::cout << "## Summary\n\n";
     std::cout << "| # | what | median | target | verdict |\n|---|---|---:|---|---|\n";
-    std::cout << "| 1 | seed moved → the repaint that shows it (" << m.title << ", " << m.integrators
-              << " integrators, canvas " << m.canvasWidth << "×" << m.canvasHeight << "): delivered + paintEvent | "
-              << ms(m.sum.median) << " ms | ≤ 16.7 ms: one 60 Hz frame (the issue) | " << verdict(m.sum.median, kFrameMs)
-              << " |\n";
+    for (std::size_t k = 0; k < moves.size() && k < 2; ++k) {
+        const MoveResult &mv = moves[k];
+        std::cout << "| 1 | seed moved → the repaint that shows it (" << mv.title << ", " << mv.integrators << " integrators × "
+                  << mv.seeds << " seeds, canvas " << mv.canvasWidth << "×" << mv.canvasHeight << "): delivered + paintEvent | "
+                  << ms(mv.sum.median) << " ms | ≤ 8 ms with 10 seeds × 6 integrators (the issue) | "
+                  << verdict(mv.sum.median, kMoveTargetMs) << " |\n";
+    }
     std::cout << "| 2 | full recompute, " << rc.runs
               << " runs (100 seeds × 6 integrators, van der Pol): ComputeEngine::setScene → allFinished | "
-              << ms(rc.engineWall.median) << " ms | ≤ 100 ms: feels instantaneous (assumed; the issue gives none) | "
-              << verdict(rc.engineWall.median, kInstantMs) << " |\n";
-    if (!rc.window.empty())
-        std::cout << "| 2 | the same through the shown window (" << rc.window.front().runs << " runs) | "
-                  << (rc.window.front().stopped ? "> " : "") << ms(rc.window.front().wallMs) << " ms | ≤ 100 ms (assumed) | " << verdict(rc.window.front().wallMs, kInstantMs)
-                  << " |\n";
+              << ms(rc.engineWall.median) << " ms | ≤ 40 ms for the engine (the issue; not this change's target) | "
+              << verdict(rc.engineWall.median, 40.0) << " |\n";
+    if (!rc.window.empty()) {
+        const WindowRecompute &w = rc.window.front();
+        std::cout << "| 2 | the same through the shown window (" << w.runs << " runs; " << fmt("%.2f", rc.serialMs / w.wallMs)
+                  << "× the same runs on one core, " << ms(rc.serialMs) << " ms) | " << (w.stopped ? "> " : "") << ms(w.wallMs)
+                  << " ms | ≤ 100 ms (the issue) | " << verdict(w.wallMs, kInstantMs) << " |\n";
+    }
     for (const PaintCase &c : paint.cases)
         if (c.summary)
-            std::cout << "| 3 | paint at 1920×1080: " << c.name << " | " << ms(c.time.median)
-                      << " ms | ≤ 16.7 ms: one frame (assumed: a drag or an animation repaints every frame) | "
-                      << verdict(c.time.median, kFrameMs) << " |\n";
+            std::cout << "| 3 | paint at 1920×1080: " << c.name << " | " << ms(c.time.median) << " ms | ≤ " << ms(c.target)
+                      << " ms" << (c.target == kFrameMs ? ": one frame" : ": a full redraw (the issue)") << " | "
+                      << verdict(c.time.median, c.target) << " |\n";
+    for (const ReferenceCalls &row : references) {
+        const double worst = std::max({row.openMs, row.moveCall.max, row.longestDeliveryMs});
+        std::cout << "| 4 | reference solves off the UI thread (" << row.scene
+                  << "): the longest of openScene(), moveSeed() and one delivery | " << ms(worst)
+                  << " ms | ≤ 16.7 ms: the UI thread never waits for a solve | " << verdict(worst, kFrameMs) << " |\n";
+    }
     std::cout << '\n';
 
     std::cout << "## 1. A seed moved → the repaint that shows its new trajectories\n\n";
@@ -1211,6 +1410,13 @@ void printTable(const Settings &settings, const std::vector<MoveResult> &moves, 
                   << " ms";
     std::cout << "\n\n";
 
+    std::cout << "## 4. Reference solves (stiff scenes: tight solves, no closed form)\n\n";
+    std::cout << "| scene | openScene() call | openScene() → every run and reference in | moveSeed() call, median (max) | "
+                 "longest delivery |\n|---|---:|---:|---:|---:|\n";
+    for (const ReferenceCalls &row : references)
+        std::cout << "| " << row.scene << " | " << ms(row.openMs) << " | " << ms(row.settleMs) << " | " << ms(row.moveCall.median)
+                  << " (" << ms(row.moveCall.max) << ") | " << ms(row.longestDeliveryMs) << " |\n";
+    std::cout << "\nms; the calls block the UI thread, the settling time is the pool's.\n\n";
     std::cout << "## 3. Painting trajectories at 1920×1080\n\n";
     std::cout << "SceneRenderer::paint into a 1920×1080 QImage (ARGB32 premultiplied), default style (2 px "
                  "antialiased curves); rotation field, "
@@ -1223,10 +1429,10 @@ void printTable(const Settings &settings, const std::vector<MoveResult> &moves, 
     const PaintCase *baseArrows = findCase(paint, "no trajectories, arrows on");
     for (const PaintCase &c : paint.cases) {
         const PaintCase *under = c.reference ? nullptr : c.arrows ? baseArrows : base;
-        const double perRun = c.runs > 0 ? 1e3 * (c.time.median - (under != nullptr ? under->time.median : 0)) / c.runs : NAN;
+        const double perRun = c.runs > 0 && !c.window ? 1e3 * (c.time.median - (under != nullptr ? under->time.median : 0)) / c.runs : NAN;
         std::cout << "| " << c.name << " | " << c.runs << " | " << c.points << " | " << ms(c.time.median) << " | "
                   << ms(c.time.min) << " | " << ms(c.time.max) << " | " << c.time.n << " | "
-                  << (c.runs > 0 ? fmt("%.1f", perRun) : "—") << " |\n";
+                  << (std::isfinite(perRun) ? fmt("%.1f", perRun) : "—") << " |\n";
     }
     std::cout << "\nms. *µs per run*: the renderer's rows less the same picture without trajectories.\n";
 }
@@ -1258,6 +1464,7 @@ int main(int argc, char **argv)
     try {
         if (progress)
             std::cerr << "1/3 seed moves …" << std::flush;
+        moves.push_back(measureMoves(QString::fromLatin1(kDefaultScene), settings.moves, false, failures, tenSeedsSixIntegrators));
         moves.push_back(measureMoves(QString::fromLatin1(kDefaultScene), settings.moves, false, failures));
         moves.push_back(measureMoves(QString::fromLatin1(kComparisonScene), std::max(3, settings.moves / 2), false, failures));
         moves.push_back(measureMoves(QString::fromLatin1(kDefaultScene), settings.moves, true, failures));
@@ -1266,14 +1473,16 @@ int main(int argc, char **argv)
         const RecomputeResult recompute = measureRecompute(settings, failures);
         if (progress)
             std::cerr << "\r3/3 paints …      " << std::flush;
-        const PaintResult paint = measurePaint(settings, failures);
+        PaintResult paint = measurePaint(settings, failures);
+        measureCanvasPaints(settings, paint, failures);
+        const std::vector<ReferenceCalls> references = measureReferenceCalls(std::max(3, settings.moves / 5), failures);
         if (progress)
             std::cerr << "\r                  \r" << std::flush;
         const double seconds = msSince(wallStart) / 1e3;
         if (settings.csv)
             printCsv(moves, recompute, paint);
         else
-            printTable(settings, moves, recompute, paint, seconds);
+            printTable(settings, moves, recompute, paint, references, seconds);
     } catch (const std::exception &e) {
         std::cerr << "fieldlab-bench-ui: " << e.what() << '\n';
         return 1;
