@@ -11,6 +11,7 @@ add_library(fieldlab_render STATIC
   render/cost_plot.h render/cost_plot.cpp
   render/integrator_pen.h render/integrator_pen.cpp
   render/curve_coincidence.h render/curve_coincidence.cpp
+  render/layer_cache.h render/layer_cache.cpp
   render/label_placement.h render/label_placement.cpp
   render/scene_marks.h render/scene_marks.cpp
 )

@@ -138,29 +138,88 @@ std::vector<QPointF> pixelsAt(const ViewTransform &view, const Trajectory &traje
     return pixels;
 }
 
-std::vector<RunCoincidence> runCoincidences(const ViewTransform &view, const RenderInput &input, std::size_t maxRuns)
+namespace {
+
+/// runCoincidences, each comparison asked of same(k, a, aId, b, bId): whether run k's curve a (of id
+/// aId) coincides with curve b.
+template <class Same>
+std::vector<RunCoincidence> findCoincidences(const RenderInput &input, std::size_t maxRuns, Same same)
 {
     std::vector<RunCoincidence> found(input.runs.size());
     if (input.scene == nullptr || input.runs.size() > maxRuns)
         return found;
-    const auto pairs = drawnPairs(*input.scene);
     const bool showExact = input.scene->show.exact;
-    const bool geometric = input.scene->time.frames == FrameSpacing::Geometric;
     for (std::size_t k = 0; k < input.runs.size(); ++k) {
         const RenderRun &run = input.runs[k];
         if (run.trajectory == nullptr || run.status != RunStatus::Ok)
             continue;
-        if (showExact && run.seed < input.exact.size() && input.exact[run.seed] != nullptr)
-            found[k].exact = trajectoriesCoincide(view, *run.trajectory, *input.exact[run.seed], pairs, geometric);
+        if (showExact && run.seed < input.exact.size() && input.exact[run.seed] != nullptr) {
+            const std::uint64_t exactId = run.seed < input.exactIds.size() ? input.exactIds[run.seed] : 0;
+            found[k].exact = same(*run.trajectory, run.id, *input.exact[run.seed], exactId);
+        }
         for (std::size_t j = 0; j < k && found[k].under < 0; ++j) {
             const RenderRun &other = input.runs[j];
             if (other.seed == run.seed && other.integrator != run.integrator && other.trajectory != nullptr &&
-                other.status == RunStatus::Ok &&
-                trajectoriesCoincide(view, *run.trajectory, *other.trajectory, pairs, geometric))
+                other.status == RunStatus::Ok && same(*run.trajectory, run.id, *other.trajectory, other.id))
                 found[k].under = int(j);
         }
     }
     return found;
+}
+
+} // namespace
+
+std::vector<RunCoincidence> runCoincidences(const ViewTransform &view, const RenderInput &input, std::size_t maxRuns)
+{
+    if (input.scene == nullptr)
+        return std::vector<RunCoincidence>(input.runs.size());
+    const auto pairs = drawnPairs(*input.scene);
+    const bool geometric = input.scene->time.frames == FrameSpacing::Geometric;
+    return findCoincidences(input, maxRuns, [&](const Trajectory &a, std::uint64_t, const Trajectory &b, std::uint64_t) {
+        return trajectoriesCoincide(view, a, b, pairs, geometric);
+    });
+}
+
+std::vector<RunCoincidence> CoincidenceCache::find(const ViewTransform &view, const RenderInput &input, std::size_t maxRuns)
+{
+    m_compared = 0;
+    if (input.scene == nullptr)
+        return std::vector<RunCoincidence>(input.runs.size());
+    const auto pairs = drawnPairs(*input.scene);
+    const bool geometric = input.scene->time.frames == FrameSpacing::Geometric;
+    // A comparison is of pixels: it holds while the mapping to pixels and the components drawn stay.
+    const ViewDef &v = view.view();
+    const QRectF &plot = view.plot();
+    std::vector<double> key = {plot.x(), plot.y(), plot.width(), plot.height(), v.x[0], v.x[1], v.y[0], v.y[1],
+                               double(v.logScale[0]), double(v.logScale[1]), double(geometric)};
+    for (const auto &[xc, yc] : pairs) {
+        key.push_back(xc);
+        key.push_back(yc);
+    }
+    if (key != m_key) {
+        m_key = std::move(key);
+        m_pairs.clear();
+    }
+    std::map<std::pair<std::uint64_t, std::uint64_t>, bool> kept; // only the pairs still drawn stay
+    auto result = findCoincidences(input, maxRuns, [&](const Trajectory &a, std::uint64_t aId, const Trajectory &b, std::uint64_t bId) {
+        if (aId == 0 || bId == 0) {
+            ++m_compared;
+            return trajectoriesCoincide(view, a, b, pairs, geometric);
+        }
+        const std::pair<std::uint64_t, std::uint64_t> ids(aId, bId);
+        const auto it = m_pairs.find(ids);
+        bool same = false;
+        if (it != m_pairs.end()) {
+            same = it->second;
+        } else {
+            ++m_compared;
+            same = trajectoriesCoincide(view, a, b, pairs, geometric);
+        }
+        kept[ids] = same;
+        return same;
+    });
+    m_pairs = std::move(kept);
+    return result;
 }
 
 void dashOverCoincident(QPen &pen)

@@ -10,6 +10,9 @@
 #include <QPointF>
 #include <QString>
 
+#include <cstdint>
+#include <map>
+#include <utility>
 #include <vector>
 
 namespace fieldlab {
@@ -45,6 +48,23 @@ struct RunCoincidence {
 /// particle scenes every free particle's path. Failed runs (drawn thin, stopped) and scenes of more
 /// than `maxRuns` runs (one thin curve each) are not compared: all false.
 std::vector<RunCoincidence> runCoincidences(const ViewTransform &view, const RenderInput &input, std::size_t maxRuns);
+
+/// runCoincidences with its comparisons kept: two curves are compared once for as long as the view,
+/// the plot and the scene's drawn components stay, whatever else is repainted (dragging one seed
+/// compares only that seed's curves again). Curves are known by their ids (RenderRun::id,
+/// RenderInput::exactIds); a curve of id 0 is compared every time.
+class CoincidenceCache {
+public:
+    /// The same result as runCoincidences(view, input, maxRuns).
+    std::vector<RunCoincidence> find(const ViewTransform &view, const RenderInput &input, std::size_t maxRuns);
+    /// Comparisons made by the last find() (tests and benchmarks count what was reused).
+    int compared() const { return m_compared; }
+
+private:
+    std::vector<double> m_key; ///< what every comparison depends on besides the two curves
+    std::map<std::pair<std::uint64_t, std::uint64_t>, bool> m_pairs;
+    int m_compared = 0;
+};
 
 /// A solid pen made dashed, 3 widths on and 3 off, so that the curve it covers shows through its
 /// gaps; a pen already dashed (a second row of a method) keeps its own pattern.

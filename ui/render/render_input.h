@@ -8,6 +8,7 @@
 #include "fieldlab/scene_solution.h"
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -19,6 +20,9 @@ struct RenderRun {
     std::size_t seed = 0;
     const Trajectory *trajectory = nullptr; ///< every accepted step (and step records if kept)
     RunStatus status = RunStatus::Ok;
+    /// Names the trajectory's contents for caches (LayerCache, CoincidenceCache): two runs of one id
+    /// are the same curve, whatever their addresses. 0: unknown, never taken from a cache.
+    std::uint64_t id = 0;
 };
 
 struct RenderInput {
@@ -26,6 +30,7 @@ struct RenderInput {
     const System *field = nullptr;          ///< for the arrows and streamlines; may be null
     std::vector<RenderRun> runs;
     std::vector<const Trajectory *> exact;  ///< per seed, the exact or reference solution (may be null)
+    std::vector<std::uint64_t> exactIds;    ///< per seed, the id of exact's curve as RenderRun::id (empty: unknown)
     /// The animation time: curves up to it and a head at it. NaN draws whole trajectories.
     double time = std::numeric_limits<double>::quiet_NaN();
     int highlightedSeed = -1;               ///< drawn larger (the seed under the mouse)

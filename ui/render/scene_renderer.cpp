@@ -873,6 +873,93 @@ void SceneRenderer::paintOverlay(QPainter &p, const QRectF &target, const Render
 {
     if (input.scene == nullptr)
         return;
+    // Runs that lie on the exact curve or on another run: marked, so that none vanishes unseen.
+    const std::vector<RunCoincidence> coincident =
+        runCoincidences(ViewTransform::ofScene(*input.scene, plotRect(target)), input, kDenseRuns);
+    paintOverlayBase(p, target, input, coincident);
+    paintOverlayTop(p, target, input, coincident, legendBox);
+}
+
+void SceneRenderer::paintRuns(QPainter &p, const ViewTransform &view, const RenderInput &input,
+                              const std::vector<RunCoincidence> &coincident, bool highlightedSeed) const
+{
+    const Scene &scene = *input.scene;
+    const double s = m_style.scale;
+    const double width = curveWidth(input.runs.size());
+    for (std::size_t k = 0; k < input.runs.size(); ++k) {
+        const RenderRun &run = input.runs[k];
+        const bool highlighted = int(run.seed) == input.highlightedSeed;
+        if (run.trajectory == nullptr || highlighted != highlightedSeed)
+            continue;
+        const std::size_t shown = pointsUntilLastVisit(view, *run.trajectory, scene.view.axes[0], scene.view.axes[1], 20);
+        // A failed run (diverged, stopped) is drawn thin: the eye goes to the runs that work.
+        const double failedWidth = run.status == RunStatus::Ok ? 1.0 : 0.5;
+        QPen pen = integratorPen(scene.integrators, run.integrator, (highlighted ? 1.5 : 1.0) * failedWidth * width);
+        if (coincident[k].under >= 0)
+            dashOverCoincident(pen); // the run it lies on shows through the gaps
+        const QColor color = pen.color();
+        paintCurve(p, view, *run.trajectory, input.time, pen, scene.view.axes[0], scene.view.axes[1], shown);
+        if (scene.show.steps) {
+            // Accepted steps as dots, rejected attempts as crosses at their start.
+            p.setPen(Qt::NoPen);
+            p.setBrush(color);
+            const double r = 2.2 * s;
+            Vector end;
+            for (const StepRecord &step : run.trajectory->steps) {
+                const double tEnd = step.t + step.h;
+                if (!step.accepted || (std::isfinite(input.time) && tEnd > input.time))
+                    continue;
+                if (!stateAt(*run.trajectory, tEnd, end))
+                    continue;
+                const double wx = end[scene.view.axes[0]], wy = end[scene.view.axes[1]];
+                if (view.drawable(wx, wy))
+                    p.drawEllipse(clampPixel(view.toPixel(wx, wy)), r, r);
+            }
+            p.setPen(QPen(color, 1.4 * s));
+            Vector state;
+            for (const StepRecord &step : run.trajectory->steps)
+                if (!step.accepted && stateAt(*run.trajectory, step.t, state)) {
+                    const QPointF c = clampPixel(view.toPixel(state[scene.view.axes[0]], state[scene.view.axes[1]]));
+                    const double a = 3.5 * s;
+                    p.drawLine(c + QPointF(-a, -a), c + QPointF(a, a));
+                    p.drawLine(c + QPointF(-a, a), c + QPointF(a, -a));
+                }
+        }
+    }
+    // The exact solution over the methods, dashed: a method on it shows through the gaps, and
+    // the class sees where the truth runs even under a curve that coincides with it.
+    if (scene.show.exact)
+        for (std::size_t j = 0; j < input.exact.size(); ++j)
+            if (input.exact[j] != nullptr && (int(j) == input.highlightedSeed) == highlightedSeed)
+                paintCurve(p, view, *input.exact[j], input.time, exactPen(s), scene.view.axes[0], scene.view.axes[1]);
+}
+
+void SceneRenderer::paintOverlayBase(QPainter &p, const QRectF &target, const RenderInput &input,
+                                     const std::vector<RunCoincidence> &coincident) const
+{
+    if (input.scene == nullptr)
+        return;
+    p.save();
+    p.setRenderHint(QPainter::Antialiasing, true);
+    p.setRenderHint(QPainter::TextAntialiasing, true);
+    const QRectF plot = plotRect(target);
+    const ViewTransform view = ViewTransform::ofScene(*input.scene, plot);
+    p.setClipRect(plot);
+    if (std::holds_alternative<ParticlesDef>(input.scene->field)) {
+        paintParticles(p, view, input, coincident);
+    } else {
+        if (input.phase != nullptr)
+            paintPhaseCurves(p, view, input);
+        paintRuns(p, view, input, coincident, false);
+    }
+    p.restore();
+}
+
+void SceneRenderer::paintOverlayTop(QPainter &p, const QRectF &target, const RenderInput &input,
+                                    const std::vector<RunCoincidence> &coincident, QRectF *legendBox) const
+{
+    if (input.scene == nullptr)
+        return;
     p.save();
     p.setRenderHint(QPainter::Antialiasing, true);
     p.setRenderHint(QPainter::TextAntialiasing, true);
@@ -889,62 +976,11 @@ void SceneRenderer::paintOverlay(QPainter &p, const QRectF &target, const Render
         for (const std::string &name : input.field->variableNames())
             names << QString::fromStdString(name);
 
-    // Runs that lie on the exact curve or on another run: marked, so that none vanishes unseen.
-    const std::vector<RunCoincidence> coincident = runCoincidences(view, input, kDenseRuns);
     p.save();
     p.setClipRect(plot);
-    if (particleScene) {
-        paintParticles(p, view, input, coincident);
-    } else {
-        if (input.phase != nullptr)
-            paintPhaseCurves(p, view, input);
-        const double width = curveWidth(input.runs.size());
-        for (std::size_t k = 0; k < input.runs.size(); ++k) {
-            const RenderRun &run = input.runs[k];
-            if (run.trajectory == nullptr)
-                continue;
-            const bool highlighted = int(run.seed) == input.highlightedSeed;
-            const std::size_t shown = pointsUntilLastVisit(view, *run.trajectory, scene.view.axes[0], scene.view.axes[1], 20);
-            // A failed run (diverged, stopped) is drawn thin: the eye goes to the runs that work.
-            const double failedWidth = run.status == RunStatus::Ok ? 1.0 : 0.5;
-            QPen pen = integratorPen(scene.integrators, run.integrator, (highlighted ? 1.5 : 1.0) * failedWidth * width);
-            if (coincident[k].under >= 0)
-                dashOverCoincident(pen); // the run it lies on shows through the gaps
-            const QColor color = pen.color();
-            paintCurve(p, view, *run.trajectory, input.time, pen, scene.view.axes[0], scene.view.axes[1], shown);
-            if (scene.show.steps) {
-                // Accepted steps as dots, rejected attempts as crosses at their start.
-                p.setPen(Qt::NoPen);
-                p.setBrush(color);
-                const double r = 2.2 * s;
-                Vector end;
-                for (const StepRecord &step : run.trajectory->steps) {
-                    const double tEnd = step.t + step.h;
-                    if (!step.accepted || (std::isfinite(input.time) && tEnd > input.time))
-                        continue;
-                    if (!stateAt(*run.trajectory, tEnd, end))
-                        continue;
-                    const double wx = end[scene.view.axes[0]], wy = end[scene.view.axes[1]];
-                    if (view.drawable(wx, wy))
-                        p.drawEllipse(clampPixel(view.toPixel(wx, wy)), r, r);
-                }
-                p.setPen(QPen(color, 1.4 * s));
-                Vector state;
-                for (const StepRecord &step : run.trajectory->steps)
-                    if (!step.accepted && stateAt(*run.trajectory, step.t, state)) {
-                        const QPointF c = clampPixel(view.toPixel(state[scene.view.axes[0]], state[scene.view.axes[1]]));
-                        const double a = 3.5 * s;
-                        p.drawLine(c + QPointF(-a, -a), c + QPointF(a, a));
-                        p.drawLine(c + QPointF(-a, a), c + QPointF(a, -a));
-                    }
-            }
-        }
-        // The exact solution over the methods, dashed: a method on it shows through the gaps, and
-        // the class sees where the truth runs even under a curve that coincides with it.
-        if (scene.show.exact)
-            for (const Trajectory *exact : input.exact)
-                if (exact != nullptr)
-                    paintCurve(p, view, *exact, input.time, exactPen(s), scene.view.axes[0], scene.view.axes[1]);
+    if (!particleScene) {
+        // The seed under the mouse over the others: a drag repaints only its curves over the rest.
+        paintRuns(p, view, input, coincident, true);
         if (input.phase != nullptr)
             paintPhaseMarkers(p, view, input);
         // Seeds, then the heads at the animation time.

@@ -31,6 +31,16 @@ public:
     /// What moves: exact curves, trajectories, step markers, seeds, heads, then axes and legend;
     /// legendBox (if given) receives the legend's box (empty without a legend).
     void paintOverlay(QPainter &painter, const QRectF &target, const RenderInput &input, QRectF *legendBox = nullptr) const;
+    /// The overlay in two parts, painted one after the other by paintOverlay, so that a canvas may
+    /// keep the first in an image while a seed is hovered or dragged (LayerCache). The base: the
+    /// phase curves, then the runs and exact curves of every seed but the highlighted one.
+    /// coincident: runCoincidences of input.
+    void paintOverlayBase(QPainter &painter, const QRectF &target, const RenderInput &input,
+                          const std::vector<RunCoincidence> &coincident) const;
+    /// The top: the highlighted seed's runs and exact curve (over the other seeds'), the equilibria,
+    /// seeds, heads and marks, then axes, legend and labels.
+    void paintOverlayTop(QPainter &painter, const QRectF &target, const RenderInput &input,
+                         const std::vector<RunCoincidence> &coincident, QRectF *legendBox = nullptr) const;
 
     /// Runs beyond which curves are drawn 1 px wide (× scale) instead of lineWidth.
     static constexpr std::size_t kDenseRuns = 300;
@@ -76,6 +86,10 @@ private:
     void paintCurve(QPainter &p, const ViewTransform &view, const Trajectory &trajectory, double until,
                     const QPen &pen, int xComponent, int yComponent,
                     std::size_t vertices = std::numeric_limits<std::size_t>::max()) const;
+    /// Runs k of input whose seed is (highlighted true) or is not (false) the highlighted one, with
+    /// their step markers, then those seeds' exact curves.
+    void paintRuns(QPainter &p, const ViewTransform &view, const RenderInput &input,
+                   const std::vector<RunCoincidence> &coincident, bool highlighted) const;
     /// coincident: runCoincidences of input (a path on another run's is dashed).
     void paintParticles(QPainter &p, const ViewTransform &view, const RenderInput &input,
                         const std::vector<RunCoincidence> &coincident) const;

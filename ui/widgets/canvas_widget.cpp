@@ -45,7 +45,7 @@ void CanvasWidget::setScene(const Scene *scene, const System *field)
 {
     m_scene = scene;
     m_field = field;
-    ++m_fieldRevision; // a new field may sit at the old one's address
+    invalidatePicture(); // a new field may sit at the old one's address
     update();
 }
 
@@ -54,6 +54,7 @@ void CanvasWidget::setEngine(const ComputeEngine *engine) { m_engine = engine; }
 void CanvasWidget::setPhasePortrait(const PhasePortrait *portrait)
 {
     m_phase = portrait;
+    invalidatePicture(); // a new portrait may sit at the old one's address
     update();
 }
 
@@ -73,7 +74,7 @@ void CanvasWidget::setMode(Mode mode)
 void CanvasWidget::setRenderStyle(const RenderStyle &style)
 {
     m_renderer.setStyle(style);
-    ++m_fieldRevision;
+    invalidatePicture();
     update();
     emit plotResized(); // the margins grow with the style's scale
 }
@@ -86,38 +87,18 @@ void CanvasWidget::resizeEvent(QResizeEvent *event)
 
 QSizeF CanvasWidget::plotSize() const { return m_renderer.plotRect(QRectF(rect())).size(); }
 
-bool CanvasWidget::FieldLayerKey::operator==(const FieldLayerKey &o) const
-{
-    const auto sameTime = [](double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); };
-    return revision == o.revision && size == o.size && ratio == o.ratio && x == o.x && y == o.y && axes == o.axes &&
-           logScale == o.logScale && arrows == o.arrows && streamlines == o.streamlines && sameTime(time, o.time);
-}
+void CanvasWidget::invalidatePicture() { ++m_revision; }
 
-const QImage &CanvasWidget::fieldLayer(const RenderInput &input)
+void CanvasWidget::changeEvent(QEvent *event)
 {
-    FieldLayerKey key;
-    key.revision = m_fieldRevision;
-    key.ratio = devicePixelRatioF();
-    key.size = size() * key.ratio;
-    if (m_scene != nullptr) {
-        const ViewDef drawn = transform().view(); // the ranges drawn: equal scales grow one of them
-        key.x = drawn.x;
-        key.y = drawn.y;
-        key.axes = drawn.axes;
-        key.logScale = drawn.logScale;
-        key.arrows = m_scene->show.arrows;
-        key.streamlines = m_scene->show.streamlines;
+    // The axes' and legend's text: the widget's font and the language.
+    if (event->type() == QEvent::FontChange || event->type() == QEvent::LanguageChange ||
+        event->type() == QEvent::LocaleChange || event->type() == QEvent::PaletteChange ||
+        event->type() == QEvent::StyleChange) {
+        invalidatePicture();
+        update();
     }
-    // Arrows are evaluated at the animation time (a forced field changes); a still picture at t0.
-    key.time = m_time;
-    if (m_fieldLayer.isNull() || !(key == m_fieldLayerKey)) {
-        m_fieldLayer = QImage(key.size, QImage::Format_RGB32);
-        m_fieldLayer.setDevicePixelRatio(key.ratio);
-        QPainter painter(&m_fieldLayer);
-        m_renderer.paintFieldLayer(painter, QRectF(rect()), input);
-        m_fieldLayerKey = key;
-    }
-    return m_fieldLayer;
+    QWidget::changeEvent(event);
 }
 
 ViewTransform CanvasWidget::transform() const
@@ -198,10 +179,11 @@ void CanvasWidget::paintEvent(QPaintEvent *)
     }
     input.highlightedSeed = m_dragSeed >= 0 ? m_dragSeed : m_hoverSeed;
     input.phase = m_phase;
-    // The field layer is kept in an image: dragging a seed or scrubbing redraws only what moves.
-    painter.drawImage(QPointF(0, 0), fieldLayer(input));
+    // The layers are kept in images: a repaint with nothing changed is one copy, dragging a seed
+    // repaints its curves over the others', scrubbing keeps the field.
     QRectF legend;
-    m_renderer.paintOverlay(painter, QRectF(rect()), input, &legend);
+    const double ratio = devicePixelRatioF();
+    m_layers.paint(painter, (QSizeF(size()) * ratio).toSize(), ratio, QRectF(rect()), m_renderer, input, m_revision, &legend);
     m_legendFromCorner = legend.isEmpty() ? QRectF() : legend.translated(-m_renderer.plotRect(QRectF(rect())).topRight());
     if (!m_stroke.empty()) {
         const ViewTransform view = transform();

@@ -1,6 +1,7 @@
 #pragma once
 // The phase plane: the field, the seeds and every integrator's trajectory, drawn by SceneRenderer.
 
+#include "render/layer_cache.h"
 #include "render/scene_renderer.h"
 #include "widgets/compute_engine.h"
 
@@ -37,6 +38,8 @@ public:
     /// The legend's box as last painted, relative to the plot's upper right corner (it stays there
     /// at any size); empty without a legend.
     const QRectF &legendFromCorner() const { return m_legendFromCorner; }
+    /// What the last paint redrew of its kept layers (tests and benchmarks).
+    const LayerCache::Redrawn &redrawn() const { return m_layers.redrawn(); }
     /// World coordinates of a widget position, and back.
     QPointF toWorld(const QPointF &pixel) const;
     QPointF toPixel(const QPointF &world) const;
@@ -67,6 +70,7 @@ signals:
 
 protected:
     bool event(QEvent *event) override;
+    void changeEvent(QEvent *event) override;
     void paintEvent(QPaintEvent *event) override;
     void mousePressEvent(QMouseEvent *event) override;
     void mouseMoveEvent(QMouseEvent *event) override;
@@ -81,20 +85,8 @@ private:
     void updateHover(const QPointF &pixel);
     /// The status bar's read-out at a widget position: the world point and f there ("" off the plot).
     void readOut(const QPointF &pixel);
-    /// The arrows or streamlines, redrawn only when what they depend on changed.
-    const QImage &fieldLayer(const RenderInput &input);
-
-    struct FieldLayerKey {
-        int revision = -1;
-        QSize size;
-        double ratio = 1;
-        std::array<double, 2> x{}, y{};
-        std::array<int, 2> axes{};
-        std::array<bool, 2> logScale{};
-        bool arrows = false, streamlines = false;
-        double time = 0;
-        bool operator==(const FieldLayerKey &other) const;
-    };
+    /// Something the picture depends on that its input does not show changed: the layers are redrawn.
+    void invalidatePicture();
 
     const Scene *m_scene = nullptr;
     const System *m_field = nullptr;
@@ -102,9 +94,9 @@ private:
     const PhasePortrait *m_phase = nullptr;
     SceneRenderer m_renderer;
     QRectF m_legendFromCorner;
-    QImage m_fieldLayer;
-    FieldLayerKey m_fieldLayerKey;
-    int m_fieldRevision = 0;
+    /// The field layer, the curves and the whole picture, kept between paints.
+    LayerCache m_layers;
+    std::uint64_t m_revision = 0; ///< bumped by invalidatePicture()
     double m_time = std::numeric_limits<double>::quiet_NaN();
     Mode m_mode = Mode::PlaceSeeds;
     int m_dragSeed = -1, m_hoverSeed = -1;

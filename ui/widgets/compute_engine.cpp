@@ -6,7 +6,6 @@
 #include "fieldlab/scene_solution.h"
 
 #include <QMetaObject>
-#include <QPointer>
 #include <QRunnable>
 
 #include <set>
@@ -59,12 +58,14 @@ RenderInput ComputeEngine::renderInput(const Scene &scene, const System *field, 
     input.field = field;
     input.time = time;
     for (const auto &[key, outcome] : m_outcomes)
-        input.runs.push_back({key.first, key.second, &outcome->trajectory, outcome->result.status});
+        input.runs.push_back({key.first, key.second, &outcome->trajectory, outcome->result.status, outcome->id});
     // A particle scene's one start has no seed of its own.
     const std::size_t starts = std::holds_alternative<ParticlesDef>(scene.field) ? 1 : scene.seeds.size();
     for (std::size_t j = 0; j < starts; ++j) {
         const Trajectory *curve = reference(j);
         input.exact.push_back(curve != nullptr && curve->size() > 0 ? curve : nullptr);
+        const auto id = m_referenceIds.find(j);
+        input.exactIds.push_back(id == m_referenceIds.end() ? 0 : id->second);
     }
     return input;
 }
@@ -113,8 +114,8 @@ void ComputeEngine::start(std::size_t integrator, std::size_t seed)
     ++m_total;
     // The snapshot is shared, never changed: the UI may change the scene while the job runs.
     const std::shared_ptr<const Snapshot> snapshot = m_snapshot;
-    QPointer<ComputeEngine> self(this);
-    m_pool.start([self, job, snapshot] {
+    // The engine outlives its jobs: its destructor waits for the pool.
+    m_pool.start([this, job, snapshot] {
         auto outcome = std::make_shared<RunOutcome>();
         const Scene &scene = snapshot->scene;
         try {
@@ -147,14 +148,34 @@ void ComputeEngine::start(std::size_t integrator, std::size_t seed)
         }
         if (job->control.cancel)
             return;
-        QMetaObject::invokeMethod(
-            self.data(),
-            [self, job, outcome] {
-                if (self)
-                    self->deliver(job, outcome);
-            },
-            Qt::QueuedConnection);
+        post(job, outcome);
     });
+}
+
+void ComputeEngine::post(std::shared_ptr<Job> job, std::shared_ptr<RunOutcome> outcome)
+{
+    bool call = false;
+    {
+        const std::lock_guard<std::mutex> lock(m_inboxMutex);
+        m_inbox.emplace_back(std::move(job), std::move(outcome));
+        call = !m_deliveryPosted;
+        m_deliveryPosted = true;
+    }
+    // Queued to the engine's thread; dropped by Qt if the engine is gone by then.
+    if (call)
+        QMetaObject::invokeMethod(this, [this] { deliverInbox(); }, Qt::QueuedConnection);
+}
+
+void ComputeEngine::deliverInbox()
+{
+    std::vector<std::pair<std::shared_ptr<Job>, std::shared_ptr<RunOutcome>>> arrived;
+    {
+        const std::lock_guard<std::mutex> lock(m_inboxMutex);
+        arrived.swap(m_inbox);
+        m_deliveryPosted = false;
+    }
+    for (auto &[job, outcome] : arrived)
+        deliver(std::move(job), std::move(outcome));
 }
 
 void ComputeEngine::startReference(std::size_t seed)
@@ -178,8 +199,10 @@ void ComputeEngine::deliver(std::shared_ptr<Job> job, std::shared_ptr<RunOutcome
     ++m_done;
     if (key.first == kReference) {
         m_references[key.second] = std::make_shared<const Trajectory>(std::move(outcome->trajectory));
+        m_referenceIds[key.second] = ++m_lastId;
         emit referenceFinished(key.second);
     } else {
+        outcome->id = ++m_lastId;
         m_outcomes[key] = std::move(outcome);
         emit runFinished(key.first, key.second);
     }
@@ -201,6 +224,7 @@ void ComputeEngine::setScene(const Scene &scene)
     takeSnapshot(scene);
     m_outcomes.clear();
     m_references.clear();
+    m_referenceIds.clear();
     m_done = m_total = 0;
     const std::size_t starts = m_snapshot->starts.size();
     for (std::size_t i = 0; i < scene.integrators.size(); ++i)
@@ -259,10 +283,14 @@ void ComputeEngine::renumberSeeds(const Scene &scene, std::size_t first,
             shifted[{key.first, *j}] = outcome;
     m_outcomes = std::move(shifted);
     std::map<std::size_t, std::shared_ptr<const Trajectory>> shiftedReferences;
+    std::map<std::size_t, std::uint64_t> shiftedIds;
     for (auto &[seed, curve] : m_references)
-        if (const auto j = renumber(seed))
+        if (const auto j = renumber(seed)) {
             shiftedReferences[*j] = curve;
+            shiftedIds[*j] = m_referenceIds[seed];
+        }
     m_references = std::move(shiftedReferences);
+    m_referenceIds = std::move(shiftedIds);
     // What has no outcome under its new index (an inserted seed, a restarted run) is computed.
     takeSnapshot(scene);
     const std::size_t starts = m_snapshot->starts.size();

@@ -17,6 +17,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <utility>
 
@@ -28,6 +29,8 @@ struct RunOutcome {
     RunResult result;
     /// Each accepted step's hλ against the method's region, checked for every run (the panel's ⚠).
     StabilityReport stability;
+    /// Names this outcome's trajectory for the canvas's caches (RenderRun::id): set at delivery, unique.
+    std::uint64_t id = 0;
 };
 
 class ComputeEngine : public QObject {
@@ -91,6 +94,11 @@ private:
     void renumberSeeds(const Scene &scene, std::size_t first,
                        const std::function<std::optional<std::size_t>(std::size_t)> &renumber);
     void cancelWhere(const std::function<bool(std::size_t, std::size_t)> &match);
+    /// A worker's finished job, to the UI thread: into the inbox, and one queued call to empty it if
+    /// none is on its way (600 runs make a few dozen deliveries instead of 600).
+    void post(std::shared_ptr<Job> job, std::shared_ptr<RunOutcome> outcome);
+    /// Delivers everything in the inbox, in the order the jobs finished.
+    void deliverInbox();
     void deliver(std::shared_ptr<Job> job, std::shared_ptr<RunOutcome> outcome);
     void finishDelivery();
 
@@ -98,8 +106,13 @@ private:
     QThreadPool m_pool;
     std::map<std::pair<std::size_t, std::size_t>, std::shared_ptr<const RunOutcome>> m_outcomes;
     std::map<std::size_t, std::shared_ptr<const Trajectory>> m_references;
+    std::map<std::size_t, std::uint64_t> m_referenceIds; ///< RenderInput::exactIds of m_references
+    std::uint64_t m_lastId = 0;                          ///< the last id given to a delivered curve
     std::map<std::pair<std::size_t, std::size_t>, std::shared_ptr<Job>> m_running;
     int m_pending = 0, m_total = 0, m_done = 0, m_started = 0;
+    std::mutex m_inboxMutex; ///< guards m_inbox and m_deliveryPosted (workers and the UI thread)
+    std::vector<std::pair<std::shared_ptr<Job>, std::shared_ptr<RunOutcome>>> m_inbox;
+    bool m_deliveryPosted = false;
 };
 
 } // namespace fieldlab

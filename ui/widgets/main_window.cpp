@@ -155,6 +155,10 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     connect(m_engine, &ComputeEngine::referenceFinished, this, &MainWindow::onRunFinished);
     connect(m_engine, &ComputeEngine::allFinished, this, &MainWindow::onAllFinished);
     connect(m_engine, &ComputeEngine::allFinished, m_overlay, &LessonOverlay::updatePlacement);
+    m_canvasTimer = new QTimer(this);
+    m_canvasTimer->setSingleShot(true);
+    m_canvasTimer->setInterval(100);
+    connect(m_canvasTimer, &QTimer::timeout, m_canvas, qOverload<>(&QWidget::update));
     m_statisticsTimer = new QTimer(this);
     m_statisticsTimer->setSingleShot(true);
     m_statisticsTimer->setInterval(100);
@@ -932,7 +936,13 @@ void MainWindow::rebuildField()
 
 void MainWindow::onRunFinished()
 {
-    m_canvas->update();
+    // The last run in (a drag's seed, a recompute's end) is shown at once; while runs are still
+    // coming the canvas follows at 10 Hz: a repaint of hundreds of curves between every two
+    // deliveries took the UI thread from them (600 runs: 748 ms through the window, bench_ui).
+    if (m_engine->pending() == 0)
+        m_canvas->update();
+    else if (!m_canvasTimer->isActive())
+        m_canvasTimer->start();
     // The table follows at 10 Hz: refilled on every delivery it took ~6 ms each, 36 s of the UI
     // thread for 1,000 seeds × 6 integrators. allFinished refills it at once.
     if (!m_statisticsTimer->isActive())
@@ -942,6 +952,7 @@ void MainWindow::onRunFinished()
 void MainWindow::onAllFinished()
 {
     m_statisticsTimer->stop();
+    m_canvasTimer->stop();
     m_integratorsPanel->showStatistics(scene(), *m_engine);
     QStringList problems;
     for (const auto &[key, outcome] : m_engine->outcomes())

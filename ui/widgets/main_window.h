@@ -237,6 +237,7 @@ private:
     bool m_drawing = false;
     QSize m_lastExportSize; ///< offered again by the next export (invalid: the canvas size)
     QTimer *m_statisticsTimer = nullptr; ///< refills the integrators' statistics at most at 10 Hz
+    QTimer *m_canvasTimer = nullptr;     ///< repaints the canvas at most at 10 Hz while runs arrive
     QAction *m_undoAction = nullptr, *m_redoAction = nullptr;
     int m_gesture = 0;
     std::unique_ptr<WindowSettings> m_settings;
