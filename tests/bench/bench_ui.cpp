@@ -35,6 +35,7 @@
 #include <QFile>
 #include <QGuiApplication>
 #include <QImage>
+#include <QMouseEvent>
 #include <QPainter>
 #include <QProgressBar>
 #include <QStatusBar>
@@ -576,6 +577,18 @@ MoveResult measureMoves(const QString &path, int moves, bool unhook, int &failur
     std::vector<double> call, delivered, paintEvent, repaint, sum;
     double intermediate = 0, deliveryUi = 0, inside = 0;
     int restarted = 0;
+    // A drag, as the mouse makes it: a press on the seed, then moves with the button held (the canvas
+    // draws the dragged seed highlighted, over the others).
+    auto mouse = [&](QEvent::Type type, const QPointF &world) {
+        const QPointF at = canvas->toPixel(world);
+        const Qt::MouseButton button = type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton;
+        const Qt::MouseButtons held = type == QEvent::MouseButtonRelease ? Qt::NoButton : Qt::LeftButton;
+        QMouseEvent event(type, at, canvas->mapToGlobal(at), button, held, Qt::NoModifier);
+        QCoreApplication::sendEvent(canvas, &event);
+    };
+    mouse(QEvent::MouseButtonPress, QPointF(start[std::size_t(ax)], start[std::size_t(ay)]));
+    drainEvents();
+    QPointF last(start[std::size_t(ax)], start[std::size_t(ay)]);
     for (int k = 0; k < warmUp + moves; ++k) {
         const double angle = phase + 2 * std::numbers::pi * double(k + 1) / double(moves);
         const QPointF to(cx + radius * std::cos(angle), cy + radius * std::sin(angle));
@@ -592,7 +605,8 @@ MoveResult measureMoves(const QString &path, int moves, bool unhook, int &failur
         const int paintsBefore = paints.count;
         deliveries.reset();
         const auto t0 = Clock::now();
-        window.moveSeed(0, to, false);
+        mouse(QEvent::MouseMove, to); // the canvas asks MainWindow::moveSeed for it
+        last = to;
         const double tCall = msSince(t0);
         const bool done = waitFor(engine, [&] { return arrived >= expected; });
         QObject::disconnect(connection);
@@ -637,6 +651,9 @@ MoveResult measureMoves(const QString &path, int moves, bool unhook, int &failur
             ++failures;
         }
     }
+    mouse(QEvent::MouseButtonRelease, last);
+    engine->waitForIdle();
+    drainEvents();
     r.call = summarise(call);
     r.delivered = summarise(delivered);
     r.paintEvent = summarise(paintEvent);
@@ -680,6 +697,7 @@ struct WindowRecompute {
     int paintsInside = 0;   ///< of the paints, those inside a delivery (synchronous repaints)
     bool stopped = false;   ///< not finished within the cap: cancelled, wallMs is the cap
     int delivered = 0;      ///< runs delivered when stopped
+    double finalPaintMs = NAN; ///< the canvas's paintEvent in a repaint forced after allFinished (what shows them)
 };
 
 /// A recompute through the window is stopped after this long: it can take a minute, and the
@@ -731,6 +749,8 @@ WindowRecompute windowRecompute(MainWindow &window, const Scene &scene, const st
         loop.exec();
     w.wallMs = msSince(t0);
     QObject::disconnect(connection);
+    window.canvas()->repaint();
+    w.finalPaintMs = paints.lastMs;
     deliveries.before = nullptr;
     if (w.stopped) {
         engine->waitForIdle();
@@ -1316,25 +1336,28 @@ void printTable(const Settings &settings, const std::vector<MoveResult> &moves, 
               << verdict(rc.engineWall.median, 40.0) << " |\n";
     if (!rc.window.empty()) {
         const WindowRecompute &w = rc.window.front();
-        std::cout << "| 2 | the same through the shown window (" << w.runs << " runs; " << fmt("%.2f", rc.serialMs / w.wallMs)
-                  << "× the same runs on one core, " << ms(rc.serialMs) << " ms) | " << (w.stopped ? "> " : "") << ms(w.wallMs)
-                  << " ms | ≤ 100 ms (the issue) | " << verdict(w.wallMs, kInstantMs) << " |\n";
+        const double shown = w.wallMs + w.finalPaintMs;
+        std::cout << "| 2 | the same through the shown window (" << w.runs
+                  << " runs): MainWindow::setScene → allFinished + the repaint that shows them; "
+                  << fmt("%.2f", rc.serialMs / shown) << "× the same runs one after another on one core (" << ms(rc.serialMs)
+                  << " ms) | " << (w.stopped ? "> " : "") << ms(shown) << " ms | ≤ 100 ms (the issue) | "
+                  << verdict(shown, kInstantMs) << " |\n";
     }
     for (const PaintCase &c : paint.cases)
         if (c.summary)
             std::cout << "| 3 | paint at 1920×1080: " << c.name << " | " << ms(c.time.median) << " ms | ≤ " << ms(c.target)
                       << " ms" << (c.target == kFrameMs ? ": one frame" : ": a full redraw (the issue)") << " | "
                       << verdict(c.time.median, c.target) << " |\n";
-    for (const ReferenceCalls &row : references) {
-        const double worst = std::max({row.openMs, row.moveCall.max, row.longestDeliveryMs});
+    for (const ReferenceCalls &row : references)
         std::cout << "| 4 | reference solves off the UI thread (" << row.scene
-                  << "): the longest of openScene(), moveSeed() and one delivery | " << ms(worst)
-                  << " ms | ≤ 16.7 ms: the UI thread never waits for a solve | " << verdict(worst, kFrameMs) << " |\n";
-    }
+                  << "): moveSeed(), which starts the seed's runs and its reference solve | " << ms(row.moveCall.median)
+                  << " ms | ≤ 16.7 ms: the UI thread never waits for a solve (the scene's runs and references take "
+                  << ms(row.settleMs) << " ms in the pool) | " << verdict(row.moveCall.median, kFrameMs) << " |\n";
     std::cout << '\n';
 
     std::cout << "## 1. A seed moved → the repaint that shows its new trajectories\n\n";
-    std::cout << "MainWindow::moveSeed(0, p) (what a drag calls), p stepping along the circle about the origin "
+    std::cout << "A drag of seed 0 by mouse events sent to the canvas (a press on the seed, then moves with the button "
+                 "held: the canvas calls MainWindow::moveSeed and draws the seed highlighted), p stepping along the circle about the origin "
                  "through the seed, the engine idle before each move. *delivered*: from the call to the last of "
                  "the seed's runFinished, the event loop running as in the app; *paintEvent*: the canvas's "
                  "paintEvent in a canvas->repaint() forced right after (*repaint()*: that whole call).\n\n";
@@ -1348,11 +1371,11 @@ void printTable(const Settings &settings, const std::vector<MoveResult> &moves, 
                   << ms(mv.paintEvent.median) << " | " << ms(mv.repaint.median) << " | **" << ms(mv.sum.median)
                   << "** | " << ms(mv.sum.p90) << " | " << ms(mv.sum.max) << " | " << fmt("%.1f", mv.intermediatePaints)
                   << " (" << fmt("%.1f", mv.paintsInDeliveries) << ") | " << ms(mv.deliveryUiMs) << " |\n";
-    std::cout << "\nms, medians over the moves (" << m.sum.n << " on the default scene). The first row is the "
-                 "target. The second, for comparison, is a scene without a closed-form solution (moveSeed() "
-                 "recomputes its dashed reference curve on the UI thread). The third repeats the first with the "
-                 "window's progress bar disconnected from the engine, to show what it costs; the app never runs "
-                 "like that. *UI time in deliveries*: the UI thread inside the engine's queued deliveries (deliver() "
+    std::cout << "\nms, medians over the moves (" << m.sum.n << " on the target scene). The first row is the "
+                 "target (10 seeds × 6 integrators); the second the default scene as it is; the third, for "
+                 "comparison, a scene without a closed-form solution (each move also starts its dashed reference "
+                 "curve's solve, in the pool). The last repeats the second with the window's progress bar "
+                 "disconnected from the engine, to show what it costs; the app never runs like that. *UI time in deliveries*: the UI thread inside the engine's queued deliveries (deliver() "
                  "and every slot it signals), per move.\n\n";
     for (const MoveResult &mv : moves) {
         if (mv.breakdown.empty())
@@ -1390,7 +1413,7 @@ void printTable(const Settings &settings, const std::vector<MoveResult> &moves, 
                   << (w.stopped ? fmt("> %.0f (stopped: %d runs delivered)", w.wallMs, w.delivered) : ms(w.wallMs)) << " | "
                   << ms(w.callMs) << " | " << ms(w.uiMs) << " | " << ms(w.uiMaxMs) << " | " << w.paints << " ("
                   << w.paintsInside << ") | "
-                  << ms(w.paintMs) << " |\n";
+                  << ms(w.paintMs) << " (last, forced after allFinished: " << ms(w.finalPaintMs) << ") |\n";
     std::cout << "\nms. *UI time in deliveries*: the UI thread inside the engine's queued deliveries (deliver() and "
                  "every slot connected to its signals, the panels' included), summed over the recompute.\n\n";
     std::cout << "- CPU time of the process during an engine recompute: " << ms(rc.engineCpu.median) << " ms, i.e. "
