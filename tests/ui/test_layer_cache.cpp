@@ -63,7 +63,7 @@ void solve(Solved &s, int seed = -1)
 Solved lesson()
 {
     Solved s;
-    s.scene = loadSceneFile(std::string(FIELDLAB_SCENES_DIR) + "/01-euler-spiral.json");
+    s.scene = loadSceneFile(FIELDLAB_SCENES_DIR "/01-euler-spiral.json");
     s.scene.seeds = {{1, 0}, {0, 1.5}, {-0.5, -0.5}};
     s.scene.show.arrows = true;
     s.scene.show.exact = true;
