@@ -101,7 +101,7 @@ int runMethods(const std::vector<std::string> &argList, std::ostream &out, std::
         out << pad(m.name, 20) << pad(std::to_string(m.order), 7)
             << pad(m.errorOrder > 0 ? "order " + std::to_string(m.errorOrder) : m.fixedOnly ? "none" : "doubling", 10)
             << pad(std::to_string(m.stages), 8)
-            << pad(std::to_string(m.evalsPerStep) + (m.implicit ? "/it" : "") + (m.fsal ? " fsal" : ""), 8)
+            << pad(std::to_string(m.evalsPerStep) + (m.solvesByNewton() ? "/it" : "") + (m.fsal ? " fsal" : ""), 8)
             << pad(m.implicit ? "implicit" : "explicit", 10) << stability(m) << "\n";
     }
     out << "\nbs23, dopri5 and radau5 control the step by their embedded estimate unless told --fixed (radau5\n"
@@ -109,7 +109,8 @@ int runMethods(const std::vector<std::string> &argList, std::ostream &out, std::
            "ab4 and abm4 have no adaptive mode (their first 3 steps, and 3 after an event or a change of h,\n"
            "are RK4's). symplectic-euler and verlet step X = (x, v): particle scenes, second-order presets,\n"
            "typed fields with \"second_order\": true. Scene files and the window follow the same rule.\n"
-           "Implicit methods take --newton full|linearized.\n";
+           "Implicit methods take --newton full|linearized; rosenbrock23 and rodas4 solve one linear\n"
+           "system a stage (no Newton iteration) and control the step by their embedded estimate.\n";
     return kExitOk;
 }
 

@@ -220,6 +220,9 @@ SolverDef parseSolver(const Arguments &args)
     if (args.has("newton")) {
         if (!info->implicit)
             throw UsageError("--newton: " + def.method + " is explicit and solves no equations");
+        if (info->linearlyImplicit)
+            throw UsageError("--newton: " + def.method +
+                             " is linearly implicit: one linear solve a stage, no Newton iteration");
         if (!parseNewtonMode(args.value("newton"), def.newton.mode))
             throw UsageError("--newton: expected 'full' or 'linearized', got '" + args.value("newton") + "'");
     }

@@ -201,7 +201,7 @@ QString SceneRenderer::integratorLabel(const IntegratorDef &integrator)
     } else {
         label += QStringLiteral("  h = %1").arg(compact(s.h));
     }
-    if (findMethod(s.method) != nullptr && findMethod(s.method)->implicit && s.newton.mode == NewtonMode::Linearized)
+    if (findMethod(s.method) != nullptr && findMethod(s.method)->solvesByNewton() && s.newton.mode == NewtonMode::Linearized)
         label += QStringLiteral(" (%1)").arg(QCoreApplication::translate("SceneRenderer", "linearized", "Newton iteration"));
     return label;
 }

@@ -145,7 +145,7 @@ void IntegratorsPanel::buildRow(int row, const IntegratorDef &integrator)
     // Settings that do not apply to this method are shown but greyed out.
     const MethodInfo *info = findMethod(s.method);
     tol->setEnabled(isAdaptive(s));
-    newton->setEnabled(info != nullptr && info->implicit);
+    newton->setEnabled(info != nullptr && info->solvesByNewton());
     adaptive->setEnabled(info == nullptr || !(info->adaptiveOnly || info->fixedOnly));
     auto edited = [this, row] { emitRow(row); };
     connect(enabled, &QCheckBox::toggled, this, edited);
@@ -201,7 +201,7 @@ void IntegratorsPanel::emitRow(int row)
                                                                                                     : NewtonMode::Linearized;
     m_integrators[std::size_t(row)] = integrator;
     m_table->cellWidget(row, Tol)->setEnabled(isAdaptive(s));
-    m_table->cellWidget(row, Newton)->setEnabled(info != nullptr && info->implicit);
+    m_table->cellWidget(row, Newton)->setEnabled(info != nullptr && info->solvesByNewton());
     m_table->cellWidget(row, Adaptive)->setEnabled(info == nullptr || !(info->adaptiveOnly || info->fixedOnly));
     emit integratorEdited(row, integrator);
 }

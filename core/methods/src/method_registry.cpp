@@ -8,6 +8,7 @@
 #include "fieldlab/implicit_one_stage.h"
 #include "fieldlab/radau5.h"
 #include "fieldlab/reduced_implicit.h"
+#include "fieldlab/rosenbrock.h"
 #include "fieldlab/stability_function.h"
 
 #include <cmath>
@@ -194,6 +195,32 @@ MethodEntry adams4(const char *name, const char *title, bool corrector, double (
     return e;
 }
 
+/// A Rosenbrock method (rosenbrock.h): linearly implicit, J and one LU a step, no Newton
+/// iteration; its embedded estimate under the controller of its reference code; R(z) from the
+/// DIRK tableau α + Γ it shares with its stability function; from RADAU5's first step.
+MethodEntry rosenbrockMethod(const char *name, const char *title, int order, int errorOrder,
+                             RosenbrockTableau tableau, StepControllerDef controller)
+{
+    MethodEntry e;
+    e.info = baseInfo(name, title, order, tableau.stages());
+    e.info.evalsPerStep = tableau.stages() - (tableau.lastStageAtSolution ? 1 : 0);
+    e.info.fsal = tableau.lastStageAtSolution;
+    e.info.errorOrder = errorOrder;
+    e.info.implicit = true;
+    e.info.linearlyImplicit = true;
+    e.tableau = stabilityTableau(tableau);
+    e.rosenbrock = std::move(tableau);
+    e.info.realStabilityLimit = realAxisStabilityLimit(e.tableau);
+    e.info.aStable = isAStable(e.tableau);
+    e.info.lStable = e.info.aStable && std::abs(stabilityFunction(e.tableau, Complex(-1e12, 0))) < 1e-6;
+    e.fixed = [](const MethodEntry &m, const NewtonDef &) -> std::unique_ptr<Stepper> {
+        return std::make_unique<Rosenbrock>(m.info, m.rosenbrock);
+    };
+    e.controller = controller;
+    e.firstStep = 1e-6;
+    return e;
+}
+
 std::vector<MethodEntry> buildRegistry()
 {
     std::vector<MethodEntry> list;
@@ -215,6 +242,17 @@ std::vector<MethodEntry> buildRegistry()
                                     false));
     list.push_back(oneStageImplicit("implicit-midpoint", "implicit midpoint", 2, 1.0, 0.5, false, true));
     list.push_back(radau5());
+    // ode23s's controller: safety 0.8, h at most ×5, a rejection never cuts h below h/2
+    // (MATLAB's max(0.5, 0.8 (rtol/err)^⅓)); RODAS's: safety 0.9, h_new in [h/5, 6h] (FAC1, FAC2).
+    StepControllerDef ode23s = defaultStepControllerDef();
+    ode23s.minFactor = 0.5;
+    ode23s.maxFactor = 5.0;
+    list.push_back(rosenbrockMethod("rosenbrock23", "Rosenbrock 2(3) (ode23s)", 2, 2, rosenbrock23Tableau(), ode23s));
+    StepControllerDef rodas = defaultStepControllerDef();
+    rodas.safety = 0.9;
+    rodas.minFactor = 0.2;
+    rodas.maxFactor = 6.0;
+    list.push_back(rosenbrockMethod("rodas4", "Rosenbrock RODAS 4(3)", 4, 3, rodas4Tableau(), rodas));
     list.push_back(secondOrderMethod<SymplecticEuler>("symplectic-euler", "symplectic (semi-implicit) Euler", 1, false));
     list.push_back(secondOrderMethod<VelocityVerlet>("verlet", "Störmer–Verlet (velocity form)", 2, true));
     list.push_back(gauss4());

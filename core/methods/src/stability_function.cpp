@@ -146,6 +146,21 @@ double realAxisStabilityLimit(const ButcherTableau &t)
     return realAxisLimit([&t](Complex z) { return std::abs(evaluate(t, z)); });
 }
 
+bool isAStable(const ButcherTableau &t)
+{
+    if (!t.a.isLowerTriangular(0.0))
+        return false; // a fully implicit tableau's poles are not its diagonal: not judged here
+    // A pole 1/aᵢᵢ in the left half-plane, or none at all (explicit: R is a polynomial): not A-stable.
+    if ((t.a.diagonal().array() < 0).any() || !(t.a.diagonal().array() > 0).any())
+        return false;
+    for (int k = -300; k <= 800; ++k) {
+        const double y = std::pow(10.0, k / 100.0);
+        if (!stableModulus(std::abs(evaluate(t, Complex(0, y)))) || !stableModulus(std::abs(evaluate(t, Complex(0, -y)))))
+            return false;
+    }
+    return true;
+}
+
 double realAxisStabilityLimit(double (*amplification)(Complex)) { return realAxisLimit(amplification); }
 
 StabilityRegion stabilityRegion(const std::string &method, const StabilityRegionDef &def)

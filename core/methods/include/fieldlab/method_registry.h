@@ -8,6 +8,7 @@
 #include "fieldlab/butcher_tableau.h"
 #include "fieldlab/embedded_rk.h"
 #include "fieldlab/method_info.h"
+#include "fieldlab/rosenbrock.h"
 #include "fieldlab/solver_def.h"
 #include "fieldlab/step_controller.h"
 #include "fieldlab/stepper.h"
@@ -37,6 +38,9 @@ struct MethodEntry {
     /// Its stepper on X = (x, v) (symplectic Euler, Verlet), for a system with a second-order
     /// structure; such a method has no `fixed` and is refused elsewhere (secondOrderProblem).
     std::unique_ptr<Stepper> (*secondOrder)(const MethodEntry &, const SecondOrderStructure &) = nullptr;
+    /// A Rosenbrock method's coefficients (rosenbrock.h; `tableau` is then the DIRK of its R(z));
+    /// empty otherwise.
+    RosenbrockTableau rosenbrock;
     /// A multistep method's growth factor on x' = λx at z = hλ: the largest |ζ| among the roots of
     /// its characteristic polynomial (it has no R(z) of one-step form, so no tableau); null otherwise.
     double (*amplification)(std::complex<double> z) = nullptr;

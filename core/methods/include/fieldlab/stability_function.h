@@ -48,6 +48,11 @@ double realAxisStabilityLimit(const ButcherTableau &tableau);
 /// The same from a multistep method's growth factor (AB4 ≈ 0.3, ABM4 PECE ≈ 1.28).
 double realAxisStabilityLimit(double (*amplification)(Complex));
 
+/// Whether the method of a diagonally implicit (or explicit) tableau is A-stable, computed: no pole
+/// in Re z ≤ 0 (the poles are 1/aᵢᵢ) and |R(iy)| ≤ 1 on the imaginary axis, sampled from 10⁻³ to
+/// 10⁸ at 100 points a decade (R is analytic in the left half-plane, so the axis bounds it there).
+bool isAStable(const ButcherTableau &tableau);
+
 /// What the stability view draws: |R| sampled on a grid and the contour |R| = 1.
 struct StabilityRegionDef {
     std::array<double, 2> re{-5.0, 3.0}; ///< range of Re z

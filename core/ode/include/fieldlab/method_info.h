@@ -14,6 +14,9 @@ struct MethodInfo {
     int stages = 1;               ///< stages per step
     int evalsPerStep = 1;         ///< f evaluations per accepted step (FSAL counted once)
     bool implicit = false;
+    /// Linearly implicit (a Rosenbrock method): one linear solve with I − hγJ a stage, no Newton
+    /// iteration, so the Newton settings do not apply.
+    bool linearlyImplicit = false;
     bool aStable = false;         ///< stable for every hλ with Re(hλ) ≤ 0
     bool lStable = false;         ///< A-stable and R(∞) = 0: damps the stiffest modes
     bool symplectic = false;      ///< preserves quadratic invariants (the rotation radius)
@@ -24,6 +27,9 @@ struct MethodInfo {
     bool secondOrder = false;     ///< steps X = (x, v) with x' = v: needs System::secondOrderStructure()
     int multistepSteps = 0;       ///< k of a k-step method (0: one-step); its first k − 1 steps are RK4's
     double realStabilityLimit = 0;///< largest |hλ| on the negative real axis that is stable (explicit methods; computed from the tableau)
+
+    /// Whether its steps solve equations by Newton's method, so that NewtonDef applies.
+    bool solvesByNewton() const { return implicit && !linearlyImplicit; }
 };
 
 } // namespace fieldlab
