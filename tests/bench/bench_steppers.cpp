@@ -133,7 +133,7 @@ std::vector<MethodCase> makeMethods()
     for (const MethodInfo &info : methodCatalog()) {
         if (info.adaptiveOnly)
             continue;
-        if (info.implicit) {
+        if (info.solvesByNewton()) {
             for (NewtonMode mode : {NewtonMode::Full, NewtonMode::Linearized}) {
                 SolverDef def = base(info.name);
                 def.newton.mode = mode;

@@ -137,6 +137,9 @@ std::vector<Contestant> contestantsFor()
             [](const Setting &s) { return solveIntegrate<P>(wrapperOf<P>(), "dopri5", s); });
     } else {
         add("radau5", "integrate()", RunKind::Stiff, [](const Setting &s) { return solveIntegrate<P>(presetOf<P>(), "radau5", s); });
+        add("rodas4", "integrate()", RunKind::Stiff, [](const Setting &s) { return solveIntegrate<P>(presetOf<P>(), "rodas4", s); });
+        add("rosenbrock23", "integrate()", RunKind::Stiff,
+            [](const Setting &s) { return solveIntegrate<P>(presetOf<P>(), "rosenbrock23", s); });
     }
     return list;
 }
