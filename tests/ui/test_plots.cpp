@@ -264,6 +264,11 @@ private slots:
         QTest::newRow("euler") << "euler" << false;
         QTest::newRow("implicit-euler") << "implicit-euler" << true;
         QTest::newRow("rk4") << "rk4" << true;
+        QTest::newRow("rosenbrock23") << "rosenbrock23" << true;
+        QTest::newRow("rodas4") << "rodas4" << true;
+        // A multistep method has a region (its characteristic polynomial's) but no R(z): the view
+        // judges its points all the same (ABM4 PECE: real interval (−1.285, 0)).
+        QTest::newRow("abm4") << "abm4" << false;
     }
 
     void stabilityViewJudgesMinusTwoPointFive()

@@ -36,7 +36,7 @@ void StabilityRegionPlot::setPoints(const std::vector<Complex> &hLambda, const s
     m_inside.clear();
     m_verdicts.clear();
     const bool judged = verdicts.size() == hLambda.size() && !verdicts.empty();
-    if (hasStabilityFunction(m_method.toStdString()) || judged)
+    if (hasStabilityRegion(m_method.toStdString()) || judged)
         for (std::size_t k = 0; k < m_points.size(); ++k) {
             m_verdicts.push_back(judged ? verdicts[k]
                                  : isStable(m_method.toStdString(), m_points[k]) ? StepStability::Inside
