@@ -8,6 +8,9 @@
 
 #include "run_support.h"
 
+#include <QVector>
+
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -21,6 +24,21 @@ inline Vector presetX0(const std::string &name)
     for (std::size_t i = 0; i < info->x0.size(); ++i)
         v[Eigen::Index(i)] = info->x0[i];
     return v;
+}
+
+/// The published end states of the stiff benchmarks (METHODS.md §8): VDPOL of the Hairer–Wanner
+/// test set (ε = 1e-6) at t = 2, ROBER at t = 1e11.
+inline const QVector<double> kVdpolTestsetReference{1.706167732170483, -0.8928097010247975};
+inline const QVector<double> kRobertsonReference{2.083340149701255e-8, 8.333360770334713e-14, 0.9999999791665050};
+
+/// |endᵢ − refᵢ| / (atol + rtol |refᵢ|) for each component: the share of the mixed tolerance's
+/// allowance a global error takes (≤ 1: within the tolerance).
+inline std::vector<double> allowanceShares(const Vector &end, const QVector<double> &reference, double atol, double rtol)
+{
+    std::vector<double> shares;
+    for (int i = 0; i < end.size(); ++i)
+        shares.push_back(std::abs(end[i] - reference[i]) / (atol + rtol * std::abs(reference[i])));
+    return shares;
 }
 
 /// A field with its Jacobian hidden, so that the Evaluator differences it: how a drawn field, or a

@@ -262,7 +262,9 @@ private slots:
             QVERIFY2(theory != nullptr, qPrintable(QString::fromStdString(info.name + ": no row in method_theory.h")));
             const double p = theory->order;
             const bool doubling = !theory->embedded;
-            const double slope = info.name == "radau5" ? 5.0 / 6.0 : doubling ? p / (p + 1) : 1.0;
+            // An embedded pair: h ∝ tol^{1/(q+1)} for its estimate of order q, global ∝ h^p: 1 for
+            // bs23, dopri5, rodas4 (p = q + 1); 2/3 for rosenbrock23, which advances with its lower order.
+            const double slope = info.name == "radau5" ? 5.0 / 6.0 : doubling ? p / (p + 1) : p / (info.errorOrder + 1);
             const QString row = QString::fromStdString(info.name) + (doubling ? QStringLiteral(" (step doubling)") : QString());
             QTest::newRow(qPrintable(row)) << QString::fromStdString(info.name) << slope << (p == 1 ? 1e-6 : 1e-9);
         }

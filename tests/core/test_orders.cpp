@@ -60,7 +60,7 @@ private slots:
             QVERIFY2(theory != nullptr, qPrintable(QStringLiteral("%1: no row in method_theory.h")
                                                        .arg(QString::fromStdString(info.name))));
             for (const char *newton : {"full", "linearized"})
-                if (info.implicit || newton == std::string("full"))
+                if (info.solvesByNewton() || newton == std::string("full"))
                     rows.push_back({info.name, newton, theory->order, theory->orderH0});
         }
         // Two problems: a linear 2-D system with an analytic Jacobian (the damped-spring preset,

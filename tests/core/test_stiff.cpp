@@ -45,6 +45,8 @@ private slots:
                 continue;
             if (!info.implicit)
                 QTest::newRow(qPrintable(m)) << m << "full" << true;
+            else if (!info.solvesByNewton()) // a Rosenbrock method: no Newton mode to choose
+                QTest::newRow(qPrintable(m)) << m << "full" << false;
             else
                 for (const char *newton : {"full", "linearized"})
                     QTest::newRow(qPrintable(QStringLiteral("%1 %2").arg(m, newton))) << m << QString::fromLatin1(newton)
@@ -72,7 +74,10 @@ private slots:
         // A multistep method's first step is its RK4 starter's.
         const double R = stability(findMethod(method.toStdString())->multistepSteps > 0 ? QStringLiteral("rk4") : method, -h * k);
         const double ratio = traj.states[3] / traj.states[1];
-        QVERIFY2(std::abs(ratio - R) <= 1e-12 * std::abs(R),
+        // A Rosenbrock step sums its stages with coefficients up to 34 (RODAS's C) where hγk is
+        // 2.5·10⁴ and R only 10⁻⁴: its rounding is 10⁻¹¹ of R (measured 2·10⁻¹¹), not 10⁻¹².
+        const double rounding = findMethod(method.toStdString())->linearlyImplicit ? 1e-10 : 1e-12;
+        QVERIFY2(std::abs(ratio - R) <= rounding * std::abs(R),
                  msg(QStringLiteral("%1: y1/y0 = %2, R(-1e5) = %3").arg(method).arg(ratio, 0, 'g', 16).arg(R, 0, 'g', 16)));
         for (std::size_t i = 0; i < traj.size(); ++i)
             QVERIFY2(std::abs(traj.states[2 * i] - traj.times[i]) <= 1e-12 * (1 + traj.times[i]),
@@ -144,8 +149,8 @@ private slots:
         QTest::addColumn<double>("rtol");
         QTest::addColumn<double>("atol");
         QTest::addColumn<QVector<double>>("reference");
-        const QVector<double> vdpol{1.706167732170483, -0.8928097010247975};
-        const QVector<double> rober{2.083340149701255e-8, 8.333360770334713e-14, 0.9999999791665050};
+        const QVector<double> &vdpol = kVdpolTestsetReference;
+        const QVector<double> &rober = kRobertsonReference;
         QTest::newRow("vdpol-testset 1e-6") << "vdpol-testset" << 2.0 << 1e-6 << 1e-6 << vdpol;
         QTest::newRow("vdpol-testset 1e-8") << "vdpol-testset" << 2.0 << 1e-8 << 1e-8 << vdpol;
         QTest::newRow("robertson 1e-6/1e-10") << "robertson" << 1e11 << 1e-6 << 1e-10 << rober;

@@ -70,6 +70,23 @@ inline const std::vector<MethodTheory> &methodTheories()
              return (1.0 + 2.0 * z / 5.0 + z * z / 20.0) / (1.0 - 3.0 * z / 5.0 + 3.0 * z * z / 20.0 - z * z * z / 60.0);
          },
          inf, 0, false, true, false, 0},
+        // Rosenbrock 2(3) of ode23s: (1 + (1 − 2d)z)/(1 − dz)², d = 1 − 1/√2 (the root of
+        // d² − 2d + ½ = 0 that kills the z² term: R(∞) = 0, L-stable). FSAL: f(t1, X1) is its third stage.
+        {"rosenbrock23", 2,
+         [](Complex z) {
+             const double d = 1.0 - 1.0 / std::sqrt(2.0);
+             return (1.0 + (1.0 - 2.0 * d) * z) / ((1.0 - d * z) * (1.0 - d * z));
+         },
+         inf, 0, true, true, true, 0.1},
+        // RODAS: P(z)/(1 − z/4)⁶ with P the degree-4 Taylor part of (1 − z/4)⁶eᶻ (order 4) plus p₅z⁵, the
+        // one coefficient order 4 leaves free (−0.00215865480626, from its coefficients in exact arithmetic);
+        // no z⁶ term: R(∞) = 0.
+        {"rodas4", 4,
+         [](Complex z) {
+             const Complex p = 1.0 + z * (-0.5 + z * (-1.0 / 16 + z * (1.0 / 24 + z * (5.0 / 768 - 0.00215865480626 * z))));
+             return p / std::pow(1.0 - z / 4.0, 6);
+         },
+         inf, 0, false, true, true, 0.2},
         // The geometric methods of x'' = a(x): no R(z) of x' = λx; one evaluation a step (verlet: FSAL).
         {"symplectic-euler", 1, nullptr, NAN, 1, false, false, true, 0.02, MethodTheory::Kind::SecondOrder},
         {"verlet", 2, nullptr, NAN, 1, true, false, true, 0.1, MethodTheory::Kind::SecondOrder},
