@@ -109,7 +109,8 @@ int runMethods(const std::vector<std::string> &argList, std::ostream &out, std::
            "ab4 and abm4 have no adaptive mode (their first 3 steps, and 3 after an event or a change of h,\n"
            "are RK4's). symplectic-euler and verlet step X = (x, v): particle scenes, second-order presets,\n"
            "typed fields with \"second_order\": true. Scene files and the window follow the same rule.\n"
-           "Implicit methods take --newton full|linearized.\n";
+           "Implicit methods take --newton full|linearized.\n"
+           "dop853 is adaptive as dopri5 is; its order-7 dense output costs 3 f on a step that holds a frame.\n";
     return kExitOk;
 }
 

@@ -29,7 +29,7 @@ std::vector<OptionSpec> solverOptionSpecs()
         {"method", "NAME", "integrator (see 'fieldlab-cli methods')"},
         {"h", "H", "fixed step; first step of an adaptive run (default automatic)"},
         {"adaptive", "", "step-size control (step doubling for fixed-step methods)"},
-        {"fixed", "", "run bs23 or dopri5 at the fixed step --h"},
+        {"fixed", "", "run bs23, dopri5 or dop853 at the fixed step --h"},
         {"tol", "TOL", "absolute tolerance, norm ‖e‖₂ ≤ TOL"},
         {"atol", "A", "absolute part of the mixed tolerance (scaled RMS norm)"},
         {"rtol", "R", "relative part of the mixed tolerance (default atol = rtol = 1e-6)"},

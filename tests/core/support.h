@@ -64,7 +64,7 @@ inline std::unique_ptr<ExpressionSystem> logisticField()
     return std::make_unique<ExpressionSystem>(def);
 }
 
-/// The global errors at t1 of fixed steps h0, h0/2, … h0/16 against reference, and their
+/// The global errors at t1 of fixed steps h0, h0/2, … h0/2^(count − 1) (h0/16 by default) against reference, and their
 /// least-squares slope in log–log: a method's empirical order. failure: the message of a run that
 /// did not reach t1 (then the rest is partial).
 struct OrderMeasurement {
@@ -74,10 +74,10 @@ struct OrderMeasurement {
 };
 
 inline OrderMeasurement measureOrder(const System &system, const std::string &method, NewtonMode newton, double h0,
-                                     double t1, const Vector &x0, const Vector &reference)
+                                     double t1, const Vector &x0, const Vector &reference, int count = 5)
 {
     OrderMeasurement m;
-    for (int k = 0; k < 5; ++k) {
+    for (int k = 0; k < count; ++k) {
         const double h = h0 / double(1 << k);
         Trajectory trajectory;
         const RunResult result = run(system, fixedDef(method, h, newton), 0, t1, x0, trajectory);

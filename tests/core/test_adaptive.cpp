@@ -167,8 +167,12 @@ private slots:
         QTest::addColumn<QString>("method");
         QTest::addColumn<int>("n"); // 2: the small-state path; 5: the general one
         QTest::addColumn<double>("h");
-        // Every embedded explicit pair of the catalogue, each with its published coefficients here.
-        for (const std::string &name : catalogMethods([](const MethodInfo &i) { return i.errorOrder > 0 && !i.implicit; })) {
+        // Every embedded explicit pair of the catalogue, each with its published coefficients here;
+        // but dop853, whose code publishes its estimates as weights (ER, b − BHH) rather than a b̂,
+        // and whose FSAL stage waits for acceptance: test_dop853 checks each estimate against the
+        // true local error of x1 minus it (a flipped sign doubles that error).
+        for (const std::string &name : catalogMethods(
+                 [](const MethodInfo &i) { return i.errorOrder > 0 && !i.implicit && i.name != "dop853"; })) {
             const QString method = QString::fromStdString(name);
             QVERIFY2(publishedPair(method) != nullptr, qPrintable(method + QStringLiteral(": no published pair here")));
             for (int n : {2, 5})

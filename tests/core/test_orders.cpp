@@ -73,7 +73,11 @@ private slots:
         // (test_geometric); on the linear damped spring it is the collocation's 4.
         for (const char *problem : {"damped-spring", "logistic"})
             for (const Row &r : rows)
-                if (problem == std::string("damped-spring") || !findMethod(r.method)->secondOrder)
+                // dop853 on logistic: from pre-asymptotic (9.5 a halving at h = 1) to round-off
+                // (2e-16 at h = 1/16) with no range of order 8 between; test_dop853 measures its
+                // order on the harmonic oscillator and the damped spring.
+                if ((problem == std::string("damped-spring") || !findMethod(r.method)->secondOrder) &&
+                    !(problem == std::string("logistic") && r.method == "dop853"))
                     QTest::newRow(qPrintable(QStringLiteral("%1 %2 %3").arg(problem, QString::fromStdString(r.method), r.newton)))
                         << QString::fromLatin1(problem) << QString::fromStdString(r.method)
                         << QString::fromLatin1(r.newton)
@@ -110,7 +114,9 @@ private slots:
         }
         const Vector reference = exact(*system, 0, x0, t1);
 
-        const OrderMeasurement measured = measureOrder(*system, method.toStdString(), newtonMode(newton), h0, t1, x0, reference);
+        const int steps = testing::methodTheory(method.toStdString())->orderSteps;
+        const OrderMeasurement measured =
+            measureOrder(*system, method.toStdString(), newtonMode(newton), h0, t1, x0, reference, steps);
         QVERIFY2(measured.failure.empty(), measured.failure.c_str());
         const std::vector<double> &errors = measured.errors;
         const double slope = measured.slope;
@@ -124,14 +130,15 @@ private slots:
         (problem == QLatin1String("damped-spring") ? m_table[key].dampedSpring : m_table[key].logistic) = slope;
 
         QVERIFY2(std::abs(slope - order) <= 0.2,
-                 msg(QStringLiteral("%1 on %2: measured order %3, nominal %4 (±0.2); errors %5 for h = %6 …/16; "
+                 msg(QStringLiteral("%1 on %2: measured order %3, nominal %4 (±0.2); errors %5 for h = %6 …/%8; "
                                     "per-halving orders %7")
                          .arg(key, problem)
                          .arg(slope, 0, 'f', 3)
                          .arg(order)
                          .arg(list(errors))
                          .arg(h0)
-                         .arg(list(local, 2))));
+                         .arg(list(local, 2))
+                         .arg(1 << (steps - 1))));
     }
 
     void stepsFollowTheTableau_data()

@@ -33,6 +33,9 @@ struct MethodTheory {
     /// realLimit NaN), or a multistep method (stability null: its growth is the largest root of
     /// ρ(ζ) − zσ(ζ); realLimit where that root leaves the unit disc on the negative real axis).
     enum class Kind { OneStep, SecondOrder, Multistep } kind = Kind::OneStep;
+    /// How many step sizes test_orders measures, h0 … h0/2^(orderSteps − 1): fewer for a method
+    /// of order 8, whose five would span 2⁴⁰ in error, past round-off.
+    int orderSteps = 5;
 };
 
 /// The Taylor polynomial of eᶻ of degree p: R of every explicit method of p stages and order p ≤ 4.
@@ -61,6 +64,15 @@ inline const std::vector<MethodTheory> &methodTheories()
         // Six stages of order 5: Taylor to z⁵ plus z⁶/600.
         {"dopri5", 5, [](Complex z) { return taylor(z, 5) + std::pow(z, 6) / 600.0; }, 3.3065678926349458, 6, true,
          true, true, 0.4},
+        // Twelve stages of order 8: Taylor to z⁸, then bᵀA^{k−1}1 z^k for k = 9 … 12, computed in
+        // exact rational arithmetic from dop853.f's decimal coefficients (|R(−x)| = 1 at x =
+        // 6.3936515228510649, found by mpmath at 40 digits).
+        {"dop853", 8,
+         [](Complex z) {
+             return taylor(z, 8) + std::pow(z, 9) * 2.6916922001690861e-6 + std::pow(z, 10) * 2.34134510820978e-7 +
+                    std::pow(z, 11) * 1.4947364854591543e-8 + std::pow(z, 12) * 3.6133245781282443e-10;
+         },
+         6.3936515228510649, 12, true, true, true, 1.0, MethodTheory::Kind::OneStep, 4},
         {"implicit-euler", 1, [](Complex z) { return 1.0 / (1.0 - z); }, inf, 0, false, false, true, 0.02},
         {"implicit-trapezoid", 2, [](Complex z) { return (1.0 + z / 2.0) / (1.0 - z / 2.0); }, inf, 0, false, false, true, 0.1},
         {"implicit-midpoint", 2, [](Complex z) { return (1.0 + z / 2.0) / (1.0 - z / 2.0); }, inf, 0, false, false, true, 0.1},

@@ -65,14 +65,24 @@ EmbeddedTableau embeddedTableau(std::initializer_list<std::initializer_list<doub
     // The published nodes, not the row sums: t + cᵢh as the pair's authors evaluate it.
     t.method.c = padded(c, s, "c");
     t.e = padded(e, s, "e");
+    t.pairStages = s;
     if (d.size() > 0)
-        t.d = padded(d, s, "d");
+        t.d = padded(d, s, "d").transpose();
     return t;
+}
+
+double combinedErrorNorm(double e5, double e3)
+{
+    if (!std::isfinite(e5) || !std::isfinite(e3))
+        return std::numeric_limits<double>::infinity();
+    // e5 · e5 / √(e5² + (0.1 e3)²) without squaring: a large estimate overflows no square.
+    const double denominator = std::hypot(e5, 0.1 * e3);
+    return denominator > 0 ? e5 * (e5 / denominator) : 0.0; // Hairer: DENO ≤ 0 counts as 1
 }
 
 ButcherTableau EmbeddedTableau::advancing() const
 {
-    const int s = stages() - 1;
+    const int s = pairStages - 1;
     ButcherTableau t;
     t.a = method.a.topLeftCorner(s, s);
     t.b = method.b.head(s);
@@ -84,21 +94,26 @@ ButcherTableau EmbeddedTableau::advancing() const
 
 EmbeddedRungeKutta::EmbeddedRungeKutta(const MethodInfo &info, const EmbeddedTableau &tableau)
     : ExplicitRungeKutta(info, tableau.method), m_compiled(tableau.compiled), m_fsal(tableau.stages() - 1),
-      m_error(addCombination(tableau.e))
+      m_stagesAll(tableau.method.stages()), m_error(addCombination(tableau.e)),
+      m_fsalOnAccept(tableau.e[m_fsal] == 0 && (tableau.e3.size() == 0 || tableau.e3[m_fsal] == 0) &&
+                     tableau.compiled == nullptr)
 {
-    if (tableau.d.size() > 0)
-        m_dense = addCombination(tableau.d);
+    if (tableau.e3.size() > 0)
+        m_error3 = addCombination(tableau.e3);
+    for (Eigen::Index r = 0; r < tableau.d.rows(); ++r)
+        m_dense.push_back(addCombination(tableau.d.row(r).transpose()));
+    m_r.resize(m_dense.empty() ? 0 : 4 + m_dense.size());
 }
 
 void EmbeddedRungeKutta::reset(int n)
 {
     ExplicitRungeKutta::reset(n);
-    for (Vector *v : {&m_x0, &m_x1})
+    for (Vector *v : {&m_x0, &m_x1, &m_err3})
         v->resize(n);
-    if (m_dense >= 0)
-        for (Vector *v : {&m_r1, &m_r2, &m_r3, &m_r4, &m_r5})
-            v->resize(n);
+    for (Vector &r : m_r)
+        r.resize(n);
     m_haveFsal = false;
+    m_denseReady = false;
 }
 
 StepCode EmbeddedRungeKutta::step(Evaluator &f, double t, const Vector &x, double h, Vector &x1, Vector *err)
@@ -124,10 +139,15 @@ StepCode EmbeddedRungeKutta::step(Evaluator &f, double t, const Vector &x, doubl
         combine(&x, h, solutionIndex(), x1);
         if (!finiteState(x1))
             return StepCode::NonFinite;
-        f.f(t + h, x1, stage(m_fsal));
+        if (!m_fsalOnAccept)
+            f.f(t + h, x1, stage(m_fsal));
         if (err != nullptr)
             combine(nullptr, h, m_error, *err);
     }
+    if (err != nullptr && m_error3 >= 0)
+        combine(nullptr, h, m_error3, m_err3);
+    m_f = &f;
+    m_denseReady = false;
     copyState(x, m_x0);
     copyState(x1, m_x1);
     m_h = h;
@@ -135,20 +155,39 @@ StepCode EmbeddedRungeKutta::step(Evaluator &f, double t, const Vector &x, doubl
     return StepCode::Ok;
 }
 
+void EmbeddedRungeKutta::fillDense()
+{
+    // Component by component: step() stored x0 and x1 so (copyState), and a packet load of two
+    // single stores stalls on store forwarding.
+    const double *x0 = m_x0.data(), *x1 = m_x1.data(), *f0 = stage(0).data(), *f1 = stage(m_fsal).data();
+    double *r1 = m_r[0].data(), *r2 = m_r[1].data(), *r3 = m_r[2].data(), *r4 = m_r[3].data();
+    for (Eigen::Index i = 0; i < m_x0.size(); ++i) {
+        r1[i] = x0[i];
+        r2[i] = x1[i] - x0[i];
+        r3[i] = m_h * f0[i] - r2[i];
+        r4[i] = r2[i] - m_h * f1[i] - r3[i];
+    }
+    for (std::size_t row = 0; row < m_dense.size(); ++row)
+        combine(nullptr, m_h, m_dense[row], m_r[4 + row]);
+    m_denseReady = true;
+}
+
+void EmbeddedRungeKutta::completeDense()
+{
+    // accept() swapped k1 and the FSAL stage; the extra stages want them where step() left them.
+    std::swap(stage(0), stage(m_fsal));
+    evaluateStages(*m_f, m_tStep, m_x0, m_h, m_stagesAll, m_fsal + 1);
+    fillDense();
+    std::swap(stage(0), stage(m_fsal));
+}
+
 void EmbeddedRungeKutta::accept()
 {
-    if (m_dense >= 0) {
-        // Component by component: step() stored x0 and x1 so (copyState), and a packet load of
-        // two single stores stalls on store forwarding.
-        const double *x0 = m_x0.data(), *x1 = m_x1.data(), *f0 = stage(0).data(), *f1 = stage(m_fsal).data();
-        for (Eigen::Index i = 0; i < m_x0.size(); ++i) {
-            m_r1[i] = x0[i];
-            m_r2[i] = x1[i] - x0[i];
-            m_r3[i] = m_h * f0[i] - m_r2[i];
-            m_r4[i] = m_r2[i] - m_h * f1[i] - m_r3[i];
-        }
-        combine(nullptr, m_h, m_dense, m_r5);
-    }
+    if (m_fsalOnAccept)
+        m_f->f(m_tStep + m_h, m_x1, stage(m_fsal));
+    // Without extra stages the extension costs no evaluation: made now, as DOPRI5 makes it.
+    if (!m_dense.empty() && m_stagesAll == m_fsal + 1)
+        fillDense();
     // The last stage f(x1, t + h) is k1 of the next step; the Hermite interpolant still needs this
     // step's k1, which the swap keeps in the last stage.
     std::swap(stage(0), stage(m_fsal));
@@ -164,9 +203,17 @@ void EmbeddedRungeKutta::seedDerivative(double t, const Vector &, const Vector &
 
 void EmbeddedRungeKutta::denseOutput(double theta, Vector &out) const
 {
-    if (m_dense >= 0) {
+    if (!m_dense.empty()) {
+        // The interpolant is the step's, a value of the accepted step: its extra stages are a
+        // cache filled on first use (the loop's evaluator of the step is still running it).
+        if (!m_denseReady)
+            const_cast<EmbeddedRungeKutta *>(this)->completeDense();
+        // r1 + θ(r2 + s1(r3 + θ(r4 + s1(…)))) from the inside out: θ before odd r, s1 before even.
         const double s1 = 1.0 - theta;
-        out = m_r1 + theta * (m_r2 + s1 * (m_r3 + theta * (m_r4 + s1 * m_r5)));
+        std::size_t k = m_r.size() - 1;
+        out = m_r[k];
+        while (k-- > 0)
+            out = m_r[k] + (k % 2 == 0 ? theta : s1) * out;
         return;
     }
     // After accept(), stage(0) = f(x1) and stage(m_fsal) = f(x0): cubic Hermite on [x0, x1].
@@ -181,6 +228,7 @@ void EmbeddedRungeKutta::denseOutput(double theta, Vector &out) const
 EmbeddedAdaptive::EmbeddedAdaptive(std::unique_ptr<Stepper> pair, const Tolerance &tolerance,
                                    const StepControllerDef &controller)
     : m_pair(std::move(pair)),
+      m_embedded(dynamic_cast<const EmbeddedRungeKutta *>(m_pair.get())),
       m_tolerance(tolerance),
       m_controller(controller, m_pair->info().errorOrder),
       m_info(m_pair->info())
@@ -199,6 +247,9 @@ TryResult EmbeddedAdaptive::tryStep(Evaluator &f, double t, const Vector &x, dou
     result.code = m_pair->step(f, t, x, h, x1, &m_err);
     result.errorNorm = result.code == StepCode::Ok ? m_tolerance.errorNorm(m_err, x, x1)
                                                    : std::numeric_limits<double>::infinity();
+    if (const Vector *second = m_embedded != nullptr ? m_embedded->secondEstimate() : nullptr;
+        second != nullptr && result.code == StepCode::Ok)
+        result.errorNorm = combinedErrorNorm(result.errorNorm, m_tolerance.errorNorm(*second, x, x1));
     const StepController::Decision decision = m_controller.decide(result.errorNorm, h);
     result.accepted = decision.accepted;
     result.hNext = decision.hNext;

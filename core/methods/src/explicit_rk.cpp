@@ -163,9 +163,9 @@ void ExplicitRungeKutta::combineSmall(const double *x, double h, const Combinati
 }
 
 template <int N>
-void ExplicitRungeKutta::stagesN(Evaluator &f, double t, const Vector &x, double h, int last)
+void ExplicitRungeKutta::stagesN(Evaluator &f, double t, const Vector &x, double h, int first, int last)
 {
-    for (int i = 1; i < last; ++i) {
+    for (int i = first; i < last; ++i) {
         combineN<N>(&x, h, m_rows[std::size_t(i - 1)], m_stage);
         f.f(t + m_tableau.c[i] * h, m_stage, m_k[std::size_t(i)]);
     }
@@ -176,7 +176,7 @@ StepCode ExplicitRungeKutta::stepN(Evaluator &f, double t, const Vector &x, doub
 {
     const int s = m_tableau.stages();
     f.f(t, x, m_k[0]);
-    stagesN<N>(f, t, x, h, s);
+    stagesN<N>(f, t, x, h, 1, s);
     combineN<N>(&x, h, m_rows[std::size_t(s - 1)], x1);
     return finiteN<N>(x1) ? StepCode::Ok : StepCode::NonFinite;
 }
@@ -186,9 +186,9 @@ StepCode ExplicitRungeKutta::step(Evaluator &f, double t, const Vector &x, doubl
     return bySize(x.size(), [&](auto n) { return stepN<decltype(n)::value>(f, t, x, h, x1); });
 }
 
-void ExplicitRungeKutta::evaluateStages(Evaluator &f, double t, const Vector &x, double h, int last)
+void ExplicitRungeKutta::evaluateStages(Evaluator &f, double t, const Vector &x, double h, int last, int first)
 {
-    bySize(x.size(), [&](auto n) { stagesN<decltype(n)::value>(f, t, x, h, last); });
+    bySize(x.size(), [&](auto n) { stagesN<decltype(n)::value>(f, t, x, h, first, last); });
 }
 
 void ExplicitRungeKutta::combine(const Vector *x, double h, int index, Vector &out)

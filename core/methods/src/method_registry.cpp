@@ -10,6 +10,7 @@
 #include "fieldlab/reduced_implicit.h"
 #include "fieldlab/stability_function.h"
 
+#include <array>
 #include <cmath>
 
 namespace fieldlab {
@@ -77,7 +78,31 @@ EmbeddedTableau bogackiShampine32()
 EmbeddedTableau dormandPrince54()
 {
     using P = DormandPrince54;
-    return embeddedTableau(P::a, P::c, P::e, P::d, &StepKernel::dopri5Step);
+    return embeddedTableau(P::a, P::c, P::stages, P::e, std::array<P::Row, 1>{P::d}, &StepKernel::dopri5Step);
+}
+
+/// Dormand–Prince 8(5,3) as in Hairer's DOP853 (dormand_prince.h): 12 evaluations a step, the
+/// 5th- and 3rd-order estimates combined, the order-7 dense output with its 3 extra stages.
+EmbeddedTableau dormandPrince853()
+{
+    using P = DormandPrince853;
+    EmbeddedTableau t = embeddedTableau(P::a, P::c, P::pairStages, P::e5, P::d, nullptr);
+    t.e3 = t.method.b; // b − b̂₃, b̂₃ on stages 1, 9 and 12
+    t.e3[0] -= P::bhh1;
+    t.e3[8] -= P::bhh2;
+    t.e3[11] -= P::bhh3;
+    return t;
+}
+
+/// DOP853's controller (dop853.f's defaults): safety 0.9, h_new/h in [0.333, 6], α = 1/8 − 0.2β
+/// with his β = 0 (positive β, at most 0.04, would stabilise the step sequence further).
+MethodEntry dop853()
+{
+    MethodEntry e = embeddedPair("dop853", "Dormand–Prince 8(5,3)", 8, 5, 6.0, 0.0, dormandPrince853());
+    e.controller.minFactor = 0.333;
+    e.controller.exponent = 1.0 / 8;
+    e.controller.betaWeight = 0.2;
+    return e;
 }
 
 /// A one-stage implicit method X1 = X0 + h[(1 − b) f(X0, t0) + b f(X0 + c(X1 − X0), t0 + ch)],
@@ -210,6 +235,7 @@ std::vector<MethodEntry> buildRegistry()
     list.push_back(std::move(rk4));
     list.push_back(embeddedPair("bs23", "Bogacki–Shampine 3(2)", 3, 2, 5.0, 0.0, bogackiShampine32()));
     list.push_back(embeddedPair("dopri5", "Dormand–Prince 5(4)", 5, 4, 10.0, 0.04, dormandPrince54()));
+    list.push_back(dop853());
     list.push_back(oneStageImplicit("implicit-euler", "implicit (backward) Euler", 1, 1.0, 1.0, true, false));
     list.push_back(oneStageImplicit("implicit-trapezoid", "implicit trapezoid (Crank–Nicolson)", 2, 0.5, 1.0, false,
                                     false));

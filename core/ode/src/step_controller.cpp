@@ -8,7 +8,7 @@ namespace fieldlab {
 StepControllerDef defaultStepControllerDef() { return StepControllerDef{}; }
 
 StepController::StepController(const StepControllerDef &def, int errorOrder)
-    : m_def(def), m_alpha(1.0 / double(errorOrder + 1) - 0.75 * def.beta)
+    : m_def(def), m_alpha((def.exponent > 0 ? def.exponent : 1.0 / double(errorOrder + 1)) - def.betaWeight * def.beta)
 {
 }
 

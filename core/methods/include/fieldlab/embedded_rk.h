@@ -11,23 +11,33 @@
 #include <array>
 #include <initializer_list>
 #include <memory>
+#include <vector>
 
 namespace fieldlab {
 
-/// The coefficients of an embedded FSAL pair: an explicit tableau whose last stage is the first
-/// stage of the next step (its row of A is b, its node 1, its weight 0), the error weights, and
-/// the dense output.
+/// The coefficients of an embedded FSAL pair: an explicit tableau whose last step stage is the
+/// first stage of the next step (its row of A is b, its node 1, its weight 0), the error weights,
+/// and the dense output, whose extra stages (DOP853's 3) come after the step's.
 struct EmbeddedTableau {
-    ButcherTableau method; ///< s stages, the FSAL one last; c the published nodes
-    Vector e;              ///< s error weights e = b − b̂: x1 − x̂1 = h Σ eᵢ kᵢ
-    /// s weights of the order-4 continuous extension's last term h Σ dᵢ kᵢ (Hairer's DOPRI5 D1…D7);
-    /// empty: the cubic Hermite from the step's end derivatives, O(h³).
-    Vector d;
+    /// The step's s stages, the FSAL one last, then the stages only the dense output evaluates;
+    /// c the published nodes, b zero past the step's stages.
+    ButcherTableau method;
+    int pairStages = 0;    ///< s: the step's stages with the FSAL one
+    Vector e;              ///< error weights e = b − b̂: x1 − x̂1 = h Σ eᵢ kᵢ
+    /// The weights of a second, lower-order estimate h Σ ẽᵢ kᵢ (DOP853's b − b̂₃), combined with
+    /// the first as Hairer's err = ‖e‖² / √(‖e‖² + 0.01‖ẽ‖²) (combinedErrorNorm); empty: err = ‖e‖.
+    Vector e3;
+    /// Rows of the continuous extension's last terms h Σ dᵢ kᵢ: Hairer's DOPRI5 D1…D7 (one row,
+    /// order 4), his DOP853 D4xx…D7xx (four rows over its 16 stages, order 7). No rows: the cubic
+    /// Hermite from the step's end derivatives, O(h³).
+    Matrix d;
     /// The attempt a field's compiled steps make of this very pair (StepKernel::dopri5Step), or
     /// null: the stages through the Evaluator only.
     CompiledPairStep compiled = nullptr;
 
-    int stages() const { return method.stages(); }
+    int stages() const { return pairStages; }
+    /// The stages the dense output evaluates when a step is interpolated (none: it needs only the step's).
+    int denseStages() const { return method.stages() - pairStages; }
     bool empty() const { return method.empty(); }
     /// The s − 1 stages the solution is made of (the FSAL stage carries no weight), c the row sums
     /// of A: the tableau of the stability function R(z) and of the real-axis limit.
@@ -39,34 +49,45 @@ struct EmbeddedTableau {
 EmbeddedTableau embeddedTableau(std::initializer_list<std::initializer_list<double>> a, std::initializer_list<double> c,
                                 std::initializer_list<double> e, std::initializer_list<double> d = {});
 
-/// The same from a table of S stages (DormandPrince54), with the compiled attempt of that pair.
-template <std::size_t S>
-EmbeddedTableau embeddedTableau(const std::array<std::array<double, S>, S> &a, const std::array<double, S> &c,
-                                const std::array<double, S> &e, const std::array<double, S> &d,
+/// The same from a table of S stages, the step's first s (DormandPrince54: all 7; DormandPrince853:
+/// 13 of 16), R rows of dense-output weights, with the compiled attempt of that pair.
+template <std::size_t S, std::size_t R>
+EmbeddedTableau embeddedTableau(const std::array<std::array<double, S>, S> &a, const std::array<double, S> &c, int s,
+                                const std::array<double, S> &e, const std::array<std::array<double, S>, R> &d,
                                 CompiledPairStep compiled)
 {
     EmbeddedTableau t;
-    const int s = int(S);
-    t.method.a = Matrix::Zero(s, s);
-    t.method.c = Vector::Zero(s);
-    t.e = Vector::Zero(s);
-    t.d = Vector::Zero(s);
-    for (int i = 0; i < s; ++i) {
-        for (int j = 0; j < s; ++j)
+    const int all = int(S);
+    t.pairStages = s;
+    t.method.a = Matrix::Zero(all, all);
+    t.method.c = Vector::Zero(all);
+    t.e = Vector::Zero(all);
+    t.d = Matrix::Zero(int(R), all);
+    for (int i = 0; i < all; ++i) {
+        for (int j = 0; j < all; ++j)
             t.method.a(i, j) = a[std::size_t(i)][std::size_t(j)];
         t.method.c[i] = c[std::size_t(i)];
         t.e[i] = e[std::size_t(i)];
-        t.d[i] = d[std::size_t(i)];
+        for (std::size_t r = 0; r < R; ++r)
+            t.d(int(r), i) = d[r][std::size_t(i)];
     }
-    t.method.b = t.method.a.row(s - 1).transpose(); // the FSAL stage is evaluated at X1 itself
+    t.method.b = Vector::Zero(all);
+    t.method.b.head(s) = t.method.a.row(s - 1).head(s).transpose(); // the FSAL stage is evaluated at X1 itself
     t.compiled = compiled;
     return t;
 }
 
+/// Hairer's DOP853 error of a step from the norms of its two estimates: e5² / √(e5² + 0.01 e3²)
+/// (0 when both are 0); +∞ when either is not finite, so that the step is rejected.
+double combinedErrorNorm(double e5, double e3);
+
 /// An embedded FSAL pair given by its tableau (Bogacki–Shampine 3(2), Dormand–Prince 5(4) as in
-/// Hairer's DOPRI5): X1 = X0 + h Σ bᵢ kᵢ with ExplicitRungeKutta's stages and combinations (its
-/// small-state path too), err = h Σ eᵢ kᵢ, and kₛ = f(X1, t + h) taken as the next step's k₁: s − 1
-/// new evaluations per step; a retry from the same point reuses k₁ as well.
+/// Hairer's DOPRI5, Dormand–Prince 8(5,3) as in his DOP853): X1 = X0 + h Σ bᵢ kᵢ with
+/// ExplicitRungeKutta's stages and combinations (its small-state path too), err = h Σ eᵢ kᵢ (and
+/// h Σ ẽᵢ kᵢ), and kₛ = f(X1, t + h) taken as the next step's k₁: s − 1 new evaluations per step;
+/// a retry from the same point reuses k₁ as well; a pair whose estimates do not use kₛ makes it
+/// on acceptance only. The dense output's extra stages are evaluated
+/// on the first interpolation of a step, as DOP853 makes them only when dense output is asked for.
 class EmbeddedRungeKutta final : public ExplicitRungeKutta {
 public:
     /// info and tableau outlive the stepper (the registry's entries are static).
@@ -77,18 +98,35 @@ public:
     void accept() override;
     void seedDerivative(double t, const Vector &x, const Vector &fx) override;
     bool hasDenseOutput() const override { return true; }
-    /// Hairer's continuous extension x0 + θ(r2 + (1 − θ)(r3 + θ(r4 + (1 − θ) r5))) with
-    /// r5 = h Σ dᵢ kᵢ, or without d the cubic Hermite on (x0, f0, x1, f1).
+    /// Hairer's continuous extension r1 + θ(r2 + (1 − θ)(r3 + θ(r4 + (1 − θ)(r5 + …)))) with
+    /// r5, r6, … = h Σ dᵢ kᵢ (DOPRI5: r5 only; DOP853: r5 … r8), or without d the cubic Hermite
+    /// on (x0, f0, x1, f1).
     void denseOutput(double theta, Vector &out) const override;
+    /// The second estimate h Σ ẽᵢ kᵢ of the last step (EmbeddedTableau::e3), or null without one.
+    const Vector *secondEstimate() const { return m_error3 >= 0 ? &m_err3 : nullptr; }
 
 private:
+    /// The continuous extension's coefficients of the last accepted step, its stages as step()
+    /// left them (k₁ in stage 0), the extra ones evaluated.
+    void fillDense();
+    /// On the first interpolation of a step that needs them: the extra stages, then fillDense().
+    void completeDense();
+
     CompiledPairStep m_compiled; ///< the tableau's compiled attempt, or null
     int m_fsal;           ///< s − 1: the stage f(X1, t + h)
+    int m_stagesAll;      ///< the step's and the dense output's stages
     int m_error;          ///< combine()'s index of e
-    int m_dense = -1;     ///< combine()'s index of d; −1: cubic Hermite
-    Vector m_x0, m_x1;
-    // Coefficients of the continuous extension of the last accepted step (with d).
-    Vector m_r1, m_r2, m_r3, m_r4, m_r5;
+    int m_error3 = -1;    ///< combine()'s index of ẽ; −1: none
+    /// The estimates do not use f(X1, t + h) (DOP853): it is evaluated for an accepted step only,
+    /// in accept(), as Hairer's code does (11 evaluations a rejected attempt, 12 an accepted one).
+    bool m_fsalOnAccept;
+    std::vector<int> m_dense; ///< combine()'s indices of d's rows; none: cubic Hermite
+    Vector m_x0, m_x1, m_err3;
+    /// Coefficients of the continuous extension of the last accepted step (with d): x0, x1 − x0,
+    /// h f0 − (x1 − x0), (x1 − x0) − h f1 − r₃, then h Σ dᵢ kᵢ for each row of d.
+    std::vector<Vector> m_r;
+    Evaluator *m_f = nullptr;  ///< the last step's evaluator: the dense output's extra stages use it
+    bool m_denseReady = false; ///< m_r holds the last accepted step's extension
     double m_h = 0, m_tStep = 0;
     double m_tFsal = 0;   // stage(0) = f at (m_tFsal, the state the next step starts from)
     bool m_haveFsal = false;
@@ -114,6 +152,7 @@ public:
 
 private:
     std::unique_ptr<Stepper> m_pair;
+    const EmbeddedRungeKutta *m_embedded; ///< m_pair as a pair with a second estimate, or null
     Tolerance m_tolerance;
     StepController m_controller;
     MethodInfo m_info;

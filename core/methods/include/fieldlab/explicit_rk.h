@@ -28,8 +28,9 @@ protected:
     /// kᵢ, i < s (sized by reset()).
     Vector &stage(int i) { return m_k[std::size_t(i)]; }
     const Vector &stage(int i) const { return m_k[std::size_t(i)]; }
-    /// kᵢ = f(t + cᵢh, x + h Σⱼ<ᵢ aᵢⱼ kⱼ) for i = 1 … last − 1, k₀ being in stage(0) already.
-    void evaluateStages(Evaluator &f, double t, const Vector &x, double h, int last);
+    /// kᵢ = f(t + cᵢh, x + h Σⱼ<ᵢ aᵢⱼ kⱼ) for i = first … last − 1, the earlier ones (k₀ at least)
+    /// being in their stages already.
+    void evaluateStages(Evaluator &f, double t, const Vector &x, double h, int last, int first = 1);
     /// Registers the combination Σⱼ wⱼ kⱼ of weights w (s of them, zeros skipped); its index for
     /// combine().
     int addCombination(const Vector &w);
@@ -57,7 +58,7 @@ private:
     template <int N, bool WithX>
     void combineSmall(const double *x, double h, const Combination &terms, double *out) const;
     template <int N>
-    void stagesN(Evaluator &f, double t, const Vector &x, double h, int last);
+    void stagesN(Evaluator &f, double t, const Vector &x, double h, int first, int last);
     template <int N>
     StepCode stepN(Evaluator &f, double t, const Vector &x, double h, Vector &x1);
 

@@ -11,6 +11,11 @@ struct StepControllerDef {
     double minFactor = 0.1;  ///< h_new ≥ 0.1 h_old
     double maxFactor = 2.0;  ///< h_new ≤ 2 h_old
     double beta = 0.0;       ///< PI memory exponent (0: plain controller; DOPRI5 uses 0.04)
+    /// α = α₀ − betaWeight·β: Hairer's DOPRI5 takes 0.75, his DOP853 0.2.
+    double betaWeight = 0.75;
+    /// α₀, the exponent of 1/err; 0: 1/(j+1) from the estimate's order j. DOP853's combined
+    /// estimate ‖e₅‖²/√(‖e₅‖² + 0.01‖e₃‖²) is O(h⁸): Hairer takes 1/8.
+    double exponent = 0.0;
     double hmin = 1e-12;     ///< |h| never below this; a rejection at hmin is a step-size underflow
     double hmax = std::numeric_limits<double>::infinity();  ///< |h| never above this
 };
@@ -25,7 +30,8 @@ StepControllerDef defaultStepControllerDef();
 /// (METHODS.md §9, #4371). A new run starts as a freshly built controller does (startRun).
 class StepController {
 public:
-    /// errorOrder j: the estimate is O(h^{j+1}), so α = 1/(j+1) (minus 0.75β for PI control).
+    /// errorOrder j: the estimate is O(h^{j+1}), so α = 1/(j+1) unless def.exponent says otherwise
+    /// (minus betaWeight·β for PI control).
     StepController(const StepControllerDef &def, int errorOrder);
 
     struct Decision {
