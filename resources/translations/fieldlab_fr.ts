@@ -533,13 +533,37 @@ maintenu à sa limite par le contrôle de l’erreur&#xa0;: croissance d’au pl
     </message>
     <message>
         <source>Earth</source>
-        <extracomment>10-arenstorf.json: marks[0].label</extracomment>
+        <extracomment>10-arenstorf.json: marks[0].label
+----------
+25-arenstorf-dop853.json: marks[0].label</extracomment>
         <translation>Terre</translation>
     </message>
     <message>
         <source>Moon</source>
-        <extracomment>10-arenstorf.json: marks[1].label</extracomment>
+        <extracomment>10-arenstorf.json: marks[1].label
+----------
+25-arenstorf-dop853.json: marks[1].label</extracomment>
         <translation>Lune</translation>
+    </message>
+    <message>
+        <source>Arenstorf orbit at 1e-10: the 8th-order pair</source>
+        <extracomment>25-arenstorf-dop853.json: title</extracomment>
+        <translation>Orbite d’Arenstorf à 1e-10&#xa0;: la paire d’ordre 8</translation>
+    </message>
+    <message>
+        <source>The Arenstorf orbit again, asked to a tolerance of 1e-10. dop853, Dormand and Prince&apos;s 8th-order pair as in Hairer&apos;s DOP853, pays 12 evaluations a step where dopri5 pays 6, and still needs fewer in all: its steps are nearly five times longer.</source>
+        <extracomment>25-arenstorf-dop853.json: description</extracomment>
+        <translation>De nouveau l’orbite d’Arenstorf, demandée à une tolérance de 1e-10. dop853, la paire d’ordre 8 de Dormand et Prince telle que la programme le DOP853 de Hairer, paie 12 évaluations par pas là où dopri5 en paie 6, et en demande pourtant moins au total&#xa0;: ses pas sont près de cinq fois plus longs.</translation>
+    </message>
+    <message>
+        <source>Press Space and follow the two craft round the Earth and the Moon; the step markers are on, one dot a step. Compare the two runs&apos; f evals. Then set both tolerances to 1e-6 and compare again.</source>
+        <extracomment>25-arenstorf-dop853.json: what_to_do</extracomment>
+        <translation>Appuyez sur Space et suivez les deux vaisseaux autour de la Terre et de la Lune&#xa0;; les marqueurs de pas sont affichés, un point par pas. Comparez les f evals des deux calculs. Réglez ensuite les deux tolérances sur 1e-6 et comparez de nouveau.</translation>
+    </message>
+    <message>
+        <source>dop853 closes the orbit with 3196 f evaluations: 176 accepted and 61 rejected steps of 12 evaluations (11 for a rejected one), and 3 more on each step that holds a frame, for its order-7 dense output. dopri5 takes 841 steps of 6 and 5060 evaluations, 1.6 times as many, and ends farther from its start (1.6e-8 against 5.5e-9). Its dots crowd along the curve while dop853&apos;s lie far apart. At 1e-6 the 8th order no longer pays: dopri5 needs 986 evaluations, dop853 1200.</source>
+        <extracomment>25-arenstorf-dop853.json: what_to_look_for</extracomment>
+        <translation>dop853 referme l’orbite avec 3196 évaluations de f&#xa0;: 176 pas acceptés et 61 rejetés, de 12 évaluations (11 pour un pas rejeté), plus 3 sur chaque pas qui contient une image, pour sa sortie dense d’ordre 7. dopri5 fait 841 pas de 6 et 5060 évaluations, 1.6 fois plus, et finit plus loin de son départ (1.6e-8 contre 5.5e-9). Ses points se serrent le long de la courbe, ceux de dop853 sont très espacés. À 1e-6, l’ordre 8 ne paie plus&#xa0;: dopri5 demande 986 évaluations, dop853 1200.</translation>
     </message>
 </context>
 <context>

@@ -195,6 +195,18 @@ inline const char *const kGalleryStrings[] = {
     QT_TRANSLATE_NOOP("Gallery", "Press Space and follow the three balls, one per integrator. Then set RK4's h to 0.2 and Euler's to 0.01."),
     //: 21-bouncing-ball.json: what_to_look_for
     QT_TRANSLATE_NOOP("Gallery", "The ball hits the floor at t = 0.452, 1.174, 1.752, 2.214 and 2.584 s, leaving each time with 0.8 of its speed, so each bounce rises 0.64 of the last: 0.64, 0.41, 0.26 m. RK4 and dopri5 land on these times at any step, even h = 0.2: each impact is found on the step's interpolant, the velocity reflected and the integration restarted, and a free flight under gravity is a parabola they integrate exactly (both end at the height 0.069 at t = 3). Euler lags each fall and bounces late and high: it ends at 0.49 with h = 0.05, at 0.12 with h = 0.01."),
+    //: 25-arenstorf-dop853.json: title
+    QT_TRANSLATE_NOOP("Gallery", "Arenstorf orbit at 1e-10: the 8th-order pair"),
+    //: 25-arenstorf-dop853.json: description
+    QT_TRANSLATE_NOOP("Gallery", "The Arenstorf orbit again, asked to a tolerance of 1e-10. dop853, Dormand and Prince's 8th-order pair as in Hairer's DOP853, pays 12 evaluations a step where dopri5 pays 6, and still needs fewer in all: its steps are nearly five times longer."),
+    //: 25-arenstorf-dop853.json: what_to_do
+    QT_TRANSLATE_NOOP("Gallery", "Press Space and follow the two craft round the Earth and the Moon; the step markers are on, one dot a step. Compare the two runs' f evals. Then set both tolerances to 1e-6 and compare again."),
+    //: 25-arenstorf-dop853.json: what_to_look_for
+    QT_TRANSLATE_NOOP("Gallery", "dop853 closes the orbit with 3196 f evaluations: 176 accepted and 61 rejected steps of 12 evaluations (11 for a rejected one), and 3 more on each step that holds a frame, for its order-7 dense output. dopri5 takes 841 steps of 6 and 5060 evaluations, 1.6 times as many, and ends farther from its start (1.6e-8 against 5.5e-9). Its dots crowd along the curve while dop853's lie far apart. At 1e-6 the 8th order no longer pays: dopri5 needs 986 evaluations, dop853 1200."),
+    //: 25-arenstorf-dop853.json: marks[0].label
+    QT_TRANSLATE_NOOP("Gallery", "Earth"),
+    //: 25-arenstorf-dop853.json: marks[1].label
+    QT_TRANSLATE_NOOP("Gallery", "Moon"),
 };
 
 } // namespace fieldlab

@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace fieldlab {
 
@@ -217,6 +218,57 @@ private slots:
                                           .arg(scene.time.t1, 0, 'g', 17)));
         }
         qInfo("%.1f ms:%s", seconds * 1e3, qPrintable(summary));
+    }
+
+    /// Lesson 25, the 8th-order pair on Arenstorf at 1e-10: its numbers as the window makes them
+    /// (displayOutput: frames every 0.02 on each pair's dense output, where dop853 pays 3 more
+    /// evaluations on each step that holds a frame), and the texts that state them.
+    void arenstorfDop853Lesson()
+    {
+        Scene scene = loadSceneFile(QDir(scenesDir()).filePath(QStringLiteral("25-arenstorf-dop853.json")).toStdString());
+        struct Figures {
+            std::int64_t fEvals = 0, accepted = 0, rejected = 0;
+            double closing = NAN;
+        };
+        const auto solve = [&scene](const std::string &method) {
+            Figures figures;
+            for (const SceneRun &run : solveScene(scene, [&scene](const IntegratorDef &i) { return displayOutput(scene, i); }))
+                if (scene.integrators[run.integrator].solver.method == method) {
+                    const RunStats &stats = run.result.stats;
+                    figures = {stats.fEvals, stats.accepted, stats.rejected, NAN};
+                    const Trajectory &t = run.trajectory;
+                    const double *end = &t.states[t.states.size() - std::size_t(t.dimension)];
+                    figures.closing = std::hypot(end[0] - scene.seeds[0][0], end[1] - scene.seeds[0][1]);
+                }
+            return figures;
+        };
+        const Figures high = solve("dop853"), low = solve("dopri5");
+        qInfo("1e-10: dop853 %lld f (%lld accepted, %lld rejected), closing %.3g; dopri5 %lld f (%lld, %lld), closing %.3g",
+              (long long)high.fEvals, (long long)high.accepted, (long long)high.rejected, high.closing,
+              (long long)low.fEvals, (long long)low.accepted, (long long)low.rejected, low.closing);
+        const QString look = QString::fromStdString(scene.whatToLookFor);
+        for (const QString &claim : {QString::number(high.fEvals), QString::number(high.accepted),
+                                     QString::number(high.rejected), QString::number(low.fEvals)})
+            QVERIFY2(look.contains(claim), qPrintable(QStringLiteral("what_to_look_for does not say %1: %2").arg(claim, look)));
+        // "… 1.7 times as many": dopri5's count over dop853's, as the text rounds it.
+        const QString ratio = QString::number(double(low.fEvals) / double(high.fEvals), 'f', 1);
+        QVERIFY2(look.contains(ratio + QStringLiteral(" times")), qPrintable(QStringLiteral("no \"%1 times\" in %2").arg(ratio, look)));
+        QVERIFY(high.fEvals < low.fEvals);
+        // dopri5 ends farther from its start: "(1.6e-8 against 5.5e-9)".
+        const auto sci = [](double v) {
+            const int e = int(std::floor(std::log10(v)));
+            return QString::number(v / std::pow(10.0, e), 'f', 1) + QStringLiteral("e") + QString::number(e);
+        };
+        QVERIFY2(high.closing < low.closing && look.contains(QStringLiteral("(%1 against %2)").arg(sci(low.closing), sci(high.closing))),
+                 qPrintable(QStringLiteral("closing errors %1 (dop853) and %2 (dopri5)").arg(high.closing).arg(low.closing)));
+        // What to do next: both at 1e-6, where the 8th order no longer pays and dopri5 needs fewer.
+        for (IntegratorDef &i : scene.integrators)
+            i.solver.tolerance = Tolerance::mixed(1e-6, 1e-6);
+        const Figures loose8 = solve("dop853"), loose5 = solve("dopri5");
+        qInfo("1e-6: dop853 %lld f, dopri5 %lld f", (long long)loose8.fEvals, (long long)loose5.fEvals);
+        QVERIFY(loose5.fEvals < loose8.fEvals);
+        for (const QString &claim : {QString::number(loose8.fEvals), QString::number(loose5.fEvals)})
+            QVERIFY2(look.contains(claim), qPrintable(QStringLiteral("what_to_look_for does not say %1: %2").arg(claim, look)));
     }
 
     void cleanupTestCase()
