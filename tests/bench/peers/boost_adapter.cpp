@@ -1,5 +1,5 @@
-// Boost.Odeint's side: runge_kutta4 through integrate_n_steps, the controlled runge_kutta_dopri5
-// and rosenbrock4 (with its own controller) through the loop of integrate_adaptive written out, so
+// Boost.Odeint's side: runge_kutta4 through integrate_n_steps, the controlled runge_kutta_dopri5,
+// runge_kutta_fehlberg78 (Arenstorf) and rosenbrock4 (with its own controller) through the loop of integrate_adaptive written out, so
 // that rejected attempts can be counted. The problem's f is called from a functor, which Boost's
 // templates inline, as they would in a user's program.
 
@@ -73,6 +73,12 @@ void finish(Outcome &o, const Container &x)
         }
 }
 
+// odeint's steppers of one state type (their other parameters defaulted).
+template <class S>
+using Dopri5 = odeint::runge_kutta_dopri5<S>;
+template <class S>
+using Fehlberg78 = odeint::runge_kutta_fehlberg78<S>;
+
 template <class P>
 State<P> initialState()
 {
@@ -119,12 +125,14 @@ bool adaptiveLoop(Stepper &stepper, System system, StateType &x, const ProblemIn
     return true;
 }
 
-template <class P>
-Outcome solveDopri5(const Setting &s)
+/// An explicit pair under Boost's controlled stepper: runge_kutta_dopri5, or runge_kutta_fehlberg78
+/// (13 stages, order 8 with a 7th-order estimate, no FSAL), the peer of FieldLab's dop853.
+template <class P, template <class> class Method>
+Outcome solveControlled(const Setting &s)
 {
     Outcome o;
     State<P> x = initialState<P>();
-    auto stepper = odeint::make_controlled(s.atol, s.rtol, odeint::runge_kutta_dopri5<State<P>>());
+    auto stepper = odeint::make_controlled(s.atol, s.rtol, Method<State<P>>());
     const bool reached = adaptiveLoop(stepper, CountedRhs<P>{&o.fEvals}, x, P::info(), o);
     finish(o, x);
     o.ok = o.ok && reached;
@@ -155,7 +163,10 @@ std::vector<Contestant> contestantsFor()
     if (!P::info().stiff) {
         list.push_back({"Boost.Odeint", "runge_kutta4", "integrate_n_steps", RunKind::FixedStep, false, solveRk4<P>});
         list.push_back({"Boost.Odeint", "runge_kutta_dopri5", "controlled, try_step loop", RunKind::Adaptive, false,
-                        solveDopri5<P>});
+                        solveControlled<P, Dopri5>});
+        if (P::info().id == ProblemId::Arenstorf)
+            list.push_back({"Boost.Odeint", "runge_kutta_fehlberg78", "controlled, try_step loop", RunKind::Adaptive,
+                            false, solveControlled<P, Fehlberg78>});
     } else {
         list.push_back({"Boost.Odeint", "rosenbrock4", "controlled, try_step loop", RunKind::Stiff, false,
                         solveRosenbrock4<P>});

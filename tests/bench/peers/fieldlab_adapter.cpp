@@ -135,6 +135,9 @@ std::vector<Contestant> contestantsFor()
         add("dopri5", "integrate()", RunKind::Adaptive, [](const Setting &s) { return solveIntegrate<P>(presetOf<P>(), "dopri5", s); });
         add("dopri5", "integrate(), no kernel", RunKind::Adaptive,
             [](const Setting &s) { return solveIntegrate<P>(wrapperOf<P>(), "dopri5", s); });
+        if (info.id == ProblemId::Arenstorf)
+            add("dop853", "integrate()", RunKind::Adaptive,
+                [](const Setting &s) { return solveIntegrate<P>(presetOf<P>(), "dop853", s); });
     } else {
         add("radau5", "integrate()", RunKind::Stiff, [](const Setting &s) { return solveIntegrate<P>(presetOf<P>(), "radau5", s); });
     }

@@ -99,7 +99,7 @@ const ProblemInfo &Arenstorf::info()
         i.rhs = rhs;
         i.jacobian = jacobian;
         i.stepCounts = doublings(4000, 8); // 4000 … 512000 steps
-        i.tolerances = decades(-3, -11, 2);
+        i.tolerances = decades(-3, -12, 2); // to 1e-12: dop853's range
         i.firstStep = 1e-3;
         return i;
     }();

@@ -348,6 +348,49 @@ void printTargets(std::ostream &out, const std::vector<ProblemResults> &all)
         }
     }
 
+    // The 8th-order pair on Arenstorf, 1e-6 … 1e-12 (issue 19): fewer f evals than dopri5 at tight
+    // tolerances, at or below Boost's runge_kutta_fehlberg78 in CPU time at matched error.
+    const ProblemResults *arenstorf = nullptr;
+    for (const ProblemResults &r : all)
+        if (r.problem->name == "arenstorf" && !r.measurements.empty())
+            arenstorf = &r;
+    const auto contestants = arenstorf ? contestantsOf(*arenstorf, RunKind::Adaptive) : std::vector<const Contestant *>{};
+    if (std::any_of(contestants.begin(), contestants.end(), [](const Contestant *c) { return c->method == "dop853"; })) {
+        const Contestant *rkf78 = nullptr, *dopri5 = nullptr;
+        for (const Contestant *c : contestants) {
+            if (c->library == "Boost.Odeint" && c->method == "runge_kutta_fehlberg78")
+                rkf78 = c;
+            if (c->library == "FieldLab" && c->method == "dopri5" && c->path == "integrate()")
+                dopri5 = c;
+        }
+        const auto rkf78Curve = rkf78 ? curveOf(*arenstorf, rkf78) : std::vector<const Measurement *>{};
+        const auto dopri5Curve = dopri5 ? curveOf(*arenstorf, dopri5) : std::vector<const Measurement *>{};
+        out << "\n### dop853 on Arenstorf, atol = rtol = 1e-6 … 1e-12\n\n"
+            << "| tol | dop853 error | f evals | CPU µs | dopri5 error | f evals | rkf78 error | f evals | CPU µs |"
+               " f ÷ dopri5 at its error | f ÷ rkf78 | CPU ÷ rkf78 |\n"
+            << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+        for (int e = 6; e <= 12; ++e) {
+            Setting s;
+            s.rtol = s.atol = std::pow(10.0, -e);
+            const Measurement *d8 = find(all, "arenstorf", "FieldLab", "dop853", "", s);
+            const Measurement *d5 = find(all, "arenstorf", "FieldLab", "dopri5", "integrate()", s);
+            const Measurement *f78 = find(all, "arenstorf", "Boost.Odeint", "runge_kutta_fehlberg78", "", s);
+            if (!ok(d8))
+                continue;
+            const auto atDopri5 = costAt(dopri5Curve, d8->error);
+            const auto atRkf78 = costAt(rkf78Curve, d8->error);
+            out << "| 1e-" << e << " | " << sci(d8->error) << " | " << d8->outcome.fEvals << " | " << micro(d8->cpuSeconds)
+                << " | " << (ok(d5) ? sci(d5->error) : "—") << " | " << (ok(d5) ? std::to_string(d5->outcome.fEvals) : "—")
+                << " | " << (ok(f78) ? sci(f78->error) : "—") << " | "
+                << (ok(f78) ? std::to_string(f78->outcome.fEvals) : "—") << " | " << (ok(f78) ? micro(f78->cpuSeconds) : "—")
+                << " | " << (atDopri5 ? fixed3(double(d8->outcome.fEvals) / atDopri5->fEvals) : "—") << " | "
+                << (atRkf78 ? fixed3(double(d8->outcome.fEvals) / atRkf78->fEvals) : "—") << " | "
+                << (atRkf78 ? fixed3(d8->cpuSeconds / atRkf78->cpuSeconds) : "—") << " |\n";
+        }
+        out << "\nRatios at matched error: the peer's cost interpolated log–log on its own front at dop853's error"
+               " (—: outside the peer's range).\n";
+    }
+
     // 3 and 4. The stiff problems at the issue's tolerances.
     struct Stiff {
         const char *title, *problem;
