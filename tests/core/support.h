@@ -46,6 +46,8 @@ public:
     void evaluate(double t, const Vector &x, Vector &dxdt) const override { m_field.evaluate(t, x, dxdt); }
     bool hasJacobian() const override { return m_field.hasJacobian(); }
     void jacobian(double t, const Vector &x, Matrix &J) const override { m_field.jacobian(t, x, J); }
+    // The orthant too: a preset that keeps x ≥ 0 rejects the steps that leave it, with or without its kernel.
+    bool keepsNonNegative() const override { return m_field.keepsNonNegative(); }
     std::vector<std::string> variableNames() const override { return m_field.variableNames(); }
     std::unique_ptr<System> clone() const override { return std::make_unique<WithoutKernel>(m_field); }
 

@@ -3,7 +3,7 @@
 // the same run bit for bit — samples, counts, status and message — whatever the output asks for:
 // every step (one kernel call a step), frames only (runs of whole steps between frames, one call
 // each), the ends only (one run), backward, and a run that diverges on the way; RK4 fixed, and
-// dopri5 fixed and adaptive (its attempts, rejections and FSAL stages).
+// dopri5 and dop853 fixed and adaptive (their attempts, rejections and FSAL stages).
 
 #include "run_comparison.h"
 #include "support.h"
@@ -81,7 +81,7 @@ private slots:
             ++kernels;
             const QString name = QString::fromStdString(info.name);
             for (const char *output : {"every step", "frames", "clamped frames", "ends"}) {
-                for (const char *method : {"rk4", "dopri5"}) {
+                for (const char *method : {"rk4", "dopri5", "dop853"}) {
                     // h does not divide the span: the last step is clipped to land on t1.
                     QTest::addRow("%s %s, %s", method, info.name.c_str(), output)
                         << name << output << info.t1 / 997.3 << info.t1 << method << false;
@@ -92,11 +92,14 @@ private slots:
                     << name << output << 0.0 << info.t1 << "dopri5" << true;
                 QTest::addRow("dopri5 adaptive %s, %s, backward", info.name.c_str(), output)
                     << name << output << 0.0 << -info.t1 << "dopri5" << true;
+                // dop853's compiled attempt (StepKernel::dop853Step), its FSAL stage in accept().
+                QTest::addRow("dop853 adaptive %s, %s", info.name.c_str(), output)
+                    << name << output << 0.0 << info.t1 << "dop853" << true;
             }
         }
         QVERIFY(kernels >= 9);
         // hλ = −10 per step: RK4's |R| ≈ 291 (dopri5's more), the state overflows on the way.
-        for (const char *method : {"rk4", "dopri5"})
+        for (const char *method : {"rk4", "dopri5", "dop853"})
             for (const char *output : {"every step", "frames", "ends"})
                 QTest::addRow("%s stiff-drift diverging, %s", method, output)
                     << "stiff-drift" << output << 0.01 << 10.0 << method << false;
@@ -131,7 +134,9 @@ private slots:
             QVERIFY(compiled.result.stats.rejected > 0 || compiled.result.status != RunStatus::Ok);
         } else if (stiff) {
             QCOMPARE(compiled.result.status, RunStatus::NonFinite);
-            QVERIFY(std::abs(compiled.result.tEnd) > 0 && std::abs(compiled.result.tEnd) < std::abs(t1));
+            // dop853's 11 stages of growth overflow within its first step on vdpol-testset (hλ ≈ 2000).
+            QVERIFY((std::abs(compiled.result.tEnd) > 0 || method == QLatin1String("dop853")) &&
+                    std::abs(compiled.result.tEnd) < std::abs(t1));
         } else {
             QVERIFY2(compiled.result.status == RunStatus::Ok, msg(QString::fromStdString(compiled.result.message)));
         }

@@ -11,8 +11,8 @@ namespace fieldlab {
 
 namespace {
 
-/// The most stages a compiled pair has (DormandPrince54's 7).
-constexpr int kMaxCompiledStages = 8;
+/// The most stages a compiled pair has (DormandPrince853's 13 with the FSAL one).
+constexpr int kMaxCompiledStages = 16;
 
 /// Whether the next step starts at the instant the FSAL derivative was taken, to rounding: the
 /// loop puts fixed step i + 1 at t0 + (i + 1)·h, the stepper's own sum t + h may differ in the
@@ -95,8 +95,7 @@ ButcherTableau EmbeddedTableau::advancing() const
 EmbeddedRungeKutta::EmbeddedRungeKutta(const MethodInfo &info, const EmbeddedTableau &tableau)
     : ExplicitRungeKutta(info, tableau.method), m_compiled(tableau.compiled), m_fsal(tableau.stages() - 1),
       m_stagesAll(tableau.method.stages()), m_error(addCombination(tableau.e)),
-      m_fsalOnAccept(tableau.e[m_fsal] == 0 && (tableau.e3.size() == 0 || tableau.e3[m_fsal] == 0) &&
-                     tableau.compiled == nullptr)
+      m_fsalOnAccept(tableau.e[m_fsal] == 0 && (tableau.e3.size() == 0 || tableau.e3[m_fsal] == 0))
 {
     if (tableau.e3.size() > 0)
         m_error3 = addCombination(tableau.e3);
@@ -131,7 +130,7 @@ StepCode EmbeddedRungeKutta::step(Evaluator &f, double t, const Vector &x, doubl
         if (err != nullptr)
             err->resize(x.size());
         const bool finite = (kernel->*m_compiled)(t, x.data(), h, k.data(), x1.data(), err ? err->data() : nullptr);
-        f.countEvaluations(finite ? m_fsal : m_fsal - 1);
+        f.countEvaluations(finite && !m_fsalOnAccept ? m_fsal : m_fsal - 1);
         if (!finite)
             return StepCode::NonFinite;
     } else {

@@ -32,6 +32,11 @@ public:
     /// k[6] = f(t + h, x1) and (err not null) err = h Σ eᵢkᵢ. Each k[i] is n doubles. Returns whether
     /// x1 is finite (5 evaluations if not, 6 if so).
     virtual bool dopri5Step(double t, const double *x, double h, double *const *k, double *x1, double *err) const = 0;
+
+    /// One attempt of Dormand–Prince 8(5,3) (DormandPrince853) as dopri5Step, but for its FSAL
+    /// stage: k[1] … k[11], x1 and err = h Σ e5ᵢkᵢ; f(t + h, x1) waits for the step's acceptance
+    /// (11 evaluations).
+    virtual bool dop853Step(double t, const double *x, double h, double *const *k, double *x1, double *err) const = 0;
 };
 
 /// An embedded pair's attempt by a field's compiled steps, as StepKernel::dopri5Step.
@@ -151,8 +156,22 @@ public:
 
     bool dopri5Step(double t, const double *x, double h, double *const *k, double *x1, double *err) const override
     {
-        using P = DormandPrince54;
-        State in, stage{}, ks[P::stages]{}, out{};
+        return pairStep<DormandPrince54, DormandPrince54::stages, &DormandPrince54::e, true>(t, x, h, k, x1, err);
+    }
+
+    bool dop853Step(double t, const double *x, double h, double *const *k, double *x1, double *err) const override
+    {
+        return pairStep<DormandPrince853, DormandPrince853::pairStages, &DormandPrince853::e5, false>(t, x, h, k, x1, err);
+    }
+
+private:
+    /// One attempt of the pair P from its table: the step's S stages (the FSAL one last), error
+    /// weights *E; with fsal, f(t + h, x1) into k[S − 1] once x1 is finite.
+    template <class P, int S, const std::array<double, P::stages> *E, bool fsal>
+    bool pairStep(double t, const double *x, double h, double *const *k, double *x1, double *err) const
+    {
+        constexpr std::size_t all = std::size_t(P::stages);
+        State in, stage{}, ks[all]{}, out{};
         for (int i = 0; i < N; ++i) {
             in[std::size_t(i)] = x[i];
             ks[0][std::size_t(i)] = k[0][i];
@@ -160,39 +179,39 @@ public:
         // x + h Σ wₘ kₘ (or without x) over a row's non-zero terms, a constant of the type: the
         // loops unroll on the coefficients.
         const auto combineRow = [&](auto row, auto withX, double *to) {
-            constexpr WeightTerms<P::stages> terms = decltype(row)::value;
+            constexpr WeightTerms<all> terms = decltype(row)::value;
             const auto weight = [&](int m) { return terms.weight[std::size_t(m)]; };
             const auto from = [&](int m) { return ks[std::size_t(terms.stage[std::size_t(m)])].data(); };
             combineTerms<N, decltype(withX)::value>(in.data(), h, terms.count, weight, from, to, store);
         };
         using WithX = std::true_type;
-        // Stages 1 … 5 from their rows of A.
+        // Stages 1 … S − 2 from their rows of A.
         [&]<std::size_t... I>(std::index_sequence<I...>) {
-            ((combineRow(std::integral_constant<WeightTerms<P::stages>, nonZeroTerms(P::a[I + 1], int(I) + 1)>{},
-                         WithX{}, stage.data()),
+            ((combineRow(std::integral_constant<WeightTerms<all>, nonZeroTerms(P::a[I + 1], int(I) + 1)>{}, WithX{},
+                         stage.data()),
               m_field(t + P::c[I + 1] * h, stage, ks[I + 1])),
              ...);
-        }(std::make_index_sequence<5>{});
+        }(std::make_index_sequence<std::size_t(S - 2)>{});
         // x1 by b, the FSAL stage's row.
-        combineRow(std::integral_constant<WeightTerms<P::stages>, nonZeroTerms(P::a[6], 6)>{}, WithX{}, out.data());
+        combineRow(std::integral_constant<WeightTerms<all>, nonZeroTerms(P::a[S - 1], S - 1)>{}, WithX{}, out.data());
         bool finite = true;
         for (int i = 0; i < N; ++i)
             finite = finite && std::isfinite(out[std::size_t(i)]);
         if (finite) {
-            m_field(t + h, out, ks[6]);
+            if constexpr (fsal)
+                m_field(t + h, out, ks[S - 1]);
             if (err != nullptr)
-                combineRow(std::integral_constant<WeightTerms<P::stages>, nonZeroTerms(P::e, P::stages)>{}, std::false_type{},
-                           err);
+                combineRow(std::integral_constant<WeightTerms<all>, nonZeroTerms(*E, S)>{}, std::false_type{}, err);
         }
+        const int evaluated = finite && fsal ? S : S - 1;
         for (int i = 0; i < N; ++i) {
             x1[i] = out[std::size_t(i)];
-            for (int j = 1; j < (finite ? 7 : 6); ++j)
+            for (int j = 1; j < evaluated; ++j)
                 k[j][i] = ks[j][std::size_t(i)];
         }
         return finite;
     }
 
-private:
     /// Writes v(i), i < N, one by one: the kernels keep their stages in registers.
     static constexpr auto store = [](double *to, auto value) {
         for (int i = 0; i < N; ++i)
