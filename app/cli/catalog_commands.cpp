@@ -110,7 +110,8 @@ int runMethods(const std::vector<std::string> &argList, std::ostream &out, std::
            "are RK4's). symplectic-euler and verlet step X = (x, v): particle scenes, second-order presets,\n"
            "typed fields with \"second_order\": true. Scene files and the window follow the same rule.\n"
            "Implicit methods take --newton full|linearized; rosenbrock23 and rodas4 solve one linear\n"
-           "system a stage (no Newton iteration) and control the step by their embedded estimate.\n";
+           "system a stage (no Newton iteration) and control the step by their embedded estimate.\n"
+           "dop853 is adaptive as dopri5 is; its order-7 dense output costs 3 f on a step that holds a frame.\n";
     return kExitOk;
 }
 

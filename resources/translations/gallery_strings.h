@@ -211,6 +211,18 @@ inline const char *const kGalleryStrings[] = {
     QT_TRANSLATE_NOOP("Gallery", "Press Space and watch the four curves leave y = 1; in the Integrators dock, hover over each Adams run's Steps to see how many of them were its RK4 start. Then set the first AB4's h to 0.03, at its limit 0.3/k."),
     //: 23-adams-start.json: what_to_look_for
     QT_TRANSLATE_NOOP("Gallery", "At RK4's step h = 0.1 (hk = 1), AB4's error is multiplied by −2.53 a step, flipping and growing out of the picture: |y| = 1e17 at t = 5. ABM4 at the same step is stable (−7e-7 at t = 5) and RK4 decays to 5e-22 (the exact e^(−50) is 1.9e-22). AB4 at h = 0.025 decays too, for 209 f evaluations against RK4's 200: one a step instead of four, plus 9 for its three RK4 starting steps. At h = 0.03, exactly its limit 0.3/k, AB4 flips between ±9e-5 for ever: its root −1 neither grows nor decays."),
+    //: 25-arenstorf-dop853.json: title
+    QT_TRANSLATE_NOOP("Gallery", "Arenstorf orbit at 1e-10: the 8th-order pair"),
+    //: 25-arenstorf-dop853.json: description
+    QT_TRANSLATE_NOOP("Gallery", "The Arenstorf orbit again, asked to a tolerance of 1e-10. dop853, Dormand and Prince's 8th-order pair as in Hairer's DOP853, pays 12 evaluations a step where dopri5 pays 6, and still needs fewer in all: its steps are nearly five times longer."),
+    //: 25-arenstorf-dop853.json: what_to_do
+    QT_TRANSLATE_NOOP("Gallery", "Press Space and follow the two craft round the Earth and the Moon; the step markers are on, one dot a step. Compare the two runs' f evals. Then set both tolerances to 1e-6 and compare again."),
+    //: 25-arenstorf-dop853.json: what_to_look_for
+    QT_TRANSLATE_NOOP("Gallery", "dop853 closes the orbit with 3196 f evaluations: 176 accepted and 61 rejected steps of 12 evaluations (11 for a rejected one), and 3 more on each step that holds a frame, for its order-7 dense output. dopri5 takes 841 steps of 6 and 5060 evaluations, 1.6 times as many, and ends farther from its start (1.6e-8 against 5.5e-9). Its dots crowd along the curve while dop853's lie far apart. At 1e-6 the 8th order no longer pays: dopri5 needs 986 evaluations, dop853 1200."),
+    //: 25-arenstorf-dop853.json: marks[0].label
+    QT_TRANSLATE_NOOP("Gallery", "Earth"),
+    //: 25-arenstorf-dop853.json: marks[1].label
+    QT_TRANSLATE_NOOP("Gallery", "Moon"),
 };
 
 } // namespace fieldlab

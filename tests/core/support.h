@@ -64,6 +64,8 @@ public:
     void evaluate(double t, const Vector &x, Vector &dxdt) const override { m_field.evaluate(t, x, dxdt); }
     bool hasJacobian() const override { return m_field.hasJacobian(); }
     void jacobian(double t, const Vector &x, Matrix &J) const override { m_field.jacobian(t, x, J); }
+    // The orthant too: a preset that keeps x ≥ 0 rejects the steps that leave it, with or without its kernel.
+    bool keepsNonNegative() const override { return m_field.keepsNonNegative(); }
     std::vector<std::string> variableNames() const override { return m_field.variableNames(); }
     std::unique_ptr<System> clone() const override { return std::make_unique<WithoutKernel>(m_field); }
 
@@ -82,7 +84,7 @@ inline std::unique_ptr<ExpressionSystem> logisticField()
     return std::make_unique<ExpressionSystem>(def);
 }
 
-/// The global errors at t1 of fixed steps h0, h0/2, … h0/16 against reference, and their
+/// The global errors at t1 of fixed steps h0, h0/2, … h0/2^(count − 1) (h0/16 by default) against reference, and their
 /// least-squares slope in log–log: a method's empirical order. failure: the message of a run that
 /// did not reach t1 (then the rest is partial).
 struct OrderMeasurement {
@@ -92,10 +94,10 @@ struct OrderMeasurement {
 };
 
 inline OrderMeasurement measureOrder(const System &system, const std::string &method, NewtonMode newton, double h0,
-                                     double t1, const Vector &x0, const Vector &reference)
+                                     double t1, const Vector &x0, const Vector &reference, int count = 5)
 {
     OrderMeasurement m;
-    for (int k = 0; k < 5; ++k) {
+    for (int k = 0; k < count; ++k) {
         const double h = h0 / double(1 << k);
         Trajectory trajectory;
         const RunResult result = run(system, fixedDef(method, h, newton), 0, t1, x0, trajectory);

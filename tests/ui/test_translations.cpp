@@ -250,8 +250,8 @@ private slots:
         QVERIFY2(fresh.readAll() == committed.readAll(),
                  "resources/translations/gallery_strings.h differs from the scene files: run scripts/update-translations.sh");
         // Each scene with a title, a description, what to do and what to look for, and Arenstorf's
-        // two marks (the Earth and the Moon).
-        QCOMPARE(int(std::size(kGalleryStrings)), 4 * galleryFileCount() + 2);
+        // two marks (the Earth and the Moon) in lessons 10 and 25.
+        QCOMPARE(int(std::size(kGalleryStrings)), 4 * galleryFileCount() + 2 * 2);
     }
 
     void presetListMatchesCatalogue()
