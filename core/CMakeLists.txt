@@ -83,7 +83,8 @@ fieldlab_core_library(analysis
 fieldlab_core_library(scene
   SOURCES scene.cpp scene_file.cpp field_codec.cpp particles_codec.cpp integrator_codec.cpp
           scene_solver.cpp particle_system.cpp invariant.cpp output_file.cpp phase_portrait.cpp
-          scene_solution.cpp integrator_style.cpp ballistic_flight.cpp
+          scene_solution.cpp integrator_style.cpp ballistic_flight.cpp xpp_expression.cpp xpp_import.cpp
+          xpp_export.cpp
   PUBLIC fieldlab::fields fieldlab::integrate fieldlab::analysis
   PRIVATE nlohmann_json::nlohmann_json)
 

@@ -9,6 +9,7 @@ add_library(fieldlab_cli_lib STATIC
   bench_command.cpp
   offscreen_application.cpp
   analyze_command.cpp
+  xpp_commands.cpp
   cli.cpp
   terminal_text.cpp
 )

@@ -20,7 +20,9 @@ const char *kUsage =
     "  render    draw a scene to PNG, SVG or PDF, as the window shows it\n"
     "  demo      the course's first lessons, as tables\n"
     "  bench     work against precision: each method swept over h or the tolerance, errors and costs\n"
-    "  analyze   the phase plane: equilibria, nullclines, closed orbits and their periods\n\n"
+    "  analyze   the phase plane: equilibria, nullclines, closed orbits and their periods\n"
+    "  import    read an XPPAUT .ode file into a scene\n"
+    "  export-ode  write a scene as an XPPAUT .ode file\n\n"
     "'fieldlab-cli COMMAND --help' describes a command's options; 'fieldlab-cli --version' prints\n"
     "the version.\n";
 
@@ -55,6 +57,10 @@ int dispatch(const std::string &command, const std::vector<std::string> &rest, s
             return runBench(rest, out, err);
         if (command == "analyze")
             return runAnalyze(rest, out, err);
+        if (command == "import")
+            return runImport(rest, out, err);
+        if (command == "export-ode")
+            return runExportOde(rest, out, err);
         err << "fieldlab-cli: unknown command '" << command << "'\n\n" << kUsage;
         return kExitUsage;
     } catch (const UsageError &e) {

@@ -22,6 +22,8 @@ int runRender(const std::vector<std::string> &args, std::ostream &out, std::ostr
 int runDemo(const std::vector<std::string> &args, std::ostream &out, std::ostream &err);
 int runBench(const std::vector<std::string> &args, std::ostream &out, std::ostream &err);
 int runAnalyze(const std::vector<std::string> &args, std::ostream &out, std::ostream &err);
+int runImport(const std::vector<std::string> &args, std::ostream &out, std::ostream &err);
+int runExportOde(const std::vector<std::string> &args, std::ostream &out, std::ostream &err);
 
 /// Dispatches argv[1] to its command; `--help`, unknown commands and usage errors are handled here.
 int runCli(const std::vector<std::string> &argv, std::ostream &out, std::ostream &err);

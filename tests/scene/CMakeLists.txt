@@ -23,3 +23,6 @@ fieldlab_add_qtest(test_scene_runs SOURCES test_scene_runs.cpp)
 target_compile_definitions(test_scene_runs PRIVATE FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")
 
 fieldlab_add_qtest(test_integrator_style SOURCES test_integrator_style.cpp)
+
+fieldlab_add_qtest(test_xpp_import SOURCES test_xpp_import.cpp scene_compare.h)
+target_compile_definitions(test_xpp_import PRIVATE FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")

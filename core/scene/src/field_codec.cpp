@@ -41,14 +41,6 @@ void writePreset(const PresetFieldDef &def, OJson &j)
     j["parameters"] = OJson(def.parameters);
 }
 
-/// A number as the shortest text that reads back as it (1, 0.1, 1e-300).
-std::string shortest(double value)
-{
-    char buffer[32];
-    const auto end = std::to_chars(buffer, buffer + sizeof buffer, value).ptr;
-    return std::string(buffer, end);
-}
-
 /// "ranges": {"k": [0, 10]}, the sliders of some parameters. Each must be a parameter's, finite,
 /// min below max, and hold the parameter's value: a value outside is refused, not clamped, since
 /// a file saying both is wrong in one of them and only its writer knows which.

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <charconv>
 #include <array>
 #include <cmath>
 #include <initializer_list>
@@ -36,6 +37,14 @@ inline std::string typeName(const Json &v)
     case Json::value_t::discarded: return "nothing";
     default: return "a number";
     }
+}
+
+/// A number as the shortest text that reads back as it (1, 0.1, 1e-300).
+inline std::string shortest(double value)
+{
+    char buffer[32];
+    const auto end = std::to_chars(buffer, buffer + sizeof buffer, value).ptr;
+    return std::string(buffer, end);
 }
 
 inline std::string join(const std::string &path, const std::string &key) { return path.empty() ? key : path + "." + key; }

@@ -460,7 +460,7 @@ std::string serializeScene(const Scene &scene)
     return doc.dump(2) + "\n";
 }
 
-Scene loadSceneFile(const std::string &fileName, const SceneLimits &limits)
+std::string readInputFile(const std::string &fileName, std::size_t maxBytes)
 {
     namespace fs = std::filesystem;
     std::error_code ec;
@@ -474,19 +474,24 @@ Scene loadSceneFile(const std::string &fileName, const SceneLimits &limits)
     if (!fs::is_regular_file(status))
         throw SceneError("", "cannot open '" + fileName + "': not a regular file");
     const auto size = fs::file_size(fileName, ec);
-    if (!ec && size > limits.fileBytes)
+    if (!ec && size > maxBytes)
         throw SceneError("", "'" + fileName + "' is " + std::to_string(size) + " bytes (at most " +
-                                 std::to_string(limits.fileBytes) + ")");
+                                 std::to_string(maxBytes) + ")");
     std::ifstream in(fileName, std::ios::binary);
     if (!in)
         throw SceneError("", "cannot read '" + fileName + "': permission denied or unreadable");
     std::string text;
-    text.resize(limits.fileBytes + 1);
+    text.resize(maxBytes + 1);
     in.read(text.data(), std::streamsize(text.size()));
     text.resize(std::size_t(in.gcount()));
     if (in.bad())
         throw SceneError("", "cannot read '" + fileName + "'");
-    return parseScene(text, limits);
+    return text;
+}
+
+Scene loadSceneFile(const std::string &fileName, const SceneLimits &limits)
+{
+    return parseScene(readInputFile(fileName, limits.fileBytes), limits);
 }
 
 void saveSceneFile(const std::string &fileName, const Scene &scene)

@@ -43,6 +43,10 @@ Scene parseScene(const std::string &text, const SceneLimits &limits = {});
 /// The scene as JSON text (pretty-printed, keys in the documented order).
 std::string serializeScene(const Scene &scene);
 
+/// The bytes of an input file: a regular file of at most maxBytes. Throws SceneError with path ""
+/// saying why not (missing, a directory, not a regular file, too large, unreadable).
+std::string readInputFile(const std::string &fileName, std::size_t maxBytes);
+
 /// Reads and parses a file. Throws SceneError with path "" for I/O problems (missing, a directory,
 /// unreadable, too large).
 Scene loadSceneFile(const std::string &fileName, const SceneLimits &limits = {});
