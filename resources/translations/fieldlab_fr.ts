@@ -1674,6 +1674,14 @@ en (%2)</translation>
         <translation>Scènes FieldLab (*.json)</translation>
     </message>
     <message>
+        <source>FieldLab scenes and XPPAUT files (*.json *.ode);;FieldLab scenes (*.json);;XPPAUT files (*.ode)</source>
+        <translation>Scènes FieldLab et fichiers XPPAUT (*.json *.ode);;Scènes FieldLab (*.json);;Fichiers XPPAUT (*.ode)</translation>
+    </message>
+    <message>
+        <source>Imported %1 from XPPAUT: save it as a scene to keep it. %2</source>
+        <translation>%1 importé depuis XPPAUT&#xa0;: enregistrez-le comme scène pour le garder. %2</translation>
+    </message>
+    <message>
         <source>%1 no longer exists; it was removed from the recent scenes.</source>
         <translation>%1 n&apos;existe plus&#xa0;; elle a été retirée des scènes récentes.</translation>
     </message>

@@ -18,3 +18,8 @@ add_dependencies(test_cli_bad_input fieldlab-cli)
 fieldlab_add_qtest(test_cli_hostile SOURCES test_cli_hostile.cpp LIBS fieldlab_cli_lib)
 target_compile_definitions(test_cli_hostile PRIVATE FIELDLAB_CLI_PATH="$<TARGET_FILE:fieldlab-cli>")
 add_dependencies(test_cli_hostile fieldlab-cli)
+
+# XPPAUT's .ode files: import and export-ode.
+fieldlab_add_qtest(test_cli_xpp SOURCES test_cli_xpp.cpp)
+target_compile_definitions(test_cli_xpp PRIVATE FIELDLAB_CLI_PATH="$<TARGET_FILE:fieldlab-cli>")
+add_dependencies(test_cli_xpp fieldlab-cli)

@@ -101,8 +101,9 @@ private slots:
         QTest::addColumn<QStringList>("args");
         QTest::addColumn<QString>("expected");
         const QList<Block> blocks = blocksWithInfo(QStringLiteral("text fieldlab-cli "));
-        // --help, and solve, render, bench, analyze, check, methods, presets and demo --help.
-        QCOMPARE(blocks.size(), 9);
+        // --help, and solve, render, bench, analyze, check, methods, presets, demo, import and
+        // export-ode --help.
+        QCOMPARE(blocks.size(), 11);
         for (const Block &b : blocks) {
             const QStringList args = b.info.mid(QStringLiteral("text fieldlab-cli ").size()).split(QLatin1Char(' '));
             QTest::newRow(qPrintable(b.info.mid(5))) << args << b.text;

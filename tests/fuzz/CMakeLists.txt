@@ -13,6 +13,7 @@ endfunction()
 
 fieldlab_add_fuzzer(fuzz_expression fuzz_expression.cpp)
 fieldlab_add_fuzzer(fuzz_scene fuzz_scene.cpp)
+fieldlab_add_fuzzer(fuzz_xpp fuzz_xpp.cpp)
 # The CLI's parsers without the commands that draw (no Qt): arguments and problem options only.
 fieldlab_add_fuzzer(fuzz_cli_arguments fuzz_cli_arguments.cpp
                     ${PROJECT_SOURCE_DIR}/app/cli/arguments.cpp

@@ -3,24 +3,16 @@
 // the file's bounds. An accepted scene must write back to text that loads again, must build its
 // field, and its first integrator must run a few steps from its first seed.
 
-#include "fieldlab/integrator.h"
+#include "fuzz_run.h"
+
 #include "fieldlab/scene.h"
 #include "fieldlab/scene_file.h"
 
-#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <string>
 
 using namespace fieldlab;
-
-namespace {
-
-struct NullObserver final : Observer {
-    void onSample(double, const Vector &) override {}
-};
-
-} // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {
@@ -45,13 +37,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
     for (const auto &x : states)
         if (int(x.size()) != system->dimension())
             __builtin_trap(); // parseScene checks every seed's dimension
-    InitialValueProblem ivp;
-    ivp.t0 = scene.time.t0;
-    ivp.t1 = scene.time.t1;
-    ivp.x0 = Eigen::Map<const Vector>(states.front().data(), Eigen::Index(states.front().size()));
-    SolverDef def = scene.integrators.front().solver;
-    def.maxSteps = std::min<std::int64_t>(def.maxSteps, 50);
-    NullObserver observer;
-    (void)integrate(*system, def, ivp, {}, observer);
+    fuzz::runAFewSteps(*system, scene, states.front());
     return 0;
 }

@@ -10,7 +10,7 @@ seconds=${2:-${FIELDLAB_FUZZ_SECONDS:-60}}
 work="$build/fuzz-run"
 rm -rf "$work"
 mkdir -p "$work" "$build/fuzz-artifacts"
-targets=(expression scene cli_arguments)
+targets=(expression scene cli_arguments xpp)
 # The targets run side by side, each for long enough to get about SECONDS of processor time:
 # SECONDS × targets ÷ cores of wall time when there are fewer cores than targets.
 cores=$(nproc)

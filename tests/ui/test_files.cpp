@@ -231,6 +231,31 @@ private slots:
         QCOMPARE(second->scene().integrators.size(), resourceScene(kVanDerPol).integrators.size() + 1);
     }
 
+    /// An XPPAUT file is imported: its scene has no file, so Save asks where (never over the .ode),
+    /// and a refused one says its line.
+    void openAnXppFile()
+    {
+        const QString ode = path(QStringLiteral("vdp.ode")), bad = path(QStringLiteral("bad.ode"));
+        QFile file(ode);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write("x'=y\ny'=mu*(1-x^2)*y-x\npar mu=2\ninit x=1\n@ total=10, dt=0.01, nplot=1\n");
+        file.close();
+        QFile refused(bad);
+        QVERIFY(refused.open(QIODevice::WriteOnly));
+        refused.write("x'=y\nwiener w\n");
+        refused.close();
+        QVERIFY(m_window->openScene(ode));
+        const auto *field = std::get_if<ExpressionDef>(&m_window->scene().field);
+        QVERIFY(field != nullptr);
+        QCOMPARE(field->rhs.at(1), std::string("mu*(1-x^2)*y-x"));
+        QCOMPARE(field->parameters.at("mu"), 2.0);
+        QCOMPARE(m_window->document()->filePath(), QString());
+        QString error;
+        QVERIFY(!m_window->openScene(bad, &error));
+        QVERIFY2(error.contains(QStringLiteral("line 2: wiener")), qPrintable(error));
+        QCOMPARE(field->rhs.at(1), std::string("mu*(1-x^2)*y-x")); // the imported scene stays
+    }
+
     void saveWithoutAFileIsSaveAs_data()
     {
         QTest::addColumn<bool>("fresh");

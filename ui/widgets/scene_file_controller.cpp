@@ -8,6 +8,7 @@
 #include "render/gallery_text.h"
 
 #include "fieldlab/scene_file.h"
+#include "fieldlab/xpp_file.h"
 
 #include <QDir>
 #include <QFile>
@@ -69,8 +70,17 @@ bool SceneFileController::openScene(const QString &path, QString *error)
 bool SceneFileController::loadScene(const QString &path, QString *error)
 {
     Scene scene;
+    // An XPPAUT file is imported, not opened: the scene has no file of its own, so Save asks where
+    // to write it and the .ode is never written over.
+    const bool xpp = path.endsWith(QLatin1String(".ode"), Qt::CaseInsensitive);
+    QStringList notes;
     try {
-        if (path.startsWith(QLatin1Char(':'))) {
+        if (xpp) {
+            const XppImport imported = loadXppFile(path.toStdString());
+            scene = imported.scene;
+            for (const std::string &note : imported.notes)
+                notes << QString::fromStdString(note);
+        } else if (path.startsWith(QLatin1Char(':'))) {
             QFile file(path);
             if (!file.open(QIODevice::ReadOnly))
                 throw SceneError("", "cannot open " + path.toStdString());
@@ -86,9 +96,13 @@ bool SceneFileController::loadScene(const QString &path, QString *error)
             *error = message;
         return false;
     }
-    m_document->adopt(scene, path.startsWith(QLatin1Char(':')) ? QString() : QFileInfo(path).absoluteFilePath());
+    m_document->adopt(scene, path.startsWith(QLatin1Char(':')) || xpp ? QString() : QFileInfo(path).absoluteFilePath());
     m_galleryIndex = int(galleryPaths().indexOf(path)); // Page Down goes on from a lesson
     emit sceneOpened();
+    if (xpp)
+        emit statusMessage(tr("Imported %1 from XPPAUT: save it as a scene to keep it. %2")
+                               .arg(QDir::toNativeSeparators(path), notes.join(QStringLiteral("; "))),
+                           15000);
     return true;
 }
 
@@ -191,7 +205,9 @@ void SceneFileController::openFileDialog()
 {
     if (!confirmDiscardChanges())
         return;
-    const QString path = chooseFile(QFileDialog::AcceptOpen, tr("Open Scene"), tr("FieldLab scenes (*.json)"));
+    const QString path = chooseFile(QFileDialog::AcceptOpen, tr("Open Scene"),
+                                    tr("FieldLab scenes and XPPAUT files (*.json *.ode);;FieldLab scenes (*.json);;"
+                                       "XPPAUT files (*.ode)"));
     if (!path.isEmpty())
         openOrWarn(path);
 }
