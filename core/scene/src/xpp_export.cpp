@@ -8,6 +8,7 @@
 #include "fieldlab/xpp_file.h"
 
 #include <cmath>
+#include <functional>
 #include <set>
 #include <stdexcept>
 
@@ -71,6 +72,47 @@ void pairs(std::string &out, const char *keyword, const std::vector<std::pair<st
             out += (k == i ? " " : ", ") + items[k].first + "=" + items[k].second;
         out += "\n";
     }
+}
+
+/// Whether text imports to the scene whose JSON is json.
+bool importsTo(const std::string &text, const std::string &json)
+{
+    try {
+        return serializeScene(importXpp(text).scene) == json;
+    } catch (const XppError &) {
+        return false;
+    }
+}
+
+/// The comment's keys less those the .ode lines already say (a default, or what @ gives), found
+/// by leaving each out in turn and keeping it out where the scene still comes back the same: the
+/// file then carries what XPPAUT cannot say and no more. The title always stays (an import would
+/// name the scene after its file).
+std::string fewestKeys(Json keys, const std::function<std::string(const Json &)> &text, const std::string &json)
+{
+    if (!importsTo(text(keys), json))
+        return text(keys); // not expected: the full comment is exact; written as it is
+    const auto prune = [&](Json &object, const std::function<Json &(Json &)> &at) {
+        std::vector<std::string> names;
+        for (const auto &item : object.items())
+            names.push_back(item.key());
+        for (const std::string &name : names) {
+            if (&object == &keys && name == "title")
+                continue;
+            Json trial = keys;
+            at(trial).erase(name);
+            if (importsTo(text(trial), json))
+                at(keys).erase(name);
+        }
+    };
+    for (const char *nested : {"integrator", "time", "view", "field"})
+        if (keys.contains(nested) && keys[nested].is_object())
+            prune(keys[nested], [nested](Json &k) -> Json & { return k[nested]; });
+    for (const char *nested : {"integrator", "time", "view", "field"})
+        if (keys.contains(nested) && keys[nested].empty())
+            keys.erase(nested);
+    prune(keys, [](Json &k) -> Json & { return k; });
+    return text(keys);
 }
 
 } // namespace
@@ -191,8 +233,13 @@ std::string exportXpp(const Scene &scene)
     xpp::pairs(body, "@", view);
 
     // One line: JSON escapes every control character, so the comment cannot end early.
-    out += "# fieldlab-scene: " + extras.dump(-1, ' ', false, Json::error_handler_t::replace) + "\n";
-    return out + body + "done\n";
+    const auto text = [&](const Json &keys) {
+        return out + "# fieldlab-scene: " + keys.dump(-1, ' ', false, Json::error_handler_t::replace) + "\n" + body +
+               "done\n";
+    };
+    Scene typed = scene; // what the file reads back as: a preset as its formulas
+    typed.field = field;
+    return xpp::fewestKeys(extras, text, serializeScene(typed));
 }
 
 } // namespace fieldlab
