@@ -55,7 +55,7 @@ private slots:
         QTest::addColumn<QString>("json");
         const QString common = quoted("{'fieldlab': 1, 'title': 't', ");
         QTest::newRow("van der pol")
-            << "# Van der Pol\nx'=y\ny'=mu*(1-x^2)*y-x\npar mu=1\ninit x=2, y=0\n@ total=20, dt=0.01\ndone\n"
+            << "# Van der Pol\nx'=y\ny'=mu*(1-x^2)*y-x\npar mu=1\ninit x=2, y=0\n@ total=20, dt=.01\ndone\n"
             << common + quoted("'field': {'kind': 'expression', 'rhs': ['y', 'mu*(1-x^2)*y-x'], 'parameters': {'mu': 1}},"
                              " 'seeds': [[2, 0]], 'time': {'t0': 0, 't1': 20, 'frame': 0.01},"
                              " 'integrators': [{'method': 'rk4', 'h': 0.01}]}");
@@ -96,7 +96,7 @@ private slots:
                 " 'parameters': {'unused': 1}}, 'seeds': [[1, 0]], 'time': {'t1': 12, 'frame': 0.01},"
                 " 'integrators': [{'method': 'rk4', 'h': 0.01}]}");
         QTest::newRow("number, case and comments")
-            << "# a comment\n\" a note XPPAUT shows\nNUMBER g=9.81, L=2\nTheta'=Omega\nomega'=-G/l*SIN(theta)\n"
+            << "# a comment\n\" a note XPPAUT shows\nNUMBER g=9.81, L=2  # gravity, length\nTheta'=Omega # the angle\nomega'=-G/l*SIN(theta)\n"
                "INIT theta=1.2\n@ TOTAL=6 DT=0.005 METH=euler\nDONE\nthis line is after done\n"
             << common + quoted("'field': {'kind': 'expression', 'variables': ['Theta', 'omega'],"
                 " 'rhs': ['omega', '-g/L*sin(Theta)'], 'parameters': {'g': 9.81, 'L': 2}}, 'seeds': [[1.2, 0]],"

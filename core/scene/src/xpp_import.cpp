@@ -260,7 +260,7 @@ private:
 
     void statement(const Line &line)
     {
-        const std::string &s = line.text;
+        std::string s = line.text;
         const int n = line.number;
         if (s.empty() || s[0] == '"')
             return;
@@ -280,6 +280,7 @@ private:
                 throw XppError(n, "int{…} is an integral over the past: a Volterra equation, not an ordinary "
                                   "differential equation");
         }
+        s = trim(s.substr(0, s.find('#'))); // a comment after a statement
         if (s[0] == '@') {
             options(s.substr(1), n);
             return;
