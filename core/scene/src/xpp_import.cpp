@@ -206,7 +206,7 @@ bool isDisplayOption(const std::string &key)
         "epsu", "delay", "sos", "poimap", "poivar", "poipln", "poisgn", "poistop", "simplot", "fold",
         "rangeover", "rangestep", "rangelow", "rangehigh", "rangereset", "rangeoldic", "range", "tor_per",
         "ploteq", "dfgrid", "dfdraw", "ncdraw", "colormap", "mwcolor", "dwcolor", "forecolor", "backcolor",
-        "bell", "maxstor_", "noout", "transient", "ic", "iwcolor", "ncline", "method_"};
+        "noout", "transient", "ic", "iwcolor", "ncline"};
     return keys.count(key) != 0;
 }
 
