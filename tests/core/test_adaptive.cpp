@@ -7,6 +7,7 @@
 #include "method_theory.h"
 
 #include "fieldlab/evaluator.h"
+#include "fieldlab/method_registry.h"
 
 #include <QDebug>
 #include <QTest>
@@ -266,9 +267,12 @@ private slots:
             QVERIFY2(theory != nullptr, qPrintable(QString::fromStdString(info.name + ": no row in method_theory.h")));
             const double p = theory->order;
             const bool doubling = !theory->embedded;
-            // An embedded pair: h ∝ tol^{1/(q+1)} for its estimate of order q, global ∝ h^p: 1 for
-            // bs23, dopri5, rodas4 (p = q + 1); 2/3 for rosenbrock23, which advances with its lower order.
-            const double slope = info.name == "radau5" ? 5.0 / 6.0 : doubling ? p / (p + 1) : p / (info.errorOrder + 1);
+            // An embedded pair: h ∝ tol^α for its controller's exponent α (1/(q+1) for an estimate of
+            // order q), global ∝ h^p: 1 for bs23, dopri5, rodas4 (p = q + 1) and dop853 (its combined
+            // estimate is O(h⁸), α = 1/8); 2/3 for rosenbrock23, which advances with its lower order.
+            const double exponent = findMethodEntry(info.name)->controller.exponent;
+            const double alpha = exponent > 0 ? exponent : 1.0 / (info.errorOrder + 1);
+            const double slope = info.name == "radau5" ? 5.0 / 6.0 : doubling ? p / (p + 1) : p * alpha;
             const QString row = QString::fromStdString(info.name) + (doubling ? QStringLiteral(" (step doubling)") : QString());
             QTest::newRow(qPrintable(row)) << QString::fromStdString(info.name) << slope << (p == 1 ? 1e-6 : 1e-9);
         }

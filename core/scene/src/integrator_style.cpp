@@ -11,7 +11,7 @@ namespace {
 
 // Chosen so that the methods a lesson races against each other differ most (Euler against RK4,
 // the implicit methods and the adaptive pairs), Okabe & Ito's set for the common ones.
-constexpr std::array<std::pair<std::string_view, std::string_view>, 17> kMethodColors{{
+constexpr std::array<std::pair<std::string_view, std::string_view>, 19> kMethodColors{{
     {"euler", "#d55e00"},              // vermillion (Okabe–Ito)
     {"rk4", "#0072b2"},                // blue (Okabe–Ito)
     {"implicit-euler", "#009e73"},     // bluish green (Okabe–Ito)
@@ -29,6 +29,8 @@ constexpr std::array<std::pair<std::string_view, std::string_view>, 17> kMethodC
     {"ab4", "#88ccee"},                // cyan (Tol muted)
     {"abm4", "#661100"},               // brown (Tol's dark set)
     {"dop853", "#004488"},             // dark blue (Tol high contrast), beside dopri5's purple
+    {"rosenbrock23", "#997700"},       // mustard (Tol medium contrast)
+    {"rodas4", "#994455"},             // dark red (Tol medium contrast), beside radau5's sky blue
 }};
 
 // For a method the table does not name yet: still its own colour in every scene.
