@@ -43,6 +43,7 @@ fieldlab_core_library(methods
   SOURCES explicit_rk.cpp embedded_rk.cpp step_doubling.cpp implicit_one_stage.cpp radau5.cpp
           reduced_implicit.cpp method_registry.cpp methods.cpp stability_function.cpp geometric.cpp
           gauss_legendre.cpp adams.cpp
+          multistep.cpp
   PUBLIC fieldlab::ode)
 # The small-state kernels of explicit_rk.cpp (n ≤ 4) are scalar loops on purpose: the field writes a
 # stage component by component, and a vectorised read of it as one packet stalls on store

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <optional>
 #include <ostream>
@@ -20,6 +21,22 @@ const std::vector<OptionSpec> kCatalogSpecs = {
     {"help", "", "this help"},
 };
 
+/// A variable-order method's stability, order by order as computed in the registry: the A(α)
+/// angles where some order is stiffly stable (bdf), the real-axis limits otherwise (adams).
+std::string orderStability(const MethodInfo &m)
+{
+    const bool angles = m.orderAlphaDegrees.back() > 0; // every order stiffly stable
+    std::string s = angles ? "A(α), α = " : "real axis hλ ≥ −";
+    char buffer[32];
+    for (std::size_t i = 0; i < m.orderAlphaDegrees.size(); ++i) {
+        const double v = angles ? m.orderAlphaDegrees[i] : m.orderRealLimits[i];
+        std::snprintf(buffer, sizeof buffer, angles ? "%.4g" : "%.3g", v);
+        s += (i > 0 ? (angles ? ", " : ", −") : "") + std::string(std::isinf(v) ? "∞" : buffer);
+    }
+    return s + (angles ? "° (orders " : " (orders ") + std::to_string(m.minOrder) + "–" + std::to_string(m.order) +
+           ")";
+}
+
 std::string stability(const MethodInfo &m)
 {
     std::string s;
@@ -31,6 +48,8 @@ std::string stability(const MethodInfo &m)
         s += s.empty() ? "symplectic" : ", symplectic";
     if (m.secondOrder)
         return "symplectic if a = a(x); oscillator hω < 2"; // no R(z): a method of x'' = a(x)
+    if (m.minOrder > 0)
+        return orderStability(m);
     if (!m.implicit) {
         char buffer[64];
         std::snprintf(buffer, sizeof buffer, "real axis hλ ≥ −%.4g", m.realStabilityLimit);
@@ -39,6 +58,15 @@ std::string stability(const MethodInfo &m)
             s += ", " + std::to_string(m.multistepSteps) + "-step, RK4 start";
     }
     return s;
+}
+
+/// ∞ has no JSON spelling: null where the whole negative axis is stable.
+nlohmann::json finiteOrNull(const std::vector<double> &values)
+{
+    nlohmann::json a = nlohmann::json::array();
+    for (double v : values)
+        a.push_back(std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr));
+    return a;
 }
 
 std::string pad(std::string s, std::size_t width)
@@ -89,6 +117,9 @@ int runMethods(const std::vector<std::string> &argList, std::ostream &out, std::
                             {"adaptive_only", m.adaptiveOnly}, {"adaptive_by_default", adaptiveByDefault(m)},
                             {"fixed_only", m.fixedOnly}, {"second_order", m.secondOrder},
                             {"multistep_steps", m.multistepSteps},
+                            {"min_order", m.minOrder},
+                            {"order_alpha_degrees", m.orderAlphaDegrees},
+                            {"order_real_stability_limits", finiteOrNull(m.orderRealLimits)},
                             {"real_stability_limit", m.implicit || m.secondOrder ? nlohmann::json(nullptr)
                                                                                  : nlohmann::json(m.realStabilityLimit)},
                             {"stability", stability(m)}});
@@ -98,16 +129,22 @@ int runMethods(const std::vector<std::string> &argList, std::ostream &out, std::
     out << pad("method", 20) << pad("order", 7) << pad("estimate", 10) << pad("stages", 8) << pad("f/step", 8)
         << pad("kind", 10) << "stability\n";
     for (const MethodInfo &m : methodCatalog()) {
-        out << pad(m.name, 20) << pad(std::to_string(m.order), 7)
-            << pad(m.errorOrder > 0 ? "order " + std::to_string(m.errorOrder) : m.fixedOnly ? "none" : "doubling", 10)
-            << pad(std::to_string(m.stages), 8)
-            << pad(std::to_string(m.evalsPerStep) + (m.implicit ? "/it" : "") + (m.fsal ? " fsal" : ""), 8)
+        const std::string order = m.minOrder > 0 ? std::to_string(m.minOrder) + "–" + std::to_string(m.order)
+                                                 : std::to_string(m.order);
+        const std::string estimate = m.minOrder > 0      ? "q, q ± 1"
+                                     : m.errorOrder > 0 ? "order " + std::to_string(m.errorOrder)
+                                     : m.fixedOnly      ? "none"
+                                                        : "doubling";
+        out << pad(m.name, 20) << pad(order, 7) << pad(estimate, 10) << pad(std::to_string(m.stages), 8)
+            << pad(std::to_string(m.evalsPerStep) + (m.implicit || m.minOrder > 0 ? "/it" : "") + (m.fsal ? " fsal" : ""), 8)
             << pad(m.implicit ? "implicit" : "explicit", 10) << stability(m) << "\n";
     }
     out << "\nbs23, dopri5 and radau5 control the step by their embedded estimate unless told --fixed (radau5\n"
            "has no fixed-step mode); the others run at a fixed --h unless told --adaptive (step doubling);\n"
            "ab4 and abm4 have no adaptive mode (their first 3 steps, and 3 after an event or a change of h,\n"
-           "are RK4's). symplectic-euler and verlet step X = (x, v): particle scenes, second-order presets,\n"
+           "are RK4's). bdf and adams choose their step and order (Nordsieck history, order 1 at the start\n"
+           "and after an event; bdf's Newton per iteration, adams' fixed-point corrector needs no Jacobian).\n"
+           "symplectic-euler and verlet step X = (x, v): particle scenes, second-order presets,\n"
            "typed fields with \"second_order\": true. Scene files and the window follow the same rule.\n"
            "Implicit methods take --newton full|linearized.\n";
     return kExitOk;

@@ -59,6 +59,10 @@ nlohmann::json statsJson(const RunStats &stats)
                         {"wall_seconds", stats.wallSeconds}};
     if (stats.starterSteps > 0) // a multistep method: the steps its RK4 starter took (of accepted)
         j["starter_steps"] = stats.starterSteps;
+    if (stats.restarts > 0) { // a variable-order method (bdf, adams): its order changes and restarts at order 1
+        j["order_changes"] = stats.orderChanges;
+        j["restarts"] = stats.restarts;
+    }
     return j;
 }
 

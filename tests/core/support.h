@@ -4,6 +4,7 @@
 
 #include "fieldlab/expression_system.h"
 #include "fieldlab/methods.h"
+#include "fieldlab/particle_system.h"
 #include "fieldlab/presets.h"
 
 #include "run_support.h"
@@ -21,6 +22,20 @@ inline Vector presetX0(const std::string &name)
     for (std::size_t i = 0; i < info->x0.size(); ++i)
         v[Eigen::Index(i)] = info->x0[i];
     return v;
+}
+
+/// A ball dropped from 1 m at rest, under gravity, onto a floor of restitution 0.8: bounces at
+/// t = √(2/g) and every 2·0.8ᵏ·√(2/g) after (the multistep methods' restart at an event).
+inline ParticlesDef droppedBall()
+{
+    ParticlesDef def;
+    ParticleDef ball;
+    ball.x = {0, 1};
+    def.particles = {ball};
+    GroundDef ground;
+    ground.restitution = 0.8;
+    def.effects = {GravityDef{}, ground};
+    return def;
 }
 
 /// A field with its Jacobian hidden, so that the Evaluator differences it: how a drawn field, or a

@@ -262,8 +262,13 @@ private slots:
             QVERIFY2(theory != nullptr, qPrintable(QString::fromStdString(info.name + ": no row in method_theory.h")));
             const double p = theory->order;
             const bool doubling = !theory->embedded;
-            const double slope = info.name == "radau5" ? 5.0 / 6.0 : doubling ? p / (p + 1) : 1.0;
-            const QString row = QString::fromStdString(info.name) + (doubling ? QStringLiteral(" (step doubling)") : QString());
+            // bdf, adams: a local error per step of the current order, h ∝ tol^{1/(q+1)}, N ∝ tol^{−1/(q+1)}
+            // (CVODE's error-per-step test) → global ∝ tol^{q/(q+1)} at order q, near 1 as q rises.
+            const bool variableOrder = info.minOrder > 0;
+            const double slope = info.name == "radau5" ? 5.0 / 6.0 : variableOrder ? 0.9 : doubling ? p / (p + 1) : 1.0;
+            const QString row = QString::fromStdString(info.name) +
+                                (variableOrder ? QStringLiteral(" (variable order)")
+                                               : doubling ? QStringLiteral(" (step doubling)") : QString());
             QTest::newRow(qPrintable(row)) << QString::fromStdString(info.name) << slope << (p == 1 ? 1e-6 : 1e-9);
         }
     }

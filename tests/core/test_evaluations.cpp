@@ -57,7 +57,8 @@ private slots:
         QTest::addColumn<int>("once"); // FSAL: the first step's k1 is not shared with anything
         QTest::addColumn<int>("steps");
         // Every explicit method of the catalogue, its counts from method_theory.h.
-        for (const std::string &m : testing::catalogMethods([](const MethodInfo &i) { return !i.implicit; })) {
+        // (Not adams: its fixed-point corrector iterates a varying number of times a step.)
+        for (const std::string &m : testing::catalogMethods([](const MethodInfo &i) { return !i.implicit && i.minOrder == 0; })) {
             const testing::MethodTheory *theory = testing::methodTheory(m);
             QVERIFY2(theory != nullptr, qPrintable(QString::fromStdString(m + ": no row in method_theory.h")));
             for (int steps : {1, 7, 100, 1000})

@@ -384,14 +384,7 @@ private slots:
                 QVERIFY((lastState(framed) - exact(*harmonic, 0, vec({1, 0}), 10)).norm() < 1e-4);
             }
         }
-        ParticlesDef def;
-        ParticleDef ball;
-        ball.x = {0, 1};
-        def.particles = {ball};
-        GroundDef ground;
-        ground.restitution = 0.8;
-        def.effects = {GravityDef{}, ground};
-        const ParticleSystem particles(def);
+        const ParticleSystem particles(droppedBall());
         Trajectory traj;
         const RunResult ab4 = run(particles, fixedDef("ab4", 0.01), 0, 1.5, particles.initialState(), traj);
         QVERIFY2(ab4.status == RunStatus::Ok, ab4.message.c_str());

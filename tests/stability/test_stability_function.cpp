@@ -48,7 +48,7 @@ Complex radauPade(Complex z)
 } // namespace
 
 /// A one-step method of x' = f(X): it has R(z) (not verlet's x'' = a(x), not a multistep method).
-bool oneStep(const MethodInfo &info) { return !info.secondOrder && info.multistepSteps == 0; }
+bool oneStep(const MethodInfo &info) { return !info.secondOrder && info.multistepSteps == 0 && info.minOrder == 0; }
 
 class TestStabilityFunction : public QObject {
     Q_OBJECT

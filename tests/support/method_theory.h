@@ -80,6 +80,12 @@ inline const std::vector<MethodTheory> &methodTheories()
         // leaves it at a complex ζ: its limit is the boundary locus's, ≈ 1.285 (test_multistep).
         {"ab4", 4, nullptr, 0.3, 1, false, false, true, 0.1, MethodTheory::Kind::Multistep},
         {"abm4", 4, nullptr, 1.2848, 2, false, false, true, 0.05, MethodTheory::Kind::Multistep},
+        // Variable order (orders 1 to 5, 1 to 12): the facts of the highest order, the region the
+        // Stability tab draws. BDF 5 is stable on the whole negative real axis (A(51.84°));
+        // Adams–Moulton 12 only on (−0.0676, 0) (its growth by Durand–Kerner roots, outside the code).
+        // Adaptive only, no embedded pair, f evaluations per step varying with the iterations.
+        {"bdf", 5, nullptr, inf, 0, false, false, false, 0, MethodTheory::Kind::Multistep},
+        {"adams", 12, nullptr, 0.06762563955, 0, false, false, false, 0, MethodTheory::Kind::Multistep},
     };
     return theories;
 }

@@ -6,6 +6,7 @@
 #include "fieldlab/gauss_legendre.h"
 #include "fieldlab/geometric.h"
 #include "fieldlab/implicit_one_stage.h"
+#include "fieldlab/multistep.h"
 #include "fieldlab/radau5.h"
 #include "fieldlab/reduced_implicit.h"
 #include "fieldlab/stability_function.h"
@@ -194,6 +195,44 @@ MethodEntry adams4(const char *name, const char *title, bool corrector, double (
     return e;
 }
 
+/// A variable-step, variable-order Nordsieck method (multistep.h): its own adaptive method (no
+/// fixed-step mode), one evaluation per corrector iteration, its dense output the Nordsieck
+/// polynomial; the stability facts per order computed from the formulas (boundary locus), the
+/// region drawn that of its highest order, the smallest.
+MethodEntry variableOrderMultistep(const char *name, const char *title, MultistepFamily family, int maxOrder,
+                                   LinearMultistepFormula formula, double (*amplification)(Complex))
+{
+    MethodEntry e;
+    e.info = baseInfo(name, title, maxOrder, 1);
+    e.info.minOrder = 1;
+    e.info.adaptiveOnly = true;
+    e.info.denseOutput = true;
+    e.info.implicit = family == MultistepFamily::Bdf; // Adams' corrector is a fixed-point iteration: no J
+    for (int q = 1; q <= maxOrder; ++q) {
+        e.info.orderAlphaDegrees.push_back(alphaAngleDegrees(formula, q));
+        e.info.orderRealLimits.push_back(realAxisStabilityLimit(formula, q));
+    }
+    e.info.realStabilityLimit = e.info.orderRealLimits.back();
+    e.info.aStable = e.info.orderAlphaDegrees.back() >= 90 - 1e-9;
+    e.amplification = amplification;
+    if (family == MultistepFamily::Bdf)
+        e.adaptive = [](const MethodEntry &m, const SolverDef &def) -> std::unique_ptr<AdaptiveStepper> {
+            MultistepDef multistep;
+            multistep.hmin = def.hmin;
+            multistep.hmax = std::isfinite(def.hmax) ? def.hmax : 1e300;
+            return std::make_unique<NordsieckMultistep>(m.info, MultistepFamily::Bdf, def.tolerance, multistep);
+        };
+    else
+        e.adaptive = [](const MethodEntry &m, const SolverDef &def) -> std::unique_ptr<AdaptiveStepper> {
+            MultistepDef multistep;
+            multistep.hmin = def.hmin;
+            multistep.hmax = std::isfinite(def.hmax) ? def.hmax : 1e300;
+            return std::make_unique<NordsieckMultistep>(m.info, MultistepFamily::Adams, def.tolerance, multistep);
+        };
+    e.firstStep = 1e-6; // order 1 at first: HINIT's estimate for the highest order would be far too long
+    return e;
+}
+
 std::vector<MethodEntry> buildRegistry()
 {
     std::vector<MethodEntry> list;
@@ -220,6 +259,15 @@ std::vector<MethodEntry> buildRegistry()
     list.push_back(gauss4());
     list.push_back(adams4("ab4", "Adams–Bashforth 4", false, adamsBashforth4Amplification));
     list.push_back(adams4("abm4", "Adams–Bashforth–Moulton 4 (PECE)", true, adamsMoulton4PeceAmplification));
+    list.push_back(variableOrderMultistep("bdf", "BDF, variable order 1–5 (Nordsieck)", MultistepFamily::Bdf, 5,
+                                          LinearMultistepFormula::Bdf, [](Complex z) {
+                                              return multistepGrowth(LinearMultistepFormula::Bdf, 5, z);
+                                          }));
+    list.push_back(variableOrderMultistep("adams", "Adams–Moulton, variable order 1–12 (Nordsieck)",
+                                          MultistepFamily::Adams, 12, LinearMultistepFormula::AdamsMoulton,
+                                          [](Complex z) {
+                                              return multistepGrowth(LinearMultistepFormula::AdamsMoulton, 12, z);
+                                          }));
     return list;
 }
 

@@ -119,6 +119,148 @@ double adamsMoulton4PeceAmplification(Complex z)
     return largestRoot(-1.0 - 28.0 * w - 495.0 * w2, 5.0 * w + 531.0 * w2, -w - 333.0 * w2, 81.0 * w2);
 }
 
+namespace {
+
+/// ρ and σ of a formula, lowest degree first.
+struct CharacteristicPolynomials {
+    std::vector<double> rho, sigma;
+};
+
+/// p ← p·(ζ − 1).
+void timesZetaMinusOne(std::vector<double> &p)
+{
+    p.push_back(0);
+    for (std::size_t j = p.size() - 1; j > 0; --j)
+        p[j] = p[j - 1] - p[j];
+    p[0] = -p[0];
+}
+
+CharacteristicPolynomials characteristicPolynomials(LinearMultistepFormula formula, int order)
+{
+    const int d = order;
+    CharacteristicPolynomials c{std::vector<double>(std::size_t(d) + 1, 0.0), std::vector<double>(std::size_t(d) + 1, 0.0)};
+    // Σⱼ cⱼ ζ^{d−j} (ζ − 1)ʲ for j from j0 to j1, added into p.
+    auto addDifferences = [d](std::vector<double> &p, int j0, int j1, auto coefficient) {
+        for (int j = j0; j <= j1; ++j) {
+            std::vector<double> term = {1.0};
+            for (int i = 0; i < j; ++i)
+                timesZetaMinusOne(term);
+            for (std::size_t i = 0; i < term.size(); ++i)
+                p[i + std::size_t(d - j)] += coefficient(j) * term[i];
+        }
+    };
+    if (formula == LinearMultistepFormula::Bdf) {
+        addDifferences(c.rho, 1, d, [](int j) { return 1.0 / j; });
+        c.sigma[std::size_t(d)] = 1;
+    } else {
+        c.rho[std::size_t(d)] = 1;
+        c.rho[std::size_t(d - 1)] = -1;
+        const std::vector<double> g = adamsMoultonGammas(d);
+        addDifferences(c.sigma, 0, d - 1, [&g](int j) { return g[std::size_t(j)]; });
+    }
+    return c;
+}
+
+Complex evaluatePolynomial(const std::vector<double> &p, Complex zeta)
+{
+    Complex v = 0;
+    for (std::size_t j = p.size(); j-- > 0;)
+        v = v * zeta + p[j];
+    return v;
+}
+
+} // namespace
+
+std::vector<double> adamsMoultonGammas(int count)
+{
+    std::vector<double> g(std::size_t(count), 0.0);
+    g[0] = 1;
+    for (int j = 1; j < count; ++j) {
+        double sum = 0;
+        for (int i = 0; i < j; ++i)
+            sum += g[std::size_t(i)] / double(j - i + 1);
+        g[std::size_t(j)] = -sum;
+    }
+    return g;
+}
+
+double multistepGrowth(LinearMultistepFormula formula, int order, Complex z)
+{
+    const CharacteristicPolynomials c = characteristicPolynomials(formula, order);
+    const int d = order;
+    std::vector<Complex> p(std::size_t(d) + 1);
+    for (std::size_t j = 0; j < p.size(); ++j)
+        p[j] = c.rho[j] - z * c.sigma[j];
+    const Complex lead = p[std::size_t(d)];
+    if (std::abs(lead) <= 1e-14 * std::max(1.0, std::abs(z)))
+        return std::numeric_limits<double>::infinity(); // a root at infinity: the pole of σ's leading term
+    ComplexMatrix companion = ComplexMatrix::Zero(d, d);
+    for (int j = 0; j < d; ++j)
+        companion(0, j) = -p[std::size_t(d - 1 - j)] / lead;
+    for (int i = 1; i < d; ++i)
+        companion(i, i - 1) = 1.0;
+    const Eigen::ComplexEigenSolver<ComplexMatrix> solver(companion, false);
+    if (solver.info() != Eigen::Success)
+        return std::numeric_limits<double>::infinity();
+    return solver.eigenvalues().cwiseAbs().maxCoeff();
+}
+
+double alphaAngleDegrees(LinearMultistepFormula formula, int order)
+{
+    const CharacteristicPolynomials c = characteristicPolynomials(formula, order);
+    const double pi = std::acos(-1.0);
+    double alpha = pi / 2;
+    constexpr int samples = 20000;
+    for (int i = 1; i <= samples; ++i) {
+        const Complex zeta = std::polar(1.0, pi * i / samples);
+        const Complex z = evaluatePolynomial(c.rho, zeta) / evaluatePolynomial(c.sigma, zeta);
+        if (std::isfinite(z.real()) && std::isfinite(z.imag()) && std::abs(z) > 1e-12)
+            alpha = std::min(alpha, pi - std::abs(std::arg(z)));
+    }
+    // A locus through the negative real axis gives 0 up to rounding (2.5e-14° for Adams 10–12).
+    const double degrees = alpha * 180 / pi;
+    return degrees < 1e-9 ? 0.0 : degrees;
+}
+
+double realAxisStabilityLimit(LinearMultistepFormula formula, int order)
+{
+    // The boundary locus says where to look (the first point where it meets the negative real
+    // axis, or nowhere), the growth of ρ − zσ decides: stable just inside, unstable just beyond,
+    // then bisection. realAxisLimit's march would take 4096 eigenvalue problems an order, a
+    // quarter of a second at every start of the program for the 17 orders of bdf and adams.
+    const auto growth = [formula, order](double x) { return multistepGrowth(formula, order, Complex(-x, 0)); };
+    const CharacteristicPolynomials c = characteristicPolynomials(formula, order);
+    const double pi = std::acos(-1.0);
+    constexpr int samples = 20000;
+    double crossing = std::numeric_limits<double>::infinity();
+    Complex previous = 0;
+    for (int i = 1; i <= samples; ++i) {
+        const Complex zeta = std::polar(1.0, pi * i / samples);
+        const Complex z = evaluatePolynomial(c.rho, zeta) / evaluatePolynomial(c.sigma, zeta);
+        const bool meets = i == samples ? true : i > 1 && (previous.imag() > 0) != (z.imag() > 0);
+        if (meets && z.real() < 0 && std::isfinite(z.real())) {
+            const double w = i == samples ? 1.0 : previous.imag() / (previous.imag() - z.imag());
+            crossing = std::min(crossing, -(previous.real() + w * (z.real() - previous.real())));
+        }
+        previous = z;
+    }
+    if (std::isinf(crossing)) {
+        bool stable = true;
+        for (double x : {1e-3, 1.0, 10.0, 100.0, 1e4})
+            stable = stable && growth(x) <= 1.0 + 1e-12;
+        if (stable)
+            return crossing;
+    } else if (growth(0.99 * crossing) <= 1.0 && growth(1.01 * crossing) > 1.0) {
+        double lo = 0.99 * crossing, hi = 1.01 * crossing;
+        for (int i = 0; i < 60; ++i) {
+            const double mid = 0.5 * (lo + hi);
+            (growth(mid) <= 1.0 ? lo : hi) = mid;
+        }
+        return lo;
+    }
+    return realAxisLimit([&growth](Complex z) { return growth(-z.real()); }); // the locus misled: march
+}
+
 bool hasStabilityRegion(const std::string &method)
 {
     const MethodEntry *entry = findMethodEntry(method);

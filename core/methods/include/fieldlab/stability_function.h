@@ -37,6 +37,23 @@ double adamsBashforth4Amplification(Complex z);
 /// ABM4 PECE's: the largest root of ζ⁴ − (1 + 28w + 495w²)ζ³ + (5w + 531w²)ζ² − (w + 333w²)ζ + 81w², w = z/24.
 double adamsMoulton4PeceAmplification(Complex z);
 
+/// The fixed-step linear multistep formulas of the variable-order methods, ρ(ζ) − zσ(ζ) = 0.
+enum class LinearMultistepFormula {
+    Bdf,          ///< BDF k: ρ(ζ) = Σⱼ₌₁ᵏ (1/j) ζ^{k−j} (ζ − 1)ʲ, σ(ζ) = ζᵏ
+    AdamsMoulton, ///< order q: ρ(ζ) = ζ^q − ζ^{q−1}, σ(ζ) = Σⱼ<q γ*ⱼ ζ^{q−j} (ζ − 1)ʲ
+};
+/// Adams–Moulton's γ*₀ … γ*_{count−1} (Hairer–Nørsett–Wanner I, III.1): Σ γ*ⱼ xʲ = −x/ln(1 − x),
+/// i.e. Σᵢ₌₀ʲ γ*ᵢ/(j − i + 1) = 0 for j ≥ 1, γ*₀ = 1: 1, −1/2, −1/12, −1/24, −19/720, … (count ≥ 1).
+std::vector<double> adamsMoultonGammas(int count);
+/// The largest |ζ| among the roots of ρ(ζ) − zσ(ζ) for the formula of that order (+∞ at a pole).
+double multistepGrowth(LinearMultistepFormula formula, int order, Complex z);
+/// The A(α) angle in degrees by the boundary locus z(θ) = ρ(e^{iθ})/σ(e^{iθ}), θ ∈ (0, π]: the
+/// smallest angle between the locus and the negative real axis, at most 90 (BDF 3: 86.03°); 0 when
+/// the locus crosses the negative real axis (a bounded region).
+double alphaAngleDegrees(LinearMultistepFormula formula, int order);
+/// The real-axis limit of that order's formula, as realAxisStabilityLimit.
+double realAxisStabilityLimit(LinearMultistepFormula formula, int order);
+
 /// |R(z)| ≤ 1 (with a relative slack of 1e-12, so that the trapezoid's |R(iy)| = 1 counts as stable).
 bool isStable(const std::string &method, Complex z);
 

@@ -2,6 +2,7 @@
 // What a method is, as the CLI's `methods` table and the UI show it.
 
 #include <string>
+#include <vector>
 
 namespace fieldlab {
 
@@ -23,6 +24,12 @@ struct MethodInfo {
     bool fixedOnly = false;       ///< has no adaptive mode (the multistep methods: step doubling would break their history)
     bool secondOrder = false;     ///< steps X = (x, v) with x' = v: needs System::secondOrderStructure()
     int multistepSteps = 0;       ///< k of a k-step method (0: one-step); its first k − 1 steps are RK4's
+    /// A variable-order method's lowest order (order is the highest); 0: one order.
+    int minOrder = 0;
+    /// Per order from minOrder, computed from the coefficients (boundary locus): the A(α) angle in
+    /// degrees (BDF: 90, 90, 86.03, 73.35, 51.84), and the real-axis limit (∞ where the whole
+    /// negative axis is stable). Empty for a method of one order.
+    std::vector<double> orderAlphaDegrees, orderRealLimits;
     double realStabilityLimit = 0;///< largest |hλ| on the negative real axis that is stable (explicit methods; computed from the tableau)
 };
 

@@ -20,6 +20,10 @@ struct RunStats {
     /// Steps a multistep method took with its RK4 starter (at the start, after each event and each
     /// change of h such as a clamped frame): included in accepted, 4 evaluations each.
     std::int64_t starterSteps = 0;
+    /// Order changes of a variable-order method (bdf, adams), the drops after repeated rejections included.
+    std::int64_t orderChanges = 0;
+    /// Starts of a variable-order method's history at order 1: the run's start and one after each event.
+    std::int64_t restarts = 0;
     double wallSeconds = 0.0;           ///< wall time of the whole run, s
 
     /// The cost of two runs as one (a seed integrated backward and forward in time).
@@ -33,6 +37,8 @@ struct RunStats {
         luDecompositions += o.luDecompositions;
         newtonIterations += o.newtonIterations;
         starterSteps += o.starterSteps;
+        orderChanges += o.orderChanges;
+        restarts += o.restarts;
         wallSeconds += o.wallSeconds;
         return *this;
     }

@@ -1,0 +1,292 @@
+// The variable-step, variable-order multistep methods bdf and adams (multistep.h): their
+// coefficients and stability facts against the literature, tolerance proportionality on closed
+// forms, the stiff references, Robertson's positivity, and the restart at a bounce.
+#include "support.h"
+#include "fieldlab/multistep.h"
+#include "fieldlab/particle_system.h"
+#include "fieldlab/stability_function.h"
+
+#include <QDebug>
+#include <QTest>
+
+#include <cmath>
+#include <limits>
+
+namespace fieldlab {
+
+using namespace fieldlab::testing;
+
+class TestMultistep : public QObject {
+    Q_OBJECT
+
+private slots:
+    void coefficients_data()
+    {
+        QTest::addColumn<QString>("family");
+        QTest::addColumn<int>("order");
+        QTest::addColumn<QVector<double>>("l");
+        QTest::addColumn<double>("errorConstant");
+        // Byrne–Hindmarsh (1975) table 1, in CVODE's normalisation l₀ = 1: BDF 2 is
+        // (1, 3/2, 1/2), error constant 2/9; Adams 2 (the trapezoid) (1, 2, 1), 1/12.
+        QTest::newRow("bdf 1") << "bdf" << 1 << QVector<double>{1, 1} << 0.5;
+        QTest::newRow("bdf 2") << "bdf" << 2 << QVector<double>{1, 1.5, 0.5} << 2.0 / 9;
+        QTest::newRow("bdf 3") << "bdf" << 3 << QVector<double>{1, 11.0 / 6, 1, 1.0 / 6} << 3.0 / 22;
+        QTest::newRow("adams 1") << "adams" << 1 << QVector<double>{1, 1} << 0.5;
+        QTest::newRow("adams 2") << "adams" << 2 << QVector<double>{1, 2, 1} << 1.0 / 12;
+        QTest::newRow("adams 4") << "adams" << 4 << QVector<double>{1, 24.0 / 9, 22.0 / 9, 8.0 / 9, 1.0 / 9} << 19.0 / 720;
+    }
+
+    void coefficients()
+    {
+        QFETCH(QString, family);
+        QFETCH(int, order);
+        QFETCH(QVector<double>, l);
+        QFETCH(double, errorConstant);
+        const NordsieckCoefficients c =
+            nordsieckCoefficients(family == "bdf" ? MultistepFamily::Bdf : MultistepFamily::Adams, order);
+        QCOMPARE(int(c.l.size()), l.size());
+        for (int j = 0; j < l.size(); ++j)
+            QVERIFY2(std::abs(c.l[std::size_t(j)] - l[j]) < 1e-14,
+                     msg(QStringLiteral("l%1 = %2, expected %3").arg(j).arg(c.l[std::size_t(j)], 0, 'g', 16).arg(l[j])));
+        QVERIFY(std::abs(c.errorConstant - errorConstant) < 1e-14);
+    }
+
+    void stabilityFacts_data()
+    {
+        QTest::addColumn<QString>("method");
+        QTest::addColumn<int>("order");
+        QTest::addColumn<double>("alpha");
+        QTest::addColumn<double>("realLimit");
+        const double inf = std::numeric_limits<double>::infinity();
+        // Hairer–Wanner II, table V.2.1: A(α) of BDF 3, 4, 5 = 86.03°, 73.35°, 51.84°; BDF 1, 2
+        // A-stable. Adams–Moulton 3 and 4 (orders): real intervals (−6, 0) and (−3, 0) (HW I, III.3).
+        QTest::newRow("bdf 1") << "bdf" << 1 << 90.0 << inf;
+        QTest::newRow("bdf 2") << "bdf" << 2 << 90.0 << inf;
+        QTest::newRow("bdf 3") << "bdf" << 3 << 86.03 << inf;
+        QTest::newRow("bdf 4") << "bdf" << 4 << 73.35 << inf;
+        QTest::newRow("bdf 5") << "bdf" << 5 << 51.84 << inf;
+        QTest::newRow("adams 3") << "adams" << 3 << 0.0 << 6.0;
+        QTest::newRow("adams 4") << "adams" << 4 << 0.0 << 3.0;
+    }
+
+    void stabilityFacts()
+    {
+        // What `methods` prints is computed (boundary locus, growth of ρ − zσ), not typed.
+        QFETCH(QString, method);
+        QFETCH(int, order);
+        QFETCH(double, alpha);
+        QFETCH(double, realLimit);
+        const MethodInfo *info = findMethod(method.toStdString());
+        QVERIFY(info != nullptr);
+        QCOMPARE(info->minOrder, 1);
+        const double a = info->orderAlphaDegrees[std::size_t(order - 1)];
+        const double r = info->orderRealLimits[std::size_t(order - 1)];
+        qInfo().noquote() << QStringLiteral("%1 order %2: A(α) α = %3°, real axis limit %4").arg(method).arg(order).arg(a, 0, 'f', 3).arg(r);
+        QVERIFY2(std::abs(a - alpha) < 0.01, msg(QStringLiteral("α = %1°, expected %2°").arg(a).arg(alpha)));
+        if (std::isinf(realLimit))
+            QVERIFY(std::isinf(r));
+        else
+            QVERIFY2(std::abs(r - realLimit) < 1e-6 * realLimit, msg(QStringLiteral("limit %1, expected %2").arg(r).arg(realLimit)));
+    }
+
+    void toleranceProportionality_data()
+    {
+        QTest::addColumn<QString>("method");
+        QTest::addColumn<QString>("preset");
+        QTest::addColumn<double>("t1");
+        QTest::addColumn<double>("low");
+        QTest::addColumn<double>("high");
+        // Global error ∝ tol^{slope}: an adaptive method whose error follows its tolerance
+        // (slope near 1; a variable-order method a little below, its order rising as tol falls),
+        // and no more than 500 tol (BDF damps the oscillator: 221 tol at 1e-9 over 1.6 periods).
+        QTest::newRow("bdf harmonic") << "bdf" << "harmonic" << 10.0 << 0.7 << 1.2;
+        QTest::newRow("bdf decay") << "bdf" << "decay" << 5.0 << 0.7 << 1.2;
+        QTest::newRow("adams harmonic") << "adams" << "harmonic" << 10.0 << 0.7 << 1.2;
+        QTest::newRow("adams decay") << "adams" << "decay" << 5.0 << 0.7 << 1.2;
+    }
+
+    void toleranceProportionality()
+    {
+        QFETCH(QString, method);
+        QFETCH(QString, preset);
+        QFETCH(double, t1);
+        QFETCH(double, low);
+        QFETCH(double, high);
+        const auto system = makePreset(preset.toStdString());
+        const Vector x0 = presetX0(preset.toStdString());
+        const Vector truth = exact(*system, 0, x0, t1);
+        std::vector<double> tols, errors;
+        QString table;
+        for (double tol = 1e-4; tol >= 1e-10; tol /= 10) {
+            Trajectory traj;
+            const RunResult result = run(*system, adaptiveDef(method, tol), 0, t1, x0, traj);
+            QVERIFY2(result.status == RunStatus::Ok, result.message.c_str());
+            const double error = (lastState(traj) - truth).norm();
+            tols.push_back(tol);
+            errors.push_back(error);
+            table += QStringLiteral(" tol %1: error %2, %3 steps, %4 f, %5 order changes;")
+                         .arg(tol).arg(error, 0, 'e', 2).arg(result.stats.accepted).arg(result.stats.fEvals)
+                         .arg(result.stats.orderChanges);
+        }
+        const double slope = logLogSlope(tols, errors);
+        qInfo().noquote() << QStringLiteral("%1 on %2: slope %3;").arg(method, preset).arg(slope, 0, 'f', 3) << table;
+        QVERIFY2(slope >= low && slope <= high, msg(QStringLiteral("slope %1 outside [%2, %3]").arg(slope).arg(low).arg(high)));
+        for (std::size_t i = 0; i < tols.size(); ++i)
+            QVERIFY2(errors[i] <= 500 * tols[i], msg(QStringLiteral("error %1 at tol %2").arg(errors[i]).arg(tols[i])));
+    }
+
+    void stiffReferences_data()
+    {
+        QTest::addColumn<QString>("preset");
+        QTest::addColumn<double>("t1");
+        QTest::addColumn<double>("rtol");
+        QTest::addColumn<double>("atol");
+        QTest::addColumn<QVector<double>>("reference");
+        QTest::addColumn<double>("factor");
+        // The references of test_stiff (Hairer–Wanner test set, METHODS.md §8).
+        const QVector<double> vdpol{1.706167732170483, -0.8928097010247975};
+        const QVector<double> rober{2.083340149701255e-8, 8.333360770334713e-14, 0.9999999791665050};
+        QTest::newRow("vdpol-testset 1e-6") << "vdpol-testset" << 2.0 << 1e-6 << 1e-6 << vdpol << 50.0;
+        QTest::newRow("vdpol-testset 1e-8") << "vdpol-testset" << 2.0 << 1e-8 << 1e-8 << vdpol << 50.0;
+        QTest::newRow("robertson 1e-6/1e-10") << "robertson" << 1e11 << 1e-6 << 1e-10 << rober << 5.0;
+        QTest::newRow("robertson 1e-8/1e-14") << "robertson" << 1e11 << 1e-8 << 1e-14 << rober << 5.0;
+    }
+
+    void stiffReferences()
+    {
+        // bdf within K times the tolerance as test_stiff holds radau5 to it (K = 1):
+        // |yᵢ − refᵢ| ≤ K (atol + rtol|refᵢ|). K = 5 on Robertson, 50 on vdpol: a global error, and bdf (as CVODE: its test is ‖Δ‖·β_q/(q + 1) ≤ 1, CVODE's tq[2])
+        // controls the local error per step without RADAU5's tightening of the tolerance; measured:
+        // 14.5 and 35.3 on vdpol (ε = 10⁻⁶: the error made in each fast transition adds up), 0.5 and
+        // 3.2 on Robertson. On Robertson, every component stays ≥ −atol
+        // over the whole run (every step's end is seen).
+        QFETCH(QString, preset);
+        QFETCH(double, t1);
+        QFETCH(double, rtol);
+        QFETCH(double, atol);
+        QFETCH(QVector<double>, reference);
+        QFETCH(double, factor);
+        const auto system = makePreset(preset.toStdString());
+        Trajectory traj;
+        const RunResult result = run(*system, adaptiveDef("bdf", Tolerance::mixed(atol, rtol)), 0, t1,
+                                     presetX0(preset.toStdString()), traj);
+        QVERIFY2(result.status == RunStatus::Ok, result.message.c_str());
+        const Vector end = lastState(traj);
+        QString table;
+        double worst = 0;
+        for (int i = 0; i < end.size(); ++i) {
+            const double allowed = atol + rtol * std::abs(reference[i]);
+            const double error = std::abs(end[i] - reference[i]);
+            worst = std::max(worst, error / allowed);
+            table += QStringLiteral(" y%1 = %2 (|error| %3 = %4 of the allowance)")
+                         .arg(i + 1).arg(end[i], 0, 'g', 16).arg(error, 0, 'e', 2).arg(error / allowed, 0, 'f', 3);
+        }
+        double lowest = 0;
+        for (std::size_t s = 0; s < traj.size(); ++s)
+            lowest = std::min(lowest, traj.state(s).minCoeff());
+        qInfo().noquote() << QStringLiteral("bdf %1, rtol %2, atol %3: %4 accepted, %5 rejected, %6 f, %7 Jacobians, "
+                                            "%8 LU, %9 Newton iterations, %10 order changes; lowest component %11;")
+                                 .arg(preset).arg(rtol).arg(atol).arg(result.stats.accepted).arg(result.stats.rejected)
+                                 .arg(result.stats.fEvals).arg(result.stats.jacobianEvals).arg(result.stats.luDecompositions)
+                                 .arg(result.stats.newtonIterations).arg(result.stats.orderChanges).arg(lowest)
+                          << table;
+        QVERIFY2(worst <= factor, msg(QStringLiteral("error %1 × the allowance").arg(worst)));
+        if (preset == "robertson")
+            QVERIFY2(lowest >= -atol, msg(QStringLiteral("a component went down to %1 < −atol").arg(lowest)));
+        QVERIFY(result.stats.orderChanges > 0);
+        QVERIFY(result.stats.jacobianEvals > 0 && result.stats.jacobianEvals < result.stats.accepted);
+        QVERIFY(result.stats.luDecompositions < result.stats.accepted);
+    }
+
+    void adamsOnArenstorf()
+    {
+        // A non-stiff orbit that needs adaptive steps: one period back to the start, the error
+        // following the tolerance, at high order (the order climbs past 4).
+        const auto system = makePreset("arenstorf");
+        const Vector x0 = presetX0("arenstorf");
+        const double period = 17.0652165601579625588917206249;
+        for (double tol : {1e-8, 1e-10}) {
+            Trajectory traj;
+            const RunResult result = run(*system, adaptiveDef("adams", tol), 0, period, x0, traj);
+            QVERIFY2(result.status == RunStatus::Ok, result.message.c_str());
+            const double error = (lastState(traj) - x0).head(2).norm();
+            qInfo().noquote() << QStringLiteral("adams on Arenstorf, tol %1: position error %2 after one period, %3 "
+                                                "steps, %4 rejected, %5 f, %6 order changes")
+                                     .arg(tol).arg(error, 0, 'e', 2).arg(result.stats.accepted).arg(result.stats.rejected)
+                                     .arg(result.stats.fEvals).arg(result.stats.orderChanges);
+            QVERIFY2(error < 1e4 * tol, msg(QStringLiteral("error %1").arg(error)));
+            QCOMPARE(result.stats.jacobianEvals, std::int64_t(0));
+        }
+    }
+
+    void restartAtBounce_data()
+    {
+        QTest::addColumn<QString>("method");
+        QTest::newRow("bdf") << "bdf";
+        QTest::newRow("adams") << "adams";
+    }
+
+    void restartAtBounce()
+    {
+        // Free fall from 1 m, restitution 0.8: bounces at t = √(2/g) and 2·0.8·√(2g)/g later. Each
+        // bounce starts the history again at order 1 (restarts = 1 + bounces), the step records show
+        // the step falling back at the bounce, and the end state is the closed form within tolerance.
+        QFETCH(QString, method);
+        const ParticleSystem particles(droppedBall());
+        Trajectory traj;
+        OutputDef output;
+        output.recordSteps = true;
+        const RunResult result = run(particles, adaptiveDef(method, 1e-8), 0, 1.5, particles.initialState(), traj, output);
+        QVERIFY2(result.status == RunStatus::Ok, result.message.c_str());
+        QCOMPARE(result.stats.restarts, std::int64_t(3));
+        Trajectory byRk4;
+        run(particles, fixedDef("rk4", 0.001), 0, 1.5, particles.initialState(), byRk4);
+        const double difference = (lastState(traj) - lastState(byRk4)).norm();
+        // At the first bounce the step the history had grown to (cut by the event) falls back to
+        // what order 1 allows: the first rejected attempt is the restart's.
+        double bounce = -1, before = 0, after = 0;
+        for (const StepRecord &s : traj.steps) {
+            if (!s.accepted && bounce < 0)
+                bounce = s.t;
+            if (s.accepted && bounce < 0)
+                before = std::max(before, s.h);
+            else if (s.accepted && after == 0)
+                after = s.h;
+        }
+        const double g = 9.81;
+        QVERIFY2(std::abs(bounce - std::sqrt(2 / g)) < 1e-3, msg(QStringLiteral("first rejection at t = %1").arg(bounce)));
+        qInfo().noquote() << QStringLiteral("%1 on a bouncing ball: %2 restarts, %3 steps, last step before the "
+                                            "bounce %4, first after %5, |x − rk4| = %6")
+                                 .arg(method).arg(result.stats.restarts).arg(result.stats.accepted).arg(before)
+                                 .arg(after).arg(difference, 0, 'e', 2);
+        QVERIFY2(after < 1e-3 * before, msg(QStringLiteral("step %1 after the bounce, %2 before").arg(after).arg(before)));
+        QVERIFY2(difference < 1e-5, msg(QStringLiteral("|x − rk4| = %1").arg(difference)));
+    }
+
+    void clampedFramesKeepTheHistory()
+    {
+        // A frame the step is clamped to changes h: the Nordsieck array is rescaled (zⱼ ← rʲzⱼ),
+        // not restarted, and the result stays within tolerance of the unclamped run.
+        const auto harmonic = makePreset("harmonic");
+        Trajectory plain, framed;
+        const RunResult a = run(*harmonic, adaptiveDef("bdf", 1e-8), 0, 10, vec({1, 0}), plain);
+        OutputDef clamp;
+        clamp.kind = OutputDef::Kind::Frames;
+        clamp.frameInterval = 0.25;
+        clamp.frameMode = FrameMode::Clamp;
+        const RunResult b = run(*harmonic, adaptiveDef("bdf", 1e-8), 0, 10, vec({1, 0}), framed, clamp);
+        QVERIFY2(b.status == RunStatus::Ok, b.message.c_str());
+        const Vector truth = exact(*harmonic, 0, vec({1, 0}), 10);
+        qInfo().noquote() << QStringLiteral("bdf, clamped frames every 0.25: %1 steps (%2 unclamped), %3 restarts, "
+                                            "error %4 (%5 unclamped)")
+                                 .arg(b.stats.accepted).arg(a.stats.accepted).arg(b.stats.restarts)
+                                 .arg((lastState(framed) - truth).norm(), 0, 'e', 2).arg((lastState(plain) - truth).norm(), 0, 'e', 2);
+        QCOMPARE(b.stats.restarts, std::int64_t(1));
+        QVERIFY((lastState(framed) - truth).norm() < 1e-5);
+    }
+};
+
+} // namespace fieldlab
+
+QTEST_APPLESS_MAIN(fieldlab::TestMultistep)
+#include "test_multistep.moc"
