@@ -302,6 +302,16 @@ maintenu à sa limite par le contrôle de l’erreur&#xa0;: croissance d’au pl
         <translation>Une balle lâchée d’un mètre rebondit sur le sol avec un coefficient de restitution de 0.8. Chaque impact est localisé sur l’interpolant du pas, la vitesse est réfléchie et l’intégration repart de là&#xa0;: les instants des rebonds coïncident avec la formule exacte, quel que soit le pas.</translation>
     </message>
     <message>
+        <source>BDF against radau5 on Robertson</source>
+        <extracomment>24-robertson-bdf.json: title</extracomment>
+        <translation>BDF contre radau5 sur Robertson</translation>
+    </message>
+    <message>
+        <source>The Robertson kinetics of lesson 11, solved side by side at the same tolerance by the two stiff methods: bdf, the variable-order multistep method of Gear, LSODE and CVODE, and radau5, the implicit Runge–Kutta method. Both reach the published values at t = 1e11; bdf takes more steps, each much cheaper.</source>
+        <extracomment>24-robertson-bdf.json: description</extracomment>
+        <translation>La cinétique de Robertson de la leçon 11, résolue côte à côte à la même tolérance par les deux méthodes raides&#xa0;: bdf, la méthode multipas d’ordre variable de Gear, LSODE et CVODE, et radau5, la méthode de Runge–Kutta implicite. Toutes deux atteignent les valeurs publiées à t = 1e11&#xa0;; bdf fait plus de pas, chacun bien moins coûteux.</translation>
+    </message>
+    <message>
         <source>Press Space to play one turn (t = 2π). Then, in the Integrators dock, set Euler&apos;s h to 0.05 and then 0.01; drag the seed out to (2, 0).</source>
         <extracomment>01-euler-spiral.json: what_to_do</extracomment>
         <translation>Appuyez sur Space pour jouer un tour (t = 2π). Ensuite, dans le panneau Intégrateurs, réglez le pas h d&apos;Euler sur 0.05 puis sur 0.01&#xa0;; faites glisser le point initial jusqu&apos;en (2, 0).</translation>
@@ -530,6 +540,16 @@ maintenu à sa limite par le contrôle de l’erreur&#xa0;: croissance d’au pl
         <source>The ball hits the floor at t = 0.452, 1.174, 1.752, 2.214 and 2.584 s, leaving each time with 0.8 of its speed, so each bounce rises 0.64 of the last: 0.64, 0.41, 0.26 m. RK4 and dopri5 land on these times at any step, even h = 0.2: each impact is found on the step&apos;s interpolant, the velocity reflected and the integration restarted, and a free flight under gravity is a parabola they integrate exactly (both end at the height 0.069 at t = 3). Euler lags each fall and bounces late and high: it ends at 0.49 with h = 0.05, at 0.12 with h = 0.01.</source>
         <extracomment>21-bouncing-ball.json: what_to_look_for</extracomment>
         <translation>La balle touche le sol à t = 0.452, 1.174, 1.752, 2.214 et 2.584 s, en repartant chaque fois avec 0.8 fois sa vitesse, si bien que chaque rebond monte à 0.64 fois la hauteur du précédent&#xa0;: 0.64, 0.41, 0.26 m. RK4 et dopri5 retrouvent ces instants quel que soit le pas, même h = 0.2&#xa0;: chaque impact est localisé sur l&apos;interpolant du pas, la vitesse est réfléchie et l&apos;intégration redémarre, et un vol libre sous l&apos;effet de la gravité est une parabole qu&apos;ils intègrent exactement (tous deux finissent à la hauteur 0.069 à t = 3). Euler prend du retard à chaque chute et rebondit trop tard et trop haut&#xa0;: il finit à 0.49 avec h = 0.05, et à 0.12 avec h = 0.01.</translation>
+    </message>
+    <message>
+        <source>Press Space: the frames are geometric, 20 a decade from t = 1e-6, as in lesson 11. Open View ▸ Analysis ▸ Step size on log axes to see how each method grows its step over 16 decades, and compare the Steps and f evals columns of the two rows.</source>
+        <extracomment>24-robertson-bdf.json: what_to_do</extracomment>
+        <translation>Appuyez sur Space&#xa0;: les images sont géométriques, 20 par décade depuis t = 1e-6, comme dans la leçon 11. Ouvrez Affichage ▸ Analyse ▸ Taille du pas sur des axes logarithmiques pour voir comment chaque méthode agrandit son pas sur 16 décades, et comparez les colonnes Pas et Évals de f des deux lignes.</translation>
+    </message>
+    <message>
+        <source>The two curves lie on each other and end at the published y1 = 2.08e-8 and y2 = 8.33e-14. radau5 takes 208 steps and 1,495 f evaluations; bdf takes 867 steps but only 1,232 f evaluations, fewer than 1.5 a step: one Newton iteration or two on a matrix it factors 152 times from 18 Jacobians. Its order changes 33 times between 1 and 5, and its step grows in plateaus: it changes h only when that gains 1.5 times, to keep its factorisation.</source>
+        <extracomment>24-robertson-bdf.json: what_to_look_for</extracomment>
+        <translation>Les deux courbes se superposent et finissent aux valeurs publiées y1 = 2.08e-8 et y2 = 8.33e-14. radau5 fait 208 pas et 1&#xa0;495 évaluations de f&#xa0;; bdf fait 867 pas mais seulement 1&#xa0;232 évaluations de f, moins de 1.5 par pas&#xa0;: une ou deux itérations de Newton sur une matrice qu’il ne factorise que 152 fois à partir de 18 jacobiennes. Son ordre change 33 fois entre 1 et 5, et son pas grandit par paliers&#xa0;: il ne change h que pour le multiplier par 1.5 au moins, afin de garder sa factorisation.</translation>
     </message>
     <message>
         <source>Earth</source>

@@ -219,6 +219,53 @@ private slots:
         qInfo("%.1f ms:%s", seconds * 1e3, qPrintable(summary));
     }
 
+    /// Lesson 24 (bdf against radau5 on Robertson): both reach the published y(1e11) within the
+    /// tolerance (radau5 within it, bdf within 5 times it: a global error of a local-error control),
+    /// bdf takes more steps than radau5 but fewer f evaluations per step, and the texts give the
+    /// counts the runs make.
+    void robertsonBdfLessonHoldsItsNumbers()
+    {
+        const Scene scene = loadSceneFile(QDir(scenesDir()).filePath(QStringLiteral("24-robertson-bdf.json")).toStdString());
+        OutputDef output;
+        output.kind = OutputDef::Kind::EveryStep;
+        const std::vector<SceneRun> runs = solveScene(scene, output);
+        QCOMPARE(runs.size(), std::size_t(2));
+        const double reference[3] = {2.083340149701255e-8, 8.333360770334713e-14, 0.9999999791665050};
+        const QString texts = QString::fromStdString(scene.description + " " + scene.whatToLookFor);
+        // 1234567 as the lessons write it: 1,234,567.
+        auto grouped = [](std::int64_t v) {
+            QString digits = QString::number(v);
+            for (qsizetype at = digits.size() - 3; at > 0; at -= 3)
+                digits.insert(at, QLatin1Char(','));
+            return digits;
+        };
+        const RunStats *bdf = nullptr, *radau5 = nullptr;
+        for (const SceneRun &run : runs) {
+            const SolverDef &def = scene.integrators[run.integrator].solver;
+            QVERIFY2(run.result.status == RunStatus::Ok, run.result.message.c_str());
+            const Vector end = run.trajectory.state(run.trajectory.size() - 1);
+            const double factor = def.method == "bdf" ? 5 : 1;
+            for (int i = 0; i < 3; ++i) {
+                const double allowed = factor * (def.tolerance.atol + def.tolerance.rtol * std::abs(reference[i]));
+                QVERIFY2(std::abs(end[i] - reference[i]) <= allowed,
+                         qPrintable(QStringLiteral("%1: y%2 = %3, reference %4").arg(QString::fromStdString(def.method))
+                                        .arg(i + 1).arg(end[i], 0, 'g', 16).arg(reference[i], 0, 'g', 16)));
+            }
+            const RunStats &stats = run.result.stats;
+            (def.method == "bdf" ? bdf : radau5) = &stats;
+            for (const std::int64_t count : {stats.accepted, stats.fEvals})
+                QVERIFY2(texts.contains(grouped(count)),
+                         qPrintable(QStringLiteral("%1's %2 is not in the lesson's texts")
+                                        .arg(QString::fromStdString(def.method), grouped(count))));
+        }
+        QVERIFY(bdf != nullptr && radau5 != nullptr);
+        QVERIFY2(bdf->accepted > 2 * radau5->accepted, "bdf takes more steps");
+        QVERIFY2(double(bdf->fEvals) / double(bdf->accepted) < 0.5 * double(radau5->fEvals) / double(radau5->accepted),
+                 "each bdf step is cheaper");
+        QVERIFY2(texts.contains(grouped(bdf->orderChanges)) && texts.contains(grouped(bdf->luDecompositions)),
+                 "bdf's order changes and LU decompositions are in the texts");
+    }
+
     void cleanupTestCase()
     {
         qInfo("solveScene on %d gallery scenes: %.2f s in all", m_solved, m_solveSeconds);
