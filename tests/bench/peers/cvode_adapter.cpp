@@ -1,12 +1,14 @@
 // SUNDIALS CVODE's side: BDF (orders 1–5, CVODE's defaults), Newton with the dense direct linear
 // solver and the problem's analytic Jacobian, scalar rtol and atol, stopped exactly at t1
-// (CVodeSetStopTime, so no interpolation back from a step past t1).
+// (CVodeSetStopTime, so no interpolation back from a step past t1). On the non-stiff problems,
+// Adams (orders 1–12) with the fixed-point nonlinear solver, as CVODE's guide advises for them.
 
 #include "contestants.h"
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_config.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
@@ -50,8 +52,9 @@ SUNContext context()
     return holder.ctx;
 }
 
-template <class P>
-Outcome solveBdf(const Setting &s)
+/// BDF with Newton (adams false), or Adams with the fixed-point solver (adams true).
+template <class P, bool adams>
+Outcome solve(const Setting &s)
 {
     Outcome o;
     Counters counters;
@@ -59,14 +62,19 @@ Outcome solveBdf(const Setting &s)
     SUNContext ctx = context();
     N_Vector y = N_VNew_Serial(P::n, ctx);
     std::copy(info.y0.begin(), info.y0.end(), N_VGetArrayPointer(y));
-    void *mem = CVodeCreate(CV_BDF, ctx);
-    SUNMatrix A = SUNDenseMatrix(P::n, P::n, ctx);
-    SUNLinearSolver solver = SUNLinSol_Dense(y, A, ctx);
+    void *mem = CVodeCreate(adams ? CV_ADAMS : CV_BDF, ctx);
+    SUNMatrix A = adams ? nullptr : SUNDenseMatrix(P::n, P::n, ctx);
+    SUNLinearSolver solver = adams ? nullptr : SUNLinSol_Dense(y, A, ctx);
+    SUNNonlinearSolver fixedPoint = adams ? SUNNonlinSol_FixedPoint(y, 0, ctx) : nullptr;
     int flag = CVodeInit(mem, rhs<P>, 0.0, y);
     flag = flag ? flag : CVodeSStolerances(mem, s.rtol, s.atol);
     flag = flag ? flag : CVodeSetUserData(mem, &counters);
-    flag = flag ? flag : CVodeSetLinearSolver(mem, solver, A);
-    flag = flag ? flag : CVodeSetJacFn(mem, jacobian<P>);
+    if (adams) {
+        flag = flag ? flag : CVodeSetNonlinearSolver(mem, fixedPoint);
+    } else {
+        flag = flag ? flag : CVodeSetLinearSolver(mem, solver, A);
+        flag = flag ? flag : CVodeSetJacFn(mem, jacobian<P>);
+    }
     flag = flag ? flag : CVodeSetMaxNumSteps(mem, 10'000'000);
     flag = flag ? flag : CVodeSetStopTime(mem, info.t1);
     realtype t = 0;
@@ -92,8 +100,12 @@ Outcome solveBdf(const Setting &s)
         o.message = "non-finite state";
     }
     CVodeFree(&mem);
-    SUNLinSolFree(solver);
-    SUNMatDestroy(A);
+    if (solver)
+        SUNLinSolFree(solver);
+    if (A)
+        SUNMatDestroy(A);
+    if (fixedPoint)
+        SUNNonlinSolFree(fixedPoint);
     N_VDestroy(y);
     return o;
 }
@@ -102,8 +114,9 @@ template <class P>
 std::vector<Contestant> contestantsFor()
 {
     if (!P::info().stiff)
-        return {};
-    return {{"CVODE", "BDF", "dense LU, analytic J, CVode(CV_NORMAL) to tstop", RunKind::Stiff, false, solveBdf<P>}};
+        return {{"CVODE", "Adams", "fixed-point solver, CVode(CV_NORMAL) to tstop", RunKind::Adaptive, false,
+                 solve<P, true>}};
+    return {{"CVODE", "BDF", "dense LU, analytic J, CVode(CV_NORMAL) to tstop", RunKind::Stiff, false, solve<P, false>}};
 }
 
 } // namespace

@@ -135,8 +135,12 @@ std::vector<Contestant> contestantsFor()
         add("dopri5", "integrate()", RunKind::Adaptive, [](const Setting &s) { return solveIntegrate<P>(presetOf<P>(), "dopri5", s); });
         add("dopri5", "integrate(), no kernel", RunKind::Adaptive,
             [](const Setting &s) { return solveIntegrate<P>(wrapperOf<P>(), "dopri5", s); });
+        // Variable-order Adams (fixed-point corrector) against CVODE's Adams.
+        add("adams", "integrate()", RunKind::Adaptive, [](const Setting &s) { return solveIntegrate<P>(presetOf<P>(), "adams", s); });
     } else {
         add("radau5", "integrate()", RunKind::Stiff, [](const Setting &s) { return solveIntegrate<P>(presetOf<P>(), "radau5", s); });
+        // Variable-order BDF (Newton, analytic J) against CVODE's BDF and GSL's msbdf.
+        add("bdf", "integrate()", RunKind::Stiff, [](const Setting &s) { return solveIntegrate<P>(presetOf<P>(), "bdf", s); });
     }
     return list;
 }
