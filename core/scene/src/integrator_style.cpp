@@ -11,7 +11,7 @@ namespace {
 
 // Chosen so that the methods a lesson races against each other differ most (Euler against RK4,
 // the implicit methods and the adaptive pairs), Okabe & Ito's set for the common ones.
-constexpr std::array<std::pair<std::string_view, std::string_view>, 16> kMethodColors{{
+constexpr std::array<std::pair<std::string_view, std::string_view>, 18> kMethodColors{{
     {"euler", "#d55e00"},              // vermillion (Okabe–Ito)
     {"rk4", "#0072b2"},                // blue (Okabe–Ito)
     {"implicit-euler", "#009e73"},     // bluish green (Okabe–Ito)
@@ -28,6 +28,8 @@ constexpr std::array<std::pair<std::string_view, std::string_view>, 16> kMethodC
     {"gauss4", "#ddcc77"},             // sand (Tol muted)
     {"ab4", "#88ccee"},                // cyan (Tol muted)
     {"abm4", "#661100"},               // brown (Tol's dark set)
+    {"bdf", "#222255"},                // dark blue (Tol's dark set)
+    {"adams", "#225555"},              // dark cyan (Tol's dark set)
 }};
 
 // For a method the table does not name yet: still its own colour in every scene.
