@@ -1,7 +1,7 @@
 #pragma once
 // The course's table of step modes (issue 15, "the same defaults everywhere"), for the suites that
 // hold the scene files and the CLI to it: bs23, dopri5 and radau5 are adaptive unless told
-// otherwise, the others fixed; radau5 has no fixed-step mode, the multistep ab4 and abm4 no adaptive one. Stated here, not taken from the
+// otherwise, the others fixed; radau5, bdf and adams have no fixed-step mode, the multistep ab4 and abm4 no adaptive one. Stated here, not taken from the
 // code under test, so that a changed rule fails.
 
 #include "method_theory.h"
@@ -38,7 +38,10 @@ inline std::vector<StepCase> stepCases()
     // embedded estimates are adaptive by default.
     std::vector<Mode> modes;
     for (const MethodTheory &t : methodTheories())
-        modes.push_back({t.name, t.embedded, t.fixedMode, t.kind != MethodTheory::Kind::Multistep});
+        // A method without a fixed-step mode (radau5, the variable-order bdf and adams) is adaptive
+        // only; the fixed-step multistep methods (ab4, abm4) have no adaptive mode.
+        modes.push_back({t.name, t.embedded || !t.fixedMode, t.fixedMode,
+                         t.kind != MethodTheory::Kind::Multistep || !t.fixedMode});
     std::vector<StepCase> cases;
     for (const Mode &m : modes) {
         const bool byDefault = m.adaptiveByDefault;
