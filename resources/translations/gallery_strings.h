@@ -195,6 +195,14 @@ inline const char *const kGalleryStrings[] = {
     QT_TRANSLATE_NOOP("Gallery", "Press Space and follow the three balls, one per integrator. Then set RK4's h to 0.2 and Euler's to 0.01."),
     //: 21-bouncing-ball.json: what_to_look_for
     QT_TRANSLATE_NOOP("Gallery", "The ball hits the floor at t = 0.452, 1.174, 1.752, 2.214 and 2.584 s, leaving each time with 0.8 of its speed, so each bounce rises 0.64 of the last: 0.64, 0.41, 0.26 m. RK4 and dopri5 land on these times at any step, even h = 0.2: each impact is found on the step's interpolant, the velocity reflected and the integration restarted, and a free flight under gravity is a parabola they integrate exactly (both end at the height 0.069 at t = 3). Euler lags each fall and bounces late and high: it ends at 0.49 with h = 0.05, at 0.12 with h = 0.01."),
+    //: 24-robertson-bdf.json: title
+    QT_TRANSLATE_NOOP("Gallery", "BDF against radau5 on Robertson"),
+    //: 24-robertson-bdf.json: description
+    QT_TRANSLATE_NOOP("Gallery", "The Robertson kinetics of lesson 11, solved side by side at the same tolerance by the two stiff methods: bdf, the variable-order multistep method of Gear, LSODE and CVODE, and radau5, the implicit Runge–Kutta method. Both reach the published values at t = 1e11; bdf takes more steps, each much cheaper."),
+    //: 24-robertson-bdf.json: what_to_do
+    QT_TRANSLATE_NOOP("Gallery", "Press Space: the frames are geometric, 20 a decade from t = 1e-6, as in lesson 11. Open View ▸ Analysis ▸ Step size on log axes to see how each method grows its step over 16 decades, and compare the Steps and f evals columns of the two rows."),
+    //: 24-robertson-bdf.json: what_to_look_for
+    QT_TRANSLATE_NOOP("Gallery", "The two curves lie on each other and end at the published y1 = 2.08e-8 and y2 = 8.33e-14. radau5 takes 208 steps and 1,495 f evaluations; bdf takes 867 steps but only 1,232 f evaluations, fewer than 1.5 a step: one Newton iteration or two on a matrix it factors 152 times from 18 Jacobians. Its order changes 33 times between 1 and 5, and its step grows in plateaus: it changes h only when that gains 1.5 times, to keep its factorisation."),
 };
 
 } // namespace fieldlab
