@@ -242,9 +242,9 @@ private slots:
         QVERIFY(committed.open(QIODevice::ReadOnly));
         QVERIFY2(fresh.readAll() == committed.readAll(),
                  "resources/translations/gallery_strings.h differs from the scene files: run scripts/update-translations.sh");
-        // 23 scenes, each with a title, a description, what to do and what to look for, and
+        // 24 scenes, each with a title, a description, what to do and what to look for, and
         // Arenstorf's two marks (the Earth and the Moon).
-        QCOMPARE(int(std::size(kGalleryStrings)), 4 * 23 + 2);
+        QCOMPARE(int(std::size(kGalleryStrings)), 4 * 24 + 2);
     }
 
     void presetListMatchesCatalogue()
@@ -321,7 +321,7 @@ private slots:
 
         // The gallery lists the translated titles, in the order of the files.
         QListWidget *gallery = window.scenePanel()->gallery();
-        QCOMPARE(gallery->count(), 23);
+        QCOMPARE(gallery->count(), 24);
         QCOMPARE(gallery->item(0)->text(), QStringLiteral("Euler part en spirale vers l’extérieur"));
         QCOMPARE(gallery->item(13)->text(), QStringLiteral("Col")); // 12-saddle.json
         bool described = false;
