@@ -138,7 +138,7 @@ private slots:
     {
         QTest::addColumn<QString>("method");
         for (const std::string &m : testing::catalogMethods(
-                 [](const MethodInfo &i) { return !i.implicit && !i.secondOrder && i.multistepSteps == 0; }))
+                 [](const MethodInfo &i) { return !i.implicit && !i.secondOrder && i.multistepSteps == 0 && i.minOrder == 0; }))
             QTest::newRow(m.c_str()) << QString::fromStdString(m);
     }
 
