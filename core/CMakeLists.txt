@@ -44,6 +44,7 @@ fieldlab_core_library(methods
           reduced_implicit.cpp method_registry.cpp methods.cpp stability_function.cpp geometric.cpp
           gauss_legendre.cpp adams.cpp
           rosenbrock.cpp
+          multistep.cpp
   PUBLIC fieldlab::ode)
 # The small-state kernels of explicit_rk.cpp (n ≤ 4) are scalar loops on purpose: the field writes a
 # stage component by component, and a vectorised read of it as one packet stalls on store

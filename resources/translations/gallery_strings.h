@@ -211,6 +211,14 @@ inline const char *const kGalleryStrings[] = {
     QT_TRANSLATE_NOOP("Gallery", "Press Space and watch the four curves leave y = 1; in the Integrators dock, hover over each Adams run's Steps to see how many of them were its RK4 start. Then set the first AB4's h to 0.03, at its limit 0.3/k."),
     //: 23-adams-start.json: what_to_look_for
     QT_TRANSLATE_NOOP("Gallery", "At RK4's step h = 0.1 (hk = 1), AB4's error is multiplied by −2.53 a step, flipping and growing out of the picture: |y| = 1e17 at t = 5. ABM4 at the same step is stable (−7e-7 at t = 5) and RK4 decays to 5e-22 (the exact e^(−50) is 1.9e-22). AB4 at h = 0.025 decays too, for 209 f evaluations against RK4's 200: one a step instead of four, plus 9 for its three RK4 starting steps. At h = 0.03, exactly its limit 0.3/k, AB4 flips between ±9e-5 for ever: its root −1 neither grows nor decays."),
+    //: 24-robertson-bdf.json: title
+    QT_TRANSLATE_NOOP("Gallery", "BDF against radau5 on Robertson"),
+    //: 24-robertson-bdf.json: description
+    QT_TRANSLATE_NOOP("Gallery", "The Robertson kinetics of lesson 11, solved side by side at the same tolerance by the two stiff methods: bdf, the variable-order multistep method of Gear, LSODE and CVODE, and radau5, the implicit Runge–Kutta method. Both reach the published values at t = 1e11; bdf takes more steps, each much cheaper."),
+    //: 24-robertson-bdf.json: what_to_do
+    QT_TRANSLATE_NOOP("Gallery", "Press Space: the frames are geometric, 20 a decade from t = 1e-6, as in lesson 11. Open View ▸ Analysis ▸ Step size on log axes to see how each method grows its step over 16 decades, and compare the Steps and f evals columns of the two rows."),
+    //: 24-robertson-bdf.json: what_to_look_for
+    QT_TRANSLATE_NOOP("Gallery", "The two curves lie on each other and end at the published y1 = 2.08e-8 and y2 = 8.33e-14. radau5 takes 208 steps and 1,495 f evaluations; bdf takes 867 steps but only 1,232 f evaluations, fewer than 1.5 a step: one Newton iteration or two on a matrix it factors 152 times from 18 Jacobians. Its order changes 33 times between 1 and 5, and its step grows in plateaus: it changes h only when that gains 1.5 times, to keep its factorisation."),
     //: 25-arenstorf-dop853.json: title
     QT_TRANSLATE_NOOP("Gallery", "Arenstorf orbit at 1e-10: the 8th-order pair"),
     //: 25-arenstorf-dop853.json: description

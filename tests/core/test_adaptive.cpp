@@ -270,10 +270,18 @@ private slots:
             // An embedded pair: h ∝ tol^α for its controller's exponent α (1/(q+1) for an estimate of
             // order q), global ∝ h^p: 1 for bs23, dopri5, rodas4 (p = q + 1) and dop853 (its combined
             // estimate is O(h⁸), α = 1/8); 2/3 for rosenbrock23, which advances with its lower order.
+            // bdf, adams: a local error per step of the current order, h ∝ tol^{1/(q+1)}, N ∝ tol^{−1/(q+1)}
+            // (CVODE's error-per-step test) → global ∝ tol^{q/(q+1)} at order q, near 1 as q rises.
+            const bool variableOrder = info.minOrder > 0;
             const double exponent = findMethodEntry(info.name)->controller.exponent;
             const double alpha = exponent > 0 ? exponent : 1.0 / (info.errorOrder + 1);
-            const double slope = info.name == "radau5" ? 5.0 / 6.0 : doubling ? p / (p + 1) : p * alpha;
-            const QString row = QString::fromStdString(info.name) + (doubling ? QStringLiteral(" (step doubling)") : QString());
+            const double slope = info.name == "radau5" ? 5.0 / 6.0
+                                 : variableOrder       ? 0.9
+                                 : doubling            ? p / (p + 1)
+                                                       : p * alpha;
+            const QString row = QString::fromStdString(info.name) +
+                                (variableOrder ? QStringLiteral(" (variable order)")
+                                               : doubling ? QStringLiteral(" (step doubling)") : QString());
             QTest::newRow(qPrintable(row)) << QString::fromStdString(info.name) << slope << (p == 1 ? 1e-6 : 1e-9);
         }
     }

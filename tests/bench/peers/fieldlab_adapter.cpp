@@ -138,11 +138,15 @@ std::vector<Contestant> contestantsFor()
         if (info.id == ProblemId::Arenstorf)
             add("dop853", "integrate()", RunKind::Adaptive,
                 [](const Setting &s) { return solveIntegrate<P>(presetOf<P>(), "dop853", s); });
+        // Variable-order Adams (fixed-point corrector) against CVODE's Adams.
+        add("adams", "integrate()", RunKind::Adaptive, [](const Setting &s) { return solveIntegrate<P>(presetOf<P>(), "adams", s); });
     } else {
         add("radau5", "integrate()", RunKind::Stiff, [](const Setting &s) { return solveIntegrate<P>(presetOf<P>(), "radau5", s); });
         add("rodas4", "integrate()", RunKind::Stiff, [](const Setting &s) { return solveIntegrate<P>(presetOf<P>(), "rodas4", s); });
         add("rosenbrock23", "integrate()", RunKind::Stiff,
             [](const Setting &s) { return solveIntegrate<P>(presetOf<P>(), "rosenbrock23", s); });
+        // Variable-order BDF (Newton, analytic J) against CVODE's BDF and GSL's msbdf.
+        add("bdf", "integrate()", RunKind::Stiff, [](const Setting &s) { return solveIntegrate<P>(presetOf<P>(), "bdf", s); });
     }
     return list;
 }
