@@ -479,11 +479,12 @@ private slots:
         QTest::newRow("particles: equal") << scene(R"({"kind": "particles", "particles": [{"x": [0, 0]}]})", "{}") << true;
         QTest::newRow("particles, said equal")
             << scene(R"({"kind": "particles", "particles": [{"x": [0, 0]}]})", R"({"aspect": "equal"})") << true;
-        // The gallery: Robertson's log axes, the clocks of the drift lessons and the lessons that
-        // say "free" (θ against ω; x against a y a thousand times larger) are free, the rest equal.
+        // The gallery: Robertson's log axes (lessons 11 and 24), the clocks of the drift lessons
+        // (3 and 23) and the lessons that say "free" (θ against ω; x against a y a thousand times
+        // larger) are free, the rest equal.
         const QStringList free = {"02-decay-stability.json", "03-stiff-drift.json", "06-pendulum.json",
                                   "08-van-der-pol-stiff.json", "11-robertson.json", "16-discontinuous.json",
-                                  "22-leapfrog-energy.json", "23-adams-start.json"};
+                                  "22-leapfrog-energy.json", "23-adams-start.json", "24-robertson-bdf.json"};
         for (const QString &f : galleryFiles()) {
             QFile in(QDir(scenesDir()).filePath(f));
             QVERIFY(in.open(QIODevice::ReadOnly));

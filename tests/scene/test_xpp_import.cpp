@@ -264,7 +264,7 @@ private slots:
         for (const QString &start : expected)
             QVERIFY2(std::any_of(notes.begin(), notes.end(), [&](const QString &n) { return n.startsWith(start); }),
                      qPrintable(start));
-        QCOMPARE(QString::fromStdString(imported.scene.integrators.at(0).solver.method), QString("radau5"));
+        QCOMPARE(QString::fromStdString(imported.scene.integrators.at(0).solver.method), QString("bdf"));
         QCOMPARE(QString::fromStdString(imported.scene.invariant), QString("x^2+y^2"));
     }
 

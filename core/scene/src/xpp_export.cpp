@@ -19,15 +19,17 @@ namespace {
 
 using codec::Json;
 
-/// FieldLab's methods that are XPPAUT's (the reverse of the import's table where it is exact, and
-/// radau5 as XPPAUT's stiff method, which reads back as radau5).
+/// FieldLab's methods that are XPPAUT's: the reverse of the import's table, each reading back as
+/// itself (rodas4 as XPPAUT's stiff Rosenbrock, bdf as its Gear); the others, radau5 among them,
+/// go to the scene comment.
 const char *xppMethod(const std::string &method, bool adaptive)
 {
     if (method == "rk4")
         return adaptive ? "qualrk" : "rungekutta";
     static const std::map<std::string, const char *> names = {
         {"euler", "euler"}, {"trapezoid", "modeuler"}, {"abm4", "adams"},  {"implicit-euler", "backeul"},
-        {"dopri5", "5dp"},  {"dop853", "83dp"},         {"radau5", "stiff"},
+        {"dopri5", "5dp"},  {"dop853", "83dp"},         {"rodas4", "stiff"},   {"bdf", "gear"},
+        {"rosenbrock23", "2rb"},
     };
     const auto it = names.find(method);
     return it == names.end() ? nullptr : it->second;
