@@ -145,7 +145,8 @@ private slots:
         scene.integrators = {scene.integrators[0]};
         scene.integrators[0].solver.h = 0.03;
         QVERIFY(std::abs(stepGrowth("ab4", -0.3) - 1) < 1e-9);
-        const Trajectory &t = runsOf(scene).front().trajectory;
+        const std::vector<SceneRun> runs = runsOf(scene);
+        const Trajectory &t = runs.front().trajectory;
         // Samples at t ≈ 1.8 and t ≈ 4.8, both whole steps of the run (the last, shortened, is not).
         auto near = [&](double time) {
             std::size_t best = 0;
