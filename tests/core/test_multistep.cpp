@@ -143,9 +143,9 @@ private slots:
         QTest::addColumn<double>("atol");
         QTest::addColumn<QVector<double>>("reference");
         QTest::addColumn<double>("factor");
-        // The references of test_stiff (Hairer–Wanner test set, METHODS.md §8).
-        const QVector<double> vdpol{1.706167732170483, -0.8928097010247975};
-        const QVector<double> rober{2.083340149701255e-8, 8.333360770334713e-14, 0.9999999791665050};
+        // The references of test_stiff (Hairer–Wanner test set, METHODS.md §8), from support.h.
+        const QVector<double> &vdpol = kVdpolTestsetReference;
+        const QVector<double> &rober = kRobertsonReference;
         QTest::newRow("vdpol-testset 1e-6") << "vdpol-testset" << 2.0 << 1e-6 << 1e-6 << vdpol << 50.0;
         QTest::newRow("vdpol-testset 1e-8") << "vdpol-testset" << 2.0 << 1e-8 << 1e-8 << vdpol << 50.0;
         QTest::newRow("robertson 1e-6/1e-10") << "robertson" << 1e11 << 1e-6 << 1e-10 << rober << 5.0;
