@@ -115,7 +115,9 @@ private slots:
         QTest::newRow("Arenstorf: dopri5 on the reference") << "10-arenstorf.json" << "dopri5" << "≈ reference" << false;
         QTest::newRow("Arenstorf: rk4 h = 0.01 apart") << "10-arenstorf.json" << "rk4" << "" << false;
         // Geometric frames: the curves compared over 1e-6 … 1e11 in log t, not in the last decade.
-        QTest::newRow("Robertson: implicit Euler on radau5") << "11-robertson.json" << "implicit-euler" << "≈ radau5  rtol 1e-06, atol 1e-10" << true;
+        // The note names the other row by its method alone when no other row has that method.
+        QTest::newRow("Robertson: implicit Euler on radau5") << "11-robertson.json" << "implicit-euler" << "≈ radau5" << true;
+        QTest::newRow("Robertson BDF: radau5 on bdf") << "24-robertson-bdf.json" << "radau5" << "≈ bdf" << true;
     }
 
     void lessons()

@@ -230,6 +230,22 @@ void dashOverCoincident(QPen &pen)
     pen.setDashPattern({3, 3});
 }
 
+namespace {
+
+/// How the legend names row `row` of the scene's integrators in another row's note: the method
+/// alone when no other row uses it ("≈ bdf"), the row's whole label when it is ambiguous
+/// ("≈ euler  h = 0.1"). The whole label is already on the row's own legend line.
+QString rowName(const Scene &scene, std::size_t row)
+{
+    const IntegratorDef &named = scene.integrators[row];
+    const auto sameMethod = std::count_if(scene.integrators.begin(), scene.integrators.end(), [&](const IntegratorDef &i) {
+        return i.solver.method == named.solver.method;
+    });
+    return sameMethod == 1 ? QString::fromStdString(named.solver.method) : SceneRenderer::integratorLabel(named);
+}
+
+} // namespace
+
 CoincidenceNote coincidenceNote(const RenderInput &input, const std::vector<RunCoincidence> &coincident,
                                 std::size_t integrator)
 {
@@ -259,7 +275,7 @@ CoincidenceNote coincidenceNote(const RenderInput &input, const std::vector<RunC
                           : QCoreApplication::translate("SceneRenderer", "≈ reference", "legend: the run lies on the reference curve");
     } else if (onOther == runs && other >= 0) {
         note.text = QCoreApplication::translate("SceneRenderer", "≈ %1", "legend: the run lies on another integrator's run")
-                        .arg(SceneRenderer::integratorLabel(input.scene->integrators[std::size_t(other)]));
+                        .arg(rowName(*input.scene, std::size_t(other)));
     }
     return note;
 }
