@@ -8,6 +8,7 @@
 #include "fieldlab/presets.h"
 
 #include "run_support.h"
+#include "stiff_references.h"
 
 #include <QVector>
 
@@ -27,10 +28,9 @@ inline Vector presetX0(const std::string &name)
     return v;
 }
 
-/// The published end states of the stiff benchmarks (METHODS.md §8): VDPOL of the Hairer–Wanner
-/// test set (ε = 1e-6) at t = 2, ROBER at t = 1e11.
-inline const QVector<double> kVdpolTestsetReference{1.706167732170483, -0.8928097010247975};
-inline const QVector<double> kRobertsonReference{2.083340149701255e-8, 8.333360770334713e-14, 0.9999999791665050};
+/// The published end states of the stiff benchmarks (stiff_references.h), as the rows compare them.
+inline const QVector<double> kVdpolTestsetReference(kVdpolTestsetEnd.begin(), kVdpolTestsetEnd.end());
+inline const QVector<double> kRobertsonReference(kRobertsonEnd.begin(), kRobertsonEnd.end());
 
 /// |endᵢ − refᵢ| / (atol + rtol |refᵢ|) for each component: the share of the mixed tolerance's
 /// allowance a global error takes (≤ 1: within the tolerance).

@@ -120,7 +120,7 @@ private slots:
         }
         // The end is Robertson's at t = 1e11 (Hairer & Wanner): y1 = 2.083e-8, y3 = 1 − y1.
         const Vector end = lastState(traj);
-        QVERIFY2(std::abs(end[0] - 2.083340149701255e-8) <= 10 * (atol + rtol * 2.1e-8),
+        QVERIFY2(std::abs(end[0] - kRobertsonEnd[0]) <= 10 * (atol + rtol * kRobertsonEnd[0]),
                  msg(QStringLiteral("y1(1e11) = %1").arg(end[0])));
     }
 

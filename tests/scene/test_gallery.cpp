@@ -4,6 +4,7 @@
 #include "fieldlab/integrator_style.h"
 #include "fieldlab/scene_file.h"
 #include "fieldlab/scene_solver.h"
+#include "stiff_references.h"
 
 #include <QDir>
 #include <QElapsedTimer>
@@ -282,7 +283,7 @@ private slots:
         output.kind = OutputDef::Kind::EveryStep;
         const std::vector<SceneRun> runs = solveScene(scene, output);
         QCOMPARE(runs.size(), std::size_t(2));
-        const double reference[3] = {2.083340149701255e-8, 8.333360770334713e-14, 0.9999999791665050};
+        const auto &reference = kRobertsonEnd;
         const QString texts = QString::fromStdString(scene.description + " " + scene.whatToLookFor);
         // 1234567 as the lessons write it: 1,234,567.
         auto grouped = [](std::int64_t v) {

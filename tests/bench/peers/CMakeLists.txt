@@ -55,6 +55,8 @@ add_executable(fieldlab-bench-peers EXCLUDE_FROM_ALL
   cvode_adapter.cpp
 )
 target_link_libraries(fieldlab-bench-peers PRIVATE fieldlab::core Boost::headers GSL::gsl ${FIELDLAB_PEERS_SUNDIALS})
+# The published references the suites also compare with (stiff_references.h).
+target_include_directories(fieldlab-bench-peers PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(fieldlab-bench-peers PRIVATE
   FIELDLAB_BENCH_BUILD_TYPE="$<IF:$<BOOL:$<CONFIG>>,$<CONFIG>,unknown>")
 # Boost 1.74's ublas (rosenbrock4's vectors and matrices) calls std::allocator::construct, which

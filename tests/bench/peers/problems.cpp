@@ -1,6 +1,7 @@
 #include "problems.h"
 
 #include "fieldlab/presets.h"
+#include "stiff_references.h"
 
 #include <algorithm>
 #include <cmath>
@@ -121,7 +122,7 @@ const ProblemInfo &VdpolTestset::info()
         // The test set integrates exactly this scaling (not the μ-scaled form with y2' = μ²(…)).
         i.referenceSource = "Test Set for IVP Solvers (Mazzia & Magherini, Bari), problem VDPOL, "
                             "y(2) by RADAU at rtol = atol = h0 = 1.1e-18 in extended precision (uround 1.01e-19)";
-        i.reference = {1.706167732170483, -0.8928097010247975};
+        i.reference = {kVdpolTestsetEnd.begin(), kVdpolTestsetEnd.end()};
         i.error = maxRelativeError;
         i.rhs = rhs;
         i.jacobian = jacobian;
@@ -144,7 +145,7 @@ const ProblemInfo &Robertson::info()
         i.stiff = true;
         i.errorName = "|y1 − ref1| / ref1";
         i.referenceSource = "Test Set for IVP Solvers (Mazzia & Magherini, Bari), problem ROBER, y(1e11)";
-        i.reference = {0.2083340149701255e-07, 0.8333360770334713e-13, 0.9999999791665050};
+        i.reference = {kRobertsonEnd.begin(), kRobertsonEnd.end()};
         i.error = relativeErrorOfFirst;
         i.rhs = rhs;
         i.jacobian = jacobian;
