@@ -18,6 +18,7 @@
 
 #include "fieldlab/evaluator.h"
 #include "fieldlab/expression_system.h"
+#include "fieldlab/controlled_stepper.h"
 #include "fieldlab/integrator.h"
 #include "fieldlab/methods.h"
 #include "fieldlab/presets.h"
@@ -284,8 +285,10 @@ struct CountingObserver final : Observer {
 /// (b) The whole integrate() path with every-step output.
 class IntegrateRunner {
 public:
-    IntegrateRunner(const System &system, const SolverDef &def, const Vector &x0, double t1)
-        : m_system(system), m_def(def)
+    /// reuse: every run goes through one ControlledStepper built here (integrate(system, stepper,
+    /// …), as a scene's runs do), instead of building the method in each call.
+    IntegrateRunner(const System &system, const SolverDef &def, const Vector &x0, double t1, bool reuse = false)
+        : m_system(system), m_def(def), m_stepper(reuse ? std::make_unique<ControlledStepper>(def, system) : nullptr)
     {
         m_ivp.t0 = 0;
         m_ivp.t1 = t1;
@@ -297,7 +300,8 @@ public:
     RunCounts run()
     {
         CountingObserver observer;
-        const RunResult result = integrate(m_system, m_def, m_ivp, m_output, observer);
+        const RunResult result = m_stepper ? integrate(m_system, *m_stepper, m_ivp, m_output, observer)
+                                           : integrate(m_system, m_def, m_ivp, m_output, observer);
         RunCounts counts;
         counts.ok = result.status == RunStatus::Ok;
         if (!counts.ok)
@@ -313,6 +317,7 @@ public:
 private:
     const System &m_system;
     SolverDef m_def;
+    std::unique_ptr<ControlledStepper> m_stepper;
     InitialValueProblem m_ivp;
     OutputDef m_output;
 };
@@ -642,17 +647,20 @@ int main(int argc, char **argv)
         }
 
     // The fixed cost of one integrate() call: rk4 over a single step of the compiled rotation.
-    Timing callCost, callCostRaw;
+    Timing callCost, callCostReused, callCostRaw;
     {
         SolverDef def = defaultSolverDef();
         def.method = "rk4";
         def.h = kStep;
         IntegrateRunner runner(*fields[0].compiled, def, fields[0].x0, kStep);
         callCost = measure(runner, settings);
+        IntegrateRunner reused(*fields[0].compiled, def, fields[0].x0, kStep, true);
+        callCostReused = measure(reused, settings);
         RawRunner raw(*fields[0].compiled, def, fields[0].x0, kStep);
         callCostRaw = measure(raw, settings);
         if (settings.csv) {
             csvRow("integrate-call", "rk4 one-step run", fields[0].name, "compiled", callCost);
+            csvRow("integrate-reused-call", "rk4 one-step run", fields[0].name, "compiled", callCostReused);
             csvRow("raw-call", "rk4 one-step run", fields[0].name, "compiled", callCostRaw);
         }
     }
@@ -754,7 +762,9 @@ int main(int argc, char **argv)
 
     std::cout << "## integrate() fixed cost per call\n\n";
     std::cout << "rk4, one-step run of the compiled rotation: integrate() " << fmtNs(callCost.nsPerStep)
-              << " ns and " << fmt("%.0f", callCost.allocsPerRun) << " allocations per call; raw loop "
+              << " ns and " << fmt("%.0f", callCost.allocsPerRun) << " allocations per call; with a reused stepper "
+              << fmtNs(callCostReused.nsPerStep) << " ns and " << fmt("%.0f", callCostReused.allocsPerRun)
+              << " allocations; raw loop "
               << fmtNs(callCostRaw.nsPerStep) << " ns and " << fmt("%.0f", callCostRaw.allocsPerRun)
               << " allocations (a warm stepper, reset only).\n\n";
 

@@ -20,5 +20,7 @@ fieldlab_add_qtest(test_evaluations SOURCES test_evaluations.cpp support.h)
 fieldlab_add_qtest(test_jacobians SOURCES test_jacobians.cpp support.h)
 target_compile_definitions(test_jacobians PRIVATE FIELDLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/resources/scenes")
 fieldlab_add_qtest(test_orthant SOURCES test_orthant.cpp support.h)
-fieldlab_add_qtest(test_built_method SOURCES test_built_method.cpp run_comparison.h support.h)
+fieldlab_add_qtest(test_built_method SOURCES test_built_method.cpp run_comparison.h support.h
+                   ${PROJECT_SOURCE_DIR}/tests/bench/alloc_counter.cpp)
+target_include_directories(test_built_method PRIVATE ${PROJECT_SOURCE_DIR}/tests/bench)
 fieldlab_add_qtest(test_step_kernel SOURCES test_step_kernel.cpp run_comparison.h support.h)

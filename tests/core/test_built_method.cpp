@@ -2,8 +2,10 @@
 // sample, step record, status, message and count bit for bit, for every method of the catalogue.
 // And a built method reused gives each run what a fresh build would: the caches of the last run
 // (FSAL derivatives, Newton Jacobians and factorisations, RADAU5's extrapolation) and the
-// controller's memory (its last error, its last rejection) do not leak into the next.
+// controller's memory (its last error, its last rejection) do not leak into the next. A warm
+// stepper's run allocates nothing (short runs are cheap: the fixed cost of a call is the loop's).
 
+#include "alloc_counter.h"
 #include "run_comparison.h"
 #include "support.h"
 
@@ -87,6 +89,12 @@ Outcome withBuilt(const System &system, ControlledStepper &stepper, const Initia
     return out;
 }
 
+/// Keeps nothing: what a run allocates is then the loop's and the method's own.
+struct DiscardingObserver final : Observer {
+    double last = 0;
+    void onSample(double, const Vector &x) override { last = x[0]; }
+};
+
 } // namespace
 
 class TestBuiltMethod : public QObject {
@@ -94,7 +102,7 @@ class TestBuiltMethod : public QObject {
 
 private:
     /// Every method of the catalogue × its step modes × the three problems.
-    static void rows() { rowsBody(); }
+    static void rows() { rowsBody(false); }
     static SolverDef rowDef()
     {
         QFETCH(QString, method);
@@ -107,13 +115,16 @@ private:
         def.maxSteps = 4000; // an explicit method on Robertson stops at it (max-steps)
         return def;
     }
-    static void rowsBody()
+    /// explicitOnly: the explicit one-order methods alone.
+    static void rowsBody(bool explicitOnly)
     {
         QTest::addColumn<QString>("field");
         QTest::addColumn<QString>("method");
         QTest::addColumn<bool>("adaptive");
         QTest::addColumn<double>("h"); // 0: an automatic first step
         for (const MethodInfo &info : methodCatalog()) {
+            if (explicitOnly && (info.implicit || info.minOrder > 0))
+                continue;
             const QString method = QString::fromStdString(info.name);
             for (const char *field : {"van-der-pol", "robertson", "bouncing-ball"}) {
                 if (info.secondOrder && std::strcmp(field, "robertson") == 0)
@@ -170,6 +181,35 @@ private slots:
         QVERIFY2(diff.isEmpty(), msg("run b after a: " + diff));
         diff = difference(expectedB, again);
         QVERIFY2(diff.isEmpty(), msg("run b after b: " + diff));
+    }
+
+    void warmRunAllocatesNothing_data() { rowsBody(true); }
+    /// After a first run of the same problem, a run through the stepper makes no heap allocation:
+    /// every buffer (the loop's state, the stages, the event search, the first step's estimate)
+    /// is kept, and the result's message fits the string's own storage. Every-step output to an
+    /// observer that keeps nothing; counted by replacing malloc (alloc_counter.cpp; not under a
+    /// sanitizer). The explicit methods of one order: the implicit ones still build their Newton
+    /// matrices and factorisations in each run (the reduced form its sparse pattern in each step),
+    /// and the variable-order ones their coefficients at each change of order.
+    void warmRunAllocatesNothing()
+    {
+        if (!bench::allocationCountAvailable())
+            QSKIP("allocations are not counted in this build (a sanitizer's allocator)");
+        QFETCH(QString, field);
+        const SolverDef def = rowDef();
+        const std::unique_ptr<System> system = makeField(field);
+        const Runs runs = runsOf(field, *system);
+        ControlledStepper stepper(def, *system);
+        OutputDef output; // every step
+        DiscardingObserver observer;
+        const RunResult first = integrate(*system, stepper, runs.b, output, observer);
+        const unsigned long long before = bench::allocationCount();
+        const RunResult warm = integrate(*system, stepper, runs.b, output, observer);
+        const unsigned long long made = bench::allocationCount() - before;
+        QCOMPARE(warm.stats.accepted, first.stats.accepted);
+        if (warm.status != RunStatus::Ok)
+            QSKIP("the run stops early: its message names where, which takes the heap");
+        QVERIFY2(made == 0, msg(QStringLiteral("%1 allocations in a warm run of %2 steps").arg(made).arg(warm.stats.accepted)));
     }
 
     /// A stepper is built for one system: another one is refused, by name of the method.

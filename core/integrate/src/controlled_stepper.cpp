@@ -1,4 +1,5 @@
 #include "fieldlab/controlled_stepper.h"
+#include "fieldlab/integrator.h"
 
 namespace fieldlab {
 
@@ -7,7 +8,8 @@ ControlledStepper::ControlledStepper(const SolverDef &def, const System &system)
       m_system(&system),
       m_method(makeMethod(def, &system)),
       m_fixed(m_method.fixed.get()),
-      m_adaptive(m_method.adaptive.get())
+      m_adaptive(m_method.adaptive.get()),
+      m_refusal(validateMethodFor(system, def))
 {
 }
 

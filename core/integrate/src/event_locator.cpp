@@ -3,11 +3,12 @@
 namespace fieldlab {
 
 EventCrossing locateEvent(const System &system, const StepSpan &span, const Vector &gStart, const Vector &gEnd,
-                          Vector &xEvent)
+                          Vector &xEvent, EventScratch &scratch)
 {
     const int eventCount = int(gStart.size());
-    StepInterpolant interpolant(span);
-    Vector g(eventCount);
+    StepInterpolant interpolant(span, scratch.fA, scratch.fB);
+    Vector &g = scratch.g;
+    g.resize(eventCount);
     EventCrossing first;
     for (int i = 0; i < eventCount; ++i) {
         if (!(gStart[i] >= 0 && gEnd[i] < 0))

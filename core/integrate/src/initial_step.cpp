@@ -10,13 +10,14 @@ namespace {
 
 /// Hairer's starting step (HINIT of DOPRI5): h ≈ (0.01 / max(‖f'‖, ‖f‖))^{1/p}, with the
 /// weighted Euclidean norms of the code; costs two evaluations, and leaves f0 = f(t0, x0) for
-/// the method's first stage.
+/// the method's first stage (f1 and x1: scratch of the state's size).
 double initialStep(Evaluator &f, const Tolerance &tol, double t0, const Vector &x0, double direction,
-                   double hmax, double span, int order, Vector &f0)
+                   double hmax, double span, int order, Vector &f0, Vector &f1, Vector &x1)
 {
     const int n = int(x0.size());
-    Vector f1(n), x1(n);
     f0.resize(n);
+    f1.resize(n);
+    x1.resize(n);
     f.f(t0, x0, f0);
     if (!f0.allFinite())
         return std::min(1e-6, span); // the run stops before its first step (the caller checks f0)
@@ -35,7 +36,8 @@ double initialStep(Evaluator &f, const Tolerance &tol, double t0, const Vector &
         return std::min(1e-6, span);
     x1 = x0 + (direction * h) * f0;
     f.f(t0 + direction * h, x1, f1);
-    const double der2 = std::sqrt(sumOfSquares(f1 - f0)) / h;
+    f1 -= f0;
+    const double der2 = std::sqrt(sumOfSquares(f1)) / h;
     const double der12 = std::max(std::abs(der2), std::sqrt(dnf));
     const double h1 = der12 <= 1e-15 ? std::max(1e-6, h * 1e-3) : std::pow(0.01 / der12, 1.0 / order);
     h = std::min({100 * h, h1, hmax, span});
@@ -61,8 +63,9 @@ FirstStep firstStep(ControlledStepper &stepper, Evaluator &f, const SolverDef &d
     else if (const double own = findMethodEntry(def.method)->firstStep; own > 0)
         h = direction * std::min({own, hmax, span}); // the method's own first step (RADAU5's 1e-6)
     else {
-        Vector f0;
-        h = direction * initialStep(f, def.tolerance, t0, ivp.x0, direction, hmax, span, stepper.info().order, f0);
+        ControlledStepper::LoopBuffers &b = stepper.loopBuffers();
+        Vector &f0 = b.f0;
+        h = direction * initialStep(f, def.tolerance, t0, ivp.x0, direction, hmax, span, stepper.info().order, f0, b.f1, b.x1);
         stepper.seedDerivative(t0, ivp.x0, f0);
         first.notFiniteAtStart = !f0.allFinite(); // every stage of an explicit method starts from f0
     }

@@ -114,10 +114,11 @@ private:
 /// is not invariant (x' = −x leaves it), and fixed steps have no tolerance to measure by.
 class OrthantCheck {
 public:
-    OrthantCheck(const System &system, const SolverDef &def, const InitialValueProblem &ivp, bool fixedStep)
+    /// below: the run's buffer for min(x, 0).
+    OrthantCheck(const System &system, const SolverDef &def, const InitialValueProblem &ivp, bool fixedStep, Vector &below)
         : m_tolerance(def.tolerance),
           m_active(!fixedStep && ivp.t1 > ivp.t0 && system.keepsNonNegative() && ivp.x0.minCoeff() >= 0),
-          m_below(m_active ? system.dimension() : 0) // no allocation for the runs that never measure it
+          m_below(below)
     {
     }
     /// Whether the step from `from` to `to` left the orthant by more than the tolerance.
@@ -132,19 +133,24 @@ public:
 private:
     const Tolerance &m_tolerance;
     bool m_active;
-    Vector m_below;
+    Vector &m_below;
 };
 
 /// The events of a run (bounces): g at the start of the current step, and the guard against Zeno
-/// sequences (ZenoGuard).
+/// sequences (ZenoGuard), in the buffers of the run's stepper.
 class Events {
 public:
-    Events(const System &system, double t, const Vector &x, double span)
-        : m_system(system), m_count(system.eventCount()), m_gStart(m_count), m_gEnd(m_count),
-          m_xEvent(system.dimension()), m_zenoGuard(span)
+    Events(const System &system, double t, const Vector &x, double span, ControlledStepper::LoopBuffers &buffers)
+        : m_system(system), m_count(system.eventCount()), m_gStart(buffers.gStart), m_gEnd(buffers.gEnd),
+          m_xEvent(buffers.xEvent), m_search(buffers.eventSearch), m_zenoGuard(buffers.zenoGuard)
     {
-        if (m_count > 0)
-            system.eventFunctions(t, x, m_gStart);
+        m_zenoGuard.restart(span);
+        if (m_count == 0)
+            return; // nothing to size without events
+        m_gStart.resize(m_count);
+        m_gEnd.resize(m_count);
+        m_xEvent.resize(system.dimension());
+        system.eventFunctions(t, x, m_gStart);
     }
     bool any() const { return m_count > 0; }
     bool zeno() const { return m_zeno; }
@@ -153,7 +159,7 @@ public:
     EventCrossing locate(const StepSpan &span)
     {
         m_system.eventFunctions(span.tB, span.xB, m_gEnd);
-        return locateEvent(m_system, span, m_gStart, m_gEnd, m_xEvent);
+        return locateEvent(m_system, span, m_gStart, m_gEnd, m_xEvent, m_search);
     }
 
     /// Cuts span at crossing, gives the frames up to it, applies the jumps and restarts (t, x)
@@ -193,8 +199,9 @@ public:
 private:
     const System &m_system;
     int m_count;
-    Vector m_gStart, m_gEnd, m_xEvent;
-    ZenoGuard m_zenoGuard;
+    Vector &m_gStart, &m_gEnd, &m_xEvent;
+    EventScratch &m_search;
+    ZenoGuard &m_zenoGuard;
     bool m_zeno = false;
 };
 
@@ -311,10 +318,12 @@ RunResult run(const System &system, ControlledStepper &stepper, const SolverDef 
 
     const FirstStep first = firstStep(stepper, f, def, ivp, hmax);
     double t = t0, h = first.h;
-    Vector x = ivp.x0, x1 = Vector::Zero(n);
-    OrthantCheck orthant(system, def, ivp, stepper.fixedStep());
+    Vector &x = stepper.loopBuffers().x, &x1 = stepper.loopBuffers().x1;
+    x = ivp.x0;
+    x1.setZero(n);
+    OrthantCheck orthant(system, def, ivp, stepper.fixedStep(), stepper.loopBuffers().belowOrthant);
     bool leftOrthantLast = false; // the last attempt was rejected for leaving it
-    Events events(system, t, x, span);
+    Events events(system, t, x, span, stepper.loopBuffers());
     StepGrid grid(t0, stepper.fixedStep());
     Progress progress(control, t0, span);
 
@@ -441,7 +450,9 @@ RunResult integrate(const System &system, ControlledStepper &stepper, const Init
     const auto clockStart = Clock::now();
     if (!stepper.builtFor(system))
         return refused(ivp, "method: " + stepper.def().method + " was built for another system");
-    if (auto problem = validateRun(system, stepper.def(), ivp, output))
+    if (stepper.refusal())
+        return refused(ivp, *stepper.refusal());
+    if (auto problem = validateProblem(system, ivp, output))
         return refused(ivp, *problem);
     return run(system, stepper, stepper.def(), ivp, output, observer, control, clockStart);
 }

@@ -55,7 +55,7 @@ std::string formatNumber(double v)
     if (std::isnan(v))
         return "nan"; // not "-nan": the sign of a NaN (sqrt(−1) sets it) means nothing to a reader
     // printf's %.6g, which to_chars' general format with a precision is defined to give, without
-    // the locale and the format parsing: every run's message ("reached t = …") is formatted.
+    // the locale and the format parsing.
     char buffer[32];
     const auto end = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::general, 6).ptr;
     return std::string(buffer, end);
@@ -74,9 +74,11 @@ RunStatus statusOf(StepCode code)
 
 std::string describe(RunStatus status, double t, double h, const SolverDef &def, std::int64_t steps)
 {
+    if (status == RunStatus::Ok) // short enough for the string's own storage: a warm stepper's run allocates nothing
+        return "reached t1";
     const std::string at = " at t = " + formatNumber(t);
     switch (status) {
-    case RunStatus::Ok: return "reached t = " + formatNumber(t);
+    case RunStatus::Ok: break;
     case RunStatus::NonFinite: return "diverged (non-finite)" + at;
     case RunStatus::StepUnderflow:
         return "step size fell to hmin = " + formatNumber(def.hmin) + at +

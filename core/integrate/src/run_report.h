@@ -17,7 +17,7 @@ std::string formatNumber(double v);
 /// The run status a failed step ends a run with.
 RunStatus statusOf(StepCode code);
 
-/// The plain message of a status at t ("reached t = 1", "diverged (non-finite) at t = 3.21").
+/// The plain message of a status at t ("reached t1", "diverged (non-finite) at t = 3.21").
 std::string describe(RunStatus status, double t, double h, const SolverDef &def, std::int64_t steps);
 
 /// The message of a run stopped by a Zeno sequence of events at t (ZenoGuard).

@@ -80,15 +80,25 @@ std::optional<std::string> validateFrames(double t0, double t1, const OutputDef 
     return std::nullopt;
 }
 
-std::optional<std::string> validateRun(const System &system, const SolverDef &def, const InitialValueProblem &ivp,
-                                       const OutputDef &output)
+std::optional<std::string> validateMethodFor(const System &system, const SolverDef &def)
 {
     if (auto problem = validateSolverDef(def))
         return problem;
     if (auto problem = denseMethodProblem(def, system))
         return problem;
-    if (auto problem = secondOrderProblem(def, system))
+    return secondOrderProblem(def, system);
+}
+
+std::optional<std::string> validateRun(const System &system, const SolverDef &def, const InitialValueProblem &ivp,
+                                       const OutputDef &output)
+{
+    if (auto problem = validateMethodFor(system, def))
         return problem;
+    return validateProblem(system, ivp, output);
+}
+
+std::optional<std::string> validateProblem(const System &system, const InitialValueProblem &ivp, const OutputDef &output)
+{
     const int n = system.dimension();
     if (ivp.x0.size() != n)
         return "x0: has " + std::to_string(ivp.x0.size()) + " components, the field has " + std::to_string(n);

@@ -231,7 +231,7 @@ void FrameSampler::onStep(const StepSpan &span)
 {
     const double h = span.tB - span.tA;
     const double slack = 1e-12 * std::abs(h);
-    StepInterpolant interpolant(span);
+    StepInterpolant interpolant(span, m_fA, m_fB);
     while (!finished()) {
         const double tf = m_times.at(m_next);
         // A frame past tB waits for the next step, however close: emitted now it would come

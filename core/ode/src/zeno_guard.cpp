@@ -1,10 +1,21 @@
 #include "fieldlab/zeno_guard.h"
 
+#include <algorithm>
+
 namespace fieldlab {
+
+void ZenoGuard::restart(double span)
+{
+    m_resolution = 1e-12 * span;
+    m_wholeSteps = 0;
+    std::fill(m_histories.begin(), m_histories.end(), History{});
+}
 
 bool ZenoGuard::onEvent(int i, double t)
 {
-    History &h = m_histories[i];
+    if (std::size_t(i) >= m_histories.size())
+        m_histories.resize(std::size_t(i) + 1);
+    History &h = m_histories[std::size_t(i)];
     const bool noWholeStep = h.seen && h.wholeSteps == m_wholeSteps;
     h.wholeSteps = m_wholeSteps;
     if (!h.seen) {

@@ -3,10 +3,14 @@
 // steppers apart from the loop: a fixed step is a controller that always accepts. The loop
 // (integrator.h) asks for attempts; the method and its controller answer.
 
+#include "fieldlab/event_locator.h"
 #include "fieldlab/methods.h"
+#include "fieldlab/zeno_guard.h"
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <string>
 
 namespace fieldlab {
 
@@ -32,6 +36,22 @@ public:
 
     /// Whether it was built for this very system.
     bool builtFor(const System &system) const { return &system == m_system; }
+
+    /// Why its method cannot run on the system it was built for (validateMethodFor, answered once
+    /// at the build), or nothing: every run of it is refused with this message.
+    const std::optional<std::string> &refusal() const { return m_refusal; }
+
+    /// The integration loop's buffers, kept between runs so that a run of a warm stepper
+    /// allocates nothing (their sizes follow the system's dimension and event count).
+    struct LoopBuffers {
+        Vector x, x1;            ///< the state and the trial state
+        Vector f0, f1;           ///< the automatic first step's two derivatives (HINIT)
+        Vector belowOrthant;     ///< min(x, 0) of a trial state, for the orthant check
+        Vector gStart, gEnd, xEvent; ///< event functions at a step's ends, the state at a crossing
+        EventScratch eventSearch;
+        ZenoGuard zenoGuard{1.0};
+    };
+    LoopBuffers &loopBuffers() { return m_loop; }
 
     const MethodInfo &info() const { return m_fixed ? m_fixed->info() : m_adaptive->info(); }
 
@@ -99,6 +119,8 @@ private:
     Stepper *m_fixed = nullptr;
     AdaptiveStepper *m_adaptive = nullptr;
     double m_hmin = 0, m_hmax = 0;
+    std::optional<std::string> m_refusal;
+    LoopBuffers m_loop;
 };
 
 } // namespace fieldlab

@@ -13,10 +13,16 @@ struct EventCrossing {
     double theta = 1; ///< where, as a fraction of the step (the upper end of its bisection)
 };
 
+/// The buffers of a search, kept by the run from step to step so that a search allocates nothing
+/// once they have their sizes: g inside the step, and the Hermite end derivatives.
+struct EventScratch {
+    Vector g, fA, fB;
+};
+
 /// The earliest event i with gStart[i] ≥ 0 > gEnd[i] (g at both ends of span), each located by
 /// bisection on the step's interpolant: 60 halvings reach the round-off of θ. When one is found,
 /// xEvent holds the interpolated state at its θ.
 EventCrossing locateEvent(const System &system, const StepSpan &span, const Vector &gStart, const Vector &gEnd,
-                          Vector &xEvent);
+                          Vector &xEvent, EventScratch &scratch);
 
 } // namespace fieldlab

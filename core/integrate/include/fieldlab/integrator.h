@@ -116,8 +116,16 @@ std::optional<std::string> validateFrames(double t0, double t1, const OutputDef 
 /// The frame times of output's frames from t0 to t1 (FrameTimes::uniform or ::geometric).
 FrameTimes frameTimes(const OutputDef &output, double t0, double t1);
 
+/// Why def's method cannot run on system: the solver settings (validateSolverDef), a dense-output
+/// or second-order structure the method needs and the field lacks. A built ControlledStepper has
+/// answered it once for all its runs.
+std::optional<std::string> validateMethodFor(const System &system, const SolverDef &def);
+
+/// Why this problem cannot be run on system whatever the method: x0, the span and the frames.
+std::optional<std::string> validateProblem(const System &system, const InitialValueProblem &ivp, const OutputDef &output);
+
 /// Everything integrate() refuses as InvalidInput before the first step, with the same message:
-/// the solver settings (validateSolverDef), x0, the span and the frames.
+/// validateMethodFor, then validateProblem.
 std::optional<std::string> validateRun(const System &system, const SolverDef &def, const InitialValueProblem &ivp,
                                        const OutputDef &output);
 

@@ -93,7 +93,9 @@ struct StepSpan {
 ///   output beyond it is replaced by the cubic Hermite.
 class StepInterpolant {
 public:
-    explicit StepInterpolant(const StepSpan &span) : m_span(span) {}
+    /// fA, fB: where the Hermite end derivatives go, kept by the caller from step to step so that
+    /// a step's interpolant allocates nothing once they have the state's size.
+    StepInterpolant(const StepSpan &span, Vector &fA, Vector &fB) : m_span(span), m_fA(fA), m_fB(fB) {}
     /// Dense output, or cubic Hermite: order 3 between the ends whatever the method, within the
     /// hull rule above. Linear where either is not finite (f undefined at an end the method never
     /// evaluated there, as the implicit midpoint's t0 of y/t): the ends of an accepted step are
@@ -113,7 +115,7 @@ private:
     bool keepToTheEnds(double theta, Vector &out);
 
     const StepSpan &m_span;
-    Vector m_fA, m_fB;
+    Vector &m_fA, &m_fB;
     bool m_haveDerivatives = false;
     bool m_derivativesFinite = false;
     std::int64_t m_limited = 0;
@@ -147,7 +149,7 @@ private:
     FrameMode m_mode;
     Emit m_emit;
     std::int64_t m_next = 0, m_limited = 0;
-    Vector m_out;
+    Vector m_out, m_fA, m_fB; // a frame, and the Hermite end derivatives of the current step
 };
 
 } // namespace fieldlab

@@ -3,7 +3,7 @@
 // coming to rest) from a long but legitimate one (an elastic ball bouncing forever, many balls).
 
 #include <cstdint>
-#include <unordered_map>
+#include <vector>
 
 namespace fieldlab {
 
@@ -29,6 +29,9 @@ public:
     /// span = |t1 − t0|, s: the time resolution is 1e-12 · span.
     explicit ZenoGuard(double span) : m_resolution(1e-12 * span) {}
 
+    /// Forgets every event, for a new run over span (the histories' storage is kept).
+    void restart(double span);
+
     /// A step was accepted with no event in it: progress for every function.
     void wholeStep() { ++m_wholeSteps; }
 
@@ -53,7 +56,7 @@ private:
     };
     double m_resolution;
     std::int64_t m_wholeSteps = 0;
-    std::unordered_map<int, History> m_histories;
+    std::vector<History> m_histories; ///< by event index, grown to the largest seen
 };
 
 } // namespace fieldlab
