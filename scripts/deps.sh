@@ -4,11 +4,13 @@
 # qt6-l10n-tools compiles the translations (lrelease) and checks them (lupdate, in the suite);
 # qt6-translations-l10n is Qt's own French for the standard dialogs and buttons (optional at run time).
 # lld links the programs and the suites (about four times faster than ld.bfd on their debug info).
+# libgif-dev and FFmpeg's libavcodec/libavformat/libswscale-dev write the animated exports (GIF, WebM, MP4).
 FIELDLAB_BUILD_PACKAGES=(
   cmake ninja-build g++ lld
   libeigen3-dev libmuparser-dev nlohmann-json3-dev libginac-dev pkgconf
   qt6-base-dev qt6-svg-dev qt6-l10n-tools libqcustomplot-dev libgl-dev
   qt6-translations-l10n
+  libgif-dev libavcodec-dev libavformat-dev libswscale-dev
 )
 
 # The checks stage of test.sh (issue 6): clang and its runtime libraries for the libFuzzer targets

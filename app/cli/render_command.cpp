@@ -2,13 +2,17 @@
 #include "commands.h"
 #include "offscreen_application.h"
 
+#include "render/animation_export.h"
 #include "render/scene_export.h"
 #include "fieldlab/scene_solution.h"
 
 #include "fieldlab/scene_file.h"
 
+#include "fieldlab/output_file.h"
+
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <ostream>
 
 namespace fieldlab::cli {
@@ -26,6 +30,38 @@ QSize parseSize(const std::string &text)
     return {int(w), int(h)};
 }
 
+/// render --animate once checked and solved: the frames, their progress on err, the summary on out.
+int writeAnimation(const RenderInput &input, const RenderStyle &style, const QSize &size, std::vector<double> times,
+                   double fps, const std::string &output, const std::string &scenePath, std::ostream &out, std::ostream &err)
+{
+    AnimationExport animation(input, style, size, std::move(times));
+    QString error;
+    auto fail = [&] {
+        err << "fieldlab-cli render: " << error.toStdString() << "\n";
+        return kExitFailure;
+    };
+    if (!animation.start(QString::fromStdString(output), fps, {scenePath}, &error))
+        return fail();
+    const std::size_t total = animation.total();
+    std::size_t said = 0;
+    while (animation.written() < total) {
+        if (!animation.writeNext(&error))
+            return fail();
+        // A line at every tenth of the frames: a log stays short, a terminal shows it moving.
+        const std::size_t tenth = animation.written() * 10 / total;
+        if (tenth > said || animation.written() == total) {
+            said = tenth;
+            err << "fieldlab-cli render: frame " << animation.written() << "/" << total << "\n" << std::flush;
+        }
+    }
+    const QString encoder = animation.encoder();
+    if (!animation.finish(&error))
+        return fail();
+    out << output << ": " << size.width() << "x" << size.height() << ", " << total << " frames at " << fps
+        << " fps (" << encoder.toStdString() << ")\n";
+    return kExitOk;
+}
+
 } // namespace
 
 int runRender(const std::vector<std::string> &argList, std::ostream &out, std::ostream &err)
@@ -38,6 +74,9 @@ int runRender(const std::vector<std::string> &argList, std::ostream &out, std::o
         {"scale", "S", "line, font and marker scale (default 1; 1.6 for a projector)"},
         {"presentation", "", "draw at the window's presentation scale, 1.8 (instead of --scale)"},
         {"aspect", "A", "equal: 1 unit across = 1 unit up; free: each range fills its side (default: the scene's)"},
+        {"animate", "OUT", "the animation from t0 to t1 instead: OUT.gif, OUT.webm or OUT.mp4"},
+        {"fps", "N", "frames per second of the animation (default 25)"},
+        {"duration", "S", "the animation lasts S seconds: its frames resampled over t0 to t1 (default: every frame of the scene)"},
         {"help", "", "this help"},
     };
     // -o is the one short option: the command line of every image tool has it.
@@ -48,16 +87,25 @@ int runRender(const std::vector<std::string> &argList, std::ostream &out, std::o
     const Arguments args("render", specs, words);
     if (args.has("help")) {
         out << "usage: fieldlab-cli render SCENE -o OUT.png|OUT.svg|OUT.pdf [--size WxH] [--time T | --frame K]\n"
-               "                           [--scale S | --presentation] [--aspect equal|free]\n\n"
-               "Solves the scene and draws it as the window does.\n\n"
+               "                           [--scale S | --presentation] [--aspect equal|free]\n"
+               "       fieldlab-cli render SCENE --animate OUT.gif|OUT.webm|OUT.mp4 [--fps N] [--duration S] [--size WxH] ...\n\n"
+               "Solves the scene and draws it as the window does; --animate draws its frames from t0 to t1,\n"
+               "heads and trails as the window plays them (progress on stderr).\n\n"
             << optionsHelp(specs);
         return kExitOk;
     }
     if (args.positional().size() != 1)
         throw UsageError("render: expected one scene file");
-    if (!args.has("output"))
+    const bool animate = args.has("animate");
+    if (animate && args.has("output"))
+        throw UsageError("--animate: names the output itself; give it or -o, not both");
+    if (!animate && (args.has("fps") || args.has("duration")))
+        throw UsageError(std::string(args.has("fps") ? "--fps" : "--duration") + ": only with --animate");
+    if (animate && (args.has("time") || args.has("frame")))
+        throw UsageError(std::string(args.has("time") ? "--time" : "--frame") + ": an animation draws every time; not with --animate");
+    if (!animate && !args.has("output"))
         throw UsageError("-o: the output file is needed (OUT.png, OUT.svg or OUT.pdf)");
-    const std::string output = args.value("output");
+    const std::string output = args.value(animate ? "animate" : "output");
     const QSize size = args.has("size") ? parseSize(args.value("size")) : QSize(1600, 1000);
     if (args.has("presentation") && args.has("scale"))
         throw UsageError("--presentation: sets the scale itself; give it or --scale, not both");
@@ -66,8 +114,14 @@ int runRender(const std::vector<std::string> &argList, std::ostream &out, std::o
         throw UsageError("--scale: must be between 0.2 and 10");
     // Checked before the scene is solved, and against the scene itself: `-o` naming the input
     // (through a link, or a scene named .png) would replace the user's file with a picture.
-    if (auto problem = checkPictureFile(QString::fromStdString(output), {args.positional().front()}))
+    if (animate) {
+        if (auto problem = checkOutputFile(output, {args.positional().front()}))
+            throw UsageError("--animate " + output + ": " + *problem);
+        if (!animationFormatOf(QString::fromStdString(output)))
+            throw UsageError("--animate " + output + ": unknown animation format (OUT.gif, OUT.webm or OUT.mp4)");
+    } else if (auto problem = checkPictureFile(QString::fromStdString(output), {args.positional().front()})) {
         throw UsageError("-o " + output + ": " + problem->toStdString());
+    }
     Scene scene;
     try {
         scene = loadSceneFile(args.positional().front());
@@ -100,6 +154,20 @@ int runRender(const std::vector<std::string> &argList, std::ostream &out, std::o
         if (time < lo || time > hi)
             throw UsageError("--time: " + args.value("time") + " is outside the scene's time span");
     }
+    const double fps = args.number("fps", 25);
+    std::optional<double> duration;
+    if (args.has("duration")) {
+        duration = args.number("duration", 0);
+        if (!(*duration > 0 && *duration <= 3600))
+            throw UsageError("--duration: must be more than 0 and at most 3600 seconds, got " + args.value("duration"));
+    }
+    const FrameTimes frames = animationFrames(scene.time);
+    if (animate) {
+        // The budget before anything is solved or drawn: frames × size, fps, the encoder.
+        const std::int64_t count = animationFrameCount(frames, fps, duration);
+        if (auto problem = checkAnimation(QString::fromStdString(output), size, count, fps, {args.positional().front()}))
+            throw UsageError("--animate " + output + ": " + problem->toStdString());
+    }
     const auto app = makeOffscreenApplication();
     RenderStyle style;
     style.scale = scale * std::max(1.0, size.height() / 1000.0);
@@ -108,6 +176,9 @@ int runRender(const std::vector<std::string> &argList, std::ostream &out, std::o
     scene.view = SceneRenderer(style).transform(scene, QRectF(QPointF(0, 0), QSizeF(size))).view();
     const SceneSolution solution = solveForDisplay(scene);
     QString error;
+    if (animate)
+        return writeAnimation(renderInput(solution, scene, time), style, size, animationTimes(frames, fps, duration), fps,
+                              output, args.positional().front(), out, err);
     if (!exportPicture(renderInput(solution, scene, time), style, QString::fromStdString(output), size, &error)) {
         err << "fieldlab-cli render: " << error.toStdString() << "\n";
         return kExitFailure;

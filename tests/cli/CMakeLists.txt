@@ -23,3 +23,9 @@ add_dependencies(test_cli_hostile fieldlab-cli)
 fieldlab_add_qtest(test_cli_xpp SOURCES test_cli_xpp.cpp)
 target_compile_definitions(test_cli_xpp PRIVATE FIELDLAB_CLI_PATH="$<TARGET_FILE:fieldlab-cli>")
 add_dependencies(test_cli_xpp fieldlab-cli)
+
+# Animated exports (issue 21): render --animate's GIF, WebM and MP4 read back by giflib and FFmpeg.
+fieldlab_add_qtest(test_cli_animation SOURCES test_cli_animation.cpp LIBS fieldlab_cli_lib)
+target_compile_definitions(test_cli_animation PRIVATE FIELDLAB_CLI_PATH="$<TARGET_FILE:fieldlab-cli>"
+                                                      FIELDLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/resources/scenes")
+add_dependencies(test_cli_animation fieldlab-cli)

@@ -39,6 +39,18 @@ std::optional<QString> writePictureFile(const QString &fileName, const QByteArra
     return std::nullopt;
 }
 
+QImage paintedImage(const QSize &size, const std::function<void(QPainter &, const QRectF &)> &paint)
+{
+    QImage image(size, QImage::Format_ARGB32_Premultiplied);
+    if (image.isNull())
+        return image;
+    image.fill(Qt::white);
+    QPainter painter(&image);
+    paint(painter, QRectF(QPointF(0, 0), QSizeF(size)));
+    painter.end();
+    return image;
+}
+
 bool exportPainting(const QString &fileName, const QSize &size, const QString &title,
                     const std::function<void(QPainter &, const QRectF &)> &paint, QString *error)
 {
@@ -59,13 +71,9 @@ bool exportPainting(const QString &fileName, const QSize &size, const QString &t
     QBuffer buffer(&bytes);
     buffer.open(QIODevice::WriteOnly);
     if (suffix == QLatin1String("png")) {
-        QImage image(size, QImage::Format_ARGB32_Premultiplied);
+        const QImage image = paintedImage(size, paint);
         if (image.isNull())
             return fail(QCoreApplication::translate("SceneExport", "out of memory for a %1×%2 picture").arg(size.width()).arg(size.height()));
-        image.fill(Qt::white);
-        QPainter painter(&image);
-        paint(painter, target);
-        painter.end();
         if (!image.save(&buffer, "PNG"))
             return fail(QCoreApplication::translate("SceneExport", "cannot encode the PNG"));
     } else if (suffix == QLatin1String("svg")) {

@@ -4,6 +4,7 @@
 #include "render/scene_renderer.h"
 
 #include <QByteArray>
+#include <QImage>
 #include <QSize>
 #include <QString>
 
@@ -25,6 +26,10 @@ std::optional<QString> checkPictureFile(const QString &fileName, const std::vect
 /// Writes a picture's bytes atomically (writeFileAtomically): the error ("FILE: cannot write the
 /// picture: no space left on the device") or nothing.
 std::optional<QString> writePictureFile(const QString &fileName, const QByteArray &bytes);
+
+/// An opaque picture of size drawn by paint(painter, rect of size at the origin) on white, as a PNG
+/// export and each frame of an animation get it; a null image when out of memory.
+QImage paintedImage(const QSize &size, const std::function<void(QPainter &, const QRectF &)> &paint);
 
 /// Draws a picture with paint(painter, rect of size at the origin) into fileName as PNG (on white),
 /// SVG or PDF by the extension, title in the SVG's and PDF's metadata. Returns false and sets error

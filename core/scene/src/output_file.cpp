@@ -84,55 +84,82 @@ std::optional<std::string> checkOutputFile(const std::string &output, const std:
     return std::nullopt;
 }
 
-std::optional<std::string> writeFileAtomically(const std::string &fileName, std::string_view bytes)
+TemporaryOutput::TemporaryOutput(const std::string &fileName, const std::vector<std::string> &inputs)
 {
-    if (auto problem = checkOutputFile(fileName))
-        return problem;
-    const std::string target = resolvedTarget(fileName);
-    const auto slash = target.rfind('/');
-    const std::string dir = folderOf(target);
-    const std::string base = slash == std::string::npos ? target : target.substr(slash + 1);
-    std::string temporary = dir + "/." + base + ".XXXXXX";
-    const int fd = mkstemp(temporary.data());
-    if (fd < 0)
-        return describeFileError(errno);
+    if (auto problem = checkOutputFile(fileName, inputs)) {
+        m_error = *problem;
+        return;
+    }
+    m_target = resolvedTarget(fileName);
+    const auto slash = m_target.rfind('/');
+    const std::string base = slash == std::string::npos ? m_target : m_target.substr(slash + 1);
+    m_temporary = folderOf(m_target) + "/." + base + ".XXXXXX";
+    m_fd = mkstemp(m_temporary.data());
+    if (m_fd < 0) {
+        m_error = describeFileError(errno);
+        m_temporary.clear();
+    }
+}
+
+TemporaryOutput::~TemporaryOutput() { discard(); }
+
+void TemporaryOutput::discard()
+{
+    if (m_fd >= 0)
+        close(m_fd);
+    m_fd = -1;
+    if (!m_temporary.empty())
+        unlink(m_temporary.c_str());
+    m_temporary.clear();
+}
+
+std::optional<std::string> TemporaryOutput::commit()
+{
+    if (m_fd < 0)
+        return m_error.empty() ? std::string("the temporary file is gone") : m_error;
     auto fail = [&](int error) -> std::optional<std::string> {
-        close(fd);
-        unlink(temporary.c_str());
+        discard();
         return describeFileError(error);
     };
-    std::size_t done = 0;
-    while (done < bytes.size()) {
-        const ssize_t n = write(fd, bytes.data() + done, bytes.size() - done);
-        if (n < 0) {
-            if (errno == EINTR)
-                continue;
-            return fail(errno);
-        }
-        done += std::size_t(n);
-    }
     struct stat existing {};
     mode_t mode;
-    if (stat(target.c_str(), &existing) == 0) {
+    if (stat(m_target.c_str(), &existing) == 0) {
         mode = existing.st_mode & 07777;
     } else {
         const mode_t mask = umask(0);
         umask(mask);
         mode = 0666 & ~mask;
     }
-    if (fchmod(fd, mode) != 0 || fsync(fd) != 0)
+    if (fchmod(m_fd, mode) != 0 || fsync(m_fd) != 0)
         return fail(errno);
-    if (close(fd) != 0) {
-        const int error = errno;
-        unlink(temporary.c_str());
-        return describeFileError(error);
-    }
-    if (rename(temporary.c_str(), target.c_str()) != 0) {
-        const int error = errno;
-        unlink(temporary.c_str());
-        return describeFileError(error);
-    }
+    const int fd = m_fd;
+    m_fd = -1;
+    if (close(fd) != 0)
+        return fail(errno);
+    if (rename(m_temporary.c_str(), m_target.c_str()) != 0)
+        return fail(errno);
+    m_temporary.clear();
     return std::nullopt;
+}
+
+std::optional<std::string> writeFileAtomically(const std::string &fileName, std::string_view bytes)
+{
+    TemporaryOutput file(fileName);
+    if (file.fd() < 0)
+        return file.error();
+    std::size_t done = 0;
+    while (done < bytes.size()) {
+        const ssize_t n = write(file.fd(), bytes.data() + done, bytes.size() - done);
+        if (n < 0) {
+            if (errno == EINTR)
+                continue;
+            const int error = errno;
+            file.discard();
+            return describeFileError(error);
+        }
+        done += std::size_t(n);
+    }
+    return file.commit();
 }
 
 } // namespace fieldlab

@@ -25,4 +25,30 @@ std::optional<std::string> checkOutputFile(const std::string &output, const std:
 /// its permissions; a new one gets 0666 less the umask. Returns why it failed, or nothing.
 std::optional<std::string> writeFileAtomically(const std::string &fileName, std::string_view bytes);
 
+/// A temporary file beside fileName's target (".NAME.XXXXXX" in its folder) for a writer that
+/// streams (an animation): written through fd(), then commit() renames it over fileName, or the
+/// destructor removes it, so a failed or cancelled write never leaves it behind.
+class TemporaryOutput {
+public:
+    /// Checks fileName (checkOutputFile against inputs) and creates the temporary; error() says
+    /// why not when fd() < 0.
+    explicit TemporaryOutput(const std::string &fileName, const std::vector<std::string> &inputs = {});
+    ~TemporaryOutput();
+    TemporaryOutput(const TemporaryOutput &) = delete;
+    TemporaryOutput &operator=(const TemporaryOutput &) = delete;
+
+    int fd() const { return m_fd; }
+    const std::string &path() const { return m_temporary; }
+    const std::string &error() const { return m_error; }
+    /// Gives the file fileName's permissions (or 0666 less the umask), flushes it to the disk,
+    /// closes it and renames it over fileName. Returns why it failed (the temporary is then gone).
+    std::optional<std::string> commit();
+    /// Closes and removes the temporary (also what the destructor does when not committed).
+    void discard();
+
+private:
+    std::string m_target, m_temporary, m_error;
+    int m_fd = -1;
+};
+
 } // namespace fieldlab
