@@ -27,6 +27,61 @@ maintenu à sa limite par le contrôle de l’erreur&#xa0;: croissance d’au pl
     </message>
 </context>
 <context>
+    <name>AnimationExport</name>
+    <message>
+        <source>no animation is being written</source>
+        <translation>aucune animation n’est en cours d’écriture</translation>
+    </message>
+    <message>
+        <source>this FFmpeg has no %1 encoder (%2); write %3 instead</source>
+        <translation>ce FFmpeg n’a pas d’encodeur %1 (%2)&#xa0;; écrivez plutôt %3</translation>
+    </message>
+    <message>
+        <source>unknown animation format &apos;.%1&apos; (gif, webm or mp4)</source>
+        <translation>format d’animation inconnu «&#xa0;.%1&#xa0;» (gif, webm ou mp4)</translation>
+    </message>
+    <message>
+        <source>size %1×%2: a video needs an even width and height</source>
+        <translation>taille %1×%2&#xa0;: une vidéo demande une largeur et une hauteur paires</translation>
+    </message>
+    <message>
+        <source>%1 frames per second: a whole number from 1 to %2 for this format</source>
+        <translation>%1 images par seconde&#xa0;: un nombre entier de 1 à %2 pour ce format</translation>
+    </message>
+    <message>
+        <source>%1 frames: an animation has from 2 to %2</source>
+        <translation>%1 images&#xa0;: une animation en a de 2 à %2</translation>
+    </message>
+    <message>
+        <source>%1 frames of %2×%3 are %4 pixels, more than the budget of %5: fewer frames or a smaller size</source>
+        <translation>%1 images de %2×%3 font %4 pixels, plus que le budget de %5&#xa0;: moins d’images ou une taille plus petite</translation>
+    </message>
+    <message>
+        <source>cannot write the animation: %1</source>
+        <translation>impossible d’écrire l’animation&#xa0;: %1</translation>
+    </message>
+    <message>
+        <source>the animation is closed</source>
+        <translation>l’animation est fermée</translation>
+    </message>
+    <message>
+        <source>a frame of %1×%2 in an animation of %3×%4</source>
+        <translation>une image de %1×%2 dans une animation de %3×%4</translation>
+    </message>
+    <message>
+        <source>out of memory for a GIF palette</source>
+        <translation>mémoire insuffisante pour une palette GIF</translation>
+    </message>
+    <message>
+        <source>this FFmpeg has no %1 encoder</source>
+        <translation>ce FFmpeg n’a pas d’encodeur %1</translation>
+    </message>
+    <message>
+        <source>out of memory for the encoder</source>
+        <translation>mémoire insuffisante pour l’encodeur</translation>
+    </message>
+</context>
+<context>
     <name>CostPlot</name>
     <message>
         <source>Accuracy against cost</source>
@@ -926,6 +981,57 @@ maintenu à sa limite par le contrôle de l’erreur&#xa0;: croissance d’au pl
     </message>
 </context>
 <context>
+    <name>fieldlab::AnimationExportDialog</name>
+    <message>
+        <source>Export Animation</source>
+        <translation>Exporter l’animation</translation>
+    </message>
+    <message>
+        <source> frames/s</source>
+        <translation>&#xa0;images/s</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation>&#xa0;s</translation>
+    </message>
+    <message>
+        <source>Every frame of the scene</source>
+        <translation>Chaque image de la scène</translation>
+    </message>
+    <message>
+        <source> px</source>
+        <translation>&#xa0;px</translation>
+    </message>
+    <message>
+        <source>File (.gif, .webm or .mp4)</source>
+        <translation>Fichier (.gif, .webm ou .mp4)</translation>
+    </message>
+    <message>
+        <source>Frames per second</source>
+        <translation>Images par seconde</translation>
+    </message>
+    <message>
+        <source>Duration</source>
+        <translation>Durée</translation>
+    </message>
+    <message>
+        <source>Width × height</source>
+        <translation>Largeur × hauteur</translation>
+    </message>
+    <message>
+        <source>GIF keeps every method colour exactly; WebM and MP4 are smaller and need even sizes.</source>
+        <translation>Le GIF garde exactement la couleur de chaque méthode&#xa0;; WebM et MP4 sont plus légers et demandent des tailles paires.</translation>
+    </message>
+    <message>
+        <source>Writing %1…</source>
+        <translation>Écriture de %1…</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Annuler</translation>
+    </message>
+</context>
+<context>
     <name>fieldlab::CanvasWidget</name>
     <message>
         <source>%1
@@ -1581,6 +1687,26 @@ en (%2)</translation>
     <message>
         <source>Type Field</source>
         <translation>Saisir le champ</translation>
+    </message>
+    <message>
+        <source>Export Ani&amp;mation…</source>
+        <translation>Exporter l’&amp;animation…</translation>
+    </message>
+    <message>
+        <source>Export Animation</source>
+        <translation>Exporter l’animation</translation>
+    </message>
+    <message>
+        <source>Animations (*.gif *.webm *.mp4)</source>
+        <translation>Animations (*.gif *.webm *.mp4)</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>%1 exporté</translation>
+    </message>
+    <message>
+        <source>Export cancelled: nothing was written</source>
+        <translation>Export annulé&#xa0;: rien n’a été écrit</translation>
     </message>
 </context>
 <context>

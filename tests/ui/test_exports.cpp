@@ -1,25 +1,45 @@
 // What the window writes: MainWindow::exportImage as PNG (loads back at the requested size), SVG
 // (QSvgRenderer accepts it, it has strokes, its view box is the size), PDF (a PDF, its page the
 // size at 96 dpi), and exportCsv (a header, then exactly one row per sample of the engine's runs,
-// in the runs' own numbers). Failures say which file and why.
+// in the runs' own numbers). Failures say which file and why. exportAnimation (File ▸ Export
+// Animation…, issue 21) writes GIF, WebM and MP4 files of the right frame count and duration (read
+// back by giflib and libavformat); Cancel in its progress dialog leaves neither the file nor its
+// temporary; the scene's own file is refused; the dialog gives back what it shows.
 
+#include "animation_read_back.h"
 #include "ui_support.h"
 #include "window_fixture.h"
 
+#include <QAction>
 #include <QDir>
+#include <QDoubleSpinBox>
 #include <QFile>
 #include <QFileInfo>
 #include <QImage>
+#include <QLineEdit>
+#include <QProgressDialog>
+#include <QSpinBox>
 #include <QRegularExpression>
 #include <QSvgRenderer>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 
 #include <memory>
 
 namespace fieldlab {
 
 using namespace testing;
+
+namespace {
+
+/// The files of dir, hidden ones (the writers' temporaries, ".NAME.XXXXXX") included.
+QStringList filesInDir(const QString &dir)
+{
+    return QDir(dir).entryList(QDir::Files | QDir::Hidden | QDir::NoDotAndDotDot, QDir::Name);
+}
+
+} // namespace
 
 class TestExports : public QObject {
     Q_OBJECT
@@ -218,6 +238,131 @@ private slots:
         QString error;
         QVERIFY2(!m_window->exportCsv(file, &error), "the export is refused");
         QVERIFY2(error.startsWith(file + QStringLiteral(": ")), qPrintable(QStringLiteral("error '%1'").arg(error)));
+    }
+
+    void menuHasTheAction()
+    {
+        auto *action = m_window->findChild<QAction *>(QStringLiteral("file-export-animation"));
+        QVERIFY(action != nullptr);
+        QCOMPARE(action->text().remove(QLatin1Char('&')), QStringLiteral("Export Animation…"));
+    }
+
+    void writesTheFrames_data()
+    {
+        QTest::addColumn<QString>("name");
+        QTest::addColumn<int>("fps");
+        QTest::addColumn<double>("duration");
+        QTest::addColumn<int>("frames");
+        QTest::newRow("gif, 1 s at 10 fps") << "a.gif" << 10 << 1.0 << 10;
+        QTest::newRow("gif, 0.5 s at 20 fps") << "a.gif" << 20 << 0.5 << 10;
+        QTest::newRow("webm, 1 s at 12 fps") << "a.webm" << 12 << 1.0 << 12;
+        QTest::newRow("mp4, 1 s at 8 fps") << "a.mp4" << 8 << 1.0 << 8;
+    }
+
+    void writesTheFrames()
+    {
+        QFETCH(QString, name);
+        QFETCH(int, fps);
+        QFETCH(double, duration);
+        QFETCH(int, frames);
+        openAndWait(QStringLiteral(":/scenes/01-euler-spiral.json"), 0);
+        const QString file = m_dir->filePath(name);
+        QString error;
+        QCOMPARE(m_window->exportAnimation(file, QSize(320, 200), fps, duration, &error), AnimationOutcome::Written);
+        QCOMPARE(filesInDir(m_dir->path()), QStringList{name});
+        const ReadBack back = name.endsWith(QLatin1String(".gif")) ? readGif(file) : readVideo(file);
+        QCOMPARE(back.frames, frames);
+        QVERIFY2(std::abs(back.seconds - duration) <= 0.005, qPrintable(QString::number(back.seconds)));
+        QCOMPARE(back.first.size(), QSize(320, 200));
+        // The heads move: the last frame is not the first.
+        QVERIFY(back.first != back.last);
+    }
+
+    void cancelLeavesNothing_data()
+    {
+        QTest::addColumn<QString>("name");
+        QTest::newRow("gif") << "a.gif";
+        QTest::newRow("webm") << "a.webm";
+    }
+
+    void cancelLeavesNothing()
+    {
+        QFETCH(QString, name);
+        openAndWait(QStringLiteral(":/scenes/01-euler-spiral.json"), 0);
+        bool sawTemporary = false;
+        int cancelled = 0;
+        // The progress dialog's Cancel, pressed once a few frames are in the temporary.
+        QTimer timer;
+        connect(&timer, &QTimer::timeout, this, [&] {
+            auto *progress = m_window->findChild<QProgressDialog *>();
+            if (progress == nullptr || progress->value() < 3 || cancelled > 0)
+                return;
+            const QStringList files = filesInDir(m_dir->path());
+            sawTemporary = files.size() == 1 && files.front().startsWith(QLatin1Char('.'));
+            ++cancelled;
+            progress->cancel();
+        });
+        timer.start(0);
+        QString error;
+        QCOMPARE(m_window->exportAnimation(m_dir->filePath(name), QSize(320, 200), 25, 4.0, &error),
+                 AnimationOutcome::Cancelled);
+        QCOMPARE(cancelled, 1);
+        QVERIFY(sawTemporary);
+        QCOMPARE(filesInDir(m_dir->path()), QStringList());
+    }
+
+    void refusals_data()
+    {
+        QTest::addColumn<QString>("output"); // SCENE: the open scene's own file
+        QTest::addColumn<QSize>("size");
+        QTest::addColumn<int>("fps");
+        QTest::addColumn<QString>("message");
+        QTest::newRow("the scene itself") << "SCENE" << QSize(320, 200) << 10 << "the output is the input scene";
+        QTest::newRow("unknown extension") << "a.avi" << QSize(320, 200) << 10 << "unknown animation format '.avi'";
+        QTest::newRow("over the budget") << "a.gif" << QSize(8000, 8000) << 50 << "more than the budget";
+        QTest::newRow("odd video size") << "a.mp4" << QSize(321, 200) << 10 << "even width and height";
+    }
+
+    void refusals()
+    {
+        QFETCH(QString, output);
+        QFETCH(QSize, size);
+        QFETCH(int, fps);
+        QFETCH(QString, message);
+        const QString scene = m_dir->filePath(QStringLiteral("scene.json"));
+        QVERIFY(QFile::copy(QStringLiteral(":/scenes/01-euler-spiral.json"), scene));
+        QFile::setPermissions(scene, QFile::ReadOwner | QFile::WriteOwner);
+        openAndWait(scene, 0);
+        QFile file(scene);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        const QByteArray before = file.readAll();
+        file.close();
+        QString error;
+        const QString target = output == QLatin1String("SCENE") ? scene : m_dir->filePath(output);
+        QCOMPARE(m_window->exportAnimation(target, size, fps, 10.0, &error), AnimationOutcome::Failed);
+        QVERIFY2(error.contains(message), qPrintable(error));
+        QVERIFY2(error.startsWith(target), qPrintable(error));
+        QCOMPARE(filesInDir(m_dir->path()), QStringList{QStringLiteral("scene.json")});
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        QCOMPARE(file.readAll(), before);
+    }
+
+    void dialogGivesWhatItShows()
+    {
+        AnimationExportDialog dialog(QStringLiteral("/tmp/lesson.gif"), QSize(640, 400));
+        QCOMPARE(dialog.fileName(), QStringLiteral("/tmp/lesson.gif"));
+        QCOMPARE(dialog.chosenSize(), QSize(640, 400));
+        QCOMPARE(dialog.fps(), 25);
+        QVERIFY(!dialog.duration().has_value()); // every frame of the scene
+        dialog.fpsBox()->setValue(12);
+        dialog.durationBox()->setValue(2.5);
+        dialog.widthBox()->setValue(800);
+        dialog.heightBox()->setValue(500);
+        dialog.fileEdit()->setText(QStringLiteral("  /tmp/lesson.webm "));
+        QCOMPARE(dialog.fps(), 12);
+        QCOMPARE(dialog.duration().value_or(0), 2.5);
+        QCOMPARE(dialog.chosenSize(), QSize(800, 500));
+        QCOMPARE(dialog.fileName(), QStringLiteral("/tmp/lesson.webm"));
     }
 };
 

@@ -265,6 +265,7 @@ void MainWindow::buildFileMenu()
     m_revertAction->setToolTip(tr("Reload the scene as it was last saved"));
     file->addSeparator();
     add(tr("&Export Image…"), "file-export-image", QKeySequence(tr("Ctrl+E")), this, &MainWindow::exportImageDialog);
+    add(tr("Export Ani&mation…"), "file-export-animation", QKeySequence(), this, &MainWindow::exportAnimationDialog);
     add(tr("Export &Data (CSV)…"), "file-export-data", QKeySequence(), this, [this] {
         m_files->exportCsvDialog(m_field ? m_field->variableNames() : std::vector<std::string>{}, *m_engine);
     });
@@ -1297,6 +1298,38 @@ bool MainWindow::exportImage(const QString &fileName, const QSize &size, QString
 bool MainWindow::exportCsv(const QString &fileName, QString *error)
 {
     return writeRunsCsv(fileName, scene(), m_field ? m_field->variableNames() : std::vector<std::string>{}, *m_engine, error);
+}
+
+AnimationOutcome MainWindow::exportAnimation(const QString &fileName, const QSize &size, int fps,
+                                             std::optional<double> duration, QString *error)
+{
+    std::vector<std::string> inputs;
+    if (!m_document->filePath().isEmpty())
+        inputs.push_back(m_document->filePath().toStdString());
+    return exportSceneAnimation(this, scene(), m_canvas->renderStyle(), fileName, size, fps, duration, inputs, error);
+}
+
+void MainWindow::exportAnimationDialog()
+{
+    const QString path = m_files->chooseFile(QFileDialog::AcceptSave, tr("Export Animation"),
+                                             tr("Animations (*.gif *.webm *.mp4)"), m_files->suggestedFileName(QStringLiteral("gif")));
+    if (path.isEmpty())
+        return;
+    AnimationExportDialog dialog(path, m_lastExportSize.isValid() ? m_lastExportSize : m_canvas->size(), this);
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    QString error;
+    switch (exportAnimation(dialog.fileName(), dialog.chosenSize(), dialog.fps(), dialog.duration(), &error)) {
+    case AnimationOutcome::Written:
+        statusBar()->showMessage(tr("Exported %1").arg(dialog.fileName()), 6000);
+        break;
+    case AnimationOutcome::Cancelled:
+        statusBar()->showMessage(tr("Export cancelled: nothing was written"), 6000);
+        break;
+    case AnimationOutcome::Failed:
+        m_files->warn(tr("Export Animation"), error);
+        break;
+    }
 }
 
 void MainWindow::exportImageDialog()

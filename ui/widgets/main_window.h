@@ -2,6 +2,7 @@
 // The explorer: the canvas in the middle, the scene and the integrators in docks, the animation
 // controls in a toolbar, and a status line that says in words what went wrong.
 
+#include "widgets/animation_export_dialog.h"
 #include "widgets/canvas_widget.h"
 #include "widgets/compute_engine.h"
 #include "widgets/scene_document.h"
@@ -17,6 +18,7 @@
 #include <initializer_list>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -117,6 +119,10 @@ public:
 
     bool exportImage(const QString &fileName, const QSize &size, QString *error = nullptr);
     bool exportCsv(const QString &fileName, QString *error = nullptr);
+    /// File ▸ Export Animation…'s export (exportSceneAnimation, animation_export_dialog.h) of the
+    /// scene drawn as the canvas draws it; never over the scene's own file.
+    AnimationOutcome exportAnimation(const QString &fileName, const QSize &size, int fps,
+                                     std::optional<double> duration, QString *error = nullptr);
 
 public slots:
     void addSeed(const QPointF &world);
@@ -202,6 +208,7 @@ private:
     /// The [*] marker and Revert follow isModified() (the document says when it changes).
     void updateModifiedState();
     void exportImageDialog();
+    void exportAnimationDialog();
     void populateGallery();
 
     SceneDocument *m_document;
