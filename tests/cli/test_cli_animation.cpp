@@ -146,6 +146,10 @@ void TestCliAnimation::readsBack()
     QCOMPARE(back.last.size(), lastPicture.size());
     if (gif) {
         QVERIFY(back.loops);
+        // After the first, each image holds only what changed (the arrows and the legend stay).
+        QVERIFY2(back.pixels < std::int64_t(expectedFrames) * 600 * 400,
+                 qPrintable(QStringLiteral("%1 pixels stored").arg(back.pixels)));
+        qInfo("gif: %.2f of the frames' pixels stored", double(back.pixels) / (double(expectedFrames) * 600 * 400));
         // Every method colour is in every frame's palette exactly (the scene file's colours, from
         // the core, not from the writer's own list).
         for (std::size_t k = 0; k < back.palettes.size(); ++k)

@@ -29,6 +29,7 @@ struct ReadBack {
     bool loops = false;          ///< GIF: Netscape's loop extension
     QImage first, last;
     std::vector<std::vector<QRgb>> palettes; ///< GIF: each frame's colour map
+    std::int64_t pixels = 0;                 ///< GIF: the pixels its images store
 };
 
 inline ReadBack readGif(const QString &path)
@@ -42,6 +43,8 @@ inline ReadBack readGif(const QString &path)
     }
     back.frames = gif->ImageCount;
     int centiseconds = 0;
+    QImage screen(gif->SWidth, gif->SHeight, QImage::Format_RGB32);
+    screen.fill(Qt::black);
     for (int i = 0; i < gif->ImageCount; ++i) {
         const SavedImage &image = gif->SavedImages[i];
         GraphicsControlBlock control{};
@@ -58,15 +61,15 @@ inline ReadBack readGif(const QString &path)
         for (int c = 0; map != nullptr && c < map->ColorCount; ++c)
             palette.push_back(qRgb(map->Colors[c].Red, map->Colors[c].Green, map->Colors[c].Blue));
         back.palettes.push_back(palette);
-        if (i == 0 || i == gif->ImageCount - 1) {
-            QImage rgb(gif->SWidth, gif->SHeight, QImage::Format_RGB32);
-            for (int y = 0; y < gif->SHeight; ++y)
-                for (int x = 0; x < gif->SWidth; ++x)
-                    rgb.setPixel(x, y, palette.at(image.RasterBits[y * gif->SWidth + x]));
-            (i == 0 ? back.first : back.last) = rgb;
-            if (gif->ImageCount == 1)
-                back.last = rgb;
-        }
+        // Each image covers its rectangle of the screen; the rest stays from the frames before.
+        const GifImageDesc &desc = image.ImageDesc;
+        for (int y = 0; y < desc.Height; ++y)
+            for (int x = 0; x < desc.Width; ++x)
+                screen.setPixel(desc.Left + x, desc.Top + y, palette.at(image.RasterBits[y * desc.Width + x]));
+        back.pixels += std::int64_t(desc.Width) * desc.Height;
+        if (i == 0)
+            back.first = screen.copy();
+        back.last = screen.copy();
     }
     back.seconds = centiseconds / 100.0;
     DGifCloseFile(gif, &code);

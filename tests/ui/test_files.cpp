@@ -201,7 +201,7 @@ private slots:
         for (const QAction *a : file->actions())
             texts << a->text();
         QCOMPARE(texts, QStringList({"&New", "&Open…", "&Recent Scenes", "", "&Save", "Save &As…", "Re&vert", "",
-                                     "&Export Image…", "Export &Data (CSV)…", "", "&Quit"}));
+                                     "&Export Image…", "Export Ani&mation…", "Export &Data (CSV)…", "", "&Quit"}));
         QCOMPARE(action(*m_window, "file-new")->shortcut(), QKeySequence(QKeySequence::New));
         QCOMPARE(action(*m_window, "file-save")->shortcut(), QKeySequence(QKeySequence::Save));
         QCOMPARE(action(*m_window, "file-save-as")->shortcut(), QKeySequence(QKeySequence::SaveAs));

@@ -195,7 +195,11 @@ public:
 protected:
     std::optional<QString> encode(const QImage &rgb32) override
     {
-        const PalettedFrame frame = paletteFrame(rgb32, m_reserved);
+        // Only the rectangle that changed since the previous frame is stored (the rest stays, as
+        // DISPOSE_DO_NOT says): the field's arrows and the legend are written once.
+        const QRect changed = changedRect(rgb32);
+        m_previous = rgb32;
+        const PalettedFrame frame = paletteFrame(rgb32.copy(changed), m_reserved);
         // The delays add up to frames/fps to the centisecond: each is the step of round(100 k/fps).
         const auto k = double(m_written);
         GraphicsControlBlock control{};
@@ -214,15 +218,15 @@ protected:
         ColorMapObject *map = GifMakeMapObject(256, colors.data());
         if (map == nullptr)
             return QCoreApplication::translate("AnimationExport", "out of memory for a GIF palette");
-        const int put = EGifPutImageDesc(m_gif, 0, 0, m_size.width(), m_size.height(), false, map);
+        const int put = EGifPutImageDesc(m_gif, changed.x(), changed.y(), changed.width(), changed.height(), false, map);
         GifFreeMapObject(map);
         if (put == GIF_ERROR)
             return giflibError(m_gif->Error);
-        std::vector<GifPixelType> row(std::size_t(m_size.width()));
-        for (int y = 0; y < m_size.height(); ++y) {
+        std::vector<GifPixelType> row(std::size_t(changed.width()));
+        for (int y = 0; y < changed.height(); ++y) {
             const auto *begin = frame.indices.data() + std::size_t(y) * row.size();
             std::copy(begin, begin + row.size(), row.begin());
-            if (EGifPutLine(m_gif, row.data(), m_size.width()) == GIF_ERROR)
+            if (EGifPutLine(m_gif, row.data(), changed.width()) == GIF_ERROR)
                 return giflibError(m_gif->Error);
         }
         return std::nullopt;
@@ -241,6 +245,34 @@ protected:
     }
 
 private:
+    /// The bounding box of the pixels that differ from the previous frame: all of the first frame,
+    /// one pixel when nothing changed (a GIF image is never empty).
+    QRect changedRect(const QImage &rgb32) const
+    {
+        if (m_previous.isNull())
+            return rgb32.rect();
+        int left = rgb32.width(), right = -1, top = rgb32.height(), bottom = -1;
+        for (int y = 0; y < rgb32.height(); ++y) {
+            const auto *now = reinterpret_cast<const QRgb *>(rgb32.constScanLine(y));
+            const auto *before = reinterpret_cast<const QRgb *>(m_previous.constScanLine(y));
+            int x = 0;
+            while (x < rgb32.width() && now[x] == before[x])
+                ++x;
+            if (x == rgb32.width())
+                continue;
+            int last = rgb32.width() - 1;
+            while (now[last] == before[last])
+                --last;
+            left = std::min(left, x);
+            right = std::max(right, last);
+            top = std::min(top, y);
+            bottom = y;
+        }
+        if (right < 0)
+            return QRect(0, 0, 1, 1);
+        return QRect(QPoint(left, top), QPoint(right, bottom));
+    }
+
     /// giflib's output: the temporary's descriptor (a short count on a write error).
     static int output(GifFileType *gif, const GifByteType *bytes, int length)
     {
@@ -256,6 +288,7 @@ private:
     }
 
     std::vector<QRgb> m_reserved;
+    QImage m_previous;
     GifFileType *m_gif = nullptr;
 };
 
