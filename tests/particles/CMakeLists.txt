@@ -21,3 +21,9 @@ target_compile_definitions(test_particle_radau5 PRIVATE FIELDLAB_CLI_PATH="$<TAR
 add_dependencies(test_particle_radau5 fieldlab-cli)
 # The wind effect: its closed form (terminal velocity), drag at still air, its Jacobian, its file.
 fieldlab_add_qtest(test_particle_wind SOURCES test_particle_wind.cpp particle_support.h)
+# Particles in 3-D ("dimension": 3): projectile, a tilted ground's apexes, momentum, the cloth, bad
+# input, and 2-D scenes saved byte for byte as before (data/: a golden file of the 2-D saver).
+fieldlab_add_qtest(test_particle_3d SOURCES test_particle_3d.cpp particle_support.h)
+target_compile_definitions(test_particle_3d PRIVATE FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}"
+  FIELDLAB_CORPUS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus/scene"
+  FIELDLAB_PARTICLE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -4,6 +4,7 @@
 
 #include "fieldlab/integrator.h"
 #include "fieldlab/particle_system.h"
+#include "fieldlab/scene_file.h"
 #include "fieldlab/solver_def.h"
 
 #include "run_support.h"
@@ -33,14 +34,20 @@ private:
     const ParticleSystem &m_particles;
 };
 
-inline ParticleDef particle(double x, double y, double vx = 0, double vy = 0, double mass = 1, bool fixed = false)
+/// A particle of a 3-D scene at (x, y, z) with velocity v.
+inline ParticleDef particle3(const SpaceVector &x, const SpaceVector &v = {0, 0, 0}, double mass = 1, bool fixed = false)
 {
     ParticleDef p;
-    p.x = {x, y};
-    p.v = {vx, vy};
+    p.x = x;
+    p.v = v;
     p.mass = mass;
     p.fixed = fixed;
     return p;
+}
+
+inline ParticleDef particle(double x, double y, double vx = 0, double vy = 0, double mass = 1, bool fixed = false)
+{
+    return particle3({x, y, 0}, {vx, vy, 0}, mass, fixed);
 }
 
 inline SpringDef spring(int a, int b, double k, double rest, double damping = 0)
@@ -77,16 +84,9 @@ inline WindDef wind(double wx, double wy, double k)
     return d;
 }
 
-/// side × side cloth like the gallery's (structural k = 50 damped 0.01, shear k = 10), spacing s,
-/// the top corners pinned, gravity and drag.
-inline ParticlesDef cloth(int side, double s = 0.2)
+/// The springs of a side × side grid as cloth()'s (structural k = 50 damped 0.01, shear k = 10), spacing s.
+inline void addClothSprings(ParticlesDef &def, int side, double s)
 {
-    ParticlesDef def;
-    for (int r = 0; r < side; ++r)
-        for (int c = 0; c < side; ++c)
-            def.particles.push_back(particle(c * s, -0.999 * s * r, 0, 0, 0.01, r == 0 && (c == 0 || c == side - 1)));
-    def.effects.push_back(gravity(0, -9.81));
-    def.effects.push_back(DragDef{0.02});
     for (int r = 0; r < side; ++r)
         for (int c = 0; c < side; ++c) {
             const int i = r * side + c;
@@ -99,7 +99,49 @@ inline ParticlesDef cloth(int side, double s = 0.2)
             if (r + 1 < side && c > 0)
                 def.effects.push_back(spring(i, i + side - 1, 10, s * std::sqrt(2.0)));
         }
+}
+
+/// side × side cloth like the gallery's (structural k = 50 damped 0.01, shear k = 10), spacing s,
+/// the top corners pinned, gravity and drag.
+inline ParticlesDef cloth(int side, double s = 0.2)
+{
+    ParticlesDef def;
+    for (int r = 0; r < side; ++r)
+        for (int c = 0; c < side; ++c)
+            def.particles.push_back(particle(c * s, -0.999 * s * r, 0, 0, 0.01, r == 0 && (c == 0 || c == side - 1)));
+    def.effects.push_back(gravity(0, -9.81));
+    def.effects.push_back(DragDef{0.02});
+    addClothSprings(def, side, s);
     return def;
+}
+
+/// cloth()'s sheet in 3-D, the classic Baraff–Witkin picture: side × side particles lying flat in
+/// the x–z plane (y = 0, rows along +z), the two corners of row 0 pinned, falling in −y under
+/// gravity (0, −9.81, 0) and drag; the same springs, masses and pins as cloth().
+inline ParticlesDef cloth3d(int side, double s = 0.2)
+{
+    ParticlesDef def;
+    def.dimension = 3;
+    for (int r = 0; r < side; ++r)
+        for (int c = 0; c < side; ++c)
+            def.particles.push_back(particle3({c * s, 0, 0.999 * s * r}, {0, 0, 0}, 0.01, r == 0 && (c == 0 || c == side - 1)));
+    def.effects.push_back(GravityDef{{0, -9.81, 0}});
+    def.effects.push_back(DragDef{0.02});
+    addClothSprings(def, side, s);
+    return def;
+}
+
+/// parseScene's verdict on a scene file's text: "ok", or the SceneError's message, or what else was thrown.
+inline std::string sceneVerdict(const std::string &text, const SceneLimits &limits = {})
+{
+    try {
+        parseScene(text, limits);
+        return "ok";
+    } catch (const SceneError &e) {
+        return e.what();
+    } catch (const std::exception &e) {
+        return std::string("not a SceneError: ") + e.what();
+    }
 }
 
 /// What building a ParticleSystem of def throws (std::invalid_argument's message), or

@@ -30,19 +30,6 @@ std::string particleScene(const std::string &effects, const std::string &extra =
            effects + "]}" + (extra.empty() ? "" : ", " + extra) + "}";
 }
 
-/// parseScene's verdict: "ok", or the SceneError's message, or what else was thrown.
-std::string verdict(const std::string &text, const SceneLimits &limits = {})
-{
-    try {
-        parseScene(text, limits);
-        return "ok";
-    } catch (const SceneError &e) {
-        return e.what();
-    } catch (const std::exception &e) {
-        return std::string("not a SceneError: ") + e.what();
-    }
-}
-
 Scene richScene()
 {
     Scene scene;
@@ -239,7 +226,7 @@ void TestParticleSceneFile::refused()
     QFETCH(QString, text);
     QFETCH(QString, message);
 
-    const std::string got = verdict(text.toStdString());
+    const std::string got = sceneVerdict(text.toStdString());
     QCOMPARE(QString::fromStdString(got), message);
 }
 
@@ -247,7 +234,7 @@ void TestParticleSceneFile::emptySeedsAccepted()
 {
     // The converse of "seeds given": an empty list is what the gallery files write.
     const std::string text = particleScene(R"({"type": "spring", "a": 0, "b": 1})", R"("seeds": [])");
-    QCOMPARE(QString::fromStdString(verdict(text)), QStringLiteral("ok"));
+    QCOMPARE(QString::fromStdString(sceneVerdict(text)), QStringLiteral("ok"));
     const Scene scene = parseScene(text);
     const auto states = initialStates(scene);
     QCOMPARE(states.size(), std::size_t(1));
@@ -259,11 +246,11 @@ void TestParticleSceneFile::particleLimit()
 {
     SceneLimits limits;
     limits.particles = 4;
-    QCOMPARE(QString::fromStdString(verdict(particleScene(""), limits)),
+    QCOMPARE(QString::fromStdString(sceneVerdict(particleScene(""), limits)),
              QStringLiteral("field.particles: has 5 particles (at most 4)"));
     limits.particles = 5;
     limits.effects = 1;
-    QCOMPARE(QString::fromStdString(verdict(particleScene(R"({"type": "gravity"}, {"type": "drag"})"), limits)),
+    QCOMPARE(QString::fromStdString(sceneVerdict(particleScene(R"({"type": "gravity"}, {"type": "drag"})"), limits)),
              QStringLiteral("field.effects: has 2 effects (at most 1)"));
 }
 

@@ -41,19 +41,6 @@ std::vector<ParticleDef> fourParticles()
             particle(0.4, -1.2, 0.2, 0.9, 2.0), particle(-0.6, -0.9, 1.1, -0.5, 1.2)};
 }
 
-/// parseScene's verdict: "ok", or the SceneError's message, or what else was thrown.
-std::string verdict(const std::string &text)
-{
-    try {
-        parseScene(text);
-        return "ok";
-    } catch (const SceneError &e) {
-        return e.what();
-    } catch (const std::exception &e) {
-        return std::string("not a SceneError: ") + e.what();
-    }
-}
-
 /// Two particles and the given effects, as a scene file.
 std::string windScene(const std::string &effects)
 {
@@ -269,7 +256,7 @@ void TestParticleWind::sceneRefused()
 {
     QFETCH(QString, text);
     QFETCH(QString, message);
-    QCOMPARE(QString::fromStdString(verdict(text.toStdString())), message);
+    QCOMPARE(QString::fromStdString(sceneVerdict(text.toStdString())), message);
 }
 
 void TestParticleWind::systemRefuses_data()

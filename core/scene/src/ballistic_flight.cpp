@@ -110,7 +110,7 @@ bool hasBallisticClosedForm(const ParticlesDef &def)
         else if (!std::holds_alternative<GravityDef>(effect))
             return false;
     }
-    return grounds <= 1 && !def.particles.empty();
+    return grounds <= 1 && !def.particles.empty() && def.dimension == 2; // the plane's closed form only
 }
 
 std::vector<std::vector<double>> ballisticImpacts(const ParticlesDef &def, const std::vector<double> &x0, double t0, double t1)

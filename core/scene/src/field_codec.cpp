@@ -167,7 +167,7 @@ FieldDef readField(const Reader &r, const Json &v, const std::string &path, bool
     if (kind == "particles") {
         if (!allowParticles)
             throw SceneError(join(path, "kind"), "a field force takes a plane field, not particles");
-        r.allowKeys(v, path, {"kind", "particles", "effects"});
+        r.allowKeys(v, path, {"kind", "dimension", "particles", "effects"});
         return readParticles(r, v, path);
     }
     throw SceneError(join(path, "kind"), "unknown field kind '" + kind + "' (preset, expression, drawn or particles)");

@@ -107,7 +107,7 @@ int fieldDimension(const FieldDef &field)
     if (const auto *expression = std::get_if<ExpressionDef>(&field))
         return int(expression->variables.size());
     if (const auto *particles = std::get_if<ParticlesDef>(&field))
-        return 4 * int(particles->particles.size());
+        return 2 * particles->dimension * int(particles->particles.size());
     return 2;
 }
 

@@ -188,6 +188,29 @@ inline std::array<double, 2> vector2(const Reader &r, const Json &v, const std::
     return {p[0], p[1]};
 }
 
+/// A vector of a particle scene of dimension d (2 or 3): in 2-D vector2's, in 3-D three numbers;
+/// the components past d are 0.
+inline std::array<double, 3> spaceVector(const Reader &r, const Json &v, const std::string &path, int d)
+{
+    if (d == 2) {
+        const std::array<double, 2> p = vector2(r, v, path);
+        return {p[0], p[1], 0};
+    }
+    const std::vector<double> p = r.numbers(v, path, 64); // any length up to 64: the message names 3
+    if (p.size() != 3)
+        throw SceneError(path, "must be a vector [x, y, z] (the scene's dimension is 3)");
+    return {p[0], p[1], p[2]};
+}
+
+/// The first d components of a, as a JSON array (a 2-D scene writes its vectors as before).
+inline OJson writeSpaceVector(const std::array<double, 3> &a, int d)
+{
+    OJson j = OJson::array();
+    for (int c = 0; c < d; ++c)
+        j.push_back(a[std::size_t(c)]);
+    return j;
+}
+
 /// A field of any kind ("kind": preset, expression, drawn or particles); allowParticles false for
 /// the plane field of a field force. field_codec.cpp.
 FieldDef readField(const Reader &r, const Json &v, const std::string &path, bool allowParticles = true);

@@ -15,7 +15,7 @@
 namespace fieldlab {
 
 /// Whether def's motion has this closed form: its effects are gravity (any number, summed) and
-/// at most one ground, and it has at least one particle.
+/// at most one ground, and it has at least one particle, in the plane (dimension 2).
 bool hasBallisticClosedForm(const ParticlesDef &def);
 
 /// The impact times of every free particle of def from the state x0 (positions then velocities,

@@ -114,7 +114,7 @@ struct Scene {
 /// A new scene: the rotation field, one seed at (1, 0), Euler and RK4 at h = 0.1.
 Scene defaultScene();
 
-/// The dimension of the field's state (2 for drawn fields, 4N for N particles). Throws like buildSystem.
+/// The dimension of the field's state (2 for drawn fields, 2dN for N particles in d dimensions). Throws like buildSystem.
 int fieldDimension(const FieldDef &field);
 
 /// The system a field describes. Throws std::invalid_argument or ExpressionError when it cannot

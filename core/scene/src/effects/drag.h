@@ -9,7 +9,7 @@ template <>
 struct EffectTraits<DragDef> {
     static constexpr const char *name = "drag";
 
-    static DragDef read(const codec::Reader &r, const codec::Json &v, const std::string &path, int)
+    static DragDef read(const codec::Reader &r, const codec::Json &v, const std::string &path, int, int)
     {
         r.allowKeys(v, path, {"type", "k"});
         DragDef d;
@@ -17,14 +17,14 @@ struct EffectTraits<DragDef> {
         return d;
     }
 
-    static void write(const DragDef &d, codec::OJson &j) { j["k"] = d.k; }
+    static void write(const DragDef &d, codec::OJson &j, int) { j["k"] = d.k; }
 
     static void addForce(const DragDef &d, const ParticleState &s, Eigen::Ref<Vector> F) { F -= d.k * s.v; }
 
     /// ∂F/∂v = −k I.
-    static std::array<std::size_t, 2> jacobianEntries(const DragDef &, int particleCount)
+    static std::array<std::size_t, 2> jacobianEntries(const DragDef &, int particleCount, int dimension)
     {
-        return effects::velocityDampingEntries(particleCount);
+        return effects::velocityDampingEntries(particleCount, dimension);
     }
 
     static void addJacobian(const DragDef &d, const ParticleState &s, Triplets &, Triplets &dFdv)

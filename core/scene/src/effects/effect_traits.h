@@ -20,26 +20,28 @@
 
 namespace fieldlab {
 
-/// What an effect's force reads: positions x and velocities v (2N each, particle i at 2i, 2i + 1),
-/// the mass of each coordinate (kg), the pinned particles, at time t.
+/// What an effect's force reads: positions x and velocities v (dN each, particle i at d i … d i + d − 1,
+/// d = dim, 2 or 3), the mass of each coordinate (kg), the pinned particles, at time t.
 struct ParticleState {
     double t;
     Eigen::Ref<const Vector> x, v;
     const Vector &masses;
     const std::vector<bool> &fixed;
     int count;
+    int dim; ///< the scene's dimension d
 };
 
 /// Specialised once per effect. Required:
 ///   static constexpr const char *name = "wind";       the scene file's "type", the counters' key
-///   static Def read(const codec::Reader &, const codec::Json &, const std::string &path, int particleCount)
-///   static void write(const Def &, codec::OJson &);  the keys after "type", in the documented order
+///   static Def read(const codec::Reader &, const codec::Json &, const std::string &path, int particleCount,
+///                   int dimension)                  dimension: the scene's, 2 or 3
+///   static void write(const Def &, codec::OJson &, int dimension);  the keys after "type", in the documented order
 /// Optional (absent: the effect has no such part):
-///   using Model; static Model build(const Def &, int effect, int particleCount);
+///   using Model; static Model build(const Def &, int effect, int particleCount, int dimension);
 ///       the evaluation state, validated (default: a copy of the definition; effect = its index)
 ///   static void addForce(const Model &, const ParticleState &, Eigen::Ref<Vector> F);   adds F, N
 ///   static void addJacobian(const Model &, const ParticleState &, Triplets &dFdx, Triplets &dFdv);
-///   static std::array<std::size_t, 2> jacobianEntries(const Model &, int particleCount);
+///   static std::array<std::size_t, 2> jacobianEntries(const Model &, int particleCount, int dimension);
 ///       how many entries addJacobian adds to dFdx and dFdv at most (reserved once per assembly)
 ///   static double energy(const Model &, const ParticleState &);                 potential energy, J
 ///   static void shape(const Def &, EffectShape &);                            what the picture draws
@@ -63,10 +65,10 @@ template <class Def>
 using Model = typename ModelType<Def>::type;
 
 template <class Def>
-Model<Def> build(const Def &def, int effect, int particleCount)
+Model<Def> build(const Def &def, int effect, int particleCount, int dimension)
 {
-    if constexpr (requires { EffectTraits<Def>::build(def, effect, particleCount); })
-        return EffectTraits<Def>::build(def, effect, particleCount);
+    if constexpr (requires { EffectTraits<Def>::build(def, effect, particleCount, dimension); })
+        return EffectTraits<Def>::build(def, effect, particleCount, dimension);
     else
         return def;
 }
@@ -80,10 +82,10 @@ concept HasJacobian = requires(const Model<Def> &m, const ParticleState &s, Trip
     EffectTraits<Def>::addJacobian(m, s, t, t);
 };
 template <class Def>
-std::array<std::size_t, 2> jacobianEntries(const Model<Def> &m, int particleCount)
+std::array<std::size_t, 2> jacobianEntries(const Model<Def> &m, int particleCount, int dimension)
 {
-    if constexpr (requires { EffectTraits<Def>::jacobianEntries(m, particleCount); })
-        return EffectTraits<Def>::jacobianEntries(m, particleCount);
+    if constexpr (requires { EffectTraits<Def>::jacobianEntries(m, particleCount, dimension); })
+        return EffectTraits<Def>::jacobianEntries(m, particleCount, dimension);
     else
         return {0, 0};
 }
@@ -102,14 +104,28 @@ constexpr bool symmetricJacobian()
         return true;
 }
 
-/// The entries of addVelocityDamping: none in dFdx, 2N in dFdv.
-inline std::array<std::size_t, 2> velocityDampingEntries(int particleCount) { return {0, 2 * std::size_t(particleCount)}; }
+/// The entries of addVelocityDamping: none in dFdx, dN in dFdv.
+inline std::array<std::size_t, 2> velocityDampingEntries(int particleCount, int dimension)
+{
+    return {0, std::size_t(dimension) * std::size_t(particleCount)};
+}
 
 /// ∂F/∂v += −k I over every velocity component (drag, wind).
 inline void addVelocityDamping(double k, const ParticleState &s, Triplets &dFdv)
 {
-    for (int i = 0; i < 2 * s.count; ++i)
+    for (int i = 0; i < s.dim * s.count; ++i)
         dFdv.emplace_back(i, i, -k);
+}
+
+/// Calls f.template operator()<D>() with D = dimension, 2 or 3: an effect's body written once for
+/// fixed-size vectors of either dimension.
+template <class F>
+void byDimension(int dimension, F &&f)
+{
+    if (dimension == 3)
+        f.template operator()<3>();
+    else
+        f.template operator()<2>();
 }
 
 /// The non-negative number at key of v, or fallback when absent ("must not be negative").

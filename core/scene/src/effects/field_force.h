@@ -1,5 +1,6 @@
 #pragma once
-// "field-force": a 2-D vector field used as a force, F = scale · f(x, t) (particles.h, FieldForceDef).
+// "field-force": a vector field of the scene's dimension used as a force, F = scale · f(x, t)
+// (particles.h, FieldForceDef): in 2-D a plane field, in 3-D a field of three components.
 
 #include "effect_traits.h"
 
@@ -19,7 +20,8 @@ struct EffectTraits<FieldForceDef> {
     /// ∂F/∂x is the field's Jacobian, not symmetric in general.
     static constexpr bool symmetricJacobian = false;
 
-    static FieldForceDef read(const codec::Reader &r, const codec::Json &v, const std::string &path, int)
+    static FieldForceDef read(const codec::Reader &r, const codec::Json &v, const std::string &path, int,
+                              int dimension)
     {
         r.allowKeys(v, path, {"type", "field", "scale"});
         FieldForceDef f;
@@ -30,14 +32,14 @@ struct EffectTraits<FieldForceDef> {
                     f.field = def;
             },
             field);
-        if (fieldDimension(field) != 2)
-            throw SceneError(codec::join(path, "field"), "must be a 2-D field");
+        if (fieldDimension(field) != dimension)
+            throw SceneError(codec::join(path, "field"), mustMatch(dimension));
         if (const codec::Json *scale = r.find(v, "scale"))
             f.scale = r.number(*scale, codec::join(path, "scale"));
         return f;
     }
 
-    static void write(const FieldForceDef &f, codec::OJson &j)
+    static void write(const FieldForceDef &f, codec::OJson &j, int)
     {
         j["field"] = codec::writePlaneField(f.field);
         j["scale"] = f.scale;
@@ -48,45 +50,53 @@ struct EffectTraits<FieldForceDef> {
     struct Model {
         std::unique_ptr<System> field;
         double scale = 1;
-        mutable Vector point{Vector::Zero(2)}, value{Vector::Zero(2)};
-        mutable Matrix J{Matrix::Zero(2, 2)};
+        mutable Vector point, value;
+        mutable Matrix J;
     };
 
-    static Model build(const FieldForceDef &f, int effect, int)
+    /// "must be a 2-D field", "must be a 3-D field": the scene's dimension.
+    static std::string mustMatch(int dimension) { return "must be a " + std::to_string(dimension) + "-D field"; }
+
+    static Model build(const FieldForceDef &f, int effect, int, int dimension)
     {
         Model m;
         m.field = buildPlaneField(f.field);
-        if (m.field->dimension() != 2)
-            throw std::invalid_argument("effects[" + std::to_string(effect) + "].field: must be a 2-D field");
+        if (m.field->dimension() != dimension)
+            throw std::invalid_argument("effects[" + std::to_string(effect) + "].field: " + mustMatch(dimension));
         m.scale = f.scale;
+        m.point = Vector::Zero(dimension);
+        m.value = Vector::Zero(dimension);
+        m.J = Matrix::Zero(dimension, dimension);
         return m;
     }
 
     static void addForce(const Model &ff, const ParticleState &s, Eigen::Ref<Vector> F)
     {
+        const int d = s.dim;
         for (int i = 0; i < s.count; ++i) {
-            ff.point << s.x[2 * i], s.x[2 * i + 1];
+            ff.point = s.x.segment(d * i, d);
             ff.field->evaluate(s.t, ff.point, ff.value);
-            F.segment<2>(2 * i) += ff.scale * ff.value;
+            F.segment(d * i, d) += ff.scale * ff.value;
         }
     }
 
-    static std::array<std::size_t, 2> jacobianEntries(const Model &, int particleCount)
+    static std::array<std::size_t, 2> jacobianEntries(const Model &, int particleCount, int dimension)
     {
-        return {4 * std::size_t(particleCount), 0};
+        return {std::size_t(dimension * dimension) * std::size_t(particleCount), 0};
     }
 
     static void addJacobian(const Model &ff, const ParticleState &s, Triplets &dFdx, Triplets &)
     {
+        const int d = s.dim;
         for (int i = 0; i < s.count; ++i) {
-            ff.point << s.x[2 * i], s.x[2 * i + 1];
+            ff.point = s.x.segment(d * i, d);
             if (ff.field->hasJacobian()) {
                 ff.field->jacobian(s.t, ff.point, ff.J);
             } else {
-                // Central differences of the plane field (its evaluations count as field-force ones).
-                for (int c = 0; c < 2; ++c) {
+                // Central differences of the field (its evaluations count as field-force ones).
+                for (int c = 0; c < d; ++c) {
                     const double h = 1e-6 * std::max(1.0, std::abs(ff.point[c]));
-                    Vector plus = ff.point, minus = ff.point, fp(2), fm(2);
+                    Vector plus = ff.point, minus = ff.point, fp(d), fm(d);
                     plus[c] += h;
                     minus[c] -= h;
                     ff.field->evaluate(s.t, plus, fp);
@@ -94,9 +104,9 @@ struct EffectTraits<FieldForceDef> {
                     ff.J.col(c) = (fp - fm) / (2 * h);
                 }
             }
-            for (int r = 0; r < 2; ++r)
-                for (int c = 0; c < 2; ++c)
-                    dFdx.emplace_back(2 * i + r, 2 * i + c, ff.scale * ff.J(r, c));
+            for (int r = 0; r < d; ++r)
+                for (int c = 0; c < d; ++c)
+                    dFdx.emplace_back(d * i + r, d * i + c, ff.scale * ff.J(r, c));
         }
     }
 };

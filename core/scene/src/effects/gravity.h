@@ -9,23 +9,22 @@ template <>
 struct EffectTraits<GravityDef> {
     static constexpr const char *name = "gravity";
 
-    static GravityDef read(const codec::Reader &r, const codec::Json &v, const std::string &path, int)
+    static GravityDef read(const codec::Reader &r, const codec::Json &v, const std::string &path, int, int dimension)
     {
         r.allowKeys(v, path, {"type", "g"});
         GravityDef g;
         if (const codec::Json *a = r.find(v, "g"))
-            g.g = codec::vector2(r, *a, codec::join(path, "g"));
+            g.g = codec::spaceVector(r, *a, codec::join(path, "g"), dimension);
         return g;
     }
 
-    static void write(const GravityDef &g, codec::OJson &j) { j["g"] = g.g; }
+    static void write(const GravityDef &g, codec::OJson &j, int dimension) { j["g"] = codec::writeSpaceVector(g.g, dimension); }
 
     static void addForce(const GravityDef &g, const ParticleState &s, Eigen::Ref<Vector> F)
     {
-        for (int i = 0; i < s.count; ++i) {
-            F[2 * i] += s.masses[2 * i] * g.g[0];
-            F[2 * i + 1] += s.masses[2 * i] * g.g[1];
-        }
+        for (int i = 0; i < s.count; ++i)
+            for (int c = 0; c < s.dim; ++c)
+                F[s.dim * i + c] += s.masses[s.dim * i] * g.g[std::size_t(c)];
     }
 
     /// −m g·x summed over the free particles, J.
@@ -33,8 +32,12 @@ struct EffectTraits<GravityDef> {
     {
         double e = 0;
         for (int i = 0; i < s.count; ++i)
-            if (!s.fixed[std::size_t(i)])
-                e -= s.masses[2 * i] * (g.g[0] * s.x[2 * i] + g.g[1] * s.x[2 * i + 1]);
+            if (!s.fixed[std::size_t(i)]) {
+                double gx = 0; // g·x, summed in the order of the components
+                for (int c = 0; c < s.dim; ++c)
+                    gx += g.g[std::size_t(c)] * s.x[s.dim * i + c];
+                e -= s.masses[s.dim * i] * gx;
+            }
         return e;
     }
 };
