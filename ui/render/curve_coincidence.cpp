@@ -12,14 +12,15 @@ namespace fieldlab {
 
 namespace {
 
-/// The component pairs a scene draws: its two axes, or each free particle's (x, y).
+/// The component pairs a scene draws: its two axes, or each free particle's (x, y) (in 3-D its
+/// x–y projection).
 std::vector<std::pair<int, int>> drawnPairs(const Scene &scene)
 {
     std::vector<std::pair<int, int>> pairs;
     if (const auto *particles = std::get_if<ParticlesDef>(&scene.field)) {
         for (std::size_t i = 0; i < particles->particles.size(); ++i)
             if (!particles->particles[i].fixed)
-                pairs.emplace_back(int(2 * i), int(2 * i + 1));
+                pairs.emplace_back(int(particles->dimension * i), int(particles->dimension * i + 1));
     } else {
         pairs.emplace_back(scene.view.axes[0], scene.view.axes[1]);
     }

@@ -455,7 +455,8 @@ void SceneRenderer::paintParticles(QPainter &p, const ViewTransform &view, const
     const auto *particles = std::get_if<ParticlesDef>(&input.scene->field);
     const double s = m_style.scale;
     const int count = int(particles->particles.size());
-    const int m = 2 * count;
+    const int d = particles->dimension; // a 3-D scene is drawn as its x–y projection
+    const int m = d * count;
     // What the effects draw (springs' lines, grounds' floors), from their registrations.
     const EffectShape shape = effectShapes(*particles);
     // The particles at one state, with the links between them, in one colour.
@@ -466,7 +467,7 @@ void SceneRenderer::paintParticles(QPainter &p, const ViewTransform &view, const
     auto paintState = [&](const Vector &state, const QColor &color, bool failed) {
         if (state.size() != 2 * m || !state.head(m).allFinite())
             return;
-        auto at = [&](int i) { return clampPixel(view.toPixel(state[2 * i], state[2 * i + 1])); };
+        auto at = [&](int i) { return clampPixel(view.toPixel(state[d * i], state[d * i + 1])); };
         auto near = [&](int i) { return reach.contains(at(i)); };
         p.setPen(QPen(color, (count > 100 ? 1.0 : 2.0) * (failed ? 0.5 : 1.0) * s));
         for (const auto &[a, b] : shape.links)
@@ -499,8 +500,8 @@ void SceneRenderer::paintParticles(QPainter &p, const ViewTransform &view, const
                 dashOverCoincident(path); // on another run's path: that one shows through the gaps
             for (int i = 0; i < count; ++i)
                 if (!particles->particles[std::size_t(i)].fixed)
-                    paintCurve(p, view, *run.trajectory, input.time, path, 2 * i, 2 * i + 1,
-                               pointsUntilLastVisit(view, *run.trajectory, 2 * i, 2 * i + 1, 20));
+                    paintCurve(p, view, *run.trajectory, input.time, path, d * i, d * i + 1,
+                               pointsUntilLastVisit(view, *run.trajectory, d * i, d * i + 1, 20));
         }
         Vector state;
         const double t = std::isfinite(input.time) ? input.time : run.trajectory->times.back();
@@ -515,7 +516,7 @@ void SceneRenderer::paintParticles(QPainter &p, const ViewTransform &view, const
             if (exact != nullptr)
                 for (int i = 0; i < count; ++i)
                     if (!particles->particles[std::size_t(i)].fixed)
-                        paintCurve(p, view, *exact, input.time, exactPen(s), 2 * i, 2 * i + 1);
+                        paintCurve(p, view, *exact, input.time, exactPen(s), d * i, d * i + 1);
     // Nothing solved yet (a gallery thumbnail, the first frame of a lesson): the particles where
     // they start, in grey, so that a chain, a cloth or a ball is never a blank picture.
     if (!drawn) {

@@ -101,19 +101,20 @@ void TimeSeriesDock::selectParticleNear(const QPointF &world)
             state = trajectory.state(trajectory.size() - 1);
         states.push_back(std::move(state));
     }
+    const auto dim = std::size_t(particles->dimension); // a 3-D scene: its x–y projection, as drawn
     if (states.empty()) {
-        Vector start(Eigen::Index(2 * particles->particles.size()));
+        Vector start(Eigen::Index(dim * particles->particles.size()));
         for (std::size_t i = 0; i < particles->particles.size(); ++i) {
-            start[Eigen::Index(2 * i)] = particles->particles[i].x[0];
-            start[Eigen::Index(2 * i + 1)] = particles->particles[i].x[1];
+            start[Eigen::Index(dim * i)] = particles->particles[i].x[0];
+            start[Eigen::Index(dim * i + 1)] = particles->particles[i].x[1];
         }
         states.push_back(std::move(start));
     }
     int nearest = -1;
     double best = std::numeric_limits<double>::infinity();
     for (const Vector &state : states)
-        for (std::size_t i = 0; i < particles->particles.size() && Eigen::Index(2 * i + 1) < state.size(); ++i) {
-            const double d = std::hypot(state[Eigen::Index(2 * i)] - world.x(), state[Eigen::Index(2 * i + 1)] - world.y());
+        for (std::size_t i = 0; i < particles->particles.size() && Eigen::Index(dim * i + 1) < state.size(); ++i) {
+            const double d = std::hypot(state[Eigen::Index(dim * i)] - world.x(), state[Eigen::Index(dim * i + 1)] - world.y());
             if (std::isfinite(d) && d < best) {
                 best = d;
                 nearest = int(i);
@@ -212,15 +213,17 @@ TimeSeriesContent TimeSeriesDock::particleContent(const Scene &scene, const Part
     content.timeLabel = QStringLiteral("t (s)");
     content.timeRange = timeSpan(scene.time);
     content.keys = integratorKeys(scene, 0);
-    // X = (x₁, y₁, …, x_N, y_N, vx₁, vy₁, …): particle p's position at 2p, its velocity at 2N + 2p.
-    const std::array<int, 4> components{2 * p, 2 * p + 1, 2 * count + 2 * p, 2 * count + 2 * p + 1};
+    // X = (x₁, y₁[, z₁], …, vx₁, vy₁[, vz₁], …): particle p's position at dp, its velocity at dN + dp
+    // (d = 2 or 3; in 3-D its x and y, as the canvas draws them).
+    const int d = particles.dimension;
+    const std::array<int, 4> components{d * p, d * p + 1, d * count + d * p, d * count + d * p + 1};
     content.panels = {{QStringLiteral("x (m)"), false, scene.view.x},
                       {QStringLiteral("y (m)"), false, scene.view.y},
                       {QStringLiteral("vx (m/s)"), false, {-1, 1}},
                       {QStringLiteral("vy (m/s)"), false, {-1, 1}}};
     for (const auto &[key, outcome] : m_engine->outcomes()) {
         const std::size_t i = key.first;
-        if (i >= scene.integrators.size() || !scene.integrators[i].enabled || outcome->trajectory.dimension != 4 * count)
+        if (i >= scene.integrators.size() || !scene.integrators[i].enabled || outcome->trajectory.dimension != 2 * d * count)
             continue;
         const QPen pen = integratorPen(scene.integrators, i, kPenWidth);
         const QString label = SceneRenderer::integratorLabel(scene.integrators[i]);
