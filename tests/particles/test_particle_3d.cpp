@@ -98,6 +98,8 @@ private slots:
     void springPairKeepsMomentum_data();
     void springPairKeepsMomentum();
     void clothImplicitBoundedExplicitBlowsUp();
+    void reducedMatchesDense_data();
+    void reducedMatchesDense();
     void badInput_data();
     void badInput();
     void builtInCodeRefused_data();
@@ -360,6 +362,51 @@ void TestParticle3d::clothImplicitBoundedExplicitBlowsUp()
     QVERIFY2(depth > 0, msg(report));                      // still a sheet in space, not a line
     QVERIFY2(explicitResult.status == RunStatus::NonFinite, msg(report));
     QVERIFY2(explicitResult.tEnd < t1, msg(report));
+}
+
+void TestParticle3d::reducedMatchesDense_data()
+{
+    QTest::addColumn<QString>("method");
+    QTest::addColumn<QString>("newton");
+
+    QTest::newRow("implicit-euler linearized") << "implicit-euler" << "linearized";
+    QTest::newRow("implicit-euler full") << "implicit-euler" << "full";
+    QTest::newRow("implicit-trapezoid linearized") << "implicit-trapezoid" << "linearized";
+    QTest::newRow("implicit-midpoint full") << "implicit-midpoint" << "full";
+}
+
+/// The reduced 3N × 3N form (3 × 3 blocks per spring, ReducedImplicit) and the dense 6N × 6N
+/// OneStageImplicit on the same particles (DenseView) solve the same equations: their runs agree
+/// to round-off (1e-10 relative over 100 steps, as test_particle_reduced holds the plane's).
+void TestParticle3d::reducedMatchesDense()
+{
+    QFETCH(QString, method);
+    QFETCH(QString, newton);
+
+    ParticlesDef def;
+    def.dimension = 3;
+    def.particles = {particle3({0, 0, 0}, {0, 0, 0}, 1, true), particle3({0.8, -0.3, 0.4}, {0.2, 0.5, -0.3}, 0.7),
+                     particle3({1.5, -0.9, -0.2}, {-0.4, 0.1, 0.6}, 1.3)};
+    def.effects = {GravityDef{{0, kG, 0}}, spring(0, 1, 200, 0.7, 0.4), spring(1, 2, 150, 0.8, 0.2), DragDef{0.05}};
+    const ParticleSystem particles(def);
+    const DenseView view(particles);
+    const SolverDef solver = fixedDef(method.toStdString(), 0.01, newtonMode(newton));
+    Trajectory reduced, dense;
+    const RunResult r = run(particles, solver, 0, 1, particles.initialState(), reduced);
+    const RunResult d = run(view, solver, 0, 1, particles.initialState(), dense);
+    QVERIFY2(r.status == RunStatus::Ok, msg("reduced: " + describe(r)));
+    QVERIFY2(d.status == RunStatus::Ok, msg("dense: " + describe(d)));
+    QCOMPARE(reduced.size(), dense.size());
+    double gap = 0, scale = 1;
+    for (std::size_t i = 0; i < reduced.size(); ++i) {
+        gap = std::max(gap, (reduced.state(i) - dense.state(i)).cwiseAbs().maxCoeff());
+        scale = std::max(scale, reduced.state(i).cwiseAbs().maxCoeff());
+    }
+    const QString report = QStringLiteral("%1 (%2): max |reduced − dense| / max |X| = %3; Newton iterations %4 / %5")
+                               .arg(method, newton).arg(gap / scale, 0, 'e', 2)
+                               .arg(r.stats.newtonIterations).arg(d.stats.newtonIterations);
+    qInfo("%s", qPrintable(report));
+    QVERIFY2(gap / scale <= 1e-10, msg(report));
 }
 
 void TestParticle3d::badInput_data()
