@@ -6,6 +6,8 @@
 // (both diagonals) k = 10 N/m, mass 0.01 kg per particle, the top corners and the top middle pinned,
 // gravity, drag 0.02 kg/s, h = 1/30 s. Sides 16, 32, 64, 128 (--layout spacing: the spacing stays
 // 0.2 m and the cloth grows; --layout size: the cloth stays 3.8 m wide and the spacing shrinks).
+// --dimension 3: the same sheet in space ("dimension": 3), lying in the x–z plane at y = 2 and
+// falling in −y, the same pins and springs: 3N unknowns, 3 × 3 blocks per spring.
 //
 // What one measurement is: the cloth falls W = 5 steps from its initial state (reduced full
 // Newton); from that state one run is reset() + K = 10 consecutive steps of the stepper
@@ -132,16 +134,19 @@ double spacingFor(int side, Layout layout)
 /// side × side particles, row-major from the top-left, effects in the gallery file's order: gravity,
 /// drag, then per particle its lower-left shear spring, right and lower structural ones, lower-right
 /// shear one.
-ParticlesDef makeCloth(int side, Layout layout)
+ParticlesDef makeCloth(int side, Layout layout, int dimension = 2)
 {
     const double s = spacingFor(side, layout);
     ParticlesDef def;
+    def.dimension = dimension;
     def.particles.reserve(std::size_t(side) * std::size_t(side));
     for (int r = 0; r < side; ++r)
         for (int c = 0; c < side; ++c) {
             ParticleDef p;
-            p.x = {(c - 0.5 * (side - 1)) * s, kTop - kRowFactor * s * r};
-            p.v = {0, 0};
+            // In 3-D the rows run along +z, the sheet flat at y = kTop (the Baraff–Witkin picture).
+            p.x = dimension == 3 ? SpaceVector{(c - 0.5 * (side - 1)) * s, kTop, kRowFactor * s * r}
+                                 : SpaceVector{(c - 0.5 * (side - 1)) * s, kTop - kRowFactor * s * r, 0};
+            p.v = {0, 0, 0};
             p.mass = kMass;
             p.fixed = r == 0 && (c == 0 || c == side / 2 || c == side - 1);
             def.particles.push_back(p);
@@ -230,6 +235,7 @@ struct Settings {
     bool quick = false;
     bool csv = false;
     Layout layout = Layout::Spacing;
+    int dimension = 2; ///< --dimension: the cloth in the plane or in space
     std::vector<int> sides{16, 32, 64, 128};
     std::vector<int> denseSides{16, 32};
     int repeats = 0;      ///< 0: chosen from the cost of a run (7, 5 or 3)
@@ -589,7 +595,8 @@ struct Radau5Timing {
 
 struct ClothResult {
     int side = 0;
-    int particles = 0, springs = 0, unknowns = 0;  ///< unknowns: the reduced system's m = 2N
+    int particles = 0, springs = 0, unknowns = 0;  ///< unknowns: the reduced system's m = dN
+    int n = 0;                                      ///< state components, 2m
     double fallTime = 0;
     StepTiming reduced[2];  ///< [full, linearized]
     ReducedPhases phases;
@@ -644,8 +651,9 @@ ClothResult measureCloth(int side, bool withDense, const Settings &settings, int
 {
     ClothResult result;
     result.side = side;
-    const ParticlesDef def = makeCloth(side, settings.layout);
+    const ParticlesDef def = makeCloth(side, settings.layout, settings.dimension);
     const ParticleSystem particles(def);
+    result.n = particles.dimension(); // 4N in the plane, 6N in space
     result.particles = particles.particleCount();
     result.unknowns = particles.coordinates();
     for (const EffectDef &e : def.effects)
@@ -696,17 +704,18 @@ ClothResult measureCloth(int side, bool withDense, const Settings &settings, int
         }
     }
 
-    if (withDense && 4 * result.particles > kMaxDenseDimension) {
+    const int n = result.n;
+    if (withDense && n > kMaxDenseDimension) {
         // integrate() refuses a dense n × n Jacobian there (denseMethodProblem): not measured.
         std::cerr << "fieldlab-bench-cloth: " << side << "²: no dense path beyond " << kMaxDenseDimension
-                  << " state components (" << *denseJacobianProblem(4 * result.particles) << ")\n";
+                  << " state components (" << *denseJacobianProblem(n) << ")\n";
         withDense = false;
     }
     if (withDense) {
         result.dense = true;
         const DenseView view(particles);
         // A dense step costs a 4N × 4N LU (and J) at least now and then: short runs beyond 16².
-        const bool small = 4 * result.particles <= 2048 && !settings.quick;
+        const bool small = n <= 2048 && !settings.quick;
         const int steps = small ? settings.steps : std::min(settings.steps, 2);
         for (int k = 0; k < 2; ++k) {
             result.denseTiming[k] = timeSteps(view, kModes[k], t0, x, steps, settings, denseSlowSeconds(settings));
@@ -728,7 +737,7 @@ ClothResult measureCloth(int side, bool withDense, const Settings &settings, int
             if (reduced.run(stats, error))
                 result.gap[k] = (d.end - reduced.state()).cwiseAbs().maxCoeff() / reduced.state().cwiseAbs().maxCoeff();
         }
-        if (4 * result.particles <= 2048)
+        if (n <= 2048)
             result.densePhases = measureDensePhases(view, t0, x, settings);
     }
     return result;
@@ -894,10 +903,12 @@ void csvStep(const CsvWriter &csv, const ClothResult &c, const char *path, const
 
 void usage(std::ostream &out)
 {
-    out << "usage: fieldlab-bench-cloth [--quick] [--format table|csv] [--layout spacing|size]\n"
+    out << "usage: fieldlab-bench-cloth [--quick] [--format table|csv] [--layout spacing|size] [--dimension 2|3]\n"
            "                            [--sides 16,32,...] [--dense-sides 16,...] [--repeats N] [--steps K]\n"
            "  --quick         16² and 32² only (dense 16²), 3 repeats: a smoke run, rough figures\n"
            "  --format        table: Markdown tables (default); csv: one row per figure\n"
+           "  --dimension     2: the cloth in the plane (default); 3: in space, flat in x–z, falling in −y\n"
+           "                  (no dense sides unless --dense-sides is given)\n"
            "  --layout        spacing: 0.2 m between neighbours, the cloth grows (default);\n"
            "                  size: the cloth stays 3.8 m wide, the spacing shrinks\n"
            "  --sides         cloth sides to measure (default 16,32,64,128)\n"
@@ -936,6 +947,10 @@ bool parseArgs(int argc, char **argv, Settings &s)
             if (!args.choice(v, {"table", "csv"}))
                 return false;
             s.csv = v == "csv";
+        } else if (args.is("--dimension")) {
+            if (!args.choice(v, {"2", "3"}))
+                return false;
+            s.dimension = v == "3" ? 3 : 2;
         } else if (args.is("--layout")) {
             if (!args.choice(v, {"spacing", "size"}))
                 return false;
@@ -958,10 +973,15 @@ bool parseArgs(int argc, char **argv, Settings &s)
             return args.unknown(usage);
         }
     }
+    // In 3-D the dense path's full Newton (OneStageImplicit) does not converge on the flat sheet's
+    // first step at h = 1/30 (measured at 16²: "step 1 failed"), where the reduced form re-assembles
+    // and refactors; it is measured there only when asked for.
+    if (s.dimension == 3 && !denseGiven)
+        s.denseSides.clear();
     if (s.quick) {
         if (!sidesGiven)
             s.sides = {16, 32};
-        if (!denseGiven)
+        if (!denseGiven && s.dimension == 2)
             s.denseSides = {16};
         s.phaseMs = 3;
         s.phaseBatches = 3;
@@ -1132,7 +1152,10 @@ int main(int argc, char **argv)
               << (settings.layout == Layout::Spacing
                       ? "layout `spacing`: neighbours 0.2 m apart at every size, so the cloth grows with its side"
                       : "layout `size`: the cloth stays 3.8 m wide, the spacing is 3.8/(side − 1)")
-              << "; pinned at the top corners and the top middle; 0.01 kg per particle\n";
+              << "; pinned at the top corners and the top middle; 0.01 kg per particle; dimension "
+              << settings.dimension
+              << (settings.dimension == 3 ? " (flat in the x–z plane at y = 2, falling in −y; m = 3N)" : " (m = 2N)")
+              << "\n";
     std::cout << "- a step: implicit-euler, h = 1/30 s, from the state after " << settings.fallSteps
               << " steps of falling (t = " << fmt("%.3f", settings.fallSteps * kH) << " s); a run = reset() + "
               << settings.steps << " steps; ms/step = median over the timed runs of run time ÷ " << settings.steps
@@ -1144,7 +1167,7 @@ int main(int argc, char **argv)
               << " unknowns inexact Newton, each correction by CG to the Eisenstat–Walker forcing term); "
                  "linearized = one solve with J(X0), the course's formula (by CG from the same size)\n\n";
 
-    std::cout << "## Reduced form (ReducedImplicit: m × m sparse LDLᵀ or CG, m = 2N)\n\n";
+    std::cout << "## Reduced form (ReducedImplicit: m × m sparse LDLᵀ or CG, m = " << settings.dimension << "N)\n\n";
     {
         std::vector<std::vector<std::string>> rows;
         for (const ClothResult &c : results)
@@ -1246,14 +1269,14 @@ int main(int argc, char **argv)
             }
             const double steps = double(std::max<std::int64_t>(1, r.stats.accepted));
             const double lus = double(std::max<std::int64_t>(1, r.stats.luDecompositions));
-            rows.push_back({sideName(c.side), std::to_string(c.particles), std::to_string(4 * c.particles),
+            rows.push_back({sideName(c.side), std::to_string(c.particles), std::to_string(c.n),
                             std::to_string(r.stats.accepted) + " / " + std::to_string(r.stats.rejected),
                             std::to_string(r.stats.luDecompositions), std::to_string(r.stats.fEvals),
                             fmt("%.3f", r.wallSeconds), fmt("%.3f", r.cpuSeconds), fmtMs(r.wallSeconds * 1e3 / steps),
                             fmtMs(r.cpuSeconds * 1e3 / lus),
                             c.reduced[0].ok ? fmtMs(c.reduced[0].msPerStep) : "-", fmt("%.1e", r.gap)});
         }
-        printTable({"cloth", "particles", "n = 4N", "accepted / rejected", "LU pairs", "f evals", "wall s", "CPU s",
+        printTable({"cloth", "particles", "n = " + std::to_string(2 * settings.dimension) + "N", "accepted / rejected", "LU pairs", "f evals", "wall s", "CPU s",
                     "ms/step", "CPU ms per LU pair (all included)", "implicit-euler ms/step (reduced, full)",
                     "gap to implicit Euler"},
                    rows, 2);
@@ -1265,7 +1288,7 @@ int main(int argc, char **argv)
                  "and solves included). Gap: max |X_radau5 − X_implicit-euler| ÷ max |X| after 1/30 s, mostly "
                  "implicit Euler's own O(h²) error.\n\n";
 
-    std::cout << "## Dense path (OneStageImplicit, 4N × 4N LU) against the reduced form\n\n";
+    std::cout << "## Dense path (OneStageImplicit, n × n LU) against the reduced form\n\n";
     {
         std::vector<std::vector<std::string>> rows;
         bool single = false;
@@ -1299,7 +1322,7 @@ int main(int argc, char **argv)
         for (const ClothResult &c : results)
             if (c.dense && c.densePhases.measured) {
                 const DensePhases &d = c.densePhases;
-                phaseRows.push_back({sideName(c.side), std::to_string(4 * c.particles), fmtMs(d.f.ms),
+                phaseRows.push_back({sideName(c.side), std::to_string(c.n), fmtMs(d.f.ms),
                                      fmtMs(d.jacobian.ms), fmtMs(d.factorisation.ms), fmtMs(d.solve.ms)});
             }
         if (!phaseRows.empty())
