@@ -625,6 +625,26 @@ maintenu à sa limite par le contrôle de l’erreur&#xa0;: croissance d’au pl
         <extracomment>22-leapfrog-energy.json: description</extracomment>
         <translation>Le pendule lâché sans vitesse de θ = 1 rad, pendant 100 s (48 oscillations), au même pas h = 0,25 pour les trois méthodes, chacune tracée par ses propres pas, huit par oscillation. RK4 est le plus précis par pas, et pourtant il perd de l&apos;énergie à chaque oscillation et s&apos;enroule vers le centre&#xa0;; Störmer–Verlet (saute-mouton) et la méthode de Gauss–Legendre sont symplectiques&#xa0;: leur erreur d&apos;énergie reste bornée pour toujours.</translation>
     </message>
+    <message>
+        <source>A cloth in 3-D, hanging from two corners</source>
+        <extracomment>28-cloth-3d.json: title</extracomment>
+        <translation>Un tissu en 3-D, suspendu par deux coins</translation>
+    </message>
+    <message>
+        <source>The 20 × 20 sheet of lesson 20 lies flat in space, in the x–z plane, held at the two corners of one edge, and falls in −y: the classic picture of Baraff and Witkin. The state has 2,400 components, six per particle; implicit Euler&apos;s reduced system is 1,200 × 1,200 with a 3 × 3 block per spring, and the canvas shows the front view, y against x.</source>
+        <extracomment>28-cloth-3d.json: description</extracomment>
+        <translation>La nappe de 20 × 20 de la leçon 20 est posée à plat dans l’espace, dans le plan x–z, tenue par les deux coins d’un même bord, et tombe selon −y&#xa0;: l’image classique de Baraff et Witkin. L’état a 2 400 composantes, six par particule&#xa0;; le système réduit d’Euler implicite est de 1 200 × 1 200 avec un bloc 3 × 3 par ressort, et le canevas montre la vue de face, y en fonction de x.</translation>
+    </message>
+    <message>
+        <source>Press Space and watch the sheet swing down from its two pins and hang. Then compare the three rows of the Integrators dock: their steps and how each one ended.</source>
+        <extracomment>28-cloth-3d.json: what_to_do</extracomment>
+        <translation>Appuyez sur Space et regardez la nappe descendre en se balançant depuis ses deux points d’attache, puis pendre. Comparez ensuite les trois lignes du panneau Intégrateurs&#xa0;: leurs pas et la façon dont chacune s’est terminée.</translation>
+    </message>
+    <message>
+        <source>Implicit Euler, the course&apos;s single linearised step at the frame step h = 1/30 s, takes 240 steps with one factorisation each and stays bounded: the sheet hangs with its lowest point at y = −2.84 m and its top edge sagging to y = 0.82 between the pins. Explicit Euler at the same h amplifies the fastest spring modes at every step and ends non-finite at t = 6.57; RK4, of higher order but past its stability limit too, ends non-finite sooner, at t = 2.93.</source>
+        <extracomment>28-cloth-3d.json: what_to_look_for</extracomment>
+        <translation>Euler implicite, le pas unique linéarisé du cours au pas de l’animation h = 1/30 s, fait 240 pas avec une factorisation chacun et reste borné&#xa0;: la nappe pend, son point le plus bas à y = −2,84 m et son bord supérieur creusé jusqu’à y = 0,82 entre les attaches. Euler explicite au même h amplifie à chaque pas les modes les plus rapides des ressorts et finit non fini à t = 6,57&#xa0;; RK4, d’ordre plus élevé mais lui aussi au-delà de sa limite de stabilité, finit non fini plus tôt, à t = 2,93.</translation>
+    </message>
 </context>
 <context>
     <name>Invariant</name>

@@ -532,10 +532,15 @@ void TestParticle3d::planeScenesSaveAsBefore()
         QSKIP("a refused file (the corpus's hostile cases): nothing to save");
     }
     const std::string saved = serializeScene(scene);
-    QVERIFY2(saved.find("\"dimension\"") == std::string::npos, qPrintable(file));
-    if (!std::holds_alternative<ParticlesDef>(scene.field))
+    const auto *particles = std::get_if<ParticlesDef>(&scene.field);
+    if (particles != nullptr && particles->dimension == 3) { // a scene in space says so
+        QVERIFY2(saved.find("\"dimension\": 3") != std::string::npos, qPrintable(file));
         return;
-    QCOMPARE(std::get<ParticlesDef>(scene.field).dimension, 2);
+    }
+    QVERIFY2(saved.find("\"dimension\"") == std::string::npos, qPrintable(file));
+    if (particles == nullptr)
+        return;
+    QCOMPARE(particles->dimension, 2);
     std::string explicitTwo = readBytes(file).toStdString();
     const std::size_t kind = explicitTwo.find("\"kind\": \"particles\"");
     QVERIFY(kind != std::string::npos);

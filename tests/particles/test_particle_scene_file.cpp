@@ -96,6 +96,7 @@ void TestParticleSceneFile::roundTrip_data()
     QTest::newRow("19-stiff-spring-chain") << "19-stiff-spring-chain.json";
     QTest::newRow("20-cloth") << "20-cloth.json";
     QTest::newRow("21-bouncing-ball") << "21-bouncing-ball.json";
+    QTest::newRow("28-cloth-3d") << "28-cloth-3d.json"; // "dimension": 3
 }
 
 void TestParticleSceneFile::roundTrip()
@@ -112,6 +113,7 @@ void TestParticleSceneFile::roundTrip()
     // The particles and effects themselves came back, in order.
     const auto &a = std::get<ParticlesDef>(original.field);
     const auto &b = std::get<ParticlesDef>(parsed.field);
+    QCOMPARE(b.dimension, a.dimension);
     QCOMPARE(b.particles.size(), a.particles.size());
     QCOMPARE(b.effects.size(), a.effects.size());
     for (std::size_t i = 0; i < a.particles.size(); ++i) {

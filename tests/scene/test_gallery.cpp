@@ -318,6 +318,80 @@ private slots:
                  "bdf's order changes and LU decompositions are in the texts");
     }
 
+    /// Lesson 28, the cloth in 3-D (Baraff–Witkin's picture): a 3-D particle scene of 2,400
+    /// components; implicit Euler's linearised step at h = 1/30 stays bounded for the whole span
+    /// (one factorisation a step) while explicit Euler and RK4 at the same h end non-finite; the
+    /// texts give the steps, where the sheet hangs and when each explicit run ends.
+    void cloth3dLessonHoldsItsNumbers()
+    {
+        const Scene scene = loadSceneFile(QDir(scenesDir()).filePath(QStringLiteral("28-cloth-3d.json")).toStdString());
+        const auto *particles = std::get_if<ParticlesDef>(&scene.field);
+        QVERIFY(particles != nullptr);
+        QCOMPARE(particles->dimension, 3);
+        const int count = int(particles->particles.size());
+        QCOMPARE(count, 400);
+        int pins = 0, springs = 0;
+        for (const ParticleDef &p : particles->particles)
+            pins += p.fixed ? 1 : 0;
+        for (const EffectDef &e : particles->effects)
+            springs += std::holds_alternative<SpringDef>(e) ? 1 : 0;
+        QCOMPARE(pins, 2); // hanging from two corners
+        const QString texts = QString::fromStdString(scene.description + " " + scene.whatToLookFor);
+        QVERIFY2(texts.contains(QStringLiteral("2,400 components")) && texts.contains(QStringLiteral("1,200 × 1,200")),
+                 "the state's and the reduced system's sizes");
+        OutputDef output;
+        output.kind = OutputDef::Kind::EveryStep;
+        const std::vector<SceneRun> runs = solveScene(scene, output);
+        QCOMPARE(runs.size(), std::size_t(3));
+        auto says = [&texts](const QString &claim) {
+            return texts.contains(claim) ? QString() : QStringLiteral("the texts do not say \"%1\"").arg(claim);
+        };
+        for (const SceneRun &run : runs) {
+            const SolverDef &def = scene.integrators[run.integrator].solver;
+            const RunStats &stats = run.result.stats;
+            const QString who = QString::fromStdString(def.method);
+            QCOMPARE(def.h, 1.0 / 30);
+            if (def.method == "implicit-euler") {
+                QVERIFY2(run.result.status == RunStatus::Ok, qPrintable(who + ": " + QString::fromStdString(run.result.message)));
+                QCOMPARE(def.newton.mode, NewtonMode::Linearized);
+                QCOMPARE(stats.accepted, std::int64_t(std::llround((scene.time.t1 - scene.time.t0) * 30)));
+                QCOMPARE(stats.luDecompositions, stats.accepted); // the course's one solve a step
+                QString problem = says(QStringLiteral("takes %1 steps with one factorisation each").arg(stats.accepted));
+                QVERIFY2(problem.isEmpty(), qPrintable(problem));
+                // Bounded: every sample finite and within the sheet's reach from its pins.
+                double lowest = 0, farthest = 0;
+                for (std::size_t k = 0; k < run.trajectory.size(); ++k) {
+                    const Vector X = run.trajectory.state(k);
+                    QVERIFY2(X.allFinite(), "implicit Euler: a non-finite sample");
+                    for (int i = 0; i < count; ++i)
+                        farthest = std::max(farthest, (X.segment<3>(3 * i) - X.segment<3>(0)).norm());
+                }
+                const Vector end = run.trajectory.state(run.trajectory.size() - 1);
+                for (int i = 0; i < count; ++i)
+                    lowest = std::min(lowest, end[3 * i + 1]);
+                // The soft springs stretch under the sheet's weight (it hangs 4.8 m below pins 3.8 m
+                // apart), by less than half: a bound a run that diverged would cross.
+                const double diagonal = 19 * 0.2 * std::sqrt(2.0);
+                QVERIFY2(farthest <= 1.5 * diagonal, qPrintable(QStringLiteral("%1 m from the pin, the diagonal is %2 m").arg(farthest).arg(diagonal)));
+                problem = says(QStringLiteral("lowest point at y = −%1 m").arg(-lowest, 0, 'f', 2));
+                QVERIFY2(problem.isEmpty(), qPrintable(problem));
+                // The middle of the pinned edge (particles 9 and 10, symmetric) sags between the pins.
+                problem = says(QStringLiteral("sagging to y = %1 between the pins").arg(end[3 * 10 + 1], 0, 'f', 2));
+                QVERIFY2(problem.isEmpty(), qPrintable(problem));
+                qInfo("implicit Euler: %lld steps, %lld LU, lowest y %.3f, top middle y %.3f, farthest %.3f m",
+                      (long long)stats.accepted, (long long)stats.luDecompositions, lowest, end[3 * 10 + 1], farthest);
+            } else {
+                QVERIFY2(run.result.status == RunStatus::NonFinite, qPrintable(who + ": " + QString::fromStdString(run.result.message)));
+                QVERIFY(run.result.tEnd < scene.time.t1);
+                const QString problem = says(QStringLiteral("non-finite%1 at t = %2").arg(def.method == "rk4" ? " sooner," : "")
+                                                 .arg(run.result.tEnd, 0, 'f', 2));
+                QVERIFY2(problem.isEmpty(), qPrintable(problem));
+                qInfo("%s: non-finite at t = %.4f after %lld steps", def.method.c_str(), run.result.tEnd, (long long)stats.accepted);
+            }
+        }
+        QVERIFY(springs > 0);
+    }
+
     void cleanupTestCase()
     {
         qInfo("solveScene on %d gallery scenes: %.2f s in all", m_solved, m_solveSeconds);
