@@ -236,9 +236,9 @@ inline const char *const kGalleryStrings[] = {
     //: 28-cloth-3d.json: description
     QT_TRANSLATE_NOOP("Gallery", "The 20 × 20 sheet of lesson 20 lies flat in space, in the x–z plane, held at the two corners of one edge, and falls in −y: the classic picture of Baraff and Witkin. The state has 2,400 components, six per particle; implicit Euler's reduced system is 1,200 × 1,200 with a 3 × 3 block per spring, and the canvas shows the front view, y against x."),
     //: 28-cloth-3d.json: what_to_do
-    QT_TRANSLATE_NOOP("Gallery", "Press Space and watch the sheet swing down from its two pins and hang. Then compare the three rows of the Integrators dock: their steps and how each one ended."),
+    QT_TRANSLATE_NOOP("Gallery", "Press Space and watch the sheet swing down from its two pins and hang. Then click Add integrator in the Integrators dock, set the new row to RK4 at h = 1/30, and compare how the three rows end."),
     //: 28-cloth-3d.json: what_to_look_for
-    QT_TRANSLATE_NOOP("Gallery", "Implicit Euler, the course's single linearised step at the frame step h = 1/30 s, takes 240 steps with one factorisation each and stays bounded: the sheet hangs with its lowest point at y = −2.84 m and its top edge sagging to y = 0.82 between the pins. Explicit Euler at the same h amplifies the fastest spring modes at every step and ends non-finite at t = 6.57; RK4, of higher order but past its stability limit too, ends non-finite sooner, at t = 2.93."),
+    QT_TRANSLATE_NOOP("Gallery", "Implicit Euler, the course's single linearised step at the frame step h = 1/30 s, takes 204 steps with one factorisation each and stays bounded: the sheet hangs with its lowest point at y = −2.84 m and its top edge sagging to y = 0.82 between the pins. Explicit Euler at the same h amplifies the fastest spring modes at every step and ends non-finite at t = 6.57. RK4, of higher order but past its stability limit too, ends non-finite sooner, at t = 2.93."),
 };
 
 } // namespace fieldlab

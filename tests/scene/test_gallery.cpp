@@ -320,8 +320,9 @@ private slots:
 
     /// Lesson 28, the cloth in 3-D (Baraff–Witkin's picture): a 3-D particle scene of 2,400
     /// components; implicit Euler's linearised step at h = 1/30 stays bounded for the whole span
-    /// (one factorisation a step) while explicit Euler and RK4 at the same h end non-finite; the
-    /// texts give the steps, where the sheet hangs and when each explicit run ends.
+    /// (one factorisation a step) while explicit Euler at the same h, and the RK4 row the lesson
+    /// asks to add, end non-finite; the texts give the steps, where the sheet hangs and when each
+    /// explicit run ends.
     void cloth3dLessonHoldsItsNumbers()
     {
         const Scene scene = loadSceneFile(QDir(scenesDir()).filePath(QStringLiteral("28-cloth-3d.json")).toStdString());
@@ -337,20 +338,28 @@ private slots:
             springs += std::holds_alternative<SpringDef>(e) ? 1 : 0;
         QCOMPARE(pins, 2); // hanging from two corners
         const QString texts = QString::fromStdString(scene.description + " " + scene.whatToLookFor);
+        QVERIFY2(QString::fromStdString(scene.whatToDo).contains(QStringLiteral("RK4 at h = 1/30")), scene.whatToDo.c_str());
         QVERIFY2(texts.contains(QStringLiteral("2,400 components")) && texts.contains(QStringLiteral("1,200 × 1,200")),
                  "the state's and the reduced system's sizes");
         OutputDef output;
         output.kind = OutputDef::Kind::EveryStep;
-        const std::vector<SceneRun> runs = solveScene(scene, output);
+        Scene withRk4 = scene; // what_to_do: the row the student adds
+        IntegratorDef rk4;
+        rk4.solver = defaultSolverDef();
+        rk4.solver.method = "rk4";
+        rk4.solver.h = 1.0 / 30;
+        withRk4.integrators.push_back(rk4);
+        const std::vector<SceneRun> runs = solveScene(withRk4, output);
         QCOMPARE(runs.size(), std::size_t(3));
         auto says = [&texts](const QString &claim) {
             return texts.contains(claim) ? QString() : QStringLiteral("the texts do not say \"%1\"").arg(claim);
         };
         for (const SceneRun &run : runs) {
-            const SolverDef &def = scene.integrators[run.integrator].solver;
+            const SolverDef &def = withRk4.integrators[run.integrator].solver;
             const RunStats &stats = run.result.stats;
             const QString who = QString::fromStdString(def.method);
             QCOMPARE(def.h, 1.0 / 30);
+            QVERIFY(!def.adaptive);
             if (def.method == "implicit-euler") {
                 QVERIFY2(run.result.status == RunStatus::Ok, qPrintable(who + ": " + QString::fromStdString(run.result.message)));
                 QCOMPARE(def.newton.mode, NewtonMode::Linearized);
