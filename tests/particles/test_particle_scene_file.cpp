@@ -30,19 +30,6 @@ std::string particleScene(const std::string &effects, const std::string &extra =
            effects + "]}" + (extra.empty() ? "" : ", " + extra) + "}";
 }
 
-/// parseScene's verdict: "ok", or the SceneError's message, or what else was thrown.
-std::string verdict(const std::string &text, const SceneLimits &limits = {})
-{
-    try {
-        parseScene(text, limits);
-        return "ok";
-    } catch (const SceneError &e) {
-        return e.what();
-    } catch (const std::exception &e) {
-        return std::string("not a SceneError: ") + e.what();
-    }
-}
-
 Scene richScene()
 {
     Scene scene;
@@ -109,6 +96,7 @@ void TestParticleSceneFile::roundTrip_data()
     QTest::newRow("19-stiff-spring-chain") << "19-stiff-spring-chain.json";
     QTest::newRow("20-cloth") << "20-cloth.json";
     QTest::newRow("21-bouncing-ball") << "21-bouncing-ball.json";
+    QTest::newRow("28-cloth-3d") << "28-cloth-3d.json"; // "dimension": 3
 }
 
 void TestParticleSceneFile::roundTrip()
@@ -125,6 +113,7 @@ void TestParticleSceneFile::roundTrip()
     // The particles and effects themselves came back, in order.
     const auto &a = std::get<ParticlesDef>(original.field);
     const auto &b = std::get<ParticlesDef>(parsed.field);
+    QCOMPARE(b.dimension, a.dimension);
     QCOMPARE(b.particles.size(), a.particles.size());
     QCOMPARE(b.effects.size(), a.effects.size());
     for (std::size_t i = 0; i < a.particles.size(); ++i) {
@@ -239,7 +228,7 @@ void TestParticleSceneFile::refused()
     QFETCH(QString, text);
     QFETCH(QString, message);
 
-    const std::string got = verdict(text.toStdString());
+    const std::string got = sceneVerdict(text.toStdString());
     QCOMPARE(QString::fromStdString(got), message);
 }
 
@@ -247,7 +236,7 @@ void TestParticleSceneFile::emptySeedsAccepted()
 {
     // The converse of "seeds given": an empty list is what the gallery files write.
     const std::string text = particleScene(R"({"type": "spring", "a": 0, "b": 1})", R"("seeds": [])");
-    QCOMPARE(QString::fromStdString(verdict(text)), QStringLiteral("ok"));
+    QCOMPARE(QString::fromStdString(sceneVerdict(text)), QStringLiteral("ok"));
     const Scene scene = parseScene(text);
     const auto states = initialStates(scene);
     QCOMPARE(states.size(), std::size_t(1));
@@ -259,11 +248,11 @@ void TestParticleSceneFile::particleLimit()
 {
     SceneLimits limits;
     limits.particles = 4;
-    QCOMPARE(QString::fromStdString(verdict(particleScene(""), limits)),
+    QCOMPARE(QString::fromStdString(sceneVerdict(particleScene(""), limits)),
              QStringLiteral("field.particles: has 5 particles (at most 4)"));
     limits.particles = 5;
     limits.effects = 1;
-    QCOMPARE(QString::fromStdString(verdict(particleScene(R"({"type": "gravity"}, {"type": "drag"})"), limits)),
+    QCOMPARE(QString::fromStdString(sceneVerdict(particleScene(R"({"type": "gravity"}, {"type": "drag"})"), limits)),
              QStringLiteral("field.effects: has 2 effects (at most 1)"));
 }
 
