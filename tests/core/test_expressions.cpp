@@ -3,6 +3,8 @@
 
 #include "support.h"
 
+#include "fieldlab/drawn_field.h"
+
 #include <QTest>
 
 #include <random>
@@ -157,6 +159,77 @@ private slots:
     {
         QCOMPARE(splitComponents("-y, max(x, y), 1"), (std::vector<std::string>{"-y", " max(x, y)", " 1"}));
         QCOMPARE(splitComponents("x"), (std::vector<std::string>{"x"}));
+    }
+
+    void autonomy_data()
+    {
+        QTest::addColumn<QStringList>("variables");
+        QTest::addColumn<QStringList>("rhs");
+        QTest::addColumn<bool>("autonomous");
+        QTest::newRow("logistic with rate 1 + cos t") << QStringList{"x"} << QStringList{"x*(1-x)*(1+cos(t))"} << false;
+        QTest::newRow("t times zero still names t") << QStringList{"x"} << QStringList{"-x + 0*t"} << false;
+        QTest::newRow("t in the second component only") << QStringList{"x", "y"} << QStringList{"y", "-x + sin(t)"} << false;
+        QTest::newRow("theta is not t") << QStringList{"theta", "omega"} << QStringList{"omega", "-sin(theta)"} << true;
+        QTest::newRow("a parameter t0 is not t") << QStringList{"x"} << QStringList{"-t0*x"} << true;
+        QTest::newRow("constants only") << QStringList{"x"} << QStringList{"_pi"} << true;
+    }
+
+    void autonomy()
+    {
+        // System::isAutonomous of a typed field: no component names t, as muparser reads the text.
+        QFETCH(QStringList, variables);
+        QFETCH(QStringList, rhs);
+        QFETCH(bool, autonomous);
+        ExpressionDef def;
+        def.variables.clear();
+        for (const QString &v : variables)
+            def.variables.push_back(v.toStdString());
+        for (const QString &r : rhs)
+            def.rhs.push_back(r.toStdString());
+        if (rhs.join(",").contains("t0"))
+            def.parameters = {{"t0", 2.0}};
+        const ExpressionSystem typed(def);
+        QCOMPARE(typed.isAutonomous(), autonomous);
+        QCOMPARE(typed.clone()->isAutonomous(), autonomous);
+        QCOMPARE(formulaUsesTime(def.rhs), !autonomous);
+    }
+
+    void presetAutonomy_data()
+    {
+        QTest::addColumn<QString>("preset");
+        for (const PresetInfo &info : presetCatalog())
+            QTest::newRow(info.name.c_str()) << QString::fromStdString(info.name);
+    }
+
+    void presetAutonomy()
+    {
+        // A preset's isAutonomous comes from its formula; its compiled f must then not move with t:
+        // at 20 random states, f at t = 0 and at t = 3.7 are the same bit for bit.
+        QFETCH(QString, preset);
+        const std::string name = preset.toStdString();
+        const auto compiled = makePreset(name);
+        QCOMPARE(compiled->isAutonomous(), !formulaUsesTime(findPreset(name)->formula));
+        QCOMPARE(compiled->clone()->isAutonomous(), compiled->isAutonomous());
+        if (!compiled->isAutonomous())
+            return;
+        std::mt19937 random(11);
+        std::uniform_real_distribution<double> uniform(0.1, 1.5); // positive: Robertson, Lotka–Volterra
+        const int n = compiled->dimension();
+        Vector x(n), a(n), b(n);
+        for (int trial = 0; trial < 20; ++trial) {
+            for (int i = 0; i < n; ++i)
+                x[i] = uniform(random);
+            compiled->evaluate(0.0, x, a);
+            compiled->evaluate(3.7, x, b);
+            QVERIFY2(a == b, qPrintable(QStringLiteral("%1 declared autonomous, f moves with t").arg(preset)));
+        }
+    }
+
+    void drawnFieldIsAutonomous()
+    {
+        DrawnFieldDef def;
+        def.strokes = {{{0.0, 0.0}, {1.0, 0.5}}};
+        QVERIFY(DrawnField(def).isAutonomous());
     }
 
     void sameFieldAsPreset_data()

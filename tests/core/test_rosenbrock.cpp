@@ -206,6 +206,47 @@ private slots:
                                                   .arg(i + 1).arg(t1).arg(shares[i]).arg(factor)));
     }
 
+    void autonomousSkipsTimeDifference_data()
+    {
+        QTest::addColumn<QString>("method");
+        QTest::addColumn<QString>("preset");
+        QTest::addColumn<double>("t1");
+        for (const char *method : {"rosenbrock23", "rodas4"}) {
+            QTest::newRow(qPrintable(QStringLiteral("%1 vdpol-testset").arg(method))) << method << "vdpol-testset" << 2.0;
+            QTest::newRow(qPrintable(QStringLiteral("%1 robertson").arg(method))) << method << "robertson" << 1e11;
+        }
+    }
+
+    void autonomousSkipsTimeDifference()
+    {
+        // The preset says it is autonomous (System::isAutonomous); the same field behind
+        // WithoutKernel does not, and pays one difference in t per Jacobian. For an f that does not
+        // read t that difference is exactly 0, so both runs take the same steps to the same bits:
+        // the f counts differ by exactly the Jacobian count, and nothing else differs.
+        QFETCH(QString, method);
+        QFETCH(QString, preset);
+        QFETCH(double, t1);
+        const auto system = makePreset(preset.toStdString());
+        const WithoutKernel undeclared(*system);
+        QVERIFY(system->isAutonomous());
+        QVERIFY(!undeclared.isAutonomous());
+        const SolverDef def = adaptiveDef(method, Tolerance::mixed(1e-10, 1e-6));
+        const Vector x0 = presetX0(preset.toStdString());
+        Trajectory declaredTraj, undeclaredTraj;
+        const RunResult declared = run(*system, def, 0, t1, x0, declaredTraj);
+        const RunResult plain = run(undeclared, def, 0, t1, x0, undeclaredTraj);
+        QVERIFY2(declared.status == RunStatus::Ok, declared.message.c_str());
+        QVERIFY2(plain.status == RunStatus::Ok, plain.message.c_str());
+        qInfo().noquote() << QStringLiteral("%1 on %2: %3 f declared autonomous, %4 f undeclared, %5 Jacobians")
+                                 .arg(method, preset).arg(declared.stats.fEvals).arg(plain.stats.fEvals)
+                                 .arg(plain.stats.jacobianEvals);
+        QCOMPARE(declared.stats.accepted, plain.stats.accepted);
+        QCOMPARE(declared.stats.rejected, plain.stats.rejected);
+        QCOMPARE(declared.stats.jacobianEvals, plain.stats.jacobianEvals);
+        QCOMPARE(plain.stats.fEvals - declared.stats.fEvals, plain.stats.jacobianEvals);
+        QVERIFY(lastState(declaredTraj) == lastState(undeclaredTraj));
+    }
+
     void lStable_data()
     {
         QTest::addColumn<QString>("method");

@@ -243,6 +243,7 @@ struct ExpressionSystem::Impl {
     std::vector<int> jacobianRows, jacobianColumns; // of each entry of jacobianIndex
     ExpressionBatch jacobian;
     bool keepsNonNegative = false;
+    bool autonomous = false;
     std::optional<SecondOrderStructure> secondOrder; // declared and checked
     mutable std::vector<double> jacobianValues;
 
@@ -359,6 +360,7 @@ struct ExpressionSystem::Impl {
         compile();
         differentiate();
         keepsNonNegative = keepsNonNegativeOrthant(def.rhs, def.variables, def.parameters);
+        autonomous = !formulaUsesTime(def.rhs);
         if (def.secondOrder) {
             SecondOrderCheck check = checkSecondOrder(def.rhs, def.variables);
             if (!check.structure)
@@ -461,6 +463,7 @@ ExpressionSystem::ExpressionSystem(const Impl &validated) : m_impl(std::make_uni
     m_impl->jacobianProblem = validated.jacobianProblem;
     m_impl->jacobianIndex = validated.jacobianIndex;
     m_impl->keepsNonNegative = validated.keepsNonNegative;
+    m_impl->autonomous = validated.autonomous;
     m_impl->secondOrder = validated.secondOrder;
     m_impl->compile();
 }
@@ -506,6 +509,8 @@ void ExpressionSystem::jacobian(double t, const Vector &x, Matrix &J) const
 
 bool ExpressionSystem::keepsNonNegative() const { return m_impl->keepsNonNegative; }
 
+bool ExpressionSystem::isAutonomous() const { return m_impl->autonomous; }
+
 std::optional<SecondOrderStructure> ExpressionSystem::secondOrderStructure() const { return m_impl->secondOrder; }
 
 const SymbolicJacobian *ExpressionSystem::symbolicJacobian() const { return m_impl->symbolic.get(); }
@@ -533,6 +538,25 @@ std::unique_ptr<System> ExpressionSystem::clone() const
 }
 
 const ExpressionDef &ExpressionSystem::definition() const { return m_impl->def; }
+
+bool formulaUsesTime(const std::vector<std::string> &rhs)
+{
+    if (rhs.empty())
+        return true;
+    for (const std::string &text : rhs) {
+        try {
+            // GetUsedVar parses with undefined names allowed (the parameters here) and lists the
+            // variables the text reads.
+            mu::Parser p;
+            p.SetExpr(text);
+            if (p.GetUsedVar().count("t") != 0)
+                return true;
+        } catch (const mu::ParserError &) {
+            return true;
+        }
+    }
+    return false;
+}
 
 std::string jacobianSource(const System &system)
 {

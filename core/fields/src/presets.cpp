@@ -1,5 +1,6 @@
 #include "fieldlab/presets.h"
 
+#include "fieldlab/expression_system.h"
 #include "fieldlab/step_kernel.h"
 #include "fieldlab/symbolic_jacobian.h"
 
@@ -15,17 +16,20 @@ namespace {
 
 using ExactFn = std::function<void(double t0, const Vector &x0, double t, Vector &out)>;
 
-/// What every compiled preset knows beyond f: whether it keeps the non-negative orthant, shown
-/// from its formula when it is made (one fact, in the formula).
+/// What every compiled preset knows beyond f: whether it keeps the non-negative orthant and whether
+/// it is autonomous, shown from its formula when it is made (one fact, in the formula).
 class PresetSystem : public System {
 public:
     bool keepsNonNegative() const override { return m_keepsNonNegative; }
     void setKeepsNonNegative(bool keeps) { m_keepsNonNegative = keeps; }
     std::optional<SecondOrderStructure> secondOrderStructure() const override { return m_secondOrder; }
     void setSecondOrder(std::optional<SecondOrderStructure> structure) { m_secondOrder = structure; }
+    bool isAutonomous() const override { return m_autonomous; }
+    void setAutonomous(bool autonomous) { m_autonomous = autonomous; }
 
 private:
     bool m_keepsNonNegative = false;
+    bool m_autonomous = false;
     std::optional<SecondOrderStructure> m_secondOrder;
 };
 
@@ -430,6 +434,7 @@ std::unique_ptr<System> makePreset(const std::string &name, const ParameterValue
             // Second order when its formula is (harmonic, damped-spring, pendulum, …): the fact is in the formula.
             static_cast<PresetSystem &>(*system).setSecondOrder(
                 checkSecondOrder(entry.info.formula, entry.info.variables).structure);
+            static_cast<PresetSystem &>(*system).setAutonomous(!formulaUsesTime(entry.info.formula));
             return system;
         }
     throw std::logic_error("preset '" + name + "' is catalogued without a builder");

@@ -1,5 +1,6 @@
 #include "fieldlab/radau5.h"
 #include "fieldlab/method_registry.h"
+#include "fieldlab/small_lu.h"
 
 #include <algorithm>
 #include <cmath>
@@ -39,73 +40,6 @@ constexpr double ti31 = -0.50287263494578687595, ti32 = 2.5719269498556054292,
                  ti33 = -0.59603920482822492497;
 
 constexpr double kRoundoff = std::numeric_limits<double>::epsilon();
-
-/// Partial pivoting of column k: the row of the largest score(a(i, k)), i ≥ k, swapped into row k
-/// and recorded in pivots[k]. False when the column is zero or not finite below the diagonal.
-template <class M, class Score>
-bool pivotInto(M &a, int k, Eigen::VectorXi &pivots, Score score)
-{
-    int p = k;
-    double best = score(a(k, k));
-    for (int i = k + 1; i < int(a.rows()); ++i) {
-        const double s = score(a(i, k));
-        if (s > best) {
-            best = s;
-            p = i;
-        }
-    }
-    pivots[k] = p;
-    if (best == 0 || !std::isfinite(best))
-        return false;
-    if (p != k)
-        a.row(k).swap(a.row(p));
-    return true;
-}
-
-// The real system (γ/h − J) w = r, after Hairer's DEC and SOL: partial pivoting in place, no
-// blocking, no permutation object. Eigen's PartialPivLU and its solve are built for large
-// matrices; on the 2 and 3 equations of the lessons their set-up was 15 % of a radau5 step.
-bool factorReal(Matrix &a, Eigen::VectorXi &pivots)
-{
-    const int n = int(a.rows());
-    for (int k = 0; k < n; ++k) {
-        if (!pivotInto(a, k, pivots, [](double v) { return std::abs(v); }))
-            return false;
-        const double pivot = a(k, k);
-        for (int i = k + 1; i < n; ++i)
-            a(i, k) /= pivot;
-        for (int j = k + 1; j < n; ++j) {
-            const double u = a(k, j);
-            if (u == 0)
-                continue;
-            for (int i = k + 1; i < n; ++i)
-                a(i, j) -= a(i, k) * u;
-        }
-    }
-    return true;
-}
-
-/// Solves with the factors of factorReal(): b is the right-hand side on entry and the solution on
-/// return.
-void solveReal(const Matrix &lu, const Eigen::VectorXi &pivots, Vector &b)
-{
-    const int n = int(lu.rows());
-    for (int k = 0; k < n; ++k)
-        if (pivots[k] != k)
-            std::swap(b[k], b[pivots[k]]);
-    for (int i = 1; i < n; ++i) { // L y = b, unit diagonal
-        double s = b[i];
-        for (int j = 0; j < i; ++j)
-            s -= lu(i, j) * b[j];
-        b[i] = s;
-    }
-    for (int i = n - 1; i >= 0; --i) { // U x = y
-        double s = b[i];
-        for (int j = i + 1; j < n; ++j)
-            s -= lu(i, j) * b[j];
-        b[i] = s / lu(i, i);
-    }
-}
 
 // The complex system ((α + iβ)/h − J) w = r in real arithmetic, after Hairer's DECC and SOLC:
 // pivots chosen by |Re| + |Im| and one reciprocal per pivot. Eigen's PartialPivLU on std::complex
@@ -317,7 +251,7 @@ bool Radau5::factorizeSparse(double h)
 void Radau5::solveE1(Vector &b)
 {
     if (!m_sparse) {
-        solveReal(m_e1Matrix, m_e1Pivots, b);
+        solveSmallLu(m_e1Matrix, m_e1Pivots, b); // small_lu.h
         return;
     }
     if (!m_secondOrder) {
@@ -376,7 +310,7 @@ bool Radau5::factorize(double h)
     m_factored = false;
     if (!m_e1Matrix.allFinite())
         return false;
-    if (!factorReal(m_e1Matrix, m_e1Pivots) || !factorComplex(m_e2Matrix, m_e2Pivots))
+    if (!factorSmallLu(m_e1Matrix, m_e1Pivots) || !factorComplex(m_e2Matrix, m_e2Pivots))
         return false;
     if (!pivotsRegular(m_e1Matrix.diagonal()) || !pivotsRegular(m_e2Matrix.diagonal()))
         return false;

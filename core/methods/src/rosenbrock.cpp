@@ -108,6 +108,7 @@ void Rosenbrock::reset(int n)
     m_n = n;
     m_J.resize(n, n);
     m_u.assign(std::size_t(m_tableau.stages()), Vector::Zero(n));
+    m_cOverH.assign(std::size_t(m_tableau.stages()), 0.0);
     for (Vector *v : {&m_f0, &m_dfdt, &m_stage, &m_fStage, &m_fLast, &m_pointX})
         v->setZero(n);
     m_matrix.invalidate();
@@ -152,6 +153,16 @@ bool Rosenbrock::takeDerivatives(Evaluator &f, double t, const Vector &x, double
     if (!m_f0.allFinite())
         return false;
     f.jacobian(t, x, m_J, &m_f0);
+    if (f.system().isAutonomous()) {
+        // ∂f/∂t ≡ 0 (System::isAutonomous): no difference, one f a step fewer (Boost's rosenbrock4
+        // takes the same shortcut for its autonomous problems through a zero dfdt).
+        m_dfdt.setZero();
+        m_dfdtZero = true;
+        if (!m_J.allFinite())
+            return false;
+        m_haveDerivatives = true;
+        return true;
+    }
     // ∂f/∂t by one difference toward t + h, δ = √ε·max(|t|, 1) but at most |h|: f is never
     // evaluated outside the step (SciPy #17341, METHODS.md §9); δ made exact, (t + δ) − t.
     const double size = std::min(std::sqrt(std::numeric_limits<double>::epsilon()) * std::max(std::abs(t), 1.0), std::abs(h));
@@ -160,6 +171,7 @@ bool Rosenbrock::takeDerivatives(Evaluator &f, double t, const Vector &x, double
         return false; // |h| below the resolution of t: no step can be made here
     f.f(t + delta, x, m_fStage);
     m_dfdt = (m_fStage - m_f0) / delta;
+    m_dfdtZero = false;
     if (!m_J.allFinite() || !m_dfdt.allFinite())
         return false;
     m_haveDerivatives = true;
@@ -179,40 +191,71 @@ StepCode Rosenbrock::step(Evaluator &f, double t, const Vector &x, double h, Vec
         if (!m_matrix.factor(m_J, hg))
             return StepCode::SingularMatrix;
     }
+    // Each combination is one loop over the components with the stage sums inside: on the 2 and 3
+    // equations of the lessons, one Eigen expression per term (60 a RODAS step) cost more than the
+    // arithmetic (Boost's rosenbrock4 writes its stages the same way).
+    const int n = m_n;
+    const double *x0 = x.data();
+    bool finite = true;
     for (int i = 0; i < s; ++i) {
         const Vector *fi = &m_f0;
         if (i > 0) {
-            m_stage = x;
-            for (int j = 0; j < i; ++j)
-                if (tab.a(i, j) != 0.0)
-                    m_stage += tab.a(i, j) * m_u[std::size_t(j)];
+            double *stage = m_stage.data();
+            for (int k = 0; k < n; ++k) {
+                double v = x0[k];
+                for (int j = 0; j < i; ++j)
+                    if (const double a = tab.a(i, j); a != 0.0)
+                        v += a * m_u[std::size_t(j)][k];
+                stage[k] = v;
+            }
             f.f(t + tab.alpha[i] * h, m_stage, m_fStage);
             fi = &m_fStage;
         }
-        Vector &u = m_u[std::size_t(i)];
-        u = *fi;
         for (int j = 0; j < i; ++j)
-            if (tab.c(i, j) != 0.0)
-                u += (tab.c(i, j) / h) * m_u[std::size_t(j)];
-        if (tab.gammaSum[i] != 0.0)
-            u += (tab.gammaSum[i] * h) * m_dfdt;
+            m_cOverH[std::size_t(j)] = tab.c(i, j) / h; // once per stage, not per component
+        double *u = m_u[std::size_t(i)].data();
+        const double *fv = fi->data();
+        const double dt = m_dfdtZero ? 0.0 : tab.gammaSum[i] * h; // the weight of ∂f/∂t
+        for (int k = 0; k < n; ++k) {
+            double v = fv[k];
+            for (int j = 0; j < i; ++j)
+                if (const double c = m_cOverH[std::size_t(j)]; c != 0.0)
+                    v += c * m_u[std::size_t(j)][k];
+            if (dt != 0.0)
+                v += dt * m_dfdt[k];
+            u[k] = v;
+        }
         // (I/(hγ) − J)⁻¹ = hγ (I − hγJ)⁻¹.
-        m_matrix.solve(u);
-        u *= hg;
-        if (!u.allFinite())
+        m_matrix.solve(m_u[std::size_t(i)]);
+        for (int k = 0; k < n; ++k) {
+            u[k] *= hg;
+            finite = finite && std::isfinite(u[k]);
+        }
+        if (!finite)
             return StepCode::NonFinite;
     }
-    x1 = x;
-    for (int i = 0; i < s; ++i)
-        if (tab.m[i] != 0.0)
-            x1 += tab.m[i] * m_u[std::size_t(i)];
-    if (err != nullptr) {
-        err->setZero(m_n);
+    x1.resize(n); // no allocation once sized
+    double *out = x1.data();
+    for (int k = 0; k < n; ++k) {
+        double v = x0[k];
         for (int i = 0; i < s; ++i)
-            if (tab.e[i] != 0.0)
-                *err += tab.e[i] * m_u[std::size_t(i)];
+            if (const double m = tab.m[i]; m != 0.0)
+                v += m * m_u[std::size_t(i)][k];
+        out[k] = v;
+        finite = finite && std::isfinite(v);
     }
-    if (!x1.allFinite())
+    if (err != nullptr) {
+        err->resize(n);
+        double *e = err->data();
+        for (int k = 0; k < n; ++k) {
+            double v = 0;
+            for (int i = 0; i < s; ++i)
+                if (const double w = tab.e[i]; w != 0.0)
+                    v += w * m_u[std::size_t(i)][k];
+            e[k] = v;
+        }
+    }
+    if (!finite)
         return StepCode::NonFinite;
     if (tab.lastStageAtSolution) {
         // The last stage evaluated f at (t + h, X1): kept for the next step if this one is accepted.

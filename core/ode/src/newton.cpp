@@ -31,9 +31,16 @@ bool IterationMatrix::factor(const Matrix &J, double gamma)
     m_valid = false;
     if (!m_m.allFinite())
         return false;
-    m_lu.compute(m_m);
-    if (!pivotsRegular(m_lu.matrixLU().diagonal()))
-        return false;
+    m_small = m_allowSmall && m_m.rows() <= kSmallLuMaxDimension;
+    if (m_small) {
+        if (!factorSmallLu(m_m, m_pivots) || !pivotsRegular(m_m.diagonal()))
+            return false;
+        m_inverseDiagonal = m_m.diagonal().cwiseInverse();
+    } else {
+        m_lu.compute(m_m);
+        if (!pivotsRegular(m_lu.matrixLU().diagonal()))
+            return false;
+    }
     m_valid = true;
     return true;
 }

@@ -22,6 +22,8 @@ public:
     int dimension() const override { return 2; }
     void evaluate(double t, const Vector &x, Vector &dxdt) const override;
     bool hasJacobian() const override { return true; }
+    /// A drawing does not change with t.
+    bool isAutonomous() const override { return true; }
     /// The Jacobian of the bilinear interpolant (piecewise smooth, defined everywhere).
     void jacobian(double t, const Vector &x, Matrix &J) const override;
     std::unique_ptr<System> clone() const override { return std::make_unique<DrawnField>(*this); }

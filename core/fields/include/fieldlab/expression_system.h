@@ -42,6 +42,8 @@ public:
     void jacobian(double t, const Vector &x, Matrix &J) const override;
     /// Shown symbolically when the field is built (keepsNonNegativeOrthant): Robertson, Lotka–Volterra.
     bool keepsNonNegative() const override;
+    /// True when no component of f names t (formulaUsesTime), seen by the parser when built.
+    bool isAutonomous() const override;
     /// Only when declared (ExpressionDef::secondOrder), checked by checkSecondOrder when built.
     std::optional<SecondOrderStructure> secondOrderStructure() const override;
     bool hasExactSolution() const override;
@@ -79,6 +81,11 @@ std::string jacobianSource(const System &system);
 /// The preset's formula as a typed field, with the preset's parameters at their defaults
 /// overridden by values. Throws std::invalid_argument for an unknown preset or parameter.
 ExpressionDef expressionOfPreset(const std::string &name, const ParameterValues &values = {});
+
+/// Whether some text of rhs names the time t, as muparser reads it (a name, not a letter: "theta"
+/// and "t0" are not t); true when a text does not parse or rhs is empty (nothing is shown). A field
+/// whose formula does not use t is autonomous (System::isAutonomous): presets and typed fields.
+bool formulaUsesTime(const std::vector<std::string> &rhs);
 
 /// Splits "RHS1, RHS2, ..." at the commas that are not inside parentheses.
 std::vector<std::string> splitComponents(const std::string &text);

@@ -57,8 +57,8 @@ RosenbrockTableau rodas4Tableau();
 
 /// One step of a Rosenbrock method, with its error estimate when asked (the embedded pair of the
 /// adaptive run). J comes from the Evaluator (analytic where the system has one, else forward
-/// differences), ∂f/∂t from one difference in t toward t + h (a field need not say whether it
-/// depends on t; the difference is 0 for one that does not). A step retried from the same (t, X0) after a
+/// differences), ∂f/∂t from one difference in t toward t + h, or 0 without one for an autonomous
+/// field (System::isAutonomous). A step retried from the same (t, X0) after a
 /// rejection keeps J, ∂f/∂t and f(t, X0) and factors I − hγJ again for the new h only.
 class Rosenbrock final : public Stepper {
 public:
@@ -80,12 +80,14 @@ private:
     const RosenbrockTableau &m_tableau;
     int m_n = 0;
     Matrix m_J;
-    IterationMatrix m_matrix; // I − hγJ
+    IterationMatrix m_matrix{true}; // I − hγJ, small_lu.h's for small n
     std::vector<Vector> m_u;
+    std::vector<double> m_cOverH; // cᵢⱼ/h of the stage being formed
     Vector m_f0, m_dfdt, m_stage, m_fStage, m_fLast;
     double m_pointT = 0;
     Vector m_pointX;          // the (t, X0) that m_J, m_dfdt and m_f0 belong to
     bool m_haveDerivatives = false, m_haveF0 = false, m_haveLast = false;
+    bool m_dfdtZero = false;  // m_dfdt ≡ 0 (autonomous): its terms are skipped
     double m_lastT = 0;       // the end of the last step when the last stage is at its solution
 };
 

@@ -1,6 +1,7 @@
 #pragma once
 // Settings and the dense iteration matrix shared by the implicit methods (METHODS.md §5).
 
+#include "fieldlab/small_lu.h"
 #include "fieldlab/types.h"
 
 #include <Eigen/LU>
@@ -46,14 +47,25 @@ bool pivotsRegular(const Diagonal &pivots)
     return smallest > double(pivots.size()) * std::numeric_limits<double>::epsilon() * largest && smallest > 0;
 }
 
-/// The LU factorisation of M = I − γ J (γ = h·b·c), with a singularity check.
+/// The LU factorisation of M = I − γ J (γ = h·b·c), with a singularity check: Eigen's
+/// PartialPivLU, or small_lu.h's for n ≤ kSmallLuMaxDimension when the owner asks for it (the
+/// Rosenbrock methods). The BDF and one-stage methods keep Eigen's for now: the other rounding
+/// moves lesson 24's bdf figures (867 steps become 921), which its texts state.
 class IterationMatrix {
 public:
+    IterationMatrix() = default;
+    /// small: factor n ≤ kSmallLuMaxDimension with factorSmallLu.
+    explicit IterationMatrix(bool small) : m_allowSmall(small) {}
+
     /// Factors I − γJ. Returns false when M is singular to working precision (or not finite).
     bool factor(const Matrix &J, double gamma);
     /// x ← M⁻¹ x (through a scratch vector: Eigen's aliased solve would allocate).
     void solve(Vector &x) const
     {
+        if (m_small) {
+            solveSmallLu(m_m, m_pivots, x, &m_inverseDiagonal);
+            return;
+        }
         m_scratch.noalias() = m_lu.solve(x);
         x.swap(m_scratch);
     }
@@ -63,10 +75,14 @@ public:
 
 private:
     Eigen::PartialPivLU<Matrix> m_lu;
-    Matrix m_m;
+    Matrix m_m;                // M, or its factors in place when m_small
+    Eigen::VectorXi m_pivots;  // factorSmallLu's row swaps
+    Vector m_inverseDiagonal;  // 1/uᵢᵢ of those factors
     mutable Vector m_scratch;
     double m_gamma = 0;
     bool m_valid = false;
+    bool m_small = false;
+    bool m_allowSmall = false;
 };
 
 } // namespace fieldlab

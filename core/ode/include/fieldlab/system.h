@@ -62,6 +62,11 @@ public:
     /// projection), and a run that cannot stay says so instead of ending "ok" off the orthant.
     virtual bool keepsNonNegative() const { return false; }
 
+    /// Whether f does not depend on t (∂f/∂t ≡ 0): a preset's or typed field's formula without t,
+    /// a drawn field. The one place this fact lives: the Rosenbrock methods then skip the difference
+    /// in t their stages need (one f a step). False unless shown, which is always safe.
+    virtual bool isAutonomous() const { return false; }
+
     /// The second-order structure, when f is (v, a(x, v, t)) by construction (a particle system) or by
     /// declaration (a typed field's "second_order", a preset whose formula is); nullopt otherwise.
     virtual std::optional<SecondOrderStructure> secondOrderStructure() const { return std::nullopt; }

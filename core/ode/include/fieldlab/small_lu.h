@@ -1,0 +1,88 @@
+#pragma once
+// Dense LU with partial pivoting for the small systems of the lessons (2 to 8 equations), after
+// Hairer's DEC and SOL: in place, unblocked, no permutation object. Eigen's PartialPivLU and its
+// solve are built for large matrices; on 2 and 3 equations their set-up was 15 % of a radau5 step.
+// Inline: radau5 calls them every Newton iteration. Shared by radau5's real system and IterationMatrix (the Rosenbrock, BDF and one-stage methods).
+
+#include "fieldlab/types.h"
+
+#include <cmath>
+#include <utility>
+
+namespace fieldlab {
+
+/// Largest n that IterationMatrix factors with factorSmallLu; above it Eigen's blocked,
+/// vectorised PartialPivLU. Measured only on n ≤ 3 (the peer problems); 8 keeps the unmeasured
+/// sizes on Eigen's side.
+inline constexpr int kSmallLuMaxDimension = 8;
+
+/// Partial pivoting of column k: the row of the largest score(a(i, k)), i ≥ k, swapped into row k
+/// and recorded in pivots[k]. False when the column is zero or not finite below the diagonal.
+template <class M, class Score>
+bool pivotInto(M &a, int k, Eigen::VectorXi &pivots, Score score)
+{
+    int p = k;
+    double best = score(a(k, k));
+    for (int i = k + 1; i < int(a.rows()); ++i) {
+        const double s = score(a(i, k));
+        if (s > best) {
+            best = s;
+            p = i;
+        }
+    }
+    pivots[k] = p;
+    if (best == 0 || !std::isfinite(best))
+        return false;
+    if (p != k)
+        a.row(k).swap(a.row(p));
+    return true;
+}
+
+/// a = P L U in place (L unit lower, U upper, both in a; P by the row swaps in pivots, sized here).
+/// False when a column has no usable pivot.
+inline bool factorSmallLu(Matrix &a, Eigen::VectorXi &pivots)
+{
+    const int n = int(a.rows());
+    pivots.resize(n);
+    for (int k = 0; k < n; ++k) {
+        if (!pivotInto(a, k, pivots, [](double v) { return std::abs(v); }))
+            return false;
+        const double pivot = a(k, k);
+        for (int i = k + 1; i < n; ++i)
+            a(i, k) /= pivot;
+        for (int j = k + 1; j < n; ++j) {
+            const double u = a(k, j);
+            if (u == 0)
+                continue;
+            for (int i = k + 1; i < n; ++i)
+                a(i, j) -= a(i, k) * u;
+        }
+    }
+    return true;
+}
+
+/// b ← A⁻¹ b with the factors of factorSmallLu(). With inverseDiagonal (1/uᵢᵢ, made once per
+/// factorisation) the back substitution multiplies instead of dividing: a division's latency on
+/// each of its n dependent steps was the largest single cost of a Rosenbrock step on n = 2.
+inline void solveSmallLu(const Matrix &lu, const Eigen::VectorXi &pivots, Vector &b,
+                         const Vector *inverseDiagonal = nullptr)
+{
+    const int n = int(lu.rows());
+    for (int k = 0; k < n; ++k)
+        if (pivots[k] != k)
+            std::swap(b[k], b[pivots[k]]);
+    for (int i = 1; i < n; ++i) { // L y = b, unit diagonal
+        double s = b[i];
+        for (int j = 0; j < i; ++j)
+            s -= lu(i, j) * b[j];
+        b[i] = s;
+    }
+    for (int i = n - 1; i >= 0; --i) { // U x = y
+        double s = b[i];
+        for (int j = i + 1; j < n; ++j)
+            s -= lu(i, j) * b[j];
+        b[i] = inverseDiagonal != nullptr ? s * (*inverseDiagonal)[i] : s / lu(i, i);
+    }
+}
+
+} // namespace fieldlab
