@@ -87,6 +87,7 @@ fieldlab_core_library(scene
           scene_solver.cpp particle_system.cpp invariant.cpp output_file.cpp phase_portrait.cpp
           scene_solution.cpp integrator_style.cpp ballistic_flight.cpp xpp_expression.cpp xpp_import.cpp
           xpp_export.cpp
+          tracer_flow.cpp
   PUBLIC fieldlab::fields fieldlab::integrate fieldlab::analysis
   PRIVATE nlohmann_json::nlohmann_json)
 

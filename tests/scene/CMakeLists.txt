@@ -29,3 +29,5 @@ target_compile_definitions(test_lesson_figures PRIVATE FIELDLAB_SCENES_DIR="${FI
 
 fieldlab_add_qtest(test_xpp_import SOURCES test_xpp_import.cpp scene_compare.h)
 target_compile_definitions(test_xpp_import PRIVATE FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")
+
+fieldlab_add_qtest(test_tracer_flow SOURCES test_tracer_flow.cpp)

@@ -9,6 +9,7 @@
 #include "fieldlab/scene_solver.h"
 #include "fieldlab/invariant.h"
 #include "fieldlab/output_file.h"
+#include "fieldlab/tracer_flow.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -284,14 +285,74 @@ constexpr ShowFlag kShowFlags[] = {
     {"periods", &ShowDef::periods, true},
 };
 
+/// "show.flow": {"tracers": N, "method": "rk4" | ["euler", "rk4"], "h": …, "lifetime": …, "seed": …},
+/// every key optional (FlowDef's defaults), checked by flowProblem.
+FlowDef readFlow(const Reader &r, const Json &v)
+{
+    const std::string path = "show.flow";
+    r.requireObject(v, path);
+    r.allowKeys(v, path, {"tracers", "method", "h", "lifetime", "seed"});
+    FlowDef flow;
+    const auto whole = [&](const char *key, double lo, double hi) -> std::optional<double> {
+        const Json *value = r.find(v, key);
+        if (value == nullptr)
+            return std::nullopt;
+        const double d = r.number(*value, join(path, key));
+        if (d != std::floor(d) || d < lo || d > hi)
+            throw SceneError(join(path, key), "must be a whole number from " + std::to_string(std::int64_t(lo)) + " to " +
+                                                  std::to_string(std::int64_t(hi)) + ", not " + value->dump());
+        return d;
+    };
+    if (auto tracers = whole("tracers", 1, kMaxFlowTracers))
+        flow.tracers = int(*tracers);
+    if (const Json *method = r.find(v, "method")) {
+        if (method->is_array()) {
+            flow.methods = codec::strings(r, *method, join(path, "method"), kMaxFlowMethods);
+            flow.methodList = true;
+        } else {
+            flow.methods = {r.string(*method, join(path, "method"), 64)};
+        }
+    }
+    if (const Json *h = r.find(v, "h"))
+        flow.h = r.positive(*h, join(path, "h"));
+    if (const Json *lifetime = r.find(v, "lifetime"))
+        flow.lifetime = r.positive(*lifetime, join(path, "lifetime"));
+    // Up to 2⁵³: a seed that JSON's doubles keep exactly.
+    if (auto seed = whole("seed", 0, 9007199254740992.0))
+        flow.seed = std::uint64_t(*seed);
+    if (auto problem = flowProblem(flow)) {
+        const auto colon = problem->find(':');
+        throw SceneError(join(path, problem->substr(0, colon)), problem->substr(colon + 2));
+    }
+    return flow;
+}
+
+OJson writeFlow(const FlowDef &flow)
+{
+    OJson j = OJson::object();
+    j["tracers"] = flow.tracers;
+    if (flow.methodList || flow.methods.size() != 1)
+        j["method"] = flow.methods;
+    else
+        j["method"] = flow.methods.front();
+    if (flow.h > 0)
+        j["h"] = flow.h;
+    j["lifetime"] = flow.lifetime;
+    j["seed"] = flow.seed;
+    return j;
+}
+
 void readShow(const Reader &r, const Json &v, ShowDef &show)
 {
     r.requireObject(v, "show");
     r.allowKeys(v, "show",
-                {"arrows", "streamlines", "exact", "steps", "error", "nullclines", "equilibria", "manifolds", "periods"});
+                {"arrows", "streamlines", "exact", "steps", "error", "nullclines", "equilibria", "manifolds", "periods",
+                 "flow"});
     for (const ShowFlag &f : kShowFlags)
         if (const Json *value = r.find(v, f.key))
             show.*f.flag = r.boolean(*value, join("show", f.key));
+    if (const Json *flow = r.find(v, "flow"))
+        show.flow = readFlow(r, *flow);
 }
 
 OJson writeShow(const ShowDef &show)
@@ -300,6 +361,9 @@ OJson writeShow(const ShowDef &show)
     for (const ShowFlag &f : kShowFlags)
         if (!f.optional || show.*f.flag)
             j[f.key] = show.*f.flag;
+    // Written only when on, so that a scene without a flow is written as before.
+    if (show.flow)
+        j["flow"] = writeFlow(*show.flow);
     return j;
 }
 
@@ -411,6 +475,9 @@ Scene parseScene(const std::string &text, const SceneLimits &limits)
 
     if (const Json *show = r.find(doc, "show"))
         readShow(r, *show, scene.show);
+    if (scene.show.flow && dimension != 2)
+        throw SceneError("show.flow", "needs a plane field of 2 components (this field has " + std::to_string(dimension) +
+                                          "): the tracers move in the drawn plane");
     if (const Json *marks = r.find(doc, "marks"))
         scene.marks = readMarks(r, *marks);
 

@@ -67,6 +67,19 @@ struct IntegratorDef {
     std::string expect = "ok";
 };
 
+/// Flow mode (file key "show.flow"): tracer particles seeded over the view and advected by the
+/// field with fixed-step methods (tracer_flow.h); several methods are overlaid, one colour each.
+struct FlowDef {
+    int tracers = 5000;                   ///< tracers per method, 1 … kMaxFlowTracers
+    std::vector<std::string> methods{"rk4"}; ///< explicit one-step methods (flowMethodProblem)
+    /// The step; 0 (key left out): each method takes the h of the scene's first integrator of
+    /// that method, so the panel's step slider drives the flow live, else kDefaultFlowStep.
+    double h = 0;
+    double lifetime = 5;                  ///< time after which a tracer is seeded again
+    std::uint64_t seed = 1;               ///< the seeding's generator: same seed, same picture
+    bool methodList = false;              ///< "method" was an array: written back as one
+};
+
 struct ShowDef {
     bool arrows = true;
     bool streamlines = false;
@@ -77,6 +90,7 @@ struct ShowDef {
     bool equilibria = false; ///< f = 0 in the view, a marker by linear kind
     bool manifolds = false;  ///< stable and unstable manifolds of the saddles in the view
     bool periods = false;    ///< "T = …" beside a seed whose trajectory settles on a closed orbit
+    std::optional<FlowDef> flow; ///< flow mode's tracers (file key "flow", written only when set)
 };
 
 /// A landmark of the lesson drawn on the plot: a small disc and its label at a point of the two
