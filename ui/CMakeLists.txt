@@ -14,6 +14,7 @@ add_library(fieldlab_render STATIC
   render/layer_cache.h render/layer_cache.cpp
   render/label_placement.h render/label_placement.cpp
   render/scene_marks.h render/scene_marks.cpp
+  render/flow_painter.h render/flow_painter.cpp
 )
 target_include_directories(fieldlab_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fieldlab_render PUBLIC fieldlab::core Qt6::Gui Qt6::Svg PRIVATE fieldlab::warnings)

@@ -6,6 +6,7 @@
 #include "fieldlab/scene_solution.h"
 
 #include "fieldlab/scene_file.h"
+#include "fieldlab/tracer_flow.h"
 
 #include <cmath>
 #include <memory>
@@ -107,8 +108,21 @@ int runRender(const std::vector<std::string> &argList, std::ostream &out, std::o
     // layers are searched over all of it, not only over the part the scene asks to see.
     scene.view = SceneRenderer(style).transform(scene, QRectF(QPointF(0, 0), QSizeF(size))).view();
     const SceneSolution solution = solveForDisplay(scene);
+    RenderInput input = renderInput(solution, scene, time);
+    // Flow mode: the tracers seeded over the region drawn and advanced to the frame's time (without
+    // one, by one lifetime), deterministically: the same picture as the window's at that time.
+    std::vector<TracerFlow> flows;
+    try {
+        flows = sceneFlows(scene);
+    } catch (const std::invalid_argument &e) {
+        throw UsageError(args.positional().front() + ": " + e.what());
+    }
+    for (TracerFlow &flow : flows) {
+        flow.advanceTo(std::isnan(time) ? flowStillTime(scene) : time);
+        input.flows.push_back(&flow);
+    }
     QString error;
-    if (!exportPicture(renderInput(solution, scene, time), style, QString::fromStdString(output), size, &error)) {
+    if (!exportPicture(input, style, QString::fromStdString(output), size, &error)) {
         err << "fieldlab-cli render: " << error.toStdString() << "\n";
         return kExitFailure;
     }

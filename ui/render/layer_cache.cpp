@@ -105,6 +105,12 @@ void LayerCache::paint(QPainter &painter, const QSize &pixels, double ratio, con
     addNumber(baseKey.numbers, input.highlightedSeed);
     baseKey.ids.push_back(std::uint64_t(reinterpret_cast<std::uintptr_t>(input.phase)));
     baseKey.ids.push_back(input.runs.size()); // the pen width follows the number of runs
+    for (const TracerFlow *flow : input.flows) { // the tracers move with every step they make
+        baseKey.ids.push_back(std::uint64_t(reinterpret_cast<std::uintptr_t>(flow)));
+        baseKey.ids.push_back(std::uint64_t(flow->steps()));
+        baseKey.ids.push_back(std::uint64_t(flow->respawns()));
+        addNumber(baseKey.numbers, flow->time());
+    }
     Key pictureKey = baseKey;
     for (const RenderRun &run : input.runs) {
         const std::uint64_t entry[] = {run.id, run.integrator, run.seed, std::uint64_t(run.status)};

@@ -6,6 +6,7 @@
 #include "fieldlab/scene.h"
 #include "fieldlab/phase_portrait.h"
 #include "fieldlab/scene_solution.h"
+#include "fieldlab/tracer_flow.h"
 
 #include <cmath>
 #include <cstdint>
@@ -36,6 +37,9 @@ struct RenderInput {
     int highlightedSeed = -1;               ///< drawn larger (the seed under the mouse)
     /// Nullclines, equilibria, manifolds and periods, drawn where the scene shows them (may be null).
     const PhasePortrait *phase = nullptr;
+    /// Flow mode's tracers (show.flow), drawn under the trajectories at their own state (the
+    /// caller advances them to `time`); empty without a flow.
+    std::vector<const TracerFlow *> flows;
 
     /// Whether the exact curves are closed forms (the field's exact solution, a particle scene's
     /// ballistic flight) rather than tight reference solves: "exact" or "reference" in the legend.

@@ -1,5 +1,6 @@
 #include "render/scene_renderer.h"
 #include "render/axis_ticks.h"
+#include "render/flow_painter.h"
 #include "render/curve_coincidence.h"
 #include "render/gallery_text.h"
 #include "render/integrator_pen.h"
@@ -948,6 +949,7 @@ void SceneRenderer::paintOverlayBase(QPainter &p, const QRectF &target, const Re
     if (std::holds_alternative<ParticlesDef>(input.scene->field)) {
         paintParticles(p, view, input, coincident);
     } else {
+        paintFlows(p, view, input.flows, m_style.scale);
         if (input.phase != nullptr)
             paintPhaseCurves(p, view, input);
         paintRuns(p, view, input, coincident, false);
