@@ -10,6 +10,9 @@
 //   3. SceneRenderer::paint of 1,000 trajectories (200 seeds × 5 integrators, every step, 315
 //      points each) into a 1920×1080 QImage, arrows off and on; with how it scales in the number
 //      of runs and what plain QPainter strokes of the same polylines cost.
+//   5. Flow mode (tracer_flow.h): 5,000, 20,000 and 100,000 RK4 tracers on the rotation field, one
+//      step each (TracerFlow::advance on every core, and on one for the ratio), then
+//      SceneRenderer::paint of the frame at 1920×1080; `--flow` runs this section alone.
 //
 // Runs under the offscreen platform (set in main() before QApplication): it needs no display.
 // This is a measuring tool, not a test: nothing here asserts a timing. The exit status is non-zero
@@ -18,6 +21,7 @@
 #include "bench_arguments.h"
 #include "render/render_input.h"
 #include "fieldlab/scene_solution.h"
+#include "render/flow_painter.h"
 #include "render/scene_renderer.h"
 #include "widgets/canvas_widget.h"
 #include "widgets/compute_engine.h"
@@ -28,6 +32,7 @@
 #include "fieldlab/scene.h"
 #include "fieldlab/scene_file.h"
 #include "fieldlab/scene_solver.h"
+#include "fieldlab/tracer_flow.h"
 
 #include <QApplication>
 #include <QEvent>
@@ -55,6 +60,7 @@
 #include <limits>
 #include <numbers>
 #include <string>
+#include <thread>
 #include <tuple>
 #include <vector>
 
@@ -135,6 +141,8 @@ struct Settings {
     int paintSeeds = 200;    ///< × 5 integrators: the trajectories painted
     int paints = 9;          ///< most repeats of each paint (fewer when a paint is slow)
     double paintBudgetMs = 2000; ///< timed paints of one case stop after about this long (≥ 3 of them)
+    bool flowOnly = false;   ///< --flow: the flow-mode section alone
+    int flowFrames = 21;     ///< timed frames of each flow case
 };
 
 bool parseArgs(int argc, char **argv, Settings &s)
@@ -149,6 +157,8 @@ bool parseArgs(int argc, char **argv, Settings &s)
             if (!args.choice(v, {"table", "csv"}))
                 return false;
             s.csv = v == "csv";
+        } else if (args.is("--flow")) {
+            s.flowOnly = true;
         } else if (args.is("--moves")) {
             if (!args.integer(moves, 1, 1000))
                 return false;
@@ -156,8 +166,9 @@ bool parseArgs(int argc, char **argv, Settings &s)
             if (!args.integer(repeats, 1, 1000))
                 return false;
         } else if (args.isHelp()) {
-            std::cout << "usage: fieldlab-bench-ui [--quick] [--format table|csv] [--moves N] [--repeats N]\n"
+            std::cout << "usage: fieldlab-bench-ui [--quick] [--flow] [--format table|csv] [--moves N] [--repeats N]\n"
                          "  --quick      few repeats, rough figures (a few seconds)\n"
+                         "  --flow       flow mode's frames alone (tracers advected and painted)\n"
                          "  --moves N    seed moves of benchmark 1 (default 30, quick 5)\n"
                          "  --repeats N  repeats of the engine recompute and of each paint (default 7 and at most 9\n"
                          "               within ~2 s per case; quick 2 and 1)\n";
@@ -173,6 +184,7 @@ bool parseArgs(int argc, char **argv, Settings &s)
         s.paintSeeds = 10;
         s.paints = 1;
         s.paintBudgetMs = 0;
+        s.flowFrames = 3;
     }
     if (moves > 0)
         s.moves = moves;
@@ -1460,6 +1472,98 @@ void printTable(const Settings &settings, const std::vector<MoveResult> &moves, 
     std::cout << "\nms. *µs per run*: the renderer's rows less the same picture without trajectories.\n";
 }
 
+// ---- 5. Flow mode ------------------------------------------------------------------------------
+
+struct FlowCase {
+    int tracers = 0;
+    double target = 0;                 ///< ms a frame (the issue: 33 for 20,000, 100 for 100,000)
+    Summary advance, advanceOne, paint, frame; ///< ms: all cores, one core, SceneRenderer::paint, both
+    Summary flowImage, bare; ///< ms: paintFlows alone (the flow's image drawn), paint without the flow
+};
+
+/// Frames of flow mode: each one RK4 step of every tracer (h = 0.01 on the rotation, lifetime 5),
+/// then the picture at 1920×1080 (arrows off, the default style), after 20 warm-up steps (trails full).
+std::vector<FlowCase> measureFlow(const Settings &settings)
+{
+    std::vector<FlowCase> cases;
+    Scene scene = defaultScene();
+    scene.integrators.clear();
+    scene.seeds.clear();
+    scene.show.arrows = false;
+    scene.show.exact = false;
+    const std::unique_ptr<System> field = buildSystem(scene.field);
+    QImage image(1920, 1080, QImage::Format_ARGB32_Premultiplied);
+    const QRectF target(0, 0, image.width(), image.height());
+    const SceneRenderer renderer;
+    for (const auto &[tracers, goal] : {std::pair{5000, 33.0}, std::pair{20000, 33.0}, std::pair{100000, 100.0}}) {
+        FlowSetup setup;
+        setup.tracers = tracers;
+        setup.h = 0.01;
+        setup.rect = {scene.view.x[0], scene.view.x[1], scene.view.y[0], scene.view.y[1]};
+        TracerFlow flow(*field, setup), single(*field, setup);
+        flow.advance(20);
+        single.advance(20, 1);
+        RenderInput input;
+        input.scene = &scene;
+        input.flows = {&flow};
+        std::vector<double> advance, one, paint, frame, imageOnly, bare;
+        RenderInput without = input;
+        without.flows.clear();
+        const ViewTransform view = ViewTransform::ofScene(scene, renderer.plotRect(target));
+        for (int k = 0; k < settings.flowFrames; ++k) {
+            const auto start = Clock::now();
+            flow.advance(1);
+            const double a = msSince(start);
+            image.fill(Qt::white);
+            const auto painted = Clock::now();
+            {
+                QPainter p(&image);
+                renderer.paint(p, target, input);
+            }
+            const double b = msSince(painted);
+            const auto alone = Clock::now();
+            single.advance(1, 1);
+            one.push_back(msSince(alone));
+            advance.push_back(a);
+            paint.push_back(b);
+            frame.push_back(a + b);
+            {
+                QPainter p(&image);
+                const auto start2 = Clock::now();
+                paintFlows(p, view, input.flows, renderer.style().scale);
+                imageOnly.push_back(msSince(start2));
+                const auto start3 = Clock::now();
+                renderer.paint(p, target, without);
+                bare.push_back(msSince(start3));
+            }
+        }
+        cases.push_back({tracers, goal, summarise(advance), summarise(one), summarise(paint), summarise(frame),
+                         summarise(imageOnly), summarise(bare)});
+    }
+    return cases;
+}
+
+void printFlow(const std::vector<FlowCase> &cases)
+{
+    std::cout << "## 5. Flow mode: tracers advected and painted at 1920×1080\n\n";
+    std::cout << "Rotation field, RK4 at h = 0.01 (the preset's compiled step), one step per tracer a frame, "
+                 "lifetime 5, trails of "
+              << kFlowTrail << " points; the advance on " << std::max(1u, std::thread::hardware_concurrency())
+              << " threads (one chunk each) and, for the ratio, on one; then SceneRenderer::paint of the whole "
+                 "frame (axes, grid, the flow's image). Load average "
+              << loadAverage() << ".\n\n";
+    std::cout << "| tracers | advance (all cores) | advance (1 core) | speed-up | paint | of which the tracers "
+                 "(paintFlows) | paint without the flow | **advance + paint** | p90 | target | verdict |\n"
+                 "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---|\n";
+    for (const FlowCase &c : cases)
+        std::cout << "| " << c.tracers << " | " << ms(c.advance.median) << " | " << ms(c.advanceOne.median) << " | "
+                  << fmt("%.2f", c.advanceOne.median / c.advance.median) << "× | " << ms(c.paint.median) << " | "
+                  << ms(c.flowImage.median) << " | " << ms(c.bare.median) << " | **"
+                  << ms(c.frame.median) << "** | " << ms(c.frame.p90) << " | ≤ " << ms(c.target) << " ms | "
+                  << verdict(c.frame.median, c.target) << " |\n";
+    std::cout << "\nms, medians of " << (cases.empty() ? 0 : cases.front().frame.n) << " frames.\n\n";
+}
+
 /// The offscreen platform's chatter (a dock's size hints, no XDG runtime directory) is dropped;
 /// everything else goes to stderr as usual.
 void quietMessages(QtMsgType type, const QMessageLogContext &context, const QString &message)
@@ -1485,6 +1589,10 @@ int main(int argc, char **argv)
 
     std::vector<MoveResult> moves;
     try {
+        if (settings.flowOnly) {
+            printFlow(measureFlow(settings));
+            return 0;
+        }
         if (progress)
             std::cerr << "1/3 seed moves …" << std::flush;
         moves.push_back(measureMoves(QString::fromLatin1(kDefaultScene), settings.moves, false, failures, tenSeedsSixIntegrators));
@@ -1502,10 +1610,13 @@ int main(int argc, char **argv)
         if (progress)
             std::cerr << "\r                  \r" << std::flush;
         const double seconds = msSince(wallStart) / 1e3;
-        if (settings.csv)
+        const std::vector<FlowCase> flow = measureFlow(settings);
+        if (settings.csv) {
             printCsv(moves, recompute, paint);
-        else
+        } else {
             printTable(settings, moves, recompute, paint, references, seconds);
+            printFlow(flow);
+        }
     } catch (const std::exception &e) {
         std::cerr << "fieldlab-bench-ui: " << e.what() << '\n';
         return 1;

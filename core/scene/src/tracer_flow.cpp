@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <condition_variable>
+#include <mutex>
 #include <stdexcept>
 #include <thread>
 
@@ -98,6 +100,71 @@ struct TracerFlow::Worker {
     Vector x = Vector::Zero(2), x1 = Vector::Zero(2);
 };
 
+/// The helper threads of a flow and its current batch: `chunks` contiguous ranges of tracers, each
+/// stepped `steps` times, taken one at a time under the mutex (a few dozen a batch).
+struct TracerFlow::Pool {
+    std::mutex mutex;
+    std::condition_variable wake, finished;
+    std::vector<std::thread> threads;
+    bool stop = false;
+    std::uint64_t batch = 0; // bumped for each advance: a late helper cannot take the next one's chunks
+    TracerFlow *owner = nullptr; // set for each batch: the flow may have moved since the last
+    std::int64_t steps = 0;
+    int chunks = 0, next = 0, done = 0;
+
+    ~Pool()
+    {
+        {
+            const std::lock_guard<std::mutex> lock(mutex);
+            stop = true;
+        }
+        wake.notify_all();
+        for (std::thread &t : threads)
+            t.join();
+    }
+};
+
+void TracerFlow::takeChunks(Pool &pool, std::uint64_t seen, int k)
+{
+    for (;;) {
+        int c = 0;
+        std::int64_t steps = 0;
+        {
+            const std::lock_guard<std::mutex> lock(pool.mutex);
+            if (pool.batch != seen || pool.next >= pool.chunks)
+                return;
+            c = pool.next++;
+            steps = pool.steps;
+        }
+        const auto bound = [&](int j) { return int(std::int64_t(m_setup.tracers) * j / pool.chunks); };
+        stepChunk(*m_workers[std::size_t(k)], bound(c), bound(c + 1), steps);
+        bool last = false;
+        {
+            const std::lock_guard<std::mutex> lock(pool.mutex);
+            last = ++pool.done == pool.chunks;
+        }
+        if (last)
+            pool.finished.notify_all();
+    }
+}
+
+void TracerFlow::helperLoop(Pool &pool, int k)
+{
+    std::uint64_t seen = 0;
+    for (;;) {
+        TracerFlow *owner = nullptr;
+        {
+            std::unique_lock<std::mutex> lock(pool.mutex);
+            pool.wake.wait(lock, [&] { return pool.stop || pool.batch != seen; });
+            if (pool.stop)
+                return;
+            seen = pool.batch;
+            owner = pool.owner;
+        }
+        owner->takeChunks(pool, seen, k);
+    }
+}
+
 TracerFlow::TracerFlow(const System &field, const FlowSetup &setup) : m_setup(setup)
 {
     if (field.dimension() != 2)
@@ -148,6 +215,14 @@ void TracerFlow::restart()
         m_generation[std::size_t(i)] = 0;
         spawn(i, true);
     }
+}
+
+void TracerFlow::restartAt(double t0)
+{
+    if (!std::isfinite(t0))
+        throw std::invalid_argument("t0: must be a finite number");
+    m_setup.t0 = t0;
+    restart();
 }
 
 void TracerFlow::setStep(double h)
@@ -253,16 +328,31 @@ void TracerFlow::advance(std::int64_t steps, int threads)
     threads = std::min(threads, m_setup.tracers);
     for (int c = 0; c < threads; ++c)
         worker(c); // made here, on one thread: the registry and clone() are not asked concurrently
-    const auto chunk = [&](int c) {
-        return int(std::int64_t(m_setup.tracers) * c / threads);
-    };
-    std::vector<std::thread> pool;
-    pool.reserve(std::size_t(threads - 1));
-    for (int c = 1; c < threads; ++c)
-        pool.emplace_back([this, c, steps, &chunk] { stepChunk(*m_workers[std::size_t(c)], chunk(c), chunk(c + 1), steps); });
-    stepChunk(*m_workers[0], 0, chunk(1), steps);
-    for (std::thread &t : pool)
-        t.join();
+    if (threads == 1) {
+        stepChunk(*m_workers[0], 0, m_setup.tracers, steps);
+    } else {
+        if (m_pool == nullptr || int(m_pool->threads.size()) != threads - 1) {
+            m_pool.reset();
+            m_pool = std::make_unique<Pool>();
+            for (int k = 1; k < threads; ++k)
+                m_pool->threads.emplace_back([pool = m_pool.get(), k] { helperLoop(*pool, k); });
+        }
+        Pool &pool = *m_pool;
+        std::uint64_t seen = 0;
+        {
+            const std::lock_guard<std::mutex> lock(pool.mutex);
+            pool.owner = this;
+            pool.steps = steps;
+            pool.chunks = std::min(m_setup.tracers, 16 * threads);
+            pool.next = pool.done = 0;
+            seen = ++pool.batch;
+        }
+        pool.wake.notify_all();
+        takeChunks(pool, seen, 0);
+        // Only the chunks a helper is stepping now are waited for.
+        std::unique_lock<std::mutex> lock(pool.mutex);
+        pool.finished.wait(lock, [&] { return pool.done == pool.chunks; });
+    }
     std::int64_t generations = 0;
     for (std::uint32_t g : m_generation)
         generations += g;

@@ -81,9 +81,11 @@ public:
     std::int64_t respawns() const { return m_respawns; }
 
     /// Steps every tracer `steps` times (0 ≤ steps ≤ kMaxFlowSteps), on `threads` threads (0: as
-    /// many as the machine has cores); the tracers are split into contiguous chunks, so the
-    /// positions are bit for bit the same for any thread count. Throws std::invalid_argument on a
-    /// negative or too large count.
+    /// many as the machine has cores). The tracers are split into contiguous chunks (16 a thread)
+    /// that the calling thread and the flow's own helper threads take in turn: the caller never
+    /// waits for a helper the system has not scheduled yet (on a loaded machine it may do every
+    /// chunk itself), and as each tracer's path is its own, the positions are bit for bit the same
+    /// for any thread count. Throws std::invalid_argument on a negative or too large count.
     void advance(std::int64_t steps, int threads = 0);
     /// The steps that bring the flow's time to t on its grid, floor((t − time()) / h), none when t
     /// is behind: returns how many it made (capped at kMaxFlowSteps).
@@ -92,6 +94,9 @@ public:
     void setStep(double h);
     /// Back to the seeding at t0 with the setup's step.
     void restart();
+    /// The seeding at t0 instead of the setup's (a window that jumped far ahead seeds a lifetime
+    /// before the time it shows rather than stepping there from the start).
+    void restartAt(double t0);
 
     /// Tracer i's position in the drawn axes.
     double x(int i) const { return m_pos[std::size_t(2 * i)]; }
@@ -117,7 +122,12 @@ public:
 
 private:
     struct Worker;
+    struct Pool;
     void spawn(int i, bool first);
+    /// Takes chunks of the pool's current batch (seen) and steps them with worker k until none is left.
+    void takeChunks(Pool &pool, std::uint64_t seen, int k);
+    /// A helper thread's life: each batch's chunks, with worker k of the batch's flow.
+    static void helperLoop(Pool &pool, int k);
     void stepChunk(Worker &worker, int begin, int end, std::int64_t steps);
     Worker &worker(int k);
 
@@ -125,6 +135,7 @@ private:
     std::unique_ptr<System> m_field;
     const void *m_entry = nullptr; // the method's registry entry
     std::vector<std::unique_ptr<Worker>> m_workers;
+    std::unique_ptr<Pool> m_pool; // the helper threads, made by the first advance on several threads
     double m_origin = 0;
     std::int64_t m_steps = 0;
     std::int64_t m_lifetimeSteps = 1;
