@@ -1352,6 +1352,22 @@ en (%2)</translation>
         <translation>Marques des pas</translation>
     </message>
     <message>
+        <source>Flow</source>
+        <translation>Flux</translation>
+    </message>
+    <message>
+        <source>Thousands of tracers carried by the field with the scene&apos;s fixed-step methods, overlaid in their colours (show.flow)</source>
+        <translation>Des milliers de traceurs emportés par le champ avec les méthodes à pas fixe de la scène, superposés dans leurs couleurs (show.flow)</translation>
+    </message>
+    <message>
+        <source>Flow: the tracers need a plane field of 2 components</source>
+        <translation>Flux&#xa0;: les traceurs demandent un champ plan à 2 composantes</translation>
+    </message>
+    <message>
+        <source>Flow: %1</source>
+        <translation>Flux&#xa0;: %1</translation>
+    </message>
+    <message>
         <source>Nullclines</source>
         <translation>Isoclines nulles</translation>
     </message>

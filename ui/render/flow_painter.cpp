@@ -11,27 +11,35 @@ namespace fieldlab {
 
 namespace {
 
-/// A premultiplied colour at each trail alpha, and "over" onto one pixel.
+/// v·a/255 on the two channels of v at bits 0–7 and 16–23, rounded (Qt's BYTE_MUL): two channels
+/// a multiplication.
+inline std::uint32_t twoChannelsTimes(std::uint32_t v, std::uint32_t a)
+{
+    v = (v & 0x00ff00ffU) * a + 0x00800080U;
+    return ((v + ((v >> 8) & 0x00ff00ffU)) >> 8) & 0x00ff00ffU;
+}
+
+/// A premultiplied colour at one alpha, and "over" onto one ARGB32-premultiplied pixel:
+/// dst = src + dst·(255 − a)/255.
 class Ink {
 public:
-    Ink(const QColor &c, int alpha)
-        : m_a(std::uint32_t(alpha)), m_inverse(255 - std::uint32_t(alpha))
+    Ink(const QColor &c, int alpha) : m_inverse(255 - std::uint32_t(alpha))
     {
-        m_r = std::uint32_t(c.red()) * m_a / 255;
-        m_g = std::uint32_t(c.green()) * m_a / 255;
-        m_b = std::uint32_t(c.blue()) * m_a / 255;
+        const std::uint32_t opaque = 0xff000000U | std::uint32_t(c.rgb() & 0x00ffffffU);
+        const std::uint32_t a = std::uint32_t(alpha);
+        m_src = twoChannelsTimes(opaque, a) | (twoChannelsTimes(opaque >> 8, a) << 8);
     }
     void over(std::uint32_t &dst) const
     {
-        const auto channel = [&](int shift, std::uint32_t src) {
-            return (src + (((dst >> shift) & 0xff) * m_inverse + 127) / 255) << shift;
-        };
-        dst = channel(24, m_a) | channel(16, m_r) | channel(8, m_g) | channel(0, m_b);
+        dst = m_src + (twoChannelsTimes(dst, m_inverse) | (twoChannelsTimes(dst >> 8, m_inverse) << 8));
     }
 
 private:
-    std::uint32_t m_a, m_inverse, m_r = 0, m_g = 0, m_b = 0;
+    std::uint32_t m_src = 0, m_inverse = 0;
 };
+
+/// floor(v) for the pixel coordinates of a plot (|v| < 2²⁰), without the library call.
+inline int floorPixel(double v) { return int(v + 1048576.0) - 1048576; }
 
 /// The world → image-pixel map: affine on linear axes (two multiply-adds a point), the view's own
 /// mapping on a log axis.
@@ -100,7 +108,9 @@ void drawFlows(QImage &image, const QPoint &origin, const ViewTransform &view,
             const int length = flow->trailLength(i);
             std::array<float, 2> a = flow->trailPoint(i, 0);
             double ax = 0, ay = 0;
-            if (!map.map(a[0], a[1], ax, ay))
+            // Far off the image (a flow seeded beyond the plot): nothing of it is drawn, and the
+            // pixel arithmetic below stays in range.
+            if (!map.map(a[0], a[1], ax, ay) || !(std::abs(ax) < 1e6 && std::abs(ay) < 1e6))
                 continue;
             for (int j = 1; j < length; ++j) {
                 const std::array<float, 2> b = flow->trailPoint(i, j);
@@ -111,17 +121,22 @@ void drawFlows(QImage &image, const QPoint &origin, const ViewTransform &view,
                 const double n = std::ceil(std::max(std::abs(dx), std::abs(dy)));
                 if (!(n <= longest))
                     break;
-                // From a (exclusive: the newer segment drew it) to b, one pixel per unit of the longer side.
-                for (int s = 1; s <= int(n); ++s) {
-                    const double u = double(s) / n;
-                    plot(int(std::floor(ax + u * dx)), int(std::floor(ay + u * dy)), inks[std::size_t(j - 1)]);
+                // From a (exclusive: the newer segment drew it) to b, one pixel per unit of the longer
+                // side, stepped by increments (no division a pixel).
+                const Ink &ink = inks[std::size_t(j - 1)];
+                const double sx = dx / n, sy = dy / n;
+                double px = ax, py = ay;
+                for (int s = int(n); s > 0; --s) {
+                    px += sx;
+                    py += sy;
+                    plot(floorPixel(px), floorPixel(py), ink);
                 }
                 ax = bx;
                 ay = by;
             }
             double hx = 0, hy = 0;
             map.map(a[0], a[1], hx, hy);
-            const int x0 = int(std::floor(hx)) - dot / 2, y0 = int(std::floor(hy)) - dot / 2;
+            const int x0 = floorPixel(hx) - dot / 2, y0 = floorPixel(hy) - dot / 2;
             for (int y = y0; y < y0 + dot; ++y)
                 for (int x = x0; x < x0 + dot; ++x)
                     plot(x, y, head);

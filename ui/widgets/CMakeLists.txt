@@ -35,6 +35,7 @@ qt_add_library(fieldlab_widgets STATIC
   lesson_overlay.h lesson_overlay.cpp
   presentation_mode.h presentation_mode.cpp
   shortcuts_dialog.h shortcuts_dialog.cpp
+  flow_controller.h flow_controller.cpp
 )
 set_target_properties(fieldlab_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(fieldlab_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -65,6 +65,12 @@ void CanvasWidget::setTime(double time)
     update();
 }
 
+void CanvasWidget::setFlows(const std::vector<const TracerFlow *> &flows)
+{
+    m_flows = flows;
+    update();
+}
+
 void CanvasWidget::setMode(Mode mode)
 {
     m_mode = mode;
@@ -179,6 +185,7 @@ void CanvasWidget::paintEvent(QPaintEvent *)
     }
     input.highlightedSeed = m_dragSeed >= 0 ? m_dragSeed : m_hoverSeed;
     input.phase = m_phase;
+    input.flows = m_flows;
     // The layers are kept in images: a repaint with nothing changed is one copy, dragging a seed
     // repaints its curves over the others', scrubbing keeps the field.
     QRectF legend;

@@ -28,6 +28,8 @@ public:
     const PhasePortrait *phasePortrait() const { return m_phase; }
     void setTime(double time);
     double time() const { return m_time; }
+    /// Flow mode's tracers, drawn under the trajectories (RenderInput::flows; empty: none).
+    void setFlows(const std::vector<const TracerFlow *> &flows);
     void setMode(Mode mode);
     Mode mode() const { return m_mode; }
     void setRenderStyle(const RenderStyle &style);
@@ -98,6 +100,7 @@ private:
     LayerCache m_layers;
     std::uint64_t m_revision = 0; ///< bumped by invalidatePicture()
     double m_time = std::numeric_limits<double>::quiet_NaN();
+    std::vector<const TracerFlow *> m_flows;
     Mode m_mode = Mode::PlaceSeeds;
     int m_dragSeed = -1, m_hoverSeed = -1;
     int m_hoverEquilibrium = -1; ///< the shown equilibrium under the mouse, −1 for none

@@ -148,6 +148,7 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     connect(m_clock, &AnimationClock::playingChanged, this,
             [this](bool playing) { m_playAction->setText(playing ? tr("Pause") : tr("Play")); });
     connect(m_clock, &AnimationClock::timeChanged, this, [this] {
+        m_flowController.advanceTo(scene(), m_clock->shownTime()); // drawn by the repaint setTime asks
         m_canvas->setTime(m_clock->shownTime());
         updateTimeSlider();
     });
@@ -386,6 +387,12 @@ void MainWindow::buildActions()
                               {tr("Streamlines"), QStringLiteral("show-Streamlines"), &ShowDef::streamlines},
                               {tr("Exact solution"), QStringLiteral("show-Exact solution"), &ShowDef::exact},
                               {tr("Step markers"), QStringLiteral("show-Step markers"), &ShowDef::steps}});
+    m_flowAction = view->addAction(tr("Flow"));
+    m_flowAction->setObjectName(QStringLiteral("show-flow"));
+    m_flowAction->setCheckable(true);
+    m_flowAction->setToolTip(tr("Thousands of tracers carried by the field with the scene's fixed-step methods, "
+                                "overlaid in their colours (show.flow)"));
+    connect(m_flowAction, &QAction::toggled, this, &MainWindow::setFlowShown);
     buildPhaseActions(view);
     view->addAction(fit);
     m_equalScalesAction = view->addAction(tr("Equal Scales"));
@@ -814,6 +821,7 @@ void MainWindow::connectDocument()
         showViewInPanel();
         m_phase->setScene(scene()); // nullclines and equilibria are searched in the view
         m_timeSeries->refresh();    // the drawn components may have changed
+        updateFlows();              // seeded over the view
         m_canvas->update();
     });
     connect(d, &SceneDocument::fieldChanged, this, [this](bool showInPanel) {
@@ -829,6 +837,7 @@ void MainWindow::connectDocument()
             m_engine->updateIntegrator(scene(), row); // only its runs
         else
             m_engine->setScene(scene()); // indices shift: recompute
+        updateFlows();
         m_canvas->update();
     });
     connect(d, &SceneDocument::integratorRemoved, this, [this](std::size_t row) {
@@ -837,6 +846,7 @@ void MainWindow::connectDocument()
             m_engine->updateIntegrator(scene(), row); // the last one: its runs go, nothing else moves
         else
             m_engine->setScene(scene()); // indices shift: recompute
+        updateFlows();
         m_canvas->update();
     });
     connect(d, &SceneDocument::integratorChanged, this, [this](std::size_t row, bool showInPanel) {
@@ -844,7 +854,12 @@ void MainWindow::connectDocument()
         if (showInPanel)
             m_integratorsPanel->setIntegrators(scene().integrators);
         m_engine->updateIntegrator(scene(), row);
+        updateFlows(); // the step slider: a flow without its own h takes the row's
         m_canvas->update();
+    });
+    connect(d, &SceneDocument::flowChanged, this, [this] {
+        showChecksInMenu();
+        updateFlows();
     });
     connect(d, &SceneDocument::showFlagChanged, this, [this](ShowFlag flag) {
         showChecksInMenu();
@@ -870,6 +885,7 @@ void MainWindow::connectDocument()
             m_scenePanel->showScene(scene());
         updateLessonOverlay();
         updateWindowTitle();
+        updateFlows(); // t0 may have moved
         m_canvas->update();
     });
     connect(d, &SceneDocument::modifiedChanged, this, &MainWindow::updateModifiedState);
@@ -917,6 +933,30 @@ void MainWindow::showChecksInMenu()
         const QSignalBlocker block(action);
         action->setChecked(scene().time.direction == direction);
     }
+    const QSignalBlocker block(m_flowAction);
+    m_flowAction->setChecked(scene().show.flow.has_value());
+}
+
+void MainWindow::setFlowShown(bool on)
+{
+    if (on == scene().show.flow.has_value())
+        return;
+    if (on && (m_field == nullptr || m_field->dimension() != 2)) {
+        statusBar()->showMessage(tr("Flow: the tracers need a plane field of 2 components"), 10000);
+        const QSignalBlocker block(m_flowAction);
+        m_flowAction->setChecked(false);
+        return;
+    }
+    m_document->setFlow(on ? std::optional<FlowDef>(FlowController::defaultFlow(scene())) : std::nullopt);
+}
+
+void MainWindow::updateFlows()
+{
+    const QString error = m_flowController.update(scene());
+    if (!error.isEmpty())
+        statusBar()->showMessage(tr("Flow: %1").arg(error), 10000);
+    m_flowController.advanceTo(scene(), m_canvas->time());
+    m_canvas->setFlows(m_flowController.flows());
 }
 
 void MainWindow::rebuildField()
@@ -932,6 +972,7 @@ void MainWindow::rebuildField()
     m_phase->setScene(scene());
     m_scenePanel->jacobianView()->setField(scene().field, m_field.get(), scene().time.t0);
     m_scenePanel->jacobianView()->setSeeds(scene().seeds);
+    updateFlows();
 }
 
 void MainWindow::onRunFinished()
@@ -1279,6 +1320,7 @@ void MainWindow::setTimeDirection(TimeDirection direction)
 bool MainWindow::exportImage(const QString &fileName, const QSize &size, QString *error)
 {
     RenderInput input = m_engine->renderInput(scene(), m_field.get(), m_canvas->time());
+    input.flows = m_flowController.flows();
     input.phase = m_phase->portrait();
     RenderStyle style = m_canvas->renderStyle();
     style.scale *= std::max(1.0, size.height() / 1000.0);

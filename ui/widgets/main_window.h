@@ -4,6 +4,7 @@
 
 #include "widgets/canvas_widget.h"
 #include "widgets/compute_engine.h"
+#include "widgets/flow_controller.h"
 #include "widgets/scene_document.h"
 #include "widgets/scene_file_controller.h"
 
@@ -180,6 +181,10 @@ private:
     void drawStroke(const std::vector<std::array<double, 2>> &stroke, bool finished);
     void eraseStroke(const QPointF &world);
     void setShowFlag(bool ShowDef::*flag, bool on);
+    /// View ▸ Flow: show.flow on (FlowController::defaultFlow) or off.
+    void setFlowShown(bool on);
+    /// The flows after a change of the scene, at the canvas's time.
+    void updateFlows();
     void setTimeDirection(TimeDirection direction);
     void buildPhaseActions(QMenu *view);
     /// A View-menu check for each flag of ShowDef; its object name is the same in every language.
@@ -220,6 +225,8 @@ private:
     QAction *m_stepForward = nullptr, *m_stepBack = nullptr;
     /// The View menu's checks and what each shows: showChecksInMenu() sets them from the scene.
     std::vector<std::pair<QAction *, bool ShowDef::*>> m_showActions;
+    QAction *m_flowAction = nullptr;
+    FlowController m_flowController;
     /// The layers the user turned on in the View menu and has not turned off since: every scene
     /// opened after shows them too (the rest as the scene says).
     std::vector<bool ShowDef::*> m_layersTurnedOn;

@@ -227,6 +227,12 @@ void SceneDocument::setShowFlag(ShowFlag flag, bool on)
     emit showFlagChanged(flag);
 }
 
+void SceneDocument::setFlow(const std::optional<FlowDef> &flow)
+{
+    m_scene.show.flow = flow;
+    emit flowChanged();
+}
+
 void SceneDocument::setTimeDirection(TimeDirection direction)
 {
     m_scene.time.direction = direction;

@@ -72,6 +72,8 @@ public:
     /// and off neither marks the scene modified nor asks to save it; it is saved with the scene
     /// when the scene is (the layers as they are shown).
     void setShowFlag(ShowFlag flag, bool on);
+    /// Flow mode on (its tracers) or off (nullopt): a View layer like setShowFlag, no new revision.
+    void setFlow(const std::optional<FlowDef> &flow);
     void setTimeDirection(TimeDirection direction);
     /// The whole scene replaced by an edit (title, description, time span, a variable or parameter
     /// added or removed, a preset typed). The layers shown stay as they are: they are not part of
@@ -131,6 +133,7 @@ signals:
     void integratorRemoved(std::size_t row);
     void integratorChanged(std::size_t row, bool showInPanel);
     void showFlagChanged(fieldlab::ShowFlag flag);
+    void flowChanged();
     void timeDirectionChanged();
     /// A whole-scene edit: runsChanged, whether anything the runs depend on changed (not only the
     /// texts); spanChanged, whether t0 or t1 did.

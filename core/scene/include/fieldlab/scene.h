@@ -90,7 +90,7 @@ struct ShowDef {
     bool equilibria = false; ///< f = 0 in the view, a marker by linear kind
     bool manifolds = false;  ///< stable and unstable manifolds of the saddles in the view
     bool periods = false;    ///< "T = …" beside a seed whose trajectory settles on a closed orbit
-    std::optional<FlowDef> flow; ///< flow mode's tracers (file key "flow", written only when set)
+    std::optional<FlowDef> flow = std::nullopt; ///< flow mode's tracers (file key "flow", written only when set)
 };
 
 /// A landmark of the lesson drawn on the plot: a small disc and its label at a point of the two
