@@ -16,6 +16,7 @@ add_library(fieldlab_render STATIC
   render/scene_marks.h render/scene_marks.cpp
   render/animation_writer.h render/animation_writer.cpp render/gif_writer.cpp render/video_writer.cpp
   render/animation_export.h render/animation_export.cpp
+  render/flow_painter.h render/flow_painter.cpp
 )
 # Animated exports: FFmpeg's libraries (WebM, MP4) by pkg-config; giflib, which Debian 12 ships
 # without a .pc file, by its header and library. PUBLIC: the suites read the files back with them.
