@@ -4,6 +4,8 @@ add_library(fieldlab_render STATIC
   render/view_transform.cpp
   render/axis_ticks.cpp
   render/scene_renderer.cpp
+  render/scene_renderer_3d.cpp
+  render/camera3d.h render/camera3d.cpp
   render/render_input.h render/render_input.cpp
   render/scene_export.cpp
   render/run_status_label.h render/run_status_label.cpp

@@ -38,6 +38,7 @@ int runRender(const std::vector<std::string> &argList, std::ostream &out, std::o
         {"scale", "S", "line, font and marker scale (default 1; 1.6 for a projector)"},
         {"presentation", "", "draw at the window's presentation scale, 1.8 (instead of --scale)"},
         {"aspect", "A", "equal: 1 unit across = 1 unit up; free: each range fills its side (default: the scene's)"},
+        {"camera", "YAW,PITCH[,DIST]", "the 3-D view's camera in degrees (and box half-diagonals), over the scene's view.3d"},
         {"help", "", "this help"},
     };
     // -o is the one short option: the command line of every image tool has it.
@@ -48,7 +49,7 @@ int runRender(const std::vector<std::string> &argList, std::ostream &out, std::o
     const Arguments args("render", specs, words);
     if (args.has("help")) {
         out << "usage: fieldlab-cli render SCENE -o OUT.png|OUT.svg|OUT.pdf [--size WxH] [--time T | --frame K]\n"
-               "                           [--scale S | --presentation] [--aspect equal|free]\n\n"
+               "                           [--scale S | --presentation] [--aspect equal|free] [--camera YAW,PITCH[,DIST]]\n\n"
                "Solves the scene and draws it as the window does.\n\n"
             << optionsHelp(specs);
         return kExitOk;
@@ -82,6 +83,20 @@ int runRender(const std::vector<std::string> &argList, std::ostream &out, std::o
         if (auto problem = aspectProblem(scene, wanted))
             throw UsageError("--aspect " + aspect + ": " + *problem);
         scene.view.aspect = wanted;
+    }
+    if (args.has("camera")) {
+        if (!view3dActive(scene))
+            throw UsageError("--camera: the scene has no 3-D view (view.3d on a field of three or more components)");
+        const std::vector<double> c = args.numbers("camera");
+        if (c.size() != 2 && c.size() != 3)
+            throw UsageError("--camera: expected YAW,PITCH or YAW,PITCH,DIST, got '" + args.value("camera") + "'");
+        View3dDef &view = *scene.view.view3d;
+        if (auto problem = cameraProblem(c[0], c[1], c.size() == 3 ? c[2] : view.distance))
+            throw UsageError("--camera: " + *problem);
+        view.yaw = c[0];
+        view.pitch = c[1];
+        if (c.size() == 3)
+            view.distance = c[2];
     }
     double time = std::nan("");
     if (args.has("time") && args.has("frame"))

@@ -436,17 +436,25 @@ void SceneRenderer::paintAxes(QPainter &p, const ViewTransform &view, const Scen
     p.rotate(-90);
     p.drawText(QPointF(0, 0), yName);
     p.restore();
-    if (m_style.title) {
-        QFont titleFont = font;
-        titleFont.setPixelSize(int(std::round(m_style.fontPixels * 1.25 * s)));
-        titleFont.setBold(true);
-        p.setFont(titleFont);
-        // A long title (a translated one) is cut with an ellipsis at the picture's right margin.
-        const double room = plot.width() + m_style.fontPixels * s * 1.2;
-        p.drawText(QPointF(plot.left(), plot.top() - 0.7 * metrics.height()),
-                   QFontMetricsF(titleFont).elidedText(galleryText(scene.title), Qt::ElideRight, room));
-        p.setFont(font);
-    }
+    paintTitle(p, plot, scene);
+}
+
+void SceneRenderer::paintTitle(QPainter &p, const QRectF &plot, const Scene &scene) const
+{
+    if (!m_style.title)
+        return;
+    const double s = m_style.scale;
+    const QFont font = p.font();
+    const QFontMetricsF metrics(font);
+    QFont titleFont = font;
+    titleFont.setPixelSize(int(std::round(m_style.fontPixels * 1.25 * s)));
+    titleFont.setBold(true);
+    p.setFont(titleFont);
+    // A long title (a translated one) is cut with an ellipsis at the picture's right margin.
+    const double room = plot.width() + m_style.fontPixels * s * 1.2;
+    p.drawText(QPointF(plot.left(), plot.top() - 0.7 * metrics.height()),
+               QFontMetricsF(titleFont).elidedText(galleryText(scene.title), Qt::ElideRight, room));
+    p.setFont(font);
 }
 
 void SceneRenderer::paintParticles(QPainter &p, const ViewTransform &view, const RenderInput &input,
@@ -837,6 +845,10 @@ void SceneRenderer::paintFieldLayer(QPainter &p, const QRectF &target, const Ren
         return;
     }
     const Scene &scene = *input.scene;
+    if (view3dActive(scene)) { // the 3-D view has no field layer: a slice of the field would mislead
+        p.restore();
+        return;
+    }
     const QRectF plot = plotRect(target);
     const ViewTransform view = ViewTransform::ofScene(scene, plot);
     p.setClipRect(plot);
@@ -873,9 +885,11 @@ void SceneRenderer::paintOverlay(QPainter &p, const QRectF &target, const Render
 {
     if (input.scene == nullptr)
         return;
-    // Runs that lie on the exact curve or on another run: marked, so that none vanishes unseen.
+    // Runs that lie on the exact curve or on another run: marked, so that none vanishes unseen
+    // (in the plane; the 3-D view compares none).
     const std::vector<RunCoincidence> coincident =
-        runCoincidences(ViewTransform::ofScene(*input.scene, plotRect(target)), input, kDenseRuns);
+        view3dActive(*input.scene) ? std::vector<RunCoincidence>(input.runs.size())
+                                   : runCoincidences(ViewTransform::ofScene(*input.scene, plotRect(target)), input, kDenseRuns);
     paintOverlayBase(p, target, input, coincident);
     paintOverlayTop(p, target, input, coincident, legendBox);
 }
@@ -937,8 +951,8 @@ void SceneRenderer::paintRuns(QPainter &p, const ViewTransform &view, const Rend
 void SceneRenderer::paintOverlayBase(QPainter &p, const QRectF &target, const RenderInput &input,
                                      const std::vector<RunCoincidence> &coincident) const
 {
-    if (input.scene == nullptr)
-        return;
+    if (input.scene == nullptr || view3dActive(*input.scene))
+        return; // the 3-D view is drawn whole in the top (paint3d)
     p.save();
     p.setRenderHint(QPainter::Antialiasing, true);
     p.setRenderHint(QPainter::TextAntialiasing, true);
@@ -975,6 +989,11 @@ void SceneRenderer::paintOverlayTop(QPainter &p, const QRectF &target, const Ren
     else if (input.field != nullptr)
         for (const std::string &name : input.field->variableNames())
             names << QString::fromStdString(name);
+    if (view3dActive(scene)) {
+        paint3d(p, target, input, names, legendBox);
+        p.restore();
+        return;
+    }
 
     p.save();
     p.setClipRect(plot);

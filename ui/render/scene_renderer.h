@@ -2,6 +2,7 @@
 // Paints a scene, its field and its trajectories on any QPaintDevice through QPainter: the canvas
 // on screen and the headless export share this code, so an export is the picture on screen.
 
+#include "render/camera3d.h"
 #include "render/curve_coincidence.h"
 #include "render/render_input.h"
 #include "render/view_transform.h"
@@ -55,6 +56,14 @@ public:
     /// Those margins (left, top, right, bottom) in device pixels: they grow with the style's scale.
     QMarginsF plotMargins() const;
 
+    /// The box of the 3-D view (view3dActive scenes), [lo, hi] over view.3d's axes: the bounds of
+    /// the runs that ended ok (of every run when none did, of the seeds when there is none), grown
+    /// by 4 % on each side; a side of no width grows to ±(1e-6 |value| or 0.5).
+    static std::array<Point3, 2> box3d(const RenderInput &input);
+    /// The camera the 3-D view of input is drawn with in target: view.3d's angles and distance on
+    /// box3d(input), in the plot rectangle. The canvas maps the mouse with it.
+    Camera3d camera3d(const RenderInput &input, const QRectF &target) const;
+
     /// Where trajectory sample i of run lies in world coordinates of the drawn axes.
     static QPointF worldPoint(const Trajectory &trajectory, std::size_t i, const ViewDef &view);
     /// The state at time t by linear interpolation between samples; false outside the samples.
@@ -82,6 +91,14 @@ private:
     void paintArrows(QPainter &p, const ViewTransform &view, const RenderInput &input) const;
     void paintStreamlines(QPainter &p, const ViewTransform &view, const RenderInput &input) const;
     void paintAxes(QPainter &p, const ViewTransform &view, const Scene &scene, const QStringList &names) const;
+    /// The scene's title above the plot.
+    void paintTitle(QPainter &p, const QRectF &plot, const Scene &scene) const;
+    /// The 3-D view (scene_renderer_3d.cpp): the box with its ticks and axis names, every run in its
+    /// method's colour with depth cues (nearer: wider and more opaque), seeds and heads, the title
+    /// and the legend. Drawn whole in the overlay's top (the box follows every run).
+    void paint3d(QPainter &p, const QRectF &target, const RenderInput &input, const QStringList &names,
+                 QRectF *legendBox) const;
+    void paintBox3d(QPainter &p, const Camera3d &camera, const View3dDef &view, const QStringList &names) const;
     /// The trajectory up to `until` (NaN: all of it) and its first `vertices` points.
     void paintCurve(QPainter &p, const ViewTransform &view, const Trajectory &trajectory, double until,
                     const QPen &pen, int xComponent, int yComponent,

@@ -8,6 +8,7 @@
 #include <QToolTip>
 #include <QWheelEvent>
 
+#include <algorithm>
 #include <cmath>
 
 namespace fieldlab {
@@ -110,10 +111,45 @@ ViewTransform CanvasWidget::transform() const
 QPointF CanvasWidget::toWorld(const QPointF &pixel) const { return transform().toWorld(pixel); }
 QPointF CanvasWidget::toPixel(const QPointF &world) const { return transform().toPixel(world.x(), world.y()); }
 
+bool CanvasWidget::is3d() const { return m_scene != nullptr && view3dActive(*m_scene); }
+
+RenderInput CanvasWidget::renderInput() const
+{
+    RenderInput input;
+    if (m_engine != nullptr && m_scene != nullptr) {
+        input = m_engine->renderInput(*m_scene, m_field, m_time);
+    } else {
+        input.scene = m_scene;
+        input.field = m_field;
+        input.time = m_time;
+    }
+    return input;
+}
+
+Camera3d CanvasWidget::camera3d() const { return m_renderer.camera3d(renderInput(), QRectF(rect())); }
+
+void CanvasWidget::requestView3d(const View3dDef &view3d)
+{
+    ViewDef view = m_scene->view;
+    view.view3d = view3d;
+    emit viewChangeRequested(view);
+}
+
 int CanvasWidget::seedAt(const QPointF &pixel) const
 {
     if (m_scene == nullptr)
         return -1;
+    if (is3d()) {
+        const Camera3d camera = camera3d();
+        const auto &a = m_scene->view.view3d->axes;
+        const std::size_t needed = std::size_t(std::max({a[0], a[1], a[2]})) + 1;
+        return nearestWithin(m_scene->seeds.size(), pixel, 10.0 * m_renderer.style().scale, [&](std::size_t j) {
+            const auto &seed = m_scene->seeds[j];
+            return seed.size() >= needed ? std::optional<QPointF>(camera.project(
+                                               {seed[std::size_t(a[0])], seed[std::size_t(a[1])], seed[std::size_t(a[2])]}))
+                                         : std::nullopt;
+        });
+    }
     const ViewTransform view = transform();
     const int xc = m_scene->view.axes[0], yc = m_scene->view.axes[1];
     return nearestWithin(m_scene->seeds.size(), pixel, 10.0 * m_renderer.style().scale, [&](std::size_t j) {
@@ -126,7 +162,7 @@ int CanvasWidget::seedAt(const QPointF &pixel) const
 
 int CanvasWidget::equilibriumAt(const QPointF &pixel) const
 {
-    if (m_scene == nullptr || m_phase == nullptr || !m_scene->show.equilibria)
+    if (m_scene == nullptr || m_phase == nullptr || !m_scene->show.equilibria || is3d())
         return -1;
     const ViewTransform view = transform();
     const int xc = m_scene->view.axes[0], yc = m_scene->view.axes[1];
@@ -169,14 +205,7 @@ bool CanvasWidget::event(QEvent *event)
 void CanvasWidget::paintEvent(QPaintEvent *)
 {
     QPainter painter(this);
-    RenderInput input;
-    if (m_engine != nullptr && m_scene != nullptr) {
-        input = m_engine->renderInput(*m_scene, m_field, m_time);
-    } else {
-        input.scene = m_scene;
-        input.field = m_field;
-        input.time = m_time;
-    }
+    RenderInput input = renderInput();
     input.highlightedSeed = m_dragSeed >= 0 ? m_dragSeed : m_hoverSeed;
     input.phase = m_phase;
     // The layers are kept in images: a repaint with nothing changed is one copy, dragging a seed
@@ -211,6 +240,11 @@ void CanvasWidget::mousePressEvent(QMouseEvent *event)
     }
     if (!inPlot)
         return;
+    if (is3d() && event->button() == Qt::LeftButton) {
+        m_rotating = true;
+        m_rotateStart = m_rotateLast = pos;
+        return;
+    }
     if (event->button() == Qt::RightButton) {
         const int seed = seedAt(pos);
         if (seed >= 0)
@@ -251,6 +285,13 @@ void CanvasWidget::mousePressEvent(QMouseEvent *event)
 void CanvasWidget::mouseMoveEvent(QMouseEvent *event)
 {
     const QPointF pos = event->position();
+    if (m_rotating && is3d() && (event->buttons() & Qt::LeftButton)) {
+        // 0.4° a pixel: across a 900 px canvas, a full turn.
+        const QPointF d = pos - m_rotateLast;
+        m_rotateLast = pos;
+        requestView3d(rotated(*m_scene->view.view3d, -0.4 * d.x(), 0.4 * d.y()));
+        return;
+    }
     if (m_panning && m_scene != nullptr) {
         // The view as it was at the press, drawn as the scene is (equal scales or not).
         const ViewTransform startView(m_panView, m_renderer.plotRect(QRectF(rect())), equalScales(*m_scene));
@@ -289,6 +330,14 @@ void CanvasWidget::mouseMoveEvent(QMouseEvent *event)
 
 void CanvasWidget::mouseReleaseEvent(QMouseEvent *event)
 {
+    if (m_rotating) {
+        m_rotating = false;
+        // A click that did not turn the view places a seed where it points, on the centre's plane.
+        const QPointF moved = event->position() - m_rotateStart;
+        if (is3d() && m_mode == Mode::PlaceSeeds && std::hypot(moved.x(), moved.y()) < 3)
+            emit seedAdd3dRequested(camera3d().unproject(event->position()));
+        return;
+    }
     if (m_panning) {
         m_panning = false;
         setCursor(m_mode == Mode::Pan ? Qt::OpenHandCursor : Qt::CrossCursor);
@@ -311,6 +360,14 @@ void CanvasWidget::wheelEvent(QWheelEvent *event)
 {
     if (m_scene == nullptr)
         return;
+    if (is3d()) {
+        // The camera nearer (wheel forward) or further, 15 % a notch, within the file's limits.
+        View3dDef view = *m_scene->view.view3d;
+        view.distance = std::clamp(view.distance * std::pow(0.85, event->angleDelta().y() / 120.0), 1.05, 100.0);
+        requestView3d(view);
+        event->accept();
+        return;
+    }
     // Zoom about the cursor: the world point under it stays under it.
     const double factor = std::pow(0.85, event->angleDelta().y() / 120.0);
     const QPointF anchor = toWorld(event->position());
@@ -332,6 +389,26 @@ void CanvasWidget::wheelEvent(QWheelEvent *event)
 
 void CanvasWidget::keyPressEvent(QKeyEvent *event)
 {
+    if (is3d() && event->modifiers() == Qt::NoModifier && event->key() >= Qt::Key_0 && event->key() <= Qt::Key_3) {
+        View3dDef view = *m_scene->view.view3d;
+        const View3dDef home;
+        switch (event->key()) {
+        case Qt::Key_0: // the default camera
+            view.yaw = home.yaw, view.pitch = home.pitch, view.distance = home.distance;
+            break;
+        case Qt::Key_1: // down the k axis: i to the right, j up
+            view.yaw = 0, view.pitch = 90;
+            break;
+        case Qt::Key_2: // along +j: i to the right, k up
+            view.yaw = 0, view.pitch = 0;
+            break;
+        default: // Key_3, along −i: j to the right, k up
+            view.yaw = 90, view.pitch = 0;
+            break;
+        }
+        requestView3d(view);
+        return;
+    }
     if ((event->key() == Qt::Key_Delete || event->key() == Qt::Key_Backspace) && m_hoverSeed >= 0) {
         emit seedRemoveRequested(m_hoverSeed);
         m_hoverSeed = -1;
@@ -374,6 +451,11 @@ void CanvasWidget::readOut(const QPointF &pos)
         return;
     if (!m_renderer.plotRect(QRectF(rect())).contains(pos)) {
         emit hovered(QString());
+        return;
+    }
+    if (is3d()) { // the point under the cursor on the plane through the view's centre
+        const Point3 w = camera3d().unproject(pos);
+        emit hovered(QStringLiteral("(%1, %2, %3)").arg(w[0], 0, 'g', 4).arg(w[1], 0, 'g', 4).arg(w[2], 0, 'g', 4));
         return;
     }
     const QPointF w = toWorld(pos);

@@ -43,6 +43,11 @@ public:
     /// World coordinates of a widget position, and back.
     QPointF toWorld(const QPointF &pixel) const;
     QPointF toPixel(const QPointF &world) const;
+    /// Whether the scene is drawn in 3-D (view3dActive): drag rotates, the wheel moves the camera,
+    /// 0 resets it, 1, 2 and 3 look at the i–j, i–k and j–k planes, a click places a seed.
+    bool is3d() const;
+    /// The camera the 3-D view is drawn with at this size (is3d() only).
+    Camera3d camera3d() const;
     /// The seed under a widget position (within 10 px), or −1.
     int seedAt(const QPointF &pixel) const;
     /// The shown equilibrium under a widget position (within 10 px), or −1.
@@ -52,6 +57,9 @@ public:
 
 signals:
     void seedAddRequested(const QPointF &world);
+    /// A click on the 3-D view: a seed at `point` (the components of view.3d's axes) on the plane
+    /// through the view's centre perpendicular to the view direction.
+    void seedAdd3dRequested(const Point3 &point);
     void seedMoveRequested(int seed, const QPointF &world, bool finished);
     void seedRemoveRequested(int seed);
     void viewChangeRequested(const ViewDef &view);
@@ -82,6 +90,9 @@ protected:
 
 private:
     ViewTransform transform() const;
+    RenderInput renderInput() const;
+    /// The scene's view with view.3d replaced (a rotation, a zoom, a snap): viewChangeRequested.
+    void requestView3d(const View3dDef &view);
     void updateHover(const QPointF &pixel);
     /// The status bar's read-out at a widget position: the world point and f there ("" off the plot).
     void readOut(const QPointF &pixel);
@@ -103,6 +114,8 @@ private:
     int m_hoverEquilibrium = -1; ///< the shown equilibrium under the mouse, −1 for none
     bool m_dragMoved = false; ///< the dragged seed has moved since the press
     bool m_panning = false;
+    bool m_rotating = false; ///< a left drag on the 3-D view; a press released where it began places a seed
+    QPointF m_rotateLast, m_rotateStart;
     QPointF m_panStart;
     ViewDef m_panView;
     std::vector<std::array<double, 2>> m_stroke;

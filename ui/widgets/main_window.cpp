@@ -183,6 +183,7 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     });
     progressTimer->start();
     connect(m_canvas, &CanvasWidget::seedAddRequested, this, &MainWindow::addSeed);
+    connect(m_canvas, &CanvasWidget::seedAdd3dRequested, this, &MainWindow::addSeed3d);
     connect(m_canvas, &CanvasWidget::seedMoveRequested, this, &MainWindow::moveSeed);
     connect(m_canvas, &CanvasWidget::seedRemoveRequested, this, &MainWindow::removeSeed);
     connect(m_canvas, &CanvasWidget::viewChangeRequested, this, &MainWindow::changeView);
@@ -982,6 +983,20 @@ void MainWindow::addSeed(const QPointF &world)
     seed.resize(std::size_t(n), 0.0);
     seed[std::size_t(scene().view.axes[0])] = world.x();
     seed[std::size_t(scene().view.axes[1])] = world.y();
+    m_document->undoStack()->push(new SeedCommand(m_document, m_gesture, SeedCommand::Kind::Add, scene().seeds.size(), {}, seed));
+}
+
+void MainWindow::addSeed3d(const Point3 &point)
+{
+    if (!view3dActive(scene()))
+        return;
+    // The other components as a seed placed in the plane would have them (addSeed).
+    std::vector<double> seed(std::size_t(fieldDimension(scene().field)), 0.0);
+    if (!scene().seeds.empty())
+        seed = scene().seeds.front();
+    seed.resize(std::size_t(fieldDimension(scene().field)), 0.0);
+    for (std::size_t k = 0; k < 3; ++k)
+        seed[std::size_t(scene().view.view3d->axes[k])] = point[k];
     m_document->undoStack()->push(new SeedCommand(m_document, m_gesture, SeedCommand::Kind::Add, scene().seeds.size(), {}, seed));
 }
 

@@ -120,6 +120,7 @@ public:
 
 public slots:
     void addSeed(const QPointF &world);
+    void addSeed3d(const Point3 &point);
     void moveSeed(int seed, const QPointF &world, bool finished);
     void removeSeed(int seed);
     void changeView(const ViewDef &view);

@@ -30,6 +30,10 @@ ShortcutsDialog::ShortcutsDialog(const QList<QAction *> &actions, QWidget *paren
     rows.push_back({tr("Right-click, Delete"), tr("Remove the seed under the mouse")});
     rows.push_back({tr("Wheel"), tr("Zoom about the cursor")});
     rows.push_back({tr("Middle-drag"), tr("Pan the view")});
+    rows.push_back({tr("Drag (3-D view)"), tr("Rotate the camera about the box")});
+    rows.push_back({tr("Wheel (3-D view)"), tr("Move the camera nearer or further")});
+    rows.push_back({tr("0 (3-D view)"), tr("Reset the camera")});
+    rows.push_back({tr("1, 2, 3 (3-D view)"), tr("Look at the i–j, i–k or j–k plane")});
 
     m_table->setColumnCount(2);
     m_table->setHorizontalHeaderLabels({tr("Keys"), tr("Action")});

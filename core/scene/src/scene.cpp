@@ -3,6 +3,10 @@
 #include "fieldlab/presets.h"
 #include "fieldlab/particle_system.h"
 
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <sstream>
 #include <stdexcept>
 
 namespace fieldlab {
@@ -84,6 +88,42 @@ bool equalScales(const Scene &scene)
     if (v.aspect != ViewAspect::Auto)
         return v.aspect == ViewAspect::Equal;
     return v.axes[0] != v.axes[1] && !isClock(scene.field, v.axes[0]) && !isClock(scene.field, v.axes[1]);
+}
+
+namespace {
+std::string shortText(double v)
+{
+    std::ostringstream out;
+    out << v;
+    return out.str();
+}
+} // namespace
+
+std::optional<std::string> cameraProblem(double yaw, double pitch, double distance)
+{
+    if (!std::isfinite(yaw) || !std::isfinite(pitch) || !std::isfinite(distance))
+        return "yaw, pitch and distance must be finite numbers";
+    if (std::abs(yaw) > 360)
+        return "yaw " + shortText(yaw) + " is outside [-360, 360] degrees";
+    if (std::abs(pitch) > 90)
+        return "pitch " + shortText(pitch) + " is outside [-90, 90] degrees";
+    if (!(distance > 1) || distance > 100)
+        return "distance " + shortText(distance) +
+               " is outside (1, 100] half-diagonals of the box (the eye must be outside its sphere)";
+    return std::nullopt;
+}
+
+bool view3dActive(const Scene &scene)
+{
+    if (!scene.view.view3d || std::holds_alternative<ParticlesDef>(scene.field))
+        return false;
+    try {
+        const int n = fieldDimension(scene.field);
+        const auto &a = scene.view.view3d->axes;
+        return n >= 3 && std::all_of(a.begin(), a.end(), [n](int i) { return i >= 0 && i < n; });
+    } catch (const std::exception &) {
+        return false; // a field that cannot be built is drawn as the plane reports it
+    }
 }
 
 std::optional<std::string> aspectProblem(const Scene &scene, ViewAspect aspect)

@@ -141,11 +141,50 @@ Json parseBounded(const std::string &text, const SceneLimits &limits)
     }
 }
 
+/// "view.3d": {"axes": [i, j, k], "camera": [yaw, pitch, distance]}, angles in degrees.
+View3dDef readView3d(const Reader &r, const Json &v, int dimension, bool particles)
+{
+    const std::string path = "view.3d";
+    r.requireObject(v, path);
+    r.allowKeys(v, path, {"axes", "camera"});
+    if (particles)
+        throw SceneError(path, "is for fields: a particle scene is drawn in its plane");
+    if (dimension < 3)
+        throw SceneError(path, "needs a field of three or more components (this one has " + std::to_string(dimension) + ")");
+    View3dDef def;
+    if (const Json *axes = r.find(v, "axes")) {
+        const std::vector<double> a = r.numbers(*axes, path + ".axes", 3);
+        if (a.size() != 3)
+            throw SceneError(path + ".axes", "must be three component indices [i, j, k]");
+        for (std::size_t k = 0; k < 3; ++k) {
+            if (a[k] != std::floor(a[k]) || a[k] < 0 || a[k] >= dimension)
+                throw SceneError(index(path + ".axes", k),
+                                 "must be a component index from 0 to " + std::to_string(dimension - 1));
+            def.axes[k] = int(a[k]);
+            for (std::size_t earlier = 0; earlier < k; ++earlier)
+                if (def.axes[earlier] == def.axes[k])
+                    throw SceneError(index(path + ".axes", k), "repeats component " + std::to_string(def.axes[k]) +
+                                                                   ": the three axes must be different");
+        }
+    }
+    if (const Json *camera = r.find(v, "camera")) {
+        const std::vector<double> c = r.numbers(*camera, path + ".camera", 3);
+        if (c.size() != 3)
+            throw SceneError(path + ".camera", "must be [yaw, pitch, distance] (degrees, degrees, half-diagonals)");
+        if (auto problem = cameraProblem(c[0], c[1], c[2]))
+            throw SceneError(path + ".camera", *problem);
+        def.yaw = c[0];
+        def.pitch = c[1];
+        def.distance = c[2];
+    }
+    return def;
+}
+
 /// "view": reads into view, whose axes default to what the field's dimension allows.
-void readView(const Reader &r, const Json &v, int dimension, ViewDef &view)
+void readView(const Reader &r, const Json &v, int dimension, bool particles, ViewDef &view)
 {
     r.requireObject(v, "view");
-    r.allowKeys(v, "view", {"x", "y", "axes", "log", "aspect"});
+    r.allowKeys(v, "view", {"x", "y", "axes", "log", "aspect", "3d"});
     if (const Json *x = r.find(v, "x"))
         view.x = r.range(*x, "view.x");
     if (const Json *y = r.find(v, "y"))
@@ -186,6 +225,8 @@ void readView(const Reader &r, const Json &v, int dimension, ViewDef &view)
             throw SceneError("view.aspect", "must be 'equal' or 'free'");
         view.aspect = a == "equal" ? ViewAspect::Equal : ViewAspect::Free;
     }
+    if (const Json *v3 = r.find(v, "3d"))
+        view.view3d = readView3d(r, *v3, dimension, particles);
 }
 
 OJson writeView(const ViewDef &view)
@@ -194,6 +235,9 @@ OJson writeView(const ViewDef &view)
     // Written only when said, so that a scene without it is written as before.
     if (view.aspect != ViewAspect::Auto)
         j["aspect"] = view.aspect == ViewAspect::Equal ? "equal" : "free";
+    if (view.view3d)
+        j["3d"] = {{"axes", view.view3d->axes},
+                   {"camera", {view.view3d->yaw, view.view3d->pitch, view.view3d->distance}}};
     return j;
 }
 
@@ -380,7 +424,7 @@ Scene parseScene(const std::string &text, const SceneLimits &limits)
     // itself there, the only axes such a file may give.
     scene.view.axes = {0, std::max(0, std::min(1, dimension - 1))};
     if (const Json *view = r.find(doc, "view"))
-        readView(r, *view, dimension, scene.view);
+        readView(r, *view, dimension, std::holds_alternative<ParticlesDef>(scene.field), scene.view);
     if (auto problem = aspectProblem(scene, scene.view.aspect))
         throw SceneError("view.aspect", *problem);
 

@@ -28,6 +28,16 @@ enum class ViewAspect {
     Free,  ///< "free": each range stretched over its side of the plot
 };
 
+/// The 3-D view of phase space (file key "view.3d"): three state components on the axes of a box
+/// seen by an orbit camera (ui/render/camera3d.h). Angles in degrees, as everywhere in FieldLab.
+struct View3dDef {
+    std::array<int, 3> axes{0, 1, 2}; ///< the components drawn along the box's i, j and k (up) edges
+    double yaw = -35;     ///< degrees about the k axis; 0 looks along +j (i to the right, k up)
+    double pitch = 20;    ///< degrees above the i–j plane, in [−90, 90]; 90 looks down the k axis
+    double distance = 3;  ///< eye to the box's centre in half-diagonals of the box, in (1, 100]
+    bool operator==(const View3dDef &) const = default;
+};
+
 /// What part of the state space is drawn.
 struct ViewDef {
     std::array<double, 2> x{-2.0, 2.0}; ///< with y, the region that must be visible
@@ -35,6 +45,9 @@ struct ViewDef {
     std::array<int, 2> axes{0, 1};     ///< state components drawn horizontally and vertically
     std::array<bool, 2> logScale{false, false};
     ViewAspect aspect = ViewAspect::Auto;
+    /// The 3-D view, drawn instead of the plane when set and the field has three or more
+    /// components (view3dActive); written only when set.
+    std::optional<View3dDef> view3d;
 };
 
 /// Which way a seed is integrated: toward t1 only, the same span the other way, or both.
@@ -129,6 +142,14 @@ std::vector<std::vector<double>> initialStates(const Scene &scene);
 /// are space). Otherwise view.aspect when set; when not, equal for two distinct linear axes of
 /// which neither is a clock (a component whose rate is the constant 1, that is t), free otherwise.
 bool equalScales(const Scene &scene);
+
+/// The camera's limits: yaw in [−360, 360] degrees, pitch in [−90, 90] degrees, distance in
+/// (1, 100] half-diagonals (the eye outside the box's sphere); why [yaw, pitch, distance] is not
+/// a camera, or nothing. Names no key: the caller says where (view.3d.camera, --camera).
+std::optional<std::string> cameraProblem(double yaw, double pitch, double distance);
+
+/// Whether the scene is drawn in 3-D: view.3d set on a field (not particles) of dimension ≥ 3.
+bool view3dActive(const Scene &scene);
 
 /// Why the scene cannot be drawn at that aspect, or nothing: equal scales need two linear axes,
 /// and a particle scene is never free. The problem names no key; the caller says where.
