@@ -29,3 +29,6 @@ target_compile_definitions(test_lesson_figures PRIVATE FIELDLAB_SCENES_DIR="${FI
 
 fieldlab_add_qtest(test_xpp_import SOURCES test_xpp_import.cpp scene_compare.h)
 target_compile_definitions(test_xpp_import PRIVATE FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")
+
+# view.3d: read, written back, refused with its path.
+fieldlab_add_qtest(test_view3d_file SOURCES test_view3d_file.cpp)

@@ -90,3 +90,7 @@ target_compile_definitions(test_ui_curve_coincidence PRIVATE FIELDLAB_SCENES_DIR
 # Labels on the plot placed apart: the placer, and the pendulum's period labels at two sizes.
 fieldlab_add_qtest(test_ui_label_placement SOURCES test_label_placement.cpp recording_device.h LIBS fieldlab_render)
 target_compile_definitions(test_ui_label_placement PRIVATE FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")
+
+# The 3-D view's camera (render/camera3d.h) and picture: closed-form projections, rotations,
+# equal scales, the centre's plane, pixels and SVG.
+fieldlab_add_qtest(test_ui_camera3d SOURCES test_camera3d.cpp LIBS fieldlab_render)
