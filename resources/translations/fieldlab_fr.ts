@@ -625,6 +625,46 @@ maintenu à sa limite par le contrôle de l’erreur&#xa0;: croissance d’au pl
         <extracomment>22-leapfrog-energy.json: description</extracomment>
         <translation>Le pendule lâché sans vitesse de θ = 1 rad, pendant 100 s (48 oscillations), au même pas h = 0,25 pour les trois méthodes, chacune tracée par ses propres pas, huit par oscillation. RK4 est le plus précis par pas, et pourtant il perd de l&apos;énergie à chaque oscillation et s&apos;enroule vers le centre&#xa0;; Störmer–Verlet (saute-mouton) et la méthode de Gauss–Legendre sont symplectiques&#xa0;: leur erreur d&apos;énergie reste bornée pour toujours.</translation>
     </message>
+    <message>
+        <source>Lorenz in 3-D: RK4 and dopri5 part ways</source>
+        <extracomment>26-lorenz-3d.json: title</extracomment>
+        <translation>Lorenz en 3D&#xa0;: RK4 et dopri5 se séparent</translation>
+    </message>
+    <message>
+        <source>The Lorenz system (σ = 10, ρ = 28, β = 8/3) in its own three dimensions: RK4 at h = 0.01 and dopri5 at a tolerance of 1e-9 start from the same seed (1, 1, 1). Both are accurate methods, and for 15 time units they draw one curve; then they part ways, each on its own wing of the butterfly.</source>
+        <extracomment>26-lorenz-3d.json: description</extracomment>
+        <translation>Le système de Lorenz (σ = 10, ρ = 28, β = 8/3) dans ses trois dimensions&#xa0;: RK4 à h = 0,01 et dopri5 à une tolérance de 1e-9 partent de la même graine (1, 1, 1). Ce sont deux méthodes précises, et pendant 15 unités de temps elles tracent une seule courbe&#xa0;; puis elles se séparent, chacune sur sa propre aile du papillon.</translation>
+    </message>
+    <message>
+        <source>Press Space to play the race. Drag on the picture to turn the box, use the wheel to come nearer, and press 1, 2 or 3 to look along an axis (0 puts the camera back). Then halve RK4&apos;s h to 0.005 and play again.</source>
+        <extracomment>26-lorenz-3d.json: what_to_do</extracomment>
+        <translation>Appuyez sur Space pour jouer la course. Faites glisser sur l’image pour tourner la boîte, utilisez la molette pour vous approcher, et appuyez sur 1, 2 ou 3 pour regarder le long d’un axe (0 remet la caméra en place). Divisez ensuite par deux le h de RK4, à 0,005, et rejouez.</translation>
+    </message>
+    <message>
+        <source>The two runs stay within 0.1 of each other up to t = 15 (they are 0.014 apart at t = 15), are 0.66 apart at t = 20 and 16 apart on average after t = 25, the size of the attractor: the gap grows about tenfold every 4 time units, the chaos of the field multiplying every small error. Halving h only moves the parting later. Past it both runs are still on the attractor, but their distance no longer measures either method: the error of a chaotic run means something only up to a finite horizon, before it has grown to the attractor&apos;s size.</source>
+        <extracomment>26-lorenz-3d.json: what_to_look_for</extracomment>
+        <translation>Les deux calculs restent à moins de 0,1 l’un de l’autre jusqu’à t = 15 (ils sont à 0,014 l’un de l’autre à t = 15), à 0,66 à t = 20 et à 16 en moyenne après t = 25, la taille de l’attracteur&#xa0;: l’écart est multiplié par dix environ toutes les 4 unités de temps, le chaos du champ multipliant chaque petite erreur. Diviser h par deux ne fait que retarder la séparation. Au-delà, les deux calculs sont toujours sur l’attracteur, mais leur distance ne mesure plus aucune des deux méthodes&#xa0;: l’erreur d’un calcul chaotique n’a de sens que jusqu’à un horizon fini, avant qu’elle n’ait atteint la taille de l’attracteur.</translation>
+    </message>
+    <message>
+        <source>Robertson in 3-D: the slow manifold</source>
+        <extracomment>27-robertson-3d.json: title</extracomment>
+        <translation>Robertson en 3D&#xa0;: la variété lente</translation>
+    </message>
+    <message>
+        <source>Robertson&apos;s kinetics of lessons 11 and 24 drawn in its three dimensions: y1, u = 10⁴ y2 (y2 scaled so that the three axes share one scale) and y3, solved by bdf. From the seed (1, 0, 0) the run jumps in a fast transient onto a curve, the slow manifold where the fast reaction is balanced, and then slides along it for 11 decades of time to (0, 0, 1).</source>
+        <extracomment>27-robertson-3d.json: description</extracomment>
+        <translation>La cinétique de Robertson des leçons 11 et 24 tracée dans ses trois dimensions&#xa0;: y1, u = 10⁴ y2 (y2 mis à l’échelle pour que les trois axes partagent la même échelle) et y3, résolue par bdf. Depuis la graine (1, 0, 0), le calcul saute en un transitoire rapide sur une courbe, la variété lente où la réaction rapide est équilibrée, puis glisse le long d’elle pendant 11 décades de temps jusqu’à (0, 0, 1).</translation>
+    </message>
+    <message>
+        <source>Press Space: the frames are geometric, 20 a decade from t = 1e-6. Drag to turn the box, then press 2 to look along u&apos;s axis: the curve becomes a straight line, so it lies in one plane. Open View ▸ Analysis ▸ Step size on log axes to see bdf&apos;s step grow along the manifold.</source>
+        <extracomment>27-robertson-3d.json: what_to_do</extracomment>
+        <translation>Appuyez sur Space&#xa0;: les images sont géométriques, 20 par décade à partir de t = 1e-6. Faites glisser pour tourner la boîte, puis appuyez sur 2 pour regarder le long de l’axe de u&#xa0;: la courbe devient une droite, elle est donc dans un plan. Ouvrez Affichage ▸ Analyse ▸ Taille du pas en axes logarithmiques pour voir le pas de bdf grandir le long de la variété.</translation>
+    </message>
+    <message>
+        <source>By t = 0.0045 u has climbed to 0.365 (y2 = 3.65e-5); from t = 0.01 on the run stays on the surface 0.04 y1 = 10⁴ y2 y3 + 3·10⁷ y2² (where y2&apos; = 0) to within 0.02 %, and y1 + y2 + y3 = 1 holds to 1e-13, so the curve lies in a plane. Off the manifold y2 relaxes in under 1e-3 time units while the run takes 1e11 to slide along it: that gap of 14 decades is the stiffness, and the reason an explicit method cannot follow the curve at a step its slow motion would allow.</source>
+        <extracomment>27-robertson-3d.json: what_to_look_for</extracomment>
+        <translation>À t = 0,0045, u est monté à 0,365 (y2 = 3,65e-5)&#xa0;; à partir de t = 0,01, le calcul reste sur la surface 0,04 y1 = 10⁴ y2 y3 + 3·10⁷ y2² (où y2&apos; = 0) à 0,02 % près, et y1 + y2 + y3 = 1 tient à 1e-13 près&#xa0;: la courbe est dans un plan. Hors de la variété, y2 se relaxe en moins de 1e-3 unité de temps, alors que le calcul met 1e11 à glisser le long d’elle&#xa0;: cet écart de 14 décades est la raideur, et la raison pour laquelle une méthode explicite ne peut pas suivre la courbe au pas que permettrait son mouvement lent.</translation>
+    </message>
 </context>
 <context>
     <name>Invariant</name>
@@ -1974,6 +2014,38 @@ en (%2)</translation>
     <message>
         <source>Action</source>
         <translation>Action</translation>
+    </message>
+    <message>
+        <source>Drag (3-D view)</source>
+        <translation>Glisser (vue 3D)</translation>
+    </message>
+    <message>
+        <source>Rotate the camera about the box</source>
+        <translation>Tourner la caméra autour de la boîte</translation>
+    </message>
+    <message>
+        <source>Wheel (3-D view)</source>
+        <translation>Molette (vue 3D)</translation>
+    </message>
+    <message>
+        <source>Move the camera nearer or further</source>
+        <translation>Approcher ou éloigner la caméra</translation>
+    </message>
+    <message>
+        <source>0 (3-D view)</source>
+        <translation>0 (vue 3D)</translation>
+    </message>
+    <message>
+        <source>Reset the camera</source>
+        <translation>Remettre la caméra en place</translation>
+    </message>
+    <message>
+        <source>1, 2, 3 (3-D view)</source>
+        <translation>1, 2, 3 (vue 3D)</translation>
+    </message>
+    <message>
+        <source>Look at the i–j, i–k or j–k plane</source>
+        <translation>Regarder le plan i–j, i–k ou j–k</translation>
     </message>
 </context>
 <context>

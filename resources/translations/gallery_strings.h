@@ -231,6 +231,22 @@ inline const char *const kGalleryStrings[] = {
     QT_TRANSLATE_NOOP("Gallery", "Earth"),
     //: 25-arenstorf-dop853.json: marks[1].label
     QT_TRANSLATE_NOOP("Gallery", "Moon"),
+    //: 26-lorenz-3d.json: title
+    QT_TRANSLATE_NOOP("Gallery", "Lorenz in 3-D: RK4 and dopri5 part ways"),
+    //: 26-lorenz-3d.json: description
+    QT_TRANSLATE_NOOP("Gallery", "The Lorenz system (σ = 10, ρ = 28, β = 8/3) in its own three dimensions: RK4 at h = 0.01 and dopri5 at a tolerance of 1e-9 start from the same seed (1, 1, 1). Both are accurate methods, and for 15 time units they draw one curve; then they part ways, each on its own wing of the butterfly."),
+    //: 26-lorenz-3d.json: what_to_do
+    QT_TRANSLATE_NOOP("Gallery", "Press Space to play the race. Drag on the picture to turn the box, use the wheel to come nearer, and press 1, 2 or 3 to look along an axis (0 puts the camera back). Then halve RK4's h to 0.005 and play again."),
+    //: 26-lorenz-3d.json: what_to_look_for
+    QT_TRANSLATE_NOOP("Gallery", "The two runs stay within 0.1 of each other up to t = 15 (they are 0.014 apart at t = 15), are 0.66 apart at t = 20 and 16 apart on average after t = 25, the size of the attractor: the gap grows about tenfold every 4 time units, the chaos of the field multiplying every small error. Halving h only moves the parting later. Past it both runs are still on the attractor, but their distance no longer measures either method: the error of a chaotic run means something only up to a finite horizon, before it has grown to the attractor's size."),
+    //: 27-robertson-3d.json: title
+    QT_TRANSLATE_NOOP("Gallery", "Robertson in 3-D: the slow manifold"),
+    //: 27-robertson-3d.json: description
+    QT_TRANSLATE_NOOP("Gallery", "Robertson's kinetics of lessons 11 and 24 drawn in its three dimensions: y1, u = 10⁴ y2 (y2 scaled so that the three axes share one scale) and y3, solved by bdf. From the seed (1, 0, 0) the run jumps in a fast transient onto a curve, the slow manifold where the fast reaction is balanced, and then slides along it for 11 decades of time to (0, 0, 1)."),
+    //: 27-robertson-3d.json: what_to_do
+    QT_TRANSLATE_NOOP("Gallery", "Press Space: the frames are geometric, 20 a decade from t = 1e-6. Drag to turn the box, then press 2 to look along u's axis: the curve becomes a straight line, so it lies in one plane. Open View ▸ Analysis ▸ Step size on log axes to see bdf's step grow along the manifold."),
+    //: 27-robertson-3d.json: what_to_look_for
+    QT_TRANSLATE_NOOP("Gallery", "By t = 0.0045 u has climbed to 0.365 (y2 = 3.65e-5); from t = 0.01 on the run stays on the surface 0.04 y1 = 10⁴ y2 y3 + 3·10⁷ y2² (where y2' = 0) to within 0.02 %, and y1 + y2 + y3 = 1 holds to 1e-13, so the curve lies in a plane. Off the manifold y2 relaxes in under 1e-3 time units while the run takes 1e11 to slide along it: that gap of 14 decades is the stiffness, and the reason an explicit method cannot follow the curve at a step its slow motion would allow."),
 };
 
 } // namespace fieldlab

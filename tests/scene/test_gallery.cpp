@@ -318,6 +318,119 @@ private slots:
                  "bdf's order changes and LU decompositions are in the texts");
     }
 
+    /// Lesson 26, Lorenz in 3-D: RK4 at h = 0.01 and dopri5 at 1e-9 from one seed, measured at the
+    /// window's frames (displayOutput). Their distance stays below 0.1 up to t = 15, about the
+    /// attractor's size after t = 25 (a mean of 5 to 20 over [25, 30]), grows tenfold in about 4 time
+    /// units on [10, 20] (between 3 and 5.3), and the texts give the figures at t = 15 and 20 as the
+    /// runs make them; halving RK4's h parts the runs later, but still before t1.
+    void lorenzLessonPartsWaysAfterT20()
+    {
+        Scene scene = loadSceneFile(QDir(scenesDir()).filePath(QStringLiteral("26-lorenz-3d.json")).toStdString());
+        QVERIFY(view3dActive(scene));
+        // The distance between the two runs at each frame of the scene (both runs hold every frame).
+        const auto distances = [&scene] {
+            std::vector<std::pair<double, double>> d;
+            const std::vector<SceneRun> runs =
+                solveScene(scene, [&scene](const IntegratorDef &i) { return displayOutput(scene, i); });
+            if (runs.size() != 2)
+                return d;
+            const Trajectory &a = runs[0].trajectory, &b = runs[1].trajectory;
+            std::size_t j = 0;
+            for (std::size_t i = 0; i < a.size(); ++i) {
+                while (j < b.size() && b.times[j] < a.times[i])
+                    ++j;
+                if (j < b.size() && b.times[j] == a.times[i]) {
+                    const Vector u = a.state(i), v = b.state(j);
+                    d.emplace_back(a.times[i], (u - v).norm());
+                }
+            }
+            return d;
+        };
+        const auto at = [](const std::vector<std::pair<double, double>> &d, double t) {
+            for (const auto &[time, value] : d)
+                if (std::abs(time - t) < 1e-9)
+                    return value;
+            return std::nan("");
+        };
+        const auto d = distances();
+        QVERIFY(d.size() > 1000);
+        double before15 = 0, late = 0;
+        int lateCount = 0;
+        double firstApart = NAN; // the first frame 1 unit apart
+        for (const auto &[t, value] : d) {
+            if (t <= 15)
+                before15 = std::max(before15, value);
+            if (t >= 25) {
+                late += value;
+                ++lateCount;
+            }
+            if (std::isnan(firstApart) && value > 1)
+                firstApart = t;
+        }
+        late /= lateCount;
+        const double d15 = at(d, 15), d20 = at(d, 20);
+        const double tenfold = std::log(10.0) * 10 / std::log(d20 / at(d, 10));
+        qInfo("Lorenz: max distance to t = 15 %.3g, d(15) %.3g, d(20) %.3g, mean on [25, 30] %.3g, 1 apart at t = %.4g, "
+              "tenfold every %.3g", before15, d15, d20, late, firstApart, tenfold);
+        QVERIFY2(before15 < 0.1 && d15 < 2e-2, qPrintable(QStringLiteral("%1, %2").arg(before15).arg(d15)));
+        QVERIFY2(late > 5 && late < 20, qPrintable(QString::number(late)));
+        QVERIFY2(firstApart > 17 && firstApart < 23, qPrintable(QString::number(firstApart)));
+        QVERIFY2(tenfold > 3 && tenfold < 5.3, qPrintable(QString::number(tenfold)));
+        const QString look = QString::fromStdString(scene.whatToLookFor);
+        for (const QString &claim : {QStringLiteral("%1 apart at t = 15").arg(d15, 0, 'g', 2),
+                                     QStringLiteral("within %1 of each other up to t = 15").arg(std::pow(10.0, std::ceil(std::log10(before15)))),
+                                     QStringLiteral("%1 apart at t = 20").arg(d20, 0, 'g', 2),
+                                     QStringLiteral("%1 apart on average after t = 25").arg(qRound(late)),
+                                     QStringLiteral("tenfold every %1 time units").arg(qRound(tenfold))})
+            QVERIFY2(look.contains(claim), qPrintable(QStringLiteral("what_to_look_for does not say \"%1\"").arg(claim)));
+        // Halving h moves the parting later, not away.
+        scene.integrators[0].solver.h /= 2;
+        double halvedApart = NAN;
+        for (const auto &[t, value] : distances())
+            if (std::isnan(halvedApart) && value > 1)
+                halvedApart = t;
+        qInfo("h = 0.005: 1 apart at t = %.4g", halvedApart);
+        QVERIFY2(halvedApart > firstApart && halvedApart < scene.time.t1, qPrintable(QString::number(halvedApart)));
+    }
+
+    /// Lesson 27, Robertson in 3-D with u = 10⁴ y2: the peak of u and its time, the run on the slow
+    /// manifold 0.04 y1 = u y3 + 0.3 u² from t = 0.01 (within 0.02 %), the mass y1 + u/10⁴ + y3 = 1
+    /// (to 1e-13), and the fast relaxation −∂u'/∂u = 10⁴ y3 + 6000 u above 1e3 on the manifold: the
+    /// texts' figures, as the window's frames give them.
+    void robertson3dLessonFollowsTheSlowManifold()
+    {
+        const Scene scene = loadSceneFile(QDir(scenesDir()).filePath(QStringLiteral("27-robertson-3d.json")).toStdString());
+        QVERIFY(view3dActive(scene));
+        const std::vector<SceneRun> runs =
+            solveScene(scene, [&scene](const IntegratorDef &i) { return displayOutput(scene, i); });
+        QCOMPARE(runs.size(), std::size_t(1));
+        QVERIFY2(runs[0].result.status == RunStatus::Ok, runs[0].result.message.c_str());
+        const Trajectory &t = runs[0].trajectory;
+        double peak = 0, peakAt = 0, offManifold = 0, mass = 0, slowest = INFINITY;
+        for (std::size_t i = 0; i < t.size(); ++i) {
+            const Vector x = t.state(i);
+            const double y1 = x[0], u = x[1], y3 = x[2];
+            if (u > peak) {
+                peak = u;
+                peakAt = t.times[i];
+            }
+            mass = std::max(mass, std::abs(y1 + 1e-4 * u + y3 - 1));
+            if (t.times[i] >= 0.01) {
+                offManifold = std::max(offManifold, std::abs(0.04 * y1 - u * y3 - 0.3 * u * u) / (0.04 * y1));
+                slowest = std::min(slowest, 1e4 * y3 + 6000 * u);
+            }
+        }
+        qInfo("Robertson 3-D: u peaks at %.4g at t = %.3g; off the manifold %.3g; mass %.3g; fastest rate at least %.3g",
+              peak, peakAt, offManifold, mass, slowest);
+        const QString look = QString::fromStdString(scene.whatToLookFor);
+        QVERIFY(look.contains(QStringLiteral("By t = %1 u has climbed to %2").arg(peakAt, 0, 'g', 2).arg(peak, 0, 'g', 3)));
+        QVERIFY(look.contains(QStringLiteral("y2 = %1e-5").arg(peak * 10, 0, 'g', 3)));
+        QVERIFY2(offManifold < 2e-4, qPrintable(QString::number(offManifold)));
+        QVERIFY2(mass < 1e-13, qPrintable(QString::number(mass)));
+        QVERIFY2(slowest > 1e3, qPrintable(QString::number(slowest))); // "relaxes in under 1e-3 time units"
+        QCOMPARE(scene.time.t1, 1e11);
+    }
+
     void cleanupTestCase()
     {
         qInfo("solveScene on %d gallery scenes: %.2f s in all", m_solved, m_solveSeconds);
