@@ -9,7 +9,8 @@
 //      (where every delivery also updates the panels and the canvas repaints as runs arrive).
 //   3. SceneRenderer::paint of 1,000 trajectories (200 seeds × 5 integrators, every step, 315
 //      points each) into a 1920×1080 QImage, arrows off and on; with how it scales in the number
-//      of runs and what plain QPainter strokes of the same polylines cost.
+//      of runs and what plain QPainter strokes of the same polylines cost; and the 3-D view
+//      (view.3d) of 1,000 Lorenz trajectories repainted while the camera turns 1° a frame.
 //
 // Runs under the offscreen platform (set in main() before QApplication): it needs no display.
 // This is a measuring tool, not a test: nothing here asserts a timing. The exit status is non-zero
@@ -80,6 +81,7 @@ constexpr const char *kComparisonScene = ":/scenes/07-van-der-pol.json";
 constexpr int kCanvasWidth = 1920, kCanvasHeight = 1080; ///< the canvas of every window case (the issue's)
 constexpr double kMoveTargetMs = 8.0;       ///< the issue: seed drag → the repaint that shows it, 10 seeds × 6 integrators
 constexpr double kFullRedrawMs = 50.0;      ///< the issue: a full redraw after a change, 1,000 trajectories
+constexpr double kRotateFrameMs = 1000.0 / 30.0; ///< issue 20: the 3-D view of 1,000 trajectories rotating at 30 frames a second
 
 double msSince(Clock::time_point start)
 {
@@ -1106,6 +1108,59 @@ PaintResult measurePaint(const Settings &settings, int &failures)
     return r;
 }
 
+/// The 3-D view of 1,000 trajectories (Lorenz, 200 seeds × the 5 integrators of paintScene, h = 0.01
+/// for t ∈ [0, 3.14], every step: 315 points each) repainted at 1920×1080 while the camera turns 1°
+/// of yaw a paint, as a drag does: whole curves, and an animation frame (curves to t = 1.57, heads).
+void measurePaint3d(const Settings &settings, PaintResult &r, int &failures)
+{
+    Scene scene;
+    scene.title = "Lorenz in 3-D, " + std::to_string(settings.paintSeeds) + " seeds, 5 integrators";
+    ExpressionDef lorenz;
+    lorenz.variables = {"x", "y", "z"};
+    lorenz.rhs = {"10*(y - x)", "x*(28 - z) - y", "x*y - 8/3*z"};
+    scene.field = lorenz;
+    scene.view.view3d = View3dDef{};
+    scene.time = {0, 3.14, 0.02};
+    for (int k = 0; k < settings.paintSeeds; ++k)
+        scene.seeds.push_back({-10 + 0.1 * (k % 20), -10 + 0.1 * (k / 20), 25});
+    for (const char *method : {"euler", "midpoint", "rk4", "implicit-euler", "implicit-midpoint"})
+        scene.integrators.push_back(fixedStep(method, 0.01));
+    scene.show.exact = false;
+    OutputDef every;
+    every.kind = OutputDef::Kind::EveryStep;
+    const std::vector<SceneRun> runs = solveScene(scene, every);
+    for (const SceneRun &run : runs)
+        if (run.result.status != RunStatus::Ok) {
+            std::cerr << "fieldlab-bench-ui: 3-D scene: " << scene.integrators[run.integrator].solver.method << ": "
+                      << run.result.message << '\n';
+            ++failures;
+        }
+    QImage image(kCanvasWidth, kCanvasHeight, QImage::Format_ARGB32_Premultiplied);
+    const QRectF target(0, 0, image.width(), image.height());
+    const SceneRenderer renderer;
+    for (const double time : {std::numeric_limits<double>::quiet_NaN(), scene.time.t1 / 2}) {
+        RenderInput input;
+        input.scene = &scene;
+        input.time = time;
+        for (const SceneRun &run : runs)
+            input.runs.push_back({run.integrator, run.seed, &run.trajectory, run.result.status});
+        PaintCase c;
+        c.name = fmt("the 3-D view (view.3d) of %zu Lorenz trajectories, turning 1° a paint%s", input.runs.size(),
+                     std::isnan(time) ? "" : ", an animation frame (curves up to t = span/2, heads)");
+        c.runs = int(input.runs.size());
+        for (const RenderRun &run : input.runs)
+            c.points += (long long)run.trajectory->size();
+        c.summary = true;
+        c.target = kRotateFrameMs;
+        // At least 30 turns: the median over a twelfth of a revolution or more.
+        c.time = timePaints(image, std::max(settings.paints, 30), settings.paintBudgetMs, [&](QPainter &p) {
+            scene.view.view3d = rotated(*scene.view.view3d, 1.0, 0.0);
+            renderer.paint(p, target, input);
+        });
+        r.cases.push_back(c);
+    }
+}
+
 /// The same trajectories in a shown window: its engine computes the paint scene, the canvas is
 /// 1920×1080, and canvas->repaint() is timed (its paintEvent) with nothing changed, after the
 /// animation time moved, after a layer was toggled (the exact curves, on and off) and after the view
@@ -1346,7 +1401,11 @@ void printTable(const Settings &settings, const std::vector<MoveResult> &moves, 
     for (const PaintCase &c : paint.cases)
         if (c.summary)
             std::cout << "| 3 | paint at 1920×1080: " << c.name << " | " << ms(c.time.median) << " ms | ≤ " << ms(c.target)
-                      << " ms" << (c.target == kFrameMs ? ": one frame" : ": a full redraw (the issue)") << " | "
+                      << " ms"
+                      << (c.target == kFrameMs         ? ": one frame"
+                          : c.target == kRotateFrameMs ? ": 30 frames a second while rotating (issue 20)"
+                                                       : ": a full redraw (the issue)")
+                      << " | "
                       << verdict(c.time.median, c.target) << " |\n";
     for (const ReferenceCalls &row : references)
         std::cout << "| 4 | reference solves off the UI thread (" << row.scene
@@ -1498,6 +1557,7 @@ int main(int argc, char **argv)
             std::cerr << "\r3/3 paints …      " << std::flush;
         PaintResult paint = measurePaint(settings, failures);
         measureCanvasPaints(settings, paint, failures);
+        measurePaint3d(settings, paint, failures);
         const std::vector<ReferenceCalls> references = measureReferenceCalls(std::max(3, settings.moves / 5), failures);
         if (progress)
             std::cerr << "\r                  \r" << std::flush;

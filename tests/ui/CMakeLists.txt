@@ -94,3 +94,5 @@ target_compile_definitions(test_ui_label_placement PRIVATE FIELDLAB_SCENES_DIR="
 # The 3-D view's camera (render/camera3d.h) and picture: closed-form projections, rotations,
 # equal scales, the centre's plane, pixels and SVG.
 fieldlab_add_qtest(test_ui_camera3d SOURCES test_camera3d.cpp LIBS fieldlab_render)
+# The canvas on a 3-D view: drag, wheel, keys and a seed click on the centre's plane.
+fieldlab_add_qtest(test_ui_canvas3d SOURCES test_canvas3d.cpp ui_support.h LIBS fieldlab_widgets)

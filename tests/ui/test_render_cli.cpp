@@ -164,6 +164,37 @@ private slots:
         QTest::newRow("no scene at all") << QStringList{"render", "-o", out} << "scene" << out;
         QTest::newRow("presentation and scale")
             << QStringList{"render", spiral, "-o", out, "--presentation", "--scale", "2"} << "--presentation" << out;
+        // --camera: only on a 3-D view, two or three numbers within the camera's limits.
+        const QString lorenz = scene("26-lorenz-3d.json");
+        QTest::newRow("camera on a plane scene")
+            << QStringList{"render", spiral, "-o", out, "--camera", "30,20"} << "--camera: the scene has no 3-D view" << out;
+        QTest::newRow("camera of one number") << QStringList{"render", lorenz, "-o", out, "--camera", "30"}
+                                              << "--camera: expected YAW,PITCH or YAW,PITCH,DIST" << out;
+        QTest::newRow("camera of four numbers") << QStringList{"render", lorenz, "-o", out, "--camera", "1,2,3,4"}
+                                                << "--camera: expected YAW,PITCH" << out;
+        QTest::newRow("camera pitch past 90") << QStringList{"render", lorenz, "-o", out, "--camera", "0,95"}
+                                              << "--camera: pitch 95 is outside [-90, 90] degrees" << out;
+        QTest::newRow("camera distance inside the box") << QStringList{"render", lorenz, "-o", out, "--camera", "0,10,0.5"}
+                                                        << "--camera: distance 0.5 is outside (1, 100]" << out;
+        QTest::newRow("camera not a number") << QStringList{"render", lorenz, "-o", out, "--camera", "left,10"}
+                                             << "--camera: item 1, 'left', is not a finite number" << out;
+    }
+
+    /// --camera turns the 3-D view: the same scene from two cameras gives two pictures, and the
+    /// scene's own camera given on the command line gives the scene's picture.
+    void cameraTurnsThe3dView()
+    {
+        const QString lorenz = scene("26-lorenz-3d.json");
+        QImage pictures[3];
+        const QStringList cameras[3] = {{}, {"--camera", "45,15,2.6"}, {"--camera", "-60,40"}};
+        for (int k = 0; k < 3; ++k) {
+            const QString out = m_dir.filePath(QStringLiteral("camera%1.png").arg(k));
+            const Outcome o = runCli(QStringList{"render", lorenz, "-o", out, "--size", "480x300"} + cameras[k]);
+            QVERIFY2(o.exitCode == 0, qPrintable(describe(o)));
+            QVERIFY(pictures[k].load(out));
+        }
+        QVERIFY(pictures[0] == pictures[1]);
+        QVERIFY(pictures[0] != pictures[2]);
     }
 
     void badInvocationsExit2()

@@ -1,0 +1,139 @@
+// The canvas on a 3-D view (lesson 26, Lorenz): a drag turns the camera 0.4° a pixel, the wheel
+// moves it 15 % a notch, 0 resets it and 1, 2, 3 look at the axis planes, and a click drops a seed
+// on the plane through the box's centre perpendicular to the view direction, under the click.
+// Through QTest mouse and key events on the real MainWindow.
+
+#include "ui_support.h"
+#include "window_fixture.h"
+
+#include <QTest>
+#include <QWheelEvent>
+
+#include <cmath>
+#include <memory>
+
+namespace fieldlab {
+
+using namespace testing;
+
+class TestCanvas3d : public QObject {
+    Q_OBJECT
+
+    std::unique_ptr<MainWindow> m_window;
+
+    CanvasWidget *canvas() const { return m_window->canvas(); }
+    const Scene &scene() const { return m_window->scene(); }
+    const View3dDef &camera() const { return *scene().view.view3d; }
+    QPoint middle() const { return canvasPlot(*canvas()).center().toPoint(); }
+
+private slots:
+    void init()
+    {
+        QVERIFY(showWindow(m_window, {QSize(1200, 800), QString()}));
+        QString error;
+        QVERIFY2(m_window->openScene(QStringLiteral(":/scenes/26-lorenz-3d.json"), &error), qPrintable(error));
+        QVERIFY(canvas()->is3d());
+        QTRY_VERIFY_WITH_TIMEOUT(allComplete(*m_window->engine(), scene()), kComputeTimeoutMs);
+    }
+
+    void cleanup() { m_window.reset(); }
+
+    void aDragTurnsTheCamera_data()
+    {
+        QTest::addColumn<QPoint>("move");
+        QTest::addColumn<double>("yaw");   ///< expected, from the lesson's 45°
+        QTest::addColumn<double>("pitch"); ///< expected, from the lesson's 15°
+        QTest::newRow("50 px right: yaw −20°") << QPoint(50, 0) << 25.0 << 15.0;
+        QTest::newRow("100 px left: yaw +40°") << QPoint(-100, 0) << 85.0 << 15.0;
+        QTest::newRow("50 px down: pitch +20°") << QPoint(0, 50) << 45.0 << 35.0;
+        QTest::newRow("300 px down: pitch stops at 90°") << QPoint(0, 300) << 45.0 << 90.0;
+        QTest::newRow("diagonal") << QPoint(-25, -25) << 55.0 << 5.0;
+    }
+    void aDragTurnsTheCamera()
+    {
+        QFETCH(QPoint, move);
+        QFETCH(double, yaw);
+        QFETCH(double, pitch);
+        const std::size_t seeds = scene().seeds.size();
+        const QPoint from = middle();
+        QTest::mousePress(canvas(), Qt::LeftButton, Qt::NoModifier, from);
+        for (int k = 1; k <= 5; ++k)
+            QTest::mouseMove(canvas(), from + move * k / 5);
+        QTest::mouseRelease(canvas(), Qt::LeftButton, Qt::NoModifier, from + move);
+        QVERIFY2(std::abs(camera().yaw - yaw) < 1e-9 && std::abs(camera().pitch - pitch) < 1e-9,
+                 qPrintable(QStringLiteral("yaw %1, pitch %2").arg(camera().yaw).arg(camera().pitch)));
+        QCOMPARE(scene().seeds.size(), seeds); // a drag places no seed
+    }
+
+    void theWheelMovesTheCamera_data()
+    {
+        QTest::addColumn<int>("notches");
+        QTest::addColumn<double>("distance");
+        QTest::newRow("one notch nearer") << 1 << 2.6 * 0.85;
+        QTest::newRow("two notches further") << -2 << 2.6 / (0.85 * 0.85);
+        QTest::newRow("nearer than the box allows") << 20 << 1.05;
+    }
+    void theWheelMovesTheCamera()
+    {
+        QFETCH(int, notches);
+        QFETCH(double, distance);
+        const QPointF at = QPointF(middle());
+        QWheelEvent wheel(at, canvas()->mapToGlobal(at), QPoint(), QPoint(0, 120 * notches), Qt::NoButton, Qt::NoModifier,
+                          Qt::NoScrollPhase, false);
+        QApplication::sendEvent(canvas(), &wheel);
+        QVERIFY2(std::abs(camera().distance - distance) < 1e-9, qPrintable(QString::number(camera().distance)));
+    }
+
+    void keysSnapAndReset_data()
+    {
+        QTest::addColumn<int>("key");
+        QTest::addColumn<double>("yaw");
+        QTest::addColumn<double>("pitch");
+        QTest::addColumn<double>("distance");
+        QTest::newRow("1: down the third axis") << int(Qt::Key_1) << 0.0 << 90.0 << 2.6;
+        QTest::newRow("2: along the second") << int(Qt::Key_2) << 0.0 << 0.0 << 2.6;
+        QTest::newRow("3: along the first") << int(Qt::Key_3) << 90.0 << 0.0 << 2.6;
+        QTest::newRow("0: the default camera") << int(Qt::Key_0) << -35.0 << 20.0 << 3.0;
+    }
+    void keysSnapAndReset()
+    {
+        QFETCH(int, key);
+        QFETCH(double, yaw);
+        QFETCH(double, pitch);
+        QFETCH(double, distance);
+        canvas()->setFocus();
+        QTest::keyClick(canvas(), Qt::Key(key));
+        QCOMPARE(camera().yaw, yaw);
+        QCOMPARE(camera().pitch, pitch);
+        QCOMPARE(camera().distance, distance);
+    }
+
+    void aClickDropsASeedOnTheCentresPlane_data()
+    {
+        QTest::addColumn<QPointF>("offset"); ///< from the plot's centre, in fractions of its width and height
+        QTest::newRow("right and up") << QPointF(0.25, -0.2);
+        QTest::newRow("left and down") << QPointF(-0.35, 0.3);
+    }
+    void aClickDropsASeedOnTheCentresPlane()
+    {
+        QFETCH(QPointF, offset);
+        const QRectF plot = canvasPlot(*canvas());
+        const QPoint pixel = (plot.center() + QPointF(offset.x() * plot.width(), offset.y() * plot.height())).toPoint();
+        const Camera3d before = canvas()->camera3d();
+        const std::size_t seeds = scene().seeds.size();
+        QTest::mouseClick(canvas(), Qt::LeftButton, Qt::NoModifier, pixel);
+        QCOMPARE(scene().seeds.size(), seeds + 1);
+        const std::vector<double> &seed = scene().seeds.back();
+        const Point3 p{seed[0], seed[1], seed[2]}, c = before.centre(), e = before.toEye();
+        const double offPlane = (p[0] - c[0]) * e[0] + (p[1] - c[1]) * e[1] + (p[2] - c[2]) * e[2];
+        QVERIFY2(std::abs(offPlane) < 1e-9 * before.radius(), qPrintable(QString::number(offPlane)));
+        const QPointF drawn = before.project(p);
+        QVERIFY2(std::hypot(drawn.x() - pixel.x(), drawn.y() - pixel.y()) < 1e-6,
+                 qPrintable(QStringLiteral("drawn at (%1, %2)").arg(drawn.x()).arg(drawn.y())));
+    }
+};
+
+} // namespace fieldlab
+
+QTEST_MAIN(fieldlab::TestCanvas3d)
+#include "test_canvas3d.moc"
