@@ -1137,15 +1137,21 @@ void measurePaint3d(const Settings &settings, PaintResult &r, int &failures)
         }
     QImage image(kCanvasWidth, kCanvasHeight, QImage::Format_ARGB32_Premultiplied);
     const QRectF target(0, 0, image.width(), image.height());
-    const SceneRenderer renderer;
-    for (const double time : {std::numeric_limits<double>::quiet_NaN(), scene.time.t1 / 2}) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    // Antialiased (the picture after the drag, and the exports), then the canvas's draft while
+    // it turns (aliased curves), whole and at an animation frame.
+    for (const auto &[time, draft] : {std::pair{nan, false}, std::pair{nan, true}, std::pair{scene.time.t1 / 2, true}}) {
+        RenderStyle style;
+        style.draft = draft;
+        const SceneRenderer renderer(style);
         RenderInput input;
         input.scene = &scene;
         input.time = time;
         for (const SceneRun &run : runs)
             input.runs.push_back({run.integrator, run.seed, &run.trajectory, run.result.status});
         PaintCase c;
-        c.name = fmt("the 3-D view (view.3d) of %zu Lorenz trajectories, turning 1° a paint%s", input.runs.size(),
+        c.name = fmt("the 3-D view (view.3d) of %zu Lorenz trajectories, turning 1° a paint%s%s", input.runs.size(),
+                     draft ? ", draft (the canvas during a drag: curves aliased)" : ", antialiased (after the drag, exports)",
                      std::isnan(time) ? "" : ", an animation frame (curves up to t = span/2, heads)");
         c.runs = int(input.runs.size());
         for (const RenderRun &run : input.runs)

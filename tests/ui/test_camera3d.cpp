@@ -238,21 +238,30 @@ private slots:
         QCOMPARE(rotated(turned, 0, -200).pitch, -90.0);
     }
 
+    void theRenderHasTheMethodsColourOnTheProjectedTrajectory_data()
+    {
+        QTest::addColumn<bool>("draft");
+        QTest::newRow("antialiased") << false;
+        QTest::newRow("draft (aliased curves, while the camera turns)") << true;
+    }
     void theRenderHasTheMethodsColourOnTheProjectedTrajectory()
     {
+        QFETCH(bool, draft);
         const Scene scene = helixScene();
         QVERIFY(view3dActive(scene));
         const SceneSolution solution = solveForDisplay(scene);
         QCOMPARE(solution.runs.size(), std::size_t(1));
         const RenderInput input = renderInput(solution, scene, std::nan(""));
         QImage image(1000, 700, QImage::Format_ARGB32_Premultiplied);
-        const SceneRenderer renderer;
+        RenderStyle style;
+        style.draft = draft;
+        const SceneRenderer renderer(style);
         {
             QPainter painter(&image);
             renderer.paint(painter, QRectF(image.rect()), input);
         }
         const Camera3d camera = renderer.camera3d(input, QRectF(image.rect()));
-        // Magenta (over white, at the depth cue's alpha): green well below red and blue.
+        // Magenta (mixed with white by the fog, at most 0.65 of it): green well below red and blue.
         auto magentaNear = [&](const QPointF &at) {
             for (int dy = -2; dy <= 2; ++dy)
                 for (int dx = -2; dx <= 2; ++dx) {

@@ -66,7 +66,7 @@ void LayerCache::paint(QPainter &painter, const QSize &pixels, double ratio, con
     std::vector<double> numbers = {double(pixels.width()), double(pixels.height()), ratio, target.x(), target.y(),
                                    target.width(), target.height()};
     const RenderStyle &style = renderer.style();
-    for (const double v : {style.scale, style.lineWidth, style.fontPixels, style.headRadius, double(style.legend), double(style.title)})
+    for (const double v : {style.scale, style.lineWidth, style.fontPixels, style.headRadius, double(style.legend), double(style.title), double(style.draft)})
         numbers.push_back(v);
     std::vector<std::uint64_t> ids = {revision, std::uint64_t(reinterpret_cast<std::uintptr_t>(input.field)),
                                       std::uint64_t(reinterpret_cast<std::uintptr_t>(input.scene))};

@@ -54,6 +54,8 @@ struct RenderStyle {
     double headRadius = 5.5;
     bool legend = true;
     bool title = true;
+    /// The 3-D view's curves aliased: what the canvas draws while a drag turns the camera.
+    bool draft = false;
 };
 
 /// The renderer's view of a solved scene at time t (NaN: whole trajectories); solution must

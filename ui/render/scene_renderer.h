@@ -94,8 +94,8 @@ private:
     /// The scene's title above the plot.
     void paintTitle(QPainter &p, const QRectF &plot, const Scene &scene) const;
     /// The 3-D view (scene_renderer_3d.cpp): the box with its ticks and axis names, every run in its
-    /// method's colour with depth cues (nearer: wider and more opaque), seeds and heads, the title
-    /// and the legend. Drawn whole in the overlay's top (the box follows every run).
+    /// method's colour with depth cues (fog; nearer also wider up to kDenseRuns runs), seeds and heads,
+    /// the title and the legend. Drawn whole in the overlay's top (the box follows every run).
     void paint3d(QPainter &p, const QRectF &target, const RenderInput &input, const QStringList &names,
                  QRectF *legendBox) const;
     void paintBox3d(QPainter &p, const Camera3d &camera, const View3dDef &view, const QStringList &names) const;

@@ -47,14 +47,19 @@ QPointF clamped(QPointF p)
     return {std::clamp(p.x(), -kLimit3d, kLimit3d), std::clamp(p.y(), -kLimit3d, kLimit3d)};
 }
 
-/// The pen of a piece at depth cue u (0 back, 1 front): nearer is wider and more opaque.
-QPen depthPen(QPen pen, double u)
+/// The pen of a piece at depth cue u (0 back, 1 front): fog, the colour mixed with the white
+/// background by 0.65 (1 − u), so that nearer is darker; and, when `widen`, nearer is wider
+/// (0.6 to 1.4 times). The colour stays opaque and a dense picture's 1 px stays 1 px: QPainter's
+/// antialiased 1 px lines are its fast path (1,000 runs: 72 ms, against 1.9 s at 1.5 px).
+QPen depthPen(QPen pen, double u, bool widen)
 {
     u = std::clamp(u, 0.0, 1.0);
-    QColor c = pen.color();
-    c.setAlphaF(float(c.alphaF() * (0.3 + 0.7 * u)));
-    pen.setColor(c);
-    pen.setWidthF(pen.widthF() * (0.6 + 0.8 * u));
+    const QColor c = pen.color();
+    const float fog = float(0.65 * (1 - u));
+    pen.setColor(QColor::fromRgbF(c.redF() + fog * (1 - c.redF()), c.greenF() + fog * (1 - c.greenF()),
+                                  c.blueF() + fog * (1 - c.blueF()), c.alphaF()));
+    if (widen)
+        pen.setWidthF(pen.widthF() * (0.6 + 0.8 * u));
     return pen;
 }
 
@@ -125,7 +130,7 @@ void SceneRenderer::paintBox3d(QPainter &p, const Camera3d &camera, const View3d
             if ((a & bit) == 0) {
                 const Point3 pa = corner(a), pb = corner(a | bit);
                 const double u = (camera.depth(pa) + camera.depth(pb)) / 2;
-                p.setPen(depthPen(QPen(QColor(60, 60, 60), 1.2 * s), u));
+                p.setPen(depthPen(QPen(QColor(60, 60, 60), 1.2 * s), u, false));
                 p.drawLine(camera.project(pa), camera.project(pb));
             }
     QFont font = p.font();
@@ -203,7 +208,12 @@ void SceneRenderer::paint3d(QPainter &p, const QRectF &target, const RenderInput
     p.save();
     p.setClipRect(plot);
     paintBox3d(p, camera, view, names);
+    // A draft (the canvas while the camera turns) strokes the curves aliased: 1,000 of them in a
+    // frame of a drag; the picture is drawn antialiased again when the drag ends.
+    p.setRenderHint(QPainter::Antialiasing, !m_style.draft);
     const bool limited = std::isfinite(input.time);
+    // Past kDenseRuns curves are 1 px (curveWidth) and keep it: the depth cue is fog alone.
+    const bool widen = input.runs.size() <= kDenseRuns;
     // A curve up to the animation time (NaN: all of it), in pieces whose pen takes the depth cue of
     // the piece's middle; a point far off the box ends the piece (a run that has left).
     auto paintCurve3d = [&](const Trajectory &trajectory, const QPen &pen) {
@@ -213,7 +223,7 @@ void SceneRenderer::paint3d(QPainter &p, const QRectF &target, const RenderInput
         double depthSum = 0;
         auto flush = [&] {
             if (line.size() > 1) {
-                p.setPen(depthPen(pen, depthSum / double(line.size())));
+                p.setPen(depthPen(pen, depthSum / double(line.size()), widen));
                 p.drawPolyline(line);
             }
             line.clear();
@@ -254,7 +264,7 @@ void SceneRenderer::paint3d(QPainter &p, const QRectF &target, const RenderInput
     for (const RenderRun &run : input.runs) {
         if (run.trajectory == nullptr || run.trajectory->size() == 0)
             continue;
-        QPen pen = integratorPen(scene.integrators, run.integrator, run.status == RunStatus::Ok ? width : 0.5 * width);
+        QPen pen = integratorPen(scene.integrators, run.integrator, run.status == RunStatus::Ok || !widen ? width : 0.5 * width);
         pen.setCapStyle(Qt::RoundCap);
         pen.setJoinStyle(Qt::RoundJoin);
         paintCurve3d(*run.trajectory, pen);
@@ -266,6 +276,7 @@ void SceneRenderer::paint3d(QPainter &p, const QRectF &target, const RenderInput
                 pen.setDashPattern({5, 4});
                 paintCurve3d(*exact, pen);
             }
+    p.setRenderHint(QPainter::Antialiasing, !m_style.draft || !limited);
     const std::size_t needed = std::size_t(std::max({view.axes[0], view.axes[1], view.axes[2]})) + 1;
     for (std::size_t j = 0; j < scene.seeds.size(); ++j) {
         if (scene.seeds[j].size() < needed)
@@ -287,7 +298,11 @@ void SceneRenderer::paint3d(QPainter &p, const QRectF &target, const RenderInput
             const QPointF q = camera.project(w);
             if (!finite3(w) || !nearBox(camera, w) || !std::isfinite(q.x()))
                 continue;
-            p.setPen(QPen(Qt::white, 1.5 * s));
+            // A draft's heads without their white ring: a 1.5 px stroke is QPainter's slow path.
+            if (m_style.draft)
+                p.setPen(Qt::NoPen);
+            else
+                p.setPen(QPen(Qt::white, 1.5 * s));
             p.setBrush(integratorColor(scene.integrators, run.integrator));
             const double r = m_style.headRadius * s * (0.75 + 0.5 * std::clamp(camera.depth(w), 0.0, 1.0));
             p.drawEllipse(q, r, r);

@@ -128,6 +128,16 @@ RenderInput CanvasWidget::renderInput() const
 
 Camera3d CanvasWidget::camera3d() const { return m_renderer.camera3d(renderInput(), QRectF(rect())); }
 
+void CanvasWidget::setDraft(bool draft)
+{
+    if (m_renderer.style().draft == draft)
+        return;
+    RenderStyle style = m_renderer.style();
+    style.draft = draft;
+    m_renderer.setStyle(style);
+    update();
+}
+
 void CanvasWidget::requestView3d(const View3dDef &view3d)
 {
     ViewDef view = m_scene->view;
@@ -289,6 +299,7 @@ void CanvasWidget::mouseMoveEvent(QMouseEvent *event)
         // 0.4° a pixel: across a 900 px canvas, a full turn.
         const QPointF d = pos - m_rotateLast;
         m_rotateLast = pos;
+        setDraft(true);
         requestView3d(rotated(*m_scene->view.view3d, -0.4 * d.x(), 0.4 * d.y()));
         return;
     }
@@ -332,6 +343,7 @@ void CanvasWidget::mouseReleaseEvent(QMouseEvent *event)
 {
     if (m_rotating) {
         m_rotating = false;
+        setDraft(false); // the turned picture antialiased again
         // A click that did not turn the view places a seed where it points, on the centre's plane.
         const QPointF moved = event->position() - m_rotateStart;
         if (is3d() && m_mode == Mode::PlaceSeeds && std::hypot(moved.x(), moved.y()) < 3)

@@ -91,6 +91,8 @@ protected:
 private:
     ViewTransform transform() const;
     RenderInput renderInput() const;
+    /// The 3-D view's curves aliased while a drag turns the camera (RenderStyle::draft).
+    void setDraft(bool draft);
     /// The scene's view with view.3d replaced (a rotation, a zoom, a snap): viewChangeRequested.
     void requestView3d(const View3dDef &view);
     void updateHover(const QPointF &pixel);
