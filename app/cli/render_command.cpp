@@ -78,6 +78,7 @@ int runRender(const std::vector<std::string> &argList, std::ostream &out, std::o
         {"animate", "OUT", "the animation from t0 to t1 instead: OUT.gif, OUT.webm or OUT.mp4"},
         {"fps", "N", "frames per second of the animation (default 25)"},
         {"duration", "S", "the animation lasts S seconds: its frames resampled over t0 to t1 (default: every frame of the scene)"},
+        {"camera", "YAW,PITCH[,DIST]", "the 3-D view's camera in degrees (and box half-diagonals), over the scene's view.3d"},
         {"help", "", "this help"},
     };
     // -o is the one short option: the command line of every image tool has it.
@@ -88,7 +89,7 @@ int runRender(const std::vector<std::string> &argList, std::ostream &out, std::o
     const Arguments args("render", specs, words);
     if (args.has("help")) {
         out << "usage: fieldlab-cli render SCENE -o OUT.png|OUT.svg|OUT.pdf [--size WxH] [--time T | --frame K]\n"
-               "                           [--scale S | --presentation] [--aspect equal|free]\n"
+               "                           [--scale S | --presentation] [--aspect equal|free] [--camera YAW,PITCH[,DIST]]\n"
                "       fieldlab-cli render SCENE --animate OUT.gif|OUT.webm|OUT.mp4 [--fps N] [--duration S] [--size WxH] ...\n\n"
                "Solves the scene and draws it as the window does; --animate draws its frames from t0 to t1,\n"
                "heads and trails as the window plays them (progress on stderr).\n\n"
@@ -137,6 +138,20 @@ int runRender(const std::vector<std::string> &argList, std::ostream &out, std::o
         if (auto problem = aspectProblem(scene, wanted))
             throw UsageError("--aspect " + aspect + ": " + *problem);
         scene.view.aspect = wanted;
+    }
+    if (args.has("camera")) {
+        if (!view3dActive(scene))
+            throw UsageError("--camera: the scene has no 3-D view (view.3d on a field of three or more components)");
+        const std::vector<double> c = args.numbers("camera");
+        if (c.size() != 2 && c.size() != 3)
+            throw UsageError("--camera: expected YAW,PITCH or YAW,PITCH,DIST, got '" + args.value("camera") + "'");
+        View3dDef &view = *scene.view.view3d;
+        if (auto problem = cameraProblem(c[0], c[1], c.size() == 3 ? c[2] : view.distance))
+            throw UsageError("--camera: " + *problem);
+        view.yaw = c[0];
+        view.pitch = c[1];
+        if (c.size() == 3)
+            view.distance = c[2];
     }
     double time = std::nan("");
     if (args.has("time") && args.has("frame"))

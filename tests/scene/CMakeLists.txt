@@ -31,3 +31,5 @@ fieldlab_add_qtest(test_xpp_import SOURCES test_xpp_import.cpp scene_compare.h)
 target_compile_definitions(test_xpp_import PRIVATE FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")
 
 fieldlab_add_qtest(test_tracer_flow SOURCES test_tracer_flow.cpp)
+# view.3d: read, written back, refused with its path.
+fieldlab_add_qtest(test_view3d_file SOURCES test_view3d_file.cpp)
