@@ -430,6 +430,8 @@ private slots:
         QVERIFY2(mass < 1e-13, qPrintable(QString::number(mass)));
         QVERIFY2(slowest > 1e3, qPrintable(QString::number(slowest))); // "relaxes in under 1e-3 time units"
         QCOMPARE(scene.time.t1, 1e11);
+    }
+
     /// Lesson 28, the cloth in 3-D (Baraff–Witkin's picture): a 3-D particle scene of 2,400
     /// components; implicit Euler's linearised step at h = 1/30 stays bounded for the whole span
     /// (one factorisation a step) while explicit Euler at the same h, and the RK4 row the lesson
