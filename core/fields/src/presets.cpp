@@ -8,6 +8,8 @@
 
 #include <cmath>
 #include <functional>
+#include <mutex>
+#include <optional>
 #include <stdexcept>
 
 namespace fieldlab {
@@ -423,20 +425,44 @@ ParameterValues presetParameters(const std::string &name, const ParameterValues 
     return resolved;
 }
 
+namespace {
+
+/// What a preset's formula says whatever its parameters: read once per catalogue entry, on first use.
+struct FormulaFacts {
+    std::optional<SecondOrderStructure> secondOrder; ///< harmonic, damped-spring, pendulum, …
+    bool autonomous = false;                        ///< no component names t
+};
+
+const FormulaFacts &formulaFacts(std::size_t index)
+{
+    static std::vector<std::once_flag> once(entries().size());
+    static std::vector<FormulaFacts> facts(entries().size());
+    std::call_once(once[index], [index] {
+        const PresetInfo &info = entries()[index].info;
+        facts[index].secondOrder = checkSecondOrder(info.formula, info.variables).structure;
+        facts[index].autonomous = !formulaUsesTime(info.formula);
+    });
+    return facts[index];
+}
+
+} // namespace
+
 std::unique_ptr<System> makePreset(const std::string &name, const ParameterValues &values)
 {
     const ParameterValues resolved = presetParameters(name, values);
-    for (const PresetEntry &entry : entries())
-        if (entry.info.name == name) {
-            std::unique_ptr<System> system = entry.make(resolved);
-            static_cast<PresetSystem &>(*system).setKeepsNonNegative(
-                keepsNonNegativeOrthant(entry.info.formula, entry.info.variables, resolved));
-            // Second order when its formula is (harmonic, damped-spring, pendulum, …): the fact is in the formula.
-            static_cast<PresetSystem &>(*system).setSecondOrder(
-                checkSecondOrder(entry.info.formula, entry.info.variables).structure);
-            static_cast<PresetSystem &>(*system).setAutonomous(!formulaUsesTime(entry.info.formula));
-            return system;
-        }
+    for (std::size_t index = 0; index < entries().size(); ++index) {
+        const PresetEntry &entry = entries()[index];
+        if (entry.info.name != name)
+            continue;
+        std::unique_ptr<System> system = entry.make(resolved);
+        auto &preset = static_cast<PresetSystem &>(*system);
+        // The orthant proof depends on the parameters' values (a negative rate breaks it).
+        preset.setKeepsNonNegative(keepsNonNegativeOrthant(entry.info.formula, entry.info.variables, resolved));
+        const FormulaFacts &facts = formulaFacts(index);
+        preset.setSecondOrder(facts.secondOrder);
+        preset.setAutonomous(facts.autonomous);
+        return system;
+    }
     throw std::logic_error("preset '" + name + "' is catalogued without a builder");
 }
 
