@@ -2063,6 +2063,14 @@ en (%2)</translation>
         <translation>Chaque calcul s’arrête à t1</translation>
     </message>
     <message>
+        <source>t0: &apos;%1&apos; is not a number</source>
+        <translation>t0 : « %1 » n’est pas un nombre</translation>
+    </message>
+    <message>
+        <source>t1: &apos;%1&apos; is not a number</source>
+        <translation>t1 : « %1 » n’est pas un nombre</translation>
+    </message>
+    <message>
         <source>Title</source>
         <translation>Titre</translation>
     </message>

@@ -10,6 +10,7 @@
 #include "render/gallery_text.h"
 
 #include "widgets/jacobian_view.h"
+#include "widgets/number_edit.h"
 #include "widgets/phase_analysis.h"
 #include "widgets/scene_panel.h"
 
@@ -85,6 +86,17 @@ class TestFieldEditor : public QObject {
         QTest::keyClick(edit, Qt::Key_A, Qt::ControlModifier);
         QTest::keyClick(edit, Qt::Key_Delete);
         QTest::keyClicks(edit, text);
+    }
+
+    /// Replaces the text of a box by text, key by key, and presses Enter.
+    static void type(QLineEdit *box, const QString &text)
+    {
+        QVERIFY(box != nullptr);
+        box->setFocus();
+        QTest::keyClick(box, Qt::Key_A, Qt::ControlModifier);
+        QTest::keyClick(box, Qt::Key_Delete);
+        QTest::keyClicks(box, text);
+        QTest::keyClick(box, Qt::Key_Return);
     }
 
     /// Types name into variable i's name box and presses Enter.
@@ -293,10 +305,10 @@ private slots:
         emit m_window->canvas()->seedAddRequested(QPointF(-0.5, 0.5));
         waitForRuns();
         const double before = m_window->scene().time.t1;
-        auto *end = named<QDoubleSpinBox>(QStringLiteral("time-end"));
+        auto *end = named<NumberEdit>(QStringLiteral("time-end"));
         QVERIFY(end != nullptr && end->isVisibleTo(panel()));
-        QVERIFY(std::abs(end->value() - before) < 1e-6);
-        end->setValue(t1);
+        QCOMPARE(end->value(), before);
+        type(end, QString::number(t1, 'g', 17));
         QCOMPARE(m_window->scene().time.t1, t1);
         QCOMPARE(m_window->undoStack()->undoText(), QStringLiteral("Change Time Span"));
         waitForRuns();
@@ -307,7 +319,7 @@ private slots:
                                     .arg(outcome->trajectory.times.back())));
         m_window->undoStack()->undo();
         QCOMPARE(m_window->scene().time.t1, before);
-        QVERIFY(std::abs(end->value() - before) < 1e-6); // shown to 6 decimals
+        QCOMPARE(end->text().toDouble(), before); // the text reads back to the span in use
         waitForRuns();
         for (const auto &[key, outcome] : m_window->engine()->outcomes())
             QVERIFY(std::abs(outcome->trajectory.times.back() - before) < 1e-9);
@@ -318,12 +330,73 @@ private slots:
         newTypedScene();
         const TimeDef time = m_window->scene().time;
         const int steps = m_window->undoStack()->count();
-        auto *end = named<QDoubleSpinBox>(QStringLiteral("time-end"));
-        end->setValue(time.t0);
+        auto *end = named<NumberEdit>(QStringLiteral("time-end"));
+        type(end, QString::number(time.t0, 'g', 17));
         QCOMPARE(m_window->scene().time.t1, time.t1);
         QCOMPARE(m_window->undoStack()->count(), steps);
         QVERIFY2(panel()->fieldError().startsWith(QStringLiteral("Change Time Span refused")), qPrintable(panel()->fieldError()));
-        QVERIFY(std::abs(end->value() - time.t1) < 1e-6); // the box shows the span in use again
+        QCOMPARE(end->text().toDouble(), time.t1); // the box shows the span in use again
+    }
+
+    void timeSpanShowsItsValue_data()
+    {
+        QTest::addColumn<double>("t1");
+        QTest::newRow("an hour") << 3600.0;
+        QTest::newRow("2π") << 2 * M_PI;
+        QTest::newRow("a tenth of a microsecond") << 1e-7;
+        QTest::newRow("a third") << 1.0 / 3.0;
+    }
+
+    /// The box shows the end in use, whatever its magnitude: the text reads back to the same
+    /// double (a spin box showed 1e11 as 1e9 and 1e-7 as 0.000000).
+    void timeSpanShowsItsValue()
+    {
+        QFETCH(double, t1);
+        newTypedScene();
+        auto *end = named<NumberEdit>(QStringLiteral("time-end"));
+        type(end, QString::number(t1, 'g', 17));
+        QCOMPARE(m_window->scene().time.t1, t1);
+        QCOMPARE(end->text().toDouble(), t1);
+        QCOMPARE(end->value(), t1);
+        QVERIFY2(end->text().size() <= 18, qPrintable(end->text())); // the shortest text, not 17 digits always
+    }
+
+    /// Lesson 27 runs Robertson to 1e11: the box says so (a spin box capped at 1e9 said 1000000000).
+    void lessonEndIsShownExactly()
+    {
+        QString problem;
+        QVERIFY2(m_window->openScene(QStringLiteral(":/scenes/27-robertson-3d.json"), &problem), qPrintable(problem));
+        auto *end = named<NumberEdit>(QStringLiteral("time-end"));
+        QVERIFY(end != nullptr && end->isVisibleTo(panel()));
+        QCOMPARE(m_window->scene().time.t1, 1e11);
+        QTRY_COMPARE(end->text(), QStringLiteral("1e+11"));
+        QCOMPARE(end->value(), 1e11);
+    }
+
+    void timeSpanRefusesText_data()
+    {
+        QTest::addColumn<QString>("typed");
+        QTest::newRow("a word") << QStringLiteral("soon");
+        QTest::newRow("infinity") << QStringLiteral("inf");
+        QTest::newRow("not a number") << QStringLiteral("nan");
+        QTest::newRow("empty") << QString();
+        QTest::newRow("a decimal comma") << QStringLiteral("2,5");
+    }
+
+    /// Text that is not a finite number is refused where it was typed; the span stays, and so
+    /// does the undo stack.
+    void timeSpanRefusesText()
+    {
+        QFETCH(QString, typed);
+        newTypedScene();
+        const TimeDef time = m_window->scene().time;
+        const int steps = m_window->undoStack()->count();
+        auto *end = named<NumberEdit>(QStringLiteral("time-end"));
+        type(end, typed);
+        QCOMPARE(m_window->scene().time.t1, time.t1);
+        QCOMPARE(m_window->undoStack()->count(), steps);
+        QCOMPARE(panel()->fieldError(), QStringLiteral("t1: '%1' is not a number").arg(typed));
+        QCOMPARE(end->text().toDouble(), time.t1);
     }
 
     void titleAndDescriptionAreEdited()

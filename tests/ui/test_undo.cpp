@@ -20,6 +20,8 @@
 #include <QAction>
 #include <QCheckBox>
 #include <QComboBox>
+#include "widgets/number_edit.h"
+
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QLineEdit>
@@ -165,6 +167,8 @@ class TestUndo : public QObject {
             parts << m_window->scenePanel()->componentEditor(i)->text();
         for (const QDoubleSpinBox *spin : m_window->scenePanel()->findChildren<QDoubleSpinBox *>())
             parts << QString::number(spin->value(), 'g', 17);
+        for (const NumberEdit *number : m_window->scenePanel()->findChildren<NumberEdit *>())
+            parts << number->objectName() + QLatin1Char('=') + number->text();
         for (int row = 0; row < table()->rowCount(); ++row) {
             parts << QStringLiteral("row %1").arg(row)
                   << (qobject_cast<QCheckBox *>(table()->cellWidget(row, 0))->isChecked() ? QStringLiteral("on") : QStringLiteral("off"))

@@ -6,6 +6,7 @@ qt_add_library(fieldlab_widgets STATIC
   integrators_panel.h integrators_panel.cpp
   step_size_editor.h step_size_editor.cpp
   view_range_editor.h view_range_editor.cpp
+  number_edit.h number_edit.cpp
   export_size_dialog.h export_size_dialog.cpp
   animation_export_dialog.h animation_export_dialog.cpp
   scene_recovery.h scene_recovery.cpp

@@ -4,6 +4,7 @@
 #include "fieldlab/presets.h"
 #include "render/gallery_text.h"
 #include "widgets/jacobian_view.h"
+#include "widgets/number_edit.h"
 #include "widgets/view_range_editor.h"
 
 #include <QCoreApplication>
@@ -133,17 +134,13 @@ void ScenePanel::buildHeader(QVBoxLayout *layout)
     m_descriptionEdit->setObjectName(QStringLiteral("scene-description"));
     m_descriptionEdit->setTabChangesFocus(true);
     m_descriptionEdit->setMaximumHeight(80);
-    auto spin = [this](const char *name) {
-        auto *box = new QDoubleSpinBox(m_header);
+    auto timeEdit = [this](const char *name) {
+        auto *box = new NumberEdit(m_header);
         box->setObjectName(QLatin1String(name));
-        box->setRange(-1e9, 1e9);
-        box->setDecimals(6);
-        box->setStepType(QAbstractSpinBox::AdaptiveDecimalStepType);
-        box->setKeyboardTracking(false); // a value typed is taken at Enter or when the box is left
         return box;
     };
-    m_t0 = spin("time-start");
-    m_t1 = spin("time-end");
+    m_t0 = timeEdit("time-start");
+    m_t1 = timeEdit("time-end");
     m_t1->setToolTip(tr("Every run ends at t1"));
     form->addRow(tr("Title"), m_title);
     form->addRow(tr("Description"), m_descriptionEdit);
@@ -153,9 +150,13 @@ void ScenePanel::buildHeader(QVBoxLayout *layout)
     connect(m_title, &QLineEdit::textEdited, this, &ScenePanel::titleEdited);
     connect(m_descriptionEdit, &QPlainTextEdit::textChanged, this,
             [this] { emit descriptionEdited(m_descriptionEdit->toPlainText()); });
-    // The other end stays as the scene has it, not as the box rounds it (t1 = 2π shows 6.283185).
-    connect(m_t0, &QDoubleSpinBox::valueChanged, this, [this](double t0) { emit timeSpanEdited(t0, m_span.second); });
-    connect(m_t1, &QDoubleSpinBox::valueChanged, this, [this](double t1) { emit timeSpanEdited(m_span.first, t1); });
+    // The other end stays as the scene has it; the document refuses a span that does not run forward.
+    connect(m_t0, &NumberEdit::valueEdited, this, [this](double t0) { emit timeSpanEdited(t0, m_span.second); });
+    connect(m_t1, &NumberEdit::valueEdited, this, [this](double t1) { emit timeSpanEdited(m_span.first, t1); });
+    connect(m_t0, &NumberEdit::entryRefused, this,
+            [this](const QString &typed) { showFieldError(tr("t0: '%1' is not a number").arg(typed)); });
+    connect(m_t1, &NumberEdit::entryRefused, this,
+            [this](const QString &typed) { showFieldError(tr("t1: '%1' is not a number").arg(typed)); });
 }
 
 void ScenePanel::showHeader(const Scene &scene)
@@ -166,7 +167,7 @@ void ScenePanel::showHeader(const Scene &scene)
     m_newParameter->setVisible(typed);
     if (!typed)
         return;
-    const QSignalBlocker blockTitle(m_title), blockDescription(m_descriptionEdit), blockT0(m_t0), blockT1(m_t1);
+    const QSignalBlocker blockTitle(m_title), blockDescription(m_descriptionEdit);
     // A lesson's texts as the gallery shows them (in the user's language); what is typed is the user's.
     if (m_title->text() != galleryText(scene.title))
         m_title->setText(galleryText(scene.title));

@@ -24,6 +24,7 @@ class QVBoxLayout;
 namespace fieldlab {
 
 class JacobianView;
+class NumberEdit;
 class ViewRangeEditor;
 
 class ScenePanel : public QWidget {
@@ -98,7 +99,7 @@ private:
     QWidget *m_header;
     QLineEdit *m_title;
     QPlainTextEdit *m_descriptionEdit;
-    QDoubleSpinBox *m_t0, *m_t1;
+    NumberEdit *m_t0, *m_t1;
     std::pair<double, double> m_span; ///< the scene's t0 and t1 as shown
     QWidget *m_expressionBox;
     QVBoxLayout *m_expressionLayout;

@@ -1,5 +1,7 @@
 #include "widgets/step_size_editor.h"
 
+#include "widgets/number_edit.h"
+
 #include <QHBoxLayout>
 #include <QLineEdit>
 #include <QMouseEvent>
@@ -18,13 +20,6 @@ namespace {
 int notchCount(double minimum, double maximum)
 {
     return int(std::lround(StepSizeEditor::kNotchesPerDecade * std::log10(maximum / minimum)));
-}
-
-bool parseNumber(const QString &text, double &value)
-{
-    bool ok = false;
-    value = text.trimmed().toDouble(&ok);
-    return ok && std::isfinite(value);
 }
 
 QStyleOptionSlider sliderOption(const QSlider &slider)
@@ -142,11 +137,11 @@ bool StepSizeEditor::parse(const QString &text, double &h)
     const qsizetype slash = text.indexOf(QLatin1Char('/'));
     double value = 0;
     if (slash < 0) {
-        if (!parseNumber(text, value))
+        if (!NumberEdit::parse(text, value))
             return false;
     } else {
         double a = 0, b = 0;
-        if (!parseNumber(text.left(slash), a) || !parseNumber(text.mid(slash + 1), b) || b == 0)
+        if (!NumberEdit::parse(text.left(slash), a) || !NumberEdit::parse(text.mid(slash + 1), b) || b == 0)
             return false;
         value = a / b;
     }

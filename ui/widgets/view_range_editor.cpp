@@ -1,5 +1,7 @@
 #include "widgets/view_range_editor.h"
 
+#include "widgets/number_edit.h"
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QGridLayout>
@@ -78,9 +80,7 @@ bool ViewRangeEditor::parseView(const ViewDef &base, const std::array<QString, 4
                                         QT_TR_NOOP("y to")};
     std::array<double, 4> v{};
     for (std::size_t i = 0; i < 4; ++i) {
-        bool ok = false;
-        v[i] = ranges[i].trimmed().toDouble(&ok);
-        if (!ok || !std::isfinite(v[i])) {
+        if (!NumberEdit::parse(ranges[i], v[i])) {
             if (badEntry != nullptr)
                 *badEntry = int(i);
             error = tr("%1: '%2' is not a number").arg(tr(names[i]), ranges[i]);
