@@ -1589,6 +1589,10 @@ en (%2)</translation>
         <translation>Pause</translation>
     </message>
     <message>
+        <source>whole runs, t = %1 to %2</source>
+        <translation>calculs entiers, t = %1 à %2</translation>
+    </message>
+    <message>
         <source>t = %1</source>
         <translation>t = %1</translation>
     </message>

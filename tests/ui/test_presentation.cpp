@@ -25,6 +25,7 @@
 #include <QStatusBar>
 #include <QSet>
 #include <QTemporaryDir>
+#include <QLabel>
 #include <QTest>
 #include <QToolBar>
 
@@ -343,10 +344,14 @@ private slots:
         const Qt::Key back = presenting ? Qt::Key_Left : Qt::Key_Comma;
         const double t0 = scene.time.t0, frame = scene.time.frame * (backward ? -1 : 1);
         QVERIFY(std::isnan(window.canvas()->time())); // the whole trajectories, until a key moves time
+        auto *readout = window.findChild<QLabel *>(QStringLiteral("timeReadout"));
+        QVERIFY(readout != nullptr);
+        QVERIFY2(readout->text().startsWith(QStringLiteral("whole runs, t = ")), qPrintable(readout->text()));
 
         for (int n = 1; n <= steps; ++n) {
             QTest::keyClick(&window, forward);
             QCOMPARE(window.canvas()->time(), t0 + n * frame);
+            QCOMPARE(readout->text(), QStringLiteral("t = %1").arg(t0 + n * frame, 0, 'g', 4));
         }
         for (int n = steps - 1; n >= 0; --n) {
             QTest::keyClick(&window, back);

@@ -104,6 +104,7 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     m_hoverLabel = new QLabel(this);
     m_hoverLabel->setObjectName(QStringLiteral("hoverReadout"));
     m_timeLabel = new QLabel(this);
+    m_timeLabel->setObjectName(QStringLiteral("timeReadout"));
     m_progress = new QProgressBar(this);
     m_progress->setMaximumWidth(160);
     m_progress->setVisible(false);
@@ -1145,7 +1146,14 @@ void MainWindow::updateTimeSlider()
     const QSignalBlocker block(m_timeSlider);
     // At the clock's fraction: of the span, or of log t on geometric frames (seek's inverse).
     m_timeSlider->setValue(int(std::round(m_clock->fraction() * 1000)));
-    m_timeLabel->setText(tr("t = %1").arg(time, 0, 'g', 4));
+    // Reset or paused at rest, the canvas draws whole runs (a particle scene its last state): the
+    // read-out says so, not the clock's t0.
+    if (std::isnan(m_clock->shownTime())) {
+        const auto [from, to] = m_clock->span();
+        m_timeLabel->setText(tr("whole runs, t = %1 to %2").arg(from, 0, 'g', 4).arg(to, 0, 'g', 4));
+    } else {
+        m_timeLabel->setText(tr("t = %1").arg(time, 0, 'g', 4));
+    }
 }
 
 void MainWindow::addIntegrator()
