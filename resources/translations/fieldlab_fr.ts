@@ -2135,6 +2135,14 @@ en (%2)</translation>
         <translation>Supprimer le paramètre %1</translation>
     </message>
     <message>
+        <source>%1 = %2 is outside its slider&apos;s range, %3 to %4</source>
+        <translation>%1 = %2 sort de l’étendue de son curseur, de %3 à %4</translation>
+    </message>
+    <message>
+        <source>%1: &apos;%2&apos; is not a number</source>
+        <translation>%1 : « %2 » n’est pas un nombre</translation>
+    </message>
+    <message>
         <source>The slider of %1 needs from &lt; to</source>
         <translation>Le curseur de %1 demande de &lt; à</translation>
     </message>

@@ -18,7 +18,6 @@
 
 #include <QAction>
 #include <QDir>
-#include <QDoubleSpinBox>
 #include <QFile>
 #include <QLineEdit>
 #include <QPlainTextEdit>
@@ -479,7 +478,7 @@ private slots:
         QTest::mouseClick(named<QPushButton>(QStringLiteral("add-parameter")), Qt::LeftButton);
         QCOMPARE(expressionOf(m_window->scene())->parameters.at("k"), 1.0);
         QCOMPARE(m_window->undoStack()->undoText(), QStringLiteral("Add Parameter k"));
-        QTRY_VERIFY(named<QDoubleSpinBox>(QStringLiteral("parameter-k")) != nullptr);
+        QTRY_VERIFY(named<NumberEdit>(QStringLiteral("parameter-k")) != nullptr);
         // A taken name, and no name, are refused.
         name->setText(QStringLiteral("x"));
         QTest::mouseClick(named<QPushButton>(QStringLiteral("add-parameter")), Qt::LeftButton);
@@ -487,8 +486,8 @@ private slots:
         QCOMPARE(expressionOf(m_window->scene())->parameters.size(), std::size_t(2));
 
         // The slider's range: 0 … 10, so that its middle is k = 5.
-        named<QDoubleSpinBox>(QStringLiteral("parameter-max-k"))->setValue(10);
-        named<QDoubleSpinBox>(QStringLiteral("parameter-min-k"))->setValue(0);
+        type(named<NumberEdit>(QStringLiteral("parameter-max-k")), QString::number(10));
+        type(named<NumberEdit>(QStringLiteral("parameter-min-k")), QString::number(0));
         auto *slider = named<QSlider>(QStringLiteral("parameter-slider-k"));
         QCOMPARE(slider->value(), 100); // k = 1 of 0 … 10
         slider->setSliderDown(true);
@@ -508,11 +507,11 @@ private slots:
         QTest::mouseClick(named<QToolButton>(QStringLiteral("remove-parameter-k")), Qt::LeftButton);
         QTRY_COMPARE(expressionOf(m_window->scene())->parameters.count("k"), std::size_t(0));
         QCOMPARE(m_window->undoStack()->undoText(), QStringLiteral("Remove Parameter k"));
-        QTRY_VERIFY(named<QDoubleSpinBox>(QStringLiteral("parameter-k")) == nullptr);
+        QTRY_VERIFY(named<NumberEdit>(QStringLiteral("parameter-k")) == nullptr);
         m_window->undoStack()->undo();
         QCOMPARE(expressionOf(m_window->scene())->parameters.at("k"), 5.0);
         // The range chosen stays with the parameter while the scene is the same.
-        QCOMPARE(named<QDoubleSpinBox>(QStringLiteral("parameter-max-k"))->value(), 10.0);
+        QCOMPARE(named<NumberEdit>(QStringLiteral("parameter-max-k"))->value(), 10.0);
         waitForRuns();
     }
 
@@ -523,41 +522,53 @@ private slots:
         newTypedScene();
         const int steps = m_window->undoStack()->count();
         QVERIFY(expressionOf(m_window->scene())->ranges.empty());
-        auto *to = named<QDoubleSpinBox>(QStringLiteral("parameter-max-omega"));
-        auto *from = named<QDoubleSpinBox>(QStringLiteral("parameter-min-omega"));
+        auto *to = named<NumberEdit>(QStringLiteral("parameter-max-omega"));
+        auto *from = named<NumberEdit>(QStringLiteral("parameter-min-omega"));
         QVERIFY(to != nullptr && from != nullptr);
         QCOMPARE(from->value(), 0.0); // the window's default for omega = 1: 0 … 4
         QCOMPARE(to->value(), 4.0);
-        to->setValue(3);
+        type(to, QStringLiteral("3"));
         const auto range = [this] { return expressionOf(m_window->scene())->ranges.at("omega"); };
         QCOMPARE(range(), (std::array<double, 2>{0, 3}));
         QCOMPARE(m_window->undoStack()->count(), steps + 1);
         QCOMPARE(m_window->undoStack()->undoText(), QStringLiteral("Change Slider Range omega"));
         QTRY_VERIFY(m_window->isWindowModified());
-        // From 2: omega = 1 is moved to 2 in the same step (the same gesture merges the two ends).
-        from->setValue(2);
+        // From 2: omega = 1 is moved to 2 in the same step as the range (each end typed is a
+        // gesture of its own: one step each).
+        type(from, QStringLiteral("2"));
         QCOMPARE(range(), (std::array<double, 2>{2, 3}));
         QCOMPARE(expressionOf(m_window->scene())->parameters.at("omega"), 2.0);
-        QCOMPARE(m_window->undoStack()->count(), steps + 1);
-        auto *spin = named<QDoubleSpinBox>(QStringLiteral("parameter-omega"));
+        QCOMPARE(m_window->undoStack()->count(), steps + 2);
+        m_window->undoStack()->undo();
+        QCOMPARE(range(), (std::array<double, 2>{0, 3}));
+        QCOMPARE(expressionOf(m_window->scene())->parameters.at("omega"), 1.0);
+        m_window->undoStack()->redo();
+        QCOMPARE(range(), (std::array<double, 2>{2, 3}));
+        QCOMPARE(expressionOf(m_window->scene())->parameters.at("omega"), 2.0);
+        auto *spin = named<NumberEdit>(QStringLiteral("parameter-omega"));
         auto *slider = named<QSlider>(QStringLiteral("parameter-slider-omega"));
         QCOMPARE(spin->value(), 2.0);
-        QCOMPARE(spin->maximum(), 3.0); // the saved range bounds the value too
+        // The saved range bounds the value too: a value past it is refused where it was typed.
+        type(spin, QStringLiteral("3.5"));
+        QCOMPARE(panel()->fieldError(), QStringLiteral("omega = 3.5 is outside its slider's range, 2 to 3"));
+        QCOMPARE(expressionOf(m_window->scene())->parameters.at("omega"), 2.0);
+        QCOMPARE(spin->value(), 2.0);
+        QCOMPARE(spin->text(), QStringLiteral("2"));
         QCOMPARE(slider->value(), 0);
         slider->setSliderDown(true);
         slider->setSliderPosition(500);
         slider->setSliderDown(false);
         QCOMPARE(expressionOf(m_window->scene())->parameters.at("omega"), 2.5);
         // An end past the other is refused by the panel, and nothing changes.
-        from->setValue(3.5);
+        type(from, QStringLiteral("3.5"));
         QCOMPARE(panel()->fieldError(), QStringLiteral("The slider of omega needs from < to"));
         QCOMPARE(range(), (std::array<double, 2>{2, 3}));
         // The box shows the range the scene holds again, so that editing the other end next
         // cannot save the refused value: to = 5 gives [2, 5], not [3.5, 5].
         QCOMPARE(from->value(), 2.0);
-        to->setValue(5);
+        type(to, QStringLiteral("5"));
         QCOMPARE(range(), (std::array<double, 2>{2, 5}));
-        to->setValue(3);
+        type(to, QStringLiteral("3"));
         QCOMPARE(range(), (std::array<double, 2>{2, 3}));
 
         QTemporaryDir dir;
@@ -569,8 +580,8 @@ private slots:
         QCOMPARE(expressionOf(read)->ranges.at("omega"), (std::array<double, 2>{2, 3}));
         QCOMPARE(expressionOf(read)->parameters.at("omega"), 2.5);
         QVERIFY2(m_window->openScene(file, &problem), qPrintable(problem));
-        QCOMPARE(named<QDoubleSpinBox>(QStringLiteral("parameter-min-omega"))->value(), 2.0);
-        QCOMPARE(named<QDoubleSpinBox>(QStringLiteral("parameter-max-omega"))->value(), 3.0);
+        QCOMPARE(named<NumberEdit>(QStringLiteral("parameter-min-omega"))->value(), 2.0);
+        QCOMPARE(named<NumberEdit>(QStringLiteral("parameter-max-omega"))->value(), 3.0);
         QCOMPARE(named<QSlider>(QStringLiteral("parameter-slider-omega"))->value(), 500);
         waitForRuns();
     }
@@ -585,7 +596,7 @@ private slots:
         QVERIFY2(m_window->saveScene(file, &problem), qPrintable(problem));
         QTRY_VERIFY(!m_window->isWindowModified());
         const int steps = m_window->undoStack()->count();
-        named<QDoubleSpinBox>(QStringLiteral("parameter-min-omega"))->setValue(1.5);
+        type(named<NumberEdit>(QStringLiteral("parameter-min-omega")), QString::number(1.5));
         QCOMPARE(expressionOf(m_window->scene())->parameters.at("omega"), 1.5);
         QTRY_VERIFY(m_window->isWindowModified());
         m_window->undoStack()->undo();
@@ -594,8 +605,8 @@ private slots:
         QVERIFY(expressionOf(m_window->scene())->ranges.empty());
         QCOMPARE(expressionOf(m_window->scene())->parameters.at("omega"), 1.0);
         QVERIFY(!m_window->isWindowModified());
-        QCOMPARE(named<QDoubleSpinBox>(QStringLiteral("parameter-min-omega"))->value(), 0.0);
-        QCOMPARE(named<QDoubleSpinBox>(QStringLiteral("parameter-omega"))->value(), 1.0);
+        QCOMPARE(named<NumberEdit>(QStringLiteral("parameter-min-omega"))->value(), 0.0);
+        QCOMPARE(named<NumberEdit>(QStringLiteral("parameter-omega"))->value(), 1.0);
         waitForRuns();
     }
 
@@ -624,13 +635,53 @@ private slots:
         out.close();
         QString problem;
         QVERIFY2(m_window->openScene(file, &problem), qPrintable(problem));
-        QCOMPARE(named<QDoubleSpinBox>(QStringLiteral("parameter-min-k"))->value(), min);
-        QCOMPARE(named<QDoubleSpinBox>(QStringLiteral("parameter-max-k"))->value(), max);
+        QCOMPARE(named<NumberEdit>(QStringLiteral("parameter-min-k"))->value(), min);
+        QCOMPARE(named<NumberEdit>(QStringLiteral("parameter-max-k"))->value(), max);
         QCOMPARE(named<QSlider>(QStringLiteral("parameter-slider-k"))->value(), int(std::round((2.5 - min) / (max - min) * 1000)));
         // Saved again unchanged: no ranges key appears that the file did not have.
         const QString again = dir.filePath(QStringLiteral("again.json"));
         QVERIFY2(m_window->saveScene(again, &problem), qPrintable(problem));
         QCOMPARE(expressionOf(loadSceneFile(again.toStdString()))->ranges.size(), ranges.isEmpty() ? std::size_t(0) : std::size_t(1));
+        waitForRuns();
+    }
+
+    void parameterIsShownAsHeld_data()
+    {
+        QTest::addColumn<double>("k");
+        QTest::addColumn<QString>("shown");
+        QTest::addColumn<double>("typed");
+        QTest::newRow("a nanosecond's rate") << 1e-9 << QStringLiteral("1e-09") << 2.5e-9;
+        QTest::newRow("Robertson's k2") << 3e7 << QStringLiteral("3e+07") << 4e7;
+        QTest::newRow("nine digits") << 1.23456789 << QStringLiteral("1.23456789") << 1.0 / 3.0;
+    }
+
+    /// A parameter's box shows the value the field uses, at any magnitude (a spin box with four
+    /// or eight decimals showed 1e-9 as 0), and what is typed is taken to the last digit.
+    void parameterIsShownAsHeld()
+    {
+        QFETCH(double, k);
+        QFETCH(QString, shown);
+        QFETCH(double, typed);
+        QTemporaryDir dir;
+        const QString file = dir.filePath(QStringLiteral("k.json"));
+        QFile out(file);
+        QVERIFY(out.open(QIODevice::WriteOnly));
+        out.write(QStringLiteral("{\"fieldlab\": 1, \"field\": {\"kind\": \"expression\", \"rhs\": [\"-k*y\", \"x\"], "
+                                 "\"parameters\": {\"k\": %1}}, \"seeds\": [[1, 0]]}")
+                      .arg(k, 0, 'g', 17)
+                      .toUtf8());
+        out.close();
+        QString problem;
+        QVERIFY2(m_window->openScene(file, &problem), qPrintable(problem));
+        auto *box = named<NumberEdit>(QStringLiteral("parameter-k"));
+        QVERIFY(box != nullptr);
+        QCOMPARE(box->text(), shown);
+        type(box, QString::number(typed, 'g', 17));
+        QCOMPARE(expressionOf(m_window->scene())->parameters.at("k"), typed);
+        QCOMPARE(box->text().toDouble(), typed);
+        type(box, QStringLiteral("k"));
+        QCOMPARE(panel()->fieldError(), QStringLiteral("k: 'k' is not a number"));
+        QCOMPARE(expressionOf(m_window->scene())->parameters.at("k"), typed);
         waitForRuns();
     }
 
@@ -642,7 +693,7 @@ private slots:
         // xx, a name that begins as x does: a parameter, so that the line parses.
         panel()->findChild<QLineEdit *>(QStringLiteral("new-parameter-name"))->setText(QStringLiteral("xx"));
         QTest::mouseClick(named<QPushButton>(QStringLiteral("add-parameter")), Qt::LeftButton);
-        QTRY_VERIFY(named<QDoubleSpinBox>(QStringLiteral("parameter-xx")) != nullptr);
+        QTRY_VERIFY(named<NumberEdit>(QStringLiteral("parameter-xx")) != nullptr);
         typeComponent(1, QStringLiteral("omega*x + 0*exp(x)*xx"));
         QTest::keyClick(panel()->componentEditor(1), Qt::Key_Return);
         QCOMPARE(expressionOf(m_window->scene())->rhs[1], std::string("omega*x + 0*exp(x)*xx"));

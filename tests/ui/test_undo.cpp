@@ -22,7 +22,6 @@
 #include <QComboBox>
 #include "widgets/number_edit.h"
 
-#include <QDoubleSpinBox>
 #include <QFile>
 #include <QLineEdit>
 #include <QListWidget>
@@ -165,8 +164,6 @@ class TestUndo : public QObject {
         QStringList parts;
         for (int i = 0; m_window->scenePanel()->componentEditor(i) != nullptr; ++i)
             parts << m_window->scenePanel()->componentEditor(i)->text();
-        for (const QDoubleSpinBox *spin : m_window->scenePanel()->findChildren<QDoubleSpinBox *>())
-            parts << QString::number(spin->value(), 'g', 17);
         for (const NumberEdit *number : m_window->scenePanel()->findChildren<NumberEdit *>())
             parts << number->objectName() + QLatin1Char('=') + number->text();
         for (int row = 0; row < table()->rowCount(); ++row) {

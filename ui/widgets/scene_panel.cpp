@@ -8,7 +8,6 @@
 #include "widgets/view_range_editor.h"
 
 #include <QCoreApplication>
-#include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QLabel>
@@ -386,19 +385,11 @@ void ScenePanel::rebuildParameters(const Scene &scene)
 void ScenePanel::addParameterRow(const std::string &key, double value, bool typed)
 {
     const QString qname = QString::fromStdString(key);
-    auto *spin = new QDoubleSpinBox(m_parameterBox);
-    spin->setObjectName(QStringLiteral("parameter-") + qname);
+    // The value as the scene holds it, whatever its magnitude (ε = 1e-9 is not 0.0000).
+    auto *box = new NumberEdit(m_parameterBox);
+    box->setObjectName(QStringLiteral("parameter-") + qname);
+    box->setValue(value);
     const auto [lo, hi] = sliderRange(key, value);
-    const auto *expression = std::get_if<ExpressionDef>(&m_field);
-    const bool saved = expression != nullptr && expression->ranges.count(key) != 0;
-    // A saved range bounds the value too (the file refuses a value outside it); the default one
-    // follows the value, which may go ten times beyond it.
-    const double reach = std::max({1.0, std::abs(value) * 4, std::abs(lo), std::abs(hi)}) * 10;
-    spin->setRange(saved ? lo : -reach, saved ? hi : reach);
-    spin->setDecimals(std::abs(value) < 0.01 && value != 0 ? 8 : 4);
-    spin->setStepType(QAbstractSpinBox::AdaptiveDecimalStepType);
-    spin->setValue(value);
-    spin->setKeyboardTracking(false);
     auto *slider = new QSlider(Qt::Horizontal, m_parameterBox);
     slider->setObjectName(QStringLiteral("parameter-slider-") + qname);
     slider->setRange(0, 1000);
@@ -407,42 +398,58 @@ void ScenePanel::addParameterRow(const std::string &key, double value, bool type
     rows->setContentsMargins(0, 0, 0, 0);
     auto *rowLayout = new QHBoxLayout;
     rowLayout->addWidget(slider, 1);
-    rowLayout->addWidget(spin);
+    rowLayout->addWidget(box);
     rows->addLayout(rowLayout);
     m_parameterLayout->addRow(qname, row);
     // The slider maps 0…1000 onto the range in use.
     auto position = [](double v, double a, double b) { return int(std::round((std::clamp(v, a, b) - a) / (b - a) * 1000)); };
     slider->setValue(position(value, lo, hi));
-    connect(slider, &QSlider::sliderMoved, spin, [this, key, spin](int at) {
-        const auto [a, b] = sliderRange(key, spin->value());
-        spin->setValue(a + (b - a) * at / 1000.0);
-    });
-    connect(spin, &QDoubleSpinBox::valueChanged, this, [this, key](double v) {
-        if (auto *preset = std::get_if<PresetFieldDef>(&m_field)) {
+    auto apply = [this, key](double v) {
+        if (auto *preset = std::get_if<PresetFieldDef>(&m_field))
             preset->parameters[key] = v;
-        } else if (auto *field = std::get_if<ExpressionDef>(&m_field)) {
-            // The box rounds its ends to its decimals: the value stays inside the saved range itself.
-            if (const auto it = field->ranges.find(key); it != field->ranges.end())
-                v = std::clamp(v, it->second[0], it->second[1]);
+        else if (auto *field = std::get_if<ExpressionDef>(&m_field))
             field->parameters[key] = v;
-        }
         emit fieldEdited(m_field);
+    };
+    connect(slider, &QSlider::sliderMoved, box, [this, key, box, apply](int at) {
+        const auto [a, b] = sliderRange(key, box->value());
+        const double v = a + (b - a) * at / 1000.0;
+        box->setValue(v);
+        apply(v);
     });
+    connect(box, &NumberEdit::valueEdited, this, [this, key, qname, box, slider, position, apply](double v) {
+        // A saved range bounds the value too (the file refuses a value outside it); the default
+        // one follows the value.
+        const auto *field = std::get_if<ExpressionDef>(&m_field);
+        if (field != nullptr)
+            if (const auto it = field->ranges.find(key); it != field->ranges.end() && !(v >= it->second[0] && v <= it->second[1])) {
+                showFieldError(tr("%1 = %2 is outside its slider's range, %3 to %4")
+                                   .arg(qname, NumberEdit::format(v), NumberEdit::format(it->second[0]),
+                                        NumberEdit::format(it->second[1])));
+                box->setValue(field->parameters.at(key));
+                return;
+            }
+        const auto [a, b] = sliderRange(key, v);
+        {
+            const QSignalBlocker blockSlider(slider);
+            slider->setValue(position(v, a, b));
+        }
+        apply(v);
+    });
+    auto notANumber = [this, qname](const QString &text) { showFieldError(tr("%1: '%2' is not a number").arg(qname, text)); };
+    connect(box, &NumberEdit::entryRefused, this, notANumber);
     if (!typed)
         return;
     // A typed field's parameter: the slider's range, and a button to remove it.
     auto *rangeLayout = new QHBoxLayout;
     auto rangeBox = [row, qname](const QString &name, double v) {
-        auto *box = new QDoubleSpinBox(row);
-        box->setObjectName(name + qname);
-        box->setRange(-1e9, 1e9);
-        box->setDecimals(4);
-        box->setKeyboardTracking(false);
-        box->setValue(v);
-        return box;
+        auto *end = new NumberEdit(row);
+        end->setObjectName(name + qname);
+        end->setValue(v);
+        return end;
     };
-    QDoubleSpinBox *from = rangeBox(QStringLiteral("parameter-min-"), lo);
-    QDoubleSpinBox *to = rangeBox(QStringLiteral("parameter-max-"), hi);
+    NumberEdit *from = rangeBox(QStringLiteral("parameter-min-"), lo);
+    NumberEdit *to = rangeBox(QStringLiteral("parameter-max-"), hi);
     from->setToolTip(tr("The slider's left end"));
     to->setToolTip(tr("The slider's right end"));
     rangeLayout->addWidget(new QLabel(tr("slider from"), row));
@@ -455,9 +462,9 @@ void ScenePanel::addParameterRow(const std::string &key, double value, bool type
     remove->setToolTip(tr("Remove the parameter %1").arg(qname));
     rangeLayout->addWidget(remove);
     rows->addLayout(rangeLayout);
-    // One end edited: the other is the range's own (saved, or the slider's), not its box's
-    // four-decimal text. A refused range puts both boxes back: they show what the scene holds.
-    auto setRange = [this, key, qname, from, to, slider, spin, position, lo, hi](bool fromEdited) {
+    // One end edited: the other is the range's own (saved, or the slider's). A refused range puts
+    // both boxes back: they show what the scene holds.
+    auto setRange = [this, key, qname, from, to, slider, box, position, lo, hi](bool fromEdited) {
         auto *field = std::get_if<ExpressionDef>(&m_field);
         if (field == nullptr)
             return;
@@ -467,7 +474,6 @@ void ScenePanel::addParameterRow(const std::string &key, double value, bool type
         const double a = fromEdited ? from->value() : oldA, b = fromEdited ? oldB : to->value();
         if (!(a < b)) {
             showFieldError(tr("The slider of %1 needs from < to").arg(qname));
-            const QSignalBlocker blockFrom(from), blockTo(to);
             from->setValue(oldA);
             to->setValue(oldB);
             return;
@@ -478,16 +484,17 @@ void ScenePanel::addParameterRow(const std::string &key, double value, bool type
         double &v = field->parameters[key];
         v = std::clamp(v, a, b);
         field->ranges[key] = {a, b};
+        box->setValue(v);
         {
-            const QSignalBlocker blockSpin(spin), blockSlider(slider);
-            spin->setRange(a, b);
-            spin->setValue(v);
+            const QSignalBlocker blockSlider(slider);
             slider->setValue(position(v, a, b));
         }
         emit parameterRangeEdited(qname, a, b);
     };
-    connect(from, &QDoubleSpinBox::valueChanged, this, [setRange] { setRange(true); });
-    connect(to, &QDoubleSpinBox::valueChanged, this, [setRange] { setRange(false); });
+    connect(from, &NumberEdit::valueEdited, this, [setRange] { setRange(true); });
+    connect(to, &NumberEdit::valueEdited, this, [setRange] { setRange(false); });
+    connect(from, &NumberEdit::entryRefused, this, notANumber);
+    connect(to, &NumberEdit::entryRefused, this, notANumber);
     connect(remove, &QToolButton::clicked, this, [this, qname] { emit parameterRemoveRequested(qname); },
             Qt::QueuedConnection);
 }

@@ -11,7 +11,6 @@
 
 #include <utility>
 
-class QDoubleSpinBox;
 class QFormLayout;
 class QLabel;
 class QLineEdit;
