@@ -98,6 +98,22 @@ class TestFieldEditor : public QObject {
         QTest::keyClick(box, Qt::Key_Return);
     }
 
+    /// Opens a scene file written in dir: the rotation (−k·y, x) with the parameter k and the
+    /// extra field keys given (", \"ranges\": …").
+    void openRotationWithK(const QTemporaryDir &dir, const QString &k, const QString &extra = QString())
+    {
+        const QString file = dir.filePath(QStringLiteral("k.json"));
+        QFile out(file);
+        QVERIFY(out.open(QIODevice::WriteOnly));
+        out.write(QStringLiteral("{\"fieldlab\": 1, \"field\": {\"kind\": \"expression\", \"rhs\": [\"-k*y\", \"x\"], "
+                                 "\"parameters\": {\"k\": %1}%2}, \"seeds\": [[1, 0]]}")
+                      .arg(k, extra)
+                      .toUtf8());
+        out.close();
+        QString problem;
+        QVERIFY2(m_window->openScene(file, &problem), qPrintable(problem));
+    }
+
     /// Types name into variable i's name box and presses Enter.
     void typeVariableName(int i, const QString &name)
     {
@@ -625,16 +641,8 @@ private slots:
         QFETCH(double, min);
         QFETCH(double, max);
         QTemporaryDir dir;
-        const QString file = dir.filePath(QStringLiteral("k.json"));
-        QFile out(file);
-        QVERIFY(out.open(QIODevice::WriteOnly));
-        out.write(QStringLiteral("{\"fieldlab\": 1, \"field\": {\"kind\": \"expression\", \"rhs\": [\"-k*y\", \"x\"], "
-                                 "\"parameters\": {\"k\": 2.5}%1}, \"seeds\": [[1, 0]]}")
-                      .arg(ranges)
-                      .toUtf8());
-        out.close();
+        openRotationWithK(dir, QStringLiteral("2.5"), ranges);
         QString problem;
-        QVERIFY2(m_window->openScene(file, &problem), qPrintable(problem));
         QCOMPARE(named<NumberEdit>(QStringLiteral("parameter-min-k"))->value(), min);
         QCOMPARE(named<NumberEdit>(QStringLiteral("parameter-max-k"))->value(), max);
         QCOMPARE(named<QSlider>(QStringLiteral("parameter-slider-k"))->value(), int(std::round((2.5 - min) / (max - min) * 1000)));
@@ -663,16 +671,7 @@ private slots:
         QFETCH(QString, shown);
         QFETCH(double, typed);
         QTemporaryDir dir;
-        const QString file = dir.filePath(QStringLiteral("k.json"));
-        QFile out(file);
-        QVERIFY(out.open(QIODevice::WriteOnly));
-        out.write(QStringLiteral("{\"fieldlab\": 1, \"field\": {\"kind\": \"expression\", \"rhs\": [\"-k*y\", \"x\"], "
-                                 "\"parameters\": {\"k\": %1}}, \"seeds\": [[1, 0]]}")
-                      .arg(k, 0, 'g', 17)
-                      .toUtf8());
-        out.close();
-        QString problem;
-        QVERIFY2(m_window->openScene(file, &problem), qPrintable(problem));
+        openRotationWithK(dir, QString::number(k, 'g', 17));
         auto *box = named<NumberEdit>(QStringLiteral("parameter-k"));
         QVERIFY(box != nullptr);
         QCOMPARE(box->text(), shown);
