@@ -17,9 +17,10 @@ if(FIELDLAB_USE_LLD)
   endif()
 endif()
 
-# ccache, unless a launcher is given: a second build of the same sources (the next ./test.sh, a
-# fresh clone) takes the objects from its cache. The suites' precompiled headers need the
-# pch_defines and time_macros sloppiness to be cached at all.
+# ccache, unless a launcher is given: a second build of the same sources in the same directory
+# (the next ./test.sh) takes the objects from its cache. A clone elsewhere misses: the commands
+# name absolute paths and the suites embed their source directory. The suites' precompiled
+# headers need the pch_defines and time_macros sloppiness to be cached at all.
 option(FIELDLAB_USE_CCACHE "Compile through ccache when it is installed" ON)
 if(FIELDLAB_USE_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   find_program(FIELDLAB_CCACHE ccache)
