@@ -162,6 +162,8 @@ std::vector<Contestant> contestantsFor()
     std::vector<Contestant> list;
     if (!P::info().stiff) {
         list.push_back({"Boost.Odeint", "runge_kutta4", "integrate_n_steps", RunKind::FixedStep, false, solveRk4<P>});
+        if (!P::info().shortStepCounts.empty())
+            list.push_back({"Boost.Odeint", "runge_kutta4", "integrate_n_steps", RunKind::ShortRun, false, solveRk4<P>});
         list.push_back({"Boost.Odeint", "runge_kutta_dopri5", "controlled, try_step loop", RunKind::Adaptive, false,
                         solveControlled<P, Dopri5>});
         if (P::info().id == ProblemId::Arenstorf)

@@ -16,12 +16,16 @@ enum class RunKind {
     FixedStep,  ///< classical RK4 at h = t1 / steps
     Adaptive,   ///< explicit embedded pairs under their step control, over a tolerance sweep
     Stiff,      ///< implicit methods with the analytic Jacobian, over a tolerance sweep
+    ShortRun,   ///< classical RK4 at h = t1 / steps over 1 … 64 steps: a call's fixed cost (issue 18)
 };
+
+/// Every kind, in the order of the report.
+constexpr RunKind kRunKinds[] = {RunKind::FixedStep, RunKind::ShortRun, RunKind::Adaptive, RunKind::Stiff};
 
 const char *runKindName(RunKind kind);
 
 struct Setting {
-    int steps = 0;      ///< FixedStep: h = t1 / steps
+    int steps = 0;      ///< FixedStep, ShortRun: h = t1 / steps
     double rtol = 0;    ///< Adaptive, Stiff
     double atol = 0;
 };

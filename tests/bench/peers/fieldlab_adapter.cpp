@@ -3,16 +3,21 @@
 // RK4 also through the bare stepper loop (what a step costs without integrate()'s output and
 // bookkeeping). The shared f behind a thin System wrapper (one virtual call per evaluation, no
 // compiled steps) is measured beside them for the explicit methods: what a field without
-// System::stepKernel costs.
+// System::stepKernel costs; and so is the preset's formula typed as expressions (a user's field).
+// The short runs and a row of dopri5 go through a method built once and kept (the window's way).
 
 #include "contestants.h"
 
+#include "fieldlab/controlled_stepper.h"
 #include "fieldlab/evaluator.h"
+#include "fieldlab/expression_system.h"
 #include "fieldlab/integrator.h"
 #include "fieldlab/methods.h"
 #include "fieldlab/presets.h"
 
+#include <map>
 #include <memory>
+#include <utility>
 
 namespace fieldlab::bench {
 
@@ -67,31 +72,77 @@ const System &wrapperOf()
     return system;
 }
 
+/// The problem's field typed as expressions (the preset's formula, expressionOfPreset), built once:
+/// what a user's own field costs, evaluated by FieldLab's program of muparser's bytecode.
 template <class P>
-Outcome solveIntegrate(const System &system, const std::string &method, const Setting &s)
+const System &typedOf()
 {
-    const ProblemInfo &info = P::info();
+    static const ExpressionSystem system(expressionOfPreset(P::info().name, P::info().presetValues));
+    return system;
+}
+
+template <class P>
+SolverDef defOf(const std::string &method, const Setting &s)
+{
     SolverDef def;
     def.method = method;
     if (s.steps > 0) {
-        def.h = info.t1 / s.steps;
+        def.h = P::info().t1 / s.steps;
     } else {
         def.adaptive = true;
         def.h = 0; // integrate() picks the first step (Hairer's HINIT, or RADAU5's 1e-6)
         def.tolerance = Tolerance::mixed(s.atol, s.rtol);
     }
     def.maxSteps = 10'000'000;
+    return def;
+}
+
+template <class P>
+InitialValueProblem problemOf()
+{
     InitialValueProblem ivp;
-    ivp.t1 = info.t1;
-    ivp.x0 = Eigen::Map<const Vector>(info.y0.data(), P::n);
-    // y(t1) only, as Boost's integrate_n_steps and integrate_adaptive without an observer give it:
-    // frames at t0 and t1 (a frame on a step end is that end, not an interpolation).
+    ivp.t1 = P::info().t1;
+    ivp.x0 = Eigen::Map<const Vector>(P::info().y0.data(), P::n);
+    return ivp;
+}
+
+/// y(t1) only, as Boost's integrate_n_steps and integrate_adaptive without an observer give it:
+/// frames at t0 and t1 (a frame on a step end is that end, not an interpolation).
+template <class P>
+OutputDef endsOnly()
+{
     OutputDef output;
     output.kind = OutputDef::Kind::Frames;
-    output.frameInterval = info.t1;
+    output.frameInterval = P::info().t1;
+    return output;
+}
+
+template <class P>
+Outcome solveIntegrate(const System &system, const std::string &method, const Setting &s)
+{
     LastSample observer;
-    const RunResult result = integrate(system, def, ivp, output, observer);
+    const RunResult result = integrate(system, defOf<P>(method, s), problemOf<P>(), endsOnly<P>(), observer);
     return outcomeOf(result, observer.last);
+}
+
+/// The same run through a method built once per setting and kept, as the window keeps one per
+/// integrator for all its seeds' runs (integrate(system, stepper, …)); its observer is kept too.
+template <class P>
+Outcome solveReused(const System &system, const std::string &method, const Setting &s)
+{
+    struct Kept {
+        Kept(const SolverDef &def, const System &system) : stepper(def, system) {}
+        ControlledStepper stepper;
+        LastSample observer;
+    };
+    static std::map<std::pair<int, double>, std::unique_ptr<Kept>> kept;
+    std::unique_ptr<Kept> &k = kept[{s.steps, s.rtol}];
+    if (!k)
+        k = std::make_unique<Kept>(defOf<P>(method, s), system);
+    static const InitialValueProblem ivp = problemOf<P>();
+    static const OutputDef output = endsOnly<P>();
+    const RunResult result = integrate(system, k->stepper, ivp, output, k->observer);
+    return outcomeOf(result, k->observer.last);
 }
 
 /// RK4 without integrate(): makeStepper, an Evaluator and step()/accept() over the same steps.
@@ -132,9 +183,20 @@ std::vector<Contestant> contestantsFor()
         add("rk4", "stepper loop", RunKind::FixedStep, [](const Setting &s) { return solveRk4Loop<P>(presetOf<P>(), s); });
         add("rk4", "integrate(), no kernel", RunKind::FixedStep,
             [](const Setting &s) { return solveIntegrate<P>(wrapperOf<P>(), "rk4", s); });
+        add("rk4", "integrate(), typed field", RunKind::FixedStep,
+            [](const Setting &s) { return solveIntegrate<P>(typedOf<P>(), "rk4", s); });
+        if (!info.shortStepCounts.empty()) {
+            add("rk4", "integrate(), reused stepper", RunKind::ShortRun,
+                [](const Setting &s) { return solveReused<P>(presetOf<P>(), "rk4", s); });
+            add("rk4", "integrate()", RunKind::ShortRun, [](const Setting &s) { return solveIntegrate<P>(presetOf<P>(), "rk4", s); });
+        }
         add("dopri5", "integrate()", RunKind::Adaptive, [](const Setting &s) { return solveIntegrate<P>(presetOf<P>(), "dopri5", s); });
         add("dopri5", "integrate(), no kernel", RunKind::Adaptive,
             [](const Setting &s) { return solveIntegrate<P>(wrapperOf<P>(), "dopri5", s); });
+        add("dopri5", "integrate(), typed field", RunKind::Adaptive,
+            [](const Setting &s) { return solveIntegrate<P>(typedOf<P>(), "dopri5", s); });
+        add("dopri5", "integrate(), reused stepper", RunKind::Adaptive,
+            [](const Setting &s) { return solveReused<P>(presetOf<P>(), "dopri5", s); });
         if (info.id == ProblemId::Arenstorf)
             add("dop853", "integrate()", RunKind::Adaptive,
                 [](const Setting &s) { return solveIntegrate<P>(presetOf<P>(), "dop853", s); });

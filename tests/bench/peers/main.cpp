@@ -31,13 +31,17 @@ using namespace fieldlab::bench;
 struct Options {
     MeasureOptions measure;
     bool quick = false;
+    bool checkTargets = false; ///< issue 18's solver targets only, the exit status says whether all are met
     std::vector<std::string> problems; ///< empty: all
 };
 
 void usage(std::ostream &out)
 {
-    out << "usage: fieldlab-bench-peers [--quick] [--repeats N] [--min-ms MS] [--problem NAME]...\n"
+    out << "usage: fieldlab-bench-peers [--quick] [--check-targets] [--repeats N] [--min-ms MS] [--problem NAME]...\n"
            "  --quick         every other point of each sweep, 3 rounds of ≥ 1 ms (rough figures)\n"
+           "  --check-targets measure only what issue 18's solver targets read (rotation and Arenstorf unless\n"
+           "                  --problem says otherwise), print each target with its ratio and verdict; exit 1\n"
+           "                  when one is missed\n"
            "  --repeats N     timed rounds per point, the median is reported (default 7)\n"
            "  --min-ms MS     least duration of one timed batch of solves (default 5)\n"
            "  --problem NAME  only this problem (rotation, arenstorf, vdpol-testset, robertson); repeatable\n";
@@ -52,6 +56,8 @@ bool parse(int argc, char **argv, Options &o)
             o.quick = true;
             o.measure.rounds = 3;
             o.measure.minBatchSeconds = 1e-3;
+        } else if (arg == "--check-targets") {
+            o.checkTargets = true;
         } else if (arg == "--repeats") {
             const char *v = value();
             const int n = v ? std::atoi(v) : 0;
@@ -120,8 +126,8 @@ std::string utcNow()
 std::vector<Setting> sweep(const ProblemInfo &p, RunKind kind, bool quick)
 {
     std::vector<Setting> list;
-    if (kind == RunKind::FixedStep) {
-        for (int n : p.stepCounts)
+    if (kind == RunKind::FixedStep || kind == RunKind::ShortRun) {
+        for (int n : kind == RunKind::FixedStep ? p.stepCounts : p.shortStepCounts)
             list.push_back({n, 0, 0});
     } else {
         for (double rtol : p.tolerances)
@@ -147,6 +153,9 @@ int main(int argc, char **argv)
     if (!parse(argc, argv, options))
         return 2;
 
+    if (options.checkTargets && options.problems.empty())
+        options.problems = {"rotation", "arenstorf"}; // the problems of the solver targets
+    const std::string loadAtStart = loadAverage();
     const auto started = std::chrono::steady_clock::now();
     const std::vector<std::string> checks = checkPresets();
     bool presetsAgree = true;
@@ -163,13 +172,14 @@ int main(int argc, char **argv)
         std::vector<Contestant> list;
         for (auto make : {fieldlabContestants, boostContestants, gslContestants, cvodeContestants})
             for (Contestant &c : make(*p))
-                list.push_back(std::move(c));
+                if (!options.checkTargets || issue18Contestant(c))
+                    list.push_back(std::move(c));
         contestants.push_back(std::move(list));
         results.push_back({p, {}});
     }
     for (std::size_t i = 0; i < results.size(); ++i) {
         ProblemResults &r = results[i];
-        for (RunKind kind : {RunKind::FixedStep, RunKind::Adaptive, RunKind::Stiff}) {
+        for (RunKind kind : kRunKinds) {
             std::vector<const Contestant *> who;
             for (const Contestant &c : contestants[i])
                 if (c.kind == kind)
@@ -191,12 +201,22 @@ int main(int argc, char **argv)
     utsname host{};
     uname(&host);
     out << "# FieldLab against the peers\n\n"
-        << "`fieldlab-bench-peers" << (options.quick ? " --quick" : "") << "`, " << utcNow() << ", " << host.machine
-        << ", " << cpuModel() << ", " << FIELDLAB_BENCH_BUILD_TYPE << " build, " << __VERSION__ << ".\n"
-        << "Load average at the end: " << loadAverage() << "; the run took " << std::fixed;
+        << "`fieldlab-bench-peers" << (options.quick ? " --quick" : "") << (options.checkTargets ? " --check-targets" : "")
+        << "`, " << utcNow() << ", " << host.machine << ", " << cpuModel() << ", " << FIELDLAB_BENCH_BUILD_TYPE
+        << " build, " << __VERSION__ << ".\n"
+        << "Load average at the start: " << loadAtStart << "; at the end: " << loadAverage() << "; the run took "
+        << std::fixed;
     out.precision(1);
     out << minutes << " min.\n";
     out.unsetf(std::ios::floatfield);
+    if (options.checkTargets) {
+        for (const std::string &c : checks)
+            out << "- " << c << "\n";
+        out << "\n## Issue 18's solver targets\n";
+        const bool met = printIssue18Targets(out, results);
+        out << "\n" << (met ? "Every target met." : "A target is missed.") << "\n";
+        return met && presetsAgree ? 0 : 1;
+    }
     out << "Peers: " << boostVersion() << ", " << gslVersion() << ", " << cvodeVersion() << ".\n"
         << "Timing: per point, every solver solves once (checked), once more (warm-up and calibration), then "
         << options.measure.rounds << " rounds in which each solver in turn runs a batch of ≥ "
@@ -211,13 +231,15 @@ int main(int argc, char **argv)
         out << "- **" << r.problem->name << "**: " << r.problem->description << ". Error: " << r.problem->errorName
             << ". Reference: " << r.problem->referenceSource << ".\n";
 
-    out << "\n## The issue's targets\n";
+    out << "\n## Issue 18's solver targets\n";
+    printIssue18Targets(out, results);
+    out << "\n## Issue 5's targets\n";
     printTargets(out, results);
     out << "\n## FieldLab ÷ peer at matched accuracy, all pairs\n";
     printSummary(out, results);
     out << "\n## Per problem\n";
     for (const ProblemResults &r : results)
-        for (RunKind kind : {RunKind::FixedStep, RunKind::Adaptive, RunKind::Stiff}) {
+        for (RunKind kind : kRunKinds) {
             printMatched(out, r, kind);
             printRawRows(out, r, kind);
         }

@@ -77,6 +77,8 @@ const ProblemInfo &Rotation::info()
         i.rhs = rhs;
         i.jacobian = jacobian;
         i.stepCounts = doublings(32, 12); // 32 … 65536 steps per period
+        // A seed's run in the window is often this short: the fixed cost of a call decides.
+        i.shortStepCounts = doublings(1, 7); // 1 … 64 steps per period
         i.tolerances = decades(-3, -11, 2);
         return i;
     }();

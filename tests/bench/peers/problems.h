@@ -50,6 +50,7 @@ struct ProblemInfo {
     RhsFunction rhs = nullptr;          ///< P::rhs, for the checks that need no inlining
     JacobianFunction jacobian = nullptr;
     std::vector<int> stepCounts;        ///< fixed-step sweep: steps over [0, t1] (empty: none)
+    std::vector<int> shortStepCounts;   ///< the short runs' sweep, 1 … 64 steps over [0, t1] (empty: none)
     std::vector<double> tolerances;     ///< rtol of the adaptive sweep
     double atolOverRtol = 1;            ///< atol = rtol · this
     /// The first step given to the libraries that do not choose one (Boost.Odeint, GSL). These

@@ -178,6 +178,7 @@ const char *runKindName(RunKind kind)
     case RunKind::FixedStep: return "fixed step";
     case RunKind::Adaptive: return "adaptive, explicit";
     case RunKind::Stiff: return "stiff, implicit";
+    case RunKind::ShortRun: return "fixed step, short runs";
     }
     return "?";
 }
@@ -245,7 +246,7 @@ void printSummary(std::ostream &out, const std::vector<ProblemResults> &all)
            " CPU time ratio |\n"
         << "|---|---|---|---|---:|---|---:|---:|---:|\n";
     for (const ProblemResults &r : all)
-        for (RunKind kind : {RunKind::FixedStep, RunKind::Adaptive, RunKind::Stiff})
+        for (RunKind kind : kRunKinds)
             for (const Contestant *f : contestantsOf(r, kind, true))
                 for (const Contestant *p : contestantsOf(r, kind, false)) {
                     const PairSummary s = summarize(r, f, p);
@@ -437,6 +438,119 @@ void printTargets(std::ostream &out, const std::vector<ProblemResults> &all)
         against(boost, "Boost.Odeint rosenbrock4");
         against(cvode, "CVODE BDF (the bar above)");
     }
+}
+
+namespace {
+
+/// The contestant of kind so named (an empty path: any path).
+const Contestant *contestantNamed(const ProblemResults &r, RunKind kind, const std::string &library,
+                                  const std::string &method, const std::string &path)
+{
+    for (const Contestant *c : contestantsOf(r, kind))
+        if (c->library == library && c->method == method && (path.empty() || c->path == path))
+            return c;
+    return nullptr;
+}
+
+/// Of who's successful runs, the one with the most accepted steps: where a per-step cost is read.
+const Measurement *longestRun(const ProblemResults &r, const Contestant *who)
+{
+    const Measurement *longest = nullptr;
+    for (const Measurement &m : r.measurements)
+        if (m.who == who && m.outcome.ok && m.outcome.accepted > 0 &&
+            (longest == nullptr || m.outcome.accepted > longest->outcome.accepted))
+            longest = &m;
+    return longest;
+}
+
+const Measurement *atSetting(const ProblemResults &r, const Contestant *who, const Setting &setting)
+{
+    for (const Measurement &m : r.measurements)
+        if (m.who == who && sameSetting(m.setting, setting))
+            return &m;
+    return nullptr;
+}
+
+} // namespace
+
+bool issue18Contestant(const Contestant &c)
+{
+    if (c.library == "Boost.Odeint")
+        return c.method == "runge_kutta4" || c.method == "runge_kutta_dopri5";
+    return c.fieldlab && (c.method == "rk4" || c.method == "dopri5") &&
+           (c.path == "integrate()" || c.path == "integrate(), typed field" || c.path == "integrate(), reused stepper");
+}
+
+bool printIssue18Targets(std::ostream &out, const std::vector<ProblemResults> &all)
+{
+    out << "\n| target (issue 18) | problem | FieldLab | against | measured | ratio | bound | verdict |\n"
+        << "|---|---|---|---|---|---:|---:|---|\n";
+    bool allMet = true;
+    const auto row = [&](const std::string &target, const std::string &problem, const std::string &who,
+                         const std::string &against, const std::string &measured, double ratio, double bound) {
+        const bool met = std::isfinite(ratio) && ratio <= bound;
+        allMet = allMet && met;
+        out << "| " << target << " | " << problem << " | " << who << " | " << against << " | " << measured << " | "
+            << fixed3(ratio) << " | " << fixed3(bound) << " | " << (std::isfinite(ratio) ? verdict(met) : "**not measured**")
+            << " |\n";
+    };
+    struct Matched {
+        const char *target;
+        RunKind kind;
+        const char *method, *path, *peerMethod;
+    };
+    const Matched matched[] = {
+        {"RK4 ≤ Boost's CPU at matched error", RunKind::FixedStep, "rk4", "integrate()", "runge_kutta4"},
+        {"dopri5 ≤ Boost's CPU at matched error", RunKind::Adaptive, "dopri5", "integrate()", "runge_kutta_dopri5"},
+        {"short runs (1 … 64 steps) ≤ Boost's CPU at matched error", RunKind::ShortRun, "rk4",
+         "integrate(), reused stepper", "runge_kutta4"},
+    };
+    struct Typed {
+        RunKind kind;
+        const char *method;
+    };
+    const Typed typed[] = {{RunKind::FixedStep, "rk4"}, {RunKind::Adaptive, "dopri5"}};
+    for (const char *problem : {"rotation", "arenstorf"}) {
+        const ProblemResults *r = nullptr;
+        for (const ProblemResults &p : all)
+            if (p.problem->name == problem && !p.measurements.empty())
+                r = &p;
+        for (const Matched &t : matched) {
+            if (t.kind == RunKind::ShortRun && (r == nullptr || r->problem->shortStepCounts.empty()))
+                continue; // no short runs of this problem: a handful of steps cannot close an orbit
+            const Contestant *f = r ? contestantNamed(*r, t.kind, "FieldLab", t.method, t.path) : nullptr;
+            const Contestant *peer = r ? contestantNamed(*r, t.kind, "Boost.Odeint", t.peerMethod, "") : nullptr;
+            const PairSummary s = f && peer ? summarize(*r, f, peer) : PairSummary{};
+            std::string measured = "no matched point";
+            if (s.matched > 0)
+                measured = "geometric mean of " + std::to_string(s.matched) + " points, errors " + sci(s.errorLo) +
+                           " … " + sci(s.errorHi);
+            row(t.target, problem, "`" + std::string(t.method) + "`, " + t.path, "Boost.Odeint `" + std::string(t.peerMethod) + "`",
+                measured, s.matched > 0 ? std::exp(s.logC / s.matched) : NAN, 1.0);
+        }
+        for (const Typed &t : typed) {
+            const Contestant *typedField =
+                r ? contestantNamed(*r, t.kind, "FieldLab", t.method, "integrate(), typed field") : nullptr;
+            const Contestant *preset = r ? contestantNamed(*r, t.kind, "FieldLab", t.method, "integrate()") : nullptr;
+            const Measurement *p = preset ? longestRun(*r, preset) : nullptr;
+            const Measurement *e = p && typedField ? atSetting(*r, typedField, p->setting) : nullptr;
+            double ratio = NAN;
+            std::string measured = "not measured";
+            if (p && e && e->outcome.ok && e->outcome.accepted > 0) {
+                const double perStepTyped = e->cpuSeconds / double(e->outcome.accepted);
+                const double perStepPreset = p->cpuSeconds / double(p->outcome.accepted);
+                ratio = perStepTyped / perStepPreset;
+                measured = settingLabel(p->setting) + ": " + fixed3(perStepTyped * 1e9) + " against " +
+                           fixed3(perStepPreset * 1e9) + " CPU ns a step";
+            }
+            row("typed field ≤ 1.5× the compiled preset per step", problem,
+                "`" + std::string(t.method) + "`, typed field", "the compiled preset", measured, ratio, 1.5);
+        }
+    }
+    out << "\nRatios in CPU time, FieldLab ÷ the other, measured side by side in this run; at matched error the"
+           " geometric mean over FieldLab's front (as in the summary of all pairs). Per step: the preset's longest run and"
+           " the typed field's run at the same setting.\n";
+    return allMet;
 }
 
 } // namespace fieldlab::bench

@@ -34,4 +34,14 @@ void printSummary(std::ostream &out, const std::vector<ProblemResults> &all);
 /// The four targets of the issue, measured figures next to the quoted ones, and a verdict each.
 void printTargets(std::ostream &out, const std::vector<ProblemResults> &all);
 
+/// Issue 18's solver targets, one row each with its measured ratio and verdict: RK4 and dopri5
+/// through integrate() at or below Boost.Odeint's CPU time at matched error (rotation, Arenstorf),
+/// the short runs (1 … 64 steps, a reused stepper) likewise, and a typed field within 1.5× the
+/// compiled preset's CPU time per step. Returns whether every target measured was met; a target
+/// whose rows were not measured is printed as such and counts as missed.
+bool printIssue18Targets(std::ostream &out, const std::vector<ProblemResults> &all);
+
+/// Whether printIssue18Targets reads c's rows (--check-targets measures only those).
+bool issue18Contestant(const Contestant &c);
+
 } // namespace fieldlab::bench
