@@ -184,9 +184,9 @@ void EmbeddedRungeKutta::accept()
 {
     if (m_fsalOnAccept)
         m_f->f(m_tStep + m_h, m_x1, stage(m_fsal));
-    // Without extra stages the extension costs no evaluation: made now, as DOPRI5 makes it.
-    if (!m_dense.empty() && m_stagesAll == m_fsal + 1)
-        fillDense();
+    // The extension (DOPRI5's CONTD5 coefficients) is made on the first interpolation of the step,
+    // as with extra stages (completeDense): a run whose frames fall on step ends never pays it
+    // (15 % of a dopri5 step on the rotation, callgrind).
     // The last stage f(x1, t + h) is k1 of the next step; the Hermite interpolant still needs this
     // step's k1, which the swap keeps in the last stage.
     std::swap(stage(0), stage(m_fsal));
