@@ -115,20 +115,30 @@ private:
         def.maxSteps = 4000; // an explicit method on Robertson stops at it (max-steps)
         return def;
     }
-    /// explicitOnly: the explicit one-order methods alone.
-    static void rowsBody(bool explicitOnly)
+    /// The warm runs that still allocate, by method and field (issue 18, left): bdf's and adams'
+    /// Nordsieck history, a vector of q + 1 vectors, grows and shrinks with the order and is copied
+    /// whole at each step (to undo a rejected one); an implicit method on a particle system builds
+    /// its sparse Jacobian (and the reduced form its pattern and factorisation) at each step.
+    static bool stillAllocates(const MethodInfo &info, const char *field)
+    {
+        if (info.name == "bdf" || info.name == "adams")
+            return true;
+        return info.implicit && std::strcmp(field, "bouncing-ball") == 0;
+    }
+    /// withoutAllocating: without the runs stillAllocates names.
+    static void rowsBody(bool withoutAllocating)
     {
         QTest::addColumn<QString>("field");
         QTest::addColumn<QString>("method");
         QTest::addColumn<bool>("adaptive");
         QTest::addColumn<double>("h"); // 0: an automatic first step
         for (const MethodInfo &info : methodCatalog()) {
-            if (explicitOnly && (info.implicit || info.minOrder > 0))
-                continue;
             const QString method = QString::fromStdString(info.name);
             for (const char *field : {"van-der-pol", "robertson", "bouncing-ball"}) {
                 if (info.secondOrder && std::strcmp(field, "robertson") == 0)
                     continue; // not X = (x, v)
+                if (withoutAllocating && stillAllocates(info, field))
+                    continue;
                 // Explicit fixed steps on Robertson diverge: a non-finite end, compared too.
                 if (!info.adaptiveOnly)
                     QTest::addRow("%s fixed %s", info.name.c_str(), field)
@@ -187,10 +197,9 @@ private slots:
     /// After a first run of the same problem, a run through the stepper makes no heap allocation:
     /// every buffer (the loop's state, the stages, the event search, the first step's estimate)
     /// is kept, and the result's message fits the string's own storage. Every-step output to an
-    /// observer that keeps nothing; counted by replacing malloc (alloc_counter.cpp; not under a
-    /// sanitizer). The explicit methods of one order: the implicit ones still build their Newton
-    /// matrices and factorisations in each run (the reduced form its sparse pattern in each step),
-    /// and the variable-order ones their coefficients at each change of order.
+    /// observer that keeps nothing, then steps and frames; counted by replacing malloc
+    /// (alloc_counter.cpp; not under a sanitizer). Every method but the runs stillAllocates names:
+    /// the implicit ones keep their Jacobians, iteration matrices and factorisations with the stepper.
     void warmRunAllocatesNothing()
     {
         if (!bench::allocationCountAvailable())
@@ -200,16 +209,21 @@ private slots:
         const std::unique_ptr<System> system = makeField(field);
         const Runs runs = runsOf(field, *system);
         ControlledStepper stepper(def, *system);
-        OutputDef output; // every step
-        DiscardingObserver observer;
-        const RunResult first = integrate(*system, stepper, runs.b, output, observer);
-        const unsigned long long before = bench::allocationCount();
-        const RunResult warm = integrate(*system, stepper, runs.b, output, observer);
-        const unsigned long long made = bench::allocationCount() - before;
-        QCOMPARE(warm.stats.accepted, first.stats.accepted);
-        if (warm.status != RunStatus::Ok)
-            QSKIP("the run stops early: its message names where, which takes the heap");
-        QVERIFY2(made == 0, msg(QStringLiteral("%1 allocations in a warm run of %2 steps").arg(made).arg(warm.stats.accepted)));
+        // Every step, then steps and frames (the frames' sampler is kept with the stepper too).
+        for (const OutputDef &output : {OutputDef{}, everything()}) {
+            DiscardingObserver observer;
+            const RunResult first = integrate(*system, stepper, runs.b, output, observer);
+            const unsigned long long before = bench::allocationCount();
+            const RunResult warm = integrate(*system, stepper, runs.b, output, observer);
+            const unsigned long long made = bench::allocationCount() - before;
+            QCOMPARE(warm.stats.accepted, first.stats.accepted);
+            if (warm.status != RunStatus::Ok)
+                QSKIP("the run stops early: its message names where, which takes the heap");
+            QVERIFY2(made == 0, msg(QStringLiteral("%1 allocations in a warm run of %2 steps (%3)")
+                                        .arg(made)
+                                        .arg(warm.stats.accepted)
+                                        .arg(output.kind == OutputDef::Kind::EveryStep ? "every step" : "steps and frames")));
+        }
     }
 
     /// A stepper is built for one system: another one is refused, by name of the method.

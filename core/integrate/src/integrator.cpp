@@ -304,7 +304,7 @@ RunResult run(const System &system, ControlledStepper &stepper, const SolverDef 
     const double hmax = std::min(def.hmax, span);
     stepper.startRun(n, hmin, hmax);
 
-    OutputPolicy samples(output, t0, t1, observer);
+    OutputPolicy samples(output, t0, t1, observer, stepper.loopBuffers().frames);
     samples.start(t0, ivp.x0);
     Interpolants interpolants;
     if (stepper.hasDenseOutput())

@@ -2,14 +2,21 @@
 
 namespace fieldlab {
 
-OutputPolicy::OutputPolicy(const OutputDef &def, double t0, double t1, Observer &observer)
+OutputPolicy::OutputPolicy(const OutputDef &def, double t0, double t1, Observer &observer,
+                           std::unique_ptr<FrameSampler> &kept)
     : m_observer(observer),
       m_steps(def.kind != OutputDef::Kind::Frames),
       m_clamp(def.kind != OutputDef::Kind::EveryStep && def.frameMode == FrameMode::Clamp)
 {
-    if (def.kind != OutputDef::Kind::EveryStep)
-        m_sampler = std::make_unique<FrameSampler>(frameTimes(def, t0, t1), def.frameMode,
-                                                   [this](double t, const Vector &x) { emit(t, x); });
+    if (def.kind == OutputDef::Kind::EveryStep)
+        return;
+    // One pointer captured: std::function keeps it in place, without the heap.
+    FrameSampler::Emit emitter = [this](double t, const Vector &x) { emit(t, x); };
+    if (kept)
+        kept->restart(frameTimes(def, t0, t1), def.frameMode, std::move(emitter));
+    else
+        kept = std::make_unique<FrameSampler>(frameTimes(def, t0, t1), def.frameMode, std::move(emitter));
+    m_sampler = kept.get();
 }
 
 FrameTimes frameTimes(const OutputDef &output, double t0, double t1)

@@ -132,7 +132,9 @@ void Radau5::reset(int n)
 {
     m_n = n;
     // Sized by the first Jacobian, dense or sparse: a system with a sparse one never gets n×n.
-    m_J.resize(0, 0);
+    // Kept at n×n for the next run of the same system (a kept stepper's run allocates nothing).
+    if (m_J.rows() != n)
+        m_J.resize(0, 0);
     m_analysedOuter.clear();
     m_analysedInner.clear();
     for (Vector *v : {&m_scale, &m_f0, &m_z1, &m_z2, &m_z3, &m_w1, &m_w2, &m_w3, &m_stage, &m_k,

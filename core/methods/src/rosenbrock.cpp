@@ -107,7 +107,9 @@ void Rosenbrock::reset(int n)
 {
     m_n = n;
     m_J.resize(n, n);
-    m_u.assign(std::size_t(m_tableau.stages()), Vector::Zero(n));
+    m_u.resize(std::size_t(m_tableau.stages()));
+    for (Vector &u : m_u) // in place: a kept stepper's next run allocates nothing
+        u.setZero(n);
     m_cOverH.assign(std::size_t(m_tableau.stages()), 0.0);
     for (Vector *v : {&m_f0, &m_dfdt, &m_stage, &m_fStage, &m_fLast, &m_pointX})
         v->setZero(n);

@@ -117,6 +117,16 @@ FrameSampler::FrameSampler(FrameTimes times, FrameMode mode, Emit emit)
 {
 }
 
+void FrameSampler::restart(const FrameTimes &times, FrameMode mode, Emit emit)
+{
+    m_times = times;
+    m_direction = times.t1() >= times.t0() ? 1.0 : -1.0;
+    m_mode = mode;
+    m_emit = std::move(emit);
+    m_next = 0;
+    m_limited = 0;
+}
+
 void FrameSampler::start(const Vector &x0)
 {
     m_next = 0;

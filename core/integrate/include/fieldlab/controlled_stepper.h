@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -50,6 +51,7 @@ public:
         Vector gStart, gEnd, xEvent; ///< event functions at a step's ends, the state at a crossing
         EventScratch eventSearch;
         ZenoGuard zenoGuard{1.0};
+        std::unique_ptr<FrameSampler> frames; ///< the frames output's sampler (OutputPolicy), once made
     };
     LoopBuffers &loopBuffers() { return m_loop; }
 

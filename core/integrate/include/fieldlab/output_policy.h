@@ -14,8 +14,10 @@ namespace fieldlab {
 /// The output of one run, as OutputDef asks for it.
 class OutputPolicy {
 public:
-    /// Frames (when asked for) at frameTimes(def, t0, t1); the samples go to observer.
-    OutputPolicy(const OutputDef &def, double t0, double t1, Observer &observer);
+    /// Frames (when asked for) at frameTimes(def, t0, t1); the samples go to observer. The frame
+    /// sampler is kept in `kept` (made there on first use, restarted after), so that the runs of a
+    /// kept stepper (ControlledStepper::LoopBuffers) do not build one each.
+    OutputPolicy(const OutputDef &def, double t0, double t1, Observer &observer, std::unique_ptr<FrameSampler> &kept);
     OutputPolicy(const OutputPolicy &) = delete;
     OutputPolicy &operator=(const OutputPolicy &) = delete;
 
@@ -55,7 +57,7 @@ private:
     Observer &m_observer;
     bool m_steps, m_clamp;
     double m_lastEmitted = std::numeric_limits<double>::quiet_NaN();
-    std::unique_ptr<FrameSampler> m_sampler; ///< null without frames
+    FrameSampler *m_sampler = nullptr; ///< the kept sampler, null without frames
 };
 
 } // namespace fieldlab

@@ -131,6 +131,10 @@ public:
     /// Frames at the given times.
     FrameSampler(FrameTimes times, FrameMode mode, Emit emit);
 
+    /// The same sampler for another run's frames (a run of a kept stepper): its buffers are kept,
+    /// so that a warm run allocates nothing; the frame count restarts from the first frame.
+    void restart(const FrameTimes &times, FrameMode mode, Emit emit);
+
     FrameMode mode() const { return m_mode; }
     /// The frame at t0.
     void start(const Vector &x0);
