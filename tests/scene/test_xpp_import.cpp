@@ -118,6 +118,11 @@ private slots:
             << common + quoted("'field': {'kind': 'expression', 'rhs': ['(t-1<0?0:1)*sign(y) + (x>0 && y<1?-x:0.5) || 0',"
                 " '-_pi*x']}, 'seeds': [[0.3, 0.2]], 'time': {'t1': 3, 'frame': 0.01},"
                 " 'integrators': [{'method': 'rk4', 'h': 0.01}]}");
+        // XPPAUT reads a method by its first letter (load_eqn.c's keys "demragvbqsc582y").
+        QTest::newRow("meth by its first letter")
+            << "x'=y\ny'=-x-0.1*y\ninit x=1\n@ total=5, dt=0.01, meth=Runge-Kutta\n"
+            << common + quoted("'field': {'kind': 'expression', 'rhs': ['y', '-x-0.1*y']}, 'seeds': [[1, 0]],"
+                " 'time': {'t1': 5, 'frame': 0.01}, 'integrators': [{'method': 'rk4', 'h': 0.01}]}");
         QTest::newRow("fixed quantity, adams")
             << "r2=x^2+y^2\nx'=x-y-x*r2\ny'=x+y-y*r2\ninit x=0.01, y=0\n@ total=10, dt=0.01, meth=adams\n"
             << common + quoted("'field': {'kind': 'expression', 'rhs': ['x-y-x*(x^2+y^2)', 'x+y-y*(x^2+y^2)']},"
@@ -203,6 +208,10 @@ private slots:
         QTest::newRow("an options file") << head + "option myfile.opt\n" << 3 << "no other file";
         QTest::newRow("#include") << "#include lib.inc\n" + head << 1 << "no other file";
         QTest::newRow("meth=discrete") << head + "@ meth=discrete\n" << 3 << "map";
+        QTest::newRow("meth=dorprin is discrete") << head + "@ meth=dorprin\n" << 3 << "is XPPAUT's discrete";
+        QTest::newRow("an array equation") << "x[1..3]'=-x[j]\n" << 1 << "'x[1..3]' is an array";
+        QTest::newRow("an array init") << head + "init x=1, y[0..1]=2\n" << 3 << "'y[0..1]' is an array";
+        QTest::newRow("an array block") << head + "%[1..2]\nu[j]'=-u[j]\n%\n" << 3 << "array block";
         QTest::newRow("unknown method") << head + "@ dt=0.1\n@ meth=leapfrog\n" << 4 << "not one of XPPAUT's methods";
         QTest::newRow("unknown name") << "x'=-k*x\n" << 1 << "unknown name 'k'";
         QTest::newRow("unknown function") << "x'=erf(x)\n" << 1 << "erf";
@@ -253,13 +262,14 @@ private slots:
     void notes()
     {
         const XppImport imported = importXpp("x'=y\ny'=-x\naux e=x^2+y^2\naux f=x\n@ meth=gear, bound=100, nplot=2, ntst=50\n"
-                                             "@ xp=t\n");
+                                             "@ xp=t\n@ meth=G\n");
         QStringList notes;
         for (const std::string &n : imported.notes)
             notes << QString::fromStdString(n);
         qInfo("%s", qPrintable(notes.join("\n")));
-        const QStringList expected = {"line 5: @ nplot, ntst", "line 5: @ meth=gear", "line 5: @ bound",
-                                      "line 6: @ xp=t", "line 3: aux e", "line 4: aux f"};
+        const QStringList expected = {"line 5: @ nplot, ntst", "line 7: @ meth=g: XPPAUT's Gear", "line 5: @ bound",
+                                      "line 6: @ xp=t", "line 3: aux e", "line 4: aux f",
+                                      "line 7: @ meth=g is XPPAUT's gear (XPPAUT reads a method by its first letter): bdf"};
         QCOMPARE(notes.size(), expected.size());
         for (const QString &start : expected)
             QVERIFY2(std::any_of(notes.begin(), notes.end(), [&](const QString &n) { return n.startsWith(start); }),
@@ -378,6 +388,23 @@ private slots:
         XppLimits small;
         small.fileBytes = 10;
         QVERIFY_THROWS_EXCEPTION(XppError, loadXppFile(path.string(), small));
+        // The scene loader imports a .ode (any case) itself, so every command opens one; the notes
+        // come with it, and a refusal is a SceneError naming the line.
+        const std::filesystem::path upper = dir / "Pendulum.ODE";
+        std::ofstream(upper) << "x'=y\ny'=-sin(x)\ninit x=1\n@ nplot=1\n";
+        std::vector<std::string> notes;
+        const Scene loaded = loadSceneFile(upper.string(), {}, &notes);
+        QCOMPARE(serializeScene(loaded).substr(serializeScene(loaded).find("\"field\"")),
+                 serializeScene(imported.scene).substr(serializeScene(imported.scene).find("\"field\"")));
+        QCOMPARE(notes.size(), std::size_t(1));
+        QVERIFY(notes[0].rfind("line 4: @ nplot", 0) == 0);
+        std::ofstream(path) << "x'=y\ny'=-x\nmarkov z 2\n";
+        try {
+            loadSceneFile(path.string());
+            QFAIL("a refused .ode was loaded");
+        } catch (const SceneError &e) {
+            QVERIFY2(QString(e.what()).startsWith("line 3: markov"), e.what());
+        }
         std::filesystem::remove_all(dir);
     }
 };

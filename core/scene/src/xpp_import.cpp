@@ -281,6 +281,7 @@ private:
                                   "differential equation");
         }
         s = trim(s.substr(0, s.find('#'))); // a comment after a statement
+        arrays(s, n);
         if (s[0] == '@') {
             options(s.substr(1), n);
             return;
@@ -323,6 +324,28 @@ private:
         if (auto why = refusedKeyword(keyword); why && wordEnd == s.size())
             throw XppError(n, keyword + " is " + *why + ": a scene cannot hold it");
         equation(s, n);
+    }
+
+    /// XPPAUT's arrays (x[1..3]'=…, init x[1..3]=…, the %[1..3] … % blocks) are expanded into
+    /// numbered names when XPPAUT reads the file: refused, naming the array, rather than misread.
+    static void arrays(const std::string &s, int n)
+    {
+        if (s[0] == '%')
+            throw XppError(n, "'" + s + "' opens or closes an array block (%[i..j] … %): write its lines out one "
+                              "by one (x1'=…, x2'=…)");
+        for (std::size_t at = s.find('['); at != std::string::npos; at = s.find('[', at + 1)) {
+            std::size_t e = s.find_last_not_of(" \t", at == 0 ? 0 : at - 1);
+            if (at == 0 || e == std::string::npos)
+                continue;
+            std::size_t b = e + 1;
+            while (b > 0 && (std::isalnum(static_cast<unsigned char>(s[b - 1])) || s[b - 1] == '_'))
+                --b;
+            const std::size_t close = s.find(']', at);
+            if (b <= e)
+                throw XppError(n, "'" + s.substr(b, close == std::string::npos ? std::string::npos : close + 1 - b) +
+                                      "' is an array: XPPAUT expands " + s.substr(b, e + 1 - b) +
+                                      "[i..j] into numbered names; write them out one by one (x1'=…, x2'=…)");
+        }
     }
 
     void equation(const std::string &s, int n)
@@ -498,15 +521,24 @@ private:
         SolverDef &s = def.solver;
         const std::string meth = lower(m_options.count("meth") ? m_options.at("meth").value : "rungekutta");
         const int methLine = optionLine("meth");
+        // XPPAUT reads a method by its first letter alone (set_option in load_eqn.c: the keys
+        // "demragvbqsc582y"), so meth=Runge-Kutta, meth=rk4 and meth=rungekutta are one method;
+        // the first letters of kMethods' names are those keys.
         const MethodMap *map = nullptr;
         for (const MethodMap &m : kMethods)
-            if (meth == m.xpp)
+            if (meth[0] == m.xpp[0])
                 map = &m;
         if (map == nullptr)
             throw XppError(methLine, "@ meth=" + meth + ": not one of XPPAUT's methods (euler, modeuler, rungekutta, "
-                                     "qualrk, adams, backeul, 5dp, 83dp, stiff, gear, cvode, 2rb, ymp)");
+                                     "qualrk, adams, backeul, 5dp, 83dp, stiff, gear, cvode, 2rb, ymp; XPPAUT reads "
+                                     "the first letter)");
+        const std::string readAs = meth == map->xpp ? std::string()
+                                                    : "@ meth=" + meth + " is XPPAUT's " + map->xpp +
+                                                          " (XPPAUT reads a method by its first letter): ";
         if (map->fieldlab == nullptr)
-            throw XppError(methLine, map->note);
+            throw XppError(methLine, readAs + map->note);
+        if (!readAs.empty())
+            m_notes.push_back("line " + std::to_string(methLine) + ": " + readAs + map->fieldlab);
         if (findMethodEntry(map->fieldlab) == nullptr)
             throw XppError(methLine, "@ meth=" + meth + ": its counterpart " + map->fieldlab +
                                          " is not in this build's methods");
@@ -724,6 +756,11 @@ private:
 XppImport importXpp(const std::string &text, const std::string &title, const XppLimits &limits)
 {
     return xpp::Importer(limits).run(text, title);
+}
+
+bool isXppFileName(const std::string &fileName)
+{
+    return fileName.size() > 4 && xpp::lower(std::string_view(fileName).substr(fileName.size() - 4)) == ".ode";
 }
 
 XppImport loadXppFile(const std::string &fileName, const XppLimits &limits)

@@ -49,6 +49,10 @@ struct XppImport {
 XppImport importXpp(const std::string &text, const std::string &title = "Untitled",
                     const XppLimits &limits = {});
 
+/// Whether fileName names an XPPAUT file: it ends in ".ode", in any case (XPPAUT's own examples
+/// are lowercase; files copied from Windows are often not).
+bool isXppFileName(const std::string &fileName);
+
 /// Reads an .ode file (a regular file within limits.fileBytes); the title is the file's name
 /// without its folder and extension. Throws XppError (line 0 for the file itself).
 XppImport loadXppFile(const std::string &fileName, const XppLimits &limits = {});
