@@ -111,14 +111,14 @@ std::array<double, 4> parseView(const std::string &text)
     return v;
 }
 
-Subject sceneSubject(const Arguments &args)
+Subject sceneSubject(const Arguments &args, std::ostream &err)
 {
     for (const char *option : {"preset", "field", "vars", "param", "x0", "t0", "view", "axes"})
         if (args.has(option))
             throw UsageError("--" + std::string(option) + ": not with --scene (the scene sets it)");
     Scene scene;
     try {
-        scene = loadSceneFile(args.value("scene"));
+        scene = loadSceneNoting(args.value("scene"), err);
     } catch (const SceneError &e) {
         throw UsageError("--scene: " + std::string(e.what()));
     }
@@ -232,7 +232,7 @@ double secondsSince(std::chrono::steady_clock::time_point start)
 
 } // namespace
 
-int runAnalyze(const std::vector<std::string> &argList, std::ostream &out, std::ostream &)
+int runAnalyze(const std::vector<std::string> &argList, std::ostream &out, std::ostream &err)
 {
     const std::vector<OptionSpec> specs = analyzeSpecs();
     const Arguments args("analyze", specs, argList);
@@ -250,7 +250,7 @@ int runAnalyze(const std::vector<std::string> &argList, std::ostream &out, std::
     if (!(orbitTime > 0))
         throw UsageError("--orbit-time: must be a positive number, got " + args.value("orbit-time"));
 
-    const Subject s = args.has("scene") ? sceneSubject(args) : optionSubject(args);
+    const Subject s = args.has("scene") ? sceneSubject(args, err) : optionSubject(args);
     const System &system = *s.system;
     const int n = system.dimension();
     if (n < 2)

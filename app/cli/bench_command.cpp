@@ -125,14 +125,14 @@ void nameSeries(Bench &bench)
         bench.styles[i].name = names[int(i)];
 }
 
-Bench sceneBench(const Arguments &args)
+Bench sceneBench(const Arguments &args, std::ostream &err)
 {
     for (const OptionSpec &spec : problemOptionSpecs())
         if (args.has(spec.name))
             throw UsageError("--" + spec.name + ": not with --scene (the scene sets the problem)");
     Scene scene;
     try {
-        scene = loadSceneFile(args.value("scene"));
+        scene = loadSceneNoting(args.value("scene"), err);
     } catch (const SceneError &e) {
         throw UsageError("--scene: " + std::string(e.what()));
     }
@@ -344,7 +344,7 @@ int runBench(const std::vector<std::string> &argList, std::ostream &out, std::os
         if (auto problem = checkPictureFile(QString::fromStdString(plot), inputs))
             throw UsageError("--plot " + plot + ": " + problem->toStdString());
     }
-    Bench bench = args.has("scene") ? sceneBench(args) : problemBench(args);
+    Bench bench = args.has("scene") ? sceneBench(args, err) : problemBench(args);
     if (bench.def.methods.empty())
         throw UsageError("--scene: the scene has no enabled integrator (give --methods)");
     nameSeries(bench);

@@ -7,6 +7,10 @@
 #include <string>
 #include <vector>
 
+namespace fieldlab {
+struct Scene;
+}
+
 namespace fieldlab::cli {
 
 constexpr int kExitOk = 0;
@@ -24,6 +28,10 @@ int runBench(const std::vector<std::string> &args, std::ostream &out, std::ostre
 int runAnalyze(const std::vector<std::string> &args, std::ostream &out, std::ostream &err);
 int runImport(const std::vector<std::string> &args, std::ostream &out, std::ostream &err);
 int runExportOde(const std::vector<std::string> &args, std::ostream &out, std::ostream &err);
+
+/// The scene of a file (loadSceneFile: a .ode file is imported), the import's notes on err one a
+/// line ("vdp.ode: line 11: @ nplot: …"), so that no command drops them. Throws SceneError.
+Scene loadSceneNoting(const std::string &file, std::ostream &err);
 
 /// Dispatches argv[1] to its command; `--help`, unknown commands and usage errors are handled here.
 int runCli(const std::vector<std::string> &argv, std::ostream &out, std::ostream &err);

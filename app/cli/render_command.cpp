@@ -126,7 +126,7 @@ int runRender(const std::vector<std::string> &argList, std::ostream &out, std::o
     }
     Scene scene;
     try {
-        scene = loadSceneFile(args.positional().front());
+        scene = loadSceneNoting(args.positional().front(), err);
     } catch (const SceneError &e) {
         throw UsageError(args.positional().front() + ": " + e.what());
     }

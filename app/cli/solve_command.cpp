@@ -170,7 +170,7 @@ int solveSceneFile(const Arguments &args, const std::string &format, std::ostrea
             throw UsageError("--" + spec.name + ": not with --scene (the scene sets its integrators)");
     Scene scene;
     try {
-        scene = loadSceneFile(args.value("scene"));
+        scene = loadSceneNoting(args.value("scene"), err);
     } catch (const SceneError &e) {
         throw UsageError("--scene: " + std::string(e.what()));
     }
@@ -267,7 +267,7 @@ int runCheck(const std::vector<std::string> &argList, std::ostream &out, std::os
         throw UsageError("check: expected one scene file");
     const std::string &file = args.positional().front();
     try {
-        const Scene scene = loadSceneFile(file);
+        const Scene scene = loadSceneNoting(file, err);
         buildSystem(scene.field); // the field must build, too
         out << file << ": ok: \"" << scene.title << "\", " << scene.seeds.size() << " seeds, "
             << scene.integrators.size() << " integrators\n";

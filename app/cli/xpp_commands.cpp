@@ -49,6 +49,15 @@ void checkOutput(const Arguments &args)
 
 } // namespace
 
+Scene loadSceneNoting(const std::string &file, std::ostream &err)
+{
+    std::vector<std::string> notes;
+    Scene scene = loadSceneFile(file, {}, &notes);
+    for (const std::string &note : notes)
+        err << file << ": " << note << "\n";
+    return scene;
+}
+
 int runImport(const std::vector<std::string> &argList, std::ostream &out, std::ostream &err)
 {
     const std::vector<OptionSpec> specs = {

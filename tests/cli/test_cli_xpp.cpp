@@ -60,6 +60,26 @@ private slots:
         QCOMPARE(back.out, read(scene));
     }
 
+    /// Every command that opens a scene opens a .ode (the loader imports it), saying the notes.
+    void commandsOpenAnOde()
+    {
+        const QString ode = write("lv.ode", "x'=x-x*y\ny'=-y+x*y\ninit x=2, y=1\n@ total=2, dt=0.1, nplot=1\n");
+        const QString scene = m_dir.filePath("lv.json");
+        QCOMPARE(cli({"import", ode, "-o", scene}).exitCode, 0);
+        const QString note = ode + ": line 4: @ nplot: settings of XPPAUT's window, AUTO or output, not a part of a "
+                                   "scene: not used\n";
+        const auto fromOde = cli({"solve", "--scene", ode});
+        QCOMPARE(fromOde.exitCode, 0);
+        QCOMPARE(QString::fromUtf8(fromOde.err), note);
+        const auto fromJson = cli({"solve", "--scene", scene});
+        QCOMPARE(fromJson.exitCode, 0);
+        QVERIFY(fromOde.out.count('\n') > 20);
+        QCOMPARE(fromOde.out, fromJson.out);
+        const auto checked = cli({"check", ode});
+        QCOMPARE(checked.exitCode, 0);
+        QVERIFY2(checked.out.startsWith((ode + ": ok: \"lv\", 1 seeds, 1 integrators").toUtf8()), checked.out.constData());
+    }
+
     void refusals_data()
     {
         QTest::addColumn<QStringList>("args");
@@ -73,6 +93,9 @@ private slots:
         QTest::newRow("a folder as output") << QStringList{"import", good, "-o", m_dir.path()} << 2 << "it is a folder";
         QTest::newRow("no file") << QStringList{"import", m_dir.filePath("none.ode")} << 2 << "no such file";
         QTest::newRow("two files") << QStringList{"import", good, ode} << 2 << "expected one .ode file";
+        QTest::newRow("check a refused .ode") << QStringList{"check", ode} << 2 << ode + ": line 3: wiener";
+        QTest::newRow("render a refused .ode") << QStringList{"render", ode, "-o", m_dir.filePath("w.png")} << 2
+                                               << "line 3: wiener";
         QTest::newRow("a drawn field") << QStringList{"export-ode", drawn} << 2 << "field: a drawn field";
         QTest::newRow("export over the scene") << QStringList{"export-ode", drawn, "-o", drawn} << 2
                                                << "the output is the input";

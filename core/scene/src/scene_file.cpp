@@ -10,6 +10,7 @@
 #include "fieldlab/invariant.h"
 #include "fieldlab/output_file.h"
 #include "fieldlab/tracer_flow.h"
+#include "fieldlab/xpp_file.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -600,8 +601,18 @@ std::string readInputFile(const std::string &fileName, std::size_t maxBytes)
     return text;
 }
 
-Scene loadSceneFile(const std::string &fileName, const SceneLimits &limits)
+Scene loadSceneFile(const std::string &fileName, const SceneLimits &limits, std::vector<std::string> *notes)
 {
+    if (isXppFileName(fileName)) {
+        try {
+            XppImport imported = loadXppFile(fileName);
+            if (notes != nullptr)
+                notes->insert(notes->end(), imported.notes.begin(), imported.notes.end());
+            return std::move(imported.scene);
+        } catch (const XppError &e) {
+            throw SceneError("", e.what());
+        }
+    }
     return parseScene(readInputFile(fileName, limits.fileBytes), limits);
 }
 

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace fieldlab {
 
@@ -48,8 +49,11 @@ std::string serializeScene(const Scene &scene);
 std::string readInputFile(const std::string &fileName, std::size_t maxBytes);
 
 /// Reads and parses a file. Throws SceneError with path "" for I/O problems (missing, a directory,
-/// unreadable, too large).
-Scene loadSceneFile(const std::string &fileName, const SceneLimits &limits = {});
+/// unreadable, too large). A name ending in .ode (any case) is an XPPAUT file, imported
+/// (loadXppFile), so that every command that opens a scene opens one: its refusal is a SceneError
+/// with path "" naming the line, and what the import translated loosely goes to notes when given.
+Scene loadSceneFile(const std::string &fileName, const SceneLimits &limits = {},
+                    std::vector<std::string> *notes = nullptr);
 
 /// Writes atomically: a temporary file beside the target, flushed, then renamed over it, so a
 /// failure leaves the old file intact. Throws SceneError saying why.
