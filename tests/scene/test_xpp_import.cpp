@@ -123,6 +123,14 @@ private slots:
             << "x'=y\ny'=-x-0.1*y\ninit x=1\n@ total=5, dt=0.01, meth=Runge-Kutta\n"
             << common + quoted("'field': {'kind': 'expression', 'rhs': ['y', '-x-0.1*y']}, 'seeds': [[1, 0]],"
                 " 'time': {'t1': 5, 'frame': 0.01}, 'integrators': [{'method': 'rk4', 'h': 0.01}]}");
+        // XPPAUT reads command words by their first letters too (form_ode.c), and an editor's byte
+        // order mark is no part of the first line.
+        QTest::newRow("command words by first letters, BOM")
+            << "\xEF\xBB\xBFx'=-a*x+b*y\ny'=-c*y\nparameters a=1\nPARS b=2\nnumbers c=3\ninitial x=4, y=1\n"
+               "auxiliary e=x^2\nonly x\n@ total=3, dt=0.01\n"
+            << common + quoted("'field': {'kind': 'expression', 'rhs': ['-a*x+b*y', '-c*y'],"
+                " 'parameters': {'a': 1, 'b': 2, 'c': 3}}, 'seeds': [[4, 1]], 'time': {'t1': 3, 'frame': 0.01},"
+                " 'invariant': 'x^2', 'integrators': [{'method': 'rk4', 'h': 0.01}]}");
         QTest::newRow("fixed quantity, adams")
             << "r2=x^2+y^2\nx'=x-y-x*r2\ny'=x+y-y*r2\ninit x=0.01, y=0\n@ total=10, dt=0.01, meth=adams\n"
             << common + quoted("'field': {'kind': 'expression', 'rhs': ['x-y-x*(x^2+y^2)', 'x+y-y*(x^2+y^2)']},"
@@ -212,6 +220,18 @@ private slots:
         QTest::newRow("an array equation") << "x[1..3]'=-x[j]\n" << 1 << "'x[1..3]' is an array";
         QTest::newRow("an array init") << head + "init x=1, y[0..1]=2\n" << 3 << "'y[0..1]' is an array";
         QTest::newRow("an array block") << head + "%[1..2]\nu[j]'=-u[j]\n%\n" << 3 << "array block";
+        QTest::newRow("wien is wiener") << head + "wien w\n" << 3
+                                        << "wien (XPPAUT's wiener, read by its first letters) is a Wiener process";
+        QTest::newRow("tab is table") << head + "tab f % 3 0 1 t\n" << 3
+                                      << "tab (XPPAUT's table, read by its first letters) is a table";
+        QTest::newRow("vector") << head + "vector z=x,y\n" << 3 << "a vector of formulas";
+        QTest::newRow("group") << head + "group g 2\n" << 3 << "a group of lines";
+        QTest::newRow("variable twice") << "x'=1\nX'=2\n" << 2 << "already declared on line 1";
+        QTest::newRow("init without its equation") << "x'=1\ninit q=2\n" << 2 << "init q: not a variable";
+        QTest::newRow("functions calling each other") << "f(a)=g(a)+1\ng(b)=f(b)*2\nx'=f(x)\n" << 1 << "uses itself";
+        QTest::newRow("fixed quantity uses itself") << "w=w+1\nx'=w\n" << 1 << "uses itself";
+        QTest::newRow("t0 + total overflows") << "x'=-x\n@ total=1e308, t0=1e308\n" << 2 << "not a finite time";
+        QTest::newRow("more than a million frames") << "x'=-x\n@ total=1e9, dt=1e-9\n" << 2 << "million frames";
         QTest::newRow("unknown method") << head + "@ dt=0.1\n@ meth=leapfrog\n" << 4 << "not one of XPPAUT's methods";
         QTest::newRow("unknown name") << "x'=-k*x\n" << 1 << "unknown name 'k'";
         QTest::newRow("unknown function") << "x'=erf(x)\n" << 1 << "erf";
@@ -226,7 +246,8 @@ private slots:
         QTest::newRow("no equation") << "par a=1\n@ total=10\n" << 0 << "no differential equation";
         QTest::newRow("empty formula") << "x'=\n" << 1 << "empty";
         QTest::newRow("= in a formula") << "x'=x=1\n" << 1 << "'=='";
-        QTest::newRow("unreadable line") << head + "what is this\n" << 3 << "cannot read";
+        QTest::newRow("unreadable line") << head + "zap this now\n" << 3 << "cannot read";
+        QTest::newRow("read by its first letter") << head + "what is this\n" << 3 << "what (XPPAUT's wiener";
         QTest::newRow("dt=0") << head + "@ dt=0\n" << 3 << "dt";
         QTest::newRow("xp not a variable") << head + "@ xp=q\n" << 3 << "not a variable";
         QTest::newRow("a view the scene refuses") << head + "@ xlo=2, xhi=1\n" << 3 << "view.x";

@@ -52,7 +52,8 @@ struct Line {
 std::vector<Line> logicalLines(const std::string &text, const XppLimits &limits)
 {
     std::vector<Line> lines;
-    std::size_t start = 0;
+    // A byte order mark (an editor's on Windows) is no character of the first line.
+    std::size_t start = text.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0;
     int number = 0;
     bool continued = false;
     while (start <= text.size()) {
@@ -181,6 +182,8 @@ std::optional<std::string> refusedKeyword(const std::string &keyword)
         {"bndry", "a boundary condition: a scene solves initial value problems"},
         {"volterra", "a Volterra integral equation: a scene integrates differential equations"},
         {"special", "a special network function: it has no counterpart in FieldLab's formulas"},
+        {"group", "a group of lines XPPAUT reads together: a scene has no counterpart"},
+        {"vector", "a vector of formulas XPPAUT evaluates at once: write its components out one by one"},
         {"set", "a named set of values: a scene holds one"},
         {"export", "exported C code: a scene runs no code"},
         {"solv", "an algebraic condition solved at each step: a scene's field is explicit"},
@@ -192,6 +195,29 @@ std::optional<std::string> refusedKeyword(const std::string &keyword)
     };
     const auto it = refused.find(keyword);
     return it == refused.end() ? std::nullopt : std::optional<std::string>(it->second);
+}
+
+/// A command word as XPPAUT reads it, by its first letters (form_ode.c: compile_em and
+/// do_new_parser test lhs[0] and lhs[1] only): `parameters`, `pars` and `p` are par, `numbers`
+/// number, `initial` and `ic` init, `auxiliary` aux, `wien` wiener, `tab` table, `bndry` bdry, …;
+/// a word that is not all letters (x', f(x)) is no command.
+std::string commandWord(const std::string &word)
+{
+    const auto letter = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) != 0; };
+    if (word.empty() || !std::all_of(word.begin(), word.end(), letter))
+        return word;
+    const auto starts = [&](const char *prefix) { return word.rfind(prefix, 0) == 0; };
+    static const std::pair<const char *, const char *> prefixes[] = {
+        {"au", "aux"},    {"ma", "markov"}, {"ta", "table"},  {"se", "set"},    {"so", "solv"},
+        {"sp", "special"}, {"ex", "export"}, {"on", "only"},   {"gr", "group"},  {"ve", "vector"},
+        {"p", "par"},     {"n", "number"},  {"i", "init"},    {"w", "wiener"},  {"g", "global"},
+        {"b", "bdry"},    {"o", "option"},  {"v", "volterra"}};
+    if (word == "a")
+        return "aux"; // not XPPAUT's (it wants AU), but this import has always read it
+    for (const auto &[prefix, command] : prefixes)
+        if (starts(prefix))
+            return command;
+    return word;
 }
 
 /// The @ options that are settings of XPPAUT's window or of AUTO: no part of a scene.
@@ -294,9 +320,9 @@ private:
         const std::size_t wordEnd = std::min(s.find_first_of(" \t"), s.size());
         const std::string keyword = lower(s.substr(0, wordEnd)), rest = trim(s.substr(wordEnd));
         if (wordEnd < s.size() && !rest.empty() && rest[0] != '=') {
-            if (keyword == "par" || keyword == "param" || keyword == "parameter" || keyword == "parameters" ||
-                keyword == "p" || keyword == "number" || keyword == "num" || keyword == "n") {
-                const std::string what = keyword[0] == 'n' ? "number" : "par";
+            const std::string command = commandWord(keyword);
+            if (command == "par" || command == "number") {
+                const std::string &what = command;
                 for (const Assignment &a : assignments(rest, n, what)) {
                     declare(a.name, n, what == "number" ? "the number" : "the parameter");
                     m_parameters.push_back({a.name, parseValue(a.value, n, a.name)});
@@ -304,12 +330,17 @@ private:
                 }
                 return;
             }
-            if (keyword == "init" || keyword == "i") {
+            if (command == "only") {
+                m_notes.push_back("line " + std::to_string(n) + ": " + keyword +
+                                  ": the quantities XPPAUT keeps for its output, not a part of a scene: not used");
+                return;
+            }
+            if (command == "init") {
                 for (const Assignment &a : assignments(rest, n, "init"))
                     m_inits.push_back({a.name, a.value, n});
                 return;
             }
-            if (keyword == "aux" || keyword == "a") {
+            if (command == "aux") {
                 const auto eq = rest.find('=');
                 if (eq == std::string::npos)
                     throw XppError(n, "aux: expected aux name=formula");
@@ -318,8 +349,10 @@ private:
                 m_aux.push_back({name, tokens(rest.substr(eq + 1), n), n});
                 return;
             }
-            if (auto why = refusedKeyword(keyword))
-                throw XppError(n, keyword + " is " + *why + ": a scene cannot hold it");
+            if (auto why = refusedKeyword(command))
+                throw XppError(n, keyword +
+                                      (keyword == command ? "" : " (XPPAUT's " + command + ", read by its first letters)") +
+                                      " is " + *why + ": a scene cannot hold it");
         }
         if (auto why = refusedKeyword(keyword); why && wordEnd == s.size())
             throw XppError(n, keyword + " is " + *why + ": a scene cannot hold it");
@@ -622,6 +655,9 @@ private:
             throw XppError(optionLine("nout"), "@ nout: must be a whole number");
         scene.time.t0 = option("t0", 0);
         scene.time.t1 = scene.time.t0 + (dt < 0 ? -total : total);
+        if (!std::isfinite(scene.time.t1))
+            throw XppError(std::max(optionLine("total"), optionLine("t0")),
+                           "@ t0 + total overflows: the end of the runs is not a finite time");
         scene.time.frame = std::abs(dt) * nout;
         scene.integrators = {integrator()};
         if (m_options.count("bound") != 0) {
