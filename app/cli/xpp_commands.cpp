@@ -117,7 +117,7 @@ int runExportOde(const std::vector<std::string> &argList, std::ostream &out, std
     const std::string &file = args.positional().front();
     std::string text;
     try {
-        text = exportXpp(loadSceneFile(file));
+        text = exportXpp(loadSceneNoting(file, err));
     } catch (const SceneError &e) {
         err << file << ": " << e.what() << "\n";
         return kExitUsage;

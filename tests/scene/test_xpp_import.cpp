@@ -232,6 +232,10 @@ private slots:
         QTest::newRow("fixed quantity uses itself") << "w=w+1\nx'=w\n" << 1 << "uses itself";
         QTest::newRow("t0 + total overflows") << "x'=-x\n@ total=1e308, t0=1e308\n" << 2 << "not a finite time";
         QTest::newRow("more than a million frames") << "x'=-x\n@ total=1e9, dt=1e-9\n" << 2 << "million frames";
+        QString many;
+        for (int i = 1; i <= 65; ++i)
+            many += QString("x%1'=-x%1\n").arg(i);
+        QTest::newRow("65 equations") << many << 65 << "more than 64 equations";
         QTest::newRow("unknown method") << head + "@ dt=0.1\n@ meth=leapfrog\n" << 4 << "not one of XPPAUT's methods";
         QTest::newRow("unknown name") << "x'=-k*x\n" << 1 << "unknown name 'k'";
         QTest::newRow("unknown function") << "x'=erf(x)\n" << 1 << "erf";
