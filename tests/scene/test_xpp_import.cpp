@@ -214,6 +214,7 @@ private slots:
         QTest::newRow("a dae") << head + "0=x+y-1\n" << 3 << "algebraic";
         QTest::newRow("boundary") << head + "bdry x-1\n" << 3 << "boundary";
         QTest::newRow("an options file") << head + "option myfile.opt\n" << 3 << "no other file";
+        QTest::newRow("include without #") << head + "include lib.inc\n" << 3 << "no other file";
         QTest::newRow("#include") << "#include lib.inc\n" + head << 1 << "no other file";
         QTest::newRow("meth=discrete") << head + "@ meth=discrete\n" << 3 << "map";
         QTest::newRow("meth=dorprin is discrete") << head + "@ meth=dorprin\n" << 3 << "is XPPAUT's discrete";

@@ -320,7 +320,8 @@ private:
         const std::size_t wordEnd = std::min(s.find_first_of(" \t"), s.size());
         const std::string keyword = lower(s.substr(0, wordEnd)), rest = trim(s.substr(wordEnd));
         if (wordEnd < s.size() && !rest.empty() && rest[0] != '=') {
-            const std::string command = commandWord(keyword);
+            // A word this import refuses by its own name keeps it (include is no init).
+            const std::string command = refusedKeyword(keyword) ? keyword : commandWord(keyword);
             if (command == "par" || command == "number") {
                 const std::string &what = command;
                 for (const Assignment &a : assignments(rest, n, what)) {
