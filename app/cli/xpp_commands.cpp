@@ -49,6 +49,15 @@ void checkOutput(const Arguments &args)
 
 } // namespace
 
+Scene loadSceneNoting(const std::string &file, std::ostream &err)
+{
+    std::vector<std::string> notes;
+    Scene scene = loadSceneFile(file, {}, &notes);
+    for (const std::string &note : notes)
+        err << file << ": " << note << "\n";
+    return scene;
+}
+
 int runImport(const std::vector<std::string> &argList, std::ostream &out, std::ostream &err)
 {
     const std::vector<OptionSpec> specs = {
@@ -108,7 +117,7 @@ int runExportOde(const std::vector<std::string> &argList, std::ostream &out, std
     const std::string &file = args.positional().front();
     std::string text;
     try {
-        text = exportXpp(loadSceneFile(file));
+        text = exportXpp(loadSceneNoting(file, err));
     } catch (const SceneError &e) {
         err << file << ": " << e.what() << "\n";
         return kExitUsage;

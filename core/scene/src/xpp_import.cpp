@@ -52,7 +52,8 @@ struct Line {
 std::vector<Line> logicalLines(const std::string &text, const XppLimits &limits)
 {
     std::vector<Line> lines;
-    std::size_t start = 0;
+    // A byte order mark (an editor's on Windows) is no character of the first line.
+    std::size_t start = text.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0;
     int number = 0;
     bool continued = false;
     while (start <= text.size()) {
@@ -181,6 +182,8 @@ std::optional<std::string> refusedKeyword(const std::string &keyword)
         {"bndry", "a boundary condition: a scene solves initial value problems"},
         {"volterra", "a Volterra integral equation: a scene integrates differential equations"},
         {"special", "a special network function: it has no counterpart in FieldLab's formulas"},
+        {"group", "a group of lines XPPAUT reads together: a scene has no counterpart"},
+        {"vector", "a vector of formulas XPPAUT evaluates at once: write its components out one by one"},
         {"set", "a named set of values: a scene holds one"},
         {"export", "exported C code: a scene runs no code"},
         {"solv", "an algebraic condition solved at each step: a scene's field is explicit"},
@@ -192,6 +195,29 @@ std::optional<std::string> refusedKeyword(const std::string &keyword)
     };
     const auto it = refused.find(keyword);
     return it == refused.end() ? std::nullopt : std::optional<std::string>(it->second);
+}
+
+/// A command word as XPPAUT reads it, by its first letters (form_ode.c: compile_em and
+/// do_new_parser test lhs[0] and lhs[1] only): `parameters`, `pars` and `p` are par, `numbers`
+/// number, `initial` and `ic` init, `auxiliary` aux, `wien` wiener, `tab` table, `bndry` bdry, …;
+/// a word that is not all letters (x', f(x)) is no command.
+std::string commandWord(const std::string &word)
+{
+    const auto letter = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) != 0; };
+    if (word.empty() || !std::all_of(word.begin(), word.end(), letter))
+        return word;
+    const auto starts = [&](const char *prefix) { return word.rfind(prefix, 0) == 0; };
+    static const std::pair<const char *, const char *> prefixes[] = {
+        {"au", "aux"},    {"ma", "markov"}, {"ta", "table"},  {"se", "set"},    {"so", "solv"},
+        {"sp", "special"}, {"ex", "export"}, {"on", "only"},   {"gr", "group"},  {"ve", "vector"},
+        {"p", "par"},     {"n", "number"},  {"i", "init"},    {"w", "wiener"},  {"g", "global"},
+        {"b", "bdry"},    {"o", "option"},  {"v", "volterra"}};
+    if (word == "a")
+        return "aux"; // not XPPAUT's (it wants AU), but this import has always read it
+    for (const auto &[prefix, command] : prefixes)
+        if (starts(prefix))
+            return command;
+    return word;
 }
 
 /// The @ options that are settings of XPPAUT's window or of AUTO: no part of a scene.
@@ -281,6 +307,7 @@ private:
                                   "differential equation");
         }
         s = trim(s.substr(0, s.find('#'))); // a comment after a statement
+        arrays(s, n);
         if (s[0] == '@') {
             options(s.substr(1), n);
             return;
@@ -293,9 +320,10 @@ private:
         const std::size_t wordEnd = std::min(s.find_first_of(" \t"), s.size());
         const std::string keyword = lower(s.substr(0, wordEnd)), rest = trim(s.substr(wordEnd));
         if (wordEnd < s.size() && !rest.empty() && rest[0] != '=') {
-            if (keyword == "par" || keyword == "param" || keyword == "parameter" || keyword == "parameters" ||
-                keyword == "p" || keyword == "number" || keyword == "num" || keyword == "n") {
-                const std::string what = keyword[0] == 'n' ? "number" : "par";
+            // A word this import refuses by its own name keeps it (include is no init).
+            const std::string command = refusedKeyword(keyword) ? keyword : commandWord(keyword);
+            if (command == "par" || command == "number") {
+                const std::string &what = command;
                 for (const Assignment &a : assignments(rest, n, what)) {
                     declare(a.name, n, what == "number" ? "the number" : "the parameter");
                     m_parameters.push_back({a.name, parseValue(a.value, n, a.name)});
@@ -303,12 +331,17 @@ private:
                 }
                 return;
             }
-            if (keyword == "init" || keyword == "i") {
+            if (command == "only") {
+                m_notes.push_back("line " + std::to_string(n) + ": " + keyword +
+                                  ": the quantities XPPAUT keeps for its output, not a part of a scene: not used");
+                return;
+            }
+            if (command == "init") {
                 for (const Assignment &a : assignments(rest, n, "init"))
                     m_inits.push_back({a.name, a.value, n});
                 return;
             }
-            if (keyword == "aux" || keyword == "a") {
+            if (command == "aux") {
                 const auto eq = rest.find('=');
                 if (eq == std::string::npos)
                     throw XppError(n, "aux: expected aux name=formula");
@@ -317,12 +350,36 @@ private:
                 m_aux.push_back({name, tokens(rest.substr(eq + 1), n), n});
                 return;
             }
-            if (auto why = refusedKeyword(keyword))
-                throw XppError(n, keyword + " is " + *why + ": a scene cannot hold it");
+            if (auto why = refusedKeyword(command))
+                throw XppError(n, keyword +
+                                      (keyword == command ? "" : " (XPPAUT's " + command + ", read by its first letters)") +
+                                      " is " + *why + ": a scene cannot hold it");
         }
         if (auto why = refusedKeyword(keyword); why && wordEnd == s.size())
             throw XppError(n, keyword + " is " + *why + ": a scene cannot hold it");
         equation(s, n);
+    }
+
+    /// XPPAUT's arrays (x[1..3]'=…, init x[1..3]=…, the %[1..3] … % blocks) are expanded into
+    /// numbered names when XPPAUT reads the file: refused, naming the array, rather than misread.
+    static void arrays(const std::string &s, int n)
+    {
+        if (s[0] == '%')
+            throw XppError(n, "'" + s + "' opens or closes an array block (%[i..j] … %): write its lines out one "
+                              "by one (x1'=…, x2'=…)");
+        for (std::size_t at = s.find('['); at != std::string::npos; at = s.find('[', at + 1)) {
+            std::size_t e = s.find_last_not_of(" \t", at == 0 ? 0 : at - 1);
+            if (at == 0 || e == std::string::npos)
+                continue;
+            std::size_t b = e + 1;
+            while (b > 0 && (std::isalnum(static_cast<unsigned char>(s[b - 1])) || s[b - 1] == '_'))
+                --b;
+            const std::size_t close = s.find(']', at);
+            if (b <= e)
+                throw XppError(n, "'" + s.substr(b, close == std::string::npos ? std::string::npos : close + 1 - b) +
+                                      "' is an array: XPPAUT expands " + s.substr(b, e + 1 - b) +
+                                      "[i..j] into numbered names; write them out one by one (x1'=…, x2'=…)");
+        }
     }
 
     void equation(const std::string &s, int n)
@@ -498,15 +555,24 @@ private:
         SolverDef &s = def.solver;
         const std::string meth = lower(m_options.count("meth") ? m_options.at("meth").value : "rungekutta");
         const int methLine = optionLine("meth");
+        // XPPAUT reads a method by its first letter alone (set_option in load_eqn.c: the keys
+        // "demragvbqsc582y"), so meth=Runge-Kutta, meth=rk4 and meth=rungekutta are one method;
+        // the first letters of kMethods' names are those keys.
         const MethodMap *map = nullptr;
         for (const MethodMap &m : kMethods)
-            if (meth == m.xpp)
+            if (meth[0] == m.xpp[0])
                 map = &m;
         if (map == nullptr)
             throw XppError(methLine, "@ meth=" + meth + ": not one of XPPAUT's methods (euler, modeuler, rungekutta, "
-                                     "qualrk, adams, backeul, 5dp, 83dp, stiff, gear, cvode, 2rb, ymp)");
+                                     "qualrk, adams, backeul, 5dp, 83dp, stiff, gear, cvode, 2rb, ymp; XPPAUT reads "
+                                     "the first letter)");
+        const std::string readAs = meth == map->xpp ? std::string()
+                                                    : "@ meth=" + meth + " is XPPAUT's " + map->xpp +
+                                                          " (XPPAUT reads a method by its first letter): ";
         if (map->fieldlab == nullptr)
-            throw XppError(methLine, map->note);
+            throw XppError(methLine, readAs + map->note);
+        if (!readAs.empty())
+            m_notes.push_back("line " + std::to_string(methLine) + ": " + readAs + map->fieldlab);
         if (findMethodEntry(map->fieldlab) == nullptr)
             throw XppError(methLine, "@ meth=" + meth + ": its counterpart " + map->fieldlab +
                                          " is not in this build's methods");
@@ -590,6 +656,9 @@ private:
             throw XppError(optionLine("nout"), "@ nout: must be a whole number");
         scene.time.t0 = option("t0", 0);
         scene.time.t1 = scene.time.t0 + (dt < 0 ? -total : total);
+        if (!std::isfinite(scene.time.t1))
+            throw XppError(std::max(optionLine("total"), optionLine("t0")),
+                           "@ t0 + total overflows: the end of the runs is not a finite time");
         scene.time.frame = std::abs(dt) * nout;
         scene.integrators = {integrator()};
         if (m_options.count("bound") != 0) {
@@ -724,6 +793,11 @@ private:
 XppImport importXpp(const std::string &text, const std::string &title, const XppLimits &limits)
 {
     return xpp::Importer(limits).run(text, title);
+}
+
+bool isXppFileName(const std::string &fileName)
+{
+    return fileName.size() > 4 && xpp::lower(std::string_view(fileName).substr(fileName.size() - 4)) == ".ode";
 }
 
 XppImport loadXppFile(const std::string &fileName, const XppLimits &limits)
