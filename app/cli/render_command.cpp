@@ -33,9 +33,10 @@ QSize parseSize(const std::string &text)
 
 /// render --animate once checked and solved: the frames, their progress on err, the summary on out.
 int writeAnimation(const RenderInput &input, const RenderStyle &style, const QSize &size, std::vector<double> times,
-                   double fps, const std::string &output, const std::string &scenePath, std::ostream &out, std::ostream &err)
+                   std::vector<TracerFlow> flows, double fps, const std::string &output, const std::string &scenePath,
+                   std::ostream &out, std::ostream &err)
 {
-    AnimationExport animation(input, style, size, std::move(times));
+    AnimationExport animation(input, style, size, std::move(times), std::move(flows));
     QString error;
     auto fail = [&] {
         err << "fieldlab-cli render: " << error.toStdString() << "\n";
@@ -200,18 +201,15 @@ int runRender(const std::vector<std::string> &argList, std::ostream &out, std::o
     } catch (const std::invalid_argument &e) {
         throw UsageError(args.positional().front() + ": " + e.what());
     }
-    // An animation's frames do not carry the tracers yet: refused rather than drawn without them.
-    if (animate && !flows.empty())
-        throw UsageError("--animate " + output + ": the scene shows a flow of tracers (show.flow), which animated "
-                         "exports do not draw yet; export still pictures with --time, or remove show.flow");
+    // An animation takes the flows as seeded and steps them frame by frame (AnimationExport::frame).
+    if (animate)
+        return writeAnimation(input, style, size, animationTimes(frames, fps, duration), std::move(flows), fps, output,
+                              args.positional().front(), out, err);
     for (TracerFlow &flow : flows) {
         flow.advanceTo(std::isnan(time) ? flowStillTime(scene) : time);
         input.flows.push_back(&flow);
     }
     QString error;
-    if (animate)
-        return writeAnimation(renderInput(solution, scene, time), style, size, animationTimes(frames, fps, duration), fps,
-                              output, args.positional().front(), out, err);
     if (!exportPicture(input, style, QString::fromStdString(output), size, &error)) {
         err << "fieldlab-cli render: " << error.toStdString() << "\n";
         return kExitFailure;

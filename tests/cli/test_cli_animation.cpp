@@ -5,6 +5,7 @@
 
 #include "animation_read_back.h"
 #include "cli_process.h"
+#include "flow_scene.h"
 
 #include "render/animation_export.h"
 #include "render/animation_writer.h"
@@ -84,43 +85,64 @@ private slots:
     void failedAndCancelledExportsLeaveNothing();
 };
 
+/// The frames' size: small, so that the suite stays short (each row renders its frames and two
+/// stills); the method colours, the legend and the axes' ink are all in it.
+constexpr int kWidth = 192, kHeight = 128;
+
 void TestCliAnimation::readsBack_data()
 {
-    QTest::addColumn<QString>("scene");
+    QTest::addColumn<QString>("scene"); // "flow": kFlowSceneJson
+    QTest::addColumn<double>("frameStep"); // > 0: the scene's time.frame, in a copy beside the outputs
     QTest::addColumn<QString>("extension");
     QTest::addColumn<int>("fps");
     QTest::addColumn<double>("duration"); // 0: every frame of the scene
     QTest::addColumn<int>("expectedFrames"); // 0: the scene's frame count
     // The decoded video's mean |difference| from the pictures, levels of 255: 4:2:0 halves the
-    // chroma of 2-px coloured curves. Measured at 600×400, first and last frames: euler spiral
-    // 0.98 and 1.27 (VP9, crf 18), 1.01 and 1.28 (x264, crf 16); pendulum 1.00 and 2.02 (VP9):
-    // the bound is 3, and the last frame differs more from the first picture than from its own.
+    // chroma of 2-px coloured curves. Measured at 192×128, first and last frames: euler spiral
+    // 0.82 and 0.94 (VP9, crf 18), 0.97 and 1.00 (x264, crf 16); pendulum 0.89 and 1.27 (VP9)
+    // (at 600×400: 0.98–1.28 and pendulum 2.02): the bound is 3, and the last frame differs more
+    // from the first picture than from its own.
     QTest::addColumn<double>("videoTolerance");
-    QTest::newRow("gif euler spiral, 2 s at 10 fps") << "01-euler-spiral.json" << "gif" << 10 << 2.0 << 20 << 0.0;
-    QTest::newRow("gif lotka-volterra, every frame") << "09-lotka-volterra.json" << "gif" << 25 << 0.0 << 0 << 0.0;
-    QTest::newRow("gif robertson, geometric frames, 3 s") << "11-robertson.json" << "gif" << 8 << 3.0 << 24 << 0.0;
-    QTest::newRow("webm euler spiral, 2 s at 10 fps") << "01-euler-spiral.json" << "webm" << 10 << 2.0 << 20 << 3.0;
-    QTest::newRow("mp4 euler spiral, 1.5 s at 12 fps") << "01-euler-spiral.json" << "mp4" << 12 << 1.5 << 18 << 3.0;
-    QTest::newRow("webm pendulum, 1 s at 30 fps") << "06-pendulum.json" << "webm" << 30 << 1.0 << 30 << 3.0;
+    QTest::newRow("gif euler spiral, 0.6 s at 10 fps") << "01-euler-spiral.json" << 0.0 << "gif" << 10 << 0.6 << 6 << 0.0;
+    QTest::newRow("gif lotka-volterra, every frame (of 5)") << "09-lotka-volterra.json" << 5.0 << "gif" << 25 << 0.0 << 6 << 0.0;
+    QTest::newRow("gif robertson, geometric frames, 0.75 s") << "11-robertson.json" << 0.0 << "gif" << 8 << 0.75 << 6 << 0.0;
+    QTest::newRow("gif flows of euler and rk4, 0.5 s at 10 fps") << "flow" << 0.0 << "gif" << 10 << 0.5 << 5 << 0.0;
+    QTest::newRow("webm euler spiral, 0.6 s at 10 fps") << "01-euler-spiral.json" << 0.0 << "webm" << 10 << 0.6 << 6 << 3.0;
+    QTest::newRow("mp4 euler spiral, 0.5 s at 12 fps") << "01-euler-spiral.json" << 0.0 << "mp4" << 12 << 0.5 << 6 << 3.0;
+    QTest::newRow("webm pendulum, 0.2 s at 30 fps") << "06-pendulum.json" << 0.0 << "webm" << 30 << 0.2 << 6 << 3.0;
 }
 
 void TestCliAnimation::readsBack()
 {
     QFETCH(QString, scene);
+    QFETCH(double, frameStep);
     QFETCH(QString, extension);
     QFETCH(int, fps);
     QFETCH(double, duration);
     QFETCH(int, expectedFrames);
     QFETCH(double, videoTolerance);
-    const QString scenePath = kScenes + QLatin1Char('/') + scene;
+    QTemporaryDir dir;
+    const bool copied = scene == QLatin1String("flow") || frameStep > 0;
+    const QString scenePath = copied ? QDir(dir.path()).absoluteFilePath(QStringLiteral("scene.json"))
+                                     : kScenes + QLatin1Char('/') + scene;
+    if (scene == QLatin1String("flow")) {
+        QFile file(scenePath);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write(testing::kFlowSceneJson);
+    } else if (frameStep > 0) {
+        Scene fewer = loadSceneFile((kScenes + QLatin1Char('/') + scene).toStdString());
+        fewer.time.frame = frameStep;
+        saveSceneFile(scenePath.toStdString(), fewer);
+    }
     const Scene loaded = loadSceneFile(scenePath.toStdString());
     const FrameTimes frames = animationFrames(loaded.time);
     if (expectedFrames == 0)
         expectedFrames = int(frames.size());
-    QTemporaryDir dir;
+    QCOMPARE(int(animationFrameCount(frames, fps, duration > 0 ? std::optional<double>(duration) : std::nullopt)), expectedFrames);
     const QString out = dir.filePath(QStringLiteral("anim.") + extension);
+    const QString size = QStringLiteral("%1x%2").arg(kWidth).arg(kHeight);
     QStringList args{QStringLiteral("render"), scenePath, QStringLiteral("--animate"), out, QStringLiteral("--size"),
-                     QStringLiteral("600x400"), QStringLiteral("--fps"), QString::number(fps)};
+                     size, QStringLiteral("--fps"), QString::number(fps)};
     if (duration > 0)
         args << QStringLiteral("--duration") << QString::number(duration);
     const auto animated = runCli(args);
@@ -129,11 +151,13 @@ void TestCliAnimation::readsBack()
     const QString first = dir.filePath(QStringLiteral("first.png")), last = dir.filePath(QStringLiteral("last.png"));
     for (const auto &[time, png] : {std::pair{frames.t0(), first}, std::pair{frames.t1(), last}}) {
         const auto still = runCli({QStringLiteral("render"), scenePath, QStringLiteral("-o"), png, QStringLiteral("--size"),
-                                   QStringLiteral("600x400"), QStringLiteral("--time"), QString::number(time, 'g', 17)});
+                                   size, QStringLiteral("--time"), QString::number(time, 'g', 17)});
         QVERIFY2(still.exitCode == 0, still.err.constData());
     }
-    QCOMPARE(filesIn(dir.path()), QStringList({QStringLiteral("anim.") + extension, QStringLiteral("first.png"),
-                                                QStringLiteral("last.png")}));
+    QStringList written{QStringLiteral("anim.") + extension, QStringLiteral("first.png"), QStringLiteral("last.png")};
+    if (copied)
+        written << QStringLiteral("scene.json");
+    QCOMPARE(filesIn(dir.path()), written);
     const bool gif = extension == QLatin1String("gif");
     const ReadBack back = gif ? readGif(out) : readVideo(out);
     QCOMPARE(back.frames, expectedFrames);
@@ -147,9 +171,9 @@ void TestCliAnimation::readsBack()
     if (gif) {
         QVERIFY(back.loops);
         // After the first, each image holds only what changed (the arrows and the legend stay).
-        QVERIFY2(back.pixels < std::int64_t(expectedFrames) * 600 * 400,
+        QVERIFY2(back.pixels < std::int64_t(expectedFrames) * kWidth * kHeight,
                  qPrintable(QStringLiteral("%1 pixels stored").arg(back.pixels)));
-        qInfo("gif: %.2f of the frames' pixels stored", double(back.pixels) / (double(expectedFrames) * 600 * 400));
+        qInfo("gif: %.2f of the frames' pixels stored", double(back.pixels) / (double(expectedFrames) * kWidth * kHeight));
         // Every method colour is in every frame's palette exactly (the scene file's colours, from
         // the core, not from the writer's own list).
         for (std::size_t k = 0; k < back.palettes.size(); ++k)

@@ -328,6 +328,30 @@ private slots:
         QCOMPARE(flow.setup().h, 0.05);
     }
 
+    /// An animation's frames step the flow frame by frame; the still picture at a frame's time
+    /// steps it at once: the same step count (floor((t − t0)/h) on the grid) and bit for bit the
+    /// same positions and trails, at frame times that are no multiples of h.
+    void framesByFrameEqualAtOnce()
+    {
+        const auto field = rotation();
+        TracerFlow frames(*field, setupOf("rk4", 0.03, 2, 200));
+        for (int k = 1; k <= 40; ++k) {
+            const double t = 7.3 * double(k) / 40.0;
+            frames.advanceTo(t);
+            TracerFlow once(*field, setupOf("rk4", 0.03, 2, 200));
+            once.advanceTo(t);
+            QCOMPARE(frames.steps(), once.steps());
+            QCOMPARE(frames.steps(), std::int64_t(std::floor(t / 0.03 + 1e-9)));
+            for (int i = 0; i < once.count(); ++i) {
+                QCOMPARE(frames.x(i), once.x(i));
+                QCOMPARE(frames.y(i), once.y(i));
+                QCOMPARE(frames.trailLength(i), once.trailLength(i));
+                for (int j = 0; j < once.trailLength(i); ++j)
+                    QVERIFY(frames.trailPoint(i, j) == once.trailPoint(i, j));
+            }
+        }
+    }
+
     void refusals_data()
     {
         QTest::addColumn<QString>("method");

@@ -47,17 +47,24 @@ std::vector<QRgb> animationReservedColors(const Scene &scene)
 }
 
 AnimationExport::AnimationExport(const RenderInput &input, const RenderStyle &style, const QSize &size,
-                                 std::vector<double> times)
-    : m_input(input), m_style(style), m_size(size), m_times(std::move(times))
+                                 std::vector<double> times, std::vector<TracerFlow> flows)
+    : m_input(input), m_style(style), m_size(size), m_times(std::move(times)), m_flows(std::move(flows))
 {
 }
 
 AnimationExport::~AnimationExport() = default;
 
-QImage AnimationExport::frame(std::size_t k) const
+QImage AnimationExport::frame(std::size_t k)
 {
     RenderInput at = m_input;
     at.time = m_times.at(k);
+    at.flows.clear();
+    for (TracerFlow &flow : m_flows) {
+        if (at.time < flow.time())
+            flow.restart();
+        flow.advanceTo(at.time);
+        at.flows.push_back(&flow);
+    }
     const SceneRenderer renderer(m_style);
     return paintedImage(m_size, [&](QPainter &painter, const QRectF &target) { renderer.paint(painter, target, at); });
 }

@@ -32,12 +32,17 @@ std::vector<QRgb> animationReservedColors(const Scene &scene);
 /// them, and the CLI can say its progress), each encoded at once.
 class AnimationExport {
 public:
-    /// input: what a still picture would draw (its time is replaced per frame); it must outlive this.
-    AnimationExport(const RenderInput &input, const RenderStyle &style, const QSize &size, std::vector<double> times);
+    /// input: what a still picture would draw (its time and flows are replaced per frame); it must
+    /// outlive this. flows: the scene's tracer flows as sceneFlows seeds them (show.flow; none
+    /// without), which each frame advances to its time as `render --time t` does.
+    AnimationExport(const RenderInput &input, const RenderStyle &style, const QSize &size, std::vector<double> times,
+                    std::vector<TracerFlow> flows = {});
     ~AnimationExport();
 
-    /// Frame k as the file gets it: drawn on white at input's time times[k].
-    QImage frame(std::size_t k) const;
+    /// Frame k as the file gets it: drawn on white at input's time times[k], the flows stepped
+    /// there on their grid (from where they are, or seeded again when times[k] is behind them:
+    /// the still picture's positions either way, TracerFlow::advanceTo).
+    QImage frame(std::size_t k);
     /// Opens the writer (AnimationWriter::open: every refusal before the first frame is drawn).
     bool start(const QString &fileName, double fps, const std::vector<std::string> &inputs, QString *error);
     /// Draws and encodes the next frame.
@@ -58,6 +63,7 @@ private:
     std::vector<double> m_times;
     std::size_t m_next = 0;
     std::unique_ptr<AnimationWriter> m_writer;
+    std::vector<TracerFlow> m_flows;
 };
 
 } // namespace fieldlab

@@ -364,10 +364,16 @@ std::int64_t TracerFlow::advanceTo(double t, int threads)
 {
     if (!std::isfinite(t))
         return 0;
-    const double ahead = (t - time()) / m_setup.h;
+    // The step is counted from the grid's origin, not from time(): stepping to t₁ and then to t₂
+    // makes the same steps in all as stepping to t₂ at once (an animation's frames and the still
+    // picture at t₂), which (t₂ − time())/h, rounded differently, need not.
+    const double ahead = (t - m_origin) / m_setup.h - double(m_steps);
     if (!(ahead >= 1 - 1e-9))
         return 0;
-    const std::int64_t steps = std::min<std::int64_t>(kMaxFlowSteps, std::int64_t(std::floor(ahead + 1e-9)));
+    const double target = std::floor((t - m_origin) / m_setup.h + 1e-9);
+    const std::int64_t steps = std::min<std::int64_t>(kMaxFlowSteps, std::int64_t(target - double(m_steps)));
+    if (steps < 1)
+        return 0;
     advance(steps, threads);
     return steps;
 }

@@ -87,8 +87,9 @@ public:
     /// chunk itself), and as each tracer's path is its own, the positions are bit for bit the same
     /// for any thread count. Throws std::invalid_argument on a negative or too large count.
     void advance(std::int64_t steps, int threads = 0);
-    /// The steps that bring the flow's time to t on its grid, floor((t − time()) / h), none when t
-    /// is behind: returns how many it made (capped at kMaxFlowSteps).
+    /// The steps that bring the flow to step floor((t − origin) / h) of its grid (origin: t0, or
+    /// where setStep began the grid), none when t is behind: returns how many it made (capped at
+    /// kMaxFlowSteps). Stepping to t₁ then t₂ gives the positions stepping to t₂ at once gives.
     std::int64_t advanceTo(double t, int threads = 0);
     /// Goes on from the current positions with step h (the step slider): a new grid from time().
     void setStep(double h);
