@@ -2,6 +2,8 @@
 // colour exactly where ViewTransform puts the tracer, its trail fades by flowTrailAlpha along its
 // points, two flows overlaid keep their two colours, and without a flow no pixel has them.
 
+#include "pixel_colours.h"
+
 #include "render/flow_painter.h"
 #include "render/scene_renderer.h"
 #include "fieldlab/integrator_style.h"
@@ -47,28 +49,15 @@ struct Picture {
 
 Picture render(const Scene &scene, const std::vector<const TracerFlow *> &flows, const QSize &size)
 {
-    RenderStyle style;
-    style.legend = false;
-    style.title = false;
-    const SceneRenderer renderer(style);
-    QImage image(size, QImage::Format_ARGB32_Premultiplied);
-    image.fill(Qt::white);
+    const SceneRenderer renderer(testing::bareStyle());
     RenderInput input;
     input.scene = &scene;
     input.flows = flows;
-    const QRectF target(QPointF(0, 0), QSizeF(size));
-    {
-        QPainter p(&image);
-        renderer.paint(p, target, input);
-    }
-    return {image, ViewTransform::ofScene(scene, renderer.plotRect(target))};
+    return {testing::paintedOnWhite(renderer, size, input),
+            ViewTransform::ofScene(scene, renderer.plotRect(QRectF(QPointF(0, 0), QSizeF(size))))};
 }
 
-bool near(QRgb pixel, const QColor &c, int tolerance)
-{
-    return std::abs(qRed(pixel) - c.red()) <= tolerance && std::abs(qGreen(pixel) - c.green()) <= tolerance &&
-           std::abs(qBlue(pixel) - c.blue()) <= tolerance;
-}
+using testing::nearColour;
 
 /// The fraction of the flow's tracers whose head pixel (the square's top-left, 2 px dots) is the
 /// colour, within 3 per channel: the flow's own trails blended over a head (230 of the colour
@@ -83,7 +72,7 @@ double headsInColour(const Picture &picture, const TracerFlow &flow, const QColo
         if (x < plot.left() + 2 || y < plot.top() + 2 || x > plot.right() - 3 || y > plot.bottom() - 3)
             continue;
         ++drawn;
-        inColour += near(picture.image.pixel(x, y), colour, tolerance);
+        inColour += nearColour(picture.image.pixel(x, y), colour, tolerance);
     }
     return drawn == 0 ? 0.0 : double(inColour) / drawn;
 }
@@ -148,7 +137,7 @@ private slots:
             bool found = false;
             for (int dy = -1; dy <= 1 && !found; ++dy)
                 for (int dx = -1; dx <= 1 && !found; ++dx)
-                    found = near(picture.image.pixel(int(std::floor(m.x())) + dx, int(std::floor(m.y())) + dy), expected, 2);
+                    found = nearColour(picture.image.pixel(int(std::floor(m.x())) + dx, int(std::floor(m.y())) + dy), expected, 2);
             QVERIFY2(found, qPrintable(QString("segment %1").arg(j)));
             ++checked;
         }
@@ -193,8 +182,8 @@ private slots:
         int coloured = 0;
         for (int y = 0; y < picture.image.height(); ++y)
             for (int x = 0; x < picture.image.width(); ++x)
-                coloured += near(picture.image.pixel(x, y), flowColor("rk4"), 24) ||
-                            near(picture.image.pixel(x, y), flowColor("euler"), 24);
+                coloured += nearColour(picture.image.pixel(x, y), flowColor("rk4"), 24) ||
+                            nearColour(picture.image.pixel(x, y), flowColor("euler"), 24);
         QCOMPARE(coloured, 0);
     }
 };

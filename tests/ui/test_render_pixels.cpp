@@ -11,6 +11,8 @@
 // plus the pixel's own half-diagonal, plus the chord sag of the 0.1 rad steps < 0.3 px); Euler
 // pixels within 3 pixels of the spiral through their angle and at least 3 pixels beyond r = 1.
 
+#include "pixel_colours.h"
+
 #include "render/integrator_pen.h"
 #include "render/scene_renderer.h"
 #include "fieldlab/scene_solution.h"
@@ -29,11 +31,7 @@ namespace {
 constexpr int kColourTolerance = 24;
 constexpr double kPixelTolerance = 3.0;
 
-bool near(QRgb pixel, const QColor &c)
-{
-    return std::abs(qRed(pixel) - c.red()) <= kColourTolerance && std::abs(qGreen(pixel) - c.green()) <= kColourTolerance &&
-           std::abs(qBlue(pixel) - c.blue()) <= kColourTolerance;
-}
+bool near(QRgb pixel, const QColor &c) { return testing::nearColour(pixel, c, kColourTolerance); }
 
 Scene rotationScene(double h)
 {
@@ -88,16 +86,8 @@ private slots:
         for (const SceneRun &run : solution.runs)
             QCOMPARE(run.result.status, RunStatus::Ok);
 
-        RenderStyle style;
-        style.legend = false;
-        style.title = false;
-        const SceneRenderer renderer(style);
-        QImage image(size, QImage::Format_ARGB32);
-        image.fill(Qt::white);
-        {
-            QPainter painter(&image);
-            renderer.paint(painter, QRectF(QPointF(0, 0), QSizeF(size)), renderInput(solution, scene, std::nan("")));
-        }
+        const SceneRenderer renderer(testing::bareStyle());
+        const QImage image = testing::paintedOnWhite(renderer, size, renderInput(solution, scene, std::nan("")), QImage::Format_ARGB32);
         const QRectF plot = renderer.plotRect(QRectF(QPointF(0, 0), QSizeF(size)));
         const ViewTransform view = ViewTransform::ofScene(scene, plot);
         const double pixelWorld = std::max(view.worldPerPixelX(), view.worldPerPixelY());
