@@ -1059,10 +1059,6 @@ maintenu à sa limite par le contrôle de l’erreur&#xa0;: croissance d’au pl
         <translation>Chaque image de la scène</translation>
     </message>
     <message>
-        <source> px</source>
-        <translation>&#xa0;px</translation>
-    </message>
-    <message>
         <source>File (.gif, .webm or .mp4)</source>
         <translation>Fichier (.gif, .webm ou .mp4)</translation>
     </message>
@@ -1157,10 +1153,6 @@ en (%2)</translation>
     <message>
         <source>Custom</source>
         <translation>Personnalisée</translation>
-    </message>
-    <message>
-        <source> px</source>
-        <translation> px</translation>
     </message>
     <message>
         <source>Size</source>
@@ -2208,6 +2200,13 @@ en (%2)</translation>
     <message>
         <source>Look at the i–j, i–k or j–k plane</source>
         <translation>Regarder le plan i–j, i–k ou j–k</translation>
+    </message>
+</context>
+<context>
+    <name>fieldlab::SizeRow</name>
+    <message>
+        <source> px</source>
+        <translation>&#xa0;px</translation>
     </message>
 </context>
 <context>

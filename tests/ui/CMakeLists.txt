@@ -21,6 +21,9 @@ fieldlab_add_qtest(test_ui_scene_recovery SOURCES test_scene_recovery.cpp ui_sup
 fieldlab_add_qtest(test_ui_export_size_dialog SOURCES test_export_size_dialog.cpp ui_support.h LIBS fieldlab_widgets)
 
 fieldlab_add_qtest(test_ui_exports SOURCES test_exports.cpp ui_support.h LIBS fieldlab_widgets)
+# The window's Export Animation against render --animate's file.
+target_compile_definitions(test_ui_exports PRIVATE FIELDLAB_CLI_PATH="$<TARGET_FILE:fieldlab-cli>")
+add_dependencies(test_ui_exports fieldlab-cli)
 
 fieldlab_add_qtest(test_ui_plots SOURCES test_plots.cpp LIBS fieldlab_widgets)
 

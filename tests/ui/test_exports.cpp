@@ -7,6 +7,8 @@
 // temporary; the scene's own file is refused; the dialog gives back what it shows.
 
 #include "animation_read_back.h"
+#include "cli_process.h"
+#include "flow_scene.h"
 #include "ui_support.h"
 #include "window_fixture.h"
 
@@ -276,6 +278,65 @@ private slots:
         QCOMPARE(back.first.size(), QSize(320, 200));
         // The heads move: the last frame is not the first.
         QVERIFY(back.first != back.last);
+    }
+
+    /// The window's export draws the window's runs (no solve: the engine starts no run, and none
+    /// is solved in the export) and the flows as render --animate does: the two GIFs are the same
+    /// bytes, so every frame is the same pixels. Then an edit during an export changes nothing of it.
+    void equalsTheCli_data()
+    {
+        QTest::addColumn<QString>("scene"); // "flow": kFlowSceneJson
+        QTest::newRow("lesson 1") << "01-euler-spiral.json";
+        QTest::newRow("flows of euler and rk4") << "flow";
+        QTest::newRow("lotka-volterra, equal scales") << "09-lotka-volterra.json";
+    }
+
+    void equalsTheCli()
+    {
+        QFETCH(QString, scene);
+        const QString path = m_dir->filePath(QStringLiteral("scene.json"));
+        if (scene == QLatin1String("flow")) {
+            QFile file(path);
+            QVERIFY(file.open(QIODevice::WriteOnly));
+            file.write(kFlowSceneJson);
+        } else {
+            QVERIFY(QFile::copy(QStringLiteral(":/scenes/") + scene, path));
+        }
+        openAndWait(path, 0);
+        const int started = m_window->engine()->started();
+        const QString window = m_dir->filePath(QStringLiteral("window.gif")), cli = m_dir->filePath(QStringLiteral("cli.gif"));
+        QString error;
+        // An edit once the first frames are written: the export keeps the runs it started with.
+        QTimer timer;
+        bool edited = false;
+        connect(&timer, &QTimer::timeout, this, [&] {
+            auto *progress = m_window->findChild<QProgressDialog *>();
+            if (progress == nullptr || progress->value() < 2 || edited)
+                return;
+            edited = true;
+            m_window->addSeed(QPointF(0.5, 0.5));
+        });
+        timer.start(0);
+        QCOMPARE(m_window->exportAnimation(window, QSize(160, 100), 10, 0.3, &error), AnimationOutcome::Written);
+        QVERIFY(edited);
+        QCOMPARE(m_window->engine()->started() - started, int(enabledIntegrators(m_window->scene()))); // the new seed's runs only
+        const auto outcome = runCliProcess(QStringLiteral(FIELDLAB_CLI_PATH),
+                                           {QStringLiteral("render"), path, QStringLiteral("--animate"), cli, QStringLiteral("--size"),
+                                            QStringLiteral("160x100"), QStringLiteral("--fps"), QStringLiteral("10"),
+                                            QStringLiteral("--duration"), QStringLiteral("0.3")},
+                                           60000);
+        QVERIFY2(outcome.exitCode == 0, outcome.err.constData());
+        QFile a(window), b(cli);
+        QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));
+        const QByteArray bytesA = a.readAll(), bytesB = b.readAll();
+        if (bytesA != bytesB) {
+            const ReadBack x = readGif(window), y = readGif(cli);
+            QFAIL(qPrintable(QStringLiteral("the window's GIF (%1 bytes, %2 frames) is not the CLI's (%3 bytes, %4 frames); "
+                                            "first frames %5, last frames %6")
+                                 .arg(bytesA.size()).arg(x.frames).arg(bytesB.size()).arg(y.frames)
+                                 .arg(x.first == y.first ? "equal" : "differ").arg(x.last == y.last ? "equal" : "differ")));
+        }
+        QCOMPARE(readGif(window).frames, 3);
     }
 
     void cancelLeavesNothing_data()

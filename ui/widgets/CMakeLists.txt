@@ -8,6 +8,7 @@ qt_add_library(fieldlab_widgets STATIC
   view_range_editor.h view_range_editor.cpp
   export_size_dialog.h export_size_dialog.cpp
   animation_export_dialog.h animation_export_dialog.cpp
+  size_row.h size_row.cpp
   scene_recovery.h scene_recovery.cpp
   window_settings.h window_settings.cpp
   scene_panel.h scene_panel.cpp

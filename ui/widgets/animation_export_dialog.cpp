@@ -1,17 +1,15 @@
 #include "widgets/animation_export_dialog.h"
-#include "widgets/export_size_dialog.h"
+#include "widgets/size_row.h"
 
 #include "render/animation_export.h"
 #include "render/render_input.h"
 
-#include "fieldlab/scene_solution.h"
-#include "fieldlab/scene_solver.h"
+#include "fieldlab/tracer_flow.h"
 
 #include <QApplication>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
-#include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
 #include <QProgressDialog>
@@ -39,24 +37,12 @@ AnimationExportDialog::AnimationExportDialog(const QString &fileName, const QSiz
     m_duration->setSuffix(tr(" s"));
     // 0 is the scene's own frames, one per file frame.
     m_duration->setSpecialValueText(tr("Every frame of the scene"));
-    auto spin = [this](int value) {
-        auto *box = new QSpinBox(this);
-        box->setRange(ExportSizeDialog::kMinimumSide, ExportSizeDialog::kMaximumSide);
-        box->setSuffix(tr(" px"));
-        box->setValue(value);
-        return box;
-    };
-    m_width = spin(size.width());
-    m_height = spin(size.height());
-    auto *sizeRow = new QHBoxLayout;
-    sizeRow->addWidget(m_width);
-    sizeRow->addWidget(new QLabel(QStringLiteral("×"), this));
-    sizeRow->addWidget(m_height);
+    m_size = new SizeRow(size, this);
     auto *form = new QFormLayout;
     form->addRow(tr("File (.gif, .webm or .mp4)"), m_file);
     form->addRow(tr("Frames per second"), m_fps);
     form->addRow(tr("Duration"), m_duration);
-    form->addRow(tr("Width × height"), sizeRow);
+    form->addRow(tr("Width × height"), m_size);
     auto *buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
     auto *layout = new QVBoxLayout(this);
     layout->addLayout(form);
@@ -67,7 +53,9 @@ AnimationExportDialog::AnimationExportDialog(const QString &fileName, const QSiz
 }
 
 QString AnimationExportDialog::fileName() const { return m_file->text().trimmed(); }
-QSize AnimationExportDialog::chosenSize() const { return QSize(m_width->value(), m_height->value()); }
+QSize AnimationExportDialog::chosenSize() const { return m_size->size(); }
+QSpinBox *AnimationExportDialog::widthBox() const { return m_size->widthBox(); }
+QSpinBox *AnimationExportDialog::heightBox() const { return m_size->heightBox(); }
 int AnimationExportDialog::fps() const { return m_fps->value(); }
 
 std::optional<double> AnimationExportDialog::duration() const
@@ -79,7 +67,7 @@ std::optional<double> AnimationExportDialog::duration() const
 
 AnimationOutcome exportSceneAnimation(QWidget *parent, const Scene &scene, RenderStyle style, const QString &fileName,
                                       const QSize &size, int fps, std::optional<double> duration,
-                                      const std::vector<std::string> &inputs, QString *error)
+                                      const std::vector<std::string> &inputs, const AnimationRuns &runs, QString *error)
 {
     auto fail = [&](const QString &why) {
         if (error != nullptr)
@@ -90,15 +78,24 @@ AnimationOutcome exportSceneAnimation(QWidget *parent, const Scene &scene, Rende
     const FrameTimes frames = animationFrames(scene.time);
     if (auto problem = checkAnimation(fileName, size, animationFrameCount(frames, fps, duration), fps, inputs))
         return fail(fileName + QStringLiteral(": ") + *problem);
-    // The animation's own copy of the scene, solved for the region a picture of this size shows:
-    // the window's runs can be replaced while the frames are drawn between its events.
+    // The animation's own copy of the scene, its view the region a picture of this size shows,
+    // and of what it draws: the window's runs can be replaced while the frames are drawn between
+    // its events.
     style.scale *= std::max(1.0, size.height() / 1000.0);
     Scene drawn = scene;
     drawn.view = SceneRenderer(style).transform(scene, QRectF(QPointF(0, 0), QSizeF(size))).view();
-    QApplication::setOverrideCursor(Qt::WaitCursor);
-    const SceneSolution solution = solveForDisplay(drawn);
-    QApplication::restoreOverrideCursor();
-    AnimationExport animation(renderInput(solution, drawn, std::nan("")), style, size, animationTimes(frames, fps, duration));
+    std::vector<TracerFlow> flows;
+    try {
+        flows = sceneFlows(drawn);
+    } catch (const std::exception &e) {
+        return fail(QString::fromUtf8(e.what())); // sceneFlows names the key, or the field
+
+    }
+    RenderInput input;
+    const std::shared_ptr<const void> held = runs(drawn, input);
+    input.scene = &drawn;
+    input.time = std::nan("");
+    AnimationExport animation(input, style, size, animationTimes(frames, fps, duration), std::move(flows));
     QString why;
     if (!animation.start(fileName, fps, inputs, &why))
         return fail(why);

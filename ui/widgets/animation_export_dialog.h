@@ -8,6 +8,8 @@
 
 #include <QDialog>
 
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,6 +19,8 @@ class QLineEdit;
 class QSpinBox;
 
 namespace fieldlab {
+
+class SizeRow;
 
 class AnimationExportDialog : public QDialog {
     Q_OBJECT
@@ -34,23 +38,30 @@ public:
     QLineEdit *fileEdit() const { return m_file; }
     QSpinBox *fpsBox() const { return m_fps; }
     QDoubleSpinBox *durationBox() const { return m_duration; }
-    QSpinBox *widthBox() const { return m_width; }
-    QSpinBox *heightBox() const { return m_height; }
+    QSpinBox *widthBox() const;
+    QSpinBox *heightBox() const;
 
 private:
     QLineEdit *m_file;
-    QSpinBox *m_fps, *m_width, *m_height;
+    QSpinBox *m_fps;
+    SizeRow *m_size;
     QDoubleSpinBox *m_duration;
 };
 
 enum class AnimationOutcome { Written, Cancelled, Failed };
 
-/// Writes scene's animation (as fieldlab-cli render --animate does: the view grown to size, the
-/// scene solved for it, each frame drawn at its time) under a progress dialog whose Cancel stops
-/// it and removes the temporary. One frame is drawn and encoded between the window's events, so
-/// the window keeps repainting. Failed: error says why (nothing was written).
+/// What an export draws of drawn (the scene, its view grown to the picture's size): fills input
+/// with the runs, curves and layers to draw, and returns what keeps them alive for as long as the
+/// export runs (the window's runs: the user's edits meanwhile replace the window's, not these).
+using AnimationRuns = std::function<std::shared_ptr<const void>(const Scene &drawn, RenderInput &input)>;
+
+/// Writes scene's animation (as fieldlab-cli render --animate does: the view grown to size, each
+/// frame drawn at its time, the flows of show.flow seeded over the region drawn and stepped frame
+/// by frame) under a progress dialog whose Cancel stops it and removes the temporary. runs gives
+/// the trajectories: nothing is solved here. One frame is drawn and encoded between the window's
+/// events, so the window keeps repainting. Failed: error says why (nothing was written).
 AnimationOutcome exportSceneAnimation(QWidget *parent, const Scene &scene, RenderStyle style, const QString &fileName,
                                       const QSize &size, int fps, std::optional<double> duration,
-                                      const std::vector<std::string> &inputs, QString *error);
+                                      const std::vector<std::string> &inputs, const AnimationRuns &runs, QString *error);
 
 } // namespace fieldlab

@@ -3,12 +3,9 @@
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QFormLayout>
-#include <QHBoxLayout>
 #include <QLabel>
-#include <QSpinBox>
 #include <QVBoxLayout>
 
-#include <algorithm>
 
 namespace fieldlab {
 
@@ -24,32 +21,18 @@ ExportSizeDialog::ExportSizeDialog(const QSize &current, const QSize &initial, Q
     m_presets->addItem(tr("A4 landscape at 300 dpi, 3508 × 2480"), QSize(3508, 2480));
     m_presets->addItem(tr("Course-notes figure, 1200 × 900"), QSize(1200, 900));
     m_presets->addItem(tr("Custom"), QSize());
-    auto spin = [this] {
-        auto *box = new QSpinBox(this);
-        box->setRange(kMinimumSide, kMaximumSide);
-        box->setSuffix(tr(" px"));
-        return box;
-    };
-    m_width = spin();
-    m_height = spin();
-    const QSize shown = initial.isValid() ? initial : current;
-    m_width->setValue(shown.width());
-    m_height->setValue(shown.height());
+    m_size = new SizeRow(initial.isValid() ? initial : current, this);
     int match = m_presets->count() - 1;
     for (int i = 0; i + 1 < m_presets->count(); ++i)
-        if (m_presets->itemData(i).toSize() == QSize(m_width->value(), m_height->value())) {
+        if (m_presets->itemData(i).toSize() == m_size->size()) {
             match = i;
             break;
         }
     m_presets->setCurrentIndex(match);
 
-    auto *sizeRow = new QHBoxLayout;
-    sizeRow->addWidget(m_width);
-    sizeRow->addWidget(new QLabel(QStringLiteral("×"), this));
-    sizeRow->addWidget(m_height);
     auto *form = new QFormLayout;
     form->addRow(tr("Size"), m_presets);
-    form->addRow(tr("Width × height"), sizeRow);
+    form->addRow(tr("Width × height"), m_size);
     auto *buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
     auto *layout = new QVBoxLayout(this);
     layout->addLayout(form);
@@ -59,8 +42,8 @@ ExportSizeDialog::ExportSizeDialog(const QSize &current, const QSize &initial, Q
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
     connect(m_presets, &QComboBox::currentIndexChanged, this, &ExportSizeDialog::choosePreset);
     // Typing a size that is no preset shows "Custom".
-    auto typed = [this] {
-        const QSize size(m_width->value(), m_height->value());
+    connect(m_size, &SizeRow::edited, this, [this] {
+        const QSize size = m_size->size();
         if (m_presets->currentData().toSize() == size)
             return;
         const QSignalBlocker block(m_presets);
@@ -70,9 +53,7 @@ ExportSizeDialog::ExportSizeDialog(const QSize &current, const QSize &initial, Q
                 m_presets->setCurrentIndex(i);
                 break;
             }
-    };
-    connect(m_width, &QSpinBox::valueChanged, this, typed);
-    connect(m_height, &QSpinBox::valueChanged, this, typed);
+    });
 }
 
 void ExportSizeDialog::choosePreset(int index)
@@ -80,11 +61,9 @@ void ExportSizeDialog::choosePreset(int index)
     const QSize size = m_presets->itemData(index).toSize();
     if (!size.isValid())
         return; // Custom: the boxes keep what they show
-    const QSignalBlocker blockWidth(m_width), blockHeight(m_height);
-    m_width->setValue(std::clamp(size.width(), kMinimumSide, kMaximumSide));
-    m_height->setValue(std::clamp(size.height(), kMinimumSide, kMaximumSide));
+    m_size->setSizeQuietly(size);
 }
 
-QSize ExportSizeDialog::chosenSize() const { return QSize(m_width->value(), m_height->value()); }
+QSize ExportSizeDialog::chosenSize() const { return m_size->size(); }
 
 } // namespace fieldlab

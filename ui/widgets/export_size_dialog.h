@@ -2,6 +2,8 @@
 // The size of an exported picture: the canvas's own, a common screen or print size, or typed in
 // pixels. SVG and PDF take it as their page size (at 96 dpi), so the picture is the same in all.
 
+#include "widgets/size_row.h"
+
 #include <QDialog>
 #include <QSize>
 
@@ -17,19 +19,19 @@ public:
     /// current: the canvas size, offered first; initial: the size shown (the last one exported).
     explicit ExportSizeDialog(const QSize &current, const QSize &initial, QWidget *parent = nullptr);
 
-    static constexpr int kMinimumSide = 16;   ///< px
-    static constexpr int kMaximumSide = 8192; ///< px: a 8192² RGBA image is 256 MiB, the most we allocate
+    static constexpr int kMinimumSide = SizeRow::kMinimumSide; ///< px
+    static constexpr int kMaximumSide = SizeRow::kMaximumSide; ///< px
 
     QSize chosenSize() const;
     QComboBox *presets() const { return m_presets; }
-    QSpinBox *widthBox() const { return m_width; }
-    QSpinBox *heightBox() const { return m_height; }
+    QSpinBox *widthBox() const { return m_size->widthBox(); }
+    QSpinBox *heightBox() const { return m_size->heightBox(); }
 
 private:
     void choosePreset(int index);
 
     QComboBox *m_presets;
-    QSpinBox *m_width, *m_height;
+    SizeRow *m_size;
 };
 
 } // namespace fieldlab

@@ -1337,18 +1337,12 @@ bool MainWindow::exportImage(const QString &fileName, const QSize &size, QString
 {
     RenderInput input = m_engine->renderInput(scene(), m_field.get(), m_canvas->time());
     input.flows = m_flowController.flows();
-    input.phase = m_phase->portrait();
     RenderStyle style = m_canvas->renderStyle();
     style.scale *= std::max(1.0, size.height() / 1000.0);
-    // At equal scales a picture of another shape shows another region than the canvas: its
-    // phase-plane layers are searched over what it shows, as fieldlab-cli render does.
-    PhasePortrait own;
-    if (input.phase != nullptr && m_field && equalScales(scene())) {
-        Scene drawn = scene();
-        drawn.view = SceneRenderer(style).transform(scene(), QRectF(QPointF(0, 0), QSizeF(size))).view();
-        own = computePhasePortrait(*m_field, drawn, PhaseRequest::shownBy(drawn.show));
-        input.phase = &own;
-    }
+    Scene drawn = scene();
+    drawn.view = SceneRenderer(style).transform(scene(), QRectF(QPointF(0, 0), QSizeF(size))).view();
+    const std::shared_ptr<const PhasePortrait> phase = exportPhase(drawn);
+    input.phase = phase.get();
     return exportPicture(input, style, fileName, size, error);
 }
 
@@ -1363,7 +1357,44 @@ AnimationOutcome MainWindow::exportAnimation(const QString &fileName, const QSiz
     std::vector<std::string> inputs;
     if (!m_document->filePath().isEmpty())
         inputs.push_back(m_document->filePath().toStdString());
-    return exportSceneAnimation(this, scene(), m_canvas->renderStyle(), fileName, size, fps, duration, inputs, error);
+    // The window's runs drawn, none solved again: a copy of the scene's field and shared
+    // references to the engine's runs, reference curves and phase layers (immutable once
+    // delivered), held until the export ends, so that an edit meanwhile replaces the window's and
+    // leaves the export's as they were. Runs still computing are waited for first.
+    if (m_engine->pending() > 0 || m_phase->busy()) {
+        QApplication::setOverrideCursor(Qt::WaitCursor);
+        m_engine->waitForIdle();
+        QCoreApplication::sendPostedEvents(m_engine, QEvent::MetaCall);
+        m_phase->waitForIdle();
+        QApplication::restoreOverrideCursor();
+    }
+    const AnimationRuns runs = [this](const Scene &drawn, RenderInput &input) -> std::shared_ptr<const void> {
+        struct Held {
+            std::unique_ptr<System> field;
+            std::map<std::pair<std::size_t, std::size_t>, std::shared_ptr<const RunOutcome>> outcomes;
+            std::map<std::size_t, std::shared_ptr<const Trajectory>> references;
+            std::shared_ptr<const PhasePortrait> phase;
+        };
+        auto held = std::make_shared<Held>();
+        held->field = m_field ? m_field->clone() : nullptr;
+        held->outcomes = m_engine->outcomes();
+        held->references = m_engine->references();
+        held->phase = exportPhase(drawn);
+        input = m_engine->renderInput(drawn, held->field.get(), std::nan(""));
+        input.phase = held->phase.get();
+        return held;
+    };
+    return exportSceneAnimation(this, scene(), m_canvas->renderStyle(), fileName, size, fps, duration, inputs, runs, error);
+}
+
+std::shared_ptr<const PhasePortrait> MainWindow::exportPhase(const Scene &drawn) const
+{
+    std::shared_ptr<const PhasePortrait> shown = m_phase->sharedPortrait();
+    // At equal scales a picture of another shape shows another region than the canvas: its
+    // phase-plane layers are searched over what it shows, as fieldlab-cli render does.
+    if (shown != nullptr && m_field && equalScales(scene()))
+        return std::make_shared<const PhasePortrait>(computePhasePortrait(*m_field, drawn, PhaseRequest::shownBy(drawn.show)));
+    return shown;
 }
 
 void MainWindow::exportAnimationDialog()

@@ -215,6 +215,9 @@ private:
     void updateModifiedState();
     void exportImageDialog();
     void exportAnimationDialog();
+    /// The phase layers of an export showing drawn (the scene, its view grown to the picture):
+    /// the window's own, or at equal scales searched again over drawn; null when none is shown.
+    std::shared_ptr<const PhasePortrait> exportPhase(const Scene &drawn) const;
     void populateGallery();
 
     SceneDocument *m_document;

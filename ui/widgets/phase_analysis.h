@@ -30,6 +30,8 @@ public:
     void setPlotSize(const QSizeF &plot) { m_plotSize = plot; }
     /// The latest finished layers (kept while newer ones compute), or null when none is shown.
     const PhasePortrait *portrait() const { return m_portrait.get(); }
+    /// The same layers, shared: kept alive by the holder when newer ones replace them (an export).
+    std::shared_ptr<const PhasePortrait> sharedPortrait() const { return m_portrait; }
     /// A search is in flight.
     bool busy() const { return m_running != nullptr; }
     /// Searches started since construction (tests count what a change recomputed).
