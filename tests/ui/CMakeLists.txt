@@ -32,6 +32,7 @@ fieldlab_add_qtest(test_ui_analysis_dock_size SOURCES test_analysis_dock_size.cp
 
 fieldlab_add_qtest(test_ui_render_pixels SOURCES test_render_pixels.cpp LIBS fieldlab_render)
 fieldlab_add_qtest(test_ui_flow_render SOURCES test_flow_render.cpp LIBS fieldlab_render)
+fieldlab_add_qtest(test_ui_flow_window SOURCES test_flow_window.cpp ui_support.h LIBS fieldlab_widgets)
 fieldlab_add_qtest(test_ui_scene_marks SOURCES test_scene_marks.cpp LIBS fieldlab_widgets)
 target_compile_definitions(test_ui_scene_marks PRIVATE FIELDLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/resources/scenes")
 

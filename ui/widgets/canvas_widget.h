@@ -30,6 +30,8 @@ public:
     double time() const { return m_time; }
     /// Flow mode's tracers, drawn under the trajectories (RenderInput::flows; empty: none).
     void setFlows(const std::vector<const TracerFlow *> &flows);
+    /// The flows drawn (tests: View ▸ Flow put them here).
+    const std::vector<const TracerFlow *> &flows() const { return m_flows; }
     void setMode(Mode mode);
     Mode mode() const { return m_mode; }
     void setRenderStyle(const RenderStyle &style);
