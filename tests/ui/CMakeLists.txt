@@ -21,6 +21,9 @@ fieldlab_add_qtest(test_ui_scene_recovery SOURCES test_scene_recovery.cpp ui_sup
 fieldlab_add_qtest(test_ui_export_size_dialog SOURCES test_export_size_dialog.cpp ui_support.h LIBS fieldlab_widgets)
 
 fieldlab_add_qtest(test_ui_exports SOURCES test_exports.cpp ui_support.h LIBS fieldlab_widgets)
+# The window's Export Animation against render --animate's file.
+target_compile_definitions(test_ui_exports PRIVATE FIELDLAB_CLI_PATH="$<TARGET_FILE:fieldlab-cli>")
+add_dependencies(test_ui_exports fieldlab-cli)
 
 fieldlab_add_qtest(test_ui_plots SOURCES test_plots.cpp LIBS fieldlab_widgets)
 
@@ -29,6 +32,7 @@ fieldlab_add_qtest(test_ui_analysis_dock_size SOURCES test_analysis_dock_size.cp
 
 fieldlab_add_qtest(test_ui_render_pixels SOURCES test_render_pixels.cpp LIBS fieldlab_render)
 fieldlab_add_qtest(test_ui_flow_render SOURCES test_flow_render.cpp LIBS fieldlab_render)
+fieldlab_add_qtest(test_ui_flow_window SOURCES test_flow_window.cpp ui_support.h LIBS fieldlab_widgets)
 fieldlab_add_qtest(test_ui_scene_marks SOURCES test_scene_marks.cpp LIBS fieldlab_widgets)
 target_compile_definitions(test_ui_scene_marks PRIVATE FIELDLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/resources/scenes")
 

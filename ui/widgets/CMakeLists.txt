@@ -9,6 +9,7 @@ qt_add_library(fieldlab_widgets STATIC
   number_edit.h number_edit.cpp
   export_size_dialog.h export_size_dialog.cpp
   animation_export_dialog.h animation_export_dialog.cpp
+  size_row.h size_row.cpp
   scene_recovery.h scene_recovery.cpp
   window_settings.h window_settings.cpp
   scene_panel.h scene_panel.cpp
