@@ -726,9 +726,9 @@ maintenu à sa limite par le contrôle de l’erreur&#xa0;: croissance d’au pl
         <translation>Un tissu en 3-D, suspendu par deux coins</translation>
     </message>
     <message>
-        <source>The 20 × 20 sheet of lesson 20 lies flat in space, in the x–z plane, held at the two corners of one edge, and falls in −y: the classic picture of Baraff and Witkin. The state has 2,400 components, six per particle; implicit Euler&apos;s reduced system is 1,200 × 1,200 with a 3 × 3 block per spring, and the canvas shows the front view, y against x.</source>
+        <source>The 20 × 20 sheet of lesson 20 lies flat in space, in the x–z plane, held at the two corners of one edge, and falls in −y: the classic picture of Baraff and Witkin. The state has 2,400 components, six per particle; implicit Euler&apos;s reduced system is 1,200 × 1,200 with a 3 × 3 block per spring, and the canvas shows it in 3-D with y up: drag to turn it, press 2 for the front view, y against x.</source>
         <extracomment>28-cloth-3d.json: description</extracomment>
-        <translation>La nappe de 20 × 20 de la leçon 20 est posée à plat dans l’espace, dans le plan x–z, tenue par les deux coins d’un même bord, et tombe selon −y&#xa0;: l’image classique de Baraff et Witkin. L’état a 2 400 composantes, six par particule&#xa0;; le système réduit d’Euler implicite est de 1 200 × 1 200 avec un bloc 3 × 3 par ressort, et le canevas montre la vue de face, y en fonction de x.</translation>
+        <translation>La nappe de 20 × 20 de la leçon 20 est posée à plat dans l’espace, dans le plan x–z, tenue par les deux coins d’un même bord, et tombe selon −y&#xa0;: l’image classique de Baraff et Witkin. L’état a 2 400 composantes, six par particule&#xa0;; le système réduit d’Euler implicite est de 1 200 × 1 200 avec un bloc 3 × 3 par ressort, et le canevas la montre en 3-D, y vers le haut&#xa0;: faites-la tourner en glissant, appuyez sur 2 pour la vue de face, y en fonction de x.</translation>
     </message>
     <message>
         <source>Press Space and watch the sheet swing down from its two pins and hang. Then click Add integrator in the Integrators dock, set the new row to RK4 at h = 1/30, and compare how the three rows end.</source>
@@ -2208,6 +2208,14 @@ en (%2)</translation>
     <message>
         <source>Look at the i–j, i–k or j–k plane</source>
         <translation>Regarder le plan i–j, i–k ou j–k</translation>
+    </message>
+    <message>
+        <source>O (3-D view)</source>
+        <translation>O (vue 3-D)</translation>
+    </message>
+    <message>
+        <source>Switch between perspective and orthographic projection</source>
+        <translation>Passer de la perspective à la projection orthographique et inversement</translation>
     </message>
 </context>
 <context>

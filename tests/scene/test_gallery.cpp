@@ -443,6 +443,8 @@ private slots:
         const auto *particles = std::get_if<ParticlesDef>(&scene.field);
         QVERIFY(particles != nullptr);
         QCOMPARE(particles->dimension, 3);
+        QVERIFY(view3dActive(scene)); // drawn in 3-D, y up
+        QCOMPARE(scene.view.view3d->axes, (std::array<int, 3>{0, 2, 1}));
         const int count = int(particles->particles.size());
         QCOMPARE(count, 400);
         int pins = 0, springs = 0;

@@ -20,6 +20,16 @@ std::string lorenz(const std::string &view)
                "view": )j" + view + R"j(, "seeds": [[1, 1, 1]]})j";
 }
 
+/// A 3-D particle scene (one ball under gravity) with the given "view" object; dimension 2 or 3.
+std::string ball(const std::string &view, int dimension = 3)
+{
+    const std::string vector = dimension == 3 ? "[0, 1, 0]" : "[0, 1]";
+    return R"j({"fieldlab": 1, "field": {"kind": "particles", "dimension": )j" + std::to_string(dimension) +
+           R"j(, "particles": [{"x": )j" + vector + R"j(, "v": )j" + vector +
+           R"j(, "mass": 1}], "effects": [{"type": "gravity", "g": )j" + (dimension == 3 ? "[0, -9.81, 0]" : "[0, -9.81]") +
+           R"j(}]}, "view": )j" + view + R"j(, "seeds": []})j";
+}
+
 } // namespace
 
 class TestView3dFile : public QObject {
@@ -57,6 +67,43 @@ private slots:
         const Scene again = parseScene(text);
         QVERIFY(again.view.view3d == scene.view.view3d);
         QCOMPARE(serializeScene(again), text);
+    }
+
+    void theProjectionIsWrittenOnlyWhenSet_data()
+    {
+        QTest::addColumn<QString>("view");
+        QTest::addColumn<bool>("set");
+        QTest::addColumn<bool>("orthographic");
+        QTest::newRow("not said: perspective, not written") << R"({"3d": {"axes": [0, 1, 2]}})" << false << false;
+        QTest::newRow("perspective, said") << R"({"3d": {"projection": "perspective"}})" << true << false;
+        QTest::newRow("orthographic") << R"({"3d": {"camera": [10, 20, 4], "projection": "orthographic"}})" << true << true;
+    }
+    void theProjectionIsWrittenOnlyWhenSet()
+    {
+        QFETCH(QString, view);
+        QFETCH(bool, set);
+        QFETCH(bool, orthographic);
+        const Scene scene = parseScene(lorenz(view.toStdString()));
+        QCOMPARE(scene.view.view3d->projection.has_value(), set);
+        QCOMPARE(scene.view.view3d->orthographic(), orthographic);
+        const std::string text = serializeScene(scene);
+        QCOMPARE(text.find("\"projection\"") != std::string::npos, set);
+        QCOMPARE(text.find("orthographic") != std::string::npos, orthographic);
+        const Scene again = parseScene(text);
+        QVERIFY(again.view.view3d == scene.view.view3d);
+        QCOMPARE(serializeScene(again), text);
+    }
+
+    void aParticleSceneIn3dHasPositionAxes()
+    {
+        // y up: box axes i, j, k are the positions' x, z, y.
+        const Scene scene = parseScene(ball(R"({"3d": {"axes": [0, 2, 1], "camera": [-30, 15, 3]}})"));
+        QVERIFY(view3dActive(scene));
+        QCOMPARE(scene.view.view3d->axes, (std::array<int, 3>{0, 2, 1}));
+        const std::string text = serializeScene(scene);
+        QCOMPARE(serializeScene(parseScene(text)), text);
+        // Without the key the 3-D particle scene is drawn in its plane, as before.
+        QVERIFY(!view3dActive(parseScene(ball(R"({"axes": [0, 1]})"))));
     }
 
     void aSceneWithoutItSavesAsBefore()
@@ -99,6 +146,12 @@ private slots:
         row("a string for the camera", lorenz(R"({"3d": {"camera": "front"}})"), "view.3d.camera", "must be an array");
         row("an unknown key", lorenz(R"({"3d": {"axes": [0, 1, 2], "zoom": 2}})"), "view.3d.zoom", "unknown key");
         row("not an object", lorenz(R"({"3d": [0, 1, 2]})"), "view.3d", "must be an object");
+        row("a bad projection", lorenz(R"({"3d": {"projection": "fisheye"}})"), "view.3d.projection",
+            "must be 'perspective' or 'orthographic'");
+        row("a projection not a string", lorenz(R"({"3d": {"projection": 1}})"), "view.3d.projection", "must be a string");
+        row("a 2-D particle scene", ball(R"({"3d": {}})", 2), "view.3d", "needs a 3-D particle scene");
+        row("a particle axis past z", ball(R"({"3d": {"axes": [0, 3, 1]}})"), "view.3d.axes[1]",
+            "must be a component index from 0 to 2");
         row("a plane field", R"({"fieldlab": 1, "field": {"kind": "preset", "name": "rotation"}, "view": {"3d": {}}})",
             "view.3d", "needs a field of three or more components (this one has 2)");
     }

@@ -148,13 +148,15 @@ private slots:
         QFETCH(double, dPitch);
         QFETCH(QList<double>, before);
         QFETCH(QList<double>, after);
-        View3dDef view;
-        view.yaw = yaw;
-        view.pitch = pitch;
-        const View3dDef turned = rotated(view, dYaw, dPitch);
-        for (const Projection projection : {Projection::Perspective, Projection::Orthographic}) {
-            const Camera3d a = Camera3d::ofView(view, {-1, -1, -1}, {1, 1, 1}, kPlot, projection);
-            const Camera3d b = Camera3d::ofView(turned, {-1, -1, -1}, {1, 1, 1}, kPlot, projection);
+        for (const auto projection : {View3dDef::Projection::Perspective, View3dDef::Projection::Orthographic}) {
+            View3dDef view;
+            view.yaw = yaw;
+            view.pitch = pitch;
+            view.projection = projection; // the scene's key: the camera takes it
+            const View3dDef turned = rotated(view, dYaw, dPitch);
+            const Camera3d a = Camera3d::ofView(view, {-1, -1, -1}, {1, 1, 1}, kPlot);
+            const Camera3d b = Camera3d::ofView(turned, {-1, -1, -1}, {1, 1, 1}, kPlot);
+            QCOMPARE(a.projection() == Projection::Orthographic, projection == View3dDef::Projection::Orthographic);
             const QPointF pa = a.project({before[0], before[1], before[2]});
             const QPointF pb = b.project({after[0], after[1], after[2]});
             QVERIFY2(distanceBetween(pa, pb) < 1e-9, qPrintable(QStringLiteral("(%1, %2) vs (%3, %4)")
@@ -283,6 +285,49 @@ private slots:
         // Off the box (which takes at most 0.9 of the plot's short side about its centre): white.
         const QRectF plot = renderer.plotRect(QRectF(image.rect()));
         QCOMPARE(image.pixelColor((plot.bottomLeft() + QPointF(4, -4)).toPoint()), QColor(Qt::white));
+    }
+
+    void theBoxIsTheRunsExtentsWorkedOutOnce()
+    {
+        const Scene scene = helixScene();
+        const SceneSolution solution = solveForDisplay(scene);
+        const Trajectory &t = solution.runs.front().trajectory;
+        // The extents of the samples, grown by 4 % on each side (z rises 0.2 a unit of time: 0 to 0.8π).
+        Point3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+        for (std::size_t i = 0; i < t.size(); ++i)
+            for (std::size_t k = 0; k < 3; ++k) {
+                lo[k] = std::min(lo[k], t.state(i)[Eigen::Index(k)]);
+                hi[k] = std::max(hi[k], t.state(i)[Eigen::Index(k)]);
+            }
+        QVERIFY(std::abs(lo[2]) < 1e-12 && std::abs(hi[2] - 0.8 * M_PI) < 1e-9);
+        const long before = SceneRenderer::box3dScans();
+        const RenderInput input = renderInput(solution, scene, std::nan(""));
+        QCOMPARE(SceneRenderer::box3dScans(), before + 1); // once, when the runs arrive
+        QVERIFY(input.box3d.has_value());
+        for (std::size_t k = 0; k < 3; ++k) {
+            const double w = hi[k] - lo[k];
+            QVERIFY(std::abs((*input.box3d)[0][k] - (lo[k] - 0.04 * w)) < 1e-12);
+            QVERIFY(std::abs((*input.box3d)[1][k] - (hi[k] + 0.04 * w)) < 1e-12);
+        }
+        // Painting and making cameras take the box handed in: no scan more.
+        const SceneRenderer renderer;
+        QImage image(300, 200, QImage::Format_ARGB32_Premultiplied);
+        {
+            QPainter painter(&image);
+            renderer.paint(painter, QRectF(image.rect()), input);
+        }
+        for (int k = 0; k < 10; ++k)
+            QCOMPARE(renderer.camera3d(input, QRectF(image.rect())).lo(), (*input.box3d)[0]);
+        QCOMPARE(SceneRenderer::box3dScans(), before + 1);
+        // The camera is made on the box given, whatever the runs say.
+        RenderInput given = input;
+        given.box3d = Box3d{Point3{-5, -6, -7}, Point3{5, 6, 7}};
+        QCOMPARE(renderer.camera3d(given, QRectF(image.rect())).hi(), (Point3{5, 6, 7}));
+        // Without one (an input made by hand), the renderer scans: the same box.
+        RenderInput bare = input;
+        bare.box3d.reset();
+        QCOMPARE(SceneRenderer::box3d(bare), *input.box3d);
+        QCOMPARE(SceneRenderer::box3dScans(), before + 2);
     }
 
     void theSvgExportDrawsTheView()

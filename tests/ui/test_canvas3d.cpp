@@ -38,6 +38,30 @@ private slots:
 
     void cleanup() { m_window.reset(); }
 
+    void hoveringAndClickingDoNotScanTheRuns()
+    {
+        // The box is worked out once when the runs arrive (ComputeEngine::renderInput): a paint,
+        // a mouse move (the read-out's camera), a seed look-up or a camera does not scan again.
+        canvas()->repaint();
+        const long before = SceneRenderer::box3dScans();
+        const QPoint from = middle();
+        for (int k = 0; k < 20; ++k)
+            QTest::mouseMove(canvas(), from + QPoint(7 * k, 3 * k));
+        for (int k = 0; k < 5; ++k) {
+            (void)canvas()->seedAt(QPointF(from + QPoint(k, k)));
+            (void)canvas()->camera3d();
+            canvas()->repaint();
+        }
+        QCOMPARE(SceneRenderer::box3dScans(), before);
+        // Other axes make another box: scanned once, then kept again.
+        ViewDef view = scene().view;
+        std::swap(view.view3d->axes[0], view.view3d->axes[1]);
+        m_window->changeView(view);
+        (void)canvas()->camera3d();
+        (void)canvas()->camera3d();
+        QCOMPARE(SceneRenderer::box3dScans(), before + 1);
+    }
+
     void aDragTurnsTheCamera_data()
     {
         QTest::addColumn<QPoint>("move");
@@ -106,6 +130,21 @@ private slots:
         QCOMPARE(camera().yaw, yaw);
         QCOMPARE(camera().pitch, pitch);
         QCOMPARE(camera().distance, distance);
+    }
+
+    void oSwitchesTheProjection()
+    {
+        // Lesson 26 does not say its projection: perspective. O switches it, a scene edit (saved).
+        QVERIFY(!camera().projection.has_value());
+        QCOMPARE(canvas()->camera3d().projection(), Camera3d::Projection::Perspective);
+        canvas()->setFocus();
+        QTest::keyClick(canvas(), Qt::Key_O);
+        QVERIFY(camera().orthographic());
+        QCOMPARE(canvas()->camera3d().projection(), Camera3d::Projection::Orthographic);
+        QVERIFY(QString::fromStdString(serializeScene(scene())).contains(QStringLiteral("\"orthographic\"")));
+        QTest::keyClick(canvas(), Qt::Key_O);
+        QCOMPARE(camera().projection, std::optional(View3dDef::Projection::Perspective));
+        QCOMPARE(canvas()->camera3d().projection(), Camera3d::Projection::Perspective);
     }
 
     void aClickDropsASeedOnTheCentresPlane_data()

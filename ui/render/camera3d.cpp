@@ -30,10 +30,10 @@ Camera3d::Camera3d(const Point3 &lo, const Point3 &hi, double yaw, double pitch,
     m_focal = kFill * 0.5 * std::min(plot.width(), plot.height()) * std::sqrt(d0 * d0 - 1);
 }
 
-Camera3d Camera3d::ofView(const View3dDef &view, const Point3 &lo, const Point3 &hi, const QRectF &plot,
-                          Projection projection)
+Camera3d Camera3d::ofView(const View3dDef &view, const Point3 &lo, const Point3 &hi, const QRectF &plot)
 {
-    return Camera3d(lo, hi, view.yaw, view.pitch, view.distance, plot, projection);
+    return Camera3d(lo, hi, view.yaw, view.pitch, view.distance, plot,
+                    view.orthographic() ? Projection::Orthographic : Projection::Perspective);
 }
 
 Point3 Camera3d::centre() const

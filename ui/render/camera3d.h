@@ -14,6 +14,8 @@
 namespace fieldlab {
 
 using Point3 = std::array<double, 3>;
+/// The 3-D view's box [lo, hi] over view.3d's three components.
+using Box3d = std::array<Point3, 2>;
 
 class Camera3d {
 public:
@@ -28,9 +30,9 @@ public:
     /// (degrees) at distance (half-diagonals of the box) into plot.
     Camera3d(const Point3 &lo, const Point3 &hi, double yaw, double pitch, double distance, const QRectF &plot,
              Projection projection = Projection::Perspective);
-    /// The camera of a scene's view.3d on the box [lo, hi].
-    static Camera3d ofView(const View3dDef &view, const Point3 &lo, const Point3 &hi, const QRectF &plot,
-                           Projection projection = Projection::Perspective);
+    /// The camera of a scene's view.3d on the box [lo, hi], in its projection (perspective unless
+    /// it says orthographic).
+    static Camera3d ofView(const View3dDef &view, const Point3 &lo, const Point3 &hi, const QRectF &plot);
 
     /// Where a world point lands: u = p − c (c the box's centre), camera coordinates
     /// x = u·r, y = u·υ, z = u·e; perspective: pixel = m + f (x, −y) / (D R − z),

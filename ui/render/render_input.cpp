@@ -1,5 +1,7 @@
 #include "render/render_input.h"
 
+#include "render/scene_renderer.h"
+
 namespace fieldlab {
 
 bool RenderInput::exactIsClosedForm() const
@@ -20,6 +22,8 @@ RenderInput renderInput(const SceneSolution &solution, const Scene &scene, doubl
     for (const Trajectory &e : solution.exact)
         input.exact.push_back(e.size() > 0 ? &e : nullptr);
     input.phase = &solution.phase;
+    if (view3dActive(scene)) // once for every frame of an animation drawn from it
+        input.box3d = SceneRenderer::scanBox3d(input);
     return input;
 }
 

@@ -2,6 +2,8 @@
 // What the renderer draws: the scene, its field and the trajectories computed for it.
 // The renderer only reads; it never integrates a trajectory.
 
+#include "render/camera3d.h"
+
 #include "fieldlab/integrator.h"
 #include "fieldlab/scene.h"
 #include "fieldlab/phase_portrait.h"
@@ -11,6 +13,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <vector>
 
 namespace fieldlab {
@@ -40,6 +43,10 @@ struct RenderInput {
     /// Flow mode's tracers (show.flow), drawn under the trajectories at their own state (the
     /// caller advances them to `time`); empty without a flow.
     std::vector<const TracerFlow *> flows;
+    /// The 3-D view's box over the runs (SceneRenderer::scanBox3d), worked out once when the runs
+    /// arrive (ComputeEngine::renderInput, renderInput below) so that a paint, a mouse move or a
+    /// click does not scan every sample again; empty: the renderer scans (SceneRenderer::box3d).
+    std::optional<Box3d> box3d;
 
     /// Whether the exact curves are closed forms (the field's exact solution, a particle scene's
     /// ballistic flight) rather than tight reference solves: "exact" or "reference" in the legend.

@@ -458,6 +458,30 @@ void SceneRenderer::paintTitle(QPainter &p, const QRectF &plot, const Scene &sce
     p.setFont(font);
 }
 
+QPen SceneRenderer::particleTrailPen(QColor color, bool failed, double scale)
+{
+    color.setAlphaF(0.55f);
+    return QPen(color, (failed ? 0.6 : 1.2) * scale);
+}
+
+Vector SceneRenderer::particlesAt(const Trajectory &trajectory, double time)
+{
+    Vector state;
+    if (!stateAt(trajectory, std::isfinite(time) ? time : trajectory.times.back(), state))
+        state = trajectory.state(trajectory.size() - 1);
+    return state;
+}
+
+std::optional<Vector> SceneRenderer::particlesAtStart(const Scene &scene)
+{
+    try {
+        const std::vector<double> start = initialStates(scene).front();
+        return Eigen::Map<const Vector>(start.data(), Eigen::Index(start.size()));
+    } catch (const std::exception &) {
+        return std::nullopt; // a definition that cannot be built: its error is reported where it is edited
+    }
+}
+
 void SceneRenderer::paintParticles(QPainter &p, const ViewTransform &view, const RenderInput &input,
                                    const std::vector<RunCoincidence> &coincident) const
 {
@@ -500,11 +524,9 @@ void SceneRenderer::paintParticles(QPainter &p, const ViewTransform &view, const
         const QColor color = integratorColor(input.scene->integrators, run.integrator);
         const bool failed = run.status != RunStatus::Ok;
         // Paths of a few particles (all of them would hide the picture on a cloth).
-        if (count <= 12) {
-            QColor faint = color;
-            faint.setAlphaF(0.55f);
+        if (count <= kTrailedParticles) {
             // A failed run's paths thin and cut where they leave for good, as a plane run's.
-            QPen path(faint, (failed ? 0.6 : 1.2) * s);
+            QPen path = particleTrailPen(color, failed, s);
             if (coincident[k].under >= 0)
                 dashOverCoincident(path); // on another run's path: that one shows through the gaps
             for (int i = 0; i < count; ++i)
@@ -512,15 +534,11 @@ void SceneRenderer::paintParticles(QPainter &p, const ViewTransform &view, const
                     paintCurve(p, view, *run.trajectory, input.time, path, d * i, d * i + 1,
                                pointsUntilLastVisit(view, *run.trajectory, d * i, d * i + 1, 20));
         }
-        Vector state;
-        const double t = std::isfinite(input.time) ? input.time : run.trajectory->times.back();
-        if (!stateAt(*run.trajectory, t, state))
-            state = run.trajectory->state(run.trajectory->size() - 1);
-        paintState(state, color, failed);
+        paintState(particlesAt(*run.trajectory, input.time), color, failed);
         drawn = true;
     }
     // The closed form where one is known (a bouncing ball), dashed over the runs' paths as on a plane.
-    if (input.scene->show.exact && count <= 12)
+    if (input.scene->show.exact && count <= kTrailedParticles)
         for (const Trajectory *exact : input.exact)
             if (exact != nullptr)
                 for (int i = 0; i < count; ++i)
@@ -528,14 +546,9 @@ void SceneRenderer::paintParticles(QPainter &p, const ViewTransform &view, const
                         paintCurve(p, view, *exact, input.time, exactPen(s), d * i, d * i + 1);
     // Nothing solved yet (a gallery thumbnail, the first frame of a lesson): the particles where
     // they start, in grey, so that a chain, a cloth or a ball is never a blank picture.
-    if (!drawn) {
-        try {
-            const std::vector<double> start = initialStates(*input.scene).front();
-            paintState(Eigen::Map<const Vector>(start.data(), Eigen::Index(start.size())), QColor(110, 110, 110), false);
-        } catch (const std::exception &) {
-            // A definition that cannot be built has nothing to show; its error is reported where it is edited.
-        }
-    }
+    if (!drawn)
+        if (const std::optional<Vector> start = particlesAtStart(*input.scene))
+            paintState(*start, QColor(110, 110, 110), false);
     for (const double floor : shape.floors) {
         const double y = view.toPixel(0, floor).y();
         p.setPen(QPen(QColor(90, 70, 50), 2.5 * s));
@@ -988,7 +1001,7 @@ void SceneRenderer::paintOverlayTop(QPainter &p, const QRectF &target, const Ren
 
     QStringList names;
     if (particleScene)
-        names << QStringLiteral("x") << QStringLiteral("y"); // particle positions, in the plane
+        names << QStringLiteral("x") << QStringLiteral("y") << QStringLiteral("z"); // particle positions
     else if (input.field != nullptr)
         for (const std::string &name : input.field->variableNames())
             names << QString::fromStdString(name);

@@ -13,7 +13,9 @@
 #include <QRectF>
 
 #include <cstddef>
+#include <functional>
 #include <limits>
+#include <optional>
 
 namespace fieldlab {
 
@@ -58,14 +60,27 @@ public:
 
     /// The box of the 3-D view (view3dActive scenes), [lo, hi] over view.3d's axes: the bounds of
     /// the runs that ended ok (of every run when none did, of the seeds when there is none), grown
-    /// by 4 % on each side; a side of no width grows to ±(1e-6 |value| or 0.5).
-    static std::array<Point3, 2> box3d(const RenderInput &input);
+    /// by 4 % on each side; a side of no width grows to ±(1e-6 |value| or 0.5). O(samples of all runs).
+    static Box3d scanBox3d(const RenderInput &input);
+    /// The box the 3-D view of input is drawn in: input.box3d when its maker worked it out, else
+    /// scanBox3d(input).
+    static Box3d box3d(const RenderInput &input);
+    /// How many times scanBox3d has run in this process (tests: a hover or a click must not scan).
+    static long box3dScans();
     /// The camera the 3-D view of input is drawn with in target: view.3d's angles and distance on
     /// box3d(input), in the plot rectangle. The canvas maps the mouse with it.
     Camera3d camera3d(const RenderInput &input, const QRectF &target) const;
 
     /// Where trajectory sample i of run lies in world coordinates of the drawn axes.
     static QPointF worldPoint(const Trajectory &trajectory, std::size_t i, const ViewDef &view);
+    /// Particles up to which a particle scene draws every free one's path (more would hide a cloth).
+    static constexpr int kTrailedParticles = 12;
+    /// The pen of a particle's path in a run's colour: faint, thinner for a failed run.
+    static QPen particleTrailPen(QColor color, bool failed, double scale);
+    /// A particle run's state at time (NaN, or outside the samples: where it ended).
+    static Vector particlesAt(const Trajectory &trajectory, double time);
+    /// A particle scene's particles where they start (none when its definition cannot be built).
+    static std::optional<Vector> particlesAtStart(const Scene &scene);
     /// The state at time t by linear interpolation between samples; false outside the samples.
     static bool stateAt(const Trajectory &trajectory, double t, Vector &out);
 
@@ -99,6 +114,14 @@ private:
     void paint3d(QPainter &p, const QRectF &target, const RenderInput &input, const QStringList &names,
                  QRectF *legendBox) const;
     void paintBox3d(QPainter &p, const Camera3d &camera, const View3dDef &view, const QStringList &names) const;
+    /// paint3d's curve of one point of a state (offset: where its x, y, z start) up to the animation time.
+    using Curve3dPainter = std::function<void(const Trajectory &, const QPen &, std::size_t offset)>;
+    /// A 3-D particle scene in the 3-D view: the grounds, each run's springs and particles at the
+    /// animation time (pins dark), trails of up to 12 particles and their closed form, in the box.
+    void paintParticles3d(QPainter &p, const Camera3d &camera, const RenderInput &input, const ParticlesDef &particles,
+                          const Curve3dPainter &paintCurve) const;
+    /// A ground's plane n·x = offset cut by the box: a translucent polygon.
+    void paintGround3d(QPainter &p, const Camera3d &camera, const View3dDef &view, const GroundDef &ground) const;
     /// The trajectory up to `until` (NaN: all of it) and its first `vertices` points.
     void paintCurve(QPainter &p, const ViewTransform &view, const Trajectory &trajectory, double until,
                     const QPen &pen, int xComponent, int yComponent,

@@ -353,7 +353,9 @@ void CanvasWidget::mouseReleaseEvent(QMouseEvent *event)
         setDraft(false); // the turned picture antialiased again
         // A click that did not turn the view places a seed where it points, on the centre's plane.
         const QPointF moved = event->position() - m_rotateStart;
-        if (is3d() && m_mode == Mode::PlaceSeeds && std::hypot(moved.x(), moved.y()) < 3)
+        // (A particle scene has no seeds: its start is its particles.)
+        if (is3d() && m_mode == Mode::PlaceSeeds && std::hypot(moved.x(), moved.y()) < 3 &&
+            !std::holds_alternative<ParticlesDef>(m_scene->field))
             emit seedAdd3dRequested(camera3d().unproject(event->position()));
         return;
     }
@@ -425,6 +427,13 @@ void CanvasWidget::keyPressEvent(QKeyEvent *event)
             view.yaw = 90, view.pitch = 0;
             break;
         }
+        requestView3d(view);
+        return;
+    }
+    if (is3d() && event->modifiers() == Qt::NoModifier && event->key() == Qt::Key_O) {
+        // Perspective ⇄ orthographic (view.3d.projection): a scene edit, as a turn is.
+        View3dDef view = *m_scene->view.view3d;
+        view.projection = view.orthographic() ? View3dDef::Projection::Perspective : View3dDef::Projection::Orthographic;
         requestView3d(view);
         return;
     }

@@ -46,7 +46,8 @@ public:
     QPointF toWorld(const QPointF &pixel) const;
     QPointF toPixel(const QPointF &world) const;
     /// Whether the scene is drawn in 3-D (view3dActive): drag rotates, the wheel moves the camera,
-    /// 0 resets it, 1, 2 and 3 look at the i–j, i–k and j–k planes, a click places a seed.
+    /// 0 resets it, 1, 2 and 3 look at the i–j, i–k and j–k planes, O switches perspective and
+    /// orthographic projection, a click places a seed.
     bool is3d() const;
     /// The camera the 3-D view is drawn with at this size (is3d() only).
     Camera3d camera3d() const;

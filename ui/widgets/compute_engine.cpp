@@ -4,6 +4,7 @@
 #include "fieldlab/particle_system.h"
 #include "fieldlab/scene_solver.h"
 #include "fieldlab/scene_solution.h"
+#include "render/scene_renderer.h"
 
 #include <QMetaObject>
 #include <QRunnable>
@@ -66,6 +67,17 @@ RenderInput ComputeEngine::renderInput(const Scene &scene, const System *field, 
         input.exact.push_back(curve != nullptr && curve->size() > 0 ? curve : nullptr);
         const auto id = m_referenceIds.find(j);
         input.exactIds.push_back(id == m_referenceIds.end() ? 0 : id->second);
+    }
+    if (view3dActive(scene)) {
+        std::vector<std::uint64_t> ids;
+        ids.reserve(input.runs.size());
+        for (const RenderRun &run : input.runs)
+            ids.push_back(run.id);
+        // The seeds make the box only while no run has arrived (SceneRenderer::scanBox3d).
+        const std::vector<std::vector<double>> seeds = ids.empty() ? scene.seeds : std::vector<std::vector<double>>{};
+        if (!m_box.valid || m_box.axes != scene.view.view3d->axes || m_box.ids != ids || m_box.seeds != seeds)
+            m_box = {true, scene.view.view3d->axes, std::move(ids), seeds, SceneRenderer::scanBox3d(input)};
+        input.box3d = m_box.box;
     }
     return input;
 }

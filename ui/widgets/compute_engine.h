@@ -108,6 +108,17 @@ private:
     std::map<std::size_t, std::shared_ptr<const Trajectory>> m_references;
     std::map<std::size_t, std::uint64_t> m_referenceIds; ///< RenderInput::exactIds of m_references
     std::uint64_t m_lastId = 0;                          ///< the last id given to a delivered curve
+    /// The 3-D view's box of the delivered runs (RenderInput::box3d) and what it was scanned from:
+    /// view.3d's axes, the runs' ids (and the seeds while there is no run). Scanned again only
+    /// when one of them changed, not on every paint, mouse move or click.
+    struct BoxCache {
+        bool valid = false;
+        std::array<int, 3> axes{};
+        std::vector<std::uint64_t> ids;
+        std::vector<std::vector<double>> seeds;
+        Box3d box{};
+    };
+    mutable BoxCache m_box;
     std::map<std::pair<std::size_t, std::size_t>, std::shared_ptr<Job>> m_running;
     int m_pending = 0, m_total = 0, m_done = 0, m_started = 0;
     std::mutex m_inboxMutex; ///< guards m_inbox and m_deliveryPosted (workers and the UI thread)

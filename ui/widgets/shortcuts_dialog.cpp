@@ -34,6 +34,7 @@ ShortcutsDialog::ShortcutsDialog(const QList<QAction *> &actions, QWidget *paren
     rows.push_back({tr("Wheel (3-D view)"), tr("Move the camera nearer or further")});
     rows.push_back({tr("0 (3-D view)"), tr("Reset the camera")});
     rows.push_back({tr("1, 2, 3 (3-D view)"), tr("Look at the i–j, i–k or j–k plane")});
+    rows.push_back({tr("O (3-D view)"), tr("Switch between perspective and orthographic projection")});
 
     m_table->setColumnCount(2);
     m_table->setHorizontalHeaderLabels({tr("Keys"), tr("Action")});

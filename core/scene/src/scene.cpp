@@ -115,8 +115,13 @@ std::optional<std::string> cameraProblem(double yaw, double pitch, double distan
 
 bool view3dActive(const Scene &scene)
 {
-    if (!scene.view.view3d || std::holds_alternative<ParticlesDef>(scene.field))
+    if (!scene.view.view3d)
         return false;
+    if (const auto *particles = std::get_if<ParticlesDef>(&scene.field)) {
+        // The axes are position components: x, y, z of every particle.
+        const auto &a = scene.view.view3d->axes;
+        return particles->dimension == 3 && std::all_of(a.begin(), a.end(), [](int i) { return i >= 0 && i < 3; });
+    }
     try {
         const int n = fieldDimension(scene.field);
         const auto &a = scene.view.view3d->axes;

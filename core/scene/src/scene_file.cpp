@@ -142,14 +142,18 @@ Json parseBounded(const std::string &text, const SceneLimits &limits)
     }
 }
 
-/// "view.3d": {"axes": [i, j, k], "camera": [yaw, pitch, distance]}, angles in degrees.
-View3dDef readView3d(const Reader &r, const Json &v, int dimension, bool particles)
+/// "view.3d": {"axes": [i, j, k], "camera": [yaw, pitch, distance], "projection": "perspective" |
+/// "orthographic"}, angles in degrees. particles: the scene's particle dimension (0 for a field),
+/// whose axes are then the positions' components x, y, z.
+View3dDef readView3d(const Reader &r, const Json &v, int dimension, int particles)
 {
     const std::string path = "view.3d";
     r.requireObject(v, path);
-    r.allowKeys(v, path, {"axes", "camera"});
-    if (particles)
-        throw SceneError(path, "is for fields: a particle scene is drawn in its plane");
+    r.allowKeys(v, path, {"axes", "camera", "projection"});
+    if (particles == 2)
+        throw SceneError(path, "needs a 3-D particle scene (\"dimension\": 3): this one is drawn in its plane");
+    if (particles == 3)
+        dimension = 3; // position components x, y, z
     if (dimension < 3)
         throw SceneError(path, "needs a field of three or more components (this one has " + std::to_string(dimension) + ")");
     View3dDef def;
@@ -178,11 +182,18 @@ View3dDef readView3d(const Reader &r, const Json &v, int dimension, bool particl
         def.pitch = c[1];
         def.distance = c[2];
     }
+    if (const Json *projection = r.find(v, "projection")) {
+        const std::string p = r.string(*projection, path + ".projection", 16);
+        if (p != "perspective" && p != "orthographic")
+            throw SceneError(path + ".projection", "must be 'perspective' or 'orthographic'");
+        def.projection = p == "orthographic" ? View3dDef::Projection::Orthographic : View3dDef::Projection::Perspective;
+    }
     return def;
 }
 
-/// "view": reads into view, whose axes default to what the field's dimension allows.
-void readView(const Reader &r, const Json &v, int dimension, bool particles, ViewDef &view)
+/// "view": reads into view, whose axes default to what the field's dimension allows; particles:
+/// the particle dimension of a particle scene, 0 for a field.
+void readView(const Reader &r, const Json &v, int dimension, int particles, ViewDef &view)
 {
     r.requireObject(v, "view");
     r.allowKeys(v, "view", {"x", "y", "axes", "log", "aspect", "3d"});
@@ -239,6 +250,8 @@ OJson writeView(const ViewDef &view)
     if (view.view3d)
         j["3d"] = {{"axes", view.view3d->axes},
                    {"camera", {view.view3d->yaw, view.view3d->pitch, view.view3d->distance}}};
+    if (view.view3d && view.view3d->projection)
+        j["3d"]["projection"] = view.view3d->orthographic() ? "orthographic" : "perspective";
     return j;
 }
 
@@ -488,7 +501,9 @@ Scene parseScene(const std::string &text, const SceneLimits &limits)
     // itself there, the only axes such a file may give.
     scene.view.axes = {0, std::max(0, std::min(1, dimension - 1))};
     if (const Json *view = r.find(doc, "view"))
-        readView(r, *view, dimension, std::holds_alternative<ParticlesDef>(scene.field), scene.view);
+        readView(r, *view, dimension,
+                 std::holds_alternative<ParticlesDef>(scene.field) ? std::get<ParticlesDef>(scene.field).dimension : 0,
+                 scene.view);
     if (auto problem = aspectProblem(scene, scene.view.aspect))
         throw SceneError("view.aspect", *problem);
 

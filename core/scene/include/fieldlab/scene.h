@@ -35,6 +35,11 @@ struct View3dDef {
     double yaw = -35;     ///< degrees about the k axis; 0 looks along +j (i to the right, k up)
     double pitch = 20;    ///< degrees above the i–j plane, in [−90, 90]; 90 looks down the k axis
     double distance = 3;  ///< eye to the box's centre in half-diagonals of the box, in (1, 100]
+    /// "projection": "perspective" (the default) or "orthographic" (parallel rays, no foreshortening);
+    /// written only when set, so a scene that never said it saves as before.
+    enum class Projection { Perspective, Orthographic };
+    std::optional<Projection> projection;
+    bool orthographic() const { return projection == Projection::Orthographic; }
     bool operator==(const View3dDef &) const = default;
 };
 
@@ -46,7 +51,8 @@ struct ViewDef {
     std::array<bool, 2> logScale{false, false};
     ViewAspect aspect = ViewAspect::Auto;
     /// The 3-D view, drawn instead of the plane when set and the field has three or more
-    /// components (view3dActive); written only when set.
+    /// components or is a 3-D particle scene, whose axes are the positions' x, y, z (view3dActive);
+    /// written only when set.
     std::optional<View3dDef> view3d;
 };
 
