@@ -250,7 +250,7 @@ inline const char *const kGalleryStrings[] = {
     //: 28-cloth-3d.json: title
     QT_TRANSLATE_NOOP("Gallery", "A cloth in 3-D, hanging from two corners"),
     //: 28-cloth-3d.json: description
-    QT_TRANSLATE_NOOP("Gallery", "The 20 × 20 sheet of lesson 20 lies flat in space, in the x–z plane, held at the two corners of one edge, and falls in −y: the classic picture of Baraff and Witkin. The state has 2,400 components, six per particle; implicit Euler's reduced system is 1,200 × 1,200 with a 3 × 3 block per spring, and the canvas shows the front view, y against x."),
+    QT_TRANSLATE_NOOP("Gallery", "The 20 × 20 sheet of lesson 20 lies flat in space, in the x–z plane, held at the two corners of one edge, and falls in −y: the classic picture of Baraff and Witkin. The state has 2,400 components, six per particle; implicit Euler's reduced system is 1,200 × 1,200 with a 3 × 3 block per spring, and the canvas shows it in 3-D with y up: drag to turn it, press 2 for the front view, y against x."),
     //: 28-cloth-3d.json: what_to_do
     QT_TRANSLATE_NOOP("Gallery", "Press Space and watch the sheet swing down from its two pins and hang. Then click Add integrator in the Integrators dock, set the new row to RK4 at h = 1/30, and compare how the three rows end."),
     //: 28-cloth-3d.json: what_to_look_for

@@ -147,6 +147,33 @@ private slots:
         QCOMPARE(canvas()->camera3d().projection(), Camera3d::Projection::Perspective);
     }
 
+    void aSeedIsDraggedOnTheCentresPlane()
+    {
+        QVERIFY(!scene().seeds.empty());
+        const std::vector<double> start = scene().seeds.front();
+        const Camera3d before = canvas()->camera3d();
+        const QPointF from = before.project({start[0], start[1], start[2]});
+        QVERIFY(canvasPlot(*canvas()).contains(from));
+        const QPoint to = (from + QPointF(60, -40)).toPoint();
+        const int undoBefore = m_window->undoStack()->count();
+        QTest::mousePress(canvas(), Qt::LeftButton, Qt::NoModifier, from.toPoint());
+        for (int k = 1; k <= 4; ++k)
+            QTest::mouseMove(canvas(), from.toPoint() + (to - from.toPoint()) * k / 4);
+        QTest::mouseRelease(canvas(), Qt::LeftButton, Qt::NoModifier, to);
+        // Where the press's camera puts the release on the centre's plane, and drawn under it.
+        const std::vector<double> &moved = scene().seeds.front();
+        const Point3 p{moved[0], moved[1], moved[2]}, c = before.centre(), e = before.toEye();
+        QVERIFY(std::abs((p[0] - c[0]) * e[0] + (p[1] - c[1]) * e[1] + (p[2] - c[2]) * e[2]) < 1e-9 * before.radius());
+        const QPointF drawn = before.project(p);
+        QVERIFY2(std::hypot(drawn.x() - to.x(), drawn.y() - to.y()) < 1e-6,
+                 qPrintable(QStringLiteral("drawn at (%1, %2)").arg(drawn.x()).arg(drawn.y())));
+        QCOMPARE(camera().yaw, 45.0); // a drag of a seed does not turn the camera
+        // One step to undo, back to where the seed was.
+        QCOMPARE(m_window->undoStack()->count(), undoBefore + 1);
+        m_window->undoStack()->undo();
+        QCOMPARE(scene().seeds.front(), start);
+    }
+
     void aClickDropsASeedOnTheCentresPlane_data()
     {
         QTest::addColumn<QPointF>("offset"); ///< from the plot's centre, in fractions of its width and height

@@ -125,6 +125,8 @@ private slots:
         // The chain's first particle is pinned: the first free one is particle 2.
         QTest::newRow("spring chain") << "19-stiff-spring-chain" << 4 << false << false << "Particle 2 against t" << "t (s)";
         QTest::newRow("cloth") << "20-cloth" << 4 << false << false << "Particle 2 against t" << "t (s)";
+        // In 3-D all six: x, y, z, vx, vy, vz.
+        QTest::newRow("cloth 3-D") << "28-cloth-3d" << 6 << false << false << "Particle 2 against t" << "t (s)";
         QTest::newRow("ball") << "21-bouncing-ball" << 4 << false << false << "Particle 1 against t" << "t (s)";
         QTest::newRow("pendulum") << "06-pendulum" << 2 << false << false << "Seed 1 against t" << "t";
     }

@@ -258,6 +258,15 @@ void CanvasWidget::mousePressEvent(QMouseEvent *event)
     if (!inPlot)
         return;
     if (is3d() && event->button() == Qt::LeftButton) {
+        // A press on a seed drags it (on the centre's plane); anywhere else it turns the camera.
+        const int seed = m_mode == Mode::PlaceSeeds ? seedAt(pos) : -1;
+        if (seed >= 0) {
+            m_dragSeed = seed;
+            m_dragMoved = false;
+            m_dragCamera = camera3d();
+            emit seedSelected(seed);
+            return;
+        }
         m_rotating = true;
         m_rotateStart = m_rotateLast = pos;
         return;
@@ -326,6 +335,13 @@ void CanvasWidget::mouseMoveEvent(QMouseEvent *event)
         emit viewChangeRequested(view);
         return;
     }
+    if (m_dragCamera && m_dragSeed >= 0 && (event->buttons() & Qt::LeftButton) && m_scene != nullptr &&
+        m_dragSeed < int(m_scene->seeds.size())) {
+        m_dragMoved = true;
+        emit seedMove3dRequested(m_dragSeed, m_dragCamera->unproject(pos), false);
+        readOut(pos);
+        return;
+    }
     if (m_dragSeed >= 0 && (event->buttons() & Qt::LeftButton) && m_scene != nullptr &&
         m_dragSeed < int(m_scene->seeds.size())) {
         m_dragMoved = true;
@@ -366,9 +382,14 @@ void CanvasWidget::mouseReleaseEvent(QMouseEvent *event)
     }
     // A click on a seed without a move leaves it where it is.
     if (m_dragSeed >= 0 && m_dragMoved && m_scene != nullptr && m_dragSeed < int(m_scene->seeds.size()) &&
-        event->button() == Qt::LeftButton)
-        emit seedMoveRequested(m_dragSeed, toWorld(event->position()), true);
+        event->button() == Qt::LeftButton) {
+        if (m_dragCamera)
+            emit seedMove3dRequested(m_dragSeed, m_dragCamera->unproject(event->position()), true);
+        else
+            emit seedMoveRequested(m_dragSeed, toWorld(event->position()), true);
+    }
     m_dragSeed = -1;
+    m_dragCamera.reset();
     if (!m_stroke.empty()) {
         if (m_stroke.size() > 1)
             emit strokeDrawn(m_stroke, true);

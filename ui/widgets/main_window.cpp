@@ -186,6 +186,7 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     connect(m_canvas, &CanvasWidget::seedAddRequested, this, &MainWindow::addSeed);
     connect(m_canvas, &CanvasWidget::seedAdd3dRequested, this, &MainWindow::addSeed3d);
     connect(m_canvas, &CanvasWidget::seedMoveRequested, this, &MainWindow::moveSeed);
+    connect(m_canvas, &CanvasWidget::seedMove3dRequested, this, &MainWindow::moveSeed3d);
     connect(m_canvas, &CanvasWidget::seedRemoveRequested, this, &MainWindow::removeSeed);
     connect(m_canvas, &CanvasWidget::viewChangeRequested, this, &MainWindow::changeView);
     connect(m_canvas, &CanvasWidget::strokeDrawn, this, &MainWindow::drawStroke);
@@ -1051,6 +1052,18 @@ void MainWindow::moveSeed(int seed, const QPointF &world, bool)
     x[std::size_t(scene().view.axes[0])] = world.x();
     x[std::size_t(scene().view.axes[1])] = world.y();
     // The moves of one drag merge into one step (into the seed's addition if the drag placed it).
+    m_document->undoStack()->push(new SeedCommand(m_document, m_gesture, SeedCommand::Kind::Move, std::size_t(seed), before, x));
+}
+
+void MainWindow::moveSeed3d(int seed, const Point3 &point, bool)
+{
+    if (seed < 0 || seed >= int(scene().seeds.size()) || !view3dActive(scene()))
+        return;
+    const std::vector<double> &before = scene().seeds[std::size_t(seed)];
+    std::vector<double> x = before;
+    for (std::size_t k = 0; k < 3; ++k)
+        x[std::size_t(scene().view.view3d->axes[k])] = point[k];
+    // One drag, one step, as in the plane (the gesture of its press).
     m_document->undoStack()->push(new SeedCommand(m_document, m_gesture, SeedCommand::Kind::Move, std::size_t(seed), before, x));
 }
 

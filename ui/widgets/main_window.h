@@ -129,6 +129,8 @@ public slots:
     void addSeed(const QPointF &world);
     void addSeed3d(const Point3 &point);
     void moveSeed(int seed, const QPointF &world, bool finished);
+    /// A seed dragged on the 3-D view to `point` (view.3d's axes' components); undone as moveSeed.
+    void moveSeed3d(int seed, const Point3 &point, bool finished);
     void removeSeed(int seed);
     void changeView(const ViewDef &view);
     void fitView();

@@ -214,13 +214,19 @@ TimeSeriesContent TimeSeriesDock::particleContent(const Scene &scene, const Part
     content.timeRange = timeSpan(scene.time);
     content.keys = integratorKeys(scene, 0);
     // X = (x₁, y₁[, z₁], …, vx₁, vy₁[, vz₁], …): particle p's position at dp, its velocity at dN + dp
-    // (d = 2 or 3; in 3-D its x and y, as the canvas draws them).
+    // (d = 2 or 3; in 3-D all three of each: x, y, z, vx, vy, vz).
     const int d = particles.dimension;
-    const std::array<int, 4> components{d * p, d * p + 1, d * count + d * p, d * count + d * p + 1};
-    content.panels = {{QStringLiteral("x (m)"), false, scene.view.x},
-                      {QStringLiteral("y (m)"), false, scene.view.y},
-                      {QStringLiteral("vx (m/s)"), false, {-1, 1}},
-                      {QStringLiteral("vy (m/s)"), false, {-1, 1}}};
+    std::vector<int> components;
+    for (const int base : {d * p, d * count + d * p})
+        for (int k = 0; k < d; ++k)
+            components.push_back(base + k);
+    content.panels = {{QStringLiteral("x (m)"), false, scene.view.x}, {QStringLiteral("y (m)"), false, scene.view.y}};
+    if (d == 3)
+        content.panels.push_back({QStringLiteral("z (m)"), false, scene.view.x});
+    content.panels.push_back({QStringLiteral("vx (m/s)"), false, {-1, 1}});
+    content.panels.push_back({QStringLiteral("vy (m/s)"), false, {-1, 1}});
+    if (d == 3)
+        content.panels.push_back({QStringLiteral("vz (m/s)"), false, {-1, 1}});
     for (const auto &[key, outcome] : m_engine->outcomes()) {
         const std::size_t i = key.first;
         if (i >= scene.integrators.size() || !scene.integrators[i].enabled || outcome->trajectory.dimension != 2 * d * count)

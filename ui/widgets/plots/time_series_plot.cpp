@@ -243,6 +243,9 @@ void TimeSeriesPlot::layOutForWidth()
     // made smaller than that scrolls the window's layout instead of squeezing the plot.
     constexpr int kTitleAndAxis = 120;
     setMinimumHeight(kTitleAndAxis + panelCount() * kPanelMinimumHeight + legendHeight);
+    // The legend's row keeps its entries whole: with six panels (a 3-D particle) the grid would
+    // squeeze it first.
+    legend->setMinimumSize(0, legendHeight);
     // A title wider than the plot would widen the layout past it and squeeze the panels: elided.
     if (auto *title = qobject_cast<QCPTextElement *>(plot()->plotLayout()->element(0, 0)))
         title->setText(QFontMetrics(title->font()).elidedText(m_title, Qt::ElideRight, std::max(plot()->width() - 16, 40)));
