@@ -38,6 +38,30 @@ private slots:
 
     void cleanup() { m_window.reset(); }
 
+    void hoveringAndClickingDoNotScanTheRuns()
+    {
+        // The box is worked out once when the runs arrive (ComputeEngine::renderInput): a paint,
+        // a mouse move (the read-out's camera), a seed look-up or a camera does not scan again.
+        canvas()->repaint();
+        const long before = SceneRenderer::box3dScans();
+        const QPoint from = middle();
+        for (int k = 0; k < 20; ++k)
+            QTest::mouseMove(canvas(), from + QPoint(7 * k, 3 * k));
+        for (int k = 0; k < 5; ++k) {
+            (void)canvas()->seedAt(QPointF(from + QPoint(k, k)));
+            (void)canvas()->camera3d();
+            canvas()->repaint();
+        }
+        QCOMPARE(SceneRenderer::box3dScans(), before);
+        // Other axes make another box: scanned once, then kept again.
+        ViewDef view = scene().view;
+        std::swap(view.view3d->axes[0], view.view3d->axes[1]);
+        m_window->changeView(view);
+        (void)canvas()->camera3d();
+        (void)canvas()->camera3d();
+        QCOMPARE(SceneRenderer::box3dScans(), before + 1);
+    }
+
     void aDragTurnsTheCamera_data()
     {
         QTest::addColumn<QPoint>("move");
@@ -106,6 +130,48 @@ private slots:
         QCOMPARE(camera().yaw, yaw);
         QCOMPARE(camera().pitch, pitch);
         QCOMPARE(camera().distance, distance);
+    }
+
+    void oSwitchesTheProjection()
+    {
+        // Lesson 26 does not say its projection: perspective. O switches it, a scene edit (saved).
+        QVERIFY(!camera().projection.has_value());
+        QCOMPARE(canvas()->camera3d().projection(), Camera3d::Projection::Perspective);
+        canvas()->setFocus();
+        QTest::keyClick(canvas(), Qt::Key_O);
+        QVERIFY(camera().orthographic());
+        QCOMPARE(canvas()->camera3d().projection(), Camera3d::Projection::Orthographic);
+        QVERIFY(QString::fromStdString(serializeScene(scene())).contains(QStringLiteral("\"orthographic\"")));
+        QTest::keyClick(canvas(), Qt::Key_O);
+        QCOMPARE(camera().projection, std::optional(View3dDef::Projection::Perspective));
+        QCOMPARE(canvas()->camera3d().projection(), Camera3d::Projection::Perspective);
+    }
+
+    void aSeedIsDraggedOnTheCentresPlane()
+    {
+        QVERIFY(!scene().seeds.empty());
+        const std::vector<double> start = scene().seeds.front();
+        const Camera3d before = canvas()->camera3d();
+        const QPointF from = before.project({start[0], start[1], start[2]});
+        QVERIFY(canvasPlot(*canvas()).contains(from));
+        const QPoint to = (from + QPointF(60, -40)).toPoint();
+        const int undoBefore = m_window->undoStack()->count();
+        QTest::mousePress(canvas(), Qt::LeftButton, Qt::NoModifier, from.toPoint());
+        for (int k = 1; k <= 4; ++k)
+            QTest::mouseMove(canvas(), from.toPoint() + (to - from.toPoint()) * k / 4);
+        QTest::mouseRelease(canvas(), Qt::LeftButton, Qt::NoModifier, to);
+        // Where the press's camera puts the release on the centre's plane, and drawn under it.
+        const std::vector<double> &moved = scene().seeds.front();
+        const Point3 p{moved[0], moved[1], moved[2]}, c = before.centre(), e = before.toEye();
+        QVERIFY(std::abs((p[0] - c[0]) * e[0] + (p[1] - c[1]) * e[1] + (p[2] - c[2]) * e[2]) < 1e-9 * before.radius());
+        const QPointF drawn = before.project(p);
+        QVERIFY2(std::hypot(drawn.x() - to.x(), drawn.y() - to.y()) < 1e-6,
+                 qPrintable(QStringLiteral("drawn at (%1, %2)").arg(drawn.x()).arg(drawn.y())));
+        QCOMPARE(camera().yaw, 45.0); // a drag of a seed does not turn the camera
+        // One step to undo, back to where the seed was.
+        QCOMPARE(m_window->undoStack()->count(), undoBefore + 1);
+        m_window->undoStack()->undo();
+        QCOMPARE(scene().seeds.front(), start);
     }
 
     void aClickDropsASeedOnTheCentresPlane_data()

@@ -48,7 +48,8 @@ public:
     QPointF toWorld(const QPointF &pixel) const;
     QPointF toPixel(const QPointF &world) const;
     /// Whether the scene is drawn in 3-D (view3dActive): drag rotates, the wheel moves the camera,
-    /// 0 resets it, 1, 2 and 3 look at the i–j, i–k and j–k planes, a click places a seed.
+    /// 0 resets it, 1, 2 and 3 look at the i–j, i–k and j–k planes, O switches perspective and
+    /// orthographic projection, a click places a seed.
     bool is3d() const;
     /// The camera the 3-D view is drawn with at this size (is3d() only).
     Camera3d camera3d() const;
@@ -65,6 +66,9 @@ signals:
     /// through the view's centre perpendicular to the view direction.
     void seedAdd3dRequested(const Point3 &point);
     void seedMoveRequested(int seed, const QPointF &world, bool finished);
+    /// A seed dragged on the 3-D view: to `point` (view.3d's axes' components) on the plane through
+    /// the box's centre perpendicular to the view direction, as the press saw it (as a click seeds).
+    void seedMove3dRequested(int seed, const Point3 &point, bool finished);
     void seedRemoveRequested(int seed);
     void viewChangeRequested(const ViewDef &view);
     void strokeDrawn(const std::vector<std::array<double, 2>> &stroke, bool finished);
@@ -123,6 +127,9 @@ private:
     bool m_panning = false;
     bool m_rotating = false; ///< a left drag on the 3-D view; a press released where it began places a seed
     QPointF m_rotateLast, m_rotateStart;
+    /// The camera at the press of a seed's drag on the 3-D view: the drag stays on its centre plane
+    /// while the runs (and with them the box) are recomputed under it.
+    std::optional<Camera3d> m_dragCamera;
     QPointF m_panStart;
     ViewDef m_panView;
     std::vector<std::array<double, 2>> m_stroke;
