@@ -218,7 +218,7 @@ inline const char *const kGalleryStrings[] = {
     //: 24-robertson-bdf.json: what_to_do
     QT_TRANSLATE_NOOP("Gallery", "Press Space: the frames are geometric, 20 a decade from t = 1e-6, as in lesson 11. Open View ▸ Analysis ▸ Step size on log axes to see how each method grows its step over 16 decades, and compare the Steps and f evals columns of the two rows."),
     //: 24-robertson-bdf.json: what_to_look_for
-    QT_TRANSLATE_NOOP("Gallery", "The two curves lie on each other and end at the published y1 = 2.08e-8 and y2 = 8.33e-14. radau5 takes 208 steps and 1,495 f evaluations; bdf takes 867 steps but only 1,232 f evaluations, fewer than 1.5 a step: one Newton iteration or two on a matrix it factors 152 times from 18 Jacobians. Its order changes 33 times between 1 and 5, and its step grows in plateaus: it changes h only when that gains 1.5 times, to keep its factorisation."),
+    QT_TRANSLATE_NOOP("Gallery", "The two curves lie on each other and end at the published y1 = 2.08e-8 and y2 = 8.33e-14. radau5 takes 208 steps and 1,495 f evaluations; bdf takes 1,648 steps and 2,068 f evaluations, fewer than 1.5 a step: one Newton iteration or two on a matrix it factors 234 times from 34 Jacobians. Its order changes 36 times between 1 and 5, and its step grows in plateaus: it changes h only when that gains 1.5 times, to keep its factorisation."),
     //: 25-arenstorf-dop853.json: title
     QT_TRANSLATE_NOOP("Gallery", "Arenstorf orbit at 1e-10: the 8th-order pair"),
     //: 25-arenstorf-dop853.json: description
@@ -246,7 +246,7 @@ inline const char *const kGalleryStrings[] = {
     //: 27-robertson-3d.json: what_to_do
     QT_TRANSLATE_NOOP("Gallery", "Press Space: the frames are geometric, 20 a decade from t = 1e-6. Drag to turn the box, then press 2 to look along u's axis: the curve becomes a straight line, so it lies in one plane. Open View ▸ Analysis ▸ Step size on log axes to see bdf's step grow along the manifold."),
     //: 27-robertson-3d.json: what_to_look_for
-    QT_TRANSLATE_NOOP("Gallery", "By t = 0.0045 u has climbed to 0.365 (y2 = 3.65e-5); from t = 0.01 on the run stays on the surface 0.04 y1 = 10⁴ y2 y3 + 3·10⁷ y2² (where y2' = 0) to within 0.02 %, and y1 + y2 + y3 = 1 holds to 1e-13, so the curve lies in a plane. Off the manifold y2 relaxes in under 1e-3 time units while the run takes 1e11 to slide along it: that gap of 14 decades is the stiffness, and the reason an explicit method cannot follow the curve at a step its slow motion would allow."),
+    QT_TRANSLATE_NOOP("Gallery", "By t = 0.0046 u has climbed to 0.365 (y2 = 3.65e-5); from t = 0.01 on the run stays on the surface 0.04 y1 = 10⁴ y2 y3 + 3·10⁷ y2² (where y2' = 0) to within 0.02 %, and y1 + y2 + y3 = 1 holds to 1e-13, so the curve lies in a plane. Off the manifold y2 relaxes in under 1e-3 time units while the run takes 1e11 to slide along it: that gap of 14 decades is the stiffness, and the reason an explicit method cannot follow the curve at a step its slow motion would allow."),
     //: 28-cloth-3d.json: title
     QT_TRANSLATE_NOOP("Gallery", "A cloth in 3-D, hanging from two corners"),
     //: 28-cloth-3d.json: description

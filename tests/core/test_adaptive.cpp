@@ -269,16 +269,19 @@ private slots:
             const bool doubling = !theory->embedded;
             // An embedded pair: h ∝ tol^α for its controller's exponent α (1/(q+1) for an estimate of
             // order q), global ∝ h^p: 1 for bs23, dopri5, rodas4 (p = q + 1) and dop853 (its combined
-            // estimate is O(h⁸), α = 1/8); 2/3 for rosenbrock23, which advances with its lower order.
+            // estimate is O(h⁸), α = 1/8); 2/3 for rosenbrock23, which advances with its lower order,
+            // times the exponent of its internal tolerance (MethodEntry::toleranceExponent, 3/2): 1.
             // bdf, adams: a local error per step of the current order, h ∝ tol^{1/(q+1)}, N ∝ tol^{−1/(q+1)}
-            // (CVODE's error-per-step test) → global ∝ tol^{q/(q+1)} at order q, near 1 as q rises.
+            // (CVODE's error-per-step test) → global ∝ tol^{q/(q+1)} at order q, near 1 as q rises;
+            // bdf's test works to tol^{4/3} (its toleranceExponent): 0.9 · 4/3.
             const bool variableOrder = info.minOrder > 0;
-            const double exponent = findMethodEntry(info.name)->controller.exponent;
+            const MethodEntry &entry = *findMethodEntry(info.name);
+            const double exponent = entry.controller.exponent;
             const double alpha = exponent > 0 ? exponent : 1.0 / (info.errorOrder + 1);
             const double slope = info.name == "radau5" ? 5.0 / 6.0
-                                 : variableOrder       ? 0.9
+                                 : variableOrder       ? 0.9 * entry.toleranceExponent
                                  : doubling            ? p / (p + 1)
-                                                       : p * alpha;
+                                                       : p * alpha * entry.toleranceExponent;
             const QString row = QString::fromStdString(info.name) +
                                 (variableOrder ? QStringLiteral(" (variable order)")
                                                : doubling ? QStringLiteral(" (step doubling)") : QString());
@@ -370,11 +373,13 @@ private slots:
         // hmin is "the smallest |h| of an adaptive run" (solver_def.h): no attempt may be shorter,
         // the first one included — whether it is automatic (HINIT for explicit methods, RADAU5's
         // 1e-6 for implicit ones) or asked for below hmin. Only the last step, shortened to land
-        // on t1, is exempt.
+        // on t1, is exempt. The estimate works to 1e-6 (a user's tolerance of 1e-6^{1/e}, e the
+        // method's MethodEntry::toleranceExponent): bdf's order-1 start cannot meet 1e-8 at h = hmin.
         QFETCH(QString, method);
         QFETCH(double, h);
         const auto system = makePreset("van-der-pol");
-        SolverDef def = adaptiveDef(method, Tolerance::mixed(1e-6, 1e-6));
+        const double tol = std::pow(1e-6, 1.0 / findMethodEntry(method.toStdString())->toleranceExponent);
+        SolverDef def = adaptiveDef(method, Tolerance::mixed(tol, tol));
         def.h = h;
         def.hmin = 1e-4;
         const double t1 = 1;

@@ -146,20 +146,20 @@ private slots:
         // The references of test_stiff (Hairer–Wanner test set, METHODS.md §8), from support.h.
         const QVector<double> &vdpol = kVdpolTestsetReference;
         const QVector<double> &rober = kRobertsonReference;
-        QTest::newRow("vdpol-testset 1e-6") << "vdpol-testset" << 2.0 << 1e-6 << 1e-6 << vdpol << 50.0;
-        QTest::newRow("vdpol-testset 1e-8") << "vdpol-testset" << 2.0 << 1e-8 << 1e-8 << vdpol << 50.0;
-        QTest::newRow("robertson 1e-6/1e-10") << "robertson" << 1e11 << 1e-6 << 1e-10 << rober << 5.0;
-        QTest::newRow("robertson 1e-8/1e-14") << "robertson" << 1e11 << 1e-8 << 1e-14 << rober << 5.0;
+        QTest::newRow("vdpol-testset 1e-6") << "vdpol-testset" << 2.0 << 1e-6 << 1e-6 << vdpol << 1.0;
+        QTest::newRow("vdpol-testset 1e-8") << "vdpol-testset" << 2.0 << 1e-8 << 1e-8 << vdpol << 1.0;
+        QTest::newRow("robertson 1e-6/1e-10") << "robertson" << 1e11 << 1e-6 << 1e-10 << rober << 1.0;
+        QTest::newRow("robertson 1e-8/1e-14") << "robertson" << 1e11 << 1e-8 << 1e-14 << rober << 1.0;
     }
 
     void stiffReferences()
     {
-        // bdf within K times the tolerance as test_stiff holds radau5 to it (K = 1):
-        // |yᵢ − refᵢ| ≤ K (atol + rtol|refᵢ|). K = 5 on Robertson, 50 on vdpol: a global error, and bdf (as CVODE: its test is ‖Δ‖·β_q/(q + 1) ≤ 1, CVODE's tq[2])
-        // controls the local error per step without RADAU5's tightening of the tolerance; measured:
-        // 14.5 and 35.3 on vdpol (ε = 10⁻⁶: the error made in each fast transition adds up), 0.5 and
-        // 3.2 on Robertson. On Robertson, every component stays ≥ −atol
-        // over the whole run (every step's end is seen).
+        // bdf within the tolerance as test_stiff holds radau5 to it: |yᵢ − refᵢ| ≤ K (atol + rtol|refᵢ|)
+        // with K = 1. bdf's error test (CVODE's ‖Δ‖·β_q/(q + 1) ≤ 1) controls the local error per
+        // step; it works to rtol' = rtol^{4/3} (MethodEntry::toleranceExponent) so that the global
+        // error is the user's tolerance. Measured: 0.10 and 0.14 on vdpol (ε = 10⁻⁶), 0.05 and 0.025
+        // on Robertson (at the user's own tolerance they were 14.5, 35.3, 0.5 and 3.2). On Robertson,
+        // every component stays ≥ −atol over the whole run (every step's end is seen).
         QFETCH(QString, preset);
         QFETCH(double, t1);
         QFETCH(double, rtol);

@@ -2,11 +2,12 @@
 // Wanner's RODAS). Their global error follows the tolerance as theory says on problems with closed
 // forms (one linear and stiff, two non-autonomous, which exercise the ∂f/∂t term); they reach the
 // published references of the Hairer–Wanner test set (vdpol, ε = 1e-6) and of Robertson within the
-// tolerance (rosenbrock23 on vdpol within the factor its tol^{2/3} proportionality gives); they are
+// tolerance (rosenbrock23's estimate working to tol^{3/2}, MethodEntry::toleranceExponent); they are
 // L-stable; on a nonlinear stiff problem their steps are far beyond the explicit limit.
 
 #include "support.h"
 
+#include "fieldlab/method_registry.h"
 #include "fieldlab/stability_function.h"
 
 #include "method_theory.h"
@@ -82,9 +83,10 @@ private slots:
     {
         // The step is chosen so that the estimate, the local error of the lower-order solution,
         // is about tol: h ∝ tol^{1/(q+1)} (q the estimate's order, MethodInfo::errorOrder), and the
-        // global error of the order-p solution goes as h^p ∝ tol^{p/(q+1)}: slope 1 for rodas4
-        // (4/4), 2/3 for rosenbrock23 (2/3: ode23s advances with the second-order solution, not
-        // the third-order one its estimate comes from). Five tolerances 1e-4 … 1e-8 (rtol = atol);
+        // global error of the order-p solution goes as h^p ∝ tol'^{p/(q+1)}, tol' = tol^e the
+        // internal tolerance (e = MethodEntry::toleranceExponent = (q + 1)/p): slope 1 for rodas4
+        // (4/4, e = 1) and for rosenbrock23 (2/3 · 3/2: ode23s advances with the second-order
+        // solution, not the third-order one its estimate comes from). Five tolerances 1e-4 … 1e-8 (rtol = atol);
         // the least-squares slope of log error against log tol within ±slack of that, and every
         // error within 100 tol (the constant of proportionality is the problem's, not a bound).
         QFETCH(QString, method);
@@ -96,7 +98,8 @@ private slots:
         const Vector start = Eigen::Map<const Vector>(x0.data(), x0.size());
         const Vector reference = exact(*system, 0, start, t1);
         const MethodInfo &info = *findMethod(method.toStdString());
-        const double expected = double(info.order) / double(info.errorOrder + 1);
+        const double expected =
+            double(info.order) / double(info.errorOrder + 1) * findMethodEntry(method.toStdString())->toleranceExponent;
         std::vector<double> tols, errors;
         for (double tol = 1e-4; tol >= 1e-8 * 0.99; tol /= 10) {
             Trajectory traj;
@@ -164,21 +167,21 @@ private slots:
         QTest::newRow("rodas4 vdpol-testset 1e-8") << r << "vdpol-testset" << 2.0 << 1e-8 << 1e-8 << 1.0 << vdpol;
         QTest::newRow("rodas4 robertson 1e-6/1e-10") << r << "robertson" << 1e11 << 1e-6 << 1e-10 << 1.0 << rober;
         QTest::newRow("rodas4 robertson 1e-6/1e-14") << r << "robertson" << 1e11 << 1e-6 << 1e-14 << 1.0 << rober;
-        // ode23s advances with its second-order solution: its global error goes as tol^{2/3}
-        // (toleranceProportionality), not tol. On Robertson it is still within the tolerance; on
-        // vdpol (ε = 1e-6) it is 9–14× the allowance at 1e-6 and 44–68× at 1e-8 (measured), as
-        // (1e-6)^{-1/3} = 100 allows: the factor says so instead of a rescaled tolerance (RADAU5's
-        // rtol' = 0.1 rtol^{2/3}), so that rosenbrock23 is ode23s as MATLAB runs it.
+        // ode23s advances with its second-order solution under an O(h³) estimate: at the user's
+        // tolerance its global error goes as tol^{2/3} (9–14× the allowance on vdpol at 1e-6,
+        // 44–68× at 1e-8). Its estimate works to rtol' = rtol^{3/2} (MethodEntry::toleranceExponent),
+        // so the user's tolerance bounds the global error: measured 0.10–0.15 at 1e-6 on vdpol, 0.013
+        // on Robertson. The price is the order 2: 116,576 steps on vdpol at 1e-6, 1.7 million at 1e-8.
         const QString s = QStringLiteral("rosenbrock23");
-        QTest::newRow("rosenbrock23 vdpol-testset 1e-6") << s << "vdpol-testset" << 2.0 << 1e-6 << 1e-6 << 20.0 << vdpol;
-        QTest::newRow("rosenbrock23 vdpol-testset 1e-8") << s << "vdpol-testset" << 2.0 << 1e-8 << 1e-8 << 100.0 << vdpol;
+        QTest::newRow("rosenbrock23 vdpol-testset 1e-6") << s << "vdpol-testset" << 2.0 << 1e-6 << 1e-6 << 1.0 << vdpol;
+        QTest::newRow("rosenbrock23 vdpol-testset 1e-8") << s << "vdpol-testset" << 2.0 << 1e-8 << 1e-8 << 1.0 << vdpol;
         QTest::newRow("rosenbrock23 robertson 1e-6/1e-10") << s << "robertson" << 1e11 << 1e-6 << 1e-10 << 1.0 << rober;
     }
 
     void references()
     {
         // As radau5's (test_stiff): |yᵢ − refᵢ| ≤ factor · (atol + rtol |refᵢ|) for every component,
-        // the tolerance given to the method as it is (no rescaling).
+        // the tolerance given to the method as the user gives it (the method scales its own).
         QFETCH(QString, method);
         QFETCH(QString, preset);
         QFETCH(double, t1);
@@ -188,8 +191,9 @@ private slots:
         QFETCH(QVector<double>, reference);
         const auto system = makePreset(preset.toStdString());
         Trajectory traj;
-        const RunResult result =
-            run(*system, adaptiveDef(method, Tolerance::mixed(atol, rtol)), 0, t1, presetX0(preset.toStdString()), traj);
+        SolverDef def = adaptiveDef(method, Tolerance::mixed(atol, rtol));
+        def.maxSteps = 4'000'000; // rosenbrock23 on vdpol at 1e-8: 1.7 million steps
+        const RunResult result = run(*system, def, 0, t1, presetX0(preset.toStdString()), traj);
         QVERIFY2(result.status == RunStatus::Ok, result.message.c_str());
         const std::vector<double> shares = allowanceShares(lastState(traj), reference, atol, rtol);
         qInfo().noquote() << QStringLiteral("%1 %2 rtol %3 atol %4: %5 accepted, %6 rejected, %7 f, %8 Jacobians, %9 LU;")
@@ -292,15 +296,17 @@ private slots:
 
     void nonlinearStiffSteps()
     {
-        // vdpol-testset (ε = 10⁻⁶) at 1e-6: its stiff eigenvalue at the end state is about
+        // vdpol-testset (ε = 10⁻⁶) with the estimate working to 1e-6 (a user's tolerance of
+        // 1e-6^{1/e}, e = MethodEntry::toleranceExponent: 1e-4 for rosenbrock23): its stiff eigenvalue at the end state is about
         // −(y1² − 1)/ε ≈ −2·10⁶, so an explicit method (RK4: |hλ| ≤ 2.785) would need h ≤ 1.5·10⁻⁶.
         // The mean accepted step must be at least 100 times that (measured: 199× for rosenbrock23,
         // 1350× for rodas4).
         QFETCH(QString, method);
         const auto system = makePreset("vdpol-testset");
         Trajectory traj;
+        const double tol = std::pow(1e-6, 1.0 / findMethodEntry(method.toStdString())->toleranceExponent);
         const RunResult result =
-            run(*system, adaptiveDef(method, Tolerance::mixed(1e-6, 1e-6)), 0, 2.0, presetX0("vdpol-testset"), traj);
+            run(*system, adaptiveDef(method, Tolerance::mixed(tol, tol)), 0, 2.0, presetX0("vdpol-testset"), traj);
         QVERIFY2(result.status == RunStatus::Ok, result.message.c_str());
         double stiffest = 0;
         for (const Complex &lambda : jacobianEigenvalues(*system, 2.0, lastState(traj)))

@@ -273,7 +273,8 @@ private slots:
     }
 
     /// Lesson 24 (bdf against radau5 on Robertson): both reach the published y(1e11) within the
-    /// tolerance (radau5 within it, bdf within 5 times it: a global error of a local-error control),
+    /// tolerance (both within it: each works to an internal tolerance that makes it a bound on the
+    /// global error, MethodEntry::toleranceExponent),
     /// bdf takes more steps than radau5 but fewer f evaluations per step, and the texts give the
     /// counts the runs make.
     void robertsonBdfLessonHoldsItsNumbers()
@@ -297,9 +298,8 @@ private slots:
             const SolverDef &def = scene.integrators[run.integrator].solver;
             QVERIFY2(run.result.status == RunStatus::Ok, run.result.message.c_str());
             const Vector end = run.trajectory.state(run.trajectory.size() - 1);
-            const double factor = def.method == "bdf" ? 5 : 1;
             for (int i = 0; i < 3; ++i) {
-                const double allowed = factor * (def.tolerance.atol + def.tolerance.rtol * std::abs(reference[i]));
+                const double allowed = def.tolerance.atol + def.tolerance.rtol * std::abs(reference[i]);
                 QVERIFY2(std::abs(end[i] - reference[i]) <= allowed,
                          qPrintable(QStringLiteral("%1: y%2 = %3, reference %4").arg(QString::fromStdString(def.method))
                                         .arg(i + 1).arg(end[i], 0, 'g', 16).arg(reference[i], 0, 'g', 16)));

@@ -243,6 +243,9 @@ MethodEntry rosenbrockMethod(const char *name, const char *title, int order, int
         return std::make_unique<Rosenbrock>(m.info, m.rosenbrock);
     };
     e.controller = controller;
+    // rosenbrock23 advances with its order-2 solution under an O(h³) estimate (no local
+    // extrapolation): global error ∝ tol^{2/3} unless the estimate works to tol^{3/2}.
+    e.toleranceExponent = double(errorOrder + 1) / order;
     e.firstStep = 1e-6;
     return e;
 }
@@ -267,11 +270,17 @@ MethodEntry variableOrderMultistep(const char *name, const char *title, Multiste
     e.info.realStabilityLimit = e.info.orderRealLimits.back();
     e.info.aStable = e.info.orderAlphaDegrees.back() >= 90 - 1e-9;
     e.amplification = amplification;
+    // BDF's error test works to rtol' = rtol^{4/3}: it controls local errors of order q + 1, which
+    // leave a global error ∝ tol^{q/(q+1)} (measured slope 0.79–0.86), and (q + 1)/q at q = 3 makes
+    // the user's tolerance bound the global error on vdpol-testset and Robertson (0.10 and 0.05 of
+    // it at 1e-6; q = 4, 5/4, left vdpol at 0.93). Adams' slope is already 0.95–0.99: exponent 1.
+    e.toleranceExponent = family == MultistepFamily::Bdf ? 4.0 / 3.0 : 1.0;
     if (family == MultistepFamily::Bdf)
         e.adaptive = [](const MethodEntry &m, const SolverDef &def) -> std::unique_ptr<AdaptiveStepper> {
             MultistepDef multistep;
             multistep.hmin = def.hmin;
             multistep.hmax = std::isfinite(def.hmax) ? def.hmax : 1e300;
+            multistep.toleranceExponent = m.toleranceExponent;
             return std::make_unique<NordsieckMultistep>(m.info, MultistepFamily::Bdf, def.tolerance, multistep);
         };
     else
@@ -279,6 +288,7 @@ MethodEntry variableOrderMultistep(const char *name, const char *title, Multiste
             MultistepDef multistep;
             multistep.hmin = def.hmin;
             multistep.hmax = std::isfinite(def.hmax) ? def.hmax : 1e300;
+            multistep.toleranceExponent = m.toleranceExponent;
             return std::make_unique<NordsieckMultistep>(m.info, MultistepFamily::Adams, def.tolerance, multistep);
         };
     e.firstStep = 1e-6; // order 1 at first: HINIT's estimate for the highest order would be far too long

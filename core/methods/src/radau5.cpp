@@ -118,14 +118,10 @@ Radau5::Radau5(const MethodInfo &info, const Tolerance &tolerance, const Radau5D
 {
     // RADAU5 works with rtol' = 0.1 rtol^{2/3} and atol' = rtol' · atol/rtol, so that the user's
     // tolerance means about what it means for the explicit pairs.
-    if (tolerance.mode == ToleranceMode::Mixed && tolerance.rtol > 0) {
-        m_rtol = 0.1 * std::pow(tolerance.rtol, 2.0 / 3.0);
-        m_atol = m_rtol * (tolerance.atol / tolerance.rtol);
-    } else {
-        const double a = tolerance.mode == ToleranceMode::Mixed ? tolerance.atol : tolerance.tol;
-        m_rtol = 0;
-        m_atol = 0.1 * std::pow(a, 2.0 / 3.0);
-    }
+    const Tolerance internal = tolerance.scaled(0.1, 2.0 / 3.0);
+    const bool mixed = tolerance.mode == ToleranceMode::Mixed;
+    m_rtol = mixed ? internal.rtol : 0;
+    m_atol = mixed ? internal.atol : internal.tol;
 }
 
 void Radau5::reset(int n)

@@ -47,6 +47,22 @@ double Tolerance::errorNorm(const Vector &err, const Vector &x0, const Vector &x
     return std::isfinite(norm) ? norm : inf;
 }
 
+Tolerance Tolerance::scaled(double factor, double exponent) const
+{
+    Tolerance t = *this;
+    if (factor == 1 && exponent == 1)
+        return t; // exactly this one (atol' = rtol'·atol/rtol could round)
+    if (mode == ToleranceMode::Absolute) {
+        t.tol = factor * std::pow(tol, exponent);
+    } else if (rtol > 0) {
+        t.rtol = factor * std::pow(rtol, exponent);
+        t.atol = t.rtol * (atol / rtol);
+    } else {
+        t.atol = factor * std::pow(atol, exponent);
+    }
+    return t;
+}
+
 const char *Tolerance::normName() const
 {
     return mode == ToleranceMode::Absolute ? "absolute ‖e‖₂ ≤ tol" : "scaled RMS, atol + rtol·|x|";

@@ -26,6 +26,9 @@ struct MultistepDef {
     int stepsPerLu = 20;       ///< refactor I − γJ at least every this many steps (MSBP)
     int stepsPerJacobian = 50; ///< evaluate J at least every this many steps (MSBJ)
     double gammaChange = 0.3;  ///< refactor when |γ/γ_LU − 1| exceeds this (DGMAX)
+    /// The error test works to the tolerance scaled by Tolerance::scaled(1, this): the registry's
+    /// MethodEntry::toleranceExponent (bdf 4/3, adams 1).
+    double toleranceExponent = 1;
 };
 
 /// The order-q coefficients of one family, fixed-step (ξᵢ = i): the Nordsieck correction vector
@@ -101,7 +104,7 @@ private:
 
     const MethodInfo &m_info;
     MultistepFamily m_family;
-    Tolerance m_tolerance;
+    Tolerance m_tolerance; // the internal one its error test works to (MultistepDef::toleranceExponent)
     MultistepDef m_def;
     int m_maxOrder;
     int m_n = 0;
