@@ -218,7 +218,7 @@ inline const char *const kGalleryStrings[] = {
     //: 24-robertson-bdf.json: what_to_do
     QT_TRANSLATE_NOOP("Gallery", "Press Space: the frames are geometric, 20 a decade from t = 1e-6, as in lesson 11. Open View ▸ Analysis ▸ Step size on log axes to see how each method grows its step over 16 decades, and compare the Steps and f evals columns of the two rows."),
     //: 24-robertson-bdf.json: what_to_look_for
-    QT_TRANSLATE_NOOP("Gallery", "The two curves lie on each other and end at the published y1 = 2.08e-8 and y2 = 8.33e-14. radau5 takes 208 steps and 1,495 f evaluations; bdf takes 1,648 steps and 2,068 f evaluations, fewer than 1.5 a step: one Newton iteration or two on a matrix it factors 234 times from 34 Jacobians. Its order changes 36 times between 1 and 5, and its step grows in plateaus: it changes h only when that gains 1.5 times, to keep its factorisation."),
+    QT_TRANSLATE_NOOP("Gallery", "The two curves lie on each other and end at the published y1 = 2.08e-8 and y2 = 8.33e-14. radau5 takes 208 steps and 1,495 f evaluations; bdf takes 1,596 steps and 1,904 f evaluations, fewer than 1.5 a step: one Newton iteration or two on a matrix it factors 189 times from 32 Jacobians. Its order changes 42 times between 1 and 5, and its step grows in plateaus: it changes h only when that gains 1.5 times, to keep its factorisation."),
     //: 25-arenstorf-dop853.json: title
     QT_TRANSLATE_NOOP("Gallery", "Arenstorf orbit at 1e-10: the 8th-order pair"),
     //: 25-arenstorf-dop853.json: description

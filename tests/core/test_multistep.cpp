@@ -157,7 +157,7 @@ private slots:
         // bdf within the tolerance as test_stiff holds radau5 to it: |yᵢ − refᵢ| ≤ K (atol + rtol|refᵢ|)
         // with K = 1. bdf's error test (CVODE's ‖Δ‖·β_q/(q + 1) ≤ 1) controls the local error per
         // step; it works to rtol' = rtol^{4/3} (MethodEntry::toleranceExponent) so that the global
-        // error is the user's tolerance. Measured: 0.10 and 0.14 on vdpol (ε = 10⁻⁶), 0.05 and 0.025
+        // error is the user's tolerance. Measured: 0.27 and 0.10 on vdpol (ε = 10⁻⁶), 0.05 and 0.025
         // on Robertson (at the user's own tolerance they were 14.5, 35.3, 0.5 and 3.2). On Robertson,
         // every component stays ≥ −atol over the whole run (every step's end is seen).
         QFETCH(QString, preset);
@@ -200,12 +200,15 @@ private slots:
 
     void adamsOnArenstorf()
     {
-        // A non-stiff orbit that needs adaptive steps: one period back to the start, the error
-        // following the tolerance, at high order (the order climbs past 4).
+        // A non-stiff orbit that needs adaptive steps: one period back to the start within 10⁴ tol
+        // (the orbit amplifies the local errors: measured 920, 300, 670 and 2,470 tol at 1e-8, 1e-10,
+        // 1e-11 and 1e-12), at high order (the order climbs past 4). At 1e-11 and 1e-12 it used to
+        // end at hmin near t = 0.0056 (order 8, the estimate 1.8 tol whatever h): LSODE's lowering
+        // of the order after a failed error test is what lets it through.
         const auto system = makePreset("arenstorf");
         const Vector x0 = presetX0("arenstorf");
         const double period = 17.0652165601579625588917206249;
-        for (double tol : {1e-8, 1e-10}) {
+        for (double tol : {1e-8, 1e-10, 1e-11, 1e-12}) {
             Trajectory traj;
             const RunResult result = run(*system, adaptiveDef("adams", tol), 0, period, x0, traj);
             QVERIFY2(result.status == RunStatus::Ok, result.message.c_str());

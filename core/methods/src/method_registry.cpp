@@ -272,7 +272,7 @@ MethodEntry variableOrderMultistep(const char *name, const char *title, Multiste
     e.amplification = amplification;
     // BDF's error test works to rtol' = rtol^{4/3}: it controls local errors of order q + 1, which
     // leave a global error ∝ tol^{q/(q+1)} (measured slope 0.79–0.86), and (q + 1)/q at q = 3 makes
-    // the user's tolerance bound the global error on vdpol-testset and Robertson (0.10 and 0.05 of
+    // the user's tolerance bound the global error on vdpol-testset and Robertson (0.27 and 0.05 of
     // it at 1e-6; q = 4, 5/4, left vdpol at 0.93). Adams' slope is already 0.95–0.99: exponent 1.
     e.toleranceExponent = family == MultistepFamily::Bdf ? 4.0 / 3.0 : 1.0;
     if (family == MultistepFamily::Bdf)

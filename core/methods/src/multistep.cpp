@@ -120,6 +120,17 @@ void NordsieckMultistep::start(Evaluator &f, double t, const Vector &x, double h
     m_haveJacobian = false; // the state may have jumped: J of the old one says nothing
 }
 
+double NordsieckMultistep::lowerOrderRatio() const
+{
+    // h^q y^{(q)} = q! z_q: the error of order q − 1.
+    const int q = m_now.q;
+    double factorial = 1;
+    for (int i = 2; i <= q; ++i)
+        factorial *= i;
+    const double e = m_coefficients[std::size_t(q - 1)].errorConstant * factorial * norm(m_now.z[std::size_t(q)]);
+    return ratio(6, e, q - 1);
+}
+
 void NordsieckMultistep::rescale(double h)
 {
     const double r = h / m_now.h;
@@ -272,6 +283,21 @@ TryResult NordsieckMultistep::tryStep(Evaluator &f, double t, const Vector &x, d
         // CVODE's ETAMIN = 0.1; a history just (re)started (an event's jump) from the step the old
         // one had grown to may need far less: down to 10⁻³ a time, no repeated tenths.
         double eta = std::max(m_accepted == 0 ? 1e-3 : 0.1, std::min(0.9, ratio(6, dsm, q)));
+        if (q > 1) {
+            // LSODE's rule after a failed error test: order q − 1 when its estimate (from z_q)
+            // allows the longer step. Without it a history whose high terms are no longer the
+            // solution's (the corrections Δ·l put them there faster than h^j shrinks them) fails
+            // every step at order q with an estimate that does not fall with h, down to hmin
+            // (adams on Arenstorf at 1e-11: order 8, 1.8 times the tolerance at h = 1e-12).
+            if (const double etaDown = lowerOrderRatio(); etaDown > eta) {
+                ++stats.orderChanges;
+                m_now.z.pop_back();
+                m_now.q = m_now.nextQ = q - 1;
+                m_now.qwait = q;
+                m_now.deltaQ = 0;
+                eta = std::max(m_accepted == 0 ? 1e-3 : 0.1, std::min(0.9, etaDown));
+            }
+        }
         if (m_failures >= 2)
             eta = std::min(eta, 0.2);
         if (m_failures >= 3 && q > 1) {
@@ -310,14 +336,8 @@ TryResult NordsieckMultistep::tryStep(Evaluator &f, double t, const Vector &x, d
     if (--m_now.qwait <= 0) {
         m_now.qwait = 2;
         double etaDown = 0, etaUp = 0;
-        if (q > 1) {
-            // h^q y^{(q)} = q! z_q: the error of order q − 1.
-            double factorial = 1;
-            for (int i = 2; i <= q; ++i)
-                factorial *= i;
-            const double e = m_coefficients[std::size_t(q - 1)].errorConstant * factorial * norm(m_now.z[std::size_t(q)]);
-            etaDown = ratio(6, e, q - 1);
-        }
+        if (q > 1)
+            etaDown = lowerOrderRatio();
         if (q < m_maxOrder && m_now.deltaQ == q) {
             // h^{q+2} y^{(q+2)} ≈ (Δ − Δ_prev·r^{q+1})/K_q: the error of order q + 1.
             const double r = std::pow(h / m_now.deltaH, q + 1);

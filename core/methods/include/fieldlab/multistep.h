@@ -94,6 +94,8 @@ private:
 
     void start(Evaluator &f, double t, const Vector &x, double h);
     void rescale(double h);
+    /// The step ratio order q − 1 allows, its error estimated from z_q (q > 1).
+    double lowerOrderRatio() const;
     /// Solves the corrector from the prediction m_pred; false: not converged (or f not finite).
     /// singular: the iteration matrix could not be factored.
     bool correct(Evaluator &f, double t, double h, bool &singular);
