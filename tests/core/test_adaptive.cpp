@@ -8,6 +8,8 @@
 
 #include "fieldlab/evaluator.h"
 #include "fieldlab/method_registry.h"
+#include "fieldlab/solver_def.h"
+#include "fieldlab/tolerance.h"
 
 #include <QDebug>
 #include <QTest>
@@ -110,6 +112,44 @@ class TestAdaptive : public QObject {
     Q_OBJECT
 
 private slots:
+    void internalToleranceNeverLooser_data()
+    {
+        QTest::addColumn<QString>("mode");
+        QTest::addColumn<double>("a");
+        QTest::addColumn<double>("r");
+        QTest::addColumn<double>("exponent");
+        QTest::addColumn<double>("expectA");
+        QTest::addColumn<double>("expectR");
+        // rtol' = rtol^e, atol' = rtol'·atol/rtol; a tightening exponent never loosens a tolerance
+        // above 1, and rtol' stops at 100 ε (kSmallestRtol).
+        QTest::newRow("mixed 1e-6, e 3/2") << "mixed" << 1e-9 << 1e-6 << 1.5 << 1e-12 << 1e-9;
+        QTest::newRow("mixed 1e-10, e 3/2: floored at 100 ε") << "mixed" << 1e-12 << 1e-10 << 1.5
+                                                              << kSmallestRtol * 1e-2 << kSmallestRtol;
+        QTest::newRow("absolute 10, e 3/2: kept") << "absolute" << 10.0 << 0.0 << 1.5 << 10.0 << 0.0; // rtol unused
+        QTest::newRow("absolute 1e-4, e 3/2") << "absolute" << 1e-4 << 0.0 << 1.5 << 1e-6 << 0.0;
+        QTest::newRow("atol only 2, e 4/3: kept") << "mixed" << 2.0 << 0.0 << 4.0 / 3.0 << 2.0 << 0.0;
+        QTest::newRow("mixed rtol 3, e 4/3: kept") << "mixed" << 3e-3 << 3.0 << 4.0 / 3.0 << 3e-3 << 3.0;
+    }
+
+    /// Tolerance::scaled, the internal tolerance of bdf and rosenbrock23: tighter, never looser
+    /// than the user's, and never below what a double resolves.
+    void internalToleranceNeverLooser()
+    {
+        QFETCH(QString, mode);
+        QFETCH(double, a);
+        QFETCH(double, r);
+        QFETCH(double, exponent);
+        QFETCH(double, expectA);
+        QFETCH(double, expectR);
+        const Tolerance user = mode == QLatin1String("absolute") ? Tolerance::absolute(a) : Tolerance::mixed(a, r);
+        const Tolerance internal = user.scaled(1, exponent);
+        const double gotA = mode == QLatin1String("absolute") ? internal.tol : internal.atol;
+        QVERIFY2(std::abs(gotA - expectA) <= 1e-12 * expectA, qPrintable(QStringLiteral("a' = %1").arg(gotA, 0, 'g', 17)));
+        if (mode == QLatin1String("mixed"))
+            QVERIFY2(std::abs(internal.rtol - expectR) <= 1e-12 * expectR,
+                     qPrintable(QStringLiteral("r' = %1").arg(internal.rtol, 0, 'g', 17)));
+    }
+
     void embeddedEstimateOrder_data()
     {
         QTest::addColumn<QString>("method");

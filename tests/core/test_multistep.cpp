@@ -65,8 +65,38 @@ private slots:
         QTest::newRow("bdf 3") << "bdf" << 3 << 86.03 << inf;
         QTest::newRow("bdf 4") << "bdf" << 4 << 73.35 << inf;
         QTest::newRow("bdf 5") << "bdf" << 5 << 51.84 << inf;
-        QTest::newRow("adams 3") << "adams" << 3 << 0.0 << 6.0;
-        QTest::newRow("adams 4") << "adams" << 4 << 0.0 << 3.0;
+        // adams iterates its corrector by fixed point, which converges only while h|λ| < l₁ = 1/β₀
+        // (1, 2, 12/5, 8/3 at orders 1–4): its limit is the smaller of that and the formula's own
+        // (Adams–Moulton 5: 1.84 < 720/251).
+        QTest::newRow("adams 1") << "adams" << 1 << 0.0 << 1.0;
+        QTest::newRow("adams 2") << "adams" << 2 << 0.0 << 2.0;
+        QTest::newRow("adams 3") << "adams" << 3 << 0.0 << 12.0 / 5;
+        QTest::newRow("adams 4") << "adams" << 4 << 0.0 << 8.0 / 3;
+        QTest::newRow("adams 5") << "adams" << 5 << 0.0 << realAxisStabilityLimit(LinearMultistepFormula::AdamsMoulton, 5);
+    }
+
+    void adamsMoultonFormulaLimits_data()
+    {
+        QTest::addColumn<int>("order");
+        QTest::addColumn<double>("realLimit");
+        const double inf = std::numeric_limits<double>::infinity();
+        // The formulas themselves, solved exactly: Adams–Moulton 1, 2 A-stable (implicit Euler,
+        // the trapezoid); 3 and 4 (orders) real intervals (−6, 0) and (−3, 0) (HW I, III.3).
+        QTest::newRow("AM 1") << 1 << inf;
+        QTest::newRow("AM 2") << 2 << inf;
+        QTest::newRow("AM 3") << 3 << 6.0;
+        QTest::newRow("AM 4") << 4 << 3.0;
+    }
+
+    void adamsMoultonFormulaLimits()
+    {
+        QFETCH(int, order);
+        QFETCH(double, realLimit);
+        const double r = realAxisStabilityLimit(LinearMultistepFormula::AdamsMoulton, order);
+        if (std::isinf(realLimit))
+            QVERIFY2(std::isinf(r), msg(QStringLiteral("limit %1, expected ∞").arg(r)));
+        else
+            QVERIFY2(std::abs(r - realLimit) < 1e-6 * realLimit, msg(QStringLiteral("limit %1, expected %2").arg(r).arg(realLimit)));
     }
 
     void stabilityFacts()

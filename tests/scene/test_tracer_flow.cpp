@@ -459,6 +459,37 @@ private slots:
         QVERIFY(!QString::fromStdString(serializeScene(none)).contains("flow"));
     }
 
+    void workIsBounded_data()
+    {
+        QTest::addColumn<QString>("flow");
+        QTest::addColumn<QString>("error");
+        // tracers × methods × ⌈length/h⌉ over the span (10), a lifetime, one frame: 2e9, 2e9, 5e7.
+        QTest::newRow("h = 1e-9 over the span") << R"({"tracers": 100000, "method": "rk4", "h": 1e-9})"
+                                               << "show.flow: 100000 tracers stepped over the time span (rk4 h = 1e-09) make 1e+15 tracer steps, more than 2e+09";
+        QTest::newRow("two methods, 1e-4") << R"({"tracers": 100000, "method": ["euler", "rk4"], "h": 1e-4})"
+                                          << "show.flow: 100000 tracers stepped over the time span (euler h = 0.0001, rk4 h = 0.0001) make 2e+10";
+        QTest::newRow("within: 20,000 at 0.01") << R"({"tracers": 20000, "method": "rk4", "h": 0.01})" << "";
+    }
+
+    /// A flow whose tracer steps no picture could take in seconds is refused before a step, with
+    /// the count and what to change (an export, an animation or the window would stop answering).
+    void workIsBounded()
+    {
+        QFETCH(QString, flow);
+        QFETCH(QString, error);
+        const Scene scene = parseFlow(flow);
+        QCOMPARE(scene.time.t1 - scene.time.t0, 10.0);
+        const auto problem = flowWorkProblem(scene);
+        if (error.isEmpty()) {
+            QVERIFY2(!problem, problem ? problem->c_str() : "");
+            QCOMPARE(sceneFlows(scene).size(), std::size_t(1));
+            return;
+        }
+        QVERIFY(problem.has_value());
+        QVERIFY2(QString::fromStdString(*problem).startsWith(error), problem->c_str());
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, sceneFlows(scene));
+    }
+
     /// A flow needs the plane: a particle scene or a 3-D field is refused where the key is.
     void sceneKeyNeedsPlane()
     {

@@ -12,6 +12,7 @@
 #include "fieldlab/rosenbrock.h"
 #include "fieldlab/stability_function.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -264,8 +265,17 @@ MethodEntry variableOrderMultistep(const char *name, const char *title, Multiste
     e.info.denseOutput = true;
     e.info.implicit = family == MultistepFamily::Bdf; // Adams' corrector is a fixed-point iteration: no J
     for (int q = 1; q <= maxOrder; ++q) {
-        e.info.orderAlphaDegrees.push_back(alphaAngleDegrees(formula, q));
-        e.info.orderRealLimits.push_back(realAxisStabilityLimit(formula, q));
+        double alpha = alphaAngleDegrees(formula, q), limit = realAxisStabilityLimit(formula, q);
+        // Adams' corrector is iterated by fixed point, Δ ← γ f(y⁽⁰⁾ + Δ) − …, γ = h/l₁, which on
+        // x' = λx converges only while |hλ|/l₁ < 1: a longer step is refused however stable the
+        // Adams–Moulton formula itself is (orders 1–4: h|λ| < 1, 2, 2.4, 2.67, not ∞, ∞, 6, 3),
+        // and the region is bounded (no A(α) angle, though Adams–Moulton 1 and 2 are A-stable).
+        if (family == MultistepFamily::Adams) {
+            alpha = 0;
+            limit = std::min(limit, nordsieckCoefficients(family, q).l[1]);
+        }
+        e.info.orderAlphaDegrees.push_back(alpha);
+        e.info.orderRealLimits.push_back(limit);
     }
     e.info.realStabilityLimit = e.info.orderRealLimits.back();
     e.info.aStable = e.info.orderAlphaDegrees.back() >= 90 - 1e-9;

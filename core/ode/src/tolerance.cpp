@@ -1,5 +1,7 @@
 #include "fieldlab/tolerance.h"
 
+#include "fieldlab/solver_def.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -52,13 +54,20 @@ Tolerance Tolerance::scaled(double factor, double exponent) const
     Tolerance t = *this;
     if (factor == 1 && exponent == 1)
         return t; // exactly this one (atol' = rtol'·atol/rtol could round)
+    // A tightening exponent never loosens: a tolerance above 1 (tol = 10 in units of x) raised
+    // to 3/2 would grow. RADAU5's exponent 2/3 loosens tight tolerances on purpose.
+    const auto power = [&](double v) {
+        const double w = factor * std::pow(v, exponent);
+        return exponent > 1 ? std::min(v, w) : w;
+    };
     if (mode == ToleranceMode::Absolute) {
-        t.tol = factor * std::pow(tol, exponent);
+        t.tol = power(tol);
     } else if (rtol > 0) {
-        t.rtol = factor * std::pow(rtol, exponent);
+        // Never below the 100 ε a double can resolve (the user's rtol is refused below it).
+        t.rtol = std::max(power(rtol), std::min(rtol, kSmallestRtol));
         t.atol = t.rtol * (atol / rtol);
     } else {
-        t.atol = factor * std::pow(atol, exponent);
+        t.atol = power(atol);
     }
     return t;
 }

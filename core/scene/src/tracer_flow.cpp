@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <condition_variable>
+#include <cstdio>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -371,7 +372,8 @@ std::int64_t TracerFlow::advanceTo(double t, int threads)
     if (!(ahead >= 1 - 1e-9))
         return 0;
     const double target = std::floor((t - m_origin) / m_setup.h + 1e-9);
-    const std::int64_t steps = std::min<std::int64_t>(kMaxFlowSteps, std::int64_t(target - double(m_steps)));
+    // Bounded in double before the conversion: (t − origin)/h can pass 2⁶³.
+    const std::int64_t steps = std::int64_t(std::min(double(kMaxFlowSteps), target - double(m_steps)));
     if (steps < 1)
         return 0;
     advance(steps, threads);
@@ -394,6 +396,41 @@ double flowStillTime(const Scene &scene)
     return std::min(scene.time.t0 + lifetime, std::max(scene.time.t0, scene.time.t1));
 }
 
+std::optional<std::string> flowWorkProblem(const Scene &scene)
+{
+    if (!scene.show.flow)
+        return std::nullopt;
+    const FlowDef &def = *scene.show.flow;
+    const auto number = [](double v) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%.3g", v);
+        return std::string(text);
+    };
+    const double span = std::abs(scene.time.t1 - scene.time.t0);
+    const double frame = scene.time.frame > 0 ? scene.time.frame : span;
+    struct Reach {
+        const char *over;
+        double length, bound;
+    };
+    for (const Reach &reach : {Reach{"the time span", span, kMaxFlowWork}, Reach{"a lifetime", def.lifetime, kMaxFlowWork},
+                               Reach{"one frame", frame, kMaxFlowFrameWork}}) {
+        double work = 0;
+        std::string steps;
+        for (const std::string &method : def.methods) {
+            const double h = sceneFlowStep(scene, method);
+            work += double(def.tracers) * std::ceil(reach.length / h);
+            steps += (steps.empty() ? "" : ", ") + method + " h = " + number(h);
+        }
+        if (!(work <= reach.bound))
+            return "show.flow: " + std::to_string(def.tracers) + " tracers stepped over " + reach.over + " (" + steps +
+                   ") make " + number(work) + " tracer steps, more than " + number(reach.bound) +
+                   " (about " + (reach.bound == kMaxFlowWork ? "10 s" : "a quarter of a second") +
+                   "): give a larger h, fewer tracers or a shorter " +
+                   (reach.over[0] == 'a' ? "lifetime" : reach.over[0] == 'o' ? "frame" : "span");
+    }
+    return std::nullopt;
+}
+
 std::vector<TracerFlow> sceneFlows(const Scene &scene, const FlowRect *rect)
 {
     std::vector<TracerFlow> flows;
@@ -402,6 +439,8 @@ std::vector<TracerFlow> sceneFlows(const Scene &scene, const FlowRect *rect)
     const FlowDef &def = *scene.show.flow;
     if (auto problem = flowProblem(def))
         throw std::invalid_argument("show.flow." + *problem);
+    if (auto problem = flowWorkProblem(scene))
+        throw std::invalid_argument(*problem);
     const std::unique_ptr<System> field = buildSystem(scene.field);
     FlowSetup setup;
     setup.tracers = def.tracers;

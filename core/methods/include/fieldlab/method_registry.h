@@ -51,7 +51,7 @@ struct MethodEntry {
     std::unique_ptr<AdaptiveStepper> (*adaptive)(const MethodEntry &, const SolverDef &) = nullptr;
     /// The exponent of the tolerance its embedded estimate is controlled by (Tolerance::scaled,
     /// factor 1): (q̂ + 1)/p for a pair that advances with its order-p solution and estimates an
-    /// error ∝ h^{q̂+1}, so that the user's tolerance bounds the global error. 1 for the pairs
+    /// error ∝ h^{q̂+1}, so that the global error follows the user's tolerance (∝ tol). 1 for the pairs
     /// with local extrapolation (q̂ + 1 = p); 3/2 for rosenbrock23 (p = q̂ = 2); 4/3 for bdf
     /// ((q + 1)/q at q = 3, MultistepDef::toleranceExponent). radau5 scales its own (0.1, 2/3).
     double toleranceExponent = 1;

@@ -27,12 +27,13 @@ struct Tolerance {
     /// Weight of component i for the scaled norms: 1/(atol + rtol|xᵢ|), or 1/tol.
     double weight(double xi) const;
 
-    /// The tolerance a method's local error control works to so that this one bounds the global
-    /// error: rtol' = factor·rtol^exponent and atol' = rtol'·atol/rtol (the ratio kept), or
+    /// The tolerance a method's local error control works to so that the global error follows
+    /// this one (∝ tol): rtol' = factor·rtol^exponent and atol' = rtol'·atol/rtol (the ratio kept), or
     /// factor·a^exponent for the one absolute tolerance a (the Absolute mode's tol, a Mixed atol
     /// with rtol = 0). A control of local errors of order q̂ + 1 (error ∝ h^{q̂+1}) takes h ∝
     /// tol^{1/(q̂+1)}, so a method of order p ends with a global error ∝ tol^{p/(q̂+1)}; the
     /// exponent (q̂ + 1)/p makes that ∝ tol (RADAU5's own choice is factor 0.1, exponent 2/3).
+    /// An exponent above 1 never loosens (a ≥ 1 stays a); rtol' stays ≥ kSmallestRtol (100 ε).
     Tolerance scaled(double factor, double exponent) const;
 
     /// Name of the norm for the UI: "absolute ‖e‖₂ ≤ tol" or "scaled RMS (atol + rtol·|x|)".

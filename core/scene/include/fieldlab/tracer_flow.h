@@ -29,6 +29,11 @@ constexpr double kDefaultFlowStep = 0.05;
 constexpr int kFlowTrail = 16;
 /// The most steps one advance makes per tracer (a window that fell far behind restarts instead).
 constexpr std::int64_t kMaxFlowSteps = 1000000;
+/// The most tracer steps (tracers × methods × steps) a scene's flow may take over its span or a
+/// lifetime: about 10 s of RK4 on this 2-core machine (≈ 5 ns a tracer step).
+constexpr double kMaxFlowWork = 2e9;
+/// The most tracer steps one animation frame may take: about a quarter of a second.
+constexpr double kMaxFlowFrameWork = 5e7;
 
 /// Why flow mode cannot step with method, or nothing: it takes the explicit one-step methods with a
 /// fixed-step mode (euler, midpoint, trapezoid, rk3, rk4, the embedded pairs' higher weights);
@@ -38,6 +43,10 @@ std::optional<std::string> flowMethodProblem(const std::string &method);
 
 /// Why def cannot be a flow, or nothing; the message starts with the key it is about ("tracers: …").
 std::optional<std::string> flowProblem(const FlowDef &def);
+/// Why the scene's flow would take too long to draw, or nothing: tracers × methods × steps of h
+/// (sceneFlowStep) over the span t0…t1 or over a lifetime beyond kMaxFlowWork, or over one frame
+/// beyond kMaxFlowFrameWork (an export, an animation and the window would stop answering).
+std::optional<std::string> flowWorkProblem(const Scene &scene);
 
 /// The rectangle tracers live in, in the drawn axes: [x0, x1] × [y0, y1].
 struct FlowRect {
