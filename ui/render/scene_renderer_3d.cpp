@@ -46,6 +46,13 @@ std::vector<std::size_t> pointOffsets(const Scene &scene)
     return offsets;
 }
 
+/// How many components a state needs for the view to read the point at `offset`: its last axis
+/// is x[offset + max(axes)].
+std::size_t widthNeeded(std::size_t offset, const std::array<int, 3> &axes)
+{
+    return offset + std::size_t(std::max({axes[0], axes[1], axes[2]})) + 1;
+}
+
 /// Whether p lies inside the box grown by half its size on each side: a run past that has left
 /// (a diverged Euler run), and its lines across the picture would say nothing more.
 bool nearBox(const Camera3d &camera, const Point3 &p)
@@ -103,6 +110,7 @@ Box3d SceneRenderer::scanBox3d(const RenderInput &input)
     ++g_box3dScans;
     const auto &axes = input.scene->view.view3d->axes;
     const std::vector<std::size_t> offsets = pointOffsets(*input.scene);
+    const std::size_t needed = widthNeeded(offsets.back(), axes); // a state narrower is not this scene's
     constexpr double inf = std::numeric_limits<double>::infinity();
     Point3 lo{inf, inf, inf}, hi{-inf, -inf, -inf};
     auto take = [&](const double *x) {
@@ -120,8 +128,8 @@ Box3d SceneRenderer::scanBox3d(const RenderInput &input)
         for (const RenderRun &run : input.runs)
             if (run.trajectory != nullptr && (!okOnly || run.status == RunStatus::Ok)) {
                 const std::size_t n = std::size_t(run.trajectory->dimension);
-                if (n < offsets.back() + 3)
-                    continue; // not this scene's state
+                if (n < needed)
+                    continue;
                 for (std::size_t i = 0; i < run.trajectory->size(); ++i)
                     take(run.trajectory->states.data() + i * n);
             }
@@ -131,7 +139,6 @@ Box3d SceneRenderer::scanBox3d(const RenderInput &input)
         takeRuns(false);
     if (!(lo[0] <= hi[0])) {
         // Nothing solved: the seeds, or a particle scene's particles where they start.
-        const std::size_t needed = std::max(std::size_t(std::max({axes[0], axes[1], axes[2]})) + 1, offsets.back() + 3);
         std::vector<std::vector<double>> starts = input.scene->seeds;
         if (std::holds_alternative<ParticlesDef>(input.scene->field)) {
             try {
@@ -397,6 +404,8 @@ void SceneRenderer::paint3d(QPainter &p, const QRectF &target, const RenderInput
     // the piece's middle; a point far off the box ends the piece (a run that has left).
     auto paintCurve3d = [&](const Trajectory &trajectory, const QPen &pen, std::size_t offset = 0) {
         const std::size_t n = std::size_t(trajectory.dimension);
+        if (n < widthNeeded(offset, view.axes))
+            return; // a run of another state (the field changed and its runs have not arrived)
         const bool forward = trajectory.times.size() < 2 || trajectory.times.back() >= trajectory.times.front();
         QPolygonF line;
         double depthSum = 0;
@@ -456,7 +465,7 @@ void SceneRenderer::paint3d(QPainter &p, const QRectF &target, const RenderInput
                 if (exact != nullptr)
                     paintCurve3d(*exact, exactPen3d(s));
         p.setRenderHint(QPainter::Antialiasing, !m_style.draft || !limited);
-        const std::size_t needed = std::size_t(std::max({view.axes[0], view.axes[1], view.axes[2]})) + 1;
+        const std::size_t needed = widthNeeded(0, view.axes);
         for (std::size_t j = 0; j < scene.seeds.size(); ++j) {
             if (scene.seeds[j].size() < needed)
                 continue;
