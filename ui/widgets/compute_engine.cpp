@@ -73,11 +73,15 @@ RenderInput ComputeEngine::renderInput(const Scene &scene, const System *field, 
         ids.reserve(input.runs.size());
         for (const RenderRun &run : input.runs)
             ids.push_back(run.id);
-        // The seeds make the box only while no run has arrived (SceneRenderer::scanBox3d).
-        const std::vector<std::vector<double>> seeds = ids.empty() ? scene.seeds : std::vector<std::vector<double>>{};
-        if (!m_box.valid || m_box.axes != scene.view.view3d->axes || m_box.ids != ids || m_box.seeds != seeds)
-            m_box = {true, scene.view.view3d->axes, std::move(ids), seeds, SceneRenderer::scanBox3d(input)};
-        input.box3d = m_box.box;
+        // Until a run arrives the box is the seeds' or the particles' starting positions: a few
+        // points, scanned each time (kept, they would outlive a scene opened in between).
+        if (ids.empty()) {
+            m_box.valid = false;
+        } else if (!m_box.valid || m_box.axes != scene.view.view3d->axes || m_box.ids != ids) {
+            m_box = {true, scene.view.view3d->axes, std::move(ids), SceneRenderer::scanBox3d(input)};
+        }
+        if (m_box.valid)
+            input.box3d = m_box.box;
     }
     return input;
 }

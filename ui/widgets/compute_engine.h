@@ -109,13 +109,12 @@ private:
     std::map<std::size_t, std::uint64_t> m_referenceIds; ///< RenderInput::exactIds of m_references
     std::uint64_t m_lastId = 0;                          ///< the last id given to a delivered curve
     /// The 3-D view's box of the delivered runs (RenderInput::box3d) and what it was scanned from:
-    /// view.3d's axes, the runs' ids (and the seeds while there is no run). Scanned again only
-    /// when one of them changed, not on every paint, mouse move or click.
+    /// view.3d's axes and the runs' ids. Scanned again only when one of them changed, not on every
+    /// paint, mouse move or click. Written by renderInput without a lock: the UI thread's alone.
     struct BoxCache {
         bool valid = false;
         std::array<int, 3> axes{};
         std::vector<std::uint64_t> ids;
-        std::vector<std::vector<double>> seeds;
         Box3d box{};
     };
     mutable BoxCache m_box;
