@@ -6,8 +6,8 @@ add_library(fieldlab_warnings INTERFACE)
 add_library(fieldlab::warnings ALIAS fieldlab_warnings)
 target_compile_options(fieldlab_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
-# lld links the suites about four times faster than ld.bfd (each one carries the static libraries'
-# debug information: about 140 MB).
+# lld links about four times faster than ld.bfd what carries the static libraries' debugging
+# information (the programs, the benchmarks, the sanitize build's suites: 100–190 MB each).
 option(FIELDLAB_USE_LLD "Link with lld when the compiler accepts -fuse-ld=lld" ON)
 if(FIELDLAB_USE_LLD)
   include(CheckLinkerFlag)

@@ -49,6 +49,13 @@ if(FIELDLAB_TEST_PCH)
   fieldlab_add_test_pch(fieldlab_cli_lib)
 endif()
 
+# The suites' executables are linked without the static libraries' debugging information (-g still
+# compiles it into the objects): with it each suite of the window weighs about 190 MB, the build
+# directory 19 GB, and the link takes 1.3 s; without it 4.5 MB and 0.3 s. A failing suite is debugged
+# by configuring with FIELDLAB_TEST_DEBUG_INFO=ON; the sanitize preset turns it on, its reports
+# naming file and line.
+option(FIELDLAB_TEST_DEBUG_INFO "Keep the debugging information in the test suites' executables" OFF)
+
 # fieldlab_add_qtest(NAME SOURCES... [LIBS ...]): one Qt Test executable, one ctest entry labelled
 # with its folder (core, cli, scene, particles, ui, analysis, ...: `ctest -L ui`).
 function(fieldlab_add_qtest name)
@@ -58,6 +65,9 @@ function(fieldlab_add_qtest name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/support)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  if(NOT FIELDLAB_TEST_DEBUG_INFO)
+    target_link_options(${name} PRIVATE -Wl,--strip-debug)
+  endif()
   # moc for the suite's own Q_OBJECT class, which its source includes as "<stem>.moc". Not AUTOMOC:
   # it hands moc every include directory, and moc then reads Qt Test and Eigen through before it
   # reaches the class (about 1 s a suite; 0.02 s without them, for the same output, the class and
