@@ -9,6 +9,7 @@
 
 #include "ui_support.h"
 
+#include "widgets/number_edit.h"
 #include "widgets/scene_panel.h"
 #include "widgets/translations.h"
 
@@ -313,6 +314,52 @@ private slots:
         // Its own line among whatever Qt says on standard error.
         QCOMPARE(errors.split(QLatin1Char('\n')).filter(QStringLiteral("fieldlab:")),
                  QStringList{QStringLiteral("fieldlab: --lang: %1").arg(expected)});
+    }
+
+    // A number box reads the decimal comma while the window speaks French, and only then: in
+    // English "1,000" is a thousand, never one.
+    void numbersInTheWindowsLanguage_data()
+    {
+        QTest::addColumn<QString>("language");
+        QTest::addColumn<QString>("typed");
+        QTest::addColumn<bool>("accepted");
+        QTest::addColumn<double>("value");
+        QTest::newRow("en point") << QStringLiteral("en") << QStringLiteral("2.5") << true << 2.5;
+        QTest::newRow("en comma") << QStringLiteral("en") << QStringLiteral("2,5") << false << 0.0;
+        QTest::newRow("en grouping") << QStringLiteral("en") << QStringLiteral("1,000") << false << 0.0;
+        QTest::newRow("fr comma") << QStringLiteral("fr") << QStringLiteral("2,5") << true << 2.5;
+        QTest::newRow("fr comma exponent") << QStringLiteral("fr") << QStringLiteral("1,5e-3") << true << 1.5e-3;
+        QTest::newRow("fr negative, blanks") << QStringLiteral("fr") << QStringLiteral(" -0,125 ") << true << -0.125;
+        QTest::newRow("fr three decimals") << QStringLiteral("fr") << QStringLiteral("1,000") << true << 1.0;
+        QTest::newRow("fr point") << QStringLiteral("fr") << QStringLiteral("2.5") << true << 2.5;
+        QTest::newRow("fr comma and point") << QStringLiteral("fr") << QStringLiteral("1,000.5") << false << 0.0;
+        QTest::newRow("fr two commas") << QStringLiteral("fr") << QStringLiteral("1,2,3") << false << 0.0;
+        QTest::newRow("fr comma alone") << QStringLiteral("fr") << QStringLiteral(",") << false << 0.0;
+    }
+
+    void numbersInTheWindowsLanguage()
+    {
+        QFETCH(QString, language);
+        QFETCH(QString, typed);
+        QFETCH(bool, accepted);
+        QFETCH(double, value);
+        QVERIFY(installTranslations(language).ok);
+        double parsed = -7;
+        QCOMPARE(NumberEdit::parse(typed, parsed), accepted);
+        if (accepted)
+            QCOMPARE(parsed, value);
+        // The box takes it as typed and shows it in the one notation of the files, or refuses it
+        // and shows the value in use again.
+        NumberEdit box;
+        box.setValue(-7);
+        QSignalSpy edited(&box, &NumberEdit::valueEdited);
+        QSignalSpy refused(&box, &NumberEdit::entryRefused);
+        box.setText(typed);
+        emit box.editingFinished();
+        QCOMPARE(edited.count(), accepted ? 1 : 0);
+        QCOMPARE(refused.count(), accepted ? 0 : 1);
+        QCOMPARE(box.value(), accepted ? value : -7.0);
+        QCOMPARE(box.text(), NumberEdit::format(box.value()));
     }
 
     void windowInFrench()

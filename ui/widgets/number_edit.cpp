@@ -1,5 +1,7 @@
 #include "widgets/number_edit.h"
 
+#include "widgets/translations.h"
+
 #include <QLocale>
 
 #include <cmath>
@@ -23,8 +25,12 @@ QString NumberEdit::format(double v) { return QString::number(v, 'g', QLocale::F
 
 bool NumberEdit::parse(const QString &text, double &value)
 {
+    QString number = text.trimmed();
+    if (installedLanguage() == QLatin1String("fr") && number.count(QLatin1Char(',')) == 1 &&
+        !number.contains(QLatin1Char('.')))
+        number.replace(QLatin1Char(','), QLatin1Char('.'));
     bool ok = false;
-    const double v = text.trimmed().toDouble(&ok);
+    const double v = number.toDouble(&ok);
     if (!ok || !std::isfinite(v))
         return false;
     value = v;

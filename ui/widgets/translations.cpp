@@ -23,6 +23,12 @@ std::unique_ptr<QTranslator> &qtTranslator()
     return translator;
 }
 
+QString &installed()
+{
+    static QString language = QStringLiteral("en");
+    return language;
+}
+
 void replace(std::unique_ptr<QTranslator> &slot, std::unique_ptr<QTranslator> next)
 {
     if (slot)
@@ -56,6 +62,7 @@ InstalledTranslations installTranslations(const QString &language)
     }
     replace(ownTranslator(), std::move(own));
     installed.ok = true;
+    ::fieldlab::installed() = language;
     // English needs nothing of Qt's own; French uses Debian's qtbase_fr.qm where it is installed.
     std::unique_ptr<QTranslator> qt;
     if (language != QLatin1String("en")) {
@@ -67,5 +74,7 @@ InstalledTranslations installTranslations(const QString &language)
     replace(qtTranslator(), std::move(qt));
     return installed;
 }
+
+QString installedLanguage() { return installed(); }
 
 } // namespace fieldlab

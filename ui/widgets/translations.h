@@ -28,4 +28,7 @@ struct InstalledTranslations {
 /// replacing those installed by an earlier call. Call before building any window.
 InstalledTranslations installTranslations(const QString &language);
 
+/// The language the last successful installTranslations put in place: "en" before any.
+QString installedLanguage();
+
 } // namespace fieldlab
