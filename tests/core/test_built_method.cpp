@@ -4,6 +4,8 @@
 // (FSAL derivatives, Newton Jacobians and factorisations, RADAU5's extrapolation) and the
 // controller's memory (its last error, its last rejection) do not leak into the next. A warm
 // stepper's run allocates nothing (short runs are cheap: the fixed cost of a call is the loop's).
+// Each row declares the status its run ends with, asserted by every test: all reach t1 but the
+// rows stopped at max_steps, whose warm runs allocate only for their message, never a step.
 
 #include "alloc_counter.h"
 #include "run_comparison.h"
@@ -95,6 +97,26 @@ struct DiscardingObserver final : Observer {
     void onSample(double, const Vector &x) override { last = x[0]; }
 };
 
+/// A built method's second run of ivp (the first one warms it) and the heap allocations it made.
+struct Warm {
+    RunResult result;
+    unsigned long long made = 0;
+};
+
+Warm warmRun(const System &system, const SolverDef &def, const InitialValueProblem &ivp, const OutputDef &output)
+{
+    ControlledStepper stepper(def, system);
+    DiscardingObserver observer;
+    const RunResult first = integrate(system, stepper, ivp, output, observer);
+    Warm warm;
+    const unsigned long long before = bench::allocationCount();
+    warm.result = integrate(system, stepper, ivp, output, observer);
+    warm.made = bench::allocationCount() - before;
+    if (warm.result.stats.accepted != first.stats.accepted) // the same run twice: the same steps
+        warm.result.message = "the warm run took another number of steps than the first";
+    return warm;
+}
+
 } // namespace
 
 class TestBuiltMethod : public QObject {
@@ -108,12 +130,18 @@ private:
         QFETCH(QString, method);
         QFETCH(bool, adaptive);
         QFETCH(double, h);
-        if (!adaptive)
-            return fixedDef(method, h);
-        SolverDef def = adaptiveDef(method, Tolerance::mixed(1e-5, 1e-5));
-        def.h = h;
-        def.maxSteps = 4000; // an explicit method on Robertson stops at it (max-steps)
+        QFETCH(qint64, maxSteps);
+        SolverDef def = adaptive ? adaptiveDef(method, Tolerance::mixed(1e-5, 1e-5)) : fixedDef(method, h);
+        if (adaptive)
+            def.h = h;
+        def.maxSteps = maxSteps;
         return def;
+    }
+    /// The status the row's run ends with, as the data declare it.
+    static RunStatus rowStatus()
+    {
+        QFETCH(int, status);
+        return RunStatus(status);
     }
     /// The warm runs that still allocate, by method and field (issue 18, left): bdf's and adams'
     /// Nordsieck history, a vector of q + 1 vectors, grows and shrinks with the order and is copied
@@ -132,6 +160,12 @@ private:
         QTest::addColumn<QString>("method");
         QTest::addColumn<bool>("adaptive");
         QTest::addColumn<double>("h"); // 0: an automatic first step
+        QTest::addColumn<qint64>("maxSteps");
+        QTest::addColumn<int>("status"); // the RunStatus the run ends with
+        // Every method reaches t1 on the three problems (Robertson's span, 0.4, ends before it is
+        // stiff enough to stop an explicit method at 4000 steps or fixed steps of 1e-4).
+        constexpr qint64 kBound = 4000;
+        const int ok = int(RunStatus::Ok);
         for (const MethodInfo &info : methodCatalog()) {
             const QString method = QString::fromStdString(info.name);
             for (const char *field : {"van-der-pol", "robertson", "bouncing-ball"}) {
@@ -139,17 +173,21 @@ private:
                     continue; // not X = (x, v)
                 if (withoutAllocating && stillAllocates(info, field))
                     continue;
-                // Explicit fixed steps on Robertson diverge: a non-finite end, compared too.
+                const double fixedH = std::strcmp(field, "robertson") == 0 ? 1e-4 : 0.02;
                 if (!info.adaptiveOnly)
-                    QTest::addRow("%s fixed %s", info.name.c_str(), field)
-                        << field << method << false << (std::strcmp(field, "robertson") == 0 ? 1e-4 : 0.02);
-                if (info.fixedOnly)
-                    continue;
-                QTest::addRow("%s adaptive %s", info.name.c_str(), field) << field << method << true << 0.0;
-                // A first step given: no initial estimate seeds the FSAL derivative at t0.
-                QTest::addRow("%s adaptive h given %s", info.name.c_str(), field) << field << method << true << 1e-3;
-                // A first step far too long: rejected at once (RADAU5's first rejection takes 0.1 h).
-                QTest::addRow("%s adaptive h too long %s", info.name.c_str(), field) << field << method << true << 0.5;
+                    QTest::addRow("%s fixed %s", info.name.c_str(), field) << field << method << false << fixedH << kBound * 100 << ok;
+                if (!info.fixedOnly) {
+                    QTest::addRow("%s adaptive %s", info.name.c_str(), field) << field << method << true << 0.0 << kBound << ok;
+                    // A first step given: no initial estimate seeds the FSAL derivative at t0.
+                    QTest::addRow("%s adaptive h given %s", info.name.c_str(), field) << field << method << true << 1e-3 << kBound << ok;
+                    // A first step far too long: rejected at once (RADAU5's first rejection takes 0.1 h).
+                    QTest::addRow("%s adaptive h too long %s", info.name.c_str(), field) << field << method << true << 0.5 << kBound << ok;
+                }
+                // A run stopped by its step bound (van der Pol takes more than 10 steps with every
+                // method): the same early end and message from a built method.
+                if (std::strcmp(field, "van-der-pol") == 0)
+                    QTest::addRow("%s stopped at max_steps %s", info.name.c_str(), field)
+                        << field << method << !info.fixedOnly << (info.fixedOnly ? fixedH : 0.0) << qint64(10) << int(RunStatus::MaxSteps);
             }
         }
     }
@@ -169,6 +207,7 @@ private slots:
         const QString diff = difference(expected, built);
         QVERIFY2(diff.isEmpty(), msg(diff));
         QVERIFY2(expected.result.stats.accepted > 0, msg(QString::fromStdString(expected.result.message)));
+        QVERIFY2(expected.result.status == rowStatus(), msg(QString::fromStdString(expected.result.message)));
     }
 
     void reuseEqualsFreshBuilds_data() { rows(); }
@@ -191,6 +230,8 @@ private slots:
         QVERIFY2(diff.isEmpty(), msg("run b after a: " + diff));
         diff = difference(expectedB, again);
         QVERIFY2(diff.isEmpty(), msg("run b after b: " + diff));
+        QVERIFY2(expectedA.result.status == rowStatus(), msg(QString::fromStdString(expectedA.result.message)));
+        QVERIFY2(expectedB.result.status == rowStatus(), msg(QString::fromStdString(expectedB.result.message)));
     }
 
     void warmRunAllocatesNothing_data() { rowsBody(true); }
@@ -208,21 +249,29 @@ private slots:
         const SolverDef def = rowDef();
         const std::unique_ptr<System> system = makeField(field);
         const Runs runs = runsOf(field, *system);
-        ControlledStepper stepper(def, *system);
         // Every step, then steps and frames (the frames' sampler is kept with the stepper too).
         for (const OutputDef &output : {OutputDef{}, everything()}) {
-            DiscardingObserver observer;
-            const RunResult first = integrate(*system, stepper, runs.b, output, observer);
-            const unsigned long long before = bench::allocationCount();
-            const RunResult warm = integrate(*system, stepper, runs.b, output, observer);
-            const unsigned long long made = bench::allocationCount() - before;
-            QCOMPARE(warm.stats.accepted, first.stats.accepted);
-            if (warm.status != RunStatus::Ok)
-                QSKIP("the run stops early: its message names where, which takes the heap");
-            QVERIFY2(made == 0, msg(QStringLiteral("%1 allocations in a warm run of %2 steps (%3)")
-                                        .arg(made)
-                                        .arg(warm.stats.accepted)
-                                        .arg(output.kind == OutputDef::Kind::EveryStep ? "every step" : "steps and frames")));
+            const char *kind = output.kind == OutputDef::Kind::EveryStep ? "every step" : "steps and frames";
+            const Warm warm = warmRun(*system, def, runs.b, output);
+            QVERIFY2(warm.result.status == rowStatus(), msg(QString::fromStdString(warm.result.message)));
+            if (warm.result.status == RunStatus::Ok) {
+                QVERIFY2(warm.made == 0, msg(QStringLiteral("%1 allocations in a warm run of %2 steps (%3)")
+                                                 .arg(warm.made).arg(warm.result.stats.accepted).arg(kind)));
+                continue;
+            }
+            // A run stopped early allocates for its message naming where (its text: measured 4 to
+            // 6 allocations, with the length of the numbers in it), none a step: fewer than the
+            // 10 steps it made, and as few stopped at twice the steps.
+            constexpr unsigned long long kMessageAllocations = 8;
+            SolverDef longer = def;
+            longer.maxSteps *= 2;
+            const Warm twice = warmRun(*system, longer, runs.b, output);
+            QCOMPARE(twice.result.status, warm.result.status);
+            QVERIFY2(twice.result.stats.accepted + twice.result.stats.rejected > warm.result.stats.accepted + warm.result.stats.rejected,
+                     msg(QString::fromStdString(twice.result.message)));
+            QVERIFY2(warm.made <= kMessageAllocations && twice.made <= kMessageAllocations,
+                     msg(QStringLiteral("%1 allocations stopped at %2 steps, %3 at %4 (%5)")
+                             .arg(warm.made).arg(def.maxSteps).arg(twice.made).arg(longer.maxSteps).arg(kind)));
         }
     }
 
