@@ -78,6 +78,9 @@ private slots:
         QTest::newRow("larger than the bound given") << "oversized";
         QTest::newRow("larger than the default 8 MiB") << "oversized-default";
         QTest::newRow("a file that is not a scene") << "not-json";
+        // An XPPAUT file (.ode) within the caller's bounds as a JSON scene is, with its message.
+        QTest::newRow(".ode larger than the bound given") << "oversized-ode";
+        QTest::newRow(".ode making a scene past a scene bound") << "dimension-ode";
     }
 
     void loadRefuses()
@@ -85,7 +88,8 @@ private slots:
         QFETCH(QString, kind);
         QTemporaryDir dir;
         QVERIFY(dir.isValid());
-        const QString path = dir.filePath(QStringLiteral("scene.json"));
+        const QString path = dir.filePath(kind.endsWith(QLatin1String("-ode")) ? QStringLiteral("scene.ode")
+                                                                               : QStringLiteral("scene.json"));
         const std::string p = path.toStdString();
         SceneLimits limits;
         QString expected;
@@ -112,6 +116,14 @@ private slots:
             const QByteArray scene = serializeScene(defaultScene()).c_str();
             QVERIFY(writeAll(path, scene + QByteArray(qsizetype(8u << 20) + 1 - scene.size(), ' ')));
             expected = QStringLiteral("'%1' is 8388609 bytes (at most 8388608)").arg(path);
+        } else if (kind == "oversized-ode") {
+            QVERIFY(writeAll(path, QByteArray(200, '#') + "\nx'=y\ny'=-x\n"));
+            limits.fileBytes = 100;
+            expected = QStringLiteral("'%1' is %2 bytes (at most 100)").arg(path).arg(QFileInfo(path).size());
+        } else if (kind == "dimension-ode") {
+            QVERIFY(writeAll(path, "x'=y\ny'=z\nz'=-x\n"));
+            limits.dimension = 2;
+            expected = QStringLiteral("the scene it makes is refused: field.variables: has 3 items (at most 2)");
         } else if (kind == "not-json") {
             QVERIFY(writeAll(path, "title = 'a TOML file'\n"));
             // 't' could start "true"; the 'i' after it (column 2) is where the literal breaks.

@@ -619,8 +619,13 @@ std::string readInputFile(const std::string &fileName, std::size_t maxBytes)
 Scene loadSceneFile(const std::string &fileName, const SceneLimits &limits, std::vector<std::string> *notes)
 {
     if (isXppFileName(fileName)) {
+        // The caller's bounds, as for a JSON scene: its file size (refused with the same message,
+        // readInputFile's) and what the scene may hold.
+        XppLimits xppLimits;
+        xppLimits.fileBytes = limits.fileBytes;
+        xppLimits.scene = limits;
         try {
-            XppImport imported = loadXppFile(fileName);
+            XppImport imported = loadXppFile(fileName, xppLimits);
             if (notes != nullptr)
                 notes->insert(notes->end(), imported.notes.begin(), imported.notes.end());
             return std::move(imported.scene);

@@ -692,7 +692,7 @@ private:
         if (m_sceneLine != 0)
             applySceneComment(doc);
         try {
-            return parseScene(doc.dump(-1, ' ', false, Json::error_handler_t::replace));
+            return parseScene(doc.dump(-1, ' ', false, Json::error_handler_t::replace), m_limits.scene);
         } catch (const SceneError &e) {
             throw XppError(lineOf(e.path()), "the scene it makes is refused: " + std::string(e.what()));
         }

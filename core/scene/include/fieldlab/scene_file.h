@@ -50,7 +50,8 @@ std::string readInputFile(const std::string &fileName, std::size_t maxBytes);
 
 /// Reads and parses a file. Throws SceneError with path "" for I/O problems (missing, a directory,
 /// unreadable, too large). A name ending in .ode (any case) is an XPPAUT file, imported
-/// (loadXppFile), so that every command that opens a scene opens one: its refusal is a SceneError
+/// (loadXppFile) within the same limits (a file over fileBytes refused with the same message), so
+/// that every command that opens a scene opens one: its refusal is a SceneError
 /// with path "" naming the line, and what the import translated loosely goes to notes when given.
 Scene loadSceneFile(const std::string &fileName, const SceneLimits &limits = {},
                     std::vector<std::string> *notes = nullptr);

@@ -4,6 +4,7 @@
 // what the format says but a scene cannot hold (tables, delays, noise, …) is refused, never dropped.
 
 #include "fieldlab/scene.h"
+#include "fieldlab/scene_file.h"
 
 #include <cstddef>
 #include <stdexcept>
@@ -24,13 +25,14 @@ private:
     std::string m_reason;
 };
 
-/// The bounds an .ode file must respect (a scene's own limits apply to what it becomes).
+/// The bounds an .ode file must respect, and (scene) those of the scene it becomes.
 struct XppLimits {
     std::size_t fileBytes = 1u << 20;  ///< 1 MiB: XPPAUT's own files are a few kilobytes
     std::size_t lines = 20000;         ///< physical lines
     std::size_t lineBytes = 16384;     ///< a logical line, continuations joined
     std::size_t declarations = 1024;   ///< parameters, functions, derived and fixed quantities
     std::size_t nesting = 64;          ///< parentheses, and user functions calling each other
+    SceneLimits scene;                 ///< what the scene it makes must respect (parseScene's)
 };
 
 /// What an import gives: the scene, and what was translated in a way worth saying (one line each,
