@@ -414,6 +414,17 @@ private slots:
         XppLimits small;
         small.fileBytes = 10;
         QVERIFY_THROWS_EXCEPTION(XppError, loadXppFile(path.string(), small));
+        // Bounded as a scene file is (8 MiB), imported or opened: 1.1 MB of comments is read both ways.
+        const std::filesystem::path commented = dir / "commented.ode";
+        {
+            std::ofstream out(commented);
+            for (int k = 0; k < 100; ++k)
+                out << '#' << std::string(11000, 'c') << '\n';
+            out << "x'=y\ny'=-x\n";
+        }
+        QVERIFY(std::filesystem::file_size(commented) > (1u << 20));
+        QCOMPARE(loadXppFile(commented.string()).scene.seeds.size(), std::size_t(1));
+        QCOMPARE(loadSceneFile(commented.string()).seeds.size(), std::size_t(1));
         // The scene loader imports a .ode (any case) itself, so every command opens one; the notes
         // come with it, and a refusal is a SceneError naming the line.
         const std::filesystem::path upper = dir / "Pendulum.ODE";

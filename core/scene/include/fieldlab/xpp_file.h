@@ -27,7 +27,8 @@ private:
 
 /// The bounds an .ode file must respect, and (scene) those of the scene it becomes.
 struct XppLimits {
-    std::size_t fileBytes = 1u << 20;  ///< 1 MiB: XPPAUT's own files are a few kilobytes
+    /// A scene file's 8 MiB: the same file opens as a scene (loadSceneFile) or as an import.
+    std::size_t fileBytes = SceneLimits{}.fileBytes;
     std::size_t lines = 20000;         ///< physical lines
     std::size_t lineBytes = 16384;     ///< a logical line, continuations joined
     std::size_t declarations = 1024;   ///< parameters, functions, derived and fixed quantities
