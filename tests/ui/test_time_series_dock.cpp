@@ -4,8 +4,8 @@
 // legend entries were cut), and a scene without seeds (a centred "click a seed", not an empty
 // plot). Each panel has labelled axes whose ranges hold every sample of the runs that ended well,
 // tick labels that do not overlap, a usable size, and a legend whose entries are whole inside the
-// widget; a title too long for the dock is elided rather than widening the plot. A click picks the
-// particle nearest to it.
+// widget; a title too long for the dock is elided rather than widening the plot, and with no
+// integrator enabled the panels keep their width. A click picks the particle nearest to it.
 
 #include "ui_support.h"
 
@@ -232,6 +232,33 @@ private slots:
         QVERIFY(series->plot()->isVisible());
         QCOMPARE(series->panelCount(), 2);
         QCOMPARE(dataGraphs(series->plot(), series->panel(0)).size(), int(enabledIntegrators(window.scene())));
+        checkLegendWhole(series, window.scene());
+    }
+
+    /// No integrator enabled: no legend, and the panels keep the dock's width (a legend of no
+    /// entries squeezed them to 99 of the 420 px).
+    void withNoIntegratorEnabledThePanelsKeepTheirWidth()
+    {
+        MainWindow window;
+        window.setScene(resourceScene(QStringLiteral(":/scenes/06-pendulum.json")));
+        window.show();
+        settle(window);
+        TimeSeriesPlot *series = window.timeSeriesDock()->plot();
+        const int dockWidth = window.timeSeriesDock()->width(), panelWidth = series->panel(0)->width();
+        Scene none = window.scene();
+        for (IntegratorDef &integrator : none.integrators)
+            integrator.enabled = false;
+        window.setScene(none);
+        settle(window);
+        QCOMPARE(window.timeSeriesDock()->width(), dockWidth);
+        QVERIFY(!series->plot()->legend->visible());
+        for (int k = 0; k < series->panelCount(); ++k)
+            QVERIFY2(series->panel(k)->width() >= panelWidth,
+                     qPrintable(QStringLiteral("panel %1: %2 px, %3 with integrators").arg(k).arg(series->panel(k)->width()).arg(panelWidth)));
+        // Enabled again: the legend is back under the panels, whole, and the panels as wide as before.
+        window.setScene(resourceScene(QStringLiteral(":/scenes/06-pendulum.json")));
+        settle(window);
+        QCOMPARE(series->panel(0)->width(), panelWidth);
         checkLegendWhole(series, window.scene());
     }
 

@@ -152,6 +152,18 @@ void TimeSeriesPlot::setContent(const TimeSeriesContent &content)
         graph->setProperty(kNotFitted, true);
     }
     plot()->legend->setVisible(!content.keys.empty());
+    // A legend of no entries is a grid of no columns, whose maximum width (its margins) caps the
+    // layout's one column: the panels were squeezed to a third of the dock (no integrator
+    // enabled). Out of the layout while it is empty, back under the panels when it has entries.
+    QCPLayoutGrid *layout = plot()->plotLayout();
+    const bool inLayout = layout->rowCount() > 2 && layout->element(2, 0) == plot()->legend;
+    if (content.keys.empty() && inLayout) {
+        layout->take(plot()->legend);
+        layout->simplify();
+    } else if (!content.keys.empty() && !inLayout) {
+        layout->addElement(2, 0, plot()->legend);
+        layout->setRowStretchFactor(2, 0.001);
+    }
     for (QCPAxisRect *rect : m_panels) {
         auto *line = new QCPItemStraightLine(plot());
         line->setPen(QPen(QColor(40, 40, 40, 170), 1.5));
