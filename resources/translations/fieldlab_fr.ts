@@ -1083,6 +1083,10 @@ maintenu à sa limite par le contrôle de l’erreur&#xa0;: croissance d’au pl
         <translation>Écriture de %1…</translation>
     </message>
     <message>
+        <source>Waiting for the runs still computing (%1 left)…</source>
+        <translation>Attente des calculs encore en cours (%1 restants)…</translation>
+    </message>
+    <message>
         <source>Cancel</source>
         <translation>Annuler</translation>
     </message>

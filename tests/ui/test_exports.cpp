@@ -4,7 +4,8 @@
 // in the runs' own numbers). Failures say which file and why. exportAnimation (File ▸ Export
 // Animation…, issue 21) writes GIF, WebM and MP4 files of the right frame count and duration (read
 // back by giflib and libavformat); Cancel in its progress dialog leaves neither the file nor its
-// temporary; the scene's own file is refused; the dialog gives back what it shows.
+// temporary, and Cancel while it waits for runs still computing leaves the file there before as it
+// was; the scene's own file is refused; the dialog gives back what it shows.
 
 #include "animation_read_back.h"
 #include "cli_process.h"
@@ -370,6 +371,53 @@ private slots:
         QCOMPARE(cancelled, 1);
         QVERIFY(sawTemporary);
         QCOMPARE(filesInDir(m_dir->path()), QStringList());
+    }
+
+    /// Runs still computing are waited for under a dialog of their own whose Cancel stops the
+    /// wait: nothing is written, the file there before is as it was. Not cancelled, the wait ends
+    /// when the runs have arrived and the file is the one an export of the finished runs writes.
+    void theWaitForRunsHasACancel()
+    {
+        const Scene lesson = resourceScene(QStringLiteral(":/scenes/01-euler-spiral.json"));
+        const QString target = m_dir->filePath(QStringLiteral("a.gif"));
+        const QByteArray users = "the user's file, not a GIF\n";
+        {
+            QFile file(target);
+            QVERIFY(file.open(QIODevice::WriteOnly) && file.write(users) == users.size());
+        }
+        // The runs are delivered through the window's events: none has arrived before the export.
+        m_window->setScene(lesson);
+        QVERIFY(m_window->engine()->pending() > 0);
+        QString label;
+        QTimer timer;
+        connect(&timer, &QTimer::timeout, this, [&] {
+            auto *progress = m_window->findChild<QProgressDialog *>();
+            if (progress == nullptr || !label.isEmpty())
+                return;
+            label = progress->labelText();
+            progress->cancel();
+        });
+        timer.start(0);
+        QString error;
+        QCOMPARE(m_window->exportAnimation(target, QSize(160, 100), 10, 0.3, &error), AnimationOutcome::Cancelled);
+        timer.stop();
+        QVERIFY2(label.startsWith(QStringLiteral("Waiting for the runs still computing")), qPrintable(label));
+        QCOMPARE(filesInDir(m_dir->path()), QStringList{QStringLiteral("a.gif")});
+        QFile kept(target);
+        QVERIFY(kept.open(QIODevice::ReadOnly));
+        QCOMPARE(kept.readAll(), users);
+        kept.close();
+        // Not cancelled: written once the runs are in, as after they are.
+        m_window->setScene(lesson);
+        QVERIFY(m_window->engine()->pending() > 0);
+        QCOMPARE(m_window->exportAnimation(target, QSize(160, 100), 10, 0.3, &error), AnimationOutcome::Written);
+        QVERIFY(allComplete(*m_window->engine(), m_window->scene()));
+        const QString after = m_dir->filePath(QStringLiteral("after.gif"));
+        QCOMPARE(m_window->exportAnimation(after, QSize(160, 100), 10, 0.3, &error), AnimationOutcome::Written);
+        QFile waited(target), finished(after);
+        QVERIFY(waited.open(QIODevice::ReadOnly) && finished.open(QIODevice::ReadOnly));
+        QCOMPARE(waited.readAll(), finished.readAll());
+        QCOMPARE(readGif(target).frames, 3);
     }
 
     void refusals_data()

@@ -9,11 +9,13 @@
 #include <QApplication>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
+#include <QEventLoop>
 #include <QFormLayout>
 #include <QLabel>
 #include <QLineEdit>
 #include <QProgressDialog>
 #include <QSpinBox>
+#include <QTimer>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -63,6 +65,33 @@ std::optional<double> AnimationExportDialog::duration() const
     if (m_duration->value() <= 0)
         return std::nullopt;
     return m_duration->value();
+}
+
+bool waitForRuns(QWidget *parent, const std::function<int()> &remaining)
+{
+    if (remaining() <= 0)
+        return true;
+    auto label = [](int left) { return AnimationExportDialog::tr("Waiting for the runs still computing (%1 left)…").arg(left); };
+    QProgressDialog progress(label(remaining()), AnimationExportDialog::tr("Cancel"), 0, 0, parent);
+    progress.setWindowTitle(AnimationExportDialog::tr("Export Animation"));
+    progress.setWindowModality(Qt::WindowModal);
+    progress.setMinimumDuration(0);
+    QEventLoop loop;
+    // The runs say they have ended through the window's events: looked at a few times a second.
+    QTimer poll;
+    poll.setInterval(20);
+    QObject::connect(&poll, &QTimer::timeout, &loop, [&] {
+        const int left = remaining();
+        if (left <= 0)
+            loop.quit();
+        else
+            progress.setLabelText(label(left));
+    });
+    QObject::connect(&progress, &QProgressDialog::canceled, &loop, &QEventLoop::quit);
+    poll.start();
+    progress.show();
+    loop.exec();
+    return !progress.wasCanceled();
 }
 
 AnimationOutcome exportSceneAnimation(QWidget *parent, const Scene &scene, RenderStyle style, const QString &fileName,

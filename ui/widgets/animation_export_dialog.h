@@ -55,6 +55,11 @@ enum class AnimationOutcome { Written, Cancelled, Failed };
 /// export runs (the window's runs: the user's edits meanwhile replace the window's, not these).
 using AnimationRuns = std::function<std::shared_ptr<const void>(const Scene &drawn, RenderInput &input)>;
 
+/// Waits while remaining() (the runs still computing) is above 0, under a progress dialog with
+/// Cancel; the window's events go on meanwhile (its runs are delivered through them). False: the
+/// user cancelled, and nothing is to be written.
+bool waitForRuns(QWidget *parent, const std::function<int()> &remaining);
+
 /// Writes scene's animation (as fieldlab-cli render --animate does: the view grown to size, each
 /// frame drawn at its time, the flows of show.flow seeded over the region drawn and stepped frame
 /// by frame) under a progress dialog whose Cancel stops it and removes the temporary. runs gives

@@ -1381,14 +1381,10 @@ AnimationOutcome MainWindow::exportAnimation(const QString &fileName, const QSiz
     // The window's runs drawn, none solved again: a copy of the scene's field and shared
     // references to the engine's runs, reference curves and phase layers (immutable once
     // delivered), held until the export ends, so that an edit meanwhile replaces the window's and
-    // leaves the export's as they were. Runs still computing are waited for first.
-    if (m_engine->pending() > 0 || m_phase->busy()) {
-        QApplication::setOverrideCursor(Qt::WaitCursor);
-        m_engine->waitForIdle();
-        QCoreApplication::sendPostedEvents(m_engine, QEvent::MetaCall);
-        m_phase->waitForIdle();
-        QApplication::restoreOverrideCursor();
-    }
+    // leaves the export's as they were. Runs still computing are waited for first, with Cancel
+    // (then nothing is written).
+    if (!waitForRuns(this, [this] { return m_engine->pending() + (m_phase->busy() ? 1 : 0); }))
+        return AnimationOutcome::Cancelled;
     const AnimationRuns runs = [this](const Scene &drawn, RenderInput &input) -> std::shared_ptr<const void> {
         struct Held {
             std::unique_ptr<System> field;
