@@ -1,7 +1,8 @@
 // The 3-D view's camera and picture (render/camera3d.h, scene_renderer_3d.cpp). Known points land
 // on the pixels the closed forms of Camera3d::project give, computed here by hand for three camera
 // settings; a rotation by 90° about an axis maps the axes as it should; the three axes keep equal
-// scales at two picture sizes; a click's point lies on the plane through the centre; an offscreen
+// scales at two picture sizes; a click's point lies on the plane through the centre, a dragged
+// point on the plane through where it was; an offscreen
 // render of a 3-D scene has the method's colour where the projected trajectory is, and its SVG
 // export draws it.
 
@@ -227,6 +228,36 @@ private slots:
         const Point3 p = front.unproject(QPointF(500, 250));
         const double s = 3 * kRoot3 / kFocal; // units per pixel
         QVERIFY(std::abs(p[0] - 100 * s) < 1e-12 && std::abs(p[1]) < 1e-12 && std::abs(p[2] - 50 * s) < 1e-12);
+    }
+
+    void aPointUnprojectedThroughAnotherKeepsItsDepth_data() { aClickLiesOnTheCentresPlane_data(); }
+    /// unproject(pixel, q): on the plane through q facing the camera (a dragged seed keeps its
+    /// depth), drawn under the pixel, in both projections.
+    void aPointUnprojectedThroughAnotherKeepsItsDepth()
+    {
+        QFETCH(double, yaw);
+        QFETCH(double, pitch);
+        QFETCH(QPointF, pixel);
+        for (const Projection projection : {Projection::Perspective, Projection::Orthographic}) {
+            const Camera3d camera({-2, 0, 1}, {4, 3, 5}, yaw, pitch, 2.5, kPlot, projection);
+            const Point3 c = camera.centre(), e = camera.toEye(), r = camera.right(), u = camera.up();
+            auto depth = [&](const Point3 &p) { return (p[0] - c[0]) * e[0] + (p[1] - c[1]) * e[1] + (p[2] - c[2]) * e[2]; };
+            // Half a radius toward the eye and aside, and 0.4 of one behind the centre and up.
+            const double big = 0.5 * camera.radius(), small = -0.4 * camera.radius();
+            for (const Point3 &q : {Point3{c[0] + big * (e[0] + r[0]), c[1] + big * (e[1] + r[1]), c[2] + big * (e[2] + r[2])},
+                                    Point3{c[0] + small * (e[0] - u[0]), c[1] + small * (e[1] - u[1]), c[2] + small * (e[2] - u[2])}}) {
+                const Point3 p = camera.unproject(pixel, q);
+                QVERIFY(std::abs(depth(q)) > 0.3 * camera.radius()); // off the centre's plane
+                QVERIFY(std::abs(depth(p) - depth(q)) < 1e-12);
+                QVERIFY(distanceBetween(camera.project(p), pixel) < 1e-9);
+            }
+        }
+        // The front view's closed form: a point 1 toward the eye (−j) is at D R − 1 from it in
+        // perspective, so a pixel spans (D R − 1)/f there: (500, 250) is 100 px right, 50 up.
+        const Camera3d front = cube(0, 0, 3, Projection::Perspective);
+        const Point3 p = front.unproject(QPointF(500, 250), {0, -1, 0});
+        const double s = (3 * kRoot3 - 1) / kFocal;
+        QVERIFY(std::abs(p[0] - 100 * s) < 1e-12 && std::abs(p[1] + 1) < 1e-12 && std::abs(p[2] - 50 * s) < 1e-12);
     }
 
     void rotatedKeepsThePitchInRange()

@@ -1,6 +1,7 @@
 // The canvas on a 3-D view (lesson 26, Lorenz): a drag turns the camera 0.4° a pixel, the wheel
 // moves it 15 % a notch, 0 resets it and 1, 2, 3 look at the axis planes, and a click drops a seed
-// on the plane through the box's centre perpendicular to the view direction, under the click.
+// on the plane through the box's centre perpendicular to the view direction, under the click; a
+// dragged seed moves under the cursor keeping its depth, whatever the camera.
 // Through QTest mouse and key events on the real MainWindow.
 
 #include "ui_support.h"
@@ -147,12 +148,35 @@ private slots:
         QCOMPARE(canvas()->camera3d().projection(), Camera3d::Projection::Perspective);
     }
 
-    void aSeedIsDraggedOnTheCentresPlane()
+    void aSeedIsDraggedKeepingItsDepth_data()
     {
+        QTest::addColumn<double>("yaw");
+        QTest::addColumn<double>("pitch");
+        QTest::addColumn<bool>("orthographic");
+        QTest::newRow("the lesson's camera") << 45.0 << 20.0 << false;
+        QTest::newRow("turned 130°, from below") << 130.0 << -35.0 << false;
+        QTest::newRow("turned −60°, orthographic") << -60.0 << 50.0 << true;
+    }
+    /// A dragged seed moves on the plane through it facing the camera: its depth (z = (p − c)·e)
+    /// is kept, and it is drawn under the cursor.
+    void aSeedIsDraggedKeepingItsDepth()
+    {
+        QFETCH(double, yaw);
+        QFETCH(double, pitch);
+        QFETCH(bool, orthographic);
         QVERIFY(!scene().seeds.empty());
+        ViewDef view = scene().view;
+        view.view3d->yaw = yaw;
+        view.view3d->pitch = pitch;
+        view.view3d->projection = orthographic ? View3dDef::Projection::Orthographic : View3dDef::Projection::Perspective;
+        m_window->changeView(view);
         const std::vector<double> start = scene().seeds.front();
         const Camera3d before = canvas()->camera3d();
-        const QPointF from = before.project({start[0], start[1], start[2]});
+        const Point3 s{start[0], start[1], start[2]}, c = before.centre(), e = before.toEye();
+        auto depth = [&](const Point3 &p) { return (p[0] - c[0]) * e[0] + (p[1] - c[1]) * e[1] + (p[2] - c[2]) * e[2]; };
+        // Off the centre's plane, so that a drag onto that plane would be seen.
+        QVERIFY2(std::abs(depth(s)) > 0.05 * before.radius(), qPrintable(QString::number(depth(s) / before.radius())));
+        const QPointF from = before.project(s);
         QVERIFY(canvasPlot(*canvas()).contains(from));
         const QPoint to = (from + QPointF(60, -40)).toPoint();
         const int undoBefore = m_window->undoStack()->count();
@@ -160,14 +184,15 @@ private slots:
         for (int k = 1; k <= 4; ++k)
             QTest::mouseMove(canvas(), from.toPoint() + (to - from.toPoint()) * k / 4);
         QTest::mouseRelease(canvas(), Qt::LeftButton, Qt::NoModifier, to);
-        // Where the press's camera puts the release on the centre's plane, and drawn under it.
+        // Where the press's camera puts the release on the seed's plane, and drawn under it.
         const std::vector<double> &moved = scene().seeds.front();
-        const Point3 p{moved[0], moved[1], moved[2]}, c = before.centre(), e = before.toEye();
-        QVERIFY(std::abs((p[0] - c[0]) * e[0] + (p[1] - c[1]) * e[1] + (p[2] - c[2]) * e[2]) < 1e-9 * before.radius());
+        const Point3 p{moved[0], moved[1], moved[2]};
+        QVERIFY2(std::abs(depth(p) - depth(s)) < 1e-9 * before.radius(),
+                 qPrintable(QStringLiteral("depth %1 R, was %2 R").arg(depth(p) / before.radius()).arg(depth(s) / before.radius())));
         const QPointF drawn = before.project(p);
         QVERIFY2(std::hypot(drawn.x() - to.x(), drawn.y() - to.y()) < 1e-6,
                  qPrintable(QStringLiteral("drawn at (%1, %2)").arg(drawn.x()).arg(drawn.y())));
-        QCOMPARE(camera().yaw, 45.0); // a drag of a seed does not turn the camera
+        QCOMPARE(camera().yaw, yaw); // a drag of a seed does not turn the camera
         // One step to undo, back to where the seed was.
         QCOMPARE(m_window->undoStack()->count(), undoBefore + 1);
         m_window->undoStack()->undo();

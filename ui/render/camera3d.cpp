@@ -62,14 +62,24 @@ double Camera3d::depth(const Point3 &p) const
     return (dot3(u, m_toEye) / m_radius + 1) / 2;
 }
 
-Point3 Camera3d::unproject(const QPointF &pixel) const
+Point3 Camera3d::unproject(const QPointF &pixel) const { return unproject(pixel, centre()); }
+
+Point3 Camera3d::unproject(const QPointF &pixel, const Point3 &through) const
 {
-    const QPointF m = m_plot.center();
-    const double s = 1 / pixelsPerUnit();
-    const double dx = (pixel.x() - m.x()) * s, dy = (pixel.y() - m.y()) * s;
     const Point3 c = centre();
-    return {c[0] + dx * m_right[0] - dy * m_up[0], c[1] + dx * m_right[1] - dy * m_up[1],
-            c[2] + dx * m_right[2] - dy * m_up[2]};
+    const Point3 u{through[0] - c[0], through[1] - c[1], through[2] - c[2]};
+    const double eye = m_distance * m_radius;
+    double z = dot3(u, m_toEye);
+    double d = m_projection == Projection::Perspective ? eye - z : eye;
+    if (!(d > 1e-6 * eye)) {
+        z = 0; // at or behind the eye: no pixel shows that plane
+        d = eye;
+    }
+    const QPointF m = m_plot.center();
+    const double s = d / m_focal; // world units per pixel at depth z
+    const double dx = (pixel.x() - m.x()) * s, dy = (pixel.y() - m.y()) * s;
+    return {c[0] + dx * m_right[0] - dy * m_up[0] + z * m_toEye[0], c[1] + dx * m_right[1] - dy * m_up[1] + z * m_toEye[1],
+            c[2] + dx * m_right[2] - dy * m_up[2] + z * m_toEye[2]};
 }
 
 double Camera3d::pixelsPerUnit() const { return m_focal / (m_distance * m_radius); }

@@ -47,6 +47,11 @@ public:
     /// direction (z = 0, where both projections have the scale f/(D R)):
     /// p = c + (Δx r − Δy υ) D R / f, Δ the pixel's offset from the plot's centre.
     Point3 unproject(const QPointF &pixel) const;
+    /// The world point under a pixel on the plane through `through` perpendicular to the view
+    /// direction (a dragged point keeps its depth z = (through − c)·e): p = c + (Δx r − Δy υ) d/f + z e,
+    /// d = D R − z in perspective and D R orthographic (the centre's plane when through is at or
+    /// behind the eye).
+    Point3 unproject(const QPointF &pixel, const Point3 &through) const;
     /// Pixels per world unit on the plane z = 0: f / (D R), the same along every axis.
     double pixelsPerUnit() const;
 

@@ -258,12 +258,16 @@ void CanvasWidget::mousePressEvent(QMouseEvent *event)
     if (!inPlot)
         return;
     if (is3d() && event->button() == Qt::LeftButton) {
-        // A press on a seed drags it (on the centre's plane); anywhere else it turns the camera.
+        // A press on a seed drags it (on its plane facing the camera); anywhere else it turns the camera.
         const int seed = m_mode == Mode::PlaceSeeds ? seedAt(pos) : -1;
         if (seed >= 0) {
             m_dragSeed = seed;
             m_dragMoved = false;
             m_dragCamera = camera3d();
+            // seedAt found it, so it has view.3d's components.
+            const auto &a = m_scene->view.view3d->axes;
+            const auto &x = m_scene->seeds[std::size_t(seed)];
+            m_dragThrough = {x[std::size_t(a[0])], x[std::size_t(a[1])], x[std::size_t(a[2])]};
             emit seedSelected(seed);
             return;
         }
@@ -338,7 +342,7 @@ void CanvasWidget::mouseMoveEvent(QMouseEvent *event)
     if (m_dragCamera && m_dragSeed >= 0 && (event->buttons() & Qt::LeftButton) && m_scene != nullptr &&
         m_dragSeed < int(m_scene->seeds.size())) {
         m_dragMoved = true;
-        emit seedMove3dRequested(m_dragSeed, m_dragCamera->unproject(pos), false);
+        emit seedMove3dRequested(m_dragSeed, m_dragCamera->unproject(pos, m_dragThrough), false);
         readOut(pos);
         return;
     }
@@ -384,7 +388,7 @@ void CanvasWidget::mouseReleaseEvent(QMouseEvent *event)
     if (m_dragSeed >= 0 && m_dragMoved && m_scene != nullptr && m_dragSeed < int(m_scene->seeds.size()) &&
         event->button() == Qt::LeftButton) {
         if (m_dragCamera)
-            emit seedMove3dRequested(m_dragSeed, m_dragCamera->unproject(event->position()), true);
+            emit seedMove3dRequested(m_dragSeed, m_dragCamera->unproject(event->position(), m_dragThrough), true);
         else
             emit seedMoveRequested(m_dragSeed, toWorld(event->position()), true);
     }

@@ -66,8 +66,9 @@ signals:
     /// through the view's centre perpendicular to the view direction.
     void seedAdd3dRequested(const Point3 &point);
     void seedMoveRequested(int seed, const QPointF &world, bool finished);
-    /// A seed dragged on the 3-D view: to `point` (view.3d's axes' components) on the plane through
-    /// the box's centre perpendicular to the view direction, as the press saw it (as a click seeds).
+    /// A seed dragged on the 3-D view: to `point` (view.3d's axes' components) under the cursor on
+    /// the plane through the seed perpendicular to the view direction, as the press saw them (the
+    /// seed keeps its depth).
     void seedMove3dRequested(int seed, const Point3 &point, bool finished);
     void seedRemoveRequested(int seed);
     void viewChangeRequested(const ViewDef &view);
@@ -127,9 +128,11 @@ private:
     bool m_panning = false;
     bool m_rotating = false; ///< a left drag on the 3-D view; a press released where it began places a seed
     QPointF m_rotateLast, m_rotateStart;
-    /// The camera at the press of a seed's drag on the 3-D view: the drag stays on its centre plane
-    /// while the runs (and with them the box) are recomputed under it.
+    /// The camera at the press of a seed's drag on the 3-D view, and the seed's point then: the drag
+    /// stays on the plane through that point facing the camera (the seed keeps its depth) while
+    /// the runs (and with them the box) are recomputed under it.
     std::optional<Camera3d> m_dragCamera;
+    Point3 m_dragThrough{};
     QPointF m_panStart;
     ViewDef m_panView;
     std::vector<std::array<double, 2>> m_stroke;
