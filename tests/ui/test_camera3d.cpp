@@ -6,6 +6,7 @@
 // render of a 3-D scene has the method's colour where the projected trajectory is, and its SVG
 // export draws it.
 
+#include "lone_curve.h"
 #include "render/camera3d.h"
 #include "render/render_input.h"
 #include "render/scene_export.h"
@@ -50,14 +51,7 @@ Scene helixScene()
     scene.field = field;
     scene.seeds = {{1, 0, 0}};
     scene.time.t1 = 4 * M_PI;
-    IntegratorDef rk4;
-    rk4.solver.method = "rk4";
-    rk4.solver.h = 0.01;
-    rk4.color = "#ff00ff";
-    scene.integrators = {rk4};
-    scene.show = {};
-    scene.show.arrows = false;
-    scene.show.exact = false;
+    testing::showOneCurveAlone(scene, 0.01);
     scene.view.view3d = View3dDef{};
     return scene;
 }
@@ -373,7 +367,7 @@ private slots:
         QFile file(path);
         QVERIFY(file.open(QIODevice::ReadOnly));
         const QByteArray svg = file.readAll();
-        QVERIFY(svg.contains("#ff00ff")); // the run (and its head at t = 2)
+        QVERIFY(svg.contains(testing::kLoneCurveColour)); // the run (and its head at t = 2)
         QVERIFY(svg.contains("<polyline"));
     }
 };

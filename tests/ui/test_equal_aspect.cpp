@@ -8,6 +8,7 @@
 // View ▸ Equal Scales switches the scene's view.aspect.
 
 #include "cli_process.h"
+#include "lone_curve.h"
 #include "ui_support.h"
 #include "window_fixture.h"
 
@@ -29,8 +30,8 @@ using namespace testing;
 
 namespace {
 
-/// The circle's colour: magenta, which neither the axes, the legend's text nor the seed use.
-const QColor kCircle(255, 0, 255);
+/// The circle's colour (magenta).
+const QColor kCircle(QString::fromLatin1(kLoneCurveColour));
 
 /// Lesson 1's view ([-2.5, 2.5] × [-2, 2]) and the unit circle, at the given aspect.
 Scene circleScene(ViewAspect aspect)
@@ -41,14 +42,7 @@ Scene circleScene(ViewAspect aspect)
     scene.view.aspect = aspect;
     scene.seeds = {{1.0, 0.0}};
     scene.time.t1 = 2 * M_PI;
-    IntegratorDef rk4;
-    rk4.solver.method = "rk4";
-    rk4.solver.h = 0.005;
-    rk4.color = "#ff00ff";
-    scene.integrators = {rk4};
-    scene.show = {};
-    scene.show.arrows = false;
-    scene.show.exact = false;
+    showOneCurveAlone(scene, 0.005);
     return scene;
 }
 
