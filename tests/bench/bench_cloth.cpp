@@ -22,7 +22,11 @@
 // The split by phase is measured from outside: forceJacobians, the assembly of
 // S = M − h ∂F/∂v − h² ∂F/∂x (ReducedMatrixAssembly, as ReducedImplicit::assemble), the sparse
 // LDLᵀ factorisation, one solve and one f are each timed alone at the fallen state and multiplied by
-// how many of them a step makes; "rest" is what the measured step has beyond their sum.
+// how many of them a step makes; "rest" is what the measured step has beyond their sum. Above
+// ReducedImplicit::kIterativeCoordinates unknowns (64² and up) a step solves by conjugate gradients:
+// the factorisation column is then the Jacobi preconditioner made at each assembly (LDLᵀ only when
+// a solve does not converge), and full Newton's solves are its inexact ones, each to its forcing
+// term, found by replaying one step's iteration at the fallen state and timed together.
 //
 // radau5: one integrate() run at atol = rtol = 1e-3 from the fallen state over 1/30 s (one
 // implicit-euler step), timed once: steps, factorisations, wall and CPU time.
@@ -484,6 +488,11 @@ Phase measurePhase(const std::function<void()> &fn, const Settings &settings)
 
 struct ReducedPhases {
     Phase f, forceJacobians, assembly, analysis, factorisation, solve;
+    /// Above kIterativeCoordinates (CG): the Jacobi preconditioner made at each assembly, and the
+    /// inexact solves of one full-Newton step, each to its forcing term, timed together.
+    bool iterative = false;
+    Phase preconditioner, newtonSolves;
+    int newtonSolveCount = 0;
     long long nnzS = 0, nnzL = 0;  ///< S and L as stored (S both triangles, L the strict lower part)
     int m = 0;
 };
@@ -534,12 +543,87 @@ ReducedPhases measureReducedPhases(const ParticleSystem &particles, double t, co
     if (ldlt.info() != Eigen::Success)
         std::cerr << "fieldlab-bench-cloth: the replica LDLT failed at m = " << m << '\n';
     rhs = (dxdt.tail(m).array() * system.masses().array()).matrix();
+    p.iterative = iterative;
     if (iterative) {
         cg.setTolerance(ReducedImplicit::kLinearizedSolveTolerance);
         cg.setMaxIterations(ReducedImplicit::cgIterationCap(m));
-        cg.compute(S);
+        p.preconditioner = measurePhase([&] { cg.compute(S); }, settings);
     }
     p.solve = measurePhase(solve, settings);
+    if (iterative) {
+        // Full Newton's solves are inexact (ReducedImplicit::step): each only to the forcing term
+        // ηₖ of its iteration, and after a re-linearisation on a fresh S. One step's iteration from
+        // x is replayed as the step does it (implicit Euler: stage x0 + h v0 + h Δv, v0 + Δv; a
+        // fresh S at the stage when the rate would not converge within the iterations left) to
+        // find each solve's matrix, right-hand side and ηₖ; then those solves are timed together.
+        using Cg = decltype(cg);
+        const NewtonDef newton = solverDef(NewtonMode::Full).newton;
+        const Vector &mass = system.masses();
+        const Vector v0 = x.tail(m);
+        Vector dv = Vector::Zero(m), stage(x.size()), fStage(x.size());
+        std::vector<std::unique_ptr<SparseMatrix>> matrices;
+        std::vector<std::unique_ptr<Cg>> solvers; ///< one per matrix, its preconditioner made
+        struct Solve {
+            std::size_t solver;
+            Vector rhs;
+            double forcing;
+        };
+        std::vector<Solve> solves;
+        auto linearise = [&](const SparseMatrix &at) {
+            matrices.push_back(std::make_unique<SparseMatrix>(at));
+            solvers.push_back(std::make_unique<Cg>());
+            solvers.back()->setMaxIterations(ReducedImplicit::cgIterationCap(m));
+            solvers.back()->compute(*matrices.back());
+        };
+        linearise(S);
+        double forcing = ReducedImplicit::kMaxForcing, previousResidual = 0, previous = 0;
+        bool fresh = false;
+        for (int k = 0; k < newton.maxIterations; ++k) {
+            stage.head(m) = x.head(m) + kH * v0 + gamma * dv;
+            stage.tail(m) = v0 + dv;
+            system.evaluate(t + kH, stage, fStage);
+            Vector r = kH * fStage.tail(m) - dv;
+            for (int i = 0; i < m; ++i)
+                r[i] = system.isFixed(i) ? 0.0 : r[i] * mass[i];
+            const double residual = r.norm();
+            forcing = k == 0 ? ReducedImplicit::kMaxForcing
+                             : ReducedImplicit::inexactNewtonForcing(forcing, residual, previousResidual);
+            previousResidual = residual;
+            Cg &solver = *solvers.back();
+            solver.setTolerance(forcing);
+            const Vector delta = solver.solve(r);
+            solves.push_back({solvers.size() - 1, r, forcing});
+            dv += delta;
+            const double size = (delta.array().abs() / (1.0 + dv.array().abs() + v0.array().abs())).maxCoeff();
+            const double rate = k > 0 ? size / previous : 0.0;
+            if (size <= newton.tolerance || (k > 0 && rate >= 1.0 && size < 1e3 * newton.tolerance) ||
+                (k > 0 && rate > newton.maxContraction && fresh))
+                break; // converged, stagnant at round-off, or diverging
+            fresh = false;
+            if (k > 0 && size * std::pow(rate, newton.maxIterations - 1 - k) > newton.tolerance) {
+                stage.head(m) = x.head(m) + kH * v0 + gamma * dv;
+                stage.tail(m) = v0 + dv;
+                SparseMatrix dFdxStage, dFdvStage, fresher;
+                system.forceJacobians(t + kH, stage, dFdxStage, dFdvStage);
+                ReducedMatrixAssembly stageAssembly;
+                stageAssembly.assemble(system, dFdxStage, dFdvStage, gamma, fresher);
+                linearise(fresher);
+                fresh = true;
+            }
+            previous = size;
+        }
+        p.newtonSolves = measurePhase(
+            [&] {
+                for (const Solve &one : solves) {
+                    Cg &solver = *solvers[one.solver];
+                    solver.setTolerance(one.forcing);
+                    const Vector delta = solver.solve(one.rhs);
+                    consume(delta[0]);
+                }
+            },
+            settings);
+        p.newtonSolveCount = int(solves.size());
+    }
     p.nnzS = S.nonZeros();
     p.nnzL = ldlt.matrixL().nestedExpression().nonZeros();
     return p;
@@ -849,16 +933,26 @@ struct Split {
     double jac, assembly, factor, solve, f, analysis, sum;
 };
 
-/// In thread CPU time, phases and step alike.
-Split splitOf(const ReducedPhases &p, const StepTiming &t)
+/// In thread CPU time, phases and step alike, each phase charged as the step does it (full: the
+/// full-Newton timing). Under CG a step makes no LDLᵀ factorisation nor analysis but when a solve
+/// does not converge (then both: ReducedImplicit::solve analyses anew), the preconditioner at each
+/// assembly, and full Newton's solves are its inexact ones.
+Split splitOf(const ReducedPhases &p, const StepTiming &t, bool full)
 {
     Split s{};
     s.jac = p.forceJacobians.cpuMs * t.jacobians;
     s.assembly = p.assembly.cpuMs * t.jacobians;
     s.factor = p.factorisation.cpuMs * t.factorisations;
-    s.solve = p.solve.cpuMs * t.newton;
     s.f = p.f.cpuMs * t.fEvals;
-    s.analysis = p.analysis.cpuMs / t.steps; // once per run (reset)
+    if (p.iterative) {
+        s.factor += p.preconditioner.cpuMs * t.jacobians;
+        s.analysis = p.analysis.cpuMs * t.factorisations;
+        s.solve = full && p.newtonSolveCount > 0 ? p.newtonSolves.cpuMs / p.newtonSolveCount * t.newton
+                                                 : p.solve.cpuMs * t.newton;
+    } else {
+        s.analysis = p.analysis.cpuMs / t.steps; // once per run (reset)
+        s.solve = p.solve.cpuMs * t.newton;
+    }
     s.sum = s.jac + s.assembly + s.factor + s.solve + s.f + s.analysis;
     return s;
 }
@@ -1060,7 +1154,8 @@ int main(int argc, char **argv)
             const ReducedPhases &p = c.phases;
             const std::pair<const char *, const Phase *> phases[] = {
                 {"f", &p.f}, {"force_jacobians", &p.forceJacobians}, {"assembly", &p.assembly},
-                {"analysis", &p.analysis}, {"factorisation", &p.factorisation}, {"solve", &p.solve}};
+                {"analysis", &p.analysis}, {"factorisation", &p.factorisation}, {"solve", &p.solve},
+                {"cg_preconditioner", &p.preconditioner}, {"cg_full_newton_solves", &p.newtonSolves}};
             for (const auto &[name, phase] : phases) {
                 csv.row("phase", "reduced", "", c.side, c.particles, std::string(name) + "_ms", phase->ms);
                 csv.row("phase", "reduced", "", c.side, c.particles, std::string(name) + "_cpu_ms", phase->cpuMs);
@@ -1072,7 +1167,7 @@ int main(int argc, char **argv)
             csv.row("phase", "reduced", "", c.side, c.particles, "springs", double(c.springs));
             for (int k = 0; k < 2; ++k)
                 if (c.reduced[k].ok) {
-                    const Split s = splitOf(p, c.reduced[k]);
+                    const Split s = splitOf(p, c.reduced[k], kModes[k] == NewtonMode::Full);
                     const std::pair<const char *, double> parts[] = {
                         {"split_force_jacobians_ms", s.jac}, {"split_assembly_ms", s.assembly},
                         {"split_factorisation_ms", s.factor}, {"split_solves_ms", s.solve}, {"split_f_ms", s.f},
@@ -1203,7 +1298,7 @@ int main(int argc, char **argv)
                 const StepTiming &t = c.reduced[k];
                 if (!t.ok)
                     continue;
-                const Split s = splitOf(c.phases, t);
+                const Split s = splitOf(c.phases, t, kModes[k] == NewtonMode::Full);
                 const double total = t.cpuMsPerStep;
                 auto part = [&](double v) { return fmtMs(v) + " (" + fmt("%.0f", 100 * v / total) + " %)"; };
                 rows.push_back({sideName(c.side), modeNames[k], part(s.jac), part(s.assembly), part(s.factor),
@@ -1217,8 +1312,11 @@ int main(int argc, char **argv)
                  "multiplied by its count per step — forceJacobians and the assembly of S by the force-Jacobian "
                  "evaluations, the LDLᵀ factorisation by the factorisations, a solve by the Newton iterations, f by "
                  "the f evaluations, the symbolic analysis (AMD ordering and elimination tree, once per reset()) by "
-                 "1/K. Rest = measured − their sum: the step's vector work, and the caches the phases lose to each "
-                 "other when they run in sequence.\n\n";
+                 "1/K. Above " << ReducedImplicit::kIterativeCoordinates
+              << " unknowns (conjugate gradients) the factorisation is the Jacobi preconditioner, made at each "
+                 "assembly, and full Newton's solves are its inexact ones (each to its forcing term, one step's "
+                 "iteration replayed at the fallen state), with no analysis. Rest = measured − their sum: the "
+                 "step's vector work, and the caches the phases lose to each other when they run in sequence.\n\n";
 
     std::cout << "### One call of each phase (wall ms, heap allocations)\n\n";
     {
