@@ -1174,6 +1174,10 @@ en (%2)</translation>
 <context>
     <name>fieldlab::IntegratorsPanel</name>
     <message>
+        <source>off</source>
+        <translation>désactivé</translation>
+    </message>
+    <message>
         <source>The colour of %1, the same in every lesson</source>
         <translation>La couleur de %1, la même dans toutes les leçons</translation>
     </message>

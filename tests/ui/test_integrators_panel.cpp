@@ -199,6 +199,23 @@ private slots:
         }
     }
 
+    /// The Status cell of a row switched off says so; "…" (a run on its way) only while one computes.
+    void aRowSwitchedOffSaysOff()
+    {
+        std::unique_ptr<MainWindow> window;
+        QVERIFY(showWindow(window));
+        Scene scene = resourceScene(QStringLiteral(":/scenes/06-pendulum.json"));
+        QVERIFY(scene.integrators.size() >= 2);
+        scene.integrators[0].enabled = false;
+        window->setScene(scene);
+        QTRY_VERIFY_WITH_TIMEOUT(allComplete(*window->engine(), window->scene()), kComputeTimeoutMs);
+        QCoreApplication::processEvents();
+        const QTableWidget &table = *window->integratorsPanel()->table();
+        const int column = columnNamed(table, QStringLiteral("Status"));
+        QTRY_COMPARE(table.item(1, column)->text(), QStringLiteral("ok"));
+        QCOMPARE(table.item(0, column)->text(), QStringLiteral("off"));
+    }
+
     void endErrorNamesItsSeed_data()
     {
         QTest::addColumn<QString>("scene");

@@ -235,7 +235,9 @@ void IntegratorsPanel::showStatistics(const Scene &scene, const ComputeEngine &e
             }
         }
         auto set = [&](int column, const QString &text) { m_table->item(row, column)->setText(text); };
-        set(Status, runs == 0 ? QStringLiteral("…") : runStatusLabel(status));
+        // "…" is a run on its way: a row switched off has none coming.
+        const bool enabled = scene.integrators[std::size_t(row)].enabled;
+        set(Status, !enabled ? tr("off") : runs == 0 ? QStringLiteral("…") : runStatusLabel(status));
         set(Steps, QString::number(total.accepted));
         // A multistep method cannot start alone: say which of its steps were its one-step starter's.
         m_table->item(row, Steps)
