@@ -10,5 +10,12 @@
             <numerusform>%n runs reached t = %1</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>%n run(s) reached t = %1 and t = %2</source>
+        <translation>
+            <numerusform>%n run reached t = %1 and t = %2</numerusform>
+            <numerusform>%n runs reached t = %1 and t = %2</numerusform>
+        </translation>
+    </message>
 </context>
 </TS>

@@ -1580,6 +1580,13 @@ en (%2)</translation>
             <numerusform>%n calculs ont atteint t = %1</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>%n run(s) reached t = %1 and t = %2</source>
+        <translation>
+            <numerusform>%n calcul a atteint t = %1 et t = %2</numerusform>
+            <numerusform>%n calculs ont atteint t = %1 et t = %2</numerusform>
+        </translation>
+    </message>
     <message>
         <source>A particle scene starts from its particles: seeds do not apply.</source>
         <translation>Une scène de particules part de ses particules&#xa0;: les points initiaux ne s’appliquent pas.</translation>

@@ -22,6 +22,7 @@
 #include <QLineEdit>
 #include <QScrollBar>
 #include <QSlider>
+#include <QStatusBar>
 #include <QTableWidget>
 #include <QTest>
 
@@ -214,6 +215,31 @@ private slots:
         const int column = columnNamed(table, QStringLiteral("Status"));
         QTRY_COMPARE(table.item(1, column)->text(), QStringLiteral("ok"));
         QCOMPARE(table.item(0, column)->text(), QStringLiteral("off"));
+    }
+
+    void theStatusBarSaysWhereTheRunsEnded_data()
+    {
+        QTest::addColumn<int>("direction");
+        QTest::addColumn<QString>("ends"); // lesson 1: t0 = 0, t1 = 2π
+        QTest::newRow("one way: t1") << int(TimeDirection::OneWay) << "t = 6.283";
+        QTest::newRow("backward: t0 - (t1 - t0)") << int(TimeDirection::Backward) << "t = -6.283";
+        QTest::newRow("both ways: both ends") << int(TimeDirection::Both) << "t = -6.283 and t = 6.283";
+    }
+    /// Where the runs ended, in the status bar: not t1 for a scene run backward (it said so).
+    void theStatusBarSaysWhereTheRunsEnded()
+    {
+        QFETCH(int, direction);
+        QFETCH(QString, ends);
+        std::unique_ptr<MainWindow> window;
+        QVERIFY(showWindow(window));
+        Scene scene = resourceScene(QStringLiteral(":/scenes/01-euler-spiral.json"));
+        scene.time.direction = TimeDirection(direction);
+        window->setScene(scene);
+        QTRY_VERIFY_WITH_TIMEOUT(allComplete(*window->engine(), window->scene()), kComputeTimeoutMs);
+        const int runs = int(window->engine()->outcomes().size());
+        QVERIFY(runs > 1);
+        // (No English catalogue in the suite: "run(s)", as the source says it.)
+        QTRY_COMPARE(window->statusBar()->currentMessage(), QStringLiteral("%1 run(s) reached %2").arg(runs).arg(ends));
     }
 
     void endErrorNamesItsSeed_data()

@@ -26,6 +26,7 @@
 #include "fieldlab/expression_system.h"
 #include "fieldlab/presets.h"
 #include "fieldlab/scene_file.h"
+#include "fieldlab/scene_solver.h"
 
 #include <QAction>
 #include <QAbstractSpinBox>
@@ -1005,9 +1006,15 @@ void MainWindow::onAllFinished()
             problems << statusSentence(scene(), key.first, outcome->result);
     if (!problems.isEmpty())
         statusBar()->showMessage(problems.join(QStringLiteral("; ")));
-    else
-        statusBar()->showMessage(tr("%n run(s) reached t = %1", nullptr, int(m_engine->outcomes().size()))
-                                     .arg(scene().time.t1, 0, 'g', 4));
+    else {
+        // Where the runs end: t1, t0 − (t1 − t0) for a scene run backward, both ends both ways.
+        const std::vector<RunSpan> spans = directionSpans(scene().time);
+        const int runs = int(m_engine->outcomes().size());
+        statusBar()->showMessage(spans.size() == 2 ? tr("%n run(s) reached t = %1 and t = %2", nullptr, runs)
+                                                         .arg(spans[0].t1, 0, 'g', 4)
+                                                         .arg(spans[1].t1, 0, 'g', 4)
+                                                   : tr("%n run(s) reached t = %1", nullptr, runs).arg(spans.front().t1, 0, 'g', 4));
+    }
     m_canvas->update();
 }
 
