@@ -235,6 +235,17 @@ private slots:
         checkLegendWhole(series, window.scene());
     }
 
+    /// t is read on a log axis for geometric frames, not for a long span (the guide said past 1000).
+    void tIsLogarithmicForGeometricFramesOnly()
+    {
+        Scene scene = defaultScene();
+        scene.time.t0 = 0;
+        scene.time.t1 = 2000;
+        QVERIFY(!logTimeAxis(scene));
+        scene.time.frames = FrameSpacing::Geometric;
+        QVERIFY(logTimeAxis(scene));
+    }
+
     /// No integrator enabled: no legend, and the panels keep the dock's width (a legend of no
     /// entries squeezed them to 99 of the 420 px).
     void withNoIntegratorEnabledThePanelsKeepTheirWidth()

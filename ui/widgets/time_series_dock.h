@@ -1,7 +1,7 @@
 #pragma once
 // A dock beside the canvas: what the selected seed or particle does against t, one curve per
 // enabled integrator in its own pen, with a line at the animation time (TimeSeriesPlot). A plane
-// field shows its two drawn components; a particle scene one particle's x, y, vx and vy.
+// field shows its two drawn components; a particle scene one particle's x, y, vx and vy (in 3-D also z and vz).
 
 #include "widgets/compute_engine.h"
 #include "widgets/plots/time_series_plot.h"
