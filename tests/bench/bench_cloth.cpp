@@ -1304,7 +1304,7 @@ int main(int argc, char **argv)
                 rows.push_back({sideName(c.side), modeNames[k], part(s.jac), part(s.assembly), part(s.factor),
                                 part(s.solve), part(s.f), part(s.analysis), part(total - s.sum), fmtMs(total)});
             }
-        printTable({"cloth", "Newton", "forceJacobians", "assembly", "factorisation", "solves", "f", "analysis ÷ K",
+        printTable({"cloth", "Newton", "forceJacobians", "assembly", "factorisation", "solves", "f", "analysis",
                     "rest", "measured"},
                    rows, 2);
     }
@@ -1314,8 +1314,9 @@ int main(int argc, char **argv)
                  "the f evaluations, the symbolic analysis (AMD ordering and elimination tree, once per reset()) by "
                  "1/K. Above " << ReducedImplicit::kIterativeCoordinates
               << " unknowns (conjugate gradients) the factorisation is the Jacobi preconditioner, made at each "
-                 "assembly, and full Newton's solves are its inexact ones (each to its forcing term, one step's "
-                 "iteration replayed at the fallen state), with no analysis. Rest = measured − their sum: the "
+                 "assembly (LDLᵀ and its analysis only where a solve does not converge), and full Newton's solves "
+                 "are its inexact ones (each to its forcing term, one step's iteration replayed at the fallen "
+                 "state). Rest = measured − their sum: the "
                  "step's vector work, and the caches the phases lose to each other when they run in sequence.\n\n";
 
     std::cout << "### One call of each phase (wall ms, heap allocations)\n\n";
