@@ -1083,6 +1083,10 @@ maintenu à sa limite par le contrôle de l’erreur&#xa0;: croissance d’au pl
         <translation>Écriture de %1…</translation>
     </message>
     <message>
+        <source>Waiting for the runs still computing (%1 left)…</source>
+        <translation>Attente des calculs encore en cours (%1 restants)…</translation>
+    </message>
+    <message>
         <source>Cancel</source>
         <translation>Annuler</translation>
     </message>
@@ -1169,6 +1173,10 @@ en (%2)</translation>
 </context>
 <context>
     <name>fieldlab::IntegratorsPanel</name>
+    <message>
+        <source>off</source>
+        <translation>désactivé</translation>
+    </message>
     <message>
         <source>The colour of %1, the same in every lesson</source>
         <translation>La couleur de %1, la même dans toutes les leçons</translation>
@@ -1570,6 +1578,13 @@ en (%2)</translation>
         <translation>
             <numerusform>%n calcul a atteint t = %1</numerusform>
             <numerusform>%n calculs ont atteint t = %1</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n run(s) reached t = %1 and t = %2</source>
+        <translation>
+            <numerusform>%n calcul a atteint t = %1 et t = %2</numerusform>
+            <numerusform>%n calculs ont atteint t = %1 et t = %2</numerusform>
         </translation>
     </message>
     <message>

@@ -26,6 +26,7 @@
 #include "fieldlab/expression_system.h"
 #include "fieldlab/presets.h"
 #include "fieldlab/scene_file.h"
+#include "fieldlab/scene_solver.h"
 
 #include <QAction>
 #include <QAbstractSpinBox>
@@ -1005,9 +1006,15 @@ void MainWindow::onAllFinished()
             problems << statusSentence(scene(), key.first, outcome->result);
     if (!problems.isEmpty())
         statusBar()->showMessage(problems.join(QStringLiteral("; ")));
-    else
-        statusBar()->showMessage(tr("%n run(s) reached t = %1", nullptr, int(m_engine->outcomes().size()))
-                                     .arg(scene().time.t1, 0, 'g', 4));
+    else {
+        // Where the runs end: t1, t0 − (t1 − t0) for a scene run backward, both ends both ways.
+        const std::vector<RunSpan> spans = directionSpans(scene().time);
+        const int runs = int(m_engine->outcomes().size());
+        statusBar()->showMessage(spans.size() == 2 ? tr("%n run(s) reached t = %1 and t = %2", nullptr, runs)
+                                                         .arg(spans[0].t1, 0, 'g', 4)
+                                                         .arg(spans[1].t1, 0, 'g', 4)
+                                                   : tr("%n run(s) reached t = %1", nullptr, runs).arg(spans.front().t1, 0, 'g', 4));
+    }
     m_canvas->update();
 }
 
@@ -1381,14 +1388,10 @@ AnimationOutcome MainWindow::exportAnimation(const QString &fileName, const QSiz
     // The window's runs drawn, none solved again: a copy of the scene's field and shared
     // references to the engine's runs, reference curves and phase layers (immutable once
     // delivered), held until the export ends, so that an edit meanwhile replaces the window's and
-    // leaves the export's as they were. Runs still computing are waited for first.
-    if (m_engine->pending() > 0 || m_phase->busy()) {
-        QApplication::setOverrideCursor(Qt::WaitCursor);
-        m_engine->waitForIdle();
-        QCoreApplication::sendPostedEvents(m_engine, QEvent::MetaCall);
-        m_phase->waitForIdle();
-        QApplication::restoreOverrideCursor();
-    }
+    // leaves the export's as they were. Runs still computing are waited for first, with Cancel
+    // (then nothing is written).
+    if (!waitForRuns(this, [this] { return m_engine->pending() + (m_phase->busy() ? 1 : 0); }))
+        return AnimationOutcome::Cancelled;
     const AnimationRuns runs = [this](const Scene &drawn, RenderInput &input) -> std::shared_ptr<const void> {
         struct Held {
             std::unique_ptr<System> field;
