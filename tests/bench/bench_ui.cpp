@@ -60,6 +60,7 @@
 #include <iostream>
 #include <limits>
 #include <numbers>
+#include <set>
 #include <string>
 #include <thread>
 #include <tuple>
@@ -143,9 +144,14 @@ struct Settings {
     int paintSeeds = 200;    ///< × 5 integrators: the trajectories painted
     int paints = 9;          ///< most repeats of each paint (fewer when a paint is slow)
     double paintBudgetMs = 2000; ///< timed paints of one case stop after about this long (≥ 3 of them)
-    bool flowOnly = false;   ///< --flow: the flow-mode section alone
     int flowFrames = 21;     ///< timed frames of each flow case
+    /// --only: the sections measured (empty: all of them), a profiler's run of one case.
+    std::set<std::string> only;
+    bool wants(const char *section) const { return only.empty() || only.count(section) > 0; }
 };
+
+/// The sections --only can choose, in the order they run.
+constexpr const char *kSections[] = {"moves", "engine", "window", "paint", "canvas", "3d", "references", "flow"};
 
 bool parseArgs(int argc, char **argv, Settings &s)
 {
@@ -160,7 +166,22 @@ bool parseArgs(int argc, char **argv, Settings &s)
                 return false;
             s.csv = v == "csv";
         } else if (args.is("--flow")) {
-            s.flowOnly = true;
+            s.only.insert("flow");
+        } else if (args.is("--only")) {
+            std::string list;
+            if (!args.value(list))
+                return false;
+            for (std::size_t at = 0; at <= list.size();) {
+                const std::size_t comma = std::min(list.find(',', at), list.size());
+                const std::string name = list.substr(at, comma - at);
+                if (std::find(std::begin(kSections), std::end(kSections), name) == std::end(kSections)) {
+                    std::cerr << "fieldlab-bench-ui: --only: '" << name
+                              << "' is not a section (moves, engine, window, paint, canvas, 3d, references, flow)\n";
+                    return false;
+                }
+                s.only.insert(name);
+                at = comma + 1;
+            }
         } else if (args.is("--moves")) {
             if (!args.integer(moves, 1, 1000))
                 return false;
@@ -168,9 +189,11 @@ bool parseArgs(int argc, char **argv, Settings &s)
             if (!args.integer(repeats, 1, 1000))
                 return false;
         } else if (args.isHelp()) {
-            std::cout << "usage: fieldlab-bench-ui [--quick] [--flow] [--format table|csv] [--moves N] [--repeats N]\n"
+            std::cout << "usage: fieldlab-bench-ui [--quick] [--flow] [--only LIST] [--format table|csv] [--moves N] [--repeats N]\n"
                          "  --quick      few repeats, rough figures (a few seconds)\n"
                          "  --flow       flow mode's frames alone (tracers advected and painted)\n"
+                         "  --only LIST  only these sections, comma-separated: moves, engine, window, paint,\n"
+                         "               canvas, 3d, references, flow (a profiler's run of one case)\n"
                          "  --moves N    seed moves of benchmark 1 (default 30, quick 5)\n"
                          "  --repeats N  repeats of the engine recompute and of each paint (default 7 and at most 9\n"
                          "               within ~2 s per case; quick 2 and 1)\n";
@@ -796,7 +819,7 @@ RecomputeResult measureRecompute(const Settings &settings, int &failures)
     r.poolThreads = QThread::idealThreadCount();
 
     // Engine alone.
-    {
+    if (settings.wants("engine")) {
         ComputeEngine engine;
         DeliveryProbe deliveries(&engine);
         std::vector<double> wall, call, ui, cpu;
@@ -876,7 +899,7 @@ RecomputeResult measureRecompute(const Settings &settings, int &failures)
 
     // In a shown window: the panels follow every delivery, the canvas repaints as runs arrive.
     // Once each (the first of them takes tens of seconds with 100 seeds).
-    {
+    if (settings.wants("window")) {
         MainWindow window;
         window.show();
         ComputeEngine *engine = window.engine();
@@ -1383,12 +1406,11 @@ const PaintCase *findCase(const PaintResult &paint, const std::string &prefix)
 void printTable(const Settings &settings, const std::vector<MoveResult> &moves, const RecomputeResult &rc,
                 const PaintResult &paint, const std::vector<ReferenceCalls> &references, double totalSeconds)
 {
-    const MoveResult &m = moves.front();
     std::cout << "# fieldlab-bench-ui\n\n";
     std::cout << "- machine: " << cpuName() << ", " << sysconf(_SC_NPROCESSORS_ONLN) << " cores, load average "
               << loadAverage() << " at the end; build " << FIELDLAB_BENCH_BUILD_TYPE << ", Qt " << qVersion()
               << ", platform " << QGuiApplication::platformName().toStdString() << "; the engine's pool has "
-              << rc.poolThreads << " threads\n";
+              << QThread::idealThreadCount() << " threads\n";
     std::cout << "- " << (settings.quick ? "**--quick: rough figures, smaller cases**; " : "") << settings.moves
               << " seed moves; " << settings.recomputes << " engine recomputes, one in the window; up to "
               << settings.paints << " paints per case; each after a warm-up; medians; total " << fmt("%.1f", totalSeconds)
@@ -1403,10 +1425,11 @@ void printTable(const Settings &settings, const std::vector<MoveResult> &moves, 
                   << ms(mv.sum.median) << " ms | ≤ 8 ms with 10 seeds × 6 integrators (the issue) | "
                   << verdict(mv.sum.median, kMoveTargetMs) << " |\n";
     }
-    std::cout << "| 2 | full recompute, " << rc.runs
-              << " runs (100 seeds × 6 integrators, van der Pol): ComputeEngine::setScene → allFinished | "
-              << ms(rc.engineWall.median) << " ms | ≤ 40 ms for the engine (the issue; not this change's target) | "
-              << verdict(rc.engineWall.median, 40.0) << " |\n";
+    if (rc.engineWall.n > 0)
+        std::cout << "| 2 | full recompute, " << rc.runs
+                  << " runs (100 seeds × 6 integrators, van der Pol): ComputeEngine::setScene → allFinished | "
+                  << ms(rc.engineWall.median) << " ms | ≤ 40 ms for the engine (the issue) | "
+                  << verdict(rc.engineWall.median, 40.0) << " |\n";
     if (!rc.window.empty()) {
         const WindowRecompute &w = rc.window.front();
         const double shown = w.wallMs + w.finalPaintMs;
@@ -1432,109 +1455,119 @@ void printTable(const Settings &settings, const std::vector<MoveResult> &moves, 
                   << ms(row.settleMs) << " ms in the pool) | " << verdict(row.moveCall.median, kFrameMs) << " |\n";
     std::cout << '\n';
 
-    std::cout << "## 1. A seed moved → the repaint that shows its new trajectories\n\n";
-    std::cout << "A drag of seed 0 by mouse events sent to the canvas (a press on the seed, then moves with the button "
-                 "held: the canvas calls MainWindow::moveSeed and draws the seed highlighted), p stepping along the circle about the origin "
-                 "through the seed, the engine idle before each move. *delivered*: from the call to the last of "
-                 "the seed's runFinished, the event loop running as in the app; *paintEvent*: the canvas's "
-                 "paintEvent in a canvas->repaint() forced right after (*repaint()*: that whole call).\n\n";
-    std::cout << "| scene | integrators × seeds | canvas | moveSeed() call | delivered | paintEvent | repaint() | "
-                 "**delivered + paintEvent** | p90 | max | canvas paints before the last delivery (inside "
-                 "deliveries) | UI time in deliveries |\n";
-    std::cout << "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-    for (const MoveResult &mv : moves)
-        std::cout << "| " << moveName(mv) << " | " << mv.integrators << " × " << mv.seeds << " | " << mv.canvasWidth
-                  << "×" << mv.canvasHeight << " | " << ms(mv.call.median) << " | " << ms(mv.delivered.median) << " | "
-                  << ms(mv.paintEvent.median) << " | " << ms(mv.repaint.median) << " | **" << ms(mv.sum.median)
-                  << "** | " << ms(mv.sum.p90) << " | " << ms(mv.sum.max) << " | " << fmt("%.1f", mv.intermediatePaints)
-                  << " (" << fmt("%.1f", mv.paintsInDeliveries) << ") | " << ms(mv.deliveryUiMs) << " |\n";
-    std::cout << "\nms, medians over the moves (" << m.sum.n << " on the target scene). The first row is the "
-                 "target (10 seeds × 6 integrators); the second the default scene as it is; the third, for "
-                 "comparison, a scene without a closed-form solution (each move also starts its dashed reference "
-                 "curve's solve, in the pool). The last repeats the second with the window's progress bar "
-                 "disconnected from the engine, to show what it costs; the app never runs like that. *UI time in deliveries*: the UI thread inside the engine's queued deliveries (deliver() "
-                 "and every slot it signals), per move.\n\n";
-    for (const MoveResult &mv : moves) {
-        if (mv.breakdown.empty())
-            continue;
-        std::cout << "What the picture of " << mv.scene << " costs: SceneRenderer::paint into a " << mv.canvasWidth << "×"
-                  << mv.canvasHeight << " QImage after the moves, parts left out (ms)\n\n"
-                  << "| picture | median | min | max |\n|---|---:|---:|---:|\n";
-        for (const auto &[name, t] : mv.breakdown)
-            std::cout << "| " << name << " | " << ms(t.median) << " | " << ms(t.min) << " | " << ms(t.max) << " |\n";
-        std::cout << '\n';
-        if (mv.slotCalls.empty())
-            continue;
-        std::cout << "What a delivery's slots cost on " << mv.scene << ", each called alone on the window (ms)\n\n"
-                  << "| call | median | min | max | canvas paints per call |\n|---|---:|---:|---:|---:|\n";
-        for (const auto &[name, t, paintsPerCall] : mv.slotCalls)
-            std::cout << "| " << name << " | " << ms(t.median) << " | " << ms(t.min) << " | " << ms(t.max) << " | "
-                      << fmt("%.2f", paintsPerCall) << " |\n";
-        std::cout << '\n';
+    if (!moves.empty()) {
+        const MoveResult &m = moves.front();
+        std::cout << "## 1. A seed moved → the repaint that shows its new trajectories\n\n";
+        std::cout << "A drag of seed 0 by mouse events sent to the canvas (a press on the seed, then moves with the button "
+                     "held: the canvas calls MainWindow::moveSeed and draws the seed highlighted), p stepping along the circle about the origin "
+                     "through the seed, the engine idle before each move. *delivered*: from the call to the last of "
+                     "the seed's runFinished, the event loop running as in the app; *paintEvent*: the canvas's "
+                     "paintEvent in a canvas->repaint() forced right after (*repaint()*: that whole call).\n\n";
+        std::cout << "| scene | integrators × seeds | canvas | moveSeed() call | delivered | paintEvent | repaint() | "
+                     "**delivered + paintEvent** | p90 | max | canvas paints before the last delivery (inside "
+                     "deliveries) | UI time in deliveries |\n";
+        std::cout << "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+        for (const MoveResult &mv : moves)
+            std::cout << "| " << moveName(mv) << " | " << mv.integrators << " × " << mv.seeds << " | " << mv.canvasWidth
+                      << "×" << mv.canvasHeight << " | " << ms(mv.call.median) << " | " << ms(mv.delivered.median) << " | "
+                      << ms(mv.paintEvent.median) << " | " << ms(mv.repaint.median) << " | **" << ms(mv.sum.median)
+                      << "** | " << ms(mv.sum.p90) << " | " << ms(mv.sum.max) << " | " << fmt("%.1f", mv.intermediatePaints)
+                      << " (" << fmt("%.1f", mv.paintsInDeliveries) << ") | " << ms(mv.deliveryUiMs) << " |\n";
+        std::cout << "\nms, medians over the moves (" << m.sum.n << " on the target scene). The first row is the "
+                     "target (10 seeds × 6 integrators); the second the default scene as it is; the third, for "
+                     "comparison, a scene without a closed-form solution (each move also starts its dashed reference "
+                     "curve's solve, in the pool). The last repeats the second with the window's progress bar "
+                     "disconnected from the engine, to show what it costs; the app never runs like that. *UI time in deliveries*: the UI thread inside the engine's queued deliveries (deliver() "
+                     "and every slot it signals), per move.\n\n";
+        for (const MoveResult &mv : moves) {
+            if (mv.breakdown.empty())
+                continue;
+            std::cout << "What the picture of " << mv.scene << " costs: SceneRenderer::paint into a " << mv.canvasWidth << "×"
+                      << mv.canvasHeight << " QImage after the moves, parts left out (ms)\n\n"
+                      << "| picture | median | min | max |\n|---|---:|---:|---:|\n";
+            for (const auto &[name, t] : mv.breakdown)
+                std::cout << "| " << name << " | " << ms(t.median) << " | " << ms(t.min) << " | " << ms(t.max) << " |\n";
+            std::cout << '\n';
+            if (mv.slotCalls.empty())
+                continue;
+            std::cout << "What a delivery's slots cost on " << mv.scene << ", each called alone on the window (ms)\n\n"
+                      << "| call | median | min | max | canvas paints per call |\n|---|---:|---:|---:|---:|\n";
+            for (const auto &[name, t, paintsPerCall] : mv.slotCalls)
+                std::cout << "| " << name << " | " << ms(t.median) << " | " << ms(t.min) << " | " << ms(t.max) << " | "
+                          << fmt("%.2f", paintsPerCall) << " |\n";
+            std::cout << '\n';
+        }
     }
 
-    std::cout << "## 2. Full recompute: 100 seeds × 6 integrators\n\n";
-    std::cout << "Van der Pol μ = 1, t ∈ [0, 20], a 10 × 10 grid of seeds over [−3.6, 3.6]²; euler, midpoint, rk4, "
-                 "implicit-euler, implicit-midpoint at h = 0.05 and dopri5 adaptive (mixed tolerance 1e-6); the "
-                 "engine's display output (every step, and the frames inside longer steps): "
-              << rc.runs << " runs, " << rc.samples << " samples; exact curves off.\n\n";
-    std::cout << "| variant | runs | wall: setScene → allFinished | setScene() call (UI thread blocked) | UI time in "
-                 "deliveries | longest delivery | canvas paints during (inside deliveries) | their paint time |\n";
-    std::cout << "|---|---:|---:|---:|---:|---:|---:|---:|\n";
-    std::cout << "| ComputeEngine alone (median of " << rc.engineWall.n << "; min " << ms(rc.engineWall.min) << ", max "
-              << ms(rc.engineWall.max) << ") | " << rc.runs << " | " << ms(rc.engineWall.median) << " | "
-              << ms(rc.engineCall.median) << " | " << ms(rc.engineUi.median) << " | " << ms(rc.engineUiMaxMs)
-              << " | — | — |\n";
-    for (const WindowRecompute &w : rc.window)
-        std::cout << "| " << w.name << " (MainWindow::setScene, once) | " << w.runs << " | "
-                  << (w.stopped ? fmt("> %.0f (stopped: %d runs delivered)", w.wallMs, w.delivered) : ms(w.wallMs)) << " | "
-                  << ms(w.callMs) << " | " << ms(w.uiMs) << " | " << ms(w.uiMaxMs) << " | " << w.paints << " ("
-                  << w.paintsInside << ") | "
-                  << ms(w.paintMs) << " (last, forced after allFinished: " << ms(w.finalPaintMs) << ") |\n";
-    std::cout << "\nms. *UI time in deliveries*: the UI thread inside the engine's queued deliveries (deliver() and "
-                 "every slot connected to its signals, the panels' included), summed over the recompute.\n\n";
-    std::cout << "- CPU time of the process during an engine recompute: " << ms(rc.engineCpu.median) << " ms, i.e. "
-              << fmt("%.2f", rc.engineCpu.median / rc.engineWall.median) << " cores busy on average\n";
-    std::cout << "- the setScene() call queues one job per run: " << fmt("%.1f", 1e3 * rc.engineCall.median / rc.runs)
-              << " µs per job with 100 seeds, " << fmt("%.1f", rc.callPerJobSmallUs)
-              << " µs with 25 (each job copies the whole scene)\n";
-    std::cout << "- the same runs one after another on this thread (solveScene): " << ms(rc.serialMs)
-              << " ms, so the engine's " << rc.poolThreads << " threads give " << fmt("%.2f", rc.serialMs / rc.engineWall.median)
-              << "×\n";
-    std::cout << "- MainWindow::setScene() with the exact curves shown (the reference solves now run in the pool, "
-              << (rc.window.empty() ? 0 : rc.window.front().runs / 6) << " seeds): " << ms(rc.exactCallMs)
-              << " ms in the call, on the UI thread\n";
-    std::cout << "- work per integrator (Σ of its runs' wall time, RunStats, warm-up recompute): ";
-    for (std::size_t i = 0; i < rc.workPerIntegrator.size(); ++i)
-        std::cout << (i > 0 ? ", " : "") << rc.workPerIntegrator[i].first << " " << ms(rc.workPerIntegrator[i].second)
-                  << " ms";
-    std::cout << "\n\n";
-
-    std::cout << "## 4. Reference solves (stiff scenes: tight solves, no closed form)\n\n";
-    std::cout << "| scene | openScene() call | openScene() → every run and reference in | moveSeed() call, median (max) | "
-                 "longest delivery |\n|---|---:|---:|---:|---:|\n";
-    for (const ReferenceCalls &row : references)
-        std::cout << "| " << row.scene << " | " << ms(row.openMs) << " | " << ms(row.settleMs) << " | " << ms(row.moveCall.median)
-                  << " (" << ms(row.moveCall.max) << ") | " << ms(row.longestDeliveryMs) << " |\n";
-    std::cout << "\nms; the calls block the UI thread, the settling time is the pool's.\n\n";
-    std::cout << "## 3. Painting trajectories at 1920×1080\n\n";
-    std::cout << "SceneRenderer::paint into a 1920×1080 QImage (ARGB32 premultiplied), default style (2 px "
-                 "antialiased curves); rotation field, "
-              << paint.runs / 5 << " seeds × 5 fixed-step integrators at h = 0.02 over one period, every step: "
-              << paint.pointsPerRun << " points per run (solved once, " << ms(paint.solveMs)
-              << " ms). Below the renderer's rows, the same polylines already in pixels stroked by QPainter alone.\n\n";
-    std::cout << "| case | runs | points | median | min | max | paints | µs per run |\n"
-                 "|---|---:|---:|---:|---:|---:|---:|---:|\n";
-    const PaintCase *base = findCase(paint, "no trajectories, arrows off");
-    const PaintCase *baseArrows = findCase(paint, "no trajectories, arrows on");
-    for (const PaintCase &c : paint.cases) {
-        const PaintCase *under = c.reference ? nullptr : c.arrows ? baseArrows : base;
-        const double perRun = c.runs > 0 && !c.window ? 1e3 * (c.time.median - (under != nullptr ? under->time.median : 0)) / c.runs : NAN;
-        std::cout << "| " << c.name << " | " << c.runs << " | " << c.points << " | " << ms(c.time.median) << " | "
-                  << ms(c.time.min) << " | " << ms(c.time.max) << " | " << c.time.n << " | "
-                  << (std::isfinite(perRun) ? fmt("%.1f", perRun) : "—") << " |\n";
+    if (rc.engineWall.n > 0 || !rc.window.empty()) {
+        std::cout << "## 2. Full recompute: 100 seeds × 6 integrators\n\n";
+        std::cout << "Van der Pol μ = 1, t ∈ [0, 20], a 10 × 10 grid of seeds over [−3.6, 3.6]²; euler, midpoint, rk4, "
+                     "implicit-euler, implicit-midpoint at h = 0.05 and dopri5 adaptive (mixed tolerance 1e-6); the "
+                     "engine's display output (every step, and the frames inside longer steps): "
+                  << rc.runs << " runs, " << rc.samples << " samples; exact curves off.\n\n";
+        std::cout << "| variant | runs | wall: setScene → allFinished | setScene() call (UI thread blocked) | UI time in "
+                     "deliveries | longest delivery | canvas paints during (inside deliveries) | their paint time |\n";
+        std::cout << "|---|---:|---:|---:|---:|---:|---:|---:|\n";
+        if (rc.engineWall.n > 0)
+            std::cout << "| ComputeEngine alone (median of " << rc.engineWall.n << "; min " << ms(rc.engineWall.min) << ", max "
+                  << ms(rc.engineWall.max) << ") | " << rc.runs << " | " << ms(rc.engineWall.median) << " | "
+                  << ms(rc.engineCall.median) << " | " << ms(rc.engineUi.median) << " | " << ms(rc.engineUiMaxMs)
+                  << " | — | — |\n";
+        for (const WindowRecompute &w : rc.window)
+            std::cout << "| " << w.name << " (MainWindow::setScene, once) | " << w.runs << " | "
+                      << (w.stopped ? fmt("> %.0f (stopped: %d runs delivered)", w.wallMs, w.delivered) : ms(w.wallMs)) << " | "
+                      << ms(w.callMs) << " | " << ms(w.uiMs) << " | " << ms(w.uiMaxMs) << " | " << w.paints << " ("
+                      << w.paintsInside << ") | "
+                      << ms(w.paintMs) << " (last, forced after allFinished: " << ms(w.finalPaintMs) << ") |\n";
+        std::cout << "\nms. *UI time in deliveries*: the UI thread inside the engine's queued deliveries (deliver() and "
+                     "every slot connected to its signals, the panels' included), summed over the recompute.\n\n";
+        std::cout << "- CPU time of the process during an engine recompute: " << ms(rc.engineCpu.median) << " ms, i.e. "
+                  << fmt("%.2f", rc.engineCpu.median / rc.engineWall.median) << " cores busy on average\n";
+        std::cout << "- the setScene() call queues one job per run: " << fmt("%.1f", 1e3 * rc.engineCall.median / rc.runs)
+                  << " µs per job with 100 seeds, " << fmt("%.1f", rc.callPerJobSmallUs)
+                  << " µs with 25 (each job copies the whole scene)\n";
+        std::cout << "- the same runs one after another on this thread (solveScene): " << ms(rc.serialMs)
+                  << " ms, so the engine's " << rc.poolThreads << " threads give " << fmt("%.2f", rc.serialMs / rc.engineWall.median)
+                  << "×\n";
+        std::cout << "- MainWindow::setScene() with the exact curves shown (the reference solves now run in the pool, "
+                  << (rc.window.empty() ? 0 : rc.window.front().runs / 6) << " seeds): " << ms(rc.exactCallMs)
+                  << " ms in the call, on the UI thread\n";
+        std::cout << "- work per integrator (Σ of its runs' wall time, RunStats, warm-up recompute): ";
+        for (std::size_t i = 0; i < rc.workPerIntegrator.size(); ++i)
+            std::cout << (i > 0 ? ", " : "") << rc.workPerIntegrator[i].first << " " << ms(rc.workPerIntegrator[i].second)
+                      << " ms";
+        std::cout << "\n\n";
     }
-    std::cout << "\nms. *µs per run*: the renderer's rows less the same picture without trajectories.\n";
+
+    if (!references.empty()) {
+        std::cout << "## 4. Reference solves (stiff scenes: tight solves, no closed form)\n\n";
+        std::cout << "| scene | openScene() call | openScene() → every run and reference in | moveSeed() call, median (max) | "
+                     "longest delivery |\n|---|---:|---:|---:|---:|\n";
+        for (const ReferenceCalls &row : references)
+            std::cout << "| " << row.scene << " | " << ms(row.openMs) << " | " << ms(row.settleMs) << " | " << ms(row.moveCall.median)
+                      << " (" << ms(row.moveCall.max) << ") | " << ms(row.longestDeliveryMs) << " |\n";
+        std::cout << "\nms; the calls block the UI thread, the settling time is the pool's.\n\n";
+    }
+    if (!paint.cases.empty()) {
+        std::cout << "## 3. Painting trajectories at 1920×1080\n\n";
+        std::cout << "SceneRenderer::paint into a 1920×1080 QImage (ARGB32 premultiplied), default style (2 px "
+                     "antialiased curves); rotation field, "
+                  << paint.runs / 5 << " seeds × 5 fixed-step integrators at h = 0.02 over one period, every step: "
+                  << paint.pointsPerRun << " points per run (solved once, " << ms(paint.solveMs)
+                  << " ms). Below the renderer's rows, the same polylines already in pixels stroked by QPainter alone.\n\n";
+        std::cout << "| case | runs | points | median | min | max | paints | µs per run |\n"
+                     "|---|---:|---:|---:|---:|---:|---:|---:|\n";
+        const PaintCase *base = findCase(paint, "no trajectories, arrows off");
+        const PaintCase *baseArrows = findCase(paint, "no trajectories, arrows on");
+        for (const PaintCase &c : paint.cases) {
+            const PaintCase *under = c.reference ? nullptr : c.arrows ? baseArrows : base;
+            const double perRun = c.runs > 0 && !c.window ? 1e3 * (c.time.median - (under != nullptr ? under->time.median : 0)) / c.runs : NAN;
+            std::cout << "| " << c.name << " | " << c.runs << " | " << c.points << " | " << ms(c.time.median) << " | "
+                      << ms(c.time.min) << " | " << ms(c.time.max) << " | " << c.time.n << " | "
+                      << (std::isfinite(perRun) ? fmt("%.1f", perRun) : "—") << " |\n";
+        }
+        std::cout << "\nms. *µs per run*: the renderer's rows less the same picture without trajectories.\n";
+    }
 }
 
 // ---- 5. Flow mode ------------------------------------------------------------------------------
@@ -1654,34 +1687,47 @@ int main(int argc, char **argv)
 
     std::vector<MoveResult> moves;
     try {
-        if (settings.flowOnly) {
+        if (settings.only.size() == 1 && settings.wants("flow")) {
             printFlow(measureFlow(settings));
             return 0;
         }
         if (progress)
             std::cerr << "1/3 seed moves …" << std::flush;
-        moves.push_back(measureMoves(QString::fromLatin1(kDefaultScene), settings.moves, false, failures, tenSeedsSixIntegrators));
-        moves.push_back(measureMoves(QString::fromLatin1(kDefaultScene), settings.moves, false, failures));
-        moves.push_back(measureMoves(QString::fromLatin1(kComparisonScene), std::max(3, settings.moves / 2), false, failures));
-        moves.push_back(measureMoves(QString::fromLatin1(kDefaultScene), settings.moves, true, failures));
+        if (settings.wants("moves")) {
+            moves.push_back(measureMoves(QString::fromLatin1(kDefaultScene), settings.moves, false, failures, tenSeedsSixIntegrators));
+            moves.push_back(measureMoves(QString::fromLatin1(kDefaultScene), settings.moves, false, failures));
+            moves.push_back(measureMoves(QString::fromLatin1(kComparisonScene), std::max(3, settings.moves / 2), false, failures));
+            moves.push_back(measureMoves(QString::fromLatin1(kDefaultScene), settings.moves, true, failures));
+        }
         if (progress)
             std::cerr << "\r2/3 recomputes …  " << std::flush;
-        const RecomputeResult recompute = measureRecompute(settings, failures);
+        RecomputeResult recompute;
+        if (settings.wants("engine") || settings.wants("window"))
+            recompute = measureRecompute(settings, failures);
         if (progress)
             std::cerr << "\r3/3 paints …      " << std::flush;
-        PaintResult paint = measurePaint(settings, failures);
-        measureCanvasPaints(settings, paint, failures);
-        measurePaint3d(settings, paint, failures);
-        const std::vector<ReferenceCalls> references = measureReferenceCalls(std::max(3, settings.moves / 5), failures);
+        PaintResult paint;
+        if (settings.wants("paint"))
+            paint = measurePaint(settings, failures);
+        if (settings.wants("canvas"))
+            measureCanvasPaints(settings, paint, failures);
+        if (settings.wants("3d"))
+            measurePaint3d(settings, paint, failures);
+        std::vector<ReferenceCalls> references;
+        if (settings.wants("references"))
+            references = measureReferenceCalls(std::max(3, settings.moves / 5), failures);
         if (progress)
             std::cerr << "\r                  \r" << std::flush;
         const double seconds = msSince(wallStart) / 1e3;
-        const std::vector<FlowCase> flow = measureFlow(settings);
+        std::vector<FlowCase> flow;
+        if (settings.wants("flow"))
+            flow = measureFlow(settings);
         if (settings.csv) {
             printCsv(moves, recompute, paint);
         } else {
             printTable(settings, moves, recompute, paint, references, seconds);
-            printFlow(flow);
+            if (!flow.empty())
+                printFlow(flow);
         }
     } catch (const std::exception &e) {
         std::cerr << "fieldlab-bench-ui: " << e.what() << '\n';
