@@ -9,6 +9,7 @@
 #include <QMetaObject>
 #include <QRunnable>
 
+#include <optional>
 #include <set>
 #include <stdexcept>
 
@@ -27,7 +28,56 @@ struct ComputeEngine::Snapshot {
     std::vector<std::vector<double>> starts; ///< empty when the scene has none (or is invalid)
     std::unique_ptr<const System> system;    ///< null when the field cannot be built
     std::string systemProblem;               ///< why, then
+    /// Per integrator, worked out once for all its seeds (keptSolver alone scans every integrator
+    /// and seed of the scene: once per job it made 600 runs quadratic in the runs).
+    std::vector<SolverDef> solvers;          ///< keptSolver: the step bound of the memory budget
+    std::vector<OutputDef> outputs;          ///< displayOutput, every accepted step recorded for the check
+    std::vector<bool> showSteps;             ///< whether the picture keeps the step records
 };
+
+namespace {
+
+/// What a worker thread keeps between its jobs, for the snapshot it ran last: one clone of the
+/// field and, per integrator, its method built once for that clone (a ControlledStepper serves any
+/// number of runs, each as a fresh build would: startRun). 600 runs made 600 clones and 600 builds.
+struct WorkerCache {
+    /// The snapshot the rest was made for (weak: the cache never keeps a scene alive; compared by
+    /// owner, so a new snapshot at a freed one's address is not mistaken for it).
+    std::weak_ptr<const void> snapshot;
+    std::unique_ptr<System> system;
+    std::vector<std::optional<ControlledStepper>> steppers; ///< built on first use
+    std::vector<bool> tried;                                ///< its build was tried (and may have failed)
+
+    /// Made anew when snapshot is not the one it was made for.
+    void use(const std::shared_ptr<const void> &owner, const System &field, std::size_t integrators)
+    {
+        if (!snapshot.owner_before(owner) && !owner.owner_before(snapshot) && !snapshot.expired() && system)
+            return;
+        steppers.clear(); // before the system they refer to
+        system = field.clone();
+        steppers.resize(integrators);
+        tried.assign(integrators, false);
+        snapshot = owner;
+    }
+
+    /// Integrator i's method for the cached system, or null when it cannot be built (the run then
+    /// goes through integrate(), which ends it with the build's message).
+    ControlledStepper *stepper(std::size_t i, const SolverDef &solver)
+    {
+        if (!tried[i]) {
+            tried[i] = true;
+            try {
+                steppers[i].emplace(solver, *system);
+            } catch (const std::exception &) {
+            }
+        }
+        return steppers[i] ? &*steppers[i] : nullptr;
+    }
+};
+
+thread_local WorkerCache t_worker;
+
+} // namespace
 
 void ComputeEngine::takeSnapshot(const Scene &scene)
 {
@@ -42,6 +92,13 @@ void ComputeEngine::takeSnapshot(const Scene &scene)
         snapshot->system = buildSystem(scene.field);
     } catch (const std::exception &e) {
         snapshot->systemProblem = e.what();
+    }
+    for (const IntegratorDef &integrator : scene.integrators) {
+        snapshot->solvers.push_back(keptSolver(scene, integrator));
+        OutputDef output = displayOutput(scene, integrator);
+        snapshot->showSteps.push_back(output.recordSteps);
+        output.recordSteps = true; // the stability check reads every accepted step
+        snapshot->outputs.push_back(output);
     }
     m_snapshot = std::move(snapshot);
 }
@@ -137,25 +194,28 @@ void ComputeEngine::start(std::size_t integrator, std::size_t seed)
         try {
             if (!snapshot->system)
                 throw std::invalid_argument(snapshot->systemProblem);
-            const std::unique_ptr<System> system = snapshot->system->clone();
+            t_worker.use(snapshot, *snapshot->system, scene.integrators.size());
+            const System &system = *t_worker.system;
             if (job->integrator == kReference) {
-                outcome->trajectory = exactCurve(*system, scene, snapshot->starts[job->seed], &job->control);
+                outcome->trajectory = exactCurve(system, scene, snapshot->starts[job->seed], &job->control);
             } else {
                 const IntegratorDef &integrator = scene.integrators[job->integrator];
                 const std::vector<double> &x0 = snapshot->starts[job->seed];
+                const Eigen::Map<const Vector> start(x0.data(), Eigen::Index(x0.size()));
                 // The scene's direction of time: forward, the span reversed, or both ways joined.
                 // The run keeps its samples: bounded by its share of the scene's memory budget.
-                const SolverDef solver = keptSolver(scene, integrator);
-                OutputDef output = displayOutput(scene, integrator);
-                const bool showSteps = output.recordSteps;
-                output.recordSteps = true; // the stability check reads every accepted step
-                outcome->result = integrateInDirection(*system, scene, solver,
-                                                       Eigen::Map<const Vector>(x0.data(), Eigen::Index(x0.size())),
-                                                       output, outcome->trajectory, &job->control);
+                const SolverDef &solver = snapshot->solvers[job->integrator];
+                const OutputDef &output = snapshot->outputs[job->integrator];
+                ControlledStepper *stepper = t_worker.stepper(job->integrator, solver);
+                outcome->result = stepper != nullptr
+                                      ? integrateInDirection(system, scene, *stepper, start, output, outcome->trajectory,
+                                                             &job->control)
+                                      : integrateInDirection(system, scene, solver, start, output, outcome->trajectory,
+                                                             &job->control);
                 explainKeptBound(scene, integrator, outcome->result);
                 if (!job->control.cancel && outcome->result.status != RunStatus::InvalidInput)
-                    outcome->stability = checkStability(*system, solver, outcome->trajectory);
-                if (!showSteps) // the records were the check's; the picture does not keep them
+                    outcome->stability = checkStability(system, solver, outcome->trajectory);
+                if (!snapshot->showSteps[job->integrator]) // the records were the check's; the picture does not keep them
                     std::vector<StepRecord>().swap(outcome->trajectory.steps);
             }
         } catch (const std::exception &e) {

@@ -1,5 +1,6 @@
 #include "fieldlab/stability_check.h"
 
+#include "fieldlab/method_registry.h"
 #include "fieldlab/methods.h"
 
 #include <algorithm>
@@ -22,6 +23,43 @@ bool stepDoubling(const SolverDef &solver)
 /// log|R| − 2·max(0, Re z): > 0 where the step grows a perturbation faster than the exact flow's
 /// e^{Re z} squared (for Re z ≤ 0: where |R| > 1 at all).
 double excess(double amplification, Complex z) { return std::log(amplification) - 2 * std::max(0.0, z.real()); }
+
+/// stepAmplification with the method looked up once, for the many steps and eigenvalues of one run
+/// (looked up by name at every λ, the lookups cost twice the check's eigenproblems).
+class Amplification {
+public:
+    explicit Amplification(const SolverDef &solver)
+        : m_solver(solver), m_doubling(stepDoubling(solver)), m_entry(findMethodEntry(solver.method))
+    {
+    }
+
+    /// |R(z)|, |R(z/2)|² for step doubling; a multistep method's largest characteristic root.
+    double operator()(Complex z) const { return m_doubling ? std::pow(growth(0.5 * z), 2) : growth(z); }
+
+private:
+    /// stepGrowth's answer: an entry's own amplification, else |R| of its tableau; stepGrowth
+    /// itself (and its refusal) for a method that has neither.
+    double growth(Complex z) const
+    {
+        if (m_entry != nullptr && m_entry->amplification != nullptr)
+            return m_entry->amplification(z);
+        if (m_entry != nullptr && !m_entry->tableau.empty())
+            return std::abs(stabilityFunction(m_entry->tableau, z));
+        return stepGrowth(m_solver.method, z);
+    }
+
+    const SolverDef &m_solver;
+    bool m_doubling;
+    const MethodEntry *m_entry;
+};
+
+/// classifyStep's rule, given the step's amplification at z.
+StepStability verdictOf(double amplification, Complex z)
+{
+    if (!(amplification > 1 + kStableSlack))
+        return StepStability::Inside;
+    return excess(amplification, z) > 0 ? StepStability::MethodUnstable : StepStability::ProblemGrows;
+}
 
 /// The index of the last sample at time t (the state a step starting at t started from), or −1.
 /// times is monotone, increasing or decreasing.
@@ -58,21 +96,9 @@ std::int64_t checkedStepBudget(int n)
     return std::clamp<std::int64_t>(std::int64_t(1e8 / cube), 1, 20000);
 }
 
-double stepAmplification(const SolverDef &solver, Complex z)
-{
-    // stepGrowth: |R(z)|, or a multistep method's largest characteristic root.
-    if (stepDoubling(solver))
-        return std::pow(stepGrowth(solver.method, 0.5 * z), 2); // |R(z/2)|²
-    return stepGrowth(solver.method, z);
-}
+double stepAmplification(const SolverDef &solver, Complex z) { return Amplification(solver)(z); }
 
-StepStability classifyStep(const SolverDef &solver, Complex z)
-{
-    const double amplification = stepAmplification(solver, z);
-    if (!(amplification > 1 + kStableSlack))
-        return StepStability::Inside;
-    return excess(amplification, z) > 0 ? StepStability::MethodUnstable : StepStability::ProblemGrows;
-}
+StepStability classifyStep(const SolverDef &solver, Complex z) { return verdictOf(stepAmplification(solver, z), z); }
 
 Complex regionPoint(const SolverDef &solver, Complex z) { return stepDoubling(solver) ? 0.5 * z : z; }
 
@@ -117,6 +143,7 @@ StabilityReport checkStability(const System &system, const SolverDef &solver, co
     const std::int64_t budget = checkedStepBudget(n);
     report.stride = (report.steps + budget - 1) / budget;
     const double logBound = std::log(kAdaptiveGrowthBound);
+    const Amplification amplificationAt(solver);
     std::vector<Mode> modes;
     std::int64_t accepted = -1;
     for (const StepRecord &record : run.steps) {
@@ -139,8 +166,8 @@ StabilityReport checkStability(const System &system, const SolverDef &solver, co
         std::vector<bool> taken(modes.size(), false);
         for (Complex lambda : step.lambda) {
             const Complex z = step.h * lambda;
-            const double amplification = stepAmplification(solver, z);
-            const StepStability verdict = classifyStep(solver, z);
+            const double amplification = amplificationAt(z);
+            const StepStability verdict = verdictOf(amplification, z);
             if (verdict == StepStability::MethodUnstable && excess(amplification, z) > worstExcess) {
                 worstExcess = excess(amplification, z);
                 method = finding(step, lambda, amplification);

@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 #include <Eigen/LU>
 
+#include <array>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -35,6 +36,24 @@ const ButcherTableau &requireTableau(const std::string &method)
 Complex evaluate(const ButcherTableau &t, Complex z)
 {
     const int s = int(t.b.size());
+    constexpr int kSmall = 16;
+    if (s <= kSmall && t.a.isLowerTriangular(0.0)) {
+        // The same forward substitution without the matrices: the stability check evaluates R at
+        // every step of every run, and the allocations were most of each evaluation.
+        std::array<Complex, kSmall> k;
+        Complex sum = 0;
+        for (int i = 0; i < s; ++i) {
+            const Complex diagonal = 1.0 - z * t.a(i, i);
+            if (diagonal == Complex(0, 0))
+                return {std::numeric_limits<double>::infinity(), 0.0}; // a pole: 1 − z aᵢᵢ = 0
+            Complex rhs = 1.0;
+            for (int j = 0; j < i; ++j)
+                rhs += z * t.a(i, j) * k[std::size_t(j)];
+            k[std::size_t(i)] = rhs / diagonal;
+            sum += t.b(i) * k[std::size_t(i)];
+        }
+        return 1.0 + z * sum;
+    }
     const ComplexMatrix m = ComplexMatrix::Identity(s, s) - z * t.a.cast<Complex>();
     ComplexVector k;
     if (t.a.isLowerTriangular(0.0)) {
@@ -363,6 +382,21 @@ std::vector<Complex> jacobianEigenvalues(const System &system, double t, const V
     evaluator.jacobian(t, x, j);
     if (!j.allFinite())
         return {};
+    if (j.rows() == 1)
+        return {Complex(j(0, 0), 0.0)};
+    if (j.rows() == 2) {
+        // Closed form, in Eigen's order (a complex pair with its positive imaginary part first):
+        // λ = m ± √(p² + bc), m = (a + d)/2, p = (a − d)/2, without the cancellation of tr² − 4 det.
+        // The check solves one eigenproblem a step, and the plane's fields are 2 × 2.
+        const double m = 0.5 * (j(0, 0) + j(1, 1)), p = 0.5 * (j(0, 0) - j(1, 1));
+        const double discriminant = p * p + j(0, 1) * j(1, 0);
+        if (!std::isfinite(discriminant))
+            return {};
+        const double root = std::sqrt(std::abs(discriminant));
+        if (discriminant < 0)
+            return {Complex(m, root), Complex(m, -root)};
+        return {Complex(m + root, 0.0), Complex(m - root, 0.0)};
+    }
     const Eigen::EigenSolver<Matrix> solver(j, false);
     if (solver.info() != Eigen::Success)
         return {};
