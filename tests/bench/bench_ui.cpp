@@ -147,6 +147,7 @@ struct Settings {
     int flowFrames = 21;     ///< timed frames of each flow case
     /// --only: the sections measured (empty: all of them), a profiler's run of one case.
     std::set<std::string> only;
+    bool checkTargets = false; ///< --check-targets: the interactive targets' verdicts alone, and the exit status
     bool wants(const char *section) const { return only.empty() || only.count(section) > 0; }
 };
 
@@ -167,6 +168,8 @@ bool parseArgs(int argc, char **argv, Settings &s)
             s.csv = v == "csv";
         } else if (args.is("--flow")) {
             s.only.insert("flow");
+        } else if (args.is("--check-targets")) {
+            s.checkTargets = true;
         } else if (args.is("--only")) {
             std::string list;
             if (!args.value(list))
@@ -189,11 +192,16 @@ bool parseArgs(int argc, char **argv, Settings &s)
             if (!args.integer(repeats, 1, 1000))
                 return false;
         } else if (args.isHelp()) {
-            std::cout << "usage: fieldlab-bench-ui [--quick] [--flow] [--only LIST] [--format table|csv] [--moves N] [--repeats N]\n"
+            std::cout << "usage: fieldlab-bench-ui [--quick] [--flow] [--only LIST] [--check-targets] [--format table|csv]\n"
+                         "                         [--moves N] [--repeats N]\n"
                          "  --quick      few repeats, rough figures (a few seconds)\n"
                          "  --flow       flow mode's frames alone (tracers advected and painted)\n"
                          "  --only LIST  only these sections, comma-separated: moves, engine, window, paint,\n"
                          "               canvas, 3d, references, flow (a profiler's run of one case)\n"
+                         "  --check-targets  print each interactive target (issues 18, 20, 21) with its bound and\n"
+                         "               verdict: met, missed, or not measured (a section left out by --only, a\n"
+                         "               smaller case of --quick, a run that failed); exit status 1 when one is\n"
+                         "               missed, else 3 when one is not measured, else 0\n"
                          "  --moves N    seed moves of benchmark 1 (default 30, quick 5)\n"
                          "  --repeats N  repeats of the engine recompute and of each paint (default 7 and at most 9\n"
                          "               within ~2 s per case; quick 2 and 1)\n";
@@ -1570,6 +1578,54 @@ void printTable(const Settings &settings, const std::vector<MoveResult> &moves, 
     }
 }
 
+// ---- The interactive targets (--check-targets) -------------------------------------------------
+
+/// One interactive target of the issues, with what was measured against it.
+struct Target {
+    std::string issue; ///< "18", "20", "21"
+    std::string what;
+    double bound = NAN;  ///< ms
+    double value = NAN;  ///< ms; NaN: not measured
+    bool atLeast = false; ///< value is a lower bound (a run stopped at its cap)
+    std::string note;    ///< what the row adds (the speed-up over one core)
+};
+
+enum class Verdict { Met, Missed, NotMeasured };
+
+Verdict judge(const Settings &settings, const Target &t)
+{
+    if (settings.quick || !std::isfinite(t.value))
+        return Verdict::NotMeasured; // --quick measures smaller cases than the targets'
+    return t.value <= t.bound && !t.atLeast ? Verdict::Met : Verdict::Missed;
+}
+
+struct FlowCase;
+std::vector<Target> interactiveTargets(const std::vector<MoveResult> &moves, const RecomputeResult &rc,
+                                       const PaintResult &paint, const std::vector<ReferenceCalls> &references,
+                                       const std::vector<FlowCase> &flow);
+
+/// Every target, measured or not, in one table; returns the exit status (1: one missed; else 3:
+/// one not measured; else 0).
+int printTargets(const Settings &settings, const std::vector<Target> &targets)
+{
+    int met = 0, missed = 0, unmeasured = 0;
+    std::cout << "# fieldlab-bench-ui --check-targets\n\n- load average " << loadAverage() << " at the end; build "
+              << FIELDLAB_BENCH_BUILD_TYPE << "; " << QThread::idealThreadCount() << " threads"
+              << (settings.quick ? "; --quick: smaller cases than the targets', none judged" : "") << "\n\n";
+    std::cout << "| issue | target | measured | bound | verdict |\n|---|---|---:|---:|---|\n";
+    for (const Target &t : targets) {
+        const Verdict v = judge(settings, t);
+        (v == Verdict::Met ? met : v == Verdict::Missed ? missed : unmeasured) += 1;
+        const std::string measured = std::isfinite(t.value) ? (t.atLeast ? "> " : "") + ms(t.value) + " ms" : "—";
+        std::cout << "| " << t.issue << " | " << t.what << (t.note.empty() ? "" : " (" + t.note + ")") << " | " << measured
+                  << " | ≤ " << ms(t.bound) << " ms | "
+                  << (v == Verdict::Met ? "met" : v == Verdict::Missed ? "**missed**" : "not measured") << " |\n";
+    }
+    std::cout << "\n" << met << " met, " << missed << " missed, " << unmeasured << " not measured, of " << targets.size()
+              << " targets\n";
+    return missed > 0 ? 1 : unmeasured > 0 ? 3 : 0;
+}
+
 // ---- 5. Flow mode ------------------------------------------------------------------------------
 
 struct FlowCase {
@@ -1662,6 +1718,82 @@ void printFlow(const std::vector<FlowCase> &cases)
     std::cout << "\nms, medians of " << (cases.empty() ? 0 : cases.front().frame.n) << " frames.\n\n";
 }
 
+std::vector<Target> interactiveTargets(const std::vector<MoveResult> &moves, const RecomputeResult &rc,
+                                       const PaintResult &paint, const std::vector<ReferenceCalls> &references,
+                                       const std::vector<FlowCase> &flow)
+{
+    std::vector<Target> targets;
+    // Issue 18.
+    {
+        Target t{"18", "seed drag → the repaint that shows it, 10 seeds × 6 integrators at 1920×1080", kMoveTargetMs};
+        if (!moves.empty() && moves.front().ok)
+            t.value = moves.front().sum.median;
+        targets.push_back(t);
+    }
+    const char *const changes[] = {"a repaint with nothing changed", "after the animation time moved",
+                                   "after a layer was toggled (exact curves)", "after the view was zoomed"};
+    for (const bool arrows : {false, true})
+        for (const char *change : changes) {
+            const bool nothing = change == changes[0];
+            Target t{"18",
+                     fmt("1,000 trajectories in the window, arrows %s: %s", arrows ? "on" : "off",
+                         nothing ? "a repaint with nothing changed" : (std::string("a full redraw ") + change).c_str()),
+                     nothing ? kFrameMs : kFullRedrawMs};
+            const std::string suffix = std::string(", ") + change;
+            for (const PaintCase &c : paint.cases)
+                if (c.window && c.arrows == arrows && c.name.size() >= suffix.size() &&
+                    c.name.compare(c.name.size() - suffix.size(), suffix.size(), suffix) == 0)
+                    t.value = c.time.median;
+            targets.push_back(t);
+        }
+    targets.push_back({"18", "100 seeds × 6 integrators recomputed, the engine (setScene → allFinished)", 40.0,
+                       rc.engineWall.n > 0 ? rc.engineWall.median : NAN, false,
+                       rc.engineWall.n > 0 && std::isfinite(rc.serialMs)
+                           ? fmt("speed-up over one core %.2f×: the same runs one after another take %s ms",
+                                 rc.serialMs / rc.engineWall.median, ms(rc.serialMs).c_str())
+                           : ""});
+    {
+        Target t{"18", "the same through the shown window (setScene → allFinished + the repaint that shows them)",
+                 kInstantMs};
+        if (!rc.window.empty() && rc.window.front().runs == 600) {
+            const WindowRecompute &w = rc.window.front();
+            t.value = w.wallMs + (std::isfinite(w.finalPaintMs) ? w.finalPaintMs : 0.0);
+            t.atLeast = w.stopped;
+            if (std::isfinite(rc.serialMs))
+                t.note = fmt("speed-up over one core %.2f×: the same runs one after another take %s ms",
+                             rc.serialMs / t.value, ms(rc.serialMs).c_str());
+        }
+        targets.push_back(t);
+    }
+    for (const char *scene : kStiffScenes) {
+        Target t{"18", fmt("reference solves off the UI thread (%s): the moveSeed() call", scene), kFrameMs};
+        for (const ReferenceCalls &row : references)
+            if (row.scene == scene)
+                t.value = row.moveCall.median;
+        targets.push_back(t);
+    }
+    // Issue 20: the 3-D view rotating.
+    for (const auto &[style, frame] : {std::pair{"antialiased", false}, std::pair{"draft", false}, std::pair{"draft", true}}) {
+        Target t{"20",
+                 fmt("the 3-D view of 1,000 Lorenz trajectories turning, %s%s", style, frame ? ", an animation frame" : ""),
+                 kRotateFrameMs};
+        for (const PaintCase &c : paint.cases)
+            if (c.target == kRotateFrameMs && c.name.find(style) != std::string::npos &&
+                (c.name.find("animation frame") != std::string::npos) == frame)
+                t.value = c.time.median;
+        targets.push_back(t);
+    }
+    // Issue 21: flow mode's frames.
+    for (const auto &[tracers, bound] : {std::pair{20000, 33.0}, std::pair{100000, 100.0}}) {
+        Target t{"21", fmt("flow mode, %d tracers: a frame (advance + paint)", tracers), bound};
+        for (const FlowCase &c : flow)
+            if (c.tracers == tracers)
+                t.value = c.frame.median;
+        targets.push_back(t);
+    }
+    return targets;
+}
+
 /// The offscreen platform's chatter (a dock's size hints, no XDG runtime directory) is dropped;
 /// everything else goes to stderr as usual.
 void quietMessages(QtMsgType type, const QMessageLogContext &context, const QString &message)
@@ -1687,7 +1819,7 @@ int main(int argc, char **argv)
 
     std::vector<MoveResult> moves;
     try {
-        if (settings.only.size() == 1 && settings.wants("flow")) {
+        if (settings.only.size() == 1 && settings.wants("flow") && !settings.checkTargets) {
             printFlow(measureFlow(settings));
             return 0;
         }
@@ -1722,6 +1854,10 @@ int main(int argc, char **argv)
         std::vector<FlowCase> flow;
         if (settings.wants("flow"))
             flow = measureFlow(settings);
+        if (settings.checkTargets) {
+            const int status = printTargets(settings, interactiveTargets(moves, recompute, paint, references, flow));
+            return failures > 0 ? 1 : status;
+        }
         if (settings.csv) {
             printCsv(moves, recompute, paint);
         } else {
