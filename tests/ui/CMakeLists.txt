@@ -8,6 +8,8 @@ fieldlab_add_qtest(test_ui_canvas_interaction SOURCES test_canvas_interaction.cp
 
 fieldlab_add_qtest(test_ui_recompute SOURCES test_recompute.cpp ui_support.h LIBS fieldlab_widgets)
 
+fieldlab_add_qtest(test_ui_compute_engine SOURCES test_compute_engine.cpp ui_support.h LIBS fieldlab_widgets)
+
 fieldlab_add_qtest(test_ui_expression_editing SOURCES test_expression_editing.cpp ui_support.h LIBS fieldlab_widgets)
 
 fieldlab_add_qtest(test_ui_step_size_editor SOURCES test_step_size_editor.cpp LIBS fieldlab_widgets)
