@@ -298,6 +298,9 @@ void ComputeEngine::setScene(const Scene &scene)
 {
     cancelAll();
     takeSnapshot(scene);
+    // The old runs are freed after the new ones are queued: the workers start at once instead of
+    // after 600 trajectories' destructors (≈ 2e7 instructions on this thread, callgrind).
+    auto old = std::move(m_outcomes);
     m_outcomes.clear();
     m_references.clear();
     m_referenceIds.clear();
@@ -310,6 +313,7 @@ void ComputeEngine::setScene(const Scene &scene)
     // After the runs: the pool is first in, first out, and the runs are what the class watches.
     for (std::size_t j = 0; j < starts; ++j)
         startReference(j);
+    old.clear();
     finishDelivery();
 }
 

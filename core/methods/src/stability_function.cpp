@@ -49,7 +49,7 @@ Complex evaluate(const ButcherTableau &t, Complex z)
             Complex rhs = 1.0;
             for (int j = 0; j < i; ++j)
                 rhs += z * t.a(i, j) * k[std::size_t(j)];
-            k[std::size_t(i)] = rhs / diagonal;
+            k[std::size_t(i)] = diagonal == Complex(1, 0) ? rhs : rhs / diagonal; // explicit stages: no division
             sum += t.b(i) * k[std::size_t(i)];
         }
         return 1.0 + z * sum;
