@@ -15,9 +15,14 @@
 //      step each (TracerFlow::advance on every core, and on one for the ratio), then
 //      SceneRenderer::paint of the frame at 1920×1080; `--flow` runs this section alone.
 //
+// `--check-targets` prints only the interactive targets of issues 18, 20 and 21, each with what was
+// measured, its bound and its verdict (met, missed, not measured), and says so in its exit status;
+// `--only` measures some sections alone (a profiler's run of the engine: --only engine).
+//
 // Runs under the offscreen platform (set in main() before QApplication): it needs no display.
-// This is a measuring tool, not a test: nothing here asserts a timing. The exit status is non-zero
-// only when something does not work (a run fails, a wait times out, an option is wrong).
+// This is a measuring tool, not a test: nothing here asserts a timing. Without --check-targets the
+// exit status is non-zero only when something does not work (a run fails, a wait times out, an
+// option is wrong).
 
 #include "bench_arguments.h"
 #include "render/render_input.h"
