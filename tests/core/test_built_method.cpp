@@ -226,6 +226,46 @@ private slots:
         }
     }
 
+    void freshCallAllocatesLittle_data()
+    {
+        QTest::addColumn<QString>("method");
+        QTest::addColumn<bool>("adaptive");
+        QTest::addColumn<int>("bound");
+        // Measured on the rotation with y(t1) only (issue 18, a call's fixed cost): before the
+        // method entries held their prepared rows and the RK4 stages were sized on first use,
+        // 11, 25, 45 and 93 allocations.
+        QTest::newRow("euler") << QStringLiteral("euler") << false << 8;
+        QTest::newRow("rk4") << QStringLiteral("rk4") << false << 5;
+        QTest::newRow("bs23") << QStringLiteral("bs23") << true << 19;
+        QTest::newRow("dopri5") << QStringLiteral("dopri5") << true << 28;
+    }
+    /// integrate(system, def, …) builds its method each call, but nothing a method's entry can hold
+    /// once (its tableau's combinations) and no stage its path does not use (RK4 on a compiled
+    /// field): the stepper, its stage vectors, the loop's state and the frames' sampler remain.
+    void freshCallAllocatesLittle()
+    {
+        if (!bench::allocationCountAvailable())
+            QSKIP("allocations are not counted in this build (a sanitizer's allocator)");
+        QFETCH(QString, method);
+        QFETCH(bool, adaptive);
+        QFETCH(int, bound);
+        const std::unique_ptr<System> rotation = makePreset("rotation");
+        const SolverDef def = adaptive ? adaptiveDef(method, Tolerance::mixed(1e-6, 1e-6)) : fixedDef(method, 0.1);
+        const InitialValueProblem ivp{0.0, 6.0, vec({1.0, 0.0})};
+        OutputDef ends;
+        ends.kind = OutputDef::Kind::Frames;
+        ends.frameInterval = ivp.t1;
+        DiscardingObserver observer;
+        const RunResult first = integrate(*rotation, def, ivp, ends, observer);
+        QCOMPARE(first.status, RunStatus::Ok);
+        const unsigned long long before = bench::allocationCount();
+        const RunResult again = integrate(*rotation, def, ivp, ends, observer);
+        const unsigned long long made = bench::allocationCount() - before;
+        QCOMPARE(again.stats.accepted, first.stats.accepted);
+        QVERIFY2(made <= static_cast<unsigned long long>(bound),
+                 msg(QStringLiteral("%1 allocations in a call, at most %2").arg(made).arg(bound)));
+    }
+
     /// A stepper is built for one system: another one is refused, by name of the method.
     void anotherSystemRefused()
     {

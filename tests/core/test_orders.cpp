@@ -167,7 +167,8 @@ private slots:
         RunStats stats;
         Evaluator f2(small, stats), f6(large, stats);
         auto stepper = makeStepper(method.toStdString());
-        ExplicitRungeKutta generic(entry->info, entry->tableau);
+        const RungeKuttaRows rows = RungeKuttaRows::of(entry->tableau);
+        ExplicitRungeKutta generic(entry->info, entry->tableau, rows);
         stepper->reset(2);
         generic.reset(6);
         Vector x2 = vec({0.7, -0.3}), x6 = vec({0.7, -0.3, 0, 0, 0, 0}), y2(2), y6(6);

@@ -60,7 +60,7 @@ FirstStep firstStep(ControlledStepper &stepper, Evaluator &f, const SolverDef &d
     double &h = first.h;
     if (def.h > 0)
         h = direction * std::min(def.h, hmax);
-    else if (const double own = findMethodEntry(def.method)->firstStep; own > 0)
+    else if (const double own = stepper.entry().firstStep; own > 0)
         h = direction * std::min({own, hmax, span}); // the method's own first step (RADAU5's 1e-6)
     else {
         ControlledStepper::LoopBuffers &b = stepper.loopBuffers();

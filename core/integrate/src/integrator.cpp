@@ -121,6 +121,8 @@ public:
           m_below(below)
     {
     }
+    /// Whether it checks the steps at all.
+    bool active() const { return m_active; }
     /// Whether the step from `from` to `to` left the orthant by more than the tolerance.
     bool left(const Vector &from, const Vector &to)
     {
@@ -295,7 +297,7 @@ RunResult run(const System &system, ControlledStepper &stepper, const SolverDef 
     }
     const int n = system.dimension();
     Evaluator f(system, result.stats);
-    if (isAdaptive(def))
+    if (!stepper.fixedStep())
         f.setDifferenceFloor(differenceFloor(def.tolerance));
     const double t0 = ivp.t0, t1 = ivp.t1;
     const double direction = t1 > t0 ? 1.0 : -1.0;
@@ -331,6 +333,12 @@ RunResult run(const System &system, ControlledStepper &stepper, const SolverDef 
     // Fixed steps that nothing watches one by one go to the method in runs (Stepper::gridSteps),
     // the same steps on the same grid: a field's compiled steps then make one call per run of them.
     bool wholeSteps = stepper.fixedStep() && !events.any() && !output.recordSteps && !samples.keepsStepEnds();
+    // Adaptive steps likewise (AdaptiveStepper::adaptiveSteps): the attempt, its error norm and the
+    // controller of each in one call for many (dopri5 on a compiled field), when no orthant is
+    // checked either. They stop short of t1 and of the next frame, and before the last attempt
+    // max-steps allows: the loop makes those, and every step where a run can end, itself.
+    const bool adaptiveRuns = !stepper.fixedStep() && !events.any() && !output.recordSteps &&
+                              !samples.keepsStepEnds() && !orthant.active();
     RunStatus status = first.notFiniteAtStart ? RunStatus::NonFinite : RunStatus::Ok;
     double hTry = h;
     Collapse collapse = Collapse::None;
@@ -344,6 +352,29 @@ RunResult run(const System &system, ControlledStepper &stepper, const SolverDef 
         if (attempts >= def.maxSteps) {
             status = RunStatus::MaxSteps;
             break;
+        }
+        if (adaptiveRuns) {
+            AdaptiveSteps steps;
+            const bool frameFirst = samples.hasFrames() && direction * (samples.nextFrame() - t1) < 0;
+            steps.end = frameFirst ? samples.nextFrame() : t1;
+            steps.direction = direction;
+            steps.maxAttempts = std::min(def.maxSteps - attempts - 1, kGridChunk);
+            steps.t = t;
+            steps.h = h;
+            stepper.adaptiveSteps(f, steps, x);
+            if (steps.attempts() > 0) {
+                t = steps.t;
+                h = steps.h;
+                hTry = steps.lastH;
+                errorNorm = steps.lastErrorNorm;
+                shrinking = steps.lastRejected;
+                attempts += steps.attempts();
+                result.stats.accepted += steps.accepted;
+                result.stats.rejected += steps.rejected;
+                grid.restartAt(t);
+                progress.at(t);
+                continue;
+            }
         }
         if (wholeSteps) {
             const std::int64_t count = wholeGridSteps(t, h, t1, direction, samples, def.maxSteps - attempts);
@@ -461,9 +492,15 @@ RunResult integrate(const System &system, const SolverDef &def, const InitialVal
                     const OutputDef &output, Observer &observer, RunControl *control)
 {
     const auto clockStart = Clock::now();
-    if (auto problem = validateRun(system, def, ivp, output))
+    // The method is looked up once and its definition checked once: the fixed cost of a call.
+    const MethodEntry *entry = findMethodEntry(def.method);
+    if (entry == nullptr)
+        return refused(ivp, *validateSolverDef(def));
+    if (auto problem = validateMethodFor(system, def, *entry))
         return refused(ivp, *problem);
-    ControlledStepper stepper(def, system); // the factory, out of the loop
+    if (auto problem = validateProblem(system, ivp, output))
+        return refused(ivp, *problem);
+    ControlledStepper stepper(def, system, *entry); // the factory, out of the loop
     return run(system, stepper, def, ivp, output, observer, control, clockStart);
 }
 

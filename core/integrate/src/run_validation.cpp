@@ -1,3 +1,4 @@
+#include "fieldlab/controlled_stepper.h"
 #include "fieldlab/integrator.h"
 #include "fieldlab/methods.h"
 #include "run_report.h"
@@ -82,11 +83,17 @@ std::optional<std::string> validateFrames(double t0, double t1, const OutputDef 
 
 std::optional<std::string> validateMethodFor(const System &system, const SolverDef &def)
 {
-    if (auto problem = validateSolverDef(def))
+    const MethodEntry *entry = findMethodEntry(def.method);
+    return entry != nullptr ? validateMethodFor(system, def, *entry) : validateSolverDef(def);
+}
+
+std::optional<std::string> validateMethodFor(const System &system, const SolverDef &def, const MethodEntry &entry)
+{
+    if (auto problem = validateSolverDef(def, entry))
         return problem;
-    if (auto problem = denseMethodProblem(def, system))
+    if (auto problem = denseMethodProblem(def, entry, system))
         return problem;
-    return secondOrderProblem(def, system);
+    return secondOrderProblem(def, entry, system);
 }
 
 std::optional<std::string> validateRun(const System &system, const SolverDef &def, const InitialValueProblem &ivp,

@@ -92,15 +92,26 @@ ButcherTableau EmbeddedTableau::advancing() const
 
 // ---- The stepper ----------------------------------------------------------------------------
 
-EmbeddedRungeKutta::EmbeddedRungeKutta(const MethodInfo &info, const EmbeddedTableau &tableau)
-    : ExplicitRungeKutta(info, tableau.method), m_compiled(tableau.compiled), m_fsal(tableau.stages() - 1),
-      m_stagesAll(tableau.method.stages()), m_error(addCombination(tableau.e)),
-      m_fsalOnAccept(tableau.e[m_fsal] == 0 && (tableau.e3.size() == 0 || tableau.e3[m_fsal] == 0))
+EmbeddedRows EmbeddedRows::of(const EmbeddedTableau &tableau)
 {
+    EmbeddedRows prepared;
+    prepared.rows = RungeKuttaRows::of(tableau.method);
+    const int s = tableau.method.stages();
+    prepared.error = prepared.rows.add(tableau.e, s);
     if (tableau.e3.size() > 0)
-        m_error3 = addCombination(tableau.e3);
+        prepared.error3 = prepared.rows.add(tableau.e3, s);
     for (Eigen::Index r = 0; r < tableau.d.rows(); ++r)
-        m_dense.push_back(addCombination(tableau.d.row(r).transpose()));
+        prepared.dense.push_back(prepared.rows.add(tableau.d.row(r).transpose(), s));
+    return prepared;
+}
+
+EmbeddedRungeKutta::EmbeddedRungeKutta(const MethodInfo &info, const EmbeddedTableau &tableau, const EmbeddedRows &rows)
+    : ExplicitRungeKutta(info, tableau.method, rows.rows), m_compiled(tableau.compiled),
+      m_compiledSteps(tableau.compiledSteps), m_fsal(tableau.stages() - 1),
+      m_stagesAll(tableau.method.stages()), m_error(rows.error), m_error3(rows.error3),
+      m_fsalOnAccept(tableau.e[m_fsal] == 0 && (tableau.e3.size() == 0 || tableau.e3[m_fsal] == 0)),
+      m_dense(rows.dense)
+{
     m_r.resize(m_dense.empty() ? 0 : 4 + m_dense.size());
 }
 
@@ -152,6 +163,21 @@ StepCode EmbeddedRungeKutta::step(Evaluator &f, double t, const Vector &x, doubl
     m_h = h;
     m_tStep = t;
     return StepCode::Ok;
+}
+
+void EmbeddedRungeKutta::compiledSteps(Evaluator &f, AdaptiveSteps &run, Vector &x)
+{
+    const StepKernel *kernel = m_compiledSteps != nullptr ? f.kernel() : nullptr;
+    if (kernel == nullptr || run.leftToTheLoop())
+        return;
+    if (!m_haveFsal || !sameInstant(m_tFsal, run.t))
+        f.f(run.t, x, stage(0)); // as step() would
+    (kernel->*m_compiledSteps)(run, x.data(), stage(0).data());
+    f.countEvaluations(run.evaluations);
+    // stage(0) is f where the steps stopped; the dense output waits for the loop's next step.
+    m_haveFsal = true;
+    m_tFsal = run.t;
+    m_denseReady = false;
 }
 
 void EmbeddedRungeKutta::fillDense()
@@ -227,7 +253,7 @@ void EmbeddedRungeKutta::denseOutput(double theta, Vector &out) const
 EmbeddedAdaptive::EmbeddedAdaptive(std::unique_ptr<Stepper> pair, const Tolerance &tolerance,
                                    const StepControllerDef &controller)
     : m_pair(std::move(pair)),
-      m_embedded(dynamic_cast<const EmbeddedRungeKutta *>(m_pair.get())),
+      m_embedded(dynamic_cast<EmbeddedRungeKutta *>(m_pair.get())),
       m_tolerance(tolerance),
       m_controller(controller, m_pair->info().errorOrder),
       m_info(m_pair->info())
@@ -238,6 +264,18 @@ void EmbeddedAdaptive::reset(int n)
 {
     m_pair->reset(n);
     m_err.resize(n);
+}
+
+void EmbeddedAdaptive::adaptiveSteps(Evaluator &f, AdaptiveSteps &run, Vector &x)
+{
+    if (m_embedded == nullptr || m_tolerance.mode != ToleranceMode::Mixed)
+        return;
+    run.atol = m_tolerance.atol;
+    run.rtol = m_tolerance.rtol;
+    run.controller = &m_controller.def();
+    run.alpha = m_controller.alpha();
+    run.memory = &m_controller.memory();
+    m_embedded->compiledSteps(f, run, x);
 }
 
 TryResult EmbeddedAdaptive::tryStep(Evaluator &f, double t, const Vector &x, double h, Vector &x1)

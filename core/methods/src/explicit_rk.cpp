@@ -94,20 +94,26 @@ Combination nonZeroTerms(Weight weight, int count)
 
 } // namespace
 
-ExplicitRungeKutta::ExplicitRungeKutta(const MethodInfo &info, const ButcherTableau &tableau)
-    : m_info(info), m_tableau(tableau), m_k(std::size_t(tableau.stages()))
+RungeKuttaRows RungeKuttaRows::of(const ButcherTableau &tableau)
 {
+    RungeKuttaRows prepared;
     const int s = tableau.stages();
     for (int i = 1; i < s; ++i)
-        m_rows.push_back(nonZeroTerms<Combination>([&](int j) { return tableau.a(i, j); }, i));
-    m_rows.push_back(nonZeroTerms<Combination>([&](int j) { return tableau.b[j]; }, s));
+        prepared.rows.push_back(nonZeroTerms<RungeKuttaCombination>([&](int j) { return tableau.a(i, j); }, i));
+    prepared.rows.push_back(nonZeroTerms<RungeKuttaCombination>([&](int j) { return tableau.b[j]; }, s));
+    return prepared;
 }
 
-int ExplicitRungeKutta::addCombination(const Vector &w)
+int RungeKuttaRows::add(const Vector &w, int stages)
 {
-    const int count = std::min(int(w.size()), m_tableau.stages());
-    m_rows.push_back(nonZeroTerms<Combination>([&](int j) { return w[j]; }, count));
-    return int(m_rows.size()) - 1;
+    const int count = std::min(int(w.size()), stages);
+    rows.push_back(nonZeroTerms<RungeKuttaCombination>([&](int j) { return w[j]; }, count));
+    return int(rows.size()) - 1;
+}
+
+ExplicitRungeKutta::ExplicitRungeKutta(const MethodInfo &info, const ButcherTableau &tableau, const RungeKuttaRows &rows)
+    : m_info(info), m_tableau(tableau), m_rows(rows.rows), m_k(std::size_t(tableau.stages()))
+{
 }
 
 void ExplicitRungeKutta::reset(int n)
@@ -216,13 +222,14 @@ bool ExplicitRungeKutta::finiteState(const Vector &v) const
     return bySize(v.size(), [&](auto n) { return finiteN<decltype(n)::value>(v); });
 }
 
-void RungeKutta4::reset(int n)
+void RungeKutta4::reset(int) {}
+
+void RungeKutta4::sizeStages(Eigen::Index n)
 {
-    m_k1.resize(n);
-    m_k2.resize(n);
-    m_k3.resize(n);
-    m_k4.resize(n);
-    m_stage.resize(n);
+    if (m_k1.size() == n)
+        return;
+    for (Vector *v : {&m_k1, &m_k2, &m_k3, &m_k4, &m_stage})
+        v->resize(n);
 }
 
 std::int64_t RungeKutta4::gridSteps(Evaluator &f, double origin, double h, std::int64_t first, std::int64_t count,
@@ -244,6 +251,7 @@ StepCode RungeKutta4::step(Evaluator &f, double t, const Vector &x, double h, Ve
         f.countEvaluations(4);
         return finiteState(x1) ? StepCode::Ok : StepCode::NonFinite;
     }
+    sizeStages(x.size());
     switch (x.size()) {
     case 1: return rungeKutta4Small<1>(f, t, x, h, x1, m_k1, m_k2, m_k3, m_k4, m_stage);
     case 2: return rungeKutta4Small<2>(f, t, x, h, x1, m_k1, m_k2, m_k3, m_k4, m_stage);

@@ -39,8 +39,9 @@ MethodEntry explicitRk(const char *name, const char *title, int order, ButcherTa
     e.info = baseInfo(name, title, order, tableau.stages());
     e.info.realStabilityLimit = realAxisStabilityLimit(tableau);
     e.tableau = std::move(tableau);
+    e.rows = RungeKuttaRows::of(e.tableau);
     e.fixed = [](const MethodEntry &m, const NewtonDef &) -> std::unique_ptr<Stepper> {
-        return std::make_unique<ExplicitRungeKutta>(m.info, m.tableau);
+        return std::make_unique<ExplicitRungeKutta>(m.info, m.tableau, m.rows);
     };
     return e;
 }
@@ -59,8 +60,9 @@ MethodEntry embeddedPair(const char *name, const char *title, int order, int err
     e.info.fsal = true;
     e.info.denseOutput = true;
     e.info.realStabilityLimit = realAxisStabilityLimit(e.tableau);
+    e.pairRows = EmbeddedRows::of(e.embedded);
     e.fixed = [](const MethodEntry &m, const NewtonDef &) -> std::unique_ptr<Stepper> {
-        return std::make_unique<EmbeddedRungeKutta>(m.info, m.embedded);
+        return std::make_unique<EmbeddedRungeKutta>(m.info, m.embedded, m.pairRows);
     };
     e.controller.safety = 0.9;
     e.controller.minFactor = 0.2;
@@ -81,7 +83,9 @@ EmbeddedTableau bogackiShampine32()
 EmbeddedTableau dormandPrince54()
 {
     using P = DormandPrince54;
-    return embeddedTableau(P::a, P::c, P::stages, P::e, std::array<P::Row, 1>{P::d}, &StepKernel::dopri5Step);
+    EmbeddedTableau t = embeddedTableau(P::a, P::c, P::stages, P::e, std::array<P::Row, 1>{P::d}, &StepKernel::dopri5Step);
+    t.compiledSteps = &StepKernel::dopri5Steps; // the whole adaptive step in the kernel
+    return t;
 }
 
 /// Dormand–Prince 8(5,3) as in Hairer's DOP853 (dormand_prince.h): 12 evaluations a step, the
@@ -316,7 +320,7 @@ std::vector<MethodEntry> buildRegistry()
     MethodEntry rk4 = explicitRk("rk4", "classical Runge–Kutta", 4,
                                  butcherTableau({{}, {0.5}, {0, 0.5}, {0, 0, 1}}, {1.0 / 6, 1.0 / 3, 1.0 / 3, 1.0 / 6}));
     rk4.fixed = [](const MethodEntry &m, const NewtonDef &) -> std::unique_ptr<Stepper> {
-        return std::make_unique<RungeKutta4>(m.info, m.tableau); // its small-state path
+        return std::make_unique<RungeKutta4>(m.info, m.tableau, m.rows); // its small-state path
     };
     list.push_back(std::move(rk4));
     list.push_back(embeddedPair("bs23", "Bogacki–Shampine 3(2)", 3, 2, 5.0, 0.0, bogackiShampine32()));

@@ -44,6 +44,8 @@ bool isAdaptive(const SolverDef &def)
     return def.adaptive || (info != nullptr && info->adaptiveOnly);
 }
 
+bool isAdaptive(const SolverDef &def, const MethodEntry &entry) { return def.adaptive || entry.info.adaptiveOnly; }
+
 bool adaptiveByDefault(const MethodInfo &info) { return info.adaptiveOnly || info.errorOrder > 0; }
 
 StepChoice chooseStepControl(const MethodInfo &info, const StepSettings &given)
@@ -98,10 +100,16 @@ std::string formatSetting(double v, int digits = 3)
 
 std::optional<std::string> validateSolverDef(const SolverDef &def)
 {
-    if (findMethod(def.method) == nullptr)
+    const MethodEntry *entry = findMethodEntry(def.method);
+    if (entry == nullptr)
         return "method: unknown method '" + def.method + "' (see `fieldlab-cli methods`)";
-    const bool adaptive = isAdaptive(def);
-    if (adaptive && findMethod(def.method)->fixedOnly)
+    return validateSolverDef(def, *entry);
+}
+
+std::optional<std::string> validateSolverDef(const SolverDef &def, const MethodEntry &entry)
+{
+    const bool adaptive = isAdaptive(def, entry);
+    if (adaptive && entry.info.fixedOnly)
         return "adaptive: " + def.method + " has no adaptive mode: a multistep method keeps a history of equal steps";
     if (!adaptive && !positive(def.h))
         return std::string("h: must be a positive number");
@@ -146,8 +154,10 @@ namespace {
 /// The method's reduced second-order form on system, or nullptr when it does not apply.
 std::unique_ptr<Stepper> makeReduced(const MethodEntry &entry, const NewtonDef &newton, const System *system)
 {
+    if (entry.reduced == nullptr)
+        return nullptr; // before the cast: a dynamic_cast was 4 % of a short RK4 call
     const auto *secondOrder = dynamic_cast<const SecondOrderSystem *>(system);
-    if (secondOrder == nullptr || entry.reduced == nullptr)
+    if (secondOrder == nullptr)
         return nullptr;
     return entry.reduced(entry, *secondOrder, newton);
 }
@@ -157,28 +167,38 @@ std::unique_ptr<Stepper> makeReduced(const MethodEntry &entry, const NewtonDef &
 std::optional<std::string> denseMethodProblem(const SolverDef &def, const System &system)
 {
     const MethodEntry *entry = findMethodEntry(def.method);
-    if (entry == nullptr || !entry->info.implicit)
+    return entry == nullptr ? std::nullopt : denseMethodProblem(def, *entry, system);
+}
+
+std::optional<std::string> denseMethodProblem(const SolverDef &def, const MethodEntry &entry, const System &system)
+{
+    if (!entry.info.implicit)
         return std::nullopt;
     // radau5 factors sparse matrices given a sparse J; the others go reduced on a SecondOrderSystem.
-    const bool sparse = entry->sparseJacobian ? system.hasSparseJacobian()
-                                              : entry->reduced != nullptr &&
+    const bool sparse = entry.sparseJacobian ? system.hasSparseJacobian()
+                                              : entry.reduced != nullptr &&
                                                     dynamic_cast<const SecondOrderSystem *>(&system) != nullptr;
     if (sparse)
         return std::nullopt;
     if (auto problem = denseJacobianProblem(system.dimension()))
         return def.method + ": " + *problem;
-    const int coupled = entry->coupledStages * system.dimension();
+    const int coupled = entry.coupledStages * system.dimension();
     if (coupled > kMaxDenseDimension)
-        return def.method + ": its Newton matrix couples " + std::to_string(entry->coupledStages) + " stages, " +
+        return def.method + ": its Newton matrix couples " + std::to_string(entry.coupledStages) + " stages, " +
                std::to_string(coupled) + " × " + std::to_string(coupled) + " (" + denseMatrixSize(coupled) +
-               "): at most " + std::to_string(kMaxDenseDimension / entry->coupledStages) + " state components";
+               "): at most " + std::to_string(kMaxDenseDimension / entry.coupledStages) + " state components";
     return std::nullopt;
 }
 
 std::optional<std::string> secondOrderProblem(const SolverDef &def, const System &system)
 {
     const MethodEntry *entry = findMethodEntry(def.method);
-    if (entry == nullptr || entry->secondOrder == nullptr || system.secondOrderStructure())
+    return entry == nullptr ? std::nullopt : secondOrderProblem(def, *entry, system);
+}
+
+std::optional<std::string> secondOrderProblem(const SolverDef &def, const MethodEntry &entry, const System &system)
+{
+    if (entry.secondOrder == nullptr || system.secondOrderStructure())
         return std::nullopt;
     return "method: " + def.method +
            " steps positions and velocities (X = (x, v), x' = v): it runs on a particle scene, a preset whose "
@@ -203,7 +223,11 @@ MethodInstance makeMethod(const SolverDef &def, const System *system)
 {
     if (auto problem = validateSolverDef(def))
         throw std::invalid_argument(*problem);
-    const MethodEntry &entry = *findMethodEntry(def.method);
+    return makeMethod(def, *findMethodEntry(def.method), system);
+}
+
+MethodInstance makeMethod(const SolverDef &def, const MethodEntry &entry, const System *system)
+{
     MethodInstance instance;
     if (entry.adaptive != nullptr) {
         instance.adaptive = entry.adaptive(entry, def);
@@ -212,7 +236,7 @@ MethodInstance makeMethod(const SolverDef &def, const System *system)
     std::unique_ptr<Stepper> stepper;
     if (entry.secondOrder != nullptr) {
         if (system != nullptr)
-            if (auto problem = secondOrderProblem(def, *system))
+            if (auto problem = secondOrderProblem(def, entry, *system))
                 throw std::invalid_argument(*problem);
         const std::optional<SecondOrderStructure> structure =
             system != nullptr ? system->secondOrderStructure() : std::nullopt;

@@ -4,7 +4,9 @@
 // (integrator.h) asks for attempts; the method and its controller answer.
 
 #include "fieldlab/event_locator.h"
+#include "fieldlab/method_registry.h"
 #include "fieldlab/methods.h"
+#include "fieldlab/step_kernel.h"
 #include "fieldlab/zeno_guard.h"
 
 #include <algorithm>
@@ -32,6 +34,10 @@ public:
     /// system must outlive it (a reduced implicit method refers to it).
     ControlledStepper(const SolverDef &def, const System &system);
 
+    /// The same with def's method entry looked up and def accepted by validateSolverDef(def, entry)
+    /// already (integrate(system, def, …) builds one a call: nothing is looked up or checked twice).
+    ControlledStepper(const SolverDef &def, const System &system, const MethodEntry &entry);
+
     /// The settings it was built from.
     const SolverDef &def() const { return m_def; }
 
@@ -56,6 +62,9 @@ public:
     LoopBuffers &loopBuffers() { return m_loop; }
 
     const MethodInfo &info() const { return m_fixed ? m_fixed->info() : m_adaptive->info(); }
+
+    /// The registry's entry of its method.
+    const MethodEntry &entry() const { return *m_entry; }
 
     /// Whether every step is kept at the size asked for (a fixed-step method on a grid of h).
     bool fixedStep() const { return m_fixed != nullptr; }
@@ -103,6 +112,17 @@ public:
         return m_fixed ? m_fixed->gridSteps(f, origin, h, first, count, x) : 0;
     }
 
+    /// Adaptive attempts in one call (AdaptiveStepper::adaptiveSteps) within the run's bounds of h;
+    /// none for a fixed-step method, or an adaptive one that cannot.
+    void adaptiveSteps(Evaluator &f, AdaptiveSteps &run, Vector &x)
+    {
+        if (m_adaptive == nullptr)
+            return;
+        run.runHmin = m_hmin;
+        run.runHmax = m_hmax;
+        m_adaptive->adaptiveSteps(f, run, x);
+    }
+
 private:
     StepAttempt tryAdaptive(Evaluator &f, double t, const Vector &x, double h, double hTry, bool clipped, Vector &x1)
     {
@@ -117,6 +137,7 @@ private:
 
     SolverDef m_def;
     const System *m_system;
+    const MethodEntry *m_entry;
     MethodInstance m_method;
     Stepper *m_fixed = nullptr;
     AdaptiveStepper *m_adaptive = nullptr;
@@ -124,5 +145,8 @@ private:
     std::optional<std::string> m_refusal;
     LoopBuffers m_loop;
 };
+
+/// validateMethodFor(system, def) of def's method entry, without looking it up again.
+std::optional<std::string> validateMethodFor(const System &system, const SolverDef &def, const MethodEntry &entry);
 
 } // namespace fieldlab

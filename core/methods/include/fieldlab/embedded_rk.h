@@ -34,6 +34,8 @@ struct EmbeddedTableau {
     /// The attempt a field's compiled steps make of this very pair (StepKernel::dopri5Step), or
     /// null: the stages through the Evaluator only.
     CompiledPairStep compiled = nullptr;
+    /// The adaptive steps a field's compiled steps make of this pair (StepKernel::dopri5Steps), or null.
+    CompiledPairSteps compiledSteps = nullptr;
 
     int stages() const { return pairStages; }
     /// The stages the dense output evaluates when a step is interpolated (none: it needs only the step's).
@@ -77,6 +79,17 @@ EmbeddedTableau embeddedTableau(const std::array<std::array<double, S>, S> &a, c
     return t;
 }
 
+/// An embedded pair's combinations, prepared once per method (MethodEntry::pairRows) and shared
+/// by its steppers: the tableau's rows (RungeKuttaRows::of), then e, ẽ and the dense-output rows.
+struct EmbeddedRows {
+    RungeKuttaRows rows;
+    int error = -1;         ///< the index of e
+    int error3 = -1;        ///< the index of ẽ; −1: none
+    std::vector<int> dense; ///< the indices of d's rows; none: cubic Hermite
+
+    static EmbeddedRows of(const EmbeddedTableau &tableau);
+};
+
 /// Hairer's DOP853 error of a step from the norms of its two estimates: e5² / √(e5² + 0.01 e3²)
 /// (0 when both are 0); +∞ when either is not finite, so that the step is rejected.
 double combinedErrorNorm(double e5, double e3);
@@ -90,8 +103,9 @@ double combinedErrorNorm(double e5, double e3);
 /// on the first interpolation of a step, as DOP853 makes them only when dense output is asked for.
 class EmbeddedRungeKutta final : public ExplicitRungeKutta {
 public:
-    /// info and tableau outlive the stepper (the registry's entries are static).
-    EmbeddedRungeKutta(const MethodInfo &info, const EmbeddedTableau &tableau);
+    /// info, tableau and its rows (EmbeddedRows::of(tableau)) outlive the stepper (the registry's
+    /// entries are static).
+    EmbeddedRungeKutta(const MethodInfo &info, const EmbeddedTableau &tableau, const EmbeddedRows &rows);
 
     void reset(int n) override;
     StepCode step(Evaluator &f, double t, const Vector &x, double h, Vector &x1, Vector *err) override;
@@ -104,6 +118,9 @@ public:
     void denseOutput(double theta, Vector &out) const override;
     /// The second estimate h Σ ẽᵢ kᵢ of the last step (EmbeddedTableau::e3), or null without one.
     const Vector *secondEstimate() const { return m_error3 >= 0 ? &m_err3 : nullptr; }
+    /// Adaptive steps by the field's compiled steps (EmbeddedTableau::compiledSteps), run's norm and
+    /// controller filled (AdaptiveStepper::adaptiveSteps); none when the field or the pair has none.
+    void compiledSteps(Evaluator &f, AdaptiveSteps &run, Vector &x);
 
 private:
     /// The continuous extension's coefficients of the last accepted step, its stages as step()
@@ -113,14 +130,15 @@ private:
     void completeDense();
 
     CompiledPairStep m_compiled; ///< the tableau's compiled attempt, or null
+    CompiledPairSteps m_compiledSteps; ///< the tableau's compiled adaptive steps, or null
     int m_fsal;           ///< s − 1: the stage f(X1, t + h)
     int m_stagesAll;      ///< the step's and the dense output's stages
     int m_error;          ///< combine()'s index of e
-    int m_error3 = -1;    ///< combine()'s index of ẽ; −1: none
+    int m_error3;         ///< combine()'s index of ẽ; −1: none
     /// The estimates do not use f(X1, t + h) (DOP853): it is evaluated for an accepted step only,
     /// in accept(), as Hairer's code does (11 evaluations a rejected attempt, 12 an accepted one).
     bool m_fsalOnAccept;
-    std::vector<int> m_dense; ///< combine()'s indices of d's rows; none: cubic Hermite
+    const std::vector<int> &m_dense; ///< combine()'s indices of d's rows; none: cubic Hermite
     Vector m_x0, m_x1, m_err3;
     /// Coefficients of the continuous extension of the last accepted step (with d): x0, x1 − x0,
     /// h f0 − (x1 − x0), (x1 − x0) − h f1 − r₃, then h Σ dᵢ kᵢ for each row of d.
@@ -146,13 +164,15 @@ public:
         m_controller.startRun();
     }
     TryResult tryStep(Evaluator &f, double t, const Vector &x, double h, Vector &x1) override;
+    /// By the pair's compiled steps (EmbeddedRungeKutta::compiledSteps) under the mixed norm.
+    void adaptiveSteps(Evaluator &f, AdaptiveSteps &run, Vector &x) override;
     void seedDerivative(double t, const Vector &x, const Vector &fx) override { m_pair->seedDerivative(t, x, fx); }
     bool hasDenseOutput() const override { return m_pair->hasDenseOutput(); }
     void denseOutput(double theta, Vector &out) const override { m_pair->denseOutput(theta, out); }
 
 private:
     std::unique_ptr<Stepper> m_pair;
-    const EmbeddedRungeKutta *m_embedded; ///< m_pair as a pair with a second estimate, or null
+    EmbeddedRungeKutta *m_embedded; ///< m_pair as an embedded pair, or null (a Rosenbrock method)
     Tolerance m_tolerance;
     StepController m_controller;
     MethodInfo m_info;

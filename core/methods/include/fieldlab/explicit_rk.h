@@ -9,6 +9,26 @@
 
 namespace fieldlab {
 
+/// The non-zero weights of one combination x + h Σⱼ wⱼ kⱼ (a row of A, or b).
+struct RungeKuttaCombination {
+    std::vector<int> stage;
+    std::vector<double> weight;
+};
+
+/// A tableau's combinations, prepared once per method and shared by all its steppers (the registry
+/// entry holds them, MethodEntry::rows): building them took 2,876 of a 32-step RK4 call's 12,175
+/// instructions when every stepper made its own.
+struct RungeKuttaRows {
+    /// Stage i ≥ 1 at rows[i − 1]; b at s − 1; then those add() appended (an embedded pair's e,
+    /// ẽ and dense-output rows).
+    std::vector<RungeKuttaCombination> rows;
+
+    /// The rows of A's stages 1 … s − 1 and of b, zero coefficients left out.
+    static RungeKuttaRows of(const ButcherTableau &tableau);
+    /// Appends the combination Σⱼ wⱼ kⱼ of the first min(|w|, s) weights (zeros left out); its index.
+    int add(const Vector &w, int stages);
+};
+
 /// An explicit Runge–Kutta method given by its tableau: kᵢ = f(t + cᵢh, X0 + h Σⱼ<ᵢ aᵢⱼ kⱼ),
 /// X1 = X0 + h Σ bᵢ kᵢ; s evaluations a step. Zero coefficients are skipped (an infinite k times
 /// a zero weight would make a NaN the method never computes). States of at most 4 components take
@@ -16,8 +36,9 @@ namespace fieldlab {
 /// blocks of the embedded pairs too (EmbeddedRungeKutta, embedded_rk.h).
 class ExplicitRungeKutta : public Stepper {
 public:
-    /// info and tableau outlive the stepper (the registry's entries are static).
-    ExplicitRungeKutta(const MethodInfo &info, const ButcherTableau &tableau);
+    /// info, tableau and its prepared rows (RungeKuttaRows::of(tableau), with any rows a derived
+    /// method combines) outlive the stepper (the registry's entries are static).
+    ExplicitRungeKutta(const MethodInfo &info, const ButcherTableau &tableau, const RungeKuttaRows &rows);
 
     const MethodInfo &info() const override { return m_info; }
     void reset(int n) override;
@@ -31,9 +52,6 @@ protected:
     /// kᵢ = f(t + cᵢh, x + h Σⱼ<ᵢ aᵢⱼ kⱼ) for i = first … last − 1, the earlier ones (k₀ at least)
     /// being in their stages already.
     void evaluateStages(Evaluator &f, double t, const Vector &x, double h, int last, int first = 1);
-    /// Registers the combination Σⱼ wⱼ kⱼ of weights w (s of them, zeros skipped); its index for
-    /// combine().
-    int addCombination(const Vector &w);
     /// combine()'s index of the solution's weights b.
     int solutionIndex() const { return m_tableau.stages() - 1; }
     /// out = x + h Σⱼ wⱼ kⱼ over the combination `index`; without x (nullptr), out = h Σⱼ wⱼ kⱼ.
@@ -44,11 +62,7 @@ protected:
     bool finiteState(const Vector &v) const;
 
 private:
-    /// The non-zero weights of one combination x + h Σⱼ wⱼ kⱼ (a row of A, or b).
-    struct Combination {
-        std::vector<int> stage;
-        std::vector<double> weight;
-    };
+    using Combination = RungeKuttaCombination;
     /// out = x + h Σⱼ wⱼ kⱼ (x null: h Σⱼ wⱼ kⱼ): (h w) k for a single term (Euler's and the
     /// midpoint rule's own arithmetic), else the weighted sum left to right, then times h. N = 0:
     /// any n, by Eigen; N = 1 … 4: the same operation for operation, loaded one by one and stored
@@ -64,7 +78,7 @@ private:
 
     const MethodInfo &m_info;
     const ButcherTableau &m_tableau;
-    std::vector<Combination> m_rows; ///< stage i ≥ 1 at m_rows[i − 1]; b at s − 1; then addCombination()'s
+    const std::vector<Combination> &m_rows; ///< the prepared rows (RungeKuttaRows::rows)
     std::vector<Vector> m_k;
     Vector m_stage, m_sum;
 };
@@ -75,6 +89,8 @@ private:
 class RungeKutta4 final : public ExplicitRungeKutta {
 public:
     using ExplicitRungeKutta::ExplicitRungeKutta;
+    /// Sizes nothing: a field's compiled steps need no stage buffer, and the others are sized on
+    /// the first step that needs them (a fresh stepper per call allocates no stages it never uses).
     void reset(int n) override;
     StepCode step(Evaluator &f, double t, const Vector &x, double h, Vector &x1, Vector *err) override;
     /// By the field's compiled steps when it has them (StepKernel::rk4Steps), else none.
@@ -82,6 +98,9 @@ public:
                            Vector &x) override;
 
 private:
+    /// The stage buffers sized n (once: a warm stepper allocates nothing).
+    void sizeStages(Eigen::Index n);
+
     Vector m_k1, m_k2, m_k3, m_k4, m_stage;
 };
 

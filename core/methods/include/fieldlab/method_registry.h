@@ -8,6 +8,7 @@
 #include "fieldlab/butcher_tableau.h"
 #include "fieldlab/embedded_rk.h"
 #include "fieldlab/method_info.h"
+#include "fieldlab/methods.h"
 #include "fieldlab/rosenbrock.h"
 #include "fieldlab/solver_def.h"
 #include "fieldlab/step_controller.h"
@@ -30,6 +31,10 @@ struct MethodEntry {
     ButcherTableau tableau;
     /// An embedded pair's full tableau (its FSAL stage, error weights, dense output); empty otherwise.
     EmbeddedTableau embedded;
+    /// The combinations an explicit method's steps sum (RungeKuttaRows::of(tableau)), or an embedded
+    /// pair's (EmbeddedRows::of(embedded)), prepared once: its steppers share them. Empty otherwise.
+    RungeKuttaRows rows;
+    EmbeddedRows pairRows;
     // The factories are given the entry itself: the steppers refer to its info and tableau.
     /// A fixed-step stepper; null for a method without a fixed-step mode (info.adaptiveOnly).
     std::unique_ptr<Stepper> (*fixed)(const MethodEntry &, const NewtonDef &) = nullptr;
@@ -70,5 +75,19 @@ const std::vector<MethodEntry> &methodRegistry();
 
 /// The entry of a method name, or nullptr.
 const MethodEntry *findMethodEntry(const std::string &name);
+
+// The same questions as methods.h's, of a method already looked up by name (def.method names
+// entry): a built method answers them once, without a lookup each.
+
+/// isAdaptive(def): def.adaptive, or a method without a fixed-step mode.
+bool isAdaptive(const SolverDef &def, const MethodEntry &entry);
+/// validateSolverDef(def) of a known method.
+std::optional<std::string> validateSolverDef(const SolverDef &def, const MethodEntry &entry);
+/// denseMethodProblem(def, system) and secondOrderProblem(def, system) of a known method.
+std::optional<std::string> denseMethodProblem(const SolverDef &def, const MethodEntry &entry, const System &system);
+std::optional<std::string> secondOrderProblem(const SolverDef &def, const MethodEntry &entry, const System &system);
+/// makeMethod(def, system) for a def that validateSolverDef(def, entry) accepts (not checked again);
+/// throws std::invalid_argument for a method of X = (x, v) without its system.
+MethodInstance makeMethod(const SolverDef &def, const MethodEntry &entry, const System *system);
 
 } // namespace fieldlab

@@ -4,13 +4,46 @@
 // stages stay in registers (the steppers reach it through System::stepKernel()).
 
 #include "fieldlab/dormand_prince.h"
+#include "fieldlab/step_controller.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <utility>
 
 namespace fieldlab {
+
+/// A run of whole adaptive steps that nothing watches one by one (StepKernel::dopri5Steps): the
+/// loop's settings in, where the steps ended out. Each attempt is the step-by-step loop's own: the
+/// pair's attempt, the mixed scaled RMS norm (Tolerance::errorNorm), decideStep, the run's clamp
+/// of the next step (ControlledStepper), so that the steps are the same bit for bit.
+struct AdaptiveSteps {
+    double atol = 0, rtol = 0;               ///< the norm's √(Σ (eᵢ / (atol + rtol·max(|x0ᵢ|, |x1ᵢ|)))² / n)
+    const StepControllerDef *controller = nullptr;
+    double alpha = 0;                        ///< the controller's exponent
+    StepControllerMemory *memory = nullptr;  ///< the controller's memory, carried on
+    double runHmin = 0, runHmax = 0;         ///< the run's bounds of a proposed |h|
+    /// The steps stay short of it: an attempt of |h| with 1.01|h| ≥ |end − t| (the loop clips it
+    /// to t1, or cuts it at a frame) or |h| ≤ hmin (a rejection there ends the run) or t + h = t is
+    /// left to the loop, which then takes over.
+    double end = 0;
+    double direction = 1;
+    std::int64_t maxAttempts = 0;
+    double t = 0, h = 0;                     ///< in: where the steps start and the step to try; out: where they stopped
+    std::int64_t accepted = 0, rejected = 0, evaluations = 0;
+    double lastH = 0;                        ///< the last attempt's h
+    double lastErrorNorm = 0;                ///< the last attempt's scaled error
+    bool lastRejected = false;               ///< the last attempt was rejected
+
+    std::int64_t attempts() const { return accepted + rejected; }
+    /// Whether the loop would make an attempt of h from t itself (see end).
+    bool leftToTheLoop() const
+    {
+        return !(std::abs(h) * 1.01 < direction * (end - t)) || std::abs(h) <= runHmin * (1 + 1e-9) || t + h == t;
+    }
+};
 
 /// Whole steps of the explicit methods on a field compiled into them. The results are bit for
 /// bit those of the general steppers (explicit_rk.cpp): the same operations in the same order.
@@ -37,7 +70,16 @@ public:
     /// stage: k[1] … k[11], x1 and err = h Σ e5ᵢkᵢ; f(t + h, x1) waits for the step's acceptance
     /// (11 evaluations).
     virtual bool dop853Step(double t, const double *x, double h, double *const *k, double *x1, double *err) const = 0;
+
+    /// Adaptive dopri5 steps in place on x from run.t, k1 = f(run.t, x) given and left as f at
+    /// the end (FSAL), while run.attempts() < run.maxAttempts and run.leftToTheLoop() is false:
+    /// each attempt dopri5Step's, its error norm, the controller and the clamp as AdaptiveSteps
+    /// says, with the state, k1 and the stages in registers. Fills run's counts and where it stopped.
+    virtual void dopri5Steps(AdaptiveSteps &run, double *x, double *k1) const = 0;
 };
+
+/// Adaptive steps of a pair by a field's compiled steps, as StepKernel::dopri5Steps.
+using CompiledPairSteps = void (StepKernel::*)(AdaptiveSteps &run, double *x, double *k1) const;
 
 /// An embedded pair's attempt by a field's compiled steps, as StepKernel::dopri5Step.
 using CompiledPairStep = bool (StepKernel::*)(double t, const double *x, double h, double *const *k, double *x1,
@@ -162,6 +204,57 @@ public:
     bool dop853Step(double t, const double *x, double h, double *const *k, double *x1, double *err) const override
     {
         return pairStep<DormandPrince853, DormandPrince853::pairStages, &DormandPrince853::e5, false>(t, x, h, k, x1, err);
+    }
+
+    void dopri5Steps(AdaptiveSteps &run, double *x, double *k1) const override
+    {
+        using P = DormandPrince54;
+        constexpr int S = P::stages;
+        State state, next, err, ks[S];
+        for (int i = 0; i < N; ++i) {
+            state[std::size_t(i)] = x[i];
+            ks[0][std::size_t(i)] = k1[i];
+        }
+        double *k[S];
+        for (int j = 0; j < S; ++j)
+            k[j] = ks[j].data();
+        while (run.attempts() < run.maxAttempts && !run.leftToTheLoop()) {
+            const double h = run.h;
+            const bool finite = pairStep<P, S, &P::e, true>(run.t, state.data(), h, k, next.data(), err.data());
+            run.evaluations += finite ? S - 1 : S - 2;
+            // Tolerance::errorNorm's mixed norm, operation for operation.
+            double norm = std::numeric_limits<double>::infinity();
+            if (finite) {
+                double sum = 0;
+                for (int i = 0; i < N; ++i) {
+                    const std::size_t c = std::size_t(i);
+                    const double scale = run.atol + run.rtol * std::max(std::abs(state[c]), std::abs(next[c]));
+                    const double r = err[c] / scale;
+                    sum += r * r;
+                }
+                norm = std::sqrt(sum / double(N));
+                if (!std::isfinite(norm))
+                    norm = std::numeric_limits<double>::infinity();
+            }
+            const StepDecision decision = decideStep(*run.controller, run.alpha, *run.memory, norm, h);
+            const double nextH = std::clamp(std::abs(decision.hNext), run.runHmin, run.runHmax);
+            run.lastH = h;
+            run.lastErrorNorm = norm;
+            run.lastRejected = !decision.accepted;
+            if (decision.accepted) {
+                ++run.accepted;
+                run.t += h;
+                state = next;
+                ks[0] = ks[S - 1]; // FSAL: f(t + h, x1) starts the next step
+            } else {
+                ++run.rejected; // a retry from the same point keeps k1
+            }
+            run.h = h < 0 ? -nextH : nextH;
+        }
+        for (int i = 0; i < N; ++i) {
+            x[i] = state[std::size_t(i)];
+            k1[i] = ks[0][std::size_t(i)];
+        }
     }
 
 private:

@@ -9,6 +9,8 @@
 
 namespace fieldlab {
 
+struct AdaptiveSteps;
+
 /// How a single step ended.
 enum class StepCode {
     Ok,             ///< x1 is written
@@ -94,6 +96,18 @@ public:
 
     /// Tries a step of size h from (t, x). On acceptance x1 holds the new state.
     virtual TryResult tryStep(Evaluator &f, double t, const Vector &x, double h, Vector &x1) = 0;
+
+    /// Attempts from (run.t, x), x in place, each as tryStep would make it and the loop keep it,
+    /// when the method can make them in one call (a field's compiled steps: StepKernel::dopri5Steps,
+    /// step_kernel.h, which says what run holds); run's counts say how many it made: none (the
+    /// default) and the loop tries them one by one. The loop fills run's bounds; the method its norm
+    /// and controller.
+    virtual void adaptiveSteps(Evaluator &f, AdaptiveSteps &run, Vector &x)
+    {
+        (void)f;
+        (void)run;
+        (void)x;
+    }
 
     /// As Stepper::seedDerivative: fx = f(t, x) at the state the next attempt starts from.
     virtual void seedDerivative(double t, const Vector &x, const Vector &fx)
