@@ -210,7 +210,7 @@ public:
     {
         using P = DormandPrince54;
         constexpr int S = P::stages;
-        State state, next, err, ks[S];
+        State state, next{}, err{}, ks[S]{}; // zeroed once a call: no path reads one unwritten, and no compiler need prove it
         for (int i = 0; i < N; ++i) {
             state[std::size_t(i)] = x[i];
             ks[0][std::size_t(i)] = k1[i];
