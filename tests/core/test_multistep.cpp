@@ -1,6 +1,6 @@
 // The variable-step, variable-order multistep methods bdf and adams (multistep.h): their
 // coefficients and stability facts against the literature, tolerance proportionality on closed
-// forms, the stiff references, Robertson's positivity, and the restart at a bounce.
+// forms, the stiff references, Robertson's positivity, and the restarts at a bounce and a clamped frame.
 #include "support.h"
 #include "fieldlab/multistep.h"
 #include "fieldlab/particle_system.h"
@@ -18,6 +18,14 @@ using namespace fieldlab::testing;
 
 class TestMultistep : public QObject {
     Q_OBJECT
+
+    /// The rows bdf and adams, in a column "method".
+    static void bothMethods()
+    {
+        QTest::addColumn<QString>("method");
+        QTest::newRow("bdf") << "bdf";
+        QTest::newRow("adams") << "adams";
+    }
 
 private slots:
     void coefficients_data()
@@ -252,12 +260,7 @@ private slots:
         }
     }
 
-    void restartAtBounce_data()
-    {
-        QTest::addColumn<QString>("method");
-        QTest::newRow("bdf") << "bdf";
-        QTest::newRow("adams") << "adams";
-    }
+    void restartAtBounce_data() { bothMethods(); }
 
     void restartAtBounce()
     {
@@ -296,26 +299,68 @@ private slots:
         QVERIFY2(difference < 1e-5, msg(QStringLiteral("|x − rk4| = %1").arg(difference)));
     }
 
-    void clampedFramesKeepTheHistory()
+    void clampedFramesRestartTheHistory_data() { bothMethods(); }
+
+    void clampedFramesRestartTheHistory()
     {
-        // A frame the step is clamped to changes h: the Nordsieck array is rescaled (zⱼ ← rʲzⱼ),
-        // not restarted, and the result stays within tolerance of the unclamped run.
+        // A frame the step is clamped to (FrameMode::Clamp) is a step end the method did not
+        // choose: the history restarts there at order 1, as at a bounce (restarts = 1 + the 39
+        // frames inside (0, 10)); the step records show the step falling back after every frame,
+        // and every frame is as close to the closed form as the unclamped run's end. The cost is
+        // the restarts': bdf 1,600 steps against 449, adams 680 against 145.
+        QFETCH(QString, method);
         const auto harmonic = makePreset("harmonic");
+        const double tol = 1e-8, interval = 0.25;
         Trajectory plain, framed;
-        const RunResult a = run(*harmonic, adaptiveDef("bdf", 1e-8), 0, 10, vec({1, 0}), plain);
+        const RunResult a = run(*harmonic, adaptiveDef(method, tol), 0, 10, vec({1, 0}), plain);
         OutputDef clamp;
         clamp.kind = OutputDef::Kind::Frames;
-        clamp.frameInterval = 0.25;
+        clamp.frameInterval = interval;
         clamp.frameMode = FrameMode::Clamp;
-        const RunResult b = run(*harmonic, adaptiveDef("bdf", 1e-8), 0, 10, vec({1, 0}), framed, clamp);
+        clamp.recordSteps = true;
+        const RunResult b = run(*harmonic, adaptiveDef(method, tol), 0, 10, vec({1, 0}), framed, clamp);
         QVERIFY2(b.status == RunStatus::Ok, b.message.c_str());
-        const Vector truth = exact(*harmonic, 0, vec({1, 0}), 10);
-        qInfo().noquote() << QStringLiteral("bdf, clamped frames every 0.25: %1 steps (%2 unclamped), %3 restarts, "
-                                            "error %4 (%5 unclamped)")
-                                 .arg(b.stats.accepted).arg(a.stats.accepted).arg(b.stats.restarts)
-                                 .arg((lastState(framed) - truth).norm(), 0, 'e', 2).arg((lastState(plain) - truth).norm(), 0, 'e', 2);
-        QCOMPARE(b.stats.restarts, std::int64_t(1));
-        QVERIFY((lastState(framed) - truth).norm() < 1e-5);
+        QCOMPARE(a.stats.restarts, std::int64_t(1));
+        QCOMPARE(b.stats.restarts, std::int64_t(40));
+        // The worst frame's error in units of the tolerance, atol + rtol·|x| of the closed form.
+        double worst = 0;
+        for (std::size_t i = 0; i < framed.times.size(); ++i) {
+            const Vector truth = exact(*harmonic, 0, vec({1, 0}), framed.times[i]);
+            const Vector e = framed.state(i) - truth;
+            for (int k = 0; k < 2; ++k)
+                worst = std::max(worst, std::abs(e[k]) / (tol + tol * std::abs(truth[k])));
+        }
+        const double plainError = (lastState(plain) - exact(*harmonic, 0, vec({1, 0}), 10)).norm();
+        // The first step after each frame against the longest of the interval before it.
+        double worstRatio = 0, longest = 0, frame = interval;
+        bool seek = false;
+        for (const StepRecord &s : framed.steps) {
+            if (!s.accepted)
+                continue;
+            if (seek && std::abs(s.t - frame) <= 1e-12) {
+                worstRatio = std::max(worstRatio, s.h / longest);
+                seek = false;
+                longest = 0;
+                frame += interval;
+            } else {
+                longest = std::max(longest, s.h);
+                seek = s.t + s.h >= frame - 1e-12;
+            }
+        }
+        qInfo().noquote() << QStringLiteral("%1, clamped frames every 0.25: %2 steps (%3 unclamped), %4 restarts, "
+                                            "worst frame %5 of the tolerance, end error %6 (%7 unclamped), first "
+                                            "step after a frame at most %8 of the interval's longest")
+                                 .arg(method).arg(b.stats.accepted).arg(a.stats.accepted).arg(b.stats.restarts)
+                                 .arg(worst, 0, 'f', 3)
+                                 .arg((lastState(framed) - exact(*harmonic, 0, vec({1, 0}), 10)).norm(), 0, 'e', 2)
+                                 .arg(plainError, 0, 'e', 2).arg(worstRatio, 0, 'e', 2);
+        // Within the tolerance, or within the unclamped run's own end error where that is larger:
+        // adams' global error follows its tolerance without being bounded by it (9e-7 at 1e-8 here).
+        const double allowance = std::max(1.0, plainError / tol);
+        QVERIFY2(worst < allowance, msg(QStringLiteral("worst frame %1 of the tolerance, allowed %2").arg(worst).arg(allowance)));
+        QVERIFY2(worstRatio > 0 && worstRatio < 0.1,
+                 msg(QStringLiteral("first step after a frame %1 of the longest before").arg(worstRatio)));
+        QCOMPARE(frame, 10.0);
     }
 };
 

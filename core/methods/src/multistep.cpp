@@ -84,6 +84,7 @@ void NordsieckMultistep::reset(int n)
     m_singularCount = 0;
     m_crate = 1;
     m_stepsSinceJacobian = m_stepsSinceLu = 0;
+    m_restartPending = false;
     m_now.q = 1;
     for (Vector *v : {&m_delta, &m_y, &m_fy, &m_residual, &m_deltaLast})
         v->setZero(n);
@@ -114,21 +115,30 @@ void NordsieckMultistep::start(Evaluator &f, double t, const Vector &x, double h
     m_now.deltaQ = 0;
     m_started = true;
     m_canUndo = false;
+    m_restartPending = false;
     m_failures = 0;
     m_accepted = 0;
     m_etaMax = m_firstStep ? 1e4 : 10.0;
     m_haveJacobian = false; // the state may have jumped: J of the old one says nothing
 }
 
-double NordsieckMultistep::lowerOrderRatio() const
+double NordsieckMultistep::orderRatioFromHistory(int k) const
 {
-    // h^q y^{(q)} = q! z_q: the error of order q − 1.
-    const int q = m_now.q;
+    // h^{k+1} y^{(k+1)} = (k + 1)! z_{k+1}: the error of order k.
     double factorial = 1;
-    for (int i = 2; i <= q; ++i)
+    for (int i = 2; i <= k + 1; ++i)
         factorial *= i;
-    const double e = m_coefficients[std::size_t(q - 1)].errorConstant * factorial * norm(m_now.z[std::size_t(q)]);
-    return ratio(6, e, q - 1);
+    const double e = m_coefficients[std::size_t(k)].errorConstant * factorial * norm(m_now.z[std::size_t(k + 1)]);
+    return ratio(6, e, k);
+}
+
+double NordsieckMultistep::restartAtClippedEnd()
+{
+    if (!m_started || !m_canUndo)
+        return 0; // no step of this history was accepted last
+    m_restartPending = true;
+    // The order the history has (m_now.q; nextQ is not applied yet) has z₂ when it is above 1.
+    return m_now.q > 1 ? orderRatioFromHistory(1) * std::abs(m_now.h) : 0;
 }
 
 void NordsieckMultistep::rescale(double h)
@@ -224,11 +234,13 @@ TryResult NordsieckMultistep::tryStep(Evaluator &f, double t, const Vector &x, d
     const double inf = std::numeric_limits<double>::infinity();
     if (m_started && !(t == m_now.t && x == m_now.z[0])) {
         if (m_canUndo && t == m_tLast && x == m_before.z[0]) {
-            m_now = m_before; // the loop threw the last accepted step away
-            m_canUndo = false;
+            m_now = m_before; // the loop threw the last accepted step away, and its frame
+            m_canUndo = m_restartPending = false;
         } else {
             m_started = false; // another state: start again
         }
+    } else if (m_restartPending) {
+        m_started = false; // the end of a step clipped to a frame (restartAtClippedEnd)
     }
     if (!m_started) {
         start(f, t, x, h);

@@ -110,8 +110,12 @@ private:
         if (r.code != StepCode::Ok)
             return {r.code, r.accepted, r.errorNorm, h}; // the run ends here
         const double proposed = std::clamp(std::abs(r.hNext), m_hmin, m_hmax);
-        // A step shortened to meet t1 or a frame says nothing against the longer one.
-        const double next = r.accepted && clipped ? std::max(proposed, std::min(std::abs(h), m_hmax)) : proposed;
+        // A step shortened to meet t1 or a frame says nothing against the longer one, unless the
+        // method restarts there (a multistep history, AdaptiveStepper::restartAtClippedEnd).
+        double next = r.accepted && clipped ? std::max(proposed, std::min(std::abs(h), m_hmax)) : proposed;
+        if (r.accepted && clipped)
+            if (const double restart = m_adaptive->restartAtClippedEnd(); restart > 0)
+                next = std::clamp(std::min(restart, next), m_hmin, m_hmax);
         return {r.code, r.accepted, r.errorNorm, h < 0 ? -next : next};
     }
 

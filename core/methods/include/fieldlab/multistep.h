@@ -59,9 +59,13 @@ NordsieckCoefficients nordsieckCoefficients(MultistepFamily family, int q);
 /// η = 1/((b·E)^{1/(order+1)} + 10⁻⁶) (b = 6, 6, 10 for q − 1, q, q + 1), h kept unless η ≥ 1.5.
 ///
 /// It starts at order 1 from (t, x) and starts again — order 1, the history forgotten — after a
-/// reset() (an event's jump) and whenever a step starts from a state that is not the end of its
-/// last accepted step; a step the loop throws away after acceptance (an orthant check) is undone.
-/// A step clamped to a frame or to t1 is a change of h: z is rescaled, the history kept.
+/// reset() (an event's jump), after a step clipped to a clamped frame (restartAtClippedEnd) and
+/// whenever a step starts from a state that is not the end of its last accepted step; a step the
+/// loop throws away after acceptance (an orthant check) is undone, its restart with it. The clipped
+/// step itself is a change of h (z rescaled); the frame it ends on is a step end the method did not
+/// choose, and the history restarts there as at a bounce: the step after each frame is order 1's,
+/// which the step records show, and rescaling z by r = h_frame/h and back by 1/r at every frame
+/// (the fixed-coefficient form's weak point, its error constants assuming a constant h) is avoided.
 class NordsieckMultistep final : public AdaptiveStepper {
 public:
     /// info outlives the method (the registry's entries are static).
@@ -75,6 +79,9 @@ public:
     bool hasDenseOutput() const override { return true; }
     /// The Nordsieck polynomial of the last accepted step, Σ zⱼ (θ − 1)ʲ.
     void denseOutput(double theta, Vector &out) const override;
+    /// The next attempt restarts at order 1; its |h| is what order 1 allows by the history's
+    /// h²y''/2 (z₂) before it is forgotten, 0 when the history is already at order 1.
+    double restartAtClippedEnd() override;
 
     /// The order of the next step (1 before the first).
     int order() const { return m_now.nextQ; }
@@ -95,7 +102,9 @@ private:
     void start(Evaluator &f, double t, const Vector &x, double h);
     void rescale(double h);
     /// The step ratio order q − 1 allows, its error estimated from z_q (q > 1).
-    double lowerOrderRatio() const;
+    double lowerOrderRatio() const { return orderRatioFromHistory(m_now.q - 1); }
+    /// The step ratio order k < q allows, its error estimated from z_{k+1} = h^{k+1}y^{(k+1)}/(k+1)!.
+    double orderRatioFromHistory(int k) const;
     /// Solves the corrector from the prediction m_pred; false: not converged (or f not finite).
     /// singular: the iteration matrix could not be factored.
     bool correct(Evaluator &f, double t, double h, bool &singular);
@@ -114,6 +123,7 @@ private:
 
     History m_now, m_before; // after the last accepted step, and before it (to undo it)
     bool m_started = false, m_canUndo = false, m_firstStep = true;
+    bool m_restartPending = false; // the last accepted step ended on a clamped frame
     double m_etaMax = 1e4;   // the largest step ratio allowed next (1e4 on the first step, CVODE's ETAMX1)
     int m_failures = 0;      // consecutive rejections at this t
     std::int64_t m_accepted = 0; // steps accepted since the history started

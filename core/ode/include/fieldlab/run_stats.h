@@ -22,7 +22,8 @@ struct RunStats {
     std::int64_t starterSteps = 0;
     /// Order changes of a variable-order method (bdf, adams), the drops after repeated rejections included.
     std::int64_t orderChanges = 0;
-    /// Starts of a variable-order method's history at order 1: the run's start and one after each event.
+    /// Starts of a variable-order method's history at order 1: the run's start, one after
+    /// each event and one after each clamped frame (AdaptiveStepper::restartAtClippedEnd).
     std::int64_t restarts = 0;
     double wallSeconds = 0.0;           ///< wall time of the whole run, s
 

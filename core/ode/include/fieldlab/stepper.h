@@ -103,6 +103,12 @@ public:
         (void)fx;
     }
 
+    /// The step just accepted was cut short to end on a clamped frame (FrameMode::Clamp) or on t1:
+    /// its end is a step end the method did not choose. A multistep method restarts its history
+    /// there, as after an event, and returns the |h| its restart should try; 0: nothing to restart
+    /// (one-step methods), the loop keeps its step.
+    virtual double restartAtClippedEnd() { return 0; }
+
     virtual bool hasDenseOutput() const { return false; }
     virtual void denseOutput(double theta, Vector &out) const;
 };
