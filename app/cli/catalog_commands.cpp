@@ -25,11 +25,11 @@ const std::vector<OptionSpec> kCatalogSpecs = {
 /// angles where some order is stiffly stable (bdf), the real-axis limits otherwise (adams).
 std::string orderStability(const MethodInfo &m)
 {
-    const bool angles = m.orderAlphaDegrees.back() > 0; // every order stiffly stable
+    const bool angles = m.orderAlphaDegrees().back() > 0; // every order stiffly stable
     std::string s = angles ? "A(α), α = " : "real axis hλ ≥ −";
     char buffer[32];
-    for (std::size_t i = 0; i < m.orderAlphaDegrees.size(); ++i) {
-        const double v = angles ? m.orderAlphaDegrees[i] : m.orderRealLimits[i];
+    for (std::size_t i = 0; i < m.orderAlphaDegrees().size(); ++i) {
+        const double v = angles ? m.orderAlphaDegrees()[i] : m.orderRealLimits()[i];
         std::snprintf(buffer, sizeof buffer, angles ? "%.4g" : "%.3g", v);
         s += (i > 0 ? (angles ? ", " : ", −") : "") + std::string(std::isinf(v) ? "∞" : buffer);
     }
@@ -118,8 +118,8 @@ int runMethods(const std::vector<std::string> &argList, std::ostream &out, std::
                             {"fixed_only", m.fixedOnly}, {"second_order", m.secondOrder},
                             {"multistep_steps", m.multistepSteps},
                             {"min_order", m.minOrder},
-                            {"order_alpha_degrees", m.orderAlphaDegrees},
-                            {"order_real_stability_limits", finiteOrNull(m.orderRealLimits)},
+                            {"order_alpha_degrees", m.orderAlphaDegrees()},
+                            {"order_real_stability_limits", finiteOrNull(m.orderRealLimits())},
                             {"real_stability_limit", m.implicit || m.secondOrder ? nlohmann::json(nullptr)
                                                                                  : nlohmann::json(m.realStabilityLimit)},
                             {"stability", stability(m)}});

@@ -9,8 +9,11 @@
 #include <QDebug>
 #include <QTest>
 
+#include <array>
 #include <cmath>
 #include <limits>
+#include <thread>
+#include <vector>
 
 namespace fieldlab {
 
@@ -28,6 +31,30 @@ class TestMultistep : public QObject {
     }
 
 private slots:
+    void orderFactsOnFirstUse()
+    {
+        // The per-order facts are made on their first use (the registry's start-up no longer pays
+        // the boundary loci): four threads asking at once get one and the same table, whose last
+        // order is the one the registry stated at once.
+        for (const char *name : {"bdf", "adams"}) {
+            const MethodInfo *info = findMethod(name);
+            QVERIFY(info != nullptr && info->orderStabilityFacts != nullptr);
+            std::array<const std::vector<double> *, 4> seen{};
+            std::vector<std::thread> threads;
+            for (std::size_t i = 0; i < seen.size(); ++i)
+                threads.emplace_back([&seen, info, i] { seen[i] = &info->orderRealLimits(); });
+            for (std::thread &thread : threads)
+                thread.join();
+            for (const std::vector<double> *s : seen)
+                QCOMPARE(s, seen[0]);
+            QCOMPARE(int(info->orderRealLimits().size()), info->order);
+            QCOMPARE(int(info->orderAlphaDegrees().size()), info->order);
+            QCOMPARE(info->orderRealLimits().back(), info->realStabilityLimit);
+            QCOMPARE(info->orderAlphaDegrees().back() >= 90 - 1e-9, info->aStable);
+        }
+        QVERIFY(findMethod("rk4")->orderRealLimits().empty());
+    }
+
     void coefficients_data()
     {
         QTest::addColumn<QString>("family");
@@ -117,8 +144,8 @@ private slots:
         const MethodInfo *info = findMethod(method.toStdString());
         QVERIFY(info != nullptr);
         QCOMPARE(info->minOrder, 1);
-        const double a = info->orderAlphaDegrees[std::size_t(order - 1)];
-        const double r = info->orderRealLimits[std::size_t(order - 1)];
+        const double a = info->orderAlphaDegrees()[std::size_t(order - 1)];
+        const double r = info->orderRealLimits()[std::size_t(order - 1)];
         qInfo().noquote() << QStringLiteral("%1 order %2: A(α) α = %3°, real axis limit %4").arg(method).arg(order).arg(a, 0, 'f', 3).arg(r);
         QVERIFY2(std::abs(a - alpha) < 0.01, msg(QStringLiteral("α = %1°, expected %2°").arg(a).arg(alpha)));
         if (std::isinf(realLimit))

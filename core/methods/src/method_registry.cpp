@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <utility>
 
 namespace fieldlab {
 
@@ -251,34 +252,55 @@ MethodEntry rosenbrockMethod(const char *name, const char *title, int order, int
     return e;
 }
 
+/// The A(α) angle (degrees) and the real-axis limit of order q of a Nordsieck family, from its
+/// formula (boundary locus) and, for Adams, its corrector.
+std::pair<double, double> orderStability(MultistepFamily family, LinearMultistepFormula formula, int q)
+{
+    // Adams' corrector is iterated by fixed point, Δ ← γ f(y⁽⁰⁾ + Δ) − …, γ = h/l₁, which on
+    // x' = λx converges only while |hλ|/l₁ < 1: a longer step is refused however stable the
+    // Adams–Moulton formula itself is (orders 1–4: h|λ| < 1, 2, 2.4, 2.67, not ∞, ∞, 6, 3),
+    // and the region is bounded (no A(α) angle, though Adams–Moulton 1 and 2 are A-stable).
+    if (family == MultistepFamily::Adams)
+        return {0.0, std::min(realAxisStabilityLimit(formula, q), nordsieckCoefficients(family, q).l[1])};
+    return {alphaAngleDegrees(formula, q), realAxisStabilityLimit(formula, q)};
+}
+
+/// Every order's, 1 … maxOrder (MethodInfo::orderStabilityFacts).
+template <MultistepFamily Family, LinearMultistepFormula Formula, int MaxOrder>
+const OrderStability &orderStabilityFacts()
+{
+    // A function-local static: made once, on the first call, thread-safely (C++11).
+    static const OrderStability facts = [] {
+        OrderStability all;
+        for (int q = 1; q <= MaxOrder; ++q) {
+            const auto [alpha, limit] = orderStability(Family, Formula, q);
+            all.alphaDegrees.push_back(alpha);
+            all.realLimits.push_back(limit);
+        }
+        return all;
+    }();
+    return facts;
+}
+
 /// A variable-step, variable-order Nordsieck method (multistep.h): its own adaptive method (no
 /// fixed-step mode), one evaluation per corrector iteration, its dense output the Nordsieck
-/// polynomial; the stability facts per order computed from the formulas (boundary locus), the
-/// region drawn that of its highest order, the smallest.
-MethodEntry variableOrderMultistep(const char *name, const char *title, MultistepFamily family, int maxOrder,
-                                   LinearMultistepFormula formula, double (*amplification)(Complex))
+/// polynomial; the stability facts per order computed from the formulas (boundary locus) on first
+/// use, those of its highest order (the region drawn, the smallest) at once.
+template <MultistepFamily Family, LinearMultistepFormula Formula, int MaxOrder>
+MethodEntry variableOrderMultistep(const char *name, const char *title, double (*amplification)(Complex))
 {
+    constexpr MultistepFamily family = Family;
+    constexpr int maxOrder = MaxOrder;
     MethodEntry e;
     e.info = baseInfo(name, title, maxOrder, 1);
     e.info.minOrder = 1;
     e.info.adaptiveOnly = true;
     e.info.denseOutput = true;
     e.info.implicit = family == MultistepFamily::Bdf; // Adams' corrector is a fixed-point iteration: no J
-    for (int q = 1; q <= maxOrder; ++q) {
-        double alpha = alphaAngleDegrees(formula, q), limit = realAxisStabilityLimit(formula, q);
-        // Adams' corrector is iterated by fixed point, Δ ← γ f(y⁽⁰⁾ + Δ) − …, γ = h/l₁, which on
-        // x' = λx converges only while |hλ|/l₁ < 1: a longer step is refused however stable the
-        // Adams–Moulton formula itself is (orders 1–4: h|λ| < 1, 2, 2.4, 2.67, not ∞, ∞, 6, 3),
-        // and the region is bounded (no A(α) angle, though Adams–Moulton 1 and 2 are A-stable).
-        if (family == MultistepFamily::Adams) {
-            alpha = 0;
-            limit = std::min(limit, nordsieckCoefficients(family, q).l[1]);
-        }
-        e.info.orderAlphaDegrees.push_back(alpha);
-        e.info.orderRealLimits.push_back(limit);
-    }
-    e.info.realStabilityLimit = e.info.orderRealLimits.back();
-    e.info.aStable = e.info.orderAlphaDegrees.back() >= 90 - 1e-9;
+    e.info.orderStabilityFacts = &orderStabilityFacts<Family, Formula, MaxOrder>;
+    const auto [alpha, limit] = orderStability(family, Formula, maxOrder);
+    e.info.realStabilityLimit = limit;
+    e.info.aStable = alpha >= 90 - 1e-9;
     e.amplification = amplification;
     // BDF's error test works to rtol' = rtol^{4/3}: it controls local errors of order q + 1, which
     // leave a global error ∝ tol^{q/(q+1)} (measured slope 0.79–0.86), and (q + 1)/q at q = 3 makes
@@ -343,15 +365,12 @@ std::vector<MethodEntry> buildRegistry()
     list.push_back(gauss4());
     list.push_back(adams4("ab4", "Adams–Bashforth 4", false, adamsBashforth4Amplification));
     list.push_back(adams4("abm4", "Adams–Bashforth–Moulton 4 (PECE)", true, adamsMoulton4PeceAmplification));
-    list.push_back(variableOrderMultistep("bdf", "BDF, variable order 1–5 (Nordsieck)", MultistepFamily::Bdf, 5,
-                                          LinearMultistepFormula::Bdf, [](Complex z) {
-                                              return multistepGrowth(LinearMultistepFormula::Bdf, 5, z);
-                                          }));
-    list.push_back(variableOrderMultistep("adams", "Adams–Moulton, variable order 1–12 (Nordsieck)",
-                                          MultistepFamily::Adams, 12, LinearMultistepFormula::AdamsMoulton,
-                                          [](Complex z) {
-                                              return multistepGrowth(LinearMultistepFormula::AdamsMoulton, 12, z);
-                                          }));
+    list.push_back(variableOrderMultistep<MultistepFamily::Bdf, LinearMultistepFormula::Bdf, 5>(
+        "bdf", "BDF, variable order 1–5 (Nordsieck)",
+        [](Complex z) { return multistepGrowth(LinearMultistepFormula::Bdf, 5, z); }));
+    list.push_back(variableOrderMultistep<MultistepFamily::Adams, LinearMultistepFormula::AdamsMoulton, 12>(
+        "adams", "Adams–Moulton, variable order 1–12 (Nordsieck)",
+        [](Complex z) { return multistepGrowth(LinearMultistepFormula::AdamsMoulton, 12, z); }));
     return list;
 }
 

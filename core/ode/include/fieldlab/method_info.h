@@ -6,6 +6,13 @@
 
 namespace fieldlab {
 
+/// A variable-order method's stability, per order from its lowest, computed from the coefficients
+/// (boundary locus): the A(α) angle in degrees (BDF: 90, 90, 86.03, 73.35, 51.84), and the
+/// real-axis limit (∞ where the whole negative axis is stable).
+struct OrderStability {
+    std::vector<double> alphaDegrees, realLimits;
+};
+
 /// Static facts about an integration method.
 struct MethodInfo {
     std::string name;             ///< canonical name used everywhere: "rk4", "dopri5", …
@@ -29,14 +36,25 @@ struct MethodInfo {
     int multistepSteps = 0;       ///< k of a k-step method (0: one-step); its first k − 1 steps are RK4's
     /// A variable-order method's lowest order (order is the highest); 0: one order.
     int minOrder = 0;
-    /// Per order from minOrder, computed from the coefficients (boundary locus): the A(α) angle in
-    /// degrees (BDF: 90, 90, 86.03, 73.35, 51.84), and the real-axis limit (∞ where the whole
-    /// negative axis is stable). Empty for a method of one order.
-    std::vector<double> orderAlphaDegrees, orderRealLimits;
+    /// Its OrderStability, computed on the first call (once, thread-safely: a function-local
+    /// static), since the boundary loci of bdf's 5 and adams' 12 orders were 88 % of the registry's
+    /// start-up; null for a method of one order.
+    const OrderStability &(*orderStabilityFacts)() = nullptr;
+    /// The A(α) angles of orders minOrder … order (empty for a method of one order).
+    const std::vector<double> &orderAlphaDegrees() const { return orderFacts().alphaDegrees; }
+    /// The real-axis limits of orders minOrder … order (empty for a method of one order).
+    const std::vector<double> &orderRealLimits() const { return orderFacts().realLimits; }
     double realStabilityLimit = 0;///< largest |hλ| on the negative real axis that is stable (explicit methods; computed from the tableau)
 
     /// Whether its steps solve equations by Newton's method, so that NewtonDef applies.
     bool solvesByNewton() const { return implicit && !linearlyImplicit; }
+
+private:
+    const OrderStability &orderFacts() const
+    {
+        static const OrderStability none;
+        return orderStabilityFacts != nullptr ? orderStabilityFacts() : none;
+    }
 };
 
 } // namespace fieldlab
