@@ -1,5 +1,6 @@
 #include "fieldlab/embedded_rk.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -40,6 +41,32 @@ Vector padded(std::initializer_list<double> list, int s, const char *what)
     for (double value : list)
         v[i++] = value;
     return v;
+}
+
+/// Hairer's DOP853 error of a step in one pass over the components: with sᵢ the tolerance's scale
+/// of component i, S₅ = Σ (e5ᵢ/sᵢ)² and S₃ = Σ (e3ᵢ/sᵢ)², err = S₅/√(n (S₅ + 0.01 S₃)) — dop853.f's
+/// own form, one square root where two norms and combinedErrorNorm took three and a hypot (12 % of
+/// a dop853 attempt's arithmetic beyond its stages on Arenstorf, callgrind). Sums that overflow
+/// give +∞ (a rejection), as combinedErrorNorm does for an infinite estimate.
+double combinedErrorNorm(const Tolerance &tolerance, const Vector &e5, const Vector &e3, const Vector &x0,
+                         const Vector &x1)
+{
+    const Eigen::Index n = e5.size();
+    double s5 = 0, s3 = 0;
+    for (Eigen::Index i = 0; i < n; ++i) {
+        const double w = tolerance.mode == ToleranceMode::Absolute
+                             ? 1.0 / tolerance.tol
+                             : 1.0 / (tolerance.atol + tolerance.rtol * std::max(std::abs(x0[i]), std::abs(x1[i])));
+        const double a = e5[i] * w, b = e3[i] * w;
+        s5 += a * a;
+        s3 += b * b;
+    }
+    // The Absolute mode's ‖e‖₂/tol has no 1/n.
+    const double count = tolerance.mode == ToleranceMode::Absolute ? 1.0 : double(std::max<Eigen::Index>(n, 1));
+    const double denominator = s5 + 0.01 * s3;
+    if (!std::isfinite(denominator))
+        return std::numeric_limits<double>::infinity();
+    return denominator > 0 ? s5 / std::sqrt(count * denominator) : 0.0;
 }
 
 } // namespace
@@ -133,6 +160,10 @@ StepCode EmbeddedRungeKutta::step(Evaluator &f, double t, const Vector &x, doubl
         f.countEvaluations(finite && !m_fsalOnAccept ? m_fsal : m_fsal - 1);
         if (!finite)
             return StepCode::NonFinite;
+        // DOP853's compiled attempt leaves its second estimate in the FSAL stage's buffer, free
+        // until accept() (StepKernel::dop853Step): taken, not combined again (7 % of an attempt).
+        if (err != nullptr && m_error3 >= 0)
+            m_err3.swap(stage(m_fsal));
     } else {
         evaluateStages(f, t, x, h, m_fsal);
         combine(&x, h, solutionIndex(), x1);
@@ -142,9 +173,9 @@ StepCode EmbeddedRungeKutta::step(Evaluator &f, double t, const Vector &x, doubl
             f.f(t + h, x1, stage(m_fsal));
         if (err != nullptr)
             combine(nullptr, h, m_error, *err);
+        if (err != nullptr && m_error3 >= 0)
+            combine(nullptr, h, m_error3, m_err3);
     }
-    if (err != nullptr && m_error3 >= 0)
-        combine(nullptr, h, m_error3, m_err3);
     m_f = &f;
     m_denseReady = false;
     copyState(x, m_x0);
@@ -244,11 +275,13 @@ TryResult EmbeddedAdaptive::tryStep(Evaluator &f, double t, const Vector &x, dou
 {
     TryResult result;
     result.code = m_pair->step(f, t, x, h, x1, &m_err);
-    result.errorNorm = result.code == StepCode::Ok ? m_tolerance.errorNorm(m_err, x, x1)
-                                                   : std::numeric_limits<double>::infinity();
-    if (const Vector *second = m_embedded != nullptr ? m_embedded->secondEstimate() : nullptr;
-        second != nullptr && result.code == StepCode::Ok)
-        result.errorNorm = combinedErrorNorm(result.errorNorm, m_tolerance.errorNorm(*second, x, x1));
+    const Vector *second = m_embedded != nullptr ? m_embedded->secondEstimate() : nullptr;
+    if (result.code != StepCode::Ok)
+        result.errorNorm = std::numeric_limits<double>::infinity();
+    else if (second != nullptr)
+        result.errorNorm = combinedErrorNorm(m_tolerance, m_err, *second, x, x1);
+    else
+        result.errorNorm = m_tolerance.errorNorm(m_err, x, x1);
     const StepController::Decision decision = m_controller.decide(result.errorNorm, h);
     result.accepted = decision.accepted;
     result.hNext = decision.hNext;

@@ -91,10 +91,7 @@ EmbeddedTableau dormandPrince853()
 {
     using P = DormandPrince853;
     EmbeddedTableau t = embeddedTableau(P::a, P::c, P::pairStages, P::e5, P::d, &StepKernel::dop853Step);
-    t.e3 = t.method.b; // b − b̂₃, b̂₃ on stages 1, 9 and 12
-    t.e3[0] -= P::bhh1;
-    t.e3[8] -= P::bhh2;
-    t.e3[11] -= P::bhh3;
+    t.e3 = Eigen::Map<const Vector>(P::e3.data(), P::stages); // b − b̂₃, b̂₃ on stages 1, 9 and 12
     return t;
 }
 

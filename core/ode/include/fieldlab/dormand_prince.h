@@ -107,6 +107,15 @@ struct DormandPrince853 {
     /// BHH1, BHH2, BHH3: the weights of the 3rd-order solution on stages 1, 9 and 12.
     static constexpr double bhh1 = 0.244094488188976377952755905512, bhh2 = 0.733846688281611857341361741547,
                             bhh3 = 0.220588235294117647058823529412e-1;
+    /// b − b̂₃, b being the FSAL stage's row of A: the second estimate's weights, one table for the
+    /// stepper (EmbeddedTableau::e3) and the compiled attempt (StepKernel::dop853Step).
+    static constexpr Row e3 = [] {
+        Row r = a[12];
+        r[0] -= bhh1;
+        r[8] -= bhh2;
+        r[11] -= bhh3;
+        return r;
+    }();
     /// D41 … D716.
     static constexpr std::array<Row, 4> d = {{
         {-0.84289382761090128651353491142e1, 0, 0, 0, 0, 0.56671495351937776962531783590, -0.30689499459498916912797304727e1,

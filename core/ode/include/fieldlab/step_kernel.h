@@ -35,7 +35,7 @@ public:
 
     /// One attempt of Dormand–Prince 8(5,3) (DormandPrince853) as dopri5Step, but for its FSAL
     /// stage: k[1] … k[11], x1 and err = h Σ e5ᵢkᵢ; f(t + h, x1) waits for the step's acceptance
-    /// (11 evaluations).
+    /// (11 evaluations), and its buffer k[12] meanwhile takes the second estimate h Σ e3ᵢkᵢ.
     virtual bool dop853Step(double t, const double *x, double h, double *const *k, double *x1, double *err) const = 0;
 };
 
@@ -161,13 +161,16 @@ public:
 
     bool dop853Step(double t, const double *x, double h, double *const *k, double *x1, double *err) const override
     {
-        return pairStep<DormandPrince853, DormandPrince853::pairStages, &DormandPrince853::e5, false>(t, x, h, k, x1, err);
+        return pairStep<DormandPrince853, DormandPrince853::pairStages, &DormandPrince853::e5, false,
+                        &DormandPrince853::e3>(t, x, h, k, x1, err);
     }
 
 private:
     /// One attempt of the pair P from its table: the step's S stages (the FSAL one last), error
-    /// weights *E; with fsal, f(t + h, x1) into k[S − 1] once x1 is finite.
-    template <class P, int S, const std::array<double, P::stages> *E, bool fsal>
+    /// weights *E; with fsal, f(t + h, x1) into k[S − 1] once x1 is finite; without, and with second
+    /// error weights E3, h Σ E3ᵢkᵢ into k[S − 1] (with err), its arithmetic in registers too.
+    template <class P, int S, const std::array<double, P::stages> *E, bool fsal,
+              const std::array<double, P::stages> *E3 = nullptr>
     bool pairStep(double t, const double *x, double h, double *const *k, double *x1, double *err) const
     {
         constexpr std::size_t all = std::size_t(P::stages);
@@ -202,6 +205,10 @@ private:
                 m_field(t + h, out, ks[S - 1]);
             if (err != nullptr)
                 combineRow(std::integral_constant<WeightTerms<all>, nonZeroTerms(*E, S)>{}, std::false_type{}, err);
+            if constexpr (!fsal && E3 != nullptr)
+                if (err != nullptr)
+                    combineRow(std::integral_constant<WeightTerms<all>, nonZeroTerms(*E3, S)>{}, std::false_type{},
+                               k[S - 1]);
         }
         const int evaluated = finite && fsal ? S : S - 1;
         for (int i = 0; i < N; ++i) {
