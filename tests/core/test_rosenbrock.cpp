@@ -319,6 +319,26 @@ private slots:
         QVERIFY(stiffest > 1e6);
         QVERIFY2(meanH >= 100 * explicitLimit, msg(QStringLiteral("mean h %1, explicit limit %2").arg(meanH).arg(explicitLimit)));
     }
+
+    void maxStepsSaysWhy()
+    {
+        // rosenbrock23's error test works to rtol^{3/2} (MethodEntry::internalTolerance): run out
+        // of steps, it says so, with the internal tolerance and what to do; rodas4 (exponent 1) not.
+        const auto vdpol = makePreset("vdpol-testset");
+        Trajectory traj;
+        SolverDef def = adaptiveDef("rosenbrock23", 1e-8);
+        def.maxSteps = 50;
+        const RunResult r = run(*vdpol, def, 0, 2, presetX0("vdpol-testset"), traj);
+        QCOMPARE(r.status, RunStatus::MaxSteps);
+        QVERIFY2(r.message.find("rosenbrock23 works to rtol' = 1e-12 for 1e-08 asked") != std::string::npos &&
+                     r.message.find("raise max-steps") != std::string::npos &&
+                     r.message.find("(rodas4)") != std::string::npos,
+                 r.message.c_str());
+        def.method = "rodas4";
+        const RunResult plain = run(*vdpol, def, 0, 2, presetX0("vdpol-testset"), traj);
+        QCOMPARE(plain.status, RunStatus::MaxSteps);
+        QVERIFY2(plain.message.find("works to") == std::string::npos, plain.message.c_str());
+    }
 };
 
 } // namespace fieldlab

@@ -1,5 +1,6 @@
 #include "run_report.h"
 #include "fieldlab/evaluator.h"
+#include "fieldlab/method_registry.h"
 #include "fieldlab/methods.h"
 
 #include <algorithm>
@@ -72,6 +73,28 @@ RunStatus statusOf(StepCode code)
     return RunStatus::NonFinite;
 }
 
+/// What a method whose error test works to a tighter tolerance than the user's (an exponent above
+/// 1: rosenbrock23 3/2, bdf 4/3) says when it runs out of steps: the internal tolerance is why it
+/// needs more of them (rosenbrock23 on vdpol-testset at 1e-8: 1.7 million, past the default
+/// max-steps), and what to do. Empty for the others, and for a fixed step.
+std::string tighterWork(const SolverDef &def)
+{
+    const MethodEntry *entry = findMethodEntry(def.method);
+    if (!def.adaptive || entry == nullptr || !(entry->toleranceExponent > 1))
+        return {};
+    const Tolerance internal = entry->internalTolerance(def.tolerance);
+    const bool mixed = def.tolerance.mode == ToleranceMode::Mixed && def.tolerance.rtol > 0;
+    const double asked = mixed ? def.tolerance.rtol : def.tolerance.mode == ToleranceMode::Mixed ? def.tolerance.atol
+                                                                                                  : def.tolerance.tol;
+    const double works = mixed ? internal.rtol : def.tolerance.mode == ToleranceMode::Mixed ? internal.atol : internal.tol;
+    if (!(works < asked))
+        return {};
+    return "; " + def.method + " works to " + (mixed ? "rtol' = " : "tol' = ") + formatNumber(works) + " for " +
+           formatNumber(asked) + " asked (so that its global error follows the tolerance), which takes more steps at " +
+           "order " + std::to_string(entry->info.order) + ": raise max-steps or loosen the tolerance" +
+           (entry->info.order <= 2 ? ", or take a higher-order method (rodas4)" : "");
+}
+
 std::string describe(RunStatus status, double t, double h, const SolverDef &def, std::int64_t steps)
 {
     if (status == RunStatus::Ok) // short enough for the string's own storage: a warm stepper's run allocates nothing
@@ -83,7 +106,7 @@ std::string describe(RunStatus status, double t, double h, const SolverDef &def,
     case RunStatus::StepUnderflow:
         return "step size fell to hmin = " + formatNumber(def.hmin) + at +
                ": the error estimate stays above the tolerance; the field may be discontinuous or stiff there";
-    case RunStatus::MaxSteps: return "stopped after " + std::to_string(steps) + " steps (max-steps)" + at;
+    case RunStatus::MaxSteps: return "stopped after " + std::to_string(steps) + " steps (max-steps)" + at + tighterWork(def);
     case RunStatus::NewtonFailure:
         return "Newton iteration did not converge" + at + " (h = " + formatNumber(std::abs(h)) + ")";
     case RunStatus::SingularMatrix: return "singular iteration matrix I − hJ" + at + " (h = " + formatNumber(std::abs(h)) + ")";

@@ -155,8 +155,12 @@ MethodEntry radau5()
         Radau5Def radau;
         radau.hmin = def.hmin;
         radau.hmax = std::isfinite(def.hmax) ? def.hmax : 1e300;
-        return std::make_unique<Radau5>(m.info, def.tolerance, radau);
+        return std::make_unique<Radau5>(m.info, m.internalTolerance(def.tolerance), radau);
     };
+    // RADAU5 works with rtol' = 0.1 rtol^{2/3} and atol' = rtol' · atol/rtol, so that the user's
+    // tolerance means about what it means for the explicit pairs.
+    e.toleranceFactor = 0.1;
+    e.toleranceExponent = 2.0 / 3.0;
     e.firstStep = 1e-6;
     e.sparseJacobian = true;
     return e;
@@ -309,16 +313,16 @@ MethodEntry variableOrderMultistep(const char *name, const char *title, double (
             MultistepDef multistep;
             multistep.hmin = def.hmin;
             multistep.hmax = std::isfinite(def.hmax) ? def.hmax : 1e300;
-            multistep.toleranceExponent = m.toleranceExponent;
-            return std::make_unique<NordsieckMultistep>(m.info, MultistepFamily::Bdf, def.tolerance, multistep);
+            return std::make_unique<NordsieckMultistep>(m.info, MultistepFamily::Bdf, m.internalTolerance(def.tolerance),
+                                                        multistep);
         };
     else
         e.adaptive = [](const MethodEntry &m, const SolverDef &def) -> std::unique_ptr<AdaptiveStepper> {
             MultistepDef multistep;
             multistep.hmin = def.hmin;
             multistep.hmax = std::isfinite(def.hmax) ? def.hmax : 1e300;
-            multistep.toleranceExponent = m.toleranceExponent;
-            return std::make_unique<NordsieckMultistep>(m.info, MultistepFamily::Adams, def.tolerance, multistep);
+            return std::make_unique<NordsieckMultistep>(m.info, MultistepFamily::Adams,
+                                                        m.internalTolerance(def.tolerance), multistep);
         };
     e.firstStep = 1e-6; // order 1 at first: HINIT's estimate for the highest order would be far too long
     return e;

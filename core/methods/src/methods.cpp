@@ -233,9 +233,9 @@ MethodInstance makeMethod(const SolverDef &def, const System *system)
     controller.hmax = def.hmax;
     if (entry.info.errorOrder > 0)
         instance.adaptive = std::make_unique<EmbeddedAdaptive>(
-            std::move(stepper), def.tolerance.scaled(1, entry.toleranceExponent), controller);
+            std::move(stepper), entry.internalTolerance(def.tolerance), controller);
     else
-        instance.adaptive = std::make_unique<StepDoubling>(std::move(stepper), def.tolerance, controller);
+        instance.adaptive = std::make_unique<StepDoubling>(std::move(stepper), entry.internalTolerance(def.tolerance), controller);
     return instance;
 }
 

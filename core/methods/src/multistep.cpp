@@ -63,7 +63,7 @@ NordsieckMultistep::NordsieckMultistep(const MethodInfo &info, MultistepFamily f
                                        const MultistepDef &def)
     : m_info(info),
       m_family(family),
-      m_tolerance(tolerance.scaled(1, def.toleranceExponent)),
+      m_tolerance(tolerance),
       m_def(def),
       m_maxOrder(family == MultistepFamily::Bdf ? 5 : 12)
 {

@@ -109,16 +109,15 @@ void solveComplex(const Eigen::MatrixXcd &lu, const Eigen::VectorXi &pivots, Vec
 } // namespace
 
 Radau5::Radau5(const Tolerance &tolerance, const Radau5Def &def)
-    : Radau5(findMethodEntry("radau5")->info, tolerance, def)
+    : Radau5(findMethodEntry("radau5")->info, findMethodEntry("radau5")->internalTolerance(tolerance), def)
 {
 }
 
 Radau5::Radau5(const MethodInfo &info, const Tolerance &tolerance, const Radau5Def &def)
-    : m_info(info), m_userTolerance(tolerance), m_def(def)
+    : m_info(info), m_def(def)
 {
-    // RADAU5 works with rtol' = 0.1 rtol^{2/3} and atol' = rtol' · atol/rtol, so that the user's
-    // tolerance means about what it means for the explicit pairs.
-    const Tolerance internal = tolerance.scaled(0.1, 2.0 / 3.0);
+    // The internal tolerance (MethodEntry::internalTolerance: RADAU5's rtol' = 0.1 rtol^{2/3}).
+    const Tolerance &internal = tolerance;
     const bool mixed = tolerance.mode == ToleranceMode::Mixed;
     m_rtol = mixed ? internal.rtol : 0;
     m_atol = mixed ? internal.atol : internal.tol;

@@ -49,12 +49,19 @@ struct MethodEntry {
     /// Its own adaptive method (radau5). Null: `fixed` (or `reduced`) under `controller`, by the
     /// embedded estimate when info.errorOrder > 0, by step doubling otherwise.
     std::unique_ptr<AdaptiveStepper> (*adaptive)(const MethodEntry &, const SolverDef &) = nullptr;
-    /// The exponent of the tolerance its embedded estimate is controlled by (Tolerance::scaled,
-    /// factor 1): (q̂ + 1)/p for a pair that advances with its order-p solution and estimates an
-    /// error ∝ h^{q̂+1}, so that the global error follows the user's tolerance (∝ tol). 1 for the pairs
-    /// with local extrapolation (q̂ + 1 = p); 3/2 for rosenbrock23 (p = q̂ = 2); 4/3 for bdf
-    /// ((q + 1)/q at q = 3, MultistepDef::toleranceExponent). radau5 scales its own (0.1, 2/3).
+    /// The exponent of the internal tolerance its error control works to (internalTolerance):
+    /// (q̂ + 1)/p for a pair that advances with its order-p solution and estimates an error ∝
+    /// h^{q̂+1}, so that the global error follows the user's tolerance (∝ tol). 1 for the pairs with
+    /// local extrapolation (q̂ + 1 = p); 3/2 for rosenbrock23 (p = q̂ = 2); 4/3 for bdf ((q + 1)/q at
+    /// q = 3); RADAU5's own 2/3.
     double toleranceExponent = 1;
+    /// The factor of the internal tolerance (RADAU5's 0.1; 1 elsewhere).
+    double toleranceFactor = 1;
+    /// The tolerance its error test, and the first step's estimate (HINIT), work to: the user's
+    /// scaled by factor and exponent (Tolerance::scaled), the one place the scaling is applied. The
+    /// difference quotients' floor atol/rtol (differenceFloor) is the same for both: scaled() keeps
+    /// the ratio.
+    Tolerance internalTolerance(const Tolerance &user) const { return user.scaled(toleranceFactor, toleranceExponent); }
     /// The step-size controller of an adaptive run (its hmin and hmax are the run's).
     StepControllerDef controller = defaultStepControllerDef();
     /// |h| of an automatic first step; 0: estimated from f at the start (Hairer's HINIT), which

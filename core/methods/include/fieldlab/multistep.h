@@ -26,9 +26,6 @@ struct MultistepDef {
     int stepsPerLu = 20;       ///< refactor I − γJ at least every this many steps (MSBP)
     int stepsPerJacobian = 50; ///< evaluate J at least every this many steps (MSBJ)
     double gammaChange = 0.3;  ///< refactor when |γ/γ_LU − 1| exceeds this (DGMAX)
-    /// The error test works to the tolerance scaled by Tolerance::scaled(1, this): the registry's
-    /// MethodEntry::toleranceExponent (bdf 4/3, adams 1).
-    double toleranceExponent = 1;
 };
 
 /// The order-q coefficients of one family, fixed-step (ξᵢ = i): the Nordsieck correction vector
@@ -68,7 +65,8 @@ NordsieckCoefficients nordsieckCoefficients(MultistepFamily family, int q);
 /// (the fixed-coefficient form's weak point, its error constants assuming a constant h) is avoided.
 class NordsieckMultistep final : public AdaptiveStepper {
 public:
-    /// info outlives the method (the registry's entries are static).
+    /// info outlives the method (the registry's entries are static); tolerance is the one its error
+    /// test works to (MethodEntry::internalTolerance of the user's: bdf rtol^{4/3}, adams rtol).
     NordsieckMultistep(const MethodInfo &info, MultistepFamily family, const Tolerance &tolerance,
                        const MultistepDef &def = {});
 
@@ -115,7 +113,7 @@ private:
 
     const MethodInfo &m_info;
     MultistepFamily m_family;
-    Tolerance m_tolerance; // the internal one its error test works to (MultistepDef::toleranceExponent)
+    Tolerance m_tolerance; // the internal one its error test works to (MethodEntry::internalTolerance)
     MultistepDef m_def;
     int m_maxOrder;
     int m_n = 0;

@@ -38,9 +38,10 @@ struct Radau5Def {
 /// [[0, D], [A, B]] (D diagonal) they are the m×m Schur complements c² − cB − AD (m = n/2).
 class Radau5 final : public AdaptiveStepper {
 public:
-    /// info outlives the method (the registry's entries are static).
+    /// info outlives the method (the registry's entries are static); tolerance is the internal one
+    /// its error test works to (MethodEntry::internalTolerance: rtol' = 0.1 rtol^{2/3}).
     Radau5(const MethodInfo &info, const Tolerance &tolerance, const Radau5Def &def = {});
-    /// With the registry's entry "radau5".
+    /// With the registry's entry "radau5" and the user's tolerance, made internal by the entry.
     explicit Radau5(const Tolerance &tolerance, const Radau5Def &def = {});
 
     const MethodInfo &info() const override { return m_info; }
@@ -61,7 +62,6 @@ private:
     double estimateError(Evaluator &f, double t, const Vector &x, double h);
 
     const MethodInfo &m_info;
-    Tolerance m_userTolerance;
     double m_atol = 0, m_rtol = 0;  // RADAU5's internal tolerances derived from the user's
     Radau5Def m_def;
     int m_n = 0;
