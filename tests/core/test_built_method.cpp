@@ -260,16 +260,18 @@ private slots:
                 continue;
             }
             // A run stopped early allocates for its message naming where (its text: measured 4 to
-            // 6 allocations, with the length of the numbers in it), none a step: fewer than the
-            // 10 steps it made, and as few stopped at twice the steps.
-            constexpr unsigned long long kMessageAllocations = 8;
+            // 6 allocations with the length of the numbers in it, 16 for rosenbrock23's, which
+            // explains its internal tolerance), none a step: stopped at twice the steps, at most
+            // 2 more (longer numbers), where one a step would make 10 more.
+            constexpr unsigned long long kMessageAllocations = 24;
+            constexpr unsigned long long kNumberLengths = 2;
             SolverDef longer = def;
             longer.maxSteps *= 2;
             const Warm twice = warmRun(*system, longer, runs.b, output);
             QCOMPARE(twice.result.status, warm.result.status);
             QVERIFY2(twice.result.stats.accepted + twice.result.stats.rejected > warm.result.stats.accepted + warm.result.stats.rejected,
                      msg(QString::fromStdString(twice.result.message)));
-            QVERIFY2(warm.made <= kMessageAllocations && twice.made <= kMessageAllocations,
+            QVERIFY2(warm.made <= kMessageAllocations && twice.made <= warm.made + kNumberLengths,
                      msg(QStringLiteral("%1 allocations stopped at %2 steps, %3 at %4 (%5)")
                              .arg(warm.made).arg(def.maxSteps).arg(twice.made).arg(longer.maxSteps).arg(kind)));
         }
