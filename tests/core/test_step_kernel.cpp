@@ -98,6 +98,12 @@ private slots:
             }
         }
         QVERIFY(kernels >= 9);
+        // A first try of 1e6 on van der Pol's cubic term: the attempt's end overflows
+        // (firstTryOverflows). An adaptive trial that is not finite is a rejection
+        // (EmbeddedAdaptive::tryStep), in the kernel's runs of attempts as one by one.
+        for (const char *output : {"frames", "ends"})
+            QTest::addRow("dopri5 adaptive van-der-pol, first try 1e6 overflows, %s", output)
+                << "van-der-pol" << output << 1e6 << 1e7 << "dopri5" << true;
         // hλ = −10 per step: RK4's |R| ≈ 291 (dopri5's more), the state overflows on the way.
         for (const char *method : {"rk4", "dopri5", "dop853"})
             for (const char *output : {"every step", "frames", "ends"})
@@ -119,6 +125,7 @@ private slots:
         SolverDef def = fixedDef(method, std::abs(h));
         if (adaptive) {
             def = adaptiveDef(method, Tolerance::mixed(1e-6, 1e-6));
+            def.h = std::abs(h); // the first try (0: automatic)
             def.maxSteps = 20000; // dopri5 on the stiff presets stops at it (max-steps), alike
         }
         const OutputDef out = outputOf(output, t1);
@@ -130,7 +137,9 @@ private slots:
         // ways alike (compared above); every other run reaches t1.
         const bool stiff = preset == QLatin1String("robertson") || preset == QLatin1String("vdpol-testset") ||
                            (preset == QLatin1String("stiff-drift") && (t1 < 0 || t1 == 10.0));
-        if (stiff && adaptive) {
+        if (adaptive && h != 0) {
+            QVERIFY(compiled.result.stats.rejected > 0);
+        } else if (stiff && adaptive) {
             QVERIFY(compiled.result.stats.rejected > 0 || compiled.result.status != RunStatus::Ok);
         } else if (stiff) {
             QCOMPARE(compiled.result.status, RunStatus::NonFinite);
@@ -140,6 +149,25 @@ private slots:
         } else {
             QVERIFY2(compiled.result.status == RunStatus::Ok, msg(QString::fromStdString(compiled.result.message)));
         }
+    }
+
+    /// The premise of the rows above whose first try overflows: that attempt's end is not finite.
+    void firstTryOverflows()
+    {
+        const std::unique_ptr<System> field = makePreset("van-der-pol");
+        const StepKernel *kernel = field->stepKernel();
+        QVERIFY(kernel != nullptr);
+        const Vector x0 = presetX0("van-der-pol");
+        QCOMPARE(x0.size(), Eigen::Index(2));
+        std::array<std::array<double, 2>, 7> stages{};
+        std::array<double *, 7> k{};
+        for (std::size_t j = 0; j < k.size(); ++j)
+            k[j] = stages[j].data();
+        Vector f0(2);
+        field->evaluate(0.0, x0, f0);
+        stages[0] = {f0[0], f0[1]};
+        double x1[2], err[2];
+        QVERIFY(!kernel->dopri5Step(0.0, x0.data(), 1e6, k.data(), x1, err));
     }
 
     /// rk4Steps is rk4Step applied count times, on the loop's grid t = origin + (first + i)·h.
