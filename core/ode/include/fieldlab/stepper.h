@@ -119,8 +119,9 @@ public:
 
     /// The step just accepted was cut short to end on a clamped frame (FrameMode::Clamp) or on t1:
     /// its end is a step end the method did not choose. A multistep method restarts its history
-    /// there, as after an event, and returns the |h| its restart should try; 0: nothing to restart
-    /// (one-step methods), the loop keeps its step.
+    /// there, as after an event, and returns the |h| its restart should try; 0: no size to propose
+    /// (a one-step method, which has nothing to restart, or a history at order 1, which restarts
+    /// without the second derivative that would size it): the loop keeps its step.
     virtual double restartAtClippedEnd() { return 0; }
 
     virtual bool hasDenseOutput() const { return false; }
