@@ -204,7 +204,7 @@ public:
     bool dop853Step(double t, const double *x, double h, double *const *k, double *x1, double *err) const override
     {
         return pairStep<DormandPrince853, DormandPrince853::pairStages, &DormandPrince853::e5, false,
-                        &DormandPrince853::e3>(t, x, h, k, x1, err);
+                        &DormandPrince853::e3, true>(t, x, h, k, x1, err);
     }
 
     void dopri5Steps(AdaptiveSteps &run, double *x, double *k1) const override
@@ -261,9 +261,9 @@ public:
 private:
     /// One attempt of the pair P from its table: the step's S stages (the FSAL one last), error
     /// weights *E; with fsal, f(t + h, x1) into k[S − 1] once x1 is finite; without, and with second
-    /// error weights E3, h Σ E3ᵢkᵢ into k[S − 1] (with err), its arithmetic in registers too.
+    /// error weights E3 (withE3), h Σ E3ᵢkᵢ into k[S − 1] (with err), its arithmetic in registers too.
     template <class P, int S, const std::array<double, P::stages> *E, bool fsal,
-              const std::array<double, P::stages> *E3 = nullptr>
+              const std::array<double, P::stages> *E3 = E, bool withE3 = false>
     bool pairStep(double t, const double *x, double h, double *const *k, double *x1, double *err) const
     {
         constexpr std::size_t all = std::size_t(P::stages);
@@ -298,7 +298,7 @@ private:
                 m_field(t + h, out, ks[S - 1]);
             if (err != nullptr)
                 combineRow(std::integral_constant<WeightTerms<all>, nonZeroTerms(*E, S)>{}, std::false_type{}, err);
-            if constexpr (!fsal && E3 != nullptr)
+            if constexpr (!fsal && withE3) // a flag, not E3 != nullptr: GCC's -fsanitize=undefined does not fold that
                 if (err != nullptr)
                     combineRow(std::integral_constant<WeightTerms<all>, nonZeroTerms(*E3, S)>{}, std::false_type{},
                                k[S - 1]);
