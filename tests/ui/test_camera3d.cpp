@@ -56,6 +56,10 @@ Scene helixScene()
     return scene;
 }
 
+/// z = (p − c)·e, a point's signed distance from the centre's plane toward the eye, from the
+/// camera's own depth cue (z/R + 1)/2.
+double offCentrePlane(const Camera3d &camera, const Point3 &p) { return (2 * camera.depth(p) - 1) * camera.radius(); }
+
 } // namespace
 
 class TestCamera3d : public QObject {
@@ -212,9 +216,8 @@ private slots:
         QFETCH(QPointF, pixel);
         for (const Projection projection : {Projection::Perspective, Projection::Orthographic}) {
             const Camera3d camera({-2, 0, 1}, {4, 3, 5}, yaw, pitch, 2.5, kPlot, projection);
-            const Point3 p = camera.unproject(pixel), c = camera.centre(), e = camera.toEye();
-            const double offPlane = (p[0] - c[0]) * e[0] + (p[1] - c[1]) * e[1] + (p[2] - c[2]) * e[2];
-            QVERIFY(std::abs(offPlane) < 1e-12);
+            const Point3 p = camera.unproject(pixel);
+            QVERIFY(std::abs(offCentrePlane(camera, p)) < 1e-12);
             QVERIFY(distanceBetween(camera.project(p), pixel) < 1e-9); // and it is drawn under the click
         }
         // The front view's closed form: (500, 250) is 100 px right, 50 px up of the centre.
@@ -235,14 +238,13 @@ private slots:
         for (const Projection projection : {Projection::Perspective, Projection::Orthographic}) {
             const Camera3d camera({-2, 0, 1}, {4, 3, 5}, yaw, pitch, 2.5, kPlot, projection);
             const Point3 c = camera.centre(), e = camera.toEye(), r = camera.right(), u = camera.up();
-            auto depth = [&](const Point3 &p) { return (p[0] - c[0]) * e[0] + (p[1] - c[1]) * e[1] + (p[2] - c[2]) * e[2]; };
             // Half a radius toward the eye and aside, and 0.4 of one behind the centre and up.
             const double big = 0.5 * camera.radius(), small = -0.4 * camera.radius();
             for (const Point3 &q : {Point3{c[0] + big * (e[0] + r[0]), c[1] + big * (e[1] + r[1]), c[2] + big * (e[2] + r[2])},
                                     Point3{c[0] + small * (e[0] - u[0]), c[1] + small * (e[1] - u[1]), c[2] + small * (e[2] - u[2])}}) {
                 const Point3 p = camera.unproject(pixel, q);
-                QVERIFY(std::abs(depth(q)) > 0.3 * camera.radius()); // off the centre's plane
-                QVERIFY(std::abs(depth(p) - depth(q)) < 1e-12);
+                QVERIFY(std::abs(offCentrePlane(camera, q)) > 0.3 * camera.radius()); // off the centre's plane
+                QVERIFY(std::abs(offCentrePlane(camera, p) - offCentrePlane(camera, q)) < 1e-12);
                 QVERIFY(distanceBetween(camera.project(p), pixel) < 1e-9);
             }
         }
