@@ -334,6 +334,16 @@ private slots:
                      r.message.find("raise max-steps") != std::string::npos &&
                      r.message.find("(rodas4)") != std::string::npos,
                  r.message.c_str());
+        // bdf is adaptive whatever def.adaptive says (adaptive-only), and says so too.
+        SolverDef bdf = def;
+        bdf.method = "bdf";
+        bdf.adaptive = false;
+        const RunResult multistep = run(*vdpol, bdf, 0, 2, presetX0("vdpol-testset"), traj);
+        QCOMPARE(multistep.status, RunStatus::MaxSteps);
+        QVERIFY2(multistep.message.find("bdf works to rtol' = ") != std::string::npos &&
+                     multistep.message.find(" for 1e-08 asked") != std::string::npos &&
+                     multistep.message.find("(rodas4)") == std::string::npos,
+                 multistep.message.c_str());
         def.method = "rodas4";
         const RunResult plain = run(*vdpol, def, 0, 2, presetX0("vdpol-testset"), traj);
         QCOMPARE(plain.status, RunStatus::MaxSteps);

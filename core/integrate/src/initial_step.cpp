@@ -66,7 +66,7 @@ FirstStep firstStep(ControlledStepper &stepper, Evaluator &f, const SolverDef &d
         ControlledStepper::LoopBuffers &b = stepper.loopBuffers();
         Vector &f0 = b.f0;
         // The tolerance the error test works to (MethodEntry::internalTolerance), not the user's.
-        const Tolerance internal = findMethodEntry(def.method)->internalTolerance(def.tolerance);
+        const Tolerance internal = stepper.entry().internalTolerance(def.tolerance);
         h = direction * initialStep(f, internal, t0, ivp.x0, direction, hmax, span, stepper.info().order, f0, b.f1, b.x1);
         stepper.seedDerivative(t0, ivp.x0, f0);
         first.notFiniteAtStart = !f0.allFinite(); // every stage of an explicit method starts from f0

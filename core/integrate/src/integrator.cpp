@@ -332,13 +332,14 @@ RunResult run(const System &system, ControlledStepper &stepper, const SolverDef 
     std::int64_t attempts = 0;
     // Fixed steps that nothing watches one by one go to the method in runs (Stepper::gridSteps),
     // the same steps on the same grid: a field's compiled steps then make one call per run of them.
-    bool wholeSteps = stepper.fixedStep() && !events.any() && !output.recordSteps && !samples.keepsStepEnds();
+    const bool unwatched = !events.any() && !output.recordSteps && !samples.keepsStepEnds();
+    bool wholeSteps = stepper.fixedStep() && unwatched;
     // Adaptive steps likewise (AdaptiveStepper::adaptiveSteps): the attempt, its error norm and the
     // controller of each in one call for many (dopri5 on a compiled field), when no orthant is
     // checked either. They stop short of t1 and of the next frame, and before the last attempt
-    // max-steps allows: the loop makes those, and every step where a run can end, itself.
-    const bool adaptiveRuns = !stepper.fixedStep() && !events.any() && !output.recordSteps &&
-                              !samples.keepsStepEnds() && !orthant.active();
+    // max-steps allows: the loop makes those, and every step where a run can end, itself. A
+    // method that makes none where it could (no compiled steps) is not asked again.
+    bool adaptiveRuns = !stepper.fixedStep() && unwatched && !orthant.active();
     RunStatus status = first.notFiniteAtStart ? RunStatus::NonFinite : RunStatus::Ok;
     double hTry = h;
     Collapse collapse = Collapse::None;
@@ -375,6 +376,8 @@ RunResult run(const System &system, ControlledStepper &stepper, const SolverDef 
                 progress.at(t);
                 continue;
             }
+            if (steps.maxAttempts > 0 && !steps.leftToTheLoop())
+                adaptiveRuns = false;
         }
         if (wholeSteps) {
             const std::int64_t count = wholeGridSteps(t, h, t1, direction, samples, def.maxSteps - attempts);

@@ -80,13 +80,14 @@ RunStatus statusOf(StepCode code)
 std::string tighterWork(const SolverDef &def)
 {
     const MethodEntry *entry = findMethodEntry(def.method);
-    if (!def.adaptive || entry == nullptr || !(entry->toleranceExponent > 1))
+    if (entry == nullptr || !isAdaptive(def, *entry) || !(entry->toleranceExponent > 1))
         return {};
-    const Tolerance internal = entry->internalTolerance(def.tolerance);
     const bool mixed = def.tolerance.mode == ToleranceMode::Mixed && def.tolerance.rtol > 0;
-    const double asked = mixed ? def.tolerance.rtol : def.tolerance.mode == ToleranceMode::Mixed ? def.tolerance.atol
-                                                                                                  : def.tolerance.tol;
-    const double works = mixed ? internal.rtol : def.tolerance.mode == ToleranceMode::Mixed ? internal.atol : internal.tol;
+    // The tolerance that is scaled: rtol, else a Mixed atol with rtol = 0, else the Absolute tol.
+    const auto scaledPart = [&](const Tolerance &t) {
+        return mixed ? t.rtol : t.mode == ToleranceMode::Mixed ? t.atol : t.tol;
+    };
+    const double asked = scaledPart(def.tolerance), works = scaledPart(entry->internalTolerance(def.tolerance));
     if (!(works < asked))
         return {};
     return "; " + def.method + " works to " + (mixed ? "rtol' = " : "tol' = ") + formatNumber(works) + " for " +

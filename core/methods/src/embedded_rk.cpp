@@ -301,11 +301,8 @@ void EmbeddedAdaptive::adaptiveSteps(Evaluator &f, AdaptiveSteps &run, Vector &x
 {
     if (m_embedded == nullptr || m_tolerance.mode != ToleranceMode::Mixed)
         return;
-    run.atol = m_tolerance.atol;
-    run.rtol = m_tolerance.rtol;
-    run.controller = &m_controller.def();
-    run.alpha = m_controller.alpha();
-    run.memory = &m_controller.memory();
+    run.tolerance = &m_tolerance;
+    run.controller = &m_controller;
     m_embedded->compiledSteps(f, run, x);
 }
 

@@ -32,21 +32,10 @@ double Tolerance::weight(double xi) const
 
 double Tolerance::errorNorm(const Vector &err, const Vector &x0, const Vector &x1) const
 {
-    const double inf = std::numeric_limits<double>::infinity();
-    double norm;
-    if (mode == ToleranceMode::Absolute) {
-        norm = err.norm() / tol;
-    } else {
-        double sum = 0;
-        const Eigen::Index n = err.size();
-        for (Eigen::Index i = 0; i < n; ++i) {
-            const double scale = atol + rtol * std::max(std::abs(x0[i]), std::abs(x1[i]));
-            const double r = err[i] / scale;
-            sum += r * r;
-        }
-        norm = std::sqrt(sum / double(std::max<Eigen::Index>(n, 1)));
-    }
-    return std::isfinite(norm) ? norm : inf;
+    if (mode == ToleranceMode::Mixed)
+        return mixedNorm(err.data(), x0.data(), x1.data(), err.size());
+    const double norm = err.norm() / tol;
+    return std::isfinite(norm) ? norm : std::numeric_limits<double>::infinity();
 }
 
 Tolerance Tolerance::scaled(double factor, double exponent) const

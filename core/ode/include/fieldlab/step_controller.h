@@ -47,43 +47,6 @@ inline double limitStep(const StepControllerDef &def, double h)
     return h < 0 ? -magnitude : magnitude;
 }
 
-/// The controller's decision on an attempt of h with scaled error errorNorm, α its exponent:
-/// Hairer's DOPRI5 rule h·clamp(safety·err^(−α)·FACOLD^β, minFactor, maxFactor), no growth right
-/// after a rejection, and a rejection shrinking by clamp(safety·err^(−α), minFactor, 1) (minFactor
-/// for a NaN or infinite error). Two pows an accepted PI step (β > 0), one otherwise. The one copy
-/// of the arithmetic: StepController::decide and a field's compiled adaptive steps (step_kernel.h)
-/// both call it, so that their steps are the same bit for bit.
-inline StepDecision decideStep(const StepControllerDef &def, double alpha, StepControllerMemory &memory,
-                               double errorNorm, double h)
-{
-    const double absH = std::abs(h);
-    if (!std::isfinite(errorNorm)) {
-        // A NaN or infinite estimate is never a good step: shrink as hard as allowed.
-        memory.lastRejected = true;
-        return {false, limitStep(def, h * def.minFactor), absH <= def.hmin};
-    }
-    if (errorNorm <= 1.0) {
-        double factor;
-        if (errorNorm == 0.0) {
-            factor = def.maxFactor;
-        } else {
-            factor = def.safety * std::pow(errorNorm, -alpha);
-            if (def.beta > 0)
-                factor *= std::pow(memory.previousError, def.beta);
-            factor = std::clamp(factor, def.minFactor, def.maxFactor);
-        }
-        // After a rejection, do not grow straight back into the failure (Hairer's rule).
-        if (memory.lastRejected)
-            factor = std::min(factor, 1.0);
-        memory.previousError = std::max(errorNorm, StepControllerMemory::kNoPreviousError);
-        memory.lastRejected = false;
-        return {true, limitStep(def, h * factor), false};
-    }
-    const double factor = std::clamp(def.safety * std::pow(errorNorm, -alpha), def.minFactor, 1.0);
-    memory.lastRejected = true;
-    return {false, limitStep(def, h * factor), absH <= def.hmin};
-}
-
 /// Decides acceptance and the next step size from a scaled error norm.
 ///
 /// The PI memory (the previous accepted error) survives restarts within a run (an event's reset)
@@ -97,16 +60,46 @@ public:
 
     using Decision = StepDecision;
 
-    Decision decide(double errorNorm, double h) { return decideStep(m_def, m_alpha, m_memory, errorNorm, h); }
+    /// The decision on an attempt of h with scaled error errorNorm: Hairer's DOPRI5 rule
+    /// h·clamp(safety·err^(−α)·FACOLD^β, minFactor, maxFactor), no growth right after a rejection,
+    /// and a rejection shrinking by clamp(safety·err^(−α), minFactor, 1) (minFactor for a NaN or
+    /// infinite error). Two pows an accepted PI step (β > 0), one otherwise. Inline: a field's
+    /// compiled adaptive steps (step_kernel.h) call it too, so that their steps are the same bit for bit.
+    Decision decide(double errorNorm, double h)
+    {
+        const StepControllerDef &def = m_def;
+        const double absH = std::abs(h);
+        if (!std::isfinite(errorNorm)) {
+            // A NaN or infinite estimate is never a good step: shrink as hard as allowed.
+            m_memory.lastRejected = true;
+            return {false, limitStep(def, h * def.minFactor), absH <= def.hmin};
+        }
+        if (errorNorm <= 1.0) {
+            double factor;
+            if (errorNorm == 0.0) {
+                factor = def.maxFactor;
+            } else {
+                factor = def.safety * std::pow(errorNorm, -m_alpha);
+                if (def.beta > 0)
+                    factor *= std::pow(m_memory.previousError, def.beta);
+                factor = std::clamp(factor, def.minFactor, def.maxFactor);
+            }
+            // After a rejection, do not grow straight back into the failure (Hairer's rule).
+            if (m_memory.lastRejected)
+                factor = std::min(factor, 1.0);
+            m_memory.previousError = std::max(errorNorm, StepControllerMemory::kNoPreviousError);
+            m_memory.lastRejected = false;
+            return {true, limitStep(def, h * factor), false};
+        }
+        const double factor = std::clamp(def.safety * std::pow(errorNorm, -m_alpha), def.minFactor, 1.0);
+        m_memory.lastRejected = true;
+        return {false, limitStep(def, h * factor), absH <= def.hmin};
+    }
 
     /// A new run: no memory of the errors of the last one (as just constructed).
     void startRun() { m_memory = StepControllerMemory{}; }
 
     const StepControllerDef &def() const { return m_def; }
-    /// α, the exponent of 1/err.
-    double alpha() const { return m_alpha; }
-    /// Its memory, which a compiled run of steps carries on (decideStep).
-    StepControllerMemory &memory() { return m_memory; }
 
     /// |h| limited to [hmin, hmax], sign kept.
     double limit(double h) const { return limitStep(m_def, h); }

@@ -5,6 +5,7 @@
 
 #include "fieldlab/dormand_prince.h"
 #include "fieldlab/step_controller.h"
+#include "fieldlab/tolerance.h"
 
 #include <algorithm>
 #include <array>
@@ -17,13 +18,11 @@ namespace fieldlab {
 
 /// A run of whole adaptive steps that nothing watches one by one (StepKernel::dopri5Steps): the
 /// loop's settings in, where the steps ended out. Each attempt is the step-by-step loop's own: the
-/// pair's attempt, the mixed scaled RMS norm (Tolerance::errorNorm), decideStep, the run's clamp
-/// of the next step (ControlledStepper), so that the steps are the same bit for bit.
+/// pair's attempt, the mixed scaled RMS norm (Tolerance::mixedNorm), StepController::decide, the
+/// run's clamp of the next step (ControlledStepper), so that the steps are the same bit for bit.
 struct AdaptiveSteps {
-    double atol = 0, rtol = 0;               ///< the norm's √(Σ (eᵢ / (atol + rtol·max(|x0ᵢ|, |x1ᵢ|)))² / n)
-    const StepControllerDef *controller = nullptr;
-    double alpha = 0;                        ///< the controller's exponent
-    StepControllerMemory *memory = nullptr;  ///< the controller's memory, carried on
+    const Tolerance *tolerance = nullptr;    ///< a Mixed one
+    StepController *controller = nullptr;    ///< the stepper's, its memory carried on
     double runHmin = 0, runHmax = 0;         ///< the run's bounds of a proposed |h|
     /// The steps stay short of it: an attempt of |h| with 1.01|h| ≥ |end − t| (the loop clips it
     /// to t1, or cuts it at a frame) or |h| ≤ hmin (a rejection there ends the run) or t + h = t is
@@ -223,21 +222,10 @@ public:
             const double h = run.h;
             const bool finite = pairStep<P, S, &P::e, true>(run.t, state.data(), h, k, next.data(), err.data());
             run.evaluations += finite ? S - 1 : S - 2;
-            // Tolerance::errorNorm's mixed norm, operation for operation.
-            double norm = std::numeric_limits<double>::infinity();
-            if (finite) {
-                double sum = 0;
-                for (int i = 0; i < N; ++i) {
-                    const std::size_t c = std::size_t(i);
-                    const double scale = run.atol + run.rtol * std::max(std::abs(state[c]), std::abs(next[c]));
-                    const double r = err[c] / scale;
-                    sum += r * r;
-                }
-                norm = std::sqrt(sum / double(N));
-                if (!std::isfinite(norm))
-                    norm = std::numeric_limits<double>::infinity();
-            }
-            const StepDecision decision = decideStep(*run.controller, run.alpha, *run.memory, norm, h);
+            // An attempt whose end is not finite is a rejection (as EmbeddedAdaptive::tryStep's).
+            const double norm = finite ? run.tolerance->mixedNorm(err.data(), state.data(), next.data(), N)
+                                       : std::numeric_limits<double>::infinity();
+            const StepDecision decision = run.controller->decide(norm, h);
             const double nextH = std::clamp(std::abs(decision.hNext), run.runHmin, run.runHmax);
             run.lastH = h;
             run.lastErrorNorm = norm;

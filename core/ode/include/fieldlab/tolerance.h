@@ -3,6 +3,10 @@
 
 #include "fieldlab/types.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 namespace fieldlab {
 
 /// The error norm, named as the UI names it.
@@ -23,6 +27,21 @@ struct Tolerance {
     /// The scaled norm of err for a step from x0 to x1: ≤ 1 is within tolerance. NaN or infinite
     /// estimates give +∞ so that they are always rejected (METHODS.md §9, odeint-v2#79).
     double errorNorm(const Vector &err, const Vector &x0, const Vector &x1) const;
+
+    /// The Mixed mode's norm of errorNorm on n doubles each (+∞ when not finite): the one copy of
+    /// its arithmetic, inline so that a field's compiled steps (step_kernel.h) unroll it on their
+    /// fixed n and still match errorNorm bit for bit.
+    double mixedNorm(const double *err, const double *x0, const double *x1, Eigen::Index n) const
+    {
+        double sum = 0;
+        for (Eigen::Index i = 0; i < n; ++i) {
+            const double scale = atol + rtol * std::max(std::abs(x0[i]), std::abs(x1[i]));
+            const double r = err[i] / scale;
+            sum += r * r;
+        }
+        const double norm = std::sqrt(sum / double(std::max<Eigen::Index>(n, 1)));
+        return std::isfinite(norm) ? norm : std::numeric_limits<double>::infinity();
+    }
 
     /// Weight of component i for the scaled norms: 1/(atol + rtol|xᵢ|), or 1/tol.
     double weight(double xi) const;
