@@ -24,12 +24,13 @@ bool stepDoubling(const SolverDef &solver)
 /// e^{Re z} squared (for Re z ≤ 0: where |R| > 1 at all).
 double excess(double amplification, Complex z) { return std::log(amplification) - 2 * std::max(0.0, z.real()); }
 
-/// stepAmplification with the method looked up once, for the many steps and eigenvalues of one run
-/// (looked up by name at every λ, the lookups cost twice the check's eigenproblems).
+/// stepAmplification with the method looked up once, for the many steps and eigenvalues of one run.
 class Amplification {
 public:
     explicit Amplification(const SolverDef &solver)
-        : m_solver(solver), m_doubling(stepDoubling(solver)), m_entry(findMethodEntry(solver.method))
+        : m_solver(solver),
+          m_doubling(stepDoubling(solver)),
+          m_growth(hasStabilityRegion(solver.method) ? stepGrowthFunction(solver.method) : nullptr)
     {
     }
 
@@ -37,20 +38,12 @@ public:
     double operator()(Complex z) const { return m_doubling ? std::pow(growth(0.5 * z), 2) : growth(z); }
 
 private:
-    /// stepGrowth's answer: an entry's own amplification, else |R| of its tableau; stepGrowth
-    /// itself (and its refusal) for a method that has neither.
-    double growth(Complex z) const
-    {
-        if (m_entry != nullptr && m_entry->amplification != nullptr)
-            return m_entry->amplification(z);
-        if (m_entry != nullptr && !m_entry->tableau.empty())
-            return std::abs(stabilityFunction(m_entry->tableau, z));
-        return stepGrowth(m_solver.method, z);
-    }
+    /// stepGrowth's answer; stepGrowth itself (and its refusal) for a method that has none.
+    double growth(Complex z) const { return m_growth ? m_growth(z) : stepGrowth(m_solver.method, z); }
 
     const SolverDef &m_solver;
     bool m_doubling;
-    const MethodEntry *m_entry;
+    std::function<double(Complex)> m_growth;
 };
 
 /// classifyStep's rule, given the step's amplification at z.

@@ -45,9 +45,8 @@ Vector padded(std::initializer_list<double> list, int s, const char *what)
 
 /// Hairer's DOP853 error of a step in one pass over the components: with sᵢ the tolerance's scale
 /// of component i, S₅ = Σ (e5ᵢ/sᵢ)² and S₃ = Σ (e3ᵢ/sᵢ)², err = S₅/√(n (S₅ + 0.01 S₃)) — dop853.f's
-/// own form, one square root where two norms and combinedErrorNorm took three and a hypot (12 % of
-/// a dop853 attempt's arithmetic beyond its stages on Arenstorf, callgrind). Sums that overflow
-/// give +∞ (a rejection), as combinedErrorNorm does for an infinite estimate.
+/// own form: one pass and one square root instead of two norms, their squares and a hypot. Sums that
+/// overflow give +∞ (a rejection), as combinedErrorNorm does for an infinite estimate.
 double combinedErrorNorm(const Tolerance &tolerance, const Vector &e5, const Vector &e3, const Vector &x0,
                          const Vector &x1)
 {
@@ -153,12 +152,17 @@ void EmbeddedRungeKutta::reset(int n)
     m_denseReady = false;
 }
 
-StepCode EmbeddedRungeKutta::step(Evaluator &f, double t, const Vector &x, double h, Vector &x1, Vector *err)
+void EmbeddedRungeKutta::firstStageAt(Evaluator &f, double t, const Vector &x)
 {
     if (!m_haveFsal || !sameInstant(m_tFsal, t))
         f.f(t, x, stage(0));
     m_haveFsal = true; // stage(0) = f(x, t) stays valid for a retry from the same point
     m_tFsal = t;
+}
+
+StepCode EmbeddedRungeKutta::step(Evaluator &f, double t, const Vector &x, double h, Vector &x1, Vector *err)
+{
+    firstStageAt(f, t, x);
     if (const StepKernel *kernel = m_compiled != nullptr ? f.kernel() : nullptr) {
         // The field's compiled attempt: the same stages, sums and FSAL stage in one call.
         std::array<double *, kMaxCompiledStages> k{};
@@ -172,7 +176,7 @@ StepCode EmbeddedRungeKutta::step(Evaluator &f, double t, const Vector &x, doubl
         if (!finite)
             return StepCode::NonFinite;
         // DOP853's compiled attempt leaves its second estimate in the FSAL stage's buffer, free
-        // until accept() (StepKernel::dop853Step): taken, not combined again (7 % of an attempt).
+        // until accept() (StepKernel::dop853Step): taken, not combined from the stages again.
         if (err != nullptr && m_error3 >= 0)
             m_err3.swap(stage(m_fsal));
     } else {
@@ -201,8 +205,7 @@ void EmbeddedRungeKutta::compiledSteps(Evaluator &f, AdaptiveSteps &run, Vector 
     const StepKernel *kernel = m_compiledSteps != nullptr ? f.kernel() : nullptr;
     if (kernel == nullptr || run.leftToTheLoop())
         return;
-    if (!m_haveFsal || !sameInstant(m_tFsal, run.t))
-        f.f(run.t, x, stage(0)); // as step() would
+    firstStageAt(f, run.t, x);
     (kernel->*m_compiledSteps)(run, x.data(), stage(0).data());
     f.countEvaluations(run.evaluations);
     // stage(0) is f where the steps stopped; the dense output waits for the loop's next step.
@@ -242,8 +245,7 @@ void EmbeddedRungeKutta::accept()
     if (m_fsalOnAccept)
         m_f->f(m_tStep + m_h, m_x1, stage(m_fsal));
     // The extension (DOPRI5's CONTD5 coefficients) is made on the first interpolation of the step,
-    // as with extra stages (completeDense): a run whose frames fall on step ends never pays it
-    // (15 % of a dopri5 step on the rotation, callgrind).
+    // as with extra stages (completeDense): a run whose frames fall on step ends never pays it.
     // The last stage f(x1, t + h) is k1 of the next step; the Hermite interpolant still needs this
     // step's k1, which the swap keeps in the last stage.
     std::swap(stage(0), stage(m_fsal));

@@ -155,7 +155,7 @@ namespace {
 std::unique_ptr<Stepper> makeReduced(const MethodEntry &entry, const NewtonDef &newton, const System *system)
 {
     if (entry.reduced == nullptr)
-        return nullptr; // before the cast: a dynamic_cast was 4 % of a short RK4 call
+        return nullptr; // before the cast: no dynamic_cast for a method without a reduced form
     const auto *secondOrder = dynamic_cast<const SecondOrderSystem *>(system);
     if (secondOrder == nullptr)
         return nullptr;

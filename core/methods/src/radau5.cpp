@@ -116,11 +116,10 @@ Radau5::Radau5(const Tolerance &tolerance, const Radau5Def &def)
 Radau5::Radau5(const MethodInfo &info, const Tolerance &tolerance, const Radau5Def &def)
     : m_info(info), m_def(def)
 {
-    // The internal tolerance (MethodEntry::internalTolerance: RADAU5's rtol' = 0.1 rtol^{2/3}).
-    const Tolerance &internal = tolerance;
+    // tolerance is the internal one (MethodEntry::internalTolerance: RADAU5's rtol' = 0.1 rtol^{2/3}).
     const bool mixed = tolerance.mode == ToleranceMode::Mixed;
-    m_rtol = mixed ? internal.rtol : 0;
-    m_atol = mixed ? internal.atol : internal.tol;
+    m_rtol = mixed ? tolerance.rtol : 0;
+    m_atol = mixed ? tolerance.atol : tolerance.tol;
 }
 
 void Radau5::reset(int n)

@@ -288,6 +288,8 @@ bool hasStabilityRegion(const std::string &method)
 
 double stepGrowth(const std::string &method, Complex z) { return growthOf(method)(z); }
 
+std::function<double(Complex)> stepGrowthFunction(const std::string &method) { return growthOf(method); }
+
 bool hasStabilityFunction(const std::string &method)
 {
     const MethodEntry *entry = findMethodEntry(method);

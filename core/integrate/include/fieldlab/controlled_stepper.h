@@ -35,7 +35,7 @@ public:
     ControlledStepper(const SolverDef &def, const System &system);
 
     /// The same with def's method entry looked up and def accepted by validateSolverDef(def, entry)
-    /// already (integrate(system, def, …) builds one a call: nothing is looked up or checked twice).
+    /// already (integrate(system, def, …) builds one a call: the method is looked up once).
     ControlledStepper(const SolverDef &def, const System &system, const MethodEntry &entry);
 
     /// The settings it was built from.

@@ -123,6 +123,8 @@ public:
     void compiledSteps(Evaluator &f, AdaptiveSteps &run, Vector &x);
 
 private:
+    /// stage(0) = f(t, x), evaluated unless the last accepted step left it there (FSAL).
+    void firstStageAt(Evaluator &f, double t, const Vector &x);
     /// The continuous extension's coefficients of the last accepted step, its stages as step()
     /// left them (k₁ in stage 0), the extra ones evaluated.
     void fillDense();

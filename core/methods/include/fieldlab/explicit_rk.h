@@ -16,8 +16,8 @@ struct RungeKuttaCombination {
 };
 
 /// A tableau's combinations, prepared once per method and shared by all its steppers (the registry
-/// entry holds them, MethodEntry::rows): building them took 2,876 of a 32-step RK4 call's 12,175
-/// instructions when every stepper made its own.
+/// entry holds them, MethodEntry::rows): a stepper built per call would otherwise rebuild them,
+/// at a cost that rivals a short run's steps.
 struct RungeKuttaRows {
     /// Stage i ≥ 1 at rows[i − 1]; b at s − 1; then those add() appended (an embedded pair's e,
     /// ẽ and dense-output rows).

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <complex>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,9 @@ bool hasStabilityRegion(const std::string &method);
 /// The growth of one step on x' = λx at z = hλ: |R(z)|, or for a multistep method the largest |ζ|
 /// among the roots of ρ(ζ) − zσ(ζ) (of its PECE polynomial for abm4). Throws like stabilityFunction.
 double stepGrowth(const std::string &method, Complex z);
+/// stepGrowth of one method as a function, looked up once (for the many z of a run); requires
+/// hasStabilityRegion(method).
+std::function<double(Complex)> stepGrowthFunction(const std::string &method);
 
 /// AB4's growth: the largest root of ζ⁴ − ζ³ − (z/24)(55ζ³ − 59ζ² + 37ζ − 9).
 double adamsBashforth4Amplification(Complex z);

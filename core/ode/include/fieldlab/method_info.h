@@ -37,8 +37,8 @@ struct MethodInfo {
     /// A variable-order method's lowest order (order is the highest); 0: one order.
     int minOrder = 0;
     /// Its OrderStability, computed on the first call (once, thread-safely: a function-local
-    /// static), since the boundary loci of bdf's 5 and adams' 12 orders were 88 % of the registry's
-    /// start-up; null for a method of one order.
+    /// static): the boundary loci of every order are costly and rarely read, and the registry is
+    /// built at every start; null for a method of one order.
     const OrderStability &(*orderStabilityFacts)() = nullptr;
     /// The A(α) angles of orders minOrder … order (empty for a method of one order).
     const std::vector<double> &orderAlphaDegrees() const { return orderFacts().alphaDegrees; }
