@@ -3,6 +3,7 @@
 #include "fieldlab/evaluator.h"
 #include "fieldlab/event_locator.h"
 #include "fieldlab/output_policy.h"
+#include "fieldlab/step_kernel.h"
 #include "fieldlab/zeno_guard.h"
 #include "initial_step.h"
 #include "run_report.h"
@@ -218,7 +219,7 @@ Attempt nextAttempt(double t, double h, double t1, double direction, const StepG
                     const OutputPolicy &samples)
 {
     Attempt a{h, grid.next(h), false};
-    if (std::abs(a.hTry) * 1.01 >= direction * (t1 - t))
+    if (attemptReaches(std::abs(a.hTry), t, t1, direction))
         a = {direction * (direction * (t1 - t)), t1, true};
     if (samples.clampsToFrames()) {
         const double tf = samples.nextFrame();
@@ -422,7 +423,7 @@ RunResult run(const System &system, ControlledStepper &stepper, const SolverDef 
             observer.onStep({t, hTry, accepted, a.errorNorm});
         if (!accepted) {
             ++result.stats.rejected;
-            if (std::abs(hTry) <= hmin * (1 + 1e-9)) {
+            if (stepAtMinimum(std::abs(hTry), hmin)) {
                 status = RunStatus::StepUnderflow;
                 collapse = leftOrthant ? Collapse::LeftOrthant : Collapse::ErrorAtHmin;
                 break;

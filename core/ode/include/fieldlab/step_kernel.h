@@ -16,6 +16,17 @@
 
 namespace fieldlab {
 
+/// Whether an attempt of |h| from t reaches end or within 1 % of a step of it, so that the loop
+/// clips it to end rather than leave a sliver (true for a NaN |h|: never a step of its own).
+inline bool attemptReaches(double absH, double t, double end, double direction)
+{
+    return !(absH * 1.01 < direction * (end - t));
+}
+
+/// Whether |h| is at the run's hmin, give or take its rounding: a rejection there is a step-size
+/// underflow.
+inline bool stepAtMinimum(double absH, double hmin) { return absH <= hmin * (1 + 1e-9); }
+
 /// A run of whole adaptive steps that nothing watches one by one (StepKernel::dopri5Steps): the
 /// loop's settings in, where the steps ended out. Each attempt is the step-by-step loop's own: the
 /// pair's attempt, the mixed scaled RMS norm (Tolerance::mixedNorm), StepController::decide, the
@@ -24,9 +35,9 @@ struct AdaptiveSteps {
     const Tolerance *tolerance = nullptr;    ///< a Mixed one
     StepController *controller = nullptr;    ///< the stepper's, its memory carried on
     double runHmin = 0, runHmax = 0;         ///< the run's bounds of a proposed |h|
-    /// The steps stay short of it: an attempt of |h| with 1.01|h| ≥ |end − t| (the loop clips it
-    /// to t1, or cuts it at a frame) or |h| ≤ hmin (a rejection there ends the run) or t + h = t is
-    /// left to the loop, which then takes over.
+    /// The steps stay short of it: an attempt that reaches it (attemptReaches: the loop clips it
+    /// to t1, or cuts it at a frame) or of |h| at hmin (stepAtMinimum: a rejection there ends the
+    /// run) or with t + h = t is left to the loop, which then takes over.
     double end = 0;
     double direction = 1;
     std::int64_t maxAttempts = 0;
@@ -40,7 +51,7 @@ struct AdaptiveSteps {
     /// Whether the loop would make an attempt of h from t itself (see end).
     bool leftToTheLoop() const
     {
-        return !(std::abs(h) * 1.01 < direction * (end - t)) || std::abs(h) <= runHmin * (1 + 1e-9) || t + h == t;
+        return attemptReaches(std::abs(h), t, end, direction) || stepAtMinimum(std::abs(h), runHmin) || t + h == t;
     }
 };
 
