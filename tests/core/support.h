@@ -33,8 +33,10 @@ inline const QVector<double> kVdpolTestsetReference(kVdpolTestsetEnd.begin(), kV
 inline const QVector<double> kRobertsonReference(kRobertsonEnd.begin(), kRobertsonEnd.end());
 
 /// |endᵢ − refᵢ| / (atol + rtol |refᵢ|) for each component: the share of the mixed tolerance's
-/// allowance a global error takes (≤ 1: within the tolerance).
-inline std::vector<double> allowanceShares(const Vector &end, const QVector<double> &reference, double atol, double rtol)
+/// allowance a global error takes (≤ 1: within the tolerance). reference: a published end state
+/// (QVector<double>) or a closed form's (Vector).
+template <class Reference>
+std::vector<double> allowanceShares(const Vector &end, const Reference &reference, double atol, double rtol)
 {
     std::vector<double> shares;
     for (int i = 0; i < end.size(); ++i)

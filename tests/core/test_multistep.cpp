@@ -9,10 +9,8 @@
 #include <QDebug>
 #include <QTest>
 
-#include <array>
 #include <cmath>
 #include <limits>
-#include <thread>
 #include <vector>
 
 namespace fieldlab {
@@ -31,28 +29,18 @@ class TestMultistep : public QObject {
     }
 
 private slots:
-    void orderFactsOnFirstUse()
+    void orderFactsCoverEveryOrder()
     {
-        // The per-order facts are made on their first use (the registry's start-up no longer pays
-        // the boundary loci): four threads asking at once get one and the same table, whose last
-        // order is the one the registry stated at once.
+        // A variable-order method has a fact for each of its orders minOrder … order (their values
+        // against the literature in stabilityFacts); a method of one order has none.
         for (const char *name : {"bdf", "adams"}) {
             const MethodInfo *info = findMethod(name);
             QVERIFY(info != nullptr && info->orderStabilityFacts != nullptr);
-            std::array<const std::vector<double> *, 4> seen{};
-            std::vector<std::thread> threads;
-            for (std::size_t i = 0; i < seen.size(); ++i)
-                threads.emplace_back([&seen, info, i] { seen[i] = &info->orderRealLimits(); });
-            for (std::thread &thread : threads)
-                thread.join();
-            for (const std::vector<double> *s : seen)
-                QCOMPARE(s, seen[0]);
-            QCOMPARE(int(info->orderRealLimits().size()), info->order);
-            QCOMPARE(int(info->orderAlphaDegrees().size()), info->order);
-            QCOMPARE(info->orderRealLimits().back(), info->realStabilityLimit);
-            QCOMPARE(info->orderAlphaDegrees().back() >= 90 - 1e-9, info->aStable);
+            QCOMPARE(int(info->orderRealLimits().size()), info->order - info->minOrder + 1);
+            QCOMPARE(int(info->orderAlphaDegrees().size()), info->order - info->minOrder + 1);
         }
         QVERIFY(findMethod("rk4")->orderRealLimits().empty());
+        QVERIFY(findMethod("rk4")->orderAlphaDegrees().empty());
     }
 
     void coefficients_data()
@@ -237,14 +225,14 @@ private slots:
                                      presetX0(preset.toStdString()), traj);
         QVERIFY2(result.status == RunStatus::Ok, result.message.c_str());
         const Vector end = lastState(traj);
+        const std::vector<double> shares = allowanceShares(end, reference, atol, rtol);
         QString table;
         double worst = 0;
         for (int i = 0; i < end.size(); ++i) {
-            const double allowed = atol + rtol * std::abs(reference[i]);
-            const double error = std::abs(end[i] - reference[i]);
-            worst = std::max(worst, error / allowed);
+            worst = std::max(worst, shares[std::size_t(i)]);
             table += QStringLiteral(" y%1 = %2 (|error| %3 = %4 of the allowance)")
-                         .arg(i + 1).arg(end[i], 0, 'g', 16).arg(error, 0, 'e', 2).arg(error / allowed, 0, 'f', 3);
+                         .arg(i + 1).arg(end[i], 0, 'g', 16).arg(std::abs(end[i] - reference[i]), 0, 'e', 2)
+                         .arg(shares[std::size_t(i)], 0, 'f', 3);
         }
         double lowest = 0;
         for (std::size_t s = 0; s < traj.size(); ++s)
@@ -326,16 +314,27 @@ private slots:
         QVERIFY2(difference < 1e-5, msg(QStringLiteral("|x − rk4| = %1").arg(difference)));
     }
 
-    void clampedFramesRestartTheHistory_data() { bothMethods(); }
+    void clampedFramesRestartTheHistory_data()
+    {
+        QTest::addColumn<QString>("method");
+        QTest::addColumn<double>("allowance"); // the worst frame's error stays below it, in tolerances (atol + rtol·|x|)
+        // bdf works to rtol^{4/3} (MethodEntry::toleranceExponent) so that its global error is the
+        // user's tolerance: every frame within it (measured 0.30). adams' global error follows its
+        // tolerance without being bounded by it (exponent 1; the unclamped run ends 91 tolerances
+        // off): its worst frame measured 25.8 tolerances, bounded at 40.
+        QTest::newRow("bdf") << "bdf" << 1.0;
+        QTest::newRow("adams") << "adams" << 40.0;
+    }
 
     void clampedFramesRestartTheHistory()
     {
         // A frame the step is clamped to (FrameMode::Clamp) is a step end the method did not
         // choose: the history restarts there at order 1, as at a bounce (restarts = 1 + the 39
         // frames inside (0, 10)); the step records show the step falling back after every frame,
-        // and every frame is as close to the closed form as the unclamped run's end. The cost is
-        // the restarts': bdf 1,600 steps against 449, adams 680 against 145.
+        // and every frame is within the row's allowance of the closed form. The cost is the
+        // restarts': bdf 1,600 steps against 449, adams 680 against 145.
         QFETCH(QString, method);
+        QFETCH(double, allowance);
         const auto harmonic = makePreset("harmonic");
         const double tol = 1e-8, interval = 0.25;
         Trajectory plain, framed;
@@ -351,12 +350,9 @@ private slots:
         QCOMPARE(b.stats.restarts, std::int64_t(40));
         // The worst frame's error in units of the tolerance, atol + rtol·|x| of the closed form.
         double worst = 0;
-        for (std::size_t i = 0; i < framed.times.size(); ++i) {
-            const Vector truth = exact(*harmonic, 0, vec({1, 0}), framed.times[i]);
-            const Vector e = framed.state(i) - truth;
-            for (int k = 0; k < 2; ++k)
-                worst = std::max(worst, std::abs(e[k]) / (tol + tol * std::abs(truth[k])));
-        }
+        for (std::size_t i = 0; i < framed.times.size(); ++i)
+            for (double share : allowanceShares(framed.state(i), exact(*harmonic, 0, vec({1, 0}), framed.times[i]), tol, tol))
+                worst = std::max(worst, share);
         const double plainError = (lastState(plain) - exact(*harmonic, 0, vec({1, 0}), 10)).norm();
         // The first step after each frame against the longest of the interval before it.
         double worstRatio = 0, longest = 0, frame = interval;
@@ -381,9 +377,6 @@ private slots:
                                  .arg(worst, 0, 'f', 3)
                                  .arg((lastState(framed) - exact(*harmonic, 0, vec({1, 0}), 10)).norm(), 0, 'e', 2)
                                  .arg(plainError, 0, 'e', 2).arg(worstRatio, 0, 'e', 2);
-        // Within the tolerance, or within the unclamped run's own end error where that is larger:
-        // adams' global error follows its tolerance without being bounded by it (9e-7 at 1e-8 here).
-        const double allowance = std::max(1.0, plainError / tol);
         QVERIFY2(worst < allowance, msg(QStringLiteral("worst frame %1 of the tolerance, allowed %2").arg(worst).arg(allowance)));
         QVERIFY2(worstRatio > 0 && worstRatio < 0.1,
                  msg(QStringLiteral("first step after a frame %1 of the longest before").arg(worstRatio)));
