@@ -97,10 +97,13 @@ struct DiscardingObserver final : Observer {
     void onSample(double, const Vector &x) override { last = x[0]; }
 };
 
-/// A built method's second run of ivp (the first one warms it) and the heap allocations it made.
+/// A built method's second run of ivp (the first one warms it), the heap allocations it made, and
+/// whether it took the first run's steps (the same run twice: the same accepted and rejected ones).
 struct Warm {
     RunResult result;
     unsigned long long made = 0;
+    bool sameSteps = false;
+    std::int64_t firstAccepted = 0, firstRejected = 0;
 };
 
 Warm warmRun(const System &system, const SolverDef &def, const InitialValueProblem &ivp, const OutputDef &output)
@@ -112,8 +115,9 @@ Warm warmRun(const System &system, const SolverDef &def, const InitialValueProbl
     const unsigned long long before = bench::allocationCount();
     warm.result = integrate(system, stepper, ivp, output, observer);
     warm.made = bench::allocationCount() - before;
-    if (warm.result.stats.accepted != first.stats.accepted) // the same run twice: the same steps
-        warm.result.message = "the warm run took another number of steps than the first";
+    warm.firstAccepted = first.stats.accepted;
+    warm.firstRejected = first.stats.rejected;
+    warm.sameSteps = warm.result.stats.accepted == first.stats.accepted && warm.result.stats.rejected == first.stats.rejected;
     return warm;
 }
 
@@ -162,6 +166,11 @@ private:
         QTest::addColumn<double>("h"); // 0: an automatic first step
         QTest::addColumn<qint64>("maxSteps");
         QTest::addColumn<int>("status"); // the RunStatus the run ends with
+        // The heap allocations a warm run makes at most (warmRunAllocatesNothing): none for a run
+        // that reaches t1; for one stopped at max_steps, those of its message, measured with the
+        // length of the t it names (%g, six digits at most): 4 for "t = 0.2", 6 for "t = 0.273494"
+        // or "3.40916e-06", and 16 for rosenbrock23's, which also explains its internal tolerance.
+        QTest::addColumn<int>("allocations");
         // Every method reaches t1 on the three problems (Robertson's span, 0.4, ends before it is
         // stiff enough to stop an explicit method at 4000 steps or fixed steps of 1e-4).
         constexpr qint64 kBound = 4000;
@@ -175,19 +184,20 @@ private:
                     continue;
                 const double fixedH = std::strcmp(field, "robertson") == 0 ? 1e-4 : 0.02;
                 if (!info.adaptiveOnly)
-                    QTest::addRow("%s fixed %s", info.name.c_str(), field) << field << method << false << fixedH << kBound * 100 << ok;
+                    QTest::addRow("%s fixed %s", info.name.c_str(), field) << field << method << false << fixedH << kBound * 100 << ok << 0;
                 if (!info.fixedOnly) {
-                    QTest::addRow("%s adaptive %s", info.name.c_str(), field) << field << method << true << 0.0 << kBound << ok;
+                    QTest::addRow("%s adaptive %s", info.name.c_str(), field) << field << method << true << 0.0 << kBound << ok << 0;
                     // A first step given: no initial estimate seeds the FSAL derivative at t0.
-                    QTest::addRow("%s adaptive h given %s", info.name.c_str(), field) << field << method << true << 1e-3 << kBound << ok;
+                    QTest::addRow("%s adaptive h given %s", info.name.c_str(), field) << field << method << true << 1e-3 << kBound << ok << 0;
                     // A first step far too long: rejected at once (RADAU5's first rejection takes 0.1 h).
-                    QTest::addRow("%s adaptive h too long %s", info.name.c_str(), field) << field << method << true << 0.5 << kBound << ok;
+                    QTest::addRow("%s adaptive h too long %s", info.name.c_str(), field) << field << method << true << 0.5 << kBound << ok << 0;
                 }
                 // A run stopped by its step bound (van der Pol takes more than 10 steps with every
                 // method): the same early end and message from a built method.
                 if (std::strcmp(field, "van-der-pol") == 0)
                     QTest::addRow("%s stopped at max_steps %s", info.name.c_str(), field)
-                        << field << method << !info.fixedOnly << (info.fixedOnly ? fixedH : 0.0) << qint64(10) << int(RunStatus::MaxSteps);
+                        << field << method << !info.fixedOnly << (info.fixedOnly ? fixedH : 0.0) << qint64(10)
+                        << int(RunStatus::MaxSteps) << (info.name == "rosenbrock23" ? 16 : 6);
             }
         }
     }
@@ -246,32 +256,37 @@ private slots:
         if (!bench::allocationCountAvailable())
             QSKIP("allocations are not counted in this build (a sanitizer's allocator)");
         QFETCH(QString, field);
+        QFETCH(int, allocations);
         const SolverDef def = rowDef();
         const std::unique_ptr<System> system = makeField(field);
         const Runs runs = runsOf(field, *system);
+        const auto stepsTaken = [](const Warm &warm) {
+            return msg(QStringLiteral("the warm run took %1 accepted and %2 rejected steps, the first %3 and %4")
+                           .arg(warm.result.stats.accepted).arg(warm.result.stats.rejected)
+                           .arg(warm.firstAccepted).arg(warm.firstRejected));
+        };
         // Every step, then steps and frames (the frames' sampler is kept with the stepper too).
         for (const OutputDef &output : {OutputDef{}, everything()}) {
             const char *kind = output.kind == OutputDef::Kind::EveryStep ? "every step" : "steps and frames";
             const Warm warm = warmRun(*system, def, runs.b, output);
             QVERIFY2(warm.result.status == rowStatus(), msg(QString::fromStdString(warm.result.message)));
-            if (warm.result.status == RunStatus::Ok) {
-                QVERIFY2(warm.made == 0, msg(QStringLiteral("%1 allocations in a warm run of %2 steps (%3)")
-                                                 .arg(warm.made).arg(warm.result.stats.accepted).arg(kind)));
+            QVERIFY2(warm.sameSteps, stepsTaken(warm));
+            QVERIFY2(warm.made <= static_cast<unsigned long long>(allocations),
+                     msg(QStringLiteral("%1 allocations in a warm run of %2 steps (%3), at most %4")
+                             .arg(warm.made).arg(warm.result.stats.accepted).arg(kind).arg(allocations)));
+            if (warm.result.status == RunStatus::Ok)
                 continue;
-            }
-            // A run stopped early allocates for its message naming where (its text: measured 4 to
-            // 6 allocations with the length of the numbers in it, 16 for rosenbrock23's, which
-            // explains its internal tolerance), none a step: stopped at twice the steps, at most
-            // 2 more (longer numbers), where one a step would make 10 more.
-            constexpr unsigned long long kMessageAllocations = 24;
+            // A run stopped early allocates for its message, none a step: stopped at twice the
+            // steps, at most 2 more (a longer t), where one a step would make 10 more.
             constexpr unsigned long long kNumberLengths = 2;
             SolverDef longer = def;
             longer.maxSteps *= 2;
             const Warm twice = warmRun(*system, longer, runs.b, output);
             QCOMPARE(twice.result.status, warm.result.status);
+            QVERIFY2(twice.sameSteps, stepsTaken(twice));
             QVERIFY2(twice.result.stats.accepted + twice.result.stats.rejected > warm.result.stats.accepted + warm.result.stats.rejected,
                      msg(QString::fromStdString(twice.result.message)));
-            QVERIFY2(warm.made <= kMessageAllocations && twice.made <= warm.made + kNumberLengths,
+            QVERIFY2(twice.made <= warm.made + kNumberLengths,
                      msg(QStringLiteral("%1 allocations stopped at %2 steps, %3 at %4 (%5)")
                              .arg(warm.made).arg(def.maxSteps).arg(twice.made).arg(longer.maxSteps).arg(kind)));
         }
