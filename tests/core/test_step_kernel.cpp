@@ -138,7 +138,24 @@ private slots:
         const bool stiff = preset == QLatin1String("robertson") || preset == QLatin1String("vdpol-testset") ||
                            (preset == QLatin1String("stiff-drift") && (t1 < 0 || t1 == 10.0));
         if (adaptive && h != 0) {
-            QVERIFY(compiled.result.stats.rejected > 0);
+            // 20000 attempts do not cross 1e7 time units of van der Pol (over a million periods).
+            QCOMPARE(compiled.result.status, RunStatus::MaxSteps);
+            // The overflowing first try, and the one after it, alone: each a rejection, the run
+            // still at t0. maxSteps = 1: the loop's own attempt (a run of attempts stops before the
+            // last one max-steps allows). 2: with the ends only (no frame before 1e6), the first is
+            // the kernel's run's (of one attempt), the second the loop's, at the step the rejection
+            // cut, still far too long to be accepted.
+            for (const std::int64_t attempts : {std::int64_t(1), std::int64_t(2)}) {
+                SolverDef first = def;
+                first.maxSteps = attempts;
+                const Outcome compiledFirst = run(*field, first, ivp, out);
+                const QString firstDiff = difference(run(plain, first, ivp, out), compiledFirst);
+                QVERIFY2(firstDiff.isEmpty(), msg(firstDiff));
+                QCOMPARE(compiledFirst.result.status, RunStatus::MaxSteps);
+                QCOMPARE(compiledFirst.result.stats.rejected, attempts);
+                QCOMPARE(compiledFirst.result.stats.accepted, std::int64_t(0));
+                QCOMPARE(compiledFirst.result.tEnd, 0.0);
+            }
         } else if (stiff && adaptive) {
             QVERIFY(compiled.result.stats.rejected > 0 || compiled.result.status != RunStatus::Ok);
         } else if (stiff) {
