@@ -2,6 +2,7 @@
 // the field and each integrator's method between jobs (a ControlledStepper serves many runs), so
 // a run must not depend on the runs before it on that thread, nor on the scene computed before.
 
+#include "run_support.h"
 #include "ui_support.h"
 
 #include "fieldlab/scene_solver.h"
@@ -26,14 +27,12 @@ bool settle(ComputeEngine &engine, const Scene &scene)
     return testing::allComplete(engine, scene);
 }
 
+/// method at a fixed step h, or adaptive at atol = rtol = 1e-6 with h its first try (0: automatic).
 IntegratorDef integrator(const std::string &method, double h, bool adaptive = false)
 {
     IntegratorDef i;
-    i.solver.method = method;
+    i.solver = adaptive ? testing::adaptiveDef(method, 1e-6) : testing::fixedDef(method, h);
     i.solver.h = h;
-    i.solver.adaptive = adaptive;
-    if (adaptive)
-        i.solver.tolerance = Tolerance::mixed(1e-6, 1e-6);
     return i;
 }
 
