@@ -6,6 +6,7 @@
 // render of a 3-D scene has the method's colour where the projected trajectory is, and its SVG
 // export draws it.
 
+#include "camera_planes.h"
 #include "lone_curve.h"
 #include "render/camera3d.h"
 #include "render/render_input.h"
@@ -28,6 +29,7 @@ namespace fieldlab {
 namespace {
 
 using Projection = Camera3d::Projection;
+using testing::offCentrePlane;
 
 /// The plot of these tests, 800 × 600 at (0, 0): centre (400, 300), f = 0.9 · 300 · √8.
 const QRectF kPlot(0, 0, 800, 600);
@@ -55,10 +57,6 @@ Scene helixScene()
     scene.view.view3d = View3dDef{};
     return scene;
 }
-
-/// z = (p − c)·e, a point's signed distance from the centre's plane toward the eye, from the
-/// camera's own depth cue (z/R + 1)/2.
-double offCentrePlane(const Camera3d &camera, const Point3 &p) { return (2 * camera.depth(p) - 1) * camera.radius(); }
 
 } // namespace
 

@@ -4,6 +4,7 @@
 // dragged seed moves under the cursor keeping its depth, whatever the camera.
 // Through QTest mouse and key events on the real MainWindow.
 
+#include "camera_planes.h"
 #include "ui_support.h"
 #include "window_fixture.h"
 
@@ -172,10 +173,10 @@ private slots:
         m_window->changeView(view);
         const std::vector<double> start = scene().seeds.front();
         const Camera3d before = canvas()->camera3d();
-        const Point3 s{start[0], start[1], start[2]}, c = before.centre(), e = before.toEye();
-        auto depth = [&](const Point3 &p) { return (p[0] - c[0]) * e[0] + (p[1] - c[1]) * e[1] + (p[2] - c[2]) * e[2]; };
+        const Point3 s{start[0], start[1], start[2]};
+        const double depth = offCentrePlane(before, s);
         // Off the centre's plane, so that a drag onto that plane would be seen.
-        QVERIFY2(std::abs(depth(s)) > 0.05 * before.radius(), qPrintable(QString::number(depth(s) / before.radius())));
+        QVERIFY2(std::abs(depth) > 0.05 * before.radius(), qPrintable(QString::number(depth / before.radius())));
         const QPointF from = before.project(s);
         QVERIFY(canvasPlot(*canvas()).contains(from));
         const QPoint to = (from + QPointF(60, -40)).toPoint();
@@ -187,8 +188,9 @@ private slots:
         // Where the press's camera puts the release on the seed's plane, and drawn under it.
         const std::vector<double> &moved = scene().seeds.front();
         const Point3 p{moved[0], moved[1], moved[2]};
-        QVERIFY2(std::abs(depth(p) - depth(s)) < 1e-9 * before.radius(),
-                 qPrintable(QStringLiteral("depth %1 R, was %2 R").arg(depth(p) / before.radius()).arg(depth(s) / before.radius())));
+        const double movedDepth = offCentrePlane(before, p);
+        QVERIFY2(std::abs(movedDepth - depth) < 1e-9 * before.radius(),
+                 qPrintable(QStringLiteral("depth %1 R, was %2 R").arg(movedDepth / before.radius()).arg(depth / before.radius())));
         const QPointF drawn = before.project(p);
         QVERIFY2(std::hypot(drawn.x() - to.x(), drawn.y() - to.y()) < 1e-6,
                  qPrintable(QStringLiteral("drawn at (%1, %2)").arg(drawn.x()).arg(drawn.y())));
@@ -215,8 +217,8 @@ private slots:
         QTest::mouseClick(canvas(), Qt::LeftButton, Qt::NoModifier, pixel);
         QCOMPARE(scene().seeds.size(), seeds + 1);
         const std::vector<double> &seed = scene().seeds.back();
-        const Point3 p{seed[0], seed[1], seed[2]}, c = before.centre(), e = before.toEye();
-        const double offPlane = (p[0] - c[0]) * e[0] + (p[1] - c[1]) * e[1] + (p[2] - c[2]) * e[2];
+        const Point3 p{seed[0], seed[1], seed[2]};
+        const double offPlane = offCentrePlane(before, p);
         QVERIFY2(std::abs(offPlane) < 1e-9 * before.radius(), qPrintable(QString::number(offPlane)));
         const QPointF drawn = before.project(p);
         QVERIFY2(std::hypot(drawn.x() - pixel.x(), drawn.y() - pixel.y()) < 1e-6,
