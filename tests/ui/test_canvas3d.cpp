@@ -154,7 +154,9 @@ private slots:
         QTest::addColumn<double>("yaw");
         QTest::addColumn<double>("pitch");
         QTest::addColumn<bool>("orthographic");
-        QTest::newRow("the lesson's camera") << 45.0 << 20.0 << false;
+        // A camera turned from the lesson's (the press takes the canvas's camera, not the file's),
+        // in each projection: perspective from below, where a plane's scale is d/f with d = D R − z,
+        // and orthographic from above, with d = D R (test_camera3d checks the formulas themselves).
         QTest::newRow("turned 130°, from below") << 130.0 << -35.0 << false;
         QTest::newRow("turned −60°, orthographic") << -60.0 << 50.0 << true;
     }

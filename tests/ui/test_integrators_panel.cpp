@@ -36,7 +36,11 @@ using namespace testing;
 class TestIntegratorsPanel : public QObject {
     Q_OBJECT
 
+    std::unique_ptr<MainWindow> m_statusWindow; ///< theStatusBarSaysWhereTheRunsEnded's, for all its rows
+
 private slots:
+    void cleanupTestCase() { m_statusWindow.reset(); }
+
     void pickedMethodTakesItsDefaultMode_data()
     {
         QTest::addColumn<QString>("from");
@@ -225,21 +229,24 @@ private slots:
         QTest::newRow("backward: t0 - (t1 - t0)") << int(TimeDirection::Backward) << "t = -6.283";
         QTest::newRow("both ways: both ends") << int(TimeDirection::Both) << "t = -6.283 and t = 6.283";
     }
-    /// Where the runs ended, in the status bar: not t1 for a scene run backward (it said so).
+    /// Where the runs ended, in the status bar: not t1 for a scene run backward (it said so). One
+    /// window for the rows (made by the first): each sets its whole scene, and its message differs
+    /// from every other row's, so none can pass on the one before it.
     void theStatusBarSaysWhereTheRunsEnded()
     {
         QFETCH(int, direction);
         QFETCH(QString, ends);
-        std::unique_ptr<MainWindow> window;
-        QVERIFY(showWindow(window));
+        if (!m_statusWindow)
+            QVERIFY(showWindow(m_statusWindow));
+        MainWindow &window = *m_statusWindow;
         Scene scene = resourceScene(QStringLiteral(":/scenes/01-euler-spiral.json"));
         scene.time.direction = TimeDirection(direction);
-        window->setScene(scene);
-        QTRY_VERIFY_WITH_TIMEOUT(allComplete(*window->engine(), window->scene()), kComputeTimeoutMs);
-        const int runs = int(window->engine()->outcomes().size());
+        window.setScene(scene);
+        QTRY_VERIFY_WITH_TIMEOUT(allComplete(*window.engine(), window.scene()), kComputeTimeoutMs);
+        const int runs = int(window.engine()->outcomes().size());
         QVERIFY(runs > 1);
         // (No English catalogue in the suite: "run(s)", as the source says it.)
-        QTRY_COMPARE(window->statusBar()->currentMessage(), QStringLiteral("%1 run(s) reached %2").arg(runs).arg(ends));
+        QTRY_COMPARE(window.statusBar()->currentMessage(), QStringLiteral("%1 run(s) reached %2").arg(runs).arg(ends));
     }
 
     void endErrorNamesItsSeed_data()
