@@ -135,7 +135,10 @@ private slots:
             QFAIL(qPrintable(QStringLiteral("loaded; expected: ") + expected));
         } catch (const SceneError &e) {
             QCOMPARE(QString::fromStdString(e.what()), expected);
-            QVERIFY2(e.path().empty(), e.path().c_str()); // I/O problems have no JSON path
+            // No refusal here is at a place in a scene's JSON: the file's own (missing, unreadable, not
+            // a regular file, too large, not JSON) name none, and an .ode file's quotes the refusal of
+            // the scene it makes in its message ("field.variables: …").
+            QVERIFY2(e.path().empty(), e.path().c_str());
         } catch (const std::exception &e) {
             QFAIL(qPrintable(QStringLiteral("not a SceneError: ") + e.what()));
         }

@@ -139,6 +139,7 @@ private slots:
         const QTableWidget &table = *panel.table();
         for (int row = 0; row < int(rows.size()); ++row) {
             QWidget *swatch = table.cellWidget(row, columnNamed(table, QStringLiteral("Colour")));
+            QVERIFY(swatch != nullptr);
             const QImage image = swatch->grab().toImage();
             const QColor painted = image.pixelColor(image.width() / 2, image.height() / 2);
             QCOMPARE(painted.name(), QString::fromStdString(methodColor(rows[std::size_t(row)].solver.method)));
@@ -204,7 +205,8 @@ private slots:
         }
     }
 
-    /// The Status cell of a row switched off says so; "…" (a run on its way) only while one computes.
+    /// The Status cell of a row switched off says "off" once the runs are in, not "…" (a run on its
+    /// way: none comes for it), and the row left on says how its runs ended.
     void aRowSwitchedOffSaysOff()
     {
         std::unique_ptr<MainWindow> window;
@@ -217,6 +219,7 @@ private slots:
         QCoreApplication::processEvents();
         const QTableWidget &table = *window->integratorsPanel()->table();
         const int column = columnNamed(table, QStringLiteral("Status"));
+        QVERIFY(column >= 0);
         QTRY_COMPARE(table.item(1, column)->text(), QStringLiteral("ok"));
         QCOMPARE(table.item(0, column)->text(), QStringLiteral("off"));
     }
@@ -270,6 +273,7 @@ private slots:
         QCoreApplication::processEvents();
         const QTableWidget &table = *window->integratorsPanel()->table();
         const int column = columnNamed(table, QStringLiteral("End error"));
+        QVERIFY(column >= 0);
         const std::size_t seeds = window->scene().seeds.size();
         for (int row = 0; row < table.rowCount(); ++row) {
             // The seed whose run ends farthest from its exact curve, worked out here from the runs.

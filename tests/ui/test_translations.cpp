@@ -317,7 +317,8 @@ private slots:
     }
 
     // A number box reads the decimal comma while the window speaks French, and only then: in
-    // English "1,000" is a thousand, never one.
+    // English a comma is refused, as a decimal comma ("2,5") and as a thousands separator ("1,000",
+    // neither one nor a thousand); in French "1,000" is one.
     void numbersInTheWindowsLanguage_data()
     {
         QTest::addColumn<QString>("language");
