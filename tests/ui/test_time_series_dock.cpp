@@ -262,6 +262,11 @@ private slots:
         window.setScene(none);
         settle(window);
         QCOMPARE(window.timeSeriesDock()->width(), dockWidth);
+        // The plot still shows, its panels without curves: no message in its place, not shrunk away.
+        QVERIFY2(series->message().isEmpty(), qPrintable(series->message()));
+        QVERIFY(series->plot()->isVisible());
+        QVERIFY2(series->plot()->width() > 0 && series->plot()->height() > 0,
+                 qPrintable(QStringLiteral("%1 × %2").arg(series->plot()->width()).arg(series->plot()->height())));
         QVERIFY(!series->plot()->legend->visible());
         for (int k = 0; k < series->panelCount(); ++k)
             QVERIFY2(series->panel(k)->width() >= panelWidth,
