@@ -36,7 +36,11 @@ using namespace testing;
 class TestIntegratorsPanel : public QObject {
     Q_OBJECT
 
+    std::unique_ptr<MainWindow> m_statusWindow; ///< theStatusBarSaysWhereTheRunsEnded's, for all its rows
+
 private slots:
+    void cleanupTestCase() { m_statusWindow.reset(); }
+
     void pickedMethodTakesItsDefaultMode_data()
     {
         QTest::addColumn<QString>("from");
@@ -135,6 +139,7 @@ private slots:
         const QTableWidget &table = *panel.table();
         for (int row = 0; row < int(rows.size()); ++row) {
             QWidget *swatch = table.cellWidget(row, columnNamed(table, QStringLiteral("Colour")));
+            QVERIFY(swatch != nullptr);
             const QImage image = swatch->grab().toImage();
             const QColor painted = image.pixelColor(image.width() / 2, image.height() / 2);
             QCOMPARE(painted.name(), QString::fromStdString(methodColor(rows[std::size_t(row)].solver.method)));
@@ -200,7 +205,8 @@ private slots:
         }
     }
 
-    /// The Status cell of a row switched off says so; "…" (a run on its way) only while one computes.
+    /// The Status cell of a row switched off says "off" once the runs are in, not "…" (a run on its
+    /// way: none comes for it), and the row left on says how its runs ended.
     void aRowSwitchedOffSaysOff()
     {
         std::unique_ptr<MainWindow> window;
@@ -213,6 +219,7 @@ private slots:
         QCoreApplication::processEvents();
         const QTableWidget &table = *window->integratorsPanel()->table();
         const int column = columnNamed(table, QStringLiteral("Status"));
+        QVERIFY(column >= 0);
         QTRY_COMPARE(table.item(1, column)->text(), QStringLiteral("ok"));
         QCOMPARE(table.item(0, column)->text(), QStringLiteral("off"));
     }
@@ -225,21 +232,24 @@ private slots:
         QTest::newRow("backward: t0 - (t1 - t0)") << int(TimeDirection::Backward) << "t = -6.283";
         QTest::newRow("both ways: both ends") << int(TimeDirection::Both) << "t = -6.283 and t = 6.283";
     }
-    /// Where the runs ended, in the status bar: not t1 for a scene run backward (it said so).
+    /// Where the runs ended, in the status bar: not t1 for a scene run backward (it said so). One
+    /// window for the rows (made by the first): each sets its whole scene, and its message differs
+    /// from every other row's, so none can pass on the one before it.
     void theStatusBarSaysWhereTheRunsEnded()
     {
         QFETCH(int, direction);
         QFETCH(QString, ends);
-        std::unique_ptr<MainWindow> window;
-        QVERIFY(showWindow(window));
+        if (!m_statusWindow)
+            QVERIFY(showWindow(m_statusWindow));
+        MainWindow &window = *m_statusWindow;
         Scene scene = resourceScene(QStringLiteral(":/scenes/01-euler-spiral.json"));
         scene.time.direction = TimeDirection(direction);
-        window->setScene(scene);
-        QTRY_VERIFY_WITH_TIMEOUT(allComplete(*window->engine(), window->scene()), kComputeTimeoutMs);
-        const int runs = int(window->engine()->outcomes().size());
+        window.setScene(scene);
+        QTRY_VERIFY_WITH_TIMEOUT(allComplete(*window.engine(), window.scene()), kComputeTimeoutMs);
+        const int runs = int(window.engine()->outcomes().size());
         QVERIFY(runs > 1);
         // (No English catalogue in the suite: "run(s)", as the source says it.)
-        QTRY_COMPARE(window->statusBar()->currentMessage(), QStringLiteral("%1 run(s) reached %2").arg(runs).arg(ends));
+        QTRY_COMPARE(window.statusBar()->currentMessage(), QStringLiteral("%1 run(s) reached %2").arg(runs).arg(ends));
     }
 
     void endErrorNamesItsSeed_data()
@@ -263,6 +273,7 @@ private slots:
         QCoreApplication::processEvents();
         const QTableWidget &table = *window->integratorsPanel()->table();
         const int column = columnNamed(table, QStringLiteral("End error"));
+        QVERIFY(column >= 0);
         const std::size_t seeds = window->scene().seeds.size();
         for (int row = 0; row < table.rowCount(); ++row) {
             // The seed whose run ends farthest from its exact curve, worked out here from the runs.
