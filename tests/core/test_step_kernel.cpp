@@ -13,6 +13,9 @@
 
 #include <QTest>
 
+#include <cmath>
+#include <limits>
+
 namespace fieldlab {
 
 using namespace fieldlab::testing;
@@ -157,7 +160,24 @@ private slots:
                 QCOMPARE(compiledFirst.result.tEnd, 0.0);
             }
         } else if (stiff && adaptive) {
-            QVERIFY(compiled.result.stats.rejected > 0 || compiled.result.status != RunStatus::Ok);
+            if (preset == QLatin1String("stiff-drift")) {
+                // Backward, y = y0·e^{k|t|} grows: it leaves the doubles at |t| = ln(DBL_MAX/y0)/k
+                // (0.7213 for y0 = 1e-5, k = 1000). The error estimate, k·y times the step, overflows
+                // a little before the state: the run cannot meet the tolerance there.
+                const double tOverflow =
+                    (std::log(std::numeric_limits<double>::max()) - std::log(presetX0("stiff-drift")[1])) / 1000.0;
+                QCOMPARE(compiled.result.status, RunStatus::StepUnderflow);
+                QVERIFY2(std::abs(compiled.result.tEnd) > 0.97 * tOverflow &&
+                             std::abs(compiled.result.tEnd) <= tOverflow,
+                         msg(QString::number(compiled.result.tEnd)));
+            } else {
+                // Robertson and vdpol-testset: the steps are held at the pair's stability limit by
+                // the stiff eigenvalue (−1e4 … −3e6), not by the tolerance — over 10⁴ accepted steps
+                // (a non-stiff run at 1e-6 takes hundreds), to t1 or until max-steps stops the run.
+                QVERIFY(compiled.result.stats.accepted > 10000);
+                QVERIFY(compiled.result.status == RunStatus::MaxSteps ||
+                        (compiled.result.status == RunStatus::Ok && compiled.result.tEnd == t1));
+            }
         } else if (stiff) {
             QCOMPARE(compiled.result.status, RunStatus::NonFinite);
             // dop853's 11 stages of growth overflow within its first step on vdpol-testset (hλ ≈ 2000).
