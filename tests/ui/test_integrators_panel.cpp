@@ -219,7 +219,6 @@ private slots:
         QCoreApplication::processEvents();
         const QTableWidget &table = *window->integratorsPanel()->table();
         const int column = columnNamed(table, QStringLiteral("Status"));
-        QVERIFY(column >= 0);
         QTRY_COMPARE(table.item(1, column)->text(), QStringLiteral("ok"));
         QCOMPARE(table.item(0, column)->text(), QStringLiteral("off"));
     }
@@ -273,7 +272,6 @@ private slots:
         QCoreApplication::processEvents();
         const QTableWidget &table = *window->integratorsPanel()->table();
         const int column = columnNamed(table, QStringLiteral("End error"));
-        QVERIFY(column >= 0);
         const std::size_t seeds = window->scene().seeds.size();
         for (int row = 0; row < table.rowCount(); ++row) {
             // The seed whose run ends farthest from its exact curve, worked out here from the runs.

@@ -46,13 +46,14 @@ inline bool allComplete(const ComputeEngine &engine, const Scene &scene)
     return true;
 }
 
-/// The column of a table whose header reads name, or −1.
+/// The column of a table whose header reads name. A missing one stops the suite with its name
+/// (qFatal): a renamed header must fail the test that reads it, not hand it a null cell widget.
 inline int columnNamed(const QTableWidget &table, const QString &name)
 {
     for (int c = 0; c < table.columnCount(); ++c)
         if (table.horizontalHeaderItem(c) != nullptr && table.horizontalHeaderItem(c)->text() == name)
             return c;
-    return -1;
+    qFatal("columnNamed: the table has no column headed \"%s\"", qPrintable(name));
 }
 
 /// The plot rectangle of the canvas, as its renderer lays it out.
