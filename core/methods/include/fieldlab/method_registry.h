@@ -75,6 +75,14 @@ struct MethodEntry {
     /// Whether it factors sparse matrices when the system gives a sparse Jacobian (radau5); a
     /// method with a `reduced` form is sparse on a SecondOrderSystem instead.
     bool sparseJacobian = false;
+
+    MethodEntry() = default;
+    /// Not copyable: the steppers it makes refer to its info, tableau and rows, so a copy's
+    /// steppers would outlive it. The registry builds each entry once and moves it into place.
+    MethodEntry(const MethodEntry &) = delete;
+    MethodEntry &operator=(const MethodEntry &) = delete;
+    MethodEntry(MethodEntry &&) = default;
+    MethodEntry &operator=(MethodEntry &&) = default;
 };
 
 /// Every method, in the order the UI, the CLI's `methods` and methodCatalog() list them.
