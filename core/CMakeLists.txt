@@ -49,8 +49,9 @@ fieldlab_core_library(methods
 # The small-state kernels of explicit_rk.cpp (n ≤ 4) are scalar loops on purpose: the field writes a
 # stage component by component, and a vectorised read of it as one packet stalls on store
 # forwarding. Eigen's own (intrinsic) vectorisation of the general path is not affected.
-set_source_files_properties(methods/src/explicit_rk.cpp PROPERTIES COMPILE_OPTIONS
+set(FIELDLAB_SCALAR_KERNEL_OPTIONS
   "$<$<CXX_COMPILER_ID:GNU>:-fno-tree-slp-vectorize;-fno-tree-loop-vectorize>;$<$<CXX_COMPILER_ID:Clang>:-fno-slp-vectorize;-fno-vectorize>")
+set_source_files_properties(methods/src/explicit_rk.cpp PROPERTIES COMPILE_OPTIONS "${FIELDLAB_SCALAR_KERNEL_OPTIONS}")
 
 fieldlab_core_library(integrate
   SOURCES controlled_stepper.cpp initial_step.cpp event_locator.cpp output_policy.cpp
@@ -59,8 +60,8 @@ fieldlab_core_library(integrate
   PUBLIC fieldlab::methods)
 
 fieldlab_core_library(fields
-  SOURCES presets.cpp expression_system.cpp expression_program.cpp symbolic_jacobian.cpp drawn_field.cpp
-          plane_field.cpp expression_names.cpp
+  SOURCES presets.cpp expression_system.cpp expression_program.cpp program_steps.cpp symbolic_jacobian.cpp
+          drawn_field.cpp plane_field.cpp expression_names.cpp
   PUBLIC fieldlab::ode
   PRIVATE muparser::muparser PkgConfig::GiNaC)
 # ExpressionSystem::Impl holds types of the file's anonymous namespace, which GCC refuses
@@ -72,9 +73,10 @@ set_source_files_properties(fields/src/expression_program.cpp PROPERTIES COMPILE
 # The presets instantiate the explicit methods' compiled steps (step_kernel.h) with their f inline:
 # the stages then live in registers, and the SLP vectoriser pairs two of them through the stack (two
 # 8-byte stores read back as one 16-byte load, which stalls on store forwarding: 38 % of an RK4
-# rotation step under perf). Scalar code is what the kernels are written for.
-set_source_files_properties(fields/src/presets.cpp PROPERTIES COMPILE_OPTIONS
-  "$<$<CXX_COMPILER_ID:GNU>:-fno-tree-slp-vectorize;-fno-tree-loop-vectorize>;$<$<CXX_COMPILER_ID:Clang>:-fno-slp-vectorize;-fno-vectorize>")
+# rotation step under perf). Scalar code is what the kernels are written for; so are the typed
+# fields' (program_steps.cpp), whose program writes each stage component by component.
+set_source_files_properties(fields/src/presets.cpp fields/src/program_steps.cpp PROPERTIES COMPILE_OPTIONS
+  "${FIELDLAB_SCALAR_KERNEL_OPTIONS}")
 
 fieldlab_core_library(analysis
   SOURCES equilibria.cpp nullclines.cpp closed_orbit.cpp work_precision.cpp order_fit.cpp streamlines.cpp

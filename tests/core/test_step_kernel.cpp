@@ -3,15 +3,20 @@
 // the same run bit for bit — samples, counts, status and message — whatever the output asks for:
 // every step (one kernel call a step), frames only (runs of whole steps between frames, one call
 // each), the ends only (one run), backward, and a run that diverges on the way; RK4 fixed, and
-// dopri5 and dop853 fixed and adaptive (their attempts, rejections and FSAL stages).
+// dopri5 and dop853 fixed and adaptive (their attempts, rejections and FSAL stages). So are a
+// typed field's steps on its register program (program_steps.h), against the same field's virtual
+// evaluate().
 
 #include "run_comparison.h"
 #include "support.h"
 
+#include "fieldlab/expression_system.h"
 #include "fieldlab/presets.h"
 #include "fieldlab/step_kernel.h"
 
 #include <QTest>
+
+#include <thread>
 
 namespace fieldlab {
 
@@ -44,6 +49,64 @@ OutputDef outputOf(const QString &kind, double span)
     }
     return output;
 }
+
+/// A typed field with where its runs start and end.
+struct TypedCase {
+    ExpressionDef def;
+    Vector x0;
+    double t1 = 0;
+};
+
+/// The typed fields of the rows below, by name: presets typed (the rotation, Arenstorf's 4
+/// components) and fields of one and three components, with ?: and with t.
+TypedCase typedCase(const QString &name)
+{
+    TypedCase c;
+    const auto preset = [&c](const std::string &preset) {
+        c.def = expressionOfPreset(preset);
+        c.x0 = presetX0(preset);
+        c.t1 = findPreset(preset)->t1;
+    };
+    if (name == QLatin1String("rotation")) {
+        preset("rotation");
+    } else if (name == QLatin1String("arenstorf")) {
+        preset("arenstorf");
+    } else if (name == QLatin1String("piecewise ?:")) {
+        // Stiffer on x < 0: the branch taken changes along the orbit.
+        c.def.variables = {"x", "y"};
+        c.def.rhs = {"y", "x > 0 ? -x - 0.2*y : -4*x - 0.2*y"};
+        c.x0 = Vector::Constant(2, 0.0);
+        c.x0[0] = 1;
+        c.t1 = 20;
+    } else if (name == QLatin1String("forced Duffing, t")) {
+        c.def.variables = {"x", "v"};
+        c.def.rhs = {"v", "-delta*v - x^3 + gamma*cos(w*t)"};
+        c.def.parameters = {{"delta", 0.1}, {"gamma", 0.3}, {"w", 1.2}};
+        c.x0 = Vector::Constant(2, 0.5);
+        c.t1 = 15;
+    } else if (name == QLatin1String("logistic 1-D, t")) {
+        c.def.variables = {"x"};
+        c.def.rhs = {"x*(1-x)*(1+cos(t))"};
+        c.x0 = Vector::Constant(1, 0.1);
+        c.t1 = 10;
+    } else if (name == QLatin1String("rigid body 3-D")) {
+        // Euler's equations of a free rigid body (Hairer, Lubich & Wanner's moments 2, 1, 2/3):
+        // bounded both ways, so that the backward runs reach their end as well.
+        c.def.variables = {"x", "y", "z"};
+        c.def.rhs = {"a*y*z", "b*x*z", "c*x*y"};
+        c.def.parameters = {{"a", 1.0 / 6.0}, {"b", -4.0 / 3.0}, {"c", 1.5}};
+        c.x0 = Vector::Constant(3, 0.0);
+        c.x0[0] = std::cos(1.1);
+        c.x0[2] = std::sin(1.1);
+        c.t1 = 20;
+    } else {
+        qFatal("no typed case named %s", qPrintable(name));
+    }
+    return c;
+}
+
+const char *const kTypedCases[] = {"rotation", "arenstorf", "piecewise ?:", "forced Duffing, t",
+                                   "logistic 1-D, t", "rigid body 3-D"};
 
 } // namespace
 
@@ -149,6 +212,98 @@ private slots:
         } else {
             QVERIFY2(compiled.result.status == RunStatus::Ok, msg(QString::fromStdString(compiled.result.message)));
         }
+    }
+
+    /// A typed field of one to four components that one program evaluates has compiled steps on
+    /// that program, the same runs bit for bit as its virtual evaluate() (behind WithoutKernel):
+    /// every step, frames, clamped frames, the ends; forward and backward; rk4, dopri5 and dop853
+    /// fixed, dopri5 and dop853 adaptive (a first try of a tenth of the span: rejections).
+    void typedSameRunsWithAndWithout_data()
+    {
+        QTest::addColumn<QString>("field");
+        QTest::addColumn<QString>("output");
+        QTest::addColumn<QString>("method");
+        QTest::addColumn<bool>("adaptive");
+        QTest::addColumn<double>("direction");
+        for (const char *field : kTypedCases)
+            for (const char *output : {"every step", "frames", "clamped frames", "ends"})
+                for (const double direction : {1.0, -1.0}) {
+                    const char *way = direction > 0 ? "" : ", backward";
+                    for (const char *method : {"rk4", "dopri5", "dop853"})
+                        QTest::addRow("%s %s, %s%s", method, field, output, way)
+                            << field << output << method << false << direction;
+                    for (const char *method : {"dopri5", "dop853"})
+                        QTest::addRow("%s adaptive %s, %s%s", method, field, output, way)
+                            << field << output << method << true << direction;
+                }
+    }
+    void typedSameRunsWithAndWithout()
+    {
+        QFETCH(QString, field);
+        QFETCH(QString, output);
+        QFETCH(QString, method);
+        QFETCH(bool, adaptive);
+        QFETCH(double, direction);
+        const TypedCase c = typedCase(field);
+        const ExpressionSystem typed(c.def);
+        QVERIFY(typed.evaluatedByProgram());
+        QVERIFY(typed.stepKernel() != nullptr);
+        const WithoutKernel plain(typed);
+        const double t1 = direction * c.t1;
+        const InitialValueProblem ivp{0.0, t1, c.x0};
+        SolverDef def = fixedDef(method, c.t1 / 997.3); // h does not divide the span: the last step is clipped
+        if (adaptive) {
+            def = adaptiveDef(method, Tolerance::mixed(1e-9, 1e-9));
+            def.h = c.t1 / 10; // too long a first try: rejected, unless a frame cuts it (clamped)
+        }
+        const OutputDef out = outputOf(output, t1);
+        const Outcome compiled = run(typed, def, ivp, out);
+        const Outcome general = run(plain, def, ivp, out);
+        const QString diff = difference(general, compiled);
+        QVERIFY2(diff.isEmpty(), msg(diff));
+        QVERIFY2(compiled.result.status == RunStatus::Ok, msg(QString::fromStdString(compiled.result.message)));
+        QVERIFY(compiled.result.stats.accepted >= (adaptive ? 10 : 997));
+        if (adaptive && output != QLatin1String("clamped frames"))
+            QVERIFY(compiled.result.stats.rejected > 0);
+    }
+
+    /// A clone's compiled steps are its own, bound to its own variables: they outlive the field
+    /// cloned, and clones running at once on two threads (ComputeEngine's workers) give the runs
+    /// of one alone.
+    void typedClonesHaveTheirOwnSteps()
+    {
+        const TypedCase c = typedCase(QStringLiteral("arenstorf"));
+        const SolverDef def = adaptiveDef("dopri5", Tolerance::mixed(1e-9, 1e-9));
+        const InitialValueProblem ivp{0.0, c.t1, c.x0};
+        OutputDef out;
+        out.kind = OutputDef::Kind::EveryStep;
+        auto original = std::make_unique<ExpressionSystem>(c.def);
+        const Outcome alone = run(WithoutKernel(*original), def, ivp, out);
+        const std::unique_ptr<System> first = original->clone(), second = original->clone();
+        QVERIFY(first->stepKernel() != nullptr && second->stepKernel() != nullptr);
+        QVERIFY(first->stepKernel() != second->stepKernel() && first->stepKernel() != original->stepKernel());
+        original.reset();
+        Outcome a, b;
+        for (int repeat = 0; repeat < 5; ++repeat) {
+            std::thread other([&] { a = run(*first, def, ivp, out); });
+            b = run(*second, def, ivp, out);
+            other.join();
+            QVERIFY2(difference(alone, a).isEmpty(), msg(difference(alone, a)));
+            QVERIFY2(difference(alone, b).isEmpty(), msg(difference(alone, b)));
+        }
+        QVERIFY(alone.result.stats.accepted > 100);
+    }
+
+    /// No compiled steps beyond four components (each size is its own instantiation), the field
+    /// evaluated by its program still.
+    void typedFieldsBeyondFourHaveNone()
+    {
+        ExpressionDef def;
+        def.variables = {"a", "b", "c", "d", "e"};
+        def.rhs = {"b", "c", "d", "e", "-a"};
+        const ExpressionSystem typed(def);
+        QVERIFY(typed.evaluatedByProgram());
+        QVERIFY(typed.stepKernel() == nullptr);
     }
 
     /// The premise of the rows above whose first try overflows: that attempt's end is not finite.

@@ -1,6 +1,7 @@
 #include "fieldlab/expression_system.h"
 
 #include "expression_program.h"
+#include "program_steps.h"
 #include "fieldlab/expression_names.h"
 #include "fieldlab/symbolic_jacobian.h"
 
@@ -234,6 +235,7 @@ struct ExpressionSystem::Impl {
     mutable double initialTime = 0;
     ExpressionBatch field;
     const ExpressionProgram *fieldProgram = nullptr; // field.single(): f without the batch's loop
+    std::unique_ptr<StepKernel> steps; // fieldProgram's compiled steps (program_steps.h), bound to state and time
     ExpressionBatch exact;
     bool hasExact = false;
     // The symbolic Jacobian: its nonzero entries, at row·n + column, evaluated as one batch.
@@ -379,6 +381,7 @@ struct ExpressionSystem::Impl {
         initial.resize(std::size_t(n));
         field.set(def.rhs, [this](mu::Parser &p) { bindField(p); });
         fieldProgram = field.single();
+        steps = fieldProgram != nullptr ? programSteps(n, state.data(), &time, *fieldProgram) : nullptr;
         if (hasExact)
             exact.set(def.exact, [this](mu::Parser &p) { bindExact(p); });
         compileJacobian();
@@ -481,6 +484,8 @@ void ExpressionSystem::evaluate(double t, const Vector &x, Vector &dxdt) const
     else
         d.field.evaluate(dxdt.data());
 }
+
+const StepKernel *ExpressionSystem::stepKernel() const { return m_impl->steps.get(); }
 
 bool ExpressionSystem::evaluatedByProgram() const
 {

@@ -49,6 +49,10 @@ public:
     bool hasExactSolution() const override;
     void exactSolution(double t0, const Vector &x0, double t, Vector &out) const override;
     std::vector<std::string> variableNames() const override;
+    /// The explicit methods' steps on f's program when one program evaluates f and the field is
+    /// small enough to have them instantiated (program_steps.h), else null: evaluate()'s numbers.
+    /// Each clone has its own, bound to its own variables.
+    const StepKernel *stepKernel() const override;
     std::unique_ptr<System> clone() const override;
 
     const ExpressionDef &definition() const;
