@@ -110,11 +110,26 @@ private slots:
         stopped.status = RunStatus::MaxSteps;
         stopped.message = "stopped after 1 steps (max-steps) at t = 0.1";
         RunResult own = stopped;
-        explainKeptBound(scene, scene.integrators[1], stopped);
+        explainKeptBound(scene.integrators[1].solver, adaptive, stopped);
         QVERIFY2(stopped.message.find("the memory budget of the scene's runs (2e+08 numbers) allows this run ") != std::string::npos,
                  stopped.message.c_str());
-        explainKeptBound(scene, scene.integrators[0], own);
+        explainKeptBound(scene.integrators[0].solver, keptSolver(scene, scene.integrators[0]), own);
         QCOMPARE(own.message, std::string("stopped after 1 steps (max-steps) at t = 0.1"));
+    }
+
+    void keptSolversMakeTheEstimateOnce()
+    {
+        // The scene of adaptiveRunsShareWhatIsLeft with a third, disabled, dopri5: it keeps nothing
+        // (not in the estimate) and runs nothing, so its bound stays the one it asks for.
+        Scene scene = rotationScene(2, 10, 1, R"([{"method": "euler", "h": 4e-7, "max_steps": 30000000},
+                                                 {"method": "dopri5", "adaptive": true, "max_steps": 10000000},
+                                                 {"method": "dopri5", "adaptive": true, "max_steps": 10000000, "enabled": false}])");
+        const std::vector<SolverDef> kept = keptSolvers(scene);
+        QCOMPARE(kept.size(), std::size_t(3));
+        QCOMPARE(kept[0].maxSteps, keptSolver(scene, scene.integrators[0]).maxSteps);
+        QCOMPARE(kept[1].maxSteps, keptSolver(scene, scene.integrators[1]).maxSteps);
+        QVERIFY(kept[1].maxSteps < 10000000);
+        QCOMPARE(kept[2].maxSteps, std::int64_t(10000000));
     }
 
     void aSmallSceneIsNotBounded()

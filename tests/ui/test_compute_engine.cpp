@@ -119,6 +119,43 @@ private slots:
         }
         QVERIFY2(ok >= int(runs.size()) / 2, "most runs reach t1 (the comparison is of whole runs)");
     }
+
+    /// A field that cannot be built ends every run with the reason; the UI thread's setScene does
+    /// not throw (the memory budget's estimate needs the field's dimension, which an unknown
+    /// preset has not).
+    void aFieldThatCannotBeBuiltEndsItsRuns()
+    {
+        Scene scene = vanDerPol(1, TimeDirection::OneWay);
+        scene.field = PresetFieldDef{"no-such-preset", {}};
+        ComputeEngine engine;
+        try {
+            engine.setScene(scene);
+        } catch (const std::exception &e) {
+            QFAIL(qPrintable(QStringLiteral("setScene threw: %1").arg(QString::fromUtf8(e.what()))));
+        }
+        QVERIFY(settle(engine, scene));
+        QCOMPARE(engine.outcomes().size(), scene.integrators.size() * scene.seeds.size());
+        for (const auto &[key, outcome] : engine.outcomes()) {
+            QCOMPARE(outcome->result.status, RunStatus::InvalidInput);
+            QVERIFY2(outcome->result.message.find("no-such-preset") != std::string::npos, outcome->result.message.c_str());
+        }
+    }
+
+    /// Particles that cannot be built have no start: nothing runs, and setScene does not throw.
+    void particlesThatCannotBeBuiltStartNothing()
+    {
+        Scene scene = vanDerPol(1, TimeDirection::OneWay);
+        scene.field = ParticlesDef{}; // no particle
+        scene.seeds.clear();
+        ComputeEngine engine;
+        try {
+            engine.setScene(scene);
+        } catch (const std::exception &e) {
+            QFAIL(qPrintable(QStringLiteral("setScene threw: %1").arg(QString::fromUtf8(e.what()))));
+        }
+        QCOMPARE(engine.pending(), 0);
+        QVERIFY(engine.outcomes().empty());
+    }
 };
 
 } // namespace fieldlab

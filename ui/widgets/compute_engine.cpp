@@ -30,7 +30,7 @@ struct ComputeEngine::Snapshot {
     std::string systemProblem;               ///< why, then
     /// Per integrator, worked out once for all its seeds (keptSolver alone scans every integrator
     /// and seed of the scene: once per job it made 600 runs quadratic in the runs).
-    std::vector<SolverDef> solvers;          ///< keptSolver: the step bound of the memory budget
+    std::vector<SolverDef> solvers;          ///< keptSolvers: the step bound of the memory budget (empty: no job runs)
     std::vector<OutputDef> outputs;          ///< displayOutput, every accepted step recorded for the check
     std::vector<bool> showSteps;             ///< whether the picture keeps the step records
 };
@@ -93,8 +93,12 @@ void ComputeEngine::takeSnapshot(const Scene &scene)
     } catch (const std::exception &e) {
         snapshot->systemProblem = e.what();
     }
+    // Read by the jobs only, and none runs without a start and a field: the estimate they are cut
+    // from would throw here, on the UI thread (an unknown preset has no dimension, particles that
+    // cannot be built have no start).
+    if (!snapshot->starts.empty() && snapshot->system)
+        snapshot->solvers = keptSolvers(scene);
     for (const IntegratorDef &integrator : scene.integrators) {
-        snapshot->solvers.push_back(keptSolver(scene, integrator));
         OutputDef output = displayOutput(scene, integrator);
         snapshot->showSteps.push_back(output.recordSteps);
         output.recordSteps = true; // the stability check reads every accepted step
@@ -212,7 +216,7 @@ void ComputeEngine::start(std::size_t integrator, std::size_t seed)
                                                              &job->control)
                                       : integrateInDirection(system, scene, solver, start, output, outcome->trajectory,
                                                              &job->control);
-                explainKeptBound(scene, integrator, outcome->result);
+                explainKeptBound(integrator.solver, solver, outcome->result);
                 if (!job->control.cancel && outcome->result.status != RunStatus::InvalidInput)
                     outcome->stability = checkStability(system, solver, outcome->trajectory);
                 if (!snapshot->showSteps[job->integrator]) // the records were the check's; the picture does not keep them
@@ -298,11 +302,11 @@ void ComputeEngine::setScene(const Scene &scene)
 {
     cancelAll();
     takeSnapshot(scene);
-    // The old runs are freed after the new ones are queued: the workers start at once instead of
-    // after 600 trajectories' destructors (≈ 2e7 instructions on this thread, callgrind).
-    auto old = std::move(m_outcomes);
-    m_outcomes.clear();
-    m_references.clear();
+    // The old runs and reference curves are freed after the new jobs are queued: the workers
+    // start at once instead of after 600 trajectories' destructors (≈ 2e7 instructions on this
+    // thread, callgrind).
+    auto oldOutcomes = std::exchange(m_outcomes, {});
+    auto oldReferences = std::exchange(m_references, {});
     m_referenceIds.clear();
     m_done = m_total = 0;
     const std::size_t starts = m_snapshot->starts.size();
@@ -313,7 +317,8 @@ void ComputeEngine::setScene(const Scene &scene)
     // After the runs: the pool is first in, first out, and the runs are what the class watches.
     for (std::size_t j = 0; j < starts; ++j)
         startReference(j);
-    old.clear();
+    oldOutcomes.clear();
+    oldReferences.clear();
     finishDelivery();
 }
 

@@ -285,10 +285,11 @@ std::optional<std::string> checkKeptNumbers(const Scene &scene)
            " GB): use fewer seeds, integrators, frames or steps";
 }
 
-SolverDef keptSolver(const Scene &scene, const IntegratorDef &integrator)
+namespace {
+
+SolverDef keptSolver(const Scene &scene, const IntegratorDef &integrator, const KeptEstimate &e)
 {
     SolverDef solver = integrator.solver;
-    const KeptEstimate e = estimateKeptNumbers(scene);
     const int n = fieldDimension(scene.field);
     double share = 0;
     if (e.numbers <= kMaxKeptNumbers) {
@@ -308,12 +309,26 @@ SolverDef keptSolver(const Scene &scene, const IntegratorDef &integrator)
     return solver;
 }
 
-void explainKeptBound(const Scene &scene, const IntegratorDef &integrator, RunResult &result)
+} // namespace
+
+SolverDef keptSolver(const Scene &scene, const IntegratorDef &integrator)
 {
-    if (result.status != RunStatus::MaxSteps)
-        return;
-    const SolverDef kept = keptSolver(scene, integrator);
-    if (kept.maxSteps < integrator.solver.maxSteps)
+    return keptSolver(scene, integrator, estimateKeptNumbers(scene));
+}
+
+std::vector<SolverDef> keptSolvers(const Scene &scene)
+{
+    const KeptEstimate e = estimateKeptNumbers(scene);
+    std::vector<SolverDef> solvers;
+    solvers.reserve(scene.integrators.size());
+    for (const IntegratorDef &integrator : scene.integrators)
+        solvers.push_back(integrator.enabled ? keptSolver(scene, integrator, e) : integrator.solver);
+    return solvers;
+}
+
+void explainKeptBound(const SolverDef &asked, const SolverDef &kept, RunResult &result)
+{
+    if (result.status == RunStatus::MaxSteps && kept.maxSteps < asked.maxSteps)
         result.message += ": the memory budget of the scene's runs (" + format(kMaxKeptNumbers) +
                           " numbers) allows this run " + std::to_string(kept.maxSteps) + " steps";
 }
@@ -322,16 +337,17 @@ std::vector<SceneRun> solveScene(const Scene &scene, const std::function<OutputD
                                  RunControl *control)
 {
     // The runs are kept: each is bounded by its share of the memory budget.
+    const std::vector<SolverDef> kept = keptSolvers(scene);
     Scene bounded = scene;
-    for (IntegratorDef &integrator : bounded.integrators)
-        integrator.solver = keptSolver(scene, integrator);
+    for (std::size_t i = 0; i < kept.size(); ++i)
+        bounded.integrators[i].solver = kept[i];
     std::vector<SceneRun> runs;
     Trajectory current;
     forEachSceneRun(
         bounded, output, [&current](std::size_t, std::size_t) -> Observer & { return current = Trajectory{}; },
         [&](SceneRun &&run) {
             run.trajectory = std::move(current);
-            explainKeptBound(scene, scene.integrators[run.integrator], run.result);
+            explainKeptBound(scene.integrators[run.integrator].solver, kept[run.integrator], run.result);
             runs.push_back(std::move(run));
         },
         control);

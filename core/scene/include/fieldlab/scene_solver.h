@@ -89,8 +89,14 @@ std::optional<std::string> checkKeptNumbers(const Scene &scene);
 /// solver is returned as it is (its steps are in the estimate).
 SolverDef keptSolver(const Scene &scene, const IntegratorDef &integrator);
 
-/// Says in result's message when keptSolver's bound, not the scene's max_steps, ended the run.
-void explainKeptBound(const Scene &scene, const IntegratorDef &integrator, RunResult &result);
+/// keptSolver of every integrator of the scene, in its order, the estimate made once (each
+/// keptSolver call makes it: for a particle scene, the particles' system is built each time); a
+/// disabled integrator's solver as it is (it runs nothing). Throws like estimateKeptNumbers.
+std::vector<SolverDef> keptSolvers(const Scene &scene);
+
+/// Says in result's message when kept's step bound (keptSolver's of the solver asked for), not
+/// asked's own max_steps, ended the run.
+void explainKeptBound(const SolverDef &asked, const SolverDef &kept, RunResult &result);
 
 /// The time span of one run: from t0 to t1.
 struct RunSpan {
