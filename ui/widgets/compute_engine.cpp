@@ -48,13 +48,15 @@ struct WorkerCache {
     std::vector<std::optional<ControlledStepper>> steppers; ///< built on first use
     std::vector<bool> tried;                                ///< its build was tried (and may have failed)
 
-    /// Made anew when snapshot is not the one it was made for.
+    /// Made anew when snapshot is not the one it was made for (owner is never empty: a cache that
+    /// shares its owner was made for it, and system was cloned then).
     void use(const std::shared_ptr<const void> &owner, const System &field, std::size_t integrators)
     {
-        if (!snapshot.owner_before(owner) && !owner.owner_before(snapshot) && !snapshot.expired() && system)
+        if (!snapshot.owner_before(owner) && !owner.owner_before(snapshot))
             return;
+        std::unique_ptr<System> clone = field.clone(); // first: should it throw, the cache is as it was
         steppers.clear(); // before the system they refer to
-        system = field.clone();
+        system = std::move(clone);
         steppers.resize(integrators);
         tried.assign(integrators, false);
         snapshot = owner;
@@ -66,10 +68,7 @@ struct WorkerCache {
     {
         if (!tried[i]) {
             tried[i] = true;
-            try {
-                steppers[i].emplace(solver, *system);
-            } catch (const std::exception &) {
-            }
+            steppers[i] = buildMethod(solver, *system);
         }
         return steppers[i] ? &*steppers[i] : nullptr;
     }

@@ -139,10 +139,6 @@ RunResult integrateInDirection(const System &system, const Scene &scene, const S
     return integrateInDirection(system, scene, solver, x0, output, static_cast<Observer &>(trajectory), control);
 }
 
-namespace {
-
-/// solver's method built for system, or nothing for settings no method is built from (integrate()
-/// then ends the run with its own message).
 std::optional<ControlledStepper> buildMethod(const SolverDef &solver, const System &system)
 {
     std::optional<ControlledStepper> stepper;
@@ -152,8 +148,6 @@ std::optional<ControlledStepper> buildMethod(const SolverDef &solver, const Syst
     }
     return stepper;
 }
-
-} // namespace
 
 RunResult integrateInDirection(const System &system, const Scene &scene, const SolverDef &solver, const Vector &x0,
                                const OutputDef &output, Observer &observer, RunControl *control)

@@ -57,6 +57,10 @@ RunResult integrateInDirection(const System &system, const Scene &scene, const S
 RunResult integrateInDirection(const System &system, const Scene &scene, const SolverDef &solver, const Vector &x0,
                                const OutputDef &output, Observer &observer, RunControl *control = nullptr);
 
+/// solver's method built for system, or nothing for settings no method is built from (integrate()
+/// then ends each run with its own message). One serves every run of its solver on system.
+std::optional<ControlledStepper> buildMethod(const SolverDef &solver, const System &system);
+
 /// The same with a method already built for system (one per integrator serves all its seeds and
 /// both halves): bit for bit the run of integrateInDirection(system, scene, stepper.def(), …).
 RunResult integrateInDirection(const System &system, const Scene &scene, ControlledStepper &stepper, const Vector &x0,
