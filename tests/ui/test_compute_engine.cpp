@@ -6,10 +6,14 @@
 
 #include "fieldlab/scene_solver.h"
 #include "fieldlab/stability_check.h"
+#include "render/scene_renderer.h"
 
 #include <QEventLoop>
 #include <QTimer>
 #include <QtTest>
+
+#include <cmath>
+#include <optional>
 
 namespace fieldlab {
 
@@ -139,6 +143,45 @@ private slots:
             QCOMPARE(outcome->result.status, RunStatus::InvalidInput);
             QVERIFY2(outcome->result.message.find("no-such-preset") != std::string::npos, outcome->result.message.c_str());
         }
+    }
+
+    /// Before a run arrives the 3-D box spans the starts (a particle scene's from its particles,
+    /// built from their definition): scanned once for the scene, not again on each paint or mouse
+    /// move (each makes a render input and a camera), and anew for another scene.
+    void theStartsBoxIsScannedOncePerScene()
+    {
+        Scene cloth = testing::resourceScene(QStringLiteral(":/scenes/28-cloth-3d.json"));
+        Scene lorenz = testing::resourceScene(QStringLiteral(":/scenes/26-lorenz-3d.json"));
+        for (Scene *scene : {&cloth, &lorenz}) {
+            QVERIFY(view3dActive(*scene));
+            for (IntegratorDef &i : scene->integrators)
+                i.enabled = false; // no run ever arrives
+            scene->show.exact = false;
+        }
+        ComputeEngine engine;
+        const SceneRenderer renderer;
+        const QRectF target(0, 0, 600, 400);
+        auto cameras = [&](const Scene &scene, int count) {
+            std::optional<Camera3d> camera;
+            for (int k = 0; k < count; ++k)
+                camera = renderer.camera3d(engine.renderInput(scene, nullptr, std::nan("")), target);
+            return *camera;
+        };
+        engine.setScene(cloth);
+        const long before = SceneRenderer::box3dScans();
+        const Camera3d first = cameras(cloth, 10);
+        QCOMPARE(SceneRenderer::box3dScans(), before + 1);
+        // The box is the one a scan of the same input makes.
+        RenderInput bare = engine.renderInput(cloth, nullptr, std::nan(""));
+        bare.box3d.reset();
+        QCOMPARE(first.lo(), SceneRenderer::box3d(bare)[0]);
+        QCOMPARE(first.hi(), SceneRenderer::box3d(bare)[1]);
+        // Another scene: its own box, once.
+        engine.setScene(lorenz);
+        const long afterCloth = SceneRenderer::box3dScans();
+        const Camera3d second = cameras(lorenz, 10);
+        QCOMPARE(SceneRenderer::box3dScans(), afterCloth + 1);
+        QVERIFY(second.lo() != first.lo());
     }
 
     /// Particles that cannot be built have no start: nothing runs, and setScene does not throw.

@@ -37,6 +37,12 @@ struct ComputeEngine::Snapshot {
 
 namespace {
 
+/// Whether kept was taken from owner (by owner, not by address).
+bool sameOwner(const std::weak_ptr<const void> &kept, const std::shared_ptr<const void> &owner)
+{
+    return !kept.owner_before(owner) && !owner.owner_before(kept);
+}
+
 /// What a worker thread keeps between its jobs, for the snapshot it ran last: one clone of the
 /// field and, per integrator, its method built once for that clone (a ControlledStepper serves any
 /// number of runs, each as a fresh build would: startRun). 600 runs made 600 clones and 600 builds.
@@ -52,7 +58,7 @@ struct WorkerCache {
     /// shares its owner was made for it, and system was cloned then).
     void use(const std::shared_ptr<const void> &owner, const System &field, std::size_t integrators)
     {
-        if (!snapshot.owner_before(owner) && !owner.owner_before(snapshot))
+        if (sameOwner(snapshot, owner))
             return;
         std::unique_ptr<System> clone = field.clone(); // first: should it throw, the cache is as it was
         steppers.clear(); // before the system they refer to
@@ -133,15 +139,13 @@ RenderInput ComputeEngine::renderInput(const Scene &scene, const System *field, 
         ids.reserve(input.runs.size());
         for (const RenderRun &run : input.runs)
             ids.push_back(run.id);
-        // Until a run arrives the box is the seeds' or the particles' starting positions: a few
-        // points, scanned each time (kept, they would outlive a scene opened in between).
-        if (ids.empty()) {
-            m_box.valid = false;
-        } else if (!m_box.valid || m_box.axes != scene.view.view3d->axes || m_box.ids != ids) {
-            m_box = {true, scene.view.view3d->axes, std::move(ids), SceneRenderer::scanBox3d(input)};
-        }
-        if (m_box.valid)
-            input.box3d = m_box.box;
+        // Until a run arrives the box spans the starts: the snapshot's scene's (a particle scene's
+        // are worked out from its particles), kept until another snapshot replaces it.
+        const bool kept = m_box.valid && m_box.axes == scene.view.view3d->axes && m_box.ids == ids &&
+                          (!ids.empty() || (m_snapshot != nullptr && sameOwner(m_box.snapshot, m_snapshot)));
+        if (!kept)
+            m_box = {true, scene.view.view3d->axes, std::move(ids), m_snapshot, SceneRenderer::scanBox3d(input)};
+        input.box3d = m_box.box;
     }
     return input;
 }

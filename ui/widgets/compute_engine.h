@@ -108,13 +108,15 @@ private:
     std::map<std::size_t, std::shared_ptr<const Trajectory>> m_references;
     std::map<std::size_t, std::uint64_t> m_referenceIds; ///< RenderInput::exactIds of m_references
     std::uint64_t m_lastId = 0;                          ///< the last id given to a delivered curve
-    /// The 3-D view's box of the delivered runs (RenderInput::box3d) and what it was scanned from:
-    /// view.3d's axes and the runs' ids. Scanned again only when one of them changed, not on every
-    /// paint, mouse move or click. Written by renderInput without a lock: the UI thread's alone.
+    /// The 3-D view's box (RenderInput::box3d) and what it was scanned from: view.3d's axes and
+    /// the delivered runs' ids, or while none has arrived the snapshot whose starts (the seeds, a
+    /// particle scene's particles) it spans. Scanned again only when one of them changed, not on
+    /// every paint, mouse move or click. Written by renderInput without a lock: the UI thread's alone.
     struct BoxCache {
         bool valid = false;
         std::array<int, 3> axes{};
         std::vector<std::uint64_t> ids;
+        std::weak_ptr<const void> snapshot; ///< compared by owner: a new snapshot at a freed one's address is not it
         Box3d box{};
     };
     mutable BoxCache m_box;
