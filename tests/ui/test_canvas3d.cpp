@@ -7,6 +7,7 @@
 #include "ui_support.h"
 #include "window_fixture.h"
 
+#include <QSignalSpy>
 #include <QTest>
 #include <QWheelEvent>
 
@@ -180,9 +181,12 @@ private slots:
         QVERIFY(canvasPlot(*canvas()).contains(from));
         const QPoint to = (from + QPointF(60, -40)).toPoint();
         const int undoBefore = m_window->undoStack()->count();
+        QSignalSpy readOuts(canvas(), &CanvasWidget::hovered);
         QTest::mousePress(canvas(), Qt::LeftButton, Qt::NoModifier, from.toPoint());
         for (int k = 1; k <= 4; ++k)
             QTest::mouseMove(canvas(), from.toPoint() + (to - from.toPoint()) * k / 4);
+        QVERIFY(!readOuts.isEmpty());
+        const QString readOut = readOuts.last().at(0).toString();
         QTest::mouseRelease(canvas(), Qt::LeftButton, Qt::NoModifier, to);
         // Where the press's camera puts the release on the seed's plane, and drawn under it.
         const std::vector<double> &moved = scene().seeds.front();
@@ -192,6 +196,12 @@ private slots:
         const QPointF drawn = before.project(p);
         QVERIFY2(std::hypot(drawn.x() - to.x(), drawn.y() - to.y()) < 1e-6,
                  qPrintable(QStringLiteral("drawn at (%1, %2)").arg(drawn.x()).arg(drawn.y())));
+        // The read-out follows the seed on its plane, not the centre's plane under the cursor.
+        auto text = [](const Point3 &w) {
+            return QStringLiteral("(%1, %2, %3)").arg(w[0], 0, 'g', 4).arg(w[1], 0, 'g', 4).arg(w[2], 0, 'g', 4);
+        };
+        QVERIFY(text(before.unproject(QPointF(to))) != text(p));
+        QCOMPARE(readOut, text(p));
         QCOMPARE(camera().yaw, yaw); // a drag of a seed does not turn the camera
         // One step to undo, back to where the seed was.
         QCOMPARE(m_window->undoStack()->count(), undoBefore + 1);

@@ -41,48 +41,64 @@ Point3 Camera3d::centre() const
     return {0.5 * (m_lo[0] + m_hi[0]), 0.5 * (m_lo[1] + m_hi[1]), 0.5 * (m_lo[2] + m_hi[2])};
 }
 
-QPointF Camera3d::project(const Point3 &p) const
+Point3 Camera3d::viewCoordinates(const Point3 &p) const
 {
     const Point3 c = centre();
     const Point3 u{p[0] - c[0], p[1] - c[1], p[2] - c[2]};
-    const double x = dot3(u, m_right), y = dot3(u, m_up), z = dot3(u, m_toEye);
-    const double eye = m_distance * m_radius;
-    const double d = m_projection == Projection::Perspective ? eye - z : eye;
-    // At or behind the eye (a diverged run only: the box's sphere is in front of it).
-    if (!(d > 1e-6 * eye))
-        return {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
-    const QPointF m = m_plot.center();
-    return {m.x() + m_focal * x / d, m.y() - m_focal * y / d};
+    return {dot3(u, m_right), dot3(u, m_up), dot3(u, m_toEye)};
 }
 
-double Camera3d::depth(const Point3 &p) const
+std::optional<double> Camera3d::eyeDistance(double z) const
 {
-    const Point3 c = centre();
-    const Point3 u{p[0] - c[0], p[1] - c[1], p[2] - c[2]};
-    return (dot3(u, m_toEye) / m_radius + 1) / 2;
+    const double eye = m_distance * m_radius;
+    const double d = m_projection == Projection::Perspective ? eye - z : eye;
+    if (!(d > 1e-6 * eye))
+        return std::nullopt;
+    return d;
 }
+
+QPointF Camera3d::project(const Point3 &p) const
+{
+    const Point3 v = viewCoordinates(p);
+    const std::optional<double> d = eyeDistance(v[2]);
+    // At or behind the eye (a diverged run only: the box's sphere is in front of it).
+    if (!d)
+        return {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+    const QPointF m = m_plot.center();
+    return {m.x() + m_focal * v[0] / *d, m.y() - m_focal * v[1] / *d};
+}
+
+double Camera3d::depth(const Point3 &p) const { return (viewCoordinates(p)[2] / m_radius + 1) / 2; }
 
 Point3 Camera3d::unproject(const QPointF &pixel) const { return unproject(pixel, centre()); }
 
 Point3 Camera3d::unproject(const QPointF &pixel, const Point3 &through) const
 {
-    const Point3 c = centre();
-    const Point3 u{through[0] - c[0], through[1] - c[1], through[2] - c[2]};
-    const double eye = m_distance * m_radius;
-    double z = dot3(u, m_toEye);
-    double d = m_projection == Projection::Perspective ? eye - z : eye;
-    if (!(d > 1e-6 * eye)) {
+    double z = viewCoordinates(through)[2];
+    std::optional<double> d = eyeDistance(z);
+    if (!d) {
         z = 0; // at or behind the eye: no pixel shows that plane
-        d = eye;
+        d = eyeDistance(0);
     }
+    const Point3 c = centre();
     const QPointF m = m_plot.center();
-    const double s = d / m_focal; // world units per pixel at depth z
+    const double s = *d / m_focal; // world units per pixel at depth z
     const double dx = (pixel.x() - m.x()) * s, dy = (pixel.y() - m.y()) * s;
     return {c[0] + dx * m_right[0] - dy * m_up[0] + z * m_toEye[0], c[1] + dx * m_right[1] - dy * m_up[1] + z * m_toEye[1],
             c[2] + dx * m_right[2] - dy * m_up[2] + z * m_toEye[2]};
 }
 
 double Camera3d::pixelsPerUnit() const { return m_focal / (m_distance * m_radius); }
+
+Point3 pointOf(const double *x, const std::array<int, 3> &axes)
+{
+    return {x[std::size_t(axes[0])], x[std::size_t(axes[1])], x[std::size_t(axes[2])]};
+}
+
+std::size_t widthNeeded(std::size_t offset, const std::array<int, 3> &axes)
+{
+    return offset + std::size_t(std::max({axes[0], axes[1], axes[2]})) + 1;
+}
 
 View3dDef rotated(const View3dDef &view, double dYaw, double dPitch)
 {

@@ -10,6 +10,8 @@
 #include <QRectF>
 
 #include <array>
+#include <cstddef>
+#include <optional>
 
 namespace fieldlab {
 
@@ -71,12 +73,25 @@ public:
     Projection projection() const { return m_projection; }
 
 private:
+    /// p in camera coordinates: (u·r, u·υ, u·e), u = p − c.
+    Point3 viewCoordinates(const Point3 &p) const;
+    /// The distance from the eye at which depth z is seen: D R − z in perspective, D R
+    /// orthographic; nothing at or behind the eye (no pixel shows that depth).
+    std::optional<double> eyeDistance(double z) const;
+
     Point3 m_lo, m_hi;
     Point3 m_right{}, m_up{}, m_toEye{};
     double m_radius = 1, m_distance = kReferenceDistance, m_focal = 1;
     QRectF m_plot;
     Projection m_projection;
 };
+
+/// The point of a state x drawn on the 3-D view: x at view.3d's three axes.
+Point3 pointOf(const double *x, const std::array<int, 3> &axes);
+
+/// How many components a state needs for the view to read the point at `offset`: its last axis
+/// is x[offset + max(axes)].
+std::size_t widthNeeded(std::size_t offset, const std::array<int, 3> &axes);
 
 /// The camera for a view.3d after a rotation by (dYaw, dPitch) degrees, the pitch kept in
 /// [−90, 90] and the yaw in (−180, 180]: what a drag does.

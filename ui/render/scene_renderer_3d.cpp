@@ -26,11 +26,6 @@ constexpr double kLimit3d = 1e5;
 /// Points per stroked piece of a 3-D curve: each piece takes the depth cue of its middle.
 constexpr std::size_t kPiece3d = 24;
 
-Point3 pointOf(const double *x, const std::array<int, 3> &axes)
-{
-    return {x[std::size_t(axes[0])], x[std::size_t(axes[1])], x[std::size_t(axes[2])]};
-}
-
 bool finite3(const Point3 &p) { return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]); }
 
 /// Where the drawn points start in a state: a field's one point at 0; a 3-D particle scene's
@@ -44,13 +39,6 @@ std::vector<std::size_t> pointOffsets(const Scene &scene)
     for (std::size_t i = 0; i < offsets.size(); ++i)
         offsets[i] = 3 * i;
     return offsets;
-}
-
-/// How many components a state needs for the view to read the point at `offset`: its last axis
-/// is x[offset + max(axes)].
-std::size_t widthNeeded(std::size_t offset, const std::array<int, 3> &axes)
-{
-    return offset + std::size_t(std::max({axes[0], axes[1], axes[2]})) + 1;
 }
 
 /// Whether p lies inside the box grown by half its size on each side: a run past that has left

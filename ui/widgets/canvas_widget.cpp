@@ -158,12 +158,10 @@ int CanvasWidget::seedAt(const QPointF &pixel) const
     if (is3d()) {
         const Camera3d camera = camera3d();
         const auto &a = m_scene->view.view3d->axes;
-        const std::size_t needed = std::size_t(std::max({a[0], a[1], a[2]})) + 1;
         return nearestWithin(m_scene->seeds.size(), pixel, 10.0 * m_renderer.style().scale, [&](std::size_t j) {
             const auto &seed = m_scene->seeds[j];
-            return seed.size() >= needed ? std::optional<QPointF>(camera.project(
-                                               {seed[std::size_t(a[0])], seed[std::size_t(a[1])], seed[std::size_t(a[2])]}))
-                                         : std::nullopt;
+            return seed.size() >= widthNeeded(0, a) ? std::optional<QPointF>(camera.project(pointOf(seed.data(), a)))
+                                                    : std::nullopt;
         });
     }
     const ViewTransform view = transform();
@@ -265,9 +263,7 @@ void CanvasWidget::mousePressEvent(QMouseEvent *event)
             m_dragMoved = false;
             m_dragCamera = camera3d();
             // seedAt found it, so it has view.3d's components.
-            const auto &a = m_scene->view.view3d->axes;
-            const auto &x = m_scene->seeds[std::size_t(seed)];
-            m_dragThrough = {x[std::size_t(a[0])], x[std::size_t(a[1])], x[std::size_t(a[2])]};
+            m_dragThrough = pointOf(m_scene->seeds[std::size_t(seed)].data(), m_scene->view.view3d->axes);
             emit seedSelected(seed);
             return;
         }
@@ -342,8 +338,9 @@ void CanvasWidget::mouseMoveEvent(QMouseEvent *event)
     if (m_dragCamera && m_dragSeed >= 0 && (event->buttons() & Qt::LeftButton) && m_scene != nullptr &&
         m_dragSeed < int(m_scene->seeds.size())) {
         m_dragMoved = true;
-        emit seedMove3dRequested(m_dragSeed, m_dragCamera->unproject(pos, m_dragThrough), false);
-        readOut(pos);
+        const Point3 point = m_dragCamera->unproject(pos, m_dragThrough);
+        emit seedMove3dRequested(m_dragSeed, point, false);
+        readOut(pos, point); // the seed's point on its own plane, as the status bar follows a seed dragged in the plane
         return;
     }
     if (m_dragSeed >= 0 && (event->buttons() & Qt::LeftButton) && m_scene != nullptr &&
@@ -498,7 +495,7 @@ void CanvasWidget::updateHover(const QPointF &pos)
     readOut(pos);
 }
 
-void CanvasWidget::readOut(const QPointF &pos)
+void CanvasWidget::readOut(const QPointF &pos, const std::optional<Point3> &point3d)
 {
     if (m_scene == nullptr)
         return;
@@ -506,8 +503,8 @@ void CanvasWidget::readOut(const QPointF &pos)
         emit hovered(QString());
         return;
     }
-    if (is3d()) { // the point under the cursor on the plane through the view's centre
-        const Point3 w = camera3d().unproject(pos);
+    if (is3d()) {
+        const Point3 w = point3d ? *point3d : camera3d().unproject(pos);
         emit hovered(QStringLiteral("(%1, %2, %3)").arg(w[0], 0, 'g', 4).arg(w[1], 0, 'g', 4).arg(w[2], 0, 'g', 4));
         return;
     }

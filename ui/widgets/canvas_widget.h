@@ -105,8 +105,10 @@ private:
     /// The scene's view with view.3d replaced (a rotation, a zoom, a snap): viewChangeRequested.
     void requestView3d(const View3dDef &view);
     void updateHover(const QPointF &pixel);
-    /// The status bar's read-out at a widget position: the world point and f there ("" off the plot).
-    void readOut(const QPointF &pixel);
+    /// The status bar's read-out at a widget position: the world point and f there ("" off the
+    /// plot). On the 3-D view: point3d (a dragged seed's, on its own plane) or else the point under
+    /// the cursor on the plane through the view's centre.
+    void readOut(const QPointF &pixel, const std::optional<Point3> &point3d = std::nullopt);
     /// Something the picture depends on that its input does not show changed: the layers are redrawn.
     void invalidatePicture();
 
