@@ -1083,12 +1083,12 @@ maintenu à sa limite par le contrôle de l’erreur&#xa0;: croissance d’au pl
         <translation>Écriture de %1…</translation>
     </message>
     <message>
-        <source>Waiting for the runs still computing (%1 left)…</source>
-        <translation>Attente des calculs encore en cours (%1 restants)…</translation>
-    </message>
-    <message>
         <source>Cancel</source>
         <translation>Annuler</translation>
+    </message>
+    <message>
+        <source>Waiting for the runs, reference curves and phase-plane layers still computing (%1 left)…</source>
+        <translation>Attente des calculs, courbes de référence et couches du plan de phase encore en cours (%1 restants)…</translation>
     </message>
 </context>
 <context>

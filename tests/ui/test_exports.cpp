@@ -401,7 +401,8 @@ private slots:
         QString error;
         QCOMPARE(m_window->exportAnimation(target, QSize(160, 100), 10, 0.3, &error), AnimationOutcome::Cancelled);
         timer.stop();
-        QVERIFY2(label.startsWith(QStringLiteral("Waiting for the runs still computing")), qPrintable(label));
+        QVERIFY2(label.startsWith(QStringLiteral("Waiting for the runs, reference curves and phase-plane layers still computing (")),
+                 qPrintable(label));
         QCOMPARE(filesInDir(m_dir->path()), QStringList{QStringLiteral("a.gif")});
         QFile kept(target);
         QVERIFY(kept.open(QIODevice::ReadOnly));
@@ -418,6 +419,30 @@ private slots:
         QVERIFY(waited.open(QIODevice::ReadOnly) && finished.open(QIODevice::ReadOnly));
         QCOMPARE(waited.readAll(), finished.readAll());
         QCOMPARE(readGif(target).frames, 3);
+    }
+
+    /// A refused export says why at once: it does not wait for the runs still computing first.
+    void aRefusedExportDoesNotWait()
+    {
+        // The runs are delivered through the window's events: none has arrived before the export.
+        m_window->setScene(resourceScene(QStringLiteral(":/scenes/01-euler-spiral.json")));
+        QVERIFY(m_window->engine()->pending() > 0);
+        bool waited = false;
+        QTimer timer;
+        connect(&timer, &QTimer::timeout, this, [&] {
+            if (auto *progress = m_window->findChild<QProgressDialog *>(); progress != nullptr && progress->isVisible()) {
+                waited = true;
+                progress->cancel();
+            }
+        });
+        timer.start(0);
+        QString error;
+        QCOMPARE(m_window->exportAnimation(m_dir->filePath(QStringLiteral("a.avi")), QSize(320, 200), 10, 1.0, &error),
+                 AnimationOutcome::Failed);
+        timer.stop();
+        QVERIFY2(error.contains(QStringLiteral("unknown animation format '.avi'")), qPrintable(error));
+        QVERIFY(!waited);
+        QCOMPARE(filesInDir(m_dir->path()), QStringList());
     }
 
     void refusals_data()

@@ -71,15 +71,18 @@ bool waitForRuns(QWidget *parent, const std::function<int()> &remaining)
 {
     if (remaining() <= 0)
         return true;
-    auto label = [](int left) { return AnimationExportDialog::tr("Waiting for the runs still computing (%1 left)…").arg(left); };
+    auto label = [](int left) {
+        return AnimationExportDialog::tr("Waiting for the runs, reference curves and phase-plane layers still computing (%1 left)…")
+            .arg(left);
+    };
     QProgressDialog progress(label(remaining()), AnimationExportDialog::tr("Cancel"), 0, 0, parent);
     progress.setWindowTitle(AnimationExportDialog::tr("Export Animation"));
     progress.setWindowModality(Qt::WindowModal);
     progress.setMinimumDuration(0);
     QEventLoop loop;
-    // The runs say they have ended through the window's events: looked at a few times a second.
+    // What computes says it has ended through the window's events: looked at four times a second.
     QTimer poll;
-    poll.setInterval(20);
+    poll.setInterval(250);
     QObject::connect(&poll, &QTimer::timeout, &loop, [&] {
         const int left = remaining();
         if (left <= 0)
@@ -96,7 +99,8 @@ bool waitForRuns(QWidget *parent, const std::function<int()> &remaining)
 
 AnimationOutcome exportSceneAnimation(QWidget *parent, const Scene &scene, RenderStyle style, const QString &fileName,
                                       const QSize &size, int fps, std::optional<double> duration,
-                                      const std::vector<std::string> &inputs, const AnimationRuns &runs, QString *error)
+                                      const std::vector<std::string> &inputs, const std::function<int()> &remaining,
+                                      const AnimationRuns &runs, QString *error)
 {
     auto fail = [&](const QString &why) {
         if (error != nullptr)
@@ -120,6 +124,9 @@ AnimationOutcome exportSceneAnimation(QWidget *parent, const Scene &scene, Rende
         return fail(QString::fromUtf8(e.what())); // sceneFlows names the key, or the field
 
     }
+    // Accepted: what still computes is waited for, then drawn as it is then.
+    if (!waitForRuns(parent, remaining))
+        return AnimationOutcome::Cancelled;
     RenderInput input;
     const std::shared_ptr<const void> held = runs(drawn, input);
     input.scene = &drawn;

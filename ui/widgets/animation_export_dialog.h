@@ -55,18 +55,21 @@ enum class AnimationOutcome { Written, Cancelled, Failed };
 /// export runs (the window's runs: the user's edits meanwhile replace the window's, not these).
 using AnimationRuns = std::function<std::shared_ptr<const void>(const Scene &drawn, RenderInput &input)>;
 
-/// Waits while remaining() (the runs still computing) is above 0, under a progress dialog with
-/// Cancel; the window's events go on meanwhile (its runs are delivered through them). False: the
-/// user cancelled, and nothing is to be written.
+/// Waits while remaining() (the runs, reference curves and phase-plane layers still computing) is
+/// above 0, under a progress dialog with Cancel; the window's events go on meanwhile (what computes
+/// is delivered through them). False: the user cancelled, and nothing is to be written.
 bool waitForRuns(QWidget *parent, const std::function<int()> &remaining);
 
 /// Writes scene's animation (as fieldlab-cli render --animate does: the view grown to size, each
 /// frame drawn at its time, the flows of show.flow seeded over the region drawn and stepped frame
-/// by frame) under a progress dialog whose Cancel stops it and removes the temporary. runs gives
-/// the trajectories: nothing is solved here. One frame is drawn and encoded between the window's
-/// events, so the window keeps repainting. Failed: error says why (nothing was written).
+/// by frame) under a progress dialog whose Cancel stops it and removes the temporary. An export
+/// checkAnimation refuses fails at once; one it accepts first waits for what remaining() counts
+/// (waitForRuns; cancelled there: nothing written). runs then gives the trajectories: nothing is
+/// solved here. One frame is drawn and encoded between the window's events, so the window keeps
+/// repainting. Failed: error says why (nothing was written).
 AnimationOutcome exportSceneAnimation(QWidget *parent, const Scene &scene, RenderStyle style, const QString &fileName,
                                       const QSize &size, int fps, std::optional<double> duration,
-                                      const std::vector<std::string> &inputs, const AnimationRuns &runs, QString *error);
+                                      const std::vector<std::string> &inputs, const std::function<int()> &remaining,
+                                      const AnimationRuns &runs, QString *error);
 
 } // namespace fieldlab

@@ -1388,10 +1388,9 @@ AnimationOutcome MainWindow::exportAnimation(const QString &fileName, const QSiz
     // The window's runs drawn, none solved again: a copy of the scene's field and shared
     // references to the engine's runs, reference curves and phase layers (immutable once
     // delivered), held until the export ends, so that an edit meanwhile replaces the window's and
-    // leaves the export's as they were. Runs still computing are waited for first, with Cancel
-    // (then nothing is written).
-    if (!waitForRuns(this, [this] { return m_engine->pending() + (m_phase->busy() ? 1 : 0); }))
-        return AnimationOutcome::Cancelled;
+    // leaves the export's as they were. What still computes is waited for first, once the export
+    // is accepted, with Cancel (then nothing is written).
+    const auto remaining = [this] { return m_engine->pending() + (m_phase->busy() ? 1 : 0); };
     const AnimationRuns runs = [this](const Scene &drawn, RenderInput &input) -> std::shared_ptr<const void> {
         struct Held {
             std::unique_ptr<System> field;
@@ -1408,7 +1407,8 @@ AnimationOutcome MainWindow::exportAnimation(const QString &fileName, const QSiz
         input.phase = held->phase.get();
         return held;
     };
-    return exportSceneAnimation(this, scene(), m_canvas->renderStyle(), fileName, size, fps, duration, inputs, runs, error);
+    return exportSceneAnimation(this, scene(), m_canvas->renderStyle(), fileName, size, fps, duration, inputs, remaining,
+                                runs, error);
 }
 
 std::shared_ptr<const PhasePortrait> MainWindow::exportPhase(const Scene &drawn) const
