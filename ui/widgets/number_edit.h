@@ -22,6 +22,7 @@ public:
     /// A finite number in C-locale notation (2.5, -1e-3, 1E11); surrounding blanks ignored. While
     /// the window speaks French, a decimal comma is read too (2,5; 1,5e-3: one comma, no point),
     /// as a French user writes it; in English a comma stays refused (1,000 would be a thousand).
+    /// The language is the process-wide installedLanguage() (translations.h), not an argument.
     static bool parse(const QString &text, double &value);
 
 signals:

@@ -23,7 +23,8 @@ std::unique_ptr<QTranslator> &qtTranslator()
     return translator;
 }
 
-QString &installed()
+/// Where installTranslations keeps the language it put in place (installedLanguage()).
+QString &languageSlot()
 {
     static QString language = QStringLiteral("en");
     return language;
@@ -62,7 +63,7 @@ InstalledTranslations installTranslations(const QString &language)
     }
     replace(ownTranslator(), std::move(own));
     installed.ok = true;
-    ::fieldlab::installed() = language;
+    languageSlot() = language;
     // English needs nothing of Qt's own; French uses Debian's qtbase_fr.qm where it is installed.
     std::unique_ptr<QTranslator> qt;
     if (language != QLatin1String("en")) {
@@ -75,6 +76,6 @@ InstalledTranslations installTranslations(const QString &language)
     return installed;
 }
 
-QString installedLanguage() { return installed(); }
+QString installedLanguage() { return languageSlot(); }
 
 } // namespace fieldlab
