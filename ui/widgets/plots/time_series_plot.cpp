@@ -63,9 +63,8 @@ TimeSeriesPlot::TimeSeriesPlot(QWidget *parent) : AnalysisPlot(parent)
     }
     m_body->simplify();
     m_body->setRowSpacing(14); // a panel's top tick label clear of the one above's bottom label
-    layout->addElement(2, 0, legend);
     layout->setRowStretchFactor(0, 0.001);
-    layout->setRowStretchFactor(2, 0.001);
+    placeLegend(true);
     legend->setFillOrder(QCPLegend::foColumnsFirst);
     m_panels.push_back(plot()->axisRect());
     m_margins = new QCPMarginGroup(plot()); // the panels' left edges line up
@@ -151,19 +150,7 @@ void TimeSeriesPlot::setContent(const TimeSeriesContent &content)
         graph->setScatterStyle(QCPScatterStyle::ssNone);
         graph->setProperty(kNotFitted, true);
     }
-    plot()->legend->setVisible(!content.keys.empty());
-    // A legend of no entries is a grid of no columns, whose maximum width (its margins) caps the
-    // layout's one column: the panels were squeezed to a third of the dock (no integrator
-    // enabled). Out of the layout while it is empty, back under the panels when it has entries.
-    QCPLayoutGrid *layout = plot()->plotLayout();
-    const bool inLayout = layout->rowCount() > 2 && layout->element(2, 0) == plot()->legend;
-    if (content.keys.empty() && inLayout) {
-        layout->take(plot()->legend);
-        layout->simplify();
-    } else if (!content.keys.empty() && !inLayout) {
-        layout->addElement(2, 0, plot()->legend);
-        layout->setRowStretchFactor(2, 0.001);
-    }
+    placeLegend(!content.keys.empty());
     for (QCPAxisRect *rect : m_panels) {
         auto *line = new QCPItemStraightLine(plot());
         line->setPen(QPen(QColor(40, 40, 40, 170), 1.5));
@@ -179,6 +166,24 @@ void TimeSeriesPlot::setContent(const TimeSeriesContent &content)
     fitRanges(content);
     layOutForWidth();
     placeTimeLine();
+}
+
+void TimeSeriesPlot::placeLegend(bool shown)
+{
+    // A legend of no entries is a grid of no columns, whose maximum width (its margins) caps the
+    // layout's one column: the panels were squeezed to a third of the dock (no integrator
+    // enabled). Out of the layout while it is empty, in its own thin row under the panels when
+    // it has entries.
+    plot()->legend->setVisible(shown);
+    QCPLayoutGrid *layout = plot()->plotLayout();
+    const bool inLayout = layout->rowCount() > 2 && layout->element(2, 0) == plot()->legend;
+    if (!shown && inLayout) {
+        layout->take(plot()->legend);
+        layout->simplify();
+    } else if (shown && !inLayout) {
+        layout->addElement(2, 0, plot()->legend);
+        layout->setRowStretchFactor(2, 0.001);
+    }
 }
 
 void TimeSeriesPlot::fitRanges(const TimeSeriesContent &content)

@@ -79,6 +79,8 @@ protected:
 private:
     /// As many panels as asked, the first being the plot's own axis rectangle.
     void setPanelCount(int count);
+    /// The legend shown in the layout's row under the panels, or hidden and out of the layout.
+    void placeLegend(bool shown);
     /// Fits each panel's value axis to its curves and the shared t axis to all of them.
     void fitRanges(const TimeSeriesContent &content);
     /// Ticks far enough apart for their labels, and the legend in as many columns as fit whole.
