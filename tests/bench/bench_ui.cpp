@@ -156,8 +156,22 @@ struct Settings {
     bool wants(const char *section) const { return only.empty() || only.count(section) > 0; }
 };
 
-/// The sections --only can choose, in the order they run.
-constexpr const char *kSections[] = {"moves", "engine", "window", "paint", "canvas", "3d", "references", "flow"};
+/// The sections --only can choose, each named once here.
+constexpr const char *kSectionMoves = "moves", *kSectionEngine = "engine", *kSectionWindow = "window",
+                     *kSectionPaint = "paint", *kSectionCanvas = "canvas", *kSection3d = "3d",
+                     *kSectionReferences = "references", *kSectionFlow = "flow";
+/// In the order they run.
+constexpr const char *kSections[] = {kSectionMoves,  kSectionEngine, kSectionWindow,     kSectionPaint,
+                                     kSectionCanvas, kSection3d,     kSectionReferences, kSectionFlow};
+
+/// "moves, engine, …, flow".
+std::string sectionList()
+{
+    std::string list;
+    for (const char *name : kSections)
+        list += std::string(list.empty() ? "" : ", ") + name;
+    return list;
+}
 
 bool parseArgs(int argc, char **argv, Settings &s)
 {
@@ -172,7 +186,7 @@ bool parseArgs(int argc, char **argv, Settings &s)
                 return false;
             s.csv = v == "csv";
         } else if (args.is("--flow")) {
-            s.only.insert("flow");
+            s.only.insert(kSectionFlow);
         } else if (args.is("--check-targets")) {
             s.checkTargets = true;
         } else if (args.is("--only")) {
@@ -183,8 +197,7 @@ bool parseArgs(int argc, char **argv, Settings &s)
                 const std::size_t comma = std::min(list.find(',', at), list.size());
                 const std::string name = list.substr(at, comma - at);
                 if (std::find(std::begin(kSections), std::end(kSections), name) == std::end(kSections)) {
-                    std::cerr << "fieldlab-bench-ui: --only: '" << name
-                              << "' is not a section (moves, engine, window, paint, canvas, 3d, references, flow)\n";
+                    std::cerr << "fieldlab-bench-ui: --only: '" << name << "' is not a section (" << sectionList() << ")\n";
                     return false;
                 }
                 s.only.insert(name);
@@ -201,12 +214,15 @@ bool parseArgs(int argc, char **argv, Settings &s)
                          "                         [--moves N] [--repeats N]\n"
                          "  --quick      few repeats, rough figures (a few seconds)\n"
                          "  --flow       flow mode's frames alone (tracers advected and painted)\n"
-                         "  --only LIST  only these sections, comma-separated: moves, engine, window, paint,\n"
-                         "               canvas, 3d, references, flow (a profiler's run of one case)\n"
+                         "  --only LIST  only these sections, comma-separated (a profiler's run of one case):\n"
+                         "               "
+                      << sectionList()
+                      << "\n"
                          "  --check-targets  print each interactive target (issues 18, 20, 21) with its bound and\n"
-                         "               verdict: met, missed, or not measured (a section left out by --only, a\n"
-                         "               smaller case of --quick, a run that failed); exit status 1 when one is\n"
-                         "               missed, else 3 when one is not measured, else 0\n"
+                         "               verdict: met, missed, or not measured (a section left out by --only or\n"
+                         "               in which something did not work, a smaller case of --quick); exit\n"
+                         "               status 1 when one is missed or something did not work, else 3 when\n"
+                         "               one is not measured, else 0\n"
                          "  --moves N    seed moves of benchmark 1 (default 30, quick 5)\n"
                          "  --repeats N  repeats of the engine recompute and of each paint (default 7 and at most 9\n"
                          "               within ~2 s per case; quick 2 and 1)\n";
@@ -799,8 +815,10 @@ WindowRecompute windowRecompute(MainWindow &window, const Scene &scene, const st
         loop.exec();
     w.wallMs = msSince(t0);
     QObject::disconnect(connection);
+    const int paintsBefore = paints.count;
     window.canvas()->repaint();
-    w.finalPaintMs = paints.lastMs;
+    if (paints.count > paintsBefore) // else it stays unmeasured
+        w.finalPaintMs = paints.lastMs;
     deliveries.before = nullptr;
     if (w.stopped) {
         engine->waitForIdle();
@@ -824,15 +842,35 @@ Scene withSeeds(Scene scene, int seeds)
     return scene;
 }
 
-RecomputeResult measureRecompute(const Settings &settings, int &failures)
+/// The same work on this thread, one run after another (the speed-up's reference), once.
+void measureSerial(RecomputeResult &r, int &failures)
+{
+    if (std::isfinite(r.serialMs))
+        return;
+    const Scene scene = recomputeScene(false);
+    const auto t0 = Clock::now();
+    const std::vector<SceneRun> runs = solveScene(scene, [&scene](const IntegratorDef &i) { return displayOutput(scene, i); });
+    r.serialMs = msSince(t0);
+    if (int(runs.size()) != r.runs) {
+        std::cerr << "fieldlab-bench-ui: solveScene gave " << runs.size() << " runs\n";
+        ++failures;
+    }
+}
+
+RecomputeResult recomputeCase()
 {
     RecomputeResult r;
     const Scene scene = recomputeScene(false);
     r.runs = int(enabledIntegrators(scene) * scene.seeds.size());
     r.poolThreads = QThread::idealThreadCount();
+    return r;
+}
 
-    // Engine alone.
-    if (settings.wants("engine")) {
+/// The recompute on an engine alone (section "engine").
+void measureEngineRecompute(const Settings &settings, RecomputeResult &r, int &failures)
+{
+    const Scene scene = recomputeScene(false);
+    {
         ComputeEngine engine;
         DeliveryProbe deliveries(&engine);
         std::vector<double> wall, call, ui, cpu;
@@ -851,7 +889,7 @@ RecomputeResult measureRecompute(const Settings &settings, int &failures)
             if (!done || !allComplete(engine, scene)) {
                 std::cerr << "fieldlab-bench-ui: the recompute did not finish\n";
                 ++failures;
-                return r;
+                return;
             }
             if (k == 0) { // warm-up; also the check and the counts
                 std::vector<double> work(scene.integrators.size(), 0.0);
@@ -889,7 +927,7 @@ RecomputeResult measureRecompute(const Settings &settings, int &failures)
             if (!done) {
                 std::cerr << "fieldlab-bench-ui: the 25-seed recompute did not finish\n";
                 ++failures;
-                return r;
+                return;
             }
         }
         r.callPerJobSmallUs = 1e3 * summarise(smallCall).median / double(enabledIntegrators(small) * small.seeds.size());
@@ -899,27 +937,23 @@ RecomputeResult measureRecompute(const Settings &settings, int &failures)
         r.engineCpu = summarise(cpu);
     }
 
-    // The same work on this thread, one run after another.
-    {
-        const auto t0 = Clock::now();
-        const std::vector<SceneRun> runs = solveScene(scene, [&scene](const IntegratorDef &i) { return displayOutput(scene, i); });
-        r.serialMs = msSince(t0);
-        if (int(runs.size()) != r.runs) {
-            std::cerr << "fieldlab-bench-ui: solveScene gave " << runs.size() << " runs\n";
-            ++failures;
-        }
-    }
+    measureSerial(r, failures);
+}
 
-    // In a shown window: the panels follow every delivery, the canvas repaints as runs arrive.
-    // Once each (the first of them takes tens of seconds with 100 seeds).
-    if (settings.wants("window")) {
+/// The recompute in a shown window (section "window"): the panels follow every delivery, the
+/// canvas repaints as runs arrive. Once each (the first of them takes tens of seconds with 100 seeds).
+void measureWindowRecompute(const Settings &settings, RecomputeResult &r, int &failures)
+{
+    const Scene scene = recomputeScene(false);
+    measureSerial(r, failures);
+    {
         MainWindow window;
         window.show();
         ComputeEngine *engine = window.engine();
         if (!waitFor(engine, [&] { return allComplete(*engine, window.scene()); })) {
             std::cerr << "fieldlab-bench-ui: the window's first scene did not finish\n";
             ++failures;
-            return r;
+            return;
         }
         drainEvents();
         const Scene windowScene = withSeeds(scene, settings.windowSeeds);
@@ -944,7 +978,6 @@ RecomputeResult measureRecompute(const Settings &settings, int &failures)
         r.window.push_back(windowRecompute(window, windowScene,
                                            "diagnosis: in the window, " + seeds + ", progress bar disconnected", failures));
     }
-    return r;
 }
 
 // ---- 4. Reference solves off the UI thread --------------------------------------------------------
@@ -1408,6 +1441,61 @@ void printCsv(const std::vector<MoveResult> &moves, const RecomputeResult &rc, c
     }
 }
 
+// ---- The interactive targets (--check-targets) -------------------------------------------------
+
+/// One interactive target of the issues, with what was measured against it.
+struct Target {
+    std::string issue; ///< "18", "20", "21"
+    std::string what;
+    double bound = NAN;  ///< ms
+    double value = NAN;  ///< ms; NaN: not measured
+    bool atLeast = false; ///< value is a lower bound (a run stopped at its cap)
+    std::string note;    ///< what the row adds (the speed-up over one core)
+    const char *section = nullptr; ///< the section that measures it (kSections)
+};
+
+enum class Verdict { Met, Missed, NotMeasured };
+
+Verdict judge(const Settings &settings, const Target &t)
+{
+    if (settings.quick || !std::isfinite(t.value))
+        return Verdict::NotMeasured; // --quick measures smaller cases than the targets'
+    return t.value <= t.bound && !t.atLeast ? Verdict::Met : Verdict::Missed;
+}
+
+struct TargetCounts {
+    int met = 0, missed = 0, unmeasured = 0;
+};
+
+/// Every target, measured or not, in one table (--check-targets, and the full report's summary).
+TargetCounts printTargetRows(const Settings &settings, const std::vector<Target> &targets)
+{
+    TargetCounts n;
+    std::cout << "| issue | target | measured | bound | verdict |\n|---|---|---:|---:|---|\n";
+    for (const Target &t : targets) {
+        const Verdict v = judge(settings, t);
+        (v == Verdict::Met ? n.met : v == Verdict::Missed ? n.missed : n.unmeasured) += 1;
+        const std::string measured = std::isfinite(t.value) ? (t.atLeast ? "> " : "") + ms(t.value) + " ms" : "—";
+        std::cout << "| " << t.issue << " | " << t.what << (t.note.empty() ? "" : " (" + t.note + ")") << " | " << measured
+                  << " | ≤ " << ms(t.bound) << " ms | "
+                  << (v == Verdict::Met ? "met" : v == Verdict::Missed ? "**missed**" : "not measured") << " |\n";
+    }
+    return n;
+}
+
+/// --check-targets: the targets' table; returns the exit status (1: one missed; else 3: one not
+/// measured; else 0).
+int printTargets(const Settings &settings, const std::vector<Target> &targets)
+{
+    std::cout << "# fieldlab-bench-ui --check-targets\n\n- load average " << loadAverage() << " at the end; build "
+              << FIELDLAB_BENCH_BUILD_TYPE << "; " << QThread::idealThreadCount() << " threads"
+              << (settings.quick ? "; --quick: smaller cases than the targets', none judged" : "") << "\n\n";
+    const TargetCounts n = printTargetRows(settings, targets);
+    std::cout << "\n" << n.met << " met, " << n.missed << " missed, " << n.unmeasured << " not measured, of "
+              << targets.size() << " targets\n";
+    return n.missed > 0 ? 1 : n.unmeasured > 0 ? 3 : 0;
+}
+
 const PaintCase *findCase(const PaintResult &paint, const std::string &prefix)
 {
     for (const PaintCase &c : paint.cases)
@@ -1416,8 +1504,9 @@ const PaintCase *findCase(const PaintResult &paint, const std::string &prefix)
     return nullptr;
 }
 
-void printTable(const Settings &settings, const std::vector<MoveResult> &moves, const RecomputeResult &rc,
-                const PaintResult &paint, const std::vector<ReferenceCalls> &references, double totalSeconds)
+void printTable(const Settings &settings, const std::vector<Target> &targets, const std::vector<MoveResult> &moves,
+                const RecomputeResult &rc, const PaintResult &paint, const std::vector<ReferenceCalls> &references,
+                double totalSeconds)
 {
     std::cout << "# fieldlab-bench-ui\n\n";
     std::cout << "- machine: " << cpuName() << ", " << sysconf(_SC_NPROCESSORS_ONLN) << " cores, load average "
@@ -1429,43 +1518,8 @@ void printTable(const Settings &settings, const std::vector<MoveResult> &moves, 
               << settings.paints << " paints per case; each after a warm-up; medians; total " << fmt("%.1f", totalSeconds)
               << " s\n\n";
 
-    std::cout << "## Summary\n\n";
-    std::cout << "| # | what | median | target | verdict |\n|---|---|---:|---|---|\n";
-    for (std::size_t k = 0; k < moves.size() && k < 2; ++k) {
-        const MoveResult &mv = moves[k];
-        std::cout << "| 1 | seed moved → the repaint that shows it (" << mv.title << ", " << mv.integrators << " integrators × "
-                  << mv.seeds << " seeds, canvas " << mv.canvasWidth << "×" << mv.canvasHeight << "): delivered + paintEvent | "
-                  << ms(mv.sum.median) << " ms | ≤ 8 ms with 10 seeds × 6 integrators (the issue) | "
-                  << verdict(mv.sum.median, kMoveTargetMs) << " |\n";
-    }
-    if (rc.engineWall.n > 0)
-        std::cout << "| 2 | full recompute, " << rc.runs
-                  << " runs (100 seeds × 6 integrators, van der Pol): ComputeEngine::setScene → allFinished | "
-                  << ms(rc.engineWall.median) << " ms | ≤ 40 ms for the engine (the issue) | "
-                  << verdict(rc.engineWall.median, 40.0) << " |\n";
-    if (!rc.window.empty()) {
-        const WindowRecompute &w = rc.window.front();
-        const double shown = w.wallMs + w.finalPaintMs;
-        std::cout << "| 2 | the same through the shown window (" << w.runs
-                  << " runs): MainWindow::setScene → allFinished + the repaint that shows them; "
-                  << fmt("%.2f", rc.serialMs / shown) << "× the same runs one after another on one core (" << ms(rc.serialMs)
-                  << " ms) | " << (w.stopped ? "> " : "") << ms(shown) << " ms | ≤ 100 ms (the issue) | "
-                  << verdict(shown, kInstantMs) << " |\n";
-    }
-    for (const PaintCase &c : paint.cases)
-        if (c.summary)
-            std::cout << "| 3 | paint at 1920×1080: " << c.name << " | " << ms(c.time.median) << " ms | ≤ " << ms(c.target)
-                      << " ms"
-                      << (c.target == kFrameMs         ? ": one frame"
-                          : c.target == kRotateFrameMs ? ": 30 frames a second while rotating (issue 20)"
-                                                       : ": a full redraw (the issue)")
-                      << " | "
-                      << verdict(c.time.median, c.target) << " |\n";
-    for (const ReferenceCalls &row : references)
-        std::cout << "| 4 | reference solves off the UI thread (" << row.scene
-                  << "): moveSeed(), which starts the seed's runs and its reference solve | " << ms(row.moveCall.median)
-                  << " ms | ≤ 16.7 ms: the UI thread never waits for a solve (the scene's runs and references take "
-                  << ms(row.settleMs) << " ms in the pool) | " << verdict(row.moveCall.median, kFrameMs) << " |\n";
+    std::cout << "## Summary: the interactive targets (issues 18, 20, 21; --check-targets)\n\n";
+    printTargetRows(settings, targets);
     std::cout << '\n';
 
     if (!moves.empty()) {
@@ -1568,8 +1622,8 @@ void printTable(const Settings &settings, const std::vector<MoveResult> &moves, 
                   << paint.runs / 5 << " seeds × 5 fixed-step integrators at h = 0.02 over one period, every step: "
                   << paint.pointsPerRun << " points per run (solved once, " << ms(paint.solveMs)
                   << " ms). Below the renderer's rows, the same polylines already in pixels stroked by QPainter alone.\n\n";
-        std::cout << "| case | runs | points | median | min | max | paints | µs per run |\n"
-                     "|---|---:|---:|---:|---:|---:|---:|---:|\n";
+        std::cout << "| case | runs | points | median | min | max | paints | µs per run | verdict |\n"
+                     "|---|---:|---:|---:|---:|---:|---:|---:|---|\n";
         const PaintCase *base = findCase(paint, "no trajectories, arrows off");
         const PaintCase *baseArrows = findCase(paint, "no trajectories, arrows on");
         for (const PaintCase &c : paint.cases) {
@@ -1577,58 +1631,13 @@ void printTable(const Settings &settings, const std::vector<MoveResult> &moves, 
             const double perRun = c.runs > 0 && !c.window ? 1e3 * (c.time.median - (under != nullptr ? under->time.median : 0)) / c.runs : NAN;
             std::cout << "| " << c.name << " | " << c.runs << " | " << c.points << " | " << ms(c.time.median) << " | "
                       << ms(c.time.min) << " | " << ms(c.time.max) << " | " << c.time.n << " | "
-                      << (std::isfinite(perRun) ? fmt("%.1f", perRun) : "—") << " |\n";
+                      << (std::isfinite(perRun) ? fmt("%.1f", perRun) : "—") << " | "
+                      << (c.summary ? verdict(c.time.median, c.target) + " against " + ms(c.target) + " ms" : "—") << " |\n";
         }
-        std::cout << "\nms. *µs per run*: the renderer's rows less the same picture without trajectories.\n";
+        std::cout << "\nms. *µs per run*: the renderer's rows less the same picture without trajectories. *verdict*: "
+                     "against one frame (16.7 ms, assumed: a drag or an animation repaints every frame), a full "
+                     "redraw (50 ms, the issue's) or 30 frames a second while the 3-D view turns (issue 20).\n";
     }
-}
-
-// ---- The interactive targets (--check-targets) -------------------------------------------------
-
-/// One interactive target of the issues, with what was measured against it.
-struct Target {
-    std::string issue; ///< "18", "20", "21"
-    std::string what;
-    double bound = NAN;  ///< ms
-    double value = NAN;  ///< ms; NaN: not measured
-    bool atLeast = false; ///< value is a lower bound (a run stopped at its cap)
-    std::string note;    ///< what the row adds (the speed-up over one core)
-};
-
-enum class Verdict { Met, Missed, NotMeasured };
-
-Verdict judge(const Settings &settings, const Target &t)
-{
-    if (settings.quick || !std::isfinite(t.value))
-        return Verdict::NotMeasured; // --quick measures smaller cases than the targets'
-    return t.value <= t.bound && !t.atLeast ? Verdict::Met : Verdict::Missed;
-}
-
-struct FlowCase;
-std::vector<Target> interactiveTargets(const std::vector<MoveResult> &moves, const RecomputeResult &rc,
-                                       const PaintResult &paint, const std::vector<ReferenceCalls> &references,
-                                       const std::vector<FlowCase> &flow);
-
-/// Every target, measured or not, in one table; returns the exit status (1: one missed; else 3:
-/// one not measured; else 0).
-int printTargets(const Settings &settings, const std::vector<Target> &targets)
-{
-    int met = 0, missed = 0, unmeasured = 0;
-    std::cout << "# fieldlab-bench-ui --check-targets\n\n- load average " << loadAverage() << " at the end; build "
-              << FIELDLAB_BENCH_BUILD_TYPE << "; " << QThread::idealThreadCount() << " threads"
-              << (settings.quick ? "; --quick: smaller cases than the targets', none judged" : "") << "\n\n";
-    std::cout << "| issue | target | measured | bound | verdict |\n|---|---|---:|---:|---|\n";
-    for (const Target &t : targets) {
-        const Verdict v = judge(settings, t);
-        (v == Verdict::Met ? met : v == Verdict::Missed ? missed : unmeasured) += 1;
-        const std::string measured = std::isfinite(t.value) ? (t.atLeast ? "> " : "") + ms(t.value) + " ms" : "—";
-        std::cout << "| " << t.issue << " | " << t.what << (t.note.empty() ? "" : " (" + t.note + ")") << " | " << measured
-                  << " | ≤ " << ms(t.bound) << " ms | "
-                  << (v == Verdict::Met ? "met" : v == Verdict::Missed ? "**missed**" : "not measured") << " |\n";
-    }
-    std::cout << "\n" << met << " met, " << missed << " missed, " << unmeasured << " not measured, of " << targets.size()
-              << " targets\n";
-    return missed > 0 ? 1 : unmeasured > 0 ? 3 : 0;
 }
 
 // ---- 5. Flow mode ------------------------------------------------------------------------------
@@ -1723,17 +1732,27 @@ void printFlow(const std::vector<FlowCase> &cases)
     std::cout << "\nms, medians of " << (cases.empty() ? 0 : cases.front().frame.n) << " frames.\n\n";
 }
 
+/// Every interactive target, with what its section measured; a section in which something did not
+/// work (failed) measured none of its targets.
 std::vector<Target> interactiveTargets(const std::vector<MoveResult> &moves, const RecomputeResult &rc,
                                        const PaintResult &paint, const std::vector<ReferenceCalls> &references,
-                                       const std::vector<FlowCase> &flow)
+                                       const std::vector<FlowCase> &flow, const std::set<std::string> &failed)
 {
     std::vector<Target> targets;
+    auto add = [&](const char *section, Target t) {
+        t.section = section;
+        if (failed.count(section) > 0) {
+            t.value = NAN;
+            t.note = "something did not work in --only " + std::string(section) + ": see the messages";
+        }
+        targets.push_back(std::move(t));
+    };
     // Issue 18.
     {
         Target t{"18", "seed drag → the repaint that shows it, 10 seeds × 6 integrators at 1920×1080", kMoveTargetMs};
         if (!moves.empty() && moves.front().ok)
             t.value = moves.front().sum.median;
-        targets.push_back(t);
+        add(kSectionMoves, t);
     }
     const char *const changes[] = {"a repaint with nothing changed", "after the animation time moved",
                                    "after a layer was toggled (exact curves)", "after the view was zoomed"};
@@ -1749,33 +1768,33 @@ std::vector<Target> interactiveTargets(const std::vector<MoveResult> &moves, con
                 if (c.window && c.arrows == arrows && c.name.size() >= suffix.size() &&
                     c.name.compare(c.name.size() - suffix.size(), suffix.size(), suffix) == 0)
                     t.value = c.time.median;
-            targets.push_back(t);
+            add(kSectionCanvas, t);
         }
-    targets.push_back({"18", "100 seeds × 6 integrators recomputed, the engine (setScene → allFinished)", 40.0,
-                       rc.engineWall.n > 0 ? rc.engineWall.median : NAN, false,
-                       rc.engineWall.n > 0 && std::isfinite(rc.serialMs)
-                           ? fmt("speed-up over one core %.2f×: the same runs one after another take %s ms",
-                                 rc.serialMs / rc.engineWall.median, ms(rc.serialMs).c_str())
-                           : ""});
+    add(kSectionEngine, {"18", "100 seeds × 6 integrators recomputed, the engine (setScene → allFinished)", 40.0,
+                         rc.engineWall.n > 0 ? rc.engineWall.median : NAN, false,
+                         rc.engineWall.n > 0 && std::isfinite(rc.serialMs)
+                             ? fmt("speed-up over one core %.2f×: the same runs one after another take %s ms",
+                                   rc.serialMs / rc.engineWall.median, ms(rc.serialMs).c_str())
+                             : ""});
     {
         Target t{"18", "the same through the shown window (setScene → allFinished + the repaint that shows them)",
                  kInstantMs};
         if (!rc.window.empty() && rc.window.front().runs == 600) {
             const WindowRecompute &w = rc.window.front();
-            t.value = w.wallMs + (std::isfinite(w.finalPaintMs) ? w.finalPaintMs : 0.0);
+            t.value = w.wallMs + w.finalPaintMs; // a repaint that did not paint leaves it unmeasured
             t.atLeast = w.stopped;
-            if (std::isfinite(rc.serialMs))
+            if (std::isfinite(rc.serialMs) && std::isfinite(t.value))
                 t.note = fmt("speed-up over one core %.2f×: the same runs one after another take %s ms",
                              rc.serialMs / t.value, ms(rc.serialMs).c_str());
         }
-        targets.push_back(t);
+        add(kSectionWindow, t);
     }
     for (const char *scene : kStiffScenes) {
         Target t{"18", fmt("reference solves off the UI thread (%s): the moveSeed() call", scene), kFrameMs};
         for (const ReferenceCalls &row : references)
             if (row.scene == scene)
                 t.value = row.moveCall.median;
-        targets.push_back(t);
+        add(kSectionReferences, t);
     }
     // Issue 20: the 3-D view rotating.
     for (const auto &[style, frame] : {std::pair{"antialiased", false}, std::pair{"draft", false}, std::pair{"draft", true}}) {
@@ -1786,7 +1805,7 @@ std::vector<Target> interactiveTargets(const std::vector<MoveResult> &moves, con
             if (c.target == kRotateFrameMs && c.name.find(style) != std::string::npos &&
                 (c.name.find("animation frame") != std::string::npos) == frame)
                 t.value = c.time.median;
-        targets.push_back(t);
+        add(kSection3d, t);
     }
     // Issue 21: flow mode's frames.
     for (const auto &[tracers, bound] : {std::pair{20000, 33.0}, std::pair{100000, 100.0}}) {
@@ -1794,7 +1813,7 @@ std::vector<Target> interactiveTargets(const std::vector<MoveResult> &moves, con
         for (const FlowCase &c : flow)
             if (c.tracers == tracers)
                 t.value = c.frame.median;
-        targets.push_back(t);
+        add(kSectionFlow, t);
     }
     return targets;
 }
@@ -1823,50 +1842,55 @@ int main(int argc, char **argv)
     int failures = 0;
 
     std::vector<MoveResult> moves;
+    RecomputeResult recompute = recomputeCase();
+    PaintResult paint;
+    std::vector<ReferenceCalls> references;
+    std::vector<FlowCase> flow;
     try {
-        if (settings.only.size() == 1 && settings.wants("flow") && !settings.checkTargets) {
+        if (settings.only.size() == 1 && settings.wants(kSectionFlow) && !settings.checkTargets) {
             printFlow(measureFlow(settings));
             return 0;
         }
-        if (progress)
-            std::cerr << "1/3 seed moves …" << std::flush;
-        if (settings.wants("moves")) {
+        const auto chosen = std::count_if(std::begin(kSections), std::end(kSections),
+                                          [&](const char *name) { return settings.wants(name); });
+        int step = 0;
+        std::set<std::string> failed; ///< sections in which something did not work: their targets are not measured
+        // The sections --only chose, in kSections' order, each with its progress line.
+        auto run = [&](const char *name, const std::function<void()> &measure) {
+            if (!settings.wants(name))
+                return;
+            if (progress)
+                std::cerr << "\r" << ++step << "/" << chosen << " " << name << " …          " << std::flush;
+            const int before = failures;
+            measure();
+            if (failures > before)
+                failed.insert(name);
+        };
+        run(kSectionMoves, [&] {
             moves.push_back(measureMoves(QString::fromLatin1(kDefaultScene), settings.moves, false, failures, tenSeedsSixIntegrators));
             moves.push_back(measureMoves(QString::fromLatin1(kDefaultScene), settings.moves, false, failures));
             moves.push_back(measureMoves(QString::fromLatin1(kComparisonScene), std::max(3, settings.moves / 2), false, failures));
             moves.push_back(measureMoves(QString::fromLatin1(kDefaultScene), settings.moves, true, failures));
-        }
+        });
+        run(kSectionEngine, [&] { measureEngineRecompute(settings, recompute, failures); });
+        run(kSectionWindow, [&] { measureWindowRecompute(settings, recompute, failures); });
+        run(kSectionPaint, [&] { paint = measurePaint(settings, failures); });
+        run(kSectionCanvas, [&] { measureCanvasPaints(settings, paint, failures); });
+        run(kSection3d, [&] { measurePaint3d(settings, paint, failures); });
+        run(kSectionReferences, [&] { references = measureReferenceCalls(std::max(3, settings.moves / 5), failures); });
+        run(kSectionFlow, [&] { flow = measureFlow(settings); });
         if (progress)
-            std::cerr << "\r2/3 recomputes …  " << std::flush;
-        RecomputeResult recompute;
-        if (settings.wants("engine") || settings.wants("window"))
-            recompute = measureRecompute(settings, failures);
-        if (progress)
-            std::cerr << "\r3/3 paints …      " << std::flush;
-        PaintResult paint;
-        if (settings.wants("paint"))
-            paint = measurePaint(settings, failures);
-        if (settings.wants("canvas"))
-            measureCanvasPaints(settings, paint, failures);
-        if (settings.wants("3d"))
-            measurePaint3d(settings, paint, failures);
-        std::vector<ReferenceCalls> references;
-        if (settings.wants("references"))
-            references = measureReferenceCalls(std::max(3, settings.moves / 5), failures);
-        if (progress)
-            std::cerr << "\r                  \r" << std::flush;
+            std::cerr << "\r                              \r" << std::flush;
         const double seconds = msSince(wallStart) / 1e3;
-        std::vector<FlowCase> flow;
-        if (settings.wants("flow"))
-            flow = measureFlow(settings);
+        const std::vector<Target> targets = interactiveTargets(moves, recompute, paint, references, flow, failed);
         if (settings.checkTargets) {
-            const int status = printTargets(settings, interactiveTargets(moves, recompute, paint, references, flow));
+            const int status = printTargets(settings, targets);
             return failures > 0 ? 1 : status;
         }
         if (settings.csv) {
             printCsv(moves, recompute, paint);
         } else {
-            printTable(settings, moves, recompute, paint, references, seconds);
+            printTable(settings, targets, moves, recompute, paint, references, seconds);
             if (!flow.empty())
                 printFlow(flow);
         }
