@@ -30,12 +30,18 @@ struct ComputeEngine::Snapshot {
     std::string systemProblem;               ///< why, then
     /// Per integrator, worked out once for all its seeds (keptSolver alone scans every integrator
     /// and seed of the scene: once per job it made 600 runs quadratic in the runs).
-    std::vector<SolverDef> solvers;          ///< keptSolver: the step bound of the memory budget
+    std::vector<SolverDef> solvers;          ///< keptSolvers: the step bound of the memory budget (empty: no job runs)
     std::vector<OutputDef> outputs;          ///< displayOutput, every accepted step recorded for the check
     std::vector<bool> showSteps;             ///< whether the picture keeps the step records
 };
 
 namespace {
+
+/// Whether kept was taken from owner (by owner, not by address).
+bool sameOwner(const std::weak_ptr<const void> &kept, const std::shared_ptr<const void> &owner)
+{
+    return !kept.owner_before(owner) && !owner.owner_before(kept);
+}
 
 /// What a worker thread keeps between its jobs, for the snapshot it ran last: one clone of the
 /// field and, per integrator, its method built once for that clone (a ControlledStepper serves any
@@ -48,13 +54,15 @@ struct WorkerCache {
     std::vector<std::optional<ControlledStepper>> steppers; ///< built on first use
     std::vector<bool> tried;                                ///< its build was tried (and may have failed)
 
-    /// Made anew when snapshot is not the one it was made for.
+    /// Made anew when snapshot is not the one it was made for (owner is never empty: a cache that
+    /// shares its owner was made for it, and system was cloned then).
     void use(const std::shared_ptr<const void> &owner, const System &field, std::size_t integrators)
     {
-        if (!snapshot.owner_before(owner) && !owner.owner_before(snapshot) && !snapshot.expired() && system)
+        if (sameOwner(snapshot, owner))
             return;
+        std::unique_ptr<System> clone = field.clone(); // first: should it throw, the cache is as it was
         steppers.clear(); // before the system they refer to
-        system = field.clone();
+        system = std::move(clone);
         steppers.resize(integrators);
         tried.assign(integrators, false);
         snapshot = owner;
@@ -66,10 +74,7 @@ struct WorkerCache {
     {
         if (!tried[i]) {
             tried[i] = true;
-            try {
-                steppers[i].emplace(solver, *system);
-            } catch (const std::exception &) {
-            }
+            steppers[i] = buildMethod(solver, *system);
         }
         return steppers[i] ? &*steppers[i] : nullptr;
     }
@@ -93,8 +98,12 @@ void ComputeEngine::takeSnapshot(const Scene &scene)
     } catch (const std::exception &e) {
         snapshot->systemProblem = e.what();
     }
+    // Read by the jobs only, and none runs without a start and a field: the estimate they are cut
+    // from would throw here, on the UI thread (an unknown preset has no dimension, particles that
+    // cannot be built have no start).
+    if (!snapshot->starts.empty() && snapshot->system)
+        snapshot->solvers = keptSolvers(scene);
     for (const IntegratorDef &integrator : scene.integrators) {
-        snapshot->solvers.push_back(keptSolver(scene, integrator));
         OutputDef output = displayOutput(scene, integrator);
         snapshot->showSteps.push_back(output.recordSteps);
         output.recordSteps = true; // the stability check reads every accepted step
@@ -130,15 +139,13 @@ RenderInput ComputeEngine::renderInput(const Scene &scene, const System *field, 
         ids.reserve(input.runs.size());
         for (const RenderRun &run : input.runs)
             ids.push_back(run.id);
-        // Until a run arrives the box is the seeds' or the particles' starting positions: a few
-        // points, scanned each time (kept, they would outlive a scene opened in between).
-        if (ids.empty()) {
-            m_box.valid = false;
-        } else if (!m_box.valid || m_box.axes != scene.view.view3d->axes || m_box.ids != ids) {
-            m_box = {true, scene.view.view3d->axes, std::move(ids), SceneRenderer::scanBox3d(input)};
-        }
-        if (m_box.valid)
-            input.box3d = m_box.box;
+        // Until a run arrives the box spans the starts: the snapshot's scene's (a particle scene's
+        // are worked out from its particles), kept until another snapshot replaces it.
+        const bool kept = m_box.valid && m_box.axes == scene.view.view3d->axes && m_box.ids == ids &&
+                          (!ids.empty() || (m_snapshot != nullptr && sameOwner(m_box.snapshot, m_snapshot)));
+        if (!kept)
+            m_box = {true, scene.view.view3d->axes, std::move(ids), m_snapshot, SceneRenderer::scanBox3d(input)};
+        input.box3d = m_box.box;
     }
     return input;
 }
@@ -212,7 +219,7 @@ void ComputeEngine::start(std::size_t integrator, std::size_t seed)
                                                              &job->control)
                                       : integrateInDirection(system, scene, solver, start, output, outcome->trajectory,
                                                              &job->control);
-                explainKeptBound(scene, integrator, outcome->result);
+                explainKeptBound(integrator.solver, solver, outcome->result);
                 if (!job->control.cancel && outcome->result.status != RunStatus::InvalidInput)
                     outcome->stability = checkStability(system, solver, outcome->trajectory);
                 if (!snapshot->showSteps[job->integrator]) // the records were the check's; the picture does not keep them
@@ -298,11 +305,11 @@ void ComputeEngine::setScene(const Scene &scene)
 {
     cancelAll();
     takeSnapshot(scene);
-    // The old runs are freed after the new ones are queued: the workers start at once instead of
-    // after 600 trajectories' destructors (≈ 2e7 instructions on this thread, callgrind).
-    auto old = std::move(m_outcomes);
-    m_outcomes.clear();
-    m_references.clear();
+    // The old runs and reference curves are freed after the new jobs are queued: the workers
+    // start at once instead of after 600 trajectories' destructors (≈ 2e7 instructions on this
+    // thread, callgrind).
+    auto oldOutcomes = std::exchange(m_outcomes, {});
+    auto oldReferences = std::exchange(m_references, {});
     m_referenceIds.clear();
     m_done = m_total = 0;
     const std::size_t starts = m_snapshot->starts.size();
@@ -313,7 +320,8 @@ void ComputeEngine::setScene(const Scene &scene)
     // After the runs: the pool is first in, first out, and the runs are what the class watches.
     for (std::size_t j = 0; j < starts; ++j)
         startReference(j);
-    old.clear();
+    oldOutcomes.clear();
+    oldReferences.clear();
     finishDelivery();
 }
 

@@ -57,6 +57,10 @@ RunResult integrateInDirection(const System &system, const Scene &scene, const S
 RunResult integrateInDirection(const System &system, const Scene &scene, const SolverDef &solver, const Vector &x0,
                                const OutputDef &output, Observer &observer, RunControl *control = nullptr);
 
+/// solver's method built for system, or nothing for settings no method is built from (integrate()
+/// then ends each run with its own message). One serves every run of its solver on system.
+std::optional<ControlledStepper> buildMethod(const SolverDef &solver, const System &system);
+
 /// The same with a method already built for system (one per integrator serves all its seeds and
 /// both halves): bit for bit the run of integrateInDirection(system, scene, stepper.def(), …).
 RunResult integrateInDirection(const System &system, const Scene &scene, ControlledStepper &stepper, const Vector &x0,
@@ -89,8 +93,14 @@ std::optional<std::string> checkKeptNumbers(const Scene &scene);
 /// solver is returned as it is (its steps are in the estimate).
 SolverDef keptSolver(const Scene &scene, const IntegratorDef &integrator);
 
-/// Says in result's message when keptSolver's bound, not the scene's max_steps, ended the run.
-void explainKeptBound(const Scene &scene, const IntegratorDef &integrator, RunResult &result);
+/// keptSolver of every integrator of the scene, in its order, the estimate made once (each
+/// keptSolver call makes it: for a particle scene, the particles' system is built each time); a
+/// disabled integrator's solver as it is (it runs nothing). Throws like estimateKeptNumbers.
+std::vector<SolverDef> keptSolvers(const Scene &scene);
+
+/// Says in result's message when kept's step bound (keptSolver's of the solver asked for), not
+/// asked's own max_steps, ended the run.
+void explainKeptBound(const SolverDef &asked, const SolverDef &kept, RunResult &result);
 
 /// The time span of one run: from t0 to t1.
 struct RunSpan {
