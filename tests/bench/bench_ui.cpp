@@ -778,7 +778,7 @@ struct RecomputeResult {
     double callPerJobSmallUs = NAN; ///< setScene() call ÷ jobs with 25 seeds (150 jobs)
     std::vector<WindowRecompute> window;
     double exactCallMs = NAN;      ///< MainWindow::setScene() with the exact (reference) curves shown
-    double serialMs = NAN;         ///< solveScene() of the same scene on this thread: the work
+    double oneThreadMs = NAN;      ///< the same recompute by an engine of one worker thread: the work
     std::vector<std::pair<std::string, double>> workPerIntegrator; ///< Σ run wall time, ms
     int poolThreads = 0;
 };
@@ -842,19 +842,42 @@ Scene withSeeds(Scene scene, int seeds)
     return scene;
 }
 
-/// The same work on this thread, one run after another (the speed-up's reference), once.
-void measureSerial(RecomputeResult &r, int &failures)
+/// One engine.setScene(scene) until allFinished, every run in: the call's ms and the whole
+/// recompute's (setScene → allFinished); false when it did not finish.
+bool recomputeOnce(ComputeEngine &engine, const Scene &scene, double &callMs, double &wallMs)
 {
-    if (std::isfinite(r.serialMs))
+    bool finished = false;
+    const auto connection = QObject::connect(&engine, &ComputeEngine::allFinished, &engine, [&] { finished = true; });
+    const auto t0 = Clock::now();
+    engine.setScene(scene);
+    callMs = msSince(t0);
+    const bool done = waitFor(&engine, [&] { return finished; });
+    wallMs = msSince(t0);
+    QObject::disconnect(connection);
+    return done && allComplete(engine, scene);
+}
+
+/// The speed-up's reference: the same recompute, the same jobs (runs, their step records and
+/// stability checks, deliveries), by an engine of one worker thread; the median of 3 after a warm-up.
+void measureOneThread(RecomputeResult &r, int &failures)
+{
+    if (std::isfinite(r.oneThreadMs))
         return;
     const Scene scene = recomputeScene(false);
-    const auto t0 = Clock::now();
-    const std::vector<SceneRun> runs = solveScene(scene, [&scene](const IntegratorDef &i) { return displayOutput(scene, i); });
-    r.serialMs = msSince(t0);
-    if (int(runs.size()) != r.runs) {
-        std::cerr << "fieldlab-bench-ui: solveScene gave " << runs.size() << " runs\n";
-        ++failures;
+    ComputeEngine engine;
+    engine.setWorkerThreads(1);
+    std::vector<double> wall;
+    for (int k = 0; k < 4; ++k) {
+        double callMs = NAN, wallMs = NAN;
+        if (!recomputeOnce(engine, scene, callMs, wallMs)) {
+            std::cerr << "fieldlab-bench-ui: the recompute on one worker thread did not finish\n";
+            ++failures;
+            return;
+        }
+        if (k > 0)
+            wall.push_back(wallMs);
     }
+    r.oneThreadMs = summarise(wall).median;
 }
 
 RecomputeResult recomputeCase()
@@ -875,18 +898,12 @@ void measureEngineRecompute(const Settings &settings, RecomputeResult &r, int &f
         DeliveryProbe deliveries(&engine);
         std::vector<double> wall, call, ui, cpu;
         for (int k = 0; k < 1 + settings.recomputes; ++k) {
-            bool finished = false;
-            const auto connection = QObject::connect(&engine, &ComputeEngine::allFinished, &engine, [&] { finished = true; });
             deliveries.reset();
             const double cpu0 = processCpuMs();
-            const auto t0 = Clock::now();
-            engine.setScene(scene);
-            const double tCall = msSince(t0);
-            const bool done = waitFor(&engine, [&] { return finished; });
-            const double tWall = msSince(t0);
+            double tCall = NAN, tWall = NAN;
+            const bool complete = recomputeOnce(engine, scene, tCall, tWall);
             const double tCpu = processCpuMs() - cpu0;
-            QObject::disconnect(connection);
-            if (!done || !allComplete(engine, scene)) {
+            if (!complete) {
                 std::cerr << "fieldlab-bench-ui: the recompute did not finish\n";
                 ++failures;
                 return;
@@ -917,14 +934,10 @@ void measureEngineRecompute(const Settings &settings, RecomputeResult &r, int &f
         const Scene small = withSeeds(scene, 25);
         std::vector<double> smallCall;
         for (int k = 0; k < 3; ++k) {
-            bool finished = false;
-            const auto connection = QObject::connect(&engine, &ComputeEngine::allFinished, &engine, [&] { finished = true; });
-            const auto t0 = Clock::now();
-            engine.setScene(small);
-            smallCall.push_back(msSince(t0));
-            const bool done = waitFor(&engine, [&] { return finished; });
-            QObject::disconnect(connection);
-            if (!done) {
+            double callMs = NAN, wallMs = NAN;
+            const bool complete = recomputeOnce(engine, small, callMs, wallMs);
+            smallCall.push_back(callMs);
+            if (!complete) {
                 std::cerr << "fieldlab-bench-ui: the 25-seed recompute did not finish\n";
                 ++failures;
                 return;
@@ -937,7 +950,7 @@ void measureEngineRecompute(const Settings &settings, RecomputeResult &r, int &f
         r.engineCpu = summarise(cpu);
     }
 
-    measureSerial(r, failures);
+    measureOneThread(r, failures);
 }
 
 /// The recompute in a shown window (section "window"): the panels follow every delivery, the
@@ -945,7 +958,7 @@ void measureEngineRecompute(const Settings &settings, RecomputeResult &r, int &f
 void measureWindowRecompute(const Settings &settings, RecomputeResult &r, int &failures)
 {
     const Scene scene = recomputeScene(false);
-    measureSerial(r, failures);
+    measureOneThread(r, failures);
     {
         MainWindow window;
         window.show();
@@ -1415,7 +1428,7 @@ void printCsv(const std::vector<MoveResult> &moves, const RecomputeResult &rc, c
     csvRow("recompute", "engine", "pool_threads", rc.poolThreads, "count");
     csvRow("recompute", "engine", "set_scene_call_per_job", 1e3 * rc.engineCall.median / rc.runs, "us");
     csvRow("recompute", "engine 25 seeds", "set_scene_call_per_job", rc.callPerJobSmallUs, "us");
-    csvRow("recompute", "serial", "solve_scene", rc.serialMs, "ms");
+    csvRow("recompute", "engine", "one_thread_wall", rc.oneThreadMs, "ms");
     for (const auto &[method, work] : rc.workPerIntegrator)
         csvRow("recompute", method, "work", work, "ms");
     for (const WindowRecompute &w : rc.window) {
@@ -1593,8 +1606,8 @@ void printTable(const Settings &settings, const std::vector<Target> &targets, co
         std::cout << "- the setScene() call queues one job per run: " << fmt("%.1f", 1e3 * rc.engineCall.median / rc.runs)
                   << " µs per job with 100 seeds, " << fmt("%.1f", rc.callPerJobSmallUs)
                   << " µs with 25 (each job copies the whole scene)\n";
-        std::cout << "- the same runs one after another on this thread (solveScene): " << ms(rc.serialMs)
-                  << " ms, so the engine's " << rc.poolThreads << " threads give " << fmt("%.2f", rc.serialMs / rc.engineWall.median)
+        std::cout << "- the same recompute by an engine of one worker thread: " << ms(rc.oneThreadMs)
+                  << " ms, so the engine's " << rc.poolThreads << " threads give " << fmt("%.2f", rc.oneThreadMs / rc.engineWall.median)
                   << "×\n";
         std::cout << "- MainWindow::setScene() with the exact curves shown (the reference solves now run in the pool, "
                   << (rc.window.empty() ? 0 : rc.window.front().runs / 6) << " seeds): " << ms(rc.exactCallMs)
@@ -1772,9 +1785,9 @@ std::vector<Target> interactiveTargets(const std::vector<MoveResult> &moves, con
         }
     add(kSectionEngine, {"18", "100 seeds × 6 integrators recomputed, the engine (setScene → allFinished)", 40.0,
                          rc.engineWall.n > 0 ? rc.engineWall.median : NAN, false,
-                         rc.engineWall.n > 0 && std::isfinite(rc.serialMs)
-                             ? fmt("speed-up over one core %.2f×: the same runs one after another take %s ms",
-                                   rc.serialMs / rc.engineWall.median, ms(rc.serialMs).c_str())
+                         rc.engineWall.n > 0 && std::isfinite(rc.oneThreadMs)
+                             ? fmt("speed-up over one core %.2f×: the same engine on one worker thread takes %s ms",
+                                   rc.oneThreadMs / rc.engineWall.median, ms(rc.oneThreadMs).c_str())
                              : ""});
     {
         Target t{"18", "the same through the shown window (setScene → allFinished + the repaint that shows them)",
@@ -1783,9 +1796,9 @@ std::vector<Target> interactiveTargets(const std::vector<MoveResult> &moves, con
             const WindowRecompute &w = rc.window.front();
             t.value = w.wallMs + w.finalPaintMs; // a repaint that did not paint leaves it unmeasured
             t.atLeast = w.stopped;
-            if (std::isfinite(rc.serialMs) && std::isfinite(t.value))
-                t.note = fmt("speed-up over one core %.2f×: the same runs one after another take %s ms",
-                             rc.serialMs / t.value, ms(rc.serialMs).c_str());
+            if (std::isfinite(rc.oneThreadMs) && std::isfinite(t.value))
+                t.note = fmt("speed-up over one core %.2f×: the same engine on one worker thread takes %s ms",
+                             rc.oneThreadMs / t.value, ms(rc.oneThreadMs).c_str());
         }
         add(kSectionWindow, t);
     }

@@ -153,7 +153,7 @@ RenderInput ComputeEngine::renderInput(const Scene &scene, const System *field, 
 ComputeEngine::ComputeEngine(QObject *parent) : QObject(parent)
 {
     // Every core integrates: the UI thread only receives results and paints.
-    m_pool.setMaxThreadCount(std::max(1, QThread::idealThreadCount()));
+    setWorkerThreads(QThread::idealThreadCount());
 }
 
 ComputeEngine::~ComputeEngine()
@@ -168,6 +168,8 @@ void ComputeEngine::cancelAll()
 }
 
 void ComputeEngine::waitForIdle() { m_pool.waitForDone(); }
+
+void ComputeEngine::setWorkerThreads(int count) { m_pool.setMaxThreadCount(std::max(1, count)); }
 
 void ComputeEngine::cancelWhere(const std::function<bool(std::size_t, std::size_t)> &match)
 {

@@ -74,6 +74,9 @@ public:
     void cancelAll();
     /// Blocks until every job has ended (tests, shutdown).
     void waitForIdle();
+    /// How many worker threads run the jobs (default: one per core). One gives the same work on
+    /// one core, the reference of fieldlab-bench-ui's speed-up.
+    void setWorkerThreads(int count);
 
 signals:
     void runFinished(std::size_t integrator, std::size_t seed);
