@@ -73,7 +73,8 @@ private:
 };
 
 /// The same field without its compiled steps (System::stepKernel): f and J through the virtual
-/// calls only, as a field of any size or a typed one is stepped.
+/// calls only, as a field of any size is stepped. It does not say the field is autonomous either:
+/// test_rosenbrock's autonomousSkipsTimeDifference compares it, paying ∂f/∂t, with the field.
 class WithoutKernel final : public System {
 public:
     explicit WithoutKernel(const System &field) : m_field(field) {}
