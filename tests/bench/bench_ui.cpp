@@ -1783,12 +1783,16 @@ std::vector<Target> interactiveTargets(const std::vector<MoveResult> &moves, con
                     t.value = c.time.median;
             add(kSectionCanvas, t);
         }
+    // A recompute of wallMs against the same engine on one worker thread (empty: either unmeasured).
+    const auto againstOneThread = [&rc](double wallMs, const char *ratio) {
+        return std::isfinite(rc.oneThreadMs) && std::isfinite(wallMs)
+                   ? fmt(ratio, rc.oneThreadMs / wallMs) + ": the same engine on one worker thread takes " +
+                         ms(rc.oneThreadMs) + " ms"
+                   : std::string();
+    };
+    const double engineMs = rc.engineWall.n > 0 ? rc.engineWall.median : NAN;
     add(kSectionEngine, {"18", "100 seeds × 6 integrators recomputed, the engine (setScene → allFinished)", 40.0,
-                         rc.engineWall.n > 0 ? rc.engineWall.median : NAN, false,
-                         rc.engineWall.n > 0 && std::isfinite(rc.oneThreadMs)
-                             ? fmt("speed-up over one core %.2f×: the same engine on one worker thread takes %s ms",
-                                   rc.oneThreadMs / rc.engineWall.median, ms(rc.oneThreadMs).c_str())
-                             : ""});
+                         engineMs, false, againstOneThread(engineMs, "speed-up over one core %.2f×")});
     {
         Target t{"18", "the same through the shown window (setScene → allFinished + the repaint that shows them)",
                  kInstantMs};
@@ -1796,9 +1800,8 @@ std::vector<Target> interactiveTargets(const std::vector<MoveResult> &moves, con
             const WindowRecompute &w = rc.window.front();
             t.value = w.wallMs + w.finalPaintMs; // a repaint that did not paint leaves it unmeasured
             t.atLeast = w.stopped;
-            if (std::isfinite(rc.oneThreadMs) && std::isfinite(t.value))
-                t.note = fmt("speed-up over one core %.2f×: the same engine on one worker thread takes %s ms",
-                             rc.oneThreadMs / t.value, ms(rc.oneThreadMs).c_str());
+            // Not a speed-up: the window's deliveries and paints are not in the one-thread engine's time.
+            t.note = againstOneThread(t.value, "%.2f× as fast as the engine alone on one worker thread");
         }
         add(kSectionWindow, t);
     }
