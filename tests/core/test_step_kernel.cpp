@@ -157,9 +157,12 @@ private slots:
                     << name << output << 0.0 << info.t1 << "dopri5" << true;
                 QTest::addRow("dopri5 adaptive %s, %s, backward", info.name.c_str(), output)
                     << name << output << 0.0 << -info.t1 << "dopri5" << true;
-                // dop853's compiled attempt (StepKernel::dop853Step), its FSAL stage in accept().
+                // dop853's compiled attempt (StepKernel::dop853Step), its FSAL stage in accept(),
+                // and its runs of attempts (dop853Steps) under the combined norm of two estimates.
                 QTest::addRow("dop853 adaptive %s, %s", info.name.c_str(), output)
                     << name << output << 0.0 << info.t1 << "dop853" << true;
+                QTest::addRow("dop853 adaptive %s, %s, backward", info.name.c_str(), output)
+                    << name << output << 0.0 << -info.t1 << "dop853" << true;
             }
         }
         QVERIFY(kernels >= 9);
@@ -167,8 +170,9 @@ private slots:
         // (firstTryOverflows). An adaptive trial that is not finite is a rejection
         // (EmbeddedAdaptive::tryStep), in the kernel's runs of attempts as one by one.
         for (const char *output : {"frames", "ends"})
-            QTest::addRow("dopri5 adaptive van-der-pol, first try 1e6 overflows, %s", output)
-                << "van-der-pol" << output << 1e6 << 1e7 << "dopri5" << true;
+            for (const char *method : {"dopri5", "dop853"})
+                QTest::addRow("%s adaptive van-der-pol, first try 1e6 overflows, %s", method, output)
+                    << "van-der-pol" << output << 1e6 << 1e7 << method << true;
         // hλ = −10 per step: RK4's |R| ≈ 291 (dopri5's more), the state overflows on the way.
         for (const char *method : {"rk4", "dopri5", "dop853"})
             for (const char *output : {"every step", "frames", "ends"})

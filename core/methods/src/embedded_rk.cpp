@@ -43,29 +43,15 @@ Vector padded(std::initializer_list<double> list, int s, const char *what)
     return v;
 }
 
-/// Hairer's DOP853 error of a step in one pass over the components: with sᵢ the tolerance's scale
-/// of component i, S₅ = Σ (e5ᵢ/sᵢ)² and S₃ = Σ (e3ᵢ/sᵢ)², err = S₅/√(n (S₅ + 0.01 S₃)) — dop853.f's
-/// own form: one pass and one square root instead of two norms, their squares and a hypot. Sums that
-/// overflow give +∞ (a rejection), as combinedErrorNorm does for an infinite estimate.
+/// Hairer's DOP853 error of a step (Tolerance::mixedCombinedNorm); in the Absolute mode of e/tol,
+/// without 1/n (its ‖e‖₂/tol has none).
 double combinedErrorNorm(const Tolerance &tolerance, const Vector &e5, const Vector &e3, const Vector &x0,
                          const Vector &x1)
 {
     const Eigen::Index n = e5.size();
-    double s5 = 0, s3 = 0;
-    for (Eigen::Index i = 0; i < n; ++i) {
-        const double w = tolerance.mode == ToleranceMode::Absolute
-                             ? 1.0 / tolerance.tol
-                             : 1.0 / (tolerance.atol + tolerance.rtol * std::max(std::abs(x0[i]), std::abs(x1[i])));
-        const double a = e5[i] * w, b = e3[i] * w;
-        s5 += a * a;
-        s3 += b * b;
-    }
-    // The Absolute mode's ‖e‖₂/tol has no 1/n.
-    const double count = tolerance.mode == ToleranceMode::Absolute ? 1.0 : double(std::max<Eigen::Index>(n, 1));
-    const double denominator = s5 + 0.01 * s3;
-    if (!std::isfinite(denominator))
-        return std::numeric_limits<double>::infinity();
-    return denominator > 0 ? s5 / std::sqrt(count * denominator) : 0.0;
+    if (tolerance.mode == ToleranceMode::Mixed)
+        return tolerance.mixedCombinedNorm(e5.data(), e3.data(), x0.data(), x1.data(), n);
+    return Tolerance::combinedNorm(e5.data(), e3.data(), n, [&](Eigen::Index) { return 1.0 / tolerance.tol; }, 1.0);
 }
 
 } // namespace

@@ -96,6 +96,7 @@ EmbeddedTableau dormandPrince853()
     using P = DormandPrince853;
     EmbeddedTableau t = embeddedTableau(P::a, P::c, P::pairStages, P::e5, P::d, &StepKernel::dop853Step);
     t.e3 = Eigen::Map<const Vector>(P::e3.data(), P::stages); // b − b̂₃, b̂₃ on stages 1, 9 and 12
+    t.compiledSteps = &StepKernel::dop853Steps;
     return t;
 }
 

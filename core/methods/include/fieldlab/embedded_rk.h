@@ -34,7 +34,8 @@ struct EmbeddedTableau {
     /// The attempt a field's compiled steps make of this very pair (StepKernel::dopri5Step), or
     /// null: the stages through the Evaluator only.
     CompiledPairStep compiled = nullptr;
-    /// The adaptive steps a field's compiled steps make of this pair (StepKernel::dopri5Steps), or null.
+    /// The adaptive steps a field's compiled steps make of this pair (StepKernel::dopri5Steps,
+    /// dop853Steps), or null.
     CompiledPairSteps compiledSteps = nullptr;
 
     int stages() const { return pairStages; }

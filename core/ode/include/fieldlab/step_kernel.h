@@ -29,8 +29,9 @@ inline bool stepAtMinimum(double absH, double hmin) { return absH <= hmin * (1 +
 
 /// A run of whole adaptive steps that nothing watches one by one (StepKernel::dopri5Steps): the
 /// loop's settings in, where the steps ended out. Each attempt is the step-by-step loop's own: the
-/// pair's attempt, the mixed scaled RMS norm (Tolerance::mixedNorm), StepController::decide, the
-/// run's clamp of the next step (ControlledStepper), so that the steps are the same bit for bit.
+/// pair's attempt, the mixed scaled RMS norm (Tolerance::mixedNorm, or mixedCombinedNorm of
+/// DOP853's two estimates), StepController::decide, the run's clamp of the next step
+/// (ControlledStepper), so that the steps are the same bit for bit.
 struct AdaptiveSteps {
     const Tolerance *tolerance = nullptr;    ///< a Mixed one
     StepController *controller = nullptr;    ///< the stepper's, its memory carried on
@@ -86,6 +87,11 @@ public:
     /// each attempt dopri5Step's, its error norm, the controller and the clamp as AdaptiveSteps
     /// says, with the state, k1 and the stages in registers. Fills run's counts and where it stopped.
     virtual void dopri5Steps(AdaptiveSteps &run, double *x, double *k1) const = 0;
+
+    /// Adaptive dop853 steps as dopri5Steps: each attempt dop853Step's, Hairer's combined norm of
+    /// its two estimates (Tolerance::mixedCombinedNorm), and on acceptance f(t + h, x1) as the next
+    /// k1 (12 evaluations an accepted step, 11 a rejected one).
+    virtual void dop853Steps(AdaptiveSteps &run, double *x, double *k1) const = 0;
 };
 
 /// Adaptive steps of a pair by a field's compiled steps, as StepKernel::dopri5Steps.
@@ -219,58 +225,26 @@ public:
 
     void dopri5Steps(AdaptiveSteps &run, double *x, double *k1) const override
     {
-        using P = DormandPrince54;
-        constexpr int S = P::stages;
-        State state, next{}, err{}, ks[S]{}; // zeroed once a call: no path reads one unwritten, and no compiler need prove it
-        for (int i = 0; i < N; ++i) {
-            state[std::size_t(i)] = x[i];
-            ks[0][std::size_t(i)] = k1[i];
-        }
-        double *k[S];
-        for (int j = 0; j < S; ++j)
-            k[j] = ks[j].data();
-        while (run.attempts() < run.maxAttempts && !run.leftToTheLoop()) {
-            const double h = run.h;
-            const bool finite = pairStep<P, S, &P::e, true>(run.t, state.data(), h, k, next.data(), err.data());
-            run.evaluations += finite ? S - 1 : S - 2;
-            // An attempt whose end is not finite is a rejection (as EmbeddedAdaptive::tryStep's).
-            const double norm = finite ? run.tolerance->mixedNorm(err.data(), state.data(), next.data(), N)
-                                       : std::numeric_limits<double>::infinity();
-            const StepDecision decision = run.controller->decide(norm, h);
-            const double nextH = std::clamp(std::abs(decision.hNext), run.runHmin, run.runHmax);
-            run.lastH = h;
-            run.lastErrorNorm = norm;
-            run.lastRejected = !decision.accepted;
-            if (decision.accepted) {
-                ++run.accepted;
-                run.t += h;
-                state = next;
-                ks[0] = ks[S - 1]; // FSAL: f(t + h, x1) starts the next step
-            } else {
-                ++run.rejected; // a retry from the same point keeps k1
-            }
-            run.h = h < 0 ? -nextH : nextH;
-        }
-        for (int i = 0; i < N; ++i) {
-            x[i] = state[std::size_t(i)];
-            k1[i] = ks[0][std::size_t(i)];
-        }
+        pairSteps<DormandPrince54, DormandPrince54::stages, &DormandPrince54::e, true>(run, x, k1);
+    }
+
+    void dop853Steps(AdaptiveSteps &run, double *x, double *k1) const override
+    {
+        pairSteps<DormandPrince853, DormandPrince853::pairStages, &DormandPrince853::e5, false,
+                  &DormandPrince853::e3, true>(run, x, k1);
     }
 
 private:
-    /// One attempt of the pair P from its table: the step's S stages (the FSAL one last), error
-    /// weights *E; with fsal, f(t + h, x1) into k[S − 1] once x1 is finite; without, and with second
-    /// error weights E3 (withE3), h Σ E3ᵢkᵢ into k[S − 1] (with err), its arithmetic in registers too.
+    /// One attempt of the pair P from its table on S stages ks (ks[0] = f(t, in) given): the
+    /// step's stages (the FSAL one last), x1 into out, error weights *E into err; with fsal,
+    /// f(t + h, x1) into ks[S − 1] once x1 is finite; without, and with second error weights E3
+    /// (withE3), h Σ E3ᵢkᵢ into ks[S − 1] (with err). Returns whether x1 is finite.
     template <class P, int S, const std::array<double, P::stages> *E, bool fsal,
-              const std::array<double, P::stages> *E3 = E, bool withE3 = false>
-    bool pairStep(double t, const double *x, double h, double *const *k, double *x1, double *err) const
+              const std::array<double, P::stages> *E3, bool withE3>
+    bool pairAttempt(double t, const State &in, double h, State *ks, State &out, double *err) const
     {
         constexpr std::size_t all = std::size_t(P::stages);
-        State in, stage{}, ks[all]{}, out{};
-        for (int i = 0; i < N; ++i) {
-            in[std::size_t(i)] = x[i];
-            ks[0][std::size_t(i)] = k[0][i];
-        }
+        State stage{};
         // x + h Σ wₘ kₘ (or without x) over a row's non-zero terms, a constant of the type: the
         // loops unroll on the coefficients.
         const auto combineRow = [&](auto row, auto withX, double *to) {
@@ -300,15 +274,81 @@ private:
             if constexpr (!fsal && withE3) // a flag, not E3 != nullptr: GCC's -fsanitize=undefined does not fold that
                 if (err != nullptr)
                     combineRow(std::integral_constant<WeightTerms<all>, nonZeroTerms(*E3, S)>{}, std::false_type{},
-                               k[S - 1]);
+                               ks[S - 1].data());
         }
-        const int evaluated = finite && fsal ? S : S - 1;
+        return finite;
+    }
+
+    /// pairAttempt on stages given as n-double buffers k[0] … k[S − 1] (k[0] read, the others
+    /// written as far as the attempt went).
+    template <class P, int S, const std::array<double, P::stages> *E, bool fsal,
+              const std::array<double, P::stages> *E3 = E, bool withE3 = false>
+    bool pairStep(double t, const double *x, double h, double *const *k, double *x1, double *err) const
+    {
+        State in, ks[S]{}, out{};
+        for (int i = 0; i < N; ++i) {
+            in[std::size_t(i)] = x[i];
+            ks[0][std::size_t(i)] = k[0][i];
+        }
+        const bool finite = pairAttempt<P, S, E, fsal, E3, withE3>(t, in, h, ks, out, err);
+        // The second estimate stands in the last buffer only when err was asked for.
+        const int written = finite && (fsal || (withE3 && err != nullptr)) ? S : S - 1;
         for (int i = 0; i < N; ++i) {
             x1[i] = out[std::size_t(i)];
-            for (int j = 1; j < evaluated; ++j)
+            for (int j = 1; j < written; ++j)
                 k[j][i] = ks[j][std::size_t(i)];
         }
         return finite;
+    }
+
+    /// Adaptive steps of the pair as AdaptiveSteps says (dopri5Steps, dop853Steps), the state, k1
+    /// and the stages kept here from one attempt to the next.
+    template <class P, int S, const std::array<double, P::stages> *E, bool fsal,
+              const std::array<double, P::stages> *E3 = E, bool withE3 = false>
+    void pairSteps(AdaptiveSteps &run, double *x, double *k1) const
+    {
+        State state, next{}, err{}, ks[S]{}; // zeroed once a call: no path reads one unwritten, and no compiler need prove it
+        for (int i = 0; i < N; ++i) {
+            state[std::size_t(i)] = x[i];
+            ks[0][std::size_t(i)] = k1[i];
+        }
+        while (run.attempts() < run.maxAttempts && !run.leftToTheLoop()) {
+            const double h = run.h;
+            const bool finite = pairAttempt<P, S, E, fsal, E3, withE3>(run.t, state, h, ks, next, err.data());
+            // As EmbeddedRungeKutta::step counts: a pair without FSAL evaluates f(t + h, x1) on acceptance.
+            run.evaluations += finite && fsal ? S - 1 : S - 2;
+            // An attempt whose end is not finite is a rejection (as EmbeddedAdaptive::tryStep's).
+            double norm = std::numeric_limits<double>::infinity();
+            if (finite) {
+                if constexpr (withE3)
+                    norm = run.tolerance->mixedCombinedNorm(err.data(), ks[S - 1].data(), state.data(), next.data(), N);
+                else
+                    norm = run.tolerance->mixedNorm(err.data(), state.data(), next.data(), N);
+            }
+            const StepDecision decision = run.controller->decide(norm, h);
+            const double nextH = std::clamp(std::abs(decision.hNext), run.runHmin, run.runHmax);
+            run.lastH = h;
+            run.lastErrorNorm = norm;
+            run.lastRejected = !decision.accepted;
+            if (decision.accepted) {
+                ++run.accepted;
+                if constexpr (fsal) {
+                    ks[0] = ks[S - 1]; // f(t + h, x1) starts the next step
+                } else {
+                    m_field(run.t + h, next, ks[0]); // EmbeddedRungeKutta::accept's evaluation
+                    ++run.evaluations;
+                }
+                run.t += h;
+                state = next;
+            } else {
+                ++run.rejected; // a retry from the same point keeps k1
+            }
+            run.h = h < 0 ? -nextH : nextH;
+        }
+        for (int i = 0; i < N; ++i) {
+            x[i] = state[std::size_t(i)];
+            k1[i] = ks[0][std::size_t(i)];
+        }
     }
 
     /// Writes v(i), i < N, one by one: the kernels keep their stages in registers.

@@ -43,6 +43,36 @@ struct Tolerance {
         return std::isfinite(norm) ? norm : std::numeric_limits<double>::infinity();
     }
 
+    /// The Mixed mode's error of a step with two estimates e5 and e3 (n doubles each), Hairer's
+    /// DOP853 form (combinedNorm) with wᵢ = 1/(atol + rtol·max(|x0ᵢ|, |x1ᵢ|)) and c = n. Inline for
+    /// the compiled steps, as mixedNorm.
+    double mixedCombinedNorm(const double *e5, const double *e3, const double *x0, const double *x1,
+                             Eigen::Index n) const
+    {
+        const auto weight = [&](Eigen::Index i) {
+            return 1.0 / (atol + rtol * std::max(std::abs(x0[i]), std::abs(x1[i])));
+        };
+        return combinedNorm(e5, e3, n, weight, double(std::max<Eigen::Index>(n, 1)));
+    }
+
+    /// Hairer's DOP853 error in one pass: S₅ = Σ (e5ᵢwᵢ)², S₃ = Σ (e3ᵢwᵢ)², err = S₅/√(c (S₅ +
+    /// 0.01 S₃)), 0 when both vanish and +∞ when the sums overflow (a rejection).
+    template <class Weight>
+    static double combinedNorm(const double *e5, const double *e3, Eigen::Index n, Weight &&weight, double c)
+    {
+        double s5 = 0, s3 = 0;
+        for (Eigen::Index i = 0; i < n; ++i) {
+            const double w = weight(i);
+            const double a = e5[i] * w, b = e3[i] * w;
+            s5 += a * a;
+            s3 += b * b;
+        }
+        const double denominator = s5 + 0.01 * s3;
+        if (!std::isfinite(denominator))
+            return std::numeric_limits<double>::infinity();
+        return denominator > 0 ? s5 / std::sqrt(c * denominator) : 0.0;
+    }
+
     /// Weight of component i for the scaled norms: 1/(atol + rtol|xᵢ|), or 1/tol.
     double weight(double xi) const;
 
