@@ -9,9 +9,12 @@
 #include "fieldlab/evaluator.h"
 #include "fieldlab/method_registry.h"
 #include "fieldlab/solver_def.h"
+#include "fieldlab/step_controller.h"
 #include "fieldlab/tolerance.h"
 
 #include <QDebug>
+#include <QList>
+#include <QPointF>
 #include <QTest>
 
 #include <algorithm>
@@ -431,6 +434,64 @@ private slots:
         for (const StepRecord &s : traj.steps)
             QVERIFY2(std::abs(s.h) >= def.hmin || s.t + s.h == t1,
                      msg(QStringLiteral("%1: attempted h = %2 at t = %3, below hmin = %4").arg(method).arg(s.h).arg(s.t).arg(def.hmin)));
+    }
+
+    void predictiveControl_data()
+    {
+        // Attempts (err, h) before the last one, whether the run restarts before it, the last.
+        QTest::addColumn<QList<QPointF>>("before");
+        QTest::addColumn<bool>("restart");
+        QTest::addColumn<QPointF>("last");
+        QTest::addColumn<double>("acceptedH");     // h_acc the prediction reads; 0: none
+        QTest::addColumn<double>("acceptedError"); // err_acc, max(1e-2, err)
+        QTest::addColumn<bool>("afterRejection");
+        QTest::newRow("the first acceptance: the plain rule") << QList<QPointF>{} << false << QPointF(0.5, 0.1)
+                                                              << 0.0 << 0.0 << false;
+        QTest::newRow("a growing error: the prediction cuts")
+            << QList<QPointF>{{0.01, 0.1}} << false << QPointF(0.5, 0.2) << 0.1 << 0.01 << false;
+        QTest::newRow("a falling error: the plain rule stands")
+            << QList<QPointF>{{0.5, 0.1}} << false << QPointF(0.1, 0.1) << 0.1 << 0.5 << false;
+        QTest::newRow("err_acc at least 1e-2")
+            << QList<QPointF>{{1e-6, 0.1}} << false << QPointF(0.5, 0.1) << 0.1 << 1e-2 << false;
+        QTest::newRow("a rejection between: the last accepted step, no growth")
+            << QList<QPointF>{{0.01, 0.1}, {4.0, 0.2}} << false << QPointF(0.5, 0.15) << 0.1 << 0.01 << true;
+        QTest::newRow("backward: |h|") << QList<QPointF>{{0.01, -0.1}} << false << QPointF(0.5, -0.2) << 0.1 << 0.01
+                                       << false;
+        QTest::newRow("a new run forgets") << QList<QPointF>{{0.01, 0.1}} << true << QPointF(0.5, 0.2) << 0.0 << 0.0
+                                           << false;
+    }
+
+    void predictiveControl()
+    {
+        // rodas.f's step size after an accepted step (PRED): with FAC1 = 5, FAC2 = 1/6, SAFE = 0.9,
+        // quot = max(FAC2, min(FAC1, err^¼/SAFE)) and, after a first acceptance, Gustafsson's
+        // facgus = (h_acc/h)(err²/err_acc)^¼/SAFE in the same bounds: h_new = h/max(quot, facgus),
+        // at most |h| right after a rejection. rodas4's controller must give it (to rounding).
+        QFETCH(QList<QPointF>, before);
+        QFETCH(bool, restart);
+        QFETCH(QPointF, last);
+        QFETCH(double, acceptedH);
+        QFETCH(double, acceptedError);
+        QFETCH(bool, afterRejection);
+        const MethodEntry *rodas4 = findMethodEntry("rodas4");
+        QVERIFY(rodas4 != nullptr && rodas4->controller.predictive);
+        StepController controller(rodas4->controller, rodas4->info.errorOrder);
+        for (const QPointF &attempt : before)
+            controller.decide(attempt.x(), attempt.y());
+        if (restart)
+            controller.startRun();
+        const double err = last.x(), h = last.y();
+        const StepDecision decision = controller.decide(err, h);
+        QVERIFY(decision.accepted);
+        const auto bounded = [](double q) { return std::max(1.0 / 6.0, std::min(5.0, q)); };
+        double quot = bounded(std::pow(err, 0.25) / 0.9);
+        if (acceptedH > 0)
+            quot = std::max(quot, bounded((acceptedH / std::abs(h)) * std::pow(err * err / acceptedError, 0.25) / 0.9));
+        double expected = std::abs(h) / quot;
+        if (afterRejection)
+            expected = std::min(expected, std::abs(h));
+        QVERIFY2(std::abs(decision.hNext - std::copysign(expected, h)) <= 1e-13 * expected,
+                 msg(QStringLiteral("h_new = %1, rodas.f's %2").arg(decision.hNext, 0, 'g', 17).arg(std::copysign(expected, h), 0, 'g', 17)));
     }
 
     void arenstorfOrbitCloses()

@@ -356,7 +356,8 @@ std::vector<MethodEntry> buildRegistry()
     list.push_back(oneStageImplicit("implicit-midpoint", "implicit midpoint", 2, 1.0, 0.5, false, true));
     list.push_back(radau5());
     // ode23s's controller: safety 0.8, h at most ×5, a rejection never cuts h below h/2
-    // (MATLAB's max(0.5, 0.8 (rtol/err)^⅓)); RODAS's: safety 0.9, h_new in [h/5, 6h] (FAC1, FAC2).
+    // (MATLAB's max(0.5, 0.8 (rtol/err)^⅓)); RODAS's: safety 0.9, h_new in [h/5, 6h] (FAC1, FAC2),
+    // Gustafsson's predictive control (rodas.f's default, IWORK(4) = 0: PRED).
     StepControllerDef ode23s = defaultStepControllerDef();
     ode23s.minFactor = 0.5;
     ode23s.maxFactor = 5.0;
@@ -365,6 +366,7 @@ std::vector<MethodEntry> buildRegistry()
     rodas.safety = 0.9;
     rodas.minFactor = 0.2;
     rodas.maxFactor = 6.0;
+    rodas.predictive = true;
     list.push_back(rosenbrockMethod("rodas4", "Rosenbrock RODAS 4(3)", 4, 3, rodas4Tableau(), rodas));
     list.push_back(secondOrderMethod<SymplecticEuler>("symplectic-euler", "symplectic (semi-implicit) Euler", 1, false));
     list.push_back(secondOrderMethod<VelocityVerlet>("verlet", "Störmer–Verlet (velocity form)", 2, true));

@@ -18,6 +18,11 @@ struct StepControllerDef {
     /// α₀, the exponent of 1/err; 0: 1/(j+1) from the estimate's order j. DOP853's combined
     /// estimate ‖e₅‖²/√(‖e₅‖² + 0.01‖e₃‖²) is O(h⁸): Hairer takes 1/8.
     double exponent = 0.0;
+    /// Gustafsson's predictive control of an accepted step after the first (Hairer's RODAS and
+    /// RADAU5): the factor is at most clamp(safety·(h/h_acc)·(err_acc/err²)^α), h_acc and err_acc
+    /// those of the previous accepted step (err_acc at least 1e-2). It foresees a growing error
+    /// where the plain rule sees only the last one: fewer rejections on stiff transients.
+    bool predictive = false;
     double hmin = 1e-12;     ///< |h| never below this; a rejection at hmin is a step-size underflow
     double hmax = std::numeric_limits<double>::infinity();  ///< |h| never above this
 };
@@ -33,11 +38,14 @@ struct StepDecision {
 };
 
 /// What a controller remembers between attempts: Hairer's FACOLD (the last accepted error, at
-/// least 1e-4) and whether the last attempt was rejected.
+/// least 1e-4), whether the last attempt was rejected, and for the predictive control the last
+/// accepted |h| and error (at least 1e-2; |h| 0 before the first acceptance).
 struct StepControllerMemory {
     static constexpr double kNoPreviousError = 1e-4;
+    static constexpr double kLeastPredictiveError = 1e-2;
     double previousError = kNoPreviousError;
     bool lastRejected = false;
+    double acceptedH = 0, acceptedError = kLeastPredictiveError;
 };
 
 /// |h| limited to [def.hmin, def.hmax], sign kept.
@@ -63,7 +71,8 @@ public:
     /// The decision on an attempt of h with scaled error errorNorm: Hairer's DOPRI5 rule
     /// h·clamp(safety·err^(−α)·FACOLD^β, minFactor, maxFactor), no growth right after a rejection,
     /// and a rejection shrinking by clamp(safety·err^(−α), minFactor, 1) (minFactor for a NaN or
-    /// infinite error). Two pows an accepted PI step (β > 0), one otherwise. Inline: a field's
+    /// infinite error); the predictive control (def.predictive) may lower an accepted step's
+    /// factor. Two pows an accepted PI or predictive step, one otherwise. Inline: a field's
     /// compiled adaptive steps (step_kernel.h) call it too, so that their steps are the same bit for bit.
     Decision decide(double errorNorm, double h)
     {
@@ -83,6 +92,15 @@ public:
                 if (def.beta > 0)
                     factor *= std::pow(m_memory.previousError, def.beta);
                 factor = std::clamp(factor, def.minFactor, def.maxFactor);
+                if (def.predictive && m_memory.acceptedH > 0) {
+                    const double predicted = def.safety * (absH / m_memory.acceptedH) *
+                                             std::pow(m_memory.acceptedError / (errorNorm * errorNorm), m_alpha);
+                    factor = std::min(factor, std::clamp(predicted, def.minFactor, def.maxFactor));
+                }
+            }
+            if (def.predictive) {
+                m_memory.acceptedH = absH;
+                m_memory.acceptedError = std::max(errorNorm, StepControllerMemory::kLeastPredictiveError);
             }
             // After a rejection, do not grow straight back into the failure (Hairer's rule).
             if (m_memory.lastRejected)
