@@ -48,10 +48,12 @@ fieldlab_core_library(methods
   PUBLIC fieldlab::ode)
 # The small-state kernels of explicit_rk.cpp (n ≤ 4) are scalar loops on purpose: the field writes a
 # stage component by component, and a vectorised read of it as one packet stalls on store
-# forwarding. Eigen's own (intrinsic) vectorisation of the general path is not affected.
+# forwarding. So does the Rosenbrock step's LU substitution (small_lu.h): each row's sum reads the
+# components just solved, two at a time once paired. Eigen's own (intrinsic) vectorisation of the
+# general path is not affected.
 set(FIELDLAB_SCALAR_KERNEL_OPTIONS
   "$<$<CXX_COMPILER_ID:GNU>:-fno-tree-slp-vectorize;-fno-tree-loop-vectorize>;$<$<CXX_COMPILER_ID:Clang>:-fno-slp-vectorize;-fno-vectorize>")
-set_source_files_properties(methods/src/explicit_rk.cpp PROPERTIES COMPILE_OPTIONS "${FIELDLAB_SCALAR_KERNEL_OPTIONS}")
+set_source_files_properties(methods/src/explicit_rk.cpp methods/src/rosenbrock.cpp PROPERTIES COMPILE_OPTIONS "${FIELDLAB_SCALAR_KERNEL_OPTIONS}")
 
 fieldlab_core_library(integrate
   SOURCES controlled_stepper.cpp initial_step.cpp event_locator.cpp output_policy.cpp
