@@ -88,13 +88,13 @@ public:
             if (errorNorm == 0.0) {
                 factor = def.maxFactor;
             } else {
-                factor = def.safety * std::pow(errorNorm, -m_alpha);
+                factor = def.safety * power(errorNorm, -1);
                 if (def.beta > 0)
                     factor *= std::pow(m_memory.previousError, def.beta);
                 factor = std::clamp(factor, def.minFactor, def.maxFactor);
                 if (def.predictive && m_memory.acceptedH > 0) {
                     const double predicted = def.safety * (absH / m_memory.acceptedH) *
-                                             std::pow(m_memory.acceptedError / (errorNorm * errorNorm), m_alpha);
+                                             power(m_memory.acceptedError / (errorNorm * errorNorm), 1);
                     factor = std::min(factor, std::clamp(predicted, def.minFactor, def.maxFactor));
                 }
             }
@@ -109,7 +109,7 @@ public:
             m_memory.lastRejected = false;
             return {true, limitStep(def, h * factor), false};
         }
-        const double factor = std::clamp(def.safety * std::pow(errorNorm, -m_alpha), def.minFactor, 1.0);
+        const double factor = std::clamp(def.safety * power(errorNorm, -1), def.minFactor, 1.0);
         m_memory.lastRejected = true;
         return {false, limitStep(def, h * factor), absH <= def.hmin};
     }
@@ -123,6 +123,17 @@ public:
     double limit(double h) const { return limitStep(m_def, h); }
 
 private:
+    /// x^(sign·α), sign ±1; for α = ¼ (RODAS's estimate of order 3) by two square roots, each
+    /// correctly rounded and together a fraction of pow's cost, as RADAU5's controller takes them.
+    double power(double x, int sign) const
+    {
+        if (m_alpha == 0.25) {
+            const double root = std::sqrt(std::sqrt(x));
+            return sign > 0 ? root : 1.0 / root;
+        }
+        return std::pow(x, sign > 0 ? m_alpha : -m_alpha);
+    }
+
     StepControllerDef m_def;
     double m_alpha;
     StepControllerMemory m_memory;
