@@ -61,27 +61,56 @@ inline bool factorSmallLu(Matrix &a, Eigen::VectorXi &pivots)
     return true;
 }
 
-/// b ← A⁻¹ b with the factors of factorSmallLu(). With inverseDiagonal (1/uᵢᵢ, made once per
-/// factorisation) the back substitution multiplies instead of dividing: a division's latency on
-/// each of its n dependent steps was the largest single cost of a Rosenbrock step on n = 2.
-inline void solveSmallLu(const Matrix &lu, const Eigen::VectorXi &pivots, Vector &b,
-                         const Vector *inverseDiagonal = nullptr)
+namespace detail {
+
+/// solveSmallLu's substitutions on n = N components (N > 0: known to the compiler, the loops
+/// unrolled into one chain of arithmetic; N = 0: n), in the same order of operations.
+template <int N>
+inline void substituteLu(const Matrix &lu, const Eigen::VectorXi &pivots, double *b, const double *inverseDiagonal)
 {
-    const int n = int(lu.rows());
+    const int n = N > 0 ? N : int(lu.rows());
+    const double *a = lu.data();
+    const Eigen::Index stride = lu.outerStride(); // column-major: a(i, j) = a[i + j·stride]
     for (int k = 0; k < n; ++k)
         if (pivots[k] != k)
             std::swap(b[k], b[pivots[k]]);
     for (int i = 1; i < n; ++i) { // L y = b, unit diagonal
         double s = b[i];
         for (int j = 0; j < i; ++j)
-            s -= lu(i, j) * b[j];
+            s -= a[i + j * stride] * b[j];
         b[i] = s;
     }
     for (int i = n - 1; i >= 0; --i) { // U x = y
         double s = b[i];
         for (int j = i + 1; j < n; ++j)
-            s -= lu(i, j) * b[j];
-        b[i] = inverseDiagonal != nullptr ? s * (*inverseDiagonal)[i] : s / lu(i, i);
+            s -= a[i + j * stride] * b[j];
+        b[i] = inverseDiagonal != nullptr ? s * inverseDiagonal[i] : s / a[i + i * stride];
+    }
+}
+
+} // namespace detail
+
+/// b ← A⁻¹ b with the factors of factorSmallLu(). With inverseDiagonal (1/uᵢᵢ, made once per
+/// factorisation) the back substitution multiplies instead of dividing: a division's latency on
+/// each of its n dependent steps was the largest single cost of a Rosenbrock step on n = 2. The
+/// lessons' 2 to 4 equations take a substitution unrolled for their n (a third less time a
+/// Rosenbrock step on Robertson's 3 than the loops), the same arithmetic.
+inline void solveSmallLu(const Matrix &lu, const Eigen::VectorXi &pivots, Vector &b,
+                         const Vector *inverseDiagonal = nullptr)
+{
+    const double *inverse = inverseDiagonal != nullptr ? inverseDiagonal->data() : nullptr;
+    switch (lu.rows()) {
+    case 2:
+        detail::substituteLu<2>(lu, pivots, b.data(), inverse);
+        break;
+    case 3:
+        detail::substituteLu<3>(lu, pivots, b.data(), inverse);
+        break;
+    case 4:
+        detail::substituteLu<4>(lu, pivots, b.data(), inverse);
+        break;
+    default:
+        detail::substituteLu<0>(lu, pivots, b.data(), inverse);
     }
 }
 
