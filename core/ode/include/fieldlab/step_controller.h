@@ -72,7 +72,7 @@ public:
     /// h·clamp(safety·err^(−α)·FACOLD^β, minFactor, maxFactor), no growth right after a rejection,
     /// and a rejection shrinking by clamp(safety·err^(−α), minFactor, 1) (minFactor for a NaN or
     /// infinite error); the predictive control (def.predictive) may lower an accepted step's
-    /// factor. Two pows an accepted PI or predictive step, one otherwise. Inline: a field's
+    /// factor. Two powers an accepted PI or predictive step, one otherwise (see power). Inline: a field's
     /// compiled adaptive steps (step_kernel.h) call it too, so that their steps are the same bit for bit.
     Decision decide(double errorNorm, double h)
     {
@@ -123,8 +123,9 @@ public:
     double limit(double h) const { return limitStep(m_def, h); }
 
 private:
-    /// x^(sign·α), sign ±1; for α = ¼ (RODAS's estimate of order 3) by two square roots, each
-    /// correctly rounded and together a fraction of pow's cost, as RADAU5's controller takes them.
+    /// x^(sign·α), sign ±1; for α = ¼ (an estimate of order 3 without PI memory: rodas4's) by two
+    /// square roots, each correctly rounded and together a fraction of pow's cost, as RADAU5's
+    /// controller takes them.
     double power(double x, int sign) const
     {
         if (m_alpha == 0.25) {
