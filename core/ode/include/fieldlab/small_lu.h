@@ -93,8 +93,8 @@ inline void substituteLu(const Matrix &lu, const Eigen::VectorXi &pivots, double
 /// b ← A⁻¹ b with the factors of factorSmallLu(). With inverseDiagonal (1/uᵢᵢ, made once per
 /// factorisation) the back substitution multiplies instead of dividing: a division's latency on
 /// each of its n dependent steps was the largest single cost of a Rosenbrock step on n = 2. The
-/// lessons' 2 to 4 equations take a substitution unrolled for their n (a third less time a
-/// Rosenbrock step on Robertson's 3 than the loops), the same arithmetic.
+/// lessons' 2 to 4 equations take a substitution unrolled for their n, the same arithmetic: the
+/// loops' control is a large share of so short a chain of dependent operations.
 inline void solveSmallLu(const Matrix &lu, const Eigen::VectorXi &pivots, Vector &b,
                          const Vector *inverseDiagonal = nullptr)
 {
