@@ -37,13 +37,14 @@ struct StepDecision {
     bool underflow; ///< rejected with |h| already at hmin: the method cannot meet the tolerance
 };
 
-/// What a controller remembers between attempts: Hairer's FACOLD (the last accepted error, at
-/// least 1e-4), whether the last attempt was rejected, and for the predictive control the last
-/// accepted |h| and error (at least 1e-2; |h| 0 before the first acceptance).
+/// What a controller remembers between attempts: the logarithm of Hairer's FACOLD (the last
+/// accepted error, at least 1e-4; only PI control reads it), whether the last attempt was rejected,
+/// and for the predictive control the last accepted |h| and error (at least 1e-2; |h| 0 before
+/// the first acceptance).
 struct StepControllerMemory {
-    static constexpr double kNoPreviousError = 1e-4;
+    static constexpr double kLogNoPreviousError = -9.210340371976182; ///< ln 1e-4, FACOLD's floor
     static constexpr double kLeastPredictiveError = 1e-2;
-    double previousError = kNoPreviousError;
+    double previousLogError = kLogNoPreviousError;
     bool lastRejected = false;
     double acceptedH = 0, acceptedError = kLeastPredictiveError;
 };
@@ -72,8 +73,9 @@ public:
     /// h·clamp(safety·err^(−α)·FACOLD^β, minFactor, maxFactor), no growth right after a rejection,
     /// and a rejection shrinking by clamp(safety·err^(−α), minFactor, 1) (minFactor for a NaN or
     /// infinite error); the predictive control (def.predictive) may lower an accepted step's
-    /// factor. Two powers an accepted PI or predictive step, one otherwise (see power). Inline: a field's
-    /// compiled adaptive steps (step_kernel.h) call it too, so that their steps are the same bit for bit.
+    /// factor. An accepted PI step takes one log and one exp, a predictive one two powers, any
+    /// other one (see power). Inline: a field's compiled adaptive steps (step_kernel.h) call it
+    /// too, so that their steps are the same bit for bit.
     Decision decide(double errorNorm, double h)
     {
         const StepControllerDef &def = m_def;
@@ -85,12 +87,18 @@ public:
         }
         if (errorNorm <= 1.0) {
             double factor;
+            double logError = StepControllerMemory::kLogNoPreviousError; // ln err once computed (PI control)
             if (errorNorm == 0.0) {
                 factor = def.maxFactor;
             } else {
-                factor = def.safety * power(errorNorm, -1);
-                if (def.beta > 0)
-                    factor *= std::pow(m_memory.previousError, def.beta);
+                if (def.beta > 0) {
+                    // err^(−α)·FACOLD^β as exp(β ln FACOLD − α ln err), FACOLD's logarithm kept from
+                    // its step: one log and one exp an accepted step, where two pow cost twice that.
+                    logError = std::log(errorNorm);
+                    factor = def.safety * std::exp(def.beta * m_memory.previousLogError - m_alpha * logError);
+                } else {
+                    factor = def.safety * power(errorNorm, -1);
+                }
                 factor = std::clamp(factor, def.minFactor, def.maxFactor);
                 if (def.predictive && m_memory.acceptedH > 0) {
                     const double predicted = def.safety * (absH / m_memory.acceptedH) *
@@ -105,7 +113,7 @@ public:
             // After a rejection, do not grow straight back into the failure (Hairer's rule).
             if (m_memory.lastRejected)
                 factor = std::min(factor, 1.0);
-            m_memory.previousError = std::max(errorNorm, StepControllerMemory::kNoPreviousError);
+            m_memory.previousLogError = std::max(logError, StepControllerMemory::kLogNoPreviousError);
             m_memory.lastRejected = false;
             return {true, limitStep(def, h * factor), false};
         }
