@@ -30,8 +30,9 @@ struct Tolerance {
 
     /// The Mixed mode's norm of errorNorm on n doubles each (+∞ when not finite): the one copy of
     /// its arithmetic, inline so that a field's compiled steps (step_kernel.h) unroll it on their
-    /// fixed n and still match errorNorm bit for bit.
-    double mixedNorm(const double *err, const double *x0, const double *x1, Eigen::Index n) const
+    /// fixed n and still match errorNorm bit for bit. Always inlined: GCC calls it out of a
+    /// kernel's adaptive loop otherwise, and the loop then runs on a variable n.
+    [[gnu::always_inline]] double mixedNorm(const double *err, const double *x0, const double *x1, Eigen::Index n) const
     {
         double sum = 0;
         for (Eigen::Index i = 0; i < n; ++i) {
