@@ -3,7 +3,7 @@
 namespace fieldlab {
 
 OutputPolicy::OutputPolicy(const OutputDef &def, double t0, double t1, Observer &observer,
-                           std::unique_ptr<FrameSampler> &kept)
+                           std::optional<FrameSampler> &kept)
     : m_observer(observer),
       m_steps(def.kind != OutputDef::Kind::Frames),
       m_clamp(def.kind != OutputDef::Kind::EveryStep && def.frameMode == FrameMode::Clamp)
@@ -15,8 +15,8 @@ OutputPolicy::OutputPolicy(const OutputDef &def, double t0, double t1, Observer 
     if (kept)
         kept->restart(frameTimes(def, t0, t1), def.frameMode, std::move(emitter));
     else
-        kept = std::make_unique<FrameSampler>(frameTimes(def, t0, t1), def.frameMode, std::move(emitter));
-    m_sampler = kept.get();
+        kept.emplace(frameTimes(def, t0, t1), def.frameMode, std::move(emitter));
+    m_sampler = &*kept;
 }
 
 FrameTimes frameTimes(const OutputDef &output, double t0, double t1)

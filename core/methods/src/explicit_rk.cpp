@@ -112,12 +112,13 @@ int RungeKuttaRows::add(const Vector &w, int stages)
 }
 
 ExplicitRungeKutta::ExplicitRungeKutta(const MethodInfo &info, const ButcherTableau &tableau, const RungeKuttaRows &rows)
-    : m_info(info), m_tableau(tableau), m_rows(rows.rows), m_k(std::size_t(tableau.stages()))
+    : m_info(info), m_tableau(tableau), m_rows(rows.rows)
 {
 }
 
 void ExplicitRungeKutta::reset(int n)
 {
+    m_k.resize(std::size_t(m_tableau.stages())); // here, not built: RungeKutta4 has stages of its own
     for (Vector &k : m_k)
         k.resize(n);
     m_stage.resize(n);

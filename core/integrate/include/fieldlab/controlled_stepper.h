@@ -4,6 +4,7 @@
 // (integrator.h) asks for attempts; the method and its controller answer.
 
 #include "fieldlab/event_locator.h"
+#include "fieldlab/frame_sampler.h"
 #include "fieldlab/method_registry.h"
 #include "fieldlab/methods.h"
 #include "fieldlab/step_kernel.h"
@@ -57,7 +58,7 @@ public:
         Vector gStart, gEnd, xEvent; ///< event functions at a step's ends, the state at a crossing
         EventScratch eventSearch;
         ZenoGuard zenoGuard{1.0};
-        std::unique_ptr<FrameSampler> frames; ///< the frames output's sampler (OutputPolicy), once made
+        std::optional<FrameSampler> frames; ///< the frames output's sampler (OutputPolicy), once made
     };
     LoopBuffers &loopBuffers() { return m_loop; }
 

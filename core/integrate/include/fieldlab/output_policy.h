@@ -7,7 +7,7 @@
 
 #include <cstdint>
 #include <limits>
-#include <memory>
+#include <optional>
 
 namespace fieldlab {
 
@@ -17,7 +17,7 @@ public:
     /// Frames (when asked for) at frameTimes(def, t0, t1); the samples go to observer. The frame
     /// sampler is kept in `kept` (made there on first use, restarted after), so that the runs of a
     /// kept stepper (ControlledStepper::LoopBuffers) do not build one each.
-    OutputPolicy(const OutputDef &def, double t0, double t1, Observer &observer, std::unique_ptr<FrameSampler> &kept);
+    OutputPolicy(const OutputDef &def, double t0, double t1, Observer &observer, std::optional<FrameSampler> &kept);
     OutputPolicy(const OutputPolicy &) = delete;
     OutputPolicy &operator=(const OutputPolicy &) = delete;
 

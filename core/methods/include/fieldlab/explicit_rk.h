@@ -46,7 +46,7 @@ public:
 
 protected:
     const ButcherTableau &tableau() const { return m_tableau; }
-    /// kᵢ, i < s (sized by reset()).
+    /// kᵢ, i < s (made and sized by reset()).
     Vector &stage(int i) { return m_k[std::size_t(i)]; }
     const Vector &stage(int i) const { return m_k[std::size_t(i)]; }
     /// kᵢ = f(t + cᵢh, x + h Σⱼ<ᵢ aᵢⱼ kⱼ) for i = first … last − 1, the earlier ones (k₀ at least)
