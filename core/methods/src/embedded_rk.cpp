@@ -130,10 +130,11 @@ EmbeddedRungeKutta::EmbeddedRungeKutta(const MethodInfo &info, const EmbeddedTab
 void EmbeddedRungeKutta::reset(int n)
 {
     ExplicitRungeKutta::reset(n);
-    for (Vector *v : {&m_x0, &m_x1, &m_err3})
-        v->resize(n);
-    for (Vector &r : m_r)
-        r.resize(n);
+    m_x0.resize(n);
+    m_x1.resize(n);
+    m_err3.resize(m_error3 >= 0 ? n : 0); // only DOP853 has a second estimate
+    // The interpolant's rows are sized by the first step that is interpolated (fillDense): a run
+    // whose frames fall on step ends, or that keeps no frames, never allocates them.
     m_haveFsal = false;
     m_denseReady = false;
 }
@@ -205,6 +206,8 @@ void EmbeddedRungeKutta::fillDense()
     // Component by component: step() stored x0 and x1 so (copyState), and a packet load of two
     // single stores stalls on store forwarding.
     const double *x0 = m_x0.data(), *x1 = m_x1.data(), *f0 = stage(0).data(), *f1 = stage(m_fsal).data();
+    for (Vector &r : m_r)
+        r.resize(m_x0.size());
     double *r1 = m_r[0].data(), *r2 = m_r[1].data(), *r3 = m_r[2].data(), *r4 = m_r[3].data();
     for (Eigen::Index i = 0; i < m_x0.size(); ++i) {
         r1[i] = x0[i];
