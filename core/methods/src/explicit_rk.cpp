@@ -122,7 +122,6 @@ void ExplicitRungeKutta::reset(int n)
     for (Vector &k : m_k)
         k.resize(n);
     m_stage.resize(n);
-    m_sum.resize(n);
 }
 
 template <int N>
@@ -142,19 +141,14 @@ void ExplicitRungeKutta::combineN(const Vector *x, double h, const Combination &
                 out = *x;
             else
                 out.setZero(m_stage.size());
-        } else if (count == 1) {
+        } else {
+            // combineTerms' order (step_kernel.h): ((x + (h·w₀)·k₀) + (h·w₁)·k₁) + …
             if (x != nullptr)
                 out.noalias() = *x + (h * terms.weight[0]) * k(0);
             else
                 out.noalias() = (h * terms.weight[0]) * k(0);
-        } else {
-            m_sum.noalias() = terms.weight[0] * k(0);
             for (std::size_t m = 1; m < count; ++m)
-                m_sum.noalias() += terms.weight[m] * k(m);
-            if (x != nullptr)
-                out.noalias() = *x + h * m_sum;
-            else
-                out.noalias() = h * m_sum;
+                out.noalias() += (h * terms.weight[m]) * k(m);
         }
     }
 }

@@ -63,10 +63,10 @@ protected:
 
 private:
     using Combination = RungeKuttaCombination;
-    /// out = x + h Σⱼ wⱼ kⱼ (x null: h Σⱼ wⱼ kⱼ): (h w) k for a single term (Euler's and the
-    /// midpoint rule's own arithmetic), else the weighted sum left to right, then times h. N = 0:
-    /// any n, by Eigen; N = 1 … 4: the same operation for operation, loaded one by one and stored
-    /// as RK4's small path does (explicit_rk.cpp: store-forwarding stalls).
+    /// out = x + h Σⱼ wⱼ kⱼ (x null: h Σⱼ wⱼ kⱼ) as ((x + (h w₀) k₀) + (h w₁) k₁) + …, left to
+    /// right (combineTerms, step_kernel.h: the newest stage one product and one sum from the
+    /// result). N = 0: any n, by Eigen; N = 1 … 4: the same operation for operation, loaded one
+    /// by one and stored as RK4's small path does (explicit_rk.cpp: store-forwarding stalls).
     template <int N>
     void combineN(const Vector *x, double h, const Combination &terms, Vector &out);
     template <int N, bool WithX>
@@ -80,7 +80,7 @@ private:
     const ButcherTableau &m_tableau;
     const std::vector<Combination> &m_rows; ///< the prepared rows (RungeKuttaRows::rows)
     std::vector<Vector> m_k;
-    Vector m_stage, m_sum;
+    Vector m_stage;
 };
 
 /// Classical Runge–Kutta, X1 = X0 + h/6 k1 + h/3 k2 + h/3 k3 + h/6 k4: its tableau's steps written out,

@@ -122,34 +122,33 @@ constexpr WeightTerms<S> nonZeroTerms(const std::array<double, S> &w, int upTo)
     return terms;
 }
 
-/// out = x + h Σₘ wₘ kₘ over `count` terms (WithX false: without x), component by component with
-/// the explicit methods' roundings: no term x (+ 0); one term x + (h·w₀)·k₀ (Euler's and the
-/// midpoint rule's own arithmetic); several x + h·((w₀k₀ + w₁k₁) + …), left to right. weight(m)
-/// and stage(m) give term m's weight and stage; store(out, v) writes v(i) for i < N.
+/// out = x + h Σₘ wₘ kₘ over `count` terms (WithX false: without x), component by component as
+/// the explicit methods round it: no term x (+ 0); else ((x + (h·w₀)·k₀) + (h·w₁)·k₁) + …, left
+/// to right, as Boost.Odeint's scale_sum and RK4's own arithmetic. The newest stage, last, is then
+/// one product and one sum from the result, where x + h·(Σ wₘkₘ) put two of each between them:
+/// on a small field the stages are a chain of such sums, and its length is the step's cost.
+/// weight(m) and stage(m) give term m's weight and stage; store(out, v) writes v(i) for i < N.
 template <int N, bool WithX, class Weight, class Stage, class Store>
 inline void combineTerms(const double *x, double h, int count, Weight &&weight, Stage &&stage, double *out,
                          Store &&store)
 {
-    const auto plusX = [&](int i, double v) {
-        if constexpr (WithX)
-            return x[i] + v;
-        else
-            return v;
-    };
     if (count == 0) {
-        store(out, [&](int i) { return plusX(i, 0.0); });
-    } else if (count == 1) {
-        const double hw = h * weight(0);
-        const double *k0 = stage(0);
-        store(out, [&](int i) { return plusX(i, hw * k0[i]); });
-    } else {
         store(out, [&](int i) {
-            double sum = weight(0) * stage(0)[i];
-            for (int m = 1; m < count; ++m)
-                sum += weight(m) * stage(m)[i];
-            return plusX(i, h * sum);
+            if constexpr (WithX)
+                return x[i] + 0.0;
+            else
+                return 0.0;
         });
+        return;
     }
+    store(out, [&](int i) {
+        double sum = (h * weight(0)) * stage(0)[i];
+        if constexpr (WithX)
+            sum = x[i] + sum;
+        for (int m = 1; m < count; ++m)
+            sum += (h * weight(m)) * stage(m)[i];
+        return sum;
+    });
 }
 
 /// Classical RK4 on N components: k₁ = f(t, x), k₂ = f(t + h/2, x + h/2·k₁), k₃ = f(t + h/2,
