@@ -237,10 +237,12 @@ private:
     /// One attempt of the pair P from its table on S stages ks (ks[0] = f(t, in) given): the
     /// step's stages (the FSAL one last), x1 into out, error weights *E into err; with fsal,
     /// f(t + h, x1) into ks[S − 1] once x1 is finite; without, and with second error weights E3
-    /// (withE3), h Σ E3ᵢkᵢ into ks[S − 1] (with err). Returns whether x1 is finite.
+    /// (withE3), h Σ E3ᵢkᵢ into ks[S − 1] (with err). Returns whether x1 is finite. Flattened:
+    /// GCC otherwise calls the field out of line for one stage of the attempt, and the stage
+    /// sequence as a function apart, with the stages in memory between the two.
     template <class P, int S, const std::array<double, P::stages> *E, bool fsal,
               const std::array<double, P::stages> *E3, bool withE3>
-    bool pairAttempt(double t, const State &in, double h, State *ks, State &out, double *err) const
+    [[gnu::flatten]] bool pairAttempt(double t, const State &in, double h, State *ks, State &out, double *err) const
     {
         constexpr std::size_t all = std::size_t(P::stages);
         State stage{};
