@@ -93,7 +93,7 @@ public:
             } else {
                 if (def.beta > 0) {
                     // err^(−α)·FACOLD^β as exp(β ln FACOLD − α ln err), FACOLD's logarithm kept from
-                    // its step: one log and one exp an accepted step, where two pow cost twice that.
+                    // its step: one log and one exp an accepted step instead of two pow.
                     logError = std::log(errorNorm);
                     factor = def.safety * std::exp(def.beta * m_memory.previousLogError - m_alpha * logError);
                 } else {
