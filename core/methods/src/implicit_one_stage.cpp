@@ -9,10 +9,13 @@ namespace fieldlab {
 
 namespace {
 
-/// max |δᵢ| / (1 + |xᵢ|): the Newton increment relative to the state.
-double relativeSize(const Vector &delta, const Vector &x)
+/// Whether every xᵢ is finite.
+bool allFinite(const double *x, int n)
 {
-    return (delta.array().abs() / (1.0 + x.array().abs())).maxCoeff();
+    for (int i = 0; i < n; ++i)
+        if (!std::isfinite(x[i]))
+            return false;
+    return true;
 }
 
 } // namespace
@@ -55,24 +58,39 @@ OneStageImplicit::Attempt OneStageImplicit::iterate(Evaluator &f, double t, cons
     const int maxIterations = linearized ? 1 : std::max(1, m_newton.maxIterations);
     const double explicitWeight = h * (1.0 - m_b);
     x1 = x;
+    // The iteration on raw arrays, one loop per line of the formula: on the plane's n = 2 Eigen's
+    // expressions cost more in their set-up than in their arithmetic. Each component is the
+    // arithmetic the expressions did, in their order.
+    const int n = int(x.size());
+    const double *x0 = x.data(), *fStage = m_fStage.data(), *f0 = m_f0.data();
+    double *stage = m_stage.data(), *residual = m_residual.data(), *xNew = x1.data();
+    const double implicitWeight = h * m_b;
     double previous = 0;
     for (int k = 0; k < maxIterations; ++k) {
         ++f.stats().newtonIterations;
         // G(X1) = X1 − X0 − h(1 − b) f0 − h b f(X0 + c(X1 − X0), t0 + c h);  δ = −M⁻¹ G.
-        m_stage = x + m_c * (x1 - x);
+        for (int i = 0; i < n; ++i)
+            stage[i] = x0[i] + m_c * (xNew[i] - x0[i]);
         f.f(tStage, m_stage, m_fStage);
-        m_residual = x - x1 + (h * m_b) * m_fStage;
+        for (int i = 0; i < n; ++i)
+            residual[i] = x0[i] - xNew[i] + implicitWeight * fStage[i];
         if (explicitWeight != 0.0)
-            m_residual += explicitWeight * m_f0;
-        if (!m_residual.allFinite())
+            for (int i = 0; i < n; ++i)
+                residual[i] += explicitWeight * f0[i];
+        if (!allFinite(residual, n))
             return Attempt::NonFinite;
         m_matrix.solve(m_residual);
-        x1 += m_residual;
-        if (!x1.allFinite())
+        residual = m_residual.data(); // Eigen's solve, above kSmallLuMaxDimension, swaps in its scratch vector
+        for (int i = 0; i < n; ++i)
+            xNew[i] += residual[i];
+        if (!allFinite(xNew, n))
             return Attempt::NonFinite;
         if (linearized)
             return Attempt::Converged;
-        const double size = relativeSize(m_residual, x1);
+        // max |δᵢ| / (1 + |xᵢ|): the Newton increment relative to the state.
+        double size = 0;
+        for (int i = 0; i < n; ++i)
+            size = std::max(size, std::abs(residual[i]) / (1.0 + std::abs(xNew[i])));
         if (auto verdict = detail::judgeIteration(m_newton, k, size, previous, m_jacobianStale))
             return *verdict;
         previous = size;

@@ -43,7 +43,7 @@ private:
     Matrix m_J;
     bool m_haveJacobian = false;
     bool m_jacobianStale = true;
-    IterationMatrix m_matrix;
+    IterationMatrix m_matrix{true}; // I − h b c J, small_lu.h's for small n
     Vector m_f0, m_stage, m_fStage, m_residual;
 };
 
