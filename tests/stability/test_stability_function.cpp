@@ -53,6 +53,19 @@ bool oneStep(const MethodInfo &info) { return !info.secondOrder && info.multiste
 class TestStabilityFunction : public QObject {
     Q_OBJECT
 
+    /// The stability check's growth (StepGrowth: an explicit method's polynomial, an implicit one's
+    /// substitution) is |R| of the closed form, and the same bits at z̄ as at z.
+    static void checkGrowth(const std::string &method, Complex z, Complex closed, double tolerance)
+    {
+        const StepGrowth growth(method);
+        const double g = growth(z);
+        QVERIFY2(std::abs(g - std::abs(closed)) <= tolerance * std::max(1.0, std::abs(closed)),
+                 qPrintable(QString("growth at %1%2i: %3 against %4").arg(z.real()).arg(z.imag(), 0, 'g', 6, QChar('+'))
+                                .arg(g, 0, 'g', 17).arg(std::abs(closed), 0, 'g', 17)));
+        QVERIFY(growth.conjugateSymmetric());
+        QVERIFY(growth(std::conj(z)) == g);
+    }
+
 private slots:
     void matchesTheStepper_data()
     {
@@ -117,6 +130,7 @@ private slots:
             QVERIFY2(std::abs(tableau - closed) <= 1e-12 * std::max(1.0, std::abs(closed)),
                      qPrintable(QString("at %1%2i: %3 against %4").arg(z.real()).arg(z.imag(), 0, 'g', 6, QChar('+'))
                                     .arg(std::abs(tableau), 0, 'g', 17).arg(std::abs(closed), 0, 'g', 17)));
+            checkGrowth(method.toStdString(), z, closed, 1e-12);
         }
     }
 
@@ -137,7 +151,35 @@ private slots:
             QVERIFY2(std::abs(tableau - closed) <= 1e-10 * std::max(1.0, std::abs(closed)),
                      qPrintable(QString("at %1%2i: %3 against %4").arg(z.real()).arg(z.imag(), 0, 'g', 6, QChar('+'))
                                     .arg(std::abs(tableau), 0, 'g', 17).arg(std::abs(closed), 0, 'g', 17)));
+            checkGrowth(method.toStdString(), z, closed, 1e-10);
         }
+    }
+
+    void explicitGrowthPolynomials_data()
+    {
+        QTest::addColumn<QString>("method");
+        QTest::addColumn<QVector<double>>("gamma");
+        // γₖ = 1/k! up to the order; dopri5's sixth is 1/600 (its R is not the Taylor polynomial
+        // beyond z⁵); bs23's FSAL stage has b₄ = 0, so its R stops at z³.
+        QTest::newRow("euler") << "euler" << QVector<double>{1, 1};
+        QTest::newRow("midpoint") << "midpoint" << QVector<double>{1, 1, 0.5};
+        QTest::newRow("rk4") << "rk4" << QVector<double>{1, 1, 1.0 / 2, 1.0 / 6, 1.0 / 24};
+        QTest::newRow("bs23") << "bs23" << QVector<double>{1, 1, 1.0 / 2, 1.0 / 6};
+        QTest::newRow("dopri5") << "dopri5" << QVector<double>{1, 1, 1.0 / 2, 1.0 / 6, 1.0 / 24, 1.0 / 120, 1.0 / 600};
+        QTest::newRow("implicit-euler: none") << "implicit-euler" << QVector<double>{};
+    }
+
+    void explicitGrowthPolynomials()
+    {
+        // StepGrowth evaluates an explicit R as Σ γₖ zᵏ, γₖ = bᵀAᵏ⁻¹𝟙 made from the tableau.
+        QFETCH(QString, method);
+        QFETCH(QVector<double>, gamma);
+        const StepGrowth growth(method.toStdString());
+        const std::vector<long double> &made = growth.polynomial();
+        QCOMPARE(int(made.size()), int(gamma.size()));
+        for (int k = 0; k < gamma.size(); ++k)
+            QVERIFY2(std::abs(double(made[std::size_t(k)]) - gamma[k]) <= 4 * std::numeric_limits<double>::epsilon() * gamma[k],
+                     qPrintable(QString("γ%1 = %2, not %3").arg(k).arg(double(made[std::size_t(k)]), 0, 'g', 17).arg(gamma[k], 0, 'g', 17)));
     }
 
     void radauIsItsPadeApproximant()

@@ -27,23 +27,24 @@ double excess(double amplification, Complex z) { return std::log(amplification) 
 /// stepAmplification with the method looked up once, for the many steps and eigenvalues of one run.
 class Amplification {
 public:
-    explicit Amplification(const SolverDef &solver)
-        : m_solver(solver),
-          m_doubling(stepDoubling(solver)),
-          m_growth(hasStabilityRegion(solver.method) ? stepGrowthFunction(solver.method) : nullptr)
+    explicit Amplification(const SolverDef &solver) : m_solver(solver), m_doubling(stepDoubling(solver))
     {
+        if (hasStabilityRegion(solver.method))
+            m_growth.emplace(solver.method);
     }
 
     /// |R(z)|, |R(z/2)|² for step doubling; a multistep method's largest characteristic root.
     double operator()(Complex z) const { return m_doubling ? std::pow(growth(0.5 * z), 2) : growth(z); }
+    /// Whether the answer at z̄ is the answer at z (StepGrowth::conjugateSymmetric).
+    bool conjugateSymmetric() const { return m_growth && m_growth->conjugateSymmetric(); }
 
 private:
     /// stepGrowth's answer; stepGrowth itself (and its refusal) for a method that has none.
-    double growth(Complex z) const { return m_growth ? m_growth(z) : stepGrowth(m_solver.method, z); }
+    double growth(Complex z) const { return m_growth ? (*m_growth)(z) : stepGrowth(m_solver.method, z); }
 
     const SolverDef &m_solver;
     bool m_doubling;
-    std::function<double(Complex)> m_growth;
+    std::optional<StepGrowth> m_growth;
 };
 
 /// classifyStep's rule, given the step's amplification at z.
@@ -137,7 +138,17 @@ StabilityReport checkStability(const System &system, const SolverDef &solver, co
     report.stride = (report.steps + budget - 1) / budget;
     const double logBound = std::log(kAdaptiveGrowthBound);
     const Amplification amplificationAt(solver);
-    std::vector<Mode> modes;
+    const bool conjugateSymmetric = amplificationAt.conjugateSymmetric();
+    // What every checked step needs, made once: a run checks up to checkedStepBudget(n) steps, and
+    // these allocations were most of a small system's check.
+    RunStats stats;
+    Evaluator evaluator(system, stats);
+    Matrix jacobian(n, n);
+    Vector x(n);
+    std::vector<Complex> eigenvalues;
+    std::vector<Mode> modes, next;
+    std::vector<bool> taken;
+    report.history.reserve(std::size_t((report.steps + report.stride - 1) / report.stride));
     std::int64_t accepted = -1;
     for (const StepRecord &record : run.steps) {
         if (!record.accepted || ++accepted % report.stride != 0)
@@ -145,21 +156,29 @@ StabilityReport checkStability(const System &system, const SolverDef &solver, co
         const std::ptrdiff_t i = sampleAt(run.times, record.t);
         if (i < 0)
             continue;
-        const Vector x = run.state(std::size_t(i));
+        x = Eigen::Map<const Vector>(run.states.data() + std::size_t(i) * std::size_t(run.dimension), run.dimension);
         if (!x.allFinite())
             continue;
-        StabilityStep step{record.t, record.h, jacobianEigenvalues(system, record.t, x)};
-        if (step.lambda.empty())
+        jacobianEigenvalues(evaluator, record.t, x, jacobian, eigenvalues);
+        if (eigenvalues.empty())
             continue;
+        StabilityStep step{record.t, record.h, eigenvalues};
         ++report.checkedSteps;
         // The worst λ of each kind at this step.
         double worstExcess = -std::numeric_limits<double>::infinity(), worstGrowth = 0;
         std::optional<StabilityFinding> method, growth;
-        std::vector<Mode> next;
-        std::vector<bool> taken(modes.size(), false);
+        next.clear();
+        taken.assign(modes.size(), false);
+        Complex previousZ(0, 0);
+        double previousAmplification = NAN;
         for (Complex lambda : step.lambda) {
             const Complex z = step.h * lambda;
-            const double amplification = amplificationAt(z);
+            // A real J's complex eigenvalues come in conjugate pairs, side by side: one growth each pair.
+            const double amplification = conjugateSymmetric && z.imag() != 0 && z == std::conj(previousZ)
+                                             ? previousAmplification
+                                             : amplificationAt(z);
+            previousZ = z;
+            previousAmplification = amplification;
             const StepStability verdict = verdictOf(amplification, z);
             if (verdict == StepStability::MethodUnstable && excess(amplification, z) > worstExcess) {
                 worstExcess = excess(amplification, z);
@@ -189,7 +208,7 @@ StabilityReport checkStability(const System &system, const SolverDef &solver, co
                 report.unstable = mode.start;
             next.push_back(mode);
         }
-        modes = std::move(next);
+        modes.swap(next);
         if (method) {
             ++report.outsideSteps;
             if (!report.adaptive && !report.unstable)

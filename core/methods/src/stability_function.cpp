@@ -33,11 +33,13 @@ const ButcherTableau &requireTableau(const std::string &method)
     return entry->tableau;
 }
 
-Complex evaluate(const ButcherTableau &t, Complex z)
+/// R(z) of t, whose A is lower triangular or not (lowerTriangular: said by the caller, who may
+/// have found it once for many z).
+Complex evaluate(const ButcherTableau &t, bool lowerTriangular, Complex z)
 {
     const int s = int(t.b.size());
     constexpr int kSmall = 16;
-    if (s <= kSmall && t.a.isLowerTriangular(0.0)) {
+    if (s <= kSmall && lowerTriangular) {
         // The same forward substitution without the matrices: the stability check evaluates R at
         // every step of every run, and the allocations were most of each evaluation.
         std::array<Complex, kSmall> k;
@@ -56,7 +58,7 @@ Complex evaluate(const ButcherTableau &t, Complex z)
     }
     const ComplexMatrix m = ComplexMatrix::Identity(s, s) - z * t.a.cast<Complex>();
     ComplexVector k;
-    if (t.a.isLowerTriangular(0.0)) {
+    if (lowerTriangular) {
         // Explicit and diagonally implicit methods: forward substitution, exact where I − zA is
         // unit triangular. A pivoting LU would call it singular once |z| is large (its determinant
         // is 1 but its entries grow like |z|), and the stability view would show a pole that is not there.
@@ -72,6 +74,8 @@ Complex evaluate(const ButcherTableau &t, Complex z)
     }
     return 1.0 + z * t.b.cast<Complex>().dot(k); // dot() conjugates its left side; b is real
 }
+
+Complex evaluate(const ButcherTableau &t, Complex z) { return evaluate(t, t.a.isLowerTriangular(0.0), z); }
 
 bool stableModulus(double modulus) { return modulus <= 1.0 + 1e-12; }
 
@@ -91,14 +95,7 @@ double largestRoot(Complex c1, Complex c2, Complex c3, Complex c4)
 }
 
 /// The growth of a step at z: |R(z)| of a one-step method, the largest root of a multistep one.
-std::function<double(Complex)> growthOf(const std::string &method)
-{
-    const MethodEntry *entry = findMethodEntry(method);
-    if (entry != nullptr && entry->amplification != nullptr)
-        return entry->amplification;
-    const ButcherTableau &t = requireTableau(method);
-    return [&t](Complex z) { return std::abs(evaluate(t, z)); };
-}
+StepGrowth growthOf(const std::string &method) { return StepGrowth(method); }
 
 /// The largest x with growth(−s) ≤ 1 for every s in [0, x] (without isStable's slack: the limit is
 /// where the growth is 1 itself, exactly 2 for Euler).
@@ -288,7 +285,59 @@ bool hasStabilityRegion(const std::string &method)
 
 double stepGrowth(const std::string &method, Complex z) { return growthOf(method)(z); }
 
-std::function<double(Complex)> stepGrowthFunction(const std::string &method) { return growthOf(method); }
+StepGrowth::StepGrowth(const std::string &method)
+{
+    const MethodEntry *entry = findMethodEntry(method);
+    if (entry != nullptr && entry->amplification != nullptr) {
+        m_amplification = entry->amplification;
+        return;
+    }
+    m_tableau = &requireTableau(method);
+    m_lowerTriangular = m_tableau->a.isLowerTriangular(0.0);
+    if (!m_tableau->isExplicit())
+        return;
+    // γₖ = bᵀ Aᵏ⁻¹ 𝟙: w = Aᵏ⁻¹ 𝟙 by repeated products (A is nilpotent: Aˢ = 0), in long double
+    // like the evaluation below.
+    const Matrix &a = m_tableau->a;
+    const int s = m_tableau->stages();
+    std::vector<long double> w(std::size_t(s), 1.0L), next(std::size_t(s), 0.0L);
+    m_polynomial.push_back(1.0L);
+    for (int k = 1; k <= s; ++k) {
+        long double gamma = 0;
+        for (int i = 0; i < s; ++i)
+            gamma += (long double)m_tableau->b(i) * w[std::size_t(i)];
+        m_polynomial.push_back(gamma);
+        for (int i = 0; i < s; ++i) {
+            next[std::size_t(i)] = 0;
+            for (int j = 0; j < i; ++j)
+                next[std::size_t(i)] += (long double)a(i, j) * w[std::size_t(j)];
+        }
+        w.swap(next);
+    }
+    while (m_polynomial.size() > 1 && m_polynomial.back() == 0.0L)
+        m_polynomial.pop_back();
+}
+
+double StepGrowth::operator()(Complex z) const
+{
+    if (m_amplification != nullptr)
+        return m_amplification(z);
+    if (!m_polynomial.empty()) {
+        // Horner's rule in long double: near dop853's limit (−6.39, where Σ|γₖ||z|ᵏ ≈ 600) double
+        // rounding alone would move |R| by 1.5e-12, past the check's slack of 1e-12 about 1; the
+        // 64-bit significand leaves 1e-15. Its range also keeps |z|¹² finite for any finite z.
+        const long double zr = z.real(), zi = z.imag();
+        auto k = m_polynomial.rbegin();
+        long double re = *k, im = 0;
+        for (++k; k != m_polynomial.rend(); ++k) {
+            const long double r = re * zr - im * zi + *k;
+            im = re * zi + im * zr;
+            re = r;
+        }
+        return std::hypot(double(re), double(im));
+    }
+    return std::abs(evaluate(*m_tableau, m_lowerTriangular, z));
+}
 
 bool hasStabilityFunction(const std::string &method)
 {
@@ -376,16 +425,26 @@ StabilityRegion stabilityRegion(const std::string &method, const StabilityRegion
 
 std::vector<Complex> jacobianEigenvalues(const System &system, double t, const Vector &x)
 {
+    std::vector<Complex> lambda;
     if (denseJacobianProblem(system.dimension()))
-        return {}; // an n×n eigenproblem of that size is beyond the memory bound
+        return lambda; // an n×n eigenproblem of that size is beyond the memory bound
     RunStats stats;
     Evaluator evaluator(system, stats);
     Matrix j(system.dimension(), system.dimension());
-    evaluator.jacobian(t, x, j);
+    jacobianEigenvalues(evaluator, t, x, j, lambda);
+    return lambda;
+}
+
+void jacobianEigenvalues(Evaluator &f, double t, const Vector &x, Matrix &j, std::vector<Complex> &lambda)
+{
+    lambda.clear();
+    f.jacobian(t, x, j);
     if (!j.allFinite())
-        return {};
-    if (j.rows() == 1)
-        return {Complex(j(0, 0), 0.0)};
+        return;
+    if (j.rows() == 1) {
+        lambda.push_back(Complex(j(0, 0), 0.0));
+        return;
+    }
     if (j.rows() == 2) {
         // Closed form, in Eigen's order (a complex pair with its positive imaginary part first):
         // λ = m ± √(p² + bc), m = (a + d)/2, p = (a − d)/2, without the cancellation of tr² − 4 det.
@@ -393,17 +452,19 @@ std::vector<Complex> jacobianEigenvalues(const System &system, double t, const V
         const double m = 0.5 * (j(0, 0) + j(1, 1)), p = 0.5 * (j(0, 0) - j(1, 1));
         const double discriminant = p * p + j(0, 1) * j(1, 0);
         if (!std::isfinite(discriminant))
-            return {};
+            return;
         const double root = std::sqrt(std::abs(discriminant));
         if (discriminant < 0)
-            return {Complex(m, root), Complex(m, -root)};
-        return {Complex(m + root, 0.0), Complex(m - root, 0.0)};
+            lambda.insert(lambda.end(), {Complex(m, root), Complex(m, -root)});
+        else
+            lambda.insert(lambda.end(), {Complex(m + root, 0.0), Complex(m - root, 0.0)});
+        return;
     }
     const Eigen::EigenSolver<Matrix> solver(j, false);
     if (solver.info() != Eigen::Success)
-        return {};
+        return;
     const auto &values = solver.eigenvalues();
-    return std::vector<Complex>(values.data(), values.data() + values.size());
+    lambda.assign(values.data(), values.data() + values.size());
 }
 
 } // namespace fieldlab

@@ -4,6 +4,7 @@
 // eigenvalues of the Jacobian times h, placed on that region, say why Euler flies off.
 
 #include "fieldlab/butcher_tableau.h"
+#include "fieldlab/evaluator.h"
 #include "fieldlab/system.h"
 
 #include <array>
@@ -32,9 +33,28 @@ bool hasStabilityRegion(const std::string &method);
 /// The growth of one step on x' = λx at z = hλ: |R(z)|, or for a multistep method the largest |ζ|
 /// among the roots of ρ(ζ) − zσ(ζ) (of its PECE polynomial for abm4). Throws like stabilityFunction.
 double stepGrowth(const std::string &method, Complex z);
-/// stepGrowth of one method as a function, looked up once (for the many z of a run); requires
-/// hasStabilityRegion(method).
-std::function<double(Complex)> stepGrowthFunction(const std::string &method);
+/// stepGrowth of one method, looked up and prepared once for the many z of a run (the stability
+/// check evaluates it at every eigenvalue of every step). An explicit tableau's R is the polynomial
+/// R(z) = Σₖ γₖ zᵏ, γ₀ = 1, γₖ = bᵀAᵏ⁻¹𝟙 (k = 1 … s), evaluated by Horner's rule in long double:
+/// s complex products where the substitution takes s(s − 1)/2 (dopri5: 7 against 21). Throws like
+/// stepGrowth for a method without a region (hasStabilityRegion).
+class StepGrowth {
+public:
+    explicit StepGrowth(const std::string &method);
+    double operator()(Complex z) const;
+    /// Whether the growth at z̄ is the growth at z, bit for bit: a one-step method's R has real
+    /// coefficients, and IEEE arithmetic on conjugates gives conjugates (a multistep method's
+    /// roots come from an eigensolver, which promises no such symmetry).
+    bool conjugateSymmetric() const { return m_amplification == nullptr; }
+    /// γ₀ … γₛ of an explicit method (empty otherwise), the highest zero ones left out.
+    const std::vector<long double> &polynomial() const { return m_polynomial; }
+
+private:
+    double (*m_amplification)(Complex) = nullptr; ///< a multistep method's growth, else null
+    const ButcherTableau *m_tableau = nullptr;    ///< the registry's, which outlives every run
+    bool m_lowerTriangular = false;               ///< explicit or diagonally implicit: forward substitution
+    std::vector<long double> m_polynomial;        ///< an explicit method's γₖ
+};
 
 /// AB4's growth: the largest root of ζ⁴ − ζ³ − (z/24)(55ζ³ − 59ζ² + 37ζ − 9).
 double adamsBashforth4Amplification(Complex z);
@@ -100,5 +120,8 @@ StabilityRegion stabilityRegion(const std::string &method, const StabilityRegion
 /// The eigenvalues of ∂f/∂X at (t, x) (analytic Jacobian, else forward differences), in Eigen's order;
 /// empty when J is not finite or the dimension exceeds kMaxDenseDimension (evaluator.h).
 std::vector<Complex> jacobianEigenvalues(const System &system, double t, const Vector &x);
+/// The same into lambda, with J made in jacobian (n × n) by f: for a run's many steps, which then
+/// allocate nothing once lambda has grown to n.
+void jacobianEigenvalues(Evaluator &f, double t, const Vector &x, Matrix &jacobian, std::vector<Complex> &lambda);
 
 } // namespace fieldlab
