@@ -56,11 +56,18 @@ StepStability verdictOf(double amplification, Complex z)
 }
 
 /// The index of the last sample at time t (the state a step starting at t started from), or −1.
-/// times is monotone, increasing or decreasing.
-std::ptrdiff_t sampleAt(const std::vector<double> &times, double t)
+/// times is monotone, increasing or decreasing. hint: where the previous step's start was found
+/// (−1: none); the next one is usually a few samples on (the frames inside a step between them).
+std::ptrdiff_t sampleAt(const std::vector<double> &times, double t, std::ptrdiff_t hint)
 {
     if (times.empty())
         return -1;
+    const auto size = std::ptrdiff_t(times.size());
+    constexpr std::ptrdiff_t kNear = 8;
+    if (hint >= 0)
+        for (std::ptrdiff_t i = hint; i < std::min(size, hint + kNear); ++i)
+            if (times[std::size_t(i)] == t && (i + 1 == size || times[std::size_t(i + 1)] != t))
+                return i; // the last sample at t, as the search below finds it
     const bool increasing = times.back() >= times.front();
     const auto end = increasing ? std::upper_bound(times.begin(), times.end(), t)
                                 : std::upper_bound(times.begin(), times.end(), t, std::greater<double>());
@@ -150,12 +157,14 @@ StabilityReport checkStability(const System &system, const SolverDef &solver, co
     std::vector<bool> taken;
     report.history.reserve(std::size_t((report.steps + report.stride - 1) / report.stride));
     std::int64_t accepted = -1;
+    std::ptrdiff_t found = -1; // the sample of the last checked step's start
     for (const StepRecord &record : run.steps) {
         if (!record.accepted || ++accepted % report.stride != 0)
             continue;
-        const std::ptrdiff_t i = sampleAt(run.times, record.t);
+        const std::ptrdiff_t i = sampleAt(run.times, record.t, found);
         if (i < 0)
             continue;
+        found = i;
         x = Eigen::Map<const Vector>(run.states.data() + std::size_t(i) * std::size_t(run.dimension), run.dimension);
         if (!x.allFinite())
             continue;

@@ -454,10 +454,14 @@ void jacobianEigenvalues(Evaluator &f, double t, const Vector &x, Matrix &j, std
         if (!std::isfinite(discriminant))
             return;
         const double root = std::sqrt(std::abs(discriminant));
-        if (discriminant < 0)
-            lambda.insert(lambda.end(), {Complex(m, root), Complex(m, -root)});
-        else
-            lambda.insert(lambda.end(), {Complex(m + root, 0.0), Complex(m - root, 0.0)});
+        lambda.resize(2);
+        if (discriminant < 0) {
+            lambda[0] = Complex(m, root);
+            lambda[1] = Complex(m, -root);
+        } else {
+            lambda[0] = Complex(m + root, 0.0);
+            lambda[1] = Complex(m - root, 0.0);
+        }
         return;
     }
     const Eigen::EigenSolver<Matrix> solver(j, false);
