@@ -147,7 +147,7 @@ private slots:
         const StabilityStep *step = r.stepAt(3.5 * hk / k);
         QVERIFY(step != nullptr);
         QVERIFY(std::abs(step->t - 3 * hk / k) < 1e-12 * hk / k * 10);
-        QCOMPARE(step->lambda.size(), std::size_t(1));
+        QCOMPARE(r.lambdas(*step).size(), std::size_t(1));
     }
 
     void growthIsTheProblems_data()

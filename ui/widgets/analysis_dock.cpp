@@ -384,13 +384,11 @@ constexpr std::size_t kMaxTrailPoints = 4000;
 /// a line that says when and with which h.
 void viewAt(const StabilityReport &report, const SolverDef &solver, double time, StabilityAnalysis &view)
 {
-    std::size_t points = 0;
-    for (const StabilityStep &s : report.history)
-        points += s.lambda.size();
+    const std::size_t points = report.eigenvalues.size();
     const std::size_t every = std::max<std::size_t>(1, (points + kMaxTrailPoints - 1) / kMaxTrailPoints);
     std::size_t k = 0;
     for (const StabilityStep &s : report.history)
-        for (Complex lambda : s.lambda)
+        for (Complex lambda : report.lambdas(s))
             if (k++ % every == 0)
                 view.trail.push_back(regionPoint(solver, s.h * lambda));
     const StabilityStep *step = report.stepAt(time);
@@ -401,7 +399,7 @@ void viewAt(const StabilityReport &report, const SolverDef &solver, double time,
     }
     QStringList lambdas;
     QString grows;
-    for (Complex lambda : step->lambda) {
+    for (Complex lambda : report.lambdas(*step)) {
         const Complex z = step->h * lambda;
         view.hLambda.push_back(regionPoint(solver, z));
         view.verdicts.push_back(classifyStep(solver, z));

@@ -156,6 +156,7 @@ StabilityReport checkStability(const System &system, const SolverDef &solver, co
     std::vector<Mode> modes, next;
     std::vector<bool> taken;
     report.history.reserve(std::size_t((report.steps + report.stride - 1) / report.stride));
+    report.eigenvalues.reserve(report.history.capacity() * std::size_t(n));
     std::int64_t accepted = -1;
     std::ptrdiff_t found = -1; // the sample of the last checked step's start
     for (const StepRecord &record : run.steps) {
@@ -171,7 +172,8 @@ StabilityReport checkStability(const System &system, const SolverDef &solver, co
         jacobianEigenvalues(evaluator, record.t, x, jacobian, eigenvalues);
         if (eigenvalues.empty())
             continue;
-        StabilityStep step{record.t, record.h, eigenvalues};
+        StabilityStep step{record.t, record.h, report.eigenvalues.size(), eigenvalues.size()};
+        report.eigenvalues.insert(report.eigenvalues.end(), eigenvalues.begin(), eigenvalues.end());
         ++report.checkedSteps;
         // The worst λ of each kind at this step.
         double worstExcess = -std::numeric_limits<double>::infinity(), worstGrowth = 0;
@@ -180,7 +182,7 @@ StabilityReport checkStability(const System &system, const SolverDef &solver, co
         taken.assign(modes.size(), false);
         Complex previousZ(0, 0);
         double previousAmplification = NAN;
-        for (Complex lambda : step.lambda) {
+        for (Complex lambda : eigenvalues) {
             const Complex z = step.h * lambda;
             // A real J's complex eigenvalues come in conjugate pairs, side by side: one growth each pair.
             const double amplification = conjugateSymmetric && z.imag() != 0 && z == std::conj(previousZ)
@@ -227,7 +229,7 @@ StabilityReport checkStability(const System &system, const SolverDef &solver, co
         }
         if (growth && !report.grows)
             report.grows = growth;
-        report.history.push_back(std::move(step));
+        report.history.push_back(step);
     }
     report.checked = report.checkedSteps > 0;
     if (!report.checked)

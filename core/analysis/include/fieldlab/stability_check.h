@@ -23,6 +23,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -56,11 +57,12 @@ StepStability classifyStep(const SolverDef &solver, Complex z);
 /// steps of the method), z otherwise.
 Complex regionPoint(const SolverDef &solver, Complex z);
 
-/// One checked step.
+/// One checked step; its eigenvalues are StabilityReport::lambdas(step).
 struct StabilityStep {
-    double t = 0;                ///< start of the step
-    double h = 0;                ///< signed step taken
-    std::vector<Complex> lambda; ///< the eigenvalues of J at (t, xₙ)
+    double t = 0;           ///< start of the step
+    double h = 0;           ///< signed step taken
+    std::size_t first = 0;  ///< where its eigenvalues start in StabilityReport::eigenvalues
+    std::size_t count = 0;  ///< how many (n, the system's dimension)
 };
 
 /// Where a finding first held.
@@ -87,6 +89,15 @@ struct StabilityReport {
     std::int64_t outsideSteps = 0;   ///< checked steps with a MethodUnstable λ
     std::int64_t stride = 1;         ///< every stride-th accepted step was checked
     std::vector<StabilityStep> history; ///< the checked steps, in the run's order
+    /// The eigenvalues of J at every checked step, side by side (one allocation, not one a step:
+    /// a window's recompute checks hundreds of thousands of steps and frees them all at the next).
+    std::vector<Complex> eigenvalues;
+
+    /// The eigenvalues of J at the start of step, a step of history.
+    std::span<const Complex> lambdas(const StabilityStep &step) const
+    {
+        return std::span<const Complex>(eigenvalues).subspan(step.first, step.count);
+    }
 
     /// The checked step whose span [t, t + h] holds time, else the checked step nearest it; null
     /// when none was checked.
