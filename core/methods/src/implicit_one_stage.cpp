@@ -54,6 +54,23 @@ OneStageImplicit::Attempt OneStageImplicit::iterate(Evaluator &f, double t, cons
             return Attempt::Singular;
     }
 
+    // The iteration for the lessons' n of 2 to 4 with n known to the compiler: its loops unrolled,
+    // the same arithmetic.
+    switch (x.size()) {
+    case 2:
+        return newton<2>(f, tStage, x, h, x1);
+    case 3:
+        return newton<3>(f, tStage, x, h, x1);
+    case 4:
+        return newton<4>(f, tStage, x, h, x1);
+    default:
+        return newton<0>(f, tStage, x, h, x1);
+    }
+}
+
+template <int N>
+OneStageImplicit::Attempt OneStageImplicit::newton(Evaluator &f, double tStage, const Vector &x, double h, Vector &x1)
+{
     const bool linearized = m_newton.mode == NewtonMode::Linearized;
     const int maxIterations = linearized ? 1 : std::max(1, m_newton.maxIterations);
     const double explicitWeight = h * (1.0 - m_b);
@@ -61,7 +78,7 @@ OneStageImplicit::Attempt OneStageImplicit::iterate(Evaluator &f, double t, cons
     // The iteration on raw arrays, one loop per line of the formula: on the plane's n = 2 Eigen's
     // expressions cost more in their set-up than in their arithmetic. Each component is the
     // arithmetic the expressions did, in their order.
-    const int n = int(x.size());
+    const int n = N > 0 ? N : int(x.size());
     const double *x0 = x.data(), *fStage = m_fStage.data(), *f0 = m_f0.data();
     double *stage = m_stage.data(), *residual = m_residual.data(), *xNew = x1.data();
     const double implicitWeight = h * m_b;

@@ -35,6 +35,9 @@ public:
 private:
     using Attempt = detail::NewtonAttempt;
     Attempt iterate(Evaluator &f, double t, const Vector &x, double h, Vector &x1, bool freshJacobian);
+    /// iterate's Newton iteration from X1 = X0, once J and the matrix are ready; N = n, or 0 for any n.
+    template <int N>
+    Attempt newton(Evaluator &f, double tStage, const Vector &x, double h, Vector &x1);
     bool refreshJacobian(Evaluator &f, double tStage, const Vector &at);
 
     const MethodInfo &m_info;
