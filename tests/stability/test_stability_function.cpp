@@ -155,31 +155,50 @@ private slots:
         }
     }
 
-    void explicitGrowthPolynomials_data()
+    void growthPolynomials_data()
     {
         QTest::addColumn<QString>("method");
-        QTest::addColumn<QVector<double>>("gamma");
-        // γₖ = 1/k! up to the order; dopri5's sixth is 1/600 (its R is not the Taylor polynomial
-        // beyond z⁵); bs23's FSAL stage has b₄ = 0, so its R stops at z³.
-        QTest::newRow("euler") << "euler" << QVector<double>{1, 1};
-        QTest::newRow("midpoint") << "midpoint" << QVector<double>{1, 1, 0.5};
-        QTest::newRow("rk4") << "rk4" << QVector<double>{1, 1, 1.0 / 2, 1.0 / 6, 1.0 / 24};
-        QTest::newRow("bs23") << "bs23" << QVector<double>{1, 1, 1.0 / 2, 1.0 / 6};
-        QTest::newRow("dopri5") << "dopri5" << QVector<double>{1, 1, 1.0 / 2, 1.0 / 6, 1.0 / 24, 1.0 / 120, 1.0 / 600};
-        QTest::newRow("implicit-euler: none") << "implicit-euler" << QVector<double>{};
+        QTest::addColumn<QVector<double>>("numerator");
+        QTest::addColumn<QVector<double>>("denominator");
+        // Explicit: γₖ = 1/k! up to the order; dopri5's sixth is 1/600 (its R is not the Taylor
+        // polynomial beyond z⁵); bs23's FSAL stage has b₄ = 0, so its R stops at z³.
+        QTest::newRow("euler") << "euler" << QVector<double>{1, 1} << QVector<double>{1};
+        QTest::newRow("midpoint") << "midpoint" << QVector<double>{1, 1, 0.5} << QVector<double>{1};
+        QTest::newRow("rk4") << "rk4" << QVector<double>{1, 1, 1.0 / 2, 1.0 / 6, 1.0 / 24} << QVector<double>{1};
+        QTest::newRow("bs23") << "bs23" << QVector<double>{1, 1, 1.0 / 2, 1.0 / 6} << QVector<double>{1};
+        QTest::newRow("dopri5") << "dopri5" << QVector<double>{1, 1, 1.0 / 2, 1.0 / 6, 1.0 / 24, 1.0 / 120, 1.0 / 600}
+                                << QVector<double>{1};
+        // One implicit stage: 1/(1 − z), (1 + z/2)/(1 − z/2) for both the midpoint and the trapezoid.
+        QTest::newRow("implicit-euler") << "implicit-euler" << QVector<double>{1} << QVector<double>{1, -1};
+        QTest::newRow("implicit-midpoint") << "implicit-midpoint" << QVector<double>{1, 0.5} << QVector<double>{1, -0.5};
+        QTest::newRow("implicit-trapezoid") << "implicit-trapezoid" << QVector<double>{1, 0.5} << QVector<double>{1, -0.5};
+        // Fully implicit: the substitution stays.
+        QTest::newRow("radau5") << "radau5" << QVector<double>{} << QVector<double>{};
     }
 
-    void explicitGrowthPolynomials()
+    void growthPolynomials()
     {
-        // StepGrowth evaluates an explicit R as Σ γₖ zᵏ, γₖ = bᵀAᵏ⁻¹𝟙 made from the tableau.
+        // StepGrowth evaluates R = P/Q made from the tableau's substitution.
         QFETCH(QString, method);
-        QFETCH(QVector<double>, gamma);
+        QFETCH(QVector<double>, numerator);
+        QFETCH(QVector<double>, denominator);
         const StepGrowth growth(method.toStdString());
-        const std::vector<long double> &made = growth.polynomial();
-        QCOMPARE(int(made.size()), int(gamma.size()));
-        for (int k = 0; k < gamma.size(); ++k)
-            QVERIFY2(std::abs(double(made[std::size_t(k)]) - gamma[k]) <= 4 * std::numeric_limits<double>::epsilon() * gamma[k],
-                     qPrintable(QString("γ%1 = %2, not %3").arg(k).arg(double(made[std::size_t(k)]), 0, 'g', 17).arg(gamma[k], 0, 'g', 17)));
+        auto same = [](const std::vector<long double> &made, const QVector<double> &expected) {
+            if (made.size() != std::size_t(expected.size()))
+                return false;
+            for (int k = 0; k < expected.size(); ++k)
+                if (std::abs(double(made[std::size_t(k)]) - expected[k]) > 4 * std::numeric_limits<double>::epsilon() * std::abs(expected[k]))
+                    return false;
+            return true;
+        };
+        auto text = [](const std::vector<long double> &p) {
+            QStringList terms;
+            for (long double c : p)
+                terms << QString::number(double(c), 'g', 17);
+            return terms.join(QStringLiteral(", "));
+        };
+        QVERIFY2(same(growth.numerator(), numerator), qPrintable("P: " + text(growth.numerator())));
+        QVERIFY2(same(growth.denominator(), denominator), qPrintable("Q: " + text(growth.denominator())));
     }
 
     void radauIsItsPadeApproximant()

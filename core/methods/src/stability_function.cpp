@@ -285,6 +285,51 @@ bool hasStabilityRegion(const std::string &method)
 
 double stepGrowth(const std::string &method, Complex z) { return growthOf(method)(z); }
 
+namespace {
+
+/// A real polynomial's coefficients, from z⁰ up.
+using Polynomial = std::vector<long double>;
+
+Polynomial product(const Polynomial &p, const Polynomial &q)
+{
+    Polynomial r(p.size() + q.size() - 1, 0.0L);
+    for (std::size_t i = 0; i < p.size(); ++i)
+        for (std::size_t j = 0; j < q.size(); ++j)
+            r[i + j] += p[i] * q[j];
+    return r;
+}
+
+/// p += c·z·q.
+void addShifted(Polynomial &p, long double c, const Polynomial &q)
+{
+    if (p.size() < q.size() + 1)
+        p.resize(q.size() + 1, 0.0L);
+    for (std::size_t j = 0; j < q.size(); ++j)
+        p[j + 1] += c * q[j];
+}
+
+/// p(z) by Horner's rule in long double.
+std::complex<long double> horner(const Polynomial &p, Complex z)
+{
+    const long double zr = z.real(), zi = z.imag();
+    auto k = p.rbegin();
+    long double re = *k, im = 0;
+    for (++k; k != p.rend(); ++k) {
+        const long double r = re * zr - im * zi + *k;
+        im = re * zi + im * zr;
+        re = r;
+    }
+    return {re, im};
+}
+
+void trim(Polynomial &p)
+{
+    while (p.size() > 1 && p.back() == 0.0L)
+        p.pop_back();
+}
+
+} // namespace
+
 StepGrowth::StepGrowth(const std::string &method)
 {
     const MethodEntry *entry = findMethodEntry(method);
@@ -294,49 +339,52 @@ StepGrowth::StepGrowth(const std::string &method)
     }
     m_tableau = &requireTableau(method);
     m_lowerTriangular = m_tableau->a.isLowerTriangular(0.0);
-    if (!m_tableau->isExplicit())
+    if (!m_lowerTriangular)
         return;
-    // γₖ = bᵀ Aᵏ⁻¹ 𝟙: w = Aᵏ⁻¹ 𝟙 by repeated products (A is nilpotent: Aˢ = 0), in long double
-    // like the evaluation below.
+    // The substitution kᵢ = (1 + z Σⱼ<ᵢ aᵢⱼ kⱼ)/Lᵢ, Lᵢ = 1 − z aᵢᵢ, on polynomials: kᵢ = Nᵢ/Dᵢ with
+    // Dᵢ = L₁…Lᵢ and Nᵢ = Dᵢ₋₁ + z Σⱼ<ᵢ aᵢⱼ Nⱼ Lⱼ₊₁…Lᵢ₋₁; then R = 1 + z Σ bᵢ kᵢ = P/Dₛ with
+    // P = Dₛ + z Σ bᵢ Nᵢ Lᵢ₊₁…Lₛ. In long double, like the evaluation.
     const Matrix &a = m_tableau->a;
     const int s = m_tableau->stages();
-    std::vector<long double> w(std::size_t(s), 1.0L), next(std::size_t(s), 0.0L);
-    m_polynomial.push_back(1.0L);
-    for (int k = 1; k <= s; ++k) {
-        long double gamma = 0;
-        for (int i = 0; i < s; ++i)
-            gamma += (long double)m_tableau->b(i) * w[std::size_t(i)];
-        m_polynomial.push_back(gamma);
-        for (int i = 0; i < s; ++i) {
-            next[std::size_t(i)] = 0;
-            for (int j = 0; j < i; ++j)
-                next[std::size_t(i)] += (long double)a(i, j) * w[std::size_t(j)];
-        }
-        w.swap(next);
+    auto factors = [&a](int from, int to) { // L_from … L_to (empty: 1), 0-based
+        Polynomial p{1.0L};
+        for (int m = from; m <= to; ++m)
+            p = product(p, {1.0L, -(long double)a(m, m)});
+        return p;
+    };
+    std::vector<Polynomial> numerators;
+    for (int i = 0; i < s; ++i) {
+        Polynomial n = factors(0, i - 1);
+        for (int j = 0; j < i; ++j)
+            if (a(i, j) != 0)
+                addShifted(n, a(i, j), product(numerators[std::size_t(j)], factors(j + 1, i - 1)));
+        numerators.push_back(std::move(n));
     }
-    while (m_polynomial.size() > 1 && m_polynomial.back() == 0.0L)
-        m_polynomial.pop_back();
+    m_numerator = factors(0, s - 1);
+    for (int i = 0; i < s; ++i)
+        if (m_tableau->b(i) != 0)
+            addShifted(m_numerator, m_tableau->b(i), product(numerators[std::size_t(i)], factors(i + 1, s - 1)));
+    m_denominator = factors(0, s - 1);
+    trim(m_numerator);
+    trim(m_denominator);
 }
 
 double StepGrowth::operator()(Complex z) const
 {
     if (m_amplification != nullptr)
         return m_amplification(z);
-    if (!m_polynomial.empty()) {
-        // Horner's rule in long double: near dop853's limit (−6.39, where Σ|γₖ||z|ᵏ ≈ 600) double
-        // rounding alone would move |R| by 1.5e-12, past the check's slack of 1e-12 about 1; the
-        // 64-bit significand leaves 1e-15. Its range also keeps |z|¹² finite for any finite z.
-        const long double zr = z.real(), zi = z.imag();
-        auto k = m_polynomial.rbegin();
-        long double re = *k, im = 0;
-        for (++k; k != m_polynomial.rend(); ++k) {
-            const long double r = re * zr - im * zi + *k;
-            im = re * zi + im * zr;
-            re = r;
-        }
-        return std::hypot(double(re), double(im));
-    }
-    return std::abs(evaluate(*m_tableau, m_lowerTriangular, z));
+    if (m_numerator.empty())
+        return std::abs(evaluate(*m_tableau, m_lowerTriangular, z));
+    // Horner's rule in long double: near dop853's limit (−6.39, where Σ|γₖ||z|ᵏ ≈ 600) double
+    // rounding alone would move |R| by 1.5e-12, past the check's slack of 1e-12 about 1; the
+    // 64-bit significand leaves 1e-15. Its range also keeps |z|¹² finite for any finite z.
+    const std::complex<long double> p = horner(m_numerator, z);
+    if (m_denominator.size() == 1)
+        return std::hypot(double(p.real()), double(p.imag())); // explicit: R is P
+    const std::complex<long double> q = horner(m_denominator, z);
+    if (q.real() == 0 && q.imag() == 0)
+        return std::numeric_limits<double>::infinity(); // a pole 1/aᵢᵢ
+    return double(std::hypot(p.real(), p.imag()) / std::hypot(q.real(), q.imag()));
 }
 
 bool hasStabilityFunction(const std::string &method)

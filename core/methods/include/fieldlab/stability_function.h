@@ -34,10 +34,12 @@ bool hasStabilityRegion(const std::string &method);
 /// among the roots of ρ(ζ) − zσ(ζ) (of its PECE polynomial for abm4). Throws like stabilityFunction.
 double stepGrowth(const std::string &method, Complex z);
 /// stepGrowth of one method, looked up and prepared once for the many z of a run (the stability
-/// check evaluates it at every eigenvalue of every step). An explicit tableau's R is the polynomial
-/// R(z) = Σₖ γₖ zᵏ, γ₀ = 1, γₖ = bᵀAᵏ⁻¹𝟙 (k = 1 … s), evaluated by Horner's rule in long double:
-/// s complex products where the substitution takes s(s − 1)/2 (dopri5: 7 against 21). Throws like
-/// stepGrowth for a method without a region (hasStabilityRegion).
+/// check evaluates it at every eigenvalue of every step). An explicit or diagonally implicit
+/// tableau's R is the quotient P(z)/Q(z) of real polynomials, Q = Π(1 − z aᵢᵢ) (1 when explicit:
+/// R = Σ γₖ zᵏ, γₖ = bᵀAᵏ⁻¹𝟙), made once from the substitution and evaluated by Horner's rule in
+/// long double: s complex products where the substitution takes s(s − 1)/2 and a complex division
+/// per implicit stage (dopri5: 7 against 21). A fully implicit tableau keeps the substitution.
+/// Throws like stepGrowth for a method without a region (hasStabilityRegion).
 class StepGrowth {
 public:
     explicit StepGrowth(const std::string &method);
@@ -46,14 +48,16 @@ public:
     /// coefficients, and IEEE arithmetic on conjugates gives conjugates (a multistep method's
     /// roots come from an eigensolver, which promises no such symmetry).
     bool conjugateSymmetric() const { return m_amplification == nullptr; }
-    /// γ₀ … γₛ of an explicit method (empty otherwise), the highest zero ones left out.
-    const std::vector<long double> &polynomial() const { return m_polynomial; }
+    /// P's coefficients from z⁰ up, the highest zero ones left out (empty: a fully implicit tableau).
+    const std::vector<long double> &numerator() const { return m_numerator; }
+    /// Q's, Π(1 − z aᵢᵢ): {1} for an explicit method.
+    const std::vector<long double> &denominator() const { return m_denominator; }
 
 private:
     double (*m_amplification)(Complex) = nullptr; ///< a multistep method's growth, else null
     const ButcherTableau *m_tableau = nullptr;    ///< the registry's, which outlives every run
-    bool m_lowerTriangular = false;               ///< explicit or diagonally implicit: forward substitution
-    std::vector<long double> m_polynomial;        ///< an explicit method's γₖ
+    bool m_lowerTriangular = false;               ///< explicit or diagonally implicit
+    std::vector<long double> m_numerator, m_denominator;
 };
 
 /// AB4's growth: the largest root of ζ⁴ − ζ³ − (z/24)(55ζ³ − 59ζ² + 37ζ − 9).
