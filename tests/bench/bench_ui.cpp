@@ -930,7 +930,8 @@ void measureEngineRecompute(const Settings &settings, RecomputeResult &r, int &f
             cpu.push_back(tCpu);
             r.engineUiMaxMs = std::max(r.engineUiMaxMs, deliveries.maxMs);
         }
-        // How the call grows with the seeds: each job copies the whole scene.
+        // How the call grows with the seeds: the jobs share one snapshot of the scene, so the call's
+        // cost per job is the queueing and freeing the previous runs.
         const Scene small = withSeeds(scene, 25);
         std::vector<double> smallCall;
         for (int k = 0; k < 3; ++k) {
@@ -1605,7 +1606,7 @@ void printTable(const Settings &settings, const std::vector<Target> &targets, co
                   << fmt("%.2f", rc.engineCpu.median / rc.engineWall.median) << " cores busy on average\n";
         std::cout << "- the setScene() call queues one job per run: " << fmt("%.1f", 1e3 * rc.engineCall.median / rc.runs)
                   << " µs per job with 100 seeds, " << fmt("%.1f", rc.callPerJobSmallUs)
-                  << " µs with 25 (each job copies the whole scene)\n";
+                  << " µs with 25 (the call also frees the previous recompute's runs)\n";
         std::cout << "- the same recompute by an engine of one worker thread: " << ms(rc.oneThreadMs)
                   << " ms, so the engine's " << rc.poolThreads << " threads give " << fmt("%.2f", rc.oneThreadMs / rc.engineWall.median)
                   << "×\n";
