@@ -494,6 +494,67 @@ private slots:
                  msg(QStringLiteral("h_new = %1, rodas.f's %2").arg(decision.hNext, 0, 'g', 17).arg(std::copysign(expected, h), 0, 'g', 17)));
     }
 
+    void piControl_data()
+    {
+        // Attempts (err, h) in turn.
+        QTest::addColumn<QList<QPointF>>("attempts");
+        QTest::newRow("the first acceptance: FACOLD = 1e-4") << QList<QPointF>{{0.5, 0.1}};
+        QTest::newRow("a zero error: the largest growth") << QList<QPointF>{{0.0, 0.1}, {0.3, 1.0}};
+        QTest::newRow("a tiny error: growth bounded by 10") << QList<QPointF>{{1e-12, 0.1}};
+        QTest::newRow("FACOLD from the step before") << QList<QPointF>{{0.3, 0.1}, {0.8, 0.2}, {0.05, 0.15}, {0.9, 0.3}};
+        QTest::newRow("FACOLD at least 1e-4") << QList<QPointF>{{1e-6, 0.1}, {0.5, 0.2}};
+        QTest::newRow("after a rejection: no growth")
+            << QList<QPointF>{{0.3, 0.1}, {4.0, 0.2}, {0.01, 0.15}, {0.01, 0.15}};
+        QTest::newRow("a rejection shrinks at most fivefold") << QList<QPointF>{{1e9, 0.1}, {2.0, 0.02}};
+        QTest::newRow("backward: |h|") << QList<QPointF>{{0.3, -0.1}, {0.5, -0.12}, {3.0, -0.2}};
+    }
+
+    void piControl()
+    {
+        // dopri5.f's step size (Hairer's 1996 code; its BETA = 0.04, SAFE = 0.9, FAC1 = 0.2,
+        // FAC2 = 10): EXPO1 = 0.2 − 0.75·BETA, FAC11 = err^EXPO1; accepted: FAC = FAC11/FACOLD^BETA,
+        // FAC = max(1/FAC2, min(1/FAC1, FAC/SAFE)), h_new = h/FAC, at most |h| after a rejection,
+        // then FACOLD = max(err, 1e-4); rejected: h_new = h/min(1/FAC1, FAC11/SAFE). FACOLD starts
+        // at 1e-4. dopri5's controller, which takes the factor by exp and log, must give it (to rounding).
+        QFETCH(QList<QPointF>, attempts);
+        const MethodEntry *dopri5 = findMethodEntry("dopri5");
+        QVERIFY(dopri5 != nullptr);
+        QCOMPARE(dopri5->controller.beta, 0.04);
+        StepController controller(dopri5->controller, dopri5->info.errorOrder);
+        const double beta = 0.04, expo1 = 0.2 - 0.75 * beta, safe = 0.9, facc1 = 1 / 0.2, facc2 = 1 / 10.0;
+        double facold = 1e-4;
+        bool reject = false;
+        for (const QPointF &attempt : attempts) {
+            const double err = attempt.x(), h = attempt.y();
+            const double fac11 = std::pow(err, expo1);
+            double expected;
+            const bool accepted = err <= 1.0;
+            if (accepted) {
+                const double fac = std::max(facc2, std::min(facc1, fac11 / std::pow(facold, beta) / safe));
+                expected = std::abs(h) / fac;
+                if (reject)
+                    expected = std::min(expected, std::abs(h));
+                facold = std::max(err, 1e-4);
+                reject = false;
+            } else {
+                expected = std::abs(h) / std::min(facc1, fac11 / safe);
+                reject = true;
+            }
+            const StepDecision decision = controller.decide(err, h);
+            QCOMPARE(decision.accepted, accepted);
+            QVERIFY2(std::abs(decision.hNext - std::copysign(expected, h)) <= 1e-13 * expected,
+                     msg(QStringLiteral("err %1: h_new = %2, dopri5.f's %3").arg(err).arg(decision.hNext, 0, 'g', 17)
+                             .arg(std::copysign(expected, h), 0, 'g', 17)));
+        }
+    }
+
+    void logFloorIsLnOneTenThousandth()
+    {
+        // FACOLD's floor 1e-4, kept as its logarithm (a literal, for a constexpr).
+        QVERIFY(std::abs(StepControllerMemory::kLogNoPreviousError - std::log(1e-4)) <=
+                2 * std::numeric_limits<double>::epsilon() * std::abs(std::log(1e-4)));
+    }
+
     void arenstorfOrbitCloses()
     {
         // Hairer's DOPRI5 (the 1996 Fortran code, compiled and run on this problem) at atol =
