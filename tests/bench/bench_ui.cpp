@@ -1244,6 +1244,9 @@ void measurePaint3d(const Settings &settings, PaintResult &r, int &failures)
         input.time = time;
         for (const SceneRun &run : runs)
             input.runs.push_back({run.integrator, run.seed, &run.trajectory, run.result.status});
+        // The box the curves are drawn in, scanned once as the window's engine and renderInput()
+        // do (it depends on the runs and the axes, not on the camera): a turn does not scan again.
+        input.box3d = SceneRenderer::scanBox3d(input);
         PaintCase c;
         c.name = fmt("the 3-D view (view.3d) of %zu Lorenz trajectories, turning 1° a paint%s%s", input.runs.size(),
                      draft ? ", draft (the canvas during a drag: curves aliased)" : ", antialiased (after the drag, exports)",
