@@ -53,8 +53,8 @@ bool oneStep(const MethodInfo &info) { return !info.secondOrder && info.multiste
 class TestStabilityFunction : public QObject {
     Q_OBJECT
 
-    /// The stability check's growth (StepGrowth: an explicit method's polynomial, an implicit one's
-    /// substitution) is |R| of the closed form, and the same bits at z̄ as at z.
+    /// The stability check's growth (StepGrowth: P/Q for an explicit or diagonally implicit method,
+    /// the substitution for a fully implicit one) is |R| of the closed form, and the same bits at z̄.
     static void checkGrowth(const std::string &method, Complex z, Complex closed, double tolerance)
     {
         const StepGrowth growth(method);
@@ -159,29 +159,29 @@ private slots:
     {
         QTest::addColumn<QString>("method");
         QTest::addColumn<QVector<double>>("numerator");
-        QTest::addColumn<QVector<double>>("denominator");
+        QTest::addColumn<QVector<double>>("diagonal");
         // Explicit: γₖ = 1/k! up to the order; dopri5's sixth is 1/600 (its R is not the Taylor
         // polynomial beyond z⁵); bs23's FSAL stage has b₄ = 0, so its R stops at z³.
-        QTest::newRow("euler") << "euler" << QVector<double>{1, 1} << QVector<double>{1};
-        QTest::newRow("midpoint") << "midpoint" << QVector<double>{1, 1, 0.5} << QVector<double>{1};
-        QTest::newRow("rk4") << "rk4" << QVector<double>{1, 1, 1.0 / 2, 1.0 / 6, 1.0 / 24} << QVector<double>{1};
-        QTest::newRow("bs23") << "bs23" << QVector<double>{1, 1, 1.0 / 2, 1.0 / 6} << QVector<double>{1};
+        QTest::newRow("euler") << "euler" << QVector<double>{1, 1} << QVector<double>{};
+        QTest::newRow("midpoint") << "midpoint" << QVector<double>{1, 1, 0.5} << QVector<double>{};
+        QTest::newRow("rk4") << "rk4" << QVector<double>{1, 1, 1.0 / 2, 1.0 / 6, 1.0 / 24} << QVector<double>{};
+        QTest::newRow("bs23") << "bs23" << QVector<double>{1, 1, 1.0 / 2, 1.0 / 6} << QVector<double>{};
         QTest::newRow("dopri5") << "dopri5" << QVector<double>{1, 1, 1.0 / 2, 1.0 / 6, 1.0 / 24, 1.0 / 120, 1.0 / 600}
-                                << QVector<double>{1};
+                                << QVector<double>{};
         // One implicit stage: 1/(1 − z), (1 + z/2)/(1 − z/2) for both the midpoint and the trapezoid.
-        QTest::newRow("implicit-euler") << "implicit-euler" << QVector<double>{1} << QVector<double>{1, -1};
-        QTest::newRow("implicit-midpoint") << "implicit-midpoint" << QVector<double>{1, 0.5} << QVector<double>{1, -0.5};
-        QTest::newRow("implicit-trapezoid") << "implicit-trapezoid" << QVector<double>{1, 0.5} << QVector<double>{1, -0.5};
+        QTest::newRow("implicit-euler") << "implicit-euler" << QVector<double>{1} << QVector<double>{1};
+        QTest::newRow("implicit-midpoint") << "implicit-midpoint" << QVector<double>{1, 0.5} << QVector<double>{0.5};
+        QTest::newRow("implicit-trapezoid") << "implicit-trapezoid" << QVector<double>{1, 0.5} << QVector<double>{0.5};
         // Fully implicit: the substitution stays.
         QTest::newRow("radau5") << "radau5" << QVector<double>{} << QVector<double>{};
     }
 
     void growthPolynomials()
     {
-        // StepGrowth evaluates R = P/Q made from the tableau's substitution.
+        // StepGrowth evaluates R = P/Π(1 − z aᵢᵢ), P made from the tableau's substitution.
         QFETCH(QString, method);
         QFETCH(QVector<double>, numerator);
-        QFETCH(QVector<double>, denominator);
+        QFETCH(QVector<double>, diagonal);
         const StepGrowth growth(method.toStdString());
         auto same = [](const std::vector<long double> &made, const QVector<double> &expected) {
             if (made.size() != std::size_t(expected.size()))
@@ -198,7 +198,35 @@ private slots:
             return terms.join(QStringLiteral(", "));
         };
         QVERIFY2(same(growth.numerator(), numerator), qPrintable("P: " + text(growth.numerator())));
-        QVERIFY2(same(growth.denominator(), denominator), qPrintable("Q: " + text(growth.denominator())));
+        QVERIFY2(same(growth.implicitDiagonal(), diagonal), qPrintable("aᵢᵢ: " + text(growth.implicitDiagonal())));
+    }
+
+    void lStableGrowth_data()
+    {
+        QTest::addColumn<QString>("method");
+        for (const char *m : {"implicit-euler", "rosenbrock23", "rodas4"})
+            QTest::newRow(m) << QString(m);
+    }
+
+    void lStableGrowth()
+    {
+        // R(∞) = 0: P has one degree less than Q, and |R(z)| falls like c/|z| however far out;
+        // kept noise in P's top coefficient would stop it near 1e-15. And near a pole 1/aᵢᵢ
+        // (rodas4's is six-fold) |R| is the closed form's, where Q's coefficients would cancel.
+        QFETCH(QString, method);
+        const std::string m = method.toStdString();
+        const StepGrowth growth(m);
+        QCOMPARE(growth.numerator().size(), growth.implicitDiagonal().size());
+        const double near = growth(Complex(-1e8, 0)) * 1e8, far = growth(Complex(-1e16, 0)) * 1e16;
+        QVERIFY2(std::abs(far / near - 1) < 1e-6, qPrintable(QString("|z R(z)|: %1 at 1e8, %2 at 1e16").arg(near).arg(far)));
+        const testing::MethodTheory *theory = testing::methodTheory(m);
+        QVERIFY(theory != nullptr && theory->stability != nullptr);
+        for (double offset : {1e-3, 1e-6, -1e-6}) {
+            const Complex z((1 + offset) / double(growth.implicitDiagonal().front()), 0);
+            const double closed = std::abs(theory->stability(z)), g = growth(z);
+            QVERIFY2(std::abs(g / closed - 1) < 1e-8, qPrintable(QString("at %1: %2 against %3").arg(z.real(), 0, 'g', 17)
+                                                                 .arg(g, 0, 'g', 17).arg(closed, 0, 'g', 17)));
+        }
     }
 
     void radauIsItsPadeApproximant()

@@ -58,6 +58,8 @@ StepStability verdictOf(double amplification, Complex z)
 /// The index of the last sample at time t (the state a step starting at t started from), or −1.
 /// times is monotone, increasing or decreasing. hint: where the previous step's start was found
 /// (−1: none); the next one is usually a few samples on (the frames inside a step between them).
+/// The backward half of a both-ways run, whose steps go down in t through increasing samples,
+/// misses the hint and takes the search.
 std::ptrdiff_t sampleAt(const std::vector<double> &times, double t, std::ptrdiff_t hint)
 {
     if (times.empty())

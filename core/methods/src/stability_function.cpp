@@ -343,30 +343,46 @@ StepGrowth::StepGrowth(const std::string &method)
         return;
     // The substitution kᵢ = (1 + z Σⱼ<ᵢ aᵢⱼ kⱼ)/Lᵢ, Lᵢ = 1 − z aᵢᵢ, on polynomials: kᵢ = Nᵢ/Dᵢ with
     // Dᵢ = L₁…Lᵢ and Nᵢ = Dᵢ₋₁ + z Σⱼ<ᵢ aᵢⱼ Nⱼ Lⱼ₊₁…Lᵢ₋₁; then R = 1 + z Σ bᵢ kᵢ = P/Dₛ with
-    // P = Dₛ + z Σ bᵢ Nᵢ Lᵢ₊₁…Lₛ. In long double, like the evaluation.
+    // P = Dₛ + z Σ bᵢ Nᵢ Lᵢ₊₁…Lₛ. In long double, like the evaluation. The same recurrence on
+    // |aᵢⱼ|, |bᵢ| (and 1 + z|aᵢᵢ|) bounds what each coefficient is a sum of: a coefficient within
+    // the tableau's own rounding (its entries are doubles: rosenbrock23's γ = 1 − 1/√2) of zero
+    // against that bound is zero. That is an L-stable method's top one, R(∞) = 0, whose 3e-18
+    // would stop |R| falling like 1/|z| at about 1e-15.
     const Matrix &a = m_tableau->a;
+    const Vector &b = m_tableau->b;
     const int s = m_tableau->stages();
-    auto factors = [&a](int from, int to) { // L_from … L_to (empty: 1), 0-based
-        Polynomial p{1.0L};
-        for (int m = from; m <= to; ++m)
-            p = product(p, {1.0L, -(long double)a(m, m)});
+    auto numerator = [&](bool bound) {
+        auto entry = [bound](double v) { return bound ? std::abs((long double)v) : (long double)v; };
+        auto factors = [&](int from, int to) { // L_from … L_to (empty: 1), 0-based
+            Polynomial p{1.0L};
+            for (int m = from; m <= to; ++m)
+                p = product(p, {1.0L, bound ? entry(a(m, m)) : -entry(a(m, m))});
+            return p;
+        };
+        std::vector<Polynomial> numerators;
+        for (int i = 0; i < s; ++i) {
+            Polynomial n = factors(0, i - 1);
+            for (int j = 0; j < i; ++j)
+                if (a(i, j) != 0)
+                    addShifted(n, entry(a(i, j)), product(numerators[std::size_t(j)], factors(j + 1, i - 1)));
+            numerators.push_back(std::move(n));
+        }
+        Polynomial p = factors(0, s - 1);
+        for (int i = 0; i < s; ++i)
+            if (b(i) != 0)
+                addShifted(p, entry(b(i)), product(numerators[std::size_t(i)], factors(i + 1, s - 1)));
         return p;
     };
-    std::vector<Polynomial> numerators;
-    for (int i = 0; i < s; ++i) {
-        Polynomial n = factors(0, i - 1);
-        for (int j = 0; j < i; ++j)
-            if (a(i, j) != 0)
-                addShifted(n, a(i, j), product(numerators[std::size_t(j)], factors(j + 1, i - 1)));
-        numerators.push_back(std::move(n));
-    }
-    m_numerator = factors(0, s - 1);
-    for (int i = 0; i < s; ++i)
-        if (m_tableau->b(i) != 0)
-            addShifted(m_numerator, m_tableau->b(i), product(numerators[std::size_t(i)], factors(i + 1, s - 1)));
-    m_denominator = factors(0, s - 1);
+    m_numerator = numerator(false);
+    const Polynomial bound = numerator(true);
+    constexpr long double kRounding = 64 * std::numeric_limits<double>::epsilon();
+    for (std::size_t k = 0; k < m_numerator.size(); ++k)
+        if (std::abs(m_numerator[k]) <= kRounding * bound[k])
+            m_numerator[k] = 0;
     trim(m_numerator);
-    trim(m_denominator);
+    for (int i = 0; i < s; ++i)
+        if (a(i, i) != 0)
+            m_diagonal.push_back(a(i, i));
 }
 
 double StepGrowth::operator()(Complex z) const
@@ -379,12 +395,21 @@ double StepGrowth::operator()(Complex z) const
     // rounding alone would move |R| by 1.5e-12, past the check's slack of 1e-12 about 1; the
     // 64-bit significand leaves 1e-15. Its range also keeps |z|¹² finite for any finite z.
     const std::complex<long double> p = horner(m_numerator, z);
-    if (m_denominator.size() == 1)
+    if (m_diagonal.empty())
         return std::hypot(double(p.real()), double(p.imag())); // explicit: R is P
-    const std::complex<long double> q = horner(m_denominator, z);
-    if (q.real() == 0 && q.imag() == 0)
-        return std::numeric_limits<double>::infinity(); // a pole 1/aᵢᵢ
-    return double(std::hypot(p.real(), p.imag()) / std::hypot(q.real(), q.imag()));
+    // Q as the product of its factors, not its coefficients: near a repeated pole (rodas4's
+    // (1 − z/4)⁶) the coefficients' sum cancels to nothing, the factors do not.
+    const long double zr = z.real(), zi = z.imag();
+    long double qr = 1, qi = 0;
+    for (long double d : m_diagonal) {
+        const long double fr = 1 - zr * d, fi = -zi * d;
+        if (fr == 0 && fi == 0)
+            return std::numeric_limits<double>::infinity(); // the pole 1/aᵢᵢ
+        const long double r = qr * fr - qi * fi;
+        qi = qr * fi + qi * fr;
+        qr = r;
+    }
+    return double(std::hypot(p.real(), p.imag()) / std::hypot(qr, qi));
 }
 
 bool hasStabilityFunction(const std::string &method)

@@ -34,11 +34,12 @@ bool hasStabilityRegion(const std::string &method);
 /// among the roots of ρ(ζ) − zσ(ζ) (of its PECE polynomial for abm4). Throws like stabilityFunction.
 double stepGrowth(const std::string &method, Complex z);
 /// stepGrowth of one method, looked up and prepared once for the many z of a run (the stability
-/// check evaluates it at every eigenvalue of every step). An explicit or diagonally implicit
-/// tableau's R is the quotient P(z)/Q(z) of real polynomials, Q = Π(1 − z aᵢᵢ) (1 when explicit:
-/// R = Σ γₖ zᵏ, γₖ = bᵀAᵏ⁻¹𝟙), made once from the substitution and evaluated by Horner's rule in
-/// long double: s complex products where the substitution takes s(s − 1)/2 and a complex division
-/// per implicit stage (dopri5: 7 against 21). A fully implicit tableau keeps the substitution.
+/// check evaluates it at every eigenvalue of every step; stepGrowth(method, z) prepares it anew at
+/// each call). An explicit or diagonally implicit tableau's R is P(z)/Q(z): P a real polynomial
+/// made once from the substitution (R = Σ γₖ zᵏ, γₖ = bᵀAᵏ⁻¹𝟙, when explicit) and evaluated by
+/// Horner's rule, Q = Π(1 − z aᵢᵢ) as the product of its factors, both in long double: s complex
+/// products where the substitution takes s(s − 1)/2 and a complex division per implicit stage
+/// (dopri5: 7 against 21). A fully implicit tableau (radau5, gauss4) keeps the substitution.
 /// Throws like stepGrowth for a method without a region (hasStabilityRegion).
 class StepGrowth {
 public:
@@ -48,16 +49,18 @@ public:
     /// coefficients, and IEEE arithmetic on conjugates gives conjugates (a multistep method's
     /// roots come from an eigensolver, which promises no such symmetry).
     bool conjugateSymmetric() const { return m_amplification == nullptr; }
-    /// P's coefficients from z⁰ up, the highest zero ones left out (empty: a fully implicit tableau).
+    /// P's coefficients from z⁰ up, the highest zero ones left out; empty for a fully implicit
+    /// tableau and a multistep method.
     const std::vector<long double> &numerator() const { return m_numerator; }
-    /// Q's, Π(1 − z aᵢᵢ): {1} for an explicit method.
-    const std::vector<long double> &denominator() const { return m_denominator; }
+    /// The aᵢᵢ ≠ 0 of Q = Π(1 − z aᵢᵢ), in stage order; empty for an explicit method (Q = 1).
+    const std::vector<long double> &implicitDiagonal() const { return m_diagonal; }
 
 private:
     double (*m_amplification)(Complex) = nullptr; ///< a multistep method's growth, else null
     const ButcherTableau *m_tableau = nullptr;    ///< the registry's, which outlives every run
     bool m_lowerTriangular = false;               ///< explicit or diagonally implicit
-    std::vector<long double> m_numerator, m_denominator;
+    std::vector<long double> m_numerator;         ///< P's coefficients
+    std::vector<long double> m_diagonal;          ///< Q's aᵢᵢ ≠ 0
 };
 
 /// AB4's growth: the largest root of ζ⁴ − ζ³ − (z/24)(55ζ³ − 59ζ² + 37ζ − 9).
@@ -125,7 +128,8 @@ StabilityRegion stabilityRegion(const std::string &method, const StabilityRegion
 /// empty when J is not finite or the dimension exceeds kMaxDenseDimension (evaluator.h).
 std::vector<Complex> jacobianEigenvalues(const System &system, double t, const Vector &x);
 /// The same into lambda, with J made in jacobian (n × n) by f: for a run's many steps, which then
-/// allocate nothing once lambda has grown to n.
+/// allocate nothing once lambda has grown to n. The caller refuses a dimension beyond
+/// kMaxDenseDimension first (Evaluator::jacobian throws std::length_error there).
 void jacobianEigenvalues(Evaluator &f, double t, const Vector &x, Matrix &jacobian, std::vector<Complex> &lambda);
 
 } // namespace fieldlab

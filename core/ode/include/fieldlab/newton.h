@@ -49,7 +49,7 @@ bool pivotsRegular(const Diagonal &pivots)
 
 /// The LU factorisation of M = I − γ J (γ = h·b·c), with a singularity check: Eigen's
 /// PartialPivLU, or small_lu.h's for n ≤ kSmallLuMaxDimension when the owner asks for it (the
-/// Rosenbrock methods). The BDF and one-stage methods keep Eigen's for now: the other rounding
+/// Rosenbrock and one-stage implicit methods). BDF keeps Eigen's for now: the other rounding
 /// moves lesson 24's bdf figures (867 steps become 921), which its texts state.
 class IterationMatrix {
 public:
