@@ -2,8 +2,8 @@
 // Dense LU with partial pivoting for the small systems of the lessons (2 to 8 equations), after
 // Hairer's DEC and SOL: in place, unblocked, no permutation object. Eigen's PartialPivLU and its
 // solve are built for large matrices; on 2 and 3 equations their set-up was 15 % of a radau5 step.
-// Inline: radau5 calls them every Newton iteration. Shared by radau5's real system and IterationMatrix (the Rosenbrock and one-stage implicit methods;
-// BDF asks for Eigen's).
+// Inline: radau5 calls them every Newton iteration. Shared by radau5's real system and
+// IterationMatrix (the Rosenbrock and one-stage implicit methods; BDF asks for Eigen's).
 
 #include "fieldlab/types.h"
 
