@@ -19,6 +19,8 @@ add_library(fieldlab_render STATIC
   render/animation_writer.h render/animation_writer.cpp render/gif_writer.cpp render/video_writer.cpp
   render/animation_export.h render/animation_export.cpp
   render/flow_painter.h render/flow_painter.cpp
+  render/paint_threads.h render/paint_threads.cpp
+  render/stroke_list.h render/stroke_list.cpp
 )
 # Animated exports: FFmpeg's libraries (WebM, MP4) by pkg-config; giflib, which Debian 12 ships
 # without a .pc file, by its header and library. PUBLIC: the suites read the files back with them.

@@ -44,6 +44,9 @@ fieldlab_add_qtest(test_ui_cost_plot SOURCES test_cost_plot.cpp recording_device
 fieldlab_add_qtest(test_ui_renderer SOURCES test_renderer.cpp recording_device.h LIBS fieldlab_render)
 target_compile_definitions(test_ui_renderer PRIVATE FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")
 
+# Strokes painted band by band on several threads paint one painter's picture (render/stroke_list.h).
+fieldlab_add_qtest(test_ui_stroke_list SOURCES test_stroke_list.cpp LIBS fieldlab_render)
+
 # The canvas's kept layers paint the renderer's picture pixel for pixel (render/layer_cache.h).
 fieldlab_add_qtest(test_ui_layer_cache SOURCES test_layer_cache.cpp LIBS fieldlab_render)
 target_compile_definitions(test_ui_layer_cache PRIVATE FIELDLAB_SCENES_DIR="${FIELDLAB_SCENES_DIR}")

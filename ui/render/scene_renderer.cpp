@@ -6,6 +6,8 @@
 #include "render/integrator_pen.h"
 #include "render/label_placement.h"
 #include "render/scene_marks.h"
+#include "render/paint_threads.h"
+#include "render/stroke_list.h"
 #include "render/run_status_label.h"
 
 #include "fieldlab/methods.h"
@@ -97,11 +99,11 @@ std::size_t pointsUntilLastVisit(const ViewTransform &view, const Trajectory &tr
     return 0;
 }
 
-/// The state used to evaluate a plane field at a drawn point: the drawn components set, the others
-/// taken from the first seed.
-/// Points per stroked piece of a curve (see paintCurve).
+/// Points per stroked piece of a curve (see traceCurve).
 constexpr qsizetype kStrokePiece = 32;
 
+/// The state used to evaluate a plane field at a drawn point: the drawn components set, the others
+/// taken from the first seed.
 Vector probeState(const RenderInput &input, int n)
 {
     Vector x = Vector::Zero(n);
@@ -241,7 +243,15 @@ bool SceneRenderer::stateAt(const Trajectory &trajectory, double t, Vector &out)
 void SceneRenderer::paintCurve(QPainter &p, const ViewTransform &view, const Trajectory &trajectory, double until,
                                const QPen &pen, int xc, int yc, std::size_t vertices) const
 {
-    p.setPen(pen);
+    StrokeList strokes;
+    traceCurve(strokes, view, trajectory, until, pen, xc, yc, vertices);
+    strokes.paint(p, view.plot());
+}
+
+void SceneRenderer::traceCurve(StrokeList &out, const ViewTransform &view, const Trajectory &trajectory, double until,
+                               const QPen &pen, int xc, int yc, std::size_t vertices)
+{
+    out.setPen(pen);
     const std::size_t n = std::size_t(trajectory.dimension);
     const bool limited = std::isfinite(until);
     const bool forward = trajectory.times.size() < 2 || trajectory.times.back() >= trajectory.times.front();
@@ -256,7 +266,7 @@ void SceneRenderer::paintCurve(QPainter &p, const ViewTransform &view, const Tra
     auto flush = [&] {
         const qsizetype n = line.size();
         for (qsizetype start = 0; start + 1 < n; start += kStrokePiece - 1)
-            p.drawPolyline(line.constData() + start, int(std::min<qsizetype>(kStrokePiece, n - start)));
+            out.drawPolyline(line.constData() + start, std::min<qsizetype>(kStrokePiece, n - start));
         line.clear();
     };
     bool havePrevious = false;
@@ -913,54 +923,70 @@ void SceneRenderer::paintRuns(QPainter &p, const ViewTransform &view, const Rend
                               const std::vector<RunCoincidence> &coincident, bool highlightedSeed) const
 {
     const Scene &scene = *input.scene;
-    const double s = m_style.scale;
-    const double width = curveWidth(input.runs.size());
-    for (std::size_t k = 0; k < input.runs.size(); ++k) {
-        const RenderRun &run = input.runs[k];
-        const bool highlighted = int(run.seed) == input.highlightedSeed;
-        if (run.trajectory == nullptr || highlighted != highlightedSeed)
-            continue;
-        const std::size_t shown = pointsUntilLastVisit(view, *run.trajectory, scene.view.axes[0], scene.view.axes[1], 20);
-        // A failed run (diverged, stopped) is drawn thin: the eye goes to the runs that work.
-        const double failedWidth = run.status == RunStatus::Ok ? 1.0 : 0.5;
-        QPen pen = integratorPen(scene.integrators, run.integrator, (highlighted ? 1.5 : 1.0) * failedWidth * width);
-        if (coincident[k].under >= 0)
-            dashOverCoincident(pen); // the run it lies on shows through the gaps
-        const QColor color = pen.color();
-        paintCurve(p, view, *run.trajectory, input.time, pen, scene.view.axes[0], scene.view.axes[1], shown);
-        if (scene.show.steps) {
-            // Accepted steps as dots, rejected attempts as crosses at their start.
-            p.setPen(Qt::NoPen);
-            p.setBrush(color);
-            const double r = 2.2 * s;
-            Vector end;
-            for (const StepRecord &step : run.trajectory->steps) {
-                const double tEnd = step.t + step.h;
-                if (!step.accepted || (std::isfinite(input.time) && tEnd > input.time))
-                    continue;
-                if (!stateAt(*run.trajectory, tEnd, end))
-                    continue;
-                const double wx = end[scene.view.axes[0]], wy = end[scene.view.axes[1]];
-                if (view.drawable(wx, wy))
-                    p.drawEllipse(clampPixel(view.toPixel(wx, wy)), r, r);
-            }
-            p.setPen(QPen(color, 1.4 * s));
-            Vector state;
-            for (const StepRecord &step : run.trajectory->steps)
-                if (!step.accepted && stateAt(*run.trajectory, step.t, state)) {
-                    const QPointF c = clampPixel(view.toPixel(state[scene.view.axes[0]], state[scene.view.axes[1]]));
-                    const double a = 3.5 * s;
-                    p.drawLine(c + QPointF(-a, -a), c + QPointF(a, a));
-                    p.drawLine(c + QPointF(-a, a), c + QPointF(a, -a));
-                }
-        }
-    }
+    std::vector<std::size_t> runs, exact;
+    for (std::size_t k = 0; k < input.runs.size(); ++k)
+        if (input.runs[k].trajectory != nullptr && (int(input.runs[k].seed) == input.highlightedSeed) == highlightedSeed)
+            runs.push_back(k);
     // The exact solution over the methods, dashed: a method on it shows through the gaps, and
     // the class sees where the truth runs even under a curve that coincides with it.
     if (scene.show.exact)
         for (std::size_t j = 0; j < input.exact.size(); ++j)
             if (input.exact[j] != nullptr && (int(j) == input.highlightedSeed) == highlightedSeed)
-                paintCurve(p, view, *input.exact[j], input.time, exactPen(s), scene.view.axes[0], scene.view.axes[1]);
+                exact.push_back(j);
+    // Every curve traced on its own (in parallel), then all painted in this order.
+    const double width = curveWidth(input.runs.size());
+    std::vector<StrokeList> strokes(runs.size() + exact.size());
+    runInParallel(int(strokes.size()), [&](int i) {
+        if (std::size_t(i) < runs.size())
+            traceRun(strokes[std::size_t(i)], view, input, runs[std::size_t(i)], coincident[runs[std::size_t(i)]].under >= 0, width);
+        else
+            traceCurve(strokes[std::size_t(i)], view, *input.exact[exact[std::size_t(i) - runs.size()]], input.time,
+                       exactPen(m_style.scale), scene.view.axes[0], scene.view.axes[1]);
+    });
+    StrokeList::paint(p, view.plot(), strokes);
+}
+
+void SceneRenderer::traceRun(StrokeList &out, const ViewTransform &view, const RenderInput &input, std::size_t k,
+                             bool dashed, double width) const
+{
+    const Scene &scene = *input.scene;
+    const RenderRun &run = input.runs[k];
+    const double s = m_style.scale;
+    const bool highlighted = int(run.seed) == input.highlightedSeed;
+    const std::size_t shown = pointsUntilLastVisit(view, *run.trajectory, scene.view.axes[0], scene.view.axes[1], 20);
+    // A failed run (diverged, stopped) is drawn thin: the eye goes to the runs that work.
+    const double failedWidth = run.status == RunStatus::Ok ? 1.0 : 0.5;
+    QPen pen = integratorPen(scene.integrators, run.integrator, (highlighted ? 1.5 : 1.0) * failedWidth * width);
+    if (dashed)
+        dashOverCoincident(pen); // the run it lies on shows through the gaps
+    const QColor color = pen.color();
+    traceCurve(out, view, *run.trajectory, input.time, pen, scene.view.axes[0], scene.view.axes[1], shown);
+    if (!scene.show.steps)
+        return;
+    // Accepted steps as dots, rejected attempts as crosses at their start.
+    out.setPen(Qt::NoPen);
+    out.setBrush(color);
+    const double r = 2.2 * s;
+    Vector end;
+    for (const StepRecord &step : run.trajectory->steps) {
+        const double tEnd = step.t + step.h;
+        if (!step.accepted || (std::isfinite(input.time) && tEnd > input.time))
+            continue;
+        if (!stateAt(*run.trajectory, tEnd, end))
+            continue;
+        const double wx = end[scene.view.axes[0]], wy = end[scene.view.axes[1]];
+        if (view.drawable(wx, wy))
+            out.drawEllipse(clampPixel(view.toPixel(wx, wy)), r, r);
+    }
+    out.setPen(QPen(color, 1.4 * s));
+    Vector state;
+    for (const StepRecord &step : run.trajectory->steps)
+        if (!step.accepted && stateAt(*run.trajectory, step.t, state)) {
+            const QPointF c = clampPixel(view.toPixel(state[scene.view.axes[0]], state[scene.view.axes[1]]));
+            const double a = 3.5 * s;
+            out.drawLine(c + QPointF(-a, -a), c + QPointF(a, a));
+            out.drawLine(c + QPointF(-a, a), c + QPointF(a, -a));
+        }
 }
 
 void SceneRenderer::paintOverlayBase(QPainter &p, const QRectF &target, const RenderInput &input,

@@ -19,6 +19,8 @@
 
 namespace fieldlab {
 
+class StrokeList;
+
 class SceneRenderer {
 public:
     explicit SceneRenderer(const RenderStyle &style = {});
@@ -126,10 +128,19 @@ private:
     void paintCurve(QPainter &p, const ViewTransform &view, const Trajectory &trajectory, double until,
                     const QPen &pen, int xComponent, int yComponent,
                     std::size_t vertices = std::numeric_limits<std::size_t>::max()) const;
+    /// The same into out, to be painted later, in pieces of a few dozen points (a wide pen strokes
+    /// short pieces faster than one long outline).
+    static void traceCurve(StrokeList &out, const ViewTransform &view, const Trajectory &trajectory, double until,
+                           const QPen &pen, int xComponent, int yComponent,
+                           std::size_t vertices = std::numeric_limits<std::size_t>::max());
     /// Runs k of input whose seed is (highlighted true) or is not (false) the highlighted one, with
     /// their step markers, then those seeds' exact curves.
     void paintRuns(QPainter &p, const ViewTransform &view, const RenderInput &input,
                    const std::vector<RunCoincidence> &coincident, bool highlighted) const;
+    /// Run k of input's curve (dashed: it lies on another run's) and step markers into out; width:
+    /// curveWidth of the runs drawn.
+    void traceRun(StrokeList &out, const ViewTransform &view, const RenderInput &input, std::size_t k, bool dashed,
+                  double width) const;
     /// coincident: runCoincidences of input (a path on another run's is dashed).
     void paintParticles(QPainter &p, const ViewTransform &view, const RenderInput &input,
                         const std::vector<RunCoincidence> &coincident) const;

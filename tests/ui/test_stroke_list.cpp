@@ -1,0 +1,317 @@
+// StrokeList paints what a QPainter given the same calls paints. On a large image its strokes are
+// painted band by band on several threads, each band given only the strokes that reach it: every
+// case here compares that picture with the same calls made on one painter, pixel for pixel, and
+// puts strokes where a band that left one out would show it (wide miters and caps across the
+// bands' edges, ellipses on them, dashes, clips, a transformed painter on a 2× image).
+
+#include "render/stroke_list.h"
+
+#include <QImage>
+#include <QPainter>
+#include <QPicture>
+#include <QRandomGenerator>
+#include <QTest>
+
+#include <cmath>
+#include <functional>
+#include <vector>
+
+namespace fieldlab {
+
+namespace {
+
+/// The calls of a case, made on a StrokeList or on a painter.
+template <class Target>
+struct Calls {
+    Target &target;
+    void pen(const QPen &p) { target.setPen(p); }
+    void brush(const QBrush &b) { target.setBrush(b); }
+    void polyline(const std::vector<QPointF> &points)
+    {
+        if constexpr (std::is_same_v<Target, QPainter>)
+            target.drawPolyline(points.data(), int(points.size()));
+        else
+            target.drawPolyline(points.data(), qsizetype(points.size()));
+    }
+    void line(QPointF a, QPointF b) { target.drawLine(a, b); }
+    void ellipse(QPointF c, double rx, double ry) { target.drawEllipse(c, rx, ry); }
+};
+
+/// A case: its calls (the same on both targets), the image, the painter's set-up.
+struct Case {
+    QSize size{640, 480};
+    double ratio = 1;
+    QTransform transform;     ///< the painter's world transform
+    QRectF clip;              ///< empty: none
+    bool antialiased = true;
+    std::function<void(Calls<StrokeList> &)> onList;
+    std::function<void(Calls<QPainter> &)> onPainter;
+};
+
+template <class F>
+Case makeCase(F calls)
+{
+    Case c;
+    c.onList = [calls](Calls<StrokeList> &t) { calls(t); };
+    c.onPainter = [calls](Calls<QPainter> &t) { calls(t); };
+    return c;
+}
+
+template <class T>
+void walks(Calls<T> &t, int pieces, int points, double step, QSize size, quint32 seed);
+
+/// The case's calls over a thousand thin grey walks (cosmetic, 1 px): enough thin strokes for the list to be painted
+/// in bands (StrokeList::paintsInBands), whatever pens the case's own calls use.
+template <class F>
+Case overThinWalks(F calls)
+{
+    return makeCase([calls](auto &t) {
+        QPen thin(QColor(150, 150, 150), 1.0);
+        thin.setCosmetic(true); // a device pixel on a scaled painter too
+        t.pen(thin);
+        walks(t, 1000, 32, 6.0, QSize(640, 480), 99);
+        calls(t);
+    });
+}
+
+QImage blank(const Case &c)
+{
+    QImage image(c.size, QImage::Format_ARGB32_Premultiplied);
+    image.fill(QColor(250, 248, 240));
+    image.setDevicePixelRatio(c.ratio);
+    return image;
+}
+
+void setUp(QPainter &p, const Case &c)
+{
+    p.setRenderHint(QPainter::Antialiasing, c.antialiased);
+    p.setWorldTransform(c.transform);
+    if (!c.clip.isEmpty())
+        p.setClipRect(c.clip);
+}
+
+QImage direct(const Case &c)
+{
+    QImage image = blank(c);
+    QPainter p(&image);
+    setUp(p, c);
+    Calls<QPainter> calls{p};
+    c.onPainter(calls);
+    return image;
+}
+
+/// The case's calls recorded in a list, given to f with a painter set up on the case's image;
+/// returns the image.
+template <class F>
+QImage onList(const Case &c, F f)
+{
+    StrokeList list;
+    Calls<StrokeList> calls{list};
+    c.onList(calls);
+    QImage image = blank(c);
+    QPainter p(&image);
+    setUp(p, c);
+    f(p, list);
+    return image;
+}
+
+QImage listed(const Case &c)
+{
+    return onList(c, [&](QPainter &p, const StrokeList &list) { list.paint(p, c.clip); });
+}
+
+/// Whether the case's list is painted in bands on its image.
+bool inBands(const Case &c)
+{
+    bool banded = false;
+    onList(c, [&](QPainter &p, const StrokeList &list) { banded = StrokeList::paintsInBands(p, std::span(&list, 1)); });
+    return banded;
+}
+
+/// Random walks of `pieces` polylines of `points` points over the image, each crossing many bands.
+template <class T>
+void walks(Calls<T> &t, int pieces, int points, double step, QSize size, quint32 seed)
+{
+    QRandomGenerator random(seed);
+    std::vector<QPointF> line;
+    for (int k = 0; k < pieces; ++k) {
+        line.clear();
+        QPointF at(random.bounded(double(size.width())), random.bounded(double(size.height())));
+        double heading = random.bounded(2 * M_PI);
+        for (int i = 0; i < points; ++i) {
+            line.push_back(at);
+            heading += random.bounded(1.0) - 0.5;
+            at += step * QPointF(std::cos(heading), std::sin(heading));
+        }
+        t.polyline(line);
+    }
+}
+
+/// Zig-zags across the rows where bands meet (96, 192, …): sharp corners, whose miters reach far.
+template <class T>
+void zigzags(Calls<T> &t, int height, double amplitude)
+{
+    std::vector<QPointF> line;
+    for (int edge = StrokeList::kBandRows; edge < height; edge += StrokeList::kBandRows)
+        for (int k = 0; k < 40; ++k) {
+            line.clear();
+            for (int i = 0; i < 60; ++i)
+                line.emplace_back(5 + 10.5 * i + 0.37 * k, edge + (i % 2 ? amplitude : -amplitude) + 0.11 * k);
+            t.polyline(line);
+        }
+}
+
+} // namespace
+
+} // namespace fieldlab
+
+Q_DECLARE_METATYPE(fieldlab::Case)
+
+namespace fieldlab {
+
+class TestStrokeList : public QObject {
+    Q_OBJECT
+private slots:
+    void bandsPaintWhatOnePainterPaints_data();
+    void bandsPaintWhatOnePainterPaints();
+    void smallListsAndOtherDevicesArePaintedDirectly();
+};
+
+void TestStrokeList::bandsPaintWhatOnePainterPaints_data()
+{
+    QTest::addColumn<Case>("c");
+    auto thin = [](auto &t) {
+        t.pen(QPen(QColor(0, 114, 178), 1.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+        walks(t, 400, 32, 6.0, QSize(640, 480), 1);
+    };
+    QTest::newRow("1 px antialiased walks") << makeCase(thin);
+    Case aliased = makeCase(thin);
+    aliased.antialiased = false;
+    QTest::newRow("1 px aliased walks") << aliased;
+    QTest::newRow("2 px round-joined walks") << overThinWalks([](auto &t) {
+        t.pen(QPen(QColor(213, 94, 0), 2.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+        walks(t, 300, 32, 7.0, QSize(640, 480), 2);
+    });
+    QTest::newRow("translucent dashed walks, pens alternating") << overThinWalks([](auto &t) {
+        QPen dashed(QColor(20, 20, 20, 160), 1.5, Qt::DashLine, Qt::FlatCap, Qt::RoundJoin);
+        dashed.setDashPattern({5, 4});
+        for (int k = 0; k < 6; ++k) {
+            t.pen(k % 2 ? dashed : QPen(QColor(0, 158, 115, 200), 3.0));
+            walks(t, 40, 40, 5.0, QSize(640, 480), 10 + quint32(k));
+        }
+    });
+    QTest::newRow("12 px miter zig-zags across the bands' edges") << overThinWalks([](auto &t) {
+        QPen pen(QColor(204, 121, 167), 12.0, Qt::SolidLine, Qt::SquareCap, Qt::MiterJoin);
+        pen.setMiterLimit(8);
+        t.pen(pen);
+        zigzags(t, 480, 3.0);
+    });
+    QTest::newRow("a 50 px pen whose points stay 20 rows off a band") << overThinWalks([](auto &t) {
+        QPen pen(QColor(230, 159, 0, 180), 50.0, Qt::SolidLine, Qt::SquareCap, Qt::MiterJoin);
+        pen.setMiterLimit(3);
+        t.pen(pen);
+        std::vector<QPointF> line;
+        for (int edge = StrokeList::kBandRows; edge < 480; edge += StrokeList::kBandRows) {
+            line = {{40, edge - 20.0}, {200, edge - 24.0}, {260, edge - 20.5}, {600, edge - 21.0}};
+            t.polyline(line);
+        }
+    });
+    QTest::newRow("ellipses and crosses on the bands' edges") << overThinWalks([](auto &t) {
+        for (int edge = StrokeList::kBandRows; edge < 480; edge += StrokeList::kBandRows)
+            for (int i = 0; i < 60; ++i) {
+                const QPointF c(8 + 10.3 * i, edge + 0.5 * (i % 7) - 1.5);
+                t.pen(Qt::NoPen);
+                t.brush(QColor(230, 159, 0));
+                t.ellipse(c, 2.2 + 0.1 * (i % 5), 2.2 + 0.2 * (i % 3));
+                t.pen(QPen(QColor(86, 180, 233), 1.4));
+                t.line(c + QPointF(-3.5, -3.5), c + QPointF(3.5, 3.5));
+                t.line(c + QPointF(-3.5, 3.5), c + QPointF(3.5, -3.5));
+            }
+    });
+    Case clipped = overThinWalks([](auto &t) {
+        t.pen(QPen(QColor(0, 114, 178), 2.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+        walks(t, 300, 32, 7.0, QSize(640, 480), 4);
+    });
+    clipped.clip = QRectF(40.5, 30.25, 520.75, 401.5);
+    QTest::newRow("a clip rectangle off the pixel grid") << clipped;
+    // A hidpi canvas: logical coordinates, the image twice as many pixels, a painter scaled and moved.
+    Case hidpi = overThinWalks([](auto &t) {
+        t.pen(QPen(QColor(213, 94, 0), 1.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+        walks(t, 200, 32, 4.0, QSize(320, 240), 5);
+        QPen cosmetic(QColor(0, 0, 0), 0);
+        t.pen(cosmetic);
+        walks(t, 100, 32, 4.0, QSize(320, 240), 6);
+    });
+    hidpi.ratio = 2;
+    hidpi.transform = QTransform::fromTranslate(7.25, -3.5).scale(1.1, 0.9);
+    hidpi.clip = QRectF(10, 10, 290, 200);
+    QTest::newRow("2× image, transformed painter") << hidpi;
+    Case tall = makeCase(thin);
+    tall.size = QSize(640, 1000); // the last band shorter than the others
+    QTest::newRow("a last band of 40 rows") << tall;
+}
+
+void TestStrokeList::bandsPaintWhatOnePainterPaints()
+{
+    QFETCH(Case, c);
+    QVERIFY2(inBands(c), "the case must be painted in bands");
+    const QImage banded = listed(c);
+    const QImage expected = direct(c);
+    int differing = 0, worst = 0;
+    QPoint first(-1, -1);
+    for (int y = 0; y < expected.height(); ++y)
+        for (int x = 0; x < expected.width(); ++x) {
+            const QRgb a = banded.pixel(x, y), b = expected.pixel(x, y);
+            if (a == b)
+                continue;
+            if (differing++ == 0)
+                first = QPoint(x, y);
+            worst = std::max({worst, std::abs(qRed(a) - qRed(b)), std::abs(qGreen(a) - qGreen(b)),
+                              std::abs(qBlue(a) - qBlue(b)), std::abs(qAlpha(a) - qAlpha(b))});
+        }
+    QVERIFY2(differing == 0, qPrintable(QStringLiteral("%1 pixels differ (the first at %2, %3), by up to %4 levels")
+                                            .arg(differing).arg(first.x()).arg(first.y()).arg(worst)));
+}
+
+void TestStrokeList::smallListsAndOtherDevicesArePaintedDirectly()
+{
+    // Below kBandedPoints, and on a device that is not an image, the calls go to the painter as
+    // they were recorded: the same picture, the painter's clip kept.
+    Case c = makeCase([](auto &t) {
+        t.pen(QPen(QColor(0, 114, 178), 2.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+        walks(t, 10, 32, 7.0, QSize(640, 480), 7);
+    });
+    c.clip = QRectF(100, 100, 300, 200);
+    QVERIFY(!inBands(c));
+    QCOMPARE(listed(c), direct(c));
+    // Mostly wide strokes (a hundred 2 px curves): painted on the painter, their outlines made once.
+    const Case wide = makeCase([](auto &t) {
+        t.pen(QPen(QColor(213, 94, 0), 2.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+        walks(t, 400, 32, 7.0, QSize(640, 480), 9);
+        t.pen(QPen(QColor(0, 114, 178), 1.0));
+        walks(t, 400, 32, 7.0, QSize(640, 480), 10);
+    });
+    QVERIFY(!inBands(wide));
+    QCOMPARE(listed(wide), direct(wide));
+    // A picture records what the list replays on it.
+    StrokeList list;
+    Calls<StrokeList> calls{list};
+    c.onList(calls);
+    QPicture picture;
+    {
+        QPainter p(&picture);
+        setUp(p, c);
+        list.paint(p, c.clip);
+    }
+    QImage played = blank(c);
+    {
+        QPainter p(&played);
+        picture.play(&p);
+    }
+    QCOMPARE(played, direct(c));
+}
+
+} // namespace fieldlab
+
+QTEST_MAIN(fieldlab::TestStrokeList)
+#include "test_stroke_list.moc"

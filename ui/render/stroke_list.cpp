@@ -1,0 +1,229 @@
+#include "render/stroke_list.h"
+
+#include "render/paint_threads.h"
+
+#include <QImage>
+#include <QTransform>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <memory>
+
+namespace fieldlab {
+
+namespace {
+
+/// A thread's copy of the image is kept for the next paint up to this size (a 4K canvas's).
+constexpr std::size_t kKeptScratchBytes = std::size_t(3840) * 2160 * 4;
+
+/// The points' bounding rectangle; one that reaches everywhere when a point is not finite (such a
+/// stroke is never left out of a band).
+QRectF boundsOf(const QPointF *points, qsizetype count)
+{
+    double left = std::numeric_limits<double>::infinity(), right = -left, top = left, bottom = -left;
+    for (qsizetype i = 0; i < count; ++i) {
+        const double x = points[i].x(), y = points[i].y();
+        if (!std::isfinite(x) || !std::isfinite(y)) {
+            constexpr double far = 1e300;
+            return QRectF(QPointF(-far, -far), QPointF(far, far));
+        }
+        left = std::min(left, x);
+        right = std::max(right, x);
+        top = std::min(top, y);
+        bottom = std::max(bottom, y);
+    }
+    return count == 0 ? QRectF() : QRectF(QPointF(left, top), QPointF(right, bottom));
+}
+
+/// Whether QPainter paints on images of this format (the bands are images of the same format).
+bool paintable(QImage::Format format)
+{
+    return format != QImage::Format_Invalid && format != QImage::Format_Mono && format != QImage::Format_MonoLSB &&
+           format != QImage::Format_Indexed8;
+}
+
+/// A pen's width in device pixels under a transform of that scale (a cosmetic pen's is; 0 draws 1 px).
+double deviceWidth(const QPen &pen, double scale, double ratio)
+{
+    return pen.isCosmetic() ? std::max(1.0, pen.widthF()) * std::max(1.0, ratio) : std::max(1.0, pen.widthF() * scale);
+}
+
+} // namespace
+
+void StrokeList::setPen(const QPen &pen)
+{
+    if (m_pen >= 0 && m_pens[std::size_t(m_pen)] == pen)
+        return;
+    m_pens.push_back(pen);
+    m_pen = int(m_pens.size()) - 1;
+}
+
+void StrokeList::setBrush(const QBrush &brush)
+{
+    if (m_brush >= 0 && m_brushes[std::size_t(m_brush)] == brush)
+        return;
+    m_brushes.push_back(brush);
+    m_brush = int(m_brushes.size()) - 1;
+}
+
+void StrokeList::add(Kind kind, qsizetype first, qsizetype count, const QRectF &bounds)
+{
+    m_items.push_back(Item{kind, m_pen, m_brush, first, count, bounds});
+}
+
+void StrokeList::drawPolyline(const QPointF *points, qsizetype count)
+{
+    if (count <= 0)
+        return;
+    const qsizetype first = qsizetype(m_points.size());
+    m_points.insert(m_points.end(), points, points + count);
+    add(Kind::Polyline, first, count, boundsOf(points, count));
+}
+
+void StrokeList::drawLine(const QPointF &a, const QPointF &b)
+{
+    const qsizetype first = qsizetype(m_points.size());
+    m_points.push_back(a);
+    m_points.push_back(b);
+    add(Kind::Line, first, 2, boundsOf(m_points.data() + first, 2));
+}
+
+void StrokeList::drawEllipse(const QPointF &centre, double rx, double ry)
+{
+    const qsizetype first = qsizetype(m_points.size());
+    m_points.push_back(centre);
+    m_points.push_back(QPointF(rx, ry));
+    const QPointF corners[2] = {centre - QPointF(std::abs(rx), std::abs(ry)), centre + QPointF(std::abs(rx), std::abs(ry))};
+    add(Kind::Ellipse, first, 2, boundsOf(corners, 2));
+}
+
+void StrokeList::replay(QPainter &p, const Reach *reach, double top, double bottom) const
+{
+    int pen = -2, brush = -2;
+    const QPointF *points = m_points.data();
+    for (std::size_t i = 0; i < m_items.size(); ++i) {
+        if (reach != nullptr && (reach[i].bottom < top || reach[i].top >= bottom))
+            continue;
+        const Item &item = m_items[i];
+        if (item.pen != pen) {
+            p.setPen(item.pen >= 0 ? m_pens[std::size_t(item.pen)] : QPen());
+            pen = item.pen;
+        }
+        if (item.brush != brush) {
+            p.setBrush(item.brush >= 0 ? m_brushes[std::size_t(item.brush)] : QBrush());
+            brush = item.brush;
+        }
+        const QPointF *at = points + item.first;
+        switch (item.kind) {
+        case Kind::Polyline:
+            p.drawPolyline(at, int(item.count));
+            break;
+        case Kind::Line:
+            p.drawLine(at[0], at[1]);
+            break;
+        case Kind::Ellipse:
+            p.drawEllipse(at[0], at[1].x(), at[1].y());
+            break;
+        }
+    }
+}
+
+bool StrokeList::paintsInBands(const QPainter &painter, std::span<const StrokeList> lists)
+{
+    const QPaintDevice *device = painter.device();
+    const QImage *image = device != nullptr && device->devType() == QInternal::Image ? static_cast<const QImage *>(device) : nullptr;
+    if (image == nullptr || !paintable(image->format()) || image->height() <= kBandRows)
+        return false;
+    const QTransform toDevice = painter.combinedTransform();
+    const double scale = std::sqrt(std::abs(toDevice.determinant()));
+    qsizetype points = 0, thinPoints = 0;
+    for (const StrokeList &list : lists) {
+        points += list.pointCount();
+        for (const Item &item : list.m_items) {
+            // QPainter strokes a line of at most one device pixel without an outline: such a stroke
+            // costs a band little more than its own pixels. A wider one's outline is made again in
+            // every band it reaches.
+            const QPen pen = item.pen >= 0 ? list.m_pens[std::size_t(item.pen)] : QPen();
+            if (item.kind != Kind::Ellipse && pen.style() != Qt::NoPen &&
+                (pen.isCosmetic() ? pen.widthF() <= 1 : pen.widthF() * scale <= 1))
+                thinPoints += item.count;
+        }
+    }
+    return thinPoints >= kBandedPoints && thinPoints >= points * 3 / 4;
+}
+
+void StrokeList::paint(QPainter &painter, const QRectF &clip, std::span<const StrokeList> lists)
+{
+    if (!paintsInBands(painter, lists)) {
+        painter.save();
+        for (const StrokeList &list : lists)
+            list.replay(painter, nullptr, 0, 0);
+        painter.restore();
+        return;
+    }
+    QImage *image = static_cast<QImage *>(painter.device());
+    const int rows = image->height();
+    const int bands = (rows + kBandRows - 1) / kBandRows;
+    // Logical coordinates to the image's pixels (the painter's transform holds the image's ratio).
+    const QTransform toDevice = painter.combinedTransform();
+    const double scale = std::sqrt(std::abs(toDevice.determinant())), ratio = image->devicePixelRatio();
+    std::vector<std::vector<Reach>> reaches(lists.size());
+    for (std::size_t l = 0; l < lists.size(); ++l) {
+        const StrokeList &list = lists[l];
+        reaches[l].resize(list.m_items.size());
+        for (std::size_t i = 0; i < list.m_items.size(); ++i) {
+            const Item &item = list.m_items[i];
+            const QPen pen = item.pen >= 0 ? list.m_pens[std::size_t(item.pen)] : QPen();
+            // Generous: a miter or square cap reaches past half the width; a band given a stroke
+            // it does not touch only clips it away.
+            const double pad = 2 * deviceWidth(pen, scale, ratio) * std::max(1.0, pen.miterLimit()) + 2;
+            const QRectF b = toDevice.mapRect(item.bounds);
+            reaches[l][i] = Reach{b.top() - pad, b.bottom() + pad};
+        }
+    }
+    const QPainter::RenderHints hints = painter.renderHints();
+    const QPainter::CompositionMode mode = painter.compositionMode();
+    const double opacity = painter.opacity();
+    uchar *bits = image->bits();
+    const qsizetype stride = image->bytesPerLine();
+    const int width = image->width();
+    const QImage::Format format = image->format();
+    const std::size_t imageBytes = std::size_t(rows) * std::size_t(stride);
+    runInParallel(bands, [&](int b) {
+        // The band's rows are painted in a copy of the image (this thread's, of which only those
+        // rows are copied in and out), the same pixels at the same coordinates as on one painter,
+        // clipped kBandMargin rows past the band: a thin pen's segment clipped at a clip's edge
+        // draws its clipped end there, which must not fall on a kept row.
+        const int top = b * kBandRows, bottom = std::min(rows, top + kBandRows);
+        thread_local std::unique_ptr<uchar[]> scratch;
+        thread_local std::size_t scratchBytes = 0;
+        if (scratchBytes < imageBytes) {
+            scratch.reset(new uchar[imageBytes]); // uninitialised: only the band's rows are read back
+            scratchBytes = imageBytes;
+        }
+        const std::size_t first = std::size_t(top) * std::size_t(stride), count = std::size_t(bottom - top) * std::size_t(stride);
+        std::memcpy(scratch.get() + first, bits + first, count);
+        {
+            QImage copy(scratch.get(), width, rows, stride, format);
+            QPainter p(&copy);
+            p.setRenderHints(hints);
+            p.setCompositionMode(mode);
+            p.setOpacity(opacity);
+            p.setClipRect(QRect(0, top - kBandMargin, width, bottom - top + 2 * kBandMargin)); // device pixels
+            p.setWorldTransform(toDevice);
+            if (!clip.isEmpty())
+                p.setClipRect(clip, Qt::IntersectClip);
+            for (std::size_t l = 0; l < lists.size(); ++l)
+                lists[l].replay(p, reaches[l].data(), top - kBandMargin, bottom + kBandMargin);
+        }
+        std::memcpy(bits + first, scratch.get() + first, count);
+        if (scratchBytes > kKeptScratchBytes) { // a large export's copy is not kept
+            scratch.reset();
+            scratchBytes = 0;
+        }
+    });
+}
+
+} // namespace fieldlab

@@ -1,0 +1,77 @@
+#pragma once
+// Strokes recorded once and painted later: the renderer traces a thousand curves into lists (in
+// parallel, a list per run) and paints the lists in order. On a large image mostly of thin strokes
+// the painting is split into horizontal bands of the image, painted by several threads at once:
+// each band gets every stroke that reaches it, in the recorded order, at the same coordinates, so
+// every pixel comes out as on one painter (tests/ui/test_stroke_list.cpp compares them bit for
+// bit). The bands are fixed rows of the image, whatever the number of threads.
+
+#include <QBrush>
+#include <QPainter>
+#include <QPen>
+#include <QPointF>
+#include <QRectF>
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace fieldlab {
+
+class StrokeList {
+public:
+    /// The pen and brush of the strokes recorded after this call (as QPainter's; before the first
+    /// call, QPen() and no brush).
+    void setPen(const QPen &pen);
+    void setBrush(const QBrush &brush);
+    /// As QPainter's: a polyline of count points, a line, an ellipse of radii rx, ry (pixels).
+    void drawPolyline(const QPointF *points, qsizetype count);
+    void drawLine(const QPointF &a, const QPointF &b);
+    void drawEllipse(const QPointF &centre, double rx, double ry);
+
+    bool isEmpty() const { return m_items.empty(); }
+    /// Points recorded (a line's two, an ellipse's centre and radii).
+    qsizetype pointCount() const { return qsizetype(m_points.size()); }
+
+    /// Paints the lists' strokes in order with the painter's transform, hints, composition mode
+    /// and opacity, within clip (logical coordinates: the clip rectangle the painter has, which
+    /// each band repeats; an empty one: no clip). In bands when paintsInBands, else on painter.
+    static void paint(QPainter &painter, const QRectF &clip, std::span<const StrokeList> lists);
+    void paint(QPainter &painter, const QRectF &clip) const { paint(painter, clip, std::span(this, 1)); }
+    /// Whether paint paints these lists band by band (kBandRows device rows each, on runInParallel's
+    /// threads): on an image of more than one band, when at least kBandedPoints points and three
+    /// quarters of all are of thin strokes (lines at most a device pixel wide, which QPainter draws
+    /// without an outline; a wider stroke's outline would be made again in every band it reaches).
+    static bool paintsInBands(const QPainter &painter, std::span<const StrokeList> lists);
+
+    /// Device rows of a band: a few strokes cross two, the threads get several each.
+    static constexpr int kBandRows = 96;
+    /// Rows past a band painted with it and dropped (a clipped thin segment's end falls there).
+    static constexpr int kBandMargin = 16;
+    /// Thin strokes' points from which a paint is banded: below, a painter per band costs more than it saves.
+    static constexpr qsizetype kBandedPoints = 8192;
+
+private:
+    enum class Kind : std::uint8_t { Polyline, Line, Ellipse };
+    struct Item {
+        Kind kind = Kind::Polyline;
+        int pen = -1, brush = -1; ///< indices in m_pens, m_brushes; −1: the painter's
+        qsizetype first = 0, count = 0; ///< in m_points (an ellipse: centre, then (rx, ry))
+        QRectF bounds; ///< of the points (the ellipse), logical, before the pen's width
+    };
+    /// Device rows an item's pixels may reach, its pen's width included.
+    struct Reach {
+        double top = 0, bottom = 0;
+    };
+    /// The items on p in order; with reach, only those that reach rows [top, bottom).
+    void replay(QPainter &p, const Reach *reach, double top, double bottom) const;
+    void add(Kind kind, qsizetype first, qsizetype count, const QRectF &bounds);
+
+    std::vector<QPen> m_pens;
+    std::vector<QBrush> m_brushes;
+    std::vector<QPointF> m_points;
+    std::vector<Item> m_items;
+    int m_pen = -1, m_brush = -1;
+};
+
+} // namespace fieldlab
