@@ -163,8 +163,9 @@ private slots:
             s.scene.view.x = {-2, 2};
             s.scene.view.y = {-1.6, 1.6};
         }) << true << true << true;
+        // The lesson's field is autonomous: its arrows are the same at every time.
         QTest::newRow("animation time moved")
-            << Change([](Solved &s, SceneRenderer &, Device &, std::uint64_t &) { s.time = 2.0; }) << true << true << true;
+            << Change([](Solved &s, SceneRenderer &, Device &, std::uint64_t &) { s.time = 2.0; }) << true << false << true;
         QTest::newRow("presentation style") << Change([](Solved &, SceneRenderer &r, Device &, std::uint64_t &revision) {
             RenderStyle style = r.style();
             style.scale = kPresentationScale;
@@ -205,6 +206,26 @@ private slots:
         QCOMPARE(cache.redrawn().field, field);
         QCOMPARE(cache.redrawn().base, base);
         QCOMPARE(cache.redrawn().picture, changesPicture || field || base);
+    }
+
+    void aForcedFieldsArrowsFollowTheTime()
+    {
+        // dx/dt = y, dy/dt = −x + 2 cos 3t: the arrows at t = 0.5 are not those at t = 0.
+        Solved s = lesson();
+        s.scene.field = ExpressionDef{{"x", "y"}, {"y", "-x + 2*cos(3*t)"}, {}, {}, {}, false};
+        s.scene.show.exact = false;
+        s.exactIds.clear();
+        s.solution.field.reset();
+        solve(s);
+        s.time = 0.0;
+        SceneRenderer renderer;
+        const Device device;
+        LayerCache cache;
+        cached(cache, s, renderer, device, 1);
+        s.time = 0.5;
+        const QImage after = cached(cache, s, renderer, device, 1);
+        QVERIFY(cache.redrawn().field);
+        QCOMPARE(differingPixels(after, uncached(s, renderer, device)), 0); // kept arrows of t = 0 would differ
     }
 
     void unknownCurvesAreNeverKept()

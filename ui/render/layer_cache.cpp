@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <exception>
+#include <limits>
 
 namespace fieldlab {
 
@@ -76,12 +77,14 @@ void LayerCache::paint(QPainter &painter, const QSize &pixels, double ratio, con
                                double(drawn.logScale[0]), double(drawn.logScale[1])})
             numbers.push_back(v);
     }
-    // Arrows and streamlines are evaluated at the animation time (a forced field changes).
-    addNumber(numbers, input.time);
-
-    // The field layer: the field, the view, the time, arrows and streamlines (the scene's field,
-    // view, time and those two flags: the rest left out, the first seed kept where the arrows read it).
+    // The field layer: the field, the view, arrows and streamlines (the scene's field, view, time
+    // and those two flags: the rest left out, the first seed kept where the arrows read it), and the
+    // animation time, at which arrows and streamlines are evaluated, where the field depends on it
+    // (a forced field's change; an autonomous one's stay while the animation plays).
     Key fieldKey{true, numbers, ids, {}};
+    addNumber(fieldKey.numbers, input.field != nullptr && input.field->isAutonomous()
+                                    ? std::numeric_limits<double>::quiet_NaN() : input.time);
+    addNumber(numbers, input.time); // the curves end at it
     if (input.scene != nullptr) {
         Scene fieldOnly;
         fieldOnly.field = input.scene->field;
