@@ -37,10 +37,13 @@ QPointF clampPixel(QPointF p)
     return {std::clamp(p.x(), -kPixelLimit, kPixelLimit), std::clamp(p.y(), -kPixelLimit, kPixelLimit)};
 }
 
-/// The exact solution's pen at scale s: dark, dashed, over the methods' curves.
-QPen exactPen(double s)
+/// The exact solution's pen at scale s: dark, dashed, over the methods' curves; thin, so that the
+/// runs under it show. Over dense runs (drawn 1 px wide, SceneRenderer::curveWidth) as thin as they
+/// are: QPainter dashes a line of one device pixel as it draws it, a wider one by outlining every
+/// dash (two hundred exact circles at 1080p: 0.3 s).
+QPen exactPen(double s, bool dense = false)
 {
-    QPen pen(QColor(20, 20, 20, 200), 1.1 * s, Qt::DashLine); // thin: the runs under it show
+    QPen pen(QColor(20, 20, 20, 200), (dense ? 1.0 : 1.1) * s, Qt::DashLine);
     pen.setDashPattern({5, 4});
     return pen;
 }
@@ -941,7 +944,7 @@ void SceneRenderer::paintRuns(QPainter &p, const ViewTransform &view, const Rend
             traceRun(strokes[std::size_t(i)], view, input, runs[std::size_t(i)], coincident[runs[std::size_t(i)]].under >= 0, width);
         else
             traceCurve(strokes[std::size_t(i)], view, *input.exact[exact[std::size_t(i) - runs.size()]], input.time,
-                       exactPen(m_style.scale), scene.view.axes[0], scene.view.axes[1]);
+                       exactPen(m_style.scale, input.runs.size() > kDenseRuns), scene.view.axes[0], scene.view.axes[1]);
     });
     StrokeList::paint(p, view.plot(), strokes);
 }
