@@ -1267,7 +1267,7 @@ void measurePaint3d(const Settings &settings, PaintResult &r, int &failures)
 
 /// The same trajectories in a shown window: its engine computes the paint scene, the canvas is
 /// 1920×1080, and canvas->repaint() is timed (its paintEvent) with nothing changed, after the
-/// animation time moved, after a layer was toggled (the exact curves, on and off) and after the view
+/// animation time moved, after a layer was shown and after it was hidden (the exact curves) and after the view
 /// was zoomed (in and out): what a frame of a drag, a hover or an animation costs on screen.
 void measureCanvasPaints(const Settings &settings, PaintResult &r, int &failures)
 {
@@ -1296,13 +1296,15 @@ void measureCanvasPaints(const Settings &settings, PaintResult &r, int &failures
         }
         PaintProbe probe(canvas);
         const std::string all = fmt("%d trajectories, arrows %s", runs, arrows ? "on" : "off");
-        auto timed = [&](const std::string &name, double target, const std::function<void(int)> &change) {
+        // change(k) makes the k-th change and says whether its repaint is one of the case's (a case
+        // of one direction of a toggle times every other repaint).
+        auto timed = [&](const std::string &name, double target, const std::function<bool(int)> &change) {
             std::vector<double> times;
             double spent = 0;
-            for (int k = 0; k < 1 + std::max(3, settings.paints); ++k) {
-                change(k);
+            for (int k = 0; times.size() < std::size_t(std::max(3, settings.paints)); ++k) {
+                const bool counted = change(k);
                 canvas->repaint();
-                if (k == 0)
+                if (k == 0 || !counted)
                     continue;
                 times.push_back(probe.lastMs);
                 spent += probe.lastMs;
@@ -1321,13 +1323,22 @@ void measureCanvasPaints(const Settings &settings, PaintResult &r, int &failures
             c.time = summarise(times);
             r.cases.push_back(c);
         };
-        timed("a repaint with nothing changed", kFrameMs, [](int) {});
+        timed("a repaint with nothing changed", kFrameMs, [](int) { return true; });
         const double t1 = scene.time.t1;
-        timed("after the animation time moved", kFullRedrawMs,
-              [&](int k) { canvas->setTime(t1 * (k % 2 == 0 ? 0.4 : 0.6)); });
+        timed("after the animation time moved", kFullRedrawMs, [&](int k) {
+            canvas->setTime(t1 * (k % 2 == 0 ? 0.4 : 0.6));
+            return true;
+        });
         canvas->setTime(std::numeric_limits<double>::quiet_NaN());
-        timed("after a layer was toggled (exact curves)", kFullRedrawMs,
-              [&](int) { window.document()->setShowFlag(&ShowDef::exact, !window.scene().show.exact); });
+        // Shown and hidden apart: showing 200 exact curves costs what hiding them does not, and a
+        // median over the two alternating would hide the dearer.
+        for (const bool shown : {true, false})
+            timed(shown ? "after a layer was shown (exact curves)" : "after a layer was hidden (exact curves)",
+                  kFullRedrawMs, [&](int k) {
+                      window.document()->setShowFlag(&ShowDef::exact, k % 2 == 0 ? !shown : shown);
+                      return k % 2 == 1;
+                  });
+        window.document()->setShowFlag(&ShowDef::exact, false);
         const ViewDef view = window.scene().view;
         timed("after the view was zoomed", kFullRedrawMs, [&](int k) {
             ViewDef zoomed = view;
@@ -1335,6 +1346,7 @@ void measureCanvasPaints(const Settings &settings, PaintResult &r, int &failures
             zoomed.x = {view.x[0] * f, view.x[1] * f};
             zoomed.y = {view.y[0] * f, view.y[1] * f};
             window.changeView(zoomed);
+            return true;
         });
         engine->cancelAll();
         engine->waitForIdle();
@@ -1772,7 +1784,8 @@ std::vector<Target> interactiveTargets(const std::vector<MoveResult> &moves, con
         add(kSectionMoves, t);
     }
     const char *const changes[] = {"a repaint with nothing changed", "after the animation time moved",
-                                   "after a layer was toggled (exact curves)", "after the view was zoomed"};
+                                   "after a layer was shown (exact curves)", "after a layer was hidden (exact curves)",
+                                   "after the view was zoomed"};
     for (const bool arrows : {false, true})
         for (const char *change : changes) {
             const bool nothing = change == changes[0];
