@@ -261,15 +261,18 @@ void SceneRenderer::traceCurve(StrokeList &out, const ViewTransform &view, const
     // Segments are clipped to a margin around the plot before stroking: a diverged run's
     // zig-zag between ±1e100 would otherwise make the stroker fill a huge self-crossing outline.
     const QRectF bounds = view.plot().adjusted(-20, -20, 20, 20);
-    QPolygonF line;
+    const double left = bounds.left(), right = bounds.right(), top = bounds.top(), bottom = bounds.bottom();
+    auto inside = [&](const QPointF &q) { return q.x() > left && q.x() < right && q.y() > top && q.y() < bottom; };
+    std::vector<QPointF> line; // the current unbroken part, in pixels
+    line.reserve(std::min(trajectory.size(), vertices) + 1);
     // A wide antialiased pen strokes a polyline as one outline whose fill cost grows faster than
     // its length (1000 runs of 316 points: 2.7 s at 2 px against 0.14 s at 1 px). Pieces of
     // kStrokePiece points, sharing their end points, cost little more than thin lines; round caps
     // make the seams invisible.
     auto flush = [&] {
-        const qsizetype n = line.size();
+        const qsizetype n = qsizetype(line.size());
         for (qsizetype start = 0; start + 1 < n; start += kStrokePiece - 1)
-            out.drawPolyline(line.constData() + start, std::min<qsizetype>(kStrokePiece, n - start));
+            out.drawPolyline(line.data() + start, std::min<qsizetype>(kStrokePiece, n - start));
         line.clear();
     };
     bool havePrevious = false;
@@ -298,12 +301,12 @@ void SceneRenderer::traceCurve(StrokeList &out, const ViewTransform &view, const
         const QPointF current = view.toPixel(wx, wy);
         if (havePrevious) {
             QPointF a = previous, b = current;
-            if (clipSegment(bounds, a, b)) {
-                if (line.isEmpty() || line.last() != a) {
+            if ((inside(previous) && inside(current)) || clipSegment(bounds, a, b)) { // inside: what clipSegment keeps
+                if (line.empty() || line.back().x() != a.x() || line.back().y() != a.y()) { // entered again elsewhere
                     flush();
-                    line << a;
+                    line.push_back(a);
                 }
-                line << b;
+                line.push_back(b);
             } else {
                 flush();
             }

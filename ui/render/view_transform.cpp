@@ -35,12 +35,9 @@ ViewDef ViewTransform::equalScaled(const ViewDef &view, const QSizeF &plot)
     return out;
 }
 
-double ViewTransform::axisToUnit(int axis, double w) const
+double ViewTransform::logAxisToUnit(const std::array<double, 2> &range, double w)
 {
-    const auto &range = axis == 0 ? m_view.x : m_view.y;
-    if (m_view.logScale[std::size_t(axis)])
-        return (std::log10(w) - std::log10(range[0])) / (std::log10(range[1]) - std::log10(range[0]));
-    return (w - range[0]) / (range[1] - range[0]);
+    return (std::log10(w) - std::log10(range[0])) / (std::log10(range[1]) - std::log10(range[0]));
 }
 
 double ViewTransform::unitToAxis(int axis, double u) const
@@ -51,26 +48,10 @@ double ViewTransform::unitToAxis(int axis, double u) const
     return range[0] + u * (range[1] - range[0]);
 }
 
-QPointF ViewTransform::toPixel(double wx, double wy) const
-{
-    return {m_plot.left() + axisToUnit(0, wx) * m_plot.width(), m_plot.bottom() - axisToUnit(1, wy) * m_plot.height()};
-}
-
 QPointF ViewTransform::toWorld(const QPointF &p) const
 {
     return {unitToAxis(0, (p.x() - m_plot.left()) / m_plot.width()),
             unitToAxis(1, (m_plot.bottom() - p.y()) / m_plot.height())};
-}
-
-bool ViewTransform::drawable(double wx, double wy) const
-{
-    if (!std::isfinite(wx) || !std::isfinite(wy))
-        return false;
-    if (m_view.logScale[0] && !(wx > 0))
-        return false;
-    if (m_view.logScale[1] && !(wy > 0))
-        return false;
-    return true;
 }
 
 double ViewTransform::worldPerPixelX() const { return (m_view.x[1] - m_view.x[0]) / m_plot.width(); }

@@ -6,6 +6,10 @@
 #include <QPointF>
 #include <QRectF>
 
+#include <array>
+#include <cmath>
+#include <cstddef>
+
 namespace fieldlab {
 
 /// Maps the view's ranges (linear or logarithmic per axis) onto a pixel rectangle, y upward.
@@ -23,10 +27,19 @@ public:
     /// Unchanged on a log axis, or for an empty plot.
     static ViewDef equalScaled(const ViewDef &view, const QSizeF &plot);
 
-    QPointF toPixel(double wx, double wy) const;
+    /// Inline: the renderer maps every sample of a thousand curves.
+    QPointF toPixel(double wx, double wy) const
+    {
+        return {m_plot.left() + axisToUnit(0, wx) * m_plot.width(), m_plot.bottom() - axisToUnit(1, wy) * m_plot.height()};
+    }
     QPointF toWorld(const QPointF &pixel) const;
     /// Whether a world point can be drawn (finite, and positive on a log axis).
-    bool drawable(double wx, double wy) const;
+    bool drawable(double wx, double wy) const
+    {
+        if (!std::isfinite(wx) || !std::isfinite(wy))
+            return false;
+        return !(m_view.logScale[0] && !(wx > 0)) && !(m_view.logScale[1] && !(wy > 0));
+    }
 
     const QRectF &plot() const { return m_plot; }
     /// The ranges drawn: the scene's view, grown on the short side at equal scales.
@@ -36,7 +49,14 @@ public:
     double worldPerPixelY() const;
 
 private:
-    double axisToUnit(int axis, double w) const;
+    double axisToUnit(int axis, double w) const
+    {
+        const auto &range = axis == 0 ? m_view.x : m_view.y;
+        if (m_view.logScale[std::size_t(axis)])
+            return logAxisToUnit(range, w);
+        return (w - range[0]) / (range[1] - range[0]);
+    }
+    static double logAxisToUnit(const std::array<double, 2> &range, double w);
     double unitToAxis(int axis, double u) const;
 
     ViewDef m_view;
