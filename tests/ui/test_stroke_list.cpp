@@ -60,7 +60,7 @@ Case makeCase(F calls)
 template <class T>
 void walks(Calls<T> &t, int pieces, int points, double step, QSize size, quint32 seed);
 
-/// The case's calls over a thousand thin grey walks (cosmetic, 1 px): enough thin strokes for the list to be painted
+/// The case's calls over three thousand thin grey walks (cosmetic, 1 px): enough thin strokes for the list to be painted
 /// in bands (StrokeList::paintsInBands), whatever pens the case's own calls use.
 template <class F>
 Case overThinWalks(F calls)
@@ -69,7 +69,7 @@ Case overThinWalks(F calls)
         QPen thin(QColor(150, 150, 150), 1.0);
         thin.setCosmetic(true); // a device pixel on a scaled painter too
         t.pen(thin);
-        walks(t, 1000, 32, 6.0, QSize(640, 480), 99);
+        walks(t, 3000, 32, 6.0, QSize(640, 480), 99);
         calls(t);
     });
 }
@@ -153,7 +153,7 @@ void zigzags(Calls<T> &t, int height, double amplitude)
 {
     std::vector<QPointF> line;
     for (int edge = StrokeList::kBandRows; edge < height; edge += StrokeList::kBandRows)
-        for (int k = 0; k < 40; ++k) {
+        for (int k = 0; k < 6; ++k) {
             line.clear();
             for (int i = 0; i < 60; ++i)
                 line.emplace_back(5 + 10.5 * i + 0.37 * k, edge + (i % 2 ? amplitude : -amplitude) + 0.11 * k);
@@ -190,14 +190,14 @@ void TestStrokeList::bandsPaintWhatOnePainterPaints_data()
     QTest::newRow("1 px aliased walks") << aliased;
     QTest::newRow("2 px round-joined walks") << overThinWalks([](auto &t) {
         t.pen(QPen(QColor(213, 94, 0), 2.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
-        walks(t, 300, 32, 7.0, QSize(640, 480), 2);
+        walks(t, 60, 32, 7.0, QSize(640, 480), 2);
     });
     QTest::newRow("translucent dashed walks, pens alternating") << overThinWalks([](auto &t) {
         QPen dashed(QColor(20, 20, 20, 160), 1.5, Qt::DashLine, Qt::FlatCap, Qt::RoundJoin);
         dashed.setDashPattern({5, 4});
         for (int k = 0; k < 6; ++k) {
             t.pen(k % 2 ? dashed : QPen(QColor(0, 158, 115, 200), 3.0));
-            walks(t, 40, 40, 5.0, QSize(640, 480), 10 + quint32(k));
+            walks(t, 10, 40, 5.0, QSize(640, 480), 10 + quint32(k));
         }
     });
     QTest::newRow("12 px miter zig-zags across the bands' edges") << overThinWalks([](auto &t) {
@@ -228,16 +228,24 @@ void TestStrokeList::bandsPaintWhatOnePainterPaints_data()
                 t.line(c + QPointF(-3.5, 3.5), c + QPointF(3.5, -3.5));
             }
     });
+    QTest::newRow("a thousand heads, no thin stroke") << makeCase([](auto &t) {
+        QRandomGenerator random(12);
+        for (int i = 0; i < 1000; ++i) {
+            t.pen(QPen(Qt::white, 1.5));
+            t.brush(QColor::fromHsv(int(random.bounded(360)), 200, 200));
+            t.ellipse(QPointF(random.bounded(640.0), random.bounded(480.0)), 4.5, 4.5);
+        }
+    });
     Case clipped = overThinWalks([](auto &t) {
         t.pen(QPen(QColor(0, 114, 178), 2.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
-        walks(t, 300, 32, 7.0, QSize(640, 480), 4);
+        walks(t, 60, 32, 7.0, QSize(640, 480), 4);
     });
     clipped.clip = QRectF(40.5, 30.25, 520.75, 401.5);
     QTest::newRow("a clip rectangle off the pixel grid") << clipped;
     // A hidpi canvas: logical coordinates, the image twice as many pixels, a painter scaled and moved.
     Case hidpi = overThinWalks([](auto &t) {
         t.pen(QPen(QColor(213, 94, 0), 1.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
-        walks(t, 200, 32, 4.0, QSize(320, 240), 5);
+        walks(t, 100, 32, 4.0, QSize(320, 240), 5);
         QPen cosmetic(QColor(0, 0, 0), 0);
         t.pen(cosmetic);
         walks(t, 100, 32, 4.0, QSize(320, 240), 6);

@@ -1050,7 +1050,8 @@ void SceneRenderer::paintOverlayTop(QPainter &p, const QRectF &target, const Ren
         paintRuns(p, view, input, coincident, true);
         if (input.phase != nullptr)
             paintPhaseMarkers(p, view, input);
-        // Seeds, then the heads at the animation time.
+        // Seeds, then the heads at the animation time (a thousand discs: painted in bands).
+        StrokeList discs;
         for (std::size_t j = 0; j < scene.seeds.size(); ++j) {
             const auto &seed = scene.seeds[j];
             if (int(seed.size()) <= std::max(scene.view.axes[0], scene.view.axes[1]))
@@ -1059,23 +1060,25 @@ void SceneRenderer::paintOverlayTop(QPainter &p, const QRectF &target, const Ren
             if (!view.drawable(wx, wy))
                 continue;
             const double r = (int(j) == input.highlightedSeed ? 6.5 : 4.5) * s;
-            p.setPen(QPen(QColor(30, 30, 30), 1.6 * s));
-            p.setBrush(Qt::white);
-            p.drawEllipse(view.toPixel(wx, wy), r, r);
+            discs.setPen(QPen(QColor(30, 30, 30), 1.6 * s));
+            discs.setBrush(Qt::white);
+            discs.drawEllipse(view.toPixel(wx, wy), r, r);
         }
-        if (std::isfinite(input.time))
+        if (std::isfinite(input.time)) {
+            Vector state;
             for (const RenderRun &run : input.runs) {
-                Vector state;
                 if (run.trajectory == nullptr || !stateAt(*run.trajectory, input.time, state))
                     continue;
                 const double wx = state[scene.view.axes[0]], wy = state[scene.view.axes[1]];
                 if (!view.drawable(wx, wy))
                     continue;
-                p.setPen(QPen(Qt::white, 1.5 * s));
-                p.setBrush(integratorColor(scene.integrators, run.integrator));
+                discs.setPen(QPen(Qt::white, 1.5 * s));
+                discs.setBrush(integratorColor(scene.integrators, run.integrator));
                 const double r = m_style.headRadius * s;
-                p.drawEllipse(clampPixel(view.toPixel(wx, wy)), r, r);
+                discs.drawEllipse(clampPixel(view.toPixel(wx, wy)), r, r);
             }
+        }
+        discs.paint(p, plot);
     }
     paintMarkDiscs(p, view, scene.marks, s); // the lesson's landmarks, over the curves (their labels below)
     p.restore();

@@ -130,46 +130,18 @@ void StrokeList::replay(QPainter &p, const Reach *reach, double top, double bott
     }
 }
 
-bool StrokeList::paintsInBands(const QPainter &painter, std::span<const StrokeList> lists)
+bool StrokeList::plan(const QPainter &painter, std::span<const StrokeList> lists, std::vector<std::vector<Reach>> &reaches)
 {
     const QPaintDevice *device = painter.device();
     const QImage *image = device != nullptr && device->devType() == QInternal::Image ? static_cast<const QImage *>(device) : nullptr;
     if (image == nullptr || !paintable(image->format()) || image->height() <= kBandRows)
         return false;
-    const QTransform toDevice = painter.combinedTransform();
-    const double scale = std::sqrt(std::abs(toDevice.determinant()));
-    qsizetype points = 0, thinPoints = 0;
-    for (const StrokeList &list : lists) {
-        points += list.pointCount();
-        for (const Item &item : list.m_items) {
-            // QPainter strokes a line of at most one device pixel without an outline: such a stroke
-            // costs a band little more than its own pixels. A wider one's outline is made again in
-            // every band it reaches.
-            const QPen pen = item.pen >= 0 ? list.m_pens[std::size_t(item.pen)] : QPen();
-            if (item.kind != Kind::Ellipse && pen.style() != Qt::NoPen &&
-                (pen.isCosmetic() ? pen.widthF() <= 1 : pen.widthF() * scale <= 1))
-                thinPoints += item.count;
-        }
-    }
-    return thinPoints >= kBandedPoints && thinPoints >= points * 3 / 4;
-}
-
-void StrokeList::paint(QPainter &painter, const QRectF &clip, std::span<const StrokeList> lists)
-{
-    if (!paintsInBands(painter, lists)) {
-        painter.save();
-        for (const StrokeList &list : lists)
-            list.replay(painter, nullptr, 0, 0);
-        painter.restore();
-        return;
-    }
-    QImage *image = static_cast<QImage *>(painter.device());
-    const int rows = image->height();
-    const int bands = (rows + kBandRows - 1) / kBandRows;
     // Logical coordinates to the image's pixels (the painter's transform holds the image's ratio).
     const QTransform toDevice = painter.combinedTransform();
     const double scale = std::sqrt(std::abs(toDevice.determinant())), ratio = image->devicePixelRatio();
-    std::vector<std::vector<Reach>> reaches(lists.size());
+    const int bands = (image->height() + kBandRows - 1) / kBandRows;
+    double work = 0, repeated = 0; // in thin points' worth
+    reaches.resize(lists.size());
     for (std::size_t l = 0; l < lists.size(); ++l) {
         const StrokeList &list = lists[l];
         reaches[l].resize(list.m_items.size());
@@ -180,9 +152,50 @@ void StrokeList::paint(QPainter &painter, const QRectF &clip, std::span<const St
             // it does not touch only clips it away.
             const double pad = 2 * deviceWidth(pen, scale, ratio) * std::max(1.0, pen.miterLimit()) + 2;
             const QRectF b = toDevice.mapRect(item.bounds);
-            reaches[l][i] = Reach{b.top() - pad, b.bottom() + pad};
+            const Reach reach{b.top() - pad, b.bottom() + pad};
+            reaches[l][i] = reach;
+            // QPainter draws a line of at most one device pixel as it goes: it costs each band
+            // only its own pixels. A wider stroke or a disc is outlined first, again in every band
+            // it reaches.
+            const bool thin = item.kind != Kind::Ellipse && pen.style() != Qt::NoPen &&
+                              (pen.isCosmetic() ? pen.widthF() <= 1 : pen.widthF() * scale <= 1);
+            const double cost = thin ? double(item.count)
+                                     : item.kind == Kind::Ellipse ? kOutlinedDiscCost : kOutlinedPointCost * double(item.count);
+            work += cost;
+            if (!thin && std::isfinite(reach.top) && std::isfinite(reach.bottom)) {
+                const double first = std::clamp(std::floor((reach.top - kBandMargin) / kBandRows), 0.0, double(bands - 1));
+                const double last = std::clamp(std::floor((reach.bottom + kBandMargin) / kBandRows), 0.0, double(bands - 1));
+                repeated += cost * std::max(0.0, last - first);
+            } else if (!thin) {
+                repeated += cost * (bands - 1);
+            }
         }
     }
+    // Worth it when the work, repeated where bands share a stroke, shared by two threads takes
+    // at most kBandedShare of the time one painter takes (the same pixels either way).
+    return work >= kBandedPoints && (work + repeated) / 2 <= kBandedShare * work;
+}
+
+bool StrokeList::paintsInBands(const QPainter &painter, std::span<const StrokeList> lists)
+{
+    std::vector<std::vector<Reach>> reaches;
+    return plan(painter, lists, reaches);
+}
+
+void StrokeList::paint(QPainter &painter, const QRectF &clip, std::span<const StrokeList> lists)
+{
+    std::vector<std::vector<Reach>> reaches;
+    if (!plan(painter, lists, reaches)) {
+        painter.save();
+        for (const StrokeList &list : lists)
+            list.replay(painter, nullptr, 0, 0);
+        painter.restore();
+        return;
+    }
+    QImage *image = static_cast<QImage *>(painter.device());
+    const int rows = image->height();
+    const int bands = (rows + kBandRows - 1) / kBandRows;
+    const QTransform toDevice = painter.combinedTransform();
     const QPainter::RenderHints hints = painter.renderHints();
     const QPainter::CompositionMode mode = painter.compositionMode();
     const double opacity = painter.opacity();

@@ -39,17 +39,27 @@ public:
     static void paint(QPainter &painter, const QRectF &clip, std::span<const StrokeList> lists);
     void paint(QPainter &painter, const QRectF &clip) const { paint(painter, clip, std::span(this, 1)); }
     /// Whether paint paints these lists band by band (kBandRows device rows each, on runInParallel's
-    /// threads): on an image of more than one band, when at least kBandedPoints points and three
-    /// quarters of all are of thin strokes (lines at most a device pixel wide, which QPainter draws
-    /// without an outline; a wider stroke's outline would be made again in every band it reaches).
+    /// threads): on an image of more than one band, for at least kBandedPoints thin points' worth
+    /// of work, when two threads would take at most kBandedShare of one painter's time. A line at
+    /// most a device pixel wide costs a band only its own pixels; a wider stroke's outline, or a
+    /// disc's, is made again in every band it reaches (a hundred 2 px curves: not banded; a thousand
+    /// heads: banded). The decision does not depend on the machine, nor do the pixels on it.
     static bool paintsInBands(const QPainter &painter, std::span<const StrokeList> lists);
 
     /// Device rows of a band: a few strokes cross two, the threads get several each.
     static constexpr int kBandRows = 96;
     /// Rows past a band painted with it and dropped (a clipped thin segment's end falls there).
     static constexpr int kBandMargin = 16;
-    /// Thin strokes' points from which a paint is banded: below, a painter per band costs more than it saves.
-    static constexpr qsizetype kBandedPoints = 8192;
+    /// Work, in thin points' worth, from which a paint is banded: below, a painter per band costs
+    /// more than it saves.
+    static constexpr double kBandedPoints = 8192;
+    /// A point of an outlined (wider than a pixel) stroke and an outlined disc, in thin points'
+    /// worth: rough ratios of QPainter's times at 1080p (1,000 curves of 316 points: 1 px 32 ms,
+    /// 2 px in pieces 0.3 s; a thousand 4.5 px discs 10 ms).
+    static constexpr double kOutlinedPointCost = 10;
+    static constexpr double kOutlinedDiscCost = 100;
+    /// The share of one painter's time below which bands are worth a copy of their rows.
+    static constexpr double kBandedShare = 0.8;
 
 private:
     enum class Kind : std::uint8_t { Polyline, Line, Ellipse };
@@ -63,6 +73,8 @@ private:
     struct Reach {
         double top = 0, bottom = 0;
     };
+    /// Whether to paint in bands (paintsInBands), and the device rows each item reaches.
+    static bool plan(const QPainter &painter, std::span<const StrokeList> lists, std::vector<std::vector<Reach>> &reaches);
     /// The items on p in order; with reach, only those that reach rows [top, bottom).
     void replay(QPainter &p, const Reach *reach, double top, double bottom) const;
     void add(Kind kind, qsizetype first, qsizetype count, const QRectF &bounds);
