@@ -228,6 +228,13 @@ void TestStrokeList::bandsPaintWhatOnePainterPaints_data()
                 t.line(c + QPointF(-3.5, 3.5), c + QPointF(3.5, -3.5));
             }
     });
+    QTest::newRow("a translucent grid of long lines, off the pixel grid") << makeCase([](auto &t) {
+        t.pen(QPen(QColor(0, 0, 0, 22), 1.0));
+        for (int i = 0; i < 12; ++i) {
+            t.line(QPointF(20.3 + 50.7 * i, 10), QPointF(20.3 + 50.7 * i, 470));
+            t.line(QPointF(10, 15.6 + 38.9 * i), QPointF(630, 15.6 + 38.9 * i));
+        }
+    });
     QTest::newRow("a thousand heads, no thin stroke") << makeCase([](auto &t) {
         QRandomGenerator random(12);
         for (int i = 0; i < 1000; ++i) {
@@ -283,7 +290,7 @@ void TestStrokeList::bandsPaintWhatOnePainterPaints()
 
 void TestStrokeList::smallListsAndOtherDevicesArePaintedDirectly()
 {
-    // Below kBandedPoints, and on a device that is not an image, the calls go to the painter as
+    // Below kBandedWork, and on a device that is not an image, the calls go to the painter as
     // they were recorded: the same picture, the painter's clip kept.
     Case c = makeCase([](auto &t) {
         t.pen(QPen(QColor(0, 114, 178), 2.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));

@@ -422,19 +422,33 @@ void SceneRenderer::paintAxes(QPainter &p, const ViewTransform &view, const Scen
     const ViewDef &v = view.view(); // the ranges drawn, grown at equal scales
     const auto xTicks = v.logScale[0] ? logTicks(v.x[0], v.x[1]) : linearTicks(v.x[0], v.x[1], int(plot.width() / (90 * s)));
     const auto yTicks = v.logScale[1] ? logTicks(v.y[0], v.y[1]) : linearTicks(v.y[0], v.y[1], int(plot.height() / (60 * s)));
+    // Each axis's grid lines (long and translucent: painted in bands, StrokeList), then its ticks
+    // and labels, which no grid line of the same axis crosses.
+    auto gridLines = [&](bool vertical, const std::vector<Tick> &ticks) {
+        StrokeList lines;
+        lines.setPen(QPen(grid, 1.0 * s));
+        for (const Tick &tick : ticks) {
+            if (vertical) {
+                const double px = view.toPixel(tick.value, v.logScale[1] ? v.y[0] : 0.0).x();
+                lines.drawLine(QPointF(px, plot.top()), QPointF(px, plot.bottom()));
+            } else {
+                const double py = view.toPixel(v.logScale[0] ? v.x[0] : 0.0, tick.value).y();
+                lines.drawLine(QPointF(plot.left(), py), QPointF(plot.right(), py));
+            }
+        }
+        lines.paint(p, QRectF());
+    };
+    gridLines(true, xTicks);
     for (const Tick &tick : xTicks) {
         const double px = view.toPixel(tick.value, v.logScale[1] ? v.y[0] : 0.0).x();
-        p.setPen(QPen(grid, 1.0 * s));
-        p.drawLine(QPointF(px, plot.top()), QPointF(px, plot.bottom()));
         p.setPen(QPen(ink, 1.2 * s));
         p.drawLine(QPointF(px, plot.bottom()), QPointF(px, plot.bottom() + 5 * s));
         const double w = metrics.horizontalAdvance(tick.label);
         p.drawText(QPointF(px - w / 2, plot.bottom() + 6 * s + metrics.ascent()), tick.label);
     }
+    gridLines(false, yTicks);
     for (const Tick &tick : yTicks) {
         const double py = view.toPixel(v.logScale[0] ? v.x[0] : 0.0, tick.value).y();
-        p.setPen(QPen(grid, 1.0 * s));
-        p.drawLine(QPointF(plot.left(), py), QPointF(plot.right(), py));
         p.setPen(QPen(ink, 1.2 * s));
         p.drawLine(QPointF(plot.left() - 5 * s, py), QPointF(plot.left(), py));
         const double w = metrics.horizontalAdvance(tick.label);

@@ -140,7 +140,7 @@ bool StrokeList::plan(const QPainter &painter, std::span<const StrokeList> lists
     const QTransform toDevice = painter.combinedTransform();
     const double scale = std::sqrt(std::abs(toDevice.determinant())), ratio = image->devicePixelRatio();
     const int bands = (image->height() + kBandRows - 1) / kBandRows;
-    double work = 0, repeated = 0; // in thin points' worth
+    double work = 0, repeated = 0; // in a thin line's points and pixels
     reaches.resize(lists.size());
     for (std::size_t l = 0; l < lists.size(); ++l) {
         const StrokeList &list = lists[l];
@@ -159,12 +159,16 @@ bool StrokeList::plan(const QPainter &painter, std::span<const StrokeList> lists
             // it reaches.
             const bool thin = item.kind != Kind::Ellipse && pen.style() != Qt::NoPen &&
                               (pen.isCosmetic() ? pen.widthF() <= 1 : pen.widthF() * scale <= 1);
-            const double cost = thin ? double(item.count)
-                                     : item.kind == Kind::Ellipse ? kOutlinedDiscCost : kOutlinedPointCost * double(item.count);
+            // A line's pixels: about the width and height it spans (a stroke that leaves the
+            // image is clipped to it).
+            const double pixels = std::min(b.width(), double(image->width())) + std::min(b.height(), double(image->height()));
+            const double cost = item.kind == Kind::Ellipse ? kOutlinedDiscCost
+                                : thin                     ? double(item.count) + pixels
+                                                           : kOutlinedPointCost * double(item.count) + pixels;
             work += cost;
             if (!thin && std::isfinite(reach.top) && std::isfinite(reach.bottom)) {
-                const double first = std::clamp(std::floor((reach.top - kBandMargin) / kBandRows), 0.0, double(bands - 1));
-                const double last = std::clamp(std::floor((reach.bottom + kBandMargin) / kBandRows), 0.0, double(bands - 1));
+                const double first = std::clamp(std::floor(reach.top / kBandRows), 0.0, double(bands - 1));
+                const double last = std::clamp(std::floor(reach.bottom / kBandRows), 0.0, double(bands - 1));
                 repeated += cost * std::max(0.0, last - first);
             } else if (!thin) {
                 repeated += cost * (bands - 1);
@@ -173,7 +177,7 @@ bool StrokeList::plan(const QPainter &painter, std::span<const StrokeList> lists
     }
     // Worth it when the work, repeated where bands share a stroke, shared by two threads takes
     // at most kBandedShare of the time one painter takes (the same pixels either way).
-    return work >= kBandedPoints && (work + repeated) / 2 <= kBandedShare * work;
+    return work >= kBandedWork && (work + repeated) / 2 <= kBandedShare * work;
 }
 
 bool StrokeList::paintsInBands(const QPainter &painter, std::span<const StrokeList> lists)
@@ -229,7 +233,7 @@ void StrokeList::paint(QPainter &painter, const QRectF &clip, std::span<const St
             if (!clip.isEmpty())
                 p.setClipRect(clip, Qt::IntersectClip);
             for (std::size_t l = 0; l < lists.size(); ++l)
-                lists[l].replay(p, reaches[l].data(), top - kBandMargin, bottom + kBandMargin);
+                lists[l].replay(p, reaches[l].data(), top, bottom); // a stroke that reaches only the margin leaves the band's rows as they are
         }
         std::memcpy(bits + first, scratch.get() + first, count);
         if (scratchBytes > kKeptScratchBytes) { // a large export's copy is not kept

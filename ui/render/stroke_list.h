@@ -39,23 +39,23 @@ public:
     static void paint(QPainter &painter, const QRectF &clip, std::span<const StrokeList> lists);
     void paint(QPainter &painter, const QRectF &clip) const { paint(painter, clip, std::span(this, 1)); }
     /// Whether paint paints these lists band by band (kBandRows device rows each, on runInParallel's
-    /// threads): on an image of more than one band, for at least kBandedPoints thin points' worth
-    /// of work, when two threads would take at most kBandedShare of one painter's time. A line at
-    /// most a device pixel wide costs a band only its own pixels; a wider stroke's outline, or a
+    /// threads): on an image of more than one band, for at least kBandedWork of work, when two
+    /// threads would take at most kBandedShare of one painter's time. A line at most a device pixel
+    /// wide costs its points and pixels, in the bands it crosses; a wider stroke's outline, or a
     /// disc's, is made again in every band it reaches (a hundred 2 px curves: not banded; a thousand
-    /// heads: banded). The decision does not depend on the machine, nor do the pixels on it.
+    /// heads, the grid: banded). The decision does not depend on the machine, nor do the pixels on it.
     static bool paintsInBands(const QPainter &painter, std::span<const StrokeList> lists);
 
     /// Device rows of a band: a few strokes cross two, the threads get several each.
     static constexpr int kBandRows = 96;
     /// Rows past a band painted with it and dropped (a clipped thin segment's end falls there).
     static constexpr int kBandMargin = 16;
-    /// Work, in thin points' worth, from which a paint is banded: below, a painter per band costs
-    /// more than it saves.
-    static constexpr double kBandedPoints = 8192;
-    /// A point of an outlined (wider than a pixel) stroke and an outlined disc, in thin points'
-    /// worth: rough ratios of QPainter's times at 1080p (1,000 curves of 316 points: 1 px 32 ms,
-    /// 2 px in pieces 0.3 s; a thousand 4.5 px discs 10 ms).
+    /// Work from which a paint is banded (a thin line's point or pixel is 1): below, a painter per
+    /// band costs more than it saves.
+    static constexpr double kBandedWork = 8192;
+    /// A point of an outlined (wider than a pixel) stroke and an outlined disc, in that unit: rough
+    /// ratios of QPainter's times at 1080p (1,000 curves of 316 points: 1 px 32 ms, 2 px in pieces
+    /// 0.3 s; a thousand 4.5 px discs 10 ms).
     static constexpr double kOutlinedPointCost = 10;
     static constexpr double kOutlinedDiscCost = 100;
     /// The share of one painter's time below which bands are worth a copy of their rows.
