@@ -44,6 +44,7 @@ struct Case {
     QTransform transform;     ///< the painter's world transform
     QRectF clip;              ///< empty: none
     bool antialiased = true;
+    std::function<void(QPainter &)> state; ///< more of the painter's state, set after the rest
     std::function<void(Calls<StrokeList> &)> onList;
     std::function<void(Calls<QPainter> &)> onPainter;
 };
@@ -85,9 +86,12 @@ QImage blank(const Case &c)
 void setUp(QPainter &p, const Case &c)
 {
     p.setRenderHint(QPainter::Antialiasing, c.antialiased);
-    p.setWorldTransform(c.transform);
+    if (!c.transform.isIdentity())
+        p.setWorldTransform(c.transform);
     if (!c.clip.isEmpty())
         p.setClipRect(c.clip);
+    if (c.state)
+        c.state(p);
 }
 
 QImage direct(const Case &c)
@@ -124,7 +128,7 @@ QImage listed(const Case &c)
 bool inBands(const Case &c)
 {
     bool banded = false;
-    onList(c, [&](QPainter &p, const StrokeList &list) { banded = StrokeList::paintsInBands(p, std::span(&list, 1)); });
+    onList(c, [&](QPainter &p, const StrokeList &list) { banded = StrokeList::paintsInBands(p, c.clip, std::span(&list, 1)); });
     return banded;
 }
 
@@ -174,6 +178,8 @@ class TestStrokeList : public QObject {
 private slots:
     void bandsPaintWhatOnePainterPaints_data();
     void bandsPaintWhatOnePainterPaints();
+    void stateTheBandsDoNotRepeatIsPaintedDirectly_data();
+    void stateTheBandsDoNotRepeatIsPaintedDirectly();
     void smallListsAndOtherDevicesArePaintedDirectly();
 };
 
@@ -228,6 +234,52 @@ void TestStrokeList::bandsPaintWhatOnePainterPaints_data()
                 t.line(c + QPointF(-3.5, 3.5), c + QPointF(3.5, -3.5));
             }
     });
+    QTest::newRow("sharp miters whose tips cross into a band") << overThinWalks([](auto &t) {
+        QPen pen(QColor(86, 180, 233), 5.0, Qt::SolidLine, Qt::FlatCap, Qt::MiterJoin);
+        pen.setMiterLimit(8);
+        t.pen(pen);
+        std::vector<QPointF> line;
+        for (int edge = StrokeList::kBandRows; edge < 480; edge += StrokeList::kBandRows)
+            for (int i = 0; i < 40; ++i) { // a 33° corner 5 rows above the edge: its miter reaches 8.8 px
+                const double x = 10 + 15.5 * i;
+                line = {{x, edge - 15.0}, {x + 3, edge - 5.0}, {x + 6, edge - 15.0}};
+                t.polyline(line);
+            }
+    });
+    // Stretched 2,500 times more across the rows than along them: a 2-unit pen is 50 rows tall.
+    Case stretched = makeCase([](auto &t) {
+        QPen thin(QColor(150, 150, 150), 1.0);
+        thin.setCosmetic(true);
+        t.pen(thin);
+        std::vector<QPointF> line;
+        for (int k = 0; k < 400; ++k) {
+            line.clear();
+            for (int i = 0; i < 32; ++i)
+                line.emplace_back(1000.0 + 1900.0 * i, 0.01 + 0.047 * k + 0.2 * std::sin(0.7 * i + k));
+            t.polyline(line);
+        }
+        t.pen(QPen(QColor(213, 94, 0), 2.0, Qt::SolidLine, Qt::FlatCap, Qt::MiterJoin));
+        for (int edge = StrokeList::kBandRows; edge < 480; edge += StrokeList::kBandRows) {
+            line = {{3000, (edge - 15) / 25.0}, {60000, (edge - 15) / 25.0}};
+            t.polyline(line);
+        }
+    });
+    stretched.transform = QTransform::fromScale(0.01, 25);
+    QTest::newRow("a transform that stretches the rows 2,500 times more") << stretched;
+    // The painter then maps without its world transform; the bands must too.
+    Case disabled = overThinWalks([](auto &t) {
+        t.pen(QPen(QColor(0, 114, 178), 2.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+        walks(t, 40, 32, 7.0, QSize(640, 480), 22);
+    });
+    disabled.transform = QTransform::fromTranslate(30, 20).scale(1.5, 1.5);
+    disabled.state = [](QPainter &p) { p.setWorldMatrixEnabled(false); };
+    QTest::newRow("a world transform set, then disabled") << disabled;
+    Case unset = overThinWalks([](auto &t) {
+        t.pen(QPen(QColor(0, 114, 178), 2.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+        walks(t, 40, 32, 7.0, QSize(640, 480), 23);
+    });
+    unset.state = [](QPainter &p) { p.resetTransform(); }; // as the renderer's painters: none ever set
+    QTest::newRow("no world transform ever set") << unset;
     QTest::newRow("a translucent grid of long lines, off the pixel grid") << makeCase([](auto &t) {
         t.pen(QPen(QColor(0, 0, 0, 22), 1.0));
         for (int i = 0; i < 12; ++i) {
@@ -286,6 +338,42 @@ void TestStrokeList::bandsPaintWhatOnePainterPaints()
         }
     QVERIFY2(differing == 0, qPrintable(QStringLiteral("%1 pixels differ (the first at %2, %3), by up to %4 levels")
                                             .arg(differing).arg(first.x()).arg(first.y()).arg(worst)));
+}
+
+void TestStrokeList::stateTheBandsDoNotRepeatIsPaintedDirectly_data()
+{
+    QTest::addColumn<Case>("c");
+    // A list that would be banded, under painter state the bands do not repeat.
+    auto under = [](std::function<void(QPainter &)> state) {
+        Case c = overThinWalks([](auto &t) {
+            QPen dashed(QColor(0, 114, 178), 2.0, Qt::DashLine);
+            t.pen(dashed);
+            t.brush(QBrush(QColor(230, 159, 0), Qt::Dense4Pattern));
+            walks(t, 20, 32, 7.0, QSize(640, 480), 21);
+            t.ellipse(QPointF(300, 200), 60, 40);
+        });
+        c.state = std::move(state);
+        return c;
+    };
+    QTest::newRow("a brush origin") << under([](QPainter &p) { p.setBrushOrigin(1, 0); });
+    QTest::newRow("an opaque background") << under([](QPainter &p) {
+        p.setBackgroundMode(Qt::OpaqueMode);
+        p.setBackground(QColor(255, 255, 0));
+    });
+    QTest::newRow("a clip set before a translation") << under([](QPainter &p) {
+        p.setClipRect(QRectF(50, 40, 400, 300));
+        p.translate(25, 10);
+    });
+    QTest::newRow("a perspective transform") << under([](QPainter &p) {
+        p.setWorldTransform(QTransform(1, 0, 0.0005, 0, 1, 0.0002, 0, 0, 1));
+    });
+}
+
+void TestStrokeList::stateTheBandsDoNotRepeatIsPaintedDirectly()
+{
+    QFETCH(Case, c);
+    QVERIFY(!inBands(c));
+    QCOMPARE(listed(c), direct(c));
 }
 
 void TestStrokeList::smallListsAndOtherDevicesArePaintedDirectly()

@@ -39,8 +39,8 @@ QPointF clampPixel(QPointF p)
 
 /// The exact solution's pen at scale s: dark, dashed, over the methods' curves; thin, so that the
 /// runs under it show. Over dense runs (drawn 1 px wide, SceneRenderer::curveWidth) as thin as they
-/// are: QPainter dashes a line of one device pixel as it draws it, a wider one by outlining every
-/// dash (two hundred exact circles at 1080p: 0.3 s).
+/// are: at scale 1 and ratio 1 a device pixel, which QPainter dashes as it draws it, a wider line
+/// by outlining every dash (two hundred exact circles at 1080p: 0.3 s).
 QPen exactPen(double s, bool dense = false)
 {
     QPen pen(QColor(20, 20, 20, 200), (dense ? 1.0 : 1.1) * s, Qt::DashLine);

@@ -10,13 +10,11 @@
 #include <cstring>
 #include <limits>
 #include <memory>
+#include <new>
 
 namespace fieldlab {
 
 namespace {
-
-/// A thread's copy of the image is kept for the next paint up to this size (a 4K canvas's).
-constexpr std::size_t kKeptScratchBytes = std::size_t(3840) * 2160 * 4;
 
 /// The points' bounding rectangle; one that reaches everywhere when a point is not finite (such a
 /// stroke is never left out of a band).
@@ -37,6 +35,15 @@ QRectF boundsOf(const QPointF *points, qsizetype count)
     return count == 0 ? QRectF() : QRectF(QPointF(left, top), QPointF(right, bottom));
 }
 
+/// Whether two rectangles agree to a millionth of a pixel (a clip read back through the transform
+/// it was set under).
+bool sameRect(const QRectF &a, const QRectF &b)
+{
+    const double tolerance = 1e-6;
+    return std::abs(a.left() - b.left()) <= tolerance && std::abs(a.top() - b.top()) <= tolerance &&
+           std::abs(a.right() - b.right()) <= tolerance && std::abs(a.bottom() - b.bottom()) <= tolerance;
+}
+
 /// Whether QPainter paints on images of this format (the bands are images of the same format).
 bool paintable(QImage::Format format)
 {
@@ -44,10 +51,12 @@ bool paintable(QImage::Format format)
            format != QImage::Format_Indexed8;
 }
 
-/// A pen's width in device pixels under a transform of that scale (a cosmetic pen's is; 0 draws 1 px).
-double deviceWidth(const QPen &pen, double scale, double ratio)
+/// How far a pen's width reaches across the image's rows, in device pixels: a cosmetic pen's width
+/// is in them (0 draws 1 px); another's is stretched vertically by up to `rowStretch` (the transform's
+/// largest stretch of a logical length along the rows, hypot(m12, m22)).
+double rowReach(const QPen &pen, double rowStretch, double ratio)
 {
-    return pen.isCosmetic() ? std::max(1.0, pen.widthF()) * std::max(1.0, ratio) : std::max(1.0, pen.widthF() * scale);
+    return pen.isCosmetic() ? std::max(1.0, pen.widthF()) * std::max(1.0, ratio) : std::max(1.0, pen.widthF() * rowStretch);
 }
 
 } // namespace
@@ -57,6 +66,9 @@ void StrokeList::setPen(const QPen &pen)
     if (m_pen >= 0 && m_pens[std::size_t(m_pen)] == pen)
         return;
     m_pens.push_back(pen);
+    // A predefined style's pattern is filled in the pen's shared data on its first reading: read
+    // here, on one thread, before the bands' painters read it at once.
+    (void)m_pens.back().dashPattern();
     m_pen = int(m_pens.size()) - 1;
 }
 
@@ -130,15 +142,25 @@ void StrokeList::replay(QPainter &p, const Reach *reach, double top, double bott
     }
 }
 
-bool StrokeList::plan(const QPainter &painter, std::span<const StrokeList> lists, std::vector<std::vector<Reach>> &reaches)
+bool StrokeList::plan(const QPainter &painter, const QRectF &clip, std::span<const StrokeList> lists,
+                      std::vector<std::vector<Reach>> &reaches)
 {
     const QPaintDevice *device = painter.device();
     const QImage *image = device != nullptr && device->devType() == QInternal::Image ? static_cast<const QImage *>(device) : nullptr;
-    if (image == nullptr || !paintable(image->format()) || image->height() <= kBandRows)
+    if (image == nullptr || !paintable(image->format()) || image->height() <= kBandRows ||
+        image->sizeInBytes() > qsizetype(kKeptScratchBytes))
         return false;
-    // Logical coordinates to the image's pixels (the painter's transform holds the image's ratio).
-    const QTransform toDevice = painter.combinedTransform();
+    // Painter state the bands repeat: its transform (an affine one), hints, composition mode,
+    // opacity, and the clip rectangle given. Anything else is painted on the painter itself.
+    // The transform the painter maps with (its world transform where enabled, the view's, the
+    // image's ratio): what each band's painter is given.
+    const QTransform toDevice = painter.deviceTransform();
+    if (toDevice.type() == QTransform::TxProject ||
+        painter.backgroundMode() != Qt::TransparentMode || painter.brushOrigin() != QPointF() ||
+        painter.hasClipping() != !clip.isEmpty() || (!clip.isEmpty() && !sameRect(painter.clipBoundingRect(), clip)))
+        return false;
     const double scale = std::sqrt(std::abs(toDevice.determinant())), ratio = image->devicePixelRatio();
+    const double rowStretch = std::hypot(toDevice.m12(), toDevice.m22());
     const int bands = (image->height() + kBandRows - 1) / kBandRows;
     double work = 0, repeated = 0; // in a thin line's points and pixels
     reaches.resize(lists.size());
@@ -150,7 +172,7 @@ bool StrokeList::plan(const QPainter &painter, std::span<const StrokeList> lists
             const QPen pen = item.pen >= 0 ? list.m_pens[std::size_t(item.pen)] : QPen();
             // Generous: a miter or square cap reaches past half the width; a band given a stroke
             // it does not touch only clips it away.
-            const double pad = 2 * deviceWidth(pen, scale, ratio) * std::max(1.0, pen.miterLimit()) + 2;
+            const double pad = 2 * rowReach(pen, rowStretch, ratio) * std::max(1.0, pen.miterLimit()) + 2;
             const QRectF b = toDevice.mapRect(item.bounds);
             const Reach reach{b.top() - pad, b.bottom() + pad};
             reaches[l][i] = reach;
@@ -180,16 +202,16 @@ bool StrokeList::plan(const QPainter &painter, std::span<const StrokeList> lists
     return work >= kBandedWork && (work + repeated) / 2 <= kBandedShare * work;
 }
 
-bool StrokeList::paintsInBands(const QPainter &painter, std::span<const StrokeList> lists)
+bool StrokeList::paintsInBands(const QPainter &painter, const QRectF &clip, std::span<const StrokeList> lists)
 {
     std::vector<std::vector<Reach>> reaches;
-    return plan(painter, lists, reaches);
+    return plan(painter, clip, lists, reaches);
 }
 
 void StrokeList::paint(QPainter &painter, const QRectF &clip, std::span<const StrokeList> lists)
 {
     std::vector<std::vector<Reach>> reaches;
-    if (!plan(painter, lists, reaches)) {
+    if (!plan(painter, clip, lists, reaches)) {
         painter.save();
         for (const StrokeList &list : lists)
             list.replay(painter, nullptr, 0, 0);
@@ -199,11 +221,12 @@ void StrokeList::paint(QPainter &painter, const QRectF &clip, std::span<const St
     QImage *image = static_cast<QImage *>(painter.device());
     const int rows = image->height();
     const int bands = (rows + kBandRows - 1) / kBandRows;
-    const QTransform toDevice = painter.combinedTransform();
+    const QTransform toDevice = painter.deviceTransform();
     const QPainter::RenderHints hints = painter.renderHints();
     const QPainter::CompositionMode mode = painter.compositionMode();
     const double opacity = painter.opacity();
-    uchar *bits = image->bits();
+    // Written through as the painter's engine writes (bits() would detach an image shared since).
+    uchar *bits = const_cast<uchar *>(image->constBits());
     const qsizetype stride = image->bytesPerLine();
     const int width = image->width();
     const QImage::Format format = image->format();
@@ -217,10 +240,25 @@ void StrokeList::paint(QPainter &painter, const QRectF &clip, std::span<const St
         thread_local std::unique_ptr<uchar[]> scratch;
         thread_local std::size_t scratchBytes = 0;
         if (scratchBytes < imageBytes) {
-            scratch.reset(new uchar[imageBytes]); // uninitialised: only the band's rows are read back
-            scratchBytes = imageBytes;
+            scratch.reset(new (std::nothrow) uchar[imageBytes]); // uninitialised: only the band's rows are read back
+            scratchBytes = scratch ? imageBytes : 0;
         }
         const std::size_t first = std::size_t(top) * std::size_t(stride), count = std::size_t(bottom - top) * std::size_t(stride);
+        if (!scratch) {
+            // No memory for the copy: the band painted on its own rows, clipped at their edges
+            // (a pixel by a clipped end may differ from one painter's; nothing is lost).
+            QImage rowsOnly(bits + first, width, bottom - top, stride, format);
+            QPainter p(&rowsOnly);
+            p.setRenderHints(hints);
+            p.setCompositionMode(mode);
+            p.setOpacity(opacity);
+            p.setWorldTransform(toDevice * QTransform::fromTranslate(0, -top));
+            if (!clip.isEmpty())
+                p.setClipRect(clip);
+            for (std::size_t l = 0; l < lists.size(); ++l)
+                lists[l].replay(p, reaches[l].data(), top, bottom);
+            return;
+        }
         std::memcpy(scratch.get() + first, bits + first, count);
         {
             QImage copy(scratch.get(), width, rows, stride, format);
@@ -236,10 +274,6 @@ void StrokeList::paint(QPainter &painter, const QRectF &clip, std::span<const St
                 lists[l].replay(p, reaches[l].data(), top, bottom); // a stroke that reaches only the margin leaves the band's rows as they are
         }
         std::memcpy(bits + first, scratch.get() + first, count);
-        if (scratchBytes > kKeptScratchBytes) { // a large export's copy is not kept
-            scratch.reset();
-            scratchBytes = 0;
-        }
     });
 }
 

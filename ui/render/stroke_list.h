@@ -39,12 +39,15 @@ public:
     static void paint(QPainter &painter, const QRectF &clip, std::span<const StrokeList> lists);
     void paint(QPainter &painter, const QRectF &clip) const { paint(painter, clip, std::span(this, 1)); }
     /// Whether paint paints these lists band by band (kBandRows device rows each, on runInParallel's
-    /// threads): on an image of more than one band, for at least kBandedWork of work, when two
-    /// threads would take at most kBandedShare of one painter's time. A line at most a device pixel
-    /// wide costs its points and pixels, in the bands it crosses; a wider stroke's outline, or a
-    /// disc's, is made again in every band it reaches (a hundred 2 px curves: not banded; a thousand
-    /// heads, the grid: banded). The decision does not depend on the machine, nor do the pixels on it.
-    static bool paintsInBands(const QPainter &painter, std::span<const StrokeList> lists);
+    /// threads): on an image of more than one band and at most kKeptScratchBytes (each thread paints
+    /// in a copy of it), under a painter whose state the bands repeat (an affine transform, hints,
+    /// composition mode, opacity and the clip rectangle given; no other clip, no opaque background,
+    /// no brush origin), for at least kBandedWork of work, when two threads would take at most
+    /// kBandedShare of one painter's time. A line at most a device pixel wide costs its points and
+    /// pixels, in the bands it crosses; a wider stroke's outline, or a disc's, is made again in every
+    /// band it reaches (a hundred 2 px curves: not banded; a thousand heads, the grid: banded). The
+    /// decision does not depend on the machine, nor do the pixels on it.
+    static bool paintsInBands(const QPainter &painter, const QRectF &clip, std::span<const StrokeList> lists);
 
     /// Device rows of a band: a few strokes cross two, the threads get several each.
     static constexpr int kBandRows = 96;
@@ -58,6 +61,8 @@ public:
     /// 0.3 s; a thousand 4.5 px discs 10 ms).
     static constexpr double kOutlinedPointCost = 10;
     static constexpr double kOutlinedDiscCost = 100;
+    /// The largest image painted in bands (a 4K canvas): a thread's copy of it is kept between paints.
+    static constexpr std::size_t kKeptScratchBytes = std::size_t(3840) * 2160 * 4;
     /// The share of one painter's time below which bands are worth a copy of their rows.
     static constexpr double kBandedShare = 0.8;
 
@@ -74,7 +79,8 @@ private:
         double top = 0, bottom = 0;
     };
     /// Whether to paint in bands (paintsInBands), and the device rows each item reaches.
-    static bool plan(const QPainter &painter, std::span<const StrokeList> lists, std::vector<std::vector<Reach>> &reaches);
+    static bool plan(const QPainter &painter, const QRectF &clip, std::span<const StrokeList> lists,
+                     std::vector<std::vector<Reach>> &reaches);
     /// The items on p in order; with reach, only those that reach rows [top, bottom).
     void replay(QPainter &p, const Reach *reach, double top, double bottom) const;
     void add(Kind kind, qsizetype first, qsizetype count, const QRectF &bounds);
