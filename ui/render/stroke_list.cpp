@@ -234,8 +234,8 @@ void StrokeList::paint(QPainter &painter, const QRectF &clip, std::span<const St
     runInParallel(bands, [&](int b) {
         // The band's rows are painted in a copy of the image (this thread's, of which only those
         // rows are copied in and out), the same pixels at the same coordinates as on one painter,
-        // clipped kBandMargin rows past the band: a thin pen's segment clipped at a clip's edge
-        // draws its clipped end there, which must not fall on a kept row.
+        // clipped kBandMargin rows past the band: a shape clipped at the clip's edge is rasterised
+        // differently beside it, which must not fall on a kept row.
         const int top = b * kBandRows, bottom = std::min(rows, top + kBandRows);
         thread_local std::unique_ptr<uchar[]> scratch;
         thread_local std::size_t scratchBytes = 0;

@@ -51,7 +51,8 @@ public:
 
     /// Device rows of a band: a few strokes cross two, the threads get several each.
     static constexpr int kBandRows = 96;
-    /// Rows past a band painted with it and dropped (a clipped thin segment's end falls there).
+    /// Rows past a band painted with it and dropped: a shape clipped at the band's edge is
+    /// rasterised differently beside the clip (a disc on the edge: up to 3 levels in 255).
     static constexpr int kBandMargin = 16;
     /// Work from which a paint is banded (a thin line's point or pixel is 1): below, a painter per
     /// band costs more than it saves.
