@@ -459,6 +459,102 @@ private slots:
             }
         QVERIFY2(eulerPixels > 0, "Euler's zig-zag shows on the picture");
     }
+    // While a recompute delivers its runs, those in so far are drawn as the finished picture draws
+    // them: the width and the coincidence marks follow the scene's number of runs (its seeds × its
+    // enabled integrators, RenderInput::shownRunCount), not the number that has arrived. Two rk4
+    // rows at one step coincide, so a picture of few runs marks the second as lying on the first.
+    void runsInSoFarAreDrawnAsTheFinishedPicture_data()
+    {
+        QTest::addColumn<int>("seeds");
+        QTest::addColumn<bool>("bothEnabled");
+        QTest::addColumn<int>("given"); // runs in so far (of seeds × enabled integrators)
+        QTest::addColumn<bool>("dense"); // past SceneRenderer::kDenseRuns when all are in
+        QTest::newRow("150 seeds × 2 (300 runs), 4 in") << 150 << true << 4 << false;
+        QTest::newRow("151 seeds × 2 (302 runs), 4 in") << 151 << true << 4 << true;
+        QTest::newRow("151 seeds × 2 (302 runs), all in") << 151 << true << 302 << true;
+        QTest::newRow("151 seeds × 2, the second row off (151 runs), 4 in") << 151 << false << 4 << false;
+        QTest::newRow("301 seeds × 2, the second row off (301 runs), 4 in") << 301 << false << 4 << true;
+    }
+
+    void runsInSoFarAreDrawnAsTheFinishedPicture()
+    {
+        QFETCH(int, seeds);
+        QFETCH(bool, bothEnabled);
+        QFETCH(int, given);
+        QFETCH(bool, dense);
+        Scene scene;
+        scene.field = PresetFieldDef{"rotation", {}};
+        scene.view.x = {-2, 2};
+        scene.view.y = {-2, 2};
+        scene.time = {0, 1, 0.1};
+        for (int j = 0; j < seeds; ++j)
+            scene.seeds.push_back({0.5 + 1.0 * j / seeds, 0});
+        IntegratorDef rk4;
+        rk4.solver.method = "rk4";
+        rk4.solver.h = 0.1;
+        scene.integrators = {rk4, rk4};
+        scene.integrators[1].enabled = bothEnabled;
+        const SceneSolution solution = solveForDisplay(scene);
+        RenderInput input = renderInput(solution, scene, std::nan(""));
+        const std::size_t all = std::size_t(seeds) * (bothEnabled ? 2 : 1);
+        QCOMPARE(input.runs.size(), all);
+        // In so far: the first seeds' runs of every row, as a recompute delivers them.
+        const std::size_t rows = bothEnabled ? 2 : 1;
+        std::vector<RenderRun> inSoFar;
+        for (const RenderRun &run : input.runs)
+            if (run.seed < std::size_t(given) / rows)
+                inSoFar.push_back(run);
+        input.runs = inSoFar;
+        QCOMPARE(input.runs.size(), std::size_t(given));
+
+        const RenderStyle style;
+        const SceneRenderer renderer(style);
+        const double width = dense ? 1.0 : style.lineWidth;
+        RecordingDevice device(QSize(800, 800));
+        const QRectF target(0, 0, 800, 800);
+        {
+            QPainter painter(&device);
+            renderer.paint(painter, target, input);
+        }
+        const QColor colour = integratorPen(scene.integrators, 0, 1.0).color();
+        int strokes = 0;
+        for (const PaintCall &call : device.calls())
+            if (call.kind == PaintCall::Polyline && call.pen.color() == colour && call.pen.style() == Qt::SolidLine) {
+                ++strokes;
+                QVERIFY2(std::abs(call.pen.widthF() - width) < 1e-9,
+                         qPrintable(QStringLiteral("a run drawn %1 px wide, the finished picture's are %2 px")
+                                        .arg(call.pen.widthF()).arg(width)));
+            }
+        QVERIFY2(strokes >= given / int(rows), qPrintable(QStringLiteral("%1 strokes of %2 runs").arg(strokes).arg(given)));
+
+        const std::vector<RunCoincidence> marks =
+            runCoincidences(ViewTransform::ofScene(scene, renderer.plotRect(target)), input, SceneRenderer::kDenseRuns);
+        int under = 0;
+        for (const RunCoincidence &mark : marks)
+            under += mark.under >= 0 ? 1 : 0;
+        // Sparse, the second row's runs lie on the first's and are marked; dense, none is compared.
+        QCOMPARE(under, !dense && bothEnabled ? given / 2 : 0);
+        QCOMPARE(input.shownRunCount(), all);
+    }
+
+    // A particle scene's runs are one per enabled integrator, whatever seeds it lists.
+    void shownRunCountOfAParticleScene()
+    {
+        Scene scene = loadSceneFile(QDir(scenesDir()).filePath(QStringLiteral("21-bouncing-ball.json")).toStdString());
+        QVERIFY(std::holds_alternative<ParticlesDef>(scene.field));
+        scene.seeds = {{0, 0}, {1, 1}, {2, 2}};
+        std::size_t enabled = 0;
+        for (const IntegratorDef &i : scene.integrators)
+            enabled += i.enabled ? 1 : 0;
+        QVERIFY(enabled > 0);
+        RenderInput input;
+        input.scene = &scene;
+        QCOMPARE(input.shownRunCount(), enabled);
+        scene.integrators.front().enabled = !scene.integrators.front().enabled;
+        QCOMPARE(input.shownRunCount(), enabled + (scene.integrators.front().enabled ? 1 : -1) * 1);
+        RenderInput none;
+        QCOMPARE(none.shownRunCount(), std::size_t(0));
+    }
 };
 
 } // namespace fieldlab

@@ -147,7 +147,7 @@ template <class Same>
 std::vector<RunCoincidence> findCoincidences(const RenderInput &input, std::size_t maxRuns, Same same)
 {
     std::vector<RunCoincidence> found(input.runs.size());
-    if (input.scene == nullptr || input.runs.size() > maxRuns)
+    if (input.scene == nullptr || input.shownRunCount() > maxRuns)
         return found;
     const bool showExact = input.scene->show.exact;
     for (std::size_t k = 0; k < input.runs.size(); ++k) {

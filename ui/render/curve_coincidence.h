@@ -46,7 +46,7 @@ struct RunCoincidence {
 /// For every run of input: whether it coincides with its seed's exact curve and with an earlier run
 /// of its seed (the one it would hide, being drawn after it). Plane scenes compare the drawn axes,
 /// particle scenes every free particle's path. Failed runs (drawn thin, stopped) and scenes of more
-/// than `maxRuns` runs (one thin curve each) are not compared: all false.
+/// than `maxRuns` runs (RenderInput::shownRunCount: one thin curve each) are not compared: all false.
 std::vector<RunCoincidence> runCoincidences(const ViewTransform &view, const RenderInput &input, std::size_t maxRuns);
 
 /// runCoincidences with its comparisons kept: two curves are compared once for as long as the view,

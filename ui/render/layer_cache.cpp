@@ -107,7 +107,7 @@ void LayerCache::paint(QPainter &painter, const QSize &pixels, double ratio, con
     Key baseKey{true, numbers, ids, {}};
     addNumber(baseKey.numbers, input.highlightedSeed);
     baseKey.ids.push_back(std::uint64_t(reinterpret_cast<std::uintptr_t>(input.phase)));
-    baseKey.ids.push_back(input.runs.size()); // the pen width follows the number of runs
+    baseKey.ids.push_back(input.shownRunCount()); // the pen width follows the number of runs
     for (const TracerFlow *flow : input.flows) { // the tracers move with every step they make
         baseKey.ids.push_back(std::uint64_t(reinterpret_cast<std::uintptr_t>(flow)));
         baseKey.ids.push_back(std::uint64_t(flow->steps()));

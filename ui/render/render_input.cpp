@@ -2,6 +2,8 @@
 
 #include "render/scene_renderer.h"
 
+#include <algorithm>
+
 namespace fieldlab {
 
 bool RenderInput::exactIsClosedForm() const
@@ -9,6 +11,17 @@ bool RenderInput::exactIsClosedForm() const
     // A particle scene's exact curve is its closed form (ballistic_flight.h), never a reference solve.
     const bool particles = scene != nullptr && std::holds_alternative<ParticlesDef>(scene->field);
     return particles || field == nullptr || field->hasExactSolution();
+}
+
+std::size_t RenderInput::shownRunCount() const
+{
+    if (scene == nullptr)
+        return runs.size();
+    // A particle scene's one start has no seed of its own.
+    const std::size_t starts = std::holds_alternative<ParticlesDef>(scene->field) ? 1 : scene->seeds.size();
+    const auto enabled = std::size_t(std::count_if(scene->integrators.begin(), scene->integrators.end(),
+                                                   [](const IntegratorDef &i) { return i.enabled; }));
+    return std::max(runs.size(), starts * enabled);
 }
 
 RenderInput renderInput(const SceneSolution &solution, const Scene &scene, double time)

@@ -51,6 +51,11 @@ struct RenderInput {
     /// Whether the exact curves are closed forms (the field's exact solution, a particle scene's
     /// ballistic flight) rather than tight reference solves: "exact" or "reference" in the legend.
     bool exactIsClosedForm() const;
+    /// The number of runs the picture is drawn for: the scene's own (its starts × its enabled
+    /// integrators), or the runs given where they are more. While a recompute delivers its runs the
+    /// curves' width, the exact curves' pen and the coincidence marks (SceneRenderer::kDenseRuns)
+    /// are those of the finished picture, not of the runs in so far.
+    std::size_t shownRunCount() const;
 };
 
 /// The scale of presentation mode (fieldlab-cli render --presentation): 13 px labels become 23 px,

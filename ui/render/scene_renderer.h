@@ -47,7 +47,7 @@ public:
     void paintOverlayTop(QPainter &painter, const QRectF &target, const RenderInput &input,
                          const std::vector<RunCoincidence> &coincident, QRectF *legendBox = nullptr) const;
 
-    /// Runs beyond which curves are drawn 1 px wide (× scale) instead of lineWidth.
+    /// Runs (RenderInput::shownRunCount) beyond which curves are drawn 1 px wide (× scale) instead of lineWidth.
     static constexpr std::size_t kDenseRuns = 300;
     /// The pen width of a trajectory when runCount curves are drawn, in device pixels.
     double curveWidth(std::size_t runCount) const;
