@@ -169,6 +169,64 @@ private slots:
         QCOMPARE(result.stats.fEvals, std::int64_t(2 * steps));
     }
 
+    // Full Newton evaluates J afresh when the contraction rate of an iteration passes
+    // jacobianRefreshRate (newton_progress.h): 10⁻² for a small iteration matrix, whose J and LU
+    // cost less than the iterations a stale J adds, ½ for a large one. Van der Pol μ = 1 at
+    // h = 0.05 over [0, 20] (400 steps) from (2, 0): on the plane J is refreshed every few steps
+    // (202, 113 and 85 times) and a step takes about six iterations (implicit Euler 6.5, the
+    // midpoint rule 6.0, gauss4 5.7); five uncoupled copies of the same oscillator (n = 10: M is
+    // 10 × 10, 20 × 20 for gauss4) keep one J for the run and take the stale J's iterations (11.3,
+    // 9.1, 7.9). The policy changes the cost, not the answer: each copy ends where the plane's run ends,
+    // to the Newton tolerance (10⁻¹²) times the 400 steps' growth.
+    void fullNewtonRefreshesASmallSystemsJacobian_data()
+    {
+        QTest::addColumn<QString>("method");
+        QTest::addColumn<double>("smallIterations"); // at most, a step, on the plane
+        QTest::addColumn<double>("largeIterations"); // at least, a step, for n = 10
+        QTest::newRow("implicit-euler") << "implicit-euler" << 7.0 << 10.0;
+        QTest::newRow("implicit-midpoint") << "implicit-midpoint" << 6.5 << 8.0;
+        QTest::newRow("gauss4") << "gauss4" << 6.5 << 7.0;
+    }
+
+    void fullNewtonRefreshesASmallSystemsJacobian()
+    {
+        QFETCH(QString, method);
+        QFETCH(double, smallIterations);
+        QFETCH(double, largeIterations);
+        const int steps = 400, copies = 5;
+        const auto plane = typedPreset(QStringLiteral("van-der-pol"));
+        std::vector<std::string> variables, rhs;
+        for (int c = 0; c < copies; ++c) {
+            const std::string x = "x" + std::to_string(c), y = "y" + std::to_string(c);
+            variables.insert(variables.end(), {x, y});
+            rhs.insert(rhs.end(), {y, "mu*(1 - " + x + "^2)*" + y + " - " + x});
+        }
+        const auto large = typed(variables, rhs, {{"mu", 1.0}});
+        Vector start(2 * copies);
+        for (int c = 0; c < copies; ++c)
+            start.segment(2 * c, 2) = vec({2, 0});
+
+        Trajectory small, big;
+        const SolverDef def = fixedDef(method.toStdString(), 0.05, NewtonMode::Full);
+        const RunResult s = run(*plane, def, 0, 20, vec({2, 0}), small);
+        const RunResult l = run(*large, def, 0, 20, start, big);
+        QVERIFY2(s.status == RunStatus::Ok && l.status == RunStatus::Ok, (s.message + l.message).c_str());
+        QCOMPARE(s.stats.accepted, std::int64_t(steps));
+        QCOMPARE(l.stats.accepted, std::int64_t(steps));
+        const double smallPerStep = double(s.stats.newtonIterations) / steps;
+        const double largePerStep = double(l.stats.newtonIterations) / steps;
+        const QString counts = QStringLiteral("%1: n = 2, %2 iterations a step, %3 Jacobians; n = 10, %4 a step, %5 Jacobians")
+                                   .arg(method).arg(smallPerStep).arg(s.stats.jacobianEvals).arg(largePerStep).arg(l.stats.jacobianEvals);
+        qInfo("%s", qPrintable(counts));
+        QVERIFY2(smallPerStep <= smallIterations, qPrintable(counts));
+        QVERIFY2(s.stats.jacobianEvals > steps / 8 && s.stats.jacobianEvals <= 2 * steps, qPrintable(counts));
+        QVERIFY2(l.stats.jacobianEvals <= 10 && largePerStep >= largeIterations, qPrintable(counts));
+        const Vector endSmall = lastState(small), endLarge = lastState(big);
+        for (int c = 0; c < copies; ++c)
+            QVERIFY2((endLarge.segment(2 * c, 2) - endSmall).norm() <= 1e-9,
+                     qPrintable(QStringLiteral("copy %1 ends %2 from the plane's run").arg(c).arg((endLarge.segment(2 * c, 2) - endSmall).norm())));
+    }
+
     void finiteDifferenceJacobian_data()
     {
         QTest::addColumn<QString>("preset");

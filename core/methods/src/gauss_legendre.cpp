@@ -68,6 +68,7 @@ GaussLegendre4::Attempt GaussLegendre4::iterate(Evaluator &f, double t, const Ve
     const int maxIterations = linearized ? 1 : std::max(1, m_newton.maxIterations);
     m_z.setZero();
     double previous = 0;
+    const double refreshRate = detail::jacobianRefreshRate(2 * n); // M is 2n × 2n
     for (int k = 0; k < maxIterations; ++k) {
         ++f.stats().newtonIterations;
         m_stage = x + m_z.head(n);
@@ -87,7 +88,7 @@ GaussLegendre4::Attempt GaussLegendre4::iterate(Evaluator &f, double t, const Ve
         if (linearized)
             return Attempt::Converged;
         const double size = relativeSize(m_delta, x);
-        if (auto verdict = detail::judgeIteration(m_newton, k, size, previous, m_jacobianStale))
+        if (auto verdict = detail::judgeIteration(m_newton, k, size, previous, refreshRate, m_jacobianStale))
             return *verdict;
         previous = size;
     }

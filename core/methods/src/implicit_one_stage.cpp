@@ -83,6 +83,7 @@ OneStageImplicit::Attempt OneStageImplicit::newton(Evaluator &f, double tStage, 
     double *stage = m_stage.data(), *residual = m_residual.data(), *xNew = x1.data();
     const double implicitWeight = h * m_b;
     double previous = 0;
+    const double refreshRate = detail::jacobianRefreshRate(n);
     for (int k = 0; k < maxIterations; ++k) {
         ++f.stats().newtonIterations;
         // G(X1) = X1 − X0 − h(1 − b) f0 − h b f(X0 + c(X1 − X0), t0 + c h);  δ = −M⁻¹ G.
@@ -108,7 +109,7 @@ OneStageImplicit::Attempt OneStageImplicit::newton(Evaluator &f, double tStage, 
         double size = 0;
         for (int i = 0; i < n; ++i)
             size = std::max(size, std::abs(residual[i]) / (1.0 + std::abs(xNew[i])));
-        if (auto verdict = detail::judgeIteration(m_newton, k, size, previous, m_jacobianStale))
+        if (auto verdict = detail::judgeIteration(m_newton, k, size, previous, refreshRate, m_jacobianStale))
             return *verdict;
         previous = size;
     }

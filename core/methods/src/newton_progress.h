@@ -13,10 +13,21 @@ namespace fieldlab::detail {
 /// How an attempt at a step's implicit equations ended.
 enum class NewtonAttempt { Converged, Diverged, Singular, NonFinite };
 
+/// The contraction rate ‖δₖ‖/‖δₖ₋₁‖ past which the next step evaluates J afresh, for an iteration
+/// matrix of dimension m. As RADAU5's THET (Hairer & Wanner, 1996): small for a small system,
+/// whose Jacobian and factorisation cost less than the iterations a stale J adds, ½ for a large
+/// one, whose factorisation dominates. Implicit Euler on van der Pol from (2.8, −2.8) over
+/// [0, 20] at h = 0.05 takes 12.5 iterations a step with J refreshed past ½, 9.2 past 10⁻¹, 6.5
+/// past 10⁻² (a J every other step) and 6.1 past 10⁻³ (nearly every step); 10⁻² cost the least
+/// there (RADAU5 advises 10⁻³).
+inline double jacobianRefreshRate(int m) { return m <= kSmallLuMaxDimension ? 1e-2 : 0.5; }
+
 /// The verdict on iteration k (from 0) whose increment has relative size `size`, previous the
 /// size of iteration k − 1: converged at the tolerance or at round-off (stagnation), diverged
-/// past maxContraction, or nullopt to iterate on; slow is set when the rate exceeds ½ (refresh J).
-inline std::optional<NewtonAttempt> judgeIteration(const NewtonDef &def, int k, double size, double previous, bool &slow)
+/// past maxContraction, or nullopt to iterate on; slow is set when the rate exceeds refreshRate
+/// (jacobianRefreshRate: the next step refreshes J).
+inline std::optional<NewtonAttempt> judgeIteration(const NewtonDef &def, int k, double size, double previous,
+                                                   double refreshRate, bool &slow)
 {
     if (size <= def.tolerance)
         return NewtonAttempt::Converged;
@@ -27,7 +38,7 @@ inline std::optional<NewtonAttempt> judgeIteration(const NewtonDef &def, int k, 
             return NewtonAttempt::Converged;
         if (rate > def.maxContraction)
             return NewtonAttempt::Diverged;
-        if (rate > 0.5)
+        if (rate > refreshRate)
             slow = true;
     }
     return std::nullopt;

@@ -17,7 +17,8 @@ enum class NewtonAttempt; // newton_progress.h
 /// (X0, t0 + c h). The Linearized mode stops after that first iteration, which is exactly the
 /// course's formulas: (I/h − J) ΔX = f(X0, t1), (2/h I − J) ΔX = f0 + f(X0, t1),
 /// (I/h − J/2) ΔX = f(X0, t0 + h/2). The Full mode iterates to convergence and keeps J (and its
-/// LU while h·b·c is unchanged) from step to step, refreshing it when convergence slows.
+/// LU while h·b·c is unchanged) from step to step, refreshing it when convergence slows (past a
+/// contraction rate of 10⁻² for n ≤ 8, ½ for a larger system: newton_progress.h).
 ///
 /// Implicit Euler is b = c = 1 (L-stable; spirals inward on the rotation field), the trapezoid
 /// (Crank–Nicolson) b = ½, c = 1 (A-stable, not L-stable: it rings on stiff decay, R(∞) = −1), the
