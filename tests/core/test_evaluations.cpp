@@ -82,9 +82,10 @@ private slots:
             QVERIFY2(result.status == RunStatus::Ok, result.message.c_str());
             QCOMPARE(int(traj.size()), output.kind == OutputDef::Kind::Frames ? 101 : 21);
             QCOMPARE(result.stats.fEvals, std::int64_t(4 * 20));
-            // … and the output's evaluations are counted apart: f at both ends of each of the 20
-            // steps the frames fall in, none for the steps themselves.
-            QCOMPARE(result.stats.outputEvals, std::int64_t(output.kind == OutputDef::Kind::Frames ? 2 * 20 : 0));
+            // … and the output's evaluations are counted apart: f at both ends of the 20 steps the
+            // frames fall in, each step's start being the last one's end (20 + 1), none for the
+            // steps themselves.
+            QCOMPARE(result.stats.outputEvals, std::int64_t(output.kind == OutputDef::Kind::Frames ? 20 + 1 : 0));
         }
     }
 

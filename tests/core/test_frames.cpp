@@ -597,6 +597,80 @@ private slots:
         }
     }
 
+    // A Hermite frame needs f at both ends of its step; a step that starts where the last one
+    // ended (the same t and x, bit for bit) takes f there from it: N + 1 evaluations for N steps
+    // in a row, and frames identical to those of an interpolant that evaluated both ends afresh.
+    // A step that starts elsewhere (a jump in x, as an event's; a gap in t; a new run after
+    // start()) evaluates its start again. Van der Pol's f, steps of 0.07 with frames every 0.05.
+    void hermiteFramesShareTheirStepsEnds_data()
+    {
+        QTest::addColumn<QString>("break_"); // what separates step 5 from step 4
+        QTest::addColumn<int>("evaluations");
+        const int steps = 12;
+        QTest::newRow("steps in a row") << "none" << steps + 1;
+        QTest::newRow("a jump in x") << "x" << steps + 2;
+        QTest::newRow("a gap in t") << "t" << steps + 2;
+        QTest::newRow("a new run") << "start" << steps + 2;
+    }
+
+    void hermiteFramesShareTheirStepsEnds()
+    {
+        QFETCH(QString, break_);
+        QFETCH(int, evaluations);
+        const auto field = makePreset("van-der-pol");
+        int calls = 0;
+        auto derivative = [&](double t, const Vector &x, Vector &d) {
+            ++calls;
+            field->evaluate(t, x, d);
+        };
+        std::vector<std::pair<double, Vector>> frames;
+        FrameSampler sampler(0, 1, 0.05, FrameMode::Hermite, [&](double t, const Vector &x) { frames.emplace_back(t, x); });
+        const double h = 0.07;
+        Vector x = vec({2, 0}), next(2), fx(2);
+        sampler.start(x);
+        int expectedFrames = 1;
+        double t = 0;
+        for (int k = 0; k < 12; ++k) {
+            if (k == 5 && break_ == QLatin1String("x"))
+                x[1] += 0.125;
+            if (k == 5 && break_ == QLatin1String("t"))
+                t += 0.01;
+            if (k == 5 && break_ == QLatin1String("start")) {
+                sampler.restart(FrameTimes::uniform(t, 1 + t, 0.05), FrameMode::Hermite, [&](double tf, const Vector &xf) {
+                    frames.emplace_back(tf, xf);
+                });
+                sampler.start(x);
+                ++expectedFrames;
+            }
+            field->evaluate(t, x, fx);
+            next = x + h * fx; // Euler's step: any step ends will do
+            const StepSpan span{t, t + h, x, next, {}, derivative};
+            const std::size_t before = frames.size();
+            sampler.onStep(span);
+            QVERIFY2(frames.size() > before, "every step of 0.07 holds a frame of 0.05");
+            // Each frame is what an interpolant of this step alone gives, to the bit.
+            Vector fA, fB, expected(2);
+            const StepSpan alone{t, t + h, x, next, {}, [&](double tt, const Vector &xx, Vector &d) { field->evaluate(tt, xx, d); }};
+            StepInterpolant fresh(alone, fA, fB);
+            const double length = span.tB - span.tA; // as the sampler takes θ
+            for (std::size_t i = before; i < frames.size(); ++i) {
+                if (std::abs(frames[i].first - span.tB) <= 1e-12 * length)
+                    expected = next; // a frame on the step's end is that end
+                else
+                    fresh.smooth((frames[i].first - span.tA) / length, expected);
+                QVERIFY2(frames[i].second == expected,
+                         qPrintable(QStringLiteral("step %1, frame at t = %2: (%3, %4), alone (%5, %6)")
+                                        .arg(k).arg(frames[i].first).arg(frames[i].second[0], 0, 'g', 17).arg(frames[i].second[1], 0, 'g', 17)
+                                        .arg(expected[0], 0, 'g', 17).arg(expected[1], 0, 'g', 17)));
+            }
+            expectedFrames += int(frames.size() - before);
+            t += h;
+            x = next;
+        }
+        QCOMPARE(int(frames.size()), expectedFrames);
+        QCOMPARE(calls, evaluations);
+    }
+
     void framesOfAStepWhoseEndHasNoDerivative()
     {
         // A soak finding (issue 6): f = (1, t > 0 ? -y : 1/t) is infinite at t0 = 0 only, where

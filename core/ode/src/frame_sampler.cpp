@@ -125,11 +125,13 @@ void FrameSampler::restart(const FrameTimes &times, FrameMode mode, Emit emit)
     m_emit = std::move(emit);
     m_next = 0;
     m_limited = 0;
+    m_endKnown = false;
 }
 
 void FrameSampler::start(const Vector &x0)
 {
     m_next = 0;
+    m_endKnown = false; // another run, perhaps of another field
     m_emit(m_times.t0(), x0);
     m_next = 1;
 }
@@ -177,7 +179,8 @@ bool StepInterpolant::derivatives()
     if (!m_haveDerivatives) {
         m_fA.resize(span.xA.size());
         m_fB.resize(span.xA.size());
-        span.derivative(span.tA, span.xA, m_fA);
+        if (!m_startKnown)
+            span.derivative(span.tA, span.xA, m_fA);
         span.derivative(span.tB, span.xB, m_fB);
         m_haveDerivatives = true;
         m_derivativesFinite = m_fA.allFinite() && m_fB.allFinite();
@@ -216,7 +219,10 @@ bool StepInterpolant::keepToTheEnds(double theta, Vector &out)
         if (!std::isfinite(a) || !std::isfinite(b))
             continue; // unlimited() gave the chord
         const bool monotone = delta != 0 && a * delta >= 0 && b * delta >= 0;
-        const double r = monotone ? std::hypot(a / delta, b / delta) : 0;
+        // r = |(α, β)|, compared with 3 only: inside 8.99 the rounded sum of squares says r < 3
+        // (its error is a few ulps), and the hypot a frame would cost is spared.
+        const double alpha = a / delta, beta = b / delta;
+        const double r = monotone && !(alpha * alpha + beta * beta < 8.99) ? std::hypot(alpha, beta) : 0;
         double value = out[i];
         // The Hermite cubic is limited on the whole step (so its frames stay continuous), a dense
         // output only where it leaves the hull.
@@ -241,7 +247,11 @@ void FrameSampler::onStep(const StepSpan &span)
 {
     const double h = span.tB - span.tA;
     const double slack = 1e-12 * std::abs(h);
-    StepInterpolant interpolant(span, m_fA, m_fB);
+    // A step that starts where the last one with a Hermite frame ended: its f there is known.
+    const bool startKnown = m_endKnown && span.tA == m_endT && span.xA.size() == m_endX.size() && span.xA == m_endX;
+    if (startKnown)
+        m_fA.swap(m_fB);
+    StepInterpolant interpolant(span, m_fA, m_fB, startKnown);
     while (!finished()) {
         const double tf = m_times.at(m_next);
         // A frame past tB waits for the next step, however close: emitted now it would come
@@ -262,6 +272,11 @@ void FrameSampler::onStep(const StepSpan &span)
         ++m_next;
     }
     m_limited += interpolant.limited();
+    m_endKnown = interpolant.endDerivativeKnown();
+    if (m_endKnown) {
+        m_endT = span.tB;
+        m_endX = span.xB;
+    }
 }
 
 } // namespace fieldlab

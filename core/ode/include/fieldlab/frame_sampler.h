@@ -94,8 +94,12 @@ struct StepSpan {
 class StepInterpolant {
 public:
     /// fA, fB: where the Hermite end derivatives go, kept by the caller from step to step so that
-    /// a step's interpolant allocates nothing once they have the state's size.
-    StepInterpolant(const StepSpan &span, Vector &fA, Vector &fB) : m_span(span), m_fA(fA), m_fB(fB) {}
+    /// a step's interpolant allocates nothing once they have the state's size. startKnown: fA
+    /// already holds f(tA, xA) (the previous step's f at its end, which is this one's start).
+    StepInterpolant(const StepSpan &span, Vector &fA, Vector &fB, bool startKnown = false)
+        : m_span(span), m_fA(fA), m_fB(fB), m_startKnown(startKnown)
+    {
+    }
     /// Dense output, or cubic Hermite: order 3 between the ends whatever the method, within the
     /// hull rule above. Linear where either is not finite (f undefined at an end the method never
     /// evaluated there, as the implicit midpoint's t0 of y/t): the ends of an accepted step are
@@ -105,6 +109,8 @@ public:
     void linear(double theta, Vector &out) const;
     /// Values smooth() gave that the hull rule changed (one per call that changed a component).
     std::int64_t limited() const { return m_limited; }
+    /// Whether fB holds f(tB, xB): the derivatives were evaluated.
+    bool endDerivativeKnown() const { return m_haveDerivatives; }
 
 private:
     /// The interpolant before the hull rule.
@@ -116,6 +122,7 @@ private:
 
     const StepSpan &m_span;
     Vector &m_fA, &m_fB;
+    bool m_startKnown;
     bool m_haveDerivatives = false;
     bool m_derivativesFinite = false;
     std::int64_t m_limited = 0;
@@ -154,6 +161,11 @@ private:
     Emit m_emit;
     std::int64_t m_next = 0, m_limited = 0;
     Vector m_out, m_fA, m_fB; // a frame, and the Hermite end derivatives of the current step
+    /// m_fB is f at (m_endT, m_endX), the last step's end: the next step's f at its start when it
+    /// starts there (f is a function of t and x: System::evaluate is const). Forgotten by start().
+    bool m_endKnown = false;
+    double m_endT = 0;
+    Vector m_endX;
 };
 
 } // namespace fieldlab
