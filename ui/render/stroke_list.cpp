@@ -150,10 +150,9 @@ bool StrokeList::plan(const QPainter &painter, const QRectF &clip, std::span<con
     if (image == nullptr || !paintable(image->format()) || image->height() <= kBandRows ||
         image->sizeInBytes() > qsizetype(kKeptScratchBytes))
         return false;
-    // Painter state the bands repeat: its transform (an affine one), hints, composition mode,
-    // opacity, and the clip rectangle given. Anything else is painted on the painter itself.
-    // The transform the painter maps with (its world transform where enabled, the view's, the
-    // image's ratio): what each band's painter is given.
+    // Painter state the bands repeat: the transform it maps with (its world transform where
+    // enabled, the view's, the image's ratio; an affine one), hints, composition mode, opacity,
+    // and the clip rectangle given. Under anything else the lists are painted on the painter.
     const QTransform toDevice = painter.deviceTransform();
     if (toDevice.type() == QTransform::TxProject ||
         painter.backgroundMode() != Qt::TransparentMode || painter.brushOrigin() != QPointF() ||
@@ -231,6 +230,18 @@ void StrokeList::paint(QPainter &painter, const QRectF &clip, std::span<const St
     const int width = image->width();
     const QImage::Format format = image->format();
     const std::size_t imageBytes = std::size_t(rows) * std::size_t(stride);
+    // A band's painter in the state the bands repeat: within device rows (empty: all), then the
+    // transform, then the clip given within both.
+    auto setUpBand = [&](QPainter &p, const QRect &deviceRows, const QTransform &transform) {
+        p.setRenderHints(hints);
+        p.setCompositionMode(mode);
+        p.setOpacity(opacity);
+        if (!deviceRows.isEmpty())
+            p.setClipRect(deviceRows);
+        p.setWorldTransform(transform);
+        if (!clip.isEmpty())
+            p.setClipRect(clip, deviceRows.isEmpty() ? Qt::ReplaceClip : Qt::IntersectClip);
+    };
     runInParallel(bands, [&](int b) {
         // The band's rows are painted in a copy of the image (this thread's, of which only those
         // rows are copied in and out), the same pixels at the same coordinates as on one painter,
@@ -249,12 +260,7 @@ void StrokeList::paint(QPainter &painter, const QRectF &clip, std::span<const St
             // (a pixel by a clipped end may differ from one painter's; nothing is lost).
             QImage rowsOnly(bits + first, width, bottom - top, stride, format);
             QPainter p(&rowsOnly);
-            p.setRenderHints(hints);
-            p.setCompositionMode(mode);
-            p.setOpacity(opacity);
-            p.setWorldTransform(toDevice * QTransform::fromTranslate(0, -top));
-            if (!clip.isEmpty())
-                p.setClipRect(clip);
+            setUpBand(p, QRect(), toDevice * QTransform::fromTranslate(0, -top));
             for (std::size_t l = 0; l < lists.size(); ++l)
                 lists[l].replay(p, reaches[l].data(), top, bottom);
             return;
@@ -263,13 +269,7 @@ void StrokeList::paint(QPainter &painter, const QRectF &clip, std::span<const St
         {
             QImage copy(scratch.get(), width, rows, stride, format);
             QPainter p(&copy);
-            p.setRenderHints(hints);
-            p.setCompositionMode(mode);
-            p.setOpacity(opacity);
-            p.setClipRect(QRect(0, top - kBandMargin, width, bottom - top + 2 * kBandMargin)); // device pixels
-            p.setWorldTransform(toDevice);
-            if (!clip.isEmpty())
-                p.setClipRect(clip, Qt::IntersectClip);
+            setUpBand(p, QRect(0, top - kBandMargin, width, bottom - top + 2 * kBandMargin), toDevice);
             for (std::size_t l = 0; l < lists.size(); ++l)
                 lists[l].replay(p, reaches[l].data(), top, bottom); // a stroke that reaches only the margin leaves the band's rows as they are
         }

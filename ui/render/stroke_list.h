@@ -29,10 +29,6 @@ public:
     void drawLine(const QPointF &a, const QPointF &b);
     void drawEllipse(const QPointF &centre, double rx, double ry);
 
-    bool isEmpty() const { return m_items.empty(); }
-    /// Points recorded (a line's two, an ellipse's centre and radii).
-    qsizetype pointCount() const { return qsizetype(m_points.size()); }
-
     /// Paints the lists' strokes in order with the painter's transform, hints, composition mode
     /// and opacity, within clip (logical coordinates: the clip rectangle the painter has, which
     /// each band repeats; an empty one: no clip). In bands when paintsInBands, else on painter.
