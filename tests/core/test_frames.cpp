@@ -600,8 +600,10 @@ private slots:
     // A Hermite frame needs f at both ends of its step; a step that starts where the last one
     // ended (the same t and x, bit for bit) takes f there from it: N + 1 evaluations for N steps
     // in a row, and frames identical to those of an interpolant that evaluated both ends afresh.
-    // A step that starts elsewhere (a jump in x, as an event's; a gap in t; a new run after
-    // start()) evaluates its start again. Van der Pol's f, steps of 0.07 with frames every 0.05.
+    // A step that starts elsewhere evaluates its start again: a jump in x (as an event's), a gap
+    // in t (the field is forced: f depends on t), −0 where the last step ended at +0 (atan2
+    // tells them apart), a new run after start(). Steps of 0.07 (Euler's: any ends will do) with
+    // frames every 0.05.
     void hermiteFramesShareTheirStepsEnds_data()
     {
         QTest::addColumn<QString>("break_"); // what separates step 5 from step 4
@@ -610,6 +612,7 @@ private slots:
         QTest::newRow("steps in a row") << "none" << steps + 1;
         QTest::newRow("a jump in x") << "x" << steps + 2;
         QTest::newRow("a gap in t") << "t" << steps + 2;
+        QTest::newRow("-0 after +0") << "zero" << steps + 2;
         QTest::newRow("a new run") << "start" << steps + 2;
     }
 
@@ -617,16 +620,19 @@ private slots:
     {
         QFETCH(QString, break_);
         QFETCH(int, evaluations);
-        const auto field = makePreset("van-der-pol");
+        ExpressionDef def;
+        def.variables = {"x", "y"};
+        def.rhs = {"y + 0.1*atan2(y, -1)", "(1 - x^2)*y - x + 2*cos(3*t)"};
+        const ExpressionSystem field(def);
         int calls = 0;
         auto derivative = [&](double t, const Vector &x, Vector &d) {
             ++calls;
-            field->evaluate(t, x, d);
+            field.evaluate(t, x, d);
         };
         std::vector<std::pair<double, Vector>> frames;
         FrameSampler sampler(0, 1, 0.05, FrameMode::Hermite, [&](double t, const Vector &x) { frames.emplace_back(t, x); });
         const double h = 0.07;
-        Vector x = vec({2, 0}), next(2), fx(2);
+        Vector x = vec({2, 0.5}), next(2), fx(2);
         sampler.start(x);
         int expectedFrames = 1;
         double t = 0;
@@ -635,6 +641,10 @@ private slots:
                 x[1] += 0.125;
             if (k == 5 && break_ == QLatin1String("t"))
                 t += 0.01;
+            if (k == 5 && break_ == QLatin1String("zero")) {
+                QVERIFY(x[1] == 0.0 && !std::signbit(x[1]));
+                x[1] = -0.0;
+            }
             if (k == 5 && break_ == QLatin1String("start")) {
                 sampler.restart(FrameTimes::uniform(t, 1 + t, 0.05), FrameMode::Hermite, [&](double tf, const Vector &xf) {
                     frames.emplace_back(tf, xf);
@@ -642,15 +652,17 @@ private slots:
                 sampler.start(x);
                 ++expectedFrames;
             }
-            field->evaluate(t, x, fx);
-            next = x + h * fx; // Euler's step: any step ends will do
+            field.evaluate(t, x, fx);
+            next = x + h * fx;
+            if (k == 4 && break_ == QLatin1String("zero"))
+                next[1] = 0.0; // step 4 ends on y = +0
             const StepSpan span{t, t + h, x, next, {}, derivative};
             const std::size_t before = frames.size();
             sampler.onStep(span);
             QVERIFY2(frames.size() > before, "every step of 0.07 holds a frame of 0.05");
             // Each frame is what an interpolant of this step alone gives, to the bit.
             Vector fA, fB, expected(2);
-            const StepSpan alone{t, t + h, x, next, {}, [&](double tt, const Vector &xx, Vector &d) { field->evaluate(tt, xx, d); }};
+            const StepSpan alone{t, t + h, x, next, {}, [&](double tt, const Vector &xx, Vector &d) { field.evaluate(tt, xx, d); }};
             StepInterpolant fresh(alone, fA, fB);
             const double length = span.tB - span.tA; // as the sampler takes θ
             for (std::size_t i = before; i < frames.size(); ++i) {

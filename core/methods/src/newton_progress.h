@@ -14,12 +14,13 @@ namespace fieldlab::detail {
 enum class NewtonAttempt { Converged, Diverged, Singular, NonFinite };
 
 /// The contraction rate ‖δₖ‖/‖δₖ₋₁‖ past which the next step evaluates J afresh, for an iteration
-/// matrix of dimension m. As RADAU5's THET (Hairer & Wanner, 1996): small for a small system,
-/// whose Jacobian and factorisation cost less than the iterations a stale J adds, ½ for a large
-/// one, whose factorisation dominates. Implicit Euler on van der Pol from (2.8, −2.8) over
-/// [0, 20] at h = 0.05 takes 12.5 iterations a step with J refreshed past ½, 9.2 past 10⁻¹, 6.5
-/// past 10⁻² (a J every other step) and 6.1 past 10⁻³ (nearly every step); 10⁻² cost the least
-/// there (RADAU5 advises 10⁻³).
+/// matrix of dimension m: small for a small system, whose Jacobian and factorisation cost less
+/// than the iterations a stale J adds (RADAU5's THET, Hairer & Wanner 1996, is 10⁻³ by default,
+/// about 0.1 advised where J is costly), ½ for a large one, whose factorisation dominates. Any
+/// iteration past it marks J stale; the next step evaluates it again. Implicit Euler on van der
+/// Pol from (2.8, −2.8) over [0, 20] at h = 0.05 takes 12.5 iterations a step with J refreshed
+/// past ½, 9.2 past 10⁻¹, 6.5 past 10⁻² (a J every other step) and 6.1 past 10⁻³ (nearly every
+/// step); 10⁻² cost the least there.
 inline double jacobianRefreshRate(int m) { return m <= kSmallLuMaxDimension ? 1e-2 : 0.5; }
 
 /// The verdict on iteration k (from 0) whose increment has relative size `size`, previous the

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace fieldlab {
@@ -221,8 +222,11 @@ bool StepInterpolant::keepToTheEnds(double theta, Vector &out)
         const bool monotone = delta != 0 && a * delta >= 0 && b * delta >= 0;
         // r = |(α, β)|, compared with 3 only: inside 8.99 the rounded sum of squares says r < 3
         // (its error is a few ulps), and the hypot a frame would cost is spared.
-        const double alpha = a / delta, beta = b / delta;
-        const double r = monotone && !(alpha * alpha + beta * beta < 8.99) ? std::hypot(alpha, beta) : 0;
+        double r = 0;
+        if (monotone) {
+            const double alpha = a / delta, beta = b / delta;
+            r = alpha * alpha + beta * beta < 8.99 ? 0.0 : std::hypot(alpha, beta);
+        }
         double value = out[i];
         // The Hermite cubic is limited on the whole step (so its frames stay continuous), a dense
         // output only where it leaves the hull.
@@ -248,7 +252,10 @@ void FrameSampler::onStep(const StepSpan &span)
     const double h = span.tB - span.tA;
     const double slack = 1e-12 * std::abs(h);
     // A step that starts where the last one with a Hermite frame ended: its f there is known.
-    const bool startKnown = m_endKnown && span.tA == m_endT && span.xA.size() == m_endX.size() && span.xA == m_endX;
+    // Compared bit for bit: −0 is not +0 to a field of atan2 or 1/x.
+    const bool startKnown = m_endKnown && span.xA.size() == m_endX.size() &&
+                            std::memcmp(&span.tA, &m_endT, sizeof(double)) == 0 &&
+                            std::memcmp(span.xA.data(), m_endX.data(), sizeof(double) * std::size_t(m_endX.size())) == 0;
     if (startKnown)
         m_fA.swap(m_fB);
     StepInterpolant interpolant(span, m_fA, m_fB, startKnown);

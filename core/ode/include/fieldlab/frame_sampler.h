@@ -162,7 +162,8 @@ private:
     std::int64_t m_next = 0, m_limited = 0;
     Vector m_out, m_fA, m_fB; // a frame, and the Hermite end derivatives of the current step
     /// m_fB is f at (m_endT, m_endX), the last step's end: the next step's f at its start when it
-    /// starts there (f is a function of t and x: System::evaluate is const). Forgotten by start().
+    /// starts there, the same bits (f is a function of t and x: System::evaluate is const).
+    /// Forgotten by start() and restart().
     bool m_endKnown = false;
     double m_endT = 0;
     Vector m_endX;
