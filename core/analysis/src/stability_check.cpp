@@ -177,11 +177,13 @@ StabilityReport checkStability(const System &system, const SolverDef &solver, co
         StabilityStep step{record.t, record.h, report.eigenvalues.size(), eigenvalues.size()};
         report.eigenvalues.insert(report.eigenvalues.end(), eigenvalues.begin(), eigenvalues.end());
         ++report.checkedSteps;
-        // The worst λ of each kind at this step.
+        // The worst λ of each kind at this step (its finding made only where it is kept).
         double worstExcess = -std::numeric_limits<double>::infinity(), worstGrowth = 0;
-        std::optional<StabilityFinding> method, growth;
-        next.clear();
-        taken.assign(modes.size(), false);
+        std::optional<std::pair<Complex, double>> method, growth; // λ and its amplification
+        if (report.adaptive) {
+            next.clear();
+            taken.assign(modes.size(), false);
+        }
         Complex previousZ(0, 0);
         double previousAmplification = NAN;
         for (Complex lambda : eigenvalues) {
@@ -192,13 +194,18 @@ StabilityReport checkStability(const System &system, const SolverDef &solver, co
                                              : amplificationAt(z);
             previousZ = z;
             previousAmplification = amplification;
-            const StepStability verdict = verdictOf(amplification, z);
-            if (verdict == StepStability::MethodUnstable && excess(amplification, z) > worstExcess) {
-                worstExcess = excess(amplification, z);
-                method = finding(step, lambda, amplification);
+            // verdictOf's rule, its logarithm taken once (the adaptive rule needs it inside too).
+            const bool outside = amplification > 1 + kStableSlack;
+            const double stepExcess = outside || report.adaptive ? excess(amplification, z) : 0.0;
+            const StepStability verdict = !outside          ? StepStability::Inside
+                                          : stepExcess > 0 ? StepStability::MethodUnstable
+                                                           : StepStability::ProblemGrows;
+            if (verdict == StepStability::MethodUnstable && stepExcess > worstExcess) {
+                worstExcess = stepExcess;
+                method.emplace(lambda, amplification);
             } else if (verdict == StepStability::ProblemGrows && amplification > worstGrowth) {
                 worstGrowth = amplification;
-                growth = finding(step, lambda, amplification);
+                growth.emplace(lambda, amplification);
             }
             if (!report.adaptive)
                 continue;
@@ -211,7 +218,7 @@ StabilityReport checkStability(const System &system, const SolverDef &solver, co
             Mode mode = match >= 0 ? modes[std::size_t(match)] : Mode{};
             if (match >= 0)
                 taken[std::size_t(match)] = true;
-            const double s = std::max(excess(amplification, z), -std::numeric_limits<double>::max());
+            const double s = std::max(stepExcess, -std::numeric_limits<double>::max());
             if (mode.logGrowth <= 0 && s > 0)
                 mode.start = finding(step, lambda, amplification); // an episode begins
             mode.lambda = lambda;
@@ -221,16 +228,17 @@ StabilityReport checkStability(const System &system, const SolverDef &solver, co
                 report.unstable = mode.start;
             next.push_back(mode);
         }
-        modes.swap(next);
+        if (report.adaptive)
+            modes.swap(next);
         if (method) {
             ++report.outsideSteps;
             if (!report.adaptive && !report.unstable)
-                report.unstable = method;
+                report.unstable = finding(step, method->first, method->second);
             if (report.adaptive && !report.heldAtLimit)
-                report.heldAtLimit = method;
+                report.heldAtLimit = finding(step, method->first, method->second);
         }
         if (growth && !report.grows)
-            report.grows = growth;
+            report.grows = finding(step, growth->first, growth->second);
         report.history.push_back(step);
     }
     report.checked = report.checkedSteps > 0;
