@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 #include <Eigen/LU>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <functional>
@@ -512,7 +513,8 @@ void jacobianEigenvalues(Evaluator &f, double t, const Vector &x, Matrix &j, std
 {
     lambda.clear();
     f.jacobian(t, x, j);
-    if (!j.allFinite())
+    // Entry by entry: Eigen's allFinite (x − x == 0, reduced) costs more than this on a 2 × 2.
+    if (!std::all_of(j.data(), j.data() + j.size(), [](double v) { return std::isfinite(v); }))
         return;
     if (j.rows() == 1) {
         lambda.push_back(Complex(j(0, 0), 0.0));
@@ -527,13 +529,12 @@ void jacobianEigenvalues(Evaluator &f, double t, const Vector &x, Matrix &j, std
         if (!std::isfinite(discriminant))
             return;
         const double root = std::sqrt(std::abs(discriminant));
-        lambda.resize(2);
         if (discriminant < 0) {
-            lambda[0] = Complex(m, root);
-            lambda[1] = Complex(m, -root);
+            lambda.emplace_back(m, root);
+            lambda.emplace_back(m, -root);
         } else {
-            lambda[0] = Complex(m + root, 0.0);
-            lambda[1] = Complex(m - root, 0.0);
+            lambda.emplace_back(m + root, 0.0);
+            lambda.emplace_back(m - root, 0.0);
         }
         return;
     }
