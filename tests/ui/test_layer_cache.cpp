@@ -228,6 +228,33 @@ private slots:
         QCOMPARE(differingPixels(after, uncached(s, renderer, device)), 0); // kept arrows of t = 0 would differ
     }
 
+    void aSeedAddedPastTheDenseCountRedrawsTheBase()
+    {
+        // 75 seeds × 4 integrators: 300 runs, drawn 2 px wide. A 76th seed makes the scene one of
+        // 304 runs, drawn 1 px wide from then on (RenderInput::shownRunCount), before its own runs
+        // arrive: the kept base, of the same 300 curves, is 2 px wide and must be drawn again.
+        Solved s = lesson();
+        s.scene.show.exact = false;
+        s.scene.seeds.clear();
+        for (int j = 0; j < 75; ++j)
+            s.scene.seeds.push_back({-1.5 + 3.0 * j / 75, 0.25});
+        solve(s);
+        QCOMPARE(s.solution.runs.size(), std::size_t(300));
+        SceneRenderer renderer;
+        const Device device;
+        LayerCache cache;
+        const QImage before = cached(cache, s, renderer, device, 1);
+        QCOMPARE(s.input().shownRunCount(), std::size_t(300));
+        s.scene.seeds.push_back({0, -1.25}); // its runs not in yet: the input keeps the 300
+        QCOMPARE(s.input().runs.size(), std::size_t(300));
+        QCOMPARE(s.input().shownRunCount(), std::size_t(304));
+        const QImage after = cached(cache, s, renderer, device, 1);
+        QVERIFY(cache.redrawn().base);
+        const QImage expected = uncached(s, renderer, device);
+        QCOMPARE(differingPixels(after, expected), 0);
+        QVERIFY2(differingPixels(before, expected) > 1000, "the 300 curves are drawn thinner");
+    }
+
     void unknownCurvesAreNeverKept()
     {
         // Curves without ids (fieldlab-cli's input) are painted every time: another solution at
