@@ -149,7 +149,9 @@ void compareWithMuparser(const ExpressionSystem &system, const std::vector<std::
 /// the conditional, and every function muparser defines with its arities.
 class ExpressionGenerator {
 public:
-    explicit ExpressionGenerator(std::uint64_t seed) : m_random(seed)
+    /// With repeats, a quarter of the subexpressions are one generated before (in this field or
+    /// an earlier one), so that the program's shared values are compared too.
+    explicit ExpressionGenerator(std::uint64_t seed, bool repeats = false) : m_random(seed), m_repeats(repeats)
     {
         const mu::Parser parser;
         for (const auto &[name, callback] : parser.GetFunDef())
@@ -160,16 +162,27 @@ public:
     {
         if (depth == 0 || pick(5) == 0)
             return leaf();
+        if (m_repeats && !m_written.empty() && pick(4) == 0)
+            return "(" + m_written[std::size_t(pick(int(m_written.size())))] + ")";
+        std::string e;
         switch (pick(6)) {
-        case 0: return unary(depth);
-        case 1: return call(depth);
-        case 2: return "(" + expression(depth - 1) + " ? " + expression(depth - 1) + " : " + expression(depth - 1) + ")";
-        default: return binary(depth);
+        case 0: e = unary(depth); break;
+        case 1: e = call(depth); break;
+        case 2: e = "(" + expression(depth - 1) + " ? " + expression(depth - 1) + " : " + expression(depth - 1) + ")"; break;
+        default: e = binary(depth); break;
         }
+        if (m_repeats) {
+            if (m_written.size() == 24)
+                m_written.erase(m_written.begin());
+            m_written.push_back(e);
+        }
+        return e;
     }
 
 private:
     std::mt19937_64 m_random;
+    bool m_repeats = false;
+    std::vector<std::string> m_written; ///< the last subexpressions generated, for repeats
     std::vector<std::pair<std::string, int>> m_functions;
 
     int pick(int n) { return int(std::uniform_int_distribution<int>(0, n - 1)(m_random)); }
@@ -349,7 +362,67 @@ private slots:
     void generated()
     {
         QFETCH(quint64, seed);
-        ExpressionGenerator generator(seed);
+        compareGenerated(seed, false);
+    }
+
+    /// The same with repeated subexpressions, within a component and across the three, which a
+    /// program without ?: computes once.
+    void generatedWithRepeats_data() { generated_data(); }
+
+    void generatedWithRepeats()
+    {
+        QFETCH(quint64, seed);
+        compareGenerated(seed, true);
+    }
+
+    /// A repeated subexpression S costs its operations once in a program without ?:. Each row's
+    /// field writes S where its reference writes the variable z, so the field's operations are
+    /// the reference's plus S's own (counted in {S, x, y}); and f still equals muparser's bit for
+    /// bit. With ?: nothing is shared, so there S counts as often as it is written.
+    void repeatedSubexpressionsComputedOnce_data()
+    {
+        QTest::addColumn<QStringList>("field");
+        QTest::addColumn<QStringList>("reference");
+        QTest::addColumn<int>("timesS");
+        const QString S = "((x + a)^2 + y^2)^1.5";
+        const auto row = [&S](const char *name, QStringList field, QStringList reference, int times) {
+            for (QString &text : field)
+                text.replace("S", S);
+            QTest::newRow(name) << field << reference << times;
+        };
+        row("the same component twice", {"S", "S", "x"}, {"z", "z", "x"}, 1);
+        row("twice in one component", {"sin(x)*S - S", "y", "x"}, {"sin(x)*z - z", "y", "x"}, 1);
+        row("in every component", {"x/S", "y/S", "cos(t)*S"}, {"x/z", "y/z", "cos(t)*z"}, 1);
+        row("a component read by another", {"S", "S/x", "y"}, {"z", "z/x", "y"}, 1);
+        row("with ?: computed as written", {"x > 0 ? S : -S", "S", "x"}, {"x > 0 ? z : -z", "z", "x"}, 3);
+        row("a function's value", {"sin(S)*cos(S)", "sin(S)", "min(S, x, y, S)"},
+            {"sin(z)*cos(z)", "sin(z)", "min(z, x, y, z)"}, 1);
+    }
+
+    void repeatedSubexpressionsComputedOnce()
+    {
+        QFETCH(QStringList, field);
+        QFETCH(QStringList, reference);
+        QFETCH(int, timesS);
+        const auto texts = [](const QStringList &list) {
+            std::vector<std::string> out;
+            for (const QString &text : list)
+                out.push_back(text.toStdString());
+            return out;
+        };
+        const ExpressionSystem system(fieldOf(texts(field)));
+        const ExpressionSystem withoutS(fieldOf(texts(reference)));
+        const ExpressionSystem alone(fieldOf({"((x + a)^2 + y^2)^1.5", "x", "y"}));
+        QVERIFY(alone.fieldOperations() >= 4);
+        QCOMPARE(system.fieldOperations(), withoutS.fieldOperations() + timesS * alone.fieldOperations());
+        compareWithMuparser(system, system.definition().rhs, states(23, 40));
+    }
+
+private:
+    /// A hundred generated fields of three components, each compared with muparser.
+    void compareGenerated(quint64 seed, bool repeats)
+    {
+        ExpressionGenerator generator(seed, repeats);
         int accepted = 0, fields = 0;
         const auto points = states(seed, 12);
         for (int k = 0; k < 100; ++k) {

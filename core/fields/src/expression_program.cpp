@@ -1,9 +1,12 @@
 #include "expression_program.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <iterator>
+#include <map>
 
 namespace fieldlab {
 
@@ -101,6 +104,82 @@ struct ExpressionProgram::Builder {
         code.push_back(in);
         operands.push_back({dst, a, b, c});
         stack.push_back(dst);
+    }
+
+    /// Computes each repeated value of a program without jumps once. muparser's bytecode computes
+    /// a subexpression as often as the text writes it: in ((x + μ)² + y²)^1.5 written in two
+    /// components, both powers twice. Two instructions are the same value when they apply the same
+    /// operation (with the same constants k1, k2 and the same callback) to the same values; the
+    /// second is then dropped and what read it reads the first. The result is the same double bit
+    /// for bit, since an IEEE operation on the same operands rounds the same way, as does a
+    /// function without side effects. Only those are shared: a callback muparser may not
+    /// constant-fold (DefineFun's bAllowOpt false: a random number, a counter), or one the parser
+    /// does not list, is called as often as written.
+    ///
+    /// Every kept instruction then writes a temporary of its own, in order, since a shared value
+    /// must outlive the stack depth it was computed at.
+    void shareRepeatedValues(const mu::funmap_type &functions)
+    {
+        const auto pureCall = [&functions](const mu::generic_callable_type &fun) {
+            const auto address = std::bit_cast<std::uintptr_t>(fun._pRawFun);
+            return std::any_of(functions.begin(), functions.end(), [&](const auto &entry) {
+                const mu::ParserCallback &callback = entry.second;
+                return callback.IsOptimizable() && reinterpret_cast<std::uintptr_t>(callback.GetAddr()) == address &&
+                       callback.GetUserData() == fun._pUserData;
+            });
+        };
+        std::vector<int> valueOfDepth(std::size_t(depth), -1); // the kept instruction each depth's temporary holds
+        const auto canonical = [&valueOfDepth](Ref r) {
+            return r.temporary >= 0 ? Ref{nullptr, -1, valueOfDepth[std::size_t(r.temporary)]} : r;
+        };
+        const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+        const auto keyOf = [&](std::vector<std::uint64_t> &key, const Ref &r) {
+            if (r.external != nullptr)
+                key.insert(key.end(), {1, std::bit_cast<std::uintptr_t>(r.external)});
+            else if (r.constant >= 0)
+                key.insert(key.end(), {2, bits(constants[std::size_t(r.constant)])});
+            else
+                key.insert(key.end(), {3, std::uint64_t(std::int64_t(r.temporary))});
+        };
+        std::map<std::vector<std::uint64_t>, int> kept; // an operation on its operands → its instruction
+        std::vector<Instruction> keptCode;
+        std::vector<Pending> keptOperands;
+        for (std::size_t k = 0; k < code.size(); ++k) {
+            const Instruction &in = code[k];
+            Pending p = operands[k];
+            p.a = canonical(p.a);
+            p.b = canonical(p.b);
+            p.c = canonical(p.c);
+            const bool call = in.op >= Op::Call0 && in.op <= Op::CallMulti;
+            std::vector<std::uint64_t> key{std::uint64_t(in.op), bits(in.k1), bits(in.k2),
+                                           std::bit_cast<std::uintptr_t>(in.fun._pRawFun),
+                                           std::bit_cast<std::uintptr_t>(in.fun._pUserData), std::uint64_t(in.count)};
+            keyOf(key, p.a);
+            keyOf(key, p.b);
+            keyOf(key, p.c);
+            for (int j = 0; j < in.count; ++j) { // CallFixed, CallMulti: the gathered arguments
+                Ref &argument = arguments[std::size_t(in.first + j)];
+                argument = canonical(argument);
+                keyOf(key, argument);
+            }
+            const int id = int(keptCode.size());
+            if (!call || pureCall(in.fun)) {
+                const auto [where, inserted] = kept.try_emplace(std::move(key), id);
+                if (!inserted) {
+                    valueOfDepth[std::size_t(p.dst.temporary)] = where->second;
+                    continue;
+                }
+            }
+            valueOfDepth[std::size_t(p.dst.temporary)] = id;
+            p.dst = Ref{nullptr, -1, id};
+            keptCode.push_back(in);
+            keptOperands.push_back(p);
+        }
+        for (Ref &r : stack)
+            r = canonical(r);
+        code = std::move(keptCode);
+        operands = std::move(keptOperands);
+        depth = int(code.size());
     }
 };
 
@@ -227,6 +306,12 @@ std::unique_ptr<ExpressionProgram> ExpressionProgram::translate(const mu::Parser
     }
     if (!b.branches.empty() || int(b.stack.size()) != results)
         return nullptr;
+    // Without jumps every instruction runs on every evaluation, so a value computed once serves
+    // wherever it is written again.
+    const bool straight = std::none_of(b.code.begin(), b.code.end(),
+                                       [](const Instruction &in) { return in.op == Op::Jump || in.op == Op::JumpIfZero; });
+    if (straight)
+        b.shareRepeatedValues(parser.GetFunDef());
 
     std::unique_ptr<ExpressionProgram> program(new ExpressionProgram);
     program->m_values = std::make_unique<double[]>(b.constants.size() + std::size_t(b.depth));
@@ -269,16 +354,32 @@ std::unique_ptr<ExpressionProgram> ExpressionProgram::translate(const mu::Parser
     }
     for (const Ref &r : b.arguments)
         program->m_arguments.push_back(resolve(r));
-    // Without jumps the last instruction writing a result's temporary computes its final value:
-    // it writes into out instead (nothing reads a result's temporary after that).
-    const bool straight = std::none_of(program->m_code.begin(), program->m_code.end(), [](const Instruction &in) {
-        return in.op == Op::Jump || in.op == Op::JumpIfZero || in.op == Op::JumpIfZeroA;
-    });
+    // Without jumps the instruction computing a result writes it into out instead of its
+    // temporary, unless something else reads that temporary: a later instruction (a shared
+    // value), or another result (two components the same value).
     program->m_resultCount = results;
+    std::vector<int> readers(std::size_t(b.depth), 0); // per temporary: instructions and results reading it
+    const auto read = [&readers](const Ref &r) {
+        if (r.temporary >= 0)
+            ++readers[std::size_t(r.temporary)];
+    };
+    if (straight) {
+        for (const Builder::Pending &p : b.operands) {
+            read(p.a);
+            read(p.b);
+            read(p.c);
+        }
+        for (const Ref &r : b.arguments)
+            read(r);
+        for (const Ref &r : b.stack)
+            read(r);
+    }
     for (std::size_t k = 0; k < b.stack.size(); ++k) {
         const Ref &r = b.stack[k];
         int writer = -1;
-        for (std::size_t j = 0; straight && r.temporary >= 0 && j < b.operands.size(); ++j)
+        for (std::size_t j = 0; straight && r.temporary >= 0 && readers[std::size_t(r.temporary)] == 1 &&
+                                j < b.operands.size();
+             ++j)
             if (b.operands[j].dst.temporary == r.temporary)
                 writer = int(j);
         if (writer >= 0)

@@ -18,8 +18,8 @@ namespace fieldlab {
 /// gives the same numbers as muparser for every text muparser accepts; a second grammar could only
 /// drift from it. What this saves is muparser's interpretation overhead: variables and constants
 /// are operands read in place (not pushed on a stack), the arithmetic is inline, an intermediate
-/// value stays in a register, and a program without ?: writes its results straight into the
-/// caller's array.
+/// value stays in a register, and a program without ?: computes a subexpression written several
+/// times once and writes its results straight into the caller's array.
 class ExpressionProgram {
 public:
     /// The program of parser's expression, which must have been evaluated once (muparser builds its
@@ -35,6 +35,9 @@ public:
     void evaluate(double *out) const;
 
     int results() const { return m_resultCount; }
+
+    /// The operations one evaluation runs through, jumps included (the shared values once).
+    int operations() const { return int(m_code.size()) - 1; }
 
 private:
     ExpressionProgram() = default;

@@ -205,6 +205,18 @@ public:
         return std::all_of(m_programs.begin(), m_programs.end(), [](const auto &p) { return p != nullptr; });
     }
 
+    /// The operations of the programs together, or −1 when muparser evaluates a part.
+    int operations() const
+    {
+        int count = 0;
+        for (const auto &program : m_programs) {
+            if (!program)
+                return -1;
+            count += program->operations();
+        }
+        return count;
+    }
+
     /// The one program evaluating the whole batch, or null (several parsers, or one muparser keeps).
     const ExpressionProgram *single() const { return m_programs.size() == 1 ? m_programs[0].get() : nullptr; }
 
@@ -491,6 +503,11 @@ bool ExpressionSystem::evaluatedByProgram() const
 {
     const Impl &d = *m_impl;
     return d.field.translated() && (!d.hasExact || d.exact.translated()) && (!d.symbolic || d.jacobian.translated());
+}
+
+int ExpressionSystem::fieldOperations() const
+{
+    return m_impl->field.operations();
 }
 
 void ExpressionSystem::evaluateByParser(double t, const Vector &x, Vector &dxdt) const

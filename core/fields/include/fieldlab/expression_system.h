@@ -62,6 +62,10 @@ public:
     /// them has a bytecode the program does not translate, which muparser then keeps evaluating.
     bool evaluatedByProgram() const;
 
+    /// The operations one evaluation of f runs through the program: each repeated subexpression
+    /// counted once (a program without ?: computes it once); −1 when muparser evaluates f in part.
+    int fieldOperations() const;
+
     /// f evaluated by muparser's interpreter, never by the program: the reference that evaluate()
     /// must equal bit for bit (the differential tests and the fuzz target compare the two).
     void evaluateByParser(double t, const Vector &x, Vector &dxdt) const;
