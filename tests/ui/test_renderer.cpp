@@ -537,6 +537,59 @@ private slots:
         QCOMPARE(input.shownRunCount(), all);
     }
 
+    // The same in 3-D: up to kDenseRuns curves nearer the camera are drawn wider (the depth cue),
+    // past it every curve is 1 px, and the runs in so far already are. Lorenz, one rk4 row.
+    void runsInSoFarIn3dAreDrawnAsTheFinishedPicture_data()
+    {
+        QTest::addColumn<int>("seeds");
+        QTest::addColumn<bool>("dense");
+        QTest::newRow("150 seeds, 4 in") << 150 << false;
+        QTest::newRow("301 seeds, 4 in") << 301 << true;
+    }
+
+    void runsInSoFarIn3dAreDrawnAsTheFinishedPicture()
+    {
+        QFETCH(int, seeds);
+        QFETCH(bool, dense);
+        Scene scene = loadSceneFile(QDir(scenesDir()).filePath(QStringLiteral("26-lorenz-3d.json")).toStdString());
+        QVERIFY(view3dActive(scene));
+        scene.show.exact = false;
+        for (IntegratorDef &i : scene.integrators)
+            i.enabled = &i == &scene.integrators.front();
+        scene.time.t1 = scene.time.t0 + 0.5;
+        const std::vector<double> first = scene.seeds.front();
+        scene.seeds.clear();
+        for (int j = 0; j < seeds; ++j)
+            scene.seeds.push_back({first[0] + 0.01 * j, first[1], first[2]});
+        const SceneSolution solution = solveForDisplay(scene);
+        RenderInput input = renderInput(solution, scene, std::nan(""));
+        QCOMPARE(input.runs.size(), std::size_t(seeds));
+        input.runs.resize(4);
+        QCOMPARE(input.shownRunCount(), std::size_t(seeds));
+
+        const RenderStyle style;
+        RecordingDevice device(QSize(800, 800));
+        {
+            QPainter painter(&device);
+            SceneRenderer(style).paint(painter, QRectF(0, 0, 800, 800), input);
+        }
+        int curves = 0;
+        double widest = 0, thinnest = 1e9;
+        for (const PaintCall &call : device.calls())
+            if (call.kind == PaintCall::Polyline) { // only the curves are polylines in 3-D
+                ++curves;
+                widest = std::max(widest, call.pen.widthF());
+                thinnest = std::min(thinnest, call.pen.widthF());
+            }
+        QVERIFY2(curves >= 4, qPrintable(QStringLiteral("%1 pieces of curve").arg(curves)));
+        if (dense) {
+            QCOMPARE(widest, 1.0);
+            QCOMPARE(thinnest, 1.0);
+        } else {
+            QVERIFY2(widest > 1.5, qPrintable(QStringLiteral("the widest curve is %1 px").arg(widest)));
+        }
+    }
+
     // A particle scene's runs are one per enabled integrator, whatever seeds it lists.
     void shownRunCountOfAParticleScene()
     {
@@ -547,11 +600,13 @@ private slots:
         for (const IntegratorDef &i : scene.integrators)
             enabled += i.enabled ? 1 : 0;
         QVERIFY(enabled > 0);
+        QCOMPARE(initialStateCount(scene), std::size_t(1));
         RenderInput input;
         input.scene = &scene;
         QCOMPARE(input.shownRunCount(), enabled);
-        scene.integrators.front().enabled = !scene.integrators.front().enabled;
-        QCOMPARE(input.shownRunCount(), enabled + (scene.integrators.front().enabled ? 1 : -1) * 1);
+        const bool wasEnabled = scene.integrators.front().enabled;
+        scene.integrators.front().enabled = !wasEnabled;
+        QCOMPARE(input.shownRunCount(), wasEnabled ? enabled - 1 : enabled + 1);
         RenderInput none;
         QCOMPARE(none.shownRunCount(), std::size_t(0));
     }

@@ -17,11 +17,15 @@ std::size_t RenderInput::shownRunCount() const
 {
     if (scene == nullptr)
         return runs.size();
-    // A particle scene's one start has no seed of its own.
-    const std::size_t starts = std::holds_alternative<ParticlesDef>(scene->field) ? 1 : scene->seeds.size();
+    const std::size_t starts = initialStateCount(*scene);
     const auto enabled = std::size_t(std::count_if(scene->integrators.begin(), scene->integrators.end(),
                                                    [](const IntegratorDef &i) { return i.enabled; }));
     return std::max(runs.size(), starts * enabled);
+}
+
+bool RenderInput::denseRuns() const
+{
+    return shownRunCount() > SceneRenderer::kDenseRuns;
 }
 
 RenderInput renderInput(const SceneSolution &solution, const Scene &scene, double time)

@@ -56,6 +56,9 @@ struct RenderInput {
     /// curves' width, the exact curves' pen and the coincidence marks (SceneRenderer::kDenseRuns)
     /// are those of the finished picture, not of the runs in so far.
     std::size_t shownRunCount() const;
+    /// More runs shown than SceneRenderer::kDenseRuns: curves 1 px wide, the exact curves' pen
+    /// thinner, no depth-cue widening in 3-D.
+    bool denseRuns() const;
 };
 
 /// The scale of presentation mode (fieldlab-cli render --presentation): 13 px labels become 23 px,

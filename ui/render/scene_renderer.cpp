@@ -955,13 +955,14 @@ void SceneRenderer::paintRuns(QPainter &p, const ViewTransform &view, const Rend
                 exact.push_back(j);
     // Every curve traced on its own (in parallel), then all painted in this order.
     const double width = curveWidth(input.shownRunCount());
+    const QPen exactLine = exactPen(m_style.scale, input.denseRuns());
     std::vector<StrokeList> strokes(runs.size() + exact.size());
     runInParallel(int(strokes.size()), [&](int i) {
         if (std::size_t(i) < runs.size())
             traceRun(strokes[std::size_t(i)], view, input, runs[std::size_t(i)], coincident[runs[std::size_t(i)]].under >= 0, width);
         else
             traceCurve(strokes[std::size_t(i)], view, *input.exact[exact[std::size_t(i) - runs.size()]], input.time,
-                       exactPen(m_style.scale, input.shownRunCount() > kDenseRuns), scene.view.axes[0], scene.view.axes[1]);
+                       exactLine, scene.view.axes[0], scene.view.axes[1]);
     });
     StrokeList::paint(p, view.plot(), strokes);
 }

@@ -387,7 +387,7 @@ void SceneRenderer::paint3d(QPainter &p, const QRectF &target, const RenderInput
     p.setRenderHint(QPainter::Antialiasing, !m_style.draft);
     const bool limited = std::isfinite(input.time);
     // Past kDenseRuns curves are 1 px (curveWidth) and keep it: the depth cue is fog alone.
-    const bool widen = input.shownRunCount() <= kDenseRuns;
+    const bool widen = !input.denseRuns();
     // A curve up to the animation time (NaN: all of it), in pieces whose pen takes the depth cue of
     // the piece's middle; a point far off the box ends the piece (a run that has left).
     auto paintCurve3d = [&](const Trajectory &trajectory, const QPen &pen, std::size_t offset = 0) {

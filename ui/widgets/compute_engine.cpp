@@ -126,8 +126,7 @@ RenderInput ComputeEngine::renderInput(const Scene &scene, const System *field, 
     input.time = time;
     for (const auto &[key, outcome] : m_outcomes)
         input.runs.push_back({key.first, key.second, &outcome->trajectory, outcome->result.status, outcome->id});
-    // A particle scene's one start has no seed of its own.
-    const std::size_t starts = std::holds_alternative<ParticlesDef>(scene.field) ? 1 : scene.seeds.size();
+    const std::size_t starts = initialStateCount(scene);
     for (std::size_t j = 0; j < starts; ++j) {
         const Trajectory *curve = reference(j);
         input.exact.push_back(curve != nullptr && curve->size() > 0 ? curve : nullptr);

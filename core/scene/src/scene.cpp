@@ -40,6 +40,11 @@ std::vector<std::vector<double>> initialStates(const Scene &scene)
     return {std::vector<double>(x0.data(), x0.data() + x0.size())};
 }
 
+std::size_t initialStateCount(const Scene &scene)
+{
+    return std::holds_alternative<ParticlesDef>(scene.field) ? 1 : scene.seeds.size();
+}
+
 std::unique_ptr<System> buildSystem(const FieldDef &field)
 {
     if (const auto *particles = std::get_if<ParticlesDef>(&field))

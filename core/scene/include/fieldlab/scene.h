@@ -9,6 +9,7 @@
 #include "fieldlab/system.h"
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -157,6 +158,10 @@ std::unique_ptr<System> buildSystem(const FieldDef &field);
 /// The initial states to integrate: the seeds, or for a particle scene the one state its
 /// particles give. Throws like buildSystem.
 std::vector<std::vector<double>> initialStates(const Scene &scene);
+
+/// How many initial states initialStates gives, without building them: the seeds, or 1 for a
+/// particle scene (its particles start together, whatever seeds the file lists).
+std::size_t initialStateCount(const Scene &scene);
 
 /// Whether the scene is drawn at equal scales on both axes. A particle scene always is (its axes
 /// are space). Otherwise view.aspect when set; when not, equal for two distinct linear axes of
