@@ -171,30 +171,45 @@ private slots:
     }
 
     // Full Newton evaluates J afresh when the contraction rate of an iteration passes
-    // jacobianRefreshRate (newton_progress.h): 10⁻² for a small iteration matrix, whose J and LU
-    // cost less than the iterations a stale J adds, ½ for a large one. Van der Pol μ = 1 at
-    // h = 0.05 over [0, 20] (400 steps) from (2, 0): on the plane J is refreshed every few steps
-    // (202, 113 and 85 times) and a step takes about six iterations (implicit Euler 6.5, the
-    // midpoint rule 6.0, gauss4 5.7); five uncoupled copies of the same oscillator (n = 10: M is
-    // 10 × 10, 20 × 20 for gauss4) keep one J for the run and take the stale J's iterations (11.3,
-    // 9.1, 7.9). The policy changes the cost, not the answer: each copy ends where the plane's run ends,
-    // to the Newton tolerance (10⁻¹²) times the 400 steps' growth.
+    // jacobianRefreshRate (newton_progress.h): 10⁻² for an iteration matrix of at most
+    // kSmallLuMaxDimension (8) rows, whose J and LU cost less than the iterations a stale J adds,
+    // ½ for a larger one. Van der Pol μ = 1 at h = 0.05 over [0, 20] (400 steps) from (2, 0), in
+    // uncoupled copies: with a small matrix J is refreshed every few steps (202, 113 and 85 times
+    // on the plane) and a step takes about six iterations (implicit Euler 6.5, the midpoint rule
+    // 6.0, gauss4 5.7); past 8 rows the run keeps one J and takes the stale J's iterations (11.3,
+    // 9.1, 7.9 for five copies). The rows sit on both sides of the bound: 4 and 5 copies (M = n = 8,
+    // 10), and for gauss4, whose M is 2n, 2 and 3 (M = 8, 12). The policy changes the cost, not the
+    // answer: each copy ends where the plane's own run ends, to the Newton tolerance (10⁻¹²) times
+    // the 400 steps' growth.
     void fullNewtonRefreshesASmallSystemsJacobian_data()
     {
         QTest::addColumn<QString>("method");
-        QTest::addColumn<double>("smallIterations"); // at most, a step, on the plane
-        QTest::addColumn<double>("largeIterations"); // at least, a step, for n = 10
-        QTest::newRow("implicit-euler") << "implicit-euler" << 7.0 << 10.0;
-        QTest::newRow("implicit-midpoint") << "implicit-midpoint" << 6.5 << 8.0;
-        QTest::newRow("gauss4") << "gauss4" << 6.5 << 7.0;
+        QTest::addColumn<int>("copies");
+        QTest::addColumn<bool>("refreshed"); // the small matrix's policy
+        QTest::addColumn<double>("iterations"); // a step: at most when refreshed, else at least
+        const auto row = [](const char *method, int copies, int rows, bool refreshed, double iterations) {
+            QTest::newRow(qPrintable(QStringLiteral("%1, %2 %3 (M %4 × %4)").arg(method).arg(copies).arg(copies == 1 ? "copy" : "copies").arg(rows)))
+                << QString(method) << copies << refreshed << iterations;
+        };
+        row("implicit-euler", 1, 2, true, 7.0);
+        row("implicit-euler", 4, 8, true, 7.0);
+        row("implicit-euler", 5, 10, false, 10.0);
+        row("implicit-midpoint", 1, 2, true, 6.5);
+        row("implicit-midpoint", 4, 8, true, 6.5);
+        row("implicit-midpoint", 5, 10, false, 8.0);
+        row("gauss4", 1, 4, true, 6.5);
+        row("gauss4", 2, 8, true, 6.5);
+        row("gauss4", 3, 12, false, 7.0);
+        row("gauss4", 5, 20, false, 7.0);
     }
 
     void fullNewtonRefreshesASmallSystemsJacobian()
     {
         QFETCH(QString, method);
-        QFETCH(double, smallIterations);
-        QFETCH(double, largeIterations);
-        const int steps = 400, copies = 5;
+        QFETCH(int, copies);
+        QFETCH(bool, refreshed);
+        QFETCH(double, iterations);
+        const int steps = 400;
         const auto plane = typedPreset(QStringLiteral("van-der-pol"));
         std::vector<std::string> variables, rhs;
         for (int c = 0; c < copies; ++c) {
@@ -202,30 +217,31 @@ private slots:
             variables.insert(variables.end(), {x, y});
             rhs.insert(rhs.end(), {y, "mu*(1 - " + x + "^2)*" + y + " - " + x});
         }
-        const auto large = typed(variables, rhs, {{"mu", 1.0}});
+        const auto field = typed(variables, rhs, {{"mu", 1.0}});
         Vector start(2 * copies);
         for (int c = 0; c < copies; ++c)
             start.segment(2 * c, 2) = vec({2, 0});
 
-        Trajectory small, big;
+        Trajectory alone, together;
         const SolverDef def = fixedDef(method.toStdString(), 0.05, NewtonMode::Full);
-        const RunResult s = run(*plane, def, 0, 20, vec({2, 0}), small);
-        const RunResult l = run(*large, def, 0, 20, start, big);
-        QVERIFY2(s.status == RunStatus::Ok && l.status == RunStatus::Ok, (s.message + l.message).c_str());
-        QCOMPARE(s.stats.accepted, std::int64_t(steps));
-        QCOMPARE(l.stats.accepted, std::int64_t(steps));
-        const double smallPerStep = double(s.stats.newtonIterations) / steps;
-        const double largePerStep = double(l.stats.newtonIterations) / steps;
-        const QString counts = QStringLiteral("%1: n = 2, %2 iterations a step, %3 Jacobians; n = 10, %4 a step, %5 Jacobians")
-                                   .arg(method).arg(smallPerStep).arg(s.stats.jacobianEvals).arg(largePerStep).arg(l.stats.jacobianEvals);
+        const RunResult p = run(*plane, def, 0, 20, vec({2, 0}), alone);
+        const RunResult r = run(*field, def, 0, 20, start, together);
+        QVERIFY2(p.status == RunStatus::Ok && r.status == RunStatus::Ok, (p.message + r.message).c_str());
+        QCOMPARE(r.stats.accepted, std::int64_t(steps));
+        const double perStep = double(r.stats.newtonIterations) / steps;
+        const QString counts = QStringLiteral("%1, n = %2: %3 iterations a step, %4 Jacobians")
+                                   .arg(method).arg(2 * copies).arg(perStep).arg(r.stats.jacobianEvals);
         qInfo("%s", qPrintable(counts));
-        QVERIFY2(smallPerStep <= smallIterations, qPrintable(counts));
-        QVERIFY2(s.stats.jacobianEvals > steps / 8 && s.stats.jacobianEvals <= 2 * steps, qPrintable(counts));
-        QVERIFY2(l.stats.jacobianEvals <= 10 && largePerStep >= largeIterations, qPrintable(counts));
-        const Vector endSmall = lastState(small), endLarge = lastState(big);
+        if (refreshed) {
+            QVERIFY2(perStep <= iterations, qPrintable(counts));
+            QVERIFY2(r.stats.jacobianEvals > steps / 8 && r.stats.jacobianEvals <= 2 * steps, qPrintable(counts));
+        } else {
+            QVERIFY2(perStep >= iterations && r.stats.jacobianEvals <= 10, qPrintable(counts));
+        }
+        const Vector endAlone = lastState(alone), endTogether = lastState(together);
         for (int c = 0; c < copies; ++c)
-            QVERIFY2((endLarge.segment(2 * c, 2) - endSmall).norm() <= 1e-9,
-                     qPrintable(QStringLiteral("copy %1 ends %2 from the plane's run").arg(c).arg((endLarge.segment(2 * c, 2) - endSmall).norm())));
+            QVERIFY2((endTogether.segment(2 * c, 2) - endAlone).norm() <= 1e-9,
+                     qPrintable(QStringLiteral("copy %1 ends %2 from the plane's run").arg(c).arg((endTogether.segment(2 * c, 2) - endAlone).norm())));
     }
 
     void finiteDifferenceJacobian_data()
