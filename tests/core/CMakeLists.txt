@@ -15,6 +15,8 @@ fieldlab_add_qtest(test_expression_names SOURCES test_expression_names.cpp)
 fieldlab_add_qtest(test_expression_program SOURCES test_expression_program.cpp support.h)
 # The differential test evaluates every expression with a muparser parser of its own as well.
 target_link_libraries(test_expression_program PRIVATE muparser::muparser)
+# … and translates parsers of its own that define functions (ExpressionProgram, internal to fieldlab_fields).
+target_include_directories(test_expression_program PRIVATE ${PROJECT_SOURCE_DIR}/core/fields/src)
 fieldlab_add_qtest(test_frames SOURCES test_frames.cpp support.h)
 fieldlab_add_qtest(test_evaluations SOURCES test_evaluations.cpp support.h)
 fieldlab_add_qtest(test_jacobians SOURCES test_jacobians.cpp support.h)

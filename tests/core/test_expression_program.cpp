@@ -5,6 +5,8 @@
 
 #include "support.h"
 
+#include "expression_program.h"
+
 #include <muParser.h>
 
 #include <QTest>
@@ -64,6 +66,8 @@ public:
         m_t = t;
         return m_parser.Eval();
     }
+
+    const mu::Parser &parser() const { return m_parser; }
 
 private:
     mu::Parser m_parser;
@@ -149,13 +153,21 @@ void compareWithMuparser(const ExpressionSystem &system, const std::vector<std::
 /// the conditional, and every function muparser defines with its arities.
 class ExpressionGenerator {
 public:
-    /// With repeats, a quarter of the subexpressions are one generated before (in this field or
-    /// an earlier one), so that the program's shared values are compared too.
+    /// With repeats, a quarter of the subexpressions are one generated before in the same field,
+    /// so that the program's shared values are compared too.
     explicit ExpressionGenerator(std::uint64_t seed, bool repeats = false) : m_random(seed), m_repeats(repeats)
     {
         const mu::Parser parser;
         for (const auto &[name, callback] : parser.GetFunDef())
             m_functions.emplace_back(name, callback.GetArgc());
+    }
+
+    /// Starts a field: whether ?: may be generated in it (a field with one computes every value as
+    /// often as written), and with repeats, its own list of subexpressions to repeat.
+    void startField(bool conditionals)
+    {
+        m_conditionals = conditionals;
+        m_written.clear();
     }
 
     std::string expression(int depth)
@@ -168,7 +180,12 @@ public:
         switch (pick(6)) {
         case 0: e = unary(depth); break;
         case 1: e = call(depth); break;
-        case 2: e = "(" + expression(depth - 1) + " ? " + expression(depth - 1) + " : " + expression(depth - 1) + ")"; break;
+        case 2:
+            if (m_conditionals) {
+                e = "(" + expression(depth - 1) + " ? " + expression(depth - 1) + " : " + expression(depth - 1) + ")";
+                break;
+            }
+            [[fallthrough]];
         default: e = binary(depth); break;
         }
         if (m_repeats) {
@@ -182,6 +199,7 @@ public:
 private:
     std::mt19937_64 m_random;
     bool m_repeats = false;
+    bool m_conditionals = true;
     std::vector<std::string> m_written; ///< the last subexpressions generated, for repeats
     std::vector<std::pair<std::string, int>> m_functions;
 
@@ -375,6 +393,35 @@ private slots:
         compareGenerated(seed, true);
     }
 
+    /// A function the caller defines is called as often as written, though muparser lets it be
+    /// optimised (DefineFun's default): it may count, as this one does. muparser's own sin is
+    /// computed once.
+    void callersFunctionsAreCalledAsWritten()
+    {
+        static int calls = 0;
+        mu::Parser parser;
+        double x = 0.5;
+        parser.DefineVar("x", &x);
+        parser.DefineFun("counted", +[](double v) { return v + ++calls; });
+        parser.SetExpr("counted(x) + counted(x), sin(x)*sin(x)");
+        int results = 0;
+        parser.Eval(results); // muparser builds its bytecode on the first evaluation
+        QCOMPARE(results, 2);
+        const auto program = ExpressionProgram::translate(parser, 2);
+        QVERIFY(program != nullptr);
+        QCOMPARE(program->operations(), 5); // counted, counted, +, sin, × (the second sin shared)
+        calls = 0;
+        double out[2];
+        program->evaluate(out);
+        QCOMPARE(calls, 2);
+        calls = 0;
+        const double *expected = parser.Eval(results);
+        QCOMPARE(calls, 2);
+        QVERIFY2(same(out[0], expected[0]) && same(out[1], expected[1]),
+                 qPrintable(QString("%1, %2 against muparser's %3, %4").arg(out[0]).arg(out[1]).arg(expected[0]).arg(expected[1])));
+        QCOMPARE(out[0], 0.5 + 1 + 0.5 + 2);
+    }
+
     /// A repeated subexpression S costs its operations once in a program without ?:. Each row's
     /// field writes S where its reference writes the variable z, so the field's operations are
     /// the reference's plus S's own (counted in {S, x, y}); and f still equals muparser's bit for
@@ -419,13 +466,26 @@ private slots:
     }
 
 private:
+    /// The operations the program of f computes once, translated from a parser bound as
+    /// ExpressionSystem binds f.
+    static int sharedOperations(const std::vector<std::string> &rhs)
+    {
+        const DirectParser direct(rhs[0] + "," + rhs[1] + "," + rhs[2]);
+        int results = 0;
+        direct.parser().Eval(results); // muparser builds its bytecode on the first evaluation
+        const auto program = ExpressionProgram::translate(direct.parser(), results);
+        return program ? program->sharedOperations() : -1;
+    }
+
     /// A hundred generated fields of three components, each compared with muparser.
     void compareGenerated(quint64 seed, bool repeats)
     {
         ExpressionGenerator generator(seed, repeats);
-        int accepted = 0, fields = 0;
+        int accepted = 0, fields = 0, straight = 0, shared = 0;
         const auto points = states(seed, 12);
         for (int k = 0; k < 100; ++k) {
+            // With repeats every other field has no ?:, so that its repeated values are shared.
+            generator.startField(!repeats || k % 2 == 0);
             std::vector<std::string> rhs{generator.expression(4), generator.expression(3), generator.expression(5)};
             ++fields;
             std::optional<ExpressionSystem> system;
@@ -438,9 +498,18 @@ private:
             compareWithMuparser(*system, rhs, points);
             if (QTest::currentTestFailed())
                 return;
+            if (repeats && k % 2 == 1) {
+                ++straight;
+                shared += sharedOperations(rhs) > 0 ? 1 : 0;
+            }
         }
         // Most generated fields are valid, so that the comparison covers thousands of expressions.
         QVERIFY2(accepted * 10 >= fields * 6, qPrintable(QString("%1 of %2 accepted").arg(accepted).arg(fields)));
+        // And with repeats, many fields without ?: have a value computed once: a third to half of
+        // them (the others repeat nothing, or only what muparser folds into a constant).
+        if (repeats)
+            qInfo("%d of %d fields without ?: compute a value once", shared, straight);
+        QVERIFY2(!repeats || shared * 4 >= straight, qPrintable(QString("%1 of %2 fields without ?: share").arg(shared).arg(straight)));
     }
 };
 

@@ -112,21 +112,25 @@ struct ExpressionProgram::Builder {
     /// operation (with the same constants k1, k2 and the same callback) to the same values; the
     /// second is then dropped and what read it reads the first. The result is the same double bit
     /// for bit, since an IEEE operation on the same operands rounds the same way, as does a
-    /// function without side effects. Only those are shared: a callback muparser may not
-    /// constant-fold (DefineFun's bAllowOpt false: a random number, a counter), or one the parser
-    /// does not list, is called as often as written.
+    /// function without side effects. Only muparser's own functions are known to have none (sin …
+    /// max, those a new mu::Parser defines): a function a caller defines may count or draw random
+    /// numbers whatever its bAllowOpt says (true by default), so it is called as often as written.
     ///
     /// Every kept instruction then writes a temporary of its own, in order, since a shared value
     /// must outlive the stack depth it was computed at.
-    void shareRepeatedValues(const mu::funmap_type &functions)
+    void shareRepeatedValues()
     {
-        const auto pureCall = [&functions](const mu::generic_callable_type &fun) {
+        static const std::vector<std::uintptr_t> ownFunctions = [] {
+            std::vector<std::uintptr_t> addresses;
+            const mu::Parser defaults;
+            for (const auto &[name, callback] : defaults.GetFunDef())
+                if (callback.GetUserData() == nullptr)
+                    addresses.push_back(reinterpret_cast<std::uintptr_t>(callback.GetAddr()));
+            return addresses;
+        }();
+        const auto pureCall = [](const mu::generic_callable_type &fun) {
             const auto address = std::bit_cast<std::uintptr_t>(fun._pRawFun);
-            return std::any_of(functions.begin(), functions.end(), [&](const auto &entry) {
-                const mu::ParserCallback &callback = entry.second;
-                return callback.IsOptimizable() && reinterpret_cast<std::uintptr_t>(callback.GetAddr()) == address &&
-                       callback.GetUserData() == fun._pUserData;
-            });
+            return fun._pUserData == nullptr && std::find(ownFunctions.begin(), ownFunctions.end(), address) != ownFunctions.end();
         };
         std::vector<int> valueOfDepth(std::size_t(depth), -1); // the kept instruction each depth's temporary holds
         const auto canonical = [&valueOfDepth](Ref r) {
@@ -310,8 +314,10 @@ std::unique_ptr<ExpressionProgram> ExpressionProgram::translate(const mu::Parser
     // wherever it is written again.
     const bool straight = std::none_of(b.code.begin(), b.code.end(),
                                        [](const Instruction &in) { return in.op == Op::Jump || in.op == Op::JumpIfZero; });
+    const std::size_t written = b.code.size();
     if (straight)
-        b.shareRepeatedValues(parser.GetFunDef());
+        b.shareRepeatedValues();
+    const int shared = int(written - b.code.size());
 
     std::unique_ptr<ExpressionProgram> program(new ExpressionProgram);
     program->m_values = std::make_unique<double[]>(b.constants.size() + std::size_t(b.depth));
@@ -358,6 +364,7 @@ std::unique_ptr<ExpressionProgram> ExpressionProgram::translate(const mu::Parser
     // temporary, unless something else reads that temporary: a later instruction (a shared
     // value), or another result (two components the same value).
     program->m_resultCount = results;
+    program->m_shared = shared;
     std::vector<int> readers(std::size_t(b.depth), 0); // per temporary: instructions and results reading it
     const auto read = [&readers](const Ref &r) {
         if (r.temporary >= 0)

@@ -38,6 +38,8 @@ public:
 
     /// The operations one evaluation runs through, jumps included (the shared values once).
     int operations() const { return int(m_code.size()) - 1; }
+    /// The operations muparser's bytecode repeats that the program computes once.
+    int sharedOperations() const { return m_shared; }
 
 private:
     ExpressionProgram() = default;
@@ -97,6 +99,7 @@ private:
     /// their index and where they are when the code has run.
     std::vector<std::pair<int, const double *>> m_copies;
     int m_resultCount = 0;
+    int m_shared = 0;
     std::vector<const double *> m_arguments; ///< operands of the functions of several arguments
     std::unique_ptr<double[]> m_values;      ///< constants, then temporaries: never reallocated
     mutable std::vector<double> m_gather;    ///< scratch for the arguments of sum, min, max, avg
