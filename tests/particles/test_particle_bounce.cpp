@@ -169,6 +169,8 @@ private slots:
     void impactTimes();
     void eulerFirstImpact();
     void apexHeights();
+    void hermiteFramesAcrossImpacts_data();
+    void hermiteFramesAcrossImpacts();
     void landingTogether_data();
     void landingTogether();
     void comesToRest_data();
@@ -301,6 +303,74 @@ void TestParticleBounce::apexHeights()
     QVERIFY2(worst <= 1e-4, msg(report));
     for (double r : ratios)
         QVERIFY2(std::abs(r / (e * e) - 1) <= 1e-4, msg(report));
+}
+
+// Hermite frames through integrate(), across impacts. The frame sampler takes f at a step's start
+// from the step before when that step ended at the same t and x, bit for bit: for N steps in a
+// row, N + 1 evaluations instead of 2N. After an impact the next step starts at the impact's time
+// with the velocity reflected, so f there must be evaluated afresh. RK4 is exact between impacts,
+// and the cubic Hermite through exact ends and derivatives is a parabola's own: every frame lies
+// on the closed form to round-off. A frame after an impact interpolated with the derivative from
+// before it (the velocity not yet reflected) would be off by up to h·Δv/4, 0.1 m at h = 0.05.
+void TestParticleBounce::hermiteFramesAcrossImpacts_data()
+{
+    QTest::addColumn<double>("h");
+    QTest::addColumn<double>("interval"); // between frames, not a multiple of h
+    QTest::newRow("h = 0.05, frames every 0.037 s") << 0.05 << 0.037;
+    QTest::newRow("h = 0.013, frames every 0.01 s") << 0.013 << 0.01;
+}
+
+void TestParticleBounce::hermiteFramesAcrossImpacts()
+{
+    QFETCH(double, h);
+    QFETCH(double, interval);
+    const double e = 0.8;
+    const ParticleSystem system(ball(e));
+    OutputDef output;
+    output.kind = OutputDef::Kind::Frames;
+    output.frameInterval = interval;
+    output.frameMode = FrameMode::Hermite;
+    const double tEnd = 0.5 * (impactTime(5, e) + impactTime(6, e));
+    Trajectory frames;
+    const RunResult result = run(system, fixedDef("rk4", h), 0, tEnd, system.initialState(), frames, output);
+    QVERIFY2(result.status == RunStatus::Ok, msg(describe(result)));
+    QVERIFY(frames.size() >= std::size_t(tEnd / interval));
+
+    // The closed form at t: the height and vertical velocity since the last impact before t.
+    const double v1 = std::sqrt(2 * kGravity * kH);
+    const auto closedForm = [&](double t) -> std::pair<double, double> {
+        int k = 0;
+        while (impactTime(k + 1, e) <= t)
+            ++k;
+        if (k == 0)
+            return {kH - 0.5 * kGravity * t * t, -kGravity * t};
+        const double tau = t - impactTime(k, e), v0 = std::pow(e, k) * v1;
+        return {v0 * tau - 0.5 * kGravity * tau * tau, v0 - kGravity * tau};
+    };
+    double worst = 0, worstAt = 0;
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+        const Vector x = frames.state(i);
+        const auto [y, vy] = closedForm(frames.times[i]);
+        const double gap = std::max(std::abs(x[1] - y), std::abs(x[3] - vy));
+        if (gap > worst) {
+            worst = gap;
+            worstAt = frames.times[i];
+        }
+    }
+    const double shared = double(result.stats.outputEvals) / double(result.stats.accepted);
+    const QString report = QStringLiteral("%1: %2 frames, %3 steps, %4 evaluations for the frames (%5 a step); "
+                                          "worst gap to the closed form %6 at t = %7")
+                               .arg(QTest::currentDataTag())
+                               .arg(frames.size())
+                               .arg(result.stats.accepted)
+                               .arg(result.stats.outputEvals)
+                               .arg(shared, 0, 'f', 3)
+                               .arg(worst, 0, 'e', 2)
+                               .arg(worstAt);
+    qInfo("%s", qPrintable(report));
+    QVERIFY2(worst <= 1e-9, msg(report));
+    // The ends were shared between steps in a row (about one evaluation a step, not two).
+    QVERIFY2(shared < 1.5, msg(report));
 }
 
 void TestParticleBounce::landingTogether_data()
