@@ -343,6 +343,38 @@ private slots:
                                     .arg(b[QLatin1String(key)].toInt())));
     }
 
+    // The same command gives the same bytes in every run. A typed field's Jacobian is derived by
+    // GiNaC, which orders a sum's terms by hash values that follow addresses (different in each
+    // process); printed in that order, the Jacobian's sums rounded differently from run to run and
+    // radau5's steps on Arenstorf's typed field differed in every one of six runs. Printed in the
+    // order of the terms' text, every run takes the same steps.
+    void solveGivesTheSameBytesInEveryRun_data()
+    {
+        QTest::addColumn<QString>("method");
+        QTest::addColumn<QString>("step");
+        QTest::newRow("radau5, tol 1e-8, to t = 3") << "radau5" << "--t1 3 --tol 1e-8";
+        QTest::newRow("rodas4, tol 1e-8, to t = 3") << "rodas4" << "--t1 3 --tol 1e-8";
+    }
+
+    void solveGivesTheSameBytesInEveryRun()
+    {
+        QFETCH(QString, method);
+        QFETCH(QString, step);
+        const QStringList args = QStringList{"solve", "--field",
+                               "vx, vy, x + 2*vy - (1 - mu)*(x + mu)/((x + mu)^2 + y^2)^1.5 - mu*(x - (1 - mu))/((x - (1 - mu))^2 + y^2)^1.5, "
+                               "y - 2*vx - (1 - mu)*y/((x + mu)^2 + y^2)^1.5 - mu*y/((x - (1 - mu))^2 + y^2)^1.5",
+                               "--vars", "x,y,vx,vy", "--param", "mu=0.012277471", "--x0", "0.994,0,0,-2.00158510637908252240537862224",
+                               "--method", method} + step.split(QLatin1Char(' '));
+        const Outcome first = runCli(args);
+        QCOMPARE(first.exitCode, 0);
+        QVERIFY(first.out.count('\n') > 10);
+        for (int run = 2; run <= 4; ++run) {
+            const Outcome again = runCli(args);
+            QCOMPARE(again.exitCode, 0);
+            QVERIFY2(again.out == first.out, qPrintable(QStringLiteral("run %1 differs from run 1").arg(run)));
+        }
+    }
+
     void catalogsListEverything()
     {
         const Outcome methods = runCli({QStringLiteral("methods"), QStringLiteral("--format"), QStringLiteral("json")});

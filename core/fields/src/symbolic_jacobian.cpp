@@ -11,6 +11,7 @@
 #include <map>
 #include <mutex>
 #include <stdexcept>
+#include <tuple>
 
 namespace fieldlab {
 
@@ -492,32 +493,48 @@ private:
         throw Unsupported("a form the expression language cannot write");
     }
 
+    /// A term of a sum: its sign and the text of its magnitude.
+    struct Term {
+        bool negative;
+        std::string magnitude;
+    };
+
+    Term term(const GiNaC::ex &e)
+    {
+        const bool negative = isNegative(e);
+        return {negative, text(negative ? -e : e, 5)};
+    }
+
     Piece sum(const GiNaC::ex &e)
     {
-        // Terms in GiNaC's canonical order, the constant last — or first when it is positive and
-        // the first term is not (1 - 3*x^2 rather than -3*x^2 + 1).
-        std::vector<GiNaC::ex> terms;
+        // GiNaC orders a sum's terms and a product's factors by hash values that follow addresses,
+        // so they change from run to run, and a sum added in another order rounds to another
+        // double. Ordered by their text, the same field always has the same Jacobian, and a run
+        // the same steps. The constant goes last, or first when it is positive and the first term
+        // is not (1 - 3*x^2 rather than -3*x^2 + 1).
+        std::vector<Term> terms;
         GiNaC::ex constant = 0;
         for (std::size_t i = 0; i < e.nops(); ++i) {
             if (GiNaC::is_a<GiNaC::numeric>(e.op(i)))
                 constant = e.op(i);
             else
-                terms.push_back(e.op(i));
+                terms.push_back(term(e.op(i)));
         }
+        std::sort(terms.begin(), terms.end(), [](const Term &a, const Term &b) {
+            return std::tie(a.magnitude, a.negative) < std::tie(b.magnitude, b.negative);
+        });
         if (!constant.is_zero()) {
-            if (!isNegative(constant) && !terms.empty() && isNegative(terms.front()))
-                terms.insert(terms.begin(), constant);
+            if (!isNegative(constant) && !terms.empty() && terms.front().negative)
+                terms.insert(terms.begin(), term(constant));
             else
-                terms.push_back(constant);
+                terms.push_back(term(constant));
         }
         std::string s;
         for (std::size_t i = 0; i < terms.size(); ++i) {
-            const bool negative = isNegative(terms[i]);
-            const std::string magnitude = text(negative ? -terms[i] : terms[i], 5);
             if (i == 0)
-                s = negative ? "-" + magnitude : magnitude;
+                s = terms[i].negative ? "-" + terms[i].magnitude : terms[i].magnitude;
             else
-                s += (negative ? " - " : " + ") + magnitude;
+                s += (terms[i].negative ? " - " : " + ") + terms[i].magnitude;
         }
         return {s, 4};
     }
@@ -552,10 +569,15 @@ private:
         } else {
             top.push_back(number(magnitude).text);
         }
-        for (const GiNaC::ex &f : over)
-            top.push_back(text(f, 7));
-        for (const GiNaC::ex &f : under)
-            bottom.push_back(text(f, 7));
+        // The factors in the order of their text, as a sum's terms (sum()).
+        const auto factors = [this](const std::vector<GiNaC::ex> &list, std::vector<std::string> &out) {
+            const std::size_t first = out.size();
+            for (const GiNaC::ex &f : list)
+                out.push_back(text(f, 7));
+            std::sort(out.begin() + std::ptrdiff_t(first), out.end());
+        };
+        factors(over, top);
+        factors(under, bottom);
         std::string s = join(top, "*");
         if (!bottom.empty())
             s += "/" + (bottom.size() == 1 ? bottom[0] : "(" + join(bottom, "*") + ")");
