@@ -7,6 +7,7 @@
 #include "problem_options.h"
 #include "step_modes.h"
 
+#include "fieldlab/expression_system.h"
 #include "fieldlab/methods.h"
 
 #include <QFile>
@@ -360,11 +361,17 @@ private slots:
     {
         QFETCH(QString, method);
         QFETCH(QString, step);
-        const QStringList args = QStringList{"solve", "--field",
-                               "vx, vy, x + 2*vy - (1 - mu)*(x + mu)/((x + mu)^2 + y^2)^1.5 - mu*(x - (1 - mu))/((x - (1 - mu))^2 + y^2)^1.5, "
-                               "y - 2*vx - (1 - mu)*y/((x + mu)^2 + y^2)^1.5 - mu*y/((x - (1 - mu))^2 + y^2)^1.5",
-                               "--vars", "x,y,vx,vy", "--param", "mu=0.012277471", "--x0", "0.994,0,0,-2.00158510637908252240537862224",
-                               "--method", method} + step.split(QLatin1Char(' '));
+        // Arenstorf's typed form, as the preset writes it (the compiled preset has a hand-written J).
+        const fieldlab::ExpressionDef arenstorf = fieldlab::expressionOfPreset("arenstorf");
+        QStringList rhs, variables, args{"solve"};
+        for (const std::string &text : arenstorf.rhs)
+            rhs << QString::fromStdString(text);
+        for (const std::string &name : arenstorf.variables)
+            variables << QString::fromStdString(name);
+        args << "--field" << rhs.join(", ") << "--vars" << variables.join(',');
+        for (const auto &[name, value] : arenstorf.parameters)
+            args << "--param" << QStringLiteral("%1=%2").arg(QString::fromStdString(name)).arg(value, 0, 'g', 17);
+        args << "--x0" << "0.994,0,0,-2.00158510637908252240537862224" << "--method" << method << step.split(QLatin1Char(' '));
         const Outcome first = runCli(args);
         QCOMPARE(first.exitCode, 0);
         QVERIFY(first.out.count('\n') > 10);

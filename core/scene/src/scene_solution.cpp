@@ -50,7 +50,7 @@ SceneSolution solveForDisplay(const Scene &scene)
     solution.field = buildSystem(scene.field);
     solution.runs = solveScene(scene, [&scene](const IntegratorDef &i) { return displayOutput(scene, i); });
     if (scene.show.exact)
-        for (const auto &seed : std::holds_alternative<ParticlesDef>(scene.field) ? initialStates(scene) : scene.seeds)
+        for (const auto &seed : initialStates(scene))
             solution.exact.push_back(exactCurve(*solution.field, scene, seed));
     solution.phase = computePhasePortrait(*solution.field, scene, PhaseRequest::shownBy(scene.show));
     return solution;
