@@ -37,6 +37,7 @@ endfunction()
 fieldlab_core_library(ode
   SOURCES system.cpp second_order_system.cpp evaluator.cpp tolerance.cpp step_controller.cpp
           butcher_tableau.cpp newton.cpp frame_sampler.cpp zeno_guard.cpp contour.cpp sparse_assembly.cpp
+          conjugate_gradient.cpp
   PUBLIC Eigen3::Eigen)
 
 fieldlab_core_library(methods

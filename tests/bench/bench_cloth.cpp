@@ -37,6 +37,7 @@
 #include "alloc_counter.h"
 #include "bench_arguments.h"
 
+#include "fieldlab/conjugate_gradient.h"
 #include "fieldlab/evaluator.h"
 #include "fieldlab/integrator.h"
 #include "fieldlab/methods.h"
@@ -45,7 +46,6 @@
 #include "fieldlab/scene_file.h"
 #include "fieldlab/stepper.h"
 
-#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
 
 #include <algorithm>
@@ -527,11 +527,15 @@ ReducedPhases measureReducedPhases(const ParticleSystem &particles, double t, co
     // solve phase is then one CG solve to the linearized step's tolerance (full Newton's inexact
     // solves stop earlier, at its forcing terms).
     const bool iterative = m >= ReducedImplicit::kIterativeCoordinates;
-    Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, Eigen::DiagonalPreconditioner<double>> cg;
+    JacobiConjugateGradient cg;
+    Vector solution;
     auto solve = [&] {
         Vector r = rhs;
-        r = iterative ? Vector(cg.solve(r)) : Vector(ldlt.solve(r));
-        consume(r[0]);
+        if (iterative)
+            cg.solve(r, solution);
+        else
+            solution = ldlt.solve(r);
+        consume(solution[0]);
     };
 
     f();
@@ -591,7 +595,8 @@ ReducedPhases measureReducedPhases(const ParticleSystem &particles, double t, co
             previousResidual = residual;
             Cg &solver = *solvers.back();
             solver.setTolerance(forcing);
-            const Vector delta = solver.solve(r);
+            Vector delta;
+            solver.solve(r, delta);
             solves.push_back({solvers.size() - 1, r, forcing});
             dv += delta;
             const double size = (delta.array().abs() / (1.0 + dv.array().abs() + v0.array().abs())).maxCoeff();
@@ -617,8 +622,8 @@ ReducedPhases measureReducedPhases(const ParticleSystem &particles, double t, co
                 for (const Solve &one : solves) {
                     Cg &solver = *solvers[one.solver];
                     solver.setTolerance(one.forcing);
-                    const Vector delta = solver.solve(one.rhs);
-                    consume(delta[0]);
+                    solver.solve(one.rhs, solution);
+                    consume(solution[0]);
                 }
             },
             settings);

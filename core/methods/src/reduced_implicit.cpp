@@ -11,19 +11,22 @@ void ReducedMatrixAssembly::assemble(const SecondOrderSystem &system, const Spar
     // Pinned coordinates get identity rows and columns (their Δv is zero); their entries stay in
     // the pattern as zeros, so that pinning never changes it.
     const Vector &mass = system.masses();
+    const int m = system.coordinates();
+    m_fixed.resize(std::size_t(m));
+    for (int i = 0; i < m; ++i)
+        m_fixed[std::size_t(i)] = system.isFixed(i);
     m_entries.clear();
     auto addScaled = [&](const SparseMatrix &J, double scale) {
         for (int k = 0; k < J.outerSize(); ++k)
             for (SparseMatrix::InnerIterator it(J, k); it; ++it) {
                 const int r = int(it.row()), c = int(it.col());
-                m_entries.emplace_back(r, c, system.isFixed(r) || system.isFixed(c) ? 0.0 : scale * it.value());
+                m_entries.emplace_back(r, c, m_fixed[std::size_t(r)] || m_fixed[std::size_t(c)] ? 0.0 : scale * it.value());
             }
     };
     addScaled(dFdv, -gamma);
     addScaled(dFdx, -gamma * gamma);
-    const int m = system.coordinates();
     for (int i = 0; i < m; ++i)
-        m_entries.emplace_back(i, i, system.isFixed(i) ? 1.0 : mass[i]);
+        m_entries.emplace_back(i, i, m_fixed[std::size_t(i)] ? 1.0 : mass[i]);
     m_assembler.assemble(m_entries, m, m, S);
 }
 
@@ -65,7 +68,7 @@ bool ReducedImplicit::assemble(Evaluator &f, double t, const Vector &x, double g
         m_cg.setMaxIterations(cgIterationCap(m_m));
         m_cg.compute(m_S);
         m_counter = &f.stats();
-        return m_cg.info() == Eigen::Success;
+        return true;
     }
     return factorize(f.stats(), samePattern);
 }
@@ -92,9 +95,8 @@ bool ReducedImplicit::factorize(RunStats &stats, bool samePattern)
 bool ReducedImplicit::solve(Vector &rhs)
 {
     if (m_useCg) {
-        Vector solution = m_cg.solve(rhs);
-        if (m_cg.info() == Eigen::Success && solution.allFinite()) {
-            rhs.swap(solution);
+        if (m_cg.solve(rhs, m_solution) && m_solution.allFinite()) {
+            rhs.swap(m_solution);
             return true;
         }
         // Not converged (an indefinite S: springs compressed past their rest length): factorise.
@@ -144,9 +146,10 @@ StepCode ReducedImplicit::step(Evaluator &f, double t, const Vector &x, double h
     if (!assemble(f, tStage, x, gamma))
         return StepCode::SingularMatrix;
 
+    const std::vector<char> &fixed = m_sAssembly.fixedCoordinates();
     auto masked = [&](Vector &r) {
         for (int i = 0; i < m_m; ++i)
-            r[i] = m_system.isFixed(i) ? 0.0 : r[i] * mass[i];
+            r[i] = fixed[std::size_t(i)] ? 0.0 : r[i] * mass[i];
     };
 
     m_dv.setZero();
@@ -165,7 +168,7 @@ StepCode ReducedImplicit::step(Evaluator &f, double t, const Vector &x, double h
         masked(m_rhs);
         Vector coupling = (h * gamma) * (m_dFdx * x.tail(m_m));
         for (int i = 0; i < m_m; ++i)
-            if (!m_system.isFixed(i))
+            if (!fixed[std::size_t(i)])
                 m_rhs[i] += coupling[i];
         if (!solve(m_rhs))
             return StepCode::NonFinite;
@@ -227,7 +230,7 @@ StepCode ReducedImplicit::step(Evaluator &f, double t, const Vector &x, double h
     x1.head(m_m) = x.head(m_m) + h * x.tail(m_m) + gamma * m_dv;
     x1.tail(m_m) = x.tail(m_m) + m_dv;
     for (int i = 0; i < m_m; ++i)
-        if (m_system.isFixed(i)) {
+        if (fixed[std::size_t(i)]) {
             x1[i] = x[i];
             x1[m_m + i] = x[m_m + i];
         }

@@ -1,13 +1,13 @@
 #pragma once
 // Implicit one-stage methods on x'' = a(x, v) in the reduced m×m form (METHODS.md §6).
 
+#include "fieldlab/conjugate_gradient.h"
 #include "fieldlab/newton.h"
 #include "fieldlab/second_order_system.h"
 #include "fieldlab/sparse_assembly.h"
 #include "fieldlab/stepper.h"
 
 #include <Eigen/SparseCholesky>
-#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseLU>
 
 namespace fieldlab {
@@ -21,8 +21,12 @@ public:
                   SparseMatrix &S);
     /// Whether the last assemble() kept the pattern of the one before.
     bool patternKept() const { return m_assembler.patternKept(); }
+    /// Whether each coordinate was pinned (SecondOrderSystem::isFixed) at the last assemble(): read
+    /// once a coordinate, not once a matrix entry.
+    const std::vector<char> &fixedCoordinates() const { return m_fixed; }
 
 private:
+    std::vector<char> m_fixed;
     Triplets m_entries;
     SparseAssembler m_assembler;
 };
@@ -76,12 +80,12 @@ private:
     ReducedMatrixAssembly m_sAssembly;
     Eigen::SimplicialLDLT<SparseMatrix> m_ldlt;
     Eigen::SparseLU<SparseMatrix> m_lu;
-    Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, Eigen::DiagonalPreconditioner<double>> m_cg;
+    JacobiConjugateGradient m_cg;
     bool m_useCg = false, m_factored = false;
     double m_forcing = kMaxForcing, m_previousResidual = 0; ///< inexact Newton's ηₖ₋₁ and ‖Rₖ₋₁‖
     RunStats *m_counter = nullptr;
     bool m_useLu = false, m_patternAnalysed = false;
-    Vector m_f0, m_fStage, m_stage, m_dv, m_rhs, m_v0;
+    Vector m_f0, m_fStage, m_stage, m_dv, m_rhs, m_v0, m_solution;
 };
 
 } // namespace fieldlab
