@@ -35,6 +35,7 @@
 #include <QTest>
 
 #include <cmath>
+#include <cstring>
 
 namespace fieldlab {
 
@@ -82,6 +83,7 @@ private slots:
     void springEndsTogether();
     void largeFullNewtonSolvesItsEquations_data();
     void largeFullNewtonSolvesItsEquations();
+    void assemblyInPlaceIsTheTripletsSum();
 };
 
 void TestParticleReduced::formsArePicked()
@@ -318,6 +320,50 @@ void TestParticleReduced::springEndsTogether()
         scale = std::max(scale, reduced.state(i).cwiseAbs().maxCoeff());
     const double gap = maxGap(reduced, dense) / scale;
     QVERIFY2(gap <= 1e-12, msg(report + QStringLiteral("; max |reduced − dense| / max |X| = %1").arg(gap, 0, 'e', 2)));
+}
+
+/// ReducedMatrixAssembly's later calls add the force Jacobians' entries straight into S's values:
+/// at every state of a falling cloth, and in 3-D, S is the triplets' sum of a fresh assembly (its
+/// first call) bit for bit, with the pattern kept; a Jacobian with another pattern (a spring less)
+/// goes back to the triplets.
+void TestParticleReduced::assemblyInPlaceIsTheTripletsSum()
+{
+    const double h = 1.0 / 30;
+    for (const ParticlesDef &def : {cloth(12), cloth3d(7)}) {
+        const ParticleSystem particles(def);
+        Trajectory fall;
+        QVERIFY(run(particles, fixedDef("implicit-euler", h, NewtonMode::Linearized), 0, 4 * h, particles.initialState(),
+                    fall)
+                    .status == RunStatus::Ok);
+        QCOMPARE(fall.size(), std::size_t(5));
+        ReducedMatrixAssembly kept;
+        SparseMatrix keptS, dFdx, dFdv;
+        for (std::size_t k = 0; k < fall.size(); ++k) {
+            particles.forceJacobians(fall.times[k], fall.state(k), dFdx, dFdv);
+            const double gamma = h * (1 + 0.1 * double(k)); // another γ each time as well
+            kept.assemble(particles, dFdx, dFdv, gamma, keptS);
+            QCOMPARE(kept.patternKept(), k > 0);
+            ReducedMatrixAssembly fresh;
+            SparseMatrix freshS;
+            fresh.assemble(particles, dFdx, dFdv, gamma, freshS);
+            QCOMPARE(keptS.nonZeros(), freshS.nonZeros());
+            QVERIFY(std::equal(freshS.innerIndexPtr(), freshS.innerIndexPtr() + freshS.nonZeros(), keptS.innerIndexPtr()));
+            QVERIFY2(std::memcmp(freshS.valuePtr(), keptS.valuePtr(), sizeof(double) * std::size_t(freshS.nonZeros())) == 0,
+                     msg(QStringLiteral("state %1: max |S − S_triplets| = %2")
+                             .arg(k)
+                             .arg((SparseMatrix(keptS - freshS)).coeffs().cwiseAbs().maxCoeff())));
+        }
+        // A Jacobian of another pattern: one entry fewer.
+        SparseMatrix fewer = dFdx;
+        fewer.prune([](Eigen::Index r, Eigen::Index c, double) { return !(r == 0 && c == 1); });
+        fewer.makeCompressed();
+        QCOMPARE(fewer.nonZeros() + 1, dFdx.nonZeros());
+        kept.assemble(particles, fewer, dFdv, h, keptS);
+        ReducedMatrixAssembly fresh;
+        SparseMatrix freshS;
+        fresh.assemble(particles, fewer, dFdv, h, freshS);
+        QVERIFY(std::memcmp(freshS.valuePtr(), keptS.valuePtr(), sizeof(double) * std::size_t(freshS.nonZeros())) == 0);
+    }
 }
 
 } // namespace fieldlab

@@ -5,16 +5,35 @@
 
 namespace fieldlab {
 
+bool ReducedMatrixAssembly::Pattern::matches(const SparseMatrix &J) const
+{
+    return J.isCompressed() && std::size_t(J.outerSize()) + 1 == outer.size() && std::size_t(J.nonZeros()) == inner.size() &&
+           std::equal(outer.begin(), outer.end(), J.outerIndexPtr()) &&
+           std::equal(inner.begin(), inner.end(), J.innerIndexPtr());
+}
+
+void ReducedMatrixAssembly::Pattern::record(const SparseMatrix &J)
+{
+    outer.assign(J.outerIndexPtr(), J.outerIndexPtr() + J.outerSize() + 1);
+    inner.assign(J.innerIndexPtr(), J.innerIndexPtr() + J.nonZeros());
+}
+
 void ReducedMatrixAssembly::assemble(const SecondOrderSystem &system, const SparseMatrix &dFdx, const SparseMatrix &dFdv,
                                      double gamma, SparseMatrix &S)
 {
     // Pinned coordinates get identity rows and columns (their Δv is zero); their entries stay in
     // the pattern as zeros, so that pinning never changes it.
-    const Vector &mass = system.masses();
     const int m = system.coordinates();
     m_fixed.resize(std::size_t(m));
     for (int i = 0; i < m; ++i)
         m_fixed[std::size_t(i)] = system.isFixed(i);
+    if (m_sNonZeros >= 0 && S.rows() == m && S.cols() == m && S.isCompressed() && S.nonZeros() == m_sNonZeros &&
+        m_dFdvPattern.matches(dFdv) && m_dFdxPattern.matches(dFdx)) {
+        addInPlace(system, dFdx, dFdv, gamma, S);
+        m_patternKept = true;
+        return;
+    }
+    const Vector &mass = system.masses();
     m_entries.clear();
     auto addScaled = [&](const SparseMatrix &J, double scale) {
         for (int k = 0; k < J.outerSize(); ++k)
@@ -28,6 +47,38 @@ void ReducedMatrixAssembly::assemble(const SecondOrderSystem &system, const Spar
     for (int i = 0; i < m; ++i)
         m_entries.emplace_back(i, i, m_fixed[std::size_t(i)] ? 1.0 : mass[i]);
     m_assembler.assemble(m_entries, m, m, S);
+    m_patternKept = m_assembler.patternKept();
+    // Where each entry landed, for the next calls on the same patterns (compressed ones: an
+    // uncompressed matrix's storage order is not its iteration order).
+    m_sNonZeros = -1;
+    if (dFdv.isCompressed() && dFdx.isCompressed()) {
+        m_dFdvPattern.record(dFdv);
+        m_dFdxPattern.record(dFdx);
+        m_slots = m_assembler.valueIndices();
+        m_sNonZeros = S.nonZeros();
+    }
+}
+
+void ReducedMatrixAssembly::addInPlace(const SecondOrderSystem &system, const SparseMatrix &dFdx, const SparseMatrix &dFdv,
+                                       double gamma, SparseMatrix &S) const
+{
+    // SparseAssembler's sums, term for term: the values start at zero and each entry is added in
+    // the order of the triplets it replaces, so that S rounds as it did.
+    double *values = S.valuePtr();
+    std::fill(values, values + S.nonZeros(), 0.0);
+    const int *slot = m_slots.data();
+    auto addScaled = [&](const SparseMatrix &J, double scale) {
+        const int *outer = J.outerIndexPtr(), *inner = J.innerIndexPtr();
+        const double *v = J.valuePtr();
+        for (int c = 0; c < J.outerSize(); ++c)
+            for (int p = outer[c]; p < outer[c + 1]; ++p)
+                values[*slot++] += m_fixed[std::size_t(inner[p])] || m_fixed[std::size_t(c)] ? 0.0 : scale * v[p];
+    };
+    addScaled(dFdv, -gamma);
+    addScaled(dFdx, -gamma * gamma);
+    const Vector &mass = system.masses();
+    for (int i = 0; i < system.coordinates(); ++i)
+        values[*slot++] += m_fixed[std::size_t(i)] ? 1.0 : mass[i];
 }
 
 ReducedImplicit::ReducedImplicit(const SecondOrderSystem &system, const MethodInfo &info, double b, double c,

@@ -13,22 +13,39 @@
 namespace fieldlab {
 
 /// The reduced system's matrix S = M − γ∂F/∂v − γ²∂F/∂x (pinned coordinates: identity rows and
-/// columns), assembled on the pattern of the last call: after the first step, a scatter of the
-/// force Jacobians' entries, no sort and no allocation.
+/// columns), assembled on the pattern of the last call. The first call, and any whose force
+/// Jacobians come with another pattern, sums their entries as triplets (SparseAssembler) and
+/// records where each lands in S; the others add each entry straight into its place, in the same
+/// order, so that S is the same to the bit: no triplet list (1.2 million at 128²), no sort and no
+/// allocation.
 class ReducedMatrixAssembly {
 public:
     void assemble(const SecondOrderSystem &system, const SparseMatrix &dFdx, const SparseMatrix &dFdv, double gamma,
                   SparseMatrix &S);
     /// Whether the last assemble() kept the pattern of the one before.
-    bool patternKept() const { return m_assembler.patternKept(); }
+    bool patternKept() const { return m_patternKept; }
     /// Whether each coordinate was pinned (SecondOrderSystem::isFixed) at the last assemble(): read
     /// once a coordinate, not once a matrix entry.
     const std::vector<char> &fixedCoordinates() const { return m_fixed; }
 
 private:
+    /// A compressed matrix's pattern: its column starts and row indices.
+    struct Pattern {
+        std::vector<int> outer, inner;
+        bool matches(const SparseMatrix &J) const;
+        void record(const SparseMatrix &J);
+    };
+    /// S's values on the recorded patterns: dFdv's entries, dFdx's, then the diagonal.
+    void addInPlace(const SecondOrderSystem &system, const SparseMatrix &dFdx, const SparseMatrix &dFdv, double gamma,
+                    SparseMatrix &S) const;
+
     std::vector<char> m_fixed;
     Triplets m_entries;
     SparseAssembler m_assembler;
+    Pattern m_dFdvPattern, m_dFdxPattern;
+    std::vector<int> m_slots;     ///< S's value index of each entry, in the order addInPlace adds them
+    Eigen::Index m_sNonZeros = -1; ///< S's entries when the slots were recorded (−1: none recorded)
+    bool m_patternKept = false;
 };
 
 /// The one-stage implicit method (b, c) of OneStageImplicit, with Δx eliminated:

@@ -25,6 +25,8 @@ public:
     /// Whether the last assemble() kept the pattern of the one before (so a factorisation's
     /// symbolic analysis of that pattern still holds).
     bool patternKept() const { return m_patternKept; }
+    /// Where each triplet of the last assemble() landed: its index in out's values.
+    const std::vector<int> &valueIndices() const { return m_slot; }
 
 private:
     bool sameSequence(const Triplets &triplets) const;
