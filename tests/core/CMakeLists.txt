@@ -26,4 +26,5 @@ fieldlab_add_qtest(test_built_method SOURCES test_built_method.cpp run_compariso
                    ${PROJECT_SOURCE_DIR}/tests/bench/alloc_counter.cpp)
 target_include_directories(test_built_method PRIVATE ${PROJECT_SOURCE_DIR}/tests/bench)
 fieldlab_add_qtest(test_conjugate_gradient SOURCES test_conjugate_gradient.cpp)
+fieldlab_add_qtest(test_sparse_assembly SOURCES test_sparse_assembly.cpp)
 fieldlab_add_qtest(test_step_kernel SOURCES test_step_kernel.cpp run_comparison.h support.h)

@@ -16,15 +16,6 @@ bool samePattern(const SparseMatrix &a, const SparseMatrix &b)
 
 } // namespace
 
-bool SparseAssembler::sameSequence(const Triplets &triplets) const
-{
-    return triplets.size() == m_positions.size() &&
-           std::equal(triplets.begin(), triplets.end(), m_positions.begin(),
-                      [](const Eigen::Triplet<double> &t, const std::pair<int, int> &p) {
-                          return t.row() == p.first && t.col() == p.second;
-                      });
-}
-
 void SparseAssembler::rebuild(const Triplets &triplets, int rows, int columns)
 {
     // Eigen sorts and merges the positions once; a triplet's slot is then the place of its
@@ -45,15 +36,35 @@ void SparseAssembler::rebuild(const Triplets &triplets, int rows, int columns)
 
 void SparseAssembler::assemble(const Triplets &triplets, int rows, int columns, SparseMatrix &out)
 {
-    m_patternKept = m_pattern.rows() == rows && m_pattern.cols() == columns && sameSequence(triplets);
-    if (!m_patternKept)
-        rebuild(triplets, rows, columns);
-    if (!samePattern(out, m_pattern))
-        out = m_pattern;
+    // The usual call has the last one's sequence: its values are scattered while the sequence is
+    // compared, one pass over the triplets. A difference found on the way restarts on a new pattern.
+    if (m_pattern.rows() == rows && m_pattern.cols() == columns && triplets.size() == m_positions.size()) {
+        zeroOnPattern(out);
+        double *values = out.valuePtr();
+        std::size_t k = 0;
+        for (const std::size_t size = triplets.size(); k < size; ++k) {
+            const Eigen::Triplet<double> &t = triplets[k];
+            if (t.row() != m_positions[k].first || t.col() != m_positions[k].second)
+                break;
+            values[m_slot[k]] += t.value();
+        }
+        m_patternKept = k == triplets.size();
+        if (m_patternKept)
+            return;
+    }
+    m_patternKept = false;
+    rebuild(triplets, rows, columns);
+    zeroOnPattern(out);
     double *values = out.valuePtr();
-    std::fill(values, values + out.nonZeros(), 0.0);
     for (std::size_t k = 0; k < triplets.size(); ++k)
         values[m_slot[k]] += triplets[k].value();
+}
+
+void SparseAssembler::zeroOnPattern(SparseMatrix &out) const
+{
+    if (!samePattern(out, m_pattern))
+        out = m_pattern;
+    std::fill(out.valuePtr(), out.valuePtr() + out.nonZeros(), 0.0);
 }
 
 } // namespace fieldlab

@@ -29,8 +29,9 @@ public:
     const std::vector<int> &valueIndices() const { return m_slot; }
 
 private:
-    bool sameSequence(const Triplets &triplets) const;
     void rebuild(const Triplets &triplets, int rows, int columns);
+    /// out on the pattern, its values zero.
+    void zeroOnPattern(SparseMatrix &out) const;
 
     std::vector<std::pair<int, int>> m_positions; ///< the (row, column) sequence of the pattern
     std::vector<int> m_slot;                      ///< for each triplet, its index in the values
