@@ -150,6 +150,52 @@ private slots:
         }
     }
 
+    /// A b so small that ‖b‖² is below DBL_MIN (Eigen's least threshold): its relative residual
+    /// at x = 0 is 1, not converged, as Eigen says; a b of −0 entries is zero.
+    void tinyRightHandSides_data()
+    {
+        QTest::addColumn<double>("scale");
+        QTest::newRow("‖b‖² ≈ 1e-320 (subnormal)") << 1e-162;
+        QTest::newRow("‖b‖² ≈ 1e-300") << 1e-152;
+        QTest::newRow("−0") << -0.0;
+    }
+    void tinyRightHandSides()
+    {
+        QFETCH(double, scale);
+        const SparseMatrix S = gridMatrix(8, 10.0, 6u);
+        const Vector b = scale * randomVector(int(S.rows()), 12u);
+        Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper> eigen(S);
+        eigen.setTolerance(1e-10);
+        const Vector expected = eigen.solve(b);
+        JacobiConjugateGradient cg;
+        cg.setTolerance(1e-10);
+        cg.setMaxIterations(int(eigen.maxIterations()));
+        cg.compute(S);
+        Vector x;
+        QCOMPARE(cg.solve(b, x), eigen.info() == Eigen::Success);
+        QVERIFY(sameBits(x, expected));
+        QCOMPARE(cg.iterations(), int(eigen.iterations()));
+        QCOMPARE(cg.error(), eigen.error());
+    }
+
+    /// S not finite (a NaN entry): no answer, as Eigen's (which runs to its cap first).
+    void nonFiniteMatrix()
+    {
+        SparseMatrix S = gridMatrix(8, 10.0, 8u);
+        S.coeffRef(5, 5) = std::numeric_limits<double>::quiet_NaN();
+        const Vector b = randomVector(int(S.rows()), 13u);
+        Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper> eigen(S);
+        eigen.setMaxIterations(50);
+        const Vector expected = eigen.solve(b);
+        JacobiConjugateGradient cg;
+        cg.setMaxIterations(50);
+        cg.compute(S);
+        Vector x;
+        QVERIFY(!cg.solve(b, x));
+        QCOMPARE(eigen.info() == Eigen::Success, false);
+        QVERIFY(cg.iterations() < 50);
+    }
+
     /// b = 0: x = 0 at once; a non-finite b: no answer, and no iteration spent on it.
     void zeroAndNonFiniteRightHandSides()
     {

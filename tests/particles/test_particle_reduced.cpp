@@ -353,16 +353,54 @@ void TestParticleReduced::assemblyInPlaceIsTheTripletsSum()
                              .arg(k)
                              .arg((SparseMatrix(keptS - freshS)).coeffs().cwiseAbs().maxCoeff())));
         }
-        // A Jacobian of another pattern: one entry fewer.
-        SparseMatrix fewer = dFdx;
-        fewer.prune([](Eigen::Index r, Eigen::Index c, double) { return !(r == 0 && c == 1); });
-        fewer.makeCompressed();
-        QCOMPARE(fewer.nonZeros() + 1, dFdx.nonZeros());
-        kept.assemble(particles, fewer, dFdv, h, keptS);
-        ReducedMatrixAssembly fresh;
-        SparseMatrix freshS;
-        fresh.assemble(particles, fewer, dFdv, h, freshS);
-        QVERIFY(std::memcmp(freshS.valuePtr(), keptS.valuePtr(), sizeof(double) * std::size_t(freshS.nonZeros())) == 0);
+        const auto same = [](const SparseMatrix &a, const SparseMatrix &b) {
+            return a.nonZeros() == b.nonZeros() && a.outerSize() == b.outerSize() &&
+                   std::equal(a.outerIndexPtr(), a.outerIndexPtr() + a.outerSize() + 1, b.outerIndexPtr()) &&
+                   std::equal(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros(), b.innerIndexPtr()) &&
+                   std::memcmp(a.valuePtr(), b.valuePtr(), sizeof(double) * std::size_t(a.nonZeros())) == 0;
+        };
+        const auto freshAssembly = [&](const ParticleSystem &system, const SparseMatrix &x, const SparseMatrix &v) {
+            ReducedMatrixAssembly fresh;
+            SparseMatrix freshS;
+            fresh.assemble(system, x, v, h, freshS);
+            return freshS;
+        };
+        // Other pins on the same patterns: S follows the pins of this call.
+        ParticlesDef pinned = def;
+        pinned.particles[5].fixed = true;
+        const ParticleSystem repinned(pinned);
+        SparseMatrix pinnedX, pinnedV;
+        repinned.forceJacobians(fall.times.back(), fall.state(fall.size() - 1), pinnedX, pinnedV);
+        kept.assemble(repinned, pinnedX, pinnedV, h, keptS);
+        QVERIFY(same(keptS, freshAssembly(repinned, pinnedX, pinnedV)));
+        QVERIFY(!same(keptS, freshAssembly(particles, dFdx, dFdv)));
+        // An S the caller changed to another pattern of as many entries: put back on the pattern.
+        SparseMatrix moved = keptS;
+        for (SparseMatrix::InnerIterator it(moved, 0); it; ++it)
+            if (it.row() != 0) {
+                std::vector<Eigen::Triplet<double>> entries;
+                for (int c = 0; c < moved.outerSize(); ++c)
+                    for (SparseMatrix::InnerIterator e(moved, c); e; ++e)
+                        entries.emplace_back(e.index() == it.index() && c == 0 ? int(moved.rows()) - 1 : int(e.row()), c,
+                                             e.value());
+                moved.setFromTriplets(entries.begin(), entries.end());
+                break;
+            }
+        QCOMPARE(moved.nonZeros(), keptS.nonZeros());
+        QVERIFY(!same(moved, keptS));
+        kept.assemble(repinned, pinnedX, pinnedV, h, moved);
+        QVERIFY(same(moved, freshAssembly(repinned, pinnedX, pinnedV)));
+        // A Jacobian of another pattern, one entry fewer, for each Jacobian: the triplets again.
+        for (bool ofX : {true, false}) {
+            SparseMatrix fewer = ofX ? pinnedX : pinnedV;
+            const Eigen::Index row = fewer.innerIndexPtr()[fewer.outerIndexPtr()[2]];
+            fewer.prune([row](Eigen::Index r, Eigen::Index c, double) { return !(r == row && c == 2); });
+            fewer.makeCompressed();
+            QCOMPARE(fewer.nonZeros() + 1, (ofX ? pinnedX : pinnedV).nonZeros());
+            const SparseMatrix &x = ofX ? fewer : pinnedX, &v = ofX ? pinnedV : fewer;
+            kept.assemble(repinned, x, v, h, keptS);
+            QVERIFY(same(keptS, freshAssembly(repinned, x, v)));
+        }
     }
 }
 

@@ -27,8 +27,10 @@ void ReducedMatrixAssembly::assemble(const SecondOrderSystem &system, const Spar
     m_fixed.resize(std::size_t(m));
     for (int i = 0; i < m; ++i)
         m_fixed[std::size_t(i)] = system.isFixed(i);
-    if (m_sNonZeros >= 0 && S.rows() == m && S.cols() == m && S.isCompressed() && S.nonZeros() == m_sNonZeros &&
-        m_dFdvPattern.matches(dFdv) && m_dFdxPattern.matches(dFdx)) {
+    // S is the caller's: it may have been given another pattern since (the slots would then land
+    // in the wrong places), so its own pattern is compared too.
+    if (m_slotsRecorded && S.rows() == m && S.cols() == m && m_sPattern.matches(S) && m_dFdvPattern.matches(dFdv) &&
+        m_dFdxPattern.matches(dFdx)) {
         addInPlace(system, dFdx, dFdv, gamma, S);
         m_patternKept = true;
         return;
@@ -50,12 +52,12 @@ void ReducedMatrixAssembly::assemble(const SecondOrderSystem &system, const Spar
     m_patternKept = m_assembler.patternKept();
     // Where each entry landed, for the next calls on the same patterns (compressed ones: an
     // uncompressed matrix's storage order is not its iteration order).
-    m_sNonZeros = -1;
-    if (dFdv.isCompressed() && dFdx.isCompressed()) {
+    m_slotsRecorded = dFdv.isCompressed() && dFdx.isCompressed();
+    if (m_slotsRecorded) {
         m_dFdvPattern.record(dFdv);
         m_dFdxPattern.record(dFdx);
+        m_sPattern.record(S);
         m_slots = m_assembler.valueIndices();
-        m_sNonZeros = S.nonZeros();
     }
 }
 

@@ -28,16 +28,16 @@ bool JacobiConjugateGradient::solve(const Vector &b, Vector &x)
         m_error = 0;
         return true;
     }
-    if (!std::isfinite(rhsNorm2)) {
+    if (!b.allFinite()) {
         m_error = std::numeric_limits<double>::quiet_NaN();
-        return false;
+        return false; // where Eigen's would run to its cap on NaN
     }
     const double threshold = std::max(m_tolerance * m_tolerance * rhsNorm2, std::numeric_limits<double>::min());
     m_residual = b; // b − S·0
     double residualNorm2 = rhsNorm2;
     if (residualNorm2 < threshold) {
         m_error = std::sqrt(residualNorm2 / rhsNorm2);
-        return true;
+        return m_error <= m_tolerance; // false for a b below √DBL_MIN, whose threshold is DBL_MIN
     }
     m_direction = m_preconditioner.solve(m_residual);
     double absNew = m_residual.dot(m_direction);
@@ -50,8 +50,8 @@ bool JacobiConjugateGradient::solve(const Vector &b, Vector &x)
         residualNorm2 = m_residual.squaredNorm();
         if (residualNorm2 < threshold)
             break;
-        if (!std::isfinite(residualNorm2))
-            break; // S is not finite, or not positive definite enough for a finite step
+        if (std::isnan(residualNorm2))
+            break; // S is not finite: every later iterate is NaN too
         m_preconditioned = m_preconditioner.solve(m_residual);
         const double absOld = absNew;
         absNew = m_residual.dot(m_preconditioned);

@@ -42,9 +42,9 @@ private:
     std::vector<char> m_fixed;
     Triplets m_entries;
     SparseAssembler m_assembler;
-    Pattern m_dFdvPattern, m_dFdxPattern;
-    std::vector<int> m_slots;     ///< S's value index of each entry, in the order addInPlace adds them
-    Eigen::Index m_sNonZeros = -1; ///< S's entries when the slots were recorded (−1: none recorded)
+    Pattern m_dFdvPattern, m_dFdxPattern, m_sPattern;
+    std::vector<int> m_slots; ///< S's value index of each entry, in the order addInPlace adds them
+    bool m_slotsRecorded = false;
     bool m_patternKept = false;
 };
 

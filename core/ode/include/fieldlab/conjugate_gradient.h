@@ -10,8 +10,9 @@ namespace fieldlab {
 /// Solves S x = b for a symmetric positive definite S (both triangles stored) by conjugate
 /// gradients with the Jacobi preconditioner diag(S)⁻¹, starting from x = 0 and stopping when
 /// ‖b − S x‖ < tolerance·‖b‖: Eigen's `ConjugateGradient<SparseMatrix, Lower | Upper>` step for
-/// step, the same numbers bit for bit (its vector expressions, its row-wise product), without what
-/// that costs a caller who solves many times on one S:
+/// step, the same numbers, iterations and verdict bit for bit for a finite b (its vector
+/// expressions, its row-wise product), without what that costs a caller who solves many times on
+/// one S:
 /// - the start's residual b − S·0, a sparse product whose result is b: a fifth of the products of
 ///   an inexact Newton correction solved to 10⁻² (four iterations);
 /// - four vectors of the matrix's size allocated at each solve, and a fifth for the answer.
@@ -27,8 +28,10 @@ public:
     /// Iterations a solve may take before it counts as not converging (each one product with S).
     void setMaxIterations(int iterations) { m_maxIterations = iterations; }
 
-    /// x = S⁻¹ b to the tolerance. False when it did not get there within the iterations (or b
-    /// or S is not finite): x then holds the last iterate.
+    /// x = S⁻¹ b to the tolerance. False when it did not get there within the iterations: x then
+    /// holds the last iterate. A b that is not finite is refused at once (x = 0), and an S that is
+    /// not finite ends the solve at the first NaN residual, where Eigen's would run to its cap:
+    /// the same verdict, sooner. compute() again after S changes.
     bool solve(const Vector &b, Vector &x);
 
     /// The iterations and the relative residual ‖b − S x‖/‖b‖ of the last solve.
