@@ -29,7 +29,7 @@ void ReducedMatrixAssembly::assemble(const SecondOrderSystem &system, const Spar
         m_fixed[std::size_t(i)] = system.isFixed(i);
     // S is the caller's: it may have been given another pattern since (the slots would then land
     // in the wrong places), so its own pattern is compared too.
-    if (m_slotsRecorded && S.rows() == m && S.cols() == m && m_sPattern.matches(S) && m_dFdvPattern.matches(dFdv) &&
+    if (m_slotsRecorded && S.rows() == m && S.cols() == m && m_assembler.hasPattern(S) && m_dFdvPattern.matches(dFdv) &&
         m_dFdxPattern.matches(dFdx)) {
         addInPlace(system, dFdx, dFdv, gamma, S);
         m_patternKept = true;
@@ -41,13 +41,13 @@ void ReducedMatrixAssembly::assemble(const SecondOrderSystem &system, const Spar
         for (int k = 0; k < J.outerSize(); ++k)
             for (SparseMatrix::InnerIterator it(J, k); it; ++it) {
                 const int r = int(it.row()), c = int(it.col());
-                m_entries.emplace_back(r, c, m_fixed[std::size_t(r)] || m_fixed[std::size_t(c)] ? 0.0 : scale * it.value());
+                m_entries.emplace_back(r, c, term(r, c, scale, it.value()));
             }
     };
     addScaled(dFdv, -gamma);
     addScaled(dFdx, -gamma * gamma);
     for (int i = 0; i < m; ++i)
-        m_entries.emplace_back(i, i, m_fixed[std::size_t(i)] ? 1.0 : mass[i]);
+        m_entries.emplace_back(i, i, diagonal(i, mass));
     m_assembler.assemble(m_entries, m, m, S);
     m_patternKept = m_assembler.patternKept();
     // Where each entry landed, for the next calls on the same patterns (compressed ones: an
@@ -56,7 +56,6 @@ void ReducedMatrixAssembly::assemble(const SecondOrderSystem &system, const Spar
     if (m_slotsRecorded) {
         m_dFdvPattern.record(dFdv);
         m_dFdxPattern.record(dFdx);
-        m_sPattern.record(S);
         m_slots = m_assembler.valueIndices();
     }
 }
@@ -74,13 +73,13 @@ void ReducedMatrixAssembly::addInPlace(const SecondOrderSystem &system, const Sp
         const double *v = J.valuePtr();
         for (int c = 0; c < J.outerSize(); ++c)
             for (int p = outer[c]; p < outer[c + 1]; ++p)
-                values[*slot++] += m_fixed[std::size_t(inner[p])] || m_fixed[std::size_t(c)] ? 0.0 : scale * v[p];
+                values[*slot++] += term(inner[p], c, scale, v[p]);
     };
     addScaled(dFdv, -gamma);
     addScaled(dFdx, -gamma * gamma);
     const Vector &mass = system.masses();
-    for (int i = 0; i < system.coordinates(); ++i)
-        values[*slot++] += m_fixed[std::size_t(i)] ? 1.0 : mass[i];
+    for (int i = 0, m = int(m_fixed.size()); i < m; ++i)
+        values[*slot++] += diagonal(i, mass);
 }
 
 ReducedImplicit::ReducedImplicit(const SecondOrderSystem &system, const MethodInfo &info, double b, double c,

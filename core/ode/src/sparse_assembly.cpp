@@ -60,9 +60,11 @@ void SparseAssembler::assemble(const Triplets &triplets, int rows, int columns, 
         values[m_slot[k]] += triplets[k].value();
 }
 
+bool SparseAssembler::hasPattern(const SparseMatrix &out) const { return samePattern(out, m_pattern); }
+
 void SparseAssembler::zeroOnPattern(SparseMatrix &out) const
 {
-    if (!samePattern(out, m_pattern))
+    if (!hasPattern(out))
         out = m_pattern;
     std::fill(out.valuePtr(), out.valuePtr() + out.nonZeros(), 0.0);
 }

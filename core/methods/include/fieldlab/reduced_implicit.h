@@ -38,11 +38,18 @@ private:
     /// S's values on the recorded patterns: dFdv's entries, dFdx's, then the diagonal.
     void addInPlace(const SecondOrderSystem &system, const SparseMatrix &dFdx, const SparseMatrix &dFdv, double gamma,
                     SparseMatrix &S) const;
+    /// S's term from a force-Jacobian entry (r, c) scaled by scale: 0 in a pinned row or column.
+    double term(int r, int c, double scale, double value) const
+    {
+        return m_fixed[std::size_t(r)] || m_fixed[std::size_t(c)] ? 0.0 : scale * value;
+    }
+    /// S's term on the diagonal from the mass: 1 for a pinned coordinate (its identity row).
+    double diagonal(int i, const Vector &mass) const { return m_fixed[std::size_t(i)] ? 1.0 : mass[i]; }
 
     std::vector<char> m_fixed;
     Triplets m_entries;
     SparseAssembler m_assembler;
-    Pattern m_dFdvPattern, m_dFdxPattern, m_sPattern;
+    Pattern m_dFdvPattern, m_dFdxPattern;
     std::vector<int> m_slots; ///< S's value index of each entry, in the order addInPlace adds them
     bool m_slotsRecorded = false;
     bool m_patternKept = false;

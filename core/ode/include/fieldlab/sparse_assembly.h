@@ -27,6 +27,8 @@ public:
     bool patternKept() const { return m_patternKept; }
     /// Where each triplet of the last assemble() landed: its index in out's values.
     const std::vector<int> &valueIndices() const { return m_slot; }
+    /// Whether out has the pattern of the last assemble() (compressed, the same positions).
+    bool hasPattern(const SparseMatrix &out) const;
 
 private:
     void rebuild(const Triplets &triplets, int rows, int columns);
